@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.22)
+project(lpctl VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the controller's solve times are part of what we report.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(LPCTL_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(LPCTL_BUILD_BENCH "Build the benchmarks (Google Benchmark)" ON)
+option(LPCTL_WITH_REFERENCE_SOLVERS "Build the GLPK and CLP adapters (tests, benchmarks)" ON)
+
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(Simbody 3.7 REQUIRED CONFIG)
+
+# Warnings for our own targets only (Simbody/Eigen come in as system includes).
+add_library(lpctl_warnings INTERFACE)
+target_compile_options(lpctl_warnings INTERFACE -Wall -Wextra)
+
+if(LPCTL_WITH_REFERENCE_SOLVERS)
+  find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
+  find_library(GLPK_LIBRARY glpk REQUIRED)
+  find_path(CLP_INCLUDE_DIR ClpSimplex.hpp PATH_SUFFIXES coin REQUIRED)
+  find_library(CLP_LIBRARY Clp REQUIRED)
+  find_library(COINUTILS_LIBRARY CoinUtils REQUIRED)
+endif()
+
+add_subdirectory(lp)
+add_subdirectory(trajectories)
+add_subdirectory(dynamics)
+add_subdirectory(app)
+
+if(LPCTL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(LPCTL_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# Exported CMake package: find_package(lpctl) -> lpctl::lp, lpctl::dynamics, lpctl::trajectories
+include(CMakePackageConfigHelpers)
+install(EXPORT lpctlTargets NAMESPACE lpctl:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lpctl)
+configure_package_config_file(cmake/lpctlConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/lpctlConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lpctl)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/lpctlConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lpctlConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/lpctlConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lpctl)

@@ -1,0 +1,40 @@
+// Controller — maps (t, x(k), reference, plant model) to the input u(k) held over the next sample.
+// The LP tracking controller and the LQR baseline implement it, so scenarios can swap them.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "dynamics/Plant.h"
+#include "lp/Solver.h"
+
+namespace app {
+
+// What one control computation reports (for CSV columns lp_status, lp_iterations, lp_time_us).
+struct ControlStats {
+  bool hasLp = false;  // false for controllers that solve no LP (LQR)
+  lp::Status status = lp::Status::kNotSolved;
+  int iterations = 0;
+  double solveMicros = 0.0;  // wall-clock time of the LP solve, µs
+};
+
+struct ControlInput {
+  double t = 0.0;                        // s, time of sample k
+  const Eigen::VectorXd* x = nullptr;    // measured state x(k)
+  const Eigen::VectorXd* xd = nullptr;   // reference x_d(k)
+  const Eigen::VectorXd* xdNext = nullptr;  // reference x_d(k+1)
+  const dynamics::LinearModel* model = nullptr;  // continuous model at x(k)
+  double dt = 0.0;                       // s
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  virtual std::string name() const = 0;
+  // Computes u(k) into *u (size r). Returns the stats; a failed LP is reported in the stats
+  // (status != kOptimal), never hidden.
+  virtual ControlStats control(const ControlInput& in, Eigen::VectorXd* u) = 0;
+};
+
+}  // namespace app

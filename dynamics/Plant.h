@@ -1,0 +1,63 @@
+// dynamics::Plant — a mechanical system simulated by Simbody, driven by a zero-order-hold input.
+//
+// Contract
+// - The sample time dt (s) is fixed at construction. After reset(x0, t0) and k calls of step(u),
+//   time() == t0 + k·dt exactly (computed from the sample counter, never accumulated).
+// - step(u) holds u constant over [t_k, t_k + dt] and integrates with an error-controlled Simbody
+//   integrator that never steps past the sample boundary.
+// - state() is the measured state x(t_k) (all states measured).
+// - model() is the continuous model at the current state, ẋ ≈ A x + B u + g:
+//   for an LTI plant g = 0; for the arm it is the report's relinearisation
+//   A = [0 I; 0 0], B = [0; H(q)⁻¹], g = [0; −H(q)⁻¹ c(q, q̇)], so that the controller's
+//   forward-Euler prediction is x̂(k+1) = (I + A dt) x + (B dt) u + g dt.
+//   A is sparse (the chain's A is an n×n shift); its sparsity pattern never changes for a plant.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCore>
+
+namespace dynamics {
+
+struct LinearModel {
+  Eigen::SparseMatrix<double> A;  // n × n
+  Eigen::MatrixXd B;              // n × r
+  Eigen::VectorXd g;              // n, affine term (zero for LTI plants)
+};
+
+struct IntegratorSettings {
+  double sampleTime = 1e-3;  // s
+  // Simbody integrator accuracy (relative/absolute per its error norm). 1e-10 keeps integration
+  // error orders of magnitude below the tracking errors we report (shared/simbody-notes.md).
+  double accuracy = 1e-10;
+};
+
+class Plant {
+ public:
+  virtual ~Plant() = default;
+  virtual std::string name() const = 0;
+  virtual int numStates() const = 0;
+  virtual int numInputs() const = 0;
+  double sampleTime() const { return settings_.sampleTime; }
+
+  // Puts the plant at state x0 (size numStates()) at time t0. Throws std::invalid_argument on a
+  // wrong size or non-finite entries.
+  virtual void reset(const Eigen::VectorXd& x0, double t0) = 0;
+  // Holds u (size numInputs()) for one sample and advances to the next sample time.
+  virtual void step(const Eigen::VectorXd& u) = 0;
+  virtual const Eigen::VectorXd& state() const = 0;
+  virtual double time() const = 0;
+  long sampleIndex() const { return k_; }
+
+  // Continuous model at the current state (see the contract above). Fills *out, reusing its
+  // storage where the sizes already match.
+  virtual void model(LinearModel* out) const = 0;
+
+ protected:
+  explicit Plant(IntegratorSettings s) : settings_(s) {}
+  IntegratorSettings settings_;
+  long k_ = 0;
+};
+
+}  // namespace dynamics

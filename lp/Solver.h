@@ -1,0 +1,104 @@
+// lp::Solver — the one interface behind which the in-house simplex and the GLPK and CLP reference
+// solvers sit, so that tests, benchmarks and the controller switch solvers with one option.
+//
+// Life cycle: load(model) once; then any number of (in-place data changes, solve()) rounds. Each
+// solve() warm-starts from the basis the solver holds (the last solve's final basis, or one given
+// with setBasis()). Data changes never alter the model's structure (sizes, sparsity pattern), so
+// a solver may keep its factorisation and work arrays across solves.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lp/Model.h"
+
+namespace lp {
+
+// Outcome of a solve. Kept apart from set-up errors, which throw std::invalid_argument.
+enum class Status {
+  kNotSolved,
+  kOptimal,
+  kInfeasible,        // primal infeasible
+  kUnbounded,         // primal unbounded (dual infeasible)
+  kIterationLimit,
+  kTimeLimit,
+  kNumericalFailure,  // e.g. a basis that cannot be repaired, loss of accuracy
+};
+const char* toString(Status s);
+
+// Where a variable (column or row logical) sits in a basis.
+enum class VarStatus : unsigned char {
+  kBasic,
+  kAtLower,
+  kAtUpper,
+  kAtZero,   // non-basic free variable held at zero
+  kFixed,    // non-basic, lower == upper
+};
+
+// A simplex basis: one status per column and one per row (the row's logical/slack variable).
+// Exactly numRows entries are kBasic in a valid basis; solvers repair anything else.
+struct Basis {
+  std::vector<VarStatus> colStatus;
+  std::vector<VarStatus> rowStatus;
+  bool empty() const { return colStatus.empty() && rowStatus.empty(); }
+};
+
+struct SolverOptions {
+  int iterationLimit = 1000000;
+  double timeLimitSeconds = 1e30;
+  // Feasibility/optimality tolerances (absolute, on the scaled problem where the solver scales).
+  double primalFeasibilityTolerance = 1e-9;
+  double dualFeasibilityTolerance = 1e-9;
+  bool verbose = false;
+};
+
+struct Result {
+  Status status = Status::kNotSolved;
+  double objective = 0.0;            // cᵀx + objectiveOffset
+  std::vector<double> x;             // column values
+  std::vector<double> rowActivity;   // A x
+  std::vector<double> rowDual;       // y: ∂objective/∂(row bound), sign as in cᵀ - yᵀA = d
+  std::vector<double> reducedCost;   // d = c - Aᵀy
+  Basis basis;
+  int iterations = 0;
+  double solveSeconds = 0.0;
+  std::string message;               // free text on what happened (why a failure, etc.)
+};
+
+class Solver {
+ public:
+  virtual ~Solver() = default;
+  virtual std::string name() const = 0;
+
+  // Loads (copies) a model; validates it (throws std::invalid_argument on bad data).
+  virtual void load(const Model& model) = 0;
+  virtual void setOptions(const SolverOptions& options) = 0;
+
+  // In-place data changes on the loaded model (structure unchanged).
+  virtual void setRowBounds(int row, double lower, double upper) = 0;
+  virtual void setColBounds(int col, double lower, double upper) = 0;
+  virtual void setCost(int col, double cost) = 0;
+  // Changes an entry that exists in the loaded model's sparsity pattern (throws otherwise).
+  virtual void setCoefficient(int row, int col, double value) = 0;
+
+  // Warm start: replaces the held basis. An empty Basis means "cold start" (slack basis).
+  virtual void setBasis(const Basis& basis) = 0;
+
+  // Solves from the held basis. Fills every field of Result (vectors only when optimal, except
+  // basis which is always the final basis).
+  virtual Result solve() = 0;
+
+  // Cheaper variant for the control loop: solves and returns status, objective and iterations;
+  // values are then read with primalValue(j) without copying vectors.
+  virtual Status solveInPlace(double* objective, int* iterations) = 0;
+  virtual double primalValue(int col) const = 0;
+};
+
+// Factory: "simplex" (the in-house solver, default), "glpk", "clp".
+// Throws std::invalid_argument naming the input and the accepted names for anything else, and
+// when a reference solver was not compiled in.
+std::unique_ptr<Solver> makeSolver(const std::string& name);
+std::vector<std::string> availableSolvers();
+
+}  // namespace lp

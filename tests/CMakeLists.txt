@@ -1,0 +1,29 @@
+# One GoogleTest executable per area (tests/<area>/Test*.cpp), each test registered with CTest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+set(LPCTL_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+function(lpctl_add_test_area area)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${area}_tests ${sources})
+  target_link_libraries(${area}_tests PRIVATE ${ARGN} GTest::gtest GTest::gtest_main lpctl_warnings)
+  target_compile_definitions(${area}_tests PRIVATE
+    LPCTL_TEST_DATA_DIR="${LPCTL_TEST_DATA_DIR}"
+    LPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LPCTL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${area}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area})
+endfunction()
+
+lpctl_add_test_area(lp lpctl_lp lpctl_lp_reference)
+lpctl_add_test_area(dynamics lpctl_dynamics SimTKsimbody)
+lpctl_add_test_area(trajectories lpctl_trajectories)
+lpctl_add_test_area(app lpctl_app)
+
+# Extra CTest entries (CLI runs, the installed-package consumer) live in tests/cmake/*.cmake.
+file(GLOB extra_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/*.cmake)
+foreach(f ${extra_tests})
+  include(${f})
+endforeach()
