@@ -48,6 +48,7 @@ endif()
 
 # Exported CMake package: find_package(lpctl) -> lpctl::lp, lpctl::dynamics, lpctl::trajectories
 include(CMakePackageConfigHelpers)
+if(TARGET lpctl_dynamics AND TARGET lpctl_trajectories)
 install(EXPORT lpctlTargets NAMESPACE lpctl:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lpctl)
 configure_package_config_file(cmake/lpctlConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/lpctlConfig.cmake
@@ -57,3 +58,4 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/lpctlConfigVersion.
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lpctlConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/lpctlConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lpctl)
+endif()
