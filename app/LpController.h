@@ -1,0 +1,42 @@
+// app::LpController — the report's one-step LP tracking controller (shared/method.md).
+//
+// Each sample: from the plant's continuous model at x(k) (ẋ ≈ A x + B u + g) it forms
+// Φ = I + A dt, Δ = B dt and the free response p = Φ x(k) + g dt, updates the TrackingLp in place
+// and solves it warm from the previous sample's basis with the configured solver (in-house simplex
+// by default). u(k) is the LP's input; a failed LP is reported in ControlStats, never hidden.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "app/Controller.h"
+#include "lp/TrackingLp.h"
+
+namespace app {
+
+struct LpControllerSettings {
+  Eigen::VectorXd weights;          // n, w_i ≥ 0
+  Eigen::VectorXd uLower, uUpper;   // r, input bounds α ≤ u ≤ β
+  Eigen::VectorXd xLower, xUpper;   // n, state bounds θ ≤ x̂(k+1) ≤ λ (may be ±inf)
+  lp::TrackingFormulation formulation = lp::TrackingFormulation::kCompact;
+  // false: compare the prediction with x_d(k) as the report does; true: with x_d(k+1).
+  bool referenceAtNextSample = false;
+  std::string solver = "simplex";   // lp::makeSolver name
+};
+
+class LpController final : public Controller {
+ public:
+  // Throws std::invalid_argument on inconsistent sizes or bounds (naming the setting).
+  LpController(const LpControllerSettings& settings, int numStates, int numInputs);
+  ~LpController() override;
+  std::string name() const override { return "lp"; }
+  ControlStats control(const ControlInput& in, Eigen::VectorXd* u) override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace app
