@@ -33,6 +33,13 @@ struct IntegratorSettings {
   double accuracy = 1e-10;
 };
 
+// Integrator work since the last reset() (for reports and benchmarks).
+struct IntegratorStats {
+  long stepsTaken = 0;      // accepted integrator steps
+  long stepsAttempted = 0;  // including rejected ones
+  long realizations = 0;    // right-hand-side evaluations
+};
+
 class Plant {
  public:
   virtual ~Plant() = default;
@@ -47,17 +54,26 @@ class Plant {
   // Holds u (size numInputs()) for one sample and advances to the next sample time.
   virtual void step(const Eigen::VectorXd& u) = 0;
   virtual const Eigen::VectorXd& state() const = 0;
-  virtual double time() const = 0;
+  // t0 + k·dt, computed from the sample counter k (never accumulated), so it is exact for k·dt.
+  virtual double time() const { return t0_ + static_cast<double>(k_) * settings_.sampleTime; }
   long sampleIndex() const { return k_; }
+  virtual IntegratorStats integratorStats() const { return {}; }
 
   // Continuous model at the current state (see the contract above). Fills *out, reusing its
   // storage where the sizes already match.
   virtual void model(LinearModel* out) const = 0;
 
  protected:
-  explicit Plant(IntegratorSettings s) : settings_(s) {}
+  // Throws std::invalid_argument unless sampleTime and accuracy are finite and positive.
+  explicit Plant(IntegratorSettings s) : settings_(checkedSettings(s)) {}
+  static IntegratorSettings checkedSettings(IntegratorSettings s);
+  // Throws std::invalid_argument naming `what` unless v has `size` entries, all finite.
+  static void requireFiniteVector(const Eigen::VectorXd& v, Eigen::Index size, const char* what);
+  // Throws std::invalid_argument naming `what` unless value is finite and > 0.
+  static void requirePositive(double value, const char* what);
   IntegratorSettings settings_;
-  long k_ = 0;
+  double t0_ = 0.0;  // s, time of sample 0 (set by reset)
+  long k_ = 0;       // samples stepped since reset
 };
 
 }  // namespace dynamics

@@ -1,0 +1,40 @@
+// dynamics::PointMass — a body of mass m on a Simbody Slider (translation along ground x), driven
+// by a force held constant over each sample (the report's double integrator).
+//
+// x = [position (m), velocity (m/s)], u = [force (N)]. Continuous model (exact, LTI):
+//   A = [0 1; 0 0], B = [0; 1/m], g = 0.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "dynamics/Plant.h"
+
+namespace dynamics {
+
+class PointMass : public Plant {
+ public:
+  // Throws std::invalid_argument unless massKg is finite and > 0 and the settings are valid.
+  // Starts at x = 0, t = 0.
+  explicit PointMass(double massKg = 1.0, IntegratorSettings settings = {});
+  ~PointMass() override;
+  PointMass(PointMass&&) noexcept;
+  PointMass& operator=(PointMass&&) noexcept;
+
+  std::string name() const override { return "mass"; }
+  int numStates() const override { return 2; }
+  int numInputs() const override { return 1; }
+  void reset(const Eigen::VectorXd& x0, double t0) override;
+  void step(const Eigen::VectorXd& u) override;
+  const Eigen::VectorXd& state() const override;
+  void model(LinearModel* out) const override;
+  IntegratorStats integratorStats() const override;
+
+  double mass() const;  // kg
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace dynamics
