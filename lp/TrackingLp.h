@@ -1,0 +1,149 @@
+// lp::TrackingLp — the report's one-step tracking LP (shared/method.md), built once and updated in
+// place every control sample.
+//
+// Per sample k the caller supplies the free response p = Φ x(k) + g dt (n), the target x_t
+// (x_d(k) as in the report, or x_d(k+1)) and, for a time-varying plant, new values of Δ = B dt
+// (n × r, same sparsity pattern as at construction). TrackingLp solves
+//
+//     minimise    J(u) = Σ_i w_i |x̂_i − x_t,i|,      x̂ = p + Δ u
+//     subject to  α ≤ u ≤ β,   θ ≤ x̂ ≤ λ
+//
+// and returns u(k). Only data changes between samples (right-hand sides, bounds, Δ values), so the
+// solver keeps its basis (and factors) and warm-starts: for an LTI plant the previous optimal basis
+// stays dual feasible.
+//
+// Formulations (both kept; N columns, M rows):
+// - kStandard: the report's standard form exactly, z = [x⁺ x⁻ ũ xs⁺ xs⁻ us⁺] ≥ 0 (sizes n, n, r,
+//   n, n, r), N = 4n + 2r, M = 3n + r, every row an equality, cost [w w 0 0 0 0]:
+//       x⁺ − x⁻ − Δ ũ       = p − x_t + Δ α      (rows 0 .. n−1)
+//       x⁺ − x⁻ − xs⁻       = θ − x_t            (rows n .. 2n−1)
+//       x⁺ − x⁻ + xs⁺       = λ − x_t            (rows 2n .. 3n−1)
+//       ũ + us⁺             = β − α              (rows 3n .. 3n+r−1)
+//   u = ũ + α. An infinite bound (θ_i = −∞, λ_i = +∞, or β_j − α_j = +∞) makes its row free
+//   (bounds (−∞, +∞)) instead of dropping it, so N and M never depend on the data.
+// - kCompact: N = 2n + r, M = n. Columns e⁺ (n), e⁻ (n), u (r); rows
+//       e⁺ − e⁻ − Δ u = p − x_t                 (n equalities: e⁺ − e⁻ = x̂ − x_t)
+//   with the input bounds as column bounds u ∈ [α, β] and the state bounds folded into the column
+//   bounds of the error split:
+//       e⁺ ∈ [max(0, θ − x_t), max(0, λ − x_t)],   e⁻ ∈ [max(0, x_t − λ), max(0, x_t − θ)].
+//   The set of e⁺ − e⁻ these boxes allow is exactly [θ − x_t, λ − x_t], i.e. θ ≤ x̂ ≤ λ, and at
+//   most one of the two lower bounds is positive, so for w_i > 0 the optimum has e⁺_i e⁻_i = 0 and
+//   the objective is J. This is the 2n-row "range rows" form of shared/simplex-notes.md with the
+//   range moved onto columns: half the rows, same optimum. Infinite state bounds give infinite
+//   column bounds (structure unchanged).
+// Both formulations have the same optimal value J* and, after the tie-break below, the same u.
+//
+// Tie-break (the LP can have several optimal u: with a one-step prediction only the states Δ
+// touches depend on u, and e.g. with weight only on x1 of a chain every u in the box is optimal).
+// Documented rule: after the LP solve, for each input j = 0 .. r−1 in turn, u_j is moved from the
+// LP's value towards 0 (clipped into [α_j, β_j]) as far as J stays at its optimum and every bound
+// still holds, i.e. along the optimal set. For r = 1 the result is exactly
+//     u = argmin { |u| : u optimal for the LP },
+// independent of which optimal vertex the solver returned (so GLPK, CLP and the in-house simplex,
+// and both formulations, agree). For r ≥ 2 it is this coordinate-wise rule applied to the
+// solver's optimal vertex (deterministic; ties there are non-generic). The move is computed from
+// J's one-sided slopes along u_j (O(nnz(Δ)) per input): a slope counts as zero when
+// |slope| ≤ 1e-12 · Σ_i w_i |Δ_ij|, a residual x̂_i − x_t,i counts as a kink when it is within
+// 1e-11 · (1 + |p_i| + |x_t,i|) of zero; the move stops at the first kink, at the state bounds and
+// at the input bounds, so J changes by no more than rounding. The primary optimum is untouched
+// (the LP itself carries no secondary cost).
+//
+// Per-sample cost: O(n + nnz(Δ)) updates, no heap allocation in TrackingLp itself (solver setters
+// are called only for values that changed). Not thread-safe.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCore>
+
+#include "lp/Model.h"
+#include "lp/Solver.h"
+
+namespace lp {
+
+enum class TrackingFormulation { kStandard, kCompact };
+
+// "standard" | "compact". Throws std::invalid_argument naming the input and the accepted names.
+TrackingFormulation parseTrackingFormulation(const std::string& name);
+const char* toString(TrackingFormulation formulation);  // "standard" | "compact"
+
+// N (columns) and M (rows) of a formulation for n states and r inputs.
+int trackingNumCols(TrackingFormulation formulation, int numStates, int numInputs);
+int trackingNumRows(TrackingFormulation formulation, int numStates, int numInputs);
+
+// The fixed part of a tracking LP. Units are the plant's (state units, input units).
+struct TrackingLpSpec {
+  TrackingFormulation formulation = TrackingFormulation::kCompact;
+  // n × r: the sparsity pattern of Δ = B dt for the whole run (every entry that may ever be
+  // non-zero must be stored; stored zeros are allowed). Its values are the initial Δ.
+  Eigen::SparseMatrix<double> delta;
+  Eigen::VectorXd weights;         // n, w_i ≥ 0, finite
+  Eigen::VectorXd uLower, uUpper;  // r, α ≤ β, α < +∞, β > −∞ (may be infinite)
+  Eigen::VectorXd xLower, xUpper;  // n, θ ≤ λ (may be ±∞)
+};
+
+// Outcome of one sample's solve.
+struct TrackingSolution {
+  Status status = Status::kNotSolved;
+  int iterations = 0;
+  double solveMicros = 0.0;  // µs, steady clock around the solver's solve call only
+  double loadMicros = 0.0;   // µs, model load before the solve (cold mode only, else 0)
+  double objective = 0.0;    // J* = Σ w_i |x̂_i − x_t,i| as reported by the solver
+  // max over j of how far the solver's u_j lay outside [α_j, β_j] (within its tolerance); the
+  // returned u is clipped into the box.
+  double inputBoundViolation = 0.0;
+  // max over j of |u_j(returned) − u_j(LP vertex)|: how far the tie-break moved the input.
+  double tieBreakShift = 0.0;
+};
+
+class TrackingLp {
+ public:
+  // Builds the LP of spec.formulation and loads it into solver (which TrackingLp then owns).
+  // Throws std::invalid_argument naming the offending field on wrong sizes, NaN, negative or
+  // infinite weights, α > β or θ > λ, or a null solver.
+  TrackingLp(const TrackingLpSpec& spec, std::unique_ptr<Solver> solver);
+  ~TrackingLp();
+  TrackingLp(const TrackingLp&) = delete;
+  TrackingLp& operator=(const TrackingLp&) = delete;
+
+  TrackingFormulation formulation() const;
+  int numStates() const;
+  int numInputs() const;
+  int numCols() const;  // N
+  int numRows() const;  // M
+
+  // Warm (default): every solve starts from the basis the solver holds. Cold: every solve first
+  // reloads the current model into the solver and clears its basis (a fresh problem per sample,
+  // as the report did); the reload is timed in TrackingSolution::loadMicros.
+  void setWarmStart(bool warm);
+  bool warmStart() const;
+
+  // New values for Δ (n × r, exactly the pattern given at construction, same storage order;
+  // compressed). O(nnz(Δ)); the solver's setCoefficient is called only for entries that changed.
+  // Throws std::invalid_argument if the pattern differs.
+  void setDelta(const Eigen::SparseMatrix<double>& delta);
+  // Same, from the values in the pattern's storage order (size nnz(Δ)); no pattern check.
+  void setDeltaValues(const double* values);
+
+  // One sample: updates the data that depend on p (n) and the target x_t (n), solves, and writes
+  // u (resized to r if needed; allocation only on the first call). On an LP that does not end
+  // optimal, u holds the previous returned input clipped into the box (hold-last-input), the
+  // status says why, and the solver's basis is cleared so that the next sample starts afresh.
+  // Throws std::invalid_argument on wrong sizes or non-finite p / x_t.
+  TrackingSolution solve(const Eigen::VectorXd& p, const Eigen::VectorXd& target,
+                         Eigen::VectorXd* u);
+
+  // The model with the data of the last solve (or of construction), for inspection, MPS export
+  // and cold replays. Kept in sync in place, O(n) per sample.
+  const Model& model() const;
+  Solver& solver();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lp
