@@ -38,7 +38,7 @@ class TaskCircle {
 // Joint-space reference x_d(t) = [q1, q2, q̇1, q̇2] (rad, rad/s) for the two-link arm whose end
 // effector follows the circle: q = inverse kinematics of p(t) on the chosen branch, q̇ = J(q)⁻¹ ṗ.
 // q is continuous in t for all t (no 2π jumps where atan2 would wrap): θ1 keeps winding when the
-// circle encloses the base, and x_d(0) equals inverseKinematics(p(0)) exactly in value range.
+// circle encloses the base, and the angles of x_d(0) are exactly inverseKinematics(p(0)).
 class ArmCircleReference : public Reference {
  public:
   // Checks analytically (exact min/max of |p(t)| over the arc swept on [0, duration]) that the

@@ -1,0 +1,128 @@
+#include "trajectories/TaskCircle.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace trajectories {
+
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586476925286766559;
+
+}  // namespace
+
+TaskCircle::TaskCircle(CircleSpec spec) : spec_(spec) {
+  if (!spec.center.allFinite() || !std::isfinite(spec.phase)) {
+    std::ostringstream msg;
+    msg << "circle: centre and phase must be finite, got centre=(" << spec.center[0] << ", "
+        << spec.center[1] << ") m, phase=" << spec.phase << " rad";
+    throw std::invalid_argument(msg.str());
+  }
+  if (!(std::isfinite(spec.radius) && spec.radius > 0.0)) {
+    std::ostringstream msg;
+    msg << "circle: radius must be finite and > 0 m, got " << spec.radius;
+    throw std::invalid_argument(msg.str());
+  }
+  if (!(std::isfinite(spec.period) && spec.period > 0.0)) {
+    std::ostringstream msg;
+    msg << "circle: period must be finite and > 0 s, got " << spec.period;
+    throw std::invalid_argument(msg.str());
+  }
+  omega_ = kTwoPi / spec.period;
+}
+
+double TaskCircle::angle(double t) const { return omega_ * t + spec_.phase; }
+
+Eigen::Vector2d TaskCircle::position(double t) const {
+  const double psi = angle(t);
+  return spec_.center + spec_.radius * Eigen::Vector2d(std::cos(psi), std::sin(psi));
+}
+
+Eigen::Vector2d TaskCircle::velocity(double t) const {
+  const double psi = angle(t);
+  return spec_.radius * omega_ * Eigen::Vector2d(-std::sin(psi), std::cos(psi));
+}
+
+Eigen::Vector2d TaskCircle::acceleration(double t) const {
+  const double psi = angle(t);
+  return -spec_.radius * omega_ * omega_ * Eigen::Vector2d(std::cos(psi), std::sin(psi));
+}
+
+ArmCircleReference::ArmCircleReference(CircleSpec spec, ArmGeometry geometry, ElbowBranch branch,
+                                       double duration)
+    : circle_(spec), geometry_(geometry), branch_(branch), duration_(duration) {
+  validate(geometry);
+  if (!(std::isfinite(duration) && duration >= 0.0)) {
+    std::ostringstream msg;
+    msg << "arm circle: duration must be finite and >= 0 s, got " << duration;
+    throw std::invalid_argument(msg.str());
+  }
+
+  // |p(ψ)|² = |c|² + r² + 2 r |c| cos(ψ − γ), γ = arg c: extreme at ψ ≡ γ (max) and ψ ≡ γ + π
+  // (min). Over the swept arc [ψ0, ψ1] the extremes are at the ends or at those interior angles,
+  // so checking these few candidate times is exact, not a sampling.
+  const double omega = circle_.angularRate();
+  const double psi0 = circle_.angle(0.0), psi1 = circle_.angle(duration);
+  std::vector<double> times{0.0, duration};
+  const Eigen::Vector2d& c = spec.center;
+  if (c.norm() > 0.0) {
+    const double gamma = std::atan2(c[1], c[0]);
+    for (double target : {gamma, gamma + kTwoPi / 2.0}) {
+      // first ψ ≥ ψ0 with ψ ≡ target (mod 2π)
+      const double psi = target + kTwoPi * std::ceil((psi0 - target) / kTwoPi);
+      if (psi <= psi1) times.push_back((psi - spec.phase) / omega);
+    }
+  }
+  const double rMin = minReach(geometry), rMax = maxReach(geometry);
+  for (double t : times) {
+    const Eigen::Vector2d p = circle_.position(t);
+    const double d = p.norm();
+    if (d < rMin || d > rMax) {
+      std::ostringstream msg;
+      msg.precision(12);
+      msg << "arm circle (centre (" << c[0] << ", " << c[1] << ") m, radius " << spec.radius
+          << " m) " << (d > rMax ? "leaves the workspace" : "comes too close to the base")
+          << ": at t=" << t << " s the point (" << p[0] << ", " << p[1] << ") m is " << d
+          << " m from the base, outside the accepted reach [" << rMin << ", " << rMax
+          << "] m (|l1-l2| and l1+l2 with links l1=" << geometry.l1 << ", l2=" << geometry.l2
+          << " m, singularity margin " << kSingularityMarginRelative << "*(l1+l2))";
+      throw std::invalid_argument(msg.str());
+    }
+  }
+
+  // Choose the 2π offset so that θ1(0) is the principal inverse-kinematics angle.
+  const Eigen::Vector2d p0 = circle_.position(0.0);
+  const double jump = polarAngle(0.0) - std::atan2(p0[1], p0[0]);
+  theta1Offset_ = -kTwoPi * std::round(jump / kTwoPi);
+}
+
+double ArmCircleReference::polarAngle(double t) const {
+  const CircleSpec& s = circle_.spec();
+  const Eigen::Vector2d p = circle_.position(t);
+  const Eigen::Vector2d& c = s.center;
+  if (c.norm() > s.radius) {
+    // Base outside the circle: p·c ≥ |c|(|c| − r) > 0, so arg(p c̄) stays in (−π/2, π/2).
+    return std::atan2(c[1], c[0]) + std::atan2(c[0] * p[1] - c[1] * p[0], c.dot(p));
+  }
+  // Base inside (or on) the circle: the polar angle winds with ψ; p e^{−iψ} = r + c e^{−iψ} has a
+  // real part ≥ r − |c| ≥ 0, so its argument is continuous wherever p ≠ 0.
+  const double psi = circle_.angle(t), cs = std::cos(psi), sn = std::sin(psi);
+  return psi + std::atan2(c[1] * cs - c[0] * sn, s.radius + c[0] * cs + c[1] * sn);
+}
+
+void ArmCircleReference::evaluate(double t, Eigen::VectorXd* xd) const {
+  if (xd->size() != 4) xd->resize(4);
+  const Eigen::Vector2d p = circle_.position(t);
+  Eigen::Vector2d q = inverseKinematics(geometry_, p, branch_);
+  // Principal θ1 plus the whole number of turns the continuous polar angle has made.
+  const double turns =
+      std::round((polarAngle(t) + theta1Offset_ - std::atan2(p[1], p[0])) / kTwoPi);
+  q[0] += kTwoPi * turns;
+  // det J = l1 l2 sin θ2 is bounded away from zero by the reach check, so J⁻¹ is safe.
+  const Eigen::Vector2d qdot = jacobian(geometry_, q).inverse() * circle_.velocity(t);
+  *xd << q[0], q[1], qdot[0], qdot[1];
+}
+
+}  // namespace trajectories
