@@ -24,6 +24,9 @@ struct LpControllerSettings {
   // false: compare the prediction with x_d(k) as the report does; true: with x_d(k+1).
   bool referenceAtNextSample = false;
   std::string solver = "simplex";   // lp::makeSolver name
+  // true: warm start from the solver's held basis (default). false: a fresh problem loaded and
+  // solved from the slack basis every sample, as the report did (runtime study, benchmarks).
+  bool warmStart = true;
 };
 
 class LpController final : public Controller {
@@ -32,7 +35,22 @@ class LpController final : public Controller {
   LpController(const LpControllerSettings& settings, int numStates, int numInputs);
   ~LpController() override;
   std::string name() const override { return "lp"; }
+  // Each sample: p = x + dt (A x + g) (sparse A, no allocation), Δ = B dt on the pattern of B's
+  // rows that were non-zero at the first sample (the LP is built then); Δ is pushed to the LP
+  // only when B changed (LTI plants: never after the first sample). A later non-zero of B outside
+  // that pattern rebuilds the LP (counted by structureRebuilds()). Target: x_d(k), or x_d(k+1)
+  // with referenceAtNextSample. Throws std::invalid_argument on missing or mis-sized inputs.
+  // ControlStats::solveMicros is the solve time; in cold mode (warmStart = false) it includes
+  // loading the fresh problem.
   ControlStats control(const ControlInput& in, Eigen::VectorXd* u) override;
+
+  // Introspection for reports and benchmarks (valid after the first control() call; before it
+  // trackingLp() is null and the vectors are empty).
+  const lp::TrackingLp* trackingLp() const;
+  const lp::TrackingSolution& lastSolution() const;
+  const Eigen::VectorXd& lastFreeResponse() const;  // p of the last sample (n)
+  const Eigen::VectorXd& lastTarget() const;        // x_t of the last sample (n)
+  int structureRebuilds() const;
 
  private:
   struct Impl;

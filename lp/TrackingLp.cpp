@@ -1,0 +1,418 @@
+#include "lp/TrackingLp.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace lp {
+
+TrackingFormulation parseTrackingFormulation(const std::string& name) {
+  if (name == "standard") return TrackingFormulation::kStandard;
+  if (name == "compact") return TrackingFormulation::kCompact;
+  throw std::invalid_argument("tracking LP formulation '" + name +
+                              "' is not known (expected 'standard' or 'compact')");
+}
+
+const char* toString(TrackingFormulation formulation) {
+  return formulation == TrackingFormulation::kStandard ? "standard" : "compact";
+}
+
+int trackingNumCols(TrackingFormulation formulation, int numStates, int numInputs) {
+  return formulation == TrackingFormulation::kStandard ? 4 * numStates + 2 * numInputs
+                                                       : 2 * numStates + numInputs;
+}
+
+int trackingNumRows(TrackingFormulation formulation, int numStates, int numInputs) {
+  return formulation == TrackingFormulation::kStandard ? 3 * numStates + numInputs : numStates;
+}
+
+namespace {
+
+// Tie-break tolerances (see the header): a one-sided slope of J along u_j is zero when it is at
+// most kSlopeZero times the largest slope the weighted rows could give; a residual is at a kink
+// when it is within kKinkTolerance·(1 + |p_i| + |x_t,i|) of zero — well above the rounding of a
+// basic solution (~1e-16 relative) and far below any tracking error we report.
+constexpr double kSlopeZero = 1e-12;
+constexpr double kKinkTolerance = 1e-11;
+
+double micros(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double, std::micro>(b - a).count();
+}
+
+void requireSize(const Eigen::VectorXd& v, Eigen::Index size, const char* what) {
+  if (v.size() != size) {
+    std::ostringstream os;
+    os << "TrackingLp: " << what << " must have " << size << " entries, got " << v.size();
+    throw std::invalid_argument(os.str());
+  }
+}
+
+void requireNoNan(const Eigen::VectorXd& v, const char* what) {
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (std::isnan(v[i])) {
+      std::ostringstream os;
+      os << "TrackingLp: " << what << " entry " << i << " is NaN";
+      throw std::invalid_argument(os.str());
+    }
+}
+
+void requireOrdered(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, const char* what) {
+  for (Eigen::Index i = 0; i < lo.size(); ++i)
+    if (!(lo[i] <= hi[i]) || lo[i] == kInf || hi[i] == -kInf) {
+      std::ostringstream os;
+      os << "TrackingLp: " << what << " entry " << i << " has lower " << lo[i] << " and upper "
+         << hi[i] << " (expected lower <= upper, lower < +inf, upper > -inf)";
+      throw std::invalid_argument(os.str());
+    }
+}
+
+}  // namespace
+
+struct TrackingLp::Impl {
+  TrackingFormulation formulation;
+  int n = 0, r = 0;
+  Eigen::SparseMatrix<double> delta;  // compressed, column-major; values = current Δ
+  Eigen::VectorXd w, alpha, beta, theta, lambda;
+  Model model;
+  std::unique_ptr<Solver> solver;
+  bool warm = true;
+
+  // For each stored entry k of Δ (storage order): index into model.A.value of its LP coefficient
+  // (−Δ_ij in the u / ũ column).
+  std::vector<int> deltaSlot;
+  std::vector<int> deltaRow;  // row i of entry k
+  // Standard form only: Δ α (n), part of the prediction rows' right-hand side.
+  Eigen::VectorXd deltaAlpha;
+  // Rows that Δ touches (sorted, unique): the only states u can move.
+  std::vector<int> touchedRows;
+  // Work for the tie-break: x̂ on touched rows (other entries unused).
+  Eigen::VectorXd xhat;
+  Eigen::VectorXd uPrev;  // last returned input (hold-last-input on failure)
+
+  int uCol(int j) const { return 2 * n + j; }  // u (compact) or ũ (standard)
+
+  void setRow(int i, double lo, double up) {
+    if (model.rowLower[i] == lo && model.rowUpper[i] == up) return;
+    model.rowLower[i] = lo;
+    model.rowUpper[i] = up;
+    solver->setRowBounds(i, lo, up);
+  }
+  void setCol(int j, double lo, double up) {
+    if (model.colLower[j] == lo && model.colUpper[j] == up) return;
+    model.colLower[j] = lo;
+    model.colUpper[j] = up;
+    solver->setColBounds(j, lo, up);
+  }
+
+  void build();
+  void updateData(const Eigen::VectorXd& p, const Eigen::VectorXd& target);
+  void recomputeDeltaAlpha();
+  void applyDeltaValues(const double* values);
+  void tieBreak(const Eigen::VectorXd& p, const Eigen::VectorXd& target, Eigen::VectorXd* u);
+};
+
+void TrackingLp::Impl::recomputeDeltaAlpha() {
+  deltaAlpha.setZero();
+  for (int j = 0; j < r; ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(delta, j); it; ++it)
+      deltaAlpha[it.row()] += it.value() * alpha[j];
+}
+
+void TrackingLp::Impl::build() {
+  const bool standard = formulation == TrackingFormulation::kStandard;
+  const int numRows = trackingNumRows(formulation, n, r);
+  model = Model{};
+  model.name = standard ? "tracking_standard" : "tracking_compact";
+  // Every row starts as an equality at 0 (or free where a bound is infinite); solve() writes the
+  // sample's data before the first solve.
+  for (int i = 0; i < numRows; ++i) model.addRow(0.0, 0.0);
+  if (standard) {
+    for (int i = 0; i < n; ++i) {
+      if (!std::isfinite(theta[i])) {
+        model.rowLower[n + i] = -kInf;
+        model.rowUpper[n + i] = kInf;
+      }
+      if (!std::isfinite(lambda[i])) {
+        model.rowLower[2 * n + i] = -kInf;
+        model.rowUpper[2 * n + i] = kInf;
+      }
+    }
+    for (int j = 0; j < r; ++j) {
+      const double range = beta[j] - alpha[j];
+      model.rowLower[3 * n + j] = std::isfinite(range) ? range : -kInf;
+      model.rowUpper[3 * n + j] = std::isfinite(range) ? range : kInf;
+    }
+  }
+  // Column entries of the u / ũ columns, from Δ (−Δ_ij in prediction row i).
+  std::vector<std::vector<int>> uRows(r);
+  std::vector<std::vector<double>> uVals(r);
+  for (int j = 0; j < r; ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(delta, j); it; ++it) {
+      uRows[j].push_back(static_cast<int>(it.row()));
+      uVals[j].push_back(-it.value());
+    }
+  if (standard) {
+    // x⁺: +1 in the prediction, lower and upper rows; x⁻: −1 in the same rows.
+    for (int i = 0; i < n; ++i)
+      model.addColumn(w[i], 0.0, kInf, {i, n + i, 2 * n + i}, {1.0, 1.0, 1.0});
+    for (int i = 0; i < n; ++i)
+      model.addColumn(w[i], 0.0, kInf, {i, n + i, 2 * n + i}, {-1.0, -1.0, -1.0});
+    for (int j = 0; j < r; ++j) {
+      uRows[j].push_back(3 * n + j);
+      uVals[j].push_back(1.0);
+      model.addColumn(0.0, 0.0, kInf, uRows[j], uVals[j]);  // ũ
+    }
+    for (int i = 0; i < n; ++i) model.addColumn(0.0, 0.0, kInf, {2 * n + i}, {1.0});   // xs⁺
+    for (int i = 0; i < n; ++i) model.addColumn(0.0, 0.0, kInf, {n + i}, {-1.0});      // xs⁻
+    for (int j = 0; j < r; ++j) model.addColumn(0.0, 0.0, kInf, {3 * n + j}, {1.0});   // us⁺
+  } else {
+    for (int i = 0; i < n; ++i) model.addColumn(w[i], 0.0, kInf, {i}, {1.0});   // e⁺
+    for (int i = 0; i < n; ++i) model.addColumn(w[i], 0.0, kInf, {i}, {-1.0});  // e⁻
+    for (int j = 0; j < r; ++j) model.addColumn(0.0, alpha[j], beta[j], uRows[j], uVals[j]);
+  }
+  deltaSlot.clear();
+  deltaRow.clear();
+  for (int j = 0; j < r; ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(delta, j); it; ++it) {
+      deltaSlot.push_back(model.A.find(static_cast<int>(it.row()), uCol(j)));
+      deltaRow.push_back(static_cast<int>(it.row()));
+    }
+  touchedRows = deltaRow;
+  std::sort(touchedRows.begin(), touchedRows.end());
+  touchedRows.erase(std::unique(touchedRows.begin(), touchedRows.end()), touchedRows.end());
+  deltaAlpha = Eigen::VectorXd::Zero(n);
+  if (standard) recomputeDeltaAlpha();
+  xhat = Eigen::VectorXd::Zero(n);
+  uPrev = Eigen::VectorXd::Zero(r);
+  for (int j = 0; j < r; ++j) uPrev[j] = std::clamp(0.0, alpha[j], beta[j]);
+  model.validate();
+}
+
+void TrackingLp::Impl::applyDeltaValues(const double* values) {
+  double* stored = delta.valuePtr();
+  bool changed = false;
+  for (std::size_t k = 0; k < deltaSlot.size(); ++k) {
+    if (!std::isfinite(values[k])) {
+      std::ostringstream os;
+      os << "TrackingLp::setDelta: entry " << k << " (row " << deltaRow[k] << ") is " << values[k];
+      throw std::invalid_argument(os.str());
+    }
+  }
+  int k = 0;
+  for (int j = 0; j < r; ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(delta, j); it; ++it, ++k) {
+      if (stored[k] == values[k]) continue;
+      stored[k] = values[k];
+      model.A.value[deltaSlot[k]] = -values[k];
+      solver->setCoefficient(deltaRow[k], uCol(j), -values[k]);
+      changed = true;
+    }
+  if (changed && formulation == TrackingFormulation::kStandard) recomputeDeltaAlpha();
+}
+
+void TrackingLp::Impl::updateData(const Eigen::VectorXd& p, const Eigen::VectorXd& target) {
+  if (formulation == TrackingFormulation::kStandard) {
+    for (int i = 0; i < n; ++i) {
+      const double rhs = p[i] - target[i] + deltaAlpha[i];
+      setRow(i, rhs, rhs);
+      if (std::isfinite(theta[i])) setRow(n + i, theta[i] - target[i], theta[i] - target[i]);
+      if (std::isfinite(lambda[i]))
+        setRow(2 * n + i, lambda[i] - target[i], lambda[i] - target[i]);
+    }
+  } else {
+    for (int i = 0; i < n; ++i) {
+      const double rhs = p[i] - target[i];
+      setRow(i, rhs, rhs);
+      // e⁺ − e⁻ ranges over exactly [θ − x_t, λ − x_t] (header); max(0, ±inf) keeps infinities.
+      setCol(i, std::max(0.0, theta[i] - target[i]), std::max(0.0, lambda[i] - target[i]));
+      setCol(n + i, std::max(0.0, target[i] - lambda[i]), std::max(0.0, target[i] - theta[i]));
+    }
+  }
+}
+
+void TrackingLp::Impl::tieBreak(const Eigen::VectorXd& p, const Eigen::VectorXd& target,
+                                Eigen::VectorXd* u) {
+  for (int i : touchedRows) xhat[i] = p[i];
+  for (int j = 0; j < r; ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(delta, j); it; ++it)
+      xhat[it.row()] += it.value() * (*u)[j];
+  for (int j = 0; j < r; ++j) {
+    const double goal = std::clamp(0.0, alpha[j], beta[j]);
+    const double uj = (*u)[j];
+    if (uj == goal) continue;
+    const double dir = goal > uj ? 1.0 : -1.0;
+    double step = std::abs(goal - uj);
+    double slope = 0.0, slopeScale = 0.0;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(delta, j); it; ++it) {
+      const double a = it.value() * dir;  // change of x̂_i per unit step
+      if (a == 0.0) continue;
+      const int i = static_cast<int>(it.row());
+      if (w[i] > 0.0) {
+        const double res = xhat[i] - target[i];
+        const double kink = kKinkTolerance * (1.0 + std::abs(p[i]) + std::abs(target[i]));
+        slopeScale += w[i] * std::abs(a);
+        if (std::abs(res) <= kink) {
+          slope += w[i] * std::abs(a);  // leaving a kink always costs
+        } else {
+          const double s = res > 0.0 ? a : -a;  // d|res|/dstep
+          slope += w[i] * s;
+          if (s < 0.0) step = std::min(step, std::abs(res) / std::abs(a));  // next kink
+        }
+      }
+      if (a > 0.0 && std::isfinite(lambda[i])) step = std::min(step, (lambda[i] - xhat[i]) / a);
+      if (a < 0.0 && std::isfinite(theta[i])) step = std::min(step, (theta[i] - xhat[i]) / a);
+    }
+    if (std::abs(slope) > kSlopeZero * slopeScale || !(step > 0.0)) continue;
+    const double moved = std::clamp(uj + dir * step, alpha[j], beta[j]);
+    const double du = moved - uj;
+    (*u)[j] = moved;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(delta, j); it; ++it)
+      xhat[it.row()] += it.value() * du;
+  }
+}
+
+TrackingLp::TrackingLp(const TrackingLpSpec& spec, std::unique_ptr<Solver> solver)
+    : impl_(std::make_unique<Impl>()) {
+  if (!solver) throw std::invalid_argument("TrackingLp: solver must not be null");
+  const Eigen::Index n = spec.delta.rows(), r = spec.delta.cols();
+  if (n < 1 || r < 1) {
+    std::ostringstream os;
+    os << "TrackingLp: delta must be n x r with n, r >= 1, got " << n << " x " << r;
+    throw std::invalid_argument(os.str());
+  }
+  requireSize(spec.weights, n, "weights");
+  requireSize(spec.uLower, r, "uLower");
+  requireSize(spec.uUpper, r, "uUpper");
+  requireSize(spec.xLower, n, "xLower");
+  requireSize(spec.xUpper, n, "xUpper");
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (!(std::isfinite(spec.weights[i]) && spec.weights[i] >= 0.0)) {
+      std::ostringstream os;
+      os << "TrackingLp: weights entry " << i << " is " << spec.weights[i]
+         << " (expected finite and >= 0)";
+      throw std::invalid_argument(os.str());
+    }
+  requireNoNan(spec.uLower, "uLower");
+  requireNoNan(spec.uUpper, "uUpper");
+  requireNoNan(spec.xLower, "xLower");
+  requireNoNan(spec.xUpper, "xUpper");
+  requireOrdered(spec.uLower, spec.uUpper, "input bounds (uLower, uUpper)");
+  requireOrdered(spec.xLower, spec.xUpper, "state bounds (xLower, xUpper)");
+  if (spec.formulation == TrackingFormulation::kStandard)
+    for (Eigen::Index j = 0; j < r; ++j)
+      if (!std::isfinite(spec.uLower[j])) {
+        std::ostringstream os;
+        os << "TrackingLp: the standard form shifts u by its lower bound, so uLower entry " << j
+           << " must be finite, got " << spec.uLower[j];
+        throw std::invalid_argument(os.str());
+      }
+  Impl& d = *impl_;
+  d.formulation = spec.formulation;
+  d.n = static_cast<int>(n);
+  d.r = static_cast<int>(r);
+  d.delta = spec.delta;
+  d.delta.makeCompressed();
+  for (Eigen::Index k = 0; k < d.delta.nonZeros(); ++k)
+    if (!std::isfinite(d.delta.valuePtr()[k]))
+      throw std::invalid_argument("TrackingLp: delta has a non-finite entry");
+  d.w = spec.weights;
+  d.alpha = spec.uLower;
+  d.beta = spec.uUpper;
+  d.theta = spec.xLower;
+  d.lambda = spec.xUpper;
+  d.solver = std::move(solver);
+  d.build();
+  d.solver->load(d.model);
+}
+
+TrackingLp::~TrackingLp() = default;
+
+TrackingFormulation TrackingLp::formulation() const { return impl_->formulation; }
+int TrackingLp::numStates() const { return impl_->n; }
+int TrackingLp::numInputs() const { return impl_->r; }
+int TrackingLp::numCols() const { return impl_->model.numCols(); }
+int TrackingLp::numRows() const { return impl_->model.numRows(); }
+void TrackingLp::setWarmStart(bool warm) { impl_->warm = warm; }
+bool TrackingLp::warmStart() const { return impl_->warm; }
+const Model& TrackingLp::model() const { return impl_->model; }
+Solver& TrackingLp::solver() { return *impl_->solver; }
+
+void TrackingLp::setDelta(const Eigen::SparseMatrix<double>& delta) {
+  const Impl& d = *impl_;
+  bool same = delta.rows() == d.delta.rows() && delta.cols() == d.delta.cols() &&
+              delta.isCompressed() && delta.nonZeros() == d.delta.nonZeros();
+  if (same) {
+    same = std::equal(d.delta.outerIndexPtr(), d.delta.outerIndexPtr() + d.r + 1,
+                      delta.outerIndexPtr()) &&
+           std::equal(d.delta.innerIndexPtr(), d.delta.innerIndexPtr() + d.delta.nonZeros(),
+                      delta.innerIndexPtr());
+  }
+  if (!same) {
+    std::ostringstream os;
+    os << "TrackingLp::setDelta: delta must be compressed with the construction pattern ("
+       << d.delta.rows() << " x " << d.delta.cols() << ", " << d.delta.nonZeros()
+       << " stored entries), got " << delta.rows() << " x " << delta.cols() << " with "
+       << delta.nonZeros();
+    throw std::invalid_argument(os.str());
+  }
+  impl_->applyDeltaValues(delta.valuePtr());
+}
+
+void TrackingLp::setDeltaValues(const double* values) { impl_->applyDeltaValues(values); }
+
+TrackingSolution TrackingLp::solve(const Eigen::VectorXd& p, const Eigen::VectorXd& target,
+                                   Eigen::VectorXd* u) {
+  Impl& d = *impl_;
+  requireSize(p, d.n, "free response p");
+  requireSize(target, d.n, "target x_t");
+  for (int i = 0; i < d.n; ++i)
+    if (!std::isfinite(p[i]) || !std::isfinite(target[i])) {
+      std::ostringstream os;
+      os << "TrackingLp::solve: state " << i << " has p = " << p[i] << ", x_t = " << target[i]
+         << " (expected finite values)";
+      throw std::invalid_argument(os.str());
+    }
+  if (u->size() != d.r) u->resize(d.r);
+  d.updateData(p, target);
+
+  TrackingSolution out;
+  if (!d.warm) {
+    const auto t0 = std::chrono::steady_clock::now();
+    d.solver->load(d.model);
+    d.solver->setBasis(Basis{});
+    out.loadMicros = micros(t0, std::chrono::steady_clock::now());
+  }
+  double objective = 0.0;
+  int iterations = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  out.status = d.solver->solveInPlace(&objective, &iterations);
+  const auto t1 = std::chrono::steady_clock::now();
+  out.solveMicros = micros(t0, t1);
+  out.iterations = iterations;
+  out.objective = objective;
+
+  if (out.status != Status::kOptimal) {
+    for (int j = 0; j < d.r; ++j) (*u)[j] = std::clamp(d.uPrev[j], d.alpha[j], d.beta[j]);
+    d.solver->setBasis(Basis{});  // recover: next sample starts from the slack basis
+    return out;
+  }
+  const bool standard = d.formulation == TrackingFormulation::kStandard;
+  for (int j = 0; j < d.r; ++j) {
+    double uj = d.solver->primalValue(d.uCol(j));
+    if (standard) uj += d.alpha[j];
+    const double clipped = std::clamp(uj, d.alpha[j], d.beta[j]);
+    out.inputBoundViolation = std::max(out.inputBoundViolation, std::abs(uj - clipped));
+    (*u)[j] = clipped;
+    d.uPrev[j] = clipped;  // LP vertex, before the tie-break (uPrev is overwritten below)
+  }
+  d.tieBreak(p, target, u);
+  for (int j = 0; j < d.r; ++j) {
+    out.tieBreakShift = std::max(out.tieBreakShift, std::abs((*u)[j] - d.uPrev[j]));
+    d.uPrev[j] = (*u)[j];
+  }
+  return out;
+}
+
+}  // namespace lp
