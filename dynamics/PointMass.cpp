@@ -1,0 +1,100 @@
+#include "dynamics/PointMass.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "dynamics/detail/SampleAndHold.h"
+
+namespace dynamics {
+
+using namespace SimTK;
+
+struct PointMass::Impl {
+  explicit Impl(double massKg, const IntegratorSettings& s)
+      : mass(massKg),
+        matter(system),
+        forces(system),
+        // Translation only: the rotational inertia never enters the motion; any valid one will do.
+        body(MassProperties(massKg, Vec3(0), Inertia(massKg))),
+        slider(matter.Ground(), Transform(), body, Transform()),
+        force(forces, slider, MobilizerUIndex(0), 0.0),
+        integ(system) {
+    state = system.realizeTopology();
+    detail::configureIntegrator(integ, s, /*useInfinityNorm=*/false);
+    A.resize(2, 2);
+    A.insert(0, 1) = 1.0;
+    A.makeCompressed();
+    x.setZero(2);
+  }
+
+  void restart(double px, double vx, double t0) {
+    state.setTime(t0);
+    slider.setQ(state, px);
+    slider.setU(state, vx);
+    force.setMobilityForce(state, 0.0);
+    system.realize(state, Stage::Acceleration);
+    integ.initialize(state);
+    readState();
+  }
+
+  void readState() {
+    const State& s = integ.getState();
+    x[0] = slider.getQ(s);
+    x[1] = slider.getU(s);
+  }
+
+  double mass;
+  MultibodySystem system;
+  SimbodyMatterSubsystem matter;
+  GeneralForceSubsystem forces;
+  Body::Rigid body;
+  MobilizedBody::Slider slider;
+  Force::MobilityDiscreteForce force;
+  RungeKuttaMersonIntegrator integ;
+  State state;  // template state for reset()
+  Eigen::SparseMatrix<double> A;
+  Eigen::VectorXd x;
+};
+
+PointMass::PointMass(double massKg, IntegratorSettings settings) : Plant(settings) {
+  requirePositive(massKg, "mass (kg)");
+  impl_ = std::make_unique<Impl>(massKg, settings_);
+  impl_->restart(0.0, 0.0, 0.0);
+}
+
+PointMass::~PointMass() = default;
+PointMass::PointMass(PointMass&&) noexcept = default;
+PointMass& PointMass::operator=(PointMass&&) noexcept = default;
+
+void PointMass::reset(const Eigen::VectorXd& x0, double t0) {
+  requireFiniteVector(x0, 2, "PointMass initial state x0");
+  if (!std::isfinite(t0)) throw std::invalid_argument("PointMass initial time t0 must be finite");
+  impl_->restart(x0[0], x0[1], t0);
+  t0_ = t0;
+  k_ = 0;
+}
+
+void PointMass::step(const Eigen::VectorXd& u) {
+  requireFiniteVector(u, 1, "PointMass input u");
+  Impl& m = *impl_;
+  m.force.setMobilityForce(m.integ.updAdvancedState(), u[0]);
+  m.integ.reinitialize(Stage::Dynamics, false);
+  detail::advanceTo(m.integ, t0_ + static_cast<double>(k_ + 1) * settings_.sampleTime);
+  ++k_;
+  m.readState();
+}
+
+const Eigen::VectorXd& PointMass::state() const { return impl_->x; }
+
+void PointMass::model(LinearModel* out) const {
+  detail::assignSparse(impl_->A, &out->A);
+  detail::zeroed(&out->B, 2, 1);
+  out->B(1, 0) = 1.0 / impl_->mass;
+  detail::zeroed(&out->g, 2);
+}
+
+IntegratorStats PointMass::integratorStats() const { return detail::statsOf(impl_->integ); }
+
+double PointMass::mass() const { return impl_->mass; }
+
+}  // namespace dynamics
