@@ -1,6 +1,45 @@
 // lp::Simplex — the project's own LP solver: revised primal and dual simplex on the bounded form
-// (non-basic variables sit at a bound), sparse LU of the basis with updates, warm start.
-// See the .cpp and the files it includes for the algorithmic roles.
+// (non-basic variables sit at a bound, free non-basics at zero; no variable doubling), with one
+// logical variable per row, a sparse LU of the basis with product-form updates, and warm start.
+//
+// Roles (one file each, HiGHS-like):
+//   lp/Scaling.{h,cpp}       geometric + equilibration scaling, powers of two (exact unscaling)
+//   lp/BasisFactor.{h,cpp}   Markowitz sparse LU, ftran/btran, eta updates, singular detection
+//   lp/SimplexImpl.h         the solver state shared by the algorithms (Impl)
+//   lp/Simplex.cpp           load, setters, basis repair, rebuild, driver (which algorithm when)
+//   lp/DualSimplex.cpp       dual simplex: DSE pricing (chooseRow), bound-flipping Harris ratio
+//                            test (chooseColumn), updates
+//   lp/PrimalSimplex.cpp     primal simplex with composite phase 1, Harris two-pass ratio test
+//
+// Internal form: [A  −I] (x; s) = 0 with s the row activities, l ≤ x ≤ u and rl ≤ s ≤ ru.
+//
+// Sign conventions of the Result (as in lp/Solver.h):
+//   y = rowDual,  d = reducedCost = c − Aᵀy.  At an optimum d_j ≥ 0 for x_j at its lower bound,
+//   d_j ≤ 0 at its upper bound, d_j = 0 when basic; y_i ≥ 0 when row i is active at its lower bound
+//   rl_i, y_i ≤ 0 at ru_i. y_i = ∂ objective / ∂ (active row bound).
+//
+// Tolerances (SolverOptions): primalFeasibilityTolerance and dualFeasibilityTolerance (default 1e-9)
+// are absolute in the model's own (unscaled) units as far as scaling allows: internally each
+// variable gets the scaled tolerance tol · clamp(scale ratio, kMinToleranceFactor, 1), so a basic
+// variable's bound violation never exceeds the option's value in the user's units for well-scaled
+// models. Returned column values are additionally clipped into their bounds (the clip is at most
+// the feasibility tolerance), so a returned x always satisfies l ≤ x ≤ u exactly; rowActivity is
+// A x recomputed from the returned x.
+//
+// Algorithm choice per solve (warm start from the held basis):
+//   - basis primal and dual feasible            → optimal with zero pivots (the per-sample case:
+//                                                  one ftran with the kept LU, one feasibility scan)
+//   - dual feasible (after flipping boxed non-basics to their dual-feasible bound) → dual simplex
+//   - primal feasible, dual infeasible          → primal simplex
+//   - neither (e.g. cold start)                  → costs shifted to make the basis dual feasible
+//     (plus a small cost perturbation on a cold start against degeneracy), dual simplex, then the
+//     shifts are removed and the primal simplex cleans up the remaining dual infeasibilities.
+// A held basis that is invalid (wrong number of basics) or singular is repaired by replacing
+// dependent columns with row logicals. A run never loops forever: iterationLimit ends it with
+// Status::kIterationLimit.
+//
+// Memory: load() allocates all work arrays; a warm solve that needs no refactorisation performs no
+// heap allocation in solveInPlace() (solve() allocates only the Result's vectors).
 #pragma once
 
 #include <memory>
@@ -8,6 +47,18 @@
 #include "lp/Solver.h"
 
 namespace lp {
+
+// Statistics of the last solve (reset at the start of each solve).
+struct SimplexStats {
+  int dualIterations = 0;      // dual simplex basis changes (including bound-flip-only steps: 0)
+  int primalIterations = 0;    // primal simplex iterations (basis changes and bound flips)
+  int boundFlips = 0;          // non-basic bound flips done by the dual ratio test
+  int refactorizations = 0;    // LU factorisations done in this solve
+  int basisRepairs = 0;        // dependent basic columns replaced by logicals
+  int costShifts = 0;          // costs shifted to make the start dual feasible
+  bool costPerturbed = false;  // small random cost perturbation used against degeneracy
+  bool zeroPivotPath = false;  // solved by the held basis directly (no pivot, no refactorisation)
+};
 
 class Simplex final : public Solver {
  public:
@@ -26,7 +77,10 @@ class Simplex final : public Solver {
   void setBasis(const Basis& basis) override;
   Result solve() override;
   Status solveInPlace(double* objective, int* iterations) override;
+  // Column value (model units, clipped into the column's bounds) after the last solve.
   double primalValue(int col) const override;
+
+  const SimplexStats& stats() const;
 
  private:
   struct Impl;

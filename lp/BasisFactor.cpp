@@ -1,0 +1,382 @@
+#include "lp/BasisFactor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace lp::detail {
+
+void BasisFactor::Buckets::init(int items) {
+  head.assign(items + 2, -1);
+  next.assign(items, -1);
+  prev.assign(items, -1);
+  count.assign(items, -1);
+}
+
+void BasisFactor::Buckets::insert(int i, int c) {
+  count[i] = c;
+  prev[i] = -1;
+  next[i] = head[c];
+  if (head[c] >= 0) prev[head[c]] = i;
+  head[c] = i;
+}
+
+void BasisFactor::Buckets::remove(int i) {
+  const int c = count[i];
+  if (c < 0) return;
+  if (prev[i] >= 0) next[prev[i]] = next[i];
+  else head[c] = next[i];
+  if (next[i] >= 0) prev[next[i]] = prev[i];
+  count[i] = -1;
+}
+
+void BasisFactor::setup(int numRows) {
+  m_ = numRows;
+  work_.assign(m_, 0.0);
+  colRows_.resize(m_);
+  colVals_.resize(m_);
+  rowPositions_.resize(m_);
+  rowMark_.assign(m_, -1);
+  rowDone_.assign(m_, 0);
+  colDone_.assign(m_, 0);
+  pivotRow_.reserve(m_);
+  pivotPos_.reserve(m_);
+  diag_.reserve(m_);
+  lStart_.reserve(m_ + 1);
+  ucStart_.reserve(m_ + 1);
+  urStart_.reserve(m_ + 1);
+  etaStart_.reserve(kMaxUpdates + 2);
+  etaPivotPos_.reserve(kMaxUpdates + 1);
+  etaPivotValue_.reserve(kMaxUpdates + 1);
+  etaIndex_.reserve(static_cast<std::size_t>(m_) * 8 + 64);
+  etaValue_.reserve(static_cast<std::size_t>(m_) * 8 + 64);
+  rank_ = 0;
+}
+
+void BasisFactor::dropColumn(int q) {
+  for (int i : colRows_[q]) {
+    auto& rp = rowPositions_[i];
+    auto it = std::find(rp.begin(), rp.end(), q);
+    if (it != rp.end()) {
+      *it = rp.back();
+      rp.pop_back();
+    }
+    rowBuckets_.remove(i);
+    rowBuckets_.insert(i, static_cast<int>(rp.size()));
+  }
+  colRows_[q].clear();
+  colVals_[q].clear();
+  colDone_[q] = 1;
+  colBuckets_.remove(q);
+  singularPos_.push_back(q);
+}
+
+void BasisFactor::eliminate(int p, int q, int step) {
+  (void)step;
+  auto& qRows = colRows_[q];
+  auto& qVals = colVals_[q];
+  double pivot = 0.0;
+  for (std::size_t t = 0; t < qRows.size(); ++t)
+    if (qRows[t] == p) pivot = qVals[t];
+  pivotRow_.push_back(p);
+  pivotPos_.push_back(q);
+  diag_.push_back(pivot);
+
+  // Multipliers of the other rows of the pivot column become the L eta of this step.
+  const std::size_t lBegin = lRow_.size();
+  for (std::size_t t = 0; t < qRows.size(); ++t) {
+    const int i = qRows[t];
+    if (i == p) continue;
+    lRow_.push_back(i);
+    lVal_.push_back(qVals[t] / pivot);
+    auto& rp = rowPositions_[i];
+    auto it = std::find(rp.begin(), rp.end(), q);
+    if (it != rp.end()) {
+      *it = rp.back();
+      rp.pop_back();
+    }
+  }
+  const std::size_t lEnd = lRow_.size();
+  lStart_.push_back(static_cast<int>(lEnd));
+
+  // The pivot row's other entries become the U row of this step; each such column is updated.
+  for (int j : rowPositions_[p]) {
+    if (j == q) continue;
+    auto& jRows = colRows_[j];
+    auto& jVals = colVals_[j];
+    double apj = 0.0;
+    for (std::size_t t = 0; t < jRows.size(); ++t) {
+      if (jRows[t] == p) {
+        apj = jVals[t];
+        jRows[t] = jRows.back();
+        jVals[t] = jVals.back();
+        jRows.pop_back();
+        jVals.pop_back();
+        break;
+      }
+    }
+    tmpUPos_.push_back(j);
+    tmpUVal_.push_back(apj);
+    if (lEnd > lBegin && apj != 0.0) {
+      const std::size_t original = jRows.size();
+      for (std::size_t t = 0; t < original; ++t) rowMark_[jRows[t]] = static_cast<int>(t);
+      for (std::size_t t = lBegin; t < lEnd; ++t) {
+        const int i = lRow_[t];
+        const double delta = lVal_[t] * apj;
+        if (rowMark_[i] >= 0) {
+          jVals[rowMark_[i]] -= delta;
+        } else {
+          jRows.push_back(i);
+          jVals.push_back(-delta);
+          rowPositions_[i].push_back(j);
+        }
+      }
+      for (std::size_t t = 0; t < original; ++t) rowMark_[jRows[t]] = -1;
+    }
+    colBuckets_.remove(j);
+    colBuckets_.insert(j, static_cast<int>(jRows.size()));
+  }
+  tmpUStart_.push_back(static_cast<int>(tmpUPos_.size()));
+
+  rowPositions_[p].clear();
+  rowDone_[p] = 1;
+  rowBuckets_.remove(p);
+  qRows.clear();
+  qVals.clear();
+  colDone_[q] = 1;
+  colBuckets_.remove(q);
+  for (std::size_t t = lBegin; t < lEnd; ++t) {
+    const int i = lRow_[t];
+    rowBuckets_.remove(i);
+    rowBuckets_.insert(i, static_cast<int>(rowPositions_[i].size()));
+  }
+}
+
+int BasisFactor::factorize(const ColumnView& A, const int* basicVar) {
+  const int m = m_;
+  pivotRow_.clear();
+  pivotPos_.clear();
+  diag_.clear();
+  lStart_.assign(1, 0);
+  lRow_.clear();
+  lVal_.clear();
+  tmpUStart_.assign(1, 0);
+  tmpUPos_.clear();
+  tmpUVal_.clear();
+  etaStart_.assign(1, 0);
+  etaIndex_.clear();
+  etaValue_.clear();
+  etaPivotPos_.clear();
+  etaPivotValue_.clear();
+  singularPos_.clear();
+  unpivotedRows_.clear();
+
+  for (int i = 0; i < m; ++i) {
+    rowPositions_[i].clear();
+    rowDone_[i] = 0;
+  }
+  for (int k = 0; k < m; ++k) {
+    colRows_[k].clear();
+    colVals_[k].clear();
+    colDone_[k] = 0;
+    const int var = basicVar[k];
+    if (var >= 0 && var < A.numCols) {
+      for (int p = A.colStart[var]; p < A.colStart[var + 1]; ++p) {
+        if (A.value[p] == 0.0) continue;
+        colRows_[k].push_back(A.rowIndex[p]);
+        colVals_[k].push_back(A.value[p]);
+        rowPositions_[A.rowIndex[p]].push_back(k);
+      }
+    } else if (var >= A.numCols) {
+      const int i = var - A.numCols;
+      colRows_[k].push_back(i);
+      colVals_[k].push_back(-1.0);
+      rowPositions_[i].push_back(k);
+    }
+  }
+  colBuckets_.init(m);
+  rowBuckets_.init(m);
+  for (int k = 0; k < m; ++k) colBuckets_.insert(k, static_cast<int>(colRows_[k].size()));
+  for (int i = 0; i < m; ++i) rowBuckets_.insert(i, static_cast<int>(rowPositions_[i].size()));
+
+  int step = 0;
+  while (step + static_cast<int>(singularPos_.size()) < m) {
+    // Empty columns are dependent.
+    if (colBuckets_.head[0] >= 0) {
+      const int q = colBuckets_.head[0];
+      colBuckets_.remove(q);
+      colDone_[q] = 1;
+      singularPos_.push_back(q);
+      continue;
+    }
+    // Column singletons: no multipliers, no fill.
+    if (colBuckets_.head[1] >= 0) {
+      const int q = colBuckets_.head[1];
+      if (std::fabs(colVals_[q][0]) < kSingularTolerance) {
+        dropColumn(q);
+      } else {
+        eliminate(colRows_[q][0], q, step++);
+      }
+      continue;
+    }
+    // Row singletons: no fill; accept when stable.
+    bool done = false;
+    int tried = 0;
+    for (int p = rowBuckets_.head[1]; p >= 0 && tried < 8; p = rowBuckets_.next[p], ++tried) {
+      const int q = rowPositions_[p][0];
+      double colMax = 0.0, apq = 0.0;
+      for (std::size_t t = 0; t < colRows_[q].size(); ++t) {
+        colMax = std::max(colMax, std::fabs(colVals_[q][t]));
+        if (colRows_[q][t] == p) apq = colVals_[q][t];
+      }
+      if (std::fabs(apq) >= kSingularTolerance && std::fabs(apq) >= kMarkowitzThreshold * colMax) {
+        eliminate(p, q, step++);
+        done = true;
+        break;
+      }
+    }
+    if (done) continue;
+    // Markowitz search over the columns of smallest count.
+    long long bestCost = std::numeric_limits<long long>::max();
+    int bestP = -1, bestQ = -1, examined = 0, dropQ = -1;
+    for (int c = 2; c <= m && dropQ < 0; ++c) {
+      for (int q = colBuckets_.head[c]; q >= 0; q = colBuckets_.next[q]) {
+        double colMax = 0.0;
+        for (double v : colVals_[q]) colMax = std::max(colMax, std::fabs(v));
+        if (colMax < kSingularTolerance) {
+          dropQ = q;
+          break;
+        }
+        for (std::size_t t = 0; t < colRows_[q].size(); ++t) {
+          if (std::fabs(colVals_[q][t]) < kMarkowitzThreshold * colMax) continue;
+          const int i = colRows_[q][t];
+          const long long cost = static_cast<long long>(rowPositions_[i].size() - 1) * (c - 1);
+          if (cost < bestCost) {
+            bestCost = cost;
+            bestP = i;
+            bestQ = q;
+          }
+        }
+        if (++examined >= kSearchColumns) break;
+      }
+      if (examined >= kSearchColumns && bestQ >= 0) break;
+    }
+    if (dropQ >= 0) {
+      dropColumn(dropQ);
+      continue;
+    }
+    if (bestQ < 0) {
+      // Nothing acceptable is left (should not happen: empty columns are caught above).
+      for (int k = 0; k < m; ++k)
+        if (!colDone_[k]) dropColumn(k);
+      break;
+    }
+    eliminate(bestP, bestQ, step++);
+  }
+  rank_ = step;
+  for (int i = 0; i < m; ++i)
+    if (!rowDone_[i]) unpivotedRows_.push_back(i);
+
+  // U: row-wise by step as recorded, column-wise by step by transposition.
+  urStart_.swap(tmpUStart_);
+  urPos_.swap(tmpUPos_);
+  urVal_.swap(tmpUVal_);
+  std::vector<int>& posStep = rowMark_;  // reuse as position → step map, restored below
+  for (int k = 0; k < rank_; ++k) posStep[pivotPos_[k]] = k;
+  ucStart_.assign(rank_ + 1, 0);
+  for (std::size_t t = 0; t < urPos_.size(); ++t) {
+    const int s = posStep[urPos_[t]];
+    if (s >= 0) ++ucStart_[s + 1];
+  }
+  for (int k = 0; k < rank_; ++k) ucStart_[k + 1] += ucStart_[k];
+  ucRow_.resize(ucStart_[rank_]);
+  ucVal_.resize(ucStart_[rank_]);
+  {
+    std::vector<int>& fill = tmpUStart_;  // reuse
+    fill.assign(ucStart_.begin(), ucStart_.end() - 1);
+    for (int k = 0; k < rank_; ++k) {
+      for (int t = urStart_[k]; t < urStart_[k + 1]; ++t) {
+        const int s = posStep[urPos_[t]];
+        if (s < 0) continue;
+        ucRow_[fill[s]] = pivotRow_[k];
+        ucVal_[fill[s]++] = urVal_[t];
+      }
+    }
+  }
+  std::fill(rowMark_.begin(), rowMark_.end(), -1);
+  luNonzeros_ = static_cast<int>(lRow_.size() + ucRow_.size());
+  return rank_;
+}
+
+void BasisFactor::ftran(double* v) {
+  for (int k = 0; k < rank_; ++k) {
+    const double x = v[pivotRow_[k]];
+    if (x == 0.0) continue;
+    for (int t = lStart_[k]; t < lStart_[k + 1]; ++t) v[lRow_[t]] -= lVal_[t] * x;
+  }
+  double* w = work_.data();
+  for (int k = rank_ - 1; k >= 0; --k) {
+    double x = v[pivotRow_[k]];
+    if (x != 0.0) {
+      x /= diag_[k];
+      for (int t = ucStart_[k]; t < ucStart_[k + 1]; ++t) v[ucRow_[t]] -= ucVal_[t] * x;
+    }
+    w[pivotPos_[k]] = x;
+  }
+  std::copy(w, w + m_, v);
+  const int numEta = static_cast<int>(etaPivotPos_.size());
+  for (int e = 0; e < numEta; ++e) {
+    const int r = etaPivotPos_[e];
+    double x = v[r];
+    if (x == 0.0) continue;
+    x /= etaPivotValue_[e];
+    v[r] = x;
+    for (int t = etaStart_[e]; t < etaStart_[e + 1]; ++t) v[etaIndex_[t]] -= etaValue_[t] * x;
+  }
+}
+
+void BasisFactor::btran(double* v) {
+  for (int e = static_cast<int>(etaPivotPos_.size()) - 1; e >= 0; --e) {
+    const int r = etaPivotPos_[e];
+    double s = v[r];
+    for (int t = etaStart_[e]; t < etaStart_[e + 1]; ++t) s -= etaValue_[t] * v[etaIndex_[t]];
+    v[r] = s / etaPivotValue_[e];
+  }
+  double* w = work_.data();
+  for (int k = 0; k < rank_; ++k) {
+    double x = v[pivotPos_[k]];
+    if (x != 0.0) {
+      x /= diag_[k];
+      for (int t = urStart_[k]; t < urStart_[k + 1]; ++t) v[urPos_[t]] -= urVal_[t] * x;
+    }
+    w[pivotRow_[k]] = x;
+  }
+  std::copy(w, w + m_, v);
+  for (int k = rank_ - 1; k >= 0; --k) {
+    const int pr = pivotRow_[k];
+    double s = v[pr];
+    for (int t = lStart_[k]; t < lStart_[k + 1]; ++t) s -= lVal_[t] * v[lRow_[t]];
+    v[pr] = s;
+  }
+}
+
+void BasisFactor::update(const double* alpha, int pivotPos) {
+  for (int i = 0; i < m_; ++i) {
+    if (i == pivotPos) continue;
+    const double a = alpha[i];
+    if (std::fabs(a) > 1e-14) {
+      etaIndex_.push_back(i);
+      etaValue_.push_back(a);
+    }
+  }
+  etaStart_.push_back(static_cast<int>(etaIndex_.size()));
+  etaPivotPos_.push_back(pivotPos);
+  etaPivotValue_.push_back(alpha[pivotPos]);
+}
+
+bool BasisFactor::needsRefactor() const {
+  return numUpdates() >= kMaxUpdates ||
+         static_cast<long long>(etaIndex_.size()) > 3LL * (luNonzeros_ + m_);
+}
+
+}  // namespace lp::detail

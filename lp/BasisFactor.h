@@ -1,0 +1,113 @@
+// lp::detail::BasisFactor — sparse LU factorisation of a simplex basis matrix B (m × m) with
+// product-form (eta) updates between refactorisations.
+//
+// The constraint matrix seen by the simplex is [A  −I]: variable j < n is column j of A (given in
+// compressed sparse columns), variable n + i is the row logical with column −e_i. The basis is given
+// as basicVar[0..m-1]: "position" k of B holds the column of variable basicVar[k].
+//
+// Factorisation: right-looking Markowitz elimination with threshold partial pivoting
+// (|pivot| ≥ kMarkowitzThreshold · max |entry in its column|). Singletons (slack columns, triangular
+// parts) cost nothing extra: they have Markowitz count 0 and are taken first. A column with no
+// acceptable pivot is reported as singular together with a row left unpivoted, so the caller can
+// replace that basic variable by the row's logical and refactorise (basis repair).
+//
+// Solves (all dense arrays of length m, in place, no heap allocation):
+//   ftran:  v (indexed by row) ← B⁻¹ v (indexed by basis position)
+//   btran:  v (indexed by basis position) ← B⁻ᵀ v (indexed by row)
+// Both skip zero entries of the partially solved vector, so a sparse right-hand side costs little
+// more than the entries it touches plus O(m) index work.
+//
+// Update: after a basis change at position r with entering column a_q, pass the FTRAN'd column
+// α = B⁻¹ a_q; an eta matrix is appended (product form). The caller refactorises when
+// needsRefactor() says the eta file has grown long or dense.
+#pragma once
+
+#include <vector>
+
+namespace lp::detail {
+
+// Read-only view of the structural columns (A, compressed sparse columns) of [A  −I].
+struct ColumnView {
+  int numRows = 0;
+  int numCols = 0;
+  const int* colStart = nullptr;
+  const int* rowIndex = nullptr;
+  const double* value = nullptr;
+};
+
+class BasisFactor {
+ public:
+  // Pivot acceptance threshold relative to the largest entry of the pivot's column.
+  static constexpr double kMarkowitzThreshold = 0.1;
+  // Entries below this (absolute, on the scaled matrix) are treated as zero when choosing pivots.
+  static constexpr double kSingularTolerance = 1e-11;
+  // Refactorise after this many eta updates.
+  static constexpr int kMaxUpdates = 100;
+  // Columns examined in the Markowitz search before taking the best found.
+  static constexpr int kSearchColumns = 4;
+
+  // Allocates work space for m rows. Must be called before factorize().
+  void setup(int numRows);
+
+  // Factorises the basis. Returns the rank found. When rank < m, singularPositions() and
+  // unpivotedRows() (equal lengths, m − rank) name the dependent positions and free rows.
+  int factorize(const ColumnView& A, const int* basicVar);
+  const std::vector<int>& singularPositions() const { return singularPos_; }
+  const std::vector<int>& unpivotedRows() const { return unpivotedRows_; }
+
+  void ftran(double* v);
+  void btran(double* v);
+
+  // Appends an eta for a basis change at position pivotPos; alpha = B⁻¹ a_q (old B), length m.
+  void update(const double* alpha, int pivotPos);
+  int numUpdates() const { return static_cast<int>(etaPivotPos_.size()); }
+  bool needsRefactor() const;
+  // Nonzeros of L and U (without the diagonal), for statistics.
+  int factorNonzeros() const { return static_cast<int>(lRow_.size() + ucRow_.size()); }
+
+ private:
+  int m_ = 0;
+  int rank_ = 0;
+  // Pivot sequence: step k pivots on row pivotRow_[k] and basis position pivotPos_[k].
+  std::vector<int> pivotRow_, pivotPos_;
+  std::vector<double> diag_;
+  // L as column etas in pivot order: for step k, rows lRow_[lStart_[k]..lStart_[k+1]) get
+  // v[row] -= lVal · v[pivotRow_[k]].
+  std::vector<int> lStart_, lRow_;
+  std::vector<double> lVal_;
+  // U column-wise by step k (for ftran): entries (row of an earlier step, value).
+  std::vector<int> ucStart_, ucRow_;
+  std::vector<double> ucVal_;
+  // U row-wise by step k (for btran): entries (basis position of a later step, value).
+  std::vector<int> urStart_, urPos_;
+  std::vector<double> urVal_;
+  // Product-form etas.
+  std::vector<int> etaStart_, etaIndex_, etaPivotPos_;
+  std::vector<double> etaValue_, etaPivotValue_;
+  int luNonzeros_ = 0;
+
+  std::vector<double> work_;
+  std::vector<int> singularPos_, unpivotedRows_;
+
+  // Active submatrix during factorize (kept to reuse capacity).
+  std::vector<std::vector<int>> colRows_;
+  std::vector<std::vector<double>> colVals_;
+  std::vector<std::vector<int>> rowPositions_;
+  std::vector<int> rowMark_;
+  std::vector<char> rowDone_, colDone_;
+  struct Buckets {
+    std::vector<int> head, next, prev, count;
+    void init(int items);
+    void insert(int i, int c);
+    void remove(int i);
+  };
+  Buckets colBuckets_, rowBuckets_;
+  // Temporary U rows by step, before transposition.
+  std::vector<int> tmpUStart_, tmpUPos_;
+  std::vector<double> tmpUVal_;
+
+  void eliminate(int p, int q, int step);
+  void dropColumn(int q);
+};
+
+}  // namespace lp::detail

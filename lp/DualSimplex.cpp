@@ -1,0 +1,270 @@
+// Dual simplex (phase 2) on the bounded form: dual steepest-edge row choice, bound-flipping
+// ratio test with Harris tolerances, product-form basis updates.
+//
+// Dual step convention: with ρ_r = B⁻ᵀe_r and α_j = ρ_rᵀ a_j, a step θ_d = d_q/α_q changes
+// d_j ← d_j − θ_d α_j for non-basic j and gives the leaving variable d_p = −θ_d. When x_p is below
+// its lower bound it leaves at the lower bound and needs d_p ≥ 0; above its upper bound it needs
+// d_p ≤ 0. With sign s = +1 (to lower) or −1 (to upper) and t = |θ_d|: d_j(t) = d_j + s t α_j.
+#include <algorithm>
+#include <cmath>
+
+#include "lp/SimplexImpl.h"
+
+namespace lp {
+
+int Simplex::Impl::chooseRow() const {
+  int best = -1;
+  double bestScore = 0.0;
+  for (int k = 0; k < m; ++k) {
+    const double inf = primalInfeasibility(basicVar[k]);
+    if (inf <= 0.0) continue;
+    const double score = inf * inf / dseWeight[k];
+    if (score > bestScore) {
+      bestScore = score;
+      best = k;
+    }
+  }
+  return best;
+}
+
+bool Simplex::Impl::chooseColumn(int /*r*/, double sign, double slope, int* entering,
+                                 int* numFlips) {
+  int nc = 0;
+  for (int j : rowList) {
+    if (basisPos[j] >= 0) continue;
+    const double a = row[j];
+    const double absA = std::fabs(a);
+    if (absA < kPivotTolerance) continue;
+    const double sa = sign * a;
+    double dfeas;
+    switch (status[j]) {
+      case VarStatus::kAtLower:
+        if (sa >= 0.0) continue;
+        dfeas = d[j];
+        break;
+      case VarStatus::kAtUpper:
+        if (sa <= 0.0) continue;
+        dfeas = -d[j];
+        break;
+      case VarStatus::kAtZero:
+        dfeas = sa < 0.0 ? d[j] : -d[j];
+        break;
+      default:
+        continue;  // fixed: never enters
+    }
+    candidate[nc] = j;
+    candAbsAlpha[nc] = absA;
+    candRatio[nc] = std::max(dfeas, 0.0) / absA;
+    candHarris[nc] = (dfeas + tolD[j]) / absA;
+    ++nc;
+  }
+  *numFlips = 0;
+  *entering = -1;
+  while (nc > 0) {
+    double thetaMax = kInf;
+    for (int k = 0; k < nc; ++k) thetaMax = std::min(thetaMax, candHarris[k]);
+    double sumRange = 0.0, bestAbs = -1.0;
+    bool allBoxed = true;
+    int best = -1;
+    for (int k = 0; k < nc; ++k) {
+      if (candRatio[k] > thetaMax) continue;
+      const int j = candidate[k];
+      const double range = upper[j] - lower[j];
+      if (!std::isfinite(range) || status[j] == VarStatus::kAtZero) allBoxed = false;
+      else sumRange += candAbsAlpha[k] * range;
+      if (candAbsAlpha[k] > bestAbs) {
+        bestAbs = candAbsAlpha[k];
+        best = k;
+      }
+    }
+    if (best < 0) break;  // cannot happen: the Harris minimiser is in the group
+    if (allBoxed && slope - sumRange > 0.0) {
+      // Passing all these breakpoints still improves the dual objective: flip them.
+      int kept = 0;
+      for (int k = 0; k < nc; ++k) {
+        if (candRatio[k] <= thetaMax) {
+          flips[(*numFlips)++] = candidate[k];
+        } else {
+          candidate[kept] = candidate[k];
+          candAbsAlpha[kept] = candAbsAlpha[k];
+          candRatio[kept] = candRatio[k];
+          candHarris[kept] = candHarris[k];
+          ++kept;
+        }
+      }
+      nc = kept;
+      slope -= sumRange;
+      continue;
+    }
+    *entering = candidate[best];
+    return true;
+  }
+  return false;
+}
+
+void Simplex::Impl::updateDse(int r, double alphaR, double rhoNorm2) {
+  for (int k = 0; k < m; ++k) {
+    if (k == r) continue;
+    const double a = col[k];
+    if (a == 0.0) continue;
+    const double ratio = a / alphaR;
+    const double w = dseWeight[k] + ratio * (ratio * rhoNorm2 - 2.0 * tau[k]);
+    dseWeight[k] = std::max(w, kDseWeightFloor);
+  }
+  dseWeight[r] = std::max(rhoNorm2 / (alphaR * alphaR), kDseWeightFloor);
+}
+
+PhaseResult Simplex::Impl::dualSimplex() {
+  int degenerateRun = 0;
+  int troubles = 0;
+  bool fresh = false;  // primal and dual values were just recomputed from the factor
+  auto refresh = [&](bool refactor) -> bool {
+    if (refactor) {
+      if (!rebuild(RebuildReason::kUpdateLimit)) return false;
+    } else {
+      computePrimal();
+      computeDual();
+    }
+    if (flipBoxedToDualFeasible() > 0) computePrimal();
+    shiftCostsToDualFeasible();
+    fresh = true;
+    return true;
+  };
+
+  for (;;) {
+    if (iterations >= options.iterationLimit) return PhaseResult::kIterationLimit;
+    if ((iterations & 63) == 0 && timeUp()) return PhaseResult::kTimeLimit;
+    if (factor.needsRefactor() && !refresh(true)) return PhaseResult::kNumericalFailure;
+
+    const int r = chooseRow();
+    if (r < 0) {
+      if (!fresh && factor.numUpdates() > 0) {
+        if (!refresh(false)) return PhaseResult::kNumericalFailure;
+        continue;
+      }
+      return PhaseResult::kOptimal;
+    }
+    const int p = basicVar[r];
+    const bool toLower = x[p] < lower[p];
+    const double target = toLower ? lower[p] : upper[p];
+    const double sign = toLower ? 1.0 : -1.0;
+    const double slope = std::fabs(x[p] - target);
+
+    std::fill(rho.begin(), rho.end(), 0.0);
+    rho[r] = 1.0;
+    factor.btran(rho.data());
+    double rhoNorm2 = 0.0;
+    for (int i = 0; i < m; ++i) rhoNorm2 += rho[i] * rho[i];
+    dseWeight[r] = rhoNorm2;  // exact weight of the chosen row
+    computeRow();
+
+    int q = -1, numFlips = 0;
+    chooseColumn(r, sign, slope, &q, &numFlips);
+    if (q < 0) {
+      clearRow();
+      if (!fresh && factor.numUpdates() > 0) {
+        if (!refresh(true)) return PhaseResult::kNumericalFailure;
+        continue;
+      }
+      return PhaseResult::kInfeasible;  // dual unbounded ray
+    }
+    const double alphaRow = row[q];
+
+    std::fill(col.begin(), col.end(), 0.0);
+    loadColumn(q, col.data());
+    factor.ftran(col.data());
+    const double alphaCol = col[r];
+    if (std::fabs(alphaCol - alphaRow) > kAlphaMismatchTolerance * (1.0 + std::fabs(alphaCol)) ||
+        std::fabs(alphaCol) < kPivotTolerance) {
+      clearRow();
+      if (++troubles > 20) {
+        message = "dual simplex: repeated pivot disagreement between row and column";
+        return PhaseResult::kNumericalFailure;
+      }
+      if (factor.numUpdates() > 0) {
+        if (!refresh(true)) return PhaseResult::kNumericalFailure;
+        continue;
+      }
+      if (std::fabs(alphaCol) < kPivotTolerance) {
+        message = "dual simplex: tiny pivot on a fresh factorisation";
+        return PhaseResult::kNumericalFailure;
+      }
+      // Fresh factor and a modest disagreement: trust the column.
+      computeRow();
+    }
+
+    // Dual steepest-edge needs τ = B⁻¹ρ_r with the old basis.
+    std::copy(rho.begin(), rho.end(), tau.begin());
+    factor.ftran(tau.data());
+
+    // Bound flips chosen by the ratio test move x_B by B⁻¹(−N Δx_N).
+    if (numFlips > 0) {
+      std::fill(flipRhs.begin(), flipRhs.end(), 0.0);
+      for (int f = 0; f < numFlips; ++f) {
+        const int j = flips[f];
+        const double old = x[j];
+        if (status[j] == VarStatus::kAtLower) {
+          status[j] = VarStatus::kAtUpper;
+          x[j] = upper[j];
+        } else {
+          status[j] = VarStatus::kAtLower;
+          x[j] = lower[j];
+        }
+        const double delta = x[j] - old;
+        if (j < n) {
+          for (int t = aStart[j]; t < aStart[j + 1]; ++t) flipRhs[aIndex[t]] -= aValue[t] * delta;
+        } else {
+          flipRhs[j - n] += delta;
+        }
+      }
+      factor.ftran(flipRhs.data());
+      for (int k = 0; k < m; ++k) x[basicVar[k]] += flipRhs[k];
+      stats.boundFlips += numFlips;
+    }
+
+    // Dual step (Harris may leave d_q slightly wrong-signed: shift its cost to make it zero).
+    double thetaD = d[q] / alphaRow;
+    if (sign * thetaD > 0.0) {
+      workCost[q] -= d[q];
+      d[q] = 0.0;
+      thetaD = 0.0;
+      workCostModified = true;
+    }
+    for (int j : rowList) {
+      if (basisPos[j] >= 0) continue;
+      d[j] -= thetaD * row[j];
+    }
+    d[q] = 0.0;
+
+    // Primal step: x_p reaches its bound exactly.
+    const double thetaP = (x[p] - target) / alphaCol;
+    for (int k = 0; k < m; ++k)
+      if (col[k] != 0.0) x[basicVar[k]] -= thetaP * col[k];
+    x[q] += thetaP;
+
+    updateDse(r, alphaCol, rhoNorm2);
+
+    // Basis change.
+    basicVar[r] = q;
+    basisPos[q] = r;
+    basisPos[p] = -1;
+    status[q] = VarStatus::kBasic;
+    status[p] = lower[p] == upper[p] ? VarStatus::kFixed
+                                     : (toLower ? VarStatus::kAtLower : VarStatus::kAtUpper);
+    x[p] = target;
+    d[p] = -thetaD;
+    factor.update(col.data(), r);
+    clearRow();
+    ++iterations;
+    ++stats.dualIterations;
+    fresh = false;
+
+    degenerateRun = (std::fabs(thetaD) < 1e-12) ? degenerateRun + 1 : 0;
+    if (degenerateRun > kStallIterations && !stats.costPerturbed) {
+      perturbCosts();
+      degenerateRun = 0;
+    }
+  }
+}
+
+}  // namespace lp

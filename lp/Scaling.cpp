@@ -1,0 +1,75 @@
+#include "lp/Scaling.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lp::detail {
+
+namespace {
+double powerOfTwo(double s) {
+  if (!(s > 0.0) || !std::isfinite(s)) return 1.0;
+  return std::ldexp(1.0, static_cast<int>(std::lround(std::log2(s))));
+}
+}  // namespace
+
+void computeScaling(const SparseMatrix& A, std::vector<double>& rowScale,
+                    std::vector<double>& colScale) {
+  const int m = A.numRows, n = A.numCols;
+  rowScale.assign(m, 1.0);
+  colScale.assign(n, 1.0);
+  std::vector<double> rowMin(m), rowMax(m);
+  auto spread = [&]() {
+    double lo = HUGE_VAL, hi = 0.0;
+    for (int j = 0; j < n; ++j)
+      for (int p = A.colStart[j]; p < A.colStart[j + 1]; ++p) {
+        const double v = std::fabs(A.value[p]) * rowScale[A.rowIndex[p]] * colScale[j];
+        if (v == 0.0) continue;
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+    return hi > 0.0 ? hi / lo : 1.0;
+  };
+  double previous = spread();
+  for (int pass = 0; pass < kScalePasses && previous > 1.0; ++pass) {
+    // Rows.
+    std::fill(rowMin.begin(), rowMin.end(), HUGE_VAL);
+    std::fill(rowMax.begin(), rowMax.end(), 0.0);
+    for (int j = 0; j < n; ++j)
+      for (int p = A.colStart[j]; p < A.colStart[j + 1]; ++p) {
+        const double v = std::fabs(A.value[p]) * colScale[j];
+        if (v == 0.0) continue;
+        const int i = A.rowIndex[p];
+        rowMin[i] = std::min(rowMin[i], v);
+        rowMax[i] = std::max(rowMax[i], v);
+      }
+    for (int i = 0; i < m; ++i)
+      rowScale[i] = rowMax[i] > 0.0 ? 1.0 / std::sqrt(rowMin[i] * rowMax[i]) : 1.0;
+    // Columns.
+    for (int j = 0; j < n; ++j) {
+      double lo = HUGE_VAL, hi = 0.0;
+      for (int p = A.colStart[j]; p < A.colStart[j + 1]; ++p) {
+        const double v = std::fabs(A.value[p]) * rowScale[A.rowIndex[p]];
+        if (v == 0.0) continue;
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+      colScale[j] = hi > 0.0 ? 1.0 / std::sqrt(lo * hi) : 1.0;
+    }
+    const double now = spread();
+    if (now > kScaleImprovement * previous) {
+      previous = now;
+      break;
+    }
+    previous = now;
+  }
+  // Equilibrate columns to max |a'| = 1, then round everything to powers of two.
+  for (int i = 0; i < m; ++i) rowScale[i] = powerOfTwo(rowScale[i]);
+  for (int j = 0; j < n; ++j) {
+    double hi = 0.0;
+    for (int p = A.colStart[j]; p < A.colStart[j + 1]; ++p)
+      hi = std::max(hi, std::fabs(A.value[p]) * rowScale[A.rowIndex[p]]);
+    colScale[j] = hi > 0.0 ? powerOfTwo(1.0 / hi) : 1.0;
+  }
+}
+
+}  // namespace lp::detail

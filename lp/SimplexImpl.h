@@ -1,0 +1,125 @@
+// Internal: the state of lp::Simplex shared by the driver (Simplex.cpp), the dual simplex
+// (DualSimplex.cpp) and the primal simplex (PrimalSimplex.cpp). Not part of the public API.
+//
+// Variables 0..n-1 are the columns, n..n+m-1 the row logicals (column −e_i, value = row activity).
+// Everything here is in the scaled space (see lp/Scaling.h): x'_j = x_j / C_j, s'_i = R_i s_i,
+// c'_j = C_j c_j, A' = R A C.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <vector>
+
+#include "lp/BasisFactor.h"
+#include "lp/Model.h"
+#include "lp/Simplex.h"
+
+namespace lp {
+
+// Named tolerances and limits (scaled space). See lp/Simplex.h for the user-facing ones.
+inline constexpr double kPivotTolerance = 1e-9;        // smallest |α| accepted in a ratio test
+inline constexpr double kAlphaMismatchTolerance = 1e-7;  // row vs column pivot disagreement → rebuild
+inline constexpr double kMinToleranceFactor = 1e-3;    // floor of the per-variable tolerance factor
+inline constexpr double kCostPerturbation = 5e-7;      // relative size of the anti-degeneracy perturbation
+inline constexpr double kDseWeightFloor = 1e-6;        // dual steepest-edge weights never drop below
+inline constexpr int kStallIterations = 50;            // degenerate dual steps before perturbing
+inline constexpr int kMaxPhaseRounds = 12;             // driver rounds (dual ↔ primal) before giving up
+inline constexpr double kDenseRowFraction = 0.1;       // rho denser than this → price column-wise
+
+// Why the factor was rebuilt (recorded for statistics and debugging).
+enum class RebuildReason { kNone, kUpdateLimit, kNumericalTrouble, kPossiblyOptimal,
+                           kPossiblyInfeasible, kPossiblyUnbounded, kBasisChanged };
+
+// Outcome of one run of the dual or primal algorithm.
+enum class PhaseResult { kOptimal, kInfeasible, kUnbounded, kLostFeasibility, kIterationLimit,
+                         kTimeLimit, kNumericalFailure };
+
+struct Simplex::Impl {
+  // ---- model (unscaled copy, kept current by the setters) ----
+  Model model;
+  SolverOptions options;
+  int m = 0, n = 0, N = 0;
+  bool loaded = false;
+
+  // ---- scaled problem ----
+  std::vector<double> rowScale, colScale;
+  std::vector<int> aStart, aIndex;   // CSC of A' (same pattern as model.A)
+  std::vector<double> aValue;
+  std::vector<int> arStart, arIndex;  // CSR copy of A'
+  std::vector<double> arValue;
+  std::vector<int> cscToCsr;          // entry p of the CSC → entry of the CSR
+  std::vector<double> lower, upper, cost;  // size N (logicals: scaled row bounds, cost 0)
+  std::vector<double> workCost;            // cost + shifts/perturbations during a solve
+  std::vector<double> tolP, tolD;          // per-variable scaled tolerances
+  bool workCostModified = false;
+
+  // ---- basis and values ----
+  std::vector<int> basicVar;        // size m: variable at each basis position
+  std::vector<int> basisPos;        // size N: position, or -1 when non-basic
+  std::vector<VarStatus> status;    // size N
+  std::vector<double> x, d;         // size N (d = workCost − [A −I]ᵀ y; 0 for basics)
+  std::vector<double> dseWeight;    // size m: dual steepest-edge weights ‖e_rᵀB⁻¹‖²
+  detail::BasisFactor factor;
+  bool basisNeedsCheck = true;      // after load/setBasis: count and repair before use
+  bool factorValid = false;
+  bool dualValid = false;
+  bool coldStart = true;            // the held basis is the slack basis never solved from
+
+  // ---- work arrays (allocated in load; no allocation in a steady-state solve) ----
+  std::vector<double> rho, col, tau, flipRhs, y;  // size m
+  std::vector<double> row;          // size N: pivotal row α_r (only touched entries non-zero)
+  std::vector<int> rowList;         // indices j with row[j] set
+  std::vector<char> rowMark;        // size N
+  std::vector<int> candidate;       // size N
+  std::vector<double> candRatio, candHarris, candAbsAlpha;
+  std::vector<int> flips;           // size N
+  std::vector<double> dPhase1;      // size N, primal phase 1 reduced costs
+  std::vector<double> cPhase1;      // size m, phase 1 basic costs
+  std::uint64_t rng = 0x9E3779B97F4A7C15ULL;
+
+  // ---- bookkeeping of the current solve ----
+  SimplexStats stats;
+  int iterations = 0;
+  std::chrono::steady_clock::time_point startTime;
+  double lastSolveSeconds = 0.0;
+  Status lastStatus = Status::kNotSolved;
+  std::string message;
+
+  // ---- Simplex.cpp ----
+  void allocate();
+  void setNonbasicValue(int j);     // x_j from status and bounds (normalises the status)
+  void defaultNonbasicStatus(int j);
+  void slackBasis();
+  bool repairAndFactor();           // validates basicVar/status, factorises, repairs singularity
+  bool rebuild(RebuildReason why);  // refactorise + recompute primal and dual values
+  void computePrimal();
+  void computeDual();
+  void loadColumn(int j, double* v) const;  // dense column of [A' −I] indexed by row
+  void computeRow();                // row = ρᵀ[A' −I] over non-basic j, from rho (by row)
+  void clearRow();
+  double primalInfeasibility(int j) const;  // > 0 when x_j violates a bound beyond tolP
+  int countPrimalInfeasibilities() const;
+  bool dualInfeasible(int j) const;
+  int countDualInfeasibilities(bool ignoreBoxed) const;
+  int flipBoxedToDualFeasible();    // returns flips; x updated, x_B needs recompute
+  int shiftCostsToDualFeasible();   // non-boxed dual infeasibilities removed by cost shifts
+  void perturbCosts();
+  void restoreCosts();
+  bool timeUp() const;
+  double nextRandom();              // deterministic, in [0, 1)
+  Status run();
+  void fillResult(Result& r) const;
+  double userValue(int j) const;    // unscaled, clipped column value
+  double objectiveValue() const;
+
+  // ---- DualSimplex.cpp ----
+  PhaseResult dualSimplex();
+  int chooseRow() const;
+  bool chooseColumn(int r, double sign, double slope, int* entering, int* numFlips);
+  void updateDse(int r, double alphaR, double rhoNorm2);
+
+  // ---- PrimalSimplex.cpp ----
+  PhaseResult primalSimplex();
+};
+
+}  // namespace lp
