@@ -1,0 +1,87 @@
+// Argument checks shared by the GLPK and CLP adapters (internal to lpctl_lp_reference).
+// GLPK aborts the process on bad input (xerror), so every argument is checked here before it
+// reaches a library; the checks throw std::invalid_argument naming the solver, index and value.
+#pragma once
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "lp/Model.h"
+#include "lp/Solver.h"
+
+namespace lp::detail {
+
+inline void requireLoaded(bool loaded, const std::string& solver, const char* what) {
+  if (!loaded)
+    throw std::invalid_argument(solver + "::" + what + ": no model loaded (call load() first)");
+}
+
+inline void checkRowIndex(const Model& m, int row, const std::string& where) {
+  if (row < 0 || row >= m.numRows())
+    throw std::invalid_argument(where + ": row " + std::to_string(row) + " outside 0.." +
+                                std::to_string(m.numRows() - 1));
+}
+
+inline void checkColIndex(const Model& m, int col, const std::string& where) {
+  if (col < 0 || col >= m.numCols())
+    throw std::invalid_argument(where + ": column " + std::to_string(col) + " outside 0.." +
+                                std::to_string(m.numCols() - 1));
+}
+
+inline void checkBoundPair(double lower, double upper, const std::string& where) {
+  if (std::isnan(lower) || std::isnan(upper) || lower > upper || lower == kInf || upper == -kInf) {
+    std::ostringstream os;
+    os << where << ": invalid bounds [" << lower << ", " << upper
+       << "] (expected lower <= upper, no NaN, lower < +inf, upper > -inf)";
+    throw std::invalid_argument(os.str());
+  }
+}
+
+inline void checkFiniteValue(double v, const std::string& where) {
+  if (!std::isfinite(v))
+    throw std::invalid_argument(where + ": value is not finite (expected a finite number)");
+}
+
+// Model::validate() does not check that row indices within a column are unique; both libraries
+// misbehave (GLPK aborts) on duplicates, so the adapters reject them.
+inline void checkNoDuplicateEntries(const Model& m, const std::string& solver) {
+  std::vector<int> lastColumn(m.numRows(), -1);
+  for (int j = 0; j < m.numCols(); ++j)
+    for (int p = m.A.colStart[j]; p < m.A.colStart[j + 1]; ++p) {
+      const int i = m.A.rowIndex[p];
+      if (lastColumn[i] == j)
+        throw std::invalid_argument(solver + "::load: column " + m.colName(j) +
+                                    " has two entries in row " + m.rowName(i) +
+                                    " (expected unique row indices per column)");
+      lastColumn[i] = j;
+    }
+}
+
+inline void checkOptions(const SolverOptions& o, const std::string& solver) {
+  if (o.iterationLimit < 0)
+    throw std::invalid_argument(solver + "::setOptions: iterationLimit " +
+                                std::to_string(o.iterationLimit) + " (expected >= 0)");
+  if (!(o.timeLimitSeconds > 0))
+    throw std::invalid_argument(solver + "::setOptions: timeLimitSeconds must be > 0");
+  if (!(o.primalFeasibilityTolerance > 0 && o.primalFeasibilityTolerance < 1))
+    throw std::invalid_argument(solver +
+                                "::setOptions: primalFeasibilityTolerance must be in (0, 1)");
+  if (!(o.dualFeasibilityTolerance > 0 && o.dualFeasibilityTolerance < 1))
+    throw std::invalid_argument(solver + "::setOptions: dualFeasibilityTolerance must be in (0, 1)");
+}
+
+inline void checkBasisSizes(const Model& m, const Basis& b, const std::string& solver) {
+  if (b.empty()) return;
+  if (static_cast<int>(b.colStatus.size()) != m.numCols() ||
+      static_cast<int>(b.rowStatus.size()) != m.numRows())
+    throw std::invalid_argument(solver + "::setBasis: basis has " +
+                                std::to_string(b.colStatus.size()) + " column and " +
+                                std::to_string(b.rowStatus.size()) + " row statuses (expected " +
+                                std::to_string(m.numCols()) + " and " +
+                                std::to_string(m.numRows()) + ")");
+}
+
+}  // namespace lp::detail

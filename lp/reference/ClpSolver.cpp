@@ -1,0 +1,310 @@
+#include "lp/reference/ClpSolver.h"
+
+#include <stdexcept>
+
+#ifndef LPCTL_WITH_REFERENCE_SOLVERS
+
+namespace lp {
+struct ClpSolver::Impl {};
+ClpSolver::ClpSolver() {
+  throw std::invalid_argument("solver 'clp' was not compiled in (LPCTL_WITH_REFERENCE_SOLVERS=OFF)");
+}
+ClpSolver::~ClpSolver() = default;
+void ClpSolver::load(const Model&) {}
+void ClpSolver::setOptions(const SolverOptions&) {}
+void ClpSolver::setRowBounds(int, double, double) {}
+void ClpSolver::setColBounds(int, double, double) {}
+void ClpSolver::setCost(int, double) {}
+void ClpSolver::setCoefficient(int, int, double) {}
+void ClpSolver::setBasis(const Basis&) {}
+Result ClpSolver::solve() { return {}; }
+Status ClpSolver::solveInPlace(double*, int*) { return Status::kNotSolved; }
+double ClpSolver::primalValue(int) const { return 0.0; }
+}  // namespace lp
+
+#else
+
+#include <ClpSimplex.hpp>
+#include <CoinFinite.hpp>
+
+#include <chrono>
+#include <type_traits>
+
+#include "lp/reference/AdapterChecks.h"
+
+namespace lp {
+namespace {
+
+static_assert(std::is_same_v<CoinBigIndex, int>, "CLP built with a non-int CoinBigIndex");
+
+// CLP's infinity is COIN_DBL_MAX.
+double toClp(double v) {
+  if (v == kInf) return COIN_DBL_MAX;
+  if (v == -kInf) return -COIN_DBL_MAX;
+  return v;
+}
+
+ClpSimplex::Status toClpStatus(VarStatus s, double lower, double upper) {
+  if (s == VarStatus::kBasic) return ClpSimplex::basic;
+  const bool hasLower = lower > -kInf, hasUpper = upper < kInf;
+  if (hasLower && hasUpper && lower == upper) return ClpSimplex::isFixed;
+  if (!hasLower && !hasUpper) return ClpSimplex::isFree;
+  if (!hasLower) return ClpSimplex::atUpperBound;
+  if (!hasUpper) return ClpSimplex::atLowerBound;
+  return s == VarStatus::kAtUpper ? ClpSimplex::atUpperBound : ClpSimplex::atLowerBound;
+}
+
+VarStatus fromClpStatus(ClpSimplex::Status s, double lower, double upper) {
+  switch (s) {
+    case ClpSimplex::basic: return VarStatus::kBasic;
+    case ClpSimplex::atLowerBound: return VarStatus::kAtLower;
+    case ClpSimplex::atUpperBound: return VarStatus::kAtUpper;
+    case ClpSimplex::isFree: return VarStatus::kAtZero;
+    case ClpSimplex::isFixed: return VarStatus::kFixed;
+    case ClpSimplex::superBasic:
+      return (lower == -kInf && upper == kInf) ? VarStatus::kAtZero : VarStatus::kAtLower;
+  }
+  return VarStatus::kAtLower;
+}
+
+// startFinishOptions bits of ClpSimplex::dual/primal (ClpSimplex.hpp).
+constexpr int kKeepWorkAreas = 1;       // do not delete work areas and factorisation at the end
+constexpr int kReuseFactorisation = 2;  // use the old factorisation if the row count is the same
+constexpr int kSkipInitialisation = 4;  // re-initialise only what whatsChanged says changed
+
+}  // namespace
+
+struct ClpSolver::Impl {
+  std::unique_ptr<ClpSimplex> clp;
+  Model model;  // copy of the loaded model, kept in step with in-place changes
+  bool loaded = false;
+  SolverOptions options;
+  bool lastOptimal = false;
+  bool costChanged = false;
+  bool basisSet = false;
+  bool matrixChanged = false;  // reload into a fresh ClpSimplex (keeping the basis) at next solve
+  bool reuseFactorisation = false;
+
+  void configure() {
+    if (!clp) return;
+    clp->setLogLevel(options.verbose ? 1 : 0);
+    clp->setPrimalTolerance(options.primalFeasibilityTolerance);
+    clp->setDualTolerance(options.dualFeasibilityTolerance);
+    clp->setMaximumIterations(options.iterationLimit);
+    clp->setMaximumSeconds(options.timeLimitSeconds >= 1e20 ? -1.0 : options.timeLimitSeconds);
+  }
+
+  void build() {
+    clp = std::make_unique<ClpSimplex>();
+    const int m = model.numRows(), n = model.numCols();
+    std::vector<double> colLower(n), colUpper(n), rowLower(m), rowUpper(m);
+    for (int j = 0; j < n; ++j) {
+      colLower[j] = toClp(model.colLower[j]);
+      colUpper[j] = toClp(model.colUpper[j]);
+    }
+    for (int i = 0; i < m; ++i) {
+      rowLower[i] = toClp(model.rowLower[i]);
+      rowUpper[i] = toClp(model.rowUpper[i]);
+    }
+    clp->loadProblem(n, m, model.A.colStart.data(), model.A.rowIndex.data(), model.A.value.data(),
+                     colLower.data(), colUpper.data(), model.cost.data(), rowLower.data(),
+                     rowUpper.data());
+    clp->createStatus();  // slack basis; status arrays must exist before set/getRowStatus
+    configure();
+    reuseFactorisation = false;
+  }
+
+  void applyBasis(const Basis& b) {
+    for (int i = 0; i < model.numRows(); ++i)
+      clp->setRowStatus(i, toClpStatus(b.rowStatus[i], model.rowLower[i], model.rowUpper[i]));
+    for (int j = 0; j < model.numCols(); ++j)
+      clp->setColumnStatus(j, toClpStatus(b.colStatus[j], model.colLower[j], model.colUpper[j]));
+  }
+
+  Basis basis() const {
+    Basis b;
+    b.colStatus.resize(model.numCols());
+    b.rowStatus.resize(model.numRows());
+    for (int j = 0; j < model.numCols(); ++j)
+      b.colStatus[j] = fromClpStatus(clp->getColumnStatus(j), model.colLower[j], model.colUpper[j]);
+    for (int i = 0; i < model.numRows(); ++i)
+      b.rowStatus[i] = fromClpStatus(clp->getRowStatus(i), model.rowLower[i], model.rowUpper[i]);
+    return b;
+  }
+
+  struct Outcome {
+    Status status;
+    int iterations;
+    std::string message;
+  };
+
+  Outcome run() {
+    std::string note;
+    if (matrixChanged) {
+      // CLP keeps scaled and row-wise copies of the matrix in its work areas; a fresh ClpSimplex
+      // with the held basis is the reliable way to change values (O(nnz), rare in our use).
+      const Basis held = basis();
+      build();
+      applyBasis(held);
+      matrixChanged = false;
+      note = "matrix changed: reloaded with the held basis; ";
+    }
+    int options = kKeepWorkAreas;
+    if (reuseFactorisation && !basisSet) options |= kReuseFactorisation | kSkipInitialisation;
+    // Primal after a cost change or a given basis (primal feasibility is what survives those);
+    // dual otherwise (cold start, or only bounds changed since an optimal solve).
+    const bool usePrimal = costChanged || basisSet;
+    if (usePrimal) clp->primal(0, options);
+    else clp->dual(0, options);
+    Outcome out{Status::kNumericalFailure, clp->numberIterations(), note};
+    out.message += std::string(usePrimal ? "primal" : "dual") + " simplex: ";
+    switch (clp->status()) {
+      case 0: out.status = Status::kOptimal; break;
+      case 1: out.status = Status::kInfeasible; break;
+      case 2: out.status = Status::kUnbounded; break;
+      case 3:
+        out.status = clp->secondaryStatus() == 9 ? Status::kTimeLimit : Status::kIterationLimit;
+        break;
+      default: out.status = Status::kNumericalFailure; break;
+    }
+    out.message += toString(out.status);
+    if (clp->secondaryStatus() != 0)
+      out.message += " (CLP secondary status " + std::to_string(clp->secondaryStatus()) + ")";
+    lastOptimal = out.status == Status::kOptimal;
+    costChanged = false;
+    basisSet = false;
+    // After a non-optimal end the kept factorisation may not match the basis CLP reports.
+    reuseFactorisation = lastOptimal;
+    return out;
+  }
+};
+
+ClpSolver::ClpSolver() : impl_(std::make_unique<Impl>()) {}
+ClpSolver::~ClpSolver() = default;
+
+void ClpSolver::load(const Model& model) {
+  model.validate();
+  detail::checkNoDuplicateEntries(model, "ClpSolver");
+  Impl& s = *impl_;
+  s.model = model;
+  s.loaded = true;
+  s.build();
+  s.lastOptimal = false;
+  s.costChanged = false;
+  s.basisSet = false;
+  s.matrixChanged = false;
+}
+
+void ClpSolver::setOptions(const SolverOptions& options) {
+  detail::checkOptions(options, "ClpSolver");
+  impl_->options = options;
+  impl_->configure();
+}
+
+void ClpSolver::setRowBounds(int row, double lower, double upper) {
+  Impl& s = *impl_;
+  detail::requireLoaded(s.loaded, "ClpSolver", "setRowBounds");
+  detail::checkRowIndex(s.model, row, "ClpSolver::setRowBounds");
+  detail::checkBoundPair(lower, upper, "ClpSolver::setRowBounds(row " + s.model.rowName(row) + ")");
+  s.model.rowLower[row] = lower;
+  s.model.rowUpper[row] = upper;
+  s.clp->setRowBounds(row, toClp(lower), toClp(upper));  // updates kept work copies too
+}
+
+void ClpSolver::setColBounds(int col, double lower, double upper) {
+  Impl& s = *impl_;
+  detail::requireLoaded(s.loaded, "ClpSolver", "setColBounds");
+  detail::checkColIndex(s.model, col, "ClpSolver::setColBounds");
+  detail::checkBoundPair(lower, upper, "ClpSolver::setColBounds(column " + s.model.colName(col) + ")");
+  s.model.colLower[col] = lower;
+  s.model.colUpper[col] = upper;
+  s.clp->setColumnBounds(col, toClp(lower), toClp(upper));
+}
+
+void ClpSolver::setCost(int col, double cost) {
+  Impl& s = *impl_;
+  detail::requireLoaded(s.loaded, "ClpSolver", "setCost");
+  detail::checkColIndex(s.model, col, "ClpSolver::setCost");
+  detail::checkFiniteValue(cost, "ClpSolver::setCost(column " + s.model.colName(col) + ")");
+  s.model.cost[col] = cost;
+  s.clp->setObjectiveCoefficient(col, cost);
+  s.costChanged = true;
+}
+
+void ClpSolver::setCoefficient(int row, int col, double value) {
+  Impl& s = *impl_;
+  detail::requireLoaded(s.loaded, "ClpSolver", "setCoefficient");
+  detail::checkRowIndex(s.model, row, "ClpSolver::setCoefficient");
+  detail::checkColIndex(s.model, col, "ClpSolver::setCoefficient");
+  detail::checkFiniteValue(value, "ClpSolver::setCoefficient");
+  const int p = s.model.A.find(row, col);
+  if (p < 0)
+    throw std::invalid_argument("ClpSolver::setCoefficient: entry (" + s.model.rowName(row) + ", " +
+                                s.model.colName(col) +
+                                ") is not in the loaded sparsity pattern (expected an existing entry)");
+  s.model.A.value[p] = value;
+  s.matrixChanged = true;
+  s.costChanged = true;  // the held basis need not stay dual feasible: use primal
+}
+
+void ClpSolver::setBasis(const Basis& basis) {
+  Impl& s = *impl_;
+  detail::requireLoaded(s.loaded, "ClpSolver", "setBasis");
+  detail::checkBasisSizes(s.model, basis, "ClpSolver");
+  if (basis.empty()) {
+    s.clp->allSlackBasis(true);
+    s.basisSet = false;  // a cold start: dual, as for a fresh load
+    s.costChanged = false;
+    s.reuseFactorisation = false;
+  } else {
+    s.applyBasis(basis);
+    s.basisSet = true;
+  }
+  s.lastOptimal = false;
+}
+
+Result ClpSolver::solve() {
+  Impl& s = *impl_;
+  detail::requireLoaded(s.loaded, "ClpSolver", "solve");
+  const auto t0 = std::chrono::steady_clock::now();
+  Impl::Outcome out = s.run();
+  Result r;
+  r.status = out.status;
+  r.iterations = out.iterations;
+  r.message = "clp " + out.message;
+  r.objective = s.clp->objectiveValue() + s.model.objectiveOffset;
+  const int m = s.model.numRows(), n = s.model.numCols();
+  if (r.status == Status::kOptimal) {
+    const double* x = s.clp->primalColumnSolution();
+    const double* d = s.clp->dualColumnSolution();
+    const double* ax = s.clp->primalRowSolution();
+    const double* y = s.clp->dualRowSolution();
+    r.x.assign(x, x + n);
+    r.reducedCost.assign(d, d + n);
+    r.rowActivity.assign(ax, ax + m);
+    r.rowDual.assign(y, y + m);
+  }
+  r.basis = s.basis();
+  r.solveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+Status ClpSolver::solveInPlace(double* objective, int* iterations) {
+  Impl& s = *impl_;
+  detail::requireLoaded(s.loaded, "ClpSolver", "solveInPlace");
+  const Impl::Outcome out = s.run();
+  if (objective) *objective = s.clp->objectiveValue() + s.model.objectiveOffset;
+  if (iterations) *iterations = out.iterations;
+  return out.status;
+}
+
+double ClpSolver::primalValue(int col) const {
+  const Impl& s = *impl_;
+  detail::requireLoaded(s.loaded, "ClpSolver", "primalValue");
+  detail::checkColIndex(s.model, col, "ClpSolver::primalValue");
+  return s.clp->primalColumnSolution()[col];
+}
+
+}  // namespace lp
+
+#endif  // LPCTL_WITH_REFERENCE_SOLVERS

@@ -1,0 +1,356 @@
+#include "lp/reference/GlpkSolver.h"
+
+#include <stdexcept>
+
+#ifndef LPCTL_WITH_REFERENCE_SOLVERS
+
+namespace lp {
+struct GlpkSolver::Impl {};
+GlpkSolver::GlpkSolver() {
+  throw std::invalid_argument("solver 'glpk' was not compiled in (LPCTL_WITH_REFERENCE_SOLVERS=OFF)");
+}
+GlpkSolver::~GlpkSolver() = default;
+void GlpkSolver::load(const Model&) {}
+void GlpkSolver::setOptions(const SolverOptions&) {}
+void GlpkSolver::setRowBounds(int, double, double) {}
+void GlpkSolver::setColBounds(int, double, double) {}
+void GlpkSolver::setCost(int, double) {}
+void GlpkSolver::setCoefficient(int, int, double) {}
+void GlpkSolver::setBasis(const Basis&) {}
+Result GlpkSolver::solve() { return {}; }
+Status GlpkSolver::solveInPlace(double*, int*) { return Status::kNotSolved; }
+double GlpkSolver::primalValue(int) const { return 0.0; }
+}  // namespace lp
+
+#else
+
+#include <glpk.h>
+
+#include <algorithm>
+#include <chrono>
+#include <climits>
+#include <cmath>
+
+#include "lp/reference/AdapterChecks.h"
+
+namespace lp {
+namespace {
+
+// GLPK's bound type for [lower, upper] (both already checked: lower <= upper, not NaN).
+int glpkBoundType(double lower, double upper) {
+  const bool hasLower = lower > -kInf, hasUpper = upper < kInf;
+  if (hasLower && hasUpper) return lower == upper ? GLP_FX : GLP_DB;
+  if (hasLower) return GLP_LO;
+  if (hasUpper) return GLP_UP;
+  return GLP_FR;
+}
+
+// GLPK's status for a variable with the given bounds; statuses that do not fit the bounds are
+// replaced by the one that does (GLPK would reject or silently change them).
+int toGlpkStatus(VarStatus s, double lower, double upper) {
+  if (s == VarStatus::kBasic) return GLP_BS;
+  switch (glpkBoundType(lower, upper)) {
+    case GLP_FR: return GLP_NF;
+    case GLP_LO: return GLP_NL;
+    case GLP_UP: return GLP_NU;
+    case GLP_FX: return GLP_NS;
+    default: return s == VarStatus::kAtUpper ? GLP_NU : GLP_NL;  // GLP_DB
+  }
+}
+
+VarStatus fromGlpkStatus(int s) {
+  switch (s) {
+    case GLP_BS: return VarStatus::kBasic;
+    case GLP_NL: return VarStatus::kAtLower;
+    case GLP_NU: return VarStatus::kAtUpper;
+    case GLP_NF: return VarStatus::kAtZero;
+    default: return VarStatus::kFixed;  // GLP_NS
+  }
+}
+
+// glp_term_out is GLPK's global terminal switch; some routines (glp_adv_basis) print regardless of
+// msg_lev. Restores the previous state on exit.
+class TerminalGuard {
+ public:
+  explicit TerminalGuard(bool verbose) : previous_(glp_term_out(verbose ? GLP_ON : GLP_OFF)) {}
+  ~TerminalGuard() { glp_term_out(previous_); }
+  TerminalGuard(const TerminalGuard&) = delete;
+  TerminalGuard& operator=(const TerminalGuard&) = delete;
+
+ private:
+  int previous_;
+};
+
+const char* glpkReturnText(int rc) {
+  switch (rc) {
+    case 0: return "ok";
+    case GLP_EBADB: return "invalid basis";
+    case GLP_ESING: return "singular basis";
+    case GLP_ECOND: return "ill-conditioned basis";
+    case GLP_EBOUND: return "invalid bounds";
+    case GLP_EFAIL: return "solver failure";
+    case GLP_EITLIM: return "iteration limit";
+    case GLP_ETMLIM: return "time limit";
+    default: return "other error";
+  }
+}
+
+}  // namespace
+
+struct GlpkSolver::Impl {
+  glp_prob* P = nullptr;
+  Model model;  // copy of the loaded model, kept in step with in-place changes
+  bool loaded = false;
+  SolverOptions options;
+  glp_smcp parm{};
+  // What changed since the last solve; decides whether the held basis is known dual feasible.
+  bool lastOptimal = false;
+  bool costOrMatrixOrBasisChanged = true;
+  std::vector<int> index;     // 1-based scratch for glp_set_mat_col
+  std::vector<double> value;  // 1-based scratch
+
+  Impl() { configure(); }
+  ~Impl() {
+    if (P) glp_delete_prob(P);
+  }
+
+  void configure() {
+    glp_init_smcp(&parm);
+    parm.msg_lev = options.verbose ? GLP_MSG_ALL : GLP_MSG_OFF;
+    parm.presolve = GLP_OFF;  // the presolver would discard the warm-start basis
+    parm.tol_bnd = options.primalFeasibilityTolerance;
+    parm.tol_dj = options.dualFeasibilityTolerance;
+    parm.it_lim = options.iterationLimit;
+    const double ms = options.timeLimitSeconds * 1000.0;
+    parm.tm_lim = ms >= static_cast<double>(INT_MAX) ? INT_MAX : std::max(1, static_cast<int>(ms));
+  }
+
+  void setColumn(int j) {
+    const int begin = model.A.colStart[j], len = model.A.colStart[j + 1] - begin;
+    index.resize(len + 1);
+    value.resize(len + 1);
+    for (int k = 0; k < len; ++k) {
+      index[k + 1] = model.A.rowIndex[begin + k] + 1;
+      value[k + 1] = model.A.value[begin + k];
+    }
+    glp_set_mat_col(P, j + 1, len, index.data(), value.data());
+  }
+
+  // Replaces an unusable basis (wrong count of basics, singular, ill-conditioned).
+  void repairBasis() {
+    glp_adv_basis(P, 0);
+    if (glp_warm_up(P) != 0) glp_std_basis(P);
+  }
+
+  struct Outcome {
+    Status status;
+    int iterations;
+    std::string message;
+  };
+
+  Outcome run() {
+    TerminalGuard guard(options.verbose);
+    const int itBefore = glp_get_it_cnt(P);
+    std::string note;
+    bool useDual;
+    if (lastOptimal && !costOrMatrixOrBasisChanged) {
+      useDual = true;  // only bounds changed: the optimal basis stays dual feasible
+    } else {
+      int rc = glp_warm_up(P);
+      if (rc != 0) {
+        note = std::string("held basis unusable (") + glpkReturnText(rc) + "): replaced by a crash basis; ";
+        repairBasis();
+      }
+      useDual = glp_get_dual_stat(P) == GLP_FEAS;
+    }
+    parm.meth = useDual ? GLP_DUALP : GLP_PRIMAL;
+    int rc = glp_simplex(P, &parm);
+    if (rc == GLP_EBADB || rc == GLP_ESING || rc == GLP_ECOND) {
+      note += std::string("glp_simplex rejected the basis (") + glpkReturnText(rc) +
+              "): replaced by a crash basis and retried; ";
+      repairBasis();
+      parm.meth = GLP_PRIMAL;
+      rc = glp_simplex(P, &parm);
+    }
+    Outcome out{Status::kNumericalFailure, glp_get_it_cnt(P) - itBefore, note};
+    out.message += std::string(parm.meth == GLP_PRIMAL ? "primal" : "dual") + " simplex: ";
+    if (rc == 0) {
+      switch (glp_get_status(P)) {
+        case GLP_OPT: out.status = Status::kOptimal; break;
+        case GLP_NOFEAS: out.status = Status::kInfeasible; break;
+        case GLP_UNBND: out.status = Status::kUnbounded; break;
+        default: out.status = Status::kNumericalFailure; break;
+      }
+      out.message += toString(out.status);
+    } else {
+      if (rc == GLP_EITLIM) out.status = Status::kIterationLimit;
+      else if (rc == GLP_ETMLIM) out.status = Status::kTimeLimit;
+      else out.status = Status::kNumericalFailure;
+      out.message += glpkReturnText(rc);
+    }
+    lastOptimal = out.status == Status::kOptimal;
+    costOrMatrixOrBasisChanged = false;
+    return out;
+  }
+
+  Basis basis() const {
+    Basis b;
+    b.colStatus.resize(model.numCols());
+    b.rowStatus.resize(model.numRows());
+    for (int j = 0; j < model.numCols(); ++j) b.colStatus[j] = fromGlpkStatus(glp_get_col_stat(P, j + 1));
+    for (int i = 0; i < model.numRows(); ++i) b.rowStatus[i] = fromGlpkStatus(glp_get_row_stat(P, i + 1));
+    return b;
+  }
+};
+
+GlpkSolver::GlpkSolver() : impl_(std::make_unique<Impl>()) {}
+GlpkSolver::~GlpkSolver() = default;
+
+void GlpkSolver::load(const Model& model) {
+  model.validate();
+  detail::checkNoDuplicateEntries(model, "GlpkSolver");
+  Impl& s = *impl_;
+  if (s.P) glp_delete_prob(s.P);
+  s.P = glp_create_prob();
+  s.model = model;
+  s.loaded = true;
+  TerminalGuard guard(s.options.verbose);
+  glp_set_obj_dir(s.P, GLP_MIN);
+  const int m = model.numRows(), n = model.numCols();
+  if (m > 0) glp_add_rows(s.P, m);
+  if (n > 0) glp_add_cols(s.P, n);
+  for (int i = 0; i < m; ++i)
+    glp_set_row_bnds(s.P, i + 1, glpkBoundType(model.rowLower[i], model.rowUpper[i]),
+                     model.rowLower[i], model.rowUpper[i]);
+  for (int j = 0; j < n; ++j) {
+    glp_set_col_bnds(s.P, j + 1, glpkBoundType(model.colLower[j], model.colUpper[j]),
+                     model.colLower[j], model.colUpper[j]);
+    glp_set_obj_coef(s.P, j + 1, model.cost[j]);
+    s.setColumn(j);
+  }
+  glp_set_obj_coef(s.P, 0, model.objectiveOffset);
+  if (m > 0 && n > 0) glp_scale_prob(s.P, GLP_SF_AUTO);
+  glp_std_basis(s.P);
+  s.lastOptimal = false;
+  s.costOrMatrixOrBasisChanged = true;
+}
+
+void GlpkSolver::setOptions(const SolverOptions& options) {
+  detail::checkOptions(options, "GlpkSolver");
+  impl_->options = options;
+  impl_->configure();
+}
+
+void GlpkSolver::setRowBounds(int row, double lower, double upper) {
+  Impl& s = *impl_;
+  detail::requireLoaded(s.loaded, "GlpkSolver", "setRowBounds");
+  detail::checkRowIndex(s.model, row, "GlpkSolver::setRowBounds");
+  detail::checkBoundPair(lower, upper, "GlpkSolver::setRowBounds(row " + s.model.rowName(row) + ")");
+  s.model.rowLower[row] = lower;
+  s.model.rowUpper[row] = upper;
+  glp_set_row_bnds(s.P, row + 1, glpkBoundType(lower, upper), lower, upper);
+}
+
+void GlpkSolver::setColBounds(int col, double lower, double upper) {
+  Impl& s = *impl_;
+  detail::requireLoaded(s.loaded, "GlpkSolver", "setColBounds");
+  detail::checkColIndex(s.model, col, "GlpkSolver::setColBounds");
+  detail::checkBoundPair(lower, upper, "GlpkSolver::setColBounds(column " + s.model.colName(col) + ")");
+  s.model.colLower[col] = lower;
+  s.model.colUpper[col] = upper;
+  glp_set_col_bnds(s.P, col + 1, glpkBoundType(lower, upper), lower, upper);
+}
+
+void GlpkSolver::setCost(int col, double cost) {
+  Impl& s = *impl_;
+  detail::requireLoaded(s.loaded, "GlpkSolver", "setCost");
+  detail::checkColIndex(s.model, col, "GlpkSolver::setCost");
+  detail::checkFiniteValue(cost, "GlpkSolver::setCost(column " + s.model.colName(col) + ")");
+  s.model.cost[col] = cost;
+  glp_set_obj_coef(s.P, col + 1, cost);
+  s.costOrMatrixOrBasisChanged = true;
+}
+
+void GlpkSolver::setCoefficient(int row, int col, double value) {
+  Impl& s = *impl_;
+  detail::requireLoaded(s.loaded, "GlpkSolver", "setCoefficient");
+  detail::checkRowIndex(s.model, row, "GlpkSolver::setCoefficient");
+  detail::checkColIndex(s.model, col, "GlpkSolver::setCoefficient");
+  detail::checkFiniteValue(value, "GlpkSolver::setCoefficient");
+  const int p = s.model.A.find(row, col);
+  if (p < 0)
+    throw std::invalid_argument("GlpkSolver::setCoefficient: entry (" + s.model.rowName(row) + ", " +
+                                s.model.colName(col) +
+                                ") is not in the loaded sparsity pattern (expected an existing entry)");
+  s.model.A.value[p] = value;
+  s.setColumn(col);  // O(column length); invalidates GLPK's factorisation if the column is basic
+  s.costOrMatrixOrBasisChanged = true;
+}
+
+void GlpkSolver::setBasis(const Basis& basis) {
+  Impl& s = *impl_;
+  detail::requireLoaded(s.loaded, "GlpkSolver", "setBasis");
+  detail::checkBasisSizes(s.model, basis, "GlpkSolver");
+  if (basis.empty()) {
+    glp_std_basis(s.P);
+  } else {
+    for (int i = 0; i < s.model.numRows(); ++i)
+      glp_set_row_stat(s.P, i + 1,
+                       toGlpkStatus(basis.rowStatus[i], s.model.rowLower[i], s.model.rowUpper[i]));
+    for (int j = 0; j < s.model.numCols(); ++j)
+      glp_set_col_stat(s.P, j + 1,
+                       toGlpkStatus(basis.colStatus[j], s.model.colLower[j], s.model.colUpper[j]));
+  }
+  s.lastOptimal = false;
+  s.costOrMatrixOrBasisChanged = true;
+}
+
+Result GlpkSolver::solve() {
+  Impl& s = *impl_;
+  detail::requireLoaded(s.loaded, "GlpkSolver", "solve");
+  const auto t0 = std::chrono::steady_clock::now();
+  Impl::Outcome out = s.run();
+  Result r;
+  r.status = out.status;
+  r.iterations = out.iterations;
+  r.message = "glpk " + out.message;
+  r.objective = glp_get_obj_val(s.P);
+  const int m = s.model.numRows(), n = s.model.numCols();
+  if (r.status == Status::kOptimal) {
+    r.x.resize(n);
+    r.reducedCost.resize(n);
+    r.rowActivity.resize(m);
+    r.rowDual.resize(m);
+    for (int j = 0; j < n; ++j) {
+      r.x[j] = glp_get_col_prim(s.P, j + 1);
+      r.reducedCost[j] = glp_get_col_dual(s.P, j + 1);
+    }
+    for (int i = 0; i < m; ++i) {
+      r.rowActivity[i] = glp_get_row_prim(s.P, i + 1);
+      r.rowDual[i] = glp_get_row_dual(s.P, i + 1);
+    }
+  }
+  r.basis = s.basis();
+  r.solveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+Status GlpkSolver::solveInPlace(double* objective, int* iterations) {
+  Impl& s = *impl_;
+  detail::requireLoaded(s.loaded, "GlpkSolver", "solveInPlace");
+  const Impl::Outcome out = s.run();
+  if (objective) *objective = glp_get_obj_val(s.P);
+  if (iterations) *iterations = out.iterations;
+  return out.status;
+}
+
+double GlpkSolver::primalValue(int col) const {
+  const Impl& s = *impl_;
+  detail::requireLoaded(s.loaded, "GlpkSolver", "primalValue");
+  detail::checkColIndex(s.model, col, "GlpkSolver::primalValue");
+  return glp_get_col_prim(s.P, col + 1);
+}
+
+}  // namespace lp
+
+#endif  // LPCTL_WITH_REFERENCE_SOLVERS

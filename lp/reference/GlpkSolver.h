@@ -1,0 +1,61 @@
+// lp::GlpkSolver — GLPK's simplex (glp_simplex, GLPK 5.0) behind lp::Solver, as a reference for
+// tests and benchmarks. Not for the controller.
+//
+// Warm start, the best way GLPK's API allows: one glp_prob lives for the solver's lifetime; the
+// basis and its factorisation stay in it between solves. In-place bound and cost changes
+// (glp_set_row_bnds/glp_set_col_bnds/glp_set_obj_coef) keep the factorisation valid; a matrix
+// change (glp_set_mat_col) invalidates it, and GLPK refactorises on the next solve. The presolver
+// is off (it would discard the basis). Method choice per solve:
+//   - previous solve optimal and only bounds changed since: the basis is still dual feasible ->
+//     dual simplex (GLP_DUALP: dual, primal if the dual fails), with no extra work;
+//   - otherwise (cold start, cost or matrix change, basis from setBasis): glp_warm_up computes
+//     the basic solution and its statuses; dual simplex if it is dual feasible, primal otherwise.
+// An invalid or singular basis (glp_warm_up or glp_simplex report GLP_EBADB/ESING/ECOND) is
+// replaced by GLPK's advanced (crash) basis and the solve is retried once; Result::message says so.
+//
+// Tolerances: SolverOptions' primal/dual tolerances go to tol_bnd/tol_dj (GLPK applies them relative
+// to the bound/cost magnitude on its scaled problem). The model is scaled once at load
+// (glp_scale_prob with GLP_SF_AUTO). Output is silenced (msg_lev = GLP_MSG_OFF) unless verbose.
+//
+// Basis mapping: GLP_BS <-> kBasic, GLP_NL <-> kAtLower, GLP_NU <-> kAtUpper, GLP_NF <-> kAtZero,
+// GLP_NS <-> kFixed. For rows, kAtLower means the row activity (A x)_i sits at rowLower_i (GLPK's
+// auxiliary variable r = A x). A status that does not fit the bounds (e.g. kAtUpper on a variable
+// without an upper bound) is replaced by the one that does.
+//
+// Sign conventions of lp::Result hold as they are in GLPK: rowDual = glp_get_row_dual (y),
+// reducedCost = glp_get_col_dual (d = c − Aᵀy), minimisation.
+// If lpctl was built without reference solvers (LPCTL_WITH_REFERENCE_SOLVERS off), the constructor
+// throws std::invalid_argument.
+#pragma once
+
+#include <memory>
+
+#include "lp/Solver.h"
+
+namespace lp {
+
+class GlpkSolver final : public Solver {
+ public:
+  GlpkSolver();
+  ~GlpkSolver() override;
+  GlpkSolver(const GlpkSolver&) = delete;
+  GlpkSolver& operator=(const GlpkSolver&) = delete;
+
+  std::string name() const override { return "glpk"; }
+  void load(const Model& model) override;
+  void setOptions(const SolverOptions& options) override;
+  void setRowBounds(int row, double lower, double upper) override;
+  void setColBounds(int col, double lower, double upper) override;
+  void setCost(int col, double cost) override;
+  void setCoefficient(int row, int col, double value) override;
+  void setBasis(const Basis& basis) override;
+  Result solve() override;
+  Status solveInPlace(double* objective, int* iterations) override;
+  double primalValue(int col) const override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lp
