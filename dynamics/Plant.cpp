@@ -23,7 +23,7 @@ IntegratorSettings Plant::checkedSettings(IntegratorSettings s) {
 void Plant::requireFiniteVector(const Eigen::VectorXd& v, Eigen::Index size, const char* what) {
   if (v.size() != size) {
     std::ostringstream msg;
-    msg << what << " must have " << size << " entries, got " << v.size();
+    msg << what << " must have size " << size << ", got size " << v.size();
     throw std::invalid_argument(msg.str());
   }
   for (Eigen::Index i = 0; i < v.size(); ++i) {
