@@ -401,7 +401,14 @@ TrackingSolution TrackingLp::solve(const Eigen::VectorXd& p, const Eigen::Vector
   const bool standard = d.formulation == TrackingFormulation::kStandard;
   for (int j = 0; j < d.r; ++j) {
     double uj = d.solver->primalValue(d.uCol(j));
-    if (standard) uj += d.alpha[j];
+    if (standard) {
+      // ũ + us⁺ = β − α: read u from whichever of the two is smaller (the one at or near its
+      // bound 0), so a saturated input is exactly α or β instead of α + (β − α) rounded.
+      const double slack = std::isfinite(d.beta[j])
+                               ? d.solver->primalValue(4 * d.n + d.r + j)  // us⁺
+                               : kInf;
+      uj = slack < uj ? d.beta[j] - slack : uj + d.alpha[j];
+    }
     const double clipped = std::clamp(uj, d.alpha[j], d.beta[j]);
     out.inputBoundViolation = std::max(out.inputBoundViolation, std::abs(uj - clipped));
     (*u)[j] = clipped;
