@@ -3,11 +3,19 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 #include <random>
 #include <stdexcept>
 #include <string>
 
 #include "dynamics/TwoLinkArm.h"
+
+namespace dynamics {
+// Readable parameter names in gtest's output.
+void PrintTo(const TwoLinkArmParameters& p, std::ostream* os) {
+  *os << "{l1=" << p.l1 << ", l2=" << p.l2 << ", m1=" << p.m1 << ", m2=" << p.m2 << "}";
+}
+}  // namespace dynamics
 
 namespace {
 
