@@ -84,6 +84,8 @@ struct ClpSolver::Impl {
   bool basisSet = false;
   bool matrixChanged = false;  // reload into a fresh ClpSimplex (keeping the basis) at next solve
   bool reuseFactorisation = false;
+  bool coldStart = true;  // slack basis from load() or setBasis({})
+  bool hasFreeColumn = false;
 
   void configure() {
     if (!clp) return;
@@ -110,6 +112,15 @@ struct ClpSolver::Impl {
                      colLower.data(), colUpper.data(), model.cost.data(), rowLower.data(),
                      rowUpper.data());
     clp->createStatus();  // slack basis; status arrays must exist before set/getRowStatus
+    // CLP's automatic scaling gives an empty column a scale near 1e20 (its scaled cost range reads
+    // 1e20); seen: unbounded random LPs reported infeasible after 0 iterations. No scaling then.
+    bool emptyColumn = false;
+    for (int j = 0; j < n && !emptyColumn; ++j)
+      emptyColumn = model.A.colStart[j] == model.A.colStart[j + 1];
+    if (emptyColumn) clp->scaling(0);
+    hasFreeColumn = false;
+    for (int j = 0; j < n; ++j)
+      if (model.colLower[j] == -kInf && model.colUpper[j] == kInf) hasFreeColumn = true;
     configure();
     reuseFactorisation = false;
   }
@@ -153,11 +164,43 @@ struct ClpSolver::Impl {
     if (reuseFactorisation && !basisSet) options |= kReuseFactorisation | kSkipInitialisation;
     // Primal after a cost change or a given basis (primal feasibility is what survives those);
     // dual otherwise (cold start, or only bounds changed since an optimal solve).
-    const bool usePrimal = costChanged || basisSet;
-    if (usePrimal) clp->primal(0, options);
-    else clp->dual(0, options);
-    Outcome out{Status::kNumericalFailure, clp->numberIterations(), note};
-    out.message += std::string(usePrimal ? "primal" : "dual") + " simplex: ";
+    // CLP's dual mishandles free columns left non-basic in the slack basis (seen on random LPs:
+    // "optimal" 1e-7 off the optimum, or a feasible LP called infeasible; ClpSimplexDual.cpp says
+    // free variables "should normally be in basis"). ClpSimplex::crash(1000, 1) did not cure it
+    // (it left x inconsistent with A x by 3e-7), so a cold start with free columns uses primal.
+    const bool usePrimal = costChanged || basisSet || (coldStart && hasFreeColumn);
+    int iterations = 0;
+    if (usePrimal) {
+      clp->primal(0, options);
+      iterations = clp->numberIterations();
+    } else {
+      clp->dual(0, options);
+      iterations = clp->numberIterations();
+      if (clp->status() == 1 || clp->status() == 2) {
+        // CLP's dual has called feasible LPs with free columns infeasible (random LPs, with and
+        // without crash); its primal, continued from the dual's final basis, decides.
+        note += std::string("dual simplex said ") + (clp->status() == 1 ? "infeasible" : "unbounded") +
+                "; checked by ";
+        clp->primal(0, kKeepWorkAreas);
+        iterations += clp->numberIterations();
+      }
+    }
+    const int secondary = clp->secondaryStatus();
+    if (clp->status() == 0 && secondary >= 2 && secondary <= 4) {
+      // "Scaled problem optimal, unscaled problem has primal/dual infeasibilities": the tolerances
+      // held on the scaled problem only (seen: 2.4e-9 bound violations on badly scaled LPs).
+      // Clean up without scaling from the current basis, then restore the scaling mode.
+      note += "unscaled infeasibilities after the scaled solve (CLP secondary status " +
+              std::to_string(secondary) + "): unscaled primal clean-up; ";
+      const int scalingMode = clp->scalingFlag();
+      clp->scaling(0);
+      clp->primal(0, kKeepWorkAreas);
+      iterations += clp->numberIterations();
+      clp->scaling(scalingMode);
+    }
+    coldStart = false;
+    Outcome out{Status::kNumericalFailure, iterations, note};
+    out.message += std::string(usePrimal || !note.empty() ? "primal" : "dual") + " simplex: ";
     switch (clp->status()) {
       case 0: out.status = Status::kOptimal; break;
       case 1: out.status = Status::kInfeasible; break;
@@ -193,6 +236,7 @@ void ClpSolver::load(const Model& model) {
   s.costChanged = false;
   s.basisSet = false;
   s.matrixChanged = false;
+  s.coldStart = true;
 }
 
 void ClpSolver::setOptions(const SolverOptions& options) {
@@ -253,12 +297,14 @@ void ClpSolver::setBasis(const Basis& basis) {
   detail::checkBasisSizes(s.model, basis, "ClpSolver");
   if (basis.empty()) {
     s.clp->allSlackBasis(true);
+    s.coldStart = true;
     s.basisSet = false;  // a cold start: dual, as for a fresh load
     s.costChanged = false;
     s.reuseFactorisation = false;
   } else {
     s.applyBasis(basis);
     s.basisSet = true;
+    s.coldStart = false;
   }
   s.lastOptimal = false;
 }

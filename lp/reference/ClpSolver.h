@@ -10,14 +10,22 @@
 // after a matrix change, setBasis, a load, or a solve that did not end optimal (CLP then rebuilds
 // and refactorises from the held basis). Method choice per solve:
 //   - cold start, or previous solve optimal and only bounds changed: dual() (CLP's dual handles a
-//     dual infeasible start with its composite "fake bounds" approach, so it is also the cold solver);
+//     dual infeasible start with its composite "fake bounds" approach, so it is also the cold solver).
+//     Exception: a cold start on a model with free columns uses primal(): CLP's dual mishandles
+//     free columns left non-basic in the slack basis (seen on random LPs: wrong "optimal" or
+//     "infeasible" answers; ClpSimplex::crash did not cure it);
 //   - after a cost change or setBasis: primal() from the held basis (the basis usually stays
 //     primal feasible when only costs change).
+//   An "infeasible" or "unbounded" verdict of dual() is checked by primal() from the dual's final
+//   basis, whose verdict is reported (CLP's dual called feasible random LPs with free columns
+//   infeasible); this costs nothing on the per-sample optimal path. An optimum that CLP flags as
+//   infeasible once unscaled (secondary status 2-4) is cleaned up by primal() without scaling.
 // CLP repairs a singular or miscounted basis itself (it replaces columns by slacks when
 // factorising), so setBasis input is not trusted blindly.
 //
 // Tolerances: SolverOptions' primal/dual tolerances go to setPrimalTolerance/setDualTolerance (CLP
-// applies them on its scaled problem; default automatic scaling). Output is silenced
+// applies them on its scaled problem; default automatic scaling, switched off for a model with an
+// empty column, to which CLP's scaling gives a factor near 1e20). Output is silenced
 // (setLogLevel(0)) unless verbose.
 //
 // Basis mapping: basic <-> kBasic, atLowerBound <-> kAtLower, atUpperBound <-> kAtUpper,

@@ -69,7 +69,9 @@ TEST_P(ReferenceSolver, NetlibOptimaAndKkt) {
     EXPECT_LT(kkt.maxViolation(), 1e-9) << kkt.summary();
     EXPECT_LT(kkt.reducedCostMismatch, 1e-9) << kkt.summary();
     EXPECT_LT(kkt.objectiveMismatch, 1e-9) << kkt.summary();
-    EXPECT_GT(r.iterations, 0);
+    if (model.numRows() > 20) {
+      EXPECT_GT(r.iterations, 0);  // CLP's crash alone can solve smalllp
+    }
     EXPECT_GE(r.solveSeconds, 0.0);
   }
 }
