@@ -98,7 +98,7 @@ struct TwoLinkArm::Impl {
   // acceleration is exactly the velocity-dependent (Coriolis/centrifugal) generalized force.
   Eigen::Vector2d coriolisOf(const State& s) const {
     system.realize(s, Stage::Velocity);
-    matter.calcResidualForceIgnoringConstraints(s, Vector(), Vector_<SpatialVec>(), Vector(), c);
+    matter.calcResidualForceIgnoringConstraints(s, noMobilityForces, noBodyForces, zeroUdot, c);
     return Eigen::Vector2d(c[0], c[1]);
   }
 
@@ -132,6 +132,10 @@ struct TwoLinkArm::Impl {
   mutable State scratch;  // for the *At() queries, never integrated
   mutable Matrix M;       // calcM output, 2 × 2, kept to avoid reallocation
   mutable Vector c;       // residual force output, 2
+  // Empty arguments mean "all zero" to calcResidualForceIgnoringConstraints; kept as members
+  // because constructing a SimTK::Vector allocates.
+  const Vector noMobilityForces, zeroUdot;
+  const Vector_<SpatialVec> noBodyForces;
   Eigen::SparseMatrix<double> A;
   Eigen::VectorXd x;
 };
