@@ -40,6 +40,7 @@ void BasisFactor::setup(int numRows) {
   rowDone_.assign(m_, 0);
   colDone_.assign(m_, 0);
   pivotRow_.reserve(m_);
+  lSteps_.reserve(m_);
   pivotPos_.reserve(m_);
   diag_.reserve(m_);
   lStart_.reserve(m_ + 1);
@@ -304,12 +305,15 @@ int BasisFactor::factorize(const ColumnView& A, const int* basicVar) {
     }
   }
   std::fill(rowMark_.begin(), rowMark_.end(), -1);
+  lSteps_.clear();
+  for (int k = 0; k < rank_; ++k)
+    if (lStart_[k + 1] > lStart_[k]) lSteps_.push_back(k);
   luNonzeros_ = static_cast<int>(lRow_.size() + ucRow_.size());
   return rank_;
 }
 
 void BasisFactor::ftran(double* v) {
-  for (int k = 0; k < rank_; ++k) {
+  for (int k : lSteps_) {
     const double x = v[pivotRow_[k]];
     if (x == 0.0) continue;
     for (int t = lStart_[k]; t < lStart_[k + 1]; ++t) v[lRow_[t]] -= lVal_[t] * x;
@@ -352,7 +356,8 @@ void BasisFactor::btran(double* v) {
     w[pivotRow_[k]] = x;
   }
   std::copy(w, w + m_, v);
-  for (int k = rank_ - 1; k >= 0; --k) {
+  for (auto it = lSteps_.rbegin(); it != lSteps_.rend(); ++it) {
+    const int k = *it;
     const int pr = pivotRow_[k];
     double s = v[pr];
     for (int t = lStart_[k]; t < lStart_[k + 1]; ++t) s -= lVal_[t] * v[lRow_[t]];

@@ -75,6 +75,7 @@ class BasisFactor {
   // v[row] -= lVal · v[pivotRow_[k]].
   std::vector<int> lStart_, lRow_;
   std::vector<double> lVal_;
+  std::vector<int> lSteps_;  // steps whose L eta is non-empty (slack-heavy bases have few)
   // U column-wise by step k (for ftran): entries (row of an earlier step, value).
   std::vector<int> ucStart_, ucRow_;
   std::vector<double> ucVal_;

@@ -27,8 +27,12 @@ int Simplex::Impl::chooseRow() const {
   return best;
 }
 
-bool Simplex::Impl::chooseColumn(int /*r*/, double sign, double slope, int* entering,
+bool Simplex::Impl::chooseColumn(int r, double sign, double slope, int* entering,
                                  int* numFlips) {
+  // Passing a group of breakpoints is worth it only while the leaving variable stays infeasible
+  // beyond its tolerance afterwards; otherwise (also when the remainder is rounding noise, as on a
+  // feasible set that is a single vertex) one of the group enters.
+  const double slopeTol = tolP[basicVar[r]];
   int nc = 0;
   for (int j : rowList) {
     if (basisPos[j] >= 0) continue;
@@ -78,7 +82,7 @@ bool Simplex::Impl::chooseColumn(int /*r*/, double sign, double slope, int* ente
       }
     }
     if (best < 0) break;  // cannot happen: the Harris minimiser is in the group
-    if (allBoxed && slope - sumRange > 0.0) {
+    if (allBoxed && slope - sumRange > slopeTol) {
       // Passing all these breakpoints still improves the dual objective: flip them.
       int kept = 0;
       for (int k = 0; k < nc; ++k) {
@@ -220,6 +224,7 @@ PhaseResult Simplex::Impl::dualSimplex() {
       factor.ftran(flipRhs.data());
       for (int k = 0; k < m; ++k) x[basicVar[k]] += flipRhs[k];
       stats.boundFlips += numFlips;
+      nonzeroNonbasicValid = false;
     }
 
     // Dual step (Harris may leave d_q slightly wrong-signed: shift its cost to make it zero).
@@ -254,6 +259,7 @@ PhaseResult Simplex::Impl::dualSimplex() {
     x[p] = target;
     d[p] = -thetaD;
     factor.update(col.data(), r);
+    nonzeroNonbasicValid = false;
     clearRow();
     ++iterations;
     ++stats.dualIterations;

@@ -168,6 +168,7 @@ PhaseResult Simplex::Impl::primalSimplex() {
         status[q] = VarStatus::kAtLower;
         x[q] = lower[q];
       }
+      nonzeroNonbasicValid = false;
       ++iterations;
       ++stats.primalIterations;
       fresh = false;
@@ -222,6 +223,7 @@ PhaseResult Simplex::Impl::primalSimplex() {
     if (phase1) d[p] = 0.0;
     dseWeight[r] = 1.0;
     factor.update(col.data(), r);
+    nonzeroNonbasicValid = false;
     ++iterations;
     ++stats.primalIterations;
     fresh = false;

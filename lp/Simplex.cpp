@@ -13,12 +13,16 @@
 namespace lp {
 
 namespace {
-void checkBoundPair(const char* what, const std::string& label, double lo, double hi) {
-  if (std::isnan(lo) || std::isnan(hi) || lo > hi || lo == kInf || hi == -kInf)
-    throw std::invalid_argument(std::string("lp::Simplex: ") + what + " " + label +
-                                " bounds [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                                "] invalid (expected lower <= upper, no NaN, lower < +inf, "
-                                "upper > -inf)");
+// Cheap test first: the label (a std::string) is only built on the error path, since the
+// setters run per control sample.
+bool badBoundPair(double lo, double hi) {
+  return std::isnan(lo) || std::isnan(hi) || lo > hi || lo == kInf || hi == -kInf;
+}
+[[noreturn]] void throwBoundPair(const char* what, const std::string& label, double lo, double hi) {
+  throw std::invalid_argument(std::string("lp::Simplex: ") + what + " " + label + " bounds [" +
+                              std::to_string(lo) + ", " + std::to_string(hi) +
+                              "] invalid (expected lower <= upper, no NaN, lower < +inf, "
+                              "upper > -inf)");
 }
 }  // namespace
 
@@ -40,6 +44,10 @@ void Simplex::Impl::allocate() {
   x.assign(N, 0.0);
   d.assign(N, 0.0);
   dseWeight.assign(m, 1.0);
+  nonzeroNonbasic.clear();
+  nonzeroNonbasic.reserve(n);
+  inNonzeroNonbasic.assign(n, 0);
+  nonzeroNonbasicValid = false;
   rho.assign(m, 0.0);
   col.assign(m, 0.0);
   tau.assign(m, 0.0);
@@ -71,6 +79,7 @@ void Simplex::setOptions(const SolverOptions& options) {
     throw std::invalid_argument("lp::Simplex::setOptions: tolerances must be positive");
   impl_->options = options;
   Impl& s = *impl_;
+  s.dualFeasibleKnown = false;
   if (!s.loaded) return;
   for (int j = 0; j < s.N; ++j) {
     const double scale = j < s.n ? s.colScale[j] : 1.0 / s.rowScale[j - s.n];
@@ -90,6 +99,8 @@ void Simplex::load(const Model& model) {
   s.n = model.numCols();
   s.allocate();
   detail::computeScaling(model.A, s.rowScale, s.colScale);
+  s.invColScale.resize(s.colScale.size());
+  for (std::size_t j = 0; j < s.colScale.size(); ++j) s.invColScale[j] = 1.0 / s.colScale[j];
   const int m = s.m, n = s.n;
   const SparseMatrix& A = model.A;
   s.aStart = A.colStart;
@@ -143,8 +154,25 @@ void Simplex::Impl::defaultNonbasicStatus(int j) {
 }
 
 void Simplex::Impl::setNonbasicValue(int j) {
+  // Per-sample fast path: the status still fits the bounds.
+  {
+    const double lo = lower[j], up = upper[j];
+    switch (status[j]) {
+      case VarStatus::kAtLower:
+        if (lo != up && lo != -kInf) { x[j] = lo; noteNonbasicValue(j); return; }
+        break;
+      case VarStatus::kAtUpper:
+        if (lo != up && up != kInf) { x[j] = up; noteNonbasicValue(j); return; }
+        break;
+      case VarStatus::kFixed:
+        if (lo == up) { x[j] = lo; noteNonbasicValue(j); return; }
+        break;
+      default: break;
+    }
+  }
   // Normalise the status against the (possibly changed) bounds, then place the value.
   VarStatus& st = status[j];
+  const VarStatus before = st;
   const bool lo = std::isfinite(lower[j]), up = std::isfinite(upper[j]);
   if (lower[j] == upper[j]) st = VarStatus::kFixed;
   else if (st == VarStatus::kFixed) st = lo ? VarStatus::kAtLower : (up ? VarStatus::kAtUpper : VarStatus::kAtZero);
@@ -158,6 +186,8 @@ void Simplex::Impl::setNonbasicValue(int j) {
     case VarStatus::kAtUpper: x[j] = upper[j]; break;
     default: x[j] = 0.0; break;
   }
+  if (st != before) dualFeasibleKnown = false;
+  noteNonbasicValue(j);
 }
 
 void Simplex::Impl::slackBasis() {
@@ -172,9 +202,11 @@ void Simplex::Impl::slackBasis() {
     status[n + i] = VarStatus::kBasic;
   }
   std::fill(dseWeight.begin(), dseWeight.end(), 1.0);  // exact for B = −I
+  nonzeroNonbasicValid = false;
   basisNeedsCheck = true;
   factorValid = false;
   dualValid = false;
+  dualFeasibleKnown = false;
   coldStart = true;
 }
 
@@ -187,7 +219,7 @@ void Simplex::setRowBounds(int i, double lo, double hi) {
   if (i < 0 || i >= s.m)
     throw std::invalid_argument("lp::Simplex::setRowBounds: row " + std::to_string(i) +
                                 " outside 0.." + std::to_string(s.m - 1));
-  checkBoundPair("row", s.model.rowName(i), lo, hi);
+  if (badBoundPair(lo, hi)) throwBoundPair("row", s.model.rowName(i), lo, hi);
   s.model.rowLower[i] = lo;
   s.model.rowUpper[i] = hi;
   const int j = s.n + i;
@@ -201,11 +233,11 @@ void Simplex::setColBounds(int j, double lo, double hi) {
   if (j < 0 || j >= s.n)
     throw std::invalid_argument("lp::Simplex::setColBounds: column " + std::to_string(j) +
                                 " outside 0.." + std::to_string(s.n - 1));
-  checkBoundPair("column", s.model.colName(j), lo, hi);
+  if (badBoundPair(lo, hi)) throwBoundPair("column", s.model.colName(j), lo, hi);
   s.model.colLower[j] = lo;
   s.model.colUpper[j] = hi;
-  s.lower[j] = lo / s.colScale[j];
-  s.upper[j] = hi / s.colScale[j];
+  s.lower[j] = lo * s.invColScale[j];  // exact: powers of two
+  s.upper[j] = hi * s.invColScale[j];
   if (s.basisPos[j] < 0) s.setNonbasicValue(j);
 }
 
@@ -222,8 +254,13 @@ void Simplex::setCost(int j, double c) {
   const double delta = scaled - s.cost[j];
   s.cost[j] = scaled;
   s.workCost[j] = scaled;
-  if (s.basisPos[j] >= 0) s.dualValid = false;
-  else s.d[j] += delta;
+  if (s.basisPos[j] >= 0) {
+    s.dualValid = false;
+    s.dualFeasibleKnown = false;
+  } else {
+    s.d[j] += delta;
+    if (s.dualInfeasible(j)) s.dualFeasibleKnown = false;
+  }
 }
 
 void Simplex::setCoefficient(int i, int j, double v) {
@@ -248,10 +285,12 @@ void Simplex::setCoefficient(int i, int j, double v) {
   if (s.basisPos[j] >= 0) {
     s.factorValid = false;
     s.dualValid = false;
+    s.dualFeasibleKnown = false;
   } else {
     // d_j = c_j − a_jᵀy and y_i = d_{n+i} (0 when the logical is basic).
     const double yi = s.basisPos[s.n + i] >= 0 ? 0.0 : s.d[s.n + i] - s.workCost[s.n + i];
     s.d[j] -= delta * yi;
+    if (s.dualInfeasible(j)) s.dualFeasibleKnown = false;
   }
 }
 
@@ -288,9 +327,11 @@ void Simplex::setBasis(const Basis& basis) {
   for (int j = 0; j < s.N; ++j)
     if (s.basisPos[j] < 0) s.setNonbasicValue(j);
   std::fill(s.dseWeight.begin(), s.dseWeight.end(), 1.0);
+  s.nonzeroNonbasicValid = false;
   s.basisNeedsCheck = true;
   s.factorValid = false;
   s.dualValid = false;
+  s.dualFeasibleKnown = false;
   s.coldStart = false;
 }
 
@@ -299,6 +340,7 @@ void Simplex::setBasis(const Basis& basis) {
 // ----------------------------------------------------------------------------------------------
 
 bool Simplex::Impl::repairAndFactor() {
+  nonzeroNonbasicValid = false;
   detail::ColumnView view{m, n, aStart.data(), aIndex.data(), aValue.data()};
   for (int attempt = 0; attempt < 4; ++attempt) {
     ++stats.refactorizations;
@@ -343,19 +385,38 @@ void Simplex::Impl::loadColumn(int j, double* v) const {
   }
 }
 
-void Simplex::Impl::computePrimal() {
+int Simplex::Impl::computePrimal() {
+  // B x_B = −N x_N with [A −I]: structurals contribute −a_j x_j, logicals +e_i s_i. The row
+  // logicals' values go in first (one pass over m, basic ones are skipped by value 0 below).
   double* rhs = col.data();
-  std::fill(rhs, rhs + m, 0.0);
-  for (int j = 0; j < n; ++j) {
-    if (basisPos[j] >= 0) continue;
-    const double xj = x[j];
-    if (xj == 0.0) continue;
+  const int* bp = basisPos.data();
+  const double* xs = x.data();
+  for (int i = 0; i < m; ++i) rhs[i] = bp[n + i] < 0 ? xs[n + i] : 0.0;
+  if (!nonzeroNonbasicValid) {
+    for (int j : nonzeroNonbasic) inNonzeroNonbasic[j] = 0;
+    nonzeroNonbasic.clear();
+    for (int j = 0; j < n; ++j)
+      if (bp[j] < 0 && xs[j] != 0.0) {
+        nonzeroNonbasic.push_back(j);
+        inNonzeroNonbasic[j] = 1;
+      }
+    nonzeroNonbasicValid = true;
+  }
+  for (int j : nonzeroNonbasic) {
+    const double xj = xs[j];
+    if (xj == 0.0 || bp[j] >= 0) continue;
     for (int p = aStart[j]; p < aStart[j + 1]; ++p) rhs[aIndex[p]] -= aValue[p] * xj;
   }
-  for (int i = 0; i < m; ++i)
-    if (basisPos[n + i] < 0) rhs[i] += x[n + i];
   factor.ftran(rhs);
-  for (int k = 0; k < m; ++k) x[basicVar[k]] = rhs[k];
+  // Scatter and count primal infeasibilities in the same pass.
+  int infeasible = 0;
+  for (int k = 0; k < m; ++k) {
+    const int v = basicVar[k];
+    const double xv = rhs[k];
+    x[v] = xv;
+    infeasible += (xv < lower[v] - tolP[v]) | (xv > upper[v] + tolP[v]);
+  }
+  return infeasible;
 }
 
 void Simplex::Impl::computeDual() {
@@ -473,6 +534,7 @@ int Simplex::Impl::countDualInfeasibilities(bool ignoreBoxed) const {
 
 int Simplex::Impl::flipBoxedToDualFeasible() {
   int count = 0;
+  nonzeroNonbasicValid = false;
   for (int j = 0; j < N; ++j) {
     if (basisPos[j] >= 0 || !dualInfeasible(j)) continue;
     if (!std::isfinite(lower[j]) || !std::isfinite(upper[j])) continue;
@@ -575,15 +637,22 @@ Status Simplex::Impl::run() {
     workCostModified = false;
     dualValid = false;
   }
-  computePrimal();
-  if (!dualValid) computeDual();
+  const int primalInfeasible = computePrimal();
+  if (!dualValid) {
+    computeDual();
+    dualFeasibleKnown = false;
+  }
 
-  // Fast path: the held basis is already optimal (zero pivots).
-  if (countPrimalInfeasibilities() == 0 && countDualInfeasibilities(false) == 0) {
+  // Fast path: the held basis is already optimal (zero pivots). Dual feasibility is known without
+  // a scan when nothing that can break it changed since the last optimal solve.
+  if (primalInfeasible == 0 &&
+      (dualFeasibleKnown || countDualInfeasibilities(false) == 0)) {
     stats.zeroPivotPath = stats.refactorizations == 0;
     coldStart = false;
+    dualFeasibleKnown = true;
     return Status::kOptimal;
   }
+  dualFeasibleKnown = false;
 
   for (int round = 0; round < kMaxPhaseRounds; ++round) {
     const int primalInf = countPrimalInfeasibilities();
@@ -592,6 +661,7 @@ Status Simplex::Impl::run() {
     if (primalInf == 0 && dualInfAll == 0) {
       if (!workCostModified) {
         coldStart = false;
+        dualFeasibleKnown = true;
         return Status::kOptimal;
       }
       restoreCosts();
@@ -645,9 +715,23 @@ double Simplex::Impl::userValue(int j) const {
 }
 
 double Simplex::Impl::objectiveValue() const {
-  double obj = model.objectiveOffset;
-  for (int j = 0; j < n; ++j) obj += model.cost[j] * userValue(j);
-  return obj;
+  // Σ c_j x_j with the returned (clipped) x: in the scaled space c'_j x'_j = c_j x_j exactly
+  // (power-of-two scales), non-basics sit exactly on their bounds, so only basics need the clip.
+  const double* c = cost.data();
+  const double* xs = x.data();
+  double acc[4] = {0.0, 0.0, 0.0, 0.0};  // independent sums: no add-latency chain
+  int j = 0;
+  for (; j + 4 <= n; j += 4)
+    for (int t = 0; t < 4; ++t) acc[t] += c[j + t] * xs[j + t];
+  for (; j < n; ++j) acc[0] += c[j] * xs[j];
+  double obj = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+  for (int k = 0; k < m; ++k) {
+    const int v = basicVar[k];
+    if (v >= n) continue;
+    const double clipped = std::clamp(xs[v], lower[v], upper[v]);
+    if (clipped != xs[v]) obj += c[v] * (clipped - xs[v]);
+  }
+  return obj + model.objectiveOffset;
 }
 
 void Simplex::Impl::fillResult(Result& r) const {

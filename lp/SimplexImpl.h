@@ -42,7 +42,7 @@ struct Simplex::Impl {
   bool loaded = false;
 
   // ---- scaled problem ----
-  std::vector<double> rowScale, colScale;
+  std::vector<double> rowScale, colScale, invColScale;
   std::vector<int> aStart, aIndex;   // CSC of A' (same pattern as model.A)
   std::vector<double> aValue;
   std::vector<int> arStart, arIndex;  // CSR copy of A'
@@ -59,10 +59,18 @@ struct Simplex::Impl {
   std::vector<VarStatus> status;    // size N
   std::vector<double> x, d;         // size N (d = workCost − [A −I]ᵀ y; 0 for basics)
   std::vector<double> dseWeight;    // size m: dual steepest-edge weights ‖e_rᵀB⁻¹‖²
+  // Non-basic columns whose value may be non-zero (a superset): computePrimal touches only these,
+  // so its cost is O(m + their entries) instead of O(n). Rebuilt after basis changes and flips.
+  std::vector<int> nonzeroNonbasic;
+  std::vector<char> inNonzeroNonbasic;  // size n
+  bool nonzeroNonbasicValid = false;
   detail::BasisFactor factor;
   bool basisNeedsCheck = true;      // after load/setBasis: count and repair before use
   bool factorValid = false;
   bool dualValid = false;
+  // d is known to be dual feasible for the held basis (set by an optimal solve, cleared by any
+  // change that can break it): the zero-pivot path then skips the O(N) dual scan.
+  bool dualFeasibleKnown = false;
   bool coldStart = true;            // the held basis is the slack basis never solved from
 
   // ---- work arrays (allocated in load; no allocation in a steady-state solve) ----
@@ -88,11 +96,17 @@ struct Simplex::Impl {
   // ---- Simplex.cpp ----
   void allocate();
   void setNonbasicValue(int j);     // x_j from status and bounds (normalises the status)
+  void noteNonbasicValue(int j) {   // keeps nonzeroNonbasic a superset after x_j changed
+    if (j < n && nonzeroNonbasicValid && x[j] != 0.0 && !inNonzeroNonbasic[j]) {
+      inNonzeroNonbasic[j] = 1;
+      nonzeroNonbasic.push_back(j);
+    }
+  }
   void defaultNonbasicStatus(int j);
   void slackBasis();
   bool repairAndFactor();           // validates basicVar/status, factorises, repairs singularity
   bool rebuild(RebuildReason why);  // refactorise + recompute primal and dual values
-  void computePrimal();
+  int computePrimal();              // x_B from the non-basic values; returns #primal infeasible
   void computeDual();
   void loadColumn(int j, double* v) const;  // dense column of [A' −I] indexed by row
   void computeRow();                // row = ρᵀ[A' −I] over non-basic j, from rho (by row)
