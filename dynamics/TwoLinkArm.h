@@ -2,8 +2,9 @@
 // horizontal plane (no gravity, no joint friction), links are uniform slender rods.
 //
 // x = [θ1, θ2, θ̇1, θ̇2] (rad, rad/s; θ1 from ground x, θ2 relative to link 1, counter-clockwise
-// positive; angles are continuous, never wrapped), u = [τ1, τ2] joint torques (N·m). Dynamics H(q) q̈ + c(q, q̇) = τ, with H from
-// Simbody's mass matrix and c = C(q, q̇) q̇ from Simbody's residual force at zero acceleration.
+// positive; angles are continuous, never wrapped), u = [τ1, τ2] joint torques (N·m).
+// Dynamics H(q) q̈ + c(q, q̇) = τ, with H from Simbody's mass matrix and c = C(q, q̇) q̇ from
+// Simbody's residual force at zero acceleration and zero applied force.
 // model() is the relinearisation at the current state:
 //   A = [0 I; 0 0], B = [0; H⁻¹], g = [0; −H⁻¹ c].
 #pragma once

@@ -8,6 +8,8 @@
 
 #include <Simbody.h>
 
+#include <algorithm>
+
 #include "dynamics/Plant.h"
 
 namespace dynamics::detail {
@@ -44,8 +46,7 @@ inline void assignSparse(const Eigen::SparseMatrix<double>& A, Eigen::SparseMatr
   const bool samePattern =
       out->rows() == A.rows() && out->cols() == A.cols() && out->isCompressed() &&
       out->nonZeros() == A.nonZeros() &&
-      std::equal(A.outerIndexPtr(), A.outerIndexPtr() + A.outerSize() + 1,
-                 out->outerIndexPtr()) &&
+      std::equal(A.outerIndexPtr(), A.outerIndexPtr() + A.outerSize() + 1, out->outerIndexPtr()) &&
       std::equal(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros(), out->innerIndexPtr());
   if (!samePattern) {
     *out = A;

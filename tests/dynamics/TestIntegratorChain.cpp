@@ -180,18 +180,23 @@ TEST(IntegratorChain, RejectsBadOrder) {
 }
 
 TEST(IntegratorChain, RejectsBadSettingsAndInput) {
-  EXPECT_NE(thrownMessage([] { IntegratorChain(3, IntegratorSettings{0.0, 1e-10}); }).find("dt"),
+  EXPECT_NE(thrownMessage([] {
+              IntegratorChain(3, IntegratorSettings{0.0, 1e-10});
+            }).find("dt"),
             std::string::npos);
-  EXPECT_NE(
-      thrownMessage([] { IntegratorChain(3, IntegratorSettings{1e-3, 0.0}); }).find("accuracy"),
-      std::string::npos);
-  EXPECT_NE(thrownMessage([] { IntegratorChain(3, IntegratorSettings{std::nan(""), 1e-10}); })
-                .find("dt"),
+  EXPECT_NE(thrownMessage([] {
+              IntegratorChain(3, IntegratorSettings{1e-3, 0.0});
+            }).find("accuracy"),
+            std::string::npos);
+  EXPECT_NE(thrownMessage([] {
+              IntegratorChain(3, IntegratorSettings{std::nan(""), 1e-10});
+            }).find("dt"),
             std::string::npos);
 
   IntegratorChain chain(3);
-  EXPECT_NE(thrownMessage([&] { chain.reset(Eigen::VectorXd::Zero(4), 0.0); })
-                .find("must have size 3, got size 4"),
+  EXPECT_NE(thrownMessage([&] {
+              chain.reset(Eigen::VectorXd::Zero(4), 0.0);
+            }).find("must have size 3, got size 4"),
             std::string::npos);
   Eigen::VectorXd bad = Eigen::VectorXd::Zero(3);
   bad[2] = INFINITY;

@@ -21,7 +21,9 @@ Eigen::VectorXd vec(std::initializer_list<double> v) {
   return x;
 }
 
-double relErr(double got, double exact) { return std::abs(got - exact) / std::max(1.0, std::abs(exact)); }
+double relErr(double got, double exact) {
+  return std::abs(got - exact) / std::max(1.0, std::abs(exact));
+}
 
 template <class F>
 std::string thrownMessage(F&& f) {
@@ -138,23 +140,38 @@ TEST(PointMass, RejectsBadInput) {
   EXPECT_NE(thrownMessage([] { PointMass(0.0); }).find("mass"), std::string::npos);
   EXPECT_NE(thrownMessage([] { PointMass(-1.0); }).find("mass"), std::string::npos);
   EXPECT_NE(thrownMessage([] { PointMass(std::nan("")); }).find("mass"), std::string::npos);
-  EXPECT_NE(thrownMessage([] { PointMass(1.0, IntegratorSettings{0.0, 1e-10}); }).find("dt"),
+  EXPECT_NE(thrownMessage([] {
+              PointMass(1.0, IntegratorSettings{0.0, 1e-10});
+            }).find("dt"),
             std::string::npos);
-  EXPECT_NE(thrownMessage([] { PointMass(1.0, IntegratorSettings{-1e-3, 1e-10}); }).find("dt"),
+  EXPECT_NE(thrownMessage([] {
+              PointMass(1.0, IntegratorSettings{-1e-3, 1e-10});
+            }).find("dt"),
             std::string::npos);
-  EXPECT_NE(thrownMessage([] { PointMass(1.0, IntegratorSettings{1e-3, 0.0}); }).find("accuracy"),
+  EXPECT_NE(thrownMessage([] {
+              PointMass(1.0, IntegratorSettings{1e-3, 0.0});
+            }).find("accuracy"),
             std::string::npos);
-  EXPECT_NE(thrownMessage([] { PointMass(1.0, IntegratorSettings{1e-3, -1.0}); }).find("accuracy"),
+  EXPECT_NE(thrownMessage([] {
+              PointMass(1.0, IntegratorSettings{1e-3, -1.0});
+            }).find("accuracy"),
             std::string::npos);
 
   PointMass mass;
-  EXPECT_NE(thrownMessage([&] { mass.reset(vec({1.0}), 0.0); }).find("must have size 2, got size 1"),
+  EXPECT_NE(
+      thrownMessage([&] { mass.reset(vec({1.0}), 0.0); }).find("must have size 2, got size 1"),
+      std::string::npos);
+  EXPECT_NE(thrownMessage([&] {
+              mass.reset(vec({1.0, std::nan("")}), 0.0);
+            }).find("finite"),
             std::string::npos);
-  EXPECT_NE(thrownMessage([&] { mass.reset(vec({1.0, std::nan("")}), 0.0); }).find("finite"),
+  EXPECT_NE(thrownMessage([&] {
+              mass.reset(vec({1.0, 0.0}), INFINITY);
+            }).find("t0"),
             std::string::npos);
-  EXPECT_NE(thrownMessage([&] { mass.reset(vec({1.0, 0.0}), INFINITY); }).find("t0"),
-            std::string::npos);
-  EXPECT_NE(thrownMessage([&] { mass.step(vec({1.0, 2.0})); }).find("input u must have size 1, got size 2"),
+  EXPECT_NE(thrownMessage([&] {
+              mass.step(vec({1.0, 2.0}));
+            }).find("input u must have size 1, got size 2"),
             std::string::npos);
   EXPECT_NE(thrownMessage([&] { mass.step(vec({std::nan("")})); }).find("finite"),
             std::string::npos);

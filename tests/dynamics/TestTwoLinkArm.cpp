@@ -40,8 +40,14 @@ std::string thrownMessage(F&& f) {
 // with a_i = l_i / 2 (centre of mass) and I_i = m_i l_i² / 12 (central inertia).
 struct ClosedForm {
   explicit ClosedForm(const TwoLinkArmParameters& p)
-      : l1(p.l1), a1(p.l1 / 2), a2(p.l2 / 2), m1(p.m1), m2(p.m2),
-        I1(p.m1 * p.l1 * p.l1 / 12), I2(p.m2 * p.l2 * p.l2 / 12), l2(p.l2) {}
+      : l1(p.l1),
+        a1(p.l1 / 2),
+        a2(p.l2 / 2),
+        m1(p.m1),
+        m2(p.m2),
+        I1(p.m1 * p.l1 * p.l1 / 12),
+        I2(p.m2 * p.l2 * p.l2 / 12),
+        l2(p.l2) {}
 
   Eigen::Matrix2d H(double th2) const {
     const double c2 = std::cos(th2);
@@ -96,8 +102,8 @@ TEST_P(ArmWithParameters, MassMatrixAndCoriolisMatchClosedFormAt100RandomStates)
     const Eigen::Matrix2d H = arm.massMatrixAt(x);
     const Eigen::Vector2d c = arm.coriolisAt(x);
     ASSERT_LE(relErr(H, cf.H(x[1])), 1e-10) << "x = " << x.transpose() << "\nH =\n" << H;
-    ASSERT_LE(relErr(c, cf.c(x[1], x[2], x[3])), 1e-10) << "x = " << x.transpose()
-                                                        << "\nc = " << c.transpose();
+    ASSERT_LE(relErr(c, cf.c(x[1], x[2], x[3])), 1e-10)
+        << "x = " << x.transpose() << "\nc = " << c.transpose();
     ASSERT_NEAR(arm.kineticEnergyAt(x), cf.kinetic(x[1], x[2], x[3]),
                 1e-10 * std::max(1.0, cf.kinetic(x[1], x[2], x[3])));
   }
@@ -114,8 +120,7 @@ TEST_P(ArmWithParameters, EndEffectorMatchesForwardKinematics) {
   for (int trial = 0; trial < 100; ++trial) {
     const Eigen::VectorXd x = randomState(rng);
     ASSERT_LE(relErr(arm.endEffectorPositionAt(x), cf.tip(x[0], x[1])), 1e-12);
-    ASSERT_LE(relErr(arm.endEffectorVelocityAt(x), cf.tipVelocity(x[0], x[1], x[2], x[3])),
-              1e-12);
+    ASSERT_LE(relErr(arm.endEffectorVelocityAt(x), cf.tipVelocity(x[0], x[1], x[2], x[3])), 1e-12);
   }
   // And at the simulated state, after some motion.
   Eigen::VectorXd x0(4);
@@ -241,20 +246,25 @@ TEST(TwoLinkArm, ReportsParametersAndSizes) {
 
 TEST(TwoLinkArm, RejectsBadInput) {
   EXPECT_NE(thrownMessage([] { TwoLinkArm({0.0, 1.0, 1.0, 1.0}); }).find("l1"), std::string::npos);
-  EXPECT_NE(thrownMessage([] { TwoLinkArm({1.0, -1.0, 1.0, 1.0}); }).find("l2"),
-            std::string::npos);
+  EXPECT_NE(thrownMessage([] { TwoLinkArm({1.0, -1.0, 1.0, 1.0}); }).find("l2"), std::string::npos);
   EXPECT_NE(thrownMessage([] { TwoLinkArm({1.0, 1.0, 0.0, 1.0}); }).find("m1"), std::string::npos);
-  EXPECT_NE(thrownMessage([] { TwoLinkArm({1.0, 1.0, 1.0, std::nan("")}); }).find("m2"),
+  EXPECT_NE(thrownMessage([] {
+              TwoLinkArm({1.0, 1.0, 1.0, std::nan("")});
+            }).find("m2"),
             std::string::npos);
-  EXPECT_NE(thrownMessage([] { TwoLinkArm({}, IntegratorSettings{0.0, 1e-10}); }).find("dt"),
+  EXPECT_NE(thrownMessage([] {
+              TwoLinkArm({}, IntegratorSettings{0.0, 1e-10});
+            }).find("dt"),
             std::string::npos);
-  EXPECT_NE(thrownMessage([] { TwoLinkArm({}, IntegratorSettings{1e-3, -1e-10}); })
-                .find("accuracy"),
+  EXPECT_NE(thrownMessage([] {
+              TwoLinkArm({}, IntegratorSettings{1e-3, -1e-10});
+            }).find("accuracy"),
             std::string::npos);
 
   TwoLinkArm arm;
-  EXPECT_NE(thrownMessage([&] { arm.reset(Eigen::VectorXd::Zero(2), 0.0); })
-                .find("must have size 4, got size 2"),
+  EXPECT_NE(thrownMessage([&] {
+              arm.reset(Eigen::VectorXd::Zero(2), 0.0);
+            }).find("must have size 4, got size 2"),
             std::string::npos);
   Eigen::VectorXd nanState = Eigen::VectorXd::Zero(4);
   nanState[3] = std::nan("");
