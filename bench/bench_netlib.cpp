@@ -141,6 +141,7 @@ void writeSummary(const std::string& csvPath) {
     const double cg = ratio(cpu[0], cpu[1]), cc = ratio(cpu[0], cpu[2]);
     const double ig = ratio(m[0]->iterations, m[1]->iterations);
     const double ic = ratio(m[0]->iterations, m[2]->iterations);
+    if (m[0]->seconds.empty() && m[1]->seconds.empty() && m[2]->seconds.empty()) continue;  // filtered out
     bool agree = true;
     for (int s = 1; s < 3; ++s)
       agree = agree && m[s]->status == m[0]->status &&
