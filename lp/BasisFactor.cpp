@@ -379,6 +379,21 @@ void BasisFactor::update(const double* alpha, int pivotPos) {
   etaPivotValue_.push_back(alpha[pivotPos]);
 }
 
+void BasisFactor::update(const double* alpha, const int* index, int count, int pivotPos) {
+  for (int t = 0; t < count; ++t) {
+    const int i = index[t];
+    if (i == pivotPos) continue;
+    const double a = alpha[i];
+    if (std::fabs(a) > 1e-14) {
+      etaIndex_.push_back(i);
+      etaValue_.push_back(a);
+    }
+  }
+  etaStart_.push_back(static_cast<int>(etaIndex_.size()));
+  etaPivotPos_.push_back(pivotPos);
+  etaPivotValue_.push_back(alpha[pivotPos]);
+}
+
 bool BasisFactor::needsRefactor() const {
   return numUpdates() >= kMaxUpdates ||
          static_cast<long long>(etaIndex_.size()) > 3LL * (luNonzeros_ + m_);

@@ -60,6 +60,8 @@ class BasisFactor {
 
   // Appends an eta for a basis change at position pivotPos; alpha = B⁻¹ a_q (old B), length m.
   void update(const double* alpha, int pivotPos);
+  // Same, with the non-zero positions of alpha given (count entries of index).
+  void update(const double* alpha, const int* index, int count, int pivotPos);
   int numUpdates() const { return static_cast<int>(etaPivotPos_.size()); }
   bool needsRefactor() const;
   // Nonzeros of L and U (without the diagonal), for statistics.

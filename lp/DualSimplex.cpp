@@ -13,12 +13,24 @@
 namespace lp {
 
 int Simplex::Impl::chooseRow() const {
+  // Largest infeasibility² / DSE weight. Compare score·w_best > best·w_k-free form: keep division
+  // out of the loop for the (common) feasible rows.
   int best = -1;
   double bestScore = 0.0;
+  const int* bv = basicVar.data();
+  const double* xs = x.data();
+  const double* lo = lower.data();
+  const double* up = upper.data();
+  const double* tp = tolP.data();
+  const double* w = dseWeight.data();
   for (int k = 0; k < m; ++k) {
-    const double inf = primalInfeasibility(basicVar[k]);
-    if (inf <= 0.0) continue;
-    const double score = inf * inf / dseWeight[k];
+    const int v = bv[k];
+    const double xv = xs[v];
+    double inf;
+    if (xv < lo[v] - tp[v]) inf = lo[v] - xv;
+    else if (xv > up[v] + tp[v]) inf = xv - up[v];
+    else continue;
+    const double score = inf * inf / w[k];
     if (score > bestScore) {
       bestScore = score;
       best = k;
@@ -107,10 +119,10 @@ bool Simplex::Impl::chooseColumn(int r, double sign, double slope, int* entering
 }
 
 void Simplex::Impl::updateDse(int r, double alphaR, double rhoNorm2) {
-  for (int k = 0; k < m; ++k) {
+  for (int t = 0; t < colCount; ++t) {
+    const int k = colIndex[t];
     if (k == r) continue;
     const double a = col[k];
-    if (a == 0.0) continue;
     const double ratio = a / alphaR;
     const double w = dseWeight[k] + ratio * (ratio * rhoNorm2 - 2.0 * tau[k]);
     dseWeight[k] = std::max(w, kDseWeightFloor);
@@ -157,8 +169,9 @@ PhaseResult Simplex::Impl::dualSimplex() {
     std::fill(rho.begin(), rho.end(), 0.0);
     rho[r] = 1.0;
     factor.btran(rho.data());
+    rhoCount = gatherNonzeros(rho.data(), m, rhoIndex.data());
     double rhoNorm2 = 0.0;
-    for (int i = 0; i < m; ++i) rhoNorm2 += rho[i] * rho[i];
+    for (int t = 0; t < rhoCount; ++t) rhoNorm2 += rho[rhoIndex[t]] * rho[rhoIndex[t]];
     dseWeight[r] = rhoNorm2;  // exact weight of the chosen row
     computeRow();
 
@@ -177,6 +190,7 @@ PhaseResult Simplex::Impl::dualSimplex() {
     std::fill(col.begin(), col.end(), 0.0);
     loadColumn(q, col.data());
     factor.ftran(col.data());
+    colCount = gatherNonzeros(col.data(), m, colIndex.data());
     const double alphaCol = col[r];
     if (std::fabs(alphaCol - alphaRow) > kAlphaMismatchTolerance * (1.0 + std::fabs(alphaCol)) ||
         std::fabs(alphaCol) < kPivotTolerance) {
@@ -243,8 +257,7 @@ PhaseResult Simplex::Impl::dualSimplex() {
 
     // Primal step: x_p reaches its bound exactly.
     const double thetaP = (x[p] - target) / alphaCol;
-    for (int k = 0; k < m; ++k)
-      if (col[k] != 0.0) x[basicVar[k]] -= thetaP * col[k];
+    for (int t = 0; t < colCount; ++t) x[basicVar[colIndex[t]]] -= thetaP * col[colIndex[t]];
     x[q] += thetaP;
 
     updateDse(r, alphaCol, rhoNorm2);
@@ -258,7 +271,7 @@ PhaseResult Simplex::Impl::dualSimplex() {
                                      : (toLower ? VarStatus::kAtLower : VarStatus::kAtUpper);
     x[p] = target;
     d[p] = -thetaD;
-    factor.update(col.data(), r);
+    factor.update(col.data(), colIndex.data(), colCount, r);
     nonzeroNonbasicValid = false;
     clearRow();
     ++iterations;

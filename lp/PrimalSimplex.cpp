@@ -115,10 +115,12 @@ PhaseResult Simplex::Impl::primalSimplex() {
     std::fill(col.begin(), col.end(), 0.0);
     loadColumn(q, col.data());
     factor.ftran(col.data());
+    colCount = gatherNonzeros(col.data(), m, colIndex.data());
 
     // Harris pass 1: the largest step that keeps every basic within bounds + tolerance.
     double thetaMax = kInf;
-    for (int k = 0; k < m; ++k) {
+    for (int t = 0; t < colCount; ++t) {
+      const int k = colIndex[t];
       if (std::fabs(col[k]) < kPivotTolerance) continue;
       const int v = basicVar[k];
       double target;
@@ -143,7 +145,8 @@ PhaseResult Simplex::Impl::primalSimplex() {
     // Pass 2: among the steps within thetaMax, the largest |pivot|.
     int r = -1;
     double bestAbs = 0.0, step = 0.0, leaveTarget = 0.0;
-    for (int k = 0; k < m; ++k) {
+    for (int c = 0; c < colCount; ++c) {
+      const int k = colIndex[c];
       if (std::fabs(col[k]) < kPivotTolerance) continue;
       const int v = basicVar[k];
       double target = 0.0;
@@ -159,8 +162,8 @@ PhaseResult Simplex::Impl::primalSimplex() {
 
     if (canFlip && (r < 0 || range <= step)) {
       // The entering variable reaches its other bound first: flip, no basis change.
-      for (int k = 0; k < m; ++k)
-        if (col[k] != 0.0) x[basicVar[k]] -= dir * range * col[k];
+      for (int t = 0; t < colCount; ++t)
+        x[basicVar[colIndex[t]]] -= dir * range * col[colIndex[t]];
       if (status[q] == VarStatus::kAtLower) {
         status[q] = VarStatus::kAtUpper;
         x[q] = upper[q];
@@ -182,6 +185,7 @@ PhaseResult Simplex::Impl::primalSimplex() {
       std::fill(rho.begin(), rho.end(), 0.0);
       rho[r] = 1.0;
       factor.btran(rho.data());
+      rhoCount = gatherNonzeros(rho.data(), m, rhoIndex.data());
       computeRow();
       const double alphaRow = row[q];
       if (std::fabs(alphaCol - alphaRow) > kAlphaMismatchTolerance * (1.0 + std::fabs(alphaCol))) {
@@ -208,8 +212,7 @@ PhaseResult Simplex::Impl::primalSimplex() {
       phase2DualsStale = true;
     }
 
-    for (int k = 0; k < m; ++k)
-      if (col[k] != 0.0) x[basicVar[k]] -= dir * step * col[k];
+    for (int t = 0; t < colCount; ++t) x[basicVar[colIndex[t]]] -= dir * step * col[colIndex[t]];
     x[q] += dir * step;
 
     basicVar[r] = q;
@@ -222,7 +225,7 @@ PhaseResult Simplex::Impl::primalSimplex() {
     x[p] = leaveTarget;
     if (phase1) d[p] = 0.0;
     dseWeight[r] = 1.0;
-    factor.update(col.data(), r);
+    factor.update(col.data(), colIndex.data(), colCount, r);
     nonzeroNonbasicValid = false;
     ++iterations;
     ++stats.primalIterations;

@@ -50,6 +50,8 @@ void Simplex::Impl::allocate() {
   nonzeroNonbasicValid = false;
   rho.assign(m, 0.0);
   col.assign(m, 0.0);
+  colIndex.assign(m, 0);
+  rhoIndex.assign(m, 0);
   tau.assign(m, 0.0);
   flipRhs.assign(m, 0.0);
   y.assign(m, 0.0);
@@ -442,16 +444,22 @@ bool Simplex::Impl::rebuild(RebuildReason /*why*/) {
   return true;
 }
 
+int Simplex::Impl::gatherNonzeros(const double* v, int size, int* index) {
+  int count = 0;
+  for (int i = 0; i < size; ++i) {
+    index[count] = i;
+    count += v[i] != 0.0;  // branch-free
+  }
+  return count;
+}
+
 void Simplex::Impl::computeRow() {
-  // α_j = ρᵀ a_j for non-basic j (logicals: α_{n+i} = −ρ_i).
-  int nnz = 0;
-  for (int i = 0; i < m; ++i)
-    if (rho[i] != 0.0) ++nnz;
+  // α_j = ρᵀ a_j for non-basic j (logicals: α_{n+i} = −ρ_i). Uses rhoIndex/rhoCount.
   rowList.clear();
-  if (nnz < kDenseRowFraction * m) {
-    for (int i = 0; i < m; ++i) {
+  if (rhoCount < kDenseRowFraction * m) {
+    for (int t = 0; t < rhoCount; ++t) {
+      const int i = rhoIndex[t];
       const double ri = rho[i];
-      if (ri == 0.0) continue;
       for (int q = arStart[i]; q < arStart[i + 1]; ++q) {
         const int j = arIndex[q];
         if (!rowMark[j]) {

@@ -75,6 +75,8 @@ struct Simplex::Impl {
 
   // ---- work arrays (allocated in load; no allocation in a steady-state solve) ----
   std::vector<double> rho, col, tau, flipRhs, y;  // size m
+  std::vector<int> colIndex, rhoIndex;            // non-zero positions of col / rho (size m)
+  int colCount = 0, rhoCount = 0;
   std::vector<double> row;          // size N: pivotal row α_r (only touched entries non-zero)
   std::vector<int> rowList;         // indices j with row[j] set
   std::vector<char> rowMark;        // size N
@@ -109,7 +111,8 @@ struct Simplex::Impl {
   int computePrimal();              // x_B from the non-basic values; returns #primal infeasible
   void computeDual();
   void loadColumn(int j, double* v) const;  // dense column of [A' −I] indexed by row
-  void computeRow();                // row = ρᵀ[A' −I] over non-basic j, from rho (by row)
+  void computeRow();                // row = ρᵀ[A' −I] over non-basic j, from rho/rhoIndex
+  static int gatherNonzeros(const double* v, int size, int* index);  // returns the count
   void clearRow();
   double primalInfeasibility(int j) const;  // > 0 when x_j violates a bound beyond tolP
   int countPrimalInfeasibilities() const;
