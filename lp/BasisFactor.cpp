@@ -33,6 +33,8 @@ void BasisFactor::Buckets::remove(int i) {
 void BasisFactor::setup(int numRows) {
   m_ = numRows;
   work_.assign(m_, 0.0);
+  scratchIndex_.assign(m_, 0);
+  mark_.assign(m_, 0);
   colRows_.resize(m_);
   colVals_.resize(m_);
   rowPositions_.resize(m_);
@@ -312,22 +314,37 @@ int BasisFactor::factorize(const ColumnView& A, const int* basicVar) {
   return rank_;
 }
 
-void BasisFactor::ftran(double* v) {
+void BasisFactor::ftran(double* v) { ftranSparse(v, scratchIndex_.data()); }
+
+void BasisFactor::btran(double* v) { btranSparse(v, scratchIndex_.data()); }
+
+int BasisFactor::ftranSparse(double* v, int* index) {
   for (int k : lSteps_) {
     const double x = v[pivotRow_[k]];
     if (x == 0.0) continue;
     for (int t = lStart_[k]; t < lStart_[k + 1]; ++t) v[lRow_[t]] -= lVal_[t] * x;
   }
+  // Back substitution with U by columns. Each row is read once (at its step) and cleared, so v
+  // is all zero afterwards and only the non-zero results are moved back into it.
   double* w = work_.data();
+  int count = 0;
   for (int k = rank_ - 1; k >= 0; --k) {
-    double x = v[pivotRow_[k]];
-    if (x != 0.0) {
-      x /= diag_[k];
-      for (int t = ucStart_[k]; t < ucStart_[k + 1]; ++t) v[ucRow_[t]] -= ucVal_[t] * x;
-    }
-    w[pivotPos_[k]] = x;
+    const int pr = pivotRow_[k];
+    double x = v[pr];
+    if (x == 0.0) continue;
+    v[pr] = 0.0;
+    x /= diag_[k];
+    for (int t = ucStart_[k]; t < ucStart_[k + 1]; ++t) v[ucRow_[t]] -= ucVal_[t] * x;
+    const int pos = pivotPos_[k];
+    w[pos] = x;
+    index[count++] = pos;
   }
-  std::copy(w, w + m_, v);
+  for (int t = 0; t < count; ++t) {
+    const int pos = index[t];
+    v[pos] = w[pos];
+    w[pos] = 0.0;
+    mark_[pos] = 1;
+  }
   const int numEta = static_cast<int>(etaPivotPos_.size());
   for (int e = 0; e < numEta; ++e) {
     const int r = etaPivotPos_[e];
@@ -335,34 +352,59 @@ void BasisFactor::ftran(double* v) {
     if (x == 0.0) continue;
     x /= etaPivotValue_[e];
     v[r] = x;
-    for (int t = etaStart_[e]; t < etaStart_[e + 1]; ++t) v[etaIndex_[t]] -= etaValue_[t] * x;
+    for (int t = etaStart_[e]; t < etaStart_[e + 1]; ++t) {
+      const int i = etaIndex_[t];
+      if (!mark_[i]) {
+        mark_[i] = 1;
+        index[count++] = i;
+      }
+      v[i] -= etaValue_[t] * x;
+    }
   }
+  for (int t = 0; t < count; ++t) mark_[index[t]] = 0;
+  return count;
 }
 
-void BasisFactor::btran(double* v) {
+int BasisFactor::btranSparse(double* v, int* index) {
   for (int e = static_cast<int>(etaPivotPos_.size()) - 1; e >= 0; --e) {
     const int r = etaPivotPos_[e];
     double s = v[r];
     for (int t = etaStart_[e]; t < etaStart_[e + 1]; ++t) s -= etaValue_[t] * v[etaIndex_[t]];
     v[r] = s / etaPivotValue_[e];
   }
+  // Forward substitution with Uᵀ by rows of U; positions are cleared as they are read.
   double* w = work_.data();
+  int count = 0;
   for (int k = 0; k < rank_; ++k) {
-    double x = v[pivotPos_[k]];
-    if (x != 0.0) {
-      x /= diag_[k];
-      for (int t = urStart_[k]; t < urStart_[k + 1]; ++t) v[urPos_[t]] -= urVal_[t] * x;
-    }
-    w[pivotRow_[k]] = x;
+    const int pos = pivotPos_[k];
+    double x = v[pos];
+    if (x == 0.0) continue;
+    v[pos] = 0.0;
+    x /= diag_[k];
+    for (int t = urStart_[k]; t < urStart_[k + 1]; ++t) v[urPos_[t]] -= urVal_[t] * x;
+    const int pr = pivotRow_[k];
+    w[pr] = x;
+    index[count++] = pr;
   }
-  std::copy(w, w + m_, v);
+  for (int t = 0; t < count; ++t) {
+    const int pr = index[t];
+    v[pr] = w[pr];
+    w[pr] = 0.0;
+    mark_[pr] = 1;
+  }
   for (auto it = lSteps_.rbegin(); it != lSteps_.rend(); ++it) {
     const int k = *it;
     const int pr = pivotRow_[k];
     double s = v[pr];
     for (int t = lStart_[k]; t < lStart_[k + 1]; ++t) s -= lVal_[t] * v[lRow_[t]];
+    if (s != 0.0 && !mark_[pr]) {
+      mark_[pr] = 1;
+      index[count++] = pr;
+    }
     v[pr] = s;
   }
+  for (int t = 0; t < count; ++t) mark_[index[t]] = 0;
+  return count;
 }
 
 void BasisFactor::update(const double* alpha, int pivotPos) {

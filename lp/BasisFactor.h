@@ -57,6 +57,11 @@ class BasisFactor {
 
   void ftran(double* v);
   void btran(double* v);
+  // Same results; also list the non-zero entries of the result (ftran: basis positions, btran:
+  // rows) in index[0..count) and return count. The O(m) dense copy of the plain variants is
+  // avoided: only non-zeros are moved, so sparse results cost O(m) index work + O(their entries).
+  int ftranSparse(double* v, int* index);
+  int btranSparse(double* v, int* index);
 
   // Appends an eta for a basis change at position pivotPos; alpha = B⁻¹ a_q (old B), length m.
   void update(const double* alpha, int pivotPos);
@@ -89,7 +94,9 @@ class BasisFactor {
   std::vector<double> etaValue_, etaPivotValue_;
   int luNonzeros_ = 0;
 
-  std::vector<double> work_;
+  std::vector<double> work_;     // all zero between calls
+  std::vector<int> scratchIndex_;
+  std::vector<char> mark_;        // all zero between calls
   std::vector<int> singularPos_, unpivotedRows_;
 
   // Active submatrix during factorize (kept to reuse capacity).

@@ -168,8 +168,7 @@ PhaseResult Simplex::Impl::dualSimplex() {
 
     std::fill(rho.begin(), rho.end(), 0.0);
     rho[r] = 1.0;
-    factor.btran(rho.data());
-    rhoCount = gatherNonzeros(rho.data(), m, rhoIndex.data());
+    rhoCount = factor.btranSparse(rho.data(), rhoIndex.data());
     double rhoNorm2 = 0.0;
     for (int t = 0; t < rhoCount; ++t) rhoNorm2 += rho[rhoIndex[t]] * rho[rhoIndex[t]];
     dseWeight[r] = rhoNorm2;  // exact weight of the chosen row
@@ -189,8 +188,7 @@ PhaseResult Simplex::Impl::dualSimplex() {
 
     std::fill(col.begin(), col.end(), 0.0);
     loadColumn(q, col.data());
-    factor.ftran(col.data());
-    colCount = gatherNonzeros(col.data(), m, colIndex.data());
+    colCount = factor.ftranSparse(col.data(), colIndex.data());
     const double alphaCol = col[r];
     if (std::fabs(alphaCol - alphaRow) > kAlphaMismatchTolerance * (1.0 + std::fabs(alphaCol)) ||
         std::fabs(alphaCol) < kPivotTolerance) {

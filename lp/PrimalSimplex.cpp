@@ -114,8 +114,7 @@ PhaseResult Simplex::Impl::primalSimplex() {
 
     std::fill(col.begin(), col.end(), 0.0);
     loadColumn(q, col.data());
-    factor.ftran(col.data());
-    colCount = gatherNonzeros(col.data(), m, colIndex.data());
+    colCount = factor.ftranSparse(col.data(), colIndex.data());
 
     // Harris pass 1: the largest step that keeps every basic within bounds + tolerance.
     double thetaMax = kInf;
@@ -184,8 +183,7 @@ PhaseResult Simplex::Impl::primalSimplex() {
       // Pivotal row for the reduced cost update; also a check of the pivot.
       std::fill(rho.begin(), rho.end(), 0.0);
       rho[r] = 1.0;
-      factor.btran(rho.data());
-      rhoCount = gatherNonzeros(rho.data(), m, rhoIndex.data());
+      rhoCount = factor.btranSparse(rho.data(), rhoIndex.data());
       computeRow();
       const double alphaRow = row[q];
       if (std::fabs(alphaCol - alphaRow) > kAlphaMismatchTolerance * (1.0 + std::fabs(alphaCol))) {
