@@ -19,6 +19,7 @@
 #include "lp/Simplex.h"
 #include "lp/reference/ClpSolver.h"
 #include "lp/reference/GlpkSolver.h"
+#include "tests/lp/RandomLp.h"
 
 namespace {
 
@@ -108,6 +109,30 @@ TEST(SimplexFindings, TwoRowsTwoBoxedColumns_RandomLp687) {
   m.addColumn(-15.203440735328819, -2.9098710377532822, 4.6991735035283915, {0},
               {3.1102806280539923});
   expectSimplexSolves(m, 46.673773082473126);
+}
+
+}  // namespace
+
+namespace {
+
+// Random LP with base seed 1, index 399 (seed 400; "optimal" kind, 291 x 500, 2,010 entries), found
+// in an exploratory run (LPCTL_RANDOM_LP_SEED=1) of the property test after the fixes above:
+// status and objective are right, but the reported reduced costs differ from c − Aᵀy (with the
+// reported y) by 2.0e-9 relative to 1 + |c_j| (lp::KktReport::reducedCostMismatch), against the
+// 1e-9 the property test asks of every answer. Result's contract is d = c − Aᵀy.
+TEST(SimplexFindings, ReducedCostsMatchDuals_RandomLpSeed400) {
+  const std::uint64_t seed = 400;
+  const lp::testlp::RandomLp inst =
+      lp::testlp::makeRandomLp(lp::testlp::specForIndex(399, seed), seed);
+  ASSERT_EQ(inst.model.numRows(), 291);
+  lp::Simplex simplex;
+  simplex.load(inst.model);
+  const lp::Result r = simplex.solve();
+  ASSERT_EQ(r.status, Status::kOptimal) << r.message;
+  EXPECT_NEAR(r.objective, inst.expectedObjective, 1e-6 * (1 + std::fabs(inst.expectedObjective)));
+  const lp::KktReport kkt = lp::checkKkt(inst.model, r);
+  EXPECT_LT(kkt.maxViolation(), 1e-9) << kkt.summary();
+  EXPECT_LT(kkt.reducedCostMismatch, 1e-9) << kkt.summary();
 }
 
 }  // namespace
