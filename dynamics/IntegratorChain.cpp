@@ -150,9 +150,11 @@ void IntegratorChain::reset(const Eigen::VectorXd& x0, double t0) {
 void IntegratorChain::step(const Eigen::VectorXd& u) {
   requireFiniteVector(u, 1, "IntegratorChain input u");
   Impl& c = *impl_;
+  const double tNext = t0_ + static_cast<double>(k_ + 1) * settings_.sampleTime;
+  detail::requireProgress(c.integ, tNext);
   c.setInput(c.integ.updAdvancedState(), u[0]);
   c.integ.reinitialize(Stage::Dynamics, false);
-  detail::advanceTo(c.integ, t0_ + static_cast<double>(k_ + 1) * settings_.sampleTime);
+  detail::advanceTo(c.integ, tNext);
   ++k_;
   c.readState();
 }

@@ -6,6 +6,8 @@
 //   A = n×n shift (A(i, i+1) = 1, n−1 nonzeros), B = e_n, g = 0.
 // The integrator uses the infinity error norm: with many states the RMS norm would let one
 // component's error hide among the others.
+// Cost: one Runge–Kutta–Merson step per sample, O(n), dominated by Simbody's Vector arithmetic:
+// about 0.8 M instructions at n = 400 and 1.9 M at n = 1000 (≈ 110–175 µs at n = 1000).
 #pragma once
 
 #include <memory>

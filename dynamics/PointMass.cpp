@@ -77,9 +77,11 @@ void PointMass::reset(const Eigen::VectorXd& x0, double t0) {
 void PointMass::step(const Eigen::VectorXd& u) {
   requireFiniteVector(u, 1, "PointMass input u");
   Impl& m = *impl_;
+  const double tNext = t0_ + static_cast<double>(k_ + 1) * settings_.sampleTime;
+  detail::requireProgress(m.integ, tNext);
   m.force.setMobilityForce(m.integ.updAdvancedState(), u[0]);
   m.integ.reinitialize(Stage::Dynamics, false);
-  detail::advanceTo(m.integ, t0_ + static_cast<double>(k_ + 1) * settings_.sampleTime);
+  detail::advanceTo(m.integ, tNext);
   ++k_;
   m.readState();
 }

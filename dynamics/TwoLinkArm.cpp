@@ -163,11 +163,13 @@ void TwoLinkArm::reset(const Eigen::VectorXd& x0, double t0) {
 void TwoLinkArm::step(const Eigen::VectorXd& u) {
   requireFiniteVector(u, 2, "TwoLinkArm input u (joint torques)");
   Impl& a = *impl_;
+  const double tNext = t0_ + static_cast<double>(k_ + 1) * settings_.sampleTime;
+  detail::requireProgress(a.integ, tNext);
   State& s = a.integ.updAdvancedState();
   a.tau1.setMobilityForce(s, u[0]);
   a.tau2.setMobilityForce(s, u[1]);
   a.integ.reinitialize(Stage::Dynamics, false);
-  detail::advanceTo(a.integ, t0_ + static_cast<double>(k_ + 1) * settings_.sampleTime);
+  detail::advanceTo(a.integ, tNext);
   ++k_;
   a.readState();
 }

@@ -7,6 +7,8 @@
 // Simbody's residual force at zero acceleration and zero applied force.
 // model() is the relinearisation at the current state:
 //   A = [0 I; 0 0], B = [0; H⁻¹], g = [0; −H⁻¹ c].
+// Cost: step() is one Runge–Kutta–Merson step per sample (5 Simbody realizations), about 490 k
+// instructions (40–60 µs on the project machine); model() about 21 k instructions (2–3 µs).
 #pragma once
 
 #include <memory>

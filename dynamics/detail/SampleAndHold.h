@@ -9,6 +9,8 @@
 #include <Simbody.h>
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 #include "dynamics/Plant.h"
 
@@ -24,6 +26,16 @@ inline void configureIntegrator(SimTK::Integrator& integ, const IntegratorSettin
   // No interpolated states: we only ever look at the state at the sample boundaries, which the
   // integrator reaches exactly (the boundary is a scheduled event).
   integ.setAllowInterpolation(false);
+}
+
+// Throws std::invalid_argument when tNext does not lie after the integrator's time, i.e. when
+// t0 + (k+1)·dt rounds to t0 + k·dt (dt below the resolution of double at this time). Called
+// before the input is touched, so a rejected step leaves the plant unchanged.
+inline void requireProgress(const SimTK::Integrator& integ, double tNext) {
+  if (!(tNext > integ.getTime())) {
+    throw std::invalid_argument("sample time dt is too small to advance time past t = " +
+                                std::to_string(integ.getTime()) + " s");
+  }
 }
 
 // Advances integ from its current time to exactly tNext. The first stepTo() after

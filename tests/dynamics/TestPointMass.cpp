@@ -176,6 +176,13 @@ TEST(PointMass, RejectsBadInput) {
   EXPECT_NE(thrownMessage([&] { mass.step(vec({std::nan("")})); }).find("finite"),
             std::string::npos);
   EXPECT_EQ(mass.sampleIndex(), 0);  // rejected steps do not advance time
+
+  // At t0 = 1e14 s the spacing of doubles (about 0.016 s) exceeds dt = 1 ms: time cannot advance.
+  mass.reset(vec({0.5, 0.0}), 1e14);
+  EXPECT_NE(thrownMessage([&] { mass.step(vec({1.0})); }).find("dt is too small"),
+            std::string::npos);
+  EXPECT_EQ(mass.sampleIndex(), 0);
+  EXPECT_EQ(mass.state()[0], 0.5);
 }
 
 }  // namespace
