@@ -85,6 +85,7 @@ struct RowData {
   int modelIndex;  // -1 for N rows
   double rhs = 0.0;
   bool hasRhs = false;
+  int rhsLine = 0;  // line of the RHS or RANGES entry that set the bounds last
   double range = 0.0;
   bool hasRange = false;
 };
@@ -390,10 +391,12 @@ void Parser::rhsOrRangesLine(const std::string& line, bool ranges) {
       if (row.hasRange) fail("duplicate RANGES entry for row '" + rowName + "'");
       row.hasRange = true;
       row.range = v;
+      row.rhsLine = lineNo_;
     } else {
       if (row.hasRhs) fail("duplicate RHS entry for row '" + rowName + "'");
       row.hasRhs = true;
       row.rhs = v;
+      row.rhsLine = std::max(row.rhsLine, lineNo_);
     }
     if (ranges && r == objectiveRow_) fail("RANGES on the objective row '" + rowName + "'");
     if (!ranges && r == objectiveRow_ && std::isinf(v))
@@ -532,6 +535,12 @@ Model Parser::build() {
       else if (r.type == RowType::kG) up = r.rhs + std::fabs(R);
       else if (R > 0) up = r.rhs + R;
       else if (R < 0) lo = r.rhs + R;
+    }
+    if (std::isnan(lo) || std::isnan(up) || lo == kInf || up == -kInf || lo > up) {
+      std::ostringstream os;
+      os << "row '" << r.name << "' gets bounds [" << lo << ", " << up
+         << "] from its RHS/RANGES (expected finite values where the row type needs a bound)";
+      failAt(r.rhsLine, os.str());
     }
     m.rowLower[r.modelIndex] = lo;
     m.rowUpper[r.modelIndex] = up;

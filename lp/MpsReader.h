@@ -16,7 +16,9 @@
 //   name is used; lines of other sets are ignored; a line with an omitted (blank) set name
 //   belongs to the set in use.
 // - RANGES with value R: L -> [rhs-|R|, rhs], G -> [rhs, rhs+|R|], E -> [rhs, rhs+R] if R > 0,
-//   [rhs+R, rhs] if R < 0, [rhs, rhs] if R == 0. RANGES on N rows are ignored.
+//   [rhs+R, rhs] if R < 0, [rhs, rhs] if R == 0. RANGES on the objective row are an error, on
+//   further N rows ignored. An infinite RHS that leaves a row without a finite bound it needs
+//   (e.g. E row = +inf) is an error.
 // - BOUNDS: UP, LO, FX, FR, MI (lower -inf), PL (upper +inf), BV ([0,1]), LI/UI (as LO/UP, integrality
 //   ignored). UP with a negative value on a column whose lower bound is still the default 0 sets the
 //   lower bound to -inf (the common convention; a warning is added to MpsInfo::warnings).

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -409,6 +412,8 @@ TEST(MpsReader, MalformedInputsNameLineAndExpectation) {
       {"infinite matrix entry", "NAME\nROWS\n N obj\nCOLUMNS\n x obj 1e31\nENDATA\n", 5,
        "infinite"},
       {"objsense", "NAME\nOBJSENSE\n    UP\nROWS\nENDATA\n", 3, "expected MIN or MAX"},
+      {"infinite equality RHS", withHeader("RHS\n rhs r2 1e30\nENDATA\n"), 10, "row 'r2'"},
+      {"range on objective", withHeader("RANGES\n rng obj 1\nENDATA\n"), 10, "objective row"},
   };
   for (const BadCase& c : cases) {
     SCOPED_TRACE(c.label);
@@ -489,6 +494,53 @@ TEST(MpsReader, DataInstanceSpotChecks) {
   const int d = colOf(eta, "DMELEC00");
   EXPECT_EQ(eta.colLower[d], 1.98);
   EXPECT_EQ(eta.colUpper[d], 1.98);
+}
+
+}  // namespace
+
+namespace {
+
+// Mutation fuzzing: random character edits, line deletions and duplications of afiro.mps must
+// either read (a valid model) or throw std::invalid_argument with a "<source>:<line>:" message;
+// anything else (another exception type, a crash, a hang) fails the test. Fixed seed.
+TEST(MpsReader, MutatedFilesEitherReadOrThrowInvalidArgument) {
+  std::ifstream in(kDataDir + "/afiro.mps");
+  const std::string original((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(original.size(), 1000u);
+  std::mt19937_64 rng(424242);
+  const std::string alphabet = " \t\n*-+.eE0123456789XRNLGUPFMIBV'";
+  int accepted = 0, rejected = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    std::string text = original;
+    const int edits = 1 + static_cast<int>(rng() % 4);
+    for (int e = 0; e < edits; ++e) {
+      const std::size_t pos = rng() % text.size();
+      switch (rng() % 4) {
+        case 0: text[pos] = alphabet[rng() % alphabet.size()]; break;
+        case 1: text.erase(pos, 1 + rng() % 12); break;
+        case 2: text.insert(pos, 1, alphabet[rng() % alphabet.size()]); break;
+        default: {  // duplicate or drop a whole line
+          const std::size_t b = text.rfind('\n', pos), eol = text.find('\n', pos);
+          const std::size_t start = b == std::string::npos ? 0 : b + 1;
+          const std::size_t end = eol == std::string::npos ? text.size() : eol + 1;
+          const std::string line = text.substr(start, end - start);
+          if (rng() % 2) text.insert(start, line);
+          else text.erase(start, end - start);
+        }
+      }
+      if (text.empty()) text = "X";
+    }
+    try {
+      const Model m = lp::readMpsFromString(text, "fuzz");
+      m.validate();
+      ++accepted;
+    } catch (const std::invalid_argument& e) {
+      ++rejected;
+      EXPECT_EQ(std::string(e.what()).rfind("fuzz:", 0), 0u) << e.what();
+    }
+  }
+  EXPECT_GT(rejected, 500);  // most edits break something
+  EXPECT_GT(accepted, 10);   // some edits (e.g. in numbers) keep a valid file
 }
 
 }  // namespace
