@@ -157,6 +157,11 @@ TEST_P(ReferenceSolver, SilentUnlessVerbose) {
   s->solve();
   s->setBasis({});
   s->solve();
+  lp::Basis allBasic;  // forces the repair path (GLPK prints from glp_adv_basis unless silenced)
+  allBasic.colStatus.assign(model.numCols(), lp::VarStatus::kBasic);
+  allBasic.rowStatus.assign(model.numRows(), lp::VarStatus::kBasic);
+  s->setBasis(allBasic);
+  s->solve();
   const std::string out = testing::internal::GetCapturedStdout();
   EXPECT_EQ(out, "");
 }
