@@ -27,3 +27,8 @@ file(GLOB extra_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/*.cmak
 foreach(f ${extra_tests})
   include(${f})
 endforeach()
+
+# The CLI tests also run the real lpctl executable (LPCTL_BINARY_DIR/app/lpctl).
+if(TARGET app_tests AND TARGET lpctl)
+  add_dependencies(app_tests lpctl)
+endif()

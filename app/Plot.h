@@ -1,0 +1,28 @@
+// app::plotCsvToSvg — `lpctl plot`: draws a run's CSV (the header of app/Output.h) as an SVG:
+// x1 against xd1, the tracking error x1 − xd1, the inputs u1..ur, and for the arm the end-effector
+// path against the circle (equal axes) and its position error; for LP runs the solve time per
+// sample.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace app {
+
+// Columns of a run's CSV that the plot reads (others are skipped without parsing).
+struct TrajectoryColumns {
+  std::vector<double> t, x1, xd1;
+  std::vector<std::vector<double>> u;          // per input
+  std::vector<double> eeX, eeY, eeXRef, eeYRef;  // arm only (empty otherwise)
+  std::vector<double> lpTimeMicros;             // LP runs only
+};
+
+// Reads the CSV at `path`. Throws std::invalid_argument naming the file and line when it cannot
+// be read, lacks the columns t, x1, xd1, u1, or has a malformed number or a short row.
+TrajectoryColumns readTrajectoryCsv(const std::string& path);
+
+// Reads csvPath and writes svgPath (through a temporary name). Throws std::invalid_argument on a
+// bad CSV and std::runtime_error when the SVG cannot be written.
+void plotCsvToSvg(const std::string& csvPath, const std::string& svgPath);
+
+}  // namespace app

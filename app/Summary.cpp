@@ -1,0 +1,79 @@
+#include "app/Summary.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace app {
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double rank = std::ceil(p / 100.0 * static_cast<double>(v.size()));
+  const std::size_t index = static_cast<std::size_t>(std::clamp(rank, 1.0, double(v.size()))) - 1;
+  return v[index];
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+RunSummary summarize(const Recorder& rec, double dt, double umax) {
+  RunSummary s;
+  const int N = rec.numSamples();
+  const int n = rec.numStates();
+  const int r = rec.numInputs();
+  s.numSamples = N;
+
+  s.stateError.resize(n);
+  const Eigen::MatrixXd e = rec.state() - rec.reference();
+  for (int i = 0; i < n; ++i) {
+    s.stateError[i].max = e.row(i).cwiseAbs().maxCoeff();
+    s.stateError[i].rms = std::sqrt(e.row(i).squaredNorm() / N);
+  }
+
+  if (rec.hasEndEffector()) {
+    s.hasEndEffector = true;
+    const Eigen::MatrixXd& ee = rec.endEffector();
+    double sumSq = 0.0;
+    for (int k = 0; k < N; ++k) {
+      const double d = std::hypot(ee(0, k) - ee(2, k), ee(1, k) - ee(3, k));
+      s.endEffectorError.max = std::max(s.endEffectorError.max, d);
+      sumSq += d * d;
+    }
+    s.endEffectorError.rms = std::sqrt(sumSq / N);
+  }
+
+  s.maxAbsInput.resize(r);
+  s.inputEffort.assign(r, 0.0);
+  const Eigen::MatrixXd& u = rec.input();
+  for (int i = 0; i < r; ++i) {
+    s.maxAbsInput[i] = u.row(i).cwiseAbs().maxCoeff();
+    s.maxAbsU = std::max(s.maxAbsU, s.maxAbsInput[i]);
+    if (N > 1) s.inputEffort[i] = u.row(i).head(N - 1).cwiseAbs().sum() * dt;
+  }
+  const double atBound = umax * (1.0 - 1e-9);
+  for (int k = 0; k < N; ++k)
+    if (u.col(k).cwiseAbs().maxCoeff() >= atBound) ++s.samplesAtInputBound;
+
+  if (rec.hasLpStats()) {
+    s.hasLp = true;
+    const std::vector<double>& t = rec.lpMicros();
+    s.lpMedianMicros = median(t);
+    s.lpP99Micros = percentile(t, 99.0);
+    s.lpMaxMicros = t.empty() ? 0.0 : *std::max_element(t.begin(), t.end());
+    double sum = 0.0;
+    for (double v : t) sum += v;
+    s.lpMeanMicros = t.empty() ? 0.0 : sum / static_cast<double>(t.size());
+    for (int it : rec.lpIterations()) s.lpTotalIterations += it;
+    for (lp::Status st : rec.lpStatus()) {
+      ++s.lpStatusCounts[lp::toString(st)];
+      if (st != lp::Status::kOptimal) ++s.lpNonOptimal;
+    }
+  }
+  return s;
+}
+
+}  // namespace app

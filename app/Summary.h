@@ -1,0 +1,49 @@
+// app::RunSummary — the figures of one run computed from its record (tracking errors, inputs, LP
+// statistics), as written to NAME.json and used by the scenario regression tests.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "app/Recorder.h"
+#include "app/Scenario.h"
+
+namespace app {
+
+struct ErrorStats {
+  double max = 0.0;  // max over samples of |e|
+  double rms = 0.0;  // sqrt(mean over samples of e²)
+};
+
+struct RunSummary {
+  int numSamples = 0;                  // K + 1 rows
+  std::vector<ErrorStats> stateError;  // per state i, e = x_i − x_d,i over all K + 1 samples
+  bool hasEndEffector = false;
+  ErrorStats endEffectorError;         // e = |p − p_ref| (Euclidean, m) over all samples
+  std::vector<double> maxAbsInput;     // per input, max |u_i| over all samples
+  double maxAbsU = 0.0;                // max over inputs of maxAbsInput
+  // ∑_{k<K} |u_i(k)| dt per input: the effort actually applied (the last row's u is not applied).
+  std::vector<double> inputEffort;
+  // Samples where some |u_i| ≥ umax (1 − 1e-9): the input bound is active.
+  int samplesAtInputBound = 0;
+  // LP controllers only:
+  bool hasLp = false;
+  double lpMedianMicros = 0.0;  // median solve time (mean of the two middle values for even K+1)
+  double lpP99Micros = 0.0;     // 99th percentile, nearest rank: sorted[ceil(0.99 N) − 1]
+  double lpMaxMicros = 0.0;
+  double lpMeanMicros = 0.0;
+  long lpTotalIterations = 0;
+  int lpNonOptimal = 0;                    // samples whose LP did not end optimal
+  std::map<std::string, int> lpStatusCounts;  // lp::toString(status) -> samples
+};
+
+// `umax` is the input bound used for samplesAtInputBound; dt (s) weights the effort.
+RunSummary summarize(const Recorder& record, double dt, double umax);
+
+// Nearest-rank percentile p in (0, 100] of v (copied and sorted); 0 for an empty v.
+double percentile(std::vector<double> v, double p);
+// Median (mean of the two middle values for an even count); 0 for an empty v.
+double median(std::vector<double> v);
+
+}  // namespace app

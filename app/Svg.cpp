@@ -1,0 +1,239 @@
+#include "app/Svg.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <ostream>
+#include <stdexcept>
+
+namespace app {
+
+namespace {
+
+constexpr double kMarginLeft = 90.0, kMarginRight = 20.0, kMarginTop = 34.0, kMarginBottom = 44.0;
+constexpr double kFigureTitleHeight = 30.0;
+
+std::string escapeXml(const std::string& s) {
+  std::string r;
+  for (char c : s) {
+    switch (c) {
+      case '&': r += "&amp;"; break;
+      case '<': r += "&lt;"; break;
+      case '>': r += "&gt;"; break;
+      case '"': r += "&quot;"; break;
+      default: r += c;
+    }
+  }
+  return r;
+}
+
+std::string tickLabel(double v, double step) {
+  if (std::fabs(v) < 1e-9 * std::fabs(step)) v = 0.0;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+struct Range {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  void add(double v) {
+    if (!std::isfinite(v)) return;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  bool valid() const { return lo <= hi; }
+};
+
+// Widens a degenerate range so that ticks and scales are defined.
+void widen(Range* r) {
+  if (!r->valid()) {
+    r->lo = 0.0;
+    r->hi = 1.0;
+  } else if (r->hi - r->lo <= 1e-300 || r->hi - r->lo <= 1e-12 * std::max(std::fabs(r->lo), std::fabs(r->hi))) {
+    const double pad = r->lo == 0.0 ? 1.0 : 0.05 * std::fabs(r->lo);
+    r->lo -= pad;
+    r->hi += pad;
+  }
+}
+
+// Keeps at most two points (min and max of y, in their order) per pixel column when x is sorted
+// and the series is long; otherwise every point.
+void thin(const SvgSeries& s, double x0, double xScale, std::vector<std::pair<double, double>>* out) {
+  out->clear();
+  const std::size_t n = s.x.size();
+  const bool sorted = std::is_sorted(s.x.begin(), s.x.end());
+  if (!sorted || n < 4000) {
+    for (std::size_t i = 0; i < n; ++i) out->emplace_back(s.x[i], s.y[i]);
+    return;
+  }
+  std::size_t i = 0;
+  while (i < n) {
+    const long column = std::lround((s.x[i] - x0) * xScale);
+    std::size_t j = i, iMin = i, iMax = i;
+    while (j < n && std::lround((s.x[j] - x0) * xScale) == column) {
+      if (std::isfinite(s.y[j])) {
+        if (!std::isfinite(s.y[iMin]) || s.y[j] < s.y[iMin]) iMin = j;
+        if (!std::isfinite(s.y[iMax]) || s.y[j] > s.y[iMax]) iMax = j;
+      }
+      ++j;
+    }
+    const std::size_t a = std::min(iMin, iMax), b = std::max(iMin, iMax);
+    out->emplace_back(s.x[a], s.y[a]);
+    if (b != a) out->emplace_back(s.x[b], s.y[b]);
+    i = j;
+  }
+}
+
+void writePanel(std::ostream& o, const SvgPanel& p, double top, double width) {
+  for (const auto& s : p.series)
+    if (s.x.size() != s.y.size())
+      throw std::invalid_argument("SVG series '" + s.label + "' has " + std::to_string(s.x.size()) +
+                                  " x values but " + std::to_string(s.y.size()) + " y values");
+  Range rx, ry;
+  for (const auto& s : p.series)
+    for (std::size_t i = 0; i < s.x.size(); ++i)
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
+        rx.add(s.x[i]);
+        ry.add(s.y[i]);
+      }
+  widen(&rx);
+  widen(&ry);
+  const double left = kMarginLeft, right = width - kMarginRight;
+  const double plotTop = top + kMarginTop, plotBottom = top + p.height - kMarginBottom;
+  double w = right - left, h = plotBottom - plotTop;
+  if (p.equalAspect) {
+    // Same metres per pixel on both axes: grow the range that would be drawn at a larger scale.
+    const double sx = w / (rx.hi - rx.lo), sy = h / (ry.hi - ry.lo);
+    if (sx > sy) {
+      const double extra = (w / sy - (rx.hi - rx.lo)) / 2;
+      rx.lo -= extra;
+      rx.hi += extra;
+    } else {
+      const double extra = (h / sx - (ry.hi - ry.lo)) / 2;
+      ry.lo -= extra;
+      ry.hi += extra;
+    }
+  } else {
+    const double pad = 0.04 * (ry.hi - ry.lo);
+    ry.lo -= pad;
+    ry.hi += pad;
+  }
+  const double xScale = w / (rx.hi - rx.lo), yScale = h / (ry.hi - ry.lo);
+  auto X = [&](double v) { return left + (v - rx.lo) * xScale; };
+  auto Y = [&](double v) { return plotBottom - (v - ry.lo) * yScale; };
+  char buf[160];
+
+  o << "<g>\n";
+  std::snprintf(buf, sizeof buf, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"14\" font-weight=\"bold\">",
+                left, top + 20.0);
+  o << buf << escapeXml(p.title) << "</text>\n";
+  std::snprintf(buf, sizeof buf,
+                "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"none\" stroke=\"#444\"/>\n",
+                left, plotTop, w, h);
+  o << buf;
+  const std::vector<double> xt = niceTicks(rx.lo, rx.hi, 8), yt = niceTicks(ry.lo, ry.hi, 5);
+  const double xStep = xt.size() > 1 ? xt[1] - xt[0] : 1.0, yStep = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
+  for (double v : xt) {
+    if (v < rx.lo || v > rx.hi) continue;
+    std::snprintf(buf, sizeof buf,
+                  "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/>"
+                  "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\" text-anchor=\"middle\">",
+                  X(v), plotTop, X(v), plotBottom, X(v), plotBottom + 15.0);
+    o << buf << tickLabel(v, xStep) << "</text>\n";
+  }
+  for (double v : yt) {
+    if (v < ry.lo || v > ry.hi) continue;
+    std::snprintf(buf, sizeof buf,
+                  "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/>"
+                  "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\" text-anchor=\"end\">",
+                  left, Y(v), right, Y(v), left - 5.0, Y(v) + 4.0);
+    o << buf << tickLabel(v, yStep) << "</text>\n";
+  }
+  std::snprintf(buf, sizeof buf, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"12\" text-anchor=\"middle\">",
+                left + w / 2, plotBottom + 33.0);
+  o << buf << escapeXml(p.xLabel) << "</text>\n";
+  std::snprintf(buf, sizeof buf,
+                "<text transform=\"translate(%.1f,%.1f) rotate(-90)\" font-size=\"12\" text-anchor=\"middle\">",
+                18.0, plotTop + h / 2);
+  o << buf << escapeXml(p.yLabel) << "</text>\n";
+
+  std::vector<std::pair<double, double>> pts;
+  for (const auto& s : p.series) {
+    thin(s, rx.lo, xScale, &pts);
+    bool open = false;
+    for (const auto& [x, y] : pts) {
+      if (!std::isfinite(x) || !std::isfinite(y)) {
+        if (open) o << "\"/>\n";
+        open = false;
+        continue;
+      }
+      if (!open) {
+        o << "<polyline fill=\"none\" stroke=\"" << s.color << "\" stroke-width=\"1.3\""
+          << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << " points=\"";
+        open = true;
+      }
+      std::snprintf(buf, sizeof buf, "%.2f,%.2f ", X(x), Y(y));
+      o << buf;
+    }
+    if (open) o << "\"/>\n";
+  }
+  // Legend, top right inside the plot area.
+  double ly = plotTop + 14.0;
+  for (const auto& s : p.series) {
+    std::snprintf(buf, sizeof buf,
+                  "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" stroke-width=\"2\"%s/>"
+                  "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\">",
+                  right - 150.0, ly - 4.0, right - 125.0, ly - 4.0, s.color.c_str(),
+                  s.dashed ? " stroke-dasharray=\"6,4\"" : "", right - 120.0, ly);
+    o << buf << escapeXml(s.label) << "</text>\n";
+    ly += 15.0;
+  }
+  o << "</g>\n";
+}
+
+}  // namespace
+
+std::vector<double> niceTicks(double lo, double hi, int target) {
+  std::vector<double> ticks;
+  if (!std::isfinite(lo) || !std::isfinite(hi) || target < 1) return ticks;
+  if (lo > hi) std::swap(lo, hi);
+  if (hi - lo <= 0.0) {
+    const double pad = lo == 0.0 ? 1.0 : 0.05 * std::fabs(lo);
+    lo -= pad;
+    hi += pad;
+  }
+  const double raw = (hi - lo) / target;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  const double f = raw / mag;
+  const double step = (f <= 1.0 ? 1.0 : f <= 2.0 ? 2.0 : f <= 5.0 ? 5.0 : 10.0) * mag;
+  const double first = std::ceil(lo / step - 1e-9);
+  for (double k = first; k * step <= hi + 1e-9 * step && ticks.size() < 100; k += 1.0)
+    ticks.push_back(k * step);
+  return ticks;
+}
+
+void writeSvg(std::ostream& out, const std::string& title, const std::vector<SvgPanel>& panels,
+              double width) {
+  double height = kFigureTitleHeight;
+  for (const auto& p : panels) height += p.height;
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
+                "viewBox=\"0 0 %.0f %.0f\" font-family=\"sans-serif\">\n",
+                width, height, width, height);
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" << buf;
+  out << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  std::snprintf(buf, sizeof buf, "<text x=\"%.1f\" y=\"20\" font-size=\"16\" text-anchor=\"middle\">",
+                width / 2);
+  out << buf << escapeXml(title) << "</text>\n";
+  double top = kFigureTitleHeight;
+  for (const auto& p : panels) {
+    writePanel(out, p, top, width);
+    top += p.height;
+  }
+  out << "</svg>\n";
+}
+
+}  // namespace app

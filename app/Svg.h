@@ -1,0 +1,36 @@
+// app::SvgFigure — a small self-made SVG writer for line plots (no plotting dependency): a figure
+// of stacked panels, each with axes, "nice" ticks (1, 2, 5 × 10^k), labels, a legend and
+// polylines. Long series are thinned per pixel column to their min and max, so peaks survive.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace app {
+
+struct SvgSeries {
+  std::string label;
+  std::string color;       // SVG colour, e.g. "#1f77b4"
+  std::vector<double> x, y;
+  bool dashed = false;
+};
+
+struct SvgPanel {
+  std::string title;
+  std::string xLabel, yLabel;
+  std::vector<SvgSeries> series;
+  bool equalAspect = false;  // same scale on both axes (paths in the plane)
+  double height = 260.0;     // px, plot area plus margins
+};
+
+// Ticks covering [lo, hi] with about `target` steps of 1, 2 or 5 × 10^k. For lo == hi the range
+// is widened first. Non-finite input gives an empty list.
+std::vector<double> niceTicks(double lo, double hi, int target = 6);
+
+// Writes a complete SVG document (width px wide, panels stacked). Non-finite points break the
+// polyline. Throws std::invalid_argument if a series has x and y of different lengths.
+void writeSvg(std::ostream& out, const std::string& title, const std::vector<SvgPanel>& panels,
+              double width = 900.0);
+
+}  // namespace app

@@ -1,0 +1,6 @@
+// lpctl — command-line entry point; everything lives in app::runCli (app/Cli.h).
+#include <iostream>
+
+#include "app/Cli.h"
+
+int main(int argc, char** argv) { return app::runCli(argc, argv, std::cout, std::cerr); }

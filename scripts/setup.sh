@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 (bookworm) packages lpctl needs to build, test and benchmark.
+# Does nothing when every package is already installed, so it is cheap to run before each build.
+# Run as root (as the README's commands do) or as a user with sudo.
+set -euo pipefail
+
+packages=(
+  build-essential                # g++ 12, make
+  cmake                          # 3.25
+  pkg-config
+  libsimbody-dev                 # Simbody 3.7: the plants
+  libeigen3-dev                  # matrices throughout
+  libboost-program-options-dev   # the lpctl command line
+  libglpk-dev                    # reference LP solver (tests, benchmarks, lpctl lp --solver glpk)
+  coinor-libclp-dev              # reference LP solver (tests, benchmarks, lpctl lp --solver clp)
+  libgtest-dev                   # tests
+  libbenchmark-dev               # benchmarks
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+sudo=()
+if [ "$(id -u)" -ne 0 ]; then sudo=(sudo); fi
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${sudo[@]}" apt-get update
+"${sudo[@]}" apt-get install -y --no-install-recommends "${missing[@]}"

@@ -1,0 +1,244 @@
+// lpctl command line: help texts, bad input (exit code 2, one message naming the input, no output
+// files), the config file (command line wins), and a few runs through the real binary.
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "TestCliSupport.h"
+#include "app/Cli.h"
+
+namespace fs = std::filesystem;
+using lpctl_test::CliRun;
+using lpctl_test::freshTempPath;
+using lpctl_test::runLpctl;
+
+namespace {
+
+// Runs `args` with --out pointing at a folder that does not exist yet, expects exit code 2 with a
+// message on stderr containing every string in `mentions`, nothing on stdout, and afterwards no
+// output folder (so certainly no output files).
+void expectBadInput(std::vector<std::string> args, const std::vector<std::string>& mentions) {
+  const fs::path out = freshTempPath("bad");
+  // --out right after the scenario, so that the option under test may come last.
+  const auto at = args.empty() ? args.end() : args.begin() + 1;
+  args.insert(at, {"--out", out.string()});
+  const CliRun r = runLpctl(args);
+  std::string cmd;
+  for (const auto& a : args) cmd += a + " ";
+  EXPECT_EQ(r.code, app::kExitBadInput) << cmd << "\nstderr: " << r.err;
+  for (const auto& m : mentions) EXPECT_NE(r.err.find(m), std::string::npos) << cmd << "\nstderr: " << r.err << "\nexpected to mention: " << m;
+  EXPECT_EQ(r.out, "") << cmd;
+  // One message: a single line.
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << cmd << "\nstderr: " << r.err;
+  EXPECT_FALSE(fs::exists(out)) << cmd << " created " << out;
+}
+
+}  // namespace
+
+TEST(CliHelp, ToolHelpListsEveryScenario) {
+  const CliRun r = runLpctl({"--help"});
+  EXPECT_EQ(r.code, 0);
+  for (const char* s : {"mass", "mass-lqr", "chain", "arm-circle", "lp", "runtime-study", "plot"})
+    EXPECT_NE(r.out.find(std::string("  ") + s + " "), std::string::npos) << s;
+  EXPECT_EQ(r.err, "");
+}
+
+TEST(CliHelp, ScenarioHelpShowsOptionsWithDefaultsAndUnits) {
+  const CliRun mass = runLpctl({"mass", "--help"});
+  EXPECT_EQ(mass.code, 0);
+  for (const char* s : {"--dt", "(=0.001)", "(s)", "--umax", "(=10)", "--weights", "--xmin", "--xmax",
+                        "--formulation", "(=compact)", "--solver", "(=simplex)", "--reference-at",
+                        "--accuracy", "--out", "(=output)", "--name", "--mass", "(kg)", "--config"})
+    EXPECT_NE(mass.out.find(s), std::string::npos) << s << "\n" << mass.out;
+
+  const CliRun arm = runLpctl({"arm-circle", "--help"});
+  EXPECT_EQ(arm.code, 0);
+  for (const char* s : {"--l1", "--l2", "--m1", "--m2", "--elbow", "--center", "(=1,0)", "--radius",
+                        "(=0.5)", "--period", "(=50)", "N m"})
+    EXPECT_NE(arm.out.find(s), std::string::npos) << s;
+
+  const CliRun lqr = runLpctl({"mass-lqr", "--help"});
+  EXPECT_EQ(lqr.code, 0);
+  for (const char* s : {"--lqr-q", "(=10,1)", "--lqr-r", "(=0.1)", "--no-clip"})
+    EXPECT_NE(lqr.out.find(s), std::string::npos) << s;
+  EXPECT_EQ(lqr.out.find("--weights"), std::string::npos) << "LQR has no LP weights";
+
+  const CliRun chain = runLpctl({"chain", "--help"});
+  EXPECT_NE(chain.out.find("--order"), std::string::npos);
+  EXPECT_NE(chain.out.find("(=400)"), std::string::npos);
+
+  for (const char* s : {"lp", "runtime-study", "plot"}) {
+    const CliRun h = runLpctl({s, "--help"});
+    EXPECT_EQ(h.code, 0) << s;
+    EXPECT_NE(h.out.find("Usage: lpctl " + std::string(s)), std::string::npos) << s;
+  }
+  EXPECT_NE(runLpctl({"runtime-study", "--help"}).out.find("--orders"), std::string::npos);
+}
+
+TEST(CliBadInput, MissingOrUnknownScenario) {
+  const CliRun none = runLpctl({});
+  EXPECT_EQ(none.code, app::kExitBadInput);
+  EXPECT_NE(none.err.find("missing scenario"), std::string::npos);
+  expectBadInput({"juggle"}, {"unknown scenario 'juggle'", "arm-circle"});
+  expectBadInput({"--dt"}, {"unknown scenario '--dt'"});
+}
+
+TEST(CliBadInput, UnknownOption) {
+  expectBadInput({"mass", "--velocity", "3"}, {"--velocity"});
+  // Abbreviations are not guessed: --dur is not --duration.
+  expectBadInput({"mass", "--dur", "3"}, {"--dur"});
+  // An option of another scenario.
+  expectBadInput({"mass", "--order", "3"}, {"--order"});
+  expectBadInput({"mass-lqr", "--weights", "1,1"}, {"--weights"});
+  // A stray positional argument.
+  expectBadInput({"mass", "extra"}, {"extra"});
+}
+
+TEST(CliBadInput, NonPositiveOrMalformedTimes) {
+  expectBadInput({"mass", "--dt", "0"}, {"--dt", "> 0"});
+  expectBadInput({"mass", "--dt", "-0.001"}, {"--dt"});
+  expectBadInput({"mass", "--dt", "1ms"}, {"--dt", "'1ms'", "not a number"});
+  expectBadInput({"mass", "--dt", "nan"}, {"--dt"});
+  expectBadInput({"mass", "--dt", "inf"}, {"--dt"});
+  expectBadInput({"mass-lqr", "--duration", "0"}, {"--duration", "> 0"});
+  expectBadInput({"chain", "--duration", "-1"}, {"--duration"});
+  expectBadInput({"arm-circle", "--duration", "abc"}, {"--duration", "'abc'"});
+  expectBadInput({"mass", "--dt"}, {"--dt"});  // missing value
+  // Shorter than half a sample: no step at all.
+  expectBadInput({"mass", "--duration", "0.0004"}, {"--duration"});
+}
+
+TEST(CliBadInput, OrderOutsideRange) {
+  expectBadInput({"chain", "--order", "0"}, {"--order", "1..1000", "0"});
+  expectBadInput({"chain", "--order", "1001"}, {"--order", "1..1000", "1001"});
+  expectBadInput({"chain", "--order", "-3"}, {"--order"});
+  expectBadInput({"chain", "--order", "2.5"}, {"--order", "'2.5'", "integer"});
+}
+
+TEST(CliBadInput, ListsOfWrongLengthOrMalformed) {
+  expectBadInput({"mass", "--weights", "1,2,3"}, {"--weights", "2 entries", "got 3"});
+  expectBadInput({"mass", "--weights", "1"}, {"--weights", "2 entries", "got 1"});
+  expectBadInput({"arm-circle", "--weights", "1,1"}, {"--weights", "4 entries"});
+  expectBadInput({"chain", "--order", "3", "--weights", "1,1"}, {"--weights", "3 entries"});
+  expectBadInput({"mass", "--weights", "1,,2"}, {"--weights", "empty entry"});
+  expectBadInput({"mass", "--weights", "1,x"}, {"--weights", "'x'"});
+  expectBadInput({"mass", "--weights", "1,-1"}, {"--weights", ">= 0"});
+  expectBadInput({"mass", "--xmin", "-6,-50,1"}, {"--xmin", "2 entries"});
+  expectBadInput({"mass-lqr", "--lqr-q", "10"}, {"--lqr-q", "2 entries"});
+  expectBadInput({"arm-circle", "--center", "1"}, {"--center", "two numbers"});
+}
+
+TEST(CliBadInput, LowerBoundAboveUpperBound) {
+  expectBadInput({"mass", "--xmin", "7", "--xmax", "6"}, {"--xmin", "--xmax", "x1", "lower <= upper"});
+  expectBadInput({"mass", "--xmin=-6,60"}, {"x2", "--xmin"});
+  expectBadInput({"chain", "--order", "4", "--xmax", "1,1,-2e6,1"}, {"x3"});
+}
+
+TEST(CliBadInput, OtherValues) {
+  expectBadInput({"mass", "--umax", "0"}, {"--umax"});
+  expectBadInput({"mass", "--formulation", "sparse"}, {"--formulation", "'sparse'", "standard or compact"});
+  expectBadInput({"mass", "--solver", "cplex"}, {"--solver", "'cplex'", "simplex"});
+  expectBadInput({"mass", "--reference-at", "k+2"}, {"--reference-at", "k or k+1"});
+  expectBadInput({"mass", "--mass", "-1"}, {"--mass"});
+  expectBadInput({"mass", "--name", "a/b"}, {"--name"});
+  expectBadInput({"mass", "--accuracy", "0"}, {"--accuracy"});
+  expectBadInput({"arm-circle", "--elbow", "up"}, {"up", "positive"});
+  expectBadInput({"arm-circle", "--l1", "0"}, {"--l1"});
+  expectBadInput({"mass-lqr", "--lqr-r", "0"}, {"--lqr-r"});
+  // A circle leaving the workspace (|p| up to 2.5 m > l1 + l2 = 2 m) is rejected before the run.
+  expectBadInput({"arm-circle", "--radius", "1.5"}, {"circle"});
+}
+
+TEST(CliBadInput, UnwritableOutputFolder) {
+  // A path below a regular file cannot become a folder, even for root.
+  const fs::path dir = freshTempPath("file-as-dir");
+  fs::create_directories(dir);
+  const fs::path file = dir / "plain-file";
+  lpctl_test::writeFile(file, "x");
+  for (const fs::path& out : {file, file / "sub"}) {
+    const CliRun r = runLpctl({"mass-lqr", "--duration", "0.01", "--out", out.string()});
+    EXPECT_EQ(r.code, app::kExitBadInput) << r.err;
+    EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(out.string()), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(lpctl_test::countEntries(dir), 1);  // only the plain file
+  fs::remove_all(dir);
+}
+
+TEST(CliConfig, UnreadableOrMalformedConfig) {
+  const fs::path dir = freshTempPath("config");
+  fs::create_directories(dir);
+  expectBadInput({"mass", "--config", (dir / "missing.ini").string()}, {"--config", "missing.ini", "cannot read"});
+  lpctl_test::writeFile(dir / "unknown.ini", "dt = 0.001\nspeed = 3\n");
+  expectBadInput({"mass", "--config", (dir / "unknown.ini").string()}, {"--config", "speed"});
+  lpctl_test::writeFile(dir / "bad-value.ini", "dt = fast\n");
+  expectBadInput({"mass", "--config", (dir / "bad-value.ini").string()}, {"--dt", "'fast'"});
+  lpctl_test::writeFile(dir / "syntax.ini", "this is not ini\n");
+  expectBadInput({"mass", "--config", (dir / "syntax.ini").string()}, {"--config"});
+  fs::remove_all(dir);
+}
+
+TEST(CliConfig, ConfigFileSetsOptionsAndCommandLineWins) {
+  const fs::path dir = freshTempPath("config-run");
+  fs::create_directories(dir);
+  const fs::path ini = dir / "run.ini";
+  lpctl_test::writeFile(ini, "# a comment\nduration = 0.02\ndt = 0.002\nname = from-config\numax = 7\n");
+  CliRun r = runLpctl({"mass-lqr", "--config", ini.string(), "--out", (dir / "a").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::string json = lpctl_test::readFile(dir / "a" / "from-config.json");
+  EXPECT_NE(json.find("\"dt_s\": 0.002"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"samples\": 11"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"umax\": 7"), std::string::npos) << json;
+
+  r = runLpctl({"mass-lqr", "--config", ini.string(), "--dt", "0.001", "--name", "cli", "--out",
+                (dir / "b").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  json = lpctl_test::readFile(dir / "b" / "cli.json");
+  EXPECT_NE(json.find("\"dt_s\": 0.001"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"samples\": 21"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"umax\": 7"), std::string::npos) << json;  // still from the file
+  EXPECT_FALSE(fs::exists(dir / "b" / "from-config.json"));
+  fs::remove_all(dir);
+}
+
+TEST(CliParse, NumbersAndLists) {
+  EXPECT_EQ(app::parseNumber(" 1e-3 ", "--dt"), 1e-3);
+  EXPECT_EQ(app::parseNumber("-inf", "--xmin"), -std::numeric_limits<double>::infinity());
+  EXPECT_THROW(app::parseNumber("", "--dt"), std::invalid_argument);
+  EXPECT_THROW(app::parseNumber("0.1.2", "--dt"), std::invalid_argument);
+  EXPECT_THROW(app::parseNumber("1e999", "--dt"), std::invalid_argument);
+  EXPECT_EQ(app::parseInteger("400", "--order"), 400);
+  EXPECT_THROW(app::parseInteger("4e2", "--order"), std::invalid_argument);
+  const std::vector<double> v = app::parseNumberList("10, 10,1 ,-1.5", "--weights");
+  EXPECT_EQ(v, (std::vector<double>{10, 10, 1, -1.5}));
+  EXPECT_THROW(app::parseNumberList("1,", "--weights"), std::invalid_argument);
+  EXPECT_THROW(app::parseNumberList("", "--weights"), std::invalid_argument);
+}
+
+// Through the real binary: exit codes and streams as a shell sees them.
+TEST(CliBinary, ExitCodesThroughTheExecutable) {
+  const std::string lpctl = std::string(LPCTL_BINARY_DIR) + "/app/lpctl";
+  ASSERT_TRUE(fs::exists(lpctl)) << lpctl;
+  const fs::path dir = freshTempPath("binary");
+  fs::create_directories(dir);
+  auto run = [&](const std::string& args) {
+    const std::string cmd = lpctl + " " + args + " >" + (dir / "stdout").string() + " 2>" + (dir / "stderr").string();
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  EXPECT_EQ(run("--help"), 0);
+  EXPECT_NE(lpctl_test::readFile(dir / "stdout").find("arm-circle"), std::string::npos);
+  EXPECT_EQ(run("nosuch"), 2);
+  EXPECT_NE(lpctl_test::readFile(dir / "stderr").find("nosuch"), std::string::npos);
+  EXPECT_EQ(run("mass --dt 0 --out " + (dir / "never").string()), 2);
+  EXPECT_FALSE(fs::exists(dir / "never"));
+  EXPECT_EQ(run("mass-lqr --duration 0.05 --out " + (dir / "run").string()), 0);
+  EXPECT_TRUE(fs::exists(dir / "run" / "mass-lqr.csv"));
+  EXPECT_TRUE(fs::exists(dir / "run" / "mass-lqr.json"));
+  EXPECT_NE(lpctl_test::readFile(dir / "stdout").find("wrote"), std::string::npos);
+  fs::remove_all(dir);
+}

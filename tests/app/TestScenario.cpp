@@ -1,0 +1,181 @@
+// Scenario runner: sample timing and row count, start on the reference, the loop's record against
+// the plant and controller it wired, LP statistics, end-effector columns for the arm, and the
+// documented behaviour when a per-sample LP fails (input held, statuses recorded, exit code 3).
+// Runs are short (tens to hundreds of samples) to keep the suite fast.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "TestCliSupport.h"
+#include "app/Cli.h"
+#include "app/Scenario.h"
+#include "app/Summary.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+app::ScenarioSettings shortRun(app::ScenarioKind kind, double duration, int order = 400) {
+  app::ScenarioSettings s = app::defaultsFor(kind, order);
+  s.duration = duration;
+  return s;
+}
+
+}  // namespace
+
+TEST(ScenarioRun, SampleCountTimesAndStartOnTheReference) {
+  app::ScenarioSettings s = shortRun(app::ScenarioKind::kMassLqr, 0.1004);  // rounds to 100 steps
+  app::Scenario sc(s);
+  std::ostringstream err;
+  const app::RunResult r = sc.run(err);
+  const app::Recorder& rec = *r.record;
+  ASSERT_EQ(rec.numSamples(), 101);
+  for (int k = 0; k < rec.numSamples(); ++k) EXPECT_EQ(rec.time()[k], k * 1e-3);
+  // x(0) = x_d(0) = [0, 5] exactly; the reference is [5 sin t, 5 cos t].
+  EXPECT_EQ(rec.state()(0, 0), 0.0);
+  EXPECT_EQ(rec.state()(1, 0), 5.0);
+  for (int k = 0; k < rec.numSamples(); k += 10) {
+    EXPECT_DOUBLE_EQ(rec.reference()(0, k), 5 * std::sin(k * 1e-3));
+    EXPECT_DOUBLE_EQ(rec.reference()(1, k), 5 * std::cos(k * 1e-3));
+  }
+  EXPECT_FALSE(rec.hasLpStats());
+  EXPECT_EQ(r.failedLps, 0);
+  EXPECT_EQ(err.str(), "");
+  // The split is part of the loop time.
+  const app::RunTiming& t = r.timing;
+  EXPECT_GT(t.plantStep, 0.0);
+  EXPECT_LE(t.plantStep + t.model + t.controller + t.recording + t.reference, t.loop * 1.0001);
+}
+
+TEST(ScenarioRun, LqrBaselineUsesTheReportGainAndItsLaw) {
+  app::ScenarioSettings s = shortRun(app::ScenarioKind::kMassLqr, 0.05);
+  app::Scenario sc(s);
+  ASSERT_EQ(sc.lqrGain().rows(), 1);
+  EXPECT_NEAR(sc.lqrGain()(0, 0), 10.0, 1e-9);
+  EXPECT_NEAR(sc.lqrGain()(0, 1), std::sqrt(30.0), 1e-9);
+  std::ostringstream err;
+  const app::RunResult r = sc.run(err);
+  const app::Recorder& rec = *r.record;
+  for (int k = 0; k < rec.numSamples(); ++k) {
+    const Eigen::VectorXd e = rec.state().col(k) - rec.reference().col(k);
+    const double u = std::clamp(-(sc.lqrGain() * e)(0), -10.0, 10.0);
+    EXPECT_NEAR(rec.input()(0, k), u, 1e-12) << k;
+  }
+}
+
+TEST(ScenarioRun, PlantFollowsTheRecordedInputs) {
+  // For the unit mass the recorded x(k+1) must be the exact zero-order-hold response to u(k).
+  app::ScenarioSettings s = shortRun(app::ScenarioKind::kMassLqr, 0.05);
+  app::Scenario sc(s);
+  std::ostringstream err;
+  const app::RunResult r = sc.run(err);
+  const app::Recorder& rec = *r.record;
+  const double dt = s.dt;
+  for (int k = 0; k + 1 < rec.numSamples(); ++k) {
+    const double p = rec.state()(0, k), v = rec.state()(1, k), u = rec.input()(0, k);
+    EXPECT_NEAR(rec.state()(0, k + 1), p + v * dt + 0.5 * u * dt * dt, 1e-10);
+    EXPECT_NEAR(rec.state()(1, k + 1), v + u * dt, 1e-10);
+  }
+}
+
+TEST(ScenarioRun, MassLpRecordsOptimalSolves) {
+  app::ScenarioSettings s = shortRun(app::ScenarioKind::kMass, 0.2);
+  app::Scenario sc(s);
+  std::ostringstream err;
+  const app::RunResult r = sc.run(err);
+  const app::Recorder& rec = *r.record;
+  ASSERT_TRUE(rec.hasLpStats());
+  EXPECT_EQ(r.failedLps, 0) << err.str();
+  for (int k = 0; k < rec.numSamples(); ++k) {
+    EXPECT_EQ(rec.lpStatus()[k], lp::Status::kOptimal) << k;
+    EXPECT_GE(rec.lpMicros()[k], 0.0);
+    EXPECT_LE(std::fabs(rec.input()(0, k)), s.umax + 1e-9);
+  }
+  const app::RunSummary sum = app::summarize(rec, s.dt, s.umax);
+  EXPECT_LT(sum.stateError[0].max, 0.011);   // issue 4's bound over a full turn
+  EXPECT_LT(sum.stateError[1].max, 0.0055);
+}
+
+TEST(ScenarioRun, ChainAndArmRecordTheirSizes) {
+  {
+    app::ScenarioSettings s = shortRun(app::ScenarioKind::kChain, 0.02, 7);
+    app::Scenario sc(s);
+    std::ostringstream err;
+    const app::RunResult r = sc.run(err);
+    EXPECT_EQ(r.record->numStates(), 7);
+    EXPECT_EQ(r.record->numInputs(), 1);
+    EXPECT_EQ(r.failedLps, 0) << err.str();
+    // x_d,i = (i−1)-th derivative of 5 sin t at t = 0: 0, 5, 0, −5, 0, 5, 0.
+    const double d0[7] = {0, 5, 0, -5, 0, 5, 0};
+    for (int i = 0; i < 7; ++i) EXPECT_NEAR(r.record->state()(i, 0), d0[i], 1e-15);
+  }
+  {
+    app::ScenarioSettings s = shortRun(app::ScenarioKind::kArmCircle, 0.05);
+    app::Scenario sc(s);
+    std::ostringstream err;
+    const app::RunResult r = sc.run(err);
+    const app::Recorder& rec = *r.record;
+    ASSERT_TRUE(rec.hasEndEffector());
+    EXPECT_EQ(rec.numStates(), 4);
+    EXPECT_EQ(rec.numInputs(), 2);
+    EXPECT_EQ(r.failedLps, 0) << err.str();
+    // At t = 0 the arm is on the reference: its end effector is at the circle's start (1.5, 0) m.
+    EXPECT_NEAR(rec.endEffector()(0, 0), 1.5, 1e-12);
+    EXPECT_NEAR(rec.endEffector()(1, 0), 0.0, 1e-12);
+    EXPECT_NEAR(rec.endEffector()(2, 0), 1.5, 1e-15);
+    const app::RunSummary sum = app::summarize(rec, s.dt, s.umax);
+    EXPECT_LT(sum.endEffectorError.max, 7e-4);
+    EXPECT_LE(sum.maxAbsU, 50.0 + 1e-9);
+  }
+}
+
+TEST(ScenarioRun, FailedLpHoldsTheInputRecordsStatusAndExitsWith3) {
+  // x1 ≤ 0.05 m while the reference climbs to 5 m: once x1 + dt·x2 passes the bound no input can
+  // keep the predicted position inside it (u only moves the velocity), so the LP is infeasible.
+  const fs::path out = lpctl_test::freshTempPath("lpfail");
+  const lpctl_test::CliRun r = lpctl_test::runLpctl(
+      {"mass", "--duration", "0.1", "--xmax", "0.05,50", "--out", out.string(), "--name", "fail"});
+  EXPECT_EQ(r.code, app::kExitLpFailure) << r.err;
+  EXPECT_NE(r.err.find("LP failed at sample"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("infeasible"), std::string::npos) << r.err;
+  ASSERT_TRUE(fs::exists(out / "fail.csv"));
+  ASSERT_TRUE(fs::exists(out / "fail.json"));
+  const auto rows = lpctl_test::readCsv(out / "fail.csv");
+  ASSERT_EQ(rows.size(), 102u);
+  const std::size_t statusCol = rows[0].size() - 3, uCol = 5;
+  ASSERT_EQ(rows[0][statusCol], "lp_status");
+  ASSERT_EQ(rows[0][uCol], "u1");
+  int failed = 0;
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    if (rows[k][statusCol] == "optimal") continue;
+    ++failed;
+    const std::string held = k == 1 ? std::string("0") : rows[k - 1][uCol];
+    EXPECT_EQ(std::strtod(rows[k][uCol].c_str(), nullptr), std::strtod(held.c_str(), nullptr)) << "row " << k;
+  }
+  EXPECT_GT(failed, 0);
+  const std::string json = lpctl_test::readFile(out / "fail.json");
+  EXPECT_NE(json.find("\"non_optimal\": " + std::to_string(failed)), std::string::npos) << json;
+  EXPECT_NE(json.find("\"exit_code\": 3"), std::string::npos);
+  fs::remove_all(out);
+}
+
+TEST(ScenarioRun, CommandLineRunWritesCsvAndJson) {
+  const fs::path out = lpctl_test::freshTempPath("cli-run");
+  const lpctl_test::CliRun r = lpctl_test::runLpctl({"mass", "--duration", "0.01", "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(lpctl_test::countEntries(out), 2);
+  const auto rows = lpctl_test::readCsv(out / "mass.csv");
+  ASSERT_EQ(rows.size(), 12u);
+  EXPECT_EQ(rows[0].size(), 9u);
+  EXPECT_EQ(rows[1][0], "0");
+  EXPECT_EQ(rows[11][0], "0.01");
+  const std::string json = lpctl_test::readFile(out / "mass.json");
+  EXPECT_NE(json.find("\"scenario\": \"mass\""), std::string::npos);
+  EXPECT_NE(json.find("\"formulation\": \"compact\""), std::string::npos);
+  EXPECT_NE(json.find("\"reference_at\": \"k\""), std::string::npos);
+  fs::remove_all(out);
+}
