@@ -71,7 +71,7 @@ bool Simplex::Impl::chooseColumn(int r, double sign, double slope, int* entering
     candidate[nc] = j;
     candAbsAlpha[nc] = absA;
     candRatio[nc] = std::max(dfeas, 0.0) / absA;
-    candHarris[nc] = (dfeas + tolD[j]) / absA;
+    candHarris[nc] = (dfeas + kHarrisFraction * tolD[j]) / absA;
     ++nc;
   }
   *numFlips = 0;
@@ -282,6 +282,50 @@ PhaseResult Simplex::Impl::dualSimplex() {
       degenerateRun = 0;
     }
   }
+}
+
+// Dual phase 1 (as in HiGHS): the dual simplex on the same matrix and costs with auxiliary bounds
+//   free → [−1000, 1000],  lower only → [0, 1],  upper only → [−1, 0],  boxed/fixed → [0, 0]
+// (x = 0 is feasible for it, so it always has an optimum). Its optimal basis has d_j of the right
+// sign for every variable with a one-sided or no bound whenever the original LP is dual
+// feasible; boxed variables need no sign since they can sit at either bound. Afterwards the
+// original bounds are restored and each non-basic variable is put at the bound its d_j asks for.
+PhaseResult Simplex::Impl::dualPhase1() {
+  std::copy(lower.begin(), lower.end(), savedLower.begin());
+  std::copy(upper.begin(), upper.end(), savedUpper.begin());
+  for (int j = 0; j < N; ++j) {
+    const bool fl = std::isfinite(savedLower[j]), fu = std::isfinite(savedUpper[j]);
+    if (fl && fu) lower[j] = upper[j] = 0.0;
+    else if (fl) { lower[j] = 0.0; upper[j] = 1.0; }
+    else if (fu) { lower[j] = -1.0; upper[j] = 0.0; }
+    else { lower[j] = -1000.0; upper[j] = 1000.0; }
+  }
+  for (int j = 0; j < N; ++j) {
+    if (basisPos[j] >= 0) continue;
+    if (lower[j] == upper[j]) status[j] = VarStatus::kFixed;
+    else status[j] = d[j] >= 0.0 ? VarStatus::kAtLower : VarStatus::kAtUpper;
+    x[j] = status[j] == VarStatus::kAtUpper ? upper[j] : lower[j];
+  }
+  nonzeroNonbasicValid = false;
+  computePrimal();
+  const PhaseResult result = dualSimplex();
+  std::copy(savedLower.begin(), savedLower.end(), lower.begin());
+  std::copy(savedUpper.begin(), savedUpper.end(), upper.begin());
+  for (int j = 0; j < N; ++j) {
+    if (basisPos[j] >= 0) continue;
+    const bool fl = std::isfinite(lower[j]), fu = std::isfinite(upper[j]);
+    VarStatus st;
+    if (lower[j] == upper[j]) st = VarStatus::kFixed;
+    else if (d[j] > tolD[j]) st = fl ? VarStatus::kAtLower : (fu ? VarStatus::kAtUpper : VarStatus::kAtZero);
+    else if (d[j] < -tolD[j]) st = fu ? VarStatus::kAtUpper : (fl ? VarStatus::kAtLower : VarStatus::kAtZero);
+    else st = fl ? VarStatus::kAtLower : (fu ? VarStatus::kAtUpper : VarStatus::kAtZero);
+    status[j] = st;
+    setNonbasicValue(j);
+  }
+  nonzeroNonbasicValid = false;
+  dualFeasibleKnown = false;
+  computePrimal();
+  return result;
 }
 
 }  // namespace lp

@@ -123,8 +123,9 @@ PhaseResult Simplex::Impl::primalSimplex() {
       if (std::fabs(col[k]) < kPivotTolerance) continue;
       const int v = basicVar[k];
       double target;
-      thetaMax = std::min(thetaMax, blockingStep(x[v], lower[v], upper[v], -dir * col[k], tolP[v],
-                                                 tolP[v], phase1, &target));
+      thetaMax = std::min(thetaMax, blockingStep(x[v], lower[v], upper[v], -dir * col[k],
+                                                 kHarrisFraction * tolP[v], tolP[v], phase1,
+                                                 &target));
     }
     const double range = upper[q] - lower[q];
     const bool canFlip = std::isfinite(range) && status[q] != VarStatus::kAtZero;

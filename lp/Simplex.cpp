@@ -37,6 +37,8 @@ void Simplex::Impl::allocate() {
   cost.assign(N, 0.0);
   workCost.assign(N, 0.0);
   tolP.assign(N, 0.0);
+  savedLower.assign(N, 0.0);
+  savedUpper.assign(N, 0.0);
   tolD.assign(N, 0.0);
   basicVar.assign(m, -1);
   basisPos.assign(N, -1);
@@ -86,10 +88,10 @@ void Simplex::setOptions(const SolverOptions& options) {
   for (int j = 0; j < s.N; ++j) {
     const double scale = j < s.n ? s.colScale[j] : 1.0 / s.rowScale[j - s.n];
     // x = x'·scale: a scaled violation v is v·scale in model units.
-    s.tolP[j] = options.primalFeasibilityTolerance *
+    s.tolP[j] = kToleranceSafety * options.primalFeasibilityTolerance *
                 std::clamp(1.0 / scale, kMinToleranceFactor, 1.0);
     // d = d'/scale for columns (y = y'·R for rows): a scaled dual error e is e/scale in model units.
-    s.tolD[j] = options.dualFeasibilityTolerance * std::clamp(scale, kMinToleranceFactor, 1.0);
+    s.tolD[j] = kToleranceSafety * options.dualFeasibilityTolerance * std::clamp(scale, kMinToleranceFactor, 1.0);
   }
 }
 
@@ -662,6 +664,7 @@ Status Simplex::Impl::run() {
   }
   dualFeasibleKnown = false;
 
+  bool phase1Done = false;
   for (int round = 0; round < kMaxPhaseRounds; ++round) {
     const int primalInf = countPrimalInfeasibilities();
     const int dualInfNonBoxed = countDualInfeasibilities(true);
@@ -675,9 +678,14 @@ Status Simplex::Impl::run() {
       restoreCosts();
       continue;
     }
-    (void)dualInfNonBoxed;
     PhaseResult result;
-    if (primalInf > 0) {
+    if (primalInf > 0 && dualInfNonBoxed > 0 && !phase1Done) {
+      // Dual infeasibilities that no bound flip can remove: dual phase 1 on auxiliary bounds.
+      phase1Done = true;
+      if (coldStart && !stats.costPerturbed) perturbCosts();
+      result = dualPhase1();
+      if (result == PhaseResult::kOptimal || result == PhaseResult::kInfeasible) continue;
+    } else if (primalInf > 0) {
       // Dual simplex, after making the basis dual feasible by bound flips and (if needed) shifts.
       if (flipBoxedToDualFeasible() > 0) computePrimal();
       shiftCostsToDualFeasible();

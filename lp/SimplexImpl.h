@@ -19,7 +19,13 @@ namespace lp {
 // Named tolerances and limits (scaled space). See lp/Simplex.h for the user-facing ones.
 inline constexpr double kPivotTolerance = 1e-9;        // smallest |α| accepted in a ratio test
 inline constexpr double kAlphaMismatchTolerance = 1e-7;  // row vs column pivot disagreement → rebuild
-inline constexpr double kMinToleranceFactor = 1e-3;    // floor of the per-variable tolerance factor
+inline constexpr double kMinToleranceFactor = 1e-3;
+// Internal feasibility tests use this fraction of the user's tolerance, so that rounding in the
+// unscaling and in an independent check (lp::checkKkt) still lands inside the user's figure.
+inline constexpr double kToleranceSafety = 0.5;
+// Harris ratio tests relax bounds by this fraction of the feasibility tolerance, so values they
+// leave slightly infeasible stay well inside the tolerance the optimality tests (and users) apply.
+inline constexpr double kHarrisFraction = 0.5;    // floor of the per-variable tolerance factor
 inline constexpr double kCostPerturbation = 5e-7;      // relative size of the anti-degeneracy perturbation
 inline constexpr double kDseWeightFloor = 1e-6;        // dual steepest-edge weights never drop below
 inline constexpr int kStallIterations = 50;            // degenerate dual steps before perturbing
@@ -131,6 +137,8 @@ struct Simplex::Impl {
 
   // ---- DualSimplex.cpp ----
   PhaseResult dualSimplex();
+  PhaseResult dualPhase1();         // auxiliary-bounds dual phase 1 (see DualSimplex.cpp)
+  std::vector<double> savedLower, savedUpper;  // size N, original bounds during dualPhase1
   int chooseRow() const;
   bool chooseColumn(int r, double sign, double slope, int* entering, int* numFlips);
   void updateDse(int r, double alphaR, double rhoNorm2);
