@@ -6,8 +6,9 @@
 //   - the objective equals the constructed optimum within 1e-6 relative,
 //   - the answer passes lp::checkKkt (primal, dual feasibility and complementarity) within 1e-9
 //     scaled, and the reported reduced costs/objective match the primal/dual values.
-// Then a warm-start property: for optimal instances, row bounds are perturbed and every solver
-// re-solves from its own basis; the simplex is also started from GLPK's optimal basis.
+// Then warm-start properties: for optimal instances, row bounds (or costs and matrix values) are
+// changed and every solver re-solves from its own basis; the simplex is also started from GLPK's
+// optimal basis.
 // A failure message names the instance index and seed; RandomLp.h regenerates it exactly.
 #include <gtest/gtest.h>
 
@@ -277,6 +278,74 @@ TEST(RandomLp, WarmStartsAfterRowBoundChanges) {
             << warmIterations[0] << ", glpk " << warmIterations[1] << ", clp " << warmIterations[2]
             << " (cold glpk " << coldIterations << "); simplex from GLPK's optimal basis: "
             << fromGlpkBasisIterations << " iterations in total\n";
+  EXPECT_GE(checked, 100);
+  EXPECT_EQ(failures, 0);
+}
+
+
+// Warm start after cost and matrix changes (the basis stays primal feasible after a cost change,
+// neither after a matrix change): every 4th optimal instance (offset by 2 from the test above),
+// costs of a third of the columns scaled by up to ±20% and, for odd indices, a quarter of the
+// matrix entries by up to ±5%. Each solver re-solves from its own basis; answers must agree with
+// a cold GLPK solve of the changed model and pass the KKT check.
+TEST(RandomLp, WarmStartsAfterCostAndMatrixChanges) {
+  int checked = 0, failures = 0;
+  long warmIterations[kNumSolvers] = {0, 0, 0};
+  long coldIterations = 0;
+  for (int k = 2; k < kInstances; k += 4) {
+    const InstanceOutcome& o = outcomes()[k];
+    if (o.expected != Status::kOptimal) continue;
+    RandomLp lp = instance(k);
+    lp::testlp::detail::Rng rng(o.seed + 77);
+    std::vector<std::unique_ptr<lp::Solver>> solvers;
+    bool ok = true;
+    for (int s = 0; s < kNumSolvers; ++s) {
+      solvers.push_back(lp::makeSolver(kSolvers[s]));
+      solvers[s]->load(lp.model);
+      if (solvers[s]->solve().status != Status::kOptimal) ok = false;
+    }
+    if (!ok) continue;
+    ++checked;
+    for (int j = 0; j < lp.model.numCols(); ++j) {
+      if (!rng.chance(0.33)) continue;
+      lp.model.cost[j] = lp.model.cost[j] * (1 + rng.uniform(-0.2, 0.2)) + rng.uniform(-0.1, 0.1);
+      for (auto& s : solvers) s->setCost(j, lp.model.cost[j]);
+    }
+    if (k % 8 == 6) {  // also matrix values, within the sparsity pattern
+      for (int j = 0; j < lp.model.numCols(); ++j)
+        for (int p = lp.model.A.colStart[j]; p < lp.model.A.colStart[j + 1]; ++p) {
+          if (!rng.chance(0.25)) continue;
+          lp.model.A.value[p] *= 1 + rng.uniform(-0.05, 0.05);
+          for (auto& s : solvers) s->setCoefficient(lp.model.A.rowIndex[p], j, lp.model.A.value[p]);
+        }
+    }
+    auto cold = lp::makeSolver("glpk");
+    cold->load(lp.model);
+    const lp::Result reference = cold->solve();
+    coldIterations += reference.iterations;
+    for (int s = 0; s < kNumSolvers; ++s) {
+      const lp::Result w = solvers[s]->solve();
+      warmIterations[s] += w.iterations;
+      std::string what;
+      if (w.status != reference.status) {
+        what = std::string("status ") + lp::toString(w.status) + " vs cold glpk " +
+               lp::toString(reference.status) + " (" + w.message + ")";
+      } else if (w.status == Status::kOptimal) {
+        if (!objectiveMatches(w.objective, reference.objective))
+          what = "objective " + std::to_string(w.objective) + " vs cold glpk " +
+                 std::to_string(reference.objective);
+        const lp::KktReport kkt = lp::checkKkt(lp.model, w);
+        if (kkt.maxViolation() > kKktTolerance) what += " KKT " + kkt.summary();
+      }
+      if (!what.empty() && ++failures <= 25)
+        ADD_FAILURE() << "warm " << kSolvers[s] << " after cost" << (k % 8 == 6 ? "+matrix" : "")
+                      << " changes on " << o.description << ": " << what;
+    }
+  }
+  std::cout << "[ RandomLp ] warm start after cost/matrix changes: " << checked
+            << " instances; iterations simplex " << warmIterations[0] << ", glpk "
+            << warmIterations[1] << ", clp " << warmIterations[2] << " (cold glpk "
+            << coldIterations << ")\n";
   EXPECT_GE(checked, 100);
   EXPECT_EQ(failures, 0);
 }
