@@ -1,7 +1,6 @@
 #include "lp/MpsReader.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -90,12 +89,10 @@ struct RowData {
   bool hasRange = false;
 };
 
-// One line of a data section, as (optional type), (optional set/first name) and name/value pairs.
+// One COLUMNS/RHS/RANGES line: its first name and its (name, number text) pairs.
 struct Record {
-  std::string type;                                        // ROWS/BOUNDS field 1
-  std::string name;                                        // COLUMNS column, RHS/RANGES/BOUNDS set
-  std::vector<std::pair<std::string, std::string>> pairs;  // (row or column name, number text)
-  bool hasName = false;
+  std::string name;                                        // COLUMNS column, RHS/RANGES set
+  std::vector<std::pair<std::string, std::string>> pairs;  // (row name, number text)
 };
 
 class Parser {
@@ -157,7 +154,6 @@ double Parser::number(const std::string& token, const std::string& what,
   if (token.empty()) fail("missing number for " + what);
   const char* begin = token.c_str();
   char* end = nullptr;
-  errno = 0;
   double v = std::strtod(begin, &end);
   if (end != begin + token.size() || std::isnan(v))
     fail("bad number '" + token + "' for " + what + " (expected a decimal number)");
