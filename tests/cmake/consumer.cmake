@@ -1,0 +1,13 @@
+# CTest entry `consumer`: the exported CMake package works for a project outside this tree
+# (install into a temporary prefix, find_package(lpctl), build and run tests/consumer).
+# Included from tests/CMakeLists.txt; the work happens in tests/consumer/run.cmake.
+if(TARGET lpctl_lp AND TARGET lpctl_dynamics AND TARGET lpctl_trajectories AND TARGET lpctl)
+  add_test(NAME consumer
+    COMMAND ${CMAKE_COMMAND}
+      -DBUILD_DIR=${PROJECT_BINARY_DIR}
+      -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/tests/consumer
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
+      -P ${PROJECT_SOURCE_DIR}/tests/consumer/run.cmake)
+  # Installing needs every installed target built; the nested build uses both cores.
+  set_tests_properties(consumer PROPERTIES LABELS "install" TIMEOUT 600 RUN_SERIAL TRUE)
+endif()
