@@ -310,6 +310,8 @@ int BasisFactor::factorize(const ColumnView& A, const int* basicVar) {
   lSteps_.clear();
   for (int k = 0; k < rank_; ++k)
     if (lStart_[k + 1] > lStart_[k]) lSteps_.push_back(k);
+  invDiag_.resize(diag_.size());
+  for (std::size_t k = 0; k < diag_.size(); ++k) invDiag_[k] = 1.0 / diag_[k];
   luNonzeros_ = static_cast<int>(lRow_.size() + ucRow_.size());
   return rank_;
 }
@@ -333,7 +335,7 @@ int BasisFactor::ftranSparse(double* v, int* index) {
     double x = v[pr];
     if (x == 0.0) continue;
     v[pr] = 0.0;
-    x /= diag_[k];
+    x *= invDiag_[k];
     for (int t = ucStart_[k]; t < ucStart_[k + 1]; ++t) v[ucRow_[t]] -= ucVal_[t] * x;
     const int pos = pivotPos_[k];
     w[pos] = x;
@@ -380,7 +382,7 @@ int BasisFactor::btranSparse(double* v, int* index) {
     double x = v[pos];
     if (x == 0.0) continue;
     v[pos] = 0.0;
-    x /= diag_[k];
+    x *= invDiag_[k];
     for (int t = urStart_[k]; t < urStart_[k + 1]; ++t) v[urPos_[t]] -= urVal_[t] * x;
     const int pr = pivotRow_[k];
     w[pr] = x;

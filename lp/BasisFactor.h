@@ -77,7 +77,7 @@ class BasisFactor {
   int rank_ = 0;
   // Pivot sequence: step k pivots on row pivotRow_[k] and basis position pivotPos_[k].
   std::vector<int> pivotRow_, pivotPos_;
-  std::vector<double> diag_;
+  std::vector<double> diag_, invDiag_;  // pivots and their reciprocals (solves multiply)
   // L as column etas in pivot order: for step k, rows lRow_[lStart_[k]..lStart_[k+1]) get
   // v[row] -= lVal · v[pivotRow_[k]].
   std::vector<int> lStart_, lRow_;
