@@ -154,9 +154,11 @@ PhaseResult Simplex::Impl::dualSimplex() {
 
     const int r = chooseRow();
     if (r < 0) {
+      // Possibly optimal: confirm primal feasibility with x_B recomputed from the factors (the
+      // duals were updated exactly as the pivots dictate and are refreshed at refactorisations).
       if (!fresh && factor.numUpdates() > 0) {
-        if (!refresh(false)) return PhaseResult::kNumericalFailure;
-        continue;
+        fresh = true;
+        if (computePrimal() > 0) continue;
       }
       return PhaseResult::kOptimal;
     }

@@ -523,14 +523,6 @@ int Simplex::Impl::countPrimalInfeasibilities() const {
   return count;
 }
 
-bool Simplex::Impl::dualInfeasible(int j) const {
-  switch (status[j]) {
-    case VarStatus::kAtLower: return d[j] < -tolD[j];
-    case VarStatus::kAtUpper: return d[j] > tolD[j];
-    case VarStatus::kAtZero: return std::fabs(d[j]) > tolD[j];
-    default: return false;
-  }
-}
 
 int Simplex::Impl::countDualInfeasibilities(bool ignoreBoxed) const {
   int count = 0;
@@ -662,6 +654,21 @@ Status Simplex::Impl::run() {
     dualFeasibleKnown = true;
     return Status::kOptimal;
   }
+
+  // Per-sample path: only bounds moved, the held basis is still dual feasible. The dual simplex
+  // keeps dual feasibility and ends on a fresh primal feasibility check, so its optimum is final.
+  if (dualFeasibleKnown && !workCostModified) {
+    dualFeasibleKnown = false;
+    const PhaseResult result = dualSimplex();
+    coldStart = false;
+    if (result == PhaseResult::kOptimal && !workCostModified) {
+      dualFeasibleKnown = true;
+      return Status::kOptimal;
+    }
+    if (result != PhaseResult::kOptimal && result != PhaseResult::kLostFeasibility)
+      return finalStatus(result);
+    if (workCostModified) restoreCosts();
+  }
   dualFeasibleKnown = false;
 
   bool phase1Done = false;
@@ -700,29 +707,34 @@ Status Simplex::Impl::run() {
       result = primalSimplex();
     }
     coldStart = false;
-    switch (result) {
-      case PhaseResult::kOptimal:
-      case PhaseResult::kLostFeasibility:
-        continue;  // the top of the loop checks both feasibilities again
-      case PhaseResult::kInfeasible:
-        message = "primal infeasible";
-        return Status::kInfeasible;
-      case PhaseResult::kUnbounded:
-        message = "primal unbounded";
-        return Status::kUnbounded;
-      case PhaseResult::kIterationLimit:
-        message = "iteration limit reached";
-        return Status::kIterationLimit;
-      case PhaseResult::kTimeLimit:
-        message = "time limit reached";
-        return Status::kTimeLimit;
-      case PhaseResult::kNumericalFailure:
-        if (message.empty()) message = "numerical failure";
-        return Status::kNumericalFailure;
-    }
+    if (result == PhaseResult::kOptimal || result == PhaseResult::kLostFeasibility)
+      continue;  // the top of the loop checks both feasibilities again
+    return finalStatus(result);
   }
   message = "no convergence between dual and primal phases";
   return Status::kNumericalFailure;
+}
+
+Status Simplex::Impl::finalStatus(PhaseResult result) {
+  switch (result) {
+    case PhaseResult::kInfeasible:
+      message = "primal infeasible";
+      return Status::kInfeasible;
+    case PhaseResult::kUnbounded:
+      message = "primal unbounded";
+      return Status::kUnbounded;
+    case PhaseResult::kIterationLimit:
+      message = "iteration limit reached";
+      return Status::kIterationLimit;
+    case PhaseResult::kTimeLimit:
+      message = "time limit reached";
+      return Status::kTimeLimit;
+    case PhaseResult::kNumericalFailure:
+      if (message.empty()) message = "numerical failure";
+      return Status::kNumericalFailure;
+    default:
+      return Status::kOptimal;
+  }
 }
 
 double Simplex::Impl::userValue(int j) const {

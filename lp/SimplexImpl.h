@@ -7,6 +7,7 @@
 #pragma once
 
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -122,7 +123,14 @@ struct Simplex::Impl {
   void clearRow();
   double primalInfeasibility(int j) const;  // > 0 when x_j violates a bound beyond tolP
   int countPrimalInfeasibilities() const;
-  bool dualInfeasible(int j) const;
+  bool dualInfeasible(int j) const {  // non-basic j whose d_j has the wrong sign beyond tolD
+    switch (status[j]) {
+      case VarStatus::kAtLower: return d[j] < -tolD[j];
+      case VarStatus::kAtUpper: return d[j] > tolD[j];
+      case VarStatus::kAtZero: return d[j] > tolD[j] || d[j] < -tolD[j];
+      default: return false;
+    }
+  }
   int countDualInfeasibilities(bool ignoreBoxed) const;
   int flipBoxedToDualFeasible();    // returns flips; x updated, x_B needs recompute
   int shiftCostsToDualFeasible();   // non-boxed dual infeasibilities removed by cost shifts
@@ -131,6 +139,7 @@ struct Simplex::Impl {
   bool timeUp() const;
   double nextRandom();              // deterministic, in [0, 1)
   Status run();
+  Status finalStatus(PhaseResult result);  // non-optimal phase outcome → Status + message
   void fillResult(Result& r) const;
   double userValue(int j) const;    // unscaled, clipped column value
   double objectiveValue() const;
