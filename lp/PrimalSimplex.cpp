@@ -44,6 +44,7 @@ PhaseResult Simplex::Impl::primalSimplex() {
   bool fresh = false;
   bool phase2DualsStale = false;
   int troubles = 0;
+  int degenerateRun = 0;  // consecutive basis changes with a zero step (possible cycling)
   for (;;) {
     if (iterations >= options.iterationLimit) return PhaseResult::kIterationLimit;
     if ((iterations & 63) == 0 && timeUp()) return PhaseResult::kTimeLimit;
@@ -81,8 +82,10 @@ PhaseResult Simplex::Impl::primalSimplex() {
       phase2DualsStale = false;
     }
 
-    // Pricing (Dantzig): the largest dual infeasibility.
-    int q = -1;
+    // Pricing (Dantzig): the largest dual infeasibility. Anti-cycling: after a run of degenerate
+    // steps, a uniformly random eligible column enters instead (deterministic generator).
+    const bool randomPricing = degenerateRun > kStallIterations;
+    int q = -1, eligible = 0;
     double best = 0.0;
     for (int j = 0; j < N; ++j) {
       if (basisPos[j] >= 0) continue;
@@ -94,7 +97,10 @@ PhaseResult Simplex::Impl::primalSimplex() {
         case VarStatus::kAtZero: infeas = std::fabs(dj); break;
         default: break;
       }
-      if (infeas > tolD[j] && infeas > best) {
+      if (infeas <= tolD[j]) continue;
+      if (randomPricing) {
+        if (nextRandom() * ++eligible < 1.0) q = j;  // reservoir sampling
+      } else if (infeas > best) {
         best = infeas;
         q = j;
       }
@@ -223,6 +229,7 @@ PhaseResult Simplex::Impl::primalSimplex() {
                                                                 : VarStatus::kAtUpper);
     x[p] = leaveTarget;
     if (phase1) d[p] = 0.0;
+    degenerateRun = step == 0.0 ? degenerateRun + 1 : 0;
     dseWeight[r] = 1.0;
     factor.update(col.data(), colIndex.data(), colCount, r);
     nonzeroNonbasicValid = false;

@@ -325,6 +325,41 @@ TEST(Simplex, RandomBoundedLpsSatisfyKkt) {
   }
 }
 
+// Packing LPs max cᵀx, Ax ≤ b, x ≥ 0 with A ≥ 0: the slack basis is primal feasible and dual
+// infeasible, so the primal simplex does the work. Half the rows have b = 0 (every vertex on them
+// is degenerate: the anti-cycling rule has to get through long runs of zero steps).
+TEST(Simplex, PrimalSimplexOnDegeneratePackingLps) {
+  std::mt19937 gen(77);
+  std::uniform_int_distribution<int> entry(0, 3);
+  for (int trial = 0; trial < 30; ++trial) {
+    const int rows = 20 + trial, cols = 30 + 2 * trial;
+    Model m;
+    for (int i = 0; i < rows; ++i) m.addRow(-kInf, i % 2 == 0 ? 0.0 : 1.0 + i % 5);
+    for (int j = 0; j < cols; ++j) {
+      std::vector<int> ri;
+      std::vector<double> rv;
+      for (int i = 0; i < rows; ++i) {
+        const int a = entry(gen);
+        if (a == 0 || (i % 2 == 0 && j % 3 != 0)) continue;
+        ri.push_back(i);
+        rv.push_back(a);
+      }
+      if (ri.empty()) {
+        ri.push_back(1);
+        rv.push_back(1.0);
+      }
+      m.addColumn(-1.0 - (j % 4), 0.0, kInf, ri, rv);
+    }
+    Simplex s;
+    s.load(m);
+    const Result r = s.solve();
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    expectKkt(m, r);
+    EXPECT_GT(s.stats().primalIterations, 0);
+    EXPECT_EQ(s.stats().dualIterations, 0);
+  }
+}
+
 TEST(Simplex, RepairsBasisWithWrongCountAndSingularColumns) {
   // Columns 0 and 1 are identical: a basis holding both is singular.
   Model m;
