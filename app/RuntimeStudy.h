@@ -4,10 +4,18 @@
 // Writes OUT_DIR/runtime_study.csv with columns
 //   order, N, M, solver, warm, median_us, p99_us, max_us, mean_iterations
 // (temporary name + rename, so a failed study leaves no partial file).
+//
+// Measurement: the chain starts on the reference (x(0) = x_d(0)); samples + 1 closed-loop samples
+// are run and sample 0 is left out of the statistics for both modes (it is the one solve from the
+// slack basis a warm run also needs). Warm time = the solver's solve call; cold time = loading the
+// fresh problem into the solver + solving it from the slack basis (the report's per-sample cost).
+// warm is written as 1 (warm) or 0 (cold). N and M are those of the chosen formulation.
 #pragma once
 
 #include <string>
 #include <vector>
+
+#include "lp/Solver.h"
 
 namespace app {
 
@@ -21,7 +29,30 @@ struct RuntimeStudyOptions {
   std::string outDir = "output";
 };
 
-// Returns 0 on success. Throws std::invalid_argument on bad options (naming the option).
+// Returns 0 on success, 3 when some LP did not end optimal (the CSV is still written and the
+// configurations concerned are named on stderr). Throws std::invalid_argument on bad options
+// (naming the option), std::runtime_error when the file cannot be written.
 int runRuntimeStudy(const RuntimeStudyOptions& options);
+
+// One (order, solver, warm) closed loop of the study, kept for benchmarks and tests.
+struct ChainTiming {
+  int order = 0;
+  int numCols = 0, numRows = 0;  // N, M
+  std::string solver;
+  bool warm = true;
+  std::vector<double> solveMicros;  // per timed sample (sample 0 excluded), µs
+  std::vector<int> iterations;      // per timed sample
+  int nonOptimal = 0;               // samples (all, sample 0 included) whose LP was not optimal
+  double maxTrackingErrorX1 = 0.0;  // max |x1 − 5 sin t| over the run (state units)
+};
+
+// Runs the chain of the given order under the LP controller for samples + 1 samples. Throws
+// std::invalid_argument on an order outside 1..1000, samples < 1, or an unknown solver/form.
+ChainTiming timeChainClosedLoop(int order, const std::string& solver, bool warm, int samples,
+                                const std::string& formulation, double umax, double dt);
+
+// Order statistic of v at quantile q in [0, 1] (nearest rank, so p = 1 is the maximum). v must be
+// non-empty (std::invalid_argument otherwise). Copies v.
+double quantile(std::vector<double> v, double q);
 
 }  // namespace app

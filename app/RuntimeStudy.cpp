@@ -1,0 +1,180 @@
+#include "app/RuntimeStudy.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+#include "app/LpController.h"
+#include "dynamics/IntegratorChain.h"
+#include "lp/TrackingLp.h"
+#include "trajectories/Sinusoid.h"
+
+namespace app {
+
+namespace {
+
+// The chain scenario's defaults (issue 4): 5 sin t, weights 1, state bounds ±1e6.
+constexpr double kAmplitude = 5.0;
+constexpr double kStateBound = 1e6;
+
+void checkOptions(const RuntimeStudyOptions& o) {
+  if (o.orders.empty()) throw std::invalid_argument("--orders: at least one order is required");
+  for (int n : o.orders)
+    if (n < 1 || n > dynamics::IntegratorChain::kMaxOrder)
+      throw std::invalid_argument("--orders: every order must be in 1..1000, got " +
+                                  std::to_string(n));
+  if (o.samples < 1)
+    throw std::invalid_argument("--samples must be >= 1, got " + std::to_string(o.samples));
+  if (o.solvers.empty()) throw std::invalid_argument("--solvers: at least one solver is required");
+  for (const std::string& s : o.solvers) lp::makeSolver(s);  // throws naming an unknown name
+  lp::parseTrackingFormulation(o.formulation);
+  if (!(std::isfinite(o.umax) && o.umax > 0.0)) {
+    std::ostringstream os;
+    os << "--umax must be finite and > 0, got " << o.umax;
+    throw std::invalid_argument(os.str());
+  }
+  if (!(std::isfinite(o.dt) && o.dt > 0.0)) {
+    std::ostringstream os;
+    os << "--dt must be finite and > 0 (s), got " << o.dt;
+    throw std::invalid_argument(os.str());
+  }
+  if (o.outDir.empty()) throw std::invalid_argument("--out must name a folder");
+}
+
+}  // namespace
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) throw std::invalid_argument("quantile: no values");
+  if (!(q >= 0.0 && q <= 1.0)) throw std::invalid_argument("quantile: q must be in [0, 1]");
+  // Nearest rank: the smallest value with at least q·size values at or below it.
+  const std::size_t rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
+  const std::size_t idx = rank == 0 ? 0 : rank - 1;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(idx), v.end());
+  return v[idx];
+}
+
+ChainTiming timeChainClosedLoop(int order, const std::string& solver, bool warm, int samples,
+                                const std::string& formulation, double umax, double dt) {
+  if (order < 1 || order > dynamics::IntegratorChain::kMaxOrder)
+    throw std::invalid_argument("chain order must be in 1..1000, got " + std::to_string(order));
+  if (samples < 1)
+    throw std::invalid_argument("samples must be >= 1, got " + std::to_string(samples));
+  dynamics::IntegratorSettings is;
+  is.sampleTime = dt;
+  dynamics::IntegratorChain plant(order, is);
+  trajectories::SinusoidStack ref(trajectories::Sinusoid(kAmplitude, 1.0), order);
+
+  LpControllerSettings s;
+  s.weights = Eigen::VectorXd::Ones(order);
+  s.uLower = Eigen::VectorXd::Constant(1, -umax);
+  s.uUpper = Eigen::VectorXd::Constant(1, umax);
+  s.xLower = Eigen::VectorXd::Constant(order, -kStateBound);
+  s.xUpper = Eigen::VectorXd::Constant(order, kStateBound);
+  s.formulation = lp::parseTrackingFormulation(formulation);
+  s.solver = solver;
+  s.warmStart = warm;
+  LpController controller(s, order, 1);
+
+  ChainTiming out;
+  out.order = order;
+  out.solver = solver;
+  out.warm = warm;
+  out.solveMicros.reserve(samples);
+  out.iterations.reserve(samples);
+
+  Eigen::VectorXd xd, u;
+  ref.evaluate(0.0, &xd);
+  plant.reset(xd, 0.0);
+  dynamics::LinearModel model;
+  for (int k = 0; k <= samples; ++k) {
+    const double t = plant.time();
+    ref.evaluate(t, &xd);
+    out.maxTrackingErrorX1 = std::max(out.maxTrackingErrorX1, std::abs(plant.state()[0] - xd[0]));
+    plant.model(&model);
+    ControlInput in;
+    in.t = t;
+    in.x = &plant.state();
+    in.xd = &xd;
+    in.xdNext = &xd;  // the study uses the report's target x_d(k)
+    in.model = &model;
+    in.dt = dt;
+    const ControlStats st = controller.control(in, &u);
+    if (st.status != lp::Status::kOptimal) ++out.nonOptimal;
+    if (k > 0) {
+      out.solveMicros.push_back(st.solveMicros);
+      out.iterations.push_back(st.iterations);
+    }
+    if (k < samples) plant.step(u);
+  }
+  out.numCols = controller.trackingLp()->numCols();
+  out.numRows = controller.trackingLp()->numRows();
+  return out;
+}
+
+int runRuntimeStudy(const RuntimeStudyOptions& options) {
+  checkOptions(options);
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(options.outDir, ec);
+  if (!fs::is_directory(options.outDir))
+    throw std::runtime_error("runtime-study: cannot create output folder '" + options.outDir +
+                             "'" + (ec ? ": " + ec.message() : std::string()));
+
+  std::ostringstream csv;
+  csv << "order,N,M,solver,warm,median_us,p99_us,max_us,mean_iterations\n";
+  csv << std::setprecision(std::numeric_limits<double>::max_digits10);
+  int failedConfigurations = 0;
+  for (int order : options.orders)
+    for (const std::string& solver : options.solvers)
+      for (bool warm : {true, false}) {
+        const ChainTiming r = timeChainClosedLoop(order, solver, warm, options.samples,
+                                                  options.formulation, options.umax, options.dt);
+        const double meanIt =
+            std::accumulate(r.iterations.begin(), r.iterations.end(), 0.0) /
+            static_cast<double>(r.iterations.size());
+        const double median = quantile(r.solveMicros, 0.5);
+        const double p99 = quantile(r.solveMicros, 0.99);
+        const double mx = quantile(r.solveMicros, 1.0);
+        csv << order << ',' << r.numCols << ',' << r.numRows << ',' << solver << ','
+            << (warm ? 1 : 0) << ',' << median << ',' << p99 << ',' << mx << ',' << meanIt
+            << '\n';
+        std::clog << "runtime-study: order " << order << " " << solver << " "
+                  << (warm ? "warm" : "cold") << ": median " << median << " us, p99 " << p99
+                  << " us, max " << mx << " us, mean iterations " << meanIt << "\n";
+        if (r.nonOptimal > 0) {
+          ++failedConfigurations;
+          std::cerr << "runtime-study: order " << order << ", solver " << solver << ", "
+                    << (warm ? "warm" : "cold") << ": " << r.nonOptimal
+                    << " samples whose LP did not end optimal\n";
+        }
+      }
+
+  const fs::path path = fs::path(options.outDir) / "runtime_study.csv";
+  const fs::path tmp = fs::path(options.outDir) / "runtime_study.csv.tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    f << csv.str();
+    f.flush();
+    if (!f) {
+      f.close();
+      fs::remove(tmp, ec);
+      throw std::runtime_error("runtime-study: cannot write '" + tmp.string() + "'");
+    }
+  }
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw std::runtime_error("runtime-study: cannot rename to '" + path.string() + "'");
+  }
+  return failedConfigurations > 0 ? 3 : 0;
+}
+
+}  // namespace app
