@@ -30,7 +30,7 @@ void BasisFactor::Buckets::remove(int i) {
   count[i] = -1;
 }
 
-void BasisFactor::setup(int numRows) {
+void BasisFactor::setup(int numRows, int maxColumnLength, int maxRowLength) {
   m_ = numRows;
   work_.assign(m_, 0.0);
   scratchIndex_.assign(m_, 0);
@@ -38,6 +38,17 @@ void BasisFactor::setup(int numRows) {
   colRows_.resize(m_);
   colVals_.resize(m_);
   rowPositions_.resize(m_);
+  const std::size_t colCap = std::min(std::max(maxColumnLength, 1), kReserveCap) + kReserveSlack;
+  const std::size_t rowCap = std::min(std::max(maxRowLength, 1), kReserveCap) + kReserveSlack;
+  for (int k = 0; k < m_; ++k) {
+    colRows_[k].reserve(colCap);
+    colVals_[k].reserve(colCap);
+    rowPositions_[k].reserve(rowCap);
+  }
+  lRow_.reserve(static_cast<std::size_t>(m_) * 4);
+  lVal_.reserve(static_cast<std::size_t>(m_) * 4);
+  tmpUPos_.reserve(static_cast<std::size_t>(m_) * 4);
+  tmpUVal_.reserve(static_cast<std::size_t>(m_) * 4);
   rowMark_.assign(m_, -1);
   rowDone_.assign(m_, 0);
   colDone_.assign(m_, 0);

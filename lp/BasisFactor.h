@@ -46,8 +46,13 @@ class BasisFactor {
   // Columns examined in the Markowitz search before taking the best found.
   static constexpr int kSearchColumns = 4;
 
-  // Allocates work space for m rows. Must be called before factorize().
-  void setup(int numRows);
+  // Allocates work space for m rows. Must be called before factorize(). The active-submatrix
+  // vectors of every position and row get capacity for columns of up to maxColumnLength entries
+  // and rows of up to maxRowLength entries (each capped at kReserveCap, plus kReserveSlack for
+  // fill-in), so that refactorising a basis of a different column mix does not allocate.
+  void setup(int numRows, int maxColumnLength = 0, int maxRowLength = 0);
+  static constexpr int kReserveCap = 64;
+  static constexpr int kReserveSlack = 8;
 
   // Factorises the basis. Returns the rank found. When rank < m, singularPositions() and
   // unpivotedRows() (equal lengths, m − rank) name the dependent positions and free rows.

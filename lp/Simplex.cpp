@@ -68,7 +68,14 @@ void Simplex::Impl::allocate() {
   candAbsAlpha.assign(N, 0.0);
   flips.assign(N, 0);
   dPhase1.assign(N, 0.0);
-  factor.setup(m);
+  int maxCol = 0, maxRow = 0;
+  std::vector<int> rowCount(m, 0);
+  for (int j = 0; j < n; ++j) {
+    maxCol = std::max(maxCol, model.A.colStart[j + 1] - model.A.colStart[j]);
+    for (int p = model.A.colStart[j]; p < model.A.colStart[j + 1]; ++p) ++rowCount[model.A.rowIndex[p]];
+  }
+  for (int i = 0; i < m; ++i) maxRow = std::max(maxRow, rowCount[i] + 1);  // + the logical
+  factor.setup(m, maxCol, maxRow);
 }
 
 Simplex::Simplex() : impl_(std::make_unique<Impl>()) {}

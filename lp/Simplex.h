@@ -20,23 +20,31 @@
 //
 // Tolerances (SolverOptions): primalFeasibilityTolerance and dualFeasibilityTolerance (default 1e-9)
 // are absolute in the model's own (unscaled) units as far as scaling allows: internally each
-// variable gets the scaled tolerance tol · clamp(scale ratio, kMinToleranceFactor, 1), so a basic
-// variable's bound violation never exceeds the option's value in the user's units for well-scaled
-// models. Returned column values are additionally clipped into their bounds (the clip is at most
-// the feasibility tolerance), so a returned x always satisfies l ≤ x ≤ u exactly; rowActivity is
-// A x recomputed from the returned x.
+// variable gets the scaled tolerance kToleranceSafety (0.5) · tol · clamp(scale ratio,
+// kMinToleranceFactor = 1e-3, 1), so a basic variable's bound violation and a wrong-signed reduced
+// cost stay below the option's value in the user's units for well-scaled models; Harris ratio
+// tests relax bounds by kHarrisFraction (0.5) of that. Returned column values are additionally
+// clipped into their bounds (the clip is at most the feasibility tolerance), so a returned x always
+// satisfies l ≤ x ≤ u exactly; rowActivity is A x recomputed from the returned x. Other named
+// constants (pivot tolerance 1e-9, refactorisation after 100 updates, Markowitz threshold 0.1, …)
+// are in lp/SimplexImpl.h and lp/BasisFactor.h.
 //
 // Algorithm choice per solve (warm start from the held basis):
 //   - basis primal and dual feasible            → optimal with zero pivots (the per-sample case:
-//                                                  one ftran with the kept LU, one feasibility scan)
-//   - dual feasible (after flipping boxed non-basics to their dual-feasible bound) → dual simplex
-//   - primal feasible, dual infeasible          → primal simplex
-//   - neither (e.g. cold start)                  → costs shifted to make the basis dual feasible
-//     (plus a small cost perturbation on a cold start against degeneracy), dual simplex, then the
-//     shifts are removed and the primal simplex cleans up the remaining dual infeasibilities.
-// A held basis that is invalid (wrong number of basics) or singular is repaired by replacing
-// dependent columns with row logicals. A run never loops forever: iterationLimit ends it with
-// Status::kIterationLimit.
+//                                                  one ftran with the kept LU, one fused
+//                                                  feasibility scan; dual feasibility is known
+//                                                  from the last solve unless a change broke it)
+//   - dual feasible, primal infeasible           → dual simplex (after flipping boxed non-basics to
+//                                                  their dual-feasible bound)
+//   - primal feasible, dual infeasible           → primal simplex
+//   - neither (e.g. a cold start)                → dual phase 1 on auxiliary bounds (HiGHS style),
+//     then the dual simplex; a cold start also perturbs the costs slightly against degeneracy
+//     (removed at the end, the primal simplex cleans up what the removal leaves). Residual dual
+//     infeasibilities (numerical) are removed by cost shifts that are likewise undone.
+// Anti-cycling: the dual perturbs costs after kStallIterations degenerate steps; the primal then
+// picks a random eligible column (deterministic generator). Both stop at iterationLimit with
+// Status::kIterationLimit. A held basis that is invalid (wrong number of basics) or singular is
+// repaired by replacing dependent columns with row logicals.
 //
 // Memory: load() allocates all work arrays; a warm solve that needs no refactorisation performs no
 // heap allocation in solveInPlace() (solve() allocates only the Result's vectors).

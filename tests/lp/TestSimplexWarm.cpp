@@ -263,4 +263,40 @@ TEST(SimplexWarm, ZeroPivotSolveDoesNotAllocate) {
               gAllocations.load());
 }
 
+// Samples with pivots (and refactorisations) reuse the capacity of earlier ones: after a warm-up
+// the per-sample loop allocates nothing either.
+TEST(SimplexWarm, PivotingSolvesDoNotAllocateAfterWarmUp) {
+  std::mt19937 gen(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  RandomLp lp = makeRandomLp(60, 90, gen);
+  std::vector<double> x0(90, 0.0);
+  setCenter(lp, x0);
+  Simplex s;
+  s.load(lp.model);
+  ASSERT_EQ(s.solve().status, Status::kOptimal);
+  double objective;
+  int iterations;
+  long pivots = 0, refactorizations = 0, allocations = 0;
+  for (int k = 0; k < 600; ++k) {
+    for (double& v : x0) v = std::clamp(v + 0.05 * u(gen), -1.5, 1.5);
+    setCenter(lp, x0);
+    for (int i = 0; i < lp.model.numRows(); ++i)
+      s.setRowBounds(i, lp.model.rowLower[i], lp.model.rowUpper[i]);
+    const bool counting = k >= 200;
+    gAllocations = 0;
+    gCountAllocations = counting;
+    ASSERT_EQ(s.solveInPlace(&objective, &iterations), Status::kOptimal);
+    gCountAllocations = false;
+    if (counting) {
+      allocations += gAllocations.load();
+      pivots += iterations;
+      refactorizations += s.stats().refactorizations;
+    }
+  }
+  std::printf("[no-alloc] 400 pivoting warm solves: %ld pivots, %ld refactorisations, %ld allocations\n",
+              pivots, refactorizations, allocations);
+  EXPECT_GT(pivots, 100);
+  EXPECT_EQ(allocations, 0);
+}
+
 }  // namespace
