@@ -92,10 +92,18 @@ ArmCircleReference::ArmCircleReference(CircleSpec spec, ArmGeometry geometry, El
     }
   }
 
-  // Choose the 2π offset so that θ1(0) is the principal inverse-kinematics angle.
-  const Eigen::Vector2d p0 = circle_.position(0.0);
-  const double jump = polarAngle(0.0) - std::atan2(p0[1], p0[0]);
-  theta1Offset_ = -kTwoPi * std::round(jump / kTwoPi);
+  // Choose the 2π offset so that θ1(0) is the principal inverse-kinematics angle
+  // (continuousTheta1 reads theta1Offset_, still 0 here).
+  const Eigen::Vector2d q0 = inverseKinematics(geometry_, circle_.position(0.0), branch_);
+  theta1Offset_ = -kTwoPi * std::round((continuousTheta1(0.0, q0[1]) - q0[0]) / kTwoPi);
+}
+
+double ArmCircleReference::continuousTheta1(double t, double theta2) const {
+  // p = e^{iθ1} (l1 + l2 e^{iθ2}): θ1 = (continuous arg p) − (elbow offset β), β continuous
+  // because sin θ2 keeps its sign on a branch.
+  const double beta =
+      std::atan2(geometry_.l2 * std::sin(theta2), geometry_.l1 + geometry_.l2 * std::cos(theta2));
+  return polarAngle(t) + theta1Offset_ - beta;
 }
 
 double ArmCircleReference::polarAngle(double t) const {
@@ -116,10 +124,9 @@ void ArmCircleReference::evaluate(double t, Eigen::VectorXd* xd) const {
   if (xd->size() != 4) xd->resize(4);
   const Eigen::Vector2d p = circle_.position(t);
   Eigen::Vector2d q = inverseKinematics(geometry_, p, branch_);
-  // Principal θ1 plus the whole number of turns the continuous polar angle has made.
-  const double turns =
-      std::round((polarAngle(t) + theta1Offset_ - std::atan2(p[1], p[0])) / kTwoPi);
-  q[0] += kTwoPi * turns;
+  // Principal θ1 plus the whole number of turns of the continuous angle (added as an exact
+  // multiple of 2π so that q keeps the accuracy of the inverse kinematics).
+  q[0] += kTwoPi * std::round((continuousTheta1(t, q[1]) - q[0]) / kTwoPi);
   // det J = l1 l2 sin θ2 is bounded away from zero by the reach check, so J⁻¹ is safe.
   const Eigen::Vector2d qdot = jacobian(geometry_, q).inverse() * circle_.velocity(t);
   *xd << q[0], q[1], qdot[0], qdot[1];

@@ -66,6 +66,8 @@ class ArmCircleReference : public Reference {
  private:
   // Continuous (unwrapped) polar angle of p(t), rad.
   double polarAngle(double t) const;
+  // Continuous θ1 at t given the elbow angle θ2 there (includes theta1Offset_), rad.
+  double continuousTheta1(double t, double theta2) const;
 
   TaskCircle circle_;
   ArmGeometry geometry_;

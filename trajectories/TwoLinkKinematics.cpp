@@ -6,6 +6,10 @@
 
 namespace trajectories {
 
+namespace {
+constexpr double kPi = 3.141592653589793238462643383279502884;
+}  // namespace
+
 void validate(const ArmGeometry& g) {
   if (!(std::isfinite(g.l1) && g.l1 > 0.0 && std::isfinite(g.l2) && g.l2 > 0.0)) {
     std::ostringstream msg;
@@ -58,7 +62,10 @@ Eigen::Vector2d inverseKinematics(const ArmGeometry& g, const Eigen::Vector2d& p
   double s2 = std::sqrt(outer * inner) / (2.0 * l1 * l2);
   if (branch == ElbowBranch::kNegative) s2 = -s2;
   const double theta2 = std::atan2(s2, c2);
-  const double theta1 = std::atan2(p[1], p[0]) - std::atan2(l2 * s2, l1 + l2 * c2);
+  // p = e^{iθ1} (l1 + l2 e^{iθ2}): θ1 is arg p minus the elbow's angular offset; wrapped to the
+  // principal range so callers get the same θ1 whatever the branch's offset sign.
+  const double theta1 =
+      std::remainder(std::atan2(p[1], p[0]) - std::atan2(l2 * s2, l1 + l2 * c2), 2.0 * kPi);
   return {theta1, theta2};
 }
 

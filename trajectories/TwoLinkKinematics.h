@@ -47,8 +47,8 @@ Eigen::Vector2d forwardKinematics(const ArmGeometry& g, const Eigen::Vector2d& q
 // J(q) = ∂p/∂q (m/rad), so ṗ = J(q) q̇. det J = l1 l2 sin θ2.
 Eigen::Matrix2d jacobian(const ArmGeometry& g, const Eigen::Vector2d& q);
 
-// Joint angles q with forwardKinematics(g, q) = p on the given branch; θ1 in (−π, π] plus the
-// elbow term (so θ1 lies in (−2π, 2π)), θ2 in (0, π) or (−π, 0). Throws std::invalid_argument
+// Joint angles q with forwardKinematics(g, q) = p on the given branch; θ1 in [−π, π] (principal
+// value), θ2 in (0, π) or (−π, 0). Throws std::invalid_argument
 // naming p and the accepted reach interval if |p| is outside [minReach, maxReach] (out of reach or
 // within the singularity margin), or if p is not finite.
 Eigen::Vector2d inverseKinematics(const ArmGeometry& g, const Eigen::Vector2d& p,

@@ -45,6 +45,7 @@ TEST(TwoLinkKinematics, ForwardOfInverseRoundTripOnRandomReachablePoints) {
       for (ElbowBranch b : {ElbowBranch::kPositive, ElbowBranch::kNegative}) {
         const Eigen::Vector2d q = inverseKinematics(g, p, b);
         EXPECT_LT((forwardKinematics(g, q) - p).norm(), 1e-12) << "p " << p.transpose();
+        EXPECT_LE(std::abs(q[0]), kPi);  // principal θ1
         if (b == ElbowBranch::kPositive) {
           EXPECT_GT(q[1], 0.0);
           EXPECT_LT(q[1], kPi);
