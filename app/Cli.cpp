@@ -1,5 +1,6 @@
 #include "app/Cli.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -385,6 +386,12 @@ int runRuntimeStudyCommand(const Values& v, std::ostream& out) {
   for (std::string item; std::getline(ss, item, ',');) {
     item = trim(item);
     if (item.empty()) throw std::invalid_argument("--solvers '" + list + "': empty entry");
+    const std::vector<std::string> known = lp::availableSolvers();
+    if (std::find(known.begin(), known.end(), item) == known.end()) {
+      std::string names;
+      for (const auto& k : known) names += (names.empty() ? "" : ", ") + k;
+      throw std::invalid_argument("--solvers: unknown solver '" + item + "' (expected one of " + names + ")");
+    }
     o.solvers.push_back(item);
   }
   o.formulation = v.str("formulation");
@@ -400,7 +407,8 @@ int runRuntimeStudyCommand(const Values& v, std::ostream& out) {
   prepareOutputFolder(o.outDir);
   if (&runRuntimeStudy == nullptr) throw std::runtime_error("runtime-study is not built yet");
   const int rc = runRuntimeStudy(o);
-  if (rc == 0) out << "wrote " << o.outDir << "/runtime_study.csv\n";
+  // 3: some LP was not optimal; the CSV is written anyway (runRuntimeStudy names them on stderr).
+  if (rc == kExitOk || rc == kExitLpFailure) out << "wrote " << o.outDir << "/runtime_study.csv\n";
   return rc;
 }
 

@@ -242,3 +242,68 @@ TEST(CliBinary, ExitCodesThroughTheExecutable) {
   EXPECT_NE(lpctl_test::readFile(dir / "stdout").find("wrote"), std::string::npos);
   fs::remove_all(dir);
 }
+
+TEST(CliLp, SolvesAnMpsFileAndReportsWithUnits) {
+  const std::string afiro = std::string(LPCTL_TEST_DATA_DIR) + "/afiro.mps";
+  for (const char* solver : {"simplex", "glpk", "clp"}) {
+    const CliRun r = runLpctl({"lp", afiro, "--solver", solver});
+    ASSERT_EQ(r.code, 0) << solver << ": " << r.err;
+    EXPECT_NE(r.out.find("status:     optimal"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("objective:  -464.75314285714"), std::string::npos) << r.out;  // Netlib value
+    EXPECT_NE(r.out.find("iterations: "), std::string::npos);
+    EXPECT_NE(r.out.find(" us"), std::string::npos);
+    EXPECT_NE(r.out.find(std::string("solver:     ") + solver), std::string::npos);
+  }
+}
+
+TEST(CliLp, NonOptimalIsExitCode1AndBadFilesAre2) {
+  const fs::path dir = freshTempPath("lp");
+  fs::create_directories(dir);
+  // x <= 1 and x >= 5: infeasible.
+  lpctl_test::writeFile(dir / "infeasible.mps",
+                        "NAME INF\nROWS\n N obj\n G r1\nCOLUMNS\n x obj 1 r1 1\nRHS\n rhs r1 5\n"
+                        "BOUNDS\n UP bnd x 1\nENDATA\n");
+  CliRun r = runLpctl({"lp", (dir / "infeasible.mps").string()});
+  EXPECT_EQ(r.code, app::kExitNotOptimal) << r.out << r.err;
+  EXPECT_NE(r.out.find("status:     infeasible"), std::string::npos) << r.out;
+
+  lpctl_test::writeFile(dir / "broken.mps", "NAME B\nROWS\n N obj\n X r1\nENDATA\n");
+  r = runLpctl({"lp", (dir / "broken.mps").string()});
+  EXPECT_EQ(r.code, app::kExitBadInput);
+  EXPECT_NE(r.err.find("broken.mps:4"), std::string::npos) << r.err;
+
+  r = runLpctl({"lp", (dir / "missing.mps").string()});
+  EXPECT_EQ(r.code, app::kExitBadInput);
+  EXPECT_NE(r.err.find("missing.mps"), std::string::npos) << r.err;
+  r = runLpctl({"lp"});
+  EXPECT_EQ(r.code, app::kExitBadInput);
+  EXPECT_NE(r.err.find("FILE.mps"), std::string::npos) << r.err;
+  r = runLpctl({"lp", std::string(LPCTL_TEST_DATA_DIR) + "/afiro.mps", "--solver", "cplex"});
+  EXPECT_EQ(r.code, app::kExitBadInput);
+  EXPECT_NE(r.err.find("cplex"), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
+
+TEST(CliRuntimeStudy, WritesTheDocumentedCsv) {
+  const fs::path out = freshTempPath("study");
+  const CliRun r = runLpctl({"runtime-study", "--orders", "3,5", "--samples", "4", "--solvers",
+                             "simplex,glpk", "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = lpctl_test::readCsv(out / "runtime_study.csv");
+  ASSERT_FALSE(rows.empty());
+  std::string header;
+  for (const auto& c : rows[0]) header += (header.empty() ? "" : ",") + c;
+  EXPECT_EQ(header, "order,N,M,solver,warm,median_us,p99_us,max_us,mean_iterations");
+  EXPECT_EQ(rows.size(), 1u + 2 * 2 * 2);  // orders × solvers × {warm, cold}
+  EXPECT_EQ(lpctl_test::countEntries(out), 1);
+  fs::remove_all(out);
+}
+
+TEST(CliRuntimeStudy, BadOptionsAreExitCode2) {
+  expectBadInput({"runtime-study", "--orders", "0,50"}, {"--orders", "1..1000"});
+  expectBadInput({"runtime-study", "--orders", "50,x"}, {"--orders", "'x'"});
+  expectBadInput({"runtime-study", "--orders", "2.5"}, {"--orders"});
+  expectBadInput({"runtime-study", "--samples", "0"}, {"--samples"});
+  expectBadInput({"runtime-study", "--solvers", "simplex,cplex"}, {"--solvers", "cplex"});
+  expectBadInput({"runtime-study", "--formulation", "dense"}, {"--formulation", "dense"});
+}
