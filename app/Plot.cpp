@@ -108,7 +108,8 @@ void plotCsvToSvg(const std::string& csvPath, const std::string& svgPath) {
   SvgPanel track;
   track.title = "Tracking: x1 and its reference xd1";
   track.xLabel = "t (s)";
-  track.yLabel = "x1 (state units)";
+  const bool arm = !c.eeX.empty();
+  track.yLabel = arm ? "x1 = theta1 (rad)" : "x1";
   track.series.push_back({"xd1 (reference)", "#888888", c.t, c.xd1, true});
   track.series.push_back({"x1 (measured)", kColors[0], c.t, c.x1, false});
   panels.push_back(track);
@@ -116,7 +117,7 @@ void plotCsvToSvg(const std::string& csvPath, const std::string& svgPath) {
   SvgPanel err;
   err.title = "Tracking error x1 - xd1";
   err.xLabel = "t (s)";
-  err.yLabel = "x1 - xd1";
+  err.yLabel = arm ? "x1 - xd1 (rad)" : "x1 - xd1";
   std::vector<double> e(c.t.size());
   for (std::size_t k = 0; k < e.size(); ++k) e[k] = c.x1[k] - c.xd1[k];
   err.series.push_back({"x1 - xd1", kColors[1], c.t, e, false});

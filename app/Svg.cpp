@@ -104,6 +104,11 @@ void writePanel(std::ostream& o, const SvgPanel& p, double top, double width) {
   const double plotTop = top + kMarginTop, plotBottom = top + p.height - kMarginBottom;
   double w = right - left, h = plotBottom - plotTop;
   if (p.equalAspect) {
+    const double padX = 0.05 * (rx.hi - rx.lo), padY = 0.05 * (ry.hi - ry.lo);
+    rx.lo -= padX;
+    rx.hi += padX;
+    ry.lo -= padY;
+    ry.hi += padY;
     // Same metres per pixel on both axes: grow the range that would be drawn at a larger scale.
     const double sx = w / (rx.hi - rx.lo), sy = h / (ry.hi - ry.lo);
     if (sx > sy) {
