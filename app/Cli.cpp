@@ -26,10 +26,6 @@ namespace po = boost::program_options;
 
 namespace app {
 
-// PENDING(H5): app/RuntimeStudy.cpp has not landed yet; a weak reference lets lpctl link until it
-// does. Remove this as soon as it lands (a weak reference does not pull the object out of the
-// static library).
-int runRuntimeStudy(const RuntimeStudyOptions& options) __attribute__((weak));
 
 namespace {
 
@@ -405,7 +401,6 @@ int runRuntimeStudyCommand(const Values& v, std::ostream& out) {
     throw std::invalid_argument("--dt must be a finite number > 0 (s), got " + v.str("dt"));
   o.outDir = v.str("out");
   prepareOutputFolder(o.outDir);
-  if (&runRuntimeStudy == nullptr) throw std::runtime_error("runtime-study is not built yet");
   const int rc = runRuntimeStudy(o);
   // 3: some LP was not optimal; the CSV is written anyway (runRuntimeStudy names them on stderr).
   if (rc == kExitOk || rc == kExitLpFailure) out << "wrote " << o.outDir << "/runtime_study.csv\n";
