@@ -12,30 +12,33 @@
 
 namespace lp {
 
-int Simplex::Impl::chooseRow() const {
-  // Largest infeasibility² / DSE weight. Compare score·w_best > best·w_k-free form: keep division
-  // out of the loop for the (common) feasible rows.
-  int best = -1;
+void Simplex::Impl::recomputeInfeasibilities() {
+  for (int k : infeasList) inInfeasList[k] = 0;
+  infeasList.clear();
+  for (int k = 0; k < m; ++k) updateInfeasibility(k);
+}
+
+int Simplex::Impl::chooseRow() {
+  // Largest infeasibility² / DSE weight over the infeasible list; entries that became feasible
+  // are dropped on the way.
+  int best = -1, kept = 0;
   double bestScore = 0.0;
-  const int* bv = basicVar.data();
-  const double* xs = x.data();
-  const double* lo = lower.data();
-  const double* up = upper.data();
-  const double* tp = tolP.data();
-  const double* w = dseWeight.data();
-  for (int k = 0; k < m; ++k) {
-    const int v = bv[k];
-    const double xv = xs[v];
-    double inf;
-    if (xv < lo[v] - tp[v]) inf = lo[v] - xv;
-    else if (xv > up[v] + tp[v]) inf = xv - up[v];
-    else continue;
-    const double score = inf * inf / w[k];
-    if (score > bestScore) {
+  const int count = static_cast<int>(infeasList.size());
+  for (int t = 0; t < count; ++t) {
+    const int k = infeasList[t];
+    const double inf2 = infeasSq[k];
+    if (inf2 == 0.0) {
+      inInfeasList[k] = 0;
+      continue;
+    }
+    infeasList[kept++] = k;
+    const double score = inf2 / dseWeight[k];
+    if (score > bestScore || (score == bestScore && k < best)) {
       bestScore = score;
       best = k;
     }
   }
+  infeasList.resize(kept);
   return best;
 }
 
@@ -143,9 +146,11 @@ PhaseResult Simplex::Impl::dualSimplex() {
     }
     if (flipBoxedToDualFeasible() > 0) computePrimal();
     shiftCostsToDualFeasible();
+    recomputeInfeasibilities();
     fresh = true;
     return true;
   };
+  recomputeInfeasibilities();
 
   for (;;) {
     if (iterations >= options.iterationLimit) return PhaseResult::kIterationLimit;
@@ -158,7 +163,17 @@ PhaseResult Simplex::Impl::dualSimplex() {
       // duals were updated exactly as the pivots dictate and are refreshed at refactorisations).
       if (!fresh && factor.numUpdates() > 0) {
         fresh = true;
-        if (computePrimal() > 0) continue;
+        if (computePrimal() > 0) {
+          recomputeInfeasibilities();
+          continue;
+        }
+      }
+      if (factor.numUpdates() > 0 && accuracyRefactors < kMaxAccuracyRefactors) {
+        if (!primalResidualSmall()) {
+          ++accuracyRefactors;
+          if (!refresh(true)) return PhaseResult::kNumericalFailure;
+          continue;
+        }
       }
       return PhaseResult::kOptimal;
     }
@@ -235,8 +250,12 @@ PhaseResult Simplex::Impl::dualSimplex() {
           flipRhs[j - n] += delta;
         }
       }
-      factor.ftran(flipRhs.data());
-      for (int k = 0; k < m; ++k) x[basicVar[k]] += flipRhs[k];
+      const int changed = factor.ftranSparse(flipRhs.data(), flipIndex.data());
+      for (int t = 0; t < changed; ++t) {
+        const int k = flipIndex[t];
+        x[basicVar[k]] += flipRhs[k];
+        updateInfeasibility(k);
+      }
       stats.boundFlips += numFlips;
       nonzeroNonbasicValid = false;
     }
@@ -271,6 +290,8 @@ PhaseResult Simplex::Impl::dualSimplex() {
                                      : (toLower ? VarStatus::kAtLower : VarStatus::kAtUpper);
     x[p] = target;
     d[p] = -thetaD;
+    for (int t = 0; t < colCount; ++t) updateInfeasibility(colIndex[t]);
+    updateInfeasibility(r);
     factor.update(col.data(), colIndex.data(), colCount, r);
     nonzeroNonbasicValid = false;
     clearRow();

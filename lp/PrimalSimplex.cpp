@@ -113,6 +113,15 @@ PhaseResult Simplex::Impl::primalSimplex() {
         fresh = true;
         continue;
       }
+      if (factor.numUpdates() > 0 && accuracyRefactors < kMaxAccuracyRefactors) {
+        if (!primalResidualSmall()) {
+          ++accuracyRefactors;
+          if (!rebuild(RebuildReason::kNumericalTrouble)) return PhaseResult::kNumericalFailure;
+          phase2DualsStale = false;
+          fresh = true;
+          continue;
+        }
+      }
       if (phase1) return PhaseResult::kInfeasible;
       return PhaseResult::kOptimal;
     }

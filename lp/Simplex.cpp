@@ -54,6 +54,11 @@ void Simplex::Impl::allocate() {
   col.assign(m, 0.0);
   colIndex.assign(m, 0);
   rhoIndex.assign(m, 0);
+  flipIndex.assign(m, 0);
+  infeasSq.assign(m, 0.0);
+  infeasList.clear();
+  infeasList.reserve(m);
+  inInfeasList.assign(m, 0);
   tau.assign(m, 0.0);
   flipRhs.assign(m, 0.0);
   y.assign(m, 0.0);
@@ -430,6 +435,19 @@ int Simplex::Impl::computePrimal() {
   return infeasible;
 }
 
+bool Simplex::Impl::primalResidualSmall() {
+  double* res = flipRhs.data();
+  for (int i = 0; i < m; ++i) res[i] = -x[n + i];
+  for (int j = 0; j < n; ++j) {
+    const double xj = x[j];
+    if (xj == 0.0) continue;
+    for (int p = aStart[j]; p < aStart[j + 1]; ++p) res[aIndex[p]] += aValue[p] * xj;
+  }
+  for (int i = 0; i < m; ++i)
+    if (std::fabs(res[i]) > kResidualFactor * tolP[n + i]) return false;
+  return true;
+}
+
 void Simplex::Impl::computeDual() {
   for (int k = 0; k < m; ++k) y[k] = workCost[basicVar[k]];
   factor.btran(y.data());
@@ -629,6 +647,7 @@ bool Simplex::Impl::timeUp() const {
 Status Simplex::Impl::run() {
   stats = SimplexStats{};
   iterations = 0;
+  accuracyRefactors = 0;
   message.clear();
   if (!loaded) {
     message = "no model loaded";

@@ -18,7 +18,7 @@
 namespace lp {
 
 // Named tolerances and limits (scaled space). See lp/Simplex.h for the user-facing ones.
-inline constexpr double kPivotTolerance = 1e-9;        // smallest |α| accepted in a ratio test
+inline constexpr double kPivotTolerance = 1e-7;        // smallest |α| accepted in a ratio test
 inline constexpr double kAlphaMismatchTolerance = 1e-7;  // row vs column pivot disagreement → rebuild
 inline constexpr double kMinToleranceFactor = 1e-3;
 // Internal feasibility tests use this fraction of the user's tolerance, so that rounding in the
@@ -29,6 +29,8 @@ inline constexpr double kToleranceSafety = 0.5;
 inline constexpr double kHarrisFraction = 0.5;    // floor of the per-variable tolerance factor
 inline constexpr double kCostPerturbation = 5e-7;      // relative size of the anti-degeneracy perturbation
 inline constexpr double kDseWeightFloor = 1e-6;        // dual steepest-edge weights never drop below
+inline constexpr double kResidualFactor = 0.25;       // |A'x' − s'| allowed, × tolP of the row
+inline constexpr int kMaxAccuracyRefactors = 3;     // per solve
 inline constexpr int kStallIterations = 50;            // degenerate dual steps before perturbing
 inline constexpr int kMaxPhaseRounds = 12;             // driver rounds (dual ↔ primal) before giving up
 inline constexpr double kDenseRowFraction = 0.1;       // rho denser than this → price column-wise
@@ -82,7 +84,12 @@ struct Simplex::Impl {
 
   // ---- work arrays (allocated in load; no allocation in a steady-state solve) ----
   std::vector<double> rho, col, tau, flipRhs, y;  // size m
-  std::vector<int> colIndex, rhoIndex;            // non-zero positions of col / rho (size m)
+  std::vector<int> colIndex, rhoIndex, flipIndex;  // non-zero positions of col / rho / flipRhs
+  // Dual simplex: squared primal infeasibility by basis position and a list (superset) of the
+  // infeasible positions, kept current where x_B changes, so chooseRow is O(#infeasible).
+  std::vector<double> infeasSq;
+  std::vector<int> infeasList;
+  std::vector<char> inInfeasList;
   int colCount = 0, rhoCount = 0;
   std::vector<double> row;          // size N: pivotal row α_r (only touched entries non-zero)
   std::vector<int> rowList;         // indices j with row[j] set
@@ -116,6 +123,10 @@ struct Simplex::Impl {
   bool repairAndFactor();           // validates basicVar/status, factorises, repairs singularity
   bool rebuild(RebuildReason why);  // refactorise + recompute primal and dual values
   int computePrimal();              // x_B from the non-basic values; returns #primal infeasible
+  // Row residuals |A'x' − s'| ≤ kResidualFactor·tolP of the row (O(nnz)): checks that x_B computed
+  // with the eta file is accurate before an optimum is declared.
+  bool primalResidualSmall();
+  int accuracyRefactors = 0;        // accuracy refactorisations in this solve (bounded)
   void computeDual();
   void loadColumn(int j, double* v) const;  // dense column of [A' −I] indexed by row
   void computeRow();                // row = ρᵀ[A' −I] over non-basic j, from rho/rhoIndex
@@ -148,7 +159,20 @@ struct Simplex::Impl {
   PhaseResult dualSimplex();
   PhaseResult dualPhase1();         // auxiliary-bounds dual phase 1 (see DualSimplex.cpp)
   std::vector<double> savedLower, savedUpper;  // size N, original bounds during dualPhase1
-  int chooseRow() const;
+  int chooseRow();
+  void recomputeInfeasibilities();
+  void updateInfeasibility(int k) {
+    const int v = basicVar[k];
+    const double xv = x[v];
+    double inf = 0.0;
+    if (xv < lower[v] - tolP[v]) inf = lower[v] - xv;
+    else if (xv > upper[v] + tolP[v]) inf = xv - upper[v];
+    infeasSq[k] = inf * inf;
+    if (inf > 0.0 && !inInfeasList[k]) {
+      inInfeasList[k] = 1;
+      infeasList.push_back(k);
+    }
+  }
   bool chooseColumn(int r, double sign, double slope, int* entering, int* numFlips);
   void updateDse(int r, double alphaR, double rhoNorm2);
 
