@@ -34,6 +34,12 @@ void BasisFactor::setup(int numRows, int maxColumnLength, int maxRowLength) {
   m_ = numRows;
   work_.assign(m_, 0.0);
   scratchIndex_.assign(m_, 0);
+  rowStep_.assign(m_, -1);
+  posStep_.assign(m_, -1);
+  stepMark_.assign(m_, 0);
+  dfsStack_.assign(m_, 0);
+  dfsEdge_.assign(m_, 0);
+  topo_.assign(m_, 0);
   mark_.assign(m_, 0);
   colRows_.resize(m_);
   colVals_.resize(m_);
@@ -318,6 +324,12 @@ int BasisFactor::factorize(const ColumnView& A, const int* basicVar) {
     }
   }
   std::fill(rowMark_.begin(), rowMark_.end(), -1);
+  std::fill(rowStep_.begin(), rowStep_.end(), -1);
+  std::fill(posStep_.begin(), posStep_.end(), -1);
+  for (int k = 0; k < rank_; ++k) {
+    rowStep_[pivotRow_[k]] = k;
+    posStep_[pivotPos_[k]] = k;
+  }
   lSteps_.clear();
   for (int k = 0; k < rank_; ++k)
     if (lStart_[k + 1] > lStart_[k]) lSteps_.push_back(k);
@@ -331,26 +343,90 @@ void BasisFactor::ftran(double* v) { ftranSparse(v, scratchIndex_.data()); }
 
 void BasisFactor::btran(double* v) { btranSparse(v, scratchIndex_.data()); }
 
-int BasisFactor::ftranSparse(double* v, int* index) {
-  for (int k : lSteps_) {
-    const double x = v[pivotRow_[k]];
-    if (x == 0.0) continue;
-    for (int t = lStart_[k]; t < lStart_[k + 1]; ++t) v[lRow_[t]] -= lVal_[t] * x;
+int BasisFactor::reach(const int* starts, int numStarts, const int* startStep, bool forFtran) {
+  const int* edgeStart = forFtran ? ucStart_.data() : urStart_.data();
+  const int* edgeTarget = forFtran ? ucRow_.data() : urPos_.data();
+  const int* targetStep = forFtran ? rowStep_.data() : posStep_.data();
+  int numTopo = 0;
+  for (int s = 0; s < numStarts; ++s) {
+    const int root = startStep[starts[s]];
+    if (root < 0 || stepMark_[root]) continue;
+    int sp = 0;
+    dfsStack_[sp] = root;
+    dfsEdge_[sp] = edgeStart[root];
+    stepMark_[root] = 1;
+    ++sp;
+    while (sp > 0) {
+      const int k = dfsStack_[sp - 1];
+      const int e = dfsEdge_[sp - 1];
+      if (e < edgeStart[k + 1]) {
+        dfsEdge_[sp - 1] = e + 1;
+        const int j = targetStep[edgeTarget[e]];
+        if (j >= 0 && !stepMark_[j]) {
+          stepMark_[j] = 1;
+          dfsStack_[sp] = j;
+          dfsEdge_[sp] = edgeStart[j];
+          ++sp;
+        }
+      } else {
+        topo_[numTopo++] = k;
+        --sp;
+      }
+    }
+  }
+  return numTopo;
+}
+
+int BasisFactor::ftranSparse(double* v, int* index, int inCount) {
+  const bool hyper = inCount >= 0 && inCount < kHyperDensity * m_;
+  int patternCount = 0;
+  if (hyper) {
+    // L with the pattern tracked (rows).
+    patternCount = inCount;
+    for (int t = 0; t < patternCount; ++t) mark_[index[t]] = 1;
+    for (int k : lSteps_) {
+      const double x = v[pivotRow_[k]];
+      if (x == 0.0) continue;
+      for (int t = lStart_[k]; t < lStart_[k + 1]; ++t) {
+        const int i = lRow_[t];
+        if (!mark_[i]) {
+          mark_[i] = 1;
+          index[patternCount++] = i;
+        }
+        v[i] -= lVal_[t] * x;
+      }
+    }
+    for (int t = 0; t < patternCount; ++t) mark_[index[t]] = 0;
+  } else {
+    for (int k : lSteps_) {
+      const double x = v[pivotRow_[k]];
+      if (x == 0.0) continue;
+      for (int t = lStart_[k]; t < lStart_[k + 1]; ++t) v[lRow_[t]] -= lVal_[t] * x;
+    }
   }
   // Back substitution with U by columns. Each row is read once (at its step) and cleared, so v
   // is all zero afterwards and only the non-zero results are moved back into it.
   double* w = work_.data();
   int count = 0;
-  for (int k = rank_ - 1; k >= 0; --k) {
+  auto backStep = [&](int k) {
     const int pr = pivotRow_[k];
     double x = v[pr];
-    if (x == 0.0) continue;
+    if (x == 0.0) return;
     v[pr] = 0.0;
     x *= invDiag_[k];
     for (int t = ucStart_[k]; t < ucStart_[k + 1]; ++t) v[ucRow_[t]] -= ucVal_[t] * x;
     const int pos = pivotPos_[k];
     w[pos] = x;
     index[count++] = pos;
+  };
+  if (hyper) {
+    const int numTopo = reach(index, patternCount, rowStep_.data(), true);
+    for (int t = numTopo - 1; t >= 0; --t) {
+      stepMark_[topo_[t]] = 0;
+      backStep(topo_[t]);
+    }
+  } else {
+    for (int k = rank_ - 1; k >= 0; --k) backStep(k);
   }
   for (int t = 0; t < count; ++t) {
     const int pos = index[t];
@@ -378,26 +454,45 @@ int BasisFactor::ftranSparse(double* v, int* index) {
   return count;
 }
 
-int BasisFactor::btranSparse(double* v, int* index) {
+int BasisFactor::btranSparse(double* v, int* index, int inCount) {
+  const bool hyper = inCount >= 0 && inCount < kHyperDensity * m_;
+  int patternCount = inCount;
+  if (hyper)
+    for (int t = 0; t < patternCount; ++t) mark_[index[t]] = 1;
   for (int e = static_cast<int>(etaPivotPos_.size()) - 1; e >= 0; --e) {
     const int r = etaPivotPos_[e];
     double s = v[r];
     for (int t = etaStart_[e]; t < etaStart_[e + 1]; ++t) s -= etaValue_[t] * v[etaIndex_[t]];
     v[r] = s / etaPivotValue_[e];
+    if (hyper && v[r] != 0.0 && !mark_[r]) {
+      mark_[r] = 1;
+      index[patternCount++] = r;
+    }
   }
+  if (hyper)
+    for (int t = 0; t < patternCount; ++t) mark_[index[t]] = 0;
   // Forward substitution with Uᵀ by rows of U; positions are cleared as they are read.
   double* w = work_.data();
   int count = 0;
-  for (int k = 0; k < rank_; ++k) {
+  auto forwardStep = [&](int k) {
     const int pos = pivotPos_[k];
     double x = v[pos];
-    if (x == 0.0) continue;
+    if (x == 0.0) return;
     v[pos] = 0.0;
     x *= invDiag_[k];
     for (int t = urStart_[k]; t < urStart_[k + 1]; ++t) v[urPos_[t]] -= urVal_[t] * x;
     const int pr = pivotRow_[k];
     w[pr] = x;
     index[count++] = pr;
+  };
+  if (hyper && patternCount < kHyperDensity * m_) {
+    const int numTopo = reach(index, patternCount, posStep_.data(), false);
+    for (int t = numTopo - 1; t >= 0; --t) {
+      stepMark_[topo_[t]] = 0;
+      forwardStep(topo_[t]);
+    }
+  } else {
+    for (int k = 0; k < rank_; ++k) forwardStep(k);
   }
   for (int t = 0; t < count; ++t) {
     const int pr = index[t];

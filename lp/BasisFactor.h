@@ -65,8 +65,13 @@ class BasisFactor {
   // Same results; also list the non-zero entries of the result (ftran: basis positions, btran:
   // rows) in index[0..count) and return count. The O(m) dense copy of the plain variants is
   // avoided: only non-zeros are moved, so sparse results cost O(m) index work + O(their entries).
-  int ftranSparse(double* v, int* index);
-  int btranSparse(double* v, int* index);
+  // When inCount ≥ 0, index[0..inCount) holds on entry the non-zero pattern of v (ftran: rows,
+  // btran: positions); with fewer than kHyperDensity·m entries the triangular solves then visit
+  // only the steps reachable from that pattern (depth-first search, Gilbert–Peierls), so a sparse
+  // right-hand side costs O(reach) instead of O(m).
+  int ftranSparse(double* v, int* index, int inCount = -1);
+  int btranSparse(double* v, int* index, int inCount = -1);
+  static constexpr double kHyperDensity = 0.1;
 
   // Appends an eta for a basis change at position pivotPos; alpha = B⁻¹ a_q (old B), length m.
   void update(const double* alpha, int pivotPos);
@@ -99,6 +104,12 @@ class BasisFactor {
   std::vector<double> etaValue_, etaPivotValue_;
   int luNonzeros_ = 0;
 
+  std::vector<int> rowStep_, posStep_;  // step that pivots on a row / on a basis position
+  std::vector<char> stepMark_;          // DFS visited marks (all zero between calls)
+  std::vector<int> dfsStack_, dfsEdge_, topo_;
+  // Reverse postorder of the steps reachable from `starts` in the graph step k → step of entry t
+  // (ucRow_ for ftran, urPos_ for btran); returns the count written to topo_ (postorder).
+  int reach(const int* starts, int numStarts, const int* startStep, bool forFtran);
   std::vector<double> work_;     // all zero between calls
   std::vector<int> scratchIndex_;
   std::vector<char> mark_;        // all zero between calls

@@ -185,7 +185,8 @@ PhaseResult Simplex::Impl::dualSimplex() {
 
     std::fill(rho.begin(), rho.end(), 0.0);
     rho[r] = 1.0;
-    rhoCount = factor.btranSparse(rho.data(), rhoIndex.data());
+    rhoIndex[0] = r;
+    rhoCount = factor.btranSparse(rho.data(), rhoIndex.data(), 1);
     double rhoNorm2 = 0.0;
     for (int t = 0; t < rhoCount; ++t) rhoNorm2 += rho[rhoIndex[t]] * rho[rhoIndex[t]];
     dseWeight[r] = rhoNorm2;  // exact weight of the chosen row
@@ -204,8 +205,8 @@ PhaseResult Simplex::Impl::dualSimplex() {
     const double alphaRow = row[q];
 
     std::fill(col.begin(), col.end(), 0.0);
-    loadColumn(q, col.data());
-    colCount = factor.ftranSparse(col.data(), colIndex.data());
+    colCount = loadColumn(q, col.data(), colIndex.data());
+    colCount = factor.ftranSparse(col.data(), colIndex.data(), colCount);
     const double alphaCol = col[r];
     if (std::fabs(alphaCol - alphaRow) > kAlphaMismatchTolerance * (1.0 + std::fabs(alphaCol)) ||
         std::fabs(alphaCol) < kPivotTolerance) {
@@ -228,7 +229,8 @@ PhaseResult Simplex::Impl::dualSimplex() {
 
     // Dual steepest-edge needs τ = B⁻¹ρ_r with the old basis.
     std::copy(rho.begin(), rho.end(), tau.begin());
-    factor.ftran(tau.data());
+    std::copy(rhoIndex.begin(), rhoIndex.begin() + rhoCount, tauIndex.begin());
+    factor.ftranSparse(tau.data(), tauIndex.data(), rhoCount);
 
     // Bound flips chosen by the ratio test move x_B by B⁻¹(−N Δx_N).
     if (numFlips > 0) {

@@ -128,8 +128,8 @@ PhaseResult Simplex::Impl::primalSimplex() {
     const double dir = dd[q] < 0.0 ? 1.0 : -1.0;  // +1: x_q increases
 
     std::fill(col.begin(), col.end(), 0.0);
-    loadColumn(q, col.data());
-    colCount = factor.ftranSparse(col.data(), colIndex.data());
+    colCount = loadColumn(q, col.data(), colIndex.data());
+    colCount = factor.ftranSparse(col.data(), colIndex.data(), colCount);
 
     // Harris pass 1: the largest step that keeps every basic within bounds + tolerance.
     double thetaMax = kInf;
@@ -199,7 +199,8 @@ PhaseResult Simplex::Impl::primalSimplex() {
       // Pivotal row for the reduced cost update; also a check of the pivot.
       std::fill(rho.begin(), rho.end(), 0.0);
       rho[r] = 1.0;
-      rhoCount = factor.btranSparse(rho.data(), rhoIndex.data());
+      rhoIndex[0] = r;
+      rhoCount = factor.btranSparse(rho.data(), rhoIndex.data(), 1);
       computeRow();
       const double alphaRow = row[q];
       if (std::fabs(alphaCol - alphaRow) > kAlphaMismatchTolerance * (1.0 + std::fabs(alphaCol))) {

@@ -55,6 +55,7 @@ void Simplex::Impl::allocate() {
   colIndex.assign(m, 0);
   rhoIndex.assign(m, 0);
   flipIndex.assign(m, 0);
+  tauIndex.assign(m, 0);
   infeasSq.assign(m, 0.0);
   infeasList.clear();
   infeasList.reserve(m);
@@ -399,6 +400,20 @@ void Simplex::Impl::loadColumn(int j, double* v) const {
   } else {
     v[j - n] = -1.0;
   }
+}
+
+int Simplex::Impl::loadColumn(int j, double* v, int* pattern) const {
+  if (j < n) {
+    int count = 0;
+    for (int p = aStart[j]; p < aStart[j + 1]; ++p) {
+      v[aIndex[p]] = aValue[p];
+      pattern[count++] = aIndex[p];
+    }
+    return count;
+  }
+  v[j - n] = -1.0;
+  pattern[0] = j - n;
+  return 1;
 }
 
 int Simplex::Impl::computePrimal() {

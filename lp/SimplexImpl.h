@@ -84,7 +84,7 @@ struct Simplex::Impl {
 
   // ---- work arrays (allocated in load; no allocation in a steady-state solve) ----
   std::vector<double> rho, col, tau, flipRhs, y;  // size m
-  std::vector<int> colIndex, rhoIndex, flipIndex;  // non-zero positions of col / rho / flipRhs
+  std::vector<int> colIndex, rhoIndex, flipIndex, tauIndex;  // non-zero positions of col / rho / flipRhs
   // Dual simplex: squared primal infeasibility by basis position and a list (superset) of the
   // infeasible positions, kept current where x_B changes, so chooseRow is O(#infeasible).
   std::vector<double> infeasSq;
@@ -129,6 +129,7 @@ struct Simplex::Impl {
   int accuracyRefactors = 0;        // accuracy refactorisations in this solve (bounded)
   void computeDual();
   void loadColumn(int j, double* v) const;  // dense column of [A' −I] indexed by row
+  int loadColumn(int j, double* v, int* pattern) const;  // same, also lists its rows; → count
   void computeRow();                // row = ρᵀ[A' −I] over non-basic j, from rho/rhoIndex
   static int gatherNonzeros(const double* v, int size, int* index);  // returns the count
   void clearRow();
