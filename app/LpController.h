@@ -3,7 +3,9 @@
 // Each sample: from the plant's continuous model at x(k) (ẋ ≈ A x + B u + g) it forms
 // Φ = I + A dt, Δ = B dt and the free response p = Φ x(k) + g dt, updates the TrackingLp in place
 // and solves it warm from the previous sample's basis with the configured solver (in-house simplex
-// by default). u(k) is the LP's input; a failed LP is reported in ControlStats, never hidden.
+// by default). u(k) is the LP's input, chosen among several optimal inputs by TrackingLp's
+// documented tie-break (least |u|). A failed LP is reported in ControlStats, never hidden; u then
+// holds the previous sample's input and the next sample starts from the slack basis.
 #pragma once
 
 #include <memory>
@@ -45,7 +47,7 @@ class LpController final : public Controller {
   ControlStats control(const ControlInput& in, Eigen::VectorXd* u) override;
 
   // Introspection for reports and benchmarks (valid after the first control() call; before it
-  // trackingLp() is null and the vectors are empty).
+  // trackingLp() is null and the vectors are zero).
   const lp::TrackingLp* trackingLp() const;
   const lp::TrackingSolution& lastSolution() const;
   const Eigen::VectorXd& lastFreeResponse() const;  // p of the last sample (n)

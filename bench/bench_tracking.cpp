@@ -1,0 +1,491 @@
+// bench_tracking — per-sample cost of the tracking LP on the chain, for every solver, and the
+// closed-loop real-time factor of the chain (n = 1000) and the arm.
+//
+// Outline
+// 1. Traces: for each order n the chain closed loop (LP controller, in-house simplex, compact form,
+//    x_d(k) target, u_max = 10, 1 ms) is run once and the per-sample LP data (free response p and
+//    target x_t) recorded. Every solver then replays the same trace, so all see identical LPs.
+// 2. solve/<solver>/n:<n>/<form>/<warm|cold>: replays samples 1..S of the trace through one
+//    lp::TrackingLp (sample 0, the solve from the slack basis, is done untimed first). Iteration
+//    time = the whole TrackingLp::solve call (data update + solve + tie-break); counters give the
+//    solver's own solve time (median/p99/max, µs), iterations, and heap allocations per sample
+//    counted by the malloc hook below. Cold = fresh problem loaded + solved from the slack basis
+//    every sample (the report's set-up); its time includes the load.
+// 3. closed_loop/chain1000/<solver> and closed_loop/arm/<solver>: the full loop (reference, plant
+//    model, controller, Simbody step, recording into preallocated storage) with the time split.
+// 4. After the run: output/bench_tracking.csv, output/bench_tracking.json, and a ratio table
+//    (in-house / GLPK and in-house / CLP, median and p99 of the solver's solve time) on stdout.
+//
+// Defaults keep the run short: S = 1000 warm samples (the performance issue's minimum), 20 cold
+// samples. Environment: LPCTL_BENCH_SAMPLES, LPCTL_BENCH_COLD_SAMPLES, LPCTL_BENCH_OUT (folder,
+// default "output"). Standard Google Benchmark flags (e.g. --benchmark_filter) apply.
+//
+// glibc's allocator is configured for long-running processes (no trimming, no mmap for big
+// blocks), which GLPK needs to perform at its best (shared/simplex-notes.md); every solver runs
+// in the same configuration.
+#include <malloc.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "app/LpController.h"
+#include "app/RuntimeStudy.h"
+#include "dynamics/IntegratorChain.h"
+#include "dynamics/TwoLinkArm.h"
+#include "lp/Solver.h"
+#include "lp/TrackingLp.h"
+#include "trajectories/Sinusoid.h"
+#include "trajectories/TaskCircle.h"
+
+// ---- Counting malloc hook ------------------------------------------------------------------
+// Interposes malloc/calloc/realloc for the whole process (GLPK allocates with malloc, CLP and the
+// in-house code with operator new, which calls malloc), forwarding to glibc.
+namespace {
+std::atomic<long> gAllocations{0};
+}
+extern "C" {
+void* __libc_malloc(size_t);
+void* __libc_calloc(size_t, size_t);
+void* __libc_realloc(void*, size_t);
+void __libc_free(void*);
+void* malloc(size_t n) {
+  gAllocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(n);
+}
+void* calloc(size_t a, size_t b) {
+  gAllocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(a, b);
+}
+void* realloc(void* p, size_t n) {
+  gAllocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, n);
+}
+void free(void* p) { __libc_free(p); }
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kDt = 1e-3;    // s
+constexpr double kUmax = 10.0;  // input units
+const int kOrders[] = {50, 100, 200, 400, 600, 800, 1000};
+
+int envInt(const char* name, int fallback) {
+  const char* v = std::getenv(name);
+  return v ? std::max(1, std::atoi(v)) : fallback;
+}
+int warmSamples() { return envInt("LPCTL_BENCH_SAMPLES", 1000); }
+int coldSamples() { return envInt("LPCTL_BENCH_COLD_SAMPLES", 20); }
+
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+app::LpControllerSettings chainSettings(int n, const std::string& solver, lp::TrackingFormulation f) {
+  app::LpControllerSettings s;
+  s.weights = Eigen::VectorXd::Ones(n);
+  s.uLower = Eigen::VectorXd::Constant(1, -kUmax);
+  s.uUpper = Eigen::VectorXd::Constant(1, kUmax);
+  s.xLower = Eigen::VectorXd::Constant(n, -1e6);
+  s.xUpper = Eigen::VectorXd::Constant(n, 1e6);
+  s.formulation = f;
+  s.solver = solver;
+  return s;
+}
+
+// ---- 1. Traces -----------------------------------------------------------------------------
+struct Trace {
+  std::vector<Eigen::VectorXd> p, target;  // samples 0..S
+};
+
+const Trace& chainTrace(int n) {
+  static std::map<int, Trace> cache;
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
+  const int samples = std::max(warmSamples(), coldSamples());
+  dynamics::IntegratorChain plant(n);
+  trajectories::SinusoidStack ref(trajectories::Sinusoid(5.0, 1.0), n);
+  app::LpController c(chainSettings(n, "simplex", lp::TrackingFormulation::kCompact), n, 1);
+  Trace tr;
+  Eigen::VectorXd xd, u;
+  ref.evaluate(0.0, &xd);
+  plant.reset(xd, 0.0);
+  dynamics::LinearModel model;
+  for (int k = 0; k <= samples; ++k) {
+    ref.evaluate(plant.time(), &xd);
+    plant.model(&model);
+    app::ControlInput in;
+    in.t = plant.time();
+    in.x = &plant.state();
+    in.xd = &xd;
+    in.xdNext = &xd;
+    in.model = &model;
+    in.dt = kDt;
+    c.control(in, &u);
+    tr.p.push_back(c.lastFreeResponse());
+    tr.target.push_back(c.lastTarget());
+    plant.step(u);
+  }
+  return cache.emplace(n, std::move(tr)).first->second;
+}
+
+// ---- 2. Per-sample solves ------------------------------------------------------------------
+struct SolveResult {
+  std::string solver, form;
+  int n = 0, numCols = 0, numRows = 0;
+  bool warm = true;
+  int samples = 0;
+  double medianUs = 0, p99Us = 0, maxUs = 0;        // solver's solve (cold: load + solve)
+  double totalMedianUs = 0, totalP99Us = 0;         // whole TrackingLp::solve call
+  double meanIterations = 0;
+  int iterationsAtMax = 0, sampleAtMax = 0, maxIterations = 0;
+  double allocationsPerSample = 0;
+  int nonOptimal = 0;
+};
+std::vector<SolveResult> gSolveResults;
+
+void solveBenchmark(benchmark::State& state, std::string solver, int n,
+                    lp::TrackingFormulation form, bool warm) {
+  const Trace& tr = chainTrace(n);
+  const int S = warm ? warmSamples() : coldSamples();
+  lp::TrackingLpSpec spec;
+  spec.formulation = form;
+  spec.delta.resize(n, 1);
+  spec.delta.insert(n - 1, 0) = kDt;
+  spec.delta.makeCompressed();
+  spec.weights = Eigen::VectorXd::Ones(n);
+  spec.uLower = Eigen::VectorXd::Constant(1, -kUmax);
+  spec.uUpper = Eigen::VectorXd::Constant(1, kUmax);
+  spec.xLower = Eigen::VectorXd::Constant(n, -1e6);
+  spec.xUpper = Eigen::VectorXd::Constant(n, 1e6);
+  lp::TrackingLp lpm(spec, lp::makeSolver(solver));
+  lpm.setWarmStart(warm);
+  Eigen::VectorXd u(1);
+  lpm.solve(tr.p[0], tr.target[0], &u);  // untimed: the solve from the slack basis
+
+  std::vector<double> solveUs, totalUs;
+  std::vector<int> iterations;
+  solveUs.reserve(S);
+  totalUs.reserve(S);
+  iterations.reserve(S);
+  long allocations = 0;
+  int nonOptimal = 0;
+  int k = 1;
+  for (auto _ : state) {
+    const long a0 = gAllocations.load(std::memory_order_relaxed);
+    const auto t0 = Clock::now();
+    const lp::TrackingSolution s = lpm.solve(tr.p[k], tr.target[k], &u);
+    const auto t1 = Clock::now();
+    allocations += gAllocations.load(std::memory_order_relaxed) - a0;
+    benchmark::DoNotOptimize(u.data());
+    state.SetIterationTime(seconds(t0, t1));
+    solveUs.push_back(s.solveMicros + s.loadMicros);
+    totalUs.push_back(seconds(t0, t1) * 1e6);
+    iterations.push_back(s.iterations);
+    if (s.status != lp::Status::kOptimal) ++nonOptimal;
+    if (++k > S) k = 1;
+  }
+  SolveResult r;
+  r.solver = solver;
+  r.form = lp::toString(form);
+  r.n = n;
+  r.numCols = lpm.numCols();
+  r.numRows = lpm.numRows();
+  r.warm = warm;
+  r.samples = static_cast<int>(solveUs.size());
+  r.medianUs = app::quantile(solveUs, 0.5);
+  r.p99Us = app::quantile(solveUs, 0.99);
+  r.maxUs = app::quantile(solveUs, 1.0);
+  r.totalMedianUs = app::quantile(totalUs, 0.5);
+  r.totalP99Us = app::quantile(totalUs, 0.99);
+  r.meanIterations = std::accumulate(iterations.begin(), iterations.end(), 0.0) / r.samples;
+  r.sampleAtMax = static_cast<int>(std::max_element(solveUs.begin(), solveUs.end()) - solveUs.begin()) + 1;
+  r.iterationsAtMax = iterations[r.sampleAtMax - 1];
+  r.maxIterations = *std::max_element(iterations.begin(), iterations.end());
+  r.allocationsPerSample = static_cast<double>(allocations) / r.samples;
+  r.nonOptimal = nonOptimal;
+  state.counters["N"] = r.numCols;
+  state.counters["M"] = r.numRows;
+  state.counters["median_us"] = r.medianUs;
+  state.counters["p99_us"] = r.p99Us;
+  state.counters["max_us"] = r.maxUs;
+  state.counters["mean_iter"] = r.meanIterations;
+  state.counters["iter_at_max"] = r.iterationsAtMax;
+  state.counters["allocs_per_sample"] = r.allocationsPerSample;
+  state.counters["non_optimal"] = r.nonOptimal;
+  // Google Benchmark may call the function more than once (e.g. repetitions): keep the last.
+  auto same = [&](const SolveResult& o) {
+    return o.solver == r.solver && o.form == r.form && o.n == r.n && o.warm == r.warm;
+  };
+  gSolveResults.erase(std::remove_if(gSolveResults.begin(), gSolveResults.end(), same),
+                      gSolveResults.end());
+  gSolveResults.push_back(r);
+}
+
+// ---- 3. Closed loops -----------------------------------------------------------------------
+struct LoopResult {
+  std::string plant, solver;
+  int samples = 0;
+  double wallSeconds = 0, realTimeFactor = 0;
+  double referenceS = 0, modelS = 0, controlS = 0, stepS = 0, recordS = 0;  // s, totals
+  double lpSolveS = 0;  // s, the solver's own share of controlS
+  double allocationsPerSample = 0;
+};
+std::vector<LoopResult> gLoopResults;
+
+template <class PlantT, class RefT>
+LoopResult closedLoop(const std::string& plantName, PlantT& plant, const RefT& ref,
+                      app::LpController& c, int samples) {
+  const int n = plant.numStates(), r = plant.numInputs();
+  Eigen::MatrixXd xRec(n, samples + 1), uRec(r, samples + 1);
+  Eigen::VectorXd xd, xdNext, u(r);
+  ref.evaluate(0.0, &xd);
+  plant.reset(xd, 0.0);
+  dynamics::LinearModel model;
+  LoopResult res;
+  res.plant = plantName;
+  res.samples = samples;
+  long allocations = 0;
+  const auto start = Clock::now();
+  for (int k = 0; k <= samples; ++k) {
+    const long a0 = gAllocations.load(std::memory_order_relaxed);
+    const auto t0 = Clock::now();
+    ref.evaluate(plant.time(), &xd);
+    ref.evaluate(plant.time() + kDt, &xdNext);
+    const auto t1 = Clock::now();
+    plant.model(&model);
+    const auto t2 = Clock::now();
+    app::ControlInput in;
+    in.t = plant.time();
+    in.x = &plant.state();
+    in.xd = &xd;
+    in.xdNext = &xdNext;
+    in.model = &model;
+    in.dt = kDt;
+    const app::ControlStats st = c.control(in, &u);
+    const auto t3 = Clock::now();
+    xRec.col(k) = plant.state();
+    uRec.col(k) = u;
+    const auto t4 = Clock::now();
+    if (k < samples) plant.step(u);
+    const auto t5 = Clock::now();
+    if (k > 0) allocations += gAllocations.load(std::memory_order_relaxed) - a0;
+    res.referenceS += seconds(t0, t1);
+    res.modelS += seconds(t1, t2);
+    res.controlS += seconds(t2, t3);
+    res.recordS += seconds(t3, t4);
+    res.stepS += seconds(t4, t5);
+    res.lpSolveS += st.solveMicros * 1e-6;
+  }
+  res.wallSeconds = seconds(start, Clock::now());
+  res.realTimeFactor = samples * kDt / res.wallSeconds;
+  res.allocationsPerSample = static_cast<double>(allocations) / samples;
+  benchmark::DoNotOptimize(xRec.data());
+  benchmark::DoNotOptimize(uRec.data());
+  return res;
+}
+
+void reportLoop(benchmark::State& state, LoopResult res, const std::string& solver) {
+  res.solver = solver;
+  state.SetIterationTime(res.wallSeconds);
+  state.counters["real_time_factor"] = res.realTimeFactor;
+  state.counters["plant_step_us"] = res.stepS / res.samples * 1e6;
+  state.counters["model_us"] = res.modelS / res.samples * 1e6;
+  state.counters["control_us"] = res.controlS / res.samples * 1e6;
+  state.counters["lp_solve_us"] = res.lpSolveS / res.samples * 1e6;
+  state.counters["reference_us"] = res.referenceS / res.samples * 1e6;
+  state.counters["record_us"] = res.recordS / res.samples * 1e6;
+  state.counters["allocs_per_sample"] = res.allocationsPerSample;
+  gLoopResults.push_back(res);
+}
+
+void chainLoopBenchmark(benchmark::State& state, std::string solver) {
+  const int n = 1000, samples = envInt("LPCTL_BENCH_LOOP_SAMPLES", 1000);
+  for (auto _ : state) {
+    dynamics::IntegratorChain plant(n);
+    trajectories::SinusoidStack ref(trajectories::Sinusoid(5.0, 1.0), n);
+    app::LpController c(chainSettings(n, solver, lp::TrackingFormulation::kCompact), n, 1);
+    reportLoop(state, closedLoop("chain1000", plant, ref, c, samples), solver);
+  }
+}
+
+void armLoopBenchmark(benchmark::State& state, std::string solver) {
+  const int samples = envInt("LPCTL_BENCH_LOOP_SAMPLES", 1000) * 2;
+  for (auto _ : state) {
+    dynamics::TwoLinkArm plant;
+    trajectories::ArmCircleReference ref(trajectories::CircleSpec{}, trajectories::ArmGeometry{},
+                                         trajectories::ElbowBranch::kPositive, 6.283185307179586);
+    app::LpControllerSettings s;
+    s.weights = Eigen::Vector4d(10, 10, 1, 1);
+    s.uLower = Eigen::Vector2d(-50, -50);
+    s.uUpper = Eigen::Vector2d(50, 50);
+    s.xLower = Eigen::Vector4d::Constant(-1e3);
+    s.xUpper = Eigen::Vector4d::Constant(1e3);
+    s.solver = solver;
+    app::LpController c(s, 4, 2);
+    reportLoop(state, closedLoop("arm", plant, ref, c, samples), solver);
+  }
+}
+
+// ---- 4. Output -----------------------------------------------------------------------------
+const SolveResult* find(const std::string& solver, int n, const std::string& form, bool warm) {
+  for (const auto& r : gSolveResults)
+    if (r.solver == solver && r.n == n && r.form == form && r.warm == warm) return &r;
+  return nullptr;
+}
+
+void writeOutputs() {
+  namespace fs = std::filesystem;
+  const char* envOut = std::getenv("LPCTL_BENCH_OUT");
+  const fs::path dir = envOut ? envOut : "output";
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  auto writeAtomically = [&](const fs::path& path, const std::string& text) {
+    const fs::path tmp = path.string() + ".tmp";
+    {
+      std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+      f << text;
+      if (!f) {
+        std::cerr << "bench_tracking: cannot write " << tmp << "\n";
+        return;
+      }
+    }
+    fs::rename(tmp, path, ec);
+    if (ec) std::cerr << "bench_tracking: cannot rename " << tmp << "\n";
+  };
+
+  std::ostringstream csv, json;
+  csv << "kind,solver,n,form,warm,N,M,samples,median_us,p99_us,max_us,total_median_us,"
+         "total_p99_us,mean_iterations,max_iterations,iterations_at_max,allocations_per_sample,"
+         "non_optimal,real_time_factor,plant_step_us,model_us,control_us,lp_solve_us,record_us\n";
+  json << "{\n  \"solve\": [\n";
+  for (std::size_t i = 0; i < gSolveResults.size(); ++i) {
+    const SolveResult& r = gSolveResults[i];
+    csv << "solve," << r.solver << ',' << r.n << ',' << r.form << ',' << (r.warm ? 1 : 0) << ','
+        << r.numCols << ',' << r.numRows << ',' << r.samples << ',' << r.medianUs << ','
+        << r.p99Us << ',' << r.maxUs << ',' << r.totalMedianUs << ',' << r.totalP99Us << ','
+        << r.meanIterations << ',' << r.maxIterations << ',' << r.iterationsAtMax << ','
+        << r.allocationsPerSample << ',' << r.nonOptimal << ",,,,,,\n";
+    json << "    {\"solver\": \"" << r.solver << "\", \"n\": " << r.n << ", \"form\": \"" << r.form
+         << "\", \"warm\": " << (r.warm ? "true" : "false") << ", \"N\": " << r.numCols
+         << ", \"M\": " << r.numRows << ", \"samples\": " << r.samples
+         << ", \"median_us\": " << r.medianUs << ", \"p99_us\": " << r.p99Us
+         << ", \"max_us\": " << r.maxUs << ", \"total_median_us\": " << r.totalMedianUs
+         << ", \"total_p99_us\": " << r.totalP99Us << ", \"mean_iterations\": " << r.meanIterations
+         << ", \"max_iterations\": " << r.maxIterations
+         << ", \"iterations_at_max\": " << r.iterationsAtMax
+         << ", \"allocations_per_sample\": " << r.allocationsPerSample
+         << ", \"non_optimal\": " << r.nonOptimal << "}"
+         << (i + 1 < gSolveResults.size() ? "," : "") << "\n";
+  }
+  json << "  ],\n  \"closed_loop\": [\n";
+  for (std::size_t i = 0; i < gLoopResults.size(); ++i) {
+    const LoopResult& r = gLoopResults[i];
+    const double per = 1e6 / r.samples;
+    csv << "closed_loop," << r.solver << ',' << r.plant << ",compact,1,,," << r.samples
+        << ",,,,,,,,," << r.allocationsPerSample << ",," << r.realTimeFactor << ','
+        << r.stepS * per << ',' << r.modelS * per << ',' << r.controlS * per << ','
+        << r.lpSolveS * per << ',' << r.recordS * per << "\n";
+    json << "    {\"plant\": \"" << r.plant << "\", \"solver\": \"" << r.solver
+         << "\", \"samples\": " << r.samples << ", \"real_time_factor\": " << r.realTimeFactor
+         << ", \"plant_step_us\": " << r.stepS * per << ", \"model_us\": " << r.modelS * per
+         << ", \"control_us\": " << r.controlS * per << ", \"lp_solve_us\": " << r.lpSolveS * per
+         << ", \"reference_us\": " << r.referenceS * per << ", \"record_us\": " << r.recordS * per
+         << ", \"allocations_per_sample\": " << r.allocationsPerSample << "}"
+         << (i + 1 < gLoopResults.size() ? "," : "") << "\n";
+  }
+  json << "  ]\n}\n";
+  writeAtomically(dir / "bench_tracking.csv", csv.str());
+  writeAtomically(dir / "bench_tracking.json", json.str());
+
+  // Ratio table: in-house / reference, solver's solve time.
+  std::ostringstream t;
+  t << std::fixed << std::setprecision(3);
+  t << "\nRatios in-house simplex / reference solver (per-sample solve time; < 1 = in-house faster)\n";
+  t << "   n  form      start  simplex med/p99 us   /glpk med  /glpk p99   /clp med   /clp p99  allocs/sample (simplex, glpk, clp)\n";
+  for (int n : kOrders)
+    for (const char* form : {"standard", "compact"})
+      for (bool warm : {true, false}) {
+        const SolveResult* s = find("simplex", n, form, warm);
+        if (!s) continue;
+        const SolveResult* g = find("glpk", n, form, warm);
+        const SolveResult* c = find("clp", n, form, warm);
+        auto ratio = [](double a, const SolveResult* b, bool p99) {
+          if (!b) return std::string("      -");
+          std::ostringstream o;
+          o << std::fixed << std::setprecision(3) << std::setw(9) << a / (p99 ? b->p99Us : b->medianUs);
+          return o.str();
+        };
+        t << std::setw(5) << n << "  " << std::left << std::setw(9) << form << " "
+          << std::setw(5) << (warm ? "warm" : "cold") << std::right << "  " << std::setw(8)
+          << std::setprecision(2) << s->medianUs << " / " << std::setw(8) << s->p99Us
+          << std::setprecision(3) << "  " << ratio(s->medianUs, g, false) << "  "
+          << ratio(s->p99Us, g, true) << "  " << ratio(s->medianUs, c, false) << "  "
+          << ratio(s->p99Us, c, true) << "  " << s->allocationsPerSample << ", "
+          << (g ? g->allocationsPerSample : -1) << ", " << (c ? c->allocationsPerSample : -1)
+          << "\n";
+      }
+  for (const LoopResult& r : gLoopResults)
+    t << "closed loop " << r.plant << " (" << r.solver << "): " << std::setprecision(1)
+      << r.realTimeFactor << "x real time; per sample: plant step " << r.stepS / r.samples * 1e6
+      << " us, model " << r.modelS / r.samples * 1e6 << " us, controller "
+      << r.controlS / r.samples * 1e6 << " us (LP solve " << r.lpSolveS / r.samples * 1e6
+      << " us), reference " << r.referenceS / r.samples * 1e6 << " us, recording "
+      << r.recordS / r.samples * 1e6 << " us, allocations " << r.allocationsPerSample << "\n";
+  std::cout << t.str();
+  writeAtomically(dir / "bench_tracking_ratios.txt", t.str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Long-running-process allocator settings (see the outline).
+  mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
+  mallopt(M_TOP_PAD, 64 * 1024 * 1024);
+  mallopt(M_MMAP_THRESHOLD, 512 * 1024 * 1024);
+
+  benchmark::Initialize(&argc, argv);
+  const std::vector<std::string> solvers = lp::availableSolvers();
+  for (const std::string& solver : solvers)
+    for (int n : kOrders)
+      for (auto form : {lp::TrackingFormulation::kStandard, lp::TrackingFormulation::kCompact})
+        for (bool warm : {true, false}) {
+          const std::string name = "solve/" + solver + "/n:" + std::to_string(n) + "/" +
+                                   lp::toString(form) + "/" + (warm ? "warm" : "cold");
+          benchmark::RegisterBenchmark(name.c_str(), solveBenchmark, solver, n, form, warm)
+              ->Iterations(warm ? warmSamples() : coldSamples())
+              ->UseManualTime()
+              ->Unit(benchmark::kMicrosecond);
+        }
+  for (const std::string& solver : solvers) {
+    benchmark::RegisterBenchmark(("closed_loop/chain1000/" + solver).c_str(), chainLoopBenchmark,
+                                 solver)
+        ->Iterations(1)
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("closed_loop/arm/" + solver).c_str(), armLoopBenchmark, solver)
+        ->Iterations(1)
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond);
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  writeOutputs();
+  return 0;
+}
