@@ -34,6 +34,7 @@ void BasisFactor::setup(int numRows, int maxColumnLength, int maxRowLength) {
   m_ = numRows;
   work_.assign(m_, 0.0);
   scratchIndex_.assign(m_, 0);
+  denseWork_.assign(m_, 0.0);
   rowStep_.assign(m_, -1);
   posStep_.assign(m_, -1);
   stepMark_.assign(m_, 0);
@@ -339,7 +340,34 @@ int BasisFactor::factorize(const ColumnView& A, const int* basicVar) {
   return rank_;
 }
 
-void BasisFactor::ftran(double* v) { ftranSparse(v, scratchIndex_.data()); }
+void BasisFactor::ftran(double* v) {
+  // Dense variant (the per-sample x_B solve): no pattern bookkeeping; its own work array, which
+  // every step overwrites, then one block copy.
+  for (int k : lSteps_) {
+    const double x = v[pivotRow_[k]];
+    if (x == 0.0) continue;
+    for (int t = lStart_[k]; t < lStart_[k + 1]; ++t) v[lRow_[t]] -= lVal_[t] * x;
+  }
+  double* w = denseWork_.data();
+  for (int k = rank_ - 1; k >= 0; --k) {
+    double x = v[pivotRow_[k]];
+    if (x != 0.0) {
+      x *= invDiag_[k];
+      for (int t = ucStart_[k]; t < ucStart_[k + 1]; ++t) v[ucRow_[t]] -= ucVal_[t] * x;
+    }
+    w[pivotPos_[k]] = x;
+  }
+  std::copy(w, w + m_, v);
+  const int numEta = static_cast<int>(etaPivotPos_.size());
+  for (int e = 0; e < numEta; ++e) {
+    const int r = etaPivotPos_[e];
+    double x = v[r];
+    if (x == 0.0) continue;
+    x /= etaPivotValue_[e];
+    v[r] = x;
+    for (int t = etaStart_[e]; t < etaStart_[e + 1]; ++t) v[etaIndex_[t]] -= etaValue_[t] * x;
+  }
+}
 
 void BasisFactor::btran(double* v) { btranSparse(v, scratchIndex_.data()); }
 

@@ -111,6 +111,7 @@ class BasisFactor {
   // (ucRow_ for ftran, urPos_ for btran); returns the count written to topo_ (postorder).
   int reach(const int* starts, int numStarts, const int* startStep, bool forFtran);
   std::vector<double> work_;     // all zero between calls
+  std::vector<double> denseWork_;  // scratch of the dense ftran (overwritten entirely)
   std::vector<int> scratchIndex_;
   std::vector<char> mark_;        // all zero between calls
   std::vector<int> singularPos_, unpivotedRows_;

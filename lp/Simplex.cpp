@@ -788,12 +788,23 @@ double Simplex::Impl::objectiveValue() const {
   // (power-of-two scales), non-basics sit exactly on their bounds, so only basics need the clip.
   const double* c = cost.data();
   const double* xs = x.data();
+  double obj = 0.0;
+  if (nonzeroNonbasicValid) {
+    // Basics (clipped) plus the non-basics that can be non-zero: O(m + their count), not O(n).
+    for (int k = 0; k < m; ++k) {
+      const int v = basicVar[k];
+      if (v < n) obj += c[v] * std::clamp(xs[v], lower[v], upper[v]);
+    }
+    for (int j : nonzeroNonbasic)
+      if (basisPos[j] < 0) obj += c[j] * xs[j];
+    return obj + model.objectiveOffset;
+  }
   double acc[4] = {0.0, 0.0, 0.0, 0.0};  // independent sums: no add-latency chain
   int j = 0;
   for (; j + 4 <= n; j += 4)
     for (int t = 0; t < 4; ++t) acc[t] += c[j + t] * xs[j + t];
   for (; j < n; ++j) acc[0] += c[j] * xs[j];
-  double obj = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+  obj = (acc[0] + acc[1]) + (acc[2] + acc[3]);
   for (int k = 0; k < m; ++k) {
     const int v = basicVar[k];
     if (v >= n) continue;
