@@ -277,6 +277,30 @@ TEST(Simplex, IterationLimitHasItsOwnStatus) {
   expectKkt(m, full);
 }
 
+TEST(Simplex, TimeLimitHasItsOwnStatusAndOptionsAreChecked) {
+  const int n = 6;
+  Model m;
+  for (int i = 0; i < 2 * n; ++i) m.addRow(1.0, 1.0);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      m.addColumn(static_cast<double>((i * 5 + j * 3) % 7), 0.0, kInf, {i, n + j}, {1.0, 1.0});
+  Simplex s;
+  s.load(m);
+  lp::SolverOptions opt;
+  opt.timeLimitSeconds = 1e-12;  // already over when the first iteration checks the clock
+  s.setOptions(opt);
+  EXPECT_EQ(s.solve().status, Status::kTimeLimit);
+  opt.timeLimitSeconds = 1e30;
+  s.setOptions(opt);
+  expectKkt(m, s.solve());
+  lp::SolverOptions bad;
+  bad.primalFeasibilityTolerance = -1.0;
+  EXPECT_THROW(s.setOptions(bad), std::invalid_argument);
+  bad = lp::SolverOptions{};
+  bad.iterationLimit = -5;
+  EXPECT_THROW(s.setOptions(bad), std::invalid_argument);
+}
+
 // Random LPs that are feasible and bounded by construction (a known interior point, boxed
 // columns), with every kind of bound: the answer must satisfy the KKT conditions.
 TEST(Simplex, RandomBoundedLpsSatisfyKkt) {
