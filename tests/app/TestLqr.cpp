@@ -234,7 +234,8 @@ TEST(LqrController, MultiInputWithInfiniteBounds) {
 
 TEST(LqrController, RejectsBadInput) {
   const MatrixXd K = m({{10.0, 5.0}});
-  VectorXd lo(1), hi(1), two(2);
+  VectorXd lo(1), hi(1);
+  const VectorXd two = VectorXd::Zero(2);
   lo << 1.0;
   hi << -1.0;
   EXPECT_THROW(app::LqrController(K, lo, hi), std::invalid_argument);  // lower > upper
