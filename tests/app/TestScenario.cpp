@@ -179,3 +179,28 @@ TEST(ScenarioRun, CommandLineRunWritesCsvAndJson) {
   EXPECT_NE(json.find("\"reference_at\": \"k\""), std::string::npos);
   fs::remove_all(out);
 }
+
+TEST(ScenarioRun, FormulationSolverAndReferenceOptionsReachTheController) {
+  // Same run through both formulations and two solvers: the documented tie-break makes u agree.
+  app::ScenarioSettings base = shortRun(app::ScenarioKind::kMass, 0.05);
+  std::ostringstream err;
+  app::Scenario compact(base);
+  const app::RunResult a = compact.run(err);
+  base.formulation = "standard";
+  base.solver = "glpk";
+  app::Scenario standard(base);
+  const app::RunResult b = standard.run(err);
+  ASSERT_EQ(a.failedLps + b.failedLps, 0) << err.str();
+  EXPECT_LT((a.record->input() - b.record->input()).cwiseAbs().maxCoeff(), 1e-9);
+
+  // Comparing with x_d(k+1) changes the inputs (the prediction no longer lags one sample).
+  base.formulation = "compact";
+  base.solver = "simplex";
+  base.referenceAtNextSample = true;
+  app::Scenario next(base);
+  const app::RunResult c = next.run(err);
+  EXPECT_GT((a.record->input() - c.record->input()).cwiseAbs().maxCoeff(), 1e-6);
+  const app::RunSummary sa = app::summarize(*a.record, base.dt, base.umax);
+  const app::RunSummary sc = app::summarize(*c.record, base.dt, base.umax);
+  EXPECT_LT(sc.stateError[1].max, sa.stateError[1].max);
+}
