@@ -197,7 +197,7 @@ TEST(SimplexWarm, TrackingLpInputsAreExactAndWithinBounds) {
   for (int i = 0; i < t.n; ++i) m.addColumn(t.w[i], 0.0, kInf, {i}, {-1.0});  // e⁻
   Simplex s;
   s.load(m);
-  int checked = 0, zeroPivot = 0;
+  int checked = 0, zeroPivot = 0, saturated = 0;
   for (int k = 0; k < 400; ++k) {
     for (int i = 0; i < t.n; ++i) {
       b[i] = std::clamp(b[i] + 2e-4 * u(gen), -3e-3, 3e-3);
@@ -208,6 +208,7 @@ TEST(SimplexWarm, TrackingLpInputsAreExactAndWithinBounds) {
     int iterations = -1;
     ASSERT_EQ(s.solveInPlace(&objective, &iterations), Status::kOptimal) << "sample " << k;
     const double u0 = s.primalValue(0), u1 = s.primalValue(1);
+    saturated += std::fabs(u0) == 1.0 || std::fabs(u1) == 1.0;
     EXPECT_GE(u0, -1.0);
     EXPECT_LE(u0, 1.0);
     EXPECT_GE(u1, -1.0);
@@ -228,6 +229,10 @@ TEST(SimplexWarm, TrackingLpInputsAreExactAndWithinBounds) {
   }
   EXPECT_GT(checked, 300);
   EXPECT_EQ(zeroPivot, 400);
+  // Both regimes occur: an input on its bound (exactly) and both inputs strictly inside.
+  EXPECT_GT(saturated, 20);
+  EXPECT_LT(saturated, 380);
+  std::printf("[tracking] %d of 400 samples with an input exactly on its bound\n", saturated);
   const Result r = s.solve();
   const lp::KktReport kkt = lp::checkKkt(m, r);
   EXPECT_LE(kkt.maxViolation(), kKktTol) << kkt.summary();
