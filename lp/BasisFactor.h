@@ -14,8 +14,9 @@
 // Solves (all dense arrays of length m, in place, no heap allocation):
 //   ftran:  v (indexed by row) ← B⁻¹ v (indexed by basis position)
 //   btran:  v (indexed by basis position) ← B⁻ᵀ v (indexed by row)
-// Both skip zero entries of the partially solved vector, so a sparse right-hand side costs little
-// more than the entries it touches plus O(m) index work.
+// The plain variants are for dense right-hand sides (x_B, duals). ftranSparse/btranSparse also
+// return the result's non-zero pattern and, given the input pattern, visit only the reachable
+// steps (hypersparse solves), so a pivot's solves cost O(entries touched) on sparse problems.
 //
 // Update: after a basis change at position r with entering column a_q, pass the FTRAN'd column
 // α = B⁻¹ a_q; an eta matrix is appended (product form). The caller refactorises when

@@ -316,6 +316,7 @@ PhaseResult Simplex::Impl::dualSimplex() {
 // feasible; boxed variables need no sign since they can sit at either bound. Afterwards the
 // original bounds are restored and each non-basic variable is put at the bound its d_j asks for.
 PhaseResult Simplex::Impl::dualPhase1() {
+  stats.dualPhase1 = true;
   std::copy(lower.begin(), lower.end(), savedLower.begin());
   std::copy(upper.begin(), upper.end(), savedUpper.begin());
   for (int j = 0; j < N; ++j) {

@@ -46,8 +46,16 @@
 // Status::kIterationLimit. A held basis that is invalid (wrong number of basics) or singular is
 // repaired by replacing dependent columns with row logicals.
 //
-// Memory: load() allocates all work arrays; a warm solve that needs no refactorisation performs no
-// heap allocation in solveInPlace() (solve() allocates only the Result's vectors).
+// Memory: load() allocates all work arrays (and reserves the LU's working storage from the
+// model's column and row lengths). solveInPlace() then performs no heap allocation on the
+// zero-pivot path, and pivoting or refactorising solves reuse the capacity of earlier ones (tested:
+// zero allocations over hundreds of pivoting warm solves after a warm-up); solve() allocates only
+// the Result's vectors.
+//
+// Cost of the per-sample zero-pivot solve: O(m + nnz of the non-zero non-basic columns + nnz(LU))
+// — one dense ftran, one fused scatter/feasibility pass over the m basics, and the objective over
+// the basics. Pivots use hypersparse ftran/btran (depth-first reach) when the right-hand side is
+// sparse and O(#infeasible) row choice.
 #pragma once
 
 #include <memory>
@@ -66,6 +74,7 @@ struct SimplexStats {
   int costShifts = 0;          // costs shifted to make the start dual feasible
   bool costPerturbed = false;  // small random cost perturbation used against degeneracy
   bool zeroPivotPath = false;  // solved by the held basis directly (no pivot, no refactorisation)
+  bool dualPhase1 = false;     // the auxiliary-bounds dual phase 1 ran
 };
 
 class Simplex final : public Solver {
