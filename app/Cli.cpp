@@ -1,6 +1,5 @@
 #include "app/Cli.h"
 
-#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -337,6 +336,7 @@ int runLp(const Values& v, std::ostream& out, std::ostream& err) {
   if (!v.has("file")) throw std::invalid_argument("missing FILE.mps (usage: lpctl lp FILE.mps [--solver NAME])");
   const std::string path = v.str("file");
   const std::string solverName = v.str("solver");
+  requireKnownSolver(solverName, "--solver");
   lp::MpsInfo info;
   lp::Model model = lp::readMps(path, lp::MpsFormat::kAuto, &info);  // throws invalid_argument
   std::unique_ptr<lp::Solver> solver = lp::makeSolver(solverName);  // throws invalid_argument
@@ -382,17 +382,11 @@ int runRuntimeStudyCommand(const Values& v, std::ostream& out) {
   for (std::string item; std::getline(ss, item, ',');) {
     item = trim(item);
     if (item.empty()) throw std::invalid_argument("--solvers '" + list + "': empty entry");
-    const std::vector<std::string> known = lp::availableSolvers();
-    if (std::find(known.begin(), known.end(), item) == known.end()) {
-      std::string names;
-      for (const auto& k : known) names += (names.empty() ? "" : ", ") + k;
-      throw std::invalid_argument("--solvers: unknown solver '" + item + "' (expected one of " + names + ")");
-    }
+    requireKnownSolver(item, "--solvers");
     o.solvers.push_back(item);
   }
   o.formulation = v.str("formulation");
-  if (o.formulation != "standard" && o.formulation != "compact")
-    throw std::invalid_argument("--formulation '" + o.formulation + "': expected standard or compact");
+  requireKnownFormulation(o.formulation, "--formulation");
   o.umax = v.number("umax");
   if (!(std::isfinite(o.umax) && o.umax > 0))
     throw std::invalid_argument("--umax must be a finite number > 0, got " + v.str("umax"));

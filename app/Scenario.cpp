@@ -156,6 +156,19 @@ std::vector<std::string> inputUnits(const ScenarioSettings& s) {
   return {};
 }
 
+void requireKnownSolver(const std::string& name, const std::string& option) {
+  const std::vector<std::string> solvers = lp::availableSolvers();
+  if (std::find(solvers.begin(), solvers.end(), name) != solvers.end()) return;
+  std::string list;
+  for (const auto& known : solvers) list += (list.empty() ? "" : ", ") + known;
+  throw std::invalid_argument(option + ": unknown solver '" + name + "' (expected one of " + list + ")");
+}
+
+void requireKnownFormulation(const std::string& name, const std::string& option) {
+  if (name != "standard" && name != "compact")
+    throw std::invalid_argument(option + " '" + name + "': expected standard or compact");
+}
+
 void validate(const ScenarioSettings& s) {
   requirePositiveFinite(s.dt, "--dt", "s");
   requirePositiveFinite(s.duration, "--duration", "s");
@@ -203,15 +216,8 @@ void validate(const ScenarioSettings& s) {
         throw std::invalid_argument("state bound for x" + std::to_string(i + 1) +
                                     ": expected --xmin < +inf and --xmax > -inf");
     }
-    if (s.formulation != "standard" && s.formulation != "compact")
-      throw std::invalid_argument("--formulation '" + s.formulation +
-                                  "': expected standard or compact");
-    const std::vector<std::string> solvers = lp::availableSolvers();
-    if (std::find(solvers.begin(), solvers.end(), s.solver) == solvers.end()) {
-      std::string list;
-      for (const auto& name : solvers) list += (list.empty() ? "" : ", ") + name;
-      throw std::invalid_argument("--solver '" + s.solver + "': expected one of " + list);
-    }
+    requireKnownFormulation(s.formulation, "--formulation");
+    requireKnownSolver(s.solver, "--solver");
   }
 
   switch (s.kind) {

@@ -87,6 +87,11 @@ int numSamplesOf(const ScenarioSettings& s);
 // reports infeasible samples, which the run records (exit code 3).
 void validate(const ScenarioSettings& s);
 
+// Throw std::invalid_argument naming `option` and the accepted names unless `name` is one of
+// lp::availableSolvers() / "standard" or "compact" (the LP formulations).
+void requireKnownSolver(const std::string& name, const std::string& option);
+void requireKnownFormulation(const std::string& name, const std::string& option);
+
 // Units for tracking-error and input summaries ("m", "m/s", "rad", "rad/s", "N", "N·m", or
 // "state units" / "input units" for the chain).
 std::vector<std::string> stateUnits(const ScenarioSettings& s);

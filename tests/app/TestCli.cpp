@@ -280,7 +280,7 @@ TEST(CliLp, NonOptimalIsExitCode1AndBadFilesAre2) {
   EXPECT_NE(r.err.find("FILE.mps"), std::string::npos) << r.err;
   r = runLpctl({"lp", std::string(LPCTL_TEST_DATA_DIR) + "/afiro.mps", "--solver", "cplex"});
   EXPECT_EQ(r.code, app::kExitBadInput);
-  EXPECT_NE(r.err.find("cplex"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--solver: unknown solver 'cplex'"), std::string::npos) << r.err;
   fs::remove_all(dir);
 }
 
