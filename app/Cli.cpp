@@ -246,11 +246,7 @@ ScenarioSettings settingsFrom(const std::string& name, const Values& v) {
     s.clip = !v.flag("no-clip");
   } else {
     if (v.given("weights")) {
-      const std::vector<double> w = parseNumberList(v.str("weights"), "--weights");
-      if (static_cast<int>(w.size()) != n)
-        throw std::invalid_argument("--weights must have " + std::to_string(n) +
-                                    " entries (one per state), got " + std::to_string(w.size()) +
-                                    " in '" + v.str("weights") + "'");
+      const std::vector<double> w = parseNumberList(v.str("weights"), "--weights");  // length: validate()
       s.weights = Eigen::Map<const Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(w.size()));
     }
     if (v.given("xmin")) s.xLower = parseStateVector(v.str("xmin"), "--xmin", n);
