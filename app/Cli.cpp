@@ -300,6 +300,7 @@ int runSimulation(const std::string& name, const Values& v, std::ostream& out, s
     report.summary = &summary;
     report.timing = &result.timing;
     report.lqrGain = scenario.lqrGain();
+    report.integrator = result.integrator;
     report.exitCode = result.failedLps > 0 ? kExitLpFailure : kExitOk;
     writeRunFiles(settings, *result.record, report);
 

@@ -330,6 +330,12 @@ void writeJson(std::ostream& out, const RunReport& report) {
     j.endObject();
   }
 
+  j.beginObject("integrator");
+  j.value("steps_taken", report.integrator.stepsTaken);
+  j.value("steps_attempted", report.integrator.stepsAttempted);
+  j.value("realizations", report.integrator.realizations);
+  j.endObject();
+
   j.beginObject("run_time_s");
   j.value("setup", tm.setup);
   j.value("loop", tm.loop);

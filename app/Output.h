@@ -29,6 +29,7 @@ struct RunReport {
   const RunSummary* summary = nullptr;
   const RunTiming* timing = nullptr;
   Eigen::MatrixXd lqrGain;   // mass-lqr only
+  dynamics::IntegratorStats integrator;
   double csvWriteSeconds = 0.0;
   int exitCode = 0;          // the exit code the run ends with (0, or 3 after LP failures)
 };

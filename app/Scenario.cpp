@@ -373,6 +373,7 @@ RunResult Scenario::run(std::ostream& err) {
     tm.plantStep += secondsBetween(t4, t5);
   }
   tm.loop = secondsBetween(loopStart, Clock::now());
+  result.integrator = plant_->integratorStats();
   if (result.failedLps > kMaxReportedFailures)
     err << "lpctl: " << result.failedLps << " LP failures in total (only the first "
         << kMaxReportedFailures << " were listed)\n";

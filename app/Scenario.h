@@ -112,6 +112,7 @@ struct RunResult {
   std::unique_ptr<Recorder> record;
   RunTiming timing;
   int failedLps = 0;  // samples whose LP did not end optimal
+  dynamics::IntegratorStats integrator;  // Simbody integrator work over the run
 };
 
 // A built experiment. Owns plant, reference and controller.

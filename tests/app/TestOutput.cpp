@@ -176,7 +176,10 @@ TEST(OutputFiles, NonFiniteNumbersBecomeNullInJson) {
   const app::Recorder rec = makeRecord(2, 2, 1, false, true);
   const app::RunSummary sum = app::summarize(rec, s.dt, s.umax);
   app::RunTiming tm;
-  app::RunReport report{&s, &sum, &tm, {}, 0.0, 0};
+  app::RunReport report;
+  report.settings = &s;
+  report.summary = &sum;
+  report.timing = &tm;
   std::ostringstream os;
   app::writeJson(os, report);
   EXPECT_NE(os.str().find("\"x_max\": [null, 50]"), std::string::npos) << os.str();

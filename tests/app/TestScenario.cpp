@@ -4,6 +4,7 @@
 // Runs are short (tens to hundreds of samples) to keep the suite fast.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -177,6 +178,10 @@ TEST(ScenarioRun, CommandLineRunWritesCsvAndJson) {
   EXPECT_NE(json.find("\"scenario\": \"mass\""), std::string::npos);
   EXPECT_NE(json.find("\"formulation\": \"compact\""), std::string::npos);
   EXPECT_NE(json.find("\"reference_at\": \"k\""), std::string::npos);
+  // The Simbody integrator took at least one step per sample.
+  const auto at = json.find("\"steps_taken\": ");
+  ASSERT_NE(at, std::string::npos) << json;
+  EXPECT_GE(std::atol(json.c_str() + at + 15), 10);
   fs::remove_all(out);
 }
 
