@@ -153,6 +153,7 @@ struct SolveResult {
   int samples = 0;
   double medianUs = 0, p99Us = 0, maxUs = 0;        // solver's solve (cold: load + solve)
   double totalMedianUs = 0, totalP99Us = 0;         // whole TrackingLp::solve call
+  double updateMedianUs = 0, updateP99Us = 0;       // in-place data update (solver setters)
   double meanIterations = 0;
   int iterationsAtMax = 0, sampleAtMax = 0, maxIterations = 0;
   double allocationsPerSample = 0;
@@ -179,10 +180,11 @@ void solveBenchmark(benchmark::State& state, std::string solver, int n,
   Eigen::VectorXd u(1);
   lpm.solve(tr.p[0], tr.target[0], &u);  // untimed: the solve from the slack basis
 
-  std::vector<double> solveUs, totalUs;
+  std::vector<double> solveUs, totalUs, updateUs;
   std::vector<int> iterations;
   solveUs.reserve(S);
   totalUs.reserve(S);
+  updateUs.reserve(S);
   iterations.reserve(S);
   long allocations = 0;
   int nonOptimal = 0;
@@ -197,6 +199,7 @@ void solveBenchmark(benchmark::State& state, std::string solver, int n,
     state.SetIterationTime(seconds(t0, t1));
     solveUs.push_back(s.solveMicros + s.loadMicros);
     totalUs.push_back(seconds(t0, t1) * 1e6);
+    updateUs.push_back(s.updateMicros);
     iterations.push_back(s.iterations);
     if (s.status != lp::Status::kOptimal) ++nonOptimal;
     if (++k > S) k = 1;
@@ -214,6 +217,8 @@ void solveBenchmark(benchmark::State& state, std::string solver, int n,
   r.maxUs = app::quantile(solveUs, 1.0);
   r.totalMedianUs = app::quantile(totalUs, 0.5);
   r.totalP99Us = app::quantile(totalUs, 0.99);
+  r.updateMedianUs = app::quantile(updateUs, 0.5);
+  r.updateP99Us = app::quantile(updateUs, 0.99);
   r.meanIterations = std::accumulate(iterations.begin(), iterations.end(), 0.0) / r.samples;
   r.sampleAtMax = static_cast<int>(std::max_element(solveUs.begin(), solveUs.end()) - solveUs.begin()) + 1;
   r.iterationsAtMax = iterations[r.sampleAtMax - 1];
@@ -225,6 +230,8 @@ void solveBenchmark(benchmark::State& state, std::string solver, int n,
   state.counters["median_us"] = r.medianUs;
   state.counters["p99_us"] = r.p99Us;
   state.counters["max_us"] = r.maxUs;
+  state.counters["total_median_us"] = r.totalMedianUs;
+  state.counters["update_median_us"] = r.updateMedianUs;
   state.counters["mean_iter"] = r.meanIterations;
   state.counters["iter_at_max"] = r.iterationsAtMax;
   state.counters["allocs_per_sample"] = r.allocationsPerSample;
@@ -244,8 +251,11 @@ struct LoopResult {
   int samples = 0;
   double wallSeconds = 0, realTimeFactor = 0;
   double referenceS = 0, modelS = 0, controlS = 0, stepS = 0, recordS = 0;  // s, totals
-  double lpSolveS = 0;  // s, the solver's own share of controlS
+  double lpSolveS = 0;   // s, the solver's own share of controlS
+  double lpUpdateS = 0;  // s, TrackingLp's in-place data update, part of controlS
   double allocationsPerSample = 0;
+  // Steady-state allocations per sample by phase (sample 0 excluded).
+  double allocReference = 0, allocModel = 0, allocControl = 0, allocStep = 0;
 };
 std::vector<LoopResult> gLoopResults;
 
@@ -253,7 +263,9 @@ template <class PlantT, class RefT>
 LoopResult closedLoop(const std::string& plantName, PlantT& plant, const RefT& ref,
                       app::LpController& c, int samples) {
   const int n = plant.numStates(), r = plant.numInputs();
-  Eigen::MatrixXd xRec(n, samples + 1), uRec(r, samples + 1);
+  // Touched before the loop so that recording measures copies, not first-touch page faults.
+  Eigen::MatrixXd xRec = Eigen::MatrixXd::Zero(n, samples + 1);
+  Eigen::MatrixXd uRec = Eigen::MatrixXd::Zero(r, samples + 1);
   Eigen::VectorXd xd, xdNext, u(r);
   ref.evaluate(0.0, &xd);
   plant.reset(xd, 0.0);
@@ -262,15 +274,19 @@ LoopResult closedLoop(const std::string& plantName, PlantT& plant, const RefT& r
   res.plant = plantName;
   res.samples = samples;
   long allocations = 0;
+  long aRef = 0, aModel = 0, aControl = 0, aStep = 0;
+  auto allocs = [] { return gAllocations.load(std::memory_order_relaxed); };
   const auto start = Clock::now();
   for (int k = 0; k <= samples; ++k) {
-    const long a0 = gAllocations.load(std::memory_order_relaxed);
+    const long a0 = allocs();
     const auto t0 = Clock::now();
     ref.evaluate(plant.time(), &xd);
     ref.evaluate(plant.time() + kDt, &xdNext);
     const auto t1 = Clock::now();
+    const long a1 = allocs();
     plant.model(&model);
     const auto t2 = Clock::now();
+    const long a2 = allocs();
     app::ControlInput in;
     in.t = plant.time();
     in.x = &plant.state();
@@ -280,12 +296,21 @@ LoopResult closedLoop(const std::string& plantName, PlantT& plant, const RefT& r
     in.dt = kDt;
     const app::ControlStats st = c.control(in, &u);
     const auto t3 = Clock::now();
+    const long a3 = allocs();
     xRec.col(k) = plant.state();
     uRec.col(k) = u;
     const auto t4 = Clock::now();
+    const long a4 = allocs();
     if (k < samples) plant.step(u);
     const auto t5 = Clock::now();
-    if (k > 0) allocations += gAllocations.load(std::memory_order_relaxed) - a0;
+    if (k > 0) {
+      allocations += allocs() - a0;
+      aRef += a1 - a0;
+      aModel += a2 - a1;
+      aControl += a3 - a2;
+      aStep += allocs() - a4;
+    }
+    res.lpUpdateS += c.lastSolution().updateMicros * 1e-6;
     res.referenceS += seconds(t0, t1);
     res.modelS += seconds(t1, t2);
     res.controlS += seconds(t2, t3);
@@ -296,6 +321,10 @@ LoopResult closedLoop(const std::string& plantName, PlantT& plant, const RefT& r
   res.wallSeconds = seconds(start, Clock::now());
   res.realTimeFactor = samples * kDt / res.wallSeconds;
   res.allocationsPerSample = static_cast<double>(allocations) / samples;
+  res.allocReference = static_cast<double>(aRef) / samples;
+  res.allocModel = static_cast<double>(aModel) / samples;
+  res.allocControl = static_cast<double>(aControl) / samples;
+  res.allocStep = static_cast<double>(aStep) / samples;
   benchmark::DoNotOptimize(xRec.data());
   benchmark::DoNotOptimize(uRec.data());
   return res;
@@ -309,6 +338,10 @@ void reportLoop(benchmark::State& state, LoopResult res, const std::string& solv
   state.counters["model_us"] = res.modelS / res.samples * 1e6;
   state.counters["control_us"] = res.controlS / res.samples * 1e6;
   state.counters["lp_solve_us"] = res.lpSolveS / res.samples * 1e6;
+  state.counters["lp_update_us"] = res.lpUpdateS / res.samples * 1e6;
+  state.counters["allocs_control"] = res.allocControl;
+  state.counters["allocs_plant_step"] = res.allocStep;
+  state.counters["allocs_model"] = res.allocModel;
   state.counters["reference_us"] = res.referenceS / res.samples * 1e6;
   state.counters["record_us"] = res.recordS / res.samples * 1e6;
   state.counters["allocs_per_sample"] = res.allocationsPerSample;
@@ -372,7 +405,7 @@ void writeOutputs() {
 
   std::ostringstream csv, json;
   csv << "kind,solver,n,form,warm,N,M,samples,median_us,p99_us,max_us,total_median_us,"
-         "total_p99_us,mean_iterations,max_iterations,iterations_at_max,allocations_per_sample,"
+         "total_p99_us,update_median_us,update_p99_us,mean_iterations,max_iterations,iterations_at_max,allocations_per_sample,"
          "non_optimal,real_time_factor,plant_step_us,model_us,control_us,lp_solve_us,record_us\n";
   json << "{\n  \"solve\": [\n";
   for (std::size_t i = 0; i < gSolveResults.size(); ++i) {
@@ -380,14 +413,15 @@ void writeOutputs() {
     csv << "solve," << r.solver << ',' << r.n << ',' << r.form << ',' << (r.warm ? 1 : 0) << ','
         << r.numCols << ',' << r.numRows << ',' << r.samples << ',' << r.medianUs << ','
         << r.p99Us << ',' << r.maxUs << ',' << r.totalMedianUs << ',' << r.totalP99Us << ','
-        << r.meanIterations << ',' << r.maxIterations << ',' << r.iterationsAtMax << ','
+        << r.updateMedianUs << ',' << r.updateP99Us << ',' << r.meanIterations << ',' << r.maxIterations << ',' << r.iterationsAtMax << ','
         << r.allocationsPerSample << ',' << r.nonOptimal << ",,,,,,\n";
     json << "    {\"solver\": \"" << r.solver << "\", \"n\": " << r.n << ", \"form\": \"" << r.form
          << "\", \"warm\": " << (r.warm ? "true" : "false") << ", \"N\": " << r.numCols
          << ", \"M\": " << r.numRows << ", \"samples\": " << r.samples
          << ", \"median_us\": " << r.medianUs << ", \"p99_us\": " << r.p99Us
          << ", \"max_us\": " << r.maxUs << ", \"total_median_us\": " << r.totalMedianUs
-         << ", \"total_p99_us\": " << r.totalP99Us << ", \"mean_iterations\": " << r.meanIterations
+         << ", \"total_p99_us\": " << r.totalP99Us
+         << ", \"update_median_us\": " << r.updateMedianUs << ", \"update_p99_us\": " << r.updateP99Us << ", \"mean_iterations\": " << r.meanIterations
          << ", \"max_iterations\": " << r.maxIterations
          << ", \"iterations_at_max\": " << r.iterationsAtMax
          << ", \"allocations_per_sample\": " << r.allocationsPerSample
@@ -399,7 +433,7 @@ void writeOutputs() {
     const LoopResult& r = gLoopResults[i];
     const double per = 1e6 / r.samples;
     csv << "closed_loop," << r.solver << ',' << r.plant << ",compact,1,,," << r.samples
-        << ",,,,,,,,," << r.allocationsPerSample << ",," << r.realTimeFactor << ','
+        << ",,,,,,,,,,," << r.allocationsPerSample << ",," << r.realTimeFactor << ','
         << r.stepS * per << ',' << r.modelS * per << ',' << r.controlS * per << ','
         << r.lpSolveS * per << ',' << r.recordS * per << "\n";
     json << "    {\"plant\": \"" << r.plant << "\", \"solver\": \"" << r.solver
@@ -418,7 +452,8 @@ void writeOutputs() {
   std::ostringstream t;
   t << std::fixed << std::setprecision(3);
   t << "\nRatios in-house simplex / reference solver (per-sample solve time; < 1 = in-house faster)\n";
-  t << "   n  form      start  simplex med/p99 us   /glpk med  /glpk p99   /clp med   /clp p99  allocs/sample (simplex, glpk, clp)\n";
+  t << "(whole call = data update + solve + tie-break, simplex, median us; allocations per steady-state sample)\n";
+  t << "   n  form      start  simplex med/p99 us   /glpk med  /glpk p99   /clp med   /clp p99  whole call  allocs/sample (simplex, glpk, clp)\n";
   for (int n : kOrders)
     for (const char* form : {"standard", "compact"})
       for (bool warm : {true, false}) {
@@ -437,7 +472,8 @@ void writeOutputs() {
           << std::setprecision(2) << s->medianUs << " / " << std::setw(8) << s->p99Us
           << std::setprecision(3) << "  " << ratio(s->medianUs, g, false) << "  "
           << ratio(s->p99Us, g, true) << "  " << ratio(s->medianUs, c, false) << "  "
-          << ratio(s->p99Us, c, true) << "  " << s->allocationsPerSample << ", "
+          << ratio(s->p99Us, c, true) << "  " << std::setw(10) << std::setprecision(2)
+          << s->totalMedianUs << std::setprecision(3) << "  " << s->allocationsPerSample << ", "
           << (g ? g->allocationsPerSample : -1) << ", " << (c ? c->allocationsPerSample : -1)
           << "\n";
       }
@@ -446,8 +482,11 @@ void writeOutputs() {
       << r.realTimeFactor << "x real time; per sample: plant step " << r.stepS / r.samples * 1e6
       << " us, model " << r.modelS / r.samples * 1e6 << " us, controller "
       << r.controlS / r.samples * 1e6 << " us (LP solve " << r.lpSolveS / r.samples * 1e6
-      << " us), reference " << r.referenceS / r.samples * 1e6 << " us, recording "
-      << r.recordS / r.samples * 1e6 << " us, allocations " << r.allocationsPerSample << "\n";
+      << " us, LP data update " << r.lpUpdateS / r.samples * 1e6 << " us), reference "
+      << r.referenceS / r.samples * 1e6 << " us, recording " << r.recordS / r.samples * 1e6
+      << " us; allocations per sample " << r.allocationsPerSample << " (reference "
+      << r.allocReference << ", model " << r.allocModel << ", controller " << r.allocControl
+      << ", plant step " << r.allocStep << ")\n";
   std::cout << t.str();
   writeAtomically(dir / "bench_tracking_ratios.txt", t.str());
 }

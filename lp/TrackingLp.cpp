@@ -87,6 +87,7 @@ struct TrackingLp::Impl {
   Eigen::VectorXd deltaAlpha;
   // Rows that Δ touches (sorted, unique): the only states u can move.
   std::vector<int> touchedRows;
+  std::vector<char> rowTouched;  // n flags, 1 for the rows in touchedRows
   // Work for the tie-break: x̂ on touched rows (other entries unused).
   Eigen::VectorXd xhat;
   Eigen::VectorXd uPrev;  // last returned input (hold-last-input on failure)
@@ -182,6 +183,8 @@ void TrackingLp::Impl::build() {
   touchedRows = deltaRow;
   std::sort(touchedRows.begin(), touchedRows.end());
   touchedRows.erase(std::unique(touchedRows.begin(), touchedRows.end()), touchedRows.end());
+  rowTouched.assign(n, 0);
+  for (int i : touchedRows) rowTouched[i] = 1;
   deltaAlpha = Eigen::VectorXd::Zero(n);
   if (standard) recomputeDeltaAlpha();
   xhat = Eigen::VectorXd::Zero(n);
@@ -225,6 +228,13 @@ void TrackingLp::Impl::updateData(const Eigen::VectorXd& p, const Eigen::VectorX
     for (int i = 0; i < n; ++i) {
       const double rhs = p[i] - target[i];
       setRow(i, rhs, rhs);
+      if (!rowTouched[i] && theta[i] <= p[i] && p[i] <= lambda[i]) {
+        // x̂_i = p_i whatever u is, and it satisfies its bounds: the state-bound boxes cannot
+        // be active, so e± keep [0, ∞) and no setter is called (header: per-sample cost).
+        setCol(i, 0.0, kInf);
+        setCol(n + i, 0.0, kInf);
+        continue;
+      }
       // e⁺ − e⁻ ranges over exactly [θ − x_t, λ − x_t] (header); max(0, ±inf) keeps infinities.
       setCol(i, std::max(0.0, theta[i] - target[i]), std::max(0.0, lambda[i] - target[i]));
       setCol(n + i, std::max(0.0, target[i] - lambda[i]), std::max(0.0, target[i] - theta[i]));
@@ -375,9 +385,11 @@ TrackingSolution TrackingLp::solve(const Eigen::VectorXd& p, const Eigen::Vector
       throw std::invalid_argument(os.str());
     }
   if (u->size() != d.r) u->resize(d.r);
-  d.updateData(p, target);
-
   TrackingSolution out;
+  const auto tu = std::chrono::steady_clock::now();
+  d.updateData(p, target);
+  out.updateMicros = micros(tu, std::chrono::steady_clock::now());
+
   if (!d.warm) {
     const auto t0 = std::chrono::steady_clock::now();
     d.solver->load(d.model);

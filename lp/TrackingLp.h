@@ -30,7 +30,11 @@
 //   most one of the two lower bounds is positive, so for w_i > 0 the optimum has e⁺_i e⁻_i = 0 and
 //   the objective is J. This is the 2n-row "range rows" form of shared/simplex-notes.md with the
 //   range moved onto columns: half the rows, same optimum. Infinite state bounds give infinite
-//   column bounds (structure unchanged).
+//   column bounds (structure unchanged). For a state Δ does not touch, x̂_i = p_i whatever u is:
+//   when p_i lies within [θ_i, λ_i] its boxes cannot be active, so e±_i keep [0, ∞) (no update;
+//   same optimum, same u), and when p_i violates them the boxes above are set and the LP is
+//   infeasible, as it must be. This makes the per-sample update n row bounds plus 2 column
+//   bounds per touched state (the chain: n + 2) instead of 3n.
 // Both formulations have the same optimal value J* and, after the tie-break below, the same u.
 //
 // Tie-break (the LP can have several optimal u: with a one-step prediction only the states Δ
@@ -91,6 +95,7 @@ struct TrackingSolution {
   int iterations = 0;
   double solveMicros = 0.0;  // µs, steady clock around the solver's solve call only
   double loadMicros = 0.0;   // µs, model load before the solve (cold mode only, else 0)
+  double updateMicros = 0.0; // µs, writing the sample's data (bounds, right-hand sides) in place
   double objective = 0.0;    // J* = Σ w_i |x̂_i − x_t,i| as reported by the solver
   // max over j of how far the solver's u_j lay outside [α_j, β_j] (within its tolerance); the
   // returned u is clipped into the box.
