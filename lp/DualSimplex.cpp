@@ -301,7 +301,7 @@ PhaseResult Simplex::Impl::dualSimplex() {
     ++stats.dualIterations;
     fresh = false;
 
-    degenerateRun = (std::fabs(thetaD) < 1e-12) ? degenerateRun + 1 : 0;
+    degenerateRun = (std::fabs(thetaD) < kDegenerateStep) ? degenerateRun + 1 : 0;
     if (degenerateRun > kStallIterations && !stats.costPerturbed) {
       perturbCosts();
       degenerateRun = 0;

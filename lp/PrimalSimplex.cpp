@@ -40,7 +40,34 @@ inline double blockingStep(double xv, double lo, double up, double rate, double 
 }
 }  // namespace
 
+void Simplex::Impl::perturbBound(int j) {
+  if (boundPerturbedVar[j]) return;
+  boundPerturbedVar[j] = 1;
+  if (std::isfinite(lower[j]))
+    lower[j] -= kBoundPerturbation * (1.0 + std::fabs(lower[j])) * (1.0 + nextRandom());
+  if (std::isfinite(upper[j]))
+    upper[j] += kBoundPerturbation * (1.0 + std::fabs(upper[j])) * (1.0 + nextRandom());
+}
+
+void Simplex::Impl::restoreBounds() {
+  std::copy(savedLower.begin(), savedLower.end(), lower.begin());
+  std::copy(savedUpper.begin(), savedUpper.end(), upper.begin());
+  std::fill(boundPerturbedVar.begin(), boundPerturbedVar.end(), 0);
+  for (int j = 0; j < N; ++j)
+    if (basisPos[j] < 0) setNonbasicValue(j);
+  nonzeroNonbasicValid = false;
+  dualFeasibleKnown = false;
+  boundsPerturbed = false;
+  computePrimal();
+}
+
 PhaseResult Simplex::Impl::primalSimplex() {
+  const PhaseResult result = primalLoop();
+  if (boundsPerturbed) restoreBounds();
+  return result;
+}
+
+PhaseResult Simplex::Impl::primalLoop() {
   bool fresh = false;
   bool phase2DualsStale = false;
   int troubles = 0;
@@ -239,7 +266,17 @@ PhaseResult Simplex::Impl::primalSimplex() {
                                                                 : VarStatus::kAtUpper);
     x[p] = leaveTarget;
     if (phase1) d[p] = 0.0;
-    degenerateRun = step == 0.0 ? degenerateRun + 1 : 0;
+    // Degenerate: a step too small to change the objective (Harris leaves tiny positive steps).
+    degenerateRun = step < kDegenerateStep ? degenerateRun + 1 : 0;
+    if (boundsPerturbed) {
+      perturbBound(q);
+    } else if (!phase1 && degenerateRun > 2 * kStallIterations) {
+      std::copy(lower.begin(), lower.end(), savedLower.begin());
+      std::copy(upper.begin(), upper.end(), savedUpper.begin());
+      boundsPerturbed = true;
+      for (int k = 0; k < m; ++k) perturbBound(basicVar[k]);
+      degenerateRun = 0;
+    }
     dseWeight[r] = 1.0;
     factor.update(col.data(), colIndex.data(), colCount, r);
     nonzeroNonbasicValid = false;

@@ -38,6 +38,8 @@ void Simplex::Impl::allocate() {
   workCost.assign(N, 0.0);
   tolP.assign(N, 0.0);
   savedLower.assign(N, 0.0);
+  boundPerturbedVar.assign(N, 0);
+  boundsPerturbed = false;
   savedUpper.assign(N, 0.0);
   tolD.assign(N, 0.0);
   basicVar.assign(m, -1);

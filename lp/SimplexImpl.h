@@ -31,6 +31,8 @@ inline constexpr double kCostPerturbation = 5e-7;      // relative size of the a
 inline constexpr double kDseWeightFloor = 1e-6;        // dual steepest-edge weights never drop below
 inline constexpr double kResidualFactor = 0.25;       // |A'x' − s'| allowed, × tolP of the row
 inline constexpr int kMaxAccuracyRefactors = 3;     // per solve
+inline constexpr double kBoundPerturbation = 1e-7;    // relative size of the primal bound perturbation
+inline constexpr double kDegenerateStep = 1e-11;      // |step| below this counts as degenerate
 inline constexpr int kStallIterations = 50;            // degenerate dual steps before perturbing
 inline constexpr int kMaxPhaseRounds = 12;             // driver rounds (dual ↔ primal) before giving up
 inline constexpr double kDenseRowFraction = 0.1;       // rho denser than this → price column-wise
@@ -178,7 +180,16 @@ struct Simplex::Impl {
   void updateDse(int r, double alphaR, double rhoNorm2);
 
   // ---- PrimalSimplex.cpp ----
-  PhaseResult primalSimplex();
+  PhaseResult primalSimplex();      // primalLoop, then undoes any bound perturbation
+  PhaseResult primalLoop();
+  // Anti-degeneracy bound perturbation of the primal (CLP/HiGHS style): after a run of
+  // degenerate steps the bounds of basic variables (and of later entering ones) are moved outward
+  // by ~kBoundPerturbation; restoreBounds() puts them back, after which the dual simplex removes
+  // the small primal infeasibilities this leaves.
+  void perturbBound(int j);
+  void restoreBounds();
+  bool boundsPerturbed = false;
+  std::vector<char> boundPerturbedVar;  // size N
 };
 
 }  // namespace lp

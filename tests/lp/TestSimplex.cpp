@@ -11,6 +11,7 @@
 
 #include "lp/KktCheck.h"
 #include "lp/Simplex.h"
+#include "tests/lp/RandomLp.h"
 
 namespace {
 
@@ -382,6 +383,30 @@ TEST(Simplex, PrimalSimplexOnDegeneratePackingLps) {
     EXPECT_GT(s.stats().primalIterations, 0);
     EXPECT_EQ(s.stats().dualIterations, 0);
   }
+}
+
+// Regression: after the cold dual (with cost perturbation) the primal cleanup stalled for
+// 10^6 iterations on Harris micro-steps (1e-13..1e-15, never exactly 0, so the stall counter never
+// fired). Steps below kDegenerateStep now count as degenerate, which triggers random pricing and
+// then the primal bound perturbation. Instance: tests/lp/RandomLp.h, optimal kind, 295 x 355,
+// seed 123435 (first seen on commit 3547544 + hypersparse solves).
+TEST(SimplexRegression, PrimalCleanupStalledOnMicroSteps_RandomLp123435) {
+  lp::testlp::RandomLpSpec spec;
+  spec.kind = lp::testlp::LpKind::kOptimal;
+  spec.rows = 295;
+  spec.cols = 355;
+  spec.entriesPerColumn = 5;
+  const lp::testlp::RandomLp lp = lp::testlp::makeRandomLp(spec, 123435);
+  ASSERT_EQ(lp.model.A.numNonzeros(), 1812);  // the instance that stalled
+  Simplex s;
+  s.load(lp.model);
+  lp::SolverOptions opt;
+  opt.iterationLimit = 20000;
+  s.setOptions(opt);
+  const Result r = s.solve();
+  expectKkt(lp.model, r);
+  EXPECT_GT(s.stats().primalIterations, 0);  // the primal cleanup ran (where it used to stall)
+  EXPECT_NEAR(r.objective, lp.expectedObjective, 1e-6 * (1.0 + std::fabs(lp.expectedObjective)));
 }
 
 TEST(Simplex, RepairsBasisWithWrongCountAndSingularColumns) {
