@@ -1,5 +1,9 @@
 #include "app/RuntimeStudy.h"
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -121,6 +125,14 @@ ChainTiming timeChainClosedLoop(int order, const std::string& solver, bool warm,
 
 int runRuntimeStudy(const RuntimeStudyOptions& options) {
   checkOptions(options);
+#if defined(__GLIBC__)
+  // Allocator set for a long-running process (no trimming, no mmap for big blocks): GLPK's time
+  // depends on it (shared/simplex-notes.md) and every solver is timed in its best configuration,
+  // as in bench/bench_tracking.cpp. Only this command's process is affected.
+  mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
+  mallopt(M_TOP_PAD, 64 * 1024 * 1024);
+  mallopt(M_MMAP_THRESHOLD, 512 * 1024 * 1024);
+#endif
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(options.outDir, ec);
@@ -130,7 +142,7 @@ int runRuntimeStudy(const RuntimeStudyOptions& options) {
 
   std::ostringstream csv;
   csv << "order,N,M,solver,warm,median_us,p99_us,max_us,mean_iterations\n";
-  csv << std::setprecision(std::numeric_limits<double>::max_digits10);
+  csv << std::setprecision(6);  // timings: 6 significant digits are far below their noise
   int failedConfigurations = 0;
   for (int order : options.orders)
     for (const std::string& solver : options.solvers)

@@ -9,7 +9,8 @@
 // are run and sample 0 is left out of the statistics for both modes (it is the one solve from the
 // slack basis a warm run also needs). Warm time = the solver's solve call; cold time = loading the
 // fresh problem into the solver + solving it from the slack basis (the report's per-sample cost).
-// warm is written as 1 (warm) or 0 (cold). N and M are those of the chosen formulation.
+// warm is written as 1 (warm) or 0 (cold). N and M are those of the chosen formulation. glibc's
+// allocator is set for a long-running process first (GLPK's timings depend on it).
 #pragma once
 
 #include <string>
