@@ -121,6 +121,31 @@ bool Simplex::Impl::chooseColumn(int r, double sign, double slope, int* entering
   return false;
 }
 
+double Simplex::Impl::rowChangeBound(double sign) const {
+  double total = 0.0;
+  for (int j : rowList) {
+    if (basisPos[j] >= 0) continue;
+    const double a = row[j];
+    if (std::fabs(a) <= 1e-14) continue;
+    const double sa = sign * a;
+    const double range = upper[j] - lower[j];
+    switch (status[j]) {
+      case VarStatus::kAtLower:
+        if (sa < 0.0) total += std::fabs(a) * range;
+        break;
+      case VarStatus::kAtUpper:
+        if (sa > 0.0) total += std::fabs(a) * range;
+        break;
+      case VarStatus::kAtZero:
+        return kInf;
+      default:
+        break;
+    }
+    if (!std::isfinite(total)) return kInf;
+  }
+  return total;
+}
+
 void Simplex::Impl::updateDse(int r, double alphaR, double rhoNorm2) {
   for (int t = 0; t < colCount; ++t) {
     const int k = colIndex[t];
@@ -195,12 +220,16 @@ PhaseResult Simplex::Impl::dualSimplex() {
     int q = -1, numFlips = 0;
     chooseColumn(r, sign, slope, &q, &numFlips);
     if (q < 0) {
+      const double reachable = rowChangeBound(sign);
       clearRow();
       if (!fresh && factor.numUpdates() > 0) {
         if (!refresh(true)) return PhaseResult::kNumericalFailure;
         continue;
       }
-      return PhaseResult::kInfeasible;  // dual unbounded ray
+      // Certificate: row r of B⁻¹[A −I] shows x_p cannot reach its bound over the non-basic box.
+      if (reachable < slope - tolP[p]) return PhaseResult::kInfeasible;
+      message = "dual ratio test empty without an infeasibility certificate";
+      return PhaseResult::kUncertifiedInfeasible;
     }
     const double alphaRow = row[q];
 

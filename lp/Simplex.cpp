@@ -682,6 +682,8 @@ Status Simplex::Impl::run() {
     workCostModified = false;
     dualValid = false;
   }
+  bool forcePrimal = false;
+  int primalRuns = 0;
   const int primalInfeasible = computePrimal();
   if (!dualValid) {
     computeDual();
@@ -708,9 +710,11 @@ Status Simplex::Impl::run() {
       dualFeasibleKnown = true;
       return Status::kOptimal;
     }
-    if (result != PhaseResult::kOptimal && result != PhaseResult::kLostFeasibility)
+    if (result != PhaseResult::kOptimal && result != PhaseResult::kLostFeasibility &&
+        result != PhaseResult::kUncertifiedInfeasible)
       return finalStatus(result);
     if (workCostModified) restoreCosts();
+    if (result == PhaseResult::kUncertifiedInfeasible) forcePrimal = true;
   }
   dualFeasibleKnown = false;
 
@@ -729,7 +733,12 @@ Status Simplex::Impl::run() {
       continue;
     }
     PhaseResult result;
-    if (primalInf > 0 && dualInfNonBoxed > 0 && !phase1Done) {
+    if (forcePrimal) {
+      // The dual could not prove infeasibility: composite primal phase 1 + phase 2 decide.
+      forcePrimal = false;
+      if (workCostModified) restoreCosts();
+      result = primalSimplex();
+    } else if (primalInf > 0 && dualInfNonBoxed > 0 && !phase1Done) {
       // Dual infeasibilities that no bound flip can remove: dual phase 1 on auxiliary bounds.
       phase1Done = true;
       if (coldStart && !stats.costPerturbed) perturbCosts();
@@ -750,6 +759,11 @@ Status Simplex::Impl::run() {
       result = primalSimplex();
     }
     coldStart = false;
+    if (result == PhaseResult::kUncertifiedInfeasible) {
+      if (primalRuns++ > 2) return finalStatus(PhaseResult::kNumericalFailure);
+      forcePrimal = true;
+      continue;
+    }
     if (result == PhaseResult::kOptimal || result == PhaseResult::kLostFeasibility)
       continue;  // the top of the loop checks both feasibilities again
     return finalStatus(result);

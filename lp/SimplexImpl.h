@@ -42,8 +42,11 @@ enum class RebuildReason { kNone, kUpdateLimit, kNumericalTrouble, kPossiblyOpti
                            kPossiblyInfeasible, kPossiblyUnbounded, kBasisChanged };
 
 // Outcome of one run of the dual or primal algorithm.
+// kUncertifiedInfeasible: the dual ratio test found no entering variable, but the row's own
+// bound (the largest change of x_p the non-basic bounds allow) does not prove infeasibility,
+// e.g. because candidates were rejected for tiny pivots; the primal (composite phase 1) decides.
 enum class PhaseResult { kOptimal, kInfeasible, kUnbounded, kLostFeasibility, kIterationLimit,
-                         kTimeLimit, kNumericalFailure };
+                         kTimeLimit, kNumericalFailure, kUncertifiedInfeasible };
 
 struct Simplex::Impl {
   // ---- model (unscaled copy, kept current by the setters) ----
@@ -178,6 +181,9 @@ struct Simplex::Impl {
   }
   bool chooseColumn(int r, double sign, double slope, int* entering, int* numFlips);
   void updateDse(int r, double alphaR, double rhoNorm2);
+  // Largest change of x_p (in the direction sign) that the non-basic bounds allow along the
+  // pivotal row in `row` (+inf when a free or one-sided variable can move it without limit).
+  double rowChangeBound(double sign) const;
 
   // ---- PrimalSimplex.cpp ----
   PhaseResult primalSimplex();      // primalLoop, then undoes any bound perturbation

@@ -409,6 +409,25 @@ TEST(SimplexRegression, PrimalCleanupStalledOnMicroSteps_RandomLp123435) {
   EXPECT_NEAR(r.objective, lp.expectedObjective, 1e-6 * (1.0 + std::fabs(lp.expectedObjective)));
 }
 
+// Regression: an unbounded LP (it has a feasible point) was reported infeasible: the dual ratio
+// test found no entering variable because the only candidates had pivots below kPivotTolerance.
+// Infeasibility is now declared only with a certificate (the pivotal row's reachable range over
+// the non-basic box misses the bound); otherwise the primal decides. Instance: RandomLp.h,
+// unbounded kind, 143 x 469, seed 555739.
+TEST(SimplexRegression, EmptyDualRatioTestIsNotInfeasibility_RandomLp555739) {
+  lp::testlp::RandomLpSpec spec;
+  spec.kind = lp::testlp::LpKind::kUnbounded;
+  spec.rows = 143;
+  spec.cols = 467;  // the unbounded construction adds 2 ray columns: 143 x 469
+  spec.entriesPerColumn = 3;
+  const lp::testlp::RandomLp lp = lp::testlp::makeRandomLp(spec, 555739);
+  ASSERT_EQ(lp.model.A.numNonzeros(), 1422);  // the instance that was misreported
+  Simplex s;
+  s.load(lp.model);
+  const Result r = s.solve();
+  EXPECT_EQ(r.status, Status::kUnbounded) << r.message;
+}
+
 TEST(Simplex, RepairsBasisWithWrongCountAndSingularColumns) {
   // Columns 0 and 1 are identical: a basis holding both is singular.
   Model m;
