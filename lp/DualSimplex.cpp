@@ -180,7 +180,10 @@ PhaseResult Simplex::Impl::dualSimplex() {
   for (;;) {
     if (iterations >= options.iterationLimit) return PhaseResult::kIterationLimit;
     if ((iterations & 63) == 0 && timeUp()) return PhaseResult::kTimeLimit;
-    if (factor.needsRefactor() && !refresh(true)) return PhaseResult::kNumericalFailure;
+    if (factor.needsRefactor()) {
+      ++stats.updateLimitRefactorizations;
+      if (!refresh(true)) return PhaseResult::kNumericalFailure;
+    }
 
     const int r = chooseRow();
     if (r < 0) {
@@ -196,6 +199,7 @@ PhaseResult Simplex::Impl::dualSimplex() {
       if (factor.numUpdates() > 0 && accuracyRefactors < kMaxAccuracyRefactors) {
         if (!primalResidualSmall()) {
           ++accuracyRefactors;
+          ++stats.accuracyRefactorizations;
           if (!refresh(true)) return PhaseResult::kNumericalFailure;
           continue;
         }

@@ -76,6 +76,7 @@ PhaseResult Simplex::Impl::primalLoop() {
     if (iterations >= options.iterationLimit) return PhaseResult::kIterationLimit;
     if ((iterations & 63) == 0 && timeUp()) return PhaseResult::kTimeLimit;
     if (factor.needsRefactor()) {
+      ++stats.updateLimitRefactorizations;
       if (!rebuild(RebuildReason::kUpdateLimit)) return PhaseResult::kNumericalFailure;
       phase2DualsStale = false;
       fresh = true;
@@ -143,6 +144,7 @@ PhaseResult Simplex::Impl::primalLoop() {
       if (factor.numUpdates() > 0 && accuracyRefactors < kMaxAccuracyRefactors) {
         if (!primalResidualSmall()) {
           ++accuracyRefactors;
+          ++stats.accuracyRefactorizations;
           if (!rebuild(RebuildReason::kNumericalTrouble)) return PhaseResult::kNumericalFailure;
           phase2DualsStale = false;
           fresh = true;

@@ -708,7 +708,7 @@ Status Simplex::Impl::run() {
     coldStart = false;
     if (result == PhaseResult::kOptimal && !workCostModified) {
       dualFeasibleKnown = true;
-      return Status::kOptimal;
+      return finishOptimal();
     }
     if (result != PhaseResult::kOptimal && result != PhaseResult::kLostFeasibility &&
         result != PhaseResult::kUncertifiedInfeasible)
@@ -727,7 +727,7 @@ Status Simplex::Impl::run() {
       if (!workCostModified) {
         coldStart = false;
         dualFeasibleKnown = true;
-        return Status::kOptimal;
+        return finishOptimal();
       }
       restoreCosts();
       continue;
@@ -770,6 +770,15 @@ Status Simplex::Impl::run() {
   }
   message = "no convergence between dual and primal phases";
   return Status::kNumericalFailure;
+}
+
+Status Simplex::Impl::finishOptimal() {
+  if (iterations >= kBurstPivots && 2 * factor.numUpdates() > detail::BasisFactor::kMaxUpdates) {
+    detail::ColumnView view{m, n, aStart.data(), aIndex.data(), aValue.data()};
+    ++stats.refactorizations;
+    if (factor.factorize(view, basicVar.data()) != m) factorValid = false;  // next solve repairs
+  }
+  return Status::kOptimal;
 }
 
 Status Simplex::Impl::finalStatus(PhaseResult result) {

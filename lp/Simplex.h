@@ -70,6 +70,8 @@ struct SimplexStats {
   int primalIterations = 0;    // primal simplex iterations (basis changes and bound flips)
   int boundFlips = 0;          // non-basic bound flips done by the dual ratio test
   int refactorizations = 0;    // LU factorisations done in this solve
+  int accuracyRefactorizations = 0;  // of which: eta file lost accuracy (row residual check)
+  int updateLimitRefactorizations = 0;  // of which: eta file long or dense
   int basisRepairs = 0;        // dependent basic columns replaced by logicals
   int costShifts = 0;          // costs shifted to make the start dual feasible
   bool costPerturbed = false;  // small random cost perturbation used against degeneracy

@@ -33,6 +33,8 @@ inline constexpr double kResidualFactor = 0.25;       // |A'x' − s'| allowed, 
 inline constexpr int kMaxAccuracyRefactors = 3;     // per solve
 inline constexpr double kBoundPerturbation = 1e-7;    // relative size of the primal bound perturbation
 inline constexpr double kDegenerateStep = 1e-11;      // |step| below this counts as degenerate
+inline constexpr int kBurstPivots = 20;  // a solve with this many pivots refactorises at its end
+                                         // when the eta file is over half full (see finishOptimal)
 inline constexpr int kStallIterations = 50;            // degenerate dual steps before perturbing
 inline constexpr int kMaxPhaseRounds = 12;             // driver rounds (dual ↔ primal) before giving up
 inline constexpr double kDenseRowFraction = 0.1;       // rho denser than this → price column-wise
@@ -156,6 +158,9 @@ struct Simplex::Impl {
   bool timeUp() const;
   double nextRandom();              // deterministic, in [0, 1)
   Status run();
+  // Optimal exit: after a pivot burst, refactorise the (same) basis now, so that a later cheap
+  // sample does not pay for reaching the update limit. x and d stay as they are.
+  Status finishOptimal();
   Status finalStatus(PhaseResult result);  // non-optimal phase outcome → Status + message
   void fillResult(Result& r) const;
   double userValue(int j) const;    // unscaled, clipped column value
