@@ -183,6 +183,7 @@ TEST(LpController, ChainKeepsTheFirstStateOnTheReference) {
 struct ArmRun {
   Loop loop;
   double maxEndEffectorError = 0.0;  // m
+  int structureRebuilds = 0;
 };
 
 ArmRun runArm(const std::string& solver, lp::TrackingFormulation f, bool nextSample, int K) {
@@ -204,6 +205,7 @@ ArmRun runArm(const std::string& solver, lp::TrackingFormulation f, bool nextSam
     const double e = (plant.endEffectorPosition() - ref.endEffector(plant.time())).norm();
     out.maxEndEffectorError = std::max(out.maxEndEffectorError, e);
   });
+  out.structureRebuilds = c.structureRebuilds();
   return out;
 }
 
@@ -213,10 +215,13 @@ TEST(LpController, ArmFollowsTheCircleWithinTheReportsError) {
   expectAllOptimal(a.loop, "arm");
   EXPECT_LE(a.maxEndEffectorError, 7.0e-4);  // m
   EXPECT_LE(maxAbsInput(a.loop), 50.0);      // N·m
-  // Comparing with x_d(k+1) removes the one-sample lag (method.md): much smaller error.
+  EXPECT_EQ(a.structureRebuilds, 0);         // Δ = dt [0; H⁻¹] keeps its pattern
+  // Comparing with x_d(k+1) removes the one-sample lag (method.md): measured 9.6e-7 m against
+  // 6.7e-4 m with x_d(k).
   const ArmRun b = runArm("simplex", lp::TrackingFormulation::kCompact, true, K);
   expectAllOptimal(b.loop, "arm next");
-  EXPECT_LT(b.maxEndEffectorError, a.maxEndEffectorError / 10);
+  EXPECT_LE(b.maxEndEffectorError, 2e-6);  // m
+  EXPECT_LT(b.maxEndEffectorError, a.maxEndEffectorError / 100);
 }
 
 TEST(LpController, ArmStandardAndCompactAgree) {
