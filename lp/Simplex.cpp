@@ -441,14 +441,29 @@ int Simplex::Impl::computePrimal() {
     for (int p = aStart[j]; p < aStart[j + 1]; ++p) rhs[aIndex[p]] -= aValue[p] * xj;
   }
   factor.ftran(rhs);
-  // Scatter and count primal infeasibilities in the same pass.
+  // Scatter, count primal infeasibilities and sum the basics' (clipped) objective in one pass.
   int infeasible = 0;
-  for (int k = 0; k < m; ++k) {
+  double obj0 = 0.0, obj1 = 0.0;  // two sums: half the add-latency chain
+  const double* c = cost.data();
+  int k = 0;
+  for (; k + 2 <= m; k += 2) {
+    const int v0 = basicVar[k], v1 = basicVar[k + 1];
+    const double x0 = rhs[k], x1 = rhs[k + 1];
+    x[v0] = x0;
+    x[v1] = x1;
+    infeasible += (x0 < lower[v0] - tolP[v0]) | (x0 > upper[v0] + tolP[v0]);
+    infeasible += (x1 < lower[v1] - tolP[v1]) | (x1 > upper[v1] + tolP[v1]);
+    obj0 += c[v0] * std::min(std::max(x0, lower[v0]), upper[v0]);
+    obj1 += c[v1] * std::min(std::max(x1, lower[v1]), upper[v1]);
+  }
+  for (; k < m; ++k) {
     const int v = basicVar[k];
     const double xv = rhs[k];
     x[v] = xv;
     infeasible += (xv < lower[v] - tolP[v]) | (xv > upper[v] + tolP[v]);
+    obj0 += c[v] * std::min(std::max(xv, lower[v]), upper[v]);
   }
+  lastBasicObjective = obj0 + obj1;
   return infeasible;
 }
 
@@ -664,6 +679,7 @@ bool Simplex::Impl::timeUp() const {
 Status Simplex::Impl::run() {
   stats = SimplexStats{};
   iterations = 0;
+  basicObjectiveValid = false;
   accuracyRefactors = 0;
   message.clear();
   if (!loaded) {
@@ -697,6 +713,7 @@ Status Simplex::Impl::run() {
     stats.zeroPivotPath = stats.refactorizations == 0;
     coldStart = false;
     dualFeasibleKnown = true;
+    basicObjectiveValid = true;  // x unchanged since computePrimal summed the basics
     return Status::kOptimal;
   }
 
@@ -815,10 +832,15 @@ double Simplex::Impl::objectiveValue() const {
   const double* xs = x.data();
   double obj = 0.0;
   if (nonzeroNonbasicValid) {
-    // Basics (clipped) plus the non-basics that can be non-zero: O(m + their count), not O(n).
-    for (int k = 0; k < m; ++k) {
-      const int v = basicVar[k];
-      if (v < n) obj += c[v] * std::clamp(xs[v], lower[v], upper[v]);
+    // Basics (clipped; summed by computePrimal on the zero-pivot path) plus the non-basics that
+    // can be non-zero: O(m + their count), not O(n).
+    if (basicObjectiveValid) {
+      obj = lastBasicObjective;
+    } else {
+      for (int k = 0; k < m; ++k) {
+        const int v = basicVar[k];
+        if (v < n) obj += c[v] * std::clamp(xs[v], lower[v], upper[v]);
+      }
     }
     for (int j : nonzeroNonbasic)
       if (basisPos[j] < 0) obj += c[j] * xs[j];

@@ -80,6 +80,8 @@ struct Simplex::Impl {
   std::vector<int> nonzeroNonbasic;
   std::vector<char> inNonzeroNonbasic;  // size n
   bool nonzeroNonbasicValid = false;
+  double lastBasicObjective = 0.0;  // Σ c_B clip(x_B) from the last computePrimal
+  bool basicObjectiveValid = false; // true only on the zero-pivot path (x untouched since)
   detail::BasisFactor factor;
   bool basisNeedsCheck = true;      // after load/setBasis: count and repair before use
   bool factorValid = false;
