@@ -424,7 +424,9 @@ int Simplex::Impl::computePrimal() {
   double* rhs = col.data();
   const int* bp = basisPos.data();
   const double* xs = x.data();
-  for (int i = 0; i < m; ++i) rhs[i] = bp[n + i] < 0 ? xs[n + i] : 0.0;
+  // Branch-free (the basic/non-basic pattern of the logicals is irregular): x of a basic logical
+  // is finite, so multiplying it by 0 is exact.
+  for (int i = 0; i < m; ++i) rhs[i] = static_cast<double>(bp[n + i] < 0) * xs[n + i];
   if (!nonzeroNonbasicValid) {
     for (int j : nonzeroNonbasic) inNonzeroNonbasic[j] = 0;
     nonzeroNonbasic.clear();
