@@ -337,11 +337,6 @@ int BasisFactor::factorize(const ColumnView& A, const int* basicVar) {
   invDiag_.resize(diag_.size());
   for (std::size_t k = 0; k < diag_.size(); ++k) invDiag_[k] = 1.0 / diag_[k];
   luNonzeros_ = static_cast<int>(lRow_.size() + ucRow_.size());
-  // The eta file may grow to the refactorisation threshold (+ one column): reserve it now so the
-  // updates of the coming iterations do not allocate.
-  const std::size_t etaCapacity = 3 * static_cast<std::size_t>(luNonzeros_ + m_) + m_;
-  etaIndex_.reserve(etaCapacity);
-  etaValue_.reserve(etaCapacity);
   return rank_;
 }
 
