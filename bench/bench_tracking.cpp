@@ -158,6 +158,9 @@ struct SolveResult {
   int iterationsAtMax = 0, sampleAtMax = 0, maxIterations = 0;
   double allocationsPerSample = 0;
   int nonOptimal = 0;
+  // Worst-case diagnosis: samples slower than 3× the median, and how many of them pivoted (the
+  // rest are refactorisations, cache or scheduling effects).
+  int slowSamples = 0, slowWithPivots = 0;
 };
 std::vector<SolveResult> gSolveResults;
 
@@ -225,6 +228,13 @@ void solveBenchmark(benchmark::State& state, std::string solver, int n,
   r.maxIterations = *std::max_element(iterations.begin(), iterations.end());
   r.allocationsPerSample = static_cast<double>(allocations) / r.samples;
   r.nonOptimal = nonOptimal;
+  for (std::size_t i = 0; i < solveUs.size(); ++i)
+    if (solveUs[i] > 3.0 * r.medianUs) {
+      ++r.slowSamples;
+      if (iterations[i] > 0) ++r.slowWithPivots;
+    }
+  state.counters["slow_samples"] = r.slowSamples;
+  state.counters["slow_with_pivots"] = r.slowWithPivots;
   state.counters["N"] = r.numCols;
   state.counters["M"] = r.numRows;
   state.counters["median_us"] = r.medianUs;
@@ -406,7 +416,7 @@ void writeOutputs() {
   std::ostringstream csv, json;
   csv << "kind,solver,n,form,warm,N,M,samples,median_us,p99_us,max_us,total_median_us,"
          "total_p99_us,update_median_us,update_p99_us,mean_iterations,max_iterations,iterations_at_max,allocations_per_sample,"
-         "non_optimal,real_time_factor,plant_step_us,model_us,control_us,lp_solve_us,record_us\n";
+         "non_optimal,slow_samples,slow_with_pivots,real_time_factor,plant_step_us,model_us,control_us,lp_solve_us,record_us\n";
   json << "{\n  \"solve\": [\n";
   for (std::size_t i = 0; i < gSolveResults.size(); ++i) {
     const SolveResult& r = gSolveResults[i];
@@ -414,7 +424,8 @@ void writeOutputs() {
         << r.numCols << ',' << r.numRows << ',' << r.samples << ',' << r.medianUs << ','
         << r.p99Us << ',' << r.maxUs << ',' << r.totalMedianUs << ',' << r.totalP99Us << ','
         << r.updateMedianUs << ',' << r.updateP99Us << ',' << r.meanIterations << ',' << r.maxIterations << ',' << r.iterationsAtMax << ','
-        << r.allocationsPerSample << ',' << r.nonOptimal << ",,,,,,\n";
+        << r.allocationsPerSample << ',' << r.nonOptimal << ',' << r.slowSamples << ','
+        << r.slowWithPivots << ",,,,,,\n";
     json << "    {\"solver\": \"" << r.solver << "\", \"n\": " << r.n << ", \"form\": \"" << r.form
          << "\", \"warm\": " << (r.warm ? "true" : "false") << ", \"N\": " << r.numCols
          << ", \"M\": " << r.numRows << ", \"samples\": " << r.samples
@@ -425,7 +436,8 @@ void writeOutputs() {
          << ", \"max_iterations\": " << r.maxIterations
          << ", \"iterations_at_max\": " << r.iterationsAtMax
          << ", \"allocations_per_sample\": " << r.allocationsPerSample
-         << ", \"non_optimal\": " << r.nonOptimal << "}"
+         << ", \"non_optimal\": " << r.nonOptimal << ", \"slow_samples\": " << r.slowSamples
+         << ", \"slow_with_pivots\": " << r.slowWithPivots << "}"
          << (i + 1 < gSolveResults.size() ? "," : "") << "\n";
   }
   json << "  ],\n  \"closed_loop\": [\n";
@@ -433,7 +445,7 @@ void writeOutputs() {
     const LoopResult& r = gLoopResults[i];
     const double per = 1e6 / r.samples;
     csv << "closed_loop," << r.solver << ',' << r.plant << ",compact,1,,," << r.samples
-        << ",,,,,,,,,,," << r.allocationsPerSample << ",," << r.realTimeFactor << ','
+        << ",,,,,,,,,,," << r.allocationsPerSample << ",,,," << r.realTimeFactor << ','
         << r.stepS * per << ',' << r.modelS * per << ',' << r.controlS * per << ','
         << r.lpSolveS * per << ',' << r.recordS * per << "\n";
     json << "    {\"plant\": \"" << r.plant << "\", \"solver\": \"" << r.solver
