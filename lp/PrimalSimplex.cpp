@@ -68,6 +68,7 @@ PhaseResult Simplex::Impl::primalSimplex() {
 }
 
 PhaseResult Simplex::Impl::primalLoop() {
+  std::fill(devexWeight.begin(), devexWeight.end(), 1.0);  // fresh reference framework
   bool fresh = false;
   bool phase2DualsStale = false;
   int troubles = 0;
@@ -110,8 +111,9 @@ PhaseResult Simplex::Impl::primalLoop() {
       phase2DualsStale = false;
     }
 
-    // Pricing (Dantzig): the largest dual infeasibility. Anti-cycling: after a run of degenerate
-    // steps, a uniformly random eligible column enters instead (deterministic generator).
+    // Pricing (Devex): the largest infeasibility² / reference weight. Anti-cycling: after a run
+    // of degenerate steps, a uniformly random eligible column enters instead (deterministic
+    // generator).
     const bool randomPricing = degenerateRun > kStallIterations;
     int q = -1, eligible = 0;
     double best = 0.0;
@@ -128,8 +130,8 @@ PhaseResult Simplex::Impl::primalLoop() {
       if (infeas <= tolD[j]) continue;
       if (randomPricing) {
         if (nextRandom() * ++eligible < 1.0) q = j;  // reservoir sampling
-      } else if (infeas > best) {
-        best = infeas;
+      } else if (infeas * infeas > best * devexWeight[j]) {
+        best = infeas * infeas / devexWeight[j];
         q = j;
       }
     }
@@ -245,10 +247,15 @@ PhaseResult Simplex::Impl::primalLoop() {
         }
       }
       const double thetaD = d[q] / alphaCol;
+      // Devex reference weights (Forrest–Goldfarb approximation of the steepest edge).
+      const double wq = devexWeight[q];
       for (int j : rowList) {
         if (basisPos[j] >= 0) continue;
         d[j] -= thetaD * row[j];
+        const double ratio = row[j] / alphaCol;
+        devexWeight[j] = std::max(devexWeight[j], ratio * ratio * wq);
       }
+      devexWeight[p] = std::max(wq / (alphaCol * alphaCol), 1.0);
       d[p] = -thetaD;
       d[q] = 0.0;
       clearRow();

@@ -48,6 +48,7 @@ void Simplex::Impl::allocate() {
   x.assign(N, 0.0);
   d.assign(N, 0.0);
   dseWeight.assign(m, 1.0);
+  devexWeight.assign(N, 1.0);
   nonzeroNonbasic.clear();
   nonzeroNonbasic.reserve(n);
   inNonzeroNonbasic.assign(n, 0);

@@ -75,6 +75,7 @@ struct Simplex::Impl {
   std::vector<VarStatus> status;    // size N
   std::vector<double> x, d;         // size N (d = workCost − [A −I]ᵀ y; 0 for basics)
   std::vector<double> dseWeight;    // size m: dual steepest-edge weights ‖e_rᵀB⁻¹‖²
+  std::vector<double> devexWeight;  // size N: primal Devex reference weights
   // Non-basic columns whose value may be non-zero (a superset): computePrimal touches only these,
   // so its cost is O(m + their entries) instead of O(n). Rebuilt after basis changes and flips.
   std::vector<int> nonzeroNonbasic;
