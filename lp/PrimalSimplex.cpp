@@ -1,5 +1,5 @@
 // Primal simplex on the bounded form with a composite phase 1 (minimise the sum of primal
-// infeasibilities of the basic variables while non-basics stay at bounds), Dantzig pricing on the
+// infeasibilities of the basic variables while non-basics stay at bounds), Devex pricing on the
 // scaled problem, Harris two-pass ratio test and bound flips of the entering variable.
 //
 // Phase 1 costs: −1 for a basic variable below its lower bound, +1 above its upper bound, 0

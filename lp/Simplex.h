@@ -9,7 +9,8 @@
 //   lp/Simplex.cpp           load, setters, basis repair, rebuild, driver (which algorithm when)
 //   lp/DualSimplex.cpp       dual simplex: DSE pricing (chooseRow), bound-flipping Harris ratio
 //                            test (chooseColumn), updates
-//   lp/PrimalSimplex.cpp     primal simplex with composite phase 1, Harris two-pass ratio test
+//   lp/PrimalSimplex.cpp     primal simplex with composite phase 1, Devex pricing, Harris
+//                            two-pass ratio test, bound perturbation against degeneracy
 //
 // Internal form: [A  −I] (x; s) = 0 with s the row activities, l ≤ x ≤ u and rl ≤ s ≤ ru.
 //
@@ -42,7 +43,10 @@
 //     (removed at the end, the primal simplex cleans up what the removal leaves). Residual dual
 //     infeasibilities (numerical) are removed by cost shifts that are likewise undone.
 // Anti-cycling: the dual perturbs costs after kStallIterations degenerate steps; the primal then
-// picks a random eligible column (deterministic generator). Both stop at iterationLimit with
+// picks a random eligible column (deterministic generator) and, if that does not help, perturbs
+// the bounds of basic variables (undone at the end; the dual removes what that leaves).
+// Infeasibility is reported only with a certificate (the dual's pivotal row cannot reach the
+// violated bound over the non-basic box, or primal phase 1 ends with infeasibilities). Both stop at iterationLimit with
 // Status::kIterationLimit. A held basis that is invalid (wrong number of basics) or singular is
 // repaired by replacing dependent columns with row logicals.
 //
