@@ -77,15 +77,22 @@ Csv readCsv(const fs::path& path) {
   return csv;
 }
 
+// A per-process temporary folder, removed when the test process ends.
+struct WorkDir {
+  fs::path path;
+  WorkDir() : path(fs::temp_directory_path() / ("lpctl_regression_" + std::to_string(::getpid()))) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~WorkDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
 fs::path workDir() {
-  static const fs::path dir = [] {
-    const fs::path d =
-        fs::temp_directory_path() / ("lpctl_regression_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
+  static const WorkDir dir;
+  return dir.path;
 }
 
 // Runs `lpctl <args> --out DIR --name NAME` once per process and returns its CSV.
