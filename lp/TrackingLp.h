@@ -19,7 +19,7 @@
 //       x⁺ − x⁻ − xs⁻       = θ − x_t            (rows n .. 2n−1)
 //       x⁺ − x⁻ + xs⁺       = λ − x_t            (rows 2n .. 3n−1)
 //       ũ + us⁺             = β − α              (rows 3n .. 3n+r−1)
-//   u = ũ + α. An infinite bound (θ_i = −∞, λ_i = +∞, or β_j − α_j = +∞) makes its row free
+//   u = ũ + α (read as β − us⁺ when us⁺ < ũ, so a saturated input is exactly β). An infinite bound (θ_i = −∞, λ_i = +∞, or β_j − α_j = +∞) makes its row free
 //   (bounds (−∞, +∞)) instead of dropping it, so N and M never depend on the data.
 // - kCompact: N = 2n + r, M = n. Columns e⁺ (n), e⁻ (n), u (r); rows
 //       e⁺ − e⁻ − Δ u = p − x_t                 (n equalities: e⁺ − e⁻ = x̂ − x_t)
