@@ -48,7 +48,6 @@ endif()
 
 # Exported CMake package: find_package(lpctl) -> lpctl::lp, lpctl::dynamics, lpctl::trajectories
 include(CMakePackageConfigHelpers)
-if(TARGET lpctl_dynamics AND TARGET lpctl_trajectories)
 install(EXPORT lpctlTargets NAMESPACE lpctl:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lpctl)
 configure_package_config_file(cmake/lpctlConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/lpctlConfig.cmake
@@ -58,4 +57,3 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/lpctlConfigVersion.
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lpctlConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/lpctlConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lpctl)
-endif()

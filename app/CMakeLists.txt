@@ -2,10 +2,6 @@
 # Everything but main.cpp goes into a library so that tests can drive scenarios directly.
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-if(NOT APP_SOURCES OR NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-  message(STATUS "app: no sources yet")
-  return()
-endif()
 add_library(lpctl_app STATIC ${APP_SOURCES})
 target_include_directories(lpctl_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lpctl_app PUBLIC lpctl_lp lpctl_lp_reference lpctl_dynamics lpctl_trajectories

@@ -1,9 +1,6 @@
 # Benchmarks: timings live here, never in tests. Google Benchmark (Debian libbenchmark-dev).
 find_package(benchmark REQUIRED)
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(NOT TARGET lpctl_app)
-  return()
-endif()
 foreach(src ${bench_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})

@@ -1,9 +1,5 @@
 # dynamics: Simbody plants, sample-and-hold stepping, the continuous model at the current state.
 file(GLOB DYN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(NOT DYN_SOURCES)
-  message(STATUS "dynamics: no sources yet")
-  return()
-endif()
 add_library(lpctl_dynamics ${DYN_SOURCES})
 add_library(lpctl::dynamics ALIAS lpctl_dynamics)
 set_target_properties(lpctl_dynamics PROPERTIES EXPORT_NAME dynamics OUTPUT_NAME lpctl_dynamics)

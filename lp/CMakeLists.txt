@@ -15,9 +15,6 @@ install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLU
 # GLPK and CLP behind lp::Solver, plus the solver factory (lp::makeSolver). Reference solvers are
 # for tests, benchmarks and `lpctl lp --solver`; never the controller's default.
 file(GLOB LP_REFERENCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp)
-if(NOT LP_REFERENCE_SOURCES)
-  return()
-endif()
 add_library(lpctl_lp_reference STATIC ${LP_REFERENCE_SOURCES})
 target_link_libraries(lpctl_lp_reference PUBLIC lpctl_lp PRIVATE lpctl_warnings)
 if(LPCTL_WITH_REFERENCE_SOLVERS)

@@ -1,9 +1,5 @@
 # trajectories: reference signals, the task-space circle, two-link inverse kinematics.
 file(GLOB TRAJ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(NOT TRAJ_SOURCES)
-  message(STATUS "trajectories: no sources yet")
-  return()
-endif()
 add_library(lpctl_trajectories ${TRAJ_SOURCES})
 add_library(lpctl::trajectories ALIAS lpctl_trajectories)
 set_target_properties(lpctl_trajectories PROPERTIES EXPORT_NAME trajectories OUTPUT_NAME lpctl_trajectories)
