@@ -6,6 +6,17 @@
 
 namespace lp::detail {
 
+namespace {
+// reserve() that also writes the reserved storage once: the pages are then mapped at set-up
+// rather than on first use, where a page fault (several µs on a virtual machine) would land in
+// whichever control sample first grows the vector that far.
+template <class T>
+void reserveTouched(std::vector<T>& v, std::size_t capacity) {
+  v.assign(std::max(capacity, v.size()), T{});
+  v.clear();
+}
+}  // namespace
+
 void BasisFactor::Buckets::init(int items) {
   head.assign(items + 2, -1);
   next.assign(items, -1);
@@ -48,29 +59,29 @@ void BasisFactor::setup(int numRows, int maxColumnLength, int maxRowLength) {
   const std::size_t colCap = std::min(std::max(maxColumnLength, 1), kReserveCap) + kReserveSlack;
   const std::size_t rowCap = std::min(std::max(maxRowLength, 1), kReserveCap) + kReserveSlack;
   for (int k = 0; k < m_; ++k) {
-    colRows_[k].reserve(colCap);
-    colVals_[k].reserve(colCap);
-    rowPositions_[k].reserve(rowCap);
+    reserveTouched(colRows_[k], colCap);
+    reserveTouched(colVals_[k], colCap);
+    reserveTouched(rowPositions_[k], rowCap);
   }
-  lRow_.reserve(static_cast<std::size_t>(m_) * 4);
-  lVal_.reserve(static_cast<std::size_t>(m_) * 4);
-  tmpUPos_.reserve(static_cast<std::size_t>(m_) * 4);
-  tmpUVal_.reserve(static_cast<std::size_t>(m_) * 4);
+  reserveTouched(lRow_, static_cast<std::size_t>(m_) * 4);
+  reserveTouched(lVal_, static_cast<std::size_t>(m_) * 4);
+  reserveTouched(tmpUPos_, static_cast<std::size_t>(m_) * 4);
+  reserveTouched(tmpUVal_, static_cast<std::size_t>(m_) * 4);
   rowMark_.assign(m_, -1);
   rowDone_.assign(m_, 0);
   colDone_.assign(m_, 0);
-  pivotRow_.reserve(m_);
-  lSteps_.reserve(m_);
-  pivotPos_.reserve(m_);
-  diag_.reserve(m_);
-  lStart_.reserve(m_ + 1);
-  ucStart_.reserve(m_ + 1);
-  urStart_.reserve(m_ + 1);
-  etaStart_.reserve(kMaxUpdates + 2);
-  etaPivotPos_.reserve(kMaxUpdates + 1);
-  etaPivotValue_.reserve(kMaxUpdates + 1);
-  etaIndex_.reserve(static_cast<std::size_t>(m_) * 8 + 64);
-  etaValue_.reserve(static_cast<std::size_t>(m_) * 8 + 64);
+  reserveTouched(pivotRow_, m_);
+  reserveTouched(lSteps_, m_);
+  reserveTouched(pivotPos_, m_);
+  reserveTouched(diag_, m_);
+  reserveTouched(lStart_, m_ + 1);
+  reserveTouched(ucStart_, m_ + 1);
+  reserveTouched(urStart_, m_ + 1);
+  reserveTouched(etaStart_, 2 * kMaxUpdates + 3);
+  reserveTouched(etaPivotPos_, 2 * kMaxUpdates + 2);  // pivot updates + sign records
+  reserveTouched(etaPivotValue_, 2 * kMaxUpdates + 2);
+  reserveTouched(etaIndex_, static_cast<std::size_t>(m_) * 8 + 64);
+  reserveTouched(etaValue_, static_cast<std::size_t>(m_) * 8 + 64);
   rank_ = 0;
 }
 
@@ -189,6 +200,7 @@ int BasisFactor::factorize(const ColumnView& A, const int* basicVar) {
   etaValue_.clear();
   etaPivotPos_.clear();
   etaPivotValue_.clear();
+  signBatches_ = 0;
   singularPos_.clear();
   unpivotedRows_.clear();
 
@@ -361,6 +373,10 @@ void BasisFactor::ftran(double* v) {
   const int numEta = static_cast<int>(etaPivotPos_.size());
   for (int e = 0; e < numEta; ++e) {
     const int r = etaPivotPos_[e];
+    if (r == kSignBatch) {
+      for (int t = etaStart_[e]; t < etaStart_[e + 1]; ++t) v[etaIndex_[t]] = -v[etaIndex_[t]];
+      continue;
+    }
     double x = v[r];
     if (x == 0.0) continue;
     x /= etaPivotValue_[e];
@@ -465,6 +481,10 @@ int BasisFactor::ftranSparse(double* v, int* index, int inCount) {
   const int numEta = static_cast<int>(etaPivotPos_.size());
   for (int e = 0; e < numEta; ++e) {
     const int r = etaPivotPos_[e];
+    if (r == kSignBatch) {  // the pattern is unchanged by a negation
+      for (int t = etaStart_[e]; t < etaStart_[e + 1]; ++t) v[etaIndex_[t]] = -v[etaIndex_[t]];
+      continue;
+    }
     double x = v[r];
     if (x == 0.0) continue;
     x /= etaPivotValue_[e];
@@ -489,6 +509,10 @@ int BasisFactor::btranSparse(double* v, int* index, int inCount) {
     for (int t = 0; t < patternCount; ++t) mark_[index[t]] = 1;
   for (int e = static_cast<int>(etaPivotPos_.size()) - 1; e >= 0; --e) {
     const int r = etaPivotPos_[e];
+    if (r == kSignBatch) {  // D is its own inverse and transpose
+      for (int t = etaStart_[e]; t < etaStart_[e + 1]; ++t) v[etaIndex_[t]] = -v[etaIndex_[t]];
+      continue;
+    }
     double s = v[r];
     for (int t = etaStart_[e]; t < etaStart_[e + 1]; ++t) s -= etaValue_[t] * v[etaIndex_[t]];
     v[r] = s / etaPivotValue_[e];
@@ -572,8 +596,20 @@ void BasisFactor::update(const double* alpha, const int* index, int count, int p
   etaPivotValue_.push_back(alpha[pivotPos]);
 }
 
+void BasisFactor::negateColumns(const int* positions, int count) {
+  if (count <= 0) return;
+  for (int t = 0; t < count; ++t) {
+    etaIndex_.push_back(positions[t]);
+    etaValue_.push_back(-1.0);
+  }
+  etaStart_.push_back(static_cast<int>(etaIndex_.size()));
+  etaPivotPos_.push_back(kSignBatch);
+  etaPivotValue_.push_back(-1.0);
+  ++signBatches_;
+}
+
 bool BasisFactor::needsRefactor() const {
-  return numUpdates() >= kMaxUpdates ||
+  return numUpdates() - signBatches_ >= kMaxUpdates || signBatches_ >= kMaxUpdates ||
          static_cast<long long>(etaIndex_.size()) > 3LL * (luNonzeros_ + m_);
 }
 

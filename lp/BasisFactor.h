@@ -78,6 +78,12 @@ class BasisFactor {
   void update(const double* alpha, int pivotPos);
   // Same, with the non-zero positions of alpha given (count entries of index).
   void update(const double* alpha, const int* index, int count, int pivotPos);
+  // Basis columns at positions[0..count) were replaced by their negatives (B ← B·D with D
+  // diagonal, −1 at those positions, e.g. a split variable exchanged for its twin): appended as
+  // one sign record, so B⁻¹ ← D·B⁻¹ costs O(count) per later solve and adds no fill. Sign
+  // records do not count towards kMaxUpdates (they cannot lose accuracy).
+  void negateColumns(const int* positions, int count);
+  // Eta records (pivot updates and sign records) since the last factorisation.
   int numUpdates() const { return static_cast<int>(etaPivotPos_.size()); }
   bool needsRefactor() const;
   // Nonzeros of L and U (without the diagonal), for statistics.
@@ -103,6 +109,8 @@ class BasisFactor {
   // Product-form etas.
   std::vector<int> etaStart_, etaIndex_, etaPivotPos_;
   std::vector<double> etaValue_, etaPivotValue_;
+  static constexpr int kSignBatch = -1;  // etaPivotPos_ of a sign record (etaIndex_ = positions)
+  int signBatches_ = 0;
   int luNonzeros_ = 0;
 
   std::vector<int> rowStep_, posStep_;  // step that pivots on a row / on a basis position

@@ -158,10 +158,10 @@ void Simplex::Impl::updateDse(int r, double alphaR, double rhoNorm2) {
   dseWeight[r] = std::max(rhoNorm2 / (alphaR * alphaR), kDseWeightFloor);
 }
 
-PhaseResult Simplex::Impl::dualSimplex() {
+PhaseResult Simplex::Impl::dualSimplex(bool primalFresh) {
   int degenerateRun = 0;
   int troubles = 0;
-  bool fresh = false;  // primal and dual values were just recomputed from the factor
+  bool fresh = primalFresh;  // primal values were just recomputed from the factor
   auto refresh = [&](bool refactor) -> bool {
     if (refactor) {
       if (!rebuild(RebuildReason::kUpdateLimit)) return false;
@@ -196,7 +196,9 @@ PhaseResult Simplex::Impl::dualSimplex() {
           continue;
         }
       }
-      if (factor.numUpdates() > 0 && accuracyRefactors < kMaxAccuracyRefactors) {
+      // The residual test guards the pivots of this solve; without any, x_B came from the same
+      // factors (and exact sign records) that the zero-pivot path trusts.
+      if (iterations > 0 && factor.numUpdates() > 0 && accuracyRefactors < kMaxAccuracyRefactors) {
         if (!primalResidualSmall()) {
           ++accuracyRefactors;
           ++stats.accuracyRefactorizations;

@@ -49,8 +49,8 @@ void Simplex::Impl::allocate() {
   d.assign(N, 0.0);
   dseWeight.assign(m, 1.0);
   devexWeight.assign(N, 1.0);
+  nonzeroNonbasic.assign(n, 0);  // capacity n, pages touched now (not in a control sample)
   nonzeroNonbasic.clear();
-  nonzeroNonbasic.reserve(n);
   inNonzeroNonbasic.assign(n, 0);
   nonzeroNonbasicValid = false;
   rho.assign(m, 0.0);
@@ -60,8 +60,8 @@ void Simplex::Impl::allocate() {
   flipIndex.assign(m, 0);
   tauIndex.assign(m, 0);
   infeasSq.assign(m, 0.0);
+  infeasList.assign(m, 0);  // capacity m, pages touched now
   infeasList.clear();
-  infeasList.reserve(m);
   inInfeasList.assign(m, 0);
   tau.assign(m, 0.0);
   flipRhs.assign(m, 0.0);
@@ -146,6 +146,7 @@ void Simplex::load(const Model& model) {
         s.cscToCsr[p] = q;
       }
   }
+  s.findSplitTwins();
   for (int j = 0; j < n; ++j) {
     s.lower[j] = model.colLower[j] / s.colScale[j];
     s.upper[j] = model.colUpper[j] / s.colScale[j];
@@ -302,6 +303,7 @@ void Simplex::setCoefficient(int i, int j, double v) {
   const double delta = scaled - s.aValue[p];
   s.aValue[p] = scaled;
   s.arValue[s.cscToCsr[p]] = scaled;
+  s.breakTwinIfChanged(j, p);
   if (s.basisPos[j] >= 0) {
     s.factorValid = false;
     s.dualValid = false;
@@ -724,7 +726,9 @@ Status Simplex::Impl::run() {
   // keeps dual feasibility and ends on a fresh primal feasibility check, so its optimum is final.
   if (dualFeasibleKnown && !workCostModified) {
     dualFeasibleKnown = false;
-    const PhaseResult result = dualSimplex();
+    exchangeSplitTwins();
+    // x_B was computed from the factors just above, and the exchange keeps it exact.
+    const PhaseResult result = dualSimplex(/*primalFresh=*/true);
     coldStart = false;
     if (result == PhaseResult::kOptimal && !workCostModified) {
       dualFeasibleKnown = true;
@@ -769,6 +773,7 @@ Status Simplex::Impl::run() {
       if (flipBoxedToDualFeasible() > 0) computePrimal();
       shiftCostsToDualFeasible();
       if (coldStart && !stats.costPerturbed) perturbCosts();
+      exchangeSplitTwins();
       result = dualSimplex();
       if (result == PhaseResult::kOptimal && workCostModified) {
         restoreCosts();

@@ -38,6 +38,7 @@ inline constexpr int kBurstPivots = 20;  // a solve with this many pivots refact
 inline constexpr int kStallIterations = 50;            // degenerate dual steps before perturbing
 inline constexpr int kMaxPhaseRounds = 12;             // driver rounds (dual ↔ primal) before giving up
 inline constexpr double kDenseRowFraction = 0.1;       // rho denser than this → price column-wise
+inline constexpr int kTwinRetries = 3;  // split-twin exchange attempts per solve (SplitTwins.cpp)
 
 // Why the factor was rebuilt (recorded for statistics and debugging).
 enum class RebuildReason { kNone, kUpdateLimit, kNumericalTrouble, kPossiblyOptimal,
@@ -170,7 +171,9 @@ struct Simplex::Impl {
   double objectiveValue() const;
 
   // ---- DualSimplex.cpp ----
-  PhaseResult dualSimplex();
+  // primalFresh: x_B was just computed from the current factors (no update since), so the
+  // "possibly optimal" test need not recompute it.
+  PhaseResult dualSimplex(bool primalFresh = false);
   PhaseResult dualPhase1();         // auxiliary-bounds dual phase 1 (see DualSimplex.cpp)
   std::vector<double> savedLower, savedUpper;  // size N, original bounds during dualPhase1
   int chooseRow();
@@ -192,6 +195,22 @@ struct Simplex::Impl {
   // Largest change of x_p (in the direction sign) that the non-basic bounds allow along the
   // pivotal row in `row` (+inf when a free or one-sided variable can move it without limit).
   double rowChangeBound(double sign) const;
+
+  // ---- SplitTwins.cpp ----
+  // twin[j] = k when structural columns j and k are exact negatives of each other in the scaled
+  // matrix (a'_k = −a'_j, same pattern), e.g. the e⁺/e⁻ split of an error |e|; −1 otherwise.
+  // Found at load; a pair is dropped for good when setCoefficient breaks the negation.
+  std::vector<int> twin;
+  bool hasTwins = false;
+  std::vector<int> twinPositions;  // size m: positions exchanged by the last exchangeSplitTwins
+  std::vector<char> twinRowMark;   // size m: rows of columns an exchange would make dual infeasible
+  void findSplitTwins();
+  void breakTwinIfChanged(int j, int p);  // after entry p of column j changed
+  // Before a dual simplex from a dual feasible basis: every basic split variable v that is below
+  // its lower bound 0 while its twin t sits non-basic at 0 is exchanged for t in one step
+  // (B ← B·D, x_t = −x_v), provided the duals stay feasible. Returns the number exchanged (0
+  // when the exchange would lose dual feasibility; then nothing changed).
+  int exchangeSplitTwins();
 
   // ---- PrimalSimplex.cpp ----
   PhaseResult primalSimplex();      // primalLoop, then undoes any bound perturbation

@@ -1,0 +1,210 @@
+// bench_worst_case — the per-sample worst case of the warm-started tracking LP.
+//
+// For each order n and formulation, one full period of the chain's reference (2π s, 6,283
+// samples at 1 ms) is recorded once (bench/ChainTrace.h) and replayed R times, each time through
+// a fresh lp::TrackingLp: sample 0 is the solve from the slack basis (cold, not part of the
+// steady state), samples 1.. are warm. The sequence of LPs and of pivots is deterministic, so a
+// sample's time is taken as its minimum over the R replays: that removes what the operating system
+// adds (preemption, interrupts) and keeps what the solver does (pivots, refactorisations).
+//
+// Reported per case: median, p99 and max per-sample solve time (µs, the solver's own solve call),
+// max / median, the sample at the max with its pivots, split-twin exchanges and refactorisations,
+// and the worst single-replay time (which includes the OS noise). Written to
+// output/bench_worst_case.{csv,json} and as a table on stdout.
+//
+// Environment: LPCTL_BENCH_WORST_SAMPLES (default 6283), LPCTL_BENCH_WORST_REPLAYS (default 3),
+// LPCTL_BENCH_OUT (folder, default "output"), LPCTL_BENCH_WORST_ORDERS (comma list, default
+// 50,400,1000), LPCTL_BENCH_WORST_SOLVERS (comma list, default simplex,glpk,clp when available).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/RuntimeStudy.h"
+#include "bench/ChainTrace.h"
+#include "lp/Simplex.h"
+#include "lp/Solver.h"
+#include "lp/TrackingLp.h"
+
+namespace {
+
+int envInt(const char* name, int fallback) {
+  const char* v = std::getenv(name);
+  return v ? std::max(1, std::atoi(v)) : fallback;
+}
+
+std::vector<std::string> envList(const char* name, std::vector<std::string> fallback) {
+  const char* v = std::getenv(name);
+  if (!v) return fallback;
+  std::vector<std::string> out;
+  std::stringstream ss(v);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+struct SampleCost {
+  double minUs = 1e300, maxUs = 0.0;  // over the replays
+  int iterations = 0, twinExchanges = 0, refactorizations = 0;
+};
+
+struct CaseResult {
+  std::string solver, form;
+  int n = 0, samples = 0, replays = 0;
+  double medianUs = 0, p99Us = 0, maxUs = 0, rawMaxUs = 0;
+  int sampleAtMax = 0, iterationsAtMax = 0, twinsAtMax = 0, refactorsAtMax = 0;
+  int maxIterations = 0, nonOptimal = 0;
+  double firstWarmUs = 0;
+  int firstWarmIterations = 0;
+};
+
+CaseResult runCase(const bench::ChainTrace& tr, int n, const std::string& solver,
+                   lp::TrackingFormulation form, int replays) {
+  const int S = static_cast<int>(tr.p.size()) - 1;
+  std::vector<SampleCost> cost(S + 1);
+  int nonOptimal = 0;
+  for (int r = 0; r < replays; ++r) {
+    lp::TrackingLp lpm(bench::chainSpec(n, form), lp::makeSolver(solver));
+    auto* simplex = dynamic_cast<lp::Simplex*>(&lpm.solver());
+    Eigen::VectorXd u(1);
+    for (int k = 0; k <= S; ++k) {
+      const lp::TrackingSolution s = lpm.solve(tr.p[k], tr.target[k], &u);
+      SampleCost& c = cost[k];
+      c.minUs = std::min(c.minUs, s.solveMicros);
+      c.maxUs = std::max(c.maxUs, s.solveMicros);
+      c.iterations = s.iterations;
+      if (simplex) {
+        c.twinExchanges = simplex->stats().twinExchanges;
+        c.refactorizations = simplex->stats().refactorizations;
+      }
+      if (r == 0 && s.status != lp::Status::kOptimal) ++nonOptimal;
+    }
+  }
+  CaseResult res;
+  res.solver = solver;
+  res.form = lp::toString(form);
+  res.n = n;
+  res.samples = S;
+  res.replays = replays;
+  res.nonOptimal = nonOptimal;
+  std::vector<double> steady;
+  steady.reserve(S);
+  for (int k = 1; k <= S; ++k) {
+    steady.push_back(cost[k].minUs);
+    res.rawMaxUs = std::max(res.rawMaxUs, cost[k].maxUs);
+    res.maxIterations = std::max(res.maxIterations, cost[k].iterations);
+    if (cost[k].minUs > res.maxUs) {
+      res.maxUs = cost[k].minUs;
+      res.sampleAtMax = k;
+    }
+  }
+  res.medianUs = app::quantile(steady, 0.5);
+  res.p99Us = app::quantile(steady, 0.99);
+  res.iterationsAtMax = cost[res.sampleAtMax].iterations;
+  res.twinsAtMax = cost[res.sampleAtMax].twinExchanges;
+  res.refactorsAtMax = cost[res.sampleAtMax].refactorizations;
+  res.firstWarmUs = cost[1].minUs;
+  res.firstWarmIterations = cost[1].iterations;
+  if (std::getenv("LPCTL_BENCH_WORST_DUMP")) {
+    for (int k = 1; k <= S; ++k)
+      if (cost[k].minUs > 5.0 * res.medianUs)
+        std::fprintf(stderr, "%s n=%d %s sample %d: %.2f us, %d pivots, %d twins, %d refactors\n",
+                     solver.c_str(), n, res.form.c_str(), k, cost[k].minUs, cost[k].iterations,
+                     cost[k].twinExchanges, cost[k].refactorizations);
+  }
+  return res;
+}
+
+void writeOutputs(const std::vector<CaseResult>& results) {
+  namespace fs = std::filesystem;
+  const char* envOut = std::getenv("LPCTL_BENCH_OUT");
+  const fs::path dir = envOut ? envOut : "output";
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  std::ostringstream csv, json;
+  csv << "solver,n,form,samples,replays,median_us,p99_us,max_us,max_over_median,raw_max_us,"
+         "sample_at_max,iterations_at_max,twin_exchanges_at_max,refactorizations_at_max,"
+         "max_iterations,first_warm_us,first_warm_iterations,non_optimal\n";
+  json << "{\n  \"worst_case\": [\n";
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const CaseResult& r = results[i];
+    const double ratio = r.maxUs / r.medianUs;
+    csv << r.solver << ',' << r.n << ',' << r.form << ',' << r.samples << ',' << r.replays << ','
+        << r.medianUs << ',' << r.p99Us << ',' << r.maxUs << ',' << ratio << ',' << r.rawMaxUs
+        << ',' << r.sampleAtMax << ',' << r.iterationsAtMax << ',' << r.twinsAtMax << ','
+        << r.refactorsAtMax << ',' << r.maxIterations << ',' << r.firstWarmUs << ','
+        << r.firstWarmIterations << ',' << r.nonOptimal << "\n";
+    json << "    {\"solver\": \"" << r.solver << "\", \"n\": " << r.n << ", \"form\": \"" << r.form
+         << "\", \"samples\": " << r.samples << ", \"replays\": " << r.replays
+         << ", \"median_us\": " << r.medianUs << ", \"p99_us\": " << r.p99Us
+         << ", \"max_us\": " << r.maxUs << ", \"max_over_median\": " << ratio
+         << ", \"raw_max_us\": " << r.rawMaxUs << ", \"sample_at_max\": " << r.sampleAtMax
+         << ", \"iterations_at_max\": " << r.iterationsAtMax
+         << ", \"twin_exchanges_at_max\": " << r.twinsAtMax
+         << ", \"refactorizations_at_max\": " << r.refactorsAtMax
+         << ", \"max_iterations\": " << r.maxIterations << ", \"first_warm_us\": " << r.firstWarmUs
+         << ", \"first_warm_iterations\": " << r.firstWarmIterations
+         << ", \"non_optimal\": " << r.nonOptimal << "}" << (i + 1 < results.size() ? "," : "")
+         << "\n";
+  }
+  json << "  ]\n}\n";
+  auto write = [&](const fs::path& path, const std::string& text) {
+    const fs::path tmp = path.string() + ".tmp";
+    {
+      std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+      f << text;
+      if (!f) {
+        std::cerr << "bench_worst_case: cannot write " << tmp << "\n";
+        return;
+      }
+    }
+    fs::rename(tmp, path, ec);
+    if (ec) std::cerr << "bench_worst_case: cannot rename " << tmp << "\n";
+  };
+  write(dir / "bench_worst_case.csv", csv.str());
+  write(dir / "bench_worst_case.json", json.str());
+  std::cout << "wrote " << (dir / "bench_worst_case.csv").string() << " and "
+            << (dir / "bench_worst_case.json").string() << "\n";
+}
+
+}  // namespace
+
+int main() {
+  const int samples = envInt("LPCTL_BENCH_WORST_SAMPLES", 6283);
+  const int replays = envInt("LPCTL_BENCH_WORST_REPLAYS", 3);
+  std::vector<std::string> orders = envList("LPCTL_BENCH_WORST_ORDERS", {"50", "400", "1000"});
+  std::vector<std::string> solvers = envList("LPCTL_BENCH_WORST_SOLVERS", lp::availableSolvers());
+  std::vector<CaseResult> results;
+  std::cout << "Per-sample solve time over " << samples << " warm samples (min over " << replays
+            << " replays per sample; steady state = every warm sample, i.e. samples 1.." << samples
+            << ")\n";
+  std::cout << "solver   n     form      median us   p99 us    max us  max/median  at sample "
+               "(pivots, twin exchanges, refactorisations)  raw max us  first warm us (pivots)\n";
+  for (const std::string& o : orders) {
+    const int n = std::atoi(o.c_str());
+    const bench::ChainTrace tr = bench::recordChainTrace(n, samples);
+    for (const std::string& solver : solvers)
+      for (auto form : {lp::TrackingFormulation::kStandard, lp::TrackingFormulation::kCompact}) {
+        const CaseResult r = runCase(tr, n, solver, form, replays);
+        results.push_back(r);
+        std::cout << std::left << std::setw(8) << r.solver << " " << std::setw(5) << r.n << " "
+                  << std::setw(9) << r.form << std::right << std::fixed << std::setprecision(2)
+                  << std::setw(10) << r.medianUs << std::setw(9) << r.p99Us << std::setw(10)
+                  << r.maxUs << std::setw(11) << r.maxUs / r.medianUs << "  " << std::setw(9)
+                  << r.sampleAtMax << " (" << r.iterationsAtMax << ", " << r.twinsAtMax << ", "
+                  << r.refactorsAtMax << ")" << std::setw(12) << r.rawMaxUs << std::setw(12)
+                  << r.firstWarmUs << " (" << r.firstWarmIterations << ")\n";
+        std::cout.flush();
+      }
+  }
+  writeOutputs(results);
+  return 0;
+}

@@ -1,0 +1,256 @@
+// Split-variable twins (lp/SplitTwins.cpp): columns that are exact negatives of each other, as in
+// the error split e = e⁺ − e⁻ of a weighted L1 cost. When many errors change sign in one warm
+// solve, the simplex exchanges each basic e⁺_i for its twin e⁻_i in one step instead of one dual
+// pivot each, but only when the duals stay feasible. These tests pin down that contract: the
+// exchange happens where it should, is refused where it would be wrong, and every answer stays
+// optimal (independent KKT check, agreement with cold solves).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "lp/BasisFactor.h"
+#include "lp/KktCheck.h"
+#include "lp/Simplex.h"
+
+namespace {
+
+using lp::kInf;
+using lp::Model;
+using lp::Result;
+using lp::Simplex;
+using lp::Status;
+
+constexpr double kKktTol = 1e-9;
+
+// min Σ w_i (e⁺_i + e⁻_i)  s.t.  e⁺_i − e⁻_i − Δ_i u = b_i,  e± ≥ 0,  u ∈ [−1, 1]: one input
+// touching only the last row (like the integrator chain's one-step prediction), so the errors of
+// the other rows are fixed by b and their signs follow b.
+Model splitErrorModel(int n, const std::vector<double>& b) {
+  Model m;
+  for (int i = 0; i < n; ++i) m.addRow(b[i], b[i]);
+  for (int i = 0; i < n; ++i) m.addColumn(1.0 + 0.1 * i, 0.0, kInf, {i}, {1.0});   // e⁺
+  for (int i = 0; i < n; ++i) m.addColumn(1.0 + 0.1 * i, 0.0, kInf, {i}, {-1.0});  // e⁻
+  m.addColumn(0.0, -1.0, 1.0, {n - 1}, {-1e-3});                                 // u
+  return m;
+}
+
+void setRhs(Simplex& s, Model& m, const std::vector<double>& b) {
+  for (int i = 0; i < static_cast<int>(b.size()); ++i) {
+    m.rowLower[i] = m.rowUpper[i] = b[i];
+    s.setRowBounds(i, b[i], b[i]);
+  }
+}
+
+double coldObjective(const Model& m) {
+  Simplex cold;
+  cold.load(m);
+  const Result r = cold.solve();
+  EXPECT_EQ(r.status, Status::kOptimal);
+  return r.objective;
+}
+
+TEST(SplitTwins, ManyErrorsChangingSignNeedNoPivots) {
+  const int n = 200;
+  std::vector<double> b(n);
+  for (int i = 0; i < n; ++i) b[i] = (i % 2 ? 1.0 : -1.0) * (0.5 + 0.001 * i);
+  Model m = splitErrorModel(n, b);
+  Simplex s;
+  s.load(m);
+  ASSERT_EQ(s.solve().status, Status::kOptimal);
+  // Every error changes sign: each basic e⁺_i goes negative and each basic e⁻_i too.
+  for (int round = 0; round < 4; ++round) {
+    for (double& v : b) v = -v;
+    setRhs(s, m, b);
+    const Result r = s.solve();
+    ASSERT_EQ(r.status, Status::kOptimal) << r.message;
+    EXPECT_LE(lp::checkKkt(m, r).maxViolation(), kKktTol) << lp::checkKkt(m, r).summary();
+    EXPECT_NEAR(r.objective, coldObjective(m), 1e-9 * (1.0 + std::fabs(r.objective)));
+    // Rows 0..n−2 are decoupled from u; the last one may need a pivot on u instead.
+    EXPECT_GE(s.stats().twinExchanges, n - 2) << "round " << round;
+    EXPECT_LE(r.iterations, 2) << "round " << round;
+    for (int i = 0; i < n - 1; ++i)
+      EXPECT_NEAR(r.x[i] - r.x[n + i], b[i], 1e-12) << "error split of row " << i;
+  }
+}
+
+// Row e⁺ − e⁻ − z = b with z ∈ [0, 10] cheaper than the error (c_z < w). For b < 0 the optimum is
+// z = −b, not e⁻ = −b: exchanging e⁺ for e⁻ would leave d_z = c_z − w < 0, so it must be refused.
+TEST(SplitTwins, ExchangeIsRefusedWhenItWouldLoseDualFeasibility) {
+  Model m;
+  m.addRow(1.0, 1.0);
+  m.addColumn(1.0, 0.0, kInf, {0}, {1.0});    // e⁺, w = 1
+  m.addColumn(1.0, 0.0, kInf, {0}, {-1.0});   // e⁻
+  m.addColumn(0.25, 0.0, 10.0, {0}, {-1.0});  // z, c_z = 0.25
+  Simplex s;
+  s.load(m);
+  Result r = s.solve();
+  ASSERT_EQ(r.status, Status::kOptimal);
+  EXPECT_NEAR(r.x[0], 1.0, 1e-12);
+  m.rowLower[0] = m.rowUpper[0] = -2.0;
+  s.setRowBounds(0, -2.0, -2.0);
+  r = s.solve();
+  ASSERT_EQ(r.status, Status::kOptimal) << r.message;
+  EXPECT_EQ(s.stats().twinExchanges, 0);
+  EXPECT_NEAR(r.x[2], 2.0, 1e-12);
+  EXPECT_NEAR(r.objective, 0.5, 1e-12);
+  EXPECT_LE(lp::checkKkt(m, r).maxViolation(), kKktTol);
+}
+
+TEST(SplitTwins, ChangedCoefficientEndsThePair) {
+  const int n = 20;
+  std::vector<double> b(n, 1.0);
+  Model m = splitErrorModel(n, b);
+  Simplex s;
+  s.load(m);
+  ASSERT_EQ(s.solve().status, Status::kOptimal);
+  // e⁻_0 becomes −2·e_0: no longer the negation of e⁺_0.
+  m.A.value[m.A.find(0, n)] = -2.0;
+  s.setCoefficient(0, n, -2.0);
+  for (double& v : b) v = -v;
+  setRhs(s, m, b);
+  const Result r = s.solve();
+  ASSERT_EQ(r.status, Status::kOptimal) << r.message;
+  EXPECT_LE(lp::checkKkt(m, r).maxViolation(), kKktTol);
+  EXPECT_NEAR(r.objective, coldObjective(m), 1e-9 * (1.0 + std::fabs(r.objective)));
+  // Rows 1..n−2 still have twins and are decoupled (row n−1 carries the input).
+  EXPECT_GE(s.stats().twinExchanges, n - 2);
+  EXPECT_LE(s.stats().twinExchanges, n - 1) << "row 0 has no twins any more";
+  EXPECT_NEAR(r.x[n], 0.5, 1e-12) << "row 0: e⁻_0 = 1/2 with its new coefficient";
+}
+
+// General LPs with split pairs mixed in: random sparse rows, some split columns (e⁺, e⁻) with
+// random entries and costs, some boxed columns; the right-hand side walks so that split values
+// change sign. Every warm answer must satisfy KKT and match a cold solve, and the exchange must
+// actually have been exercised.
+TEST(SplitTwins, RandomSplitLpsStayOptimalUnderSignChanges) {
+  std::mt19937 gen(2026);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::bernoulli_distribution present(0.2);
+  long exchanges = 0, solves = 0;
+  for (int instance = 0; instance < 20; ++instance) {
+    const int rows = 15 + instance % 10, pairs = 10 + instance % 7, boxed = 8;
+    Model m;
+    for (int i = 0; i < rows; ++i) m.addRow(0.0, 0.0);
+    auto randomColumn = [&](std::vector<int>& ri, std::vector<double>& rv) {
+      ri.clear();
+      rv.clear();
+      for (int i = 0; i < rows; ++i)
+        if (present(gen)) {
+          ri.push_back(i);
+          rv.push_back(u(gen));
+        }
+      if (ri.empty()) {
+        ri.push_back(static_cast<int>(gen() % rows));
+        rv.push_back(1.0);
+      }
+    };
+    std::vector<int> ri;
+    std::vector<double> rv, neg;
+    for (int p = 0; p < pairs; ++p) {
+      randomColumn(ri, rv);
+      const double w = 0.5 + std::fabs(u(gen));
+      neg.assign(rv.size(), 0.0);
+      for (std::size_t t = 0; t < rv.size(); ++t) neg[t] = -rv[t];
+      m.addColumn(w, 0.0, kInf, ri, rv);
+      m.addColumn(w * (0.5 + 0.5 * std::fabs(u(gen))), 0.0, kInf, ri, neg);
+    }
+    for (int q = 0; q < boxed; ++q) {
+      randomColumn(ri, rv);
+      m.addColumn(u(gen), -1.0, 1.0, ri, rv);
+    }
+    // Every row gets its own (cheap) split pair, so the LP is always feasible and those pairs are
+    // often basic.
+    for (int i = 0; i < rows; ++i) {
+      m.addColumn(0.5, 0.0, kInf, {i}, {1.0});
+      m.addColumn(0.5, 0.0, kInf, {i}, {-1.0});
+    }
+    std::vector<double> b(rows);
+    for (double& v : b) v = u(gen);
+    for (int i = 0; i < rows; ++i) m.rowLower[i] = m.rowUpper[i] = b[i];
+    Simplex s;
+    s.load(m);
+    ASSERT_EQ(s.solve().status, Status::kOptimal);
+    for (int k = 0; k < 30; ++k) {
+      for (double& v : b) v = (k % 3 == 0) ? -v : v + 0.3 * u(gen);
+      for (int i = 0; i < rows; ++i) {
+        m.rowLower[i] = m.rowUpper[i] = b[i];
+        s.setRowBounds(i, b[i], b[i]);
+      }
+      const Result r = s.solve();
+      ASSERT_EQ(r.status, Status::kOptimal) << "instance " << instance << " sample " << k;
+      const lp::KktReport kkt = lp::checkKkt(m, r);
+      ASSERT_LE(kkt.maxViolation(), kKktTol)
+          << "instance " << instance << " sample " << k << ": " << kkt.summary();
+      ASSERT_NEAR(r.objective, coldObjective(m), 1e-9 * (1.0 + std::fabs(r.objective)))
+          << "instance " << instance << " sample " << k;
+      exchanges += s.stats().twinExchanges;
+      ++solves;
+    }
+  }
+  // The point of the walk is to exercise the exchange (and its refusals) under the checks above.
+  EXPECT_GE(exchanges, 50) << "over " << solves << " solves";
+}
+
+// The factor's sign records: B·D solved through the eta file equals a fresh factorisation of B·D.
+TEST(SplitTwins, NegatedColumnsSolveLikeAFreshFactorisation) {
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int m = 30;
+  // Structural columns 0..m-1: a random sparse, diagonally dominant matrix; columns m..2m-1 are
+  // their negatives.
+  std::vector<int> start{0}, index;
+  std::vector<double> value;
+  auto addColumn = [&](int j, double sign) {
+    for (int i = 0; i < m; ++i) {
+      double a = 0.0;
+      if (i == j) a = 4.0 + u(gen);
+      else if ((i * 7 + j * 3) % 5 == 0) a = u(gen);
+      if (a != 0.0) {
+        index.push_back(i);
+        value.push_back(sign * a);
+      }
+    }
+    start.push_back(static_cast<int>(index.size()));
+  };
+  for (int j = 0; j < m; ++j) addColumn(j, 1.0);
+  for (int j = 0; j < m; ++j) {  // exact negatives of columns 0..m-1
+    for (int p = start[j]; p < start[j + 1]; ++p) {
+      index.push_back(index[p]);
+      value.push_back(-value[p]);
+    }
+    start.push_back(static_cast<int>(index.size()));
+  }
+  lp::detail::ColumnView view{m, 2 * m, start.data(), index.data(), value.data()};
+  std::vector<int> basic(m);
+  for (int k = 0; k < m; ++k) basic[k] = k;
+  lp::detail::BasisFactor withSigns, fresh;
+  withSigns.setup(m, m, m);
+  fresh.setup(m, m, m);
+  ASSERT_EQ(withSigns.factorize(view, basic.data()), m);
+  const std::vector<int> negated{2, 5, 11, 17, 29};
+  withSigns.negateColumns(negated.data(), static_cast<int>(negated.size()));
+  for (int k : negated) basic[k] = m + k;
+  ASSERT_EQ(fresh.factorize(view, basic.data()), m);
+  EXPECT_FALSE(withSigns.needsRefactor());
+  for (int trial = 0; trial < 5; ++trial) {
+    std::vector<double> v(m), w(m), idxBuf(m);
+    for (double& x : v) x = u(gen);
+    std::vector<double> a = v, c = v, bt = v, bt2 = v;
+    withSigns.ftran(a.data());
+    fresh.ftran(c.data());
+    std::vector<int> pattern(m);
+    std::vector<double> sparseF = v;
+    withSigns.ftranSparse(sparseF.data(), pattern.data());
+    withSigns.btran(bt.data());
+    fresh.btran(bt2.data());
+    for (int i = 0; i < m; ++i) {
+      EXPECT_NEAR(a[i], c[i], 1e-12) << "ftran entry " << i;
+      EXPECT_NEAR(sparseF[i], c[i], 1e-12) << "ftranSparse entry " << i;
+      EXPECT_NEAR(bt[i], bt2[i], 1e-12) << "btran entry " << i;
+    }
+  }
+}
+
+}  // namespace
