@@ -158,6 +158,133 @@ void Simplex::Impl::updateDse(int r, double alphaR, double rhoNorm2) {
   dseWeight[r] = std::max(rhoNorm2 / (alphaR * alphaR), kDseWeightFloor);
 }
 
+double Simplex::Impl::applyDualPivot(int r, int q, bool toLower, double target, double sign,
+                                     double alphaRow, double alphaCol, double rhoNorm2) {
+  const int p = basicVar[r];
+  // Dual steepest-edge needs τ = B⁻¹ρ_r with the old basis.
+  std::copy(rho.begin(), rho.end(), tau.begin());
+  std::copy(rhoIndex.begin(), rhoIndex.begin() + rhoCount, tauIndex.begin());
+  factor.ftranSparse(tau.data(), tauIndex.data(), rhoCount);
+
+  // Dual step (Harris may leave d_q slightly wrong-signed: shift its cost to make it zero).
+  double thetaD = d[q] / alphaRow;
+  if (sign * thetaD > 0.0) {
+    workCost[q] -= d[q];
+    d[q] = 0.0;
+    thetaD = 0.0;
+    workCostModified = true;
+  }
+  for (int j : rowList) {
+    if (basisPos[j] >= 0) continue;
+    d[j] -= thetaD * row[j];
+  }
+  d[q] = 0.0;
+
+  // Primal step: x_p reaches its bound exactly.
+  const double thetaP = (x[p] - target) / alphaCol;
+  for (int t = 0; t < colCount; ++t) x[basicVar[colIndex[t]]] -= thetaP * col[colIndex[t]];
+  x[q] += thetaP;
+
+  updateDse(r, alphaCol, rhoNorm2);
+
+  // Basis change.
+  basicVar[r] = q;
+  basisPos[q] = r;
+  basisPos[p] = -1;
+  status[q] = VarStatus::kBasic;
+  status[p] = lower[p] == upper[p] ? VarStatus::kFixed
+                                   : (toLower ? VarStatus::kAtLower : VarStatus::kAtUpper);
+  x[p] = target;
+  d[p] = -thetaD;
+  for (int t = 0; t < colCount; ++t) updateInfeasibility(colIndex[t]);
+  updateInfeasibility(r);
+  factor.update(col.data(), colIndex.data(), colCount, r);
+  nonzeroNonbasicValid = false;
+  clearRow();
+  ++iterations;
+  ++stats.dualIterations;
+
+  return thetaD;
+}
+
+int Simplex::Impl::driveOutFixedBasics() {
+  int count = 0;
+  std::fill(rho.begin(), rho.end(), 0.0);
+  std::fill(col.begin(), col.end(), 0.0);
+  for (int r = 0; r < m; ++r) {
+    const int p = basicVar[r];
+    if (lower[p] != upper[p]) continue;
+    if (factor.needsRefactor()) {
+      ++stats.updateLimitRefactorizations;
+      if (!rebuild(RebuildReason::kUpdateLimit)) return count;
+      std::fill(rho.begin(), rho.end(), 0.0);
+      std::fill(col.begin(), col.end(), 0.0);
+    }
+    rho[r] = 1.0;
+    rhoIndex[0] = r;
+    rhoCount = factor.btranSparse(rho.data(), rhoIndex.data(), 1);
+    double rhoNorm2 = 0.0;
+    for (int t = 0; t < rhoCount; ++t) rhoNorm2 += rho[rhoIndex[t]] * rho[rhoIndex[t]];
+    computeRow();
+    // Exact ratio test in both directions (x_p may leave towards either side of its value):
+    // candidates with d_j of the right sign only, so the step never needs a cost shift; ties go
+    // to the larger |α| (better conditioned basis).
+    int q = -1;
+    double bestRatio = kInf, bestAbs = 0.0, bestSign = 1.0;
+    for (int j : rowList) {
+      if (basisPos[j] >= 0) continue;
+      const double a = row[j];
+      const double absA = std::fabs(a);
+      if (absA < kDriveOutPivotTolerance) continue;
+      for (const double sign : {1.0, -1.0}) {
+        const double sa = sign * a;
+        double dfeas;
+        switch (status[j]) {
+          case VarStatus::kAtLower:
+            if (sa >= 0.0) continue;
+            dfeas = d[j];
+            break;
+          case VarStatus::kAtUpper:
+            if (sa <= 0.0) continue;
+            dfeas = -d[j];
+            break;
+          case VarStatus::kAtZero:
+            dfeas = sa < 0.0 ? d[j] : -d[j];
+            break;
+          default:
+            continue;
+        }
+        if (dfeas < 0.0) continue;
+        const double ratio = dfeas / absA;
+        if (ratio < bestRatio || (ratio == bestRatio && absA > bestAbs)) {
+          bestRatio = ratio;
+          bestAbs = absA;
+          bestSign = sign;
+          q = j;
+        }
+      }
+    }
+    bool pivoted = false;
+    if (q >= 0) {
+      const double alphaRow = row[q];
+      colCount = loadColumn(q, col.data(), colIndex.data());
+      colCount = factor.ftranSparse(col.data(), colIndex.data(), colCount);
+      const double alphaCol = col[r];
+      if (std::fabs(alphaCol - alphaRow) <= kAlphaMismatchTolerance * (1.0 + std::fabs(alphaCol)) &&
+          std::fabs(alphaCol) >= kDriveOutPivotTolerance) {
+        applyDualPivot(r, q, bestSign > 0.0, lower[p], bestSign, alphaRow, alphaCol, rhoNorm2);
+        pivoted = true;
+        ++count;
+      }
+      for (int t = 0; t < colCount; ++t) col[colIndex[t]] = 0.0;
+    }
+    if (!pivoted) clearRow();
+    for (int t = 0; t < rhoCount; ++t) rho[rhoIndex[t]] = 0.0;
+  }
+  stats.fixedBasicsDrivenOut += count;
+  return count;
+}
+
 PhaseResult Simplex::Impl::dualSimplex(bool primalFresh) {
   int degenerateRun = 0;
   int troubles = 0;
@@ -262,11 +389,6 @@ PhaseResult Simplex::Impl::dualSimplex(bool primalFresh) {
       computeRow();
     }
 
-    // Dual steepest-edge needs τ = B⁻¹ρ_r with the old basis.
-    std::copy(rho.begin(), rho.end(), tau.begin());
-    std::copy(rhoIndex.begin(), rhoIndex.begin() + rhoCount, tauIndex.begin());
-    factor.ftranSparse(tau.data(), tauIndex.data(), rhoCount);
-
     // Bound flips chosen by the ratio test move x_B by B⁻¹(−N Δx_N).
     if (numFlips > 0) {
       std::fill(flipRhs.begin(), flipRhs.end(), 0.0);
@@ -297,43 +419,7 @@ PhaseResult Simplex::Impl::dualSimplex(bool primalFresh) {
       nonzeroNonbasicValid = false;
     }
 
-    // Dual step (Harris may leave d_q slightly wrong-signed: shift its cost to make it zero).
-    double thetaD = d[q] / alphaRow;
-    if (sign * thetaD > 0.0) {
-      workCost[q] -= d[q];
-      d[q] = 0.0;
-      thetaD = 0.0;
-      workCostModified = true;
-    }
-    for (int j : rowList) {
-      if (basisPos[j] >= 0) continue;
-      d[j] -= thetaD * row[j];
-    }
-    d[q] = 0.0;
-
-    // Primal step: x_p reaches its bound exactly.
-    const double thetaP = (x[p] - target) / alphaCol;
-    for (int t = 0; t < colCount; ++t) x[basicVar[colIndex[t]]] -= thetaP * col[colIndex[t]];
-    x[q] += thetaP;
-
-    updateDse(r, alphaCol, rhoNorm2);
-
-    // Basis change.
-    basicVar[r] = q;
-    basisPos[q] = r;
-    basisPos[p] = -1;
-    status[q] = VarStatus::kBasic;
-    status[p] = lower[p] == upper[p] ? VarStatus::kFixed
-                                     : (toLower ? VarStatus::kAtLower : VarStatus::kAtUpper);
-    x[p] = target;
-    d[p] = -thetaD;
-    for (int t = 0; t < colCount; ++t) updateInfeasibility(colIndex[t]);
-    updateInfeasibility(r);
-    factor.update(col.data(), colIndex.data(), colCount, r);
-    nonzeroNonbasicValid = false;
-    clearRow();
-    ++iterations;
-    ++stats.dualIterations;
+    const double thetaD = applyDualPivot(r, q, toLower, target, sign, alphaRow, alphaCol, rhoNorm2);
     fresh = false;
 
     degenerateRun = (std::fabs(thetaD) < kDegenerateStep) ? degenerateRun + 1 : 0;

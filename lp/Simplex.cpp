@@ -705,6 +705,7 @@ Status Simplex::Impl::run() {
   }
   bool forcePrimal = false;
   int primalRuns = 0;
+  bool preparedWarmStart = !(coldStart && options.prepareWarmStart);
   const int primalInfeasible = computePrimal();
   if (!dualValid) {
     computeDual();
@@ -748,6 +749,15 @@ Status Simplex::Impl::run() {
     const int dualInfNonBoxed = countDualInfeasibilities(true);
     const int dualInfAll = countDualInfeasibilities(false);
     if (primalInf == 0 && dualInfAll == 0) {
+      if (!workCostModified && !preparedWarmStart) {
+        // One more round: the clean-up pivots leave x_B feasible up to rounding, which the
+        // checks above then confirm (or the dual simplex repairs).
+        preparedWarmStart = true;
+        if (driveOutFixedBasics() > 0) {
+          computePrimal();
+          continue;
+        }
+      }
       if (!workCostModified) {
         coldStart = false;
         dualFeasibleKnown = true;

@@ -73,6 +73,8 @@ struct SimplexStats {
   int dualIterations = 0;      // dual simplex basis changes (including bound-flip-only steps: 0)
   int primalIterations = 0;    // primal simplex iterations (basis changes and bound flips)
   int boundFlips = 0;          // non-basic bound flips done by the dual ratio test
+  int fixedBasicsDrivenOut = 0;  // basic fixed variables pivoted out after a cold optimum
+                                 // (SolverOptions::prepareWarmStart); counted in dualIterations
   int twinExchanges = 0;       // basic split variables exchanged for their negated twin without
                                // a pivot (see lp/SplitTwins.cpp); not counted as iterations
   int refactorizations = 0;    // LU factorisations done in this solve

@@ -38,6 +38,7 @@ inline constexpr int kBurstPivots = 20;  // a solve with this many pivots refact
 inline constexpr int kStallIterations = 50;            // degenerate dual steps before perturbing
 inline constexpr int kMaxPhaseRounds = 12;             // driver rounds (dual ↔ primal) before giving up
 inline constexpr double kDenseRowFraction = 0.1;       // rho denser than this → price column-wise
+inline constexpr double kDriveOutPivotTolerance = 1e-3;  // |α| of a clean-up pivot (driveOutFixedBasics)
 inline constexpr int kTwinRetries = 3;  // split-twin exchange attempts per solve (SplitTwins.cpp)
 
 // Why the factor was rebuilt (recorded for statistics and debugging).
@@ -176,6 +177,18 @@ struct Simplex::Impl {
   PhaseResult dualSimplex(bool primalFresh = false);
   PhaseResult dualPhase1();         // auxiliary-bounds dual phase 1 (see DualSimplex.cpp)
   std::vector<double> savedLower, savedUpper;  // size N, original bounds during dualPhase1
+  // The basis change of one dual iteration, after the ratio test chose q for leaving row r: τ for
+  // DSE, dual step (cost-shifting a Harris-wrong-signed d_q), primal step, weights, statuses,
+  // factor update. Needs rho/rhoIndex (ρ_r), row/rowList (α_r) and col/colIndex (B⁻¹a_q).
+  // Returns the dual step θ_d.
+  double applyDualPivot(int r, int q, bool toLower, double target, double sign, double alphaRow,
+                        double alphaCol, double rhoNorm2);
+  // After an optimum reached from the slack basis: each basic fixed variable (typically the
+  // logical of an equality row whose activity sits exactly on its value) is pivoted out by a
+  // degenerate dual iteration (primal values unchanged up to rounding, duals stay feasible), so
+  // that the next warm solve does not spend one dual pivot on each when the row's data moves.
+  // Returns the number pivoted out; x_B must be recomputed by the caller afterwards.
+  int driveOutFixedBasics();
   int chooseRow();
   void recomputeInfeasibilities();
   void updateInfeasibility(int k) {

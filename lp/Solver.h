@@ -51,6 +51,12 @@ struct SolverOptions {
   double primalFeasibilityTolerance = 1e-9;
   double dualFeasibilityTolerance = 1e-9;
   bool verbose = false;
+  // In-house simplex only (GLPK and CLP ignore it): after an optimum reached from the slack
+  // basis, pivot basic fixed variables (e.g. equality-row logicals) out of the basis, so that the
+  // following warm solves do not pay one dual pivot each for them when the data moves. Costs up
+  // to one extra pivot per equality row in that first solve, so it is off by default (one-off
+  // solves, Netlib) and on for a warm-started control loop (lp::TrackingLp sets it).
+  bool prepareWarmStart = false;
 };
 
 struct Result {

@@ -78,6 +78,7 @@ struct TrackingLp::Impl {
   Model model;
   std::unique_ptr<Solver> solver;
   bool warm = true;
+  SolverOptions options;  // the solver's: spec.solverOptions with prepareWarmStart = warm
 
   // For each stored entry k of Δ (storage order): index into model.A.value of its LP coefficient
   // (−Δ_ij in the u / ũ column).
@@ -333,7 +334,10 @@ TrackingLp::TrackingLp(const TrackingLpSpec& spec, std::unique_ptr<Solver> solve
   d.theta = spec.xLower;
   d.lambda = spec.xUpper;
   d.solver = std::move(solver);
+  d.options = spec.solverOptions;
+  d.options.prepareWarmStart = d.warm;
   d.build();
+  d.solver->setOptions(d.options);
   d.solver->load(d.model);
 }
 
@@ -344,7 +348,12 @@ int TrackingLp::numStates() const { return impl_->n; }
 int TrackingLp::numInputs() const { return impl_->r; }
 int TrackingLp::numCols() const { return impl_->model.numCols(); }
 int TrackingLp::numRows() const { return impl_->model.numRows(); }
-void TrackingLp::setWarmStart(bool warm) { impl_->warm = warm; }
+void TrackingLp::setWarmStart(bool warm) {
+  // A cold sequence never warm-starts, so the first-solve clean-up for warm starts is wasted.
+  impl_->warm = warm;
+  impl_->options.prepareWarmStart = warm;
+  impl_->solver->setOptions(impl_->options);
+}
 bool TrackingLp::warmStart() const { return impl_->warm; }
 const Model& TrackingLp::model() const { return impl_->model; }
 Solver& TrackingLp::solver() { return *impl_->solver; }

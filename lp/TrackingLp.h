@@ -87,6 +87,9 @@ struct TrackingLpSpec {
   Eigen::VectorXd weights;         // n, w_i ≥ 0, finite
   Eigen::VectorXd uLower, uUpper;  // r, α ≤ β, α < +∞, β > −∞ (may be infinite)
   Eigen::VectorXd xLower, xUpper;  // n, θ ≤ λ (may be ±∞)
+  // Passed to the solver at construction (TrackingLp then owns the solver's options), with
+  // prepareWarmStart set by the warm/cold mode (on while warm: see setWarmStart).
+  SolverOptions solverOptions;
 };
 
 // Outcome of one sample's solve.
@@ -122,7 +125,8 @@ class TrackingLp {
 
   // Warm (default): every solve starts from the basis the solver holds. Cold: every solve first
   // reloads the current model into the solver and clears its basis (a fresh problem per sample,
-  // as the report did); the reload is timed in TrackingSolution::loadMicros.
+  // as the report did); the reload is timed in TrackingSolution::loadMicros. Warm mode turns on
+  // SolverOptions::prepareWarmStart (a clean first basis for the warm solves), cold mode off.
   void setWarmStart(bool warm);
   bool warmStart() const;
 
