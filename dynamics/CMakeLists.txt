@@ -1,5 +1,6 @@
 # dynamics: Simbody plants, sample-and-hold stepping, the continuous model at the current state.
-file(GLOB DYN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB DYN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/detail/*.cpp)
 add_library(lpctl_dynamics ${DYN_SOURCES})
 add_library(lpctl::dynamics ALIAS lpctl_dynamics)
 set_target_properties(lpctl_dynamics PROPERTIES EXPORT_NAME dynamics OUTPUT_NAME lpctl_dynamics)

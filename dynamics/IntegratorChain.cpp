@@ -82,10 +82,10 @@ int checkedOrder(int order) {
 }  // namespace
 
 struct IntegratorChain::Impl {
-  Impl(int order, const IntegratorSettings& s) : n(order), system(order), integ(system) {
+  Impl(int order, const IntegratorSettings& s)
+      : n(order), system(order), integ(system, s, /*useInfinityNorm=*/true) {
     state = system.realizeTopology();
     input = system.guts().inputIndex();
-    detail::configureIntegrator(integ, s, /*useInfinityNorm=*/true);
     A.resize(n, n);
     A.reserve(Eigen::VectorXi::Constant(n, 1));
     for (int i = 0; i + 1 < n; ++i) A.insert(i, i + 1) = 1.0;
@@ -118,7 +118,7 @@ struct IntegratorChain::Impl {
 
   int n;
   ChainSystem system;
-  RungeKuttaMersonIntegrator integ;
+  detail::SampleAndHoldIntegrator integ;
   DiscreteVariableIndex input;
   State state;  // template state for reset()
   Eigen::SparseMatrix<double> A;
@@ -152,9 +152,8 @@ void IntegratorChain::step(const Eigen::VectorXd& u) {
   Impl& c = *impl_;
   const double tNext = t0_ + static_cast<double>(k_ + 1) * settings_.sampleTime;
   detail::requireProgress(c.integ, tNext);
-  c.setInput(c.integ.updAdvancedState(), u[0]);
-  c.integ.reinitialize(Stage::Dynamics, false);
-  detail::advanceTo(c.integ, tNext);
+  c.setInput(c.integ.updInputState(), u[0]);
+  c.integ.advanceTo(tNext);
   ++k_;
   c.readState();
 }
@@ -169,6 +168,6 @@ void IntegratorChain::model(LinearModel* out) const {
   detail::zeroed(&out->g, n);
 }
 
-IntegratorStats IntegratorChain::integratorStats() const { return detail::statsOf(impl_->integ); }
+IntegratorStats IntegratorChain::integratorStats() const { return impl_->integ.stats(); }
 
 }  // namespace dynamics

@@ -17,6 +17,13 @@ void Plant::requirePositive(double value, const char* what) {
 IntegratorSettings Plant::checkedSettings(IntegratorSettings s) {
   requirePositive(s.sampleTime, "sample time dt (s)");
   requirePositive(s.accuracy, "integrator accuracy");
+  if (s.method != IntegratorMethod::kRungeKuttaMerson &&
+      s.method != IntegratorMethod::kSimbodyRungeKuttaMerson) {
+    std::ostringstream msg;
+    msg << "integrator method must be kRungeKuttaMerson or kSimbodyRungeKuttaMerson, got "
+        << static_cast<int>(s.method);
+    throw std::invalid_argument(msg.str());
+  }
   return s;
 }
 

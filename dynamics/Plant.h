@@ -3,8 +3,10 @@
 // Contract
 // - The sample time dt (s) is fixed at construction. After reset(x0, t0) and k calls of step(u),
 //   time() == t0 + k·dt exactly (computed from the sample counter, never accumulated).
-// - step(u) holds u constant over [t_k, t_k + dt] and integrates with an error-controlled Simbody
-//   integrator that never steps past the sample boundary.
+// - step(u) holds u constant over [t_k, t_k + dt] and integrates the Simbody system with an
+//   error-controlled Runge–Kutta–Merson stepper that never steps past the sample boundary
+//   (IntegratorSettings::method). With the default method a step allocates nothing outside
+//   Simbody's own realize() (see IntegratorMethod).
 // - state() is the measured state x(t_k) (all states measured).
 // - model() is the continuous model at the current state, ẋ ≈ A x + B u + g:
 //   for an LTI plant g = 0; for the arm it is the report's relinearisation
@@ -26,11 +28,24 @@ struct LinearModel {
   Eigen::VectorXd g;              // n, affine term (zero for LTI plants)
 };
 
+// How a sample is integrated. Both are the Runge–Kutta–Merson method with Simbody's error norm
+// and step-size control, driving the same Simbody System; they agree to rounding.
+enum class IntegratorMethod {
+  // Project stepper (dynamics/detail/MersonStepper.h) with preallocated work vectors: no heap
+  // allocation per sample beyond the System's own realize() (none for the chain, 2 per
+  // derivative evaluation inside Simbody's multibody forward dynamics). The default.
+  kRungeKuttaMerson,
+  // SimTK::RungeKuttaMersonIntegrator, for reference: about 120–150 heap allocations per sample
+  // inside Simbody's integrator (expression temporaries, error-norm views, state copies).
+  kSimbodyRungeKuttaMerson,
+};
+
 struct IntegratorSettings {
   double sampleTime = 1e-3;  // s
-  // Simbody integrator accuracy (relative/absolute per its error norm). 1e-10 keeps integration
+  // Integrator accuracy (relative/absolute per Simbody's error norm). 1e-10 keeps integration
   // error orders of magnitude below the tracking errors we report (shared/simbody-notes.md).
   double accuracy = 1e-10;
+  IntegratorMethod method = IntegratorMethod::kRungeKuttaMerson;
 };
 
 // Integrator work since the last reset() (for reports and benchmarks).
@@ -64,7 +79,8 @@ class Plant {
   virtual void model(LinearModel* out) const = 0;
 
  protected:
-  // Throws std::invalid_argument unless sampleTime and accuracy are finite and positive.
+  // Throws std::invalid_argument unless sampleTime and accuracy are finite and positive and the
+  // method is a known IntegratorMethod.
   explicit Plant(IntegratorSettings s) : settings_(checkedSettings(s)) {}
   static IntegratorSettings checkedSettings(IntegratorSettings s);
   // Throws std::invalid_argument naming `what` unless v has `size` entries, all finite.

@@ -18,9 +18,8 @@ struct PointMass::Impl {
         body(MassProperties(massKg, Vec3(0), Inertia(massKg))),
         slider(matter.Ground(), Transform(), body, Transform()),
         force(forces, slider, MobilizerUIndex(0), 0.0),
-        integ(system) {
+        integ(system, s, /*useInfinityNorm=*/false) {
     state = system.realizeTopology();
-    detail::configureIntegrator(integ, s, /*useInfinityNorm=*/false);
     A.resize(2, 2);
     A.insert(0, 1) = 1.0;
     A.makeCompressed();
@@ -50,7 +49,7 @@ struct PointMass::Impl {
   Body::Rigid body;
   MobilizedBody::Slider slider;
   Force::MobilityDiscreteForce force;
-  RungeKuttaMersonIntegrator integ;
+  detail::SampleAndHoldIntegrator integ;
   State state;  // template state for reset()
   Eigen::SparseMatrix<double> A;
   Eigen::VectorXd x;
@@ -79,9 +78,8 @@ void PointMass::step(const Eigen::VectorXd& u) {
   Impl& m = *impl_;
   const double tNext = t0_ + static_cast<double>(k_ + 1) * settings_.sampleTime;
   detail::requireProgress(m.integ, tNext);
-  m.force.setMobilityForce(m.integ.updAdvancedState(), u[0]);
-  m.integ.reinitialize(Stage::Dynamics, false);
-  detail::advanceTo(m.integ, tNext);
+  m.force.setMobilityForce(m.integ.updInputState(), u[0]);
+  m.integ.advanceTo(tNext);
   ++k_;
   m.readState();
 }
@@ -95,7 +93,7 @@ void PointMass::model(LinearModel* out) const {
   detail::zeroed(&out->g, 2);
 }
 
-IntegratorStats PointMass::integratorStats() const { return detail::statsOf(impl_->integ); }
+IntegratorStats PointMass::integratorStats() const { return impl_->integ.stats(); }
 
 double PointMass::mass() const { return impl_->mass; }
 

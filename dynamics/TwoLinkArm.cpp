@@ -32,11 +32,11 @@ struct TwoLinkArm::Impl {
         tau1(forces, link1, MobilizerUIndex(0), 0.0),
         tau2(forces, link2, MobilizerUIndex(0), 0.0),
         tip_B(p.l2, 0, 0),
-        integ(system) {
+        integ(system, s, /*useInfinityNorm=*/false) {
     // No gravity element is added: the arm moves in the horizontal plane.
     state = system.realizeTopology();
     scratch = state;
-    detail::configureIntegrator(integ, s, /*useInfinityNorm=*/false);
+    modelState = state;  // its joint torques stay zero
     M.resize(2, 2);
     c.resize(2);
     A.resize(4, 4);
@@ -101,6 +101,36 @@ struct TwoLinkArm::Impl {
     return Eigen::Vector2d(c[0], c[1]);
   }
 
+  // The model's B = H⁻¹ and g = −H⁻¹ c at s, computed by Simbody without calcM() and
+  // calcResidualForceIgnoringConstraints(), which allocate 10–12 times per call (Simbody
+  // temporaries): H is the Hessian of the kinetic energy T(v) = ½ vᵀ H v in the velocities, so
+  // three energies at unit velocities give it exactly (up to rounding; Velocity-stage
+  // realizations, no allocation), and g is Simbody's forward-dynamics acceleration at the actual
+  // velocities with zero joint torque (one Acceleration realization: 2 allocations inside
+  // Simbody's forward dynamics, the floor for a SimbodyMatterSubsystem).
+  void inverseMassMatrixAndDrift(const State& s, Eigen::Matrix2d* Hinv, Eigen::Vector2d* g) const {
+    State& m = modelState;
+    m.setTime(s.getTime());
+    m.updQ() = s.getQ();  // same sizes: copies in place
+    auto energyAt = [&](double u1, double u2) {
+      Vector& u = m.updU();  // invalidates Stage::Velocity; Position stays realized
+      u[0] = u1;
+      u[1] = u2;
+      system.realize(m, Stage::Velocity);
+      return matter.calcKineticEnergy(m);
+    };
+    const double t1 = energyAt(1, 0), t2 = energyAt(0, 1), t12 = energyAt(1, 1);
+    Eigen::Matrix2d H;
+    H(0, 0) = 2 * t1;
+    H(1, 1) = 2 * t2;
+    H(0, 1) = H(1, 0) = t12 - t1 - t2;
+    *Hinv = H.inverse();  // closed-form 2 × 2
+    m.updU() = s.getU();
+    system.realize(m, Stage::Acceleration);
+    const Vector& udot = m.getUDot();
+    *g = Eigen::Vector2d(udot[0], udot[1]);
+  }
+
   Eigen::Vector2d tipPositionOf(const State& s) const {
     system.realize(s, Stage::Position);
     const Vec3 p_GE = link2.findStationLocationInGround(s, tip_B);
@@ -126,9 +156,10 @@ struct TwoLinkArm::Impl {
   MobilizedBody::Pin link2;  // θ2 about link 1's z at its tip, relative to link 1
   Force::MobilityDiscreteForce tau1, tau2;
   Vec3 tip_B;  // end effector in link 2's frame, m
-  RungeKuttaMersonIntegrator integ;
+  detail::SampleAndHoldIntegrator integ;
   State state;            // template state for reset()
-  mutable State scratch;  // for the *At() queries, never integrated
+  mutable State scratch;     // for the *At() queries, never integrated
+  mutable State modelState;  // for model(): zero joint torques, never integrated
   mutable Matrix M;       // calcM output, 2 × 2, kept to avoid reallocation
   mutable Vector c;       // residual force output, 2
   // Empty arguments mean "all zero" to calcResidualForceIgnoringConstraints; kept as members
@@ -165,11 +196,10 @@ void TwoLinkArm::step(const Eigen::VectorXd& u) {
   Impl& a = *impl_;
   const double tNext = t0_ + static_cast<double>(k_ + 1) * settings_.sampleTime;
   detail::requireProgress(a.integ, tNext);
-  State& s = a.integ.updAdvancedState();
+  State& s = a.integ.updInputState();
   a.tau1.setMobilityForce(s, u[0]);
   a.tau2.setMobilityForce(s, u[1]);
-  a.integ.reinitialize(Stage::Dynamics, false);
-  detail::advanceTo(a.integ, tNext);
+  a.integ.advanceTo(tNext);
   ++k_;
   a.readState();
 }
@@ -178,16 +208,17 @@ const Eigen::VectorXd& TwoLinkArm::state() const { return impl_->x; }
 
 void TwoLinkArm::model(LinearModel* out) const {
   const Impl& a = *impl_;
-  const Eigen::Matrix2d Hinv = a.massMatrixOf(a.current()).inverse();  // closed-form 2 × 2
-  const Eigen::Vector2d c = a.coriolisOf(a.current());
+  Eigen::Matrix2d Hinv;
+  Eigen::Vector2d g;
+  a.inverseMassMatrixAndDrift(a.current(), &Hinv, &g);
   detail::assignSparse(a.A, &out->A);
   detail::zeroed(&out->B, 4, 2);
   out->B.bottomRows<2>() = Hinv;
   detail::zeroed(&out->g, 4);
-  out->g.tail<2>() = -Hinv * c;
+  out->g.tail<2>() = g;
 }
 
-IntegratorStats TwoLinkArm::integratorStats() const { return detail::statsOf(impl_->integ); }
+IntegratorStats TwoLinkArm::integratorStats() const { return impl_->integ.stats(); }
 
 Eigen::Matrix2d TwoLinkArm::massMatrix() const { return impl_->massMatrixOf(impl_->current()); }
 Eigen::Vector2d TwoLinkArm::coriolis() const { return impl_->coriolisOf(impl_->current()); }

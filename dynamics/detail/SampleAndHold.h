@@ -1,55 +1,94 @@
 // Internal (not installed): the sample-and-hold stepping shared by the Simbody plants.
 //
 // Pattern (shared/simbody-notes.md): the input lives in a discrete state variable; a new input is
-// written on the integrator's *advanced* state, the integrator is told that everything from
-// Stage::Dynamics on changed, and it is stepped to the next sample time with that time also
-// given as a scheduled event, so no internal step crosses the hold boundary.
+// written on the integrator's current state (which invalidates Stage::Dynamics on), and the
+// system is advanced to the next sample time without any internal step crossing it.
 #pragma once
 
 #include <Simbody.h>
 
 #include <algorithm>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "dynamics/Plant.h"
+#include "dynamics/detail/MersonStepper.h"
 
 namespace dynamics::detail {
 
-// Error-controlled explicit Runge–Kutta (4th order, embedded 3rd-order error estimate). At the
-// default accuracy it takes one internal step per 1 ms sample on our plants; CPodes restarts
-// its multistep history on every input change and is far slower here.
-inline void configureIntegrator(SimTK::Integrator& integ, const IntegratorSettings& s,
-                                bool useInfinityNorm) {
-  integ.setAccuracy(s.accuracy);
-  integ.setUseInfinityNorm(useInfinityNorm);
-  // No interpolated states: we only ever look at the state at the sample boundaries, which the
-  // integrator reaches exactly (the boundary is a scheduled event).
-  integ.setAllowInterpolation(false);
-}
+// Runs one of the two IntegratorMethods behind one interface. Error-controlled explicit
+// Runge–Kutta–Merson (4th order, embedded 3rd-order error estimate): at the default accuracy it
+// takes one internal step per 1 ms sample on our plants; CPodes restarts its multistep history
+// on every input change and is far slower here.
+class SampleAndHoldIntegrator {
+ public:
+  SampleAndHoldIntegrator(const SimTK::System& system, const IntegratorSettings& s,
+                          bool useInfinityNorm) {
+    if (s.method == IntegratorMethod::kSimbodyRungeKuttaMerson) {
+      simbody_ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
+      simbody_->setAccuracy(s.accuracy);
+      simbody_->setUseInfinityNorm(useInfinityNorm);
+      // No interpolated states: we only look at the sample boundaries, which the integrator
+      // reaches exactly (the boundary is given as a scheduled event time).
+      simbody_->setAllowInterpolation(false);
+    } else {
+      merson_ = std::make_unique<MersonStepper>(system, s.accuracy, useInfinityNorm);
+    }
+  }
+
+  // Starts at s (realized to Stage::Acceleration by the caller or here); resets the statistics.
+  void initialize(const SimTK::State& s) {
+    if (simbody_) {
+      simbody_->initialize(s);
+    } else {
+      merson_->initialize(s);
+    }
+  }
+
+  double getTime() const { return simbody_ ? simbody_->getTime() : merson_->time(); }
+  const SimTK::State& getState() const {
+    return simbody_ ? simbody_->getState() : merson_->getState();
+  }
+  // The state whose discrete inputs the caller sets before advanceTo().
+  SimTK::State& updInputState() {
+    return simbody_ ? simbody_->updAdvancedState() : merson_->updState();
+  }
+
+  // Advances to exactly tNext, with the inputs written through updInputState() held.
+  void advanceTo(double tNext) {
+    if (simbody_) {
+      // Tell Simbody everything from Stage::Dynamics changed. The first stepTo() after a
+      // (re)initialisation only reports the start of the continuous interval, hence the loop.
+      simbody_->reinitialize(SimTK::Stage::Dynamics, false);
+      while (simbody_->getTime() < tNext) simbody_->stepTo(tNext, tNext);
+    } else {
+      merson_->stepTo(tNext);
+    }
+  }
+
+  IntegratorStats stats() const {
+    if (!simbody_) return merson_->stats();
+    IntegratorStats st;
+    st.stepsTaken = simbody_->getNumStepsTaken();
+    st.stepsAttempted = simbody_->getNumStepsAttempted();
+    st.realizations = simbody_->getNumRealizations();
+    return st;
+  }
+
+ private:
+  std::unique_ptr<SimTK::RungeKuttaMersonIntegrator> simbody_;  // set for the Simbody method
+  std::unique_ptr<MersonStepper> merson_;                        // set otherwise
+};
 
 // Throws std::invalid_argument when tNext does not lie after the integrator's time, i.e. when
 // t0 + (k+1)·dt rounds to t0 + k·dt (dt below the resolution of double at this time). Called
 // before the input is touched, so a rejected step leaves the plant unchanged.
-inline void requireProgress(const SimTK::Integrator& integ, double tNext) {
+inline void requireProgress(const SampleAndHoldIntegrator& integ, double tNext) {
   if (!(tNext > integ.getTime())) {
     throw std::invalid_argument("sample time dt is too small to advance time past t = " +
                                 std::to_string(integ.getTime()) + " s");
   }
-}
-
-// Advances integ from its current time to exactly tNext. The first stepTo() after
-// (re)initialisation only reports the start of the continuous interval, hence the loop.
-inline void advanceTo(SimTK::Integrator& integ, double tNext) {
-  while (integ.getTime() < tNext) integ.stepTo(tNext, tNext);
-}
-
-inline IntegratorStats statsOf(const SimTK::Integrator& integ) {
-  IntegratorStats st;
-  st.stepsTaken = integ.getNumStepsTaken();
-  st.stepsAttempted = integ.getNumStepsAttempted();
-  st.realizations = integ.getNumRealizations();
-  return st;
 }
 
 // Replaces a LinearModel's A by `A` only when its sparsity pattern differs; otherwise copies the

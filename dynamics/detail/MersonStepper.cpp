@@ -1,0 +1,212 @@
+#include "dynamics/detail/MersonStepper.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace dynamics::detail {
+
+using namespace SimTK;
+
+namespace {
+
+// Simbody 3.7 AbstractIntegratorRep::adjustStepSize constants.
+constexpr double kSafety = 0.9, kMinShrink = 0.1, kMaxGrow = 5.0;
+constexpr double kHysteresisLow = 0.9, kHysteresisHigh = 1.2;
+constexpr int kErrorOrder = 4;  // the error estimate behaves as h^4
+
+void requireSupported(bool ok, const char* what) {
+  if (!ok) throw std::logic_error(std::string("MersonStepper: unsupported System: ") + what);
+}
+
+// Simbody's relative scaling: min(w_i, 1/|v_i|), i.e. relative error above |v| = 1/w.
+void relativeScaling(const Vector& v, const Vector& w, double* scale) {
+  for (int i = 0; i < v.size(); ++i) {
+    const double vi = std::abs(v[i]), wi = w[i];
+    scale[i] = vi * wi > 1 ? 1 / vi : wi;
+  }
+}
+
+}  // namespace
+
+MersonStepper::MersonStepper(const System& system, double accuracy, bool useInfinityNorm)
+    : system_(system), accuracy_(accuracy), useInfinityNorm_(useInfinityNorm) {
+  if (!(std::isfinite(accuracy) && accuracy > 0)) {
+    std::ostringstream msg;
+    msg << "MersonStepper accuracy must be finite and > 0, got " << accuracy;
+    throw std::invalid_argument(msg.str());
+  }
+}
+
+void MersonStepper::initialize(const State& s) {
+  state_ = s;
+  system_.realize(state_, Stage::Acceleration);
+  nq_ = state_.getNQ();
+  nu_ = state_.getNU();
+  nz_ = state_.getNZ();
+  ny_ = state_.getNY();
+  requireSupported(state_.getNQErr() == 0 && state_.getNUErr() == 0 && state_.getNUDotErr() == 0,
+                   "it has constraint equations (would need projection)");
+  requireSupported(state_.getNEventTriggers() == 0, "it has event triggers");
+  requireSupported(nq_ == nu_, "nq != nu (qdot = N(q) u with N != I)");
+  requireSupported(state_.getY().hasContiguousData() && state_.getYDot().hasContiguousData(),
+                   "y or ydot is not contiguous");
+  {
+    // prescribeQ() reports whether any q is prescribed; run it on a scratch copy.
+    State probe = state_;
+    system_.realize(probe, Stage::Time);
+    requireSupported(!system_.prescribeQ(probe), "it has prescribed motion");
+    // N(q) = I at the initial state (for Pin, Slider and z-only systems it holds everywhere).
+    Vector e(nu_, Real(0)), qdot(nq_);
+    for (int i = 0; i < nu_; ++i) {
+      e[i] = 1;
+      system_.multiplyByN(state_, e, qdot);
+      for (int j = 0; j < nq_; ++j) requireSupported(qdot[j] == e[j], "N(q) is not the identity");
+      e[i] = 0;
+    }
+  }
+  for (auto* v : {&y0_, &f0_, &fa_, &fb_, &ysave_, &werr_}) v->assign(ny_, 0.0);
+  scale_.assign(nu_ + nz_, 0.0);
+  h_ = system_.getDefaultTimeScale() / 10;  // Simbody's initial step
+  t0_ = state_.getTime();
+  stats_ = {};
+}
+
+const Real* MersonStepper::derivatives() {
+  if (state_.getSystemStage() < Stage::Acceleration) {
+    system_.realize(state_, Stage::Acceleration);
+    ++stats_.realizations;
+  }
+  return state_.getYDot().getContiguousScalarData();
+}
+
+double MersonStepper::groupNorm(const double* weights, const double* err, int n) const {
+  if (n == 0) return 0.0;
+  double acc = 0.0;
+  if (useInfinityNorm_) {
+    for (int i = 0; i < n; ++i) acc = std::max(acc, std::abs(weights[i] * err[i]));
+    return acc;
+  }
+  for (int i = 0; i < n; ++i) acc += (weights[i] * err[i]) * (weights[i] * err[i]);
+  return std::sqrt(acc / n);
+}
+
+double MersonStepper::attempt(double t1) {
+  ++stats_.stepsAttempted;
+  const int ny = ny_;
+  const double t0 = t0_, h = t1 - t0;
+  const double* y0 = y0_.data();
+  const double* f0 = f0_.data();
+  double* fa = fa_.data();
+  double* fb = fb_.data();
+  double* ys = ysave_.data();
+  // Sets (t, y) of the state; `fill` writes y in place. Each combination below is written in
+  // the same operation order as Simbody's Vector expressions (e.g. y0 + (h/6)*(f0 + fa)).
+  auto setY = [&](double t) {
+    state_.setTime(t);
+    return state_.updY().updContiguousScalarData();
+  };
+  auto copyF = [&](double* dst) {
+    const Real* f = derivatives();
+    std::copy(f, f + ny, dst);
+  };
+
+  double* y = setY(t0 + h / 3);
+  for (int i = 0; i < ny; ++i) y[i] = y0[i] + (h / 3) * f0[i];
+  copyF(fa);  // f1
+
+  y = setY(t0 + h / 3);
+  for (int i = 0; i < ny; ++i) y[i] = y0[i] + (h / 6) * (f0[i] + fa[i]);
+  copyF(fa);  // f2
+
+  y = setY(t0 + h / 2);
+  for (int i = 0; i < ny; ++i) y[i] = y0[i] + (h / 8) * (f0[i] + 3 * fa[i]);
+  copyF(fb);  // f3
+
+  for (int i = 0; i < ny; ++i) ys[i] = y0[i] + (h / 2) * (f0[i] - 3 * fa[i] + 4 * fb[i]);
+  y = setY(t1);
+  std::copy(ys, ys + ny, y);
+  copyF(fa);  // f4
+
+  // Propagated 4th-order solution; only kinematics are realized, the next step's derivatives
+  // will see the next sample's input.
+  y = setY(t1);
+  for (int i = 0; i < ny; ++i) y[i] = y0[i] + (h / 6) * (f0[i] + 4 * fb[i] + fa[i]);
+  system_.realize(state_, Stage::Velocity);
+
+  // Weighted error estimate |y1 − ys| / 5: q by the u weights (qdot = u), u and z by the
+  // relative scaling frozen at the start of the step.
+  const Real* wu = state_.getUWeights().getContiguousScalarData();
+  double* e = werr_.data();
+  for (int i = 0; i < ny; ++i) e[i] = std::abs(y[i] - ys[i]) / 5;
+  const double qNorm = groupNorm(wu, e, nq_);
+  const double uNorm = groupNorm(scale_.data(), e + nq_, nu_);
+  const double zNorm = groupNorm(scale_.data() + nu_, e + nq_ + nu_, nz_);
+  return std::max(qNorm, std::max(uNorm, zNorm));
+}
+
+bool MersonStepper::adjustStepSize(double err, bool hWasArtificiallyLimited) {
+  double hNew;
+  if (!std::isfinite(err)) {
+    hNew = kMinShrink * h_;
+  } else if (err == 0) {
+    hNew = kMaxGrow * h_;
+  } else {
+    hNew = kSafety * h_ * std::pow(accuracy_ / err, 1.0 / kErrorOrder);
+  }
+  if (hNew > h_ && (hWasArtificiallyLimited || hNew < kHysteresisHigh * h_)) hNew = h_;
+  if (hNew < h_) hNew = err <= accuracy_ ? h_ : std::min(hNew, kHysteresisLow * h_);
+  hNew = std::min(hNew, kMaxGrow * h_);
+  hNew = std::max(hNew, kMinShrink * h_);
+  const bool accepted = hNew >= h_;
+  h_ = hNew;
+  return accepted;
+}
+
+void MersonStepper::stepTo(double tNext) {
+  if (!(tNext > state_.getTime())) {
+    std::ostringstream msg;
+    msg << "MersonStepper target time " << tNext << " s must lie after the current time "
+        << state_.getTime() << " s";
+    throw std::invalid_argument(msg.str());
+  }
+  while (state_.getTime() < tNext) {
+    // Start of an internal step: save (t0, y0, f0) and the error scaling for restarts.
+    t0_ = state_.getTime();
+    const Real* f = derivatives();
+    std::copy(f, f + ny_, f0_.data());
+    const Real* y = state_.getY().getContiguousScalarData();
+    std::copy(y, y + ny_, y0_.data());
+    relativeScaling(state_.getU(), state_.getUWeights(), scale_.data());
+    relativeScaling(state_.getZ(), state_.getZWeights(), scale_.data() + nu_);
+
+    bool accepted = false;
+    double t1 = tNext;
+    while (!accepted) {
+      // As in Simbody: stop at tNext when the step would reach 95% of it anyway.
+      bool limited = false;
+      if (tNext < t0_ + 0.95 * h_) {
+        limited = true;
+        t1 = tNext;
+      } else if (tNext > t0_ + 1.001 * h_) {
+        t1 = t0_ + h_;
+      } else {
+        t1 = tNext;
+      }
+      if (!(t1 > t0_)) {
+        // Put the last accepted state back before reporting.
+        state_.setTime(t0_);
+        std::copy(y0_.begin(), y0_.end(), state_.updY().updContiguousScalarData());
+        system_.realize(state_, Stage::Velocity);
+        std::ostringstream msg;
+        msg << "MersonStepper: step size underflow at t = " << t0_ << " s (h = " << h_ << " s)";
+        throw std::runtime_error(msg.str());
+      }
+      accepted = adjustStepSize(attempt(t1), limited);
+    }
+    ++stats_.stepsTaken;
+  }
+}
+
+}  // namespace dynamics::detail
