@@ -45,6 +45,7 @@
 #include <benchmark/benchmark.h>
 
 #include "app/LpController.h"
+#include "bench/ChainTrace.h"
 #include "app/RuntimeStudy.h"
 #include "dynamics/IntegratorChain.h"
 #include "dynamics/TwoLinkArm.h"
@@ -82,8 +83,7 @@ void free(void* p) { __libc_free(p); }
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr double kDt = 1e-3;    // s
-constexpr double kUmax = 10.0;  // input units
+constexpr double kDt = bench::kChainDt;  // s
 const int kOrders[] = {50, 100, 200, 400, 600, 800, 1000};
 
 int envInt(const char* name, int fallback) {
@@ -97,52 +97,15 @@ double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
 
-app::LpControllerSettings chainSettings(int n, const std::string& solver, lp::TrackingFormulation f) {
-  app::LpControllerSettings s;
-  s.weights = Eigen::VectorXd::Ones(n);
-  s.uLower = Eigen::VectorXd::Constant(1, -kUmax);
-  s.uUpper = Eigen::VectorXd::Constant(1, kUmax);
-  s.xLower = Eigen::VectorXd::Constant(n, -1e6);
-  s.xUpper = Eigen::VectorXd::Constant(n, 1e6);
-  s.formulation = f;
-  s.solver = solver;
-  return s;
-}
+using bench::chainSettings;
 
-// ---- 1. Traces -----------------------------------------------------------------------------
-struct Trace {
-  std::vector<Eigen::VectorXd> p, target;  // samples 0..S
-};
-
-const Trace& chainTrace(int n) {
-  static std::map<int, Trace> cache;
+// ---- 1. Traces (bench/ChainTrace.h) ----------------------------------------------------------
+const bench::ChainTrace& chainTrace(int n) {
+  static std::map<int, bench::ChainTrace> cache;
   auto it = cache.find(n);
   if (it != cache.end()) return it->second;
   const int samples = std::max(warmSamples(), coldSamples());
-  dynamics::IntegratorChain plant(n);
-  trajectories::SinusoidStack ref(trajectories::Sinusoid(5.0, 1.0), n);
-  app::LpController c(chainSettings(n, "simplex", lp::TrackingFormulation::kCompact), n, 1);
-  Trace tr;
-  Eigen::VectorXd xd, u;
-  ref.evaluate(0.0, &xd);
-  plant.reset(xd, 0.0);
-  dynamics::LinearModel model;
-  for (int k = 0; k <= samples; ++k) {
-    ref.evaluate(plant.time(), &xd);
-    plant.model(&model);
-    app::ControlInput in;
-    in.t = plant.time();
-    in.x = &plant.state();
-    in.xd = &xd;
-    in.xdNext = &xd;
-    in.model = &model;
-    in.dt = kDt;
-    c.control(in, &u);
-    tr.p.push_back(c.lastFreeResponse());
-    tr.target.push_back(c.lastTarget());
-    plant.step(u);
-  }
-  return cache.emplace(n, std::move(tr)).first->second;
+  return cache.emplace(n, bench::recordChainTrace(n, samples)).first->second;
 }
 
 // ---- 2. Per-sample solves ------------------------------------------------------------------
@@ -166,18 +129,9 @@ std::vector<SolveResult> gSolveResults;
 
 void solveBenchmark(benchmark::State& state, std::string solver, int n,
                     lp::TrackingFormulation form, bool warm) {
-  const Trace& tr = chainTrace(n);
+  const bench::ChainTrace& tr = chainTrace(n);
   const int S = warm ? warmSamples() : coldSamples();
-  lp::TrackingLpSpec spec;
-  spec.formulation = form;
-  spec.delta.resize(n, 1);
-  spec.delta.insert(n - 1, 0) = kDt;
-  spec.delta.makeCompressed();
-  spec.weights = Eigen::VectorXd::Ones(n);
-  spec.uLower = Eigen::VectorXd::Constant(1, -kUmax);
-  spec.uUpper = Eigen::VectorXd::Constant(1, kUmax);
-  spec.xLower = Eigen::VectorXd::Constant(n, -1e6);
-  spec.xUpper = Eigen::VectorXd::Constant(n, 1e6);
+  const lp::TrackingLpSpec spec = bench::chainSpec(n, form);
   lp::TrackingLp lpm(spec, lp::makeSolver(solver));
   lpm.setWarmStart(warm);
   Eigen::VectorXd u(1);
