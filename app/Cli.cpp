@@ -312,9 +312,14 @@ int runSimulation(const std::string& name, const Values& v, std::ostream& out, s
     if (summary.stateError.size() > 4) out << ", ...";
     if (summary.hasEndEffector) out << "; end effector " << summary.endEffectorError.max << " m";
     out << "; max |u| " << summary.maxAbsU << " " << inputUnits(settings).front();
-    if (summary.hasLp)
+    if (summary.hasLp) {
       out << "; LP median " << summary.lpMedianMicros << " us, p99 " << summary.lpP99Micros
           << " us, max " << summary.lpMaxMicros << " us";
+      if (summary.lpWarmMaxSample > 0)
+        out << "; after sample 0: max " << summary.lpWarmMaxMicros << " us at sample "
+            << summary.lpWarmMaxSample << " (" << summary.lpWarmMaxIterations << " pivots, "
+            << summary.lpWarmMaxOverMedian << "x the median)";
+    }
     out << "; loop " << formatSeconds(result.timing.loop) << "\n";
     out << "wrote " << csvPathOf(settings) << " and " << jsonPathOf(settings) << "\n";
     if (result.failedLps > 0) {

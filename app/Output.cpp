@@ -322,6 +322,10 @@ void writeJson(std::ostream& out, const RunReport& report) {
     j.value("solve_time_p99_us", sum.lpP99Micros);
     j.value("solve_time_max_us", sum.lpMaxMicros);
     j.value("solve_time_mean_us", sum.lpMeanMicros);
+    j.value("warm_max_us", sum.lpWarmMaxMicros);
+    j.value("warm_max_sample", sum.lpWarmMaxSample);
+    j.value("warm_max_iterations", sum.lpWarmMaxIterations);
+    j.value("warm_max_over_median", sum.lpWarmMaxOverMedian);
     j.value("total_iterations", sum.lpTotalIterations);
     j.value("non_optimal", sum.lpNonOptimal);
     j.beginObject("status_counts");

@@ -68,6 +68,14 @@ RunSummary summarize(const Recorder& rec, double dt, double umax) {
     for (double v : t) sum += v;
     s.lpMeanMicros = t.empty() ? 0.0 : sum / static_cast<double>(t.size());
     for (int it : rec.lpIterations()) s.lpTotalIterations += it;
+    if (t.size() >= 2) {
+      const auto worst = std::max_element(t.begin() + 1, t.end());
+      s.lpWarmMaxMicros = *worst;
+      s.lpWarmMaxSample = static_cast<int>(worst - t.begin());
+      s.lpWarmMaxIterations = rec.lpIterations()[s.lpWarmMaxSample];
+      const double warmMedian = median(std::vector<double>(t.begin() + 1, t.end()));
+      s.lpWarmMaxOverMedian = warmMedian > 0.0 ? *worst / warmMedian : 0.0;
+    }
     for (lp::Status st : rec.lpStatus()) {
       ++s.lpStatusCounts[lp::toString(st)];
       if (st != lp::Status::kOptimal) ++s.lpNonOptimal;

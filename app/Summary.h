@@ -33,6 +33,13 @@ struct RunSummary {
   double lpP99Micros = 0.0;     // 99th percentile, nearest rank: sorted[ceil(0.99 N) − 1]
   double lpMaxMicros = 0.0;
   double lpMeanMicros = 0.0;
+  // The worst case after the first sample (sample 0 solves from the slack basis; every later
+  // sample warm-starts from the previous one in the default warm mode): its time, sample index
+  // and pivots, and its ratio to the median over those samples. 0 / −1 with fewer than 2 samples.
+  double lpWarmMaxMicros = 0.0;
+  int lpWarmMaxSample = -1;
+  int lpWarmMaxIterations = 0;
+  double lpWarmMaxOverMedian = 0.0;
   long lpTotalIterations = 0;
   int lpNonOptimal = 0;                    // samples whose LP did not end optimal
   std::map<std::string, int> lpStatusCounts;  // lp::toString(status) -> samples

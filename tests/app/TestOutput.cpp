@@ -121,6 +121,11 @@ TEST(OutputSummary, ErrorsInputsAndLpStatistics) {
   EXPECT_DOUBLE_EQ(s.lpP99Micros, 4.0);
   EXPECT_DOUBLE_EQ(s.lpMaxMicros, 4.0);
   EXPECT_EQ(s.lpTotalIterations, 10);
+  // After sample 0 (times 1, 3, 2): worst is sample 2 with 3 pivots, 1.5x their median 2.
+  EXPECT_DOUBLE_EQ(s.lpWarmMaxMicros, 3.0);
+  EXPECT_EQ(s.lpWarmMaxSample, 2);
+  EXPECT_EQ(s.lpWarmMaxIterations, 3);
+  EXPECT_DOUBLE_EQ(s.lpWarmMaxOverMedian, 1.5);
   EXPECT_EQ(s.lpNonOptimal, 1);
   EXPECT_EQ(s.lpStatusCounts.at("optimal"), 3);
   EXPECT_EQ(s.lpStatusCounts.at("iteration_limit"), 1);
