@@ -12,6 +12,8 @@
 // and the worst single-replay time (which includes the OS noise). Written to
 // output/bench_worst_case.{csv,json} and as a table on stdout.
 //
+// Google Benchmark executable (one benchmark worst_case/<solver>/n:<n>/<form> per case, its
+// counters hold the figures; standard flags such as --benchmark_filter apply).
 // Environment: LPCTL_BENCH_WORST_SAMPLES (default 6283), LPCTL_BENCH_WORST_REPLAYS (default 3),
 // LPCTL_BENCH_OUT (folder, default "output"), LPCTL_BENCH_WORST_ORDERS (comma list, default
 // 50,400,1000), LPCTL_BENCH_WORST_SOLVERS (comma list, default simplex,glpk,clp when available).
@@ -23,9 +25,12 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <benchmark/benchmark.h>
 
 #include "app/RuntimeStudy.h"
 #include "bench/ChainTrace.h"
@@ -175,36 +180,80 @@ void writeOutputs(const std::vector<CaseResult>& results) {
             << (dir / "bench_worst_case.json").string() << "\n";
 }
 
-}  // namespace
+std::vector<CaseResult> gResults;
 
-int main() {
-  const int samples = envInt("LPCTL_BENCH_WORST_SAMPLES", 6283);
-  const int replays = envInt("LPCTL_BENCH_WORST_REPLAYS", 3);
-  std::vector<std::string> orders = envList("LPCTL_BENCH_WORST_ORDERS", {"50", "400", "1000"});
-  std::vector<std::string> solvers = envList("LPCTL_BENCH_WORST_SOLVERS", lp::availableSolvers());
-  std::vector<CaseResult> results;
-  std::cout << "Per-sample solve time over " << samples << " warm samples (min over " << replays
+const bench::ChainTrace& traceFor(int n, int samples) {
+  static std::map<int, bench::ChainTrace> cache;
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
+  return cache.emplace(n, bench::recordChainTrace(n, samples)).first->second;
+}
+
+void worstCaseBenchmark(benchmark::State& state, std::string solver, int n,
+                        lp::TrackingFormulation form, int samples, int replays) {
+  const bench::ChainTrace& tr = traceFor(n, samples);
+  CaseResult r;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    r = runCase(tr, n, solver, form, replays);
+    state.SetIterationTime(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  state.counters["median_us"] = r.medianUs;
+  state.counters["p99_us"] = r.p99Us;
+  state.counters["max_us"] = r.maxUs;
+  state.counters["max_over_median"] = r.maxUs / r.medianUs;
+  state.counters["sample_at_max"] = r.sampleAtMax;
+  state.counters["iter_at_max"] = r.iterationsAtMax;
+  state.counters["twins_at_max"] = r.twinsAtMax;
+  state.counters["raw_max_us"] = r.rawMaxUs;
+  state.counters["non_optimal"] = r.nonOptimal;
+  gResults.push_back(r);
+}
+
+void printTable(const std::vector<CaseResult>& results, int samples, int replays) {
+  std::cout << "\nPer-sample solve time over " << samples << " warm samples (min over " << replays
             << " replays per sample; steady state = every warm sample, i.e. samples 1.." << samples
             << ")\n";
   std::cout << "solver   n     form      median us   p99 us    max us  max/median  at sample "
                "(pivots, twin exchanges, refactorisations)  raw max us  first warm us (pivots)\n";
-  for (const std::string& o : orders) {
-    const int n = std::atoi(o.c_str());
-    const bench::ChainTrace tr = bench::recordChainTrace(n, samples);
+  for (const CaseResult& r : results)
+    std::cout << std::left << std::setw(8) << r.solver << " " << std::setw(5) << r.n << " "
+              << std::setw(9) << r.form << std::right << std::fixed << std::setprecision(2)
+              << std::setw(10) << r.medianUs << std::setw(9) << r.p99Us << std::setw(10)
+              << r.maxUs << std::setw(11) << r.maxUs / r.medianUs << "  " << std::setw(9)
+              << r.sampleAtMax << " (" << r.iterationsAtMax << ", "
+              << (r.solver == "simplex" ? std::to_string(r.twinsAtMax) + ", " +
+                                              std::to_string(r.refactorsAtMax)
+                                        : std::string("n/a"))
+              << ")" << std::setw(12) << r.rawMaxUs << std::setw(12)
+              << r.firstWarmUs << " (" << r.firstWarmIterations << ")\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  const int samples = envInt("LPCTL_BENCH_WORST_SAMPLES", 6283);
+  const int replays = envInt("LPCTL_BENCH_WORST_REPLAYS", 3);
+  const std::vector<std::string> orders =
+      envList("LPCTL_BENCH_WORST_ORDERS", {"50", "400", "1000"});
+  const std::vector<std::string> solvers =
+      envList("LPCTL_BENCH_WORST_SOLVERS", lp::availableSolvers());
+  for (const std::string& o : orders)
     for (const std::string& solver : solvers)
       for (auto form : {lp::TrackingFormulation::kStandard, lp::TrackingFormulation::kCompact}) {
-        const CaseResult r = runCase(tr, n, solver, form, replays);
-        results.push_back(r);
-        std::cout << std::left << std::setw(8) << r.solver << " " << std::setw(5) << r.n << " "
-                  << std::setw(9) << r.form << std::right << std::fixed << std::setprecision(2)
-                  << std::setw(10) << r.medianUs << std::setw(9) << r.p99Us << std::setw(10)
-                  << r.maxUs << std::setw(11) << r.maxUs / r.medianUs << "  " << std::setw(9)
-                  << r.sampleAtMax << " (" << r.iterationsAtMax << ", " << r.twinsAtMax << ", "
-                  << r.refactorsAtMax << ")" << std::setw(12) << r.rawMaxUs << std::setw(12)
-                  << r.firstWarmUs << " (" << r.firstWarmIterations << ")\n";
-        std::cout.flush();
+        const int n = std::atoi(o.c_str());
+        const std::string name = "worst_case/" + solver + "/n:" + o + "/" + lp::toString(form);
+        benchmark::RegisterBenchmark(name.c_str(), worstCaseBenchmark, solver, n, form, samples,
+                                     replays)
+            ->Iterations(1)
+            ->UseManualTime()
+            ->Unit(benchmark::kMillisecond);
       }
-  }
-  writeOutputs(results);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  printTable(gResults, samples, replays);
+  writeOutputs(gResults);
   return 0;
 }
