@@ -1,7 +1,8 @@
 // bench_worst_case — the per-sample worst case of the warm-started tracking LP.
 //
-// For each order n and formulation, one full period of the chain's reference (2π s, 6,283
-// samples at 1 ms) is recorded once (bench/ChainTrace.h) and replayed R times, each time through
+// For each plant (the chain at orders n, and the arm circle, relinearised every sample) and
+// formulation, one full period of the reference (2π s, 6,283 samples at 1 ms) is recorded once
+// (bench/ChainTrace.h for the chain) and replayed R times, each time through
 // a fresh lp::TrackingLp: sample 0 is the solve from the slack basis (cold, not part of the
 // steady state), samples 1.. are warm. The sequence of LPs and of pivots is deterministic, so a
 // sample's time is taken as its minimum over the R replays: that removes what the operating system
@@ -12,11 +13,11 @@
 // and the worst single-replay time (which includes the OS noise). Written to
 // output/bench_worst_case.{csv,json} and as a table on stdout.
 //
-// Google Benchmark executable (one benchmark worst_case/<solver>/n:<n>/<form> per case, its
+// Google Benchmark executable (one benchmark worst_case/<solver>/<chainN|arm>/<form> per case, its
 // counters hold the figures; standard flags such as --benchmark_filter apply).
 // Environment: LPCTL_BENCH_WORST_SAMPLES (default 6283), LPCTL_BENCH_WORST_REPLAYS (default 3),
-// LPCTL_BENCH_OUT (folder, default "output"), LPCTL_BENCH_WORST_ORDERS (comma list, default
-// 50,400,1000), LPCTL_BENCH_WORST_SOLVERS (comma list, default simplex,glpk,clp when available).
+// LPCTL_BENCH_OUT (folder, default "output"), LPCTL_BENCH_WORST_PLANTS (comma list of chain
+// orders and "arm", default 50,400,1000,arm), LPCTL_BENCH_WORST_SOLVERS (comma list, default simplex,glpk,clp when available).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -34,6 +35,8 @@
 
 #include "app/RuntimeStudy.h"
 #include "bench/ChainTrace.h"
+#include "dynamics/TwoLinkArm.h"
+#include "trajectories/TaskCircle.h"
 #include "lp/Simplex.h"
 #include "lp/Solver.h"
 #include "lp/TrackingLp.h"
@@ -62,7 +65,7 @@ struct SampleCost {
 };
 
 struct CaseResult {
-  std::string solver, form;
+  std::string plant, solver, form;
   int n = 0, samples = 0, replays = 0;
   double medianUs = 0, p99Us = 0, maxUs = 0, rawMaxUs = 0;
   int sampleAtMax = 0, iterationsAtMax = 0, twinsAtMax = 0, refactorsAtMax = 0;
@@ -71,16 +74,103 @@ struct CaseResult {
   int firstWarmIterations = 0;
 };
 
-CaseResult runCase(const bench::ChainTrace& tr, int n, const std::string& solver,
-                   lp::TrackingFormulation form, int replays) {
+// One plant's recorded sequence of tracking LPs: the fixed spec (formulation set per case) and,
+// per sample, p, the target and (time-varying plants) the Δ values in the pattern's order.
+struct LpTrace {
+  std::string plant;  // "chain" or "arm"
+  int n = 0;
+  lp::TrackingLpSpec spec;
+  std::vector<Eigen::VectorXd> p, target;
+  std::vector<std::vector<double>> deltaValues;  // empty for an LTI plant
+};
+
+LpTrace chainLpTrace(int n, int samples) {
+  bench::ChainTrace tr = bench::recordChainTrace(n, samples);
+  LpTrace t;
+  t.plant = "chain";
+  t.n = n;
+  t.spec = bench::chainSpec(n, lp::TrackingFormulation::kCompact);
+  t.p = std::move(tr.p);
+  t.target = std::move(tr.target);
+  return t;
+}
+
+// The arm circle (lpctl arm-circle's defaults: weights 10, 10, 1, 1, |τ| ≤ 50 N·m, x_d(k)),
+// relinearised from Simbody at every sample as the controller does.
+LpTrace armLpTrace(int samples) {
+  dynamics::TwoLinkArm plant;
+  trajectories::ArmCircleReference ref(trajectories::CircleSpec{}, trajectories::ArmGeometry{},
+                                       trajectories::ElbowBranch::kPositive, 6.283185307179586);
+  app::LpControllerSettings s;
+  s.weights = Eigen::Vector4d(10, 10, 1, 1);
+  s.uLower = Eigen::Vector2d(-50, -50);
+  s.uUpper = Eigen::Vector2d(50, 50);
+  s.xLower = Eigen::Vector4d::Constant(-1e3);
+  s.xUpper = Eigen::Vector4d::Constant(1e3);
+  app::LpController c(s, 4, 2);
+  LpTrace t;
+  t.plant = "arm";
+  t.n = 4;
+  Eigen::VectorXd xd, u;
+  ref.evaluate(0.0, &xd);
+  plant.reset(xd, 0.0);
+  dynamics::LinearModel model;
+  for (int k = 0; k <= samples; ++k) {
+    ref.evaluate(plant.time(), &xd);
+    plant.model(&model);
+    app::ControlInput in;
+    in.t = plant.time();
+    in.x = &plant.state();
+    in.xd = &xd;
+    in.xdNext = &xd;
+    in.model = &model;
+    in.dt = bench::kChainDt;
+    c.control(in, &u);
+    if (k == 0) {  // the controller's LP: Δ on the whole rows of B that are non-zero
+      std::vector<Eigen::Triplet<double>> entries;
+      for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 4; ++i)
+          if (model.B.row(i).cwiseAbs().maxCoeff() != 0.0)
+            entries.emplace_back(i, j, model.B(i, j) * bench::kChainDt);
+      t.spec.delta.resize(4, 2);
+      t.spec.delta.setFromTriplets(entries.begin(), entries.end());
+      t.spec.delta.makeCompressed();
+      t.spec.weights = s.weights;
+      t.spec.uLower = s.uLower;
+      t.spec.uUpper = s.uUpper;
+      t.spec.xLower = s.xLower;
+      t.spec.xUpper = s.xUpper;
+    }
+    t.p.push_back(c.lastFreeResponse());
+    t.target.push_back(c.lastTarget());
+    // Δ = B dt on the controller's pattern (whole rows of B that are non-zero), storage order.
+    const Eigen::SparseMatrix<double>& pattern = t.spec.delta;
+    std::vector<double> values;
+    values.reserve(pattern.nonZeros());
+    for (int j = 0; j < pattern.outerSize(); ++j)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(pattern, j); it; ++it)
+        values.push_back(model.B(it.row(), j) * bench::kChainDt);
+    t.deltaValues.push_back(std::move(values));
+    plant.step(u);
+  }
+  return t;
+}
+
+CaseResult runCase(const LpTrace& tr, const std::string& solver, lp::TrackingFormulation form,
+                   int replays) {
+  const int n = tr.n;
   const int S = static_cast<int>(tr.p.size()) - 1;
   std::vector<SampleCost> cost(S + 1);
   int nonOptimal = 0;
   for (int r = 0; r < replays; ++r) {
-    lp::TrackingLp lpm(bench::chainSpec(n, form), lp::makeSolver(solver));
+    lp::TrackingLpSpec spec = tr.spec;
+    spec.formulation = form;
+    lp::TrackingLp lpm(spec, lp::makeSolver(solver));
     auto* simplex = dynamic_cast<lp::Simplex*>(&lpm.solver());
     Eigen::VectorXd u(1);
+    u.resize(spec.delta.cols());
     for (int k = 0; k <= S; ++k) {
+      if (!tr.deltaValues.empty()) lpm.setDeltaValues(tr.deltaValues[k].data());
       const lp::TrackingSolution s = lpm.solve(tr.p[k], tr.target[k], &u);
       SampleCost& c = cost[k];
       c.minUs = std::min(c.minUs, s.solveMicros);
@@ -94,6 +184,7 @@ CaseResult runCase(const bench::ChainTrace& tr, int n, const std::string& solver
     }
   }
   CaseResult res;
+  res.plant = tr.plant;
   res.solver = solver;
   res.form = lp::toString(form);
   res.n = n;
@@ -121,8 +212,8 @@ CaseResult runCase(const bench::ChainTrace& tr, int n, const std::string& solver
   if (std::getenv("LPCTL_BENCH_WORST_DUMP")) {
     for (int k = 1; k <= S; ++k)
       if (cost[k].minUs > 5.0 * res.medianUs)
-        std::fprintf(stderr, "%s n=%d %s sample %d: %.2f us, %d pivots, %d twins, %d refactors\n",
-                     solver.c_str(), n, res.form.c_str(), k, cost[k].minUs, cost[k].iterations,
+        std::fprintf(stderr, "%s %s n=%d %s sample %d: %.2f us, %d pivots, %d twins, %d refactors\n",
+                     tr.plant.c_str(), solver.c_str(), n, res.form.c_str(), k, cost[k].minUs, cost[k].iterations,
                      cost[k].twinExchanges, cost[k].refactorizations);
   }
   return res;
@@ -135,19 +226,19 @@ void writeOutputs(const std::vector<CaseResult>& results) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   std::ostringstream csv, json;
-  csv << "solver,n,form,samples,replays,median_us,p99_us,max_us,max_over_median,raw_max_us,"
+  csv << "plant,solver,n,form,samples,replays,median_us,p99_us,max_us,max_over_median,raw_max_us,"
          "sample_at_max,iterations_at_max,twin_exchanges_at_max,refactorizations_at_max,"
          "max_iterations,first_warm_us,first_warm_iterations,non_optimal\n";
   json << "{\n  \"worst_case\": [\n";
   for (std::size_t i = 0; i < results.size(); ++i) {
     const CaseResult& r = results[i];
     const double ratio = r.maxUs / r.medianUs;
-    csv << r.solver << ',' << r.n << ',' << r.form << ',' << r.samples << ',' << r.replays << ','
+    csv << r.plant << ',' << r.solver << ',' << r.n << ',' << r.form << ',' << r.samples << ',' << r.replays << ','
         << r.medianUs << ',' << r.p99Us << ',' << r.maxUs << ',' << ratio << ',' << r.rawMaxUs
         << ',' << r.sampleAtMax << ',' << r.iterationsAtMax << ',' << r.twinsAtMax << ','
         << r.refactorsAtMax << ',' << r.maxIterations << ',' << r.firstWarmUs << ','
         << r.firstWarmIterations << ',' << r.nonOptimal << "\n";
-    json << "    {\"solver\": \"" << r.solver << "\", \"n\": " << r.n << ", \"form\": \"" << r.form
+    json << "    {\"plant\": \"" << r.plant << "\", \"solver\": \"" << r.solver << "\", \"n\": " << r.n << ", \"form\": \"" << r.form
          << "\", \"samples\": " << r.samples << ", \"replays\": " << r.replays
          << ", \"median_us\": " << r.medianUs << ", \"p99_us\": " << r.p99Us
          << ", \"max_us\": " << r.maxUs << ", \"max_over_median\": " << ratio
@@ -182,20 +273,22 @@ void writeOutputs(const std::vector<CaseResult>& results) {
 
 std::vector<CaseResult> gResults;
 
-const bench::ChainTrace& traceFor(int n, int samples) {
-  static std::map<int, bench::ChainTrace> cache;
-  auto it = cache.find(n);
+// "arm" or a chain order; recorded once per process.
+const LpTrace& traceFor(const std::string& plant, int samples) {
+  static std::map<std::string, LpTrace> cache;
+  auto it = cache.find(plant);
   if (it != cache.end()) return it->second;
-  return cache.emplace(n, bench::recordChainTrace(n, samples)).first->second;
+  LpTrace t = plant == "arm" ? armLpTrace(samples) : chainLpTrace(std::atoi(plant.c_str()), samples);
+  return cache.emplace(plant, std::move(t)).first->second;
 }
 
-void worstCaseBenchmark(benchmark::State& state, std::string solver, int n,
+void worstCaseBenchmark(benchmark::State& state, std::string solver, std::string plant,
                         lp::TrackingFormulation form, int samples, int replays) {
-  const bench::ChainTrace& tr = traceFor(n, samples);
+  const LpTrace& tr = traceFor(plant, samples);
   CaseResult r;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
-    r = runCase(tr, n, solver, form, replays);
+    r = runCase(tr, solver, form, replays);
     state.SetIterationTime(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
@@ -215,10 +308,11 @@ void printTable(const std::vector<CaseResult>& results, int samples, int replays
   std::cout << "\nPer-sample solve time over " << samples << " warm samples (min over " << replays
             << " replays per sample; steady state = every warm sample, i.e. samples 1.." << samples
             << ")\n";
-  std::cout << "solver   n     form      median us   p99 us    max us  max/median  at sample "
+  std::cout << "plant  solver   n     form      median us   p99 us    max us  max/median  at sample "
                "(pivots, twin exchanges, refactorisations)  raw max us  first warm us (pivots)\n";
   for (const CaseResult& r : results)
-    std::cout << std::left << std::setw(8) << r.solver << " " << std::setw(5) << r.n << " "
+    std::cout << std::left << std::setw(6) << r.plant << " " << std::setw(8) << r.solver << " "
+              << std::setw(5) << r.n << " "
               << std::setw(9) << r.form << std::right << std::fixed << std::setprecision(2)
               << std::setw(10) << r.medianUs << std::setw(9) << r.p99Us << std::setw(10)
               << r.maxUs << std::setw(11) << r.maxUs / r.medianUs << "  " << std::setw(9)
@@ -236,17 +330,18 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   const int samples = envInt("LPCTL_BENCH_WORST_SAMPLES", 6283);
   const int replays = envInt("LPCTL_BENCH_WORST_REPLAYS", 3);
-  const std::vector<std::string> orders =
-      envList("LPCTL_BENCH_WORST_ORDERS", {"50", "400", "1000"});
+  const std::vector<std::string> plants =
+      envList("LPCTL_BENCH_WORST_PLANTS", {"50", "400", "1000", "arm"});
   const std::vector<std::string> solvers =
       envList("LPCTL_BENCH_WORST_SOLVERS", lp::availableSolvers());
-  for (const std::string& o : orders)
+  for (const std::string& plant : plants)
     for (const std::string& solver : solvers)
       for (auto form : {lp::TrackingFormulation::kStandard, lp::TrackingFormulation::kCompact}) {
-        const int n = std::atoi(o.c_str());
-        const std::string name = "worst_case/" + solver + "/n:" + o + "/" + lp::toString(form);
-        benchmark::RegisterBenchmark(name.c_str(), worstCaseBenchmark, solver, n, form, samples,
-                                     replays)
+        const std::string name = "worst_case/" + solver + "/" +
+                                 (plant == "arm" ? plant : "chain" + plant) + "/" +
+                                 lp::toString(form);
+        benchmark::RegisterBenchmark(name.c_str(), worstCaseBenchmark, solver, plant, form,
+                                     samples, replays)
             ->Iterations(1)
             ->UseManualTime()
             ->Unit(benchmark::kMillisecond);
