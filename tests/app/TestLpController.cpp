@@ -178,6 +178,39 @@ TEST(LpController, ChainKeepsTheFirstStateOnTheReference) {
   }
 }
 
+// The worst case of the warm-started simplex (performance issue): at t = π/2 + kπ the errors of
+// the n/2 states that follow ±5 cos t all change sign in one sample, and the first warm sample
+// follows a cold solve whose zero errors left equality logicals basic. Both used to cost ~n/2 dual
+// pivots; now they are split-twin exchanges and a clean-up inside the cold solve. Pivot counts are
+// deterministic, so this is asserted on counts, not times (timings live in bench/).
+TEST(LpController, ChainWarmSamplesNeverPivotInBursts) {
+  const int order = 200;
+  for (auto form : {lp::TrackingFormulation::kCompact, lp::TrackingFormulation::kStandard}) {
+    dynamics::IntegratorChain plant(order);
+    trajectories::SinusoidStack ref(trajectories::Sinusoid(5.0, 1.0), order);
+    app::LpControllerSettings s;
+    s.weights = Eigen::VectorXd::Ones(order);
+    s.uLower = Eigen::VectorXd::Constant(1, -10.0);
+    s.uUpper = Eigen::VectorXd::Constant(1, 10.0);
+    s.xLower = Eigen::VectorXd::Constant(order, -1e6);
+    s.xUpper = Eigen::VectorXd::Constant(order, 1e6);
+    s.formulation = form;
+    s.solver = "simplex";
+    app::LpController c(s, order, 1);
+    const Loop r = runClosedLoop(plant, ref, c, 1600);  // through t = π/2 (sample 1571)
+    expectAllOptimal(r, "chain 200");
+    int worst = 0, worstSample = 0;
+    for (std::size_t k = 1; k < r.stats.size(); ++k)
+      if (r.stats[k].iterations > worst) {
+        worst = r.stats[k].iterations;
+        worstSample = static_cast<int>(k);
+      }
+    EXPECT_LE(worst, 2) << lp::toString(form) << ": sample " << worstSample << " pivoted "
+                        << worst << " times (the burst was ~" << order / 2 << ")";
+    EXPECT_LE(maxAbsError(r, 0), 1e-9);
+  }
+}
+
 // Two-link arm following the circle, H and c from Simbody relinearised every sample, weights
 // [10 10 1 1], torques ±50 N·m, loose joint bounds, reference x_d(k) as the report does.
 struct ArmRun {
