@@ -1,5 +1,8 @@
 #include "lp/Solver.h"
 
+#include <stdexcept>
+#include <string>
+
 namespace lp {
 
 const char* toString(Status s) {
@@ -13,6 +16,28 @@ const char* toString(Status s) {
     case Status::kNumericalFailure: return "numerical_failure";
   }
   return "unknown";
+}
+
+namespace detail {
+void checkBoundsRangeArguments(const char* where, int first, int count, const double* lower,
+                               const double* upper) {
+  if (count < 0)
+    throw std::invalid_argument(std::string(where) + ": count " + std::to_string(count) +
+                                " (first " + std::to_string(first) + ") must be >= 0");
+  if (count > 0 && (lower == nullptr || upper == nullptr))
+    throw std::invalid_argument(std::string(where) + ": lower and upper must point to " +
+                                std::to_string(count) + " entries each (got a null pointer)");
+}
+}  // namespace detail
+
+void Solver::setRowBoundsRange(int first, int count, const double* lower, const double* upper) {
+  detail::checkBoundsRangeArguments("lp::Solver::setRowBoundsRange", first, count, lower, upper);
+  for (int k = 0; k < count; ++k) setRowBounds(first + k, lower[k], upper[k]);
+}
+
+void Solver::setColBoundsRange(int first, int count, const double* lower, const double* upper) {
+  detail::checkBoundsRangeArguments("lp::Solver::setColBoundsRange", first, count, lower, upper);
+  for (int k = 0; k < count; ++k) setColBounds(first + k, lower[k], upper[k]);
 }
 
 }  // namespace lp

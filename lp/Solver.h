@@ -88,6 +88,19 @@ class Solver {
   // Changes an entry that exists in the loaded model's sparsity pattern (throws otherwise).
   virtual void setCoefficient(int row, int col, double value) = 0;
 
+  // Batched bound changes for a contiguous range: row (column) first + k gets [lower[k],
+  // upper[k]] for k = 0 .. count − 1 (lower and upper hold count entries, model units).
+  // Contract: exactly the effect, and the errors, of calling setRowBounds(first + k, lower[k],
+  // upper[k]) (setColBounds) for k = 0, 1, … in order: the same validation and messages (an
+  // index outside the model or a bad pair throws std::invalid_argument naming that row or
+  // column, and the entries before it keep their new bounds), the same solver state after
+  // success. count = 0 does nothing; count < 0, or a null array with count > 0, throws
+  // std::invalid_argument. Cost: O(count) without per-entry virtual calls or allocations where
+  // a solver overrides it; the default loops over the single setter. The tracking LP writes n
+  // (compact) or 3n (standard) row bounds per control sample through this.
+  virtual void setRowBoundsRange(int first, int count, const double* lower, const double* upper);
+  virtual void setColBoundsRange(int first, int count, const double* lower, const double* upper);
+
   // Warm start: replaces the held basis. An empty Basis means "cold start" (slack basis).
   virtual void setBasis(const Basis& basis) = 0;
 
@@ -106,5 +119,12 @@ class Solver {
 // when a reference solver was not compiled in.
 std::unique_ptr<Solver> makeSolver(const std::string& name);
 std::vector<std::string> availableSolvers();
+
+namespace detail {
+// Shared by the setRowBoundsRange / setColBoundsRange implementations: throws
+// std::invalid_argument (prefixed by where) for count < 0 or a null array with count > 0.
+void checkBoundsRangeArguments(const char* where, int first, int count, const double* lower,
+                               const double* upper);
+}  // namespace detail
 
 }  // namespace lp

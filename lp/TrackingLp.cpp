@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace lp {
 
@@ -89,20 +90,42 @@ struct TrackingLp::Impl {
   // Rows that Δ touches (sorted, unique): the only states u can move.
   std::vector<int> touchedRows;
   std::vector<char> rowTouched;  // n flags, 1 for the rows in touchedRows
+  // Compact form, state boxes: openBox[i] = 1 when state i is untouched by Δ and e±_i hold
+  // [0, ∞) in `model` and in the solver (then, while p_i stays inside [θ_i, λ_i], nothing is to
+  // be done for it); closedStates lists the others in increasing order (rebuilt when stale).
+  std::vector<char> openBox;
+  std::vector<int> closedStates;
+  bool closedStatesStale = false;
+  // max θ_i and min λ_i over the untouched states (−∞ / +∞ when there are none): p inside
+  // [untouchedThetaMax, untouchedLambdaMin] means every untouched state is inside its bounds.
+  double untouchedThetaMax = -kInf, untouchedLambdaMin = kInf;
+  void updateStateBox(int i, const double* pv, const double* tv);  // e± bounds of state i
+  // Standard form: maximal segments [a, b) of states with finite θ (λ): their bound rows are
+  // the equalities updated per sample; the other bound rows stay free.
+  std::vector<std::pair<int, int>> thetaSegments, lambdaSegments;
   // Work for the tie-break: x̂ on touched rows (other entries unused).
   Eigen::VectorXd xhat;
   Eigen::VectorXd uPrev;  // last returned input (hold-last-input on failure)
 
   int uCol(int j) const { return 2 * n + j; }  // u (compact) or ũ (standard)
 
-  void setRow(int i, double lo, double up) {
-    if (model.rowLower[i] == lo && model.rowUpper[i] == up) return;
-    model.rowLower[i] = lo;
-    model.rowUpper[i] = up;
-    solver->setRowBounds(i, lo, up);
+  // The solver's data may differ from `model` after a setter threw (the model already holds
+  // the values of a whole run, the solver only those before the bad entry): then the next
+  // update sends every value instead of only the changed ones.
+  bool solverOutOfSync = false;
+
+  // Rows [begin, end), equalities in `model` that stay equalities, get [v, v] with v = rhs(i).
+  // Only rows whose value changed are written, into `model` and, as maximal runs of consecutive
+  // changed rows, through the solver's batched setter (one call per run: for the chain every
+  // row changes, so one call). O(end − begin), no allocation.
+  template <class Rhs>
+  void updateEqualityRows(int begin, int end, Rhs rhs);
+  void sendRows(int first, int count) {
+    solver->setRowBoundsRange(first, count, model.rowLower.data() + first,
+                              model.rowUpper.data() + first);
   }
   void setCol(int j, double lo, double up) {
-    if (model.colLower[j] == lo && model.colUpper[j] == up) return;
+    if (!solverOutOfSync && model.colLower[j] == lo && model.colUpper[j] == up) return;
     model.colLower[j] = lo;
     model.colUpper[j] = up;
     solver->setColBounds(j, lo, up);
@@ -110,6 +133,7 @@ struct TrackingLp::Impl {
 
   void build();
   void updateData(const Eigen::VectorXd& p, const Eigen::VectorXd& target);
+  void writeData(const Eigen::VectorXd& p, const Eigen::VectorXd& target);  // updateData's body
   void recomputeDeltaAlpha();
   void applyDeltaValues(const double* values);
   void tieBreak(const Eigen::VectorXd& p, const Eigen::VectorXd& target, Eigen::VectorXd* u);
@@ -186,6 +210,37 @@ void TrackingLp::Impl::build() {
   touchedRows.erase(std::unique(touchedRows.begin(), touchedRows.end()), touchedRows.end());
   rowTouched.assign(n, 0);
   for (int i : touchedRows) rowTouched[i] = 1;
+  openBox.assign(n, 0);
+  closedStates.clear();
+  closedStates.reserve(n);
+  for (int i = 0; i < n; ++i) {
+    openBox[i] = !standard && !rowTouched[i];  // e± are built with [0, ∞)
+    if (!openBox[i]) closedStates.push_back(i);
+  }
+  closedStatesStale = false;
+  untouchedThetaMax = -kInf;
+  untouchedLambdaMin = kInf;
+  for (int i = 0; i < n; ++i)
+    if (!rowTouched[i]) {
+      untouchedThetaMax = std::max(untouchedThetaMax, theta[i]);
+      untouchedLambdaMin = std::min(untouchedLambdaMin, lambda[i]);
+    }
+  auto finiteSegments = [this](const Eigen::VectorXd& bound) {
+    std::vector<std::pair<int, int>> segments;
+    for (int a = 0; a < n;) {
+      if (!std::isfinite(bound[a])) {
+        ++a;
+        continue;
+      }
+      int b = a + 1;
+      while (b < n && std::isfinite(bound[b])) ++b;
+      segments.emplace_back(a, b);
+      a = b;
+    }
+    return segments;
+  };
+  thetaSegments = finiteSegments(theta);
+  lambdaSegments = finiteSegments(lambda);
   deltaAlpha = Eigen::VectorXd::Zero(n);
   if (standard) recomputeDeltaAlpha();
   xhat = Eigen::VectorXd::Zero(n);
@@ -216,30 +271,95 @@ void TrackingLp::Impl::applyDeltaValues(const double* values) {
   if (changed && formulation == TrackingFormulation::kStandard) recomputeDeltaAlpha();
 }
 
-void TrackingLp::Impl::updateData(const Eigen::VectorXd& p, const Eigen::VectorXd& target) {
-  if (formulation == TrackingFormulation::kStandard) {
-    for (int i = 0; i < n; ++i) {
-      const double rhs = p[i] - target[i] + deltaAlpha[i];
-      setRow(i, rhs, rhs);
-      if (std::isfinite(theta[i])) setRow(n + i, theta[i] - target[i], theta[i] - target[i]);
-      if (std::isfinite(lambda[i]))
-        setRow(2 * n + i, lambda[i] - target[i], lambda[i] - target[i]);
+template <class Rhs>
+void TrackingLp::Impl::updateEqualityRows(int begin, int end, Rhs rhs) {
+  double* lower = model.rowLower.data();
+  double* upper = model.rowUpper.data();
+  const bool all = solverOutOfSync;
+  int runStart = -1;  // first row of the current run of changed rows, or -1
+  for (int i = begin; i < end; ++i) {
+    const double v = rhs(i);
+    if (lower[i] == v && !all) {  // upper[i] == lower[i]: these rows are always equalities
+      if (runStart >= 0) {
+        sendRows(runStart, i - runStart);
+        runStart = -1;
+      }
+      continue;
     }
+    lower[i] = v;
+    upper[i] = v;
+    if (runStart < 0) runStart = i;
+  }
+  if (runStart >= 0) sendRows(runStart, end - runStart);
+}
+
+void TrackingLp::Impl::updateStateBox(int i, const double* pv, const double* tv) {
+  const char wasOpen = openBox[i];
+  if (!rowTouched[i] && theta[i] <= pv[i] && pv[i] <= lambda[i]) {
+    // x̂_i = p_i whatever u is, and it satisfies its bounds: the state-bound boxes cannot be
+    // active, so e± keep (or get back) [0, ∞) (header: per-sample cost).
+    setCol(i, 0.0, kInf);
+    setCol(n + i, 0.0, kInf);
+    openBox[i] = 1;
+  } else {
+    // e⁺ − e⁻ ranges over exactly [θ − x_t, λ − x_t] (header); max(0, ±inf) keeps infinities.
+    setCol(i, std::max(0.0, theta[i] - tv[i]), std::max(0.0, lambda[i] - tv[i]));
+    setCol(n + i, std::max(0.0, tv[i] - lambda[i]), std::max(0.0, tv[i] - theta[i]));
+    openBox[i] = 0;
+  }
+  if (openBox[i] != wasOpen) closedStatesStale = true;
+}
+
+void TrackingLp::Impl::updateData(const Eigen::VectorXd& p, const Eigen::VectorXd& target) {
+  try {
+    writeData(p, target);
+  } catch (...) {
+    solverOutOfSync = true;  // a setter threw part-way (bad data): resend everything next time
+    throw;
+  }
+  solverOutOfSync = false;
+}
+
+void TrackingLp::Impl::writeData(const Eigen::VectorXd& p, const Eigen::VectorXd& target) {
+  const double* pv = p.data();
+  const double* tv = target.data();
+  if (formulation == TrackingFormulation::kStandard) {
+    const double* da = deltaAlpha.data();
+    const double* th = theta.data();
+    const double* la = lambda.data();
+    updateEqualityRows(0, n, [&](int i) { return pv[i] - tv[i] + da[i]; });
+    // Rows of infinite state bounds stay free and are never written: only the segments of
+    // finite bounds are updated.
+    for (const auto& [a, b] : thetaSegments)
+      updateEqualityRows(n + a, n + b, [&](int i) { return th[i - n] - tv[i - n]; });
+    for (const auto& [a, b] : lambdaSegments)
+      updateEqualityRows(2 * n + a, 2 * n + b,
+                         [&](int i) { return la[i - 2 * n] - tv[i - 2 * n]; });
+    return;
+  }
+  double pMin = kInf, pMax = -kInf;  // range of p, for the state-box fast path below
+  updateEqualityRows(0, n, [&](int i) {
+    const double pi = pv[i];
+    pMin = std::min(pMin, pi);
+    pMax = std::max(pMax, pi);
+    return pi - tv[i];
+  });
+  if (!solverOutOfSync && untouchedThetaMax <= pMin && pMax <= untouchedLambdaMin) {
+    // Every untouched state with open boxes stays inside its bounds (p lies within
+    // [max θ, min λ] of the untouched states): only the other states need their boxes
+    // recomputed. (The chain: one state, x_n.)
+    for (int i : closedStates) updateStateBox(i, pv, tv);
   } else {
     for (int i = 0; i < n; ++i) {
-      const double rhs = p[i] - target[i];
-      setRow(i, rhs, rhs);
-      if (!rowTouched[i] && theta[i] <= p[i] && p[i] <= lambda[i]) {
-        // x̂_i = p_i whatever u is, and it satisfies its bounds: the state-bound boxes cannot
-        // be active, so e± keep [0, ∞) and no setter is called (header: per-sample cost).
-        setCol(i, 0.0, kInf);
-        setCol(n + i, 0.0, kInf);
-        continue;
-      }
-      // e⁺ − e⁻ ranges over exactly [θ − x_t, λ − x_t] (header); max(0, ±inf) keeps infinities.
-      setCol(i, std::max(0.0, theta[i] - target[i]), std::max(0.0, lambda[i] - target[i]));
-      setCol(n + i, std::max(0.0, target[i] - lambda[i]), std::max(0.0, target[i] - theta[i]));
+      if (openBox[i] && theta[i] <= pv[i] && pv[i] <= lambda[i] && !solverOutOfSync) continue;
+      updateStateBox(i, pv, tv);
     }
+  }
+  if (closedStatesStale) {
+    closedStates.clear();  // capacity n reserved at build: no allocation
+    for (int i = 0; i < n; ++i)
+      if (!openBox[i]) closedStates.push_back(i);
+    closedStatesStale = false;
   }
 }
 

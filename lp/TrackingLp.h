@@ -52,8 +52,11 @@
 // at the input bounds, so J changes by no more than rounding. The primary optimum is untouched
 // (the LP itself carries no secondary cost).
 //
-// Per-sample cost: O(n + nnz(Δ)) updates, no heap allocation in TrackingLp itself (solver setters
-// are called only for values that changed). Not thread-safe.
+// Per-sample cost: O(n + nnz(Δ)) updates, no heap allocation in TrackingLp itself. Only values
+// that changed go to the solver: row bounds as runs of consecutive changed rows through
+// Solver::setRowBoundsRange (one call per sample for the chain), column bounds and Δ entries
+// one by one. If a solver setter throws (e.g. p − x_t overflows to ±inf), the next sample resends
+// all data, so the solver never keeps a stale value. Not thread-safe.
 #pragma once
 
 #include <memory>

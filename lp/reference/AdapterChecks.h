@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lp/Model.h"
@@ -19,30 +20,44 @@ inline void requireLoaded(bool loaded, const std::string& solver, const char* wh
     throw std::invalid_argument(solver + "::" + what + ": no model loaded (call load() first)");
 }
 
-inline void checkRowIndex(const Model& m, int row, const std::string& where) {
+// `where` names the caller in messages: a C string, a std::string, or a callable returning one
+// (built only when a check fails, so that per-sample setters do not allocate).
+inline std::string whereText(const char* where) { return where; }
+inline std::string whereText(const std::string& where) { return where; }
+template <class F, class = decltype(std::declval<const F&>()())>
+std::string whereText(const F& where) {
+  return where();
+}
+
+template <class Where>
+void checkRowIndex(const Model& m, int row, const Where& where) {
   if (row < 0 || row >= m.numRows())
-    throw std::invalid_argument(where + ": row " + std::to_string(row) + " outside 0.." +
+    throw std::invalid_argument(whereText(where) + ": row " + std::to_string(row) + " outside 0.." +
                                 std::to_string(m.numRows() - 1));
 }
 
-inline void checkColIndex(const Model& m, int col, const std::string& where) {
+template <class Where>
+void checkColIndex(const Model& m, int col, const Where& where) {
   if (col < 0 || col >= m.numCols())
-    throw std::invalid_argument(where + ": column " + std::to_string(col) + " outside 0.." +
-                                std::to_string(m.numCols() - 1));
+    throw std::invalid_argument(whereText(where) + ": column " + std::to_string(col) +
+                                " outside 0.." + std::to_string(m.numCols() - 1));
 }
 
-inline void checkBoundPair(double lower, double upper, const std::string& where) {
+template <class Where>
+void checkBoundPair(double lower, double upper, const Where& where) {
   if (std::isnan(lower) || std::isnan(upper) || lower > upper || lower == kInf || upper == -kInf) {
     std::ostringstream os;
-    os << where << ": invalid bounds [" << lower << ", " << upper
+    os << whereText(where) << ": invalid bounds [" << lower << ", " << upper
        << "] (expected lower <= upper, no NaN, lower < +inf, upper > -inf)";
     throw std::invalid_argument(os.str());
   }
 }
 
-inline void checkFiniteValue(double v, const std::string& where) {
+template <class Where>
+void checkFiniteValue(double v, const Where& where) {
   if (!std::isfinite(v))
-    throw std::invalid_argument(where + ": value is not finite (expected a finite number)");
+    throw std::invalid_argument(whereText(where) +
+                                ": value is not finite (expected a finite number)");
 }
 
 // Model::validate() does not check that row indices within a column are unique; both libraries

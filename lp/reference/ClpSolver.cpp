@@ -14,6 +14,8 @@ void ClpSolver::load(const Model&) {}
 void ClpSolver::setOptions(const SolverOptions&) {}
 void ClpSolver::setRowBounds(int, double, double) {}
 void ClpSolver::setColBounds(int, double, double) {}
+void ClpSolver::setRowBoundsRange(int, int, const double*, const double*) {}
+void ClpSolver::setColBoundsRange(int, int, const double*, const double*) {}
 void ClpSolver::setCost(int, double) {}
 void ClpSolver::setCoefficient(int, int, double) {}
 void ClpSolver::setBasis(const Basis&) {}
@@ -249,7 +251,9 @@ void ClpSolver::setRowBounds(int row, double lower, double upper) {
   Impl& s = *impl_;
   detail::requireLoaded(s.loaded, "ClpSolver", "setRowBounds");
   detail::checkRowIndex(s.model, row, "ClpSolver::setRowBounds");
-  detail::checkBoundPair(lower, upper, "ClpSolver::setRowBounds(row " + s.model.rowName(row) + ")");
+  detail::checkBoundPair(lower, upper, [&] {
+    return "ClpSolver::setRowBounds(row " + s.model.rowName(row) + ")";
+  });
   s.model.rowLower[row] = lower;
   s.model.rowUpper[row] = upper;
   s.clp->setRowBounds(row, toClp(lower), toClp(upper));  // updates kept work copies too
@@ -259,17 +263,36 @@ void ClpSolver::setColBounds(int col, double lower, double upper) {
   Impl& s = *impl_;
   detail::requireLoaded(s.loaded, "ClpSolver", "setColBounds");
   detail::checkColIndex(s.model, col, "ClpSolver::setColBounds");
-  detail::checkBoundPair(lower, upper, "ClpSolver::setColBounds(column " + s.model.colName(col) + ")");
+  detail::checkBoundPair(lower, upper, [&] {
+    return "ClpSolver::setColBounds(column " + s.model.colName(col) + ")";
+  });
   s.model.colLower[col] = lower;
   s.model.colUpper[col] = upper;
   s.clp->setColumnBounds(col, toClp(lower), toClp(upper));
+}
+
+// CLP's batched setters (setRowSetBounds, setColumnSetBounds) want an index list and interleaved
+// bound pairs, i.e. copies per call; instead the loop of single setters runs here, called directly
+// (no virtual dispatch per entry), each entry going to ClpSimplex::setRowBounds, which updates
+// CLP's kept (scaled) work copies in place. The checks build their messages only on failure, so
+// the loop does not allocate.
+void ClpSolver::setRowBoundsRange(int first, int count, const double* lower, const double* upper) {
+  detail::checkBoundsRangeArguments("ClpSolver::setRowBoundsRange", first, count, lower, upper);
+  for (int k = 0; k < count; ++k) ClpSolver::setRowBounds(first + k, lower[k], upper[k]);
+}
+
+void ClpSolver::setColBoundsRange(int first, int count, const double* lower, const double* upper) {
+  detail::checkBoundsRangeArguments("ClpSolver::setColBoundsRange", first, count, lower, upper);
+  for (int k = 0; k < count; ++k) ClpSolver::setColBounds(first + k, lower[k], upper[k]);
 }
 
 void ClpSolver::setCost(int col, double cost) {
   Impl& s = *impl_;
   detail::requireLoaded(s.loaded, "ClpSolver", "setCost");
   detail::checkColIndex(s.model, col, "ClpSolver::setCost");
-  detail::checkFiniteValue(cost, "ClpSolver::setCost(column " + s.model.colName(col) + ")");
+  detail::checkFiniteValue(cost, [&] {
+    return "ClpSolver::setCost(column " + s.model.colName(col) + ")";
+  });
   s.model.cost[col] = cost;
   s.clp->setObjectiveCoefficient(col, cost);
   s.costChanged = true;

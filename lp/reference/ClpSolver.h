@@ -55,6 +55,8 @@ class ClpSolver final : public Solver {
   void setOptions(const SolverOptions& options) override;
   void setRowBounds(int row, double lower, double upper) override;
   void setColBounds(int col, double lower, double upper) override;
+  void setRowBoundsRange(int first, int count, const double* lower, const double* upper) override;
+  void setColBoundsRange(int first, int count, const double* lower, const double* upper) override;
   void setCost(int col, double cost) override;
   void setCoefficient(int row, int col, double value) override;
   void setBasis(const Basis& basis) override;

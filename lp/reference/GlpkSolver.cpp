@@ -14,6 +14,8 @@ void GlpkSolver::load(const Model&) {}
 void GlpkSolver::setOptions(const SolverOptions&) {}
 void GlpkSolver::setRowBounds(int, double, double) {}
 void GlpkSolver::setColBounds(int, double, double) {}
+void GlpkSolver::setRowBoundsRange(int, int, const double*, const double*) {}
+void GlpkSolver::setColBoundsRange(int, int, const double*, const double*) {}
 void GlpkSolver::setCost(int, double) {}
 void GlpkSolver::setCoefficient(int, int, double) {}
 void GlpkSolver::setBasis(const Basis&) {}
@@ -245,7 +247,9 @@ void GlpkSolver::setRowBounds(int row, double lower, double upper) {
   Impl& s = *impl_;
   detail::requireLoaded(s.loaded, "GlpkSolver", "setRowBounds");
   detail::checkRowIndex(s.model, row, "GlpkSolver::setRowBounds");
-  detail::checkBoundPair(lower, upper, "GlpkSolver::setRowBounds(row " + s.model.rowName(row) + ")");
+  detail::checkBoundPair(lower, upper, [&] {
+    return "GlpkSolver::setRowBounds(row " + s.model.rowName(row) + ")";
+  });
   s.model.rowLower[row] = lower;
   s.model.rowUpper[row] = upper;
   glp_set_row_bnds(s.P, row + 1, glpkBoundType(lower, upper), lower, upper);
@@ -255,17 +259,33 @@ void GlpkSolver::setColBounds(int col, double lower, double upper) {
   Impl& s = *impl_;
   detail::requireLoaded(s.loaded, "GlpkSolver", "setColBounds");
   detail::checkColIndex(s.model, col, "GlpkSolver::setColBounds");
-  detail::checkBoundPair(lower, upper, "GlpkSolver::setColBounds(column " + s.model.colName(col) + ")");
+  detail::checkBoundPair(lower, upper, [&] {
+    return "GlpkSolver::setColBounds(column " + s.model.colName(col) + ")";
+  });
   s.model.colLower[col] = lower;
   s.model.colUpper[col] = upper;
   glp_set_col_bnds(s.P, col + 1, glpkBoundType(lower, upper), lower, upper);
+}
+
+// GLPK has no batched bound setter: the loop of single setters, called directly (no virtual
+// dispatch per entry); the checks build their messages only on failure, so it does not allocate.
+void GlpkSolver::setRowBoundsRange(int first, int count, const double* lower, const double* upper) {
+  detail::checkBoundsRangeArguments("GlpkSolver::setRowBoundsRange", first, count, lower, upper);
+  for (int k = 0; k < count; ++k) GlpkSolver::setRowBounds(first + k, lower[k], upper[k]);
+}
+
+void GlpkSolver::setColBoundsRange(int first, int count, const double* lower, const double* upper) {
+  detail::checkBoundsRangeArguments("GlpkSolver::setColBoundsRange", first, count, lower, upper);
+  for (int k = 0; k < count; ++k) GlpkSolver::setColBounds(first + k, lower[k], upper[k]);
 }
 
 void GlpkSolver::setCost(int col, double cost) {
   Impl& s = *impl_;
   detail::requireLoaded(s.loaded, "GlpkSolver", "setCost");
   detail::checkColIndex(s.model, col, "GlpkSolver::setCost");
-  detail::checkFiniteValue(cost, "GlpkSolver::setCost(column " + s.model.colName(col) + ")");
+  detail::checkFiniteValue(cost, [&] {
+    return "GlpkSolver::setCost(column " + s.model.colName(col) + ")";
+  });
   s.model.cost[col] = cost;
   glp_set_obj_coef(s.P, col + 1, cost);
   s.costOrMatrixOrBasisChanged = true;

@@ -1,0 +1,183 @@
+// lp::Simplex: batched bound changes (Solver::setRowBoundsRange / setColBoundsRange).
+//
+// Why a separate path: the tracking LP rewrites every row bound of the chain (n = 1000 compact,
+// 3n standard) each control sample. Through the single setters that is one virtual call, one
+// out-of-line setNonbasicValue call and a handful of reloaded vector pointers per row, which made
+// the data update cost more than the zero-pivot solve itself. Here the same per-entry work runs
+// in one loop over raw arrays.
+//
+// Exactness: each entry does what Simplex::setRowBounds / setColBounds (lp/Simplex.cpp) do, in
+// the same order: validate, write the unscaled model copy, write the scaled bounds (the same
+// product, so bit-identical), and re-place a non-basic variable on its bound. The re-placement
+// takes setNonbasicValue's own fast path inline when the status still fits the new bounds
+// (x_j = the bound, nothing else changes, dualFeasibleKnown untouched), and otherwise calls
+// setNonbasicValue itself, which normalises the status and clears dualFeasibleKnown when it
+// changes. The validation messages are the single setters' (tests compare them).
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "lp/Simplex.h"
+#include "lp/SimplexImpl.h"
+
+namespace lp {
+
+namespace {
+
+// Same test and message as the single setters in lp/Simplex.cpp (cheap test first; the label is
+// built only on the error path).
+// The single setters' test (isnan(lo) || isnan(hi) || lo > hi || lo == +inf || hi == −inf) as
+// three ordered comparisons and one branch: !(lo <= hi) covers both NaNs and lo > hi, and for
+// non-NaN values lo < +inf is lo != +inf, hi > −inf is hi != −inf.
+inline bool badBoundPair(double lo, double hi) {
+  return !(lo <= hi) | !(lo < kInf) | !(hi > -kInf);
+}
+
+[[noreturn]] void throwBoundPair(const char* what, const std::string& label, double lo, double hi) {
+  throw std::invalid_argument(std::string("lp::Simplex: ") + what + " " + label + " bounds [" +
+                              std::to_string(lo) + ", " + std::to_string(hi) +
+                              "] invalid (expected lower <= upper, no NaN, lower < +inf, "
+                              "upper > -inf)");
+}
+
+[[noreturn]] void throwIndex(const char* setter, const char* what, long long index, int size) {
+  throw std::invalid_argument(std::string("lp::Simplex::") + setter + ": " + what + " " +
+                              std::to_string(index) + " outside 0.." + std::to_string(size - 1));
+}
+
+// The part of [first, first + count) inside [0, size); indices from `end` on are outside.
+// Throws for first outside (the loop of single setters would fail on its first call).
+int rangeEnd(const char* setter, const char* what, int first, int count, int size) {
+  if (first < 0 || first >= size) throwIndex(setter, what, first, size);
+  return static_cast<int>(std::min<long long>(static_cast<long long>(first) + count, size));
+}
+
+// First entry k in [0, count) with a bad pair, or count. The common all-good case is one
+// branch-free (vectorisable) pass.
+int firstBadPair(const double* lo, const double* hi, int count) {
+  bool anyBad = false;
+  for (int k = 0; k < count; ++k) anyBad |= badBoundPair(lo[k], hi[k]);
+  if (!anyBad) return count;
+  int k = 0;
+  while (!badBoundPair(lo[k], hi[k])) ++k;
+  return k;
+}
+
+}  // namespace
+
+// Both setters run in three passes over the entries of [first, good) — validation, bound copies
+// (model copy and scaled bounds; independent streams, vectorisable), placement of the non-basic
+// variables — which leaves the same state as the single setters' per-entry sequence: each
+// entry's effect depends only on its own data and on flags that are only ever cleared.
+
+void Simplex::setRowBoundsRange(int first, int count, const double* lo, const double* hi) {
+  detail::checkBoundsRangeArguments("lp::Simplex::setRowBoundsRange", first, count, lo, hi);
+  if (count == 0) return;
+  Impl& s = *impl_;
+  const int end = rangeEnd("setRowBounds", "row", first, count, s.m);
+  const int n = s.n;
+  // Everything indexed by row i (the logical is variable n + i).
+  double* __restrict modelLower = s.model.rowLower.data();
+  double* __restrict modelUpper = s.model.rowUpper.data();
+  const double* __restrict rowScale = s.rowScale.data();
+  double* __restrict lower = s.lower.data() + n;
+  double* __restrict upper = s.upper.data() + n;
+  double* __restrict x = s.x.data() + n;
+  const int* __restrict basisPos = s.basisPos.data() + n;
+  const VarStatus* __restrict status = s.status.data() + n;
+  const double* __restrict l = lo - first;
+  const double* __restrict h = hi - first;
+  // Pass 1, no calls (the work arrays stay in registers): validate, copy, scale, and place the
+  // non-basic logicals whose status still fits (setNonbasicValue's fast path; noteNonbasicValue
+  // does nothing for a logical). Stops at the first bad pair.
+  int good = first;
+  bool slowPlacement = false;
+  for (; good < end; ++good) {
+    const int i = good;
+    const double li = l[i], ui = h[i];  // locals: the stores below may alias lo / hi
+    if (badBoundPair(li, ui)) break;
+    modelLower[i] = li;
+    modelUpper[i] = ui;
+    const double sl = li * rowScale[i], su = ui * rowScale[i];
+    lower[i] = sl;
+    upper[i] = su;
+    if (basisPos[i] >= 0) continue;
+    const VarStatus st = status[i];
+    if (st == VarStatus::kFixed && sl == su) {
+      x[i] = sl;
+    } else if (st == VarStatus::kAtLower && sl != su && sl != -kInf) {
+      x[i] = sl;
+    } else if (st == VarStatus::kAtUpper && sl != su && su != kInf) {
+      x[i] = su;
+    } else {
+      slowPlacement = true;
+    }
+  }
+  // Pass 2, rarely: the logicals whose status no longer fits (a row that became or stopped being
+  // an equality, lost a bound, ...) go through setNonbasicValue, which normalises the status.
+  // Each placement touches only its own variable and clears flags, so the order is immaterial.
+  if (slowPlacement)
+    for (int i = first; i < good; ++i) {
+      if (basisPos[i] >= 0) continue;
+      const VarStatus st = status[i];
+      const double sl = lower[i], su = upper[i];
+      const bool fits = (st == VarStatus::kFixed && sl == su) ||
+                        (st == VarStatus::kAtLower && sl != su && sl != -kInf) ||
+                        (st == VarStatus::kAtUpper && sl != su && su != kInf);
+      if (!fits) s.setNonbasicValue(n + i);
+    }
+  if (good < end) throwBoundPair("row", s.model.rowName(good), l[good], h[good]);
+  if (end - first < count) throwIndex("setRowBounds", "row", end, s.m);
+}
+
+void Simplex::setColBoundsRange(int first, int count, const double* lo, const double* hi) {
+  detail::checkBoundsRangeArguments("lp::Simplex::setColBoundsRange", first, count, lo, hi);
+  if (count == 0) return;
+  Impl& s = *impl_;
+  const int end = rangeEnd("setColBounds", "column", first, count, s.n);
+  const int good = first + firstBadPair(lo, hi, end - first);
+  {
+    double* __restrict modelLower = s.model.colLower.data();
+    double* __restrict modelUpper = s.model.colUpper.data();
+    double* __restrict lower = s.lower.data();
+    double* __restrict upper = s.upper.data();
+    const double* __restrict invColScale = s.invColScale.data();
+    for (int j = first; j < good; ++j) {
+      const double l = lo[j - first], h = hi[j - first];
+      modelLower[j] = l;
+      modelUpper[j] = h;
+      lower[j] = l * invColScale[j];  // exact: powers of two
+      upper[j] = h * invColScale[j];
+    }
+  }
+  const double* lower = s.lower.data();
+  const double* upper = s.upper.data();
+  double* x = s.x.data();
+  const int* basisPos = s.basisPos.data();
+  const VarStatus* status = s.status.data();
+  for (int j = first; j < good; ++j) {
+    if (basisPos[j] >= 0) continue;
+    // setNonbasicValue's fast path; a structural column's new value is noted for computePrimal
+    // (in column order, as the single setters would note them).
+    const double sl = lower[j], su = upper[j];
+    switch (status[j]) {
+      case VarStatus::kFixed:
+        if (sl == su) { x[j] = sl; s.noteNonbasicValue(j); continue; }
+        break;
+      case VarStatus::kAtLower:
+        if (sl != su && sl != -kInf) { x[j] = sl; s.noteNonbasicValue(j); continue; }
+        break;
+      case VarStatus::kAtUpper:
+        if (sl != su && su != kInf) { x[j] = su; s.noteNonbasicValue(j); continue; }
+        break;
+      default: break;
+    }
+    s.setNonbasicValue(j);
+  }
+  if (good < end)
+    throwBoundPair("column", s.model.colName(good), lo[good - first], hi[good - first]);
+  if (end - first < count) throwIndex("setColBounds", "column", end, s.n);
+}
+
+}  // namespace lp
