@@ -36,7 +36,13 @@ struct TwoLinkArm::Impl {
     // No gravity element is added: the arm moves in the horizontal plane.
     state = system.realizeTopology();
     scratch = state;
-    modelState = state;  // its joint torques stay zero
+    // Full-size zero inputs: with empty ones Simbody builds zero vectors on every call.
+    noMobilityForces.resize(2);
+    noMobilityForces = 0;
+    zeroUdot.resize(2);
+    zeroUdot = 0;
+    noBodyForces.resize(matter.getNumBodies());
+    noBodyForces = SpatialVec(Vec3(0), Vec3(0));
     M.resize(2, 2);
     c.resize(2);
     A.resize(4, 4);
@@ -101,36 +107,6 @@ struct TwoLinkArm::Impl {
     return Eigen::Vector2d(c[0], c[1]);
   }
 
-  // The model's B = H⁻¹ and g = −H⁻¹ c at s, computed by Simbody without calcM() and
-  // calcResidualForceIgnoringConstraints(), which allocate 10–12 times per call (Simbody
-  // temporaries): H is the Hessian of the kinetic energy T(v) = ½ vᵀ H v in the velocities, so
-  // three energies at unit velocities give it exactly (up to rounding; Velocity-stage
-  // realizations, no allocation), and g is Simbody's forward-dynamics acceleration at the actual
-  // velocities with zero joint torque (one Acceleration realization: 2 allocations inside
-  // Simbody's forward dynamics, the floor for a SimbodyMatterSubsystem).
-  void inverseMassMatrixAndDrift(const State& s, Eigen::Matrix2d* Hinv, Eigen::Vector2d* g) const {
-    State& m = modelState;
-    m.setTime(s.getTime());
-    m.updQ() = s.getQ();  // same sizes: copies in place
-    auto energyAt = [&](double u1, double u2) {
-      Vector& u = m.updU();  // invalidates Stage::Velocity; Position stays realized
-      u[0] = u1;
-      u[1] = u2;
-      system.realize(m, Stage::Velocity);
-      return matter.calcKineticEnergy(m);
-    };
-    const double t1 = energyAt(1, 0), t2 = energyAt(0, 1), t12 = energyAt(1, 1);
-    Eigen::Matrix2d H;
-    H(0, 0) = 2 * t1;
-    H(1, 1) = 2 * t2;
-    H(0, 1) = H(1, 0) = t12 - t1 - t2;
-    *Hinv = H.inverse();  // closed-form 2 × 2
-    m.updU() = s.getU();
-    system.realize(m, Stage::Acceleration);
-    const Vector& udot = m.getUDot();
-    *g = Eigen::Vector2d(udot[0], udot[1]);
-  }
-
   Eigen::Vector2d tipPositionOf(const State& s) const {
     system.realize(s, Stage::Position);
     const Vec3 p_GE = link2.findStationLocationInGround(s, tip_B);
@@ -158,14 +134,16 @@ struct TwoLinkArm::Impl {
   Vec3 tip_B;  // end effector in link 2's frame, m
   detail::SampleAndHoldIntegrator integ;
   State state;            // template state for reset()
-  mutable State scratch;     // for the *At() queries, never integrated
-  mutable State modelState;  // for model(): zero joint torques, never integrated
+  mutable State scratch;  // for the *At() queries, never integrated
   mutable Matrix M;       // calcM output, 2 × 2, kept to avoid reallocation
   mutable Vector c;       // residual force output, 2
-  // Empty arguments mean "all zero" to calcResidualForceIgnoringConstraints; kept as members
-  // because constructing a SimTK::Vector allocates.
-  const Vector noMobilityForces, zeroUdot;
-  const Vector_<SpatialVec> noBodyForces;
+  // Zero applied forces and zero udot for calcResidualForceIgnoringConstraints, sized once:
+  // constructing a SimTK::Vector allocates, and so does Simbody for empty ("all zero") inputs.
+  // (Simbody's calcM and residual still allocate 10 times each per call internally; computing
+  // H from kinetic energies and g from zero-torque forward dynamics on a scratch state allocates
+  // only 2 times but costs ~10 µs instead of ~2 µs in realize() overhead: measured, rejected.)
+  Vector noMobilityForces, zeroUdot;
+  Vector_<SpatialVec> noBodyForces;
   Eigen::SparseMatrix<double> A;
   Eigen::VectorXd x;
 };
@@ -208,14 +186,13 @@ const Eigen::VectorXd& TwoLinkArm::state() const { return impl_->x; }
 
 void TwoLinkArm::model(LinearModel* out) const {
   const Impl& a = *impl_;
-  Eigen::Matrix2d Hinv;
-  Eigen::Vector2d g;
-  a.inverseMassMatrixAndDrift(a.current(), &Hinv, &g);
+  const Eigen::Matrix2d Hinv = a.massMatrixOf(a.current()).inverse();  // closed-form 2 × 2
+  const Eigen::Vector2d c = a.coriolisOf(a.current());
   detail::assignSparse(a.A, &out->A);
   detail::zeroed(&out->B, 4, 2);
   out->B.bottomRows<2>() = Hinv;
   detail::zeroed(&out->g, 4);
-  out->g.tail<2>() = g;
+  out->g.tail<2>() = -Hinv * c;
 }
 
 IntegratorStats TwoLinkArm::integratorStats() const { return impl_->integ.stats(); }

@@ -21,11 +21,18 @@ void requireSupported(bool ok, const char* what) {
 }
 
 // Simbody's relative scaling: min(w_i, 1/|v_i|), i.e. relative error above |v| = 1/w.
-void relativeScaling(const Vector& v, const Vector& w, double* scale) {
-  for (int i = 0; i < v.size(); ++i) {
+// Raw pointers: SimTK element access is an out-of-line call per element (half the chain's
+// step cost at n = 1000 when written with v[i]).
+void relativeScaling(const double* v, const double* w, int n, double* scale) {
+  for (int i = 0; i < n; ++i) {
     const double vi = std::abs(v[i]), wi = w[i];
     scale[i] = vi * wi > 1 ? 1 / vi : wi;
   }
+}
+
+void copyTo(const Vector& v, std::vector<double>* out) {
+  out->resize(v.size());
+  for (int i = 0; i < v.size(); ++i) (*out)[i] = v[i];
 }
 
 }  // namespace
@@ -68,6 +75,9 @@ void MersonStepper::initialize(const State& s) {
   }
   for (auto* v : {&y0_, &f0_, &fa_, &fb_, &ysave_, &werr_}) v->assign(ny_, 0.0);
   scale_.assign(nu_ + nz_, 0.0);
+  // The unit weights are Instance-stage data: fixed while the stepper runs.
+  copyTo(state_.getUWeights(), &uWeights_);
+  copyTo(state_.getZWeights(), &zWeights_);
   h_ = system_.getDefaultTimeScale() / 10;  // Simbody's initial step
   t0_ = state_.getTime();
   stats_ = {};
@@ -137,10 +147,9 @@ double MersonStepper::attempt(double t1) {
 
   // Weighted error estimate |y1 − ys| / 5: q by the u weights (qdot = u), u and z by the
   // relative scaling frozen at the start of the step.
-  const Real* wu = state_.getUWeights().getContiguousScalarData();
   double* e = werr_.data();
   for (int i = 0; i < ny; ++i) e[i] = std::abs(y[i] - ys[i]) / 5;
-  const double qNorm = groupNorm(wu, e, nq_);
+  const double qNorm = groupNorm(uWeights_.data(), e, nq_);
   const double uNorm = groupNorm(scale_.data(), e + nq_, nu_);
   const double zNorm = groupNorm(scale_.data() + nu_, e + nq_ + nu_, nz_);
   return std::max(qNorm, std::max(uNorm, zNorm));
@@ -178,8 +187,8 @@ void MersonStepper::stepTo(double tNext) {
     std::copy(f, f + ny_, f0_.data());
     const Real* y = state_.getY().getContiguousScalarData();
     std::copy(y, y + ny_, y0_.data());
-    relativeScaling(state_.getU(), state_.getUWeights(), scale_.data());
-    relativeScaling(state_.getZ(), state_.getZWeights(), scale_.data() + nu_);
+    relativeScaling(y + nq_, uWeights_.data(), nu_, scale_.data());  // y = [q u z]
+    relativeScaling(y + nq_ + nu_, zWeights_.data(), nz_, scale_.data() + nu_);
 
     bool accepted = false;
     double t1 = tNext;

@@ -86,6 +86,7 @@ class MersonStepper {
   double t0_ = 0.0;  // s, start of the step being attempted
   // Work storage, size ny_ (scale: nu_ + nz_; weighted errors: ny_), allocated in initialize().
   std::vector<double> y0_, f0_, fa_, fb_, ysave_, scale_, werr_;
+  std::vector<double> uWeights_, zWeights_;  // the State's unit weights (Instance stage)
   IntegratorStats stats_;
 };
 

@@ -1,0 +1,259 @@
+// The project's Runge–Kutta–Merson stepper (IntegratorMethod::kRungeKuttaMerson, the default)
+// against (a) exact zero-order-hold solutions with many internal steps per sample, so its step
+// control and its landing on the sample boundary are exercised, (b) Simbody's own
+// RungeKuttaMersonIntegrator on the same plants (same method and error control: same steps, same
+// results to rounding), and (c) a heap-allocation count per sample.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include "dynamics/IntegratorChain.h"
+#include "dynamics/PointMass.h"
+#include "dynamics/TwoLinkArm.h"
+
+// ---- Counting malloc hook (whole process; glibc's allocator does the work) -----------------
+// operator new, Eigen and SimTK all end in malloc/calloc/realloc.
+namespace {
+std::atomic<long> gAllocations{0};
+}
+extern "C" {
+void* __libc_malloc(size_t);
+void* __libc_calloc(size_t, size_t);
+void* __libc_realloc(void*, size_t);
+void* malloc(size_t n) {
+  gAllocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(n);
+}
+void* calloc(size_t a, size_t b) {
+  gAllocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(a, b);
+}
+void* realloc(void* p, size_t n) {
+  gAllocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, n);
+}
+}
+
+namespace {
+
+using dynamics::IntegratorChain;
+using dynamics::IntegratorMethod;
+using dynamics::IntegratorSettings;
+using dynamics::LinearModel;
+using dynamics::Plant;
+using dynamics::PointMass;
+using dynamics::TwoLinkArm;
+
+long allocations() { return gAllocations.load(std::memory_order_relaxed); }
+
+Eigen::VectorXd scalar(double u) { return Eigen::VectorXd::Constant(1, u); }
+
+// x^(n) = u from x0 over t with u constant (same closed form as TestIntegratorChain.cpp).
+Eigen::VectorXd exactChain(const Eigen::VectorXd& x0, double u, double t) {
+  const int n = static_cast<int>(x0.size());
+  Eigen::VectorXd x(n);
+  for (int i = 0; i < n; ++i) {
+    double term = 1.0, sum = 0.0;
+    for (int j = 0; j < n - i; ++j) {
+      sum += x0[i + j] * term;
+      term *= t / (j + 1);
+    }
+    x[i] = sum + u * term;
+  }
+  return x;
+}
+
+double maxRelErr(const Eigen::VectorXd& got, const Eigen::VectorXd& exact) {
+  double worst = 0.0;
+  for (Eigen::Index i = 0; i < exact.size(); ++i) {
+    worst = std::max(worst, std::abs(got[i] - exact[i]) / std::max(1.0, std::abs(exact[i])));
+  }
+  return worst;
+}
+
+IntegratorSettings withMethod(IntegratorSettings s, IntegratorMethod m) {
+  s.method = m;
+  return s;
+}
+
+TEST(MersonStepper, CoarseSamplesTakeSeveralStepsAndLandExactlyOnTheBoundary) {
+  // dt = 0.25 s is far beyond one Merson step at accuracy 1e-12 (Simbody's first step is the
+  // time scale / 10 = 0.01 s): many internal steps per sample, the last one cut to the boundary.
+  // (The accuracy bounds each step's local error; over these ~100 steps 1e-12 keeps the global
+  // error within the 1e-8 the other chain tests use.)
+  const int n = 7;
+  const double dt = 0.25, t0 = 0.5;
+  IntegratorChain chain(n, IntegratorSettings{dt, 1e-12});
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  Eigen::VectorXd x(n);
+  for (int i = 0; i < n; ++i) x[i] = uniform(rng);
+  chain.reset(x, t0);
+  for (int k = 1; k <= 12; ++k) {
+    const double u = uniform(rng);
+    chain.step(scalar(u));
+    x = exactChain(x, u, dt);
+    ASSERT_LE(maxRelErr(chain.state(), x), 1e-8) << "sample " << k;
+    ASSERT_EQ(chain.time(), t0 + k * dt);
+  }
+  const dynamics::IntegratorStats st = chain.integratorStats();
+  EXPECT_GE(st.stepsTaken, 12 * 5);  // several internal steps per sample
+  EXPECT_GE(st.stepsAttempted, st.stepsTaken);
+  EXPECT_GE(st.realizations, 4 * st.stepsAttempted);
+}
+
+TEST(MersonStepper, TightAccuracyRejectsStepsAndStillMatchesTheExactSolution) {
+  // At accuracy 1e-13 the 0.01 s initial step fails the error test: the rejected attempts are
+  // retried with a smaller step from the saved start state.
+  const double m = 0.7, dt = 0.02;
+  PointMass mass(m, IntegratorSettings{dt, 1e-13});
+  // The double integrator is integrated exactly by a 4th-order method, so use the chain of
+  // order 6 too, whose solution is a 6th-degree polynomial in t.
+  IntegratorChain chain(6, IntegratorSettings{dt, 1e-13});
+  Eigen::VectorXd x0(6);
+  x0 << 3.0, -2.0, 5.0, 40.0, -60.0, 80.0;
+  chain.reset(x0, 0.0);
+  double p = 0.1, v = -0.3;
+  mass.reset((Eigen::VectorXd(2) << p, v).finished(), 0.0);
+  Eigen::VectorXd x = x0;
+  for (int k = 1; k <= 50; ++k) {
+    const double u = std::sin(0.3 * k);
+    chain.step(scalar(u));
+    mass.step(scalar(u));
+    x = exactChain(x, u, dt);
+    p += v * dt + u / m * dt * dt / 2;
+    v += u / m * dt;
+    ASSERT_LE(maxRelErr(chain.state(), x), 1e-10) << "sample " << k;
+    ASSERT_LE(std::abs(mass.state()[0] - p) / std::max(1.0, std::abs(p)), 1e-12) << "sample " << k;
+    ASSERT_LE(std::abs(mass.state()[1] - v) / std::max(1.0, std::abs(v)), 1e-12) << "sample " << k;
+  }
+  EXPECT_EQ(chain.time(), 50 * dt);
+  const dynamics::IntegratorStats st = chain.integratorStats();
+  EXPECT_GT(st.stepsAttempted, st.stepsTaken) << "no step was rejected";
+}
+
+// Runs the same input sequence through a plant built with each method and compares.
+template <class MakePlant>
+void expectSameAsSimbody(MakePlant make, const Eigen::VectorXd& x0, int samples,
+                         double inputScale, double tol) {
+  auto ours = make(IntegratorMethod::kRungeKuttaMerson);
+  auto simbody = make(IntegratorMethod::kSimbodyRungeKuttaMerson);
+  ours->reset(x0, 0.0);
+  simbody->reset(x0, 0.0);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> input(-inputScale, inputScale);
+  Eigen::VectorXd u(ours->numInputs());
+  double worst = 0.0;
+  for (int k = 0; k < samples; ++k) {
+    for (Eigen::Index i = 0; i < u.size(); ++i) u[i] = input(rng);
+    ours->step(u);
+    simbody->step(u);
+    worst = std::max(worst, maxRelErr(ours->state(), simbody->state()));
+    ASSERT_EQ(ours->time(), simbody->time());
+  }
+  EXPECT_LE(worst, tol) << ours->name();
+  // Same method and error control: the same accepted and attempted steps.
+  EXPECT_EQ(ours->integratorStats().stepsTaken, simbody->integratorStats().stepsTaken)
+      << ours->name();
+  EXPECT_EQ(ours->integratorStats().stepsAttempted, simbody->integratorStats().stepsAttempted)
+      << ours->name();
+}
+
+TEST(MersonStepper, AgreesWithSimbodysIntegratorOnEveryPlant) {
+  {
+    Eigen::VectorXd x0(50);
+    for (int i = 0; i < 50; ++i) x0[i] = std::cos(0.7 * i);
+    expectSameAsSimbody(
+        [](IntegratorMethod m) {
+          return std::make_unique<IntegratorChain>(50, withMethod({}, m));
+        },
+        x0, 500, 2.0, 1e-15);
+  }
+  expectSameAsSimbody(
+      [](IntegratorMethod m) { return std::make_unique<PointMass>(1.7, withMethod({}, m)); },
+      (Eigen::VectorXd(2) << 0.3, -1.0).finished(), 500, 3.0, 1e-15);
+  expectSameAsSimbody(
+      [](IntegratorMethod m) {
+        return std::make_unique<TwoLinkArm>(dynamics::TwoLinkArmParameters{0.7, 1.3, 2.0, 0.45},
+                                            withMethod({}, m));
+      },
+      (Eigen::VectorXd(4) << 0.2, 0.9, 1.5, -2.0).finished(), 2000, 2.0, 1e-15);
+  // Coarse samples: several steps, step-size growth and boundary cuts must also coincide.
+  expectSameAsSimbody(
+      [](IntegratorMethod m) {
+        return std::make_unique<TwoLinkArm>(dynamics::TwoLinkArmParameters{},
+                                            withMethod(IntegratorSettings{0.1, 1e-8}, m));
+      },
+      (Eigen::VectorXd(4) << -0.4, 1.9, 1.1, 2.3).finished(), 50, 1.0, 1e-11);
+}
+
+TEST(MersonStepper, ChainSampleAllocatesNothing) {
+  IntegratorChain chain(1000);
+  LinearModel model;
+  const Eigen::VectorXd u = scalar(0.4);
+  for (int k = 0; k < 5; ++k) {
+    chain.model(&model);
+    chain.step(u);
+  }
+  const long a0 = allocations();
+  for (int k = 0; k < 100; ++k) {
+    chain.model(&model);
+    chain.step(u);
+  }
+  EXPECT_EQ(allocations() - a0, 0);
+}
+
+TEST(MersonStepper, MultibodySamplesAllocateOnlyInsideSimbodysForwardDynamics) {
+  // Simbody 3.7's forward dynamics (realize(Stage::Acceleration) of a SimbodyMatterSubsystem)
+  // allocates two temporaries per call; nothing else in a sample may allocate. (Simbody's own
+  // integrator: about 148 per arm sample.)
+  TwoLinkArm arm;
+  PointMass mass;
+  LinearModel model;
+  Eigen::VectorXd tau(2);
+  tau << 0.3, -0.1;
+  const Eigen::VectorXd f = scalar(1.0);
+  for (int k = 0; k < 5; ++k) {
+    arm.model(&model);
+    arm.step(tau);
+    mass.step(f);
+  }
+  constexpr long kPerEvaluation = 2;
+  const long r0 = arm.integratorStats().realizations;
+  long a0 = allocations();
+  for (int k = 0; k < 100; ++k) arm.step(tau);
+  const long armStep = allocations() - a0;
+  EXPECT_LE(armStep, kPerEvaluation * (arm.integratorStats().realizations - r0));
+  EXPECT_LE(armStep, 100 * 5 * kPerEvaluation);  // one 5-stage step per 1 ms sample
+
+  // model() works on the state as realized after a step; Simbody's
+  // calcM() and calcResidualForceIgnoringConstraints() allocate 10 temporaries each internally
+  // (Simbody 3.7, measured), our code none.
+  a0 = allocations();
+  for (int k = 0; k < 100; ++k) arm.model(&model);
+  EXPECT_LE(allocations() - a0, 100 * 20);
+
+  const long m0 = mass.integratorStats().realizations;
+  a0 = allocations();
+  for (int k = 0; k < 100; ++k) mass.step(f);
+  EXPECT_LE(allocations() - a0, kPerEvaluation * (mass.integratorStats().realizations - m0));
+}
+
+TEST(MersonStepper, RejectsAnUnknownMethod) {
+  IntegratorSettings s;
+  s.method = static_cast<IntegratorMethod>(7);
+  try {
+    IntegratorChain chain(3, s);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("integrator method"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
