@@ -6,8 +6,9 @@
 //   A = n×n shift (A(i, i+1) = 1, n−1 nonzeros), B = e_n, g = 0.
 // The integrator uses the infinity error norm: with many states the RMS norm would let one
 // component's error hide among the others.
-// Cost: one Runge–Kutta–Merson step per sample, O(n), dominated by Simbody's Vector arithmetic:
-// about 0.8 M instructions at n = 400 and 1.9 M at n = 1000 (≈ 110–175 µs at n = 1000).
+// Cost: one Runge–Kutta–Merson step per sample, O(n), no heap allocation: about 46 k
+// instructions at n = 400 and 86 k at n = 1000 (≈ 6 µs at n = 1000; Simbody's own integrator:
+// 1.9 M instructions, ≈ 110–175 µs, 118 allocations). model() about 18 k instructions.
 #pragma once
 
 #include <memory>

@@ -67,6 +67,9 @@ class Plant {
   // wrong size or non-finite entries.
   virtual void reset(const Eigen::VectorXd& x0, double t0) = 0;
   // Holds u (size numInputs()) for one sample and advances to the next sample time.
+  // Throws std::invalid_argument on a wrong size or non-finite u; std::runtime_error (Simbody's
+  // method: a SimTK exception) when integration fails, e.g. the step size underflows because the
+  // state overflows; with the default method the plant is then left unchanged.
   virtual void step(const Eigen::VectorXd& u) = 0;
   virtual const Eigen::VectorXd& state() const = 0;
   // t0 + k·dt, computed from the sample counter k (never accumulated), so it is exact for k·dt.

@@ -3,8 +3,9 @@
 //
 // x = [position (m), velocity (m/s)], u = [force (N)]. Continuous model (exact, LTI):
 //   A = [0 1; 0 0], B = [0; 1/m], g = 0.
-// Cost: one Runge–Kutta–Merson step per sample (5 Simbody realizations), about 440 k instructions
-// (35–55 µs on the project machine), almost all Simbody framework overhead.
+// Cost: one Runge–Kutta–Merson step per sample (5 Simbody realizations), about 350 k instructions
+// (≈ 30 µs on the project machine), almost all Simbody realize() overhead; 10 heap allocations,
+// all inside Simbody's forward dynamics (its own integrator: 440 k instructions, 146 allocations).
 #pragma once
 
 #include <memory>

@@ -7,8 +7,10 @@
 // Simbody's residual force at zero acceleration and zero applied force.
 // model() is the relinearisation at the current state:
 //   A = [0 I; 0 0], B = [0; H⁻¹], g = [0; −H⁻¹ c].
-// Cost: step() is one Runge–Kutta–Merson step per sample (5 Simbody realizations), about 490 k
-// instructions (40–60 µs on the project machine); model() about 21 k instructions (2–3 µs).
+// Cost: step() is one Runge–Kutta–Merson step per sample (5 Simbody realizations), about 390 k
+// instructions (≈ 30 µs on the project machine), 10 heap allocations inside Simbody's forward
+// dynamics (its own integrator: 490 k, 148 allocations); model() about 19 k instructions
+// (≈ 2 µs), 20 allocations inside Simbody's calcM() and residual-force operator.
 #pragma once
 
 #include <memory>

@@ -73,7 +73,7 @@ void MersonStepper::initialize(const State& s) {
       e[i] = 0;
     }
   }
-  for (auto* v : {&y0_, &f0_, &fa_, &fb_, &ysave_, &werr_}) v->assign(ny_, 0.0);
+  for (auto* v : {&y0_, &f0_, &fa_, &fb_, &ysave_, &werr_, &ystart_}) v->assign(ny_, 0.0);
   scale_.assign(nu_ + nz_, 0.0);
   // The unit weights are Instance-stage data: fixed while the stepper runs.
   copyTo(state_.getUWeights(), &uWeights_);
@@ -95,7 +95,11 @@ double MersonStepper::groupNorm(const double* weights, const double* err, int n)
   if (n == 0) return 0.0;
   double acc = 0.0;
   if (useInfinityNorm_) {
-    for (int i = 0; i < n; ++i) acc = std::max(acc, std::abs(weights[i] * err[i]));
+    for (int i = 0; i < n; ++i) {
+      const double v = std::abs(weights[i] * err[i]);
+      if (std::isnan(v)) return v;  // std::max would drop it and accept a NaN state
+      acc = std::max(acc, v);
+    }
     return acc;
   }
   for (int i = 0; i < n; ++i) acc += (weights[i] * err[i]) * (weights[i] * err[i]);
@@ -152,6 +156,7 @@ double MersonStepper::attempt(double t1) {
   const double qNorm = groupNorm(uWeights_.data(), e, nq_);
   const double uNorm = groupNorm(scale_.data(), e + nq_, nu_);
   const double zNorm = groupNorm(scale_.data() + nu_, e + nq_ + nu_, nz_);
+  if (std::isnan(qNorm) || std::isnan(uNorm) || std::isnan(zNorm)) return NaN;  // reject
   return std::max(qNorm, std::max(uNorm, zNorm));
 }
 
@@ -180,6 +185,12 @@ void MersonStepper::stepTo(double tNext) {
         << state_.getTime() << " s";
     throw std::invalid_argument(msg.str());
   }
+  // Kept so that a failed stepTo() leaves the state where it started.
+  const double tStart = state_.getTime();
+  {
+    const Real* y = state_.getY().getContiguousScalarData();
+    std::copy(y, y + ny_, ystart_.data());
+  }
   while (state_.getTime() < tNext) {
     // Start of an internal step: save (t0, y0, f0) and the error scaling for restarts.
     t0_ = state_.getTime();
@@ -204,12 +215,13 @@ void MersonStepper::stepTo(double tNext) {
         t1 = tNext;
       }
       if (!(t1 > t0_)) {
-        // Put the last accepted state back before reporting.
-        state_.setTime(t0_);
-        std::copy(y0_.begin(), y0_.end(), state_.updY().updContiguousScalarData());
-        system_.realize(state_, Stage::Velocity);
         std::ostringstream msg;
-        msg << "MersonStepper: step size underflow at t = " << t0_ << " s (h = " << h_ << " s)";
+        msg << "MersonStepper: step size underflow at t = " << t0_ << " s (h = " << h_
+            << " s); the derivatives are probably not finite";
+        state_.setTime(tStart);
+        std::copy(ystart_.begin(), ystart_.end(), state_.updY().updContiguousScalarData());
+        system_.realize(state_, Stage::Velocity);
+        h_ = system_.getDefaultTimeScale() / 10;
         throw std::runtime_error(msg.str());
       }
       accepted = adjustStepSize(attempt(t1), limited);

@@ -59,8 +59,8 @@ class MersonStepper {
 
   // Advances from time() to exactly tNext with as many error-controlled steps as needed.
   // Throws std::invalid_argument unless tNext > time(), std::runtime_error when the step size
-  // underflows (e.g. the derivatives are not finite); the state is then left at the last
-  // accepted step. No heap allocation.
+  // underflows (e.g. the derivatives are not finite); the state (t, y) is then put back where
+  // this call started and the step size reset. No heap allocation.
   void stepTo(double tNext);
 
   IntegratorStats stats() const { return stats_; }
@@ -85,7 +85,7 @@ class MersonStepper {
   double h_ = 0.0;   // s, current step size
   double t0_ = 0.0;  // s, start of the step being attempted
   // Work storage, size ny_ (scale: nu_ + nz_; weighted errors: ny_), allocated in initialize().
-  std::vector<double> y0_, f0_, fa_, fb_, ysave_, scale_, werr_;
+  std::vector<double> y0_, f0_, fa_, fb_, ysave_, scale_, werr_, ystart_;
   std::vector<double> uWeights_, zWeights_;  // the State's unit weights (Instance stage)
   IntegratorStats stats_;
 };

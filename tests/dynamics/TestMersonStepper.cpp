@@ -245,6 +245,22 @@ TEST(MersonStepper, MultibodySamplesAllocateOnlyInsideSimbodysForwardDynamics) {
   EXPECT_LE(allocations() - a0, kPerEvaluation * (mass.integratorStats().realizations - m0));
 }
 
+TEST(MersonStepper, FailedSampleLeavesThePlantUnchanged) {
+  // Near the largest double the stage combinations overflow (3 f2 = inf, then inf − inf = NaN):
+  // every attempt fails the error test until the step size underflows.
+  IntegratorChain chain(3);
+  const Eigen::VectorXd x0 = Eigen::VectorXd::Constant(3, 1.7e308);
+  chain.reset(x0, 2.0);
+  EXPECT_THROW(chain.step(scalar(1.7e308)), std::runtime_error);
+  EXPECT_EQ(chain.sampleIndex(), 0);
+  EXPECT_EQ(chain.time(), 2.0);
+  EXPECT_EQ(chain.state(), x0);
+  // The plant is still usable.
+  chain.reset(Eigen::VectorXd::Zero(3), 0.0);
+  chain.step(scalar(6.0));
+  EXPECT_LE(maxRelErr(chain.state(), exactChain(Eigen::VectorXd::Zero(3), 6.0, 1e-3)), 1e-12);
+}
+
 TEST(MersonStepper, RejectsAnUnknownMethod) {
   IntegratorSettings s;
   s.method = static_cast<IntegratorMethod>(7);
