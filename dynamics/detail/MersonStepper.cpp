@@ -118,7 +118,9 @@ double MersonStepper::attempt(double t1) {
   // Sets (t, y) of the state; `fill` writes y in place. Each combination below is written in
   // the same operation order as Simbody's Vector expressions (e.g. y0 + (h/6)*(f0 + fa)).
   auto setY = [&](double t) {
-    state_.setTime(t);
+    // setTime() always invalidates Stage::Time; stages 1 and 2 (and the final y1 after f4)
+    // share their time, so their Time-stage results stay valid.
+    if (state_.getTime() != t) state_.setTime(t);
     return state_.updY().updContiguousScalarData();
   };
   auto copyF = [&](double* dst) {
