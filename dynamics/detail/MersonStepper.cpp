@@ -30,6 +30,31 @@ void relativeScaling(const double* v, const double* w, int n, double* scale) {
   }
 }
 
+// The stage combinations, y = y0 + c·(linear combination of stage derivatives), each in the
+// operation order of Simbody's Vector expressions. __restrict: the outputs (often the State's
+// own y) never alias the inputs, which lets the compiler vectorize (elementwise, so the results
+// are unchanged).
+using CP = const double* __restrict;
+using P = double* __restrict;
+void stage1(CP y0, double c, CP f0, P y, int n) {  // y0 + c f0
+  for (int i = 0; i < n; ++i) y[i] = y0[i] + c * f0[i];
+}
+void stage2(CP y0, double c, CP f0, CP f1, P y, int n) {  // y0 + c (f0 + f1)
+  for (int i = 0; i < n; ++i) y[i] = y0[i] + c * (f0[i] + f1[i]);
+}
+void stage3(CP y0, double c, CP f0, CP f2, P y, int n) {  // y0 + c (f0 + 3 f2)
+  for (int i = 0; i < n; ++i) y[i] = y0[i] + c * (f0[i] + 3 * f2[i]);
+}
+void stage4(CP y0, double c, CP f0, CP f2, CP f3, P y, int n) {  // y0 + c (f0 − 3 f2 + 4 f3)
+  for (int i = 0; i < n; ++i) y[i] = y0[i] + c * (f0[i] - 3 * f2[i] + 4 * f3[i]);
+}
+void solution(CP y0, double c, CP f0, CP f3, CP f4, P y, int n) {  // y0 + c (f0 + 4 f3 + f4)
+  for (int i = 0; i < n; ++i) y[i] = y0[i] + c * (f0[i] + 4 * f3[i] + f4[i]);
+}
+void errorEstimate(CP y1, CP ys, P e, int n) {  // |y1 − ys| / 5
+  for (int i = 0; i < n; ++i) e[i] = std::abs(y1[i] - ys[i]) / 5;
+}
+
 void copyTo(const Vector& v, std::vector<double>* out) {
   out->resize(v.size());
   for (int i = 0; i < v.size(); ++i) (*out)[i] = v[i];
@@ -115,8 +140,7 @@ double MersonStepper::attempt(double t1) {
   double* fa = fa_.data();
   double* fb = fb_.data();
   double* ys = ysave_.data();
-  // Sets (t, y) of the state; `fill` writes y in place. Each combination below is written in
-  // the same operation order as Simbody's Vector expressions (e.g. y0 + (h/6)*(f0 + fa)).
+  // setY(t) sets the state's time and returns its y for writing in place.
   auto setY = [&](double t) {
     // setTime() always invalidates Stage::Time; stages 1 and 2 (and the final y1 after f4)
     // share their time, so their Time-stage results stay valid.
@@ -129,18 +153,18 @@ double MersonStepper::attempt(double t1) {
   };
 
   double* y = setY(t0 + h / 3);
-  for (int i = 0; i < ny; ++i) y[i] = y0[i] + (h / 3) * f0[i];
+  stage1(y0, h / 3, f0, y, ny);
   copyF(fa);  // f1
 
   y = setY(t0 + h / 3);
-  for (int i = 0; i < ny; ++i) y[i] = y0[i] + (h / 6) * (f0[i] + fa[i]);
+  stage2(y0, h / 6, f0, fa, y, ny);
   copyF(fa);  // f2
 
   y = setY(t0 + h / 2);
-  for (int i = 0; i < ny; ++i) y[i] = y0[i] + (h / 8) * (f0[i] + 3 * fa[i]);
+  stage3(y0, h / 8, f0, fa, y, ny);
   copyF(fb);  // f3
 
-  for (int i = 0; i < ny; ++i) ys[i] = y0[i] + (h / 2) * (f0[i] - 3 * fa[i] + 4 * fb[i]);
+  stage4(y0, h / 2, f0, fa, fb, ys, ny);
   y = setY(t1);
   std::copy(ys, ys + ny, y);
   copyF(fa);  // f4
@@ -148,13 +172,13 @@ double MersonStepper::attempt(double t1) {
   // Propagated 4th-order solution; only kinematics are realized, the next step's derivatives
   // will see the next sample's input.
   y = setY(t1);
-  for (int i = 0; i < ny; ++i) y[i] = y0[i] + (h / 6) * (f0[i] + 4 * fb[i] + fa[i]);
+  solution(y0, h / 6, f0, fb, fa, y, ny);
   system_.realize(state_, Stage::Velocity);
 
   // Weighted error estimate |y1 − ys| / 5: q by the u weights (qdot = u), u and z by the
   // relative scaling frozen at the start of the step.
   double* e = werr_.data();
-  for (int i = 0; i < ny; ++i) e[i] = std::abs(y[i] - ys[i]) / 5;
+  errorEstimate(y, ys, e, ny);
   const double qNorm = groupNorm(uWeights_.data(), e, nq_);
   const double uNorm = groupNorm(scale_.data(), e + nq_, nu_);
   const double zNorm = groupNorm(scale_.data() + nu_, e + nq_ + nu_, nz_);
