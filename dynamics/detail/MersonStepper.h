@@ -5,11 +5,12 @@
 // Why it exists: SimTK::RungeKuttaMersonIntegrator evaluates its stages with SimTK::Vector
 // expression temporaries (`y0 + (h/3)*f0`), builds error-norm views and copies the previous state
 // on every step: 118 heap allocations per 1 ms sample on the n = 1000 chain and ~148 on the arm,
-// none of them in our code (measured with a malloc hook recording backtraces). This class is the
-// same method with the same error control,
-// written with preallocated vectors, so a sample costs no allocation beyond what the System's own
-// realize(Stage::Acceleration) does (none for the chain's custom System::Guts; 2 per evaluation
-// for a SimbodyMatterSubsystem, inside Simbody's forward dynamics).
+// none of them in our code (measured with a malloc hook recording backtraces); no other Simbody
+// integrator or setting goes below 82 (RK3 on the chain). This class is the same method with the
+// same error control, written with preallocated vectors, so a sample costs no allocation beyond
+// what the System's own realize(Stage::Acceleration) does (none for the chain's custom
+// System::Guts; 2 per evaluation for a SimbodyMatterSubsystem, inside Simbody's forward dynamics).
+// The plants stay Simbody systems: every derivative comes from System::realize().
 //
 // Method (Hairer–Nørsett–Wanner I, table 4.1; Simbody 3.7's RungeKuttaMersonIntegratorRep):
 //   f1 = f(t0 + h/3, y0 + h/3 f0)            f2 = f(t0 + h/3, y0 + h/6 (f0 + f1))
@@ -17,10 +18,12 @@
 //   y1 = y0 + h/6 (f0 + 4 f3 + f4)   (4th order, propagated)
 //   error estimate e = |y1 − ys| / 5 (difference to the embedded 3rd-order solution), order 4.
 // The arithmetic is evaluated in the same order as Simbody's expressions, so on the same step
-// sequence the results agree with Simbody's integrator to rounding (tested).
+// sequence the results agree with Simbody's integrator to rounding (tested: bitwise on 1 ms
+// samples of all three plants, with the same accepted and rejected step counts).
 // Error control is Simbody's: u and z errors are weighted by min(w, 1/|v|) (relative above 1,
 // absolute below) frozen at the start of the step, q errors by the u weights (qdot = u here);
-// the norm is RMS (or infinity) per group, and the largest group norm must not exceed `accuracy`.
+// the norm is RMS (or infinity) per group, and the largest group norm must not exceed `accuracy`
+// (a NaN anywhere in the error estimate rejects the step).
 // Step sizes follow Simbody's AbstractIntegratorRep::adjustStepSize (safety 0.9, shrink ≥ 0.1×,
 // grow ≤ 5×, hysteresis 0.9/1.2; initial step = the System's time scale / 10); no step crosses
 // the target time, and the last step of stepTo() ends at exactly that time.
