@@ -12,7 +12,9 @@
 //    counted by the malloc hook below. Cold = fresh problem loaded + solved from the slack basis
 //    every sample (the report's set-up); its time includes the load.
 // 3. closed_loop/chain1000/<solver> and closed_loop/arm/<solver>: the full loop (reference, plant
-//    model, controller, Simbody step, recording into preallocated storage) with the time split.
+//    model, controller, Simbody step, recording into preallocated storage) with the time split;
+//    closed_loop/<plant>-simbody-integrator/simplex: the same with Simbody's own
+//    RungeKuttaMersonIntegrator instead of the project's stepper (same method and results).
 // 4. After the run: output/bench_tracking.csv, output/bench_tracking.json, and a ratio table
 //    (in-house / GLPK and in-house / CLP, median and p99 of the solver's solve time) on stdout.
 //
@@ -312,20 +314,36 @@ void reportLoop(benchmark::State& state, LoopResult res, const std::string& solv
   gLoopResults.push_back(res);
 }
 
-void chainLoopBenchmark(benchmark::State& state, std::string solver) {
+// The plant's integrator: the project's stepper (default) or, for a same-process comparison,
+// Simbody's own RungeKuttaMersonIntegrator (same method, allocates per step).
+dynamics::IntegratorSettings integratorSettings(dynamics::IntegratorMethod method) {
+  dynamics::IntegratorSettings s;
+  s.sampleTime = kDt;
+  s.method = method;
+  return s;
+}
+std::string loopName(const std::string& plant, dynamics::IntegratorMethod method) {
+  return method == dynamics::IntegratorMethod::kSimbodyRungeKuttaMerson
+             ? plant + "-simbody-integrator"
+             : plant;
+}
+
+void chainLoopBenchmark(benchmark::State& state, std::string solver,
+                        dynamics::IntegratorMethod method) {
   const int n = 1000, samples = envInt("LPCTL_BENCH_LOOP_SAMPLES", 1000);
   for (auto _ : state) {
-    dynamics::IntegratorChain plant(n);
+    dynamics::IntegratorChain plant(n, integratorSettings(method));
     trajectories::SinusoidStack ref(trajectories::Sinusoid(5.0, 1.0), n);
     app::LpController c(chainSettings(n, solver, lp::TrackingFormulation::kCompact), n, 1);
-    reportLoop(state, closedLoop("chain1000", plant, ref, c, samples), solver);
+    reportLoop(state, closedLoop(loopName("chain1000", method), plant, ref, c, samples), solver);
   }
 }
 
-void armLoopBenchmark(benchmark::State& state, std::string solver) {
+void armLoopBenchmark(benchmark::State& state, std::string solver,
+                      dynamics::IntegratorMethod method) {
   const int samples = envInt("LPCTL_BENCH_LOOP_SAMPLES", 1000) * 2;
   for (auto _ : state) {
-    dynamics::TwoLinkArm plant;
+    dynamics::TwoLinkArm plant({}, integratorSettings(method));
     trajectories::ArmCircleReference ref(trajectories::CircleSpec{}, trajectories::ArmGeometry{},
                                          trajectories::ElbowBranch::kPositive, 6.283185307179586);
     app::LpControllerSettings s;
@@ -336,7 +354,7 @@ void armLoopBenchmark(benchmark::State& state, std::string solver) {
     s.xUpper = Eigen::Vector4d::Constant(1e3);
     s.solver = solver;
     app::LpController c(s, 4, 2);
-    reportLoop(state, closedLoop("arm", plant, ref, c, samples), solver);
+    reportLoop(state, closedLoop(loopName("arm", method), plant, ref, c, samples), solver);
   }
 }
 
@@ -478,16 +496,24 @@ int main(int argc, char** argv) {
               ->UseManualTime()
               ->Unit(benchmark::kMicrosecond);
         }
+  using dynamics::IntegratorMethod;
   for (const std::string& solver : solvers) {
-    benchmark::RegisterBenchmark(("closed_loop/chain1000/" + solver).c_str(), chainLoopBenchmark,
-                                 solver)
-        ->Iterations(1)
-        ->UseManualTime()
-        ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("closed_loop/arm/" + solver).c_str(), armLoopBenchmark, solver)
-        ->Iterations(1)
-        ->UseManualTime()
-        ->Unit(benchmark::kMillisecond);
+    // Simbody's integrator only with the in-house solver: the comparison is about the plant.
+    for (IntegratorMethod method :
+         {IntegratorMethod::kRungeKuttaMerson, IntegratorMethod::kSimbodyRungeKuttaMerson}) {
+      if (method == IntegratorMethod::kSimbodyRungeKuttaMerson && solver != "simplex") continue;
+      benchmark::RegisterBenchmark(
+          ("closed_loop/" + loopName("chain1000", method) + "/" + solver).c_str(),
+          chainLoopBenchmark, solver, method)
+          ->Iterations(1)
+          ->UseManualTime()
+          ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(("closed_loop/" + loopName("arm", method) + "/" + solver).c_str(),
+                                   armLoopBenchmark, solver, method)
+          ->Iterations(1)
+          ->UseManualTime()
+          ->Unit(benchmark::kMillisecond);
+    }
   }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
