@@ -27,12 +27,12 @@ namespace {
 
 // Same test and message as the single setters in lp/Simplex.cpp (cheap test first; the label is
 // built only on the error path).
-// The single setters' test (isnan(lo) || isnan(hi) || lo > hi || lo == +inf || hi == −inf) as
-// three ordered comparisons and one branch: !(lo <= hi) covers both NaNs and lo > hi, and for
-// non-NaN values lo < +inf is lo != +inf, hi > −inf is hi != −inf.
-inline bool badBoundPair(double lo, double hi) {
-  return !(lo <= hi) | !(lo < kInf) | !(hi > -kInf);
-}
+// The single setters' test, isnan(lo) || isnan(hi) || lo > hi || lo == +inf || hi == −inf, as
+// one subtraction and one comparison: lo − hi is NaN for a NaN operand and for lo = hi = ±inf,
+// and > 0 (possibly +inf) exactly when lo > hi, lo = +inf > hi or hi = −inf < lo; for lo <= hi
+// the correctly rounded difference is <= 0 (−inf when one bound is infinite). Tested against the
+// single setters' messages.
+inline bool badBoundPair(double lo, double hi) { return !(lo - hi <= 0.0); }
 
 [[noreturn]] void throwBoundPair(const char* what, const std::string& label, double lo, double hi) {
   throw std::invalid_argument(std::string("lp::Simplex: ") + what + " " + label + " bounds [" +

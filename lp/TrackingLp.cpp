@@ -275,11 +275,15 @@ template <class Rhs>
 void TrackingLp::Impl::updateEqualityRows(int begin, int end, Rhs rhs) {
   double* lower = model.rowLower.data();
   double* upper = model.rowUpper.data();
-  const bool all = solverOutOfSync;
+  if (solverOutOfSync) {  // resend everything
+    for (int i = begin; i < end; ++i) lower[i] = upper[i] = rhs(i);
+    if (end > begin) sendRows(begin, end - begin);
+    return;
+  }
   int runStart = -1;  // first row of the current run of changed rows, or -1
   for (int i = begin; i < end; ++i) {
     const double v = rhs(i);
-    if (lower[i] == v && !all) {  // upper[i] == lower[i]: these rows are always equalities
+    if (lower[i] == v) {  // upper[i] == lower[i]: these rows are always equalities
       if (runStart >= 0) {
         sendRows(runStart, i - runStart);
         runStart = -1;
