@@ -66,10 +66,12 @@ int firstBadPair(const double* lo, const double* hi, int count) {
 
 }  // namespace
 
-// Both setters run in three passes over the entries of [first, good) — validation, bound copies
-// (model copy and scaled bounds; independent streams, vectorisable), placement of the non-basic
-// variables — which leaves the same state as the single setters' per-entry sequence: each
-// entry's effect depends only on its own data and on flags that are only ever cleared.
+// Both setters: one pass without calls that validates, writes the scaled bounds and places the
+// non-basic variables whose status still fits (setNonbasicValue's fast path), stopping at the
+// first bad pair; the unscaled model copy is written by one block copy; a second pass, only when
+// needed, sends the variables whose status no longer fits through setNonbasicValue. This leaves
+// the state of the single setters' per-entry sequence: each entry's effect depends only on its
+// own data and on flags that are only ever cleared.
 
 void Simplex::setRowBoundsRange(int first, int count, const double* lo, const double* hi) {
   detail::checkBoundsRangeArguments("lp::Simplex::setRowBoundsRange", first, count, lo, hi);
@@ -78,8 +80,6 @@ void Simplex::setRowBoundsRange(int first, int count, const double* lo, const do
   const int end = rangeEnd("setRowBounds", "row", first, count, s.m);
   const int n = s.n;
   // Everything indexed by row i (the logical is variable n + i).
-  double* __restrict modelLower = s.model.rowLower.data();
-  double* __restrict modelUpper = s.model.rowUpper.data();
   const double* __restrict rowScale = s.rowScale.data();
   double* __restrict lower = s.lower.data() + n;
   double* __restrict upper = s.upper.data() + n;
@@ -88,17 +88,15 @@ void Simplex::setRowBoundsRange(int first, int count, const double* lo, const do
   const VarStatus* __restrict status = s.status.data() + n;
   const double* __restrict l = lo - first;
   const double* __restrict h = hi - first;
-  // Pass 1, no calls (the work arrays stay in registers): validate, copy, scale, and place the
+  // Pass 1, no calls (the work arrays stay in registers): validate, scale, and place the
   // non-basic logicals whose status still fits (setNonbasicValue's fast path; noteNonbasicValue
   // does nothing for a logical). Stops at the first bad pair.
   int good = first;
   bool slowPlacement = false;
   for (; good < end; ++good) {
     const int i = good;
-    const double li = l[i], ui = h[i];  // locals: the stores below may alias lo / hi
+    const double li = l[i], ui = h[i];
     if (badBoundPair(li, ui)) break;
-    modelLower[i] = li;
-    modelUpper[i] = ui;
     const double sl = li * rowScale[i], su = ui * rowScale[i];
     lower[i] = sl;
     upper[i] = su;
@@ -114,6 +112,8 @@ void Simplex::setRowBoundsRange(int first, int count, const double* lo, const do
       slowPlacement = true;
     }
   }
+  std::copy(lo, lo + (good - first), s.model.rowLower.begin() + first);
+  std::copy(hi, hi + (good - first), s.model.rowUpper.begin() + first);
   // Pass 2, rarely: the logicals whose status no longer fits (a row that became or stopped being
   // an equality, lost a bound, ...) go through setNonbasicValue, which normalises the status.
   // Each placement touches only its own variable and clears flags, so the order is immaterial.
