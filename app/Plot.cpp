@@ -155,7 +155,8 @@ void plotCsvToSvg(const std::string& csvPath, const std::string& svgPath) {
     SvgPanel lp;
     lp.title = "LP solve time per sample";
     lp.xLabel = "t (s)";
-    lp.yLabel = "time (us)";
+    lp.yLabel = "LP solve time (us)";
+    lp.logY = true;  // per-sample times span 1 us .. 1 ms (a pivot burst among zero-pivot solves)
     lp.series.push_back({"lp_time_us", kColors[3], c.t, c.lpTimeMicros, false});
     panels.push_back(lp);
   }

@@ -91,15 +91,32 @@ void writePanel(std::ostream& o, const SvgPanel& p, double top, double width) {
     if (s.x.size() != s.y.size())
       throw std::invalid_argument("SVG series '" + s.label + "' has " + std::to_string(s.x.size()) +
                                   " x values but " + std::to_string(s.y.size()) + " y values");
+  // A log axis is drawn as a linear one in log10(y): the series are transformed (y <= 0 becomes
+  // NaN, which breaks the polyline) and the range is snapped to whole decades.
+  std::vector<SvgSeries> logSeries;
+  if (p.logY) {
+    logSeries = p.series;
+    for (auto& s : logSeries)
+      for (double& y : s.y) y = y > 0.0 ? std::log10(y) : std::numeric_limits<double>::quiet_NaN();
+  }
+  const std::vector<SvgSeries>& series = p.logY ? logSeries : p.series;
   Range rx, ry;
-  for (const auto& s : p.series)
+  for (const auto& s : series)
     for (std::size_t i = 0; i < s.x.size(); ++i)
       if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
         rx.add(s.x[i]);
         ry.add(s.y[i]);
       }
   widen(&rx);
-  widen(&ry);
+  std::vector<int> decades;
+  if (p.logY) {
+    decades = ry.valid() ? decadeExponents(std::pow(10.0, ry.lo), std::pow(10.0, ry.hi))
+                         : decadeExponents(1.0, 10.0);
+    ry.lo = decades.front();
+    ry.hi = decades.back();
+  } else {
+    widen(&ry);
+  }
   const double left = kMarginLeft, right = width - kMarginRight;
   const double plotTop = top + kMarginTop, plotBottom = top + p.height - kMarginBottom;
   double w = right - left, h = plotBottom - plotTop;
@@ -120,7 +137,7 @@ void writePanel(std::ostream& o, const SvgPanel& p, double top, double width) {
       ry.lo -= extra;
       ry.hi += extra;
     }
-  } else {
+  } else if (!p.logY) {  // a log axis ends at whole decades
     const double pad = 0.04 * (ry.hi - ry.lo);
     ry.lo -= pad;
     ry.hi += pad;
@@ -148,13 +165,30 @@ void writePanel(std::ostream& o, const SvgPanel& p, double top, double width) {
                   X(v), plotTop, X(v), plotBottom, X(v), plotBottom + 15.0);
     o << buf << tickLabel(v, xStep) << "</text>\n";
   }
-  for (double v : yt) {
-    if (v < ry.lo || v > ry.hi) continue;
+  auto yTick = [&](double v, const std::string& label) {
     std::snprintf(buf, sizeof buf,
                   "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/>"
                   "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\" text-anchor=\"end\">",
                   left, Y(v), right, Y(v), left - 5.0, Y(v) + 4.0);
-    o << buf << tickLabel(v, yStep) << "</text>\n";
+    o << buf << label << "</text>\n";
+  };
+  if (p.logY) {
+    for (std::size_t d = 0; d < decades.size(); ++d) {
+      yTick(decades[d], decadeLabel(decades[d]));
+      if (d + 1 == decades.size()) break;
+      for (int m = 2; m <= 9; ++m) {  // minor grid, unlabelled
+        const double v = decades[d] + std::log10(static_cast<double>(m));
+        std::snprintf(buf, sizeof buf,
+                      "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#f0f0f0\"/>\n",
+                      left, Y(v), right, Y(v));
+        o << buf;
+      }
+    }
+  } else {
+    for (double v : yt) {
+      if (v < ry.lo || v > ry.hi) continue;
+      yTick(v, tickLabel(v, yStep));
+    }
   }
   std::snprintf(buf, sizeof buf, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"12\" text-anchor=\"middle\">",
                 left + w / 2, plotBottom + 33.0);
@@ -165,7 +199,7 @@ void writePanel(std::ostream& o, const SvgPanel& p, double top, double width) {
   o << buf << escapeXml(p.yLabel) << "</text>\n";
 
   std::vector<std::pair<double, double>> pts;
-  for (const auto& s : p.series) {
+  for (const auto& s : series) {
     thin(s, rx.lo, xScale, &pts);
     bool open = false;
     for (const auto& [x, y] : pts) {
@@ -217,6 +251,27 @@ std::vector<double> niceTicks(double lo, double hi, int target) {
   for (double k = first; k * step <= hi + 1e-9 * step && ticks.size() < 100; k += 1.0)
     ticks.push_back(k * step);
   return ticks;
+}
+
+std::vector<int> decadeExponents(double lo, double hi) {
+  std::vector<int> k;
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo > 0.0) || !(hi > 0.0)) return k;
+  if (lo > hi) std::swap(lo, hi);
+  // The small slack keeps an exact decade (log10(1000) may come out as 2.9999999999999996) from
+  // adding an empty decade.
+  const int first = static_cast<int>(std::floor(std::log10(lo) + 1e-12));
+  int last = static_cast<int>(std::ceil(std::log10(hi) - 1e-12));
+  if (last <= first) last = first + 1;
+  for (int e = first; e <= last; ++e) k.push_back(e);
+  return k;
+}
+
+std::string decadeLabel(int k) {
+  char buf[32];
+  if (k >= 0 && k <= 5) std::snprintf(buf, sizeof buf, "%.0f", std::pow(10.0, k));
+  else if (k < 0 && k >= -3) std::snprintf(buf, sizeof buf, "%.*f", -k, std::pow(10.0, k));
+  else std::snprintf(buf, sizeof buf, "1e%d", k);
+  return buf;
 }
 
 void writeSvg(std::ostream& out, const std::string& title, const std::vector<SvgPanel>& panels,

@@ -1,6 +1,6 @@
 // app::SvgFigure — a small self-made SVG writer for line plots (no plotting dependency): a figure
-// of stacked panels, each with axes, "nice" ticks (1, 2, 5 × 10^k), labels, a legend and
-// polylines. Long series are thinned per pixel column to their min and max, so peaks survive.
+// of stacked panels, each with axes, "nice" ticks (1, 2, 5 × 10^k) or a logarithmic y axis with
+// decade ticks, labels, a legend and polylines. Long series are thinned per pixel column to their min and max, so peaks survive.
 #pragma once
 
 #include <iosfwd>
@@ -21,12 +21,22 @@ struct SvgPanel {
   std::string xLabel, yLabel;
   std::vector<SvgSeries> series;
   bool equalAspect = false;  // same scale on both axes (paths in the plane)
+  // Logarithmic y axis: ticks and labels at the decades 10^k that cover the positive data, light
+  // grid lines at 2..9 × 10^k; points with y <= 0 (no logarithm) break the polyline.
+  bool logY = false;
   double height = 260.0;     // px, plot area plus margins
 };
 
 // Ticks covering [lo, hi] with about `target` steps of 1, 2 or 5 × 10^k. For lo == hi the range
 // is widened first. Non-finite input gives an empty list.
 std::vector<double> niceTicks(double lo, double hi, int target = 6);
+
+// Exponents k of the decades 10^k of a log axis over the positive values [lo, hi]: from
+// floor(log10 lo) to ceil(log10 hi), at least two. Non-finite or non-positive input gives an
+// empty list.
+std::vector<int> decadeExponents(double lo, double hi);
+// Tick label of 10^k: plain decimal for −3 <= k <= 5 ("0.001", "1", "100000"), else "1e<k>".
+std::string decadeLabel(int k);
 
 // Writes a complete SVG document (width px wide, panels stacked). Non-finite points break the
 // polyline. Throws std::invalid_argument if a series has x and y of different lengths.
