@@ -54,23 +54,8 @@ bool Simplex::Impl::chooseColumn(int r, double sign, double slope, int* entering
     const double a = row[j];
     const double absA = std::fabs(a);
     if (absA < kPivotTolerance) continue;
-    const double sa = sign * a;
     double dfeas;
-    switch (status[j]) {
-      case VarStatus::kAtLower:
-        if (sa >= 0.0) continue;
-        dfeas = d[j];
-        break;
-      case VarStatus::kAtUpper:
-        if (sa <= 0.0) continue;
-        dfeas = -d[j];
-        break;
-      case VarStatus::kAtZero:
-        dfeas = sa < 0.0 ? d[j] : -d[j];
-        break;
-      default:
-        continue;  // fixed: never enters
-    }
+    if (!enteringSlack(j, sign * a, &dfeas)) continue;
     candidate[nc] = j;
     candAbsAlpha[nc] = absA;
     candRatio[nc] = std::max(dfeas, 0.0) / absA;
@@ -237,24 +222,8 @@ int Simplex::Impl::driveOutFixedBasics() {
       const double absA = std::fabs(a);
       if (absA < kDriveOutPivotTolerance) continue;
       for (const double sign : {1.0, -1.0}) {
-        const double sa = sign * a;
         double dfeas;
-        switch (status[j]) {
-          case VarStatus::kAtLower:
-            if (sa >= 0.0) continue;
-            dfeas = d[j];
-            break;
-          case VarStatus::kAtUpper:
-            if (sa <= 0.0) continue;
-            dfeas = -d[j];
-            break;
-          case VarStatus::kAtZero:
-            dfeas = sa < 0.0 ? d[j] : -d[j];
-            break;
-          default:
-            continue;
-        }
-        if (dfeas < 0.0) continue;
+        if (!enteringSlack(j, sign * a, &dfeas) || dfeas < 0.0) continue;
         const double ratio = dfeas / absA;
         if (ratio < bestRatio || (ratio == bestRatio && absA > bestAbs)) {
           bestRatio = ratio;

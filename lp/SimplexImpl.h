@@ -204,6 +204,24 @@ struct Simplex::Impl {
     }
   }
   bool chooseColumn(int r, double sign, double slope, int* entering, int* numFlips);
+  // Dual ratio test eligibility of non-basic j with sa = sign·α_j (d_j(t) = d_j + t·sa): true
+  // when increasing t drives d_j towards the wrong sign, with *dfeas its current slack (≥ 0
+  // when dual feasible). Fixed variables never enter.
+  bool enteringSlack(int j, double sa, double* dfeas) const {
+    switch (status[j]) {
+      case VarStatus::kAtLower:
+        *dfeas = d[j];
+        return sa < 0.0;
+      case VarStatus::kAtUpper:
+        *dfeas = -d[j];
+        return sa > 0.0;
+      case VarStatus::kAtZero:
+        *dfeas = sa < 0.0 ? d[j] : -d[j];
+        return true;
+      default:
+        return false;
+    }
+  }
   void updateDse(int r, double alphaR, double rhoNorm2);
   // Largest change of x_p (in the direction sign) that the non-basic bounds allow along the
   // pivotal row in `row` (+inf when a free or one-sided variable can move it without limit).
