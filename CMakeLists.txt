@@ -33,6 +33,9 @@ if(LPCTL_WITH_REFERENCE_SOLVERS)
   find_library(COINUTILS_LIBRARY CoinUtils REQUIRED)
 endif()
 
+# lpctl_add_library(): the library boilerplate shared by the source folders.
+include(cmake/LpctlLibrary.cmake)
+
 add_subdirectory(lp)
 add_subdirectory(trajectories)
 add_subdirectory(dynamics)
