@@ -47,7 +47,8 @@
 #include <benchmark/benchmark.h>
 
 #include "app/LpController.h"
-#include "bench/ChainTrace.h"
+#include "bench/BenchSupport.h"
+#include "bench/LpTraces.h"
 #include "app/RuntimeStudy.h"
 #include "dynamics/IntegratorChain.h"
 #include "dynamics/TwoLinkArm.h"
@@ -88,10 +89,7 @@ using Clock = std::chrono::steady_clock;
 constexpr double kDt = bench::kChainDt;  // s
 const int kOrders[] = {50, 100, 200, 400, 600, 800, 1000};
 
-int envInt(const char* name, int fallback) {
-  const char* v = std::getenv(name);
-  return v ? std::max(1, std::atoi(v)) : fallback;
-}
+using bench::envInt;
 int warmSamples() { return envInt("LPCTL_BENCH_SAMPLES", 1000); }
 int coldSamples() { return envInt("LPCTL_BENCH_COLD_SAMPLES", 20); }
 
@@ -101,9 +99,9 @@ double seconds(Clock::time_point a, Clock::time_point b) {
 
 using bench::chainSettings;
 
-// ---- 1. Traces (bench/ChainTrace.h) ----------------------------------------------------------
-const bench::ChainTrace& chainTrace(int n) {
-  static std::map<int, bench::ChainTrace> cache;
+// ---- 1. Traces (bench/LpTraces.h) ----------------------------------------------------------
+const bench::LpTrace& chainTrace(int n) {
+  static std::map<int, bench::LpTrace> cache;
   auto it = cache.find(n);
   if (it != cache.end()) return it->second;
   const int samples = std::max(warmSamples(), coldSamples());
@@ -131,9 +129,10 @@ std::vector<SolveResult> gSolveResults;
 
 void solveBenchmark(benchmark::State& state, std::string solver, int n,
                     lp::TrackingFormulation form, bool warm) {
-  const bench::ChainTrace& tr = chainTrace(n);
+  const bench::LpTrace& tr = chainTrace(n);
   const int S = warm ? warmSamples() : coldSamples();
-  const lp::TrackingLpSpec spec = bench::chainSpec(n, form);
+  lp::TrackingLpSpec spec = tr.spec;  // the controller's LP, in the form under test
+  spec.formulation = form;
   lp::TrackingLp lpm(spec, lp::makeSolver(solver));
   lpm.setWarmStart(warm);
   Eigen::VectorXd u(1);
@@ -346,14 +345,7 @@ void armLoopBenchmark(benchmark::State& state, std::string solver,
     dynamics::TwoLinkArm plant({}, integratorSettings(method));
     trajectories::ArmCircleReference ref(trajectories::CircleSpec{}, trajectories::ArmGeometry{},
                                          trajectories::ElbowBranch::kPositive, 6.283185307179586);
-    app::LpControllerSettings s;
-    s.weights = Eigen::Vector4d(10, 10, 1, 1);
-    s.uLower = Eigen::Vector2d(-50, -50);
-    s.uUpper = Eigen::Vector2d(50, 50);
-    s.xLower = Eigen::Vector4d::Constant(-1e3);
-    s.xUpper = Eigen::Vector4d::Constant(1e3);
-    s.solver = solver;
-    app::LpController c(s, 4, 2);
+    app::LpController c(bench::armSettings(solver), 4, 2);
     reportLoop(state, closedLoop(loopName("arm", method), plant, ref, c, samples), solver);
   }
 }
@@ -366,25 +358,7 @@ const SolveResult* find(const std::string& solver, int n, const std::string& for
 }
 
 void writeOutputs() {
-  namespace fs = std::filesystem;
-  const char* envOut = std::getenv("LPCTL_BENCH_OUT");
-  const fs::path dir = envOut ? envOut : "output";
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  auto writeAtomically = [&](const fs::path& path, const std::string& text) {
-    const fs::path tmp = path.string() + ".tmp";
-    {
-      std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-      f << text;
-      if (!f) {
-        std::cerr << "bench_tracking: cannot write " << tmp << "\n";
-        return;
-      }
-    }
-    fs::rename(tmp, path, ec);
-    if (ec) std::cerr << "bench_tracking: cannot rename " << tmp << "\n";
-  };
-
+  const std::filesystem::path dir = bench::outputDir();
   std::ostringstream csv, json;
   csv << "kind,solver,n,form,warm,N,M,samples,median_us,p99_us,max_us,total_median_us,"
          "total_p99_us,update_median_us,update_p99_us,mean_iterations,max_iterations,iterations_at_max,allocations_per_sample,"
@@ -429,8 +403,8 @@ void writeOutputs() {
          << (i + 1 < gLoopResults.size() ? "," : "") << "\n";
   }
   json << "  ]\n}\n";
-  writeAtomically(dir / "bench_tracking.csv", csv.str());
-  writeAtomically(dir / "bench_tracking.json", json.str());
+  bench::writeAtomically(dir / "bench_tracking.csv", csv.str(), "bench_tracking");
+  bench::writeAtomically(dir / "bench_tracking.json", json.str(), "bench_tracking");
 
   // Ratio table: in-house / reference, solver's solve time.
   std::ostringstream t;
@@ -472,7 +446,7 @@ void writeOutputs() {
       << r.allocReference << ", model " << r.allocModel << ", controller " << r.allocControl
       << ", plant step " << r.allocStep << ")\n";
   std::cout << t.str();
-  writeAtomically(dir / "bench_tracking_ratios.txt", t.str());
+  bench::writeAtomically(dir / "bench_tracking_ratios.txt", t.str(), "bench_tracking");
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 //
 // For each plant (the chain at orders n, and the arm circle, relinearised every sample) and
 // formulation, one full period of the reference (2π s, 6,283 samples at 1 ms) is recorded once
-// (bench/ChainTrace.h for the chain) and replayed R times, each time through
+// (bench/LpTraces.h) and replayed R times, each time through
 // a fresh lp::TrackingLp: sample 0 is the solve from the slack basis (cold, not part of the
 // steady state), samples 1.. are warm. The sequence of LPs and of pivots is deterministic, so a
 // sample's time is taken as its minimum over the R replays: that removes what the operating system
@@ -34,30 +34,16 @@
 #include <benchmark/benchmark.h>
 
 #include "app/RuntimeStudy.h"
-#include "bench/ChainTrace.h"
-#include "dynamics/TwoLinkArm.h"
-#include "trajectories/TaskCircle.h"
+#include "bench/BenchSupport.h"
+#include "bench/LpTraces.h"
 #include "lp/Simplex.h"
 #include "lp/Solver.h"
 #include "lp/TrackingLp.h"
 
 namespace {
 
-int envInt(const char* name, int fallback) {
-  const char* v = std::getenv(name);
-  return v ? std::max(1, std::atoi(v)) : fallback;
-}
-
-std::vector<std::string> envList(const char* name, std::vector<std::string> fallback) {
-  const char* v = std::getenv(name);
-  if (!v) return fallback;
-  std::vector<std::string> out;
-  std::stringstream ss(v);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
+using bench::envInt;
+using bench::envList;
 
 struct SampleCost {
   double minUs = 1e300, maxUs = 0.0;  // over the replays
@@ -74,87 +60,7 @@ struct CaseResult {
   int firstWarmIterations = 0;
 };
 
-// One plant's recorded sequence of tracking LPs: the fixed spec (formulation set per case) and,
-// per sample, p, the target and (time-varying plants) the Δ values in the pattern's order.
-struct LpTrace {
-  std::string plant;  // "chain" or "arm"
-  int n = 0;
-  lp::TrackingLpSpec spec;
-  std::vector<Eigen::VectorXd> p, target;
-  std::vector<std::vector<double>> deltaValues;  // empty for an LTI plant
-};
-
-LpTrace chainLpTrace(int n, int samples) {
-  bench::ChainTrace tr = bench::recordChainTrace(n, samples);
-  LpTrace t;
-  t.plant = "chain";
-  t.n = n;
-  t.spec = bench::chainSpec(n, lp::TrackingFormulation::kCompact);
-  t.p = std::move(tr.p);
-  t.target = std::move(tr.target);
-  return t;
-}
-
-// The arm circle (lpctl arm-circle's defaults: weights 10, 10, 1, 1, |τ| ≤ 50 N·m, x_d(k)),
-// relinearised from Simbody at every sample as the controller does.
-LpTrace armLpTrace(int samples) {
-  dynamics::TwoLinkArm plant;
-  trajectories::ArmCircleReference ref(trajectories::CircleSpec{}, trajectories::ArmGeometry{},
-                                       trajectories::ElbowBranch::kPositive, 6.283185307179586);
-  app::LpControllerSettings s;
-  s.weights = Eigen::Vector4d(10, 10, 1, 1);
-  s.uLower = Eigen::Vector2d(-50, -50);
-  s.uUpper = Eigen::Vector2d(50, 50);
-  s.xLower = Eigen::Vector4d::Constant(-1e3);
-  s.xUpper = Eigen::Vector4d::Constant(1e3);
-  app::LpController c(s, 4, 2);
-  LpTrace t;
-  t.plant = "arm";
-  t.n = 4;
-  Eigen::VectorXd xd, u;
-  ref.evaluate(0.0, &xd);
-  plant.reset(xd, 0.0);
-  dynamics::LinearModel model;
-  for (int k = 0; k <= samples; ++k) {
-    ref.evaluate(plant.time(), &xd);
-    plant.model(&model);
-    app::ControlInput in;
-    in.t = plant.time();
-    in.x = &plant.state();
-    in.xd = &xd;
-    in.xdNext = &xd;
-    in.model = &model;
-    in.dt = bench::kChainDt;
-    c.control(in, &u);
-    if (k == 0) {  // the controller's LP: Δ on the whole rows of B that are non-zero
-      std::vector<Eigen::Triplet<double>> entries;
-      for (int j = 0; j < 2; ++j)
-        for (int i = 0; i < 4; ++i)
-          if (model.B.row(i).cwiseAbs().maxCoeff() != 0.0)
-            entries.emplace_back(i, j, model.B(i, j) * bench::kChainDt);
-      t.spec.delta.resize(4, 2);
-      t.spec.delta.setFromTriplets(entries.begin(), entries.end());
-      t.spec.delta.makeCompressed();
-      t.spec.weights = s.weights;
-      t.spec.uLower = s.uLower;
-      t.spec.uUpper = s.uUpper;
-      t.spec.xLower = s.xLower;
-      t.spec.xUpper = s.xUpper;
-    }
-    t.p.push_back(c.lastFreeResponse());
-    t.target.push_back(c.lastTarget());
-    // Δ = B dt on the controller's pattern (whole rows of B that are non-zero), storage order.
-    const Eigen::SparseMatrix<double>& pattern = t.spec.delta;
-    std::vector<double> values;
-    values.reserve(pattern.nonZeros());
-    for (int j = 0; j < pattern.outerSize(); ++j)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(pattern, j); it; ++it)
-        values.push_back(model.B(it.row(), j) * bench::kChainDt);
-    t.deltaValues.push_back(std::move(values));
-    plant.step(u);
-  }
-  return t;
-}
+using bench::LpTrace;
 
 CaseResult runCase(const LpTrace& tr, const std::string& solver, lp::TrackingFormulation form,
                    int replays) {
@@ -220,11 +126,7 @@ CaseResult runCase(const LpTrace& tr, const std::string& solver, lp::TrackingFor
 }
 
 void writeOutputs(const std::vector<CaseResult>& results) {
-  namespace fs = std::filesystem;
-  const char* envOut = std::getenv("LPCTL_BENCH_OUT");
-  const fs::path dir = envOut ? envOut : "output";
-  std::error_code ec;
-  fs::create_directories(dir, ec);
+  const std::filesystem::path dir = bench::outputDir();
   std::ostringstream csv, json;
   csv << "plant,solver,n,form,samples,replays,median_us,p99_us,max_us,max_over_median,raw_max_us,"
          "sample_at_max,iterations_at_max,twin_exchanges_at_max,refactorizations_at_max,"
@@ -252,21 +154,8 @@ void writeOutputs(const std::vector<CaseResult>& results) {
          << "\n";
   }
   json << "  ]\n}\n";
-  auto write = [&](const fs::path& path, const std::string& text) {
-    const fs::path tmp = path.string() + ".tmp";
-    {
-      std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-      f << text;
-      if (!f) {
-        std::cerr << "bench_worst_case: cannot write " << tmp << "\n";
-        return;
-      }
-    }
-    fs::rename(tmp, path, ec);
-    if (ec) std::cerr << "bench_worst_case: cannot rename " << tmp << "\n";
-  };
-  write(dir / "bench_worst_case.csv", csv.str());
-  write(dir / "bench_worst_case.json", json.str());
+  bench::writeAtomically(dir / "bench_worst_case.csv", csv.str(), "bench_worst_case");
+  bench::writeAtomically(dir / "bench_worst_case.json", json.str(), "bench_worst_case");
   std::cout << "wrote " << (dir / "bench_worst_case.csv").string() << " and "
             << (dir / "bench_worst_case.json").string() << "\n";
 }
@@ -278,7 +167,8 @@ const LpTrace& traceFor(const std::string& plant, int samples) {
   static std::map<std::string, LpTrace> cache;
   auto it = cache.find(plant);
   if (it != cache.end()) return it->second;
-  LpTrace t = plant == "arm" ? armLpTrace(samples) : chainLpTrace(std::atoi(plant.c_str()), samples);
+  LpTrace t = plant == "arm" ? bench::recordArmTrace(samples)
+                              : bench::recordChainTrace(std::atoi(plant.c_str()), samples);
   return cache.emplace(plant, std::move(t)).first->second;
 }
 

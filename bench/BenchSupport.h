@@ -1,0 +1,60 @@
+// Shared by the benchmarks: environment settings and output files.
+#pragma once
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace bench {
+
+// Positive integer from the environment variable `name`, or fallback when it is unset.
+inline int envInt(const char* name, int fallback) {
+  const char* v = std::getenv(name);
+  return v ? std::max(1, std::atoi(v)) : fallback;
+}
+
+// Comma-separated list from the environment variable `name`, or fallback when it is unset.
+inline std::vector<std::string> envList(const char* name, std::vector<std::string> fallback) {
+  const char* v = std::getenv(name);
+  if (!v) return fallback;
+  std::vector<std::string> out;
+  std::stringstream ss(v);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+// The results folder: LPCTL_BENCH_OUT, default "output" (created if missing).
+inline std::filesystem::path outputDir() {
+  const char* envOut = std::getenv("LPCTL_BENCH_OUT");
+  const std::filesystem::path dir = envOut ? envOut : "output";
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  return dir;
+}
+
+// Writes text to path through a temporary file and a rename, so that an interrupted run never
+// leaves a truncated result file; failures are reported on stderr prefixed by program.
+inline void writeAtomically(const std::filesystem::path& path, const std::string& text,
+                            const char* program) {
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    f << text;
+    if (!f) {
+      std::cerr << program << ": cannot write " << tmp << "\n";
+      return;
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) std::cerr << program << ": cannot rename " << tmp << "\n";
+}
+
+}  // namespace bench
