@@ -234,8 +234,10 @@ Model smallModel() {
 // entries before it applied, the ones after it not, for every solver and for the default loop.
 TEST(BatchBoundUpdate, BadEntryThrowsTheSingleSettersErrorAfterApplyingTheEntriesBefore) {
   const double nan = std::nan("");
+  // Every way a pair can be bad (the batched setters test it differently from the single ones).
   const std::vector<std::pair<double, double>> badPairs = {
-      {nan, 1.0}, {0.0, nan}, {2.0, 1.0}, {kInf, kInf}, {-kInf, -kInf}};
+      {nan, 1.0}, {0.0, nan},   {nan, nan},      {2.0, 1.0},     {kInf, kInf},
+      {-kInf, -kInf}, {kInf, 1.0}, {1.0, -kInf}, {1e308, -1e308}, {kInf, -kInf}};
   std::vector<std::string> names = lp::availableSolvers();
   names.push_back("default");  // the base class loop, through ForwardingSolver
   for (const std::string& name : names)
@@ -276,6 +278,30 @@ TEST(BatchBoundUpdate, BadEntryThrowsTheSingleSettersErrorAfterApplyingTheEntrie
       EXPECT_NE(cgot.find("col1"), std::string::npos) << name << ": " << cgot;
       expectSameResult(single->solve(), batch->solve(), name + " after a bad column entry");
     }
+}
+
+// Valid pairs at the edges of the test (infinite, huge, signed zeros, subnormal) are accepted by
+// both paths with the same effect.
+TEST(BatchBoundUpdate, EdgeValidPairsAreAcceptedLikeTheSingleSetter) {
+  const std::vector<std::pair<double, double>> pairs = {
+      {-kInf, kInf}, {-kInf, -1e308}, {1e308, kInf}, {-0.0, 0.0}, {0.0, -0.0},
+      {5.0, 5.0},    {-1e308, 1e308}, {4.9e-324, 4.9e-324}, {-kInf, 0.0}, {0.0, kInf}};
+  const Model model = smallModel();
+  lp::Simplex single, batch;
+  single.load(model);
+  batch.load(model);
+  std::vector<double> lo, up;
+  for (const auto& [l, u] : pairs) {
+    lo.push_back(l);
+    up.push_back(u);
+  }
+  for (std::size_t k = 0; k + 5 <= pairs.size(); k += 5) {
+    for (int i = 0; i < 5; ++i) single.setRowBounds(i, lo[k + i], up[k + i]);
+    EXPECT_NO_THROW(batch.setRowBoundsRange(0, 5, lo.data() + k, up.data() + k));
+    for (int j = 0; j < 4; ++j) single.setColBounds(j, lo[k + j], up[k + j]);
+    EXPECT_NO_THROW(batch.setColBoundsRange(0, 4, lo.data() + k, up.data() + k));
+    expectSameResult(single.solve(), batch.solve(), "edge pairs from " + std::to_string(k));
+  }
 }
 
 // Index ranges that leave the model fail like the single setter at the first index outside it
