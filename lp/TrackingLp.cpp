@@ -42,6 +42,22 @@ double micros(std::chrono::steady_clock::time_point a, std::chrono::steady_clock
   return std::chrono::duration<double, std::micro>(b - a).count();
 }
 
+// Whether a[0..n) and b[0..n) are all finite, without a branch per entry (the per-sample input
+// check): v − v is +0 for finite v and NaN for ±inf and NaN, so each sum stays 0 exactly when all
+// are finite. Four independent sums keep the adds from waiting on each other.
+bool allFinite(const double* a, const double* b, int n) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  int i = 0;
+  for (; i + 1 < n; i += 2) {
+    s0 += a[i] - a[i];
+    s1 += b[i] - b[i];
+    s2 += a[i + 1] - a[i + 1];
+    s3 += b[i + 1] - b[i + 1];
+  }
+  for (; i < n; ++i) s0 += (a[i] - a[i]) + (b[i] - b[i]);
+  return (s0 + s1) + (s2 + s3) == 0.0;
+}
+
 void requireSize(const Eigen::VectorXd& v, Eigen::Index size, const char* what) {
   if (v.size() != size) {
     std::ostringstream os;
@@ -510,13 +526,14 @@ TrackingSolution TrackingLp::solve(const Eigen::VectorXd& p, const Eigen::Vector
   Impl& d = *impl_;
   requireSize(p, d.n, "free response p");
   requireSize(target, d.n, "target x_t");
-  for (int i = 0; i < d.n; ++i)
-    if (!std::isfinite(p[i]) || !std::isfinite(target[i])) {
-      std::ostringstream os;
-      os << "TrackingLp::solve: state " << i << " has p = " << p[i] << ", x_t = " << target[i]
-         << " (expected finite values)";
-      throw std::invalid_argument(os.str());
-    }
+  if (!allFinite(p.data(), target.data(), d.n))
+    for (int i = 0; i < d.n; ++i)
+      if (!std::isfinite(p[i]) || !std::isfinite(target[i])) {
+        std::ostringstream os;
+        os << "TrackingLp::solve: state " << i << " has p = " << p[i] << ", x_t = " << target[i]
+           << " (expected finite values)";
+        throw std::invalid_argument(os.str());
+      }
   if (u->size() != d.r) u->resize(d.r);
   TrackingSolution out;
   const auto tu = std::chrono::steady_clock::now();

@@ -361,7 +361,7 @@ constexpr double kDt = 1e-3;
 
 // n-th order integrator chain (Δ = e_n dt) with some finite and some infinite state bounds and a
 // tight bound on state 1 (untouched by Δ), so that state boxes open and close during the run.
-lp::TrackingLpSpec chainSpec(lp::TrackingFormulation f, int n) {
+lp::TrackingLpSpec chainSpec(lp::TrackingFormulation f, int n) {  // n >= 4
   lp::TrackingLpSpec s;
   s.formulation = f;
   s.delta.resize(n, 1);
@@ -501,6 +501,30 @@ TEST(BatchBoundUpdate, TrackingLpResendsAllDataAfterASetterThrew) {
         << lp::toString(f);
     EXPECT_NEAR(u[0], uFresh[0], 1e-9) << lp::toString(f);
   }
+}
+
+// Non-finite sample data is rejected before anything is written (the check runs branch-free over
+// both vectors): every position, in p and in x_t, even and odd n (the pairwise loop and its
+// tail), naming the state; the model keeps the previous sample's data.
+TEST(BatchBoundUpdate, TrackingLpRejectsNonFiniteSampleDataBeforeAnyUpdate) {
+  for (int n : {4, 5})  // chainSpec needs n >= 4
+    for (auto f : {lp::TrackingFormulation::kCompact, lp::TrackingFormulation::kStandard}) {
+      lp::TrackingLp lpm(chainSpec(f, n), lp::makeSolver("simplex"));
+      Eigen::VectorXd p, target, u(1);
+      chainSample(n, 3, &p, &target);
+      ASSERT_EQ(lpm.solve(p, target, &u).status, Status::kOptimal);
+      const Model before = lpm.model();
+      for (int i = 0; i < n; ++i)
+        for (double bad : {kInf, -kInf, std::nan("")})
+          for (bool inTarget : {false, true}) {
+            Eigen::VectorXd pb = p, tb = target;
+            (inTarget ? tb : pb)[i] = bad;
+            const std::string message = invalidArgumentMessage([&] { lpm.solve(pb, tb, &u); });
+            EXPECT_NE(message.find("state " + std::to_string(i)), std::string::npos) << message;
+            EXPECT_EQ(lpm.model().rowLower, before.rowLower);
+            EXPECT_EQ(lpm.model().colLower, before.colLower);
+          }
+    }
 }
 
 }  // namespace
