@@ -6,7 +6,9 @@
 //    x_d(k) target, u_max = 10, 1 ms) is run once and the per-sample LP data (free response p and
 //    target x_t) recorded. Every solver then replays the same trace, so all see identical LPs.
 // 2. solve/<solver>/n:<n>/<form>/<warm|cold>: replays samples 1..S of the trace through one
-//    lp::TrackingLp (sample 0, the solve from the slack basis, is done untimed first). Iteration
+//    lp::TrackingLp (sample 0, the solve from the slack basis, is done untimed first); warm runs
+//    do R such replays, each through a fresh TrackingLp (identical LPs and pivots), and a
+//    sample's time is its minimum over them (the first replay alone is kept as "raw"). Iteration
 //    time = the whole TrackingLp::solve call (data update + solve + tie-break); counters give the
 //    solver's own solve time (median/p99/max, µs), iterations, and heap allocations per sample
 //    counted by the malloc hook below. Cold = fresh problem loaded + solved from the slack basis
@@ -19,8 +21,8 @@
 //    (in-house / GLPK and in-house / CLP, median and p99 of the solver's solve time) on stdout.
 //
 // Defaults keep the run short: S = 1000 warm samples (the performance issue's minimum), 20 cold
-// samples. Environment: LPCTL_BENCH_SAMPLES, LPCTL_BENCH_COLD_SAMPLES, LPCTL_BENCH_OUT (folder,
-// default "output"). Standard Google Benchmark flags (e.g. --benchmark_filter) apply.
+// samples, R = 3 replays. Environment: LPCTL_BENCH_SAMPLES, LPCTL_BENCH_COLD_SAMPLES,
+// LPCTL_BENCH_REPLAYS, LPCTL_BENCH_OUT (folder, default "output"). Standard Google Benchmark flags (e.g. --benchmark_filter) apply.
 //
 // glibc's allocator is configured for long-running processes (no trimming, no mmap for big
 // blocks), which GLPK needs to perform at its best (shared/simplex-notes.md); every solver runs
@@ -92,6 +94,7 @@ const int kOrders[] = {50, 100, 200, 400, 600, 800, 1000};
 using bench::envInt;
 int warmSamples() { return envInt("LPCTL_BENCH_SAMPLES", 1000); }
 int coldSamples() { return envInt("LPCTL_BENCH_COLD_SAMPLES", 20); }
+int warmReplays() { return envInt("LPCTL_BENCH_REPLAYS", 3); }
 
 double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
@@ -114,7 +117,11 @@ struct SolveResult {
   int n = 0, numCols = 0, numRows = 0;
   bool warm = true;
   int samples = 0;
-  double medianUs = 0, p99Us = 0, maxUs = 0;        // solver's solve (cold: load + solve)
+  int replays = 1;
+  // Solver's solve (cold: load + solve), per sample the minimum over the replays ...
+  double medianUs = 0, p99Us = 0, maxUs = 0;
+  // ... and as measured in the first replay alone (with operating-system noise).
+  double rawMedianUs = 0, rawP99Us = 0, rawMaxUs = 0;
   double totalMedianUs = 0, totalP99Us = 0;         // whole TrackingLp::solve call
   double updateMedianUs = 0, updateP99Us = 0;       // in-place data update (solver setters)
   double meanIterations = 0;
@@ -133,46 +140,68 @@ void solveBenchmark(benchmark::State& state, std::string solver, int n,
   const int S = warm ? warmSamples() : coldSamples();
   lp::TrackingLpSpec spec = tr.spec;  // the controller's LP, in the form under test
   spec.formulation = form;
-  lp::TrackingLp lpm(spec, lp::makeSolver(solver));
-  lpm.setWarmStart(warm);
+  // Replays: each pass runs samples 1..S through a fresh TrackingLp (its sample-0 solve from the
+  // slack basis untimed), so every pass sees the same LPs and makes the same pivots. Per sample
+  // the minimum over the passes is the solver's cost without what the operating system adds
+  // (on this VM a timer tick costs ~20 µs and lands in ~1% of 10 µs windows); the first pass
+  // alone gives the raw figures.
+  std::unique_ptr<lp::TrackingLp> lpm;
   Eigen::VectorXd u(1);
-  lpm.solve(tr.p[0], tr.target[0], &u);  // untimed: the solve from the slack basis
+  auto freshPass = [&] {
+    lpm = std::make_unique<lp::TrackingLp>(spec, lp::makeSolver(solver));
+    lpm->setWarmStart(warm);
+    lpm->solve(tr.p[0], tr.target[0], &u);
+  };
+  freshPass();
 
-  std::vector<double> solveUs, totalUs, updateUs;
-  std::vector<int> iterations;
-  solveUs.reserve(S);
+  std::vector<double> solveUs(S, 1e300), rawSolveUs, totalUs, updateUs;
+  std::vector<int> iterations(S, 0);
+  rawSolveUs.reserve(S);
   totalUs.reserve(S);
   updateUs.reserve(S);
-  iterations.reserve(S);
-  long allocations = 0;
+  long allocations = 0, timedSamples = 0;
   int nonOptimal = 0;
-  int k = 1;
+  int k = 1, pass = 0;
   for (auto _ : state) {
+    if (k > S) {  // next pass (set-up untimed: manual time)
+      k = 1;
+      ++pass;
+      freshPass();
+    }
     const long a0 = gAllocations.load(std::memory_order_relaxed);
     const auto t0 = Clock::now();
-    const lp::TrackingSolution s = lpm.solve(tr.p[k], tr.target[k], &u);
+    const lp::TrackingSolution s = lpm->solve(tr.p[k], tr.target[k], &u);
     const auto t1 = Clock::now();
     allocations += gAllocations.load(std::memory_order_relaxed) - a0;
+    ++timedSamples;
     benchmark::DoNotOptimize(u.data());
     state.SetIterationTime(seconds(t0, t1));
-    solveUs.push_back(s.solveMicros + s.loadMicros);
-    totalUs.push_back(seconds(t0, t1) * 1e6);
-    updateUs.push_back(s.updateMicros);
-    iterations.push_back(s.iterations);
-    if (s.status != lp::Status::kOptimal) ++nonOptimal;
-    if (++k > S) k = 1;
+    const double us = s.solveMicros + s.loadMicros;
+    solveUs[k - 1] = std::min(solveUs[k - 1], us);
+    iterations[k - 1] = s.iterations;
+    if (pass == 0) {
+      rawSolveUs.push_back(us);
+      totalUs.push_back(seconds(t0, t1) * 1e6);
+      updateUs.push_back(s.updateMicros);
+      if (s.status != lp::Status::kOptimal) ++nonOptimal;
+    }
+    ++k;
   }
   SolveResult r;
   r.solver = solver;
   r.form = lp::toString(form);
   r.n = n;
-  r.numCols = lpm.numCols();
-  r.numRows = lpm.numRows();
+  r.numCols = lpm->numCols();
+  r.numRows = lpm->numRows();
   r.warm = warm;
   r.samples = static_cast<int>(solveUs.size());
+  r.replays = pass + 1;
   r.medianUs = app::quantile(solveUs, 0.5);
   r.p99Us = app::quantile(solveUs, 0.99);
   r.maxUs = app::quantile(solveUs, 1.0);
+  r.rawMedianUs = app::quantile(rawSolveUs, 0.5);
+  r.rawP99Us = app::quantile(rawSolveUs, 0.99);
+  r.rawMaxUs = app::quantile(rawSolveUs, 1.0);
   r.totalMedianUs = app::quantile(totalUs, 0.5);
   r.totalP99Us = app::quantile(totalUs, 0.99);
   r.updateMedianUs = app::quantile(updateUs, 0.5);
@@ -181,7 +210,7 @@ void solveBenchmark(benchmark::State& state, std::string solver, int n,
   r.sampleAtMax = static_cast<int>(std::max_element(solveUs.begin(), solveUs.end()) - solveUs.begin()) + 1;
   r.iterationsAtMax = iterations[r.sampleAtMax - 1];
   r.maxIterations = *std::max_element(iterations.begin(), iterations.end());
-  r.allocationsPerSample = static_cast<double>(allocations) / r.samples;
+  r.allocationsPerSample = static_cast<double>(allocations) / static_cast<double>(timedSamples);
   r.nonOptimal = nonOptimal;
   for (std::size_t i = 0; i < solveUs.size(); ++i)
     if (solveUs[i] > 3.0 * r.medianUs) {
@@ -194,6 +223,7 @@ void solveBenchmark(benchmark::State& state, std::string solver, int n,
   state.counters["M"] = r.numRows;
   state.counters["median_us"] = r.medianUs;
   state.counters["p99_us"] = r.p99Us;
+  state.counters["raw_p99_us"] = r.rawP99Us;
   state.counters["max_us"] = r.maxUs;
   state.counters["total_median_us"] = r.totalMedianUs;
   state.counters["update_median_us"] = r.updateMedianUs;
@@ -362,7 +392,8 @@ void writeOutputs() {
   std::ostringstream csv, json;
   csv << "kind,solver,n,form,warm,N,M,samples,median_us,p99_us,max_us,total_median_us,"
          "total_p99_us,update_median_us,update_p99_us,mean_iterations,max_iterations,iterations_at_max,allocations_per_sample,"
-         "non_optimal,slow_samples,slow_with_pivots,real_time_factor,plant_step_us,model_us,control_us,lp_solve_us,record_us\n";
+         "non_optimal,slow_samples,slow_with_pivots,real_time_factor,plant_step_us,model_us,control_us,lp_solve_us,record_us,"
+         "replays,raw_median_us,raw_p99_us,raw_max_us\n";
   json << "{\n  \"solve\": [\n";
   for (std::size_t i = 0; i < gSolveResults.size(); ++i) {
     const SolveResult& r = gSolveResults[i];
@@ -371,7 +402,8 @@ void writeOutputs() {
         << r.p99Us << ',' << r.maxUs << ',' << r.totalMedianUs << ',' << r.totalP99Us << ','
         << r.updateMedianUs << ',' << r.updateP99Us << ',' << r.meanIterations << ',' << r.maxIterations << ',' << r.iterationsAtMax << ','
         << r.allocationsPerSample << ',' << r.nonOptimal << ',' << r.slowSamples << ','
-        << r.slowWithPivots << ",,,,,,\n";
+        << r.slowWithPivots << ",,,,,,," << r.replays << ',' << r.rawMedianUs << ','
+        << r.rawP99Us << ',' << r.rawMaxUs << "\n";
     json << "    {\"solver\": \"" << r.solver << "\", \"n\": " << r.n << ", \"form\": \"" << r.form
          << "\", \"warm\": " << (r.warm ? "true" : "false") << ", \"N\": " << r.numCols
          << ", \"M\": " << r.numRows << ", \"samples\": " << r.samples
@@ -383,7 +415,9 @@ void writeOutputs() {
          << ", \"iterations_at_max\": " << r.iterationsAtMax
          << ", \"allocations_per_sample\": " << r.allocationsPerSample
          << ", \"non_optimal\": " << r.nonOptimal << ", \"slow_samples\": " << r.slowSamples
-         << ", \"slow_with_pivots\": " << r.slowWithPivots << "}"
+         << ", \"slow_with_pivots\": " << r.slowWithPivots << ", \"replays\": " << r.replays
+         << ", \"raw_median_us\": " << r.rawMedianUs << ", \"raw_p99_us\": " << r.rawP99Us
+         << ", \"raw_max_us\": " << r.rawMaxUs << "}"
          << (i + 1 < gSolveResults.size() ? "," : "") << "\n";
   }
   json << "  ],\n  \"closed_loop\": [\n";
@@ -393,7 +427,7 @@ void writeOutputs() {
     csv << "closed_loop," << r.solver << ',' << r.plant << ",compact,1,,," << r.samples
         << ",,,,,,,,,,," << r.allocationsPerSample << ",,,," << r.realTimeFactor << ','
         << r.stepS * per << ',' << r.modelS * per << ',' << r.controlS * per << ','
-        << r.lpSolveS * per << ',' << r.recordS * per << "\n";
+        << r.lpSolveS * per << ',' << r.recordS * per << ",,,,\n";
     json << "    {\"plant\": \"" << r.plant << "\", \"solver\": \"" << r.solver
          << "\", \"samples\": " << r.samples << ", \"real_time_factor\": " << r.realTimeFactor
          << ", \"plant_step_us\": " << r.stepS * per << ", \"model_us\": " << r.modelS * per
@@ -410,8 +444,10 @@ void writeOutputs() {
   std::ostringstream t;
   t << std::fixed << std::setprecision(3);
   t << "\nRatios in-house simplex / reference solver (per-sample solve time; < 1 = in-house faster)\n";
-  t << "(whole call = data update + solve + tie-break, simplex, median us; allocations per steady-state sample)\n";
-  t << "   n  form      start  simplex med/p99 us   /glpk med  /glpk p99   /clp med   /clp p99  whole call  allocs/sample (simplex, glpk, clp)\n";
+  t << "(each sample's time: minimum over the replays, every solver alike; raw p99 = first replay alone,\n"
+       " with operating-system noise, / the faster reference's raw p99; whole call = data update + solve +\n"
+       " tie-break, simplex, median us; allocations per steady-state sample)\n";
+  t << "   n  form      start  simplex med/p99 us   /glpk med  /glpk p99   /clp med   /clp p99  raw p99 us (ratio)  whole call  allocs/sample (simplex, glpk, clp)\n";
   for (int n : kOrders)
     for (const char* form : {"standard", "compact"})
       for (bool warm : {true, false}) {
@@ -430,7 +466,10 @@ void writeOutputs() {
           << std::setprecision(2) << s->medianUs << " / " << std::setw(8) << s->p99Us
           << std::setprecision(3) << "  " << ratio(s->medianUs, g, false) << "  "
           << ratio(s->p99Us, g, true) << "  " << ratio(s->medianUs, c, false) << "  "
-          << ratio(s->p99Us, c, true) << "  " << std::setw(10) << std::setprecision(2)
+          << ratio(s->p99Us, c, true) << "  " << std::setw(9) << std::setprecision(2)
+          << s->rawP99Us << " (" << std::setprecision(3)
+          << (g && c ? s->rawP99Us / std::min(g->rawP99Us, c->rawP99Us) : 0.0) << ")"
+          << "  " << std::setw(10) << std::setprecision(2)
           << s->totalMedianUs << std::setprecision(3) << "  " << s->allocationsPerSample << ", "
           << (g ? g->allocationsPerSample : -1) << ", " << (c ? c->allocationsPerSample : -1)
           << "\n";
@@ -466,7 +505,7 @@ int main(int argc, char** argv) {
           const std::string name = "solve/" + solver + "/n:" + std::to_string(n) + "/" +
                                    lp::toString(form) + "/" + (warm ? "warm" : "cold");
           benchmark::RegisterBenchmark(name.c_str(), solveBenchmark, solver, n, form, warm)
-              ->Iterations(warm ? warmSamples() : coldSamples())
+              ->Iterations(warm ? warmSamples() * warmReplays() : coldSamples())
               ->UseManualTime()
               ->Unit(benchmark::kMicrosecond);
         }
