@@ -374,7 +374,7 @@ void BasisFactor::ftran(double* v) {
   for (int e = 0; e < numEta; ++e) {
     const int r = etaPivotPos_[e];
     if (r == kSignBatch) {
-      for (int t = etaStart_[e]; t < etaStart_[e + 1]; ++t) v[etaIndex_[t]] = -v[etaIndex_[t]];
+      applySignRecord(e, v);
       continue;
     }
     double x = v[r];
@@ -481,8 +481,8 @@ int BasisFactor::ftranSparse(double* v, int* index, int inCount) {
   const int numEta = static_cast<int>(etaPivotPos_.size());
   for (int e = 0; e < numEta; ++e) {
     const int r = etaPivotPos_[e];
-    if (r == kSignBatch) {  // the pattern is unchanged by a negation
-      for (int t = etaStart_[e]; t < etaStart_[e + 1]; ++t) v[etaIndex_[t]] = -v[etaIndex_[t]];
+    if (r == kSignBatch) {
+      applySignRecord(e, v);
       continue;
     }
     double x = v[r];
@@ -509,8 +509,8 @@ int BasisFactor::btranSparse(double* v, int* index, int inCount) {
     for (int t = 0; t < patternCount; ++t) mark_[index[t]] = 1;
   for (int e = static_cast<int>(etaPivotPos_.size()) - 1; e >= 0; --e) {
     const int r = etaPivotPos_[e];
-    if (r == kSignBatch) {  // D is its own inverse and transpose
-      for (int t = etaStart_[e]; t < etaStart_[e + 1]; ++t) v[etaIndex_[t]] = -v[etaIndex_[t]];
+    if (r == kSignBatch) {
+      applySignRecord(e, v);
       continue;
     }
     double s = v[r];
@@ -594,6 +594,10 @@ void BasisFactor::update(const double* alpha, const int* index, int count, int p
   etaStart_.push_back(static_cast<int>(etaIndex_.size()));
   etaPivotPos_.push_back(pivotPos);
   etaPivotValue_.push_back(alpha[pivotPos]);
+}
+
+void BasisFactor::applySignRecord(int e, double* v) const {
+  for (int t = etaStart_[e]; t < etaStart_[e + 1]; ++t) v[etaIndex_[t]] = -v[etaIndex_[t]];
 }
 
 void BasisFactor::negateColumns(const int* positions, int count) {

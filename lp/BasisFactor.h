@@ -110,6 +110,9 @@ class BasisFactor {
   std::vector<int> etaStart_, etaIndex_, etaPivotPos_;
   std::vector<double> etaValue_, etaPivotValue_;
   static constexpr int kSignBatch = -1;  // etaPivotPos_ of a sign record (etaIndex_ = positions)
+  // v ← D v for sign record e. The same in ftran and btran (D is its own inverse and transpose),
+  // and a sparse result keeps its pattern.
+  void applySignRecord(int e, double* v) const;
   int signBatches_ = 0;
   int luNonzeros_ = 0;
 
