@@ -61,27 +61,6 @@ struct LpTrace {
   std::vector<std::vector<double>> deltaValues;  // empty for an LTI plant
 };
 
-// The controller's LP data as LpController builds it: Δ = B dt on the whole rows of B that are
-// non-zero (see app/LpController.cpp).
-inline lp::TrackingLpSpec specOf(const app::LpControllerSettings& s, const Eigen::MatrixXd& B,
-                                 double dt) {
-  std::vector<Eigen::Triplet<double>> entries;
-  for (int j = 0; j < B.cols(); ++j)
-    for (int i = 0; i < B.rows(); ++i)
-      if (B.row(i).cwiseAbs().maxCoeff() != 0.0) entries.emplace_back(i, j, B(i, j) * dt);
-  lp::TrackingLpSpec spec;
-  spec.formulation = lp::TrackingFormulation::kCompact;
-  spec.delta.resize(B.rows(), B.cols());
-  spec.delta.setFromTriplets(entries.begin(), entries.end());
-  spec.delta.makeCompressed();
-  spec.weights = s.weights;
-  spec.uLower = s.uLower;
-  spec.uUpper = s.uUpper;
-  spec.xLower = s.xLower;
-  spec.xUpper = s.xUpper;
-  return spec;
-}
-
 // Runs plant + reference + an in-house LP controller for samples 0..samples and records the LPs.
 template <class PlantT, class RefT>
 LpTrace recordTrace(const std::string& name, PlantT& plant, const RefT& ref,
@@ -108,16 +87,12 @@ LpTrace recordTrace(const std::string& name, PlantT& plant, const RefT& ref,
     in.model = &model;
     in.dt = kChainDt;
     c.control(in, &u);
-    if (k == 0) t.spec = specOf(settings, model.B, kChainDt);
+    if (k == 0) t.spec = c.trackingLp()->spec();  // the controller's own LP and Δ pattern
     t.p.push_back(c.lastFreeResponse());
     t.target.push_back(c.lastTarget());
-    if (timeVarying) {
-      std::vector<double> values;
-      values.reserve(t.spec.delta.nonZeros());
-      for (int j = 0; j < t.spec.delta.outerSize(); ++j)
-        for (Eigen::SparseMatrix<double>::InnerIterator it(t.spec.delta, j); it; ++it)
-          values.push_back(model.B(it.row(), j) * kChainDt);
-      t.deltaValues.push_back(std::move(values));
+    if (timeVarying) {  // the Δ values the controller wrote this sample, in storage order
+      const Eigen::SparseMatrix<double> delta = c.trackingLp()->spec().delta;
+      t.deltaValues.emplace_back(delta.valuePtr(), delta.valuePtr() + delta.nonZeros());
     }
     plant.step(u);
   }

@@ -496,6 +496,19 @@ void TrackingLp::setWarmStart(bool warm) {
 }
 bool TrackingLp::warmStart() const { return impl_->warm; }
 const Model& TrackingLp::model() const { return impl_->model; }
+TrackingLpSpec TrackingLp::spec() const {
+  const Impl& d = *impl_;
+  TrackingLpSpec s;
+  s.formulation = d.formulation;
+  s.delta = d.delta;
+  s.weights = d.w;
+  s.uLower = d.alpha;
+  s.uUpper = d.beta;
+  s.xLower = d.theta;
+  s.xUpper = d.lambda;
+  s.solverOptions = d.options;
+  return s;
+}
 Solver& TrackingLp::solver() { return *impl_->solver; }
 
 void TrackingLp::setDelta(const Eigen::SparseMatrix<double>& delta) {

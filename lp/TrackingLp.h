@@ -151,6 +151,9 @@ class TrackingLp {
   // The model with the data of the last solve (or of construction), for inspection, MPS export
   // and cold replays. Kept in sync in place, O(n) per sample.
   const Model& model() const;
+  // The fixed part as given at construction, with Δ's current values (what a new TrackingLp
+  // needs to pose the same LPs, e.g. to replay recorded samples through another solver).
+  TrackingLpSpec spec() const;
   Solver& solver();
 
  private:

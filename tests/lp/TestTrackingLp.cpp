@@ -239,6 +239,45 @@ TEST(TrackingLp, TimeVaryingDeltaUpdatesInPlace) {
   }
 }
 
+// spec() returns what was given, with Δ's current values: a TrackingLp built from it poses the same
+// LP, sample for sample (what the benchmarks rely on to replay a controller's LPs).
+TEST(TrackingLp, SpecPosesTheSameLp) {
+  lp::TrackingLpSpec spec;
+  spec.formulation = TrackingFormulation::kStandard;
+  spec.delta.resize(4, 2);
+  for (int j = 0; j < 2; ++j)
+    for (int i = 2; i < 4; ++i) spec.delta.insert(i, j) = (i - 2 == j ? 0.5 : 0.1) * kDt;
+  spec.delta.makeCompressed();
+  spec.weights = Eigen::Vector4d(10, 10, 1, 1);
+  spec.uLower = Eigen::Vector2d(-50, -40);
+  spec.uUpper = Eigen::Vector2d(50, 30);
+  spec.xLower = Eigen::Vector4d(-1, -2, -3, -4);
+  spec.xUpper = Eigen::Vector4d(1, 2, 3, 4);
+  lp::TrackingLp original(spec, lp::makeSolver("simplex"));
+  Eigen::SparseMatrix<double> delta = spec.delta;
+  delta.coeffRef(3, 1) = 0.7 * kDt;
+  original.setDelta(delta);
+  const lp::TrackingLpSpec back = original.spec();
+  EXPECT_EQ(back.formulation, spec.formulation);
+  EXPECT_EQ(back.weights, spec.weights);
+  EXPECT_EQ(back.uLower, spec.uLower);
+  EXPECT_EQ(back.uUpper, spec.uUpper);
+  EXPECT_EQ(back.xLower, spec.xLower);
+  EXPECT_EQ(back.xUpper, spec.xUpper);
+  ASSERT_EQ(back.delta.nonZeros(), delta.nonZeros());
+  EXPECT_EQ(back.delta.coeff(3, 1), 0.7 * kDt);
+  EXPECT_EQ(back.delta.coeff(2, 0), 0.5 * kDt);
+  lp::TrackingLp copy(back, lp::makeSolver("simplex"));
+  const Eigen::Vector4d p(0.1, -0.2, 0.3, -0.4), xt(0.2, -0.1, 0.5, 0.0);
+  Eigen::VectorXd u1, u2;
+  const lp::TrackingSolution a = original.solve(p, xt, &u1);
+  const lp::TrackingSolution b = copy.solve(p, xt, &u2);
+  ASSERT_EQ(a.status, lp::Status::kOptimal);
+  ASSERT_EQ(b.status, lp::Status::kOptimal);
+  EXPECT_EQ(a.objective, b.objective);
+  EXPECT_EQ(u1, u2);
+}
+
 // Integrator chain of order n with weight only on x1: x̂1 = p1 whatever u is, so every u in the box
 // is optimal. The documented choice is the optimal u of least |u|: 0, or the bound nearest 0.
 lp::TrackingLpSpec chainSpec(TrackingFormulation f, int n, double lo, double hi) {
