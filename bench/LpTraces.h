@@ -8,6 +8,10 @@
 //   x_d(k)), relinearised from Simbody at every sample, so Δ = B(q) dt is recorded per sample.
 #pragma once
 
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,6 +21,8 @@
 #include "app/LpController.h"
 #include "dynamics/IntegratorChain.h"
 #include "dynamics/TwoLinkArm.h"
+#include "lp/Simplex.h"
+#include "lp/Solver.h"
 #include "lp/TrackingLp.h"
 #include "trajectories/Sinusoid.h"
 #include "trajectories/TaskCircle.h"
@@ -112,6 +118,78 @@ inline LpTrace recordArmTrace(int samples) {
   trajectories::ArmCircleReference ref(trajectories::CircleSpec{}, trajectories::ArmGeometry{},
                                        trajectories::ElbowBranch::kPositive, 6.283185307179586);
   return recordTrace("arm", plant, ref, armSettings("simplex"), /*timeVarying=*/true, samples);
+}
+
+// Per-sample costs of replaying a trace, samples k = 1..S (index k − 1); sample 0 (the solve from
+// the slack basis) is done untimed at the start of every replay.
+struct ReplayCosts {
+  int replays = 0, numCols = 0, numRows = 0;
+  std::vector<double> solveUs;       // solver's solve (cold: load + solve), minimum over replays
+  std::vector<double> rawSolveUs;    // the same in the first replay alone (with OS noise)
+  std::vector<double> rawUpdateUs;   // first replay: TrackingLp's in-place data update
+  std::vector<double> rawCallUs;     // first replay: the whole TrackingLp::solve call
+  std::vector<int> iterations, twinExchanges, refactorizations;  // the replays agree on these
+  double callSeconds = 0.0;          // sum of the timed whole calls over all replays
+  long allocations = 0;              // counted over the timed calls of all replays
+  int nonOptimal = 0;                // samples of the first replay that did not end optimal
+};
+
+// Replays samples 1..S of tr `replays` times, each through a fresh lp::TrackingLp of the given
+// solver and form (warm: from the held basis; cold: reload per sample). The LPs and the pivots
+// are identical in every replay, so a sample's minimum over them is the solver's cost without
+// what the operating system adds (on this VM a timer tick costs ~20 µs and lands in ~1 % of
+// 10 µs windows). allocationCount, when given, is read around each timed call.
+inline ReplayCosts replayTrace(const LpTrace& tr, const std::string& solver,
+                               lp::TrackingFormulation form, bool warm, int samples, int replays,
+                               const std::function<long()>& allocationCount = {}) {
+  using Clock = std::chrono::steady_clock;
+  const int S = std::min(samples, static_cast<int>(tr.p.size()) - 1);
+  lp::TrackingLpSpec spec = tr.spec;
+  spec.formulation = form;
+  ReplayCosts c;
+  c.replays = replays;
+  c.solveUs.assign(S, 1e300);
+  c.rawSolveUs.resize(S);
+  c.rawUpdateUs.resize(S);
+  c.rawCallUs.resize(S);
+  c.iterations.assign(S, 0);
+  c.twinExchanges.assign(S, 0);
+  c.refactorizations.assign(S, 0);
+  Eigen::VectorXd u(spec.delta.cols());
+  for (int r = 0; r < replays; ++r) {
+    lp::TrackingLp lpm(spec, lp::makeSolver(solver));
+    lpm.setWarmStart(warm);
+    c.numCols = lpm.numCols();
+    c.numRows = lpm.numRows();
+    const auto* simplex = dynamic_cast<const lp::Simplex*>(&lpm.solver());
+    if (!tr.deltaValues.empty()) lpm.setDeltaValues(tr.deltaValues[0].data());
+    lpm.solve(tr.p[0], tr.target[0], &u);
+    for (int k = 1; k <= S; ++k) {
+      if (!tr.deltaValues.empty()) lpm.setDeltaValues(tr.deltaValues[k].data());
+      const long a0 = allocationCount ? allocationCount() : 0;
+      const auto t0 = Clock::now();
+      const lp::TrackingSolution s = lpm.solve(tr.p[k], tr.target[k], &u);
+      const auto t1 = Clock::now();
+      if (allocationCount) c.allocations += allocationCount() - a0;
+      const double call = std::chrono::duration<double>(t1 - t0).count();
+      c.callSeconds += call;
+      const double us = s.solveMicros + s.loadMicros;
+      const int i = k - 1;
+      c.solveUs[i] = std::min(c.solveUs[i], us);
+      c.iterations[i] = s.iterations;
+      if (simplex) {
+        c.twinExchanges[i] = simplex->stats().twinExchanges;
+        c.refactorizations[i] = simplex->stats().refactorizations;
+      }
+      if (r == 0) {
+        c.rawSolveUs[i] = us;
+        c.rawUpdateUs[i] = s.updateMicros;
+        c.rawCallUs[i] = call * 1e6;
+        if (s.status != lp::Status::kOptimal) ++c.nonOptimal;
+      }
+    }
+  }
+  return c;
 }
 
 }  // namespace bench

@@ -8,8 +8,9 @@
 // 2. solve/<solver>/n:<n>/<form>/<warm|cold>: replays samples 1..S of the trace through one
 //    lp::TrackingLp (sample 0, the solve from the slack basis, is done untimed first); warm runs
 //    do R such replays, each through a fresh TrackingLp (identical LPs and pivots), and a
-//    sample's time is its minimum over them (the first replay alone is kept as "raw"). Iteration
-//    time = the whole TrackingLp::solve call (data update + solve + tie-break); counters give the
+//    sample's time is its minimum over them (the first replay alone is kept as "raw"); see
+//    bench::replayTrace. One benchmark iteration = all replays; its time = the sum of the whole
+//    TrackingLp::solve calls (data update + solve + tie-break); counters give the
 //    solver's own solve time (median/p99/max, µs), iterations, and heap allocations per sample
 //    counted by the malloc hook below. Cold = fresh problem loaded + solved from the slack basis
 //    every sample (the report's set-up); its time includes the load.
@@ -138,80 +139,43 @@ void solveBenchmark(benchmark::State& state, std::string solver, int n,
                     lp::TrackingFormulation form, bool warm) {
   const bench::LpTrace& tr = chainTrace(n);
   const int S = warm ? warmSamples() : coldSamples();
-  lp::TrackingLpSpec spec = tr.spec;  // the controller's LP, in the form under test
-  spec.formulation = form;
-  // Replays: each pass runs samples 1..S through a fresh TrackingLp (its sample-0 solve from the
-  // slack basis untimed), so every pass sees the same LPs and makes the same pivots. Per sample
-  // the minimum over the passes is the solver's cost without what the operating system adds
-  // (on this VM a timer tick costs ~20 µs and lands in ~1% of 10 µs windows); the first pass
-  // alone gives the raw figures.
-  std::unique_ptr<lp::TrackingLp> lpm;
-  Eigen::VectorXd u(1);
-  auto freshPass = [&] {
-    lpm = std::make_unique<lp::TrackingLp>(spec, lp::makeSolver(solver));
-    lpm->setWarmStart(warm);
-    lpm->solve(tr.p[0], tr.target[0], &u);
-  };
-  freshPass();
-
-  std::vector<double> solveUs(S, 1e300), rawSolveUs, totalUs, updateUs;
-  std::vector<int> iterations(S, 0);
-  rawSolveUs.reserve(S);
-  totalUs.reserve(S);
-  updateUs.reserve(S);
-  long allocations = 0, timedSamples = 0;
-  int nonOptimal = 0;
-  int k = 1, pass = 0;
+  // Warm: 3 replays through fresh TrackingLps, per-sample minimum as the solver's cost, the first
+  // replay as the raw figures (bench/LpTraces.h). Cold solves take milliseconds: one replay.
+  const int replays = warm ? warmReplays() : 1;
+  bench::ReplayCosts c;
   for (auto _ : state) {
-    if (k > S) {  // next pass (set-up untimed: manual time)
-      k = 1;
-      ++pass;
-      freshPass();
-    }
-    const long a0 = gAllocations.load(std::memory_order_relaxed);
-    const auto t0 = Clock::now();
-    const lp::TrackingSolution s = lpm->solve(tr.p[k], tr.target[k], &u);
-    const auto t1 = Clock::now();
-    allocations += gAllocations.load(std::memory_order_relaxed) - a0;
-    ++timedSamples;
-    benchmark::DoNotOptimize(u.data());
-    state.SetIterationTime(seconds(t0, t1));
-    const double us = s.solveMicros + s.loadMicros;
-    solveUs[k - 1] = std::min(solveUs[k - 1], us);
-    iterations[k - 1] = s.iterations;
-    if (pass == 0) {
-      rawSolveUs.push_back(us);
-      totalUs.push_back(seconds(t0, t1) * 1e6);
-      updateUs.push_back(s.updateMicros);
-      if (s.status != lp::Status::kOptimal) ++nonOptimal;
-    }
-    ++k;
+    c = bench::replayTrace(tr, solver, form, warm, S, replays,
+                           [] { return gAllocations.load(std::memory_order_relaxed); });
+    state.SetIterationTime(c.callSeconds);
   }
+  const std::vector<double>& solveUs = c.solveUs;
+  const std::vector<int>& iterations = c.iterations;
   SolveResult r;
   r.solver = solver;
   r.form = lp::toString(form);
   r.n = n;
-  r.numCols = lpm->numCols();
-  r.numRows = lpm->numRows();
+  r.numCols = c.numCols;
+  r.numRows = c.numRows;
   r.warm = warm;
   r.samples = static_cast<int>(solveUs.size());
-  r.replays = pass + 1;
+  r.replays = c.replays;
   r.medianUs = app::quantile(solveUs, 0.5);
   r.p99Us = app::quantile(solveUs, 0.99);
   r.maxUs = app::quantile(solveUs, 1.0);
-  r.rawMedianUs = app::quantile(rawSolveUs, 0.5);
-  r.rawP99Us = app::quantile(rawSolveUs, 0.99);
-  r.rawMaxUs = app::quantile(rawSolveUs, 1.0);
-  r.totalMedianUs = app::quantile(totalUs, 0.5);
-  r.totalP99Us = app::quantile(totalUs, 0.99);
-  r.updateMedianUs = app::quantile(updateUs, 0.5);
-  r.updateP99Us = app::quantile(updateUs, 0.99);
+  r.rawMedianUs = app::quantile(c.rawSolveUs, 0.5);
+  r.rawP99Us = app::quantile(c.rawSolveUs, 0.99);
+  r.rawMaxUs = app::quantile(c.rawSolveUs, 1.0);
+  r.totalMedianUs = app::quantile(c.rawCallUs, 0.5);
+  r.totalP99Us = app::quantile(c.rawCallUs, 0.99);
+  r.updateMedianUs = app::quantile(c.rawUpdateUs, 0.5);
+  r.updateP99Us = app::quantile(c.rawUpdateUs, 0.99);
   r.meanIterations = std::accumulate(iterations.begin(), iterations.end(), 0.0) / r.samples;
   r.sampleAtMax = static_cast<int>(std::max_element(solveUs.begin(), solveUs.end()) - solveUs.begin()) + 1;
   r.iterationsAtMax = iterations[r.sampleAtMax - 1];
   r.maxIterations = *std::max_element(iterations.begin(), iterations.end());
-  r.allocationsPerSample = static_cast<double>(allocations) / static_cast<double>(timedSamples);
-  r.nonOptimal = nonOptimal;
+  r.allocationsPerSample =
+      static_cast<double>(c.allocations) / (static_cast<double>(r.samples) * c.replays);
+  r.nonOptimal = c.nonOptimal;
   for (std::size_t i = 0; i < solveUs.size(); ++i)
     if (solveUs[i] > 3.0 * r.medianUs) {
       ++r.slowSamples;
@@ -505,7 +469,7 @@ int main(int argc, char** argv) {
           const std::string name = "solve/" + solver + "/n:" + std::to_string(n) + "/" +
                                    lp::toString(form) + "/" + (warm ? "warm" : "cold");
           benchmark::RegisterBenchmark(name.c_str(), solveBenchmark, solver, n, form, warm)
-              ->Iterations(warm ? warmSamples() * warmReplays() : coldSamples())
+              ->Iterations(1)
               ->UseManualTime()
               ->Unit(benchmark::kMicrosecond);
         }

@@ -10,7 +10,7 @@
 //
 // Reported per case: median, p99 and max per-sample solve time (µs, the solver's own solve call),
 // max / median, the sample at the max with its pivots, split-twin exchanges and refactorisations,
-// and the worst single-replay time (which includes the OS noise). Written to
+// and the worst time of the first replay alone (which includes the OS noise). Written to
 // output/bench_worst_case.{csv,json} and as a table on stdout.
 //
 // Google Benchmark executable (one benchmark worst_case/<solver>/<chainN|arm>/<form> per case, its
@@ -45,11 +45,6 @@ namespace {
 using bench::envInt;
 using bench::envList;
 
-struct SampleCost {
-  double minUs = 1e300, maxUs = 0.0;  // over the replays
-  int iterations = 0, twinExchanges = 0, refactorizations = 0;
-};
-
 struct CaseResult {
   std::string plant, solver, form;
   int n = 0, samples = 0, replays = 0;
@@ -64,63 +59,37 @@ using bench::LpTrace;
 
 CaseResult runCase(const LpTrace& tr, const std::string& solver, lp::TrackingFormulation form,
                    int replays) {
-  const int n = tr.n;
-  const int S = static_cast<int>(tr.p.size()) - 1;
-  std::vector<SampleCost> cost(S + 1);
-  int nonOptimal = 0;
-  for (int r = 0; r < replays; ++r) {
-    lp::TrackingLpSpec spec = tr.spec;
-    spec.formulation = form;
-    lp::TrackingLp lpm(spec, lp::makeSolver(solver));
-    auto* simplex = dynamic_cast<lp::Simplex*>(&lpm.solver());
-    Eigen::VectorXd u(1);
-    u.resize(spec.delta.cols());
-    for (int k = 0; k <= S; ++k) {
-      if (!tr.deltaValues.empty()) lpm.setDeltaValues(tr.deltaValues[k].data());
-      const lp::TrackingSolution s = lpm.solve(tr.p[k], tr.target[k], &u);
-      SampleCost& c = cost[k];
-      c.minUs = std::min(c.minUs, s.solveMicros);
-      c.maxUs = std::max(c.maxUs, s.solveMicros);
-      c.iterations = s.iterations;
-      if (simplex) {
-        c.twinExchanges = simplex->stats().twinExchanges;
-        c.refactorizations = simplex->stats().refactorizations;
-      }
-      if (r == 0 && s.status != lp::Status::kOptimal) ++nonOptimal;
-    }
-  }
+  const bench::ReplayCosts c =
+      bench::replayTrace(tr, solver, form, /*warm=*/true, static_cast<int>(tr.p.size()) - 1,
+                         replays);
+  const int S = static_cast<int>(c.solveUs.size());
   CaseResult res;
   res.plant = tr.plant;
   res.solver = solver;
   res.form = lp::toString(form);
-  res.n = n;
+  res.n = tr.n;
   res.samples = S;
   res.replays = replays;
-  res.nonOptimal = nonOptimal;
-  std::vector<double> steady;
-  steady.reserve(S);
-  for (int k = 1; k <= S; ++k) {
-    steady.push_back(cost[k].minUs);
-    res.rawMaxUs = std::max(res.rawMaxUs, cost[k].maxUs);
-    res.maxIterations = std::max(res.maxIterations, cost[k].iterations);
-    if (cost[k].minUs > res.maxUs) {
-      res.maxUs = cost[k].minUs;
-      res.sampleAtMax = k;
-    }
-  }
-  res.medianUs = app::quantile(steady, 0.5);
-  res.p99Us = app::quantile(steady, 0.99);
-  res.iterationsAtMax = cost[res.sampleAtMax].iterations;
-  res.twinsAtMax = cost[res.sampleAtMax].twinExchanges;
-  res.refactorsAtMax = cost[res.sampleAtMax].refactorizations;
-  res.firstWarmUs = cost[1].minUs;
-  res.firstWarmIterations = cost[1].iterations;
+  res.nonOptimal = c.nonOptimal;
+  const int worst =
+      static_cast<int>(std::max_element(c.solveUs.begin(), c.solveUs.end()) - c.solveUs.begin());
+  res.maxUs = c.solveUs[worst];
+  res.sampleAtMax = worst + 1;
+  res.rawMaxUs = *std::max_element(c.rawSolveUs.begin(), c.rawSolveUs.end());
+  res.maxIterations = *std::max_element(c.iterations.begin(), c.iterations.end());
+  res.medianUs = app::quantile(c.solveUs, 0.5);
+  res.p99Us = app::quantile(c.solveUs, 0.99);
+  res.iterationsAtMax = c.iterations[worst];
+  res.twinsAtMax = c.twinExchanges[worst];
+  res.refactorsAtMax = c.refactorizations[worst];
+  res.firstWarmUs = c.solveUs[0];
+  res.firstWarmIterations = c.iterations[0];
   if (std::getenv("LPCTL_BENCH_WORST_DUMP")) {
-    for (int k = 1; k <= S; ++k)
-      if (cost[k].minUs > 5.0 * res.medianUs)
+    for (int i = 0; i < S; ++i)
+      if (c.solveUs[i] > 5.0 * res.medianUs)
         std::fprintf(stderr, "%s %s n=%d %s sample %d: %.2f us, %d pivots, %d twins, %d refactors\n",
-                     tr.plant.c_str(), solver.c_str(), n, res.form.c_str(), k, cost[k].minUs, cost[k].iterations,
-                     cost[k].twinExchanges, cost[k].refactorizations);
+                     tr.plant.c_str(), solver.c_str(), tr.n, res.form.c_str(), i + 1,
+                     c.solveUs[i], c.iterations[i], c.twinExchanges[i], c.refactorizations[i]);
   }
   return res;
 }
