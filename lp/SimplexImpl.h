@@ -147,11 +147,14 @@ struct Simplex::Impl {
   void clearRow();
   double primalInfeasibility(int j) const;  // > 0 when x_j violates a bound beyond tolP
   int countPrimalInfeasibilities() const;
-  bool dualInfeasible(int j) const {  // non-basic j whose d_j has the wrong sign beyond tolD
+  // Non-basic j whose d_j has the wrong sign beyond tolD.
+  bool dualInfeasible(int j) const { return dualInfeasibleWith(j, d[j]); }
+  // Whether non-basic j with reduced cost dj (not necessarily d_j) has the wrong sign beyond tolD.
+  bool dualInfeasibleWith(int j, double dj) const {
     switch (status[j]) {
-      case VarStatus::kAtLower: return d[j] < -tolD[j];
-      case VarStatus::kAtUpper: return d[j] > tolD[j];
-      case VarStatus::kAtZero: return d[j] > tolD[j] || d[j] < -tolD[j];
+      case VarStatus::kAtLower: return dj < -tolD[j];
+      case VarStatus::kAtUpper: return dj > tolD[j];
+      case VarStatus::kAtZero: return dj > tolD[j] || dj < -tolD[j];
       default: return false;
     }
   }

@@ -125,15 +125,7 @@ int Simplex::Impl::exchangeSplitTwins() {
     int violations = 0;
     for (int j : rowList) {
       if (basisPos[j] >= 0) continue;
-      const double dj = d[j] - row[j];
-      bool bad;
-      switch (status[j]) {
-        case VarStatus::kAtLower: bad = dj < -tolD[j]; break;
-        case VarStatus::kAtUpper: bad = dj > tolD[j]; break;
-        case VarStatus::kAtZero: bad = std::fabs(dj) > tolD[j]; break;
-        default: bad = false; break;
-      }
-      if (!bad) continue;
+      if (!dualInfeasibleWith(j, d[j] - row[j])) continue;
       ++violations;
       if (j < n) {
         for (int p = aStart[j]; p < aStart[j + 1]; ++p) twinRowMark[aIndex[p]] = 1;
