@@ -194,22 +194,14 @@ double Simplex::Impl::applyDualPivot(int r, int q, bool toLower, double target, 
 
 int Simplex::Impl::driveOutFixedBasics() {
   int count = 0;
-  std::fill(rho.begin(), rho.end(), 0.0);
-  std::fill(col.begin(), col.end(), 0.0);
   for (int r = 0; r < m; ++r) {
     const int p = basicVar[r];
     if (lower[p] != upper[p]) continue;
     if (factor.needsRefactor()) {
       ++stats.updateLimitRefactorizations;
       if (!rebuild(RebuildReason::kUpdateLimit)) return count;
-      std::fill(rho.begin(), rho.end(), 0.0);
-      std::fill(col.begin(), col.end(), 0.0);
     }
-    rho[r] = 1.0;
-    rhoIndex[0] = r;
-    rhoCount = factor.btranSparse(rho.data(), rhoIndex.data(), 1);
-    double rhoNorm2 = 0.0;
-    for (int t = 0; t < rhoCount; ++t) rhoNorm2 += rho[rhoIndex[t]] * rho[rhoIndex[t]];
+    const double rhoNorm2 = btranUnitRow(r);
     computeRow();
     // Exact ratio test in both directions (x_p may leave towards either side of its value):
     // candidates with d_j of the right sign only, so the step never needs a cost shift; ties go
@@ -236,8 +228,7 @@ int Simplex::Impl::driveOutFixedBasics() {
     bool pivoted = false;
     if (q >= 0) {
       const double alphaRow = row[q];
-      colCount = loadColumn(q, col.data(), colIndex.data());
-      colCount = factor.ftranSparse(col.data(), colIndex.data(), colCount);
+      ftranColumn(q);
       const double alphaCol = col[r];
       if (std::fabs(alphaCol - alphaRow) <= kAlphaMismatchTolerance * (1.0 + std::fabs(alphaCol)) &&
           std::fabs(alphaCol) >= kDriveOutPivotTolerance) {
@@ -245,10 +236,8 @@ int Simplex::Impl::driveOutFixedBasics() {
         pivoted = true;
         ++count;
       }
-      for (int t = 0; t < colCount; ++t) col[colIndex[t]] = 0.0;
     }
     if (!pivoted) clearRow();
-    for (int t = 0; t < rhoCount; ++t) rho[rhoIndex[t]] = 0.0;
   }
   stats.fixedBasicsDrivenOut += count;
   return count;
@@ -310,12 +299,7 @@ PhaseResult Simplex::Impl::dualSimplex(bool primalFresh) {
     const double sign = toLower ? 1.0 : -1.0;
     const double slope = std::fabs(x[p] - target);
 
-    std::fill(rho.begin(), rho.end(), 0.0);
-    rho[r] = 1.0;
-    rhoIndex[0] = r;
-    rhoCount = factor.btranSparse(rho.data(), rhoIndex.data(), 1);
-    double rhoNorm2 = 0.0;
-    for (int t = 0; t < rhoCount; ++t) rhoNorm2 += rho[rhoIndex[t]] * rho[rhoIndex[t]];
+    const double rhoNorm2 = btranUnitRow(r);
     dseWeight[r] = rhoNorm2;  // exact weight of the chosen row
     computeRow();
 
@@ -335,9 +319,7 @@ PhaseResult Simplex::Impl::dualSimplex(bool primalFresh) {
     }
     const double alphaRow = row[q];
 
-    std::fill(col.begin(), col.end(), 0.0);
-    colCount = loadColumn(q, col.data(), colIndex.data());
-    colCount = factor.ftranSparse(col.data(), colIndex.data(), colCount);
+    ftranColumn(q);
     const double alphaCol = col[r];
     if (std::fabs(alphaCol - alphaRow) > kAlphaMismatchTolerance * (1.0 + std::fabs(alphaCol)) ||
         std::fabs(alphaCol) < kPivotTolerance) {

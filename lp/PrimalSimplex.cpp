@@ -158,9 +158,7 @@ PhaseResult Simplex::Impl::primalLoop() {
     }
     const double dir = dd[q] < 0.0 ? 1.0 : -1.0;  // +1: x_q increases
 
-    std::fill(col.begin(), col.end(), 0.0);
-    colCount = loadColumn(q, col.data(), colIndex.data());
-    colCount = factor.ftranSparse(col.data(), colIndex.data(), colCount);
+    ftranColumn(q);
 
     // Harris pass 1: the largest step that keeps every basic within bounds + tolerance.
     double thetaMax = kInf;
@@ -228,10 +226,7 @@ PhaseResult Simplex::Impl::primalLoop() {
     const double alphaCol = col[r];
     if (!phase1) {
       // Pivotal row for the reduced cost update; also a check of the pivot.
-      std::fill(rho.begin(), rho.end(), 0.0);
-      rho[r] = 1.0;
-      rhoIndex[0] = r;
-      rhoCount = factor.btranSparse(rho.data(), rhoIndex.data(), 1);
+      btranUnitRow(r);
       computeRow();
       const double alphaRow = row[q];
       if (std::fabs(alphaCol - alphaRow) > kAlphaMismatchTolerance * (1.0 + std::fabs(alphaCol))) {

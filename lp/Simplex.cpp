@@ -559,6 +559,22 @@ void Simplex::Impl::computeRow() {
   }
 }
 
+double Simplex::Impl::btranUnitRow(int r) {
+  std::fill(rho.begin(), rho.end(), 0.0);
+  rho[r] = 1.0;
+  rhoIndex[0] = r;
+  rhoCount = factor.btranSparse(rho.data(), rhoIndex.data(), 1);
+  double norm2 = 0.0;
+  for (int t = 0; t < rhoCount; ++t) norm2 += rho[rhoIndex[t]] * rho[rhoIndex[t]];
+  return norm2;
+}
+
+void Simplex::Impl::ftranColumn(int q) {
+  std::fill(col.begin(), col.end(), 0.0);
+  colCount = loadColumn(q, col.data(), colIndex.data());
+  colCount = factor.ftranSparse(col.data(), colIndex.data(), colCount);
+}
+
 void Simplex::Impl::clearRow() {
   for (int j : rowList) {
     row[j] = 0.0;

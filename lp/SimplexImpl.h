@@ -143,6 +143,10 @@ struct Simplex::Impl {
   void loadColumn(int j, double* v) const;  // dense column of [A' −I] indexed by row
   int loadColumn(int j, double* v, int* pattern) const;  // same, also lists its rows; → count
   void computeRow();                // row = ρᵀ[A' −I] over non-basic j, from rho/rhoIndex
+  // rho = ρ_r = B⁻ᵀe_r (pattern in rhoIndex/rhoCount); returns ‖ρ_r‖², the row's exact DSE weight.
+  double btranUnitRow(int r);
+  // col = B⁻¹a_q, the FTRAN'd column of variable q (pattern in colIndex/colCount).
+  void ftranColumn(int q);
   static int gatherNonzeros(const double* v, int size, int* index);  // returns the count
   void clearRow();
   double primalInfeasibility(int j) const;  // > 0 when x_j violates a bound beyond tolP
