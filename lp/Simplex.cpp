@@ -12,19 +12,12 @@
 
 namespace lp {
 
-namespace {
-// Cheap test first: the label (a std::string) is only built on the error path, since the
-// setters run per control sample.
-bool badBoundPair(double lo, double hi) {
-  return std::isnan(lo) || std::isnan(hi) || lo > hi || lo == kInf || hi == -kInf;
-}
-[[noreturn]] void throwBoundPair(const char* what, const std::string& label, double lo, double hi) {
+void throwBoundPair(const char* what, const std::string& label, double lo, double hi) {
   throw std::invalid_argument(std::string("lp::Simplex: ") + what + " " + label + " bounds [" +
                               std::to_string(lo) + ", " + std::to_string(hi) +
                               "] invalid (expected lower <= upper, no NaN, lower < +inf, "
                               "upper > -inf)");
 }
-}  // namespace
 
 // ----------------------------------------------------------------------------------------------
 // Set-up
@@ -176,20 +169,10 @@ void Simplex::Impl::defaultNonbasicStatus(int j) {
 
 void Simplex::Impl::setNonbasicValue(int j) {
   // Per-sample fast path: the status still fits the bounds.
-  {
-    const double lo = lower[j], up = upper[j];
-    switch (status[j]) {
-      case VarStatus::kAtLower:
-        if (lo != up && lo != -kInf) { x[j] = lo; noteNonbasicValue(j); return; }
-        break;
-      case VarStatus::kAtUpper:
-        if (lo != up && up != kInf) { x[j] = up; noteNonbasicValue(j); return; }
-        break;
-      case VarStatus::kFixed:
-        if (lo == up) { x[j] = lo; noteNonbasicValue(j); return; }
-        break;
-      default: break;
-    }
+  if (statusFitsBounds(status[j], lower[j], upper[j])) {
+    x[j] = status[j] == VarStatus::kAtUpper ? upper[j] : lower[j];
+    noteNonbasicValue(j);
+    return;
   }
   // Normalise the status against the (possibly changed) bounds, then place the value.
   VarStatus& st = status[j];

@@ -9,8 +9,9 @@
 // Exactness: each entry does what Simplex::setRowBounds / setColBounds (lp/Simplex.cpp) do, in
 // the same order: validate, write the unscaled model copy, write the scaled bounds (the same
 // product, so bit-identical), and re-place a non-basic variable on its bound. The re-placement
-// takes setNonbasicValue's own fast path inline when the status still fits the new bounds
-// (x_j = the bound, nothing else changes, dualFeasibleKnown untouched), and otherwise calls
+// takes setNonbasicValue's own fast path (statusFitsBounds, lp/SimplexImpl.h) inline when the
+// status still fits the new bounds (x_j = the bound, nothing else changes, dualFeasibleKnown
+// untouched), and otherwise calls
 // setNonbasicValue itself, which normalises the status and clears dualFeasibleKnown when it
 // changes. The validation messages are the single setters' (tests compare them).
 #include <algorithm>
@@ -24,22 +25,6 @@
 namespace lp {
 
 namespace {
-
-// Same test and message as the single setters in lp/Simplex.cpp (cheap test first; the label is
-// built only on the error path).
-// The single setters' test, isnan(lo) || isnan(hi) || lo > hi || lo == +inf || hi == −inf, as
-// one subtraction and one comparison: lo − hi is NaN for a NaN operand and for lo = hi = ±inf,
-// and > 0 (possibly +inf) exactly when lo > hi, lo = +inf > hi or hi = −inf < lo; for lo <= hi
-// the correctly rounded difference is <= 0 (−inf when one bound is infinite). Tested against the
-// single setters' messages.
-inline bool badBoundPair(double lo, double hi) { return !(lo - hi <= 0.0); }
-
-[[noreturn]] void throwBoundPair(const char* what, const std::string& label, double lo, double hi) {
-  throw std::invalid_argument(std::string("lp::Simplex: ") + what + " " + label + " bounds [" +
-                              std::to_string(lo) + ", " + std::to_string(hi) +
-                              "] invalid (expected lower <= upper, no NaN, lower < +inf, "
-                              "upper > -inf)");
-}
 
 [[noreturn]] void throwIndex(const char* setter, const char* what, long long index, int size) {
   throw std::invalid_argument(std::string("lp::Simplex::") + setter + ": " + what + " " +
@@ -102,15 +87,8 @@ void Simplex::setRowBoundsRange(int first, int count, const double* lo, const do
     upper[i] = su;
     if (basisPos[i] >= 0) continue;
     const VarStatus st = status[i];
-    if (st == VarStatus::kFixed && sl == su) {
-      x[i] = sl;
-    } else if (st == VarStatus::kAtLower && sl != su && sl != -kInf) {
-      x[i] = sl;
-    } else if (st == VarStatus::kAtUpper && sl != su && su != kInf) {
-      x[i] = su;
-    } else {
-      slowPlacement = true;
-    }
+    if (statusFitsBounds(st, sl, su)) x[i] = st == VarStatus::kAtUpper ? su : sl;
+    else slowPlacement = true;
   }
   std::copy(lo, lo + (good - first), s.model.rowLower.begin() + first);
   std::copy(hi, hi + (good - first), s.model.rowUpper.begin() + first);
@@ -119,13 +97,8 @@ void Simplex::setRowBoundsRange(int first, int count, const double* lo, const do
   // Each placement touches only its own variable and clears flags, so the order is immaterial.
   if (slowPlacement)
     for (int i = first; i < good; ++i) {
-      if (basisPos[i] >= 0) continue;
-      const VarStatus st = status[i];
-      const double sl = lower[i], su = upper[i];
-      const bool fits = (st == VarStatus::kFixed && sl == su) ||
-                        (st == VarStatus::kAtLower && sl != su && sl != -kInf) ||
-                        (st == VarStatus::kAtUpper && sl != su && su != kInf);
-      if (!fits) s.setNonbasicValue(n + i);
+      if (basisPos[i] < 0 && !statusFitsBounds(status[i], lower[i], upper[i]))
+        s.setNonbasicValue(n + i);
     }
   if (good < end) throwBoundPair("row", s.model.rowName(good), l[good], h[good]);
   if (end - first < count) throwIndex("setRowBounds", "row", end, s.m);
@@ -160,20 +133,13 @@ void Simplex::setColBoundsRange(int first, int count, const double* lo, const do
     if (basisPos[j] >= 0) continue;
     // setNonbasicValue's fast path; a structural column's new value is noted for computePrimal
     // (in column order, as the single setters would note them).
-    const double sl = lower[j], su = upper[j];
-    switch (status[j]) {
-      case VarStatus::kFixed:
-        if (sl == su) { x[j] = sl; s.noteNonbasicValue(j); continue; }
-        break;
-      case VarStatus::kAtLower:
-        if (sl != su && sl != -kInf) { x[j] = sl; s.noteNonbasicValue(j); continue; }
-        break;
-      case VarStatus::kAtUpper:
-        if (sl != su && su != kInf) { x[j] = su; s.noteNonbasicValue(j); continue; }
-        break;
-      default: break;
+    const VarStatus st = status[j];
+    if (statusFitsBounds(st, lower[j], upper[j])) {
+      x[j] = st == VarStatus::kAtUpper ? upper[j] : lower[j];
+      s.noteNonbasicValue(j);
+    } else {
+      s.setNonbasicValue(j);
     }
-    s.setNonbasicValue(j);
   }
   if (good < end)
     throwBoundPair("column", s.model.colName(good), lo[good - first], hi[good - first]);

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "lp/BasisFactor.h"
@@ -40,6 +41,26 @@ inline constexpr int kMaxPhaseRounds = 12;             // driver rounds (dual �
 inline constexpr double kDenseRowFraction = 0.1;       // rho denser than this → price column-wise
 inline constexpr double kDriveOutPivotTolerance = 1e-3;  // |α| of a clean-up pivot (driveOutFixedBasics)
 inline constexpr int kTwinRetries = 3;  // split-twin exchange attempts per solve (SplitTwins.cpp)
+
+// A bound pair the setters reject: NaN, lo > hi, lo = +inf or hi = −inf. Written as one
+// subtraction and compare: lo − hi is NaN for a NaN operand and for lo = hi = ±inf, and > 0
+// (possibly +inf) exactly when lo > hi, lo = +inf > hi or hi = −inf < lo; for lo ≤ hi the
+// correctly rounded difference is ≤ 0 (−inf when one bound is infinite). Branch-free, so the
+// batched setters' all-good check vectorises.
+inline bool badBoundPair(double lo, double hi) { return !(lo - hi <= 0.0); }
+// Throws the setters' std::invalid_argument for a bad pair of `what` ("row"/"column") `label`.
+[[noreturn]] void throwBoundPair(const char* what, const std::string& label, double lo, double hi);
+
+// Whether a non-basic status still fits bounds [lo, up], so that only the value needs placing
+// (x = up for kAtUpper, lo otherwise); otherwise setNonbasicValue normalises the status.
+inline bool statusFitsBounds(VarStatus st, double lo, double up) {
+  switch (st) {
+    case VarStatus::kAtLower: return lo != up && lo != -kInf;
+    case VarStatus::kAtUpper: return lo != up && up != kInf;
+    case VarStatus::kFixed: return lo == up;
+    default: return false;
+  }
+}
 
 // Why the factor was rebuilt (recorded for statistics and debugging).
 enum class RebuildReason { kNone, kUpdateLimit, kNumericalTrouble, kPossiblyOptimal,
