@@ -18,8 +18,8 @@
 #include "app/RuntimeStudy.h"
 #include "app/Scenario.h"
 #include "app/Summary.h"
-#include "lp/MpsReader.h"
-#include "lp/Solver.h"
+#include "lp/model/MpsReader.h"
+#include "lp/solver/Solver.h"
 
 namespace po = boost::program_options;
 

@@ -7,7 +7,7 @@
 #include <Eigen/Dense>
 
 #include "dynamics/Plant.h"
-#include "lp/Solver.h"
+#include "lp/solver/Solver.h"
 
 namespace app {
 

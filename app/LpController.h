@@ -14,7 +14,7 @@
 #include <Eigen/Dense>
 
 #include "app/Controller.h"
-#include "lp/TrackingLp.h"
+#include "lp/tracking/TrackingLp.h"
 
 namespace app {
 

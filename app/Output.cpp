@@ -14,7 +14,7 @@
 #include <system_error>
 #include <unistd.h>
 
-#include "lp/Solver.h"
+#include "lp/solver/Solver.h"
 
 namespace app {
 

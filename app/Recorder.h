@@ -13,7 +13,7 @@
 #include <Eigen/Dense>
 
 #include "app/Controller.h"
-#include "lp/Solver.h"
+#include "lp/solver/Solver.h"
 
 namespace app {
 

@@ -18,7 +18,7 @@
 
 #include "app/LpController.h"
 #include "dynamics/IntegratorChain.h"
-#include "lp/TrackingLp.h"
+#include "lp/tracking/TrackingLp.h"
 #include "trajectories/Sinusoid.h"
 
 namespace app {

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "lp/Solver.h"
+#include "lp/solver/Solver.h"
 
 namespace app {
 

@@ -21,9 +21,9 @@
 #include "app/LpController.h"
 #include "dynamics/IntegratorChain.h"
 #include "dynamics/TwoLinkArm.h"
-#include "lp/Simplex.h"
-#include "lp/Solver.h"
-#include "lp/TrackingLp.h"
+#include "lp/simplex/Simplex.h"
+#include "lp/solver/Solver.h"
+#include "lp/tracking/TrackingLp.h"
 #include "trajectories/Sinusoid.h"
 #include "trajectories/TaskCircle.h"
 

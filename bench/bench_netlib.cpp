@@ -33,9 +33,9 @@
 #include <string>
 #include <vector>
 
-#include "lp/Model.h"
-#include "lp/MpsReader.h"
-#include "lp/Solver.h"
+#include "lp/model/Model.h"
+#include "lp/model/MpsReader.h"
+#include "lp/solver/Solver.h"
 
 namespace {
 

@@ -55,8 +55,8 @@
 #include "app/RuntimeStudy.h"
 #include "dynamics/IntegratorChain.h"
 #include "dynamics/TwoLinkArm.h"
-#include "lp/Solver.h"
-#include "lp/TrackingLp.h"
+#include "lp/solver/Solver.h"
+#include "lp/tracking/TrackingLp.h"
 #include "trajectories/Sinusoid.h"
 #include "trajectories/TaskCircle.h"
 

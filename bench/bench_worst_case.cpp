@@ -36,9 +36,9 @@
 #include "app/RuntimeStudy.h"
 #include "bench/BenchSupport.h"
 #include "bench/LpTraces.h"
-#include "lp/Simplex.h"
-#include "lp/Solver.h"
-#include "lp/TrackingLp.h"
+#include "lp/simplex/Simplex.h"
+#include "lp/solver/Solver.h"
+#include "lp/tracking/TrackingLp.h"
 
 namespace {
 

@@ -7,7 +7,7 @@
 #
 # The library boilerplate of the source folders, in one place: target lpctl_<name> from the
 # globbed sources (CONFIGURE_DEPENDS, so new files need no CMake edit), include paths rooted at
-# the repository (#include "lp/Model.h"), the project's warnings for our own code only, and
+# the repository (#include "lp/model/Model.h"), the project's warnings for our own code only, and
 #   - unless INTERNAL: the alias lpctl::<name>, export name <name> in the lpctlTargets export set
 #     (find_package(lpctl) -> lpctl::<name>), install of the library and of <folder>'s headers
 #     under include/lpctl/<folder> (the installed include path is include/lpctl);

@@ -1,6 +1,11 @@
-# lp: the LP model, MPS reader, in-house simplex and the tracking-LP formulation.
+# lp: the LP library in layer folders (include paths "lp/<layer>/<File>.h"):
+#   model/     Model, MPS reader, KKT check          solver/    the Solver interface, Status, Basis
+#   factor/    the basis LU (BasisFactor)            simplex/   the in-house simplex and its parts
+#   tracking/  the tracking-LP formulations          reference/ GLPK and CLP adapters (below)
 # Pure linear algebra: no Simbody, no I/O beyond the MPS reader.
-lpctl_add_library(lp lp PUBLIC_LINK Eigen3::Eigen HEADER_EXCLUDE reference)
+lpctl_add_library(lp lp
+  SOURCES model/*.cpp solver/*.cpp factor/*.cpp simplex/*.cpp tracking/*.cpp
+  PUBLIC_LINK Eigen3::Eigen HEADER_EXCLUDE reference)
 
 # GLPK and CLP behind lp::Solver, plus the solver factory (lp::makeSolver). Reference solvers are
 # for tests, benchmarks and `lpctl lp --solver`; never the controller's default.

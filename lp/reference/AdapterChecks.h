@@ -10,8 +10,8 @@
 #include <utility>
 #include <vector>
 
-#include "lp/Model.h"
-#include "lp/Solver.h"
+#include "lp/model/Model.h"
+#include "lp/solver/Solver.h"
 
 namespace lp::detail {
 

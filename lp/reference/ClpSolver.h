@@ -39,7 +39,7 @@
 
 #include <memory>
 
-#include "lp/Solver.h"
+#include "lp/solver/Solver.h"
 
 namespace lp {
 

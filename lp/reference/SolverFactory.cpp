@@ -1,9 +1,9 @@
-// lp::makeSolver / lp::availableSolvers (declared in lp/Solver.h). Lives in lpctl_lp_reference so
+// lp::makeSolver / lp::availableSolvers (declared in lp/solver/Solver.h). Lives in lpctl_lp_reference so
 // that lpctl_lp itself never depends on GLPK or CLP; "simplex" is the in-house lp::Simplex.
 #include <stdexcept>
 
-#include "lp/Simplex.h"
-#include "lp/Solver.h"
+#include "lp/simplex/Simplex.h"
+#include "lp/solver/Solver.h"
 #include "lp/reference/ClpSolver.h"
 #include "lp/reference/GlpkSolver.h"
 

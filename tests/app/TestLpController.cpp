@@ -14,7 +14,7 @@
 #include "dynamics/IntegratorChain.h"
 #include "dynamics/PointMass.h"
 #include "dynamics/TwoLinkArm.h"
-#include "lp/Solver.h"
+#include "lp/solver/Solver.h"
 #include "trajectories/Sinusoid.h"
 #include "trajectories/TaskCircle.h"
 

@@ -7,8 +7,8 @@
 #include <Eigen/Dense>
 
 #include "dynamics/PointMass.h"
-#include "lp/Model.h"
-#include "lp/Simplex.h"
+#include "lp/model/Model.h"
+#include "lp/simplex/Simplex.h"
 #include "trajectories/Sinusoid.h"
 
 namespace {

@@ -19,7 +19,7 @@ function(run_step what)
 endfunction()
 
 run_step("install into ${prefix}" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
-foreach(f bin/lpctl include/lpctl/lp/Model.h include/lpctl/dynamics/Plant.h include/lpctl/trajectories/Reference.h)
+foreach(f bin/lpctl include/lpctl/lp/model/Model.h include/lpctl/dynamics/Plant.h include/lpctl/trajectories/Reference.h)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "consumer: the install lacks ${f}")
   endif()

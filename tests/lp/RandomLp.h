@@ -29,8 +29,8 @@
 #include <string>
 #include <vector>
 
-#include "lp/Model.h"
-#include "lp/Solver.h"
+#include "lp/model/Model.h"
+#include "lp/solver/Solver.h"
 
 namespace lp::testlp {
 

@@ -13,10 +13,10 @@
 
 #include <gtest/gtest.h>
 
-#include "lp/Model.h"
-#include "lp/Simplex.h"
-#include "lp/Solver.h"
-#include "lp/TrackingLp.h"
+#include "lp/model/Model.h"
+#include "lp/simplex/Simplex.h"
+#include "lp/solver/Solver.h"
+#include "lp/tracking/TrackingLp.h"
 #include "tests/lp/RandomLp.h"
 
 namespace {
@@ -398,7 +398,7 @@ void chainSample(int n, int k, Eigen::VectorXd* p, Eigen::VectorXd* target) {
   *target = xd;
 }
 
-// The documented compact-form data of a sample (lp/TrackingLp.h), computed here independently.
+// The documented compact-form data of a sample (lp/tracking/TrackingLp.h), computed here independently.
 void expectCompactBounds(const lp::TrackingLpSpec& spec, const Eigen::VectorXd& p,
                          const Eigen::VectorXd& target, const Model& model, int k) {
   const int n = static_cast<int>(p.size());

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "lp/MpsReader.h"
+#include "lp/model/MpsReader.h"
 
 namespace {
 

@@ -11,9 +11,9 @@
 #include <random>
 #include <string>
 
-#include "lp/KktCheck.h"
-#include "lp/MpsReader.h"
-#include "lp/Simplex.h"
+#include "lp/model/KktCheck.h"
+#include "lp/model/MpsReader.h"
+#include "lp/simplex/Simplex.h"
 
 namespace {
 

@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
-#include "lp/KktCheck.h"
-#include "lp/Solver.h"
+#include "lp/model/KktCheck.h"
+#include "lp/solver/Solver.h"
 #include "tests/lp/RandomLp.h"
 
 namespace {
@@ -33,7 +33,7 @@ using lp::testlp::RandomLp;
 constexpr int kInstances = 1200;
 constexpr std::uint64_t kBaseSeed = 20261213;
 constexpr double kObjectiveTolerance = 1e-6;  // relative, as the issue asks
-constexpr double kKktTolerance = 1e-9;        // scaled, see lp/KktCheck.h
+constexpr double kKktTolerance = 1e-9;        // scaled, see lp/model/KktCheck.h
 const char* const kSolvers[] = {"simplex", "glpk", "clp"};
 constexpr int kNumSolvers = 3;
 

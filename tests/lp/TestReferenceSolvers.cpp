@@ -10,10 +10,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "lp/KktCheck.h"
-#include "lp/Model.h"
-#include "lp/MpsReader.h"
-#include "lp/Solver.h"
+#include "lp/model/KktCheck.h"
+#include "lp/model/Model.h"
+#include "lp/model/MpsReader.h"
+#include "lp/solver/Solver.h"
 #include "lp/reference/ClpSolver.h"
 #include "lp/reference/GlpkSolver.h"
 

@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "lp/KktCheck.h"
-#include "lp/Simplex.h"
+#include "lp/model/KktCheck.h"
+#include "lp/simplex/Simplex.h"
 #include "tests/lp/RandomLp.h"
 
 namespace {

@@ -14,9 +14,9 @@
 #include <cmath>
 #include <vector>
 
-#include "lp/KktCheck.h"
-#include "lp/Model.h"
-#include "lp/Simplex.h"
+#include "lp/model/KktCheck.h"
+#include "lp/model/Model.h"
+#include "lp/simplex/Simplex.h"
 #include "lp/reference/ClpSolver.h"
 #include "lp/reference/GlpkSolver.h"
 #include "tests/lp/RandomLp.h"

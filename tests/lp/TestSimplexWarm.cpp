@@ -13,8 +13,8 @@
 #include <random>
 #include <vector>
 
-#include "lp/KktCheck.h"
-#include "lp/Simplex.h"
+#include "lp/model/KktCheck.h"
+#include "lp/simplex/Simplex.h"
 
 // Counting global allocator (this test executable only): counts allocations while armed.
 namespace {

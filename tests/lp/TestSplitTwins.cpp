@@ -1,4 +1,4 @@
-// Split-variable twins (lp/SplitTwins.cpp): columns that are exact negatives of each other, as in
+// Split-variable twins (lp/simplex/SplitTwins.cpp): columns that are exact negatives of each other, as in
 // the error split e = e⁺ − e⁻ of a weighted L1 cost. When many errors change sign in one warm
 // solve, the simplex exchanges each basic e⁺_i for its twin e⁻_i in one step instead of one dual
 // pivot each, but only when the duals stay feasible. These tests pin down that contract: the
@@ -10,9 +10,9 @@
 #include <random>
 #include <vector>
 
-#include "lp/BasisFactor.h"
-#include "lp/KktCheck.h"
-#include "lp/Simplex.h"
+#include "lp/factor/BasisFactor.h"
+#include "lp/model/KktCheck.h"
+#include "lp/simplex/Simplex.h"
 
 namespace {
 

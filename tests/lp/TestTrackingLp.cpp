@@ -10,8 +10,8 @@
 
 #include <gtest/gtest.h>
 
-#include "lp/Solver.h"
-#include "lp/TrackingLp.h"
+#include "lp/solver/Solver.h"
+#include "lp/tracking/TrackingLp.h"
 
 namespace {
 

@@ -12,9 +12,9 @@
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
 
-#include "lp/KktCheck.h"
-#include "lp/Simplex.h"
-#include "lp/TrackingLp.h"
+#include "lp/model/KktCheck.h"
+#include "lp/simplex/Simplex.h"
+#include "lp/tracking/TrackingLp.h"
 
 namespace {
 

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "lp/SimplexImpl.h"
+#include "lp/simplex/SimplexImpl.h"
 
 namespace lp {
 

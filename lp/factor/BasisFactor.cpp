@@ -1,4 +1,4 @@
-#include "lp/BasisFactor.h"
+#include "lp/factor/BasisFactor.h"
 
 #include <algorithm>
 #include <cmath>

@@ -43,7 +43,7 @@
 #include <string>
 #include <vector>
 
-#include "lp/Model.h"
+#include "lp/model/Model.h"
 
 namespace lp {
 

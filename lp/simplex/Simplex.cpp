@@ -1,14 +1,14 @@
 // lp::Simplex: loading and scaling, in-place data changes, basis repair, rebuilds and the driver
 // that decides between the zero-pivot path, the dual and the primal simplex.
-#include "lp/Simplex.h"
+#include "lp/simplex/Simplex.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "lp/Scaling.h"
-#include "lp/SimplexImpl.h"
+#include "lp/simplex/Scaling.h"
+#include "lp/simplex/SimplexImpl.h"
 
 namespace lp {
 

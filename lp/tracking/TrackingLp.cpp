@@ -1,4 +1,4 @@
-#include "lp/TrackingLp.h"
+#include "lp/tracking/TrackingLp.h"
 
 #include <algorithm>
 #include <chrono>

@@ -10,7 +10,7 @@
 
 #include <vector>
 
-#include "lp/Model.h"
+#include "lp/model/Model.h"
 
 namespace lp::detail {
 

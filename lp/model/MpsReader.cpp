@@ -1,4 +1,4 @@
-#include "lp/MpsReader.h"
+#include "lp/model/MpsReader.h"
 
 #include <algorithm>
 #include <cmath>

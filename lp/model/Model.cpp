@@ -1,4 +1,4 @@
-#include "lp/Model.h"
+#include "lp/model/Model.h"
 
 #include <cmath>
 #include <sstream>

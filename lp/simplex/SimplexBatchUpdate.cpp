@@ -6,10 +6,10 @@
 // the data update cost more than the zero-pivot solve itself. Here the same per-entry work runs
 // in one loop over raw arrays.
 //
-// Exactness: each entry does what Simplex::setRowBounds / setColBounds (lp/Simplex.cpp) do, in
+// Exactness: each entry does what Simplex::setRowBounds / setColBounds (lp/simplex/Simplex.cpp) do, in
 // the same order: validate, write the unscaled model copy, write the scaled bounds (the same
 // product, so bit-identical), and re-place a non-basic variable on its bound. The re-placement
-// takes setNonbasicValue's own fast path (statusFitsBounds, lp/SimplexImpl.h) inline when the
+// takes setNonbasicValue's own fast path (statusFitsBounds, lp/simplex/SimplexImpl.h) inline when the
 // status still fits the new bounds (x_j = the bound, nothing else changes, dualFeasibleKnown
 // untouched), and otherwise calls
 // setNonbasicValue itself, which normalises the status and clears dualFeasibleKnown when it
@@ -19,8 +19,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "lp/Simplex.h"
-#include "lp/SimplexImpl.h"
+#include "lp/simplex/Simplex.h"
+#include "lp/simplex/SimplexImpl.h"
 
 namespace lp {
 

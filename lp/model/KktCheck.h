@@ -19,8 +19,8 @@
 
 #include <string>
 
-#include "lp/Model.h"
-#include "lp/Solver.h"
+#include "lp/model/Model.h"
+#include "lp/solver/Solver.h"
 
 namespace lp {
 

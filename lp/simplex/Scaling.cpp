@@ -1,4 +1,4 @@
-#include "lp/Scaling.h"
+#include "lp/simplex/Scaling.h"
 
 #include <algorithm>
 #include <cmath>

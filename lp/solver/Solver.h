@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "lp/Model.h"
+#include "lp/model/Model.h"
 
 namespace lp {
 

@@ -66,8 +66,8 @@
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
 
-#include "lp/Model.h"
-#include "lp/Solver.h"
+#include "lp/model/Model.h"
+#include "lp/solver/Solver.h"
 
 namespace lp {
 

@@ -1,4 +1,4 @@
-#include "lp/Solver.h"
+#include "lp/solver/Solver.h"
 
 #include <stdexcept>
 #include <string>

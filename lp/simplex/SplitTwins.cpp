@@ -21,7 +21,7 @@
 #include <cstring>
 #include <numeric>
 
-#include "lp/SimplexImpl.h"
+#include "lp/simplex/SimplexImpl.h"
 
 namespace lp {
 

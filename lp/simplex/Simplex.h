@@ -3,18 +3,21 @@
 // logical variable per row, a sparse LU of the basis with product-form updates, and warm start.
 //
 // Roles (one file each, HiGHS-like):
-//   lp/Scaling.{h,cpp}       geometric + equilibration scaling, powers of two (exact unscaling)
-//   lp/BasisFactor.{h,cpp}   Markowitz sparse LU, ftran/btran, eta updates, singular detection
-//   lp/SimplexImpl.h         the solver state shared by the algorithms (Impl)
-//   lp/Simplex.cpp           load, setters, basis repair, rebuild, driver (which algorithm when)
-//   lp/DualSimplex.cpp       dual simplex: DSE pricing (chooseRow), bound-flipping Harris ratio
-//                            test (chooseColumn), updates
-//   lp/PrimalSimplex.cpp     primal simplex with composite phase 1, Devex pricing, Harris
-//                            two-pass ratio test, bound perturbation against degeneracy
+//   lp/simplex/Scaling.{h,cpp}      geometric + equilibration scaling, powers of two (exact
+//                                   unscaling)
+//   lp/factor/BasisFactor.{h,cpp}   Markowitz sparse LU, ftran/btran, eta updates, singular
+//                                   detection
+//   lp/simplex/SimplexImpl.h        the solver state shared by the algorithms (Impl)
+//   lp/simplex/Simplex.cpp          load, setters, basis repair, rebuild, driver (which algorithm
+//                                   when)
+//   lp/simplex/DualSimplex.cpp      dual simplex: DSE pricing (chooseRow), bound-flipping Harris
+//                                   ratio test (chooseColumn), updates
+//   lp/simplex/PrimalSimplex.cpp    primal simplex with composite phase 1, Devex pricing, Harris
+//                                   two-pass ratio test, bound perturbation against degeneracy
 //
 // Internal form: [A  −I] (x; s) = 0 with s the row activities, l ≤ x ≤ u and rl ≤ s ≤ ru.
 //
-// Sign conventions of the Result (as in lp/Solver.h):
+// Sign conventions of the Result (as in lp/solver/Solver.h):
 //   y = rowDual,  d = reducedCost = c − Aᵀy.  At an optimum d_j ≥ 0 for x_j at its lower bound,
 //   d_j ≤ 0 at its upper bound, d_j = 0 when basic; y_i ≥ 0 when row i is active at its lower bound
 //   rl_i, y_i ≤ 0 at ru_i. y_i = ∂ objective / ∂ (active row bound).
@@ -28,7 +31,7 @@
 // clipped into their bounds (the clip is at most the feasibility tolerance), so a returned x always
 // satisfies l ≤ x ≤ u exactly; rowActivity is A x recomputed from the returned x. Other named
 // constants (pivot tolerance 1e-9, refactorisation after 100 updates, Markowitz threshold 0.1, …)
-// are in lp/SimplexImpl.h and lp/BasisFactor.h.
+// are in lp/simplex/SimplexImpl.h and lp/factor/BasisFactor.h.
 //
 // Algorithm choice per solve (warm start from the held basis):
 //   - basis primal and dual feasible            → optimal with zero pivots (the per-sample case:
@@ -64,7 +67,7 @@
 
 #include <memory>
 
-#include "lp/Solver.h"
+#include "lp/solver/Solver.h"
 
 namespace lp {
 
@@ -76,7 +79,7 @@ struct SimplexStats {
   int fixedBasicsDrivenOut = 0;  // basic fixed variables pivoted out after a cold optimum
                                  // (SolverOptions::prepareWarmStart); counted in dualIterations
   int twinExchanges = 0;       // basic split variables exchanged for their negated twin without
-                               // a pivot (see lp/SplitTwins.cpp); not counted as iterations
+                               // a pivot (see lp/simplex/SplitTwins.cpp); not counted as iterations
   int refactorizations = 0;    // LU factorisations done in this solve
   int accuracyRefactorizations = 0;  // of which: eta file lost accuracy (row residual check)
   int updateLimitRefactorizations = 0;  // of which: eta file long or dense
@@ -99,7 +102,7 @@ class Simplex final : public Solver {
   void setOptions(const SolverOptions& options) override;
   void setRowBounds(int row, double lower, double upper) override;
   void setColBounds(int col, double lower, double upper) override;
-  // Batched forms (contract in lp/Solver.h; implemented in lp/SimplexBatchUpdate.cpp): the
+  // Batched forms (contract in lp/solver/Solver.h; implemented in lp/simplex/SimplexBatchUpdate.cpp): the
   // single setters' work in one pass, no per-row virtual call, no allocation.
   void setRowBoundsRange(int first, int count, const double* lower, const double* upper) override;
   void setColBoundsRange(int first, int count, const double* lower, const double* upper) override;

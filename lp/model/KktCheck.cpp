@@ -1,4 +1,4 @@
-#include "lp/KktCheck.h"
+#include "lp/model/KktCheck.h"
 
 #include <algorithm>
 #include <cmath>

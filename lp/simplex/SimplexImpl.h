@@ -2,7 +2,7 @@
 // (DualSimplex.cpp) and the primal simplex (PrimalSimplex.cpp). Not part of the public API.
 //
 // Variables 0..n-1 are the columns, n..n+m-1 the row logicals (column −e_i, value = row activity).
-// Everything here is in the scaled space (see lp/Scaling.h): x'_j = x_j / C_j, s'_i = R_i s_i,
+// Everything here is in the scaled space (see lp/simplex/Scaling.h): x'_j = x_j / C_j, s'_i = R_i s_i,
 // c'_j = C_j c_j, A' = R A C.
 #pragma once
 
@@ -12,13 +12,13 @@
 #include <string>
 #include <vector>
 
-#include "lp/BasisFactor.h"
-#include "lp/Model.h"
-#include "lp/Simplex.h"
+#include "lp/factor/BasisFactor.h"
+#include "lp/model/Model.h"
+#include "lp/simplex/Simplex.h"
 
 namespace lp {
 
-// Named tolerances and limits (scaled space). See lp/Simplex.h for the user-facing ones.
+// Named tolerances and limits (scaled space). See lp/simplex/Simplex.h for the user-facing ones.
 inline constexpr double kPivotTolerance = 1e-7;        // smallest |α| accepted in a ratio test
 inline constexpr double kAlphaMismatchTolerance = 1e-7;  // row vs column pivot disagreement → rebuild
 inline constexpr double kMinToleranceFactor = 1e-3;
