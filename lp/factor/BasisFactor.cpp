@@ -567,23 +567,12 @@ int BasisFactor::btranSparse(double* v, int* index, int inCount) {
   return count;
 }
 
-void BasisFactor::update(const double* alpha, int pivotPos) {
-  for (int i = 0; i < m_; ++i) {
-    if (i == pivotPos) continue;
-    const double a = alpha[i];
-    if (std::fabs(a) > 1e-14) {
-      etaIndex_.push_back(i);
-      etaValue_.push_back(a);
-    }
-  }
-  etaStart_.push_back(static_cast<int>(etaIndex_.size()));
-  etaPivotPos_.push_back(pivotPos);
-  etaPivotValue_.push_back(alpha[pivotPos]);
-}
+void BasisFactor::update(const double* alpha, int pivotPos) { update(alpha, nullptr, m_, pivotPos); }
 
 void BasisFactor::update(const double* alpha, const int* index, int count, int pivotPos) {
+  // index == nullptr: the dense form, positions 0..m−1 in order.
   for (int t = 0; t < count; ++t) {
-    const int i = index[t];
+    const int i = index ? index[t] : t;
     if (i == pivotPos) continue;
     const double a = alpha[i];
     if (std::fabs(a) > 1e-14) {

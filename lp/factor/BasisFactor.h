@@ -25,6 +25,8 @@
 
 #include <vector>
 
+#include "lp/factor/SparseVector.h"
+
 namespace lp::detail {
 
 // Read-only view of the structural columns (A, compressed sparse columns) of [A  −I].
@@ -73,11 +75,19 @@ class BasisFactor {
   int ftranSparse(double* v, int* index, int inCount = -1);
   int btranSparse(double* v, int* index, int inCount = -1);
   static constexpr double kHyperDensity = 0.1;
+  // The same on a SparseVector: its pattern is the input pattern (count = kUnknownPattern: not
+  // known, the dense solve), and afterwards it holds the result with the result's pattern.
+  void ftranSparse(SparseVector& v) { v.count = ftranSparse(v.value.data(), v.index.data(), v.count); }
+  void btranSparse(SparseVector& v) { v.count = btranSparse(v.value.data(), v.index.data(), v.count); }
 
   // Appends an eta for a basis change at position pivotPos; alpha = B⁻¹ a_q (old B), length m.
   void update(const double* alpha, int pivotPos);
   // Same, with the non-zero positions of alpha given (count entries of index).
   void update(const double* alpha, const int* index, int count, int pivotPos);
+  // Same, alpha with a known pattern (count ≥ 0).
+  void update(const SparseVector& alpha, int pivotPos) {
+    update(alpha.value.data(), alpha.index.data(), alpha.count, pivotPos);
+  }
   // Basis columns at positions[0..count) were replaced by their negatives (B ← B·D with D
   // diagonal, −1 at those positions, e.g. a split variable exchanged for its twin): appended as
   // one sign record, so B⁻¹ ← D·B⁻¹ costs O(count) per later solve and adds no fill. Sign

@@ -132,12 +132,12 @@ double Simplex::Impl::rowChangeBound(double sign) const {
 }
 
 void Simplex::Impl::updateDse(int r, double alphaR, double rhoNorm2) {
-  for (int t = 0; t < colCount; ++t) {
-    const int k = colIndex[t];
+  for (int t = 0; t < colAq.count; ++t) {
+    const int k = colAq.index[t];
     if (k == r) continue;
-    const double a = col[k];
+    const double a = colAq.value[k];
     const double ratio = a / alphaR;
-    const double w = dseWeight[k] + ratio * (ratio * rhoNorm2 - 2.0 * tau[k]);
+    const double w = dseWeight[k] + ratio * (ratio * rhoNorm2 - 2.0 * colDse.value[k]);
     dseWeight[k] = std::max(w, kDseWeightFloor);
   }
   dseWeight[r] = std::max(rhoNorm2 / (alphaR * alphaR), kDseWeightFloor);
@@ -147,9 +147,8 @@ double Simplex::Impl::applyDualPivot(int r, int q, bool toLower, double target, 
                                      double alphaRow, double alphaCol, double rhoNorm2) {
   const int p = basicVar[r];
   // Dual steepest-edge needs τ = B⁻¹ρ_r with the old basis.
-  std::copy(rho.begin(), rho.end(), tau.begin());
-  std::copy(rhoIndex.begin(), rhoIndex.begin() + rhoCount, tauIndex.begin());
-  factor.ftranSparse(tau.data(), tauIndex.data(), rhoCount);
+  colDse.copyFrom(rowEp);
+  factor.ftranSparse(colDse);
 
   // Dual step (Harris may leave d_q slightly wrong-signed: shift its cost to make it zero).
   double thetaD = d[q] / alphaRow;
@@ -167,7 +166,7 @@ double Simplex::Impl::applyDualPivot(int r, int q, bool toLower, double target, 
 
   // Primal step: x_p reaches its bound exactly.
   const double thetaP = (x[p] - target) / alphaCol;
-  for (int t = 0; t < colCount; ++t) x[basicVar[colIndex[t]]] -= thetaP * col[colIndex[t]];
+  for (int t = 0; t < colAq.count; ++t) x[basicVar[colAq.index[t]]] -= thetaP * colAq.value[colAq.index[t]];
   x[q] += thetaP;
 
   updateDse(r, alphaCol, rhoNorm2);
@@ -181,9 +180,9 @@ double Simplex::Impl::applyDualPivot(int r, int q, bool toLower, double target, 
                                    : (toLower ? VarStatus::kAtLower : VarStatus::kAtUpper);
   x[p] = target;
   d[p] = -thetaD;
-  for (int t = 0; t < colCount; ++t) updateInfeasibility(colIndex[t]);
+  for (int t = 0; t < colAq.count; ++t) updateInfeasibility(colAq.index[t]);
   updateInfeasibility(r);
-  factor.update(col.data(), colIndex.data(), colCount, r);
+  factor.update(colAq, r);
   nonzeroNonbasicValid = false;
   clearRow();
   ++iterations;
@@ -202,7 +201,7 @@ int Simplex::Impl::driveOutFixedBasics() {
       if (!rebuild(RebuildReason::kUpdateLimit)) return count;
     }
     const double rhoNorm2 = btranUnitRow(r);
-    computeRow();
+    computeRow(rowEp);
     // Exact ratio test in both directions (x_p may leave towards either side of its value):
     // candidates with d_j of the right sign only, so the step never needs a cost shift; ties go
     // to the larger |α| (better conditioned basis).
@@ -229,7 +228,7 @@ int Simplex::Impl::driveOutFixedBasics() {
     if (q >= 0) {
       const double alphaRow = row[q];
       ftranColumn(q);
-      const double alphaCol = col[r];
+      const double alphaCol = colAq.value[r];
       if (std::fabs(alphaCol - alphaRow) <= kAlphaMismatchTolerance * (1.0 + std::fabs(alphaCol)) &&
           std::fabs(alphaCol) >= kDriveOutPivotTolerance) {
         applyDualPivot(r, q, bestSign > 0.0, lower[p], bestSign, alphaRow, alphaCol, rhoNorm2);
@@ -301,7 +300,7 @@ PhaseResult Simplex::Impl::dualSimplex(bool primalFresh) {
 
     const double rhoNorm2 = btranUnitRow(r);
     dseWeight[r] = rhoNorm2;  // exact weight of the chosen row
-    computeRow();
+    computeRow(rowEp);
 
     int q = -1, numFlips = 0;
     chooseColumn(r, sign, slope, &q, &numFlips);
@@ -320,7 +319,7 @@ PhaseResult Simplex::Impl::dualSimplex(bool primalFresh) {
     const double alphaRow = row[q];
 
     ftranColumn(q);
-    const double alphaCol = col[r];
+    const double alphaCol = colAq.value[r];
     if (std::fabs(alphaCol - alphaRow) > kAlphaMismatchTolerance * (1.0 + std::fabs(alphaCol)) ||
         std::fabs(alphaCol) < kPivotTolerance) {
       clearRow();
@@ -337,12 +336,13 @@ PhaseResult Simplex::Impl::dualSimplex(bool primalFresh) {
         return PhaseResult::kNumericalFailure;
       }
       // Fresh factor and a modest disagreement: trust the column.
-      computeRow();
+      computeRow(rowEp);
     }
 
     // Bound flips chosen by the ratio test move x_B by B⁻¹(−N Δx_N).
     if (numFlips > 0) {
-      std::fill(flipRhs.begin(), flipRhs.end(), 0.0);
+      colBfrt.clear();
+      double* flipRhs = colBfrt.value.data();
       for (int f = 0; f < numFlips; ++f) {
         const int j = flips[f];
         const double old = x[j];
@@ -360,9 +360,10 @@ PhaseResult Simplex::Impl::dualSimplex(bool primalFresh) {
           flipRhs[j - n] += delta;
         }
       }
-      const int changed = factor.ftranSparse(flipRhs.data(), flipIndex.data());
-      for (int t = 0; t < changed; ++t) {
-        const int k = flipIndex[t];
+      colBfrt.count = detail::SparseVector::kUnknownPattern;  // scattered, not listed
+      factor.ftranSparse(colBfrt);
+      for (int t = 0; t < colBfrt.count; ++t) {
+        const int k = colBfrt.index[t];
         x[basicVar[k]] += flipRhs[k];
         updateInfeasibility(k);
       }

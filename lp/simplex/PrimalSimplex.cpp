@@ -96,15 +96,15 @@ PhaseResult Simplex::Impl::primalLoop() {
     const bool phase1 = numInf > 0;
     const double* dd = d.data();
     if (phase1) {
-      std::copy(cPhase1.begin(), cPhase1.end(), rho.begin());
-      factor.btran(rho.data());
+      std::copy(cPhase1.begin(), cPhase1.end(), yPhase1.begin());
+      factor.btran(yPhase1.data());
       for (int j = 0; j < n; ++j) {
         if (basisPos[j] >= 0) continue;
         double dj = 0.0;
-        for (int t = aStart[j]; t < aStart[j + 1]; ++t) dj -= aValue[t] * rho[aIndex[t]];
+        for (int t = aStart[j]; t < aStart[j + 1]; ++t) dj -= aValue[t] * yPhase1[aIndex[t]];
         dPhase1[j] = dj;
       }
-      for (int i = 0; i < m; ++i) dPhase1[n + i] = rho[i];
+      for (int i = 0; i < m; ++i) dPhase1[n + i] = yPhase1[i];
       dd = dPhase1.data();
     } else if (phase2DualsStale) {
       computeDual();
@@ -162,12 +162,12 @@ PhaseResult Simplex::Impl::primalLoop() {
 
     // Harris pass 1: the largest step that keeps every basic within bounds + tolerance.
     double thetaMax = kInf;
-    for (int t = 0; t < colCount; ++t) {
-      const int k = colIndex[t];
-      if (std::fabs(col[k]) < kPivotTolerance) continue;
+    for (int t = 0; t < colAq.count; ++t) {
+      const int k = colAq.index[t];
+      if (std::fabs(colAq.value[k]) < kPivotTolerance) continue;
       const int v = basicVar[k];
       double target;
-      thetaMax = std::min(thetaMax, blockingStep(x[v], lower[v], upper[v], -dir * col[k],
+      thetaMax = std::min(thetaMax, blockingStep(x[v], lower[v], upper[v], -dir * colAq.value[k],
                                                  kHarrisFraction * tolP[v], tolP[v], phase1,
                                                  &target));
     }
@@ -189,15 +189,15 @@ PhaseResult Simplex::Impl::primalLoop() {
     // Pass 2: among the steps within thetaMax, the largest |pivot|.
     int r = -1;
     double bestAbs = 0.0, step = 0.0, leaveTarget = 0.0;
-    for (int c = 0; c < colCount; ++c) {
-      const int k = colIndex[c];
-      if (std::fabs(col[k]) < kPivotTolerance) continue;
+    for (int c = 0; c < colAq.count; ++c) {
+      const int k = colAq.index[c];
+      if (std::fabs(colAq.value[k]) < kPivotTolerance) continue;
       const int v = basicVar[k];
       double target = 0.0;
-      const double t = blockingStep(x[v], lower[v], upper[v], -dir * col[k], 0.0, tolP[v], phase1,
+      const double t = blockingStep(x[v], lower[v], upper[v], -dir * colAq.value[k], 0.0, tolP[v], phase1,
                                     &target);
-      if (t <= thetaMax && std::fabs(col[k]) > bestAbs) {
-        bestAbs = std::fabs(col[k]);
+      if (t <= thetaMax && std::fabs(colAq.value[k]) > bestAbs) {
+        bestAbs = std::fabs(colAq.value[k]);
         r = k;
         step = t;
         leaveTarget = target;
@@ -206,8 +206,8 @@ PhaseResult Simplex::Impl::primalLoop() {
 
     if (canFlip && (r < 0 || range <= step)) {
       // The entering variable reaches its other bound first: flip, no basis change.
-      for (int t = 0; t < colCount; ++t)
-        x[basicVar[colIndex[t]]] -= dir * range * col[colIndex[t]];
+      for (int t = 0; t < colAq.count; ++t)
+        x[basicVar[colAq.index[t]]] -= dir * range * colAq.value[colAq.index[t]];
       if (status[q] == VarStatus::kAtLower) {
         status[q] = VarStatus::kAtUpper;
         x[q] = upper[q];
@@ -223,11 +223,11 @@ PhaseResult Simplex::Impl::primalLoop() {
     }
 
     const int p = basicVar[r];
-    const double alphaCol = col[r];
+    const double alphaCol = colAq.value[r];
     if (!phase1) {
       // Pivotal row for the reduced cost update; also a check of the pivot.
       btranUnitRow(r);
-      computeRow();
+      computeRow(rowEp);
       const double alphaRow = row[q];
       if (std::fabs(alphaCol - alphaRow) > kAlphaMismatchTolerance * (1.0 + std::fabs(alphaCol))) {
         clearRow();
@@ -258,7 +258,7 @@ PhaseResult Simplex::Impl::primalLoop() {
       phase2DualsStale = true;
     }
 
-    for (int t = 0; t < colCount; ++t) x[basicVar[colIndex[t]]] -= dir * step * col[colIndex[t]];
+    for (int t = 0; t < colAq.count; ++t) x[basicVar[colAq.index[t]]] -= dir * step * colAq.value[colAq.index[t]];
     x[q] += dir * step;
 
     basicVar[r] = q;
@@ -282,7 +282,7 @@ PhaseResult Simplex::Impl::primalLoop() {
       degenerateRun = 0;
     }
     dseWeight[r] = 1.0;
-    factor.update(col.data(), colIndex.data(), colCount, r);
+    factor.update(colAq, r);
     nonzeroNonbasicValid = false;
     ++iterations;
     ++stats.primalIterations;

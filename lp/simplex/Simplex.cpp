@@ -46,18 +46,17 @@ void Simplex::Impl::allocate() {
   nonzeroNonbasic.clear();
   inNonzeroNonbasic.assign(n, 0);
   nonzeroNonbasicValid = false;
-  rho.assign(m, 0.0);
-  col.assign(m, 0.0);
-  colIndex.assign(m, 0);
-  rhoIndex.assign(m, 0);
-  flipIndex.assign(m, 0);
-  tauIndex.assign(m, 0);
+  rowEp.setup(m);
+  colAq.setup(m);
+  colDse.setup(m);
+  colBfrt.setup(m);
+  primalRhs.assign(m, 0.0);
+  residual.assign(m, 0.0);
+  yPhase1.assign(m, 0.0);
   infeasSq.assign(m, 0.0);
   infeasList.assign(m, 0);  // capacity m, pages touched now
   infeasList.clear();
   inInfeasList.assign(m, 0);
-  tau.assign(m, 0.0);
-  flipRhs.assign(m, 0.0);
   y.assign(m, 0.0);
   cPhase1.assign(m, 0.0);
   row.assign(N, 0.0);
@@ -382,32 +381,18 @@ bool Simplex::Impl::repairAndFactor() {
   return false;
 }
 
-void Simplex::Impl::loadColumn(int j, double* v) const {
+void Simplex::Impl::loadColumn(int j, detail::SparseVector& v) const {
   if (j < n) {
-    for (int p = aStart[j]; p < aStart[j + 1]; ++p) v[aIndex[p]] = aValue[p];
+    for (int p = aStart[j]; p < aStart[j + 1]; ++p) v.push(aIndex[p], aValue[p]);
   } else {
-    v[j - n] = -1.0;
+    v.push(j - n, -1.0);
   }
-}
-
-int Simplex::Impl::loadColumn(int j, double* v, int* pattern) const {
-  if (j < n) {
-    int count = 0;
-    for (int p = aStart[j]; p < aStart[j + 1]; ++p) {
-      v[aIndex[p]] = aValue[p];
-      pattern[count++] = aIndex[p];
-    }
-    return count;
-  }
-  v[j - n] = -1.0;
-  pattern[0] = j - n;
-  return 1;
 }
 
 int Simplex::Impl::computePrimal() {
   // B x_B = −N x_N with [A −I]: structurals contribute −a_j x_j, logicals +e_i s_i. The row
   // logicals' values go in first (one pass over m, basic ones are skipped by value 0 below).
-  double* rhs = col.data();
+  double* rhs = primalRhs.data();
   const int* bp = basisPos.data();
   const double* xs = x.data();
   // Branch-free (the basic/non-basic pattern of the logicals is irregular): x of a basic logical
@@ -456,7 +441,7 @@ int Simplex::Impl::computePrimal() {
 }
 
 bool Simplex::Impl::primalResidualSmall() {
-  double* res = flipRhs.data();
+  double* res = residual.data();
   for (int i = 0; i < m; ++i) res[i] = -x[n + i];
   for (int j = 0; j < n; ++j) {
     const double xj = x[j];
@@ -491,21 +476,13 @@ bool Simplex::Impl::rebuild(RebuildReason /*why*/) {
   return true;
 }
 
-int Simplex::Impl::gatherNonzeros(const double* v, int size, int* index) {
-  int count = 0;
-  for (int i = 0; i < size; ++i) {
-    index[count] = i;
-    count += v[i] != 0.0;  // branch-free
-  }
-  return count;
-}
-
-void Simplex::Impl::computeRow() {
-  // α_j = ρᵀ a_j for non-basic j (logicals: α_{n+i} = −ρ_i). Uses rhoIndex/rhoCount.
+void Simplex::Impl::computeRow(const detail::SparseVector& v) {
+  // α_j = ρᵀ a_j for non-basic j (logicals: α_{n+i} = −ρ_i) with ρ = v.
+  const double* rho = v.value.data();
   rowList.clear();
-  if (rhoCount < kDenseRowFraction * m) {
-    for (int t = 0; t < rhoCount; ++t) {
-      const int i = rhoIndex[t];
+  if (v.count >= 0 && v.count < kDenseRowFraction * m) {
+    for (int t = 0; t < v.count; ++t) {
+      const int i = v.index[t];
       const double ri = rho[i];
       for (int q = arStart[i]; q < arStart[i + 1]; ++q) {
         const int j = arIndex[q];
@@ -543,19 +520,16 @@ void Simplex::Impl::computeRow() {
 }
 
 double Simplex::Impl::btranUnitRow(int r) {
-  std::fill(rho.begin(), rho.end(), 0.0);
-  rho[r] = 1.0;
-  rhoIndex[0] = r;
-  rhoCount = factor.btranSparse(rho.data(), rhoIndex.data(), 1);
-  double norm2 = 0.0;
-  for (int t = 0; t < rhoCount; ++t) norm2 += rho[rhoIndex[t]] * rho[rhoIndex[t]];
-  return norm2;
+  rowEp.clear();
+  rowEp.push(r, 1.0);
+  factor.btranSparse(rowEp);
+  return rowEp.squaredNorm();
 }
 
 void Simplex::Impl::ftranColumn(int q) {
-  std::fill(col.begin(), col.end(), 0.0);
-  colCount = loadColumn(q, col.data(), colIndex.data());
-  colCount = factor.ftranSparse(col.data(), colIndex.data(), colCount);
+  colAq.clear();
+  loadColumn(q, colAq);
+  factor.ftranSparse(colAq);
 }
 
 void Simplex::Impl::clearRow() {

@@ -38,7 +38,7 @@ inline constexpr int kBurstPivots = 20;  // a solve with this many pivots refact
                                          // when the eta file is over half full (see finishOptimal)
 inline constexpr int kStallIterations = 50;            // degenerate dual steps before perturbing
 inline constexpr int kMaxPhaseRounds = 12;             // driver rounds (dual ↔ primal) before giving up
-inline constexpr double kDenseRowFraction = 0.1;       // rho denser than this → price column-wise
+inline constexpr double kDenseRowFraction = 0.1;       // ρ denser than this → price column-wise
 inline constexpr double kDriveOutPivotTolerance = 1e-3;  // |α| of a clean-up pivot (driveOutFixedBasics)
 inline constexpr int kTwinRetries = 3;  // split-twin exchange attempts per solve (SplitTwins.cpp)
 
@@ -116,14 +116,19 @@ struct Simplex::Impl {
   bool coldStart = true;            // the held basis is the slack basis never solved from
 
   // ---- work arrays (allocated in load; no allocation in a steady-state solve) ----
-  std::vector<double> rho, col, tau, flipRhs, y;  // size m
-  std::vector<int> colIndex, rhoIndex, flipIndex, tauIndex;  // non-zero positions of col / rho / flipRhs
+  // One vector per job (HiGHS: row_ep, col_aq, col_DSE, col_BFRT), size m:
+  detail::SparseVector rowEp;    // ρ_r = B⁻ᵀe_r of the leaving row r (btranUnitRow)
+  detail::SparseVector colAq;    // B⁻¹a_q of the entering variable q (ftranColumn)
+  detail::SparseVector colDse;   // τ = B⁻¹ρ_r, for the dual steepest-edge update
+  detail::SparseVector colBfrt;  // change of x_B by the dual ratio test's bound flips
+  std::vector<double> y;          // size m: row duals (computeDual)
+  std::vector<double> primalRhs;  // size m: computePrimal's right-hand side, then x_B
+  std::vector<double> residual;   // size m: row residuals (primalResidualSmall)
   // Dual simplex: squared primal infeasibility by basis position and a list (superset) of the
   // infeasible positions, kept current where x_B changes, so chooseRow is O(#infeasible).
   std::vector<double> infeasSq;
   std::vector<int> infeasList;
   std::vector<char> inInfeasList;
-  int colCount = 0, rhoCount = 0;
   std::vector<double> row;          // size N: pivotal row α_r (only touched entries non-zero)
   std::vector<int> rowList;         // indices j with row[j] set
   std::vector<char> rowMark;        // size N
@@ -132,6 +137,7 @@ struct Simplex::Impl {
   std::vector<int> flips;           // size N
   std::vector<double> dPhase1;      // size N, primal phase 1 reduced costs
   std::vector<double> cPhase1;      // size m, phase 1 basic costs
+  std::vector<double> yPhase1;      // size m, phase 1 row duals B⁻ᵀc_B
   std::uint64_t rng = 0x9E3779B97F4A7C15ULL;
 
   // ---- bookkeeping of the current solve ----
@@ -161,14 +167,14 @@ struct Simplex::Impl {
   bool primalResidualSmall();
   int accuracyRefactors = 0;        // accuracy refactorisations in this solve (bounded)
   void computeDual();
-  void loadColumn(int j, double* v) const;  // dense column of [A' −I] indexed by row
-  int loadColumn(int j, double* v, int* pattern) const;  // same, also lists its rows; → count
-  void computeRow();                // row = ρᵀ[A' −I] over non-basic j, from rho/rhoIndex
-  // rho = ρ_r = B⁻ᵀe_r (pattern in rhoIndex/rhoCount); returns ‖ρ_r‖², the row's exact DSE weight.
+  // Appends column j of [A' −I] to v (zero on j's rows and with a known pattern on entry).
+  void loadColumn(int j, detail::SparseVector& v) const;
+  // row = vᵀ[A' −I] over non-basic j (v with a known pattern, e.g. ρ_r).
+  void computeRow(const detail::SparseVector& v);
+  // rowEp = ρ_r = B⁻ᵀe_r; returns ‖ρ_r‖², the row's exact DSE weight.
   double btranUnitRow(int r);
-  // col = B⁻¹a_q, the FTRAN'd column of variable q (pattern in colIndex/colCount).
+  // colAq = B⁻¹a_q, the FTRAN'd column of variable q.
   void ftranColumn(int q);
-  static int gatherNonzeros(const double* v, int size, int* index);  // returns the count
   void clearRow();
   double primalInfeasibility(int j) const;  // > 0 when x_j violates a bound beyond tolP
   int countPrimalInfeasibilities() const;
@@ -207,7 +213,7 @@ struct Simplex::Impl {
   std::vector<double> savedLower, savedUpper;  // size N, original bounds during dualPhase1
   // The basis change of one dual iteration, after the ratio test chose q for leaving row r: τ for
   // DSE, dual step (cost-shifting a Harris-wrong-signed d_q), primal step, weights, statuses,
-  // factor update. Needs rho/rhoIndex (ρ_r), row/rowList (α_r) and col/colIndex (B⁻¹a_q).
+  // factor update. Needs rowEp (ρ_r), row/rowList (α_r) and colAq (B⁻¹a_q).
   // Returns the dual step θ_d.
   double applyDualPivot(int r, int q, bool toLower, double target, double sign, double alphaRow,
                         double alphaCol, double rhoNorm2);
@@ -263,6 +269,7 @@ struct Simplex::Impl {
   bool hasTwins = false;
   std::vector<int> twinPositions;  // size m: positions exchanged by the last exchangeSplitTwins
   std::vector<char> twinRowMark;   // size m: rows of columns an exchange would make dual infeasible
+  detail::SparseVector twinDualChange;  // size m: Δy = B⁻ᵀg of an exchange
   void findSplitTwins();
   void breakTwinIfChanged(int j, int p);  // after entry p of column j changed
   // Before a dual simplex from a dual feasible basis: every basic split variable v that is below

@@ -36,6 +36,7 @@ void Simplex::Impl::findSplitTwins() {
   twin.assign(n, -1);
   twinPositions.assign(m, 0);
   twinRowMark.assign(m, 0);
+  twinDualChange.setup(m);
   hasTwins = false;
   // Hash of (pattern, |values|): twins hash alike; candidates are then compared exactly.
   std::vector<std::uint64_t> hash(n, 0);
@@ -105,23 +106,22 @@ int Simplex::Impl::exchangeSplitTwins() {
     if (workCost[v] + workCost[t] < 0.0) continue;
     twinPositions[count++] = k;
   }
-  // Δy = B⁻ᵀg, then α_j = Δyᵀ[A −I]_j in `row` (computeRow prices ρ = Δy), d'_j = d_j − α_j.
+  // Δy = B⁻ᵀg, then α_j = Δyᵀ[A −I]_j in `row` (computeRow prices Δy), d'_j = d_j − α_j.
   // When some d'_j would be dual infeasible, the candidates whose leaving column shares a row
   // with such a j are dropped and the rest tried again (exact for block-diagonal couplings such
   // as the chain's input row; at most kTwinRetries times, then nothing is exchanged).
   for (int attempt = 0;; ++attempt) {
     if (count == 0) return 0;
-    std::fill(rho.begin(), rho.end(), 0.0);
+    twinDualChange.clear();
     for (int s = 0; s < count; ++s) {
       const int k = twinPositions[s];
       const int v = basicVar[k];
-      rho[k] = -(workCost[v] + workCost[twin[v]]);
-      rhoIndex[s] = k;
+      twinDualChange.push(k, -(workCost[v] + workCost[twin[v]]));
     }
-    rhoCount = factor.btranSparse(rho.data(), rhoIndex.data(), count);
+    factor.btranSparse(twinDualChange);
     // The entering twins count as basic from here on (their d' is 0, not tested).
     for (int s = 0; s < count; ++s) basisPos[twin[basicVar[twinPositions[s]]]] = twinPositions[s];
-    computeRow();
+    computeRow(twinDualChange);
     int violations = 0;
     for (int j : rowList) {
       if (basisPos[j] >= 0) continue;
