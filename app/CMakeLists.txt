@@ -1,6 +1,13 @@
-# app: scenarios, controllers (LP, LQR), recording, CSV/JSON/plot output, and the lpctl CLI.
+# app: the lpctl command line and what it runs, one subfolder per part:
+#   cli/        command line, option parsing, config files
+#   scenarios/  the simulation scenarios (one descriptor per scenario) and their registry
+#   control/    controllers (LP, LQR) and the Riccati solver
+#   run/        the closed loop and its in-memory record
+#   output/     CSV, JSON, run summary, SVG and the plot
+#   studies/    studies built on many runs (the runtime study)
 # Everything but main.cpp goes into a library so that tests can drive scenarios directly.
-lpctl_add_library(app app STATIC INTERNAL EXCLUDE_SOURCES main.cpp
+lpctl_add_library(app app STATIC INTERNAL
+  SOURCES cli/*.cpp scenarios/*.cpp control/*.cpp run/*.cpp output/*.cpp studies/*.cpp
   PUBLIC_LINK lpctl_lp lpctl_lp_reference lpctl_dynamics lpctl_trajectories
               Boost::program_options Eigen3::Eigen)
 add_executable(lpctl main.cpp)

@@ -18,7 +18,7 @@
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
 
-#include "app/LpController.h"
+#include "app/control/LpController.h"
 #include "dynamics/IntegratorChain.h"
 #include "dynamics/TwoLinkArm.h"
 #include "lp/simplex/Simplex.h"

@@ -49,10 +49,10 @@
 
 #include <benchmark/benchmark.h>
 
-#include "app/LpController.h"
+#include "app/control/LpController.h"
 #include "bench/BenchSupport.h"
 #include "bench/LpTraces.h"
-#include "app/RuntimeStudy.h"
+#include "app/studies/RuntimeStudy.h"
 #include "dynamics/IntegratorChain.h"
 #include "dynamics/TwoLinkArm.h"
 #include "lp/solver/Solver.h"

@@ -33,7 +33,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "app/RuntimeStudy.h"
+#include "app/studies/RuntimeStudy.h"
 #include "bench/BenchSupport.h"
 #include "bench/LpTraces.h"
 #include "lp/simplex/Simplex.h"

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "TestCliSupport.h"
-#include "app/Cli.h"
+#include "app/cli/Cli.h"
 
 namespace fs = std::filesystem;
 using lpctl_test::CliRun;

@@ -11,7 +11,7 @@
 
 #include <unistd.h>
 
-#include "app/Cli.h"
+#include "app/cli/Cli.h"
 
 namespace lpctl_test {
 

@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/LpController.h"
+#include "app/control/LpController.h"
 #include "dynamics/IntegratorChain.h"
 #include "dynamics/PointMass.h"
 #include "dynamics/TwoLinkArm.h"
@@ -28,7 +28,7 @@ struct Loop {
   std::vector<app::ControlStats> stats;
 };
 
-// The scenario loop of app/Scenario.h: x(k), x_d(k), x_d(k+1), model at x(k), u(k), step.
+// The scenario loop of app/scenarios/Scenario.h: x(k), x_d(k), x_d(k+1), model at x(k), u(k), step.
 // onSample(k) runs after u(k) is known and before the step (for end-effector readouts).
 Loop runClosedLoop(dynamics::Plant& plant, const trajectories::Reference& ref,
                    app::Controller& controller, int K,

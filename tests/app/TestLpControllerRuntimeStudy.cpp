@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/RuntimeStudy.h"
+#include "app/studies/RuntimeStudy.h"
 
 namespace {
 

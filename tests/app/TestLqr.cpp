@@ -10,8 +10,8 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
-#include "app/Lqr.h"
-#include "app/LqrController.h"
+#include "app/control/Lqr.h"
+#include "app/control/LqrController.h"
 
 namespace {
 

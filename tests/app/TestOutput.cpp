@@ -11,11 +11,11 @@
 #include <gtest/gtest.h>
 
 #include "TestCliSupport.h"
-#include "app/Output.h"
-#include "app/Plot.h"
-#include "app/Recorder.h"
-#include "app/Summary.h"
-#include "app/Svg.h"
+#include "app/output/Output.h"
+#include "app/output/Plot.h"
+#include "app/run/Recorder.h"
+#include "app/output/Summary.h"
+#include "app/output/Svg.h"
 
 namespace fs = std::filesystem;
 

@@ -14,8 +14,8 @@
 #include <gtest/gtest.h>
 
 #include "TestCliSupport.h"
-#include "app/Plot.h"
-#include "app/Svg.h"
+#include "app/output/Plot.h"
+#include "app/output/Svg.h"
 
 namespace fs = std::filesystem;
 

@@ -12,9 +12,9 @@
 #include <gtest/gtest.h>
 
 #include "TestCliSupport.h"
-#include "app/Cli.h"
-#include "app/Scenario.h"
-#include "app/Summary.h"
+#include "app/cli/Cli.h"
+#include "app/scenarios/Scenario.h"
+#include "app/output/Summary.h"
 
 namespace fs = std::filesystem;
 

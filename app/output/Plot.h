@@ -1,4 +1,4 @@
-// app::plotCsvToSvg — `lpctl plot`: draws a run's CSV (the header of app/Output.h) as an SVG:
+// app::plotCsvToSvg — `lpctl plot`: draws a run's CSV (the header of app/output/Output.h) as an SVG:
 // x1 against xd1, the tracking error x1 − xd1, the inputs u1..ur, and for the arm the end-effector
 // path against the circle (equal axes) and its position error; for LP runs the solve time per
 // sample, on a logarithmic axis with labelled decades (times span 1 us .. 1 ms).

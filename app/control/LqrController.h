@@ -1,10 +1,10 @@
 // app::LqrController — the report's LQR baseline: u = −K (x − x_d), optionally clipped to the input
-// bounds. It solves no LP (ControlStats.hasLp = false). K comes from solveContinuousLqr (app/Lqr.h).
+// bounds. It solves no LP (ControlStats.hasLp = false). K comes from solveContinuousLqr (app/control/Lqr.h).
 #pragma once
 
 #include <Eigen/Dense>
 
-#include "app/Controller.h"
+#include "app/control/Controller.h"
 
 namespace app {
 

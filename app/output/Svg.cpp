@@ -1,4 +1,4 @@
-#include "app/Svg.h"
+#include "app/output/Svg.h"
 
 #include <algorithm>
 #include <cmath>

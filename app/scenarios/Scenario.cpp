@@ -1,4 +1,4 @@
-#include "app/Scenario.h"
+#include "app/scenarios/Scenario.h"
 
 #include <algorithm>
 #include <chrono>
@@ -7,9 +7,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "app/LpController.h"
-#include "app/Lqr.h"
-#include "app/LqrController.h"
+#include "app/control/LpController.h"
+#include "app/control/Lqr.h"
+#include "app/control/LqrController.h"
 #include "dynamics/IntegratorChain.h"
 #include "dynamics/PointMass.h"
 #include "dynamics/TwoLinkArm.h"

@@ -1,4 +1,4 @@
-#include "app/Plot.h"
+#include "app/output/Plot.h"
 
 #include <cerrno>
 #include <cmath>
@@ -8,8 +8,8 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "app/Output.h"
-#include "app/Svg.h"
+#include "app/output/Output.h"
+#include "app/output/Svg.h"
 
 namespace app {
 

@@ -13,7 +13,7 @@
 
 #include <Eigen/Dense>
 
-#include "app/Controller.h"
+#include "app/control/Controller.h"
 #include "lp/tracking/TrackingLp.h"
 
 namespace app {

@@ -1,4 +1,4 @@
-#include "app/Output.h"
+#include "app/output/Output.h"
 
 #include <charconv>
 #include <chrono>

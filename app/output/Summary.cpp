@@ -1,4 +1,4 @@
-#include "app/Summary.h"
+#include "app/output/Summary.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "app/RuntimeStudy.h"
+#include "app/studies/RuntimeStudy.h"
 
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -16,7 +16,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "app/LpController.h"
+#include "app/control/LpController.h"
 #include "dynamics/IntegratorChain.h"
 #include "lp/tracking/TrackingLp.h"
 #include "trajectories/Sinusoid.h"

@@ -19,8 +19,8 @@
 
 #include <Eigen/Dense>
 
-#include "app/Controller.h"
-#include "app/Recorder.h"
+#include "app/control/Controller.h"
+#include "app/run/Recorder.h"
 #include "dynamics/Plant.h"
 #include "trajectories/Reference.h"
 

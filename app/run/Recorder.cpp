@@ -1,4 +1,4 @@
-#include "app/Recorder.h"
+#include "app/run/Recorder.h"
 
 #include <cassert>
 #include <stdexcept>

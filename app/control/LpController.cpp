@@ -1,4 +1,4 @@
-#include "app/LpController.h"
+#include "app/control/LpController.h"
 
 #include <cmath>
 #include <sstream>

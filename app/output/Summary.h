@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "app/Recorder.h"
-#include "app/Scenario.h"
+#include "app/run/Recorder.h"
+#include "app/scenarios/Scenario.h"
 
 namespace app {
 

@@ -1,4 +1,4 @@
-#include "app/Cli.h"
+#include "app/cli/Cli.h"
 
 #include <cerrno>
 #include <chrono>
@@ -13,11 +13,11 @@
 
 #include <boost/program_options.hpp>
 
-#include "app/Output.h"
-#include "app/Plot.h"
-#include "app/RuntimeStudy.h"
-#include "app/Scenario.h"
-#include "app/Summary.h"
+#include "app/output/Output.h"
+#include "app/output/Plot.h"
+#include "app/studies/RuntimeStudy.h"
+#include "app/scenarios/Scenario.h"
+#include "app/output/Summary.h"
 #include "lp/model/MpsReader.h"
 #include "lp/solver/Solver.h"
 

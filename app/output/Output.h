@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "app/Recorder.h"
-#include "app/Scenario.h"
-#include "app/Summary.h"
+#include "app/run/Recorder.h"
+#include "app/scenarios/Scenario.h"
+#include "app/output/Summary.h"
 
 namespace app {
 

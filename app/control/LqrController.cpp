@@ -1,4 +1,4 @@
-#include "app/LqrController.h"
+#include "app/control/LqrController.h"
 
 #include <cmath>
 #include <sstream>

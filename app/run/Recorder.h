@@ -2,7 +2,7 @@
 //
 // All storage is allocated by the constructor, so record() inside the control loop never
 // allocates and never does I/O (STYLE.md: "No I/O inside the control loop"). The CSV and JSON
-// writers (app/Output.h) read the record after the run.
+// writers (app/output/Output.h) read the record after the run.
 //
 // Layout: states and inputs are stored column-major with one column per sample (n × (K+1),
 // r × (K+1)), so recording a sample writes contiguous memory even for the 1000-state chain.
@@ -12,7 +12,7 @@
 
 #include <Eigen/Dense>
 
-#include "app/Controller.h"
+#include "app/control/Controller.h"
 #include "lp/solver/Solver.h"
 
 namespace app {

@@ -1,4 +1,4 @@
-#include "app/Lqr.h"
+#include "app/control/Lqr.h"
 
 #include <cmath>
 #include <complex>
