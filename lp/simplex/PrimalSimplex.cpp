@@ -1,17 +1,11 @@
-// Primal simplex on the bounded form with a composite phase 1 (minimise the sum of primal
-// infeasibilities of the basic variables while non-basics stay at bounds), Devex pricing on the
-// scaled problem, Harris two-pass ratio test and bound flips of the entering variable.
-//
-// Phase 1 costs: −1 for a basic variable below its lower bound, +1 above its upper bound, 0
-// otherwise; its reduced costs are recomputed every iteration (one btran and one pricing pass),
-// the phase 2 reduced costs are updated with the pivotal row. An infeasible basic variable moving
-// towards feasibility blocks at the bound it reaches first, so the phase 1 objective never rises.
+// lp::detail::PrimalSimplex: composite phase 1 and phase 2 with Devex pricing, the Harris
+// two-pass ratio test and the bound perturbation (lp/simplex/PrimalSimplex.h).
+#include "lp/simplex/PrimalSimplex.h"
+
 #include <algorithm>
 #include <cmath>
 
-#include "lp/simplex/SimplexImpl.h"
-
-namespace lp {
+namespace lp::detail {
 
 namespace {
 // Blocking step of basic variable v when it changes at `rate` per unit step, with Harris
@@ -40,74 +34,98 @@ inline double blockingStep(double xv, double lo, double up, double rate, double 
 }
 }  // namespace
 
-void Simplex::Impl::perturbBound(int j) {
-  if (boundPerturbedVar[j]) return;
-  boundPerturbedVar[j] = 1;
-  if (std::isfinite(lower[j]))
-    lower[j] -= kBoundPerturbation * (1.0 + std::fabs(lower[j])) * (1.0 + nextRandom());
-  if (std::isfinite(upper[j]))
-    upper[j] += kBoundPerturbation * (1.0 + std::fabs(upper[j])) * (1.0 + nextRandom());
+void PrimalSimplex::setup(int m, int N) {
+  devexWeight_.assign(N, 1.0);
+  costPhase1_.assign(m, 0.0);
+  yPhase1_.assign(m, 0.0);
+  dPhase1_.assign(N, 0.0);
+  boundsPerturbed_ = false;
+  perturbed_.assign(N, 0);
+  savedLower_.assign(N, 0.0);
+  savedUpper_.assign(N, 0.0);
 }
 
-void Simplex::Impl::restoreBounds() {
-  std::copy(savedLower.begin(), savedLower.end(), lower.begin());
-  std::copy(savedUpper.begin(), savedUpper.end(), upper.begin());
-  std::fill(boundPerturbedVar.begin(), boundPerturbedVar.end(), 0);
-  for (int j = 0; j < N; ++j)
-    if (basisPos[j] < 0) setNonbasicValue(j);
-  nonzeroNonbasicValid = false;
-  dualFeasibleKnown = false;
-  boundsPerturbed = false;
-  computePrimal();
+void PrimalSimplex::perturbBound(int j) {
+  ScaledLp& lp = s_.lp;
+  if (perturbed_[j]) return;
+  perturbed_[j] = 1;
+  if (std::isfinite(lp.lower[j]))
+    lp.lower[j] -= kBoundPerturbation * (1.0 + std::fabs(lp.lower[j])) * (1.0 + s_.random.next());
+  if (std::isfinite(lp.upper[j]))
+    lp.upper[j] += kBoundPerturbation * (1.0 + std::fabs(lp.upper[j])) * (1.0 + s_.random.next());
 }
 
-PhaseResult Simplex::Impl::primalSimplex() {
-  const PhaseResult result = primalLoop();
-  if (boundsPerturbed) restoreBounds();
+void PrimalSimplex::restoreBounds() {
+  ScaledLp& lp = s_.lp;
+  std::copy(savedLower_.begin(), savedLower_.end(), lp.lower.begin());
+  std::copy(savedUpper_.begin(), savedUpper_.end(), lp.upper.begin());
+  std::fill(perturbed_.begin(), perturbed_.end(), 0);
+  for (int j = 0; j < lp.N; ++j)
+    if (!s_.basis.isBasic(j)) s_.placeNonbasic(j);
+  s_.basis.nonzeroNonbasicValid = false;
+  s_.basis.dualsMayBeInfeasible();
+  boundsPerturbed_ = false;
+  s_.computePrimal();
+}
+
+PhaseResult PrimalSimplex::run() {
+  const PhaseResult result = iterate();
+  if (boundsPerturbed_) restoreBounds();
   return result;
 }
 
-PhaseResult Simplex::Impl::primalLoop() {
-  std::fill(devexWeight.begin(), devexWeight.end(), 1.0);  // fresh reference framework
+PhaseResult PrimalSimplex::iterate() {
+  SimplexCore& s = s_;
+  BasisState& b = s.basis;
+  ScaledLp& lp = s.lp;
+  const int m = lp.m, n = lp.n, N = lp.N;
+  std::vector<double>& x = b.x;
+  std::vector<double>& d = b.d;
+  const SparseVector& col = s.colAq;
+  std::fill(devexWeight_.begin(), devexWeight_.end(), 1.0);  // fresh reference framework
   bool fresh = false;
   bool phase2DualsStale = false;
   int troubles = 0;
   int degenerateRun = 0;  // consecutive basis changes with a zero step (possible cycling)
+  // Refactorise and recompute x_B and d.
+  auto rebuild = [&](RebuildReason why) -> bool {
+    if (!s.rebuild(why)) return false;
+    phase2DualsStale = false;
+    fresh = true;
+    return true;
+  };
   for (;;) {
-    if (iterations >= options.iterationLimit) return PhaseResult::kIterationLimit;
-    if ((iterations & 63) == 0 && timeUp()) return PhaseResult::kTimeLimit;
-    if (factor.needsRefactor()) {
-      ++stats.updateLimitRefactorizations;
-      if (!rebuild(RebuildReason::kUpdateLimit)) return PhaseResult::kNumericalFailure;
-      phase2DualsStale = false;
-      fresh = true;
-    }
+    PhaseResult limit;
+    if (s.limitReached(&limit)) return limit;
+    if (s.factor.needsRefactor() && !rebuild(RebuildReason::kUpdateLimit))
+      return PhaseResult::kNumericalFailure;
 
     // Phase: any basic variable infeasible → phase 1 with its own costs.
     int numInf = 0;
     for (int k = 0; k < m; ++k) {
-      const int v = basicVar[k];
+      const int v = b.basicVar[k];
       double c = 0.0;
-      if (x[v] < lower[v] - tolP[v]) c = -1.0;
-      else if (x[v] > upper[v] + tolP[v]) c = 1.0;
-      cPhase1[k] = c;
+      if (x[v] < lp.lower[v] - lp.tolP[v]) c = -1.0;
+      else if (x[v] > lp.upper[v] + lp.tolP[v]) c = 1.0;
+      costPhase1_[k] = c;
       if (c != 0.0) ++numInf;
     }
     const bool phase1 = numInf > 0;
     const double* dd = d.data();
     if (phase1) {
-      std::copy(cPhase1.begin(), cPhase1.end(), yPhase1.begin());
-      factor.btran(yPhase1.data());
+      std::copy(costPhase1_.begin(), costPhase1_.end(), yPhase1_.begin());
+      s.factor.btran(yPhase1_.data());
       for (int j = 0; j < n; ++j) {
-        if (basisPos[j] >= 0) continue;
+        if (b.isBasic(j)) continue;
         double dj = 0.0;
-        for (int t = aStart[j]; t < aStart[j + 1]; ++t) dj -= aValue[t] * yPhase1[aIndex[t]];
-        dPhase1[j] = dj;
+        for (int t = lp.aStart[j]; t < lp.aStart[j + 1]; ++t)
+          dj -= lp.aValue[t] * yPhase1_[lp.aIndex[t]];
+        dPhase1_[j] = dj;
       }
-      for (int i = 0; i < m; ++i) dPhase1[n + i] = yPhase1[i];
-      dd = dPhase1.data();
+      for (int i = 0; i < m; ++i) dPhase1_[n + i] = yPhase1_[i];
+      dd = dPhase1_.data();
     } else if (phase2DualsStale) {
-      computeDual();
+      s.computeDual();
       phase2DualsStale = false;
     }
 
@@ -118,70 +136,65 @@ PhaseResult Simplex::Impl::primalLoop() {
     int q = -1, eligible = 0;
     double best = 0.0;
     for (int j = 0; j < N; ++j) {
-      if (basisPos[j] >= 0) continue;
+      if (b.isBasic(j)) continue;
       const double dj = dd[j];
       double infeas = 0.0;
-      switch (status[j]) {
+      switch (b.status[j]) {
         case VarStatus::kAtLower: infeas = -dj; break;
         case VarStatus::kAtUpper: infeas = dj; break;
         case VarStatus::kAtZero: infeas = std::fabs(dj); break;
         default: break;
       }
-      if (infeas <= tolD[j]) continue;
+      if (infeas <= lp.tolD[j]) continue;
       if (randomPricing) {
-        if (nextRandom() * ++eligible < 1.0) q = j;  // reservoir sampling
-      } else if (infeas * infeas > best * devexWeight[j]) {
-        best = infeas * infeas / devexWeight[j];
+        if (s.random.next() * ++eligible < 1.0) q = j;  // reservoir sampling
+      } else if (infeas * infeas > best * devexWeight_[j]) {
+        best = infeas * infeas / devexWeight_[j];
         q = j;
       }
     }
     if (q < 0) {
-      if (!fresh && factor.numUpdates() > 0) {
-        computePrimal();
-        computeDual();
+      if (!fresh && s.factor.numUpdates() > 0) {
+        ++s.stats.rebuilds[static_cast<int>(RebuildReason::kPossiblyOptimal)];
+        s.computePrimal();
+        s.computeDual();
         phase2DualsStale = false;
         fresh = true;
         continue;
       }
-      if (factor.numUpdates() > 0 && accuracyRefactors < kMaxAccuracyRefactors) {
-        if (!primalResidualSmall()) {
-          ++accuracyRefactors;
-          ++stats.accuracyRefactorizations;
-          if (!rebuild(RebuildReason::kNumericalTrouble)) return PhaseResult::kNumericalFailure;
-          phase2DualsStale = false;
-          fresh = true;
-          continue;
-        }
+      if (s.factor.numUpdates() > 0 && s.accuracyRefactors < kMaxAccuracyRefactors &&
+          !s.primalResidualSmall()) {
+        ++s.accuracyRefactors;
+        if (!rebuild(RebuildReason::kAccuracy)) return PhaseResult::kNumericalFailure;
+        continue;
       }
       if (phase1) return PhaseResult::kInfeasible;
       return PhaseResult::kOptimal;
     }
     const double dir = dd[q] < 0.0 ? 1.0 : -1.0;  // +1: x_q increases
 
-    ftranColumn(q);
+    s.ftranColumn(q);
 
     // Harris pass 1: the largest step that keeps every basic within bounds + tolerance.
     double thetaMax = kInf;
-    for (int t = 0; t < colAq.count; ++t) {
-      const int k = colAq.index[t];
-      if (std::fabs(colAq.value[k]) < kPivotTolerance) continue;
-      const int v = basicVar[k];
+    for (int t = 0; t < col.count; ++t) {
+      const int k = col.index[t];
+      if (std::fabs(col.value[k]) < kPivotTolerance) continue;
+      const int v = b.basicVar[k];
       double target;
-      thetaMax = std::min(thetaMax, blockingStep(x[v], lower[v], upper[v], -dir * colAq.value[k],
-                                                 kHarrisFraction * tolP[v], tolP[v], phase1,
-                                                 &target));
+      thetaMax = std::min(thetaMax,
+                          blockingStep(x[v], lp.lower[v], lp.upper[v], -dir * col.value[k],
+                                       kHarrisFraction * lp.tolP[v], lp.tolP[v], phase1, &target));
     }
-    const double range = upper[q] - lower[q];
-    const bool canFlip = std::isfinite(range) && status[q] != VarStatus::kAtZero;
+    const double range = lp.upper[q] - lp.lower[q];
+    const bool canFlip = std::isfinite(range) && b.status[q] != VarStatus::kAtZero;
     if (thetaMax == kInf && !canFlip) {
-      if (!fresh && factor.numUpdates() > 0) {
+      if (!fresh && s.factor.numUpdates() > 0) {
         if (!rebuild(RebuildReason::kPossiblyUnbounded)) return PhaseResult::kNumericalFailure;
-        phase2DualsStale = false;
-        fresh = true;
         continue;
       }
       if (phase1) {
-        message = "primal phase 1: unbounded ray of the infeasibility objective";
+        s.message = "primal phase 1: unbounded ray of the infeasibility objective";
         return PhaseResult::kNumericalFailure;
       }
       return PhaseResult::kUnbounded;
@@ -189,15 +202,15 @@ PhaseResult Simplex::Impl::primalLoop() {
     // Pass 2: among the steps within thetaMax, the largest |pivot|.
     int r = -1;
     double bestAbs = 0.0, step = 0.0, leaveTarget = 0.0;
-    for (int c = 0; c < colAq.count; ++c) {
-      const int k = colAq.index[c];
-      if (std::fabs(colAq.value[k]) < kPivotTolerance) continue;
-      const int v = basicVar[k];
+    for (int c = 0; c < col.count; ++c) {
+      const int k = col.index[c];
+      if (std::fabs(col.value[k]) < kPivotTolerance) continue;
+      const int v = b.basicVar[k];
       double target = 0.0;
-      const double t = blockingStep(x[v], lower[v], upper[v], -dir * colAq.value[k], 0.0, tolP[v], phase1,
-                                    &target);
-      if (t <= thetaMax && std::fabs(colAq.value[k]) > bestAbs) {
-        bestAbs = std::fabs(colAq.value[k]);
+      const double t = blockingStep(x[v], lp.lower[v], lp.upper[v], -dir * col.value[k], 0.0,
+                                    lp.tolP[v], phase1, &target);
+      if (t <= thetaMax && std::fabs(col.value[k]) > bestAbs) {
+        bestAbs = std::fabs(col.value[k]);
         r = k;
         step = t;
         leaveTarget = target;
@@ -206,88 +219,75 @@ PhaseResult Simplex::Impl::primalLoop() {
 
     if (canFlip && (r < 0 || range <= step)) {
       // The entering variable reaches its other bound first: flip, no basis change.
-      for (int t = 0; t < colAq.count; ++t)
-        x[basicVar[colAq.index[t]]] -= dir * range * colAq.value[colAq.index[t]];
-      if (status[q] == VarStatus::kAtLower) {
-        status[q] = VarStatus::kAtUpper;
-        x[q] = upper[q];
-      } else {
-        status[q] = VarStatus::kAtLower;
-        x[q] = lower[q];
-      }
-      nonzeroNonbasicValid = false;
-      ++iterations;
-      ++stats.primalIterations;
+      b.moveBasics(col, dir * range);
+      b.flipBound(q, lp.lower[q], lp.upper[q]);
+      b.nonzeroNonbasicValid = false;
+      ++s.iterations;
+      ++s.stats.primalIterations;
       fresh = false;
       continue;
     }
 
-    const int p = basicVar[r];
-    const double alphaCol = colAq.value[r];
+    const int p = b.basicVar[r];
+    const double alphaCol = col.value[r];
     if (!phase1) {
       // Pivotal row for the reduced cost update; also a check of the pivot.
-      btranUnitRow(r);
-      computeRow(rowEp);
-      const double alphaRow = row[q];
-      if (std::fabs(alphaCol - alphaRow) > kAlphaMismatchTolerance * (1.0 + std::fabs(alphaCol))) {
-        clearRow();
-        if (++troubles > 20) {
-          message = "primal simplex: repeated pivot disagreement between row and column";
+      s.btranUnitRow(r);
+      s.priceRow(s.rowEp);
+      const double alphaRow = s.row.value[q];
+      if (SimplexCore::pivotsDisagree(alphaRow, alphaCol)) {
+        s.row.clear();
+        if (++troubles > kMaxPivotTroubles) {
+          s.message = "primal simplex: repeated pivot disagreement between row and column";
           return PhaseResult::kNumericalFailure;
         }
-        if (factor.numUpdates() > 0) {
-          if (!rebuild(RebuildReason::kNumericalTrouble)) return PhaseResult::kNumericalFailure;
+        if (s.factor.numUpdates() > 0) {
+          if (!s.rebuild(RebuildReason::kPivotMismatch)) return PhaseResult::kNumericalFailure;
           fresh = true;
           continue;
         }
       }
       const double thetaD = d[q] / alphaCol;
       // Devex reference weights (Forrest–Goldfarb approximation of the steepest edge).
-      const double wq = devexWeight[q];
-      for (int j : rowList) {
-        if (basisPos[j] >= 0) continue;
-        d[j] -= thetaD * row[j];
-        const double ratio = row[j] / alphaCol;
-        devexWeight[j] = std::max(devexWeight[j], ratio * ratio * wq);
+      const double wq = devexWeight_[q];
+      for (int j : s.row.list) {
+        if (b.isBasic(j)) continue;
+        d[j] -= thetaD * s.row.value[j];
+        const double ratio = s.row.value[j] / alphaCol;
+        devexWeight_[j] = std::max(devexWeight_[j], ratio * ratio * wq);
       }
-      devexWeight[p] = std::max(wq / (alphaCol * alphaCol), 1.0);
+      devexWeight_[p] = std::max(wq / (alphaCol * alphaCol), 1.0);
       d[p] = -thetaD;
       d[q] = 0.0;
-      clearRow();
+      s.row.clear();
     } else {
       phase2DualsStale = true;
     }
 
-    for (int t = 0; t < colAq.count; ++t) x[basicVar[colAq.index[t]]] -= dir * step * colAq.value[colAq.index[t]];
+    b.moveBasics(col, dir * step);
     x[q] += dir * step;
 
-    basicVar[r] = q;
-    basisPos[q] = r;
-    basisPos[p] = -1;
-    status[q] = VarStatus::kBasic;
-    status[p] = lower[p] == upper[p] ? VarStatus::kFixed
-                                     : (leaveTarget == lower[p] ? VarStatus::kAtLower
-                                                                : VarStatus::kAtUpper);
-    x[p] = leaveTarget;
+    b.replaceBasic(r, q, leavingStatus(lp.lower[p], lp.upper[p], leaveTarget == lp.lower[p]),
+                   leaveTarget);
     if (phase1) d[p] = 0.0;
     // Degenerate: a step too small to change the objective (Harris leaves tiny positive steps).
     degenerateRun = step < kDegenerateStep ? degenerateRun + 1 : 0;
-    if (boundsPerturbed) {
+    if (boundsPerturbed_) {
       perturbBound(q);
     } else if (!phase1 && degenerateRun > 2 * kStallIterations) {
-      std::copy(lower.begin(), lower.end(), savedLower.begin());
-      std::copy(upper.begin(), upper.end(), savedUpper.begin());
-      boundsPerturbed = true;
-      for (int k = 0; k < m; ++k) perturbBound(basicVar[k]);
+      std::copy(lp.lower.begin(), lp.lower.end(), savedLower_.begin());
+      std::copy(lp.upper.begin(), lp.upper.end(), savedUpper_.begin());
+      boundsPerturbed_ = true;
+      for (int k = 0; k < m; ++k) perturbBound(b.basicVar[k]);
       degenerateRun = 0;
     }
-    dseWeight[r] = 1.0;
-    factor.update(colAq, r);
-    nonzeroNonbasicValid = false;
-    ++iterations;
-    ++stats.primalIterations;
+    s.dualPricing.resetWeight(r);
+    s.factor.update(col, r);
+    b.nonzeroNonbasicValid = false;
+    ++s.iterations;
+    ++s.stats.primalIterations;
     fresh = false;
   }
 }
 
-}  // namespace lp
+}  // namespace lp::detail

@@ -2,18 +2,13 @@
 // (non-basic variables sit at a bound, free non-basics at zero; no variable doubling), with one
 // logical variable per row, a sparse LU of the basis with product-form updates, and warm start.
 //
-// Roles (one file each, HiGHS-like):
-//   lp/simplex/Scaling.{h,cpp}      geometric + equilibration scaling, powers of two (exact
-//                                   unscaling)
-//   lp/factor/BasisFactor.{h,cpp}   Markowitz sparse LU, ftran/btran, eta updates, singular
-//                                   detection
-//   lp/simplex/SimplexImpl.h        the solver state shared by the algorithms (Impl)
-//   lp/simplex/Simplex.cpp          load, setters, basis repair, rebuild, driver (which algorithm
-//                                   when)
-//   lp/simplex/DualSimplex.cpp      dual simplex: DSE pricing (chooseRow), bound-flipping Harris
-//                                   ratio test (chooseColumn), updates
-//   lp/simplex/PrimalSimplex.cpp    primal simplex with composite phase 1, Devex pricing, Harris
-//                                   two-pass ratio test, bound perturbation against degeneracy
+// Parts (one file pair each in lp/simplex/, HiGHS-like; listed with their state in
+// lp/simplex/SimplexImpl.h): the scaled problem (ScaledLp, Scaling), the basis and its values
+// (BasisState), the shared state and its operations (SimplexCore), dual pricing and row choice
+// (DualPricing), the priced row (PivotRow), the dual ratio test (DualRatioTest), the dual and
+// primal algorithms (DualSimplex, PrimalSimplex), the split-twin exchange (SplitTwins), the
+// batched setters (SimplexBatchUpdate.cpp) and the driver (SimplexDriver.cpp). The LU and its
+// sparse vectors are lp/factor/BasisFactor.h and lp/factor/SparseVector.h.
 //
 // Internal form: [A  −I] (x; s) = 0 with s the row activities, l ≤ x ≤ u and rl ≤ s ≤ ru.
 //
@@ -30,8 +25,8 @@
 // tests relax bounds by kHarrisFraction (0.5) of that. Returned column values are additionally
 // clipped into their bounds (the clip is at most the feasibility tolerance), so a returned x always
 // satisfies l ≤ x ≤ u exactly; rowActivity is A x recomputed from the returned x. Other named
-// constants (pivot tolerance 1e-9, refactorisation after 100 updates, Markowitz threshold 0.1, …)
-// are in lp/simplex/SimplexImpl.h and lp/factor/BasisFactor.h.
+// constants (pivot tolerance 1e-7, refactorisation after 100 updates, Markowitz threshold 0.1, …)
+// are in lp/simplex/SimplexConstants.h and lp/factor/BasisFactor.h.
 //
 // Algorithm choice per solve (warm start from the held basis):
 //   - basis primal and dual feasible            → optimal with zero pivots (the per-sample case:
@@ -65,11 +60,29 @@
 // sparse and O(#infeasible) row choice.
 #pragma once
 
+#include <array>
 #include <memory>
 
 #include "lp/solver/Solver.h"
 
 namespace lp {
+
+// Why a solve rebuilt its working state: refactorised the basis and recomputed x_B and d, or
+// (kPossiblyOptimal) recomputed them from the factors it has. SimplexStats counts both by reason.
+enum class RebuildReason : unsigned char {
+  kInvalidFactor,       // start of a solve without a valid LU (new or loaded basis, a basic
+                        // column's coefficient changed, the last refactorisation failed)
+  kUpdateLimit,         // the eta file is long or dense (BasisFactor::needsRefactor)
+  kAccuracy,            // x_B failed the row-residual check before an optimum was declared
+  kPivotMismatch,       // the pivot computed row-wise and column-wise disagree
+  kPossiblyInfeasible,  // the dual ratio test found no candidate on updated factors
+  kPossiblyUnbounded,   // the primal ratio test found no blocking variable on updated factors
+  kPossiblyOptimal,     // no candidate row or column on updated values: recomputed to confirm
+  kPivotBurst,          // optimal after a pivot burst with the eta file over half full:
+                        // refactorised now so that a later cheap solve does not pay for it
+};
+inline constexpr int kNumRebuildReasons = 8;
+const char* toString(RebuildReason reason);  // "invalid_factor", "update_limit", ...
 
 // Statistics of the last solve (reset at the start of each solve).
 struct SimplexStats {
@@ -80,14 +93,21 @@ struct SimplexStats {
                                  // (SolverOptions::prepareWarmStart); counted in dualIterations
   int twinExchanges = 0;       // basic split variables exchanged for their negated twin without
                                // a pivot (see lp/simplex/SplitTwins.cpp); not counted as iterations
-  int refactorizations = 0;    // LU factorisations done in this solve
-  int accuracyRefactorizations = 0;  // of which: eta file lost accuracy (row residual check)
-  int updateLimitRefactorizations = 0;  // of which: eta file long or dense
+  int refactorizations = 0;    // LU factorisations done in this solve (basis repairs included)
+  int accuracyRefactorizations = 0;  // rebuilds for RebuildReason::kAccuracy
+  int updateLimitRefactorizations = 0;  // rebuilds for RebuildReason::kUpdateLimit
   int basisRepairs = 0;        // dependent basic columns replaced by logicals
   int costShifts = 0;          // costs shifted to make the start dual feasible
   bool costPerturbed = false;  // small random cost perturbation used against degeneracy
   bool zeroPivotPath = false;  // solved by the held basis directly (no pivot, no refactorisation)
   bool dualPhase1 = false;     // the auxiliary-bounds dual phase 1 ran
+  // By RebuildReason (index static_cast<int>(reason)): rebuilds, and the LU factorisations they
+  // did (more than one when a basis repair refactorises; 0 for kPossiblyOptimal). The
+  // factorisations sum to refactorizations.
+  std::array<int, kNumRebuildReasons> rebuilds{};
+  std::array<int, kNumRebuildReasons> refactorizationsBy{};
+  int rebuildsFor(RebuildReason r) const { return rebuilds[static_cast<int>(r)]; }
+  int refactorizationsFor(RebuildReason r) const { return refactorizationsBy[static_cast<int>(r)]; }
 };
 
 class Simplex final : public Solver {
@@ -102,8 +122,9 @@ class Simplex final : public Solver {
   void setOptions(const SolverOptions& options) override;
   void setRowBounds(int row, double lower, double upper) override;
   void setColBounds(int col, double lower, double upper) override;
-  // Batched forms (contract in lp/solver/Solver.h; implemented in lp/simplex/SimplexBatchUpdate.cpp): the
-  // single setters' work in one pass, no per-row virtual call, no allocation.
+  // Batched forms (contract in lp/solver/Solver.h; implemented in
+  // lp/simplex/SimplexBatchUpdate.cpp): the single setters' work in one pass, no per-row virtual
+  // call, no allocation.
   void setRowBoundsRange(int first, int count, const double* lower, const double* upper) override;
   void setColBoundsRange(int first, int count, const double* lower, const double* upper) override;
   void setCost(int col, double cost) override;

@@ -2,18 +2,18 @@
 //
 // Why a separate path: the tracking LP rewrites every row bound of the chain (n = 1000 compact,
 // 3n standard) each control sample. Through the single setters that is one virtual call, one
-// out-of-line setNonbasicValue call and a handful of reloaded vector pointers per row, which made
+// out-of-line placeNonbasic call and a handful of reloaded vector pointers per row, which made
 // the data update cost more than the zero-pivot solve itself. Here the same per-entry work runs
 // in one loop over raw arrays.
 //
 // Exactness: each entry does what Simplex::setRowBounds / setColBounds (lp/simplex/Simplex.cpp) do, in
 // the same order: validate, write the unscaled model copy, write the scaled bounds (the same
 // product, so bit-identical), and re-place a non-basic variable on its bound. The re-placement
-// takes setNonbasicValue's own fast path (statusFitsBounds, lp/simplex/SimplexImpl.h) inline when the
-// status still fits the new bounds (x_j = the bound, nothing else changes, dualFeasibleKnown
-// untouched), and otherwise calls
-// setNonbasicValue itself, which normalises the status and clears dualFeasibleKnown when it
-// changes. The validation messages are the single setters' (tests compare them).
+// takes BasisState::placeNonbasic's own fast path (statusFitsBounds, lp/simplex/BasisState.h)
+// inline when the status still fits the new bounds (x_j = the bound, nothing else changes, what is
+// known of the duals untouched), and otherwise calls placeNonbasic itself, which normalises the
+// status and marks the duals' feasibility unknown when it changes. The validation messages are
+// the single setters' (tests compare them).
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -23,6 +23,11 @@
 #include "lp/simplex/SimplexImpl.h"
 
 namespace lp {
+
+using detail::badBoundPair;
+using detail::nonbasicValue;
+using detail::statusFitsBounds;
+using detail::throwBoundPair;
 
 namespace {
 
@@ -52,29 +57,30 @@ int firstBadPair(const double* lo, const double* hi, int count) {
 }  // namespace
 
 // Both setters: one pass without calls that validates, writes the scaled bounds and places the
-// non-basic variables whose status still fits (setNonbasicValue's fast path), stopping at the
+// non-basic variables whose status still fits (placeNonbasic's fast path), stopping at the
 // first bad pair; the unscaled model copy is written by one block copy; a second pass, only when
-// needed, sends the variables whose status no longer fits through setNonbasicValue. This leaves
+// needed, sends the variables whose status no longer fits through placeNonbasic. This leaves
 // the state of the single setters' per-entry sequence: each entry's effect depends only on its
 // own data and on flags that are only ever cleared.
 
 void Simplex::setRowBoundsRange(int first, int count, const double* lo, const double* hi) {
   detail::checkBoundsRangeArguments("lp::Simplex::setRowBoundsRange", first, count, lo, hi);
   if (count == 0) return;
-  Impl& s = *impl_;
-  const int end = rangeEnd("setRowBounds", "row", first, count, s.m);
-  const int n = s.n;
+  Impl& impl = *impl_;
+  detail::SimplexCore& s = impl.core;
+  const int end = rangeEnd("setRowBounds", "row", first, count, s.lp.m);
+  const int n = s.lp.n;
   // Everything indexed by row i (the logical is variable n + i).
-  const double* __restrict rowScale = s.rowScale.data();
-  double* __restrict lower = s.lower.data() + n;
-  double* __restrict upper = s.upper.data() + n;
-  double* __restrict x = s.x.data() + n;
-  const int* __restrict basisPos = s.basisPos.data() + n;
-  const VarStatus* __restrict status = s.status.data() + n;
+  const double* __restrict rowScale = s.lp.rowScale.data();
+  double* __restrict lower = s.lp.lower.data() + n;
+  double* __restrict upper = s.lp.upper.data() + n;
+  double* __restrict x = s.basis.x.data() + n;
+  const int* __restrict basisPos = s.basis.basisPos.data() + n;
+  const VarStatus* __restrict status = s.basis.status.data() + n;
   const double* __restrict l = lo - first;
   const double* __restrict h = hi - first;
   // Pass 1, no calls (the work arrays stay in registers): validate, scale, and place the
-  // non-basic logicals whose status still fits (setNonbasicValue's fast path; noteNonbasicValue
+  // non-basic logicals whose status still fits (placeNonbasic's fast path; noteNonbasicValue
   // does nothing for a logical). Stops at the first bad pair.
   int good = first;
   bool slowPlacement = false;
@@ -87,35 +93,36 @@ void Simplex::setRowBoundsRange(int first, int count, const double* lo, const do
     upper[i] = su;
     if (basisPos[i] >= 0) continue;
     const VarStatus st = status[i];
-    if (statusFitsBounds(st, sl, su)) x[i] = st == VarStatus::kAtUpper ? su : sl;
+    if (statusFitsBounds(st, sl, su)) x[i] = nonbasicValue(st, sl, su);
     else slowPlacement = true;
   }
-  std::copy(lo, lo + (good - first), s.model.rowLower.begin() + first);
-  std::copy(hi, hi + (good - first), s.model.rowUpper.begin() + first);
+  std::copy(lo, lo + (good - first), impl.model.rowLower.begin() + first);
+  std::copy(hi, hi + (good - first), impl.model.rowUpper.begin() + first);
   // Pass 2, rarely: the logicals whose status no longer fits (a row that became or stopped being
-  // an equality, lost a bound, ...) go through setNonbasicValue, which normalises the status.
+  // an equality, lost a bound, ...) go through placeNonbasic, which normalises the status.
   // Each placement touches only its own variable and clears flags, so the order is immaterial.
   if (slowPlacement)
     for (int i = first; i < good; ++i) {
       if (basisPos[i] < 0 && !statusFitsBounds(status[i], lower[i], upper[i]))
-        s.setNonbasicValue(n + i);
+        s.placeNonbasic(n + i);
     }
-  if (good < end) throwBoundPair("row", s.model.rowName(good), l[good], h[good]);
-  if (end - first < count) throwIndex("setRowBounds", "row", end, s.m);
+  if (good < end) throwBoundPair("row", impl.model.rowName(good), l[good], h[good]);
+  if (end - first < count) throwIndex("setRowBounds", "row", end, s.lp.m);
 }
 
 void Simplex::setColBoundsRange(int first, int count, const double* lo, const double* hi) {
   detail::checkBoundsRangeArguments("lp::Simplex::setColBoundsRange", first, count, lo, hi);
   if (count == 0) return;
-  Impl& s = *impl_;
-  const int end = rangeEnd("setColBounds", "column", first, count, s.n);
+  Impl& impl = *impl_;
+  detail::SimplexCore& s = impl.core;
+  const int end = rangeEnd("setColBounds", "column", first, count, s.lp.n);
   const int good = first + firstBadPair(lo, hi, end - first);
   {
-    double* __restrict modelLower = s.model.colLower.data();
-    double* __restrict modelUpper = s.model.colUpper.data();
-    double* __restrict lower = s.lower.data();
-    double* __restrict upper = s.upper.data();
-    const double* __restrict invColScale = s.invColScale.data();
+    double* __restrict modelLower = impl.model.colLower.data();
+    double* __restrict modelUpper = impl.model.colUpper.data();
+    double* __restrict lower = s.lp.lower.data();
+    double* __restrict upper = s.lp.upper.data();
+    const double* __restrict invColScale = s.lp.invColScale.data();
     for (int j = first; j < good; ++j) {
       const double l = lo[j - first], h = hi[j - first];
       modelLower[j] = l;
@@ -124,26 +131,26 @@ void Simplex::setColBoundsRange(int first, int count, const double* lo, const do
       upper[j] = h * invColScale[j];
     }
   }
-  const double* lower = s.lower.data();
-  const double* upper = s.upper.data();
-  double* x = s.x.data();
-  const int* basisPos = s.basisPos.data();
-  const VarStatus* status = s.status.data();
+  const double* lower = s.lp.lower.data();
+  const double* upper = s.lp.upper.data();
+  double* x = s.basis.x.data();
+  const int* basisPos = s.basis.basisPos.data();
+  const VarStatus* status = s.basis.status.data();
   for (int j = first; j < good; ++j) {
     if (basisPos[j] >= 0) continue;
-    // setNonbasicValue's fast path; a structural column's new value is noted for computePrimal
+    // placeNonbasic's fast path; a structural column's new value is noted for computePrimal
     // (in column order, as the single setters would note them).
     const VarStatus st = status[j];
     if (statusFitsBounds(st, lower[j], upper[j])) {
-      x[j] = st == VarStatus::kAtUpper ? upper[j] : lower[j];
-      s.noteNonbasicValue(j);
+      x[j] = nonbasicValue(st, lower[j], upper[j]);
+      s.basis.noteNonbasicValue(j);
     } else {
-      s.setNonbasicValue(j);
+      s.placeNonbasic(j);
     }
   }
   if (good < end)
-    throwBoundPair("column", s.model.colName(good), lo[good - first], hi[good - first]);
-  if (end - first < count) throwIndex("setColBounds", "column", end, s.n);
+    throwBoundPair("column", impl.model.colName(good), lo[good - first], hi[good - first]);
+  if (end - first < count) throwIndex("setColBounds", "column", end, s.lp.n);
 }
 
 }  // namespace lp

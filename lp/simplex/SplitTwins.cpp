@@ -1,29 +1,13 @@
-// Split-variable twins: columns j and k with a_k = −a_j, as in e = e⁺ − e⁻ for a cost w|e|.
-//
-// Why: when the sign of many errors changes in one sample (the chain's n/2 states crossing
-// their reference at once), each basic e⁺_i goes negative and the plain dual simplex swaps it for
-// e⁻_i with one full iteration each (row pricing, ratio test, two ftrans, an LU update), i.e.
-// hundreds of pivots for what is a change of sign. This is the breakpoint of a piecewise-linear
-// cost w|e| being crossed (Fourer, "A simplex algorithm for piecewise-linear programming I",
-// Math. Programming 33, 1985); here it is done for all such rows at once:
-//
-//   B' = B·D (D diagonal, −1 at the exchanged positions S)  ⇒  B'⁻¹ = D·B⁻¹,  x_B' = D·x_B,
-//   y' = y + B⁻ᵀg with g_k = −(c_v + c_t) for k ∈ S,         d' = d − [A −I]ᵀ(y' − y),
-//   d'_v = c_v + c_t for the leaving v (at its lower bound 0), d'_t = 0.
-//
-// One sparse btran and one sparse row pricing for all of S, a sign record in the factor (no LU
-// update, no fill), unchanged dual steepest-edge weights (ρ' = ±ρ). The exchange is taken only
-// when d' stays dual feasible, so the dual simplex that follows keeps its invariant; otherwise it
-// is skipped and the dual simplex pivots as before.
+// lp::detail::SplitTwins: finding the twin pairs and exchanging basic split variables for their
+// twins in one step (the method and why: lp/simplex/SplitTwins.h).
+#include "lp/simplex/SplitTwins.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <numeric>
 
-#include "lp/simplex/SimplexImpl.h"
-
-namespace lp {
+namespace lp::detail {
 
 namespace {
 std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
@@ -32,12 +16,17 @@ std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
 }
 }  // namespace
 
-void Simplex::Impl::findSplitTwins() {
-  twin.assign(n, -1);
-  twinPositions.assign(m, 0);
-  twinRowMark.assign(m, 0);
-  twinDualChange.setup(m);
-  hasTwins = false;
+void SplitTwins::find() {
+  const ScaledLp& lp = s_.lp;
+  const int m = lp.m, n = lp.n;
+  const std::vector<int>& aStart = lp.aStart;
+  const std::vector<int>& aIndex = lp.aIndex;
+  const std::vector<double>& aValue = lp.aValue;
+  twin_.assign(n, -1);
+  positions_.assign(m, 0);
+  rowMark_.assign(m, 0);
+  dualChange_.setup(m);
+  hasTwins_ = false;
   // Hash of (pattern, |values|): twins hash alike; candidates are then compared exactly.
   std::vector<std::uint64_t> hash(n, 0);
   std::vector<int> order;
@@ -67,13 +56,13 @@ void Simplex::Impl::findSplitTwins() {
     while (end < order.size() && hash[order[end]] == hash[order[g]]) ++end;
     for (std::size_t a = g; a < end; ++a) {
       const int j = order[a];
-      if (twin[j] >= 0) continue;
+      if (twin_[j] >= 0) continue;
       for (std::size_t b = a + 1; b < end; ++b) {
         const int k = order[b];
-        if (twin[k] < 0 && negatives(j, k)) {
-          twin[j] = k;
-          twin[k] = j;
-          hasTwins = true;
+        if (twin_[k] < 0 && negatives(j, k)) {
+          twin_[j] = k;
+          twin_[k] = j;
+          hasTwins_ = true;
           break;
         }
       }
@@ -82,90 +71,94 @@ void Simplex::Impl::findSplitTwins() {
   }
 }
 
-void Simplex::Impl::breakTwinIfChanged(int j, int p) {
-  const int k = twin[j];
+void SplitTwins::breakIfChanged(int j, int p) {
+  const int k = twin_[j];
   if (k < 0) return;
-  const int q = aStart[k] + (p - aStart[j]);
-  if (aValue[q] == -aValue[p]) return;
-  twin[j] = -1;
-  twin[k] = -1;
+  const ScaledLp& lp = s_.lp;
+  const int q = lp.aStart[k] + (p - lp.aStart[j]);
+  if (lp.aValue[q] == -lp.aValue[p]) return;
+  twin_[j] = -1;
+  twin_[k] = -1;
 }
 
-int Simplex::Impl::exchangeSplitTwins() {
-  if (!hasTwins) return 0;
+int SplitTwins::exchange() {
+  if (!hasTwins_) return 0;
+  SimplexCore& s = s_;
+  BasisState& b = s.basis;
+  const ScaledLp& lp = s.lp;
+  const std::vector<double>& workCost = s.workCost;
   // Candidates: basic v < 0 = its lower bound, twin t non-basic at its lower bound 0, and
   // c_v + c_t ≥ 0 (else d'_v would be dual infeasible).
   int count = 0;
-  for (int k = 0; k < m; ++k) {
-    const int v = basicVar[k];
-    if (v >= n) continue;
-    const int t = twin[v];
-    if (t < 0 || basisPos[t] >= 0 || status[t] != VarStatus::kAtLower) continue;
-    if (lower[v] != 0.0 || lower[t] != 0.0 || x[t] != 0.0) continue;
-    if (!(x[v] < -tolP[v])) continue;
+  for (int k = 0; k < lp.m; ++k) {
+    const int v = b.basicVar[k];
+    if (v >= lp.n) continue;
+    const int t = twin_[v];
+    if (t < 0 || b.isBasic(t) || b.status[t] != VarStatus::kAtLower) continue;
+    if (lp.lower[v] != 0.0 || lp.lower[t] != 0.0 || b.x[t] != 0.0) continue;
+    if (!(b.x[v] < -lp.tolP[v])) continue;
     if (workCost[v] + workCost[t] < 0.0) continue;
-    twinPositions[count++] = k;
+    positions_[count++] = k;
   }
-  // Δy = B⁻ᵀg, then α_j = Δyᵀ[A −I]_j in `row` (computeRow prices Δy), d'_j = d_j − α_j.
+  // Δy = B⁻ᵀg, then α_j = Δyᵀ[A −I]_j in the pivot row (priced from Δy), d'_j = d_j − α_j.
   // When some d'_j would be dual infeasible, the candidates whose leaving column shares a row
   // with such a j are dropped and the rest tried again (exact for block-diagonal couplings such
   // as the chain's input row; at most kTwinRetries times, then nothing is exchanged).
   for (int attempt = 0;; ++attempt) {
     if (count == 0) return 0;
-    twinDualChange.clear();
-    for (int s = 0; s < count; ++s) {
-      const int k = twinPositions[s];
-      const int v = basicVar[k];
-      twinDualChange.push(k, -(workCost[v] + workCost[twin[v]]));
+    dualChange_.clear();
+    for (int e = 0; e < count; ++e) {
+      const int k = positions_[e];
+      const int v = b.basicVar[k];
+      dualChange_.push(k, -(workCost[v] + workCost[twin_[v]]));
     }
-    factor.btranSparse(twinDualChange);
+    s.factor.btranSparse(dualChange_);
     // The entering twins count as basic from here on (their d' is 0, not tested).
-    for (int s = 0; s < count; ++s) basisPos[twin[basicVar[twinPositions[s]]]] = twinPositions[s];
-    computeRow(twinDualChange);
+    for (int e = 0; e < count; ++e) b.basisPos[twin_[b.basicVar[positions_[e]]]] = positions_[e];
+    s.priceRow(dualChange_);
     int violations = 0;
-    for (int j : rowList) {
-      if (basisPos[j] >= 0) continue;
-      if (!dualInfeasibleWith(j, d[j] - row[j])) continue;
+    for (int j : s.row.list) {
+      if (b.isBasic(j)) continue;
+      if (!s.dualInfeasibleWith(j, b.d[j] - s.row.value[j])) continue;
       ++violations;
-      if (j < n) {
-        for (int p = aStart[j]; p < aStart[j + 1]; ++p) twinRowMark[aIndex[p]] = 1;
+      if (j < lp.n) {
+        for (int p = lp.aStart[j]; p < lp.aStart[j + 1]; ++p) rowMark_[lp.aIndex[p]] = 1;
       } else {
-        twinRowMark[j - n] = 1;
+        rowMark_[j - lp.n] = 1;
       }
     }
     if (violations == 0) break;
-    for (int s = 0; s < count; ++s) basisPos[twin[basicVar[twinPositions[s]]]] = -1;
-    clearRow();
+    for (int e = 0; e < count; ++e) b.basisPos[twin_[b.basicVar[positions_[e]]]] = -1;
+    s.row.clear();
     int kept = 0;
-    for (int s = 0; s < count; ++s) {
-      const int v = basicVar[twinPositions[s]];
+    for (int e = 0; e < count; ++e) {
+      const int v = b.basicVar[positions_[e]];
       bool touches = false;
-      for (int p = aStart[v]; p < aStart[v + 1] && !touches; ++p) touches = twinRowMark[aIndex[p]];
-      if (!touches) twinPositions[kept++] = twinPositions[s];
+      for (int p = lp.aStart[v]; p < lp.aStart[v + 1] && !touches; ++p)
+        touches = rowMark_[lp.aIndex[p]];
+      if (!touches) positions_[kept++] = positions_[e];
     }
-    std::fill(twinRowMark.begin(), twinRowMark.end(), 0);
+    std::fill(rowMark_.begin(), rowMark_.end(), 0);
     if (kept == count || attempt + 1 >= kTwinRetries) return 0;
     count = kept;
   }
-  for (int j : rowList)
-    if (basisPos[j] < 0) d[j] -= row[j];
-  clearRow();
-  for (int s = 0; s < count; ++s) {
-    const int k = twinPositions[s];
-    const int v = basicVar[k];
-    const int t = twin[v];
-    basicVar[k] = t;
-    basisPos[v] = -1;
-    status[t] = VarStatus::kBasic;
-    x[t] = -x[v];
-    d[t] = 0.0;
-    status[v] = upper[v] == 0.0 ? VarStatus::kFixed : VarStatus::kAtLower;
-    x[v] = 0.0;
-    d[v] = workCost[v] + workCost[t];
+  for (int j : s.row.list)
+    if (!b.isBasic(j)) b.d[j] -= s.row.value[j];
+  s.row.clear();
+  for (int e = 0; e < count; ++e) {
+    const int k = positions_[e];
+    const int v = b.basicVar[k];
+    const int t = twin_[v];
+    const double xv = b.x[v];
+    // v leaves at its lower bound 0 (fixed when its upper bound is 0 too); x_B' = D x_B.
+    b.replaceBasic(k, t, leavingStatus(lp.lower[v], lp.upper[v], true), 0.0);
+    b.x[t] = -xv;
+    b.d[t] = 0.0;
+    b.d[v] = workCost[v] + workCost[t];
   }
-  factor.negateColumns(twinPositions.data(), count);
-  stats.twinExchanges += count;
+  s.factor.negateColumns(positions_.data(), count);
+  s.stats.twinExchanges += count;
   return count;
 }
 
-}  // namespace lp
+}  // namespace lp::detail

@@ -1,0 +1,55 @@
+#include "lp/simplex/DualPricing.h"
+
+namespace lp::detail {
+
+void DualPricing::setup(int m) {
+  weight_.assign(m, 1.0);
+  infeasSq_.assign(m, 0.0);
+  list_.assign(m, 0);  // capacity m, pages touched now
+  list_.clear();
+  inList_.assign(m, 0);
+}
+
+void DualPricing::updateWeights(const SparseVector& colAq, const SparseVector& colDse, int r,
+                                double alphaR, double rhoNorm2) {
+  for (int t = 0; t < colAq.count; ++t) {
+    const int k = colAq.index[t];
+    if (k == r) continue;
+    const double a = colAq.value[k];
+    const double ratio = a / alphaR;
+    const double w = weight_[k] + ratio * (ratio * rhoNorm2 - 2.0 * colDse.value[k]);
+    weight_[k] = std::max(w, kDseWeightFloor);
+  }
+  weight_[r] = std::max(rhoNorm2 / (alphaR * alphaR), kDseWeightFloor);
+}
+
+void DualPricing::recomputeInfeasibilities(const BasisState& basis, const ScaledLp& lp) {
+  for (int k : list_) inList_[k] = 0;
+  list_.clear();
+  const int m = static_cast<int>(weight_.size());
+  for (int k = 0; k < m; ++k) updateInfeasibility(k, basis, lp);
+}
+
+int DualPricing::chooseRow() {
+  int best = -1, kept = 0;
+  double bestScore = 0.0;
+  const int count = static_cast<int>(list_.size());
+  for (int t = 0; t < count; ++t) {
+    const int k = list_[t];
+    const double inf2 = infeasSq_[k];
+    if (inf2 == 0.0) {
+      inList_[k] = 0;
+      continue;
+    }
+    list_[kept++] = k;
+    const double score = inf2 / weight_[k];
+    if (score > bestScore || (score == bestScore && k < best)) {
+      bestScore = score;
+      best = k;
+    }
+  }
+  list_.resize(kept);
+  return best;
+}
+
+}  // namespace lp::detail

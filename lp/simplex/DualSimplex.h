@@ -1,0 +1,62 @@
+// Internal: lp::detail::DualSimplex — the dual simplex on the bounded form (HiGHS's HEkkDual):
+// phase 2 from a dual feasible basis, the auxiliary-bounds phase 1, and the clean-up pivots that
+// give a warm-started loop a clean first basis. Works on the shared SimplexCore; owns what only
+// it needs: the ratio test (candidates, bound flips), τ = B⁻¹ρ_r for the DSE update, the x_B
+// change of the bound flips, and the original bounds while phase 1 runs. Not part of the public
+// API.
+//
+// Dual step convention: with ρ_r = B⁻ᵀe_r and α_j = ρ_rᵀ a_j, a step θ_d = d_q/α_q changes
+// d_j ← d_j − θ_d α_j for non-basic j and gives the leaving variable d_p = −θ_d. When x_p is below
+// its lower bound it leaves at the lower bound and needs d_p ≥ 0; above its upper bound it needs
+// d_p ≤ 0. With sign s = +1 (to lower) or −1 (to upper) and t = |θ_d|: d_j(t) = d_j + s t α_j.
+#pragma once
+
+#include <vector>
+
+#include "lp/factor/SparseVector.h"
+#include "lp/simplex/DualRatioTest.h"
+#include "lp/simplex/SimplexCore.h"
+
+namespace lp::detail {
+
+class DualSimplex {
+ public:
+  explicit DualSimplex(SimplexCore& core) : s_(core) {}
+  void setup(int m, int N);
+
+  // Phase 2 from a dual feasible basis until primal feasible (kOptimal), infeasible with a
+  // certificate, or a limit. primalFresh: x_B was just computed from the current factors (no
+  // update since), so the first "possibly optimal" test need not recompute it.
+  PhaseResult run(bool primalFresh = false);
+  // Phase 1 (as in HiGHS): phase 2 on auxiliary bounds
+  //   free → [−1000, 1000],  lower only → [0, 1],  upper only → [−1, 0],  boxed/fixed → [0, 0]
+  // (x = 0 is feasible for it, so it always has an optimum). Its optimal basis has d_j of the
+  // right sign for every variable with a one-sided or no bound whenever the original LP is dual
+  // feasible; boxed variables need no sign since they can sit at either bound. Afterwards the
+  // original bounds are restored and each non-basic variable is put at the bound its d_j asks for.
+  PhaseResult runPhase1();
+  // After an optimum reached from the slack basis: each basic fixed variable (typically the
+  // logical of an equality row whose activity sits exactly on its value) is pivoted out by a
+  // degenerate dual iteration (primal values unchanged up to rounding, duals stay feasible), so
+  // that the next warm solve does not spend one dual pivot on each when the row's data moves.
+  // Returns the number pivoted out; x_B must be recomputed by the caller afterwards.
+  int driveOutFixedBasics();
+
+ private:
+  // The basis change of one dual iteration, after the ratio test chose q for leaving row r: τ for
+  // DSE, dual step (cost-shifting a Harris-wrong-signed d_q), primal step, weights, statuses,
+  // factor update. Needs rowEp (ρ_r), the pivotal row and colAq (B⁻¹a_q). Returns θ_d.
+  double applyPivot(int r, int q, bool toLower, double target, double sign, double alphaRow,
+                    double alphaCol, double rhoNorm2);
+  // The ratio test's bound flips: statuses and values of the flipped non-basics, and
+  // x_B += B⁻¹(−N Δx_N) through colBfrt_.
+  void applyBoundFlips();
+
+  SimplexCore& s_;
+  DualRatioTest ratioTest_;
+  SparseVector colDse_;   // size m: τ = B⁻¹ρ_r (old basis), for the DSE update
+  SparseVector colBfrt_;  // size m: change of x_B by the ratio test's bound flips
+  std::vector<double> phase1SavedLower_, phase1SavedUpper_;  // size N: bounds during phase 1
+};
+
+}  // namespace lp::detail

@@ -1,0 +1,317 @@
+// lp::detail::SimplexCore: set-up, the slack basis, rebuilds, primal and dual values, the linear
+// algebra of a pivot, feasibility counts, cost shifts and perturbation.
+#include "lp/simplex/SimplexCore.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lp::detail {
+
+void SimplexCore::setup(const Model& model) {
+  const int m = lp.m, n = lp.n, N = lp.N;
+  basis.setup(m, n);
+  workCost = lp.cost;
+  costsModified = false;
+  dualPricing.setup(m);
+  row.setup(N);
+  rowEp.setup(m);
+  colAq.setup(m);
+  y.assign(m, 0.0);
+  primalRhs.assign(m, 0.0);
+  residual.assign(m, 0.0);
+  int maxCol = 0, maxRow = 0;
+  std::vector<int> rowCount(m, 0);
+  for (int j = 0; j < n; ++j) {
+    maxCol = std::max(maxCol, model.A.colStart[j + 1] - model.A.colStart[j]);
+    for (int p = model.A.colStart[j]; p < model.A.colStart[j + 1]; ++p)
+      ++rowCount[model.A.rowIndex[p]];
+  }
+  for (int i = 0; i < m; ++i) maxRow = std::max(maxRow, rowCount[i] + 1);  // + the logical
+  factor.setup(m, maxCol, maxRow);
+  factorValid = false;
+}
+
+void SimplexCore::slackBasis() {
+  const int m = lp.m, n = lp.n;
+  for (int j = 0; j < n; ++j) {
+    basis.basisPos[j] = -1;
+    basis.status[j] = defaultNonbasicStatus(lp.lower[j], lp.upper[j], workCost[j]);
+    placeNonbasic(j);
+  }
+  for (int i = 0; i < m; ++i) {
+    basis.basicVar[i] = n + i;
+    basis.basisPos[n + i] = i;
+    basis.status[n + i] = VarStatus::kBasic;
+  }
+  dualPricing.resetWeights();  // exact for B = −I
+  basis.nonzeroNonbasicValid = false;
+  factorValid = false;
+  basis.duals = DualKnowledge::kStale;
+  basis.coldStart = true;
+}
+
+// ----------------------------------------------------------------------------------------------
+// Rebuilds, primal and dual values
+// ----------------------------------------------------------------------------------------------
+
+bool SimplexCore::repairAndFactor(RebuildReason why) {
+  const int m = lp.m, n = lp.n;
+  basis.nonzeroNonbasicValid = false;
+  for (int attempt = 0; attempt < kMaxRepairAttempts; ++attempt) {
+    ++stats.refactorizations;
+    ++stats.refactorizationsBy[static_cast<int>(why)];
+    const int rank = factor.factorize(lp.columns(), basis.basicVar.data());
+    if (rank == m) {
+      factorValid = true;
+      return true;
+    }
+    const auto& bad = factor.singularPositions();
+    const auto& freeRows = factor.unpivotedRows();
+    const std::size_t count = std::min(bad.size(), freeRows.size());
+    for (std::size_t t = 0; t < count; ++t) {
+      const int pos = bad[t];
+      const int old = basis.basicVar[pos];
+      if (old >= 0) {
+        basis.basisPos[old] = -1;
+        basis.status[old] = defaultNonbasicStatus(lp.lower[old], lp.upper[old], workCost[old]);
+        placeNonbasic(old);
+      }
+      const int logical = n + freeRows[t];
+      if (basis.basisPos[logical] >= 0) {  // cannot happen for an unpivoted row; be safe
+        basis.basicVar[basis.basisPos[logical]] = -1;
+      }
+      basis.basicVar[pos] = logical;
+      basis.basisPos[logical] = pos;
+      basis.status[logical] = VarStatus::kBasic;
+      dualPricing.resetWeight(pos);
+      ++stats.basisRepairs;
+    }
+    basis.duals = DualKnowledge::kStale;
+  }
+  factorValid = false;
+  return false;
+}
+
+bool SimplexCore::rebuild(RebuildReason why) {
+  ++stats.rebuilds[static_cast<int>(why)];
+  if (why == RebuildReason::kAccuracy) ++stats.accuracyRefactorizations;
+  if (why == RebuildReason::kUpdateLimit) ++stats.updateLimitRefactorizations;
+  if (!repairAndFactor(why)) return false;
+  computePrimal();
+  computeDual();
+  return true;
+}
+
+int SimplexCore::computePrimal() {
+  // B x_B = −N x_N with [A −I]: structurals contribute −a_j x_j, logicals +e_i s_i. The row
+  // logicals' values go in first (one pass over m, basic ones are skipped by value 0 below).
+  const int m = lp.m, n = lp.n;
+  double* rhs = primalRhs.data();
+  const int* bp = basis.basisPos.data();
+  double* x = basis.x.data();
+  const double* lower = lp.lower.data();
+  const double* upper = lp.upper.data();
+  const double* tolP = lp.tolP.data();
+  const int* basicVar = basis.basicVar.data();
+  // Branch-free (the basic/non-basic pattern of the logicals is irregular): x of a basic logical
+  // is finite, so multiplying it by 0 is exact.
+  for (int i = 0; i < m; ++i) rhs[i] = static_cast<double>(bp[n + i] < 0) * x[n + i];
+  std::vector<int>& nonzero = basis.nonzeroNonbasic;
+  if (!basis.nonzeroNonbasicValid) {
+    for (int j : nonzero) basis.inNonzeroNonbasic[j] = 0;
+    nonzero.clear();
+    for (int j = 0; j < n; ++j)
+      if (bp[j] < 0 && x[j] != 0.0) {
+        nonzero.push_back(j);
+        basis.inNonzeroNonbasic[j] = 1;
+      }
+    basis.nonzeroNonbasicValid = true;
+  }
+  for (int j : nonzero) {
+    const double xj = x[j];
+    if (xj == 0.0 || bp[j] >= 0) continue;
+    for (int p = lp.aStart[j]; p < lp.aStart[j + 1]; ++p) rhs[lp.aIndex[p]] -= lp.aValue[p] * xj;
+  }
+  factor.ftran(rhs);
+  // Scatter, count primal infeasibilities and sum the basics' (clipped) objective in one pass.
+  int infeasible = 0;
+  double obj0 = 0.0, obj1 = 0.0;  // two sums: half the add-latency chain
+  const double* c = lp.cost.data();
+  int k = 0;
+  for (; k + 2 <= m; k += 2) {
+    const int v0 = basicVar[k], v1 = basicVar[k + 1];
+    const double x0 = rhs[k], x1 = rhs[k + 1];
+    x[v0] = x0;
+    x[v1] = x1;
+    infeasible += (x0 < lower[v0] - tolP[v0]) | (x0 > upper[v0] + tolP[v0]);
+    infeasible += (x1 < lower[v1] - tolP[v1]) | (x1 > upper[v1] + tolP[v1]);
+    obj0 += c[v0] * std::min(std::max(x0, lower[v0]), upper[v0]);
+    obj1 += c[v1] * std::min(std::max(x1, lower[v1]), upper[v1]);
+  }
+  for (; k < m; ++k) {
+    const int v = basicVar[k];
+    const double xv = rhs[k];
+    x[v] = xv;
+    infeasible += (xv < lower[v] - tolP[v]) | (xv > upper[v] + tolP[v]);
+    obj0 += c[v] * std::min(std::max(xv, lower[v]), upper[v]);
+  }
+  lastBasicObjective = obj0 + obj1;
+  return infeasible;
+}
+
+bool SimplexCore::primalResidualSmall() {
+  const int m = lp.m, n = lp.n;
+  const std::vector<double>& x = basis.x;
+  double* res = residual.data();
+  for (int i = 0; i < m; ++i) res[i] = -x[n + i];
+  for (int j = 0; j < n; ++j) {
+    const double xj = x[j];
+    if (xj == 0.0) continue;
+    for (int p = lp.aStart[j]; p < lp.aStart[j + 1]; ++p) res[lp.aIndex[p]] += lp.aValue[p] * xj;
+  }
+  for (int i = 0; i < m; ++i)
+    if (std::fabs(res[i]) > kResidualFactor * lp.tolP[n + i]) return false;
+  return true;
+}
+
+void SimplexCore::computeDual() {
+  const int m = lp.m, n = lp.n;
+  std::vector<double>& d = basis.d;
+  for (int k = 0; k < m; ++k) y[k] = workCost[basis.basicVar[k]];
+  factor.btran(y.data());
+  for (int j = 0; j < n; ++j) {
+    if (basis.isBasic(j)) {
+      d[j] = 0.0;
+      continue;
+    }
+    double dj = workCost[j];
+    for (int p = lp.aStart[j]; p < lp.aStart[j + 1]; ++p) dj -= lp.aValue[p] * y[lp.aIndex[p]];
+    d[j] = dj;
+  }
+  for (int i = 0; i < m; ++i) d[n + i] = basis.isBasic(n + i) ? 0.0 : workCost[n + i] + y[i];
+  basis.duals = DualKnowledge::kComputed;
+}
+
+// ----------------------------------------------------------------------------------------------
+// One pivot's linear algebra
+// ----------------------------------------------------------------------------------------------
+
+double SimplexCore::btranUnitRow(int r) {
+  rowEp.clear();
+  rowEp.push(r, 1.0);
+  factor.btranSparse(rowEp);
+  return rowEp.squaredNorm();
+}
+
+void SimplexCore::ftranColumn(int q) {
+  colAq.clear();
+  lp.loadColumn(q, colAq);
+  factor.ftranSparse(colAq);
+}
+
+bool SimplexCore::limitReached(PhaseResult* why) const {
+  if (iterations >= options.iterationLimit) {
+    *why = PhaseResult::kIterationLimit;
+    return true;
+  }
+  if ((iterations & 63) != 0 || options.timeLimitSeconds >= 1e29) return false;
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - startTime).count();
+  if (elapsed <= options.timeLimitSeconds) return false;
+  *why = PhaseResult::kTimeLimit;
+  return true;
+}
+
+// ----------------------------------------------------------------------------------------------
+// Feasibility
+// ----------------------------------------------------------------------------------------------
+
+int SimplexCore::countPrimalInfeasibilities() const {
+  int count = 0;
+  for (int k = 0; k < lp.m; ++k) {
+    const int v = basis.basicVar[k];
+    if (lp.primalInfeasibility(v, basis.x[v]) > 0.0) ++count;
+  }
+  return count;
+}
+
+int SimplexCore::countDualInfeasibilities(bool ignoreBoxed) const {
+  int count = 0;
+  for (int j = 0; j < lp.N; ++j) {
+    if (basis.isBasic(j) || !dualInfeasible(j)) continue;
+    if (ignoreBoxed && lp.boxed(j)) continue;
+    ++count;
+  }
+  return count;
+}
+
+int SimplexCore::flipBoxedToDualFeasible() {
+  int count = 0;
+  basis.nonzeroNonbasicValid = false;
+  for (int j = 0; j < lp.N; ++j) {
+    if (basis.isBasic(j) || !dualInfeasible(j)) continue;
+    if (!lp.boxed(j)) continue;
+    basis.flipBound(j, lp.lower[j], lp.upper[j]);  // at a bound: a boxed non-fixed variable
+    ++count;
+  }
+  return count;
+}
+
+// ----------------------------------------------------------------------------------------------
+// Costs
+// ----------------------------------------------------------------------------------------------
+
+int SimplexCore::shiftCostsToDualFeasible() {
+  int count = 0;
+  std::vector<double>& d = basis.d;
+  for (int j = 0; j < lp.N; ++j) {
+    if (basis.isBasic(j) || !dualInfeasible(j)) continue;
+    // Shift so that d_j becomes slightly feasible (a margin keeps it off the breakpoint).
+    const VarStatus st = basis.status[j];
+    const double margin =
+        (st == VarStatus::kAtZero)
+            ? 0.0
+            : kCostPerturbation * (1.0 + std::fabs(lp.cost[j])) * (1.0 + random.next());
+    double target = 0.0;
+    if (st == VarStatus::kAtLower) target = margin;
+    else if (st == VarStatus::kAtUpper) target = -margin;
+    workCost[j] += target - d[j];
+    d[j] = target;
+    ++count;
+  }
+  if (count) costsModified = true;
+  stats.costShifts += count;
+  return count;
+}
+
+void SimplexCore::perturbCosts() {
+  // Non-basic costs only, moved further into dual feasibility: d stays consistent without a
+  // recomputation of y. The perturbation breaks ties that make dual steps degenerate.
+  const int n = lp.n;
+  double maxCost = 0.0;
+  for (int j = 0; j < n; ++j) maxCost = std::max(maxCost, std::fabs(lp.cost[j]));
+  const double base = kCostPerturbation * std::max(1.0, std::min(maxCost, 1e3));
+  for (int j = 0; j < n; ++j) {
+    if (basis.isBasic(j)) continue;
+    double delta =
+        base * (1.0 + std::fabs(lp.cost[j]) / std::max(1.0, maxCost)) * (1.0 + random.next());
+    if (basis.status[j] == VarStatus::kAtLower) {
+    } else if (basis.status[j] == VarStatus::kAtUpper) {
+      delta = -delta;
+    } else {
+      continue;
+    }
+    workCost[j] += delta;
+    basis.d[j] += delta;
+  }
+  costsModified = true;
+  stats.costPerturbed = true;
+}
+
+void SimplexCore::restoreCosts() {
+  workCost = lp.cost;
+  costsModified = false;
+  computeDual();
+}
+
+}  // namespace lp::detail

@@ -1,0 +1,116 @@
+// Internal: lp::detail::SimplexCore — the state lp::Simplex's algorithms share (HiGHS's HEkk):
+// the scaled problem, the basis and its values, the working costs, the LU of the basis, the dual
+// pricing state, the pivotal row and column, and the bookkeeping of the current solve; plus the
+// operations every algorithm uses on them (rebuild, primal and dual values, btran/ftran of a
+// pivot, pricing, feasibility counts, cost shifts and perturbation).
+//
+// Parts that only one algorithm needs live with it: the dual ratio test and the bound-flip and DSE
+// vectors in DualSimplex, Devex weights, phase-1 costs and the bound perturbation in
+// PrimalSimplex, the twin pairs in SplitTwins. Not part of the public API.
+#pragma once
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "lp/factor/BasisFactor.h"
+#include "lp/factor/SparseVector.h"
+#include "lp/simplex/BasisState.h"
+#include "lp/simplex/DualPricing.h"
+#include "lp/simplex/PivotRow.h"
+#include "lp/simplex/ScaledLp.h"
+#include "lp/simplex/Simplex.h"
+#include "lp/simplex/SimplexConstants.h"
+
+namespace lp::detail {
+
+// Outcome of one run of the dual or primal algorithm.
+// kUncertifiedInfeasible: the dual ratio test found no entering variable, but the row's own
+// bound (the largest change of x_p the non-basic bounds allow) does not prove infeasibility,
+// e.g. because candidates were rejected for tiny pivots; the primal (composite phase 1) decides.
+enum class PhaseResult { kOptimal, kInfeasible, kUnbounded, kLostFeasibility, kIterationLimit,
+                         kTimeLimit, kNumericalFailure, kUncertifiedInfeasible };
+
+struct SimplexCore {
+  SolverOptions options;
+  ScaledLp lp;
+  BasisState basis;
+  // Costs the algorithms work with: lp.cost plus cost shifts (to reach dual feasibility, or a
+  // Harris step's wrong-signed d_q) and the anti-degeneracy perturbation; d is computed from
+  // these. costsModified says they differ from lp.cost (restoreCosts undoes them).
+  std::vector<double> workCost;  // size N
+  bool costsModified = false;
+  BasisFactor factor;
+  bool factorValid = false;  // factor is the LU of the held basis (else run() refactorises)
+  DualPricing dualPricing;
+  PivotRow row;               // α_r of the current iteration (or a twin exchange's Δd)
+  SparseVector rowEp;         // size m: ρ_r = B⁻ᵀe_r (btranUnitRow)
+  SparseVector colAq;         // size m: B⁻¹a_q (ftranColumn)
+  std::vector<double> y;          // size m: row duals (computeDual)
+  std::vector<double> primalRhs;  // size m: computePrimal's right-hand side, then x_B
+  std::vector<double> residual;   // size m: row residuals (primalResidualSmall)
+  Random random;
+
+  // ---- the current solve ----
+  SimplexStats stats;
+  int iterations = 0;
+  int accuracyRefactors = 0;  // accuracy refactorisations in this solve (bounded)
+  std::chrono::steady_clock::time_point startTime;
+  std::string message;
+  double lastBasicObjective = 0.0;   // Σ c_B clip(x_B) from the last computePrimal
+  bool basicObjectiveValid = false;  // true only on the zero-pivot path (x untouched since)
+
+  // Sizes every part for lp (loaded) and model's column and row lengths (for the LU's storage).
+  void setup(const Model& model);
+  void placeNonbasic(int j) { basis.placeNonbasic(j, lp.lower[j], lp.upper[j], workCost[j]); }
+  void slackBasis();  // B = −I, non-basics at their default bounds, DSE weights exact (1)
+
+  // ---- rebuilds, primal and dual values ----
+  // Factorises the basis, replacing dependent columns by row logicals (up to kMaxRepairAttempts
+  // factorisations); false when it stays singular.
+  bool repairAndFactor(RebuildReason why);
+  // Refactorise + recompute x_B and d.
+  bool rebuild(RebuildReason why);
+  // x_B from the non-basic values; returns the number of primal infeasible basics. Also sums the
+  // basics' clipped objective (lastBasicObjective).
+  int computePrimal();
+  // Row residuals |A'x' − s'| ≤ kResidualFactor·tolP of the row (O(nnz)): checks that x_B computed
+  // with the eta file is accurate before an optimum is declared.
+  bool primalResidualSmall();
+  void computeDual();  // y = B⁻ᵀc_B, d = workCost − [A' −I]ᵀy (0 for basics)
+
+  // ---- one pivot's linear algebra ----
+  // rowEp = ρ_r = B⁻ᵀe_r; returns ‖ρ_r‖², the row's exact DSE weight.
+  double btranUnitRow(int r);
+  void ftranColumn(int q);  // colAq = B⁻¹a_q
+  void priceRow(const SparseVector& v) { row.price(v, lp, basis); }  // row = vᵀ[A' −I]
+  // Row- and column-wise values of the pivot disagree beyond kAlphaMismatchTolerance.
+  static bool pivotsDisagree(double alphaRow, double alphaCol) {
+    return std::fabs(alphaCol - alphaRow) > kAlphaMismatchTolerance * (1.0 + std::fabs(alphaCol));
+  }
+  // The iteration or time limit is reached (checked once per iteration; the clock every 64).
+  bool limitReached(PhaseResult* why) const;
+
+  // ---- feasibility ----
+  int countPrimalInfeasibilities() const;
+  // Whether non-basic j with reduced cost dj (not necessarily d_j) has the wrong sign beyond tolD.
+  bool dualInfeasibleWith(int j, double dj) const {
+    switch (basis.status[j]) {
+      case VarStatus::kAtLower: return dj < -lp.tolD[j];
+      case VarStatus::kAtUpper: return dj > lp.tolD[j];
+      case VarStatus::kAtZero: return dj > lp.tolD[j] || dj < -lp.tolD[j];
+      default: return false;
+    }
+  }
+  bool dualInfeasible(int j) const { return dualInfeasibleWith(j, basis.d[j]); }
+  int countDualInfeasibilities(bool ignoreBoxed) const;
+  int flipBoxedToDualFeasible();  // returns the flips; x updated, x_B needs recomputing
+
+  // ---- costs ----
+  int shiftCostsToDualFeasible();  // non-boxed dual infeasibilities removed by cost shifts
+  // Small random shifts of the non-basic costs further into dual feasibility (d kept consistent).
+  void perturbCosts();
+  void restoreCosts();  // workCost = lp.cost, d recomputed
+};
+
+}  // namespace lp::detail

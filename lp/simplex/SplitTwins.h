@@ -1,0 +1,56 @@
+// Internal: lp::detail::SplitTwins — split-variable twins: columns j and k with a_k = −a_j, as in
+// e = e⁺ − e⁻ for a cost w|e|.
+//
+// Why: when the sign of many errors changes in one sample (the chain's n/2 states crossing
+// their reference at once), each basic e⁺_i goes negative and the plain dual simplex swaps it for
+// e⁻_i with one full iteration each (row pricing, ratio test, two ftrans, an LU update), i.e.
+// hundreds of pivots for what is a change of sign. This is the breakpoint of a piecewise-linear
+// cost w|e| being crossed (Fourer, "A simplex algorithm for piecewise-linear programming I",
+// Math. Programming 33, 1985); here it is done for all such rows at once:
+//
+//   B' = B·D (D diagonal, −1 at the exchanged positions S)  ⇒  B'⁻¹ = D·B⁻¹,  x_B' = D·x_B,
+//   y' = y + B⁻ᵀg with g_k = −(c_v + c_t) for k ∈ S,         d' = d − [A −I]ᵀ(y' − y),
+//   d'_v = c_v + c_t for the leaving v (at its lower bound 0), d'_t = 0.
+//
+// One sparse btran and one sparse row pricing for all of S, a sign record in the factor (no LU
+// update, no fill), unchanged dual steepest-edge weights (ρ' = ±ρ). The exchange is taken only
+// when d' stays dual feasible, so the dual simplex that follows keeps its invariant; otherwise it
+// is skipped and the dual simplex pivots as before.
+//
+// Owns the twin pairs (found at load, dropped for good when setCoefficient breaks a negation)
+// and the exchange's work arrays; works on the shared SimplexCore. Not part of the public API.
+#pragma once
+
+#include <vector>
+
+#include "lp/factor/SparseVector.h"
+#include "lp/simplex/SimplexCore.h"
+
+namespace lp::detail {
+
+class SplitTwins {
+ public:
+  explicit SplitTwins(SimplexCore& core) : s_(core) {}
+
+  // Finds the pairs of the loaded (scaled) matrix and sizes the work arrays.
+  void find();
+  // After entry p of column j changed: drops j's pair when the negation no longer holds.
+  void breakIfChanged(int j, int p);
+  // Before a dual simplex from a dual feasible basis: every basic split variable v that is below
+  // its lower bound 0 while its twin t sits non-basic at 0 is exchanged for t in one step
+  // (B ← B·D, x_t = −x_v), provided the duals stay feasible. Returns the number exchanged (0
+  // when the exchange would lose dual feasibility; then nothing changed).
+  int exchange();
+
+ private:
+  SimplexCore& s_;
+  // twin_[j] = k when structural columns j and k are exact negatives of each other in the scaled
+  // matrix (a'_k = −a'_j, same pattern), e.g. the e⁺/e⁻ split of an error |e|; −1 otherwise.
+  std::vector<int> twin_;
+  bool hasTwins_ = false;
+  std::vector<int> positions_;  // size m: positions exchanged by the last exchange
+  std::vector<char> rowMark_;   // size m: rows of columns an exchange would make dual infeasible
+  SparseVector dualChange_;     // size m: Δy = B⁻ᵀg of an exchange
+};
+
+}  // namespace lp::detail
