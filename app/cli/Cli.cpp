@@ -19,6 +19,7 @@
 #include "app/scenarios/Scenario.h"
 #include "app/output/Summary.h"
 #include "lp/model/MpsReader.h"
+#include "lp/simplex/Simplex.h"
 #include "lp/solver/Solver.h"
 
 namespace po = boost::program_options;
@@ -334,6 +335,28 @@ int runSimulation(const std::string& name, const Values& v, std::ostream& out, s
   }
 }
 
+// The in-house simplex's phases and rebuilds of the solve, non-zero entries only:
+//   phases:     dual_phase1 1, dual 2, remove_shifts 1
+//   rebuilds:   invalid_factor 1 (1 LU), update_limit 26 (26 LU), possibly_optimal 3 (0 LU); 27 LU in all
+void printSimplexStats(const lp::SimplexStats& st, std::ostream& out) {
+  out << "phases:     ";
+  const char* sep = "";
+  for (int p = 0; p < lp::kNumSimplexPhases; ++p) {
+    if (st.phaseRuns[p] == 0) continue;
+    out << sep << lp::toString(static_cast<lp::SimplexPhase>(p)) << " " << st.phaseRuns[p];
+    sep = ", ";
+  }
+  out << "\nrebuilds:   ";
+  sep = "";
+  for (int r = 0; r < lp::kNumRebuildReasons; ++r) {
+    if (st.rebuilds[r] == 0) continue;
+    out << sep << lp::toString(static_cast<lp::RebuildReason>(r)) << " " << st.rebuilds[r] << " ("
+        << st.refactorizationsBy[r] << " LU)";
+    sep = ", ";
+  }
+  out << (*sep ? "; " : "none; ") << st.refactorizations << " LU in all\n";
+}
+
 int runLp(const Values& v, std::ostream& out, std::ostream& err) {
   if (!v.has("file")) throw std::invalid_argument("missing FILE.mps (usage: lpctl lp FILE.mps [--solver NAME])");
   const std::string path = v.str("file");
@@ -359,6 +382,8 @@ int runLp(const Values& v, std::ostream& out, std::ostream& err) {
       << "time:       " << std::setprecision(6) << wall * 1e6 << " us (solve " << r.solveSeconds * 1e6
       << " us)\n";
   if (!r.message.empty()) out << "message:    " << r.message << "\n";
+  if (const auto* simplex = dynamic_cast<const lp::Simplex*>(solver.get()))
+    printSimplexStats(simplex->stats(), out);
   if (r.status != lp::Status::kOptimal) {
     err << "lpctl lp: " << path << ": status " << lp::toString(r.status) << "\n";
     return kExitNotOptimal;

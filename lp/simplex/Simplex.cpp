@@ -35,6 +35,19 @@ const char* toString(RebuildReason reason) {
   return "unknown";
 }
 
+const char* toString(SimplexPhase phase) {
+  switch (phase) {
+    case SimplexPhase::kZeroPivot: return "zero_pivot";
+    case SimplexPhase::kWarmDual: return "warm_dual";
+    case SimplexPhase::kDualPhase1: return "dual_phase1";
+    case SimplexPhase::kDual: return "dual";
+    case SimplexPhase::kPrimal: return "primal";
+    case SimplexPhase::kRemoveShifts: return "remove_shifts";
+    case SimplexPhase::kCleanBasis: return "clean_basis";
+  }
+  return "unknown";
+}
+
 Simplex::Simplex() : impl_(std::make_unique<Impl>()) {}
 Simplex::~Simplex() = default;
 

@@ -28,23 +28,27 @@
 // constants (pivot tolerance 1e-7, refactorisation after 100 updates, Markowitz threshold 0.1, …)
 // are in lp/simplex/SimplexConstants.h and lp/factor/BasisFactor.h.
 //
-// Algorithm choice per solve (warm start from the held basis):
-//   - basis primal and dual feasible            → optimal with zero pivots (the per-sample case:
-//                                                  one ftran with the kept LU, one fused
-//                                                  feasibility scan; dual feasibility is known
-//                                                  from the last solve unless a change broke it)
-//   - dual feasible, primal infeasible           → dual simplex (after flipping boxed non-basics to
-//                                                  their dual-feasible bound)
-//   - primal feasible, dual infeasible           → primal simplex
-//   - neither (e.g. a cold start)                → dual phase 1 on auxiliary bounds (HiGHS style),
-//     then the dual simplex; a cold start also perturbs the costs slightly against degeneracy
-//     (removed at the end, the primal simplex cleans up what the removal leaves). Residual dual
-//     infeasibilities (numerical) are removed by cost shifts that are likewise undone.
+// Algorithm choice per solve (warm start from the held basis; the SimplexPhase names below):
+//   - basis primal and dual feasible            → optimal with zero pivots (kZeroPivot, the
+//                                                  per-sample case: one ftran with the kept LU,
+//                                                  one fused feasibility scan; dual feasibility is
+//                                                  known from the last solve unless a change
+//                                                  broke it)
+//   - dual feasible, primal infeasible           → dual simplex (kWarmDual when the held basis is
+//                                                  known dual feasible, else kDual after flipping
+//                                                  boxed non-basics to their dual-feasible bound)
+//   - primal feasible, dual infeasible           → primal simplex (kPrimal)
+//   - neither (e.g. a cold start)                → dual phase 1 on auxiliary bounds (kDualPhase1,
+//     HiGHS style), then the dual simplex; a cold start also perturbs the costs slightly against
+//     degeneracy (removed at the end, kRemoveShifts; the primal simplex cleans up what the removal
+//     leaves). Residual dual infeasibilities (numerical) are removed by cost shifts that are
+//     likewise undone.
 // Anti-cycling: the dual perturbs costs after kStallIterations degenerate steps; the primal then
 // picks a random eligible column (deterministic generator) and, if that does not help, perturbs
 // the bounds of basic variables (undone at the end; the dual removes what that leaves).
 // Infeasibility is reported only with a certificate (the dual's pivotal row cannot reach the
-// violated bound over the non-basic box, or primal phase 1 ends with infeasibilities). Both stop at iterationLimit with
+// violated bound over the non-basic box, or primal phase 1 ends with infeasibilities); a dual
+// without a certificate hands the decision to the primal. Both stop at iterationLimit with
 // Status::kIterationLimit. A held basis that is invalid (wrong number of basics) or singular is
 // repaired by replacing dependent columns with row logicals.
 //
@@ -84,6 +88,23 @@ enum class RebuildReason : unsigned char {
 inline constexpr int kNumRebuildReasons = 8;
 const char* toString(RebuildReason reason);  // "invalid_factor", "update_limit", ...
 
+// The phases of one solve, in the order the driver may take them (lp/simplex/SimplexDriver.cpp
+// chooses; SimplexStats::phaseRuns counts them). Before the loop: kZeroPivot or kWarmDual; then
+// each round of the loop checks primal and dual feasibility and runs one of the others.
+enum class SimplexPhase : unsigned char {
+  kZeroPivot,     // the held basis is optimal as it stands: no pivot
+  kWarmDual,      // the held basis is dual feasible: twin exchange + dual simplex straight from it
+  kDualPhase1,    // dual infeasibilities no bound flip removes: dual phase 1 on auxiliary bounds
+  kDual,          // bound flips and cost shifts to dual feasibility, then the dual simplex
+  kPrimal,        // primal simplex (composite phase 1 + 2)
+  kRemoveShifts,  // cost shifts and perturbation removed, duals recomputed (at an optimum for
+                  // the shifted costs, or before a primal or a new round)
+  kCleanBasis,    // optimal from a cold start with prepareWarmStart: basic fixed variables
+                  // pivoted out for the warm solves that follow
+};
+inline constexpr int kNumSimplexPhases = 7;
+const char* toString(SimplexPhase phase);  // "zero_pivot", "warm_dual", ...
+
 // Statistics of the last solve (reset at the start of each solve).
 struct SimplexStats {
   int dualIterations = 0;      // dual simplex basis changes (including bound-flip-only steps: 0)
@@ -106,8 +127,11 @@ struct SimplexStats {
   // factorisations sum to refactorizations.
   std::array<int, kNumRebuildReasons> rebuilds{};
   std::array<int, kNumRebuildReasons> refactorizationsBy{};
+  // By SimplexPhase: how often the driver ran each phase.
+  std::array<int, kNumSimplexPhases> phaseRuns{};
   int rebuildsFor(RebuildReason r) const { return rebuilds[static_cast<int>(r)]; }
   int refactorizationsFor(RebuildReason r) const { return refactorizationsBy[static_cast<int>(r)]; }
+  int runsOf(SimplexPhase p) const { return phaseRuns[static_cast<int>(p)]; }
 };
 
 class Simplex final : public Solver {

@@ -7,8 +7,50 @@
 
 namespace lp {
 
-using detail::PhaseResult;
 using detail::DualKnowledge;
+using detail::PhaseResult;
+
+namespace {
+
+// What one round of the driver's loop sees: counts of primal infeasible basics and of dual
+// infeasible non-basics (all, and those no bound flip can fix).
+struct Feasibility {
+  int primal = 0;
+  int dualUnboxed = 0;
+  int dual = 0;
+};
+
+// What the driver remembers between rounds of one solve.
+struct DriverState {
+  // A cold start with SolverOptions::prepareWarmStart: run kCleanBasis once at the optimum.
+  bool cleanBasisPending = false;
+  // The dual found no entering variable and no infeasibility certificate: the primal decides in
+  // the next round.
+  bool primalDecides = false;
+  int uncertifiedRuns = 0;  // how often that happened in the loop (bounded)
+  bool dualPhase1Done = false;  // at most one dual phase 1 per solve
+};
+
+// The phase of one round of the loop, into *phase; false when the basis is optimal for the
+// original costs and no clean-up is pending (the solve ends). Pure: the rules of "Algorithm
+// choice per solve" in lp/simplex/Simplex.h.
+bool nextPhase(const Feasibility& f, const DriverState& state, bool costsModified,
+               SimplexPhase* phase) {
+  if (f.primal == 0 && f.dual == 0) {
+    if (costsModified) *phase = SimplexPhase::kRemoveShifts;
+    else if (state.cleanBasisPending) *phase = SimplexPhase::kCleanBasis;
+    else return false;
+    return true;
+  }
+  if (state.primalDecides) *phase = SimplexPhase::kPrimal;
+  else if (f.primal > 0 && f.dualUnboxed > 0 && !state.dualPhase1Done)
+    *phase = SimplexPhase::kDualPhase1;
+  else if (f.primal > 0) *phase = SimplexPhase::kDual;
+  else *phase = SimplexPhase::kPrimal;
+  return true;
+}
+
+}  // namespace
 
 Status Simplex::Impl::run() {
   detail::SimplexCore& s = core;
@@ -30,106 +72,110 @@ Status Simplex::Impl::run() {
     }
     b.duals = DualKnowledge::kStale;
   }
-  if (s.costsModified) {
+  if (s.costsModified) {  // left over from a solve that ended early
     s.workCost = s.lp.cost;
     s.costsModified = false;
     b.duals = DualKnowledge::kStale;
   }
-  bool forcePrimal = false;
-  int primalRuns = 0;
-  bool preparedWarmStart = !(b.coldStart && s.options.prepareWarmStart);
+  auto ran = [&](SimplexPhase phase) { ++s.stats.phaseRuns[static_cast<int>(phase)]; };
+  auto removeShifts = [&]() {  // kRemoveShifts, wherever the driver restores the costs
+    ran(SimplexPhase::kRemoveShifts);
+    s.restoreCosts();
+  };
+  auto optimal = [&]() {
+    b.coldStart = false;
+    b.duals = DualKnowledge::kFeasible;
+    return finishOptimal();
+  };
+  DriverState state;
+  state.cleanBasisPending = b.coldStart && s.options.prepareWarmStart;
   const int primalInfeasible = s.computePrimal();
   if (b.duals == DualKnowledge::kStale) s.computeDual();
 
-  // Fast path: the held basis is already optimal (zero pivots). Dual feasibility is known without
-  // a scan when nothing that can break it changed since the last optimal solve.
+  // kZeroPivot: the held basis is already optimal. Dual feasibility is known without a scan when
+  // nothing that can break it changed since the last optimal solve.
   if (primalInfeasible == 0 &&
       (b.duals == DualKnowledge::kFeasible || s.countDualInfeasibilities(false) == 0)) {
+    ran(SimplexPhase::kZeroPivot);
     s.stats.zeroPivotPath = s.stats.refactorizations == 0;
+    s.basicObjectiveValid = true;  // x unchanged since computePrimal summed the basics
     b.coldStart = false;
     b.duals = DualKnowledge::kFeasible;
-    s.basicObjectiveValid = true;  // x unchanged since computePrimal summed the basics
     return Status::kOptimal;
   }
 
-  // Per-sample path: only bounds moved, the held basis is still dual feasible. The dual simplex
-  // keeps dual feasibility and ends on a fresh primal feasibility check, so its optimum is final.
+  // kWarmDual, the per-sample path: only bounds moved, the held basis is still dual feasible. The
+  // dual simplex keeps dual feasibility and ends on a fresh primal feasibility check, so its
+  // optimum is final.
   if (b.duals == DualKnowledge::kFeasible) {
+    ran(SimplexPhase::kWarmDual);
     b.duals = DualKnowledge::kComputed;
     twins.exchange();
     // x_B was computed from the factors just above, and the exchange keeps it exact.
     const PhaseResult result = dual.run(/*primalFresh=*/true);
     b.coldStart = false;
-    if (result == PhaseResult::kOptimal && !s.costsModified) {
-      b.duals = DualKnowledge::kFeasible;
-      return finishOptimal();
-    }
+    if (result == PhaseResult::kOptimal && !s.costsModified) return optimal();
     if (result != PhaseResult::kOptimal && result != PhaseResult::kLostFeasibility &&
         result != PhaseResult::kUncertifiedInfeasible)
       return finalStatus(result);
-    if (s.costsModified) s.restoreCosts();
-    if (result == PhaseResult::kUncertifiedInfeasible) forcePrimal = true;
+    if (s.costsModified) removeShifts();
+    state.primalDecides = result == PhaseResult::kUncertifiedInfeasible;
   }
-  if (b.duals == DualKnowledge::kFeasible) b.duals = DualKnowledge::kComputed;
 
-  bool phase1Done = false;
   for (int round = 0; round < detail::kMaxPhaseRounds; ++round) {
-    const int primalInf = s.countPrimalInfeasibilities();
-    const int dualInfNonBoxed = s.countDualInfeasibilities(true);
-    const int dualInfAll = s.countDualInfeasibilities(false);
-    if (primalInf == 0 && dualInfAll == 0) {
-      if (!s.costsModified && !preparedWarmStart) {
-        // One more round: the clean-up pivots leave x_B feasible up to rounding, which the
-        // checks above then confirm (or the dual simplex repairs).
-        preparedWarmStart = true;
-        if (dual.driveOutFixedBasics() > 0) {
-          s.computePrimal();
+    Feasibility f;
+    f.primal = s.countPrimalInfeasibilities();
+    f.dualUnboxed = s.countDualInfeasibilities(true);
+    f.dual = s.countDualInfeasibilities(false);
+    SimplexPhase phase;
+    if (!nextPhase(f, state, s.costsModified, &phase)) return optimal();
+    if (phase != SimplexPhase::kRemoveShifts) ran(phase);
+    PhaseResult result = PhaseResult::kOptimal;
+    switch (phase) {
+      case SimplexPhase::kRemoveShifts:
+        removeShifts();
+        continue;
+      case SimplexPhase::kCleanBasis:
+        // The clean-up pivots leave x_B feasible up to rounding, which the next round confirms
+        // (or the dual simplex repairs); without any, the basis is final as it is.
+        state.cleanBasisPending = false;
+        if (dual.driveOutFixedBasics() == 0) return optimal();
+        s.computePrimal();
+        continue;
+      case SimplexPhase::kDualPhase1:
+        state.dualPhase1Done = true;
+        if (b.coldStart && !s.stats.costPerturbed) s.perturbCosts();
+        result = dual.runPhase1();
+        if (result == PhaseResult::kOptimal || result == PhaseResult::kInfeasible) continue;
+        break;
+      case SimplexPhase::kDual:
+        if (s.flipBoxedToDualFeasible() > 0) s.computePrimal();
+        s.shiftCostsToDualFeasible();
+        if (b.coldStart && !s.stats.costPerturbed) s.perturbCosts();
+        twins.exchange();
+        result = dual.run();
+        if (result == PhaseResult::kOptimal && s.costsModified) {
+          removeShifts();
           continue;
         }
-      }
-      if (!s.costsModified) {
-        b.coldStart = false;
-        b.duals = DualKnowledge::kFeasible;
-        return finishOptimal();
-      }
-      s.restoreCosts();
-      continue;
-    }
-    PhaseResult result;
-    if (forcePrimal) {
-      // The dual could not prove infeasibility: composite primal phase 1 + phase 2 decide.
-      forcePrimal = false;
-      if (s.costsModified) s.restoreCosts();
-      result = primal.run();
-    } else if (primalInf > 0 && dualInfNonBoxed > 0 && !phase1Done) {
-      // Dual infeasibilities that no bound flip can remove: dual phase 1 on auxiliary bounds.
-      phase1Done = true;
-      if (b.coldStart && !s.stats.costPerturbed) s.perturbCosts();
-      result = dual.runPhase1();
-      if (result == PhaseResult::kOptimal || result == PhaseResult::kInfeasible) continue;
-    } else if (primalInf > 0) {
-      // Dual simplex, after making the basis dual feasible by bound flips and (if needed) shifts.
-      if (s.flipBoxedToDualFeasible() > 0) s.computePrimal();
-      s.shiftCostsToDualFeasible();
-      if (b.coldStart && !s.stats.costPerturbed) s.perturbCosts();
-      twins.exchange();
-      result = dual.run();
-      if (result == PhaseResult::kOptimal && s.costsModified) {
-        s.restoreCosts();
-        continue;
-      }
-    } else {
-      if (s.costsModified) s.restoreCosts();
-      result = primal.run();
+        break;
+      case SimplexPhase::kPrimal:
+        state.primalDecides = false;
+        if (s.costsModified) removeShifts();
+        result = primal.run();
+        break;
+      default:  // kZeroPivot and kWarmDual are not chosen by nextPhase
+        break;
     }
     b.coldStart = false;
     if (result == PhaseResult::kUncertifiedInfeasible) {
-      if (primalRuns++ > 2) return finalStatus(PhaseResult::kNumericalFailure);
-      forcePrimal = true;
+      if (state.uncertifiedRuns++ >= detail::kMaxUncertifiedRuns)
+        return finalStatus(PhaseResult::kNumericalFailure);
+      state.primalDecides = true;
       continue;
     }
     if (result == PhaseResult::kOptimal || result == PhaseResult::kLostFeasibility)
-      continue;  // the top of the loop checks both feasibilities again
+      continue;  // the next round checks both feasibilities again
     return finalStatus(result);
   }
   s.message = "no convergence between dual and primal phases";

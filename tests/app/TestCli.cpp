@@ -256,6 +256,35 @@ TEST(CliLp, SolvesAnMpsFileAndReportsWithUnits) {
   }
 }
 
+// The in-house simplex also reports the phases it ran and its rebuilds by reason; the LU
+// factorisations listed per reason add up to the total.
+TEST(CliLp, SimplexReportsPhasesAndRebuildsByReason) {
+  const std::string afiro = std::string(LPCTL_TEST_DATA_DIR) + "/afiro.mps";
+  const CliRun r = runLpctl({"lp", afiro});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto line = [&](const std::string& key) {
+    const std::size_t at = r.out.find(key);
+    if (at == std::string::npos) return std::string();
+    return r.out.substr(at + key.size(), r.out.find('\n', at) - at - key.size());
+  };
+  const std::string phases = line("phases:     ");
+  EXPECT_NE(phases.find("dual"), std::string::npos) << r.out;
+  const std::string rebuilds = line("rebuilds:   ");
+  // A cold solve starts without a factor: exactly one rebuild for that, with one LU.
+  EXPECT_NE(rebuilds.find("invalid_factor 1 (1 LU)"), std::string::npos) << r.out;
+  int listed = 0;
+  for (std::size_t at = rebuilds.find('('); at != std::string::npos; at = rebuilds.find('(', at + 1))
+    listed += std::stoi(rebuilds.substr(at + 1));
+  const std::size_t semi = rebuilds.find("; ");
+  ASSERT_NE(semi, std::string::npos) << rebuilds;
+  EXPECT_EQ(std::stoi(rebuilds.substr(semi + 2)), listed) << rebuilds;
+  EXPECT_NE(rebuilds.find(" LU in all"), std::string::npos) << rebuilds;
+
+  const CliRun glpk = runLpctl({"lp", afiro, "--solver", "glpk"});
+  ASSERT_EQ(glpk.code, 0) << glpk.err;
+  EXPECT_EQ(glpk.out.find("phases:"), std::string::npos) << "only the in-house simplex has phases";
+}
+
 TEST(CliLp, NonOptimalIsExitCode1AndBadFilesAre2) {
   const fs::path dir = freshTempPath("lp");
   fs::create_directories(dir);
