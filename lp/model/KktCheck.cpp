@@ -31,6 +31,8 @@ struct Accumulator {
   double dualObjective = 0.0;
 
   void add(int index, double v, double lo, double hi, double dual, double dualScale) {
+    lo = solverBound(lo);  // bounds as the solvers read them (magnitudes from 1e20 on infinite)
+    hi = solverBound(hi);
     // Primal feasibility.
     double primal = 0.0;
     if (v < lo) primal = (lo - v) / (1.0 + std::fabs(lo));

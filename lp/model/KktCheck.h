@@ -9,6 +9,7 @@
 //                        l_j > −∞;  likewise y_i ≥ 0 unless ru_i < ∞, y_i ≤ 0 unless rl_i > −∞
 //   complementarity      d_j > 0 ⇒ x_j = l_j,  d_j < 0 ⇒ x_j = u_j  (and the same for y_i, Ax)
 //
+// Bounds are read as the solvers read them (lp::solverBound: magnitudes from 1e20 on infinite).
 // Every figure is scaled so that tests can use one tolerance (e.g. 1e-9) for LPs of any magnitude:
 //   primal:  violation / (1 + |violated bound|)
 //   dual:    wrong-signed part of d_j / (1 + |c_j|) and of y_i / (1 + max|c|)

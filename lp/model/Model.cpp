@@ -104,10 +104,11 @@ std::string Model::colName(int j) const {
 
 namespace {
 void checkBounds(const char* what, const std::string& label, double lo, double hi) {
-  if (std::isnan(lo) || std::isnan(hi) || lo > hi || lo == kInf || hi == -kInf) {
+  if (badSolverBoundPair(lo, hi)) {
     std::ostringstream os;
     os << "lp::Model: " << what << " " << label << " has invalid bounds [" << lo << ", " << hi
-       << "] (expected lower <= upper, no NaN, lower < +inf, upper > -inf)";
+       << "] (expected lower <= upper, no NaN, lower < 1e20, upper > -1e20: magnitudes from 1e20 "
+          "on are infinite)";
     throw std::invalid_argument(os.str());
   }
 }

@@ -5,11 +5,14 @@
 //                 colLower ≤   x ≤ colUpper
 //
 // Any bound may be ±infinity (lp::kInf). A is stored column-wise (compressed sparse columns).
+// Huge bounds: a bound of magnitude >= lp::kInfiniteBound (1e20) means "no bound" for every solver
+// (see solverBound below); Model::validate() and the solvers' setters judge bounds by that reading.
 // The model is plain data: no solver state lives here. Building it through the checked helpers
 // (addColumn/addRow/setters) or calling validate() rejects NaN data, lower > upper, and
 // mismatched sizes with a message naming the offending row or column.
 #pragma once
 
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -17,6 +20,26 @@
 namespace lp {
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Bounds at or beyond ±kInfiniteBound are infinite, for the in-house simplex, GLPK and CLP alike
+// (HiGHS's `infinite_bound` convention). Why one threshold, and this one: CLP silently reads
+// bounds beyond ±1e27 as infinite while GLPK and the in-house simplex kept them finite, so the
+// three solved different LPs (seen: a bound of 1e50 "optimal" at the bound in CLP, a CLP
+// assertion at 1e101, where the others found the finite optimum); and a finite bound that large
+// is no bound in double precision anyway (a non-basic variable sitting at it swamps every basic
+// value it touches: |bound| · 1e-16 > 1e4). The MPS reader's own 1e30 convention lies beyond it.
+inline constexpr double kInfiniteBound = 1e20;
+
+// A bound value as every solver reads it: +inf for v >= 1e20, -inf for v <= -1e20, else v (NaN
+// stays NaN). So a lower bound of 1e25 reads as +inf and is rejected like lower = +inf.
+inline double solverBound(double v) {
+  return std::fabs(v) >= kInfiniteBound ? std::copysign(kInf, v) : v;
+}
+// The bound pair check shared by Model::validate() and every solver's setters, on the values as
+// solvers read them: true for NaN, lower > upper, lower >= 1e20 (+inf) or upper <= -1e20 (-inf).
+inline bool badSolverBoundPair(double lower, double upper) {
+  return !(solverBound(lower) - solverBound(upper) <= 0.0);
+}
 
 // Compressed sparse column matrix. Column j holds entries colStart[j] .. colStart[j+1]-1 of
 // rowIndex/value. Row indices within a column are unique (not necessarily sorted).

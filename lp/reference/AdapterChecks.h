@@ -45,10 +45,11 @@ void checkColIndex(const Model& m, int col, const Where& where) {
 
 template <class Where>
 void checkBoundPair(double lower, double upper, const Where& where) {
-  if (std::isnan(lower) || std::isnan(upper) || lower > upper || lower == kInf || upper == -kInf) {
+  if (badSolverBoundPair(lower, upper)) {
     std::ostringstream os;
     os << whereText(where) << ": invalid bounds [" << lower << ", " << upper
-       << "] (expected lower <= upper, no NaN, lower < +inf, upper > -inf)";
+       << "] (expected lower <= upper, no NaN, lower < 1e20, upper > -1e20: magnitudes from 1e20 "
+          "on are infinite)";
     throw std::invalid_argument(os.str());
   }
 }

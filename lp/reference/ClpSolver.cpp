@@ -39,15 +39,22 @@ namespace {
 
 static_assert(std::is_same_v<CoinBigIndex, int>, "CLP built with a non-int CoinBigIndex");
 
-// CLP's infinity is COIN_DBL_MAX.
+// CLP's infinity is COIN_DBL_MAX, and CLP itself turns bounds beyond ±1e27 into it (ClpModel's
+// loaders and setters), while its algorithms assert on values beyond 1e100 that get through some
+// other way (seen: ClpNonLinearCost "fabs(lowerValue) < 1.0e100" with a row bound of 1e300).
+// Bounds are read as every lpctl solver reads them (lp::solverBound: from ±1e20 on infinite), so
+// CLP only ever sees COIN_DBL_MAX or a value below 1e20 in magnitude.
 double toClp(double v) {
-  if (v == kInf) return COIN_DBL_MAX;
-  if (v == -kInf) return -COIN_DBL_MAX;
-  return v;
+  const double b = solverBound(v);
+  if (b == kInf) return COIN_DBL_MAX;
+  if (b == -kInf) return -COIN_DBL_MAX;
+  return b;
 }
 
 ClpSimplex::Status toClpStatus(VarStatus s, double lower, double upper) {
   if (s == VarStatus::kBasic) return ClpSimplex::basic;
+  lower = solverBound(lower);
+  upper = solverBound(upper);
   const bool hasLower = lower > -kInf, hasUpper = upper < kInf;
   if (hasLower && hasUpper && lower == upper) return ClpSimplex::isFixed;
   if (!hasLower && !hasUpper) return ClpSimplex::isFree;
@@ -64,7 +71,8 @@ VarStatus fromClpStatus(ClpSimplex::Status s, double lower, double upper) {
     case ClpSimplex::isFree: return VarStatus::kAtZero;
     case ClpSimplex::isFixed: return VarStatus::kFixed;
     case ClpSimplex::superBasic:
-      return (lower == -kInf && upper == kInf) ? VarStatus::kAtZero : VarStatus::kAtLower;
+      return (solverBound(lower) == -kInf && solverBound(upper) == kInf) ? VarStatus::kAtZero
+                                                                          : VarStatus::kAtLower;
   }
   return VarStatus::kAtLower;
 }
@@ -122,7 +130,8 @@ struct ClpSolver::Impl {
     if (emptyColumn) clp->scaling(0);
     hasFreeColumn = false;
     for (int j = 0; j < n; ++j)
-      if (model.colLower[j] == -kInf && model.colUpper[j] == kInf) hasFreeColumn = true;
+      if (solverBound(model.colLower[j]) == -kInf && solverBound(model.colUpper[j]) == kInf)
+        hasFreeColumn = true;
     configure();
     reuseFactorisation = false;
   }

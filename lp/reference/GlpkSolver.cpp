@@ -38,9 +38,13 @@ double GlpkSolver::primalValue(int) const { return 0.0; }
 namespace lp {
 namespace {
 
+// GLPK has no infinity of its own: every finite value is a finite bound, and its tolerances are
+// relative to the bound (tol_bnd · (1 + |bound|)), so a bound of 1e300 would make any value
+// "feasible". Bounds are therefore read as every lpctl solver reads them (lp::solverBound: from
+// ±1e20 on infinite) and passed as GLPK bound types: GLP_LO/GLP_UP/GLP_FR for missing sides.
 // GLPK's bound type for [lower, upper] (both already checked: lower <= upper, not NaN).
 int glpkBoundType(double lower, double upper) {
-  const bool hasLower = lower > -kInf, hasUpper = upper < kInf;
+  const bool hasLower = solverBound(lower) > -kInf, hasUpper = solverBound(upper) < kInf;
   if (hasLower && hasUpper) return lower == upper ? GLP_FX : GLP_DB;
   if (hasLower) return GLP_LO;
   if (hasUpper) return GLP_UP;

@@ -45,13 +45,13 @@ void ScaledLp::load(const Model& model) {
   tolP.assign(N, 0.0);
   tolD.assign(N, 0.0);
   for (int j = 0; j < n; ++j) {
-    lower[j] = model.colLower[j] / colScale[j];
-    upper[j] = model.colUpper[j] / colScale[j];
+    lower[j] = solverBound(model.colLower[j]) / colScale[j];  // from ±1e20 on: ±inf
+    upper[j] = solverBound(model.colUpper[j]) / colScale[j];
     cost[j] = model.cost[j] * colScale[j];
   }
   for (int i = 0; i < m; ++i) {
-    lower[n + i] = model.rowLower[i] * rowScale[i];
-    upper[n + i] = model.rowUpper[i] * rowScale[i];
+    lower[n + i] = solverBound(model.rowLower[i]) * rowScale[i];
+    upper[n + i] = solverBound(model.rowUpper[i]) * rowScale[i];
     cost[n + i] = 0.0;
   }
 }

@@ -16,8 +16,8 @@ namespace detail {
 void throwBoundPair(const char* what, const std::string& label, double lo, double hi) {
   throw std::invalid_argument(std::string("lp::Simplex: ") + what + " " + label + " bounds [" +
                               std::to_string(lo) + ", " + std::to_string(hi) +
-                              "] invalid (expected lower <= upper, no NaN, lower < +inf, "
-                              "upper > -inf)");
+                              "] invalid (expected lower <= upper, no NaN, lower < 1e20, "
+                              "upper > -1e20: magnitudes from 1e20 on are infinite)");
 }
 }  // namespace detail
 
@@ -86,12 +86,12 @@ void Simplex::setRowBounds(int i, double lo, double hi) {
   if (i < 0 || i >= s.lp.m)
     throw std::invalid_argument("lp::Simplex::setRowBounds: row " + std::to_string(i) +
                                 " outside 0.." + std::to_string(s.lp.m - 1));
-  if (detail::badBoundPair(lo, hi)) detail::throwBoundPair("row", impl.model.rowName(i), lo, hi);
+  if (badSolverBoundPair(lo, hi)) detail::throwBoundPair("row", impl.model.rowName(i), lo, hi);
   impl.model.rowLower[i] = lo;
   impl.model.rowUpper[i] = hi;
   const int j = s.lp.n + i;
-  s.lp.lower[j] = lo * s.lp.rowScale[i];
-  s.lp.upper[j] = hi * s.lp.rowScale[i];
+  s.lp.lower[j] = solverBound(lo) * s.lp.rowScale[i];
+  s.lp.upper[j] = solverBound(hi) * s.lp.rowScale[i];
   if (!s.basis.isBasic(j)) s.placeNonbasic(j);
 }
 
@@ -101,11 +101,11 @@ void Simplex::setColBounds(int j, double lo, double hi) {
   if (j < 0 || j >= s.lp.n)
     throw std::invalid_argument("lp::Simplex::setColBounds: column " + std::to_string(j) +
                                 " outside 0.." + std::to_string(s.lp.n - 1));
-  if (detail::badBoundPair(lo, hi)) detail::throwBoundPair("column", impl.model.colName(j), lo, hi);
+  if (badSolverBoundPair(lo, hi)) detail::throwBoundPair("column", impl.model.colName(j), lo, hi);
   impl.model.colLower[j] = lo;
   impl.model.colUpper[j] = hi;
-  s.lp.lower[j] = lo * s.lp.invColScale[j];  // exact: powers of two
-  s.lp.upper[j] = hi * s.lp.invColScale[j];
+  s.lp.lower[j] = solverBound(lo) * s.lp.invColScale[j];  // exact: powers of two
+  s.lp.upper[j] = solverBound(hi) * s.lp.invColScale[j];
   if (!s.basis.isBasic(j)) s.placeNonbasic(j);
 }
 

@@ -8,8 +8,8 @@
 //
 // Exactness: each entry does what Simplex::setRowBounds / setColBounds (lp/simplex/Simplex.cpp) do, in
 // the same order: validate, write the unscaled model copy, write the scaled bounds (the same
-// product, so bit-identical), and re-place a non-basic variable on its bound. The re-placement
-// takes BasisState::placeNonbasic's own fast path (statusFitsBounds, lp/simplex/BasisState.h)
+// product of lp::solverBound(bound) and the scale, so bit-identical), and re-place a non-basic
+// variable on its bound. The re-placement takes BasisState::placeNonbasic's own fast path (statusFitsBounds, lp/simplex/BasisState.h)
 // inline when the status still fits the new bounds (x_j = the bound, nothing else changes, what is
 // known of the duals untouched), and otherwise calls placeNonbasic itself, which normalises the
 // status and marks the duals' feasibility unknown when it changes. The validation messages are
@@ -47,10 +47,10 @@ int rangeEnd(const char* setter, const char* what, int first, int count, int siz
 // branch-free (vectorisable) pass.
 int firstBadPair(const double* lo, const double* hi, int count) {
   bool anyBad = false;
-  for (int k = 0; k < count; ++k) anyBad |= badBoundPair(lo[k], hi[k]);
+  for (int k = 0; k < count; ++k) anyBad |= badSolverBoundPair(lo[k], hi[k]);
   if (!anyBad) return count;
   int k = 0;
-  while (!badBoundPair(lo[k], hi[k])) ++k;
+  while (!badSolverBoundPair(lo[k], hi[k])) ++k;
   return k;
 }
 
@@ -86,7 +86,7 @@ void Simplex::setRowBoundsRange(int first, int count, const double* lo, const do
   bool slowPlacement = false;
   for (; good < end; ++good) {
     const int i = good;
-    const double li = l[i], ui = h[i];
+    const double li = solverBound(l[i]), ui = solverBound(h[i]);
     if (badBoundPair(li, ui)) break;
     const double sl = li * rowScale[i], su = ui * rowScale[i];
     lower[i] = sl;
@@ -127,8 +127,8 @@ void Simplex::setColBoundsRange(int first, int count, const double* lo, const do
       const double l = lo[j - first], h = hi[j - first];
       modelLower[j] = l;
       modelUpper[j] = h;
-      lower[j] = l * invColScale[j];  // exact: powers of two
-      upper[j] = h * invColScale[j];
+      lower[j] = solverBound(l) * invColScale[j];  // exact: powers of two
+      upper[j] = solverBound(h) * invColScale[j];
     }
   }
   const double* lower = s.lp.lower.data();

@@ -33,7 +33,8 @@ namespace detail {
 // subtraction and compare: lo − hi is NaN for a NaN operand and for lo = hi = ±inf, and > 0
 // (possibly +inf) exactly when lo > hi, lo = +inf > hi or hi = −inf < lo; for lo ≤ hi the
 // correctly rounded difference is ≤ 0 (−inf when one bound is infinite). Branch-free, so the
-// batched setters' all-good check vectorises.
+// batched setters' all-good check vectorises. Applied to bounds as solvers read them
+// (lp::solverBound: magnitudes from 1e20 on are infinite), it is lp::badSolverBoundPair.
 inline bool badBoundPair(double lo, double hi) { return !(lo - hi <= 0.0); }
 // Throws the setters' std::invalid_argument for a bad pair of `what` ("row"/"column") `label`.
 [[noreturn]] void throwBoundPair(const char* what, const std::string& label, double lo, double hi);

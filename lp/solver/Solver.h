@@ -5,6 +5,11 @@
 // solve() warm-starts from the basis the solver holds (the last solve's final basis, or one given
 // with setBasis()). Data changes never alter the model's structure (sizes, sparsity pattern), so
 // a solver may keep its factorisation and work arrays across solves.
+//
+// Bounds: every solver reads a bound through lp::solverBound (lp/model/Model.h): magnitudes from
+// lp::kInfiniteBound = 1e20 on are ±infinity, in load() and in every setter alike, so the
+// in-house simplex, GLPK and CLP solve the same LP whatever their own infinity conventions. A
+// lower bound >= 1e20 or an upper bound <= -1e20 is rejected (it reads as lower = +inf).
 #pragma once
 
 #include <memory>

@@ -75,12 +75,32 @@ void requireNoNan(const Eigen::VectorXd& v, const char* what) {
     }
 }
 
+// The bounds as every solver reads them (lp::solverBound): magnitudes from 1e20 on are ±∞.
+Eigen::VectorXd asSolverBounds(const Eigen::VectorXd& v) {
+  return v.unaryExpr([](double b) { return solverBound(b); });
+}
+
+// The input-bound limit of the header's bound policy.
+void requireCarriedInputBounds(const Eigen::VectorXd& bounds, const char* what) {
+  for (Eigen::Index j = 0; j < bounds.size(); ++j)
+    if (!inputBoundCarried(bounds[j])) {
+      std::ostringstream os;
+      os << "TrackingLp: " << what << " entry " << j << " is " << bounds[j]
+         << ": finite input bounds must lie within +-" << kMaxFiniteInputBound
+         << " (input units; beyond it u loses ~|bound| * 1e-16 in the standard form and in GLPK), "
+            "and magnitudes from "
+         << kInfiniteBound << " on mean no bound";
+      throw std::invalid_argument(os.str());
+    }
+}
+
 void requireOrdered(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, const char* what) {
   for (Eigen::Index i = 0; i < lo.size(); ++i)
-    if (!(lo[i] <= hi[i]) || lo[i] == kInf || hi[i] == -kInf) {
+    if (badSolverBoundPair(lo[i], hi[i])) {
       std::ostringstream os;
       os << "TrackingLp: " << what << " entry " << i << " has lower " << lo[i] << " and upper "
-         << hi[i] << " (expected lower <= upper, lower < +inf, upper > -inf)";
+         << hi[i] << " (expected lower <= upper, lower < 1e20, upper > -1e20: magnitudes from "
+                     "1e20 on are infinite)";
       throw std::invalid_argument(os.str());
     }
 }
@@ -91,7 +111,10 @@ struct TrackingLp::Impl {
   TrackingFormulation formulation;
   int n = 0, r = 0;
   Eigen::SparseMatrix<double> delta;  // compressed, column-major; values = current Δ
-  Eigen::VectorXd w, alpha, beta, theta, lambda;
+  Eigen::VectorXd w, alpha, beta, theta, lambda;  // bounds as solvers read them (solverBound)
+  // Standard form: ũ = u − shift, shift_j = α_j (the report's form), or 0 when α_j = −∞ (then ũ
+  // is free instead of ≥ 0; see the header's bound policy).
+  Eigen::VectorXd shift;
   Model model;
   std::unique_ptr<Solver> solver;
   bool warm = true;
@@ -159,7 +182,7 @@ void TrackingLp::Impl::recomputeDeltaAlpha() {
   deltaAlpha.setZero();
   for (int j = 0; j < r; ++j)
     for (Eigen::SparseMatrix<double>::InnerIterator it(delta, j); it; ++it)
-      deltaAlpha[it.row()] += it.value() * alpha[j];
+      deltaAlpha[it.row()] += it.value() * shift[j];
 }
 
 void TrackingLp::Impl::build() {
@@ -182,7 +205,7 @@ void TrackingLp::Impl::build() {
       }
     }
     for (int j = 0; j < r; ++j) {
-      const double range = beta[j] - alpha[j];
+      const double range = beta[j] - shift[j];
       model.rowLower[3 * n + j] = std::isfinite(range) ? range : -kInf;
       model.rowUpper[3 * n + j] = std::isfinite(range) ? range : kInf;
     }
@@ -204,7 +227,7 @@ void TrackingLp::Impl::build() {
     for (int j = 0; j < r; ++j) {
       uRows[j].push_back(3 * n + j);
       uVals[j].push_back(1.0);
-      model.addColumn(0.0, 0.0, kInf, uRows[j], uVals[j]);  // ũ
+      model.addColumn(0.0, std::isfinite(alpha[j]) ? 0.0 : -kInf, kInf, uRows[j], uVals[j]);  // ũ
     }
     for (int i = 0; i < n; ++i) model.addColumn(0.0, 0.0, kInf, {2 * n + i}, {1.0});   // xs⁺
     for (int i = 0; i < n; ++i) model.addColumn(0.0, 0.0, kInf, {n + i}, {-1.0});      // xs⁻
@@ -451,14 +474,8 @@ TrackingLp::TrackingLp(const TrackingLpSpec& spec, std::unique_ptr<Solver> solve
   requireNoNan(spec.xUpper, "xUpper");
   requireOrdered(spec.uLower, spec.uUpper, "input bounds (uLower, uUpper)");
   requireOrdered(spec.xLower, spec.xUpper, "state bounds (xLower, xUpper)");
-  if (spec.formulation == TrackingFormulation::kStandard)
-    for (Eigen::Index j = 0; j < r; ++j)
-      if (!std::isfinite(spec.uLower[j])) {
-        std::ostringstream os;
-        os << "TrackingLp: the standard form shifts u by its lower bound, so uLower entry " << j
-           << " must be finite, got " << spec.uLower[j];
-        throw std::invalid_argument(os.str());
-      }
+  requireCarriedInputBounds(spec.uLower, "uLower");
+  requireCarriedInputBounds(spec.uUpper, "uUpper");
   Impl& d = *impl_;
   d.formulation = spec.formulation;
   d.n = static_cast<int>(n);
@@ -469,10 +486,11 @@ TrackingLp::TrackingLp(const TrackingLpSpec& spec, std::unique_ptr<Solver> solve
     if (!std::isfinite(d.delta.valuePtr()[k]))
       throw std::invalid_argument("TrackingLp: delta has a non-finite entry");
   d.w = spec.weights;
-  d.alpha = spec.uLower;
-  d.beta = spec.uUpper;
-  d.theta = spec.xLower;
-  d.lambda = spec.xUpper;
+  d.alpha = asSolverBounds(spec.uLower);
+  d.beta = asSolverBounds(spec.uUpper);
+  d.theta = asSolverBounds(spec.xLower);
+  d.lambda = asSolverBounds(spec.xUpper);
+  d.shift = d.alpha.unaryExpr([](double a) { return std::isfinite(a) ? a : 0.0; });
   d.solver = std::move(solver);
   d.options = spec.solverOptions;
   d.options.prepareWarmStart = d.warm;
@@ -582,7 +600,7 @@ TrackingSolution TrackingLp::solve(const Eigen::VectorXd& p, const Eigen::Vector
       const double slack = std::isfinite(d.beta[j])
                                ? d.solver->primalValue(4 * d.n + d.r + j)  // us⁺
                                : kInf;
-      uj = slack < uj ? d.beta[j] - slack : uj + d.alpha[j];
+      uj = slack < uj ? d.beta[j] - slack : uj + d.shift[j];
     }
     const double clipped = std::clamp(uj, d.alpha[j], d.beta[j]);
     out.inputBoundViolation = std::max(out.inputBoundViolation, std::abs(uj - clipped));

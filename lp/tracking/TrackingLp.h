@@ -20,7 +20,9 @@
 //       x⁺ − x⁻ + xs⁺       = λ − x_t            (rows 2n .. 3n−1)
 //       ũ + us⁺             = β − α              (rows 3n .. 3n+r−1)
 //   u = ũ + α (read as β − us⁺ when us⁺ < ũ, so a saturated input is exactly β). An infinite bound (θ_i = −∞, λ_i = +∞, or β_j − α_j = +∞) makes its row free
-//   (bounds (−∞, +∞)) instead of dropping it, so N and M never depend on the data.
+//   (bounds (−∞, +∞)) instead of dropping it, so N and M never depend on the data. An input
+//   without lower bound (α_j = −∞) is not shifted: ũ_j = u_j with column bounds (−∞, +∞) and
+//   row ũ + us⁺ = β (free when β_j = +∞ too), the only departure from z ≥ 0.
 // - kCompact: N = 2n + r, M = n. Columns e⁺ (n), e⁻ (n), u (r); rows
 //       e⁺ − e⁻ − Δ u = p − x_t                 (n equalities: e⁺ − e⁻ = x̂ − x_t)
 //   with the input bounds as column bounds u ∈ [α, β] and the state bounds folded into the column
@@ -52,6 +54,27 @@
 // at the input bounds, so J changes by no more than rounding. The primary optimum is untouched
 // (the LP itself carries no secondary cost).
 //
+// Bound policy (issue 14: huge bounds gave a silently wrong u). All bounds are first read as every
+// solver reads them (lp::solverBound, lp/model/Model.h): a magnitude from lp::kInfiniteBound =
+// 1e20 on means no bound, exactly like ±inf, in both formulations and every solver. Then:
+// - Input bounds: a finite α_j, β_j must satisfy |·| <= kMaxFiniteInputBound = 1e6 (input units);
+//   the constructor rejects 1e6 < |·| < 1e20 (std::invalid_argument naming the entry and the
+//   limit; lpctl rejects --umax there with exit 2). Why: a finite input bound costs u about
+//   |bound| · 1e-16 absolute. The standard form computes u = ũ + α with ũ ≈ |α| and adds Δα to
+//   the right-hand sides, and GLPK's compact solve carries u at its bound through the iterations
+//   (the in-house simplex and CLP are exact there). Measured on `lpctl mass --duration 0.05`,
+//   max over the 51 samples of |u(U) − u(10)| (N), U = --umax, every solver and form:
+//       U = 1e3: ≤ 1.9e-13    1e6: ≤ 3.0e-10    1e7: ≤ 3.7e-9    1e9: ≤ 3.1e-7
+//       1e12: ≤ 2.5e-4        1e16: 1.9 (u = 0 at sample 1 instead of −0.0025)
+//   (before this policy; 1e20 and beyond gave 0.247 N, CLP "optimal" u = 1e50 N at 1e50 and a
+//   CLP assertion at 1e300). So with |bound| <= 1e6 every solver and form returns u within 1e-9
+//   of the same LP without that bound when the bound is inactive; tests/lp/TestHugeBounds.cpp and
+//   tests/app/TestHugeBoundsCli.cpp check it for every solver and form.
+// - State bounds: no limit below 1e20. They enter only as right-hand sides of rows whose slack
+//   is basic (standard) or as column bounds of e± that sit at 0 or are basic (compact), so they
+//   never carry u: measured |u(X) − u(default)| ≤ 5.3e-15 for symmetric bounds ±X, X = 1e6 ..
+//   1e19 on the mass (weights 1,1; 1,0; 0,1) and a chain of order 20, every solver and form.
+//
 // Per-sample cost: O(n + nnz(Δ)) updates, no heap allocation in TrackingLp itself. Only values
 // that changed go to the solver: row bounds as runs of consecutive changed rows through
 // Solver::setRowBoundsRange (one call per sample for the chain), column bounds and Δ entries
@@ -59,6 +82,7 @@
 // all data, so the solver never keeps a stale value. Not thread-safe.
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -72,6 +96,14 @@
 namespace lp {
 
 enum class TrackingFormulation { kStandard, kCompact };
+
+// The largest finite input bound the tracking LP accepts (input units; see the bound policy).
+inline constexpr double kMaxFiniteInputBound = 1e6;
+// Whether v is an input bound the tracking LP accepts: NaN no; |v| <= 1e6 or |v| >= 1e20 (none).
+inline bool inputBoundCarried(double v) {
+  const double a = std::fabs(v);
+  return a <= kMaxFiniteInputBound || a >= kInfiniteBound;
+}
 
 // "standard" | "compact". Throws std::invalid_argument naming the input and the accepted names.
 TrackingFormulation parseTrackingFormulation(const std::string& name);
@@ -88,8 +120,10 @@ struct TrackingLpSpec {
   // non-zero must be stored; stored zeros are allowed). Its values are the initial Δ.
   Eigen::SparseMatrix<double> delta;
   Eigen::VectorXd weights;         // n, w_i ≥ 0, finite
-  Eigen::VectorXd uLower, uUpper;  // r, α ≤ β, α < +∞, β > −∞ (may be infinite)
-  Eigen::VectorXd xLower, xUpper;  // n, θ ≤ λ (may be ±∞)
+  // r, α ≤ β, α < +∞, β > −∞ (may be infinite); finite ones within ±kMaxFiniteInputBound, and
+  // magnitudes from 1e20 on mean ±∞ (bound policy above).
+  Eigen::VectorXd uLower, uUpper;
+  Eigen::VectorXd xLower, xUpper;  // n, θ ≤ λ (may be ±∞; magnitudes from 1e20 on mean ±∞)
   // Passed to the solver at construction (TrackingLp then owns the solver's options), with
   // prepareWarmStart set by the warm/cold mode (on while warm: see setWarmStart).
   SolverOptions solverOptions;
@@ -114,7 +148,7 @@ class TrackingLp {
  public:
   // Builds the LP of spec.formulation and loads it into solver (which TrackingLp then owns).
   // Throws std::invalid_argument naming the offending field on wrong sizes, NaN, negative or
-  // infinite weights, α > β or θ > λ, or a null solver.
+  // infinite weights, α > β or θ > λ, an input bound outside the bound policy, or a null solver.
   TrackingLp(const TrackingLpSpec& spec, std::unique_ptr<Solver> solver);
   ~TrackingLp();
   TrackingLp(const TrackingLp&) = delete;
@@ -151,7 +185,8 @@ class TrackingLp {
   // The model with the data of the last solve (or of construction), for inspection, MPS export
   // and cold replays. Kept in sync in place, O(n) per sample.
   const Model& model() const;
-  // The fixed part as given at construction, with Δ's current values (what a new TrackingLp
+  // The fixed part as given at construction (bounds as solvers read them: ±∞ for magnitudes
+  // from 1e20 on), with Δ's current values (what a new TrackingLp
   // needs to pose the same LPs, e.g. to replay recorded samples through another solver).
   TrackingLpSpec spec() const;
   Solver& solver();

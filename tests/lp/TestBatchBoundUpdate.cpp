@@ -237,7 +237,9 @@ TEST(BatchBoundUpdate, BadEntryThrowsTheSingleSettersErrorAfterApplyingTheEntrie
   // Every way a pair can be bad (the batched setters test it differently from the single ones).
   const std::vector<std::pair<double, double>> badPairs = {
       {nan, 1.0}, {0.0, nan},   {nan, nan},      {2.0, 1.0},     {kInf, kInf},
-      {-kInf, -kInf}, {kInf, 1.0}, {1.0, -kInf}, {1e308, -1e308}, {kInf, -kInf}};
+      {-kInf, -kInf}, {kInf, 1.0}, {1.0, -kInf}, {1e308, -1e308}, {kInf, -kInf},
+      // Magnitudes from 1e20 on are infinite (lp::solverBound): a lower bound there is +inf.
+      {1e20, kInf}, {-kInf, -1e20}, {1e308, 1e308}, {-1e300, -1e25}};
   std::vector<std::string> names = lp::availableSolvers();
   names.push_back("default");  // the base class loop, through ForwardingSolver
   for (const std::string& name : names)
@@ -280,12 +282,12 @@ TEST(BatchBoundUpdate, BadEntryThrowsTheSingleSettersErrorAfterApplyingTheEntrie
     }
 }
 
-// Valid pairs at the edges of the test (infinite, huge, signed zeros, subnormal) are accepted by
-// both paths with the same effect.
+// Valid pairs at the edges of the test (infinite, huge, read as infinite from 1e20 on, signed
+// zeros, subnormal) are accepted by both paths with the same effect.
 TEST(BatchBoundUpdate, EdgeValidPairsAreAcceptedLikeTheSingleSetter) {
   const std::vector<std::pair<double, double>> pairs = {
-      {-kInf, kInf}, {-kInf, -1e308}, {1e308, kInf}, {-0.0, 0.0}, {0.0, -0.0},
-      {5.0, 5.0},    {-1e308, 1e308}, {4.9e-324, 4.9e-324}, {-kInf, 0.0}, {0.0, kInf}};
+      {-kInf, kInf}, {-kInf, 9.99e19}, {-9.99e19, kInf}, {-0.0, 0.0}, {0.0, -0.0},
+      {5.0, 5.0},    {-1e308, 1e308},  {4.9e-324, 4.9e-324}, {-1e20, 0.0}, {0.0, 1e20}};
   const Model model = smallModel();
   lp::Simplex single, batch;
   single.load(model);

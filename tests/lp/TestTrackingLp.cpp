@@ -12,6 +12,7 @@
 
 #include "lp/solver/Solver.h"
 #include "lp/tracking/TrackingLp.h"
+#include "tests/lp/UnitMassLp.h"
 
 namespace {
 
@@ -22,17 +23,8 @@ constexpr TrackingFormulation kForms[] = {TrackingFormulation::kStandard,
 
 // Unit mass, x = [position, velocity]: Δ = B dt = [0; dt].
 lp::TrackingLpSpec massSpec(TrackingFormulation f, double umax, double vmax = 50.0) {
-  lp::TrackingLpSpec s;
-  s.formulation = f;
-  s.delta.resize(2, 1);
-  s.delta.insert(1, 0) = kDt;
-  s.delta.makeCompressed();
-  s.weights = Eigen::Vector2d(1.0, 1.0);
-  s.uLower = Eigen::VectorXd::Constant(1, -umax);
-  s.uUpper = Eigen::VectorXd::Constant(1, umax);
-  s.xLower = Eigen::Vector2d(-6.0, -vmax);
-  s.xUpper = Eigen::Vector2d(6.0, vmax);
-  return s;
+  return lp::testlp::unitMassSpec(f, kDt, umax, Eigen::Vector2d(-6.0, -vmax),
+                                  Eigen::Vector2d(6.0, vmax));
 }
 
 // Free response of the unit mass: p = Φ x with Φ = I + A dt.
