@@ -18,10 +18,11 @@ namespace {
 // (shared/simbody-notes.md: faster than a Subsystem in a MultibodySystem or a Force::Custom).
 class ChainGuts : public System::Guts {
  public:
-  explicit ChainGuts(int n) : n_(n) {}
+  explicit ChainGuts(int n) : n_(n), disturbance_(1) {}
   ChainGuts* cloneImpl() const override { return new ChainGuts(*this); }
 
   DiscreteVariableIndex inputIndex() const { return inputIndex_; }
+  const detail::DisturbanceTerms& disturbance() const { return disturbance_; }
 
   // Reads z and writes ż through raw pointers: VectorBase element access goes through an
   // out-of-line helper per element, which would dominate the cost at n = 1000.
@@ -34,14 +35,18 @@ class ChainGuts : public System::Guts {
     s.allocateZ(SubsystemIndex(0), Vector(n_, Real(0)));
     inputIndex_ =
         s.allocateDiscreteVariable(SubsystemIndex(0), Stage::Dynamics, new Value<Real>(0));
+    disturbance_.allocate(s, SubsystemIndex(0));
     return 0;
   }
 
-  // ż_i = z_{i+1} (i < n), ż_n = u.
+  // ż_i = z_{i+1} (i < n), ż_n = u + d(t): the disturbance enters the derivative at the state's
+  // time, like a force in the multibody plants (without one, ż_n = u exactly as before).
   int realizeAccelerationImpl(const State& s) const override {
     const Vector& z = s.getZ();
     Vector& zdot = s.updZDot();
-    const Real u = Value<Real>::downcast(s.getDiscreteVariable(SubsystemIndex(0), inputIndex_));
+    Real u = Value<Real>::downcast(s.getDiscreteVariable(SubsystemIndex(0), inputIndex_));
+    const Vector& terms = disturbance_.get(s);
+    if (terms.size() != 0) u += disturbance_.value(terms, 0, s.getTime());
     const Real* zp = data(z);
     Real* zdp = zdot.hasContiguousData() ? zdot.updContiguousScalarData() : nullptr;
     if (zp != nullptr && zdp != nullptr) {
@@ -56,6 +61,7 @@ class ChainGuts : public System::Guts {
 
   int n_;
   mutable DiscreteVariableIndex inputIndex_;  // set once in realizeTopology
+  detail::DisturbanceTerms disturbance_;      // its variable is allocated in realizeTopology
 };
 
 class ChainSystem : public System {
@@ -153,7 +159,7 @@ void IntegratorChain::step(const Eigen::VectorXd& u) {
   const double tNext = t0_ + static_cast<double>(k_ + 1) * settings_.sampleTime;
   detail::requireProgress(c.integ, tNext);
   c.setInput(c.integ.updInputState(), u[0]);
-  c.integ.advanceTo(tNext);
+  c.integ.advanceSample(*this, k_, tNext, disturbance_, c.system.guts().disturbance());
   ++k_;
   c.readState();
 }

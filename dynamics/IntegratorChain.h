@@ -6,9 +6,12 @@
 //   A = n×n shift (A(i, i+1) = 1, n−1 nonzeros), B = e_n, g = 0.
 // The integrator uses the infinity error norm: with many states the RMS norm would let one
 // component's error hide among the others.
-// Cost: one Runge–Kutta–Merson step per sample, O(n), no heap allocation: about 46 k
-// instructions at n = 400 and 86 k at n = 1000 (≈ 6 µs at n = 1000; Simbody's own integrator:
-// 1.9 M instructions, ≈ 110–175 µs, 118 allocations). model() about 18 k instructions.
+// An input disturbance d (Plant::setDisturbance) enters the derivative: x^(n) = u + d(t), d
+// evaluated at each stage's time.
+// Cost: one Runge–Kutta–Merson step per sample, O(n), no heap allocation (with or without a
+// disturbance): about 46 k instructions at n = 400 and 85 k at n = 1000 (≈ 6 µs at n = 1000;
+// Simbody's own integrator: 1.9 M instructions, ≈ 110–175 µs, 118 allocations); a disturbance
+// adds 1.0–1.4 k. model() about 18 k instructions.
 #pragma once
 
 #include <memory>

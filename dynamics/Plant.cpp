@@ -14,9 +14,31 @@ void Plant::requirePositive(double value, const char* what) {
   }
 }
 
+void Plant::requirePlantParameter(double value, const std::string& what, const char* unit) {
+  if (!(value >= kMinPlantParameter && value <= kMaxPlantParameter)) {  // also rejects NaN
+    std::ostringstream msg;
+    msg << what << " must be finite and in [" << kMinPlantParameter << ", " << kMaxPlantParameter
+        << "] " << unit << ", got " << value;
+    throw std::invalid_argument(msg.str());
+  }
+}
+
 IntegratorSettings Plant::checkedSettings(IntegratorSettings s) {
   requirePositive(s.sampleTime, "sample time dt (s)");
-  requirePositive(s.accuracy, "integrator accuracy");
+  if (!(std::isfinite(s.accuracy) && s.accuracy >= kMinAccuracy)) {
+    std::ostringstream msg;
+    msg << "integrator accuracy must be finite and >= " << kMinAccuracy
+        << " (tighter accuracies are below double precision's rounding: the error estimate is "
+           "noise and the work unbounded), got "
+        << s.accuracy;
+    throw std::invalid_argument(msg.str());
+  }
+  if (s.maxStepAttemptsPerSample < 1) {
+    std::ostringstream msg;
+    msg << "maximum attempted integrator steps per sample must be >= 1, got "
+        << s.maxStepAttemptsPerSample;
+    throw std::invalid_argument(msg.str());
+  }
   if (s.method != IntegratorMethod::kRungeKuttaMerson &&
       s.method != IntegratorMethod::kSimbodyRungeKuttaMerson) {
     std::ostringstream msg;
@@ -40,6 +62,22 @@ void Plant::requireFiniteVector(const Eigen::VectorXd& v, Eigen::Index size, con
       throw std::invalid_argument(msg.str());
     }
   }
+}
+
+void Plant::setDisturbance(const InputDisturbance& d) {
+  if (d.kind() != DisturbanceKind::kNone && d.numChannels() != numInputs()) {
+    std::ostringstream msg;
+    msg << name() << ": the disturbance " << d.toString() << " has " << d.numChannels()
+        << " channel" << (d.numChannels() == 1 ? "" : "s") << ", expected one per input ("
+        << numInputs() << ")";
+    throw std::invalid_argument(msg.str());
+  }
+  disturbance_ = d;
+}
+
+const Eigen::VectorXd& Plant::currentDisturbance() const {
+  disturbance_.valuesAt(k_, time(), numInputs(), &currentDisturbance_);
+  return currentDisturbance_;
 }
 
 }  // namespace dynamics

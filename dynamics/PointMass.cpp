@@ -18,6 +18,9 @@ struct PointMass::Impl {
         body(MassProperties(massKg, Vec3(0), Inertia(massKg))),
         slider(matter.Ground(), Transform(), body, Transform()),
         force(forces, slider, MobilizerUIndex(0), 0.0),
+        disturbanceForce(new detail::DisturbanceMobilityForces(
+            matter, {slider.getMobilizedBodyIndex()}, forces.getMySubsystemIndex())),
+        disturbance(forces, disturbanceForce),  // the force subsystem owns the implementation
         integ(system, s, /*useInfinityNorm=*/false) {
     state = system.realizeTopology();
     A.resize(2, 2);
@@ -49,6 +52,8 @@ struct PointMass::Impl {
   Body::Rigid body;
   MobilizedBody::Slider slider;
   Force::MobilityDiscreteForce force;
+  detail::DisturbanceMobilityForces* disturbanceForce;  // owned by `disturbance`
+  Force::Custom disturbance;  // InputDisturbance on the slider, added to `force`
   detail::SampleAndHoldIntegrator integ;
   State state;  // template state for reset()
   Eigen::SparseMatrix<double> A;
@@ -56,7 +61,7 @@ struct PointMass::Impl {
 };
 
 PointMass::PointMass(double massKg, IntegratorSettings settings) : Plant(settings) {
-  requirePositive(massKg, "mass (kg)");
+  requirePlantParameter(massKg, "PointMass mass", "kg");
   impl_ = std::make_unique<Impl>(massKg, settings_);
   impl_->restart(0.0, 0.0, 0.0);
 }
@@ -79,7 +84,7 @@ void PointMass::step(const Eigen::VectorXd& u) {
   const double tNext = t0_ + static_cast<double>(k_ + 1) * settings_.sampleTime;
   detail::requireProgress(m.integ, tNext);
   m.force.setMobilityForce(m.integ.updInputState(), u[0]);
-  m.integ.advanceTo(tNext);
+  m.integ.advanceSample(*this, k_, tNext, disturbance_, m.disturbanceForce->terms());
   ++k_;
   m.readState();
 }

@@ -3,9 +3,12 @@
 //
 // x = [position (m), velocity (m/s)], u = [force (N)]. Continuous model (exact, LTI):
 //   A = [0 1; 0 0], B = [0; 1/m], g = 0.
-// Cost: one Runge–Kutta–Merson step per sample (5 Simbody realizations), about 350 k instructions
+// An input disturbance d (Plant::setDisturbance) is a second Simbody force on the slider: the
+// body feels u + d(t).
+// Cost: one Runge–Kutta–Merson step per sample (5 Simbody realizations), about 335 k instructions
 // (≈ 30 µs on the project machine), almost all Simbody realize() overhead; 10 heap allocations,
-// all inside Simbody's forward dynamics (its own integrator: 440 k instructions, 146 allocations).
+// all inside Simbody's forward dynamics (its own integrator: 440 k instructions, 146 allocations);
+// a disturbance adds 2.4–3 k instructions and no allocation.
 #pragma once
 
 #include <memory>
@@ -17,8 +20,8 @@ namespace dynamics {
 
 class PointMass : public Plant {
  public:
-  // Throws std::invalid_argument unless massKg is finite and > 0 and the settings are valid.
-  // Starts at x = 0, t = 0.
+  // Throws std::invalid_argument unless massKg lies in [kMinPlantParameter, kMaxPlantParameter]
+  // (Plant.h) and the settings are valid. Starts at x = 0, t = 0.
   explicit PointMass(double massKg = 1.0, IntegratorSettings settings = {});
   ~PointMass() override;
   PointMass(PointMass&&) noexcept;

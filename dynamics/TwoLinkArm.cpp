@@ -1,6 +1,7 @@
 #include "dynamics/TwoLinkArm.h"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "dynamics/detail/SampleAndHold.h"
@@ -31,6 +32,10 @@ struct TwoLinkArm::Impl {
         link2(link1, Transform(Vec3(p.l1, 0, 0)), Body::Rigid(slenderRod(p.m2, p.l2)), Transform()),
         tau1(forces, link1, MobilizerUIndex(0), 0.0),
         tau2(forces, link2, MobilizerUIndex(0), 0.0),
+        disturbanceForce(new detail::DisturbanceMobilityForces(
+            matter, {link1.getMobilizedBodyIndex(), link2.getMobilizedBodyIndex()},
+            forces.getMySubsystemIndex())),
+        disturbance(forces, disturbanceForce),  // the force subsystem owns the implementation
         tip_B(p.l2, 0, 0),
         integ(system, s, /*useInfinityNorm=*/false) {
     // No gravity element is added: the arm moves in the horizontal plane.
@@ -45,6 +50,11 @@ struct TwoLinkArm::Impl {
     noBodyForces = SpatialVec(Vec3(0), Vec3(0));
     M.resize(2, 2);
     c.resize(2);
+    for (int j = 0; j < 2; ++j) {
+      unitSpeed[j].resize(2);
+      unitSpeed[j] = 0;
+      unitSpeed[j][j] = 1;
+    }
     A.resize(4, 4);
     A.insert(0, 2) = 1.0;
     A.insert(1, 3) = 1.0;
@@ -113,6 +123,23 @@ struct TwoLinkArm::Impl {
     return Eigen::Vector2d(p_GE[0], p_GE[1]);
   }
 
+  // Simbody's station Jacobian JS of the tip (d v_GE / d u; for Pin joints q̇ = u, so it is also
+  // d p_GE / d q), column j as JS e_j through multiplyByStationJacobian: the same operator as
+  // calcStationJacobian at half its cost (measured: 7.4 k instructions and 8 allocations inside
+  // Simbody for both columns, against 15.3 k and 19 for calcStationJacobian into a Matrix and
+  // 10.9 k and 11 into a RowVector_<Vec3>). The planar part is the x and y rows.
+  Eigen::Matrix2d tipJacobianOf(const State& s) const {
+    system.realize(s, Stage::Position);
+    Eigen::Matrix2d J;
+    for (int j = 0; j < 2; ++j) {
+      const Vec3 col = matter.multiplyByStationJacobian(s, link2.getMobilizedBodyIndex(), tip_B,
+                                                        unitSpeed[j]);
+      J(0, j) = col[0];
+      J(1, j) = col[1];
+    }
+    return J;
+  }
+
   Eigen::Vector2d tipVelocityOf(const State& s) const {
     system.realize(s, Stage::Velocity);
     const Vec3 v_GE = link2.findStationVelocityInGround(s, tip_B);
@@ -131,12 +158,15 @@ struct TwoLinkArm::Impl {
   MobilizedBody::Pin link1;  // θ1 about ground z
   MobilizedBody::Pin link2;  // θ2 about link 1's z at its tip, relative to link 1
   Force::MobilityDiscreteForce tau1, tau2;
+  detail::DisturbanceMobilityForces* disturbanceForce;  // owned by `disturbance`
+  Force::Custom disturbance;  // InputDisturbance on both joints, added to tau1, tau2
   Vec3 tip_B;  // end effector in link 2's frame, m
   detail::SampleAndHoldIntegrator integ;
   State state;            // template state for reset()
   mutable State scratch;  // for the *At() queries, never integrated
   mutable Matrix M;       // calcM output, 2 × 2, kept to avoid reallocation
   mutable Vector c;       // residual force output, 2
+  Vector unitSpeed[2];    // e_1, e_2 in speed space, for the Jacobian's columns
   // Zero applied forces and zero udot for calcResidualForceIgnoringConstraints, sized once:
   // constructing a SimTK::Vector allocates, and so does Simbody for empty ("all zero") inputs.
   // (Simbody's calcM and residual still allocate 10 times each per call internally; computing
@@ -148,11 +178,32 @@ struct TwoLinkArm::Impl {
   Eigen::VectorXd x;
 };
 
+namespace {
+
+// Every parameter, then the inertia products that build H (H11 = m1 l1²/3 + m2 (l1² + l2²/3 +
+// l1 l2 cos θ2), H22 = m2 l2²/3, the coupling m2 l1 l2 is their geometric mean), each within
+// [kMinPlantParameter, kMaxPlantParameter], before Simbody sees them.
+void requireArmParameters(const TwoLinkArmParameters& p) {
+  TwoLinkArm::requirePlantParameter(p.l1, "TwoLinkArm link length l1", "m");
+  TwoLinkArm::requirePlantParameter(p.l2, "TwoLinkArm link length l2", "m");
+  TwoLinkArm::requirePlantParameter(p.m1, "TwoLinkArm link mass m1", "kg");
+  TwoLinkArm::requirePlantParameter(p.m2, "TwoLinkArm link mass m2", "kg");
+  const auto product = [](const char* name, double m, const char* mName, double l,
+                          const char* lName) {
+    std::ostringstream what;
+    what << "TwoLinkArm inertia scale " << name << " (" << mName << " = " << m << " kg, " << lName
+         << " = " << l << " m)";
+    TwoLinkArm::requirePlantParameter(m * l * l, what.str(), "kg·m²");
+  };
+  product("m1·l1²", p.m1, "m1", p.l1, "l1");
+  product("m2·l2²", p.m2, "m2", p.l2, "l2");
+  product("m2·l1²", p.m2, "m2", p.l1, "l1");
+}
+
+}  // namespace
+
 TwoLinkArm::TwoLinkArm(TwoLinkArmParameters p, IntegratorSettings settings) : Plant(settings) {
-  requirePositive(p.l1, "TwoLinkArm link length l1 (m)");
-  requirePositive(p.l2, "TwoLinkArm link length l2 (m)");
-  requirePositive(p.m1, "TwoLinkArm link mass m1 (kg)");
-  requirePositive(p.m2, "TwoLinkArm link mass m2 (kg)");
+  requireArmParameters(p);
   impl_ = std::make_unique<Impl>(p, settings_);
   impl_->restart(Eigen::VectorXd::Zero(4), 0.0);
 }
@@ -177,7 +228,7 @@ void TwoLinkArm::step(const Eigen::VectorXd& u) {
   State& s = a.integ.updInputState();
   a.tau1.setMobilityForce(s, u[0]);
   a.tau2.setMobilityForce(s, u[1]);
-  a.integ.advanceTo(tNext);
+  a.integ.advanceSample(*this, k_, tNext, disturbance_, a.disturbanceForce->terms());
   ++k_;
   a.readState();
 }
@@ -202,6 +253,9 @@ Eigen::Vector2d TwoLinkArm::coriolis() const { return impl_->coriolisOf(impl_->c
 Eigen::Vector2d TwoLinkArm::endEffectorPosition() const {
   return impl_->tipPositionOf(impl_->current());
 }
+Eigen::Matrix2d TwoLinkArm::endEffectorJacobian() const {
+  return impl_->tipJacobianOf(impl_->current());
+}
 Eigen::Vector2d TwoLinkArm::endEffectorVelocity() const {
   return impl_->tipVelocityOf(impl_->current());
 }
@@ -215,6 +269,9 @@ Eigen::Vector2d TwoLinkArm::coriolisAt(const Eigen::VectorXd& x) const {
 }
 Eigen::Vector2d TwoLinkArm::endEffectorPositionAt(const Eigen::VectorXd& x) const {
   return impl_->tipPositionOf(impl_->scratchAt(x));
+}
+Eigen::Matrix2d TwoLinkArm::endEffectorJacobianAt(const Eigen::VectorXd& x) const {
+  return impl_->tipJacobianOf(impl_->scratchAt(x));
 }
 Eigen::Vector2d TwoLinkArm::endEffectorVelocityAt(const Eigen::VectorXd& x) const {
   return impl_->tipVelocityOf(impl_->scratchAt(x));

@@ -3,14 +3,16 @@
 //
 // x = [θ1, θ2, θ̇1, θ̇2] (rad, rad/s; θ1 from ground x, θ2 relative to link 1, counter-clockwise
 // positive; angles are continuous, never wrapped), u = [τ1, τ2] joint torques (N·m).
-// Dynamics H(q) q̈ + c(q, q̇) = τ, with H from Simbody's mass matrix and c = C(q, q̇) q̇ from
-// Simbody's residual force at zero acceleration and zero applied force.
+// Dynamics H(q) q̈ + c(q, q̇) = τ + d(t), with H from Simbody's mass matrix, c = C(q, q̇) q̇ from
+// Simbody's residual force at zero acceleration and zero applied force, and d the input
+// disturbance (Plant::setDisturbance) added to the joint torques as a Simbody force.
 // model() is the relinearisation at the current state:
 //   A = [0 I; 0 0], B = [0; H⁻¹], g = [0; −H⁻¹ c].
-// Cost: step() is one Runge–Kutta–Merson step per sample (5 Simbody realizations), about 390 k
+// Cost: step() is one Runge–Kutta–Merson step per sample (5 Simbody realizations), about 380 k
 // instructions (≈ 30 µs on the project machine), 10 heap allocations inside Simbody's forward
-// dynamics (its own integrator: 490 k, 148 allocations); model() about 19 k instructions
-// (≈ 2 µs), 20 allocations inside Simbody's calcM() and residual-force operator.
+// dynamics (its own integrator: 490 k, 148 allocations); an input disturbance adds 4.5–5.3 k
+// (const, random, sin) and no allocation. model() about 19 k instructions (≈ 2 µs), 20
+// allocations inside Simbody's calcM() and residual-force operator.
 #pragma once
 
 #include <memory>
@@ -30,8 +32,9 @@ struct TwoLinkArmParameters {
 
 class TwoLinkArm : public Plant {
  public:
-  // Throws std::invalid_argument unless every parameter is finite and > 0 and the settings are
-  // valid. Starts at x = 0, t = 0.
+  // Throws std::invalid_argument, naming the parameter and the range, unless every parameter
+  // and the inertia products m1·l1², m2·l2², m2·l1² lie in [kMinPlantParameter,
+  // kMaxPlantParameter] (Plant.h) and the settings are valid. Starts at x = 0, t = 0.
   explicit TwoLinkArm(TwoLinkArmParameters p = {}, IntegratorSettings settings = {});
   ~TwoLinkArm() override;
   TwoLinkArm(TwoLinkArm&&) noexcept;
@@ -50,7 +53,16 @@ class TwoLinkArm : public Plant {
   Eigen::Matrix2d massMatrix() const;           // H(q), kg·m²
   Eigen::Vector2d coriolis() const;             // c(q, q̇) = C(q, q̇) q̇, N·m
   Eigen::Vector2d endEffectorPosition() const;  // tip of link 2 in ground (x, y), m
-  Eigen::Vector2d endEffectorVelocity() const;  // m/s
+  // J = ∂p_GE/∂q, the end effector's Jacobian with respect to the joint angles (rows x, y;
+  // columns θ1, θ2; m/rad), from Simbody's SimbodyMatterSubsystem::calcStationJacobian (for Pin
+  // joints q̇ = u, so the speed Jacobian is the angle Jacobian). With endEffectorPosition() it
+  // linearises a task-space limit at the current sample: p(q) ≈ p(q_k) + J(q_k) (q − q_k), e.g.
+  // a wall p_y(q) ≤ wall_y as p_y(q_k) + J.row(1) (q − q_k) ≤ wall_y.
+  // Cost at the current state (a step leaves it realized): position and Jacobian together about
+  // 7.4 k instructions (≈ 1 µs), 8 heap allocations, all inside Simbody's
+  // multiplyByStationJacobian (4 per column); the *At() form adds a scratch realize (≈ 17 k).
+  Eigen::Matrix2d endEffectorJacobian() const;
+  Eigen::Vector2d endEffectorVelocity() const;  // m/s, = J q̇
   double kineticEnergy() const;                 // J
 
   // The same at an arbitrary state x (size 4) on a scratch Simbody state: the simulation is not
@@ -58,6 +70,7 @@ class TwoLinkArm : public Plant {
   Eigen::Matrix2d massMatrixAt(const Eigen::VectorXd& x) const;
   Eigen::Vector2d coriolisAt(const Eigen::VectorXd& x) const;
   Eigen::Vector2d endEffectorPositionAt(const Eigen::VectorXd& x) const;
+  Eigen::Matrix2d endEffectorJacobianAt(const Eigen::VectorXd& x) const;
   Eigen::Vector2d endEffectorVelocityAt(const Eigen::VectorXd& x) const;
   double kineticEnergyAt(const Eigen::VectorXd& x) const;
 

@@ -62,11 +62,20 @@ void copyTo(const Vector& v, std::vector<double>* out) {
 
 }  // namespace
 
-MersonStepper::MersonStepper(const System& system, double accuracy, bool useInfinityNorm)
-    : system_(system), accuracy_(accuracy), useInfinityNorm_(useInfinityNorm) {
+MersonStepper::MersonStepper(const System& system, double accuracy, bool useInfinityNorm,
+                             long maxAttemptsPerSample)
+    : system_(system),
+      accuracy_(accuracy),
+      useInfinityNorm_(useInfinityNorm),
+      maxAttempts_(maxAttemptsPerSample) {
   if (!(std::isfinite(accuracy) && accuracy > 0)) {
     std::ostringstream msg;
     msg << "MersonStepper accuracy must be finite and > 0, got " << accuracy;
+    throw std::invalid_argument(msg.str());
+  }
+  if (maxAttemptsPerSample < 1) {
+    std::ostringstream msg;
+    msg << "MersonStepper attempts per sample must be >= 1, got " << maxAttemptsPerSample;
     throw std::invalid_argument(msg.str());
   }
 }
@@ -106,6 +115,26 @@ void MersonStepper::initialize(const State& s) {
   h_ = system_.getDefaultTimeScale() / 10;  // Simbody's initial step
   t0_ = state_.getTime();
   stats_ = {};
+  beginSample();
+}
+
+void MersonStepper::beginSample() {
+  const Real* y = state_.getY().getContiguousScalarData();
+  std::copy(y, y + ny_, ystart_.data());
+  tStart_ = state_.getTime();
+  attemptsAtSampleStart_ = stats_.stepsAttempted;
+}
+
+void MersonStepper::restoreSampleStart() {
+  state_.setTime(tStart_);
+  std::copy(ystart_.begin(), ystart_.end(), state_.updY().updContiguousScalarData());
+  system_.realize(state_, Stage::Velocity);
+  h_ = system_.getDefaultTimeScale() / 10;
+}
+
+void MersonStepper::fail(const std::string& what) {
+  restoreSampleStart();
+  throw std::runtime_error(what);
 }
 
 const Real* MersonStepper::derivatives() {
@@ -211,12 +240,6 @@ void MersonStepper::stepTo(double tNext) {
         << state_.getTime() << " s";
     throw std::invalid_argument(msg.str());
   }
-  // Kept so that a failed stepTo() leaves the state where it started.
-  const double tStart = state_.getTime();
-  {
-    const Real* y = state_.getY().getContiguousScalarData();
-    std::copy(y, y + ny_, ystart_.data());
-  }
   while (state_.getTime() < tNext) {
     // Start of an internal step: save (t0, y0, f0) and the error scaling for restarts.
     t0_ = state_.getTime();
@@ -242,13 +265,16 @@ void MersonStepper::stepTo(double tNext) {
       }
       if (!(t1 > t0_)) {
         std::ostringstream msg;
-        msg << "MersonStepper: step size underflow at t = " << t0_ << " s (h = " << h_
+        msg << "integrator step size underflow at t = " << t0_ << " s (h = " << h_
             << " s); the derivatives are probably not finite";
-        state_.setTime(tStart);
-        std::copy(ystart_.begin(), ystart_.end(), state_.updY().updContiguousScalarData());
-        system_.realize(state_, Stage::Velocity);
-        h_ = system_.getDefaultTimeScale() / 10;
-        throw std::runtime_error(msg.str());
+        fail(msg.str());
+      }
+      if (stats_.stepsAttempted - attemptsAtSampleStart_ >= maxAttempts_) {
+        std::ostringstream msg;
+        msg << "integrator work limit exceeded: " << maxAttempts_
+            << " attempted steps in this sample reached only t = " << t0_ << " s (step size "
+            << h_ << " s; limit: IntegratorSettings::maxStepAttemptsPerSample)";
+        fail(msg.str());
       }
       accepted = adjustStepSize(attempt(t1), limited);
     }

@@ -37,6 +37,7 @@
 
 #include <Simbody.h>
 
+#include <string>
 #include <vector>
 
 #include "dynamics/Plant.h"
@@ -46,8 +47,9 @@ namespace dynamics::detail {
 class MersonStepper {
  public:
   // The System must outlive the stepper and have been realized to Stage::Topology.
-  // Throws std::invalid_argument unless accuracy is finite and > 0.
-  MersonStepper(const SimTK::System& system, double accuracy, bool useInfinityNorm);
+  // Throws std::invalid_argument unless accuracy is finite and > 0 and maxAttemptsPerSample >= 1.
+  MersonStepper(const SimTK::System& system, double accuracy, bool useInfinityNorm,
+                long maxAttemptsPerSample);
 
   // Takes a copy of s (time, continuous and discrete state), realizes it to Stage::Acceleration,
   // checks the preconditions above, sizes the work vectors (the only allocations), and resets the
@@ -60,10 +62,23 @@ class MersonStepper {
   SimTK::State& updState() { return state_; }
   double time() const { return state_.getTime(); }
 
-  // Advances from time() to exactly tNext with as many error-controlled steps as needed.
-  // Throws std::invalid_argument unless tNext > time(), std::runtime_error when the step size
-  // underflows (e.g. the derivatives are not finite); the state (t, y) is then put back where
-  // this call started and the step size reset. No heap allocation.
+  // Marks the start of a sample: saves (t, y) for restoreSampleStart() and starts counting the
+  // sample's attempted steps. initialize() marks too.
+  void beginSample();
+  // Puts (t, y) back where beginSample() saved them and resets the step size.
+  void restoreSampleStart();
+
+  // Advances from time() to exactly tNext with as many error-controlled steps as needed (a
+  // sample may take several stepTo() calls, e.g. split at a disturbance's step edge).
+  // Throws std::invalid_argument unless tNext > time(); std::runtime_error when the step size
+  // underflows (e.g. the derivatives are not finite) or when the sample's attempted steps since
+  // beginSample() would exceed maxAttemptsPerSample; the state is then restoreSampleStart()ed.
+  // No heap allocation.
+  //
+  // An accepted step never leaves a non-finite y: a non-finite y1 makes its error estimate
+  // |y1 − ys|/5 inf or NaN (inf − inf), every weight is >= 0 and finite for finite y0, so the
+  // weighted norm is inf or NaN and the step is rejected. By induction from a finite initial
+  // state, every state stepTo() returns is finite.
   void stepTo(double tNext);
 
   IntegratorStats stats() const { return stats_; }
@@ -78,6 +93,8 @@ class MersonStepper {
   double attempt(double t1);
   // Simbody's adjustStepSize: updates h_ from the error norm; true when the step is accepted.
   bool adjustStepSize(double errNorm, bool hWasArtificiallyLimited);
+  // restoreSampleStart(), then throws std::runtime_error(what).
+  [[noreturn]] void fail(const std::string& what);
   double groupNorm(const double* weights, const double* err, int n) const;
 
   const SimTK::System& system_;
@@ -85,8 +102,11 @@ class MersonStepper {
   bool useInfinityNorm_;
   SimTK::State state_;
   int nq_ = 0, nu_ = 0, nz_ = 0, ny_ = 0;
+  long maxAttempts_;  // attempted steps allowed per sample
+  long attemptsAtSampleStart_ = 0;
   double h_ = 0.0;   // s, current step size
   double t0_ = 0.0;  // s, start of the step being attempted
+  double tStart_ = 0.0;  // s, start of the sample (beginSample), with y in ystart_
   // Work storage, size ny_ (scale: nu_ + nz_; weighted errors: ny_), allocated in initialize().
   std::vector<double> y0_, f0_, fa_, fb_, ysave_, scale_, werr_, ystart_;
   std::vector<double> uWeights_, zWeights_;  // the State's unit weights (Instance stage)

@@ -9,10 +9,12 @@
 
 #include <algorithm>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "dynamics/Plant.h"
+#include "dynamics/detail/DisturbanceTerms.h"
 #include "dynamics/detail/MersonStepper.h"
 
 namespace dynamics::detail {
@@ -24,7 +26,8 @@ namespace dynamics::detail {
 class SampleAndHoldIntegrator {
  public:
   SampleAndHoldIntegrator(const SimTK::System& system, const IntegratorSettings& s,
-                          bool useInfinityNorm) {
+                          bool useInfinityNorm)
+      : maxAttempts_(s.maxStepAttemptsPerSample) {
     if (s.method == IntegratorMethod::kSimbodyRungeKuttaMerson) {
       simbody_ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
       simbody_->setAccuracy(s.accuracy);
@@ -32,8 +35,12 @@ class SampleAndHoldIntegrator {
       // No interpolated states: we only look at the sample boundaries, which the integrator
       // reaches exactly (the boundary is given as a scheduled event time).
       simbody_->setAllowInterpolation(false);
+      // stepTo() returns after every internal step (each call continues where the last one
+      // stopped, so the results are unchanged), so the work bound is checked between steps.
+      simbody_->setInternalStepLimit(1);
     } else {
-      merson_ = std::make_unique<MersonStepper>(system, s.accuracy, useInfinityNorm);
+      merson_ = std::make_unique<MersonStepper>(system, s.accuracy, useInfinityNorm,
+                                                s.maxStepAttemptsPerSample);
     }
   }
 
@@ -50,20 +57,45 @@ class SampleAndHoldIntegrator {
   const SimTK::State& getState() const {
     return simbody_ ? simbody_->getState() : merson_->getState();
   }
-  // The state whose discrete inputs the caller sets before advanceTo().
+  // The state whose discrete inputs the caller sets before advanceSample().
   SimTK::State& updInputState() {
     return simbody_ ? simbody_->updAdvancedState() : merson_->updState();
   }
 
-  // Advances to exactly tNext, with the inputs written through updInputState() held.
-  void advanceTo(double tNext) {
-    if (simbody_) {
-      // Tell Simbody everything from Stage::Dynamics changed. The first stepTo() after a
-      // (re)initialisation only reports the start of the continuous interval, hence the loop.
-      simbody_->reinitialize(SimTK::Stage::Dynamics, false);
-      while (simbody_->getTime() < tNext) simbody_->stepTo(tNext, tNext);
+  // Advances sample k from getTime() to exactly tNext, with the inputs written through
+  // updInputState() held and the disturbance d applied: the sample is integrated in stretches
+  // between d's step edges, and `terms` (the plant's DisturbanceTerms) is rewritten at the start
+  // of each. Without a disturbance this is one stepTo(tNext), as before disturbances existed.
+  // Throws std::runtime_error("<plant>: sample k (t = a s to b s): <what>") when integration
+  // fails, the sample exceeds IntegratorSettings::maxStepAttemptsPerSample attempted steps, or
+  // the state at its end is not finite; the project stepper is then back at the sample's start.
+  void advanceSample(const Plant& plant, long k, double tNext, const InputDisturbance& d,
+                     const DisturbanceTerms& terms) {
+    const double tStart = getTime();
+    if (merson_) {
+      merson_->beginSample();
     } else {
-      merson_->stepTo(tNext);
+      simbodyAttemptsAtSampleStart_ = simbody_->getNumStepsAttempted();
+    }
+    try {
+      for (double t = tStart;;) {
+        const double tEnd = d.nextEdge(t, tNext);
+        terms.write(updInputState(), d, k, t);
+        advanceTo(tEnd);
+        if (tEnd >= tNext) break;
+        t = tEnd;
+      }
+      // Guaranteed by the project stepper's error test (MersonStepper::stepTo); checked here
+      // for Simbody's integrator, whose state we do not control.
+      if (simbody_ && !allFinite(getState().getY())) {
+        throw std::runtime_error("the state at the end of the sample is not finite");
+      }
+    } catch (const std::exception& e) {
+      // MersonStepper has restored itself; Simbody's integrator is left where it failed.
+      std::ostringstream msg;
+      msg << plant.name() << ": sample " << k << " (t = " << tStart << " s to " << tNext
+          << " s): " << e.what();
+      throw std::runtime_error(msg.str());
     }
   }
 
@@ -76,7 +108,37 @@ class SampleAndHoldIntegrator {
     return st;
   }
 
+  // True when every entry of y is finite (one pass, no branch per entry).
+  static bool allFinite(const SimTK::Vector& y) {
+    double acc = 0.0;
+    for (int i = 0; i < y.size(); ++i) acc += y[i] - y[i];  // NaN as soon as one is inf or NaN
+    return acc == 0.0;
+  }
+
  private:
+  // Advances to exactly tNext, with the inputs written through updInputState() held.
+  void advanceTo(double tNext) {
+    if (simbody_) {
+      // Tell Simbody everything from Stage::Dynamics changed. The first stepTo() after a
+      // (re)initialisation only reports the start of the continuous interval, hence the loop.
+      simbody_->reinitialize(SimTK::Stage::Dynamics, false);
+      while (simbody_->getTime() < tNext) {
+        if (simbody_->getNumStepsAttempted() - simbodyAttemptsAtSampleStart_ >= maxAttempts_) {
+          throw std::runtime_error(
+              "integrator work limit exceeded: " + std::to_string(maxAttempts_) +
+              " attempted steps in this sample reached only t = " +
+              std::to_string(simbody_->getTime()) +
+              " s (limit: IntegratorSettings::maxStepAttemptsPerSample)");
+        }
+        simbody_->stepTo(tNext, tNext);
+      }
+    } else {
+      merson_->stepTo(tNext);
+    }
+  }
+
+  long maxAttempts_;
+  long simbodyAttemptsAtSampleStart_ = 0;
   std::unique_ptr<SimTK::RungeKuttaMersonIntegrator> simbody_;  // set for the Simbody method
   std::unique_ptr<MersonStepper> merson_;                        // set otherwise
 };

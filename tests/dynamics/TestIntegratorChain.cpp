@@ -8,6 +8,7 @@
 #include <string>
 
 #include "dynamics/IntegratorChain.h"
+#include "DynamicsTestSupport.h"
 
 namespace {
 
@@ -15,41 +16,9 @@ using dynamics::IntegratorChain;
 using dynamics::IntegratorSettings;
 using dynamics::LinearModel;
 
-template <class F>
-std::string thrownMessage(F&& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "<no std::invalid_argument thrown>";
-}
-
-// Exact solution of x^(n) = u (u constant) at time t from x(0) = x0 (x0[i] = i-th derivative):
-//   x_i(t) = Σ_{j=0}^{n-1-i} x0[i+j] t^j / j!  +  u t^(n-i) / (n-i)!     (0-based i)
-// The powers over factorials are built by recurrence, so no factorial ever overflows.
-Eigen::VectorXd exactZeroOrderHold(const Eigen::VectorXd& x0, double u, double t) {
-  const int n = static_cast<int>(x0.size());
-  Eigen::VectorXd x(n);
-  for (int i = 0; i < n; ++i) {
-    double term = 1.0;  // t^j / j!
-    double sum = 0.0;
-    for (int j = 0; j < n - i; ++j) {
-      sum += x0[i + j] * term;
-      term *= t / (j + 1);
-    }
-    x[i] = sum + u * term;  // term = t^(n-i) / (n-i)!
-  }
-  return x;
-}
-
-double maxRelErr(const Eigen::VectorXd& got, const Eigen::VectorXd& exact) {
-  double worst = 0.0;
-  for (Eigen::Index i = 0; i < exact.size(); ++i) {
-    worst = std::max(worst, std::abs(got[i] - exact[i]) / std::max(1.0, std::abs(exact[i])));
-  }
-  return worst;
-}
+using dyntest::maxRelErr;
+using dyntest::thrownMessage;
+const auto& exactZeroOrderHold = dyntest::exactChainHold;
 
 Eigen::VectorXd scalar(double u) { return Eigen::VectorXd::Constant(1, u); }
 

@@ -13,9 +13,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "dynamics/InputDisturbance.h"
 #include "dynamics/IntegratorChain.h"
 #include "dynamics/PointMass.h"
 #include "dynamics/TwoLinkArm.h"
+#include "DynamicsTestSupport.h"
 
 // ---- Counting malloc hook (whole process; glibc's allocator does the work) -----------------
 // operator new, Eigen and SimTK all end in malloc/calloc/realloc.
@@ -54,28 +56,8 @@ long allocations() { return gAllocations.load(std::memory_order_relaxed); }
 
 Eigen::VectorXd scalar(double u) { return Eigen::VectorXd::Constant(1, u); }
 
-// x^(n) = u from x0 over t with u constant (same closed form as TestIntegratorChain.cpp).
-Eigen::VectorXd exactChain(const Eigen::VectorXd& x0, double u, double t) {
-  const int n = static_cast<int>(x0.size());
-  Eigen::VectorXd x(n);
-  for (int i = 0; i < n; ++i) {
-    double term = 1.0, sum = 0.0;
-    for (int j = 0; j < n - i; ++j) {
-      sum += x0[i + j] * term;
-      term *= t / (j + 1);
-    }
-    x[i] = sum + u * term;
-  }
-  return x;
-}
-
-double maxRelErr(const Eigen::VectorXd& got, const Eigen::VectorXd& exact) {
-  double worst = 0.0;
-  for (Eigen::Index i = 0; i < exact.size(); ++i) {
-    worst = std::max(worst, std::abs(got[i] - exact[i]) / std::max(1.0, std::abs(exact[i])));
-  }
-  return worst;
-}
+using dyntest::maxRelErr;
+const auto& exactChain = dyntest::exactChainHold;
 
 IntegratorSettings withMethod(IntegratorSettings s, IntegratorMethod m) {
   s.method = m;
@@ -243,6 +225,72 @@ TEST(MersonStepper, MultibodySamplesAllocateOnlyInsideSimbodysForwardDynamics) {
   a0 = allocations();
   for (int k = 0; k < 100; ++k) mass.step(f);
   EXPECT_LE(allocations() - a0, kPerEvaluation * (mass.integratorStats().realizations - m0));
+}
+
+TEST(MersonStepper, ChainSampleAllocatesNothingUnderEveryDisturbance) {
+  for (const char* spec : {"const:0.5", "step:0.0525:1", "sin:0.5:3", "random:0.5"}) {
+    IntegratorChain chain(1000);
+    chain.setDisturbance(dynamics::parseInputDisturbance(spec, 1, 4));
+    LinearModel model;
+    const Eigen::VectorXd u = scalar(0.4);
+    for (int k = 0; k < 5; ++k) {
+      chain.model(&model);
+      chain.currentDisturbance();
+      chain.step(u);
+    }
+    const long a0 = allocations();
+    for (int k = 0; k < 100; ++k) {  // crosses the step edge at sample 52
+      chain.model(&model);
+      chain.currentDisturbance();
+      chain.step(u);
+    }
+    EXPECT_EQ(allocations() - a0, 0) << spec;
+  }
+}
+
+TEST(MersonStepper, DisturbedMultibodySamplesAllocateOnlyInsideSimbodysForwardDynamics) {
+  for (const char* spec : {"const:0.5", "step:0.0525:1", "sin:0.5:3", "random:0.5"}) {
+    TwoLinkArm arm;
+    PointMass mass;
+    arm.setDisturbance(dynamics::parseInputDisturbance(spec, 2, 4));
+    mass.setDisturbance(dynamics::parseInputDisturbance(spec, 1, 4));
+    const Eigen::VectorXd tau = (Eigen::VectorXd(2) << 0.3, -0.1).finished(), f = scalar(1.0);
+    for (int k = 0; k < 5; ++k) {
+      arm.currentDisturbance();  // sizes its storage once
+      arm.step(tau);
+      mass.step(f);
+    }
+    constexpr long kPerEvaluation = 2;
+    const long r0 = arm.integratorStats().realizations, m0 = mass.integratorStats().realizations;
+    long a0 = allocations();
+    for (int k = 0; k < 100; ++k) {
+      arm.currentDisturbance();
+      arm.step(tau);
+    }
+    EXPECT_LE(allocations() - a0, kPerEvaluation * (arm.integratorStats().realizations - r0))
+        << spec;
+    a0 = allocations();
+    for (int k = 0; k < 100; ++k) mass.step(f);
+    EXPECT_LE(allocations() - a0, kPerEvaluation * (mass.integratorStats().realizations - m0))
+        << spec;
+  }
+}
+
+TEST(MersonStepper, EndEffectorJacobianAllocatesOnlyInsideSimbody) {
+  // Simbody 3.7's multiplyByStationJacobian allocates 4 temporaries per call internally
+  // (measured), one call per column; the position needs none. Our code adds nothing.
+  constexpr long kPerJacobian = 2 * 4;
+  TwoLinkArm arm;
+  const Eigen::VectorXd tau = (Eigen::VectorXd(2) << 0.3, -0.1).finished();
+  Eigen::Matrix2d sum = Eigen::Matrix2d::Zero();
+  for (int k = 0; k < 100; ++k) {
+    arm.step(tau);
+    const long a0 = allocations();
+    sum += arm.endEffectorJacobian();
+    sum.row(0) += arm.endEffectorPosition().transpose();
+    ASSERT_LE(allocations() - a0, kPerJacobian) << "sample " << k;
+  }
+  EXPECT_TRUE(sum.allFinite());
 }
 
 TEST(MersonStepper, FailedSampleLeavesThePlantUnchanged) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "dynamics/PointMass.h"
+#include "DynamicsTestSupport.h"
 
 namespace {
 
@@ -14,26 +15,9 @@ using dynamics::IntegratorSettings;
 using dynamics::LinearModel;
 using dynamics::PointMass;
 
-Eigen::VectorXd vec(std::initializer_list<double> v) {
-  Eigen::VectorXd x(static_cast<Eigen::Index>(v.size()));
-  Eigen::Index i = 0;
-  for (double e : v) x[i++] = e;
-  return x;
-}
-
-double relErr(double got, double exact) {
-  return std::abs(got - exact) / std::max(1.0, std::abs(exact));
-}
-
-template <class F>
-std::string thrownMessage(F&& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "<no std::invalid_argument thrown>";
-}
+using dyntest::relErr;
+using dyntest::thrownMessage;
+using dyntest::vec;
 
 TEST(PointMass, ConstantForceMatchesExactSolutionOverOneSecond) {
   const double m = 2.5, u = -1.7;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "dynamics/TwoLinkArm.h"
+#include "DynamicsTestSupport.h"
 
 namespace dynamics {
 // Readable parameter names in gtest's output.
@@ -24,15 +25,7 @@ using dynamics::LinearModel;
 using dynamics::TwoLinkArm;
 using dynamics::TwoLinkArmParameters;
 
-template <class F>
-std::string thrownMessage(F&& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "<no std::invalid_argument thrown>";
-}
+using dyntest::thrownMessage;
 
 // Closed form for two uniform slender rods, derived from the kinetic energy
 //   T = ½(I1 + m1 a1²) θ̇1² + ½ m2 |v_c2|² + ½ I2 (θ̇1 + θ̇2)²,
@@ -68,6 +61,14 @@ struct ClosedForm {
   Eigen::Vector2d tipVelocity(double th1, double th2, double w1, double w2) const {
     return Eigen::Vector2d(-l1 * std::sin(th1) * w1 - l2 * std::sin(th1 + th2) * (w1 + w2),
                            l1 * std::cos(th1) * w1 + l2 * std::cos(th1 + th2) * (w1 + w2));
+  }
+  // ∂tip/∂(θ1, θ2), rows x, y.
+  Eigen::Matrix2d tipJacobian(double th1, double th2) const {
+    const double s1 = std::sin(th1), c1 = std::cos(th1);
+    const double s12 = std::sin(th1 + th2), c12 = std::cos(th1 + th2);
+    Eigen::Matrix2d J;
+    J << -l1 * s1 - l2 * s12, -l2 * s12, l1 * c1 + l2 * c12, l2 * c12;
+    return J;
   }
   double kinetic(double th2, double w1, double w2) const {
     const Eigen::Vector2d w(w1, w2);
@@ -135,6 +136,46 @@ TEST_P(ArmWithParameters, EndEffectorMatchesForwardKinematics) {
   EXPECT_LE(relErr(arm.massMatrix(), cf.H(x[1])), 1e-10);
   EXPECT_LE(relErr(arm.coriolis(), cf.c(x[1], x[2], x[3])), 1e-10);
   EXPECT_NEAR(arm.kineticEnergy(), cf.kinetic(x[1], x[2], x[3]), 1e-12);
+}
+
+TEST_P(ArmWithParameters, EndEffectorJacobianMatchesClosedFormAndFiniteDifferences) {
+  const TwoLinkArmParameters p = GetParam();
+  TwoLinkArm arm(p);
+  const ClosedForm cf(p);
+  std::mt19937 rng(4242);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Eigen::VectorXd x = randomState(rng);
+    const Eigen::Matrix2d J = arm.endEffectorJacobianAt(x);
+    ASSERT_LE(relErr(J, cf.tipJacobian(x[0], x[1])), 1e-12) << "x = " << x.transpose();
+    // Central differences of Simbody's own forward kinematics, step h: truncation O(h²) ≈ 1e-12
+    // and rounding ≈ 1e-16 / h ≈ 1e-10 relative.
+    const double h = 1e-6;
+    Eigen::Matrix2d Jfd;
+    for (int j = 0; j < 2; ++j) {
+      Eigen::VectorXd xp = x, xm = x;
+      xp[j] += h;
+      xm[j] -= h;
+      Jfd.col(j) = (arm.endEffectorPositionAt(xp) - arm.endEffectorPositionAt(xm)) / (2 * h);
+    }
+    ASSERT_LE(relErr(J, Jfd), 1e-8) << "x = " << x.transpose();
+    // The Jacobian maps joint rates to the tip velocity.
+    ASSERT_LE(relErr(J * x.tail<2>(), arm.endEffectorVelocityAt(x)), 1e-12);
+  }
+  // At the simulated state, after some motion; the queries leave it alone.
+  Eigen::VectorXd x0(4);
+  x0 << -0.6, 2.1, 0.9, 1.4;
+  arm.reset(x0, 0.0);
+  for (int k = 0; k < 150; ++k) arm.step(Eigen::Vector2d(0.3, -0.7));
+  const Eigen::VectorXd x = arm.state();
+  EXPECT_LE(relErr(arm.endEffectorJacobian(), cf.tipJacobian(x[0], x[1])), 1e-12);
+  EXPECT_EQ(arm.state(), x);
+  // Linearising a wall p_y(q) <= y_w: over a small joint move the first-order prediction
+  // p_y(q_k) + J_y (q − q_k) is off by O(|q − q_k|²) only.
+  const Eigen::Vector2d dq(2e-3, -1e-3);
+  Eigen::VectorXd xq = x;
+  xq.head<2>() += dq;
+  const double predicted = arm.endEffectorPosition()[1] + arm.endEffectorJacobian().row(1) * dq;
+  EXPECT_LE(std::abs(arm.endEffectorPositionAt(xq)[1] - predicted), 4 * dq.squaredNorm());
 }
 
 TEST_P(ArmWithParameters, ModelIsTheRelinearisationAtTheCurrentState) {
@@ -277,6 +318,8 @@ TEST(TwoLinkArm, RejectsBadInput) {
   EXPECT_NE(thrownMessage([&] { arm.massMatrixAt(Eigen::VectorXd::Zero(3)); }).find("size 4"),
             std::string::npos);
   EXPECT_NE(thrownMessage([&] { arm.coriolisAt(nanState); }).find("finite"), std::string::npos);
+  EXPECT_NE(thrownMessage([&] { arm.endEffectorJacobianAt(nanState); }).find("finite"),
+            std::string::npos);
   EXPECT_EQ(arm.sampleIndex(), 0);
 }
 
