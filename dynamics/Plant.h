@@ -60,7 +60,8 @@ inline constexpr double kMinAccuracy = 1e-15;
 // Past it step() throws. At the default accuracy every plant takes 1 step per 1 ms sample; the
 // most demanding settings measured that still run take ~1.2 k attempts per sample (`arm-circle
 // --dt 1 --accuracy 1e-15`) and ~930 (`--period 0.01 --accuracy 1e-15`), so 10 k leaves a margin of
-// 8× while bounding a failing sample's cost (≈ 0.4 s on the arm, ≈ 0.06 s on the chain at n = 1000).
+// 8× while bounding a failing sample's cost (measured CPU time: 0.35 s on the arm, 0.08 s on the
+// chain at n = 1000; `lpctl arm-circle --period 1e-6 --duration 0.003` now exits 4 after 0.35 s).
 // Settings that need more, e.g. `--period 1e-6` (joint speeds ~3e6 rad/s: ~1e6 steps per 1 ms
 // sample), fail on their first sample instead of running for minutes.
 inline constexpr long kDefaultMaxStepAttemptsPerSample = 10000;

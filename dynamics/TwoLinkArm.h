@@ -59,7 +59,7 @@ class TwoLinkArm : public Plant {
   // linearises a task-space limit at the current sample: p(q) ≈ p(q_k) + J(q_k) (q − q_k), e.g.
   // a wall p_y(q) ≤ wall_y as p_y(q_k) + J.row(1) (q − q_k) ≤ wall_y.
   // Cost at the current state (a step leaves it realized): position and Jacobian together about
-  // 7.4 k instructions (≈ 1 µs), 8 heap allocations, all inside Simbody's
+  // 7.4 k instructions (≈ 0.6 µs, bench_dynamics), 8 heap allocations, all inside Simbody's
   // multiplyByStationJacobian (4 per column); the *At() form adds a scratch realize (≈ 17 k).
   Eigen::Matrix2d endEffectorJacobian() const;
   Eigen::Vector2d endEffectorVelocity() const;  // m/s, = J q̇
