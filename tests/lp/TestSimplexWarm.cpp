@@ -15,23 +15,12 @@
 
 #include "lp/model/KktCheck.h"
 #include "lp/simplex/Simplex.h"
-
-// Counting global allocator (this test executable only): counts allocations while armed.
-namespace {
-std::atomic<bool> gCountAllocations{false};
-std::atomic<long> gAllocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (gCountAllocations.load(std::memory_order_relaxed)) ++gAllocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "tests/lp/AllocationCounter.h"
 
 namespace {
 
+using lptest::gAllocations;
+using lptest::gCountAllocations;
 using lp::kInf;
 using lp::Model;
 using lp::Result;

@@ -1,0 +1,120 @@
+// Internal: the column and row layout of lp::HorizonLp (see lp/tracking/HorizonLp.h for the
+// formulation) and the generator of every column's entries from the current model (Φ, Δ, G),
+// shared by the build and by the in-place coefficient updates, so that both always agree on which
+// entry sits where. Not part of the public API.
+//
+// Columns, in this order (j = step 0..H−1; for e and v, step j is x̂(j+1)):
+//   e⁺(j, i), e⁻(j, i)        nH each
+//   u(j, l)                   rH (u⁺ when split)
+//   u⁻(j, l)                  r·splitSteps (splitSteps = H with R > 0, else 1: u(0) only)
+//   d⁺(j, l), d⁻(j, l)        rH each, with S > 0
+//   v⁺(j, b), v⁻(j, b)        nb·H each, soft bounds (b indexes the states with a finite bound)
+//   s(j, g)                   m_G·H, soft bounds with G rows
+// Rows: dyn(j, i) nH; rate(j, l) rH (S > 0); soft(j, b) nb·H (soft); G(j, g) m_G·H.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCore>
+
+namespace lp::detail {
+
+struct HorizonLayout {
+  int n = 0, r = 0, H = 0, mG = 0, nb = 0;
+  bool condensed = false, rate = false, soft = false;
+  int splitSteps = 1;
+  std::vector<int> boundedState;  // nb states with a finite θ or λ
+  std::vector<int> boundIndex;    // n: b of state i, or −1
+
+  // Column offsets.
+  int ePlus = 0, eMinus = 0, u = 0, uMinus = 0, dPlus = 0, dMinus = 0, vPlus = 0, vMinus = 0,
+      s = 0, numCols = 0;
+  // Row offsets.
+  int dyn = 0, rateRow = 0, softRow = 0, gRow = 0, numRows = 0;
+
+  void setUp(int n, int r, int H, int mG, const std::vector<int>& bounded, bool condensed,
+             bool split, bool rate, bool soft);
+
+  int ePlusCol(int j, int i) const { return ePlus + j * n + i; }
+  int eMinusCol(int j, int i) const { return eMinus + j * n + i; }
+  int uCol(int j, int l) const { return u + j * r + l; }
+  int uMinusCol(int j, int l) const { return uMinus + j * r + l; }  // j < splitSteps
+  int dPlusCol(int j, int l) const { return dPlus + j * r + l; }
+  int dMinusCol(int j, int l) const { return dMinus + j * r + l; }
+  int vPlusCol(int j, int b) const { return vPlus + j * nb + b; }
+  int vMinusCol(int j, int b) const { return vMinus + j * nb + b; }
+  int sCol(int j, int g) const { return s + j * mG + g; }
+  int dynRow(int j, int i) const { return dyn + j * n + i; }
+  int rateRowOf(int j, int l) const { return rateRow + j * r + l; }
+  int softRowOf(int j, int b) const { return softRow + j * nb + b; }
+  int gRowOf(int j, int g) const { return gRow + j * mG + g; }
+};
+
+// The current model data the column entries are made of. phi, delta, G: compressed column-major
+// sparse matrices (patterns fixed). Condensed form only: power[k] = Φ^k Δ (dense n × r) and
+// powerPattern[k] its structural pattern (n·r flags, column-major), k = 0..H−1.
+struct HorizonData {
+  const Eigen::SparseMatrix<double>* phi = nullptr;
+  const Eigen::SparseMatrix<double>* delta = nullptr;
+  const Eigen::SparseMatrix<double>* G = nullptr;
+  const std::vector<Eigen::MatrixXd>* power = nullptr;
+  const std::vector<std::vector<char>>* powerPattern = nullptr;
+};
+
+// Calls f(row, value) for every entry of column col, in a fixed order (the storage order of the
+// built model). Rows within a column are distinct.
+template <class F>
+void forEachEntry(const HorizonLayout& L, const HorizonData& D, int col, F&& f) {
+  using It = Eigen::SparseMatrix<double>::InnerIterator;
+  if (col < L.u) {  // e⁺ / e⁻
+    const bool plus = col < L.eMinus;
+    const int k = col - (plus ? L.ePlus : L.eMinus);
+    const int j = k / L.n, i = k % L.n;
+    const double sign = plus ? 1.0 : -1.0;
+    f(L.dynRow(j, i), sign);
+    if (!L.condensed && j + 1 < L.H)
+      for (It it(*D.phi, i); it; ++it) f(L.dynRow(j + 1, static_cast<int>(it.row())), -sign * it.value());
+    if (L.soft && L.boundIndex[i] >= 0) f(L.softRowOf(j, L.boundIndex[i]), sign);
+    if (L.mG > 0)
+      for (It it(*D.G, i); it; ++it) f(L.gRowOf(j, static_cast<int>(it.row())), sign * it.value());
+    return;
+  }
+  if (col < L.dPlus) {  // u / u⁺ / u⁻
+    const bool minus = col >= L.uMinus;
+    const int k = col - (minus ? L.uMinus : L.u);
+    const int j = k / L.r, l = k % L.r;
+    const double sign = minus ? -1.0 : 1.0;
+    if (!L.condensed) {
+      for (It it(*D.delta, l); it; ++it) f(L.dynRow(j, static_cast<int>(it.row())), -sign * it.value());
+    } else {
+      for (int m = j; m < L.H; ++m) {
+        const Eigen::MatrixXd& P = (*D.power)[m - j];
+        const char* pat = (*D.powerPattern)[m - j].data() + static_cast<std::size_t>(l) * L.n;
+        for (int i = 0; i < L.n; ++i)
+          if (pat[i]) f(L.dynRow(m, i), -sign * P(i, l));
+      }
+    }
+    if (L.rate) {
+      f(L.rateRowOf(j, l), sign);
+      if (j + 1 < L.H) f(L.rateRowOf(j + 1, l), -sign);
+    }
+    return;
+  }
+  if (col < L.vPlus) {  // d⁺ / d⁻
+    const bool plus = col < L.dMinus;
+    const int k = col - (plus ? L.dPlus : L.dMinus);
+    f(L.rateRowOf(k / L.r, k % L.r), plus ? -1.0 : 1.0);
+    return;
+  }
+  if (col < L.s) {  // v⁺ / v⁻
+    const bool plus = col < L.vMinus;
+    const int k = col - (plus ? L.vPlus : L.vMinus);
+    f(L.softRowOf(k / L.nb, k % L.nb), plus ? -1.0 : 1.0);
+    return;
+  }
+  const int k = col - L.s;  // s(j, g)
+  f(L.gRowOf(k / L.mG, k % L.mG), -1.0);
+}
+
+}  // namespace lp::detail

@@ -1,0 +1,633 @@
+#include "lp/tracking/HorizonLp.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include "lp/tracking/HorizonLayout.h"
+
+namespace lp {
+
+HorizonForm parseHorizonForm(const std::string& name) {
+  if (name == "sparse") return HorizonForm::kSparse;
+  if (name == "condensed") return HorizonForm::kCondensed;
+  throw std::invalid_argument("horizon LP form '" + name +
+                              "' is not known (expected 'sparse' or 'condensed')");
+}
+
+const char* toString(HorizonForm form) {
+  return form == HorizonForm::kSparse ? "sparse" : "condensed";
+}
+
+namespace {
+
+using It = Eigen::SparseMatrix<double>::InnerIterator;
+
+double micros(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double, std::micro>(b - a).count();
+}
+
+[[noreturn]] void fail(const std::string& what) {
+  throw std::invalid_argument("HorizonLp: " + what);
+}
+
+void requireSize(Eigen::Index actual, Eigen::Index expected, const char* what) {
+  if (actual != expected) {
+    std::ostringstream os;
+    os << what << " must have " << expected << " entries, got " << actual;
+    fail(os.str());
+  }
+}
+
+void requireFinite(const Eigen::Ref<const Eigen::MatrixXd>& v, const char* what) {
+  if (v.allFinite()) return;
+  for (Eigen::Index j = 0; j < v.cols(); ++j)
+    for (Eigen::Index i = 0; i < v.rows(); ++i)
+      if (!std::isfinite(v(i, j))) {
+        std::ostringstream os;
+        os << what << " entry (" << i << ", " << j << ") is " << v(i, j)
+           << " (expected a finite value)";
+        fail(os.str());
+      }
+}
+
+void requireWeights(const Eigen::VectorXd& w, const char* what) {
+  for (Eigen::Index i = 0; i < w.size(); ++i)
+    if (!(std::isfinite(w[i]) && w[i] >= 0.0)) {
+      std::ostringstream os;
+      os << what << " entry " << i << " is " << w[i] << " (expected finite and >= 0)";
+      fail(os.str());
+    }
+}
+
+void requireWeight(double w, const char* what) {
+  if (!(std::isfinite(w) && w >= 0.0)) {
+    std::ostringstream os;
+    os << what << " is " << w << " (expected finite and >= 0)";
+    fail(os.str());
+  }
+}
+
+void requireOrdered(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, const char* what) {
+  for (Eigen::Index i = 0; i < lo.size(); ++i)
+    if (!(lo[i] <= hi[i]) || lo[i] == kInf || hi[i] == -kInf) {
+      std::ostringstream os;
+      os << what << " entry " << i << " has lower " << lo[i] << " and upper " << hi[i]
+         << " (expected lower <= upper, lower < +inf, upper > -inf)";
+      fail(os.str());
+    }
+}
+
+void requireFinitePattern(const Eigen::SparseMatrix<double>& m, const char* what) {
+  for (Eigen::Index k = 0; k < m.nonZeros(); ++k)
+    if (!std::isfinite(m.valuePtr()[k])) fail(std::string(what) + " has a non-finite entry");
+}
+
+// y = M x for a compressed column-major sparse M (no allocation).
+void multiply(const Eigen::SparseMatrix<double>& M, const double* x, double* y) {
+  std::fill(y, y + M.rows(), 0.0);
+  for (int k = 0; k < M.outerSize(); ++k) {
+    const double xk = x[k];
+    if (xk == 0.0) continue;
+    for (It it(M, k); it; ++it) y[it.row()] += it.value() * xk;
+  }
+}
+
+}  // namespace
+
+struct HorizonLp::Impl {
+  HorizonLpSpec spec;  // phi, delta, constraints: compressed, values current
+  int n = 0, r = 0, H = 0, mG = 0;
+  detail::HorizonLayout L;
+  std::vector<Eigen::MatrixXd> power;            // condensed: Φ^k Δ
+  std::vector<std::vector<char>> powerPattern;   // condensed: structural pattern of Φ^k Δ
+  Eigen::VectorXd wTerminal;                     // n (zeros when not given)
+  Eigen::VectorXd tieWeight;                     // r: ε_l
+  Model model;
+  std::unique_ptr<Solver> solver;
+  bool warm = true;
+  SolverOptions options;
+  bool phiChanged = false, deltaChanged = false, gChanged = false;
+  bool resendAll = false;  // a solver setter threw: send every value at the next update
+  std::vector<char> rowDirty, colDirty;
+  Eigen::VectorXd work, work2, rhs, gWork;  // n, n, nH, m_G
+  Eigen::MatrixXd targets;           // n × H of the last solve
+  Eigen::VectorXd uLast;             // last returned input
+
+  detail::HorizonData data() const {
+    detail::HorizonData d;
+    d.phi = &spec.phi;
+    d.delta = &spec.delta;
+    d.G = &spec.constraints;
+    d.power = &power;
+    d.powerPattern = &powerPattern;
+    return d;
+  }
+
+  void validate(const HorizonLpSpec& s) const;
+  void computePowers();
+  void computeTieWeights();
+  double columnCost(int col) const;
+  void columnBox(int col, double* lo, double* up) const;
+  void build();
+  void refreshCoefficients(int firstCol, int endCol);
+  void applyModelChanges();
+  void setRow(int i, double lo, double up) {
+    if (model.rowLower[i] == lo && model.rowUpper[i] == up) return;
+    model.rowLower[i] = lo;
+    model.rowUpper[i] = up;
+    rowDirty[i] = 1;
+  }
+  void setCol(int j, double lo, double up) {
+    if (model.colLower[j] == lo && model.colUpper[j] == up) return;
+    model.colLower[j] = lo;
+    model.colUpper[j] = up;
+    colDirty[j] = 1;
+  }
+  void writeSample(const HorizonSample& sample);
+  void sendDirty();
+};
+
+void HorizonLp::Impl::validate(const HorizonLpSpec& s) const {
+  if (s.horizon < 1 || s.horizon > kMaxHorizon) {
+    std::ostringstream os;
+    os << "horizon must be in 1.." << kMaxHorizon << ", got " << s.horizon;
+    fail(os.str());
+  }
+  const Eigen::Index nn = s.delta.rows(), rr = s.delta.cols();
+  if (nn < 1 || rr < 1) {
+    std::ostringstream os;
+    os << "delta must be n x r with n, r >= 1, got " << nn << " x " << rr;
+    fail(os.str());
+  }
+  if (s.phi.rows() != nn || s.phi.cols() != nn) {
+    std::ostringstream os;
+    os << "phi must be " << nn << " x " << nn << ", got " << s.phi.rows() << " x " << s.phi.cols();
+    fail(os.str());
+  }
+  if (s.constraints.rows() > 0 && s.constraints.cols() != nn) {
+    std::ostringstream os;
+    os << "constraints (G) must have " << nn << " columns, got " << s.constraints.cols();
+    fail(os.str());
+  }
+  requireFinitePattern(s.phi, "phi");
+  requireFinitePattern(s.delta, "delta");
+  requireFinitePattern(s.constraints, "constraints (G)");
+  requireSize(s.weights.size(), nn, "weights");
+  if (s.terminalWeights.size() != 0) requireSize(s.terminalWeights.size(), nn, "terminalWeights");
+  requireSize(s.uLower.size(), rr, "uLower");
+  requireSize(s.uUpper.size(), rr, "uUpper");
+  requireSize(s.xLower.size(), nn, "xLower");
+  requireSize(s.xUpper.size(), nn, "xUpper");
+  requireWeights(s.weights, "weights");
+  requireWeights(s.terminalWeights, "terminalWeights");
+  requireWeight(s.inputWeight, "inputWeight");
+  requireWeight(s.rateWeight, "rateWeight");
+  requireWeight(s.softStateBoundWeight, "softStateBoundWeight");
+  requireOrdered(s.uLower, s.uUpper, "input bounds (uLower, uUpper)");
+  requireOrdered(s.xLower, s.xUpper, "state bounds (xLower, xUpper)");
+}
+
+void HorizonLp::Impl::computePowers() {
+  power.resize(H);
+  powerPattern.resize(H);
+  power[0] = Eigen::MatrixXd(spec.delta);
+  powerPattern[0].assign(static_cast<std::size_t>(n) * r, 0);
+  for (int l = 0; l < r; ++l)
+    for (It it(spec.delta, l); it; ++it) powerPattern[0][l * n + it.row()] = 1;
+  for (int k = 1; k < H; ++k) {
+    power[k].resize(n, r);
+    powerPattern[k].assign(static_cast<std::size_t>(n) * r, 0);
+    for (int l = 0; l < r; ++l) {
+      multiply(spec.phi, power[k - 1].col(l).data(), power[k].col(l).data());
+      for (int c = 0; c < n; ++c)  // structural: Φ's pattern times the previous pattern
+        if (powerPattern[k - 1][l * n + c])
+          for (It it(spec.phi, c); it; ++it) powerPattern[k][l * n + it.row()] = 1;
+    }
+  }
+}
+
+// Reuses multiply(): only the magnitudes matter, the powers are recomputed from Φ and Δ here.
+void HorizonLp::Impl::computeTieWeights() {
+  tieWeight.resize(r);
+  Eigen::MatrixXd P(spec.delta), next(n, r);
+  double largest = 0.0;
+  for (int l = 0; l < r; ++l) tieWeight[l] = spec.inputWeight;
+  for (int j = 1; j <= H; ++j) {
+    for (int l = 0; l < r; ++l)
+      for (int i = 0; i < n; ++i) {
+        const double w = spec.weights[i] + (j == H ? wTerminal[i] : 0.0);
+        tieWeight[l] += w * std::abs(P(i, l));
+      }
+    if (j == H) break;
+    for (int l = 0; l < r; ++l) multiply(spec.phi, P.col(l).data(), next.col(l).data());
+    P.swap(next);
+  }
+  for (int l = 0; l < r; ++l) {
+    if (!std::isfinite(tieWeight[l])) tieWeight[l] = 1.0 / kHorizonTieBreak;
+    largest = std::max(largest, tieWeight[l]);
+  }
+  for (int l = 0; l < r; ++l) {
+    // An input no weighted state sees still gets a tie-break (the others' scale, or 1).
+    const double sigma = tieWeight[l] > 0.0 ? tieWeight[l] : (largest > 0.0 ? largest : 1.0);
+    tieWeight[l] = kHorizonTieBreak * sigma;
+  }
+}
+
+double HorizonLp::Impl::columnCost(int col) const {
+  if (col < L.u) {
+    const int k = col - (col < L.eMinus ? L.ePlus : L.eMinus);
+    const int j = k / n, i = k % n;
+    return spec.weights[i] + (j == H - 1 ? wTerminal[i] : 0.0);
+  }
+  if (col < L.dPlus) {
+    const bool minus = col >= L.uMinus;
+    const int k = col - (minus ? L.uMinus : L.u);
+    const int j = k / r, l = k % r;
+    if (j >= L.splitSteps) return 0.0;  // plain u column
+    return spec.inputWeight + (j == 0 ? tieWeight[l] : 0.0);
+  }
+  if (col < L.vPlus) return spec.rateWeight;
+  return spec.softStateBoundWeight;  // v± and s
+}
+
+void HorizonLp::Impl::columnBox(int col, double* lo, double* up) const {
+  *lo = 0.0;
+  *up = kInf;
+  if (col < L.u || col >= L.dPlus) return;  // e± (per-sample bounds later), d, v, s
+  const bool minus = col >= L.uMinus;
+  const int k = col - (minus ? L.uMinus : L.u);
+  const int j = k / r, l = k % r;
+  const double a = spec.uLower[l], b = spec.uUpper[l];
+  if (j >= L.splitSteps) {
+    *lo = a;
+    *up = b;
+  } else if (!minus) {  // u⁺ ∈ [max(0, α), max(0, β)]
+    *lo = std::max(0.0, a);
+    *up = std::max(0.0, b);
+  } else {  // u⁻ ∈ [max(0, −β), max(0, −α)]
+    *lo = std::max(0.0, -b);
+    *up = std::max(0.0, -a);
+  }
+}
+
+void HorizonLp::Impl::build() {
+  std::vector<int> bounded;
+  for (int i = 0; i < n; ++i)
+    if (std::isfinite(spec.xLower[i]) || std::isfinite(spec.xUpper[i])) bounded.push_back(i);
+  const bool soft = spec.softStateBoundWeight > 0.0;
+  L.setUp(n, r, H, mG, bounded, spec.form == HorizonForm::kCondensed, spec.inputWeight > 0.0,
+          spec.rateWeight > 0.0, soft);
+  if (L.condensed) computePowers();
+  computeTieWeights();
+  model = Model{};
+  model.name = L.condensed ? "horizon_condensed" : "horizon_sparse";
+  for (int i = 0; i < L.numRows; ++i) {
+    const bool inequality = i >= L.softRow;  // soft and G rows: per-sample bounds, start free
+    model.addRow(inequality ? -kInf : 0.0, inequality ? kInf : 0.0);
+  }
+  const detail::HorizonData d = data();
+  std::vector<int> rows;
+  std::vector<double> values;
+  for (int col = 0; col < L.numCols; ++col) {
+    rows.clear();
+    values.clear();
+    detail::forEachEntry(L, d, col, [&](int row, double v) {
+      rows.push_back(row);
+      values.push_back(v);
+    });
+    double lo, up;
+    columnBox(col, &lo, &up);
+    model.addColumn(columnCost(col), lo, up, rows, values);
+  }
+  model.validate();
+  rowDirty.assign(L.numRows, 0);
+  colDirty.assign(L.numCols, 0);
+  work = Eigen::VectorXd::Zero(n);
+  work2 = Eigen::VectorXd::Zero(n);
+  rhs = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n) * H);
+  gWork = Eigen::VectorXd::Zero(mG);
+  targets = Eigen::MatrixXd::Zero(n, H);
+  uLast.resize(r);
+  for (int l = 0; l < r; ++l) uLast[l] = std::clamp(0.0, spec.uLower[l], spec.uUpper[l]);
+}
+
+// Regenerates the entries of columns [firstCol, endCol) from the current data and sends the
+// changed ones (the generator visits them in the built model's storage order).
+void HorizonLp::Impl::refreshCoefficients(int firstCol, int endCol) {
+  const detail::HorizonData d = data();
+  for (int col = firstCol; col < endCol; ++col) {
+    int p = model.A.colStart[col];
+    detail::forEachEntry(L, d, col, [&](int row, double v) {
+      if (model.A.value[p] != v || resendAll) {
+        solver->setCoefficient(row, col, v);
+        model.A.value[p] = v;
+      }
+      ++p;
+    });
+  }
+}
+
+void HorizonLp::Impl::applyModelChanges() {
+  if (!(phiChanged || deltaChanged || gChanged || resendAll)) return;
+  if (L.condensed && (phiChanged || deltaChanged)) computePowers();
+  if (phiChanged || gChanged || resendAll) refreshCoefficients(L.ePlus, L.u);
+  if (phiChanged || deltaChanged || resendAll) refreshCoefficients(L.u, L.dPlus);
+  phiChanged = deltaChanged = gChanged = false;
+}
+
+void HorizonLp::Impl::writeSample(const HorizonSample& sm) {
+  const Eigen::VectorXd& x = *sm.x;
+  const Eigen::MatrixXd& t = *sm.targets;
+  const double* c = sm.c ? sm.c->data() : nullptr;
+  targets = t;  // same size: no allocation
+  // Dynamics rows (the prediction's right-hand sides).
+  if (!L.condensed) {
+    multiply(spec.phi, x.data(), work.data());  // Φ x(k)
+    for (int j = 0; j < H; ++j) {
+      if (j > 0) multiply(spec.phi, t.col(j - 1).data(), work.data());  // Φ t(j−1)
+      for (int i = 0; i < n; ++i) rhs[j * n + i] = work[i] + (c ? c[i] : 0.0) - t(i, j);
+    }
+  } else {
+    work = x;  // f(0) = x(k); f(j+1) = Φ f(j) + c
+    for (int j = 0; j < H; ++j) {
+      multiply(spec.phi, work.data(), work2.data());
+      for (int i = 0; i < n; ++i) {
+        work[i] = work2[i] + (c ? c[i] : 0.0);
+        rhs[j * n + i] = work[i] - t(i, j);
+      }
+    }
+  }
+  for (int k = 0; k < n * H; ++k) setRow(L.dynRow(0, 0) + k, rhs[k], rhs[k]);
+  if (L.rate)
+    for (int l = 0; l < r; ++l) {
+      const double up = sm.uPrev ? (*sm.uPrev)[l] : uLast[l];
+      setRow(L.rateRowOf(0, l), up, up);
+    }
+  // State bounds: hard ones as the error split's column bounds, soft ones as range rows.
+  for (int b = 0; b < L.nb; ++b) {
+    const int i = L.boundedState[b];
+    const double th = spec.xLower[i], la = spec.xUpper[i];
+    for (int j = 0; j < H; ++j) {
+      const double tij = t(i, j);
+      if (L.soft) {
+        setRow(L.softRowOf(j, b), th - tij, la - tij);
+      } else {
+        setCol(L.ePlusCol(j, i), std::max(0.0, th - tij), std::max(0.0, la - tij));
+        setCol(L.eMinusCol(j, i), std::max(0.0, tij - la), std::max(0.0, tij - th));
+      }
+    }
+  }
+  // G x̂ ≤ h: G e(j) ≤ h − G t(j).
+  for (int j = 0; j < H && mG > 0; ++j) {
+    gWork = *sm.h;  // same size: no allocation
+    for (int i = 0; i < n; ++i)
+      for (It it(spec.constraints, i); it; ++it) gWork[it.row()] -= it.value() * t(i, j);
+    for (int g = 0; g < mG; ++g) setRow(L.gRowOf(j, g), -kInf, gWork[g]);
+  }
+}
+
+void HorizonLp::Impl::sendDirty() {
+  if (resendAll) {
+    std::fill(rowDirty.begin(), rowDirty.end(), 1);
+    std::fill(colDirty.begin(), colDirty.end(), 1);
+  }
+  auto sendRuns = [](std::vector<char>& dirty, auto send) {
+    const int size = static_cast<int>(dirty.size());
+    for (int a = 0; a < size;) {
+      if (!dirty[a]) {
+        ++a;
+        continue;
+      }
+      int b = a;
+      while (b < size && dirty[b]) dirty[b++] = 0;
+      send(a, b - a);
+      a = b;
+    }
+  };
+  sendRuns(rowDirty, [this](int first, int count) {
+    solver->setRowBoundsRange(first, count, model.rowLower.data() + first,
+                              model.rowUpper.data() + first);
+  });
+  sendRuns(colDirty, [this](int first, int count) {
+    solver->setColBoundsRange(first, count, model.colLower.data() + first,
+                              model.colUpper.data() + first);
+  });
+}
+
+HorizonLp::HorizonLp(const HorizonLpSpec& spec, std::unique_ptr<Solver> solver)
+    : impl_(std::make_unique<Impl>()) {
+  if (!solver) fail("solver must not be null");
+  Impl& d = *impl_;
+  d.validate(spec);
+  d.spec = spec;
+  d.spec.phi.makeCompressed();
+  d.spec.delta.makeCompressed();
+  if (d.spec.constraints.rows() == 0) d.spec.constraints.resize(0, spec.delta.rows());
+  d.spec.constraints.makeCompressed();
+  d.n = static_cast<int>(spec.delta.rows());
+  d.r = static_cast<int>(spec.delta.cols());
+  d.H = spec.horizon;
+  d.mG = static_cast<int>(d.spec.constraints.rows());
+  d.wTerminal = spec.terminalWeights.size() ? spec.terminalWeights : Eigen::VectorXd::Zero(d.n);
+  d.solver = std::move(solver);
+  d.options = spec.solverOptions;
+  d.options.prepareWarmStart = d.warm;
+  d.build();
+  d.solver->setOptions(d.options);
+  d.solver->load(d.model);
+}
+
+HorizonLp::~HorizonLp() = default;
+
+int HorizonLp::horizon() const { return impl_->H; }
+int HorizonLp::numStates() const { return impl_->n; }
+int HorizonLp::numInputs() const { return impl_->r; }
+int HorizonLp::numConstraints() const { return impl_->mG; }
+HorizonForm HorizonLp::form() const { return impl_->spec.form; }
+int HorizonLp::numCols() const { return impl_->L.numCols; }
+int HorizonLp::numRows() const { return impl_->L.numRows; }
+const Model& HorizonLp::model() const { return impl_->model; }
+const HorizonLpSpec& HorizonLp::spec() const { return impl_->spec; }
+Solver& HorizonLp::solver() { return *impl_->solver; }
+bool HorizonLp::warmStart() const { return impl_->warm; }
+
+void HorizonLp::setWarmStart(bool warm) {
+  impl_->warm = warm;
+  impl_->options.prepareWarmStart = warm;
+  impl_->solver->setOptions(impl_->options);
+}
+
+namespace {
+
+// Copies values into m's storage; returns whether any changed. Throws on a non-finite value.
+bool storeValues(Eigen::SparseMatrix<double>* m, const double* values, const char* what) {
+  const Eigen::Index nnz = m->nonZeros();
+  for (Eigen::Index k = 0; k < nnz; ++k)
+    if (!std::isfinite(values[k])) {
+      std::ostringstream os;
+      os << what << " value " << k << " is " << values[k] << " (expected a finite value)";
+      fail(os.str());
+    }
+  double* stored = m->valuePtr();
+  bool changed = false;
+  for (Eigen::Index k = 0; k < nnz; ++k)
+    if (stored[k] != values[k]) {
+      stored[k] = values[k];
+      changed = true;
+    }
+  return changed;
+}
+
+// Values of dense at m's pattern (into m); every entry outside the pattern must be 0.
+bool storeDense(Eigen::SparseMatrix<double>* m, const Eigen::MatrixXd& dense, const char* what) {
+  if (dense.rows() != m->rows() || dense.cols() != m->cols()) {
+    std::ostringstream os;
+    os << what << " must be " << m->rows() << " x " << m->cols() << ", got " << dense.rows()
+       << " x " << dense.cols();
+    fail(os.str());
+  }
+  requireFinite(dense, what);
+  bool changed = false;
+  for (int c = 0; c < m->outerSize(); ++c) {
+    int row = 0;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(*m, c); it; ++it) {
+      for (; row < it.row(); ++row)
+        if (dense(row, c) != 0.0) {
+          std::ostringstream os;
+          os << what << " entry (" << row << ", " << c
+             << ") is non-zero but outside the construction pattern";
+          fail(os.str());
+        }
+      if (it.valueRef() != dense(it.row(), c)) {
+        it.valueRef() = dense(it.row(), c);
+        changed = true;
+      }
+      row = static_cast<int>(it.row()) + 1;
+    }
+    for (; row < m->rows(); ++row)
+      if (dense(row, c) != 0.0) {
+        std::ostringstream os;
+        os << what << " entry (" << row << ", " << c
+           << ") is non-zero but outside the construction pattern";
+        fail(os.str());
+      }
+  }
+  return changed;
+}
+
+}  // namespace
+
+void HorizonLp::setPhiValues(const double* v) {
+  impl_->phiChanged |= storeValues(&impl_->spec.phi, v, "phi");
+}
+void HorizonLp::setDeltaValues(const double* v) {
+  impl_->deltaChanged |= storeValues(&impl_->spec.delta, v, "delta");
+}
+void HorizonLp::setConstraintValues(const double* v) {
+  impl_->gChanged |= storeValues(&impl_->spec.constraints, v, "constraints (G)");
+}
+void HorizonLp::setPhi(const Eigen::MatrixXd& m) {
+  impl_->phiChanged |= storeDense(&impl_->spec.phi, m, "phi");
+}
+void HorizonLp::setDelta(const Eigen::MatrixXd& m) {
+  impl_->deltaChanged |= storeDense(&impl_->spec.delta, m, "delta");
+}
+void HorizonLp::setConstraintMatrix(const Eigen::MatrixXd& m) {
+  impl_->gChanged |= storeDense(&impl_->spec.constraints, m, "constraints (G)");
+}
+
+HorizonSolution HorizonLp::solve(const HorizonSample& sm, Eigen::VectorXd* u) {
+  Impl& d = *impl_;
+  if (!sm.x || !sm.targets || !u) fail("solve needs x, targets and u");
+  requireSize(sm.x->size(), d.n, "x");
+  if (sm.targets->rows() != d.n || sm.targets->cols() != d.H) {
+    std::ostringstream os;
+    os << "targets must be " << d.n << " x " << d.H << " (states x horizon), got "
+       << sm.targets->rows() << " x " << sm.targets->cols();
+    fail(os.str());
+  }
+  requireFinite(*sm.x, "x");
+  requireFinite(*sm.targets, "targets");
+  if (sm.c) {
+    requireSize(sm.c->size(), d.n, "c (affine term)");
+    requireFinite(*sm.c, "c (affine term)");
+  }
+  if (sm.uPrev) {
+    requireSize(sm.uPrev->size(), d.r, "uPrev");
+    requireFinite(*sm.uPrev, "uPrev");
+  }
+  if (d.mG > 0) {
+    if (!sm.h) fail("h must be given with general constraints");
+    requireSize(sm.h->size(), d.mG, "h");
+    requireFinite(*sm.h, "h");
+  }
+  if (u->size() != d.r) u->resize(d.r);
+
+  HorizonSolution out;
+  const auto tu = std::chrono::steady_clock::now();
+  try {
+    d.applyModelChanges();
+    d.writeSample(sm);
+    d.sendDirty();
+  } catch (...) {
+    d.resendAll = true;
+    throw;
+  }
+  d.resendAll = false;
+  out.updateMicros = micros(tu, std::chrono::steady_clock::now());
+  if (!d.warm) {
+    const auto t0 = std::chrono::steady_clock::now();
+    d.solver->load(d.model);
+    d.solver->setBasis(Basis{});
+    out.loadMicros = micros(t0, std::chrono::steady_clock::now());
+  }
+  double objective = 0.0;
+  int iterations = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  out.status = d.solver->solveInPlace(&objective, &iterations);
+  out.solveMicros = micros(t0, std::chrono::steady_clock::now());
+  out.iterations = iterations;
+  if (out.status != Status::kOptimal) {
+    for (int l = 0; l < d.r; ++l) (*u)[l] = std::clamp(d.uLast[l], d.spec.uLower[l], d.spec.uUpper[l]);
+    d.solver->setBasis(Basis{});
+    return out;
+  }
+  double tieCost = 0.0;
+  for (int l = 0; l < d.r; ++l) {
+    const double plus = d.solver->primalValue(d.L.uCol(0, l));
+    const double minus = d.solver->primalValue(d.L.uMinusCol(0, l));
+    tieCost += d.tieWeight[l] * (plus + minus);
+    const double ul = plus - minus;
+    const double clipped = std::clamp(ul, d.spec.uLower[l], d.spec.uUpper[l]);
+    out.inputBoundViolation = std::max(out.inputBoundViolation, std::abs(ul - clipped));
+    (*u)[l] = clipped;
+    d.uLast[l] = clipped;
+  }
+  out.objective = objective - tieCost;
+  if (d.L.soft)
+    for (int col = d.L.vPlus; col < d.L.numCols; ++col)
+      out.plannedViolation = std::max(out.plannedViolation, d.solver->primalValue(col));
+  return out;
+}
+
+void HorizonLp::plan(Eigen::MatrixXd* states, Eigen::MatrixXd* inputs) const {
+  const Impl& d = *impl_;
+  states->resize(d.n, d.H);
+  inputs->resize(d.r, d.H);
+  for (int j = 0; j < d.H; ++j) {
+    for (int i = 0; i < d.n; ++i)
+      (*states)(i, j) = d.targets(i, j) + d.solver->primalValue(d.L.ePlusCol(j, i)) -
+                        d.solver->primalValue(d.L.eMinusCol(j, i));
+    for (int l = 0; l < d.r; ++l) {
+      double ul = d.solver->primalValue(d.L.uCol(j, l));
+      if (j < d.L.splitSteps) ul -= d.solver->primalValue(d.L.uMinusCol(j, l));
+      (*inputs)(l, j) = ul;
+    }
+  }
+}
+
+}  // namespace lp

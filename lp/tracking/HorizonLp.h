@@ -1,0 +1,182 @@
+// lp::HorizonLp — the receding-horizon L1 tracking LP (issue 10), built once and updated in place
+// every control sample, warm-started from the solver's held basis.
+//
+// Per sample k the caller gives the prediction model x̂(j+1) = Φ x̂(j) + Δ u(j) + c (held over
+// the horizon; Φ and Δ by value on the construction pattern, only when they change), the state
+// x̂(0) = x(k), the targets t(j) of the predicted states j = 1..H, the last applied input u(k−1)
+// and, with general constraints, h. HorizonLp solves
+//
+//   minimise  Σ_{j=1..H} Σ_i w_i |x̂_i(j) − t_i(j)|  +  Σ_i wT_i |x̂_i(H) − t_i(H)|
+//             + R Σ_{j=0..H−1} Σ_l |u_l(j)|  +  S Σ_{j=0..H−1} Σ_l |u_l(j) − u_l(j−1)|
+//             (+ W Σ violations, soft bounds only)
+//   subject to α ≤ u(j) ≤ β (j = 0..H−1),  θ ≤ x̂(j) ≤ λ and G x̂(j) ≤ h (j = 1..H),
+//
+// with u(−1) = u(k−1), and returns u(0) (receding horizon: the caller applies it and re-solves at
+// the next sample). Units are the plant's; the prediction step Δt_pred is the caller's (it is in
+// Φ, Δ, c and in the targets' times), it may be coarser than the sample time.
+//
+// Formulations (HorizonForm; both pose the same LP on the same columns, so they have the same
+// optimum and, after the tie-break, the same u):
+// - kSparse (default, the faster one, see bench/bench_horizon.cpp): the predicted errors are the
+//   variables, x̂(j) = t(j) + e⁺(j) − e⁻(j), e± ≥ 0, and the dynamics are nH equality rows
+//       e(1) − Δ u(0)            = Φ x(k) + c − t(1)
+//       e(j) − Φ e(j−1) − Δ u(j−1) = c + Φ t(j−1) − t(j)        (j = 2..H)
+//   (e = e⁺ − e⁻). Each column has O(nnz(Φ) or nnz(Δ)) entries; a time-varying Δ changes H·nnz(Δ)
+//   coefficients (in the u columns only), a time-varying Φ (H−1)·nnz(Φ) (in the e columns).
+// - kCondensed: the dynamics rows premultiplied by the block lower-triangular [Φ^{j−m}]:
+//       e(j) − Σ_{m<j} Φ^{j−1−m} Δ u(m) = Φ^j x(k) + Σ_{m<j} Φ^m c − t(j),
+//   so every e column is a unit column but the u columns hold the H(H+1)/2 blocks Φ^k Δ (their
+//   structural pattern), all of which change with Φ or Δ.
+// Both: hard state bounds are column bounds of the error split (as in lp::TrackingLp's compact
+// form): e⁺ ∈ [max(0, θ − t), max(0, λ − t)], e⁻ ∈ [max(0, t − λ), max(0, t − θ)], whose
+// differences are exactly [θ − t, λ − t]; input bounds are column bounds of u. G rows:
+//       G (e⁺(j) − e⁻(j)) ≤ h − G t(j)          (m_G rows per step).
+// R > 0 splits every u(j) into u⁺ − u⁻ (boxes as for e±, cost R); S > 0 adds rH rows
+//       u(j) − u(j−1) − d⁺(j) + d⁻(j) = 0  (j ≥ 1),   u(0) − d⁺(0) + d⁻(0) = u(k−1),
+// d± ≥ 0 of cost S. Soft state bounds (softStateBoundWeight W > 0): the e± columns keep [0, ∞)
+// and each state with a finite bound gets one range row per step,
+//       θ_i − t_i(j) ≤ e⁺_i(j) − e⁻_i(j) + v⁻_i(j) − v⁺_i(j) ≤ λ_i − t_i(j),   v± ≥ 0 of cost W,
+// and each G row a violation column s ≥ 0 of cost W (G(...) − s ≤ ...), so the LP is feasible for
+// any data (inputs inside their box) and returns the input of least weighted violation (W large
+// against the weights: violations first, tracking second). Sizes: numCols()/numRows().
+//
+// Tie-break (several first inputs can be optimal, e.g. a look-ahead too short to see u(0)'s
+// effect on a weighted state): the first input is always split, u(0) = u⁺(0) − u⁻(0), and carries
+// the secondary cost ε_l |u_l(0)| with ε_l = kHorizonTieBreak · σ_l, σ_l = Σ_j Σ_i w̄_i(j)
+// |(Φ^{j−1} Δ)_il| the total weighted sensitivity of the horizon cost to u_l(0) (computed once
+// from the construction's Φ and Δ; w̄ includes wT at j = H and R). ε is far below every slope of
+// the primary cost in u(0) that is not zero (a relative 1e-6), so among the optimal first inputs
+// the LP returns the one of least Σ ε_l |u_l(0)|: for r = 1 exactly u(0) = argmin{|u(0)| : u(0)
+// optimal}, independent of the solver (GLPK, CLP and the in-house simplex agree) and equal to
+// lp::TrackingLp's tie-break at H = 1. The primary objective moves by at most ε·|u(0)|;
+// HorizonSolution::objective reports J without the ε term.
+//
+// Per-sample cost: O(H·(n + nnz(Φ) + m_G·n)) updates of right-hand sides and bounds, only the
+// changed values sent to the solver (row bounds in runs through Solver::setRowBoundsRange);
+// model changes O(H·nnz(Δ)) (sparse) when Δ changes. No heap allocation in HorizonLp itself
+// after the first solve. Not thread-safe.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCore>
+
+#include "lp/model/Model.h"
+#include "lp/solver/Solver.h"
+
+namespace lp {
+
+enum class HorizonForm { kSparse, kCondensed };
+
+// "sparse" | "condensed". Throws std::invalid_argument naming the input and the accepted names.
+HorizonForm parseHorizonForm(const std::string& name);
+const char* toString(HorizonForm form);
+
+// Relative size of the tie-break cost on |u(0)| (header).
+inline constexpr double kHorizonTieBreak = 1e-6;
+// Largest horizon accepted (the issue's --horizon range).
+inline constexpr int kMaxHorizon = 200;
+
+// The fixed part of a horizon LP.
+struct HorizonLpSpec {
+  int horizon = 1;  // H, 1 .. kMaxHorizon
+  HorizonForm form = HorizonForm::kSparse;
+  // n × n and n × r: the sparsity patterns for the whole run (every entry that may ever be
+  // non-zero stored; stored zeros allowed); their values are the initial model.
+  Eigen::SparseMatrix<double> phi;
+  Eigen::SparseMatrix<double> delta;
+  Eigen::VectorXd weights;          // n, w_i ≥ 0, finite
+  Eigen::VectorXd terminalWeights;  // n, wT_i ≥ 0 on x̂(H); empty = none
+  double inputWeight = 0.0;         // R ≥ 0
+  double rateWeight = 0.0;          // S ≥ 0
+  Eigen::VectorXd uLower, uUpper;   // r, α ≤ β, α < +∞, β > −∞
+  Eigen::VectorXd xLower, xUpper;   // n, θ ≤ λ (may be ±∞)
+  double softStateBoundWeight = 0.0;  // W: 0 = hard state bounds and G rows; > 0 = soft
+  // m_G × n pattern of G (0 rows: no general constraints); values = the initial G.
+  Eigen::SparseMatrix<double> constraints;
+  // Passed to the solver (prepareWarmStart set by the warm mode, as lp::TrackingLp does).
+  SolverOptions solverOptions;
+};
+
+// One sample's data. x and targets are required; c (zero if null), uPrev (needed only with
+// rateWeight > 0; null = the input this HorizonLp returned last) and h (needed with
+// constraints) as documented.
+struct HorizonSample {
+  const Eigen::VectorXd* x = nullptr;        // x(k), n
+  const Eigen::MatrixXd* targets = nullptr;  // n × H, column j − 1 = t(j)
+  const Eigen::VectorXd* c = nullptr;        // n, affine term of the prediction model
+  const Eigen::VectorXd* uPrev = nullptr;    // r, u(k − 1)
+  const Eigen::VectorXd* h = nullptr;        // m_G
+};
+
+struct HorizonSolution {
+  Status status = Status::kNotSolved;
+  int iterations = 0;
+  double solveMicros = 0.0;   // µs, steady clock around the solver's solve call only
+  double loadMicros = 0.0;    // µs, model reload (cold mode only)
+  double updateMicros = 0.0;  // µs, writing the sample's data in place
+  double objective = 0.0;     // J of the returned plan without the tie-break term
+  double inputBoundViolation = 0.0;  // how far the solver's u(0) lay outside [α, β] (clipped)
+  // Soft bounds: max over the horizon of the planned violation of θ ≤ x̂ ≤ λ and G x̂ ≤ h
+  // (state units; 0 when the hard-bounded LP would have been feasible). 0 with hard bounds.
+  double plannedViolation = 0.0;
+};
+
+class HorizonLp {
+ public:
+  // Builds the LP and loads it into solver (which HorizonLp then owns). Throws
+  // std::invalid_argument naming the field on wrong sizes, NaN or negative weights, α > β,
+  // θ > λ, H outside 1..kMaxHorizon, or a null solver.
+  HorizonLp(const HorizonLpSpec& spec, std::unique_ptr<Solver> solver);
+  ~HorizonLp();
+  HorizonLp(const HorizonLp&) = delete;
+  HorizonLp& operator=(const HorizonLp&) = delete;
+
+  int horizon() const;
+  int numStates() const;
+  int numInputs() const;
+  int numConstraints() const;  // m_G
+  HorizonForm form() const;
+  int numCols() const;
+  int numRows() const;
+
+  // Warm (default): every solve starts from the basis the solver holds. Cold: the model is
+  // reloaded and solved from the slack basis every sample (timed in loadMicros).
+  void setWarmStart(bool warm);
+  bool warmStart() const;
+
+  // New model values on the construction patterns, in the patterns' storage order (compressed,
+  // column-major); only changed values reach the solver. Throw std::invalid_argument on a
+  // non-finite value. Dense forms: the values at the pattern's positions are taken; an entry
+  // outside the pattern must be exactly 0 (else std::invalid_argument: rebuild with a wider
+  // pattern). Cost O(nnz) plus, when a value changed, O(H·nnz(Δ)) (sparse form) LP coefficients.
+  void setPhiValues(const double* values);
+  void setDeltaValues(const double* values);
+  void setConstraintValues(const double* values);
+  void setPhi(const Eigen::MatrixXd& phi);
+  void setDelta(const Eigen::MatrixXd& delta);
+  void setConstraintMatrix(const Eigen::MatrixXd& G);
+
+  // One sample: writes the data, solves, and sets u (resized to r if needed; allocation only on
+  // the first call) to the planned u(0) clipped into [α, β]. On an LP that does not end optimal,
+  // u holds the last returned input clipped into the box (hold-last-input), the status says why
+  // and the solver's basis is cleared, so the next sample starts afresh. Throws
+  // std::invalid_argument on missing or mis-sized data or non-finite values.
+  HorizonSolution solve(const HorizonSample& sample, Eigen::VectorXd* u);
+
+  // The last optimal plan: predicted states x̂(1..H) (n × H) and inputs u(0..H−1) (r × H).
+  // Resizes its arguments (allocation when the sizes differ). Not for the timed loop.
+  void plan(Eigen::MatrixXd* states, Eigen::MatrixXd* inputs) const;
+
+  const Model& model() const;  // with the data of the last solve, kept in sync in place
+  const HorizonLpSpec& spec() const;  // as constructed, with Φ, Δ and G's current values
+  Solver& solver();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lp

@@ -1,0 +1,82 @@
+// Plants and references for the lp::HorizonLp tests, without Simbody (lp/ knows nothing of it):
+// the unit mass and the integrator chain (exact discrete models through lp::discretize) and an
+// arm-like plant whose Δ and c change every sample the way the two-link arm's relinearisation does
+// (Δ = [0; M(q) dt], c = [0; −M(q) h(q, q̇) dt] with M = H(q)⁻¹ of a planar two-link arm's mass
+// matrix), stepped with its own Euler model so that the closed loop is exactly the one the
+// controller predicts.
+#pragma once
+
+#include <cmath>
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCore>
+
+#include "lp/tracking/Discretization.h"
+
+namespace horizon_test {
+
+constexpr double kDt = 1e-3;  // s, sample time of every closed loop here
+
+// n-th order integrator chain ẋ_i = x_{i+1}, ẋ_n = u (n = 2: the unit mass [position, velocity]).
+inline Eigen::SparseMatrix<double> chainA(int n) {
+  Eigen::SparseMatrix<double> A(n, n);
+  for (int i = 0; i + 1 < n; ++i) A.insert(i, i + 1) = 1.0;
+  A.makeCompressed();
+  return A;
+}
+inline Eigen::MatrixXd chainB(int n) {
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(n, 1);
+  B(n - 1, 0) = 1.0;
+  return B;
+}
+inline lp::DiscreteModel chainModel(int n, double dt, lp::Discretization d) {
+  lp::DiscreteModel m;
+  lp::discretize(d, chainA(n), chainB(n), Eigen::VectorXd(), dt, &m);
+  return m;
+}
+
+// The stack [s, s', …, s^(n−1)] of s(t) = 5 sin t (the report's mass and chain reference).
+inline Eigen::VectorXd sineStack(int n, double t) {
+  Eigen::VectorXd x(n);
+  for (int i = 0; i < n; ++i) x[i] = 5.0 * std::sin(t + i * M_PI / 2);
+  return x;
+}
+
+// Dense → sparse keeping exact zeros out (the patterns of the discrete models are structural).
+inline Eigen::SparseMatrix<double> sparse(const Eigen::MatrixXd& m) {
+  Eigen::SparseMatrix<double> s = m.sparseView(0.0, 0.0);
+  s.makeCompressed();
+  return s;
+}
+
+// Arm-like plant: x = [q1, q2, q̇1, q̇2]; mass matrix of two uniform 1 kg, 1 m rods.
+struct ArmLike {
+  static Eigen::Matrix2d massMatrix(double q2) {
+    const double c = std::cos(q2);
+    Eigen::Matrix2d H;
+    H << 5.0 / 3.0 + c, 1.0 / 3.0 + 0.5 * c, 1.0 / 3.0 + 0.5 * c, 1.0 / 3.0;
+    return H;
+  }
+  static Eigen::Vector2d coriolis(const Eigen::VectorXd& x) {
+    const double s = std::sin(x[1]);
+    return Eigen::Vector2d(-s * (x[3] * x[3] + 2 * x[2] * x[3]) * 0.5, 0.5 * s * x[2] * x[2]);
+  }
+  // Euler model at x: Φ = I + A dt (A = [0 I; 0 0]), Δ = [0; M dt], c = [0; −M h dt].
+  static void model(const Eigen::VectorXd& x, double dt, Eigen::MatrixXd* phi,
+                    Eigen::MatrixXd* delta, Eigen::VectorXd* c) {
+    const Eigen::Matrix2d M = massMatrix(x[1]).inverse();
+    *phi = Eigen::MatrixXd::Identity(4, 4);
+    phi->topRightCorner(2, 2) = Eigen::Matrix2d::Identity() * dt;
+    *delta = Eigen::MatrixXd::Zero(4, 2);
+    delta->bottomRows(2) = M * dt;
+    *c = Eigen::VectorXd::Zero(4);
+    c->tail(2) = -M * coriolis(x) * dt;
+  }
+  static Eigen::VectorXd reference(double t) {
+    Eigen::VectorXd x(4);
+    x << 0.6 + 0.3 * std::sin(t), 1.2 + 0.4 * std::cos(t), 0.3 * std::cos(t), -0.4 * std::sin(t);
+    return x;
+  }
+};
+
+}  // namespace horizon_test

@@ -1,0 +1,129 @@
+// lp::discretize against closed forms: forward Euler by definition; the zero-order hold of the
+// double integrator, of the n-th order integrator chain (Φ_ij = Δt^(j−i)/(j−i)!, Δ_i =
+// Δt^(n−i)/(n−i)! with 0-based i), of an affine term, and of a stable first-order lag (not
+// nilpotent: e^{aΔt}); and the input checks.
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "lp/tracking/Discretization.h"
+#include "tests/lp/HorizonPlants.h"
+
+namespace {
+
+using horizon_test::chainA;
+using horizon_test::chainB;
+using lp::Discretization;
+
+double factorial(int k) { return std::tgamma(k + 1.0); }
+
+TEST(Discretization, ParsesNames) {
+  EXPECT_EQ(lp::parseDiscretization("euler"), Discretization::kEuler);
+  EXPECT_EQ(lp::parseDiscretization("zoh"), Discretization::kZeroOrderHold);
+  EXPECT_STREQ(lp::toString(Discretization::kZeroOrderHold), "zoh");
+  EXPECT_STREQ(lp::toString(Discretization::kEuler), "euler");
+  try {
+    lp::parseDiscretization("ZOH");
+    FAIL() << "accepted a bad name";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'ZOH'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Discretization, EulerIsIPlusADt) {
+  lp::DiscreteModel m;
+  const double dt = 0.01;
+  Eigen::VectorXd g(3);
+  g << 1.0, -2.0, 0.5;
+  lp::discretize(Discretization::kEuler, chainA(3), chainB(3), g, dt, &m);
+  Eigen::MatrixXd phi = Eigen::MatrixXd::Identity(3, 3) + Eigen::MatrixXd(chainA(3)) * dt;
+  EXPECT_EQ(m.phi, phi);
+  EXPECT_EQ(m.delta, chainB(3) * dt);
+  EXPECT_EQ(m.c, g * dt);
+}
+
+TEST(Discretization, ZohOfTheDoubleIntegratorIsExact) {
+  for (double dt : {1e-3, 5e-3, 0.1, 1.0}) {
+    lp::DiscreteModel m;
+    Eigen::VectorXd g(2);
+    g << 0.0, -9.81;  // a constant force per unit mass
+    lp::discretize(Discretization::kZeroOrderHold, chainA(2), chainB(2), g, dt, &m);
+    const double tol = 1e-15 * (1 + dt * dt);
+    EXPECT_NEAR(m.phi(0, 0), 1.0, tol);
+    EXPECT_NEAR(m.phi(0, 1), dt, tol);
+    EXPECT_NEAR(m.phi(1, 0), 0.0, tol);
+    EXPECT_NEAR(m.phi(1, 1), 1.0, tol);
+    EXPECT_NEAR(m.delta(0, 0), dt * dt / 2, tol);
+    EXPECT_NEAR(m.delta(1, 0), dt, tol);
+    EXPECT_NEAR(m.c[0], -9.81 * dt * dt / 2, 10 * tol);
+    EXPECT_NEAR(m.c[1], -9.81 * dt, 10 * tol);
+  }
+}
+
+// The exponential is accurate in norm: entries down to ~1e-12 to a relative 1e-14, the tiny
+// high-order entries (Δt^k/k! for large k, e.g. 1e-37) only to an absolute 1e-19 (measured worst:
+// 3e-20 at Δt = 0.1 s), far below any LP tolerance.
+TEST(Discretization, ZohOfTheIntegratorChainIsTheTaylorSeries) {
+  constexpr double kRelative = 1e-14, kAbsolute = 1e-19;
+  for (int n : {3, 10, 20})
+    for (double dt : {1e-3, 0.05, 0.5}) {
+      lp::DiscreteModel m;
+      lp::discretize(Discretization::kZeroOrderHold, chainA(n), chainB(n), Eigen::VectorXd(), dt,
+                     &m);
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) {
+          const double exact = j >= i ? std::pow(dt, j - i) / factorial(j - i) : 0.0;
+          EXPECT_NEAR(m.phi(i, j), exact, kRelative * std::abs(exact) + kAbsolute)
+              << "n " << n << " dt " << dt << " Phi(" << i << ", " << j << ")";
+        }
+        const double exact = std::pow(dt, n - i) / factorial(n - i);
+        EXPECT_NEAR(m.delta(i, 0), exact, kRelative * exact + kAbsolute)
+            << "n " << n << " dt " << dt << " Delta(" << i << ")";
+      }
+      EXPECT_TRUE(m.c.isZero(0.0));
+    }
+}
+
+TEST(Discretization, ZohOfAFirstOrderLagIsTheExponential) {
+  // ẋ = a x + b u + g: Φ = e^{aΔt}, Δ = (e^{aΔt} − 1) b / a, c = (e^{aΔt} − 1) g / a.
+  Eigen::SparseMatrix<double> A(1, 1);
+  A.insert(0, 0) = -3.0;
+  Eigen::MatrixXd B(1, 1);
+  B << 2.0;
+  Eigen::VectorXd g(1);
+  g << 0.7;
+  for (double dt : {1e-3, 0.1, 2.0}) {
+    lp::DiscreteModel m;
+    lp::discretize(Discretization::kZeroOrderHold, A, B, g, dt, &m);
+    const double e = std::exp(-3.0 * dt);
+    EXPECT_NEAR(m.phi(0, 0), e, 1e-15);
+    EXPECT_NEAR(m.delta(0, 0), (e - 1.0) * 2.0 / -3.0, 1e-15);
+    EXPECT_NEAR(m.c[0], (e - 1.0) * 0.7 / -3.0, 1e-15);
+  }
+}
+
+TEST(Discretization, RejectsBadInputNamingIt) {
+  lp::DiscreteModel m;
+  auto expectMessage = [&](auto call, const std::string& part) {
+    try {
+      call();
+      FAIL() << "accepted bad input (" << part << ")";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+  };
+  expectMessage([&] { lp::discretize(Discretization::kEuler, chainA(2), chainB(3), {}, 0.1, &m); },
+                "B");
+  expectMessage([&] { lp::discretize(Discretization::kEuler, chainA(2), chainB(2), {}, 0.0, &m); },
+                "dt");
+  expectMessage(
+      [&] {
+        lp::discretize(Discretization::kZeroOrderHold, chainA(2), chainB(2),
+                       Eigen::Vector2d(0.0, NAN), 0.1, &m);
+      },
+      "g");
+}
+
+}  // namespace
