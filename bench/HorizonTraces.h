@@ -47,7 +47,7 @@ struct HorizonSettings {
 // One recorded sequence of horizon LPs (sample k = 0..S).
 struct HorizonTrace {
   std::string scenario;
-  lp::HorizonLpSpec spec;  // construction data (Φ, Δ and G initial values); form set on replay
+  lp::HorizonLpSpec spec;  // construction data (Φ, Δ and G initial values)
   bool timeVarying = false, constrained = false;
   std::vector<Eigen::VectorXd> x, c, h;
   std::vector<Eigen::MatrixXd> targets, delta, G;  // delta, G only when they vary
@@ -174,16 +174,15 @@ inline HorizonTrace recordArm(const HorizonSettings& s, bool wall, int samples) 
   return tr;
 }
 
-// Replays samples 1..S of tr `replays` times through fresh HorizonLps of the given solver and form
+// Replays samples 1..S of tr `replays` times through fresh HorizonLps of the given solver
 // (sample 0, the solve from the slack basis, untimed first), as bench::replayTrace does for the
 // one-step LPs: per-sample minimum over the replays as the solver's cost.
 inline ReplayCosts replayHorizon(const HorizonTrace& tr, const std::string& solver,
-                                 lp::HorizonForm form, int replays,
+                                 int replays,
                                  const std::function<long()>& allocationCount = {}) {
   using Clock = std::chrono::steady_clock;
   const int S = static_cast<int>(tr.x.size()) - 1;
-  lp::HorizonLpSpec spec = tr.spec;
-  spec.form = form;
+  const lp::HorizonLpSpec& spec = tr.spec;
   ReplayCosts c;
   c.replays = replays;
   c.solveUs.assign(S, 1e300);

@@ -2,7 +2,7 @@
 // simplex against GLPK and CLP on identical LP sequences.
 //
 // Each case (scenario, horizon H) is recorded once as a closed loop under the in-house controller
-// (bench/HorizonTraces.h) and replayed R times per solver and form through fresh lp::HorizonLps:
+// (bench/HorizonTraces.h) and replayed R times per solver through fresh lp::HorizonLps:
 // sample 0 (from the slack basis) untimed, samples 1..S warm, each solver warm-started its own way
 // through the lp::Solver adapters (GLPK and CLP keep their basis and factorisation between
 // calls, as in bench_tracking). A sample's time is its minimum over the replays (the LPs and the
@@ -14,7 +14,6 @@
 //                                arm-offset:50,arm-wall:50)
 //   LPCTL_BENCH_HORIZON_SAMPLES  S (default 6283: 2π s at 1 ms)
 //   LPCTL_BENCH_HORIZON_REPLAYS  R (default 3)
-//   LPCTL_BENCH_HORIZON_FORMS    comma list of sparse, condensed (default both)
 //   LPCTL_BENCH_HORIZON_SOLVERS  comma list (default simplex,glpk,clp as available)
 //   LPCTL_BENCH_OUT              results folder (default output): bench_horizon.{csv,json}
 #include <algorithm>
@@ -37,7 +36,7 @@
 namespace {
 
 struct CaseResult {
-  std::string scenario, solver, form;
+  std::string scenario, solver;
   int horizon = 0, samples = 0, replays = 0, numCols = 0, numRows = 0, nonOptimal = 0;
   double medianUs = 0, p99Us = 0, maxUs = 0, meanPivots = 0, meanRefactors = 0;
   double medianUpdateUs = 0, finalError = 0;
@@ -77,19 +76,18 @@ const bench::HorizonTrace& traceFor(const std::string& scenario, int horizon, in
 }
 
 void horizonBenchmark(benchmark::State& state, std::string solver, std::string scenario,
-                      int horizon, lp::HorizonForm form, int samples, int replays) {
+                      int horizon, int samples, int replays) {
   const bench::HorizonTrace& tr = traceFor(scenario, horizon, samples);
   bench::ReplayCosts c;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
-    c = bench::replayHorizon(tr, solver, form, replays);
+    c = bench::replayHorizon(tr, solver, replays);
     state.SetIterationTime(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   CaseResult r;
   r.scenario = scenario;
   r.solver = solver;
-  r.form = lp::toString(form);
   r.horizon = horizon;
   r.samples = static_cast<int>(c.solveUs.size());
   r.replays = replays;
@@ -112,8 +110,8 @@ void horizonBenchmark(benchmark::State& state, std::string solver, std::string s
     const double factor = std::atof(dump) > 0 ? std::atof(dump) : 5.0;
     for (int i = 0; i < r.samples; ++i)
       if (c.solveUs[i] > factor * r.medianUs)
-        std::fprintf(stderr, "%s H=%d %s %s sample %d: %.2f us, %d pivots, %d refactors\n",
-                     scenario.c_str(), horizon, r.form.c_str(), solver.c_str(), i + 1,
+        std::fprintf(stderr, "%s H=%d %s sample %d: %.2f us, %d pivots, %d refactors\n",
+                     scenario.c_str(), horizon, solver.c_str(), i + 1,
                      c.solveUs[i], c.iterations[i], c.refactorizations[i]);
   }
   state.counters["median_us"] = r.medianUs;
@@ -123,22 +121,20 @@ void horizonBenchmark(benchmark::State& state, std::string solver, std::string s
   gResults.push_back(r);
 }
 
-const CaseResult* find(const std::string& scenario, int horizon, const std::string& solver,
-                       const std::string& form) {
+const CaseResult* find(const std::string& scenario, int horizon, const std::string& solver) {
   for (const CaseResult& r : gResults)
-    if (r.scenario == scenario && r.horizon == horizon && r.solver == solver && r.form == form)
+    if (r.scenario == scenario && r.horizon == horizon && r.solver == solver)
       return &r;
   return nullptr;
 }
 
 void printTable() {
   std::cout << "\nPer-sample warm solve (us; minimum over replays per sample; samples 1..S)\n"
-            << "scenario      H   form       solver    N     M    median      p99      max  "
+            << "scenario      H   solver    N     M    median      p99      max  "
                "pivots/sample  refactors/sample  update us  non-optimal\n";
   for (const CaseResult& r : gResults)
     std::cout << std::left << std::setw(12) << r.scenario << std::right << std::setw(4)
-              << r.horizon << "  " << std::left << std::setw(10) << r.form << std::setw(8)
-              << r.solver << std::right << std::setw(5) << r.numCols << std::setw(6) << r.numRows
+              << r.horizon << "  " << std::left << std::setw(8) << r.solver << std::right << std::setw(5) << r.numCols << std::setw(6) << r.numRows
               << std::fixed << std::setprecision(2) << std::setw(9) << r.medianUs << std::setw(9)
               << r.p99Us << std::setw(9) << r.maxUs << std::setw(15) << r.meanPivots
               << std::setw(18) << r.meanRefactors << std::setw(11) << r.medianUpdateUs
@@ -146,14 +142,13 @@ void printTable() {
   std::cout << "\nIn-house / min(GLPK, CLP) (issue 10 target: <= 0.1 for median and p99)\n";
   for (const CaseResult& r : gResults) {
     if (r.solver != "simplex") continue;
-    const CaseResult* g = find(r.scenario, r.horizon, "glpk", r.form);
-    const CaseResult* c = find(r.scenario, r.horizon, "clp", r.form);
+    const CaseResult* g = find(r.scenario, r.horizon, "glpk");
+    const CaseResult* c = find(r.scenario, r.horizon, "clp");
     if (!g && !c) continue;
     const double refMedian = std::min(g ? g->medianUs : 1e300, c ? c->medianUs : 1e300);
     const double refP99 = std::min(g ? g->p99Us : 1e300, c ? c->p99Us : 1e300);
     std::cout << std::left << std::setw(12) << r.scenario << std::right << std::setw(4)
-              << r.horizon << "  " << std::left << std::setw(10) << r.form << std::right
-              << std::fixed << std::setprecision(3) << "  median " << r.medianUs / refMedian
+              << r.horizon << std::fixed << std::setprecision(3) << "  median " << r.medianUs / refMedian
               << " (" << std::setprecision(2) << r.medianUs << " vs " << refMedian << " us)"
               << std::setprecision(3) << "   p99 " << r.p99Us / refP99 << " ("
               << std::setprecision(2) << r.p99Us << " vs " << refP99 << " us)\n";
@@ -162,17 +157,17 @@ void printTable() {
 
 void writeOutputs() {
   std::ostringstream csv, json;
-  csv << "scenario,horizon,form,solver,N,M,samples,replays,median_us,p99_us,max_us,mean_pivots,"
+  csv << "scenario,horizon,solver,N,M,samples,replays,median_us,p99_us,max_us,mean_pivots,"
          "mean_refactorizations,median_update_us,non_optimal,final_error\n";
   json << "{\n  \"horizon\": [\n";
   for (std::size_t i = 0; i < gResults.size(); ++i) {
     const CaseResult& r = gResults[i];
-    csv << r.scenario << ',' << r.horizon << ',' << r.form << ',' << r.solver << ',' << r.numCols
+    csv << r.scenario << ',' << r.horizon << ',' << r.solver << ',' << r.numCols
         << ',' << r.numRows << ',' << r.samples << ',' << r.replays << ',' << r.medianUs << ','
         << r.p99Us << ',' << r.maxUs << ',' << r.meanPivots << ',' << r.meanRefactors << ','
         << r.medianUpdateUs << ',' << r.nonOptimal << ',' << r.finalError << "\n";
     json << "    {\"scenario\": \"" << r.scenario << "\", \"horizon\": " << r.horizon
-         << ", \"form\": \"" << r.form << "\", \"solver\": \"" << r.solver << "\", \"N\": "
+         << ", \"solver\": \"" << r.solver << "\", \"N\": "
          << r.numCols << ", \"M\": " << r.numRows << ", \"samples\": " << r.samples
          << ", \"replays\": " << r.replays << ", \"median_us\": " << r.medianUs
          << ", \"p99_us\": " << r.p99Us << ", \"max_us\": " << r.maxUs
@@ -198,20 +193,16 @@ int main(int argc, char** argv) {
   const int replays = bench::envInt("LPCTL_BENCH_HORIZON_REPLAYS", 3);
   const std::vector<std::string> cases = bench::envList(
       "LPCTL_BENCH_HORIZON_CASES", {"mass-offset:50", "mass-offset:200", "arm-offset:50", "arm-wall:50"});
-  const std::vector<std::string> forms =
-      bench::envList("LPCTL_BENCH_HORIZON_FORMS", {"sparse", "condensed"});
   const std::vector<std::string> solvers =
       bench::envList("LPCTL_BENCH_HORIZON_SOLVERS", lp::availableSolvers());
   for (const std::string& c : cases) {
     const auto colon = c.find(':');
     const std::string scenario = c.substr(0, colon);
     const int horizon = colon == std::string::npos ? 50 : std::atoi(c.c_str() + colon + 1);
-    for (const std::string& form : forms)
-      for (const std::string& solver : solvers) {
-        const std::string name = "horizon/" + scenario + "/H:" + std::to_string(horizon) + "/" +
-                                 form + "/" + solver;
+    for (const std::string& solver : solvers) {
+        const std::string name = "horizon/" + scenario + "/H:" + std::to_string(horizon) + "/" + solver;
         benchmark::RegisterBenchmark(name.c_str(), horizonBenchmark, solver, scenario, horizon,
-                                     lp::parseHorizonForm(form), samples, replays)
+                                     samples, replays)
             ->Iterations(1)
             ->UseManualTime()
             ->Unit(benchmark::kMillisecond);

@@ -3,12 +3,11 @@
 namespace lp::detail {
 
 void HorizonLayout::setUp(int nIn, int rIn, int HIn, int mGIn, const std::vector<int>& bounded,
-                          bool condensedIn, bool split, bool rateIn, bool softIn) {
+                          bool split, bool rateIn, bool softIn) {
   n = nIn;
   r = rIn;
   H = HIn;
   mG = mGIn;
-  condensed = condensedIn;
   rate = rateIn;
   soft = softIn;
   splitSteps = split ? H : 1;

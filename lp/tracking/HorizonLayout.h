@@ -4,7 +4,7 @@
 // entry sits where. Not part of the public API.
 //
 // Columns, in this order (j = step 0..H−1; for e and v, step j is x̂(j+1)):
-//   e⁺(j, i), e⁻(j, i)        nH each
+//   e⁺(j, i), e⁻(j, i)        nH each, state-major (i·H + j: a state's bounds are one run)
 //   u(j, l)                   rH (u⁺ when split)
 //   u⁻(j, l)                  r·splitSteps (splitSteps = H with R > 0, else 1: u(0) only)
 //   d⁺(j, l), d⁻(j, l)        rH each, with S > 0
@@ -22,7 +22,7 @@ namespace lp::detail {
 
 struct HorizonLayout {
   int n = 0, r = 0, H = 0, mG = 0, nb = 0;
-  bool condensed = false, rate = false, soft = false;
+  bool rate = false, soft = false;
   int splitSteps = 1;
   std::vector<int> boundedState;  // nb states with a finite θ or λ
   std::vector<int> boundIndex;    // n: b of state i, or −1
@@ -33,11 +33,11 @@ struct HorizonLayout {
   // Row offsets.
   int dyn = 0, rateRow = 0, softRow = 0, gRow = 0, numRows = 0;
 
-  void setUp(int n, int r, int H, int mG, const std::vector<int>& bounded, bool condensed,
-             bool split, bool rate, bool soft);
+  void setUp(int n, int r, int H, int mG, const std::vector<int>& bounded, bool split, bool rate,
+             bool soft);
 
-  int ePlusCol(int j, int i) const { return ePlus + j * n + i; }
-  int eMinusCol(int j, int i) const { return eMinus + j * n + i; }
+  int ePlusCol(int j, int i) const { return ePlus + i * H + j; }
+  int eMinusCol(int j, int i) const { return eMinus + i * H + j; }
   int uCol(int j, int l) const { return u + j * r + l; }
   int uMinusCol(int j, int l) const { return uMinus + j * r + l; }  // j < splitSteps
   int dPlusCol(int j, int l) const { return dPlus + j * r + l; }
@@ -51,15 +51,12 @@ struct HorizonLayout {
   int gRowOf(int j, int g) const { return gRow + j * mG + g; }
 };
 
-// The current model data the column entries are made of. phi, delta, G: compressed column-major
-// sparse matrices (patterns fixed). Condensed form only: power[k] = Φ^k Δ (dense n × r) and
-// powerPattern[k] its structural pattern (n·r flags, column-major), k = 0..H−1.
+// The current model data the column entries are made of: compressed column-major sparse
+// matrices (patterns fixed).
 struct HorizonData {
   const Eigen::SparseMatrix<double>* phi = nullptr;
   const Eigen::SparseMatrix<double>* delta = nullptr;
   const Eigen::SparseMatrix<double>* G = nullptr;
-  const std::vector<Eigen::MatrixXd>* power = nullptr;
-  const std::vector<std::vector<char>>* powerPattern = nullptr;
 };
 
 // Calls f(row, value) for every entry of column col, in a fixed order (the storage order of the
@@ -70,10 +67,10 @@ void forEachEntry(const HorizonLayout& L, const HorizonData& D, int col, F&& f) 
   if (col < L.u) {  // e⁺ / e⁻
     const bool plus = col < L.eMinus;
     const int k = col - (plus ? L.ePlus : L.eMinus);
-    const int j = k / L.n, i = k % L.n;
+    const int i = k / L.H, j = k % L.H;
     const double sign = plus ? 1.0 : -1.0;
     f(L.dynRow(j, i), sign);
-    if (!L.condensed && j + 1 < L.H)
+    if (j + 1 < L.H)
       for (It it(*D.phi, i); it; ++it) f(L.dynRow(j + 1, static_cast<int>(it.row())), -sign * it.value());
     if (L.soft && L.boundIndex[i] >= 0) f(L.softRowOf(j, L.boundIndex[i]), sign);
     if (L.mG > 0)
@@ -85,16 +82,7 @@ void forEachEntry(const HorizonLayout& L, const HorizonData& D, int col, F&& f) 
     const int k = col - (minus ? L.uMinus : L.u);
     const int j = k / L.r, l = k % L.r;
     const double sign = minus ? -1.0 : 1.0;
-    if (!L.condensed) {
-      for (It it(*D.delta, l); it; ++it) f(L.dynRow(j, static_cast<int>(it.row())), -sign * it.value());
-    } else {
-      for (int m = j; m < L.H; ++m) {
-        const Eigen::MatrixXd& P = (*D.power)[m - j];
-        const char* pat = (*D.powerPattern)[m - j].data() + static_cast<std::size_t>(l) * L.n;
-        for (int i = 0; i < L.n; ++i)
-          if (pat[i]) f(L.dynRow(m, i), -sign * P(i, l));
-      }
-    }
+    for (It it(*D.delta, l); it; ++it) f(L.dynRow(j, static_cast<int>(it.row())), -sign * it.value());
     if (L.rate) {
       f(L.rateRowOf(j, l), sign);
       if (j + 1 < L.H) f(L.rateRowOf(j + 1, l), -sign);

@@ -11,17 +11,6 @@
 
 namespace lp {
 
-HorizonForm parseHorizonForm(const std::string& name) {
-  if (name == "sparse") return HorizonForm::kSparse;
-  if (name == "condensed") return HorizonForm::kCondensed;
-  throw std::invalid_argument("horizon LP form '" + name +
-                              "' is not known (expected 'sparse' or 'condensed')");
-}
-
-const char* toString(HorizonForm form) {
-  return form == HorizonForm::kSparse ? "sparse" : "condensed";
-}
-
 namespace {
 
 using It = Eigen::SparseMatrix<double>::InnerIterator;
@@ -102,8 +91,6 @@ struct HorizonLp::Impl {
   HorizonLpSpec spec;  // phi, delta, constraints: compressed, values current
   int n = 0, r = 0, H = 0, mG = 0;
   detail::HorizonLayout L;
-  std::vector<Eigen::MatrixXd> power;            // condensed: Φ^k Δ
-  std::vector<std::vector<char>> powerPattern;   // condensed: structural pattern of Φ^k Δ
   Eigen::VectorXd wTerminal;                     // n (zeros when not given)
   Eigen::VectorXd tieWeight;                     // r: ε_l
   Model model;
@@ -113,7 +100,7 @@ struct HorizonLp::Impl {
   bool phiChanged = false, deltaChanged = false, gChanged = false;
   bool resendAll = false;  // a solver setter threw: send every value at the next update
   std::vector<char> rowDirty, colDirty;
-  Eigen::VectorXd work, work2, rhs, gWork;  // n, n, nH, m_G
+  Eigen::VectorXd work, rhs, gWork;  // n, nH, m_G
   Eigen::MatrixXd targets;           // n × H of the last solve
   Eigen::VectorXd uLast;             // last returned input
 
@@ -122,13 +109,10 @@ struct HorizonLp::Impl {
     d.phi = &spec.phi;
     d.delta = &spec.delta;
     d.G = &spec.constraints;
-    d.power = &power;
-    d.powerPattern = &powerPattern;
     return d;
   }
 
   void validate(const HorizonLpSpec& s) const;
-  void computePowers();
   void computeTieWeights();
   double columnCost(int col) const;
   void columnBox(int col, double* lo, double* up) const;
@@ -191,26 +175,7 @@ void HorizonLp::Impl::validate(const HorizonLpSpec& s) const {
   requireOrdered(s.xLower, s.xUpper, "state bounds (xLower, xUpper)");
 }
 
-void HorizonLp::Impl::computePowers() {
-  power.resize(H);
-  powerPattern.resize(H);
-  power[0] = Eigen::MatrixXd(spec.delta);
-  powerPattern[0].assign(static_cast<std::size_t>(n) * r, 0);
-  for (int l = 0; l < r; ++l)
-    for (It it(spec.delta, l); it; ++it) powerPattern[0][l * n + it.row()] = 1;
-  for (int k = 1; k < H; ++k) {
-    power[k].resize(n, r);
-    powerPattern[k].assign(static_cast<std::size_t>(n) * r, 0);
-    for (int l = 0; l < r; ++l) {
-      multiply(spec.phi, power[k - 1].col(l).data(), power[k].col(l).data());
-      for (int c = 0; c < n; ++c)  // structural: Φ's pattern times the previous pattern
-        if (powerPattern[k - 1][l * n + c])
-          for (It it(spec.phi, c); it; ++it) powerPattern[k][l * n + it.row()] = 1;
-    }
-  }
-}
-
-// Reuses multiply(): only the magnitudes matter, the powers are recomputed from Φ and Δ here.
+// σ_l from the powers Φ^{j−1} Δ (dense, set-up only).
 void HorizonLp::Impl::computeTieWeights() {
   tieWeight.resize(r);
   Eigen::MatrixXd P(spec.delta), next(n, r);
@@ -240,7 +205,7 @@ void HorizonLp::Impl::computeTieWeights() {
 double HorizonLp::Impl::columnCost(int col) const {
   if (col < L.u) {
     const int k = col - (col < L.eMinus ? L.ePlus : L.eMinus);
-    const int j = k / n, i = k % n;
+    const int i = k / H, j = k % H;
     return spec.weights[i] + (j == H - 1 ? wTerminal[i] : 0.0);
   }
   if (col < L.dPlus) {
@@ -279,12 +244,10 @@ void HorizonLp::Impl::build() {
   for (int i = 0; i < n; ++i)
     if (std::isfinite(spec.xLower[i]) || std::isfinite(spec.xUpper[i])) bounded.push_back(i);
   const bool soft = spec.softStateBoundWeight > 0.0;
-  L.setUp(n, r, H, mG, bounded, spec.form == HorizonForm::kCondensed, spec.inputWeight > 0.0,
-          spec.rateWeight > 0.0, soft);
-  if (L.condensed) computePowers();
+  L.setUp(n, r, H, mG, bounded, spec.inputWeight > 0.0, spec.rateWeight > 0.0, soft);
   computeTieWeights();
   model = Model{};
-  model.name = L.condensed ? "horizon_condensed" : "horizon_sparse";
+  model.name = "horizon";
   for (int i = 0; i < L.numRows; ++i) {
     const bool inequality = i >= L.softRow;  // soft and G rows: per-sample bounds, start free
     model.addRow(inequality ? -kInf : 0.0, inequality ? kInf : 0.0);
@@ -307,7 +270,6 @@ void HorizonLp::Impl::build() {
   rowDirty.assign(L.numRows, 0);
   colDirty.assign(L.numCols, 0);
   work = Eigen::VectorXd::Zero(n);
-  work2 = Eigen::VectorXd::Zero(n);
   rhs = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n) * H);
   gWork = Eigen::VectorXd::Zero(mG);
   targets = Eigen::MatrixXd::Zero(n, H);
@@ -333,7 +295,6 @@ void HorizonLp::Impl::refreshCoefficients(int firstCol, int endCol) {
 
 void HorizonLp::Impl::applyModelChanges() {
   if (!(phiChanged || deltaChanged || gChanged || resendAll)) return;
-  if (L.condensed && (phiChanged || deltaChanged)) computePowers();
   if (phiChanged || gChanged || resendAll) refreshCoefficients(L.ePlus, L.u);
   if (phiChanged || deltaChanged || resendAll) refreshCoefficients(L.u, L.dPlus);
   phiChanged = deltaChanged = gChanged = false;
@@ -345,21 +306,10 @@ void HorizonLp::Impl::writeSample(const HorizonSample& sm) {
   const double* c = sm.c ? sm.c->data() : nullptr;
   targets = t;  // same size: no allocation
   // Dynamics rows (the prediction's right-hand sides).
-  if (!L.condensed) {
-    multiply(spec.phi, x.data(), work.data());  // Φ x(k)
-    for (int j = 0; j < H; ++j) {
-      if (j > 0) multiply(spec.phi, t.col(j - 1).data(), work.data());  // Φ t(j−1)
-      for (int i = 0; i < n; ++i) rhs[j * n + i] = work[i] + (c ? c[i] : 0.0) - t(i, j);
-    }
-  } else {
-    work = x;  // f(0) = x(k); f(j+1) = Φ f(j) + c
-    for (int j = 0; j < H; ++j) {
-      multiply(spec.phi, work.data(), work2.data());
-      for (int i = 0; i < n; ++i) {
-        work[i] = work2[i] + (c ? c[i] : 0.0);
-        rhs[j * n + i] = work[i] - t(i, j);
-      }
-    }
+  multiply(spec.phi, x.data(), work.data());  // Φ x(k)
+  for (int j = 0; j < H; ++j) {
+    if (j > 0) multiply(spec.phi, t.col(j - 1).data(), work.data());  // Φ t(j−1)
+    for (int i = 0; i < n; ++i) rhs[j * n + i] = work[i] + (c ? c[i] : 0.0) - t(i, j);
   }
   for (int k = 0; k < n * H; ++k) setRow(L.dynRow(0, 0) + k, rhs[k], rhs[k]);
   if (L.rate)
@@ -447,7 +397,6 @@ int HorizonLp::horizon() const { return impl_->H; }
 int HorizonLp::numStates() const { return impl_->n; }
 int HorizonLp::numInputs() const { return impl_->r; }
 int HorizonLp::numConstraints() const { return impl_->mG; }
-HorizonForm HorizonLp::form() const { return impl_->spec.form; }
 int HorizonLp::numCols() const { return impl_->L.numCols; }
 int HorizonLp::numRows() const { return impl_->L.numRows; }
 const Model& HorizonLp::model() const { return impl_->model; }

@@ -15,19 +15,21 @@
 // the next sample). Units are the plant's; the prediction step Δt_pred is the caller's (it is in
 // Φ, Δ, c and in the targets' times), it may be coarser than the sample time.
 //
-// Formulations (HorizonForm; both pose the same LP on the same columns, so they have the same
-// optimum and, after the tie-break, the same u):
-// - kSparse (default, the faster one, see bench/bench_horizon.cpp): the predicted errors are the
-//   variables, x̂(j) = t(j) + e⁺(j) − e⁻(j), e± ≥ 0, and the dynamics are nH equality rows
-//       e(1) − Δ u(0)            = Φ x(k) + c − t(1)
+// Formulation (sparse: the predicted errors are the variables): x̂(j) = t(j) + e⁺(j) − e⁻(j),
+// e± ≥ 0, and the dynamics are nH equality rows
+//       e(1) − Δ u(0)              = Φ x(k) + c − t(1)
 //       e(j) − Φ e(j−1) − Δ u(j−1) = c + Φ t(j−1) − t(j)        (j = 2..H)
-//   (e = e⁺ − e⁻). Each column has O(nnz(Φ) or nnz(Δ)) entries; a time-varying Δ changes H·nnz(Δ)
-//   coefficients (in the u columns only), a time-varying Φ (H−1)·nnz(Φ) (in the e columns).
-// - kCondensed: the dynamics rows premultiplied by the block lower-triangular [Φ^{j−m}]:
-//       e(j) − Σ_{m<j} Φ^{j−1−m} Δ u(m) = Φ^j x(k) + Σ_{m<j} Φ^m c − t(j),
-//   so every e column is a unit column but the u columns hold the H(H+1)/2 blocks Φ^k Δ (their
-//   structural pattern), all of which change with Φ or Δ.
-// Both: hard state bounds are column bounds of the error split (as in lp::TrackingLp's compact
+// (e = e⁺ − e⁻). Each column has O(nnz(Φ) or nnz(Δ)) entries; a time-varying Δ changes H·nnz(Δ)
+// coefficients (in the u columns only), a time-varying Φ (H−1)·nnz(Φ) (in the e columns).
+// The condensed alternative (the same rows premultiplied by the block lower-triangular [Φ^{j−m}]:
+// e(j) − Σ_{m<j} Φ^{j−1−m} Δ u(m) = Φ^j x(k) + Σ_{m<j} Φ^m c − t(j); same columns, unit e columns,
+// the H(H+1)/2 blocks Φ^k Δ in the u columns) was measured and removed (bench_horizon at commit
+// 801a5ee, in-house median / p99 per sample): mass-offset H = 50 sparse 0.80 / 30 µs, condensed
+// 5.8 / 63 µs; mass-offset H = 200 condensed 38 / 4930 µs; arm-offset H = 50 sparse 32 / 75 µs,
+// condensed 917 / 5256 µs (all its blocks change with Δ). It is never smaller in L1 form: the
+// error split keeps every predicted state's columns, so condensing removes no column, only adds
+// fill.
+// Hard state bounds are column bounds of the error split (as in lp::TrackingLp's compact
 // form): e⁺ ∈ [max(0, θ − t), max(0, λ − t)], e⁻ ∈ [max(0, t − λ), max(0, t − θ)], whose
 // differences are exactly [θ − t, λ − t]; input bounds are column bounds of u. G rows:
 //       G (e⁺(j) − e⁻(j)) ≤ h − G t(j)          (m_G rows per step).
@@ -52,8 +54,8 @@
 // HorizonSolution::objective reports J without the ε term.
 //
 // Per-sample cost: O(H·(n + nnz(Φ) + m_G·n)) updates of right-hand sides and bounds, only the
-// changed values sent to the solver (row bounds in runs through Solver::setRowBoundsRange);
-// model changes O(H·nnz(Δ)) (sparse) when Δ changes. No heap allocation in HorizonLp itself
+// changed values sent to the solver (in runs through Solver::set{Row,Col}BoundsRange); model
+// changes O(H·nnz(Δ)) when Δ changes. No heap allocation in HorizonLp itself
 // after the first solve. Not thread-safe.
 #pragma once
 
@@ -68,12 +70,6 @@
 
 namespace lp {
 
-enum class HorizonForm { kSparse, kCondensed };
-
-// "sparse" | "condensed". Throws std::invalid_argument naming the input and the accepted names.
-HorizonForm parseHorizonForm(const std::string& name);
-const char* toString(HorizonForm form);
-
 // Relative size of the tie-break cost on |u(0)| (header).
 inline constexpr double kHorizonTieBreak = 1e-6;
 // Largest horizon accepted (the issue's --horizon range).
@@ -82,7 +78,6 @@ inline constexpr int kMaxHorizon = 200;
 // The fixed part of a horizon LP.
 struct HorizonLpSpec {
   int horizon = 1;  // H, 1 .. kMaxHorizon
-  HorizonForm form = HorizonForm::kSparse;
   // n × n and n × r: the sparsity patterns for the whole run (every entry that may ever be
   // non-zero stored; stored zeros allowed); their values are the initial model.
   Eigen::SparseMatrix<double> phi;
@@ -138,7 +133,6 @@ class HorizonLp {
   int numStates() const;
   int numInputs() const;
   int numConstraints() const;  // m_G
-  HorizonForm form() const;
   int numCols() const;
   int numRows() const;
 

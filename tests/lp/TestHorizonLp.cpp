@@ -1,7 +1,7 @@
 // lp::HorizonLp, the receding-horizon L1 tracking LP, against what it must reproduce and what it
 // promises: at H = 1 with the Euler model it is lp::TrackingLp (same u on every sample of closed
 // loops of the mass, a chain and an arm-like time-varying plant); every solver applies the same u
-// after the tie-break; the sparse and condensed forms agree; the plan obeys the prediction model,
+// after the tie-break; the plan obeys the prediction model,
 // the state bounds and G x̂ ≤ h; soft bounds return the least-violating input where hard bounds are
 // infeasible; input and rate weights do what their closed forms say; and the per-sample update and
 // warm solve allocate nothing.
@@ -29,18 +29,14 @@ using horizon_test::kDt;
 using horizon_test::sineStack;
 using horizon_test::sparse;
 using lp::Discretization;
-using lp::HorizonForm;
 using lp::Status;
 
-constexpr HorizonForm kForms[] = {HorizonForm::kSparse, HorizonForm::kCondensed};
-
 // Chain (n = 2: the mass) horizon spec with the model discretised over dtPred.
-lp::HorizonLpSpec chainSpec(int n, int H, double dtPred, Discretization d, HorizonForm form,
-                            Eigen::VectorXd weights, double umax, Eigen::VectorXd xmax) {
+lp::HorizonLpSpec chainSpec(int n, int H, double dtPred, Discretization d, Eigen::VectorXd weights,
+                            double umax, Eigen::VectorXd xmax) {
   const lp::DiscreteModel m = chainModel(n, dtPred, d);
   lp::HorizonLpSpec s;
   s.horizon = H;
-  s.form = form;
   s.phi = sparse(m.phi);
   s.delta = sparse(m.delta);
   s.weights = std::move(weights);
@@ -53,8 +49,8 @@ lp::HorizonLpSpec chainSpec(int n, int H, double dtPred, Discretization d, Horiz
 
 // The mass-offset set-up of issue 10 (u_max = 10, |position| ≤ 6, weights [10, 1]) with a 5 ms
 // prediction step, long enough a look-ahead (49 · 10 · 5 ms > 1) to correct the offset.
-lp::HorizonLpSpec massOffsetSpec(int H, HorizonForm form = HorizonForm::kSparse) {
-  return chainSpec(2, H, 5e-3, Discretization::kZeroOrderHold, form, Eigen::Vector2d(10, 1), 10.0,
+lp::HorizonLpSpec massOffsetSpec(int H) {
+  return chainSpec(2, H, 5e-3, Discretization::kZeroOrderHold, Eigen::Vector2d(10, 1), 10.0,
                    Eigen::Vector2d(6.0, lp::kInf));
 }
 
@@ -76,7 +72,7 @@ struct OneStepCase {
 
 // Runs TrackingLp (compact, the report's x_d(k) target) and HorizonLp (H = 1, Euler) side by side
 // on the closed loop driven by TrackingLp's input; the arm-like plant relinearises every sample.
-void expectSameInputsAsTrackingLp(const OneStepCase& c, bool armLike, int samples, HorizonForm form,
+void expectSameInputsAsTrackingLp(const OneStepCase& c, bool armLike, int samples,
                                   int* nonOptimal) {
   const int n = c.n, r = c.r;
   Eigen::MatrixXd phi, delta;
@@ -110,7 +106,6 @@ void expectSameInputsAsTrackingLp(const OneStepCase& c, bool armLike, int sample
 
   lp::HorizonLpSpec hs;
   hs.horizon = 1;
-  hs.form = form;
   hs.phi = sparse(phi);
   hs.delta = ts.delta;
   hs.weights = c.weights;
@@ -147,7 +142,7 @@ void expectSameInputsAsTrackingLp(const OneStepCase& c, bool armLike, int sample
     if (a.status != Status::kOptimal) ++*nonOptimal;
     for (int l = 0; l < r; ++l)
       ASSERT_NEAR(u1[l], u2[l], 1e-9 * std::max(1.0, std::abs(u1[l])))
-          << c.name << " " << lp::toString(form) << " sample " << k << " input " << l;
+          << c.name << " sample " << k << " input " << l;
     if (a.status == Status::kOptimal) {
       ASSERT_NEAR(a.objective, b.objective, 1e-9 * std::max(1.0, a.objective)) << c.name << " " << k;
     }
@@ -174,19 +169,17 @@ TEST(HorizonLp, OneStepEqualsTrackingLpOnClosedLoops) {
         Eigen::Vector4d::Constant(1e3), ArmLike::reference(0) + Eigen::Vector4d(0.05, 0.05, 0, 0)},
        true},
   };
-  for (const auto& [c, arm] : cases)
-    for (HorizonForm form : kForms) {
-      int nonOptimal = 0;
-      expectSameInputsAsTrackingLp(c, arm, 2500, form, &nonOptimal);
-      if (c.name == "mass-offset") EXPECT_GT(nonOptimal, 0) << "the infeasible samples were expected";
-      else EXPECT_EQ(nonOptimal, 0) << c.name;
-    }
+  for (const auto& [c, arm] : cases) {
+    int nonOptimal = 0;
+    expectSameInputsAsTrackingLp(c, arm, 2500, &nonOptimal);
+    if (c.name == "mass-offset") EXPECT_GT(nonOptimal, 0) << "the infeasible samples were expected";
+    else EXPECT_EQ(nonOptimal, 0) << c.name;
+  }
 }
 
 TEST(HorizonLp, TerminalWeightAtHorizonOneAddsToTheWeights) {
   const Eigen::Vector2d w(1, 3), wT(4, 0.5);
-  lp::HorizonLpSpec a = chainSpec(2, 1, kDt, Discretization::kEuler, HorizonForm::kSparse, w, 10,
-                                  Eigen::Vector2d(6, 50));
+  lp::HorizonLpSpec a = chainSpec(2, 1, kDt, Discretization::kEuler, w, 10, Eigen::Vector2d(6, 50));
   lp::HorizonLpSpec b = a;
   a.terminalWeights = wT;
   b.weights = w + wT;
@@ -204,7 +197,7 @@ TEST(HorizonLp, TerminalWeightAtHorizonOneAddsToTheWeights) {
   EXPECT_NEAR(sa.objective, sb.objective, 1e-12);
 }
 
-// ---- the plan obeys the model; solvers and forms agree ----
+// ---- the plan obeys the model; solvers agree ----
 
 struct LoopResult {
   std::vector<Eigen::VectorXd> u;
@@ -257,20 +250,8 @@ TEST(HorizonLp, EverySolverAppliesTheSameInput) {
     }
 }
 
-TEST(HorizonLp, SparseAndCondensedFormsAgree) {
-  const int samples = 1200;
-  const LoopResult a = massOffsetLoops(massOffsetSpec(50, HorizonForm::kSparse), {"simplex"},
-                                       samples, 5e-3)[0];
-  const LoopResult b = massOffsetLoops(massOffsetSpec(50, HorizonForm::kCondensed), {"simplex"},
-                                       samples, 5e-3)[0];
-  for (int k = 0; k < samples; ++k) {
-    ASSERT_NEAR(a.u[k][0], b.u[k][0], 1e-7) << "sample " << k;
-    ASSERT_NEAR(a.objective[k], b.objective[k], 1e-8 * (1 + a.objective[k])) << "sample " << k;
-  }
-}
-
-// The arm-like plant with Δ and c relinearised every sample, H = 10: both forms and all solvers
-// return the same input, and each plan satisfies its prediction model step by step.
+// The arm-like plant with Δ and c relinearised every sample, H = 10: all solvers return the same
+// input, and each plan satisfies its prediction model step by step.
 TEST(HorizonLp, TimeVaryingModelPlansObeyThePrediction) {
   const int H = 10, samples = 400;
   const double dtPred = 2e-2;  // (H − 1) · 10 · Δt_pred > 1: the look-ahead corrects offsets
@@ -288,12 +269,10 @@ TEST(HorizonLp, TimeVaryingModelPlansObeyThePrediction) {
   spec.xUpper = Eigen::Vector4d::Constant(1e3);
   std::vector<std::unique_ptr<lp::HorizonLp>> lps;
   std::vector<std::string> names;
-  for (HorizonForm form : kForms)
-    for (const auto& name : lp::availableSolvers()) {
-      spec.form = form;
-      lps.push_back(std::make_unique<lp::HorizonLp>(spec, lp::makeSolver(name)));
-      names.push_back(name + "/" + lp::toString(form));
-    }
+  for (const auto& name : lp::availableSolvers()) {
+    lps.push_back(std::make_unique<lp::HorizonLp>(spec, lp::makeSolver(name)));
+    names.push_back(name);
+  }
   Eigen::MatrixXd targets(4, H), states, inputs, planPhi, planDelta;
   Eigen::VectorXd planC;
   for (int k = 0; k < samples; ++k) {
@@ -350,9 +329,8 @@ TEST(HorizonLp, TieBreakPicksTheOptimalFirstInputOfLeastMagnitude) {
                                    {-5, -2, 1e6, -2.0},
                                    {-10, 10, free3 - 3 * kDt, -3.0}};  // x3 bound: u(0) ≤ −3
   for (const auto& name : lp::availableSolvers())
-    for (HorizonForm form : kForms)
       for (const Case& c : cases) {
-        lp::HorizonLpSpec s = chainSpec(3, 2, kDt, Discretization::kEuler, form, w, 10,
+        lp::HorizonLpSpec s = chainSpec(3, 2, kDt, Discretization::kEuler, w, 10,
                                         Eigen::Vector3d(1e6, 1e6, 1e6));
         s.uLower[0] = c.lo;
         s.uUpper[0] = c.hi;
@@ -363,8 +341,7 @@ TEST(HorizonLp, TieBreakPicksTheOptimalFirstInputOfLeastMagnitude) {
         sm.targets = &targets;
         Eigen::VectorXd u;
         ASSERT_EQ(hz.solve(sm, &u).status, Status::kOptimal) << name;
-        EXPECT_NEAR(u[0], c.expected, 1e-9) << name << " " << lp::toString(form) << " box [" << c.lo
-                                            << ", " << c.hi << "]";
+        EXPECT_NEAR(u[0], c.expected, 1e-9) << name << " box [" << c.lo << ", " << c.hi << "]";
       }
 }
 
@@ -377,8 +354,7 @@ TEST(HorizonLp, SoftBoundsReturnTheLeastViolatingInputWhereHardBoundsAreInfeasib
   fillTargets([](double t) { return sineStack(2, t); }, 1.0, 1e-2, &targets);
   for (const auto& name : lp::availableSolvers()) {
     lp::HorizonLpSpec s = chainSpec(2, 50, 1e-2, Discretization::kZeroOrderHold,
-                                    HorizonForm::kSparse, Eigen::Vector2d(1, 1), 10,
-                                    Eigen::Vector2d(6, lp::kInf));
+                                    Eigen::Vector2d(1, 1), 10, Eigen::Vector2d(6, lp::kInf));
     lp::HorizonSample sm;
     const Eigen::VectorXd xv = x;
     sm.x = &xv;
@@ -467,8 +443,8 @@ TEST(HorizonLp, InputAndRateWeightsPullTowardsZeroAndThePreviousInput) {
   const Eigen::VectorXd x = sineStack(2, 0.3) + Eigen::Vector2d(0.2, 0);
   Eigen::MatrixXd targets(2, 20), states, inputs;
   fillTargets([](double t) { return sineStack(2, t); }, 0.3, 1e-2, &targets);
-  for (HorizonForm form : kForms) {
-    lp::HorizonLpSpec s = chainSpec(2, 20, 1e-2, Discretization::kZeroOrderHold, form,
+  {
+    lp::HorizonLpSpec s = chainSpec(2, 20, 1e-2, Discretization::kZeroOrderHold,
                                     Eigen::Vector2d(1, 1), 10, Eigen::Vector2d(1e3, 1e3));
     lp::HorizonSample sm;
     sm.x = &x;
@@ -551,11 +527,9 @@ TEST(HorizonLp, RejectsBadSpecsAndSamplesNamingTheField) {
 
 // ---- no heap allocation per sample ----
 
-// The sparse form only: the condensed form's denser basis made the in-house LU grow its storage
-// on later samples (66 allocations in 1300 samples, measured).
 TEST(HorizonLp, WarmSamplesDoNotAllocate) {
-  for (HorizonForm form : {HorizonForm::kSparse}) {
-    lp::HorizonLp hz(massOffsetSpec(50, form), lp::makeSolver("simplex"));
+  {
+    lp::HorizonLp hz(massOffsetSpec(50), lp::makeSolver("simplex"));
     const lp::DiscreteModel plant = chainModel(2, kDt, Discretization::kZeroOrderHold);
     Eigen::VectorXd x = sineStack(2, 0) + Eigen::Vector2d(1, 0), u;
     Eigen::MatrixXd targets(2, 50);
@@ -577,8 +551,8 @@ TEST(HorizonLp, WarmSamplesDoNotAllocate) {
       }
       x = plant.phi * x + plant.delta * u;
     }
-    std::printf("[no-alloc] horizon %s: 1300 warm samples, %ld pivots, %ld allocations\n",
-                lp::toString(form), pivots, allocations);
+    std::printf("[no-alloc] horizon: 1300 warm samples, %ld pivots, %ld allocations\n", pivots,
+                allocations);
     EXPECT_GT(pivots, 0);
     EXPECT_EQ(allocations, 0);
   }
