@@ -42,6 +42,9 @@ struct HorizonSettings {
   Eigen::VectorXd weights, terminalWeights;
   double softStateBoundWeight = 0.0;
   double wallY = 0.3;  // m, arm-wall only
+  // Arm: factored inputs (lp::HorizonLpSpec::inputBasis = the discretisation of [0; I],
+  // K = H(q) = (lower block of B)⁻¹ per sample) instead of Δ = B Δt_pred per sample.
+  bool factoredInputs = true;
 };
 
 // One recorded sequence of horizon LPs (sample k = 0..S).
@@ -50,7 +53,7 @@ struct HorizonTrace {
   lp::HorizonLpSpec spec;  // construction data (Φ, Δ and G initial values)
   bool timeVarying = false, constrained = false;
   std::vector<Eigen::VectorXd> x, c, h;
-  std::vector<Eigen::MatrixXd> targets, delta, G;  // delta, G only when they vary
+  std::vector<Eigen::MatrixXd> targets, delta, G;  // delta (or K), G only when they vary
   double finalError = 0.0;  // max |position error| over the last second of the recorded loop
 };
 
@@ -128,6 +131,19 @@ inline HorizonTrace recordArm(const HorizonSettings& s, bool wall, int samples) 
   tr.timeVarying = true;
   tr.constrained = wall;
   tr.spec = horizonSpec(s, m, 50.0, Eigen::Vector4d::Constant(1e3));
+  // Factored: Δ = Δ0 K⁻¹ with Δ0 the discretisation of B0 = [0; I] and K = (lower block of B)⁻¹.
+  auto inputMap = [](const dynamics::LinearModel& l) -> Eigen::MatrixXd {
+    return l.B.bottomRows(2).inverse();
+  };
+  if (s.factoredInputs) {
+    lp::DiscreteModel basis;
+    Eigen::MatrixXd B0 = Eigen::MatrixXd::Zero(4, 2);
+    B0.bottomRows(2).setIdentity();
+    lp::discretize(s.discretization, lm.A, B0, {}, s.dtPred, &basis);
+    tr.spec.inputBasis = basis.delta.sparseView(0.0, 0.0);
+    tr.spec.inputMap = inputMap(lm);
+    tr.spec.delta = Eigen::SparseMatrix<double>();
+  }
   Eigen::Matrix<double, 1, 4> gRow = Eigen::Matrix<double, 1, 4>::Zero();
   auto wallRow = [&](const Eigen::VectorXd& x, Eigen::VectorXd* h) {
     const Eigen::Vector2d q = x.head(2);
@@ -148,12 +164,13 @@ inline HorizonTrace recordArm(const HorizonSettings& s, bool wall, int samples) 
     plant.model(&lm);
     lp::discretize(s.discretization, lm.A, lm.B, lm.g, s.dtPred, &m);
     horizonTargets(ref, t, s.dtPred, &targets);
-    controller.setPhi(m.phi);
-    controller.setDelta(m.delta);
+    controller.setPhi(m.phi);  // constant for the arm (A = [0 I; 0 0]); checked by setPhi
+    if (s.factoredInputs) controller.setInputMap(inputMap(lm));
+    else controller.setDelta(m.delta);
     tr.x.push_back(x);
     tr.targets.push_back(targets);
     tr.c.push_back(m.c);
-    tr.delta.push_back(m.delta);
+    tr.delta.push_back(s.factoredInputs ? inputMap(lm) : m.delta);
     lp::HorizonSample sm;
     sm.x = &x;
     sm.targets = &targets;
@@ -199,7 +216,10 @@ inline ReplayCosts replayHorizon(const HorizonTrace& tr, const std::string& solv
     c.numRows = lpm.numRows();
     const auto* simplex = dynamic_cast<const lp::Simplex*>(&lpm.solver());
     auto sample = [&](int k) {
-      if (tr.timeVarying) lpm.setDelta(tr.delta[k]);
+      if (tr.timeVarying) {
+        if (lpm.factoredInputs()) lpm.setInputMap(tr.delta[k]);
+        else lpm.setDelta(tr.delta[k]);
+      }
       if (tr.constrained) lpm.setConstraintMatrix(tr.G[k]);
       lp::HorizonSample sm;
       sm.x = &tr.x[k];

@@ -15,6 +15,10 @@
 //   LPCTL_BENCH_HORIZON_SAMPLES  S (default 6283: 2π s at 1 ms)
 //   LPCTL_BENCH_HORIZON_REPLAYS  R (default 3)
 //   LPCTL_BENCH_HORIZON_SOLVERS  comma list (default simplex,glpk,clp as available)
+//   LPCTL_BENCH_HORIZON_FACTORED 1 (default): the arm with factored inputs (accelerations), 0: Δ
+//   LPCTL_BENCH_HORIZON_DTPRED, _DISCRETIZATION, _SOFT: override the prediction step (s), the
+//                                discretisation (euler, zoh) and the soft-bound weight
+//   LPCTL_BENCH_HORIZON_DUMP     factor f: print samples slower than f × median to stderr
 //   LPCTL_BENCH_OUT              results folder (default output): bench_horizon.{csv,json}
 #include <algorithm>
 #include <chrono>
@@ -59,6 +63,7 @@ bench::HorizonSettings settingsFor(const std::string& scenario, int horizon) {
   if (const char* v = std::getenv("LPCTL_BENCH_HORIZON_DISCRETIZATION"))
     s.discretization = lp::parseDiscretization(v);
   if (const char* v = std::getenv("LPCTL_BENCH_HORIZON_SOFT")) s.softStateBoundWeight = std::atof(v);
+  if (const char* v = std::getenv("LPCTL_BENCH_HORIZON_FACTORED")) s.factoredInputs = std::atoi(v) != 0;
   return s;
 }
 

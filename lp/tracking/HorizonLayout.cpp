@@ -3,13 +3,14 @@
 namespace lp::detail {
 
 void HorizonLayout::setUp(int nIn, int rIn, int HIn, int mGIn, const std::vector<int>& bounded,
-                          bool split, bool rateIn, bool softIn) {
+                          bool split, bool rateIn, bool softIn, bool factoredIn) {
   n = nIn;
   r = rIn;
   H = HIn;
   mG = mGIn;
   rate = rateIn;
   soft = softIn;
+  factored = factoredIn;
   splitSteps = split ? H : 1;
   boundedState = bounded;
   nb = static_cast<int>(bounded.size());
@@ -28,7 +29,8 @@ void HorizonLayout::setUp(int nIn, int rIn, int HIn, int mGIn, const std::vector
   numCols = s + (soft ? mG * H : 0);
   dyn = 0;
   rateRow = dyn + n * H;
-  softRow = rateRow + (rate ? r * H : 0);
+  inputRow = rateRow + (rate ? r * H : 0);
+  softRow = inputRow + (factored ? r * H : 0);
   gRow = softRow + vCount;
   numRows = gRow + mG * H;
 }

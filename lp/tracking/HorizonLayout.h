@@ -5,12 +5,13 @@
 //
 // Columns, in this order (j = step 0..H−1; for e and v, step j is x̂(j+1)):
 //   e⁺(j, i), e⁻(j, i)        nH each, state-major (i·H + j: a state's bounds are one run)
-//   u(j, l)                   rH (u⁺ when split)
+//   u(j, l)                   rH (u⁺ when split; factored inputs: a(j, l), a⁺ when split)
 //   u⁻(j, l)                  r·splitSteps (splitSteps = H with R > 0, else 1: u(0) only)
 //   d⁺(j, l), d⁻(j, l)        rH each, with S > 0
 //   v⁺(j, b), v⁻(j, b)        nb·H each, soft bounds (b indexes the states with a finite bound)
 //   s(j, g)                   m_G·H, soft bounds with G rows
-// Rows: dyn(j, i) nH; rate(j, l) rH (S > 0); soft(j, b) nb·H (soft); G(j, g) m_G·H.
+// Rows: dyn(j, i) nH; rate(j, l) rH (S > 0); input(j, l) rH (factored inputs: α ≤ K a(j) ≤ β);
+// soft(j, b) nb·H (soft); G(j, g) m_G·H.
 #pragma once
 
 #include <vector>
@@ -22,7 +23,7 @@ namespace lp::detail {
 
 struct HorizonLayout {
   int n = 0, r = 0, H = 0, mG = 0, nb = 0;
-  bool rate = false, soft = false;
+  bool rate = false, soft = false, factored = false;
   int splitSteps = 1;
   std::vector<int> boundedState;  // nb states with a finite θ or λ
   std::vector<int> boundIndex;    // n: b of state i, or −1
@@ -31,10 +32,10 @@ struct HorizonLayout {
   int ePlus = 0, eMinus = 0, u = 0, uMinus = 0, dPlus = 0, dMinus = 0, vPlus = 0, vMinus = 0,
       s = 0, numCols = 0;
   // Row offsets.
-  int dyn = 0, rateRow = 0, softRow = 0, gRow = 0, numRows = 0;
+  int dyn = 0, rateRow = 0, inputRow = 0, softRow = 0, gRow = 0, numRows = 0;
 
   void setUp(int n, int r, int H, int mG, const std::vector<int>& bounded, bool split, bool rate,
-             bool soft);
+             bool soft, bool factored);
 
   int ePlusCol(int j, int i) const { return ePlus + i * H + j; }
   int eMinusCol(int j, int i) const { return eMinus + i * H + j; }
@@ -47,16 +48,19 @@ struct HorizonLayout {
   int sCol(int j, int g) const { return s + j * mG + g; }
   int dynRow(int j, int i) const { return dyn + j * n + i; }
   int rateRowOf(int j, int l) const { return rateRow + j * r + l; }
+  int inputRowOf(int j, int l) const { return inputRow + j * r + l; }
   int softRowOf(int j, int b) const { return softRow + j * nb + b; }
   int gRowOf(int j, int g) const { return gRow + j * mG + g; }
 };
 
 // The current model data the column entries are made of: compressed column-major sparse
-// matrices (patterns fixed).
+// matrices (patterns fixed); delta is Δ, or Δ0 with factored inputs, and K (r × r, dense) the
+// input map u = K a of factored inputs.
 struct HorizonData {
   const Eigen::SparseMatrix<double>* phi = nullptr;
   const Eigen::SparseMatrix<double>* delta = nullptr;
   const Eigen::SparseMatrix<double>* G = nullptr;
+  const Eigen::MatrixXd* K = nullptr;
 };
 
 // Calls f(row, value) for every entry of column col, in a fixed order (the storage order of the
@@ -83,6 +87,8 @@ void forEachEntry(const HorizonLayout& L, const HorizonData& D, int col, F&& f) 
     const int j = k / L.r, l = k % L.r;
     const double sign = minus ? -1.0 : 1.0;
     for (It it(*D.delta, l); it; ++it) f(L.dynRow(j, static_cast<int>(it.row())), -sign * it.value());
+    if (L.factored)
+      for (int m = 0; m < L.r; ++m) f(L.inputRowOf(j, m), sign * (*D.K)(m, l));
     if (L.rate) {
       f(L.rateRowOf(j, l), sign);
       if (j + 1 < L.H) f(L.rateRowOf(j + 1, l), -sign);

@@ -97,18 +97,32 @@ struct HorizonLp::Impl {
   std::unique_ptr<Solver> solver;
   bool warm = true;
   SolverOptions options;
-  bool phiChanged = false, deltaChanged = false, gChanged = false;
+  bool factored = false;  // factored inputs (spec.inputBasis, spec.inputMap)
+  bool phiChanged = false, deltaChanged = false, gChanged = false, kChanged = false;
   bool resendAll = false;  // a solver setter threw: send every value at the next update
   std::vector<char> rowDirty, colDirty;
   Eigen::VectorXd work, rhs, gWork;  // n, nH, m_G
   Eigen::MatrixXd targets;           // n × H of the last solve
   Eigen::VectorXd uLast;             // last returned input
+  Eigen::VectorXd firstInput;        // r: the LP's u(0) (a(0) with factored inputs)
+  // Input l of the plant from the LP's input values v (r): v_l, or (K v)_l with factored inputs.
+  double inputOf(const double* v, int l) const {
+    if (!factored) return v[l];
+    double s = 0.0;
+    for (int m = 0; m < r; ++m) s += spec.inputMap(l, m) * v[m];
+    return s;
+  }
 
+  // Δ, or Δ0 with factored inputs: the dynamics rows' input coefficients.
+  const Eigen::SparseMatrix<double>& inputMatrix() const {
+    return factored ? spec.inputBasis : spec.delta;
+  }
   detail::HorizonData data() const {
     detail::HorizonData d;
     d.phi = &spec.phi;
-    d.delta = &spec.delta;
+    d.delta = &inputMatrix();
     d.G = &spec.constraints;
+    d.K = &spec.inputMap;
     return d;
   }
 
@@ -141,11 +155,26 @@ void HorizonLp::Impl::validate(const HorizonLpSpec& s) const {
     os << "horizon must be in 1.." << kMaxHorizon << ", got " << s.horizon;
     fail(os.str());
   }
-  const Eigen::Index nn = s.delta.rows(), rr = s.delta.cols();
+  const bool factoredInputs = s.inputBasis.size() != 0;
+  const Eigen::SparseMatrix<double>& in = factoredInputs ? s.inputBasis : s.delta;
+  const char* inName = factoredInputs ? "inputBasis" : "delta";
+  const Eigen::Index nn = in.rows(), rr = in.cols();
   if (nn < 1 || rr < 1) {
     std::ostringstream os;
-    os << "delta must be n x r with n, r >= 1, got " << nn << " x " << rr;
+    os << inName << " must be n x r with n, r >= 1, got " << nn << " x " << rr;
     fail(os.str());
+  }
+  if (factoredInputs) {
+    if (s.delta.size() != 0) fail("delta must be empty with factored inputs (inputBasis given)");
+    if (s.inputMap.rows() != rr || s.inputMap.cols() != rr) {
+      std::ostringstream os;
+      os << "inputMap (K) must be " << rr << " x " << rr << ", got " << s.inputMap.rows() << " x "
+         << s.inputMap.cols();
+      fail(os.str());
+    }
+    requireFinite(s.inputMap, "inputMap (K)");
+    if (s.inputWeight != 0.0 || s.rateWeight != 0.0)
+      fail("factored inputs need inputWeight = rateWeight = 0 (give delta instead)");
   }
   if (s.phi.rows() != nn || s.phi.cols() != nn) {
     std::ostringstream os;
@@ -158,7 +187,7 @@ void HorizonLp::Impl::validate(const HorizonLpSpec& s) const {
     fail(os.str());
   }
   requireFinitePattern(s.phi, "phi");
-  requireFinitePattern(s.delta, "delta");
+  requireFinitePattern(in, inName);
   requireFinitePattern(s.constraints, "constraints (G)");
   requireSize(s.weights.size(), nn, "weights");
   if (s.terminalWeights.size() != 0) requireSize(s.terminalWeights.size(), nn, "terminalWeights");
@@ -178,7 +207,7 @@ void HorizonLp::Impl::validate(const HorizonLpSpec& s) const {
 // σ_l from the powers Φ^{j−1} Δ (dense, set-up only).
 void HorizonLp::Impl::computeTieWeights() {
   tieWeight.resize(r);
-  Eigen::MatrixXd P(spec.delta), next(n, r);
+  Eigen::MatrixXd P(inputMatrix()), next(n, r);
   double largest = 0.0;
   for (int l = 0; l < r; ++l) tieWeight[l] = spec.inputWeight;
   for (int j = 1; j <= H; ++j) {
@@ -227,6 +256,10 @@ void HorizonLp::Impl::columnBox(int col, double* lo, double* up) const {
   const int k = col - (minus ? L.uMinus : L.u);
   const int j = k / r, l = k % r;
   const double a = spec.uLower[l], b = spec.uUpper[l];
+  if (factored) {  // a(j) free, a±(0) ≥ 0: the bounds are the input rows
+    *lo = j >= L.splitSteps ? -kInf : 0.0;
+    return;
+  }
   if (j >= L.splitSteps) {
     *lo = a;
     *up = b;
@@ -244,7 +277,7 @@ void HorizonLp::Impl::build() {
   for (int i = 0; i < n; ++i)
     if (std::isfinite(spec.xLower[i]) || std::isfinite(spec.xUpper[i])) bounded.push_back(i);
   const bool soft = spec.softStateBoundWeight > 0.0;
-  L.setUp(n, r, H, mG, bounded, spec.inputWeight > 0.0, spec.rateWeight > 0.0, soft);
+  L.setUp(n, r, H, mG, bounded, spec.inputWeight > 0.0, spec.rateWeight > 0.0, soft, factored);
   computeTieWeights();
   model = Model{};
   model.name = "horizon";
@@ -252,6 +285,11 @@ void HorizonLp::Impl::build() {
     const bool inequality = i >= L.softRow;  // soft and G rows: per-sample bounds, start free
     model.addRow(inequality ? -kInf : 0.0, inequality ? kInf : 0.0);
   }
+  for (int j = 0; j < (factored ? H : 0); ++j)
+    for (int l = 0; l < r; ++l) {
+      model.rowLower[L.inputRowOf(j, l)] = spec.uLower[l];
+      model.rowUpper[L.inputRowOf(j, l)] = spec.uUpper[l];
+    }
   const detail::HorizonData d = data();
   std::vector<int> rows;
   std::vector<double> values;
@@ -274,6 +312,7 @@ void HorizonLp::Impl::build() {
   gWork = Eigen::VectorXd::Zero(mG);
   targets = Eigen::MatrixXd::Zero(n, H);
   uLast.resize(r);
+  firstInput = Eigen::VectorXd::Zero(r);
   for (int l = 0; l < r; ++l) uLast[l] = std::clamp(0.0, spec.uLower[l], spec.uUpper[l]);
 }
 
@@ -294,10 +333,10 @@ void HorizonLp::Impl::refreshCoefficients(int firstCol, int endCol) {
 }
 
 void HorizonLp::Impl::applyModelChanges() {
-  if (!(phiChanged || deltaChanged || gChanged || resendAll)) return;
+  if (!(phiChanged || deltaChanged || gChanged || kChanged || resendAll)) return;
   if (phiChanged || gChanged || resendAll) refreshCoefficients(L.ePlus, L.u);
-  if (phiChanged || deltaChanged || resendAll) refreshCoefficients(L.u, L.dPlus);
-  phiChanged = deltaChanged = gChanged = false;
+  if (deltaChanged || kChanged || resendAll) refreshCoefficients(L.u, L.dPlus);
+  phiChanged = deltaChanged = gChanged = kChanged = false;
 }
 
 void HorizonLp::Impl::writeSample(const HorizonSample& sm) {
@@ -376,10 +415,12 @@ HorizonLp::HorizonLp(const HorizonLpSpec& spec, std::unique_ptr<Solver> solver)
   d.spec = spec;
   d.spec.phi.makeCompressed();
   d.spec.delta.makeCompressed();
-  if (d.spec.constraints.rows() == 0) d.spec.constraints.resize(0, spec.delta.rows());
+  d.spec.inputBasis.makeCompressed();
+  d.factored = spec.inputBasis.size() != 0;
+  d.n = static_cast<int>(d.inputMatrix().rows());
+  d.r = static_cast<int>(d.inputMatrix().cols());
+  if (d.spec.constraints.rows() == 0) d.spec.constraints.resize(0, d.n);
   d.spec.constraints.makeCompressed();
-  d.n = static_cast<int>(spec.delta.rows());
-  d.r = static_cast<int>(spec.delta.cols());
   d.H = spec.horizon;
   d.mG = static_cast<int>(d.spec.constraints.rows());
   d.wTerminal = spec.terminalWeights.size() ? spec.terminalWeights : Eigen::VectorXd::Zero(d.n);
@@ -488,6 +529,20 @@ void HorizonLp::setDelta(const Eigen::MatrixXd& m) {
 void HorizonLp::setConstraintMatrix(const Eigen::MatrixXd& m) {
   impl_->gChanged |= storeDense(&impl_->spec.constraints, m, "constraints (G)");
 }
+bool HorizonLp::factoredInputs() const { return impl_->factored; }
+void HorizonLp::setInputMap(const Eigen::MatrixXd& K) {
+  Impl& d = *impl_;
+  if (!d.factored) fail("setInputMap needs factored inputs (inputBasis given at construction)");
+  if (K.rows() != d.r || K.cols() != d.r) {
+    std::ostringstream os;
+    os << "inputMap (K) must be " << d.r << " x " << d.r << ", got " << K.rows() << " x " << K.cols();
+    fail(os.str());
+  }
+  requireFinite(K, "inputMap (K)");
+  if (K == d.spec.inputMap) return;
+  d.spec.inputMap = K;  // same size: no allocation
+  d.kChanged = true;
+}
 
 HorizonSolution HorizonLp::solve(const HorizonSample& sm, Eigen::VectorXd* u) {
   Impl& d = *impl_;
@@ -550,7 +605,10 @@ HorizonSolution HorizonLp::solve(const HorizonSample& sm, Eigen::VectorXd* u) {
     const double plus = d.solver->primalValue(d.L.uCol(0, l));
     const double minus = d.solver->primalValue(d.L.uMinusCol(0, l));
     tieCost += d.tieWeight[l] * (plus + minus);
-    const double ul = plus - minus;
+    d.firstInput[l] = plus - minus;  // u(0), or a(0) with factored inputs
+  }
+  for (int l = 0; l < d.r; ++l) {
+    const double ul = d.inputOf(d.firstInput.data(), l);
     const double clipped = std::clamp(ul, d.spec.uLower[l], d.spec.uUpper[l]);
     out.inputBoundViolation = std::max(out.inputBoundViolation, std::abs(ul - clipped));
     (*u)[l] = clipped;
@@ -571,11 +629,12 @@ void HorizonLp::plan(Eigen::MatrixXd* states, Eigen::MatrixXd* inputs) const {
     for (int i = 0; i < d.n; ++i)
       (*states)(i, j) = d.targets(i, j) + d.solver->primalValue(d.L.ePlusCol(j, i)) -
                         d.solver->primalValue(d.L.eMinusCol(j, i));
+    Eigen::VectorXd v(d.r);
     for (int l = 0; l < d.r; ++l) {
-      double ul = d.solver->primalValue(d.L.uCol(j, l));
-      if (j < d.L.splitSteps) ul -= d.solver->primalValue(d.L.uMinusCol(j, l));
-      (*inputs)(l, j) = ul;
+      v[l] = d.solver->primalValue(d.L.uCol(j, l));
+      if (j < d.L.splitSteps) v[l] -= d.solver->primalValue(d.L.uMinusCol(j, l));
     }
+    for (int l = 0; l < d.r; ++l) (*inputs)(l, j) = d.inputOf(v.data(), l);
   }
 }
 

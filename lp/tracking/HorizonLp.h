@@ -91,6 +91,17 @@ struct HorizonLpSpec {
   double softStateBoundWeight = 0.0;  // W: 0 = hard state bounds and G rows; > 0 = soft
   // m_G × n pattern of G (0 rows: no general constraints); values = the initial G.
   Eigen::SparseMatrix<double> constraints;
+  // Factored inputs (optional; then delta stays empty and inputWeight = rateWeight = 0):
+  // Δ = inputBasis · K⁻¹ with inputBasis (n × r, pattern and values fixed) and K (r × r,
+  // invertible) the input map u = K a, given per sample with setInputMap(). The LP's inputs are
+  // a(j) = K⁻¹ u(j): the dynamics rows carry the fixed −inputBasis, and the input bounds become r
+  // range rows per step, α ≤ K a(j) ≤ β. For the arm, inputBasis = the discretisation of [0; I]
+  // and K = H(q), the mass matrix (B = [0; H⁻¹]): a changing K then changes coefficients only in
+  // those rows, whose logicals are basic while the torques are inside their box, instead of the
+  // basic u columns of the dynamics. The tie-break applies to |a_l(0)| (the same choice as on
+  // |u(0)| for r = 1).
+  Eigen::SparseMatrix<double> inputBasis;
+  Eigen::MatrixXd inputMap;  // K (initial)
   // Passed to the solver (prepareWarmStart set by the warm mode, as lp::TrackingLp does).
   SolverOptions solverOptions;
 };
@@ -152,6 +163,10 @@ class HorizonLp {
   void setPhi(const Eigen::MatrixXd& phi);
   void setDelta(const Eigen::MatrixXd& delta);
   void setConstraintMatrix(const Eigen::MatrixXd& G);
+  // Factored inputs: the sample's K (r × r, every entry; finite). Cost O(r²), and O(H·r²) LP
+  // coefficients when it changed.
+  void setInputMap(const Eigen::MatrixXd& K);
+  bool factoredInputs() const;
 
   // One sample: writes the data, solves, and sets u (resized to r if needed; allocation only on
   // the first call) to the planned u(0) clipped into [α, β]. On an LP that does not end optimal,

@@ -72,7 +72,7 @@ struct OneStepCase {
 
 // Runs TrackingLp (compact, the report's x_d(k) target) and HorizonLp (H = 1, Euler) side by side
 // on the closed loop driven by TrackingLp's input; the arm-like plant relinearises every sample.
-void expectSameInputsAsTrackingLp(const OneStepCase& c, bool armLike, int samples,
+void expectSameInputsAsTrackingLp(const OneStepCase& c, bool armLike, bool factored, int samples,
                                   int* nonOptimal) {
   const int n = c.n, r = c.r;
   Eigen::MatrixXd phi, delta;
@@ -113,6 +113,13 @@ void expectSameInputsAsTrackingLp(const OneStepCase& c, bool armLike, int sample
   hs.uUpper = c.umax;
   hs.xLower = -c.xmax;
   hs.xUpper = c.xmax;
+  if (factored) {  // Δ = [0; dt I] K⁻¹ with K = H(q)
+    Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(n, r);
+    basis.bottomRows(2) = Eigen::Matrix2d::Identity() * kDt;
+    hs.inputBasis = sparse(basis);
+    hs.inputMap = ArmLike::massMatrix(x[1]);
+    hs.delta = Eigen::SparseMatrix<double>();
+  }
   lp::HorizonLp hz(hs, lp::makeSolver("simplex"));
 
   Eigen::VectorXd u1, u2, p;
@@ -128,7 +135,8 @@ void expectSameInputsAsTrackingLp(const OneStepCase& c, bool armLike, int sample
         for (Eigen::SparseMatrix<double>::InnerIterator it(ts.delta, l); it; ++it)
           deltaValues[q++] = delta(it.row(), l);
       one.setDeltaValues(deltaValues.data());
-      hz.setDeltaValues(deltaValues.data());
+      if (factored) hz.setInputMap(ArmLike::massMatrix(x[1]));
+      else hz.setDeltaValues(deltaValues.data());
     }
     p = phi * x + cv;
     targets.col(0) = refAt(t);
@@ -169,12 +177,14 @@ TEST(HorizonLp, OneStepEqualsTrackingLpOnClosedLoops) {
         Eigen::Vector4d::Constant(1e3), ArmLike::reference(0) + Eigen::Vector4d(0.05, 0.05, 0, 0)},
        true},
   };
-  for (const auto& [c, arm] : cases) {
-    int nonOptimal = 0;
-    expectSameInputsAsTrackingLp(c, arm, 2500, &nonOptimal);
-    if (c.name == "mass-offset") EXPECT_GT(nonOptimal, 0) << "the infeasible samples were expected";
-    else EXPECT_EQ(nonOptimal, 0) << c.name;
-  }
+  for (const auto& [c, arm] : cases)
+    for (bool factored : {false, true}) {
+      if (factored && !arm) continue;
+      int nonOptimal = 0;
+      expectSameInputsAsTrackingLp(c, arm, factored, 2500, &nonOptimal);
+      if (c.name == "mass-offset") EXPECT_GT(nonOptimal, 0) << "the infeasible samples were expected";
+      else EXPECT_EQ(nonOptimal, 0) << c.name << (factored ? " factored" : "");
+    }
 }
 
 TEST(HorizonLp, TerminalWeightAtHorizonOneAddsToTheWeights) {
@@ -250,8 +260,9 @@ TEST(HorizonLp, EverySolverAppliesTheSameInput) {
     }
 }
 
-// The arm-like plant with Δ and c relinearised every sample, H = 10: all solvers return the same
-// input, and each plan satisfies its prediction model step by step.
+// The arm-like plant with Δ and c relinearised every sample, H = 10: all solvers, with Δ given and
+// with factored inputs (accelerations a, u = H(q) a), return the same input, and each plan
+// satisfies its prediction model step by step.
 TEST(HorizonLp, TimeVaryingModelPlansObeyThePrediction) {
   const int H = 10, samples = 400;
   const double dtPred = 2e-2;  // (H − 1) · 10 · Δt_pred > 1: the look-ahead corrects offsets
@@ -269,12 +280,19 @@ TEST(HorizonLp, TimeVaryingModelPlansObeyThePrediction) {
   spec.xUpper = Eigen::Vector4d::Constant(1e3);
   std::vector<std::unique_ptr<lp::HorizonLp>> lps;
   std::vector<std::string> names;
+  lp::HorizonLpSpec factored = spec;
+  factored.delta = Eigen::SparseMatrix<double>();
+  Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(4, 2);
+  basis.bottomRows(2) = Eigen::Matrix2d::Identity() * dtPred;  // Euler: Δ = [0; dt I] H⁻¹
+  factored.inputBasis = sparse(basis);
+  factored.inputMap = ArmLike::massMatrix(x[1]);
   for (const auto& name : lp::availableSolvers()) {
     lps.push_back(std::make_unique<lp::HorizonLp>(spec, lp::makeSolver(name)));
     names.push_back(name);
+    lps.push_back(std::make_unique<lp::HorizonLp>(factored, lp::makeSolver(name)));
+    names.push_back(name + "/factored");
   }
-  Eigen::MatrixXd targets(4, H), states, inputs, planPhi, planDelta;
-  Eigen::VectorXd planC;
+  Eigen::MatrixXd targets(4, H), states, inputs;
   for (int k = 0; k < samples; ++k) {
     ArmLike::model(x, dtPred, &phi, &delta, &c);
     fillTargets(ArmLike::reference, k * kDt, dtPred, &targets);
@@ -284,7 +302,8 @@ TEST(HorizonLp, TimeVaryingModelPlansObeyThePrediction) {
     sm.c = &c;
     Eigen::VectorXd first;
     for (std::size_t s = 0; s < lps.size(); ++s) {
-      lps[s]->setDelta(delta);
+      if (lps[s]->factoredInputs()) lps[s]->setInputMap(ArmLike::massMatrix(x[1]));
+      else lps[s]->setDelta(delta);
       ASSERT_EQ(lps[s]->solve(sm, &u).status, Status::kOptimal) << names[s] << " sample " << k;
       if (s == 0) first = u;
       if (s > 0) {
