@@ -193,67 +193,36 @@ inline HorizonTrace recordArm(const HorizonSettings& s, bool wall, int samples) 
 
 // Replays samples 1..S of tr `replays` times through fresh HorizonLps of the given solver
 // (sample 0, the solve from the slack basis, untimed first), as bench::replayTrace does for the
-// one-step LPs: per-sample minimum over the replays as the solver's cost.
+// one-step LPs: per-sample minimum over the replays as the solver's cost. shifted: warm starts
+// from the previous basis shifted by one step (lp::HorizonLp::setShiftedWarmStart).
 inline ReplayCosts replayHorizon(const HorizonTrace& tr, const std::string& solver,
-                                 int replays,
+                                 int replays, bool shifted = false,
                                  const std::function<long()>& allocationCount = {}) {
-  using Clock = std::chrono::steady_clock;
-  const int S = static_cast<int>(tr.x.size()) - 1;
-  const lp::HorizonLpSpec& spec = tr.spec;
-  ReplayCosts c;
-  c.replays = replays;
-  c.solveUs.assign(S, 1e300);
-  c.rawSolveUs.resize(S);
-  c.rawUpdateUs.resize(S);
-  c.rawCallUs.resize(S);
-  c.iterations.assign(S, 0);
-  c.twinExchanges.assign(S, 0);
-  c.refactorizations.assign(S, 0);
   Eigen::VectorXd u;
-  for (int r = 0; r < replays; ++r) {
-    lp::HorizonLp lpm(spec, lp::makeSolver(solver));
-    c.numCols = lpm.numCols();
-    c.numRows = lpm.numRows();
-    const auto* simplex = dynamic_cast<const lp::Simplex*>(&lpm.solver());
-    auto sample = [&](int k) {
-      if (tr.timeVarying) {
-        if (lpm.factoredInputs()) lpm.setInputMap(tr.delta[k]);
-        else lpm.setDelta(tr.delta[k]);
-      }
-      if (tr.constrained) lpm.setConstraintMatrix(tr.G[k]);
-      lp::HorizonSample sm;
-      sm.x = &tr.x[k];
-      sm.targets = &tr.targets[k];
-      sm.c = tr.c.empty() ? nullptr : &tr.c[k];
-      sm.h = tr.h.empty() ? nullptr : &tr.h[k];
-      return sm;
-    };
-    lpm.solve(sample(0), &u);
-    for (int k = 1; k <= S; ++k) {
-      const lp::HorizonSample sm = sample(k);
-      const long a0 = allocationCount ? allocationCount() : 0;
-      const auto t0 = Clock::now();
-      const lp::HorizonSolution s = lpm.solve(sm, &u);
-      const auto t1 = Clock::now();
-      if (allocationCount) c.allocations += allocationCount() - a0;
-      const double call = std::chrono::duration<double>(t1 - t0).count();
-      c.callSeconds += call;
-      const int i = k - 1;
-      c.solveUs[i] = std::min(c.solveUs[i], s.solveMicros);
-      c.iterations[i] = s.iterations;
-      if (simplex) {
-        c.twinExchanges[i] = simplex->stats().twinExchanges;
-        c.refactorizations[i] = simplex->stats().refactorizations;
-      }
-      if (r == 0) {
-        c.rawSolveUs[i] = s.solveMicros;
-        c.rawUpdateUs[i] = s.updateMicros;
-        c.rawCallUs[i] = call * 1e6;
-        if (s.status != lp::Status::kOptimal) ++c.nonOptimal;
-      }
-    }
-  }
-  return c;
+  return replayLoop(
+      static_cast<int>(tr.x.size()) - 1, replays,
+      [&] {
+        auto lpm = std::make_unique<lp::HorizonLp>(tr.spec, lp::makeSolver(solver));
+        lpm->setShiftedWarmStart(shifted);
+        return lpm;
+      },
+      [&](lp::HorizonLp& lpm, int k) {
+        if (tr.timeVarying) {
+          if (lpm.factoredInputs()) lpm.setInputMap(tr.delta[k]);
+          else lpm.setDelta(tr.delta[k]);
+        }
+        if (tr.constrained) lpm.setConstraintMatrix(tr.G[k]);
+      },
+      [&](lp::HorizonLp& lpm, int k) {
+        lp::HorizonSample sm;
+        sm.x = &tr.x[k];
+        sm.targets = &tr.targets[k];
+        sm.c = tr.c.empty() ? nullptr : &tr.c[k];
+        sm.h = tr.h.empty() ? nullptr : &tr.h[k];
+        const lp::HorizonSolution s = lpm.solve(sm, &u);
+        return SampleCost{s.solveMicros, s.updateMicros, s.iterations, s.status};
+      },
+      allocationCount);
 }
 
 }  // namespace bench

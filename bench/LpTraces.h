@@ -134,18 +134,23 @@ struct ReplayCosts {
   int nonOptimal = 0;                // samples of the first replay that did not end optimal
 };
 
-// Replays samples 1..S of tr `replays` times, each through a fresh lp::TrackingLp of the given
-// solver and form (warm: from the held basis; cold: reload per sample). The LPs and the pivots
-// are identical in every replay, so a sample's minimum over them is the solver's cost without
-// what the operating system adds (on this VM a timer tick costs ~20 µs and lands in ~1 % of
-// 10 µs windows). allocationCount, when given, is read around each timed call.
-inline ReplayCosts replayTrace(const LpTrace& tr, const std::string& solver,
-                               lp::TrackingFormulation form, bool warm, int samples, int replays,
-                               const std::function<long()>& allocationCount = {}) {
+// One timed sample's outcome as the replay loop records it.
+struct SampleCost {
+  double solveUs = 0.0;   // the solver's solve (cold: load + solve)
+  double updateUs = 0.0;  // the LP object's in-place data update
+  int iterations = 0;
+  lp::Status status = lp::Status::kNotSolved;
+};
+
+// The replay loop shared by the one-step and the horizon replays: `replays` times, a fresh LP
+// from makeLp() (a unique_ptr to an object with numCols(), numRows() and solver()), sample 0
+// solved untimed, then for k = 1..S prepare(lp, k) (untimed: e.g. the sample's model values) and
+// the timed solveSample(lp, k) returning its SampleCost. allocationCount, when given, is read
+// around each timed call.
+template <class MakeLp, class Prepare, class SolveSample>
+ReplayCosts replayLoop(int S, int replays, MakeLp makeLp, Prepare prepare, SolveSample solveSample,
+                       const std::function<long()>& allocationCount) {
   using Clock = std::chrono::steady_clock;
-  const int S = std::min(samples, static_cast<int>(tr.p.size()) - 1);
-  lp::TrackingLpSpec spec = tr.spec;
-  spec.formulation = form;
   ReplayCosts c;
   c.replays = replays;
   c.solveUs.assign(S, 1e300);
@@ -155,41 +160,67 @@ inline ReplayCosts replayTrace(const LpTrace& tr, const std::string& solver,
   c.iterations.assign(S, 0);
   c.twinExchanges.assign(S, 0);
   c.refactorizations.assign(S, 0);
-  Eigen::VectorXd u(spec.delta.cols());
   for (int r = 0; r < replays; ++r) {
-    lp::TrackingLp lpm(spec, lp::makeSolver(solver));
-    lpm.setWarmStart(warm);
-    c.numCols = lpm.numCols();
-    c.numRows = lpm.numRows();
-    const auto* simplex = dynamic_cast<const lp::Simplex*>(&lpm.solver());
-    if (!tr.deltaValues.empty()) lpm.setDeltaValues(tr.deltaValues[0].data());
-    lpm.solve(tr.p[0], tr.target[0], &u);
+    auto lpm = makeLp();
+    c.numCols = lpm->numCols();
+    c.numRows = lpm->numRows();
+    const auto* simplex = dynamic_cast<const lp::Simplex*>(&lpm->solver());
+    prepare(*lpm, 0);
+    solveSample(*lpm, 0);
     for (int k = 1; k <= S; ++k) {
-      if (!tr.deltaValues.empty()) lpm.setDeltaValues(tr.deltaValues[k].data());
+      prepare(*lpm, k);
       const long a0 = allocationCount ? allocationCount() : 0;
       const auto t0 = Clock::now();
-      const lp::TrackingSolution s = lpm.solve(tr.p[k], tr.target[k], &u);
+      const SampleCost s = solveSample(*lpm, k);
       const auto t1 = Clock::now();
       if (allocationCount) c.allocations += allocationCount() - a0;
       const double call = std::chrono::duration<double>(t1 - t0).count();
       c.callSeconds += call;
-      const double us = s.solveMicros + s.loadMicros;
       const int i = k - 1;
-      c.solveUs[i] = std::min(c.solveUs[i], us);
+      c.solveUs[i] = std::min(c.solveUs[i], s.solveUs);
       c.iterations[i] = s.iterations;
       if (simplex) {
         c.twinExchanges[i] = simplex->stats().twinExchanges;
         c.refactorizations[i] = simplex->stats().refactorizations;
       }
       if (r == 0) {
-        c.rawSolveUs[i] = us;
-        c.rawUpdateUs[i] = s.updateMicros;
+        c.rawSolveUs[i] = s.solveUs;
+        c.rawUpdateUs[i] = s.updateUs;
         c.rawCallUs[i] = call * 1e6;
         if (s.status != lp::Status::kOptimal) ++c.nonOptimal;
       }
     }
   }
   return c;
+}
+
+// Replays samples 1..S of tr `replays` times, each through a fresh lp::TrackingLp of the given
+// solver and form (warm: from the held basis; cold: reload per sample). The LPs and the pivots
+// are identical in every replay, so a sample's minimum over them is the solver's cost without
+// what the operating system adds (on this VM a timer tick costs ~20 µs and lands in ~1 % of
+// 10 µs windows). allocationCount, when given, is read around each timed call.
+inline ReplayCosts replayTrace(const LpTrace& tr, const std::string& solver,
+                               lp::TrackingFormulation form, bool warm, int samples, int replays,
+                               const std::function<long()>& allocationCount = {}) {
+  const int S = std::min(samples, static_cast<int>(tr.p.size()) - 1);
+  lp::TrackingLpSpec spec = tr.spec;
+  spec.formulation = form;
+  Eigen::VectorXd u(spec.delta.cols());
+  return replayLoop(
+      S, replays,
+      [&] {
+        auto lpm = std::make_unique<lp::TrackingLp>(spec, lp::makeSolver(solver));
+        lpm->setWarmStart(warm);
+        return lpm;
+      },
+      [&](lp::TrackingLp& lpm, int k) {
+        if (!tr.deltaValues.empty()) lpm.setDeltaValues(tr.deltaValues[k].data());
+      },
+      [&](lp::TrackingLp& lpm, int k) {
+        const lp::TrackingSolution s = lpm.solve(tr.p[k], tr.target[k], &u);
+        return SampleCost{s.solveMicros + s.loadMicros, s.updateMicros, s.iterations, s.status};
+      },
+      allocationCount);
 }
 
 }  // namespace bench

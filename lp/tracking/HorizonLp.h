@@ -151,6 +151,12 @@ class HorizonLp {
   // reloaded and solved from the slack basis every sample (timed in loadMicros).
   void setWarmStart(bool warm);
   bool warmStart() const;
+  // Measurement mode (bench_horizon): warm-start every sample from the previous optimal basis
+  // shifted by one prediction step (each variable takes the status of its successor one step
+  // later; the last step keeps its own), as MPC codes do. The basis is read back through an
+  // extra Solver::solve() after each sample (allocates; outside solveMicros), and the solver
+  // refactorises the set basis inside its timed solve.
+  void setShiftedWarmStart(bool shifted);
 
   // New model values on the construction patterns, in the patterns' storage order (compressed,
   // column-major); only changed values reach the solver. Throw std::invalid_argument on a
