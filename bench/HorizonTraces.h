@@ -193,18 +193,15 @@ inline HorizonTrace recordArm(const HorizonSettings& s, bool wall, int samples) 
 
 // Replays samples 1..S of tr `replays` times through fresh HorizonLps of the given solver
 // (sample 0, the solve from the slack basis, untimed first), as bench::replayTrace does for the
-// one-step LPs: per-sample minimum over the replays as the solver's cost. shifted: warm starts
-// from the previous basis shifted by one step (lp::HorizonLp::setShiftedWarmStart).
+// one-step LPs: per-sample minimum over the replays as the solver's cost.
 inline ReplayCosts replayHorizon(const HorizonTrace& tr, const std::string& solver,
-                                 int replays, bool shifted = false,
+                                 int replays,
                                  const std::function<long()>& allocationCount = {}) {
   Eigen::VectorXd u;
   return replayLoop(
       static_cast<int>(tr.x.size()) - 1, replays,
       [&] {
-        auto lpm = std::make_unique<lp::HorizonLp>(tr.spec, lp::makeSolver(solver));
-        lpm->setShiftedWarmStart(shifted);
-        return lpm;
+        return std::make_unique<lp::HorizonLp>(tr.spec, lp::makeSolver(solver));
       },
       [&](lp::HorizonLp& lpm, int k) {
         if (tr.timeVarying) {

@@ -18,7 +18,6 @@
 //   LPCTL_BENCH_HORIZON_FACTORED 1 (default): the arm with factored inputs (accelerations), 0: Δ
 //   LPCTL_BENCH_HORIZON_DTPRED, _DISCRETIZATION, _SOFT: override the prediction step (s), the
 //                                discretisation (euler, zoh) and the soft-bound weight
-//   LPCTL_BENCH_HORIZON_SHIFT    set: warm starts from the previous basis shifted by one step
 //   LPCTL_BENCH_HORIZON_DUMP     factor f: print samples slower than f × median to stderr
 //   LPCTL_BENCH_OUT              results folder (default output): bench_horizon.{csv,json}
 #include <algorithm>
@@ -87,7 +86,7 @@ void horizonBenchmark(benchmark::State& state, std::string solver, std::string s
   bench::ReplayCosts c;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
-    c = bench::replayHorizon(tr, solver, replays, std::getenv("LPCTL_BENCH_HORIZON_SHIFT") != nullptr);
+    c = bench::replayHorizon(tr, solver, replays);
     state.SetIterationTime(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }

@@ -146,12 +146,6 @@ struct HorizonLp::Impl {
     colDirty[j] = 1;
   }
   void writeSample(const HorizonSample& sample);
-  // Warm start shifted by one step (measurement mode, see setShiftedWarmStart).
-  bool shift = false;
-  Basis heldBasis, shiftedBasis;
-  int nextStepColumn(int col) const;
-  int nextStepRow(int row) const;
-  void shiftBasis();
   void sendDirty();
 };
 
@@ -385,43 +379,6 @@ void HorizonLp::Impl::writeSample(const HorizonSample& sm) {
   }
 }
 
-// The same variable one prediction step later (itself at the last step or without a step).
-int HorizonLp::Impl::nextStepColumn(int col) const {
-  if (col < L.u) {  // e±: state-major
-    const int k = col - (col < L.eMinus ? L.ePlus : L.eMinus);
-    return k % H + 1 < H ? col + 1 : col;
-  }
-  auto stepMajor = [&](int first, int perStep, int steps) {
-    const int k = col - first;
-    return k / perStep + 1 < steps ? col + perStep : col;
-  };
-  if (col < L.uMinus) return stepMajor(L.u, r, H);
-  if (col < L.dPlus) return stepMajor(L.uMinus, r, L.splitSteps);
-  if (col < L.dMinus) return stepMajor(L.dPlus, r, H);
-  if (col < L.vPlus) return stepMajor(L.dMinus, r, H);
-  if (col < L.vMinus) return stepMajor(L.vPlus, L.nb, H);
-  if (col < L.s) return stepMajor(L.vMinus, L.nb, H);
-  return stepMajor(L.s, mG, H);
-}
-
-int HorizonLp::Impl::nextStepRow(int row) const {
-  auto stepMajor = [&](int first, int perStep) {
-    return (row - first) / perStep + 1 < H ? row + perStep : row;
-  };
-  if (row < L.rateRow) return stepMajor(L.dyn, n);
-  if (row < L.inputRow) return stepMajor(L.rateRow, r);
-  if (row < L.softRow) return stepMajor(L.inputRow, r);
-  if (row < L.gRow) return stepMajor(L.softRow, L.nb);
-  return stepMajor(L.gRow, mG);
-}
-
-void HorizonLp::Impl::shiftBasis() {
-  shiftedBasis.colStatus.resize(L.numCols);
-  shiftedBasis.rowStatus.resize(L.numRows);
-  for (int c = 0; c < L.numCols; ++c) shiftedBasis.colStatus[c] = heldBasis.colStatus[nextStepColumn(c)];
-  for (int i = 0; i < L.numRows; ++i) shiftedBasis.rowStatus[i] = heldBasis.rowStatus[nextStepRow(i)];
-}
-
 void HorizonLp::Impl::sendDirty() {
   if (resendAll) {
     std::fill(rowDirty.begin(), rowDirty.end(), 1);
@@ -487,10 +444,6 @@ const Model& HorizonLp::model() const { return impl_->model; }
 const HorizonLpSpec& HorizonLp::spec() const { return impl_->spec; }
 Solver& HorizonLp::solver() { return *impl_->solver; }
 bool HorizonLp::warmStart() const { return impl_->warm; }
-void HorizonLp::setShiftedWarmStart(bool shifted) {
-  impl_->shift = shifted;
-  impl_->heldBasis = Basis{};
-}
 
 void HorizonLp::setWarmStart(bool warm) {
   impl_->warm = warm;
@@ -636,10 +589,6 @@ HorizonSolution HorizonLp::solve(const HorizonSample& sm, Eigen::VectorXd* u) {
     d.solver->setBasis(Basis{});
     out.loadMicros = micros(t0, std::chrono::steady_clock::now());
   }
-  if (d.warm && d.shift && !d.heldBasis.empty()) {
-    d.shiftBasis();
-    d.solver->setBasis(d.shiftedBasis);
-  }
   double objective = 0.0;
   int iterations = 0;
   const auto t0 = std::chrono::steady_clock::now();
@@ -666,7 +615,6 @@ HorizonSolution HorizonLp::solve(const HorizonSample& sm, Eigen::VectorXd* u) {
     d.uLast[l] = clipped;
   }
   out.objective = objective - tieCost;
-  if (d.shift) d.heldBasis = d.solver->solve().basis;  // measurement mode: re-solve for the basis
   if (d.L.soft)
     for (int col = d.L.vPlus; col < d.L.numCols; ++col)
       out.plannedViolation = std::max(out.plannedViolation, d.solver->primalValue(col));

@@ -53,6 +53,15 @@
 // lp::TrackingLp's tie-break at H = 1. The primary objective moves by at most ε·|u(0)|;
 // HorizonSolution::objective reports J without the ε term.
 //
+// Warm start: every sample starts from the basis the solver holds (the previous sample's optimum).
+// Shifting that basis by one prediction step (each variable taking its successor's status, as MPC
+// codes do) was measured and removed (commit 8e4604f's setShiftedWarmStart, bench_horizon with
+// LPCTL_BENCH_HORIZON_SHIFT on mass-offset H = 200 at Δt_pred = dt, where a shift matches the
+// receding horizon exactly; median / p99 µs per sample, held → shifted): in-house 4.8 / 136 →
+// 109 / 10838, GLPK 57 / 705 → 9244 / 25554, CLP 51 / 1068 → 366 / 4546. In steady tracking the
+// optimal basis is the same at every step, so the held basis is already the shifted one, and a
+// set basis costs every solver a refactorisation (GLPK and CLP also leave their dual simplex).
+//
 // Per-sample cost: O(H·(n + nnz(Φ) + m_G·n)) updates of right-hand sides and bounds, only the
 // changed values sent to the solver (in runs through Solver::set{Row,Col}BoundsRange); model
 // changes O(H·nnz(Δ)) when Δ changes. No heap allocation in HorizonLp itself
@@ -151,12 +160,6 @@ class HorizonLp {
   // reloaded and solved from the slack basis every sample (timed in loadMicros).
   void setWarmStart(bool warm);
   bool warmStart() const;
-  // Measurement mode (bench_horizon): warm-start every sample from the previous optimal basis
-  // shifted by one prediction step (each variable takes the status of its successor one step
-  // later; the last step keeps its own), as MPC codes do. The basis is read back through an
-  // extra Solver::solve() after each sample (allocates; outside solveMicros), and the solver
-  // refactorises the set basis inside its timed solve.
-  void setShiftedWarmStart(bool shifted);
 
   // New model values on the construction patterns, in the patterns' storage order (compressed,
   // column-major); only changed values reach the solver. Throw std::invalid_argument on a
