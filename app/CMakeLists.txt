@@ -9,7 +9,7 @@
 lpctl_add_library(app app STATIC INTERNAL
   SOURCES cli/*.cpp scenarios/*.cpp control/*.cpp run/*.cpp output/*.cpp studies/*.cpp
   PUBLIC_LINK lpctl_lp lpctl_lp_reference lpctl_dynamics lpctl_trajectories
-              Boost::program_options Eigen3::Eigen)
+              Boost::program_options Eigen3::Eigen nlohmann_json::nlohmann_json)
 add_executable(lpctl main.cpp)
 target_link_libraries(lpctl PRIVATE lpctl_app lpctl_warnings)
 install(TARGETS lpctl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

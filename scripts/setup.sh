@@ -11,6 +11,7 @@ packages=(
   libsimbody-dev                 # Simbody 3.7: the plants
   libeigen3-dev                  # matrices throughout
   libboost-program-options-dev   # the lpctl command line
+  nlohmann-json3-dev             # the run's JSON summary (writer, and tests read it back)
   libglpk-dev                    # reference LP solver (tests, benchmarks, lpctl lp --solver glpk)
   coinor-libclp-dev              # reference LP solver (tests, benchmarks, lpctl lp --solver clp)
   libgtest-dev                   # tests

@@ -80,32 +80,6 @@ LpController::LpController(const LpControllerSettings& settings, int numStates, 
        << numInputs;
     throw std::invalid_argument(os.str());
   }
-  requireSize(settings.weights, numStates, "weights");
-  requireSize(settings.uLower, numInputs, "uLower");
-  requireSize(settings.uUpper, numInputs, "uUpper");
-  requireSize(settings.xLower, numStates, "xLower");
-  requireSize(settings.xUpper, numStates, "xUpper");
-  for (int i = 0; i < numStates; ++i)
-    if (!(std::isfinite(settings.weights[i]) && settings.weights[i] >= 0.0)) {
-      std::ostringstream os;
-      os << "LpController: weights entry " << i << " is " << settings.weights[i]
-         << " (expected finite and >= 0)";
-      throw std::invalid_argument(os.str());
-    }
-  for (int j = 0; j < numInputs; ++j)
-    if (!(settings.uLower[j] <= settings.uUpper[j])) {
-      std::ostringstream os;
-      os << "LpController: input bound " << j << " has uLower " << settings.uLower[j]
-         << " > uUpper " << settings.uUpper[j] << " (or NaN)";
-      throw std::invalid_argument(os.str());
-    }
-  for (int i = 0; i < numStates; ++i)
-    if (!(settings.xLower[i] <= settings.xUpper[i])) {
-      std::ostringstream os;
-      os << "LpController: state bound " << i << " has xLower " << settings.xLower[i]
-         << " > xUpper " << settings.xUpper[i] << " (or NaN)";
-      throw std::invalid_argument(os.str());
-    }
   impl_->settings = settings;
   impl_->n = numStates;
   impl_->r = numInputs;
@@ -132,7 +106,6 @@ ControlStats LpController::control(const ControlInput& in, Eigen::VectorXd* u) {
   }
   const dynamics::LinearModel& m = *in.model;
   requireSize(*in.x, d.n, "x");
-  requireSize(*xt, d.n, "reference");
   if (m.A.rows() != d.n || m.A.cols() != d.n || m.B.rows() != d.n || m.B.cols() != d.r ||
       (m.g.size() != 0 && m.g.size() != d.n)) {
     std::ostringstream os;

@@ -33,7 +33,9 @@ struct LpControllerSettings {
 
 class LpController final : public Controller {
  public:
-  // Throws std::invalid_argument on inconsistent sizes or bounds (naming the setting).
+  // Throws std::invalid_argument on numStates or numInputs < 1 and on an unknown solver name. The
+  // settings themselves (sizes, weights, bound order) are lp::TrackingLp's preconditions: it
+  // checks them, naming the field, when the LP is built at the first control() call.
   LpController(const LpControllerSettings& settings, int numStates, int numInputs);
   ~LpController() override;
   std::string name() const override { return "lp"; }
@@ -41,7 +43,9 @@ class LpController final : public Controller {
   // rows that were non-zero at the first sample (the LP is built then); Δ is pushed to the LP
   // only when B changed (LTI plants: never after the first sample). A later non-zero of B outside
   // that pattern rebuilds the LP (counted by structureRebuilds()). Target: x_d(k), or x_d(k+1)
-  // with referenceAtNextSample. Throws std::invalid_argument on missing or mis-sized inputs.
+  // with referenceAtNextSample. Throws std::invalid_argument on missing or mis-sized inputs (x,
+  // the model, dt here; p and the target in lp::TrackingLp) and, at the first call, on settings
+  // lp::TrackingLp rejects.
   // ControlStats::solveMicros is the solve time; in cold mode (warmStart = false) it includes
   // loading the fresh problem.
   ControlStats control(const ControlInput& in, Eigen::VectorXd* u) override;

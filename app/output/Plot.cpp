@@ -8,7 +8,10 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "app/output/Output.h"
+#include <nlohmann/json.hpp>
+
+#include "app/output/CsvColumns.h"
+#include "app/output/OutputFiles.h"
 #include "app/output/Svg.h"
 
 namespace app {
@@ -30,6 +33,35 @@ std::vector<std::string> splitHeader(const std::string& line) {
   return cols;
 }
 
+// Units of x1 and u from the run's JSON summary beside the CSV (NAME.json), if it is there and
+// readable; empty otherwise (the CSV itself carries no units).
+struct RunUnits {
+  std::string state, input;
+};
+
+RunUnits unitsBeside(const std::string& csvPath) {
+  std::filesystem::path json(csvPath);
+  json.replace_extension(".json");
+  std::ifstream f(json);
+  RunUnits u;
+  if (!f) return u;
+  const nlohmann::json j = nlohmann::json::parse(f, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) return u;
+  const auto unitOf = [&](const char* list) -> std::string {
+    const auto it = j.find(list);
+    if (it == j.end() || !it->is_array() || it->empty() || !(*it)[0].contains("unit")) return {};
+    const nlohmann::json& unit = (*it)[0]["unit"];
+    return unit.is_string() ? unit.get<std::string>() : std::string();
+  };
+  u.state = unitOf("tracking_error");
+  u.input = unitOf("input");
+  return u;
+}
+
+std::string withUnit(const std::string& label, const std::string& unit) {
+  return unit.empty() ? label : label + " (" + unit + ")";
+}
+
 }  // namespace
 
 TrajectoryColumns readTrajectoryCsv(const std::string& path) {
@@ -45,15 +77,16 @@ TrajectoryColumns readTrajectoryCsv(const std::string& path) {
       if (cols[i] == name) return static_cast<int>(i);
     return -1;
   };
-  const int it = find("t"), ix1 = find("x1"), ixd1 = find("xd1");
+  const int it = find(csv::kTime), ix1 = find(csv::state(1)), ixd1 = find(csv::reference(1));
   std::vector<int> iu;
-  for (int i = 1; find("u" + std::to_string(i)) >= 0; ++i) iu.push_back(find("u" + std::to_string(i)));
+  for (int i = 1; find(csv::input(i)) >= 0; ++i) iu.push_back(find(csv::input(i)));
   if (it < 0 || ix1 < 0 || ixd1 < 0 || iu.empty())
     throw std::invalid_argument("plot: '" + path +
                                 "' has no columns t, x1, xd1 and u1 (expected the CSV of a lpctl run)");
-  const int iex = find("ee_x"), iey = find("ee_y"), iexr = find("ee_x_ref"), ieyr = find("ee_y_ref");
-  const bool arm = iex >= 0 && iey >= 0 && iexr >= 0 && ieyr >= 0;
-  const int ilp = find("lp_time_us");
+  const int iex = find(csv::kEndEffectorX), iey = find(csv::kEndEffectorY),
+            iexr = find(csv::kEndEffectorXRef), ieyr = find(csv::kEndEffectorYRef);
+  const bool endEffector = iex >= 0 && iey >= 0 && iexr >= 0 && ieyr >= 0;
+  const int ilp = find(csv::kLpTimeMicros);
 
   // Column index -> destination vector (nullptr: skip).
   std::vector<std::vector<double>*> dest(cols.size(), nullptr);
@@ -63,7 +96,7 @@ TrajectoryColumns readTrajectoryCsv(const std::string& path) {
   dest[ix1] = &c.x1;
   dest[ixd1] = &c.xd1;
   for (std::size_t i = 0; i < iu.size(); ++i) dest[iu[i]] = &c.u[i];
-  if (arm) {
+  if (endEffector) {
     dest[iex] = &c.eeX;
     dest[iey] = &c.eeY;
     dest[iexr] = &c.eeXRef;
@@ -103,13 +136,13 @@ TrajectoryColumns readTrajectoryCsv(const std::string& path) {
 
 void plotCsvToSvg(const std::string& csvPath, const std::string& svgPath) {
   const TrajectoryColumns c = readTrajectoryCsv(csvPath);
+  const RunUnits units = unitsBeside(csvPath);
   std::vector<SvgPanel> panels;
 
   SvgPanel track;
   track.title = "Tracking: x1 and its reference xd1";
   track.xLabel = "t (s)";
-  const bool arm = !c.eeX.empty();
-  track.yLabel = arm ? "x1 = theta1 (rad)" : "x1";
+  track.yLabel = withUnit("x1", units.state);
   track.series.push_back({"xd1 (reference)", "#888888", c.t, c.xd1, true});
   track.series.push_back({"x1 (measured)", kColors[0], c.t, c.x1, false});
   panels.push_back(track);
@@ -117,7 +150,7 @@ void plotCsvToSvg(const std::string& csvPath, const std::string& svgPath) {
   SvgPanel err;
   err.title = "Tracking error x1 - xd1";
   err.xLabel = "t (s)";
-  err.yLabel = arm ? "x1 - xd1 (rad)" : "x1 - xd1";
+  err.yLabel = withUnit("x1 - xd1", units.state);
   std::vector<double> e(c.t.size());
   for (std::size_t k = 0; k < e.size(); ++k) e[k] = c.x1[k] - c.xd1[k];
   err.series.push_back({"x1 - xd1", kColors[1], c.t, e, false});
@@ -126,9 +159,9 @@ void plotCsvToSvg(const std::string& csvPath, const std::string& svgPath) {
   SvgPanel in;
   in.title = "Input u";
   in.xLabel = "t (s)";
-  in.yLabel = c.eeX.empty() ? "u" : "u (N m)";
+  in.yLabel = withUnit("u", units.input);
   for (std::size_t i = 0; i < c.u.size(); ++i)
-    in.series.push_back({"u" + std::to_string(i + 1), kColors[(2 + i) % 6], c.t, c.u[i], false});
+    in.series.push_back({csv::input(static_cast<int>(i) + 1), kColors[(2 + i) % 6], c.t, c.u[i], false});
   panels.push_back(in);
 
   if (!c.eeX.empty()) {
@@ -157,7 +190,7 @@ void plotCsvToSvg(const std::string& csvPath, const std::string& svgPath) {
     lp.xLabel = "t (s)";
     lp.yLabel = "LP solve time (us)";
     lp.logY = true;  // per-sample times span 1 us .. 1 ms (a pivot burst among zero-pivot solves)
-    lp.series.push_back({"lp_time_us", kColors[3], c.t, c.lpTimeMicros, false});
+    lp.series.push_back({csv::kLpTimeMicros, kColors[3], c.t, c.lpTimeMicros, false});
     panels.push_back(lp);
   }
   const std::string title = std::filesystem::path(csvPath).filename().string();

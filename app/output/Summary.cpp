@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/output/CsvColumns.h"
+
 namespace app {
 
 double percentile(std::vector<double> v, double p) {
@@ -34,12 +36,14 @@ RunSummary summarize(const Recorder& rec, double dt, double umax) {
     s.stateError[i].rms = std::sqrt(e.row(i).squaredNorm() / N);
   }
 
-  if (rec.hasEndEffector()) {
+  int ee[4];
+  for (int i = 0; i < 4; ++i) ee[i] = rec.extraIndex(csv::kEndEffector[i]);
+  if (std::all_of(ee, ee + 4, [](int row) { return row >= 0; })) {
     s.hasEndEffector = true;
-    const Eigen::MatrixXd& ee = rec.endEffector();
+    const Eigen::MatrixXd& x = rec.extras();
     double sumSq = 0.0;
     for (int k = 0; k < N; ++k) {
-      const double d = std::hypot(ee(0, k) - ee(2, k), ee(1, k) - ee(3, k));
+      const double d = std::hypot(x(ee[0], k) - x(ee[2], k), x(ee[1], k) - x(ee[3], k));
       s.endEffectorError.max = std::max(s.endEffectorError.max, d);
       sumSq += d * d;
     }

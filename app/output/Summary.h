@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "app/run/Recorder.h"
-#include "app/scenarios/Scenario.h"
 
 namespace app {
 
@@ -19,6 +18,7 @@ struct ErrorStats {
 struct RunSummary {
   int numSamples = 0;                  // K + 1 rows
   std::vector<ErrorStats> stateError;  // per state i, e = x_i − x_d,i over all K + 1 samples
+  // When the record has the end-effector columns (app/output/CsvColumns.h, the arm):
   bool hasEndEffector = false;
   ErrorStats endEffectorError;         // e = |p − p_ref| (Euclidean, m) over all samples
   std::vector<double> maxAbsInput;     // per input, max |u_i| over all samples

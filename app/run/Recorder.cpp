@@ -1,13 +1,15 @@
 #include "app/run/Recorder.h"
 
+#include <algorithm>
 #include <cassert>
 #include <stdexcept>
 #include <string>
 
 namespace app {
 
-Recorder::Recorder(int numSamples, int numStates, int numInputs, bool endEffector, bool lpStats)
-    : numSamples_(numSamples), hasEndEffector_(endEffector), hasLpStats_(lpStats) {
+Recorder::Recorder(int numSamples, int numStates, int numInputs,
+                   std::vector<std::string> extraColumns, bool lpStats)
+    : numSamples_(numSamples), hasLpStats_(lpStats), extraNames_(std::move(extraColumns)) {
   if (numSamples < 1 || numStates < 1 || numInputs < 1)
     throw std::invalid_argument("app::Recorder: samples, states and inputs must be >= 1, got " +
                                 std::to_string(numSamples) + ", " + std::to_string(numStates) +
@@ -16,7 +18,7 @@ Recorder::Recorder(int numSamples, int numStates, int numInputs, bool endEffecto
   x_.setZero(numStates, numSamples);
   xd_.setZero(numStates, numSamples);
   u_.setZero(numInputs, numSamples);
-  if (endEffector) ee_.setZero(4, numSamples);
+  extras_.setZero(static_cast<Eigen::Index>(extraNames_.size()), numSamples);
   if (lpStats) {
     status_.assign(numSamples, lp::Status::kNotSolved);
     iterations_.assign(numSamples, 0);
@@ -39,12 +41,14 @@ void Recorder::record(int k, double t, const Eigen::VectorXd& x, const Eigen::Ve
   }
 }
 
-void Recorder::recordEndEffector(int k, const Eigen::Vector2d& p, const Eigen::Vector2d& pRef) {
-  assert(hasEndEffector_ && k >= 0 && k < numSamples_);
-  ee_(0, k) = p.x();
-  ee_(1, k) = p.y();
-  ee_(2, k) = pRef.x();
-  ee_(3, k) = pRef.y();
+double* Recorder::extraValues(int k) {
+  assert(k >= 0 && k < numSamples_);
+  return extras_.data() + static_cast<Eigen::Index>(k) * extras_.rows();
+}
+
+int Recorder::extraIndex(const std::string& name) const {
+  const auto it = std::find(extraNames_.begin(), extraNames_.end(), name);
+  return it == extraNames_.end() ? -1 : static_cast<int>(it - extraNames_.begin());
 }
 
 }  // namespace app

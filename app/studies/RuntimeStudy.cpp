@@ -16,6 +16,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "app/cli/Options.h"
 #include "app/control/LpController.h"
 #include "dynamics/IntegratorChain.h"
 #include "lp/tracking/TrackingLp.h"
@@ -29,31 +30,27 @@ namespace {
 constexpr double kAmplitude = 5.0;
 constexpr double kStateBound = 1e6;
 
-void checkOptions(const RuntimeStudyOptions& o) {
+}  // namespace
+
+void checkRuntimeStudyOptions(const RuntimeStudyOptions& o) {
+  const int maxOrder = dynamics::IntegratorChain::kMaxOrder;
   if (o.orders.empty()) throw std::invalid_argument("--orders: at least one order is required");
-  for (int n : o.orders)
-    if (n < 1 || n > dynamics::IntegratorChain::kMaxOrder)
-      throw std::invalid_argument("--orders: every order must be in 1..1000, got " +
-                                  std::to_string(n));
-  if (o.samples < 1)
-    throw std::invalid_argument("--samples must be >= 1, got " + std::to_string(o.samples));
+  for (long n : o.orders)
+    if (n < 1 || n > maxOrder)
+      throw std::invalid_argument("--orders: every entry must be an integer in 1.." +
+                                  std::to_string(maxOrder) + ", got " + std::to_string(n));
+  if (o.samples < 1 || o.samples > kMaxStudySamples)
+    throw std::invalid_argument("--samples must be an integer in 1.." +
+                                std::to_string(kMaxStudySamples) + ", got " + std::to_string(o.samples));
   if (o.solvers.empty()) throw std::invalid_argument("--solvers: at least one solver is required");
-  for (const std::string& s : o.solvers) lp::makeSolver(s);  // throws naming an unknown name
-  lp::parseTrackingFormulation(o.formulation);
-  if (!(std::isfinite(o.umax) && o.umax > 0.0)) {
-    std::ostringstream os;
-    os << "--umax must be finite and > 0, got " << o.umax;
-    throw std::invalid_argument(os.str());
-  }
-  if (!(std::isfinite(o.dt) && o.dt > 0.0)) {
-    std::ostringstream os;
-    os << "--dt must be finite and > 0 (s), got " << o.dt;
-    throw std::invalid_argument(os.str());
-  }
+  for (const std::string& s : o.solvers) requireKnownSolver(s, "--solvers");
+  parseFormulation(o.formulation, "--formulation");
+  if (!(std::isfinite(o.umax) && o.umax > 0.0))
+    throw std::invalid_argument("--umax must be a finite number > 0, got " + numberText(o.umax));
+  if (!(std::isfinite(o.dt) && o.dt > 0.0))
+    throw std::invalid_argument("--dt must be a finite number > 0 (s), got " + numberText(o.dt));
   if (o.outDir.empty()) throw std::invalid_argument("--out must name a folder");
 }
-
-}  // namespace
 
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) throw std::invalid_argument("quantile: no values");
@@ -67,8 +64,6 @@ double quantile(std::vector<double> v, double q) {
 
 ChainTiming timeChainClosedLoop(int order, const std::string& solver, bool warm, int samples,
                                 const std::string& formulation, double umax, double dt) {
-  if (order < 1 || order > dynamics::IntegratorChain::kMaxOrder)
-    throw std::invalid_argument("chain order must be in 1..1000, got " + std::to_string(order));
   if (samples < 1)
     throw std::invalid_argument("samples must be >= 1, got " + std::to_string(samples));
   dynamics::IntegratorSettings is;
@@ -124,7 +119,7 @@ ChainTiming timeChainClosedLoop(int order, const std::string& solver, bool warm,
 }
 
 int runRuntimeStudy(const RuntimeStudyOptions& options) {
-  checkOptions(options);
+  checkRuntimeStudyOptions(options);
 #if defined(__GLIBC__)
   // Allocator set for a long-running process (no trimming, no mmap for big blocks): GLPK's time
   // depends on it (shared/simplex-notes.md) and every solver is timed in its best configuration,
@@ -144,10 +139,11 @@ int runRuntimeStudy(const RuntimeStudyOptions& options) {
   csv << "order,N,M,solver,warm,median_us,p99_us,max_us,mean_iterations\n";
   csv << std::setprecision(6);  // timings: 6 significant digits are far below their noise
   int failedConfigurations = 0;
-  for (int order : options.orders)
+  for (const long order : options.orders)
     for (const std::string& solver : options.solvers)
       for (bool warm : {true, false}) {
-        const ChainTiming r = timeChainClosedLoop(order, solver, warm, options.samples,
+        const ChainTiming r = timeChainClosedLoop(static_cast<int>(order), solver, warm,
+                                                  static_cast<int>(options.samples),
                                                   options.formulation, options.umax, options.dt);
         const double meanIt =
             std::accumulate(r.iterations.begin(), r.iterations.end(), 0.0) /

@@ -20,9 +20,12 @@
 
 namespace app {
 
+// Largest --samples of the study (closed-loop samples per configuration).
+inline constexpr long kMaxStudySamples = 1000000;
+
 struct RuntimeStudyOptions {
-  std::vector<int> orders;           // chain orders, each in 1..1000
-  int samples = 200;                 // closed-loop samples per (order, solver, warm)
+  std::vector<long> orders;          // chain orders, each in 1..dynamics::IntegratorChain::kMaxOrder
+  long samples = 200;                // closed-loop samples per (order, solver, warm), 1..kMaxStudySamples
   std::vector<std::string> solvers;  // lp::makeSolver names
   std::string formulation = "compact";  // "standard" | "compact"
   double umax = 10.0;
@@ -30,9 +33,15 @@ struct RuntimeStudyOptions {
   std::string outDir = "output";
 };
 
-// Returns 0 on success, 3 when some LP did not end optimal (the CSV is still written and the
-// configurations concerned are named on stderr). Throws std::invalid_argument on bad options
-// (naming the option), std::runtime_error when the file cannot be written.
+// The study's checks of its options, the one place they are made (the command line only parses
+// the text): throws std::invalid_argument naming the option (--orders, --samples, --solvers,
+// --formulation, --umax, --dt, --out) and what was expected.
+void checkRuntimeStudyOptions(const RuntimeStudyOptions& options);
+
+// Checks the options (checkRuntimeStudyOptions), then runs. Returns 0 on success, 3 when some LP
+// did not end optimal (the CSV is still written and the configurations concerned are named on
+// stderr). Throws std::invalid_argument on bad options, std::runtime_error when the file cannot
+// be written.
 int runRuntimeStudy(const RuntimeStudyOptions& options);
 
 // One (order, solver, warm) closed loop of the study, kept for benchmarks and tests.
@@ -48,7 +57,8 @@ struct ChainTiming {
 };
 
 // Runs the chain of the given order under the LP controller for samples + 1 samples. Throws
-// std::invalid_argument on an order outside 1..1000, samples < 1, or an unknown solver/form.
+// std::invalid_argument on samples < 1, and what the chain (order outside
+// 1..IntegratorChain::kMaxOrder), lp::makeSolver (solver) and lp::parseTrackingFormulation throw.
 ChainTiming timeChainClosedLoop(int order, const std::string& solver, bool warm, int samples,
                                 const std::string& formulation, double umax, double dt);
 

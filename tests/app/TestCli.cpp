@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "TestCliSupport.h"
 #include "app/cli/Cli.h"
@@ -189,18 +190,18 @@ TEST(CliConfig, ConfigFileSetsOptionsAndCommandLineWins) {
   lpctl_test::writeFile(ini, "# a comment\nduration = 0.02\ndt = 0.002\nname = from-config\numax = 7\n");
   CliRun r = runLpctl({"mass-lqr", "--config", ini.string(), "--out", (dir / "a").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  std::string json = lpctl_test::readFile(dir / "a" / "from-config.json");
-  EXPECT_NE(json.find("\"dt_s\": 0.002"), std::string::npos) << json;
-  EXPECT_NE(json.find("\"samples\": 11"), std::string::npos) << json;
-  EXPECT_NE(json.find("\"umax\": 7"), std::string::npos) << json;
+  nlohmann::json json = nlohmann::json::parse(lpctl_test::readFile(dir / "a" / "from-config.json"));
+  EXPECT_EQ(json["parameters"]["dt_s"], 0.002) << json;
+  EXPECT_EQ(json["parameters"]["samples"], 11) << json;
+  EXPECT_EQ(json["parameters"]["umax"], 7.0) << json;
 
   r = runLpctl({"mass-lqr", "--config", ini.string(), "--dt", "0.001", "--name", "cli", "--out",
                 (dir / "b").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  json = lpctl_test::readFile(dir / "b" / "cli.json");
-  EXPECT_NE(json.find("\"dt_s\": 0.001"), std::string::npos) << json;
-  EXPECT_NE(json.find("\"samples\": 21"), std::string::npos) << json;
-  EXPECT_NE(json.find("\"umax\": 7"), std::string::npos) << json;  // still from the file
+  json = nlohmann::json::parse(lpctl_test::readFile(dir / "b" / "cli.json"));
+  EXPECT_EQ(json["parameters"]["dt_s"], 0.001) << json;
+  EXPECT_EQ(json["parameters"]["samples"], 21) << json;
+  EXPECT_EQ(json["parameters"]["umax"], 7.0) << json;  // still from the file
   EXPECT_FALSE(fs::exists(dir / "b" / "from-config.json"));
   fs::remove_all(dir);
 }

@@ -280,10 +280,29 @@ TEST(LpController, RejectsBadSettings) {
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
     }
   };
-  expectThrowNaming([&] { app::LpController c(s, 3, 1); }, "weights");
+  // The settings are lp::TrackingLp's preconditions, checked when the LP is built at the first
+  // sample: a well-formed sample of n states with a double-integrator-like B.
+  auto firstSample = [](const app::LpControllerSettings& settings, int n) {
+    app::LpController c(settings, n, 1);
+    const Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+    dynamics::LinearModel model;
+    model.A.resize(n, n);
+    model.B = Eigen::MatrixXd::Zero(n, 1);
+    model.B(n - 1, 0) = 1.0;
+    app::ControlInput in;
+    in.x = &x;
+    in.xd = &x;
+    in.xdNext = &x;
+    in.model = &model;
+    in.dt = kDt;
+    Eigen::VectorXd u;
+    c.control(in, &u);
+  };
+  firstSample(s, 2);  // the good settings pass
+  expectThrowNaming([&] { firstSample(s, 3); }, "weights");
   auto bad = s;
   bad.uLower[0] = 20.0;
-  expectThrowNaming([&] { app::LpController c(bad, 2, 1); }, "uLower");
+  expectThrowNaming([&] { firstSample(bad, 2); }, "uLower");
   bad = s;
   bad.solver = "cplex";
   expectThrowNaming([&] { app::LpController c(bad, 2, 1); }, "cplex");

@@ -10,12 +10,18 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "TestCliSupport.h"
-#include "app/output/Output.h"
+#include "app/output/Csv.h"
+#include "app/output/CsvColumns.h"
+#include "app/output/OutputFiles.h"
 #include "app/output/Plot.h"
-#include "app/run/Recorder.h"
+#include "app/output/RunJson.h"
 #include "app/output/Summary.h"
 #include "app/output/Svg.h"
+#include "app/run/Recorder.h"
+#include "app/run/RunScenario.h"
 
 namespace fs = std::filesystem;
 
@@ -27,9 +33,21 @@ std::string join(const std::vector<std::string>& v) {
   return s;
 }
 
-// A record with awkward values (not exactly representable in short decimal form).
+const std::vector<std::string> kEndEffector(app::csv::kEndEffector.begin(), app::csv::kEndEffector.end());
+
+// p and p_ref as the arm's extra columns of sample k.
+void recordEndEffector(app::Recorder* rec, int k, const Eigen::Vector2d& p, const Eigen::Vector2d& pRef) {
+  double* v = rec->extraValues(k);
+  v[0] = p.x();
+  v[1] = p.y();
+  v[2] = pRef.x();
+  v[3] = pRef.y();
+}
+
+// A record with awkward values (not exactly representable in short decimal form); with `ee` the
+// arm's end-effector columns.
 app::Recorder makeRecord(int samples, int n, int r, bool ee, bool lpStats) {
-  app::Recorder rec(samples, n, r, ee, lpStats);
+  app::Recorder rec(samples, n, r, ee ? kEndEffector : std::vector<std::string>{}, lpStats);
   Eigen::VectorXd x(n), xd(n), u(r);
   for (int k = 0; k < samples; ++k) {
     for (int i = 0; i < n; ++i) {
@@ -43,7 +61,7 @@ app::Recorder makeRecord(int samples, int n, int r, bool ee, bool lpStats) {
     st.iterations = k;
     st.solveMicros = 10.0 + k / 3.0;
     rec.record(k, k * 1e-3, x, xd, u, st);
-    if (ee) rec.recordEndEffector(k, Eigen::Vector2d(1.5 + k * 1e-4, 0.1 / 3), Eigen::Vector2d(1.5, 0.1 / 3 + 3e-4));
+    if (ee) recordEndEffector(&rec, k, Eigen::Vector2d(1.5 + k * 1e-4, 0.1 / 3), Eigen::Vector2d(1.5, 0.1 / 3 + 3e-4));
   }
   return rec;
 }
@@ -51,12 +69,12 @@ app::Recorder makeRecord(int samples, int n, int r, bool ee, bool lpStats) {
 }  // namespace
 
 TEST(OutputCsv, HeaderIsTheDocumentedInterface) {
-  EXPECT_EQ(join(app::csvColumns(makeRecord(2, 2, 1, false, false))), "t,x1,x2,xd1,xd2,u1");
-  EXPECT_EQ(join(app::csvColumns(makeRecord(2, 2, 1, false, true))),
+  EXPECT_EQ(join(app::csv::columns(makeRecord(2, 2, 1, false, false))), "t,x1,x2,xd1,xd2,u1");
+  EXPECT_EQ(join(app::csv::columns(makeRecord(2, 2, 1, false, true))),
             "t,x1,x2,xd1,xd2,u1,lp_status,lp_iterations,lp_time_us");
-  EXPECT_EQ(join(app::csvColumns(makeRecord(2, 4, 2, true, true))),
+  EXPECT_EQ(join(app::csv::columns(makeRecord(2, 4, 2, true, true))),
             "t,x1,x2,x3,x4,xd1,xd2,xd3,xd4,u1,u2,ee_x,ee_y,ee_x_ref,ee_y_ref,lp_status,lp_iterations,lp_time_us");
-  const std::vector<std::string> chain = app::csvColumns(makeRecord(2, 12, 1, false, true));
+  const std::vector<std::string> chain = app::csv::columns(makeRecord(2, 12, 1, false, true));
   EXPECT_EQ(chain.size(), 1u + 12 + 12 + 1 + 3);
   EXPECT_EQ(chain[12], "x12");
   EXPECT_EQ(chain[13], "xd1");
@@ -70,13 +88,13 @@ TEST(OutputCsv, RowsRoundTripAtFullPrecision) {
   std::istringstream is(os.str());
   std::string line;
   std::getline(is, line);
-  EXPECT_EQ(line, join(app::csvColumns(rec)));
+  EXPECT_EQ(line, join(app::csv::columns(rec)));
   for (int k = 0; k < rec.numSamples(); ++k) {
     ASSERT_TRUE(std::getline(is, line));
     std::vector<std::string> cells;
     std::stringstream ss(line);
     for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-    ASSERT_EQ(cells.size(), app::csvColumns(rec).size());
+    ASSERT_EQ(cells.size(), app::csv::columns(rec).size());
     EXPECT_EQ(std::strtod(cells[0].c_str(), nullptr), rec.time()[k]);
     for (int i = 0; i < 4; ++i) {
       EXPECT_EQ(std::strtod(cells[1 + i].c_str(), nullptr), rec.state()(i, k));
@@ -84,7 +102,7 @@ TEST(OutputCsv, RowsRoundTripAtFullPrecision) {
     }
     for (int j = 0; j < 2; ++j) EXPECT_EQ(std::strtod(cells[9 + j].c_str(), nullptr), rec.input()(j, k));
     for (int e = 0; e < 4; ++e)
-      EXPECT_EQ(std::strtod(cells[11 + e].c_str(), nullptr), rec.endEffector()(e, k));
+      EXPECT_EQ(std::strtod(cells[11 + e].c_str(), nullptr), rec.extras()(e, k));
     EXPECT_EQ(cells[15], k == 1 ? "infeasible" : "optimal");
     EXPECT_EQ(cells[16], std::to_string(k));
     EXPECT_EQ(std::strtod(cells[17].c_str(), nullptr), rec.lpMicros()[k]);
@@ -93,7 +111,7 @@ TEST(OutputCsv, RowsRoundTripAtFullPrecision) {
 }
 
 TEST(OutputSummary, ErrorsInputsAndLpStatistics) {
-  app::Recorder rec(4, 2, 1, true, true);
+  app::Recorder rec(4, 2, 1, kEndEffector, true);
   const double xs[4][2] = {{0, 0}, {1, -2}, {0, 3}, {-4, 0}};
   const double us[4] = {1, -5, 2, 9};
   const double st[4] = {4, 1, 3, 2};
@@ -105,7 +123,7 @@ TEST(OutputSummary, ErrorsInputsAndLpStatistics) {
     s.solveMicros = st[k];
     rec.record(k, k * 0.5, Eigen::Vector2d(xs[k][0], xs[k][1]), Eigen::Vector2d::Zero(),
                Eigen::VectorXd::Constant(1, us[k]), s);
-    rec.recordEndEffector(k, Eigen::Vector2d(3.0 * k, 4.0 * k), Eigen::Vector2d::Zero());
+    recordEndEffector(&rec, k, Eigen::Vector2d(3.0 * k, 4.0 * k), Eigen::Vector2d::Zero());
   }
   const app::RunSummary s = app::summarize(rec, 0.5, 5.0);
   EXPECT_EQ(s.numSamples, 4);
@@ -144,50 +162,54 @@ TEST(OutputSummary, PercentileIsNearestRank) {
 
 TEST(OutputFiles, RunFilesAppearOnlyComplete) {
   const fs::path dir = lpctl_test::freshTempPath("files");
-  app::ScenarioSettings s = app::defaultsFor(app::ScenarioKind::kMass);
-  s.outDir = dir.string();
-  s.name = "unit";
+  const auto mass = app::prepareScenario("mass", {{"out", dir.string()}, {"name", "unit"}});
   const app::Recorder rec = makeRecord(3, 2, 1, false, true);
-  const app::RunSummary sum = app::summarize(rec, s.dt, s.umax);
-  app::RunTiming tm;
-  app::RunReport report;
-  report.settings = &s;
-  report.summary = &sum;
-  report.timing = &tm;
+  const app::RunSummary sum = app::summarize(rec, mass->simulation().dt, mass->simulation().umax);
+  app::RunReport report = mass->report(sum, 0);
+  const std::string csv = app::csvPathOf(dir.string(), "unit"), json = app::jsonPathOf(dir.string(), "unit");
+  const auto writeJson = [&](std::ostream& o, double csvSeconds) {
+    report.csvWriteSeconds = csvSeconds;
+    app::writeJson(o, report);
+  };
   // The folder does not exist: writing fails and leaves nothing behind.
-  EXPECT_THROW(app::writeRunFiles(s, rec, report), std::runtime_error);
+  EXPECT_THROW(app::writeRunFiles(csv, json, rec, writeJson), std::runtime_error);
   EXPECT_FALSE(fs::exists(dir));
 
-  app::prepareOutputFolder(s.outDir);
+  app::prepareOutputFolder(dir.string());
   EXPECT_EQ(lpctl_test::countEntries(dir), 0) << "the writability probe must not stay";
-  app::writeRunFiles(s, rec, report);
+  app::writeRunFiles(csv, json, rec, writeJson);
   EXPECT_EQ(lpctl_test::countEntries(dir), 2);
   EXPECT_TRUE(fs::exists(dir / "unit.csv"));
-  const std::string json = lpctl_test::readFile(dir / "unit.json");
-  for (const char* key : {"\"scenario\": \"mass\"", "\"parameters\"", "\"dt_s\": 0.001", "\"weights\"",
-                          "\"x_min\"", "\"tracking_error\"", "\"unit\": \"m\"", "\"unit\": \"m/s\"",
-                          "\"max_abs_u\"", "\"solve_time_median_us\"", "\"solve_time_p99_us\"",
-                          "\"solve_time_max_us\"", "\"total_iterations\": 3", "\"non_optimal\": 1",
-                          "\"run_time_s\"", "\"plant_step\"", "\"csv_write\""})
-    EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
+  const std::string text = lpctl_test::readFile(dir / "unit.json");
+  const nlohmann::json j = nlohmann::json::parse(text);
+  EXPECT_EQ(j["scenario"], "mass");
+  EXPECT_EQ(j["parameters"]["dt_s"], 0.001);
+  for (const char* key : {"weights", "x_min"}) EXPECT_TRUE(j["parameters"].contains(key)) << key;
+  ASSERT_EQ(j["tracking_error"].size(), 2u);
+  EXPECT_EQ(j["tracking_error"][0]["unit"], "m");
+  EXPECT_EQ(j["tracking_error"][1]["unit"], "m/s");
+  EXPECT_TRUE(j.contains("max_abs_u"));
+  for (const char* key : {"solve_time_median_us", "solve_time_p99_us", "solve_time_max_us"})
+    EXPECT_TRUE(j["lp"].contains(key)) << key;
+  EXPECT_EQ(j["lp"]["total_iterations"], 3);
+  EXPECT_EQ(j["lp"]["non_optimal"], 1);
+  for (const char* key : {"plant_step", "csv_write"}) EXPECT_TRUE(j["run_time_s"].contains(key)) << key;
   for (const char* bad : {": inf", "-inf", "[inf", " inf,", "nan", "Infinity"})
-    EXPECT_EQ(json.find(bad), std::string::npos) << bad;
+    EXPECT_EQ(text.find(bad), std::string::npos) << bad;
   fs::remove_all(dir);
 }
 
 TEST(OutputFiles, NonFiniteNumbersBecomeNullInJson) {
-  app::ScenarioSettings s = app::defaultsFor(app::ScenarioKind::kMass);
-  s.xUpper = Eigen::Vector2d(lp::kInf, 50.0);
+  const auto mass = app::prepareScenario("mass", {{"xmax", "inf,50"}});
   const app::Recorder rec = makeRecord(2, 2, 1, false, true);
-  const app::RunSummary sum = app::summarize(rec, s.dt, s.umax);
-  app::RunTiming tm;
-  app::RunReport report;
-  report.settings = &s;
-  report.summary = &sum;
-  report.timing = &tm;
+  const app::RunSummary sum = app::summarize(rec, mass->simulation().dt, mass->simulation().umax);
   std::ostringstream os;
-  app::writeJson(os, report);
-  EXPECT_NE(os.str().find("\"x_max\": [null, 50]"), std::string::npos) << os.str();
+  app::writeJson(os, mass->report(sum, 0));
+  const nlohmann::json j = nlohmann::json::parse(os.str());
+  const nlohmann::json& xMax = j["parameters"]["x_max"];
+  ASSERT_EQ(xMax.size(), 2u) << os.str();
+  EXPECT_TRUE(xMax[0].is_null()) << os.str();
+  EXPECT_EQ(xMax[1], 50.0);
 }
 
 TEST(OutputPlot, SvgOfAnArmRunHasEveryPanel) {

@@ -10,29 +10,31 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "TestCliSupport.h"
 #include "app/cli/Cli.h"
-#include "app/scenarios/Scenario.h"
+#include "app/output/CsvColumns.h"
 #include "app/output/Summary.h"
+#include "app/run/RunScenario.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-app::ScenarioSettings shortRun(app::ScenarioKind kind, double duration, int order = 400) {
-  app::ScenarioSettings s = app::defaultsFor(kind, order);
-  s.duration = duration;
-  return s;
+// Scenario `name` with --duration `duration` and the options in `more`, checked and built.
+std::unique_ptr<app::PreparedScenario> shortRun(const std::string& name, double duration,
+                                                app::OptionMap more = {}) {
+  more["duration"] = app::numberText(duration);
+  return app::prepareScenario(name, more);
 }
 
 }  // namespace
 
 TEST(ScenarioRun, SampleCountTimesAndStartOnTheReference) {
-  app::ScenarioSettings s = shortRun(app::ScenarioKind::kMassLqr, 0.1004);  // rounds to 100 steps
-  app::Scenario sc(s);
+  const auto sc = shortRun("mass-lqr", 0.1004);  // rounds to 100 steps
   std::ostringstream err;
-  const app::RunResult r = sc.run(err);
+  const app::RunResult r = sc->run(err);
   const app::Recorder& rec = *r.record;
   ASSERT_EQ(rec.numSamples(), 101);
   for (int k = 0; k < rec.numSamples(); ++k) EXPECT_EQ(rec.time()[k], k * 1e-3);
@@ -53,29 +55,31 @@ TEST(ScenarioRun, SampleCountTimesAndStartOnTheReference) {
 }
 
 TEST(ScenarioRun, LqrBaselineUsesTheReportGainAndItsLaw) {
-  app::ScenarioSettings s = shortRun(app::ScenarioKind::kMassLqr, 0.05);
-  app::Scenario sc(s);
-  ASSERT_EQ(sc.lqrGain().rows(), 1);
-  EXPECT_NEAR(sc.lqrGain()(0, 0), 10.0, 1e-9);
-  EXPECT_NEAR(sc.lqrGain()(0, 1), std::sqrt(30.0), 1e-9);
+  const auto sc = shortRun("mass-lqr", 0.05);
+  // K as the JSON parameters report it (r × n rows).
+  const app::Json& gain = sc->parameters().at("lqr_gain");
+  ASSERT_EQ(gain.size(), 1u);
+  ASSERT_EQ(gain[0].size(), 2u);
+  const Eigen::RowVector2d K(gain[0][0].get<double>(), gain[0][1].get<double>());
+  EXPECT_NEAR(K(0), 10.0, 1e-9);
+  EXPECT_NEAR(K(1), std::sqrt(30.0), 1e-9);
   std::ostringstream err;
-  const app::RunResult r = sc.run(err);
+  const app::RunResult r = sc->run(err);
   const app::Recorder& rec = *r.record;
   for (int k = 0; k < rec.numSamples(); ++k) {
     const Eigen::VectorXd e = rec.state().col(k) - rec.reference().col(k);
-    const double u = std::clamp(-(sc.lqrGain() * e)(0), -10.0, 10.0);
+    const double u = std::clamp(-(K * e)(0), -10.0, 10.0);
     EXPECT_NEAR(rec.input()(0, k), u, 1e-12) << k;
   }
 }
 
 TEST(ScenarioRun, PlantFollowsTheRecordedInputs) {
   // For the unit mass the recorded x(k+1) must be the exact zero-order-hold response to u(k).
-  app::ScenarioSettings s = shortRun(app::ScenarioKind::kMassLqr, 0.05);
-  app::Scenario sc(s);
+  const auto sc = shortRun("mass-lqr", 0.05);
   std::ostringstream err;
-  const app::RunResult r = sc.run(err);
+  const app::RunResult r = sc->run(err);
   const app::Recorder& rec = *r.record;
-  const double dt = s.dt;
+  const double dt = sc->simulation().dt;
   for (int k = 0; k + 1 < rec.numSamples(); ++k) {
     const double p = rec.state()(0, k), v = rec.state()(1, k), u = rec.input()(0, k);
     EXPECT_NEAR(rec.state()(0, k + 1), p + v * dt + 0.5 * u * dt * dt, 1e-10);
@@ -84,10 +88,10 @@ TEST(ScenarioRun, PlantFollowsTheRecordedInputs) {
 }
 
 TEST(ScenarioRun, MassLpRecordsOptimalSolves) {
-  app::ScenarioSettings s = shortRun(app::ScenarioKind::kMass, 0.2);
-  app::Scenario sc(s);
+  const auto sc = shortRun("mass", 0.2);
+  const app::SimulationSettings& s = sc->simulation();
   std::ostringstream err;
-  const app::RunResult r = sc.run(err);
+  const app::RunResult r = sc->run(err);
   const app::Recorder& rec = *r.record;
   ASSERT_TRUE(rec.hasLpStats());
   EXPECT_EQ(r.failedLps, 0) << err.str();
@@ -103,10 +107,9 @@ TEST(ScenarioRun, MassLpRecordsOptimalSolves) {
 
 TEST(ScenarioRun, ChainAndArmRecordTheirSizes) {
   {
-    app::ScenarioSettings s = shortRun(app::ScenarioKind::kChain, 0.02, 7);
-    app::Scenario sc(s);
+    const auto sc = shortRun("chain", 0.02, {{"order", "7"}});
     std::ostringstream err;
-    const app::RunResult r = sc.run(err);
+    const app::RunResult r = sc->run(err);
     EXPECT_EQ(r.record->numStates(), 7);
     EXPECT_EQ(r.record->numInputs(), 1);
     EXPECT_EQ(r.failedLps, 0) << err.str();
@@ -115,19 +118,20 @@ TEST(ScenarioRun, ChainAndArmRecordTheirSizes) {
     for (int i = 0; i < 7; ++i) EXPECT_NEAR(r.record->state()(i, 0), d0[i], 1e-15);
   }
   {
-    app::ScenarioSettings s = shortRun(app::ScenarioKind::kArmCircle, 0.05);
-    app::Scenario sc(s);
+    const auto sc = shortRun("arm-circle", 0.05);
+    const app::SimulationSettings& s = sc->simulation();
     std::ostringstream err;
-    const app::RunResult r = sc.run(err);
+    const app::RunResult r = sc->run(err);
     const app::Recorder& rec = *r.record;
-    ASSERT_TRUE(rec.hasEndEffector());
+    ASSERT_EQ(rec.extraColumns(),
+              std::vector<std::string>(app::csv::kEndEffector.begin(), app::csv::kEndEffector.end()));
     EXPECT_EQ(rec.numStates(), 4);
     EXPECT_EQ(rec.numInputs(), 2);
     EXPECT_EQ(r.failedLps, 0) << err.str();
     // At t = 0 the arm is on the reference: its end effector is at the circle's start (1.5, 0) m.
-    EXPECT_NEAR(rec.endEffector()(0, 0), 1.5, 1e-12);
-    EXPECT_NEAR(rec.endEffector()(1, 0), 0.0, 1e-12);
-    EXPECT_NEAR(rec.endEffector()(2, 0), 1.5, 1e-15);
+    EXPECT_NEAR(rec.extras()(0, 0), 1.5, 1e-12);
+    EXPECT_NEAR(rec.extras()(1, 0), 0.0, 1e-12);
+    EXPECT_NEAR(rec.extras()(2, 0), 1.5, 1e-15);
     const app::RunSummary sum = app::summarize(rec, s.dt, s.umax);
     EXPECT_LT(sum.endEffectorError.max, 7e-4);
     EXPECT_LE(sum.maxAbsU, 50.0 + 1e-9);
@@ -158,9 +162,9 @@ TEST(ScenarioRun, FailedLpHoldsTheInputRecordsStatusAndExitsWith3) {
     EXPECT_EQ(std::strtod(rows[k][uCol].c_str(), nullptr), std::strtod(held.c_str(), nullptr)) << "row " << k;
   }
   EXPECT_GT(failed, 0);
-  const std::string json = lpctl_test::readFile(out / "fail.json");
-  EXPECT_NE(json.find("\"non_optimal\": " + std::to_string(failed)), std::string::npos) << json;
-  EXPECT_NE(json.find("\"exit_code\": 3"), std::string::npos);
+  const nlohmann::json json = nlohmann::json::parse(lpctl_test::readFile(out / "fail.json"));
+  EXPECT_EQ(json["lp"]["non_optimal"], failed) << json;
+  EXPECT_EQ(json["exit_code"], 3);
   fs::remove_all(out);
 }
 
@@ -174,36 +178,28 @@ TEST(ScenarioRun, CommandLineRunWritesCsvAndJson) {
   EXPECT_EQ(rows[0].size(), 9u);
   EXPECT_EQ(rows[1][0], "0");
   EXPECT_EQ(rows[11][0], "0.01");
-  const std::string json = lpctl_test::readFile(out / "mass.json");
-  EXPECT_NE(json.find("\"scenario\": \"mass\""), std::string::npos);
-  EXPECT_NE(json.find("\"formulation\": \"compact\""), std::string::npos);
-  EXPECT_NE(json.find("\"reference_at\": \"k\""), std::string::npos);
+  const nlohmann::json json = nlohmann::json::parse(lpctl_test::readFile(out / "mass.json"));
+  EXPECT_EQ(json["scenario"], "mass");
+  EXPECT_EQ(json["parameters"]["formulation"], "compact");
+  EXPECT_EQ(json["parameters"]["reference_at"], "k");
   // The Simbody integrator took at least one step per sample.
-  const auto at = json.find("\"steps_taken\": ");
-  ASSERT_NE(at, std::string::npos) << json;
-  EXPECT_GE(std::atol(json.c_str() + at + 15), 10);
+  ASSERT_TRUE(json["integrator"]["steps_taken"].is_number_integer()) << json;
+  EXPECT_GE(json["integrator"]["steps_taken"].get<long>(), 10);
   fs::remove_all(out);
 }
 
 TEST(ScenarioRun, FormulationSolverAndReferenceOptionsReachTheController) {
   // Same run through both formulations and two solvers: the documented tie-break makes u agree.
-  app::ScenarioSettings base = shortRun(app::ScenarioKind::kMass, 0.05);
   std::ostringstream err;
-  app::Scenario compact(base);
-  const app::RunResult a = compact.run(err);
-  base.formulation = "standard";
-  base.solver = "glpk";
-  app::Scenario standard(base);
-  const app::RunResult b = standard.run(err);
+  const auto compact = shortRun("mass", 0.05);
+  const app::SimulationSettings& base = compact->simulation();
+  const app::RunResult a = compact->run(err);
+  const app::RunResult b = shortRun("mass", 0.05, {{"formulation", "standard"}, {"solver", "glpk"}})->run(err);
   ASSERT_EQ(a.failedLps + b.failedLps, 0) << err.str();
   EXPECT_LT((a.record->input() - b.record->input()).cwiseAbs().maxCoeff(), 1e-9);
 
   // Comparing with x_d(k+1) changes the inputs (the prediction no longer lags one sample).
-  base.formulation = "compact";
-  base.solver = "simplex";
-  base.referenceAtNextSample = true;
-  app::Scenario next(base);
-  const app::RunResult c = next.run(err);
+  const app::RunResult c = shortRun("mass", 0.05, {{"reference-at", "k+1"}})->run(err);
   EXPECT_GT((a.record->input() - c.record->input()).cwiseAbs().maxCoeff(), 1e-6);
   const app::RunSummary sa = app::summarize(*a.record, base.dt, base.umax);
   const app::RunSummary sc = app::summarize(*c.record, base.dt, base.umax);

@@ -1,0 +1,41 @@
+// app::Command — one `lpctl NAME` command as the command line sees it: its help, its options
+// (OptionSpecs, in titled sections) and what it runs. The simulation scenarios become commands
+// through scenarioCommand() (their options come from the registry); lp, runtime-study and plot
+// are the other commands.
+#pragma once
+
+#include <functional>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "app/cli/Options.h"
+
+namespace app {
+
+struct ScenarioDescriptor;
+
+struct Command {
+  std::string name;
+  std::string summary;      // one line: lpctl --help and the head of lpctl NAME --help
+  std::string usage;        // after "Usage: lpctl NAME", e.g. " FILE.mps [options]"
+  std::string description;  // more lines for lpctl NAME --help, may be empty
+  std::vector<OptionSection> sections;
+  std::string positional;   // the option that takes the first positional argument, or ""
+  // Runs with the options the user gave (name -> text; defaults are the command's business).
+  // Throws std::invalid_argument for bad input, which runCli reports as exit code 2.
+  std::function<int(const OptionMap& given, std::ostream& out, std::ostream& err)> run;
+};
+
+// `lpctl SCENARIO`: runScenario() with files, and the summary line (app/cli/ScenarioCommand.cpp).
+Command scenarioCommand(const ScenarioDescriptor& scenario);
+
+// The other commands' options and runs (Command::run's contract); Cli.cpp lists them.
+std::vector<OptionSpec> lpOptions();  // app/cli/LpCommand.cpp
+int runLp(const OptionMap& given, std::ostream& out, std::ostream& err);
+std::vector<OptionSpec> plotOptions();  // app/cli/PlotCommand.cpp
+int runPlot(const OptionMap& given, std::ostream& out, std::ostream& err);
+std::vector<OptionSpec> runtimeStudyOptions();  // app/studies/RuntimeStudyCommand.cpp
+int runRuntimeStudyCommand(const OptionMap& given, std::ostream& out, std::ostream& err);
+
+}  // namespace app

@@ -1,0 +1,12 @@
+// lpctl's exit codes (README "Exit codes"), shared by the command line and runScenario().
+#pragma once
+
+namespace app {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitNotOptimal = 1;  // `lpctl lp`: the LP ended with a status other than optimal
+inline constexpr int kExitBadInput = 2;    // one message naming the input; no output files
+inline constexpr int kExitLpFailure = 3;   // a run finished but some per-sample LPs failed (files written)
+inline constexpr int kExitRunFailure = 4;  // any other failure during a run; no output files
+
+}  // namespace app

@@ -1,0 +1,35 @@
+// `lpctl plot FILE.csv [--out FILE.svg]`: the SVG of a run's CSV (app/output/Plot.h).
+#include <ostream>
+#include <stdexcept>
+
+#include "app/cli/Command.h"
+#include "app/cli/ExitCodes.h"
+#include "app/output/Plot.h"
+
+namespace app {
+
+std::vector<OptionSpec> plotOptions() {
+  OptionSpec file{"file", OptionKind::kText, "", "", "a run's CSV; also the first positional argument"};
+  file.valueName = "FILE.csv";
+  OptionSpec out{"out", OptionKind::kText, "", "", "the SVG to write"};
+  out.valueName = "FILE.svg";
+  out.note = "the default is FILE with .svg in place of .csv";
+  return {file, out};
+}
+
+int runPlot(const OptionMap& given, std::ostream& out, std::ostream&) {
+  const OptionValues v = parseOptions(plotOptions(), given, "plot");
+  if (!v.has("file")) throw std::invalid_argument("missing FILE.csv (usage: lpctl plot FILE.csv [--out FILE.svg])");
+  const std::string& csv = v.text("file");
+  std::string svg = v.has("out") ? v.text("out") : std::string();
+  if (svg.empty()) {
+    svg = csv;
+    if (svg.size() > 4 && svg.compare(svg.size() - 4, 4, ".csv") == 0) svg.resize(svg.size() - 4);
+    svg += ".svg";
+  }
+  plotCsvToSvg(csv, svg);
+  out << "wrote " << svg << "\n";
+  return kExitOk;
+}
+
+}  // namespace app

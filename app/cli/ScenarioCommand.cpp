@@ -1,0 +1,70 @@
+// `lpctl SCENARIO [options]`: runScenario() with files written, and the one-line summary.
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+#include "app/cli/Command.h"
+#include "app/cli/ExitCodes.h"
+#include "app/run/RunScenario.h"
+#include "app/scenarios/Registry.h"
+
+namespace app {
+
+namespace {
+
+std::string formatSeconds(double s) {
+  std::ostringstream os;
+  os << std::setprecision(4) << s << " s";
+  return os.str();
+}
+
+void printSummary(const std::string& name, const RunOutcome& o, std::ostream& out) {
+  const RunSummary& s = o.summary;
+  out << name << ": " << s.numSamples << " samples, dt = " << o.dt << " s";
+  for (std::size_t i = 0; i < s.stateError.size() && i < 4; ++i)
+    out << (i == 0 ? "; max |e|: " : ", ") << "x" << i + 1 << " " << s.stateError[i].max << " "
+        << o.stateUnits[i];
+  if (s.stateError.size() > 4) out << ", ...";
+  if (s.hasEndEffector) out << "; end effector " << s.endEffectorError.max << " m";
+  out << "; max |u| " << s.maxAbsU << " " << o.inputUnits.front();
+  if (s.hasLp) {
+    out << "; LP median " << s.lpMedianMicros << " us, p99 " << s.lpP99Micros << " us, max "
+        << s.lpMaxMicros << " us";
+    if (s.lpWarmMaxSample > 0)
+      out << "; after sample 0: max " << s.lpWarmMaxMicros << " us at sample " << s.lpWarmMaxSample
+          << " (" << s.lpWarmMaxIterations << " pivots, " << s.lpWarmMaxOverMedian
+          << "x the median)";
+  }
+  out << "; loop " << formatSeconds(o.timing.loop) << "\n";
+  out << "wrote " << o.csvPath << " and " << o.jsonPath << "\n";
+}
+
+}  // namespace
+
+Command scenarioCommand(const ScenarioDescriptor& scenario) {
+  Command c;
+  c.name = scenario.name;
+  c.summary = scenario.summary;
+  c.usage = " [options]";
+  c.description = scenario.states;
+  c.sections = scenarioOptionSections(scenario);
+  const std::string name = scenario.name;
+  c.run = [name](const OptionMap& given, std::ostream& out, std::ostream& err) {
+    RunRequest request;
+    request.writeFiles = true;
+    request.log = &err;
+    const RunOutcome o = runScenario(name, given, request);
+    if (o.exitCode == kExitBadInput || o.exitCode == kExitRunFailure) {
+      err << "lpctl " << name << ": " << o.message << "\n";
+      return o.exitCode;
+    }
+    printSummary(name, o, out);
+    if (o.exitCode == kExitLpFailure)
+      err << "lpctl " << name << ": " << o.failedLps
+          << " sample LP(s) did not end optimal (statuses in the CSV); exit code 3\n";
+    return o.exitCode;
+  };
+  return c;
+}
+
+}  // namespace app

@@ -1,0 +1,45 @@
+// The CSV columns of a run — every column name lpctl writes or reads, defined here once (the
+// writer app/output/Csv.h, the plot reader app/output/Plot.h, the summary and the scenarios'
+// extra columns all use these). The header is a public interface (README "CSV columns"):
+//
+//   t, x1..xn, xd1..xdn, u1..ur, <extra columns of the scenario, in order>,
+//   lp_status, lp_iterations, lp_time_us        (LP controllers only)
+//
+// Extra columns so far: the arm's end effector (ee_x, ee_y, ee_x_ref, ee_y_ref; m).
+// A new column: name it here, produce it with an app::SampleColumns (app/run/SampleColumns.h)
+// that the scenario's descriptor (or an option group) hands to the loop.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace app {
+
+class Recorder;
+
+namespace csv {
+
+inline constexpr const char* kTime = "t";               // s
+std::string state(int i);      // "x1" for i = 1: measured state x_i(k)
+std::string reference(int i);  // "xd1": reference x_d,i(k)
+std::string input(int i);      // "u1": input u_i(k)
+
+// The arm's end-effector position from the plant and its reference on the circle, m.
+inline constexpr const char* kEndEffectorX = "ee_x";
+inline constexpr const char* kEndEffectorY = "ee_y";
+inline constexpr const char* kEndEffectorXRef = "ee_x_ref";
+inline constexpr const char* kEndEffectorYRef = "ee_y_ref";
+inline constexpr std::array<const char*, 4> kEndEffector{kEndEffectorX, kEndEffectorY,
+                                                         kEndEffectorXRef, kEndEffectorYRef};
+
+// LP controllers: the sample's solve as a word (lp::toString), its iterations, its time (µs).
+inline constexpr const char* kLpStatus = "lp_status";
+inline constexpr const char* kLpIterations = "lp_iterations";
+inline constexpr const char* kLpTimeMicros = "lp_time_us";
+
+// The header of a record's CSV, in order.
+std::vector<std::string> columns(const Recorder& record);
+
+}  // namespace csv
+}  // namespace app

@@ -1,0 +1,97 @@
+#include "app/output/RunJson.h"
+
+#include <ostream>
+#include <stdexcept>
+
+namespace app {
+
+namespace {
+
+Json errorStats(const ErrorStats& e) {
+  Json j;
+  j["max"] = e.max;
+  j["rms"] = e.rms;
+  return j;
+}
+
+Json lpBlock(const RunSummary& s) {
+  Json counts = Json::object();
+  for (const auto& [status, count] : s.lpStatusCounts) counts[status] = count;
+  return Json{{"solve_time_unit", "us"},
+              {"solve_time_median_us", s.lpMedianMicros},
+              {"solve_time_p99_us", s.lpP99Micros},
+              {"solve_time_max_us", s.lpMaxMicros},
+              {"solve_time_mean_us", s.lpMeanMicros},
+              {"warm_max_us", s.lpWarmMaxMicros},
+              {"warm_max_sample", s.lpWarmMaxSample},
+              {"warm_max_iterations", s.lpWarmMaxIterations},
+              {"warm_max_over_median", s.lpWarmMaxOverMedian},
+              {"total_iterations", s.lpTotalIterations},
+              {"non_optimal", s.lpNonOptimal},
+              {"status_counts", counts}};
+}
+
+Json runTime(const RunTiming& tm, double csvWriteSeconds) {
+  return Json{{"setup", tm.setup},           {"loop", tm.loop},
+              {"plant_step", tm.plantStep},  {"model", tm.model},
+              {"reference", tm.reference},   {"controller", tm.controller},
+              {"recording", tm.recording},   {"csv_write", csvWriteSeconds},
+              {"total", tm.setup + tm.loop + csvWriteSeconds}};
+}
+
+}  // namespace
+
+Json runJson(const RunReport& report) {
+  const RunSummary& sum = *report.summary;
+  Json j;
+  j["scenario"] = report.scenario;
+  j["name"] = report.name;
+  j["controller"] = report.controller;
+  j["exit_code"] = report.exitCode;
+  j["parameters"] = report.parameters;
+
+  j["tracking_error"] = Json::array();
+  for (std::size_t i = 0; i < sum.stateError.size(); ++i) {
+    Json e;
+    e["state"] = "x" + std::to_string(i + 1);
+    e["unit"] = report.stateUnits[i];
+    e.update(errorStats(sum.stateError[i]));
+    j["tracking_error"].push_back(e);
+  }
+  if (sum.hasEndEffector) {
+    Json e;
+    e["unit"] = "m";
+    e.update(errorStats(sum.endEffectorError));
+    j["end_effector_error"] = e;
+  }
+  j["input"] = Json::array();
+  for (std::size_t i = 0; i < sum.maxAbsInput.size(); ++i) {
+    Json e;
+    e["input"] = "u" + std::to_string(i + 1);
+    e["unit"] = report.inputUnits[i];
+    e["max_abs"] = sum.maxAbsInput[i];
+    e["effort"] = sum.inputEffort[i];
+    e["effort_unit"] = report.inputUnits[i] + "·s";
+    j["input"].push_back(e);
+  }
+  j["max_abs_u"] = sum.maxAbsU;
+  j["max_abs_u_unit"] = report.inputUnits.front();
+  j["samples_at_input_bound"] = sum.samplesAtInputBound;
+  if (sum.hasLp) j["lp"] = lpBlock(sum);
+  j["integrator"] = Json{{"steps_taken", report.integrator.stepsTaken},
+                         {"steps_attempted", report.integrator.stepsAttempted},
+                         {"realizations", report.integrator.realizations}};
+  j["run_time_s"] = runTime(report.timing, report.csvWriteSeconds);
+  return j;
+}
+
+std::string dumpJson(const Json& j) {
+  return j.dump(2, ' ', false, Json::error_handler_t::replace);
+}
+
+void writeJson(std::ostream& out, const RunReport& report) {
+  out << dumpJson(runJson(report)) << '\n';
+  if (!out) throw std::runtime_error("writing the JSON summary failed");
+}
+
+}  // namespace app

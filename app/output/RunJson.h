@@ -1,0 +1,45 @@
+// app::runJson — the JSON summary of a run (README "JSON summary"), built with nlohmann-json
+// (ordered_json: the fields in the order below; non-finite numbers are written as null):
+//
+//   scenario, name, controller, exit_code,
+//   parameters {…as the scenario's option groups and descriptor put them…},
+//   tracking_error [{state, unit, max, rms}], end_effector_error {unit, max, rms} (arm only),
+//   input [{input, unit, max_abs, effort, effort_unit}], max_abs_u, max_abs_u_unit,
+//   samples_at_input_bound, lp {…} (LP controllers only), integrator {…}, run_time_s {…}
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/output/Summary.h"
+#include "app/run/ClosedLoop.h"
+
+namespace app {
+
+using Json = nlohmann::ordered_json;
+
+// Everything the JSON summary reports.
+struct RunReport {
+  std::string scenario;    // the scenario's name
+  std::string name;        // the output base name
+  std::string controller;  // "lp" | "lqr"
+  int exitCode = 0;        // the exit code the run ends with (0, or 3 after LP failures)
+  Json parameters = Json::object();
+  const RunSummary* summary = nullptr;
+  std::vector<std::string> stateUnits, inputUnits;  // n and r units ("m", "N·m", …)
+  RunTiming timing;
+  dynamics::IntegratorStats integrator;
+  double csvWriteSeconds = 0.0;
+};
+
+Json runJson(const RunReport& report);
+// Writes runJson(report), indented, with a final newline. Throws std::runtime_error if the stream
+// fails.
+void writeJson(std::ostream& out, const RunReport& report);
+// The text of a JSON value as lpctl writes it (2-space indent; invalid UTF-8 replaced).
+std::string dumpJson(const Json& j);
+
+}  // namespace app

@@ -1,0 +1,96 @@
+#include "app/run/ClosedLoop.h"
+
+#include <chrono>
+#include <ostream>
+
+namespace app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsBetween(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+constexpr int kMaxReportedFailures = 20;
+
+}  // namespace
+
+RunResult runClosedLoop(const ClosedLoopParts& parts, double dt, int numSamples, std::ostream& log) {
+  dynamics::Plant& plant = *parts.plant;
+  const trajectories::Reference& reference = *parts.reference;
+  Controller& controller = *parts.controller;
+  const int lastStep = numSamples - 1;
+  const int n = plant.numStates();
+  const int r = plant.numInputs();
+
+  std::vector<std::string> extraNames;
+  std::vector<int> extraOffset;
+  for (const SampleColumns* c : parts.columns) {
+    extraOffset.push_back(static_cast<int>(extraNames.size()));
+    for (std::string& name : c->names()) extraNames.push_back(std::move(name));
+  }
+
+  RunResult result;
+  result.record = std::make_unique<Recorder>(numSamples, n, r, std::move(extraNames), parts.recordsLp);
+  Recorder& rec = *result.record;
+
+  Eigen::VectorXd xd(n), xdNext(n), u = Eigen::VectorXd::Zero(r), uHeld = Eigen::VectorXd::Zero(r);
+  dynamics::LinearModel model;
+  reference.evaluate(0.0, &xd);
+  plant.reset(xd, 0.0);  // every run starts on the reference
+
+  RunTiming& tm = result.timing;
+  const auto loopStart = Clock::now();
+  for (int k = 0; k <= lastStep; ++k) {
+    const double t = plant.time();  // exactly k·dt
+    const Eigen::VectorXd& x = plant.state();
+    const auto t0 = Clock::now();
+    reference.evaluate(t, &xd);
+    reference.evaluate(static_cast<double>(k + 1) * dt, &xdNext);
+    const auto t1 = Clock::now();
+    plant.model(&model);
+    const auto t2 = Clock::now();
+    ControlInput in;
+    in.t = t;
+    in.x = &x;
+    in.xd = &xd;
+    in.xdNext = &xdNext;
+    in.model = &model;
+    in.dt = dt;
+    const ControlStats stats = controller.control(in, &u);
+    const auto t3 = Clock::now();
+    if (stats.hasLp && stats.status != lp::Status::kOptimal) {
+      // Keep going with the previous sample's input; the status is recorded and the caller
+      // turns any failure into a non-zero exit code.
+      ++result.failedLps;
+      u = uHeld;
+      if (result.failedLps <= kMaxReportedFailures)
+        log << "lpctl: LP failed at sample " << k << " (t = " << t << " s): status "
+            << lp::toString(stats.status) << "; holding the previous input\n";
+    }
+    uHeld = u;
+    rec.record(k, t, x, xd, u, stats);
+    const SampleContext sample{k, t, &x, &xd, &u};
+    double* extras = rec.extraValues(k);
+    for (std::size_t c = 0; c < parts.columns.size(); ++c)
+      parts.columns[c]->record(sample, extras + extraOffset[c]);
+    const auto t4 = Clock::now();
+    if (k < lastStep) plant.step(u);
+    const auto t5 = Clock::now();
+    tm.reference += secondsBetween(t0, t1);
+    tm.model += secondsBetween(t1, t2);
+    tm.controller += secondsBetween(t2, t3);
+    tm.recording += secondsBetween(t3, t4);
+    tm.plantStep += secondsBetween(t4, t5);
+  }
+  tm.loop = secondsBetween(loopStart, Clock::now());
+  result.integrator = plant.integratorStats();
+  if (result.failedLps > kMaxReportedFailures)
+    log << "lpctl: " << result.failedLps << " LP failures in total (only the first "
+        << kMaxReportedFailures << " were listed)\n";
+  return result;
+}
+
+}  // namespace app

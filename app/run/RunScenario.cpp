@@ -1,0 +1,129 @@
+#include "app/run/RunScenario.h"
+
+#include <chrono>
+#include <ostream>
+#include <stdexcept>
+
+#include "app/cli/ExitCodes.h"
+#include "app/output/OutputFiles.h"
+#include "app/scenarios/ControllerOptions.h"
+#include "app/scenarios/Registry.h"
+
+namespace app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+}  // namespace
+
+PreparedScenario::~PreparedScenario() = default;
+
+RunResult PreparedScenario::run(std::ostream& log) {
+  if (ran_) throw std::logic_error("PreparedScenario::run: a prepared scenario runs once");
+  ran_ = true;
+  ClosedLoopParts loop;
+  loop.plant = parts_.plant.get();
+  loop.reference = parts_.reference.get();
+  loop.controller = controller_.get();
+  for (const auto& c : parts_.columns) loop.columns.push_back(c.get());
+  loop.recordsLp = descriptor_->controller->solvesLp();
+  RunResult result = runClosedLoop(loop, simulation_.dt, simulation_.numSamples, log);
+  result.timing.setup = setupSeconds_;
+  return result;
+}
+
+RunReport PreparedScenario::report(const RunSummary& summary, int exitCode) const {
+  RunReport r;
+  r.scenario = descriptor_->name;
+  r.name = simulation_.name;
+  r.controller = descriptor_->controller->kind();
+  r.exitCode = exitCode;
+  r.parameters = parameters_;
+  r.summary = &summary;
+  r.stateUnits = shape_.stateUnits;
+  r.inputUnits = shape_.inputUnits;
+  return r;
+}
+
+std::unique_ptr<PreparedScenario> prepareScenario(const std::string& name, const OptionMap& options) {
+  const auto start = Clock::now();
+  const ScenarioDescriptor* d = findScenario(name);
+  if (d == nullptr)
+    throw std::invalid_argument("unknown scenario '" + name + "' (expected one of " +
+                                scenarioNames() + ")");
+  const OptionValues values = parseOptions(scenarioOptions(*d), options, name);
+  std::unique_ptr<PreparedScenario> p(new PreparedScenario);
+  p->descriptor_ = d;
+  p->shape_ = d->shape(values);
+  p->simulation_ = simulationSettings(values, p->shape_.numStates);
+  const std::unique_ptr<ControllerBuilder> controller =
+      d->controller->configure(values, p->shape_, p->simulation_.umax);
+  const dynamics::IntegratorSettings integrator{p->simulation_.dt, p->simulation_.accuracy};
+  p->parts_ = d->build(values, integrator, p->simulation_.duration);
+  if (p->parts_.plant->numStates() != p->shape_.numStates ||
+      p->parts_.plant->numInputs() != p->shape_.numInputs)
+    throw std::logic_error("scenario " + name + ": the plant's sizes differ from the descriptor's shape");
+  p->controller_ = controller->build(*p->parts_.plant, *p->parts_.reference);
+  p->parameters_ = Json::object();
+  addSimulationParameters(p->simulation_, p->shape_.inputUnits.front(), &p->parameters_);
+  p->parameters_.update(d->parameters(values));
+  controller->addParameters(&p->parameters_);
+  p->setupSeconds_ = std::chrono::duration<double>(Clock::now() - start).count();
+  return p;
+}
+
+RunOutcome runScenario(const std::string& name, const OptionMap& options, const RunRequest& request) {
+  RunOutcome o;
+  std::unique_ptr<PreparedScenario> p;
+  try {
+    p = prepareScenario(name, options);
+    if (request.writeFiles) prepareOutputFolder(p->simulation().outDir);
+  } catch (const std::invalid_argument& e) {
+    o.exitCode = kExitBadInput;
+    o.message = e.what();
+    return o;
+  } catch (const std::exception& e) {
+    o.exitCode = kExitRunFailure;
+    o.message = std::string("failed: ") + e.what();
+    return o;
+  }
+
+  try {
+    std::ostream discard(nullptr);  // no buffer: writes are dropped
+    RunResult result = p->run(request.log != nullptr ? *request.log : discard);
+    const SimulationSettings& sim = p->simulation();
+    o.summary = summarize(*result.record, sim.dt, sim.umax);
+    o.failedLps = result.failedLps;
+    o.exitCode = result.failedLps > 0 ? kExitLpFailure : kExitOk;
+    o.stateUnits = p->shape().stateUnits;
+    o.inputUnits = p->shape().inputUnits;
+    o.dt = sim.dt;
+    o.timing = result.timing;
+
+    RunReport report = p->report(o.summary, o.exitCode);
+    report.timing = result.timing;
+    report.integrator = result.integrator;
+    if (request.writeFiles) {
+      const std::string csv = csvPathOf(sim.outDir, sim.name), json = jsonPathOf(sim.outDir, sim.name);
+      writeRunFiles(csv, json, *result.record, [&](std::ostream& out, double csvSeconds) {
+        report.csvWriteSeconds = csvSeconds;
+        o.report = runJson(report);
+        out << dumpJson(o.report) << '\n';
+      });
+      o.csvPath = csv;
+      o.jsonPath = json;
+    } else {
+      o.report = runJson(report);
+    }
+    if (request.keepRecord) o.record = std::move(result.record);
+  } catch (const std::exception& e) {
+    RunOutcome failed;
+    failed.exitCode = kExitRunFailure;
+    failed.message = std::string("run failed: ") + e.what();
+    return failed;
+  }
+  return o;
+}
+
+}  // namespace app

@@ -1,0 +1,91 @@
+// app::runScenario — one simulation scenario run in-process from its options as text, the one
+// path the command line (`lpctl NAME ...`) and in-process callers (tests, a parameter sweep)
+// share:
+//
+//   1. options:  the descriptor's option list (app/scenarios/Registry.h) parses `options`
+//                (name -> text, as the command line gives it; defaults filled in) and checks
+//                every value; then the groups check what depends on the plant;
+//   2. build:    plant, reference, extra columns, controller (timed as setup);
+//   3. output folder (RunRequest::writeFiles only): created and probed;
+//   4. the closed loop (app/run/ClosedLoop.h), the summary, the JSON report;
+//   5. files (writeFiles only): DIR/NAME.csv and DIR/NAME.json, complete or not at all.
+// Anything wrong in 1-3 is bad input: exit code 2, the message names the option and what was
+// expected, and no file or folder exists afterwards. A failure in 4-5 is exit code 4 (no files);
+// a run whose per-sample LPs did not all end optimal is exit code 3 (files written if asked).
+#pragma once
+
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/cli/Options.h"
+#include "app/output/RunJson.h"
+#include "app/output/Summary.h"
+#include "app/run/ClosedLoop.h"
+#include "app/scenarios/ScenarioDescriptor.h"
+#include "app/scenarios/SimulationOptions.h"
+
+namespace app {
+
+struct RunRequest {
+  bool writeFiles = false;       // prepare --out and write DIR/NAME.csv and DIR/NAME.json
+  bool keepRecord = false;       // hand the in-memory record back in RunOutcome::record
+  std::ostream* log = nullptr;   // per-sample LP failures (the first 20, then a count); null: dropped
+};
+
+struct RunOutcome {
+  int exitCode = 0;      // 0, 2 (bad input), 3 (some per-sample LP not optimal), 4 (run failed)
+  std::string message;   // exit codes 2 and 4: one line, without the "lpctl NAME: " prefix
+  // Exit codes 0 and 3 only:
+  RunSummary summary;    // tracking errors, max |u|, effort, samples at bound, LP statistics
+  int failedLps = 0;     // samples whose LP did not end optimal
+  std::vector<std::string> stateUnits, inputUnits;
+  double dt = 0.0;       // s
+  RunTiming timing;
+  Json report;           // the JSON summary (NAME.json when written)
+  std::string csvPath, jsonPath;      // the files written (writeFiles), else empty
+  std::unique_ptr<Recorder> record;   // keepRecord only
+};
+
+// A scenario whose options are checked and whose plant, reference and controller are built.
+class PreparedScenario {
+ public:
+  ~PreparedScenario();
+  PreparedScenario(const PreparedScenario&) = delete;
+  PreparedScenario& operator=(const PreparedScenario&) = delete;
+
+  const ScenarioDescriptor& descriptor() const { return *descriptor_; }
+  const SimulationSettings& simulation() const { return simulation_; }
+  const PlantShape& shape() const { return shape_; }
+  // The JSON `parameters` object: simulation group, plant and reference, controller.
+  const Json& parameters() const { return parameters_; }
+  double setupSeconds() const { return setupSeconds_; }
+
+  // Runs the closed loop once (a second call throws std::logic_error). LP failures go to `log`.
+  RunResult run(std::ostream& log);
+  // The JSON report of a run of this scenario with `summary` (held by pointer) ending with
+  // `exitCode`: names, controller, parameters, units (timing and integrator left to the caller).
+  RunReport report(const RunSummary& summary, int exitCode) const;
+
+ private:
+  friend std::unique_ptr<PreparedScenario> prepareScenario(const std::string&, const OptionMap&);
+  PreparedScenario() = default;
+  const ScenarioDescriptor* descriptor_ = nullptr;
+  SimulationSettings simulation_;
+  PlantShape shape_;
+  ScenarioParts parts_;
+  std::unique_ptr<Controller> controller_;
+  Json parameters_;
+  double setupSeconds_ = 0.0;
+  bool ran_ = false;
+};
+
+// Steps 1 and 2 above. Throws std::invalid_argument naming the option (or the unknown scenario).
+std::unique_ptr<PreparedScenario> prepareScenario(const std::string& name, const OptionMap& options);
+
+// Steps 1-5. Never throws for bad input or a failed run: see exitCode and message.
+RunOutcome runScenario(const std::string& name, const OptionMap& options,
+                       const RunRequest& request = {});
+
+}  // namespace app

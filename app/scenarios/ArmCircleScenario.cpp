@@ -1,0 +1,137 @@
+// Scenario `arm-circle` (the main job): a planar two-link arm (two Pin joints, no gravity), x =
+// [θ1, θ2 rad, θ̇1, θ̇2 rad/s], u = joint torques N·m, whose end effector follows a circle at
+// constant speed; the joint reference comes from inverse kinematics and the LP controller is
+// relinearised every sample. Extra CSV columns: the end effector and its circle point.
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "app/output/CsvColumns.h"
+#include "app/scenarios/LpControllerOptions.h"
+#include "app/scenarios/Registry.h"
+#include "dynamics/TwoLinkArm.h"
+#include "trajectories/TaskCircle.h"
+#include "trajectories/TwoLinkKinematics.h"
+
+namespace app {
+
+namespace {
+
+// ee_x, ee_y: the end effector from Simbody; ee_x_ref, ee_y_ref: the circle point at t (m).
+class EndEffectorColumns final : public SampleColumns {
+ public:
+  EndEffectorColumns(const dynamics::TwoLinkArm& arm, const trajectories::ArmCircleReference& ref)
+      : arm_(arm), ref_(ref) {}
+  std::vector<std::string> names() const override {
+    return {csv::kEndEffector.begin(), csv::kEndEffector.end()};
+  }
+  void record(const SampleContext& s, double* values) override {
+    const Eigen::Vector2d p = arm_.endEffectorPosition(), pRef = ref_.endEffector(s.t);
+    values[0] = p.x();
+    values[1] = p.y();
+    values[2] = pRef.x();
+    values[3] = pRef.y();
+  }
+
+ private:
+  const dynamics::TwoLinkArm& arm_;
+  const trajectories::ArmCircleReference& ref_;
+};
+
+OptionSpec positive(const char* name, const char* defaultText, const char* unit, const char* help) {
+  OptionSpec o{name, OptionKind::kNumber, defaultText, unit, help};
+  o.rule = NumberRule::kPositive;
+  return o;
+}
+
+Eigen::Vector2d centerOf(const OptionValues& v) {
+  const std::vector<double>& c = v.numbers("center");
+  if (c.size() != 2)
+    throw std::invalid_argument("--center must be two numbers x,y (m), got '" + v.text("center") + "'");
+  if (!std::isfinite(c[0]) || !std::isfinite(c[1]))
+    throw std::invalid_argument("--center must be two finite numbers x,y (m)");
+  return {c[0], c[1]};
+}
+
+trajectories::ElbowBranch elbowOf(const OptionValues& v) {
+  try {
+    return trajectories::parseElbowBranch(v.text("elbow"));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--elbow: ") + e.what());
+  }
+}
+
+}  // namespace
+
+ScenarioDescriptor armCircleScenario() {
+  ScenarioDescriptor d(
+      "arm-circle", "LP controller on the two-link arm following a task-space circle (the main job)",
+      "x = [theta1, theta2 (rad), theta1', theta2' (rad/s)], u = joint torques (N m); "
+      "end effector on a circle, joint reference by inverse kinematics",
+      "N m", lpControllerOptions());
+  // Joint bounds loose enough never to be active on the circle, yet finite so that the report's
+  // standard form (where bounds are equality right-hand sides) stays well defined.
+  d.defaults = {{"umax", "50"}, {"weights", "10,10,1,1"}, {"xmin", "-100"}, {"xmax", "100"}};
+
+  OptionSpec elbow{"elbow", OptionKind::kText, "positive", "",
+                   "inverse-kinematics branch: positive (elbow angle in (0, pi)) or negative"};
+  OptionSpec center{"center", OptionKind::kNumberList, "1,0", "m", "circle centre x,y"};
+  center.valueName = "X,Y";
+  OptionSpec period = positive("period", "6.283185307179586", "s", "time for one counter-clockwise turn");
+  period.note = "the default is 2 pi";
+  d.options = {positive("l1", "1", "m", "link 1 length"),
+               positive("l2", "1", "m", "link 2 length"),
+               positive("m1", "1", "kg", "link 1 mass, uniform slender rod"),
+               positive("m2", "1", "kg", "link 2 mass, uniform slender rod"),
+               elbow,
+               center,
+               positive("radius", "0.5", "m", "circle radius"),
+               period};
+
+  d.shape = [](const OptionValues&) {
+    return PlantShape{4, 2, {"rad", "rad", "rad/s", "rad/s"}, {"N·m", "N·m"}};
+  };
+  d.build = [](const OptionValues& v, const dynamics::IntegratorSettings& integrator, double duration) {
+    const Eigen::Vector2d center = centerOf(v);
+    const trajectories::ElbowBranch elbow = elbowOf(v);
+    const double l1 = v.number("l1"), l2 = v.number("l2");
+    ScenarioParts parts;
+    auto arm = std::make_unique<dynamics::TwoLinkArm>(
+        dynamics::TwoLinkArmParameters{l1, l2, v.number("m1"), v.number("m2")}, integrator);
+    trajectories::CircleSpec circle;
+    circle.center = center;
+    circle.radius = v.number("radius");
+    circle.period = v.number("period");
+    circle.phase = 0.0;
+    std::unique_ptr<trajectories::ArmCircleReference> ref;
+    try {
+      ref = std::make_unique<trajectories::ArmCircleReference>(
+          circle, trajectories::ArmGeometry{l1, l2}, elbow, duration);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(
+          std::string("the circle (--center, --radius, --period, --duration) cannot be followed "
+                      "by the arm (--l1, --l2): ") + e.what());
+    }
+    parts.columns.push_back(std::make_unique<EndEffectorColumns>(*arm, *ref));
+    parts.plant = std::move(arm);
+    parts.reference = std::move(ref);
+    return parts;
+  };
+  d.parameters = [](const OptionValues& v) {
+    Json j;
+    j["l1_m"] = v.number("l1");
+    j["l2_m"] = v.number("l2");
+    j["m1_kg"] = v.number("m1");
+    j["m2_kg"] = v.number("m2");
+    j["elbow"] = v.text("elbow");
+    j["center_m"] = v.numbers("center");
+    j["radius_m"] = v.number("radius");
+    j["period_s"] = v.number("period");
+    j["reference"] = "circle at constant speed, joint reference by inverse kinematics";
+    return j;
+  };
+  return d;
+}
+
+}  // namespace app

@@ -1,0 +1,35 @@
+// Scenario `mass`: the report's first experiment. A point mass (Simbody Slider), x = [position m,
+// velocity m/s], u = force N, tracks [5 sin t, 5 cos t] under the LP controller with |u| <= 10 N
+// and -6 <= x1 <= 6 m, -50 <= x2 <= 50 m/s.
+#include <memory>
+
+#include "app/scenarios/LpControllerOptions.h"
+#include "app/scenarios/Registry.h"
+#include "dynamics/PointMass.h"
+#include "trajectories/Sinusoid.h"
+
+namespace app {
+
+ScenarioDescriptor massScenario() {
+  ScenarioDescriptor d("mass", "LP controller on the point mass (the report's double integrator)",
+                       "x = [position (m), velocity (m/s)], u = force (N); reference [5 sin t, 5 cos t]",
+                       "N", lpControllerOptions());
+  d.defaults = {{"umax", "10"}, {"weights", "1,1"}, {"xmin", "-6,-50"}, {"xmax", "6,50"}};
+
+  OptionSpec mass{"mass", OptionKind::kNumber, "1", "kg", "point mass"};
+  mass.rule = NumberRule::kPositive;
+  d.options = {mass};
+
+  d.shape = [](const OptionValues&) { return PlantShape{2, 1, {"m", "m/s"}, {"N"}}; };
+  d.build = [](const OptionValues& v, const dynamics::IntegratorSettings& integrator, double) {
+    return ScenarioParts{
+        std::make_unique<dynamics::PointMass>(v.number("mass"), integrator),
+        std::make_unique<trajectories::SinusoidStack>(trajectories::Sinusoid(5.0, 1.0), 2), {}};
+  };
+  d.parameters = [](const OptionValues& v) {
+    return Json{{"mass_kg", v.number("mass")}, {"reference", "x_d = [5 sin t, 5 cos t] (m, m/s)"}};
+  };
+  return d;
+}
+
+}  // namespace app

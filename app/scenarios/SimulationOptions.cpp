@@ -1,0 +1,64 @@
+#include "app/scenarios/SimulationOptions.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "app/run/Recorder.h"
+#include "app/scenarios/ScenarioDescriptor.h"
+
+namespace app {
+
+std::vector<OptionSpec> simulationOptions(const ScenarioDescriptor& scenario) {
+  OptionSpec dt{"dt", OptionKind::kNumber, "0.001", "s", "sample time"};
+  dt.rule = NumberRule::kPositive;
+  OptionSpec duration{"duration", OptionKind::kNumber, numberText(kTwoPi), "s", "run time"};
+  duration.rule = NumberRule::kPositive;
+  duration.note = "t = 0 .. duration in round(duration/dt) steps; the default is 2 pi";
+  OptionSpec umax{"umax", OptionKind::kNumber, "10", scenario.inputUnit, "input bound |u_i| <= umax"};
+  umax.rule = NumberRule::kPositive;
+  OptionSpec accuracy{"accuracy", OptionKind::kNumber, "1e-10", "", "Simbody integrator accuracy (relative)"};
+  accuracy.rule = NumberRule::kPositive;
+  OptionSpec out{"out", OptionKind::kText, "output", "",
+                 "output folder for NAME.csv and NAME.json (created if missing)"};
+  out.valueName = "DIR";
+  OptionSpec name{"name", OptionKind::kText, scenario.name, "",
+                  "output base name: DIR/NAME.csv and DIR/NAME.json"};
+  name.valueName = "NAME";
+  return {dt, duration, umax, accuracy, out, name};
+}
+
+SimulationSettings simulationSettings(const OptionValues& v, int numStates) {
+  SimulationSettings s{v.text("name"),       v.text("out"),      v.number("dt"),
+                       v.number("duration"), v.number("umax"),   v.number("accuracy")};
+  const double steps = std::round(s.duration / s.dt);
+  if (steps < 1.0)
+    throw std::invalid_argument("--duration " + numberText(s.duration) + " s is shorter than half a sample (--dt " +
+                                numberText(s.dt) + " s): expected at least one sample step");
+  if ((steps + 1.0) * numStates > kMaxRecordedValues || steps > kMaxRecordedSteps)
+    throw std::invalid_argument("--duration / --dt gives " + numberText(steps) + " samples of " +
+                                std::to_string(numStates) + " states: more than the recorder can hold (" +
+                                numberText(kMaxRecordedValues) + " values, " + numberText(kMaxRecordedSteps) +
+                                " steps); expected a shorter run");
+  s.numSamples = static_cast<int>(std::llround(s.duration / s.dt)) + 1;
+  if (s.name.empty()) throw std::invalid_argument("--name must not be empty");
+  if (s.name.find('/') != std::string::npos || s.name == "." || s.name == "..")
+    throw std::invalid_argument("--name '" + s.name +
+                                "' must be a plain file name (no '/'), used as NAME.csv and NAME.json");
+  if (s.outDir.empty()) throw std::invalid_argument("--out must name a folder, got an empty string");
+  return s;
+}
+
+void addSimulationParameters(const SimulationSettings& s, const std::string& umaxUnit, Json* p) {
+  Json& j = *p;
+  j["dt_s"] = s.dt;
+  j["duration_s"] = s.duration;
+  j["samples"] = s.numSamples;
+  j["steps"] = s.numSamples - 1;
+  j["umax"] = s.umax;
+  j["umax_unit"] = umaxUnit;
+  j["integrator_accuracy"] = s.accuracy;
+  j["out"] = s.outDir;
+  j["start"] = "on the reference, x(0) = x_d(0)";
+}
+
+}  // namespace app

@@ -1,0 +1,51 @@
+// The simulation option group — what every simulation scenario accepts: the sample time, the run
+// time, the input bound, the integrator accuracy and where the files go. The defaults are the
+// report's (shared/method.md); a scenario may set its own (ScenarioDescriptor::defaults, e.g. the
+// arm's umax 50), --name's default is the scenario's name.
+//
+//   --dt S          sample time, s, > 0                                        0.001
+//   --duration S    run time, s, > 0, at least one step                        2π
+//   --umax U        input bound |u_i| <= umax, > 0 (the scenario's input unit) 10
+//   --accuracy A    Simbody integrator accuracy, > 0                           1e-10
+//   --out DIR       output folder                                              output
+//   --name NAME     output base name, a plain file name                        the scenario's name
+//
+// A new option of this group: its OptionSpec in simulationOptions(), its field in
+// SimulationSettings, its parse line in simulationSettings(), its JSON entry in
+// addSimulationParameters() (if the run's parameters should show it), and its use.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/cli/Options.h"
+#include "app/output/RunJson.h"
+
+namespace app {
+
+struct ScenarioDescriptor;
+
+inline constexpr double kTwoPi = 6.283185307179586;
+
+struct SimulationSettings {
+  std::string name;           // output base name (DIR/NAME.csv, DIR/NAME.json)
+  std::string outDir;         // output folder
+  double dt = 1e-3;           // s
+  double duration = kTwoPi;   // s, t runs from 0 to duration inclusive
+  double umax = 10.0;         // input bound |u_i| <= umax (the plant's input unit)
+  double accuracy = 1e-10;    // Simbody integrator accuracy
+  int numSamples = 0;         // K + 1 with K = round(duration / dt)
+};
+
+std::vector<OptionSpec> simulationOptions(const ScenarioDescriptor& scenario);
+
+// The group's settings from parsed values (rules already checked by parseOptions). Throws
+// std::invalid_argument naming the option: a run shorter than one step, more samples than the
+// record may hold for n states (app/run/Recorder.h), an empty or non-plain --name, an empty --out.
+SimulationSettings simulationSettings(const OptionValues& values, int numStates);
+
+// JSON parameters: dt_s, duration_s, samples, steps, umax, umax_unit, integrator_accuracy, out,
+// start.
+void addSimulationParameters(const SimulationSettings& s, const std::string& umaxUnit, Json* p);
+
+}  // namespace app

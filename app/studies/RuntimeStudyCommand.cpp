@@ -1,0 +1,63 @@
+// `lpctl runtime-study [options]`: the options as text -> RuntimeStudyOptions, checked once by
+// checkRuntimeStudyOptions (app/studies/RuntimeStudy.h) before the output folder is made.
+#include <ostream>
+#include <string>
+
+#include "app/cli/Command.h"
+#include "app/cli/ExitCodes.h"
+#include "app/output/OutputFiles.h"
+#include "app/studies/RuntimeStudy.h"
+#include "dynamics/IntegratorChain.h"
+
+namespace app {
+
+namespace {
+
+std::string defaultOrders() {
+  std::string list;
+  for (int n = 50; n <= dynamics::IntegratorChain::kMaxOrder; n += 50)
+    list += (list.empty() ? "" : ",") + std::to_string(n);
+  return list;
+}
+
+}  // namespace
+
+// Syntax only (numbers, integers, lists); the ranges are checkRuntimeStudyOptions'.
+std::vector<OptionSpec> runtimeStudyOptions() {
+  const std::string maxOrder = std::to_string(dynamics::IntegratorChain::kMaxOrder);
+  OptionSpec orders{"orders", OptionKind::kIntegerList, defaultOrders(), "",
+                    "chain orders, comma list of integers in 1.." + maxOrder};
+  orders.valueName = "LIST";
+  OptionSpec samples{"samples", OptionKind::kInteger, "200", "",
+                     "closed-loop samples per order, solver and start (warm/cold), 1.." +
+                         std::to_string(kMaxStudySamples)};
+  OptionSpec solvers{"solvers", OptionKind::kTextList, "simplex,glpk,clp", "", "comma list of LP solvers"};
+  solvers.valueName = "LIST";
+  return {orders,
+          samples,
+          solvers,
+          {"formulation", OptionKind::kText, "compact", "", "LP form: standard or compact"},
+          {"umax", OptionKind::kNumber, "10", "input units", "input bound |u| <= umax, > 0"},
+          {"dt", OptionKind::kNumber, "0.001", "s", "sample time, > 0"},
+          {"out", OptionKind::kText, "output", "", "output folder for runtime_study.csv"}};
+}
+
+int runRuntimeStudyCommand(const OptionMap& given, std::ostream& out, std::ostream&) {
+  const OptionValues v = parseOptions(runtimeStudyOptions(), given, "runtime-study");
+  RuntimeStudyOptions o;
+  o.orders = v.integers("orders");
+  o.samples = v.integer("samples");
+  o.solvers = v.words("solvers");
+  o.formulation = v.text("formulation");
+  o.umax = v.number("umax");
+  o.dt = v.number("dt");
+  o.outDir = v.text("out");
+  checkRuntimeStudyOptions(o);
+  prepareOutputFolder(o.outDir);
+  const int rc = runRuntimeStudy(o);
+  // 3: some LP was not optimal; the CSV is written anyway (runRuntimeStudy names them on stderr).
+  if (rc == kExitOk || rc == kExitLpFailure) out << "wrote " << o.outDir << "/runtime_study.csv\n";
+  return rc;
+}
+
+}  // namespace app
