@@ -35,6 +35,7 @@
 
 #include "lp/model/Model.h"
 #include "lp/model/MpsReader.h"
+#include "lp/reference/ReferenceSolvers.h"
 #include "lp/solver/Solver.h"
 
 namespace {
@@ -175,6 +176,7 @@ int main(int argc, char** argv) {
   mallopt(M_TOP_PAD, 64 * 1024 * 1024);
   mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
 
+  lp::registerReferenceSolvers();
   const std::string csvPath = csvPathFrom(&argc, argv);
   const std::string dataDir = std::string(LPCTL_SOURCE_DIR) + "/tests/data";
   std::vector<std::string> files;

@@ -36,6 +36,7 @@
 #include "app/studies/RuntimeStudy.h"
 #include "bench/BenchSupport.h"
 #include "bench/LpTraces.h"
+#include "lp/reference/ReferenceSolvers.h"
 #include "lp/simplex/Simplex.h"
 #include "lp/solver/Solver.h"
 #include "lp/tracking/TrackingLp.h"
@@ -186,6 +187,7 @@ void printTable(const std::vector<CaseResult>& results, int samples, int replays
 }  // namespace
 
 int main(int argc, char** argv) {
+  lp::registerReferenceSolvers();
   benchmark::Initialize(&argc, argv);
   const int samples = envInt("LPCTL_BENCH_WORST_SAMPLES", 6283);
   const int replays = envInt("LPCTL_BENCH_WORST_REPLAYS", 3);

@@ -3,13 +3,23 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 set(LPCTL_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
+# lpctl_add_test_area(<area> [REFERENCE_SOLVERS] <libraries>...): REFERENCE_SOLVERS areas get
+# tests/TestMain.cpp as main (it registers GLPK and CLP with lp::makeSolver), the others gtest_main.
 function(lpctl_add_test_area area)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "REFERENCE_SOLVERS" "" "")
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(NOT sources)
     return()
   endif()
+  if(ARG_REFERENCE_SOLVERS)
+    list(APPEND sources ${CMAKE_CURRENT_SOURCE_DIR}/TestMain.cpp)
+    set(main lpctl_lp_reference)
+  else()
+    set(main GTest::gtest_main)
+  endif()
   add_executable(${area}_tests ${sources})
-  target_link_libraries(${area}_tests PRIVATE ${ARGN} GTest::gtest GTest::gtest_main lpctl_warnings)
+  target_link_libraries(${area}_tests PRIVATE ${ARG_UNPARSED_ARGUMENTS} GTest::gtest ${main}
+                        lpctl_warnings)
   target_compile_definitions(${area}_tests PRIVATE
     LPCTL_TEST_DATA_DIR="${LPCTL_TEST_DATA_DIR}"
     LPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -17,10 +27,10 @@ function(lpctl_add_test_area area)
   gtest_discover_tests(${area}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area})
 endfunction()
 
-lpctl_add_test_area(lp lpctl_lp lpctl_lp_reference)
+lpctl_add_test_area(lp REFERENCE_SOLVERS lpctl_lp lpctl_lp_reference)
 lpctl_add_test_area(dynamics lpctl_dynamics SimTKsimbody)
 lpctl_add_test_area(trajectories lpctl_trajectories)
-lpctl_add_test_area(app lpctl_app)
+lpctl_add_test_area(app REFERENCE_SOLVERS lpctl_app)
 
 # Extra CTest entries (CLI runs, the installed-package consumer) live in tests/cmake/*.cmake.
 file(GLOB extra_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/*.cmake)

@@ -12,6 +12,7 @@
 
 #include "app/cli/Command.h"
 #include "app/scenarios/Registry.h"
+#include "lp/reference/ReferenceSolvers.h"
 
 namespace po = boost::program_options;
 
@@ -130,6 +131,7 @@ void readConfigFile(const std::string& path, const OptionTables& t, po::variable
 }  // namespace
 
 int runCli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  lp::registerReferenceSolvers();  // --solver glpk|clp (lp/reference/ReferenceSolvers.h)
   if (argc < 2) {
     err << "lpctl: missing scenario (expected one of " << joinNames(commands()) << ")\n\n" << overview();
     return kExitBadInput;

@@ -119,11 +119,29 @@ class Solver {
   virtual double primalValue(int col) const = 0;
 };
 
-// Factory: "simplex" (the in-house solver, default), "glpk", "clp".
-// Throws std::invalid_argument naming the input and the accepted names for anything else, and
-// when a reference solver was not compiled in.
+// Solvers by name. "simplex" (the in-house lp::Simplex, the default) is always there: makeSolver
+// and availableSolvers are part of lpctl::lp. Other solvers become reachable by name when they are
+// registered. The GLPK and CLP reference adapters live in lpctl's reference library (lp/reference/,
+// linked by the lpctl executable, the tests and the benchmarks; not installed), which registers
+// "glpk" and "clp" through the explicit call lp::registerReferenceSolvers()
+// (lp/reference/ReferenceSolvers.h) made at the start of those programs. An explicit call rather
+// than a static initialiser in the reference library: a static library's object file that nothing
+// references is not linked, and its initialiser with it, so such a registration silently vanishes.
+//
+// makeSolver throws std::invalid_argument for an unknown name (naming it and the available ones:
+// "unknown solver 'x' (expected one of: simplex, glpk, clp)") and, for a name registered as
+// unavailable, with the reason given at registration (e.g. a reference solver not compiled in).
 std::unique_ptr<Solver> makeSolver(const std::string& name);
+// "simplex", then the registered available solvers in registration order.
 std::vector<std::string> availableSolvers();
+using SolverFactory = std::unique_ptr<Solver> (*)();
+// Makes factory reachable as name (replacing an earlier registration of name; "simplex" cannot be
+// replaced). Registration is meant for start-up: it is serialised with makeSolver, but a solver
+// made before a registration does not change.
+void registerSolver(const std::string& name, SolverFactory factory);
+// Makes name known but unavailable: makeSolver(name) throws std::invalid_argument with
+// "solver '<name>' " + reason, and availableSolvers() does not list it.
+void registerUnavailableSolver(const std::string& name, const std::string& reason);
 
 namespace detail {
 // Shared by the setRowBoundsRange / setColBoundsRange implementations: throws
