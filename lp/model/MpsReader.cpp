@@ -1,3 +1,7 @@
+// lp::readMps (lp/model/MpsReader.h). Over 600 lines on purpose: one reader for fixed and free
+// MPS whose section handlers (NAME, OBJSENSE, ROWS, COLUMNS, RHS, RANGES, BOUNDS) share the
+// parser's state and its file:line error reporting; split up, the rules of one format would be
+// spread over files that cannot be read alone.
 #include "lp/model/MpsReader.h"
 
 #include <algorithm>

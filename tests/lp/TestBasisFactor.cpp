@@ -1,0 +1,411 @@
+// lp::detail::BasisFactor (lp/factor/BasisFactor.h) against a dense Eigen LU of the same basis:
+// ftran and btran, their sparse variants (with and without the right-hand side's pattern, the
+// result's pattern exact), a long sequence of product-form updates and sign records with
+// refactorisations where needsRefactor() asks for them, and singular and near-singular bases
+// reported with the positions and rows a repair needs.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "lp/factor/BasisFactor.h"
+#include "lp/factor/SparseVector.h"
+
+namespace {
+
+using lp::detail::BasisFactor;
+using lp::detail::ColumnView;
+using lp::detail::SparseVector;
+
+// The structural part A (m × n, compressed columns) of [A −I]; variable n + i is the logical −e_i.
+struct Columns {
+  int m = 0, n = 0;
+  std::vector<int> start{0}, index;
+  std::vector<double> value;
+
+  ColumnView view() const { return ColumnView{m, n, start.data(), index.data(), value.data()}; }
+  void add(const std::vector<std::pair<int, double>>& entries) {
+    for (const auto& [i, a] : entries) {
+      index.push_back(i);
+      value.push_back(a);
+    }
+    start.push_back(static_cast<int>(index.size()));
+    ++n;
+  }
+  Eigen::VectorXd column(int j) const {  // column j of [A −I]
+    Eigen::VectorXd c = Eigen::VectorXd::Zero(m);
+    if (j < n) {
+      for (int p = start[j]; p < start[j + 1]; ++p) c[index[p]] = value[p];
+    } else {
+      c[j - n] = -1.0;
+    }
+    return c;
+  }
+  Eigen::MatrixXd basis(const std::vector<int>& basicVar) const {
+    Eigen::MatrixXd B(m, m);
+    for (int k = 0; k < m; ++k) B.col(k) = column(basicVar[k]);
+    return B;
+  }
+};
+
+// n random sparse columns of m rows: column j has its "home row" j mod m with |a| in [2, 4] and
+// up to perColumn − 1 other entries with |a| in [0.05, 0.5], signs random. Columns with distinct
+// home rows (and logicals of the remaining rows) form a basis that is column diagonally dominant
+// after a permutation, hence non-singular and well conditioned.
+Columns randomColumns(int m, int n, int perColumn, std::mt19937& gen) {
+  Columns A;
+  A.m = m;
+  std::uniform_int_distribution<int> row(0, m - 1), count(0, perColumn - 1);
+  std::uniform_real_distribution<double> big(2.0, 4.0), small(0.05, 0.5);
+  std::bernoulli_distribution negative(0.5);
+  for (int j = 0; j < n; ++j) {
+    std::vector<int> rows{j % m};
+    const int others = std::min(count(gen), m - 1);
+    while (static_cast<int>(rows.size()) < 1 + others) {
+      const int i = row(gen);
+      if (std::find(rows.begin(), rows.end(), i) == rows.end()) rows.push_back(i);
+    }
+    std::sort(rows.begin(), rows.end());
+    std::vector<std::pair<int, double>> entries;
+    for (int i : rows) {
+      const double a = i == j % m ? big(gen) : small(gen);
+      entries.emplace_back(i, negative(gen) ? -a : a);
+    }
+    A.add(entries);
+  }
+  return A;
+}
+
+// Whether B is non-singular and well conditioned (full-pivoting LU: rank m, reciprocal condition
+// estimate above minRcond).
+bool wellConditioned(const Eigen::MatrixXd& B, double minRcond) {
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(B);
+  return lu.isInvertible() && lu.rcond() > minRcond;
+}
+
+// A basis of `structurals` structural columns with distinct home rows and the logicals of the
+// other rows, in random positions (see randomColumns: non-singular by construction).
+std::vector<int> randomBasis(const Columns& A, int structurals, std::mt19937& gen) {
+  const int m = A.m;
+  std::vector<int> rows(m);
+  for (int i = 0; i < m; ++i) rows[i] = i;
+  std::shuffle(rows.begin(), rows.end(), gen);
+  std::vector<int> basic;
+  std::uniform_int_distribution<int> copy(0, A.n / m - 1);
+  for (int t = 0; t < m; ++t) {
+    const int i = rows[t];
+    basic.push_back(t < structurals ? i + m * copy(gen) : A.n + i);
+  }
+  std::shuffle(basic.begin(), basic.end(), gen);
+  return basic;
+}
+
+Eigen::VectorXd randomVector(int m, std::mt19937& gen) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd v(m);
+  for (int i = 0; i < m; ++i) v[i] = u(gen);
+  return v;
+}
+
+// ‖got − want‖∞ ≤ tol · (1 + ‖want‖∞).
+void expectClose(const std::vector<double>& got, const Eigen::VectorXd& want, double tol,
+                 const char* what) {
+  ASSERT_EQ(static_cast<int>(got.size()), want.size()) << what;
+  double err = 0.0;
+  for (int i = 0; i < want.size(); ++i) err = std::max(err, std::fabs(got[i] - want[i]));
+  EXPECT_LE(err, tol * (1.0 + want.lpNorm<Eigen::Infinity>())) << what;
+}
+
+// Every non-zero entry of v is listed exactly once and every unlisted entry is exactly zero.
+void expectExactPattern(const SparseVector& v, const char* what) {
+  ASSERT_GE(v.count, 0) << what;
+  std::vector<int> listed(v.size(), 0);
+  for (int t = 0; t < v.count; ++t) ++listed[v.index[t]];
+  for (int i = 0; i < v.size(); ++i) {
+    EXPECT_LE(listed[i], 1) << what << ": position " << i << " listed twice";
+    if (!listed[i]) {
+      EXPECT_EQ(v.value[i], 0.0) << what << ": unlisted non-zero at " << i;
+    }
+  }
+}
+
+std::vector<double> toStd(const Eigen::VectorXd& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
+
+// Checks every solve of f against the dense basis B on a dense and a sparse right-hand side.
+void expectSolvesMatch(BasisFactor& f, const Eigen::MatrixXd& B, std::mt19937& gen, double tol) {
+  const int m = static_cast<int>(B.rows());
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(B);
+  const Eigen::PartialPivLU<Eigen::MatrixXd> luT(B.transpose());
+  const Eigen::VectorXd rhs = randomVector(m, gen);
+
+  std::vector<double> v = toStd(rhs);
+  f.ftran(v.data());
+  expectClose(v, lu.solve(rhs), tol, "ftran");
+  v = toStd(rhs);
+  f.btran(v.data());
+  expectClose(v, luT.solve(rhs), tol, "btran");
+
+  // Sparse variants, pattern unknown (dense right-hand side).
+  SparseVector s;
+  s.setup(m);
+  s.value = toStd(rhs);
+  s.count = SparseVector::kUnknownPattern;
+  f.ftranSparse(s);
+  expectClose(s.value, lu.solve(rhs), tol, "ftranSparse, unknown pattern");
+  expectExactPattern(s, "ftranSparse, unknown pattern");
+  s.clear();
+  for (double x : s.value) ASSERT_EQ(x, 0.0) << "clear() leaves zeros";
+  s.value = toStd(rhs);
+  s.count = SparseVector::kUnknownPattern;
+  f.btranSparse(s);
+  expectClose(s.value, luT.solve(rhs), tol, "btranSparse, unknown pattern");
+  expectExactPattern(s, "btranSparse, unknown pattern");
+
+  // Sparse variants with the pattern of a one- or two-entry right-hand side (hypersparse path).
+  std::uniform_int_distribution<int> pos(0, m - 1);
+  const int i0 = pos(gen), i1 = pos(gen);
+  Eigen::VectorXd e = Eigen::VectorXd::Zero(m);
+  e[i0] = 1.5;
+  e[i1] -= 0.5;
+  for (bool transposed : {false, true}) {
+    s.clear();
+    s.push(i0, 1.5);
+    if (i1 != i0) s.push(i1, -0.5);
+    else s.value[i0] = 1.0;
+    if (transposed) f.btranSparse(s);
+    else f.ftranSparse(s);
+    const char* what = transposed ? "btranSparse, given pattern" : "ftranSparse, given pattern";
+    expectClose(s.value, transposed ? luT.solve(e) : lu.solve(e), tol, what);
+    expectExactPattern(s, what);
+  }
+}
+
+TEST(BasisFactor, SolvesOfRandomSparseBasesMatchADenseLu) {
+  std::mt19937 gen(20261215);
+  for (const int m : {1, 2, 7, 40, 150}) {
+    const Columns A = randomColumns(m, 2 * m, 4, gen);
+    for (int trial = 0; trial < 3; ++trial) {
+      const std::vector<int> basic = randomBasis(A, m - m / 4, gen);
+      BasisFactor f;
+      f.setup(m, 4, 2 * m);
+      ASSERT_EQ(f.factorize(A.view(), basic.data()), m) << "m = " << m;
+      EXPECT_TRUE(f.singularPositions().empty());
+      EXPECT_EQ(f.numUpdates(), 0);
+      EXPECT_FALSE(f.needsRefactor());
+      SCOPED_TRACE("m = " + std::to_string(m) + ", trial " + std::to_string(trial));
+      expectSolvesMatch(f, A.basis(basic), gen, 1e-10);
+    }
+  }
+}
+
+TEST(BasisFactor, SlackBasisIsMinusTheIdentity) {
+  std::mt19937 gen(7);
+  const Columns A = randomColumns(5, 5, 3, gen);
+  std::vector<int> basic{5, 6, 7, 8, 9};
+  BasisFactor f;
+  f.setup(5);
+  ASSERT_EQ(f.factorize(A.view(), basic.data()), 5);
+  std::vector<double> v{1, -2, 3, -4, 5};
+  f.ftran(v.data());
+  EXPECT_EQ(v, (std::vector<double>{-1, 2, -3, 4, -5}));
+}
+
+// A long run of basis changes as the simplex does them: alpha = B⁻¹a_q, update at a position with
+// a large |alpha_r|, refactorise when needsRefactor() says so; sign records (negated columns) in
+// between. Every step's solves match the dense basis, and the updated factor agrees with a fresh
+// factorisation of the same basis.
+TEST(BasisFactor, LongUpdateSequenceStaysAccurateAndMatchesRefactorisation) {
+  std::mt19937 gen(4242);
+  const int m = 60;
+  Columns A = randomColumns(m, 3 * m, 4, gen);
+  std::vector<int> basic = randomBasis(A, m / 2, gen);
+  BasisFactor f;
+  f.setup(m, 4, 3 * m);
+  ASSERT_EQ(f.factorize(A.view(), basic.data()), m);
+  // Columns of the basis as the factor sees them (sign records negate them).
+  Eigen::MatrixXd B = A.basis(basic);
+  std::uniform_int_distribution<int> var(0, A.n + m - 1);
+  std::bernoulli_distribution negateNow(0.05), sparseForm(0.5);
+  int refactorisations = 0, updatesSinceRefactor = 0, changes = 0;
+  for (int step = 0; step < 3000 && changes < 300; ++step) {
+    if (f.needsRefactor()) {
+      EXPECT_LE(updatesSinceRefactor, BasisFactor::kMaxUpdates);
+      ASSERT_EQ(f.factorize(A.view(), basic.data()), m);
+      B = A.basis(basic);  // a fresh factor has the plain columns
+      ++refactorisations;
+      updatesSinceRefactor = 0;
+    }
+    if (negateNow(gen)) {
+      std::vector<int> positions{static_cast<int>(gen() % m), static_cast<int>(gen() % m)};
+      if (positions[0] == positions[1]) positions.pop_back();
+      f.negateColumns(positions.data(), static_cast<int>(positions.size()));
+      for (int k : positions) B.col(k) = -B.col(k);
+      continue;
+    }
+    const int q = var(gen);
+    if (std::find(basic.begin(), basic.end(), q) != basic.end()) continue;
+    // alpha = B⁻¹ a_q through the factor (as the simplex's ftranColumn does).
+    SparseVector alpha;
+    alpha.setup(m);
+    const Eigen::VectorXd aq = A.column(q);
+    for (int i = 0; i < m; ++i)
+      if (aq[i] != 0.0) alpha.push(i, aq[i]);
+    f.ftranSparse(alpha);
+    int r = -1;
+    double best = 0.0;
+    for (int t = 0; t < alpha.count; ++t) {
+      const int k = alpha.index[t];
+      if (std::fabs(alpha.value[k]) > best) best = std::fabs(alpha.value[k]), r = k;
+    }
+    if (best < 0.5) continue;  // keep the sequence well conditioned
+    Eigen::MatrixXd next = B;
+    next.col(r) = aq;
+    if (!wellConditioned(next, 1e-5)) continue;
+    if (sparseForm(gen)) f.update(alpha, r);
+    else f.update(alpha.value.data(), r);
+    basic[r] = q;
+    B = next;
+    ++changes;
+    ++updatesSinceRefactor;
+    SCOPED_TRACE("after change " + std::to_string(changes));
+    expectSolvesMatch(f, B, gen, 1e-8);
+    if (HasFatalFailure()) return;
+  }
+  EXPECT_GE(changes, 250);
+  EXPECT_GE(refactorisations, 2) << "needsRefactor() asks for a refactorisation by kMaxUpdates";
+  // The updated factor (its eta file, possibly with sign records) against a fresh one of the same
+  // basis: same solves.
+  BasisFactor fresh;
+  fresh.setup(m, 4, 3 * m);
+  ASSERT_EQ(fresh.factorize(A.view(), basic.data()), m);
+  const Eigen::VectorXd rhs = randomVector(m, gen);
+  std::vector<double> a = toStd(rhs), b = toStd(rhs);
+  f.ftran(a.data());
+  fresh.ftran(b.data());
+  // The fresh factor solves with the plain columns; B may hold negated ones (D = sign record).
+  const Eigen::MatrixXd plain = A.basis(basic);
+  Eigen::VectorXd signs(m);
+  for (int k = 0; k < m; ++k) signs[k] = B.col(k).dot(plain.col(k)) < 0.0 ? -1.0 : 1.0;
+  for (int k = 0; k < m; ++k) EXPECT_NEAR(a[k], signs[k] * b[k], 1e-8 * (1.0 + std::fabs(b[k])));
+}
+
+// Two identical columns: rank m − 1, one singular position (one of the two) and one unpivoted
+// row; putting that row's logical at that position gives a non-singular basis (the repair
+// lp::Simplex does).
+TEST(BasisFactor, SingularBasisNamesTheDependentPositionAndAFreeRow) {
+  std::mt19937 gen(99);
+  const int m = 30;
+  Columns A = randomColumns(m, m, 4, gen);
+  std::vector<int> basic = randomBasis(A, m / 2, gen);
+  int k0 = -1;
+  for (int k = 0; k < m && k0 < 0; ++k)
+    if (basic[k] < A.n) k0 = k;
+  ASSERT_GE(k0, 0);
+  const int k1 = (k0 + 1) % m;
+  // A copy of the structural at k0 as a new column, placed at position k1.
+  std::vector<std::pair<int, double>> copy;
+  for (int p = A.start[basic[k0]]; p < A.start[basic[k0] + 1]; ++p)
+    copy.emplace_back(A.index[p], A.value[p]);
+  A.add(copy);
+  // Logicals are n + i: re-number the logicals after the column was added.
+  for (int& v : basic)
+    if (v >= A.n - 1) ++v;
+  basic[k1] = A.n - 1;
+  BasisFactor f;
+  f.setup(m, 4, 2 * m);
+  EXPECT_EQ(f.factorize(A.view(), basic.data()), m - 1);
+  ASSERT_EQ(f.singularPositions().size(), 1u);
+  ASSERT_EQ(f.unpivotedRows().size(), 1u);
+  const int bad = f.singularPositions()[0];
+  EXPECT_TRUE(bad == k0 || bad == k1) << "the dependent position is one of the two copies";
+  basic[bad] = A.n + f.unpivotedRows()[0];
+  EXPECT_EQ(f.factorize(A.view(), basic.data()), m) << "the repaired basis is non-singular";
+  expectSolvesMatch(f, A.basis(basic), gen, 1e-9);
+}
+
+TEST(BasisFactor, EmptyColumnAndTwoColumnsOnOneRowAreSingular) {
+  Columns A;
+  A.m = 3;
+  A.add({});                   // 0: empty column
+  A.add({{1, 2.0}});           // 1
+  A.add({{1, -3.0}});          // 2: same single row as 1
+  BasisFactor f;
+  f.setup(3);
+  std::vector<int> withEmpty{0, 4, 5};  // column 0, logicals of rows 1 and 2
+  EXPECT_EQ(f.factorize(A.view(), withEmpty.data()), 2);
+  ASSERT_EQ(f.singularPositions().size(), 1u);
+  EXPECT_EQ(f.singularPositions()[0], 0);
+  EXPECT_EQ(f.unpivotedRows(), std::vector<int>{0});
+  std::vector<int> sameRow{1, 2, 5};  // two columns on row 1, logical of row 2
+  EXPECT_EQ(f.factorize(A.view(), sameRow.data()), 2);
+  EXPECT_EQ(f.singularPositions().size(), 1u);
+  EXPECT_EQ(f.unpivotedRows(), std::vector<int>{0}) << "row 0 has no column";
+}
+
+// A column that differs from another by δ on one row: singular for δ below the factor's
+// tolerance (kSingularTolerance, absolute on the scaled matrix), regular and accurate above it;
+// a column whose entries are all below the tolerance counts as zero.
+TEST(BasisFactor, NearSingularBasesAreReportedBelowTheTolerance) {
+  std::mt19937 gen(5);
+  for (const double delta : {1e-13, 1e-3}) {
+    Columns A;
+    A.m = 4;
+    A.add({{0, 1.0}, {1, 0.5}, {2, -0.75}});
+    A.add({{0, 1.0}, {1, 0.5 + delta}, {2, -0.75}});
+    A.add({{2, 0.25}, {3, 1.0}});
+    std::vector<int> basic{0, 1, 2, 3};  // the three columns and the logical of row 0
+    BasisFactor f;
+    f.setup(4);
+    const int rank = f.factorize(A.view(), basic.data());
+    if (delta < BasisFactor::kSingularTolerance) {
+      EXPECT_EQ(rank, 3) << "delta " << delta;
+      EXPECT_EQ(f.singularPositions().size(), 1u);
+    } else {
+      EXPECT_EQ(rank, 4) << "delta " << delta;
+      expectSolvesMatch(f, A.basis(basic), gen, 1e-6);  // condition ~ 1/delta
+    }
+  }
+  Columns tiny;
+  tiny.m = 2;
+  tiny.add({{0, 1e-12}, {1, -1e-12}});
+  std::vector<int> basic{0, 2};  // the column and the logical of row 1
+  BasisFactor f;
+  f.setup(2);
+  EXPECT_EQ(f.factorize(tiny.view(), basic.data()), 1);
+  EXPECT_EQ(f.singularPositions(), std::vector<int>{0});
+}
+
+TEST(SparseVector, ClearPushCopyAndPack) {
+  SparseVector v;
+  v.setup(10);
+  v.push(3, 2.0);
+  v.push(7, -1.0);
+  EXPECT_EQ(v.count, 2);
+  EXPECT_DOUBLE_EQ(v.squaredNorm(), 5.0);
+  SparseVector w;
+  w.setup(10);
+  w.push(1, 9.0);
+  w.copyFrom(v);
+  EXPECT_EQ(w.value, v.value) << "copyFrom clears what w held";
+  EXPECT_EQ(w.count, 2);
+  v.clear();
+  EXPECT_EQ(v.count, 0);
+  EXPECT_EQ(v.value, std::vector<double>(10, 0.0));
+  // Dense writes, then pack(): the pattern in ascending order; clear() of an unknown pattern.
+  w.value[9] = 4.0;
+  w.count = SparseVector::kUnknownPattern;
+  w.pack();
+  ASSERT_EQ(w.count, 3);
+  EXPECT_EQ((std::vector<int>{w.index[0], w.index[1], w.index[2]}), (std::vector<int>{3, 7, 9}));
+  w.count = SparseVector::kUnknownPattern;
+  w.clear();
+  EXPECT_EQ(w.value, std::vector<double>(10, 0.0));
+}
+
+}  // namespace
