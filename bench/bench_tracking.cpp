@@ -55,36 +55,16 @@
 #include "app/studies/RuntimeStudy.h"
 #include "dynamics/IntegratorChain.h"
 #include "dynamics/TwoLinkArm.h"
+#include "lp/reference/ReferenceSolvers.h"
 #include "lp/solver/Solver.h"
 #include "lp/tracking/TrackingLp.h"
 #include "trajectories/Sinusoid.h"
 #include "trajectories/TaskCircle.h"
 
-// ---- Counting malloc hook ------------------------------------------------------------------
-// Interposes malloc/calloc/realloc for the whole process (GLPK allocates with malloc, CLP and the
-// in-house code with operator new, which calls malloc), forwarding to glibc.
-namespace {
-std::atomic<long> gAllocations{0};
-}
-extern "C" {
-void* __libc_malloc(size_t);
-void* __libc_calloc(size_t, size_t);
-void* __libc_realloc(void*, size_t);
-void __libc_free(void*);
-void* malloc(size_t n) {
-  gAllocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(n);
-}
-void* calloc(size_t a, size_t b) {
-  gAllocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_calloc(a, b);
-}
-void* realloc(void* p, size_t n) {
-  gAllocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_realloc(p, n);
-}
-void free(void* p) { __libc_free(p); }
-}
+// ---- Counting malloc hook (tests/support/CountingMalloc.h; GLPK allocates with malloc, CLP and
+// the in-house code with operator new, which calls malloc) ------------------------------------
+#include "tests/support/CountingMalloc.h"
+using lpctl_support::gAllocations;
 
 namespace {
 
@@ -460,6 +440,7 @@ int main(int argc, char** argv) {
   mallopt(M_TOP_PAD, 64 * 1024 * 1024);
   mallopt(M_MMAP_THRESHOLD, 512 * 1024 * 1024);
 
+  lp::registerReferenceSolvers();
   benchmark::Initialize(&argc, argv);
   const std::vector<std::string> solvers = lp::availableSolvers();
   for (const std::string& solver : solvers)

@@ -33,3 +33,9 @@ endif()
 
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE lpctl::lp lpctl::dynamics lpctl::trajectories)
+
+# The controller as a library without Simbody: lpctl::lp (and the Eigen it brings) only.
+# tests/support/CountingMalloc.h counts its heap allocations.
+add_executable(consumer_lp tracking_lp_only.cpp)
+target_link_libraries(consumer_lp PRIVATE lpctl::lp)
+target_include_directories(consumer_lp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -6,18 +6,13 @@
 
 #include <Eigen/Dense>
 
+#include "Check.h"
 #include "dynamics/PointMass.h"
 #include "lp/model/Model.h"
 #include "lp/simplex/Simplex.h"
 #include "trajectories/Sinusoid.h"
 
-namespace {
-int failures = 0;
-void check(bool ok, const char* what, double got, double want) {
-  std::printf("%-44s got %.17g, want %.17g: %s\n", what, got, want, ok ? "ok" : "FAILED");
-  if (!ok) ++failures;
-}
-}  // namespace
+using consumer::check;
 
 int main() {
   // maximise x + 2y  s.t.  x + y <= 4,  x - y >= -2,  0 <= x <= 3,  y >= 0  ->  (1, 3), value 7.
@@ -54,6 +49,5 @@ int main() {
   check(std::fabs(s.value(1.0) - 5.0 * std::sin(1.0)) < 1e-15, "trajectories: 5 sin 1", s.value(1.0), 5.0 * std::sin(1.0));
   check(std::fabs(s.derivative(1, 1.0) - 5.0 * std::cos(1.0)) < 1e-14, "trajectories: 5 cos 1", s.derivative(1, 1.0), 5.0 * std::cos(1.0));
 
-  std::printf("%s\n", failures == 0 ? "consumer: all checks passed" : "consumer: FAILED");
-  return failures == 0 ? 0 : 1;
+  return consumer::finish("consumer");
 }

@@ -19,28 +19,8 @@
 #include "dynamics/TwoLinkArm.h"
 #include "DynamicsTestSupport.h"
 
-// ---- Counting malloc hook (whole process; glibc's allocator does the work) -----------------
-// operator new, Eigen and SimTK all end in malloc/calloc/realloc.
-namespace {
-std::atomic<long> gAllocations{0};
-}
-extern "C" {
-void* __libc_malloc(size_t);
-void* __libc_calloc(size_t, size_t);
-void* __libc_realloc(void*, size_t);
-void* malloc(size_t n) {
-  gAllocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(n);
-}
-void* calloc(size_t a, size_t b) {
-  gAllocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_calloc(a, b);
-}
-void* realloc(void* p, size_t n) {
-  gAllocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_realloc(p, n);
-}
-}
+// ---- Counting malloc hook (whole process; operator new, Eigen and SimTK all end in malloc) ---
+#include "tests/support/CountingMalloc.h"
 
 namespace {
 
@@ -52,7 +32,7 @@ using dynamics::Plant;
 using dynamics::PointMass;
 using dynamics::TwoLinkArm;
 
-long allocations() { return gAllocations.load(std::memory_order_relaxed); }
+using lpctl_support::allocations;
 
 Eigen::VectorXd scalar(double u) { return Eigen::VectorXd::Constant(1, u); }
 

@@ -1,0 +1,34 @@
+// A counting malloc hook for the allocation checks of tests, benchmarks and the consumer project:
+// interposes malloc, calloc and realloc for the whole process (operator new, Eigen, SimTK, GLPK
+// and CLP all end there) and forwards them, and free, to glibc. It defines those C functions, so
+// include it in exactly one translation unit of a program. Read the count with
+// lpctl_support::allocations() (relaxed atomic: exact in a single-threaded loop).
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+
+namespace lpctl_support {
+inline std::atomic<long> gAllocations{0};
+inline long allocations() { return gAllocations.load(std::memory_order_relaxed); }
+}  // namespace lpctl_support
+
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void __libc_free(void*);
+void* malloc(std::size_t n) {
+  lpctl_support::gAllocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(n);
+}
+void* calloc(std::size_t a, std::size_t b) {
+  lpctl_support::gAllocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(a, b);
+}
+void* realloc(void* p, std::size_t n) {
+  lpctl_support::gAllocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, n);
+}
+void free(void* p) { __libc_free(p); }
+}
