@@ -36,6 +36,7 @@
 #include "app/studies/RuntimeStudy.h"
 #include "bench/BenchSupport.h"
 #include "bench/HorizonTraces.h"
+#include "lp/reference/ReferenceSolvers.h"
 
 namespace {
 
@@ -193,6 +194,7 @@ void writeOutputs() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  lp::registerReferenceSolvers();
   benchmark::Initialize(&argc, argv);
   const int samples = bench::envInt("LPCTL_BENCH_HORIZON_SAMPLES", 6283);
   const int replays = bench::envInt("LPCTL_BENCH_HORIZON_REPLAYS", 3);

@@ -28,6 +28,7 @@
 
 #include "app/studies/RuntimeStudy.h"
 #include "bench/BenchSupport.h"
+#include "lp/reference/ReferenceSolvers.h"
 #include "lp/solver/Solver.h"
 #include "lp/tracking/Discretization.h"
 #include "lp/tracking/HorizonLp.h"
@@ -181,6 +182,7 @@ void tuningBenchmark(benchmark::State& state, Config c) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  lp::registerReferenceSolvers();
   benchmark::Initialize(&argc, argv);
   const std::vector<std::string> configs = bench::envList(
       "LPCTL_BENCH_TUNING_CONFIGS",
