@@ -197,7 +197,7 @@ OptionValues parseOptions(const std::vector<OptionSpec>& specs, const OptionMap&
 
 std::string numberText(double v) {
   char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general);
   return std::string(buf, res.ptr);
 }
 

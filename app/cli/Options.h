@@ -129,8 +129,8 @@ std::string joinNames(const Range& range) {
   return list;
 }
 
-// The shortest text that reads back as v ("0.001", "6.283185307179586", "inf"): defaults and
-// values in messages.
+// The shortest text that reads back as v, %g style ("0.001", "6.283185307179586", "2e+08",
+// "inf"): defaults and values in messages.
 std::string numberText(double v);
 
 // Checks of names that several commands accept, in one place:

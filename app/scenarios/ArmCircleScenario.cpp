@@ -10,6 +10,7 @@
 #include "app/output/CsvColumns.h"
 #include "app/scenarios/LpControllerOptions.h"
 #include "app/scenarios/Registry.h"
+#include "app/scenarios/SimulationOptions.h"
 #include "dynamics/TwoLinkArm.h"
 #include "trajectories/TaskCircle.h"
 #include "trajectories/TwoLinkKinematics.h"
@@ -78,7 +79,8 @@ ScenarioDescriptor armCircleScenario() {
                    "inverse-kinematics branch: positive (elbow angle in (0, pi)) or negative"};
   OptionSpec center{"center", OptionKind::kNumberList, "1,0", "m", "circle centre x,y"};
   center.valueName = "X,Y";
-  OptionSpec period = positive("period", "6.283185307179586", "s", "time for one counter-clockwise turn");
+  OptionSpec period =
+      positive("period", numberText(kTwoPi).c_str(), "s", "time for one counter-clockwise turn");
   period.note = "the default is 2 pi";
   d.options = {positive("l1", "1", "m", "link 1 length"),
                positive("l2", "1", "m", "link 2 length"),
