@@ -55,6 +55,10 @@ struct HorizonTrace {
   std::vector<Eigen::VectorXd> x, c, h;
   std::vector<Eigen::MatrixXd> targets, delta, G;  // delta (or K), G only when they vary
   double finalError = 0.0;  // max |position error| over the last second of the recorded loop
+  double maxWallExcess = -1e300;  // arm-wall: max over samples of y_EE − wallY (m, from Simbody)
+  // arm-wall: longest time (s) from the circle's return below the wall to the end effector's
+  // return within 1e-3 m of the circle (for good: the last sample off by 1e-3 m or more, + dt).
+  double maxRecovery = 0.0;
 };
 
 inline lp::HorizonLpSpec horizonSpec(const HorizonSettings& s, const lp::DiscreteModel& m,
@@ -158,6 +162,8 @@ inline HorizonTrace recordArm(const HorizonSettings& s, bool wall, int samples) 
   }
   lp::HorizonLp controller(tr.spec, lp::makeSolver("simplex"));
   Eigen::MatrixXd targets(4, s.horizon);
+  bool circleAbove = false;
+  double exitTime = -1.0;
   for (int k = 0; k <= samples; ++k) {
     const double t = plant.time();
     const Eigen::VectorXd x = plant.state();
@@ -184,6 +190,15 @@ inline HorizonTrace recordArm(const HorizonSettings& s, bool wall, int samples) 
     }
     controller.solve(sm, &u);
     plant.step(u);
+    if (wall) {
+      const Eigen::Vector2d p = plant.endEffectorPosition(), pd = ref.endEffector(plant.time());
+      tr.maxWallExcess = std::max(tr.maxWallExcess, p[1] - s.wallY);
+      const bool above = pd[1] > s.wallY;
+      if (!above && circleAbove) exitTime = plant.time();  // the circle comes back below
+      circleAbove = above;
+      if (!above && exitTime >= 0 && (p - pd).norm() >= 1e-3)
+        tr.maxRecovery = std::max(tr.maxRecovery, plant.time() + kChainDt - exitTime);
+    }
     ref.evaluate(plant.time(), &xd);
     if (plant.time() > samples * kChainDt - 1.0)
       tr.finalError = std::max(tr.finalError, (plant.state() - xd).head(2).cwiseAbs().maxCoeff());

@@ -76,8 +76,12 @@ const bench::HorizonTrace& traceFor(const std::string& scenario, int horizon, in
   const bench::HorizonSettings s = settingsFor(scenario, horizon);
   bench::HorizonTrace t = scenario == "mass-offset" ? bench::recordMassOffset(s, samples)
                                                     : bench::recordArm(s, scenario == "arm-wall", samples);
-  std::fprintf(stderr, "recorded %s H=%d: %d samples, final-second max error %.3g\n",
-               scenario.c_str(), horizon, samples, t.finalError);
+  std::fprintf(stderr, "recorded %s H=%d: %d samples, final-second max error %.3g", scenario.c_str(),
+               horizon, samples, t.finalError);
+  if (scenario == "arm-wall")
+    std::fprintf(stderr, ", max wall excess %.3g m, longest return to the circle %.3f s",
+                 t.maxWallExcess, t.maxRecovery);
+  std::fprintf(stderr, "\n");
   return cache.emplace(key, std::move(t)).first->second;
 }
 
