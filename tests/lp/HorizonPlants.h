@@ -72,6 +72,12 @@ struct ArmLike {
     *c = Eigen::VectorXd::Zero(4);
     c->tail(2) = -M * coriolis(x) * dt;
   }
+  // End-effector height y(q) = sin q1 + sin(q1 + q2) of the unit links and its gradient in q.
+  static double endEffectorY(const Eigen::VectorXd& x) { return std::sin(x[0]) + std::sin(x[0] + x[1]); }
+  static Eigen::RowVector2d endEffectorYGradient(const Eigen::VectorXd& x) {
+    const double c12 = std::cos(x[0] + x[1]);
+    return Eigen::RowVector2d(std::cos(x[0]) + c12, c12);
+  }
   static Eigen::VectorXd reference(double t) {
     Eigen::VectorXd x(4);
     x << 0.6 + 0.3 * std::sin(t), 1.2 + 0.4 * std::cos(t), 0.3 * std::cos(t), -0.4 * std::sin(t);

@@ -330,6 +330,87 @@ TEST(HorizonLp, TimeVaryingModelPlansObeyThePrediction) {
       << "the 0.05 rad offsets are corrected within 0.4 s";
 }
 
+// The arm-like plant under a task-space wall y(q) ≤ wall, linearised every sample (G = [∇y 0 0],
+// h = wall − y(q_k) + ∇y q_k), Δ relinearised too: with Δ given and with factored inputs, every
+// solver returns the same input, every plan keeps its linearised G x̂ ≤ h, the sampled arm stays
+// within the linearisation's error of the wall, and it reaches the wall.
+TEST(HorizonLp, TimeVaryingWallHoldsWithBothInputForms) {
+  const int H = 20, samples = 1500;
+  const double dtPred = 5e-3;
+  double yMin = lp::kInf, yMax = -lp::kInf;
+  for (int k = 0; k < 629; ++k) {
+    const double y = ArmLike::endEffectorY(ArmLike::reference(0.01 * k));
+    yMin = std::min(yMin, y);
+    yMax = std::max(yMax, y);
+  }
+  const double wall = 0.5 * (yMin + yMax);  // the reference is above it about half the time
+  Eigen::VectorXd x = ArmLike::reference(0), c, u, h(1);
+  ASSERT_LT(ArmLike::endEffectorY(x), wall) << "the test starts below the wall";
+  Eigen::MatrixXd phi, delta, G = Eigen::MatrixXd::Zero(1, 4);
+  ArmLike::model(x, dtPred, &phi, &delta, &c);
+  lp::HorizonLpSpec spec;
+  spec.horizon = H;
+  spec.phi = sparse(phi);
+  spec.delta = sparse(delta);
+  spec.weights = Eigen::Vector4d(10, 10, 1, 1);
+  spec.uLower = Eigen::Vector2d(-50, -50);
+  spec.uUpper = Eigen::Vector2d(50, 50);
+  spec.xLower = Eigen::Vector4d::Constant(-1e3);
+  spec.xUpper = Eigen::Vector4d::Constant(1e3);
+  G.leftCols(2) = ArmLike::endEffectorYGradient(x);
+  spec.constraints = sparse(G);
+  lp::HorizonLpSpec factored = spec;
+  factored.delta = Eigen::SparseMatrix<double>();
+  Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(4, 2);
+  basis.bottomRows(2) = Eigen::Matrix2d::Identity() * dtPred;
+  factored.inputBasis = sparse(basis);
+  factored.inputMap = ArmLike::massMatrix(x[1]);
+  std::vector<std::unique_ptr<lp::HorizonLp>> lps;
+  std::vector<std::string> names;
+  for (const auto& name : lp::availableSolvers()) {
+    lps.push_back(std::make_unique<lp::HorizonLp>(spec, lp::makeSolver(name)));
+    names.push_back(name);
+    lps.push_back(std::make_unique<lp::HorizonLp>(factored, lp::makeSolver(name)));
+    names.push_back(name + "/factored");
+  }
+  Eigen::MatrixXd targets(4, H), states, inputs;
+  double worst = -lp::kInf;  // max over the samples of y(q) − wall
+  for (int k = 0; k < samples; ++k) {
+    ArmLike::model(x, dtPred, &phi, &delta, &c);
+    G.leftCols(2) = ArmLike::endEffectorYGradient(x);
+    h[0] = wall - ArmLike::endEffectorY(x) + (G.leftCols(2) * x.head(2))(0);
+    fillTargets(ArmLike::reference, k * kDt, dtPred, &targets);
+    lp::HorizonSample sm;
+    sm.x = &x;
+    sm.targets = &targets;
+    sm.c = &c;
+    sm.h = &h;
+    Eigen::VectorXd first;
+    for (std::size_t s = 0; s < lps.size(); ++s) {
+      if (lps[s]->factoredInputs()) lps[s]->setInputMap(ArmLike::massMatrix(x[1]));
+      else lps[s]->setDelta(delta);
+      lps[s]->setConstraintMatrix(G);
+      ASSERT_EQ(lps[s]->solve(sm, &u).status, Status::kOptimal) << names[s] << " sample " << k;
+      if (s == 0) first = u;
+      if (s > 0) {
+        ASSERT_LE((u - first).cwiseAbs().maxCoeff(), 1e-6) << names[s] << " sample " << k;
+      }
+      if (k % 100 == 0) {
+        lps[s]->plan(&states, &inputs);
+        for (int j = 0; j < H; ++j)
+          ASSERT_LE((G * states.col(j))(0), h[0] + 1e-8) << names[s] << " k " << k << " j " << j;
+      }
+    }
+    Eigen::MatrixXd p1, d1;
+    Eigen::VectorXd c1;
+    ArmLike::model(x, kDt, &p1, &d1, &c1);
+    x = p1 * x + d1 * first + c1;
+    worst = std::max(worst, ArmLike::endEffectorY(x) - wall);
+  }
+  EXPECT_LE(worst, 1e-4) << "the sampled arm keeps to the wall within 0.1 mm";
+  EXPECT_GT(worst, -1e-4) << "the arm reaches the wall";
+}
+
 // ---- tie-break, bounds, constraints, weights ----
 
 // A chain of order 3 with weight on x1 only and H = 2: u(0) moves x3(1) and x2(2) but no weighted
