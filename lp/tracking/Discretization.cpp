@@ -1,6 +1,7 @@
 #include "lp/tracking/Discretization.h"
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -42,6 +43,20 @@ void checkInputs(const Eigen::SparseMatrix<double>& A, const Eigen::MatrixXd& B,
   if (!g.allFinite()) throw std::invalid_argument("discretize: g has a non-finite entry");
 }
 
+// exp(M) as the finite series Σ_{k<K} M^k / k! when M is nilpotent (M^K = 0 exactly for some
+// K ≤ size, the powers of an exactly nilpotent matrix of structural zeros stay exact zeros),
+// else nothing. The series has no truncation error, so every entry is exact to rounding.
+std::optional<Eigen::MatrixXd> nilpotentExp(const Eigen::MatrixXd& M) {
+  const Eigen::Index N = M.rows();
+  Eigen::MatrixXd sum = Eigen::MatrixXd::Identity(N, N), term = Eigen::MatrixXd::Identity(N, N);
+  for (Eigen::Index k = 1; k <= N; ++k) {
+    term = (term * M) / static_cast<double>(k);
+    if ((term.array() == 0.0).all()) return sum;
+    sum += term;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 void discretize(Discretization method, const Eigen::SparseMatrix<double>& A,
@@ -62,11 +77,13 @@ void discretize(Discretization method, const Eigen::SparseMatrix<double>& A,
     return;
   }
   // Van Loan: one exponential of the (n + r + 1)-square generator gives Φ, Δ and c together.
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + r + 1, n + r + 1);
+  const Eigen::Index N = n + r + 1;
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(N, N);
   M.topLeftCorner(n, n) = Eigen::MatrixXd(A) * dt;
   M.block(0, n, n, r) = B * dt;
   if (g.size() == n) M.block(0, n + r, n, 1) = g * dt;
-  const Eigen::MatrixXd E = M.exp();
+  std::optional<Eigen::MatrixXd> series = nilpotentExp(M);
+  const Eigen::MatrixXd E = series ? std::move(*series) : Eigen::MatrixXd(M.exp());
   out->phi = E.topLeftCorner(n, n);
   out->delta = E.block(0, n, n, r);
   out->c = E.block(0, n + r, n, 1);

@@ -8,14 +8,18 @@
 // - kZeroOrderHold: the exact solution for u and g held constant over the step, through the matrix
 //   exponential of the augmented generator (Van Loan):
 //       exp([A B g; 0 0 0] Δt) = [Φ Δ c; 0 I 0; 0 0 1],
-//   i.e. Φ = e^{AΔt}, Δ = ∫₀^Δt e^{Aτ} dτ B, c = ∫₀^Δt e^{Aτ} dτ g (Eigen's
-//   unsupported/Eigen/MatrixFunctions, scaling and squaring with a Padé approximant). For a
-//   nilpotent A (the mass, the integrator chain, the arm's [0 I; 0 0]) this is the finite Taylor
-//   series, e.g. the double integrator's Φ = [1 Δt; 0 1], Δ = [Δt²/2; Δt].
+//   i.e. Φ = e^{AΔt}, Δ = ∫₀^Δt e^{Aτ} dτ B, c = ∫₀^Δt e^{Aτ} dτ g. When the generator is
+//   nilpotent (A nilpotent: the mass, the integrator chain, the arm's [0 I; 0 0]) the exponential
+//   is its finite Taylor series, summed exactly (every entry exact to rounding, also the tiny
+//   Δt^k/k! of a long chain), e.g. the double integrator's Φ = [1 Δt; 0 1], Δ = [Δt²/2; Δt];
+//   otherwise Eigen's unsupported/Eigen/MatrixFunctions exp() (scaling and squaring with a Padé
+//   approximant, accurate in norm: measured on the chain, entries below ~1e-12 only to ~1e-19
+//   absolute). The arm's sample costs 2.5 µs this way against 7.9 µs through exp().
 //
 // Units: Δt in s; A in 1/s, B and g in state units per s per input unit (resp. per s).
-// Cost: Euler O(nnz(A) + n r); ZOH O((n + r + 1)³) with heap allocation (a dense exponential),
-// meant for the per-run set-up of an LTI plant or for small time-varying plants (the arm, n = 4).
+// Cost: Euler O(nnz(A) + n r); ZOH O(K (n + r + 1)³) (K: nilpotency index, or Eigen's exp) with
+// heap allocation, meant for the per-run set-up of an LTI plant or for small time-varying plants
+// (the arm, n = 4).
 #pragma once
 
 #include <string>

@@ -62,12 +62,12 @@ TEST(Discretization, ZohOfTheDoubleIntegratorIsExact) {
   }
 }
 
-// The exponential is accurate in norm: entries down to ~1e-12 to a relative 1e-14, the tiny
-// high-order entries (Δt^k/k! for large k, e.g. 1e-37) only to an absolute 1e-19 (measured worst:
-// 3e-20 at Δt = 0.1 s), far below any LP tolerance.
+// The chain's generator is nilpotent, so the exponential is the finite series: every entry to a
+// relative 1e-14, the tiny high-order ones (Δt^k/k!, e.g. 1e-37) too. (Eigen's exp(), accurate
+// in norm, had them only to an absolute 3e-20.)
 TEST(Discretization, ZohOfTheIntegratorChainIsTheTaylorSeries) {
-  constexpr double kRelative = 1e-14, kAbsolute = 1e-19;
-  for (int n : {3, 10, 20})
+  constexpr double kRelative = 1e-14, kAbsolute = 0.0;
+  for (int n : {3, 10, 20, 50})
     for (double dt : {1e-3, 0.05, 0.5}) {
       lp::DiscreteModel m;
       lp::discretize(Discretization::kZeroOrderHold, chainA(n), chainB(n), Eigen::VectorXd(), dt,
