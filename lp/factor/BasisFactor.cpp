@@ -33,6 +33,10 @@ void BasisFactor::ftran(double* v) {
       applySignRecord(e, v);
       continue;
     }
+    if (r == kRowBatch) {
+      applyRowBatchFtran(e, v, nullptr, nullptr);
+      continue;
+    }
     double x = v[r];
     if (x == 0.0) continue;
     x /= etaPivotValue_[e];
@@ -141,6 +145,10 @@ int BasisFactor::ftranSparse(double* v, int* index, int inCount) {
       applySignRecord(e, v);
       continue;
     }
+    if (r == kRowBatch) {
+      applyRowBatchFtran(e, v, index, &count);
+      continue;
+    }
     double x = v[r];
     if (x == 0.0) continue;
     x /= etaPivotValue_[e];
@@ -167,6 +175,10 @@ int BasisFactor::btranSparse(double* v, int* index, int inCount) {
     const int r = etaPivotPos_[e];
     if (r == kSignBatch) {
       applySignRecord(e, v);
+      continue;
+    }
+    if (r == kRowBatch) {
+      applyRowBatchBtran(e, v, hyper ? index : nullptr, &patternCount);
       continue;
     }
     double s = v[r];
@@ -239,6 +251,68 @@ void BasisFactor::update(const double* alpha, const int* index, int count, int p
   etaStart_.push_back(static_cast<int>(etaIndex_.size()));
   etaPivotPos_.push_back(pivotPos);
   etaPivotValue_.push_back(alpha[pivotPos]);
+  openRowBatch_ = -1;
+}
+
+void BasisFactor::addLogicalRowChange(int pos, int logicalPos, double delta) {
+  if (delta == 0.0) return;
+  if (openRowBatch_ >= 0) {  // merge into the open batch (found at the hint in steady use)
+    const int first = etaStart_[openRowBatch_], last = etaStart_[openRowBatch_ + 1];
+    const int aux = static_cast<int>(etaPivotValue_[openRowBatch_]) - first;
+    const int count = last - first;
+    for (int probe = 0; probe < count; ++probe) {
+      const int t = first + (rowBatchHint_ + probe) % count;
+      if (etaIndex_[t] == logicalPos && rowBatchPos_[aux + t] == pos) {
+        etaValue_[t] += delta;
+        rowBatchHint_ = (t - first + 1) % count;
+        return;
+      }
+    }
+    etaIndex_.push_back(logicalPos);
+    etaValue_.push_back(delta);
+    rowBatchPos_.push_back(pos);
+    ++etaStart_[openRowBatch_ + 1];
+    return;
+  }
+  etaPivotValue_.push_back(static_cast<double>(rowBatchPos_.size()));
+  etaPivotPos_.push_back(kRowBatch);
+  etaIndex_.push_back(logicalPos);
+  etaValue_.push_back(delta);
+  rowBatchPos_.push_back(pos);
+  etaStart_.push_back(static_cast<int>(etaIndex_.size()));
+  openRowBatch_ = static_cast<int>(etaPivotPos_.size()) - 1;
+  rowBatchHint_ = 0;
+  ++rowBatches_;
+}
+
+void BasisFactor::applyRowBatchFtran(int e, double* v, int* index, int* count) {
+  const int first = etaStart_[e];
+  const int aux = static_cast<int>(etaPivotValue_[e]) - first;
+  for (int t = first; t < etaStart_[e + 1]; ++t) {
+    const double x = v[rowBatchPos_[aux + t]];
+    if (x == 0.0) continue;
+    const int q = etaIndex_[t];
+    if (index && !mark_[q]) {
+      mark_[q] = 1;
+      index[(*count)++] = q;
+    }
+    v[q] += etaValue_[t] * x;
+  }
+}
+
+void BasisFactor::applyRowBatchBtran(int e, double* v, int* index, int* count) {
+  const int first = etaStart_[e];
+  const int aux = static_cast<int>(etaPivotValue_[e]) - first;
+  for (int t = first; t < etaStart_[e + 1]; ++t) {
+    const double x = v[etaIndex_[t]];
+    if (x == 0.0) continue;
+    const int p = rowBatchPos_[aux + t];
+    v[p] += etaValue_[t] * x;
+    if (index && !mark_[p]) {
+      mark_[p] = 1;
+      index[(*count)++] = p;
+    }
+  }
 }
 
 void BasisFactor::applySignRecord(int e, double* v) const {
@@ -255,10 +329,12 @@ void BasisFactor::negateColumns(const int* positions, int count) {
   etaPivotPos_.push_back(kSignBatch);
   etaPivotValue_.push_back(-1.0);
   ++signBatches_;
+  openRowBatch_ = -1;
 }
 
 bool BasisFactor::needsRefactor() const {
-  return numUpdates() - signBatches_ >= kMaxUpdates || signBatches_ >= kMaxUpdates ||
+  return numUpdates() - signBatches_ - rowBatches_ >= kMaxUpdates ||
+         signBatches_ + rowBatches_ >= kMaxUpdates ||
          static_cast<long long>(etaIndex_.size()) > 3LL * (luNonzeros_ + m_);
 }
 

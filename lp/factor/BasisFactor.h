@@ -93,6 +93,14 @@ class BasisFactor {
   // one sign record, so B⁻¹ ← D·B⁻¹ costs O(count) per later solve and adds no fill. Sign
   // records do not count towards kMaxUpdates (they cannot lose accuracy).
   void negateColumns(const int* positions, int count);
+  // The basic column at position pos gained delta (scaled) in a row whose logical is basic at
+  // position logicalPos (its column is −e_row, so B⁻¹ e_row = −e_logicalPos): by Sherman–Morrison
+  // B'⁻¹ = (I + delta e_logicalPos e_posᵀ) B⁻¹ exactly, recorded in a row batch (ftran:
+  // v[logicalPos] += delta·v[pos]; btran: v[pos] += delta·v[logicalPos]). Calls with no update()
+  // or sign record in between share one batch and merge entries of the same (pos, logicalPos)
+  // (the entries of a batch commute: no pos is a logicalPos). Row batches divide by nothing and
+  // do not count towards kMaxUpdates; their entries count towards the density limit.
+  void addLogicalRowChange(int pos, int logicalPos, double delta);
   // Eta records (pivot updates and sign records) since the last factorisation.
   int numUpdates() const { return static_cast<int>(etaPivotPos_.size()); }
   bool needsRefactor() const;
@@ -120,6 +128,16 @@ class BasisFactor {
   std::vector<int> etaStart_, etaIndex_, etaPivotPos_;
   std::vector<double> etaValue_, etaPivotValue_;
   static constexpr int kSignBatch = -1;  // etaPivotPos_ of a sign record (etaIndex_ = positions)
+  // etaPivotPos_ of a row batch: etaIndex_ = logicalPos, etaValue_ = delta, and the pos of entry
+  // t is rowBatchPos_[t − etaStart_[e] + (int)etaPivotValue_[e]].
+  static constexpr int kRowBatch = -2;
+  std::vector<int> rowBatchPos_;
+  int rowBatches_ = 0;
+  int openRowBatch_ = -1;  // index of the last record if it is a row batch still open, else −1
+  int rowBatchHint_ = 0;   // entry after the last merged one (the same order every sample)
+  // ftran / btran of row batch e (see addLogicalRowChange); a sparse ftran extends the pattern.
+  void applyRowBatchFtran(int e, double* v, int* index, int* count);
+  void applyRowBatchBtran(int e, double* v, int* index, int* count);
   // v ← D v for sign record e. The same in ftran and btran (D is its own inverse and transpose),
   // and a sparse result keeps its pattern.
   void applySignRecord(int e, double* v) const;

@@ -203,6 +203,9 @@ int BasisFactor::factorize(const ColumnView& A, const int* basicVar) {
   etaPivotPos_.clear();
   etaPivotValue_.clear();
   signBatches_ = 0;
+  rowBatchPos_.clear();
+  rowBatches_ = 0;
+  openRowBatch_ = -1;
   singularPos_.clear();
   unpivotedRows_.clear();
 

@@ -152,7 +152,11 @@ void Simplex::setCoefficient(int i, int j, double v) {
   const double delta = scaled - s.lp.aValue[p];
   s.lp.setEntry(p, scaled);
   impl.twins.breakIfChanged(j, p);
-  if (s.basis.isBasic(j)) {
+  if (s.basis.isBasic(j) && s.factorValid && s.basis.isBasic(n + i) && s.workCost[n + i] == 0.0) {
+    // Row i's logical is basic: the change is an exact row record in the factor (B'⁻¹ =
+    // (I + δ e_q e_pᵀ) B⁻¹), and y = B⁻ᵀ c_B keeps its value (c_q = 0), so d does too.
+    s.factor.addLogicalRowChange(s.basis.basisPos[j], s.basis.basisPos[n + i], delta);
+  } else if (s.basis.isBasic(j)) {
     s.factorValid = false;
     s.basis.duals = detail::DualKnowledge::kStale;
   } else {
