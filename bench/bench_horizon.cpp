@@ -54,14 +54,15 @@ bench::HorizonSettings settingsFor(const std::string& scenario, int horizon) {
   bench::HorizonSettings s;
   s.horizon = horizon;
   // Look-ahead rule (bench_horizon_tuning): an offset is corrected only when
-  // (H − 1)·w_position·Δt_pred > w_velocity; mass: 49·10·0.01 = 4.9 at H = 50. The arm's 5 ms
+  // (H − 1)·w_position·Δt_pred > w_velocity; mass: 49·10·0.01 = 4.9 at H = 50. arm-wall's 5 ms
   // keep the end effector within 1e-4 m of the wall (the excess between prediction nodes and of
-  // the linearisation grows with Δt_pred²: 2.2e-4 m at 10 ms, 7.4e-5 m at 5 ms), 49·10·0.005 = 2.45.
+  // the linearisation grows with Δt_pred²: 2.2e-4 m at 10 ms, 7.4e-5 m at 5 ms), 49·10·0.005 = 2.45;
+  // arm-offset keeps 10 ms (lpctl arm-offset's default).
   if (scenario == "mass-offset") {
     s.dtPred = 1e-2;
     s.weights = Eigen::Vector2d(10.0, 1.0);
   } else {
-    s.dtPred = 5e-3;
+    s.dtPred = scenario == "arm-wall" ? 5e-3 : 1e-2;
     s.weights = Eigen::Vector4d(10.0, 10.0, 1.0, 1.0);
   }
   if (const char* v = std::getenv("LPCTL_BENCH_HORIZON_DTPRED")) s.dtPred = std::atof(v);

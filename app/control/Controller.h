@@ -19,6 +19,16 @@ struct ControlStats {
   double solveMicros = 0.0;  // wall-clock time of the LP solve, µs
 };
 
+// The stats of an LP controller's sample.
+inline ControlStats lpControlStats(lp::Status status, int iterations, double solveMicros) {
+  ControlStats s;
+  s.hasLp = true;
+  s.status = status;
+  s.iterations = iterations;
+  s.solveMicros = solveMicros;
+  return s;
+}
+
 struct ControlInput {
   double t = 0.0;                        // s, time of sample k
   const Eigen::VectorXd* x = nullptr;    // measured state x(k)

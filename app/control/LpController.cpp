@@ -137,12 +137,7 @@ ControlStats LpController::control(const ControlInput& in, Eigen::VectorXd* u) {
   }
   d.last = d.lp->solve(d.p, d.target, u);
 
-  ControlStats stats;
-  stats.hasLp = true;
-  stats.status = d.last.status;
-  stats.iterations = d.last.iterations;
-  stats.solveMicros = d.last.solveMicros + d.last.loadMicros;
-  return stats;
+  return lpControlStats(d.last.status, d.last.iterations, d.last.solveMicros + d.last.loadMicros);
 }
 
 const lp::TrackingLp* LpController::trackingLp() const { return impl_->lp.get(); }

@@ -5,7 +5,8 @@
 //   t, x1..xn, xd1..xdn, u1..ur, <extra columns of the scenario, in order>,
 //   lp_status, lp_iterations, lp_time_us        (LP controllers only)
 //
-// Extra columns so far: the arm's end effector (ee_x, ee_y, ee_x_ref, ee_y_ref; m).
+// Extra columns so far: the arm's end effector (ee_x, ee_y, ee_x_ref, ee_y_ref; m), arm-wall's
+// wall_y (m).
 // A new column: name it here, produce it with an app::SampleColumns (app/run/SampleColumns.h)
 // that the scenario's descriptor (or an option group) hands to the loop.
 #pragma once
@@ -32,6 +33,9 @@ inline constexpr const char* kEndEffectorXRef = "ee_x_ref";
 inline constexpr const char* kEndEffectorYRef = "ee_y_ref";
 inline constexpr std::array<const char*, 4> kEndEffector{kEndEffectorX, kEndEffectorY,
                                                          kEndEffectorXRef, kEndEffectorYRef};
+
+// arm-wall: the wall's height y (m); the end effector must stay at ee_y <= wall_y.
+inline constexpr const char* kWallY = "wall_y";
 
 // LP controllers: the sample's solve as a word (lp::toString), its iterations, its time (µs).
 inline constexpr const char* kLpStatus = "lp_status";

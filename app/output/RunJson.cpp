@@ -77,7 +77,14 @@ Json runJson(const RunReport& report) {
   j["max_abs_u"] = sum.maxAbsU;
   j["max_abs_u_unit"] = report.inputUnits.front();
   j["samples_at_input_bound"] = sum.samplesAtInputBound;
-  if (sum.hasLp) j["lp"] = lpBlock(sum);
+  if (sum.hasLp) {
+    j["lp"] = lpBlock(sum);
+    if (report.listNonOptimalSamples) {
+      Json ranges = Json::array();
+      for (const auto& [first, last] : sum.lpNonOptimalRanges) ranges.push_back(Json::array({first, last}));
+      j["lp"]["non_optimal_samples"] = ranges;
+    }
+  }
   j["integrator"] = Json{{"steps_taken", report.integrator.stepsTaken},
                          {"steps_attempted", report.integrator.stepsAttempted},
                          {"realizations", report.integrator.realizations}};

@@ -33,6 +33,9 @@ struct RunReport {
   RunTiming timing;
   dynamics::IntegratorStats integrator;
   double csvWriteSeconds = 0.0;
+  // Write lp.non_optimal_samples ([[first, last], ...] sample ranges): horizon-controller runs
+  // (the one-step runs' JSON keeps the keys it had).
+  bool listNonOptimalSamples = false;
 };
 
 Json runJson(const RunReport& report);

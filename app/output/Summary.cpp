@@ -80,9 +80,16 @@ RunSummary summarize(const Recorder& rec, double dt, double umax) {
       const double warmMedian = median(std::vector<double>(t.begin() + 1, t.end()));
       s.lpWarmMaxOverMedian = warmMedian > 0.0 ? *worst / warmMedian : 0.0;
     }
-    for (lp::Status st : rec.lpStatus()) {
+    for (int k = 0; k < static_cast<int>(rec.lpStatus().size()); ++k) {
+      const lp::Status st = rec.lpStatus()[k];
       ++s.lpStatusCounts[lp::toString(st)];
-      if (st != lp::Status::kOptimal) ++s.lpNonOptimal;
+      if (st != lp::Status::kOptimal) {
+        ++s.lpNonOptimal;
+        if (!s.lpNonOptimalRanges.empty() && s.lpNonOptimalRanges.back().second == k - 1)
+          s.lpNonOptimalRanges.back().second = k;
+        else
+          s.lpNonOptimalRanges.emplace_back(k, k);
+      }
     }
   }
   return s;

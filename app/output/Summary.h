@@ -4,6 +4,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/run/Recorder.h"
@@ -42,6 +43,8 @@ struct RunSummary {
   double lpWarmMaxOverMedian = 0.0;
   long lpTotalIterations = 0;
   int lpNonOptimal = 0;                    // samples whose LP did not end optimal
+  // Those samples as runs of consecutive indices [first, last], in order.
+  std::vector<std::pair<int, int>> lpNonOptimalRanges;
   std::map<std::string, int> lpStatusCounts;  // lp::toString(status) -> samples
 };
 

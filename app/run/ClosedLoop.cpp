@@ -39,7 +39,12 @@ RunResult runClosedLoop(const ClosedLoopParts& parts, double dt, int numSamples,
   Eigen::VectorXd xd(n), xdNext(n), u = Eigen::VectorXd::Zero(r), uHeld = Eigen::VectorXd::Zero(r);
   dynamics::LinearModel model;
   reference.evaluate(0.0, &xd);
-  plant.reset(xd, 0.0);  // every run starts on the reference
+  if (!parts.x0.empty()) {
+    plant.reset(Eigen::Map<const Eigen::VectorXd>(parts.x0.data(), n), 0.0);
+  } else {
+    if (!parts.x0Offset.empty()) xd += Eigen::Map<const Eigen::VectorXd>(parts.x0Offset.data(), n);
+    plant.reset(xd, 0.0);  // on the reference, or off it by the offset
+  }
 
   RunTiming& tm = result.timing;
   const auto loopStart = Clock::now();

@@ -4,7 +4,8 @@
 //   read x(k), t_k; evaluate x_d(k), x_d(k+1); plant model at x(k); controller -> u(k);
 //   record (t, x, x_d, u, the LP's statistics, the extra columns); if k < K: plant.step(u(k)).
 // The last sample's u(K) is the input the controller would apply next; it is recorded (so every
-// row has an input) but never applied. Every run starts on the reference: x(0) = x_d(0).
+// row has an input) but never applied. A run starts at ClosedLoopParts::x0 if given, else at
+// x_d(0) + x0Offset (on the reference without an offset).
 //
 // A failed LP (status other than optimal) does not stop the run: the sample index, time and
 // status go to `log` (the first 20, then a count), the input is held at the previous sample's u
@@ -49,6 +50,7 @@ struct ClosedLoopParts {
   Controller* controller = nullptr;
   std::vector<SampleColumns*> columns;  // extra CSV columns, in order
   bool recordsLp = false;               // record the LP statistics (LP controllers)
+  std::vector<double> x0, x0Offset;     // the start (n entries each, or empty; see above)
 };
 
 // Runs numSamples (≥ 1) samples of dt seconds. Throws what the plant, reference or controller

@@ -28,6 +28,8 @@ RunResult PreparedScenario::run(std::ostream& log) {
   loop.controller = controller_.get();
   for (const auto& c : parts_.columns) loop.columns.push_back(c.get());
   loop.recordsLp = descriptor_->controller->solvesLp();
+  loop.x0 = simulation_.x0;
+  loop.x0Offset = simulation_.x0Offset;
   RunResult result = runClosedLoop(loop, simulation_.dt, simulation_.numSamples, log);
   result.timing.setup = setupSeconds_;
   return result;
@@ -43,6 +45,7 @@ RunReport PreparedScenario::report(const RunSummary& summary, int exitCode) cons
   r.summary = &summary;
   r.stateUnits = shape_.stateUnits;
   r.inputUnits = shape_.inputUnits;
+  r.listNonOptimalSamples = parameters_.contains("horizon");  // a horizon controller ran
   return r;
 }
 
@@ -64,7 +67,8 @@ std::unique_ptr<PreparedScenario> prepareScenario(const std::string& name, const
   if (p->parts_.plant->numStates() != p->shape_.numStates ||
       p->parts_.plant->numInputs() != p->shape_.numInputs)
     throw std::logic_error("scenario " + name + ": the plant's sizes differ from the descriptor's shape");
-  p->controller_ = controller->build(*p->parts_.plant, *p->parts_.reference);
+  p->controller_ =
+      controller->build(*p->parts_.plant, *p->parts_.reference, p->parts_.constraints.get());
   p->parameters_ = Json::object();
   addSimulationParameters(p->simulation_, p->shape_.inputUnits.front(), &p->parameters_);
   p->parameters_.update(d->parameters(values));

@@ -92,7 +92,8 @@ ScenarioDescriptor armCircleScenario() {
                period};
 
   d.shape = [](const OptionValues&) {
-    return PlantShape{4, 2, {"rad", "rad", "rad/s", "rad/s"}, {"N·m", "N·m"}};
+    // B = [0; H(q)⁻¹]: the horizon controller predicts with a = H⁻¹ u (factored inputs).
+    return PlantShape{4, 2, {"rad", "rad", "rad/s", "rad/s"}, {"N·m", "N·m"}, true};
   };
   d.build = [](const OptionValues& v, const dynamics::IntegratorSettings& integrator, double duration) {
     const Eigen::Vector2d center = centerOf(v);

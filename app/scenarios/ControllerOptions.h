@@ -20,10 +20,12 @@ namespace app {
 class ControllerBuilder {
  public:
   virtual ~ControllerBuilder() = default;
-  // Builds the controller for `plant` following `reference` (the LQR linearises the plant at
-  // x_d(0)). Throws std::invalid_argument when no controller exists for these settings.
+  // Builds the controller for `plant` following `reference` under `constraints` (may be null;
+  // kept by the caller for the run) (the LQR linearises the plant at x_d(0) and rejects
+  // constraints). Throws std::invalid_argument when no controller exists for these settings.
   virtual std::unique_ptr<Controller> build(dynamics::Plant& plant,
-                                            const trajectories::Reference& reference) = 0;
+                                            const trajectories::Reference& reference,
+                                            StateConstraints* constraints) = 0;
   // The controller's JSON `parameters` entries (after build()).
   virtual void addParameters(Json* parameters) const = 0;
 };

@@ -2,31 +2,58 @@
 
 #include <stdexcept>
 
+#include "app/control/HorizonController.h"
 #include "app/control/LpController.h"
 
 namespace app {
 
 namespace {
 
+// The options that only the horizon LP has: given explicitly (or a scenario with state
+// constraints), they make --horizon 1 run lp::HorizonLp instead of the report's one-step LP.
+const char* const kHorizonOnlyOptions[] = {"terminal-weight", "input-weight", "rate-weight",
+                                           "prediction-dt", "discretization", "soft-state-bounds"};
+
 class LpBuilder final : public ControllerBuilder {
  public:
-  LpBuilder(LpControllerSettings s, int n, int r) : s_(std::move(s)), n_(n), r_(r) {}
-  std::unique_ptr<Controller> build(dynamics::Plant&, const trajectories::Reference&) override {
-    return std::make_unique<LpController>(s_, n_, r_);
+  LpBuilder(HorizonControllerSettings s, bool horizonRequested, int n, int r)
+      : s_(std::move(s)), horizonRequested_(horizonRequested), n_(n), r_(r) {}
+  std::unique_ptr<Controller> build(dynamics::Plant&, const trajectories::Reference& reference,
+                                    StateConstraints* constraints) override {
+    usesHorizon_ = horizonRequested_ || constraints != nullptr;
+    if (!usesHorizon_) return std::make_unique<LpController>(s_.base, n_, r_);
+    if (constraints) constraintText_ = constraints->describe();
+    return std::make_unique<HorizonController>(s_, n_, r_, reference, constraints);
   }
   void addParameters(Json* p) const override {
     Json& j = *p;
-    j["weights"] = std::vector<double>(s_.weights.data(), s_.weights.data() + s_.weights.size());
-    j["x_min"] = std::vector<double>(s_.xLower.data(), s_.xLower.data() + s_.xLower.size());
-    j["x_max"] = std::vector<double>(s_.xUpper.data(), s_.xUpper.data() + s_.xUpper.size());
-    j["formulation"] = lp::toString(s_.formulation);
-    j["solver"] = s_.solver;
-    j["reference_at"] = s_.referenceAtNextSample ? "k+1" : "k";
+    const LpControllerSettings& b = s_.base;
+    j["weights"] = std::vector<double>(b.weights.data(), b.weights.data() + b.weights.size());
+    j["x_min"] = std::vector<double>(b.xLower.data(), b.xLower.data() + b.xLower.size());
+    j["x_max"] = std::vector<double>(b.xUpper.data(), b.xUpper.data() + b.xUpper.size());
+    j["formulation"] = lp::toString(b.formulation);
+    j["solver"] = b.solver;
+    j["reference_at"] = b.referenceAtNextSample ? "k+1" : "k";
+    if (!usesHorizon_) return;  // the report's one-step LP: its parameters as before
+    j["horizon"] = s_.horizon;
+    j["prediction_dt_s"] = s_.predictionDt;
+    j["discretization"] = lp::toString(s_.discretization);
+    j["terminal_weights"] = std::vector<double>(s_.terminalWeights.data(),
+                                                s_.terminalWeights.data() + s_.terminalWeights.size());
+    j["input_weight"] = s_.inputWeight;
+    j["rate_weight"] = s_.rateWeight;
+    j["soft_state_bound_weight"] = s_.softStateBoundWeight;
+    j["state_bounds"] = s_.softStateBoundWeight > 0.0 ? "soft" : "hard";
+    j["factored_inputs"] = s_.factoredInputs && s_.inputWeight == 0.0 && s_.rateWeight == 0.0;
+    j["state_constraints"] = constraintText_.empty() ? Json(nullptr) : Json(constraintText_);
   }
 
  private:
-  LpControllerSettings s_;
+  HorizonControllerSettings s_;
+  bool horizonRequested_;
   int n_, r_;
+  bool usesHorizon_ = false;
+  std::string constraintText_;
 };
 
 class LpOptions final : public ControllerOptions {
@@ -49,7 +76,36 @@ class LpOptions final : public ControllerOptions {
                       "LP solver: simplex (in-house), glpk or clp"};
     OptionSpec at{"reference-at", OptionKind::kText, "k", "",
                   "compare the prediction x(k+1) with x_d(k) (k, as the report) or x_d(k+1) (k+1)"};
-    return {weights, xmin, xmax, formulation, solver, at};
+    OptionSpec horizon{"horizon", OptionKind::kInteger, "1", "",
+                       "prediction horizon H (samples of --prediction-dt); 1 = the report's one-step "
+                       "LP unless a horizon option below is given or the scenario has state "
+                       "constraints"};
+    horizon.min = 1;
+    horizon.max = lp::kMaxHorizon;
+    horizon.valueName = "H";
+    const OptionSpec terminal = perStateListSpec(
+        "terminal-weight", "0", "horizon: extra weights on the last predicted state, one per state");
+    OptionSpec inputWeight{"input-weight", OptionKind::kNumber, "0", "",
+                           "horizon: L1 weight R on |u(k+j)| (per input unit)"};
+    inputWeight.rule = NumberRule::kNonNegative;
+    OptionSpec rateWeight{"rate-weight", OptionKind::kNumber, "0", "",
+                          "horizon: L1 weight S on |u(k+j) - u(k+j-1)| (per input unit)"};
+    rateWeight.rule = NumberRule::kNonNegative;
+    OptionSpec predictionDt{"prediction-dt", OptionKind::kNumber, "", "s",
+                            "horizon: prediction step (coarser than --dt gives a longer look-ahead "
+                            "for the same H)"};
+    predictionDt.rule = NumberRule::kPositive;
+    predictionDt.note = "default --dt";
+    OptionSpec discretization{"discretization", OptionKind::kText, "euler", "",
+                              "horizon: prediction model, euler (the report's I + A dt) or zoh "
+                              "(exact zero-order hold)"};
+    OptionSpec soft{"soft-state-bounds", OptionKind::kNumber, "0", "",
+                    "horizon: 0 = hard state bounds and constraints; W > 0 = L1-penalised with "
+                    "weight W (an LP that would be infeasible returns the least-violating input)"};
+    soft.rule = NumberRule::kNonNegative;
+    soft.valueName = "W";
+    return {weights, xmin, xmax, formulation, solver, at,
+            horizon, terminal, inputWeight, rateWeight, predictionDt, discretization, soft};
   }
 
   std::unique_ptr<ControllerBuilder> configure(const OptionValues& v, const PlantShape& shape,
@@ -78,11 +134,45 @@ class LpOptions final : public ControllerOptions {
     if (at != "k" && at != "k+1")
       throw std::invalid_argument("--reference-at '" + at + "': expected k or k+1");
     s.referenceAtNextSample = at == "k+1";
-    return std::make_unique<LpBuilder>(std::move(s), n, r);
+    HorizonControllerSettings h;
+    h.base = std::move(s);
+    h.horizon = static_cast<int>(v.integer("horizon"));
+    h.terminalWeights = perStateOption(v, "terminal-weight", n, false, "one terminal weight per state");
+    h.inputWeight = v.number("input-weight");
+    h.rateWeight = v.number("rate-weight");
+    h.predictionDt = v.has("prediction-dt") ? v.number("prediction-dt") : v.number("dt");
+    try {
+      h.discretization = lp::parseDiscretization(v.text("discretization"));
+    } catch (const std::invalid_argument&) {
+      throw std::invalid_argument("--discretization '" + v.text("discretization") +
+                                  "': expected euler or zoh");
+    }
+    h.softStateBoundWeight = v.number("soft-state-bounds");
+    h.factoredInputs = shape.factoredInputs;
+    bool horizonRequested = h.horizon > 1;
+    for (const char* name : kHorizonOnlyOptions) horizonRequested = horizonRequested || v.given(name);
+    if (h.horizon == 1) {
+      // At H = 1 the one-step LP's values unless given: a scenario's defaults for these options
+      // belong to its default horizon (arm-wall --horizon 1 predicts as the report: Euler at dt).
+      if (!v.given("terminal-weight")) h.terminalWeights.setZero();
+      if (!v.given("input-weight")) h.inputWeight = 0.0;
+      if (!v.given("rate-weight")) h.rateWeight = 0.0;
+      if (!v.given("prediction-dt")) h.predictionDt = v.number("dt");
+      if (!v.given("discretization")) h.discretization = lp::Discretization::kEuler;
+      if (!v.given("soft-state-bounds")) h.softStateBoundWeight = 0.0;
+    }
+    return std::make_unique<LpBuilder>(std::move(h), horizonRequested, n, r);
   }
 };
 
 }  // namespace
+
+void setHorizonDefaults(ScenarioDescriptor* d, const char* horizon, const char* predictionDt) {
+  d->defaults["horizon"] = horizon;
+  d->defaults["prediction-dt"] = predictionDt;
+  d->defaults["discretization"] = "zoh";
+  d->defaults["reference-at"] = "k+1";
+}
 
 const ControllerOptions& lpControllerOptions() {
   static const LpOptions options;

@@ -6,6 +6,22 @@
 //   --formulation F     standard | compact                                compact
 //   --solver S          simplex | glpk | clp (lp::availableSolvers)       simplex
 //   --reference-at K    k | k+1: compare x̂(k+1) with x_d(k) or x_d(k+1)   k
+//   --horizon H         prediction horizon, 1..200                         1
+//   --terminal-weight L extra weights on x̂(H), per state                  0
+//   --input-weight R    L1 weight on |u(k+j)|                              0
+//   --rate-weight S     L1 weight on |u(k+j) − u(k+j−1)|                   0
+//   --prediction-dt S   prediction step, s                                 --dt
+//   --discretization D  euler | zoh                                        euler
+//   --soft-state-bounds W  0 = hard state bounds; W > 0 = L1-penalised     0
+//
+// Which LP (issue 10): --horizon 1 with none of the six horizon options given and no state
+// constraints in the scenario runs the report's one-step LP (app/control/LpController.h, every
+// existing CSV unchanged); H > 1, a horizon option given on the command line (its scenario
+// default does not count) or a scenario with constraints (arm-wall) runs the receding-horizon
+// LP (app/control/HorizonController.h), at H = 1 too. At H = 1 a horizon option not given takes
+// the one-step value (weights 0, Δt_pred = dt, euler, hard bounds), whatever the scenario's
+// default for its own horizon: `arm-wall --horizon 1` predicts as the report does, which cannot
+// see the wall coming. The JSON parameters gain the horizon entries only with the horizon LP.
 //
 // Scenarios set their own defaults (ScenarioDescriptor::defaults). The input bounds are ±umax
 // (simulation group). A one-entry default of --weights stands for every state (the chain's n
@@ -19,5 +35,10 @@
 namespace app {
 
 const ControllerOptions& lpControllerOptions();
+
+// The receding-horizon defaults of issue 10's scenarios: --horizon H, --prediction-dt
+// predictionDt (s, as text), --discretization zoh and --reference-at k+1 (the targets are the
+// reference at the predicted states' times).
+void setHorizonDefaults(ScenarioDescriptor* d, const char* horizon, const char* predictionDt);
 
 }  // namespace app

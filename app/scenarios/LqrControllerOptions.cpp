@@ -14,8 +14,10 @@ class LqrBuilder final : public ControllerBuilder {
   LqrBuilder(Eigen::VectorXd q, double r, bool clip, int numInputs, double umax)
       : q_(std::move(q)), r_(r), clip_(clip), numInputs_(numInputs), umax_(umax) {}
 
-  std::unique_ptr<Controller> build(dynamics::Plant& plant,
-                                    const trajectories::Reference& reference) override {
+  std::unique_ptr<Controller> build(dynamics::Plant& plant, const trajectories::Reference& reference,
+                                    StateConstraints* constraints) override {
+    if (constraints)
+      throw std::invalid_argument("the LQR controller cannot impose " + constraints->describe());
     // The gain comes from the plant's own continuous model at x_d(0) (exact for the mass).
     Eigen::VectorXd x0;
     reference.evaluate(0.0, &x0);

@@ -20,11 +20,11 @@ ScenarioDescriptor massScenario() {
   mass.rule = NumberRule::kPositive;
   d.options = {mass};
 
-  d.shape = [](const OptionValues&) { return PlantShape{2, 1, {"m", "m/s"}, {"N"}}; };
+  d.shape = [](const OptionValues&) { return PlantShape{2, 1, {"m", "m/s"}, {"N"}, false}; };
   d.build = [](const OptionValues& v, const dynamics::IntegratorSettings& integrator, double) {
     return ScenarioParts{
         std::make_unique<dynamics::PointMass>(v.number("mass"), integrator),
-        std::make_unique<trajectories::SinusoidStack>(trajectories::Sinusoid(5.0, 1.0), 2), {}};
+        std::make_unique<trajectories::SinusoidStack>(trajectories::Sinusoid(5.0, 1.0), 2), {}, nullptr};
   };
   d.parameters = [](const OptionValues& v) {
     return Json{{"mass_kg", v.number("mass")}, {"reference", "x_d = [5 sin t, 5 cos t] (m, m/s)"}};

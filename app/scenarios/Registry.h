@@ -48,6 +48,10 @@
   X(massLqrScenario)       \
   X(chainScenario)         \
   X(armCircleScenario)     \
+  X(massOffsetScenario)    \
+  X(armOffsetScenario)     \
+  X(armWallScenario)       \
+  X(chainLongScenario)     \
   /* add scenarios above this line */
 
 namespace app {

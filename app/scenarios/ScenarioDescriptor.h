@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "app/cli/Options.h"
+#include "app/control/StateConstraints.h"
 #include "app/output/RunJson.h"
 #include "app/run/SampleColumns.h"
 #include "dynamics/Plant.h"
@@ -33,6 +34,9 @@ struct PlantShape {
   int numInputs = 0;                     // r
   std::vector<std::string> stateUnits;   // n units for the JSON and the summary line ("m", "rad/s")
   std::vector<std::string> inputUnits;   // r units ("N", "N·m")
+  // B = [0; K⁻¹] with K changing every sample (the arm's mass matrix): the horizon controller
+  // then predicts with factored inputs (app/control/HorizonController.h).
+  bool factoredInputs = false;
 };
 
 // What build() makes for one run. The columns may refer to the plant and the reference (they are
@@ -41,6 +45,9 @@ struct ScenarioParts {
   std::unique_ptr<dynamics::Plant> plant;
   std::unique_ptr<trajectories::Reference> reference;
   std::vector<std::unique_ptr<SampleColumns>> columns;  // extra CSV columns, in CSV order
+  // Linear constraints G x̂ ≤ h on predicted states (the arm's wall), or null. They make the LP
+  // controller a horizon controller (also at --horizon 1, where they show as infeasible LPs).
+  std::unique_ptr<StateConstraints> constraints;
 };
 
 struct ScenarioDescriptor {

@@ -24,12 +24,24 @@ std::vector<OptionSpec> simulationOptions(const ScenarioDescriptor& scenario) {
   OptionSpec name{"name", OptionKind::kText, scenario.name, "",
                   "output base name: DIR/NAME.csv and DIR/NAME.json"};
   name.valueName = "NAME";
-  return {dt, duration, umax, accuracy, out, name};
+  OptionSpec x0{"x0", OptionKind::kNumberList, "", "state units",
+                "initial state x(0), one entry per state (default: on the reference, x_d(0))"};
+  x0.valueName = "LIST";
+  OptionSpec x0Offset{"x0-offset", OptionKind::kNumberList, "", "state units",
+                      "start off the reference: x(0) = x_d(0) + LIST, one entry per state"};
+  x0Offset.valueName = "LIST";
+  x0Offset.note = "not together with --x0";
+  return {dt, duration, umax, accuracy, out, name, x0, x0Offset};
 }
 
 SimulationSettings simulationSettings(const OptionValues& v, int numStates) {
-  SimulationSettings s{v.text("name"),       v.text("out"),      v.number("dt"),
-                       v.number("duration"), v.number("umax"),   v.number("accuracy")};
+  SimulationSettings s;
+  s.name = v.text("name");
+  s.outDir = v.text("out");
+  s.dt = v.number("dt");
+  s.duration = v.number("duration");
+  s.umax = v.number("umax");
+  s.accuracy = v.number("accuracy");
   const double steps = std::round(s.duration / s.dt);
   if (steps < 1.0)
     throw std::invalid_argument("--duration " + numberText(s.duration) + " s is shorter than half a sample (--dt " +
@@ -45,6 +57,22 @@ SimulationSettings simulationSettings(const OptionValues& v, int numStates) {
     throw std::invalid_argument("--name '" + s.name +
                                 "' must be a plain file name (no '/'), used as NAME.csv and NAME.json");
   if (s.outDir.empty()) throw std::invalid_argument("--out must name a folder, got an empty string");
+  if (v.given("x0") && v.given("x0-offset"))
+    throw std::invalid_argument("--x0 and --x0-offset both given: expected one of them");
+  auto initial = [&](const char* option) {
+    const std::vector<double>& list = v.numbers(option);
+    if (static_cast<int>(list.size()) != numStates)
+      throw std::invalid_argument("--" + std::string(option) + " must have " +
+                                  std::to_string(numStates) + " entries (one per state), got " +
+                                  std::to_string(list.size()));
+    for (double x : list)
+      if (!std::isfinite(x))
+        throw std::invalid_argument("--" + std::string(option) + " must have finite entries, got " +
+                                    numberText(x));
+    return list;
+  };
+  if (v.has("x0")) s.x0 = initial("x0");
+  else if (v.has("x0-offset")) s.x0Offset = initial("x0-offset");
   return s;
 }
 
@@ -58,7 +86,15 @@ void addSimulationParameters(const SimulationSettings& s, const std::string& uma
   j["umax_unit"] = umaxUnit;
   j["integrator_accuracy"] = s.accuracy;
   j["out"] = s.outDir;
-  j["start"] = "on the reference, x(0) = x_d(0)";
+  if (!s.x0.empty()) {
+    j["start"] = "x(0) = --x0";
+    j["x0"] = s.x0;
+  } else if (!s.x0Offset.empty()) {
+    j["start"] = "off the reference, x(0) = x_d(0) + x0_offset";
+    j["x0_offset"] = s.x0Offset;
+  } else {
+    j["start"] = "on the reference, x(0) = x_d(0)";
+  }
 }
 
 }  // namespace app

@@ -9,6 +9,8 @@
 //   --accuracy A    Simbody integrator accuracy, > 0                           1e-10
 //   --out DIR       output folder                                              output
 //   --name NAME     output base name, a plain file name                        the scenario's name
+//   --x0 LIST       initial state x(0), n entries                              x_d(0)
+//   --x0-offset L   x(0) = x_d(0) + L, n entries (not with --x0 given)         0
 //
 // A new option of this group: its OptionSpec in simulationOptions(), its field in
 // SimulationSettings, its parse line in simulationSettings(), its JSON entry in
@@ -35,17 +37,20 @@ struct SimulationSettings {
   double umax = 10.0;         // input bound |u_i| <= umax (the plant's input unit)
   double accuracy = 1e-10;    // Simbody integrator accuracy
   int numSamples = 0;         // K + 1 with K = round(duration / dt)
+  // Start: x(0) = x0 when non-empty (n), else x_d(0) + x0Offset (n, or empty = on the reference).
+  std::vector<double> x0, x0Offset;
 };
 
 std::vector<OptionSpec> simulationOptions(const ScenarioDescriptor& scenario);
 
 // The group's settings from parsed values (rules already checked by parseOptions). Throws
 // std::invalid_argument naming the option: a run shorter than one step, more samples than the
-// record may hold for n states (app/run/Recorder.h), an empty or non-plain --name, an empty --out.
+// record may hold for n states (app/run/Recorder.h), an empty or non-plain --name, an empty --out,
+// --x0 / --x0-offset without n finite entries, both given.
 SimulationSettings simulationSettings(const OptionValues& values, int numStates);
 
 // JSON parameters: dt_s, duration_s, samples, steps, umax, umax_unit, integrator_accuracy, out,
-// start.
+// start (and x0 or x0_offset when the run does not start on the reference).
 void addSimulationParameters(const SimulationSettings& s, const std::string& umaxUnit, Json* p);
 
 }  // namespace app

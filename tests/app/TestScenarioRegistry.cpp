@@ -17,7 +17,7 @@
 namespace fs = std::filesystem;
 
 TEST(ScenarioRegistry, ListsTheScenariosInHelpOrder) {
-  EXPECT_EQ(app::scenarioNames(), "mass, mass-lqr, chain, arm-circle");
+  EXPECT_EQ(app::scenarioNames(), "mass, mass-lqr, chain, arm-circle, mass-offset, arm-offset, arm-wall, chain-long");
   for (const app::ScenarioDescriptor& s : app::scenarios()) {
     EXPECT_EQ(app::findScenario(s.name), &s);
     EXPECT_FALSE(s.summary.empty()) << s.name;
@@ -52,7 +52,7 @@ TEST(ScenarioRegistry, EveryScenarioRunsAndDocumentsItsOptions) {
     request.keepRecord = true;
     const app::RunOutcome o =
         app::runScenario(s.name, {{"duration", "0.019"}, {"order", "3"}, {"out", out.string()}}, request);
-    if (o.exitCode == app::kExitBadInput && s.name != "chain") {
+    if (o.exitCode == app::kExitBadInput && s.name != "chain" && s.name != "chain-long") {
       // Only the chain has --order: the others reject it, naming it.
       EXPECT_NE(o.message.find("--order"), std::string::npos) << o.message;
       const app::RunOutcome plain =

@@ -1,0 +1,199 @@
+#include "app/control/HorizonController.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace app {
+
+struct HorizonController::Impl {
+  HorizonControllerSettings s;
+  int n = 0, r = 0;
+  const trajectories::Reference* reference = nullptr;
+  StateConstraints* constraints = nullptr;
+  std::unique_ptr<lp::Solver> pendingSolver;
+  std::unique_ptr<lp::HorizonLp> lp;
+  double dtPred = 0.0;               // s
+  Eigen::VectorXd aValues;           // A's values the discretisation was made from
+  lp::DiscreteModel unit;            // Φ and Γ (as delta, the discretisation of B = I)
+  Eigen::MatrixXd delta, inputMap, G, targets;
+  Eigen::VectorXd c, h, xd;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  lp::HorizonSolution last;
+  HorizonTrace* trace = nullptr;
+  bool phiChanged = false;
+
+  void discretizeUnit(const dynamics::LinearModel& m) {
+    lp::discretize(s.discretization, m.A, Eigen::MatrixXd::Identity(n, n), Eigen::VectorXd(), dtPred,
+                   &unit);
+    aValues = Eigen::Map<const Eigen::VectorXd>(m.A.valuePtr(), m.A.nonZeros());
+  }
+  bool aChanged(const dynamics::LinearModel& m) const {
+    return m.A.nonZeros() != aValues.size() ||
+           Eigen::Map<const Eigen::VectorXd>(m.A.valuePtr(), m.A.nonZeros()) != aValues;
+  }
+  // K = (lower r × r block of B)⁻¹; B's other rows must be zero (factored inputs).
+  void updateInputMap(const Eigen::MatrixXd& B) {
+    if (B.topRows(n - r).cwiseAbs().maxCoeff() != 0.0)
+      throw std::invalid_argument(
+          "HorizonController: factored inputs need B = [0; K^-1] (zero rows above the last r)");
+    lu.compute(B.bottomRows(r));
+    inputMap = lu.inverse();
+  }
+  void fillTargets(double t, double dt) {
+    const double delay = s.base.referenceAtNextSample ? 1.0 : 0.0;
+    const double k = std::round(t / dt);
+    for (int j = 0; j < s.horizon; ++j) {
+      // At Δt_pred = dt the times are (k + j − 1 + δ)·dt exactly as the closed loop's x_d(k+1).
+      const double tj = dtPred == dt ? (k + j + delay) * dt : t + (j + delay) * dtPred;
+      reference->evaluate(tj, &xd);
+      targets.col(j) = xd;
+    }
+  }
+  void build(const ControlInput& in);
+};
+
+void HorizonController::Impl::build(const ControlInput& in) {
+  const dynamics::LinearModel& m = *in.model;
+  dtPred = s.predictionDt > 0.0 ? s.predictionDt : in.dt;
+  discretizeUnit(m);
+  lp::HorizonLpSpec spec;
+  spec.horizon = s.horizon;
+  spec.phi = unit.phi.sparseView(0.0, 0.0);
+  delta.noalias() = unit.delta * m.B;
+  const bool factored = s.factoredInputs && s.inputWeight == 0.0 && s.rateWeight == 0.0;
+  if (factored) {
+    updateInputMap(m.B);
+    spec.inputBasis = unit.delta.rightCols(r).sparseView(0.0, 0.0);
+    spec.inputMap = inputMap;
+  } else {
+    // Whole rows of Δ in the pattern: an entry exactly zero now may not be at the next sample.
+    std::vector<Eigen::Triplet<double>> entries;
+    for (int i = 0; i < n; ++i)
+      if (delta.row(i).cwiseAbs().maxCoeff() != 0.0)
+        for (int j = 0; j < r; ++j) entries.emplace_back(i, j, delta(i, j));
+    spec.delta.resize(n, r);
+    spec.delta.setFromTriplets(entries.begin(), entries.end());
+  }
+  spec.weights = s.base.weights;
+  spec.terminalWeights = s.terminalWeights;
+  spec.inputWeight = s.inputWeight;
+  spec.rateWeight = s.rateWeight;
+  spec.uLower = s.base.uLower;
+  spec.uUpper = s.base.uUpper;
+  spec.xLower = s.base.xLower;
+  spec.xUpper = s.base.xUpper;
+  spec.softStateBoundWeight = s.softStateBoundWeight;
+  if (constraints) {
+    Eigen::SparseMatrix<double> pattern = constraints->pattern();
+    constraints->evaluate(in.t, *in.x, &G, &h);
+    for (int k = 0; k < pattern.outerSize(); ++k)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(pattern, k); it; ++it)
+        it.valueRef() = G(it.row(), it.col());
+    spec.constraints = pattern;
+  }
+  std::unique_ptr<lp::Solver> solver =
+      pendingSolver ? std::move(pendingSolver) : lp::makeSolver(s.base.solver);
+  if (trace) {
+    trace->spec = spec;
+    trace->factored = factored;
+    trace->constrained = constraints != nullptr;
+  }
+  lp = std::make_unique<lp::HorizonLp>(spec, std::move(solver));
+  lp->setWarmStart(s.base.warmStart);
+  targets.resize(n, s.horizon);
+}
+
+HorizonController::HorizonController(const HorizonControllerSettings& settings, int numStates,
+                                     int numInputs, const trajectories::Reference& reference,
+                                     StateConstraints* constraints)
+    : impl_(std::make_unique<Impl>()) {
+  if (numStates < 1 || numInputs < 1 || numInputs > numStates) {
+    std::ostringstream os;
+    os << "HorizonController: expected 1 <= numInputs <= numStates, got " << numStates
+       << " states and " << numInputs << " inputs";
+    throw std::invalid_argument(os.str());
+  }
+  if (settings.horizon < 1 || settings.horizon > lp::kMaxHorizon)
+    throw std::invalid_argument("HorizonController: horizon must be in 1.." +
+                                std::to_string(lp::kMaxHorizon) + ", got " +
+                                std::to_string(settings.horizon));
+  if (!(std::isfinite(settings.predictionDt) && settings.predictionDt >= 0.0))
+    throw std::invalid_argument("HorizonController: predictionDt must be finite and >= 0 (0 = dt)");
+  Impl& d = *impl_;
+  d.s = settings;
+  d.n = numStates;
+  d.r = numInputs;
+  d.reference = &reference;
+  d.constraints = constraints;
+  d.pendingSolver = lp::makeSolver(settings.base.solver);
+  d.c = Eigen::VectorXd::Zero(numStates);
+}
+
+HorizonController::~HorizonController() = default;
+
+ControlStats HorizonController::control(const ControlInput& in, Eigen::VectorXd* u) {
+  Impl& d = *impl_;
+  if (!in.x || !in.model || !u)
+    throw std::invalid_argument("HorizonController::control: x, model and u must be given");
+  if (!(std::isfinite(in.dt) && in.dt > 0.0))
+    throw std::invalid_argument("HorizonController::control: dt must be finite and > 0");
+  const dynamics::LinearModel& m = *in.model;
+  if (in.x->size() != d.n || m.A.rows() != d.n || m.A.cols() != d.n || m.B.rows() != d.n ||
+      m.B.cols() != d.r || (m.g.size() != 0 && m.g.size() != d.n)) {
+    std::ostringstream os;
+    os << "HorizonController::control: expected x of " << d.n << ", A " << d.n << "x" << d.n
+       << ", B " << d.n << "x" << d.r << ", g of 0 or " << d.n << " entries";
+    throw std::invalid_argument(os.str());
+  }
+  const bool factored = d.s.factoredInputs && d.s.inputWeight == 0.0 && d.s.rateWeight == 0.0;
+  if (!d.lp) {
+    d.build(in);
+  } else {
+    d.phiChanged = d.aChanged(m);
+    if (d.phiChanged) {
+      d.discretizeUnit(m);
+      d.lp->setPhi(d.unit.phi);
+    }
+    if (factored) {
+      d.updateInputMap(m.B);
+      d.lp->setInputMap(d.inputMap);
+    } else {
+      d.delta.noalias() = d.unit.delta * m.B;
+      d.lp->setDelta(d.delta);
+    }
+    if (d.constraints) {
+      d.constraints->evaluate(in.t, *in.x, &d.G, &d.h);
+      d.lp->setConstraintMatrix(d.G);
+    }
+  }
+  if (m.g.size() == d.n) d.c.noalias() = d.unit.delta * m.g;
+  d.fillTargets(in.t, in.dt);
+  lp::HorizonSample sample;
+  sample.x = in.x;
+  sample.targets = &d.targets;
+  sample.c = &d.c;
+  if (d.constraints) sample.h = &d.h;
+  if (d.trace) {
+    HorizonTrace& tr = *d.trace;
+    tr.phi.push_back(d.phiChanged ? d.unit.phi : Eigen::MatrixXd());
+    tr.model.push_back(factored ? d.inputMap : d.delta);
+    tr.G.push_back(d.constraints ? d.G : Eigen::MatrixXd());
+    tr.h.push_back(d.constraints ? d.h : Eigen::VectorXd());
+    tr.targets.push_back(d.targets);
+    tr.x.push_back(*in.x);
+    tr.c.push_back(d.c);
+  }
+  d.phiChanged = false;
+  d.last = d.lp->solve(sample, u);
+
+  return lpControlStats(d.last.status, d.last.iterations, d.last.solveMicros + d.last.loadMicros);
+}
+
+void HorizonController::recordTrace(HorizonTrace* trace) { impl_->trace = trace; }
+
+const lp::HorizonLp* HorizonController::horizonLp() const { return impl_->lp.get(); }
+const lp::HorizonSolution& HorizonController::lastSolution() const { return impl_->last; }
+
+}  // namespace app
