@@ -61,6 +61,8 @@ class PreparedScenario {
   // The JSON `parameters` object: simulation group, plant and reference, controller.
   const Json& parameters() const { return parameters_; }
   double setupSeconds() const { return setupSeconds_; }
+  // The built controller (e.g. to record a horizon controller's trace before run()).
+  Controller& controller() { return *controller_; }
 
   // Runs the closed loop once (a second call throws std::logic_error). LP failures go to `log`.
   RunResult run(std::ostream& log);

@@ -17,7 +17,11 @@
 #include <stdexcept>
 
 #include "app/cli/Options.h"
+#include "app/control/HorizonController.h"
 #include "app/control/LpController.h"
+#include "app/run/RunScenario.h"
+#include "app/scenarios/ControllerOptions.h"
+#include "app/scenarios/Registry.h"
 #include "dynamics/IntegratorChain.h"
 #include "lp/tracking/TrackingLp.h"
 #include "trajectories/Sinusoid.h"
@@ -50,6 +54,15 @@ void checkRuntimeStudyOptions(const RuntimeStudyOptions& o) {
   if (!(std::isfinite(o.dt) && o.dt > 0.0))
     throw std::invalid_argument("--dt must be a finite number > 0 (s), got " + numberText(o.dt));
   if (o.outDir.empty()) throw std::invalid_argument("--out must name a folder");
+  const ScenarioDescriptor* d = findScenario(o.scenario);
+  if (d == nullptr || !d->controller->solvesLp())
+    throw std::invalid_argument("--scenario '" + o.scenario + "': expected a scenario with an LP controller (" +
+                                scenarioNames() + " except mass-lqr)");
+  if (o.horizons.empty()) throw std::invalid_argument("--horizons: at least one horizon is required");
+  for (long h : o.horizons)
+    if (h < 1 || h > lp::kMaxHorizon)
+      throw std::invalid_argument("--horizons: every entry must be an integer in 1.." +
+                                  std::to_string(lp::kMaxHorizon) + ", got " + std::to_string(h));
 }
 
 double quantile(std::vector<double> v, double q) {
@@ -118,6 +131,61 @@ ChainTiming timeChainClosedLoop(int order, const std::string& solver, bool warm,
   return out;
 }
 
+HorizonReplayTiming replayHorizonTrace(const HorizonTrace& tr, const std::string& solver, bool warm) {
+  lp::HorizonLp lp(tr.spec, lp::makeSolver(solver));
+  lp.setWarmStart(warm);
+  HorizonReplayTiming out;
+  out.numCols = lp.numCols();
+  out.numRows = lp.numRows();
+  Eigen::VectorXd u;
+  for (std::size_t k = 0; k < tr.x.size(); ++k) {
+    if (tr.phi[k].size() > 0) lp.setPhi(tr.phi[k]);
+    if (tr.factored) lp.setInputMap(tr.model[k]);
+    else lp.setDelta(tr.model[k]);
+    if (tr.constrained) lp.setConstraintMatrix(tr.G[k]);
+    lp::HorizonSample sample;
+    sample.x = &tr.x[k];
+    sample.targets = &tr.targets[k];
+    sample.c = &tr.c[k];
+    if (tr.constrained) sample.h = &tr.h[k];
+    const lp::HorizonSolution r = lp.solve(sample, &u);
+    if (r.status != lp::Status::kOptimal) ++out.nonOptimal;
+    if (k > 0) {
+      out.solveMicros.push_back(r.solveMicros + r.loadMicros);
+      out.iterations.push_back(r.iterations);
+    }
+  }
+  return out;
+}
+
+namespace {
+
+// The scenario's closed loop under the horizon LP (in-house simplex), its LPs recorded.
+HorizonTrace recordHorizonTrace(const RuntimeStudyOptions& o, long order, long horizon) {
+  OptionMap options{{"horizon", std::to_string(horizon)},
+                    {"dt", numberText(o.dt)},
+                    {"umax", numberText(o.umax)},
+                    {"duration", numberText(static_cast<double>(o.samples) * o.dt)},
+                    {"solver", "simplex"}};
+  const ScenarioDescriptor& d = *findScenario(o.scenario);
+  const std::vector<OptionSpec> specs = scenarioOptions(d);
+  if (std::any_of(specs.begin(), specs.end(), [](const OptionSpec& s) { return s.name == "order"; }))
+    options["order"] = std::to_string(order);
+  // At H = 1 a given horizon option makes the horizon LP run: the one-step LP (Euler at dt) in
+  // the horizon form, so that it can be recorded and replayed.
+  if (horizon == 1) options["discretization"] = "euler";
+  std::unique_ptr<PreparedScenario> p = prepareScenario(o.scenario, options);
+  auto* controller = dynamic_cast<HorizonController*>(&p->controller());
+  if (controller == nullptr) throw std::logic_error("runtime-study: no horizon controller was built");
+  HorizonTrace trace;
+  controller->recordTrace(&trace);
+  std::ostringstream discard;
+  p->run(discard);
+  return trace;
+}
+
+}  // namespace
+
 int runRuntimeStudy(const RuntimeStudyOptions& options) {
   checkRuntimeStudyOptions(options);
 #if defined(__GLIBC__)
@@ -136,34 +204,58 @@ int runRuntimeStudy(const RuntimeStudyOptions& options) {
                              "'" + (ec ? ": " + ec.message() : std::string()));
 
   std::ostringstream csv;
-  csv << "order,N,M,solver,warm,median_us,p99_us,max_us,mean_iterations\n";
+  csv << "order,N,M,solver,warm,median_us,p99_us,max_us,mean_iterations,scenario,horizon\n";
   csv << std::setprecision(6);  // timings: 6 significant digits are far below their noise
   int failedConfigurations = 0;
-  for (const long order : options.orders)
-    for (const std::string& solver : options.solvers)
-      for (bool warm : {true, false}) {
-        const ChainTiming r = timeChainClosedLoop(static_cast<int>(order), solver, warm,
-                                                  static_cast<int>(options.samples),
-                                                  options.formulation, options.umax, options.dt);
-        const double meanIt =
-            std::accumulate(r.iterations.begin(), r.iterations.end(), 0.0) /
-            static_cast<double>(r.iterations.size());
-        const double median = quantile(r.solveMicros, 0.5);
-        const double p99 = quantile(r.solveMicros, 0.99);
-        const double mx = quantile(r.solveMicros, 1.0);
-        csv << order << ',' << r.numCols << ',' << r.numRows << ',' << solver << ','
-            << (warm ? 1 : 0) << ',' << median << ',' << p99 << ',' << mx << ',' << meanIt
-            << '\n';
-        std::clog << "runtime-study: order " << order << " " << solver << " "
-                  << (warm ? "warm" : "cold") << ": median " << median << " us, p99 " << p99
-                  << " us, max " << mx << " us, mean iterations " << meanIt << "\n";
-        if (r.nonOptimal > 0) {
-          ++failedConfigurations;
-          std::cerr << "runtime-study: order " << order << ", solver " << solver << ", "
-                    << (warm ? "warm" : "cold") << ": " << r.nonOptimal
-                    << " samples whose LP did not end optimal\n";
-        }
+  auto write = [&](long order, int numCols, int numRows, const std::string& solver, bool warm,
+                   const std::vector<double>& micros, const std::vector<int>& iterations,
+                   int nonOptimal, long horizon) {
+    const double meanIt = std::accumulate(iterations.begin(), iterations.end(), 0.0) /
+                          static_cast<double>(iterations.size());
+    const double median = quantile(micros, 0.5);
+    const double p99 = quantile(micros, 0.99);
+    const double mx = quantile(micros, 1.0);
+    csv << order << ',' << numCols << ',' << numRows << ',' << solver << ',' << (warm ? 1 : 0) << ','
+        << median << ',' << p99 << ',' << mx << ',' << meanIt << ',' << options.scenario << ','
+        << horizon << '\n';
+    std::clog << "runtime-study: " << options.scenario << " H " << horizon << " order " << order
+              << " " << solver << " " << (warm ? "warm" : "cold") << ": median " << median
+              << " us, p99 " << p99 << " us, max " << mx << " us, mean iterations " << meanIt << "\n";
+    if (nonOptimal > 0) {
+      ++failedConfigurations;
+      std::cerr << "runtime-study: " << options.scenario << ", horizon " << horizon << ", order "
+                << order << ", solver " << solver << ", " << (warm ? "warm" : "cold") << ": "
+                << nonOptimal << " samples whose LP did not end optimal\n";
+    }
+  };
+  const ScenarioDescriptor& scenario = *findScenario(options.scenario);
+  const std::vector<OptionSpec> specs = scenarioOptions(scenario);
+  const bool hasOrder =
+      std::any_of(specs.begin(), specs.end(), [](const OptionSpec& s) { return s.name == "order"; });
+  // Scenarios without --order: one pass (the order column is the plant's n).
+  const std::vector<long> orders = hasOrder ? options.orders : std::vector<long>{0};
+  for (const long horizon : options.horizons)
+    for (const long order : orders) {
+      if (options.scenario == "chain" && horizon == 1) {
+        for (const std::string& solver : options.solvers)
+          for (bool warm : {true, false}) {
+            const ChainTiming r = timeChainClosedLoop(static_cast<int>(order), solver, warm,
+                                                      static_cast<int>(options.samples),
+                                                      options.formulation, options.umax, options.dt);
+            write(order, r.numCols, r.numRows, solver, warm, r.solveMicros, r.iterations,
+                  r.nonOptimal, horizon);
+          }
+        continue;
       }
+      const HorizonTrace trace = recordHorizonTrace(options, order, horizon);
+      const long n = trace.spec.weights.size();
+      for (const std::string& solver : options.solvers)
+        for (bool warm : {true, false}) {
+          const HorizonReplayTiming r = replayHorizonTrace(trace, solver, warm);
+          write(n, r.numCols, r.numRows, solver, warm, r.solveMicros, r.iterations, r.nonOptimal,
+                horizon);
+        }
+    }
 
   const fs::path path = fs::path(options.outDir) / "runtime_study.csv";
   const fs::path tmp = fs::path(options.outDir) / "runtime_study.csv.tmp";

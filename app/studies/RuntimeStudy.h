@@ -2,7 +2,16 @@
 // run the chain closed loop (LP controller, 1 ms samples) and time every per-sample LP solve, warm
 // (basis kept across samples) and cold (fresh problem every sample, as the report did).
 // Writes OUT_DIR/runtime_study.csv with columns
-//   order, N, M, solver, warm, median_us, p99_us, max_us, mean_iterations
+//   order, N, M, solver, warm, median_us, p99_us, max_us, mean_iterations, scenario, horizon
+//
+// --scenario NAME (default chain) and --horizons LIST (default 1) (issue 10): for the chain at
+// horizon 1 each solver runs its own closed loop as before (the one-step LP; every solver applies
+// the same u by the tie-break); every other (scenario, horizon) runs the scenario's closed loop
+// once under the receding-horizon LP with the in-house simplex (its defaults, --dt, --umax,
+// duration = samples·dt, for the chains --order from --orders; at H = 1 the one-step LP in the
+// horizon form, Euler at dt),
+// records the per-sample LP data (app/control/HorizonTrace.h), and every solver, warm and cold,
+// replays that trace: all solve the same sequence of LPs. order is then the plant's n.
 // (temporary name + rename, so a failed study leaves no partial file).
 //
 // Measurement: the chain starts on the reference (x(0) = x_d(0)); samples + 1 closed-loop samples
@@ -31,6 +40,8 @@ struct RuntimeStudyOptions {
   double umax = 10.0;
   double dt = 1e-3;
   std::string outDir = "output";
+  std::string scenario = "chain";    // an LP scenario of the registry
+  std::vector<long> horizons{1};     // each in 1..lp::kMaxHorizon
 };
 
 // The study's checks of its options, the one place they are made (the command line only parses
@@ -61,6 +72,16 @@ struct ChainTiming {
 // 1..IntegratorChain::kMaxOrder), lp::makeSolver (solver) and lp::parseTrackingFormulation throw.
 ChainTiming timeChainClosedLoop(int order, const std::string& solver, bool warm, int samples,
                                 const std::string& formulation, double umax, double dt);
+
+// One solver's replay of a recorded horizon trace (sample 0 excluded from the times).
+struct HorizonReplayTiming {
+  int numCols = 0, numRows = 0;
+  std::vector<double> solveMicros;  // per timed sample, µs (cold: load included)
+  std::vector<int> iterations;
+  int nonOptimal = 0;               // all samples, sample 0 included
+};
+struct HorizonTrace;
+HorizonReplayTiming replayHorizonTrace(const HorizonTrace& trace, const std::string& solver, bool warm);
 
 // Order statistic of v at quantile q in [0, 1] (nearest rank, so p = 1 is the maximum). v must be
 // non-empty (std::invalid_argument otherwise). Copies v.

@@ -8,6 +8,7 @@
 #include "app/output/OutputFiles.h"
 #include "app/studies/RuntimeStudy.h"
 #include "dynamics/IntegratorChain.h"
+#include "lp/tracking/HorizonLp.h"
 
 namespace app {
 
@@ -33,13 +34,20 @@ std::vector<OptionSpec> runtimeStudyOptions() {
                          std::to_string(kMaxStudySamples)};
   OptionSpec solvers{"solvers", OptionKind::kTextList, "simplex,glpk,clp", "", "comma list of LP solvers"};
   solvers.valueName = "LIST";
+  OptionSpec horizons{"horizons", OptionKind::kIntegerList, "1", "",
+                      "prediction horizons, comma list of integers in 1.." + std::to_string(lp::kMaxHorizon)};
+  horizons.valueName = "LIST";
   return {orders,
           samples,
           solvers,
           {"formulation", OptionKind::kText, "compact", "", "LP form: standard or compact"},
           {"umax", OptionKind::kNumber, "10", "input units", "input bound |u| <= umax, > 0"},
           {"dt", OptionKind::kNumber, "0.001", "s", "sample time, > 0"},
-          {"out", OptionKind::kText, "output", "", "output folder for runtime_study.csv"}};
+          {"out", OptionKind::kText, "output", "", "output folder for runtime_study.csv"},
+          {"scenario", OptionKind::kText, "chain", "",
+           "LP scenario whose closed loop is timed (other than chain or at H > 1: recorded once, "
+           "replayed by every solver)"},
+          horizons};
 }
 
 int runRuntimeStudyCommand(const OptionMap& given, std::ostream& out, std::ostream&) {
@@ -52,6 +60,8 @@ int runRuntimeStudyCommand(const OptionMap& given, std::ostream& out, std::ostre
   o.umax = v.number("umax");
   o.dt = v.number("dt");
   o.outDir = v.text("out");
+  o.scenario = v.text("scenario");
+  o.horizons = v.integers("horizons");
   checkRuntimeStudyOptions(o);
   prepareOutputFolder(o.outDir);
   const int rc = runRuntimeStudy(o);

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -323,9 +324,33 @@ TEST(CliRuntimeStudy, WritesTheDocumentedCsv) {
   ASSERT_FALSE(rows.empty());
   std::string header;
   for (const auto& c : rows[0]) header += (header.empty() ? "" : ",") + c;
-  EXPECT_EQ(header, "order,N,M,solver,warm,median_us,p99_us,max_us,mean_iterations");
+  EXPECT_EQ(header, "order,N,M,solver,warm,median_us,p99_us,max_us,mean_iterations,scenario,horizon");
   EXPECT_EQ(rows.size(), 1u + 2 * 2 * 2);  // orders × solvers × {warm, cold}
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    EXPECT_EQ(rows[k][9], "chain");
+    EXPECT_EQ(rows[k][10], "1");
+  }
   EXPECT_EQ(lpctl_test::countEntries(out), 1);
+  fs::remove_all(out);
+}
+
+TEST(CliRuntimeStudy, ReplaysAHorizonScenarioForEverySolver) {
+  const fs::path out = freshTempPath("study-horizon");
+  const CliRun r = runLpctl({"runtime-study", "--scenario", "mass-offset", "--horizons", "1,20",
+                             "--samples", "30", "--solvers", "simplex,glpk,clp", "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = lpctl_test::readCsv(out / "runtime_study.csv");
+  ASSERT_EQ(rows.size(), 1u + 2 * 3 * 2);  // horizons × solvers × {warm, cold}
+  std::map<std::string, std::string> sizeOf;  // the same LPs: the same N, M per horizon
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    EXPECT_EQ(rows[k][0], "2");  // the mass's n
+    EXPECT_EQ(rows[k][9], "mass-offset");
+    const std::string size = rows[k][1] + "x" + rows[k][2];
+    auto [it, fresh] = sizeOf.emplace(rows[k][10], size);
+    EXPECT_EQ(it->second, size) << "horizon " << rows[k][10];
+    (void)fresh;
+  }
+  EXPECT_EQ(sizeOf.size(), 2u);
   fs::remove_all(out);
 }
 
@@ -336,4 +361,7 @@ TEST(CliRuntimeStudy, BadOptionsAreExitCode2) {
   expectBadInput({"runtime-study", "--samples", "0"}, {"--samples"});
   expectBadInput({"runtime-study", "--solvers", "simplex,cplex"}, {"--solvers", "cplex"});
   expectBadInput({"runtime-study", "--formulation", "dense"}, {"--formulation", "dense"});
+  expectBadInput({"runtime-study", "--scenario", "mass-lqr"}, {"--scenario", "mass-lqr"});
+  expectBadInput({"runtime-study", "--horizons", "0"}, {"--horizons", "1..200"});
+  expectBadInput({"runtime-study", "--horizons", "201"}, {"--horizons"});
 }

@@ -295,6 +295,69 @@ TEST(BasisFactor, LongUpdateSequenceStaysAccurateAndMatchesRefactorisation) {
   for (int k = 0; k < m; ++k) EXPECT_NEAR(a[k], signs[k] * b[k], 1e-8 * (1.0 + std::fabs(b[k])));
 }
 
+// Row batches (addLogicalRowChange): a basic structural column at position p gains delta in row
+// i whose logical is basic at position q; the factor records B'⁻¹ = (I + delta e_q e_pᵀ) B⁻¹
+// instead of refactorising. Batches of such changes (with repeats of the same entry, which merge),
+// separated by pivots and sign records, keep every solve equal to the dense changed basis.
+TEST(BasisFactor, LogicalRowChangesAreExactUpdates) {
+  std::mt19937 gen(1510);
+  const int m = 40;
+  const Columns A = randomColumns(m, 2 * m, 4, gen);
+  std::vector<int> basic = randomBasis(A, m / 2, gen);
+  BasisFactor f;
+  f.setup(m, 4, 2 * m);
+  ASSERT_EQ(f.factorize(A.view(), basic.data()), m);
+  Eigen::MatrixXd B = A.basis(basic);
+  std::uniform_real_distribution<double> size(-0.3, 0.3);
+  int changes = 0;
+  for (int batch = 0; batch < 12; ++batch) {
+    std::vector<int> structural, logical;
+    for (int k = 0; k < m; ++k) (basic[k] < A.n ? structural : logical).push_back(k);
+    ASSERT_FALSE(structural.empty());
+    ASSERT_FALSE(logical.empty());
+    for (int c = 0; c < 6; ++c) {
+      const int p = structural[gen() % structural.size()];
+      const int q = logical[gen() % logical.size()];
+      const int row = basic[q] - A.n;  // the logical −e_row sits at position q
+      for (int repeat = 0; repeat < 1 + c % 2; ++repeat) {  // odd c: the same entry twice (merged)
+        const double delta = size(gen);
+        Eigen::MatrixXd next = B;
+        next(row, p) += delta;
+        if (!wellConditioned(next, 1e-5)) continue;
+        f.addLogicalRowChange(p, q, delta);
+        B = next;
+        ++changes;
+      }
+    }
+    SCOPED_TRACE("after batch " + std::to_string(batch));
+    expectSolvesMatch(f, B, gen, 1e-9);
+    if (HasFatalFailure()) return;
+    // Between batches: a sign record or a pivot closes the open batch.
+    if (batch % 2 == 0) {
+      const int k = static_cast<int>(gen() % m);
+      f.negateColumns(&k, 1);
+      B.col(k) = -B.col(k);
+    } else {
+      // Replace a structural column by itself plus a small change (a pivot the factor sees).
+      const int r = structural[gen() % structural.size()];
+      Eigen::VectorXd aq = B.col(r);
+      aq[gen() % m] += 0.1;
+      SparseVector alpha;
+      alpha.setup(m);
+      for (int i = 0; i < m; ++i)
+        if (aq[i] != 0.0) alpha.push(i, aq[i]);
+      f.ftranSparse(alpha);
+      if (std::fabs(alpha.value[r]) < 0.5) continue;
+      f.update(alpha, r);
+      B.col(r) = aq;
+    }
+    expectSolvesMatch(f, B, gen, 1e-9);
+    if (HasFatalFailure()) return;
+  }
+  EXPECT_GE(changes, 60);
+  EXPECT_FALSE(f.needsRefactor()) << "row batches do not count towards kMaxUpdates";
+}
+
 // Two identical columns: rank m − 1, one singular position (one of the two) and one unpivoted
 // row; putting that row's logical at that position gives a non-singular basis (the repair
 // lp::Simplex does).
