@@ -44,12 +44,14 @@ TEST(RuntimeStudy, WritesOneRowPerOrderSolverAndStart) {
   ASSERT_TRUE(f.good());
   std::string line;
   std::getline(f, line);
-  EXPECT_EQ(line, "order,N,M,solver,warm,median_us,p99_us,max_us,mean_iterations");
+  EXPECT_EQ(line, "order,N,M,solver,warm,median_us,p99_us,max_us,mean_iterations,scenario,horizon");
   int rows = 0, coldSlower = 0;
   double warmMedian = 0.0;
   while (std::getline(f, line)) {
     const auto c = splitCsv(line);
-    ASSERT_EQ(c.size(), 9u) << line;
+    ASSERT_EQ(c.size(), 11u) << line;
+    EXPECT_EQ(c[9], "chain") << line;
+    EXPECT_EQ(c[10], "1") << line;
     const int n = std::stoi(c[0]);
     EXPECT_EQ(std::stoi(c[1]), 4 * n + 2) << line;  // standard form N = 4n + 2r
     EXPECT_EQ(std::stoi(c[2]), 3 * n + 1) << line;  // M = 3n + r
