@@ -260,14 +260,13 @@ TEST(HorizonLp, EverySolverAppliesTheSameInput) {
     }
 }
 
-// The arm-like plant with Δ and c relinearised every sample, H = 10: all solvers, with Δ given and
-// with factored inputs (accelerations a, u = H(q) a), return the same input, and each plan
-// satisfies its prediction model step by step.
-TEST(HorizonLp, TimeVaryingModelPlansObeyThePrediction) {
-  const int H = 10, samples = 400;
-  const double dtPred = 2e-2;  // (H − 1) · 10 · Δt_pred > 1: the look-ahead corrects offsets
-  Eigen::VectorXd x = ArmLike::reference(0) + Eigen::Vector4d(0.05, 0.05, 0, 0), c, u;
+// The arm-like plant's horizon LPs at x (arm-circle's weights, torque box and loose joint bounds;
+// G: the constraint pattern and values, may have 0 rows), for every solver, plain and with
+// factored inputs (Euler: Δ = [0; Δt_pred I] K⁻¹ with K = H(q)); names[i] says which.
+void armLikeLps(int H, double dtPred, const Eigen::VectorXd& x, const Eigen::MatrixXd& G,
+                std::vector<std::unique_ptr<lp::HorizonLp>>* lps, std::vector<std::string>* names) {
   Eigen::MatrixXd phi, delta;
+  Eigen::VectorXd c;
   ArmLike::model(x, dtPred, &phi, &delta, &c);
   lp::HorizonLpSpec spec;
   spec.horizon = H;
@@ -278,20 +277,32 @@ TEST(HorizonLp, TimeVaryingModelPlansObeyThePrediction) {
   spec.uUpper = Eigen::Vector2d(50, 50);
   spec.xLower = Eigen::Vector4d::Constant(-1e3);
   spec.xUpper = Eigen::Vector4d::Constant(1e3);
-  std::vector<std::unique_ptr<lp::HorizonLp>> lps;
-  std::vector<std::string> names;
+  if (G.rows() > 0) spec.constraints = sparse(G);
   lp::HorizonLpSpec factored = spec;
   factored.delta = Eigen::SparseMatrix<double>();
   Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(4, 2);
-  basis.bottomRows(2) = Eigen::Matrix2d::Identity() * dtPred;  // Euler: Δ = [0; dt I] H⁻¹
+  basis.bottomRows(2) = Eigen::Matrix2d::Identity() * dtPred;
   factored.inputBasis = sparse(basis);
   factored.inputMap = ArmLike::massMatrix(x[1]);
   for (const auto& name : lp::availableSolvers()) {
-    lps.push_back(std::make_unique<lp::HorizonLp>(spec, lp::makeSolver(name)));
-    names.push_back(name);
-    lps.push_back(std::make_unique<lp::HorizonLp>(factored, lp::makeSolver(name)));
-    names.push_back(name + "/factored");
+    lps->push_back(std::make_unique<lp::HorizonLp>(spec, lp::makeSolver(name)));
+    names->push_back(name);
+    lps->push_back(std::make_unique<lp::HorizonLp>(factored, lp::makeSolver(name)));
+    names->push_back(name + "/factored");
   }
+}
+
+// The arm-like plant with Δ and c relinearised every sample, H = 10: all solvers, with Δ given and
+// with factored inputs (accelerations a, u = H(q) a), return the same input, and each plan
+// satisfies its prediction model step by step.
+TEST(HorizonLp, TimeVaryingModelPlansObeyThePrediction) {
+  const int H = 10, samples = 400;
+  const double dtPred = 2e-2;  // (H − 1) · 10 · Δt_pred > 1: the look-ahead corrects offsets
+  Eigen::VectorXd x = ArmLike::reference(0) + Eigen::Vector4d(0.05, 0.05, 0, 0), c, u;
+  Eigen::MatrixXd phi, delta;
+  std::vector<std::unique_ptr<lp::HorizonLp>> lps;
+  std::vector<std::string> names;
+  armLikeLps(H, dtPred, x, Eigen::MatrixXd(0, 4), &lps, &names);
   Eigen::MatrixXd targets(4, H), states, inputs;
   for (int k = 0; k < samples; ++k) {
     ArmLike::model(x, dtPred, &phi, &delta, &c);
@@ -347,32 +358,10 @@ TEST(HorizonLp, TimeVaryingWallHoldsWithBothInputForms) {
   Eigen::VectorXd x = ArmLike::reference(0), c, u, h(1);
   ASSERT_LT(ArmLike::endEffectorY(x), wall) << "the test starts below the wall";
   Eigen::MatrixXd phi, delta, G = Eigen::MatrixXd::Zero(1, 4);
-  ArmLike::model(x, dtPred, &phi, &delta, &c);
-  lp::HorizonLpSpec spec;
-  spec.horizon = H;
-  spec.phi = sparse(phi);
-  spec.delta = sparse(delta);
-  spec.weights = Eigen::Vector4d(10, 10, 1, 1);
-  spec.uLower = Eigen::Vector2d(-50, -50);
-  spec.uUpper = Eigen::Vector2d(50, 50);
-  spec.xLower = Eigen::Vector4d::Constant(-1e3);
-  spec.xUpper = Eigen::Vector4d::Constant(1e3);
   G.leftCols(2) = ArmLike::endEffectorYGradient(x);
-  spec.constraints = sparse(G);
-  lp::HorizonLpSpec factored = spec;
-  factored.delta = Eigen::SparseMatrix<double>();
-  Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(4, 2);
-  basis.bottomRows(2) = Eigen::Matrix2d::Identity() * dtPred;
-  factored.inputBasis = sparse(basis);
-  factored.inputMap = ArmLike::massMatrix(x[1]);
   std::vector<std::unique_ptr<lp::HorizonLp>> lps;
   std::vector<std::string> names;
-  for (const auto& name : lp::availableSolvers()) {
-    lps.push_back(std::make_unique<lp::HorizonLp>(spec, lp::makeSolver(name)));
-    names.push_back(name);
-    lps.push_back(std::make_unique<lp::HorizonLp>(factored, lp::makeSolver(name)));
-    names.push_back(name + "/factored");
-  }
+  armLikeLps(H, dtPred, x, G, &lps, &names);
   Eigen::MatrixXd targets(4, H), states, inputs;
   double worst = -lp::kInf;  // max over the samples of y(q) − wall
   for (int k = 0; k < samples; ++k) {
