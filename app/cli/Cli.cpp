@@ -27,7 +27,8 @@ const std::vector<Command>& commands() {
     for (const ScenarioDescriptor& s : scenarios()) c.push_back(scenarioCommand(s));
     c.push_back({"lp", "solve one LP from an MPS file: status, objective, iterations, time",
                  " FILE.mps [options]", "", {{"lp options", lpOptions()}}, "file", runLp});
-    c.push_back({"runtime-study", "time the per-sample chain LP for many orders and solvers",
+    c.push_back({"runtime-study",
+                 "time the per-sample LP of the chain (or --scenario) per order, horizon, solver",
                  " [options]", "", {{"runtime-study options", runtimeStudyOptions()}}, "",
                  runRuntimeStudyCommand});
     c.push_back({"plot", "write an SVG plot of a run's CSV (tracking, error, input; arm path)",
