@@ -31,6 +31,17 @@ const std::vector<Command>& commands() {
                  "time the per-sample LP of the chain (or --scenario) per order, horizon, solver",
                  " [options]", "", {{"runtime-study options", runtimeStudyOptions()}}, "",
                  runRuntimeStudyCommand});
+    c.push_back({"sweep", "run a scenario over a grid of option values (threads or a Slurm job array)",
+                 " SCENARIO --vary NAME=LO:HI:STEP|NAME=V1,V2,... [--vary ...] [options]",
+                 "One row per grid point in DIR/sweep.csv (README \"Parameter sweeps\"). Scenario "
+                 "options are fixed for every point;\nlpctl SCENARIO --help lists them with their defaults.",
+                 sweepOptionSections(), "scenario", runSweepCommand});
+    c.push_back({"sweep-task", "run one task of an emitted sweep (a Slurm array task): its points' rows",
+                 " DIR INDEX", "", {{"sweep-task options", sweepTaskOptions()}}, "dir index",
+                 runSweepTask});
+    c.push_back({"sweep-merge", "check that every point of a sweep folder is there and write DIR/sweep.csv",
+                 " DIR [--plot]", "", {{"sweep-merge options", sweepMergeOptions()}}, "dir",
+                 runSweepMerge});
     c.push_back({"plot", "write an SVG plot of a run's CSV (tracking, error, input; arm path)",
                  " FILE.csv [options]", "", {{"plot options", plotOptions()}}, "file", runPlot});
     return c;
@@ -63,6 +74,13 @@ void addOption(po::options_description* d, const OptionSpec& s) {
     d->add_options()(s.name.c_str(), po::bool_switch(), help.c_str());
     return;
   }
+  if (s.repeatable || s.multitoken) {
+    auto* words = po::value<std::vector<std::string>>()->value_name(s.valueName);
+    if (s.repeatable) words->composing();
+    if (s.multitoken) words->multitoken();
+    d->add_options()(s.name.c_str(), words, help.c_str());
+    return;
+  }
   auto* value = po::value<std::string>()->value_name(s.valueName);
   if (!s.defaultText.empty()) value->default_value(s.defaultText);
   d->add_options()(s.name.c_str(), value, help.c_str());
@@ -87,7 +105,8 @@ struct OptionTables {
       visible.add(d);
       config.add(d);
     }
-    if (!c.positional.empty()) positional.add(c.positional.c_str(), 1);
+    std::istringstream names(c.positional);
+    for (std::string name; names >> name;) positional.add(name.c_str(), 1);
     // Positional arguments beyond the ones a command takes land here and are reported by name.
     po::options_description hidden("Hidden");
     hidden.add_options()("unexpected", po::value<std::vector<std::string>>());
@@ -111,6 +130,13 @@ OptionMap givenOptions(const Command& c, const po::variables_map& vm) {
   for (const OptionSection& section : c.sections)
     for (const OptionSpec& s : section.options) {
       if (!vm.count(s.name) || vm[s.name].defaulted()) continue;
+      if (s.repeatable || s.multitoken) {
+        std::string joined;
+        for (const std::string& w : vm[s.name].as<std::vector<std::string>>())
+          joined += (joined.empty() ? "" : std::string(1, kValueSeparator)) + w;
+        given[s.name] = joined;
+        continue;
+      }
       given[s.name] = s.kind == OptionKind::kFlag ? (vm[s.name].as<bool>() ? "true" : "false")
                                                   : vm[s.name].as<std::string>();
     }

@@ -1,7 +1,7 @@
 // app::Command — one `lpctl NAME` command as the command line sees it: its help, its options
 // (OptionSpecs, in titled sections) and what it runs. The simulation scenarios become commands
-// through scenarioCommand() (their options come from the registry); lp, runtime-study and plot
-// are the other commands.
+// through scenarioCommand() (their options come from the registry); lp, runtime-study, plot
+// and the sweep commands are the others.
 #pragma once
 
 #include <functional>
@@ -21,7 +21,9 @@ struct Command {
   std::string usage;        // after "Usage: lpctl NAME", e.g. " FILE.mps [options]"
   std::string description;  // more lines for lpctl NAME --help, may be empty
   std::vector<OptionSection> sections;
-  std::string positional;   // the option that takes the first positional argument, or ""
+  // The options that take the positional arguments, in order, separated by spaces ("file",
+  // "dir index"), or "".
+  std::string positional;
   // Runs with the options the user gave (name -> text; defaults are the command's business).
   // Throws std::invalid_argument for bad input, which runCli reports as exit code 2.
   std::function<int(const OptionMap& given, std::ostream& out, std::ostream& err)> run;
@@ -37,5 +39,12 @@ std::vector<OptionSpec> plotOptions();  // app/cli/PlotCommand.cpp
 int runPlot(const OptionMap& given, std::ostream& out, std::ostream& err);
 std::vector<OptionSpec> runtimeStudyOptions();  // app/studies/RuntimeStudyCommand.cpp
 int runRuntimeStudyCommand(const OptionMap& given, std::ostream& out, std::ostream& err);
+// lpctl sweep, sweep-task, sweep-merge (app/studies/SweepCommand.cpp).
+std::vector<OptionSection> sweepOptionSections();
+int runSweepCommand(const OptionMap& given, std::ostream& out, std::ostream& err);
+std::vector<OptionSpec> sweepTaskOptions();
+int runSweepTask(const OptionMap& given, std::ostream& out, std::ostream& err);
+std::vector<OptionSpec> sweepMergeOptions();
+int runSweepMerge(const OptionMap& given, std::ostream& out, std::ostream& err);
 
 }  // namespace app

@@ -60,7 +60,15 @@ struct OptionSpec {
   long min = std::numeric_limits<long>::min();  // kInteger, kIntegerList (every entry): [min, max]
   long max = std::numeric_limits<long>::max();
   std::string valueName = "VALUE";              // placeholder in the help: --dt VALUE
+  // Command line only (kText): `repeatable` may be given several times (--vary a=1 --vary b=2),
+  // `multitoken` takes the words up to the next option (--emit slurm DIR); either way the command
+  // receives the words joined by '\n' (kValueSeparator).
+  bool repeatable = false;
+  bool multitoken = false;
 };
+
+// Joins the words of a repeatable or multitoken option in an OptionMap.
+inline constexpr char kValueSeparator = '\n';
 
 // The help text of one option: help, " (unit)", the rule (", > 0", ", integer in 1..1000"),
 // "; note". The default is shown by the help table itself ("(=0.001)").

@@ -86,7 +86,98 @@ void thin(const SvgSeries& s, double x0, double xScale, std::vector<std::pair<do
   }
 }
 
+// Five-stop blue-green-yellow scale (viridis-like) at t in [0, 1].
+std::string heatColor(double t) {
+  static const double stops[5][3] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
+  t = std::min(1.0, std::max(0.0, t)) * 4.0;
+  const int i = std::min(3, static_cast<int>(t));
+  const double f = t - i;
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x",
+                static_cast<int>(std::lround(stops[i][0] + f * (stops[i + 1][0] - stops[i][0]))),
+                static_cast<int>(std::lround(stops[i][1] + f * (stops[i + 1][1] - stops[i][1]))),
+                static_cast<int>(std::lround(stops[i][2] + f * (stops[i + 1][2] - stops[i][2]))));
+  return buf;
+}
+
+void writeHeatMap(std::ostream& o, const SvgPanel& p, double top, double width) {
+  const SvgHeatMap& m = p.heatMap;
+  const std::size_t nx = m.xLabels.size(), ny = m.yLabels.size();
+  if (nx == 0 || ny == 0 || m.values.size() != nx * ny)
+    throw std::invalid_argument("SVG heat map '" + p.title + "' has " + std::to_string(m.values.size()) +
+                                " values for " + std::to_string(nx) + " x " + std::to_string(ny) + " cells");
+  const auto scaled = [&](double v) {
+    if (m.logScale) return v > 0.0 ? std::log10(v) : std::numeric_limits<double>::quiet_NaN();
+    return v;
+  };
+  Range r;
+  for (double v : m.values) r.add(scaled(v));
+  widen(&r);
+  const double barWidth = 90.0;
+  const double left = kMarginLeft, right = width - kMarginRight - barWidth;
+  const double plotTop = top + kMarginTop, plotBottom = top + p.height - kMarginBottom;
+  const double cw = (right - left) / nx, ch = (plotBottom - plotTop) / ny;
+  char buf[240];
+  o << "<g>\n";
+  std::snprintf(buf, sizeof buf, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"14\" font-weight=\"bold\">",
+                left, top + 20.0);
+  o << buf << escapeXml(p.title) << "</text>\n";
+  for (std::size_t iy = 0; iy < ny; ++iy)
+    for (std::size_t ix = 0; ix < nx; ++ix) {
+      const double v = scaled(m.values[iy * nx + ix]);
+      const std::string color = std::isfinite(v) ? heatColor((v - r.lo) / (r.hi - r.lo)) : "#bbbbbb";
+      // Row 0 at the bottom, like a y axis.
+      std::snprintf(buf, sizeof buf,
+                    "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" fill=\"%s\"><title>%g</title></rect>\n",
+                    left + ix * cw, plotBottom - (iy + 1) * ch, cw, ch, color.c_str(), m.values[iy * nx + ix]);
+      o << buf;
+    }
+  const std::size_t xEvery = std::max<std::size_t>(1, nx / 12), yEvery = std::max<std::size_t>(1, ny / 12);
+  for (std::size_t ix = 0; ix < nx; ix += xEvery) {
+    std::snprintf(buf, sizeof buf, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\" text-anchor=\"middle\">",
+                  left + (ix + 0.5) * cw, plotBottom + 15.0);
+    o << buf << escapeXml(m.xLabels[ix]) << "</text>\n";
+  }
+  for (std::size_t iy = 0; iy < ny; iy += yEvery) {
+    std::snprintf(buf, sizeof buf, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\" text-anchor=\"end\">",
+                  left - 5.0, plotBottom - (iy + 0.5) * ch + 4.0);
+    o << buf << escapeXml(m.yLabels[iy]) << "</text>\n";
+  }
+  std::snprintf(buf, sizeof buf, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"12\" text-anchor=\"middle\">",
+                (left + right) / 2, plotBottom + 33.0);
+  o << buf << escapeXml(p.xLabel) << "</text>\n";
+  std::snprintf(buf, sizeof buf,
+                "<text transform=\"translate(%.1f,%.1f) rotate(-90)\" font-size=\"12\" text-anchor=\"middle\">",
+                18.0, (plotTop + plotBottom) / 2);
+  o << buf << escapeXml(p.yLabel) << "</text>\n";
+  // Colour bar: 20 steps from low (bottom) to high (top), labelled at both ends.
+  const double bx = right + 20.0, bw = 16.0, bh = plotBottom - plotTop;
+  for (int k = 0; k < 20; ++k) {
+    std::snprintf(buf, sizeof buf, "<rect x=\"%.1f\" y=\"%.2f\" width=\"%.1f\" height=\"%.2f\" fill=\"%s\"/>\n",
+                  bx, plotBottom - (k + 1) * bh / 20, bw, bh / 20 + 0.5, heatColor((k + 0.5) / 20).c_str());
+    o << buf;
+  }
+  const auto endLabel = [&](double v) {
+    char t[32];
+    std::snprintf(t, sizeof t, "%.3g", m.logScale ? std::pow(10.0, v) : v);
+    return std::string(t);
+  };
+  std::snprintf(buf, sizeof buf, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\">", bx + bw + 3, plotTop + 10);
+  o << buf << endLabel(r.hi) << "</text>\n";
+  std::snprintf(buf, sizeof buf, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\">", bx + bw + 3, plotBottom);
+  o << buf << endLabel(r.lo) << "</text>\n";
+  std::snprintf(buf, sizeof buf,
+                "<text transform=\"translate(%.1f,%.1f) rotate(-90)\" font-size=\"11\" text-anchor=\"middle\">",
+                bx + bw + 45, (plotTop + plotBottom) / 2);
+  o << buf << escapeXml(m.valueLabel + (m.logScale ? " (log scale)" : "")) << "</text>\n";
+  o << "</g>\n";
+}
+
 void writePanel(std::ostream& o, const SvgPanel& p, double top, double width) {
+  if (!p.heatMap.values.empty()) {
+    writeHeatMap(o, p, top, width);
+    return;
+  }
   for (const auto& s : p.series)
     if (s.x.size() != s.y.size())
       throw std::invalid_argument("SVG series '" + s.label + "' has " + std::to_string(s.x.size()) +

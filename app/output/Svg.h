@@ -1,6 +1,6 @@
 // app::SvgFigure — a small self-made SVG writer for line plots (no plotting dependency): a figure
 // of stacked panels, each with axes, "nice" ticks (1, 2, 5 × 10^k) or a logarithmic y axis with
-// decade ticks, labels, a legend and polylines. Long series are thinned per pixel column to their min and max, so peaks survive.
+// decade ticks, labels, a legend and polylines, or a heat map (parameter sweeps). Long series are thinned per pixel column to their min and max, so peaks survive.
 #pragma once
 
 #include <iosfwd>
@@ -16,6 +16,15 @@ struct SvgSeries {
   bool dashed = false;
 };
 
+// A heat map drawn instead of series: one cell per (x, y) pair of two category axes, coloured
+// by value (dark blue low .. yellow high; grey where the value is not finite), with a colour bar.
+struct SvgHeatMap {
+  std::vector<std::string> xLabels, yLabels;  // the cells' column and row labels
+  std::vector<double> values;                 // yLabels.size() x xLabels.size(), row-major
+  bool logScale = false;                      // colour by log10(value) (values <= 0: grey)
+  std::string valueLabel;                     // the colour bar's label, with unit
+};
+
 struct SvgPanel {
   std::string title;
   std::string xLabel, yLabel;
@@ -25,6 +34,7 @@ struct SvgPanel {
   // grid lines at 2..9 × 10^k; points with y <= 0 (no logarithm) break the polyline.
   bool logY = false;
   double height = 260.0;     // px, plot area plus margins
+  SvgHeatMap heatMap;        // non-empty values: this panel is a heat map (series ignored)
 };
 
 // Ticks covering [lo, hi] with about `target` steps of 1, 2 or 5 × 10^k. For lo == hi the range
