@@ -1,5 +1,6 @@
 #include "app/studies/SweepPlot.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <limits>
 #include <stdexcept>
@@ -53,6 +54,30 @@ std::string trackedPrefix(const SweepTable& t, const char* stat) {
   return std::string("x1_err_") + stat;
 }
 
+std::size_t numStates(const SweepTable& t) {
+  std::size_t n = 0;
+  while (!columnStarting(t, "x" + std::to_string(n + 1) + "_err_max").empty()) ++n;
+  return n;
+}
+
+// The states drawn: all of them up to kMaxStateSeries, else the kMaxStateSeries whose max |e|
+// over the points is largest (the chain's last states), in state order.
+std::vector<std::size_t> plottedStates(const SweepTable& t) {
+  const std::size_t n = numStates(t);
+  std::vector<std::pair<double, std::size_t>> worst;
+  for (std::size_t i = 1; i <= n; ++i) {
+    double m = -1.0;
+    for (double v : columnValues(t, columnStarting(t, "x" + std::to_string(i) + "_err_max")))
+      if (v == v) m = std::max(m, v);
+    worst.emplace_back(-m, i);
+  }
+  std::stable_sort(worst.begin(), worst.end());
+  std::vector<std::size_t> states;
+  for (std::size_t k = 0; k < worst.size() && k < kMaxStateSeries; ++k) states.push_back(worst[k].second);
+  std::sort(states.begin(), states.end());
+  return states;
+}
+
 std::vector<SvgPanel> linePanels(const SweepGrid& grid, const SweepTable& t) {
   const SweepAxis& axis = grid.axes.front();
   std::vector<double> x;
@@ -88,13 +113,15 @@ std::vector<SvgPanel> linePanels(const SweepGrid& grid, const SweepTable& t) {
       p.series.push_back(series("end effector", std::string("ee_err_") + stat + "_m", 0));
       unit = "m";
     } else {
-      for (std::size_t i = 1; i <= kMaxStateSeries; ++i) {
+      std::size_t color = 0;
+      for (std::size_t i : plottedStates(t)) {
         const std::string prefix = "x" + std::to_string(i) + "_err_" + stat;
         const std::string column = columnStarting(t, prefix);
-        if (column.empty()) break;
         // States may differ in unit (m, m/s): each one's unit goes in its legend entry.
-        p.series.push_back(series(withUnit("x" + std::to_string(i), unitOf(column, prefix)), column, i - 1));
+        p.series.push_back(series(withUnit("x" + std::to_string(i), unitOf(column, prefix)), column, color++));
       }
+      if (plottedStates(t).size() < numStates(t)) p.title += " (the " + std::to_string(kMaxStateSeries) +
+                                                             " with the largest max |e|)";
     }
     p.yLabel = withUnit(stat[0] == 'm' ? "max |e|" : "RMS e", unit);
     panels.push_back(p);
