@@ -208,12 +208,20 @@ int runSweepCommand(const OptionMap& given, std::ostream& out, std::ostream& err
   if (v.flag("plot") && folder.grid.axes.size() > 2)
     throw std::invalid_argument("--plot draws one or two varied parameters, the sweep has " +
                                 std::to_string(folder.grid.axes.size()));
-  // Up front: every point's options against their rules, and the first point built whole (the
-  // checks that need several options and the plant), so bad input ends here, before any folder.
-  const ScenarioDescriptor& d = *findScenario(folder.grid.scenario);
-  for (std::size_t i = 0; i < folder.grid.size(); ++i)
-    parseOptions(scenarioOptions(d), folder.grid.pointOptions(i), folder.grid.scenario);
-  prepareScenario(folder.grid.scenario, folder.grid.pointOptions(0));
+  // Up front: every point built as its run would be (options, the checks that need several
+  // options, plant, reference, controller; about 2.5 ms for the chain at n = 400), so bad input
+  // ends here, before any folder, naming the point. Failures after that are the runs' own.
+  for (std::size_t i = 0; i < folder.grid.size(); ++i) {
+    try {
+      prepareScenario(folder.grid.scenario, folder.grid.pointOptions(i));
+    } catch (const std::invalid_argument& e) {
+      std::string values;
+      const std::vector<std::string> v = folder.grid.pointValues(i);
+      for (std::size_t a = 0; a < v.size(); ++a)
+        values += (a ? " " : "") + folder.grid.axes[a].name + "=" + v[a];
+      throw std::invalid_argument("point " + std::to_string(i) + " (" + values + "): " + e.what());
+    }
+  }
 
   if (v.has("emit")) return emitSlurm(words(v.text("emit")), folder, v, out);
 

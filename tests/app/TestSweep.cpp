@@ -186,16 +186,31 @@ TEST(SweepCli, ResumeRunsOnlyMissingPointsAndKeepRunsWritesEachRun) {
 }
 
 TEST(SweepCli, FailingPointIsARowWithItsExitCode) {
-  // --accuracy 1e-20 is below the integrator's floor: that point is bad input (exit 2), the other runs.
+  // --xmax 0.05,50 makes the position bound unreachable: that point's LPs fail (exit 3), the
+  // sweep goes on and ends with 3.
   const fs::path dir = freshTempPath("sweep-fail");
-  const auto r = runLpctl(args({"sweep", "mass", "--vary", "accuracy=1e-10,1e-20", "--out", dir.string()}));
+  const auto r = runLpctl(args({"sweep", "mass", "--vary", "xmax=6;50,0.05;50", "--out", dir.string()}));
   EXPECT_EQ(r.code, 3) << r.err;
-  EXPECT_NE(r.err.find("point 1 (accuracy=1e-20): exit code 2"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("point 1 (xmax=0.05,50): exit code 3: "), std::string::npos) << r.err;
   const app::SweepTable t = app::readSweepCsv((dir / "sweep.csv").string());
   ASSERT_EQ(t.rows.size(), 2u);
   EXPECT_EQ(t.rows[0][t.column("exit_code")], "0");
-  EXPECT_EQ(t.rows[1][t.column("exit_code")], "2");
-  EXPECT_EQ(t.rows[1][t.column("x1_err_max_m")], "");
+  EXPECT_EQ(t.rows[0][t.column("lp_non_optimal")], "0");
+  EXPECT_EQ(t.rows[1][t.column("exit_code")], "3");
+  EXPECT_GT(std::stoi(t.rows[1][t.column("lp_non_optimal")]), 0);
+}
+
+TEST(SweepCli, EveryPointIsBuiltBeforeAnythingIsWritten) {
+  // The second point's plant cannot be made (accuracy below the floor), the third names no solver.
+  const fs::path dir = freshTempPath("sweep-build");
+  const auto plant = runLpctl(args({"sweep", "mass", "--vary", "accuracy=1e-10,1e-20", "--out", dir.string()}));
+  EXPECT_EQ(plant.code, 2);
+  EXPECT_EQ(plant.err.rfind("lpctl sweep: point 1 (accuracy=1e-20): ", 0), 0u) << plant.err;
+  const auto solver = runLpctl(args({"sweep", "mass", "--vary", "solver=simplex,glpk,nosuch", "--out", dir.string()}));
+  EXPECT_EQ(solver.code, 2);
+  EXPECT_NE(solver.err.find("point 2 (solver=nosuch): --solver: unknown solver 'nosuch'"), std::string::npos)
+      << solver.err;
+  EXPECT_FALSE(fs::exists(dir));
 }
 
 TEST(SweepCli, EmittedTasksMergeToTheLocalSweep) {
