@@ -84,6 +84,24 @@ std::vector<std::string> rangeValues(const std::string& range, const std::string
   return values;
 }
 
+// Whether a list option's values text separates whole lists by ';' ("1,1;10,1"): it has ',' and
+// ';', every ';'-part has the same number of ','-entries and is a valid value of the option. The
+// other spelling ("10;1,1;1": ';' inside a list) has parts of unequal length.
+static bool listsSeparatedBySemicolons(const std::string& text, const OptionSpec& spec,
+                                       const std::string& scenario) {
+  if (text.find(';') == std::string::npos || text.find(',') == std::string::npos) return false;
+  const std::vector<std::string> texts = split(text, ';');
+  for (const std::string& t : texts) {
+    if (split(t, ',').size() != split(texts.front(), ',').size()) return false;
+    try {
+      parseOptions({spec}, {{spec.name, t}}, scenario);
+    } catch (const std::invalid_argument&) {
+      return false;
+    }
+  }
+  return true;
+}
+
 SweepAxis parseVary(const std::string& text, const std::vector<OptionSpec>& scenarioOptions,
                     const std::string& scenario) {
   const std::string option = "--vary '" + text + "'";
@@ -109,7 +127,12 @@ SweepAxis parseVary(const std::string& text, const std::vector<OptionSpec>& scen
       throw std::invalid_argument(option + ": a LO:HI:STEP range needs a number option, --" +
                                   axis.name + " is a " + toString(spec->kind));
     axis.values = rangeValues(valuesText, option);
+  } else if (isList(spec->kind) && listsSeparatedBySemicolons(valuesText, *spec, scenario)) {
+    // The lists themselves separated by ';' ("weights=1,1;10,1": 1,1 and 10,1) ...
+    axis.values = split(valuesText, ';');
   } else {
+    // ... otherwise ',' separates the values and ';' the entries of one list
+    // ("weights=10;1,1;1": 10,1 and 1,1).
     for (std::string v : split(valuesText, ',')) {
       if (isList(spec->kind)) std::replace(v.begin(), v.end(), ';', ',');
       axis.values.push_back(v);

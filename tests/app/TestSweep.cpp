@@ -60,6 +60,18 @@ TEST(SweepGrid, RangeIncludesHiAndRoundsToTwelveDigits) {
   EXPECT_THROW(app::rangeValues("0:1e9:1", "--vary"), std::invalid_argument);
 }
 
+TEST(SweepGrid, AListOptionTakesItsListsSeparatedBySemicolons) {
+  // Both spellings of two weight vectors: lists separated by ';', or values by ',' with ';'
+  // inside a list. A text that is valid only one way is read that way.
+  const app::SweepGrid a = app::makeSweepGrid("mass", {}, {"weights=1,1;10,1"});
+  EXPECT_EQ(a.pointValues(0), (std::vector<std::string>{"1,1"}));
+  EXPECT_EQ(a.pointValues(1), (std::vector<std::string>{"10,1"}));
+  const app::SweepGrid b = app::makeSweepGrid("mass", {}, {"weights=1;1,10;1"});
+  EXPECT_EQ(b.pointValues(0), (std::vector<std::string>{"1,1"}));
+  EXPECT_EQ(b.pointValues(1), (std::vector<std::string>{"10,1"}));
+  EXPECT_EQ(app::makeSweepGrid("mass", {}, {"weights=2,1;3,1;4,1"}).size(), 3u);
+}
+
 TEST(SweepGrid, FirstVaryIsTheSlowestAxis) {
   const app::SweepGrid g = app::makeSweepGrid("mass", {{"dt", "0.002"}},
                                               {"umax=2,4,6", "weights=10;1,1;1"});
