@@ -5,6 +5,7 @@
 #include "lp/model/MpsReader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -73,6 +74,8 @@ struct ColumnData {
   bool hasCost = false;
   double lower = 0.0, upper = kInf;
   bool lowerExplicit = false;
+  bool integer = false;         // in an INTORG/INTEND block, or a BV/UI/LI bound
+  bool semiContinuous = false;  // an SC bound
   int lastBoundLine = 0;
   struct Entry {
     int row;
@@ -153,14 +156,40 @@ class Parser {
   std::string rhsSet_, rangesSet_, boundsSet_;
 };
 
+// Whether `t` is a number as MPS files write them (header: "Numbers"): [sign] digits with at most
+// one point and at least one digit, then optionally e|E [sign] digits; or [sign] inf | infinity in
+// any case. strtod takes more (hex, hex floats, nan, "infinit..." prefixes), which MPS does not.
+bool isMpsNumberText(const std::string& t) {
+  std::size_t i = 0;
+  if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+  std::string word;
+  for (std::size_t k = i; k < t.size(); ++k)
+    word += static_cast<char>(std::tolower(static_cast<unsigned char>(t[k])));
+  if (word == "inf" || word == "infinity") return true;
+  auto isDigit = [&](std::size_t k) { return k < t.size() && t[k] >= '0' && t[k] <= '9'; };
+  bool digits = false;
+  while (isDigit(i)) ++i, digits = true;
+  if (i < t.size() && t[i] == '.') {
+    ++i;
+    while (isDigit(i)) ++i, digits = true;
+  }
+  if (!digits) return false;
+  if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+    ++i;
+    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+    if (!isDigit(i)) return false;
+    while (isDigit(i)) ++i;
+  }
+  return i == t.size();
+}
+
 double Parser::number(const std::string& token, const std::string& what,
                       bool infinityAllowed) const {
   if (token.empty()) fail("missing number for " + what);
-  const char* begin = token.c_str();
-  char* end = nullptr;
-  double v = std::strtod(begin, &end);
-  if (end != begin + token.size() || std::isnan(v))
-    fail("bad number '" + token + "' for " + what + " (expected a decimal number)");
+  if (!isMpsNumberText(token))
+    fail("bad number '" + token + "' for " + what +
+         " (expected a decimal number such as 12, -3.5 or 1e-4, or Inf/Infinity)");
+  double v = std::strtod(token.c_str(), nullptr);  // the whole token: checked above
   if (std::fabs(v) >= kMpsInfinity) {
     if (!infinityAllowed)
       fail("number '" + token + "' for " + what + " is infinite (expected a finite value)");
@@ -332,10 +361,10 @@ void Parser::columnsLine(const std::string& line) {
       c.name = rec.name;
       cols_.push_back(std::move(c));
       colByName_.emplace(rec.name, currentCol_);
-      if (inIntegerMarker_) ++info_.numIntegerColumns;
     }
   }
   ColumnData& col = cols_[currentCol_];
+  if (inIntegerMarker_) col.integer = true;
   for (const auto& [rowName, valueText] : rec.pairs) {
     if (rowName.empty()) fail("missing row name for column '" + col.name + "'");
     const int r = rowIndex(rowName);
@@ -411,8 +440,9 @@ void Parser::boundsLine(const std::string& line) {
   auto needsValue = [](const std::string& t) {
     return t == "UP" || t == "LO" || t == "FX" || t == "LI" || t == "UI";
   };
+  // SC's value is optional (omitted: no upper bound); FR/MI/PL/BV take none (one is checked).
   auto knownType = [&](const std::string& t) {
-    return needsValue(t) || t == "FR" || t == "MI" || t == "PL" || t == "BV";
+    return needsValue(t) || t == "FR" || t == "MI" || t == "PL" || t == "BV" || t == "SC";
   };
   if (format_ == MpsFormat::kFixed) {
     const auto f = fixedFields(line);
@@ -424,12 +454,12 @@ void Parser::boundsLine(const std::string& line) {
     valueText = f[3];
     if (type.empty()) fail("missing bound type in BOUNDS");
     if (!knownType(type))
-      fail("unknown bound type '" + type + "' (expected UP, LO, FX, FR, MI, PL, BV, LI or UI)");
+      fail("unknown bound type '" + type + "' (expected UP, LO, FX, FR, MI, PL, BV, LI, UI or SC)");
   } else {
     const auto t = splitWhitespace(line);
     type = t[0];
     if (!knownType(type))
-      fail("unknown bound type '" + type + "' (expected UP, LO, FX, FR, MI, PL, BV, LI or UI)");
+      fail("unknown bound type '" + type + "' (expected UP, LO, FX, FR, MI, PL, BV, LI, UI or SC)");
     if (needsValue(type)) {
       if (t.size() == 4) { set = t[1]; colName = t[2]; valueText = t[3]; }
       else if (t.size() == 3) { colName = t[1]; valueText = t[2]; }
@@ -462,8 +492,10 @@ void Parser::boundsLine(const std::string& line) {
   const std::string what = type + " bound of column '" + colName + "'";
   double v = 0.0;
   if (needsValue(type)) v = number(valueText, what, true);
+  else if (type == "SC") v = valueText.empty() ? kInf : number(valueText, what, true);
   else if (!valueText.empty()) number(valueText, what, true);  // checked, not used
   col.lastBoundLine = lineNo_;
+  if (type == "BV" || type == "UI" || type == "LI") col.integer = true;
   if (type == "UP" || type == "UI") {
     if (v < 0 && col.lower == 0.0 && !col.lowerExplicit) {
       col.lower = -kInf;
@@ -490,6 +522,9 @@ void Parser::boundsLine(const std::string& line) {
     col.lower = 0.0;
     col.upper = 1.0;
     col.lowerExplicit = true;
+  } else if (type == "SC") {
+    col.upper = v;
+    col.semiContinuous = true;
   }
 }
 
@@ -561,6 +596,13 @@ Model Parser::build() {
          << "] (expected lower <= upper, lower < +inf, upper > -inf)";
       failAt(c.lastBoundLine, os.str());
     }
+    if (c.integer) ++info_.numIntegerColumns;
+    if (c.semiContinuous) {
+      // x = 0 or lower <= x <= upper: the relaxation is the hull [min(lower, 0), max(upper, 0)].
+      c.lower = std::min(c.lower, 0.0);
+      c.upper = std::max(c.upper, 0.0);
+      ++info_.numSemiContinuousColumns;
+    }
     std::stable_sort(c.entries.begin(), c.entries.end(),
                      [](const ColumnData::Entry& a, const ColumnData::Entry& b) {
                        return a.row < b.row;
@@ -579,6 +621,15 @@ Model Parser::build() {
       m.A.value.push_back(e.value);
     }
     m.A.colStart.push_back(m.A.numNonzeros());
+  }
+  if (info_.lpRelaxation()) {
+    std::ostringstream os;
+    os << source_ << ": " << info_.numIntegerColumns << " integer column"
+       << (info_.numIntegerColumns == 1 ? "" : "s") << " (MARKER INTORG/INTEND, BV, UI, LI) and "
+       << info_.numSemiContinuousColumns << " semi-continuous column"
+       << (info_.numSemiContinuousColumns == 1 ? "" : "s")
+       << " (SC) are solved as continuous: the LP relaxation is solved";
+    info_.warnings.push_back(os.str());
   }
   m.validate();  // belt and braces: the checks above should make this pass
   return m;

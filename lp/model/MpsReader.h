@@ -7,8 +7,8 @@
 // - ROWS: N/E/L/G. The first N row is the objective; entries, RHS and ranges of further N rows are
 //   ignored (counted in MpsInfo::ignoredFreeRows).
 // - COLUMNS: MARKER lines ('MARKER' with 'INTORG'/'INTEND') are accepted; integrality is ignored
-//   (the model is continuous; MpsInfo::numIntegerColumns counts the marked columns). Default column
-//   bounds are [0, +inf). A column may appear in several groups (entries are merged); the same
+//   (the model is continuous: its LP relaxation, see "Integer and semi-continuous columns" below).
+//   Default column bounds are [0, +inf). A column may appear in several groups (entries are merged); the same
 //   (row, column) entry twice is an error.
 // - RHS: E row -> [rhs, rhs], L -> (-inf, rhs], G -> [rhs, +inf); default rhs 0. An RHS on the
 //   objective row is a constant: model.objectiveOffset = -rhs (so the objective is cᵀx - rhs, as in
@@ -19,11 +19,20 @@
 //   [rhs+R, rhs] if R < 0, [rhs, rhs] if R == 0. RANGES on the objective row are an error, on
 //   further N rows ignored. An infinite RHS that leaves a row without a finite bound it needs
 //   (e.g. E row = +inf) is an error.
-// - BOUNDS: UP, LO, FX, FR, MI (lower -inf), PL (upper +inf), BV ([0,1]), LI/UI (as LO/UP, integrality
-//   ignored). UP with a negative value on a column whose lower bound is still the default 0 sets the
+// - BOUNDS: UP, LO, FX, FR, MI (lower -inf), PL (upper +inf), BV ([0,1], integer), LI/UI (as LO/UP,
+//   integer), SC (semi-continuous, x = 0 or lower <= x <= value: upper = value, +inf when the value
+//   is omitted or infinite). UP with a negative value on a column whose lower bound is still the default 0 sets the
 //   lower bound to -inf (the common convention; a warning is added to MpsInfo::warnings).
 //   A resulting lower bound above the upper bound is an error naming the line of the last bound.
-// - Numbers with |v| >= 1e30 (or "inf"/"infinity") in RHS, RANGES and BOUNDS mean infinity.
+// - Numbers: decimal notation with an optional sign, point and exponent (12, -3.5, .5, 1., 1e-4,
+//   2.5E+03), or an infinity word as MPS writers spell it (Inf, Infinity, any case, optional
+//   sign). Anything else that strtod would take (hex 0x10, hex floats, nan) is an error naming
+//   file:line. Numbers with |v| >= 1e30 (or an infinity word) in RHS, RANGES and BOUNDS mean
+//   infinity; in COLUMNS they are an error. (The solvers read bounds from 1e20 on as infinite:
+//   lp::solverBound.)
+// - Integer and semi-continuous columns (markers, BV, UI, LI; SC) are solved as continuous: the
+//   model is the LP relaxation, semi-continuous bounds relaxed to [min(lower, 0), max(upper, 0)].
+//   MpsInfo counts them and adds the warning "<source>: ... the LP relaxation is solved".
 // - OBJSENSE MAX negates the costs and the offset (the model always minimises); MpsInfo::maximise
 //   records it so that a caller can report the objective with the original sign.
 //
@@ -55,7 +64,12 @@ struct MpsInfo {
   std::string objectiveRowName;             // empty if the file has no N row
   double objectiveRhs = 0.0;                // RHS given on the objective row (offset = -this)
   bool maximise = false;                    // OBJSENSE MAX was given (costs were negated)
-  int numIntegerColumns = 0;                // columns inside INTORG/INTEND markers (treated continuous)
+  // Columns declared integer (inside INTORG/INTEND markers, or with a BV, UI or LI bound) and
+  // semi-continuous ones (SC bound); each column counted once. Both are solved as continuous.
+  int numIntegerColumns = 0;
+  int numSemiContinuousColumns = 0;
+  // True when the model is the LP relaxation of a mixed-integer or semi-continuous program.
+  bool lpRelaxation() const { return numIntegerColumns > 0 || numSemiContinuousColumns > 0; }
   int ignoredFreeRows = 0;                  // N rows after the first (dropped)
   std::vector<std::string> warnings;        // "<source>:<line>: ..." for convention-based choices
 };

@@ -300,9 +300,11 @@ TEST(MpsReader, BoundTypesAndTheNegativeUpperConvention) {
   EXPECT_EQ(bounds("bv"), std::make_pair(0.0, 1.0));
   // UP < 0 on a default lower bound of 0: lower becomes -inf (GLPK/CLP/HiGHS convention), warned.
   EXPECT_EQ(bounds("negup"), std::make_pair(-kInf, -2.0));
-  ASSERT_EQ(info.warnings.size(), 1u);
+  ASSERT_EQ(info.warnings.size(), 2u);  // negup, then the relaxation of the BV column
   EXPECT_NE(info.warnings[0].find("bounds:"), std::string::npos);
   EXPECT_NE(info.warnings[0].find("negup"), std::string::npos);
+  EXPECT_NE(info.warnings[1].find("the LP relaxation is solved"), std::string::npos);
+  EXPECT_EQ(info.numIntegerColumns, 1);  // bv
   // An explicit lower bound is kept.
   EXPECT_EQ(bounds("negupexplicit"), std::make_pair(-5.0, -2.0));
   EXPECT_EQ(bounds("infup"), std::make_pair(1.0, kInf));
@@ -395,8 +397,8 @@ TEST(MpsReader, MalformedInputsNameLineAndExpectation) {
       {"duplicate entry", withHeader(" y r2 2\nENDATA\n"), 9, "duplicate entry"},
       {"duplicate RHS", withHeader("RHS\n rhs r1 1\n rhs r1 2\nENDATA\n"), 11, "duplicate RHS"},
       {"unknown row type", "NAME\nROWS\n X r\nENDATA\n", 3, "unknown row type 'X'"},
-      {"unknown bound type", withHeader("BOUNDS\n SC b x 1\nENDATA\n"), 10,
-       "unknown bound type 'SC'"},
+      {"unknown bound type", withHeader("BOUNDS\n XX b x 1\nENDATA\n"), 10,
+       "unknown bound type 'XX'"},
       {"lower above upper", withHeader("BOUNDS\n LO b x 5\n UP b x 3\nENDATA\n"), 11,
        "lower <= upper"},
       {"missing ENDATA", withHeader("RHS\n rhs r1 1\n"), 11, "expected ENDATA"},
@@ -427,6 +429,116 @@ TEST(MpsReader, MalformedInputsNameLineAndExpectation) {
       EXPECT_NE(msg.find(c.phrase), std::string::npos) << msg;
     }
   }
+}
+
+// Numbers are decimal (sign, digits, point, exponent) or an infinity word (Inf, Infinity, any
+// case): what MPS writers produce. strtod's other spellings (hex, hex floats, nan, prefixes of
+// "infinity") are errors naming file:line, wherever the number stands.
+TEST(MpsReader, NumbersAreDecimalOrInfinityWords) {
+  auto rhsModel = [](const std::string& value) {
+    return withHeader("RHS\n rhs r1 " + value + "\nENDATA\n");
+  };
+  const std::vector<std::pair<std::string, double>> good = {
+      {"12", 12.0},        {"-3.5", -3.5},     {".5", 0.5},          {"1.", 1.0},
+      {"+1e-4", 1e-4},     {"2.5E+03", 2500},  {"007", 7.0},         {"-0", 0.0},
+      {"1e30", kInf},      {"Inf", kInf},      {"INFINITY", kInf},   {"+infinity", kInf},
+      {"1E999", kInf}};
+  for (const auto& [text, value] : good) {
+    SCOPED_TRACE(text);
+    const Model m = lp::readMpsFromString(rhsModel(text), "num.mps");
+    EXPECT_EQ(m.rowUpper[0], value);  // r1 is an L row: its RHS is the upper bound
+  }
+  // -inf as the upper bound of an L row is rejected by the row check, so check it in BOUNDS.
+  const Model lo = lp::readMpsFromString(withHeader("BOUNDS\n LO b x -Inf\nENDATA\n"), "num.mps");
+  EXPECT_EQ(lo.colLower[colOf(lo, "x")], -kInf);
+  const std::vector<std::string> bad = {"0x10", "0X1p3", "-0x1", "nan", "NaN", "-nan",
+                                        "infinit", "infx", "1e", "e5", ".", "+", "1.2.3",
+                                        "1d3", "1e+", "1,5", "--1", "1e5.0"};
+  for (const std::string& text : bad) {
+    SCOPED_TRACE(text);
+    for (const std::string& mps :
+         {rhsModel(text), withHeader("BOUNDS\n UP b x " + text + "\nENDATA\n"),
+          withHeader("RANGES\n rng r1 " + text + "\nENDATA\n")}) {
+      try {
+        lp::readMpsFromString(mps, "num.mps");
+        ADD_FAILURE() << "accepted " << text;
+      } catch (const std::invalid_argument& e) {
+        const std::string msg = e.what();
+        EXPECT_EQ(msg.rfind("num.mps:10:", 0), 0u) << msg;
+        EXPECT_NE(msg.find("bad number '" + text + "'"), std::string::npos) << msg;
+      }
+    }
+    try {  // in COLUMNS, line 5
+      lp::readMpsFromString("NAME\nROWS\n N obj\nCOLUMNS\n x obj " + text + "\nENDATA\n", "num.mps");
+      ADD_FAILURE() << "accepted " << text << " in COLUMNS";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("num.mps:5: bad number", 0), 0u) << e.what();
+    }
+  }
+  // An infinity word is a number, but not a finite matrix entry.
+  try {
+    lp::readMpsFromString("NAME\nROWS\n N obj\nCOLUMNS\n x obj Inf\nENDATA\n", "num.mps");
+    ADD_FAILURE() << "accepted an infinite cost";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("infinite"), std::string::npos) << e.what();
+  }
+}
+
+// Integer columns (markers, BV, UI, LI) and semi-continuous ones (SC) are read as continuous
+// columns of the LP relaxation, counted in MpsInfo and announced by a warning.
+TEST(MpsReader, IntegerAndSemiContinuousColumnsAreRelaxedAndSaySo) {
+  const std::string text =
+      "NAME mip\n"
+      "ROWS\n"
+      " N obj\n"
+      " L r\n"
+      "COLUMNS\n"
+      " M1 'MARKER' 'INTORG'\n"
+      " x obj 1 r 1\n"
+      " M2 'MARKER' 'INTEND'\n"
+      " b obj 1 r 1\n"
+      " u obj 1 r 1\n"
+      " l obj 1 r 1\n"
+      " s obj 1 r 1\n"
+      " t obj 1 r 1\n"
+      " c obj 1 r 1\n"
+      "RHS\n"
+      " rhs r 10\n"
+      "BOUNDS\n"
+      " BV bnd b\n"
+      " UI bnd u 7\n"
+      " LI bnd l 2\n"
+      " UI bnd x 4\n"
+      " LO bnd s 2\n"
+      " SC bnd s 5\n"
+      " SC bnd t\n"
+      " UP bnd c 3\n"
+      "ENDATA\n";
+  MpsInfo info;
+  const Model m = lp::readMpsFromString(text, "mip.mps", MpsFormat::kAuto, &info);
+  auto bounds = [&](const std::string& name) {
+    const int j = colOf(m, name);
+    return std::make_pair(m.colLower[j], m.colUpper[j]);
+  };
+  EXPECT_EQ(bounds("x"), std::make_pair(0.0, 4.0));   // marker and UI: counted once
+  EXPECT_EQ(bounds("b"), std::make_pair(0.0, 1.0));   // BV: [0, 1]
+  EXPECT_EQ(bounds("u"), std::make_pair(0.0, 7.0));
+  EXPECT_EQ(bounds("l"), std::make_pair(2.0, kInf));
+  EXPECT_EQ(bounds("s"), std::make_pair(0.0, 5.0));   // s = 0 or 2 <= s <= 5: hull [0, 5]
+  EXPECT_EQ(bounds("t"), std::make_pair(0.0, kInf));  // SC without value: no upper bound
+  EXPECT_EQ(bounds("c"), std::make_pair(0.0, 3.0));   // continuous
+  EXPECT_EQ(info.numIntegerColumns, 4);
+  EXPECT_EQ(info.numSemiContinuousColumns, 2);
+  EXPECT_TRUE(info.lpRelaxation());
+  ASSERT_EQ(info.warnings.size(), 1u);
+  EXPECT_EQ(info.warnings[0],
+            "mip.mps: 4 integer columns (MARKER INTORG/INTEND, BV, UI, LI) and 2 semi-continuous "
+            "columns (SC) are solved as continuous: the LP relaxation is solved");
+
+  MpsInfo plain;
+  lp::readMpsFromString(kSmallFixed, "small", MpsFormat::kAuto, &plain);
+  EXPECT_FALSE(plain.lpRelaxation());
+  EXPECT_TRUE(plain.warnings.empty());
 }
 
 TEST(MpsReader, TruncatedFilesAlwaysThrowNeverCrash) {
