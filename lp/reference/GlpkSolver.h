@@ -55,6 +55,15 @@ class GlpkSolver final : public Solver {
   Status solveInPlace(double* objective, int* iterations) override;
   double primalValue(int col) const override;
 
+  // The loaded model solved in exact rational arithmetic by GLPK's glp_exact: the arbiter of the
+  // differential test (tests/lp/TestSolverDifferential.cpp). glp_exact takes integers exactly
+  // but replaces other doubles by simple fractions within 1e-9 relative, so it runs on an
+  // equivalent copy scaled by powers of two (rows, columns, objective) until every number is an
+  // integer; bounds from ±1e20 on are infinite. The answer is then exact for the model's doubles.
+  // Fills status, objective (exact, rounded to double), iterations and message; no vectors, no
+  // basis. Iteration and time limits from the options. Does not touch the held basis.
+  Result solveExact();
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -18,6 +18,8 @@
 //     columns p, q ≥ 0 with a_q = −a_p anywhere and c_p + c_q < 0.
 //   - "Badly scaled": rows and columns scaled by log-uniform factors in [1e-3, 1e3] (the controller's
 //     u columns are ~1e-3).
+//   - Huge bounds (RandomLpSpec::hugeBoundShare, any kind): inactive bounds moved to huge finite
+//     values, infinite ones written as magnitudes from 1e20 on.
 // Deterministic: everything comes from std::mt19937_64 seeded by the instance seed; draws go through
 // our own uniform helpers (not std::*_distribution, whose output differs between standard libraries).
 #pragma once
@@ -25,6 +27,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -47,6 +50,18 @@ inline const char* toString(LpKind k) {
   return "?";
 }
 
+// Huge finite bounds lie 1e4 .. 1e6 away from the optimum (data and solutions are O(10)). Not
+// further: with the solvers' tolerances of 1e-9 a double-precision simplex cannot promise 1e-7 on
+// the objective and the KKT figures beyond that. Measured over 1,500 random LPs of the property
+// mix, half their inactive bounds moved, failures (status, objective 1e-7 or KKT 1e-7 against
+// the construction = the exact answer) of the in-house simplex / GLPK / CLP:
+//   1e2 .. 1e4: 0 / 0 / 0     1e4 .. 1e6: 0 / 7 / 0      1e6 .. 1e9: 19 / 158 / 5
+//   1e9 .. 1e12: 141 / 513 / 131      1e12 .. 1e15: 202 / 597 / 184
+// (a vertex on the far side of a degenerate optimal face, basic values off by |bound| · 1e-16,
+// a bound violation of 5e-9 from rounding taken for infeasibility). Magnitudes from 1e20 on are
+// infinite for every solver (lp::solverBound) and are drawn separately (0 failures).
+inline constexpr double kHugeBoundMin = 1e4, kHugeBoundMax = 1e6;
+
 struct RandomLpSpec {
   LpKind kind = LpKind::kOptimal;
   int rows = 10;
@@ -55,6 +70,20 @@ struct RandomLpSpec {
   double freeColumnShare = 0.1;   // share of free columns
   double equalityRowShare = 0.2;  // share of equality rows
   double rangeRowShare = 0.2;     // share of range rows
+  // Huge bounds (issue 14): this share of the bounds no optimum touches (the far side of a box
+  // whose column sits at the other bound or inside, the slack side of a row; optimal kinds only)
+  // moves to a huge finite distance (log-uniform kHugeBoundMin .. kHugeBoundMax), and this share of the infinite
+  // bounds is written as a magnitude from 1e20 on (log-uniform 1e20 .. 1e300, or DBL_MAX), which
+  // every solver reads as infinite (lp::solverBound). The true status and optimum stay those of
+  // the construction. 0 draws nothing (instances of the other kinds are unchanged).
+  double hugeBoundShare = 0.0;
+  // Exact data: every drawn number is rounded to a multiple of 1/64 and the scale factors to
+  // powers of two, so that A x0, the row bounds made from it and c = Aᵀy + d are exact in
+  // double: the constructed answer is then the exact answer of the stored LP (what exact GLPK
+  // computes), not one within rounding of it (a degenerate vertex whose equalities are off by
+  // 1e-16 is exactly infeasible; a free column with d = 1e-16 is exactly unbounded). Same draws,
+  // so off by default keeps the instances of the other tests.
+  bool exactData = false;
 };
 
 struct RandomLp {
@@ -100,13 +129,21 @@ inline RandomLp makeRandomLp(const RandomLpSpec& spec, std::uint64_t seed) {
   using detail::ColPlace;
   using detail::RowPlace;
   detail::Rng rng(seed * 0x9E3779B97F4A7C15ull + 12345);
+  // RandomLpSpec::exactData: q rounds a drawn value to the 1/64 grid (positive ones stay > 0),
+  // pow2 a scale factor to a power of two.
+  const auto q = [&](double v) {
+    if (!spec.exactData) return v;
+    const double r = std::ldexp(std::round(std::ldexp(v, 6)), -6);
+    return v > 0 && r <= 0 ? 0x1.0p-6 : r;
+  };
+  const auto pow2 = [&](double s) { return spec.exactData ? std::exp2(std::round(std::log2(s))) : s; };
   const bool degenerate = spec.kind == LpKind::kDegenerate;
   const bool scaled = spec.kind == LpKind::kBadlyScaled;
   const int m = spec.rows, n = spec.cols;
 
   auto value = [&]() {  // a matrix/bound magnitude
     if (degenerate) return static_cast<double>(rng.integer(-3, 3));
-    return rng.uniform(-10, 10);
+    return q(rng.uniform(-10, 10));
   };
 
   // --- matrix (dense scratch for simplicity: sizes are at most a few hundred) ---
@@ -122,7 +159,7 @@ inline RandomLp makeRandomLp(const RandomLpSpec& spec, std::uint64_t seed) {
         A[i][j] = v;
         any = true;
       }
-    if (!any && !rng.chance(0.05)) A[rng.integer(0, m - 1)][j] = degenerate ? 1.0 : rng.uniform(0.5, 5);
+    if (!any && !rng.chance(0.05)) A[rng.integer(0, m - 1)][j] = degenerate ? 1.0 : q(rng.uniform(0.5, 5));
   }
   if (degenerate && n >= 4) {  // duplicated columns and rows: ties between bases
     for (int t = 0; t < std::max(1, n / 8); ++t) {
@@ -136,8 +173,8 @@ inline RandomLp makeRandomLp(const RandomLpSpec& spec, std::uint64_t seed) {
   }
   std::vector<double> rowScale(m, 1.0), colScale(n, 1.0);
   if (scaled) {
-    for (double& s : rowScale) s = rng.logUniform(1e-3, 1e3);
-    for (double& s : colScale) s = rng.logUniform(1e-3, 1e3);
+    for (double& s : rowScale) s = pow2(rng.logUniform(1e-3, 1e3));
+    for (double& s : colScale) s = pow2(rng.logUniform(1e-3, 1e3));
     for (int i = 0; i < m; ++i)
       for (int j = 0; j < n; ++j) A[i][j] *= rowScale[i] * colScale[j];
   }
@@ -157,8 +194,8 @@ inline RandomLp makeRandomLp(const RandomLpSpec& spec, std::uint64_t seed) {
                      : (q < 0.35 ? ColPlace::kAtLower : q < 0.55 ? ColPlace::kAtUpper : ColPlace::kInterior);
     }
     place[j] = p;
-    const double base = (degenerate ? rng.integer(-2, 2) : rng.uniform(-5, 5)) * unit;
-    const double width = (degenerate ? rng.integer(1, 3) : rng.uniform(0.5, 10)) * unit;
+    const double base = (degenerate ? rng.integer(-2, 2) : q(rng.uniform(-5, 5))) * unit;
+    const double width = (degenerate ? rng.integer(1, 3) : q(rng.uniform(0.5, 10))) * unit;
     switch (p) {
       case ColPlace::kFree:
         l[j] = -kInf;
@@ -182,7 +219,7 @@ inline RandomLp makeRandomLp(const RandomLpSpec& spec, std::uint64_t seed) {
         const int kindOfBox = rng.integer(0, 3);  // boxed, lower only, upper only, free
         l[j] = kindOfBox == 0 || kindOfBox == 1 ? base : -kInf;
         u[j] = kindOfBox == 0 || kindOfBox == 2 ? base + width : kInf;
-        x0[j] = base + width * (degenerate ? 0.5 : rng.uniform(0.2, 0.8));
+        x0[j] = base + width * (degenerate ? 0.5 : q(rng.uniform(0.2, 0.8)));
         if (kindOfBox == 2) x0[j] = base + width * 0.5;
         break;
       }
@@ -195,7 +232,7 @@ inline RandomLp makeRandomLp(const RandomLpSpec& spec, std::uint64_t seed) {
   for (int i = 0; i < m; ++i) {
     for (int j = 0; j < n; ++j) act[i] += A[i][j] * x0[j];
     const double slack = degenerate ? static_cast<double>(rng.integer(1, 3))
-                                    : rng.uniform(0.1, 5) * (scaled ? rowScale[i] : 1.0);
+                                    : q(rng.uniform(0.1, 5)) * (scaled ? rowScale[i] : 1.0);
     const double r = rng.uniform();
     RowPlace p;
     if (r < spec.equalityRowShare) p = RowPlace::kEquality;
@@ -227,7 +264,7 @@ inline RandomLp makeRandomLp(const RandomLpSpec& spec, std::uint64_t seed) {
   // --- duals and costs: c = Aᵀy + d ---
   const double zeroShare = degenerate ? 0.6 : 0.15;  // active bounds with zero multiplier
   auto magnitude = [&]() {
-    return degenerate ? static_cast<double>(rng.integer(1, 3)) : rng.uniform(0.1, 5);
+    return degenerate ? static_cast<double>(rng.integer(1, 3)) : q(rng.uniform(0.1, 5));
   };
   std::vector<double> y(m, 0.0), d(n, 0.0);
   for (int i = 0; i < m; ++i) {
@@ -273,7 +310,7 @@ inline RandomLp makeRandomLp(const RandomLpSpec& spec, std::uint64_t seed) {
   if (spec.kind == LpKind::kInfeasible) {
     out.expectedStatus = Status::kInfeasible;
     const int variant = static_cast<int>(seed % 3);
-    const double delta = degenerate ? 1.0 : rng.uniform(0.01, 1.0);
+    const double delta = degenerate ? 1.0 : q(rng.uniform(0.01, 1.0));
     std::vector<int> upperRows;
     for (int i = 0; i < m; ++i)
       if (std::isfinite(ru[i])) upperRows.push_back(i);
@@ -296,7 +333,7 @@ inline RandomLp makeRandomLp(const RandomLpSpec& spec, std::uint64_t seed) {
       for (int t = 0; t < count; ++t) {
         const int j = boxed[rng.integer(0, static_cast<int>(boxed.size()) - 1)];
         if (row[j] != 0) continue;
-        row[j] = degenerate ? 1.0 : rng.uniform(0.5, 3) * (rng.chance(0.5) ? 1 : -1);
+        row[j] = degenerate ? 1.0 : q(rng.uniform(0.5, 3)) * (rng.chance(0.5) ? 1 : -1);
         maxAct += row[j] > 0 ? row[j] * u[j] : row[j] * l[j];
       }
       extraRows.push_back(row);
@@ -305,7 +342,7 @@ inline RandomLp makeRandomLp(const RandomLpSpec& spec, std::uint64_t seed) {
     } else {
       std::vector<double> row(n, 0.0);
       for (int j = 0; j < n; ++j)
-        if (rng.chance(std::min(1.0, 4.0 / n))) row[j] = degenerate ? 1.0 : rng.uniform(-3, 3);
+        if (rng.chance(std::min(1.0, 4.0 / n))) row[j] = degenerate ? 1.0 : q(rng.uniform(-3, 3));
       row[rng.integer(0, n - 1)] = 1.0;
       double t = 0;
       for (int j = 0; j < n; ++j) t += row[j] * x0[j];
@@ -322,23 +359,23 @@ inline RandomLp makeRandomLp(const RandomLpSpec& spec, std::uint64_t seed) {
     if (variant == 0) {  // a column that only loosens rows
       for (int i = 0; i < m; ++i) {
         if (!rng.chance(0.5)) continue;
-        if (std::isfinite(rl[i]) && !std::isfinite(ru[i])) col.entries[i] = rng.uniform(0.5, 3);
-        else if (!std::isfinite(rl[i]) && std::isfinite(ru[i])) col.entries[i] = -rng.uniform(0.5, 3);
-        else if (!std::isfinite(rl[i]) && !std::isfinite(ru[i])) col.entries[i] = rng.uniform(-3, 3);
+        if (std::isfinite(rl[i]) && !std::isfinite(ru[i])) col.entries[i] = q(rng.uniform(0.5, 3));
+        else if (!std::isfinite(rl[i]) && std::isfinite(ru[i])) col.entries[i] = -q(rng.uniform(0.5, 3));
+        else if (!std::isfinite(rl[i]) && !std::isfinite(ru[i])) col.entries[i] = q(rng.uniform(-3, 3));
       }
-      col.cost = -rng.uniform(0.1, 2);
+      col.cost = -q(rng.uniform(0.1, 2));
       col.lower = 0;
       col.upper = kInf;
       extraCols.push_back(col);
     } else {  // p, q >= 0 with a_q = -a_p and c_p + c_q < 0: a ray hidden among ordinary columns
       for (int i = 0; i < m; ++i)
-        if (rng.chance(std::min(1.0, 3.0 / std::max(1, m)))) col.entries[i] = rng.uniform(-3, 3);
-      col.cost = rng.uniform(-2, 2);
+        if (rng.chance(std::min(1.0, 3.0 / std::max(1, m)))) col.entries[i] = q(rng.uniform(-3, 3));
+      col.cost = q(rng.uniform(-2, 2));
       col.lower = 0;
       col.upper = kInf;
       ExtraCol neg = col;
       for (double& v : neg.entries) v = -v;
-      neg.cost = -col.cost - rng.uniform(0.05, 1);
+      neg.cost = -col.cost - q(rng.uniform(0.05, 1));
       extraCols.push_back(col);
       extraCols.push_back(neg);
     }
@@ -373,7 +410,42 @@ inline RandomLp makeRandomLp(const RandomLpSpec& spec, std::uint64_t seed) {
       }
     model.addColumn(col.cost, col.lower, col.upper, rows, vals);
   }
-  model.objectiveOffset = degenerate ? 0.0 : rng.uniform(-3, 3);
+  model.objectiveOffset = degenerate ? 0.0 : q(rng.uniform(-3, 3));
+
+  if (spec.hugeBoundShare > 0.0) {  // after every other draw: see RandomLpSpec::hugeBoundShare
+    const bool optimalKind = spec.kind != LpKind::kInfeasible && spec.kind != LpKind::kUnbounded;
+    auto huge = [&]() { return rng.logUniform(kHugeBoundMin, kHugeBoundMax); };
+    auto infinite = [&](double sign) {
+      return sign * (rng.chance(0.1) ? std::numeric_limits<double>::max() : rng.logUniform(1e20, 1e300));
+    };
+    for (int j = 0; j < n && optimalKind; ++j) {
+      const bool lowerFree = place[j] == ColPlace::kAtUpper || place[j] == ColPlace::kInterior;
+      const bool upperFree = place[j] == ColPlace::kAtLower || place[j] == ColPlace::kInterior;
+      if (upperFree && std::isfinite(model.colUpper[j]) && rng.chance(spec.hugeBoundShare))
+        model.colUpper[j] = x0[j] + huge();
+      if (lowerFree && std::isfinite(model.colLower[j]) && rng.chance(spec.hugeBoundShare))
+        model.colLower[j] = x0[j] - huge();
+    }
+    for (int i = 0; i < m && optimalKind; ++i) {
+      const RowPlace p = rowPlace[i];
+      const bool lowerFree = p == RowPlace::kRangeAtUpper || p == RowPlace::kRangeInside ||
+                             p == RowPlace::kGeSlack;
+      const bool upperFree = p == RowPlace::kRangeAtLower || p == RowPlace::kRangeInside ||
+                             p == RowPlace::kLeSlack;
+      if (upperFree && std::isfinite(model.rowUpper[i]) && rng.chance(spec.hugeBoundShare))
+        model.rowUpper[i] = act[i] + huge();
+      if (lowerFree && std::isfinite(model.rowLower[i]) && rng.chance(spec.hugeBoundShare))
+        model.rowLower[i] = act[i] - huge();
+    }
+    auto rewriteInfinite = [&](std::vector<double>& lower, std::vector<double>& upper) {
+      for (std::size_t k = 0; k < lower.size(); ++k) {
+        if (lower[k] == -kInf && rng.chance(spec.hugeBoundShare)) lower[k] = infinite(-1.0);
+        if (upper[k] == kInf && rng.chance(spec.hugeBoundShare)) upper[k] = infinite(1.0);
+      }
+    };
+    rewriteInfinite(model.colLower, model.colUpper);
+    rewriteInfinite(model.rowLower, model.rowUpper);
+  }
 
   out.x0 = x0;
   out.x0.resize(model.numCols(), 0.0);
