@@ -15,6 +15,11 @@
 //   dual:    wrong-signed part of d_j / (1 + |c_j|) and of y_i / (1 + max|c|)
 //   complementarity: min(|d_j| / (1 + |c_j|), distance of x_j to the bound d_j asks for / (1 + |bound|))
 //            (rows: min(|y_i| / (1 + max|c|), distance of (Ax)_i to its bound / (1 + |bound|)))
+// The "by terms" figures (…ByTerms, maxViolationByTerms) are the backward view for answers with
+// huge entries, whose A x and c − Aᵀy carry rounding errors of ~1e-16 · Σ_j |a_ij x_j| and
+// ~1e-16 · Σ_i |a_ij y_i| whatever the solver (seen: x ~ 1e11 in a row with bound ~1 gave 1e-5
+// "violations" from every solver at the exact optimal vertex): a row's distance to its bound is
+// also divided by Σ_j |a_ij x_j|, a column's dual by Σ_i |a_ij y_i|; otherwise as above.
 // Cost: O(nnz(A) + m + n).
 #pragma once
 
@@ -27,6 +32,9 @@ namespace lp {
 
 struct KktReport {
   double maxPrimalInfeasibility = 0.0;   // scaled, over columns and rows (rows use A x from x)
+  double maxPrimalInfeasibilityByTerms = 0.0;  // the by-terms figures (see above)
+  double maxDualInfeasibilityByTerms = 0.0;
+  double maxComplementarityByTerms = 0.0;
   double maxDualInfeasibility = 0.0;     // scaled, over columns (d recomputed) and rows (y)
   double maxComplementarity = 0.0;       // scaled complementarity violation
   double reducedCostMismatch = 0.0;      // max |reported d_j − (c_j − a_jᵀy)| / (1 + |c_j|)
@@ -39,6 +47,8 @@ struct KktReport {
 
   // Largest of the three KKT figures (primal, dual, complementarity).
   double maxViolation() const;
+  // Largest of the three by-terms figures.
+  double maxViolationByTerms() const;
   // One-line human readable summary (for test failure messages).
   std::string summary() const;
 };

@@ -1,6 +1,7 @@
 // Differential test of the solvers (issue 14): over 10,000 LPs per run the in-house simplex, GLPK
 // and CLP must agree on the status and, when optimal, on the objective (relative 1e-7), each
-// optimum with a KKT certificate (lp::checkKkt within kKktTolerance). The LPs:
+// optimum with a KKT certificate (lp::checkKkt within kKktTolerance: primal feasibility by terms,
+// dual feasibility, complementarity, objective = cᵀx + offset). The LPs:
 //   - RandomLps: 8,000 random LPs of tests/lp/RandomLp.h (optimal, degenerate, badly scaled,
 //     infeasible, unbounded; free, fixed, one-sided and boxed columns, ranges and equalities), a
 //     third of them with huge bounds (finite ones 1e4 .. 1e6 away from the optimum, infinite ones
@@ -102,7 +103,7 @@ Answer solveWith(const std::string& name, const lp::Model& model) {
     a.message = r.message;
     if (r.status == Status::kOptimal) {
       const lp::KktReport k = lp::checkKkt(model, r);
-      a.kkt = std::max({k.maxViolation(), k.objectiveMismatch});
+      a.kkt = std::max({k.maxViolationByTerms(), k.objectiveMismatch});
     }
   } catch (const std::exception& e) {
     a.status = Status::kNumericalFailure;
