@@ -19,8 +19,12 @@ inline constexpr double kAlphaMismatchTolerance = 1e-7;
 // unscaling and in an independent check (lp::checkKkt) still lands inside the user's figure.
 inline constexpr double kToleranceSafety = 0.5;
 // Floor of the per-variable tolerance factor clamp(scale ratio, kMinToleranceFactor, 1): a
-// variable scaled by 2^k keeps at least this fraction of the tolerance in scaled units.
-inline constexpr double kMinToleranceFactor = 1e-3;
+// variable scaled by 2^k keeps at least this fraction of the tolerance in scaled units. Below
+// the floor the user's tolerance is no longer kept in model units (it grows by 1/(scale ·
+// floor)); at 1e-3 a row with a 1e9 entry, scaled by ~2^-30, ended 8.6e-7 off its bound
+// against a 1e-9 tolerance (issue 14 differential test; SimplexFindings.RowWithA1e9Entry...).
+// 1e-6 covers scale ratios down to 1e-6 with Netlib iterations and scenario CSVs unchanged.
+inline constexpr double kMinToleranceFactor = 1e-6;
 // Harris ratio tests relax bounds by this fraction of the feasibility tolerance, so values they
 // leave slightly infeasible stay well inside the tolerance the optimality tests (and users) apply.
 inline constexpr double kHarrisFraction = 0.5;

@@ -12,10 +12,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "lp/model/KktCheck.h"
 #include "lp/model/Model.h"
+#include "lp/model/MpsReader.h"
 #include "lp/simplex/Simplex.h"
 #include "lp/reference/ClpSolver.h"
 #include "lp/reference/GlpkSolver.h"
@@ -133,6 +135,31 @@ TEST(SimplexFindings, ReducedCostsMatchDuals_RandomLpSeed400) {
   const lp::KktReport kkt = lp::checkKkt(inst.model, r);
   EXPECT_LT(kkt.maxViolation(), 1e-9) << kkt.summary();
   EXPECT_LT(kkt.reducedCostMismatch, 1e-9) << kkt.summary();
+}
+
+}  // namespace
+
+namespace {
+
+// Differential test finding (tests/lp/TestSolverDifferential.cpp, tracking family, seed 22261364):
+// a tracking LP with a 1e9 entry in row 1. The simplex scales that row by ~2^-30, and the floor
+// of its scaled tolerance (kMinToleranceFactor, then 1e-3) let row 1 end 8.6e-7 (scaled KKT
+// figure) off its bound, 860x the user's 1e-9; CLP: 1.5e-15. With the floor at 1e-6 the row
+// keeps the user's tolerance (Netlib iterations and scenario CSVs unchanged).
+TEST(SimplexFindings, RowWithA1e9EntryKeepsTheUsersTolerance_Differential22261364) {
+  const lp::Model model =
+      lp::readMps(std::string(LPCTL_TEST_DATA_DIR) + "/regression/tracking-row-1e9.mps");
+  lp::GlpkSolver exact;
+  exact.load(model);
+  const lp::Result e = exact.solveExact();
+  ASSERT_EQ(e.status, Status::kOptimal) << e.message;
+  lp::Simplex simplex;
+  simplex.load(model);
+  const lp::Result r = simplex.solve();
+  ASSERT_EQ(r.status, Status::kOptimal) << r.message;
+  EXPECT_NEAR(r.objective, e.objective, 1e-9 * (1 + std::fabs(e.objective)));
+  const lp::KktReport k = lp::checkKkt(model, r);
+  EXPECT_LT(k.maxViolation(), 1e-9) << k.summary();
 }
 
 }  // namespace
