@@ -27,6 +27,7 @@ double ClpSolver::primalValue(int) const { return 0.0; }
 #else
 
 #include <ClpSimplex.hpp>
+#include <ClpSolve.hpp>
 #include <CoinFinite.hpp>
 
 #include <chrono>
@@ -181,6 +182,7 @@ struct ClpSolver::Impl {
     // (it left x inconsistent with A x by 3e-7), so a cold start with free columns uses primal.
     const bool usePrimal = costChanged || basisSet || (coldStart && hasFreeColumn);
     int iterations = 0;
+    bool initialSolveUsed = false;
     if (usePrimal) {
       clp->primal(0, options);
       iterations = clp->numberIterations();
@@ -194,6 +196,32 @@ struct ClpSolver::Impl {
                 "; checked by ";
         clp->primal(0, kKeepWorkAreas);
         iterations += clp->numberIterations();
+      }
+    }
+    if (coldStart && usePrimal && (clp->status() == 1 || clp->status() == 2)) {
+      // Issue 14: primal() from the slack basis called 37 of 3,856 one-entry mutations of stair
+      // (an entry set to -1e9; tests/data/regression/stair-entry36-1e9.mps) infeasible, where the
+      // standalone clp solves them: it runs ClpSimplex::initialSolve (crash, its own choice of
+      // dual or primal). So a primal cold start that ends infeasible or unbounded is re-run by
+      // initialSolve on a copy from the slack basis, without presolve (answer and basis stay the
+      // loaded model's); an optimal answer there replaces the verdict, anything else leaves it
+      // (initialSolve called a random unbounded LP infeasible). initialSolve as THE cold start was
+      // measured worse: optimal answers with x off A x by up to 7e-6 on random LPs. Not after
+      // the dual cold start: its verdict is checked by primal above, and initialSolve there cost
+      // 40x the solve time on the infeasible tracking LPs of `lpctl mass --xmax 0.05,50`.
+      auto second = std::make_unique<ClpSimplex>(*clp);
+      second->allSlackBasis(true);
+      ClpSolve how;
+      how.setPresolveType(ClpSolve::presolveOff);
+      second->initialSolve(how);
+      iterations += second->numberIterations();
+      note += std::string(clp->status() == 1 ? "infeasible" : "unbounded") +
+              " from the cold start; initialSolve from the slack basis: CLP status " +
+              std::to_string(second->status()) + "; ";
+      if (second->status() == 0) {
+        clp = std::move(second);
+        configure();
+        initialSolveUsed = true;
       }
     }
     const int secondary = clp->secondaryStatus();
@@ -211,7 +239,10 @@ struct ClpSolver::Impl {
     }
     coldStart = false;
     Outcome out{Status::kNumericalFailure, iterations, note};
-    out.message += std::string(usePrimal || !note.empty() ? "primal" : "dual") + " simplex: ";
+    out.message += std::string(initialSolveUsed                ? "initialSolve"
+                               : usePrimal || !note.empty() ? "primal simplex"
+                                                            : "dual simplex") +
+                   ": ";
     switch (clp->status()) {
       case 0: out.status = Status::kOptimal; break;
       case 1: out.status = Status::kInfeasible; break;
@@ -227,8 +258,9 @@ struct ClpSolver::Impl {
     lastOptimal = out.status == Status::kOptimal;
     costChanged = false;
     basisSet = false;
-    // After a non-optimal end the kept factorisation may not match the basis CLP reports.
-    reuseFactorisation = lastOptimal;
+    // After a non-optimal end the kept factorisation may not match the basis CLP reports, and
+    // initialSolve keeps no work areas.
+    reuseFactorisation = lastOptimal && !initialSolveUsed;
     return out;
   }
 };

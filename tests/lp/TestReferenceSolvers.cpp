@@ -76,6 +76,21 @@ TEST_P(ReferenceSolver, NetlibOptimaAndKkt) {
   }
 }
 
+// Issue 14: stair with one entry set to -1e9. The CLP adapter's cold start (primal() from the
+// slack basis, then chosen for models with free columns) called it infeasible; standalone clp,
+// lp::Simplex and GLPK find the optimum -250.8578281 (all three agree to 1e-13).
+TEST_P(ReferenceSolver, StairWithA1e9EntryIsSolvedAsStandaloneClpSolvesIt) {
+  const Model model = lp::readMps(kDataDir + "/regression/stair-entry36-1e9.mps");
+  auto solver = makeReference(GetParam());
+  solver->load(model);
+  const Result r = solver->solve();
+  ASSERT_EQ(r.status, Status::kOptimal) << r.message;
+  EXPECT_LT(relDiff(r.objective, -250.8578281), 1e-9) << r.objective;
+  const lp::KktReport kkt = lp::checkKkt(model, r);
+  EXPECT_LT(kkt.maxViolationByTerms(), 1e-9) << kkt.summary();
+  EXPECT_LT(kkt.objectiveMismatch, 1e-9) << kkt.summary();
+}
+
 TEST_P(ReferenceSolver, SmallModelAnswerAndSigns) {
   auto solver = makeReference(GetParam());
   const Model model = smallModel();
