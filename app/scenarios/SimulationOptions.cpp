@@ -5,6 +5,8 @@
 
 #include "app/run/Recorder.h"
 #include "app/scenarios/ScenarioDescriptor.h"
+#include "lp/model/Model.h"
+#include "lp/tracking/TrackingLp.h"
 
 namespace app {
 
@@ -52,6 +54,7 @@ SimulationSettings simulationSettings(const OptionValues& v, int numStates) {
                                 numberText(kMaxRecordedValues) + " values, " + numberText(kMaxRecordedSteps) +
                                 " steps); expected a shorter run");
   s.numSamples = static_cast<int>(std::llround(s.duration / s.dt)) + 1;
+  requireCarriedInputBound("--umax", s.umax);
   if (s.name.empty()) throw std::invalid_argument("--name must not be empty");
   if (s.name.find('/') != std::string::npos || s.name == "." || s.name == "..")
     throw std::invalid_argument("--name '" + s.name +
@@ -74,6 +77,14 @@ SimulationSettings simulationSettings(const OptionValues& v, int numStates) {
   if (v.has("x0")) s.x0 = initial("x0");
   else if (v.has("x0-offset")) s.x0Offset = initial("x0-offset");
   return s;
+}
+
+void requireCarriedInputBound(const std::string& option, double value) {
+  if (lp::inputBoundCarried(value)) return;
+  throw std::invalid_argument(option + " " + numberText(value) + ": a finite input bound must be at most " +
+                              numberText(lp::kMaxFiniteInputBound) +
+                              " (beyond it the LP loses about |bound| * 1e-16 of u); " + numberText(lp::kInfiniteBound) +
+                              " or more means no input bound");
 }
 
 void addSimulationParameters(const SimulationSettings& s, const std::string& umaxUnit, Json* p) {

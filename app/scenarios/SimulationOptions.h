@@ -6,6 +6,7 @@
 //   --dt S          sample time, s, > 0                                        0.001
 //   --duration S    run time, s, > 0, at least one step                        2π
 //   --umax U        input bound |u_i| <= umax, > 0 (the scenario's input unit) 10
+//                   at most 1e6, or from 1e20 on: no input bound (TrackingLp's bound policy)
 //   --accuracy A    Simbody integrator accuracy, > 0                           1e-10
 //   --out DIR       output folder                                              output
 //   --name NAME     output base name, a plain file name                        the scenario's name
@@ -45,9 +46,16 @@ std::vector<OptionSpec> simulationOptions(const ScenarioDescriptor& scenario);
 
 // The group's settings from parsed values (rules already checked by parseOptions). Throws
 // std::invalid_argument naming the option: a run shorter than one step, more samples than the
-// record may hold for n states (app/run/Recorder.h), an empty or non-plain --name, an empty --out,
-// --x0 / --x0-offset without n finite entries, both given.
+// record may hold for n states (app/run/Recorder.h), --umax in (1e6, 1e20) (see
+// requireCarriedInputBound), an empty or non-plain --name, an empty --out, --x0 / --x0-offset
+// without n finite entries, both given.
 SimulationSettings simulationSettings(const OptionValues& values, int numStates);
+
+// The bound policy's check of an input-bound option (lp/tracking/TrackingLp.h): a finite input
+// bound must be at most lp::kMaxFiniteInputBound (1e6) in magnitude, and from lp::kInfiniteBound
+// (1e20) on it means no bound (every solver, both formulations). Throws std::invalid_argument
+// naming `option` (e.g. "--umax") and both limits for a value in between.
+void requireCarriedInputBound(const std::string& option, double value);
 
 // JSON parameters: dt_s, duration_s, samples, steps, umax, umax_unit, integrator_accuracy, out,
 // start (and x0 or x0_offset when the run does not start on the reference).

@@ -22,6 +22,7 @@
 #include "app/run/RunScenario.h"
 #include "app/scenarios/ControllerOptions.h"
 #include "app/scenarios/Registry.h"
+#include "app/scenarios/SimulationOptions.h"
 #include "dynamics/IntegratorChain.h"
 #include "lp/tracking/TrackingLp.h"
 #include "trajectories/Sinusoid.h"
@@ -49,6 +50,7 @@ void checkRuntimeStudyOptions(const RuntimeStudyOptions& o) {
   if (o.solvers.empty()) throw std::invalid_argument("--solvers: at least one solver is required");
   for (const std::string& s : o.solvers) requireKnownSolver(s, "--solvers");
   parseFormulation(o.formulation, "--formulation");
+  requireCarriedInputBound("--umax", o.umax);
   if (!(std::isfinite(o.umax) && o.umax > 0.0))
     throw std::invalid_argument("--umax must be a finite number > 0, got " + numberText(o.umax));
   if (!(std::isfinite(o.dt) && o.dt > 0.0))
