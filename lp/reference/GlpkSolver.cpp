@@ -110,6 +110,18 @@ const char* glpkReturnText(int rc) {
   }
 }
 
+// Column j of `model` into GLPK's column j + 1 (`index`/`value` are 1-based scratch).
+void setGlpkColumn(glp_prob* P, const Model& model, int j, std::vector<int>& index, std::vector<double>& value) {
+  const int begin = model.A.colStart[j], len = model.A.colStart[j + 1] - begin;
+  index.resize(len + 1);
+  value.resize(len + 1);
+  for (int k = 0; k < len; ++k) {
+    index[k + 1] = model.A.rowIndex[begin + k] + 1;
+    value[k + 1] = model.A.value[begin + k];
+  }
+  glp_set_mat_col(P, j + 1, len, index.data(), value.data());
+}
+
 // Fills an empty glp_prob with `model` (minimise; bounds as GLPK bound types, see glpkBoundType
 // for readHugeAsInfinite; costs, offset, matrix). `index`/`value` are 1-based scratch.
 void fillProblem(glp_prob* P, const Model& model, std::vector<int>& index, std::vector<double>& value,
@@ -127,14 +139,7 @@ void fillProblem(glp_prob* P, const Model& model, std::vector<int>& index, std::
                      glpkBoundType(model.colLower[j], model.colUpper[j], readHugeAsInfinite),
                      model.colLower[j], model.colUpper[j]);
     glp_set_obj_coef(P, j + 1, model.cost[j]);
-    const int begin = model.A.colStart[j], len = model.A.colStart[j + 1] - begin;
-    index.resize(len + 1);
-    value.resize(len + 1);
-    for (int k = 0; k < len; ++k) {
-      index[k + 1] = model.A.rowIndex[begin + k] + 1;
-      value[k + 1] = model.A.value[begin + k];
-    }
-    glp_set_mat_col(P, j + 1, len, index.data(), value.data());
+    setGlpkColumn(P, model, j, index, value);
   }
   glp_set_obj_coef(P, 0, model.objectiveOffset);
 }
@@ -243,16 +248,7 @@ struct GlpkSolver::Impl {
     parm.tm_lim = ms >= static_cast<double>(INT_MAX) ? INT_MAX : std::max(1, static_cast<int>(ms));
   }
 
-  void setColumn(int j) {
-    const int begin = model.A.colStart[j], len = model.A.colStart[j + 1] - begin;
-    index.resize(len + 1);
-    value.resize(len + 1);
-    for (int k = 0; k < len; ++k) {
-      index[k + 1] = model.A.rowIndex[begin + k] + 1;
-      value[k + 1] = model.A.value[begin + k];
-    }
-    glp_set_mat_col(P, j + 1, len, index.data(), value.data());
-  }
+  void setColumn(int j) { setGlpkColumn(P, model, j, index, value); }
 
   // Replaces an unusable basis (wrong count of basics, singular, ill-conditioned).
   void repairBasis() {
