@@ -14,6 +14,23 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(LPCTL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LPCTL_BUILD_BENCH "Build the benchmarks (Google Benchmark)" ON)
 option(LPCTL_WITH_REFERENCE_SOLVERS "Build the GLPK and CLP adapters (tests, benchmarks)" ON)
+option(LPCTL_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer (CI's second test run)" OFF)
+option(LPCTL_FUZZ "libFuzzer targets fuzz_mps, fuzz_config, fuzz_plot_csv (clang; implies LPCTL_SANITIZE)" OFF)
+
+# Sanitizers for every target of ours (Simbody, GLPK, CLP stay as installed): any report ends the
+# program (-fno-sanitize-recover=all), so a test or a fuzz input with undefined behaviour fails.
+if(LPCTL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "LPCTL_FUZZ needs clang (libFuzzer), e.g. CXX=clang++-14")
+  endif()
+  set(LPCTL_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(LPCTL_SANITIZE)
+  # -O1 (after the build type's -O3): the sanitizers' advice, and half the compile time.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1 -O1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(GNUInstallDirs)
 
@@ -45,6 +62,9 @@ add_subdirectory(app)
 if(LPCTL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(LPCTL_BUILD_TESTS OR LPCTL_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(LPCTL_BUILD_BENCH)
   add_subdirectory(bench)

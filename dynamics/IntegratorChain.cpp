@@ -93,7 +93,7 @@ struct IntegratorChain::Impl {
     state = system.realizeTopology();
     input = system.guts().inputIndex();
     A.resize(n, n);
-    A.reserve(Eigen::VectorXi::Constant(n, 1));
+    A.reserve(::Eigen::VectorXi::Constant(n, 1));
     for (int i = 0; i + 1 < n; ++i) A.insert(i, i + 1) = 1.0;
     A.makeCompressed();
     x.setZero(n);
@@ -103,7 +103,7 @@ struct IntegratorChain::Impl {
     Value<Real>::updDowncast(s.updDiscreteVariable(SubsystemIndex(0), input)) = u;
   }
 
-  void restart(const Eigen::VectorXd& x0, double t0) {
+  void restart(const ::Eigen::VectorXd& x0, double t0) {
     state.setTime(t0);
     Vector& z = state.updZ();
     for (int i = 0; i < n; ++i) z[i] = x0[i];
@@ -127,13 +127,13 @@ struct IntegratorChain::Impl {
   detail::SampleAndHoldIntegrator integ;
   DiscreteVariableIndex input;
   State state;  // template state for reset()
-  Eigen::SparseMatrix<double> A;
-  Eigen::VectorXd x;
+  ::Eigen::SparseMatrix<double> A;
+  ::Eigen::VectorXd x;
 };
 
 IntegratorChain::IntegratorChain(int order, IntegratorSettings settings) : Plant(settings) {
   impl_ = std::make_unique<Impl>(checkedOrder(order), settings_);
-  impl_->restart(Eigen::VectorXd::Zero(order), 0.0);
+  impl_->restart(::Eigen::VectorXd::Zero(order), 0.0);
 }
 
 IntegratorChain::~IntegratorChain() = default;
@@ -143,7 +143,7 @@ IntegratorChain& IntegratorChain::operator=(IntegratorChain&&) noexcept = defaul
 int IntegratorChain::numStates() const { return impl_->n; }
 int IntegratorChain::order() const { return impl_->n; }
 
-void IntegratorChain::reset(const Eigen::VectorXd& x0, double t0) {
+void IntegratorChain::reset(const ::Eigen::VectorXd& x0, double t0) {
   requireFiniteVector(x0, impl_->n, "IntegratorChain initial state x0");
   if (!std::isfinite(t0)) {
     throw std::invalid_argument("IntegratorChain initial time t0 must be finite");
@@ -153,7 +153,7 @@ void IntegratorChain::reset(const Eigen::VectorXd& x0, double t0) {
   k_ = 0;
 }
 
-void IntegratorChain::step(const Eigen::VectorXd& u) {
+void IntegratorChain::step(const ::Eigen::VectorXd& u) {
   requireFiniteVector(u, 1, "IntegratorChain input u");
   Impl& c = *impl_;
   const double tNext = t0_ + static_cast<double>(k_ + 1) * settings_.sampleTime;
@@ -164,7 +164,7 @@ void IntegratorChain::step(const Eigen::VectorXd& u) {
   c.readState();
 }
 
-const Eigen::VectorXd& IntegratorChain::state() const { return impl_->x; }
+const ::Eigen::VectorXd& IntegratorChain::state() const { return impl_->x; }
 
 void IntegratorChain::model(LinearModel* out) const {
   const int n = impl_->n;

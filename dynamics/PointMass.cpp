@@ -56,8 +56,8 @@ struct PointMass::Impl {
   Force::Custom disturbance;  // InputDisturbance on the slider, added to `force`
   detail::SampleAndHoldIntegrator integ;
   State state;  // template state for reset()
-  Eigen::SparseMatrix<double> A;
-  Eigen::VectorXd x;
+  ::Eigen::SparseMatrix<double> A;
+  ::Eigen::VectorXd x;
 };
 
 PointMass::PointMass(double massKg, IntegratorSettings settings) : Plant(settings) {
@@ -70,7 +70,7 @@ PointMass::~PointMass() = default;
 PointMass::PointMass(PointMass&&) noexcept = default;
 PointMass& PointMass::operator=(PointMass&&) noexcept = default;
 
-void PointMass::reset(const Eigen::VectorXd& x0, double t0) {
+void PointMass::reset(const ::Eigen::VectorXd& x0, double t0) {
   requireFiniteVector(x0, 2, "PointMass initial state x0");
   if (!std::isfinite(t0)) throw std::invalid_argument("PointMass initial time t0 must be finite");
   impl_->restart(x0[0], x0[1], t0);
@@ -78,7 +78,7 @@ void PointMass::reset(const Eigen::VectorXd& x0, double t0) {
   k_ = 0;
 }
 
-void PointMass::step(const Eigen::VectorXd& u) {
+void PointMass::step(const ::Eigen::VectorXd& u) {
   requireFiniteVector(u, 1, "PointMass input u");
   Impl& m = *impl_;
   const double tNext = t0_ + static_cast<double>(k_ + 1) * settings_.sampleTime;
@@ -89,7 +89,7 @@ void PointMass::step(const Eigen::VectorXd& u) {
   m.readState();
 }
 
-const Eigen::VectorXd& PointMass::state() const { return impl_->x; }
+const ::Eigen::VectorXd& PointMass::state() const { return impl_->x; }
 
 void PointMass::model(LinearModel* out) const {
   detail::assignSparse(impl_->A, &out->A);

@@ -63,7 +63,7 @@ struct TwoLinkArm::Impl {
   }
 
   // Puts x = [θ1, θ2, θ̇1, θ̇2] into s (Q and U of the two pins, in mobilizer order).
-  static void writeState(const Eigen::VectorXd& xs, State& s) {
+  static void writeState(const ::Eigen::VectorXd& xs, State& s) {
     Vector& q = s.updQ();
     q[0] = xs[0];
     q[1] = xs[1];
@@ -72,7 +72,7 @@ struct TwoLinkArm::Impl {
     u[1] = xs[3];
   }
 
-  void restart(const Eigen::VectorXd& x0, double t0) {
+  void restart(const ::Eigen::VectorXd& x0, double t0) {
     state.setTime(t0);
     writeState(x0, state);
     tau1.setMobilityForce(state, 0.0);
@@ -94,33 +94,33 @@ struct TwoLinkArm::Impl {
 
   const State& current() const { return integ.getState(); }
 
-  const State& scratchAt(const Eigen::VectorXd& xs) const {
+  const State& scratchAt(const ::Eigen::VectorXd& xs) const {
     TwoLinkArm::requireFiniteVector(xs, 4, "TwoLinkArm query state x");
     writeState(xs, scratch);
     system.realize(scratch, Stage::Velocity);
     return scratch;
   }
 
-  Eigen::Matrix2d massMatrixOf(const State& s) const {
+  ::Eigen::Matrix2d massMatrixOf(const State& s) const {
     system.realize(s, Stage::Position);
     matter.calcM(s, M);
-    Eigen::Matrix2d H;
+    ::Eigen::Matrix2d H;
     H << M(0, 0), M(0, 1), M(1, 0), M(1, 1);
     return H;
   }
 
   // c = C(q, q̇) q̇: Simbody's inverse dynamics residual with zero applied force and zero
   // acceleration is exactly the velocity-dependent (Coriolis/centrifugal) generalized force.
-  Eigen::Vector2d coriolisOf(const State& s) const {
+  ::Eigen::Vector2d coriolisOf(const State& s) const {
     system.realize(s, Stage::Velocity);
     matter.calcResidualForceIgnoringConstraints(s, noMobilityForces, noBodyForces, zeroUdot, c);
-    return Eigen::Vector2d(c[0], c[1]);
+    return ::Eigen::Vector2d(c[0], c[1]);
   }
 
-  Eigen::Vector2d tipPositionOf(const State& s) const {
+  ::Eigen::Vector2d tipPositionOf(const State& s) const {
     system.realize(s, Stage::Position);
     const Vec3 p_GE = link2.findStationLocationInGround(s, tip_B);
-    return Eigen::Vector2d(p_GE[0], p_GE[1]);
+    return ::Eigen::Vector2d(p_GE[0], p_GE[1]);
   }
 
   // Simbody's station Jacobian JS of the tip (d v_GE / d u; for Pin joints q̇ = u, so it is also
@@ -128,9 +128,9 @@ struct TwoLinkArm::Impl {
   // calcStationJacobian at half its cost (measured: 7.4 k instructions and 8 allocations inside
   // Simbody for both columns, against 15.3 k and 19 for calcStationJacobian into a Matrix and
   // 10.9 k and 11 into a RowVector_<Vec3>). The planar part is the x and y rows.
-  Eigen::Matrix2d tipJacobianOf(const State& s) const {
+  ::Eigen::Matrix2d tipJacobianOf(const State& s) const {
     system.realize(s, Stage::Position);
-    Eigen::Matrix2d J;
+    ::Eigen::Matrix2d J;
     for (int j = 0; j < 2; ++j) {
       const Vec3 col = matter.multiplyByStationJacobian(s, link2.getMobilizedBodyIndex(), tip_B,
                                                         unitSpeed[j]);
@@ -140,10 +140,10 @@ struct TwoLinkArm::Impl {
     return J;
   }
 
-  Eigen::Vector2d tipVelocityOf(const State& s) const {
+  ::Eigen::Vector2d tipVelocityOf(const State& s) const {
     system.realize(s, Stage::Velocity);
     const Vec3 v_GE = link2.findStationVelocityInGround(s, tip_B);
-    return Eigen::Vector2d(v_GE[0], v_GE[1]);
+    return ::Eigen::Vector2d(v_GE[0], v_GE[1]);
   }
 
   double kineticEnergyOf(const State& s) const {
@@ -174,8 +174,8 @@ struct TwoLinkArm::Impl {
   // only 2 times but costs ~10 µs instead of ~2 µs in realize() overhead: measured, rejected.)
   Vector noMobilityForces, zeroUdot;
   Vector_<SpatialVec> noBodyForces;
-  Eigen::SparseMatrix<double> A;
-  Eigen::VectorXd x;
+  ::Eigen::SparseMatrix<double> A;
+  ::Eigen::VectorXd x;
 };
 
 namespace {
@@ -205,14 +205,14 @@ void requireArmParameters(const TwoLinkArmParameters& p) {
 TwoLinkArm::TwoLinkArm(TwoLinkArmParameters p, IntegratorSettings settings) : Plant(settings) {
   requireArmParameters(p);
   impl_ = std::make_unique<Impl>(p, settings_);
-  impl_->restart(Eigen::VectorXd::Zero(4), 0.0);
+  impl_->restart(::Eigen::VectorXd::Zero(4), 0.0);
 }
 
 TwoLinkArm::~TwoLinkArm() = default;
 TwoLinkArm::TwoLinkArm(TwoLinkArm&&) noexcept = default;
 TwoLinkArm& TwoLinkArm::operator=(TwoLinkArm&&) noexcept = default;
 
-void TwoLinkArm::reset(const Eigen::VectorXd& x0, double t0) {
+void TwoLinkArm::reset(const ::Eigen::VectorXd& x0, double t0) {
   requireFiniteVector(x0, 4, "TwoLinkArm initial state x0");
   if (!std::isfinite(t0)) throw std::invalid_argument("TwoLinkArm initial time t0 must be finite");
   impl_->restart(x0, t0);
@@ -220,7 +220,7 @@ void TwoLinkArm::reset(const Eigen::VectorXd& x0, double t0) {
   k_ = 0;
 }
 
-void TwoLinkArm::step(const Eigen::VectorXd& u) {
+void TwoLinkArm::step(const ::Eigen::VectorXd& u) {
   requireFiniteVector(u, 2, "TwoLinkArm input u (joint torques)");
   Impl& a = *impl_;
   const double tNext = t0_ + static_cast<double>(k_ + 1) * settings_.sampleTime;
@@ -233,12 +233,12 @@ void TwoLinkArm::step(const Eigen::VectorXd& u) {
   a.readState();
 }
 
-const Eigen::VectorXd& TwoLinkArm::state() const { return impl_->x; }
+const ::Eigen::VectorXd& TwoLinkArm::state() const { return impl_->x; }
 
 void TwoLinkArm::model(LinearModel* out) const {
   const Impl& a = *impl_;
-  const Eigen::Matrix2d Hinv = a.massMatrixOf(a.current()).inverse();  // closed-form 2 × 2
-  const Eigen::Vector2d c = a.coriolisOf(a.current());
+  const ::Eigen::Matrix2d Hinv = a.massMatrixOf(a.current()).inverse();  // closed-form 2 × 2
+  const ::Eigen::Vector2d c = a.coriolisOf(a.current());
   detail::assignSparse(a.A, &out->A);
   detail::zeroed(&out->B, 4, 2);
   out->B.bottomRows<2>() = Hinv;
@@ -248,35 +248,35 @@ void TwoLinkArm::model(LinearModel* out) const {
 
 IntegratorStats TwoLinkArm::integratorStats() const { return impl_->integ.stats(); }
 
-Eigen::Matrix2d TwoLinkArm::massMatrix() const { return impl_->massMatrixOf(impl_->current()); }
-Eigen::Vector2d TwoLinkArm::coriolis() const { return impl_->coriolisOf(impl_->current()); }
-Eigen::Vector2d TwoLinkArm::endEffectorPosition() const {
+::Eigen::Matrix2d TwoLinkArm::massMatrix() const { return impl_->massMatrixOf(impl_->current()); }
+::Eigen::Vector2d TwoLinkArm::coriolis() const { return impl_->coriolisOf(impl_->current()); }
+::Eigen::Vector2d TwoLinkArm::endEffectorPosition() const {
   return impl_->tipPositionOf(impl_->current());
 }
-Eigen::Matrix2d TwoLinkArm::endEffectorJacobian() const {
+::Eigen::Matrix2d TwoLinkArm::endEffectorJacobian() const {
   return impl_->tipJacobianOf(impl_->current());
 }
-Eigen::Vector2d TwoLinkArm::endEffectorVelocity() const {
+::Eigen::Vector2d TwoLinkArm::endEffectorVelocity() const {
   return impl_->tipVelocityOf(impl_->current());
 }
 double TwoLinkArm::kineticEnergy() const { return impl_->kineticEnergyOf(impl_->current()); }
 
-Eigen::Matrix2d TwoLinkArm::massMatrixAt(const Eigen::VectorXd& x) const {
+::Eigen::Matrix2d TwoLinkArm::massMatrixAt(const ::Eigen::VectorXd& x) const {
   return impl_->massMatrixOf(impl_->scratchAt(x));
 }
-Eigen::Vector2d TwoLinkArm::coriolisAt(const Eigen::VectorXd& x) const {
+::Eigen::Vector2d TwoLinkArm::coriolisAt(const ::Eigen::VectorXd& x) const {
   return impl_->coriolisOf(impl_->scratchAt(x));
 }
-Eigen::Vector2d TwoLinkArm::endEffectorPositionAt(const Eigen::VectorXd& x) const {
+::Eigen::Vector2d TwoLinkArm::endEffectorPositionAt(const ::Eigen::VectorXd& x) const {
   return impl_->tipPositionOf(impl_->scratchAt(x));
 }
-Eigen::Matrix2d TwoLinkArm::endEffectorJacobianAt(const Eigen::VectorXd& x) const {
+::Eigen::Matrix2d TwoLinkArm::endEffectorJacobianAt(const ::Eigen::VectorXd& x) const {
   return impl_->tipJacobianOf(impl_->scratchAt(x));
 }
-Eigen::Vector2d TwoLinkArm::endEffectorVelocityAt(const Eigen::VectorXd& x) const {
+::Eigen::Vector2d TwoLinkArm::endEffectorVelocityAt(const ::Eigen::VectorXd& x) const {
   return impl_->tipVelocityOf(impl_->scratchAt(x));
 }
-double TwoLinkArm::kineticEnergyAt(const Eigen::VectorXd& x) const {
+double TwoLinkArm::kineticEnergyAt(const ::Eigen::VectorXd& x) const {
   return impl_->kineticEnergyOf(impl_->scratchAt(x));
 }
 

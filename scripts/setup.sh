@@ -20,6 +20,8 @@ packages=(
   slurmd                         #   (tests/slurm/slurm-sweep.sh starts and stops its daemons)
   slurm-client                   #   sbatch, squeue, scontrol, sinfo
   munge                          #   Slurm's authentication daemon
+  clang-14                       # CI's fuzz build (libFuzzer targets, tests/fuzz)
+  libclang-rt-14-dev             # libFuzzer and the sanitizer runtimes for clang
 )
 
 missing=()

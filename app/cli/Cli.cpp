@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fstream>
 #include <iomanip>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -157,6 +158,29 @@ void readConfigFile(const std::string& path, const OptionTables& t, po::variable
 
 }  // namespace
 
+std::optional<OptionMap> commandLineOptions(const std::string& name, const std::vector<std::string>& args,
+                                            std::ostream& out) {
+  const Command* command = findByName(commands(), name);
+  if (command == nullptr) throw std::invalid_argument("unknown command '" + name + "'");
+  const OptionTables tables(*command);
+  po::variables_map vm;
+  const auto style = po::command_line_style::unix_style & ~po::command_line_style::allow_guessing;
+  po::store(po::command_line_parser(args).options(tables.all).positional(tables.positional)
+                .style(style).run(),
+            vm);
+  if (vm.count("unexpected"))
+    throw std::invalid_argument("unexpected argument '" +
+                                vm["unexpected"].as<std::vector<std::string>>().front() +
+                                "' (see lpctl " + name + " --help)");
+  if (vm["help"].as<bool>()) {
+    printHelp(*command, tables, out);
+    return std::nullopt;
+  }
+  if (vm.count("config")) readConfigFile(vm["config"].as<std::string>(), tables, &vm);
+  po::notify(vm);
+  return givenOptions(*command, vm);
+}
+
 int runCli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   lp::registerReferenceSolvers();  // --solver glpk|clp (lp/reference/ReferenceSolvers.h)
   if (argc < 2) {
@@ -180,24 +204,9 @@ int runCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   }
 
   try {
-    const OptionTables tables(*command);
-    po::variables_map vm;
-    const std::vector<std::string> args(argv + 2, argv + argc);
-    const auto style = po::command_line_style::unix_style & ~po::command_line_style::allow_guessing;
-    po::store(po::command_line_parser(args).options(tables.all).positional(tables.positional)
-                  .style(style).run(),
-              vm);
-    if (vm.count("unexpected"))
-      throw std::invalid_argument("unexpected argument '" +
-                                  vm["unexpected"].as<std::vector<std::string>>().front() +
-                                  "' (see lpctl " + name + " --help)");
-    if (vm["help"].as<bool>()) {
-      printHelp(*command, tables, out);
-      return kExitOk;
-    }
-    if (vm.count("config")) readConfigFile(vm["config"].as<std::string>(), tables, &vm);
-    po::notify(vm);
-    return command->run(givenOptions(*command, vm), out, err);
+    const std::optional<OptionMap> given = commandLineOptions(name, {argv + 2, argv + argc}, out);
+    if (!given) return kExitOk;  // --help
+    return command->run(*given, out, err);
   } catch (const po::error& e) {
     err << "lpctl " << name << ": " << e.what() << " (see lpctl " << name << " --help)\n";
     return kExitBadInput;

@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,13 @@ struct Command {
 
 // `lpctl SCENARIO`: runScenario() with files, and the summary line (app/cli/ScenarioCommand.cpp).
 Command scenarioCommand(const ScenarioDescriptor& scenario);
+
+// What runCli does before it runs command `name`: `args` (argv after the command name) and the
+// --config file they name (the command line wins) -> the options given, as text; or, for --help,
+// the command's help written to `out` and nullopt. Throws std::invalid_argument or
+// boost::program_options::error (a std::logic_error) for bad input, an unknown command included.
+std::optional<OptionMap> commandLineOptions(const std::string& name, const std::vector<std::string>& args,
+                                            std::ostream& out);
 
 // The other commands' options and runs (Command::run's contract); Cli.cpp lists them.
 std::vector<OptionSpec> lpOptions();  // app/cli/LpCommand.cpp

@@ -149,9 +149,11 @@ bool OptionValues::flag(const std::string& name) const { return has(name) && at(
 
 OptionValues parseOptions(const std::vector<OptionSpec>& specs, const OptionMap& given,
                           const std::string& command) {
-  for (const auto& [name, text] : given)
+  for (const auto& entry : given) {  // (a lambda may not capture a structured binding in C++17)
+    const std::string& name = entry.first;
     if (std::none_of(specs.begin(), specs.end(), [&](const OptionSpec& s) { return s.name == name; }))
       throw std::invalid_argument("unknown option --" + name + " (see lpctl " + command + " --help)");
+  }
   OptionValues out;
   for (const OptionSpec& s : specs) {
     const auto it = given.find(s.name);

@@ -1,7 +1,8 @@
 # CTest entry `consumer`: the exported CMake package works for a project outside this tree
 # (install into a temporary prefix, find_package(lpctl), build and run tests/consumer).
 # Included from tests/CMakeLists.txt; the work happens in tests/consumer/run.cmake.
-if(TARGET lpctl_lp AND TARGET lpctl_dynamics AND TARGET lpctl_trajectories AND TARGET lpctl)
+# Not in the sanitizer build (its libraries need the sanitizer runtime the consumer does not link).
+if(TARGET lpctl_lp AND TARGET lpctl_dynamics AND TARGET lpctl_trajectories AND TARGET lpctl AND NOT LPCTL_SANITIZE)
   add_test(NAME consumer
     COMMAND ${CMAKE_COMMAND}
       -DBUILD_DIR=${PROJECT_BINARY_DIR}
