@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <optional>
@@ -18,8 +19,6 @@
 namespace po = boost::program_options;
 
 namespace app {
-
-namespace {
 
 // The commands in `lpctl --help` order: the registry's scenarios, then the others.
 const std::vector<Command>& commands() {
@@ -50,6 +49,8 @@ const std::vector<Command>& commands() {
   return all;
 }
 
+namespace {
+
 
 std::string overview() {
   std::ostringstream os;
@@ -63,8 +64,16 @@ std::string overview() {
      << "--name NAME, default the scenario's name). Options may also come from an INI file\n"
      << "(--config FILE, lines 'option = value'); the command line wins.\n\n"
      << "Exit codes: 0 ok; 1 lp: LP not optimal; 2 bad input (no files written);\n"
-     << "            3 some per-sample LPs failed (files written); 4 other failure during a run.\n";
+     << "            3 some per-sample LPs failed (files written); 4 the run failed (files up to the\n"
+     << "            failed sample, if any); 130/143 stopped by SIGINT/SIGTERM (files up to that sample).\n";
   return os.str();
+}
+
+// What bare `lpctl` prints: three lines, the full overview is `lpctl --help`.
+std::string shortUsage() {
+  return "lpctl: missing scenario\n"
+         "Usage: lpctl <scenario> [options]   scenarios: " + joinNames(commands()) + "\n"
+         "       lpctl --help (overview), lpctl <scenario> --help (its options)\n";
 }
 
 constexpr unsigned kLineLength = 110;
@@ -145,12 +154,22 @@ OptionMap givenOptions(const Command& c, const po::variables_map& vm) {
 }
 
 void readConfigFile(const std::string& path, const OptionTables& t, po::variables_map* vm) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw std::invalid_argument("--config '" + path + "': is a folder, expected an INI file");
   std::ifstream f(path);
   if (!f)
     throw std::invalid_argument("--config '" + path + "': cannot read the file (" +
                                 std::strerror(errno) + ")");
   try {
     po::store(po::parse_config_file(f, t.config, false), *vm);
+    if (f.bad())
+      throw std::invalid_argument("--config '" + path + "': cannot read the file (" + std::strerror(errno) + ")");
+  } catch (const po::error_with_option_name& e) {
+    // Name the option as on the command line (boost names a config key without the dashes).
+    std::string option = e.get_option_name();
+    if (!option.empty() && option[0] != '-') option = "--" + option;
+    throw std::invalid_argument("--config '" + path + "': " + (option.empty() ? "" : option + ": ") + e.what());
   } catch (const po::error& e) {
     throw std::invalid_argument("--config '" + path + "': " + e.what());
   }
@@ -184,7 +203,7 @@ std::optional<OptionMap> commandLineOptions(const std::string& name, const std::
 int runCli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   lp::registerReferenceSolvers();  // --solver glpk|clp (lp/reference/ReferenceSolvers.h)
   if (argc < 2) {
-    err << "lpctl: missing scenario (expected one of " << joinNames(commands()) << ")\n\n" << overview();
+    err << shortUsage();
     return kExitBadInput;
   }
   const std::string name = argv[1];
@@ -208,13 +227,13 @@ int runCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
     if (!given) return kExitOk;  // --help
     return command->run(*given, out, err);
   } catch (const po::error& e) {
-    err << "lpctl " << name << ": " << e.what() << " (see lpctl " << name << " --help)\n";
+    err << "lpctl " << name << ": " << oneLine(e.what()) << " (see lpctl " << name << " --help)\n";
     return kExitBadInput;
   } catch (const std::invalid_argument& e) {
-    err << "lpctl " << name << ": " << e.what() << "\n";
+    err << "lpctl " << name << ": " << oneLine(e.what()) << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
-    err << "lpctl " << name << ": failed: " << e.what() << "\n";
+    err << "lpctl " << name << ": failed: " << oneLine(e.what()) << "\n";
     return kExitRunFailure;
   }
 }

@@ -30,6 +30,10 @@ struct Command {
   std::function<int(const OptionMap& given, std::ostream& out, std::ostream& err)> run;
 };
 
+// Every `lpctl NAME` command, in `lpctl --help` order: the registry's scenarios, then lp,
+// runtime-study and plot (app/cli/Cli.cpp). Tests walk it (the table of bad input).
+const std::vector<Command>& commands();
+
 // `lpctl SCENARIO`: runScenario() with files, and the summary line (app/cli/ScenarioCommand.cpp).
 Command scenarioCommand(const ScenarioDescriptor& scenario);
 

@@ -70,9 +70,22 @@ std::string rangeText(const OptionSpec& s) {
   return std::to_string(s.min) + ".." + std::to_string(s.max);
 }
 
+bool hasNumberRange(const OptionSpec& s) {
+  return s.minNumber != -std::numeric_limits<double>::infinity() ||
+         s.maxNumber != std::numeric_limits<double>::infinity();
+}
+
+std::string numberRangeText(const OptionSpec& s) {
+  return "in [" + numberText(s.minNumber) + ", " + numberText(s.maxNumber) + "]";
+}
+
 void checkNumber(const OptionSpec& s, double v, int entry) {
-  if (satisfies(v, s.rule)) return;
   const std::string unit = s.unit.empty() ? "" : " (" + s.unit + ")";
+  if (satisfies(v, s.rule) && hasNumberRange(s) && !(v >= s.minNumber && v <= s.maxNumber))
+    throw std::invalid_argument(dashed(s.name) + (entry == 0 ? "" : " entry " + std::to_string(entry)) +
+                                " must be " + numberRangeText(s) + unit + ", got " + numberText(v) +
+                                (s.note.empty() ? "" : " (" + s.note + ")"));
+  if (satisfies(v, s.rule)) return;
   if (entry == 0)
     throw std::invalid_argument(dashed(s.name) + " must be a finite number " + ruleText(s.rule) +
                                 unit + ", got " + numberText(v));
@@ -118,6 +131,7 @@ std::string helpText(const OptionSpec& s) {
   const bool list = s.kind == OptionKind::kNumberList || s.kind == OptionKind::kIntegerList;
   if (s.rule != NumberRule::kAny) h += std::string(list ? ", every entry " : ", ") + ruleText(s.rule);
   if (hasRange(s)) h += std::string(list ? ", integers in " : ", integer in ") + rangeText(s);
+  if (hasNumberRange(s)) h += std::string(list ? ", every entry " : ", ") + numberRangeText(s);
   if (!s.note.empty()) h += "; " + s.note;
   return h;
 }
@@ -193,6 +207,20 @@ OptionValues parseOptions(const std::vector<OptionSpec>& specs, const OptionMap&
       case OptionKind::kFlag: v.flag = isGiven && parseFlag(v.text, option); break;
     }
     out.values_.emplace(s.name, std::move(v));
+  }
+  return out;
+}
+
+std::string oneLine(const std::string& message) {
+  std::string out;
+  std::size_t pos = 0;
+  while (pos < message.size()) {
+    std::size_t end = message.find('\n', pos);
+    if (end == std::string::npos) end = message.size();
+    std::size_t a = message.find_first_not_of(" \t\r", pos), b = end;
+    while (b > pos && (message[b - 1] == ' ' || message[b - 1] == '\t' || message[b - 1] == '\r')) --b;
+    if (a != std::string::npos && a < b) out += (out.empty() ? "" : "; ") + message.substr(a, b - a);
+    pos = end + 1;
   }
   return out;
 }

@@ -57,6 +57,10 @@ struct OptionSpec {
   std::string help;           // what it means (the help adds the unit, the rule and `note`)
   std::string note;           // said after the rule, e.g. "the default is 2 pi"; "" = nothing
   NumberRule rule = NumberRule::kAny;           // kNumber, kNumberList (every entry)
+  // kNumber, kNumberList (every entry): also within [minNumber, maxNumber] (e.g. a plant
+  // parameter's [1e-100, 1e100]); the defaults leave the rule alone.
+  double minNumber = -std::numeric_limits<double>::infinity();
+  double maxNumber = std::numeric_limits<double>::infinity();
   long min = std::numeric_limits<long>::min();  // kInteger, kIntegerList (every entry): [min, max]
   long max = std::numeric_limits<long>::max();
   std::string valueName = "VALUE";              // placeholder in the help: --dt VALUE
@@ -140,6 +144,10 @@ std::string joinNames(const Range& range) {
 // The shortest text that reads back as v, %g style ("0.001", "6.283185307179586", "2e+08",
 // "inf"): defaults and values in messages.
 std::string numberText(double v);
+
+// `message` as one line (each line break and the blanks around it become "; "; a trailing one
+// goes): every error lpctl prints is one line, whatever a library put in its exception text.
+std::string oneLine(const std::string& message);
 
 // Checks of names that several commands accept, in one place:
 // unless `name` is one of lp::availableSolvers(), throws naming `option` and the known solvers;

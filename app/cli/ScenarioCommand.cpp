@@ -5,6 +5,7 @@
 
 #include "app/cli/Command.h"
 #include "app/cli/ExitCodes.h"
+#include "app/run/Interruption.h"
 #include "app/run/RunScenario.h"
 #include "app/scenarios/Registry.h"
 
@@ -25,6 +26,9 @@ void printSummary(const std::string& name, const RunOutcome& o, std::ostream& ou
     out << (i == 0 ? "; max |e|: " : ", ") << "x" << i + 1 << " " << s.stateError[i].max << " "
         << o.stateUnits[i];
   if (s.stateError.size() > 4) out << ", ...";
+  if (!s.stateError.empty())
+    out << "; worst state x" << s.worstState + 1 << ": max error " << s.stateError[s.worstState].max
+        << " " << o.stateUnits[s.worstState] << " at t = " << s.worstStateTime << " s";
   if (s.hasEndEffector) out << "; end effector " << s.endEffectorError.max << " m";
   out << "; max |u| " << s.maxAbsU << " " << o.inputUnits.front();
   if (s.hasLp) {
@@ -53,15 +57,23 @@ Command scenarioCommand(const ScenarioDescriptor& scenario) {
     RunRequest request;
     request.writeFiles = true;
     request.log = &err;
+    request.stopOnSignals = true;
     const RunOutcome o = runScenario(name, given, request);
-    if (o.exitCode == kExitBadInput || o.exitCode == kExitRunFailure) {
-      err << "lpctl " << name << ": " << o.message << "\n";
-      return o.exitCode;
-    }
-    printSummary(name, o, out);
-    if (o.exitCode == kExitLpFailure)
+    const bool ran = o.exitCode != kExitBadInput && (o.exitCode != kExitRunFailure || o.end == RunEnd::kFailed);
+    if (ran) printSummary(name, o, out);
+    const std::string kept = " (the files hold samples 0.." + std::to_string(o.endSample) + ")";
+    if (!ran || o.end == RunEnd::kFailed) {
+      err << "lpctl " << name << ": " << o.message << (ran ? kept : "") << "\n";
+    } else if (o.end == RunEnd::kInterrupted) {
+      err << "lpctl " << name << ": interrupted by " << signalName(o.signal) << " after sample "
+          << o.endSample << " (t = " << o.endTime << " s)" << kept << "; exit code " << o.exitCode << "\n";
+    } else if (o.end == RunEnd::kStoppedOnLpFailure) {
+      err << "lpctl " << name << ": stopped at sample " << o.endSample << " (t = " << o.endTime
+          << " s), whose LP did not end optimal (--on-infeasible stop)" << kept << "; exit code 3\n";
+    } else if (o.exitCode == kExitLpFailure) {
       err << "lpctl " << name << ": " << o.failedLps
           << " sample LP(s) did not end optimal (statuses in the CSV); exit code 3\n";
+    }
     return o.exitCode;
   };
   return c;

@@ -2,15 +2,18 @@
 
 #include <cerrno>
 #include <chrono>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <system_error>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "app/output/Csv.h"
+#include "app/output/TemporaryFile.h"
 
 namespace app {
 
@@ -18,26 +21,68 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void removeQuietly(const std::string& path) {
-  std::error_code ec;
-  fs::remove(path, ec);
+// An exclusive flock(2) of a folder, held while a run's pair is renamed into it.
+class FolderLock {
+ public:
+  explicit FolderLock(const std::string& dir) : fd_(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
+    if (fd_ < 0) throw std::runtime_error("cannot open the folder " + dir + ": " + std::strerror(errno));
+    while (::flock(fd_, LOCK_EX) != 0) {
+      if (errno == EINTR) continue;
+      const int e = errno;
+      ::close(fd_);
+      throw std::runtime_error("cannot lock the folder " + dir + ": " + std::strerror(e));
+    }
+  }
+  ~FolderLock() { ::close(fd_); }  // closing releases the lock
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_;
+};
+
+// Throws when `target` exists as something a file cannot be renamed over (a folder).
+void requireReplaceable(const std::string& target) {
+  struct stat st;
+  if (::lstat(target.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    throw std::runtime_error(target + " is a folder: cannot replace it with the new file");
 }
 
-void writeToFile(const std::string& path, const std::function<void(std::ostream&)>& writer) {
-  std::ofstream f(path, std::ios::binary | std::ios::trunc);
-  if (!f) throw std::runtime_error("cannot create " + path + ": " + std::strerror(errno));
-  writer(f);
-  f.flush();
-  if (!f) throw std::runtime_error("write failed on " + path);
-  f.close();
-  if (f.fail()) throw std::runtime_error("closing " + path + " failed");
-}
+// A hard link to the file at `target` (if there is one), taken before it is replaced so that
+// it can be put back; the destructor removes the link.
+class Backup {
+ public:
+  explicit Backup(const std::string& target) : target_(target) {
+    struct stat st;
+    existed_ = ::lstat(target.c_str(), &st) == 0;
+    if (!existed_) return;
+    for (int attempt = 0; attempt < 100; ++attempt) {
+      const std::string name = temporaryNameFor(target);
+      if (::link(target.c_str(), name.c_str()) == 0) {
+        path_ = name;
+        return;
+      }
+      if (errno != EEXIST) return;
+    }
+  }
+  ~Backup() {
+    if (!path_.empty()) ::unlink(path_.c_str());
+  }
+  Backup(const Backup&) = delete;
+  Backup& operator=(const Backup&) = delete;
+  // Puts the target back as it was: the earlier file, or no file if there was none. False when
+  // the earlier file could not be linked (a file system without hard links) or renamed back.
+  bool restore() {
+    if (!existed_) return ::unlink(target_.c_str()) == 0;
+    if (path_.empty() || ::rename(path_.c_str(), target_.c_str()) != 0) return false;
+    path_.clear();
+    return true;
+  }
 
-void renameInto(const std::string& from, const std::string& to) {
-  std::error_code ec;
-  fs::rename(from, to, ec);
-  if (ec) throw std::runtime_error("cannot rename " + from + " to " + to + ": " + ec.message());
-}
+ private:
+  std::string target_, path_;
+  bool existed_ = false;
+};
 
 }  // namespace
 
@@ -58,47 +103,59 @@ void prepareOutputFolder(const std::string& dir) {
   }
   if (!fs::is_directory(dir, ec))
     throw std::invalid_argument("--out '" + dir + "': exists but is not a folder");
-  // Root may write where permissions say no, so ask the file system rather than the mode bits.
-  const std::string probe =
-      (fs::path(dir) / (".lpctl-write-test-" + std::to_string(::getpid()) + ".tmp")).string();
-  std::FILE* f = std::fopen(probe.c_str(), "wb");
-  if (f == nullptr)
+  // Root may write where permissions say no, so ask the file system rather than the mode bits;
+  // the probe is a temporary like the real ones (removed by its destructor).
+  try {
+    TemporaryFile probe((fs::path(dir) / ".lpctl-write-test").string());
+  } catch (const std::runtime_error& e) {
     throw std::invalid_argument("--out '" + dir + "': the output folder is not writable (" +
-                                std::strerror(errno) + ")");
-  std::fclose(f);
-  removeQuietly(probe);
+                                e.what() + ")");
+  }
 }
 
 void writeFileAtomically(const std::string& path,
                          const std::function<void(std::ostream&)>& writer) {
-  const std::string tmp = path + ".tmp";
   try {
-    writeToFile(tmp, writer);
-    renameInto(tmp, path);
+    TemporaryFile tmp(path);
+    writer(tmp.stream());
+    tmp.finish();
+    requireReplaceable(path);
+    tmp.renameOverTarget();
+    syncFolder(folderOf(path));
   } catch (const std::exception& e) {
-    removeQuietly(tmp);
     throw std::runtime_error(path + ": " + e.what());
   }
 }
 
 void writeRunFiles(const std::string& csv, const std::string& json, const Recorder& record,
                    const std::function<void(std::ostream&, double)>& writeJson) {
-  const std::string csvTmp = csv + ".tmp", jsonTmp = json + ".tmp";
-  bool csvRenamed = false;
   try {
     const auto start = std::chrono::steady_clock::now();
-    writeToFile(csvTmp, [&](std::ostream& o) { writeCsv(o, record); });
+    TemporaryFile csvTmp(csv);
+    writeCsv(csvTmp.stream(), record);
+    csvTmp.finish();
     const double csvSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    writeToFile(jsonTmp, [&](std::ostream& o) { writeJson(o, csvSeconds); });
-    renameInto(csvTmp, csv);
-    csvRenamed = true;
-    renameInto(jsonTmp, json);
+    TemporaryFile jsonTmp(json);
+    writeJson(jsonTmp.stream(), csvSeconds);
+    jsonTmp.finish();
+
+    const std::string dir = folderOf(csv);
+    const FolderLock lock(dir);
+    requireReplaceable(csv);
+    requireReplaceable(json);
+    Backup previousCsv(csv);
+    csvTmp.renameOverTarget();
+    try {
+      jsonTmp.renameOverTarget();
+    } catch (...) {
+      if (!previousCsv.restore())
+        throw std::runtime_error(json + ": cannot rename the new JSON into place, and the earlier " +
+                                 csv + " could not be restored (the new CSV is in its place)");
+      throw;
+    }
+    syncFolder(dir);
   } catch (const std::exception& e) {
-    removeQuietly(csvTmp);
-    removeQuietly(jsonTmp);
-    // A CSV renamed just before the JSON rename failed would otherwise be left without summary.
-    if (csvRenamed) removeQuietly(csv);
     throw std::runtime_error(std::string("writing the run files failed: ") + e.what());
   }
 }

@@ -3,6 +3,8 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "app/run/Interruption.h"
+
 namespace app {
 
 namespace {
@@ -37,6 +39,17 @@ Json runTime(const RunTiming& tm, double csvWriteSeconds) {
               {"reference", tm.reference},   {"controller", tm.controller},
               {"recording", tm.recording},   {"csv_write", csvWriteSeconds},
               {"total", tm.setup + tm.loop + csvWriteSeconds}};
+}
+
+Json endBlock(const RunReport& r) {
+  const bool early = r.end != RunEnd::kCompleted;
+  Json j;
+  j["reason"] = toString(r.end);
+  j["last_sample"] = early ? Json(r.endSample) : Json(nullptr);
+  j["t_s"] = early ? Json(r.endTime) : Json(nullptr);
+  j["signal"] = r.end == RunEnd::kInterrupted ? Json(signalName(r.endSignal)) : Json(nullptr);
+  j["message"] = r.endMessage;
+  return j;
 }
 
 }  // namespace
@@ -74,6 +87,16 @@ Json runJson(const RunReport& report) {
     e["effort_unit"] = report.inputUnits[i] + "·s";
     j["input"].push_back(e);
   }
+  if (!sum.stateError.empty()) {
+    const int w = sum.worstState;
+    Json e;
+    e["state"] = "x" + std::to_string(w + 1);
+    e["unit"] = report.stateUnits[w];
+    e.update(errorStats(sum.stateError[w]));
+    e["sample"] = sum.worstStateSample;
+    e["t_s"] = sum.worstStateTime;
+    j["worst_tracked_state"] = e;
+  }
   j["max_abs_u"] = sum.maxAbsU;
   j["max_abs_u_unit"] = report.inputUnits.front();
   j["samples_at_input_bound"] = sum.samplesAtInputBound;
@@ -89,6 +112,10 @@ Json runJson(const RunReport& report) {
                          {"steps_attempted", report.integrator.stepsAttempted},
                          {"realizations", report.integrator.realizations}};
   j["run_time_s"] = runTime(report.timing, report.csvWriteSeconds);
+  j["samples_recorded"] = sum.numSamples;
+  j["interrupted"] = report.end == RunEnd::kInterrupted;
+  j["failed"] = report.end == RunEnd::kFailed;
+  j["end"] = endBlock(report);
   return j;
 }
 

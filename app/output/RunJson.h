@@ -4,8 +4,12 @@
 //   scenario, name, controller, exit_code,
 //   parameters {…as the scenario's option groups and descriptor put them…},
 //   tracking_error [{state, unit, max, rms}], end_effector_error {unit, max, rms} (arm only),
+//   worst_tracked_state {state, unit, max, rms, sample, t_s},
 //   input [{input, unit, max_abs, effort, effort_unit}], max_abs_u, max_abs_u_unit,
-//   samples_at_input_bound, lp {…} (LP controllers only), integrator {…}, run_time_s {…}
+//   samples_at_input_bound, lp {…} (LP controllers only), integrator {…}, run_time_s {…},
+//   samples_recorded (the CSV's rows), interrupted, failed,
+//   end {reason (completed | interrupted | stopped_on_lp_failure | failed), last_sample, t_s,
+//        signal, message} (how the loop ended; last_sample and t_s null for a completed run)
 #pragma once
 
 #include <iosfwd>
@@ -36,6 +40,11 @@ struct RunReport {
   // Write lp.non_optimal_samples ([[first, last], ...] sample ranges): horizon-controller runs
   // (the one-step runs' JSON keeps the keys it had).
   bool listNonOptimalSamples = false;
+  RunEnd end = RunEnd::kCompleted;  // how the loop ended, and for early ends:
+  int endSample = -1;               // the last sample kept
+  double endTime = 0.0;             // its time, s
+  int endSignal = 0;                // kInterrupted: the signal
+  std::string endMessage;           // kFailed: why
 };
 
 Json runJson(const RunReport& report);

@@ -34,7 +34,12 @@ RunSummary summarize(const Recorder& rec, double dt, double umax) {
   for (int i = 0; i < n; ++i) {
     s.stateError[i].max = e.row(i).cwiseAbs().maxCoeff();
     s.stateError[i].rms = std::sqrt(e.row(i).squaredNorm() / N);
+    if (s.stateError[i].max > s.stateError[s.worstState].max) s.worstState = i;
   }
+  Eigen::Index worstSample = 0;
+  e.row(s.worstState).cwiseAbs().maxCoeff(&worstSample);
+  s.worstStateSample = static_cast<int>(worstSample);
+  s.worstStateTime = rec.time()[s.worstStateSample];
 
   int ee[4];
   for (int i = 0; i < 4; ++i) ee[i] = rec.extraIndex(csv::kEndEffector[i]);

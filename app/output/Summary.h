@@ -19,6 +19,11 @@ struct ErrorStats {
 struct RunSummary {
   int numSamples = 0;                  // K + 1 rows
   std::vector<ErrorStats> stateError;  // per state i, e = x_i − x_d,i over all K + 1 samples
+  // The worst-tracked state: the index i of the largest stateError[i].max (the first on ties)
+  // and the sample k where |x_i − x_d,i| reaches it.
+  int worstState = 0;
+  int worstStateSample = 0;
+  double worstStateTime = 0.0;  // t of that sample, s
   // When the record has the end-effector columns (app/output/CsvColumns.h, the arm):
   bool hasEndEffector = false;
   ErrorStats endEffectorError;         // e = |p − p_ref| (Euclidean, m) over all samples

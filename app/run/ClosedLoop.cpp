@@ -1,6 +1,7 @@
 #include "app/run/ClosedLoop.h"
 
 #include <chrono>
+#include <exception>
 #include <ostream>
 
 namespace app {
@@ -16,6 +17,16 @@ double secondsBetween(Clock::time_point a, Clock::time_point b) {
 constexpr int kMaxReportedFailures = 20;
 
 }  // namespace
+
+const char* toString(RunEnd end) {
+  switch (end) {
+    case RunEnd::kCompleted: return "completed";
+    case RunEnd::kInterrupted: return "interrupted";
+    case RunEnd::kStoppedOnLpFailure: return "stopped_on_lp_failure";
+    case RunEnd::kFailed: return "failed";
+  }
+  return "?";
+}
 
 RunResult runClosedLoop(const ClosedLoopParts& parts, double dt, int numSamples, std::ostream& log) {
   dynamics::Plant& plant = *parts.plant;
@@ -66,14 +77,17 @@ RunResult runClosedLoop(const ClosedLoopParts& parts, double dt, int numSamples,
     in.dt = dt;
     const ControlStats stats = controller.control(in, &u);
     const auto t3 = Clock::now();
-    if (stats.hasLp && stats.status != lp::Status::kOptimal) {
-      // Keep going with the previous sample's input; the status is recorded and the caller
-      // turns any failure into a non-zero exit code.
+    const bool lpFailed = stats.hasLp && stats.status != lp::Status::kOptimal;
+    const bool stopOnLp = lpFailed && parts.onLpFailure == LpFailurePolicy::kStop;
+    if (lpFailed) {
+      // The previous sample's input is held; the status is recorded and the caller turns any
+      // failure into a non-zero exit code.
       ++result.failedLps;
       u = uHeld;
       if (result.failedLps <= kMaxReportedFailures)
         log << "lpctl: LP failed at sample " << k << " (t = " << t << " s): status "
-            << lp::toString(stats.status) << "; holding the previous input\n";
+            << lp::toString(stats.status)
+            << (stopOnLp ? "; stopping the run (--on-infeasible stop)\n" : "; holding the previous input\n");
     }
     uHeld = u;
     rec.record(k, t, x, xd, u, stats);
@@ -82,13 +96,29 @@ RunResult runClosedLoop(const ClosedLoopParts& parts, double dt, int numSamples,
     for (std::size_t c = 0; c < parts.columns.size(); ++c)
       parts.columns[c]->record(sample, extras + extraOffset[c]);
     const auto t4 = Clock::now();
-    if (k < lastStep) plant.step(u);
-    const auto t5 = Clock::now();
     tm.reference += secondsBetween(t0, t1);
     tm.model += secondsBetween(t1, t2);
     tm.controller += secondsBetween(t2, t3);
     tm.recording += secondsBetween(t3, t4);
-    tm.plantStep += secondsBetween(t4, t5);
+    const int stopSignal = parts.stopRequest != nullptr ? *parts.stopRequest : 0;
+    if (k < lastStep && (stopOnLp || stopSignal != 0)) {
+      result.end = stopOnLp ? RunEnd::kStoppedOnLpFailure : RunEnd::kInterrupted;
+      result.signal = stopOnLp ? 0 : stopSignal;
+    } else if (k < lastStep) {
+      try {
+        plant.step(u);
+      } catch (const std::exception& e) {
+        result.end = RunEnd::kFailed;
+        result.endMessage = e.what();
+      }
+      tm.plantStep += secondsBetween(t4, Clock::now());
+    }
+    if (result.end != RunEnd::kCompleted) {
+      result.endSample = k;
+      result.endTime = t;
+      rec.truncate(k + 1);
+      break;
+    }
   }
   tm.loop = secondsBetween(loopStart, Clock::now());
   result.integrator = plant.integratorStats();

@@ -7,14 +7,23 @@
 // row has an input) but never applied. A run starts at ClosedLoopParts::x0 if given, else at
 // x_d(0) + x0Offset (on the reference without an offset).
 //
-// A failed LP (status other than optimal) does not stop the run: the sample index, time and
-// status go to `log` (the first 20, then a count), the input is held at the previous sample's u
-// (zero at k = 0), the status is recorded, and the caller turns failedLps > 0 into exit code 3.
+// A failed LP (status other than optimal): the sample index, time and status go to `log` (the
+// first 20, then a count), the input is held at the previous sample's u (zero at k = 0) and the
+// status is recorded; with LpFailurePolicy::kHold (default) the run goes on and the caller turns
+// failedLps > 0 into exit code 3, with kStop the run ends after that sample.
+// The run also ends early, keeping the samples recorded so far (the record is truncated to
+// them, RunResult::end says why):
+//   - when *ClosedLoopParts::stopRequest becomes non-zero (a signal, app/run/Interruption.h):
+//     after the sample in progress is recorded, before the plant is stepped;
+//   - when plant.step throws (integrator failure, non-finite state; dynamics names the sample):
+//     the sample whose step failed is the last one kept.
 // Inside the loop nothing allocates and nothing is written (the record is preallocated).
 #pragma once
 
+#include <csignal>
 #include <iosfwd>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "app/control/Controller.h"
@@ -36,11 +45,32 @@ struct RunTiming {
   double recording = 0.0;   // Recorder::record and the extra columns
 };
 
+// How a run ended.
+enum class RunEnd {
+  kCompleted,         // all samples
+  kInterrupted,       // a stop request (SIGINT/SIGTERM)
+  kStoppedOnLpFailure,  // an LP not optimal under LpFailurePolicy::kStop
+  kFailed,            // plant.step threw
+};
+// "completed", "interrupted", "stopped_on_lp_failure", "failed" (the JSON's end.reason).
+const char* toString(RunEnd end);
+
+// What the loop does after a sample whose LP did not end optimal (--on-infeasible).
+enum class LpFailurePolicy {
+  kHold,  // hold the previous input and go on
+  kStop,  // hold the previous input for the record and end the run after this sample
+};
+
 struct RunResult {
-  std::unique_ptr<Recorder> record;
+  std::unique_ptr<Recorder> record;  // the samples recorded (all, or up to the early end)
   RunTiming timing;          // setup is the caller's (left 0 here)
   int failedLps = 0;         // samples whose LP did not end optimal
   dynamics::IntegratorStats integrator;  // Simbody integrator work over the run
+  RunEnd end = RunEnd::kCompleted;
+  int endSample = -1;      // early ends: the last sample recorded (k), else -1
+  double endTime = 0.0;    // early ends: its time t_k, s
+  int signal = 0;          // kInterrupted: the signal number that was requested
+  std::string endMessage;  // kFailed: what plant.step threw
 };
 
 // What one loop runs on; the caller keeps ownership.
@@ -51,10 +81,13 @@ struct ClosedLoopParts {
   std::vector<SampleColumns*> columns;  // extra CSV columns, in order
   bool recordsLp = false;               // record the LP statistics (LP controllers)
   std::vector<double> x0, x0Offset;     // the start (n entries each, or empty; see above)
+  LpFailurePolicy onLpFailure = LpFailurePolicy::kHold;
+  // Polled after every sample; non-zero (a signal number) ends the run. Null: never.
+  const volatile std::sig_atomic_t* stopRequest = nullptr;
 };
 
-// Runs numSamples (≥ 1) samples of dt seconds. Throws what the plant, reference or controller
-// throw (e.g. an integrator failure), after which the record is lost.
+// Runs numSamples (≥ 1) samples of dt seconds. Throws what the reference or the controller throw
+// (the record is then lost); a throwing plant.step ends the run as kFailed (see above).
 RunResult runClosedLoop(const ClosedLoopParts& parts, double dt, int numSamples, std::ostream& log);
 
 }  // namespace app

@@ -46,6 +46,23 @@ double* Recorder::extraValues(int k) {
   return extras_.data() + static_cast<Eigen::Index>(k) * extras_.rows();
 }
 
+void Recorder::truncate(int n) {
+  if (n < 1 || n > numSamples_)
+    throw std::invalid_argument("app::Recorder::truncate: " + std::to_string(n) + " samples of " +
+                                std::to_string(numSamples_));
+  numSamples_ = n;
+  t_.resize(n);
+  x_.conservativeResize(Eigen::NoChange, n);
+  xd_.conservativeResize(Eigen::NoChange, n);
+  u_.conservativeResize(Eigen::NoChange, n);
+  extras_.conservativeResize(Eigen::NoChange, n);
+  if (hasLpStats_) {
+    status_.resize(n);
+    iterations_.resize(n);
+    micros_.resize(n);
+  }
+}
+
 int Recorder::extraIndex(const std::string& name) const {
   const auto it = std::find(extraNames_.begin(), extraNames_.end(), name);
   return it == extraNames_.end() ? -1 : static_cast<int>(it - extraNames_.begin());

@@ -39,6 +39,9 @@ class Recorder {
               const Eigen::VectorXd& u, const ControlStats& stats);
   // The numExtraColumns() values of sample k, to be written by the loop (zero until then).
   double* extraValues(int k);
+  // Keeps samples 0..numSamples−1 only (a run that ended early; 1 ≤ numSamples ≤ numSamples()).
+  // Reallocates: call after the loop has stopped.
+  void truncate(int numSamples);
 
   int numSamples() const { return numSamples_; }
   int numStates() const { return static_cast<int>(x_.rows()); }

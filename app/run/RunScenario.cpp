@@ -1,11 +1,13 @@
 #include "app/run/RunScenario.h"
 
 #include <chrono>
+#include <optional>
 #include <ostream>
 #include <stdexcept>
 
 #include "app/cli/ExitCodes.h"
 #include "app/output/OutputFiles.h"
+#include "app/run/Interruption.h"
 #include "app/scenarios/ControllerOptions.h"
 #include "app/scenarios/Registry.h"
 
@@ -19,6 +21,8 @@ using Clock = std::chrono::steady_clock;
 
 PreparedScenario::~PreparedScenario() = default;
 
+void PreparedScenario::stopWhen(const volatile std::sig_atomic_t* request) { stopRequest_ = request; }
+
 RunResult PreparedScenario::run(std::ostream& log) {
   if (ran_) throw std::logic_error("PreparedScenario::run: a prepared scenario runs once");
   ran_ = true;
@@ -30,6 +34,8 @@ RunResult PreparedScenario::run(std::ostream& log) {
   loop.recordsLp = descriptor_->controller->solvesLp();
   loop.x0 = simulation_.x0;
   loop.x0Offset = simulation_.x0Offset;
+  loop.onLpFailure = onLpFailure_;
+  loop.stopRequest = stopRequest_;
   RunResult result = runClosedLoop(loop, simulation_.dt, simulation_.numSamples, log);
   result.timing.setup = setupSeconds_;
   return result;
@@ -69,6 +75,7 @@ std::unique_ptr<PreparedScenario> prepareScenario(const std::string& name, const
     throw std::logic_error("scenario " + name + ": the plant's sizes differ from the descriptor's shape");
   p->controller_ =
       controller->build(*p->parts_.plant, *p->parts_.reference, p->parts_.constraints.get());
+  p->onLpFailure_ = controller->lpFailurePolicy();
   p->parameters_ = Json::object();
   addSimulationParameters(p->simulation_, p->shape_.inputUnits.front(), &p->parameters_);
   p->parameters_.update(d->parameters(values));
@@ -76,6 +83,21 @@ std::unique_ptr<PreparedScenario> prepareScenario(const std::string& name, const
   p->setupSeconds_ = std::chrono::duration<double>(Clock::now() - start).count();
   return p;
 }
+
+namespace {
+
+// The exit code of a run that got as far as the loop (README "Exit codes").
+int exitCodeOf(const RunResult& r) {
+  switch (r.end) {
+    case RunEnd::kInterrupted: return kExitSignalBase + r.signal;
+    case RunEnd::kFailed: return kExitRunFailure;
+    case RunEnd::kStoppedOnLpFailure: return kExitLpFailure;
+    case RunEnd::kCompleted: break;
+  }
+  return r.failedLps > 0 ? kExitLpFailure : kExitOk;
+}
+
+}  // namespace
 
 RunOutcome runScenario(const std::string& name, const OptionMap& options, const RunRequest& request) {
   RunOutcome o;
@@ -85,21 +107,31 @@ RunOutcome runScenario(const std::string& name, const OptionMap& options, const 
     if (request.writeFiles) prepareOutputFolder(p->simulation().outDir);
   } catch (const std::invalid_argument& e) {
     o.exitCode = kExitBadInput;
-    o.message = e.what();
+    o.message = oneLine(e.what());
     return o;
   } catch (const std::exception& e) {
     o.exitCode = kExitRunFailure;
-    o.message = std::string("failed: ") + e.what();
+    o.message = oneLine(std::string("failed: ") + e.what());
     return o;
   }
 
+  std::optional<Interruption> interruption;
   try {
+    if (request.stopOnSignals) {
+      interruption.emplace();
+      p->stopWhen(Interruption::flag());
+    }
     std::ostream discard(nullptr);  // no buffer: writes are dropped
     RunResult result = p->run(request.log != nullptr ? *request.log : discard);
     const SimulationSettings& sim = p->simulation();
     o.summary = summarize(*result.record, sim.dt, sim.umax);
     o.failedLps = result.failedLps;
-    o.exitCode = result.failedLps > 0 ? kExitLpFailure : kExitOk;
+    o.exitCode = exitCodeOf(result);
+    o.end = result.end;
+    o.endSample = result.endSample;
+    o.endTime = result.endTime;
+    o.signal = result.signal;
+    if (result.end == RunEnd::kFailed) o.message = oneLine("run failed: " + result.endMessage);
     o.stateUnits = p->shape().stateUnits;
     o.inputUnits = p->shape().inputUnits;
     o.dt = sim.dt;
@@ -108,6 +140,11 @@ RunOutcome runScenario(const std::string& name, const OptionMap& options, const 
     RunReport report = p->report(o.summary, o.exitCode);
     report.timing = result.timing;
     report.integrator = result.integrator;
+    report.end = result.end;
+    report.endSample = result.endSample;
+    report.endTime = result.endTime;
+    report.endSignal = result.signal;
+    report.endMessage = result.endMessage;
     if (request.writeFiles) {
       const std::string csv = csvPathOf(sim.outDir, sim.name), json = jsonPathOf(sim.outDir, sim.name);
       writeRunFiles(csv, json, *result.record, [&](std::ostream& out, double csvSeconds) {
@@ -124,7 +161,7 @@ RunOutcome runScenario(const std::string& name, const OptionMap& options, const 
   } catch (const std::exception& e) {
     RunOutcome failed;
     failed.exitCode = kExitRunFailure;
-    failed.message = std::string("run failed: ") + e.what();
+    failed.message = oneLine(std::string("run failed: ") + e.what());
     return failed;
   }
   return o;

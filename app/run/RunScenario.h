@@ -8,12 +8,18 @@
 //   2. build:    plant, reference, extra columns, controller (timed as setup);
 //   3. output folder (RunRequest::writeFiles only): created and probed;
 //   4. the closed loop (app/run/ClosedLoop.h), the summary, the JSON report;
-//   5. files (writeFiles only): DIR/NAME.csv and DIR/NAME.json, complete or not at all.
+//   5. files (writeFiles only): DIR/NAME.csv and DIR/NAME.json, complete or not at all
+//      (app/output/OutputFiles.h).
 // Anything wrong in 1-3 is bad input: exit code 2, the message names the option and what was
-// expected, and no file or folder exists afterwards. A failure in 4-5 is exit code 4 (no files);
-// a run whose per-sample LPs did not all end optimal is exit code 3 (files written if asked).
+// expected, and no file or folder exists afterwards. A run whose per-sample LPs did not all end
+// optimal is exit code 3 (under --on-infeasible stop the run ends at the first one). A run that
+// ends early keeps the samples recorded up to its end in the files (RunOutcome::end): a plant
+// step that fails (integrator failure, non-finite state) is exit code 4, a stop request (SIGINT,
+// SIGTERM with RunRequest::stopOnSignals) 128 + the signal. Any other failure in 4-5 is exit
+// code 4 with no files (a failed write keeps the earlier pair).
 #pragma once
 
+#include <csignal>
 #include <iosfwd>
 #include <memory>
 #include <string>
@@ -32,12 +38,22 @@ struct RunRequest {
   bool writeFiles = false;       // prepare --out and write DIR/NAME.csv and DIR/NAME.json
   bool keepRecord = false;       // hand the in-memory record back in RunOutcome::record
   std::ostream* log = nullptr;   // per-sample LP failures (the first 20, then a count); null: dropped
+  // SIGINT/SIGTERM end the run after the sample in progress (app/run/Interruption.h); the
+  // handlers are installed for the run and the file writing only. The command line sets it.
+  bool stopOnSignals = false;
 };
 
 struct RunOutcome {
-  int exitCode = 0;      // 0, 2 (bad input), 3 (some per-sample LP not optimal), 4 (run failed)
+  // 0, 2 (bad input), 3 (some per-sample LP not optimal), 4 (run failed), 130/143 (interrupted)
+  int exitCode = 0;
   std::string message;   // exit codes 2 and 4: one line, without the "lpctl NAME: " prefix
-  // Exit codes 0 and 3 only:
+  // How the loop ended (kCompleted also when it never ran), the last sample kept and its time
+  // (early ends), and the signal (kInterrupted).
+  RunEnd end = RunEnd::kCompleted;
+  int endSample = -1;
+  double endTime = 0.0;
+  int signal = 0;
+  // Whenever the loop ran (exit codes 0, 3, 130, 143, and 4 when end == kFailed):
   RunSummary summary;    // tracking errors, max |u|, effort, samples at bound, LP statistics
   int failedLps = 0;     // samples whose LP did not end optimal
   std::vector<std::string> stateUnits, inputUnits;
@@ -66,6 +82,8 @@ class PreparedScenario {
 
   // Runs the closed loop once (a second call throws std::logic_error). LP failures go to `log`.
   RunResult run(std::ostream& log);
+  // The run ends after the sample in which *request becomes non-zero (null: never).
+  void stopWhen(const volatile std::sig_atomic_t* request);
   // The JSON report of a run of this scenario with `summary` (held by pointer) ending with
   // `exitCode`: names, controller, parameters, units (timing and integrator left to the caller).
   RunReport report(const RunSummary& summary, int exitCode) const;
@@ -78,6 +96,8 @@ class PreparedScenario {
   PlantShape shape_;
   ScenarioParts parts_;
   std::unique_ptr<Controller> controller_;
+  LpFailurePolicy onLpFailure_ = LpFailurePolicy::kHold;
+  const volatile std::sig_atomic_t* stopRequest_ = nullptr;
   Json parameters_;
   double setupSeconds_ = 0.0;
   bool ran_ = false;

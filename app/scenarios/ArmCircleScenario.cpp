@@ -46,6 +46,15 @@ OptionSpec positive(const char* name, const char* defaultText, const char* unit,
   return o;
 }
 
+// A physical plant parameter: the plant's accepted range (dynamics::Plant::requirePlantParameter),
+// checked with the option's name before the plant exists.
+OptionSpec plantParameter(const char* name, const char* unit, const char* help) {
+  OptionSpec o = positive(name, "1", unit, help);
+  o.minNumber = dynamics::kMinPlantParameter;
+  o.maxNumber = dynamics::kMaxPlantParameter;
+  return o;
+}
+
 Eigen::Vector2d centerOf(const OptionValues& v) {
   const std::vector<double>& c = v.numbers("center");
   if (c.size() != 2)
@@ -82,10 +91,10 @@ ScenarioDescriptor armCircleScenario() {
   OptionSpec period =
       positive("period", numberText(kTwoPi).c_str(), "s", "time for one counter-clockwise turn");
   period.note = "the default is 2 pi";
-  d.options = {positive("l1", "1", "m", "link 1 length"),
-               positive("l2", "1", "m", "link 2 length"),
-               positive("m1", "1", "kg", "link 1 mass, uniform slender rod"),
-               positive("m2", "1", "kg", "link 2 mass, uniform slender rod"),
+  d.options = {plantParameter("l1", "m", "link 1 length"),
+               plantParameter("l2", "m", "link 2 length"),
+               plantParameter("m1", "kg", "link 1 mass, uniform slender rod"),
+               plantParameter("m2", "kg", "link 2 mass, uniform slender rod"),
                elbow,
                center,
                positive("radius", "0.5", "m", "circle radius"),
@@ -100,8 +109,13 @@ ScenarioDescriptor armCircleScenario() {
     const trajectories::ElbowBranch elbow = elbowOf(v);
     const double l1 = v.number("l1"), l2 = v.number("l2");
     ScenarioParts parts;
-    auto arm = std::make_unique<dynamics::TwoLinkArm>(
-        dynamics::TwoLinkArmParameters{l1, l2, v.number("m1"), v.number("m2")}, integrator);
+    std::unique_ptr<dynamics::TwoLinkArm> arm;
+    try {  // each value is in range already; the inertia products m1 l1^2, m2 l2^2, m2 l1^2 may not be
+      arm = std::make_unique<dynamics::TwoLinkArm>(
+          dynamics::TwoLinkArmParameters{l1, l2, v.number("m1"), v.number("m2")}, integrator);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("--l1, --l2, --m1, --m2: ") + e.what());
+    }
     trajectories::CircleSpec circle;
     circle.center = center;
     circle.radius = v.number("radius");

@@ -12,6 +12,7 @@
 #include "app/cli/Options.h"
 #include "app/control/Controller.h"
 #include "app/output/RunJson.h"
+#include "app/run/ClosedLoop.h"
 #include "app/scenarios/ScenarioDescriptor.h"
 
 namespace app {
@@ -28,6 +29,8 @@ class ControllerBuilder {
                                             StateConstraints* constraints) = 0;
   // The controller's JSON `parameters` entries (after build()).
   virtual void addParameters(Json* parameters) const = 0;
+  // What the closed loop does after a sample whose LP did not end optimal (--on-infeasible).
+  virtual LpFailurePolicy lpFailurePolicy() const { return LpFailurePolicy::kHold; }
 };
 
 class ControllerOptions {

@@ -16,8 +16,8 @@ const char* const kHorizonOnlyOptions[] = {"terminal-weight", "input-weight", "r
 
 class LpBuilder final : public ControllerBuilder {
  public:
-  LpBuilder(HorizonControllerSettings s, bool horizonRequested, int n, int r)
-      : s_(std::move(s)), horizonRequested_(horizonRequested), n_(n), r_(r) {}
+  LpBuilder(HorizonControllerSettings s, bool horizonRequested, int n, int r, LpFailurePolicy onFailure)
+      : s_(std::move(s)), horizonRequested_(horizonRequested), n_(n), r_(r), onFailure_(onFailure) {}
   std::unique_ptr<Controller> build(dynamics::Plant&, const trajectories::Reference& reference,
                                     StateConstraints* constraints) override {
     usesHorizon_ = horizonRequested_ || constraints != nullptr;
@@ -34,6 +34,7 @@ class LpBuilder final : public ControllerBuilder {
     j["formulation"] = lp::toString(b.formulation);
     j["solver"] = b.solver;
     j["reference_at"] = b.referenceAtNextSample ? "k+1" : "k";
+    j["on_infeasible"] = onFailure_ == LpFailurePolicy::kStop ? "stop" : "hold";
     if (!usesHorizon_) return;  // the report's one-step LP: its parameters as before
     j["horizon"] = s_.horizon;
     j["prediction_dt_s"] = s_.predictionDt;
@@ -47,6 +48,7 @@ class LpBuilder final : public ControllerBuilder {
     j["factored_inputs"] = s_.factoredInputs && s_.inputWeight == 0.0 && s_.rateWeight == 0.0;
     j["state_constraints"] = constraintText_.empty() ? Json(nullptr) : Json(constraintText_);
   }
+  LpFailurePolicy lpFailurePolicy() const override { return onFailure_; }
 
  private:
   HorizonControllerSettings s_;
@@ -54,7 +56,18 @@ class LpBuilder final : public ControllerBuilder {
   int n_, r_;
   bool usesHorizon_ = false;
   std::string constraintText_;
+  LpFailurePolicy onFailure_;
 };
+
+LpFailurePolicy parseLpFailurePolicy(const std::string& text) {
+  if (text == "hold") return LpFailurePolicy::kHold;
+  if (text == "stop") return LpFailurePolicy::kStop;
+  if (text == "soft")
+    throw std::invalid_argument(
+        "--on-infeasible soft: the fall-back to an LP with soft state bounds is not wired yet (an LP "
+        "whose state bounds are always soft: --soft-state-bounds W > 0); expected hold or stop");
+  throw std::invalid_argument("--on-infeasible '" + text + "': expected hold, stop or soft");
+}
 
 class LpOptions final : public ControllerOptions {
  public:
@@ -76,6 +89,11 @@ class LpOptions final : public ControllerOptions {
                       "LP solver: simplex (in-house), glpk or clp"};
     OptionSpec at{"reference-at", OptionKind::kText, "k", "",
                   "compare the prediction x(k+1) with x_d(k) (k, as the report) or x_d(k+1) (k+1)"};
+    OptionSpec onInfeasible{"on-infeasible", OptionKind::kText, "hold", "",
+                            "a sample whose LP is not optimal: hold the previous input and go on "
+                            "(hold), or end the run there (stop); both exit 3"};
+    onInfeasible.note = "soft (the soft-bounded LP's input) (fall back to the soft-bounded LP) is not wired yet";
+    onInfeasible.valueName = "POLICY";
     OptionSpec horizon{"horizon", OptionKind::kInteger, "1", "",
                        "prediction horizon H (samples of --prediction-dt); 1 = the report's one-step "
                        "LP unless a horizon option below is given or the scenario has state "
@@ -104,8 +122,8 @@ class LpOptions final : public ControllerOptions {
                     "weight W (an LP that would be infeasible returns the least-violating input)"};
     soft.rule = NumberRule::kNonNegative;
     soft.valueName = "W";
-    return {weights, xmin, xmax, formulation, solver, at,
-            horizon, terminal, inputWeight, rateWeight, predictionDt, discretization, soft};
+    return {weights, xmin, xmax, formulation, solver, at, horizon, terminal, inputWeight,
+            rateWeight, predictionDt, discretization, soft, onInfeasible};
   }
 
   std::unique_ptr<ControllerBuilder> configure(const OptionValues& v, const PlantShape& shape,
@@ -161,7 +179,8 @@ class LpOptions final : public ControllerOptions {
       if (!v.given("discretization")) h.discretization = lp::Discretization::kEuler;
       if (!v.given("soft-state-bounds")) h.softStateBoundWeight = 0.0;
     }
-    return std::make_unique<LpBuilder>(std::move(h), horizonRequested, n, r);
+    const LpFailurePolicy onFailure = parseLpFailurePolicy(v.text("on-infeasible"));
+    return std::make_unique<LpBuilder>(std::move(h), horizonRequested, n, r, onFailure);
   }
 };
 

@@ -13,6 +13,11 @@
 //   --prediction-dt S   prediction step, s                                 --dt
 //   --discretization D  euler | zoh                                        euler
 //   --soft-state-bounds W  0 = hard state bounds; W > 0 = L1-penalised     0
+//   --on-infeasible P   hold | stop | soft: a sample whose LP is not       hold
+//                       optimal holds the previous input and goes on, or ends the run
+//                       (app/run/ClosedLoop.h); soft (fall back to the soft-bounded LP's input)
+//                       is refused with exit 2 until that fallback is wired (the horizon LP's
+//                       soft bounds, --soft-state-bounds W > 0, are available as its own mode)
 //
 // Which LP (issue 10): --horizon 1 with none of the six horizon options given and no state
 // constraints in the scenario runs the report's one-step LP (app/control/LpController.h, every

@@ -18,6 +18,8 @@ ScenarioDescriptor massScenario() {
 
   OptionSpec mass{"mass", OptionKind::kNumber, "1", "kg", "point mass"};
   mass.rule = NumberRule::kPositive;
+  mass.minNumber = dynamics::kMinPlantParameter;  // the plant's range, checked before it exists
+  mass.maxNumber = dynamics::kMaxPlantParameter;
   d.options = {mass};
 
   d.shape = [](const OptionValues&) { return PlantShape{2, 1, {"m", "m/s"}, {"N"}, false}; };

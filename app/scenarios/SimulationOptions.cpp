@@ -3,7 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "app/output/OutputFiles.h"
 #include "app/run/Recorder.h"
+#include "dynamics/Plant.h"
 #include "app/scenarios/ScenarioDescriptor.h"
 #include "lp/model/Model.h"
 #include "lp/tracking/TrackingLp.h"
@@ -20,11 +22,14 @@ std::vector<OptionSpec> simulationOptions(const ScenarioDescriptor& scenario) {
   umax.rule = NumberRule::kPositive;
   OptionSpec accuracy{"accuracy", OptionKind::kNumber, "1e-10", "", "Simbody integrator accuracy (relative)"};
   accuracy.rule = NumberRule::kPositive;
+  accuracy.minNumber = dynamics::kMinAccuracy;  // tighter is below double precision's rounding
+  accuracy.note = "tighter is below double precision's rounding (dynamics/Plant.h)";
   OptionSpec out{"out", OptionKind::kText, "output", "",
                  "output folder for NAME.csv and NAME.json (created if missing)"};
   out.valueName = "DIR";
   OptionSpec name{"name", OptionKind::kText, scenario.name, "",
                   "output base name: DIR/NAME.csv and DIR/NAME.json"};
+  name.note = "a plain file name of at most " + std::to_string(kMaxOutputNameBytes) + " bytes";
   name.valueName = "NAME";
   OptionSpec x0{"x0", OptionKind::kNumberList, "", "state units",
                 "initial state x(0), one entry per state (default: on the reference, x_d(0))"};
@@ -59,6 +64,10 @@ SimulationSettings simulationSettings(const OptionValues& v, int numStates) {
   if (s.name.find('/') != std::string::npos || s.name == "." || s.name == "..")
     throw std::invalid_argument("--name '" + s.name +
                                 "' must be a plain file name (no '/'), used as NAME.csv and NAME.json");
+  if (s.name.size() > kMaxOutputNameBytes)
+    throw std::invalid_argument("--name is " + std::to_string(s.name.size()) + " bytes long: expected at most " +
+                                std::to_string(kMaxOutputNameBytes) + " (its temporary NAME.json.XXXXXXXX.tmp must fit the " +
+                                std::to_string(kMaxFileNameBytes) + "-byte file-name limit)");
   if (s.outDir.empty()) throw std::invalid_argument("--out must name a folder, got an empty string");
   if (v.given("x0") && v.given("x0-offset"))
     throw std::invalid_argument("--x0 and --x0-offset both given: expected one of them");

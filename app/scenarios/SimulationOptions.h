@@ -9,7 +9,7 @@
 //                   at most 1e6, or from 1e20 on: no input bound (TrackingLp's bound policy)
 //   --accuracy A    Simbody integrator accuracy, > 0                           1e-10
 //   --out DIR       output folder                                              output
-//   --name NAME     output base name, a plain file name                        the scenario's name
+//   --name NAME     output base name, a plain file name of at most 237 bytes   the scenario's name
 //   --x0 LIST       initial state x(0), n entries                              x_d(0)
 //   --x0-offset L   x(0) = x_d(0) + L, n entries (not with --x0 given)         0
 //

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -22,6 +21,7 @@
 #include "app/run/RunScenario.h"
 #include "app/scenarios/ControllerOptions.h"
 #include "app/scenarios/Registry.h"
+#include "app/output/OutputFiles.h"
 #include "app/scenarios/SimulationOptions.h"
 #include "dynamics/IntegratorChain.h"
 #include "lp/tracking/TrackingLp.h"
@@ -53,8 +53,9 @@ void checkRuntimeStudyOptions(const RuntimeStudyOptions& o) {
   requireCarriedInputBound("--umax", o.umax);
   if (!(std::isfinite(o.umax) && o.umax > 0.0))
     throw std::invalid_argument("--umax must be a finite number > 0, got " + numberText(o.umax));
-  if (!(std::isfinite(o.dt) && o.dt > 0.0))
-    throw std::invalid_argument("--dt must be a finite number > 0 (s), got " + numberText(o.dt));
+  if (!(std::isfinite(o.dt) && o.dt > 0.0 && o.dt <= kMaxStudyDt))
+    throw std::invalid_argument("--dt must be a number in (0, " + numberText(kMaxStudyDt) + "] (s), got " +
+                                numberText(o.dt));
   if (o.outDir.empty()) throw std::invalid_argument("--out must name a folder");
   const ScenarioDescriptor* d = findScenario(o.scenario);
   if (d == nullptr || !d->controller->solvesLp())
@@ -260,22 +261,7 @@ int runRuntimeStudy(const RuntimeStudyOptions& options) {
     }
 
   const fs::path path = fs::path(options.outDir) / "runtime_study.csv";
-  const fs::path tmp = fs::path(options.outDir) / "runtime_study.csv.tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f << csv.str();
-    f.flush();
-    if (!f) {
-      f.close();
-      fs::remove(tmp, ec);
-      throw std::runtime_error("runtime-study: cannot write '" + tmp.string() + "'");
-    }
-  }
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw std::runtime_error("runtime-study: cannot rename to '" + path.string() + "'");
-  }
+  writeFileAtomically(path.string(), [&](std::ostream& f) { f << csv.str(); });
   return failedConfigurations > 0 ? 3 : 0;
 }
 

@@ -31,6 +31,10 @@ namespace app {
 
 // Largest --samples of the study (closed-loop samples per configuration).
 inline constexpr long kMaxStudySamples = 1000000;
+// Largest --dt of the study, s: the chain follows 5 sin t, so 1 s still gives 6 samples per
+// period; much longer samples make the LP data (x + dt x', growing with dt) leave the solvers'
+// finite range (measured: dt = 1e4 s LPs infeasible, 1e100 s rejected bounds, 1e308 s p = inf).
+inline constexpr double kMaxStudyDt = 1.0;
 
 struct RuntimeStudyOptions {
   std::vector<long> orders;          // chain orders, each in 1..dynamics::IntegratorChain::kMaxOrder

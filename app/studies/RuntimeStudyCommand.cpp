@@ -42,7 +42,7 @@ std::vector<OptionSpec> runtimeStudyOptions() {
           solvers,
           {"formulation", OptionKind::kText, "compact", "", "LP form: standard or compact"},
           {"umax", OptionKind::kNumber, "10", "input units", "input bound |u| <= umax, > 0"},
-          {"dt", OptionKind::kNumber, "0.001", "s", "sample time, > 0"},
+          {"dt", OptionKind::kNumber, "0.001", "s", "sample time, in (0, " + numberText(kMaxStudyDt) + "]"},
           {"out", OptionKind::kText, "output", "", "output folder for runtime_study.csv"},
           {"scenario", OptionKind::kText, "chain", "",
            "LP scenario whose closed loop is timed (other than chain or at H > 1: recorded once, "

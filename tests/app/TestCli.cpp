@@ -85,6 +85,8 @@ TEST(CliBadInput, MissingOrUnknownScenario) {
   const CliRun none = runLpctl({});
   EXPECT_EQ(none.code, app::kExitBadInput);
   EXPECT_NE(none.err.find("missing scenario"), std::string::npos);
+  EXPECT_LE(std::count(none.err.begin(), none.err.end(), '\n'), 3) << none.err;  // short; --help has the rest
+  EXPECT_NE(none.err.find("lpctl --help"), std::string::npos) << none.err;
   expectBadInput({"juggle"}, {"unknown scenario 'juggle'", "arm-circle"});
   expectBadInput({"--dt"}, {"unknown scenario '--dt'"});
 }
@@ -151,6 +153,13 @@ TEST(CliBadInput, OtherValues) {
   expectBadInput({"arm-circle", "--elbow", "up"}, {"up", "positive"});
   expectBadInput({"arm-circle", "--l1", "0"}, {"--l1"});
   expectBadInput({"mass-lqr", "--lqr-r", "0"}, {"--lqr-r"});
+  // Plant parameters beyond [1e-100, 1e100] and accuracies below 1e-15, named before the run.
+  expectBadInput({"arm-circle", "--l1", "1e308"}, {"--l1", "1e+100"});
+  expectBadInput({"arm-circle", "--l1", "1e-60", "--m1", "1e-60"}, {"--l1", "--m1"});  // m1 l1^2 = 1e-180
+  expectBadInput({"mass-lqr", "--mass", "1e101"}, {"--mass"});
+  expectBadInput({"arm-circle", "--accuracy", "1e-30"}, {"--accuracy", "1e-15"});
+  expectBadInput({"mass", "--on-infeasible", "drop"}, {"--on-infeasible", "hold, stop or soft"});
+  expectBadInput({"mass", "--on-infeasible", "soft"}, {"--on-infeasible soft", "soft state bounds"});
   // A circle leaving the workspace (|p| up to 2.5 m > l1 + l2 = 2 m) is rejected before the run.
   expectBadInput({"arm-circle", "--radius", "1.5"}, {"circle"});
 }
@@ -179,6 +188,7 @@ TEST(CliConfig, UnreadableOrMalformedConfig) {
   expectBadInput({"mass", "--config", (dir / "unknown.ini").string()}, {"--config", "speed"});
   lpctl_test::writeFile(dir / "bad-value.ini", "dt = fast\n");
   expectBadInput({"mass", "--config", (dir / "bad-value.ini").string()}, {"--dt", "'fast'"});
+  expectBadInput({"mass", "--config", dir.string()}, {"--config", dir.string(), "is a folder"});
   lpctl_test::writeFile(dir / "syntax.ini", "this is not ini\n");
   expectBadInput({"mass", "--config", (dir / "syntax.ini").string()}, {"--config"});
   fs::remove_all(dir);
@@ -364,4 +374,5 @@ TEST(CliRuntimeStudy, BadOptionsAreExitCode2) {
   expectBadInput({"runtime-study", "--scenario", "mass-lqr"}, {"--scenario", "mass-lqr"});
   expectBadInput({"runtime-study", "--horizons", "0"}, {"--horizons", "1..200"});
   expectBadInput({"runtime-study", "--horizons", "201"}, {"--horizons"});
+  expectBadInput({"runtime-study", "--dt=1e308"}, {"--dt", "1e+308"});
 }

@@ -2,6 +2,7 @@
 // folders, small file readers.
 #pragma once
 
+#include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -9,6 +10,9 @@
 #include <string>
 #include <vector>
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "app/cli/Cli.h"
@@ -70,6 +74,47 @@ inline int countEntries(const std::filesystem::path& dir) {
   if (!std::filesystem::exists(dir)) return 0;
   int n = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++n;
+  return n;
+}
+
+// The real lpctl executable of this build.
+inline std::string lpctlBinary() { return std::string(LPCTL_BINARY_DIR) + "/app/lpctl"; }
+
+// Starts the real lpctl with `args` as a child process (stdout and stderr to the given files)
+// and returns its pid; -1 if it could not be started.
+inline pid_t spawnLpctl(const std::vector<std::string>& args, const std::filesystem::path& stdoutFile,
+                        const std::filesystem::path& stderrFile) {
+  const std::string binary = lpctlBinary();
+  std::vector<char*> argv{const_cast<char*>(binary.c_str())};
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, stdoutFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, stderrFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return rc == 0 ? pid : -1;
+}
+
+// Waits for the child: its exit code, or 1000 + the signal that killed it.
+inline int waitForExit(pid_t pid) {
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 1000 + WTERMSIG(status);
+}
+
+// Entries of a folder whose name ends with ".tmp".
+inline int countTemporaries(const std::filesystem::path& dir) {
+  int n = 0;
+  if (!std::filesystem::exists(dir)) return 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() >= 4 && name.compare(name.size() - 4, 4, ".tmp") == 0) ++n;
+  }
   return n;
 }
 

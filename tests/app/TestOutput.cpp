@@ -130,6 +130,9 @@ TEST(OutputSummary, ErrorsInputsAndLpStatistics) {
   EXPECT_DOUBLE_EQ(s.stateError[0].max, 4.0);
   EXPECT_DOUBLE_EQ(s.stateError[0].rms, std::sqrt((1.0 + 16.0) / 4));
   EXPECT_DOUBLE_EQ(s.stateError[1].max, 3.0);
+  EXPECT_EQ(s.worstState, 0);  // x1's 4 at sample 3 beats x2's 3
+  EXPECT_EQ(s.worstStateSample, 3);
+  EXPECT_DOUBLE_EQ(s.worstStateTime, 1.5);
   EXPECT_DOUBLE_EQ(s.endEffectorError.max, 15.0);  // |(9, 12)|
   EXPECT_DOUBLE_EQ(s.endEffectorError.rms, std::sqrt((25.0 + 100.0 + 225.0) / 4));
   EXPECT_DOUBLE_EQ(s.maxAbsU, 9.0);
@@ -147,6 +150,26 @@ TEST(OutputSummary, ErrorsInputsAndLpStatistics) {
   EXPECT_EQ(s.lpNonOptimal, 1);
   EXPECT_EQ(s.lpStatusCounts.at("optimal"), 3);
   EXPECT_EQ(s.lpStatusCounts.at("iteration_limit"), 1);
+}
+
+// The chain's worst-tracked state is its last one (x400), far beyond the x1..x4 the summary
+// line lists: the line and the JSON name it with its error and unit.
+TEST(OutputSummary, WorstTrackedStateIsNamedInTheLineAndTheJson) {
+  const fs::path dir = lpctl_test::freshTempPath("worst");
+  const lpctl_test::CliRun r = lpctl_test::runLpctl({"chain", "--duration", "0.05", "--out", dir.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(lpctl_test::readFile(dir / "chain.json"));
+  std::size_t worst = 0;
+  for (std::size_t i = 0; i < j["tracking_error"].size(); ++i)
+    if (j["tracking_error"][i]["max"] > j["tracking_error"][worst]["max"]) worst = i;
+  const nlohmann::json& w = j["worst_tracked_state"];
+  EXPECT_EQ(w["state"], "x" + std::to_string(worst + 1));
+  EXPECT_EQ(w["state"], "x400");
+  EXPECT_EQ(w["max"], j["tracking_error"][worst]["max"]);
+  EXPECT_EQ(w["unit"], j["tracking_error"][worst]["unit"]);
+  EXPECT_GE(w["sample"].get<int>(), 0);
+  EXPECT_NE(r.out.find("worst state x400: max error "), std::string::npos) << r.out;
+  fs::remove_all(dir);
 }
 
 TEST(OutputSummary, PercentileIsNearestRank) {

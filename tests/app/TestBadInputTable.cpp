@@ -1,0 +1,177 @@
+// Bad input to every command and every option (README "Exit codes", exit code 2), generated from
+// the option specs themselves (app::commands(): every scenario's descriptor options, lp,
+// runtime-study, plot) so that a new option is covered without a new test line:
+//   - by kind: non-numbers, empty values and lists, empty list entries, non-integers, NaN and
+//     overflow; by rule: 0 and negatives for positive numbers, integers just outside [min, max];
+//   - per option (the table below): words outside an option's set, wrong list lengths,
+//     out-of-range plant parameters, names that cannot be file names;
+//   - an unknown option for every command;
+// each given on the command line and in a --config file. Every case must end with exit code 2,
+// nothing on stdout, one line on stderr naming the option (or the file for a positional FILE),
+// and no output folder or file created.
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "TestCliSupport.h"
+#include "app/cli/Command.h"
+#include "app/cli/ExitCodes.h"
+
+namespace fs = std::filesystem;
+using app::OptionKind;
+using app::OptionSpec;
+
+namespace {
+
+struct BadValue {
+  std::string value;
+  std::string why;
+};
+
+// Values every option of this kind and rule must refuse.
+std::vector<BadValue> badValuesOf(const OptionSpec& s) {
+  std::vector<BadValue> v;
+  switch (s.kind) {
+    case OptionKind::kNumber:
+      v = {{"abc", "not a number"}, {"", "empty"}, {"nan", "NaN"}, {"1e999", "overflow"}, {"1,2", "a list"}};
+      if (s.rule != app::NumberRule::kAny) v.push_back({"-1", "negative"});
+      if (s.rule == app::NumberRule::kPositive) v.push_back({"0", "zero"});
+      break;
+    case OptionKind::kInteger:
+      v = {{"2.5", "not an integer"}, {"x", "not a number"}, {"", "empty"}, {"1e3", "exponent"}};
+      if (s.min != std::numeric_limits<long>::min()) v.push_back({std::to_string(s.min - 1), "below min"});
+      if (s.max != std::numeric_limits<long>::max()) v.push_back({std::to_string(s.max + 1), "above max"});
+      break;
+    case OptionKind::kNumberList:
+      v = {{"", "empty list"}, {"1,,2", "empty entry"}, {"1,x", "not a number"}, {",", "only a comma"}, {"nan", "NaN"}};
+      break;
+    case OptionKind::kIntegerList:
+      v = {{"", "empty list"}, {"1,,2", "empty entry"}, {"1,x", "not a number"}, {"2.5", "not an integer"}};
+      break;
+    case OptionKind::kTextList:
+      v = {{"", "empty list"}, {"a,,b", "empty entry"}};
+      break;
+    case OptionKind::kText:
+    case OptionKind::kFlag:
+      break;  // the per-option table
+  }
+  return v;
+}
+
+// Bad values only some options refuse: command -> option -> values ("*" = every command that
+// has the option).
+const std::map<std::string, std::map<std::string, std::vector<BadValue>>>& perOptionTable() {
+  static const std::map<std::string, std::map<std::string, std::vector<BadValue>>> table{
+      {"*",
+       {{"formulation", {{"sparse", "unknown form"}, {"", "empty"}}},
+        {"solver", {{"cplex", "unknown solver"}, {"", "empty"}}},
+        {"solvers", {{"simplex,cplex", "unknown solver"}}},
+        {"reference-at", {{"k+2", "not k or k+1"}, {"", "empty"}}},
+        {"on-infeasible", {{"maybe", "not a policy"}, {"soft", "no soft bounds yet"}}},
+        {"elbow", {{"up", "not positive or negative"}}},
+        {"name", {{"a/b", "not a plain name"}, {"", "empty"}, {"..", "not a plain name"}, {std::string(250, 'n'), "too long"}}},
+        {"weights", {{"1,2,3,4,5,6,7", "wrong length"}, {"1,-1", "negative entry"}}},
+        {"xmin", {{"1,2,3,4,5,6,7", "wrong length"}, {"inf", "+inf lower bound"}}},
+        {"xmax", {{"1,2,3,4,5,6,7", "wrong length"}, {"-inf", "-inf upper bound"}}},
+        {"lqr-q", {{"1,2,3,4,5,6,7", "wrong length"}}},
+        {"center", {{"1", "one number"}, {"1,2,3", "three numbers"}}},
+        {"mass", {{"1e101", "above 1e100"}, {"1e-101", "below 1e-100"}}},
+        {"l1", {{"1e308", "above 1e100"}}},
+        {"l2", {{"1e-300", "below 1e-100"}}},
+        {"m1", {{"1e101", "above 1e100"}}},
+        {"m2", {{"1e101", "above 1e100"}}},
+        {"accuracy", {{"1e-30", "below 1e-15"}}},
+        {"no-clip", {{"maybe", "not a switch value"}}},
+        {"out", {{"", "empty"}}}},
+      },
+      {"runtime-study",
+       {{"dt", {{"1e308", "beyond the study's range"}, {"0", "zero"}, {"-1", "negative"}}},
+        {"umax", {{"0", "zero"}, {"-1", "negative"}}},
+        {"samples", {{"0", "below 1"}, {"1000001", "above the maximum"}}},
+        {"orders", {{"0,50", "order 0"}, {"1001", "above 1000"}}}}},
+  };
+  return table;
+}
+
+struct Case {
+  std::string command, option, value, why;
+  bool viaConfig = false;
+};
+
+// Whether the command writes into --out DIR (a folder) or --out FILE (plot).
+bool hasOutFolder(const app::Command& c) { return c.name != "lp" && c.name != "plot"; }
+
+void expectRefused(const app::Command& command, const Case& k, const fs::path& scratch) {
+  static int counter = 0;
+  const fs::path out = scratch / ("out" + std::to_string(++counter));
+  std::vector<std::string> args{k.command};
+  const bool outUnderTest = k.option == "out";
+  if (!outUnderTest && hasOutFolder(command)) args.insert(args.end(), {"--out", out.string()});
+  if (!outUnderTest && command.name == "plot") args.insert(args.end(), {"--out", (out / "x.svg").string()});
+  if (k.viaConfig) {
+    const fs::path ini = scratch / ("c" + std::to_string(counter) + ".ini");
+    lpctl_test::writeFile(ini, k.option + " = " + k.value + "\n");
+    args.insert(args.end(), {"--config", ini.string()});
+  } else if (command.positional == k.option) {
+    args.push_back(k.value);
+  } else {
+    args.push_back("--" + k.option + "=" + k.value);
+  }
+  const lpctl_test::CliRun r = lpctl_test::runLpctl(args);
+  std::string cmd;
+  for (const auto& a : args) cmd += (a.size() > 60 ? a.substr(0, 60) + "..." : a) + " ";
+  const std::string what = cmd + "(" + k.why + ")\nstderr: " + r.err;
+  EXPECT_EQ(r.code, app::kExitBadInput) << what;
+  EXPECT_EQ(r.out, "") << what;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << what;
+  // A positional FILE is named by its path; every other option by --name.
+  const std::string named = command.positional == k.option ? k.value : "--" + k.option;
+  EXPECT_NE(r.err.find(named), std::string::npos) << what << "expected to name " << named;
+  EXPECT_FALSE(fs::exists(out)) << what;
+}
+
+}  // namespace
+
+TEST(BadInputTable, EveryOptionOfEveryCommandRefusesBadValues) {
+  const fs::path scratch = lpctl_test::freshTempPath("bad-table");
+  fs::create_directories(scratch);
+  const auto& table = perOptionTable();
+  int cases = 0;
+  std::map<std::string, int> perCommand;
+  for (const app::Command& command : app::commands()) {
+    std::vector<OptionSpec> specs;
+    for (const auto& section : command.sections) specs.insert(specs.end(), section.options.begin(), section.options.end());
+    for (const OptionSpec& spec : specs) {
+      std::vector<BadValue> values = badValuesOf(spec);
+      for (const char* key : {"*", command.name.c_str()}) {
+        // plot --out '' is documented: the CSV's name with .svg.
+        if (command.name == "plot" && spec.name == "out") continue;
+        const auto c = table.find(key);
+        if (c == table.end()) continue;
+        const auto o = c->second.find(spec.name);
+        if (o != c->second.end()) values.insert(values.end(), o->second.begin(), o->second.end());
+      }
+      if (spec.name == "file") values.push_back({(scratch / "no-such-file.csv").string(), "missing file"});
+      for (const BadValue& b : values)
+        for (bool viaConfig : {false, true}) {
+          if (!viaConfig && spec.kind == OptionKind::kFlag) continue;  // a switch takes no value
+          expectRefused(command, {command.name, spec.name, b.value, b.why, viaConfig}, scratch);
+          ++cases;
+          ++perCommand[command.name];
+        }
+    }
+    // An unknown option, and an option of another command.
+    expectRefused(command, {command.name, "no-such-option", "1", "unknown option"}, scratch);
+    ++cases;
+  }
+  for (const auto& [name, n] : perCommand) std::cout << name << ": " << n << " bad values\n";
+  std::cout << cases << " cases in all\n";
+  EXPECT_GT(cases, 300);
+  // Every command has an entry (a command without options would still get the unknown option).
+  EXPECT_EQ(perCommand.size(), app::commands().size());
+  fs::remove_all(scratch);
+}

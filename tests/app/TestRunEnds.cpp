@@ -1,0 +1,252 @@
+// How a run ends early (app/run/ClosedLoop.h, README "Exit codes"): a failing plant step (exit 4),
+// --on-infeasible stop (exit 3), SIGINT/SIGTERM (130/143, through the real binary). Each keeps
+// the samples recorded up to its end in CSV and JSON, the JSON says how it ended, and no
+// temporary stays behind.
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "TestCliSupport.h"
+#include "app/cli/ExitCodes.h"
+#include "app/run/ClosedLoop.h"
+#include "dynamics/PointMass.h"
+#include "trajectories/Sinusoid.h"
+
+namespace fs = std::filesystem;
+using lpctl_test::countTemporaries;
+using lpctl_test::freshTempPath;
+using lpctl_test::readFile;
+using lpctl_test::runLpctl;
+
+namespace {
+
+// A point mass whose step from sample `failAt` throws, as an integrator failure does.
+class FailingMass : public dynamics::PointMass {
+ public:
+  explicit FailingMass(long failAt) : failAt_(failAt) {}
+  void step(const Eigen::VectorXd& u) override {
+    if (sampleIndex() == failAt_) throw std::runtime_error("mass: sample " + std::to_string(failAt_) + ": fake failure");
+    PointMass::step(u);
+  }
+
+ private:
+  long failAt_;
+};
+
+// u = 0 with an LP status: not optimal at sample `failAt`; sets *raise at sample `raiseAt`.
+class ScriptedController : public app::Controller {
+ public:
+  ScriptedController(int failAt, int raiseAt, volatile std::sig_atomic_t* raise)
+      : failAt_(failAt), raiseAt_(raiseAt), raise_(raise) {}
+  std::string name() const override { return "scripted"; }
+  app::ControlStats control(const app::ControlInput&, Eigen::VectorXd* u) override {
+    u->setConstant(0.5 + k_);
+    app::ControlStats s;
+    s.hasLp = true;
+    s.status = k_ == failAt_ ? lp::Status::kInfeasible : lp::Status::kOptimal;
+    if (k_ == raiseAt_ && raise_ != nullptr) *raise_ = SIGTERM;
+    ++k_;
+    return s;
+  }
+
+ private:
+  int k_ = 0, failAt_, raiseAt_;
+  volatile std::sig_atomic_t* raise_;
+};
+
+struct Loop {
+  FailingMass plant;
+  trajectories::SinusoidStack reference{trajectories::Sinusoid(5.0, 1.0), 2};
+  ScriptedController controller;
+  volatile std::sig_atomic_t stop = 0;
+  Loop(long plantFailsAt, int lpFailsAt, int stopAt) : plant(plantFailsAt), controller(lpFailsAt, stopAt, &stop) {}
+  app::RunResult run(app::LpFailurePolicy policy, int samples = 20) {
+    app::ClosedLoopParts parts;
+    parts.plant = &plant;
+    parts.reference = &reference;
+    parts.controller = &controller;
+    parts.recordsLp = true;
+    parts.onLpFailure = policy;
+    parts.stopRequest = &stop;
+    std::ostringstream log;
+    return app::runClosedLoop(parts, 1e-3, samples, log);
+  }
+};
+
+nlohmann::json jsonOf(const fs::path& p) { return nlohmann::json::parse(readFile(p)); }
+
+}  // namespace
+
+TEST(RunEnds, AFailingPlantStepKeepsTheSamplesUpToIt) {
+  Loop loop(5, -1, -1);
+  const app::RunResult r = loop.run(app::LpFailurePolicy::kHold);
+  EXPECT_EQ(r.end, app::RunEnd::kFailed);
+  EXPECT_EQ(r.endSample, 5);
+  EXPECT_DOUBLE_EQ(r.endTime, 0.005);
+  EXPECT_NE(r.endMessage.find("sample 5"), std::string::npos) << r.endMessage;
+  ASSERT_EQ(r.record->numSamples(), 6);  // samples 0..5: sample 5's state is good, its step failed
+  EXPECT_EQ(r.record->input()(0, 5), 5.5);
+  EXPECT_EQ(r.record->lpStatus().size(), 6u);
+}
+
+TEST(RunEnds, StopPolicyEndsAtTheFirstFailedLpHoldGoesOn) {
+  Loop hold(-1, 3, -1);
+  app::RunResult r = hold.run(app::LpFailurePolicy::kHold);
+  EXPECT_EQ(r.end, app::RunEnd::kCompleted);
+  EXPECT_EQ(r.record->numSamples(), 20);
+  EXPECT_EQ(r.failedLps, 1);
+  EXPECT_EQ(r.record->input()(0, 3), 2.5);  // held: sample 2's input
+
+  Loop stop(-1, 3, -1);
+  r = stop.run(app::LpFailurePolicy::kStop);
+  EXPECT_EQ(r.end, app::RunEnd::kStoppedOnLpFailure);
+  EXPECT_EQ(r.endSample, 3);
+  ASSERT_EQ(r.record->numSamples(), 4);  // the failed sample is the last row
+  EXPECT_EQ(r.record->lpStatus()[3], lp::Status::kInfeasible);
+  EXPECT_EQ(r.record->input()(0, 3), 2.5);
+}
+
+TEST(RunEnds, AStopRequestEndsAfterTheSampleInProgress) {
+  Loop loop(-1, -1, 7);
+  const app::RunResult r = loop.run(app::LpFailurePolicy::kHold);
+  EXPECT_EQ(r.end, app::RunEnd::kInterrupted);
+  EXPECT_EQ(r.signal, SIGTERM);
+  EXPECT_EQ(r.endSample, 7);
+  EXPECT_EQ(r.record->numSamples(), 8);
+  EXPECT_EQ(loop.plant.sampleIndex(), 7);  // sample 7 recorded, not stepped
+}
+
+TEST(RunEnds, IntegratorFailureIsExit4WithTheCsvUpToIt) {
+  const fs::path dir = freshTempPath("integrator-failure");
+  const lpctl_test::CliRun r = runLpctl({"arm-circle", "--period", "1e-6", "--duration", "0.003", "--out", dir.string()});
+  EXPECT_EQ(r.code, app::kExitRunFailure) << r.err;
+  // The failure is the last line of stderr, one line (the LP of sample 0 is reported before it).
+  const std::string last = r.err.substr(r.err.rfind('\n', r.err.size() - 2) + 1);
+  EXPECT_NE(last.find("run failed: arm: sample 0"), std::string::npos) << r.err;
+  EXPECT_NE(last.find("the files hold samples 0..0"), std::string::npos) << r.err;
+  const auto rows = lpctl_test::readCsv(dir / "arm-circle.csv");
+  ASSERT_EQ(rows.size(), 2u);  // header and sample 0, the last good one
+  const nlohmann::json j = jsonOf(dir / "arm-circle.json");
+  EXPECT_EQ(j["exit_code"], 4);
+  EXPECT_EQ(j["failed"], true);
+  EXPECT_EQ(j["interrupted"], false);
+  EXPECT_EQ(j["samples_recorded"], 1);
+  EXPECT_EQ(j["end"]["reason"], "failed");
+  EXPECT_EQ(j["end"]["last_sample"], 0);
+  EXPECT_NE(j["end"]["message"].get<std::string>().find("sample 0"), std::string::npos) << j["end"];
+  EXPECT_EQ(j["parameters"]["samples"], 4);  // what was asked for
+  EXPECT_EQ(countTemporaries(dir), 0);
+  fs::remove_all(dir);
+}
+
+TEST(RunEnds, OnInfeasibleStopIsExit3WithTheCsvUpToTheFailedSample) {
+  const fs::path dir = freshTempPath("stop");
+  // The position bound 0.05 m is unreachable from x(0) = 0 with x2 = 5 m/s.
+  lpctl_test::CliRun r = runLpctl({"mass", "--xmax", "0.05,50", "--duration", "1", "--on-infeasible", "stop", "--out", dir.string()});
+  EXPECT_EQ(r.code, app::kExitLpFailure) << r.err;
+  EXPECT_NE(r.err.find("--on-infeasible stop"), std::string::npos) << r.err;
+  const nlohmann::json j = jsonOf(dir / "mass.json");
+  const long rows = static_cast<long>(lpctl_test::readCsv(dir / "mass.csv").size()) - 1;
+  EXPECT_EQ(j["samples_recorded"], rows);
+  EXPECT_LT(rows, 1001);
+  EXPECT_EQ(j["end"]["reason"], "stopped_on_lp_failure");
+  EXPECT_EQ(j["end"]["last_sample"], rows - 1);
+  EXPECT_EQ(j["lp"]["non_optimal"], 1);
+  EXPECT_EQ(j["parameters"]["on_infeasible"], "stop");
+  EXPECT_EQ(j["exit_code"], 3);
+  // hold (default) runs through, as before.
+  r = runLpctl({"mass", "--xmax", "0.05,50", "--duration", "1", "--out", dir.string(), "--name", "hold"});
+  EXPECT_EQ(r.code, app::kExitLpFailure) << r.err;
+  EXPECT_EQ(jsonOf(dir / "hold.json")["samples_recorded"], 1001);
+  EXPECT_EQ(jsonOf(dir / "hold.json")["end"]["reason"], "completed");
+  fs::remove_all(dir);
+}
+
+// The real binary, signalled while it runs the loop: exit 128 + signal, both files complete up
+// to the sample it was in, "interrupted": true.
+TEST(RunEnds, SigintAndSigtermFinishTheSampleAndWriteCompleteFiles) {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const fs::path dir = freshTempPath("signal");
+    fs::create_directories(dir);
+    const fs::path out = dir / "out";
+    // ~2e6 samples: seconds of loop, far longer than the 0.3 s before the signal.
+    const pid_t pid = lpctl_test::spawnLpctl({"mass", "--duration", "2000", "--out", out.string()}, dir / "stdout", dir / "stderr");
+    ASSERT_GT(pid, 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    ::kill(pid, sig);
+    const int code = lpctl_test::waitForExit(pid);
+    const std::string err = readFile(dir / "stderr");
+    EXPECT_EQ(code, 128 + sig) << err;
+    EXPECT_NE(err.find(sig == SIGINT ? "SIGINT" : "SIGTERM"), std::string::npos) << err;
+    const nlohmann::json j = jsonOf(out / "mass.json");
+    const auto rows = lpctl_test::readCsv(out / "mass.csv");
+    ASSERT_GE(rows.size(), 2u);
+    for (const auto& row : rows) ASSERT_EQ(row.size(), rows.front().size());
+    EXPECT_EQ(j["interrupted"], true);
+    EXPECT_EQ(j["exit_code"], 128 + sig);
+    EXPECT_EQ(j["samples_recorded"], static_cast<long>(rows.size()) - 1);
+    EXPECT_LT(j["samples_recorded"].get<long>(), 2000001);
+    EXPECT_EQ(j["end"]["signal"], sig == SIGINT ? "SIGINT" : "SIGTERM");
+    EXPECT_EQ(j["end"]["last_sample"], j["samples_recorded"].get<long>() - 1);
+    EXPECT_EQ(countTemporaries(out), 0);
+    fs::remove_all(dir);
+  }
+}
+
+// Signals at many moments of a run with a short loop and a long file write (chain n = 1000:
+// ~20 MB of CSV): whatever the moment, no temporary stays and the pair is consistent. A signal
+// during the loop ends it (143, "interrupted"); one after the loop, while the files are written,
+// lets the write finish (0, complete files): that case must occur, it is the file-write window.
+TEST(RunEnds, ASignalAtAnyMomentLeavesNoTemporary) {
+  const fs::path dir = freshTempPath("signal-write");
+  fs::create_directories(dir);
+  const fs::path out = dir / "out";
+  const std::vector<std::string> args{"chain", "--order", "1000", "--duration", "0.5", "--out", out.string()};
+  const auto lines = [](const fs::path& p) {
+    const std::string text = readFile(p);
+    return static_cast<long>(std::count(text.begin(), text.end(), '\n'));
+  };
+  // One undisturbed run gives the time scale of this machine now.
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_EQ(lpctl_test::waitForExit(lpctl_test::spawnLpctl(args, dir / "stdout", dir / "stderr")), 0);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  int interrupted = 0, completed = 0, outside = 0;
+  constexpr int kMoments = 24;
+  for (int i = 0; i < kMoments; ++i) {
+    fs::remove_all(out);
+    const pid_t pid = lpctl_test::spawnLpctl(args, dir / "stdout", dir / "stderr");
+    ASSERT_GT(pid, 0);
+    std::this_thread::sleep_for(std::chrono::duration<double>(wall * i / kMoments));
+    ::kill(pid, SIGTERM);
+    const int code = lpctl_test::waitForExit(pid);
+    EXPECT_EQ(countTemporaries(out), 0) << "signal after " << wall * i / kMoments << " s";
+    if (code == 143) {
+      ++interrupted;
+      const nlohmann::json j = jsonOf(out / "chain.json");
+      EXPECT_EQ(j["interrupted"], true);
+      EXPECT_EQ(j["samples_recorded"], lines(out / "chain.csv") - 1);
+    } else if (code == 0) {
+      ++completed;
+      EXPECT_EQ(jsonOf(out / "chain.json")["samples_recorded"], 501);
+      EXPECT_EQ(lines(out / "chain.csv"), 502);
+    } else {
+      // The default action: before the handlers were installed (no files) or after they were
+      // restored (files complete by then).
+      ++outside;
+      EXPECT_EQ(code, 1000 + SIGTERM);
+      EXPECT_TRUE(!fs::exists(out / "chain.json") || jsonOf(out / "chain.json")["samples_recorded"] == 501);
+    }
+  }
+  std::cout << "run " << wall << " s; signals: " << interrupted << " in the loop, " << completed
+            << " while writing, " << outside << " outside the handlers\n";
+  EXPECT_GT(completed, 0) << "no signal landed in the file write";
+  fs::remove_all(dir);
+}
