@@ -217,7 +217,11 @@ TEST(SweepCli, EveryPointIsBuiltBeforeAnythingIsWritten) {
   const fs::path dir = freshTempPath("sweep-build");
   const auto plant = runLpctl(args({"sweep", "mass", "--vary", "accuracy=1e-10,1e-20", "--out", dir.string()}));
   EXPECT_EQ(plant.code, 2);
-  EXPECT_EQ(plant.err.rfind("lpctl sweep: point 1 (accuracy=1e-20): ", 0), 0u) << plant.err;
+  // --accuracy's range is an option rule now (OptionSpec::minNumber): the --vary value is refused
+  // while the grid is parsed, naming the option and the value, before any point is built.
+  EXPECT_EQ(plant.err.rfind("lpctl sweep: ", 0), 0u) << plant.err;
+  EXPECT_NE(plant.err.find("--accuracy"), std::string::npos) << plant.err;
+  EXPECT_NE(plant.err.find("1e-20"), std::string::npos) << plant.err;
   const auto solver = runLpctl(args({"sweep", "mass", "--vary", "solver=simplex,glpk,nosuch", "--out", dir.string()}));
   EXPECT_EQ(solver.code, 2);
   EXPECT_NE(solver.err.find("point 2 (solver=nosuch): --solver: unknown solver 'nosuch'"), std::string::npos)
