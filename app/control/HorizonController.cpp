@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "app/control/SampleIterationLimit.h"
+
 namespace app {
 
 struct HorizonController::Impl {
@@ -102,6 +104,7 @@ void HorizonController::Impl::build(const ControlInput& in) {
   }
   lp = std::make_unique<lp::HorizonLp>(spec, std::move(solver));
   lp->setWarmStart(s.base.warmStart);
+  lp->setIterationLimit(sampleIterationLimit(lp->numRows(), lp->numCols()));
   targets.resize(n, s.horizon);
 }
 

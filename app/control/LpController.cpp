@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "app/control/SampleIterationLimit.h"
+
 namespace app {
 
 namespace {
@@ -59,6 +61,7 @@ void LpController::Impl::buildLp(const Eigen::MatrixXd& B, double dt) {
       pendingSolver ? std::move(pendingSolver) : lp::makeSolver(settings.solver);
   lp = std::make_unique<lp::TrackingLp>(spec, std::move(solver));
   lp->setWarmStart(settings.warmStart);
+  lp->setIterationLimit(sampleIterationLimit(lp->numRows(), lp->numCols()));
   deltaValues.assign(spec.delta.nonZeros(), 0.0);
   lastB = B;
   lastDt = dt;

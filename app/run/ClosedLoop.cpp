@@ -3,6 +3,8 @@
 #include <chrono>
 #include <exception>
 #include <ostream>
+#include <sstream>
+#include <stdexcept>
 
 namespace app {
 
@@ -79,6 +81,8 @@ RunResult runClosedLoop(const ClosedLoopParts& parts, double dt, int numSamples,
     const auto t3 = Clock::now();
     const bool lpFailed = stats.hasLp && stats.status != lp::Status::kOptimal;
     const bool stopOnLp = lpFailed && parts.onLpFailure == LpFailurePolicy::kStop;
+    // An LP that stopped on its pivot bound ends the run whatever the policy (see the header).
+    const bool onPivotBound = stats.hasLp && stats.status == lp::Status::kIterationLimit;
     if (lpFailed) {
       // The previous sample's input is held; the status is recorded and the caller turns any
       // failure into a non-zero exit code.
@@ -104,6 +108,14 @@ RunResult runClosedLoop(const ClosedLoopParts& parts, double dt, int numSamples,
     if (k < lastStep && (stopOnLp || stopSignal != 0)) {
       result.end = stopOnLp ? RunEnd::kStoppedOnLpFailure : RunEnd::kInterrupted;
       result.signal = stopOnLp ? 0 : stopSignal;
+    } else if (onPivotBound) {
+      std::ostringstream os;
+      os << "the LP at sample " << k << " (t = " << t << " s) reached no optimum within its bound of "
+         << stats.iterations
+         << " pivots (README \"Exit codes\"); its prediction model is too badly conditioned for "
+            "double precision: lower --order, --prediction-dt or --horizon";
+      result.end = RunEnd::kFailed;
+      result.endMessage = os.str();
     } else if (k < lastStep) {
       try {
         plant.step(u);

@@ -17,6 +17,10 @@
 //     after the sample in progress is recorded, before the plant is stepped;
 //   - when plant.step throws (integrator failure, non-finite state; dynamics names the sample):
 //     the sample whose step failed is the last one kept.
+//   - when a sample's LP stops on its per-sample pivot bound (Status::kIterationLimit, the
+//     bound of app/control/SampleIterationLimit.h): that sample is the last one kept (input
+//     held), RunEnd::kFailed with a message naming the sample, its time and the pivots, since
+//     every later sample would take as long.
 // Inside the loop nothing allocates and nothing is written (the record is preallocated).
 #pragma once
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "lp/tracking/HorizonLayout.h"
@@ -444,6 +445,13 @@ const Model& HorizonLp::model() const { return impl_->model; }
 const HorizonLpSpec& HorizonLp::spec() const { return impl_->spec; }
 Solver& HorizonLp::solver() { return *impl_->solver; }
 bool HorizonLp::warmStart() const { return impl_->warm; }
+void HorizonLp::setIterationLimit(int limit) {
+  if (limit < 0)
+    throw std::invalid_argument("HorizonLp::setIterationLimit: limit must be >= 0, got " +
+                                std::to_string(limit));
+  impl_->options.iterationLimit = limit;
+  impl_->solver->setOptions(impl_->options);
+}
 
 void HorizonLp::setWarmStart(bool warm) {
   impl_->warm = warm;

@@ -160,6 +160,9 @@ class HorizonLp {
   // reloaded and solved from the slack basis every sample (timed in loadMicros).
   void setWarmStart(bool warm);
   bool warmStart() const;
+  // The solver's bound on pivots per solve (SolverOptions::iterationLimit, >= 0; past it the
+  // solve ends with Status::kIterationLimit). Controllers scale it to the LP's size.
+  void setIterationLimit(int limit);
 
   // New model values on the construction patterns, in the patterns' storage order (compressed,
   // column-major); only changed values reach the solver. Throw std::invalid_argument on a

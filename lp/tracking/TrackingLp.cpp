@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace lp {
@@ -513,6 +514,13 @@ void TrackingLp::setWarmStart(bool warm) {
   impl_->solver->setOptions(impl_->options);
 }
 bool TrackingLp::warmStart() const { return impl_->warm; }
+void TrackingLp::setIterationLimit(int limit) {
+  if (limit < 0)
+    throw std::invalid_argument("TrackingLp::setIterationLimit: limit must be >= 0, got " +
+                                std::to_string(limit));
+  impl_->options.iterationLimit = limit;
+  impl_->solver->setOptions(impl_->options);
+}
 const Model& TrackingLp::model() const { return impl_->model; }
 TrackingLpSpec TrackingLp::spec() const {
   const Impl& d = *impl_;

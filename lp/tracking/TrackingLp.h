@@ -166,6 +166,9 @@ class TrackingLp {
   // SolverOptions::prepareWarmStart (a clean first basis for the warm solves), cold mode off.
   void setWarmStart(bool warm);
   bool warmStart() const;
+  // The solver's bound on pivots per solve (SolverOptions::iterationLimit, >= 0; past it the
+  // solve ends with Status::kIterationLimit). Controllers scale it to the LP's size.
+  void setIterationLimit(int limit);
 
   // New values for Δ (n × r, exactly the pattern given at construction, same storage order;
   // compressed). O(nnz(Δ)); the solver's setCoefficient is called only for entries that changed.

@@ -16,6 +16,7 @@
 #include "TestCliSupport.h"
 #include "TestCsv.h"
 #include "app/cli/ExitCodes.h"
+#include "app/control/SampleIterationLimit.h"
 #include "app/run/RunScenario.h"
 
 namespace {
@@ -45,7 +46,7 @@ ScenarioRun runWithFiles(const std::string& name, app::OptionMap options) {
   ScenarioRun r;
   r.outcome = app::runScenario(name, options, request);
   r.log = log.str();
-  if (r.outcome.exitCode == app::kExitOk || r.outcome.exitCode == app::kExitLpFailure)
+  if (!r.outcome.csvPath.empty() && fs::exists(r.outcome.csvPath))
     r.csv = lpctl_test::readRunCsv(r.outcome.csvPath);
   fs::remove_all(dir);
   return r;
@@ -176,6 +177,26 @@ TEST(ChainLong, DefaultsKeepEveryStateOnItsReferenceForSixtySeconds) {
   ASSERT_EQ(r.outcome.exitCode, app::kExitOk) << r.outcome.message;
   ASSERT_EQ(r.csv.rows(), 60001u);
   for (int i = 1; i <= 10; ++i) EXPECT_LT(maxAbsFrom(r.csv, errorOf(r.csv, i), 0.0), 1e-2) << "x" << i;
+}
+
+TEST(ChainLong, AnLpThatCannotReachAnOptimumEndsTheRunAtItsPivotBound) {
+  // Order 14 with chain-long's ZOH over 0.05 s: Δ's coefficients span 1 .. 0.05^14/14! ≈ 7e-30,
+  // and sample 0's LP pivots without end (before the bound: 1e6 pivots, 55 s, for one sample).
+  // The run must end at that sample, within app::sampleIterationLimit pivots, exit 4, keeping
+  // the CSV up to it (one row, the input held at zero).
+  const ScenarioRun r = runWithFiles("chain-long", {{"order", "14"}, {"duration", "0.003"}});
+  EXPECT_EQ(r.outcome.exitCode, app::kExitRunFailure);
+  const std::string& m = r.outcome.message;
+  EXPECT_NE(m.find("sample 0 (t = 0 s)"), std::string::npos) << m;
+  // M + N of this LP: nH dynamics rows and 2nH + rH + 1 columns (n = 14, r = 1, H = 20).
+  const int rows = 14 * 20, cols = 2 * 14 * 20 + 20 + 1;
+  EXPECT_NE(m.find(std::to_string(app::sampleIterationLimit(rows, cols)) + " pivots"),
+            std::string::npos) << m;
+  for (const char* option : {"--order", "--prediction-dt", "--horizon"})
+    EXPECT_NE(m.find(option), std::string::npos) << m;
+  ASSERT_EQ(r.csv.lpStatus.size(), 1u);
+  EXPECT_EQ(r.csv.lpStatus[0], "iteration_limit");
+  EXPECT_EQ(r.csv["u1"][0], 0.0);  // held: zero at k = 0
 }
 
 TEST(HorizonOne, AppliesTheOneStepControllersInputs) {
