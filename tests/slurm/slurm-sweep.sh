@@ -19,6 +19,10 @@ done
 [ "$(id -u)" -eq 0 ] || skip "needs root (slurmd launches jobs as root; SlurmUser=root)"
 id munge >/dev/null 2>&1 || skip "no 'munge' user (the munge package creates it)"
 [ -r /etc/munge/munge.key ] || skip "/etc/munge/munge.key is missing (mungekey --create)"
+# slurmd 22.05 initialises its cgroup plugin at start and exits without a cgroup filesystem
+# (seen in a bare chroot: "No filesystem mounted on /sys/fs/cgroup"); a real machine has one.
+awk '$2 == "/sys/fs/cgroup" {found = 1} END {exit !found}' /proc/mounts ||
+  skip "no cgroup filesystem mounted at /sys/fs/cgroup (slurmd cannot start without one, e.g. in a chroot)"
 
 rm -rf "$work"
 mkdir -p "$work"
