@@ -13,6 +13,7 @@
 #include <boost/program_options.hpp>
 
 #include "app/cli/Command.h"
+#include "app/cli/OptionErrorText.h"
 #include "app/scenarios/Registry.h"
 #include "lp/reference/ReferenceSolvers.h"
 
@@ -169,9 +170,9 @@ void readConfigFile(const std::string& path, const OptionTables& t, po::variable
     // Name the option as on the command line (boost names a config key without the dashes).
     std::string option = e.get_option_name();
     if (!option.empty() && option[0] != '-') option = "--" + option;
-    throw std::invalid_argument("--config '" + path + "': " + (option.empty() ? "" : option + ": ") + e.what());
+    throw std::invalid_argument("--config '" + path + "': " + (option.empty() ? "" : option + ": ") + optionErrorText(e));
   } catch (const po::error& e) {
-    throw std::invalid_argument("--config '" + path + "': " + e.what());
+    throw std::invalid_argument("--config '" + path + "': " + optionErrorText(e));
   }
 }
 
@@ -227,7 +228,7 @@ int runCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
     if (!given) return kExitOk;  // --help
     return command->run(*given, out, err);
   } catch (const po::error& e) {
-    err << "lpctl " << name << ": " << oneLine(e.what()) << " (see lpctl " << name << " --help)\n";
+    err << "lpctl " << name << ": " << oneLine(optionErrorText(e)) << " (see lpctl " << name << " --help)\n";
     return kExitBadInput;
   } catch (const std::invalid_argument& e) {
     err << "lpctl " << name << ": " << oneLine(e.what()) << "\n";

@@ -179,6 +179,13 @@ TEST(BadInputTable, EveryOptionOfEveryCommandRefusesBadValues) {
     // An unknown option, and an option of another command.
     expectRefused(command, {command.name, "no-such-option", "1", "unknown option"}, scratch);
     ++cases;
+    // Unknown options spelled with Boost's message placeholders: boost 1.74 fills its message by
+    // replacing "%canonical_option%" until none is left, so this name hung lpctl (fuzz_config).
+    for (const char* name : {"a%canonical_option%b", "%option%", "x%prefix%%value%%original_token%"})
+      for (bool viaConfig : {false, true}) {
+        expectRefused(command, {command.name, name, "%canonical_option%", "placeholder in the name", viaConfig}, scratch);
+        ++cases;
+      }
   }
   for (const auto& [name, n] : perCommand) std::cout << name << ": " << n << " bad values\n";
   std::cout << cases << " cases in all\n";

@@ -23,6 +23,7 @@
 #include <boost/program_options/errors.hpp>
 
 #include "app/cli/Command.h"
+#include "app/cli/OptionErrorText.h"
 #include "app/run/RunScenario.h"
 #include "app/scenarios/Registry.h"
 #include "lp/reference/ReferenceSolvers.h"
@@ -80,8 +81,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       app::prepareScenario(name, *given);
     else
       app::parseOptions(otherCommandOptions(name), *given, name);
-  } catch (const std::invalid_argument&) {
-  } catch (const boost::program_options::error&) {
+  } catch (const std::invalid_argument& e) {
+    (void)std::string(e.what());
+  } catch (const boost::program_options::error& e) {
+    (void)app::optionErrorText(e);  // the text lpctl prints: it must end (boost's what() need not)
   }
   return 0;
 }
