@@ -11,12 +11,18 @@
 
 namespace app {
 
+class SampleColumns;
+
 // What one control computation reports (for CSV columns lp_status, lp_iterations, lp_time_us).
 struct ControlStats {
   bool hasLp = false;  // false for controllers that solve no LP (LQR)
   lp::Status status = lp::Status::kNotSolved;
   int iterations = 0;
   double solveMicros = 0.0;  // wall-clock time of the LP solve, µs
+  // --on-infeasible soft (app/control/SoftFallbackController.h): the hard LP ended with
+  // hardStatus and the input is the soft-bounded LP's (whose status is `status`).
+  bool softFallback = false;
+  lp::Status hardStatus = lp::Status::kOptimal;
 };
 
 // The stats of an LP controller's sample.
@@ -45,6 +51,8 @@ class Controller {
   // Computes u(k) into *u (size r). Returns the stats; a failed LP is reported in the stats
   // (status != kOptimal), never hidden.
   virtual ControlStats control(const ControlInput& in, Eigen::VectorXd* u) = 0;
+  // Extra CSV columns this controller records every sample (null: none).
+  virtual SampleColumns* sampleColumns() { return nullptr; }
 };
 
 }  // namespace app

@@ -6,7 +6,7 @@
 //   lp_status, lp_iterations, lp_time_us        (LP controllers only)
 //
 // Extra columns so far: the arm's end effector (ee_x, ee_y, ee_x_ref, ee_y_ref; m), arm-wall's
-// wall_y (m).
+// wall_y (m), --on-infeasible soft's lp_soft_fallback.
 // A new column: name it here, produce it with an app::SampleColumns (app/run/SampleColumns.h)
 // that the scenario's descriptor (or an option group) hands to the loop.
 #pragma once
@@ -36,6 +36,10 @@ inline constexpr std::array<const char*, 4> kEndEffector{kEndEffectorX, kEndEffe
 
 // arm-wall: the wall's height y (m); the end effector must stay at ee_y <= wall_y.
 inline constexpr const char* kWallY = "wall_y";
+
+// --on-infeasible soft: 1 at a sample whose input came from the soft-bounded LP (the hard LP had
+// no optimum), else 0 (app/control/SoftFallbackController.h).
+inline constexpr const char* kLpSoftFallback = "lp_soft_fallback";
 
 // LP controllers: the sample's solve as a word (lp::toString), its iterations, its time (µs).
 inline constexpr const char* kLpStatus = "lp_status";

@@ -107,6 +107,7 @@ Json runJson(const RunReport& report) {
       for (const auto& [first, last] : sum.lpNonOptimalRanges) ranges.push_back(Json::array({first, last}));
       j["lp"]["non_optimal_samples"] = ranges;
     }
+    if (report.softFallbackSamples >= 0) j["lp"]["soft_fallback_samples"] = report.softFallbackSamples;
   }
   j["integrator"] = Json{{"steps_taken", report.integrator.stepsTaken},
                          {"steps_attempted", report.integrator.stepsAttempted},

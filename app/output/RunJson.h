@@ -40,6 +40,9 @@ struct RunReport {
   // Write lp.non_optimal_samples ([[first, last], ...] sample ranges): horizon-controller runs
   // (the one-step runs' JSON keeps the keys it had).
   bool listNonOptimalSamples = false;
+  // --on-infeasible soft: lp.soft_fallback_samples, the samples whose input came from the
+  // soft-bounded LP (-1: another policy, no key).
+  int softFallbackSamples = -1;
   RunEnd end = RunEnd::kCompleted;  // how the loop ended, and for early ends:
   int endSample = -1;               // the last sample kept
   double endTime = 0.0;             // its time, s

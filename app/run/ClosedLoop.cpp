@@ -30,6 +30,15 @@ const char* toString(RunEnd end) {
   return "?";
 }
 
+const char* toString(LpFailurePolicy policy) {
+  switch (policy) {
+    case LpFailurePolicy::kHold: return "hold";
+    case LpFailurePolicy::kStop: return "stop";
+    case LpFailurePolicy::kSoft: return "soft";
+  }
+  return "?";
+}
+
 RunResult runClosedLoop(const ClosedLoopParts& parts, double dt, int numSamples, std::ostream& log) {
   dynamics::Plant& plant = *parts.plant;
   const trajectories::Reference& reference = *parts.reference;
@@ -83,6 +92,9 @@ RunResult runClosedLoop(const ClosedLoopParts& parts, double dt, int numSamples,
     const bool stopOnLp = lpFailed && parts.onLpFailure == LpFailurePolicy::kStop;
     // An LP that stopped on its pivot bound ends the run whatever the policy (see the header).
     const bool onPivotBound = stats.hasLp && stats.status == lp::Status::kIterationLimit;
+    if (stats.softFallback && ++result.softFallbacks <= kMaxReportedFailures)
+      log << "lpctl: LP " << lp::toString(stats.hardStatus) << " at sample " << k << " (t = " << t
+          << " s); applied the soft-bounded LP's input (--on-infeasible soft)\n";
     if (lpFailed) {
       // The previous sample's input is held; the status is recorded and the caller turns any
       // failure into a non-zero exit code.
@@ -134,6 +146,9 @@ RunResult runClosedLoop(const ClosedLoopParts& parts, double dt, int numSamples,
   }
   tm.loop = secondsBetween(loopStart, Clock::now());
   result.integrator = plant.integratorStats();
+  if (result.softFallbacks > kMaxReportedFailures)
+    log << "lpctl: " << result.softFallbacks << " samples applied the soft-bounded LP's input in total "
+        << "(only the first " << kMaxReportedFailures << " were listed)\n";
   if (result.failedLps > kMaxReportedFailures)
     log << "lpctl: " << result.failedLps << " LP failures in total (only the first "
         << kMaxReportedFailures << " were listed)\n";

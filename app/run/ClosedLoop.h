@@ -63,12 +63,20 @@ const char* toString(RunEnd end);
 enum class LpFailurePolicy {
   kHold,  // hold the previous input and go on
   kStop,  // hold the previous input for the record and end the run after this sample
+  // The controller applies the soft-bounded LP's input (app/control/SoftFallbackController.h;
+  // such a sample is logged and counted in RunResult::softFallbacks, not a failure); a sample
+  // where the soft LP fails too is held, as kHold.
+  kSoft,
 };
+
+// "hold", "stop", "soft" (the option's words, the JSON's parameters.on_infeasible).
+const char* toString(LpFailurePolicy policy);
 
 struct RunResult {
   std::unique_ptr<Recorder> record;  // the samples recorded (all, or up to the early end)
   RunTiming timing;          // setup is the caller's (left 0 here)
   int failedLps = 0;         // samples whose LP did not end optimal
+  int softFallbacks = 0;     // samples whose input came from the soft-bounded LP (kSoft)
   dynamics::IntegratorStats integrator;  // Simbody integrator work over the run
   RunEnd end = RunEnd::kCompleted;
   int endSample = -1;      // early ends: the last sample recorded (k), else -1

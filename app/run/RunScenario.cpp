@@ -31,6 +31,7 @@ RunResult PreparedScenario::run(std::ostream& log) {
   loop.reference = parts_.reference.get();
   loop.controller = controller_.get();
   for (const auto& c : parts_.columns) loop.columns.push_back(c.get());
+  if (SampleColumns* c = controller_->sampleColumns()) loop.columns.push_back(c);
   loop.recordsLp = descriptor_->controller->solvesLp();
   loop.x0 = simulation_.x0;
   loop.x0Offset = simulation_.x0Offset;
@@ -145,6 +146,7 @@ RunOutcome runScenario(const std::string& name, const OptionMap& options, const 
     report.endTime = result.endTime;
     report.endSignal = result.signal;
     report.endMessage = result.endMessage;
+    if (p->lpFailurePolicy() == LpFailurePolicy::kSoft) report.softFallbackSamples = result.softFallbacks;
     if (request.writeFiles) {
       const std::string csv = csvPathOf(sim.outDir, sim.name), json = jsonPathOf(sim.outDir, sim.name);
       writeRunFiles(csv, json, *result.record, [&](std::ostream& out, double csvSeconds) {

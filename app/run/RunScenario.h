@@ -79,6 +79,8 @@ class PreparedScenario {
   double setupSeconds() const { return setupSeconds_; }
   // The built controller (e.g. to record a horizon controller's trace before run()).
   Controller& controller() { return *controller_; }
+  // --on-infeasible (hold for controllers without an LP).
+  LpFailurePolicy lpFailurePolicy() const { return onLpFailure_; }
 
   // Runs the closed loop once (a second call throws std::logic_error). LP failures go to `log`.
   RunResult run(std::ostream& log);

@@ -1,9 +1,11 @@
 #include "app/scenarios/LpControllerOptions.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "app/control/HorizonController.h"
 #include "app/control/LpController.h"
+#include "app/control/SoftFallbackController.h"
 
 namespace app {
 
@@ -21,9 +23,15 @@ class LpBuilder final : public ControllerBuilder {
   std::unique_ptr<Controller> build(dynamics::Plant&, const trajectories::Reference& reference,
                                     StateConstraints* constraints) override {
     usesHorizon_ = horizonRequested_ || constraints != nullptr;
-    if (!usesHorizon_) return std::make_unique<LpController>(s_.base, n_, r_);
     if (constraints) constraintText_ = constraints->describe();
-    return std::make_unique<HorizonController>(s_, n_, r_, reference, constraints);
+    std::unique_ptr<Controller> hard;
+    if (usesHorizon_)
+      hard = std::make_unique<HorizonController>(s_, n_, r_, reference, constraints);
+    else
+      hard = std::make_unique<LpController>(s_.base, n_, r_);
+    if (onFailure_ != LpFailurePolicy::kSoft) return hard;
+    return std::make_unique<SoftFallbackController>(
+        std::move(hard), std::make_unique<HorizonController>(softFallbackSettings(), n_, r_, reference, constraints));
   }
   void addParameters(Json* p) const override {
     Json& j = *p;
@@ -34,7 +42,8 @@ class LpBuilder final : public ControllerBuilder {
     j["formulation"] = lp::toString(b.formulation);
     j["solver"] = b.solver;
     j["reference_at"] = b.referenceAtNextSample ? "k+1" : "k";
-    j["on_infeasible"] = onFailure_ == LpFailurePolicy::kStop ? "stop" : "hold";
+    j["on_infeasible"] = toString(onFailure_);
+    if (onFailure_ == LpFailurePolicy::kSoft) j["soft_fallback_weight"] = softFallbackSettings().softStateBoundWeight;
     if (!usesHorizon_) return;  // the report's one-step LP: its parameters as before
     j["horizon"] = s_.horizon;
     j["prediction_dt_s"] = s_.predictionDt;
@@ -51,6 +60,19 @@ class LpBuilder final : public ControllerBuilder {
   LpFailurePolicy lpFailurePolicy() const override { return onFailure_; }
 
  private:
+  // The soft-bounded twin of the controller: the same LP at H = 1 (the report's one-step LP) or
+  // at the horizon, with every state bound and constraint L1-penalised
+  // (app/control/SoftFallbackController.h; a weight already given by --soft-state-bounds is kept).
+  HorizonControllerSettings softFallbackSettings() const {
+    HorizonControllerSettings soft = s_;
+    if (soft.softStateBoundWeight > 0.0) return soft;
+    double largest = 1.0;
+    for (int i = 0; i < soft.base.weights.size(); ++i) largest = std::max(largest, soft.base.weights[i]);
+    for (int i = 0; i < soft.terminalWeights.size(); ++i) largest = std::max(largest, soft.terminalWeights[i]);
+    soft.softStateBoundWeight = kSoftFallbackWeightFactor * largest;
+    return soft;
+  }
+
   HorizonControllerSettings s_;
   bool horizonRequested_;
   int n_, r_;
@@ -62,10 +84,7 @@ class LpBuilder final : public ControllerBuilder {
 LpFailurePolicy parseLpFailurePolicy(const std::string& text) {
   if (text == "hold") return LpFailurePolicy::kHold;
   if (text == "stop") return LpFailurePolicy::kStop;
-  if (text == "soft")
-    throw std::invalid_argument(
-        "--on-infeasible soft: the fall-back to an LP with soft state bounds is not wired yet (an LP "
-        "whose state bounds are always soft: --soft-state-bounds W > 0); expected hold or stop");
+  if (text == "soft") return LpFailurePolicy::kSoft;
   throw std::invalid_argument("--on-infeasible '" + text + "': expected hold, stop or soft");
 }
 
@@ -91,8 +110,9 @@ class LpOptions final : public ControllerOptions {
                   "compare the prediction x(k+1) with x_d(k) (k, as the report) or x_d(k+1) (k+1)"};
     OptionSpec onInfeasible{"on-infeasible", OptionKind::kText, "hold", "",
                             "a sample whose LP is not optimal: hold the previous input and go on "
-                            "(hold), or end the run there (stop); both exit 3"};
-    onInfeasible.note = "soft (the soft-bounded LP's input) (fall back to the soft-bounded LP) is not wired yet";
+                            "(hold), or end the run there (stop), both exit 3; or apply the input "
+                            "of the same LP with its state bounds L1-penalised (soft; a sample "
+                            "where that fails too is held)"};
     onInfeasible.valueName = "POLICY";
     OptionSpec horizon{"horizon", OptionKind::kInteger, "1", "",
                        "prediction horizon H (samples of --prediction-dt); 1 = the report's one-step "

@@ -71,7 +71,7 @@ const std::map<std::string, std::map<std::string, std::vector<BadValue>>>& perOp
         {"solver", {{"cplex", "unknown solver"}, {"", "empty"}}},
         {"solvers", {{"simplex,cplex", "unknown solver"}}},
         {"reference-at", {{"k+2", "not k or k+1"}, {"", "empty"}}},
-        {"on-infeasible", {{"maybe", "not a policy"}, {"soft", "no soft bounds yet"}}},
+        {"on-infeasible", {{"maybe", "not a policy"}, {"Soft", "words are lower case"}}},
         {"elbow", {{"up", "not positive or negative"}}},
         {"name", {{"a/b", "not a plain name"}, {"", "empty"}, {"..", "not a plain name"}, {std::string(250, 'n'), "too long"}}},
         {"weights", {{"1,2,3,4,5,6,7", "wrong length"}, {"1,-1", "negative entry"}}},

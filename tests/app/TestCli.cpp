@@ -159,7 +159,6 @@ TEST(CliBadInput, OtherValues) {
   expectBadInput({"mass-lqr", "--mass", "1e101"}, {"--mass"});
   expectBadInput({"arm-circle", "--accuracy", "1e-30"}, {"--accuracy", "1e-15"});
   expectBadInput({"mass", "--on-infeasible", "drop"}, {"--on-infeasible", "hold, stop or soft"});
-  expectBadInput({"mass", "--on-infeasible", "soft"}, {"--on-infeasible soft", "soft state bounds"});
   // A circle leaving the workspace (|p| up to 2.5 m > l1 + l2 = 2 m) is rejected before the run.
   expectBadInput({"arm-circle", "--radius", "1.5"}, {"circle"});
 }
