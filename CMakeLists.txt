@@ -38,6 +38,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(Simbody 3.7 REQUIRED CONFIG)
 find_package(nlohmann_json 3.2 REQUIRED)  # the run's JSON summary (app/ only)
+# librsvg + cairo: the PNG of every figure, rendered from its SVG (app/output/Png.cpp only).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0>=2.52 cairo)
 
 # Warnings for our own targets only (Simbody/Eigen come in as system includes).
 add_library(lpctl_warnings INTERFACE)

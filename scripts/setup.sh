@@ -12,6 +12,7 @@ packages=(
   libeigen3-dev                  # matrices throughout
   libboost-program-options-dev   # the lpctl command line
   nlohmann-json3-dev             # the run's JSON summary (writer, and tests read it back)
+  librsvg2-dev                   # --plot's PNG, rendered in-process from the SVG (librsvg + cairo)
   libglpk-dev                    # reference LP solver (tests, benchmarks, lpctl lp --solver glpk)
   coinor-libclp-dev              # reference LP solver (tests, benchmarks, lpctl lp --solver clp)
   libgtest-dev                   # tests
@@ -22,6 +23,7 @@ packages=(
   munge                          #   Slurm's authentication daemon
   clang-14                       # CI's fuzz build (libFuzzer targets, tests/fuzz)
   libclang-rt-14-dev             # libFuzzer and the sanitizer runtimes for clang
+  chromium                       # the report page test: headless render of index.html
 )
 
 missing=()

@@ -30,7 +30,7 @@ endfunction()
 lpctl_add_test_area(lp REFERENCE_SOLVERS lpctl_lp lpctl_lp_reference)
 lpctl_add_test_area(dynamics lpctl_dynamics SimTKsimbody)
 lpctl_add_test_area(trajectories lpctl_trajectories)
-lpctl_add_test_area(app REFERENCE_SOLVERS lpctl_app)
+lpctl_add_test_area(app REFERENCE_SOLVERS lpctl_app PkgConfig::RSVG)  # glib: GMarkup reads the SVGs
 
 # Extra CTest entries (CLI runs, the installed-package consumer) live in tests/cmake/*.cmake.
 file(GLOB extra_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/*.cmake)

@@ -45,6 +45,10 @@ const std::vector<Command>& commands() {
                  runSweepMerge});
     c.push_back({"plot", "write an SVG plot of a run's CSV (tracking, error, input; arm path)",
                  " FILE.csv [options]", "", {{"plot options", plotOptions()}}, "file", runPlot});
+    c.push_back({"compare", "overlay several runs in one figure and a table of their errors, effort, LP times",
+                 " [RUN.csv ...] [--run 'SCENARIO OPTIONS' ...] [--out DIR]",
+                 "Writes DIR/compare.csv, compare.md, compare.svg and compare.png (README \"Comparing runs\").",
+                 {{"compare options", compareOptions()}}, "files...", runCompareCommand});
     return c;
   }();
   return all;
@@ -117,11 +121,16 @@ struct OptionTables {
       config.add(d);
     }
     std::istringstream names(c.positional);
-    for (std::string name; names >> name;) positional.add(name.c_str(), 1);
+    bool variadic = false;  // a last name "files..." takes every remaining positional argument
+    for (std::string name; names >> name;) {
+      variadic = name.size() > 3 && name.compare(name.size() - 3, 3, "...") == 0;
+      if (variadic) name.resize(name.size() - 3);
+      positional.add(name.c_str(), variadic ? -1 : 1);
+    }
     // Positional arguments beyond the ones a command takes land here and are reported by name.
     po::options_description hidden("Hidden");
     hidden.add_options()("unexpected", po::value<std::vector<std::string>>());
-    positional.add("unexpected", -1);
+    if (!variadic) positional.add("unexpected", -1);
     all.add(visible).add(hidden);
   }
 };

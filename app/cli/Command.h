@@ -23,7 +23,8 @@ struct Command {
   std::string description;  // more lines for lpctl NAME --help, may be empty
   std::vector<OptionSection> sections;
   // The options that take the positional arguments, in order, separated by spaces ("file",
-  // "dir index"), or "".
+  // "dir index"), or "". A last name ending in "..." ("files...") takes all the remaining ones
+  // (its OptionSpec is repeatable: the words arrive joined by kValueSeparator).
   std::string positional;
   // Runs with the options the user gave (name -> text; defaults are the command's business).
   // Throws std::invalid_argument for bad input, which runCli reports as exit code 2.
@@ -58,5 +59,7 @@ std::vector<OptionSpec> sweepTaskOptions();
 int runSweepTask(const OptionMap& given, std::ostream& out, std::ostream& err);
 std::vector<OptionSpec> sweepMergeOptions();
 int runSweepMerge(const OptionMap& given, std::ostream& out, std::ostream& err);
+std::vector<OptionSpec> compareOptions();  // app/studies/CompareCommand.cpp
+int runCompareCommand(const OptionMap& given, std::ostream& out, std::ostream& err);
 
 }  // namespace app

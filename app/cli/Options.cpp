@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
 #include <stdexcept>
 
 #include "lp/solver/Solver.h"
@@ -209,6 +210,13 @@ OptionValues parseOptions(const std::vector<OptionSpec>& specs, const OptionMap&
     out.values_.emplace(s.name, std::move(v));
   }
   return out;
+}
+
+std::vector<std::string> optionWords(const std::string& joined) {
+  std::vector<std::string> w;
+  std::istringstream in(joined);
+  for (std::string line; std::getline(in, line, kValueSeparator);) w.push_back(line);
+  return w;
 }
 
 std::string oneLine(const std::string& message) {

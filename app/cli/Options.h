@@ -73,6 +73,8 @@ struct OptionSpec {
 
 // Joins the words of a repeatable or multitoken option in an OptionMap.
 inline constexpr char kValueSeparator = '\n';
+// The words of a repeatable or multitoken option's joined text.
+std::vector<std::string> optionWords(const std::string& joined);
 
 // The help text of one option: help, " (unit)", the rule (", > 0", ", integer in 1..1000"),
 // "; note". The default is shown by the help table itself ("(=0.001)").

@@ -1,4 +1,4 @@
-// `lpctl plot FILE.csv [--out FILE.svg]`: the SVG of a run's CSV (app/output/Plot.h).
+// `lpctl plot FILE.csv [--out FILE.svg] [--png]`: the SVG (and PNG) of a run's CSV (app/output/Plot.h).
 #include <ostream>
 #include <stdexcept>
 
@@ -14,7 +14,8 @@ std::vector<OptionSpec> plotOptions() {
   OptionSpec out{"out", OptionKind::kText, "", "", "the SVG to write"};
   out.valueName = "FILE.svg";
   out.note = "the default is FILE with .svg in place of .csv";
-  return {file, out};
+  OptionSpec png{"png", OptionKind::kFlag, "", "", "also write the PNG of the SVG (librsvg), FILE.svg with .png"};
+  return {file, out, png};
 }
 
 int runPlot(const OptionMap& given, std::ostream& out, std::ostream&) {
@@ -22,10 +23,12 @@ int runPlot(const OptionMap& given, std::ostream& out, std::ostream&) {
   if (!v.has("file")) throw std::invalid_argument("missing FILE.csv (usage: lpctl plot FILE.csv [--out FILE.svg])");
   const std::string& csv = v.text("file");
   std::string svg = v.has("out") ? v.text("out") : std::string();
-  if (svg.empty()) {
-    svg = csv;
-    if (svg.size() > 4 && svg.compare(svg.size() - 4, 4, ".csv") == 0) svg.resize(svg.size() - 4);
-    svg += ".svg";
+  if (svg.empty()) svg = figurePathOf(csv, ".svg");
+  if (v.flag("png")) {
+    const std::string png = figurePathOf(svg, ".png");
+    plotRun(csv, svg, png);
+    out << "wrote " << svg << " and " << png << "\n";
+    return kExitOk;
   }
   plotCsvToSvg(csv, svg);
   out << "wrote " << svg << "\n";

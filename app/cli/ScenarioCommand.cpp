@@ -1,10 +1,14 @@
-// `lpctl SCENARIO [options]`: runScenario() with files written, and the one-line summary.
+// `lpctl SCENARIO [options] [--plot]`: runScenario() with files written, the one-line summary,
+// and with --plot the run's figure beside the CSV (DIR/NAME.svg and DIR/NAME.png, app/output/Plot.h).
+// --plot belongs to the command, not to the scenario's options: runScenario and the sweep never
+// see it (the sweep has a --plot of its own).
 #include <iomanip>
 #include <ostream>
 #include <sstream>
 
 #include "app/cli/Command.h"
 #include "app/cli/ExitCodes.h"
+#include "app/output/Plot.h"
 #include "app/run/Interruption.h"
 #include "app/run/RunScenario.h"
 #include "app/scenarios/Registry.h"
@@ -43,6 +47,11 @@ void printSummary(const std::string& name, const RunOutcome& o, std::ostream& ou
   out << "wrote " << o.csvPath << " and " << o.jsonPath << "\n";
 }
 
+OptionSpec plotOption() {
+  return {"plot", OptionKind::kFlag, "", "",
+          "also write the run's figure: DIR/NAME.svg and DIR/NAME.png (the PNG rendered from the SVG)"};
+}
+
 }  // namespace
 
 Command scenarioCommand(const ScenarioDescriptor& scenario) {
@@ -52,13 +61,18 @@ Command scenarioCommand(const ScenarioDescriptor& scenario) {
   c.usage = " [options]";
   c.description = scenario.states;
   c.sections = scenarioOptionSections(scenario);
+  c.sections.push_back({"figure", {plotOption()}});
   const std::string name = scenario.name;
   c.run = [name](const OptionMap& given, std::ostream& out, std::ostream& err) {
     RunRequest request;
     request.writeFiles = true;
     request.log = &err;
     request.stopOnSignals = true;
-    const RunOutcome o = runScenario(name, given, request);
+    OptionMap options = given;
+    const auto plotIt = options.find("plot");
+    const bool plot = plotIt != options.end() && plotIt->second == "true";
+    if (plotIt != options.end()) options.erase(plotIt);
+    RunOutcome o = runScenario(name, options, request);
     const bool ran = o.exitCode != kExitBadInput && (o.exitCode != kExitRunFailure || o.end == RunEnd::kFailed);
     if (ran) printSummary(name, o, out);
     const std::string kept = " (the files hold samples 0.." + std::to_string(o.endSample) + ")";
@@ -73,6 +87,16 @@ Command scenarioCommand(const ScenarioDescriptor& scenario) {
     } else if (o.exitCode == kExitLpFailure) {
       err << "lpctl " << name << ": " << o.failedLps
           << " sample LP(s) did not end optimal (statuses in the CSV); exit code 3\n";
+    }
+    if (plot && !o.csvPath.empty()) {
+      const std::string svg = figurePathOf(o.csvPath, ".svg"), png = figurePathOf(o.csvPath, ".png");
+      try {
+        plotRun(o.csvPath, svg, png);
+        out << "wrote " << svg << " and " << png << "\n";
+      } catch (const std::exception& e) {
+        err << "lpctl " << name << ": the figure failed: " << oneLine(e.what()) << "\n";
+        if (o.exitCode == kExitOk) o.exitCode = kExitRunFailure;
+      }
     }
     return o.exitCode;
   };

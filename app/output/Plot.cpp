@@ -1,23 +1,29 @@
 #include "app/output/Plot.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "app/output/CsvColumns.h"
 #include "app/output/OutputFiles.h"
+#include "app/output/Png.h"
 #include "app/output/Svg.h"
 
 namespace app {
 
 namespace {
 
+constexpr const char* kOptimal = "optimal";  // lp_status of a sample whose LP ended optimal
 const char* const kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
 
 std::vector<std::string> splitHeader(const std::string& line) {
@@ -33,33 +39,204 @@ std::vector<std::string> splitHeader(const std::string& line) {
   return cols;
 }
 
-// Units of x1 and u from the run's JSON summary beside the CSV (NAME.json), if it is there and
-// readable; empty otherwise (the CSV itself carries no units).
-struct RunUnits {
-  std::string state, input;
-};
+std::string numberText(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
 
-RunUnits unitsBeside(const std::string& csvPath) {
+// A JSON number list as text: "10,10,1,1", or "all 1 (400)" when more than four entries are all the same, or the
+// first four and a count.
+std::string listText(const nlohmann::json& list) {
+  if (!list.is_array() || list.empty()) return "?";
+  const auto at = [&](std::size_t i) { return list[i].is_number() ? numberText(list[i].get<double>()) : "inf"; };
+  bool same = true;
+  for (std::size_t i = 1; i < list.size(); ++i) same = same && at(i) == at(0);
+  if (same && list.size() > 4) return "all " + at(0) + " (" + std::to_string(list.size()) + ")";
+  std::string r;
+  for (std::size_t i = 0; i < list.size() && i < 4; ++i) r += (i ? "," : "") + at(i);
+  if (list.size() > 4) r += ",... (" + std::to_string(list.size()) + ")";
+  return r;
+}
+
+std::vector<double> boundList(const nlohmann::json& list, double infinity) {
+  std::vector<double> v;
+  if (!list.is_array()) return v;
+  for (const auto& e : list) v.push_back(e.is_number() ? e.get<double>() : infinity);
+  return v;
+}
+
+std::string parameterLine(const nlohmann::json& p, const std::string& inputUnit) {
+  std::string r;
+  const auto add = [&](const std::string& item) { r += (r.empty() ? "" : ", ") + item; };
+  if (p.contains("umax") && p["umax"].is_number()) {
+    const double u = p["umax"].get<double>();
+    add(u >= 1e20 ? std::string("no input bound") : "u_max " + numberText(u) + (inputUnit.empty() ? "" : " " + inputUnit));
+  }
+  if (p.contains("weights")) add("weights " + listText(p["weights"]));
+  if (p.contains("lqr_q_diagonal")) add("LQR Q diag " + listText(p["lqr_q_diagonal"]));
+  if (p.contains("lqr_r") && p["lqr_r"].is_number()) add("R " + numberText(p["lqr_r"].get<double>()));
+  if (p.contains("clip") && p["clip"].is_boolean()) add(p["clip"].get<bool>() ? "clipped" : "not clipped");
+  if (p.contains("horizon") && p["horizon"].is_number()) {
+    std::string h = "horizon " + numberText(p["horizon"].get<double>());
+    if (p.contains("prediction_dt_s") && p["prediction_dt_s"].is_number())
+      h += " x " + numberText(p["prediction_dt_s"].get<double>()) + " s";
+    if (p.contains("discretization") && p["discretization"].is_string()) h += " " + p["discretization"].get<std::string>();
+    add(h);
+  } else if (p.contains("weights")) {
+    add("horizon 1");
+  }
+  if (p.contains("solver") && p["solver"].is_string()) add("solver " + p["solver"].get<std::string>());
+  if (p.contains("formulation") && p["formulation"].is_string()) add(p["formulation"].get<std::string>());
+  if (p.contains("reference_at") && p["reference_at"].is_string()) add("reference at " + p["reference_at"].get<std::string>());
+  if (p.contains("wall_y_m") && p["wall_y_m"].is_number()) add("wall y " + numberText(p["wall_y_m"].get<double>()) + " m");
+  return r;
+}
+
+}  // namespace
+
+RunInfo runInfoBeside(const std::string& csvPath) {
   std::filesystem::path json(csvPath);
   json.replace_extension(".json");
   std::ifstream f(json);
-  RunUnits u;
+  RunInfo u;
   if (!f) return u;
   const nlohmann::json j = nlohmann::json::parse(f, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded()) return u;
-  const auto unitOf = [&](const char* list) -> std::string {
+  if (j.is_discarded() || !j.is_object()) return u;
+  const auto unitsOf = [&](const char* list) {
+    std::vector<std::string> units;
     const auto it = j.find(list);
-    if (it == j.end() || !it->is_array() || it->empty() || !(*it)[0].contains("unit")) return {};
-    const nlohmann::json& unit = (*it)[0]["unit"];
-    return unit.is_string() ? unit.get<std::string>() : std::string();
+    if (it == j.end() || !it->is_array()) return units;
+    for (const auto& e : *it)
+      units.push_back(e.is_object() && e.contains("unit") && e["unit"].is_string() ? e["unit"].get<std::string>() : "");
+    return units;
   };
-  u.state = unitOf("tracking_error");
-  u.input = unitOf("input");
+  u.stateUnits = unitsOf("tracking_error");
+  const std::vector<std::string> inputs = unitsOf("input");
+  u.input = inputs.empty() ? "" : inputs.front();
+  if (j.contains("scenario") && j["scenario"].is_string()) u.scenario = j["scenario"].get<std::string>();
+  if (j.contains("parameters") && j["parameters"].is_object()) {
+    const nlohmann::json& p = j["parameters"];
+    if (p.contains("umax") && p["umax"].is_number() && p["umax"].get<double>() < 1e20) u.umax = p["umax"].get<double>();
+    const double inf = std::numeric_limits<double>::infinity();
+    if (p.contains("x_min")) u.xMin = boundList(p["x_min"], -inf);
+    if (p.contains("x_max")) u.xMax = boundList(p["x_max"], inf);
+    u.parameters = parameterLine(p, u.input);
+  }
   return u;
 }
 
+namespace {
+
 std::string withUnit(const std::string& label, const std::string& unit) {
   return unit.empty() ? label : label + " (" + unit + ")";
+}
+
+std::string unitOf(const RunInfo& info, std::size_t state) {
+  return state < info.stateUnits.size() ? info.stateUnits[state] : std::string();
+}
+
+// Indices of the (at most `count`) states with the largest max |x_i - xd_i|, largest first.
+std::vector<std::size_t> worstStates(const TrajectoryColumns& c, std::size_t count) {
+  std::vector<std::pair<double, std::size_t>> worst;
+  for (std::size_t i = 0; i < c.x.size(); ++i) {
+    double m = 0.0;
+    for (std::size_t k = 0; k < c.t.size(); ++k) {
+      const double e = std::fabs(c.x[i][k] - c.xd[i][k]);
+      if (std::isfinite(e)) m = std::max(m, e);
+    }
+    worst.emplace_back(m, i);
+  }
+  std::stable_sort(worst.begin(), worst.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<std::size_t> r;
+  for (std::size_t i = 0; i < worst.size() && i < count; ++i) r.push_back(worst[i].second);
+  return r;
+}
+
+std::vector<SvgPanel> runPanels(const TrajectoryColumns& c, const RunInfo& info) {
+  std::vector<SvgPanel> panels;
+  const double inf = std::numeric_limits<double>::infinity();
+
+  SvgPanel track;
+  track.title = "Tracking: x1 and its reference xd1";
+  track.xLabel = "t (s)";
+  track.yLabel = withUnit("x1", unitOf(info, 0));
+  track.series.push_back({"xd1 (reference)", "#888888", c.t, c.xd1, true});
+  track.series.push_back({"x1 (measured)", kColors[0], c.t, c.x1, false});
+  const std::string u0 = unitOf(info, 0).empty() ? "" : " " + unitOf(info, 0);
+  if (!info.xMin.empty() && info.xMin[0] > -inf) track.levels.push_back({"x1 >= " + numberText(info.xMin[0]) + u0, info.xMin[0], "#d62728"});
+  if (!info.xMax.empty() && info.xMax[0] < inf) track.levels.push_back({"x1 <= " + numberText(info.xMax[0]) + u0, info.xMax[0], "#d62728"});
+  panels.push_back(track);
+
+  SvgPanel err;
+  err.title = "Tracking error x1 - xd1";
+  err.xLabel = "t (s)";
+  err.yLabel = withUnit("x1 - xd1", unitOf(info, 0));
+  std::vector<double> e(c.t.size());
+  for (std::size_t k = 0; k < e.size(); ++k) e[k] = c.x1[k] - c.xd1[k];
+  err.series.push_back({"x1 - xd1", kColors[1], c.t, e, false});
+  panels.push_back(err);
+
+  if (c.x.size() >= 3) {
+    SvgPanel worst;
+    worst.title = "Tracking error of the worst-tracked states (largest max |x_i - xd_i|)";
+    worst.xLabel = "t (s)";
+    worst.yLabel = "x_i - xd_i (state units)";
+    std::size_t n = 0;
+    for (std::size_t i : worstStates(c, 4)) {
+      std::vector<double> ei(c.t.size());
+      for (std::size_t k = 0; k < ei.size(); ++k) ei[k] = c.x[i][k] - c.xd[i][k];
+      const std::string name = std::to_string(i + 1);
+      worst.series.push_back({withUnit("x" + name + " - xd" + name, unitOf(info, i)), kColors[n++ % 6], c.t, ei, false});
+    }
+    panels.push_back(worst);
+  }
+
+  SvgPanel in;
+  in.title = "Input u";
+  in.xLabel = "t (s)";
+  in.yLabel = withUnit("u", info.input);
+  for (std::size_t i = 0; i < c.u.size(); ++i)
+    in.series.push_back({csv::input(static_cast<int>(i) + 1), kColors[(2 + i) % 6], c.t, c.u[i], false});
+  if (info.umax < inf) {
+    const std::string unit = info.input.empty() ? "" : " " + info.input;
+    in.levels.push_back({"u <= " + numberText(info.umax) + unit, info.umax, "#d62728"});
+    in.levels.push_back({"u >= " + numberText(-info.umax) + unit, -info.umax, "#d62728"});
+  }
+  panels.push_back(in);
+
+  if (!c.eeX.empty()) {
+    SvgPanel path;
+    path.title = "End effector path and the circle";
+    path.xLabel = "x (m)";
+    path.yLabel = "y (m)";
+    path.equalAspect = true;
+    path.height = 520.0;
+    path.series.push_back({"circle (reference)", "#888888", c.eeXRef, c.eeYRef, true});
+    path.series.push_back({"end effector", kColors[0], c.eeX, c.eeY, false});
+    if (!c.wallY.empty() && std::isfinite(c.wallY.front()))
+      path.levels.push_back({"wall y = " + numberText(c.wallY.front()) + " m", c.wallY.front(), "#d62728"});
+    panels.push_back(path);
+
+    SvgPanel pe;
+    pe.title = "End-effector position error |p - p_ref|";
+    pe.xLabel = "t (s)";
+    pe.yLabel = "error (m)";
+    std::vector<double> d(c.t.size());
+    for (std::size_t k = 0; k < d.size(); ++k) d[k] = std::hypot(c.eeX[k] - c.eeXRef[k], c.eeY[k] - c.eeYRef[k]);
+    pe.series.push_back({"|p - p_ref|", kColors[1], c.t, d, false});
+    panels.push_back(pe);
+  }
+  if (!c.lpTimeMicros.empty()) {
+    SvgPanel lp;
+    lp.title = "LP solve time per sample";
+    lp.xLabel = "t (s)";
+    lp.yLabel = "LP solve time (us)";
+    lp.logY = true;  // per-sample times span 1 us .. 1 ms (a pivot burst among zero-pivot solves)
+    lp.series.push_back({csv::kLpTimeMicros, kColors[3], c.t, c.lpTimeMicros, false});
+    panels.push_back(lp);
+  }
+  return panels;
 }
 
 }  // namespace
@@ -86,7 +263,13 @@ TrajectoryColumns readTrajectoryCsv(const std::string& path) {
   const int iex = find(csv::kEndEffectorX), iey = find(csv::kEndEffectorY),
             iexr = find(csv::kEndEffectorXRef), ieyr = find(csv::kEndEffectorYRef);
   const bool endEffector = iex >= 0 && iey >= 0 && iexr >= 0 && ieyr >= 0;
-  const int ilp = find(csv::kLpTimeMicros);
+  const int ilp = find(csv::kLpTimeMicros), iwall = find(csv::kWallY), istatus = find(csv::kLpStatus);
+  std::vector<std::pair<int, int>> states;  // (x_i, xd_i) columns for i >= 2
+  for (int i = 2;; ++i) {
+    const int ix = find(csv::state(i)), ixd = find(csv::reference(i));
+    if (ix < 0 || ixd < 0) break;
+    states.emplace_back(ix, ixd);
+  }
 
   // Column index -> destination vector (nullptr: skip).
   std::vector<std::vector<double>*> dest(cols.size(), nullptr);
@@ -103,9 +286,17 @@ TrajectoryColumns readTrajectoryCsv(const std::string& path) {
     dest[ieyr] = &c.eeYRef;
   }
   if (ilp >= 0) dest[ilp] = &c.lpTimeMicros;
-  int lastNeeded = 0;
+  if (iwall >= 0) dest[iwall] = &c.wallY;
+  c.x.resize(states.size() + 1);
+  c.xd.resize(states.size() + 1);
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    dest[states[i].first] = &c.x[i + 1];
+    dest[states[i].second] = &c.xd[i + 1];
+  }
+  int lastNeeded = istatus;
   for (std::size_t i = 0; i < dest.size(); ++i)
-    if (dest[i] != nullptr) lastNeeded = static_cast<int>(i);
+    if (dest[i] != nullptr) lastNeeded = std::max(lastNeeded, static_cast<int>(i));
+  if (istatus >= 0) c.lpNonOptimal = 0;
 
   long lineNo = 1;
   while (std::getline(f, line)) {
@@ -115,7 +306,10 @@ TrajectoryColumns readTrajectoryCsv(const std::string& path) {
     for (int col = 0; col <= lastNeeded; ++col) {
       const char* end = std::strchr(p, ',');
       if (end == nullptr) end = p + std::strlen(p);
-      if (dest[col] != nullptr) {
+      if (col == istatus) {
+        if (static_cast<std::size_t>(end - p) != std::strlen(kOptimal) || std::strncmp(p, kOptimal, end - p) != 0)
+          ++c.lpNonOptimal;
+      } else if (dest[col] != nullptr) {
         char* stop = nullptr;
         const double v = std::strtod(p, &stop);
         if (stop != end && !(stop + 1 == end && *stop == '\r'))
@@ -131,70 +325,36 @@ TrajectoryColumns readTrajectoryCsv(const std::string& path) {
     }
   }
   if (c.t.empty()) throw std::invalid_argument("plot: '" + path + "' has a header but no rows");
+  c.x[0] = c.x1;
+  c.xd[0] = c.xd1;
   return c;
 }
 
-void plotCsvToSvg(const std::string& csvPath, const std::string& svgPath) {
+std::string runFigureSvg(const std::string& csvPath) {
   const TrajectoryColumns c = readTrajectoryCsv(csvPath);
-  const RunUnits units = unitsBeside(csvPath);
-  std::vector<SvgPanel> panels;
+  const RunInfo info = runInfoBeside(csvPath);
+  std::string title = std::filesystem::path(csvPath).filename().string();
+  if (!info.scenario.empty()) title = info.scenario + " (" + title + ")";
+  if (!info.parameters.empty()) title += "\n" + info.parameters;
+  std::ostringstream svg;
+  writeSvg(svg, title, runPanels(c, info));
+  return svg.str();
+}
 
-  SvgPanel track;
-  track.title = "Tracking: x1 and its reference xd1";
-  track.xLabel = "t (s)";
-  track.yLabel = withUnit("x1", units.state);
-  track.series.push_back({"xd1 (reference)", "#888888", c.t, c.xd1, true});
-  track.series.push_back({"x1 (measured)", kColors[0], c.t, c.x1, false});
-  panels.push_back(track);
+void plotCsvToSvg(const std::string& csvPath, const std::string& svgPath) {
+  const std::string svg = runFigureSvg(csvPath);
+  writeFileAtomically(svgPath, [&](std::ostream& o) { o << svg; });
+}
 
-  SvgPanel err;
-  err.title = "Tracking error x1 - xd1";
-  err.xLabel = "t (s)";
-  err.yLabel = withUnit("x1 - xd1", units.state);
-  std::vector<double> e(c.t.size());
-  for (std::size_t k = 0; k < e.size(); ++k) e[k] = c.x1[k] - c.xd1[k];
-  err.series.push_back({"x1 - xd1", kColors[1], c.t, e, false});
-  panels.push_back(err);
+void plotRun(const std::string& csvPath, const std::string& svgPath, const std::string& pngPath) {
+  writeSvgAndPng(runFigureSvg(csvPath), svgPath, pngPath);
+}
 
-  SvgPanel in;
-  in.title = "Input u";
-  in.xLabel = "t (s)";
-  in.yLabel = withUnit("u", units.input);
-  for (std::size_t i = 0; i < c.u.size(); ++i)
-    in.series.push_back({csv::input(static_cast<int>(i) + 1), kColors[(2 + i) % 6], c.t, c.u[i], false});
-  panels.push_back(in);
-
-  if (!c.eeX.empty()) {
-    SvgPanel path;
-    path.title = "End effector path and the circle";
-    path.xLabel = "x (m)";
-    path.yLabel = "y (m)";
-    path.equalAspect = true;
-    path.height = 520.0;
-    path.series.push_back({"circle (reference)", "#888888", c.eeXRef, c.eeYRef, true});
-    path.series.push_back({"end effector", kColors[0], c.eeX, c.eeY, false});
-    panels.push_back(path);
-
-    SvgPanel pe;
-    pe.title = "End-effector position error |p - p_ref|";
-    pe.xLabel = "t (s)";
-    pe.yLabel = "error (m)";
-    std::vector<double> d(c.t.size());
-    for (std::size_t k = 0; k < d.size(); ++k) d[k] = std::hypot(c.eeX[k] - c.eeXRef[k], c.eeY[k] - c.eeYRef[k]);
-    pe.series.push_back({"|p - p_ref|", kColors[1], c.t, d, false});
-    panels.push_back(pe);
-  }
-  if (!c.lpTimeMicros.empty()) {
-    SvgPanel lp;
-    lp.title = "LP solve time per sample";
-    lp.xLabel = "t (s)";
-    lp.yLabel = "LP solve time (us)";
-    lp.logY = true;  // per-sample times span 1 us .. 1 ms (a pivot burst among zero-pivot solves)
-    lp.series.push_back({csv::kLpTimeMicros, kColors[3], c.t, c.lpTimeMicros, false});
-    panels.push_back(lp);
-  }
-  const std::string title = std::filesystem::path(csvPath).filename().string();
-  writeFileAtomically(svgPath, [&](std::ostream& o) { writeSvg(o, title, panels); });
+std::string figurePathOf(const std::string& csvPath, const std::string& extension) {
+  std::string p = csvPath;
+  if (p.size() > 4 && (p.compare(p.size() - 4, 4, ".csv") == 0 || p.compare(p.size() - 4, 4, ".svg") == 0))
+    p.resize(p.size() - 4);
+  return p + extension;
 }
 
 }  // namespace app

@@ -12,7 +12,7 @@ namespace app {
 namespace {
 
 constexpr double kMarginLeft = 90.0, kMarginRight = 20.0, kMarginTop = 34.0, kMarginBottom = 44.0;
-constexpr double kFigureTitleHeight = 30.0;
+constexpr double kFigureTitleHeight = 30.0, kTitleLineHeight = 18.0;
 
 std::string escapeXml(const std::string& s) {
   std::string r;
@@ -184,13 +184,19 @@ void writePanel(std::ostream& o, const SvgPanel& p, double top, double width) {
                                   " x values but " + std::to_string(s.y.size()) + " y values");
   // A log axis is drawn as a linear one in log10(y): the series are transformed (y <= 0 becomes
   // NaN, which breaks the polyline) and the range is snapped to whole decades.
+  // logX likewise for x.
+  const auto log10OrNaN = [](double v) { return v > 0.0 ? std::log10(v) : std::numeric_limits<double>::quiet_NaN(); };
   std::vector<SvgSeries> logSeries;
-  if (p.logY) {
+  if (p.logY || p.logX) {
     logSeries = p.series;
-    for (auto& s : logSeries)
-      for (double& y : s.y) y = y > 0.0 ? std::log10(y) : std::numeric_limits<double>::quiet_NaN();
+    for (auto& s : logSeries) {
+      if (p.logY)
+        for (double& y : s.y) y = log10OrNaN(y);
+      if (p.logX)
+        for (double& x : s.x) x = log10OrNaN(x);
+    }
   }
-  const std::vector<SvgSeries>& series = p.logY ? logSeries : p.series;
+  const std::vector<SvgSeries>& series = p.logY || p.logX ? logSeries : p.series;
   Range rx, ry;
   for (const auto& s : series)
     for (std::size_t i = 0; i < s.x.size(); ++i)
@@ -198,7 +204,25 @@ void writePanel(std::ostream& o, const SvgPanel& p, double top, double width) {
         rx.add(s.x[i]);
         ry.add(s.y[i]);
       }
+  std::vector<int> xDecades;
+  if (p.logX) {
+    xDecades = rx.valid() ? decadeExponents(std::pow(10.0, rx.lo), std::pow(10.0, rx.hi)) : decadeExponents(1.0, 10.0);
+    rx.lo = xDecades.front();
+    rx.hi = xDecades.back();
+  }
   widen(&rx);
+  // Bound lines near the data widen the y range to show themselves (Svg.h, SvgLevel).
+  std::vector<const SvgLevel*> shownLevels;
+  if (!p.logY) {
+    const Range data = ry;
+    const double span = data.valid() ? std::max(data.hi - data.lo, 1e-12 * std::fabs(data.hi)) : 0.0;
+    for (const SvgLevel& l : p.levels) {
+      if (!std::isfinite(l.value)) continue;
+      if (data.valid() && (l.value < data.lo - span || l.value > data.hi + span)) continue;
+      shownLevels.push_back(&l);
+      ry.add(l.value);
+    }
+  }
   std::vector<int> decades;
   if (p.logY) {
     decades = ry.valid() ? decadeExponents(std::pow(10.0, ry.lo), std::pow(10.0, ry.hi))
@@ -248,13 +272,30 @@ void writePanel(std::ostream& o, const SvgPanel& p, double top, double width) {
   o << buf;
   const std::vector<double> xt = niceTicks(rx.lo, rx.hi, 8), yt = niceTicks(ry.lo, ry.hi, 5);
   const double xStep = xt.size() > 1 ? xt[1] - xt[0] : 1.0, yStep = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
-  for (double v : xt) {
-    if (v < rx.lo || v > rx.hi) continue;
+  auto xTick = [&](double v, const std::string& label) {
     std::snprintf(buf, sizeof buf,
                   "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/>"
                   "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\" text-anchor=\"middle\">",
                   X(v), plotTop, X(v), plotBottom, X(v), plotBottom + 15.0);
-    o << buf << tickLabel(v, xStep) << "</text>\n";
+    o << buf << label << "</text>\n";
+  };
+  if (p.logX) {
+    for (std::size_t d = 0; d < xDecades.size(); ++d) {
+      xTick(xDecades[d], decadeLabel(xDecades[d]));
+      if (d + 1 == xDecades.size()) break;
+      for (int m = 2; m <= 9; ++m) {  // minor grid, unlabelled
+        const double v = xDecades[d] + std::log10(static_cast<double>(m));
+        std::snprintf(buf, sizeof buf,
+                      "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#f0f0f0\"/>\n",
+                      X(v), plotTop, X(v), plotBottom);
+        o << buf;
+      }
+    }
+  } else {
+    for (double v : xt) {
+      if (v < rx.lo || v > rx.hi) continue;
+      xTick(v, tickLabel(v, xStep));
+    }
   }
   auto yTick = [&](double v, const std::string& label) {
     std::snprintf(buf, sizeof buf,
@@ -309,14 +350,35 @@ void writePanel(std::ostream& o, const SvgPanel& p, double top, double width) {
     }
     if (open) o << "\"/>\n";
   }
-  // Legend, top right inside the plot area.
+  for (const SvgLevel* l : shownLevels) {
+    std::snprintf(buf, sizeof buf,
+                  "<line x1=\"%.1f\" y1=\"%.2f\" x2=\"%.1f\" y2=\"%.2f\" stroke=\"%s\" stroke-width=\"1\""
+                  " stroke-dasharray=\"2,3\"/>\n",
+                  left, Y(l->value), right, Y(l->value), l->color.c_str());
+    o << buf;
+  }
+  // Legend, top right inside the plot area, as wide as its longest label (~6.2 px a character).
+  std::size_t longest = 0;
+  for (const SvgLevel& l : p.levels) longest = std::max(longest, l.label.size() + 15);
+  for (const auto& s : p.series) longest = std::max(longest, s.label.size());
+  const double legendLeft = right - std::max(150.0, std::min(w * 0.6, 35.0 + 6.2 * longest));
   double ly = plotTop + 14.0;
+  for (const SvgLevel& l : p.levels) {
+    if (!std::isfinite(l.value) || l.label.empty()) continue;  // unlabelled: the line only
+    const bool shown = std::find(shownLevels.begin(), shownLevels.end(), &l) != shownLevels.end();
+    std::snprintf(buf, sizeof buf,
+                  "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" stroke-width=\"1\""
+                  " stroke-dasharray=\"2,3\"/><text x=\"%.1f\" y=\"%.1f\" font-size=\"11\">",
+                  legendLeft, ly - 4.0, legendLeft + 25.0, ly - 4.0, l.color.c_str(), legendLeft + 30.0, ly);
+    o << buf << escapeXml(l.label + (shown ? "" : " (off the axis)")) << "</text>\n";
+    ly += 15.0;
+  }
   for (const auto& s : p.series) {
     std::snprintf(buf, sizeof buf,
                   "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" stroke-width=\"2\"%s/>"
                   "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\">",
-                  right - 150.0, ly - 4.0, right - 125.0, ly - 4.0, s.color.c_str(),
-                  s.dashed ? " stroke-dasharray=\"6,4\"" : "", right - 120.0, ly);
+                  legendLeft, ly - 4.0, legendLeft + 25.0, ly - 4.0, s.color.c_str(),
+                  s.dashed ? " stroke-dasharray=\"6,4\"" : "", legendLeft + 30.0, ly);
     o << buf << escapeXml(s.label) << "</text>\n";
     ly += 15.0;
   }
@@ -367,7 +429,15 @@ std::string decadeLabel(int k) {
 
 void writeSvg(std::ostream& out, const std::string& title, const std::vector<SvgPanel>& panels,
               double width) {
-  double height = kFigureTitleHeight;
+  std::vector<std::string> titleLines;
+  for (std::size_t start = 0;;) {
+    const std::size_t nl = title.find('\n', start);
+    titleLines.push_back(title.substr(start, nl == std::string::npos ? std::string::npos : nl - start));
+    if (nl == std::string::npos) break;
+    start = nl + 1;
+  }
+  const double titleHeight = kFigureTitleHeight + kTitleLineHeight * (titleLines.size() - 1);
+  double height = titleHeight;
   for (const auto& p : panels) height += p.height;
   char buf[200];
   std::snprintf(buf, sizeof buf,
@@ -376,10 +446,12 @@ void writeSvg(std::ostream& out, const std::string& title, const std::vector<Svg
                 width, height, width, height);
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" << buf;
   out << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  std::snprintf(buf, sizeof buf, "<text x=\"%.1f\" y=\"20\" font-size=\"16\" text-anchor=\"middle\">",
-                width / 2);
-  out << buf << escapeXml(title) << "</text>\n";
-  double top = kFigureTitleHeight;
+  for (std::size_t i = 0; i < titleLines.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "<text x=\"%.1f\" y=\"%.0f\" font-size=\"%d\" text-anchor=\"middle\">",
+                  width / 2, 20.0 + kTitleLineHeight * i, i == 0 ? 16 : 13);
+    out << buf << escapeXml(titleLines[i]) << "</text>\n";
+  }
+  double top = titleHeight;
   for (const auto& p : panels) {
     writePanel(out, p, top, width);
     top += p.height;

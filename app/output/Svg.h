@@ -25,6 +25,16 @@ struct SvgHeatMap {
   std::string valueLabel;                     // the colour bar's label, with unit
 };
 
+// A horizontal line across a line panel at y = value: a bound (input bound, state bound, the arm's
+// wall). It widens the y range to show itself when it lies within one data span of the series'
+// range; farther away (a loose bound such as ±1e6 on a signal of ±5) it is left out of the plot
+// and the legend says "(off the axis)". Non-finite values are never drawn nor listed.
+struct SvgLevel {
+  std::string label;  // legend text, e.g. "u <= 10 N"; "" = no legend entry (a pair's second line)
+  double value = 0.0;
+  std::string color = "#000000";
+};
+
 struct SvgPanel {
   std::string title;
   std::string xLabel, yLabel;
@@ -33,8 +43,10 @@ struct SvgPanel {
   // Logarithmic y axis: ticks and labels at the decades 10^k that cover the positive data, light
   // grid lines at 2..9 × 10^k; points with y <= 0 (no logarithm) break the polyline.
   bool logY = false;
+  bool logX = false;         // the same for the x axis (e.g. LP size N)
   double height = 260.0;     // px, plot area plus margins
   SvgHeatMap heatMap;        // non-empty values: this panel is a heat map (series ignored)
+  std::vector<SvgLevel> levels;  // horizontal bound lines (line panels; not with logY)
 };
 
 // Ticks covering [lo, hi] with about `target` steps of 1, 2 or 5 × 10^k. For lo == hi the range
@@ -48,8 +60,9 @@ std::vector<int> decadeExponents(double lo, double hi);
 // Tick label of 10^k: plain decimal for −3 <= k <= 5 ("0.001", "1", "100000"), else "1e<k>".
 std::string decadeLabel(int k);
 
-// Writes a complete SVG document (width px wide, panels stacked). Non-finite points break the
-// polyline. Throws std::invalid_argument if a series has x and y of different lengths.
+// Writes a complete SVG document (width px wide, panels stacked); the title may have several
+// lines separated by '\n' (each centred). Each series is one <polyline> element (non-finite
+// points break it into several); levels are <line> elements. Throws std::invalid_argument if a series has x and y of different lengths.
 void writeSvg(std::ostream& out, const std::string& title, const std::vector<SvgPanel>& panels,
               double width = 900.0);
 

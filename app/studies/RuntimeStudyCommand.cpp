@@ -1,4 +1,4 @@
-// `lpctl runtime-study [options]`: the options as text -> RuntimeStudyOptions, checked once by
+// `lpctl runtime-study [options] [--plot]`: the options as text -> RuntimeStudyOptions, checked once by
 // checkRuntimeStudyOptions (app/studies/RuntimeStudy.h) before the output folder is made.
 #include <ostream>
 #include <string>
@@ -6,7 +6,9 @@
 #include "app/cli/Command.h"
 #include "app/cli/ExitCodes.h"
 #include "app/output/OutputFiles.h"
+#include "app/output/Png.h"
 #include "app/studies/RuntimeStudy.h"
+#include "app/studies/RuntimeStudyPlot.h"
 #include "dynamics/IntegratorChain.h"
 #include "lp/tracking/HorizonLp.h"
 
@@ -47,7 +49,9 @@ std::vector<OptionSpec> runtimeStudyOptions() {
           {"scenario", OptionKind::kText, "chain", "",
            "LP scenario whose closed loop is timed (other than chain or at H > 1: recorded once, "
            "replayed by every solver)"},
-          horizons};
+          horizons,
+          {"plot", OptionKind::kFlag, "", "",
+           "also write DIR/runtime_study.svg and .png: time per sample against N, per solver, warm and cold"}};
 }
 
 int runRuntimeStudyCommand(const OptionMap& given, std::ostream& out, std::ostream&) {
@@ -66,7 +70,14 @@ int runRuntimeStudyCommand(const OptionMap& given, std::ostream& out, std::ostre
   prepareOutputFolder(o.outDir);
   const int rc = runRuntimeStudy(o);
   // 3: some LP was not optimal; the CSV is written anyway (runRuntimeStudy names them on stderr).
-  if (rc == kExitOk || rc == kExitLpFailure) out << "wrote " << o.outDir << "/runtime_study.csv\n";
+  if (rc != kExitOk && rc != kExitLpFailure) return rc;
+  const std::string csv = o.outDir + "/runtime_study.csv";
+  out << "wrote " << csv << "\n";
+  if (v.flag("plot")) {
+    const std::string svg = o.outDir + "/runtime_study.svg", png = o.outDir + "/runtime_study.png";
+    writeSvgAndPng(runtimeStudySvg(csv), svg, png);
+    out << "wrote " << svg << " and " << png << "\n";
+  }
   return rc;
 }
 

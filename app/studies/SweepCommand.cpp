@@ -81,12 +81,7 @@ bool isSweepOption(const std::string& name) {
 }
 
 // The words of a repeatable or multitoken option.
-std::vector<std::string> words(const std::string& joined) {
-  std::vector<std::string> w;
-  std::istringstream in(joined);
-  for (std::string line; std::getline(in, line, kValueSeparator);) w.push_back(line);
-  return w;
-}
+std::vector<std::string> words(const std::string& joined) { return optionWords(joined); }
 
 std::string absolute(const std::string& path) {
   std::error_code ec;

@@ -91,8 +91,14 @@ const std::map<std::string, std::map<std::string, std::vector<BadValue>>>& perOp
         {"m2", {{"1e101", "above 1e100"}}},
         {"accuracy", {{"1e-30", "below 1e-15"}}},
         {"no-clip", {{"maybe", "not a switch value"}}},
-        {"out", {{"", "empty"}}}},
+        {"out", {{"", "empty"}}},
+        {"plot", {{"maybe", "not a switch value"}}},
+        {"png", {{"maybe", "not a switch value"}}}},
       },
+      {"compare",
+       {{"files", {{"/no-such-folder/run.csv", "missing file"}}},
+        {"run", {{"juggle", "unknown scenario"}, {"", "empty"}, {"mass --umax -1", "bad option of the run"},
+                 {"mass --no-such-option 1", "unknown option of the run"}, {"mass --help", "help is not a run"}}}}},
       {"runtime-study",
        {{"dt", {{"1e308", "beyond the study's range"}, {"0", "zero"}, {"-1", "negative"}}},
         {"umax", {{"0", "zero"}, {"-1", "negative"}}},
@@ -106,6 +112,11 @@ struct Case {
   std::string command, option, value, why;
   bool viaConfig = false;
 };
+
+// Whether `option` takes the command's positional argument ("file", or "files..." for all of them).
+bool isPositional(const app::Command& c, const std::string& option) {
+  return c.positional == option || c.positional == option + "...";
+}
 
 // Whether the command writes into --out DIR (a folder) or --out FILE (plot).
 bool hasOutFolder(const app::Command& c) { return c.name != "lp" && c.name != "plot"; }
@@ -121,7 +132,7 @@ void expectRefused(const app::Command& command, const Case& k, const fs::path& s
     const fs::path ini = scratch / ("c" + std::to_string(counter) + ".ini");
     lpctl_test::writeFile(ini, k.option + " = " + k.value + "\n");
     args.insert(args.end(), {"--config", ini.string()});
-  } else if (command.positional == k.option) {
+  } else if (isPositional(command, k.option)) {
     args.push_back(k.value);
   } else {
     args.push_back("--" + k.option + "=" + k.value);
@@ -134,7 +145,7 @@ void expectRefused(const app::Command& command, const Case& k, const fs::path& s
   EXPECT_EQ(r.out, "") << what;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << what;
   // A positional FILE is named by its path; every other option by --name.
-  const std::string named = command.positional == k.option ? k.value : "--" + k.option;
+  const std::string named = isPositional(command, k.option) ? k.value : "--" + k.option;
   EXPECT_NE(r.err.find(named), std::string::npos) << what << "expected to name " << named;
   EXPECT_FALSE(fs::exists(out)) << what;
 }

@@ -252,7 +252,7 @@ TEST(OutputPlot, SvgOfAnArmRunHasEveryPanel) {
     EXPECT_NE(svg.find(t), std::string::npos) << t;
   std::size_t polylines = 0;
   for (std::size_t p = svg.find("<polyline"); p != std::string::npos; p = svg.find("<polyline", p + 1)) ++polylines;
-  EXPECT_EQ(polylines, 2u + 1 + 2 + 2 + 1 + 1);
+  EXPECT_EQ(polylines, 2u + 1 + 4 + 2 + 2 + 1 + 1);  // four states: the worst-tracked panel too
   EXPECT_FALSE(fs::exists(dir / "arm.svg.tmp"));
 
   // Through the command line, default output name.

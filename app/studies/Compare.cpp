@@ -1,0 +1,270 @@
+#include "app/studies/Compare.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <ostream>
+#include <sstream>
+
+#include "app/output/OutputFiles.h"
+#include "app/output/Plot.h"
+#include "app/output/Png.h"
+#include "app/output/Summary.h"
+#include "app/output/Svg.h"
+
+namespace app {
+
+namespace {
+
+const char* const kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
+
+ErrorStats errorStats(const std::vector<double>& x, const std::vector<double>& xd) {
+  ErrorStats s;
+  double sum = 0.0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    const double e = x[k] - xd[k];
+    s.max = std::max(s.max, std::fabs(e));
+    sum += e * e;
+  }
+  s.rms = x.empty() ? 0.0 : std::sqrt(sum / x.size());
+  return s;
+}
+
+std::vector<double> difference(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<double> d(a.size());
+  for (std::size_t k = 0; k < a.size(); ++k) d[k] = a[k] - b[k];
+  return d;
+}
+
+CompareRow rowOf(const CompareInput& in, const TrajectoryColumns& c, const RunInfo& info) {
+  CompareRow r;
+  r.label = in.label;
+  r.scenario = info.scenario;
+  r.stateUnit = info.stateUnits.empty() ? "" : info.stateUnits.front();
+  r.inputUnit = info.input;
+  const ErrorStats x1 = errorStats(c.x1, c.xd1);
+  r.x1Max = x1.max;
+  r.x1Rms = x1.rms;
+  for (std::size_t i = 0; i < c.x.size(); ++i) {
+    const ErrorStats s = errorStats(c.x[i], c.xd[i]);
+    if (i == 0 || s.max > r.worstMax) {
+      r.worstState = static_cast<int>(i);
+      r.worstMax = s.max;
+      r.worstRms = s.rms;
+    }
+  }
+  r.worstUnit = static_cast<std::size_t>(r.worstState) < info.stateUnits.size() ? info.stateUnits[r.worstState] : "";
+  if (!c.eeX.empty()) {
+    double m = 0.0, sum = 0.0;
+    for (std::size_t k = 0; k < c.t.size(); ++k) {
+      const double e = std::hypot(c.eeX[k] - c.eeXRef[k], c.eeY[k] - c.eeYRef[k]);
+      m = std::max(m, e);
+      sum += e * e;
+    }
+    r.eeMax = m;
+    r.eeRms = std::sqrt(sum / c.t.size());
+  }
+  const double dt = c.t.size() > 1 ? c.t[1] - c.t[0] : 0.0;
+  for (const auto& u : c.u)
+    for (std::size_t k = 0; k < u.size(); ++k) {
+      r.maxAbsU = std::max(r.maxAbsU, std::fabs(u[k]));
+      if (k + 1 < u.size()) r.effort += std::fabs(u[k]) * dt;
+    }
+  r.nonOptimal = c.lpNonOptimal;
+  if (!c.lpTimeMicros.empty()) {
+    r.lpMedianMicros = median(c.lpTimeMicros);
+    r.lpMaxMicros = *std::max_element(c.lpTimeMicros.begin(), c.lpTimeMicros.end());
+  }
+  return r;
+}
+
+std::string number(double v, const char* format = "%.4g") {
+  if (std::isnan(v)) return "";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+std::string withUnit(double v, const std::string& unit) {
+  if (std::isnan(v)) return "-";
+  return number(v) + (unit.empty() ? "" : " " + unit);
+}
+
+std::string effortUnit(const CompareRow& r) { return r.inputUnit.empty() ? "" : r.inputUnit + "*s"; }
+
+// The human tables' header and cells (Markdown, HTML): numbers with their units.
+const std::vector<std::string> kHumanHeader = {
+    "run", "scenario", "max |x1 - xd1|", "RMS x1 - xd1", "worst state: max |e|", "its RMS",
+    "end effector: max", "its RMS", "max |u|", "effort sum |u| dt", "non-optimal samples",
+    "LP median", "LP max"};
+
+std::vector<std::string> humanCells(const CompareRow& r) {
+  return {r.label,
+          r.scenario.empty() ? "-" : r.scenario,
+          withUnit(r.x1Max, r.stateUnit),
+          withUnit(r.x1Rms, r.stateUnit),
+          "x" + std::to_string(r.worstState + 1) + ": " + withUnit(r.worstMax, r.worstUnit),
+          withUnit(r.worstRms, r.worstUnit),
+          withUnit(r.eeMax, "m"),
+          withUnit(r.eeRms, "m"),
+          withUnit(r.maxAbsU, r.inputUnit),
+          withUnit(r.effort, effortUnit(r)),
+          r.nonOptimal < 0 ? "-" : std::to_string(r.nonOptimal),
+          withUnit(r.lpMedianMicros, "us"),
+          withUnit(r.lpMaxMicros, "us")};
+}
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string escapeHtml(const std::string& s) {
+  std::string r;
+  for (char c : s) {
+    switch (c) {
+      case '&': r += "&amp;"; break;
+      case '<': r += "&lt;"; break;
+      case '>': r += "&gt;"; break;
+      case '"': r += "&quot;"; break;
+      default: r += c;
+    }
+  }
+  return r;
+}
+
+SvgPanel linePanel(const std::string& title, const std::string& xLabel, const std::string& yLabel) {
+  SvgPanel p;
+  p.title = title;
+  p.xLabel = xLabel;
+  p.yLabel = yLabel;
+  return p;
+}
+
+std::vector<SvgPanel> comparePanels(const std::vector<CompareInput>& runs, const std::vector<TrajectoryColumns>& cols,
+                                    const std::vector<RunInfo>& info, const std::vector<CompareRow>& rows) {
+  const auto color = [](std::size_t i) { return std::string(kColors[i % 6]); };
+  const std::string stateUnit = rows.front().stateUnit, inputUnit = rows.front().inputUnit;
+  const auto label = [](const std::string& l, const std::string& unit) { return unit.empty() ? l : l + " (" + unit + ")"; };
+  std::vector<SvgPanel> panels;
+  SvgPanel track = linePanel("x1 of each run and the reference xd1", "t (s)", label("x1", stateUnit));
+  track.series.push_back({"xd1 (" + runs.front().label + ")", "#888888", cols.front().t, cols.front().xd1, true});
+  SvgPanel err = linePanel("Tracking error x1 - xd1", "t (s)", label("x1 - xd1", stateUnit));
+  SvgPanel worst = linePanel("Tracking error of each run's worst-tracked state x_i - xd_i", "t (s)", "x_i - xd_i (state units)");
+  SvgPanel in = linePanel("Inputs (u2.. dashed)", "t (s)", label("u", inputUnit));
+  SvgPanel ee = linePanel("End-effector position error |p - p_ref|", "t (s)", "error (m)");
+  SvgPanel lp = linePanel("LP solve time per sample", "t (s)", "LP solve time (us)");
+  lp.logY = true;
+  bool anyWorst = false, anyEe = false, anyLp = false;
+  std::vector<double> umax;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const TrajectoryColumns& c = cols[r];
+    track.series.push_back({runs[r].label, color(r), c.t, c.x1, false});
+    err.series.push_back({runs[r].label, color(r), c.t, difference(c.x1, c.xd1), false});
+    if (c.x.size() >= 3) {
+      anyWorst = true;
+      const std::size_t i = static_cast<std::size_t>(rows[r].worstState);
+      worst.series.push_back({runs[r].label + ": x" + std::to_string(i + 1), color(r), c.t, difference(c.x[i], c.xd[i]), false});
+    }
+    for (std::size_t i = 0; i < c.u.size(); ++i)
+      in.series.push_back({runs[r].label + (c.u.size() > 1 ? ": u" + std::to_string(i + 1) : ""), color(r), c.t, c.u[i], i > 0});
+    if (std::isfinite(info[r].umax) && std::find(umax.begin(), umax.end(), info[r].umax) == umax.end()) {
+      umax.push_back(info[r].umax);
+      const std::string unit = inputUnit.empty() ? "" : " " + inputUnit;
+      in.levels.push_back({"+-" + number(info[r].umax) + unit + " bound", info[r].umax, "#444444"});
+      in.levels.push_back({"", -info[r].umax, "#444444"});
+    }
+    if (!c.eeX.empty()) {
+      anyEe = true;
+      std::vector<double> d(c.t.size());
+      for (std::size_t k = 0; k < d.size(); ++k) d[k] = std::hypot(c.eeX[k] - c.eeXRef[k], c.eeY[k] - c.eeYRef[k]);
+      ee.series.push_back({runs[r].label, color(r), c.t, d, false});
+    }
+    if (!c.lpTimeMicros.empty()) {
+      anyLp = true;
+      lp.series.push_back({runs[r].label, color(r), c.t, c.lpTimeMicros, false});
+    }
+  }
+  panels.push_back(track);
+  panels.push_back(err);
+  if (anyWorst) panels.push_back(worst);
+  panels.push_back(in);
+  if (anyEe) panels.push_back(ee);
+  if (anyLp) panels.push_back(lp);
+  return panels;
+}
+
+}  // namespace
+
+Comparison compareRuns(const std::vector<CompareInput>& runs) {
+  if (runs.empty()) throw std::invalid_argument("compare: no runs given");
+  std::vector<TrajectoryColumns> cols;
+  std::vector<RunInfo> info;
+  Comparison result;
+  for (const CompareInput& r : runs) {
+    cols.push_back(readTrajectoryCsv(r.csvPath));
+    info.push_back(runInfoBeside(r.csvPath));
+    result.rows.push_back(rowOf(r, cols.back(), info.back()));
+  }
+  std::string title = "compare:";
+  for (std::size_t i = 0; i < runs.size(); ++i) title += (i ? ", " : " ") + runs[i].label;
+  std::ostringstream svg;
+  writeSvg(svg, title, comparePanels(runs, cols, info, result.rows));
+  result.svg = svg.str();
+  return result;
+}
+
+void writeCompareCsv(std::ostream& out, const std::vector<CompareRow>& rows) {
+  out << "run,scenario,x1_err_max,x1_err_rms,state_unit,worst_state,worst_err_max,worst_err_rms,worst_unit,"
+         "ee_err_max_m,ee_err_rms_m,max_abs_u,effort,input_unit,effort_unit,non_optimal_samples,"
+         "lp_median_us,lp_max_us\n";
+  const auto g = [](double v) { return number(v, "%.17g"); };
+  for (const CompareRow& r : rows)
+    out << csvField(r.label) << ',' << csvField(r.scenario) << ',' << g(r.x1Max) << ',' << g(r.x1Rms) << ','
+        << csvField(r.stateUnit) << ",x" << r.worstState + 1 << ',' << g(r.worstMax) << ',' << g(r.worstRms) << ','
+        << csvField(r.worstUnit) << ',' << g(r.eeMax) << ',' << g(r.eeRms) << ',' << g(r.maxAbsU) << ','
+        << g(r.effort) << ',' << csvField(r.inputUnit) << ',' << csvField(effortUnit(r)) << ','
+        << (r.nonOptimal < 0 ? "" : std::to_string(r.nonOptimal)) << ',' << g(r.lpMedianMicros) << ','
+        << g(r.lpMaxMicros) << '\n';
+}
+
+void writeCompareMarkdown(std::ostream& out, const std::vector<CompareRow>& rows) {
+  const auto line = [&](const std::vector<std::string>& cells) {
+    out << '|';
+    for (const std::string& c : cells) {
+      std::string e;
+      for (char ch : c) e += ch == '|' ? std::string("\\|") : std::string(1, ch);
+      out << ' ' << e << " |";
+    }
+    out << '\n';
+  };
+  line(kHumanHeader);
+  out << '|';
+  for (std::size_t i = 0; i < kHumanHeader.size(); ++i) out << "---|";
+  out << '\n';
+  for (const CompareRow& r : rows) line(humanCells(r));
+}
+
+void writeCompareHtmlTable(std::ostream& out, const std::vector<CompareRow>& rows) {
+  out << "<table>\n<tr>";
+  for (const std::string& h : kHumanHeader) out << "<th>" << escapeHtml(h) << "</th>";
+  out << "</tr>\n";
+  for (const CompareRow& r : rows) {
+    out << "<tr>";
+    for (const std::string& c : humanCells(r)) out << "<td>" << escapeHtml(c) << "</td>";
+    out << "</tr>\n";
+  }
+  out << "</table>\n";
+}
+
+void writeComparisonFiles(const Comparison& c, const std::string& dir) {
+  const std::filesystem::path d(dir);
+  writeSvgAndPng(c.svg, (d / "compare.svg").string(), (d / "compare.png").string());
+  writeFileAtomically((d / "compare.csv").string(), [&](std::ostream& o) { writeCompareCsv(o, c.rows); });
+  writeFileAtomically((d / "compare.md").string(), [&](std::ostream& o) { writeCompareMarkdown(o, c.rows); });
+}
+
+}  // namespace app

@@ -1,0 +1,54 @@
+// app::compareRuns — `lpctl compare`: several runs side by side. From each run's CSV (and the
+// JSON beside it, for units and the scenario's name; app/output/Plot.h) one row of figures:
+//   max and RMS of x1 − xd1, the worst-tracked state (largest max |x_i − xd_i|) with its max and
+//   RMS, for the arm the end-effector error |p − p_ref| (max, RMS, m), max |u| over all inputs,
+//   the effort Σ_i Σ_{k<K} |u_i(k)| dt (the last row's u is not applied; as RunSummary), the
+//   samples whose LP did not end optimal (lp_status), and the LP solve time median and max (µs).
+// The figure overlays the runs per quantity: x1 (with the first run's reference), x1 − xd1, the
+// worst-tracked state's error (runs with three or more states), the inputs (u2.. dashed), the
+// end-effector error, and the LP solve time per sample (log axis).
+// Files (compareRuns): DIR/compare.csv, DIR/compare.md, DIR/compare.svg, DIR/compare.png.
+#pragma once
+
+#include <iosfwd>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace app {
+
+struct CompareInput {
+  std::string label;    // the run's name in the table and the legend
+  std::string csvPath;  // the run's CSV (its JSON beside it is optional)
+};
+
+struct CompareRow {
+  static constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  std::string label, scenario;  // scenario: from the JSON ("" without)
+  std::string stateUnit, worstUnit, inputUnit;  // "" when the JSON is missing
+  double x1Max = 0.0, x1Rms = 0.0;
+  int worstState = 0;           // 0-based
+  double worstMax = 0.0, worstRms = 0.0;
+  double eeMax = kNone, eeRms = kNone;       // m; NaN without the end-effector columns
+  double maxAbsU = 0.0, effort = 0.0;        // input unit, input unit · s
+  int nonOptimal = -1;                       // -1: no LP in the run
+  double lpMedianMicros = kNone, lpMaxMicros = kNone;  // NaN: no LP
+};
+
+// Every run's row, and the figure's SVG. Throws std::invalid_argument naming the file for a CSV
+// that cannot be read (app::readTrajectoryCsv). Reads every CSV before returning anything.
+struct Comparison {
+  std::vector<CompareRow> rows;
+  std::string svg;
+};
+Comparison compareRuns(const std::vector<CompareInput>& runs);
+
+void writeCompareCsv(std::ostream& out, const std::vector<CompareRow>& rows);
+void writeCompareMarkdown(std::ostream& out, const std::vector<CompareRow>& rows);
+// An HTML <table> of the rows (the report page).
+void writeCompareHtmlTable(std::ostream& out, const std::vector<CompareRow>& rows);
+
+// Writes DIR/compare.{csv,md,svg,png} (the folder must exist), each atomically.
+void writeComparisonFiles(const Comparison& c, const std::string& dir);
+
+}  // namespace app

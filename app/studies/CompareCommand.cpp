@@ -1,0 +1,123 @@
+// `lpctl compare [RUN.csv ...] [--run 'SCENARIO OPTIONS' ...] [--out DIR]`: the runs side by side
+// (app/studies/Compare.h). Every input is checked before anything is written or run: each CSV
+// is read, each --run is parsed like `lpctl SCENARIO OPTIONS` and its scenario built; bad input is
+// exit 2 naming the file or the --run text, with no file written. The --run runs are then run one
+// after the other, their files in DIR (NAME = their --name, else runI-SCENARIO), then the
+// comparison of all of them (files first, then the runs) goes to DIR/compare.{csv,md,svg,png}.
+#include <filesystem>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+
+#include <boost/program_options/errors.hpp>
+
+#include "app/cli/Command.h"
+#include "app/cli/ExitCodes.h"
+#include "app/cli/OptionErrorText.h"
+#include "app/output/OutputFiles.h"
+#include "app/output/Plot.h"
+#include "app/run/RunScenario.h"
+#include "app/scenarios/Registry.h"
+#include "app/studies/Compare.h"
+
+namespace app {
+
+namespace {
+
+struct RunSpec {
+  std::string text, scenario;
+  OptionMap options;
+};
+
+// `text` = "SCENARIO --opt value ..." (words separated by blanks) -> the scenario and its options.
+RunSpec parseRunText(const std::string& text, std::size_t index, const std::string& dir) {
+  std::istringstream in(text);
+  std::vector<std::string> words;
+  for (std::string w; in >> w;) words.push_back(w);
+  const std::string where = "--run '" + text + "'";
+  if (words.empty()) throw std::invalid_argument(where + ": empty (expected 'SCENARIO OPTIONS', e.g. 'mass --umax 4.5')");
+  if (findScenario(words.front()) == nullptr)
+    throw std::invalid_argument(where + ": unknown scenario '" + words.front() + "' (expected one of " +
+                                scenarioNames() + ")");
+  RunSpec r{text, words.front(), {}};
+  std::ostringstream help;
+  try {
+    const std::optional<OptionMap> given =
+        commandLineOptions(r.scenario, {words.begin() + 1, words.end()}, help);
+    if (!given) throw std::invalid_argument("--help is not a run");
+    r.options = *given;
+  } catch (const boost::program_options::error& e) {
+    throw std::invalid_argument(where + ": " + optionErrorText(e));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(where + ": " + e.what());
+  }
+  if (r.options.count("plot")) r.options.erase("plot");  // the command's switch, not the scenario's
+  r.options["out"] = dir;
+  if (!r.options.count("name")) r.options["name"] = "run" + std::to_string(index + 1) + "-" + r.scenario;
+  try {
+    prepareScenario(r.scenario, r.options);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(where + ": " + e.what());
+  }
+  return r;
+}
+
+}  // namespace
+
+std::vector<OptionSpec> compareOptions() {
+  OptionSpec files{"files", OptionKind::kText, "", "", "the runs' CSVs (NAME.json beside each gives units)"};
+  files.valueName = "RUN.csv";
+  files.repeatable = true;
+  files.note = "also the positional arguments";
+  OptionSpec run{"run", OptionKind::kText, "", "",
+                 "run 'SCENARIO OPTIONS' first (as lpctl SCENARIO OPTIONS, files in DIR) and compare it"};
+  run.valueName = "'SCENARIO OPTIONS'";
+  run.repeatable = true;
+  OptionSpec out{"out", OptionKind::kText, "output/compare", "",
+                 "output folder: compare.csv, compare.md, compare.svg, compare.png (and the --run files)"};
+  out.valueName = "DIR";
+  return {files, run, out};
+}
+
+int runCompareCommand(const OptionMap& given, std::ostream& out, std::ostream& err) {
+  const OptionValues v = parseOptions(compareOptions(), given, "compare");
+  const std::string dir = v.text("out");
+  if (dir.empty()) throw std::invalid_argument("--out: empty (expected a folder)");
+  const std::vector<std::string> files = v.has("files") ? optionWords(v.text("files")) : std::vector<std::string>{};
+  const std::vector<std::string> runTexts = v.has("run") ? optionWords(v.text("run")) : std::vector<std::string>{};
+  std::vector<CompareInput> inputs;
+  for (const std::string& f : files) {
+    readTrajectoryCsv(f);  // bad input before anything runs or is written
+    inputs.push_back({std::filesystem::path(f).stem().string(), f});
+  }
+  std::vector<RunSpec> runs;
+  for (std::size_t i = 0; i < runTexts.size(); ++i) runs.push_back(parseRunText(runTexts[i], i, dir));
+  if (files.size() + runTexts.size() < 2)
+    throw std::invalid_argument("expected at least two runs (RUN.csv files and --run 'SCENARIO OPTIONS'), got " +
+                                std::to_string(files.size() + runTexts.size()));
+  prepareOutputFolder(dir);
+
+  for (const RunSpec& r : runs) {
+    RunRequest request;
+    request.writeFiles = true;
+    request.log = &err;
+    request.stopOnSignals = true;
+    const RunOutcome o = runScenario(r.scenario, r.options, request);
+    if (o.csvPath.empty())
+      throw std::runtime_error("--run '" + r.text + "' failed (exit code " + std::to_string(o.exitCode) + "): " + o.message);
+    if (o.exitCode >= kExitSignalBase) {
+      err << "lpctl compare: interrupted during --run '" << r.text << "'\n";
+      return o.exitCode;
+    }
+    out << "ran " << r.text << " -> " << o.csvPath << " (exit code " << o.exitCode << ")\n";
+    inputs.push_back({r.text, o.csvPath});
+  }
+  const Comparison c = compareRuns(inputs);
+  writeComparisonFiles(c, dir);
+  writeCompareMarkdown(out, c.rows);
+  const std::filesystem::path d(dir);
+  out << "wrote " << (d / "compare.csv").string() << ", compare.md, compare.svg and compare.png\n";
+  return kExitOk;
+}
+
+}  // namespace app
