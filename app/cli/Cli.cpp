@@ -49,6 +49,9 @@ const std::vector<Command>& commands() {
                  " [RUN.csv ...] [--run 'SCENARIO OPTIONS' ...] [--out DIR]",
                  "Writes DIR/compare.csv, compare.md, compare.svg and compare.png (README \"Comparing runs\").",
                  {{"compare options", compareOptions()}}, "files...", runCompareCommand});
+    c.push_back({"report", "run the report's experiments and write one static HTML page with figures and tables",
+                 " [--out DIR] [--quick]", "Writes DIR/index.html and each experiment's files in DIR/<experiment>/ (README \"The report page\").",
+                 {{"report options", reportOptions()}}, "", runReportCommand});
     return c;
   }();
   return all;

@@ -61,5 +61,7 @@ std::vector<OptionSpec> sweepMergeOptions();
 int runSweepMerge(const OptionMap& given, std::ostream& out, std::ostream& err);
 std::vector<OptionSpec> compareOptions();  // app/studies/CompareCommand.cpp
 int runCompareCommand(const OptionMap& given, std::ostream& out, std::ostream& err);
+std::vector<OptionSpec> reportOptions();  // app/studies/Report.cpp
+int runReportCommand(const OptionMap& given, std::ostream& out, std::ostream& err);
 
 }  // namespace app

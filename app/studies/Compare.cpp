@@ -122,20 +122,6 @@ std::string csvField(const std::string& s) {
   return q + "\"";
 }
 
-std::string escapeHtml(const std::string& s) {
-  std::string r;
-  for (char c : s) {
-    switch (c) {
-      case '&': r += "&amp;"; break;
-      case '<': r += "&lt;"; break;
-      case '>': r += "&gt;"; break;
-      case '"': r += "&quot;"; break;
-      default: r += c;
-    }
-  }
-  return r;
-}
-
 SvgPanel linePanel(const std::string& title, const std::string& xLabel, const std::string& yLabel) {
   SvgPanel p;
   p.title = title;
@@ -199,6 +185,20 @@ std::vector<SvgPanel> comparePanels(const std::vector<CompareInput>& runs, const
 
 }  // namespace
 
+std::string escapeHtml(const std::string& s) {
+  std::string r;
+  for (char c : s) {
+    switch (c) {
+      case '&': r += "&amp;"; break;
+      case '<': r += "&lt;"; break;
+      case '>': r += "&gt;"; break;
+      case '"': r += "&quot;"; break;
+      default: r += c;
+    }
+  }
+  return r;
+}
+
 Comparison compareRuns(const std::vector<CompareInput>& runs) {
   if (runs.empty()) throw std::invalid_argument("compare: no runs given");
   std::vector<TrajectoryColumns> cols;
@@ -209,8 +209,17 @@ Comparison compareRuns(const std::vector<CompareInput>& runs) {
     info.push_back(runInfoBeside(r.csvPath));
     result.rows.push_back(rowOf(r, cols.back(), info.back()));
   }
-  std::string title = "compare:";
-  for (std::size_t i = 0; i < runs.size(); ++i) title += (i ? ", " : " ") + runs[i].label;
+  // The labels on as many title lines as they need (about 110 characters fit the 900 px figure).
+  std::string title = "compare of " + std::to_string(runs.size()) + " runs", line;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const std::string item = runs[i].label + (i + 1 < runs.size() ? ";" : "");
+    if (!line.empty() && line.size() + 1 + item.size() > 110) {
+      title += "\n" + line;
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + item;
+  }
+  title += "\n" + line;
   std::ostringstream svg;
   writeSvg(svg, title, comparePanels(runs, cols, info, result.rows));
   result.svg = svg.str();

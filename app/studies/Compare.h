@@ -12,6 +12,7 @@
 
 #include <iosfwd>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -45,10 +46,20 @@ Comparison compareRuns(const std::vector<CompareInput>& runs);
 
 void writeCompareCsv(std::ostream& out, const std::vector<CompareRow>& rows);
 void writeCompareMarkdown(std::ostream& out, const std::vector<CompareRow>& rows);
+// `s` with & < > " as HTML entities.
+std::string escapeHtml(const std::string& s);
 // An HTML <table> of the rows (the report page).
 void writeCompareHtmlTable(std::ostream& out, const std::vector<CompareRow>& rows);
 
 // Writes DIR/compare.{csv,md,svg,png} (the folder must exist), each atomically.
 void writeComparisonFiles(const Comparison& c, const std::string& dir);
+
+// `lpctl compare` with its options as text (app/studies/CompareCommand.cpp) up to the files:
+// checks, runs the --run runs (their lines to `out`, LP failures to `err`), writes the files and
+// hands the comparison back in *result. Returns 0, or the exit code of an interrupted run (then
+// nothing is compared). Throws std::invalid_argument for bad input (nothing written),
+// std::runtime_error for a run or write that failed.
+int runComparison(const std::map<std::string, std::string>& given, std::ostream& out, std::ostream& err,
+                  Comparison* result);
 
 }  // namespace app

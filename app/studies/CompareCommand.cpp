@@ -80,6 +80,17 @@ std::vector<OptionSpec> compareOptions() {
 }
 
 int runCompareCommand(const OptionMap& given, std::ostream& out, std::ostream& err) {
+  Comparison c;
+  const int code = runComparison(given, out, err, &c);
+  if (code != kExitOk) return code;
+  writeCompareMarkdown(out, c.rows);
+  const auto dir = given.count("out") ? given.at("out") : compareOptions()[2].defaultText;
+  out << "wrote " << (std::filesystem::path(dir) / "compare.csv").string()
+      << ", compare.md, compare.svg and compare.png\n";
+  return kExitOk;
+}
+
+int runComparison(const OptionMap& given, std::ostream& out, std::ostream& err, Comparison* result) {
   const OptionValues v = parseOptions(compareOptions(), given, "compare");
   const std::string dir = v.text("out");
   if (dir.empty()) throw std::invalid_argument("--out: empty (expected a folder)");
@@ -112,11 +123,8 @@ int runCompareCommand(const OptionMap& given, std::ostream& out, std::ostream& e
     out << "ran " << r.text << " -> " << o.csvPath << " (exit code " << o.exitCode << ")\n";
     inputs.push_back({r.text, o.csvPath});
   }
-  const Comparison c = compareRuns(inputs);
-  writeComparisonFiles(c, dir);
-  writeCompareMarkdown(out, c.rows);
-  const std::filesystem::path d(dir);
-  out << "wrote " << (d / "compare.csv").string() << ", compare.md, compare.svg and compare.png\n";
+  *result = compareRuns(inputs);
+  writeComparisonFiles(*result, dir);
   return kExitOk;
 }
 
