@@ -157,10 +157,7 @@ std::vector<SvgPanel> runPanels(const TrajectoryColumns& c, const RunInfo& info)
   std::vector<SvgPanel> panels;
   const double inf = std::numeric_limits<double>::infinity();
 
-  SvgPanel track;
-  track.title = "Tracking: x1 and its reference xd1";
-  track.xLabel = "t (s)";
-  track.yLabel = withUnit("x1", unitOf(info, 0));
+  SvgPanel track = linePanel("Tracking: x1 and its reference xd1", "t (s)", withUnit("x1", unitOf(info, 0)));
   track.series.push_back({"xd1 (reference)", "#888888", c.t, c.xd1, true});
   track.series.push_back({"x1 (measured)", kColors[0], c.t, c.x1, false});
   const std::string u0 = unitOf(info, 0).empty() ? "" : " " + unitOf(info, 0);
@@ -168,20 +165,15 @@ std::vector<SvgPanel> runPanels(const TrajectoryColumns& c, const RunInfo& info)
   if (!info.xMax.empty() && info.xMax[0] < inf) track.levels.push_back({"x1 <= " + numberText(info.xMax[0]) + u0, info.xMax[0], "#d62728"});
   panels.push_back(track);
 
-  SvgPanel err;
-  err.title = "Tracking error x1 - xd1";
-  err.xLabel = "t (s)";
-  err.yLabel = withUnit("x1 - xd1", unitOf(info, 0));
+  SvgPanel err = linePanel("Tracking error x1 - xd1", "t (s)", withUnit("x1 - xd1", unitOf(info, 0)));
   std::vector<double> e(c.t.size());
   for (std::size_t k = 0; k < e.size(); ++k) e[k] = c.x1[k] - c.xd1[k];
   err.series.push_back({"x1 - xd1", kColors[1], c.t, e, false});
   panels.push_back(err);
 
   if (c.x.size() >= 3) {
-    SvgPanel worst;
-    worst.title = "Tracking error of the worst-tracked states (largest max |x_i - xd_i|)";
-    worst.xLabel = "t (s)";
-    worst.yLabel = "x_i - xd_i (state units)";
+    SvgPanel worst = linePanel("Tracking error of the worst-tracked states (largest max |x_i - xd_i|)", "t (s)",
+                               "x_i - xd_i (state units)");
     std::size_t n = 0;
     for (std::size_t i : worstStates(c, 4)) {
       std::vector<double> ei(c.t.size());
@@ -192,10 +184,7 @@ std::vector<SvgPanel> runPanels(const TrajectoryColumns& c, const RunInfo& info)
     panels.push_back(worst);
   }
 
-  SvgPanel in;
-  in.title = "Input u";
-  in.xLabel = "t (s)";
-  in.yLabel = withUnit("u", info.input);
+  SvgPanel in = linePanel("Input u", "t (s)", withUnit("u", info.input));
   for (std::size_t i = 0; i < c.u.size(); ++i)
     in.series.push_back({csv::input(static_cast<int>(i) + 1), kColors[(2 + i) % 6], c.t, c.u[i], false});
   if (info.umax < inf) {
@@ -206,10 +195,7 @@ std::vector<SvgPanel> runPanels(const TrajectoryColumns& c, const RunInfo& info)
   panels.push_back(in);
 
   if (!c.eeX.empty()) {
-    SvgPanel path;
-    path.title = "End effector path and the circle";
-    path.xLabel = "x (m)";
-    path.yLabel = "y (m)";
+    SvgPanel path = linePanel("End effector path and the circle", "x (m)", "y (m)");
     path.equalAspect = true;
     path.height = 520.0;
     path.series.push_back({"circle (reference)", "#888888", c.eeXRef, c.eeYRef, true});
@@ -218,20 +204,14 @@ std::vector<SvgPanel> runPanels(const TrajectoryColumns& c, const RunInfo& info)
       path.levels.push_back({"wall y = " + numberText(c.wallY.front()) + " m", c.wallY.front(), "#d62728"});
     panels.push_back(path);
 
-    SvgPanel pe;
-    pe.title = "End-effector position error |p - p_ref|";
-    pe.xLabel = "t (s)";
-    pe.yLabel = "error (m)";
+    SvgPanel pe = linePanel("End-effector position error |p - p_ref|", "t (s)", "error (m)");
     std::vector<double> d(c.t.size());
     for (std::size_t k = 0; k < d.size(); ++k) d[k] = std::hypot(c.eeX[k] - c.eeXRef[k], c.eeY[k] - c.eeYRef[k]);
     pe.series.push_back({"|p - p_ref|", kColors[1], c.t, d, false});
     panels.push_back(pe);
   }
   if (!c.lpTimeMicros.empty()) {
-    SvgPanel lp;
-    lp.title = "LP solve time per sample";
-    lp.xLabel = "t (s)";
-    lp.yLabel = "LP solve time (us)";
+    SvgPanel lp = linePanel("LP solve time per sample", "t (s)", "LP solve time (us)");
     lp.logY = true;  // per-sample times span 1 us .. 1 ms (a pivot burst among zero-pivot solves)
     lp.series.push_back({csv::kLpTimeMicros, kColors[3], c.t, c.lpTimeMicros, false});
     panels.push_back(lp);

@@ -14,6 +14,8 @@ namespace {
 constexpr double kMarginLeft = 90.0, kMarginRight = 20.0, kMarginTop = 34.0, kMarginBottom = 44.0;
 constexpr double kFigureTitleHeight = 30.0, kTitleLineHeight = 18.0;
 
+}  // namespace
+
 std::string escapeXml(const std::string& s) {
   std::string r;
   for (char c : s) {
@@ -27,6 +29,8 @@ std::string escapeXml(const std::string& s) {
   }
   return r;
 }
+
+namespace {
 
 std::string tickLabel(double v, double step) {
   if (std::fabs(v) < 1e-9 * std::fabs(step)) v = 0.0;
@@ -173,6 +177,16 @@ void writeHeatMap(std::ostream& o, const SvgPanel& p, double top, double width) 
   o << "</g>\n";
 }
 
+// A log axis' grid: tick(k, label) at each decade k (log10 units) and minor(v) at 2..9 x 10^k.
+template <class Tick, class Minor>
+void decadeGrid(const std::vector<int>& decades, const Tick& tick, const Minor& minor) {
+  for (std::size_t d = 0; d < decades.size(); ++d) {
+    tick(decades[d], decadeLabel(decades[d]));
+    if (d + 1 == decades.size()) break;
+    for (int m = 2; m <= 9; ++m) minor(decades[d] + std::log10(static_cast<double>(m)));
+  }
+}
+
 void writePanel(std::ostream& o, const SvgPanel& p, double top, double width) {
   if (!p.heatMap.values.empty()) {
     writeHeatMap(o, p, top, width);
@@ -279,18 +293,13 @@ void writePanel(std::ostream& o, const SvgPanel& p, double top, double width) {
                   X(v), plotTop, X(v), plotBottom, X(v), plotBottom + 15.0);
     o << buf << label << "</text>\n";
   };
+  auto minorLine = [&](double x1, double y1, double x2, double y2) {
+    std::snprintf(buf, sizeof buf, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#f0f0f0\"/>\n",
+                  x1, y1, x2, y2);
+    o << buf;
+  };
   if (p.logX) {
-    for (std::size_t d = 0; d < xDecades.size(); ++d) {
-      xTick(xDecades[d], decadeLabel(xDecades[d]));
-      if (d + 1 == xDecades.size()) break;
-      for (int m = 2; m <= 9; ++m) {  // minor grid, unlabelled
-        const double v = xDecades[d] + std::log10(static_cast<double>(m));
-        std::snprintf(buf, sizeof buf,
-                      "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#f0f0f0\"/>\n",
-                      X(v), plotTop, X(v), plotBottom);
-        o << buf;
-      }
-    }
+    decadeGrid(xDecades, xTick, [&](double v) { minorLine(X(v), plotTop, X(v), plotBottom); });
   } else {
     for (double v : xt) {
       if (v < rx.lo || v > rx.hi) continue;
@@ -305,17 +314,7 @@ void writePanel(std::ostream& o, const SvgPanel& p, double top, double width) {
     o << buf << label << "</text>\n";
   };
   if (p.logY) {
-    for (std::size_t d = 0; d < decades.size(); ++d) {
-      yTick(decades[d], decadeLabel(decades[d]));
-      if (d + 1 == decades.size()) break;
-      for (int m = 2; m <= 9; ++m) {  // minor grid, unlabelled
-        const double v = decades[d] + std::log10(static_cast<double>(m));
-        std::snprintf(buf, sizeof buf,
-                      "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#f0f0f0\"/>\n",
-                      left, Y(v), right, Y(v));
-        o << buf;
-      }
-    }
+    decadeGrid(decades, yTick, [&](double v) { minorLine(left, Y(v), right, Y(v)); });
   } else {
     for (double v : yt) {
       if (v < ry.lo || v > ry.hi) continue;
@@ -386,6 +385,14 @@ void writePanel(std::ostream& o, const SvgPanel& p, double top, double width) {
 }
 
 }  // namespace
+
+SvgPanel linePanel(const std::string& title, const std::string& xLabel, const std::string& yLabel) {
+  SvgPanel p;
+  p.title = title;
+  p.xLabel = xLabel;
+  p.yLabel = yLabel;
+  return p;
+}
 
 std::vector<double> niceTicks(double lo, double hi, int target) {
   std::vector<double> ticks;

@@ -49,6 +49,12 @@ struct SvgPanel {
   std::vector<SvgLevel> levels;  // horizontal bound lines (line panels; not with logY)
 };
 
+// A line panel with its title and axis labels (the rest default).
+SvgPanel linePanel(const std::string& title, const std::string& xLabel, const std::string& yLabel);
+
+// `s` with & < > " as entities (SVG text, attribute values, HTML).
+std::string escapeXml(const std::string& s);
+
 // Ticks covering [lo, hi] with about `target` steps of 1, 2 or 5 × 10^k. For lo == hi the range
 // is widened first. Non-finite input gives an empty list.
 std::vector<double> niceTicks(double lo, double hi, int target = 6);

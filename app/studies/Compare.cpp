@@ -122,13 +122,6 @@ std::string csvField(const std::string& s) {
   return q + "\"";
 }
 
-SvgPanel linePanel(const std::string& title, const std::string& xLabel, const std::string& yLabel) {
-  SvgPanel p;
-  p.title = title;
-  p.xLabel = xLabel;
-  p.yLabel = yLabel;
-  return p;
-}
 
 std::vector<SvgPanel> comparePanels(const std::vector<CompareInput>& runs, const std::vector<TrajectoryColumns>& cols,
                                     const std::vector<RunInfo>& info, const std::vector<CompareRow>& rows) {
@@ -185,19 +178,7 @@ std::vector<SvgPanel> comparePanels(const std::vector<CompareInput>& runs, const
 
 }  // namespace
 
-std::string escapeHtml(const std::string& s) {
-  std::string r;
-  for (char c : s) {
-    switch (c) {
-      case '&': r += "&amp;"; break;
-      case '<': r += "&lt;"; break;
-      case '>': r += "&gt;"; break;
-      case '"': r += "&quot;"; break;
-      default: r += c;
-    }
-  }
-  return r;
-}
+std::string escapeHtml(const std::string& s) { return escapeXml(s); }
 
 Comparison compareRuns(const std::vector<CompareInput>& runs) {
   if (runs.empty()) throw std::invalid_argument("compare: no runs given");
