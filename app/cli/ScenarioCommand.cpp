@@ -9,6 +9,7 @@
 #include "app/cli/Command.h"
 #include "app/cli/ExitCodes.h"
 #include "app/output/Plot.h"
+#include "app/output/ProgressBar.h"
 #include "app/run/Interruption.h"
 #include "app/run/RunScenario.h"
 #include "app/scenarios/Registry.h"
@@ -44,6 +45,14 @@ void printSummary(const std::string& name, const RunOutcome& o, std::ostream& ou
           << "x the median)";
   }
   out << "; loop " << formatSeconds(o.timing.loop) << "\n";
+  if (o.realtime) {
+    const RealtimeReport& r = *o.realtime;
+    out << "realtime: " << r.samples << " samples paced every " << r.periodMicros << " us; latency median "
+        << r.latencyMedianMicros << " us, p99 " << r.latencyP99Micros << " us, p99.9 " << r.latencyP999Micros
+        << " us, max " << r.latencyMaxMicros << " us; " << r.deadlineMisses << " deadline misses, worst lateness "
+        << r.worstLatenessMicros << " us; " << r.scheduler << (r.memoryLocked ? ", memory locked" : ", memory not locked")
+        << "\n";
+  }
   out << "wrote " << o.csvPath << " and " << o.jsonPath << "\n";
 }
 
@@ -68,6 +77,7 @@ Command scenarioCommand(const ScenarioDescriptor& scenario) {
     request.writeFiles = true;
     request.log = &err;
     request.stopOnSignals = true;
+    request.progress = ProgressBar::wanted(err, false) ? &err : nullptr;  // --quiet: runScenario
     OptionMap options = given;
     const auto plotIt = options.find("plot");
     const bool plot = plotIt != options.end() && plotIt->second == "true";

@@ -52,6 +52,33 @@ Json endBlock(const RunReport& r) {
   return j;
 }
 
+Json nullIfEmpty(const std::string& s) { return s.empty() ? Json(nullptr) : Json(s); }
+
+Json realtimeBlock(const RealtimeReport& r) {
+  Json j;
+  j["clock"] = "CLOCK_MONOTONIC";
+  j["period_us"] = r.periodMicros;
+  j["samples"] = r.samples;
+  j["wall_time_s"] = r.wallSeconds;
+  j["latency_unit"] = "us";
+  j["latency_median_us"] = r.latencyMedianMicros;
+  j["latency_p99_us"] = r.latencyP99Micros;
+  j["latency_p999_us"] = r.latencyP999Micros;
+  j["latency_max_us"] = r.latencyMaxMicros;
+  j["wakeup_median_us"] = r.wakeupMedianMicros;
+  j["wakeup_max_us"] = r.wakeupMaxMicros;
+  j["deadline_misses"] = r.deadlineMisses;
+  j["deadline_miss_episodes"] = r.missEpisodes;
+  j["worst_lateness_us"] = r.samples > 0 ? Json(r.worstLatenessMicros) : Json(nullptr);
+  j["worst_lateness_sample"] = r.samples > 0 ? Json(r.worstLatenessSample) : Json(nullptr);
+  j["memory_locked"] = r.memoryLocked;
+  j["memory_lock_error"] = nullIfEmpty(r.memoryLockError);
+  j["scheduler"] = r.scheduler;
+  j["priority"] = r.priority;
+  j["scheduler_error"] = nullIfEmpty(r.schedulerError);
+  return j;
+}
+
 }  // namespace
 
 Json runJson(const RunReport& report) {
@@ -117,6 +144,7 @@ Json runJson(const RunReport& report) {
   j["interrupted"] = report.end == RunEnd::kInterrupted;
   j["failed"] = report.end == RunEnd::kFailed;
   j["end"] = endBlock(report);
+  if (report.realtime) j["realtime"] = realtimeBlock(*report.realtime);
   return j;
 }
 

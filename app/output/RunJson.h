@@ -9,10 +9,12 @@
 //   samples_at_input_bound, lp {…} (LP controllers only), integrator {…}, run_time_s {…},
 //   samples_recorded (the CSV's rows), interrupted, failed,
 //   end {reason (completed | interrupted | stopped_on_lp_failure | failed), last_sample, t_s,
-//        signal, message} (how the loop ended; last_sample and t_s null for a completed run)
+//        signal, message} (how the loop ended; last_sample and t_s null for a completed run),
+//   realtime {...} (--realtime runs only: app/run/RealtimePacer.h's measurements and set-up)
 #pragma once
 
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +50,7 @@ struct RunReport {
   double endTime = 0.0;             // its time, s
   int endSignal = 0;                // kInterrupted: the signal
   std::string endMessage;           // kFailed: why
+  std::optional<RealtimeReport> realtime;  // --realtime runs
 };
 
 Json runJson(const RunReport& report);

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "app/output/ProgressBar.h"
+
 namespace app {
 
 namespace {
@@ -71,6 +73,7 @@ RunResult runClosedLoop(const ClosedLoopParts& parts, double dt, int numSamples,
   RunTiming& tm = result.timing;
   const auto loopStart = Clock::now();
   for (int k = 0; k <= lastStep; ++k) {
+    if (parts.pacer != nullptr) parts.pacer->waitForRelease(k);
     const double t = plant.time();  // exactly k·dt
     const Eigen::VectorXd& x = plant.state();
     const auto t0 = Clock::now();
@@ -88,6 +91,7 @@ RunResult runClosedLoop(const ClosedLoopParts& parts, double dt, int numSamples,
     in.dt = dt;
     const ControlStats stats = controller.control(in, &u);
     const auto t3 = Clock::now();
+    if (parts.pacer != nullptr) parts.pacer->inputReady(k);
     const bool lpFailed = stats.hasLp && stats.status != lp::Status::kOptimal;
     const bool stopOnLp = lpFailed && parts.onLpFailure == LpFailurePolicy::kStop;
     // An LP that stopped on its pivot bound ends the run whatever the policy (see the header).
@@ -137,6 +141,7 @@ RunResult runClosedLoop(const ClosedLoopParts& parts, double dt, int numSamples,
       }
       tm.plantStep += secondsBetween(t4, Clock::now());
     }
+    if (parts.progress != nullptr) parts.progress->setDone(k + 1);
     if (result.end != RunEnd::kCompleted) {
       result.endSample = k;
       result.endTime = t;

@@ -21,16 +21,22 @@
 //     bound of app/control/SampleIterationLimit.h): that sample is the last one kept (input
 //     held), RunEnd::kFailed with a message naming the sample, its time and the pivots, since
 //     every later sample would take as long.
-// Inside the loop nothing allocates and nothing is written (the record is preallocated).
+// Inside the loop nothing allocates and nothing is written (the record is preallocated), except
+// the progress bar's line on a terminal (ClosedLoopParts::progress, after the sample's step).
+// --realtime (ClosedLoopParts::pacer): each sample waits for its release t0 + k·dt on the wall
+// clock before x(k) is read, and u(k) is reported ready after the controller
+// (app/run/RealtimePacer.h); the simulation itself is the same.
 #pragma once
 
 #include <csignal>
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/control/Controller.h"
+#include "app/run/RealtimePacer.h"
 #include "app/run/Recorder.h"
 #include "app/run/SampleColumns.h"
 #include "dynamics/Plant.h"
@@ -83,7 +89,10 @@ struct RunResult {
   double endTime = 0.0;    // early ends: its time t_k, s
   int signal = 0;          // kInterrupted: the signal number that was requested
   std::string endMessage;  // kFailed: what plant.step threw
+  std::optional<RealtimeReport> realtime;  // --realtime runs (set by the pacer's owner)
 };
+
+class ProgressBar;
 
 // What one loop runs on; the caller keeps ownership.
 struct ClosedLoopParts {
@@ -96,6 +105,11 @@ struct ClosedLoopParts {
   LpFailurePolicy onLpFailure = LpFailurePolicy::kHold;
   // Polled after every sample; non-zero (a signal number) ends the run. Null: never.
   const volatile std::sig_atomic_t* stopRequest = nullptr;
+  // --realtime: the loop waits for sample k's release before reading x(k) and reports u(k)
+  // ready after the controller (app/run/RealtimePacer.h; prepared by the caller). Null: unpaced.
+  RealtimePacer* pacer = nullptr;
+  // Told the samples done after each sample (app/output/ProgressBar.h). Null: none.
+  ProgressBar* progress = nullptr;
 };
 
 // Runs numSamples (≥ 1) samples of dt seconds. Throws what the reference or the controller throw

@@ -7,6 +7,7 @@
 
 #include "app/cli/ExitCodes.h"
 #include "app/output/OutputFiles.h"
+#include "app/output/ProgressBar.h"
 #include "app/run/Interruption.h"
 #include "app/scenarios/ControllerOptions.h"
 #include "app/scenarios/Registry.h"
@@ -23,7 +24,7 @@ PreparedScenario::~PreparedScenario() = default;
 
 void PreparedScenario::stopWhen(const volatile std::sig_atomic_t* request) { stopRequest_ = request; }
 
-RunResult PreparedScenario::run(std::ostream& log) {
+RunResult PreparedScenario::run(std::ostream& log, ProgressBar* progress) {
   if (ran_) throw std::logic_error("PreparedScenario::run: a prepared scenario runs once");
   ran_ = true;
   ClosedLoopParts loop;
@@ -37,8 +38,19 @@ RunResult PreparedScenario::run(std::ostream& log) {
   loop.x0Offset = simulation_.x0Offset;
   loop.onLpFailure = onLpFailure_;
   loop.stopRequest = stopRequest_;
+  loop.progress = progress;
+  std::optional<RealtimePacer> pacer;
+  if (runMode_.realtime) {
+    pacer.emplace(simulation_.dt, simulation_.numSamples);
+    for (const std::string& note : pacer->prepare()) log << "lpctl: --realtime: " << note << "\n";
+    loop.pacer = &*pacer;
+  }
   RunResult result = runClosedLoop(loop, simulation_.dt, simulation_.numSamples, log);
   result.timing.setup = setupSeconds_;
+  if (pacer) {
+    pacer->finish();
+    result.realtime = pacer->report();
+  }
   return result;
 }
 
@@ -67,6 +79,7 @@ std::unique_ptr<PreparedScenario> prepareScenario(const std::string& name, const
   p->descriptor_ = d;
   p->shape_ = d->shape(values);
   p->simulation_ = simulationSettings(values, p->shape_.numStates);
+  p->runMode_ = runMode(values);
   const std::unique_ptr<ControllerBuilder> controller =
       d->controller->configure(values, p->shape_, p->simulation_.umax);
   const dynamics::IntegratorSettings integrator{p->simulation_.dt, p->simulation_.accuracy};
@@ -123,7 +136,15 @@ RunOutcome runScenario(const std::string& name, const OptionMap& options, const 
       p->stopWhen(Interruption::flag());
     }
     std::ostream discard(nullptr);  // no buffer: writes are dropped
-    RunResult result = p->run(request.log != nullptr ? *request.log : discard);
+    std::optional<ProgressBar> bar;
+    if (request.progress != nullptr && !p->runMode().quiet)
+      bar.emplace(*request.progress, true, name, p->simulation().numSamples, "samples");
+    // Lines to the bar's stream appear above the bar.
+    std::ostream& log = request.log == nullptr                       ? discard
+                        : bar && request.log == request.progress ? bar->lines()
+                                                                   : *request.log;
+    RunResult result = p->run(log, bar ? &*bar : nullptr);
+    if (bar) bar->finish();
     const SimulationSettings& sim = p->simulation();
     o.summary = summarize(*result.record, sim.dt, sim.umax);
     o.failedLps = result.failedLps;
@@ -137,6 +158,7 @@ RunOutcome runScenario(const std::string& name, const OptionMap& options, const 
     o.inputUnits = p->shape().inputUnits;
     o.dt = sim.dt;
     o.timing = result.timing;
+    o.realtime = result.realtime;
 
     RunReport report = p->report(o.summary, o.exitCode);
     report.timing = result.timing;
@@ -147,6 +169,7 @@ RunOutcome runScenario(const std::string& name, const OptionMap& options, const 
     report.endSignal = result.signal;
     report.endMessage = result.endMessage;
     if (p->lpFailurePolicy() == LpFailurePolicy::kSoft) report.softFallbackSamples = result.softFallbacks;
+    report.realtime = result.realtime;
     if (request.writeFiles) {
       const std::string csv = csvPathOf(sim.outDir, sim.name), json = jsonPathOf(sim.outDir, sim.name);
       writeRunFiles(csv, json, *result.record, [&](std::ostream& out, double csvSeconds) {

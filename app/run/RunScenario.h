@@ -22,6 +22,7 @@
 #include <csignal>
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,7 @@
 #include "app/output/RunJson.h"
 #include "app/output/Summary.h"
 #include "app/run/ClosedLoop.h"
+#include "app/scenarios/RunModeOptions.h"
 #include "app/scenarios/ScenarioDescriptor.h"
 #include "app/scenarios/SimulationOptions.h"
 
@@ -41,6 +43,9 @@ struct RunRequest {
   // SIGINT/SIGTERM end the run after the sample in progress (app/run/Interruption.h); the
   // handlers are installed for the run and the file writing only. The command line sets it.
   bool stopOnSignals = false;
+  // A progress bar of the samples is drawn here (app/output/ProgressBar.h) unless --quiet; the
+  // command line sets it only when standard error is a terminal. Null: none.
+  std::ostream* progress = nullptr;
 };
 
 struct RunOutcome {
@@ -59,6 +64,7 @@ struct RunOutcome {
   std::vector<std::string> stateUnits, inputUnits;
   double dt = 0.0;       // s
   RunTiming timing;
+  std::optional<RealtimeReport> realtime;  // --realtime runs
   Json report;           // the JSON summary (NAME.json when written)
   std::string csvPath, jsonPath;      // the files written (writeFiles), else empty
   std::unique_ptr<Recorder> record;   // keepRecord only
@@ -73,6 +79,7 @@ class PreparedScenario {
 
   const ScenarioDescriptor& descriptor() const { return *descriptor_; }
   const SimulationSettings& simulation() const { return simulation_; }
+  const RunMode& runMode() const { return runMode_; }
   const PlantShape& shape() const { return shape_; }
   // The JSON `parameters` object: simulation group, plant and reference, controller.
   const Json& parameters() const { return parameters_; }
@@ -82,8 +89,10 @@ class PreparedScenario {
   // --on-infeasible (hold for controllers without an LP).
   LpFailurePolicy lpFailurePolicy() const { return onLpFailure_; }
 
-  // Runs the closed loop once (a second call throws std::logic_error). LP failures go to `log`.
-  RunResult run(std::ostream& log);
+  // Runs the closed loop once (a second call throws std::logic_error). LP failures go to `log`,
+  // and with --realtime what the pacer was not permitted to set up (RunResult::realtime has the
+  // measurements). `progress` (may be null) is told the samples done.
+  RunResult run(std::ostream& log, ProgressBar* progress = nullptr);
   // The run ends after the sample in which *request becomes non-zero (null: never).
   void stopWhen(const volatile std::sig_atomic_t* request);
   // The JSON report of a run of this scenario with `summary` (held by pointer) ending with
@@ -95,6 +104,7 @@ class PreparedScenario {
   PreparedScenario() = default;
   const ScenarioDescriptor* descriptor_ = nullptr;
   SimulationSettings simulation_;
+  RunMode runMode_;
   PlantShape shape_;
   ScenarioParts parts_;
   std::unique_ptr<Controller> controller_;

@@ -19,6 +19,7 @@
 #include "app/control/HorizonController.h"
 #include "app/control/LpController.h"
 #include "app/output/OutputFiles.h"
+#include "app/output/ProgressBar.h"
 #include "app/run/RunScenario.h"
 #include "app/scenarios/ControllerOptions.h"
 #include "app/scenarios/Registry.h"
@@ -189,7 +190,7 @@ HorizonTrace recordHorizonTrace(const RuntimeStudyOptions& o, long order, long h
 
 }  // namespace
 
-int runRuntimeStudy(const RuntimeStudyOptions& options) {
+int runRuntimeStudy(const RuntimeStudyOptions& options, ProgressBar* progress) {
   checkRuntimeStudyOptions(options);
 #if defined(__GLIBC__)
   // Allocator set for a long-running process (no trimming, no mmap for big blocks): GLPK's time
@@ -221,12 +222,14 @@ int runRuntimeStudy(const RuntimeStudyOptions& options) {
     csv << order << ',' << numCols << ',' << numRows << ',' << solver << ',' << (warm ? 1 : 0) << ','
         << median << ',' << p99 << ',' << mx << ',' << meanIt << ',' << options.scenario << ','
         << horizon << '\n';
-    std::clog << "runtime-study: " << options.scenario << " H " << horizon << " order " << order
+    std::ostream& log = progress != nullptr && progress->enabled() ? progress->lines() : std::clog;
+    std::ostream& warn = progress != nullptr && progress->enabled() ? progress->lines() : std::cerr;
+    log << "runtime-study: " << options.scenario << " H " << horizon << " order " << order
               << " " << solver << " " << (warm ? "warm" : "cold") << ": median " << median
               << " us, p99 " << p99 << " us, max " << mx << " us, mean iterations " << meanIt << "\n";
     if (nonOptimal > 0) {
       ++failedConfigurations;
-      std::cerr << "runtime-study: " << options.scenario << ", horizon " << horizon << ", order "
+      warn << "runtime-study: " << options.scenario << ", horizon " << horizon << ", order "
                 << order << ", solver " << solver << ", " << (warm ? "warm" : "cold") << ": "
                 << nonOptimal << " samples whose LP did not end optimal\n";
     }
@@ -237,6 +240,8 @@ int runRuntimeStudy(const RuntimeStudyOptions& options) {
       std::any_of(specs.begin(), specs.end(), [](const OptionSpec& s) { return s.name == "order"; });
   // Scenarios without --order: one pass (the order column is the plant's n).
   const std::vector<long> orders = hasOrder ? options.orders : std::vector<long>{0};
+  if (progress != nullptr)
+    progress->setTotal(static_cast<long>(options.horizons.size() * orders.size() * options.solvers.size() * 2));
   for (const long horizon : options.horizons)
     for (const long order : orders) {
       if (options.scenario == "chain" && horizon == 1) {
@@ -247,6 +252,7 @@ int runRuntimeStudy(const RuntimeStudyOptions& options) {
                                                       options.formulation, options.umax, options.dt);
             write(order, r.numCols, r.numRows, solver, warm, r.solveMicros, r.iterations,
                   r.nonOptimal, horizon);
+            if (progress != nullptr) progress->add();
           }
         continue;
       }
@@ -257,6 +263,7 @@ int runRuntimeStudy(const RuntimeStudyOptions& options) {
           const HorizonReplayTiming r = replayHorizonTrace(trace, solver, warm);
           write(n, r.numCols, r.numRows, solver, warm, r.solveMicros, r.iterations, r.nonOptimal,
                 horizon);
+          if (progress != nullptr) progress->add();
         }
     }
 

@@ -57,7 +57,10 @@ void checkRuntimeStudyOptions(const RuntimeStudyOptions& options);
 // did not end optimal (the CSV is still written and the configurations concerned are named on
 // stderr). Throws std::invalid_argument on bad options, std::runtime_error when the file cannot
 // be written.
-int runRuntimeStudy(const RuntimeStudyOptions& options);
+// `progress` (may be null) counts the configurations (scenario, horizon, order, solver, warm/cold)
+// done; while it is drawn, the per-configuration lines go above it.
+class ProgressBar;
+int runRuntimeStudy(const RuntimeStudyOptions& options, ProgressBar* progress = nullptr);
 
 // One (order, solver, warm) closed loop of the study, kept for benchmarks and tests.
 struct ChainTiming {

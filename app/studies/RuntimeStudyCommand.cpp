@@ -7,6 +7,8 @@
 #include "app/cli/ExitCodes.h"
 #include "app/output/OutputFiles.h"
 #include "app/output/Png.h"
+#include "app/output/ProgressBar.h"
+#include "app/scenarios/RunModeOptions.h"
 #include "app/studies/RuntimeStudy.h"
 #include "app/studies/RuntimeStudyPlot.h"
 #include "dynamics/IntegratorChain.h"
@@ -51,10 +53,11 @@ std::vector<OptionSpec> runtimeStudyOptions() {
            "replayed by every solver)"},
           horizons,
           {"plot", OptionKind::kFlag, "", "",
-           "also write DIR/runtime_study.svg and .png: time per sample against N, per solver, warm and cold"}};
+           "also write DIR/runtime_study.svg and .png: time per sample against N, per solver, warm and cold"},
+          quietOption()};
 }
 
-int runRuntimeStudyCommand(const OptionMap& given, std::ostream& out, std::ostream&) {
+int runRuntimeStudyCommand(const OptionMap& given, std::ostream& out, std::ostream& err) {
   const OptionValues v = parseOptions(runtimeStudyOptions(), given, "runtime-study");
   RuntimeStudyOptions o;
   o.orders = v.integers("orders");
@@ -68,7 +71,9 @@ int runRuntimeStudyCommand(const OptionMap& given, std::ostream& out, std::ostre
   o.horizons = v.integers("horizons");
   checkRuntimeStudyOptions(o);
   prepareOutputFolder(o.outDir);
-  const int rc = runRuntimeStudy(o);
+  ProgressBar progress(err, ProgressBar::wanted(err, v.flag("quiet")), "runtime-study", 0, "configurations");
+  const int rc = runRuntimeStudy(o, &progress);
+  progress.finish();
   // 3: some LP was not optimal; the CSV is written anyway (runRuntimeStudy names them on stderr).
   if (rc != kExitOk && rc != kExitLpFailure) return rc;
   const std::string csv = o.outDir + "/runtime_study.csv";

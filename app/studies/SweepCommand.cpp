@@ -18,8 +18,10 @@
 #include "app/cli/Command.h"
 #include "app/cli/ExitCodes.h"
 #include "app/output/OutputFiles.h"
+#include "app/output/ProgressBar.h"
 #include "app/run/RunScenario.h"
 #include "app/scenarios/Registry.h"
+#include "app/scenarios/RunModeOptions.h"
 #include "app/studies/SweepGrid.h"
 #include "app/studies/SweepPlot.h"
 #include "app/studies/SweepRun.h"
@@ -71,7 +73,8 @@ std::vector<OptionSpec> sweepOwnOptions() {
                   "--emit: time limit per array task (Slurm's MINUTES, HH:MM:SS, D-HH:MM)"};
   OptionSpec partition{"partition", OptionKind::kText, "", "", "--emit: Slurm partition (default: the cluster's)"};
   OptionSpec account{"account", OptionKind::kText, "", "", "--emit: Slurm account (default: yours)"};
-  return {scenario, vary, jobs, out, keepRuns, resume, plot, emit, chunk, throttle, time, partition, account};
+  return {scenario, vary,  jobs,     out,       keepRuns, resume,  plot,
+          emit,     chunk, throttle, time,      partition, account, quietOption()};
 }
 
 bool isSweepOption(const std::string& name) {
@@ -169,7 +172,8 @@ std::vector<OptionSection> sweepOptionSections() {
   // Every scenario's options, once each, without defaults: a given one is fixed for every point
   // and checked against the chosen scenario; the others keep that scenario's defaults.
   std::vector<OptionSpec> scenarioSpecs;
-  std::set<std::string> seen{"out", "name"};  // the sweep's --out; points are named by the sweep
+  // The sweep's --out and --quiet (a point draws no progress of its own); points are named by the sweep.
+  std::set<std::string> seen{"out", "name", "quiet"};
   for (const ScenarioDescriptor& d : scenarios())
     for (OptionSpec s : scenarioOptions(d))
       if (seen.insert(s.name).second) {
@@ -227,7 +231,10 @@ int runSweepCommand(const OptionMap& given, std::ostream& out, std::ostream& err
   std::vector<std::size_t> all(folder.grid.size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
   const auto start = std::chrono::steady_clock::now();
-  const SweepRunCounts counts = runSweepPoints(dir, folder, all, jobs, v.flag("resume"), &err);
+  ProgressBar progress(err, ProgressBar::wanted(err, v.flag("quiet")), "sweep " + folder.grid.scenario, 0,
+                       "points");
+  const SweepRunCounts counts = runSweepPoints(dir, folder, all, jobs, v.flag("resume"), &err, &progress);
+  progress.finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out << "sweep " << folder.grid.scenario << ": " << folder.grid.size() << " points (" << counts.ran
       << " run, " << counts.skipped << " already finished, " << counts.failed

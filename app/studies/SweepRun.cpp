@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "app/output/OutputFiles.h"
+#include "app/output/ProgressBar.h"
 #include "app/run/RunScenario.h"
 
 namespace app {
@@ -114,7 +115,7 @@ SweepRow runSweepPoint(const std::string& dir, const SweepFolder& folder, std::s
 
 SweepRunCounts runSweepPoints(const std::string& dir, const SweepFolder& folder,
                               const std::vector<std::size_t>& indices, unsigned jobs,
-                              bool skipFinished, std::ostream* log) {
+                              bool skipFinished, std::ostream* log, ProgressBar* progress) {
   std::vector<std::size_t> todo;
   SweepRunCounts counts;
   for (std::size_t i : indices) {
@@ -122,6 +123,10 @@ SweepRunCounts runSweepPoints(const std::string& dir, const SweepFolder& folder,
       ++counts.skipped;
     else
       todo.push_back(i);
+  }
+  if (progress != nullptr) {
+    progress->setTotal(static_cast<long>(todo.size()));
+    if (log != nullptr && progress->enabled()) log = &progress->lines();
   }
   std::atomic<std::size_t> next{0};
   std::mutex mutex;  // counts, log, firstError
@@ -136,6 +141,7 @@ SweepRunCounts runSweepPoints(const std::string& dir, const SweepFolder& folder,
       }
       try {
         const SweepRow row = runSweepPoint(dir, folder, todo[k]);
+        if (progress != nullptr) progress->add();
         std::lock_guard<std::mutex> lock(mutex);
         ++counts.ran;
         if (row.exitCode != 0) {

@@ -50,11 +50,13 @@ struct SweepRunCounts {
   std::size_t ran = 0, skipped = 0, failed = 0;  // failed: exit code != 0
 };
 // Runs `indices` (skipping those whose point file exists when `skipFinished`) in `jobs` threads.
-// `log` (may be null) gets one line per failing point. Throws std::runtime_error (after the
-// workers stopped) if a point file could not be written.
+// `log` (may be null) gets one line per failing point; `progress` (may be null) counts the
+// points run (its total is set here), and while it is drawn the log lines go above it. Throws
+// std::runtime_error (after the workers stopped) if a point file could not be written.
+class ProgressBar;
 SweepRunCounts runSweepPoints(const std::string& dir, const SweepFolder& folder,
                               const std::vector<std::size_t>& indices, unsigned jobs,
-                              bool skipFinished, std::ostream* log);
+                              bool skipFinished, std::ostream* log, ProgressBar* progress = nullptr);
 
 // The points of `folder` found in DIR/points (in grid order) and the indices that are missing.
 struct SweepCollection {
