@@ -20,6 +20,8 @@ namespace dynamics {
 
 // Stream of the Simbody-applied input disturbance (InputDisturbance's `random:STD`).
 inline constexpr std::uint64_t kDisturbanceStream = 0x64697374;  // "dist"
+// Stream of the measurement noise (app's --noise-std): independent of the disturbance's.
+inline constexpr std::uint64_t kMeasurementStream = 0x6d656173;  // "meas"
 
 // A standard normal number (mean 0, variance 1), a pure function of its arguments.
 double counterGaussian(std::uint64_t seed, std::uint64_t stream, std::int64_t index, int channel);

@@ -14,6 +14,11 @@ void Plant::requirePositive(double value, const char* what) {
   }
 }
 
+void Plant::modelAt(const Eigen::VectorXd& x, LinearModel* out) const {
+  requireFiniteVector(x, numStates(), "model state x");
+  model(out);
+}
+
 void Plant::requirePlantParameter(double value, const std::string& what, const char* unit) {
   if (!(value >= kMinPlantParameter && value <= kMaxPlantParameter)) {  // also rejects NaN
     std::ostringstream msg;

@@ -122,6 +122,11 @@ class Plant {
   // Continuous model at the current state (see the contract above). Fills *out, reusing its
   // storage where the sizes already match. It does not contain the disturbance.
   virtual void model(LinearModel* out) const = 0;
+  // The same model at an arbitrary state x (size numStates()), e.g. a state estimate x̂: the
+  // simulation is not disturbed. The LTI plants' model does not depend on the state (this is
+  // model()); the arm evaluates H and c on a scratch Simbody state. Throws std::invalid_argument
+  // on a wrong size or non-finite x.
+  virtual void modelAt(const Eigen::VectorXd& x, LinearModel* out) const;
 
   // Input disturbance (InputDisturbance.h), applied by Simbody from the next step() on and kept
   // across reset() (`random` restarts with the sample counter). InputDisturbance() removes it.

@@ -151,6 +151,17 @@ struct TwoLinkArm::Impl {
     return matter.calcKineticEnergy(s);
   }
 
+  // A = [0 I; 0 0], B = [0; H⁻¹], g = [0; −H⁻¹ c] at Simbody state s.
+  void modelOf(const State& s, LinearModel* out) const {
+    const ::Eigen::Matrix2d Hinv = massMatrixOf(s).inverse();  // closed-form 2 × 2
+    const ::Eigen::Vector2d cs = coriolisOf(s);
+    detail::assignSparse(A, &out->A);
+    detail::zeroed(&out->B, 4, 2);
+    out->B.bottomRows<2>() = Hinv;
+    detail::zeroed(&out->g, 4);
+    out->g.tail<2>() = -Hinv * cs;
+  }
+
   TwoLinkArmParameters p;
   MultibodySystem system;
   SimbodyMatterSubsystem matter;
@@ -235,15 +246,10 @@ void TwoLinkArm::step(const ::Eigen::VectorXd& u) {
 
 const ::Eigen::VectorXd& TwoLinkArm::state() const { return impl_->x; }
 
-void TwoLinkArm::model(LinearModel* out) const {
-  const Impl& a = *impl_;
-  const ::Eigen::Matrix2d Hinv = a.massMatrixOf(a.current()).inverse();  // closed-form 2 × 2
-  const ::Eigen::Vector2d c = a.coriolisOf(a.current());
-  detail::assignSparse(a.A, &out->A);
-  detail::zeroed(&out->B, 4, 2);
-  out->B.bottomRows<2>() = Hinv;
-  detail::zeroed(&out->g, 4);
-  out->g.tail<2>() = -Hinv * c;
+void TwoLinkArm::model(LinearModel* out) const { impl_->modelOf(impl_->current(), out); }
+
+void TwoLinkArm::modelAt(const ::Eigen::VectorXd& x, LinearModel* out) const {
+  impl_->modelOf(impl_->scratchAt(x), out);
 }
 
 IntegratorStats TwoLinkArm::integratorStats() const { return impl_->integ.stats(); }

@@ -47,6 +47,7 @@ class TwoLinkArm : public Plant {
   void step(const Eigen::VectorXd& u) override;
   const Eigen::VectorXd& state() const override;
   void model(LinearModel* out) const override;
+  void modelAt(const Eigen::VectorXd& x, LinearModel* out) const override;
   IntegratorStats integratorStats() const override;
 
   // At the current state, all computed by Simbody:

@@ -102,7 +102,7 @@ ScenarioDescriptor armCircleScenario() {
 
   d.shape = [](const OptionValues&) {
     // B = [0; H(q)⁻¹]: the horizon controller predicts with a = H⁻¹ u (factored inputs).
-    return PlantShape{4, 2, {"rad", "rad", "rad/s", "rad/s"}, {"N·m", "N·m"}, true};
+    return PlantShape{4, 2, {"rad", "rad", "rad/s", "rad/s"}, {"N·m", "N·m"}, true, 2};
   };
   d.build = [](const OptionValues& v, const dynamics::IntegratorSettings& integrator, double duration) {
     const Eigen::Vector2d center = centerOf(v);

@@ -27,7 +27,7 @@ ScenarioDescriptor chainScenario() {
 
   d.shape = [](const OptionValues& v) {
     const int n = static_cast<int>(v.integer("order"));
-    return PlantShape{n, 1, std::vector<std::string>(n, "state units"), {"input units"}, false};
+    return PlantShape{n, 1, std::vector<std::string>(n, "state units"), {"input units"}, false, 1};
   };
   d.build = [](const OptionValues& v, const dynamics::IntegratorSettings& integrator, double) {
     const int n = static_cast<int>(v.integer("order"));

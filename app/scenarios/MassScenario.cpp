@@ -22,7 +22,7 @@ ScenarioDescriptor massScenario() {
   mass.maxNumber = dynamics::kMaxPlantParameter;
   d.options = {mass};
 
-  d.shape = [](const OptionValues&) { return PlantShape{2, 1, {"m", "m/s"}, {"N"}, false}; };
+  d.shape = [](const OptionValues&) { return PlantShape{2, 1, {"m", "m/s"}, {"N"}, false, 1}; };
   d.build = [](const OptionValues& v, const dynamics::IntegratorSettings& integrator, double) {
     return ScenarioParts{
         std::make_unique<dynamics::PointMass>(v.number("mass"), integrator),

@@ -37,6 +37,9 @@ struct PlantShape {
   // B = [0; K⁻¹] with K changing every sample (the arm's mass matrix): the horizon controller
   // then predicts with factored inputs (app/control/HorizonController.h).
   bool factoredInputs = false;
+  // The position states, x_1..x_p (p = numPositions): what `--measure positions` measures (x1
+  // for the mass and the chain, q = [θ1, θ2] for the arm).
+  int numPositions = 1;
 };
 
 // What build() makes for one run. The columns may refer to the plant and the reference (they are

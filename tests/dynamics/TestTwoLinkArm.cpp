@@ -219,6 +219,28 @@ TEST_P(ArmWithParameters, ModelIsTheRelinearisationAtTheCurrentState) {
   EXPECT_LE(relErr(model.B.bottomRows<2>(), cf.H(arm.state()[1]).inverse()), 1e-10);
 }
 
+TEST_P(ArmWithParameters, ModelAtAnyStateIsTheClosedFormThereAndLeavesTheSimulationAlone) {
+  const TwoLinkArmParameters p = GetParam();
+  TwoLinkArm arm(p);
+  const ClosedForm cf(p);
+  Eigen::VectorXd x0(4), xq(4);
+  x0 << -0.4, 1.9, 1.1, 2.3;
+  xq << 0.7, -1.2, -0.3, 0.9;
+  arm.reset(x0, 0.0);
+  LinearModel at, here;
+  arm.modelAt(xq, &at);
+  const Eigen::Matrix2d Hinv = cf.H(xq[1]).inverse();
+  EXPECT_LE(relErr(at.B.bottomRows<2>(), Hinv), 1e-10);
+  EXPECT_LE(relErr(at.g.tail<2>(), -Hinv * cf.c(xq[1], xq[2], xq[3])), 1e-10);
+  arm.model(&here);  // still the model at x0
+  EXPECT_LE(relErr(here.B.bottomRows<2>(), cf.H(x0[1]).inverse()), 1e-10);
+  EXPECT_EQ(arm.state(), x0);
+  arm.modelAt(x0, &at);
+  EXPECT_EQ(at.B, here.B);
+  EXPECT_EQ(at.g, here.g);
+  EXPECT_THROW(arm.modelAt(Eigen::VectorXd::Zero(3), &at), std::invalid_argument);
+}
+
 INSTANTIATE_TEST_SUITE_P(Parameters, ArmWithParameters, ::testing::Values(kDefault, kUneven));
 
 TEST(TwoLinkArm, ZeroTorqueConservesKineticEnergyOver10s) {
