@@ -37,11 +37,15 @@ inline ControlStats lpControlStats(lp::Status status, int iterations, double sol
 
 struct ControlInput {
   double t = 0.0;                        // s, time of sample k
-  const Eigen::VectorXd* x = nullptr;    // measured state x(k)
+  const Eigen::VectorXd* x = nullptr;    // state x(k) as the controller sees it (measured or estimated)
   const Eigen::VectorXd* xd = nullptr;   // reference x_d(k)
   const Eigen::VectorXd* xdNext = nullptr;  // reference x_d(k+1)
   const dynamics::LinearModel* model = nullptr;  // continuous model at x(k)
   double dt = 0.0;                       // s
+  // Issue 11: the estimated input disturbance d̂(k) (size r) the controller compensates, or null.
+  // It is already folded into model->g (g + B d̂), so the LP controllers' predictions are
+  // Φ x + Δ (u + d̂) + c without more; a controller that ignores the model (LQR) subtracts it.
+  const Eigen::VectorXd* disturbance = nullptr;
 };
 
 class Controller {

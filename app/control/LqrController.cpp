@@ -45,6 +45,7 @@ ControlStats LqrController::control(const ControlInput& in, Eigen::VectorXd* u) 
   error_ = *in.x - *in.xd;
   if (u->size() != K_.rows()) u->resize(K_.rows());
   u->noalias() = -K_ * error_;
+  if (in.disturbance != nullptr) *u -= *in.disturbance;  // cancel the estimated input disturbance
   if (clip_) *u = u->cwiseMax(uLower_).cwiseMin(uUpper_);
   return ControlStats{};  // hasLp = false: no LP was solved
 }

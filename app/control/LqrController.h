@@ -19,7 +19,7 @@ class LqrController : public Controller {
   std::string name() const override { return "lqr"; }
 
   // Uses in.x and in.xd (the reference at sample k, as in the report); ignores the model and
-  // xdNext. Throws std::invalid_argument if in.x/in.xd are missing or not of size n.
+  // xdNext. With in.disturbance (an estimate d̂, issue 11) u = −K (x − x_d) − d̂ before clipping. Throws std::invalid_argument if in.x/in.xd are missing or not of size n.
   ControlStats control(const ControlInput& in, Eigen::VectorXd* u) override;
 
   const Eigen::MatrixXd& gain() const { return K_; }

@@ -6,7 +6,8 @@
 //   lp_status, lp_iterations, lp_time_us        (LP controllers only)
 //
 // Extra columns so far: the arm's end effector (ee_x, ee_y, ee_x_ref, ee_y_ref; m), arm-wall's
-// wall_y (m), --on-infeasible soft's lp_soft_fallback.
+// wall_y (m), --on-infeasible soft's lp_soft_fallback, issue 11's d1..dr, y1..yp, xhat1..xhatn,
+// dhat1..dhatr (below).
 // A new column: name it here, produce it with an app::SampleColumns (app/run/SampleColumns.h)
 // that the scenario's descriptor (or an option group) hands to the loop.
 #pragma once
@@ -40,6 +41,14 @@ inline constexpr const char* kWallY = "wall_y";
 // --on-infeasible soft: 1 at a sample whose input came from the soft-bounded LP (the hard LP had
 // no optimum), else 0 (app/control/SoftFallbackController.h).
 inline constexpr const char* kLpSoftFallback = "lp_soft_fallback";
+
+// Issue 11 (app/scenarios/EstimationOptions.h), each only when its part is on: the true input
+// disturbance over the sample (input units), the measurement y(k), the state estimate x̂(k|k)
+// (state units), the disturbance estimate d̂(k|k) (input units).
+std::string disturbance(int i);          // "d1"
+std::string measurement(int i);          // "y1"
+std::string stateEstimate(int i);        // "xhat1"
+std::string disturbanceEstimate(int i);  // "dhat1"
 
 // LP controllers: the sample's solve as a word (lp::toString), its iterations, its time (µs).
 inline constexpr const char* kLpStatus = "lp_status";

@@ -69,6 +69,11 @@ RunResult runClosedLoop(const ClosedLoopParts& parts, double dt, int numSamples,
     if (!parts.x0Offset.empty()) xd += Eigen::Map<const Eigen::VectorXd>(parts.x0Offset.data(), n);
     plant.reset(xd, 0.0);  // on the reference, or off it by the offset
   }
+  Measurement const* const measurement = parts.measurement;
+  KalmanFilter* const estimator = measurement != nullptr ? parts.estimator : nullptr;
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(measurement != nullptr ? measurement->numMeasured() : 0);
+  if (estimator != nullptr) estimator->reset(plant.state());
+  const bool compensates = estimator != nullptr && estimator->settings().estimateDisturbance;
 
   RunTiming& tm = result.timing;
   const auto loopStart = Clock::now();
@@ -80,11 +85,23 @@ RunResult runClosedLoop(const ClosedLoopParts& parts, double dt, int numSamples,
     reference.evaluate(t, &xd);
     reference.evaluate(static_cast<double>(k + 1) * dt, &xdNext);
     const auto t1 = Clock::now();
-    plant.model(&model);
+    const Eigen::VectorXd* seen = &x;  // what the controller sees
+    if (measurement != nullptr) {
+      measurement->measure(k, x, &y);
+      seen = &y;
+      if (estimator != nullptr) {
+        estimator->correct(y);
+        seen = &estimator->state();
+      }
+    }
+    if (seen == &x) plant.model(&model);
+    else plant.modelAt(*seen, &model);
+    if (estimator != nullptr) estimator->useModel(&model);
     const auto t2 = Clock::now();
     ControlInput in;
     in.t = t;
-    in.x = &x;
+    in.x = seen;
+    if (compensates) in.disturbance = &estimator->disturbance();
     in.xd = &xd;
     in.xdNext = &xdNext;
     in.model = &model;
@@ -111,10 +128,11 @@ RunResult runClosedLoop(const ClosedLoopParts& parts, double dt, int numSamples,
     }
     uHeld = u;
     rec.record(k, t, x, xd, u, stats);
-    const SampleContext sample{k, t, &x, &xd, &u};
+    const SampleContext sample{k, t, &x, &xd, &u, measurement != nullptr ? &y : nullptr};
     double* extras = rec.extraValues(k);
     for (std::size_t c = 0; c < parts.columns.size(); ++c)
       parts.columns[c]->record(sample, extras + extraOffset[c]);
+    if (estimator != nullptr) estimator->predict(u);  // x̂(k+1|k), after the columns read x̂(k|k)
     const auto t4 = Clock::now();
     tm.reference += secondsBetween(t0, t1);
     tm.model += secondsBetween(t1, t2);

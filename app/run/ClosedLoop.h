@@ -21,6 +21,12 @@
 //     bound of app/control/SampleIterationLimit.h): that sample is the last one kept (input
 //     held), RunEnd::kFailed with a message naming the sample, its time and the pivots, since
 //     every later sample would take as long.
+// What the controller sees (issue 11): without a measurement the true state x(k) and the model
+// at it; with a Measurement the measured y(k) (then the full state, possibly noisy) and the model
+// at y; with a KalmanFilter (which needs the measurement) x̂(k|k) after its correction with
+// y(k), the model at x̂ (Plant::modelAt) with the estimated disturbance folded in (and given as
+// ControlInput::disturbance), and after u(k) is fixed (held or not) the filter's prediction.
+// The record's x is always the true state; y, x̂, d̂ reach the extra columns (SampleContext).
 // Inside the loop nothing allocates and nothing is written (the record is preallocated), except
 // the progress bar's line on a terminal (ClosedLoopParts::progress, after the sample's step).
 // --realtime (ClosedLoopParts::pacer): each sample waits for its release t0 + k·dt on the wall
@@ -36,6 +42,8 @@
 #include <vector>
 
 #include "app/control/Controller.h"
+#include "app/control/KalmanFilter.h"
+#include "app/run/Measurement.h"
 #include "app/run/RealtimePacer.h"
 #include "app/run/Recorder.h"
 #include "app/run/SampleColumns.h"
@@ -49,7 +57,8 @@ struct RunTiming {
   double setup = 0.0;       // checking the options, building plant, reference, controller
   double loop = 0.0;        // whole sample loop
   double plantStep = 0.0;   // plant.step (Simbody integration)
-  double model = 0.0;       // plant.model (A, B, g at x(k))
+  double model = 0.0;       // plant.model (A, B, g at x(k)); with issue 11's measurement and
+                            // filter also y(k), the correction and the model at x̂
   double reference = 0.0;   // x_d(k), x_d(k+1)
   double controller = 0.0;  // controller.control (LP update + solve, or LQR)
   double recording = 0.0;   // Recorder::record and the extra columns
@@ -102,6 +111,10 @@ struct ClosedLoopParts {
   std::vector<SampleColumns*> columns;  // extra CSV columns, in order
   bool recordsLp = false;               // record the LP statistics (LP controllers)
   std::vector<double> x0, x0Offset;     // the start (n entries each, or empty; see above)
+  // What the controller sees (see above); null: the true state. The estimator needs the
+  // measurement and starts at x̂(0|−1) = x(0), the run's configured start.
+  const Measurement* measurement = nullptr;
+  KalmanFilter* estimator = nullptr;
   LpFailurePolicy onLpFailure = LpFailurePolicy::kHold;
   // Polled after every sample; non-zero (a signal number) ends the run. Null: never.
   const volatile std::sig_atomic_t* stopRequest = nullptr;

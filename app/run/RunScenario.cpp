@@ -37,6 +37,8 @@ RunResult PreparedScenario::run(std::ostream& log, ProgressBar* progress) {
   loop.x0 = simulation_.x0;
   loop.x0Offset = simulation_.x0Offset;
   loop.onLpFailure = onLpFailure_;
+  loop.measurement = measurement_.get();
+  loop.estimator = estimator_.get();
   loop.stopRequest = stopRequest_;
   loop.progress = progress;
   std::optional<RealtimePacer> pacer;
@@ -87,6 +89,14 @@ std::unique_ptr<PreparedScenario> prepareScenario(const std::string& name, const
   if (p->parts_.plant->numStates() != p->shape_.numStates ||
       p->parts_.plant->numInputs() != p->shape_.numInputs)
     throw std::logic_error("scenario " + name + ": the plant's sizes differ from the descriptor's shape");
+  p->estimation_ = estimationSettings(values, p->shape_);
+  const EstimationSettings& est = p->estimation_;
+  p->parts_.plant->setDisturbance(est.disturbance);
+  if (est.measures())
+    p->measurement_ = std::make_unique<Measurement>(est.numMeasured, est.noiseStd, est.seed);
+  p->estimator_ = makeEstimator(est, p->shape_, *p->parts_.plant, *p->parts_.reference, p->simulation_.dt);
+  if (std::unique_ptr<SampleColumns> c = estimationColumns(est, *p->parts_.plant, p->estimator_.get()))
+    p->parts_.columns.push_back(std::move(c));
   p->controller_ =
       controller->build(*p->parts_.plant, *p->parts_.reference, p->parts_.constraints.get());
   p->onLpFailure_ = controller->lpFailurePolicy();
@@ -94,6 +104,7 @@ std::unique_ptr<PreparedScenario> prepareScenario(const std::string& name, const
   addSimulationParameters(p->simulation_, p->shape_.inputUnits.front(), &p->parameters_);
   p->parameters_.update(d->parameters(values));
   controller->addParameters(&p->parameters_);
+  addEstimationParameters(est, p->shape_, &p->parameters_);
   p->setupSeconds_ = std::chrono::duration<double>(Clock::now() - start).count();
   return p;
 }

@@ -30,6 +30,7 @@
 #include "app/output/RunJson.h"
 #include "app/output/Summary.h"
 #include "app/run/ClosedLoop.h"
+#include "app/scenarios/EstimationOptions.h"
 #include "app/scenarios/RunModeOptions.h"
 #include "app/scenarios/ScenarioDescriptor.h"
 #include "app/scenarios/SimulationOptions.h"
@@ -80,6 +81,9 @@ class PreparedScenario {
   const ScenarioDescriptor& descriptor() const { return *descriptor_; }
   const SimulationSettings& simulation() const { return simulation_; }
   const RunMode& runMode() const { return runMode_; }
+  const EstimationSettings& estimation() const { return estimation_; }
+  // The Kalman filter, or null (--estimator none).
+  const KalmanFilter* estimator() const { return estimator_.get(); }
   const PlantShape& shape() const { return shape_; }
   // The JSON `parameters` object: simulation group, plant and reference, controller.
   const Json& parameters() const { return parameters_; }
@@ -107,6 +111,9 @@ class PreparedScenario {
   RunMode runMode_;
   PlantShape shape_;
   ScenarioParts parts_;
+  EstimationSettings estimation_;
+  std::unique_ptr<Measurement> measurement_;   // null: the controller sees x exactly
+  std::unique_ptr<KalmanFilter> estimator_;
   std::unique_ptr<Controller> controller_;
   LpFailurePolicy onLpFailure_ = LpFailurePolicy::kHold;
   const volatile std::sig_atomic_t* stopRequest_ = nullptr;

@@ -21,6 +21,7 @@ struct SampleContext {
   const Eigen::VectorXd* x = nullptr;     // measured state x(k)
   const Eigen::VectorXd* xd = nullptr;    // reference x_d(k)
   const Eigen::VectorXd* u = nullptr;     // input u(k) chosen for this sample
+  const Eigen::VectorXd* y = nullptr;     // measurement y(k) (app/run/Measurement.h), or null
 };
 
 class SampleColumns {

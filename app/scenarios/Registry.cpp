@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "app/scenarios/ControllerOptions.h"
+#include "app/scenarios/EstimationOptions.h"
 #include "app/scenarios/RunModeOptions.h"
 #include "app/scenarios/SimulationOptions.h"
 
@@ -24,6 +25,7 @@ std::string scenarioNames() { return joinNames(scenarios()); }
 std::vector<OptionSection> scenarioOptionSections(const ScenarioDescriptor& d) {
   std::vector<OptionSection> sections{{"Simulation options", simulationOptions(d)},
                                       {d.controller->title(), d.controller->options()},
+                                      {"Disturbance, measurement and estimation options", estimationOptions()},
                                       {d.name + " options", d.options},
                                       {"Run mode options", runModeOptions()}};
   for (const auto& [name, text] : d.defaults) {

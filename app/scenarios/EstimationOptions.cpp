@@ -1,0 +1,170 @@
+#include "app/scenarios/EstimationOptions.h"
+
+#include <stdexcept>
+
+#include "app/output/CsvColumns.h"
+
+namespace app {
+
+namespace {
+
+// "full" | "positions"; throws naming --measure.
+bool parseMeasure(const std::string& word) {
+  if (word == "full") return false;
+  if (word == "positions") return true;
+  throw std::invalid_argument("--measure '" + word + "': expected full or positions");
+}
+
+// d1..dr (the plant's disturbance over the sample), y1..yp, xhat1..xhatn, dhat1..dhatr.
+class EstimationColumns final : public SampleColumns {
+ public:
+  EstimationColumns(const EstimationSettings& s, const dynamics::Plant& plant, const KalmanFilter* estimator)
+      : plant_(plant), estimator_(estimator), disturbance_(s.disturbance.kind() != dynamics::DisturbanceKind::kNone),
+        p_(s.measures() ? s.numMeasured : 0), n_(plant.numStates()), r_(plant.numInputs()),
+        dhat_(estimator != nullptr && s.estimateDisturbance) {
+    plant_.currentDisturbance();  // sizes its storage before the loop
+  }
+  std::vector<std::string> names() const override {
+    std::vector<std::string> c;
+    if (disturbance_)
+      for (int i = 1; i <= r_; ++i) c.push_back(csv::disturbance(i));
+    for (int i = 1; i <= p_; ++i) c.push_back(csv::measurement(i));
+    if (estimator_ != nullptr)
+      for (int i = 1; i <= n_; ++i) c.push_back(csv::stateEstimate(i));
+    if (dhat_)
+      for (int i = 1; i <= r_; ++i) c.push_back(csv::disturbanceEstimate(i));
+    return c;
+  }
+  void record(const SampleContext& s, double* values) override {
+    if (disturbance_) {
+      const Eigen::VectorXd& d = plant_.currentDisturbance();
+      for (int i = 0; i < r_; ++i) *values++ = d[i];
+    }
+    for (int i = 0; i < p_; ++i) *values++ = (*s.y)[i];
+    if (estimator_ != nullptr)
+      for (int i = 0; i < n_; ++i) *values++ = estimator_->state()[i];
+    if (dhat_)
+      for (int i = 0; i < r_; ++i) *values++ = estimator_->disturbance()[i];
+  }
+
+ private:
+  const dynamics::Plant& plant_;
+  const KalmanFilter* estimator_;
+  bool disturbance_;
+  int p_, n_, r_;
+  bool dhat_;
+};
+
+}  // namespace
+
+std::vector<OptionSpec> estimationOptions() {
+  OptionSpec disturbance{"disturbance", OptionKind::kText, "none", "input units",
+                         "input disturbance on every input, applied by Simbody, unknown to the "
+                         "controller: none, const:V, step:T:V (from T s on), sin:A:OMEGA (A sin(OMEGA t), "
+                         "rad/s) or random:STD (Gaussian, constant per sample, seeded by --seed)"};
+  disturbance.note = "each number one value for every input or a comma list, one per input";
+  disturbance.valueName = "SPEC";
+  OptionSpec measure{"measure", OptionKind::kText, "full", "",
+                     "what the controller side measures: full (the state) or positions (x1 for the "
+                     "mass and the chain, the joint angles for the arm)"};
+  measure.valueName = "WHAT";
+  OptionSpec noise{"noise-std", OptionKind::kNumber, "0", "state units",
+                   "Gaussian measurement noise, standard deviation per measured channel"};
+  noise.rule = NumberRule::kNonNegative;
+  OptionSpec seed{"seed", OptionKind::kInteger, "1", "", "seed of the measurement noise and of random:STD"};
+  seed.min = 0;
+  seed.valueName = "N";
+  OptionSpec estimator{"estimator", OptionKind::kText, "", "",
+                       "state estimator: none (the controller uses the measurement) or kalman"};
+  estimator.note = "default none when the full state is measured without noise and no disturbance "
+                   "is estimated, else kalman";
+  estimator.valueName = "E";
+  OptionSpec estimateDisturbance{"estimate-disturbance", OptionKind::kFlag, "", "",
+                                 "kalman: also estimate a constant input disturbance, which the "
+                                 "controller compensates (offset-free tracking)"};
+  OptionSpec q{"kalman-q", OptionKind::kNumber, "1e-10", "state units^2",
+               "kalman: process noise variance per sample on every state"};
+  q.rule = NumberRule::kPositive;
+  OptionSpec qd{"kalman-qd", OptionKind::kNumber, "1e-3", "input units^2",
+                "kalman: random-walk variance per sample of the disturbance estimate"};
+  qd.rule = NumberRule::kPositive;
+  OptionSpec r{"kalman-r", OptionKind::kNumber, "", "state units^2",
+               "kalman: measurement noise variance of every measured channel"};
+  r.rule = NumberRule::kPositive;
+  r.note = "default --noise-std squared, 1e-12 when that is 0";
+  return {disturbance, measure, noise, seed, estimator, estimateDisturbance, q, qd, r};
+}
+
+EstimationSettings estimationSettings(const OptionValues& v, const PlantShape& shape) {
+  EstimationSettings s;
+  s.seed = static_cast<std::uint64_t>(v.integer("seed"));
+  s.disturbance = dynamics::parseInputDisturbance(v.text("disturbance"), shape.numInputs, s.seed, "--disturbance");
+  s.positions = parseMeasure(v.text("measure"));
+  s.numMeasured = s.positions ? shape.numPositions : shape.numStates;
+  s.noiseStd = v.number("noise-std");
+  s.estimateDisturbance = v.flag("estimate-disturbance");
+  if (v.has("estimator")) {
+    const std::string& e = v.text("estimator");
+    if (e != "none" && e != "kalman")
+      throw std::invalid_argument("--estimator '" + e + "': expected none or kalman");
+    s.kalman = e == "kalman";
+    if (!s.kalman && s.positions)
+      throw std::invalid_argument("--estimator none with --measure positions: the controllers need the "
+                                  "full state; expected --estimator kalman (or --measure full)");
+    if (!s.kalman && s.estimateDisturbance)
+      throw std::invalid_argument("--estimate-disturbance needs --estimator kalman, got --estimator none");
+  } else {
+    s.kalman = s.positions || s.noiseStd > 0.0 || s.estimateDisturbance;
+  }
+  s.processNoise = v.number("kalman-q");
+  s.disturbanceNoise = v.number("kalman-qd");
+  s.measurementNoise = v.has("kalman-r") ? v.number("kalman-r")
+                       : s.noiseStd > 0.0 ? s.noiseStd * s.noiseStd
+                                          : 1e-12;
+  return s;
+}
+
+std::unique_ptr<KalmanFilter> makeEstimator(const EstimationSettings& s, const PlantShape& shape,
+                                            const dynamics::Plant& plant,
+                                            const trajectories::Reference& reference, double dt) {
+  if (!s.kalman) return nullptr;
+  KalmanSettings k;
+  k.numStates = shape.numStates;
+  k.numInputs = shape.numInputs;
+  k.numMeasured = s.numMeasured;
+  k.estimateDisturbance = s.estimateDisturbance;
+  k.processNoise = s.processNoise;
+  k.disturbanceNoise = s.disturbanceNoise;
+  k.measurementNoise = s.measurementNoise;
+  k.timeVarying = shape.factoredInputs;  // B = [0; H(q)⁻¹] changes with the state
+  k.dt = dt;
+  Eigen::VectorXd x0;
+  reference.evaluate(0.0, &x0);
+  dynamics::LinearModel start;
+  plant.modelAt(x0, &start);
+  return std::make_unique<KalmanFilter>(k, start);
+}
+
+std::unique_ptr<SampleColumns> estimationColumns(const EstimationSettings& s, const dynamics::Plant& plant,
+                                                 const KalmanFilter* estimator) {
+  if (s.disturbance.kind() == dynamics::DisturbanceKind::kNone && !s.measures()) return nullptr;
+  return std::make_unique<EstimationColumns>(s, plant, estimator);
+}
+
+void addEstimationParameters(const EstimationSettings& s, const PlantShape& shape, Json* p) {
+  Json& j = *p;
+  j["disturbance"] = s.disturbance.toString();
+  j["disturbance_unit"] = shape.inputUnits.front();
+  j["measure"] = s.positions ? "positions" : "full";
+  j["noise_std"] = s.noiseStd;
+  j["seed"] = s.seed;
+  j["estimator"] = s.kalman ? "kalman" : "none";
+  if (!s.kalman) return;
+  j["estimate_disturbance"] = s.estimateDisturbance;
+  j["kalman_q"] = s.processNoise;
+  if (s.estimateDisturbance) j["kalman_qd"] = s.disturbanceNoise;
+  j["kalman_r"] = s.measurementNoise;
+  j["kalman_gain"] = shape.factoredInputs ? "time-varying" : "steady-state";
+}
+
+}  // namespace app
