@@ -34,8 +34,11 @@ class Wall final : public StateConstraints {
     return p;
   }
   void evaluate(double, const Eigen::VectorXd& x, Eigen::MatrixXd* G, Eigen::VectorXd* h) override {
-    const Eigen::Vector2d p = arm_.endEffectorPosition();
-    const Eigen::Matrix2d J = arm_.endEffectorJacobian();
+    // Linearised at the state the controller sees: the plant's own, or an estimate (issue 11,
+    // on a scratch Simbody state).
+    const bool current = x == arm_.state();
+    const Eigen::Vector2d p = current ? arm_.endEffectorPosition() : arm_.endEffectorPositionAt(x);
+    const Eigen::Matrix2d J = current ? arm_.endEffectorJacobian() : arm_.endEffectorJacobianAt(x);
     G->setZero(1, 4);
     G->block<1, 2>(0, 0) = J.row(1);
     h->resize(1);
