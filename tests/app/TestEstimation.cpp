@@ -107,7 +107,7 @@ TEST(Estimation, MassOffsetEstimatedDisturbanceIsOffsetFree) {
 TEST(Estimation, MassOffsetWithoutTheEstimateKeepsAnOffset) {
   const EstimationRun full = runWithFiles("mass-offset", kMassOffsetDisturbed);
   ASSERT_EQ(full.outcome.exitCode, app::kExitOk) << full.outcome.message;
-  EXPECT_GT(minErrorFrom(full.csv, 1, 3.0), 5e-5);  // steady: measured 9.5e-5 .. 1.07e-4 m
+  EXPECT_GT(minErrorFrom(full.csv, 1, 3.0), 5e-5);  // steady: measured 1.00e-4 .. 1.07e-4 m
   EXPECT_EQ(full.outcome.report["parameters"]["estimator"], "none");
   app::OptionMap o = kMassOffsetDisturbed;
   o["measure"] = "positions";
