@@ -62,12 +62,16 @@ std::vector<YTick> yTicks(const std::string& group) {
   return out;
 }
 
-// y coordinates of every point of the panel's polylines.
+// y coordinates of every point of the panel's polylines. (Found with find(), not std::regex:
+// libstdc++'s regex recurses once per character of a match, and a 1000-point attribute
+// overflows the stack under AddressSanitizer.)
 std::vector<double> polylineYs(const std::string& group) {
   std::vector<double> ys;
-  static const std::regex points("points=\"([^\"]*)\"");
-  for (std::sregex_iterator it(group.begin(), group.end(), points), end; it != end; ++it) {
-    std::istringstream in((*it)[1].str());
+  const std::string key = "points=\"";
+  for (std::size_t at = group.find(key); at != std::string::npos; at = group.find(key, at)) {
+    at += key.size();
+    const std::size_t close = group.find('"', at);
+    std::istringstream in(group.substr(at, close - at));
     std::string xy;
     while (in >> xy) ys.push_back(std::stod(xy.substr(xy.find(',') + 1)));
   }

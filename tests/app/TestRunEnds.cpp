@@ -177,12 +177,19 @@ TEST(RunEnds, SigintAndSigtermFinishTheSampleAndWriteCompleteFiles) {
     const fs::path dir = freshTempPath("signal");
     fs::create_directories(dir);
     const fs::path out = dir / "out";
-    // ~2e6 samples: seconds of loop, far longer than the 0.3 s before the signal.
-    const pid_t pid = lpctl_test::spawnLpctl({"mass", "--duration", "2000", "--out", out.string()}, dir / "stdout", dir / "stderr");
-    ASSERT_GT(pid, 0);
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    ::kill(pid, sig);
-    const int code = lpctl_test::waitForExit(pid);
+    // ~2e6 samples: seconds of loop, far longer than the 0.3 s before the signal. A signal
+    // before the binary has installed its handlers (a slow start: a loaded machine, the
+    // sanitizer build) meets the default action: then again, waiting twice as long (to 4.8 s).
+    int code = 0;
+    for (int waitMs = 300;; waitMs *= 2) {
+      fs::remove_all(out);
+      const pid_t pid = lpctl_test::spawnLpctl({"mass", "--duration", "2000", "--out", out.string()}, dir / "stdout", dir / "stderr");
+      ASSERT_GT(pid, 0);
+      std::this_thread::sleep_for(std::chrono::milliseconds(waitMs));
+      ::kill(pid, sig);
+      code = lpctl_test::waitForExit(pid);
+      if (code != 1000 + sig || waitMs >= 4800) break;
+    }
     const std::string err = readFile(dir / "stderr");
     EXPECT_EQ(code, 128 + sig) << err;
     EXPECT_NE(err.find(sig == SIGINT ? "SIGINT" : "SIGTERM"), std::string::npos) << err;
@@ -219,15 +226,14 @@ TEST(RunEnds, ASignalAtAnyMomentLeavesNoTemporary) {
   ASSERT_EQ(lpctl_test::waitForExit(lpctl_test::spawnLpctl(args, dir / "stdout", dir / "stderr")), 0);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   int interrupted = 0, completed = 0, outside = 0;
-  constexpr int kMoments = 24;
-  for (int i = 0; i < kMoments; ++i) {
+  const auto signalAfter = [&](double seconds) {
     fs::remove_all(out);
     const pid_t pid = lpctl_test::spawnLpctl(args, dir / "stdout", dir / "stderr");
     ASSERT_GT(pid, 0);
-    std::this_thread::sleep_for(std::chrono::duration<double>(wall * i / kMoments));
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
     ::kill(pid, SIGTERM);
     const int code = lpctl_test::waitForExit(pid);
-    EXPECT_EQ(countTemporaries(out), 0) << "signal after " << wall * i / kMoments << " s";
+    EXPECT_EQ(countTemporaries(out), 0) << "signal after " << seconds << " s";
     if (code == 143) {
       ++interrupted;
       const nlohmann::json j = jsonOf(out / "chain.json");
@@ -244,7 +250,12 @@ TEST(RunEnds, ASignalAtAnyMomentLeavesNoTemporary) {
       EXPECT_EQ(code, 1000 + SIGTERM);
       EXPECT_TRUE(!fs::exists(out / "chain.json") || jsonOf(out / "chain.json")["samples_recorded"] == 501);
     }
-  }
+  };
+  constexpr int kMoments = 24;
+  for (int i = 0; i < kMoments; ++i) signalAfter(wall * i / kMoments);
+  // The write is the last part of the run; where it is a small part (the sanitizer build's loop
+  // is slower), the even moments may all miss it: then moments closer together at the end.
+  for (int i = 0; i < 2 * kMoments && completed == 0; ++i) signalAfter(wall * (0.6 + 0.45 * i / (2 * kMoments)));
   std::cout << "run " << wall << " s; signals: " << interrupted << " in the loop, " << completed
             << " while writing, " << outside << " outside the handlers\n";
   EXPECT_GT(completed, 0) << "no signal landed in the file write";
