@@ -16,7 +16,9 @@
 #include "app/cli/ExitCodes.h"
 #include "app/output/OutputFiles.h"
 #include "app/output/Plot.h"
+#include "app/output/ProgressBar.h"
 #include "app/run/RunScenario.h"
+#include "app/scenarios/RunModeOptions.h"
 #include "app/studies/Compare.h"
 #include "app/studies/SweepTable.h"
 
@@ -174,7 +176,7 @@ std::vector<OptionSpec> reportOptions() {
   out.valueName = "DIR";
   OptionSpec quick{"quick", OptionKind::kFlag, "", "",
                    "short runs (0.3 s) and a small runtime study: a check of the page, not the report's figures"};
-  return {out, quick};
+  return {out, quick, quietOption()};
 }
 
 int runReportCommand(const OptionMap& given, std::ostream& out, std::ostream& err) {
@@ -190,11 +192,11 @@ int runReportCommand(const OptionMap& given, std::ostream& out, std::ostream& er
   const std::vector<Experiment> list = experiments();
   const std::size_t total = list.size() + 1;
   const auto start = Clock::now();
-  std::size_t done = 0;
-  const auto progress = [&](const std::string& id) {
-    err << "report: " << ++done << "/" << total << " " << id << " ("
-        << number(std::chrono::duration<double>(Clock::now() - start).count()) << " s so far)\n";
-  };
+  // One bar for the whole report (only on a terminal, not with --quiet); the runs inside draw
+  // none of their own, and their stderr lines go above it.
+  ProgressBar bar(err, ProgressBar::wanted(err, v.flag("quiet")), "report", static_cast<long>(total), "experiments");
+  std::ostream& runLog = bar.lines();
+  const auto progress = [&](const std::string&) { bar.add(); };
 
   for (const Experiment& e : list) {
     const std::string sub = (fs::path(dir) / e.id).string();
@@ -203,7 +205,7 @@ int runReportCommand(const OptionMap& given, std::ostream& out, std::ostream& er
     const auto t0 = Clock::now();
     if (e.compare) {
       Comparison c;
-      const int code = runComparison({{"run", join(runs, std::string(1, kValueSeparator))}, {"out", sub}}, log, err, &c);
+      const int code = runComparison({{"run", join(runs, std::string(1, kValueSeparator))}, {"out", sub}}, log, runLog, &c);
       if (code != kExitOk) return code;
       std::string command = lpctl + " compare";
       for (const std::string& r : runs) command += " --run " + quote(r);
@@ -226,7 +228,7 @@ int runReportCommand(const OptionMap& given, std::ostream& out, std::ostream& er
         (*options)["out"] = sub;
         RunRequest request;
         request.writeFiles = true;
-        request.log = &err;
+        request.log = &runLog;
         request.stopOnSignals = true;
         const RunOutcome o = runScenario(w.front(), *options, request);
         if (o.csvPath.empty()) throw std::runtime_error("report: " + r + " failed: " + o.message);
@@ -253,8 +255,11 @@ int runReportCommand(const OptionMap& given, std::ostream& out, std::ostream& er
                     {"samples", quick ? "3" : "10"},
                     {"solvers", quick ? "simplex,glpk" : "simplex,glpk,clp"},
                     {"out", sub},
-                    {"plot", "true"}};
-    const int code = runRuntimeStudyCommand(study, log, err);
+                    {"plot", "true"},
+                    {"quiet", "true"}};
+    std::ostringstream studyLog;  // its per-configuration lines; shown only when it fails
+    const int code = runRuntimeStudyCommand(study, log, studyLog);
+    if (code != kExitOk && code != kExitLpFailure) runLog << studyLog.str();
     if (code != kExitOk && code != kExitLpFailure) return code;
     std::string command = lpctl + " runtime-study";
     for (const char* k : {"orders", "samples", "solvers"}) command += std::string(" --") + k + " " + study[k];
