@@ -15,6 +15,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include "app/cli/Cli.h"
 
 namespace lpctl_test {
@@ -50,6 +52,9 @@ inline std::string readFile(const std::filesystem::path& p) {
   s << f.rdbuf();
   return s.str();
 }
+
+// A run's JSON summary (or any JSON file), parsed; throws on a missing or invalid file.
+inline nlohmann::json readJson(const std::filesystem::path& p) { return nlohmann::json::parse(readFile(p)); }
 
 inline void writeFile(const std::filesystem::path& p, const std::string& text) {
   std::ofstream f(p, std::ios::binary);

@@ -21,8 +21,6 @@ using lpctl_test::runLpctl;
 
 namespace {
 
-nlohmann::json jsonOf(const fs::path& p) { return nlohmann::json::parse(lpctl_test::readFile(p)); }
-
 double maxOf(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
 
 // The mass starts on its reference at x1 = 0 moving at 5 m/s: the bound x1 <= 0.05 m is
@@ -61,13 +59,13 @@ TEST(OnInfeasibleSoft, AppliesTheSoftLpsInputWhereTheHardLpIsInfeasible) {
   EXPECT_LT(maxOf(s["x1"]), 0.5 * maxOf(h["x1"]));
   EXPECT_NEAR(*std::min_element(s["u1"].begin(), s["u1"].end()), -10.0, 1e-9);
 
-  const nlohmann::json j = jsonOf(dir / "soft.json");
+  const nlohmann::json j = lpctl_test::readJson(dir / "soft.json");
   EXPECT_EQ(j["exit_code"], 0);
   EXPECT_EQ(j["parameters"]["on_infeasible"], "soft");
   EXPECT_GT(j["parameters"]["soft_fallback_weight"].get<double>(), 1.0);
   EXPECT_EQ(j["lp"]["soft_fallback_samples"].get<double>(), fallbacks);
   EXPECT_EQ(j["lp"]["non_optimal"], 0);
-  EXPECT_FALSE(jsonOf(dir / "hold.json")["lp"].contains("soft_fallback_samples"));
+  EXPECT_FALSE(lpctl_test::readJson(dir / "hold.json")["lp"].contains("soft_fallback_samples"));
   fs::remove_all(dir);
 }
 
@@ -82,7 +80,7 @@ TEST(OnInfeasibleSoft, TheOneStepLpFallsBackToo) {
   EXPECT_GT(std::accumulate(s["lp_soft_fallback"].begin(), s["lp_soft_fallback"].end(), 0.0), 900.0);
   EXPECT_EQ(s["lp_soft_fallback"].front(), 0.0);  // x1 + dt x2 = 0.005 m at sample 0: feasible
   for (const std::string& status : s.lpStatus) EXPECT_EQ(status, "optimal");
-  EXPECT_FALSE(jsonOf(dir / "mass.json")["parameters"].contains("horizon"));  // still the one-step LP
+  EXPECT_FALSE(lpctl_test::readJson(dir / "mass.json")["parameters"].contains("horizon"));  // still the one-step LP
   fs::remove_all(dir);
 }
 

@@ -24,6 +24,7 @@ namespace fs = std::filesystem;
 using lpctl_test::countTemporaries;
 using lpctl_test::freshTempPath;
 using lpctl_test::readFile;
+using lpctl_test::readJson;
 using lpctl_test::runLpctl;
 
 namespace {
@@ -81,7 +82,6 @@ struct Loop {
   }
 };
 
-nlohmann::json jsonOf(const fs::path& p) { return nlohmann::json::parse(readFile(p)); }
 
 }  // namespace
 
@@ -134,7 +134,7 @@ TEST(RunEnds, IntegratorFailureIsExit4WithTheCsvUpToIt) {
   EXPECT_NE(last.find("the files hold samples 0..0"), std::string::npos) << r.err;
   const auto rows = lpctl_test::readCsv(dir / "arm-circle.csv");
   ASSERT_EQ(rows.size(), 2u);  // header and sample 0, the last good one
-  const nlohmann::json j = jsonOf(dir / "arm-circle.json");
+  const nlohmann::json j = readJson(dir / "arm-circle.json");
   EXPECT_EQ(j["exit_code"], 4);
   EXPECT_EQ(j["failed"], true);
   EXPECT_EQ(j["interrupted"], false);
@@ -153,7 +153,7 @@ TEST(RunEnds, OnInfeasibleStopIsExit3WithTheCsvUpToTheFailedSample) {
   lpctl_test::CliRun r = runLpctl({"mass", "--xmax", "0.05,50", "--duration", "1", "--on-infeasible", "stop", "--out", dir.string()});
   EXPECT_EQ(r.code, app::kExitLpFailure) << r.err;
   EXPECT_NE(r.err.find("--on-infeasible stop"), std::string::npos) << r.err;
-  const nlohmann::json j = jsonOf(dir / "mass.json");
+  const nlohmann::json j = readJson(dir / "mass.json");
   const long rows = static_cast<long>(lpctl_test::readCsv(dir / "mass.csv").size()) - 1;
   EXPECT_EQ(j["samples_recorded"], rows);
   EXPECT_LT(rows, 1001);
@@ -165,8 +165,8 @@ TEST(RunEnds, OnInfeasibleStopIsExit3WithTheCsvUpToTheFailedSample) {
   // hold (default) runs through, as before.
   r = runLpctl({"mass", "--xmax", "0.05,50", "--duration", "1", "--out", dir.string(), "--name", "hold"});
   EXPECT_EQ(r.code, app::kExitLpFailure) << r.err;
-  EXPECT_EQ(jsonOf(dir / "hold.json")["samples_recorded"], 1001);
-  EXPECT_EQ(jsonOf(dir / "hold.json")["end"]["reason"], "completed");
+  EXPECT_EQ(readJson(dir / "hold.json")["samples_recorded"], 1001);
+  EXPECT_EQ(readJson(dir / "hold.json")["end"]["reason"], "completed");
   fs::remove_all(dir);
 }
 
@@ -193,7 +193,7 @@ TEST(RunEnds, SigintAndSigtermFinishTheSampleAndWriteCompleteFiles) {
     const std::string err = readFile(dir / "stderr");
     EXPECT_EQ(code, 128 + sig) << err;
     EXPECT_NE(err.find(sig == SIGINT ? "SIGINT" : "SIGTERM"), std::string::npos) << err;
-    const nlohmann::json j = jsonOf(out / "mass.json");
+    const nlohmann::json j = readJson(out / "mass.json");
     const auto rows = lpctl_test::readCsv(out / "mass.csv");
     ASSERT_GE(rows.size(), 2u);
     for (const auto& row : rows) ASSERT_EQ(row.size(), rows.front().size());
@@ -236,19 +236,19 @@ TEST(RunEnds, ASignalAtAnyMomentLeavesNoTemporary) {
     EXPECT_EQ(countTemporaries(out), 0) << "signal after " << seconds << " s";
     if (code == 143) {
       ++interrupted;
-      const nlohmann::json j = jsonOf(out / "chain.json");
+      const nlohmann::json j = readJson(out / "chain.json");
       EXPECT_EQ(j["interrupted"], true);
       EXPECT_EQ(j["samples_recorded"], lines(out / "chain.csv") - 1);
     } else if (code == 0) {
       ++completed;
-      EXPECT_EQ(jsonOf(out / "chain.json")["samples_recorded"], 501);
+      EXPECT_EQ(readJson(out / "chain.json")["samples_recorded"], 501);
       EXPECT_EQ(lines(out / "chain.csv"), 502);
     } else {
       // The default action: before the handlers were installed (no files) or after they were
       // restored (files complete by then).
       ++outside;
       EXPECT_EQ(code, 1000 + SIGTERM);
-      EXPECT_TRUE(!fs::exists(out / "chain.json") || jsonOf(out / "chain.json")["samples_recorded"] == 501);
+      EXPECT_TRUE(!fs::exists(out / "chain.json") || readJson(out / "chain.json")["samples_recorded"] == 501);
     }
   };
   constexpr int kMoments = 24;
