@@ -30,6 +30,11 @@ if(LPCTL_SANITIZE)
   # -O1 (after the build type's -O3): the sanitizers' advice, and half the compile time.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1 -O1)
   add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # gcc 12 at -O1 with ASan warns maybe-uninitialized inside libstdc++'s <regex> (a false
+    # positive in std::function's storage); the Release build keeps the warning.
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 include(GNUInstallDirs)

@@ -4,6 +4,7 @@
 // and the sweep commands are the others.
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <iosfwd>
 #include <optional>
@@ -55,6 +56,10 @@ int runRuntimeStudyCommand(const OptionMap& given, std::ostream& out, std::ostre
 // lpctl sweep, sweep-task, sweep-merge (app/studies/SweepCommand.cpp).
 std::vector<OptionSection> sweepOptionSections();
 int runSweepCommand(const OptionMap& given, std::ostream& out, std::ostream& err);
+// What lpctl sweep checks before it creates anything (its options, the grid, --emit's), with only
+// the first `maxPointsPrepared` points built (the run builds all). Throws as run does for bad
+// input; creates and writes nothing. For the option fuzzer, where a 1e5-point grid would be slow.
+void checkSweepCommand(const OptionMap& given, std::size_t maxPointsPrepared);
 std::vector<OptionSpec> sweepTaskOptions();
 int runSweepTask(const OptionMap& given, std::ostream& out, std::ostream& err);
 std::vector<OptionSpec> sweepMergeOptions();

@@ -222,6 +222,9 @@ std::vector<SvgPanel> runPanels(const TrajectoryColumns& c, const RunInfo& info)
 }  // namespace
 
 TrajectoryColumns readTrajectoryCsv(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))  // an ifstream opens a folder and reads nothing
+    throw std::invalid_argument("plot: '" + path + "' is a folder (expected a lpctl CSV file)");
   std::ifstream f(path);
   if (!f)
     throw std::invalid_argument("plot: cannot read '" + path + "' (" + std::strerror(errno) + ")");

@@ -17,6 +17,16 @@
 
 #include "app/output/Summary.h"
 
+// AddressSanitizer's runtime replaces mlockall with a no-op that returns 0, so a sanitizer build
+// must not believe it (gcc defines __SANITIZE_ADDRESS__, clang answers __has_feature).
+#if defined(__SANITIZE_ADDRESS__)
+#define LPCTL_MLOCK_IS_A_NO_OP 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define LPCTL_MLOCK_IS_A_NO_OP 1
+#endif
+#endif
+
 namespace app {
 
 namespace {
@@ -103,8 +113,13 @@ std::vector<std::string> RealtimePacer::prepare() {
     MemoryLock& m = memoryLock();
     std::lock_guard<std::mutex> guard(m.mutex);
     if (m.users == 0) {
+#ifdef LPCTL_MLOCK_IS_A_NO_OP
+      m.locked = false;
+      m.error = "mlockall: does nothing in an AddressSanitizer build";
+#else
       m.locked = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
       m.error = m.locked ? "" : lockFailure(errno);
+#endif
     }
     ++m.users;
     lockHeld_ = true;

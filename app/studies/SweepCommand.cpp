@@ -130,8 +130,9 @@ int mergeFolder(const std::string& dir, const SweepFolder& folder, bool plot, co
   return allOk ? kExitOk : kExitLpFailure;
 }
 
-int emitSlurm(const std::vector<std::string>& emit, const SweepFolder& folder, const OptionValues& v,
-              std::ostream& out) {
+// --emit's checks (before anything is written). Returns the sweep folder, made absolute.
+std::string checkedEmitFolder(const OptionValues& v) {
+  const std::vector<std::string> emit = words(v.text("emit"));
   if (emit.size() != 2 || emit[0] != "slurm")
     throw std::invalid_argument("--emit: expected 'slurm DIR', got '" + (emit.empty() ? "" : emit[0]) +
                                 (emit.size() > 1 ? " " + emit[1] : "") + "'");
@@ -142,7 +143,11 @@ int emitSlurm(const std::vector<std::string>& emit, const SweepFolder& folder, c
                                 "(Slurm's #SBATCH lines cannot carry them)");
   if (v.given("out")) throw std::invalid_argument("--emit slurm DIR: DIR is the sweep folder, drop --out");
   if (v.flag("resume")) throw std::invalid_argument("--emit: --resume is for local sweeps");
-  checkSlurmTimeLimit(v.text("time-limit"));
+  return dir;
+}
+
+int emitSlurm(const SweepFolder& folder, const OptionValues& v, std::ostream& out) {
+  const std::string dir = checkedEmitFolder(v);
   SlurmScriptSettings s;
   s.lpctl = lpctlBinary();
   s.dir = dir;
@@ -185,44 +190,77 @@ std::vector<OptionSection> sweepOptionSections() {
            scenarioSpecs}};
 }
 
-int runSweepCommand(const OptionMap& given, std::ostream& out, std::ostream& err) {
-  const OptionValues v = parseOptions(sweepOwnOptions(),
-                                      [&] {
-                                        OptionMap own;
-                                        for (const auto& [k, t] : given)
-                                          if (isSweepOption(k)) own[k] = t;
-                                        return own;
-                                      }(),
-                                      "sweep");
+namespace {
+
+// lpctl sweep's options and grid, checked; nothing is built, created or written.
+struct SweepPlan {
+  OptionValues options;  // the sweep's own options (sweepOwnOptions)
+  SweepFolder folder;
+};
+
+SweepPlan planSweep(const OptionMap& given) {
+  SweepPlan plan;
+  plan.options = parseOptions(sweepOwnOptions(),
+                              [&] {
+                                OptionMap own;
+                                for (const auto& [k, t] : given)
+                                  if (isSweepOption(k)) own[k] = t;
+                                return own;
+                              }(),
+                              "sweep");
+  const OptionValues& v = plan.options;
+  if (v.has("out") && v.text("out").empty()) throw std::invalid_argument("--out: empty (expected a folder)");
   if (!v.has("scenario"))
     throw std::invalid_argument("missing SCENARIO (expected one of " + scenarioNames() + ")");
   OptionMap base;
   for (const auto& [k, t] : given)
     if (!isSweepOption(k)) base[k] = t;
-  SweepFolder folder;
+  SweepFolder& folder = plan.folder;
   folder.grid = makeSweepGrid(v.text("scenario"), base,
                               v.has("vary") ? words(v.text("vary")) : std::vector<std::string>{});
   folder.keepRuns = v.flag("keep-runs");
   folder.chunk = static_cast<std::size_t>(v.integer("chunk"));
+  // --emit's own settings are checked whether or not --emit is given: a wrong one is a mistake
+  // either way, and a sweep that runs locally must not hide it.
+  checkSlurmTimeLimit(v.text("time-limit"));
+  for (const char* name : {"partition", "account"})
+    if (v.has(name)) checkSlurmName(name, v.text(name));
   if (v.flag("plot") && folder.grid.axes.size() > 2)
     throw std::invalid_argument("--plot draws one or two varied parameters, the sweep has " +
                                 std::to_string(folder.grid.axes.size()));
-  // Up front: every point built as its run would be (options, the checks that need several
-  // options, plant, reference, controller; about 2.5 ms for the chain at n = 400), so bad input
-  // ends here, before any folder, naming the point. Failures after that are the runs' own.
-  for (std::size_t i = 0; i < folder.grid.size(); ++i) {
+  return plan;
+}
+
+// Points [0, count) built as their runs would be (options, the checks that need several options,
+// plant, reference, controller; about 2.5 ms for the chain at n = 400), so bad input ends before
+// any folder, naming the point. Failures after that are the runs' own.
+void preparePoints(const SweepGrid& grid, std::size_t count) {
+  for (std::size_t i = 0; i < count; ++i) {
     try {
-      prepareScenario(folder.grid.scenario, folder.grid.pointOptions(i));
+      prepareScenario(grid.scenario, grid.pointOptions(i));
     } catch (const std::invalid_argument& e) {
       std::string values;
-      const std::vector<std::string> v = folder.grid.pointValues(i);
-      for (std::size_t a = 0; a < v.size(); ++a)
-        values += (a ? " " : "") + folder.grid.axes[a].name + "=" + v[a];
+      const std::vector<std::string> v = grid.pointValues(i);
+      for (std::size_t a = 0; a < v.size(); ++a) values += (a ? " " : "") + grid.axes[a].name + "=" + v[a];
       throw std::invalid_argument("point " + std::to_string(i) + " (" + values + "): " + e.what());
     }
   }
+}
 
-  if (v.has("emit")) return emitSlurm(words(v.text("emit")), folder, v, out);
+}  // namespace
+
+void checkSweepCommand(const OptionMap& given, std::size_t maxPointsPrepared) {
+  const SweepPlan plan = planSweep(given);
+  preparePoints(plan.folder.grid, std::min(maxPointsPrepared, plan.folder.grid.size()));
+  if (plan.options.has("emit")) checkedEmitFolder(plan.options);
+}
+
+int runSweepCommand(const OptionMap& given, std::ostream& out, std::ostream& err) {
+  const SweepPlan plan = planSweep(given);
+  const OptionValues& v = plan.options;
+  const SweepFolder& folder = plan.folder;
+  preparePoints(folder.grid, folder.grid.size());
+  if (v.has("emit")) return emitSlurm(folder, v, out);
 
   const std::string dir = v.has("out") ? v.text("out") : "output/sweep-" + folder.grid.scenario;
   const unsigned jobs = v.has("jobs") ? static_cast<unsigned>(v.integer("jobs"))

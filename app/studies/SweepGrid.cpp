@@ -174,10 +174,12 @@ SweepGrid makeSweepGrid(const std::string& scenario, const OptionMap& base,
       if (other.name == axis.name)
         throw std::invalid_argument("--vary '" + text + "': --" + axis.name + " is varied twice");
     grid.axes.push_back(std::move(axis));
+    // Checked as each axis joins, so the product (at most 1e5 * 1e5 here) cannot wrap around
+    // size_t: four axes of 65536 values would otherwise multiply to 2^64 = 0 points.
+    if (grid.size() > kMaxAxisValues)
+      throw std::invalid_argument("--vary: the grid has " + std::to_string(grid.size()) +
+                                  " points (at most " + std::to_string(kMaxAxisValues) + ")");
   }
-  if (grid.size() > kMaxAxisValues)
-    throw std::invalid_argument("--vary: the grid has " + std::to_string(grid.size()) +
-                                " points (at most " + std::to_string(kMaxAxisValues) + ")");
   return grid;
 }
 
@@ -206,6 +208,8 @@ SweepGrid sweepGridFromJson(const Json& j, const std::string& source) {
       axis.values = a.at("values").get<std::vector<std::string>>();
       if (axis.values.empty()) throw std::invalid_argument("axis " + axis.name + " has no values");
       grid.axes.push_back(std::move(axis));
+      if (grid.size() > kMaxAxisValues)  // as in makeSweepGrid: before the product could wrap
+        throw std::invalid_argument("more than " + std::to_string(kMaxAxisValues) + " points");
     }
     if (j.at("points").get<std::size_t>() != grid.size())
       throw std::invalid_argument("'points' differs from the axes' product");

@@ -1,6 +1,5 @@
 #include "app/studies/SweepSlurm.h"
 
-#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -12,12 +11,45 @@ std::string shellQuoted(const std::string& word) {
   return q + "'";
 }
 
+namespace {
+
+// Advances `i` over 1..maxDigits decimal digits of `t`; false when there is none.
+bool skipDigits(const std::string& t, std::size_t& i, std::size_t maxDigits) {
+  const std::size_t start = i;
+  while (i < t.size() && i - start < maxDigits && t[i] >= '0' && t[i] <= '9') ++i;
+  return i > start;
+}
+
+// Advances over up to `count` groups ":D" or ":DD"; false on a ':' without digits.
+bool skipColonGroups(const std::string& t, std::size_t& i, int count) {
+  for (int g = 0; g < count && i < t.size() && t[i] == ':'; ++g)
+    if (!skipDigits(t, ++i, 2)) return false;
+  return true;
+}
+
+}  // namespace
+
 void checkSlurmTimeLimit(const std::string& text) {
-  // minutes | minutes:seconds | hours:minutes:seconds | days-hours[:minutes[:seconds]]
-  static const std::regex form(R"(\d+(:\d{1,2}){0,2}|\d+-\d{1,2}(:\d{1,2}){0,2})");
-  if (!std::regex_match(text, form))
-    throw std::invalid_argument("--time-limit '" + text +
-                                "': expected Slurm's MINUTES, MM:SS, HH:MM:SS or D-HH[:MM[:SS]]");
+  // minutes[:seconds] | hours:minutes:seconds | days-hours[:minutes[:seconds]], read by hand (a
+  // std::regex recurses once per character, so a long text could overflow the stack).
+  std::size_t i = 0;
+  bool ok = skipDigits(text, i, kMaxLeadingDigits);
+  if (ok && i < text.size() && text[i] == '-') ok = skipDigits(text, ++i, 2);
+  ok = ok && skipColonGroups(text, i, 2) && i == text.size();
+  if (!ok)
+    throw std::invalid_argument("--time-limit '" + text.substr(0, 40) + (text.size() > 40 ? "..." : "") +
+                                "': expected Slurm's MINUTES, MM:SS, HH:MM:SS or D-HH[:MM[:SS]] (at most " +
+                                std::to_string(kMaxLeadingDigits) + " leading digits)");
+}
+
+void checkSlurmName(const std::string& option, const std::string& text) {
+  const bool ok = !text.empty() && text.size() <= 128 &&
+                  text.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.,-") ==
+                      std::string::npos;
+  if (!ok)
+    throw std::invalid_argument("--" + option + " '" + text.substr(0, 40) + (text.size() > 40 ? "..." : "") +
+                                "': expected 1 to 128 letters, digits, '_', '.', ',' or '-' (it becomes an "
+                                "#SBATCH line of the script)");
 }
 
 std::string slurmBatchScript(const SlurmScriptSettings& s) {

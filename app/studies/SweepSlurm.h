@@ -29,7 +29,14 @@ std::string slurmBatchScript(const SlurmScriptSettings& s);
 // Single-quotes `word` for bash ('it'"'"'s').
 std::string shellQuoted(const std::string& word);
 
-// Checks a --time-limit text in Slurm's forms (std::invalid_argument naming --time-limit).
+// Checks a --time-limit text in Slurm's forms: MINUTES, MM:SS, HH:MM:SS, D-HH, D-HH:MM,
+// D-HH:MM:SS, with at most kMaxLeadingDigits digits before the first separator
+// (std::invalid_argument naming --time-limit).
+constexpr std::size_t kMaxLeadingDigits = 9;
 void checkSlurmTimeLimit(const std::string& text);
+
+// Checks a --partition or --account value (named `option`): 1..128 of [A-Za-z0-9_.,-], so it
+// cannot break out of its #SBATCH line (std::invalid_argument naming --option).
+void checkSlurmName(const std::string& option, const std::string& text);
 
 }  // namespace app

@@ -1,6 +1,7 @@
 // Bad input to every command and every option (README "Exit codes", exit code 2), generated from
 // the option specs themselves (app::commands(): every scenario's descriptor options, lp,
-// runtime-study, plot) so that a new option is covered without a new test line:
+// runtime-study, sweep, sweep-task, sweep-merge, plot, compare, report) so that a new option is
+// covered without a new test line:
 //   - by kind: non-numbers, empty values and lists, empty list entries, non-integers, NaN and
 //     overflow; by rule: 0 and negatives for positive numbers, integers just outside [min, max];
 //   - per option (the table below): words outside an option's set, wrong list lengths,
@@ -20,6 +21,7 @@
 #include "TestCliSupport.h"
 #include "app/cli/Command.h"
 #include "app/cli/ExitCodes.h"
+#include "app/scenarios/Registry.h"
 
 namespace fs = std::filesystem;
 using app::OptionKind;
@@ -103,6 +105,16 @@ const std::map<std::string, std::map<std::string, std::vector<BadValue>>>& perOp
         {"seed", {{"-1", "negative"}}},
         {"kalman-r", {{"0", "zero"}}}},
       },
+      {"sweep",
+       {{"vary", {{"umax", "no '='"}, {"umax=", "no values"}, {"order=1,2", "not an option of the scenario"},
+                  {"umax=1:2", "not LO:HI:STEP"}, {"umax=1:2:0", "zero step"}, {"umax=1,1", "a value twice"},
+                  {"umax=1:100001:1", "too many values"}, {"out=a,b", "a sweep's own option"}}},
+        {"emit", {{"pbs x", "not slurm"}, {"slurm", "no folder"}}},
+        {"time-limit", {{"ten", "not Slurm's form"}, {"1:2:3:4", "four fields"}, {std::string(100000, '1'), "too long"}}},
+        {"partition", {{"a b", "a blank"}, {"x\n#SBATCH --mem=1", "a second line"}, {"", "empty"}}},
+        {"account", {{"$(id)", "shell characters"}, {"", "empty"}}}}},
+      {"sweep-task", {{"dir", {{"/no-such-folder/sweep", "not a sweep folder"}}}}},
+      {"sweep-merge", {{"dir", {{"/no-such-folder/sweep", "not a sweep folder"}}}}},
       {"compare",
        {{"files", {{"/no-such-folder/run.csv", "missing file"}}},
         {"run", {{"juggle", "unknown scenario"}, {"", "empty"}, {"mass --umax -1", "bad option of the run"},
@@ -121,18 +133,47 @@ struct Case {
   bool viaConfig = false;
 };
 
-// Whether `option` takes the command's positional argument ("file", or "files..." for all of them).
+// Whether `option` takes the command's first positional argument ("file", "dir", "scenario", or
+// "files..." for all of them).
 bool isPositional(const app::Command& c, const std::string& option) {
-  return c.positional == option || c.positional == option + "...";
+  const std::string first = c.positional.substr(0, c.positional.find(' '));
+  return first == option || first == option + "...";
 }
 
 // Whether the command writes into --out DIR (a folder) or --out FILE (plot).
-bool hasOutFolder(const app::Command& c) { return c.name != "lp" && c.name != "plot"; }
+bool hasOutFolder(const app::Command& c) {
+  return c.name != "lp" && c.name != "plot" && c.name != "sweep-task" && c.name != "sweep-merge";
+}
+
+// The first scenario that has `option` (a sweep checks a scenario option against its scenario).
+std::string scenarioWith(const std::string& option) {
+  for (const app::ScenarioDescriptor& d : app::scenarios())
+    for (const OptionSpec& s : app::scenarioOptions(d))
+      if (s.name == option) return d.name;
+  return "mass";  // one of the sweep's own options
+}
+
+// What a command needs besides the option under test before it looks at that option: a sweep its
+// scenario and one axis (that does not vary the option), sweep-task its INDEX, sweep-task and
+// sweep-merge a folder (that is not a sweep folder; their bad values of other options come first).
+std::vector<std::string> requiredArgs(const app::Command& c, const std::string& option) {
+  std::vector<std::string> a;
+  if (c.name == "sweep") {
+    if (option != "scenario") a.push_back(scenarioWith(option));
+    if (option != "vary") a.insert(a.end(), {"--vary", option == "umax" ? "duration=0.1,0.2" : "umax=1,2"});
+  } else if (c.name == "sweep-task" || c.name == "sweep-merge") {
+    if (option != "dir") a.push_back("--dir=/no-such-folder/sweep");
+    if (c.name == "sweep-task" && option != "index") a.push_back("--index=0");
+  }
+  return a;
+}
 
 void expectRefused(const app::Command& command, const Case& k, const fs::path& scratch) {
   static int counter = 0;
   const fs::path out = scratch / ("out" + std::to_string(++counter));
   std::vector<std::string> args{k.command};
+  const std::vector<std::string> required = requiredArgs(command, k.option);
+  args.insert(args.end(), required.begin(), required.end());
   const bool outUnderTest = k.option == "out";
   if (!outUnderTest && hasOutFolder(command)) args.insert(args.end(), {"--out", out.string()});
   if (!outUnderTest && command.name == "plot") args.insert(args.end(), {"--out", (out / "x.svg").string()});
@@ -166,14 +207,7 @@ TEST(BadInputTable, EveryOptionOfEveryCommandRefusesBadValues) {
   const auto& table = perOptionTable();
   int cases = 0;
   std::map<std::string, int> perCommand;
-  int skipped = 0;
   for (const app::Command& command : app::commands()) {
-    // sweep, sweep-task, sweep-merge need a scenario or files before any option is looked at;
-    // their bad input is TestSweep's (to be folded into this table).
-    if (command.name.rfind("sweep", 0) == 0) {
-      ++skipped;
-      continue;
-    }
     std::vector<OptionSpec> specs;
     for (const auto& section : command.sections) specs.insert(specs.end(), section.options.begin(), section.options.end());
     for (const OptionSpec& spec : specs) {
@@ -186,10 +220,14 @@ TEST(BadInputTable, EveryOptionOfEveryCommandRefusesBadValues) {
         const auto o = c->second.find(spec.name);
         if (o != c->second.end()) values.insert(values.end(), o->second.begin(), o->second.end());
       }
-      if (spec.name == "file") values.push_back({(scratch / "no-such-file.csv").string(), "missing file"});
+      if (spec.name == "file") {
+        values.push_back({(scratch / "no-such-file.csv").string(), "missing file"});
+        values.push_back({scratch.string(), "a folder"});
+      }
       for (const BadValue& b : values)
         for (bool viaConfig : {false, true}) {
           if (!viaConfig && spec.kind == OptionKind::kFlag) continue;  // a switch takes no value
+          if (viaConfig && b.value.find('\n') != std::string::npos) continue;  // a config value is one line
           expectRefused(command, {command.name, spec.name, b.value, b.why, viaConfig}, scratch);
           ++cases;
           ++perCommand[command.name];
@@ -210,6 +248,6 @@ TEST(BadInputTable, EveryOptionOfEveryCommandRefusesBadValues) {
   std::cout << cases << " cases in all\n";
   EXPECT_GT(cases, 300);
   // Every command has an entry (a command without options would still get the unknown option).
-  EXPECT_EQ(perCommand.size() + skipped, app::commands().size());
+  EXPECT_EQ(perCommand.size(), app::commands().size());
   fs::remove_all(scratch);
 }

@@ -9,6 +9,7 @@
 
 #include "app/scenarios/Registry.h"
 #include "app/studies/SweepGrid.h"
+#include "app/studies/SweepSlurm.h"
 #include "app/studies/SweepTable.h"
 #include "tests/app/TestCliSupport.h"
 
@@ -110,6 +111,43 @@ TEST(SweepGrid, VaryIsCheckedWithTheOptionsOwnRules) {
   EXPECT_NE(message({"umax=1,1"}).find("listed twice"), std::string::npos);
   EXPECT_NE(message({}).find("at least one"), std::string::npos);
   EXPECT_EQ(message({"umax=1,2"}, {{"bogus", "1"}}), "unknown option --bogus (see lpctl mass --help)");
+}
+
+TEST(SweepGrid, PointCountIsLimitedBeforeTheProductCouldWrapAround) {
+  // Four axes of 2^16 values multiply to 2^64, which is 0 in size_t: the grid must be refused
+  // as too large when the second axis joins, not accepted as an empty sweep.
+  const std::vector<std::string> vary{"umax=1:65536:1", "mass=1:65536:1", "duration=1:65536:1",
+                                      "kalman-q=1:65536:1"};
+  try {
+    app::makeSweepGrid("mass", {}, vary);
+    FAIL() << "a grid of 2^64 points was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("the grid has 4294967296 points (at most 100000)"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(SweepSlurm, TimeLimitTakesSlurmsFormsAndNothingElse) {
+  for (const char* ok : {"5", "05:30", "1:00:00", "2-12", "2-12:30", "2-12:30:15", "999999999"})
+    EXPECT_NO_THROW(app::checkSlurmTimeLimit(ok)) << ok;
+  for (const char* bad : {"", "ten", "1:", "1:2:3:4", "1:234", "1-", "-5", "1-123", "1-2-3", "5 ",
+                                "1000000000", "1:2a"})
+    EXPECT_THROW(app::checkSlurmTimeLimit(bad), std::invalid_argument) << "'" << bad << "'";
+  // A million digits is refused with a short message (a std::regex overflowed the stack here).
+  try {
+    app::checkSlurmTimeLimit(std::string(1000000, '7'));
+    FAIL() << "a million digits accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_LT(std::string(e.what()).size(), 200u);
+    EXPECT_EQ(std::string(e.what()).rfind("--time-limit '7777", 0), 0u) << e.what();
+  }
+}
+
+TEST(SweepSlurm, PartitionAndAccountCannotLeaveTheirSbatchLine) {
+  for (const std::string& ok : std::vector<std::string>{"short", "gpu,cpu", "a_b.c-d", std::string(128, 'p')})
+    EXPECT_NO_THROW(app::checkSlurmName("partition", ok)) << ok;
+  for (const std::string& bad : std::vector<std::string>{"", "a b", "a\nexec rm -rf ~", "x#y", "$(id)", std::string(129, 'p')})
+    EXPECT_THROW(app::checkSlurmName("account", bad), std::invalid_argument) << "'" << bad << "'";
 }
 
 TEST(SweepTable, UnitsBecomeColumnSuffixes) {
