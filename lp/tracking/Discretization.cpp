@@ -46,15 +46,28 @@ void checkInputs(const Eigen::SparseMatrix<double>& A, const Eigen::MatrixXd& B,
 // exp(M) as the finite series Σ_{k<K} M^k / k! when M is nilpotent (M^K = 0 exactly for some
 // K ≤ size, the powers of an exactly nilpotent matrix of structural zeros stay exact zeros),
 // else nothing. The series has no truncation error, so every entry is exact to rounding.
-std::optional<Eigen::MatrixXd> nilpotentExp(const Eigen::MatrixXd& M) {
-  const Eigen::Index N = M.rows();
+// `factor` is M itself, dense or sparse (the product term · M is the whole cost).
+template <typename Factor>
+std::optional<Eigen::MatrixXd> nilpotentSeries(const Factor& factor, Eigen::Index N) {
   Eigen::MatrixXd sum = Eigen::MatrixXd::Identity(N, N), term = Eigen::MatrixXd::Identity(N, N);
   for (Eigen::Index k = 1; k <= N; ++k) {
-    term = (term * M) / static_cast<double>(k);
+    term = (term * factor) / static_cast<double>(k);
     if ((term.array() == 0.0).all()) return sum;
     sum += term;
   }
   return std::nullopt;
+}
+
+// Above this size the series multiplies by M as a sparse matrix: O(N nnz(M)) a term instead of
+// O(N³). The chain of n = 400 with B = I (the Kalman filter's model, N = 801) needs ~80 terms
+// before Δt^k/k! underflows: 4 s of dense products, under 0.1 s sparse. Small generators (the arm's,
+// N = 7) stay dense, where it is faster and allocates less.
+constexpr Eigen::Index kSparseSeriesMinSize = 32;
+
+std::optional<Eigen::MatrixXd> nilpotentExp(const Eigen::MatrixXd& M) {
+  if (M.rows() < kSparseSeriesMinSize) return nilpotentSeries(M, M.rows());
+  const Eigen::SparseMatrix<double> sparseM = M.sparseView(0.0, 0.0);  // drops exact zeros only
+  return nilpotentSeries(sparseM, M.rows());
 }
 
 }  // namespace
