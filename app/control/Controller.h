@@ -2,6 +2,7 @@
 // The LP tracking controller and the LQR baseline implement it, so scenarios can swap them.
 #pragma once
 
+#include <csignal>
 #include <string>
 
 #include <Eigen/Dense>
@@ -57,6 +58,10 @@ class Controller {
   virtual ControlStats control(const ControlInput& in, Eigen::VectorXd* u) = 0;
   // Extra CSV columns this controller records every sample (null: none).
   virtual SampleColumns* sampleColumns() { return nullptr; }
+  // A flag (e.g. app::Interruption's) whose non-zero value ends an LP solve in progress with
+  // lp::Status::kInterrupted (in-house simplex; GLPK and CLP finish their solve). Controllers
+  // without an LP ignore it. Set before the run; null: none.
+  virtual void interruptSolvesWith(const volatile std::sig_atomic_t* flag) { (void)flag; }
 };
 
 }  // namespace app

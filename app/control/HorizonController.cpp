@@ -16,6 +16,7 @@ struct HorizonController::Impl {
   StateConstraints* constraints = nullptr;
   std::unique_ptr<lp::Solver> pendingSolver;
   std::unique_ptr<lp::HorizonLp> lp;
+  const volatile std::sig_atomic_t* interrupt = nullptr;  // interruptSolvesWith
   double dtPred = 0.0;               // s
   Eigen::VectorXd aValues;           // A's values the discretisation was made from
   lp::DiscreteModel unit;            // Φ and Γ (as delta, the discretisation of B = I)
@@ -105,6 +106,8 @@ void HorizonController::Impl::build(const ControlInput& in) {
   lp = std::make_unique<lp::HorizonLp>(spec, std::move(solver));
   lp->setWarmStart(s.base.warmStart);
   lp->setIterationLimit(sampleIterationLimit(lp->numRows(), lp->numCols()));
+  lp->setTimeLimit(s.base.lpTimeLimitSeconds);
+  lp->setInterrupt(interrupt);
   targets.resize(n, s.horizon);
 }
 
@@ -135,6 +138,11 @@ HorizonController::HorizonController(const HorizonControllerSettings& settings, 
 }
 
 HorizonController::~HorizonController() = default;
+
+void HorizonController::interruptSolvesWith(const volatile std::sig_atomic_t* flag) {
+  impl_->interrupt = flag;
+  if (impl_->lp) impl_->lp->setInterrupt(flag);
+}
 
 ControlStats HorizonController::control(const ControlInput& in, Eigen::VectorXd* u) {
   Impl& d = *impl_;

@@ -61,6 +61,7 @@ class HorizonController final : public Controller {
   std::string name() const override { return "lp-horizon"; }
   // ControlStats::solveMicros: the solver's solve (plus the reload in cold mode), µs.
   ControlStats control(const ControlInput& in, Eigen::VectorXd* u) override;
+  void interruptSolvesWith(const volatile std::sig_atomic_t* flag) override;
 
   // Records every later sample's LP data into *trace (null: stop); allocates per sample.
   void recordTrace(HorizonTrace* trace);

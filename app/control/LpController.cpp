@@ -32,6 +32,7 @@ struct LpController::Impl {
   Eigen::VectorXd p, target;
   lp::TrackingSolution last;
   int rebuilds = 0;
+  const volatile std::sig_atomic_t* interrupt = nullptr;  // interruptSolvesWith
 
   void buildLp(const Eigen::MatrixXd& B, double dt);
   bool bOutsidePattern(const Eigen::MatrixXd& B) const;
@@ -62,6 +63,8 @@ void LpController::Impl::buildLp(const Eigen::MatrixXd& B, double dt) {
   lp = std::make_unique<lp::TrackingLp>(spec, std::move(solver));
   lp->setWarmStart(settings.warmStart);
   lp->setIterationLimit(sampleIterationLimit(lp->numRows(), lp->numCols()));
+  lp->setTimeLimit(settings.lpTimeLimitSeconds);
+  lp->setInterrupt(interrupt);
   deltaValues.assign(spec.delta.nonZeros(), 0.0);
   lastB = B;
   lastDt = dt;
@@ -92,6 +95,11 @@ LpController::LpController(const LpControllerSettings& settings, int numStates, 
 }
 
 LpController::~LpController() = default;
+
+void LpController::interruptSolvesWith(const volatile std::sig_atomic_t* flag) {
+  impl_->interrupt = flag;
+  if (impl_->lp) impl_->lp->setInterrupt(flag);
+}
 
 ControlStats LpController::control(const ControlInput& in, Eigen::VectorXd* u) {
   Impl& d = *impl_;

@@ -18,6 +18,10 @@
 
 namespace app {
 
+// --lp-time-limit's default (s): far above any solve of the shipped scenarios (the slowest cold
+// first sample, chain --order 1000 --horizon 50, takes 17 s), far below "hangs".
+inline constexpr double kDefaultLpTimeLimitSeconds = 60.0;
+
 struct LpControllerSettings {
   Eigen::VectorXd weights;          // n, w_i ≥ 0
   Eigen::VectorXd uLower, uUpper;   // r, input bounds α ≤ u ≤ β
@@ -29,6 +33,10 @@ struct LpControllerSettings {
   // true: warm start from the solver's held basis (default). false: a fresh problem loaded and
   // solved from the slack basis every sample, as the report did (runtime study, benchmarks).
   bool warmStart = true;
+  // Wall-clock bound on one sample's LP solve (s, > 0). A solve that reaches it ends with
+  // lp::Status::kTimeLimit, and the closed loop ends the run there (exit 4): no setting hangs in
+  // one sample (a cold chain --order 1000 --horizon 200 LP takes minutes).
+  double lpTimeLimitSeconds = kDefaultLpTimeLimitSeconds;
 };
 
 class LpController final : public Controller {
@@ -49,6 +57,7 @@ class LpController final : public Controller {
   // ControlStats::solveMicros is the solve time; in cold mode (warmStart = false) it includes
   // loading the fresh problem.
   ControlStats control(const ControlInput& in, Eigen::VectorXd* u) override;
+  void interruptSolvesWith(const volatile std::sig_atomic_t* flag) override;
 
   // Introspection for reports and benchmarks (valid after the first control() call; before it
   // trackingLp() is null and the vectors are zero).

@@ -37,6 +37,10 @@ class SoftFallbackController final : public Controller, public SampleColumns {
   std::string name() const override { return primary_->name(); }
   ControlStats control(const ControlInput& in, Eigen::VectorXd* u) override;
   SampleColumns* sampleColumns() override { return this; }
+  void interruptSolvesWith(const volatile std::sig_atomic_t* flag) override {
+    primary_->interruptSolvesWith(flag);
+    fallback_->interruptSolvesWith(flag);
+  }
 
   std::vector<std::string> names() const override;
   void record(const SampleContext& s, double* values) override;

@@ -85,37 +85,57 @@ RunResult runClosedLoop(const ClosedLoopParts& parts, double dt, int numSamples,
     reference.evaluate(t, &xd);
     reference.evaluate(static_cast<double>(k + 1) * dt, &xdNext);
     const auto t1 = Clock::now();
+    auto t2 = t1;
     const Eigen::VectorXd* seen = &x;  // what the controller sees
-    if (measurement != nullptr) {
-      measurement->measure(k, x, &y);
-      seen = &y;
-      if (estimator != nullptr) {
-        estimator->correct(y);
-        seen = &estimator->state();
+    ControlStats stats;
+    // Anything the measurement, the model or the controller throws ends the run here (exit 4)
+    // with this sample recorded (its state is good; the previous input held), instead of losing
+    // every sample to the caller's catch: e.g. a state beyond the LP's 1e20 bound limit.
+    std::string controlFailure;
+    try {
+      if (measurement != nullptr) {
+        measurement->measure(k, x, &y);
+        seen = &y;
+        if (estimator != nullptr) {
+          estimator->correct(y);
+          seen = &estimator->state();
+        }
       }
+      if (seen == &x) plant.model(&model);
+      else plant.modelAt(*seen, &model);
+      if (estimator != nullptr) estimator->useModel(&model);
+      t2 = Clock::now();
+      ControlInput in;
+      in.t = t;
+      in.x = seen;
+      if (compensates) in.disturbance = &estimator->disturbance();
+      in.xd = &xd;
+      in.xdNext = &xdNext;
+      in.model = &model;
+      in.dt = dt;
+      stats = controller.control(in, &u);
+    } catch (const std::exception& e) {
+      controlFailure = e.what();
+      u = uHeld;
+      stats = ControlStats{};
+      stats.hasLp = parts.recordsLp;
+      stats.status = parts.recordsLp ? lp::Status::kNumericalFailure : lp::Status::kNotSolved;
     }
-    if (seen == &x) plant.model(&model);
-    else plant.modelAt(*seen, &model);
-    if (estimator != nullptr) estimator->useModel(&model);
-    const auto t2 = Clock::now();
-    ControlInput in;
-    in.t = t;
-    in.x = seen;
-    if (compensates) in.disturbance = &estimator->disturbance();
-    in.xd = &xd;
-    in.xdNext = &xdNext;
-    in.model = &model;
-    in.dt = dt;
-    const ControlStats stats = controller.control(in, &u);
     const auto t3 = Clock::now();
     if (parts.pacer != nullptr) parts.pacer->inputReady(k);
-    const bool lpFailed = stats.hasLp && stats.status != lp::Status::kOptimal;
+    // A solve a signal cut short is no LP failure: the run ends interrupted after this sample.
+    const bool solveInterrupted = stats.hasLp && stats.status == lp::Status::kInterrupted;
+    const bool lpFailed =
+        controlFailure.empty() && stats.hasLp && stats.status != lp::Status::kOptimal && !solveInterrupted;
     const bool stopOnLp = lpFailed && parts.onLpFailure == LpFailurePolicy::kStop;
-    // An LP that stopped on its pivot bound ends the run whatever the policy (see the header).
+    // An LP that stopped on its pivot or time bound ends the run whatever the policy (see the
+    // header).
     const bool onPivotBound = stats.hasLp && stats.status == lp::Status::kIterationLimit;
+    const bool onTimeBound = stats.hasLp && stats.status == lp::Status::kTimeLimit;
     if (stats.softFallback && ++result.softFallbacks <= kMaxReportedFailures)
       log << "lpctl: LP " << lp::toString(stats.hardStatus) << " at sample " << k << " (t = " << t
           << " s); applied the soft-bounded LP's input (--on-infeasible soft)\n";
+    if (solveInterrupted) u = uHeld;
     if (lpFailed) {
       // The previous sample's input is held; the status is recorded and the caller turns any
       // failure into a non-zero exit code.
@@ -139,7 +159,12 @@ RunResult runClosedLoop(const ClosedLoopParts& parts, double dt, int numSamples,
     tm.controller += secondsBetween(t2, t3);
     tm.recording += secondsBetween(t3, t4);
     const int stopSignal = parts.stopRequest != nullptr ? *parts.stopRequest : 0;
-    if (k < lastStep && (stopOnLp || stopSignal != 0)) {
+    if (!controlFailure.empty()) {
+      std::ostringstream os;
+      os << "the controller failed at sample " << k << " (t = " << t << " s): " << controlFailure;
+      result.end = RunEnd::kFailed;
+      result.endMessage = os.str();
+    } else if ((k < lastStep || solveInterrupted) && (stopOnLp || stopSignal != 0)) {
       result.end = stopOnLp ? RunEnd::kStoppedOnLpFailure : RunEnd::kInterrupted;
       result.signal = stopOnLp ? 0 : stopSignal;
     } else if (onPivotBound) {
@@ -148,6 +173,13 @@ RunResult runClosedLoop(const ClosedLoopParts& parts, double dt, int numSamples,
          << stats.iterations
          << " pivots (README \"Exit codes\"); its prediction model is too badly conditioned for "
             "double precision: lower --order, --prediction-dt or --horizon";
+      result.end = RunEnd::kFailed;
+      result.endMessage = os.str();
+    } else if (onTimeBound) {
+      std::ostringstream os;
+      os << "the LP at sample " << k << " (t = " << t << " s) reached no optimum within its time limit ("
+         << stats.iterations << " pivots in " << stats.solveMicros * 1e-6
+         << " s; --lp-time-limit): lower --order or --horizon, or raise --lp-time-limit";
       result.end = RunEnd::kFailed;
       result.endMessage = os.str();
     } else if (k < lastStep) {

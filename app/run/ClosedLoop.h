@@ -14,13 +14,19 @@
 // The run also ends early, keeping the samples recorded so far (the record is truncated to
 // them, RunResult::end says why):
 //   - when *ClosedLoopParts::stopRequest becomes non-zero (a signal, app/run/Interruption.h):
-//     after the sample in progress is recorded, before the plant is stepped;
+//     after the sample in progress is recorded, before the plant is stepped (the controller's
+//     solve in progress, if the same flag was given to Controller::interruptSolvesWith, ends
+//     early with status "interrupted" and the previous input is recorded for that sample);
 //   - when plant.step throws (integrator failure, non-finite state; dynamics names the sample):
 //     the sample whose step failed is the last one kept.
 //   - when a sample's LP stops on its per-sample pivot bound (Status::kIterationLimit, the
 //     bound of app/control/SampleIterationLimit.h): that sample is the last one kept (input
 //     held), RunEnd::kFailed with a message naming the sample, its time and the pivots, since
-//     every later sample would take as long.
+//     every later sample would take as long; likewise on its time bound (Status::kTimeLimit,
+//     LpControllerSettings::lpTimeLimitSeconds, --lp-time-limit);
+//   - when the measurement, the model or the controller throws (e.g. a state whose LP bound
+//     reaches 1e20): that sample is the last one kept, with the previous input held and the LP
+//     status numerical_failure, RunEnd::kFailed with a message naming the sample and the time.
 // What the controller sees (issue 11): without a measurement the true state x(k) and the model
 // at it; with a Measurement the measured y(k) (then the full state, possibly noisy) and the model
 // at y; with a KalmanFilter (which needs the measurement) x̂(k|k) after its correction with

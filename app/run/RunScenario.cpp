@@ -22,7 +22,10 @@ using Clock = std::chrono::steady_clock;
 
 PreparedScenario::~PreparedScenario() = default;
 
-void PreparedScenario::stopWhen(const volatile std::sig_atomic_t* request) { stopRequest_ = request; }
+void PreparedScenario::stopWhen(const volatile std::sig_atomic_t* request) {
+  stopRequest_ = request;
+  controller_->interruptSolvesWith(request);  // a signal also ends a long LP solve in progress
+}
 
 RunResult PreparedScenario::run(std::ostream& log, ProgressBar* progress) {
   if (ran_) throw std::logic_error("PreparedScenario::run: a prepared scenario runs once");

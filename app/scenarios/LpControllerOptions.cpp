@@ -43,6 +43,7 @@ class LpBuilder final : public ControllerBuilder {
     j["solver"] = b.solver;
     j["reference_at"] = b.referenceAtNextSample ? "k+1" : "k";
     j["on_infeasible"] = toString(onFailure_);
+    j["lp_time_limit_s"] = b.lpTimeLimitSeconds;
     if (onFailure_ == LpFailurePolicy::kSoft) j["soft_fallback_weight"] = softFallbackSettings().softStateBoundWeight;
     if (!usesHorizon_) return;  // the report's one-step LP: its parameters as before
     j["horizon"] = s_.horizon;
@@ -80,6 +81,24 @@ class LpBuilder final : public ControllerBuilder {
   std::string constraintText_;
   LpFailurePolicy onFailure_;
 };
+
+// The largest weight a user may give (lp::kMaxObjectiveWeight / 1000, so that --on-infeasible
+// soft's 1000-times weight stays within the LPs' limit).
+constexpr double kMaxUserWeight = lp::kMaxObjectiveWeight / kSoftFallbackWeightFactor;
+constexpr double kMaxLpTimeLimitSeconds = 1e6;  // 11.6 days: more is no bound
+
+// A weight above `limit` (named `option`, entry i + 1 of a list or the value of a number).
+void requireUserWeight(double w, const std::string& option, double limit) {
+  if (w > limit)
+    throw std::invalid_argument(option + " is " + numberText(w) + " (expected at most " + numberText(limit) +
+                                ": larger objective weights are beyond what the LP solvers resolve; "
+                                "scale all weights down together)");
+}
+
+void requireUserWeights(const Eigen::VectorXd& w, const char* option, double limit) {
+  for (Eigen::Index i = 0; i < w.size(); ++i)
+    requireUserWeight(w[i], std::string("--") + option + ": entry " + std::to_string(i + 1), limit);
+}
 
 LpFailurePolicy parseLpFailurePolicy(const std::string& text) {
   if (text == "hold") return LpFailurePolicy::kHold;
@@ -142,8 +161,13 @@ class LpOptions final : public ControllerOptions {
                     "weight W (an LP that would be infeasible returns the least-violating input)"};
     soft.rule = NumberRule::kNonNegative;
     soft.valueName = "W";
+    OptionSpec timeLimit{"lp-time-limit", OptionKind::kNumber, numberText(kDefaultLpTimeLimitSeconds), "s",
+                         "wall-clock bound on one sample's LP solve: a sample that reaches it ends "
+                         "the run (exit 4)"};
+    timeLimit.rule = NumberRule::kPositive;
+    timeLimit.maxNumber = kMaxLpTimeLimitSeconds;
     return {weights, xmin, xmax, formulation, solver, at, horizon, terminal, inputWeight,
-            rateWeight, predictionDt, discretization, soft, onInfeasible};
+            rateWeight, predictionDt, discretization, soft, onInfeasible, timeLimit};
   }
 
   std::unique_ptr<ControllerBuilder> configure(const OptionValues& v, const PlantShape& shape,
@@ -172,6 +196,7 @@ class LpOptions final : public ControllerOptions {
     if (at != "k" && at != "k+1")
       throw std::invalid_argument("--reference-at '" + at + "': expected k or k+1");
     s.referenceAtNextSample = at == "k+1";
+    s.lpTimeLimitSeconds = v.number("lp-time-limit");
     HorizonControllerSettings h;
     h.base = std::move(s);
     h.horizon = static_cast<int>(v.integer("horizon"));
@@ -186,6 +211,11 @@ class LpOptions final : public ControllerOptions {
                                   "': expected euler or zoh");
     }
     h.softStateBoundWeight = v.number("soft-state-bounds");
+    requireUserWeights(h.base.weights, "weights", kMaxUserWeight);
+    requireUserWeights(h.terminalWeights, "terminal-weight", kMaxUserWeight);
+    requireUserWeight(h.inputWeight, "--input-weight", kMaxUserWeight);
+    requireUserWeight(h.rateWeight, "--rate-weight", kMaxUserWeight);
+    requireUserWeight(h.softStateBoundWeight, "--soft-state-bounds", lp::kMaxObjectiveWeight);
     h.factoredInputs = shape.factoredInputs;
     bool horizonRequested = h.horizon > 1;
     for (const char* name : kHorizonOnlyOptions) horizonRequested = horizonRequested || v.given(name);

@@ -31,6 +31,8 @@ double ClpSolver::primalValue(int) const { return 0.0; }
 #include <CoinFinite.hpp>
 
 #include <chrono>
+#include <cmath>
+#include <sstream>
 #include <type_traits>
 
 #include "lp/reference/AdapterChecks.h"
@@ -50,6 +52,22 @@ double toClp(double v) {
   if (b == kInf) return COIN_DBL_MAX;
   if (b == -kInf) return -COIN_DBL_MAX;
   return b;
+}
+
+// CLP aborts the process (ClpSimplex::createRim assertion "fabs(obj[i]) < 1.0e25") on a large
+// objective entry, after its own scaling; entries from kClpMaxCost on are refused before they
+// reach it (std::invalid_argument naming the column), with margin for that scaling.
+constexpr double kClpMaxCost = 1e20;
+
+template <typename Where>
+void checkClpCost(double cost, const Where& where) {
+  if (std::fabs(cost) >= kClpMaxCost) {
+    std::ostringstream os;
+    os << detail::whereText(where) << ": objective coefficient " << cost
+       << " is beyond what CLP accepts (|c| < " << kClpMaxCost
+       << "; CLP aborts the process on larger entries)";
+    throw std::invalid_argument(os.str());
+  }
 }
 
 ClpSimplex::Status toClpStatus(VarStatus s, double lower, double upper) {
@@ -271,6 +289,8 @@ ClpSolver::~ClpSolver() = default;
 void ClpSolver::load(const Model& model) {
   model.validate();
   detail::checkNoDuplicateEntries(model, "ClpSolver");
+  for (int j = 0; j < model.numCols(); ++j)
+    checkClpCost(model.cost[j], [&] { return "ClpSolver::load(column " + model.colName(j) + ")"; });
   Impl& s = *impl_;
   s.model = model;
   s.loaded = true;
@@ -331,9 +351,9 @@ void ClpSolver::setCost(int col, double cost) {
   Impl& s = *impl_;
   detail::requireLoaded(s.loaded, "ClpSolver", "setCost");
   detail::checkColIndex(s.model, col, "ClpSolver::setCost");
-  detail::checkFiniteValue(cost, [&] {
-    return "ClpSolver::setCost(column " + s.model.colName(col) + ")";
-  });
+  const auto where = [&] { return "ClpSolver::setCost(column " + s.model.colName(col) + ")"; };
+  detail::checkFiniteValue(cost, where);
+  checkClpCost(cost, where);
   s.model.cost[col] = cost;
   s.clp->setObjectiveCoefficient(col, cost);
   s.costChanged = true;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -14,9 +15,10 @@ namespace lp {
 
 namespace detail {
 void throwBoundPair(const char* what, const std::string& label, double lo, double hi) {
-  throw std::invalid_argument(std::string("lp::Simplex: ") + what + " " + label + " bounds [" +
-                              std::to_string(lo) + ", " + std::to_string(hi) +
-                              "] invalid (expected lower <= upper, no NaN, lower < 1e20, "
+  char range[80];  // %g: std::to_string's %f prints 1e300 with 300 digits
+  std::snprintf(range, sizeof range, "[%.17g, %.17g]", lo, hi);
+  throw std::invalid_argument(std::string("lp::Simplex: ") + what + " " + label + " bounds " + range +
+                              " invalid (expected lower <= upper, no NaN, lower < 1e20, "
                               "upper > -1e20: magnitudes from 1e20 on are infinite)");
 }
 }  // namespace detail

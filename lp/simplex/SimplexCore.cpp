@@ -214,7 +214,12 @@ bool SimplexCore::limitReached(PhaseResult* why) const {
     *why = PhaseResult::kIterationLimit;
     return true;
   }
-  if ((iterations & 63) != 0 || options.timeLimitSeconds >= 1e29) return false;
+  if ((iterations & 63) != 0) return false;
+  if (options.interrupt != nullptr && *options.interrupt != 0) {
+    *why = PhaseResult::kInterrupted;
+    return true;
+  }
+  if (options.timeLimitSeconds >= 1e29) return false;
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - startTime).count();
   if (elapsed <= options.timeLimitSeconds) return false;

@@ -29,7 +29,7 @@ namespace lp::detail {
 // bound (the largest change of x_p the non-basic bounds allow) does not prove infeasibility,
 // e.g. because candidates were rejected for tiny pivots; the primal (composite phase 1) decides.
 enum class PhaseResult { kOptimal, kInfeasible, kUnbounded, kLostFeasibility, kIterationLimit,
-                         kTimeLimit, kNumericalFailure, kUncertifiedInfeasible };
+                         kTimeLimit, kInterrupted, kNumericalFailure, kUncertifiedInfeasible };
 
 struct SimplexCore {
   SolverOptions options;

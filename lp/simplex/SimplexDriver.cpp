@@ -205,6 +205,7 @@ Status Simplex::Impl::finalStatus(PhaseResult result) {
       status = Status::kIterationLimit, text = "iteration limit reached";
       break;
     case PhaseResult::kTimeLimit: status = Status::kTimeLimit, text = "time limit reached"; break;
+    case PhaseResult::kInterrupted: status = Status::kInterrupted, text = "interrupted"; break;
     case PhaseResult::kNumericalFailure:  // keeps the message of the part that failed
       status = Status::kNumericalFailure;
       if (core.message.empty()) text = "numerical failure";

@@ -14,6 +14,7 @@ const char* toString(Status s) {
     case Status::kIterationLimit: return "iteration_limit";
     case Status::kTimeLimit: return "time_limit";
     case Status::kNumericalFailure: return "numerical_failure";
+    case Status::kInterrupted: return "interrupted";
   }
   return "unknown";
 }

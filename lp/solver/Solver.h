@@ -12,6 +12,7 @@
 // lower bound >= 1e20 or an upper bound <= -1e20 is rejected (it reads as lower = +inf).
 #pragma once
 
+#include <csignal>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,6 +30,7 @@ enum class Status {
   kIterationLimit,
   kTimeLimit,
   kNumericalFailure,  // e.g. a basis that cannot be repaired, loss of accuracy
+  kInterrupted,       // SolverOptions::interrupt was set during the solve (in-house simplex)
 };
 const char* toString(Status s);
 
@@ -52,6 +54,10 @@ struct Basis {
 struct SolverOptions {
   int iterationLimit = 1000000;
   double timeLimitSeconds = 1e30;
+  // In-house simplex only (GLPK and CLP run their solve to its end or its limits): when set, a
+  // non-zero value read here ends the solve within 64 pivots with Status::kInterrupted, e.g. the
+  // flag a signal handler sets (app::Interruption). Read, never written; may be null.
+  const volatile std::sig_atomic_t* interrupt = nullptr;
   // Feasibility/optimality tolerances (absolute, on the scaled problem where the solver scales).
   double primalFeasibilityTolerance = 1e-9;
   double dualFeasibilityTolerance = 1e-9;

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "lp/tracking/HorizonLayout.h"
+#include "lp/tracking/TrackingLp.h"  // kMaxObjectiveWeight
 
 namespace lp {
 
@@ -46,17 +47,17 @@ void requireFinite(const Eigen::Ref<const Eigen::MatrixXd>& v, const char* what)
 
 void requireWeights(const Eigen::VectorXd& w, const char* what) {
   for (Eigen::Index i = 0; i < w.size(); ++i)
-    if (!(std::isfinite(w[i]) && w[i] >= 0.0)) {
+    if (!(w[i] >= 0.0 && w[i] <= kMaxObjectiveWeight)) {
       std::ostringstream os;
-      os << what << " entry " << i << " is " << w[i] << " (expected finite and >= 0)";
+      os << what << " entry " << i << " is " << w[i] << " (expected 0 .. " << kMaxObjectiveWeight << ")";
       fail(os.str());
     }
 }
 
 void requireWeight(double w, const char* what) {
-  if (!(std::isfinite(w) && w >= 0.0)) {
+  if (!(w >= 0.0 && w <= kMaxObjectiveWeight)) {
     std::ostringstream os;
-    os << what << " is " << w << " (expected finite and >= 0)";
+    os << what << " is " << w << " (expected 0 .. " << kMaxObjectiveWeight << ")";
     fail(os.str());
   }
 }
@@ -450,6 +451,16 @@ void HorizonLp::setIterationLimit(int limit) {
     throw std::invalid_argument("HorizonLp::setIterationLimit: limit must be >= 0, got " +
                                 std::to_string(limit));
   impl_->options.iterationLimit = limit;
+  impl_->solver->setOptions(impl_->options);
+}
+void HorizonLp::setTimeLimit(double seconds) {
+  if (!(seconds > 0.0))
+    throw std::invalid_argument("HorizonLp::setTimeLimit: seconds must be > 0, got " + std::to_string(seconds));
+  impl_->options.timeLimitSeconds = seconds;
+  impl_->solver->setOptions(impl_->options);
+}
+void HorizonLp::setInterrupt(const volatile std::sig_atomic_t* flag) {
+  impl_->options.interrupt = flag;
   impl_->solver->setOptions(impl_->options);
 }
 

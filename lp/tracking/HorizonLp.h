@@ -68,6 +68,7 @@
 // after the first solve. Not thread-safe.
 #pragma once
 
+#include <csignal>
 #include <memory>
 #include <string>
 
@@ -163,6 +164,11 @@ class HorizonLp {
   // The solver's bound on pivots per solve (SolverOptions::iterationLimit, >= 0; past it the
   // solve ends with Status::kIterationLimit). Controllers scale it to the LP's size.
   void setIterationLimit(int limit);
+  // The solver's wall-clock bound per solve (SolverOptions::timeLimitSeconds, > 0, s; past it
+  // the solve ends with Status::kTimeLimit) and the flag that ends a solve early
+  // (SolverOptions::interrupt, in-house simplex only; null: none).
+  void setTimeLimit(double seconds);
+  void setInterrupt(const volatile std::sig_atomic_t* flag);
 
   // New model values on the construction patterns, in the patterns' storage order (compressed,
   // column-major); only changed values reach the solver. Throw std::invalid_argument on a

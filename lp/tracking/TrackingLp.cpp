@@ -463,10 +463,10 @@ TrackingLp::TrackingLp(const TrackingLpSpec& spec, std::unique_ptr<Solver> solve
   requireSize(spec.xLower, n, "xLower");
   requireSize(spec.xUpper, n, "xUpper");
   for (Eigen::Index i = 0; i < n; ++i)
-    if (!(std::isfinite(spec.weights[i]) && spec.weights[i] >= 0.0)) {
+    if (!(spec.weights[i] >= 0.0 && spec.weights[i] <= kMaxObjectiveWeight)) {
       std::ostringstream os;
-      os << "TrackingLp: weights entry " << i << " is " << spec.weights[i]
-         << " (expected finite and >= 0)";
+      os << "TrackingLp: weights entry " << i << " is " << spec.weights[i] << " (expected 0 .. "
+         << kMaxObjectiveWeight << ")";
       throw std::invalid_argument(os.str());
     }
   requireNoNan(spec.uLower, "uLower");
@@ -519,6 +519,16 @@ void TrackingLp::setIterationLimit(int limit) {
     throw std::invalid_argument("TrackingLp::setIterationLimit: limit must be >= 0, got " +
                                 std::to_string(limit));
   impl_->options.iterationLimit = limit;
+  impl_->solver->setOptions(impl_->options);
+}
+void TrackingLp::setTimeLimit(double seconds) {
+  if (!(seconds > 0.0))
+    throw std::invalid_argument("TrackingLp::setTimeLimit: seconds must be > 0, got " + std::to_string(seconds));
+  impl_->options.timeLimitSeconds = seconds;
+  impl_->solver->setOptions(impl_->options);
+}
+void TrackingLp::setInterrupt(const volatile std::sig_atomic_t* flag) {
+  impl_->options.interrupt = flag;
   impl_->solver->setOptions(impl_->options);
 }
 const Model& TrackingLp::model() const { return impl_->model; }

@@ -83,6 +83,7 @@
 #pragma once
 
 #include <cmath>
+#include <csignal>
 #include <memory>
 #include <string>
 #include <vector>
@@ -99,6 +100,13 @@ enum class TrackingFormulation { kStandard, kCompact };
 
 // The largest finite input bound the tracking LP accepts (input units; see the bound policy).
 inline constexpr double kMaxFiniteInputBound = 1e6;
+// The largest objective weight the tracking LPs accept (TrackingLp and HorizonLp: tracking,
+// terminal, input, rate and soft-bound weights). CLP aborts the process on an objective entry
+// from 1e25 on (ClpSimplex assertion), and far below that the solvers' 1e-9 tolerances no longer
+// resolve the small weights beside the large ones (measured: weights 1e16,1 on the mass, GLPK
+// leaves x2 4.4 m/s off where the in-house simplex is 0.0024 m/s off). lpctl limits the weights
+// users give to kMaxObjectiveWeight / 1000, so that --on-infeasible soft's 1000-times weight fits.
+inline constexpr double kMaxObjectiveWeight = 1e15;
 // Whether v is an input bound the tracking LP accepts: NaN no; |v| <= 1e6 or |v| >= 1e20 (none).
 inline bool inputBoundCarried(double v) {
   const double a = std::fabs(v);
@@ -119,7 +127,7 @@ struct TrackingLpSpec {
   // n × r: the sparsity pattern of Δ = B dt for the whole run (every entry that may ever be
   // non-zero must be stored; stored zeros are allowed). Its values are the initial Δ.
   Eigen::SparseMatrix<double> delta;
-  Eigen::VectorXd weights;         // n, w_i ≥ 0, finite
+  Eigen::VectorXd weights;         // n, 0 ≤ w_i ≤ kMaxObjectiveWeight
   // r, α ≤ β, α < +∞, β > −∞ (may be infinite); finite ones within ±kMaxFiniteInputBound, and
   // magnitudes from 1e20 on mean ±∞ (bound policy above).
   Eigen::VectorXd uLower, uUpper;
@@ -169,6 +177,11 @@ class TrackingLp {
   // The solver's bound on pivots per solve (SolverOptions::iterationLimit, >= 0; past it the
   // solve ends with Status::kIterationLimit). Controllers scale it to the LP's size.
   void setIterationLimit(int limit);
+  // The solver's wall-clock bound per solve (SolverOptions::timeLimitSeconds, > 0, s; past it
+  // the solve ends with Status::kTimeLimit) and the flag that ends a solve early
+  // (SolverOptions::interrupt, in-house simplex only; null: none).
+  void setTimeLimit(double seconds);
+  void setInterrupt(const volatile std::sig_atomic_t* flag);
 
   // New values for Δ (n × r, exactly the pattern given at construction, same storage order;
   // compressed). O(nnz(Δ)); the solver's setCoefficient is called only for entries that changed.

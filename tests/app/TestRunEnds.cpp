@@ -6,6 +6,8 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -17,6 +19,7 @@
 #include "TestCliSupport.h"
 #include "app/cli/ExitCodes.h"
 #include "app/run/ClosedLoop.h"
+#include "app/run/RunScenario.h"
 #include "dynamics/PointMass.h"
 #include "trajectories/Sinusoid.h"
 
@@ -42,21 +45,25 @@ class FailingMass : public dynamics::PointMass {
   long failAt_;
 };
 
-// u = 0 with an LP status: not optimal at sample `failAt`; sets *raise at sample `raiseAt`.
+// u = 0.5 + k with an LP status: `failStatus` at sample `failAt`; sets *raise at sample
+// `raiseAt`; throws at sample `throwAt`.
 class ScriptedController : public app::Controller {
  public:
   ScriptedController(int failAt, int raiseAt, volatile std::sig_atomic_t* raise)
       : failAt_(failAt), raiseAt_(raiseAt), raise_(raise) {}
   std::string name() const override { return "scripted"; }
   app::ControlStats control(const app::ControlInput&, Eigen::VectorXd* u) override {
+    if (k_ == throwAt) throw std::invalid_argument("lp::Simplex: row R0 bounds [1e+21, inf] invalid");
     u->setConstant(0.5 + k_);
     app::ControlStats s;
     s.hasLp = true;
-    s.status = k_ == failAt_ ? lp::Status::kInfeasible : lp::Status::kOptimal;
+    s.status = k_ == failAt_ ? failStatus : lp::Status::kOptimal;
     if (k_ == raiseAt_ && raise_ != nullptr) *raise_ = SIGTERM;
     ++k_;
     return s;
   }
+  lp::Status failStatus = lp::Status::kInfeasible;
+  int throwAt = -1;
 
  private:
   int k_ = 0, failAt_, raiseAt_;
@@ -95,6 +102,96 @@ TEST(RunEnds, AFailingPlantStepKeepsTheSamplesUpToIt) {
   ASSERT_EQ(r.record->numSamples(), 6);  // samples 0..5: sample 5's state is good, its step failed
   EXPECT_EQ(r.record->input()(0, 5), 5.5);
   EXPECT_EQ(r.record->lpStatus().size(), 6u);
+}
+
+TEST(RunEnds, AThrowingControllerEndsTheRunKeepingThatSampleWithTheHeldInput) {
+  // E.g. a state of 1e21 whose LP row bound the solvers refuse: before, the exception reached
+  // runScenario's catch and every sample was lost.
+  Loop loop(-1, -1, -1);
+  loop.controller.throwAt = 4;
+  const app::RunResult r = loop.run(app::LpFailurePolicy::kHold);
+  EXPECT_EQ(r.end, app::RunEnd::kFailed);
+  EXPECT_EQ(r.endSample, 4);
+  EXPECT_EQ(r.endMessage, "the controller failed at sample 4 (t = 0.004 s): lp::Simplex: row R0 bounds [1e+21, inf] invalid");
+  ASSERT_EQ(r.record->numSamples(), 5);
+  EXPECT_EQ(r.record->input()(0, 4), 3.5);  // sample 3's input, held
+  EXPECT_EQ(r.record->lpStatus()[4], lp::Status::kNumericalFailure);
+  EXPECT_EQ(r.failedLps, 0);  // not an LP status: the run failed (exit 4)
+  EXPECT_EQ(loop.plant.sampleIndex(), 4);  // not stepped from sample 4
+}
+
+TEST(RunEnds, AnLpOnItsTimeBoundEndsTheRunAsFailedWhateverThePolicy) {
+  for (app::LpFailurePolicy policy : {app::LpFailurePolicy::kHold, app::LpFailurePolicy::kSoft}) {
+    Loop loop(-1, 6, -1);
+    loop.controller.failStatus = lp::Status::kTimeLimit;
+    const app::RunResult r = loop.run(policy);
+    EXPECT_EQ(r.end, app::RunEnd::kFailed);
+    EXPECT_EQ(r.endSample, 6);
+    EXPECT_NE(r.endMessage.find("the LP at sample 6 (t = 0.006 s) reached no optimum within its time limit"),
+              std::string::npos) << r.endMessage;
+    EXPECT_NE(r.endMessage.find("--lp-time-limit"), std::string::npos) << r.endMessage;
+    ASSERT_EQ(r.record->numSamples(), 7);
+    EXPECT_EQ(r.record->input()(0, 6), 5.5);  // held
+  }
+}
+
+TEST(RunEnds, ASolveCutShortByTheStopRequestEndsTheRunInterrupted) {
+  for (int at : {6, 19}) {  // 19: the last sample, which is otherwise never cut short
+    Loop loop(-1, at, at);
+    loop.controller.failStatus = lp::Status::kInterrupted;
+    const app::RunResult r = loop.run(app::LpFailurePolicy::kHold);
+    EXPECT_EQ(r.end, app::RunEnd::kInterrupted) << at;
+    EXPECT_EQ(r.signal, SIGTERM);
+    EXPECT_EQ(r.endSample, at);
+    EXPECT_EQ(r.failedLps, 0) << "an interrupted solve is not an LP failure";
+    ASSERT_EQ(r.record->numSamples(), at + 1);
+    EXPECT_EQ(r.record->input()(0, at), 0.5 + at - 1);  // held
+    EXPECT_EQ(r.record->lpStatus()[at], lp::Status::kInterrupted);
+  }
+}
+
+TEST(RunEnds, AStopRequestAlsoEndsTheLpSolveInProgress) {
+  // The flag given to the prepared run reaches the horizon controller's LP: set before the run,
+  // sample 0's solve ends before its first pivot (a cold chain --order 1000 --horizon 200 LP
+  // otherwise ran for minutes after SIGTERM).
+  std::unique_ptr<app::PreparedScenario> p =
+      app::prepareScenario("chain", {{"order", "50"}, {"horizon", "20"}, {"duration", "0.01"}});
+  volatile std::sig_atomic_t flag = SIGTERM;
+  p->stopWhen(&flag);
+  std::ostringstream log;
+  const app::RunResult r = p->run(log, nullptr);
+  EXPECT_EQ(r.end, app::RunEnd::kInterrupted);
+  EXPECT_EQ(r.endSample, 0);
+  ASSERT_EQ(r.record->numSamples(), 1);
+  EXPECT_EQ(r.record->lpStatus()[0], lp::Status::kInterrupted);
+  EXPECT_EQ(r.record->lpIterations()[0], 0);
+}
+
+TEST(RunEnds, AStateBeyondTheLpBoundLimitIsExit4KeepingTheSample) {
+  const fs::path dir = freshTempPath("state-beyond-lp-limit");
+  const lpctl_test::CliRun r = runLpctl({"mass", "--x0", "0,1e21", "--duration", "0.01", "--out", dir.string()});
+  EXPECT_EQ(r.code, app::kExitRunFailure) << r.err;
+  EXPECT_NE(r.err.find("run failed: the controller failed at sample 0 (t = 0 s): "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the files hold samples 0..0"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("000000000000000000000000"), std::string::npos) << "a %f-printed bound: " << r.err;
+  ASSERT_EQ(lpctl_test::readCsv(dir / "mass.csv").size(), 2u);
+  const nlohmann::json j = readJson(dir / "mass.json");
+  EXPECT_EQ(j["exit_code"], 4);
+  EXPECT_EQ(j["failed"], true);
+  fs::remove_all(dir);
+}
+
+TEST(RunEnds, AnLpPastLpTimeLimitIsExit4NamingTheSample) {
+  const fs::path dir = freshTempPath("lp-time-limit");
+  // 1e-9 s: already over when sample 0's solve first reads the clock (before its first pivot).
+  const lpctl_test::CliRun r =
+      runLpctl({"mass", "--lp-time-limit", "1e-9", "--duration", "0.01", "--out", dir.string()});
+  EXPECT_EQ(r.code, app::kExitRunFailure) << r.err;
+  EXPECT_NE(r.err.find("the LP at sample 0 (t = 0 s) reached no optimum within its time limit"), std::string::npos)
+      << r.err;
+  ASSERT_EQ(lpctl_test::readCsv(dir / "mass.csv").size(), 2u);
+  EXPECT_EQ(readJson(dir / "mass.json")["parameters"]["lp_time_limit_s"], 1e-9);
+  fs::remove_all(dir);
 }
 
 TEST(RunEnds, StopPolicyEndsAtTheFirstFailedLpHoldGoesOn) {

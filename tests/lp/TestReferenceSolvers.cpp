@@ -45,6 +45,24 @@ Model smallModel() {
 
 class ReferenceSolver : public ::testing::TestWithParam<std::string> {};
 
+// CLP aborts the process on objective entries from about 1e25 on (a ClpSimplex assertion, seen
+// with lpctl mass --weights 1e30,1 --solver clp): the adapter refuses them first.
+TEST(ClpSolver, RefusesObjectiveEntriesItWouldAbortOn) {
+  lp::ClpSolver clp;
+  Model big = smallModel();
+  big.cost[1] = 1e30;
+  try {
+    clp.load(big);
+    FAIL() << "CLP took an objective entry of 1e30";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("objective coefficient 1e+30"), std::string::npos) << e.what();
+  }
+  clp.load(smallModel());
+  EXPECT_THROW(clp.setCost(0, -1e21), std::invalid_argument);
+  clp.setCost(0, 1e19);  // below the limit: accepted and solved
+  EXPECT_EQ(clp.solve().status, Status::kOptimal);
+}
+
 struct NetlibCase {
   const char* file;
   double optimum;  // shared/lp-instances/README.md

@@ -2,6 +2,8 @@
 // independent KKT check (lp::checkKkt), and the status on infeasible/unbounded/limited runs.
 #include <gtest/gtest.h>
 
+#include <csignal>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -300,6 +302,33 @@ TEST(Simplex, TimeLimitHasItsOwnStatusAndOptionsAreChecked) {
   bad = lp::SolverOptions{};
   bad.iterationLimit = -5;
   EXPECT_THROW(s.setOptions(bad), std::invalid_argument);
+}
+
+TEST(Simplex, AnInterruptFlagEndsTheSolveAndIsOnlyRead) {
+  const int n = 6;
+  Model m;
+  for (int i = 0; i < 2 * n; ++i) m.addRow(1.0, 1.0);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      m.addColumn(static_cast<double>((i * 5 + j * 3) % 7), 0.0, kInf, {i, n + j}, {1.0, 1.0});
+  Simplex s;
+  s.load(m);
+  volatile std::sig_atomic_t flag = 0;
+  lp::SolverOptions opt;
+  opt.interrupt = &flag;
+  s.setOptions(opt);
+  const Result clean = s.solve();  // flag 0: an ordinary solve
+  expectKkt(m, clean);
+  ASSERT_GT(clean.iterations, 0);
+  s.load(m);  // from the slack basis again
+  flag = SIGTERM;
+  const Result cut = s.solve();
+  EXPECT_EQ(cut.status, Status::kInterrupted);
+  EXPECT_EQ(cut.iterations, 0);  // checked before the first pivot (then every 64)
+  EXPECT_EQ(flag, SIGTERM);      // read, not reset
+  EXPECT_STREQ(lp::toString(Status::kInterrupted), "interrupted");
+  flag = 0;
+  expectKkt(m, s.solve());  // goes on from where it stopped
 }
 
 // Random LPs that are feasible and bounded by construction (a known interior point, boxed
