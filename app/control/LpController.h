@@ -18,8 +18,8 @@
 
 namespace app {
 
-// --lp-time-limit's default (s): far above any solve of the shipped scenarios (the slowest cold
-// first sample, chain --order 1000 --horizon 50, takes 17 s), far below "hangs".
+// --lp-time-limit's default (s): far above any solve of the shipped scenarios' defaults (all
+// below 1 s; chain --order 1000 --horizon 50's cold first sample takes 16 s), far below "hangs".
 inline constexpr double kDefaultLpTimeLimitSeconds = 60.0;
 
 struct LpControllerSettings {
