@@ -2,10 +2,9 @@
 // independent KKT check (lp::checkKkt), and the status on infeasible/unbounded/limited runs.
 #include <gtest/gtest.h>
 
-#include <csignal>
-
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <numeric>
 #include <random>
 #include <stdexcept>
@@ -24,6 +23,17 @@ using lp::Simplex;
 using lp::Status;
 
 constexpr double kKktTol = 1e-9;
+
+// An n x n assignment LP (rows: each i and each j once; cost (a i + 3 j) mod p): degenerate, needs
+// several pivots from the slack basis.
+Model assignmentLp(int n, int a, int p) {
+  Model m;
+  for (int i = 0; i < 2 * n; ++i) m.addRow(1.0, 1.0);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      m.addColumn(static_cast<double>((i * a + j * 3) % p), 0.0, kInf, {i, n + j}, {1.0, 1.0});
+  return m;
+}
 
 Result solveModel(const Model& model, Simplex* solverOut = nullptr) {
   Simplex local;
@@ -259,12 +269,7 @@ TEST(Simplex, DegenerateAssignmentMatchesBruteForce) {
 }
 
 TEST(Simplex, IterationLimitHasItsOwnStatus) {
-  const int n = 6;
-  Model m;
-  for (int i = 0; i < 2 * n; ++i) m.addRow(1.0, 1.0);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      m.addColumn(static_cast<double>((i * 7 + j * 3) % 11), 0.0, kInf, {i, n + j}, {1.0, 1.0});
+  const Model m = assignmentLp(6, 7, 11);
   Simplex s;
   s.load(m);
   lp::SolverOptions opt;
@@ -281,12 +286,7 @@ TEST(Simplex, IterationLimitHasItsOwnStatus) {
 }
 
 TEST(Simplex, TimeLimitHasItsOwnStatusAndOptionsAreChecked) {
-  const int n = 6;
-  Model m;
-  for (int i = 0; i < 2 * n; ++i) m.addRow(1.0, 1.0);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      m.addColumn(static_cast<double>((i * 5 + j * 3) % 7), 0.0, kInf, {i, n + j}, {1.0, 1.0});
+  const Model m = assignmentLp(6, 5, 7);
   Simplex s;
   s.load(m);
   lp::SolverOptions opt;
@@ -305,12 +305,7 @@ TEST(Simplex, TimeLimitHasItsOwnStatusAndOptionsAreChecked) {
 }
 
 TEST(Simplex, AnInterruptFlagEndsTheSolveAndIsOnlyRead) {
-  const int n = 6;
-  Model m;
-  for (int i = 0; i < 2 * n; ++i) m.addRow(1.0, 1.0);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      m.addColumn(static_cast<double>((i * 5 + j * 3) % 7), 0.0, kInf, {i, n + j}, {1.0, 1.0});
+  const Model m = assignmentLp(6, 5, 7);
   Simplex s;
   s.load(m);
   volatile std::sig_atomic_t flag = 0;
