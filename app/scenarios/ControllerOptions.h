@@ -59,7 +59,9 @@ class ControllerOptions {
 OptionSpec perStateListSpec(const std::string& name, const std::string& defaultText, const std::string& help);
 
 // The number list `option` as n entries, for the groups' per-state lists: a given list must have
-// n entries (or one, if oneForAll); a one-entry default stands for every state. Throws
+// n entries (or one, if oneForAll); a one-entry default stands for every state, a default of
+// another length gives its first n entries and repeats its last entry for the states past it
+// (chain-long's "1e9,1e8,1e7,1e6,1e5" at any --order). Throws
 // std::invalid_argument "--option must have n entries (what), got m".
 Eigen::VectorXd perStateOption(const OptionValues& values, const std::string& option, int n,
                                bool oneForAll, const char* what);

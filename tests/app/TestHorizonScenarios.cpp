@@ -177,6 +177,28 @@ TEST(ChainLong, DefaultsKeepEveryStateOnItsReferenceForSixtySeconds) {
   ASSERT_EQ(r.outcome.exitCode, app::kExitOk) << r.outcome.message;
   ASSERT_EQ(r.csv.rows(), 60001u);
   for (int i = 1; i <= 10; ++i) EXPECT_LT(maxAbsFrom(r.csv, errorOf(r.csv, i), 0.0), 1e-2) << "x" << i;
+  // The drift regression (session 6): with a flat terminal weight 1e5 the LP left x1 and x2
+  // uncorrected and x1's error grew ~t² (1.7e-5 by 20 s, 4.1e-4 by 60 s, 2.8e-2 by 400 s); with
+  // the graded terminal weights it is 1.4e-10 from 1 s on and stays there (measured to 400 s).
+  EXPECT_LT(maxAbsFrom(r.csv, errorOf(r.csv, 1), 10.0), 1e-8);
+  EXPECT_LT(maxAbsFrom(r.csv, errorOf(r.csv, 2), 10.0), 1e-8);
+}
+
+TEST(ChainLong, GradedTerminalWeightsFitEveryOrder) {
+  // chain-long's default terminal weights 1e9,1e8,1e7,1e6,1e5 (five entries) at another order:
+  // the first n entries, the last one repeated (app::perStateOption); a given list still needs n.
+  const std::vector<std::pair<std::string, std::vector<double>>> cases{
+      {"3", {1e9, 1e8, 1e7}}, {"7", {1e9, 1e8, 1e7, 1e6, 1e5, 1e5, 1e5}}};
+  for (const auto& [order, expected] : cases) {
+    const std::unique_ptr<app::PreparedScenario> p =
+        app::prepareScenario("chain-long", {{"order", order}, {"duration", "0.002"}});
+    EXPECT_EQ(p->parameters().at("terminal_weights").get<std::vector<double>>(), expected) << order;
+  }
+  const app::RunOutcome bad = app::runScenario(
+      "chain-long", {{"order", "7"}, {"duration", "0.002"}, {"terminal-weight", "1e9,1e8,1e7,1e6,1e5"}},
+      app::RunRequest{});
+  EXPECT_EQ(bad.exitCode, app::kExitBadInput);
+  EXPECT_NE(bad.message.find("--terminal-weight must have 7 entries"), std::string::npos) << bad.message;
 }
 
 TEST(ChainLong, AnLpThatCannotReachAnOptimumEndsTheRunAtItsPivotBound) {
@@ -184,7 +206,12 @@ TEST(ChainLong, AnLpThatCannotReachAnOptimumEndsTheRunAtItsPivotBound) {
   // and sample 0's LP pivots without end (before the bound: 1e6 pivots, 55 s, for one sample).
   // The run must end at that sample, within app::sampleIterationLimit pivots, exit 4, keeping
   // the CSV up to it (one row, the input held at zero).
-  const ScenarioRun r = runWithFiles("chain-long", {{"order", "14"}, {"duration", "0.003"}});
+  // The flat terminal weight 1e5 of the earlier default keeps it at sample 0 (the graded default
+  // solves samples 0..2 and stops at sample 3's bound, 18,220 pivots).
+  std::string flat = "1e5";
+  for (int i = 1; i < 14; ++i) flat += ",1e5";
+  const ScenarioRun r =
+      runWithFiles("chain-long", {{"order", "14"}, {"duration", "0.003"}, {"terminal-weight", flat}});
   EXPECT_EQ(r.outcome.exitCode, app::kExitRunFailure);
   const std::string& m = r.outcome.message;
   EXPECT_NE(m.find("sample 0 (t = 0 s)"), std::string::npos) << m;
