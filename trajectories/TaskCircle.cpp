@@ -92,6 +92,8 @@ ArmCircleReference::ArmCircleReference(CircleSpec spec, ArmGeometry geometry, El
     }
   }
 
+  extremeTimes_ = times;
+
   // Choose the 2π offset so that θ1(0) is the principal inverse-kinematics angle
   // (continuousTheta1 reads theta1Offset_, still 0 here).
   const Eigen::Vector2d q0 = inverseKinematics(geometry_, circle_.position(0.0), branch_);
@@ -130,6 +132,19 @@ void ArmCircleReference::evaluate(double t, Eigen::VectorXd* xd) const {
   // det J = l1 l2 sin θ2 is bounded away from zero by the reach check, so J⁻¹ is safe.
   const Eigen::Vector2d qdot = jacobian(geometry_, q).inverse() * circle_.velocity(t);
   *xd << q[0], q[1], qdot[0], qdot[1];
+}
+
+Eigen::Vector2d ArmCircleReference::jointAcceleration(double t) const {
+  Eigen::VectorXd xd(4);
+  evaluate(t, &xd);
+  const double l1 = geometry_.l1, l2 = geometry_.l2;
+  const double w1 = xd[2], w12 = xd[2] + xd[3];
+  // p̈ = J q̈ + J̇ q̇, with J̇ q̇ = −[l1 cos θ1 θ̇1² + l2 cos(θ1+θ2) (θ̇1+θ̇2)², same with sin].
+  const double c1 = std::cos(xd[0]), s1 = std::sin(xd[0]);
+  const double c12 = std::cos(xd[0] + xd[1]), s12 = std::sin(xd[0] + xd[1]);
+  const Eigen::Vector2d jdotQdot(-l1 * c1 * w1 * w1 - l2 * c12 * w12 * w12,
+                                 -l1 * s1 * w1 * w1 - l2 * s12 * w12 * w12);
+  return jacobian(geometry_, xd.head<2>()).inverse() * (circle_.acceleration(t) - jdotQdot);
 }
 
 }  // namespace trajectories

@@ -1,6 +1,8 @@
 // Task-space circle at constant speed, and the arm's joint-space reference that follows it.
 #pragma once
 
+#include <vector>
+
 #include <Eigen/Dense>
 
 #include "trajectories/Reference.h"
@@ -53,6 +55,10 @@ class ArmCircleReference : public Reference {
   int size() const override { return 4; }
   void evaluate(double t, Eigen::VectorXd* xd) const override;
 
+  // Desired joint accelerations q̈_d(t) = J⁻¹ (p̈ − J̇ q̇) (rad/s²): what the joint reference's
+  // rates q̇_d of evaluate() need, e.g. for the torque H(q) q̈ + c(q, q̇) the arm must produce.
+  Eigen::Vector2d jointAcceleration(double t) const;
+
   // Circle point p(t) (m), the end effector's desired position.
   Eigen::Vector2d endEffector(double t) const { return circle_.position(t); }
   // Desired end-effector velocity ṗ(t) (m/s).
@@ -62,6 +68,10 @@ class ArmCircleReference : public Reference {
   const ArmGeometry& geometry() const { return geometry_; }
   ElbowBranch branch() const { return branch_; }
   double duration() const { return duration_; }
+  // The times in [0, duration] (s) where |p(t)| is extreme over the swept arc (the ends and the
+  // nearest/farthest points from the base): where the reach check looked, and where a check of
+  // the reference's rates should look too (they peak next to the workspace boundary).
+  const std::vector<double>& extremeTimes() const { return extremeTimes_; }
 
  private:
   // Continuous (unwrapped) polar angle of p(t), rad.
@@ -73,6 +83,7 @@ class ArmCircleReference : public Reference {
   ArmGeometry geometry_;
   ElbowBranch branch_;
   double duration_;
+  std::vector<double> extremeTimes_;
   double theta1Offset_ = 0.0;  // multiple of 2π aligning θ1(0) with the principal IK value
 };
 

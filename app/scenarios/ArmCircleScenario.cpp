@@ -2,10 +2,13 @@
 // [θ1, θ2 rad, θ̇1, θ̇2 rad/s], u = joint torques N·m, whose end effector follows a circle at
 // constant speed; the joint reference comes from inverse kinematics and the LP controller is
 // relinearised every sample. Extra CSV columns: the end effector and its circle point.
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "app/output/CsvColumns.h"
 #include "app/scenarios/LpControllerOptions.h"
@@ -72,6 +75,63 @@ trajectories::ElbowBranch elbowOf(const OptionValues& v) {
   }
 }
 
+// Uniform samples per turn of the torque check (plus the reference's extreme-reach times, where
+// the needed torque peaks next to the workspace boundary); ~0.1 ms per sample at set-up.
+constexpr int kTorqueCheckSamplesPerTurn = 1000;
+
+// Rejects a circle whose joint reference needs more torque than the bound: the inverse dynamics
+// τ_d(t) = H(q_d) q̈_d + c(q_d, q̇_d) (Simbody's H and c at the reference state) must satisfy
+// |τ_d,i| <= umax at every sampled t of the run (one turn at most: the torque repeats with the
+// turn). That is the physical limit the controller cannot beat; the reach check (1e-6 (l1+l2)
+// from the singular circles) only keeps the inverse kinematics defined. Near the inner boundary
+// the joint rates grow like v/d (d: the circle's distance from it), near the outer one the elbow
+// must bend from straight, so the torque grows without bound there. Throws
+// std::invalid_argument naming --center and --radius, the worst time, distance and torque.
+void requireFollowableTorque(const dynamics::TwoLinkArm& arm, const trajectories::ArmCircleReference& ref,
+                             const OptionValues& v, double umax) {
+  const double period = ref.circle().spec().period;
+  const double span = std::min(ref.duration(), period);
+  std::vector<double> times = ref.extremeTimes();
+  const int samples = static_cast<int>(std::ceil(kTorqueCheckSamplesPerTurn * span / period));
+  for (int i = 0; i <= samples; ++i) times.push_back(span * i / std::max(samples, 1));
+  double worst = 0.0, tWorst = 0.0;
+  Eigen::VectorXd xd(4);
+  for (double t : times) {
+    if (t > ref.duration()) continue;
+    ref.evaluate(t, &xd);
+    const Eigen::Vector2d tau = arm.massMatrixAt(xd) * ref.jointAcceleration(t) + arm.coriolisAt(xd);
+    const double m = tau.cwiseAbs().maxCoeff();
+    if (!(m <= worst)) {  // also catches a non-finite torque
+      worst = m;
+      tWorst = t;
+    }
+    if (!std::isfinite(m)) break;
+  }
+  if (worst <= umax) return;
+  // The circle's nearest approach to either boundary circle of the workspace (at an extreme time).
+  const trajectories::ArmGeometry& g = ref.geometry();
+  const double inner = std::abs(g.l1 - g.l2), outer = g.l1 + g.l2;
+  double gapInner = outer, gapOuter = outer;
+  for (double t : ref.extremeTimes()) {
+    const double d = ref.endEffector(t).norm();
+    gapInner = std::min(gapInner, d - inner);
+    gapOuter = std::min(gapOuter, outer - d);
+  }
+  // The boundary the worst torque is next to (the circle may come as close to the other one).
+  const double dWorst = ref.endEffector(tWorst).norm();
+  const bool nearInner = dWorst - inner <= outer - dWorst;
+  std::ostringstream os;
+  os.precision(6);
+  os << "--center " << v.text("center") << " --radius " << numberText(v.number("radius"))
+     << ": the arm cannot follow this circle: it comes within " << (nearInner ? gapInner : gapOuter)
+     << " m of the workspace's " << (nearInner ? "inner" : "outer") << " boundary (|p| = "
+     << (nearInner ? "|l1-l2| = " : "l1+l2 = ") << (nearInner ? inner : outer)
+     << " m, where the joint rates grow without bound) and its joint reference needs a torque of "
+     << worst << " N·m at t = " << tWorst << " s, above --umax " << numberText(umax)
+     << " N·m (period " << numberText(period) << " s; README \"The circle's torque check\")";
+  throw std::invalid_argument(os.str());
+}
+
 }  // namespace
 
 ScenarioDescriptor armCircleScenario() {
@@ -130,6 +190,7 @@ ScenarioDescriptor armCircleScenario() {
           std::string("the circle (--center, --radius, --period, --duration) cannot be followed "
                       "by the arm (--l1, --l2): ") + e.what());
     }
+    requireFollowableTorque(*arm, *ref, v, v.number("umax"));
     parts.columns.push_back(std::make_unique<EndEffectorColumns>(*arm, *ref));
     parts.plant = std::move(arm);
     parts.reference = std::move(ref);

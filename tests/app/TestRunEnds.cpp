@@ -126,7 +126,9 @@ TEST(RunEnds, AStopRequestEndsAfterTheSampleInProgress) {
 
 TEST(RunEnds, IntegratorFailureIsExit4WithTheCsvUpToIt) {
   const fs::path dir = freshTempPath("integrator-failure");
-  const lpctl_test::CliRun r = runLpctl({"arm-circle", "--period", "1e-6", "--duration", "0.003", "--out", dir.string()});
+  const lpctl_test::CliRun r = runLpctl({"arm-circle", "--period", "1e-6", "--duration", "0.003", "--out", dir.string(),
+                                            // past the circle's torque check (~1e13 N·m needed)
+                                            "--umax", "1e20"});
   EXPECT_EQ(r.code, app::kExitRunFailure) << r.err;
   // The failure is the last line of stderr, one line (the LP of sample 0 is reported before it).
   const std::string last = r.err.substr(r.err.rfind('\n', r.err.size() - 2) + 1);

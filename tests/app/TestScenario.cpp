@@ -8,12 +8,14 @@
 #include <filesystem>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "TestCliSupport.h"
 #include "app/cli/Cli.h"
+#include "app/cli/ExitCodes.h"
 #include "app/output/CsvColumns.h"
 #include "app/output/Summary.h"
 #include "app/run/RunScenario.h"
@@ -204,4 +206,51 @@ TEST(ScenarioRun, FormulationSolverAndReferenceOptionsReachTheController) {
   const app::RunSummary sa = app::summarize(*a.record, base.dt, base.umax);
   const app::RunSummary sc = app::summarize(*c.record, base.dt, base.umax);
   EXPECT_LT(sc.stateError[1].max, sa.stateError[1].max);
+}
+
+// The circle's torque check (ArmCircleScenario.cpp): a circle whose joint reference needs more
+// torque than --umax is bad input, exit 2, one line naming --center/--radius, the boundary the
+// circle comes near, its distance and the torque; one just inside the bound runs and tracks.
+TEST(ArmCircleTorqueCheck, RefusesCirclesTheArmCannotFollow) {
+  const std::vector<std::pair<app::OptionMap, std::vector<std::string>>> cases{
+      // 3e-6 m from the base: the tester's 4.0 m end-effector error, exit 0 before.
+      {{{"center", "1,0"}, {"radius", "0.999997"}},
+       {"--center 1,0 --radius 0.999997", "within 3e-06 m of the workspace's inner boundary", "166664 N·m",
+        "above --umax 50 N·m"}},
+      // 0.01 m from the base: 0.89 m end-effector error, exit 0 before.
+      {{{"center", "0.5,0"}, {"radius", "0.49"}}, {"--radius 0.49", "within 0.01 m", "inner boundary"}},
+      // 2.5e-6 m inside the outer boundary l1 + l2 = 2 m.
+      {{{"center", "0.5,0"}, {"radius", "1.4999975"}}, {"within 2.5e-06 m", "outer boundary"}},
+      {{{"center", "1,0"}, {"radius", "0.92"}}, {"within 0.08 m", "above --umax 50 N·m"}},
+      // arm-offset and arm-wall share the check.
+      {{{"scenario", "arm-offset"}, {"radius", "0.92"}}, {"--radius 0.92", "inner boundary"}}};
+  for (const auto& [given, needles] : cases) {
+    app::OptionMap options = given;
+    const std::string name = options.count("scenario") ? options.at("scenario") : "arm-circle";
+    options.erase("scenario");
+    options["duration"] = app::numberText(2 * 3.141592653589793);
+    const app::RunOutcome o = app::runScenario(name, options, app::RunRequest{});
+    EXPECT_EQ(o.exitCode, app::kExitBadInput) << o.message;
+    EXPECT_EQ(o.message.find('\n'), std::string::npos) << o.message;
+    for (const std::string& n : needles) EXPECT_NE(o.message.find(n), std::string::npos) << n << " in " << o.message;
+  }
+}
+
+TEST(ArmCircleTorqueCheck, AcceptsANearBoundaryCircleWithinTheTorqueBound) {
+  // 0.1 m from the base (needs 42 N·m of the 50) and 0.01 m from the outer boundary: both run,
+  // every LP optimal, end effector within 1e-3 m of the circle (default circle: 6.7e-4 m).
+  for (const app::OptionMap& options :
+       {app::OptionMap{{"center", "1,0"}, {"radius", "0.9"}}, app::OptionMap{{"center", "0.5,0"}, {"radius", "1.49"}}}) {
+    const auto sc = shortRun("arm-circle", 2 * 3.141592653589793, options);
+    std::ostringstream err;
+    const app::RunResult r = sc->run(err);
+    EXPECT_EQ(r.failedLps, 0);
+    const app::Recorder& rec = *r.record;
+    double worst = 0.0;
+    const Eigen::MatrixXd& e = rec.extras();  // rows ee_x, ee_y, ee_x_ref, ee_y_ref
+    ASSERT_EQ(rec.extraIndex("ee_x"), 0);
+    for (int k = 0; k < rec.numSamples(); ++k)
+      worst = std::max(worst, std::hypot(e(0, k) - e(2, k), e(1, k) - e(3, k)));
+    EXPECT_LT(worst, 1e-3) << options.at("radius");
+  }
 }
