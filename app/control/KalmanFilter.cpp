@@ -30,7 +30,8 @@ void symmetrize(MatrixXd* M) {
 void requirePositive(double v, const char* what) {
   if (!(std::isfinite(v) && v > 0.0)) {
     std::ostringstream os;
-    os << "KalmanFilter: " << what << " must be finite and > 0, got " << v;
+    os << "KalmanFilter: " << what << " must be finite and > 0, got " << v
+       << " (lpctl's options keep it in range: --kalman-q, --kalman-qd, --kalman-r, --noise-std)";
     throw std::invalid_argument(os.str());
   }
 }
@@ -71,9 +72,14 @@ MatrixXd solveFilterRiccati(const MatrixXd& F, const MatrixXd& C, const MatrixXd
   if (!converged || !H.allFinite() || !(maxAbs(residual) <= kMaxRelativeResidual * scale)) {
     std::ostringstream os;
     os << "the Kalman filter's Riccati equation has no accurate steady-state solution for this "
-          "plant and measurement (" << m << " filter states, " << p
-       << " measured; relative residual " << (scale > 0 ? maxAbs(residual) / scale : 0.0)
-       << "): a mode is neither observable from the measured states nor stable in double precision";
+          "plant and measurement (" << m << " filter states, " << p << " measured; ";
+    // Without convergence the residual of the last iterate says nothing (it may even be 0).
+    if (!converged)
+      os << "the doubling did not settle within " << kMaxDoublings << " steps, 2^" << kMaxDoublings
+         << " samples of the recursion";
+    else
+      os << "relative residual " << (scale > 0 ? maxAbs(residual) / scale : 0.0);
+    os << "): a mode is neither observable from the measured states nor stable in double precision";
     throw std::invalid_argument(os.str());
   }
   return H;

@@ -80,7 +80,7 @@ std::unique_ptr<PreparedScenario> prepareScenario(const std::string& name, const
   std::unique_ptr<PreparedScenario> p(new PreparedScenario);
   p->descriptor_ = d;
   p->shape_ = d->shape(values);
-  p->simulation_ = simulationSettings(values, p->shape_.numStates);
+  p->simulation_ = simulationSettings(values, p->shape_.numStates, d->controller->solvesLp());
   p->runMode_ = runMode(values);
   const std::unique_ptr<ControllerBuilder> controller =
       d->controller->configure(values, p->shape_, p->simulation_.umax);

@@ -8,6 +8,14 @@ namespace app {
 
 namespace {
 
+// The filter's variances (--kalman-q, --kalman-qd, --kalman-r, and --noise-std squared) stay in
+// [1e-100, 1e100]: products and quotients of two of them (the Riccati equation forms Q R⁻¹ and
+// their squares) then stay far inside double's range (1e-308 .. 1e308), where 1e-300 or
+// (1e150)² = 1e300 overflowed or underflowed before anything named an option.
+constexpr double kMinVariance = 1e-100, kMaxVariance = 1e100;
+// --noise-std: 0 (no noise) or a standard deviation whose square is such a variance.
+constexpr double kMinNoiseStd = 1e-50, kMaxNoiseStd = 1e50;
+
 // "full" | "positions"; throws naming --measure.
 bool parseMeasure(const std::string& word) {
   if (word == "full") return false;
@@ -71,6 +79,10 @@ std::vector<OptionSpec> estimationOptions() {
   OptionSpec noise{"noise-std", OptionKind::kNumber, "0", "state units",
                    "Gaussian measurement noise, standard deviation per measured channel"};
   noise.rule = NumberRule::kNonNegative;
+  noise.minNumber = 0.0;
+  noise.maxNumber = kMaxNoiseStd;
+  noise.note = "0 (no noise) or in [1e-50, 1e50], so that its square, the default --kalman-r, is a "
+               "variance in [1e-100, 1e100]";
   OptionSpec seed{"seed", OptionKind::kInteger, "1", "", "seed of the measurement noise and of random:STD"};
   seed.min = 0;
   seed.valueName = "N";
@@ -85,12 +97,18 @@ std::vector<OptionSpec> estimationOptions() {
   OptionSpec q{"kalman-q", OptionKind::kNumber, "1e-10", "state units^2",
                "kalman: process noise variance per sample on every state"};
   q.rule = NumberRule::kPositive;
+  q.minNumber = kMinVariance;
+  q.maxNumber = kMaxVariance;
   OptionSpec qd{"kalman-qd", OptionKind::kNumber, "1e-3", "input units^2",
                 "kalman: random-walk variance per sample of the disturbance estimate"};
   qd.rule = NumberRule::kPositive;
+  qd.minNumber = kMinVariance;
+  qd.maxNumber = kMaxVariance;
   OptionSpec r{"kalman-r", OptionKind::kNumber, "", "state units^2",
                "kalman: measurement noise variance of every measured channel"};
   r.rule = NumberRule::kPositive;
+  r.minNumber = kMinVariance;
+  r.maxNumber = kMaxVariance;
   r.note = "default --noise-std squared, 1e-12 when that is 0";
   return {disturbance, measure, noise, seed, estimator, estimateDisturbance, q, qd, r};
 }
@@ -102,6 +120,10 @@ EstimationSettings estimationSettings(const OptionValues& v, const PlantShape& s
   s.positions = parseMeasure(v.text("measure"));
   s.numMeasured = s.positions ? shape.numPositions : shape.numStates;
   s.noiseStd = v.number("noise-std");
+  if (s.noiseStd > 0.0 && s.noiseStd < kMinNoiseStd)
+    throw std::invalid_argument("--noise-std must be 0 (no noise) or in [1e-50, 1e50] (state units), got " +
+                                numberText(s.noiseStd) + " (its square, the default --kalman-r, must be a "
+                                "variance in [1e-100, 1e100])");
   s.estimateDisturbance = v.flag("estimate-disturbance");
   if (v.has("estimator")) {
     const std::string& e = v.text("estimator");
@@ -118,11 +140,28 @@ EstimationSettings estimationSettings(const OptionValues& v, const PlantShape& s
   }
   s.processNoise = v.number("kalman-q");
   s.disturbanceNoise = v.number("kalman-qd");
+  s.measurementNoiseGiven = v.has("kalman-r");
   s.measurementNoise = v.has("kalman-r") ? v.number("kalman-r")
                        : s.noiseStd > 0.0 ? s.noiseStd * s.noiseStd
                                           : 1e-12;
   return s;
 }
+
+namespace {
+
+// What to change when the filter's Riccati equation fails. A tiny Q/R is the measured cause on
+// lpctl's plants: the mass (full or positions) and the arm settle with Q/R = 1e-58 and fail from
+// 1e-63 (--kalman-q 1e-75 with the default R 1e-12): the filter then trusts its model so much
+// that the doubling has not converged after 2^60 samples.
+std::string riccatiHint(const EstimationSettings& s) {
+  const double ratio = s.processNoise / s.measurementNoise;
+  if (ratio < 1e-40)
+    return "expected a larger --kalman-q / --kalman-r ratio (here " + numberText(ratio) +
+           "; the mass and the arm settle from about 1e-58)";
+  return "expected other --kalman-q / --kalman-r values or --measure full";
+}
+
+}  // namespace
 
 std::unique_ptr<KalmanFilter> makeEstimator(const EstimationSettings& s, const PlantShape& shape,
                                             const dynamics::Plant& plant,
@@ -142,7 +181,19 @@ std::unique_ptr<KalmanFilter> makeEstimator(const EstimationSettings& s, const P
   reference.evaluate(0.0, &x0);
   dynamics::LinearModel start;
   plant.modelAt(x0, &start);
-  return std::make_unique<KalmanFilter>(k, start);
+  try {
+    return std::make_unique<KalmanFilter>(k, start);
+  } catch (const std::invalid_argument& e) {
+    // The filter's own message names its matrices; the user set them through these options.
+    const std::string r = s.measurementNoiseGiven ? "--kalman-r " + numberText(s.measurementNoise)
+                          : s.noiseStd > 0.0      ? "--kalman-r " + numberText(s.measurementNoise) +
+                                                   " (--noise-std " + numberText(s.noiseStd) + " squared)"
+                                                  : "--kalman-r " + numberText(s.measurementNoise) + " (default)";
+    throw std::invalid_argument("--kalman-q " + numberText(s.processNoise) + ", " + r +
+                                (s.estimateDisturbance ? ", --kalman-qd " + numberText(s.disturbanceNoise) : "") +
+                                ", --measure " + (s.positions ? "positions" : "full") + ": " + e.what() +
+                                "; " + riccatiHint(s));
+  }
 }
 
 std::unique_ptr<SampleColumns> estimationColumns(const EstimationSettings& s, const dynamics::Plant& plant,

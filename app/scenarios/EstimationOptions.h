@@ -6,7 +6,8 @@
 //                          none | const:V | step:T:V | sin:A:OMEGA | random:STD, each number one
 //                          value or one per input (dynamics/InputDisturbance.h)         none
 //   --measure M            full | positions (x1 for the mass and chain, q for the arm)  full
-//   --noise-std S          Gaussian measurement noise per measured channel, >= 0        0
+//   --noise-std S          Gaussian measurement noise per measured channel: 0 or in
+//                          [1e-50, 1e50] (its square is the default --kalman-r)          0
 //   --seed N               seed of the noise and of random:STD, integer >= 0            1
 //   --estimator E          none | kalman (app/control/KalmanFilter.h); default none when
 //                          the full state is measured without noise and no disturbance is
@@ -17,6 +18,8 @@
 //   --kalman-qd QD         filter random-walk variance of d̂ per sample (input units²)     1e-3
 //   --kalman-r R           filter measurement variance (state units²): default --noise-std²,
 //                          1e-12 when that is 0
+//
+// Each filter variance (--kalman-q, --kalman-qd, --kalman-r) lies in [1e-100, 1e100].
 //
 // CSV columns (app/output/CsvColumns.h), only when their part is on: d1..dr (a disturbance is
 // set), y1..yp (measured), xhat1..xhatn (an estimator runs), dhat1..dhatr (--estimate-disturbance).
@@ -46,6 +49,7 @@ struct EstimationSettings {
   bool kalman = false;      // --estimator kalman (given or by default)
   bool estimateDisturbance = false;
   double processNoise = 1e-10, disturbanceNoise = 1e-3, measurementNoise = 1e-12;
+  bool measurementNoiseGiven = false;  // --kalman-r given (else --noise-std squared or 1e-12)
   // Something measures: positions, noise or a filter (else the controller sees x exactly).
   bool measures() const { return positions || noiseStd > 0.0 || kalman; }
 };
@@ -54,10 +58,14 @@ std::vector<OptionSpec> estimationOptions();
 
 // The group's settings for a plant of `shape`. Throws std::invalid_argument naming the option: a
 // bad --disturbance SPEC (as dynamics::parseInputDisturbance says), an unknown --measure or
-// --estimator word, --estimator none with --measure positions or with --estimate-disturbance.
+// --estimator word, --estimator none with --measure positions or with --estimate-disturbance,
+// a --noise-std in (0, 1e-50).
 EstimationSettings estimationSettings(const OptionValues& values, const PlantShape& shape);
 
 // The filter for these settings, from the plant's model at x_d(0); null without --estimator kalman.
+// Throws std::invalid_argument naming --kalman-q, --kalman-r (and where it came from: --noise-std
+// or the default), --kalman-qd and --measure when the filter's Riccati equation has no accurate
+// solution for them.
 std::unique_ptr<KalmanFilter> makeEstimator(const EstimationSettings& s, const PlantShape& shape,
                                             const dynamics::Plant& plant,
                                             const trajectories::Reference& reference, double dt);

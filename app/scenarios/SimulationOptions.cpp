@@ -41,7 +41,7 @@ std::vector<OptionSpec> simulationOptions(const ScenarioDescriptor& scenario) {
   return {dt, duration, umax, accuracy, out, name, x0, x0Offset};
 }
 
-SimulationSettings simulationSettings(const OptionValues& v, int numStates) {
+SimulationSettings simulationSettings(const OptionValues& v, int numStates, bool solvesLp) {
   SimulationSettings s;
   s.name = v.text("name");
   s.outDir = v.text("out");
@@ -59,7 +59,7 @@ SimulationSettings simulationSettings(const OptionValues& v, int numStates) {
                                 numberText(kMaxRecordedValues) + " values, " + numberText(kMaxRecordedSteps) +
                                 " steps); expected a shorter run");
   s.numSamples = static_cast<int>(std::llround(s.duration / s.dt)) + 1;
-  requireCarriedInputBound("--umax", s.umax);
+  requireCarriedInputBound("--umax", s.umax, solvesLp);
   if (s.name.empty()) throw std::invalid_argument("--name must not be empty");
   if (s.name.find('/') != std::string::npos || s.name == "." || s.name == "..")
     throw std::invalid_argument("--name '" + s.name +
@@ -88,11 +88,15 @@ SimulationSettings simulationSettings(const OptionValues& v, int numStates) {
   return s;
 }
 
-void requireCarriedInputBound(const std::string& option, double value) {
+void requireCarriedInputBound(const std::string& option, double value, bool solvesLp) {
   if (lp::inputBoundCarried(value)) return;
+  // An LQR run solves no LP; it keeps the LP scenarios' rule so that one --umax means the same
+  // bound in every scenario (lpctl compare, sweeps over scenarios' shared options).
+  const std::string why = solvesLp ? " (beyond it the LP loses about |bound| * 1e-16 of u)"
+                                   : " (the rule of every scenario, set by the LP controllers' precision, so "
+                                     "that --umax means the same bound here as in the LP scenarios)";
   throw std::invalid_argument(option + " " + numberText(value) + ": a finite input bound must be at most " +
-                              numberText(lp::kMaxFiniteInputBound) +
-                              " (beyond it the LP loses about |bound| * 1e-16 of u); " + numberText(lp::kInfiniteBound) +
+                              numberText(lp::kMaxFiniteInputBound) + why + "; " + numberText(lp::kInfiniteBound) +
                               " or more means no input bound");
 }
 

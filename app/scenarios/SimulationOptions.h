@@ -49,13 +49,16 @@ std::vector<OptionSpec> simulationOptions(const ScenarioDescriptor& scenario);
 // record may hold for n states (app/run/Recorder.h), --umax in (1e6, 1e20) (see
 // requireCarriedInputBound), an empty or non-plain --name, an empty --out, --x0 / --x0-offset
 // without n finite entries, both given.
-SimulationSettings simulationSettings(const OptionValues& values, int numStates);
+// `solvesLp`: the scenario's controller solves LPs (the --umax message gives the reason that fits).
+SimulationSettings simulationSettings(const OptionValues& values, int numStates, bool solvesLp);
 
 // The bound policy's check of an input-bound option (lp/tracking/TrackingLp.h): a finite input
 // bound must be at most lp::kMaxFiniteInputBound (1e6) in magnitude, and from lp::kInfiniteBound
 // (1e20) on it means no bound (every solver, both formulations). Throws std::invalid_argument
-// naming `option` (e.g. "--umax") and both limits for a value in between.
-void requireCarriedInputBound(const std::string& option, double value);
+// naming `option` (e.g. "--umax") and both limits for a value in between; the reason it gives is
+// the LP's precision, or for a controller without LP (`solvesLp` false: the LQR) that the rule is
+// every scenario's.
+void requireCarriedInputBound(const std::string& option, double value, bool solvesLp = true);
 
 // JSON parameters: dt_s, duration_s, samples, steps, umax, umax_unit, integrator_accuracy, out,
 // start (and x0 or x0_offset when the run does not start on the reference).

@@ -113,6 +113,10 @@ SweepAxis parseVary(const std::string& text, const std::vector<OptionSpec>& scen
   const std::string valuesText = text.substr(eq + 1);
   const auto spec = std::find_if(scenarioOptions.begin(), scenarioOptions.end(),
                                  [&](const OptionSpec& s) { return s.name == axis.name; });
+  if (spec == scenarioOptions.end() && axis.name == "plot")
+    throw std::invalid_argument(option + ": --plot belongs to the lpctl " + scenario +
+                                " command (one run's figure), not to a point: it cannot vary (sweep --plot "
+                                "draws the sweep's figure)");
   if (spec == scenarioOptions.end())
     throw std::invalid_argument(option + ": " + scenario + " has no option --" + axis.name +
                                 " (see lpctl " + scenario + " --help)");

@@ -9,7 +9,8 @@
 //                     ';'-separated entries per value: --vary weights=10;1,1;1 is the two values
 //                     "10,1" and "1,1".
 // Every value is checked up front with the option's own rule (parseOptions); errors name the
-// --vary text and the option. --out and --name are the sweep's, not a point's: they cannot vary.
+// --vary text and the option. --out and --name are the sweep's, not a point's: they cannot vary;
+// neither can --plot (the scenario command's figure switch, not a scenario option).
 //
 // Grid order: the Cartesian product with the FIRST --vary as the slowest axis (outer loop) and
 // the last as the fastest, like nested loops written in the order given. Point index i in
@@ -49,7 +50,7 @@ struct SweepGrid {
 std::vector<std::string> rangeValues(const std::string& range, const std::string& option);
 
 // One --vary text against the scenario's options. Throws std::invalid_argument ("--vary 'x=1':
-// ...") for a missing '=', an unknown option, --out/--name, an empty value, a range for a
+// ...") for a missing '=', an unknown option, --out/--name/--plot, an empty value, a range for a
 // non-number option, or a value its option rejects.
 SweepAxis parseVary(const std::string& text, const std::vector<OptionSpec>& scenarioOptions,
                     const std::string& scenario);
