@@ -98,10 +98,24 @@ std::string parameterLine(const nlohmann::json& p, const std::string& inputUnit)
 RunInfo runInfoBeside(const std::string& csvPath) {
   std::filesystem::path json(csvPath);
   json.replace_extension(".json");
-  std::ifstream f(json);
   RunInfo u;
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(json, ec);
+  if (ec || !std::filesystem::exists(st)) return u;  // no summary beside the CSV: figures without units
+  // A folder (or a FIFO, a device) where the summary belongs is a mistake to name, not a
+  // summary to skip: reading it fails (a folder: "basic_filebuf::underflow ... Is a directory").
+  if (!std::filesystem::is_regular_file(st))
+    throw std::invalid_argument("'" + json.string() + "' (beside " + csvPath + ") is " +
+                                (std::filesystem::is_directory(st) ? "a folder" : "not a regular file") +
+                                ": expected the run's JSON summary NAME.json (a file) or nothing there");
+  std::ifstream f(json);
   if (!f) return u;
-  const nlohmann::json j = nlohmann::json::parse(f, nullptr, /*allow_exceptions=*/false);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(f, nullptr, /*allow_exceptions=*/false);
+  } catch (const std::exception&) {  // a read error (the stream's), not a parse error
+    return u;
+  }
   if (j.is_discarded() || !j.is_object()) return u;
   const auto unitsOf = [&](const char* list) {
     std::vector<std::string> units;
@@ -115,9 +129,11 @@ RunInfo runInfoBeside(const std::string& csvPath) {
   const std::vector<std::string> inputs = unitsOf("input");
   u.input = inputs.empty() ? "" : inputs.front();
   if (j.contains("scenario") && j["scenario"].is_string()) u.scenario = j["scenario"].get<std::string>();
+  if (j.contains("exit_code") && j["exit_code"].is_number_integer()) u.exitCode = j["exit_code"].get<int>();
   if (j.contains("parameters") && j["parameters"].is_object()) {
     const nlohmann::json& p = j["parameters"];
     if (p.contains("umax") && p["umax"].is_number() && p["umax"].get<double>() < 1e20) u.umax = p["umax"].get<double>();
+    if (p.contains("samples") && p["samples"].is_number_integer()) u.samplesPlanned = p["samples"].get<long>();
     const double inf = std::numeric_limits<double>::infinity();
     if (p.contains("x_min")) u.xMin = boundList(p["x_min"], -inf);
     if (p.contains("x_max")) u.xMax = boundList(p["x_max"], inf);
@@ -276,6 +292,11 @@ TrajectoryColumns readTrajectoryCsv(const std::string& path) {
     dest[states[i].first] = &c.x[i + 1];
     dest[states[i].second] = &c.xd[i + 1];
   }
+  // lpctl writes a non-finite number only in u (a diverging run's last input, e.g. LQR u = -K e
+  // with an overflowing e: the run then fails at that sample); t, x, x_d, the end effector, the
+  // wall and the LP time are always finite, so a non-finite one there is not a lpctl CSV.
+  std::vector<bool> finiteOnly(cols.size(), true);
+  for (int i : iu) finiteOnly[i] = false;
   int lastNeeded = istatus;
   for (std::size_t i = 0; i < dest.size(); ++i)
     if (dest[i] != nullptr) lastNeeded = std::max(lastNeeded, static_cast<int>(i));
@@ -285,6 +306,11 @@ TrajectoryColumns readTrajectoryCsv(const std::string& path) {
   while (std::getline(f, line)) {
     ++lineNo;
     if (line.empty() || line == "\r") continue;
+    const std::size_t cells = static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
+    if (cells > cols.size())
+      throw std::invalid_argument("plot: " + path + ":" + std::to_string(lineNo) + ": row has " +
+                                  std::to_string(cells) + " cells, the header " + std::to_string(cols.size()) +
+                                  " columns (expected one cell per column)");
     const char* p = line.c_str();
     for (int col = 0; col <= lastNeeded; ++col) {
       const char* end = std::strchr(p, ',');
@@ -298,6 +324,10 @@ TrajectoryColumns readTrajectoryCsv(const std::string& path) {
         if (stop != end && !(stop + 1 == end && *stop == '\r'))
           throw std::invalid_argument("plot: " + path + ":" + std::to_string(lineNo) + ": column " +
                                       cols[col] + " is not a number");
+        if (finiteOnly[col] && !std::isfinite(v))
+          throw std::invalid_argument("plot: " + path + ":" + std::to_string(lineNo) + ": column " +
+                                      cols[col] + " is " + numberText(v) +
+                                      " (lpctl writes it finite; only u may be non-finite)");
         dest[col]->push_back(v);
       }
       if (*end == '\0' && col < lastNeeded)

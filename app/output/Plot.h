@@ -39,11 +39,18 @@ struct RunInfo {
   double umax = std::numeric_limits<double>::infinity();  // infinite: no input bound
   std::vector<double> xMin, xMax;          // per state; null in the JSON (infinite) -> -inf / +inf
   std::string scenario, parameters;        // the scenario's name and the title's parameter line
+  int exitCode = -1;                       // the run's exit_code (-1: not in the JSON)
+  long samplesPlanned = -1;                // parameters.samples, K + 1 (-1: not in the JSON)
 };
+// Throws std::invalid_argument naming the path when NAME.json is there but is not a regular file
+// (a folder): the command then exits 2 before it writes anything.
 RunInfo runInfoBeside(const std::string& csvPath);
 
 // Reads the CSV at `path`. Throws std::invalid_argument naming the file and line when it cannot
-// be read, lacks the columns t, x1, xd1, u1, or has a malformed number or a short row.
+// be read, lacks the columns t, x1, xd1, u1, or has a malformed number, a short row, a row with
+// more cells than the header, or a non-finite number (nan, inf) in a column other than u1..ur
+// (lpctl writes t, x, x_d, the end effector, wall_y and lp_time_us finite; u may be non-finite
+// in a diverging run's last row).
 TrajectoryColumns readTrajectoryCsv(const std::string& path);
 
 // The SVG document of the run at csvPath (and NAME.json beside it, if readable). Throws as

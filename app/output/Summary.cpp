@@ -22,6 +22,37 @@ double median(std::vector<double> v) {
   return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
+double maxAbsOf(const double* v, std::size_t n, std::ptrdiff_t stride) {
+  double m = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double a = std::fabs(v[static_cast<std::ptrdiff_t>(k) * stride]);
+    if (std::isnan(a)) return a;
+    m = std::max(m, a);
+  }
+  return m;
+}
+
+ErrorStats errorStatsOf(const double* v, std::size_t n, std::ptrdiff_t stride) {
+  ErrorStats s;
+  s.max = maxAbsOf(v, n, stride);
+  if (n == 0 || s.max == 0.0) return s;
+  if (!std::isfinite(s.max)) {  // NaN stays NaN, inf: the RMS is infinite too
+    s.rms = s.max;
+    return s;
+  }
+  // Plain sum of squares where no square can overflow or lose the largest term to underflow
+  // (the figures of every ordinary run stay bit for bit what they were); scaled beyond.
+  const bool plain = s.max >= 1e-140 && s.max <= 1e140;
+  const double scale = plain ? 1.0 : s.max;
+  double sum = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double q = v[static_cast<std::ptrdiff_t>(k) * stride] / scale;  // scaled: in [-1, 1]
+    sum += q * q;
+  }
+  s.rms = scale * std::sqrt(sum / static_cast<double>(n));
+  return s;
+}
+
 RunSummary summarize(const Recorder& rec, double dt, double umax) {
   RunSummary s;
   const int N = rec.numSamples();
@@ -32,12 +63,11 @@ RunSummary summarize(const Recorder& rec, double dt, double umax) {
   s.stateError.resize(n);
   const Eigen::MatrixXd e = rec.state() - rec.reference();
   for (int i = 0; i < n; ++i) {
-    s.stateError[i].max = e.row(i).cwiseAbs().maxCoeff();
-    s.stateError[i].rms = std::sqrt(e.row(i).squaredNorm() / N);
+    s.stateError[i] = errorStatsOf(e.data() + i, static_cast<std::size_t>(N), e.rows());  // row i
     if (s.stateError[i].max > s.stateError[s.worstState].max) s.worstState = i;
   }
   Eigen::Index worstSample = 0;
-  e.row(s.worstState).cwiseAbs().maxCoeff(&worstSample);
+  if (N > 0) e.row(s.worstState).cwiseAbs().maxCoeff(&worstSample);
   s.worstStateSample = static_cast<int>(worstSample);
   s.worstStateTime = rec.time()[s.worstStateSample];
 
@@ -46,21 +76,18 @@ RunSummary summarize(const Recorder& rec, double dt, double umax) {
   if (std::all_of(ee, ee + 4, [](int row) { return row >= 0; })) {
     s.hasEndEffector = true;
     const Eigen::MatrixXd& x = rec.extras();
-    double sumSq = 0.0;
-    for (int k = 0; k < N; ++k) {
-      const double d = std::hypot(x(ee[0], k) - x(ee[2], k), x(ee[1], k) - x(ee[3], k));
-      s.endEffectorError.max = std::max(s.endEffectorError.max, d);
-      sumSq += d * d;
-    }
-    s.endEffectorError.rms = std::sqrt(sumSq / N);
+    std::vector<double> d(static_cast<std::size_t>(N));
+    for (int k = 0; k < N; ++k) d[k] = std::hypot(x(ee[0], k) - x(ee[2], k), x(ee[1], k) - x(ee[3], k));
+    s.endEffectorError = errorStatsOf(d.data(), d.size());
   }
 
   s.maxAbsInput.resize(r);
   s.inputEffort.assign(r, 0.0);
   const Eigen::MatrixXd& u = rec.input();
   for (int i = 0; i < r; ++i) {
-    s.maxAbsInput[i] = u.row(i).cwiseAbs().maxCoeff();
-    s.maxAbsU = std::max(s.maxAbsU, s.maxAbsInput[i]);
+    s.maxAbsInput[i] = maxAbsOf(u.data() + i, static_cast<std::size_t>(N), u.rows());  // row i
+    if (std::isnan(s.maxAbsInput[i]) || std::isnan(s.maxAbsU)) s.maxAbsU = std::nan("");
+    else s.maxAbsU = std::max(s.maxAbsU, s.maxAbsInput[i]);
     if (N > 1) s.inputEffort[i] = u.row(i).head(N - 1).cwiseAbs().sum() * dt;
   }
   const double atBound = umax * (1.0 - 1e-9);

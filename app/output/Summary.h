@@ -2,6 +2,7 @@
 // statistics), as written to NAME.json and used by the scenario regression tests.
 #pragma once
 
+#include <cstddef>
 #include <map>
 #include <string>
 #include <utility>
@@ -12,9 +13,18 @@
 namespace app {
 
 struct ErrorStats {
-  double max = 0.0;  // max over samples of |e|
-  double rms = 0.0;  // sqrt(mean over samples of e²)
+  double max = 0.0;  // max over samples of |e|; NaN when some e is NaN
+  double rms = 0.0;  // sqrt(mean over samples of e²); NaN when some e is NaN
 };
+
+// max |v_k| and RMS of the n values v[0], v[stride], ..., v[(n-1) stride] (n = 0: both 0). A NaN
+// among them makes both NaN (it must not vanish from a max); an infinite one makes both inf. The
+// RMS is sqrt(mean(v_k²)) while max is in [1e-140, 1e140], else computed scaled,
+// max · sqrt(mean((v_k / max)²)), so it stays finite and nonzero for every finite v (v_k²
+// overflows from |v_k| > 1.3e154 and underflows to 0 below 1e-162).
+ErrorStats errorStatsOf(const double* v, std::size_t n, std::ptrdiff_t stride = 1);
+// max |v_k| over those values, NaN when some v_k is NaN (std::max and Eigen's maxCoeff drop it).
+double maxAbsOf(const double* v, std::size_t n, std::ptrdiff_t stride = 1);
 
 struct RunSummary {
   int numSamples = 0;                  // K + 1 rows
@@ -27,8 +37,8 @@ struct RunSummary {
   // When the record has the end-effector columns (app/output/CsvColumns.h, the arm):
   bool hasEndEffector = false;
   ErrorStats endEffectorError;         // e = |p − p_ref| (Euclidean, m) over all samples
-  std::vector<double> maxAbsInput;     // per input, max |u_i| over all samples
-  double maxAbsU = 0.0;                // max over inputs of maxAbsInput
+  std::vector<double> maxAbsInput;     // per input, max |u_i| over all samples (NaN if some u_i is)
+  double maxAbsU = 0.0;                // max over inputs of maxAbsInput (NaN if one is NaN)
   // ∑_{k<K} |u_i(k)| dt per input: the effort actually applied (the last row's u is not applied).
   std::vector<double> inputEffort;
   // Samples where some |u_i| ≥ umax (1 − 1e-9): the input bound is active.

@@ -19,28 +19,25 @@ namespace {
 
 const char* const kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
 
-ErrorStats errorStats(const std::vector<double>& x, const std::vector<double>& xd) {
-  ErrorStats s;
-  double sum = 0.0;
-  for (std::size_t k = 0; k < x.size(); ++k) {
-    const double e = x[k] - xd[k];
-    s.max = std::max(s.max, std::fabs(e));
-    sum += e * e;
-  }
-  s.rms = x.empty() ? 0.0 : std::sqrt(sum / x.size());
-  return s;
-}
-
 std::vector<double> difference(const std::vector<double>& a, const std::vector<double>& b) {
   std::vector<double> d(a.size());
   for (std::size_t k = 0; k < a.size(); ++k) d[k] = a[k] - b[k];
   return d;
 }
 
+// Max and RMS of x - xd (RunSummary's figures: NaN stays NaN, the RMS is scaled far out).
+ErrorStats errorStats(const std::vector<double>& x, const std::vector<double>& xd) {
+  const std::vector<double> e = difference(x, xd);
+  return errorStatsOf(e.data(), e.size());
+}
+
 CompareRow rowOf(const CompareInput& in, const TrajectoryColumns& c, const RunInfo& info) {
   CompareRow r;
   r.label = in.label;
   r.scenario = info.scenario;
+  r.exitCode = in.exitCode >= 0 ? in.exitCode : info.exitCode;
+  r.samples = static_cast<long>(c.t.size());
+  r.samplesPlanned = info.samplesPlanned;
   r.stateUnit = info.stateUnits.empty() ? "" : info.stateUnits.front();
   r.inputUnit = info.input;
   const ErrorStats x1 = errorStats(c.x1, c.xd1);
@@ -56,21 +53,19 @@ CompareRow rowOf(const CompareInput& in, const TrajectoryColumns& c, const RunIn
   }
   r.worstUnit = static_cast<std::size_t>(r.worstState) < info.stateUnits.size() ? info.stateUnits[r.worstState] : "";
   if (!c.eeX.empty()) {
-    double m = 0.0, sum = 0.0;
-    for (std::size_t k = 0; k < c.t.size(); ++k) {
-      const double e = std::hypot(c.eeX[k] - c.eeXRef[k], c.eeY[k] - c.eeYRef[k]);
-      m = std::max(m, e);
-      sum += e * e;
-    }
-    r.eeMax = m;
-    r.eeRms = std::sqrt(sum / c.t.size());
+    std::vector<double> d(c.t.size());
+    for (std::size_t k = 0; k < d.size(); ++k) d[k] = std::hypot(c.eeX[k] - c.eeXRef[k], c.eeY[k] - c.eeYRef[k]);
+    const ErrorStats e = errorStatsOf(d.data(), d.size());
+    r.eeMax = e.max;
+    r.eeRms = e.rms;
   }
   const double dt = c.t.size() > 1 ? c.t[1] - c.t[0] : 0.0;
-  for (const auto& u : c.u)
-    for (std::size_t k = 0; k < u.size(); ++k) {
-      r.maxAbsU = std::max(r.maxAbsU, std::fabs(u[k]));
-      if (k + 1 < u.size()) r.effort += std::fabs(u[k]) * dt;
-    }
+  for (const auto& u : c.u) {
+    // A non-finite u (a diverging run's last input) shows as nan / inf, not as a smaller max.
+    const double m = maxAbsOf(u.data(), u.size());
+    r.maxAbsU = std::isnan(m) || std::isnan(r.maxAbsU) ? m + r.maxAbsU : std::max(r.maxAbsU, m);
+    for (std::size_t k = 0; k + 1 < u.size(); ++k) r.effort += std::fabs(u[k]) * dt;
+  }
   r.nonOptimal = c.lpNonOptimal;
   if (!c.lpTimeMicros.empty()) {
     r.lpMedianMicros = median(c.lpTimeMicros);
@@ -91,28 +86,40 @@ std::string withUnit(double v, const std::string& unit) {
   return number(v) + (unit.empty() ? "" : " " + unit);
 }
 
+// A figure every run has (tracking errors, max |u|, effort): NaN is a NaN in the data, "nan".
+std::string measured(double v, const std::string& unit) {
+  return std::isnan(v) ? std::string("nan") : withUnit(v, unit);
+}
+std::string measuredCsv(double v) { return std::isnan(v) ? std::string("nan") : number(v, "%.17g"); }
+
+std::string samplesText(const CompareRow& r) {
+  return std::to_string(r.samples) + (r.samplesPlanned >= 0 ? " of " + std::to_string(r.samplesPlanned) : "");
+}
+
 std::string effortUnit(const CompareRow& r) { return r.inputUnit.empty() ? "" : r.inputUnit + "*s"; }
 
 // The human tables' header and cells (Markdown, HTML): numbers with their units.
 const std::vector<std::string> kHumanHeader = {
     "run", "scenario", "max |x1 - xd1|", "RMS x1 - xd1", "worst state: max |e|", "its RMS",
     "end effector: max", "its RMS", "max |u|", "effort sum |u| dt", "non-optimal samples",
-    "LP median", "LP max"};
+    "LP median", "LP max", "exit code", "samples"};
 
 std::vector<std::string> humanCells(const CompareRow& r) {
   return {r.label,
           r.scenario.empty() ? "-" : r.scenario,
-          withUnit(r.x1Max, r.stateUnit),
-          withUnit(r.x1Rms, r.stateUnit),
-          "x" + std::to_string(r.worstState + 1) + ": " + withUnit(r.worstMax, r.worstUnit),
-          withUnit(r.worstRms, r.worstUnit),
+          measured(r.x1Max, r.stateUnit),
+          measured(r.x1Rms, r.stateUnit),
+          "x" + std::to_string(r.worstState + 1) + ": " + measured(r.worstMax, r.worstUnit),
+          measured(r.worstRms, r.worstUnit),
           withUnit(r.eeMax, "m"),
           withUnit(r.eeRms, "m"),
-          withUnit(r.maxAbsU, r.inputUnit),
-          withUnit(r.effort, effortUnit(r)),
+          measured(r.maxAbsU, r.inputUnit),
+          measured(r.effort, effortUnit(r)),
           r.nonOptimal < 0 ? "-" : std::to_string(r.nonOptimal),
           withUnit(r.lpMedianMicros, "us"),
-          withUnit(r.lpMaxMicros, "us")};
+          withUnit(r.lpMaxMicros, "us"),
+          r.exitCode < 0 ? "-" : std::to_string(r.exitCode),
+          samplesText(r)};
 }
 
 std::string csvField(const std::string& s) {
@@ -210,15 +217,17 @@ Comparison compareRuns(const std::vector<CompareInput>& runs) {
 void writeCompareCsv(std::ostream& out, const std::vector<CompareRow>& rows) {
   out << "run,scenario,x1_err_max,x1_err_rms,state_unit,worst_state,worst_err_max,worst_err_rms,worst_unit,"
          "ee_err_max_m,ee_err_rms_m,max_abs_u,effort,input_unit,effort_unit,non_optimal_samples,"
-         "lp_median_us,lp_max_us\n";
-  const auto g = [](double v) { return number(v, "%.17g"); };
+         "lp_median_us,lp_max_us,exit_code,samples_recorded,samples_planned\n";
+  const auto g = [](double v) { return number(v, "%.17g"); };  // blank: none (no end effector, no LP)
+  const auto m = measuredCsv;                                    // "nan": a NaN in the data
   for (const CompareRow& r : rows)
-    out << csvField(r.label) << ',' << csvField(r.scenario) << ',' << g(r.x1Max) << ',' << g(r.x1Rms) << ','
-        << csvField(r.stateUnit) << ",x" << r.worstState + 1 << ',' << g(r.worstMax) << ',' << g(r.worstRms) << ','
-        << csvField(r.worstUnit) << ',' << g(r.eeMax) << ',' << g(r.eeRms) << ',' << g(r.maxAbsU) << ','
-        << g(r.effort) << ',' << csvField(r.inputUnit) << ',' << csvField(effortUnit(r)) << ','
+    out << csvField(r.label) << ',' << csvField(r.scenario) << ',' << m(r.x1Max) << ',' << m(r.x1Rms) << ','
+        << csvField(r.stateUnit) << ",x" << r.worstState + 1 << ',' << m(r.worstMax) << ',' << m(r.worstRms) << ','
+        << csvField(r.worstUnit) << ',' << g(r.eeMax) << ',' << g(r.eeRms) << ',' << m(r.maxAbsU) << ','
+        << m(r.effort) << ',' << csvField(r.inputUnit) << ',' << csvField(effortUnit(r)) << ','
         << (r.nonOptimal < 0 ? "" : std::to_string(r.nonOptimal)) << ',' << g(r.lpMedianMicros) << ','
-        << g(r.lpMaxMicros) << '\n';
+        << g(r.lpMaxMicros) << ',' << (r.exitCode < 0 ? "" : std::to_string(r.exitCode)) << ',' << r.samples
+        << ',' << (r.samplesPlanned < 0 ? "" : std::to_string(r.samplesPlanned)) << '\n';
 }
 
 void writeCompareMarkdown(std::ostream& out, const std::vector<CompareRow>& rows) {

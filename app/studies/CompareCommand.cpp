@@ -4,6 +4,8 @@
 // exit 2 naming the file or the --run text, with no file written. The --run runs are then run one
 // after the other, their files in DIR (NAME = their --name, else runI-SCENARIO), then the
 // comparison of all of them (files first, then the runs) goes to DIR/compare.{csv,md,svg,png}.
+// A --run run that ends non-zero is compared too (its exit code and samples are in the table) and
+// makes compare's own exit code 4 (one failed) or 3 (LP failures only), with one line on stderr.
 #include <filesystem>
 #include <ostream>
 #include <sstream>
@@ -82,12 +84,18 @@ std::vector<OptionSpec> compareOptions() {
 int runCompareCommand(const OptionMap& given, std::ostream& out, std::ostream& err) {
   Comparison c;
   const int code = runComparison(given, out, err, &c);
-  if (code != kExitOk) return code;
+  if (code >= kExitSignalBase) return code;  // interrupted: nothing compared
   writeCompareMarkdown(out, c.rows);
   const auto dir = given.count("out") ? given.at("out") : compareOptions()[2].defaultText;
   out << "wrote " << (std::filesystem::path(dir) / "compare.csv").string()
       << ", compare.md, compare.svg and compare.png\n";
-  return kExitOk;
+  if (code != kExitOk) {
+    int failed = 0;
+    for (const CompareRow& r : c.rows) failed += r.exitCode > 0 ? 1 : 0;
+    err << "lpctl compare: " << failed << " of " << c.rows.size()
+        << " runs ended with a non-zero exit code (the table's exit code and samples columns say which)\n";
+  }
+  return code;
 }
 
 int runComparison(const OptionMap& given, std::ostream& out, std::ostream& err, Comparison* result) {
@@ -99,6 +107,7 @@ int runComparison(const OptionMap& given, std::ostream& out, std::ostream& err, 
   std::vector<CompareInput> inputs;
   for (const std::string& f : files) {
     readTrajectoryCsv(f);  // bad input before anything runs or is written
+    runInfoBeside(f);      // a folder where its NAME.json belongs
     inputs.push_back({std::filesystem::path(f).stem().string(), f});
   }
   std::vector<RunSpec> runs;
@@ -108,6 +117,7 @@ int runComparison(const OptionMap& given, std::ostream& out, std::ostream& err, 
                                 std::to_string(files.size() + runTexts.size()));
   prepareOutputFolder(dir);
 
+  int code = kExitOk;
   for (const RunSpec& r : runs) {
     RunRequest request;
     request.writeFiles = true;
@@ -121,11 +131,14 @@ int runComparison(const OptionMap& given, std::ostream& out, std::ostream& err, 
       return o.exitCode;
     }
     out << "ran " << r.text << " -> " << o.csvPath << " (exit code " << o.exitCode << ")\n";
-    inputs.push_back({r.text, o.csvPath});
+    inputs.push_back({r.text, o.csvPath, o.exitCode});
+    // The worst of the runs' codes: a failed run (4) outranks LP failures (3).
+    if (o.exitCode == kExitRunFailure) code = kExitRunFailure;
+    else if (o.exitCode != kExitOk && code == kExitOk) code = kExitLpFailure;
   }
   *result = compareRuns(inputs);
   writeComparisonFiles(*result, dir);
-  return kExitOk;
+  return code;
 }
 
 }  // namespace app

@@ -206,7 +206,9 @@ int runReportCommand(const OptionMap& given, std::ostream& out, std::ostream& er
     if (e.compare) {
       Comparison c;
       const int code = runComparison({{"run", join(runs, std::string(1, kValueSeparator))}, {"out", sub}}, log, runLog, &c);
-      if (code != kExitOk) return code;
+      // A run's non-zero exit is in the comparison's table (its exit code column); only a
+      // signal stops the report.
+      if (code >= kExitSignalBase) return code;
       std::string command = lpctl + " compare";
       for (const std::string& r : runs) command += " --run " + quote(r);
       command += " --out " + sub;
