@@ -77,11 +77,11 @@ std::string overview() {
   return os.str();
 }
 
-// What bare `lpctl` prints: three lines, the full overview is `lpctl --help`.
+// What bare `lpctl` prints: one line, as every bad input (README "Exit codes"): the usage and
+// where to look; the scenarios and the full overview are `lpctl --help`.
 std::string shortUsage() {
-  return "lpctl: missing scenario\n"
-         "Usage: lpctl <scenario> [options]   scenarios: " + joinNames(commands()) + "\n"
-         "       lpctl --help (overview), lpctl <scenario> --help (its options)\n";
+  return "lpctl: missing scenario (usage: lpctl <scenario> [options]; lpctl --help lists the scenarios, "
+         "lpctl <scenario> --help its options)\n";
 }
 
 constexpr unsigned kLineLength = 110;

@@ -99,13 +99,42 @@ std::string lpctlBinary() {
   return self.string();
 }
 
+// `word` as one shell word: as is when it holds only characters no shell treats specially, else
+// in single quotes (a ' inside as '\'').
+std::string shellWord(const std::string& word) {
+  const bool plain = !word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                                             "0123456789_-+.,:=/@%") == std::string::npos;
+  if (plain) return word;
+  std::string q = "'";
+  for (char c : word) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// One axis as --vary reads it back (app::parseVary): the values joined by ','; a list option's
+// values (they hold ',') joined by ';' when every list has as many entries ("weights=1,1;10,1"),
+// else (lists of different lengths, or one list) each list's entries joined by ';' and the lists
+// by ',' ("x=1;2,3" is "1,2" and "3").
+std::string varyText(const SweepAxis& a) {
+  const auto entries = [](const std::string& v) { return std::count(v.begin(), v.end(), ',') + 1; };
+  const bool lists = std::any_of(a.values.begin(), a.values.end(),
+                                 [](const std::string& v) { return v.find(',') != std::string::npos; });
+  // One list alone must be spelled "1;1" ("1,1" would be the two values 1 and 1).
+  const bool sameLength = a.values.size() > 1 && std::all_of(a.values.begin(), a.values.end(), [&](const std::string& v) {
+    return entries(v) == entries(a.values.front());
+  });
+  std::string s = a.name + "=";
+  for (std::size_t i = 0; i < a.values.size(); ++i) {
+    std::string v = a.values[i];
+    if (lists && !sameLength) std::replace(v.begin(), v.end(), ',', ';');
+    s += (i ? (lists && sameLength ? ";" : ",") : "") + v;
+  }
+  return s;
+}
+
 std::string sweepCommandText(const SweepGrid& grid) {
   std::string s = "lpctl sweep " + grid.scenario;
-  for (const SweepAxis& a : grid.axes) {
-    s += " --vary " + a.name + "=";
-    for (std::size_t i = 0; i < a.values.size(); ++i) s += (i ? "," : "") + a.values[i];
-  }
-  for (const auto& [name, value] : grid.base) s += " --" + name + " " + value;
+  for (const SweepAxis& a : grid.axes) s += " --vary " + shellWord(varyText(a));
+  for (const auto& [name, value] : grid.base) s += " --" + name + " " + shellWord(value);
   return s;
 }
 
@@ -275,8 +304,10 @@ int runSweepCommand(const OptionMap& given, std::ostream& out, std::ostream& err
   progress.finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out << "sweep " << folder.grid.scenario << ": " << folder.grid.size() << " points (" << counts.ran
-      << " run, " << counts.skipped << " already finished, " << counts.failed
-      << " ended with a non-zero exit code) with " << jobs << " job(s) in " << seconds << " s\n";
+      << " run, " << counts.skipped << " already finished, " << counts.failed + counts.skippedFailed
+      << " ended with a non-zero exit code";
+  if (counts.skippedFailed > 0) out << ", " << counts.skippedFailed << " of them earlier";
+  out << ") with " << jobs << " job(s) in " << seconds << " s\n";
   return mergeFolder(dir, folder, v.flag("plot"), "sweep", out, err);
 }
 

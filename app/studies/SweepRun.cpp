@@ -119,9 +119,12 @@ SweepRunCounts runSweepPoints(const std::string& dir, const SweepFolder& folder,
   std::vector<std::size_t> todo;
   SweepRunCounts counts;
   for (std::size_t i : indices) {
-    if (skipFinished && fs::exists(sweepPointPath(dir, i)))
+    if (skipFinished && fs::exists(sweepPointPath(dir, i))) {
       ++counts.skipped;
-    else
+      // Its exit code counts too: the sweep's exit code (3) covers every point, run now or before.
+      const std::string path = sweepPointPath(dir, i);
+      if (sweepRowFromJson(readJsonFile(path), path).exitCode != 0) ++counts.skippedFailed;
+    } else
       todo.push_back(i);
   }
   if (progress != nullptr) {

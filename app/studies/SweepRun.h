@@ -47,7 +47,8 @@ SweepFolder readSweepFolder(const std::string& dir);
 SweepRow runSweepPoint(const std::string& dir, const SweepFolder& folder, std::size_t index);
 
 struct SweepRunCounts {
-  std::size_t ran = 0, skipped = 0, failed = 0;  // failed: exit code != 0
+  std::size_t ran = 0, skipped = 0, failed = 0;  // failed: exit code != 0 (of the points run)
+  std::size_t skippedFailed = 0;                  // skipped points whose stored exit code != 0
 };
 // Runs `indices` (skipping those whose point file exists when `skipFinished`) in `jobs` threads.
 // `log` (may be null) gets one line per failing point; `progress` (may be null) counts the

@@ -74,6 +74,21 @@ std::string unitSuffix(const std::string& unit) {
   return s;
 }
 
+std::string axisUnit(const std::string& unit, const std::vector<std::string>& stateUnits,
+                     const std::string& inputUnit) {
+  const auto squared = [](const std::string& u) { return u.find('/') == std::string::npos ? u + "^2" : "(" + u + ")^2"; };
+  if (unit == "input units") return inputUnit;
+  if (unit == "input units^2") return squared(inputUnit);
+  if ((unit != "state units" && unit != "state units^2") || stateUnits.empty()) return unit;
+  const bool square = unit == "state units^2";
+  std::vector<std::string> distinct;
+  for (const std::string& u : stateUnits)
+    if (std::find(distinct.begin(), distinct.end(), u) == distinct.end()) distinct.push_back(u);
+  std::string s;
+  for (std::size_t i = 0; i < distinct.size(); ++i) s += (i ? ";" : "") + (square ? squared(distinct[i]) : distinct[i]);
+  return s;
+}
+
 SweepRow sweepRow(std::size_t index, const std::vector<std::string>& values, const RunOutcome& o) {
   SweepRow r;
   r.index = index;
@@ -190,7 +205,8 @@ SweepTable sweepTable(const SweepGrid& grid, const std::vector<SweepRow>& rows) 
 
   SweepTable t;
   t.header.push_back("point");
-  for (const SweepAxis& a : grid.axes) t.header.push_back(withUnit(a.name, a.unit));
+  for (const SweepAxis& a : grid.axes)
+    t.header.push_back(withUnit(a.name, widest == nullptr ? a.unit : axisUnit(a.unit, widest->stateUnits, widest->inputUnit)));
   for (std::size_t i = 0; i < n; ++i) {
     const std::string x = "x" + std::to_string(i + 1);
     t.header.push_back(withUnit(x + "_err_max", widest->stateUnits[i]));

@@ -67,6 +67,12 @@ bool isTimingColumn(const std::string& name);
 
 // "N m" -> "Nm", "N·m" -> "Nm": a unit as a column-name suffix.
 std::string unitSuffix(const std::string& unit);
+// The unit of a --vary column: an option group's generic unit made the scenario's own, from a
+// point's units: "input units" -> the input's ("N"), "state units" -> the states' distinct units
+// joined by ';' ("m;m/s" for the mass, "rad;rad/s" for the arm), "...^2" squared ("m^2;(m/s)^2");
+// any other unit as it is.
+std::string axisUnit(const std::string& unit, const std::vector<std::string>& stateUnits,
+                     const std::string& inputUnit);
 
 // CSV text of a table (comma-separated, a cell with ',' or '"' quoted), and back (throws
 // std::invalid_argument naming `source`).

@@ -102,6 +102,25 @@ struct Record {
   std::vector<std::pair<std::string, std::string>> pairs;  // (row name, number text)
 };
 
+// `text` with every byte outside printable ASCII (controls, DEL, bytes >= 0x80) as \xHH: a
+// message quotes the file's tokens, and a binary file's bytes would otherwise reach the terminal
+// raw (MPS names are ASCII).
+std::string printable(const std::string& text) {
+  static const char* const kHex = "0123456789abcdef";
+  std::string s;
+  for (const char ch : text) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c < 0x7f) {
+      s += ch;
+    } else {
+      s += "\\x";
+      s += kHex[c >> 4];
+      s += kHex[c & 0xf];
+    }
+  }
+  return s;
+}
+
 class Parser {
  public:
   Parser(const std::string& text, const std::string& source, MpsFormat format)
@@ -111,10 +130,10 @@ class Parser {
 
  private:
   [[noreturn]] void fail(const std::string& what) const {
-    throw MpsError(source_ + ":" + std::to_string(lineNo_) + ": " + what, lineNo_);
+    throw MpsError(source_ + ":" + std::to_string(lineNo_) + ": " + printable(what), lineNo_);
   }
   [[noreturn]] void failAt(int line, const std::string& what) const {
-    throw MpsError(source_ + ":" + std::to_string(line) + ": " + what, line);
+    throw MpsError(source_ + ":" + std::to_string(line) + ": " + printable(what), line);
   }
 
   void startSection(const std::string& line);

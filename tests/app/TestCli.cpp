@@ -85,7 +85,7 @@ TEST(CliBadInput, MissingOrUnknownScenario) {
   const CliRun none = runLpctl({});
   EXPECT_EQ(none.code, app::kExitBadInput);
   EXPECT_NE(none.err.find("missing scenario"), std::string::npos);
-  EXPECT_LE(std::count(none.err.begin(), none.err.end(), '\n'), 3) << none.err;  // short; --help has the rest
+  EXPECT_EQ(std::count(none.err.begin(), none.err.end(), '\n'), 1) << none.err;  // one line; --help has the rest
   EXPECT_NE(none.err.find("lpctl --help"), std::string::npos) << none.err;
   expectBadInput({"juggle"}, {"unknown scenario 'juggle'", "arm-circle"});
   expectBadInput({"--dt"}, {"unknown scenario '--dt'"});
