@@ -78,12 +78,18 @@ trajectories::ElbowBranch elbowOf(const OptionValues& v) {
 // Uniform samples per turn of the torque check (plus the reference's extreme-reach times, where
 // the needed torque peaks next to the workspace boundary); ~0.1 ms per sample at set-up.
 constexpr int kTorqueCheckSamplesPerTurn = 1000;
+// A circle whose joint reference needs more than this times --umax is refused. Below it the arm
+// saturates and falls behind, like the mass at 4.5 N, and the run shows by how much: a sweep over
+// --umax (the report's suggested study) must be able to go below the circle's need. Beyond it the
+// circle runs next to a singularity, where the needed torque grows without bound (3e-6 m from the
+// base: 3300 times the default 50 N·m), and the reference itself is meaningless for the arm.
+constexpr double kUnfollowableTorqueFactor = 100.0;
 
-// Rejects a circle whose joint reference needs more torque than the bound: the inverse dynamics
-// τ_d(t) = H(q_d) q̈_d + c(q_d, q̇_d) (Simbody's H and c at the reference state) must satisfy
-// |τ_d,i| <= umax at every sampled t of the run (one turn at most: the torque repeats with the
-// turn). That is the physical limit the controller cannot beat; the reach check (1e-6 (l1+l2)
-// from the singular circles) only keeps the inverse kinematics defined. Near the inner boundary
+// Rejects a circle whose joint reference needs far more torque than the bound: the inverse
+// dynamics τ_d(t) = H(q_d) q̈_d + c(q_d, q̇_d) (Simbody's H and c at the reference state) must
+// satisfy |τ_d,i| <= kUnfollowableTorqueFactor · umax at every sampled t of the run (one turn at
+// most: the torque repeats with the turn). The reach check (1e-6 (l1+l2) from the singular
+// circles) only keeps the inverse kinematics defined. Near the inner boundary
 // the joint rates grow like v/d (d: the circle's distance from it), near the outer one the elbow
 // must bend from straight, so the torque grows without bound there. Throws
 // std::invalid_argument naming --center and --radius, the worst time, distance and torque.
@@ -107,7 +113,7 @@ void requireFollowableTorque(const dynamics::TwoLinkArm& arm, const trajectories
     }
     if (!std::isfinite(m)) break;
   }
-  if (worst <= umax) return;
+  if (worst <= kUnfollowableTorqueFactor * umax) return;
   // The circle's nearest approach to either boundary circle of the workspace (at an extreme time).
   const trajectories::ArmGeometry& g = ref.geometry();
   const double inner = std::abs(g.l1 - g.l2), outer = g.l1 + g.l2;
@@ -127,8 +133,8 @@ void requireFollowableTorque(const dynamics::TwoLinkArm& arm, const trajectories
      << " m of the workspace's " << (nearInner ? "inner" : "outer") << " boundary (|p| = "
      << (nearInner ? "|l1-l2| = " : "l1+l2 = ") << (nearInner ? inner : outer)
      << " m, where the joint rates grow without bound) and its joint reference needs a torque of "
-     << worst << " N·m at t = " << tWorst << " s, above --umax " << numberText(umax)
-     << " N·m (period " << numberText(period) << " s; README \"The circle's torque check\")";
+     << worst << " N·m at t = " << tWorst << " s, more than " << numberText(kUnfollowableTorqueFactor)
+     << " times --umax " << numberText(umax) << " N·m (period " << numberText(period) << " s; README \"The circle's torque check\")";
   throw std::invalid_argument(os.str());
 }
 

@@ -212,18 +212,18 @@ TEST(ScenarioRun, FormulationSolverAndReferenceOptionsReachTheController) {
 // torque than --umax is bad input, exit 2, one line naming --center/--radius, the boundary the
 // circle comes near, its distance and the torque; one just inside the bound runs and tracks.
 TEST(ArmCircleTorqueCheck, RefusesCirclesTheArmCannotFollow) {
+  // Refused: the joint reference needs more than 100 times --umax (next to a singularity).
   const std::vector<std::pair<app::OptionMap, std::vector<std::string>>> cases{
       // 3e-6 m from the base: the tester's 4.0 m end-effector error, exit 0 before.
       {{{"center", "1,0"}, {"radius", "0.999997"}},
        {"--center 1,0 --radius 0.999997", "within 3e-06 m of the workspace's inner boundary", "166664 N·m",
-        "above --umax 50 N·m"}},
-      // 0.01 m from the base: 0.89 m end-effector error, exit 0 before.
-      {{{"center", "0.5,0"}, {"radius", "0.49"}}, {"--radius 0.49", "within 0.01 m", "inner boundary"}},
-      // 2.5e-6 m inside the outer boundary l1 + l2 = 2 m.
-      {{{"center", "0.5,0"}, {"radius", "1.4999975"}}, {"within 2.5e-06 m", "outer boundary"}},
-      {{{"center", "1,0"}, {"radius", "0.92"}}, {"within 0.08 m", "above --umax 50 N·m"}},
+        "more than 100 times --umax 50 N·m"}},
+      // 0.001 m from the base.
+      {{{"center", "0.5,0"}, {"radius", "0.499"}}, {"--radius 0.499", "within 0.001 m", "inner boundary"}},
+      // A circle that needs 1.3 N·m with a bound 100 times smaller.
+      {{{"umax", "0.01"}}, {"more than 100 times --umax 0.01 N·m"}},
       // arm-offset and arm-wall share the check.
-      {{{"scenario", "arm-offset"}, {"radius", "0.92"}}, {"--radius 0.92", "inner boundary"}}};
+      {{{"scenario", "arm-offset"}, {"center", "1,0"}, {"radius", "0.999997"}}, {"--radius 0.999997", "inner boundary"}}};
   for (const auto& [given, needles] : cases) {
     app::OptionMap options = given;
     const std::string name = options.count("scenario") ? options.at("scenario") : "arm-circle";
@@ -253,4 +253,20 @@ TEST(ArmCircleTorqueCheck, AcceptsANearBoundaryCircleWithinTheTorqueBound) {
       worst = std::max(worst, std::hypot(e(0, k) - e(2, k), e(1, k) - e(3, k)));
     EXPECT_LT(worst, 1e-3) << options.at("radius");
   }
+}
+
+TEST(ArmCircleTorqueCheck, ACircleNeedingMoreThanUmaxRunsSaturated) {
+  // 0.01 m from the base needs 1064 N·m (21 times the 50): the arm saturates and falls behind,
+  // which the run shows (a sweep over --umax must get there), instead of being refused.
+  const auto sc = shortRun("arm-circle", 2 * 3.141592653589793, {{"center", "0.5,0"}, {"radius", "0.49"}});
+  std::ostringstream err;
+  const app::RunResult r = sc->run(err);
+  EXPECT_EQ(r.end, app::RunEnd::kCompleted);
+  const Eigen::MatrixXd& u = r.record->input();
+  EXPECT_DOUBLE_EQ(u.cwiseAbs().maxCoeff(), 50.0);  // at the bound
+  const Eigen::MatrixXd& e = r.record->extras();
+  double worst = 0.0;
+  for (int k = 0; k < r.record->numSamples(); ++k)
+    worst = std::max(worst, std::hypot(e(0, k) - e(2, k), e(1, k) - e(3, k)));
+  EXPECT_GT(worst, 0.1) << "the saturated arm is expected to fall well behind";
 }
