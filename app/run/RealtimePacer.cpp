@@ -59,7 +59,7 @@ MemoryLock& memoryLock() {
   return lock;
 }
 
-std::string lockFailure(int err) {
+[[maybe_unused]] std::string lockFailure(int err) {  // unused where mlockall is a no-op
   std::string why = std::string("mlockall: ") + std::strerror(err);
   rlimit limit{};
   if (err == ENOMEM || err == EPERM) {
