@@ -78,7 +78,7 @@ ArmCircleReference::ArmCircleReference(CircleSpec spec, ArmGeometry geometry, El
   const double rMin = minReach(geometry), rMax = maxReach(geometry);
   for (double t : times) {
     const Eigen::Vector2d p = circle_.position(t);
-    const double d = p.norm();
+    const double d = std::hypot(p[0], p[1]);  // p.norm() squares: inf from |p| ~ 1e155 on
     if (d < rMin || d > rMax) {
       std::ostringstream msg;
       msg.precision(12);

@@ -103,8 +103,20 @@ void prepareOutputFolder(const std::string& dir) {
   }
   if (!fs::is_directory(dir, ec))
     throw std::invalid_argument("--out '" + dir + "': exists but is not a folder");
-  // Root may write where permissions say no, so ask the file system rather than the mode bits;
-  // the probe is a temporary like the real ones (removed by its destructor).
+  // Root may write where permissions say no, so ask the file system rather than the mode bits:
+  // with an unnamed file (O_TMPFILE), which leaves nothing behind even when a signal kills the
+  // process mid-check (a named probe did: seen once in CI as a stray .tmp after SIGTERM). Where
+  // the file system has no O_TMPFILE (procfs, some network file systems), with a named
+  // temporary like the real ones, removed at once.
+  const int fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0600);
+  if (fd >= 0) {
+    ::close(fd);
+    return;
+  }
+  const int openError = errno;
+  if (openError != EOPNOTSUPP && openError != EISDIR && openError != EINVAL)
+    throw std::invalid_argument("--out '" + dir + "': the output folder is not writable (" +
+                                std::strerror(openError) + ")");
   try {
     TemporaryFile probe((fs::path(dir) / ".lpctl-write-test").string());
   } catch (const std::runtime_error& e) {

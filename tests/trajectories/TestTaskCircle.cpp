@@ -153,6 +153,9 @@ TEST(ArmCircleReference, RejectsCirclesLeavingTheWorkspace) {
   EXPECT_NE(m.find("leaves the workspace"), std::string::npos) << m;
   EXPECT_NE(m.find("t=1.5707963"), std::string::npos) << m;
   EXPECT_NE(m.find("1.999998"), std::string::npos) << m;  // the accepted maximum reach
+  // A centre far out: the distance is finite in the message (|p|² overflowed to inf).
+  m = rejectionMessage(circle(1e300, 0.0, 0.5), g, 2 * kPi);
+  EXPECT_NE(m.find("is 1e+300 m from the base"), std::string::npos) << m;
 }
 
 TEST(ArmCircleReference, RejectsCirclesThroughTheInnerSingularity) {
