@@ -86,8 +86,7 @@ RunSummary summarize(const Recorder& rec, double dt, double umax) {
   const Eigen::MatrixXd& u = rec.input();
   for (int i = 0; i < r; ++i) {
     s.maxAbsInput[i] = maxAbsOf(u.data() + i, static_cast<std::size_t>(N), u.rows());  // row i
-    if (std::isnan(s.maxAbsInput[i]) || std::isnan(s.maxAbsU)) s.maxAbsU = std::nan("");
-    else s.maxAbsU = std::max(s.maxAbsU, s.maxAbsInput[i]);
+    s.maxAbsU = maxKeepingNan(s.maxAbsU, s.maxAbsInput[i]);
     if (N > 1) s.inputEffort[i] = u.row(i).head(N - 1).cwiseAbs().sum() * dt;
   }
   const double atBound = umax * (1.0 - 1e-9);

@@ -2,6 +2,8 @@
 // statistics), as written to NAME.json and used by the scenario regression tests.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <map>
 #include <string>
@@ -25,6 +27,8 @@ struct ErrorStats {
 ErrorStats errorStatsOf(const double* v, std::size_t n, std::ptrdiff_t stride = 1);
 // max |v_k| over those values, NaN when some v_k is NaN (std::max and Eigen's maxCoeff drop it).
 double maxAbsOf(const double* v, std::size_t n, std::ptrdiff_t stride = 1);
+// max(a, b) that keeps a NaN of either (std::max(a, NaN) returns a).
+inline double maxKeepingNan(double a, double b) { return std::isnan(a) || std::isnan(b) ? a + b : std::max(a, b); }
 
 struct RunSummary {
   int numSamples = 0;                  // K + 1 rows

@@ -62,8 +62,7 @@ CompareRow rowOf(const CompareInput& in, const TrajectoryColumns& c, const RunIn
   const double dt = c.t.size() > 1 ? c.t[1] - c.t[0] : 0.0;
   for (const auto& u : c.u) {
     // A non-finite u (a diverging run's last input) shows as nan / inf, not as a smaller max.
-    const double m = maxAbsOf(u.data(), u.size());
-    r.maxAbsU = std::isnan(m) || std::isnan(r.maxAbsU) ? m + r.maxAbsU : std::max(r.maxAbsU, m);
+    r.maxAbsU = maxKeepingNan(r.maxAbsU, maxAbsOf(u.data(), u.size()));
     for (std::size_t k = 0; k + 1 < u.size(); ++k) r.effort += std::fabs(u[k]) * dt;
   }
   r.nonOptimal = c.lpNonOptimal;
