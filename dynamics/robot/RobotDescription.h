@@ -68,6 +68,7 @@ struct RobotFrame {
   std::string name;
   int body = -1;
   Eigen::Isometry3d X_BF = Eigen::Isometry3d::Identity();  // the link frame in the body frame
+  int parentFrame = -1;  // the URDF parent link (index into frames), -1 for the root link
 };
 
 struct RobotDescription {
@@ -83,8 +84,8 @@ struct RobotDescription {
   int findFrame(const std::string& name) const;
   // Index into joints of the joint `name`, or -1.
   int findJoint(const std::string& name) const;
-  // The links no other link hangs from (by frame index, file order): a serial chain has one,
-  // the default tip link.
+  // The links no other link hangs from (frames no frame names as parentFrame; file order): a
+  // serial chain has one, the default tip link.
   std::vector<int> leafFrames() const;
 };
 

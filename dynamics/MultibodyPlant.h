@@ -1,0 +1,104 @@
+// dynamics::MultibodyPlant — any fixed-base robot (dynamics::RobotDescription) simulated by
+// Simbody under a zero-order-hold input (issue 19). The two-link arm (dynamics/TwoLinkArm.h) is
+// one model of it.
+//
+// Model: n movable joints (Pin about the joint axis for revolute/continuous, Slider along it for
+// prismatic, built as shared/simbody-notes.md "Robots from URDF" says), gravity g (m/s², ground
+// frame; zero adds no gravity element), viscous joint damping D = diag(damping), r actuated
+// joints (S: n × r selection, the columns the actuated joints' indices). Dynamics
+//   M(q) q̈ + c(q, q̇) + G(q) + D q̇ = S (u + d(t)),
+// with M from Simbody's calcM, c = C(q, q̇) q̇ from its residual force at zero acceleration and zero
+// applied force, G the generalized gravity force (minus Simbody's gravity mobility forces), d the
+// input disturbance (Plant::setDisturbance) added to the actuated joints' forces.
+//
+// State x = [q; q̇] (n + n: the joints in RobotDescription order), u = the actuated joints' forces
+// (r: N·m or N, in the order of `actuatedJoints`).
+// model() is the relinearisation at the current state (as the arm's):
+//   A = [0 I; 0 −M⁻¹D], B = [0; M⁻¹S], g = [0; −M⁻¹(c + G)].
+// A's sparsity pattern is fixed for a plant (the −M⁻¹D block is dense over the damped columns,
+// stored even where a value is zero); A is constant when no joint is damped.
+//
+// Queries at the current state, and *At(x) on a scratch Simbody state (the simulation is not
+// disturbed); frame queries take an index into description().frames. The *Into forms write
+// into caller storage sized once and allocate nothing in lpctl's code (Simbody's own allocations
+// inside calcM, the residual force and the station Jacobian are counted in the README).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "dynamics/Plant.h"
+#include "dynamics/robot/RobotDescription.h"
+
+namespace dynamics {
+
+struct MultibodyPlantOptions {
+  Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);  // m/s², ground frame (URDF: z up)
+  // Indices into description.joints of the actuated joints, in input order. Empty: every joint.
+  std::vector<int> actuatedJoints;
+  std::string name = "robot";  // Plant::name(), used in step() errors
+};
+
+class MultibodyPlant : public Plant {
+ public:
+  // Throws std::invalid_argument naming the joint or link when the description cannot be
+  // simulated: no joint, a zero axis, a non-finite number, a negative mass, an actuated index out
+  // of range or repeated, a movable joint whose subtree is massless (M singular), or a mass
+  // matrix that is not positive definite at q = 0. Starts at x = 0, t = 0.
+  MultibodyPlant(RobotDescription description, MultibodyPlantOptions options = {},
+                 IntegratorSettings settings = {});
+  ~MultibodyPlant() override;
+  MultibodyPlant(MultibodyPlant&&) noexcept;
+  MultibodyPlant& operator=(MultibodyPlant&&) noexcept;
+
+  std::string name() const override;
+  int numStates() const override;   // 2n
+  int numInputs() const override;   // r
+  int numJoints() const;            // n
+  void reset(const Eigen::VectorXd& x0, double t0) override;
+  void step(const Eigen::VectorXd& u) override;
+  const Eigen::VectorXd& state() const override;
+  void model(LinearModel* out) const override;
+  void modelAt(const Eigen::VectorXd& x, LinearModel* out) const override;
+  IntegratorStats integratorStats() const override;
+
+  const RobotDescription& description() const;
+  const MultibodyPlantOptions& options() const;
+  const std::vector<int>& actuatedJoints() const;  // never empty after construction
+
+  // At the current state (the state a step() left), all computed by Simbody:
+  Eigen::MatrixXd massMatrix() const;       // M(q), n × n
+  Eigen::VectorXd coriolis() const;         // c(q, q̇) = C(q, q̇) q̇, n
+  Eigen::VectorXd gravityForces() const;    // G(q), n (M q̈ + c + G + D q̇ = S u)
+  Eigen::Vector3d framePosition(int frame) const;             // origin of the frame in ground, m
+  Eigen::MatrixXd frameJacobian(int frame) const;             // ∂p/∂q (= ∂v/∂q̇), 3 × n
+  Eigen::Vector3d frameVelocity(int frame) const;             // m/s
+  double kineticEnergy() const;                               // J
+  double potentialEnergy() const;                             // J, gravity's (0 at z... = −m g·p_com)
+
+  // The same at an arbitrary state x (size 2n) on a scratch state. Throw std::invalid_argument
+  // on a wrong size or non-finite x.
+  Eigen::MatrixXd massMatrixAt(const Eigen::VectorXd& x) const;
+  Eigen::VectorXd coriolisAt(const Eigen::VectorXd& x) const;
+  Eigen::VectorXd gravityForcesAt(const Eigen::VectorXd& x) const;
+  Eigen::Vector3d framePositionAt(const Eigen::VectorXd& x, int frame) const;
+  Eigen::MatrixXd frameJacobianAt(const Eigen::VectorXd& x, int frame) const;
+  Eigen::Vector3d frameVelocityAt(const Eigen::VectorXd& x, int frame) const;
+  double kineticEnergyAt(const Eigen::VectorXd& x) const;
+  double potentialEnergyAt(const Eigen::VectorXd& x) const;
+
+  // Allocation-free forms for the control loop: the frame's position p (m) and Jacobian J
+  // (3 × n, resized once) at x — on the plant's current Simbody state when x equals state(),
+  // else on the scratch state. Only positions matter (q = x.head(n)).
+  void framePositionAndJacobianInto(const Eigen::VectorXd& x, int frame, Eigen::Vector3d* p,
+                                    Eigen::MatrixXd* J) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace dynamics
