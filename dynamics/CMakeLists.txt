@@ -1,5 +1,5 @@
 # dynamics: Simbody plants, sample-and-hold stepping, the continuous model at the current state.
-lpctl_add_library(dynamics dynamics SOURCES *.cpp detail/*.cpp
+lpctl_add_library(dynamics dynamics SOURCES *.cpp detail/*.cpp robot/*.cpp
   PUBLIC_LINK Eigen3::Eigen PRIVATE_LINK SimTKsimbody HEADER_EXCLUDE detail)
 # Debian's Simbody is built WITHOUT NDEBUG, and some of its inline classes change layout with
 # NDEBUG (SimTK::CacheEntryInfo has debug-only members in StateImpl.h). A Release TU that includes
