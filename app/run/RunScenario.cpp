@@ -36,7 +36,7 @@ RunResult PreparedScenario::run(std::ostream& log, ProgressBar* progress) {
   loop.controller = controller_.get();
   for (const auto& c : parts_.columns) loop.columns.push_back(c.get());
   if (SampleColumns* c = controller_->sampleColumns()) loop.columns.push_back(c);
-  loop.recordsLp = descriptor_->controller->solvesLp();
+  loop.recordsLp = recordsLp_;
   loop.x0 = simulation_.x0;
   loop.x0Offset = simulation_.x0Offset;
   loop.onLpFailure = onLpFailure_;
@@ -63,7 +63,7 @@ RunReport PreparedScenario::report(const RunSummary& summary, int exitCode) cons
   RunReport r;
   r.scenario = descriptor_->name;
   r.name = simulation_.name;
-  r.controller = descriptor_->controller->kind();
+  r.controller = controllerKind_;
   r.exitCode = exitCode;
   r.parameters = parameters_;
   r.summary = &summary;
@@ -83,10 +83,11 @@ std::unique_ptr<PreparedScenario> prepareScenario(const std::string& name, const
   std::unique_ptr<PreparedScenario> p(new PreparedScenario);
   p->descriptor_ = d;
   p->shape_ = d->shape(values);
-  p->simulation_ = simulationSettings(values, p->shape_.numStates, d->controller->solvesLp());
+  p->simulation_ = simulationSettings(values, p->shape_.numStates, d->controller->solvesLp(), d->umaxPerInput);
+  resolveInputBounds(*d, p->shape_, &p->simulation_);
   p->runMode_ = runMode(values);
   const std::unique_ptr<ControllerBuilder> controller =
-      d->controller->configure(values, p->shape_, p->simulation_.umax);
+      d->controller->configure(values, p->shape_, p->simulation_.inputBounds);
   const dynamics::IntegratorSettings integrator{p->simulation_.dt, p->simulation_.accuracy};
   p->parts_ = d->build(values, integrator, p->simulation_.duration);
   if (p->parts_.plant->numStates() != p->shape_.numStates ||
@@ -100,13 +101,22 @@ std::unique_ptr<PreparedScenario> prepareScenario(const std::string& name, const
   p->estimator_ = makeEstimator(est, p->shape_, *p->parts_.plant, *p->parts_.reference, p->simulation_.dt);
   if (std::unique_ptr<SampleColumns> c = estimationColumns(est, *p->parts_.plant, p->estimator_.get()))
     p->parts_.columns.push_back(std::move(c));
-  p->controller_ =
-      controller->build(*p->parts_.plant, *p->parts_.reference, p->parts_.constraints.get());
-  p->onLpFailure_ = controller->lpFailurePolicy();
+  const bool ownController = p->parts_.controller != nullptr;
+  if (ownController) {  // the scenario's own (robot --controller open-loop): no LP
+    p->controller_ = std::move(p->parts_.controller);
+    p->controllerKind_ = p->parts_.controllerKind;
+    p->recordsLp_ = false;
+  } else {
+    p->controller_ =
+        controller->build(*p->parts_.plant, *p->parts_.reference, p->parts_.constraints.get());
+    p->onLpFailure_ = controller->lpFailurePolicy();
+    p->controllerKind_ = d->controller->kind();
+    p->recordsLp_ = d->controller->solvesLp();
+  }
   p->parameters_ = Json::object();
   addSimulationParameters(p->simulation_, p->shape_.inputUnits.front(), &p->parameters_);
   p->parameters_.update(d->parameters(values));
-  controller->addParameters(&p->parameters_);
+  if (!ownController) controller->addParameters(&p->parameters_);
   addEstimationParameters(est, p->shape_, &p->parameters_);
   p->setupSeconds_ = std::chrono::duration<double>(Clock::now() - start).count();
   return p;

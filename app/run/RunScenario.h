@@ -116,6 +116,10 @@ class PreparedScenario {
   std::unique_ptr<KalmanFilter> estimator_;
   std::unique_ptr<Controller> controller_;
   LpFailurePolicy onLpFailure_ = LpFailurePolicy::kHold;
+  // The JSON's "controller" and whether the LP columns are recorded: the descriptor's group,
+  // or the scenario's own controller (ScenarioParts::controller, e.g. robot's open loop).
+  std::string controllerKind_;
+  bool recordsLp_ = false;
   const volatile std::sig_atomic_t* stopRequest_ = nullptr;
   Json parameters_;
   double setupSeconds_ = 0.0;

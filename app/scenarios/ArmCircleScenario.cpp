@@ -168,7 +168,14 @@ ScenarioDescriptor armCircleScenario() {
 
   d.shape = [](const OptionValues&) {
     // B = [0; H(q)⁻¹]: the horizon controller predicts with a = H⁻¹ u (factored inputs).
-    return PlantShape{4, 2, {"rad", "rad", "rad/s", "rad/s"}, {"N·m", "N·m"}, true, 2};
+    PlantShape shape;
+    shape.numStates = 4;
+    shape.numInputs = 2;
+    shape.stateUnits = {"rad", "rad", "rad/s", "rad/s"};
+    shape.inputUnits = {"N·m", "N·m"};
+    shape.factoredInputs = true;
+    shape.numPositions = 2;
+    return shape;
   };
   d.build = [](const OptionValues& v, const dynamics::IntegratorSettings& integrator, double duration) {
     const Eigen::Vector2d center = centerOf(v);

@@ -27,7 +27,12 @@ ScenarioDescriptor chainScenario() {
 
   d.shape = [](const OptionValues& v) {
     const int n = static_cast<int>(v.integer("order"));
-    return PlantShape{n, 1, std::vector<std::string>(n, "state units"), {"input units"}, false, 1};
+    PlantShape shape;
+    shape.numStates = n;
+    shape.numInputs = 1;
+    shape.stateUnits.assign(static_cast<size_t>(n), "state units");
+    shape.inputUnits = {"input units"};
+    return shape;
   };
   d.build = [](const OptionValues& v, const dynamics::IntegratorSettings& integrator, double) {
     const int n = static_cast<int>(v.integer("order"));

@@ -46,7 +46,7 @@ class ControllerOptions {
   // configuration. Throws std::invalid_argument naming the option and what was expected.
   virtual std::unique_ptr<ControllerBuilder> configure(const OptionValues& values,
                                                        const PlantShape& shape,
-                                                       double umax) const = 0;
+                                                       const std::vector<double>& inputBounds) const = 0;
 
  private:
   std::string kind_;

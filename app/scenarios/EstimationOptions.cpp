@@ -175,7 +175,8 @@ std::unique_ptr<KalmanFilter> makeEstimator(const EstimationSettings& s, const P
   k.processNoise = s.processNoise;
   k.disturbanceNoise = s.disturbanceNoise;
   k.measurementNoise = s.measurementNoise;
-  k.timeVarying = shape.factoredInputs;  // B = [0; H(q)⁻¹] changes with the state
+  // B = [0; H(q)⁻¹] (and for robots g) change with the state
+  k.timeVarying = shape.factoredInputs || shape.stateDependentModel;
   k.dt = dt;
   Eigen::VectorXd x0;
   reference.evaluate(0.0, &x0);
@@ -215,7 +216,7 @@ void addEstimationParameters(const EstimationSettings& s, const PlantShape& shap
   j["kalman_q"] = s.processNoise;
   if (s.estimateDisturbance) j["kalman_qd"] = s.disturbanceNoise;
   j["kalman_r"] = s.measurementNoise;
-  j["kalman_gain"] = shape.factoredInputs ? "time-varying" : "steady-state";
+  j["kalman_gain"] = shape.factoredInputs || shape.stateDependentModel ? "time-varying" : "steady-state";
 }
 
 }  // namespace app

@@ -171,12 +171,17 @@ class LpOptions final : public ControllerOptions {
   }
 
   std::unique_ptr<ControllerBuilder> configure(const OptionValues& v, const PlantShape& shape,
-                                               double umax) const override {
+                                               const std::vector<double>& inputBounds) const override {
     const int n = shape.numStates, r = shape.numInputs;
     LpControllerSettings s;
     s.weights = perStateOption(v, "weights", n, false, "one weight per state");
-    s.xLower = perStateOption(v, "xmin", n, true, "one lower state bound per state, or one for all");
-    s.xUpper = perStateOption(v, "xmax", n, true, "one upper state bound per state, or one for all");
+    // The model's state bounds (a URDF's joint limits) stand where --xmin / --xmax are not given.
+    s.xLower = !v.given("xmin") && !shape.stateLower.empty()
+                   ? Eigen::Map<const Eigen::VectorXd>(shape.stateLower.data(), n).eval()
+                   : perStateOption(v, "xmin", n, true, "one lower state bound per state, or one for all");
+    s.xUpper = !v.given("xmax") && !shape.stateUpper.empty()
+                   ? Eigen::Map<const Eigen::VectorXd>(shape.stateUpper.data(), n).eval()
+                   : perStateOption(v, "xmax", n, true, "one upper state bound per state, or one for all");
     for (int i = 0; i < n; ++i) {
       const std::string x = "x" + std::to_string(i + 1);
       if (s.xLower[i] > s.xUpper[i])
@@ -187,8 +192,9 @@ class LpOptions final : public ControllerOptions {
         throw std::invalid_argument("state bound for " + x +
                                     ": expected --xmin < +inf and --xmax > -inf");
     }
-    s.uLower = Eigen::VectorXd::Constant(r, -umax);
-    s.uUpper = Eigen::VectorXd::Constant(r, umax);
+    if (static_cast<int>(inputBounds.size()) != r) throw std::logic_error("LP controller: one input bound per input expected");
+    s.uUpper = Eigen::Map<const Eigen::VectorXd>(inputBounds.data(), r);
+    s.uLower = -s.uUpper;
     s.formulation = parseFormulation(v.text("formulation"), "--formulation");
     s.solver = v.text("solver");
     requireKnownSolver(s.solver, "--solver");

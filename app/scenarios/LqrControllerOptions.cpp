@@ -11,8 +11,8 @@ namespace {
 
 class LqrBuilder final : public ControllerBuilder {
  public:
-  LqrBuilder(Eigen::VectorXd q, double r, bool clip, int numInputs, double umax)
-      : q_(std::move(q)), r_(r), clip_(clip), numInputs_(numInputs), umax_(umax) {}
+  LqrBuilder(Eigen::VectorXd q, double r, bool clip, int numInputs, Eigen::VectorXd umax)
+      : q_(std::move(q)), r_(r), clip_(clip), numInputs_(numInputs), umax_(std::move(umax)) {}
 
   std::unique_ptr<Controller> build(dynamics::Plant& plant, const trajectories::Reference& reference,
                                     StateConstraints* constraints) override {
@@ -28,8 +28,7 @@ class LqrBuilder final : public ControllerBuilder {
     const Eigen::MatrixXd Q = q_.asDiagonal();
     const Eigen::MatrixXd R = r_ * Eigen::MatrixXd::Identity(numInputs_, numInputs_);
     gain_ = solveContinuousLqr(A, m.B, Q, R);
-    return std::make_unique<LqrController>(gain_, Eigen::VectorXd::Constant(numInputs_, -umax_),
-                                           Eigen::VectorXd::Constant(numInputs_, umax_), clip_);
+    return std::make_unique<LqrController>(gain_, -umax_, umax_, clip_);
   }
 
   void addParameters(Json* p) const override {
@@ -49,7 +48,7 @@ class LqrBuilder final : public ControllerBuilder {
   double r_;
   bool clip_;
   int numInputs_;
-  double umax_;
+  Eigen::VectorXd umax_;  // per input
   Eigen::MatrixXd gain_;
 };
 
@@ -67,10 +66,11 @@ class LqrOptions final : public ControllerOptions {
   }
 
   std::unique_ptr<ControllerBuilder> configure(const OptionValues& v, const PlantShape& shape,
-                                               double umax) const override {
+                                               const std::vector<double>& inputBounds) const override {
     return std::make_unique<LqrBuilder>(
         perStateOption(v, "lqr-q", shape.numStates, false, "diagonal of Q, one per state"),
-        v.number("lqr-r"), !v.flag("no-clip"), shape.numInputs, umax);
+        v.number("lqr-r"), !v.flag("no-clip"), shape.numInputs,
+        Eigen::Map<const Eigen::VectorXd>(inputBounds.data(), static_cast<Eigen::Index>(inputBounds.size())));
   }
 };
 

@@ -22,11 +22,19 @@ ScenarioDescriptor massScenario() {
   mass.maxNumber = dynamics::kMaxPlantParameter;
   d.options = {mass};
 
-  d.shape = [](const OptionValues&) { return PlantShape{2, 1, {"m", "m/s"}, {"N"}, false, 1}; };
+  d.shape = [](const OptionValues&) {
+    PlantShape shape;
+    shape.numStates = 2;
+    shape.numInputs = 1;
+    shape.stateUnits = {"m", "m/s"};
+    shape.inputUnits = {"N"};
+    return shape;
+  };
   d.build = [](const OptionValues& v, const dynamics::IntegratorSettings& integrator, double) {
-    return ScenarioParts{
-        std::make_unique<dynamics::PointMass>(v.number("mass"), integrator),
-        std::make_unique<trajectories::SinusoidStack>(trajectories::Sinusoid(5.0, 1.0), 2), {}, nullptr};
+    ScenarioParts parts;
+    parts.plant = std::make_unique<dynamics::PointMass>(v.number("mass"), integrator);
+    parts.reference = std::make_unique<trajectories::SinusoidStack>(trajectories::Sinusoid(5.0, 1.0), 2);
+    return parts;
   };
   d.parameters = [](const OptionValues& v) {
     return Json{{"mass_kg", v.number("mass")}, {"reference", "x_d = [5 sin t, 5 cos t] (m, m/s)"}};

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "app/cli/Options.h"
+#include "app/control/Controller.h"
 #include "app/control/StateConstraints.h"
 #include "app/output/RunJson.h"
 #include "app/run/SampleColumns.h"
@@ -40,6 +41,17 @@ struct PlantShape {
   // The position states, x_1..x_p (p = numPositions): what `--measure positions` measures (x1
   // for the mass and the chain, q = [θ1, θ2] for the arm).
   int numPositions = 1;
+  // The model (A, B, g) changes with the state (the arm, robots): a Kalman filter then
+  // propagates its covariance with the model at x̂ every sample (time-varying gain).
+  bool stateDependentModel = false;
+  // Bounds that come with the plant's model (a URDF's limits, issue 19), used where the option
+  // is not given: the input bound per input (|u_i| <= inputBounds[i]; +inf: none) for --umax of
+  // a descriptor with umaxPerInput, and the state bounds for --xmin / --xmax (n entries each, or
+  // empty: the option's default). `inputBoundSource[i]` names where input i's bound comes from
+  // (e.g. "joint 'shoulder' effort limit"), for the message when it is missing.
+  std::vector<double> inputBounds;
+  std::vector<std::string> inputBoundSource;
+  std::vector<double> stateLower, stateUpper;
 };
 
 // What build() makes for one run. The columns may refer to the plant and the reference (they are
@@ -51,6 +63,10 @@ struct ScenarioParts {
   // Linear constraints G x̂ ≤ h on predicted states (the arm's wall), or null. They make the LP
   // controller a horizon controller (also at --horizon 1, where they show as infeasible LPs).
   std::unique_ptr<StateConstraints> constraints;
+  // A controller that replaces the descriptor's controller group for this run (`robot
+  // --controller open-loop`), or null; `controllerKind` is then the JSON's "controller".
+  std::unique_ptr<Controller> controller;
+  std::string controllerKind;
 };
 
 struct ScenarioDescriptor {
@@ -70,6 +86,9 @@ struct ScenarioDescriptor {
   // text a user would give: {"umax", "50"}, {"weights", "10,10,1,1"}. The help shows them.
   std::map<std::string, std::string> defaults;
   std::vector<OptionSpec> options;  // the scenario's own options (plant, reference), help order
+  // --umax takes one value or one per input, and its default is the model's (PlantShape::
+  // inputBounds); otherwise --umax is one number for every input.
+  bool umaxPerInput = false;
 
   // n, r and units for the parsed values (all options of the scenario, defaults filled in).
   std::function<PlantShape(const OptionValues&)> shape;

@@ -1,5 +1,6 @@
 #include "app/scenarios/SimulationOptions.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -20,6 +21,13 @@ std::vector<OptionSpec> simulationOptions(const ScenarioDescriptor& scenario) {
   duration.note = "t = 0 .. duration in round(duration/dt) steps; the default is 2 pi";
   OptionSpec umax{"umax", OptionKind::kNumber, "10", scenario.inputUnit, "input bound |u_i| <= umax"};
   umax.rule = NumberRule::kPositive;
+  if (scenario.umaxPerInput) {
+    umax.kind = OptionKind::kNumberList;
+    umax.defaultText = "";
+    umax.valueName = "LIST";
+    umax.help = "input bounds |u_i| <= umax_i: one value for every input or one per input";
+    umax.note = "default: the model's effort limits";
+  }
   OptionSpec accuracy{"accuracy", OptionKind::kNumber, "1e-10", "", "Simbody integrator accuracy (relative)"};
   accuracy.rule = NumberRule::kPositive;
   accuracy.minNumber = dynamics::kMinAccuracy;  // tighter is below double precision's rounding
@@ -41,13 +49,19 @@ std::vector<OptionSpec> simulationOptions(const ScenarioDescriptor& scenario) {
   return {dt, duration, umax, accuracy, out, name, x0, x0Offset};
 }
 
-SimulationSettings simulationSettings(const OptionValues& v, int numStates, bool solvesLp) {
+SimulationSettings simulationSettings(const OptionValues& v, int numStates, bool solvesLp, bool umaxPerInput) {
   SimulationSettings s;
   s.name = v.text("name");
   s.outDir = v.text("out");
   s.dt = v.number("dt");
   s.duration = v.number("duration");
-  s.umax = v.number("umax");
+  if (umaxPerInput) {
+    if (v.has("umax")) s.umaxList = v.numbers("umax");
+    for (double u : s.umaxList) requireCarriedInputBound("--umax", u, solvesLp);
+    s.umax = s.umaxList.empty() ? lp::kInfiniteBound : *std::max_element(s.umaxList.begin(), s.umaxList.end());
+  } else {
+    s.umax = v.number("umax");
+  }
   s.accuracy = v.number("accuracy");
   const double steps = std::round(s.duration / s.dt);
   if (steps < 1.0)
@@ -59,7 +73,8 @@ SimulationSettings simulationSettings(const OptionValues& v, int numStates, bool
                                 numberText(kMaxRecordedValues) + " values, " + numberText(kMaxRecordedSteps) +
                                 " steps); expected a shorter run");
   s.numSamples = static_cast<int>(std::llround(s.duration / s.dt)) + 1;
-  requireCarriedInputBound("--umax", s.umax, solvesLp);
+  if (!umaxPerInput)
+    requireCarriedInputBound("--umax", s.umax, solvesLp);
   if (s.name.empty()) throw std::invalid_argument("--name must not be empty");
   if (s.name.find('/') != std::string::npos || s.name == "." || s.name == "..")
     throw std::invalid_argument("--name '" + s.name +
@@ -88,6 +103,36 @@ SimulationSettings simulationSettings(const OptionValues& v, int numStates, bool
   return s;
 }
 
+void resolveInputBounds(const ScenarioDescriptor& scenario, const PlantShape& shape, SimulationSettings* s) {
+  const size_t r = static_cast<size_t>(shape.numInputs);
+  if (!scenario.umaxPerInput) {
+    s->inputBounds.assign(r, s->umax);
+    return;
+  }
+  if (!s->umaxList.empty()) {
+    if (s->umaxList.size() != 1 && s->umaxList.size() != r)
+      throw std::invalid_argument("--umax must have 1 entry (every input) or " + std::to_string(r) +
+                                  " (one per input), got " + std::to_string(s->umaxList.size()));
+    s->inputBounds = s->umaxList.size() == 1 ? std::vector<double>(r, s->umaxList[0]) : s->umaxList;
+  } else {
+    if (shape.inputBounds.size() != r)
+      throw std::logic_error(scenario.name + ": the shape has no input bound per input");
+    s->inputBounds = shape.inputBounds;
+    for (size_t i = 0; i < r; ++i) {
+      if (lp::inputBoundCarried(s->inputBounds[i]) && std::isfinite(s->inputBounds[i])) continue;
+      const std::string source = i < shape.inputBoundSource.size() ? shape.inputBoundSource[i]
+                                                                   : "input u" + std::to_string(i + 1);
+      if (!std::isfinite(s->inputBounds[i]))
+        throw std::invalid_argument(source + " is missing: input u" + std::to_string(i + 1) +
+                                    " has no bound; give --umax (one value or one per input)");
+      throw std::invalid_argument(source + " " + numberText(s->inputBounds[i]) +
+                                  ": expected at most " + numberText(lp::kMaxFiniteInputBound) +
+                                  "; give --umax (one value or one per input)");
+    }
+  }
+  s->umax = *std::max_element(s->inputBounds.begin(), s->inputBounds.end());
+}
+
 void requireCarriedInputBound(const std::string& option, double value, bool solvesLp) {
   if (lp::inputBoundCarried(value)) return;
   // An LQR run solves no LP; it keeps the LP scenarios' rule so that one --umax means the same
@@ -108,6 +153,9 @@ void addSimulationParameters(const SimulationSettings& s, const std::string& uma
   j["steps"] = s.numSamples - 1;
   j["umax"] = s.umax;
   j["umax_unit"] = umaxUnit;
+  if (!s.inputBounds.empty() &&
+      std::any_of(s.inputBounds.begin(), s.inputBounds.end(), [&](double u) { return u != s.umax; }))
+    j["umax_per_input"] = s.inputBounds;
   j["integrator_accuracy"] = s.accuracy;
   j["out"] = s.outDir;
   if (!s.x0.empty()) {

@@ -27,6 +27,7 @@
 namespace app {
 
 struct ScenarioDescriptor;
+struct PlantShape;
 
 inline constexpr double kTwoPi = 6.283185307179586;
 
@@ -40,6 +41,11 @@ struct SimulationSettings {
   int numSamples = 0;         // K + 1 with K = round(duration / dt)
   // Start: x(0) = x0 when non-empty (n), else x_d(0) + x0Offset (n, or empty = on the reference).
   std::vector<double> x0, x0Offset;
+  // --umax of a descriptor with umaxPerInput as given (1 or r entries; empty: the model's).
+  std::vector<double> umaxList;
+  // The input bound per input, |u_i| <= inputBounds[i] (r entries; resolveInputBounds). umax
+  // is then the largest of them (the summary's and the plot's single bound).
+  std::vector<double> inputBounds;
 };
 
 std::vector<OptionSpec> simulationOptions(const ScenarioDescriptor& scenario);
@@ -49,8 +55,16 @@ std::vector<OptionSpec> simulationOptions(const ScenarioDescriptor& scenario);
 // record may hold for n states (app/run/Recorder.h), --umax in (1e6, 1e20) (see
 // requireCarriedInputBound), an empty or non-plain --name, an empty --out, --x0 / --x0-offset
 // without n finite entries, both given.
-// `solvesLp`: the scenario's controller solves LPs (the --umax message gives the reason that fits).
-SimulationSettings simulationSettings(const OptionValues& values, int numStates, bool solvesLp);
+// `solvesLp`: the scenario's controller solves LPs (the --umax message gives the reason that fits);
+// `umaxPerInput`: the descriptor's (--umax is a list, see resolveInputBounds).
+SimulationSettings simulationSettings(const OptionValues& values, int numStates, bool solvesLp,
+                                      bool umaxPerInput = false);
+
+// Fills s->inputBounds (r = shape.numInputs entries) and s->umax: --umax for every input, or for
+// a descriptor with umaxPerInput the list given (one entry for all or one per input) or else the
+// model's bounds (shape.inputBounds). Throws std::invalid_argument naming --umax: a list of
+// another length, or an input whose model has no bound (naming shape.inputBoundSource[i]).
+void resolveInputBounds(const ScenarioDescriptor& scenario, const PlantShape& shape, SimulationSettings* s);
 
 // The bound policy's check of an input-bound option (lp/tracking/TrackingLp.h): a finite input
 // bound must be at most lp::kMaxFiniteInputBound (1e6) in magnitude, and from lp::kInfiniteBound
@@ -61,7 +75,8 @@ SimulationSettings simulationSettings(const OptionValues& values, int numStates,
 void requireCarriedInputBound(const std::string& option, double value, bool solvesLp = true);
 
 // JSON parameters: dt_s, duration_s, samples, steps, umax, umax_unit, integrator_accuracy, out,
-// start (and x0 or x0_offset when the run does not start on the reference).
+// start (and x0 or x0_offset when the run does not start on the reference); with bounds that
+// differ between inputs also umax_per_input (the list; umax is then the largest).
 void addSimulationParameters(const SimulationSettings& s, const std::string& umaxUnit, Json* p);
 
 }  // namespace app
