@@ -9,6 +9,7 @@ packages=(
   cmake                          # 3.25
   pkg-config
   libsimbody-dev                 # Simbody 3.7: the plants
+  liburdfdom-dev                 # URDF robots (lpctl robot --urdf); pulls TinyXML and console_bridge
   libeigen3-dev                  # matrices throughout
   libboost-program-options-dev   # the lpctl command line
   nlohmann-json3-dev             # the run's JSON summary (writer, and tests read it back)
