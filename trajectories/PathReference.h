@@ -1,0 +1,85 @@
+// trajectories::PathReference — the joint-space reference x_d(t) = [q_d(t); q̇_d(t)] (size 2n) of
+// a task-space path: the tip follows TaskPath p(t) by inverse kinematics, solved once before the
+// run on a time grid.
+//
+// Construction (all the work; the kinematics are not kept):
+//   - Grid times t_k = (k·m)·dt, k = 0..K, m = samplesPerPoint, K = ⌈endTime / (m·dt)⌉: the very
+//     doubles the controller forms as sample times j·dt (ClosedLoop, HorizonController), so at
+//     every m-th sample x_d is exactly the grid value.
+//   - q_k = InverseKinematics(p(t_k)) seeded from q_{k−1} (least joint motion from it; q_0 from
+//     the given seed), within the joint limits.
+//   - q̇_k = J(q_k)⁺ ṗ(t_k): the minimum-norm joint rates (the pseudo-inverse drops directions
+//     with singular values below 1e-10·σ_max; a joint at its limit is not treated specially).
+//   - q̈_k = J⁺ (p̈(t_k) − J̇ q̇_k), J̇ q̇ by a central difference of J along q̇ (joint step
+//     6e-6 rad·(1 + |q|∞)/|q̇|∞: relative error ~1e-10; used by the torque check, not tracking).
+// Evaluation (no allocation once xd has size 2n; O(1) lookup):
+//   - between grid points, cubic Hermite interpolation of q from (q_k, q̇_k), (q_{k+1}, q̇_{k+1})
+//     with q̇_d its exact time derivative (so x_d is C¹ and consistent); q̈_d interpolated
+//     linearly between the q̈_k. At t = t_k exactly: q_k, q̇_k, q̈_k.
+//   - before t = 0: q_0 at rest; after t_K: q_K at rest (choose endTime ≥ the run's duration
+//     plus the prediction horizon).
+//   - taskPoint(t) is the path itself, p(t) (m), for the CSV's ee_*_ref columns.
+// Errors (std::invalid_argument, before the run), prefixed by the path's describe():
+//   "the path leaves the reachable set at t = T s (point X, Y, Z m: residual R m)"
+//   "the path needs joint 'NAME' beyond its limit at t = T s (point X, Y, Z m: 'NAME' would be
+//    at V, limits [LO, HI])"
+// and for bad arguments (sizes, non-finite seed, dt ≤ 0, m < 1, endTime < 0).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "trajectories/InverseKinematics.h"
+#include "trajectories/Reference.h"
+#include "trajectories/TaskPath.h"
+#include "trajectories/TipKinematics.h"
+
+namespace trajectories {
+
+struct PathGrid {
+  double dt = 1e-3;         // s, the controller's sample time
+  int samplesPerPoint = 1;  // grid step m·dt; 1: inverse kinematics at every sample time
+  double endTime = 0.0;     // s: the grid covers [0, endTime]
+};
+
+class PathReference : public Reference {
+ public:
+  // jointNames: numJoints() names for messages; seed: q near the first solution (e.g. the
+  // robot's initial posture; its branch is the one followed).
+  PathReference(std::unique_ptr<TaskPath> path, const TipKinematics& kinematics,
+                std::vector<std::string> jointNames, const Eigen::VectorXd& seed, PathGrid grid,
+                IkOptions ik = {});
+
+  int size() const override { return 2 * n_; }
+  void evaluate(double t, Eigen::VectorXd* xd) const override;
+  // q̈_d(t) (rad/s² or m/s²); resized to n if needed.
+  void jointAcceleration(double t, Eigen::VectorXd* qdd) const;
+  // p_d(t) (m, ground frame).
+  Eigen::Vector3d taskPoint(double t) const { return path_->position(t); }
+
+  const TaskPath& path() const { return *path_; }
+  int numJoints() const { return n_; }
+  int numGridPoints() const { return static_cast<int>(q_.cols()); }
+  double gridTime(int k) const;         // t_k (s)
+  double maxResidual() const { return maxResidual_; }  // m, worst |p(q_k) − p(t_k)| on the grid
+  // Grid values (n × (K+1)): positions, rates, accelerations.
+  const Eigen::MatrixXd& gridPositions() const { return q_; }
+  const Eigen::MatrixXd& gridVelocities() const { return qd_; }
+  const Eigen::MatrixXd& gridAccelerations() const { return qdd_; }
+
+ private:
+  // The grid interval [t_k, t_{k+1}] holding t (0 ≤ k ≤ K − 1), for 0 ≤ t ≤ t_K and K ≥ 1.
+  int interval(double t) const;
+
+  std::unique_ptr<TaskPath> path_;
+  std::vector<std::string> names_;
+  int n_;
+  PathGrid grid_;
+  Eigen::MatrixXd q_, qd_, qdd_;
+  double maxResidual_ = 0.0;
+};
+
+}  // namespace trajectories
