@@ -14,3 +14,10 @@ lpctl_add_library(app app STATIC INTERNAL
 add_executable(lpctl main.cpp)
 target_link_libraries(lpctl PRIVATE lpctl_app lpctl_warnings)
 install(TARGETS lpctl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The shipped robot models (issue 19): `--urdf models/ur5.urdf` also works away from the source
+# tree's root, and the installed lpctl finds them under share/lpctl/models.
+target_compile_definitions(lpctl_app PRIVATE
+  LPCTL_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+  LPCTL_INSTALLED_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/lpctl/models")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/lpctl/models
+        FILES_MATCHING PATTERN "*.urdf")

@@ -25,10 +25,11 @@ struct InputSchedule {
   Eigen::MatrixXd inputs;     // r × rows: column j is held from times[j]
 };
 
-// Reads `path` for `numInputs` inputs. Throws std::invalid_argument "PATH:LINE: ..." (one line)
-// naming what was wrong and what was expected: a missing or unreadable file, an empty file, a
-// header other than t,u1..ur, a row with another number of cells, a cell that is not a number,
-// a non-finite value, a time not above the previous row's, no data row.
+// Reads `path` for `numInputs` inputs (trajectories/TimeSeriesCsv.h's strict rules). Throws
+// std::invalid_argument "--input-file PATH:LINE: ..." (one line) naming what was wrong and what
+// was expected: a missing or unreadable file, an empty file, a header other than t,u1..ur, a row
+// with another number of cells, a cell that is not a number, a non-finite value, a time not
+// above the previous row's, no data row.
 InputSchedule readInputSchedule(const std::string& path, int numInputs);
 
 class OpenLoopController final : public Controller {

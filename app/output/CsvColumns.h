@@ -5,7 +5,8 @@
 //   t, x1..xn, xd1..xdn, u1..ur, <extra columns of the scenario, in order>,
 //   lp_status, lp_iterations, lp_time_us        (LP controllers only)
 //
-// Extra columns so far: the arm's end effector (ee_x, ee_y, ee_x_ref, ee_y_ref; m), arm-wall's
+// Extra columns so far: the arm's end effector (ee_x, ee_y, ee_x_ref, ee_y_ref; m), a robot's
+// (ee_x, ee_y, ee_z and with a path ee_x_ref, ee_y_ref, ee_z_ref; m), arm-wall's
 // wall_y (m), --on-infeasible soft's lp_soft_fallback, issue 11's d1..dr, y1..yp, xhat1..xhatn,
 // dhat1..dhatr (below).
 // A new column: name it here, produce it with an app::SampleColumns (app/run/SampleColumns.h)
@@ -34,6 +35,11 @@ inline constexpr const char* kEndEffectorXRef = "ee_x_ref";
 inline constexpr const char* kEndEffectorYRef = "ee_y_ref";
 inline constexpr std::array<const char*, 4> kEndEffector{kEndEffectorX, kEndEffectorY,
                                                          kEndEffectorXRef, kEndEffectorYRef};
+
+// Robots (issue 19): the tip link's origin in ground (ee_x, ee_y above, ee_z) and, with a
+// task-space path, its point on the path (ee_x_ref, ee_y_ref above, ee_z_ref), m.
+inline constexpr const char* kEndEffectorZ = "ee_z";
+inline constexpr const char* kEndEffectorZRef = "ee_z_ref";
 
 // arm-wall: the wall's height y (m); the end effector must stay at ee_y <= wall_y.
 inline constexpr const char* kWallY = "wall_y";

@@ -174,7 +174,9 @@ class LpOptions final : public ControllerOptions {
                                                const std::vector<double>& inputBounds) const override {
     const int n = shape.numStates, r = shape.numInputs;
     LpControllerSettings s;
-    s.weights = perStateOption(v, "weights", n, false, "one weight per state");
+    s.weights = !v.given("weights") && !shape.defaultWeights.empty()
+                    ? Eigen::Map<const Eigen::VectorXd>(shape.defaultWeights.data(), n).eval()
+                    : perStateOption(v, "weights", n, false, "one weight per state");
     // The model's state bounds (a URDF's joint limits) stand where --xmin / --xmax are not given.
     s.xLower = !v.given("xmin") && !shape.stateLower.empty()
                    ? Eigen::Map<const Eigen::VectorXd>(shape.stateLower.data(), n).eval()

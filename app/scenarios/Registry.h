@@ -52,6 +52,9 @@
   X(armOffsetScenario)     \
   X(armWallScenario)       \
   X(chainLongScenario)     \
+  X(robotScenario)         \
+  X(ur5CircleScenario)     \
+  X(cartpoleBalanceScenario) \
   /* add scenarios above this line */
 
 namespace app {

@@ -52,6 +52,9 @@ struct PlantShape {
   std::vector<double> inputBounds;
   std::vector<std::string> inputBoundSource;
   std::vector<double> stateLower, stateUpper;
+  // The LP weights where --weights is not given (n entries; empty: the option's default), e.g.
+  // a robot's 10 per joint position and 1 per joint speed whatever its joint count.
+  std::vector<double> defaultWeights;
 };
 
 // What build() makes for one run. The columns may refer to the plant and the reference (they are
