@@ -35,11 +35,15 @@ std::string describe(const char* kind, const std::string& name, int line) {
   return std::string(kind) + " '" + name + "' (line " + std::to_string(line) + ")";
 }
 
+// The shortest of 15 or 17 significant digits that reads back as v ("-0.1", not "-0.10000000000000001").
 std::string number(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
+  for (int digits : {15, 17}) {
+    std::ostringstream s;
+    s.precision(digits);
+    s << v;
+    if (digits == 17 || std::stod(s.str()) == v) return s.str();
+  }
+  return "";
 }
 
 // ---- The file's outline, read with TinyXML (urdfdom's maps are sorted by name) ---------------
@@ -127,7 +131,7 @@ Outline readOutline(const std::string& xml, const std::string& source) {
   TiXmlDocument doc;
   doc.Parse(xml.c_str());  // as urdfdom parses it
   if (doc.Error())
-    fail(source, "line " + std::to_string(doc.ErrorRow()),
+    fail(source, doc.ErrorRow() > 0 ? "line " + std::to_string(doc.ErrorRow()) : std::string("file"),
          std::string("not well-formed XML (") + doc.ErrorDesc() + "); expected a URDF <robot> document");
   const TiXmlElement* robot = doc.FirstChildElement("robot");
   if (!robot) fail(source, "file", "no <robot> element; expected a URDF document");
@@ -227,6 +231,7 @@ class CapturedLog : public console_bridge::OutputHandler {
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
     if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && messages_.size() < 3) messages_.push_back(text);
   }
+  bool empty() const { return messages_.empty(); }
   // The first messages (urdfdom logs the cause first, then each enclosing element), one line.
   std::string summary() const {
     std::string s;
@@ -259,7 +264,9 @@ urdf::ModelInterfaceSharedPtr parseWithUrdfdom(const std::string& xml, const std
     }
     console_bridge::restorePreviousOutputHandler();
   }
-  if (!model) fail(source, "robot", "rejected by urdfdom: " + captured.summary());
+  // urdfdom 3.0.1 logs some errors and still returns a model (a <mass value="nan"> leaves the
+  // link with mass 0): any error it logs refuses the file.
+  if (!model || !captured.empty()) fail(source, "robot", "rejected by urdfdom: " + captured.summary());
   return model;
 }
 
