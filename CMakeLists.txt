@@ -15,7 +15,7 @@ option(LPCTL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LPCTL_BUILD_BENCH "Build the benchmarks (Google Benchmark)" ON)
 option(LPCTL_WITH_REFERENCE_SOLVERS "Build the GLPK and CLP adapters (tests, benchmarks)" ON)
 option(LPCTL_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer (CI's second test run)" OFF)
-option(LPCTL_FUZZ "libFuzzer targets fuzz_mps, fuzz_config, fuzz_plot_csv (clang; implies LPCTL_SANITIZE)" OFF)
+option(LPCTL_FUZZ "libFuzzer targets fuzz_mps, fuzz_config, fuzz_plot_csv, fuzz_urdf (clang; implies LPCTL_SANITIZE)" OFF)
 
 # Sanitizers for every target of ours (Simbody, GLPK, CLP stay as installed): any report ends the
 # program (-fno-sanitize-recover=all), so a test or a fuzz input with undefined behaviour fails.

@@ -12,7 +12,7 @@ build=${1:?usage: scripts/fuzz.sh BUILD_DIR [SECONDS]}
 seconds=${2:-60}
 src="$(cd "$(dirname "$0")/.." && pwd)/tests/fuzz"
 failed=()
-for target in fuzz_mps fuzz_config fuzz_plot_csv; do
+for target in fuzz_mps fuzz_config fuzz_plot_csv fuzz_urdf; do
   work="$build/fuzz-work/$target"
   artifacts="$build/fuzz-artifacts/$target/"
   mkdir -p "$work" "$artifacts" "$src/regressions/$target"

@@ -1,0 +1,1 @@
+<robot name="x"><link name="a"/><link name="b"><inertial><mass value="nan"/></inertial></link><joint name="j" type="continuous"><parent link="a"/><child link="b"/></joint></robot>
