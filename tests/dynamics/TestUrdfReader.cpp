@@ -351,7 +351,8 @@ std::string inertial(const std::string& mass, const std::string& inertia, const 
 const std::string kLimit = R"(<limit lower="-1" upper="1" effort="1" velocity="1"/>)";
 std::string goodLink() { return inertial("1", kInertia); }
 
-// <robot> with `depth` nested elements inside (TinyXML's parser recurses once per level).
+// <robot> with `depth` nested elements inside (TinyXML's parser recurses once per level: 100000
+// levels overflow an 8 MB stack).
 std::string nested(int depth) {
   std::string xml = "<robot name=\"deep\">";
   for (int i = 0; i < depth; ++i) xml += "<a>";
@@ -387,6 +388,7 @@ std::vector<BadCase> badCases() {
       {"NoRobot", "<model name=\"x\"/>", {"no <robot> element"}},
       {"NulByte", std::string("<robot name=\"x\">\0</robot>", 25), {"NUL byte"}},
       {"DeepNesting", nested(300), {"line 1", "nested deeper than 256"}},
+      {"NestingThatOverflowsTinyXmlsStack", nested(100000), {"nested deeper than 256"}},
       {"UnknownJointType", robot(joint("helical", kLimit), goodLink()), {"joint 'j1' (line 4)", "unknown type 'helical'"}},
       {"NoJointType", robot(R"(<joint name="j1"><parent link="base"/><child link="l1"/></joint>)", goodLink()),
        {"joint 'j1'", "no type attribute"}},
