@@ -77,7 +77,9 @@ class MultibodyPlant : public Plant {
   Eigen::MatrixXd frameJacobian(int frame) const;             // ∂p/∂q (= ∂v/∂q̇), 3 × n
   Eigen::Vector3d frameVelocity(int frame) const;             // m/s
   double kineticEnergy() const;                               // J
-  double potentialEnergy() const;                             // J, gravity's (0 at z... = −m g·p_com)
+  // J: gravity's, V = −Σ m_b g·p_com,b (zero where every mass centre is at the ground origin's
+  // height; always 0 without gravity), so that G = ∂V/∂q.
+  double potentialEnergy() const;
 
   // The same at an arbitrary state x (size 2n) on a scratch state. Throw std::invalid_argument
   // on a wrong size or non-finite x.
@@ -95,6 +97,8 @@ class MultibodyPlant : public Plant {
   // else on the scratch state. Only positions matter (q = x.head(n)).
   void framePositionAndJacobianInto(const Eigen::VectorXd& x, int frame, Eigen::Vector3d* p,
                                     Eigen::MatrixXd* J) const;
+  // The Jacobian alone, on the same state as framePositionAndJacobianInto.
+  void frameJacobianInto(const Eigen::VectorXd& x, int frame, Eigen::MatrixXd* J) const;
 
  private:
   struct Impl;

@@ -18,7 +18,7 @@
 #include <memory>
 #include <string>
 
-#include "dynamics/Plant.h"
+#include "dynamics/MultibodyPlant.h"
 
 namespace dynamics {
 
@@ -30,7 +30,11 @@ struct TwoLinkArmParameters {
   double m2 = 1.0;  // kg, link 2 mass
 };
 
-class TwoLinkArm : public Plant {
+// One model of MultibodyPlant: MultibodyPlant(twoLinkArmDescription(l1, l2, m1, m2), gravity 0,
+// both joints actuated, name "arm"); state, stepping, model(), modelAt() and the disturbance are
+// MultibodyPlant's. This class adds the planar (x, y) views of the tip frame and the checks of
+// the arm's parameters; massMatrix() and coriolis() return fixed-size 2 × 2 / 2 results.
+class TwoLinkArm : public MultibodyPlant {
  public:
   // Throws std::invalid_argument, naming the parameter and the range, unless every parameter
   // and the inertia products m1·l1², m2·l2², m2·l1² lie in [kMinPlantParameter,
@@ -40,31 +44,22 @@ class TwoLinkArm : public Plant {
   TwoLinkArm(TwoLinkArm&&) noexcept;
   TwoLinkArm& operator=(TwoLinkArm&&) noexcept;
 
-  std::string name() const override { return "arm"; }
-  int numStates() const override { return 4; }
-  int numInputs() const override { return 2; }
-  void reset(const Eigen::VectorXd& x0, double t0) override;
-  void step(const Eigen::VectorXd& u) override;
-  const Eigen::VectorXd& state() const override;
-  void model(LinearModel* out) const override;
-  void modelAt(const Eigen::VectorXd& x, LinearModel* out) const override;
-  IntegratorStats integratorStats() const override;
-
   // At the current state, all computed by Simbody:
   Eigen::Matrix2d massMatrix() const;           // H(q), kg·m²
   Eigen::Vector2d coriolis() const;             // c(q, q̇) = C(q, q̇) q̇, N·m
   Eigen::Vector2d endEffectorPosition() const;  // tip of link 2 in ground (x, y), m
   // J = ∂p_GE/∂q, the end effector's Jacobian with respect to the joint angles (rows x, y;
-  // columns θ1, θ2; m/rad), from Simbody's SimbodyMatterSubsystem::calcStationJacobian (for Pin
-  // joints q̇ = u, so the speed Jacobian is the angle Jacobian). With endEffectorPosition() it
-  // linearises a task-space limit at the current sample: p(q) ≈ p(q_k) + J(q_k) (q − q_k), e.g.
-  // a wall p_y(q) ≤ wall_y as p_y(q_k) + J.row(1) (q − q_k) ≤ wall_y.
+  // columns θ1, θ2; m/rad), from Simbody's SimbodyMatterSubsystem::multiplyByStationJacobian
+  // (for Pin joints q̇ = u, so the speed Jacobian is the angle Jacobian). With
+  // endEffectorPosition() it linearises a task-space limit at the current sample:
+  // p(q) ≈ p(q_k) + J(q_k) (q − q_k), e.g. a wall p_y(q) ≤ wall_y as
+  // p_y(q_k) + J.row(1) (q − q_k) ≤ wall_y.
   // Cost at the current state (a step leaves it realized): position and Jacobian together about
   // 7.4 k instructions (≈ 0.6 µs, bench_dynamics), 8 heap allocations, all inside Simbody's
   // multiplyByStationJacobian (4 per column); the *At() form adds a scratch realize (≈ 17 k).
   Eigen::Matrix2d endEffectorJacobian() const;
   Eigen::Vector2d endEffectorVelocity() const;  // m/s, = J q̇
-  double kineticEnergy() const;                 // J
+  // kineticEnergy() (J) is MultibodyPlant's.
 
   // The same at an arbitrary state x (size 4) on a scratch Simbody state: the simulation is not
   // disturbed. Throw std::invalid_argument on a wrong size or non-finite x.
@@ -73,13 +68,14 @@ class TwoLinkArm : public Plant {
   Eigen::Vector2d endEffectorPositionAt(const Eigen::VectorXd& x) const;
   Eigen::Matrix2d endEffectorJacobianAt(const Eigen::VectorXd& x) const;
   Eigen::Vector2d endEffectorVelocityAt(const Eigen::VectorXd& x) const;
-  double kineticEnergyAt(const Eigen::VectorXd& x) const;
+  // kineticEnergyAt(x) is MultibodyPlant's.
 
-  const TwoLinkArmParameters& parameters() const;
+  const TwoLinkArmParameters& parameters() const { return p_; }
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  TwoLinkArmParameters p_;
+  int tip_;                        // index of the frame "tip" in description().frames
+  mutable Eigen::MatrixXd jacobian_;  // 3 × 2, sized once: the Jacobian queries allocate nothing
 };
 
 }  // namespace dynamics
