@@ -64,6 +64,12 @@ std::vector<Experiment> experiments() {
        "The report's one-step LP cannot correct a position offset (u reaches only the velocities); a "
        "multi-step horizon removes that limitation, and carries task-space constraints (the arm's wall).",
        {"mass-offset --name mass-offset", "arm-offset --name arm-offset", "arm-wall --name arm-wall"}, false},
+      {"robots", "Robots from URDF: the UR5 on a circle, the cart-pole balanced (this project's addition)",
+       "Any fixed-base robot from a URDF file, relinearised from Simbody's M(q), c(q, q') and G(q) at "
+       "every sample: the UR5 (models/ur5.urdf, gravity on) draws a 0.15 m circle in 4 s under the "
+       "receding-horizon LP; the cart-pole (models/cartpole.urdf) is balanced from 0.2 rad with the cart "
+       "kept within +-0.5 m, which the report's one-step LP cannot do.",
+       {"ur5-circle --name ur5-circle", "cartpole-balance --name cartpole-balance"}, false},
   };
 }
 

@@ -168,9 +168,9 @@ namespace {
 HorizonTrace recordHorizonTrace(const RuntimeStudyOptions& o, long order, long horizon) {
   OptionMap options{{"horizon", std::to_string(horizon)},
                     {"dt", numberText(o.dt)},
-                    {"umax", numberText(o.umax)},
                     {"duration", numberText(static_cast<double>(o.samples) * o.dt)},
                     {"solver", "simplex"}};
+  if (o.umaxGiven || o.scenario == "chain") options["umax"] = numberText(o.umax);
   const ScenarioDescriptor& d = *findScenario(o.scenario);
   const std::vector<OptionSpec> specs = scenarioOptions(d);
   if (std::any_of(specs.begin(), specs.end(), [](const OptionSpec& s) { return s.name == "order"; }))

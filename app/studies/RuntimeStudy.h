@@ -46,6 +46,10 @@ struct RuntimeStudyOptions {
   std::string outDir = "output";
   std::string scenario = "chain";    // an LP scenario of the registry
   std::vector<long> horizons{1};     // each in 1..lp::kMaxHorizon
+  // Issue 19: a --scenario other than chain takes its own --umax (a robot's effort limits) unless
+  // --umax is given (umaxGiven), and its own horizon unless --horizons is (horizonsGiven).
+  bool umaxGiven = true;
+  bool horizonsGiven = true;
 };
 
 // The study's checks of its options, the one place they are made (the command line only parses

@@ -5,6 +5,7 @@
 
 #include "app/cli/Command.h"
 #include "app/cli/ExitCodes.h"
+#include "app/scenarios/Registry.h"
 #include "app/output/OutputFiles.h"
 #include "app/output/Png.h"
 #include "app/output/ProgressBar.h"
@@ -39,13 +40,15 @@ std::vector<OptionSpec> runtimeStudyOptions() {
   OptionSpec solvers{"solvers", OptionKind::kTextList, "simplex,glpk,clp", "", "comma list of LP solvers"};
   solvers.valueName = "LIST";
   OptionSpec horizons{"horizons", OptionKind::kIntegerList, "1", "",
-                      "prediction horizons, comma list of integers in 1.." + std::to_string(lp::kMaxHorizon)};
+                      "prediction horizons, comma list of integers in 1.." + std::to_string(lp::kMaxHorizon) +
+                          " (a --scenario other than chain: its own horizon unless given)"};
   horizons.valueName = "LIST";
   return {orders,
           samples,
           solvers,
           {"formulation", OptionKind::kText, "compact", "", "LP form: standard or compact"},
-          {"umax", OptionKind::kNumber, "10", "input units", "input bound |u| <= umax, > 0"},
+          {"umax", OptionKind::kNumber, "10", "input units",
+           "input bound |u| <= umax, > 0 (a --scenario other than chain: its own unless given)"},
           {"dt", OptionKind::kNumber, "0.001", "s", "sample time, in (0, " + numberText(kMaxStudyDt) + "]"},
           {"out", OptionKind::kText, "output", "", "output folder for runtime_study.csv"},
           {"scenario", OptionKind::kText, "chain", "",
@@ -69,6 +72,15 @@ int runRuntimeStudyCommand(const OptionMap& given, std::ostream& out, std::ostre
   o.outDir = v.text("out");
   o.scenario = v.text("scenario");
   o.horizons = v.integers("horizons");
+  o.umaxGiven = v.given("umax");
+  o.horizonsGiven = v.given("horizons");
+  if (!o.horizonsGiven && o.scenario != "chain") {
+    // The scenario's own horizon (arm-offset's 50, ur5-circle's), as its runs use it.
+    if (const ScenarioDescriptor* d = findScenario(o.scenario)) {
+      const auto h = d->defaults.find("horizon");
+      if (h != d->defaults.end()) o.horizons = {parseInteger(h->second, "--horizons")};
+    }
+  }
   checkRuntimeStudyOptions(o);
   prepareOutputFolder(o.outDir);
   ProgressBar progress(err, ProgressBar::wanted(err, v.flag("quiet")), "runtime-study", 0, "configurations");
