@@ -57,10 +57,10 @@ std::vector<int> actuatedOf(const OptionValues& v, const dynamics::RobotDescript
 }
 
 int tipFrameOf(const OptionValues& v, const dynamics::RobotDescription& d) {
-  if (v.has("tip-link") && !v.text("tip-link").empty()) {
-    const int f = d.findFrame(v.text("tip-link"));
+  if (!optionalText(v, "tip-link").empty()) {
+    const int f = d.findFrame(optionalText(v, "tip-link"));
     if (f < 0)
-      throw std::invalid_argument("--tip-link '" + v.text("tip-link") + "' is not a link of " + d.source);
+      throw std::invalid_argument("--tip-link '" + optionalText(v, "tip-link") + "' is not a link of " + d.source);
     return f;
   }
   const std::vector<int> leaves = d.leafFrames();
@@ -100,6 +100,10 @@ Eigen::VectorXd postureOf(const OptionValues& v, const dynamics::RobotDescriptio
 
 }  // namespace
 
+std::string optionalText(const OptionValues& v, const std::string& name) {
+  return v.has(name) ? v.text(name) : std::string();
+}
+
 std::vector<OptionSpec> robotModelOptions(const std::string& urdfDefault) {
   OptionSpec urdf{"urdf", OptionKind::kText, urdfDefault, "", "the robot: a URDF file (fixed base)"};
   urdf.valueName = "FILE";
@@ -122,7 +126,7 @@ std::vector<OptionSpec> robotModelOptions(const std::string& urdfDefault) {
 
 RobotModel robotModelOf(const OptionValues& v) {
   RobotModel m;
-  const std::string& given = v.text("urdf");
+  const std::string given = optionalText(v, "urdf");
   if (given.empty())
     throw std::invalid_argument("--urdf FILE is required (a URDF file of a fixed-base robot, e.g. models/ur5.urdf)");
   m.urdfPath = resolveUrdfPath(given);

@@ -48,6 +48,9 @@ struct RobotModel {
 // the wrong length or not finite, a posture outside the joint limits.
 RobotModel robotModelOf(const OptionValues& values);
 
+// The text of an option that may have no value (an empty default): "" then.
+std::string optionalText(const OptionValues& values, const std::string& name);
+
 // The robots' options (above), for a descriptor's `options`; `urdfDefault` is --urdf's default.
 std::vector<OptionSpec> robotModelOptions(const std::string& urdfDefault);
 

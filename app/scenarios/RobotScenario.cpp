@@ -59,7 +59,7 @@ class TipColumns final : public SampleColumns {
     return n;
   }
   void record(const SampleContext& s, double* values) override {
-    plant_.framePositionAndJacobianInto(plant_.state(), frame_, &p_, nullptr);
+    plant_.framePositionAndJacobianInto(plant_.state(), frame_, &p_, &J_);
     for (int i = 0; i < 3; ++i) values[i] = p_[i];
     if (path_) {
       const Eigen::Vector3d r = path_->taskPoint(s.t);
@@ -72,6 +72,7 @@ class TipColumns final : public SampleColumns {
   int frame_;
   const trajectories::PathReference* path_;
   Eigen::Vector3d p_;
+  Eigen::MatrixXd J_;  // unused here (sized once by the plant)
 };
 
 // n·p_LINK ≤ D, linearised at x(k): n·(p + J (q − q_k)) ≤ D.
@@ -219,7 +220,7 @@ ScenarioDescriptor robotScenario() {
       throw std::invalid_argument("--controller '" + controller + "': expected lp or open-loop");
     if (v.given("input-file") && controller != "open-loop")
       throw std::invalid_argument("--input-file is for --controller open-loop");
-    if (!v.text("joint-reference").empty() && !v.text("path").empty())
+    if (!optionalText(v, "joint-reference").empty() && !optionalText(v, "path").empty())
       throw std::invalid_argument("--joint-reference and --path both given: expected one reference");
     const std::vector<double> bounds = robotInputBounds(model, v);
     auto plant = std::make_unique<dynamics::MultibodyPlant>(model.description, model.plantOptions, integrator);
@@ -233,30 +234,44 @@ ScenarioDescriptor robotScenario() {
     const trajectories::PathReference* pathRef = nullptr;
     std::function<void(double, Eigen::VectorXd*)> acceleration;
     std::string what;
-    if (!v.text("joint-reference").empty()) {
+    if (!optionalText(v, "joint-reference").empty()) {
       auto ref = std::make_unique<trajectories::JointReference>(
-          trajectories::JointReference::fromFile(v.text("joint-reference"), n));
+          trajectories::JointReference::fromFile(optionalText(v, "joint-reference"), n));
       const trajectories::JointReference* r = ref.get();
       acceleration = [r](double t, Eigen::VectorXd* a) { r->jointAcceleration(t, a); };
-      what = "--joint-reference " + v.text("joint-reference");
+      what = "--joint-reference " + optionalText(v, "joint-reference");
       parts.reference = std::move(ref);
-    } else if (!v.text("path").empty()) {
+    } else if (!optionalText(v, "path").empty()) {
       PlantTipKinematics kinematics(*plant, model.tipFrame);
       trajectories::PathGrid grid;
       grid.dt = integrator.sampleTime;
       grid.endTime = duration + lookAhead(v);
       std::unique_ptr<trajectories::TaskPath> taskPath;
       try {
-        taskPath = trajectories::parseTaskPath(v.text("path"));
+        taskPath = trajectories::parseTaskPath(optionalText(v, "path"));
       } catch (const std::invalid_argument& e) {
         const std::string m = e.what();
-        throw std::invalid_argument(m.rfind("--path", 0) == 0 ? m : "--path " + v.text("path") + ": " + m);
+        throw std::invalid_argument(m.rfind("--path", 0) == 0 ? m : "--path " + optionalText(v, "path") + ": " + m);
       }
-      auto ref = std::make_unique<trajectories::PathReference>(std::move(taskPath), kinematics,
-                                                              jointNames(model.description), start, grid);
+      // The seed may be a singular posture from which Newton's method cannot leave (a stretched
+      // arm: J's rows vanish along the arm), e.g. the default 0: then the seed moved by +0.1 and
+      // by −0.1 (rad or m) on every joint is tried, in that order (the first that reaches the
+      // path's first point is used; its branch is followed).
+      std::unique_ptr<trajectories::PathReference> ref;
+      const std::string spec = optionalText(v, "path");
+      for (double nudge : {0.0, 0.1, -0.1}) {
+        try {
+          ref = std::make_unique<trajectories::PathReference>(
+              nudge == 0.0 ? std::move(taskPath) : trajectories::parseTaskPath(spec), kinematics,
+              jointNames(model.description), start + Eigen::VectorXd::Constant(n, nudge), grid);
+          break;
+        } catch (const std::invalid_argument& e) {
+          if (nudge == -0.1 || std::string(e.what()).find("at t = 0 s") == std::string::npos) throw;
+        }
+      }
       pathRef = ref.get();
       acceleration = [pathRef](double t, Eigen::VectorXd* a) { pathRef->jointAcceleration(t, a); };
-      what = "--path " + v.text("path");
+      what = "--path " + optionalText(v, "path");
       parts.reference = std::move(ref);
     } else {
       parts.reference = std::make_unique<HoldReference>(start);
@@ -266,10 +281,10 @@ ScenarioDescriptor robotScenario() {
     if (controller == "lp")
       requireFollowableTorque(*plant, *parts.reference, acceleration, bounds, integrator.sampleTime, duration, what);
     parts.columns.push_back(std::make_unique<TipColumns>(*plant, model.tipFrame, pathRef));
-    if (!v.text("wall").empty()) parts.constraints = wallOf(v.text("wall"), *plant);
+    if (!optionalText(v, "wall").empty()) parts.constraints = wallOf(optionalText(v, "wall"), *plant);
     if (controller == "open-loop") {
       InputSchedule schedule;
-      if (!v.text("input-file").empty()) schedule = readInputSchedule(v.text("input-file"), model.numInputs());
+      if (!optionalText(v, "input-file").empty()) schedule = readInputSchedule(optionalText(v, "input-file"), model.numInputs());
       parts.controller = std::make_unique<OpenLoopController>(std::move(schedule), model.numInputs());
       parts.controllerKind = "open-loop";
     }
@@ -278,13 +293,13 @@ ScenarioDescriptor robotScenario() {
   };
   d.parameters = [](const OptionValues& v) {
     Json j = robotModelParameters(robotModelOf(v));
-    j["reference"] = !v.text("joint-reference").empty() ? "joint reference " + v.text("joint-reference")
-                     : !v.text("path").empty()          ? "task-space path " + v.text("path") +
+    j["reference"] = !optionalText(v, "joint-reference").empty() ? "joint reference " + optionalText(v, "joint-reference")
+                     : !optionalText(v, "path").empty()          ? "task-space path " + optionalText(v, "path") +
                                                      ", joint reference by inverse kinematics"
                                                         : "hold the initial posture";
-    if (!v.text("wall").empty()) j["wall"] = v.text("wall");
+    if (!optionalText(v, "wall").empty()) j["wall"] = optionalText(v, "wall");
     if (v.text("controller") == "open-loop")
-      j["input_file"] = v.text("input-file").empty() ? Json(nullptr) : Json(v.text("input-file"));
+      j["input_file"] = optionalText(v, "input-file").empty() ? Json(nullptr) : Json(optionalText(v, "input-file"));
     return j;
   };
   return d;
