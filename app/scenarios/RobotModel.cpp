@@ -154,9 +154,10 @@ PlantShape robotShapeOf(const RobotModel& m, const OptionValues& v) {
   s.numInputs = m.numInputs();
   s.numPositions = n;
   s.stateDependentModel = true;
-  bool damped = false;
-  for (const auto& j : d.joints) damped = damped || j.damping > 0.0;
-  s.factoredInputs = s.numInputs == n && !damped;
+  // Not factored inputs (B = [0; M⁻¹] as a = M⁻¹ u): on the UR5 the in-house simplex cycles
+  // on that form's sample-0 LP from H = 2 on (iteration limit; GLPK and CLP solve it), while
+  // the plain form (Δ = Γ B updated every sample) solves. Measured on `ur5-circle --horizon 2`.
+  s.factoredInputs = false;
   for (const auto& j : d.joints) s.stateUnits.push_back(j.positionUnit());
   for (const auto& j : d.joints) s.stateUnits.push_back(j.speedUnit());
   s.stateLower.resize(static_cast<size_t>(2 * n));

@@ -11,8 +11,8 @@ ScenarioDescriptor ur5CircleScenario() {
   d.name = "ur5-circle";
   d.summary = "receding-horizon LP on the UR5 (models/ur5.urdf, gravity on): tool on a 0.15 m circle, 4 s a turn";
   d.defaults["urdf"] = "models/ur5.urdf";
-  d.defaults["path"] = "circle:0.45,0.1,0.3,0.15,0,0,1,4";
-  d.defaults["posture"] = "0,-1.2,1.6,-1.9,-1.5708,0";
+  d.defaults["path"] = "circle:-0.45,-0.11,0.35,0.15,0,0,1,4";
+  d.defaults["posture"] = "0,-1.5708,1.5708,-1.5708,-1.5708,0";
   d.defaults["duration"] = "4";
   setHorizonDefaults(&d, "10", "0.01");
   return d;
