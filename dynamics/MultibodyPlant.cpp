@@ -316,8 +316,22 @@ struct MultibodyPlant::Impl {
     A.resize(2 * n, 2 * n);
     std::vector<Eigen::Triplet<double>> entries;
     for (int i = 0; i < n; ++i) entries.emplace_back(i, n + i, 1.0);
-    for (int j : damped)
-      for (int i = 0; i < n; ++i) entries.emplace_back(n + i, n + j, 0.0);
+    const bool taylor = options.linearization == ModelLinearization::kTaylor;
+    for (int c = 0; c < 2 * n; ++c) {
+      const bool denseColumn = taylor || (c >= n && std::find(damped.begin(), damped.end(), c - n) != damped.end());
+      if (denseColumn)
+        for (int i = 0; i < n; ++i) entries.emplace_back(n + i, c, 0.0);
+    }
+    lastInput.setZero(r);
+    if (taylor) {
+      fdScratch = state;
+      fdState.setZero(2 * n);
+      fdPlus.setZero(n);
+      fdMinus.setZero(n);
+      fdRhs.setZero(n);
+      fdBase.setZero(n);
+      Ataylor.setZero(2 * n, 2 * n);
+    }
     A.setFromTriplets(entries.begin(), entries.end());
     A.makeCompressed();
     (void)r;
@@ -415,8 +429,69 @@ struct MultibodyPlant::Impl {
     return G;
   }
 
+  // q̈ = M⁻¹(S u − (c + G) − D q̇) at the state xs (on fdScratch), into *qdd. Overwrites M, h.
+  void accelerationAt(const Eigen::VectorXd& xs, const Eigen::VectorXd& u, Eigen::VectorXd* qdd) const {
+    writeState(xs, fdScratch);
+    massMatrixOf(fdScratch);
+    residualOf(fdScratch, /*withGravity=*/true);
+    const int nj = n();
+    fdRhs = -h;
+    for (size_t k = 0; k < options.actuatedJoints.size(); ++k)
+      fdRhs[options.actuatedJoints[k]] += u[static_cast<Eigen::Index>(k)];
+    for (size_t k = 0; k < damped.size(); ++k) fdRhs[damped[k]] -= damping[k] * xs[nj + damped[k]];
+    llt.compute(M);
+    if (llt.info() != Eigen::Success)
+      throw std::runtime_error(options.name + ": the mass matrix is not positive definite at this state");
+    *qdd = fdRhs;
+    llt.solveInPlace(*qdd);
+  }
+
+  // The Taylor model (ModelLinearization::kTaylor) at Simbody state s, u = lastInput.
+  void taylorModelOf(const State& s, LinearModel* out) const {
+    const int nj = n();
+    const Vector& q = s.getQ();
+    const Vector& qd = s.getU();
+    for (int j = 0; j < nj; ++j) {
+      fdState[j] = q[qIndex[static_cast<size_t>(j)]];
+      fdState[nj + j] = qd[uIndex[static_cast<size_t>(j)]];
+    }
+    const Eigen::VectorXd xs = fdState;  // the expansion point (fdState is perturbed below)
+    // ε^(1/3) ≈ 6.1e-6: central differences balance truncation (h²) and rounding (ε/h).
+    constexpr double kRelativeStep = 6.0554544523933395e-06;
+    Ataylor.setZero();
+    for (int i = 0; i < nj; ++i) Ataylor(i, nj + i) = 1.0;
+    for (int c = 0; c < 2 * nj; ++c) {
+      const double step = kRelativeStep * (1.0 + std::abs(xs[c]));
+      fdState = xs;
+      fdState[c] = xs[c] + step;
+      accelerationAt(fdState, lastInput, &fdPlus);
+      fdState[c] = xs[c] - step;
+      accelerationAt(fdState, lastInput, &fdMinus);
+      Ataylor.block(nj, c, nj, 1) = (fdPlus - fdMinus) / (2.0 * step);
+    }
+    accelerationAt(xs, lastInput, &fdBase);  // leaves M (and llt) at xs
+    Minv.setIdentity();
+    llt.solveInPlace(Minv);
+    for (int c = 0; c < 2 * nj; ++c) {  // the fixed pattern: the identity and the lower half
+      double* v = A.valuePtr() + A.outerIndexPtr()[c];
+      const int count = A.outerIndexPtr()[c + 1] - A.outerIndexPtr()[c];
+      for (int k = 0; k < count; ++k) v[k] = Ataylor(A.innerIndexPtr()[A.outerIndexPtr()[c] + k], c);
+    }
+    detail::assignSparse(A, &out->A);
+    const int r = static_cast<int>(options.actuatedJoints.size());
+    detail::zeroed(&out->B, 2 * nj, r);
+    for (int k = 0; k < r; ++k)
+      out->B.col(k).tail(nj) = Minv.col(options.actuatedJoints[static_cast<size_t>(k)]);
+    // g = f(x, u) − A x − B u: the upper half (q̇ − I q̇) is exactly 0.
+    detail::zeroed(&out->g, 2 * nj);
+    out->g.tail(nj) = fdBase;
+    out->g.tail(nj).noalias() -= Ataylor.bottomRows(nj) * xs;
+    out->g.tail(nj).noalias() -= out->B.bottomRows(nj) * lastInput;
+  }
+
   // A = [0 I; 0 −M⁻¹D], B = [0; M⁻¹S], g = [0; −M⁻¹(c + G)] at Simbody state s.
   void modelOf(const State& s, LinearModel* out) const {
+    if (options.linearization == ModelLinearization::kTaylor) return taylorModelOf(s, out);
     massMatrixOf(s);
     residualOf(s, /*withGravity=*/true);
     const int nj = n();
@@ -536,6 +611,11 @@ struct MultibodyPlant::Impl {
   mutable Eigen::LLT<Eigen::MatrixXd> llt;
   mutable Eigen::SparseMatrix<double> A;
   Eigen::VectorXd x;
+  Eigen::VectorXd lastInput;  // u held over the last sample (0 after reset), r
+  // kTaylor's work storage, sized once.
+  mutable State fdScratch;
+  mutable Eigen::VectorXd fdState, fdPlus, fdMinus, fdRhs, fdBase;
+  mutable Eigen::MatrixXd Ataylor;
   // Messages of the size/finiteness checks, built once.
   std::string inputWhat, resetWhat, queryWhat;
 };
@@ -585,6 +665,7 @@ void MultibodyPlant::reset(const Eigen::VectorXd& x0, double t0) {
   if (!std::isfinite(t0))
     throw std::invalid_argument(impl_->options.name + " initial time t0 must be finite");
   impl_->restart(x0, t0);
+  impl_->lastInput.setZero();
   t0_ = t0;
   k_ = 0;
 }
@@ -599,6 +680,7 @@ void MultibodyPlant::step(const Eigen::VectorXd& u) {
     a.inputs[k].setMobilityForce(s, u[static_cast<Eigen::Index>(k)]);
   a.integ->advanceSample(*this, k_, tNext, disturbance_, a.disturbanceForce->terms());
   ++k_;
+  a.lastInput = u;
   a.readState();
 }
 

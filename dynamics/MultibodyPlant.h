@@ -14,9 +14,11 @@
 // State x = [q; q̇] (n + n: the joints in RobotDescription order), u = the actuated joints' forces
 // (r: N·m or N, in the order of `actuatedJoints`).
 // model() is the relinearisation at the current state (as the arm's):
-//   A = [0 I; 0 −M⁻¹D], B = [0; M⁻¹S], g = [0; −M⁻¹(c + G)].
+//   A = [0 I; 0 −M⁻¹D], B = [0; M⁻¹S], g = [0; −M⁻¹(c + G)],
+// or with MultibodyPlantOptions::linearization kTaylor the forward dynamics' Taylor expansion.
 // A's sparsity pattern is fixed for a plant (the −M⁻¹D block is dense over the damped columns,
-// stored even where a value is zero); A is constant when no joint is damped.
+// kTaylor's whole lower half is dense, stored even where a value is zero); A is constant when no
+// joint is damped (kRelinearized).
 //
 // Queries at the current state, and *At(x) on a scratch Simbody state (the simulation is not
 // disturbed); frame queries take an index into description().frames. The *Into forms write
@@ -35,11 +37,26 @@
 
 namespace dynamics {
 
+// What model() returns (issue 19).
+enum class ModelLinearization {
+  // The report's relinearisation: A = [0 I; 0 −M⁻¹D], B = [0; M⁻¹S], g = [0; −M⁻¹(c + G)] — exact
+  // for q̈ at the state, but A holds no ∂q̈/∂q: the change of gravity and of M with the posture
+  // over a horizon is not predicted (a cart-pole's model is then not even controllable).
+  kRelinearized,
+  // The first-order Taylor expansion of the forward dynamics f(x, u) = [q̇; M⁻¹(S u − c − G −
+  // D q̇)] at the state x and the input u held over the last sample (0 after reset()):
+  // A = ∂f/∂x (lower half by central differences, step ε^(1/3)·(1 + |x_j|)), B = [0; M⁻¹S] at x,
+  // g = f(x, u) − A x − B u, so ẋ = A x + B u + g equals f at (x, u) and follows it to first order
+  // around. Costs 4n more evaluations of M and c + G per model (n joints).
+  kTaylor,
+};
+
 struct MultibodyPlantOptions {
   Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);  // m/s², ground frame (URDF: z up)
   // Indices into description.joints of the actuated joints, in input order. Empty: every joint.
   std::vector<int> actuatedJoints;
   std::string name = "robot";  // Plant::name(), used in step() errors
+  ModelLinearization linearization = ModelLinearization::kRelinearized;
 };
 
 class MultibodyPlant : public Plant {

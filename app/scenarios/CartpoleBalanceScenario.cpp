@@ -17,7 +17,11 @@ ScenarioDescriptor cartpoleBalanceScenario() {
   d.defaults["xmin"] = "-0.5,-inf,-inf,-inf";
   d.defaults["xmax"] = "0.5,inf,inf,inf";
   d.defaults["duration"] = "5";
-  setHorizonDefaults(&d, "50", "0.02");
+  // The report's relinearised model has no d(q'')/dq: its cart-pole is not controllable (cart and
+  // pole accelerations are both proportional to the one force), so the LP can right the pole but
+  // not stop the cart. The Taylor model carries gravity's stiffness of the pole.
+  d.defaults["linearization"] = "taylor";
+  setHorizonDefaults(&d, "20", "0.05");
   return d;
 }
 

@@ -121,7 +121,11 @@ std::vector<OptionSpec> robotModelOptions(const std::string& urdfDefault) {
                      "the posture held without a reference, and the inverse kinematics' seed "
                      "(one per joint; default 0, or mid-limits where 0 is outside them)"};
   posture.valueName = "Q";
-  return {urdf, gravity, actuated, tip, posture};
+  OptionSpec linearization{"linearization", OptionKind::kText, "relinearized", "",
+                           "the controller's model: relinearized (the report's A = [0 I; 0 -M^-1 D] with "
+                           "the affine term at x(k)) or taylor (the forward dynamics' first-order Taylor "
+                           "expansion at x(k) and u(k-1): A holds d(q'')/dq, e.g. gravity's stiffness)"};
+  return {urdf, gravity, actuated, tip, posture, linearization};
 }
 
 RobotModel robotModelOf(const OptionValues& v) {
@@ -141,6 +145,10 @@ RobotModel robotModelOf(const OptionValues& v) {
   m.plantOptions.gravity = Eigen::Vector3d(g[0], g[1], g[2]);
   m.plantOptions.actuatedJoints = actuatedOf(v, m.description);
   m.plantOptions.name = m.description.name.empty() ? "robot" : m.description.name;
+  const std::string& lin = v.text("linearization");
+  if (lin == "relinearized") m.plantOptions.linearization = dynamics::ModelLinearization::kRelinearized;
+  else if (lin == "taylor") m.plantOptions.linearization = dynamics::ModelLinearization::kTaylor;
+  else throw std::invalid_argument("--linearization '" + lin + "': expected relinearized or taylor");
   m.tipFrame = tipFrameOf(v, m.description);
   m.posture = postureOf(v, m.description);
   return m;
@@ -248,6 +256,7 @@ Json robotModelParameters(const RobotModel& m) {
   j["tip_link"] = m.tipLink();
   j["gravity_m_s2"] = std::vector<double>{m.plantOptions.gravity.x(), m.plantOptions.gravity.y(),
                                           m.plantOptions.gravity.z()};
+  j["linearization"] = m.plantOptions.linearization == dynamics::ModelLinearization::kTaylor ? "taylor" : "relinearized";
   j["posture"] = std::vector<double>(m.posture.data(), m.posture.data() + m.posture.size());
   return j;
 }

@@ -10,6 +10,8 @@
 //   --tip-link NAME    the link whose origin is the end effector (default: the one leaf link)
 //   --posture Q        the posture held by default and the inverse kinematics' seed (n entries;
 //                      default: 0, or the middle of a joint's limits where 0 is outside them)
+//   --linearization L  relinearized (the report's model, default) or taylor (the forward
+//                      dynamics' Taylor expansion: dynamics::ModelLinearization)
 //
 // Limits become the LP's bounds (PlantShape): effort → |u_i| ≤ effort (--umax overrides), the
 // joint speed limits → |q̇_i| ≤ velocity, the position limits → lower ≤ q_i ≤ upper (continuous
