@@ -1,5 +1,6 @@
 #include "app/output/RunJson.h"
 
+#include <algorithm>
 #include <ostream>
 #include <stdexcept>
 
@@ -39,6 +40,22 @@ Json runTime(const RunTiming& tm, double csvWriteSeconds) {
               {"reference", tm.reference},   {"controller", tm.controller},
               {"recording", tm.recording},   {"csv_write", csvWriteSeconds},
               {"total", tm.setup + tm.loop + csvWriteSeconds}};
+}
+
+// Issue 19: the loop's cost split per sample, µs (wall clock; means over the samples recorded):
+// the plant's step (Simbody), the model (M, c, G and with the Taylor model its differences; with
+// an estimator also the filter), the reference, the controller, and of the controller the LP
+// solve itself (the lp block's mean) and the rest (discretisation, constraints' Jacobians, the LP
+// update), the recording; real_time_factor = dt·samples / loop.
+Json perSampleCost(const RunTiming& tm, const RunSummary& s, bool hasLp) {
+  const double n = std::max(1, s.numSamples), us = 1e6 / n;
+  Json j{{"plant_step", tm.plantStep * us}, {"model", tm.model * us},       {"reference", tm.reference * us},
+         {"controller", tm.controller * us}, {"recording", tm.recording * us}, {"loop", tm.loop * us}};
+  if (hasLp) {
+    j["lp_solve"] = s.lpMeanMicros;
+    j["controller_besides_lp"] = tm.controller * us - s.lpMeanMicros;
+  }
+  return j;
 }
 
 Json endBlock(const RunReport& r) {
@@ -140,6 +157,7 @@ Json runJson(const RunReport& report) {
                          {"steps_attempted", report.integrator.stepsAttempted},
                          {"realizations", report.integrator.realizations}};
   j["run_time_s"] = runTime(report.timing, report.csvWriteSeconds);
+  j["run_time_per_sample_us"] = perSampleCost(report.timing, sum, j.contains("lp"));
   j["samples_recorded"] = sum.numSamples;
   j["interrupted"] = report.end == RunEnd::kInterrupted;
   j["failed"] = report.end == RunEnd::kFailed;
