@@ -222,7 +222,10 @@ std::vector<SvgPanel> runPanels(const TrajectoryColumns& c, const RunInfo& info)
 
     SvgPanel pe = linePanel("End-effector position error |p - p_ref|", "t (s)", "error (m)");
     std::vector<double> d(c.t.size());
-    for (std::size_t k = 0; k < d.size(); ++k) d[k] = std::hypot(c.eeX[k] - c.eeXRef[k], c.eeY[k] - c.eeYRef[k]);
+    const bool z = c.eeZ.size() == d.size() && c.eeZRef.size() == d.size();  // robots: 3-D
+    for (std::size_t k = 0; k < d.size(); ++k)
+      d[k] = z ? std::hypot(c.eeX[k] - c.eeXRef[k], c.eeY[k] - c.eeYRef[k], c.eeZ[k] - c.eeZRef[k])
+               : std::hypot(c.eeX[k] - c.eeXRef[k], c.eeY[k] - c.eeYRef[k]);
     pe.series.push_back({"|p - p_ref|", kColors[1], c.t, d, false});
     panels.push_back(pe);
   }
@@ -283,6 +286,11 @@ TrajectoryColumns readTrajectoryCsv(const std::string& path) {
     dest[iey] = &c.eeY;
     dest[iexr] = &c.eeXRef;
     dest[ieyr] = &c.eeYRef;
+    const int iez = find(csv::kEndEffectorZ), iezr = find(csv::kEndEffectorZRef);
+    if (iez >= 0 && iezr >= 0) {
+      dest[iez] = &c.eeZ;
+      dest[iezr] = &c.eeZRef;
+    }
   }
   if (ilp >= 0) dest[ilp] = &c.lpTimeMicros;
   if (iwall >= 0) dest[iwall] = &c.wallY;

@@ -26,6 +26,7 @@ struct TrajectoryColumns {
   std::vector<std::vector<double>> x, xd;      // every state x_i and reference xd_i (x[0] = x1)
   std::vector<std::vector<double>> u;          // per input
   std::vector<double> eeX, eeY, eeXRef, eeYRef;  // end-effector columns (empty without)
+  std::vector<double> eeZ, eeZRef;                // robots' heights (empty without)
   std::vector<double> wallY;                    // arm-wall's wall_y (empty without)
   std::vector<double> lpTimeMicros;             // lp_time_us (empty without)
   int lpNonOptimal = -1;  // rows whose lp_status is not "optimal" (-1: no lp_status column)

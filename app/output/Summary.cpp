@@ -77,7 +77,12 @@ RunSummary summarize(const Recorder& rec, double dt, double umax) {
     s.hasEndEffector = true;
     const Eigen::MatrixXd& x = rec.extras();
     std::vector<double> d(static_cast<std::size_t>(N));
-    for (int k = 0; k < N; ++k) d[k] = std::hypot(x(ee[0], k) - x(ee[2], k), x(ee[1], k) - x(ee[3], k));
+    // Robots (issue 19) add the heights: the error is then the 3-D distance.
+    const int z = rec.extraIndex(csv::kEndEffectorZ), zRef = rec.extraIndex(csv::kEndEffectorZRef);
+    for (int k = 0; k < N; ++k)
+      d[k] = z >= 0 && zRef >= 0
+                 ? std::hypot(x(ee[0], k) - x(ee[2], k), x(ee[1], k) - x(ee[3], k), x(z, k) - x(zRef, k))
+                 : std::hypot(x(ee[0], k) - x(ee[2], k), x(ee[1], k) - x(ee[3], k));
     s.endEffectorError = errorStatsOf(d.data(), d.size());
   }
 
