@@ -326,6 +326,7 @@ struct MultibodyPlant::Impl {
     if (taylor) {
       fdScratch = state;
       fdState.setZero(2 * n);
+      fdPoint.setZero(2 * n);
       fdPlus.setZero(n);
       fdMinus.setZero(n);
       fdRhs.setZero(n);
@@ -455,7 +456,8 @@ struct MultibodyPlant::Impl {
       fdState[j] = q[qIndex[static_cast<size_t>(j)]];
       fdState[nj + j] = qd[uIndex[static_cast<size_t>(j)]];
     }
-    const Eigen::VectorXd xs = fdState;  // the expansion point (fdState is perturbed below)
+    fdPoint = fdState;  // the expansion point (fdState is perturbed below)
+    const Eigen::VectorXd& xs = fdPoint;
     // ε^(1/3) ≈ 6.1e-6: central differences balance truncation (h²) and rounding (ε/h).
     constexpr double kRelativeStep = 6.0554544523933395e-06;
     Ataylor.setZero();
@@ -614,7 +616,7 @@ struct MultibodyPlant::Impl {
   Eigen::VectorXd lastInput;  // u held over the last sample (0 after reset), r
   // kTaylor's work storage, sized once.
   mutable State fdScratch;
-  mutable Eigen::VectorXd fdState, fdPlus, fdMinus, fdRhs, fdBase;
+  mutable Eigen::VectorXd fdState, fdPoint, fdPlus, fdMinus, fdRhs, fdBase;
   mutable Eigen::MatrixXd Ataylor;
   // Messages of the size/finiteness checks, built once.
   std::string inputWhat, resetWhat, queryWhat;
