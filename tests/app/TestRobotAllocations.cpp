@@ -1,0 +1,80 @@
+// Issue 19: no heap allocation per sample in lpctl's own code on a robot's loop. A robot's
+// sample allocates only inside Simbody (its forward dynamics in the integrator, calcM, the
+// residual force, the station Jacobian; counted and named in dynamics/MultibodyPlant.h), so the
+// whole closed loop of a robot scenario must allocate per sample exactly what the same Simbody
+// calls allocate on their own: the loop's per-sample count (from the difference of two run
+// lengths) equals that of a bare MultibodyPlant doing the sample's Simbody work (one step, one
+// model, one tip position for the CSV, one wall linearisation with --wall).
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "AppAllocations.h"
+#include "app/run/RunScenario.h"
+#include "dynamics/MultibodyPlant.h"
+#include "dynamics/robot/UrdfReader.h"
+
+namespace {
+
+std::string modelPath(const std::string& file) { return std::string(LPCTL_SOURCE_DIR) + "/models/" + file; }
+
+struct LoopRun {
+  long allocations = 0;     // during PreparedScenario::run() (its preparation excluded)
+  Eigen::MatrixXd x, u;     // the record: states and inputs, one column per sample
+};
+
+LoopRun runLoop(const std::string& scenario, app::OptionMap options, int samples) {
+  options["duration"] = std::to_string(samples - 1) + "e-3";
+  const auto p = app::prepareScenario(scenario, options);
+  std::ostringstream log;
+  const long before = lpctl_test::appAllocations();
+  app::RunResult r = p->run(log);
+  LoopRun out;
+  out.allocations = lpctl_test::appAllocations() - before;
+  EXPECT_EQ(r.end, app::RunEnd::kCompleted) << log.str();
+  out.x = r.record->state();
+  out.u = r.record->input();
+  return out;
+}
+
+// Simbody's allocations in samples [from, to) of the loop's own work replayed on a bare plant
+// from the same start with the same inputs (so the integrator takes the same steps): the model
+// at x(k), `tipQueries` position-and-Jacobian queries of the tip at x(k), the step.
+long simbodyAllocations(const std::string& file, const LoopRun& loop, int tipQueries, int from, int to) {
+  dynamics::MultibodyPlant plant(dynamics::readUrdfFile(modelPath(file)), dynamics::MultibodyPlantOptions{});
+  const int tip = plant.description().leafFrames().front();
+  plant.reset(loop.x.col(0), 0.0);
+  dynamics::LinearModel m;
+  Eigen::Vector3d p;
+  Eigen::MatrixXd J;
+  Eigen::VectorXd u(plant.numInputs());
+  long counted = 0;
+  for (int k = 0; k < to; ++k) {
+    EXPECT_LE((plant.state() - loop.x.col(k)).lpNorm<Eigen::Infinity>(), 1e-12) << "replay left the loop at " << k;
+    u = loop.u.col(k);
+    const long before = lpctl_test::appAllocations();
+    plant.model(&m);
+    for (int q = 0; q < tipQueries; ++q) plant.framePositionAndJacobianInto(plant.state(), tip, &p, &J);
+    plant.step(u);
+    if (k >= from) counted += lpctl_test::appAllocations() - before;
+  }
+  return counted;
+}
+
+TEST(RobotAllocations, TheLoopAllocatesOnlyInsideSimbody) {
+  // The one-step LP (the horizon controller still allocates per sample: issue 20), holding the
+  // UR5's posture under gravity from 0.01 rad off, the tool's position recorded every sample.
+  const app::OptionMap options{{"horizon", "1"}, {"path", ""},
+                               {"posture", "0,-1.5708,1.5708,-1.5708,-1.5708,0"},
+                               {"x0-offset", "0.01,0.01,0.01,0.01,0.01,0.01,0,0,0,0,0,0"}};
+  const int n1 = 40, n2 = 80;
+  const LoopRun shorter = runLoop("ur5-circle", options, n1), longer = runLoop("ur5-circle", options, n2);
+  const long loop = longer.allocations - shorter.allocations;  // samples n1 .. n2 - 1
+  const long simbody = simbodyAllocations("ur5.urdf", longer, 1, n1 - 1, n2 - 1);
+  EXPECT_GT(simbody, 0);  // Simbody does allocate (so the count is of something)
+  EXPECT_EQ(loop, simbody) << "allocations over samples " << n1 << ".." << n2 - 1 << ": loop " << loop
+                           << ", Simbody's own in the same calls " << simbody;
+}
+
+}  // namespace
