@@ -167,8 +167,19 @@ void KalmanFilter::correct(const Eigen::VectorXd& y) {
 void KalmanFilter::useModel(dynamics::LinearModel* model) {
   const int n = s_.numStates;
   if (model->A.nonZeros() != aValues_.size() ||
-      Eigen::Map<const Eigen::VectorXd>(model->A.valuePtr(), model->A.nonZeros()) != aValues_)
-    throw std::logic_error("KalmanFilter: the plant's A changed; the filter assumes a constant A");
+      Eigen::Map<const Eigen::VectorXd>(model->A.valuePtr(), model->A.nonZeros()) != aValues_) {
+    if (!s_.timeVarying)
+      throw std::logic_error("KalmanFilter: the plant's A changed; the steady-state filter assumes a constant A");
+    // A robot's Taylor model (issue 19): A changes with the state, so Φ and Γ are discretised
+    // anew (this allocates; the relinearised models keep A constant and never get here).
+    lp::DiscreteModel unit;
+    lp::discretize(lp::Discretization::kZeroOrderHold, model->A, MatrixXd::Identity(n, n), Eigen::VectorXd(),
+                   s_.dt, &unit);
+    phi_ = unit.phi;
+    gamma_ = unit.delta;
+    F_.topLeftCorner(n, n) = phi_;
+    aValues_ = Eigen::Map<const Eigen::VectorXd>(model->A.valuePtr(), model->A.nonZeros());
+  }
   if (s_.timeVarying) {
     delta_.noalias() = gamma_ * model->B;
     if (model->g.size() == n) c_.noalias() = gamma_ * model->g;

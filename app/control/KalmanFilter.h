@@ -12,8 +12,10 @@
 //
 // Gain: steady state for the LTI plants (one discrete Riccati equation solved at set-up, then
 // x̂ costs one n × n product per sample); time-varying for a plant whose B changes with the state
-// (the arm: PlantShape::factoredInputs), whose covariance is propagated every sample with the
-// model at x̂ (P starts at the steady-state P of the model at the start).
+// (the arm: PlantShape::factoredInputs; robots: PlantShape::stateDependentModel), whose covariance
+// is propagated every sample with the model at x̂ (P starts at the steady-state P of the model at
+// the start); a time-varying filter also follows a changing A (a robot's Taylor model: Φ and Γ
+// discretised anew in useModel(), which then allocates).
 //
 // Per sample k (app/run/ClosedLoop.h):
 //   correct(y(k))        x̂(k|k) = x̂(k|k−1) + L (y − x̂_{1..p}(k|k−1)), d̂ likewise;
