@@ -15,9 +15,11 @@
 
 #include "dynamics/InputDisturbance.h"
 #include "dynamics/IntegratorChain.h"
+#include "dynamics/MultibodyPlant.h"
 #include "dynamics/PointMass.h"
 #include "dynamics/TwoLinkArm.h"
 #include "DynamicsTestSupport.h"
+#include "RobotModels.h"
 
 // ---- Counting malloc hook (whole process; operator new, Eigen and SimTK all end in malloc) ---
 #include "tests/support/CountingMalloc.h"
@@ -271,6 +273,56 @@ TEST(MersonStepper, EndEffectorJacobianAllocatesOnlyInsideSimbody) {
     ASSERT_LE(allocations() - a0, kPerJacobian) << "sample " << k;
   }
   EXPECT_TRUE(sum.allFinite());
+}
+
+TEST(MersonStepper, RobotSamplesAndModelsAllocateOnlyInsideSimbody) {
+  // A UR5-like arm (n = 6: the Cholesky path of model()) with gravity, damping on every joint,
+  // two passive joints and a disturbance: a sample allocates only Simbody's 2 per forward-
+  // dynamics evaluation; model() only Simbody's own temporaries, measured (Simbody 3.7) as
+  // 3n + 4 inside calcM() and 10 inside calcResidualForceIgnoringConstraints() (gravity's body
+  // forces are cached by the realize); the tip's position and Jacobian only the 4 per column
+  // inside multiplyByStationJacobian.
+  for (const char* spec : {"none", "sin:0.5:3", "step:0.0525:1"}) {
+    dynamics::RobotDescription d = robottest::ur5LikeRobot();
+    for (auto& j : d.joints) j.damping = 0.05;
+    dynamics::MultibodyPlantOptions o;
+    o.actuatedJoints = {0, 1, 2, 3};
+    dynamics::MultibodyPlant robot(d, o);
+    const int n = robot.numJoints();
+    if (std::string(spec) != "none")
+      robot.setDisturbance(dynamics::parseInputDisturbance(spec, 4, 4));
+    const Eigen::VectorXd u = (Eigen::VectorXd(4) << 1.0, -2.0, 0.5, 0.1).finished();
+    const int tool = robot.description().findFrame("tool0");
+    LinearModel model;
+    Eigen::Vector3d p;
+    Eigen::MatrixXd J;
+    for (int k = 0; k < 5; ++k) {
+      robot.currentDisturbance();
+      robot.model(&model);
+      robot.framePositionAndJacobianInto(robot.state(), tool, &p, &J);
+      robot.step(u);
+    }
+    const long r0 = robot.integratorStats().realizations;
+    long stepAllocations = 0, modelAllocations = 0, jacobianAllocations = 0;
+    for (int k = 0; k < 100; ++k) {  // crosses the step edge at sample 52
+      long a0 = allocations();
+      robot.model(&model);
+      modelAllocations += allocations() - a0;
+      a0 = allocations();
+      robot.framePositionAndJacobianInto(robot.state(), tool, &p, &J);
+      jacobianAllocations += allocations() - a0;
+      a0 = allocations();
+      robot.currentDisturbance();
+      robot.step(u);
+      stepAllocations += allocations() - a0;
+    }
+    constexpr long kPerEvaluation = 2;
+    EXPECT_LE(stepAllocations, kPerEvaluation * (robot.integratorStats().realizations - r0))
+        << spec;
+    EXPECT_LE(modelAllocations, 100 * ((3 * n + 4) + 10)) << spec;
+    EXPECT_LE(jacobianAllocations, 100 * 4 * n) << spec;
+    EXPECT_TRUE(model.B.allFinite() && J.allFinite());
+  }
 }
 
 TEST(MersonStepper, FailedSampleLeavesThePlantUnchanged) {

@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iomanip>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -23,6 +25,13 @@ using dynamics::MultibodyPlant;
 using dynamics::MultibodyPlantOptions;
 using dynamics::RobotDescription;
 using dyntest::thrownMessage;
+
+// For RecordProperty (shown in --gtest_output=xml): the measured figures the comments quote.
+std::string scientific(double v) {
+  std::ostringstream s;
+  s << std::scientific << std::setprecision(2) << v;
+  return s.str();
+}
 
 double relErr(const Eigen::MatrixXd& got, const Eigen::MatrixXd& exact) {
   return (got - exact).cwiseAbs().maxCoeff() / std::max(1.0, exact.cwiseAbs().maxCoeff());
@@ -134,7 +143,7 @@ TEST_P(SpatialModels, FramePositionsJacobiansAndVelocitiesMatchForwardKinematics
 
 TEST_P(SpatialModels, FreeMotionUnderGravityConservesEnergyFor2s) {
   // No damping, zero input: T + V is constant. Measured worst relative drift over 2 s at the
-  // default accuracy 1e-10: see the assertion's message (spatial ~1e-11, UR5-like ~1e-11).
+  // default accuracy 1e-10 (property relative_energy_drift): spatial 2.6e-11, UR5-like 7.0e-12.
   const RobotDescription d = GetParam().make();
   MultibodyPlant plant(d, withGravity(kGravity));
   const int n = d.numJoints();
@@ -156,7 +165,7 @@ TEST_P(SpatialModels, FreeMotionUnderGravityConservesEnergyFor2s) {
     worst = std::max(worst, std::abs(plant.kineticEnergy() + v - e0) / scale);
   }
   EXPECT_LE(worst, 1e-8) << "relative energy drift";
-  RecordProperty("relative_energy_drift", std::to_string(worst * 1e12) + "e-12");
+  RecordProperty("relative_energy_drift", scientific(worst));
   // It really fell: the potential energy changed by a good part of the scale.
   EXPECT_GT(vMax - vMin, 0.05 * scale);
 }
@@ -165,7 +174,9 @@ TEST_P(SpatialModels, DampingDissipatesExactlyItsPower) {
   // dE/dt = −q̇ᵀ D q̇ with E = T + V and zero input: E(T) − E(0) = −∫ q̇ᵀ D q̇ dt, the integral by
   // Simpson's rule over 0.1 ms samples. The damping keeps every joint's decay time M_jj/d_j
   // above ~10 ms (the UR5's last wrist has M_jj ≈ 2.4e-4 kg·m²), so Simpson's error is
-  // ~(dt/τ)⁴/180 ≈ 1e-11; the integration error is ~1e-11 too.
+  // ~(dt/τ)⁴/180 ≈ 1e-11; the integration error is ~1e-11 too. Measured (property
+  // relative_power_mismatch): spatial 2.0e-11, UR5-like 7.7e-13. (At 1 ms samples and 20×
+  // the damping the UR5's wrist decays within a sample and Simpson's rule is off by 2e-5.)
   RobotDescription d = GetParam().make();
   for (size_t j = 0; j < d.joints.size(); ++j) d.joints[j].damping = 0.01 + 0.005 * j;
   MultibodyPlant plant(d, withGravity(kGravity), IntegratorSettings{1e-4});
@@ -194,7 +205,7 @@ TEST_P(SpatialModels, DampingDissipatesExactlyItsPower) {
   const double lost = e0 - energy();
   EXPECT_GT(integral, 1e-3);  // it dissipated something measurable (J)
   EXPECT_LE(std::abs(lost - integral) / integral, 1e-8) << "lost " << lost << ", ∫ " << integral;
-  RecordProperty("relative_power_mismatch", std::to_string(std::abs(lost - integral) / integral * 1e12) + "e-12");
+  RecordProperty("relative_power_mismatch", scientific(std::abs(lost - integral) / integral));
 
   // The model's A carries −M⁻¹D in its lower-right block.
   LinearModel m;
