@@ -16,12 +16,35 @@
 // model() is the relinearisation at the current state (as the arm's):
 //   A = [0 I; 0 −M⁻¹D], B = [0; M⁻¹S], g = [0; −M⁻¹(c + G)].
 // A's sparsity pattern is fixed for a plant (the −M⁻¹D block is dense over the damped columns,
-// stored even where a value is zero); A is constant when no joint is damped.
+// stored even where a value is zero); A is constant when no joint is damped. M⁻¹ is Eigen's
+// fixed-size closed-form inverse for n ≤ 4 (the two-link arm's arithmetic, so its runs are
+// bitwise what they were before this class), a preallocated Cholesky (LLT) above.
+//
+// Simbody system: bodies and mobilizers in the description's order, parents first where a child
+// joint is listed before its parent (x keeps the description's order); a body of mass 0 is
+// Body::Massless (fine while it carries mass: the subtree check below); forces in the order
+// inputs (Force::MobilityDiscreteForce, input order), disturbance, dampers
+// (Force::MobilityLinearDamper), gravity (Force::Gravity, only for g ≠ 0). The arm's system is
+// exactly the one TwoLinkArm always built (identity frames where the axis is z).
 //
 // Queries at the current state, and *At(x) on a scratch Simbody state (the simulation is not
 // disturbed); frame queries take an index into description().frames. The *Into forms write
-// into caller storage sized once and allocate nothing in lpctl's code (Simbody's own allocations
-// inside calcM, the residual force and the station Jacobian are counted in the README).
+// into caller storage sized once and allocate nothing in lpctl's code.
+//
+// Cost (callgrind, Simbody 3.7, -O3; µs on the project machine under the load of 5 helpers, so
+// about 2× the idle figures) and heap allocations, none of them in lpctl's code:
+//   step(): one Runge–Kutta–Merson step of 5 realizations per 1 ms sample while the motion is
+//     moderate (at the default accuracy; a free-falling UR5 whose wrists whip round takes ~2.5
+//     steps): arm 377 k instructions (≈ 30 µs idle), 4-joint spatial test robot 515 k, UR5-like
+//     6-joint arm 587 k (≈ 50–70 µs loaded); 2 allocations per realization inside Simbody's
+//     forward dynamics (10 per sample).
+//   model(): arm 20 k instructions (≈ 2–4 µs), 4 joints 33 k, UR5-like 56 k (≈ 4–5 µs loaded,
+//     Cholesky included); 3n + 4 allocations inside Simbody's calcM() and 10 inside its
+//     calcResidualForceIgnoringConstraints() (arm 20, UR5-like 32); gravity's body forces are
+//     cached by the realize (0).
+//   framePositionAndJacobianInto(): arm 7.9 k instructions (≈ 0.5 µs), UR5-like 28 k (≈ 2 µs);
+//     4 allocations per column inside Simbody's multiplyByStationJacobian.
+//   The forms returning Eigen::MatrixXd/VectorXd allocate their result (1) besides.
 #pragma once
 
 #include <memory>
@@ -39,15 +62,19 @@ struct MultibodyPlantOptions {
   Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);  // m/s², ground frame (URDF: z up)
   // Indices into description.joints of the actuated joints, in input order. Empty: every joint.
   std::vector<int> actuatedJoints;
-  std::string name = "robot";  // Plant::name(), used in step() errors
+  std::string name = "robot";  // Plant::name(), used in step() errors and input checks
 };
 
 class MultibodyPlant : public Plant {
  public:
-  // Throws std::invalid_argument naming the joint or link when the description cannot be
-  // simulated: no joint, a zero axis, a non-finite number, a negative mass, an actuated index out
-  // of range or repeated, a movable joint whose subtree is massless (M singular), or a mass
-  // matrix that is not positive definite at q = 0. Starts at x = 0, t = 0.
+  // Throws std::invalid_argument("robot 'NAME' (SOURCE): ...") naming the joint, link or frame
+  // when the description cannot be simulated: no joint, bodies not one per joint, a parent body
+  // out of range or a loop, a zero axis, a non-finite number, a joint or frame rotation that is
+  // not a rotation, a negative mass, mass 0 with an inertia, an inertia that is not symmetric or
+  // that Simbody refuses (triangle inequality), negative damping, an actuated index out of range
+  // or repeated, a movable joint whose subtree is massless (M singular), or a mass matrix that
+  // is singular at q = 0 (naming the joint its null direction moves most, e.g. a point mass on
+  // its own axis). Starts at x = 0, t = 0.
   MultibodyPlant(RobotDescription description, MultibodyPlantOptions options = {},
                  IntegratorSettings settings = {});
   ~MultibodyPlant() override;
@@ -61,6 +88,8 @@ class MultibodyPlant : public Plant {
   void reset(const Eigen::VectorXd& x0, double t0) override;
   void step(const Eigen::VectorXd& u) override;
   const Eigen::VectorXd& state() const override;
+  // For n > 4, throws std::runtime_error when the Cholesky factorisation of M fails at the state
+  // (M is positive definite wherever the description passed the checks above, up to rounding).
   void model(LinearModel* out) const override;
   void modelAt(const Eigen::VectorXd& x, LinearModel* out) const override;
   IntegratorStats integratorStats() const override;
