@@ -305,6 +305,8 @@ struct MultibodyPlant::Impl {
       unitSpeed[static_cast<size_t>(k)] = 0;
       unitSpeed[static_cast<size_t>(k)][k] = 1;
     }
+    stationProduct.resize(1);
+    stationJacobian.resize(1, n);
     M.setZero(n, n);
     Minv.setZero(n, n);
     h.setZero(n);
@@ -462,9 +464,12 @@ struct MultibodyPlant::Impl {
     return Eigen::Vector3d(p[0], p[1], p[2]);
   }
 
-  // Simbody's station Jacobian JS (∂v/∂u; q̇ = u for Pin and Slider, so also ∂p/∂q), column j
-  // as JS e_j through multiplyByStationJacobian: half the cost of calcStationJacobian on the
-  // arm (shared measurements in TwoLinkArm.h).
+  // Simbody's station Jacobian JS (∂v/∂u; q̇ = u for Pin and Slider, so also ∂p/∂q). Up to 4
+  // joints column by column, JS e_j through multiplyByStationJacobian (its many-station form,
+  // with our preallocated one-entry output: the one-station form builds that vector per call);
+  // above, formed at once by calcStationJacobian into a preallocated 1 × n Matrix_<Vec3>.
+  // Measured (callgrind): arm 6.3 k instructions and 4 allocations by columns against 11.8 k and
+  // 11 formed; UR5-like (n = 6) 22.6 k and 12 by columns against 16.4 k and 11 formed.
   void frameJacobianOf(const State& s, int frame, Eigen::MatrixXd* J) const {
     requireFrame(frame);
     const int nj = n();
@@ -477,14 +482,26 @@ struct MultibodyPlant::Impl {
     system.realize(s, Stage::Position);
     const MobilizedBodyIndex body = mobods[static_cast<size_t>(b)].getMobilizedBodyIndex();
     const Vec3 p = station(frame);
-    for (int j = 0; j < nj; ++j) {
-      const Vec3 col = matter.multiplyByStationJacobian(
-          s, body, p, unitSpeed[static_cast<size_t>(uIndex[static_cast<size_t>(j)])]);
+    const ArrayViewConst_<MobilizedBodyIndex> bodies(&body, &body + 1);
+    const ArrayViewConst_<Vec3> stations(&p, &p + 1);
+    const auto column = [&](int j, const Vec3& col) {
       (*J)(0, j) = col[0];
       (*J)(1, j) = col[1];
       (*J)(2, j) = col[2];
+    };
+    if (nj > kMaxColumnwiseJacobian) {
+      matter.calcStationJacobian(s, bodies, stations, stationJacobian);
+      for (int j = 0; j < nj; ++j) column(j, stationJacobian(0, uIndex[static_cast<size_t>(j)]));
+      return;
+    }
+    for (int j = 0; j < nj; ++j) {
+      matter.multiplyByStationJacobian(
+          s, bodies, stations, unitSpeed[static_cast<size_t>(uIndex[static_cast<size_t>(j)])],
+          stationProduct);
+      column(j, stationProduct[0]);
     }
   }
+  static constexpr int kMaxColumnwiseJacobian = 4;
 
   Eigen::Vector3d frameVelocityOf(const State& s, int frame) const {
     requireFrame(frame);
@@ -528,6 +545,8 @@ struct MultibodyPlant::Impl {
   mutable Matrix Msb;
   mutable Vector residual, generalized;
   std::vector<Vector> unitSpeed;  // e_k in speed space, for the Jacobian's columns
+  mutable Vector_<Vec3> stationProduct;   // JS e_k, one station
+  mutable Matrix_<Vec3> stationJacobian;  // JS, one station (1 × n)
   Vector noMobilityForces, zeroUdot;
   Vector_<SpatialVec> noBodyForces;
   // Eigen-side work, sized once.

@@ -42,8 +42,9 @@
 //     Cholesky included); 3n + 4 allocations inside Simbody's calcM() and 10 inside its
 //     calcResidualForceIgnoringConstraints() (arm 20, UR5-like 32); gravity's body forces are
 //     cached by the realize (0).
-//   framePositionAndJacobianInto(): arm 7.9 k instructions (≈ 0.5 µs), UR5-like 28 k (≈ 2 µs);
-//     4 allocations per column inside Simbody's multiplyByStationJacobian.
+//   framePositionAndJacobianInto(): arm 6.3 k instructions (≈ 0.5 µs), 4 allocations (2 per
+//     column inside Simbody's multiplyByStationJacobian, n ≤ 4); UR5-like 16.4 k (≈ 1.2 µs), 11
+//     allocations inside Simbody's calcStationJacobian (n > 4, cheaper there).
 //   The forms returning Eigen::MatrixXd/VectorXd allocate their result (1) besides.
 #pragma once
 

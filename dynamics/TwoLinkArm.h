@@ -55,8 +55,9 @@ class TwoLinkArm : public MultibodyPlant {
   // p(q) ≈ p(q_k) + J(q_k) (q − q_k), e.g. a wall p_y(q) ≤ wall_y as
   // p_y(q_k) + J.row(1) (q − q_k) ≤ wall_y.
   // Cost at the current state (a step leaves it realized): position and Jacobian together about
-  // 7.4 k instructions (≈ 0.6 µs, bench_dynamics), 8 heap allocations, all inside Simbody's
-  // multiplyByStationJacobian (4 per column); the *At() form adds a scratch realize (≈ 17 k).
+  // 6.3 k instructions (≈ 0.5 µs), 4 heap allocations, all inside Simbody's
+  // multiplyByStationJacobian (2 per column; MultibodyPlant::frameJacobianInto); the *At() form
+  // adds a scratch realize (≈ 17 k).
   Eigen::Matrix2d endEffectorJacobian() const;
   Eigen::Vector2d endEffectorVelocity() const;  // m/s, = J q̇
   // kineticEnergy() (J) is MultibodyPlant's.

@@ -280,8 +280,8 @@ TEST(MersonStepper, RobotSamplesAndModelsAllocateOnlyInsideSimbody) {
   // two passive joints and a disturbance: a sample allocates only Simbody's 2 per forward-
   // dynamics evaluation; model() only Simbody's own temporaries, measured (Simbody 3.7) as
   // 3n + 4 inside calcM() and 10 inside calcResidualForceIgnoringConstraints() (gravity's body
-  // forces are cached by the realize); the tip's position and Jacobian only the 4 per column
-  // inside multiplyByStationJacobian.
+  // forces are cached by the realize); the tip's position and Jacobian only the 11 inside
+  // calcStationJacobian (n > 4; by columns, 2 per multiplyByStationJacobian).
   for (const char* spec : {"none", "sin:0.5:3", "step:0.0525:1"}) {
     dynamics::RobotDescription d = robottest::ur5LikeRobot();
     for (auto& j : d.joints) j.damping = 0.05;
@@ -289,6 +289,7 @@ TEST(MersonStepper, RobotSamplesAndModelsAllocateOnlyInsideSimbody) {
     o.actuatedJoints = {0, 1, 2, 3};
     dynamics::MultibodyPlant robot(d, o);
     const int n = robot.numJoints();
+    ASSERT_EQ(n, 6);
     if (std::string(spec) != "none")
       robot.setDisturbance(dynamics::parseInputDisturbance(spec, 4, 4));
     const Eigen::VectorXd u = (Eigen::VectorXd(4) << 1.0, -2.0, 0.5, 0.1).finished();
@@ -320,7 +321,7 @@ TEST(MersonStepper, RobotSamplesAndModelsAllocateOnlyInsideSimbody) {
     EXPECT_LE(stepAllocations, kPerEvaluation * (robot.integratorStats().realizations - r0))
         << spec;
     EXPECT_LE(modelAllocations, 100 * ((3 * n + 4) + 10)) << spec;
-    EXPECT_LE(jacobianAllocations, 100 * 4 * n) << spec;
+    EXPECT_LE(jacobianAllocations, 100 * 11) << spec;
     EXPECT_TRUE(model.B.allFinite() && J.allFinite());
   }
 }
