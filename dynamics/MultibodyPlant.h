@@ -22,7 +22,9 @@
 //
 // Simbody system: bodies and mobilizers in the description's order, parents first where a child
 // joint is listed before its parent (x keeps the description's order); a body of mass 0 is
-// Body::Massless (fine while it carries mass: the subtree check below); forces in the order
+// Body::Massless (checked: it and Body::Rigid of mass 0 give the same accelerations while the
+// body carries a massive child; as a moving leaf both give NaN accelerations without an error,
+// hence the subtree-mass check below); forces in the order
 // inputs (Force::MobilityDiscreteForce, input order), disturbance, dampers
 // (Force::MobilityLinearDamper), gravity (Force::Gravity, only for g ≠ 0). The arm's system is
 // exactly the one TwoLinkArm always built (identity frames where the axis is z).
@@ -31,20 +33,20 @@
 // disturbed); frame queries take an index into description().frames. The *Into forms write
 // into caller storage sized once and allocate nothing in lpctl's code.
 //
-// Cost (callgrind, Simbody 3.7, -O3; µs on the project machine under the load of 5 helpers, so
-// about 2× the idle figures) and heap allocations, none of them in lpctl's code:
+// Cost in instructions (callgrind, Simbody 3.7, -O3; µs estimated at the arm's measured 30 µs
+// per 377 k-instruction sample on the idle project machine: wall times taken while 5 helpers
+// shared its 2 cores were 2–5× larger) and heap allocations, none of them in lpctl's code:
 //   step(): one Runge–Kutta–Merson step of 5 realizations per 1 ms sample while the motion is
-//     moderate (at the default accuracy; a free-falling UR5 whose wrists whip round takes ~2.5
-//     steps): arm 377 k instructions (≈ 30 µs idle), 4-joint spatial test robot 515 k, UR5-like
-//     6-joint arm 587 k (≈ 50–70 µs loaded); 2 allocations per realization inside Simbody's
-//     forward dynamics (10 per sample).
-//   model(): arm 20 k instructions (≈ 2–4 µs), 4 joints 33 k, UR5-like 56 k (≈ 4–5 µs loaded,
-//     Cholesky included); 3n + 4 allocations inside Simbody's calcM() and 10 inside its
+//     moderate at the default accuracy (a free-falling UR5 whose wrists whip round takes ~2.5):
+//     arm 377 k (≈ 30 µs), the 4-joint spatial test robot 515 k (≈ 41 µs), a UR5-like 6-joint
+//     arm 587 k (≈ 47 µs); 2 allocations per realization inside Simbody's forward dynamics.
+//   model(): arm 20 k (≈ 1.6 µs), 4 joints 33 k, UR5-like 56 k (≈ 4.5 µs, Cholesky included);
+//     3n + 4 allocations inside Simbody's calcM() and 10 inside its
 //     calcResidualForceIgnoringConstraints() (arm 20, UR5-like 32); gravity's body forces are
 //     cached by the realize (0).
-//   framePositionAndJacobianInto(): arm 6.3 k instructions (≈ 0.5 µs), 4 allocations (2 per
-//     column inside Simbody's multiplyByStationJacobian, n ≤ 4); UR5-like 16.4 k (≈ 1.2 µs), 11
-//     allocations inside Simbody's calcStationJacobian (n > 4, cheaper there).
+//   framePositionAndJacobianInto(): arm 6.3 k (≈ 0.5 µs), 4 allocations (2 per column inside
+//     Simbody's multiplyByStationJacobian, n ≤ 4); UR5-like 16.4 k (≈ 1.3 µs), 11 allocations
+//     inside Simbody's calcStationJacobian (n > 4, cheaper there).
 //   The forms returning Eigen::MatrixXd/VectorXd allocate their result (1) besides.
 #pragma once
 
