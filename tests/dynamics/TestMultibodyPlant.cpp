@@ -258,6 +258,55 @@ TEST(MultibodyPlant, UnderactuatedModelHasTheActuatedColumnsOfMInverse) {
   EXPECT_LE(relErr(dv, xdot.tail(n)), 1e-3);
 }
 
+TEST(MultibodyPlant, CartPoleMatchesItsClosedForm) {
+  // A cart on a slider along x carrying a pole on an unactuated pin about y, upright at θ = 0
+  // (the pole along +z): com at (x + l sin θ, 0, h + l cos θ), so
+  //   M = [mc + mp, mp l cos θ; mp l cos θ, mp l² + I],  c = [−mp l sin θ θ̇², 0],
+  //   G = ∂V/∂q = [0, −mp g l sin θ]   (V = mp g (h + l cos θ)).
+  const double mc = 1.2, mp = 0.3, l = 0.4, h = 0.1, I = mp * 0.8 * 0.8 / 12, g = 9.81;
+  RobotDescription d;
+  d.name = "cart-pole";
+  d.rootLink = "rail";
+  d.joints = {robottest::joint("cart", dynamics::RobotJointType::kPrismatic, -1,
+                               Eigen::Isometry3d::Identity(), {1, 0, 0}, "cart"),
+              robottest::joint("pole", dynamics::RobotJointType::kContinuous, 0,
+                               robottest::pose({0, 0, h}, Eigen::Matrix3d::Identity()), {0, 1, 0},
+                               "pole")};
+  d.bodies = {robottest::body(mc, {0, 0, 0}, {0.01, 0.01, 0.01}),
+              robottest::body(mp, {0, 0, l}, {I, I, 0})};
+  robottest::addLinkFrames(&d);
+  MultibodyPlantOptions o = withGravity(Eigen::Vector3d(0, 0, -g));
+  o.actuatedJoints = {0};
+  MultibodyPlant plant(d, o);
+  ASSERT_EQ(plant.numInputs(), 1);
+  std::mt19937 rng(23);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd x = randomState(rng, 2);
+    const double th = x[1], thd = x[3];
+    Eigen::Matrix2d M;
+    M << mc + mp, mp * l * std::cos(th), mp * l * std::cos(th), mp * l * l + I;
+    ASSERT_LE(relErr(plant.massMatrixAt(x), M), 1e-14) << x.transpose();
+    ASSERT_LE(relErr(plant.coriolisAt(x), Eigen::Vector2d(-mp * l * std::sin(th) * thd * thd, 0)),
+              1e-14);
+    ASSERT_LE(relErr(plant.gravityForcesAt(x), Eigen::Vector2d(0, -mp * g * l * std::sin(th))),
+              1e-14);
+    ASSERT_NEAR(plant.potentialEnergyAt(x), mp * g * (h + l * std::cos(th)), 1e-14);
+    // B = [0; M⁻¹ e_cart]: the force reaches the pole only through the coupling.
+    LinearModel m;
+    plant.modelAt(x, &m);
+    ASSERT_LE(relErr(m.B.bottomRows(2), M.inverse().col(0)), 1e-13);
+  }
+  // Upright at rest is an (unstable) equilibrium: no drift from exactly upright, a fall from
+  // a tilt, towards the tilt.
+  plant.reset(Eigen::VectorXd::Zero(4), 0.0);
+  for (int k = 0; k < 100; ++k) plant.step(Eigen::VectorXd::Zero(1));
+  EXPECT_EQ(plant.state().norm(), 0.0);
+  plant.reset((Eigen::VectorXd(4) << 0, 0.05, 0, 0).finished(), 0.0);
+  for (int k = 0; k < 300; ++k) plant.step(Eigen::VectorXd::Zero(1));
+  EXPECT_GT(plant.state()[1], 0.1);
+  EXPECT_LT(plant.state()[0], 0.0);  // the cart recoils as the pole falls forward
+}
+
 TEST(MultibodyPlant, JointOrderIsTheDescriptionsEvenWhenChildrenComeFirst) {
   // The spatial robot with its joints listed child-first: [elbow, yaw, wrist, slide]. The
   // plant builds parents first but keeps the description's order in x, M and the Jacobians.
