@@ -234,7 +234,6 @@ struct MultibodyPlant::Impl {
     const int n = D.numJoints();
     if (options.actuatedJoints.empty())
       for (int j = 0; j < n; ++j) options.actuatedJoints.push_back(j);
-    const int r = static_cast<int>(options.actuatedJoints.size());
 
     // Bodies and mobilizers, parents first.
     mobods.resize(static_cast<size_t>(n));
@@ -321,8 +320,7 @@ struct MultibodyPlant::Impl {
     for (int j : damped)
       for (int i = 0; i < n; ++i) entries.emplace_back(n + i, n + j, 0.0);
     A.setFromTriplets(entries.begin(), entries.end());
-    A.makeCompressed();
-    (void)r;
+    A.makeCompressed();  // column n + j: row j, then rows n..2n−1 (writeDampingBlock)
 
     integ = std::make_unique<detail::SampleAndHoldIntegrator>(system, s, /*useInfinityNorm=*/false);
   }
