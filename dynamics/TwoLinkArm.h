@@ -6,7 +6,8 @@
 // Dynamics H(q) q̈ + c(q, q̇) = τ + d(t), with H from Simbody's mass matrix, c = C(q, q̇) q̇ from
 // Simbody's residual force at zero acceleration and zero applied force, and d the input
 // disturbance (Plant::setDisturbance) added to the joint torques as a Simbody force.
-// model() is the relinearisation at the current state:
+// model() is the relinearisation at the current state (MultibodyPlant's, here without gravity
+// or damping):
 //   A = [0 I; 0 0], B = [0; H⁻¹], g = [0; −H⁻¹ c].
 // Cost: step() is one Runge–Kutta–Merson step per sample (5 Simbody realizations), about 380 k
 // instructions (≈ 30 µs on the project machine), 10 heap allocations inside Simbody's forward
@@ -14,9 +15,6 @@
 // (const, random, sin) and no allocation. model() about 19 k instructions (≈ 2 µs), 20
 // allocations inside Simbody's calcM() and residual-force operator.
 #pragma once
-
-#include <memory>
-#include <string>
 
 #include "dynamics/MultibodyPlant.h"
 
