@@ -6,7 +6,8 @@
 // Dynamics H(q) q̈ + c(q, q̇) = τ + d(t), with H from Simbody's mass matrix, c = C(q, q̇) q̇ from
 // Simbody's residual force at zero acceleration and zero applied force, and d the input
 // disturbance (Plant::setDisturbance) added to the joint torques as a Simbody force.
-// model() is the relinearisation at the current state:
+// model() is the relinearisation at the current state (MultibodyPlant's, here without gravity
+// or damping):
 //   A = [0 I; 0 0], B = [0; H⁻¹], g = [0; −H⁻¹ c].
 // Cost: step() is one Runge–Kutta–Merson step per sample (5 Simbody realizations), about 380 k
 // instructions (≈ 30 µs on the project machine), 10 heap allocations inside Simbody's forward
@@ -14,9 +15,6 @@
 // (const, random, sin) and no allocation. model() about 19 k instructions (≈ 2 µs), 20
 // allocations inside Simbody's calcM() and residual-force operator.
 #pragma once
-
-#include <memory>
-#include <string>
 
 #include "dynamics/MultibodyPlant.h"
 
@@ -55,8 +53,9 @@ class TwoLinkArm : public MultibodyPlant {
   // p(q) ≈ p(q_k) + J(q_k) (q − q_k), e.g. a wall p_y(q) ≤ wall_y as
   // p_y(q_k) + J.row(1) (q − q_k) ≤ wall_y.
   // Cost at the current state (a step leaves it realized): position and Jacobian together about
-  // 7.4 k instructions (≈ 0.6 µs, bench_dynamics), 8 heap allocations, all inside Simbody's
-  // multiplyByStationJacobian (4 per column); the *At() form adds a scratch realize (≈ 17 k).
+  // 6.3 k instructions (≈ 0.5 µs), 4 heap allocations, all inside Simbody's
+  // multiplyByStationJacobian (2 per column; MultibodyPlant::frameJacobianInto); the *At() form
+  // adds a scratch realize (≈ 17 k).
   Eigen::Matrix2d endEffectorJacobian() const;
   Eigen::Vector2d endEffectorVelocity() const;  // m/s, = J q̇
   // kineticEnergy() (J) is MultibodyPlant's.

@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iomanip>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -23,6 +25,13 @@ using dynamics::MultibodyPlant;
 using dynamics::MultibodyPlantOptions;
 using dynamics::RobotDescription;
 using dyntest::thrownMessage;
+
+// For RecordProperty (shown in --gtest_output=xml): the measured figures the comments quote.
+std::string scientific(double v) {
+  std::ostringstream s;
+  s << std::scientific << std::setprecision(2) << v;
+  return s.str();
+}
 
 double relErr(const Eigen::MatrixXd& got, const Eigen::MatrixXd& exact) {
   return (got - exact).cwiseAbs().maxCoeff() / std::max(1.0, exact.cwiseAbs().maxCoeff());
@@ -134,7 +143,7 @@ TEST_P(SpatialModels, FramePositionsJacobiansAndVelocitiesMatchForwardKinematics
 
 TEST_P(SpatialModels, FreeMotionUnderGravityConservesEnergyFor2s) {
   // No damping, zero input: T + V is constant. Measured worst relative drift over 2 s at the
-  // default accuracy 1e-10: see the assertion's message (spatial ~1e-11, UR5-like ~1e-11).
+  // default accuracy 1e-10 (property relative_energy_drift): spatial 2.6e-11, UR5-like 7.0e-12.
   const RobotDescription d = GetParam().make();
   MultibodyPlant plant(d, withGravity(kGravity));
   const int n = d.numJoints();
@@ -156,7 +165,7 @@ TEST_P(SpatialModels, FreeMotionUnderGravityConservesEnergyFor2s) {
     worst = std::max(worst, std::abs(plant.kineticEnergy() + v - e0) / scale);
   }
   EXPECT_LE(worst, 1e-8) << "relative energy drift";
-  RecordProperty("relative_energy_drift", std::to_string(worst * 1e12) + "e-12");
+  RecordProperty("relative_energy_drift", scientific(worst));
   // It really fell: the potential energy changed by a good part of the scale.
   EXPECT_GT(vMax - vMin, 0.05 * scale);
 }
@@ -165,7 +174,9 @@ TEST_P(SpatialModels, DampingDissipatesExactlyItsPower) {
   // dE/dt = −q̇ᵀ D q̇ with E = T + V and zero input: E(T) − E(0) = −∫ q̇ᵀ D q̇ dt, the integral by
   // Simpson's rule over 0.1 ms samples. The damping keeps every joint's decay time M_jj/d_j
   // above ~10 ms (the UR5's last wrist has M_jj ≈ 2.4e-4 kg·m²), so Simpson's error is
-  // ~(dt/τ)⁴/180 ≈ 1e-11; the integration error is ~1e-11 too.
+  // ~(dt/τ)⁴/180 ≈ 1e-11; the integration error is ~1e-11 too. Measured (property
+  // relative_power_mismatch): spatial 2.0e-11, UR5-like 7.7e-13. (At 1 ms samples and 20×
+  // the damping the UR5's wrist decays within a sample and Simpson's rule is off by 2e-5.)
   RobotDescription d = GetParam().make();
   for (size_t j = 0; j < d.joints.size(); ++j) d.joints[j].damping = 0.01 + 0.005 * j;
   MultibodyPlant plant(d, withGravity(kGravity), IntegratorSettings{1e-4});
@@ -194,7 +205,7 @@ TEST_P(SpatialModels, DampingDissipatesExactlyItsPower) {
   const double lost = e0 - energy();
   EXPECT_GT(integral, 1e-3);  // it dissipated something measurable (J)
   EXPECT_LE(std::abs(lost - integral) / integral, 1e-8) << "lost " << lost << ", ∫ " << integral;
-  RecordProperty("relative_power_mismatch", std::to_string(std::abs(lost - integral) / integral * 1e12) + "e-12");
+  RecordProperty("relative_power_mismatch", scientific(std::abs(lost - integral) / integral));
 
   // The model's A carries −M⁻¹D in its lower-right block.
   LinearModel m;
@@ -245,6 +256,55 @@ TEST(MultibodyPlant, UnderactuatedModelHasTheActuatedColumnsOfMInverse) {
   fine.step(u);
   const Eigen::VectorXd dv = (fine.state().tail(n) - x0.tail(n)) / 1e-5;
   EXPECT_LE(relErr(dv, xdot.tail(n)), 1e-3);
+}
+
+TEST(MultibodyPlant, CartPoleMatchesItsClosedForm) {
+  // A cart on a slider along x carrying a pole on an unactuated pin about y, upright at θ = 0
+  // (the pole along +z): com at (x + l sin θ, 0, h + l cos θ), so
+  //   M = [mc + mp, mp l cos θ; mp l cos θ, mp l² + I],  c = [−mp l sin θ θ̇², 0],
+  //   G = ∂V/∂q = [0, −mp g l sin θ]   (V = mp g (h + l cos θ)).
+  const double mc = 1.2, mp = 0.3, l = 0.4, h = 0.1, I = mp * 0.8 * 0.8 / 12, g = 9.81;
+  RobotDescription d;
+  d.name = "cart-pole";
+  d.rootLink = "rail";
+  d.joints = {robottest::joint("cart", dynamics::RobotJointType::kPrismatic, -1,
+                               Eigen::Isometry3d::Identity(), {1, 0, 0}, "cart"),
+              robottest::joint("pole", dynamics::RobotJointType::kContinuous, 0,
+                               robottest::pose({0, 0, h}, Eigen::Matrix3d::Identity()), {0, 1, 0},
+                               "pole")};
+  d.bodies = {robottest::body(mc, {0, 0, 0}, {0.01, 0.01, 0.01}),
+              robottest::body(mp, {0, 0, l}, {I, I, 0})};
+  robottest::addLinkFrames(&d);
+  MultibodyPlantOptions o = withGravity(Eigen::Vector3d(0, 0, -g));
+  o.actuatedJoints = {0};
+  MultibodyPlant plant(d, o);
+  ASSERT_EQ(plant.numInputs(), 1);
+  std::mt19937 rng(23);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd x = randomState(rng, 2);
+    const double th = x[1], thd = x[3];
+    Eigen::Matrix2d M;
+    M << mc + mp, mp * l * std::cos(th), mp * l * std::cos(th), mp * l * l + I;
+    ASSERT_LE(relErr(plant.massMatrixAt(x), M), 1e-14) << x.transpose();
+    ASSERT_LE(relErr(plant.coriolisAt(x), Eigen::Vector2d(-mp * l * std::sin(th) * thd * thd, 0)),
+              1e-14);
+    ASSERT_LE(relErr(plant.gravityForcesAt(x), Eigen::Vector2d(0, -mp * g * l * std::sin(th))),
+              1e-14);
+    ASSERT_NEAR(plant.potentialEnergyAt(x), mp * g * (h + l * std::cos(th)), 1e-14);
+    // B = [0; M⁻¹ e_cart]: the force reaches the pole only through the coupling.
+    LinearModel m;
+    plant.modelAt(x, &m);
+    ASSERT_LE(relErr(m.B.bottomRows(2), M.inverse().col(0)), 1e-13);
+  }
+  // Upright at rest is an (unstable) equilibrium: no drift from exactly upright, a fall from
+  // a tilt, towards the tilt.
+  plant.reset(Eigen::VectorXd::Zero(4), 0.0);
+  for (int k = 0; k < 100; ++k) plant.step(Eigen::VectorXd::Zero(1));
+  EXPECT_EQ(plant.state().norm(), 0.0);
+  plant.reset((Eigen::VectorXd(4) << 0, 0.05, 0, 0).finished(), 0.0);
+  for (int k = 0; k < 300; ++k) plant.step(Eigen::VectorXd::Zero(1));
+  EXPECT_GT(plant.state()[1], 0.1);
+  EXPECT_LT(plant.state()[0], 0.0);  // the cart recoils as the pole falls forward
 }
 
 TEST(MultibodyPlant, JointOrderIsTheDescriptionsEvenWhenChildrenComeFirst) {
