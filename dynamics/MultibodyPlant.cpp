@@ -323,7 +323,7 @@ struct MultibodyPlant::Impl {
       if (denseColumn)
         for (int i = 0; i < n; ++i) entries.emplace_back(n + i, c, 0.0);
     }
-    lastInput.setZero(r);
+    lastInput.setZero(static_cast<Eigen::Index>(options.actuatedJoints.size()));
     if (taylor) {
       fdScratch = state;
       fdState.setZero(2 * n);
