@@ -13,8 +13,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Damping factor ν of μ = ν |r|²: bounds and update factors (Levenberg–Marquardt bookkeeping).
 constexpr double kNuMin = 1e-8, kNuMax = 1e20, kNuUp = 8.0, kNuDown = 0.25;
-// Halvings of a least-motion step before giving up on it.
-constexpr int kMaxHalvings = 30;
+// Least-motion phase: halvings of a step, and evaluations to bring a trial back to the target.
+constexpr int kMaxHalvings = 30, kRestoreEvaluations = 20;
 
 // V diag(σ/(σ² + μ)) Uᵀ v over the columns of J (dropped columns are zero in J, so the
 // minimum-norm solution is zero there).
@@ -123,8 +123,7 @@ IkResult InverseKinematics::solveWithin(const Eigen::Vector3d& target,
   const Eigen::VectorXd q0 = previous.cwiseMax(lower).cwiseMin(upper);
   IkResult res;
   res.q = q0;
-  Eigen::Vector3d p, pNew;
-  Eigen::MatrixXd J, JNew, JFree;
+  Eigen::MatrixXd JFree;
   auto evaluate = [&](const Eigen::VectorXd& q, Eigen::Vector3d* pOut, Eigen::MatrixXd* JOut) {
     kinematics_.evaluate(q, pOut, JOut);
     ++res.iterations;
@@ -133,15 +132,31 @@ IkResult InverseKinematics::solveWithin(const Eigen::Vector3d& target,
                                   "wrong size");
     }
   };
-  // The step over the free joints: joints at a bound that the step would push outwards are
-  // frozen (their columns zeroed) and the step recomputed, at most n times.
-  auto activeStep = [&](const Eigen::VectorXd& q, const Eigen::Vector3d& r, double mu,
-                        bool leastMotion) {
-    std::vector<bool> frozen(n, false);
+  // A posture with its tip position, Jacobian and residual |target − p|.
+  struct Posture {
+    Eigen::VectorXd q;
+    Eigen::Vector3d p;
+    Eigen::MatrixXd J;
+    double rn = 0.0;
+  };
+  auto at = [&](const Eigen::VectorXd& q) {
+    Posture x;
+    x.q = q;
+    evaluate(q, &x.p, &x.J);
+    x.rn = (target - x.p).norm();
+    return x;
+  };
+  // The step from x over the free joints: the held joints (if any) and the joints at a bound
+  // that the step would push outwards are frozen (their columns zeroed) and the step
+  // recomputed, at most n times.
+  auto activeStep = [&](const Posture& x, double mu, bool leastMotion,
+                        const std::vector<bool>* hold = nullptr) {
+    std::vector<bool> frozen = hold ? *hold : std::vector<bool>(n, false);
     Eigen::VectorXd delta;
+    const Eigen::Vector3d r = target - x.p;
     for (int round = 0; round <= n; ++round) {
-      JFree = J;
-      Eigen::VectorXd d = q - q0;
+      JFree = x.J;
+      Eigen::VectorXd d = x.q - q0;
       for (int j = 0; j < n; ++j) {
         if (frozen[j]) JFree.col(j).setZero(), d[j] = 0.0;
       }
@@ -154,7 +169,7 @@ IkResult InverseKinematics::solveWithin(const Eigen::Vector3d& target,
       bool changed = false;
       for (int j = 0; j < n; ++j) {
         if (frozen[j]) continue;
-        if ((q[j] <= lower[j] && delta[j] < 0.0) || (q[j] >= upper[j] && delta[j] > 0.0)) {
+        if ((x.q[j] <= lower[j] && delta[j] < 0.0) || (x.q[j] >= upper[j] && delta[j] > 0.0)) {
           frozen[j] = true;
           changed = true;
         }
@@ -166,53 +181,71 @@ IkResult InverseKinematics::solveWithin(const Eigen::Vector3d& target,
     }
     return delta;
   };
-
-  Eigen::VectorXd q = q0;
-  evaluate(q, &p, &J);
-  double rn = (target - p).norm();
-  // Phase 1: reach the target.
-  double nu = 1.0;
-  bool lastStepSmall = false;
-  while (res.iterations < options_.maxIterations && !(rn <= tol && lastStepSmall)) {
-    const Eigen::Vector3d r = target - p;
-    const Eigen::VectorXd delta = activeStep(q, r, nu * rn * rn, false);
-    const Eigen::VectorXd qNew = (q + delta).cwiseMax(lower).cwiseMin(upper);
-    const double moved = (qNew - q).cwiseAbs().maxCoeff();
-    if (moved <= stepTol && rn > tol) break;  // stalled: no step left to take
-    evaluate(qNew, &pNew, &JNew);
-    const double rnNew = (target - pNew).norm();
-    if (rnNew < rn || rnNew <= tol) {
-      q = qNew, p = pNew, J = JNew, rn = rnNew;
-      nu = std::max(nu * kNuDown, kNuMin);
-      lastStepSmall = moved <= stepTol;
-    } else {
-      nu *= kNuUp;
-      if (nu > kNuMax) break;
-    }
-  }
-  // Phase 2: slide along the solution set towards q0 (nothing to do without redundancy: then
-  // J⁺J = I and the step is the Newton correction alone).
-  const int budget = res.iterations + options_.maxIterations;
-  while (rn <= tol && res.iterations < budget) {
-    const Eigen::VectorXd delta = activeStep(q, target - p, 0.0, true);
-    if (delta.cwiseAbs().maxCoeff() <= stepTol) {
-      res.leastMotion = true;
-      break;
-    }
-    bool accepted = false;
-    double alpha = 1.0;
-    for (int h = 0; h < kMaxHalvings && res.iterations < budget; ++h, alpha *= 0.5) {
-      const Eigen::VectorXd qNew = (q + alpha * delta).cwiseMax(lower).cwiseMin(upper);
-      evaluate(qNew, &pNew, &JNew);
-      const double rnNew = (target - pNew).norm();
-      if (rnNew <= tol) {
-        q = qNew, p = pNew, J = JNew, rn = rnNew;
-        accepted = true;
-        break;
+  // Phase 1 from x: damped minimum-norm Newton steps until |r| ≤ tol and the steps vanish, or
+  // the evaluation budget ends, or no step improves |r|. True if x ends within the tolerance.
+  auto reach = [&](Posture& x, int budget, const std::vector<bool>* hold = nullptr) {
+    double nu = 1.0;
+    bool lastStepSmall = false;
+    while (res.iterations < budget && !(x.rn <= tol && lastStepSmall)) {
+      const Eigen::VectorXd delta = activeStep(x, nu * x.rn * x.rn, false, hold);
+      const Eigen::VectorXd qNew = (x.q + delta).cwiseMax(lower).cwiseMin(upper);
+      const double moved = (qNew - x.q).cwiseAbs().maxCoeff();
+      if (moved <= stepTol && x.rn > tol) break;  // stalled: no step left to take
+      Posture y = at(qNew);
+      if (y.rn < x.rn || y.rn <= tol) {
+        x = std::move(y);
+        nu = std::max(nu * kNuDown, kNuMin);
+        lastStepSmall = moved <= stepTol;
+      } else {
+        nu *= kNuUp;
+        if (nu > kNuMax) break;
       }
     }
-    if (!accepted) break;
+    return x.rn <= tol;
+  };
+
+  Posture x = at(q0);
+  reach(x, options_.maxIterations);
+  // Phase 2: slide along the solution set towards q0. The least-motion step δ (a null-space
+  // move −(I − J⁺J) d plus the Newton correction J⁺ r) leaves the solution set at second order,
+  // so each trial q + αδ is brought back by phase-1 steps and accepted if it is back within the
+  // tolerance and no farther from q0; α is halved otherwise. Converges linearly (fast for small
+  // displacements); without redundancy δ is the Newton correction alone and it stops at once.
+  if (x.rn <= tol) {
+    const int budget = res.iterations + options_.maxIterations;
+    Eigen::VectorXd delta = activeStep(x, 0.0, true);
+    while (res.iterations < budget) {
+      const double size = delta.cwiseAbs().maxCoeff();
+      if (size <= stepTol) {
+        res.leastMotion = true;
+        break;
+      }
+      bool accepted = false;
+      double alpha = 1.0;
+      for (int h = 0; h < kMaxHalvings && res.iterations < budget; ++h, alpha *= 0.5) {
+        Posture y = at((x.q + alpha * delta).cwiseMax(lower).cwiseMin(upper));
+        // Joints the trial put on a bound stay there while it is brought back (otherwise the
+        // restoring steps would ease them off the bound and the active set would never settle).
+        std::vector<bool> hold(n);
+        for (int j = 0; j < n; ++j) hold[j] = y.q[j] <= lower[j] || y.q[j] >= upper[j];
+        if (!reach(y, std::min(budget, res.iterations + kRestoreEvaluations), &hold)) continue;
+        // Progress: closer to q0, or a smaller optimality residual (the next step). Closeness is
+        // measured as |y − q0|² − |x − q0|² = (y − x)·(y + x − 2 q0), which keeps the
+        // second-order decrease of a small step that comparing two distances would round
+        // away; near the optimum even that drowns in rounding, and the step size decides.
+        Eigen::VectorXd next = activeStep(y, 0.0, true);
+        if ((y.q - x.q).dot(y.q + x.q - 2.0 * q0) <= 0.0 || next.cwiseAbs().maxCoeff() < size) {
+          x = std::move(y);
+          delta = std::move(next);
+          accepted = true;
+          break;
+        }
+      }
+      if (!accepted) break;
+    }
   }
+  const Eigen::VectorXd& q = x.q;
+  const double rn = x.rn;
   res.q = q;
   res.residual = rn;
   res.status = rn <= tol ? IkStatus::kConverged : IkStatus::kUnreachable;

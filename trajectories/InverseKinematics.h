@@ -10,9 +10,14 @@
 //      lowered ×1/4 when it does. Singular values below rankTolerance·σ_max count as zero, so
 //      J⁺ is the minimum-norm pseudo-inverse also where J is rank deficient (a planar arm's J has
 //      a zero row). Each step is the minimum-norm step of the linearisation.
-//   2. Least motion (only when the joints are redundant, rank J < |F|): once |r| ≤ tolerance,
-//      steps δ = J⁺ r − (I − J⁺J)(q − q_prev) (halved while they would raise |r| above the
-//      tolerance) pull q back towards q_prev along the solution set, until |δ| ≤ stepTolerance.
+//   2. Least motion: once |r| ≤ tolerance, full steps
+//        δ = J⁺ r − (I − J⁺J)(q − q_prev)   (= J⁺ (r + J d) − d, d = q − q_prev)
+//      each the minimum-|q + δ − q_prev| solution of the linearised constraint; they pull q back
+//      towards q_prev along the solution set (Gauss–Newton on the optimality conditions: linear
+//      convergence, fast for small displacements), until |δ|∞ ≤ stepTolerance with |r| ≤
+//      tolerance. Without redundancy (rank J = number of free joints) J⁺J = I and this is one
+//      more Newton correction. If it does not settle within maxIterations, the phase-1 solution
+//      is returned with leastMotion = false.
 // Guarantees when status == kConverged:
 //   - |target − p(q)| ≤ tolerance (m) and lower ≤ q ≤ upper.
 //   - If leastMotion is true: (I − J⁺J)(q − q_prev) = 0 over the free joints to stepTolerance,
@@ -44,7 +49,7 @@ struct IkOptions {
   double tolerance = 1e-12;       // m, on |target − p(q)|
   int maxIterations = 200;        // evaluations of p and J, per phase
   double rankTolerance = 1e-10;   // singular values below this × σ_max are treated as 0
-  double stepTolerance = 1e-13;   // rad or m (∞-norm) of a step that counts as no step
+  double stepTolerance = 1e-12;   // rad or m (∞-norm) of a step that counts as no step
 };
 
 enum class IkStatus { kConverged, kUnreachable, kJointLimit };

@@ -61,7 +61,21 @@ TEST(CubicSpline, InterpolatesAndIsTwiceContinuouslyDifferentiableAtKnots) {
   for (int i = 0; i < n; ++i)
     for (int c = 0; c < 3; ++c) y(i, c) = g(rng);
   const CubicSpline s(t, y);
-  Eigen::VectorXd v, vl, vr, d1l, d1r, d2l, d2r;
+  Eigen::VectorXd v, vl, vr, d1l, d1r, d2l, d2r, d1, d2;
+  // Bounds of |y'|, |y''| (y'' is piecewise linear, so its knot values bound it) and |y'''|
+  // (constant per segment), for the continuity bounds below.
+  double max1 = 0, max2 = 0, max3 = 0;
+  for (double x = t.front(); x <= t.back(); x += 1e-4) {
+    s.evaluate(x, nullptr, &d1);
+    max1 = std::max(max1, d1.cwiseAbs().maxCoeff());
+  }
+  for (int i = 0; i + 1 < n; ++i) {
+    Eigen::VectorXd a, b;
+    s.evaluate(t[i], nullptr, nullptr, &a);
+    s.evaluate(t[i + 1], nullptr, nullptr, &b);
+    max2 = std::max(max2, std::max(a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff()));
+    max3 = std::max(max3, ((b - a) / (t[i + 1] - t[i])).cwiseAbs().maxCoeff());
+  }
   const double eps = 1e-7;
   for (int i = 0; i < n; ++i) {
     s.evaluate(t[i], &v);
@@ -69,10 +83,11 @@ TEST(CubicSpline, InterpolatesAndIsTwiceContinuouslyDifferentiableAtKnots) {
     if (i == 0 || i == n - 1) continue;
     s.evaluate(t[i] - eps, &vl, &d1l, &d2l);
     s.evaluate(t[i] + eps, &vr, &d1r, &d2r);
-    // A jump in y, y' or y'' would show as O(1); continuity leaves O(eps · next derivative).
-    EXPECT_LT((vr - vl).cwiseAbs().maxCoeff(), 1e-5);
-    EXPECT_LT((d1r - d1l).cwiseAbs().maxCoeff(), 1e-3);
-    EXPECT_LT((d2r - d2l).cwiseAbs().maxCoeff(), 1e-3);
+    // Continuous through the knot: the change over 2 eps is at most 2 eps times the next
+    // derivative's bound (plus rounding); a jump of the data's scale would not be.
+    EXPECT_LE((vr - vl).cwiseAbs().maxCoeff(), 2 * eps * max1 * 1.01 + 1e-14) << i;
+    EXPECT_LE((d1r - d1l).cwiseAbs().maxCoeff(), 2 * eps * max2 * 1.01 + 1e-12) << i;
+    EXPECT_LE((d2r - d2l).cwiseAbs().maxCoeff(), 2 * eps * max3 * 1.01 + 1e-10) << i;
   }
   // The second derivative is piecewise linear; its slope (the third derivative) is continuous
   // at the second and the second-to-last knots (not-a-knot), and jumps elsewhere in general.
