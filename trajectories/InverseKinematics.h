@@ -10,17 +10,20 @@
 //      lowered ×1/4 when it does. Singular values below rankTolerance·σ_max count as zero, so
 //      J⁺ is the minimum-norm pseudo-inverse also where J is rank deficient (a planar arm's J has
 //      a zero row). Each step is the minimum-norm step of the linearisation.
-//   2. Least motion: once |r| ≤ tolerance, full steps
-//        δ = J⁺ r − (I − J⁺J)(q − q_prev)   (= J⁺ (r + J d) − d, d = q − q_prev)
-//      each the minimum-|q + δ − q_prev| solution of the linearised constraint; they pull q back
-//      towards q_prev along the solution set (Gauss–Newton on the optimality conditions: linear
-//      convergence, fast for small displacements), until |δ|∞ ≤ stepTolerance with |r| ≤
-//      tolerance. Without redundancy (rank J = number of free joints) J⁺J = I and this is one
-//      more Newton correction. If it does not settle within maxIterations, the phase-1 solution
-//      is returned with leastMotion = false.
+//   2. Least motion: once |r| ≤ tolerance, steps along
+//        δ = J⁺ r − (I − J⁺J)(q − q_prev)   (= J⁺ (r + J d) − d, d = q − q_prev),
+//      the minimum-|q + δ − q_prev| solution of the linearised constraint, slide q towards q_prev
+//      along the solution set. δ leaves that set at second order, so each trial q + αδ is
+//      brought back by phase-1 steps (joints the trial put on a bound held there) and accepted
+//      if it is again within the tolerance and either no farther from q_prev or with a smaller
+//      next δ; α = 1, ½, ¼, … otherwise. It stops when |δ|∞ ≤ stepTolerance (leastMotion =
+//      true). Linear convergence, a few steps for small displacements. Without redundancy
+//      (rank J = number of free joints) J⁺J = I and δ is one more Newton correction. If it
+//      stalls, the best posture so far is returned with leastMotion = false.
 // Guarantees when status == kConverged:
 //   - |target − p(q)| ≤ tolerance (m) and lower ≤ q ≤ upper.
-//   - If leastMotion is true: (I − J⁺J)(q − q_prev) = 0 over the free joints to stepTolerance,
+//   - If leastMotion is true: (I − J⁺J)(q − q_prev) = 0 over the free joints to stepTolerance
+//     (rad or m),
 //     i.e. q is a stationary point (KKT) of  min |q − q_prev|  s.t.  p(q) = target  (and the
 //     active limits) — a local nearest solution. For a target close to p(q_prev) at a
 //     non-singular q_prev it is the nearest solution; far away it is the nearest solution in the
@@ -36,7 +39,11 @@
 //   - kUnreachable: neither solve reaches the target within maxIterations (residual > tolerance):
 //     the point is out of reach (or in a region Newton's method cannot reach from q_prev).
 // Accuracy: 1e-12 m is reachable for arms of metre size; the residual ends at rounding,
-// ~1e-16·|p| m, after 4–6 Newton steps from a nearby posture.
+// ~1e-16·|p| m, after 4–6 Newton steps from a nearby posture. The least-motion condition
+// settles at ~1e-13 rad (rounding in J⁺J d), hence the default stepTolerance of 1e-12.
+// Cost: one p and J evaluation per iteration plus a 3 × n SVD. Measured along a UR5 circle at
+// 1 ms steps (closed-form test kinematics): 7.6 evaluations and ~50 µs per solve, least motion
+// settled at every point; with Simbody's kinematics the evaluations dominate.
 #pragma once
 
 #include <Eigen/Dense>

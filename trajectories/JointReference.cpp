@@ -39,6 +39,14 @@ JointReference JointReference::fromStream(std::istream& in, const std::string& s
                    numJoints);
 }
 
+JointReference JointReference::hold(const Eigen::VectorXd& q) {
+  if (q.size() < 1 || !q.allFinite()) {
+    throw std::invalid_argument("JointReference::hold: expected a finite posture of at least one "
+                                "joint, got " + std::to_string(q.size()) + " entries");
+  }
+  return JointReference(static_cast<int>(q.size()), 0.0, 0.0, q, q, std::nullopt, std::nullopt);
+}
+
 JointReference JointReference::fromTable(const TimeSeriesTable& table,
                                          const std::string& sourceName, int n) {
   const bool withVelocities = static_cast<int>(table.header.size()) == 1 + 2 * n;

@@ -28,24 +28,26 @@
 #include <Eigen/Dense>
 
 #include "trajectories/CubicSpline.h"
-#include "trajectories/Reference.h"
+#include "trajectories/JointSpaceReference.h"
 #include "trajectories/TimeSeriesCsv.h"
 
 namespace trajectories {
 
-class JointReference : public Reference {
+class JointReference : public JointSpaceReference {
  public:
   // Reads FILE for a robot with numJoints ≥ 1 joints.
   static JointReference fromFile(const std::string& path, int numJoints);
   // The same from a stream; sourceName names it in messages.
   static JointReference fromStream(std::istream& in, const std::string& sourceName, int numJoints);
+  // The posture q (finite, n ≥ 1 entries) held at rest for all t: the default reference
+  // (regulation to x(0)) when given the initial posture. Throws std::invalid_argument otherwise.
+  static JointReference hold(const Eigen::VectorXd& q);
 
-  int size() const override { return 2 * n_; }
-  int numJoints() const { return n_; }
+  int numJoints() const override { return n_; }
   // x_d(t) = [q_d(t); q̇_d(t)]; xd resized to 2n if needed (no allocation otherwise).
   void evaluate(double t, Eigen::VectorXd* xd) const override;
   // q̈_d(t) (rad/s² or m/s²), e.g. for the inverse-dynamics torque check; resized to n if needed.
-  void jointAcceleration(double t, Eigen::VectorXd* qdd) const;
+  void jointAcceleration(double t, Eigen::VectorXd* qdd) const override;
 
   double startTime() const { return t0_; }  // t_1 (s)
   double endTime() const { return t1_; }    // t_N (s)

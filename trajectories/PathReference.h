@@ -33,7 +33,7 @@
 #include <Eigen/Dense>
 
 #include "trajectories/InverseKinematics.h"
-#include "trajectories/Reference.h"
+#include "trajectories/JointSpaceReference.h"
 #include "trajectories/TaskPath.h"
 #include "trajectories/TipKinematics.h"
 
@@ -45,7 +45,7 @@ struct PathGrid {
   double endTime = 0.0;     // s: the grid covers [0, endTime]
 };
 
-class PathReference : public Reference {
+class PathReference : public JointSpaceReference {
  public:
   // jointNames: numJoints() names for messages; seed: q near the first solution (e.g. the
   // robot's initial posture; its branch is the one followed).
@@ -53,15 +53,14 @@ class PathReference : public Reference {
                 std::vector<std::string> jointNames, const Eigen::VectorXd& seed, PathGrid grid,
                 IkOptions ik = {});
 
-  int size() const override { return 2 * n_; }
   void evaluate(double t, Eigen::VectorXd* xd) const override;
   // q̈_d(t) (rad/s² or m/s²); resized to n if needed.
-  void jointAcceleration(double t, Eigen::VectorXd* qdd) const;
+  void jointAcceleration(double t, Eigen::VectorXd* qdd) const override;
   // p_d(t) (m, ground frame).
   Eigen::Vector3d taskPoint(double t) const { return path_->position(t); }
 
   const TaskPath& path() const { return *path_; }
-  int numJoints() const { return n_; }
+  int numJoints() const override { return n_; }
   int numGridPoints() const { return static_cast<int>(q_.cols()); }
   double gridTime(int k) const;         // t_k (s)
   double maxResidual() const { return maxResidual_; }  // m, worst |p(q_k) − p(t_k)| on the grid
