@@ -12,6 +12,12 @@
 //     with singular values below 1e-10·σ_max; a joint at its limit is not treated specially).
 //   - q̈_k = J⁺ (p̈(t_k) − J̇ q̇_k), J̇ q̇ by a central difference of J along q̇ (joint step
 //     6e-6 rad·(1 + |q|∞)/|q̇|∞: relative error ~1e-10; used by the torque check, not tracking).
+//   - Redundant arms (more joints than 3 position coordinates): the least-motion postures q_k
+//     follow the minimum-norm rates to first order in the grid step only, so the differences
+//     (q_{k+1} − q_k)/step differ from the mean of q̇_k and q̇_{k+1} by O(step) in J's null
+//     space (task space: J·that difference matches ṗ to second order). Measured on the UR5-like
+//     arm, 0.15 m circle in 4 s: 4.2e-5 rad/s at a 1 ms grid (|q̇| up to 0.84 rad/s), halving
+//     with the step. Non-redundant arms have no null space and no such mismatch.
 // Evaluation (no allocation once xd has size 2n; O(1) lookup):
 //   - between grid points, cubic Hermite interpolation of q from (q_k, q̇_k), (q_{k+1}, q̇_{k+1})
 //     with q̇_d its exact time derivative (so x_d is C¹ and consistent); q̈_d interpolated

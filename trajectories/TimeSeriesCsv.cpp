@@ -64,6 +64,8 @@ TimeSeriesTable parseTimeSeriesCsv(std::istream& in, const std::string& sourceNa
     fail(sourceName, 1, "empty file, expected the header " + expectedHeaders(acceptedHeaders));
   }
   ++lineNo;
+  // A UTF-8 byte-order mark (spreadsheet exports) is not part of the first name.
+  if (line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);
   const std::vector<std::string> header = splitCells(line);
   for (const auto& h : acceptedHeaders) {
     if (h == header) table.header = h;

@@ -4,7 +4,8 @@
 //
 // Format accepted:
 //   - The first line is the header; it must equal one of the accepted headers exactly (names are
-//     case-sensitive, in order); the first column is the time t (s).
+//     case-sensitive, in order; a leading UTF-8 byte-order mark is ignored); the first column
+//     is the time t (s).
 //   - Every following non-empty line is a row of exactly as many cells as the header, separated
 //     by commas. Spaces and tabs around a cell are ignored, as is a trailing '\r' (CRLF files).
 //     Empty lines (after that trimming) are skipped, wherever they are.

@@ -74,13 +74,33 @@ TEST(InverseKinematics, Ur5RoundTripsWithinTheLimits) {
     for (int j = 0; j < 6; ++j) qTrue[j] = u(rng), seed[j] = qTrue[j] + noise(rng);
     const Eigen::Vector3d target = arms::tip(ur5, qTrue);
     const IkResult res = ik.solve(target, seed);
-    if (!res.converged()) continue;  // a far seed may end at a singular posture: counted below
+    ASSERT_TRUE(res.converged()) << trial << ": " << trajectories::toString(res.status);
     ++converged;
     EXPECT_LT((arms::tip(ur5, res.q) - target).norm(), 1e-12);
     EXPECT_TRUE((res.q.array() >= ur5.lowerLimits().array()).all());
     EXPECT_TRUE((res.q.array() <= ur5.upperLimits().array()).all());
   }
-  EXPECT_GE(converged, 97);
+  EXPECT_EQ(converged, 100);
+}
+
+TEST(InverseKinematics, StartsFromSingularPostures) {
+  // The stretched two-link arm (θ2 = 0: J has rank 1) and the UR5's zero posture (wrist
+  // singular): the damping carries the first steps, then Newton converges.
+  const arms::TwoLinkTip arm;
+  const IkResult two = InverseKinematics(arm).solve(Eigen::Vector3d(1.0, 0.5, 0), Eigen::Vector2d::Zero());
+  ASSERT_TRUE(two.converged());
+  EXPECT_LT((arms::tip(arm, two.q) - Eigen::Vector3d(1.0, 0.5, 0)).norm(), 1e-12);
+  const arms::Ur5Tip ur5;
+  std::mt19937 rng(31u);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::VectorXd qTrue(6);
+    for (int j = 0; j < 6; ++j) qTrue[j] = u(rng);
+    const Eigen::Vector3d target = arms::tip(ur5, qTrue);
+    const IkResult res = InverseKinematics(ur5).solve(target, Eigen::VectorXd::Zero(6));
+    ASSERT_TRUE(res.converged()) << trial << ": " << trajectories::toString(res.status);
+    EXPECT_LT((arms::tip(ur5, res.q) - target).norm(), 1e-12);
+  }
 }
 
 TEST(InverseKinematics, LimitsAreRespectedByTheRedundantArm) {

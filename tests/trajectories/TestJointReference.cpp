@@ -33,7 +33,7 @@ std::string errorOf(const std::string& text, int n) {
 TEST(JointReference, SplineBetweenRowsAndHoldsOutside) {
   // First row at t = 0.5 > 0: held at rest before it; uneven spacing; CRLF and spaces.
   const JointReference ref =
-      fromText("t,q1,q2\r\n0.5, 0.1, -0.2\r\n0.7,0.3,0.0\r\n\r\n1.5,0.2,0.4\r\n2.0,-0.1,0.1\r\n", 2);
+      fromText("\xEF\xBB\xBFt,q1,q2\r\n0.5, 0.1, -0.2\r\n0.7,0.3,0.0\r\n\r\n1.5,0.2,0.4\r\n2.0,-0.1,0.1\r\n", 2);
   EXPECT_EQ(ref.size(), 4);
   EXPECT_FALSE(ref.hasVelocities());
   EXPECT_EQ(ref.startTime(), 0.5);

@@ -64,7 +64,7 @@ TEST(PathReference, TwoLinkCircleReproducesArmCircleReference) {
   EXPECT_LT(maxQ, 1e-12);
   EXPECT_LT(maxRate, 1e-12);
   EXPECT_LT(maxIk, 1e-10);
-  EXPECT_LT(maxAcc, 1e-7);
+  EXPECT_LT(maxAcc, 1e-8);  // J̇q̇ by central differences: ~1e-10 expected
 }
 
 TEST(PathReference, HermiteBetweenGridPointsIsExactAtThemAndSmooth) {
