@@ -209,8 +209,9 @@ IkResult InverseKinematics::solveWithin(const Eigen::Vector3d& target,
   // Phase 2: slide along the solution set towards q0. The least-motion step δ (a null-space
   // move −(I − J⁺J) d plus the Newton correction J⁺ r) leaves the solution set at second order,
   // so each trial q + αδ is brought back by phase-1 steps and accepted if it is back within the
-  // tolerance and no farther from q0; α is halved otherwise. Converges linearly (fast for small
-  // displacements); without redundancy δ is the Newton correction alone and it stops at once.
+  // tolerance and has made progress (below); α is halved otherwise. Converges linearly (fast
+  // for small displacements); without redundancy δ is the Newton correction alone and it stops
+  // at once.
   if (x.rn <= tol) {
     const int budget = res.iterations + options_.maxIterations;
     Eigen::VectorXd delta = activeStep(x, 0.0, true);

@@ -1,5 +1,6 @@
 // JointReference from CSV: the spline between rows, holds before the first and after the last
 // row, given velocities, one row; every bad-input case names the file and the line.
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -92,6 +93,18 @@ TEST(JointReference, OneRowIsAPostureHeldAtRest) {
   }
   const std::string m = errorOf("t,q1,q2,qd1,qd2\n0.3,1.5,-0.5,0,0.1\n", 2);
   EXPECT_EQ(m.rfind("ref.csv:2: a single row", 0), 0u) << m;
+  // The same without a file: the default reference, regulation to the initial posture.
+  const JointReference held = JointReference::hold(Eigen::Vector3d(0.1, -0.2, 0.3));
+  EXPECT_EQ(held.size(), 6);
+  Eigen::VectorXd acc;
+  for (double t : {-1.0, 0.0, 7.5}) {
+    held.evaluate(t, &x);
+    EXPECT_EQ(x, (Eigen::VectorXd(6) << 0.1, -0.2, 0.3, 0, 0, 0).finished());
+    held.jointAcceleration(t, &acc);
+    EXPECT_EQ(acc, Eigen::Vector3d::Zero());
+  }
+  EXPECT_THROW(JointReference::hold(Eigen::VectorXd()), std::invalid_argument);
+  EXPECT_THROW(JointReference::hold(Eigen::Vector2d(0, NAN)), std::invalid_argument);
 }
 
 TEST(JointReference, BadInputNamesFileAndLine) {
