@@ -3,6 +3,7 @@
 // line; minimum-norm rates on the redundant arm; refusals naming the time, point and joint.
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -204,6 +205,41 @@ TEST(PathReference, RedundantArmRatesAreMinimumNorm) {
     const Eigen::VectorXd row = J2.transpose() * (J2 * J2.transpose()).ldlt().solve(J2 * qd);
     EXPECT_LT((qd - row).norm(), 1e-12);
   }
+}
+
+TEST(PathReference, FromAPathFileAndOnAOnePointGrid) {
+  // A straight segment in a file, sampled unevenly: the tip follows the spline through it.
+  const std::string file = std::string(LPCTL_BINARY_DIR) + "/path-reference-test.csv";
+  {
+    std::ofstream f(file);
+    f << "t,x,y,z\n0,1.5,0,0\n0.3,1.4,0.1,0\n1.0,1.1,0.4,0\n1.2,1.0,0.5,0\n";
+  }
+  const arms::TwoLinkTip arm;
+  const Eigen::Vector2d start = trajectories::inverseKinematics({}, Eigen::Vector2d(1.5, 0));
+  const PathReference ref(trajectories::parseTaskPath(file), arm, {"a", "b"}, start,
+                          grid(1e-3, 1, 1.5));
+  std::remove(file.c_str());
+  Eigen::Vector3d p;
+  for (int k = 0; k < ref.numGridPoints(); ++k) {
+    arm.evaluate(ref.gridPositions().col(k), &p, nullptr);
+    EXPECT_LT((p - ref.taskPoint(ref.gridTime(k))).norm(), 1e-12);
+    if (ref.gridTime(k) <= 1.2) {
+      EXPECT_NEAR(p[0] + p[1], 1.5, 1e-12);  // on the line x + y = 1.5
+    }
+  }
+  // After the file's last row the point is held: the joints come to rest there.
+  EXPECT_LT(ref.gridVelocities().rightCols(1).norm(), 1e-15);
+  EXPECT_LT((ref.taskPoint(1.5) - Eigen::Vector3d(1.0, 0.5, 0)).norm(), 1e-15);
+  // endTime 0: a single grid point, x_d(0) with its rates, at rest elsewhere.
+  const PathReference one(trajectories::parseTaskPath("circle:1,0,0,0.5"), arm, {"a", "b"}, start,
+                          grid(1e-3, 1, 0.0));
+  EXPECT_EQ(one.numGridPoints(), 1);
+  Eigen::VectorXd x;
+  one.evaluate(0.0, &x);
+  EXPECT_LT((x.head(2) - start).norm(), 1e-12);
+  EXPECT_GT(x.tail(2).norm(), 0.1);
+  one.evaluate(0.5, &x);
+  EXPECT_EQ(x.tail(2), Eigen::Vector2d::Zero());
 }
 
 std::string errorOf(const std::string& spec, const trajectories::TipKinematics& k,
