@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 namespace trajectories {
 
@@ -45,6 +46,7 @@ PathReference::PathReference(std::unique_ptr<TaskPath> path, const TipKinematics
   qdd_.resize(n_, K + 1);
 
   const InverseKinematics solver(kinematics, ik);
+  const Eigen::VectorXd lower = kinematics.lowerLimits(), upper = kinematics.upperLimits();
   Eigen::VectorXd previous = seed;
   Eigen::Vector3d p, v, a, pq;
   Eigen::MatrixXd J, Jp, Jm;
@@ -59,8 +61,8 @@ PathReference::PathReference(std::unique_ptr<TaskPath> path, const TipKinematics
         const int j = r.limitingJoint;
         msg << name << ": the path needs joint '" << names_[j] << "' beyond its limit at t = " << t
             << " s (point " << p[0] << ", " << p[1] << ", " << p[2] << " m: '" << names_[j]
-            << "' would be at " << r.limitingValue << ", limits ["
-            << kinematics.lowerLimits()[j] << ", " << kinematics.upperLimits()[j] << "])";
+            << "' would be at " << r.limitingValue << ", limits [" << lower[j] << ", "
+            << upper[j] << "])";
       } else {
         msg << name << ": the path leaves the reachable set at t = " << t << " s (point " << p[0]
             << ", " << p[1] << ", " << p[2] << " m: residual " << r.residual << " m)";
@@ -70,7 +72,27 @@ PathReference::PathReference(std::unique_ptr<TaskPath> path, const TipKinematics
     maxResidual_ = std::max(maxResidual_, r.residual);
     const Eigen::VectorXd& q = r.q;
     kinematics.evaluate(q, &pq, &J);
-    const Eigen::VectorXd qdot = pseudoInverseSolve(J, v, ik.rankTolerance);
+    // Minimum-norm rates over the joints free to move: a joint on a limit whose rate would take
+    // it beyond is held (column dropped, rate 0), and the rates recomputed, at most n times.
+    Eigen::MatrixXd Jfree = J;
+    Eigen::VectorXd qdot;
+    std::vector<bool> held(n_, false);
+    for (int round = 0; round <= n_; ++round) {
+      qdot = pseudoInverseSolve(Jfree, v, ik.rankTolerance);
+      bool changed = false;
+      for (int j = 0; j < n_; ++j) {
+        if (held[j]) continue;
+        if ((q[j] <= lower[j] && qdot[j] < 0.0) || (q[j] >= upper[j] && qdot[j] > 0.0)) {
+          Jfree.col(j).setZero();
+          held[j] = changed = true;
+        }
+      }
+      if (!changed) break;
+    }
+    // Exactly 0 for the held joints (the SVD leaves rounding noise in a zero column's rate).
+    for (int j = 0; j < n_; ++j) {
+      if (held[j]) qdot[j] = 0.0;
+    }
     // J̇ q̇ = (d/ds) J(q + s q̇) q̇ at s = 0, by a central difference in s.
     Eigen::Vector3d jdotQdot = Eigen::Vector3d::Zero();
     const double speed = qdot.cwiseAbs().maxCoeff();
@@ -82,7 +104,10 @@ PathReference::PathReference(std::unique_ptr<TaskPath> path, const TipKinematics
     }
     q_.col(k) = q;
     qd_.col(k) = qdot;
-    qdd_.col(k) = pseudoInverseSolve(J, a - jdotQdot, ik.rankTolerance);
+    qdd_.col(k) = pseudoInverseSolve(Jfree, a - jdotQdot, ik.rankTolerance);
+    for (int j = 0; j < n_; ++j) {
+      if (held[j]) qdd_(j, k) = 0.0;
+    }
     previous = q;
   }
 }

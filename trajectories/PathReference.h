@@ -9,9 +9,12 @@
 //   - q_k = InverseKinematics(p(t_k)) seeded from q_{k−1} (least joint motion from it; q_0 from
 //     the given seed), within the joint limits.
 //   - q̇_k = J(q_k)⁺ ṗ(t_k): the minimum-norm joint rates (the pseudo-inverse drops directions
-//     with singular values below 1e-10·σ_max; a joint at its limit is not treated specially).
-//   - q̈_k = J⁺ (p̈(t_k) − J̇ q̇_k), J̇ q̇ by a central difference of J along q̇ (joint step
-//     6e-6 rad·(1 + |q|∞)/|q̇|∞: relative error ~1e-10; used by the torque check, not tracking).
+//     with singular values below 1e-10·σ_max). A joint on one of its limits whose rate would
+//     take it beyond is held there (rate 0, its column dropped from J, recomputed until no such
+//     joint is left); if the others cannot produce ṗ then, J q̇ ≠ ṗ (the least-squares rates).
+//   - q̈_k = J⁺ (p̈(t_k) − J̇ q̇_k) with the same free joints, J̇ q̇ by a central difference of J
+//     along q̇ (joint step 6e-6 rad·(1 + |q|∞)/|q̇|∞: error ~1e-10 relative; measured 3e-10
+//     rad/s² on the report's circle; for the torque check, not for tracking).
 //   - Redundant arms (more joints than 3 position coordinates): the least-motion postures q_k
 //     follow the minimum-norm rates to first order in the grid step only, so the differences
 //     (q_{k+1} − q_k)/step differ from the mean of q̇_k and q̇_{k+1} by O(step) in J's null

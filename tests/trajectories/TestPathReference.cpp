@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -240,6 +241,44 @@ TEST(PathReference, FromAPathFileAndOnAOnePointGrid) {
   EXPECT_GT(x.tail(2).norm(), 0.1);
   one.evaluate(0.5, &x);
   EXPECT_EQ(x.tail(2), Eigen::Vector2d::Zero());
+}
+
+TEST(PathReference, AJointOnItsLimitIsHeldAndTheOthersCarryThePath) {
+  // The UR5 with its base limited to [−0.05, 0.05] rad, the tip on a sideways line: the base
+  // reaches its bound on the way and stays there at rest while the others move the tip on.
+  Eigen::VectorXd lower = Eigen::VectorXd::Constant(6, -2 * M_PI), upper = -lower;
+  lower[0] = -0.05;
+  upper[0] = 0.05;
+  const arms::Ur5Tip ur5(lower, upper), free;
+  Eigen::VectorXd seed(6);
+  seed << 0.0, -1.2, 1.6, -1.9, -1.57, 0.0;
+  const Eigen::Vector3d p0 = arms::tip(free, seed);
+  // 8 cm: the base reaches its bound after ~4 cm; much farther (~11 cm) the wrist joint 5
+  // would pass 0, where the arm with its base locked loses the sideways direction.
+  const Eigen::Vector3d p1 = p0 + Eigen::Vector3d(0.0, -0.08, 0.0);
+  std::ostringstream spec;
+  spec.precision(17);
+  spec << "line:" << p0[0] << "," << p0[1] << "," << p0[2] << "," << p1[0] << "," << p1[1] << ","
+       << p1[2] << ",2";
+  const PathReference ref(trajectories::parseTaskPath(spec.str()), ur5,
+                          {"j1", "j2", "j3", "j4", "j5", "j6"}, seed, grid(1e-3, 1, 2.0));
+  int onBound = 0;
+  Eigen::Vector3d p, v;
+  Eigen::MatrixXd J;
+  for (int k = 0; k < ref.numGridPoints(); ++k) {
+    const Eigen::VectorXd q = ref.gridPositions().col(k), qd = ref.gridVelocities().col(k);
+    EXPECT_GE(q[0], -0.05);
+    EXPECT_LE(q[0], 0.05);
+    ur5.evaluate(q, &p, &J);
+    ref.path().evaluate(ref.gridTime(k), &p, &v);
+    EXPECT_LT((J * qd - v).norm(), 1e-12);  // the other joints still produce ṗ
+    if (std::abs(q[0]) == 0.05) {
+      ++onBound;
+      EXPECT_EQ(qd[0], 0.0) << "t=" << ref.gridTime(k);  // held on its bound
+      EXPECT_EQ(ref.gridAccelerations()(0, k), 0.0);
+    }
+  }
+  EXPECT_GT(onBound, 100);  // the bound was really reached, for a good part of the line
 }
 
 std::string errorOf(const std::string& spec, const trajectories::TipKinematics& k,
