@@ -94,7 +94,8 @@ TEST(CirclePath, NormalAlongXStartsAlongY) {
     EXPECT_GT((p - Eigen::Vector3d(0, 0, 1)).cross(v).dot(circle.normal()), 0.0);
   }
   // Normal along y: x still lies in the plane and is the start direction.
-  const auto& c = dynamic_cast<const CirclePath&>(*parseTaskPath("circle:0,0,0,1,0,1,0"));
+  const auto alongY = parseTaskPath("circle:0,0,0,1,0,1,0");
+  const auto& c = dynamic_cast<const CirclePath&>(*alongY);
   EXPECT_LT((c.startDirection() - Eigen::Vector3d::UnitX()).norm(), 1e-16);
 }
 
