@@ -9,9 +9,18 @@
 //   - q_k = InverseKinematics(p(t_k)) seeded from q_{k−1} (least joint motion from it; q_0 from
 //     the given seed), within the joint limits.
 //   - q̇_k = J(q_k)⁺ ṗ(t_k): the minimum-norm joint rates (the pseudo-inverse drops directions
-//     with singular values below 1e-10·σ_max; a joint at its limit is not treated specially).
-//   - q̈_k = J⁺ (p̈(t_k) − J̇ q̇_k), J̇ q̇ by a central difference of J along q̇ (joint step
-//     6e-6 rad·(1 + |q|∞)/|q̇|∞: relative error ~1e-10; used by the torque check, not tracking).
+//     with singular values below 1e-10·σ_max). A joint on one of its limits whose rate would
+//     take it beyond is held there (rate 0, its column dropped from J, recomputed until no such
+//     joint is left); if the others cannot produce ṗ then, J q̇ ≠ ṗ (the least-squares rates).
+//   - q̈_k = J⁺ (p̈(t_k) − J̇ q̇_k) with the same free joints, J̇ q̇ by a central difference of J
+//     along q̇ (joint step 6e-6 rad·(1 + |q|∞)/|q̇|∞: error ~1e-10 relative; measured 3e-10
+//     rad/s² on the report's circle; for the torque check, not for tracking).
+//   - Redundant arms (more joints than 3 position coordinates): the least-motion postures q_k
+//     follow the minimum-norm rates to first order in the grid step only, so the differences
+//     (q_{k+1} − q_k)/step differ from the mean of q̇_k and q̇_{k+1} by O(step) in J's null
+//     space (task space: J·that difference matches ṗ to second order). Measured on the UR5-like
+//     arm, 0.15 m circle in 4 s: 4.2e-5 rad/s at a 1 ms grid (|q̇| up to 0.84 rad/s), halving
+//     with the step. Non-redundant arms have no null space and no such mismatch.
 // Evaluation (no allocation once xd has size 2n; O(1) lookup):
 //   - between grid points, cubic Hermite interpolation of q from (q_k, q̇_k), (q_{k+1}, q̇_{k+1})
 //     with q̇_d its exact time derivative (so x_d is C¹ and consistent); q̈_d interpolated
@@ -33,7 +42,7 @@
 #include <Eigen/Dense>
 
 #include "trajectories/InverseKinematics.h"
-#include "trajectories/Reference.h"
+#include "trajectories/JointSpaceReference.h"
 #include "trajectories/TaskPath.h"
 #include "trajectories/TipKinematics.h"
 
@@ -45,7 +54,7 @@ struct PathGrid {
   double endTime = 0.0;     // s: the grid covers [0, endTime]
 };
 
-class PathReference : public Reference {
+class PathReference : public JointSpaceReference {
  public:
   // jointNames: numJoints() names for messages; seed: q near the first solution (e.g. the
   // robot's initial posture; its branch is the one followed).
@@ -53,15 +62,14 @@ class PathReference : public Reference {
                 std::vector<std::string> jointNames, const Eigen::VectorXd& seed, PathGrid grid,
                 IkOptions ik = {});
 
-  int size() const override { return 2 * n_; }
   void evaluate(double t, Eigen::VectorXd* xd) const override;
   // q̈_d(t) (rad/s² or m/s²); resized to n if needed.
-  void jointAcceleration(double t, Eigen::VectorXd* qdd) const;
+  void jointAcceleration(double t, Eigen::VectorXd* qdd) const override;
   // p_d(t) (m, ground frame).
   Eigen::Vector3d taskPoint(double t) const { return path_->position(t); }
 
   const TaskPath& path() const { return *path_; }
-  int numJoints() const { return n_; }
+  int numJoints() const override { return n_; }
   int numGridPoints() const { return static_cast<int>(q_.cols()); }
   double gridTime(int k) const;         // t_k (s)
   double maxResidual() const { return maxResidual_; }  // m, worst |p(q_k) − p(t_k)| on the grid
