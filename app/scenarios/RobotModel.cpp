@@ -162,10 +162,13 @@ PlantShape robotShapeOf(const RobotModel& m, const OptionValues& v) {
   s.numInputs = m.numInputs();
   s.numPositions = n;
   s.stateDependentModel = true;
-  // Not factored inputs (B = [0; M⁻¹] as a = M⁻¹ u): on the UR5 the in-house simplex cycles
-  // on that form's sample-0 LP from H = 2 on (iteration limit; GLPK and CLP solve it), while
-  // the plain form (Δ = Γ B updated every sample) solves. Measured on `ur5-circle --horizon 2`.
-  s.factoredInputs = false;
+  // Factored inputs (the LP carries a = M⁻¹ u and the torque box as rows α ≤ M a ≤ β) when
+  // every joint is actuated and none is damped. The UR5's M has exact zeros that come back as
+  // 1e-20 from the inversion of M⁻¹; lp::HorizonLp takes them as 0 (lp::kInputMapNoise), without
+  // which the in-house simplex cycled on ur5-circle's first LP from H = 2 on.
+  bool damped = false;
+  for (const auto& j : d.joints) damped = damped || j.damping > 0.0;
+  s.factoredInputs = s.numInputs == n && !damped;
   for (const auto& j : d.joints) s.stateUnits.push_back(j.positionUnit());
   for (const auto& j : d.joints) s.stateUnits.push_back(j.speedUnit());
   s.stateLower.resize(static_cast<size_t>(2 * n));

@@ -57,8 +57,8 @@ std::string optionalText(const OptionValues& values, const std::string& name);
 std::vector<OptionSpec> robotModelOptions(const std::string& urdfDefault);
 
 // The shape: x = [q; q̇], u = the actuated joints' forces, the units of each joint, the limits as
-// bounds, default weights 10 per position and 1 per speed, a state-dependent model, no factored
-// inputs (see RobotModel.cpp). The limits stand for
+// bounds, default weights 10 per position and 1 per speed, a state-dependent model; factored
+// inputs (B = [0; M⁻¹]) when every joint is actuated and none is damped. The limits stand for
 // --xmin / --xmax only where those keep the LP group's "no bound" default (not given, and no
 // scenario default of their own).
 PlantShape robotShapeOf(const RobotModel& model, const OptionValues& values);

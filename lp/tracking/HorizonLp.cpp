@@ -87,6 +87,22 @@ void multiply(const Eigen::SparseMatrix<double>& M, const double* x, double* y) 
   }
 }
 
+// *out = K with its rounding-noise entries (|K_lm| <= kInputMapNoise · max|K|, header) as exact
+// zeros; true when *out changed. No allocation when *out already has K's size.
+bool copyInputMap(const Eigen::MatrixXd& K, Eigen::MatrixXd* out) {
+  const double noise = kInputMapNoise * (K.size() > 0 ? K.cwiseAbs().maxCoeff() : 0.0);
+  if (out->rows() != K.rows() || out->cols() != K.cols()) out->resize(K.rows(), K.cols());
+  bool changed = false;
+  for (Eigen::Index k = 0; k < K.size(); ++k) {
+    const double v = std::abs(K.data()[k]) <= noise ? 0.0 : K.data()[k];
+    if (out->data()[k] != v) {
+      out->data()[k] = v;
+      changed = true;
+    }
+  }
+  return changed;
+}
+
 }  // namespace
 
 struct HorizonLp::Impl {
@@ -419,6 +435,7 @@ HorizonLp::HorizonLp(const HorizonLpSpec& spec, std::unique_ptr<Solver> solver)
   d.spec.delta.makeCompressed();
   d.spec.inputBasis.makeCompressed();
   d.factored = spec.inputBasis.size() != 0;
+  if (d.factored) copyInputMap(spec.inputMap, &d.spec.inputMap);  // noise entries as 0
   d.n = static_cast<int>(d.inputMatrix().rows());
   d.r = static_cast<int>(d.inputMatrix().cols());
   if (d.spec.constraints.rows() == 0) d.spec.constraints.resize(0, d.n);
@@ -558,9 +575,7 @@ void HorizonLp::setInputMap(const Eigen::MatrixXd& K) {
     fail(os.str());
   }
   requireFinite(K, "inputMap (K)");
-  if (K == d.spec.inputMap) return;
-  d.spec.inputMap = K;  // same size: no allocation
-  d.kChanged = true;
+  if (copyInputMap(K, &d.spec.inputMap)) d.kChanged = true;  // same size: no allocation
 }
 
 HorizonSolution HorizonLp::solve(const HorizonSample& sm, Eigen::VectorXd* u) {

@@ -84,6 +84,14 @@ namespace lp {
 inline constexpr double kHorizonTieBreak = 1e-6;
 // Largest horizon accepted (the issue's --horizon range).
 inline constexpr int kMaxHorizon = 200;
+// Factored inputs: an entry of K with |K_lm| <= kInputMapNoise · max|K| enters the LP (and the
+// returned u = K a) as exactly 0 (HorizonLpSpec::inputMap, setInputMap). Any K computed in double
+// precision (the controller's K = (M⁻¹)⁻¹) carries errors of at least this size in every entry,
+// so such a value is rounding noise where the true entry is 0: the UR5's M(5,6) = 0 comes back as
+// 3e-20 beside M(2,2) = 1.4. Kept, it spreads the K rows' magnitudes over 1e17, the simplex's
+// geometric scaling then scales those rows by 2^36 (row bounds 1.5e13) and the primal simplex
+// cycled on ur5-circle's first LP (HorizonLpFactoredSample test); GLPK and CLP solved it.
+inline constexpr double kInputMapNoise = 0x1p-52;  // the double's relative precision
 
 // The fixed part of a horizon LP.
 struct HorizonLpSpec {
@@ -109,7 +117,7 @@ struct HorizonLpSpec {
   // and K = H(q), the mass matrix (B = [0; H⁻¹]): a changing K then changes coefficients only in
   // those rows, whose logicals are basic while the torques are inside their box, instead of the
   // basic u columns of the dynamics. The tie-break applies to |a_l(0)| (the same choice as on
-  // |u(0)| for r = 1).
+  // |u(0)| for r = 1). Entries of K at rounding-noise level are taken as 0 (kInputMapNoise).
   Eigen::SparseMatrix<double> inputBasis;
   Eigen::MatrixXd inputMap;  // K (initial)
   // Passed to the solver (prepareWarmStart set by the warm mode, as lp::TrackingLp does).
@@ -181,8 +189,8 @@ class HorizonLp {
   void setPhi(const Eigen::MatrixXd& phi);
   void setDelta(const Eigen::MatrixXd& delta);
   void setConstraintMatrix(const Eigen::MatrixXd& G);
-  // Factored inputs: the sample's K (r × r, every entry; finite). Cost O(r²), and O(H·r²) LP
-  // coefficients when it changed.
+  // Factored inputs: the sample's K (r × r, every entry; finite; rounding noise as 0, see
+  // kInputMapNoise). Cost O(r²), and O(H·r²) LP coefficients when it changed.
   void setInputMap(const Eigen::MatrixXd& K);
   bool factoredInputs() const;
 
@@ -198,7 +206,7 @@ class HorizonLp {
   void plan(Eigen::MatrixXd* states, Eigen::MatrixXd* inputs) const;
 
   const Model& model() const;  // with the data of the last solve, kept in sync in place
-  const HorizonLpSpec& spec() const;  // as constructed, with Φ, Δ and G's current values
+  const HorizonLpSpec& spec() const;  // as constructed, with Φ, Δ, G and K's current values
   Solver& solver();
 
  private:
