@@ -165,7 +165,9 @@ PlantShape robotShapeOf(const RobotModel& m, const OptionValues& v) {
   // Factored inputs (the LP carries a = M⁻¹ u and the torque box as rows α ≤ M a ≤ β) when
   // every joint is actuated and none is damped. The UR5's M has exact zeros that come back as
   // 1e-20 from the inversion of M⁻¹; lp::HorizonLp takes them as 0 (lp::kInputMapNoise), without
-  // which the in-house simplex cycled on ur5-circle's first LP from H = 2 on.
+  // which the in-house simplex cycled on ur5-circle's first LP from H = 2 on. Measured
+  // (runtime-study --scenario ur5-circle --samples 300, H = 10, warm, in-house median / p99 per
+  // sample, load average 9 on 2 cores): plain 17.4–18.2 / 37–51 µs, factored 2.6 / 21–23 µs.
   bool damped = false;
   for (const auto& j : d.joints) damped = damped || j.damping > 0.0;
   s.factoredInputs = s.numInputs == n && !damped;
