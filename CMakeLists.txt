@@ -15,6 +15,7 @@ option(LPCTL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LPCTL_BUILD_BENCH "Build the benchmarks (Google Benchmark)" ON)
 option(LPCTL_WITH_REFERENCE_SOLVERS "Build the GLPK and CLP adapters (tests, benchmarks)" ON)
 option(LPCTL_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer (CI's second test run)" OFF)
+option(LPCTL_BUILD_PYTHON "Build the Python module lpctl (pybind11) when Python 3's development files and pybind11 are found" ON)
 option(LPCTL_FUZZ "libFuzzer targets fuzz_mps, fuzz_config, fuzz_plot_csv (clang; implies LPCTL_SANITIZE)" OFF)
 
 # Sanitizers for every target of ours (Simbody, GLPK, CLP stay as installed): any report ends the
@@ -76,6 +77,11 @@ if(LPCTL_BUILD_TESTS OR LPCTL_FUZZ)
 endif()
 if(LPCTL_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+# The Python module (python/CMakeLists.txt): skipped with a message when Python 3's development
+# files, NumPy or pybind11 are missing, so the C++ build never depends on them.
+if(LPCTL_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # Exported CMake package: find_package(lpctl) -> lpctl::lp, lpctl::dynamics, lpctl::trajectories

@@ -206,4 +206,24 @@ RunOutcome runScenario(const std::string& name, const OptionMap& options, const 
   return o;
 }
 
+void writeRunOutcome(RunOutcome& o, const std::string& dir, const std::string& name) {
+  if (!o.record) throw std::logic_error("writeRunOutcome: the run kept no record (RunRequest::keepRecord)");
+  requireOutputName(name);
+  if (dir.empty()) throw std::invalid_argument("--out must name a folder, got an empty string");
+  prepareOutputFolder(dir);
+  Json report = o.report;
+  report["name"] = name;
+  if (report.contains("parameters") && report["parameters"].contains("out")) report["parameters"]["out"] = dir;
+  const std::string csv = csvPathOf(dir, name), json = jsonPathOf(dir, name);
+  writeRunFiles(csv, json, *o.record, [&](std::ostream& out, double csvSeconds) {
+    Json& time = report["run_time_s"];
+    time["csv_write"] = csvSeconds;
+    time["total"] = o.timing.setup + o.timing.loop + csvSeconds;
+    out << dumpJson(report) << '\n';
+  });
+  o.report = std::move(report);
+  o.csvPath = csv;
+  o.jsonPath = json;
+}
+
 }  // namespace app

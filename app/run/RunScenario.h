@@ -129,4 +129,13 @@ std::unique_ptr<PreparedScenario> prepareScenario(const std::string& name, const
 RunOutcome runScenario(const std::string& name, const OptionMap& options,
                        const RunRequest& request = {});
 
+// Writes the files of a run made without them (RunRequest::keepRecord, writeFiles false) as
+// `lpctl SCENARIO --out dir --name name` would have written them: DIR/NAME.csv from the record and
+// DIR/NAME.json from o.report with its `name`, `parameters.out` and `run_time_s` (csv_write, total)
+// set for this write (o.report is updated to match; o.csvPath/o.jsonPath name the files). The
+// files are written as a pair (app/output/OutputFiles.h). Throws std::invalid_argument naming
+// --out or --name (the command line's checks and messages), std::logic_error when o has no record,
+// std::runtime_error when a write fails (nothing of this write remains).
+void writeRunOutcome(RunOutcome& o, const std::string& dir, const std::string& name);
+
 }  // namespace app

@@ -60,14 +60,7 @@ SimulationSettings simulationSettings(const OptionValues& v, int numStates, bool
                                 " steps); expected a shorter run");
   s.numSamples = static_cast<int>(std::llround(s.duration / s.dt)) + 1;
   requireCarriedInputBound("--umax", s.umax, solvesLp);
-  if (s.name.empty()) throw std::invalid_argument("--name must not be empty");
-  if (s.name.find('/') != std::string::npos || s.name == "." || s.name == "..")
-    throw std::invalid_argument("--name '" + s.name +
-                                "' must be a plain file name (no '/'), used as NAME.csv and NAME.json");
-  if (s.name.size() > kMaxOutputNameBytes)
-    throw std::invalid_argument("--name is " + std::to_string(s.name.size()) + " bytes long: expected at most " +
-                                std::to_string(kMaxOutputNameBytes) + " (its temporary NAME.json.XXXXXXXX.tmp must fit the " +
-                                std::to_string(kMaxFileNameBytes) + "-byte file-name limit)");
+  requireOutputName(s.name);
   if (s.outDir.empty()) throw std::invalid_argument("--out must name a folder, got an empty string");
   if (v.given("x0") && v.given("x0-offset"))
     throw std::invalid_argument("--x0 and --x0-offset both given: expected one of them");
@@ -86,6 +79,17 @@ SimulationSettings simulationSettings(const OptionValues& v, int numStates, bool
   if (v.has("x0")) s.x0 = initial("x0");
   else if (v.has("x0-offset")) s.x0Offset = initial("x0-offset");
   return s;
+}
+
+void requireOutputName(const std::string& name) {
+  if (name.empty()) throw std::invalid_argument("--name must not be empty");
+  if (name.find('/') != std::string::npos || name == "." || name == "..")
+    throw std::invalid_argument("--name '" + name +
+                                "' must be a plain file name (no '/'), used as NAME.csv and NAME.json");
+  if (name.size() > kMaxOutputNameBytes)
+    throw std::invalid_argument("--name is " + std::to_string(name.size()) + " bytes long: expected at most " +
+                                std::to_string(kMaxOutputNameBytes) + " (its temporary NAME.json.XXXXXXXX.tmp must fit the " +
+                                std::to_string(kMaxFileNameBytes) + "-byte file-name limit)");
 }
 
 void requireCarriedInputBound(const std::string& option, double value, bool solvesLp) {

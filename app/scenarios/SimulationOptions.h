@@ -52,6 +52,11 @@ std::vector<OptionSpec> simulationOptions(const ScenarioDescriptor& scenario);
 // `solvesLp`: the scenario's controller solves LPs (the --umax message gives the reason that fits).
 SimulationSettings simulationSettings(const OptionValues& values, int numStates, bool solvesLp);
 
+// The --name rule, shared with writing an in-process run's files under another name
+// (app::writeRunOutcome): not empty, a plain file name (no '/', not "." or ".."), at most
+// kMaxOutputNameBytes bytes. Throws std::invalid_argument naming --name and what was expected.
+void requireOutputName(const std::string& name);
+
 // The bound policy's check of an input-bound option (lp/tracking/TrackingLp.h): a finite input
 // bound must be at most lp::kMaxFiniteInputBound (1e6) in magnitude, and from lp::kInfiniteBound
 // (1e20) on it means no bound (every solver, both formulations). Throws std::invalid_argument

@@ -20,6 +20,7 @@
 #include "app/control/LpController.h"
 #include "app/output/OutputFiles.h"
 #include "app/output/ProgressBar.h"
+#include "app/run/RecordHorizonTrace.h"
 #include "app/run/RunScenario.h"
 #include "app/scenarios/ControllerOptions.h"
 #include "app/scenarios/Registry.h"
@@ -165,7 +166,7 @@ HorizonReplayTiming replayHorizonTrace(const HorizonTrace& tr, const std::string
 namespace {
 
 // The scenario's closed loop under the horizon LP (in-house simplex), its LPs recorded.
-HorizonTrace recordHorizonTrace(const RuntimeStudyOptions& o, long order, long horizon) {
+HorizonTrace recordStudyTrace(const RuntimeStudyOptions& o, long order, long horizon) {
   OptionMap options{{"horizon", std::to_string(horizon)},
                     {"dt", numberText(o.dt)},
                     {"umax", numberText(o.umax)},
@@ -178,14 +179,7 @@ HorizonTrace recordHorizonTrace(const RuntimeStudyOptions& o, long order, long h
   // At H = 1 a given horizon option makes the horizon LP run: the one-step LP (Euler at dt) in
   // the horizon form, so that it can be recorded and replayed.
   if (horizon == 1) options["discretization"] = "euler";
-  std::unique_ptr<PreparedScenario> p = prepareScenario(o.scenario, options);
-  auto* controller = dynamic_cast<HorizonController*>(&p->controller());
-  if (controller == nullptr) throw std::logic_error("runtime-study: no horizon controller was built");
-  HorizonTrace trace;
-  controller->recordTrace(&trace);
-  std::ostringstream discard;
-  p->run(discard);
-  return trace;
+  return recordHorizonTrace(o.scenario, options);
 }
 
 }  // namespace
@@ -256,7 +250,7 @@ int runRuntimeStudy(const RuntimeStudyOptions& options, ProgressBar* progress) {
           }
         continue;
       }
-      const HorizonTrace trace = recordHorizonTrace(options, order, horizon);
+      const HorizonTrace trace = recordStudyTrace(options, order, horizon);
       const long n = trace.spec.weights.size();
       for (const std::string& solver : options.solvers)
         for (bool warm : {true, false}) {
