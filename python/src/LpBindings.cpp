@@ -257,23 +257,28 @@ solve_time (s), message. The GIL is released during load and solve. One thread p
       .def_property_readonly("iterations", [](const PySolver& s) { return s.result.iterations; }, "pivots of the last solve")
       .def_property_readonly("solve_time", [](const PySolver& s) { return s.result.solveSeconds; }, "s, the last solve")
       .def_property_readonly("message", [](const PySolver& s) { return s.result.message; })
-      .def("_cpp_solve_loop_ns", [](PySolver& s, int calls) {
-        // Benchmark hook (python/bench/bench_overhead.py): `calls` solve() calls timed one by one
-        // in C++, ns each, the same work as Solver.solve() without the binding.
+      .def("_cpp_solve_loop_ns", [](PySolver& s, int calls, bool perCall) {
+        // Benchmark hook (python/bench/bench_overhead.py): `calls` solve() calls in C++, the same
+        // work as Solver.solve() without the binding. perCall: ns of each call (a clock pair per
+        // call); else one element, the mean ns per call of the whole loop (one clock pair).
         auto lock = s.enter();
         s.requireLoaded();
-        py::array_t<double> ns(calls);
+        py::array_t<double> ns(perCall ? calls : 1);
         double* p = ns.mutable_data();
         {
           py::gil_scoped_release release;
+          using Clock = std::chrono::steady_clock;
+          const auto loopStart = Clock::now();
           for (int i = 0; i < calls; ++i) {
-            const auto start = std::chrono::steady_clock::now();
+            const auto start = perCall ? Clock::now() : loopStart;
             s.result = s.solver->solve();
-            p[i] = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
+            if (perCall) p[i] = std::chrono::duration<double, std::nano>(Clock::now() - start).count();
           }
+          if (!perCall) p[0] = std::chrono::duration<double, std::nano>(Clock::now() - loopStart).count() / calls;
         }
         return ns;
-      }, py::arg("calls"), "Benchmark only: times `calls` C++ solve() calls, ns each (NumPy array).");
+      }, py::arg("calls"), py::arg("per_call") = false,
+         "Benchmark only: times `calls` C++ solve() calls (ns; per call, or the loop's mean).");
 }
 
 }  // namespace lpctl_python
