@@ -4,12 +4,12 @@ the same loop with scipy.optimize.linprog(method="highs") (issue 21: per-sample 
 least 50x faster).
 
 The closed loop of `lpctl mass-offset --horizon 50` is run once with its LPs recorded
-(lpctl.record_horizon_trace); then, per sample, in one Python loop:
+(lpctl.record_horizon_trace); then two Python loops over its samples:
   - lpctl: hl.solve(x, targets, c) timed with perf_counter_ns around the call (data update, warm
     solve from the held basis, the binding, u back as a NumPy array);
-  - SciPy: the same sample's LP (hl.model(), converted to linprog's form outside the timing: a
-    SciPy user would also have to build it) timed around linprog alone, a fresh HiGHS solve per
-    sample (linprog keeps no basis between calls).
+  - SciPy: the same sample's LP (hl.model() of a second HorizonLp, converted to linprog's form
+    outside the timing: a SciPy user would also have to build it) timed around linprog alone, a
+    fresh HiGHS solve per sample (linprog keeps no basis between calls).
 The objectives are checked to agree (the same LP), sample 0 (the cold first solve) is left out
 of the statistics, as in the runtime study.
 
@@ -56,10 +56,10 @@ def main():
 
     trace = lpctl.record_horizon_trace("mass-offset", horizon=a.horizon)
     K = len(trace["x"]) if a.samples <= 0 else min(a.samples, len(trace["x"]))
-    hl = lpctl.HorizonLp(**trace["spec"])
     clock = time.perf_counter_ns
-    ours, theirs, worst_gap = np.empty(K), np.empty(K), 0.0
-    solve_us, update_us = np.empty(K), np.empty(K)
+    # Loop 1: the lpctl user's MPC loop, nothing else in it.
+    hl = lpctl.HorizonLp(**trace["spec"])
+    ours, solve_us, update_us = np.empty(K), np.empty(K), np.empty(K)
     for k in range(K):
         x, t, c = trace["x"][k], trace["targets"][k], trace["c"][k]
         t0 = clock()
@@ -67,12 +67,19 @@ def main():
         ours[k] = (clock() - t0) / 1000.0
         assert hl.status == "optimal", (k, hl.status)
         solve_us[k], update_us[k] = hl.solve_us, hl.update_us
-        lp_form = linprog_form(hl.model())
+    # Loop 2: the same LPs (a second HorizonLp poses them; its model is the sample's LP) through
+    # SciPy, only linprog timed.
+    hl = lpctl.HorizonLp(**trace["spec"])
+    theirs, worst_gap = np.empty(K), 0.0
+    for k in range(K):
+        hl.solve(trace["x"][k], trace["targets"][k], trace["c"][k])
+        model = hl.model()
+        lp_form = linprog_form(model)
         t0 = clock()
         res = scipy.optimize.linprog(method="highs", **lp_form)
         theirs[k] = (clock() - t0) / 1000.0
         assert res.status == 0, (k, res.message)
-        objective = float(res.fun) + hl.model().objective_offset
+        objective = float(res.fun) + model.objective_offset
         worst_gap = max(worst_gap, abs(objective - hl.objective) / (1.0 + abs(hl.objective)))
     ours, theirs = ours[1:], theirs[1:]
     print("mass-offset, H = %d: %d columns, %d rows; %d samples timed (sample 0 left out); SciPy %s"
