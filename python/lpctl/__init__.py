@@ -50,6 +50,7 @@ class Interrupted(KeyboardInterrupt):
     (result.interrupted, result.exit_code 130), as the command line's files would hold it."""
 
     def __init__(self, result):
+        """The exception for the interrupted Run `result`."""
         super().__init__("lpctl %s: interrupted by SIGINT after sample %d (t = %g s)"
                          % (result.scenario, result.end_sample, result.end_time))
         self.result = result
@@ -59,6 +60,7 @@ class RunFailed(RuntimeError):
     """A run failed (exit code 4) after its loop started: `result` holds the samples up to the failure."""
 
     def __init__(self, message, result):
+        """The exception with the run's message and its partial Run `result`."""
         super().__init__(message)
         self.result = result
 
@@ -208,6 +210,7 @@ class Run:
     """
 
     def __init__(self, columns, summary, exit_code, scenario, log="", handle=None, source=None):
+        """Made by lpctl.run and lpctl.read_run (columns: name -> array in CSV order)."""
         self._columns = columns
         self.summary = summary
         self.exit_code = exit_code

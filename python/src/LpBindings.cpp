@@ -115,16 +115,18 @@ Model(c, A, row_lower, row_upper, col_lower, col_upper, objective_offset=0.0, na
              return makeModel(c, A, rl, ru, cl, cu, offset, name);
            }),
            py::arg("c"), py::arg("A"), py::arg("row_lower"), py::arg("row_upper"), py::arg("col_lower"),
-           py::arg("col_upper"), py::arg("objective_offset") = 0.0, py::arg("name") = "")
+           py::arg("col_upper"), py::arg("objective_offset") = 0.0, py::arg("name") = "",
+           "Builds and validates the model (see the class).")
       .def_property_readonly("num_rows", &lp::Model::numRows, "m, the number of rows")
       .def_property_readonly("num_cols", &lp::Model::numCols, "n, the number of columns")
       .def_property_readonly("c", [](const lp::Model& m) { return fromVector(m.cost); }, "the costs (n)")
-      .def_property_readonly("row_lower", [](const lp::Model& m) { return fromVector(m.rowLower); })
-      .def_property_readonly("row_upper", [](const lp::Model& m) { return fromVector(m.rowUpper); })
-      .def_property_readonly("col_lower", [](const lp::Model& m) { return fromVector(m.colLower); })
-      .def_property_readonly("col_upper", [](const lp::Model& m) { return fromVector(m.colUpper); })
-      .def_property_readonly("objective_offset", [](const lp::Model& m) { return m.objectiveOffset; })
-      .def_property_readonly("name", [](const lp::Model& m) { return m.name; })
+      .def_property_readonly("row_lower", [](const lp::Model& m) { return fromVector(m.rowLower); }, "row lower bounds (m)")
+      .def_property_readonly("row_upper", [](const lp::Model& m) { return fromVector(m.rowUpper); }, "row upper bounds (m)")
+      .def_property_readonly("col_lower", [](const lp::Model& m) { return fromVector(m.colLower); }, "column lower bounds (n)")
+      .def_property_readonly("col_upper", [](const lp::Model& m) { return fromVector(m.colUpper); }, "column upper bounds (n)")
+      .def_property_readonly("objective_offset", [](const lp::Model& m) { return m.objectiveOffset; },
+                             "the objective's constant term (MPS: minus the objective row's RHS)")
+      .def_property_readonly("name", [](const lp::Model& m) { return m.name; }, "the model's name (MPS NAME)")
       .def_property_readonly("A", [](const lp::Model& m) {
         Eigen::SparseMatrix<double> a(m.A.numRows, m.A.numCols);
         std::vector<Eigen::Triplet<double>> t;
@@ -178,8 +180,9 @@ An LP solver behind lp::Solver: Solver("simplex") (the in-house dual simplex, de
 solve() returns the status word (the CLI's lp_status words) and keeps the result: objective, x,
 row_activity, duals, reduced_costs (after an optimal solve), col_status, row_status, iterations,
 solve_time (s), message. The GIL is released during load and solve. One thread per Solver.)doc")
-      .def(py::init<const std::string&>(), py::arg("name") = "simplex")
-      .def_property_readonly("name", [](const PySolver& s) { return s.solver->name(); })
+      .def(py::init<const std::string&>(), py::arg("name") = "simplex",
+           "A solver by name (lpctl.lp.available_solvers()); ValueError for an unknown one.")
+      .def_property_readonly("name", [](const PySolver& s) { return s.solver->name(); }, "the solver's name")
       .def("load", [](PySolver& s, const lp::Model& model) {
         auto lock = s.enter();
         py::gil_scoped_release release;
@@ -244,19 +247,25 @@ solve_time (s), message. The GIL is released during load and solve. One thread p
         s.requireLoaded();
         s.solver->setBasis(lp::Basis());
       }, "The next solve starts cold (slack basis).")
-      .def_property_readonly("status", [](const PySolver& s) { return std::string(lp::toString(s.result.status)); })
+      .def_property_readonly("status", [](const PySolver& s) { return std::string(lp::toString(s.result.status)); },
+                             "the last solve's status word (not_solved before the first)")
       .def_property_readonly("objective", [](const PySolver& s) { return s.result.objective; }, "c·x + offset of the last solve")
-      .def_property_readonly("x", [](const PySolver& s) { return fromVector(optimalResult(s, "x").x); })
-      .def_property_readonly("row_activity", [](const PySolver& s) { return fromVector(optimalResult(s, "row_activity").rowActivity); })
+      .def_property_readonly("x", [](const PySolver& s) { return fromVector(optimalResult(s, "x").x); },
+                             "column values (n) of the last optimal solve")
+      .def_property_readonly("row_activity", [](const PySolver& s) { return fromVector(optimalResult(s, "row_activity").rowActivity); },
+                             "A x (m) of the last optimal solve")
       .def_property_readonly("duals", [](const PySolver& s) { return fromVector(optimalResult(s, "duals").rowDual); },
                              "row duals y = ∂objective/∂(row bound), with c − Aᵀy = reduced_costs")
-      .def_property_readonly("reduced_costs", [](const PySolver& s) { return fromVector(optimalResult(s, "reduced_costs").reducedCost); })
+      .def_property_readonly("reduced_costs", [](const PySolver& s) { return fromVector(optimalResult(s, "reduced_costs").reducedCost); },
+                             "d = c − Aᵀy (n) of the last optimal solve")
       .def_property_readonly("col_status", [](const PySolver& s) { return statusWords(s.result.basis.colStatus); },
                              "the final basis' column statuses: basic, at_lower, at_upper, at_zero, fixed")
-      .def_property_readonly("row_status", [](const PySolver& s) { return statusWords(s.result.basis.rowStatus); })
+      .def_property_readonly("row_status", [](const PySolver& s) { return statusWords(s.result.basis.rowStatus); },
+                             "the final basis' row (logical) statuses")
       .def_property_readonly("iterations", [](const PySolver& s) { return s.result.iterations; }, "pivots of the last solve")
       .def_property_readonly("solve_time", [](const PySolver& s) { return s.result.solveSeconds; }, "s, the last solve")
-      .def_property_readonly("message", [](const PySolver& s) { return s.result.message; })
+      .def_property_readonly("message", [](const PySolver& s) { return s.result.message; },
+                             "the solver's note on the last solve (why a failure, ...)")
       .def("_cpp_solve_loop_ns", [](PySolver& s, int calls, bool perCall) {
         // Benchmark hook (python/bench/bench_overhead.py): `calls` solve() calls in C++, the same
         // work as Solver.solve() without the binding. perCall: ns of each call (a clock pair per

@@ -143,7 +143,7 @@ HorizonLp(phi, delta, weights, u_lower, u_upper, horizon, x_lower=None, x_upper=
            py::arg("terminal_weights") = py::none(), py::arg("input_weight") = 0.0, py::arg("rate_weight") = 0.0,
            py::arg("soft_state_bound_weight") = 0.0, py::arg("constraints") = py::none(),
            py::arg("input_basis") = py::none(), py::arg("input_map") = py::none(), py::arg("solver") = "simplex",
-           py::arg("warm") = true)
+           py::arg("warm") = true, "Builds the LP and loads it into a new solver (see the class).")
       .def("solve", [](PyHorizonLp& s, const py::object& x, const py::object& targets, const py::object& c,
                        const py::object& uPrev, const py::object& h) {
         auto lock = enter(s.busy, "lpctl.HorizonLp");
@@ -176,8 +176,9 @@ One sample: x = x(k) (n), targets (n × H, column j−1 = t(j)), c (n, default 0
 rate_weight > 0; default the input returned last), h (m, with constraints). Solves warm and returns
 u(0) (r), clipped into [u_lower, u_upper]. On an LP that does not end optimal it returns the last
 input (hold) and status says why; the next sample starts from a fresh basis.)doc")
-      .def_property_readonly("status", [](const PyHorizonLp& s) { return std::string(lp::toString(s.last.status)); })
-      .def_property_readonly("iterations", [](const PyHorizonLp& s) { return s.last.iterations; })
+      .def_property_readonly("status", [](const PyHorizonLp& s) { return std::string(lp::toString(s.last.status)); },
+                             "the last solve's status word (optimal, infeasible, ...; not_solved before the first)")
+      .def_property_readonly("iterations", [](const PyHorizonLp& s) { return s.last.iterations; }, "pivots of the last solve")
       .def_property_readonly("solve_us", [](const PyHorizonLp& s) { return s.last.solveMicros; }, "µs, the solver's solve call")
       .def_property_readonly("update_us", [](const PyHorizonLp& s) { return s.last.updateMicros; }, "µs, writing the sample's data")
       .def_property_readonly("objective", [](const PyHorizonLp& s) { return s.last.objective; }, "J of the plan (tie-break term excluded)")
@@ -210,14 +211,16 @@ input (hold) and status says why; the next sample starts from a fresh basis.)doc
       .def_property("warm", [](const PyHorizonLp& s) { return s.lp->warmStart(); },
                     [](PyHorizonLp& s, bool warm) { s.lp->setWarmStart(warm); },
                     "warm (default): each solve starts from the held basis; cold: reload and solve from the slack basis")
-      .def("set_iteration_limit", [](PyHorizonLp& s, int limit) { s.lp->setIterationLimit(limit); }, py::arg("limit"))
-      .def("set_time_limit", [](PyHorizonLp& s, double seconds) { s.lp->setTimeLimit(seconds); }, py::arg("seconds"))
-      .def_property_readonly("horizon", [](const PyHorizonLp& s) { return s.lp->horizon(); })
-      .def_property_readonly("num_states", [](const PyHorizonLp& s) { return s.lp->numStates(); })
-      .def_property_readonly("num_inputs", [](const PyHorizonLp& s) { return s.lp->numInputs(); })
-      .def_property_readonly("num_constraints", [](const PyHorizonLp& s) { return s.lp->numConstraints(); })
-      .def_property_readonly("num_cols", [](const PyHorizonLp& s) { return s.lp->numCols(); })
-      .def_property_readonly("num_rows", [](const PyHorizonLp& s) { return s.lp->numRows(); })
+      .def("set_iteration_limit", [](PyHorizonLp& s, int limit) { s.lp->setIterationLimit(limit); }, py::arg("limit"),
+           "Pivots per solve (>= 0); past it the solve ends with status iteration_limit.")
+      .def("set_time_limit", [](PyHorizonLp& s, double seconds) { s.lp->setTimeLimit(seconds); }, py::arg("seconds"),
+           "Wall-clock bound per solve (s, > 0); past it the solve ends with status time_limit.")
+      .def_property_readonly("horizon", [](const PyHorizonLp& s) { return s.lp->horizon(); }, "H")
+      .def_property_readonly("num_states", [](const PyHorizonLp& s) { return s.lp->numStates(); }, "n")
+      .def_property_readonly("num_inputs", [](const PyHorizonLp& s) { return s.lp->numInputs(); }, "r")
+      .def_property_readonly("num_constraints", [](const PyHorizonLp& s) { return s.lp->numConstraints(); }, "m, the rows of G")
+      .def_property_readonly("num_cols", [](const PyHorizonLp& s) { return s.lp->numCols(); }, "the LP's columns")
+      .def_property_readonly("num_rows", [](const PyHorizonLp& s) { return s.lp->numRows(); }, "the LP's rows")
       .def("model", [](const PyHorizonLp& s) { return s.lp->model(); },
            "A copy of the LP (lpctl.lp.Model) with the data of the last solve: the same LP for another solver.");
 
@@ -254,7 +257,7 @@ TrackingLp(delta, weights, u_lower, u_upper, x_lower=None, x_upper=None, formula
            }),
            py::arg("delta"), py::arg("weights"), py::arg("u_lower"), py::arg("u_upper"),
            py::arg("x_lower") = py::none(), py::arg("x_upper") = py::none(), py::arg("formulation") = "compact",
-           py::arg("solver") = "simplex", py::arg("warm") = true)
+           py::arg("solver") = "simplex", py::arg("warm") = true, "Builds the LP and loads it into a new solver (see the class).")
       .def("solve", [](PyTrackingLp& s, const py::object& p, const py::object& target) {
         auto lock = enter(s.busy, "lpctl.TrackingLp");
         toEigen(p, "p", s.lp->numStates(), &s.p);
@@ -272,16 +275,18 @@ TrackingLp(delta, weights, u_lower, u_upper, x_lower=None, x_upper=None, formula
         patternValues(s.deltaPattern, s.dense, "delta", &s.deltaValues);
         s.lp->setDeltaValues(s.deltaValues.data());
       }, py::arg("delta"), "New Δ values (dense n × r, on the construction's pattern).")
-      .def_property_readonly("status", [](const PyTrackingLp& s) { return std::string(lp::toString(s.last.status)); })
-      .def_property_readonly("iterations", [](const PyTrackingLp& s) { return s.last.iterations; })
+      .def_property_readonly("status", [](const PyTrackingLp& s) { return std::string(lp::toString(s.last.status)); },
+                             "the last solve's status word (optimal, infeasible, ...; not_solved before the first)")
+      .def_property_readonly("iterations", [](const PyTrackingLp& s) { return s.last.iterations; }, "pivots of the last solve")
       .def_property_readonly("solve_us", [](const PyTrackingLp& s) { return s.last.solveMicros; }, "µs, the solver's solve call")
       .def_property_readonly("objective", [](const PyTrackingLp& s) { return s.last.objective; }, "J* of the last solve")
       .def_property("warm", [](const PyTrackingLp& s) { return s.lp->warmStart(); },
-                    [](PyTrackingLp& s, bool warm) { s.lp->setWarmStart(warm); })
-      .def_property_readonly("num_states", [](const PyTrackingLp& s) { return s.lp->numStates(); })
-      .def_property_readonly("num_inputs", [](const PyTrackingLp& s) { return s.lp->numInputs(); })
-      .def_property_readonly("num_cols", [](const PyTrackingLp& s) { return s.lp->numCols(); })
-      .def_property_readonly("num_rows", [](const PyTrackingLp& s) { return s.lp->numRows(); })
+                    [](PyTrackingLp& s, bool warm) { s.lp->setWarmStart(warm); },
+                    "warm (default): each solve starts from the held basis; cold: reload and solve from the slack basis")
+      .def_property_readonly("num_states", [](const PyTrackingLp& s) { return s.lp->numStates(); }, "n")
+      .def_property_readonly("num_inputs", [](const PyTrackingLp& s) { return s.lp->numInputs(); }, "r")
+      .def_property_readonly("num_cols", [](const PyTrackingLp& s) { return s.lp->numCols(); }, "N, the LP's columns")
+      .def_property_readonly("num_rows", [](const PyTrackingLp& s) { return s.lp->numRows(); }, "M, the LP's rows")
       .def("model", [](const PyTrackingLp& s) { return s.lp->model(); }, "A copy of the LP with the last solve's data.");
 }
 
