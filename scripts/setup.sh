@@ -24,6 +24,12 @@ packages=(
   clang-14                       # CI's fuzz build (libFuzzer targets, tests/fuzz)
   libclang-rt-14-dev             # libFuzzer and the sanitizer runtimes for clang
   chromium                       # the report page test: headless render of index.html
+  python3-dev                    # the Python module lpctl (python/): Debian's Python 3.11 headers
+  pybind11-dev                   #   its C++ bindings (find_package(pybind11 CONFIG))
+  python3-numpy                  #   results and LP data as NumPy arrays
+  python3-pytest                 #   its tests (python/tests, run by CTest)
+  python3-scipy                  #   tests (sparse matrices) and the benchmark against linprog(highs)
+  python3-matplotlib             #   the examples' figures (examples/python)
 )
 
 missing=()
