@@ -70,6 +70,14 @@ add_subdirectory(app)
 
 if(LPCTL_BUILD_TESTS)
   enable_testing()
+endif()
+# The Python module (python/CMakeLists.txt): skipped with a message when Python 3's development
+# files, NumPy or pybind11 are missing, so the C++ build never depends on them. Before tests/:
+# the consumer test also checks the installed module.
+if(LPCTL_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+if(LPCTL_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(LPCTL_BUILD_TESTS OR LPCTL_FUZZ)
@@ -77,11 +85,6 @@ if(LPCTL_BUILD_TESTS OR LPCTL_FUZZ)
 endif()
 if(LPCTL_BUILD_BENCH)
   add_subdirectory(bench)
-endif()
-# The Python module (python/CMakeLists.txt): skipped with a message when Python 3's development
-# files, NumPy or pybind11 are missing, so the C++ build never depends on them.
-if(LPCTL_BUILD_PYTHON)
-  add_subdirectory(python)
 endif()
 
 # Exported CMake package: find_package(lpctl) -> lpctl::lp, lpctl::dynamics, lpctl::trajectories

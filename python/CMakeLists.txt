@@ -5,7 +5,7 @@
 #   bench/    benchmarks (binding overhead, HorizonLp against SciPy's HiGHS); not run by CTest
 # The module is built into build/python/lpctl (usable with PYTHONPATH=build/python) and installed
 # by `cmake --install` into LPCTL_PYTHON_INSTALL_DIR (default: the site-packages of the
-# interpreter it was built for, Python3_SITEARCH).
+# interpreter it was built for under the install prefix; see below).
 #
 # Debian's interpreter (/usr/bin/python3, with python3-dev, python3-numpy, pybind11-dev) is the
 # default even when another python3 comes first on PATH (pyenv): its NumPy and pytest are the
@@ -46,8 +46,22 @@ add_custom_target(lpctl_python_files ALL
   COMMENT "Copying the lpctl Python files into ${LPCTL_PYTHON_DIR}")
 add_dependencies(lpctl_python lpctl_python_files)
 
-set(LPCTL_PYTHON_INSTALL_DIR ${Python3_SITEARCH} CACHE PATH
-    "Where `cmake --install` puts the lpctl Python package (default: the interpreter's site-packages)")
+# Install destination: the interpreter's own site-packages for the install prefix, as a path
+# relative to it, so that `cmake --install` honours --prefix (the consumer test installs into a
+# temporary prefix: an absolute Python3_SITEARCH, /usr/lib/python3/dist-packages, would write into
+# the system's packages). With the default prefix /usr/local that is Debian's
+# /usr/local/lib/python3.11/dist-packages, on the interpreter's sys.path; another prefix needs
+# PYTHONPATH. -DLPCTL_PYTHON_INSTALL_DIR=<absolute path> (e.g. ${Python3_SITEARCH}) overrides it.
+execute_process(
+  COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+  OUTPUT_VARIABLE python_platlib OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(python_platlib MATCHES "^${CMAKE_INSTALL_PREFIX}/(.+)$")
+  set(python_install_default ${CMAKE_MATCH_1})
+else()
+  set(python_install_default lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages)
+endif()
+set(LPCTL_PYTHON_INSTALL_DIR ${python_install_default} CACHE PATH
+    "Where `cmake --install` puts the lpctl Python package (relative: under the install prefix)")
 install(TARGETS lpctl_python LIBRARY DESTINATION ${LPCTL_PYTHON_INSTALL_DIR}/lpctl)
 install(FILES ${python_files} DESTINATION ${LPCTL_PYTHON_INSTALL_DIR}/lpctl)
 

@@ -34,6 +34,19 @@ if(NOT configs)
   message(FATAL_ERROR "consumer: the install has no lpctlConfig.cmake")
 endif()
 
+# The Python module (when built, PYTHON_EXECUTABLE set): inside the prefix (never the system's
+# site-packages) and importable from there, running a scenario.
+if(PYTHON_EXECUTABLE)
+  if(IS_ABSOLUTE "${PYTHON_INSTALL_DIR}")
+    message(STATUS "consumer: the Python module installs to the absolute ${PYTHON_INSTALL_DIR}: not checked")
+  elseif(NOT EXISTS ${prefix}/${PYTHON_INSTALL_DIR}/lpctl/__init__.py)
+    message(FATAL_ERROR "consumer: the install lacks ${PYTHON_INSTALL_DIR}/lpctl/__init__.py")
+  else()
+    run_step("installed Python module" ${CMAKE_COMMAND} -E env PYTHONPATH=${prefix}/${PYTHON_INSTALL_DIR}
+      ${PYTHON_EXECUTABLE} -c "import lpctl; assert lpctl.__file__.startswith('${prefix}'), lpctl.__file__; print(lpctl.run('mass', duration=0.01))")
+  endif()
+endif()
+
 # Only the fresh prefix may provide lpctl: no package registry, no build tree.
 run_step("configure" ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -DCMAKE_BUILD_TYPE=Release
   -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
