@@ -362,7 +362,7 @@ def _run_doc():
     try:
         for s in scenarios():
             lines.append("    %s: %s" % (s.name, s.summary))
-            opts = ["%s=%s%s" % (o.keyword, o.default if o.default is not None else "None",
+            opts = ["%s=%s%s" % (o.keyword, o.default if o.default is not None else ("False" if o.kind == "flag" else "None"),
                                  " [%s]" % o.unit if o.unit else "") for o in options(s.name)]
             line = "       "
             for o in opts:
