@@ -209,8 +209,9 @@ class Run:
     the command line prints (in-memory runs). write(out, name) writes the command line's files.
     """
 
-    def __init__(self, columns, summary, exit_code, scenario, log="", handle=None, source=None):
-        """Made by lpctl.run and lpctl.read_run (columns: name -> array in CSV order)."""
+    def __init__(self, columns, summary, exit_code, scenario, log="", handle=None, source=None, matrices=None):
+        """Made by lpctl.run and lpctl.read_run (columns: name -> array in CSV order; matrices: x, xd,
+        u as samples-first arrays whose columns the x_i, xd_i, u_i columns view)."""
         self._columns = columns
         self.summary = summary
         self.exit_code = exit_code
@@ -222,17 +223,20 @@ class Run:
         n = sum(1 for c in names if c[:1] == "x" and c[1:].isdigit())
         r = sum(1 for c in names if c[:1] == "u" and c[1:].isdigit())
         self.t = columns["t"]
+        if matrices is not None:
+            self.x, self.xd, self.u = matrices["x"], matrices["xd"], matrices["u"]
+            return
         self.x = np.column_stack([columns["x%d" % (i + 1)] for i in range(n)]) if n else np.empty((len(self.t), 0))
         self.xd = np.column_stack([columns["xd%d" % (i + 1)] for i in range(n)]) if n else np.empty((len(self.t), 0))
         self.u = np.column_stack([columns["u%d" % (i + 1)] for i in range(r)]) if r else np.empty((len(self.t), 0))
 
     @classmethod
     def _from_handle(cls, handle):
-        columns = handle.columns()
+        columns, matrices = handle.arrays()
         if "lp_status" in columns:
             columns["lp_status"] = np.array(columns["lp_status"], dtype=str)
         summary = json.loads(handle.report_json) if handle.report_json else {}
-        run = cls(columns, summary, handle.exit_code, handle.scenario, handle.log, handle=handle)
+        run = cls(columns, summary, handle.exit_code, handle.scenario, handle.log, handle=handle, matrices=matrices)
         run.end_sample, run.end_time = handle.end_sample, handle.end_time
         return run
 

@@ -26,29 +26,36 @@ struct RunHandle {
   std::mutex writing;  // write() releases the GIL: one write at a time per run
 };
 
-// The record's columns in CSV order (app/output/CsvColumns.h), name -> NumPy array.
-py::dict recordColumns(const app::Recorder& rec) {
+// A record's n × (K+1) column-major matrix as a (K+1) × n NumPy array (samples first): the
+// same memory layout, so one copy.
+py::array_t<double> samplesFirst(const Eigen::MatrixXd& m) {
+  py::array_t<double> a({static_cast<py::ssize_t>(m.cols()), static_cast<py::ssize_t>(m.rows())});
+  std::copy(m.data(), m.data() + m.size(), a.mutable_data());
+  return a;
+}
+
+// The record as NumPy: ({CSV column name -> array, in CSV order (app/output/CsvColumns.h)},
+// {"x", "xd", "u", "extras" -> (K+1) × n arrays}). The state, reference, input and extra columns
+// are views into those matrices (column i of x is CSV column x_{i+1}).
+py::tuple recordArrays(const app::Recorder& rec) {
   const std::vector<std::string> names = app::csv::columns(rec);
   const int K = rec.numSamples();
   std::size_t next = 0;
-  py::dict out;
+  py::dict columns, matrices;
   auto add = [&](py::object column) {
     if (next >= names.size()) throw std::logic_error("lpctl: the record has more columns than its CSV header");
-    out[py::str(names[next++])] = column;
+    columns[py::str(names[next++])] = column;
   };
-  auto rowsOf = [&](const Eigen::MatrixXd& m) {
-    for (Eigen::Index i = 0; i < m.rows(); ++i) {
-      py::array_t<double> a(K);
-      double* p = a.mutable_data();
-      for (int k = 0; k < K; ++k) p[k] = m(i, k);
-      add(a);
-    }
+  auto addMatrix = [&](const char* key, const Eigen::MatrixXd& m) {
+    py::array_t<double> a = samplesFirst(m);
+    matrices[key] = a;
+    for (Eigen::Index i = 0; i < m.rows(); ++i) add(a[py::make_tuple(py::slice(py::none(), py::none(), py::none()), i)]);
   };
   add(fromVector(rec.time()));
-  rowsOf(rec.state());
-  rowsOf(rec.reference());
-  rowsOf(rec.input());
-  rowsOf(rec.extras());
+  addMatrix("x", rec.state());
+  addMatrix("xd", rec.reference());
+  addMatrix("u", rec.input());
+  addMatrix("extras", rec.extras());
   if (rec.hasLpStats()) {
     py::list status;
     py::object words[8];
@@ -64,7 +71,7 @@ py::dict recordColumns(const app::Recorder& rec) {
     add(fromVector(rec.lpMicros()));
   }
   if (next != names.size()) throw std::logic_error("lpctl: the record has fewer columns than its CSV header");
-  return out;
+  return py::make_tuple(columns, matrices);
 }
 
 py::dict optionDict(const app::OptionSpec& spec, const std::string& section) {
@@ -137,10 +144,10 @@ void bindRun(py::module_& m) {
       .def_property_readonly("report_json", [](const RunHandle& h) {
         return h.outcome.report.is_null() ? std::string() : app::dumpJson(h.outcome.report);
       })
-      .def("columns", [](const RunHandle& h) {
+      .def("arrays", [](const RunHandle& h) {
         if (!h.outcome.record) throw std::logic_error("lpctl: this run has no record (it did not get to the loop)");
-        return recordColumns(*h.outcome.record);
-      })
+        return recordArrays(*h.outcome.record);
+      }, "({CSV column -> array}, {x, xd, u, extras -> samples-first matrices}); columns view the matrices")
       .def("write", [](RunHandle& h, const std::string& dir, const std::string& name) {
         py::gil_scoped_release release;
         std::lock_guard<std::mutex> lock(h.writing);
