@@ -7,12 +7,11 @@ namespace lpctl_python {
 
 namespace {
 
+// NumPy would read None as NaN: it is no array of numbers here. Array::ensure returns a null
+// array (error cleared) for anything else that does not convert.
 Array asArray(const py::handle& values, const std::string& what) {
-  try {
-    return Array::ensure(values);
-  } catch (const py::error_already_set&) {
-  }
-  throw std::invalid_argument(what + ": expected an array of numbers");
+  if (values.is_none()) throw std::invalid_argument(what + ": expected an array of numbers, got None");
+  return Array::ensure(values);
 }
 
 std::string shapeText(const Array& a) {

@@ -120,6 +120,7 @@ HorizonLp(phi, delta, weights, u_lower, u_upper, horizon, x_lower=None, x_upper=
                spec.inputBasis = toSparse(inputBasis, "input_basis", n, r);
                toEigen(inputMap, "input_map", r, r, &spec.inputMap);
              } else {
+               if (delta.is_none()) throw std::invalid_argument("delta: required (or input_basis and input_map)");
                spec.delta = toSparse(delta, "delta", n, r);
              }
              spec.xLower = vectorOr(xLower, "x_lower", n, -lp::kInf);
@@ -138,8 +139,8 @@ HorizonLp(phi, delta, weights, u_lower, u_upper, horizon, x_lower=None, x_upper=
              }
              return p;
            }),
-           py::arg("phi"), py::arg("delta"), py::arg("weights"), py::arg("u_lower"), py::arg("u_upper"),
-           py::arg("horizon"), py::arg("x_lower") = py::none(), py::arg("x_upper") = py::none(),
+           py::arg("phi"), py::arg("delta") = py::none(), py::arg("weights") = py::none(), py::arg("u_lower") = py::none(),
+           py::arg("u_upper") = py::none(), py::arg("horizon") = 1, py::arg("x_lower") = py::none(), py::arg("x_upper") = py::none(),
            py::arg("terminal_weights") = py::none(), py::arg("input_weight") = 0.0, py::arg("rate_weight") = 0.0,
            py::arg("soft_state_bound_weight") = 0.0, py::arg("constraints") = py::none(),
            py::arg("input_basis") = py::none(), py::arg("input_map") = py::none(), py::arg("solver") = "simplex",

@@ -72,7 +72,25 @@ def test_horizon_one_equals_the_one_step_lp():
     np.testing.assert_allclose(hl.solve(x, x.reshape(n, 1) + 0.01), tl.solve(phi @ x, x + 0.01), atol=1e-9)
 
 
+def test_replay_of_the_arm_with_factored_inputs():
+    """arm-offset's horizon LPs (inputs factored through the mass matrix K, set per sample)."""
+    options = dict(duration=0.1)
+    trace = lpctl.record_horizon_trace("arm-offset", **options)
+    assert trace["factored"]
+    run = lpctl.run("arm-offset", **options)
+    hl = lpctl.HorizonLp(**trace["spec"])
+    u = []
+    for k in range(len(trace["x"])):
+        if trace["phi"][k] is not None:
+            hl.set_phi(trace["phi"][k])
+        hl.set_input_map(trace["model"][k])
+        u.append(hl.solve(trace["x"][k], trace["targets"][k], trace["c"][k]))
+    np.testing.assert_allclose(np.array(u), run.u, rtol=0, atol=1e-12)
+
+
 def test_input_checks_name_the_field():
+    with pytest.raises(ValueError, match="weights: expected an array of numbers, got None"):
+        lpctl.HorizonLp(np.eye(2), np.ones((2, 1)))
     phi, delta, w = np.eye(2), np.array([[0.0], [0.001]]), [1.0, 1.0]
     with pytest.raises(ValueError, match="phi"):
         lpctl.HorizonLp(np.eye(3), delta, w, [-1.0], [1.0], horizon=5)
