@@ -157,3 +157,47 @@ def test_model_and_solver_input_errors(tmp_path):
     assert s.solve() == "iteration_limit"
     with pytest.raises(RuntimeError, match="only after an optimal solve"):
         s.x
+
+
+@pytest.mark.parametrize("solver", SOLVERS)
+@pytest.mark.parametrize("name", ["afiro", "adlittle"])
+def test_warm_replay_of_many_changes_checks_every_answer(name, solver, data_dir):
+    """30 rounds of in-place bound and cost changes, each warm re-solve against a cold solve of the
+    same model built from arrays (the HiGHS-style replay test)."""
+    model = lp.read_mps(str(data_dir / (name + ".mps")))
+    arrays = model_arrays(model)
+    rng = np.random.default_rng(21)
+    s = lp.Solver(solver)
+    s.load(model)
+    assert s.solve() == "optimal"
+    col_lower, col_upper, c = arrays["col_lower"].copy(), arrays["col_upper"].copy(), arrays["c"].copy()
+    statuses = set()
+    for _ in range(30):
+        x = s.x if s.status == "optimal" else np.zeros(model.num_cols)
+        j = int(rng.integers(model.num_cols))
+        # Move column j's upper bound around its current value (never below its lower bound).
+        hi = max(col_lower[j], x[j] * rng.uniform(0.3, 1.5) if x[j] > 0 else arrays["col_upper"][j])
+        col_upper[j] = hi
+        s.set_col_bounds(j, col_lower[j], hi)
+        k = int(rng.integers(model.num_cols))
+        c[k] = arrays["c"][k] * rng.uniform(0.5, 1.5)
+        s.set_cost(k, c[k])
+        warm = s.solve()
+        statuses.add(warm)
+        cold = lp.Solver(solver)
+        cold.load(lp.Model(**dict(arrays, c=c, col_lower=col_lower, col_upper=col_upper)))
+        assert cold.solve() == warm
+        if warm == "optimal":
+            assert math.isclose(s.objective, cold.objective, rel_tol=1e-9, abs_tol=1e-8)
+    assert "optimal" in statuses
+
+
+def test_nan_is_rejected_not_solved():
+    s = lp.Solver()
+    s.load(lp.Model(A=np.eye(2), **small()))
+    with pytest.raises(ValueError):
+        s.set_col_bounds(0, math.nan, 1.0)
+    with pytest.raises(ValueError):
+        s.set_row_bounds(0, -1.0, math.nan)
+    with pytest.raises(ValueError):
+        s.set_objective([math.nan, 1.0])

@@ -178,3 +178,21 @@ def test_a_failed_run_raises_runtime_error():
     assert isinstance(e.value, RuntimeError)
     assert "run failed" in str(e.value)
     assert e.value.result.summary["failed"] is True
+
+
+@pytest.mark.parametrize("scenario", [s.name for s in lpctl.scenarios()])
+def test_every_registered_scenario_briefly(scenario, run_cli, tmp_path):
+    """Every scenario of the registry (new ones included, nothing here names them): 20 ms run in
+    process equals the command line's CSV but for lp_time_us, and reads back."""
+    p = run_cli(scenario, "--duration", 0.02, "--out", tmp_path, check=False)
+    r = lpctl.run(scenario, duration=0.02)
+    assert r.exit_code == p.returncode
+    header, rows = read_csv_text(tmp_path / (scenario + ".csv"))
+    assert r.columns == header
+    for j, name in enumerate(header):
+        if name == "lp_status":
+            assert list(r[name]) == [row[j] for row in rows]
+        elif name != "lp_time_us":
+            np.testing.assert_array_equal(r[name], [float(row[j]) for row in rows], err_msg=name)
+    back = lpctl.read_run(r.write(tmp_path / "py", scenario)[0])
+    assert back.columns == header and back.summary["scenario"] == scenario

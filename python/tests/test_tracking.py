@@ -124,3 +124,14 @@ def test_input_checks_name_the_field():
     assert hl.status == "infeasible"
     np.testing.assert_array_equal(u2, u)
     assert math.isfinite(hl.solve_us)
+
+
+def test_nan_data_is_rejected_not_solved():
+    hl = lpctl.HorizonLp(np.eye(2), np.array([[0.0], [0.001]]), [1.0, 1.0], [-1.0], [1.0], horizon=3)
+    with pytest.raises(ValueError):
+        hl.solve([math.nan, 0.0], np.zeros((2, 3)))
+    with pytest.raises(ValueError):
+        hl.solve([0.0, 0.0], np.full((2, 3), math.nan))
+    tl = lpctl.TrackingLp(np.array([[0.0], [0.001]]), [1.0, 1.0], [-1.0], [1.0])
+    with pytest.raises(ValueError):
+        tl.solve([math.nan, 0.0], [0.0, 0.0])
