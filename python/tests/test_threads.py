@@ -44,9 +44,10 @@ def test_two_threads_run_two_scenarios_at_once():
 
 
 def test_the_gil_is_released_during_a_run():
-    """While a ~1 s run works in a thread, the main thread keeps running Python."""
+    """While a ~1 s run works in a thread, the main thread keeps running Python. (The mass: its
+    few columns take the GIL only microseconds before and after the loop.)"""
     done = threading.Event()
-    t = threading.Thread(target=lambda: (lpctl.run("chain", duration=3.0), done.set()))
+    t = threading.Thread(target=lambda: (lpctl.run("mass", duration=20.0), done.set()))
     t.start()
     gaps, last = [], time.perf_counter()
     while not done.is_set():
