@@ -196,3 +196,22 @@ def test_every_registered_scenario_briefly(scenario, run_cli, tmp_path):
             np.testing.assert_array_equal(r[name], [float(row[j]) for row in rows], err_msg=name)
     back = lpctl.read_run(r.write(tmp_path / "py", scenario)[0])
     assert back.columns == header and back.summary["scenario"] == scenario
+
+
+def test_a_read_run_writes_the_same_files_under_a_new_name(run_cli, tmp_path):
+    run_cli("mass-lqr", "--duration", 0.05, "--out", tmp_path / "cli")
+    r = lpctl.read_run(tmp_path / "cli" / "mass-lqr.csv")
+    assert r.exit_code == 0 and r.scenario == "mass-lqr" and "lp_status" not in r
+    assert r.x.shape == (51, 2) and r.u.shape == (51, 1)
+    csv_path, json_path = r.write(tmp_path / "copy", "renamed")
+    assert open(csv_path, "rb").read() == open(tmp_path / "cli" / "mass-lqr.csv", "rb").read()
+    with open(json_path) as f:
+        j = json.load(f)
+    with open(tmp_path / "cli" / "mass-lqr.json") as f:
+        original = json.load(f)
+    assert j["name"] == "renamed" and j["parameters"]["out"] == str(tmp_path / "copy")
+    original["name"], original["parameters"]["out"] = "renamed", str(tmp_path / "copy")
+    assert j == original
+    with pytest.raises(ValueError, match="line 1"):
+        (tmp_path / "bad.csv").write_text("a,b\n1,2\n")
+        lpctl.read_run(tmp_path / "bad.csv")
