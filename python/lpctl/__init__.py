@@ -163,8 +163,11 @@ def _option_map(scenario, kwargs):
     return given
 
 
-def _in_main_thread():
-    return threading.current_thread() is threading.main_thread()
+def _stops_on_signals():
+    """Whether a run in this thread ends on SIGINT/SIGTERM (app/run/Interruption.h): in the main
+    thread, where Python handles signals, unless SIGINT is ignored there."""
+    return (threading.current_thread() is threading.main_thread()
+            and signal.getsignal(signal.SIGINT) not in (signal.SIG_IGN, None))
 
 
 def run(scenario, **options):
@@ -180,19 +183,22 @@ def run(scenario, **options):
     option, a wrong type or value) and RunFailed (a RuntimeError) for a run that fails (exit code
     4). LP failures are not raised: as on the command line they are the per-sample lp_status and
     exit code 3 (Run.exit_code, Run.log). Ctrl-C (SIGINT) in the main thread ends the run after the
-    sample in progress and raises Interrupted (a KeyboardInterrupt) carrying the Run; runs in other
-    threads are not stopped by signals (Python delivers them to the main thread only).
+    sample in progress and raises Interrupted (a KeyboardInterrupt) carrying the Run (with a SIGINT
+    handler of your own installed, that handler runs instead and the Run is returned); SIGTERM ends
+    it too and is then delivered to Python. Runs in other threads are not stopped by signals (Python
+    handles them in the main thread only), nor runs while SIGINT is ignored.
     """
-    handle = _lpctl._run(scenario, _option_map(scenario, options), _in_main_thread())
+    handle = _lpctl._run(scenario, _option_map(scenario, options), _stops_on_signals())
     if handle.exit_code == 2:
         raise ValueError("lpctl %s: %s" % (scenario, handle.message))
     if not handle.has_record:
         raise RuntimeError("lpctl %s: %s" % (scenario, handle.message))
     result = Run._from_handle(handle)
     if handle.end == "interrupted":
-        if handle.signal == signal.SIGINT:
+        if handle.signal == signal.SIGINT and signal.getsignal(signal.SIGINT) is signal.default_int_handler:
             raise Interrupted(result)
-        # SIGTERM: delivered again now that Python's own handler is back (default: the process ends).
+        # SIGTERM, or a SIGINT handler of the user's: the signal is delivered again now that
+        # Python's own handling is back (SIGTERM's default ends the process); the result returns.
         signal.raise_signal(handle.signal)
     if handle.end == "failed":
         raise RunFailed("lpctl %s: %s (the result holds samples 0..%d)" % (scenario, handle.message, handle.end_sample),
@@ -206,7 +212,8 @@ class Run:
     t, x, xd, u: NumPy arrays, samples first (x[k, i] = x_{i+1}(t_k)); r["x1"], r["lp_status"], ...:
     every CSV column by name (r.columns lists them in CSV order; lp_status as an array of words);
     summary: the JSON summary as a dict; exit_code; interrupted; log: the per-sample LP failures
-    the command line prints (in-memory runs). write(out, name) writes the command line's files.
+    the command line prints (in-memory runs); end_sample, end_time: the last sample kept and its
+    time (s). write(out, name) writes the command line's files.
     """
 
     def __init__(self, columns, summary, exit_code, scenario, log="", handle=None, source=None, matrices=None):

@@ -67,3 +67,27 @@ def test_sigterm_ends_the_process(tmp_path):
     out, _ = p.communicate(timeout=60)
     assert p.returncode == -signal.SIGTERM
     assert "completed" not in out
+
+
+CHILD_OWN_HANDLER = r"""
+import json, signal, sys
+import lpctl
+calls = []
+signal.signal(signal.SIGINT, lambda sig, frame: calls.append(sig))
+print("started", flush=True)
+r = lpctl.run("mass", duration=600.0)
+print(json.dumps({"exit_code": r.exit_code, "interrupted": r.interrupted, "calls": calls}), flush=True)
+"""
+
+
+def test_sigint_with_a_handler_of_ones_own(tmp_path):
+    """The run stops, the user's handler runs, and the interrupted result is returned."""
+    p = subprocess.Popen([sys.executable, "-c", CHILD_OWN_HANDLER], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True)
+    assert p.stdout.readline().strip() == "started"
+    time.sleep(1.0)
+    p.send_signal(signal.SIGINT)
+    out, err = p.communicate(timeout=60)
+    assert p.returncode == 0, err
+    r = json.loads(out.strip().splitlines()[-1])
+    assert r == {"exit_code": 130, "interrupted": True, "calls": [signal.SIGINT]}
