@@ -36,6 +36,7 @@ file(GLOB module_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
 pybind11_add_module(lpctl_python MODULE NO_EXTRAS ${module_sources})
 set_target_properties(lpctl_python PROPERTIES OUTPUT_NAME _lpctl LIBRARY_OUTPUT_DIRECTORY ${LPCTL_PYTHON_DIR})
 target_link_libraries(lpctl_python PRIVATE lpctl_app lpctl_warnings)
+target_compile_definitions(lpctl_python PRIVATE LPCTL_VERSION="${PROJECT_VERSION}")
 
 # The pure-Python files beside the extension, copied at build time (edits need no reconfigure).
 file(GLOB python_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lpctl/*.py)

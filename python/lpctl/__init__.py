@@ -30,7 +30,7 @@ import threading
 import numpy as np
 
 from . import _lpctl
-from ._lpctl import HorizonLp, TrackingLp
+from ._lpctl import HorizonLp, TrackingLp, __version__
 from . import lp
 
 __all__ = ["run", "read_run", "scenarios", "options", "help", "Run", "Interrupted", "RunFailed",

@@ -37,7 +37,8 @@ void toEigen(const py::handle& values, const std::string& what, long size, Eigen
 // A 2-D array of rows × cols (either < 0: any) into a column-major Eigen matrix.
 void toEigen(const py::handle& values, const std::string& what, long rows, long cols, Eigen::MatrixXd* out);
 // A matrix given as a dense 2-D array (pattern: its non-zero entries), a SciPy sparse matrix
-// (pattern: its stored entries), or a compressed-column tuple (data, indices, indptr) or
+// (pattern: its stored entries), or a compressed-column tuple (a tuple, never a list: a list of
+// lists is a dense matrix) (data, indices, indptr) or
 // (data, indices, indptr, (rows, cols)) (pattern: the stored entries, zeros included). rows and
 // cols (< 0: any) are what the matrix must have; a 3-tuple needs rows >= 0.
 Eigen::SparseMatrix<double> toSparse(const py::handle& matrix, const std::string& what, long rows, long cols);

@@ -61,7 +61,8 @@ Eigen::SparseMatrix<double> toSparse(const py::handle& matrix, const std::string
     const py::tuple shape = csc.attr("shape");
     m = py::make_tuple(csc.attr("data"), csc.attr("indices"), csc.attr("indptr"), shape);
   }
-  if (py::isinstance<py::tuple>(m) || py::isinstance<py::list>(m)) {
+  // Only a tuple is a compressed-column triple: a list of lists is a dense matrix.
+  if (py::isinstance<py::tuple>(m)) {
     const py::sequence t = m;
     if (t.size() != 3 && t.size() != 4)
       throw std::invalid_argument(what + ": expected a dense 2-D array, a SciPy sparse matrix or a tuple "

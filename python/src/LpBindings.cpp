@@ -106,8 +106,9 @@ A linear program: minimise c·x + objective_offset subject to row_lower <= A x <
 col_lower <= x <= col_upper (lp/model/Model.h). Use ±inf (or magnitudes from 1e20 on) for no bound.
 
 Model(c, A, row_lower, row_upper, col_lower, col_upper, objective_offset=0.0, name="")
-  c: n costs; A: m × n as a dense 2-D array (its non-zero entries), a SciPy sparse matrix, or a
-  compressed-column tuple (data, indices, indptr) (its stored entries); row_lower, row_upper: m;
+  c: n costs; A: m × n as a dense 2-D array or list of rows (its non-zero entries), a SciPy sparse
+  matrix, or a compressed-column tuple (data, indices, indptr[, (m, n)]) (its stored entries; a
+  tuple, never a list); row_lower, row_upper: m;
   col_lower, col_upper: n. Raises ValueError naming the offending row, column or entry (NaN,
   lower > upper, mismatched sizes). The model is copied: later changes go through the Solver.)doc")
       .def(py::init([](const py::object& c, const py::object& A, const py::object& rl, const py::object& ru,

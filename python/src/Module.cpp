@@ -5,6 +5,7 @@
 
 PYBIND11_MODULE(_lpctl, m) {
   m.doc() = "lpctl's C++ core: scenario runs, the LP interface (lpctl.lp) and the tracking LPs.";
+  m.attr("__version__") = LPCTL_VERSION;  // the CMake project's version
   lp::registerReferenceSolvers();
   lpctl_python::bindRun(m);
   pybind11::module_ lp = m.def_submodule("lp", "lpctl.lp: Model, read_mps, Solver");

@@ -103,7 +103,7 @@ def small():
 @pytest.mark.parametrize("solver", SOLVERS)
 def test_model_from_dense_triple_and_scipy(solver):
     dense = np.array([[1.0, 1.0], [1.0, -1.0]])
-    forms = [dense, (dense.T.reshape(-1), [0, 1, 0, 1], [0, 2, 4]), scipy.sparse.csr_matrix(dense),
+    forms = [dense, dense.tolist(), (dense.T.reshape(-1), [0, 1, 0, 1], [0, 2, 4]), scipy.sparse.csr_matrix(dense),
              (np.array([1.0, 1, 1, -1]), np.array([0, 1, 0, 1]), np.array([0, 2, 4]), (2, 2))]
     for A in forms:
         m = lp.Model(A=A, **small())
