@@ -17,7 +17,6 @@
 // ee_x_ref, ee_y_ref, ee_z_ref.
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -36,17 +35,6 @@
 namespace app {
 
 namespace {
-
-// x_d = [q; 0] for all t.
-class HoldReference final : public trajectories::Reference {
- public:
-  explicit HoldReference(const Eigen::VectorXd& q) : xd_(Eigen::VectorXd::Zero(2 * q.size())) { xd_.head(q.size()) = q; }
-  int size() const override { return static_cast<int>(xd_.size()); }
-  void evaluate(double, Eigen::VectorXd* xd) const override { *xd = xd_; }
-
- private:
-  Eigen::VectorXd xd_;
-};
 
 // ee_x, ee_y, ee_z of the tip link (and its path point), m.
 class TipColumns final : public SampleColumns {
@@ -141,8 +129,7 @@ constexpr int kMaxTorqueChecks = 20000;  // evaluations of M, c, G over the run 
 // The inverse dynamics of the reference over [0, duration] at (up to kMaxTorqueChecks) sample
 // times: throws naming the joint, the time and the torque when an actuated joint needs more than
 // kUnfollowableTorqueFactor times its bound.
-void requireFollowableTorque(const dynamics::MultibodyPlant& plant, const trajectories::Reference& ref,
-                             const std::function<void(double, Eigen::VectorXd*)>& acceleration,
+void requireFollowableTorque(const dynamics::MultibodyPlant& plant, const trajectories::JointSpaceReference& ref,
                              const std::vector<double>& bounds, double dt, double duration,
                              const std::string& what) {
   const int n = plant.numJoints();
@@ -155,7 +142,7 @@ void requireFollowableTorque(const dynamics::MultibodyPlant& plant, const trajec
   for (long k = 0; k <= samples; k += stride) {
     const double t = static_cast<double>(k) * dt;
     ref.evaluate(t, &xd);
-    acceleration(t, &qdd);
+    ref.jointAcceleration(t, &qdd);
     const Eigen::VectorXd tau = plant.massMatrixAt(xd) * qdd + plant.coriolisAt(xd) + plant.gravityForcesAt(xd) +
                                 damping.cwiseProduct(xd.tail(n));
     for (size_t i = 0; i < act.size(); ++i) {
@@ -232,15 +219,12 @@ ScenarioDescriptor robotScenario() {
     }
     ScenarioParts parts;
     const trajectories::PathReference* pathRef = nullptr;
-    std::function<void(double, Eigen::VectorXd*)> acceleration;
+    std::unique_ptr<trajectories::JointSpaceReference> reference;
     std::string what;
     if (!optionalText(v, "joint-reference").empty()) {
-      auto ref = std::make_unique<trajectories::JointReference>(
+      reference = std::make_unique<trajectories::JointReference>(
           trajectories::JointReference::fromFile(optionalText(v, "joint-reference"), n));
-      const trajectories::JointReference* r = ref.get();
-      acceleration = [r](double t, Eigen::VectorXd* a) { r->jointAcceleration(t, a); };
       what = "--joint-reference " + optionalText(v, "joint-reference");
-      parts.reference = std::move(ref);
     } else if (!optionalText(v, "path").empty()) {
       PlantTipKinematics kinematics(*plant, model.tipFrame);
       trajectories::PathGrid grid;
@@ -270,16 +254,15 @@ ScenarioDescriptor robotScenario() {
         }
       }
       pathRef = ref.get();
-      acceleration = [pathRef](double t, Eigen::VectorXd* a) { pathRef->jointAcceleration(t, a); };
       what = "--path " + optionalText(v, "path");
-      parts.reference = std::move(ref);
+      reference = std::move(ref);
     } else {
-      parts.reference = std::make_unique<HoldReference>(start);
-      acceleration = [n](double, Eigen::VectorXd* a) { a->setZero(n); };
+      reference = std::make_unique<trajectories::JointReference>(trajectories::JointReference::hold(start));
       what = "the held posture (--posture or --x0)";
     }
     if (controller == "lp")
-      requireFollowableTorque(*plant, *parts.reference, acceleration, bounds, integrator.sampleTime, duration, what);
+      requireFollowableTorque(*plant, *reference, bounds, integrator.sampleTime, duration, what);
+    parts.reference = std::move(reference);
     parts.columns.push_back(std::make_unique<TipColumns>(*plant, model.tipFrame, pathRef));
     if (!optionalText(v, "wall").empty()) parts.constraints = wallOf(optionalText(v, "wall"), *plant);
     if (controller == "open-loop") {
