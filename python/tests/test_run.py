@@ -4,12 +4,14 @@
 import csv
 import json
 import math
+import os
 
 import numpy as np
 import pytest
 
 import lpctl
 
+SOURCE_DIR = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 SCENARIOS = ["mass", "chain", "arm-circle", "mass-offset"]
 
 # JSON fields that measure time (they differ between any two runs).
@@ -26,6 +28,7 @@ def read_csv_text(path):
 def untimed(report):
     r = json.loads(json.dumps(report))
     r.pop("run_time_s")
+    r.pop("run_time_per_sample_us", None)
     for key in TIMED_LP_KEYS:
         r.get("lp", {}).pop(key, None)
     return r
@@ -184,8 +187,14 @@ def test_a_failed_run_raises_runtime_error():
 def test_every_registered_scenario_briefly(scenario, run_cli, tmp_path):
     """Every scenario of the registry (new ones included, nothing here names them): 20 ms run in
     process equals the command line's CSV but for lp_time_us, and reads back."""
-    p = run_cli(scenario, "--duration", 0.02, "--out", tmp_path, check=False)
-    r = lpctl.run(scenario, duration=0.02)
+    # A scenario without a default robot (`robot`: --urdf has no default) gets the shipped arm,
+    # which has no effort limits, so a bound too.
+    extra = {}
+    if any(o.name == "urdf" and o.default is None for o in lpctl.options(scenario)):
+        extra = {"urdf": os.path.join(SOURCE_DIR, "models", "two-link-arm.urdf"), "umax": 10}
+    args = [a for k, v in extra.items() for a in ("--" + k, v)]
+    p = run_cli(scenario, "--duration", 0.02, "--out", tmp_path, *args, check=False)
+    r = lpctl.run(scenario, duration=0.02, **extra)
     assert r.exit_code == p.returncode
     header, rows = read_csv_text(tmp_path / (scenario + ".csv"))
     assert r.columns == header
