@@ -17,7 +17,8 @@
 namespace fs = std::filesystem;
 
 TEST(ScenarioRegistry, ListsTheScenariosInHelpOrder) {
-  EXPECT_EQ(app::scenarioNames(), "mass, mass-lqr, chain, arm-circle, mass-offset, arm-offset, arm-wall, chain-long");
+  EXPECT_EQ(app::scenarioNames(), "mass, mass-lqr, chain, arm-circle, mass-offset, arm-offset, arm-wall, chain-long, robot, ur5-circle, "
+            "cartpole-balance");
   for (const app::ScenarioDescriptor& s : app::scenarios()) {
     EXPECT_EQ(app::findScenario(s.name), &s);
     EXPECT_FALSE(s.summary.empty()) << s.name;
@@ -50,13 +51,21 @@ TEST(ScenarioRegistry, EveryScenarioRunsAndDocumentsItsOptions) {
     const fs::path out = lpctl_test::freshTempPath("registry");
     app::RunRequest request;
     request.keepRecord = true;
-    const app::RunOutcome o =
-        app::runScenario(s.name, {{"duration", "0.019"}, {"order", "3"}, {"out", out.string()}}, request);
+    // `robot` has no model of its own (--urdf is required): the UR5 shipped in models/, in
+    // ur5-circle's posture (from its default posture 0 the sample-0 LP hits the pivot limit:
+    // RobotDefaults.Ur5HoldsItsDefaultPostureFromRest).
+    app::OptionMap given{{"duration", "0.019"}, {"out", out.string()}};
+    if (s.name == "robot") {
+      given["urdf"] = "models/ur5.urdf";
+      given["posture"] = "0,-1.5708,1.5708,-1.5708,-1.5708,0";
+    }
+    app::OptionMap withOrder = given;
+    withOrder["order"] = "3";
+    const app::RunOutcome o = app::runScenario(s.name, withOrder, request);
     if (o.exitCode == app::kExitBadInput && s.name != "chain" && s.name != "chain-long") {
       // Only the chain has --order: the others reject it, naming it.
       EXPECT_NE(o.message.find("--order"), std::string::npos) << o.message;
-      const app::RunOutcome plain =
-          app::runScenario(s.name, {{"duration", "0.019"}, {"out", out.string()}}, request);
+      const app::RunOutcome plain = app::runScenario(s.name, given, request);
       ASSERT_EQ(plain.exitCode, app::kExitOk) << s.name << ": " << plain.message;
       EXPECT_EQ(plain.summary.numSamples, 20);
       EXPECT_EQ(plain.report["scenario"], s.name);
