@@ -29,6 +29,8 @@ using app::OptionSpec;
 
 namespace {
 
+const std::string kRobotBad = std::string(LPCTL_TEST_DATA_DIR) + "/robot/bad/";
+
 struct BadValue {
   std::string value;
   std::string why;
@@ -110,8 +112,35 @@ const std::map<std::string, std::map<std::string, std::vector<BadValue>>>& perOp
         {"kalman-r", {{"0", "zero"}, {"1e101", "above 1e100"}}},
         {"kalman-q", {{"1e-300", "below 1e-100"}}},
         {"kalman-qd", {{"1e300", "above 1e100"}}},
-        {"noise-std", {{"1e300", "its square overflows"}, {"1e-60", "its square below 1e-100"}}}},
+        {"noise-std", {{"1e300", "its square overflows"}, {"1e-60", "its square below 1e-100"}}},
+        // The robots (issue 19): files under tests/data/robot/bad/ are named by their path.
+        {"urdf", {{kRobotBad + "not-xml.urdf", "not XML"}, {kRobotBad + "unknown-joint-type.urdf", "unknown joint type"},
+                  {kRobotBad + "negative-mass.urdf", "negative mass"}, {kRobotBad + "nan-mass.urdf", "non-finite mass"},
+                  {kRobotBad + "inertia-triangle.urdf", "inertia breaks the triangle inequality"},
+                  {kRobotBad + "inertia-negative.urdf", "inertia not positive definite"},
+                  {kRobotBad + "zero-axis.urdf", "zero axis"}, {kRobotBad + "lower-above-upper.urdf", "lower > upper"},
+                  {kRobotBad + "floating.urdf", "floating joint"}, {kRobotBad + "planar.urdf", "planar joint"},
+                  {kRobotBad + "several-roots.urdf", "several roots"}, {kRobotBad + "two-parents.urdf", "a loop"},
+                  {kRobotBad + "massless-leaf.urdf", "massless moving leaf"},
+                  {kRobotBad + "nan-origin.urdf", "non-finite origin"},
+                  {kRobotBad + "no-such-file.urdf", "missing file"}, {"", "empty"}}},
+        {"gravity", {{"0,0", "two entries"}, {"0,0,0,0", "four entries"}, {"0,0,1e7", "above 1e6"}}},
+        {"tip-link", {{"no_such_link", "not a link"}}},
+        {"actuated", {{"no_such_joint", "not a joint"}, {"wrist_1_joint,wrist_1_joint", "named twice"}}},
+        {"posture", {{"0,0,0", "wrong length"}, {"7,0,0,0,0,0", "outside the limits"}}},
+        {"linearization", {{"exact", "not relinearized or taylor"}, {"", "empty"}}},
+        {"controller", {{"pid", "not lp or open-loop"}}},
+        {"path", {{"ellipse:1,2", "unknown kind"}, {"circle:0,0,0,-1", "negative radius"},
+                  {"line:0,0,0,1,1,1,0", "zero duration"}, {kRobotBad + "path-wrong-columns.csv", "wrong columns"}}},
+        {"wall", {{"no_such_link:0,0,1,0", "not a link"}, {"tool0:0,0,0,1", "zero normal"}, {"tool0", "no plane"}}}},
       },
+      // ur5-circle has a default --path (a --joint-reference there conflicts with it), and
+      // --input-file is refused without --controller open-loop: their files only for robot.
+      {"robot",
+       {{"joint-reference", {{kRobotBad + "arm-wrong-columns.csv", "wrong columns"},
+                             {kRobotBad + "arm-times-not-increasing.csv", "a 2-joint file for the UR5"},
+                             {kRobotBad + "no-such.csv", "missing file"}}},
+        {"input-file", {{"/no-such-folder/input.csv", "without --controller open-loop"}}}}},
       {"sweep",
        {{"vary", {{"umax", "no '='"}, {"umax=", "no values"}, {"order=1,2", "not an option of the scenario"},
                   {"umax=1:2", "not LO:HI:STEP"}, {"umax=1:2:0", "zero step"}, {"umax=1,1", "a value twice"},
@@ -168,7 +197,11 @@ std::vector<std::string> requiredArgs(const app::Command& c, const std::string& 
   std::vector<std::string> a;
   if (c.name == "sweep") {
     if (option != "scenario") a.push_back(scenarioWith(option));
+    if (option != "scenario" && option != "urdf" && scenarioWith(option) == "robot")
+      a.push_back("--urdf=models/ur5.urdf");  // robot has no model of its own
     if (option != "vary") a.insert(a.end(), {"--vary", option == "umax" ? "duration=0.1,0.2" : "umax=1,2"});
+  } else if (c.name == "robot" && option != "urdf") {
+    a.push_back("--urdf=models/ur5.urdf");  // robot has no model of its own
   } else if (c.name == "sweep-task" || c.name == "sweep-merge") {
     if (option != "dir") a.push_back("--dir=/no-such-folder/sweep");
     if (c.name == "sweep-task" && option != "index") a.push_back("--index=0");
@@ -202,7 +235,9 @@ void expectRefused(const app::Command& command, const Case& k, const fs::path& s
   EXPECT_EQ(r.out, "") << what;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << what;
   // A positional FILE is named by its path; every other option by --name.
-  const std::string named = isPositional(command, k.option) ? k.value : "--" + k.option;
+  // A robot's file (URDF, reference, input) by its path, as the reader names it.
+  const bool robotFile = k.value.rfind(kRobotBad, 0) == 0;
+  const std::string named = isPositional(command, k.option) || robotFile ? k.value : "--" + k.option;
   EXPECT_NE(r.err.find(named), std::string::npos) << what << "expected to name " << named;
   EXPECT_FALSE(fs::exists(out)) << what;
 }

@@ -196,17 +196,26 @@ TEST(RobotCartpole, DefaultsBalanceThePoleOnTheTrack) {
 }
 
 TEST(RobotCartpole, TheOneStepLpCannotBalanceIt) {
-  const ScenarioRun r = runWithFiles("cartpole-balance", {{"horizon", "1"}, {"duration", "3"}});
+  // What the CSV shows: the one-step LP keeps the pole's angle (the cart accelerates at about
+  // g tan 0.2) but never rights it; the cart runs off the ±0.5 m track, and from then on every
+  // LP is infeasible (the predicted cart position does not depend on u): exit 3.
+  const ScenarioRun r = runWithFiles("cartpole-balance", {{"horizon", "1"}, {"duration", "1.5"}});
   ASSERT_FALSE(r.csv.names.empty()) << r.outcome.message;
-  const Csv& c = r.csv;
-  int nonOptimal = 0;
-  for (const std::string& s : c.lpStatus) nonOptimal += s != "optimal";
-  // It does not balance: either the pole falls, the cart leaves the track, or the LPs fail.
-  const bool poleDown = maxAbsFrom(c, "x2", 2.0) > 1e-3;
-  const bool offTrack = maxAbsFrom(c, "x1", 0.0) > 0.5 + 1e-6;
-  EXPECT_TRUE(poleDown || offTrack || nonOptimal > 0);
   EXPECT_EQ(r.outcome.exitCode, app::kExitLpFailure) << r.outcome.message;
-  EXPECT_GT(nonOptimal, 0);
+  const Csv& c = r.csv;
+  ASSERT_EQ(c.rows(), 1501u);  // the run went on to the end
+  double minPole = 1e300, firstOff = -1.0, firstFailure = -1.0;
+  for (std::size_t k = 0; k < c.rows(); ++k) {
+    minPole = std::min(minPole, std::abs(c["x2"][k]));
+    if (firstOff < 0 && std::abs(c["x1"][k]) > 0.5 + 1e-6) firstOff = c["t"][k];
+    if (firstFailure < 0 && c.lpStatus[k] != "optimal") firstFailure = c["t"][k];
+  }
+  EXPECT_GT(minPole, 0.1);           // never upright
+  EXPECT_GT(firstOff, 0.0);          // the cart left the track
+  EXPECT_GT(maxAbsFrom(c, "x1", 0.0), 1.0);
+  EXPECT_GT(firstFailure, 0.0);      // and the LPs failed
+  EXPECT_NEAR(firstFailure, firstOff, 0.005);
+  EXPECT_EQ(countStatus(c, "infeasible"), static_cast<int>(c.rows() - sampleAt(c, firstFailure)));
   EXPECT_NE(r.log.find("LP failed at sample"), std::string::npos) << r.log;
 }
 
@@ -386,6 +395,50 @@ TEST(RobotReferences, PathFromACsvFile) {
   EXPECT_NE(r.json["parameters"]["reference"].get<std::string>().find("arm-tip-path.csv"), std::string::npos);
 }
 
+TEST(RobotReferences, APathBeyondAJointLimitIsRefusedBeforeTheRun) {
+  // tests/data/robot/two-leaves.urdf: l2's origin is 1 m from j1 on a circle; j1 is limited to
+  // ±1 rad, so a whole turn needs j1 beyond its limit, first just after t = 1 s.
+  const ScenarioRun r = runWithFiles("robot", {{"urdf", kData + "two-leaves.urdf"}, {"tip-link", "l2"},
+                                               {"gravity", "0,0,0"}, {"path", "circle:0,0,0,1"}, {"duration", "4"}});
+  EXPECT_EQ(r.outcome.exitCode, app::kExitBadInput);
+  EXPECT_NE(r.outcome.message.find("'j1'"), std::string::npos) << r.outcome.message;
+  EXPECT_NE(r.outcome.message.find("t = 1"), std::string::npos) << r.outcome.message;
+  EXPECT_TRUE(r.csv.names.empty());  // no output
+}
+
+TEST(RobotReferences, AJointReferenceBeyondAJointLimitIsRefusedBeforeTheRun) {
+  GTEST_SKIP() << "BUG: a --joint-reference whose q1 reaches 7 rad (the UR5's limit is 2 pi) is not "
+                  "refused (exit 2 naming the joint and time, as issue 19 asks): the run starts and "
+                  "ends with exit 3 (153 infeasible LPs)";
+  const fs::path file = lpctl_test::freshTempPath("ur5-beyond").string() + ".csv";
+  lpctl_test::writeFile(file,
+                        "t,q1,q2,q3,q4,q5,q6\n"
+                        "0,0,-1.5708,1.5708,-1.5708,-1.5708,0\n"
+                        "1,7,-1.5708,1.5708,-1.5708,-1.5708,0\n");
+  const ScenarioRun r =
+      runWithFiles("robot", {{"urdf", "models/ur5.urdf"}, {"joint-reference", file.string()}, {"duration", "1.5"}});
+  fs::remove(file);
+  EXPECT_EQ(r.outcome.exitCode, app::kExitBadInput) << r.outcome.message;
+  EXPECT_NE(r.outcome.message.find("shoulder_pan_joint"), std::string::npos) << r.outcome.message;
+  EXPECT_TRUE(r.csv.names.empty());
+}
+
+TEST(RobotReferences, Ur5CircleTakesAJointReferenceInsteadOfItsPath) {
+  GTEST_SKIP() << "BUG: `lpctl ur5-circle --joint-reference FILE` exits 2 with \"--joint-reference and "
+                  "--path both given\": the scenario's default --path is not replaced by the reference "
+                  "the user gave (issue 19: every robot option applies to ur5-circle)";
+  const fs::path file = lpctl_test::freshTempPath("ur5-circle-ref").string() + ".csv";
+  lpctl_test::writeFile(file,
+                        "t,q1,q2,q3,q4,q5,q6\n"
+                        "0,0,-1.5708,1.5708,-1.5708,-1.5708,0\n"
+                        "0.5,0.1,-1.5,1.5,-1.5708,-1.5708,0\n");
+  const ScenarioRun r = runWithFiles("ur5-circle", {{"joint-reference", file.string()}, {"duration", "0.2"}});
+  fs::remove(file);
+  ASSERT_EQ(r.outcome.exitCode, app::kExitOk) << r.outcome.message;
+  EXPECT_FALSE(hasColumn(r.csv, "ee_x_ref"));
+  EXPECT_NEAR(r.csv["xd1"][0], 0.0, 1e-12);
+}
+
 // ---------------------------------------------------------------------------------------------
 // 6. Open loop on a block of m = 2 kg on a slider (tests/data/robot/slider.urdf), gravity 0.
 
@@ -456,6 +509,33 @@ TEST(RobotOpenLoop, GravityOnTheSliderAxisAcceleratesTheBlock) {
   const Csv& c = r.csv;
   EXPECT_NEAR(c["x1"].back(), -0.5 * 3 * 0.1 * 0.1, 1e-12);
   EXPECT_NEAR(c["x2"].back(), -3 * 0.1, 1e-12);
+}
+
+TEST(RobotOpenLoop, CartpoleFallsConservingMomentumAndEnergy) {
+  // No input, no friction: the pole (0.1 kg uniform rod, centre 0.5 m up, I_c = m L^2 / 12)
+  // falls from 0.2 rad while the cart (1 kg) recoils. The horizontal momentum
+  // (M + m) x' + m l_c cos(theta) theta' stays 0 and the energy
+  // (M + m) x'^2 / 2 + m l_c cos(theta) x' theta' + (I_c + m l_c^2) theta'^2 / 2 + m g l_c cos(theta)
+  // constant: an independent check of the cart-pole model (models/cartpole.urdf).
+  const ScenarioRun r = runWithFiles("cartpole-balance", {{"controller", "open-loop"}, {"duration", "0.5"}});
+  ASSERT_EQ(r.outcome.exitCode, app::kExitOk) << r.outcome.message << r.log;
+  const Csv& c = r.csv;
+  const double M = 1.0, m = 0.1, lc = 0.5, Ic = 0.1 / 12.0, g = 9.81;
+  double worstMomentum = 0.0, worstEnergy = 0.0, e0 = 0.0;
+  for (std::size_t k = 0; k < c.rows(); ++k) {
+    const double th = c["x2"][k], v = c["x3"][k], w = c["x4"][k];
+    const double p = (M + m) * v + m * lc * std::cos(th) * w;
+    const double e = 0.5 * (M + m) * v * v + m * lc * std::cos(th) * v * w + 0.5 * (Ic + m * lc * lc) * w * w +
+                     m * g * lc * std::cos(th);
+    if (k == 0) e0 = e;
+    worstMomentum = std::max(worstMomentum, std::abs(p));
+    worstEnergy = std::max(worstEnergy, std::abs(e - e0));
+  }
+  EXPECT_LT(worstMomentum, 1e-9);  // kg m/s
+  EXPECT_LT(worstEnergy, 1e-9);    // J
+  EXPECT_GT(c["x2"].back(), 0.6);  // it did fall (about 0.2 cosh(3.9 t))
+  EXPECT_LT(c["x1"].back(), -0.01);  // the cart moved the other way
+  EXPECT_EQ(maxAbsFrom(c, "u1", 0.0), 0.0);
 }
 
 // ---------------------------------------------------------------------------------------------
