@@ -439,6 +439,29 @@ TEST(RobotReferences, Ur5CircleTakesAJointReferenceInsteadOfItsPath) {
   EXPECT_NEAR(r.csv["xd1"][0], 0.0, 1e-12);
 }
 
+TEST(RobotReferences, AWallOnTheTipKeepsItBelowWhileThePathGoesAbove) {
+  // arm-wall's claim on the URDF arm: the circle rises to y = 0.5 m, the wall is y <= 0.3 m.
+  const ScenarioRun r = runWithFiles("robot", {{"urdf", "models/two-link-arm.urdf"},
+                                               {"gravity", "0,0,0"},
+                                               {"path", "circle:1,0,0,0.5"},
+                                               {"umax", "50"},
+                                               {"wall", "tip:0,1,0,0.3"},
+                                               {"prediction-dt", "0.005"},
+                                               {"duration", "2.5"}});
+  ASSERT_EQ(r.outcome.exitCode, app::kExitOk) << r.outcome.message << r.log;
+  const Csv& c = r.csv;
+  double maxY = -1e300, maxRefY = -1e300;
+  for (std::size_t k = 0; k < c.rows(); ++k) {
+    maxY = std::max(maxY, c["ee_y"][k]);
+    maxRefY = std::max(maxRefY, c["ee_y_ref"][k]);
+  }
+  EXPECT_LE(maxY, 0.3 + 1e-4);  // as arm-wall: never more than 0.1 mm above the wall
+  EXPECT_GT(maxY, 0.29);         // and it did go along the wall
+  EXPECT_GT(maxRefY, 0.45);
+  EXPECT_EQ(countStatus(c, "optimal"), static_cast<int>(c.rows()));
+  EXPECT_NE(r.json["parameters"]["wall"].get<std::string>().find("tip"), std::string::npos);
+}
+
 // ---------------------------------------------------------------------------------------------
 // 6. Open loop on a block of m = 2 kg on a slider (tests/data/robot/slider.urdf), gravity 0.
 
