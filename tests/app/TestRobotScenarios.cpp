@@ -175,6 +175,23 @@ TEST(RobotUr5Circle, DefaultsTrackTheCircleWithinTheLimits) {
   EXPECT_EQ(r.json["parameters"]["umax_per_input"], nlohmann::json({150, 150, 150, 28, 28, 28}));
 }
 
+TEST(RobotUr5Circle, AVerticalCircleStartsOnTheProjectedYAxis) {
+  // Normal along x: the ground x axis is normal to the plane, so the circle starts at C + R y and
+  // turns counter-clockwise about +x (a quarter turn later at C + R z).
+  const ScenarioRun r = runWithFiles("ur5-circle", {{"path", "circle:-0.45,-0.11,0.35,0.1,1,0,0,4"}, {"duration", "1.2"}});
+  ASSERT_EQ(r.outcome.exitCode, app::kExitOk) << r.outcome.message << r.log;
+  const Csv& c = r.csv;
+  const std::size_t q = sampleAt(c, 1.0);
+  EXPECT_NEAR(c["ee_x_ref"][0], -0.45, 1e-12);
+  EXPECT_NEAR(c["ee_y_ref"][0], -0.01, 1e-12);
+  EXPECT_NEAR(c["ee_z_ref"][0], 0.35, 1e-12);
+  EXPECT_NEAR(c["ee_x_ref"][q], -0.45, 1e-12);
+  EXPECT_NEAR(c["ee_y_ref"][q], -0.11, 1e-12);
+  EXPECT_NEAR(c["ee_z_ref"][q], 0.45, 1e-12);
+  EXPECT_LT(maxTipErrorFrom(c, 0.0), 1e-3);  // starts on the path (x(0) from the inverse kinematics)
+  EXPECT_EQ(countStatus(c, "optimal"), static_cast<int>(c.rows()));
+}
+
 // ---------------------------------------------------------------------------------------------
 // 3. cartpole-balance.
 
@@ -559,6 +576,28 @@ TEST(RobotOpenLoop, CartpoleFallsConservingMomentumAndEnergy) {
   EXPECT_GT(c["x2"].back(), 0.6);  // it did fall (about 0.2 cosh(3.9 t))
   EXPECT_LT(c["x1"].back(), -0.01);  // the cart moved the other way
   EXPECT_EQ(maxAbsFrom(c, "u1", 0.0), 0.0);
+}
+
+TEST(RobotOpenLoop, JointDampingIsViscousInThePlant) {
+  // slider-damped.urdf: m = 2 kg, damping b = 4 N s/m: v = v0 exp(-b t / m), x = v0 m (1 - exp(-b t / m)) / b.
+  const ScenarioRun r = runWithFiles("robot", {{"urdf", kData + "slider-damped.urdf"},
+                                               {"gravity", "0,0,0"},
+                                               {"controller", "open-loop"},
+                                               {"x0", "0,1"},
+                                               {"duration", "0.5"}});
+  ASSERT_EQ(r.outcome.exitCode, app::kExitOk) << r.outcome.message << r.log;
+  const Csv& c = r.csv;
+  double worstX = 0.0, worstV = 0.0, worstTip = 0.0;
+  for (std::size_t k = 0; k < c.rows(); ++k) {
+    const double t = c["t"][k];
+    worstX = std::max(worstX, std::abs(c["x1"][k] - 0.5 * (1 - std::exp(-2 * t))));
+    worstV = std::max(worstV, std::abs(c["x2"][k] - std::exp(-2 * t)));
+    worstTip = std::max(worstTip, std::abs(c["ee_x"][k] - c["x1"][k]) + std::abs(c["ee_y"][k]) + std::abs(c["ee_z"][k]));
+  }
+  EXPECT_LT(worstX, 1e-9);
+  EXPECT_LT(worstV, 1e-9);
+  EXPECT_LT(worstTip, 1e-15);  // the block's origin moves along the ground x axis
+  EXPECT_EQ(r.json["parameters"]["joints"][0]["damping"], 4.0);
 }
 
 // ---------------------------------------------------------------------------------------------
