@@ -614,6 +614,13 @@ TEST(RobotOutput, JsonNamesTheJointsTheirUnitsTheTipAndTheActuatedJoints) {
   EXPECT_EQ(p["joints"][1]["name"], "pole_hinge");
   EXPECT_EQ(p["joints"][1]["unit"], "rad");
   EXPECT_EQ(p["joints"][1]["actuated"], false);
+  EXPECT_EQ(p["joints"][0]["lower"], -1.0);
+  EXPECT_TRUE(p["joints"][1]["lower"].is_null());  // continuous: no position bound
+  EXPECT_TRUE(p["joints"][1]["upper"].is_null());
+  // The scenario's track bound, not the rail's ±1 m, and no bound on the pole.
+  EXPECT_EQ(p["x_min"][0], -0.5);
+  EXPECT_EQ(p["x_max"][0], 0.5);
+  EXPECT_TRUE(p["x_min"][1].is_null());
   EXPECT_EQ(p["tip_link"], "pole_tip");
   EXPECT_EQ(p["actuated"], nlohmann::json({"cart_slider"}));
   // No path: the tip's position, no reference point.
@@ -641,6 +648,21 @@ TEST(RobotOutput, Ur5JsonAndPathColumns) {
   for (const char* name : {"ee_x", "ee_y", "ee_z", "ee_x_ref", "ee_y_ref", "ee_z_ref", "x12", "u6"})
     EXPECT_TRUE(hasColumn(r.csv, name)) << name;
   EXPECT_EQ(p["umax_per_input"], nlohmann::json({150, 150, 150, 28, 28, 28}));
+  // The URDF's limits are the LP's state bounds: ±2 pi rad, ±pi rad/s.
+  ASSERT_EQ(p["x_min"].size(), 12u) << p.dump();
+  ASSERT_EQ(p["x_max"].size(), 12u);
+  for (std::size_t i = 0; i < 12; ++i) {
+    const double bound = i < 6 ? 2 * M_PI : M_PI;
+    EXPECT_NEAR(p["x_min"][i].get<double>(), -bound, 1e-15) << i;
+    EXPECT_NEAR(p["x_max"][i].get<double>(), bound, 1e-15) << i;
+  }
+  // --xmin overrides the lower ones only.
+  const ScenarioRun o = runWithFiles("ur5-circle", {{"duration", "0.002"}, {"xmin", "-7"}});
+  ASSERT_EQ(o.outcome.exitCode, app::kExitOk) << o.outcome.message;
+  for (std::size_t i = 0; i < 12; ++i) {
+    EXPECT_EQ(o.json["parameters"]["x_min"][i], -7.0) << i;
+    EXPECT_NEAR(o.json["parameters"]["x_max"][i].get<double>(), i < 6 ? 2 * M_PI : M_PI, 1e-15) << i;
+  }
 }
 
 TEST(RobotOutput, UmaxOneValueOnePerInputOrWrongCount) {
