@@ -164,6 +164,15 @@ TEST(RobotUr5Circle, DefaultsTrackTheCircleWithinTheLimits) {
     radiusErr = std::max(radiusErr, std::abs(std::hypot(c["ee_x_ref"][k] + 0.45, c["ee_y_ref"][k] + 0.11) - 0.15));
     zSpread = std::max(zSpread, std::abs(c["ee_z_ref"][k] - c["ee_z_ref"][0]));
   }
+  // The inverse kinematics' joint velocities (Jacobian pseudo-inverse) are the joint positions'
+  // rates: central differences of q_d agree to O(dt^2).
+  double rateErr = 0.0;
+  for (std::size_t k = 1; k + 1 < c.rows(); ++k)
+    for (int i = 1; i <= 6; ++i) {
+      const double fd = (c[xdName(i)][k + 1] - c[xdName(i)][k - 1]) / (c["t"][k + 1] - c["t"][k - 1]);
+      rateErr = std::max(rateErr, std::abs(fd - c[xdName(6 + i)][k]));
+    }
+  EXPECT_LT(rateErr, 1e-4);  // rad/s (measured 3.9e-5)
   EXPECT_LT(radiusErr, 1e-12);
   EXPECT_LT(zSpread, 1e-12);
   const std::size_t half = sampleAt(c, 2.0), end = sampleAt(c, 4.0);
@@ -324,6 +333,42 @@ TEST(RobotReferences, JointReferenceWithoutVelocitiesIsASplineThroughTheRows) {
   EXPECT_EQ(countStatus(c, "optimal"), static_cast<int>(c.rows()));
   EXPECT_FALSE(hasColumn(c, "ee_x_ref"));
   EXPECT_TRUE(hasColumn(c, "ee_z"));
+}
+
+TEST(RobotReferences, JointReferenceSplineIsExactOnCubicData) {
+  // Rows of q1 = 0.3 + 0.2 t − 0.3 t² + 0.1 t³ and q2 = 0.6 − 0.1 t + 0.05 t³ at uneven times: the
+  // not-a-knot spline through them is that cubic, and its derivative the velocity reference.
+  const auto q1 = [](double t) { return 0.3 + 0.2 * t - 0.3 * t * t + 0.1 * t * t * t; };
+  const auto q2 = [](double t) { return 0.6 - 0.1 * t + 0.05 * t * t * t; };
+  const auto v1 = [](double t) { return 0.2 - 0.6 * t + 0.3 * t * t; };
+  const auto v2 = [](double t) { return -0.1 + 0.15 * t * t; };
+  std::ostringstream file;
+  file.precision(17);
+  file << "t,q1,q2\n";
+  for (double t : {0.0, 0.3, 0.7, 1.0, 1.2}) file << t << "," << q1(t) << "," << q2(t) << "\n";
+  const fs::path path = lpctl_test::freshTempPath("cubic").string() + ".csv";
+  lpctl_test::writeFile(path, file.str());
+  const ScenarioRun r = runWithFiles("robot", {{"urdf", "models/two-link-arm.urdf"},
+                                               {"gravity", "0,0,0"},
+                                               {"umax", "50"},
+                                               {"joint-reference", path.string()},
+                                               {"duration", "1.3"}});
+  fs::remove(path);
+  ASSERT_EQ(r.outcome.exitCode, app::kExitOk) << r.outcome.message << r.log;
+  const Csv& c = r.csv;
+  double posErr = 0.0, velErr = 0.0;
+  for (std::size_t k = 0; k < c.rows(); ++k) {
+    const double t = c["t"][k];
+    if (t > 1.2 + 1e-9) {  // t_N itself is on the spline
+      EXPECT_NEAR(c["xd1"][k], q1(1.2), 1e-12) << "held after the last row, t = " << t;
+      EXPECT_EQ(c["xd3"][k], 0.0);
+      continue;
+    }
+    posErr = std::max({posErr, std::abs(c["xd1"][k] - q1(t)), std::abs(c["xd2"][k] - q2(t))});
+    velErr = std::max({velErr, std::abs(c["xd3"][k] - v1(t)), std::abs(c["xd4"][k] - v2(t))});
+  }
+  EXPECT_LT(posErr, 1e-12);  // rad
+  EXPECT_LT(velErr, 1e-11);  // rad/s
 }
 
 TEST(RobotReferences, JointReferenceWithVelocitiesTakesThemAsGiven) {
