@@ -184,6 +184,21 @@ TEST(RobotUr5Circle, DefaultsTrackTheCircleWithinTheLimits) {
   EXPECT_EQ(r.json["parameters"]["umax_per_input"], nlohmann::json({150, 150, 150, 28, 28, 28}));
 }
 
+TEST(RobotUr5Circle, DefaultsTrackFromAnOffset) {
+  GTEST_SKIP() << "BUG: `lpctl ur5-circle --x0-offset 0.02,0.02,0.02,0.02,0.02,0.02,0,0,0,0,0,0 --duration 3` "
+                  "never removes the offset (joint errors stay 0.02 rad, tip error about 2 cm for 4 s): with "
+                  "H = 10 at 10 ms (0.1 s ahead) and weights 10 per rad, 1 per rad/s, correcting a position "
+                  "costs the LP more speed error than it saves; --horizon 50, --prediction-dt 0.05 or speed "
+                  "weights 0.1 track to 4e-7 m, 2e-5 m, 2e-7 m after 2 s. Likewise --disturbance "
+                  "const:0,0,0,0,0,0.01 drifts wrist_3 at 0.76 rad/s without correction";
+  const ScenarioRun r =
+      runWithFiles("ur5-circle", {{"x0-offset", "0.02,0.02,0.02,0.02,0.02,0.02,0,0,0,0,0,0"}, {"duration", "3"}});
+  ASSERT_EQ(r.outcome.exitCode, app::kExitOk) << r.outcome.message << r.log;
+  EXPECT_GT(maxTipErrorFrom(r.csv, 0.0), 0.005);  // it did start off the circle
+  EXPECT_LT(maxTipErrorFrom(r.csv, 2.0), 1e-3);
+  for (int i = 1; i <= 6; ++i) EXPECT_LT(maxStateErrorFrom(r.csv, i, 2.0), 1e-3) << "joint " << i;
+}
+
 TEST(RobotUr5Circle, AVerticalCircleStartsOnTheProjectedYAxis) {
   // Normal along x: the ground x axis is normal to the plane, so the circle starts at C + R y and
   // turns counter-clockwise about +x (a quarter turn later at C + R z).
@@ -621,6 +636,19 @@ TEST(RobotOpenLoop, CartpoleFallsConservingMomentumAndEnergy) {
   EXPECT_GT(c["x2"].back(), 0.6);  // it did fall (about 0.2 cosh(3.9 t))
   EXPECT_LT(c["x1"].back(), -0.01);  // the cart moved the other way
   EXPECT_EQ(maxAbsFrom(c, "u1", 0.0), 0.0);
+}
+
+TEST(RobotOpenLoop, NeedsNoInputBoundOnAUrdfWithoutEffortLimits) {
+  GTEST_SKIP() << "BUG: `lpctl robot --urdf models/two-link-arm.urdf --controller open-loop --duration 0.01` "
+                  "exits 2 (\"the effort limit of joint 'shoulder' ... is missing: ... give --umax\"), though "
+                  "open loop applies no bounds (issue 19: they are bounds of the LP; replaying recorded "
+                  "torques on a URDF without <limit effort> should not need a made-up --umax)";
+  const ScenarioRun r = runWithFiles("robot", {{"urdf", "models/two-link-arm.urdf"},
+                                               {"gravity", "0,0,0"},
+                                               {"controller", "open-loop"},
+                                               {"duration", "0.01"}});
+  ASSERT_EQ(r.outcome.exitCode, app::kExitOk) << r.outcome.message;
+  EXPECT_EQ(maxAbsFrom(r.csv, "u1", 0.0), 0.0);
 }
 
 TEST(RobotOpenLoop, JointDampingIsViscousInThePlant) {
