@@ -651,6 +651,24 @@ TEST(RobotOpenLoop, NeedsNoInputBoundOnAUrdfWithoutEffortLimits) {
   EXPECT_EQ(maxAbsFrom(r.csv, "u1", 0.0), 0.0);
 }
 
+TEST(RobotOpenLoop, AJointAxisIsInTheJointFrameAndNormalised) {
+  // slider-rotated.urdf slides along ground y from (0.1, 0.2, 0.3) m; gravity −3 m/s² along y
+  // accelerates it by −3 m/s² along its axis (x in the joint frame): q = −1.5 t².
+  const ScenarioRun r = runWithFiles("robot", {{"urdf", kData + "slider-rotated.urdf"},
+                                               {"gravity", "0,-3,0"},
+                                               {"controller", "open-loop"},
+                                               {"duration", "0.1"}});
+  ASSERT_EQ(r.outcome.exitCode, app::kExitOk) << r.outcome.message << r.log;
+  const Csv& c = r.csv;
+  for (std::size_t k = 0; k < c.rows(); ++k) {
+    const double t = c["t"][k], q = -1.5 * t * t;
+    ASSERT_NEAR(c["x1"][k], q, 1e-12) << "t = " << t;
+    ASSERT_NEAR(c["ee_x"][k], 0.1, 1e-12) << "t = " << t;
+    ASSERT_NEAR(c["ee_y"][k], 0.2 + q, 1e-12) << "t = " << t;
+    ASSERT_NEAR(c["ee_z"][k], 0.3, 1e-12) << "t = " << t;
+  }
+}
+
 TEST(RobotOpenLoop, JointDampingIsViscousInThePlant) {
   // slider-damped.urdf: m = 2 kg, damping b = 4 N s/m: v = v0 exp(-b t / m), x = v0 m (1 - exp(-b t / m)) / b.
   const ScenarioRun r = runWithFiles("robot", {{"urdf", kData + "slider-damped.urdf"},
