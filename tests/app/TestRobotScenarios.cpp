@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Dense>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -667,6 +668,43 @@ TEST(RobotOpenLoop, AJointAxisIsInTheJointFrameAndNormalised) {
     ASSERT_NEAR(c["ee_y"][k], 0.2 + q, 1e-12) << "t = " << t;
     ASSERT_NEAR(c["ee_z"][k], 0.3, 1e-12) << "t = " << t;
   }
+}
+
+TEST(RobotOpenLoop, AFixedChildsRotatedInertiaSwingsThePendulum) {
+  // pendulum-fixed-bob.urdf, derived here: the bob's centre in the arm's frame is
+  // (0, 0, −0.5) + Rx(0.3) (0.1, 0, 0) = (0.1, 0, −0.5) m, its inertia there
+  // Rx(0.3) Ry(0.7) diag(0.01, 0.02, 0.025) Ry(0.7)ᵀ Rx(0.3)ᵀ; about the pivot's y axis
+  // I = I_yy + m (x² + z²). Open loop from q = 0.5 rad at rest under g = 9.81 m/s² along −z, the
+  // energy I q'²/2 + m g z_c(q), z_c = −0.1 sin q − 0.5 cos q, is constant; with a wrongly
+  // rotated (or unmerged) inertia it would not be.
+  const Eigen::Matrix3d Rx = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d Ry = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Matrix3d Ic = Rx * Ry * Eigen::Vector3d(0.01, 0.02, 0.025).asDiagonal() * Ry.transpose() * Rx.transpose();
+  const double m = 2.0, g = 9.81, I = Ic(1, 1) + m * (0.1 * 0.1 + 0.5 * 0.5);
+  const ScenarioRun r = runWithFiles("robot", {{"urdf", kData + "pendulum-fixed-bob.urdf"},
+                                               {"controller", "open-loop"},
+                                               {"x0", "0.5,0"},
+                                               {"duration", "0.5"}});
+  ASSERT_EQ(r.outcome.exitCode, app::kExitOk) << r.outcome.message << r.log;
+  const Csv& c = r.csv;
+  const auto energy = [&](std::size_t k) {
+    const double q = c["x1"][k], w = c["x2"][k];
+    return 0.5 * I * w * w + m * g * (-0.1 * std::sin(q) - 0.5 * std::cos(q));
+  };
+  double worst = 0.0;
+  for (std::size_t k = 0; k < c.rows(); ++k) worst = std::max(worst, std::abs(energy(k) - energy(0)));
+  EXPECT_LT(worst, 1e-9);  // J
+  // The fastest sample is at the bottom, where the centre of mass is lowest: tan q = 0.1 / 0.5.
+  std::size_t fastest = 0;
+  for (std::size_t k = 0; k < c.rows(); ++k)
+    if (std::abs(c["x2"][k]) > std::abs(c["x2"][fastest])) fastest = k;
+  EXPECT_GT(fastest, 0u);
+  EXPECT_LT(fastest + 1, c.rows());  // passed the bottom within the run
+  EXPECT_NEAR(c["x1"][fastest], std::atan(0.2), 5e-3);
+  EXPECT_EQ(r.json["parameters"]["tip_link"], "bob");
+  // The bob's origin: (0, 0, −0.5) turned by q about y.
+  EXPECT_NEAR(c["ee_x"][0], -0.5 * std::sin(0.5), 1e-12);
+  EXPECT_NEAR(c["ee_z"][0], -0.5 * std::cos(0.5), 1e-12);
 }
 
 TEST(RobotOpenLoop, JointDampingIsViscousInThePlant) {
