@@ -311,6 +311,24 @@ TEST(RobotDefaults, TwoLinkArmFollowsACirclePathFromAnOffset) {
   EXPECT_LE(maxAbsFrom(c, "u1", 0.0), 50.0 * (1 + 1e-12));
 }
 
+TEST(RobotDefaults, TwoLinkArmFollowsAJointReferenceAndALineFromAnOffset) {
+  const app::OptionMap arm{{"urdf", "models/two-link-arm.urdf"}, {"gravity", "0,0,0"}, {"umax", "50"},
+                           {"x0-offset", "0.05,-0.05,0,0"}, {"duration", "2"}};
+  app::OptionMap joints = arm, line = arm;
+  joints["joint-reference"] = kData + "arm-joints.csv";
+  line["posture"] = "0.3,0.6";
+  line["path"] = "line:1.5,0.5,0,1.2,0.9,0,1";
+  for (const app::OptionMap& options : {joints, line}) {
+    const ScenarioRun r = runWithFiles("robot", options);
+    const std::string what = options.count("path") ? "line" : "joint reference";
+    ASSERT_EQ(r.outcome.exitCode, app::kExitOk) << what << ": " << r.outcome.message << r.log;
+    EXPECT_NEAR(r.csv["x1"][0] - r.csv["xd1"][0], 0.05, 1e-12) << what;
+    EXPECT_NEAR(r.csv["x2"][0] - r.csv["xd2"][0], -0.05, 1e-12) << what;
+    for (int i = 1; i <= 2; ++i) EXPECT_LT(maxStateErrorFrom(r.csv, i, 1.0), 1e-3) << what << " joint " << i;
+    EXPECT_EQ(countStatus(r.csv, "optimal"), static_cast<int>(r.csv.rows())) << what;
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // 5. References from files and paths.
 
