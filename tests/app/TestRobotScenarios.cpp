@@ -913,6 +913,8 @@ TEST(RobotBadInput, UrdfFilesAreRefusedNamingTheFileAndElement) {
       {{"--urdf", bad("nan-origin.urdf")}, {bad("nan-origin.urdf")}, "non-finite origin"},
       {{"--urdf", bad("no-such-file.urdf")}, {bad("no-such-file.urdf")}, "missing --urdf"},
       {{"--urdf", kData}, {kData}, "a folder"},
+      {{"--urdf", bad("empty.urdf")}, {bad("empty.urdf")}, "empty file"},
+      {{"--urdf", bad("no-movable-joint.urdf")}, {bad("no-movable-joint.urdf")}, "no movable joint"},
   };
   for (const BadCase& b : cases) expectRefusedCli("robot", b);
 }
@@ -941,6 +943,8 @@ TEST(RobotBadInput, OptionsNamingWhatTheModelDoesNotHave) {
        {bad("input-times-not-increasing.csv"), ":3"}, "input times"},
       {{"--urdf", kData + "slider.urdf", "--controller", "open-loop", "--input-file", bad("input-nonfinite.csv")},
        {bad("input-nonfinite.csv"), ":2"}, "input non-finite"},
+      {{"--urdf", kData + "slider.urdf", "--controller", "open-loop", "--input-file", bad("input-header-only.csv")},
+       {bad("input-header-only.csv")}, "input without rows"},
       {{"--urdf", kData + "slider.urdf", "--input-file", kData + "slider-input.csv"}, {"--input-file"}, "input file without open loop"},
       {{"--urdf", kModels + "ur5.urdf", "--umax", "1,2"}, {"--umax"}, "wrong --umax count"},
       {{"--urdf", kModels + "ur5.urdf", "--gravity", "0,0"}, {"--gravity"}, "two gravity entries"},

@@ -1,0 +1,6 @@
+<?xml version="1.0"?>
+<robot name="rigid">
+  <link name="base"/>
+  <joint name="weld" type="fixed"><parent link="base"/><child link="plate"/></joint>
+  <link name="plate"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+</robot>
