@@ -725,6 +725,66 @@ TEST(RobotOpenLoop, AFixedChildsRotatedInertiaSwingsThePendulum) {
   EXPECT_NEAR(c["ee_z"][0], -0.5 * std::cos(0.5), 1e-12);
 }
 
+TEST(RobotOpenLoop, APassiveShoulderKeepsItsMomentumUnderTheElbowsTorque) {
+  // The two-link arm (rods of 1 kg, 1 m, gravity 0) with only the elbow actuated: the shoulder's
+  // generalised momentum p1 = M11 q1' + M12 q2' is conserved (no torque on it, and the kinetic
+  // energy does not depend on q1), M11 = 5/3 + cos q2, M12 = 1/3 + cos(q2) / 2 (derived by hand
+  // for uniform rods: I_c = 1/12 kg m², centres at 0.5 m).
+  const fs::path input = lpctl_test::freshTempPath("elbow-input").string() + ".csv";
+  lpctl_test::writeFile(input, "t,u1\n0,2\n0.1,-1\n");
+  const ScenarioRun r = runWithFiles("robot", {{"urdf", "models/two-link-arm.urdf"},
+                                               {"gravity", "0,0,0"},
+                                               {"actuated", "elbow"},
+                                               {"umax", "50"},
+                                               {"controller", "open-loop"},
+                                               {"input-file", input.string()},
+                                               {"x0", "0.3,0.8,0,0"},
+                                               {"duration", "0.3"}});
+  fs::remove(input);
+  ASSERT_EQ(r.outcome.exitCode, app::kExitOk) << r.outcome.message << r.log;
+  const Csv& c = r.csv;
+  EXPECT_FALSE(hasColumn(c, "u2"));  // one input
+  EXPECT_EQ(r.json["parameters"]["actuated"], nlohmann::json({"elbow"}));
+  double worst = 0.0;
+  for (std::size_t k = 0; k < c.rows(); ++k) {
+    const double q2 = c["x2"][k];
+    worst = std::max(worst, std::abs((5.0 / 3.0 + std::cos(q2)) * c["x3"][k] + (1.0 / 3.0 + 0.5 * std::cos(q2)) * c["x4"][k]));
+  }
+  EXPECT_LT(worst, 1e-9);               // kg m²/s
+  EXPECT_GT(maxAbsFrom(c, "x3", 0.0), 0.01);  // the passive shoulder did move (reaction)
+}
+
+TEST(RobotOpenLoop, InputColumnsFollowTheActuatedOrder) {
+  // --actuated j2,j1 takes u1 for j2: the same motion as --actuated j1,j2 with the columns swapped.
+  const fs::path a = lpctl_test::freshTempPath("order-a").string() + ".csv";
+  const fs::path b = lpctl_test::freshTempPath("order-b").string() + ".csv";
+  lpctl_test::writeFile(a, "t,u1,u2\n0,1,0.3\n0.02,-0.5,0.2\n");
+  lpctl_test::writeFile(b, "t,u1,u2\n0,0.3,1\n0.02,0.2,-0.5\n");
+  app::OptionMap base{{"urdf", kData + "two-leaves.urdf"}, {"tip-link", "l2"}, {"gravity", "0,0,0"},
+                      {"controller", "open-loop"}, {"duration", "0.05"}};
+  app::OptionMap swapped = base, plain = base, wrong = base;
+  swapped["actuated"] = "j2,j1";
+  swapped["input-file"] = a.string();
+  plain["actuated"] = "j1,j2";
+  plain["input-file"] = b.string();
+  wrong["actuated"] = "j1,j2";
+  wrong["input-file"] = a.string();
+  const ScenarioRun s = runWithFiles("robot", swapped), p = runWithFiles("robot", plain), w = runWithFiles("robot", wrong);
+  fs::remove(a);
+  fs::remove(b);
+  for (const ScenarioRun* r : {&s, &p, &w}) ASSERT_EQ(r->outcome.exitCode, app::kExitOk) << r->outcome.message;
+  double same = 0.0, differ = 0.0;
+  for (std::size_t k = 0; k < s.csv.rows(); ++k)
+    for (int i = 1; i <= 4; ++i) {
+      same = std::max(same, std::abs(s.csv[xName(i)][k] - p.csv[xName(i)][k]));
+      differ = std::max(differ, std::abs(s.csv[xName(i)][k] - w.csv[xName(i)][k]));
+    }
+  EXPECT_LT(same, 1e-15);
+  EXPECT_GT(differ, 1e-4);
+  EXPECT_EQ(s.csv["u1"][0], 1.0);  // the CSV's u columns are the file's, in input order
+  EXPECT_EQ(s.csv["u2"][0], 0.3);
+}
+
 TEST(RobotOpenLoop, JointDampingIsViscousInThePlant) {
   // slider-damped.urdf: m = 2 kg, damping b = 4 N s/m: v = v0 exp(-b t / m), x = v0 m (1 - exp(-b t / m)) / b.
   const ScenarioRun r = runWithFiles("robot", {{"urdf", kData + "slider-damped.urdf"},
