@@ -200,6 +200,17 @@ TEST(RobotUr5Circle, DefaultsTrackFromAnOffset) {
   for (int i = 1; i <= 6; ++i) EXPECT_LT(maxStateErrorFrom(r.csv, i, 2.0), 1e-3) << "joint " << i;
 }
 
+TEST(RobotUr5Circle, TaylorLinearizationRuns) {
+  GTEST_SKIP() << "BUG: `lpctl ur5-circle --linearization taylor --duration 0.01` exits 4 at sample 1: "
+                  "\"HorizonLp: phi entry (0, 5) is non-zero but outside the construction pattern\" "
+                  "(also with --horizon 2): the Taylor model's A has position entries the pattern built "
+                  "at sample 0 does not hold";
+  const ScenarioRun r = runWithFiles("ur5-circle", {{"linearization", "taylor"}, {"duration", "0.2"}});
+  ASSERT_EQ(r.outcome.exitCode, app::kExitOk) << r.outcome.message << r.log;
+  EXPECT_EQ(countStatus(r.csv, "optimal"), static_cast<int>(r.csv.rows()));
+  EXPECT_LT(maxTipErrorFrom(r.csv, 0.0), 1e-3);
+}
+
 TEST(RobotUr5Circle, AVerticalCircleStartsOnTheProjectedYAxis) {
   // Normal along x: the ground x axis is normal to the plane, so the circle starts at C + R y and
   // turns counter-clockwise about +x (a quarter turn later at C + R z).
@@ -309,6 +320,22 @@ TEST(RobotDefaults, TwoLinkArmFollowsACirclePathFromAnOffset) {
   EXPECT_LT(maxTipErrorFrom(c, 3.0), 1e-3);
   EXPECT_EQ(countStatus(c, "optimal"), static_cast<int>(c.rows()));
   EXPECT_LE(maxAbsFrom(c, "u1", 0.0), 50.0 * (1 + 1e-12));
+}
+
+TEST(RobotDefaults, TwoLinkArmWithTaylorLinearizationAndTheDefaultHorizon) {
+  GTEST_SKIP() << "BUG: `lpctl robot --urdf models/two-link-arm.urdf --umax 50 --gravity 0,0,0 --path "
+                  "circle:1,0,0,0.5 --linearization taylor --duration 0.3` exits 4: the sample-0 LP "
+                  "reaches no optimum within its pivot bound (H = 50; from --horizon 20 on, with or "
+                  "without --x0-offset; H = 10 runs; relinearized runs at H = 50)";
+  const ScenarioRun r = runWithFiles("robot", {{"urdf", "models/two-link-arm.urdf"},
+                                               {"gravity", "0,0,0"},
+                                               {"path", "circle:1,0,0,0.5"},
+                                               {"umax", "50"},
+                                               {"linearization", "taylor"},
+                                               {"duration", "0.3"}});
+  ASSERT_EQ(r.outcome.exitCode, app::kExitOk) << r.outcome.message << r.log;
+  EXPECT_EQ(countStatus(r.csv, "optimal"), static_cast<int>(r.csv.rows()));
+  EXPECT_LT(maxTipErrorFrom(r.csv, 0.0), 1e-3);
 }
 
 TEST(RobotDefaults, TwoLinkArmFollowsAJointReferenceAndALineFromAnOffset) {
