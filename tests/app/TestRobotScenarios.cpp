@@ -248,6 +248,16 @@ TEST(RobotCartpole, DefaultsBalanceThePoleOnTheTrack) {
   EXPECT_EQ(r.json["parameters"]["actuated"], nlohmann::json({"cart_slider"}));
 }
 
+TEST(RobotCartpole, AnotherCartpoleFromItsUrdfBalancesToo) {
+  const ScenarioRun r = runWithFiles("cartpole-balance", {{"urdf", kData + "cartpole-heavy-pole.urdf"}});
+  ASSERT_EQ(r.outcome.exitCode, app::kExitOk) << r.outcome.message << r.log;
+  const Csv& c = r.csv;
+  EXPECT_EQ(r.json["parameters"]["robot"], "cartpole-heavy-pole");
+  for (int i = 1; i <= 4; ++i) EXPECT_LT(maxAbsFrom(c, xName(i), 3.0), 1e-3) << "x" << i;
+  EXPECT_LE(maxAbsFrom(c, "x1", 0.0), 0.5 + 1e-6);
+  EXPECT_EQ(countStatus(c, "optimal"), static_cast<int>(c.rows()));
+}
+
 TEST(RobotCartpole, TheOneStepLpCannotBalanceIt) {
   // What the CSV shows: the one-step LP keeps the pole's angle (the cart accelerates at about
   // g tan 0.2) but never rights it; the cart runs off the ±0.5 m track, and from then on every
