@@ -528,6 +528,31 @@ TEST(RobotReferences, PathFromACsvFile) {
   EXPECT_NE(r.json["parameters"]["reference"].get<std::string>().find("arm-tip-path.csv"), std::string::npos);
 }
 
+TEST(RobotReferences, FilesInTheirFormatsEdgesLateStartAndAColonInTheName) {
+  // CRLF, blank lines and blanks around cells; the first row at 0.5 s: its posture held before.
+  const fs::path dir = lpctl_test::freshTempPath("ref-format");
+  fs::create_directories(dir);
+  lpctl_test::writeFile(dir / "late.csv", "t,q1,q2\r\n\r\n 0.5 , 0.3 ,0.6\r\n1.0,0.4,0.6\r\n\r\n");
+  const ScenarioRun j = runWithFiles("robot", {{"urdf", "models/two-link-arm.urdf"}, {"gravity", "0,0,0"}, {"umax", "50"},
+                                               {"joint-reference", (dir / "late.csv").string()}, {"duration", "1.2"}});
+  ASSERT_EQ(j.outcome.exitCode, app::kExitOk) << j.outcome.message;
+  for (std::size_t k = 0; k < sampleAt(j.csv, 0.5); ++k) {
+    ASSERT_EQ(j.csv["xd1"][k], 0.3);
+    ASSERT_EQ(j.csv["xd3"][k], 0.0);
+  }
+  EXPECT_NEAR(j.csv["xd3"][sampleAt(j.csv, 0.75)], 0.2, 1e-12);  // two rows: the line between them
+  EXPECT_NEAR(j.csv["xd1"][sampleAt(j.csv, 0.75)], 0.35, 1e-12);
+  EXPECT_EQ(j.csv["xd3"].back(), 0.0);
+  // A path file whose name holds ':' is a file, not a spec.
+  fs::copy_file(kData + "arm-tip-path.csv", dir / "tip:path.csv");
+  const ScenarioRun p = runWithFiles("robot", {{"urdf", "models/two-link-arm.urdf"}, {"gravity", "0,0,0"}, {"umax", "50"},
+                                               {"posture", "0.3,0.6"}, {"path", (dir / "tip:path.csv").string()},
+                                               {"duration", "0.6"}});
+  fs::remove_all(dir);
+  ASSERT_EQ(p.outcome.exitCode, app::kExitOk) << p.outcome.message;
+  EXPECT_NEAR(p.csv["ee_x_ref"][sampleAt(p.csv, 0.5)], 1.15, 1e-12);
+}
+
 TEST(RobotReferences, APathBeyondAJointLimitIsRefusedBeforeTheRun) {
   // tests/data/robot/two-leaves.urdf: l2's origin is 1 m from j1 on a circle; j1 is limited to
   // ±1 rad, so a whole turn needs j1 beyond its limit, first just after t = 1 s.
