@@ -82,6 +82,7 @@ TEST(Realtime, PacingChangesNothingThatIsSimulated) {
   a.erase("realtime");
   for (app::Json* j : {&a, &b}) {
     j->erase("run_time_s");
+    j->erase("run_time_per_sample_us");
     (*j)["lp"].erase("solve_time_median_us");
     (*j)["lp"].erase("solve_time_p99_us");
     (*j)["lp"].erase("solve_time_max_us");

@@ -58,8 +58,9 @@ TEST(Report, EveryFileThePageReferencesExists) {
       EXPECT_TRUE(lpctl_test::pngSize(reportDir() / target).valid) << target;
     }
   }
-  // compare figures of mass-lqr, chain, arm, mass-ref; three horizon runs; the runtime study.
-  EXPECT_EQ(images, 4 + 3 + 1);
+  // compare figures of mass-lqr, chain, arm, mass-ref; three horizon runs; two robot runs
+  // (ur5-circle, cartpole-balance); the runtime study.
+  EXPECT_EQ(images, 4 + 3 + 2 + 1);
   EXPECT_GT(files, images);
   for (const char* s : {"The report states", "Measured here", "lpctl compare --run 'mass --name mass-umax10 --duration 0.3'",
                         "lpctl runtime-study --orders 20,50", "u_max 4.5 N", "Quick mode"})
