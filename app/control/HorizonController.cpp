@@ -63,7 +63,25 @@ void HorizonController::Impl::build(const ControlInput& in) {
   discretizeUnit(m);
   lp::HorizonLpSpec spec;
   spec.horizon = s.horizon;
-  spec.phi = unit.phi.sparseView(0.0, 0.0);
+  if (s.structuralPhiPattern) {
+    // Reachability closure of I + pattern(A) by repeated squaring (n is a robot's 2 × joints).
+    Eigen::MatrixXd reach = Eigen::MatrixXd::Identity(n, n);
+    for (int k = 0; k < m.A.outerSize(); ++k)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(m.A, k); it; ++it) reach(it.row(), it.col()) = 1.0;
+    for (Eigen::Index before = -1, now = (reach.array() != 0.0).count(); now != before;) {
+      reach = ((reach * reach).array() != 0.0).cast<double>().matrix();
+      before = now;
+      now = (reach.array() != 0.0).count();
+    }
+    std::vector<Eigen::Triplet<double>> entries;
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        if (reach(i, j) != 0.0 || unit.phi(i, j) != 0.0) entries.emplace_back(i, j, unit.phi(i, j));
+    spec.phi.resize(n, n);
+    spec.phi.setFromTriplets(entries.begin(), entries.end());
+  } else {
+    spec.phi = unit.phi.sparseView(0.0, 0.0);
+  }
   delta.noalias() = unit.delta * m.B;
   const bool factored = s.factoredInputs && s.inputWeight == 0.0 && s.rateWeight == 0.0;
   if (factored) {

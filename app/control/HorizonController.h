@@ -47,6 +47,12 @@ struct HorizonControllerSettings {
   lp::Discretization discretization = lp::Discretization::kEuler;
   double softStateBoundWeight = 0.0;  // W > 0: state bounds and G rows L1-penalised
   bool factoredInputs = false;        // see the header
+  // A changes with the state in its values (a robot's model: damping, the Taylor model): Φ's
+  // pattern in the LP is then the structural one of e^{A Δt} for A's sparsity pattern (the
+  // reachability closure of I + pattern(A)), since an entry of Φ that is zero at the first sample
+  // (e.g. a joint at rest that nothing depends on yet) may not be later. Off: Φ's pattern is
+  // that of its first sample's values (every existing scenario's LP, unchanged).
+  bool structuralPhiPattern = false;
 };
 
 class HorizonController final : public Controller {

@@ -225,6 +225,7 @@ class LpOptions final : public ControllerOptions {
     requireUserWeight(h.rateWeight, "--rate-weight", kMaxUserWeight);
     requireUserWeight(h.softStateBoundWeight, "--soft-state-bounds", lp::kMaxObjectiveWeight);
     h.factoredInputs = shape.factoredInputs;
+    h.structuralPhiPattern = shape.stateDependentModel;
     bool horizonRequested = h.horizon > 1;
     for (const char* name : kHorizonOnlyOptions) horizonRequested = horizonRequested || v.given(name);
     if (h.horizon == 1) {
