@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "dynamics/robot/UrdfReader.h"
+#include "lp/tracking/TrackingLp.h"
 
 namespace app {
 
@@ -188,13 +189,29 @@ PlantShape robotShapeOf(const RobotModel& m, const OptionValues& v) {
   if (v.given("xmax") || v.text("xmax") != "inf") s.stateUpper.clear();
   s.defaultWeights.assign(static_cast<size_t>(n), 10.0);
   s.defaultWeights.resize(static_cast<size_t>(2 * n), 1.0);
+  // Open loop applies no bound: its inputs need none (lp::kInfiniteBound is "no bound").
+  const bool openLoop = v.has("controller") && v.text("controller") == "open-loop";
   for (int j : m.plantOptions.actuatedJoints) {
     const dynamics::RobotJoint& joint = d.joints[static_cast<size_t>(j)];
     s.inputUnits.push_back(joint.effortUnit());
-    s.inputBounds.push_back(joint.limits.effort);
+    s.inputBounds.push_back(openLoop ? lp::kInfiniteBound : joint.limits.effort);
     s.inputBoundSource.push_back("the effort limit of joint '" + joint.name + "' (--urdf " + m.urdfPath + ")");
   }
   return s;
+}
+
+RobotStateBounds robotStateBounds(const RobotModel& m, const OptionValues& v) {
+  const PlantShape shape = robotShapeOf(m, v);
+  const size_t n2 = static_cast<size_t>(shape.numStates);
+  const auto fromOption = [&](const char* name, const std::vector<double>& model) {
+    if (!model.empty()) return model;  // the option keeps its no-bound default: the limits
+    const std::vector<double>& list = v.numbers(name);
+    if (list.size() == 1) return std::vector<double>(n2, list[0]);
+    if (list.size() == n2) return list;
+    throw std::invalid_argument(std::string("--") + name + " must have " + std::to_string(n2) +
+                                " entries (one per state) or one for all, got " + std::to_string(list.size()));
+  };
+  return {fromOption("xmin", shape.stateLower), fromOption("xmax", shape.stateUpper)};
 }
 
 std::vector<double> robotInputBounds(const RobotModel& m, const OptionValues& v) {

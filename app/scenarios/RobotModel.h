@@ -67,6 +67,13 @@ PlantShape robotShapeOf(const RobotModel& model, const OptionValues& values);
 // effort limits: what the controller will use (simulation group's resolveInputBounds).
 std::vector<double> robotInputBounds(const RobotModel& model, const OptionValues& values);
 
+// The LP's state bounds for this model and these options (2n each): --xmin / --xmax where given
+// (or a scenario's own default), the URDF's limits otherwise (±inf where none).
+struct RobotStateBounds {
+  std::vector<double> lower, upper;
+};
+RobotStateBounds robotStateBounds(const RobotModel& model, const OptionValues& values);
+
 // The robot's tip kinematics on the plant's scratch state (for inverse kinematics).
 class PlantTipKinematics final : public trajectories::TipKinematics {
  public:

@@ -160,6 +160,36 @@ void requireFollowableTorque(const dynamics::MultibodyPlant& plant, const trajec
   }
 }
 
+// The reference's positions and speeds within the LP's state bounds (the joint limits, or
+// --xmin/--xmax) at the same sample times as the torque check (a bound may be missed by 1e-9 of
+// its magnitude, for rounding in a file's digits). A reference outside them makes every later
+// LP infeasible: refused before the run, naming the joint, the time and the value.
+void requireWithinStateBounds(const trajectories::JointSpaceReference& ref, const RobotStateBounds& b,
+                              const dynamics::RobotDescription& d, double dt, double duration,
+                              const std::string& what) {
+  const int n = d.numJoints();
+  const long samples = std::llround(duration / dt);
+  const long stride = std::max<long>(1, samples / kMaxTorqueChecks);
+  Eigen::VectorXd xd(2 * n);
+  for (long k = 0; k <= samples; k += stride) {
+    const double t = static_cast<double>(k) * dt;
+    ref.evaluate(t, &xd);
+    for (int i = 0; i < 2 * n; ++i) {
+      const double lo = b.lower[static_cast<size_t>(i)], hi = b.upper[static_cast<size_t>(i)];
+      const double slack = 1e-9 * std::max(1.0, std::max(std::abs(lo), std::abs(hi)));
+      if (xd[i] >= lo - slack && xd[i] <= hi + slack) continue;
+      const dynamics::RobotJoint& joint = d.joints[static_cast<size_t>(i % n)];
+      std::ostringstream os;
+      os.precision(10);
+      os << what << ": the reference needs joint '" << joint.name << "' " << (i < n ? "at " : "moving at ")
+         << xd[i] << " " << (i < n ? joint.positionUnit() : joint.speedUnit()) << " at t = " << t
+         << " s, outside its " << (i < n ? "position" : "speed") << " bounds [" << lo << ", " << hi
+         << "] (x" << i + 1 << ": the URDF's limits, or --xmin/--xmax)";
+      throw std::invalid_argument(os.str());
+    }
+  }
+}
+
 double lookAhead(const OptionValues& v) {
   const double predictionDt = v.has("prediction-dt") ? v.number("prediction-dt") : v.number("dt");
   return static_cast<double>(v.integer("horizon")) * predictionDt + 2.0 * v.number("dt");
@@ -207,7 +237,10 @@ ScenarioDescriptor robotScenario() {
       throw std::invalid_argument("--controller '" + controller + "': expected lp or open-loop");
     if (v.given("input-file") && controller != "open-loop")
       throw std::invalid_argument("--input-file is for --controller open-loop");
-    if (!optionalText(v, "joint-reference").empty() && !optionalText(v, "path").empty())
+    // A --joint-reference given replaces a scenario's default --path (ur5-circle's circle).
+    const std::string pathSpec =
+        v.given("joint-reference") && !v.given("path") ? std::string() : optionalText(v, "path");
+    if (!optionalText(v, "joint-reference").empty() && !pathSpec.empty())
       throw std::invalid_argument("--joint-reference and --path both given: expected one reference");
     const std::vector<double> bounds = robotInputBounds(model, v);
     auto plant = std::make_unique<dynamics::MultibodyPlant>(model.description, model.plantOptions, integrator);
@@ -225,24 +258,24 @@ ScenarioDescriptor robotScenario() {
       reference = std::make_unique<trajectories::JointReference>(
           trajectories::JointReference::fromFile(optionalText(v, "joint-reference"), n));
       what = "--joint-reference " + optionalText(v, "joint-reference");
-    } else if (!optionalText(v, "path").empty()) {
+    } else if (!pathSpec.empty()) {
       PlantTipKinematics kinematics(*plant, model.tipFrame);
       trajectories::PathGrid grid;
       grid.dt = integrator.sampleTime;
       grid.endTime = duration + lookAhead(v);
       std::unique_ptr<trajectories::TaskPath> taskPath;
       try {
-        taskPath = trajectories::parseTaskPath(optionalText(v, "path"));
+        taskPath = trajectories::parseTaskPath(pathSpec);
       } catch (const std::invalid_argument& e) {
         const std::string m = e.what();
-        throw std::invalid_argument(m.rfind("--path", 0) == 0 ? m : "--path " + optionalText(v, "path") + ": " + m);
+        throw std::invalid_argument(m.rfind("--path", 0) == 0 ? m : "--path " + pathSpec + ": " + m);
       }
       // The seed may be a singular posture from which Newton's method cannot leave (a stretched
       // arm: J's rows vanish along the arm), e.g. the default 0: then the seed moved by +0.1 and
       // by −0.1 (rad or m) on every joint is tried, in that order (the first that reaches the
       // path's first point is used; its branch is followed).
       std::unique_ptr<trajectories::PathReference> ref;
-      const std::string spec = optionalText(v, "path");
+      const std::string& spec = pathSpec;
       for (double nudge : {0.0, 0.1, -0.1}) {
         try {
           ref = std::make_unique<trajectories::PathReference>(
@@ -254,14 +287,17 @@ ScenarioDescriptor robotScenario() {
         }
       }
       pathRef = ref.get();
-      what = "--path " + optionalText(v, "path");
+      what = "--path " + pathSpec;
       reference = std::move(ref);
     } else {
       reference = std::make_unique<trajectories::JointReference>(trajectories::JointReference::hold(start));
       what = "the held posture (--posture or --x0)";
     }
-    if (controller == "lp")
+    if (controller == "lp") {
+      requireWithinStateBounds(*reference, robotStateBounds(model, v), model.description, integrator.sampleTime,
+                               duration, what);
       requireFollowableTorque(*plant, *reference, bounds, integrator.sampleTime, duration, what);
+    }
     parts.reference = std::move(reference);
     parts.columns.push_back(std::make_unique<TipColumns>(*plant, model.tipFrame, pathRef));
     if (!optionalText(v, "wall").empty()) parts.constraints = wallOf(optionalText(v, "wall"), *plant);
@@ -276,10 +312,11 @@ ScenarioDescriptor robotScenario() {
   };
   d.parameters = [](const OptionValues& v) {
     Json j = robotModelParameters(robotModelOf(v));
+    const std::string pathSpec =
+        v.given("joint-reference") && !v.given("path") ? std::string() : optionalText(v, "path");
     j["reference"] = !optionalText(v, "joint-reference").empty() ? "joint reference " + optionalText(v, "joint-reference")
-                     : !optionalText(v, "path").empty()          ? "task-space path " + optionalText(v, "path") +
-                                                     ", joint reference by inverse kinematics"
-                                                        : "hold the initial posture";
+                     : !pathSpec.empty() ? "task-space path " + pathSpec + ", joint reference by inverse kinematics"
+                                         : "hold the initial posture";
     if (!optionalText(v, "wall").empty()) j["wall"] = optionalText(v, "wall");
     if (v.text("controller") == "open-loop")
       j["input_file"] = optionalText(v, "input-file").empty() ? Json(nullptr) : Json(optionalText(v, "input-file"));

@@ -186,12 +186,6 @@ TEST(RobotUr5Circle, DefaultsTrackTheCircleWithinTheLimits) {
 }
 
 TEST(RobotUr5Circle, DefaultsTrackFromAnOffset) {
-  GTEST_SKIP() << "BUG: `lpctl ur5-circle --x0-offset 0.02,0.02,0.02,0.02,0.02,0.02,0,0,0,0,0,0 --duration 3` "
-                  "never removes the offset (joint errors stay 0.02 rad, tip error about 2 cm for 4 s): with "
-                  "H = 10 at 10 ms (0.1 s ahead) and weights 10 per rad, 1 per rad/s, correcting a position "
-                  "costs the LP more speed error than it saves; --horizon 50, --prediction-dt 0.05 or speed "
-                  "weights 0.1 track to 4e-7 m, 2e-5 m, 2e-7 m after 2 s. Likewise --disturbance "
-                  "const:0,0,0,0,0,0.01 drifts wrist_3 at 0.76 rad/s without correction";
   const ScenarioRun r =
       runWithFiles("ur5-circle", {{"x0-offset", "0.02,0.02,0.02,0.02,0.02,0.02,0,0,0,0,0,0"}, {"duration", "3"}});
   ASSERT_EQ(r.outcome.exitCode, app::kExitOk) << r.outcome.message << r.log;
@@ -201,10 +195,6 @@ TEST(RobotUr5Circle, DefaultsTrackFromAnOffset) {
 }
 
 TEST(RobotUr5Circle, TaylorLinearizationRuns) {
-  GTEST_SKIP() << "BUG: `lpctl ur5-circle --linearization taylor --duration 0.01` exits 4 at sample 1: "
-                  "\"HorizonLp: phi entry (0, 5) is non-zero but outside the construction pattern\" "
-                  "(also with --horizon 2): the Taylor model's A has position entries the pattern built "
-                  "at sample 0 does not hold";
   const ScenarioRun r = runWithFiles("ur5-circle", {{"linearization", "taylor"}, {"duration", "0.2"}});
   ASSERT_EQ(r.outcome.exitCode, app::kExitOk) << r.outcome.message << r.log;
   EXPECT_EQ(countStatus(r.csv, "optimal"), static_cast<int>(r.csv.rows()));
@@ -305,10 +295,6 @@ TEST(RobotDefaults, Ur5HoldsItsPostureFromAnOffsetUnderGravity) {
 }
 
 TEST(RobotDefaults, Ur5HoldsItsDefaultPostureFromRest) {
-  GTEST_SKIP() << "BUG: `lpctl robot --urdf models/ur5.urdf --duration 0.01` exits 4: the sample-0 LP "
-                  "(default posture 0, H = 50) reaches no optimum within 43120 pivots (GLPK and CLP "
-                  "hit their iteration limits too); --horizon 10 or 20, ur5-circle's --posture, or "
-                  "--x0-offset 0.05 on every joint run";
   const ScenarioRun r = runWithFiles("robot", {{"urdf", "models/ur5.urdf"}, {"duration", "0.05"}});
   ASSERT_EQ(r.outcome.exitCode, app::kExitOk) << r.outcome.message << r.log;
   EXPECT_EQ(countStatus(r.csv, "optimal"), static_cast<int>(r.csv.rows()));
@@ -565,9 +551,6 @@ TEST(RobotReferences, APathBeyondAJointLimitIsRefusedBeforeTheRun) {
 }
 
 TEST(RobotReferences, AJointReferenceBeyondAJointLimitIsRefusedBeforeTheRun) {
-  GTEST_SKIP() << "BUG: a --joint-reference whose q1 reaches 7 rad (the UR5's limit is 2 pi) is not "
-                  "refused (exit 2 naming the joint and time, as issue 19 asks): the run starts and "
-                  "ends with exit 3 (153 infeasible LPs)";
   const fs::path file = lpctl_test::freshTempPath("ur5-beyond").string() + ".csv";
   lpctl_test::writeFile(file,
                         "t,q1,q2,q3,q4,q5,q6\n"
@@ -582,9 +565,6 @@ TEST(RobotReferences, AJointReferenceBeyondAJointLimitIsRefusedBeforeTheRun) {
 }
 
 TEST(RobotReferences, Ur5CircleTakesAJointReferenceInsteadOfItsPath) {
-  GTEST_SKIP() << "BUG: `lpctl ur5-circle --joint-reference FILE` exits 2 with \"--joint-reference and "
-                  "--path both given\": the scenario's default --path is not replaced by the reference "
-                  "the user gave (issue 19: every robot option applies to ur5-circle)";
   const fs::path file = lpctl_test::freshTempPath("ur5-circle-ref").string() + ".csv";
   lpctl_test::writeFile(file,
                         "t,q1,q2,q3,q4,q5,q6\n"
@@ -720,10 +700,6 @@ TEST(RobotOpenLoop, CartpoleFallsConservingMomentumAndEnergy) {
 }
 
 TEST(RobotOpenLoop, NeedsNoInputBoundOnAUrdfWithoutEffortLimits) {
-  GTEST_SKIP() << "BUG: `lpctl robot --urdf models/two-link-arm.urdf --controller open-loop --duration 0.01` "
-                  "exits 2 (\"the effort limit of joint 'shoulder' ... is missing: ... give --umax\"), though "
-                  "open loop applies no bounds (issue 19: they are bounds of the LP; replaying recorded "
-                  "torques on a URDF without <limit effort> should not need a made-up --umax)";
   const ScenarioRun r = runWithFiles("robot", {{"urdf", "models/two-link-arm.urdf"},
                                                {"gravity", "0,0,0"},
                                                {"controller", "open-loop"},
