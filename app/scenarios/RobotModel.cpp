@@ -105,28 +105,31 @@ std::string optionalText(const OptionValues& v, const std::string& name) {
   return v.has(name) ? v.text(name) : std::string();
 }
 
+OptionSpec robotOption(const char* name, OptionKind kind, const char* defaultText, const char* unit,
+                       const char* valueName, const char* help) {
+  OptionSpec o{name, kind, defaultText, unit, help};
+  if (*valueName) o.valueName = valueName;
+  return o;
+}
+
 std::vector<OptionSpec> robotModelOptions(const std::string& urdfDefault) {
-  OptionSpec urdf{"urdf", OptionKind::kText, urdfDefault, "", "the robot: a URDF file (fixed base)"};
-  urdf.valueName = "FILE";
-  OptionSpec gravity{"gravity", OptionKind::kNumberList, "0,0,-9.81", "m/s^2",
-                     "gravity in the ground frame, GX,GY,GZ (URDF convention: z up)"};
-  gravity.valueName = "GX,GY,GZ";
-  OptionSpec actuated{"actuated", OptionKind::kTextList, "", "",
-                      "the actuated joints, in input order (default: every movable joint whose "
-                      "effort limit is not 0); the others are passive"};
-  actuated.valueName = "NAMES";
-  OptionSpec tip{"tip-link", OptionKind::kText, "", "",
-                 "the end-effector link (default: the one leaf link of the model)"};
-  tip.valueName = "NAME";
-  OptionSpec posture{"posture", OptionKind::kNumberList, "", "rad or m",
-                     "the posture held without a reference, and the inverse kinematics' seed "
-                     "(one per joint; default 0, or mid-limits where 0 is outside them)"};
-  posture.valueName = "Q";
-  OptionSpec linearization{"linearization", OptionKind::kText, "relinearized", "",
-                           "the controller's model: relinearized (the report's A = [0 I; 0 -M^-1 D] with "
-                           "the affine term at x(k)) or taylor (the forward dynamics' first-order Taylor "
-                           "expansion at x(k) and u(k-1): A holds d(q'')/dq, e.g. gravity's stiffness)"};
-  return {urdf, gravity, actuated, tip, posture, linearization};
+  return {
+      robotOption("urdf", OptionKind::kText, urdfDefault.c_str(), "", "FILE", "the robot: a URDF file (fixed base)"),
+      robotOption("gravity", OptionKind::kNumberList, "0,0,-9.81", "m/s^2", "GX,GY,GZ",
+                  "gravity in the ground frame, GX,GY,GZ (URDF convention: z up)"),
+      robotOption("actuated", OptionKind::kTextList, "", "", "NAMES",
+                  "the actuated joints, in input order (default: every movable joint whose effort "
+                  "limit is not 0); the others are passive"),
+      robotOption("tip-link", OptionKind::kText, "", "", "NAME",
+                  "the end-effector link (default: the one leaf link of the model)"),
+      robotOption("posture", OptionKind::kNumberList, "", "rad or m", "Q",
+                  "the posture held without a reference, and the inverse kinematics' seed (one per "
+                  "joint; default 0, or mid-limits where 0 is outside them)"),
+      robotOption("linearization", OptionKind::kText, "relinearized", "", "",
+                  "the controller's model: relinearized (the report's A = [0 I; 0 -M^-1 D] with the "
+                  "affine term at x(k)) or taylor (the forward dynamics' first-order Taylor expansion "
+                  "at x(k) and u(k-1): A holds d(q'')/dq, e.g. gravity's stiffness)"),
+  };
 }
 
 RobotModel robotModelOf(const OptionValues& v) {

@@ -53,6 +53,10 @@ RobotModel robotModelOf(const OptionValues& values);
 // The text of an option that may have no value (an empty default): "" then.
 std::string optionalText(const OptionValues& values, const std::string& name);
 
+// One option of a robot scenario (an empty valueName keeps the default VALUE).
+OptionSpec robotOption(const char* name, OptionKind kind, const char* defaultText, const char* unit,
+                       const char* valueName, const char* help);
+
 // The robots' options (above), for a descriptor's `options`; `urdfDefault` is --urdf's default.
 std::vector<OptionSpec> robotModelOptions(const std::string& urdfDefault);
 

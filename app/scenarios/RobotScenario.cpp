@@ -211,23 +211,20 @@ ScenarioDescriptor robotScenario() {
   d.umaxPerInput = true;
   setHorizonDefaults(&d, "50", "0.01");
   d.options = robotModelOptions("");
-  OptionSpec jointRef{"joint-reference", OptionKind::kText, "", "",
-                      "joint reference: a CSV file t,q1..qn[,qd1..qdn] (a C2 spline through the rows)"};
-  jointRef.valueName = "FILE";
-  OptionSpec path{"path", OptionKind::kText, "", "m",
-                  "task-space path of the tip link: circle:CX,CY,CZ,R[,NX,NY,NZ[,PERIOD]], "
-                  "line:X0,Y0,Z0,X1,Y1,Z1,T or FILE.csv (t,x,y,z); joints by inverse kinematics"};
-  path.valueName = "SPEC";
-  OptionSpec wall{"wall", OptionKind::kText, "", "m",
-                  "task-space wall LINK:NX,NY,NZ,D: the link's origin p stays at n.p <= D on every "
-                  "predicted state (linearised every sample)"};
-  wall.valueName = "SPEC";
-  OptionSpec controller{"controller", OptionKind::kText, "lp", "",
-                        "lp (the LP controller) or open-loop (apply --input-file; no bounds)"};
-  OptionSpec inputFile{"input-file", OptionKind::kText, "", "",
-                       "open loop: a CSV file t,u1..ur, each row held from its t (no file: zero input)"};
-  inputFile.valueName = "FILE";
-  d.options.insert(d.options.end(), {jointRef, path, wall, controller, inputFile});
+  d.options.insert(
+      d.options.end(),
+      {robotOption("joint-reference", OptionKind::kText, "", "", "FILE",
+                   "joint reference: a CSV file t,q1..qn[,qd1..qdn] (a C2 spline through the rows)"),
+       robotOption("path", OptionKind::kText, "", "m", "SPEC",
+                   "task-space path of the tip link: circle:CX,CY,CZ,R[,NX,NY,NZ[,PERIOD]], "
+                   "line:X0,Y0,Z0,X1,Y1,Z1,T or FILE.csv (t,x,y,z); joints by inverse kinematics"),
+       robotOption("wall", OptionKind::kText, "", "m", "SPEC",
+                   "task-space wall LINK:NX,NY,NZ,D: the link's origin p stays at n.p <= D on every "
+                   "predicted state (linearised every sample)"),
+       robotOption("controller", OptionKind::kText, "lp", "", "",
+                   "lp (the LP controller) or open-loop (apply --input-file; no bounds)"),
+       robotOption("input-file", OptionKind::kText, "", "", "FILE",
+                   "open loop: a CSV file t,u1..ur, each row held from its t (no file: zero input)")});
 
   d.shape = [](const OptionValues& v) { return robotShapeOf(robotModelOf(v), v); };
   d.build = [](const OptionValues& v, const dynamics::IntegratorSettings& integrator, double duration) {
