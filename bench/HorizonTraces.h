@@ -14,6 +14,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <memory>
 #include <string>
@@ -213,10 +214,15 @@ inline ReplayCosts replayHorizon(const HorizonTrace& tr, const std::string& solv
                                  int replays,
                                  const std::function<long()>& allocationCount = {}) {
   Eigen::VectorXd u;
+  // LPCTL_BENCH_HORIZON_FT=1: the in-house simplex replays with Forrest–Tomlin updates (the trace
+  // itself is recorded with the defaults, so both update methods solve the same LPs).
+  lp::HorizonLpSpec spec = tr.spec;
+  if (const char* v = std::getenv("LPCTL_BENCH_HORIZON_FT"))
+    spec.solverOptions.forrestTomlinUpdates = std::atoi(v) != 0;
   return replayLoop(
       static_cast<int>(tr.x.size()) - 1, replays,
       [&] {
-        return std::make_unique<lp::HorizonLp>(tr.spec, lp::makeSolver(solver));
+        return std::make_unique<lp::HorizonLp>(spec, lp::makeSolver(solver));
       },
       [&](lp::HorizonLp& lpm, int k) {
         if (tr.timeVarying) {

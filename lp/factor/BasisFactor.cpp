@@ -16,16 +16,26 @@ void BasisFactor::ftran(double* v) {
     if (x == 0.0) continue;
     for (int t = lStart_[k]; t < lStart_[k + 1]; ++t) v[lRow_[t]] -= lVal_[t] * x;
   }
-  double* w = denseWork_.data();
-  for (int k = rank_ - 1; k >= 0; --k) {
-    double x = v[pivotRow_[k]];
-    if (x != 0.0) {
-      x *= invDiag_[k];
-      for (int t = ucStart_[k]; t < ucStart_[k + 1]; ++t) v[ucRow_[t]] -= ucVal_[t] * x;
+  if (ft_.active) {
+    double* w = work_.data();
+    const int count = forrestTomlinSolveU(v, w, scratchIndex_.data());
+    for (int t = 0; t < count; ++t) {
+      const int pos = scratchIndex_[t];
+      v[pos] = w[pos];
+      w[pos] = 0.0;
     }
-    w[pivotPos_[k]] = x;
+  } else {
+    double* w = denseWork_.data();
+    for (int k = rank_ - 1; k >= 0; --k) {
+      double x = v[pivotRow_[k]];
+      if (x != 0.0) {
+        x *= invDiag_[k];
+        for (int t = ucStart_[k]; t < ucStart_[k + 1]; ++t) v[ucRow_[t]] -= ucVal_[t] * x;
+      }
+      w[pivotPos_[k]] = x;
+    }
+    std::copy(w, w + m_, v);
   }
-  std::copy(w, w + m_, v);
   const int numEta = static_cast<int>(etaPivotPos_.size());
   for (int e = 0; e < numEta; ++e) {
     const int r = etaPivotPos_[e];
@@ -123,7 +133,9 @@ int BasisFactor::ftranSparse(double* v, int* index, int inCount) {
     w[pos] = x;
     index[count++] = pos;
   };
-  if (hyper) {
+  if (ft_.active) {
+    count = forrestTomlinSolveU(v, w, index);
+  } else if (hyper) {
     const int numTopo = reach(index, patternCount, rowStep_.data(), true);
     for (int t = numTopo - 1; t >= 0; --t) {
       stepMark_[topo_[t]] = 0;
@@ -205,7 +217,9 @@ int BasisFactor::btranSparse(double* v, int* index, int inCount) {
     w[pr] = x;
     index[count++] = pr;
   };
-  if (hyper && patternCount < kHyperDensity * m_) {
+  if (ft_.active) {
+    count = forrestTomlinSolveUTranspose(v, w, index);
+  } else if (hyper && patternCount < kHyperDensity * m_) {
     const int numTopo = reach(index, patternCount, posStep_.data(), false);
     for (int t = numTopo - 1; t >= 0; --t) {
       stepMark_[topo_[t]] = 0;
@@ -220,6 +234,7 @@ int BasisFactor::btranSparse(double* v, int* index, int inCount) {
     w[pr] = 0.0;
     mark_[pr] = 1;
   }
+  if (ft_.active) applyRowEtasTranspose(v, index, &count);
   for (auto it = lSteps_.rbegin(); it != lSteps_.rend(); ++it) {
     const int k = *it;
     const int pr = pivotRow_[k];
@@ -321,6 +336,10 @@ void BasisFactor::applySignRecord(int e, double* v) const {
 
 void BasisFactor::negateColumns(const int* positions, int count) {
   if (count <= 0) return;
+  if (ft_.active && etaPivotPos_.empty()) {  // a column scale of the updated U (exact)
+    for (int t = 0; t < count; ++t) ft_.slotSign[ft_.posSlot[positions[t]]] *= -1.0;
+    return;
+  }
   for (int t = 0; t < count; ++t) {
     etaIndex_.push_back(positions[t]);
     etaValue_.push_back(-1.0);
@@ -335,7 +354,8 @@ void BasisFactor::negateColumns(const int* positions, int count) {
 bool BasisFactor::needsRefactor() const {
   return numUpdates() - signBatches_ - rowBatches_ >= kMaxUpdates ||
          signBatches_ + rowBatches_ >= kMaxUpdates ||
-         static_cast<long long>(etaIndex_.size()) > 3LL * (luNonzeros_ + m_);
+         static_cast<long long>(etaIndex_.size() + ft_.entries()) > 3LL * (luNonzeros_ + m_) ||
+         ft_.unstable;
 }
 
 }  // namespace lp::detail

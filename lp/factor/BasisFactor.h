@@ -19,12 +19,15 @@
 // steps (hypersparse solves), so a pivot's solves cost O(entries touched) on sparse problems.
 //
 // Update: after a basis change at position r with entering column a_q, pass the FTRAN'd column
-// α = B⁻¹ a_q; an eta matrix is appended (product form). The caller refactorises when
-// needsRefactor() says the eta file has grown long or dense.
+// α = B⁻¹ a_q (and the entering variable): U gets a Forrest–Tomlin update (lp/factor/
+// ForrestTomlin.h) when the eta file holds nothing but sign records, else an eta matrix is
+// appended (product form). The caller refactorises when needsRefactor() says the updates have
+// grown long or dense, or an FT update was unstable.
 #pragma once
 
 #include <vector>
 
+#include "lp/factor/ForrestTomlin.h"
 #include "lp/factor/SparseVector.h"
 
 namespace lp::detail {
@@ -80,6 +83,12 @@ class BasisFactor {
   void ftranSparse(SparseVector& v) { v.count = ftranSparse(v.value.data(), v.index.data(), v.count); }
   void btranSparse(SparseVector& v) { v.count = btranSparse(v.value.data(), v.index.data(), v.count); }
 
+  // Basis change at position pivotPos to variable enteringVar of [A  −I] (its column a_q read from
+  // A); alpha = B⁻¹ a_q with the old B, with its pattern. A Forrest–Tomlin update of U when
+  // possible (header), otherwise a product-form eta as update(alpha, pivotPos).
+  void update(const ColumnView& A, int enteringVar, const SparseVector& alpha, int pivotPos);
+  // Forrest–Tomlin updates since the last factorisation (counted in numUpdates() too).
+  int forrestTomlinUpdates() const { return ft_.numUpdates; }
   // Appends an eta for a basis change at position pivotPos; alpha = B⁻¹ a_q (old B), length m.
   void update(const double* alpha, int pivotPos);
   // Same, with the non-zero positions of alpha given (count entries of index).
@@ -101,8 +110,8 @@ class BasisFactor {
   // (the entries of a batch commute: no pos is a logicalPos). Row batches divide by nothing and
   // do not count towards kMaxUpdates; their entries count towards the density limit.
   void addLogicalRowChange(int pos, int logicalPos, double delta);
-  // Eta records (pivot updates and sign records) since the last factorisation.
-  int numUpdates() const { return static_cast<int>(etaPivotPos_.size()); }
+  // Eta records (pivot updates, sign and row records) and FT updates since the last factorisation.
+  int numUpdates() const { return static_cast<int>(etaPivotPos_.size()) + ft_.numUpdates; }
   bool needsRefactor() const;
   // Nonzeros of L and U (without the diagonal), for statistics.
   int factorNonzeros() const { return static_cast<int>(lRow_.size() + ucRow_.size()); }
@@ -175,6 +184,22 @@ class BasisFactor {
 
   void eliminate(int p, int q, int step);
   void dropColumn(int q);
+
+  // ---- Forrest–Tomlin updates (ForrestTomlin.cpp) ----
+  ForrestTomlinUpdates ft_;
+  // An FT update may be applied: full rank, the eta file holds only sign records, a slot is free.
+  bool forrestTomlinPossible() const;
+  // Initialises the slot arrays from the fresh factor and folds the sign records into them.
+  void forrestTomlinStart();
+  void forrestTomlinReplace(const ColumnView& A, int enteringVar, double alphaPivot, int pivotPos);
+  // v (row-indexed, after L) ← through the row etas and U: w[pos] (position-indexed, zero on
+  // entry) gets the non-zero results, listed in index; v is all zero on exit. Returns the count.
+  int forrestTomlinSolveU(double* v, double* w, int* index);
+  // v (position-indexed) ← through Uᵀ: w[row] gets the results, listed in index; v zero on exit.
+  int forrestTomlinSolveUTranspose(double* v, double* w, int* index);
+  void applyRowEtas(double* v) const;
+  // The transposed row etas in reverse order; new non-zeros are appended to index (mark_).
+  void applyRowEtasTranspose(double* v, int* index, int* count);
 };
 
 }  // namespace lp::detail

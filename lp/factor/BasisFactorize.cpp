@@ -84,6 +84,7 @@ void BasisFactor::setup(int numRows, int maxColumnLength, int maxRowLength) {
   reserveTouched(etaPivotValue_, 2 * kMaxUpdates + 2);
   reserveTouched(etaIndex_, static_cast<std::size_t>(m_) * 8 + 64);
   reserveTouched(etaValue_, static_cast<std::size_t>(m_) * 8 + 64);
+  ft_.reserve(m_, kMaxUpdates, static_cast<std::size_t>(m_) * 8 + 64);
   rank_ = 0;
 }
 
@@ -203,6 +204,7 @@ int BasisFactor::factorize(const ColumnView& A, const int* basicVar) {
   etaPivotPos_.clear();
   etaPivotValue_.clear();
   signBatches_ = 0;
+  ft_.reset();
   rowBatchPos_.clear();
   rowBatches_ = 0;
   openRowBatch_ = -1;

@@ -51,7 +51,8 @@ double DualSimplex::applyPivot(int r, int q, bool toLower, double target, double
   b.d[p] = -thetaD;
   for (int t = 0; t < col.count; ++t) s.dualPricing.updateInfeasibility(col.index[t], b, s.lp);
   s.dualPricing.updateInfeasibility(r, b, s.lp);
-  s.factor.update(col, r);
+  if (s.options.forrestTomlinUpdates) s.factor.update(s.lp.columns(), q, col, r);
+  else s.factor.update(col, r);
   b.nonzeroNonbasicValid = false;
   s.row.clear();
   ++s.iterations;

@@ -282,7 +282,8 @@ PhaseResult PrimalSimplex::iterate() {
       degenerateRun = 0;
     }
     s.dualPricing.resetWeight(r);
-    s.factor.update(col, r);
+    if (s.options.forrestTomlinUpdates) s.factor.update(lp.columns(), q, col, r);
+    else s.factor.update(col, r);
     b.nonzeroNonbasicValid = false;
     ++s.iterations;
     ++s.stats.primalIterations;

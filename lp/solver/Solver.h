@@ -68,6 +68,10 @@ struct SolverOptions {
   // to one extra pivot per equality row in that first solve, so it is off by default (one-off
   // solves, Netlib) and on for a warm-started control loop (lp::TrackingLp sets it).
   bool prepareWarmStart = false;
+  // In-house simplex only: pivots update the basis LU by Forrest–Tomlin (lp/factor/
+  // ForrestTomlin.h) instead of product-form etas. Off by default: it changes x at rounding level
+  // (and so the bytes of every CSV of the closed loops) while its speed is being measured.
+  bool forrestTomlinUpdates = false;
 };
 
 struct Result {

@@ -216,6 +216,22 @@ struct LoopResult {
   double finalError = 0.0;
 };
 
+// A HorizonLp on the named solver; "simplex/ft" is the in-house simplex with Forrest–Tomlin
+// updates (SolverOptions::forrestTomlinUpdates), the new factor path that must agree with GLPK.
+std::unique_ptr<lp::HorizonLp> makeHorizonLp(const lp::HorizonLpSpec& spec, const std::string& name) {
+  if (name != "simplex/ft") return std::make_unique<lp::HorizonLp>(spec, lp::makeSolver(name));
+  lp::HorizonLpSpec ft = spec;
+  ft.solverOptions.forrestTomlinUpdates = true;
+  return std::make_unique<lp::HorizonLp>(ft, lp::makeSolver("simplex"));
+}
+
+// The available solvers and the in-house simplex with Forrest–Tomlin updates.
+std::vector<std::string> solversAndUpdatePaths() {
+  std::vector<std::string> names = lp::availableSolvers();
+  names.push_back("simplex/ft");
+  return names;
+}
+
 // Closed loop of the mass (exact plant at dt) under a horizon controller; the lockstep solvers
 // see the states of the first one (so their LPs are identical) and must return its inputs.
 std::vector<LoopResult> massOffsetLoops(const lp::HorizonLpSpec& spec,
@@ -223,7 +239,7 @@ std::vector<LoopResult> massOffsetLoops(const lp::HorizonLpSpec& spec,
                                         double dtPred) {
   const lp::DiscreteModel plant = chainModel(2, kDt, Discretization::kZeroOrderHold);
   std::vector<std::unique_ptr<lp::HorizonLp>> lps;
-  for (const auto& name : solvers) lps.push_back(std::make_unique<lp::HorizonLp>(spec, lp::makeSolver(name)));
+  for (const auto& name : solvers) lps.push_back(makeHorizonLp(spec, name));
   std::vector<LoopResult> out(solvers.size());
   Eigen::VectorXd x = sineStack(2, 0) + Eigen::Vector2d(1, 0), u;
   Eigen::MatrixXd targets(2, spec.horizon);
@@ -248,16 +264,22 @@ std::vector<LoopResult> massOffsetLoops(const lp::HorizonLpSpec& spec,
 
 TEST(HorizonLp, EverySolverAppliesTheSameInput) {
   const int samples = 1200;  // the correction of the 1 m offset and the start of exact tracking
-  const std::vector<LoopResult> loops =
-      massOffsetLoops(massOffsetSpec(50), lp::availableSolvers(), samples, 5e-3);
+  const std::vector<std::string> solvers = solversAndUpdatePaths();
+  const std::vector<LoopResult> loops = massOffsetLoops(massOffsetSpec(50), solvers, samples, 5e-3);
   EXPECT_LT(loops[0].finalError, 1e-3);  // the offset is gone: the samples had pivots to do
   for (std::size_t s = 1; s < loops.size(); ++s)
     for (int k = 0; k < samples; ++k) {
-      ASSERT_EQ(loops[s].status[k], Status::kOptimal) << lp::availableSolvers()[s] << " " << k;
-      ASSERT_NEAR(loops[s].u[k][0], loops[0].u[k][0], 1e-6)
-          << lp::availableSolvers()[s] << " sample " << k;
+      ASSERT_EQ(loops[s].status[k], Status::kOptimal) << solvers[s] << " " << k;
+      ASSERT_NEAR(loops[s].u[k][0], loops[0].u[k][0], 1e-6) << solvers[s] << " sample " << k;
       ASSERT_NEAR(loops[s].objective[k], loops[0].objective[k], 1e-7 * (1 + loops[0].objective[k]));
     }
+  // The Forrest–Tomlin path against GLPK directly, sample by sample.
+  const auto glpk = std::find(solvers.begin(), solvers.end(), "glpk");
+  if (glpk != solvers.end()) {
+    const std::size_t g = glpk - solvers.begin(), f = solvers.size() - 1;
+    for (int k = 0; k < samples; ++k)
+      ASSERT_NEAR(loops[f].u[k][0], loops[g].u[k][0], 1e-6) << "simplex/ft vs glpk, sample " << k;
+  }
 }
 
 // The arm-like plant's horizon LPs at x (arm-circle's weights, torque box and loose joint bounds;
@@ -284,10 +306,10 @@ void armLikeLps(int H, double dtPred, const Eigen::VectorXd& x, const Eigen::Mat
   basis.bottomRows(2) = Eigen::Matrix2d::Identity() * dtPred;
   factored.inputBasis = sparse(basis);
   factored.inputMap = ArmLike::massMatrix(x[1]);
-  for (const auto& name : lp::availableSolvers()) {
-    lps->push_back(std::make_unique<lp::HorizonLp>(spec, lp::makeSolver(name)));
+  for (const auto& name : solversAndUpdatePaths()) {
+    lps->push_back(makeHorizonLp(spec, name));
     names->push_back(name);
-    lps->push_back(std::make_unique<lp::HorizonLp>(factored, lp::makeSolver(name)));
+    lps->push_back(makeHorizonLp(factored, name));
     names->push_back(name + "/factored");
   }
 }

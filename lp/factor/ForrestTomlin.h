@@ -1,0 +1,69 @@
+// lp::detail::ForrestTomlinUpdates — the storage of BasisFactor's Forrest–Tomlin (FT) updates of
+// the U factor (J. Forrest, J. Tomlin 1972; the scheme of HiGHS's HFactor::updateFT), used in
+// place of a product-form eta when a basis column is replaced.
+//
+// Representation. A fresh factorisation gives B = L·U·Q with the steps ("slots") 0..rank−1 of U
+// in pivot order: slot k pivots on row slotRow[k] and basis position slotPos[k]. Replacing the
+// column at position r (slot kr) by a_q:
+//   1. the row of slot kr is eliminated from U with the rows of the later slots: a row eta
+//      R = I − e_t mᵀ in row space (t = slotRow[kr]; m_i = −y_i / y_kr with y = U⁻ᵀ e_kr, one
+//      partial transposed solve), applied after L in ftran and before Lᵀ in btran;
+//   2. slot kr is retired ("dead") and a new slot is appended at the end of the order, on the
+//      same row and on position r, whose column is the spike R·L⁻¹·a_q (entries at the rows of
+//      live slots, all earlier in the order: U stays triangular) and whose diagonal is the
+//      spike's entry at row t.
+// Entries are stored with the slot they belong to at the time they are written, so nothing is
+// ever searched or deleted: an entry that points at a retired slot (a row eliminated by a later
+// update, or a column replaced) is absorbed by that slot's accumulator (ftran) or reads its zero
+// value (btran), which is exactly the elimination the update performed. The fresh part of U is
+// read in place (BasisFactor's column- and row-wise copies); appended columns are pushed in ftran
+// and pulled (dot products with the earlier slots' values) in btran, so no row copy is updated.
+//
+// Sign records (split-twin exchanges, B ← B·D) are folded into a per-slot sign (a column scale of
+// U: ftran negates the slot's output, btran its input), exact as before. Row batches
+// (BasisFactor::addLogicalRowChange) stay post-U records; while any post-U record other than a
+// sign is held, pivots fall back to product-form etas (the eta file must be a left factor of B⁻¹
+// that an FT update can pass through).
+//
+// Stability: the new diagonal is compared with α_r·u_kr,kr·sign (the same number computed from
+// the FTRAN'd column); a relative disagreement above kDiagonalTolerance flags the factor for
+// refactorisation (BasisFactor::needsRefactor()).
+//
+// Memory: reserve() at set-up; the update path and the solves allocate nothing while the update
+// counts and entries stay within BasisFactor's refactorisation limits.
+#pragma once
+
+#include <vector>
+
+namespace lp::detail {
+
+struct ForrestTomlinUpdates {
+  static constexpr double kDiagonalTolerance = 1e-8;
+
+  bool active = false;    // slot arrays initialised from the fresh factor (first update)
+  int numUpdates = 0;     // FT column replacements since the factorisation
+  int numSlots = 0;       // fresh rank + appended slots
+  bool unstable = false;  // a new diagonal disagreed with α_r (refactorise)
+  // Per slot (capacity m + maxUpdates): row, basis position, 1/diagonal, ±1 sign, retired flag.
+  std::vector<int> slotRow, slotPos;
+  std::vector<double> slotInvDiag, slotSign;
+  std::vector<char> dead;
+  std::vector<int> rowSlot, posSlot;  // current live slot of each row / basis position
+  // Appended column of slot rank + a: entries colStart[a]..colStart[a+1] (slot, value).
+  std::vector<int> colStart, colSlot;
+  std::vector<double> colValue;
+  // Row eta e: target row rTarget[e], entries rStart[e]..rStart[e+1] (source row, multiplier).
+  std::vector<int> rStart, rTarget, rIndex;
+  std::vector<double> rValue;
+  // Work: slot-indexed accumulator and results (all zero between calls), row-indexed spike.
+  std::vector<double> acc, result, spike;
+
+  // Capacity for m rows, maxUpdates replacements and entryCapacity stored entries.
+  void reserve(int m, int maxUpdates, std::size_t entryCapacity);
+  // Back to "no update" (after a factorisation); keeps capacity.
+  void reset();
+  // Stored entries (appended columns and row etas), for the density limit.
+  std::size_t entries() const { return colSlot.size() + rIndex.size(); }
+};
+
+}  // namespace lp::detail
