@@ -338,6 +338,7 @@ void BasisFactor::negateColumns(const int* positions, int count) {
   if (count <= 0) return;
   if (ft_.active && etaPivotPos_.empty()) {  // a column scale of the updated U (exact)
     for (int t = 0; t < count; ++t) ft_.slotSign[ft_.posSlot[positions[t]]] *= -1.0;
+    ft_.anyNegative = true;
     return;
   }
   for (int t = 0; t < count; ++t) {

@@ -24,15 +24,13 @@ void ForrestTomlinUpdates::reserve(int m, int maxUpdates, std::size_t entryCapac
   slotInvDiag.assign(slots, 0.0);
   slotSign.assign(slots, 1.0);
   dead.assign(slots, 0);
-  rowSlot.assign(m, -1);
   posSlot.assign(m, -1);
-  acc.assign(slots, 0.0);
-  result.assign(slots, 0.0);
+  input.assign(maxUpdates + 1, 0.0);
   spike.assign(m, 0.0);
   reserveTouched(colStart, maxUpdates + 2);
   reserveTouched(rStart, maxUpdates + 2);
   reserveTouched(rTarget, maxUpdates + 1);
-  reserveTouched(colSlot, entryCapacity);
+  reserveTouched(colRow, entryCapacity);
   reserveTouched(colValue, entryCapacity);
   reserveTouched(rIndex, entryCapacity);
   reserveTouched(rValue, entryCapacity);
@@ -41,11 +39,12 @@ void ForrestTomlinUpdates::reserve(int m, int maxUpdates, std::size_t entryCapac
 
 void ForrestTomlinUpdates::reset() {
   active = false;
+  anyNegative = false;
   numUpdates = 0;
   numSlots = 0;
   unstable = false;
   colStart.assign(1, 0);
-  colSlot.clear();
+  colRow.clear();
   colValue.clear();
   rStart.assign(1, 0);
   rTarget.clear();
@@ -70,11 +69,13 @@ void BasisFactor::forrestTomlinStart() {
     f.slotSign[k] = 1.0;
     f.dead[k] = 0;
   }
-  std::copy(rowStep_.begin(), rowStep_.end(), f.rowSlot.begin());
   std::copy(posStep_.begin(), posStep_.end(), f.posSlot.begin());
   // The eta file holds only sign records (forrestTomlinPossible): fold them into the slot signs.
   for (int e = 0; e < static_cast<int>(etaPivotPos_.size()); ++e)
-    for (int t = etaStart_[e]; t < etaStart_[e + 1]; ++t) f.slotSign[f.posSlot[etaIndex_[t]]] *= -1.0;
+    for (int t = etaStart_[e]; t < etaStart_[e + 1]; ++t) {
+      f.slotSign[f.posSlot[etaIndex_[t]]] *= -1.0;
+      f.anyNegative = true;
+    }
   etaStart_.assign(1, 0);
   etaIndex_.clear();
   etaValue_.clear();
@@ -111,28 +112,33 @@ void BasisFactor::applyRowEtasTranspose(double* v, int* index, int* count) {
 }
 
 int BasisFactor::forrestTomlinSolveU(double* v, double* w, int* index) {
+  // Reverse slot order: the appended slots (newest first), then the fresh steps. An entry that
+  // points at a row eliminated by a later update belongs to a column older than that update, so
+  // it is pushed after the row's new slot (appended later) has read it: harmless, and the row
+  // is cleared when its retired slot is passed. Retired slots neither read nor write.
   ForrestTomlinUpdates& f = ft_;
   applyRowEtas(v);
-  const int numSlots = f.numSlots;
-  double* acc = f.acc.data();
-  for (int k = 0; k < numSlots; ++k) {
-    if (f.dead[k]) continue;
-    acc[k] = v[f.slotRow[k]];
-    v[f.slotRow[k]] = 0.0;
-  }
   int count = 0;
-  for (int k = numSlots - 1; k >= 0; --k) {
-    double x = acc[k];
-    acc[k] = 0.0;  // a retired slot absorbs the pushes of eliminated entries
+  for (int k = f.numSlots - 1; k >= rank_; --k) {
+    const int row = f.slotRow[k];
+    double x = v[row];
+    v[row] = 0.0;
     if (x == 0.0 || f.dead[k]) continue;
     x *= f.slotInvDiag[k];
-    if (k < rank_) {
-      for (int t = ucStart_[k]; t < ucStart_[k + 1]; ++t) acc[rowStep_[ucRow_[t]]] -= ucVal_[t] * x;
-    } else {
-      const int a = k - rank_;
-      for (int t = f.colStart[a]; t < f.colStart[a + 1]; ++t) acc[f.colSlot[t]] -= f.colValue[t] * x;
-    }
+    const int a = k - rank_;
+    for (int t = f.colStart[a]; t < f.colStart[a + 1]; ++t) v[f.colRow[t]] -= f.colValue[t] * x;
     const int pos = f.slotPos[k];
+    w[pos] = x * f.slotSign[k];
+    index[count++] = pos;
+  }
+  for (int k = rank_ - 1; k >= 0; --k) {
+    const int row = pivotRow_[k];
+    double x = v[row];
+    v[row] = 0.0;
+    if (x == 0.0 || f.dead[k]) continue;
+    x *= f.slotInvDiag[k];
+    for (int t = ucStart_[k]; t < ucStart_[k + 1]; ++t) v[ucRow_[t]] -= ucVal_[t] * x;
+    const int pos = pivotPos_[k];
     w[pos] = x * f.slotSign[k];
     index[count++] = pos;
   }
@@ -140,34 +146,46 @@ int BasisFactor::forrestTomlinSolveU(double* v, double* w, int* index) {
 }
 
 int BasisFactor::forrestTomlinSolveUTranspose(double* v, double* w, int* index) {
+  // Slot order: the fresh steps push along their U rows (positions), then the appended slots
+  // pull their columns from the rows' results. Pushes into a replaced position are garbage, so
+  // the appended slots' inputs are taken out first and a retired step clears its position. A
+  // pull from a row whose slot was retired after the column was appended reads the row's new
+  // slot, which comes later and has not written yet: 0, as the elimination requires.
   ForrestTomlinUpdates& f = ft_;
-  const int numSlots = f.numSlots;
-  double* acc = f.acc.data();
-  double* y = f.result.data();
-  for (int k = 0; k < numSlots; ++k) {
+  double* in = f.input.data();
+  for (int k = rank_; k < f.numSlots; ++k) {
     if (f.dead[k]) continue;
-    acc[k] = v[f.slotPos[k]] * f.slotSign[k];
-    v[f.slotPos[k]] = 0.0;
+    const int pos = f.slotPos[k];
+    in[k - rank_] = v[pos] * f.slotSign[k];
+    v[pos] = 0.0;
   }
+  if (f.anyNegative)  // (U S)ᵀ y = b ⇔ Uᵀ y = S b: the signs scale the inputs only
+    for (int k = 0; k < rank_; ++k)
+      if (f.slotSign[k] < 0.0) v[pivotPos_[k]] = -v[pivotPos_[k]];
   int count = 0;
-  for (int k = 0; k < numSlots; ++k) {
-    double x = acc[k];
-    acc[k] = 0.0;
+  for (int k = 0; k < rank_; ++k) {
+    const int pos = pivotPos_[k];
+    double x = v[pos];
+    v[pos] = 0.0;
+    if (x == 0.0 || f.dead[k]) continue;
+    x *= f.slotInvDiag[k];
+    for (int t = urStart_[k]; t < urStart_[k + 1]; ++t) v[urPos_[t]] -= urVal_[t] * x;
+    const int row = pivotRow_[k];
+    w[row] = x;
+    index[count++] = row;
+  }
+  for (int k = rank_; k < f.numSlots; ++k) {
     if (f.dead[k]) continue;
-    if (k >= rank_) {  // appended column: pulled from the earlier slots' values (retired: 0)
-      const int a = k - rank_;
-      for (int t = f.colStart[a]; t < f.colStart[a + 1]; ++t) x -= f.colValue[t] * y[f.colSlot[t]];
-    }
+    const int a = k - rank_;
+    double x = in[a];
+    in[a] = 0.0;
+    for (int t = f.colStart[a]; t < f.colStart[a + 1]; ++t) x -= f.colValue[t] * w[f.colRow[t]];
     if (x == 0.0) continue;
     x *= f.slotInvDiag[k];
-    y[k] = x;
-    if (k < rank_)
-      for (int t = urStart_[k]; t < urStart_[k + 1]; ++t) acc[posStep_[urPos_[t]]] -= urVal_[t] * x;
     const int row = f.slotRow[k];
     w[row] = x;
     index[count++] = row;
   }
-  std::fill(y, y + numSlots, 0.0);
   return count;
 }
 
@@ -177,35 +195,23 @@ void BasisFactor::forrestTomlinReplace(const ColumnView& A, int enteringVar, dou
   ForrestTomlinUpdates& f = ft_;
   const int kr = f.posSlot[pivotPos];
   const int targetRow = f.slotRow[kr];
-  const int numSlots = f.numSlots;
 
-  // 1. y = U⁻ᵀ e_kr (U without the signs: the multipliers do not depend on them); the row eta's
-  // multipliers m_i = −y_i / y_kr eliminate row kr with the rows of the later slots.
-  double* acc = f.acc.data();
-  double* y = f.result.data();
-  acc[kr] = 1.0;
-  for (int k = kr; k < numSlots; ++k) {
-    double x = acc[k];
-    acc[k] = 0.0;
-    if (f.dead[k]) continue;
-    if (k >= rank_) {
-      const int a = k - rank_;
-      for (int t = f.colStart[a]; t < f.colStart[a + 1]; ++t) x -= f.colValue[t] * y[f.colSlot[t]];
-    }
-    if (x == 0.0) continue;
-    x *= f.slotInvDiag[k];
-    y[k] = x;
-    if (k < rank_)
-      for (int t = urStart_[k]; t < urStart_[k + 1]; ++t) acc[posStep_[urPos_[t]]] -= urVal_[t] * x;
-  }
-  const double ykr = y[kr];
-  y[kr] = 0.0;
+  // 1. y = U⁻ᵀ e_kr (by rows; the slot signs scale y as a whole, so the ratios do not see them);
+  // the row eta's multipliers m_i = −y_i / y_kr eliminate row kr with the rows of later slots.
+  double* y = work_.data();  // row-indexed result, all zero between calls
+  double* rhs = denseWork_.data();
+  std::fill(rhs, rhs + m_, 0.0);
+  rhs[pivotPos] = 1.0;
+  const int count = forrestTomlinSolveUTranspose(rhs, y, scratchIndex_.data());
+  const double ykr = y[targetRow];
   f.rTarget.push_back(targetRow);
-  for (int k = kr + 1; k < numSlots; ++k) {
-    if (y[k] == 0.0) continue;
-    f.rIndex.push_back(f.slotRow[k]);
-    f.rValue.push_back(-y[k] / ykr);
-    y[k] = 0.0;
+  for (int t = 0; t < count; ++t) {
+    const int row = scratchIndex_[t];
+    if (row != targetRow && y[row] != 0.0) {
+      f.rIndex.push_back(row);
+      f.rValue.push_back(-y[row] / ykr);
+    }
+    y[row] = 0.0;
   }
   f.rStart.push_back(static_cast<int>(f.rIndex.size()));
 
@@ -227,11 +233,11 @@ void BasisFactor::forrestTomlinReplace(const ColumnView& A, int enteringVar, dou
   s[targetRow] = 0.0;
   for (int i = 0; i < m_; ++i) {
     if (s[i] == 0.0) continue;
-    f.colSlot.push_back(f.rowSlot[i]);
+    f.colRow.push_back(i);
     f.colValue.push_back(s[i]);
     s[i] = 0.0;
   }
-  f.colStart.push_back(static_cast<int>(f.colSlot.size()));
+  f.colStart.push_back(static_cast<int>(f.colRow.size()));
 
   // Stability: the new diagonal equals u_kr,kr · α_r · sign_kr in exact arithmetic.
   const double expected = alphaPivot * f.slotSign[kr] / f.slotInvDiag[kr];
@@ -249,7 +255,6 @@ void BasisFactor::forrestTomlinReplace(const ColumnView& A, int enteringVar, dou
   f.slotSign[ns] = 1.0;
   f.dead[ns] = 0;
   f.dead[kr] = 1;
-  f.rowSlot[targetRow] = ns;
   f.posSlot[pivotPos] = ns;
   ++f.numUpdates;
 }

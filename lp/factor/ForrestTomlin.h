@@ -12,12 +12,14 @@
 //      same row and on position r, whose column is the spike R·L⁻¹·a_q (entries at the rows of
 //      live slots, all earlier in the order: U stays triangular) and whose diagonal is the
 //      spike's entry at row t.
-// Entries are stored with the slot they belong to at the time they are written, so nothing is
-// ever searched or deleted: an entry that points at a retired slot (a row eliminated by a later
-// update, or a column replaced) is absorbed by that slot's accumulator (ftran) or reads its zero
-// value (btran), which is exactly the elimination the update performed. The fresh part of U is
-// read in place (BasisFactor's column- and row-wise copies); appended columns are pushed in ftran
-// and pulled (dot products with the earlier slots' values) in btran, so no row copy is updated.
+// Entries are stored by row (appended columns, row etas) and nothing is ever searched or
+// deleted: ftran runs in reverse slot order (appended slots first, then the fresh steps), so an
+// entry that points at a row eliminated by a later update is pushed only after that row's new
+// slot has read it, and btran runs in slot order (fresh steps push along U's rows, appended slots
+// pull their columns), so such a row has not been written yet when an older column pulls it;
+// retired slots neither read nor write. That is exactly the elimination the update performed,
+// and the fresh part of U is read in place (BasisFactor's column- and row-wise copies, the same
+// loops as without updates), so no row copy is ever updated.
 //
 // Sign records (split-twin exchanges, B ← B·D) are folded into a per-slot sign (a column scale of
 // U: ftran negates the slot's output, btran its input), exact as before. Row batches
@@ -48,22 +50,23 @@ struct ForrestTomlinUpdates {
   std::vector<int> slotRow, slotPos;
   std::vector<double> slotInvDiag, slotSign;
   std::vector<char> dead;
-  std::vector<int> rowSlot, posSlot;  // current live slot of each row / basis position
-  // Appended column of slot rank + a: entries colStart[a]..colStart[a+1] (slot, value).
-  std::vector<int> colStart, colSlot;
+  bool anyNegative = false;  // some slot sign was flipped (btran then scales its inputs)
+  std::vector<int> posSlot;  // current live slot of each basis position
+  // Appended column of slot rank + a: entries colStart[a]..colStart[a+1] (row, value).
+  std::vector<int> colStart, colRow;
   std::vector<double> colValue;
   // Row eta e: target row rTarget[e], entries rStart[e]..rStart[e+1] (source row, multiplier).
   std::vector<int> rStart, rTarget, rIndex;
   std::vector<double> rValue;
-  // Work: slot-indexed accumulator and results (all zero between calls), row-indexed spike.
-  std::vector<double> acc, result, spike;
+  // Work (all zero between calls): the appended slots' btran inputs, the row-indexed spike.
+  std::vector<double> input, spike;
 
   // Capacity for m rows, maxUpdates replacements and entryCapacity stored entries.
   void reserve(int m, int maxUpdates, std::size_t entryCapacity);
   // Back to "no update" (after a factorisation); keeps capacity.
   void reset();
   // Stored entries (appended columns and row etas), for the density limit.
-  std::size_t entries() const { return colSlot.size() + rIndex.size(); }
+  std::size_t entries() const { return colRow.size() + rIndex.size(); }
 };
 
 }  // namespace lp::detail
