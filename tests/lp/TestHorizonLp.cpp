@@ -639,8 +639,10 @@ TEST(HorizonLp, RejectsBadSpecsAndSamplesNamingTheField) {
 // ---- no heap allocation per sample ----
 
 TEST(HorizonLp, WarmSamplesDoNotAllocate) {
-  {
-    lp::HorizonLp hz(massOffsetSpec(50), lp::makeSolver("simplex"));
+  for (const bool forrestTomlin : {false, true}) {  // both factor update methods
+    lp::HorizonLpSpec spec = massOffsetSpec(50);
+    spec.solverOptions.forrestTomlinUpdates = forrestTomlin;
+    lp::HorizonLp hz(spec, lp::makeSolver("simplex"));
     const lp::DiscreteModel plant = chainModel(2, kDt, Discretization::kZeroOrderHold);
     Eigen::VectorXd x = sineStack(2, 0) + Eigen::Vector2d(1, 0), u;
     Eigen::MatrixXd targets(2, 50);
@@ -662,8 +664,8 @@ TEST(HorizonLp, WarmSamplesDoNotAllocate) {
       }
       x = plant.phi * x + plant.delta * u;
     }
-    std::printf("[no-alloc] horizon: 1300 warm samples, %ld pivots, %ld allocations\n", pivots,
-                allocations);
+    std::printf("[no-alloc] horizon (%s): 1300 warm samples, %ld pivots, %ld allocations\n",
+                forrestTomlin ? "Forrest-Tomlin" : "product form", pivots, allocations);
     EXPECT_GT(pivots, 0);
     EXPECT_EQ(allocations, 0);
   }
