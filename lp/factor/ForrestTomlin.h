@@ -31,6 +31,26 @@
 // the FTRAN'd column); a relative disagreement above kDiagonalTolerance flags the factor for
 // refactorisation (BasisFactor::needsRefactor()).
 //
+// Measured (issue 20; bench_horizon with LPCTL_BENCH_HORIZON_FT=1 against the product form on
+// the same recorded LPs, 2026-12-23, machine shared with other builds, load 6–9 on 2 cores):
+// - Update size: mass-offset H = 200 (m = 400, nnz(L+U) ≈ 590): 13.7 row-eta + 20.6 spike
+//   entries per FT update against 196 entries per product-form eta, so the density limit is
+//   reached after 68.6 updates instead of 15.5: 76 instead of 326 refactorisations per run, and
+//   callgrind's factorize instructions fall from 41.9 M to 10.2 M (2000 samples, 1 replay).
+// - But the solves do not get cheaper: the MPC basis's B⁻¹ columns are dense, so every solve is a
+//   full sweep of L and U (≈ 1000 entries) whatever the update form, and the FT solves here are
+//   not hypersparse (they visit every slot). Instructions in Simplex::solveInPlace, FT / product
+//   form: mass-offset H = 200 548 M / 507 M (+8 %), arm-offset H = 50 191 M / 157 M (+22 %; its
+//   per-sample row batches send most pivots back to product-form etas, 3.0 FT updates per
+//   refactorisation), arm-wall H = 50 865 M / 845 M (+2 %; 65 % of its solve instructions are
+//   refactorisations the update form does not touch). Per-sample times (µs, median / p99):
+//   mass-offset H = 200 3.61 / 108 against 3.31 / 121, arm-offset 3.32 / 42.6 against 2.60 / 40.9,
+//   arm-wall 3.89 / 73.7 against 3.40 / 71.6. Hence off by default (SolverOptions::
+//   forrestTomlinUpdates); it also changes x at rounding level (u by up to 5e-12 on mass-offset,
+//   8e-11 on arm-wall, 3.5e-6 on the ill-conditioned chain-long) and so the pivot sequence of
+//   some samples. What would make it win: hypersparse FT solves (a reach over the fresh U graph
+//   plus the appended slots) and row batches kept inside U (an entry at the logical's slot).
+//
 // Memory: reserve() at set-up; the update path and the solves allocate nothing while the update
 // counts and entries stay within BasisFactor's refactorisation limits.
 #pragma once

@@ -62,6 +62,17 @@
 // optimal basis is the same at every step, so the held basis is already the shifted one, and a
 // set basis costs every solver a refactorisation (GLPK and CLP also leave their dual simplex).
 //
+// G rows that change every sample (arm-wall's linearised wall) change coefficients of basic error
+// columns in rows whose logical is non-basic while the wall is active, and each such change
+// invalidates the LU (a refactorisation at the next solve: 35 % of arm-wall's samples, ~30 µs
+// each at m = 350). Replacing each changed basic column exactly in the factor instead (α = B⁻¹a'_j
+// and one basis update per column, as a pivot does) was measured and removed (issue 20, 2026-12-
+// 23): 30–97 distinct basic columns change per such sample, so with at most 6 column updates per
+// solve the refactorisation rate stayed 0.34 per sample, and with no bound it fell to 0.05 but the
+// p99 rose from 69 µs to 6.1 ms (one ftran and one ~m-entry eta per column). A rank-k (Schur
+// complement / Woodbury) record of the changed rows, or a wall row whose changing coefficients sit
+// on a column with a basic logical (as the factored inputs do), would be the next thing to try.
+//
 // Per-sample cost: O(H·(n + nnz(Φ) + m_G·n)) updates of right-hand sides and bounds, only the
 // changed values sent to the solver (in runs through Solver::set{Row,Col}BoundsRange); model
 // changes O(H·nnz(Δ)) when Δ changes. No heap allocation in HorizonLp itself
