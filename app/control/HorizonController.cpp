@@ -42,7 +42,9 @@ struct HorizonController::Impl {
       throw std::invalid_argument(
           "HorizonController: factored inputs need B = [0; K^-1] (zero rows above the last r)");
     lu.compute(B.bottomRows(r));
-    inputMap = lu.inverse();
+    // Solved into the held matrix: lu.inverse() evaluates through a temporary (a heap allocation
+    // per sample, issue 20).
+    inputMap.noalias() = lu.solve(Eigen::MatrixXd::Identity(r, r));
   }
   void fillTargets(double t, double dt) {
     const double delay = s.base.referenceAtNextSample ? 1.0 : 0.0;

@@ -58,7 +58,7 @@ class BasisFactor {
   // fill-in), so that refactorising a basis of a different column mix does not allocate.
   void setup(int numRows, int maxColumnLength = 0, int maxRowLength = 0);
   static constexpr int kReserveCap = 64;
-  static constexpr int kReserveSlack = 8;
+  static constexpr int kReserveSlack = 32;  // fill-in (8 let mass-offset H = 50 reallocate)
 
   // Factorises the basis. Returns the rank found. When rank < m, singularPositions() and
   // unpivotedRows() (equal lengths, m − rank) name the dependent positions and free rows.

@@ -65,10 +65,13 @@ void BasisFactor::setup(int numRows, int maxColumnLength, int maxRowLength) {
     reserveTouched(colVals_[k], colCap);
     reserveTouched(rowPositions_[k], rowCap);
   }
-  reserveTouched(lRow_, static_cast<std::size_t>(m_) * 4);
-  reserveTouched(lVal_, static_cast<std::size_t>(m_) * 4);
-  reserveTouched(tmpUPos_, static_cast<std::size_t>(m_) * 4);
-  reserveTouched(tmpUVal_, static_cast<std::size_t>(m_) * 4);
+  // L and U entries. The U rows are built in tmpU* and swapped into ur* at the end of every
+  // factorisation, so both buffers of each pair alternate and both get the capacity (reserving
+  // only tmpU* let mass-offset H = 50 reallocate inside a control sample).
+  const std::size_t luEntries = static_cast<std::size_t>(m_) * 8;
+  for (auto* v : {&lRow_, &tmpUPos_, &urPos_, &ucRow_}) reserveTouched(*v, luEntries);
+  for (auto* v : {&lVal_, &tmpUVal_, &urVal_, &ucVal_}) reserveTouched(*v, luEntries);
+  reserveTouched(tmpUStart_, m_ + 1);
   rowMark_.assign(m_, -1);
   rowDone_.assign(m_, 0);
   colDone_.assign(m_, 0);
@@ -82,9 +85,14 @@ void BasisFactor::setup(int numRows, int maxColumnLength, int maxRowLength) {
   reserveTouched(etaStart_, 2 * kMaxUpdates + 3);
   reserveTouched(etaPivotPos_, 2 * kMaxUpdates + 2);  // pivot updates + sign records
   reserveTouched(etaPivotValue_, 2 * kMaxUpdates + 2);
-  reserveTouched(etaIndex_, static_cast<std::size_t>(m_) * 8 + 64);
-  reserveTouched(etaValue_, static_cast<std::size_t>(m_) * 8 + 64);
-  ft_.reserve(m_, kMaxUpdates, static_cast<std::size_t>(m_) * 8 + 64);
+  // Update entries: product-form etas are cut by the density limit (needsRefactor) before a
+  // pivot, but row batches arrive between solves on top of them (arm-offset's data update grew
+  // past 8m: a reallocation inside a control sample), hence 16m.
+  const std::size_t updateEntries = static_cast<std::size_t>(m_) * 16 + 64;
+  reserveTouched(etaIndex_, updateEntries);
+  reserveTouched(etaValue_, updateEntries);
+  reserveTouched(rowBatchPos_, updateEntries);
+  ft_.reserve(m_, kMaxUpdates, updateEntries);
   rank_ = 0;
 }
 
