@@ -58,7 +58,9 @@ class BasisFactor {
   // fill-in), so that refactorising a basis of a different column mix does not allocate.
   void setup(int numRows, int maxColumnLength = 0, int maxRowLength = 0);
   static constexpr int kReserveCap = 64;
-  static constexpr int kReserveSlack = 32;  // fill-in (8 let mass-offset H = 50 reallocate)
+  // Room for fill-in beyond a column's or row's length (8 let mass-offset H = 50 reallocate
+  // inside a control sample).
+  static constexpr int kReserveSlack = 32;
 
   // Factorises the basis. Returns the rank found. When rank < m, singularPositions() and
   // unpivotedRows() (equal lengths, m − rank) name the dependent positions and free rows.
