@@ -266,22 +266,52 @@ void BasisFactor::update(const double* alpha, const int* index, int count, int p
   etaStart_.push_back(static_cast<int>(etaIndex_.size()));
   etaPivotPos_.push_back(pivotPos);
   etaPivotValue_.push_back(alpha[pivotPos]);
+  closeRowBatch();
+}
+
+int* BasisFactor::rowBatchSlotOf(int pos, int logicalPos) {
+  // Open addressing, linear probing; the table holds only the open batch's entries (at most half
+  // full, rowBatchTableFull() otherwise), so a probe ends at the entry or at an empty slot.
+  const std::size_t mask = rowBatchTable_.size() - 1;
+  std::size_t h = (static_cast<std::size_t>(pos) * 0x9E3779B1u ^
+                   static_cast<std::size_t>(logicalPos) * 0x85EBCA77u) & mask;
+  const int aux = static_cast<int>(etaPivotValue_[openRowBatch_]) - etaStart_[openRowBatch_];
+  for (;;) {
+    const int t = rowBatchTable_[h];
+    if (t < 0 || (etaIndex_[t] == logicalPos && rowBatchPos_[aux + t] == pos))
+      return &rowBatchTable_[h];
+    h = (h + 1) & mask;
+  }
+}
+
+void BasisFactor::closeRowBatch() {
+  for (const std::size_t h : rowBatchUsed_) rowBatchTable_[h] = -1;
+  rowBatchUsed_.clear();
   openRowBatch_ = -1;
 }
 
 void BasisFactor::addLogicalRowChange(int pos, int logicalPos, double delta) {
   if (delta == 0.0) return;
-  if (openRowBatch_ >= 0) {  // merge into the open batch (found at the hint in steady use)
-    const int first = etaStart_[openRowBatch_], last = etaStart_[openRowBatch_ + 1];
-    const int aux = static_cast<int>(etaPivotValue_[openRowBatch_]) - first;
-    const int count = last - first;
-    for (int probe = 0; probe < count; ++probe) {
-      const int t = first + (rowBatchHint_ + probe) % count;
-      if (etaIndex_[t] == logicalPos && rowBatchPos_[aux + t] == pos) {
-        etaValue_[t] += delta;
-        rowBatchHint_ = (t - first + 1) % count;
-        return;
+  if (openRowBatch_ >= 0) {  // merge into the open batch: (pos, logicalPos) looked up by hash
+    const bool indexed = 2 * rowBatchUsed_.size() < rowBatchTable_.size();
+    int* slot = indexed ? rowBatchSlotOf(pos, logicalPos) : nullptr;
+    if (slot && *slot >= 0) {
+      etaValue_[*slot] += delta;
+      return;
+    }
+    if (!indexed) {  // more entries than the table indexes: a scan (never in the tracking LPs)
+      const int first = etaStart_[openRowBatch_], last = etaStart_[openRowBatch_ + 1];
+      const int aux = static_cast<int>(etaPivotValue_[openRowBatch_]) - first;
+      for (int t = first; t < last; ++t) {
+        if (etaIndex_[t] == logicalPos && rowBatchPos_[aux + t] == pos) {
+          etaValue_[t] += delta;
+          return;
+        }
       }
+    }
+    if (slot) {
+      *slot = static_cast<int>(etaIndex_.size());
+      rowBatchUsed_.push_back(static_cast<std::size_t>(slot - rowBatchTable_.data()));
     }
     etaIndex_.push_back(logicalPos);
     etaValue_.push_back(delta);
@@ -291,13 +321,10 @@ void BasisFactor::addLogicalRowChange(int pos, int logicalPos, double delta) {
   }
   etaPivotValue_.push_back(static_cast<double>(rowBatchPos_.size()));
   etaPivotPos_.push_back(kRowBatch);
-  etaIndex_.push_back(logicalPos);
-  etaValue_.push_back(delta);
-  rowBatchPos_.push_back(pos);
-  etaStart_.push_back(static_cast<int>(etaIndex_.size()));
+  etaStart_.push_back(static_cast<int>(etaIndex_.size()));  // empty; the entry is added below
   openRowBatch_ = static_cast<int>(etaPivotPos_.size()) - 1;
-  rowBatchHint_ = 0;
   ++rowBatches_;
+  addLogicalRowChange(pos, logicalPos, delta);
 }
 
 void BasisFactor::applyRowBatchFtran(int e, double* v, int* index, int* count) {
@@ -349,7 +376,7 @@ void BasisFactor::negateColumns(const int* positions, int count) {
   etaPivotPos_.push_back(kSignBatch);
   etaPivotValue_.push_back(-1.0);
   ++signBatches_;
-  openRowBatch_ = -1;
+  closeRowBatch();
 }
 
 bool BasisFactor::needsRefactor() const {

@@ -145,7 +145,15 @@ class BasisFactor {
   std::vector<int> rowBatchPos_;
   int rowBatches_ = 0;
   int openRowBatch_ = -1;  // index of the last record if it is a row batch still open, else −1
-  int rowBatchHint_ = 0;   // entry after the last merged one (the same order every sample)
+  // The open batch's entries by (pos, logicalPos): hash table of entry indices (−1: empty; size a
+  // power of two, at least twice the reserved entries) and its used slots. A scan from a hint
+  // took 18 % of arm-wall's replay (bench_horizon, perf): the calls do not come in batch order.
+  std::vector<int> rowBatchTable_;
+  std::vector<std::size_t> rowBatchUsed_;
+  // The slot of (pos, logicalPos) in the open batch's table: its entry, or the empty slot where
+  // it goes.
+  int* rowBatchSlotOf(int pos, int logicalPos);
+  void closeRowBatch();  // no open batch any more; its table slots emptied
   // ftran / btran of row batch e (see addLogicalRowChange); a sparse ftran extends the pattern.
   void applyRowBatchFtran(int e, double* v, int* index, int* count);
   void applyRowBatchBtran(int e, double* v, int* index, int* count);

@@ -92,6 +92,10 @@ void BasisFactor::setup(int numRows, int maxColumnLength, int maxRowLength) {
   reserveTouched(etaIndex_, updateEntries);
   reserveTouched(etaValue_, updateEntries);
   reserveTouched(rowBatchPos_, updateEntries);
+  std::size_t tableSize = 1;
+  while (tableSize < 2 * updateEntries) tableSize *= 2;
+  rowBatchTable_.assign(tableSize, -1);
+  reserveTouched(rowBatchUsed_, updateEntries);
   ft_.reserve(m_, kMaxUpdates, updateEntries);
   rank_ = 0;
 }
@@ -215,7 +219,7 @@ int BasisFactor::factorize(const ColumnView& A, const int* basicVar) {
   ft_.reset();
   rowBatchPos_.clear();
   rowBatches_ = 0;
-  openRowBatch_ = -1;
+  closeRowBatch();
   singularPos_.clear();
   unpivotedRows_.clear();
 

@@ -266,7 +266,7 @@ void BasisFactor::update(const ColumnView& A, int enteringVar, const SparseVecto
     return;
   }
   forrestTomlinReplace(A, enteringVar, alpha.value[pivotPos], pivotPos);
-  openRowBatch_ = -1;
+  closeRowBatch();
 }
 
 }  // namespace lp::detail
