@@ -16,16 +16,26 @@ void BasisFactor::ftran(double* v) {
     if (x == 0.0) continue;
     for (int t = lStart_[k]; t < lStart_[k + 1]; ++t) v[lRow_[t]] -= lVal_[t] * x;
   }
-  double* w = denseWork_.data();
-  for (int k = rank_ - 1; k >= 0; --k) {
-    double x = v[pivotRow_[k]];
-    if (x != 0.0) {
-      x *= invDiag_[k];
-      for (int t = ucStart_[k]; t < ucStart_[k + 1]; ++t) v[ucRow_[t]] -= ucVal_[t] * x;
+  if (ft_.active) {
+    double* w = work_.data();
+    const int count = forrestTomlinSolveU(v, w, scratchIndex_.data());
+    for (int t = 0; t < count; ++t) {
+      const int pos = scratchIndex_[t];
+      v[pos] = w[pos];
+      w[pos] = 0.0;
     }
-    w[pivotPos_[k]] = x;
+  } else {
+    double* w = denseWork_.data();
+    for (int k = rank_ - 1; k >= 0; --k) {
+      double x = v[pivotRow_[k]];
+      if (x != 0.0) {
+        x *= invDiag_[k];
+        for (int t = ucStart_[k]; t < ucStart_[k + 1]; ++t) v[ucRow_[t]] -= ucVal_[t] * x;
+      }
+      w[pivotPos_[k]] = x;
+    }
+    std::copy(w, w + m_, v);
   }
-  std::copy(w, w + m_, v);
   const int numEta = static_cast<int>(etaPivotPos_.size());
   for (int e = 0; e < numEta; ++e) {
     const int r = etaPivotPos_[e];
@@ -123,7 +133,9 @@ int BasisFactor::ftranSparse(double* v, int* index, int inCount) {
     w[pos] = x;
     index[count++] = pos;
   };
-  if (hyper) {
+  if (ft_.active) {
+    count = forrestTomlinSolveU(v, w, index);
+  } else if (hyper) {
     const int numTopo = reach(index, patternCount, rowStep_.data(), true);
     for (int t = numTopo - 1; t >= 0; --t) {
       stepMark_[topo_[t]] = 0;
@@ -205,7 +217,9 @@ int BasisFactor::btranSparse(double* v, int* index, int inCount) {
     w[pr] = x;
     index[count++] = pr;
   };
-  if (hyper && patternCount < kHyperDensity * m_) {
+  if (ft_.active) {
+    count = forrestTomlinSolveUTranspose(v, w, index);
+  } else if (hyper && patternCount < kHyperDensity * m_) {
     const int numTopo = reach(index, patternCount, posStep_.data(), false);
     for (int t = numTopo - 1; t >= 0; --t) {
       stepMark_[topo_[t]] = 0;
@@ -220,6 +234,7 @@ int BasisFactor::btranSparse(double* v, int* index, int inCount) {
     w[pr] = 0.0;
     mark_[pr] = 1;
   }
+  if (ft_.active) applyRowEtasTranspose(v, index, &count);
   for (auto it = lSteps_.rbegin(); it != lSteps_.rend(); ++it) {
     const int k = *it;
     const int pr = pivotRow_[k];
@@ -251,22 +266,52 @@ void BasisFactor::update(const double* alpha, const int* index, int count, int p
   etaStart_.push_back(static_cast<int>(etaIndex_.size()));
   etaPivotPos_.push_back(pivotPos);
   etaPivotValue_.push_back(alpha[pivotPos]);
+  closeRowBatch();
+}
+
+int* BasisFactor::rowBatchSlotOf(int pos, int logicalPos) {
+  // Open addressing, linear probing; the table holds only the open batch's entries (at most half
+  // full, rowBatchTableFull() otherwise), so a probe ends at the entry or at an empty slot.
+  const std::size_t mask = rowBatchTable_.size() - 1;
+  std::size_t h = (static_cast<std::size_t>(pos) * 0x9E3779B1u ^
+                   static_cast<std::size_t>(logicalPos) * 0x85EBCA77u) & mask;
+  const int aux = static_cast<int>(etaPivotValue_[openRowBatch_]) - etaStart_[openRowBatch_];
+  for (;;) {
+    const int t = rowBatchTable_[h];
+    if (t < 0 || (etaIndex_[t] == logicalPos && rowBatchPos_[aux + t] == pos))
+      return &rowBatchTable_[h];
+    h = (h + 1) & mask;
+  }
+}
+
+void BasisFactor::closeRowBatch() {
+  for (const std::size_t h : rowBatchUsed_) rowBatchTable_[h] = -1;
+  rowBatchUsed_.clear();
   openRowBatch_ = -1;
 }
 
 void BasisFactor::addLogicalRowChange(int pos, int logicalPos, double delta) {
   if (delta == 0.0) return;
-  if (openRowBatch_ >= 0) {  // merge into the open batch (found at the hint in steady use)
-    const int first = etaStart_[openRowBatch_], last = etaStart_[openRowBatch_ + 1];
-    const int aux = static_cast<int>(etaPivotValue_[openRowBatch_]) - first;
-    const int count = last - first;
-    for (int probe = 0; probe < count; ++probe) {
-      const int t = first + (rowBatchHint_ + probe) % count;
-      if (etaIndex_[t] == logicalPos && rowBatchPos_[aux + t] == pos) {
-        etaValue_[t] += delta;
-        rowBatchHint_ = (t - first + 1) % count;
-        return;
+  if (openRowBatch_ >= 0) {  // merge into the open batch: (pos, logicalPos) looked up by hash
+    const bool indexed = 2 * rowBatchUsed_.size() < rowBatchTable_.size();
+    int* slot = indexed ? rowBatchSlotOf(pos, logicalPos) : nullptr;
+    if (slot && *slot >= 0) {
+      etaValue_[*slot] += delta;
+      return;
+    }
+    if (!indexed) {  // more entries than the table indexes: a scan (never in the tracking LPs)
+      const int first = etaStart_[openRowBatch_], last = etaStart_[openRowBatch_ + 1];
+      const int aux = static_cast<int>(etaPivotValue_[openRowBatch_]) - first;
+      for (int t = first; t < last; ++t) {
+        if (etaIndex_[t] == logicalPos && rowBatchPos_[aux + t] == pos) {
+          etaValue_[t] += delta;
+          return;
+        }
       }
+    }
+    if (slot) {
+      *slot = static_cast<int>(etaIndex_.size());
+      rowBatchUsed_.push_back(static_cast<std::size_t>(slot - rowBatchTable_.data()));
     }
     etaIndex_.push_back(logicalPos);
     etaValue_.push_back(delta);
@@ -276,13 +321,10 @@ void BasisFactor::addLogicalRowChange(int pos, int logicalPos, double delta) {
   }
   etaPivotValue_.push_back(static_cast<double>(rowBatchPos_.size()));
   etaPivotPos_.push_back(kRowBatch);
-  etaIndex_.push_back(logicalPos);
-  etaValue_.push_back(delta);
-  rowBatchPos_.push_back(pos);
-  etaStart_.push_back(static_cast<int>(etaIndex_.size()));
+  etaStart_.push_back(static_cast<int>(etaIndex_.size()));  // empty; the entry is added below
   openRowBatch_ = static_cast<int>(etaPivotPos_.size()) - 1;
-  rowBatchHint_ = 0;
   ++rowBatches_;
+  addLogicalRowChange(pos, logicalPos, delta);
 }
 
 void BasisFactor::applyRowBatchFtran(int e, double* v, int* index, int* count) {
@@ -321,6 +363,11 @@ void BasisFactor::applySignRecord(int e, double* v) const {
 
 void BasisFactor::negateColumns(const int* positions, int count) {
   if (count <= 0) return;
+  if (ft_.active && etaPivotPos_.empty()) {  // a column scale of the updated U (exact)
+    for (int t = 0; t < count; ++t) ft_.slotSign[ft_.posSlot[positions[t]]] *= -1.0;
+    ft_.anyNegative = true;
+    return;
+  }
   for (int t = 0; t < count; ++t) {
     etaIndex_.push_back(positions[t]);
     etaValue_.push_back(-1.0);
@@ -329,13 +376,14 @@ void BasisFactor::negateColumns(const int* positions, int count) {
   etaPivotPos_.push_back(kSignBatch);
   etaPivotValue_.push_back(-1.0);
   ++signBatches_;
-  openRowBatch_ = -1;
+  closeRowBatch();
 }
 
 bool BasisFactor::needsRefactor() const {
   return numUpdates() - signBatches_ - rowBatches_ >= kMaxUpdates ||
          signBatches_ + rowBatches_ >= kMaxUpdates ||
-         static_cast<long long>(etaIndex_.size()) > 3LL * (luNonzeros_ + m_);
+         static_cast<long long>(etaIndex_.size() + ft_.entries()) > 3LL * (luNonzeros_ + m_) ||
+         ft_.unstable;
 }
 
 }  // namespace lp::detail
