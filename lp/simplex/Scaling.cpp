@@ -17,13 +17,28 @@ void computeScaling(const SparseMatrix& A, std::vector<double>& rowScale,
   const int m = A.numRows, n = A.numCols;
   rowScale.assign(m, 1.0);
   colScale.assign(n, 1.0);
-  std::vector<double> rowMin(m), rowMax(m);
+  // Entries negligible against both their row's and their column's largest magnitude take no
+  // part in the factors (header: kScalingNegligibleEntry).
+  std::vector<double> rowMin(m), rowMax(m, 0.0), colMax(n, 0.0);
+  for (int j = 0; j < n; ++j)
+    for (int p = A.colStart[j]; p < A.colStart[j + 1]; ++p) {
+      const double v = std::fabs(A.value[p]);
+      colMax[j] = std::max(colMax[j], v);
+      rowMax[A.rowIndex[p]] = std::max(rowMax[A.rowIndex[p]], v);
+    }
+  std::vector<char> counts(A.value.size());
+  for (int j = 0; j < n; ++j)
+    for (int p = A.colStart[j]; p < A.colStart[j + 1]; ++p) {
+      const double v = std::fabs(A.value[p]);
+      counts[p] = v != 0.0 &&
+                  v >= kScalingNegligibleEntry * std::min(rowMax[A.rowIndex[p]], colMax[j]);
+    }
   auto spread = [&]() {
     double lo = HUGE_VAL, hi = 0.0;
     for (int j = 0; j < n; ++j)
       for (int p = A.colStart[j]; p < A.colStart[j + 1]; ++p) {
+        if (!counts[p]) continue;
         const double v = std::fabs(A.value[p]) * rowScale[A.rowIndex[p]] * colScale[j];
-        if (v == 0.0) continue;
         lo = std::min(lo, v);
         hi = std::max(hi, v);
       }
@@ -36,8 +51,8 @@ void computeScaling(const SparseMatrix& A, std::vector<double>& rowScale,
     std::fill(rowMax.begin(), rowMax.end(), 0.0);
     for (int j = 0; j < n; ++j)
       for (int p = A.colStart[j]; p < A.colStart[j + 1]; ++p) {
+        if (!counts[p]) continue;
         const double v = std::fabs(A.value[p]) * colScale[j];
-        if (v == 0.0) continue;
         const int i = A.rowIndex[p];
         rowMin[i] = std::min(rowMin[i], v);
         rowMax[i] = std::max(rowMax[i], v);
@@ -48,8 +63,8 @@ void computeScaling(const SparseMatrix& A, std::vector<double>& rowScale,
     for (int j = 0; j < n; ++j) {
       double lo = HUGE_VAL, hi = 0.0;
       for (int p = A.colStart[j]; p < A.colStart[j + 1]; ++p) {
+        if (!counts[p]) continue;
         const double v = std::fabs(A.value[p]) * rowScale[A.rowIndex[p]];
-        if (v == 0.0) continue;
         lo = std::min(lo, v);
         hi = std::max(hi, v);
       }
