@@ -17,21 +17,24 @@ void computeScaling(const SparseMatrix& A, std::vector<double>& rowScale,
   const int m = A.numRows, n = A.numCols;
   rowScale.assign(m, 1.0);
   colScale.assign(n, 1.0);
-  // Entries negligible against both their row's and their column's largest magnitude take no
-  // part in the factors (header: kScalingNegligibleEntry).
+  // Entries negligible against what their row's and column's largest predict take no part in
+  // the factors (header: kScalingNegligibleEntry).
   std::vector<double> rowMin(m), rowMax(m, 0.0), colMax(n, 0.0);
+  double matrixMax = 0.0;
   for (int j = 0; j < n; ++j)
     for (int p = A.colStart[j]; p < A.colStart[j + 1]; ++p) {
       const double v = std::fabs(A.value[p]);
       colMax[j] = std::max(colMax[j], v);
       rowMax[A.rowIndex[p]] = std::max(rowMax[A.rowIndex[p]], v);
+      matrixMax = std::max(matrixMax, v);
     }
   std::vector<char> counts(A.value.size());
   for (int j = 0; j < n; ++j)
     for (int p = A.colStart[j]; p < A.colStart[j + 1]; ++p) {
       const double v = std::fabs(A.value[p]);
-      counts[p] = v != 0.0 &&
-                  v >= kScalingNegligibleEntry * std::min(rowMax[A.rowIndex[p]], colMax[j]);
+      // rowMax · colMax / matrixMax in this order: no overflow for entries up to ~1e154.
+      const double predicted = rowMax[A.rowIndex[p]] / matrixMax * colMax[j];
+      counts[p] = v != 0.0 && !(v < kScalingNegligibleEntry * predicted);
     }
   auto spread = [&]() {
     double lo = HUGE_VAL, hi = 0.0;
