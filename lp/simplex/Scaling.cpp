@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <functional>
 
 namespace lp::detail {
 
@@ -10,32 +12,49 @@ double powerOfTwo(double s) {
   if (!(s > 0.0) || !std::isfinite(s)) return 1.0;
   return std::ldexp(1.0, static_cast<int>(std::lround(std::log2(s))));
 }
+// Largest magnitude at or below the first gap of `ratio` or more in the descending order of
+// magnitudes (0 when there is no such gap). Sorts `magnitudes`.
+double belowGap(std::vector<double>& magnitudes, double ratio) {
+  std::sort(magnitudes.begin(), magnitudes.end(), std::greater<double>());
+  for (std::size_t k = 1; k < magnitudes.size(); ++k)
+    if (magnitudes[k] > 0.0 && magnitudes[k - 1] >= ratio * magnitudes[k]) return magnitudes[k];
+  return 0.0;
+}
+
 }  // namespace
+
+std::vector<char> scalingEntries(const SparseMatrix& A) {
+  const int m = A.numRows, n = A.numCols;
+  std::vector<std::vector<double>> byRow(m);
+  std::vector<double> colCut(n), rowCut(m), magnitudes;
+  for (int j = 0; j < n; ++j) {
+    magnitudes.clear();
+    for (int p = A.colStart[j]; p < A.colStart[j + 1]; ++p) {
+      const double v = std::fabs(A.value[p]);
+      magnitudes.push_back(v);
+      byRow[A.rowIndex[p]].push_back(v);
+    }
+    colCut[j] = belowGap(magnitudes, kScalingNegligibleGap);
+  }
+  for (int i = 0; i < m; ++i) rowCut[i] = belowGap(byRow[i], kScalingNegligibleGap);
+  std::vector<char> counts(A.value.size());
+  for (int j = 0; j < n; ++j)
+    for (int p = A.colStart[j]; p < A.colStart[j + 1]; ++p) {
+      const double v = std::fabs(A.value[p]);
+      counts[p] = v != 0.0 && !(v <= colCut[j] && v <= rowCut[A.rowIndex[p]]);
+    }
+  return counts;
+}
 
 void computeScaling(const SparseMatrix& A, std::vector<double>& rowScale,
                     std::vector<double>& colScale) {
   const int m = A.numRows, n = A.numCols;
   rowScale.assign(m, 1.0);
   colScale.assign(n, 1.0);
-  // Entries negligible against what their row's and column's largest predict take no part in
-  // the factors (header: kScalingNegligibleEntry).
-  std::vector<double> rowMin(m), rowMax(m, 0.0), colMax(n, 0.0);
-  double matrixMax = 0.0;
-  for (int j = 0; j < n; ++j)
-    for (int p = A.colStart[j]; p < A.colStart[j + 1]; ++p) {
-      const double v = std::fabs(A.value[p]);
-      colMax[j] = std::max(colMax[j], v);
-      rowMax[A.rowIndex[p]] = std::max(rowMax[A.rowIndex[p]], v);
-      matrixMax = std::max(matrixMax, v);
-    }
-  std::vector<char> counts(A.value.size());
-  for (int j = 0; j < n; ++j)
-    for (int p = A.colStart[j]; p < A.colStart[j + 1]; ++p) {
-      const double v = std::fabs(A.value[p]);
-      // rowMax · colMax / matrixMax in this order: no overflow for entries up to ~1e154.
-      const double predicted = rowMax[A.rowIndex[p]] / matrixMax * colMax[j];
-      counts[p] = v != 0.0 && !(v < kScalingNegligibleEntry * predicted);
-    }
+  // Entries below a magnitude gap in both their row and their column take no part in the
+  // factors (header: kScalingNegligibleGap).
+  std::vector<double> rowMin(m), rowMax(m);
+  const std::vector<char> counts = scalingEntries(A);
   auto spread = [&]() {
     double lo = HUGE_VAL, hi = 0.0;
     for (int j = 0; j < n; ++j)
