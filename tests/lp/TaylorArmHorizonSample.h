@@ -5,7 +5,7 @@
 // the controller computed them (hexadecimal floats). Φ's first column holds rounding noise where
 // the true entries are 0 (6.7e-17, -3.3e-15, 1.3e-14: without gravity q1 does not enter the
 // dynamics), the entries whose geometric scaling made the in-house simplex cycle
-// (lp::detail::kScalingNegligibleEntry).
+// (lp::detail::kScalingNegligibleGap).
 #pragma once
 
 namespace taylor_arm_horizon_sample {

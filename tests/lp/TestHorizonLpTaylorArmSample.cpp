@@ -2,7 +2,7 @@
 // (tests/lp/TaylorArmHorizonSample.h): the LP whose rounding-noise entries of Φ (6.7e-17 where
 // the true entry is 0) pulled the simplex's geometric row scaling up by ~2^26, after which the
 // primal simplex alternated between a huge phase-2 step and its phase-1 repair up to the
-// controller's pivot bound, while GLPK and CLP solved it (lp::detail::kScalingNegligibleEntry).
+// controller's pivot bound, while GLPK and CLP solved it (lp::detail::kScalingNegligibleGap).
 //
 // The reference is CLP: GLPK ends "optimal" too, but its x violates a dynamics row by 3.2e-6
 // (its tolerances are relative to its own scaling; the rows' right-hand sides are ~1e-5 here),

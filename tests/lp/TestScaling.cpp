@@ -182,4 +182,54 @@ TEST(Scaling, BadlyScaledMatrixGetsASpreadNearItsCore) {
   EXPECT_LT(after, 10.0 * coreSpread) << "before " << before << ", core " << coreSpread;
 }
 
+// Negligible entries (kScalingNegligibleGap): one below a 1e6 gap in both its row and its column
+// takes no part; graded magnitudes (ratios 1e3 down to 1e-18, as Δt^k/k! in a chain's Φ) and an
+// entry far below its row's largest but alone in its column (a big-M row) do. The factors of a
+// matrix with the noise entry equal those without it.
+TEST(Scaling, EntriesBelowAGapInRowAndColumnAreIgnored) {
+  auto matrix = [](bool withNoise) {
+    SparseMatrix A;
+    A.numRows = 3;
+    A.numCols = 4;
+    // Column 0: 1 (row 0), 1e-2 (row 1), [6.7e-17 (row 2)]; column 1: 1 (row 2), 0.5 (row 1);
+    // column 2: 1e6 (row 0, a big-M entry: row 0 is {1, 1e6, 1}, its 1s lie below a 1e6 gap
+    // in the row but are their columns' largest); column 3: 1 (row 0), 3e-3 (row 2).
+    A.colStart = {0};
+    auto push = [&](int i, double v) {
+      A.rowIndex.push_back(i);
+      A.value.push_back(v);
+    };
+    push(0, 1.0), push(1, 1e-2);
+    if (withNoise) push(2, 6.7e-17);
+    A.colStart.push_back(static_cast<int>(A.rowIndex.size()));
+    push(2, 1.0), push(1, 0.5);
+    A.colStart.push_back(static_cast<int>(A.rowIndex.size()));
+    push(0, 1e6);
+    A.colStart.push_back(static_cast<int>(A.rowIndex.size()));
+    push(0, 1.0), push(2, 3e-3);
+    A.colStart.push_back(static_cast<int>(A.rowIndex.size()));
+    return A;
+  };
+  const SparseMatrix noisy = matrix(true), clean = matrix(false);
+  const std::vector<char> counts = lp::detail::scalingEntries(noisy);
+  ASSERT_EQ(counts.size(), 8u);
+  EXPECT_EQ(counts[2], 0) << "6.7e-17: below a 1e16 gap in row 2 and column 0";
+  for (int p : {0, 1, 3, 4, 5, 6, 7}) EXPECT_EQ(counts[p], 1) << p;
+  std::vector<double> R, C, cleanR, cleanC;
+  computeScaling(noisy, R, C);
+  computeScaling(clean, cleanR, cleanC);
+  EXPECT_EQ(R, cleanR);
+  EXPECT_EQ(C, cleanC);
+
+  SparseMatrix graded;  // one column 1, 1e-3, ..., 1e-18 over 7 rows: no gap of 1e6
+  graded.numRows = 7;
+  graded.numCols = 1;
+  for (int i = 0; i < 7; ++i) {
+    graded.rowIndex.push_back(i);
+    graded.value.push_back(std::pow(10.0, -3.0 * i));
+  }
+  graded.colStart = {0, 7};
+  for (char c : lp::detail::scalingEntries(graded)) EXPECT_EQ(c, 1);
+}
+
 }  // namespace
