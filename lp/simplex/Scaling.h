@@ -6,7 +6,7 @@
 // by an equilibration of the columns to a largest magnitude of one. Every factor is rounded to a
 // power of two, so scaling and unscaling are exact in floating point (a bound stays the same bound).
 // Empty rows and columns get factor 1; negligible entries (kScalingNegligibleGap) take no part.
-// Cost: O(kScalePasses · nnz(A)).
+// Cost: O(kScalePasses · nnz(A)) plus sorting each row and column once (O(nnz log nnz)).
 #pragma once
 
 #include <vector>
