@@ -319,10 +319,6 @@ TEST(RobotDefaults, TwoLinkArmFollowsACirclePathFromAnOffset) {
 }
 
 TEST(RobotDefaults, TwoLinkArmWithTaylorLinearizationAndTheDefaultHorizon) {
-  GTEST_SKIP() << "BUG: `lpctl robot --urdf models/two-link-arm.urdf --umax 50 --gravity 0,0,0 --path "
-                  "circle:1,0,0,0.5 --linearization taylor --duration 0.3` exits 4: the sample-0 LP "
-                  "reaches no optimum within its pivot bound (H = 50; from --horizon 20 on, with or "
-                  "without --x0-offset; H = 10 runs; relinearized runs at H = 50)";
   const ScenarioRun r = runWithFiles("robot", {{"urdf", "models/two-link-arm.urdf"},
                                                {"gravity", "0,0,0"},
                                                {"path", "circle:1,0,0,0.5"},
