@@ -430,19 +430,29 @@ struct MultibodyPlant::Impl {
     return G;
   }
 
-  // q̈ = M⁻¹(S u − (c + G) − D q̇) at the state xs (on fdScratch), into *qdd. Overwrites M, h.
-  void accelerationAt(const Eigen::VectorXd& xs, const Eigen::VectorXd& u, Eigen::VectorXd* qdd) const {
-    writeState(xs, fdScratch);
-    massMatrixOf(fdScratch);
+  // q̈ = M⁻¹(S u − (c + G) − D q̇) at the state xs (on fdScratch), into *qdd. Overwrites h, and
+  // with newPositions M and llt (without, xs has the positions fdScratch and llt were last set at:
+  // M does not depend on q̇, so only the speeds are written and c evaluated again).
+  void accelerationAt(const Eigen::VectorXd& xs, const Eigen::VectorXd& u, Eigen::VectorXd* qdd,
+                      bool newPositions = true) const {
+    if (newPositions) {
+      writeState(xs, fdScratch);
+      massMatrixOf(fdScratch);
+    } else {  // only the speeds: Simbody keeps the Position stage realized
+      Vector& speeds = fdScratch.updU();
+      for (int j = 0; j < n(); ++j) speeds[uIndex[static_cast<size_t>(j)]] = xs[n() + j];
+    }
     residualOf(fdScratch, /*withGravity=*/true);
     const int nj = n();
     fdRhs = -h;
     for (size_t k = 0; k < options.actuatedJoints.size(); ++k)
       fdRhs[options.actuatedJoints[k]] += u[static_cast<Eigen::Index>(k)];
     for (size_t k = 0; k < damped.size(); ++k) fdRhs[damped[k]] -= damping[k] * xs[nj + damped[k]];
-    llt.compute(M);
-    if (llt.info() != Eigen::Success)
-      throw std::runtime_error(options.name + ": the mass matrix is not positive definite at this state");
+    if (newPositions) {
+      llt.compute(M);
+      if (llt.info() != Eigen::Success)
+        throw std::runtime_error(options.name + ": the mass matrix is not positive definite at this state");
+    }
     *qdd = fdRhs;
     llt.solveInPlace(*qdd);
   }
@@ -462,18 +472,21 @@ struct MultibodyPlant::Impl {
     constexpr double kRelativeStep = 6.0554544523933395e-06;
     Ataylor.setZero();
     for (int i = 0; i < nj; ++i) Ataylor(i, nj + i) = 1.0;
-    for (int c = 0; c < 2 * nj; ++c) {
+    // The expansion point first: M⁻¹ for B, and llt at x's positions for the speed columns,
+    // which need c (and D) only (measured: the cart-pole's model 40 → 31 µs per sample).
+    accelerationAt(xs, lastInput, &fdBase);
+    Minv.setIdentity();
+    llt.solveInPlace(Minv);
+    for (int c = 2 * nj - 1; c >= 0; --c) {  // speeds first (llt still at x), then positions
+      const bool position = c < nj;
       const double step = kRelativeStep * (1.0 + std::abs(xs[c]));
       fdState = xs;
       fdState[c] = xs[c] + step;
-      accelerationAt(fdState, lastInput, &fdPlus);
+      accelerationAt(fdState, lastInput, &fdPlus, position);
       fdState[c] = xs[c] - step;
-      accelerationAt(fdState, lastInput, &fdMinus);
+      accelerationAt(fdState, lastInput, &fdMinus, position);
       Ataylor.block(nj, c, nj, 1) = (fdPlus - fdMinus) / (2.0 * step);
     }
-    accelerationAt(xs, lastInput, &fdBase);  // leaves M (and llt) at xs
-    Minv.setIdentity();
-    llt.solveInPlace(Minv);
     for (int c = 0; c < 2 * nj; ++c) {  // the fixed pattern: the identity and the lower half
       double* v = A.valuePtr() + A.outerIndexPtr()[c];
       const int count = A.outerIndexPtr()[c + 1] - A.outerIndexPtr()[c];
