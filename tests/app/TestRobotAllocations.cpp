@@ -77,4 +77,16 @@ TEST(RobotAllocations, TheLoopAllocatesOnlyInsideSimbody) {
                            << ", Simbody's own in the same calls " << simbody;
 }
 
+TEST(RobotAllocations, TheHorizonLoopOfUr5CircleAllocatesOnlyInsideSimbody) {
+  // ur5-circle's own receding horizon (H = 10, factored inputs) on its circle.
+  const app::OptionMap options{};
+  const int n1 = 240, n2 = 280;  // after the first samples' pivots have sized the LP's storage
+  const LoopRun shorter = runLoop("ur5-circle", options, n1), longer = runLoop("ur5-circle", options, n2);
+  const long loop = longer.allocations - shorter.allocations;
+  const long simbody = simbodyAllocations("ur5.urdf", longer, 1, n1 - 1, n2 - 1);
+  EXPECT_GT(simbody, 0);
+  EXPECT_EQ(loop, simbody) << "allocations over samples " << n1 << ".." << n2 - 1 << ": loop " << loop
+                           << ", Simbody's own in the same calls " << simbody;
+}
+
 }  // namespace
