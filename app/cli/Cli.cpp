@@ -1,5 +1,6 @@
 #include "app/cli/Cli.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -65,8 +66,10 @@ std::string overview() {
   os << "lpctl - LP tracking control of Simbody plants under hard input and state limits\n\n"
      << "Usage: lpctl <scenario> [options]      (lpctl <scenario> --help lists its options)\n\n"
      << "Scenarios:\n";
+  std::size_t width = 14;  // the longest command name (cartpole-balance) sets the column
+  for (const Command& c : commands()) width = std::max(width, c.name.size());
   for (const Command& c : commands())
-    os << "  " << std::left << std::setw(14) << c.name << " " << c.summary << "\n";
+    os << "  " << std::left << std::setw(static_cast<int>(width)) << c.name << " " << c.summary << "\n";
   os << "\n"
      << "Every simulation run writes DIR/NAME.csv and DIR/NAME.json (--out DIR, default output;\n"
      << "--name NAME, default the scenario's name). Options may also come from an INI file\n"
