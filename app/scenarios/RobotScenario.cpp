@@ -124,7 +124,7 @@ std::unique_ptr<TaskWall> wallOf(const std::string& spec, const dynamics::Multib
 // A reference whose actuated joints need more than this times their bound is refused (as
 // arm-circle's, app/scenarios/ArmCircleScenario.cpp).
 constexpr double kUnfollowableTorqueFactor = 100.0;
-constexpr int kMaxTorqueChecks = 20000;  // evaluations of M, c, G over the run (~10 µs each)
+constexpr int kMaxTorqueChecks = 5000;  // evaluations of M, c, G over the run (~10 µs each: 50 ms)
 
 // The inverse dynamics of the reference over [0, duration] at (up to kMaxTorqueChecks) sample
 // times: throws naming the joint, the time and the torque when an actuated joint needs more than
@@ -189,6 +189,8 @@ void requireWithinStateBounds(const trajectories::JointSpaceReference& ref, cons
     }
   }
 }
+
+constexpr long kMaxPathGridPoints = 10000;
 
 double lookAhead(const OptionValues& v) {
   const double predictionDt = v.has("prediction-dt") ? v.number("prediction-dt") : v.number("dt");
@@ -260,6 +262,11 @@ ScenarioDescriptor robotScenario() {
       trajectories::PathGrid grid;
       grid.dt = integrator.sampleTime;
       grid.endTime = duration + lookAhead(v);
+      // Inverse kinematics at every sample time up to kMaxPathGridPoints points (~70 µs each on
+      // the UR5: 0.7 s of set-up); a longer run solves it every m-th sample and interpolates
+      // between (cubic Hermite in q and q̇: error O((m dt)⁴), exact at the grid points).
+      grid.samplesPerPoint = static_cast<int>(
+          std::max(1.0, std::ceil(grid.endTime / grid.dt / static_cast<double>(kMaxPathGridPoints))));
       std::unique_ptr<trajectories::TaskPath> taskPath;
       try {
         taskPath = trajectories::parseTaskPath(pathSpec);
