@@ -310,7 +310,8 @@ struct MultibodyPlant::Impl {
     Minv.setZero(n, n);
     h.setZero(n);
     Minvh.setZero(n);
-    llt = Eigen::LLT<Eigen::MatrixXd>(n);
+    // Sized by a first factorisation (copying an LLT built with LLT(n) reads its unset status).
+    llt.compute(Eigen::MatrixXd::Identity(n, n));
     x.setZero(2 * n);
 
     // A's fixed pattern: the identity block, and the full −M⁻¹D column of every damped joint.
