@@ -32,11 +32,11 @@ std::string bodyText(const RobotDescription& d, int b) {
          jointText(d, b) + ")";
 }
 
-bool allFinite(const Eigen::Isometry3d& X) { return X.matrix().allFinite(); }
+bool allFinite(const ::Eigen::Isometry3d& X) { return X.matrix().allFinite(); }
 
 // A proper rotation to rounding: RᵀR = I and det R = +1 within 1e-9.
-bool isRotation(const Eigen::Matrix3d& R) {
-  return (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= 1e-9 &&
+bool isRotation(const ::Eigen::Matrix3d& R) {
+  return (R.transpose() * R - ::Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= 1e-9 &&
          std::abs(R.determinant() - 1.0) <= 1e-9;
 }
 
@@ -161,13 +161,13 @@ void validate(const RobotDescription& d, const MultibodyPlantOptions& o) {
 
 // ---- Conversions ----
 
-Vec3 toSimbody(const Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
+Vec3 toSimbody(const ::Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
 
 // Exactly the identity where the Eigen transform has an identity rotation (the arm's frames),
 // so that the Simbody system is bitwise the one the arm always built.
-Transform toSimbody(const Eigen::Isometry3d& X) {
-  const Eigen::Matrix3d R = X.linear();
-  if (R == Eigen::Matrix3d::Identity()) return Transform(toSimbody(X.translation()));
+Transform toSimbody(const ::Eigen::Isometry3d& X) {
+  const ::Eigen::Matrix3d R = X.linear();
+  if (R == ::Eigen::Matrix3d::Identity()) return Transform(toSimbody(X.translation()));
   Mat33 m;
   for (int i = 0; i < 3; ++i)
     for (int k = 0; k < 3; ++k) m(i, k) = R(i, k);
@@ -177,7 +177,7 @@ Transform toSimbody(const Eigen::Isometry3d& X) {
 // Mass properties about the body origin in the body frame (Simbody's convention): the central
 // inertia given in the body axes, shifted from the mass centre (shared/simbody-notes.md).
 MassProperties massProperties(const RobotBody& b) {
-  const Eigen::Matrix3d& I = b.inertiaAboutCom;
+  const ::Eigen::Matrix3d& I = b.inertiaAboutCom;
   const Vec3 com = toSimbody(b.com);
   const Inertia central(I(0, 0), I(1, 1), I(2, 2), (I(0, 1) + I(1, 0)) / 2,
                         (I(0, 2) + I(2, 0)) / 2, (I(1, 2) + I(2, 1)) / 2);
@@ -187,9 +187,9 @@ MassProperties massProperties(const RobotBody& b) {
 // A rotation R whose `axis` (z for a Pin, x for a Slider) is the joint axis a: F = X_PJ·R and
 // M = R make the mobilizer's axis a in J and the child frame coincide with J at q = 0. The
 // identity where a already is that axis (no rounding in the arm's frames).
-Rotation axisFrame(const Eigen::Vector3d& a, CoordinateAxis axis) {
-  const Eigen::Vector3d unit = a.normalized();
-  const Eigen::Vector3d e = axis == XAxis ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
+Rotation axisFrame(const ::Eigen::Vector3d& a, CoordinateAxis axis) {
+  const ::Eigen::Vector3d unit = a.normalized();
+  const ::Eigen::Vector3d e = axis == XAxis ? ::Eigen::Vector3d::UnitX() : ::Eigen::Vector3d::UnitZ();
   if (unit == e) return Rotation();
   return Rotation(UnitVec3(toSimbody(unit)), axis);
 }
@@ -198,25 +198,25 @@ Rotation axisFrame(const Eigen::Vector3d& a, CoordinateAxis axis) {
 
 // A's values for the fixed pattern [0 I; 0 −M⁻¹D]: column n + j holds row j (the identity, 1)
 // and, for a damped joint j, rows n..2n−1 (−M⁻¹(:, j)·d_j), in that order.
-void writeDampingBlock(const Eigen::MatrixXd& Minv, const std::vector<int>& damped,
-                       const std::vector<double>& damping, Eigen::SparseMatrix<double>* A) {
-  const Eigen::Index n = Minv.rows();
+void writeDampingBlock(const ::Eigen::MatrixXd& Minv, const std::vector<int>& damped,
+                       const std::vector<double>& damping, ::Eigen::SparseMatrix<double>* A) {
+  const ::Eigen::Index n = Minv.rows();
   for (size_t k = 0; k < damped.size(); ++k) {
     const int j = damped[k];
     double* v = A->valuePtr() + A->outerIndexPtr()[n + j];
-    for (Eigen::Index i = 0; i < n; ++i) v[1 + i] = -Minv(i, j) * damping[k];
+    for (::Eigen::Index i = 0; i < n; ++i) v[1 + i] = -Minv(i, j) * damping[k];
   }
 }
 
 // M⁻¹ with Eigen's fixed-size closed-form inverse (n ≤ 4): the arithmetic the two-link arm's
 // model always used, so its controller sees bitwise the same model; g = −M⁻¹h fixed-size too.
 template <int N>
-void invertFixed(const Eigen::MatrixXd& M, const Eigen::VectorXd& h, Eigen::MatrixXd* Minv,
-                 Eigen::VectorXd* Minvh) {
-  const Eigen::Matrix<double, N, N> m = M;
-  const Eigen::Matrix<double, N, N> inv = m.inverse();
-  const Eigen::Matrix<double, N, 1> hf = h;
-  const Eigen::Matrix<double, N, 1> g = -inv * hf;
+void invertFixed(const ::Eigen::MatrixXd& M, const ::Eigen::VectorXd& h, ::Eigen::MatrixXd* Minv,
+                 ::Eigen::VectorXd* Minvh) {
+  const ::Eigen::Matrix<double, N, N> m = M;
+  const ::Eigen::Matrix<double, N, N> inv = m.inverse();
+  const ::Eigen::Matrix<double, N, 1> hf = h;
+  const ::Eigen::Matrix<double, N, 1> g = -inv * hf;
   // Entry by entry: a whole-matrix copy into the dynamic storage is vectorised by Eigen in a
   // way g++ cannot prove in bounds for N = 1 (-Warray-bounds).
   for (int j = 0; j < N; ++j) {
@@ -276,7 +276,7 @@ struct MultibodyPlant::Impl {
       damped.push_back(j);
       damping.push_back(c);
     }
-    hasGravity = options.gravity != Eigen::Vector3d::Zero();
+    hasGravity = options.gravity != ::Eigen::Vector3d::Zero();
     if (hasGravity) gravity = Force::Gravity(forces, matter, toSimbody(options.gravity));
 
     state = system.realizeTopology();
@@ -311,12 +311,12 @@ struct MultibodyPlant::Impl {
     h.setZero(n);
     Minvh.setZero(n);
     // Sized by a first factorisation (copying an LLT built with LLT(n) reads its unset status).
-    llt.compute(Eigen::MatrixXd::Identity(n, n));
+    llt.compute(::Eigen::MatrixXd::Identity(n, n));
     x.setZero(2 * n);
 
     // A's fixed pattern: the identity block, and the full −M⁻¹D column of every damped joint.
     A.resize(2 * n, 2 * n);
-    std::vector<Eigen::Triplet<double>> entries;
+    std::vector<::Eigen::Triplet<double>> entries;
     for (int i = 0; i < n; ++i) entries.emplace_back(i, n + i, 1.0);
     const bool taylor = options.linearization == ModelLinearization::kTaylor;
     for (int c = 0; c < 2 * n; ++c) {
@@ -324,7 +324,7 @@ struct MultibodyPlant::Impl {
       if (denseColumn)
         for (int i = 0; i < n; ++i) entries.emplace_back(n + i, c, 0.0);
     }
-    lastInput.setZero(static_cast<Eigen::Index>(options.actuatedJoints.size()));
+    lastInput.setZero(static_cast<::Eigen::Index>(options.actuatedJoints.size()));
     if (taylor) {
       fdScratch = state;
       fdState.setZero(2 * n);
@@ -343,7 +343,7 @@ struct MultibodyPlant::Impl {
 
   int n() const { return description.numJoints(); }
 
-  void writeState(const Eigen::VectorXd& xs, State& s) const {
+  void writeState(const ::Eigen::VectorXd& xs, State& s) const {
     Vector& q = s.updQ();
     Vector& u = s.updU();
     const int nj = n();
@@ -364,7 +364,7 @@ struct MultibodyPlant::Impl {
     }
   }
 
-  void restart(const Eigen::VectorXd& x0, double t0) {
+  void restart(const ::Eigen::VectorXd& x0, double t0) {
     state.setTime(t0);
     writeState(x0, state);
     for (Force::MobilityDiscreteForce& f : inputs) f.setMobilityForce(state, 0.0);
@@ -375,7 +375,7 @@ struct MultibodyPlant::Impl {
 
   const State& current() const { return integ->getState(); }
 
-  const State& scratchAt(const Eigen::VectorXd& xs, const std::string& what) const {
+  const State& scratchAt(const ::Eigen::VectorXd& xs, const std::string& what) const {
     MultibodyPlant::requireFiniteVector(xs, 2 * n(), what.c_str());
     writeState(xs, scratch);
     system.realize(scratch, Stage::Velocity);
@@ -383,7 +383,7 @@ struct MultibodyPlant::Impl {
   }
 
   // The state to evaluate x on: the simulated one when x is its state, else the scratch state.
-  const State& stateFor(const Eigen::VectorXd& xs, const std::string& what) const {
+  const State& stateFor(const ::Eigen::VectorXd& xs, const std::string& what) const {
     if (xs.size() == x.size() && xs == x) return current();
     return scratchAt(xs, what);
   }
@@ -421,9 +421,9 @@ struct MultibodyPlant::Impl {
   }
 
   // G = −Jᵀ F_gravity (Simbody's system Jacobian transpose on gravity's body forces).
-  Eigen::VectorXd gravityForcesOf(const State& s) const {
+  ::Eigen::VectorXd gravityForcesOf(const State& s) const {
     const int nj = n();
-    Eigen::VectorXd G = Eigen::VectorXd::Zero(nj);
+    ::Eigen::VectorXd G = ::Eigen::VectorXd::Zero(nj);
     if (!hasGravity) return G;
     system.realize(s, Stage::Position);
     matter.multiplyBySystemJacobianTranspose(s, gravity.getBodyForces(s), generalized);
@@ -434,7 +434,7 @@ struct MultibodyPlant::Impl {
   // q̈ = M⁻¹(S u − (c + G) − D q̇) at the state xs (on fdScratch), into *qdd. Overwrites h, and
   // with newPositions M and llt (without, xs has the positions fdScratch and llt were last set at:
   // M does not depend on q̇, so only the speeds are written and c evaluated again).
-  void accelerationAt(const Eigen::VectorXd& xs, const Eigen::VectorXd& u, Eigen::VectorXd* qdd,
+  void accelerationAt(const ::Eigen::VectorXd& xs, const ::Eigen::VectorXd& u, ::Eigen::VectorXd* qdd,
                       bool newPositions = true) const {
     if (newPositions) {
       writeState(xs, fdScratch);
@@ -447,11 +447,11 @@ struct MultibodyPlant::Impl {
     const int nj = n();
     fdRhs = -h;
     for (size_t k = 0; k < options.actuatedJoints.size(); ++k)
-      fdRhs[options.actuatedJoints[k]] += u[static_cast<Eigen::Index>(k)];
+      fdRhs[options.actuatedJoints[k]] += u[static_cast<::Eigen::Index>(k)];
     for (size_t k = 0; k < damped.size(); ++k) fdRhs[damped[k]] -= damping[k] * xs[nj + damped[k]];
     if (newPositions) {
       llt.compute(M);
-      if (llt.info() != Eigen::Success)
+      if (llt.info() != ::Eigen::Success)
         throw std::runtime_error(options.name + ": the mass matrix is not positive definite at this state");
     }
     *qdd = fdRhs;
@@ -468,7 +468,7 @@ struct MultibodyPlant::Impl {
       fdState[nj + j] = qd[uIndex[static_cast<size_t>(j)]];
     }
     fdPoint = fdState;  // the expansion point (fdState is perturbed below)
-    const Eigen::VectorXd& xs = fdPoint;
+    const ::Eigen::VectorXd& xs = fdPoint;
     // ε^(1/3) ≈ 6.1e-6: central differences balance truncation (h²) and rounding (ε/h).
     constexpr double kRelativeStep = 6.0554544523933395e-06;
     Ataylor.setZero();
@@ -518,7 +518,7 @@ struct MultibodyPlant::Impl {
       case 4: invertFixed<4>(M, h, &Minv, &Minvh); break;
       default: {
         llt.compute(M);
-        if (llt.info() != Eigen::Success) {
+        if (llt.info() != ::Eigen::Success) {
           throw std::runtime_error(options.name +
                                    ": the mass matrix is not positive definite at this state");
         }
@@ -544,13 +544,13 @@ struct MultibodyPlant::Impl {
   }
   int bodyOf(int frame) const { return description.frames[static_cast<size_t>(frame)].body; }
 
-  Eigen::Vector3d framePositionOf(const State& s, int frame) const {
+  ::Eigen::Vector3d framePositionOf(const State& s, int frame) const {
     requireFrame(frame);
     const int b = bodyOf(frame);
     if (b < 0) return description.frames[static_cast<size_t>(frame)].X_BF.translation();
     system.realize(s, Stage::Position);
     const Vec3 p = mobods[static_cast<size_t>(b)].findStationLocationInGround(s, station(frame));
-    return Eigen::Vector3d(p[0], p[1], p[2]);
+    return ::Eigen::Vector3d(p[0], p[1], p[2]);
   }
 
   // Simbody's station Jacobian JS (∂v/∂u; q̇ = u for Pin and Slider, so also ∂p/∂q). Up to 4
@@ -559,7 +559,7 @@ struct MultibodyPlant::Impl {
   // above, formed at once by calcStationJacobian into a preallocated 1 × n Matrix_<Vec3>.
   // Measured (callgrind): arm 6.3 k instructions and 4 allocations by columns against 11.8 k and
   // 11 formed; UR5-like (n = 6) 22.6 k and 12 by columns against 16.4 k and 11 formed.
-  void frameJacobianOf(const State& s, int frame, Eigen::MatrixXd* J) const {
+  void frameJacobianOf(const State& s, int frame, ::Eigen::MatrixXd* J) const {
     requireFrame(frame);
     const int nj = n();
     if (J->rows() != 3 || J->cols() != nj) J->resize(3, nj);
@@ -592,13 +592,13 @@ struct MultibodyPlant::Impl {
   }
   static constexpr int kMaxColumnwiseJacobian = 4;
 
-  Eigen::Vector3d frameVelocityOf(const State& s, int frame) const {
+  ::Eigen::Vector3d frameVelocityOf(const State& s, int frame) const {
     requireFrame(frame);
     const int b = bodyOf(frame);
-    if (b < 0) return Eigen::Vector3d::Zero();
+    if (b < 0) return ::Eigen::Vector3d::Zero();
     system.realize(s, Stage::Velocity);
     const Vec3 v = mobods[static_cast<size_t>(b)].findStationVelocityInGround(s, station(frame));
-    return Eigen::Vector3d(v[0], v[1], v[2]);
+    return ::Eigen::Vector3d(v[0], v[1], v[2]);
   }
 
   double kineticEnergyOf(const State& s) const {
@@ -639,16 +639,16 @@ struct MultibodyPlant::Impl {
   Vector noMobilityForces, zeroUdot;
   Vector_<SpatialVec> noBodyForces;
   // Eigen-side work, sized once.
-  mutable Eigen::MatrixXd M, Minv;
-  mutable Eigen::VectorXd h, Minvh;
-  mutable Eigen::LLT<Eigen::MatrixXd> llt;
-  mutable Eigen::SparseMatrix<double> A;
-  Eigen::VectorXd x;
-  Eigen::VectorXd lastInput;  // u held over the last sample (0 after reset), r
+  mutable ::Eigen::MatrixXd M, Minv;
+  mutable ::Eigen::VectorXd h, Minvh;
+  mutable ::Eigen::LLT<::Eigen::MatrixXd> llt;
+  mutable ::Eigen::SparseMatrix<double> A;
+  ::Eigen::VectorXd x;
+  ::Eigen::VectorXd lastInput;  // u held over the last sample (0 after reset), r
   // kTaylor's work storage, sized once.
   mutable State fdScratch;
-  mutable Eigen::VectorXd fdState, fdPoint, fdPlus, fdMinus, fdRhs, fdBase;
-  mutable Eigen::MatrixXd Ataylor;
+  mutable ::Eigen::VectorXd fdState, fdPoint, fdPlus, fdMinus, fdRhs, fdBase;
+  mutable ::Eigen::MatrixXd Ataylor;
   // Messages of the size/finiteness checks, built once.
   std::string inputWhat, resetWhat, queryWhat;
 };
@@ -666,10 +666,10 @@ MultibodyPlant::MultibodyPlant(RobotDescription description, MultibodyPlantOptio
   // point mass on its own joint's axis has no inertia about it). Name the joint that moves
   // least inertia: the largest component of the eigenvector of M's smallest eigenvalue.
   a.massMatrixOf(a.state);  // the template state, x = 0
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(a.M);
+  const ::Eigen::SelfAdjointEigenSolver<::Eigen::MatrixXd> eig(a.M);
   const double largest = eig.eigenvalues().cwiseAbs().maxCoeff();
   if (!(eig.eigenvalues()[0] > 1e-12 * largest)) {
-    Eigen::Index j = 0;
+    ::Eigen::Index j = 0;
     eig.eigenvectors().col(0).cwiseAbs().maxCoeff(&j);
     std::ostringstream msg;
     msg << "robot '" << a.description.name << "'";
@@ -679,7 +679,7 @@ MultibodyPlant::MultibodyPlant(RobotDescription description, MultibodyPlantOptio
         << ": it moves no inertia about its own axis";
     throw std::invalid_argument(msg.str());
   }
-  a.restart(Eigen::VectorXd::Zero(2 * a.n()), 0.0);
+  a.restart(::Eigen::VectorXd::Zero(2 * a.n()), 0.0);
 }
 
 MultibodyPlant::~MultibodyPlant() = default;
@@ -693,7 +693,7 @@ int MultibodyPlant::numInputs() const {
 }
 int MultibodyPlant::numJoints() const { return impl_->n(); }
 
-void MultibodyPlant::reset(const Eigen::VectorXd& x0, double t0) {
+void MultibodyPlant::reset(const ::Eigen::VectorXd& x0, double t0) {
   requireFiniteVector(x0, numStates(), impl_->resetWhat.c_str());
   if (!std::isfinite(t0))
     throw std::invalid_argument(impl_->options.name + " initial time t0 must be finite");
@@ -703,25 +703,25 @@ void MultibodyPlant::reset(const Eigen::VectorXd& x0, double t0) {
   k_ = 0;
 }
 
-void MultibodyPlant::step(const Eigen::VectorXd& u) {
+void MultibodyPlant::step(const ::Eigen::VectorXd& u) {
   Impl& a = *impl_;
   requireFiniteVector(u, numInputs(), a.inputWhat.c_str());
   const double tNext = t0_ + static_cast<double>(k_ + 1) * settings_.sampleTime;
   detail::requireProgress(*a.integ, tNext);
   State& s = a.integ->updInputState();
   for (size_t k = 0; k < a.inputs.size(); ++k)
-    a.inputs[k].setMobilityForce(s, u[static_cast<Eigen::Index>(k)]);
+    a.inputs[k].setMobilityForce(s, u[static_cast<::Eigen::Index>(k)]);
   a.integ->advanceSample(*this, k_, tNext, disturbance_, a.disturbanceForce->terms());
   ++k_;
   a.lastInput = u;
   a.readState();
 }
 
-const Eigen::VectorXd& MultibodyPlant::state() const { return impl_->x; }
+const ::Eigen::VectorXd& MultibodyPlant::state() const { return impl_->x; }
 
 void MultibodyPlant::model(LinearModel* out) const { impl_->modelOf(impl_->current(), out); }
 
-void MultibodyPlant::modelAt(const Eigen::VectorXd& x, LinearModel* out) const {
+void MultibodyPlant::modelAt(const ::Eigen::VectorXd& x, LinearModel* out) const {
   impl_->modelOf(impl_->scratchAt(x, impl_->queryWhat), out);
 }
 
@@ -733,26 +733,26 @@ const std::vector<int>& MultibodyPlant::actuatedJoints() const {
   return impl_->options.actuatedJoints;
 }
 
-Eigen::MatrixXd MultibodyPlant::massMatrix() const {
+::Eigen::MatrixXd MultibodyPlant::massMatrix() const {
   impl_->massMatrixOf(impl_->current());
   return impl_->M;
 }
-Eigen::VectorXd MultibodyPlant::coriolis() const {
+::Eigen::VectorXd MultibodyPlant::coriolis() const {
   impl_->residualOf(impl_->current(), false);
   return impl_->h;
 }
-Eigen::VectorXd MultibodyPlant::gravityForces() const {
+::Eigen::VectorXd MultibodyPlant::gravityForces() const {
   return impl_->gravityForcesOf(impl_->current());
 }
-Eigen::Vector3d MultibodyPlant::framePosition(int frame) const {
+::Eigen::Vector3d MultibodyPlant::framePosition(int frame) const {
   return impl_->framePositionOf(impl_->current(), frame);
 }
-Eigen::MatrixXd MultibodyPlant::frameJacobian(int frame) const {
-  Eigen::MatrixXd J;
+::Eigen::MatrixXd MultibodyPlant::frameJacobian(int frame) const {
+  ::Eigen::MatrixXd J;
   impl_->frameJacobianOf(impl_->current(), frame, &J);
   return J;
 }
-Eigen::Vector3d MultibodyPlant::frameVelocity(int frame) const {
+::Eigen::Vector3d MultibodyPlant::frameVelocity(int frame) const {
   return impl_->frameVelocityOf(impl_->current(), frame);
 }
 double MultibodyPlant::kineticEnergy() const { return impl_->kineticEnergyOf(impl_->current()); }
@@ -760,44 +760,44 @@ double MultibodyPlant::potentialEnergy() const {
   return impl_->potentialEnergyOf(impl_->current());
 }
 
-Eigen::MatrixXd MultibodyPlant::massMatrixAt(const Eigen::VectorXd& x) const {
+::Eigen::MatrixXd MultibodyPlant::massMatrixAt(const ::Eigen::VectorXd& x) const {
   impl_->massMatrixOf(impl_->scratchAt(x, impl_->queryWhat));
   return impl_->M;
 }
-Eigen::VectorXd MultibodyPlant::coriolisAt(const Eigen::VectorXd& x) const {
+::Eigen::VectorXd MultibodyPlant::coriolisAt(const ::Eigen::VectorXd& x) const {
   impl_->residualOf(impl_->scratchAt(x, impl_->queryWhat), false);
   return impl_->h;
 }
-Eigen::VectorXd MultibodyPlant::gravityForcesAt(const Eigen::VectorXd& x) const {
+::Eigen::VectorXd MultibodyPlant::gravityForcesAt(const ::Eigen::VectorXd& x) const {
   return impl_->gravityForcesOf(impl_->scratchAt(x, impl_->queryWhat));
 }
-Eigen::Vector3d MultibodyPlant::framePositionAt(const Eigen::VectorXd& x, int frame) const {
+::Eigen::Vector3d MultibodyPlant::framePositionAt(const ::Eigen::VectorXd& x, int frame) const {
   return impl_->framePositionOf(impl_->scratchAt(x, impl_->queryWhat), frame);
 }
-Eigen::MatrixXd MultibodyPlant::frameJacobianAt(const Eigen::VectorXd& x, int frame) const {
-  Eigen::MatrixXd J;
+::Eigen::MatrixXd MultibodyPlant::frameJacobianAt(const ::Eigen::VectorXd& x, int frame) const {
+  ::Eigen::MatrixXd J;
   impl_->frameJacobianOf(impl_->scratchAt(x, impl_->queryWhat), frame, &J);
   return J;
 }
-Eigen::Vector3d MultibodyPlant::frameVelocityAt(const Eigen::VectorXd& x, int frame) const {
+::Eigen::Vector3d MultibodyPlant::frameVelocityAt(const ::Eigen::VectorXd& x, int frame) const {
   return impl_->frameVelocityOf(impl_->scratchAt(x, impl_->queryWhat), frame);
 }
-double MultibodyPlant::kineticEnergyAt(const Eigen::VectorXd& x) const {
+double MultibodyPlant::kineticEnergyAt(const ::Eigen::VectorXd& x) const {
   return impl_->kineticEnergyOf(impl_->scratchAt(x, impl_->queryWhat));
 }
-double MultibodyPlant::potentialEnergyAt(const Eigen::VectorXd& x) const {
+double MultibodyPlant::potentialEnergyAt(const ::Eigen::VectorXd& x) const {
   return impl_->potentialEnergyOf(impl_->scratchAt(x, impl_->queryWhat));
 }
 
-void MultibodyPlant::framePositionAndJacobianInto(const Eigen::VectorXd& x, int frame,
-                                                  Eigen::Vector3d* p, Eigen::MatrixXd* J) const {
+void MultibodyPlant::framePositionAndJacobianInto(const ::Eigen::VectorXd& x, int frame,
+                                                  ::Eigen::Vector3d* p, ::Eigen::MatrixXd* J) const {
   const State& s = impl_->stateFor(x, impl_->queryWhat);
   *p = impl_->framePositionOf(s, frame);
   impl_->frameJacobianOf(s, frame, J);
 }
 
-void MultibodyPlant::frameJacobianInto(const Eigen::VectorXd& x, int frame,
-                                       Eigen::MatrixXd* J) const {
+void MultibodyPlant::frameJacobianInto(const ::Eigen::VectorXd& x, int frame,
+                                       ::Eigen::MatrixXd* J) const {
   impl_->frameJacobianOf(impl_->stateFor(x, impl_->queryWhat), frame, J);
 }
 
