@@ -121,11 +121,31 @@ void checkNesting(const std::string& xml, const std::string& source) {
 
 const char* attribute(const TiXmlElement* e, const char* name) { return e ? e->Attribute(name) : nullptr; }
 
+// The offset of the first byte that does not start or continue a well-formed UTF-8 sequence, or
+// npos. TinyXML (2.6.2, also inside urdfdom) steps over a multi-byte character by its lead byte's
+// length without looking at the bytes: a truncated sequence at the end of the text made it read
+// past the buffer (heap-buffer-overflow found by fuzz_urdf), so such text never reaches it.
+size_t firstInvalidUtf8(const std::string& text) {
+  const auto* b = reinterpret_cast<const unsigned char*>(text.data());
+  const size_t n = text.size();
+  for (size_t i = 0; i < n;) {
+    const unsigned char c = b[i];
+    size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (len == 0 || (len == 2 && c < 0xC2) || (len == 4 && c > 0xF4) || i + len > n) return i;
+    for (size_t k = 1; k < len; ++k)
+      if ((b[i + k] & 0xC0) != 0x80) return i;
+    i += len;
+  }
+  return std::string::npos;
+}
+
 Outline readOutline(const std::string& xml, const std::string& source) {
   if (xml.find_first_not_of(" \t\r\n") == std::string::npos)
     fail(source, "file", "empty; expected a URDF <robot> document");
   if (xml.find('\0') != std::string::npos)
     fail(source, "file", "contains a NUL byte at offset " + std::to_string(xml.find('\0')) + "; expected XML text");
+  if (const size_t bad = firstInvalidUtf8(xml); bad != std::string::npos)
+    fail(source, "file", "is not valid UTF-8 at offset " + std::to_string(bad) + "; expected XML text (UTF-8)");
   checkNesting(xml, source);
 
   TiXmlDocument doc;

@@ -486,3 +486,23 @@ TEST(UrdfReader, UrdfdomPrintsNothing) {
 }
 
 }  // namespace
+
+// fuzz_urdf found TinyXML reading past the text on a truncated UTF-8 sequence at its end: text
+// that is not UTF-8 is refused before TinyXML or urdfdom see it.
+TEST(UrdfReaderUtf8, TextThatIsNotUtf8IsRefusedNamingTheOffset) {
+  const std::string truncated = std::string("<robot name=\"r\"><link name=\"lin") + "\xf1\xf1";
+  try {
+    dynamics::readUrdfText(truncated, "bad.urdf");
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.urdf"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not valid UTF-8 at offset 31"), std::string::npos) << e.what();
+  }
+  // Well-formed UTF-8 (a name with 'é' and '→') still reaches the parser and its own checks.
+  EXPECT_THROW(dynamics::readUrdfText("<robot name=\"r\xc3\xa9\xe2\x86\x92\"/>", "ok.urdf"), std::invalid_argument);
+  try {
+    dynamics::readUrdfText("<robot name=\"r\xc3\xa9\xe2\x86\x92\"/>", "ok.urdf");
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).find("UTF-8"), std::string::npos) << e.what();
+  }
+}
