@@ -197,6 +197,12 @@ double lookAhead(const OptionValues& v) {
   return static_cast<double>(v.integer("horizon")) * predictionDt + 2.0 * v.number("dt");
 }
 
+// The --path in force: a --joint-reference given replaces a scenario's default --path
+// (ur5-circle's circle); "" for none.
+std::string pathSpecOf(const OptionValues& v) {
+  return v.given("joint-reference") && !v.given("path") ? std::string() : optionalText(v, "path");
+}
+
 std::vector<std::string> jointNames(const dynamics::RobotDescription& d) {
   std::vector<std::string> names;
   for (const auto& j : d.joints) names.push_back(j.name);
@@ -236,9 +242,7 @@ ScenarioDescriptor robotScenario() {
       throw std::invalid_argument("--controller '" + controller + "': expected lp or open-loop");
     if (v.given("input-file") && controller != "open-loop")
       throw std::invalid_argument("--input-file is for --controller open-loop");
-    // A --joint-reference given replaces a scenario's default --path (ur5-circle's circle).
-    const std::string pathSpec =
-        v.given("joint-reference") && !v.given("path") ? std::string() : optionalText(v, "path");
+    const std::string pathSpec = pathSpecOf(v);
     if (!optionalText(v, "joint-reference").empty() && !pathSpec.empty())
       throw std::invalid_argument("--joint-reference and --path both given: expected one reference");
     const std::vector<double> bounds = robotInputBounds(model, v);
@@ -316,8 +320,7 @@ ScenarioDescriptor robotScenario() {
   };
   d.parameters = [](const OptionValues& v) {
     Json j = robotModelParameters(robotModelOf(v));
-    const std::string pathSpec =
-        v.given("joint-reference") && !v.given("path") ? std::string() : optionalText(v, "path");
+    const std::string pathSpec = pathSpecOf(v);
     j["reference"] = !optionalText(v, "joint-reference").empty() ? "joint reference " + optionalText(v, "joint-reference")
                      : !pathSpec.empty() ? "task-space path " + pathSpec + ", joint reference by inverse kinematics"
                                          : "hold the initial posture";
