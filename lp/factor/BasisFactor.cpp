@@ -8,14 +8,51 @@
 
 namespace lp::detail {
 
+// The solves read the factor through local raw pointers: the pattern marks are chars, and a
+// char store may alias any object, so loops over the member vectors reloaded every vector's data
+// pointer after each mark store (issue 20; the same operations in the same order, so the same
+// bits).
+
+void BasisFactor::applyEtasDense(double* v) {
+  const int numEta = static_cast<int>(etaPivotPos_.size());
+  const int* etaPos = etaPivotPos_.data();
+  const int* etaStart = etaStart_.data();
+  const int* etaIdx = etaIndex_.data();
+  const double* etaVal = etaValue_.data();
+  const double* etaPiv = etaPivotValue_.data();
+  for (int e = 0; e < numEta; ++e) {
+    const int r = etaPos[e];
+    if (r < 0) {
+      if (r == kSignBatch) applySignRecord(e, v);
+      else applyRowBatchFtran(e, v, nullptr, nullptr);
+      continue;
+    }
+    double x = v[r];
+    if (x == 0.0) continue;
+    x /= etaPiv[e];
+    v[r] = x;
+    const int last = etaStart[e + 1];
+    for (int t = etaStart[e]; t < last; ++t) v[etaIdx[t]] -= etaVal[t] * x;
+  }
+}
+
+void BasisFactor::applyLDense(double* v) const {
+  const int* pivRow = pivotRow_.data();
+  const int* lStart = lStart_.data();
+  const int* lRow = lRow_.data();
+  const double* lVal = lVal_.data();
+  for (const int k : lSteps_) {
+    const double x = v[pivRow[k]];
+    if (x == 0.0) continue;
+    const int last = lStart[k + 1];
+    for (int t = lStart[k]; t < last; ++t) v[lRow[t]] -= lVal[t] * x;
+  }
+}
+
 void BasisFactor::ftran(double* v) {
   // Dense variant (the per-sample x_B solve): no pattern bookkeeping; its own work array, which
   // every step overwrites, then one block copy.
-  for (int k : lSteps_) {
-    const double x = v[pivotRow_[k]];
-    if (x == 0.0) continue;
-    for (int t = lStart_[k]; t < lStart_[k + 1]; ++t) v[lRow_[t]] -= lVal_[t] * x;
-  }
+  applyLDense(v);
   if (ft_.active) {
     double* w = work_.data();
     const int count = forrestTomlinSolveU(v, w, scratchIndex_.data());
@@ -26,33 +63,24 @@ void BasisFactor::ftran(double* v) {
     }
   } else {
     double* w = denseWork_.data();
+    const int* pivRow = pivotRow_.data();
+    const int* pivPos = pivotPos_.data();
+    const double* inv = invDiag_.data();
+    const int* ucStart = ucStart_.data();
+    const int* ucRow = ucRow_.data();
+    const double* ucVal = ucVal_.data();
     for (int k = rank_ - 1; k >= 0; --k) {
-      double x = v[pivotRow_[k]];
+      double x = v[pivRow[k]];
       if (x != 0.0) {
-        x *= invDiag_[k];
-        for (int t = ucStart_[k]; t < ucStart_[k + 1]; ++t) v[ucRow_[t]] -= ucVal_[t] * x;
+        x *= inv[k];
+        const int last = ucStart[k + 1];
+        for (int t = ucStart[k]; t < last; ++t) v[ucRow[t]] -= ucVal[t] * x;
       }
-      w[pivotPos_[k]] = x;
+      w[pivPos[k]] = x;
     }
     std::copy(w, w + m_, v);
   }
-  const int numEta = static_cast<int>(etaPivotPos_.size());
-  for (int e = 0; e < numEta; ++e) {
-    const int r = etaPivotPos_[e];
-    if (r == kSignBatch) {
-      applySignRecord(e, v);
-      continue;
-    }
-    if (r == kRowBatch) {
-      applyRowBatchFtran(e, v, nullptr, nullptr);
-      continue;
-    }
-    double x = v[r];
-    if (x == 0.0) continue;
-    x /= etaPivotValue_[e];
-    v[r] = x;
-    for (int t = etaStart_[e]; t < etaStart_[e + 1]; ++t) v[etaIndex_[t]] -= etaValue_[t] * x;
-  }
+  applyEtasDense(v);
 }
 
 void BasisFactor::btran(double* v) { btranSparse(v, scratchIndex_.data()); }
@@ -61,29 +89,33 @@ int BasisFactor::reach(const int* starts, int numStarts, const int* startStep, b
   const int* edgeStart = forFtran ? ucStart_.data() : urStart_.data();
   const int* edgeTarget = forFtran ? ucRow_.data() : urPos_.data();
   const int* targetStep = forFtran ? rowStep_.data() : posStep_.data();
+  char* stepMark = stepMark_.data();
+  int* stack = dfsStack_.data();
+  int* edge = dfsEdge_.data();
+  int* topo = topo_.data();
   int numTopo = 0;
   for (int s = 0; s < numStarts; ++s) {
     const int root = startStep[starts[s]];
-    if (root < 0 || stepMark_[root]) continue;
+    if (root < 0 || stepMark[root]) continue;
     int sp = 0;
-    dfsStack_[sp] = root;
-    dfsEdge_[sp] = edgeStart[root];
-    stepMark_[root] = 1;
+    stack[sp] = root;
+    edge[sp] = edgeStart[root];
+    stepMark[root] = 1;
     ++sp;
     while (sp > 0) {
-      const int k = dfsStack_[sp - 1];
-      const int e = dfsEdge_[sp - 1];
+      const int k = stack[sp - 1];
+      const int e = edge[sp - 1];
       if (e < edgeStart[k + 1]) {
-        dfsEdge_[sp - 1] = e + 1;
+        edge[sp - 1] = e + 1;
         const int j = targetStep[edgeTarget[e]];
-        if (j >= 0 && !stepMark_[j]) {
-          stepMark_[j] = 1;
-          dfsStack_[sp] = j;
-          dfsEdge_[sp] = edgeStart[j];
+        if (j >= 0 && !stepMark[j]) {
+          stepMark[j] = 1;
+          stack[sp] = j;
+          edge[sp] = edgeStart[j];
           ++sp;
         }
       } else {
-        topo_[numTopo++] = k;
+        topo[numTopo++] = k;
         --sp;
       }
     }
@@ -93,160 +125,200 @@ int BasisFactor::reach(const int* starts, int numStarts, const int* startStep, b
 
 int BasisFactor::ftranSparse(double* v, int* index, int inCount) {
   const bool hyper = inCount >= 0 && inCount < kHyperDensity * m_;
+  char* mark = mark_.data();
   int patternCount = 0;
   if (hyper) {
     // L with the pattern tracked (rows).
+    const int* pivRow = pivotRow_.data();
+    const int* lStart = lStart_.data();
+    const int* lRow = lRow_.data();
+    const double* lVal = lVal_.data();
     patternCount = inCount;
-    for (int t = 0; t < patternCount; ++t) mark_[index[t]] = 1;
-    for (int k : lSteps_) {
-      const double x = v[pivotRow_[k]];
+    for (int t = 0; t < patternCount; ++t) mark[index[t]] = 1;
+    for (const int k : lSteps_) {
+      const double x = v[pivRow[k]];
       if (x == 0.0) continue;
-      for (int t = lStart_[k]; t < lStart_[k + 1]; ++t) {
-        const int i = lRow_[t];
-        if (!mark_[i]) {
-          mark_[i] = 1;
+      const int last = lStart[k + 1];
+      for (int t = lStart[k]; t < last; ++t) {
+        const int i = lRow[t];
+        if (!mark[i]) {
+          mark[i] = 1;
           index[patternCount++] = i;
         }
-        v[i] -= lVal_[t] * x;
+        v[i] -= lVal[t] * x;
       }
     }
-    for (int t = 0; t < patternCount; ++t) mark_[index[t]] = 0;
+    for (int t = 0; t < patternCount; ++t) mark[index[t]] = 0;
   } else {
-    for (int k : lSteps_) {
-      const double x = v[pivotRow_[k]];
-      if (x == 0.0) continue;
-      for (int t = lStart_[k]; t < lStart_[k + 1]; ++t) v[lRow_[t]] -= lVal_[t] * x;
-    }
+    applyLDense(v);
   }
   // Back substitution with U by columns. Each row is read once (at its step) and cleared, so v
   // is all zero afterwards and only the non-zero results are moved back into it.
   double* w = work_.data();
   int count = 0;
-  auto backStep = [&](int k) {
-    const int pr = pivotRow_[k];
-    double x = v[pr];
-    if (x == 0.0) return;
-    v[pr] = 0.0;
-    x *= invDiag_[k];
-    for (int t = ucStart_[k]; t < ucStart_[k + 1]; ++t) v[ucRow_[t]] -= ucVal_[t] * x;
-    const int pos = pivotPos_[k];
-    w[pos] = x;
-    index[count++] = pos;
-  };
   if (ft_.active) {
     count = forrestTomlinSolveU(v, w, index);
-  } else if (hyper) {
-    const int numTopo = reach(index, patternCount, rowStep_.data(), true);
-    for (int t = numTopo - 1; t >= 0; --t) {
-      stepMark_[topo_[t]] = 0;
-      backStep(topo_[t]);
-    }
   } else {
-    for (int k = rank_ - 1; k >= 0; --k) backStep(k);
+    const int* pivRow = pivotRow_.data();
+    const int* pivPos = pivotPos_.data();
+    const double* inv = invDiag_.data();
+    const int* ucStart = ucStart_.data();
+    const int* ucRow = ucRow_.data();
+    const double* ucVal = ucVal_.data();
+    auto backStep = [&](int k) {
+      const int pr = pivRow[k];
+      double x = v[pr];
+      if (x == 0.0) return;
+      v[pr] = 0.0;
+      x *= inv[k];
+      const int last = ucStart[k + 1];
+      for (int t = ucStart[k]; t < last; ++t) v[ucRow[t]] -= ucVal[t] * x;
+      const int pos = pivPos[k];
+      w[pos] = x;
+      index[count++] = pos;
+    };
+    if (hyper) {
+      const int numTopo = reach(index, patternCount, rowStep_.data(), true);
+      const int* topo = topo_.data();
+      char* stepMark = stepMark_.data();
+      for (int t = numTopo - 1; t >= 0; --t) {
+        stepMark[topo[t]] = 0;
+        backStep(topo[t]);
+      }
+    } else {
+      for (int k = rank_ - 1; k >= 0; --k) backStep(k);
+    }
   }
   for (int t = 0; t < count; ++t) {
     const int pos = index[t];
     v[pos] = w[pos];
     w[pos] = 0.0;
-    mark_[pos] = 1;
+    mark[pos] = 1;
   }
   const int numEta = static_cast<int>(etaPivotPos_.size());
+  const int* etaPos = etaPivotPos_.data();
+  const int* etaStart = etaStart_.data();
+  const int* etaIdx = etaIndex_.data();
+  const double* etaVal = etaValue_.data();
+  const double* etaPiv = etaPivotValue_.data();
   for (int e = 0; e < numEta; ++e) {
-    const int r = etaPivotPos_[e];
-    if (r == kSignBatch) {
-      applySignRecord(e, v);
-      continue;
-    }
-    if (r == kRowBatch) {
-      applyRowBatchFtran(e, v, index, &count);
+    const int r = etaPos[e];
+    if (r < 0) {
+      if (r == kSignBatch) applySignRecord(e, v);
+      else applyRowBatchFtran(e, v, index, &count);
       continue;
     }
     double x = v[r];
     if (x == 0.0) continue;
-    x /= etaPivotValue_[e];
+    x /= etaPiv[e];
     v[r] = x;
-    for (int t = etaStart_[e]; t < etaStart_[e + 1]; ++t) {
-      const int i = etaIndex_[t];
-      if (!mark_[i]) {
-        mark_[i] = 1;
+    const int last = etaStart[e + 1];
+    for (int t = etaStart[e]; t < last; ++t) {
+      const int i = etaIdx[t];
+      if (!mark[i]) {
+        mark[i] = 1;
         index[count++] = i;
       }
-      v[i] -= etaValue_[t] * x;
+      v[i] -= etaVal[t] * x;
     }
   }
-  for (int t = 0; t < count; ++t) mark_[index[t]] = 0;
+  for (int t = 0; t < count; ++t) mark[index[t]] = 0;
   return count;
 }
 
 int BasisFactor::btranSparse(double* v, int* index, int inCount) {
   const bool hyper = inCount >= 0 && inCount < kHyperDensity * m_;
+  char* mark = mark_.data();
   int patternCount = inCount;
   if (hyper)
-    for (int t = 0; t < patternCount; ++t) mark_[index[t]] = 1;
-  for (int e = static_cast<int>(etaPivotPos_.size()) - 1; e >= 0; --e) {
-    const int r = etaPivotPos_[e];
-    if (r == kSignBatch) {
-      applySignRecord(e, v);
-      continue;
-    }
-    if (r == kRowBatch) {
-      applyRowBatchBtran(e, v, hyper ? index : nullptr, &patternCount);
-      continue;
-    }
-    double s = v[r];
-    for (int t = etaStart_[e]; t < etaStart_[e + 1]; ++t) s -= etaValue_[t] * v[etaIndex_[t]];
-    v[r] = s / etaPivotValue_[e];
-    if (hyper && v[r] != 0.0 && !mark_[r]) {
-      mark_[r] = 1;
-      index[patternCount++] = r;
+    for (int t = 0; t < patternCount; ++t) mark[index[t]] = 1;
+  {
+    const int* etaPos = etaPivotPos_.data();
+    const int* etaStart = etaStart_.data();
+    const int* etaIdx = etaIndex_.data();
+    const double* etaVal = etaValue_.data();
+    const double* etaPiv = etaPivotValue_.data();
+    for (int e = static_cast<int>(etaPivotPos_.size()) - 1; e >= 0; --e) {
+      const int r = etaPos[e];
+      if (r < 0) {
+        if (r == kSignBatch) applySignRecord(e, v);
+        else applyRowBatchBtran(e, v, hyper ? index : nullptr, &patternCount);
+        continue;
+      }
+      double s = v[r];
+      const int last = etaStart[e + 1];
+      for (int t = etaStart[e]; t < last; ++t) s -= etaVal[t] * v[etaIdx[t]];
+      s /= etaPiv[e];
+      v[r] = s;
+      if (hyper && s != 0.0 && !mark[r]) {
+        mark[r] = 1;
+        index[patternCount++] = r;
+      }
     }
   }
   if (hyper)
-    for (int t = 0; t < patternCount; ++t) mark_[index[t]] = 0;
+    for (int t = 0; t < patternCount; ++t) mark[index[t]] = 0;
   // Forward substitution with Uᵀ by rows of U; positions are cleared as they are read.
   double* w = work_.data();
   int count = 0;
-  auto forwardStep = [&](int k) {
-    const int pos = pivotPos_[k];
-    double x = v[pos];
-    if (x == 0.0) return;
-    v[pos] = 0.0;
-    x *= invDiag_[k];
-    for (int t = urStart_[k]; t < urStart_[k + 1]; ++t) v[urPos_[t]] -= urVal_[t] * x;
-    const int pr = pivotRow_[k];
-    w[pr] = x;
-    index[count++] = pr;
-  };
+  const int* pivRow = pivotRow_.data();
   if (ft_.active) {
     count = forrestTomlinSolveUTranspose(v, w, index);
-  } else if (hyper && patternCount < kHyperDensity * m_) {
-    const int numTopo = reach(index, patternCount, posStep_.data(), false);
-    for (int t = numTopo - 1; t >= 0; --t) {
-      stepMark_[topo_[t]] = 0;
-      forwardStep(topo_[t]);
-    }
   } else {
-    for (int k = 0; k < rank_; ++k) forwardStep(k);
+    const int* pivPos = pivotPos_.data();
+    const double* inv = invDiag_.data();
+    const int* urStart = urStart_.data();
+    const int* urPos = urPos_.data();
+    const double* urVal = urVal_.data();
+    auto forwardStep = [&](int k) {
+      const int pos = pivPos[k];
+      double x = v[pos];
+      if (x == 0.0) return;
+      v[pos] = 0.0;
+      x *= inv[k];
+      const int last = urStart[k + 1];
+      for (int t = urStart[k]; t < last; ++t) v[urPos[t]] -= urVal[t] * x;
+      const int pr = pivRow[k];
+      w[pr] = x;
+      index[count++] = pr;
+    };
+    if (hyper && patternCount < kHyperDensity * m_) {
+      const int numTopo = reach(index, patternCount, posStep_.data(), false);
+      const int* topo = topo_.data();
+      char* stepMark = stepMark_.data();
+      for (int t = numTopo - 1; t >= 0; --t) {
+        stepMark[topo[t]] = 0;
+        forwardStep(topo[t]);
+      }
+    } else {
+      for (int k = 0; k < rank_; ++k) forwardStep(k);
+    }
   }
   for (int t = 0; t < count; ++t) {
     const int pr = index[t];
     v[pr] = w[pr];
     w[pr] = 0.0;
-    mark_[pr] = 1;
+    mark[pr] = 1;
   }
   if (ft_.active) applyRowEtasTranspose(v, index, &count);
-  for (auto it = lSteps_.rbegin(); it != lSteps_.rend(); ++it) {
-    const int k = *it;
-    const int pr = pivotRow_[k];
-    double s = v[pr];
-    for (int t = lStart_[k]; t < lStart_[k + 1]; ++t) s -= lVal_[t] * v[lRow_[t]];
-    if (s != 0.0 && !mark_[pr]) {
-      mark_[pr] = 1;
-      index[count++] = pr;
+  {
+    const int* lStart = lStart_.data();
+    const int* lRow = lRow_.data();
+    const double* lVal = lVal_.data();
+    for (auto it = lSteps_.rbegin(); it != lSteps_.rend(); ++it) {
+      const int k = *it;
+      const int pr = pivRow[k];
+      double s = v[pr];
+      const int last = lStart[k + 1];
+      for (int t = lStart[k]; t < last; ++t) s -= lVal[t] * v[lRow[t]];
+      if (s != 0.0 && !mark[pr]) {
+        mark[pr] = 1;
+        index[count++] = pr;
+      }
+      v[pr] = s;
     }
-    v[pr] = s;
   }
-  for (int t = 0; t < count; ++t) mark_[index[t]] = 0;
+  for (int t = 0; t < count; ++t) mark[index[t]] = 0;
   return count;
 }
 

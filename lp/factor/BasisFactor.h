@@ -160,6 +160,9 @@ class BasisFactor {
   // v ← D v for sign record e. The same in ftran and btran (D is its own inverse and transpose),
   // and a sparse result keeps its pattern.
   void applySignRecord(int e, double* v) const;
+  // v ← through L (column etas), no pattern; v ← through the eta file, no pattern.
+  void applyLDense(double* v) const;
+  void applyEtasDense(double* v);
   int signBatches_ = 0;
   int luNonzeros_ = 0;
 
@@ -181,11 +184,33 @@ class BasisFactor {
   std::vector<std::vector<int>> rowPositions_;
   std::vector<int> rowMark_;
   std::vector<char> rowDone_, colDone_;
+  // Doubly linked lists of items by count (LIFO within a count). insert and remove are defined
+  // here so that they inline into the elimination (as out-of-line calls they were 15 % of a
+  // factorisation's instructions, issue 20).
   struct Buckets {
     std::vector<int> head, next, prev, count;
     void init(int items);
-    void insert(int i, int c);
-    void remove(int i);
+    void insert(int i, int c) {
+      int* hd = head.data();
+      int* nx = next.data();
+      int* pv = prev.data();
+      count[i] = c;
+      pv[i] = -1;
+      const int h = hd[c];
+      nx[i] = h;
+      if (h >= 0) pv[h] = i;
+      hd[c] = i;
+    }
+    void remove(int i) {
+      const int c = count[i];
+      if (c < 0) return;
+      int* nx = next.data();
+      int* pv = prev.data();
+      if (pv[i] >= 0) nx[pv[i]] = nx[i];
+      else head[c] = nx[i];
+      if (nx[i] >= 0) pv[nx[i]] = pv[i];
+      count[i] = -1;
+    }
   };
   Buckets colBuckets_, rowBuckets_;
   // Temporary U rows by step, before transposition.

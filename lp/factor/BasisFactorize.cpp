@@ -26,23 +26,6 @@ void BasisFactor::Buckets::init(int items) {
   count.assign(items, -1);
 }
 
-void BasisFactor::Buckets::insert(int i, int c) {
-  count[i] = c;
-  prev[i] = -1;
-  next[i] = head[c];
-  if (head[c] >= 0) prev[head[c]] = i;
-  head[c] = i;
-}
-
-void BasisFactor::Buckets::remove(int i) {
-  const int c = count[i];
-  if (c < 0) return;
-  if (prev[i] >= 0) next[prev[i]] = next[i];
-  else head[c] = next[i];
-  if (next[i] >= 0) prev[next[i]] = prev[i];
-  count[i] = -1;
-}
-
 void BasisFactor::setup(int numRows, int maxColumnLength, int maxRowLength) {
   m_ = numRows;
   work_.assign(m_, 0.0);

@@ -12,46 +12,65 @@ void PivotRow::setup(int N) {
 }
 
 void PivotRow::price(const SparseVector& v, const ScaledLp& lp, const BasisState& basis) {
+  // Raw pointers and a local list cursor: mark is a char array, and a char store may alias any
+  // object, so the loops through the vectors reloaded their data pointers after every mark
+  // store (issue 20). The list is sized to its bound first (a memset), then cut to the count.
   const int m = lp.m, n = lp.n;
   const double* rho = v.value.data();
-  list.clear();
+  double* val = value.data();
+  char* mk = mark.data();
+  list.resize(value.size());
+  int* out = list.data();
+  int count = 0;
   if (v.count >= 0 && v.count < kDenseRowFraction * m) {
+    const int* arStart = lp.arStart.data();
+    const int* arIndex = lp.arIndex.data();
+    const double* arValue = lp.arValue.data();
+    const int* rowIndex = v.index.data();
     for (int t = 0; t < v.count; ++t) {
-      const int i = v.index[t];
+      const int i = rowIndex[t];
       const double ri = rho[i];
-      for (int q = lp.arStart[i]; q < lp.arStart[i + 1]; ++q) {
-        const int j = lp.arIndex[q];
-        if (!mark[j]) {
-          mark[j] = 1;
-          list.push_back(j);
+      const int last = arStart[i + 1];
+      for (int q = arStart[i]; q < last; ++q) {
+        const int j = arIndex[q];
+        if (!mk[j]) {
+          mk[j] = 1;
+          out[count++] = j;
         }
-        value[j] += ri * lp.arValue[q];
+        val[j] += ri * arValue[q];
       }
       const int li = n + i;
-      if (!mark[li]) {
-        mark[li] = 1;
-        list.push_back(li);
+      if (!mk[li]) {
+        mk[li] = 1;
+        out[count++] = li;
       }
-      value[li] = -ri;
+      val[li] = -ri;
     }
   } else {
+    const int* aStart = lp.aStart.data();
+    const int* aIndex = lp.aIndex.data();
+    const double* aValue = lp.aValue.data();
+    const int* basisPos = basis.basisPos.data();
     for (int j = 0; j < n; ++j) {
-      if (basis.isBasic(j)) continue;
+      if (basisPos[j] >= 0) continue;
       double a = 0.0;
-      for (int p = lp.aStart[j]; p < lp.aStart[j + 1]; ++p) a += lp.aValue[p] * rho[lp.aIndex[p]];
+      const int last = aStart[j + 1];
+      for (int p = aStart[j]; p < last; ++p) a += aValue[p] * rho[aIndex[p]];
       if (a != 0.0) {
-        value[j] = a;
-        mark[j] = 1;
-        list.push_back(j);
+        val[j] = a;
+        mk[j] = 1;
+        out[count++] = j;
       }
     }
+    const int* logicalPos = basisPos + n;
     for (int i = 0; i < m; ++i) {
-      if (rho[i] == 0.0 || basis.isBasic(n + i)) continue;
-      value[n + i] = -rho[i];
-      mark[n + i] = 1;
-      list.push_back(n + i);
+      if (rho[i] == 0.0 || logicalPos[i] >= 0) continue;
+      val[n + i] = -rho[i];
+      mk[n + i] = 1;
+      out[count++] = n + i;
     }
   }
+  list.resize(count);
 }
 
 }  // namespace lp::detail

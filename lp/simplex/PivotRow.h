@@ -26,9 +26,11 @@ struct PivotRow {
   // O(nnz(A')), listing only the non-basic j with a non-zero result.
   void price(const SparseVector& v, const ScaledLp& lp, const BasisState& basis);
   void clear() {
-    for (int j : list) {
-      value[j] = 0.0;
-      mark[j] = 0;
+    double* val = value.data();
+    char* mk = mark.data();
+    for (const int j : list) {
+      val[j] = 0.0;
+      mk[j] = 0;
     }
     list.clear();
   }
