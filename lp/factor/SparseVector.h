@@ -38,7 +38,9 @@ struct SparseVector {
   // All entries zero, empty pattern: O(count) for a sparse vector, O(size) otherwise.
   void clear() {
     if (count >= 0 && count < kSparseClearDensity * size()) {
-      for (int t = 0; t < count; ++t) value[index[t]] = 0.0;
+      double* val = value.data();
+      const int* idx = index.data();
+      for (int t = 0; t < count; ++t) val[idx[t]] = 0.0;
     } else {
       std::fill(value.begin(), value.end(), 0.0);
     }
@@ -59,13 +61,25 @@ struct SparseVector {
       count = kUnknownPattern;
       return;
     }
-    for (int t = 0; t < other.count; ++t) push(other.index[t], other.value[other.index[t]]);
+    const int* from = other.index.data();
+    const double* fromValue = other.value.data();
+    int* to = index.data();
+    double* toValue = value.data();
+    const int n = other.count;
+    for (int t = 0; t < n; ++t) {
+      const int i = from[t];
+      toValue[i] = fromValue[i];
+      to[t] = i;
+    }
+    count = n;
   }
 
   // Σ v_i² over the pattern, in pattern order (count ≥ 0).
   double squaredNorm() const {
+    const double* val = value.data();
+    const int* idx = index.data();
     double sum = 0.0;
-    for (int t = 0; t < count; ++t) sum += value[index[t]] * value[index[t]];
+    for (int t = 0; t < count; ++t) sum += val[idx[t]] * val[idx[t]];
     return sum;
   }
 

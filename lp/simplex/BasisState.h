@@ -119,9 +119,13 @@ struct BasisState {
 
   // x_B ← x_B − θ·α along a column α by basis position (a primal step or a bound flip).
   void moveBasics(const SparseVector& alpha, double theta) {
+    const int* idx = alpha.index.data();
+    const double* val = alpha.value.data();
+    const int* bv = basicVar.data();
+    double* xs = x.data();
     for (int t = 0; t < alpha.count; ++t) {
-      const int k = alpha.index[t];
-      x[basicVar[k]] -= theta * alpha.value[k];
+      const int k = idx[t];
+      xs[bv[k]] -= theta * val[k];
     }
   }
 

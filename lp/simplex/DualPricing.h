@@ -50,6 +50,32 @@ class DualPricing {
     }
   }
 
+  // The same for positions[0..count) in that order (the list grows in the same order), through
+  // raw pointers: inList_ is a char array, whose stores made the inline form reload every vector.
+  void updateInfeasibilities(const int* positions, int count, const BasisState& basis,
+                             const ScaledLp& lp) {
+    const int* basicVar = basis.basicVar.data();
+    const double* x = basis.x.data();
+    const double* lower = lp.lower.data();
+    const double* upper = lp.upper.data();
+    const double* tolP = lp.tolP.data();
+    double* infeasSq = infeasSq_.data();
+    char* inList = inList_.data();
+    for (int t = 0; t < count; ++t) {
+      const int k = positions[t];
+      const int v = basicVar[k];
+      const double xv = x[v];
+      double inf = 0.0;
+      if (xv < lower[v] - tolP[v]) inf = lower[v] - xv;
+      else if (xv > upper[v] + tolP[v]) inf = xv - upper[v];
+      infeasSq[k] = inf * inf;
+      if (inf > 0.0 && !inList[k]) {
+        inList[k] = 1;
+        list_.push_back(k);
+      }
+    }
+  }
+
   // CHUZR: the position with the largest infeasibility² / weight (ties: the lowest position), or
   // −1 when no basic variable is infeasible. Drops positions that became feasible from the list.
   int chooseRow();

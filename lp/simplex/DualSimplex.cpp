@@ -33,9 +33,14 @@ double DualSimplex::applyPivot(int r, int q, bool toLower, double target, double
     thetaD = 0.0;
     s.costsModified = true;
   }
-  for (int j : s.row.list) {
-    if (b.isBasic(j)) continue;
-    b.d[j] -= thetaD * s.row.value[j];
+  {
+    const int* basisPos = b.basisPos.data();
+    const double* alphaRowValue = s.row.value.data();
+    double* d = b.d.data();
+    for (const int j : s.row.list) {
+      if (basisPos[j] >= 0) continue;
+      d[j] -= thetaD * alphaRowValue[j];
+    }
   }
   b.d[q] = 0.0;
 
@@ -49,7 +54,7 @@ double DualSimplex::applyPivot(int r, int q, bool toLower, double target, double
 
   b.replaceBasic(r, q, leavingStatus(s.lp.lower[p], s.lp.upper[p], toLower), target);
   b.d[p] = -thetaD;
-  for (int t = 0; t < col.count; ++t) s.dualPricing.updateInfeasibility(col.index[t], b, s.lp);
+  s.dualPricing.updateInfeasibilities(col.index.data(), col.count, b, s.lp);
   s.dualPricing.updateInfeasibility(r, b, s.lp);
   if (s.options.forrestTomlinUpdates) s.factor.update(s.lp.columns(), q, col, r);
   else s.factor.update(col, r);

@@ -8,19 +8,21 @@ void PivotRow::setup(int N) {
   value.assign(N, 0.0);
   list.assign(N, 0);  // capacity N, pages touched now
   list.clear();
+  listBuffer.assign(N, 0);
   mark.assign(N, 0);
 }
 
 void PivotRow::price(const SparseVector& v, const ScaledLp& lp, const BasisState& basis) {
   // Raw pointers and a local list cursor: mark is a char array, and a char store may alias any
   // object, so the loops through the vectors reloaded their data pointers after every mark
-  // store (issue 20). The list is sized to its bound first (a memset), then cut to the count.
+  // store (issue 20). The list is written into a buffer of size N and copied into list at the
+  // end (one memcpy; a list.resize(N) first cost 2 instructions per variable: price +15 % on
+  // arm-offset H = 50).
   const int m = lp.m, n = lp.n;
   const double* rho = v.value.data();
   double* val = value.data();
   char* mk = mark.data();
-  list.resize(value.size());
-  int* out = list.data();
+  int* out = listBuffer.data();
   int count = 0;
   if (v.count >= 0 && v.count < kDenseRowFraction * m) {
     const int* arStart = lp.arStart.data();
@@ -70,7 +72,7 @@ void PivotRow::price(const SparseVector& v, const ScaledLp& lp, const BasisState
       out[count++] = n + i;
     }
   }
-  list.resize(count);
+  list.assign(out, out + count);
 }
 
 }  // namespace lp::detail

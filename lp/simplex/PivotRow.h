@@ -18,6 +18,7 @@ struct PivotRow {
   std::vector<double> value;  // size N: α_j for listed j, 0 elsewhere
   std::vector<int> list;      // the j with value set (non-basic at pricing time)
   std::vector<char> mark;     // size N
+  std::vector<int> listBuffer;  // size N: price() writes the list here first
 
   void setup(int N);
   // value_j = vᵀ[A' −I]_j for non-basic j (logicals: −v_i), for v with a known pattern. Sparse v

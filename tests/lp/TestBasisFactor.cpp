@@ -472,3 +472,94 @@ TEST(SparseVector, ClearPushCopyAndPack) {
 }
 
 }  // namespace
+
+// The solves share their kernels (issue 20): the dense ftran (the per-sample x_B solve) and the
+// sparse ftran on a right-hand side whose pattern is unknown or at least kHyperDensity·m long
+// (the first length that leaves the hypersparse path: the switch point) run the same L sweep and
+// eta sweep, and the U sweeps do the same operations in the same order, so the results are equal
+// entry by entry (==, not a tolerance), and the listed pattern is exact. The same for btran, and
+// just below the switch point the hypersparse solves agree with the dense ones to rounding. On
+// random bases through pivots, sign records and row batches.
+TEST(BasisFactor, DenseAndSparseSolvesAgreeExactlyOnEitherSideOfTheSwitchPoint) {
+  std::mt19937 gen(20261224);
+  for (const int m : {10, 37, 120}) {
+    const Columns A = randomColumns(m, 3 * m, 4, gen);
+    std::vector<int> basic = randomBasis(A, m / 2, gen);
+    BasisFactor f;
+    f.setup(m, 4, 3 * m);
+    ASSERT_EQ(f.factorize(A.view(), basic.data()), m);
+    std::uniform_int_distribution<int> var(0, A.n + m - 1);
+    const int switchCount = static_cast<int>(std::ceil(BasisFactor::kHyperDensity * m));
+    int changes = 0;
+    for (int step = 0; step < 400 && changes < 40; ++step) {
+      if (f.needsRefactor()) {
+        ASSERT_EQ(f.factorize(A.view(), basic.data()), m);
+      }
+      if (step % 7 == 3) {  // a sign record
+        const int k = static_cast<int>(gen() % m);
+        f.negateColumns(&k, 1);
+      } else if (step % 11 == 5) {  // a row batch: structural position p, basic logical q
+        std::vector<int> structural, logical;
+        for (int k = 0; k < m; ++k) (basic[k] < A.n ? structural : logical).push_back(k);
+        if (!structural.empty() && !logical.empty())
+          f.addLogicalRowChange(structural[gen() % structural.size()],
+                                logical[gen() % logical.size()], 0.01);
+      } else {  // a pivot on a well-sized |alpha_r|
+        const int q = var(gen);
+        if (std::find(basic.begin(), basic.end(), q) != basic.end()) continue;
+        SparseVector alpha;
+        alpha.setup(m);
+        const Eigen::VectorXd aq = A.column(q);
+        for (int i = 0; i < m; ++i)
+          if (aq[i] != 0.0) alpha.push(i, aq[i]);
+        f.ftranSparse(alpha);
+        int r = -1;
+        for (int t = 0; t < alpha.count; ++t)
+          if (std::fabs(alpha.value[alpha.index[t]]) > 0.5) r = alpha.index[t];
+        if (r < 0) continue;
+        f.update(alpha, r);
+        basic[r] = q;
+        ++changes;
+      }
+      SCOPED_TRACE("m = " + std::to_string(m) + ", step " + std::to_string(step));
+      // Right-hand sides with patterns of switchCount − 1 (hypersparse), switchCount and m
+      // entries, and one with the pattern unknown.
+      for (const int count : {switchCount - 1, switchCount, m, -1}) {
+        if (count == 0) continue;
+        std::vector<int> rows(m);
+        for (int i = 0; i < m; ++i) rows[i] = i;
+        std::shuffle(rows.begin(), rows.end(), gen);
+        const int listed = count < 0 ? m : count;
+        std::vector<double> rhs(m, 0.0);
+        std::uniform_real_distribution<double> entry(-1.0, 1.0);
+        for (int t = 0; t < listed; ++t) rhs[rows[t]] = entry(gen);
+        for (const bool forward : {true, false}) {
+          std::vector<double> dense = rhs;
+          std::vector<int> ignore(m);
+          if (forward) f.ftran(dense.data());
+          else f.btranSparse(dense.data(), ignore.data(), -1);
+          SparseVector v;
+          v.setup(m);
+          if (count < 0) {
+            v.value = rhs;
+            v.count = SparseVector::kUnknownPattern;
+          } else {
+            for (int t = 0; t < listed; ++t) v.push(rows[t], rhs[rows[t]]);
+          }
+          if (forward) f.ftranSparse(v);
+          else f.btranSparse(v);
+          expectExactPattern(v, forward ? "ftranSparse" : "btranSparse");
+          for (int i = 0; i < m; ++i) {
+            if (count >= switchCount || count < 0) {
+              EXPECT_EQ(v.value[i], dense[i]) << (forward ? "ftran " : "btran ") << i;
+            } else {
+              EXPECT_NEAR(v.value[i], dense[i], 1e-9 * (1.0 + std::fabs(dense[i])));
+            }
+          }
+        }
+      }
+      if (HasFailure()) return;
+    }
+    EXPECT_GE(changes, 10);
+  }
+}
