@@ -23,6 +23,29 @@
 // ForrestTomlin.h) when the eta file holds nothing but sign records, else an eta matrix is
 // appended (product form). The caller refactorises when needsRefactor() says the updates have
 // grown long or dense, or an FT update was unstable.
+//
+// Measured on the horizon LPs (issue 20, 2026-12-24; callgrind on bench_horizon, 1500 samples,
+// 1 replay). The MPC bases are nearly triangular: nnz(L + U) off the diagonal is 119 at
+// mass-offset H = 50 (m = 100), 568 at H = 200 (m = 400), 478 at arm-offset H = 50 (m = 300),
+// while the eta file averages 339, 1174 and 699 entries per ftranSparse (29, 79, 29 per eta) and
+// the FTRAN'd columns are 69 %, 60 % and 29 % dense. So the eta sweeps, not L and U, are the
+// largest single cost of a pivot's solves (about 20 % of all solve instructions at m = 100).
+// - Kept: the solves read the factor through local raw pointers (mark_ is a char array, and a
+//   char store may alias the vectors' data pointers, which were reloaded after every mark
+//   store). Per call: ftranSparse 8969 → 7729, ftran 7974 → 7338, btranSparse 7594 → 6907
+//   (m = 100); Buckets::insert/remove inline: factorize 90.9 k → 85.8 k. Same operations in
+//   the same order, so the same bits (every scenario CSV byte-identical).
+// - Tried and removed: the eta, L and U loops unrolled by four (distinct positions, so the same
+//   arithmetic): more instructions, not fewer (ftranSparse 7729 → 8211, ftran 7338 → 7636; the
+//   L and U columns hold 1–2 entries). Dense-stored etas for the dense ftran: at 29 entries per
+//   eta of m = 100 a 2-wide sweep over m does not beat the sparse loop.
+// - Not adopted (changes rounding): a tighter density limit. Eta entries > 2·(nnz(LU) + m)
+//   instead of 3·: solveInPlace instructions −4.5 % (mass-offset H = 50), −3.4 % (H = 200),
+//   −4.1 % (arm-offset H = 50) with 1.4–1.5× the refactorisations; 1·: −1.7 %, +4.1 %, −1.9 %.
+//   A cheaper factorize would move the optimum further that way. Skipping the hypersparse reach
+//   for results that turn out dense (HiGHS switches on a historical density) also changes the
+//   order of the U sweep and of the result's pattern (a different summation order downstream),
+//   so it was not taken either; the reach costs 4 % (m = 100) to 6 % (m = 400) of the solves.
 #pragma once
 
 #include <vector>
