@@ -19,6 +19,7 @@
 #include <Eigen/SparseCore>
 
 #include "app/control/LpController.h"
+#include "app/studies/TraceReplay.h"
 #include "dynamics/IntegratorChain.h"
 #include "dynamics/TwoLinkArm.h"
 #include "lp/simplex/Simplex.h"
@@ -120,79 +121,11 @@ inline LpTrace recordArmTrace(int samples) {
   return recordTrace("arm", plant, ref, armSettings("simplex"), /*timeVarying=*/true, samples);
 }
 
-// Per-sample costs of replaying a trace, samples k = 1..S (index k − 1); sample 0 (the solve from
-// the slack basis) is done untimed at the start of every replay.
-struct ReplayCosts {
-  int replays = 0, numCols = 0, numRows = 0;
-  std::vector<double> solveUs;       // solver's solve (cold: load + solve), minimum over replays
-  std::vector<double> rawSolveUs;    // the same in the first replay alone (with OS noise)
-  std::vector<double> rawUpdateUs;   // first replay: TrackingLp's in-place data update
-  std::vector<double> rawCallUs;     // first replay: the whole TrackingLp::solve call
-  std::vector<int> iterations, twinExchanges, refactorizations;  // the replays agree on these
-  double callSeconds = 0.0;          // sum of the timed whole calls over all replays
-  long allocations = 0;              // counted over the timed calls of all replays
-  int nonOptimal = 0;                // samples of the first replay that did not end optimal
-};
-
-// One timed sample's outcome as the replay loop records it.
-struct SampleCost {
-  double solveUs = 0.0;   // the solver's solve (cold: load + solve)
-  double updateUs = 0.0;  // the LP object's in-place data update
-  int iterations = 0;
-  lp::Status status = lp::Status::kNotSolved;
-};
-
-// The replay loop shared by the one-step and the horizon replays: `replays` times, a fresh LP
-// from makeLp() (a unique_ptr to an object with numCols(), numRows() and solver()), sample 0
-// solved untimed, then for k = 1..S prepare(lp, k) (untimed: e.g. the sample's model values) and
-// the timed solveSample(lp, k) returning its SampleCost. allocationCount, when given, is read
-// around each timed call.
-template <class MakeLp, class Prepare, class SolveSample>
-ReplayCosts replayLoop(int S, int replays, MakeLp makeLp, Prepare prepare, SolveSample solveSample,
-                       const std::function<long()>& allocationCount) {
-  using Clock = std::chrono::steady_clock;
-  ReplayCosts c;
-  c.replays = replays;
-  c.solveUs.assign(S, 1e300);
-  c.rawSolveUs.resize(S);
-  c.rawUpdateUs.resize(S);
-  c.rawCallUs.resize(S);
-  c.iterations.assign(S, 0);
-  c.twinExchanges.assign(S, 0);
-  c.refactorizations.assign(S, 0);
-  for (int r = 0; r < replays; ++r) {
-    auto lpm = makeLp();
-    c.numCols = lpm->numCols();
-    c.numRows = lpm->numRows();
-    const auto* simplex = dynamic_cast<const lp::Simplex*>(&lpm->solver());
-    prepare(*lpm, 0);
-    solveSample(*lpm, 0);
-    for (int k = 1; k <= S; ++k) {
-      prepare(*lpm, k);
-      const long a0 = allocationCount ? allocationCount() : 0;
-      const auto t0 = Clock::now();
-      const SampleCost s = solveSample(*lpm, k);
-      const auto t1 = Clock::now();
-      if (allocationCount) c.allocations += allocationCount() - a0;
-      const double call = std::chrono::duration<double>(t1 - t0).count();
-      c.callSeconds += call;
-      const int i = k - 1;
-      c.solveUs[i] = std::min(c.solveUs[i], s.solveUs);
-      c.iterations[i] = s.iterations;
-      if (simplex) {
-        c.twinExchanges[i] = simplex->stats().twinExchanges;
-        c.refactorizations[i] = simplex->stats().refactorizations;
-      }
-      if (r == 0) {
-        c.rawSolveUs[i] = s.solveUs;
-        c.rawUpdateUs[i] = s.updateUs;
-        c.rawCallUs[i] = call * 1e6;
-        if (s.status != lp::Status::kOptimal) ++c.nonOptimal;
-      }
-    }
-  }
-  return c;
-}
+// The replay loop and its costs: app/studies/TraceReplay.h (one implementation, shared with
+// lpctl runtime-study and bench_horizon).
+using app::ReplayCosts;
+using app::SampleCost;
+using app::replayLoop;
 
 // Replays samples 1..S of tr `replays` times, each through a fresh lp::TrackingLp of the given
 // solver and form (warm: from the held basis; cold: reload per sample). The LPs and the pivots

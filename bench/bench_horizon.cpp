@@ -1,27 +1,34 @@
 // bench_horizon — per-sample warm solve time of the receding-horizon LP (issue 10), in-house
 // simplex against GLPK and CLP on identical LP sequences.
 //
-// Each case (scenario, horizon H) is recorded once as a closed loop under the in-house controller
-// (bench/HorizonTraces.h) and replayed R times per solver through fresh lp::HorizonLps:
+// The method is `lpctl runtime-study`'s, one implementation (issue 20): each case (scenario,
+// horizon H) is the scenario's own closed loop (lpctl's defaults, dt = 1 ms, duration S·dt)
+// recorded once under the in-house controller by app::recordStudyTrace, and every solver replays
+// it R times through fresh lp::HorizonLps (app::replayHorizonTrace, app/studies/TraceReplay.h):
 // sample 0 (from the slack basis) untimed, samples 1..S warm, each solver warm-started its own way
 // through the lp::Solver adapters (GLPK and CLP keep their basis and factorisation between
-// calls, as in bench_tracking). A sample's time is its minimum over the replays (the LPs and the
-// pivots are identical in every replay); reported: median and p99 over samples 1..S, max, mean
-// pivots, and the in-house / min(GLPK, CLP) ratios of median and p99 (issue 10's target: ≤ 0.1).
+// calls). A sample's time is its minimum over the replays (the LPs and the pivots are identical in
+// every replay); reported (app::summarizeReplay): median and p99 over samples 1..S, max, mean
+// pivots, and the in-house / min(GLPK, CLP) ratios of median and p99 (app::ratiosToFasterReference;
+// issue 10's target: <= 0.1). glibc's allocator as runtime-study sets it (app::setAllocatorForTiming).
+// `lpctl runtime-study --scenario S --horizons H --samples N --replays R` gives the same LPs, the
+// same samples and the same statistics (its warm rows; it also times cold starts).
 //
-// Scenario set-ups (bench/HorizonTraces.h) use the defaults documented there; env overrides:
+// Env overrides:
 //   LPCTL_BENCH_HORIZON_CASES    comma list of scenario:H (default mass-offset:50,mass-offset:200,
 //                                arm-offset:50,arm-wall:50)
 //   LPCTL_BENCH_HORIZON_SAMPLES  S (default 6283: 2π s at 1 ms)
 //   LPCTL_BENCH_HORIZON_REPLAYS  R (default 3)
 //   LPCTL_BENCH_HORIZON_SOLVERS  comma list (default simplex,glpk,clp as available)
-//   LPCTL_BENCH_HORIZON_FACTORED 1 (default): the arm with factored inputs (accelerations), 0: Δ
-//   LPCTL_BENCH_HORIZON_DTPRED, _DISCRETIZATION, _SOFT: override the prediction step (s), the
-//                                discretisation (euler, zoh) and the soft-bound weight
+//   LPCTL_BENCH_HORIZON_DTPRED, _DISCRETIZATION, _SOFT: the scenario's --prediction-dt (s),
+//                                --discretization (euler, zoh) and --soft-state-bounds
+//   LPCTL_BENCH_HORIZON_FT       1: the in-house simplex replays with Forrest–Tomlin updates (the
+//                                trace itself is recorded with the defaults)
 //   LPCTL_BENCH_HORIZON_DUMP     factor f: print samples slower than f × median to stderr
 //   LPCTL_BENCH_OUT              results folder (default output): bench_horizon.{csv,json}
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iomanip>
@@ -33,10 +40,14 @@
 
 #include <benchmark/benchmark.h>
 
+#include "app/control/HorizonTrace.h"
+#include "app/run/ClosedLoop.h"
+#include "app/run/Recorder.h"
 #include "app/studies/RuntimeStudy.h"
+#include "app/studies/TraceReplay.h"
 #include "bench/BenchSupport.h"
-#include "bench/HorizonTraces.h"
 #include "lp/reference/ReferenceSolvers.h"
+#include "trajectories/TwoLinkKinematics.h"
 
 namespace {
 
@@ -48,79 +59,85 @@ struct CaseResult {
 };
 
 std::vector<CaseResult> gResults;
+std::vector<app::SolverSummary> gSummaries;  // parallel to gResults (warm), for the ratios
 
-// The scenario defaults (see the README's horizon section for why these values).
-bench::HorizonSettings settingsFor(const std::string& scenario, int horizon) {
-  bench::HorizonSettings s;
-  s.horizon = horizon;
-  // Look-ahead rule (bench_horizon_tuning): an offset is corrected only when
-  // (H − 1)·w_position·Δt_pred > w_velocity; mass: 49·10·0.01 = 4.9 at H = 50. arm-wall's 5 ms
-  // keep the end effector within 1e-4 m of the wall (the excess between prediction nodes and of
-  // the linearisation grows with Δt_pred²: 2.2e-4 m at 10 ms, 7.4e-5 m at 5 ms), 49·10·0.005 = 2.45;
-  // arm-offset keeps 10 ms (lpctl arm-offset's default).
-  if (scenario == "mass-offset") {
-    s.dtPred = 1e-2;
-    s.weights = Eigen::Vector2d(10.0, 1.0);
-  } else {
-    s.dtPred = scenario == "arm-wall" ? 5e-3 : 1e-2;
-    s.weights = Eigen::Vector4d(10.0, 10.0, 1.0, 1.0);
-  }
-  if (const char* v = std::getenv("LPCTL_BENCH_HORIZON_DTPRED")) s.dtPred = std::atof(v);
-  if (const char* v = std::getenv("LPCTL_BENCH_HORIZON_DISCRETIZATION"))
-    s.discretization = lp::parseDiscretization(v);
-  if (const char* v = std::getenv("LPCTL_BENCH_HORIZON_SOFT")) s.softStateBoundWeight = std::atof(v);
-  if (const char* v = std::getenv("LPCTL_BENCH_HORIZON_FACTORED")) s.factoredInputs = std::atoi(v) != 0;
-  return s;
-}
+struct RecordedCase {
+  app::HorizonTrace trace;
+  double finalError = 0.0;
+};
 
-const bench::HorizonTrace& traceFor(const std::string& scenario, int horizon, int samples) {
-  static std::map<std::string, bench::HorizonTrace> cache;
+// The scenario's own closed loop, recorded as runtime-study records it (app::recordStudyTrace);
+// final error: max over the last second of |position error| (the first n/2 states).
+const RecordedCase& traceFor(const std::string& scenario, int horizon, int samples) {
+  static std::map<std::string, RecordedCase> cache;
   const std::string key = scenario + ":" + std::to_string(horizon);
   auto it = cache.find(key);
   if (it != cache.end()) return it->second;
-  const bench::HorizonSettings s = settingsFor(scenario, horizon);
-  bench::HorizonTrace t = scenario == "mass-offset" ? bench::recordMassOffset(s, samples)
-                                                    : bench::recordArm(s, scenario == "arm-wall", samples);
-  std::fprintf(stderr, "recorded %s H=%d: %d samples, final-second max error %.3g", scenario.c_str(),
-               horizon, samples, t.finalError);
-  if (scenario == "arm-wall")
-    std::fprintf(stderr, ", max wall excess %.3g m, longest return to the circle %.3f s",
-                 t.maxWallExcess, t.maxRecovery);
+  app::RuntimeStudyOptions o;
+  o.scenario = scenario;
+  o.samples = samples;
+  o.dt = 1e-3;
+  o.umaxGiven = false;  // the scenario's own bounds
+  app::OptionMap extra;
+  if (const char* v = std::getenv("LPCTL_BENCH_HORIZON_DTPRED")) extra["prediction-dt"] = v;
+  if (const char* v = std::getenv("LPCTL_BENCH_HORIZON_DISCRETIZATION")) extra["discretization"] = v;
+  if (const char* v = std::getenv("LPCTL_BENCH_HORIZON_SOFT")) extra["soft-state-bounds"] = v;
+  RecordedCase c;
+  app::RunResult run;
+  c.trace = app::recordStudyTrace(o, 0, horizon, extra, &run);
+  if (const char* v = std::getenv("LPCTL_BENCH_HORIZON_FT"))
+    c.trace.spec.solverOptions.forrestTomlinUpdates = std::atoi(v) != 0;
+  const app::Recorder& rec = *run.record;
+  const int positions = rec.numStates() / 2;
+  const double tEnd = rec.time().back();
+  double wallExcess = -1e300;
+  const int wall = rec.extraIndex("wall_y");
+  for (int k = 0; k < rec.numSamples(); ++k) {
+    if (rec.time()[k] > tEnd - 1.0)
+      for (int i = 0; i < positions; ++i)
+        c.finalError = std::max(c.finalError, std::abs(rec.state()(i, k) - rec.reference()(i, k)));
+    if (wall >= 0) {  // the arm: end-effector height from the joint angles (default geometry)
+      const Eigen::Vector2d q = rec.state().col(k).head(2);
+      wallExcess = std::max(wallExcess, trajectories::forwardKinematics(trajectories::ArmGeometry{}, q)[1] -
+                                            rec.extras()(wall, k));
+    }
+  }
+  std::fprintf(stderr, "recorded %s H=%d: %d samples, final-second max error %.3g", scenario.c_str(), horizon,
+               samples, c.finalError);
+  if (wall >= 0) std::fprintf(stderr, ", max wall excess %.3g m", wallExcess);
   std::fprintf(stderr, "\n");
-  return cache.emplace(key, std::move(t)).first->second;
+  return cache.emplace(key, std::move(c)).first->second;
 }
 
 void horizonBenchmark(benchmark::State& state, std::string solver, std::string scenario,
                       int horizon, int samples, int replays) {
-  const bench::HorizonTrace& tr = traceFor(scenario, horizon, samples);
-  bench::ReplayCosts c;
+  const RecordedCase& rc = traceFor(scenario, horizon, samples);
+  app::ReplayCosts c;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
-    c = bench::replayHorizon(tr, solver, replays);
+    c = app::replayHorizonTrace(rc.trace, solver, /*warm=*/true, replays);
     state.SetIterationTime(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
+  const app::ReplaySummary m = app::summarizeReplay(c);
   CaseResult r;
   r.scenario = scenario;
   r.solver = solver;
   r.horizon = horizon;
-  r.samples = static_cast<int>(c.solveUs.size());
-  r.replays = replays;
+  r.samples = m.samples;
+  r.replays = m.replays;
   r.numCols = c.numCols;
   r.numRows = c.numRows;
   r.nonOptimal = c.nonOptimal;
-  r.medianUs = app::quantile(c.solveUs, 0.5);
-  r.p99Us = app::quantile(c.solveUs, 0.99);
-  r.maxUs = *std::max_element(c.solveUs.begin(), c.solveUs.end());
-  double pivots = 0, refactors = 0;
-  for (int i = 0; i < r.samples; ++i) {
-    pivots += c.iterations[i];
-    refactors += c.refactorizations[i];
-  }
-  r.meanPivots = pivots / r.samples;
+  r.medianUs = m.medianUs;
+  r.p99Us = m.p99Us;
+  r.maxUs = m.maxUs;
+  r.meanPivots = m.meanIterations;
+  double refactors = 0;
+  for (int i = 0; i < r.samples; ++i) refactors += c.refactorizations[i];
   r.meanRefactors = refactors / r.samples;
   r.medianUpdateUs = app::quantile(c.rawUpdateUs, 0.5);
-  r.finalError = tr.finalError;
+  r.finalError = rc.finalError;
   if (const char* dump = std::getenv("LPCTL_BENCH_HORIZON_DUMP")) {  // slow samples to stderr
     const double factor = std::atof(dump) > 0 ? std::atof(dump) : 5.0;
     for (int i = 0; i < r.samples; ++i)
@@ -134,13 +151,7 @@ void horizonBenchmark(benchmark::State& state, std::string solver, std::string s
   state.counters["mean_pivots"] = r.meanPivots;
   state.counters["non_optimal"] = r.nonOptimal;
   gResults.push_back(r);
-}
-
-const CaseResult* find(const std::string& scenario, int horizon, const std::string& solver) {
-  for (const CaseResult& r : gResults)
-    if (r.scenario == scenario && r.horizon == horizon && r.solver == solver)
-      return &r;
-  return nullptr;
+  gSummaries.push_back({solver, true, m});
 }
 
 void printTable() {
@@ -155,18 +166,19 @@ void printTable() {
               << std::setw(18) << r.meanRefactors << std::setw(11) << r.medianUpdateUs
               << std::setw(13) << r.nonOptimal << "\n";
   std::cout << "\nIn-house / min(GLPK, CLP) (issue 10 target: <= 0.1 for median and p99)\n";
-  for (const CaseResult& r : gResults) {
+  for (std::size_t i = 0; i < gResults.size(); ++i) {
+    const CaseResult& r = gResults[i];
     if (r.solver != "simplex") continue;
-    const CaseResult* g = find(r.scenario, r.horizon, "glpk");
-    const CaseResult* c = find(r.scenario, r.horizon, "clp");
-    if (!g && !c) continue;
-    const double refMedian = std::min(g ? g->medianUs : 1e300, c ? c->medianUs : 1e300);
-    const double refP99 = std::min(g ? g->p99Us : 1e300, c ? c->p99Us : 1e300);
+    std::vector<app::SolverSummary> same;  // this case's solvers
+    for (std::size_t j = 0; j < gResults.size(); ++j)
+      if (gResults[j].scenario == r.scenario && gResults[j].horizon == r.horizon) same.push_back(gSummaries[j]);
+    const app::ReferenceRatios q = app::ratiosToFasterReference(gSummaries[i].summary, true, same);
+    if (std::isnan(q.median)) continue;
     std::cout << std::left << std::setw(12) << r.scenario << std::right << std::setw(4)
-              << r.horizon << std::fixed << std::setprecision(3) << "  median " << r.medianUs / refMedian
-              << " (" << std::setprecision(2) << r.medianUs << " vs " << refMedian << " us)"
-              << std::setprecision(3) << "   p99 " << r.p99Us / refP99 << " ("
-              << std::setprecision(2) << r.p99Us << " vs " << refP99 << " us)\n";
+              << r.horizon << std::fixed << std::setprecision(3) << "  median " << q.median
+              << " (" << std::setprecision(2) << r.medianUs << " vs " << r.medianUs / q.median << " us)"
+              << std::setprecision(3) << "   p99 " << q.p99 << " ("
+              << std::setprecision(2) << r.p99Us << " vs " << r.p99Us / q.p99 << " us)\n";
   }
 }
 
@@ -203,6 +215,7 @@ void writeOutputs() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  app::setAllocatorForTiming();  // as runtime-study: every solver in its best configuration
   lp::registerReferenceSolvers();
   benchmark::Initialize(&argc, argv);
   const int samples = bench::envInt("LPCTL_BENCH_HORIZON_SAMPLES", 6283);

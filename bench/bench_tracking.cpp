@@ -28,8 +28,6 @@
 // glibc's allocator is configured for long-running processes (no trimming, no mmap for big
 // blocks), which GLPK needs to perform at its best (shared/simplex-notes.md); every solver runs
 // in the same configuration.
-#include <malloc.h>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -435,10 +433,8 @@ void writeOutputs() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Long-running-process allocator settings (see the outline).
-  mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
-  mallopt(M_TOP_PAD, 64 * 1024 * 1024);
-  mallopt(M_MMAP_THRESHOLD, 512 * 1024 * 1024);
+  // Long-running-process allocator settings (see the outline), as runtime-study and bench_horizon.
+  app::setAllocatorForTiming();
 
   lp::registerReferenceSolvers();
   benchmark::Initialize(&argc, argv);

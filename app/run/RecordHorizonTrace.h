@@ -16,7 +16,9 @@ namespace app {
 // controller a horizon controller, e.g. {"horizon", "50"}), runs its closed loop once with every
 // sample's LP data recorded, and returns the trace. Throws std::invalid_argument as
 // prepareScenario does (naming the option or the scenario) and when the options build no horizon
-// controller (naming --horizon); std::runtime_error when the run fails.
-HorizonTrace recordHorizonTrace(const std::string& name, const OptionMap& options);
+// controller (naming --horizon); std::runtime_error when the run fails. run (may be null): the
+// run's result (its record of x, x_d, u per sample), e.g. for a benchmark's tracking check.
+struct RunResult;
+HorizonTrace recordHorizonTrace(const std::string& name, const OptionMap& options, RunResult* run = nullptr);
 
 }  // namespace app

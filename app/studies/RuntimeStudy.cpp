@@ -1,9 +1,5 @@
 #include "app/studies/RuntimeStudy.h"
 
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +7,7 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -22,6 +19,7 @@
 #include "app/output/ProgressBar.h"
 #include "app/run/RecordHorizonTrace.h"
 #include "app/run/RunScenario.h"
+#include "app/studies/TraceReplay.h"
 #include "app/scenarios/ControllerOptions.h"
 #include "app/scenarios/Registry.h"
 #include "app/scenarios/SimulationOptions.h"
@@ -59,6 +57,9 @@ void checkRuntimeStudyOptions(const RuntimeStudyOptions& o) {
     throw std::invalid_argument("--dt must be a number in (0, " + numberText(kMaxStudyDt) + "] (s), got " +
                                 numberText(o.dt));
   if (o.outDir.empty()) throw std::invalid_argument("--out must name a folder");
+  if (o.replays < 1 || o.replays > kMaxStudyReplays)
+    throw std::invalid_argument("--replays must be an integer in 1.." + std::to_string(kMaxStudyReplays) +
+                                ", got " + std::to_string(o.replays));
   const ScenarioDescriptor* d = findScenario(o.scenario);
   if (d == nullptr || !d->controller->solvesLp())
     throw std::invalid_argument("--scenario '" + o.scenario + "': expected a scenario with an LP controller (" +
@@ -80,93 +81,120 @@ double quantile(std::vector<double> v, double q) {
   return v[idx];
 }
 
-ChainTiming timeChainClosedLoop(int order, const std::string& solver, bool warm, int samples,
-                                const std::string& formulation, double umax, double dt) {
+namespace {
+
+// The chain's closed loop as replayLoop's LP object: sample(k) is the loop's sample k (reference,
+// model, control, then the plant's step), its SampleCost the controller's solve.
+class ChainClosedLoop {
+ public:
+  ChainClosedLoop(int order, const std::string& solver, bool warm, const std::string& formulation, double umax,
+                  double dt)
+      : plant_(order, integratorAt(dt)), ref_(trajectories::Sinusoid(kAmplitude, 1.0), order),
+        controller_(settings(order, solver, warm, formulation, umax), order, 1), dt_(dt) {
+    ref_.evaluate(0.0, &xd_);
+    plant_.reset(xd_, 0.0);
+  }
+  int numCols() const { return controller_.trackingLp()->numCols(); }
+  int numRows() const { return controller_.trackingLp()->numRows(); }
+  const lp::Solver& solver() const { return controller_.trackingLp()->solver(); }
+  double maxTrackingErrorX1() const { return maxErrorX1_; }
+
+  SampleCost sample() {
+    const double t = plant_.time();
+    ref_.evaluate(t, &xd_);
+    maxErrorX1_ = std::max(maxErrorX1_, std::abs(plant_.state()[0] - xd_[0]));
+    plant_.model(&model_);
+    ControlInput in;
+    in.t = t;
+    in.x = &plant_.state();
+    in.xd = &xd_;
+    in.xdNext = &xd_;  // the study uses the report's target x_d(k)
+    in.model = &model_;
+    in.dt = dt_;
+    const ControlStats st = controller_.control(in, &u_);
+    plant_.step(u_);
+    SampleCost c;
+    c.solveUs = st.solveMicros;
+    c.iterations = st.iterations;
+    c.status = st.status;
+    return c;
+  }
+
+ private:
+  static dynamics::IntegratorSettings integratorAt(double dt) {
+    dynamics::IntegratorSettings is;
+    is.sampleTime = dt;
+    return is;
+  }
+  static LpControllerSettings settings(int order, const std::string& solver, bool warm,
+                                       const std::string& formulation, double umax) {
+    LpControllerSettings s;
+    s.weights = Eigen::VectorXd::Ones(order);
+    s.uLower = Eigen::VectorXd::Constant(1, -umax);
+    s.uUpper = Eigen::VectorXd::Constant(1, umax);
+    s.xLower = Eigen::VectorXd::Constant(order, -kStateBound);
+    s.xUpper = Eigen::VectorXd::Constant(order, kStateBound);
+    s.formulation = lp::parseTrackingFormulation(formulation);
+    s.solver = solver;
+    s.warmStart = warm;
+    return s;
+  }
+
+  dynamics::IntegratorChain plant_;
+  trajectories::SinusoidStack ref_;
+  LpController controller_;
+  double dt_;
+  Eigen::VectorXd xd_, u_;
+  dynamics::LinearModel model_;
+  double maxErrorX1_ = 0.0;
+};
+
+}  // namespace
+
+ReplayCosts timeChainClosedLoops(int order, const std::string& solver, bool warm, int samples,
+                                 const std::string& formulation, double umax, double dt, int replays,
+                                 double* maxTrackingErrorX1) {
   if (samples < 1)
     throw std::invalid_argument("samples must be >= 1, got " + std::to_string(samples));
-  dynamics::IntegratorSettings is;
-  is.sampleTime = dt;
-  dynamics::IntegratorChain plant(order, is);
-  trajectories::SinusoidStack ref(trajectories::Sinusoid(kAmplitude, 1.0), order);
+  if (replays < 1)
+    throw std::invalid_argument("replays must be >= 1, got " + std::to_string(replays));
+  int run = 0;
+  double error = 0.0;
+  ReplayCosts c = replayLoop(
+      samples, replays,
+      [&] {
+        ++run;
+        return std::make_unique<ChainClosedLoop>(order, solver, warm, formulation, umax, dt);
+      },
+      [](ChainClosedLoop&, int) {},
+      [&](ChainClosedLoop& loop, int k) {
+        const SampleCost s = loop.sample();
+        if (run == 1 && k == samples) error = loop.maxTrackingErrorX1();
+        return s;
+      });
+  if (maxTrackingErrorX1 != nullptr) *maxTrackingErrorX1 = error;
+  return c;
+}
 
-  LpControllerSettings s;
-  s.weights = Eigen::VectorXd::Ones(order);
-  s.uLower = Eigen::VectorXd::Constant(1, -umax);
-  s.uUpper = Eigen::VectorXd::Constant(1, umax);
-  s.xLower = Eigen::VectorXd::Constant(order, -kStateBound);
-  s.xUpper = Eigen::VectorXd::Constant(order, kStateBound);
-  s.formulation = lp::parseTrackingFormulation(formulation);
-  s.solver = solver;
-  s.warmStart = warm;
-  LpController controller(s, order, 1);
-
+ChainTiming timeChainClosedLoop(int order, const std::string& solver, bool warm, int samples,
+                                const std::string& formulation, double umax, double dt) {
   ChainTiming out;
   out.order = order;
   out.solver = solver;
   out.warm = warm;
-  out.solveMicros.reserve(samples);
-  out.iterations.reserve(samples);
-
-  Eigen::VectorXd xd, u;
-  ref.evaluate(0.0, &xd);
-  plant.reset(xd, 0.0);
-  dynamics::LinearModel model;
-  for (int k = 0; k <= samples; ++k) {
-    const double t = plant.time();
-    ref.evaluate(t, &xd);
-    out.maxTrackingErrorX1 = std::max(out.maxTrackingErrorX1, std::abs(plant.state()[0] - xd[0]));
-    plant.model(&model);
-    ControlInput in;
-    in.t = t;
-    in.x = &plant.state();
-    in.xd = &xd;
-    in.xdNext = &xd;  // the study uses the report's target x_d(k)
-    in.model = &model;
-    in.dt = dt;
-    const ControlStats st = controller.control(in, &u);
-    if (st.status != lp::Status::kOptimal) ++out.nonOptimal;
-    if (k > 0) {
-      out.solveMicros.push_back(st.solveMicros);
-      out.iterations.push_back(st.iterations);
-    }
-    if (k < samples) plant.step(u);
-  }
-  out.numCols = controller.trackingLp()->numCols();
-  out.numRows = controller.trackingLp()->numRows();
+  const ReplayCosts c =
+      timeChainClosedLoops(order, solver, warm, samples, formulation, umax, dt, 1, &out.maxTrackingErrorX1);
+  out.numCols = c.numCols;
+  out.numRows = c.numRows;
+  out.solveMicros = c.solveUs;
+  out.iterations = c.iterations;
+  out.nonOptimal = c.nonOptimal;
   return out;
 }
-
-HorizonReplayTiming replayHorizonTrace(const HorizonTrace& tr, const std::string& solver, bool warm) {
-  lp::HorizonLp lp(tr.spec, lp::makeSolver(solver));
-  lp.setWarmStart(warm);
-  HorizonReplayTiming out;
-  out.numCols = lp.numCols();
-  out.numRows = lp.numRows();
-  Eigen::VectorXd u;
-  for (std::size_t k = 0; k < tr.x.size(); ++k) {
-    if (tr.phi[k].size() > 0) lp.setPhi(tr.phi[k]);
-    if (tr.factored) lp.setInputMap(tr.model[k]);
-    else lp.setDelta(tr.model[k]);
-    if (tr.constrained) lp.setConstraintMatrix(tr.G[k]);
-    lp::HorizonSample sample;
-    sample.x = &tr.x[k];
-    sample.targets = &tr.targets[k];
-    sample.c = &tr.c[k];
-    if (tr.constrained) sample.h = &tr.h[k];
-    const lp::HorizonSolution r = lp.solve(sample, &u);
-    if (r.status != lp::Status::kOptimal) ++out.nonOptimal;
-    if (k > 0) {
-      out.solveMicros.push_back(r.solveMicros + r.loadMicros);
-      out.iterations.push_back(r.iterations);
-    }
-  }
-  return out;
-}
-
-namespace {
 
 // The scenario's closed loop under the horizon LP (in-house simplex), its LPs recorded.
-HorizonTrace recordStudyTrace(const RuntimeStudyOptions& o, long order, long horizon) {
+HorizonTrace recordStudyTrace(const RuntimeStudyOptions& o, long order, long horizon, const OptionMap& extra,
+                              RunResult* run) {
   OptionMap options{{"horizon", std::to_string(horizon)},
                     {"dt", numberText(o.dt)},
                     {"duration", numberText(static_cast<double>(o.samples) * o.dt)},
@@ -179,21 +207,31 @@ HorizonTrace recordStudyTrace(const RuntimeStudyOptions& o, long order, long hor
   // At H = 1 a given horizon option makes the horizon LP run: the one-step LP (Euler at dt) in
   // the horizon form, so that it can be recorded and replayed.
   if (horizon == 1) options["discretization"] = "euler";
-  return recordHorizonTrace(o.scenario, options);
+  for (const auto& [name, value] : extra) options[name] = value;
+  return recordHorizonTrace(o.scenario, options, run);
+}
+
+namespace {
+
+// One row of the CSV before the ratios are known.
+struct StudyRow {
+  SolverSummary s;
+  int numCols = 0, numRows = 0, nonOptimal = 0;
+};
+
+std::string ratioText(double r) {
+  if (std::isnan(r)) return "";
+  std::ostringstream o;
+  o << std::setprecision(6) << r;
+  return o.str();
 }
 
 }  // namespace
 
 int runRuntimeStudy(const RuntimeStudyOptions& options, ProgressBar* progress) {
   checkRuntimeStudyOptions(options);
-#if defined(__GLIBC__)
-  // Allocator set for a long-running process (no trimming, no mmap for big blocks): GLPK's time
-  // depends on it (shared/simplex-notes.md) and every solver is timed in its best configuration,
-  // as in bench/bench_tracking.cpp. Only this command's process is affected.
-  mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
-  mallopt(M_TOP_PAD, 64 * 1024 * 1024);
-  mallopt(M_MMAP_THRESHOLD, 512 * 1024 * 1024);
-#endif
+  // Only this command's process is affected; every solver is timed in its best configuration.
+  setAllocatorForTiming();
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(options.outDir, ec);
@@ -202,30 +240,41 @@ int runRuntimeStudy(const RuntimeStudyOptions& options, ProgressBar* progress) {
                              "'" + (ec ? ": " + ec.message() : std::string()));
 
   std::ostringstream csv;
-  csv << "order,N,M,solver,warm,median_us,p99_us,max_us,mean_iterations,scenario,horizon\n";
+  csv << "order,N,M,solver,warm,median_us,p99_us,max_us,mean_iterations,scenario,horizon,replays,"
+         "timed_samples,median_ratio,p99_ratio\n";
   csv << std::setprecision(6);  // timings: 6 significant digits are far below their noise
   int failedConfigurations = 0;
-  auto write = [&](long order, int numCols, int numRows, const std::string& solver, bool warm,
-                   const std::vector<double>& micros, const std::vector<int>& iterations,
-                   int nonOptimal, long horizon) {
-    const double meanIt = std::accumulate(iterations.begin(), iterations.end(), 0.0) /
-                          static_cast<double>(iterations.size());
-    const double median = quantile(micros, 0.5);
-    const double p99 = quantile(micros, 0.99);
-    const double mx = quantile(micros, 1.0);
-    csv << order << ',' << numCols << ',' << numRows << ',' << solver << ',' << (warm ? 1 : 0) << ','
-        << median << ',' << p99 << ',' << mx << ',' << meanIt << ',' << options.scenario << ','
-        << horizon << '\n';
-    std::ostream& log = progress != nullptr && progress->enabled() ? progress->lines() : std::clog;
-    std::ostream& warn = progress != nullptr && progress->enabled() ? progress->lines() : std::cerr;
-    log << "runtime-study: " << options.scenario << " H " << horizon << " order " << order
-              << " " << solver << " " << (warm ? "warm" : "cold") << ": median " << median
-              << " us, p99 " << p99 << " us, max " << mx << " us, mean iterations " << meanIt << "\n";
-    if (nonOptimal > 0) {
+  std::ostream& log = progress != nullptr && progress->enabled() ? progress->lines() : std::clog;
+  std::ostream& warn = progress != nullptr && progress->enabled() ? progress->lines() : std::cerr;
+  auto measured = [&](long order, long horizon, const StudyRow& row) {
+    const ReplaySummary& m = row.s.summary;
+    log << "runtime-study: " << options.scenario << " H " << horizon << " order " << order << " "
+        << row.s.solver << " " << (row.s.warm ? "warm" : "cold") << ": median " << m.medianUs << " us, p99 "
+        << m.p99Us << " us, max " << m.maxUs << " us, mean iterations " << m.meanIterations << "\n";
+    if (row.nonOptimal > 0) {
       ++failedConfigurations;
-      warn << "runtime-study: " << options.scenario << ", horizon " << horizon << ", order "
-                << order << ", solver " << solver << ", " << (warm ? "warm" : "cold") << ": "
-                << nonOptimal << " samples whose LP did not end optimal\n";
+      warn << "runtime-study: " << options.scenario << ", horizon " << horizon << ", order " << order
+           << ", solver " << row.s.solver << ", " << (row.s.warm ? "warm" : "cold") << ": " << row.nonOptimal
+           << " samples whose LP did not end optimal\n";
+    }
+    if (progress != nullptr) progress->add();
+  };
+  // The configuration's rows, with the ratios of each to the faster reference of the same start.
+  auto write = [&](long order, long horizon, const std::vector<StudyRow>& rows) {
+    std::vector<SolverSummary> all;
+    for (const StudyRow& r : rows) all.push_back(r.s);
+    for (const StudyRow& r : rows) {
+      const ReplaySummary& m = r.s.summary;
+      const ReferenceRatios q = ratiosToFasterReference(m, r.s.warm, all);
+      csv << order << ',' << r.numCols << ',' << r.numRows << ',' << r.s.solver << ',' << (r.s.warm ? 1 : 0)
+          << ',' << m.medianUs << ',' << m.p99Us << ',' << m.maxUs << ',' << m.meanIterations << ','
+          << options.scenario << ',' << horizon << ',' << m.replays << ',' << m.samples << ','
+          << ratioText(q.median) << ',' << ratioText(q.p99) << '\n';
+      if (r.s.solver == "simplex" && !std::isnan(q.median))
+        log << "runtime-study: " << options.scenario << " H " << horizon << " order " << order << " "
+            << (r.s.warm ? "warm" : "cold") << ": simplex / faster of GLPK and CLP: median " << ratioText(q.median)
+            << "x, p99 " << ratioText(q.p99) << "x (" << m.samples << " samples, minimum of " << m.replays
+            << " runs)\n";
     }
   };
   const ScenarioDescriptor& scenario = *findScenario(options.scenario);
@@ -234,31 +283,31 @@ int runRuntimeStudy(const RuntimeStudyOptions& options, ProgressBar* progress) {
       std::any_of(specs.begin(), specs.end(), [](const OptionSpec& s) { return s.name == "order"; });
   // Scenarios without --order: one pass (the order column is the plant's n).
   const std::vector<long> orders = hasOrder ? options.orders : std::vector<long>{0};
+  const int replays = static_cast<int>(options.replays);
   if (progress != nullptr)
     progress->setTotal(static_cast<long>(options.horizons.size() * orders.size() * options.solvers.size() * 2));
   for (const long horizon : options.horizons)
     for (const long order : orders) {
-      if (options.scenario == "chain" && horizon == 1) {
-        for (const std::string& solver : options.solvers)
-          for (bool warm : {true, false}) {
-            const ChainTiming r = timeChainClosedLoop(static_cast<int>(order), solver, warm,
-                                                      static_cast<int>(options.samples),
-                                                      options.formulation, options.umax, options.dt);
-            write(order, r.numCols, r.numRows, solver, warm, r.solveMicros, r.iterations,
-                  r.nonOptimal, horizon);
-            if (progress != nullptr) progress->add();
-          }
-        continue;
-      }
-      const HorizonTrace trace = recordStudyTrace(options, order, horizon);
-      const long n = trace.spec.weights.size();
+      std::vector<StudyRow> rows;
+      const bool chainLoop = options.scenario == "chain" && horizon == 1;
+      HorizonTrace trace;
+      if (!chainLoop) trace = recordStudyTrace(options, order, horizon);
+      const long n = chainLoop ? order : static_cast<long>(trace.spec.weights.size());
       for (const std::string& solver : options.solvers)
         for (bool warm : {true, false}) {
-          const HorizonReplayTiming r = replayHorizonTrace(trace, solver, warm);
-          write(n, r.numCols, r.numRows, solver, warm, r.solveMicros, r.iterations, r.nonOptimal,
-                horizon);
-          if (progress != nullptr) progress->add();
+          const ReplayCosts c =
+              chainLoop ? timeChainClosedLoops(static_cast<int>(order), solver, warm, static_cast<int>(options.samples),
+                                               options.formulation, options.umax, options.dt, replays)
+                        : replayHorizonTrace(trace, solver, warm, replays);
+          StudyRow row;
+          row.s = {solver, warm, summarizeReplay(c)};
+          row.numCols = c.numCols;
+          row.numRows = c.numRows;
+          row.nonOptimal = c.nonOptimal;
+          measured(n, horizon, row);
+          rows.push_back(row);
         }
+      write(n, horizon, rows);
     }
 
   const fs::path path = fs::path(options.outDir) / "runtime_study.csv";

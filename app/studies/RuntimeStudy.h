@@ -1,8 +1,9 @@
 // app::runRuntimeStudy — the report's runtime figure, extended: for each chain order and solver,
-// run the chain closed loop (LP controller, 1 ms samples) and time every per-sample LP solve, warm
+// time every per-sample LP solve of the chain's closed loop (LP controller, 1 ms samples), warm
 // (basis kept across samples) and cold (fresh problem every sample, as the report did).
 // Writes OUT_DIR/runtime_study.csv with columns
-//   order, N, M, solver, warm, median_us, p99_us, max_us, mean_iterations, scenario, horizon
+//   order, N, M, solver, warm, median_us, p99_us, max_us, mean_iterations, scenario, horizon,
+//   replays, timed_samples, median_ratio, p99_ratio
 //
 // --scenario NAME (default chain) and --horizons LIST (default 1) (issue 10): for the chain at
 // horizon 1 each solver runs its own closed loop as before (the one-step LP; every solver applies
@@ -14,17 +15,25 @@
 // replays that trace: all solve the same sequence of LPs. order is then the plant's n.
 // (temporary name + rename, so a failed study leaves no partial file).
 //
-// Measurement: the chain starts on the reference (x(0) = x_d(0)); samples + 1 closed-loop samples
-// are run and sample 0 is left out of the statistics for both modes (it is the one solve from the
-// slack basis a warm run also needs). Warm time = the solver's solve call; cold time = loading the
-// fresh problem into the solver + solving it from the slack basis (the report's per-sample cost).
-// warm is written as 1 (warm) or 0 (cold). N and M are those of the chosen formulation. glibc's
-// allocator is set for a long-running process first (GLPK's timings depend on it).
+// Measurement (issue 20): the method of bench/bench_horizon, one implementation
+// (app/studies/TraceReplay.h): every (solver, start) is run --replays R times (a replay of the
+// trace through a fresh LP; the chain at H = 1: its closed loop again, the same LPs), sample 0
+// (the one solve from the slack basis a warm run also needs) untimed, a sample's time is its
+// minimum over the R runs, and the statistics are over samples 1..samples. Warm time = the
+// solver's solve call; cold time = loading the fresh problem into the solver + solving it from the
+// slack basis (the report's per-sample cost); the LP's data update is in neither.
+// warm is written as 1 (warm) or 0 (cold). N and M are those of the chosen formulation.
+// replays = R, timed_samples = the samples the statistics are over; median_ratio and p99_ratio =
+// the row's median_us (p99_us) over the smallest median_us (p99_us) of GLPK and CLP with the same
+// start in the same (scenario, horizon, order) (app::ratiosToFasterReference; empty when neither
+// was run). glibc's allocator is set for a long-running process first (app::setAllocatorForTiming).
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "app/cli/Options.h"
+#include "app/studies/TraceReplay.h"
 #include "lp/solver/Solver.h"
 
 namespace app {
@@ -35,6 +44,8 @@ inline constexpr long kMaxStudySamples = 1000000;
 // period; much longer samples make the LP data (x + dt x', growing with dt) leave the solvers'
 // finite range (measured: dt = 1e4 s LPs infeasible, 1e100 s rejected bounds, 1e308 s p = inf).
 inline constexpr double kMaxStudyDt = 1.0;
+// Largest --replays (runs of every configuration whose per-sample minimum is reported).
+inline constexpr long kMaxStudyReplays = 100;
 
 struct RuntimeStudyOptions {
   std::vector<long> orders;          // chain orders, each in 1..dynamics::IntegratorChain::kMaxOrder
@@ -50,11 +61,14 @@ struct RuntimeStudyOptions {
   // --umax is given (umaxGiven), and its own horizon unless --horizons is (horizonsGiven).
   bool umaxGiven = true;
   bool horizonsGiven = true;
+  // Runs per (order, solver, start): a sample's time is its minimum over them (issue 20),
+  // 1..kMaxStudyReplays.
+  long replays = 3;
 };
 
 // The study's checks of its options, the one place they are made (the command line only parses
 // the text): throws std::invalid_argument naming the option (--orders, --samples, --solvers,
-// --formulation, --umax, --dt, --out) and what was expected.
+// --formulation, --umax, --dt, --out, --replays) and what was expected.
 void checkRuntimeStudyOptions(const RuntimeStudyOptions& options);
 
 // Checks the options (checkRuntimeStudyOptions), then runs. Returns 0 on success, 3 when some LP
@@ -84,15 +98,22 @@ struct ChainTiming {
 ChainTiming timeChainClosedLoop(int order, const std::string& solver, bool warm, int samples,
                                 const std::string& formulation, double umax, double dt);
 
-// One solver's replay of a recorded horizon trace (sample 0 excluded from the times).
-struct HorizonReplayTiming {
-  int numCols = 0, numRows = 0;
-  std::vector<double> solveMicros;  // per timed sample, µs (cold: load included)
-  std::vector<int> iterations;
-  int nonOptimal = 0;               // all samples, sample 0 included
-};
+// The chain's closed loop of timeChainClosedLoop run `replays` (>= 1) times through app::replayLoop
+// (the LPs and pivots are the same in every run): per-sample minimum of the solve times, samples
+// 1..samples. maxTrackingErrorX1 (may be null): that of the first run. Throws as timeChainClosedLoop
+// and std::invalid_argument on replays < 1.
+ReplayCosts timeChainClosedLoops(int order, const std::string& solver, bool warm, int samples,
+                                 const std::string& formulation, double umax, double dt, int replays,
+                                 double* maxTrackingErrorX1 = nullptr);
+
+// The study's recording of (scenario, order, horizon) for o.samples + 1 samples (see above);
+// `extra` options (e.g. prediction-dt) are given to the scenario on top. bench_horizon records
+// its LPs with it too. run (may be null): the recorded run's result. Throws as
+// app::recordHorizonTrace.
 struct HorizonTrace;
-HorizonReplayTiming replayHorizonTrace(const HorizonTrace& trace, const std::string& solver, bool warm);
+struct RunResult;
+HorizonTrace recordStudyTrace(const RuntimeStudyOptions& o, long order, long horizon,
+                              const OptionMap& extra = {}, RunResult* run = nullptr);
 
 // Order statistic of v at quantile q in [0, 1] (nearest rank, so p = 1 is the maximum). v must be
 // non-empty (std::invalid_argument otherwise). Copies v.

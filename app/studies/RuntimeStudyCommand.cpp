@@ -43,6 +43,9 @@ std::vector<OptionSpec> runtimeStudyOptions() {
                       "prediction horizons, comma list of integers in 1.." + std::to_string(lp::kMaxHorizon) +
                           " (a --scenario other than chain: its own horizon unless given)"};
   horizons.valueName = "LIST";
+  OptionSpec replays{"replays", OptionKind::kInteger, "3", "",
+                     "runs of every order, solver and start; a sample's time is its minimum over them, 1.." +
+                         std::to_string(kMaxStudyReplays)};
   return {orders,
           samples,
           solvers,
@@ -55,6 +58,7 @@ std::vector<OptionSpec> runtimeStudyOptions() {
            "LP scenario whose closed loop is timed (other than chain or at H > 1: recorded once, "
            "replayed by every solver)"},
           horizons,
+          replays,
           {"plot", OptionKind::kFlag, "", "",
            "also write DIR/runtime_study.svg and .png: time per sample against N, per solver, warm and cold"},
           quietOption()};
@@ -72,6 +76,7 @@ int runRuntimeStudyCommand(const OptionMap& given, std::ostream& out, std::ostre
   o.outDir = v.text("out");
   o.scenario = v.text("scenario");
   o.horizons = v.integers("horizons");
+  o.replays = v.integer("replays");
   o.umaxGiven = v.given("umax");
   o.horizonsGiven = v.given("horizons");
   if (!o.horizonsGiven && o.scenario != "chain") {

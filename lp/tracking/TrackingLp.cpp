@@ -546,6 +546,7 @@ TrackingLpSpec TrackingLp::spec() const {
   return s;
 }
 Solver& TrackingLp::solver() { return *impl_->solver; }
+const Solver& TrackingLp::solver() const { return *impl_->solver; }
 
 void TrackingLp::setDelta(const Eigen::SparseMatrix<double>& delta) {
   const Impl& d = *impl_;

@@ -206,6 +206,7 @@ class TrackingLp {
   // needs to pose the same LPs, e.g. to replay recorded samples through another solver).
   TrackingLpSpec spec() const;
   Solver& solver();
+  const Solver& solver() const;
 
  private:
   struct Impl;

@@ -160,6 +160,7 @@ const std::map<std::string, std::map<std::string, std::vector<BadValue>>>& perOp
        {{"dt", {{"1e308", "beyond the study's range"}, {"0", "zero"}, {"-1", "negative"}}},
         {"umax", {{"0", "zero"}, {"-1", "negative"}}},
         {"samples", {{"0", "below 1"}, {"1000001", "above the maximum"}}},
+        {"replays", {{"0", "below 1"}, {"101", "above the maximum"}}},
         {"orders", {{"0,50", "order 0"}, {"1001", "above 1000"}}}}},
   };
   return table;

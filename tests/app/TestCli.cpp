@@ -333,7 +333,9 @@ TEST(CliRuntimeStudy, WritesTheDocumentedCsv) {
   ASSERT_FALSE(rows.empty());
   std::string header;
   for (const auto& c : rows[0]) header += (header.empty() ? "" : ",") + c;
-  EXPECT_EQ(header, "order,N,M,solver,warm,median_us,p99_us,max_us,mean_iterations,scenario,horizon");
+  EXPECT_EQ(header,
+            "order,N,M,solver,warm,median_us,p99_us,max_us,mean_iterations,scenario,horizon,replays,timed_samples,"
+            "median_ratio,p99_ratio");
   EXPECT_EQ(rows.size(), 1u + 2 * 2 * 2);  // orders × solvers × {warm, cold}
   for (std::size_t k = 1; k < rows.size(); ++k) {
     EXPECT_EQ(rows[k][9], "chain");

@@ -44,12 +44,16 @@ TEST(RuntimeStudy, WritesOneRowPerOrderSolverAndStart) {
   ASSERT_TRUE(f.good());
   std::string line;
   std::getline(f, line);
-  EXPECT_EQ(line, "order,N,M,solver,warm,median_us,p99_us,max_us,mean_iterations,scenario,horizon");
+  EXPECT_EQ(line,
+            "order,N,M,solver,warm,median_us,p99_us,max_us,mean_iterations,scenario,horizon,replays,timed_samples,"
+            "median_ratio,p99_ratio");
   int rows = 0, coldSlower = 0;
   double warmMedian = 0.0;
   while (std::getline(f, line)) {
     const auto c = splitCsv(line);
-    ASSERT_EQ(c.size(), 11u) << line;
+    ASSERT_EQ(c.size(), 15u) << line;
+    EXPECT_EQ(c[11], "3") << line;   // default --replays
+    EXPECT_EQ(c[12], "25") << line;  // samples 1..25
     EXPECT_EQ(c[9], "chain") << line;
     EXPECT_EQ(c[10], "1") << line;
     const int n = std::stoi(c[0]);
