@@ -21,8 +21,9 @@
 // (the one solve from the slack basis a warm run also needs) untimed, a sample's time is its
 // minimum over the R runs, and the statistics are over samples 1..samples. Warm time = the
 // solver's solve call; cold time = loading the fresh problem into the solver + solving it from the
-// slack basis (the report's per-sample cost); the LP's data update is in neither.
-// warm is written as 1 (warm) or 0 (cold). N and M are those of the chosen formulation.
+// slack basis (the report's per-sample cost); the LP's data update is in neither. The chain starts
+// on the reference (x(0) = x_d(0)). warm is written as 1 (warm) or 0 (cold). N and M are those of
+// the chosen formulation.
 // replays = R, timed_samples = the samples the statistics are over; median_ratio and p99_ratio =
 // the row's median_us (p99_us) over the smallest median_us (p99_us) of GLPK and CLP with the same
 // start in the same (scenario, horizon, order) (app::ratiosToFasterReference; empty when neither
