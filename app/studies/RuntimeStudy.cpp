@@ -244,7 +244,9 @@ int runRuntimeStudy(const RuntimeStudyOptions& options, ProgressBar* progress) {
          "timed_samples,median_ratio,p99_ratio\n";
   csv << std::setprecision(6);  // timings: 6 significant digits are far below their noise
   int failedConfigurations = 0;
-  std::ostream& log = progress != nullptr && progress->enabled() ? progress->lines() : std::clog;
+  // The per-configuration lines go to the bar's stream (stderr on the command line, the caller's
+  // capture under lpctl report) even when it draws no bar; the warnings to stderr unless drawn.
+  std::ostream& log = progress != nullptr ? progress->lines() : std::clog;
   std::ostream& warn = progress != nullptr && progress->enabled() ? progress->lines() : std::cerr;
   auto measured = [&](long order, long horizon, const StudyRow& row) {
     const ReplaySummary& m = row.s.summary;
