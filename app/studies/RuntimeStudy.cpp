@@ -275,8 +275,8 @@ int runRuntimeStudy(const RuntimeStudyOptions& options, ProgressBar* progress) {
       if (r.s.solver == "simplex" && !std::isnan(q.median))
         log << "runtime-study: " << options.scenario << " H " << horizon << " order " << order << " "
             << (r.s.warm ? "warm" : "cold") << ": simplex / faster of GLPK and CLP: median " << ratioText(q.median)
-            << "x, p99 " << ratioText(q.p99) << "x (" << m.samples << " samples, minimum of " << m.replays
-            << " runs)\n";
+            << "x, p99 " << ratioText(q.p99) << "x (" << m.samples << " samples, per-sample minimum over replays "
+            << m.replays << ")\n";
     }
   };
   const ScenarioDescriptor& scenario = *findScenario(options.scenario);
