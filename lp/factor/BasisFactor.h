@@ -61,6 +61,9 @@ class BasisFactor {
   // Room for fill-in beyond a column's or row's length (8 let mass-offset H = 50 reallocate
   // inside a control sample).
   static constexpr int kReserveSlack = 32;
+  // Up to this many rows (every control LP so far: at most 400) the reserve is the worst case
+  // instead (setup()), so no factorisation allocates: 40 m^2 bytes, 6.4 MB at 400 rows.
+  static constexpr int kWorstCaseRows = 512;
 
   // Factorises the basis. Returns the rank found. When rank < m, singularPositions() and
   // unpivotedRows() (equal lengths, m − rank) name the dependent positions and free rows.

@@ -58,8 +58,15 @@ void BasisFactor::setup(int numRows, int maxColumnLength, int maxRowLength) {
   colRows_.resize(m_);
   colVals_.resize(m_);
   rowPositions_.resize(m_);
-  const std::size_t colCap = std::min(std::max(maxColumnLength, 1), kReserveCap) + kReserveSlack;
-  const std::size_t rowCap = std::min(std::max(maxRowLength, 1), kReserveCap) + kReserveSlack;
+  // A control LP (m <= kWorstCaseRows) gets the worst case, which no basis can exceed: an active
+  // column or row has at most m entries, L and U at most m(m-1)/2 each. A heuristic bound let a
+  // factorisation reallocate whenever a new basis first filled in more than any before it
+  // (chain-long, m = 200: rows of 161 entries, U past 16m, at samples 727, 1491, ... 4745 of 5 s).
+  const bool worstCase = m_ <= kWorstCaseRows;
+  const std::size_t colCap =
+      worstCase ? m_ : std::min(std::max(maxColumnLength, 1), kReserveCap) + kReserveSlack;
+  const std::size_t rowCap =
+      worstCase ? m_ : std::min(std::max(maxRowLength, 1), kReserveCap) + kReserveSlack;
   for (int k = 0; k < m_; ++k) {
     reserveTouched(colRows_[k], colCap);
     reserveTouched(colVals_[k], colCap);
@@ -68,7 +75,8 @@ void BasisFactor::setup(int numRows, int maxColumnLength, int maxRowLength) {
   // L and U entries. The U rows are built in tmpU* and swapped into ur* at the end of every
   // factorisation, so both buffers of each pair alternate and both get the capacity (reserving
   // only tmpU* let mass-offset H = 50 reallocate inside a control sample).
-  const std::size_t luEntries = static_cast<std::size_t>(m_) * 8;
+  const std::size_t m = static_cast<std::size_t>(m_);
+  const std::size_t luEntries = worstCase ? std::max(8 * m, m * (m - 1) / 2) : 8 * m;
   for (auto* v : {&lRow_, &tmpUPos_, &urPos_, &ucRow_}) reserveTouched(*v, luEntries);
   for (auto* v : {&lVal_, &tmpUVal_, &urVal_, &ucVal_}) reserveTouched(*v, luEntries);
   reserveTouched(tmpUStart_, m_ + 1);
@@ -79,6 +87,9 @@ void BasisFactor::setup(int numRows, int maxColumnLength, int maxRowLength) {
   reserveTouched(lSteps_, m_);
   reserveTouched(pivotPos_, m_);
   reserveTouched(diag_, m_);
+  reserveTouched(invDiag_, m_);
+  reserveTouched(singularPos_, m_);
+  reserveTouched(unpivotedRows_, m_);
   reserveTouched(lStart_, m_ + 1);
   reserveTouched(ucStart_, m_ + 1);
   reserveTouched(urStart_, m_ + 1);
