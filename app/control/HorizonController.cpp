@@ -20,6 +20,7 @@ struct HorizonController::Impl {
   double dtPred = 0.0;               // s
   Eigen::VectorXd aValues;           // A's values the discretisation was made from
   lp::DiscreteModel unit;            // Φ and Γ (as delta, the discretisation of B = I)
+  lp::Discretizer discretizer;       // re-discretises a changed A without allocating
   Eigen::MatrixXd delta, inputMap, G, targets;
   Eigen::VectorXd c, h, xd;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
@@ -28,8 +29,7 @@ struct HorizonController::Impl {
   bool phiChanged = false;
 
   void discretizeUnit(const dynamics::LinearModel& m) {
-    lp::discretize(s.discretization, m.A, Eigen::MatrixXd::Identity(n, n), Eigen::VectorXd(), dtPred,
-                   &unit);
+    discretizer.discretizeUnit(s.discretization, m.A, dtPred, &unit);  // held storage
     aValues = Eigen::Map<const Eigen::VectorXd>(m.A.valuePtr(), m.A.nonZeros());
   }
   bool aChanged(const dynamics::LinearModel& m) const {

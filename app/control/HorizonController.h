@@ -4,8 +4,9 @@
 // horizon: the arm is relinearised every sample) it forms the prediction model over one
 // prediction step Δt_pred (--prediction-dt, default the sample time dt) with --discretization
 // (euler | zoh: lp::discretize), x̂(j+1) = Φ x̂(j) + Δ u(j) + c, with Φ and Γ = ∫₀^Δt_pred e^{Aτ} dτ
-// computed once (A is constant for every plant so far; a changed A is re-discretised, which
-// allocates) and Δ = Γ B, c = Γ g per sample. The targets are the reference at the predicted
+// computed once (A is constant for the relinearised models; a changed A, a robot's Taylor
+// model, is re-discretised every sample in held storage: lp::Discretizer) and Δ = Γ B, c = Γ g
+// per sample. The targets are the reference at the predicted
 // states' times, t(j) = x_d(t_k + (j − 1 + δ)·Δt_pred), j = 1..H (δ = 0 for --reference-at k,
 // 1 for k+1), and G x̂(j) ≤ h (StateConstraints, e.g. the arm's wall) is evaluated at x(k). The
 // LP's first input u(0) is applied; its tie-break is HorizonLp's (least |u(0)| among optima).

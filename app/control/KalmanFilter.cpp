@@ -171,12 +171,10 @@ void KalmanFilter::useModel(dynamics::LinearModel* model) {
     if (!s_.timeVarying)
       throw std::logic_error("KalmanFilter: the plant's A changed; the steady-state filter assumes a constant A");
     // A robot's Taylor model (issue 19): A changes with the state, so Φ and Γ are discretised
-    // anew (this allocates; the relinearised models keep A constant and never get here).
-    lp::DiscreteModel unit;
-    lp::discretize(lp::Discretization::kZeroOrderHold, model->A, MatrixXd::Identity(n, n), Eigen::VectorXd(),
-                   s_.dt, &unit);
-    phi_ = unit.phi;
-    gamma_ = unit.delta;
+    // anew, in held storage (the relinearised models keep A constant and never get here).
+    discretizer_.discretizeUnit(lp::Discretization::kZeroOrderHold, model->A, s_.dt, &unit_);
+    phi_ = unit_.phi;
+    gamma_ = unit_.delta;
     F_.topLeftCorner(n, n) = phi_;
     aValues_ = Eigen::Map<const Eigen::VectorXd>(model->A.valuePtr(), model->A.nonZeros());
   }

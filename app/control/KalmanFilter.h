@@ -15,7 +15,7 @@
 // (the arm: PlantShape::factoredInputs; robots: PlantShape::stateDependentModel), whose covariance
 // is propagated every sample with the model at x̂ (P starts at the steady-state P of the model at
 // the start); a time-varying filter also follows a changing A (a robot's Taylor model: Φ and Γ
-// discretised anew in useModel(), which then allocates).
+// discretised anew in useModel(), in held storage: lp::Discretizer).
 //
 // Per sample k (app/run/ClosedLoop.h):
 //   correct(y(k))        x̂(k|k) = x̂(k|k−1) + L (y − x̂_{1..p}(k|k−1)), d̂ likewise;
@@ -30,6 +30,7 @@
 #include <Eigen/Dense>
 
 #include "dynamics/Plant.h"
+#include "lp/tracking/Discretization.h"
 
 namespace app {
 
@@ -84,6 +85,8 @@ class KalmanFilter {
   Eigen::MatrixXd P_, steadyP_, Q_, R_, gain_, steadyGain_;  // P a priori (m × m), L (m × p)
   Eigen::MatrixXd F_, FP_, S_, gainT_;  // time-varying work: F (m × m), F P, C P Cᵀ + R, Lᵀ
   Eigen::LLT<Eigen::MatrixXd> llt_;
+  lp::Discretizer discretizer_;  // a changing A (useModel)
+  lp::DiscreteModel unit_;       // its Φ and Γ
   Eigen::VectorXd x_, d_, xNext_, innovation_, gu_;
 };
 

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <Eigen/LU>
 #include <unsupported/Eigen/MatrixFunctions>
 
 namespace lp {
@@ -100,6 +101,145 @@ void discretize(Discretization method, const Eigen::SparseMatrix<double>& A,
   out->phi = E.topLeftCorner(n, n);
   out->delta = E.block(0, n, n, r);
   out->c = E.block(0, n + r, n, 1);
+}
+
+void Discretizer::discretizeUnit(Discretization method, const Eigen::SparseMatrix<double>& A, double dt,
+                                 DiscreteModel* out) {
+  const Eigen::Index n = A.rows();
+  if (identity_.rows() != n || identity_.cols() != n) identity_.setIdentity(n, n);
+  discretize(method, A, identity_, noG_, dt, out);
+}
+
+void Discretizer::discretize(Discretization method, const Eigen::SparseMatrix<double>& A,
+                             const Eigen::MatrixXd& B, const Eigen::VectorXd& g, double dt,
+                             DiscreteModel* out) {
+  const Eigen::Index n = A.rows(), r = B.cols(), N = n + r + 1;
+  if (method == Discretization::kEuler || N >= kSparseSeriesMinSize)
+    return lp::discretize(method, A, B, g, dt, out);  // Euler allocates nothing either
+  checkInputs(A, B, g, dt);
+  // As lp::discretize, each expression evaluated the same way into held storage.
+  M_.setZero(N, N);
+  dense_ = A;
+  M_.topLeftCorner(n, n) = dense_ * dt;
+  M_.block(0, n, n, r) = B * dt;
+  if (g.size() == n) M_.block(0, n + r, n, 1) = g * dt;
+  if (!nilpotentSeries()) exp();
+  out->phi = E_.topLeftCorner(n, n);
+  out->delta = E_.block(0, n, n, r);
+  out->c = E_.block(0, n + r, n, 1);
+}
+
+// nilpotentSeries(M, N) above on the dense M_, the sum in E_.
+bool Discretizer::nilpotentSeries() {
+  const Eigen::Index N = M_.rows();
+  E_.setIdentity(N, N);
+  term_.setIdentity(N, N);
+  for (Eigen::Index k = 1; k <= N; ++k) {
+    product_.noalias() = term_ * M_;  // (term * M) is evaluated into a temporary as this
+    term_ = product_ / static_cast<double>(k);
+    if ((term_.array() == 0.0).all()) return true;
+    E_ += term_;
+  }
+  return false;
+}
+
+// Eigen 3.4's matrix_exp_compute and matrix_exp_computeUV<MatrixXd, double>
+// (unsupported/Eigen/src/MatrixFunctions/MatrixExponential.h): (V + U)(V − U)⁻¹ of the Padé
+// approximant chosen by the l1 norm, squared back after scaling by 2^-s.
+void Discretizer::exp() {
+  const Eigen::MatrixXd& arg = M_;
+  const double l1norm = arg.cwiseAbs().colwise().sum().maxCoeff();
+  int squarings = 0;
+  if (l1norm < 1.495585217958292e-002) {
+    pade3(arg);
+  } else if (l1norm < 2.539398330063230e-001) {
+    pade5(arg);
+  } else if (l1norm < 9.504178996162932e-001) {
+    pade7(arg);
+  } else if (l1norm < 2.097847961257068e+000) {
+    pade9(arg);
+  } else {
+    const double maxnorm = 5.371920351148152;
+    std::frexp(l1norm / maxnorm, &squarings);
+    if (squarings < 0) squarings = 0;
+    const int s = squarings;
+    scaled_ = arg.unaryExpr([s](double x) { return std::ldexp(x, -s); });
+    pade13(scaled_);
+  }
+  numer_ = U_ + V_;
+  denom_ = -U_ + V_;
+  lu_.compute(denom_);
+  E_ = lu_.solve(numer_);
+  for (int i = 0; i < squarings; i++) {
+    product_.noalias() = E_ * E_;  // Eigen's result *= result, through the same temporary
+    E_ = product_;
+  }
+}
+
+namespace {
+using Identity = Eigen::MatrixXd;
+}  // namespace
+
+void Discretizer::pade3(const Eigen::MatrixXd& A) {
+  const double b[] = {120.L, 60.L, 12.L, 1.L};
+  const auto I = Identity::Identity(A.rows(), A.cols());
+  A2_.noalias() = A * A;
+  tmp_ = b[3] * A2_ + b[1] * I;
+  U_.noalias() = A * tmp_;
+  V_ = b[2] * A2_ + b[0] * I;
+}
+
+void Discretizer::pade5(const Eigen::MatrixXd& A) {
+  const double b[] = {30240.L, 15120.L, 3360.L, 420.L, 30.L, 1.L};
+  const auto I = Identity::Identity(A.rows(), A.cols());
+  A2_.noalias() = A * A;
+  A4_.noalias() = A2_ * A2_;
+  tmp_ = b[5] * A4_ + b[3] * A2_ + b[1] * I;
+  U_.noalias() = A * tmp_;
+  V_ = b[4] * A4_ + b[2] * A2_ + b[0] * I;
+}
+
+void Discretizer::pade7(const Eigen::MatrixXd& A) {
+  const double b[] = {17297280.L, 8648640.L, 1995840.L, 277200.L, 25200.L, 1512.L, 56.L, 1.L};
+  const auto I = Identity::Identity(A.rows(), A.cols());
+  A2_.noalias() = A * A;
+  A4_.noalias() = A2_ * A2_;
+  A6_.noalias() = A4_ * A2_;
+  tmp_ = b[7] * A6_ + b[5] * A4_ + b[3] * A2_ + b[1] * I;
+  U_.noalias() = A * tmp_;
+  V_ = b[6] * A6_ + b[4] * A4_ + b[2] * A2_ + b[0] * I;
+}
+
+void Discretizer::pade9(const Eigen::MatrixXd& A) {
+  const double b[] = {17643225600.L, 8821612800.L, 2075673600.L, 302702400.L, 30270240.L,
+                      2162160.L,     110880.L,     3960.L,       90.L,        1.L};
+  const auto I = Identity::Identity(A.rows(), A.cols());
+  A2_.noalias() = A * A;
+  A4_.noalias() = A2_ * A2_;
+  A6_.noalias() = A4_ * A2_;
+  A8_.noalias() = A6_ * A2_;
+  tmp_ = b[9] * A8_ + b[7] * A6_ + b[5] * A4_ + b[3] * A2_ + b[1] * I;
+  U_.noalias() = A * tmp_;
+  V_ = b[8] * A8_ + b[6] * A6_ + b[4] * A4_ + b[2] * A2_ + b[0] * I;
+}
+
+void Discretizer::pade13(const Eigen::MatrixXd& A) {
+  const double b[] = {64764752532480000.L, 32382376266240000.L, 7771770303897600.L,
+                      1187353796428800.L,  129060195264000.L,   10559470521600.L,
+                      670442572800.L,      33522128640.L,       1323241920.L,
+                      40840800.L,          960960.L,            16380.L,
+                      182.L,               1.L};
+  const auto I = Identity::Identity(A.rows(), A.cols());
+  A2_.noalias() = A * A;
+  A4_.noalias() = A2_ * A2_;
+  A6_.noalias() = A4_ * A2_;
+  V_ = b[13] * A6_ + b[11] * A4_ + b[9] * A2_;  // used for temporary storage
+  tmp_.noalias() = A6_ * V_;
+  tmp_ += b[7] * A6_ + b[5] * A4_ + b[3] * A2_ + b[1] * I;
+  U_.noalias() = A * tmp_;
+  tmp_ = b[12] * A6_ + b[10] * A4_ + b[8] * A2_;
+  V_.noalias() = A6_ * tmp_;
+  V_ += b[6] * A6_ + b[4] * A4_ + b[2] * A2_ + b[0] * I;
 }
 
 }  // namespace lp

@@ -48,4 +48,33 @@ struct DiscreteModel {
 void discretize(Discretization method, const Eigen::SparseMatrix<double>& A, const Eigen::MatrixXd& B,
                 const Eigen::VectorXd& g, double dt, DiscreteModel* out);
 
+// lp::discretize with its work storage held, for a model discretised every sample (a robot's
+// Taylor model, whose A changes with the state): the same arithmetic in the same order, so the
+// same results bit for bit (tests/lp/TestDiscretization.cpp), and after a first call of the same
+// sizes no heap allocation as long as the zero-order hold's generator is below the sparse series'
+// size (n + r + 1 < 32: robots up to 7 joints with B = I; larger ones go through lp::discretize
+// and allocate). The zero-order hold of a generator that is not nilpotent is Eigen 3.4's
+// MatrixFunctions exp() (Padé 3 to 13 with scaling and squaring) written out over the held
+// matrices: Eigen's builds its temporaries on the heap.
+class Discretizer {
+ public:
+  void discretize(Discretization method, const Eigen::SparseMatrix<double>& A, const Eigen::MatrixXd& B,
+                  const Eigen::VectorXd& g, double dt, DiscreteModel* out);
+  // B = I (n × n), g = 0: Φ, and Γ = ∫₀^dt e^{Aτ} dτ as out->delta (a unit discretisation).
+  void discretizeUnit(Discretization method, const Eigen::SparseMatrix<double>& A, double dt, DiscreteModel* out);
+
+ private:
+  bool nilpotentSeries();  // exp(M_) into E_ when M_ is nilpotent (else false)
+  void exp();              // exp(M_) into E_ (Eigen's algorithm)
+  void pade3(const Eigen::MatrixXd& A);
+  void pade5(const Eigen::MatrixXd& A);
+  void pade7(const Eigen::MatrixXd& A);
+  void pade9(const Eigen::MatrixXd& A);
+  void pade13(const Eigen::MatrixXd& A);
+  Eigen::MatrixXd identity_, dense_, M_, E_, term_, product_;
+  Eigen::MatrixXd scaled_, A2_, A4_, A6_, A8_, U_, V_, tmp_, numer_, denom_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  Eigen::VectorXd noG_;
+};
+
 }  // namespace lp
