@@ -47,8 +47,10 @@ class TipColumns final : public SampleColumns {
     return n;
   }
   void record(const SampleContext& s, double* values) override {
-    plant_.framePositionAndJacobianInto(plant_.state(), frame_, &p_, &J_);
-    for (int i = 0; i < 3; ++i) values[i] = p_[i];
+    // The position alone: Simbody's station Jacobian, which the column does not need, allocates
+    // (11 per sample on the UR5, 4 on the cart-pole; the position none).
+    const Eigen::Vector3d p = plant_.framePosition(frame_);
+    for (int i = 0; i < 3; ++i) values[i] = p[i];
     if (path_) {
       const Eigen::Vector3d r = path_->taskPoint(s.t);
       for (int i = 0; i < 3; ++i) values[3 + i] = r[i];
@@ -59,8 +61,6 @@ class TipColumns final : public SampleColumns {
   const dynamics::MultibodyPlant& plant_;
   int frame_;
   const trajectories::PathReference* path_;
-  Eigen::Vector3d p_;
-  Eigen::MatrixXd J_;  // unused here (sized once by the plant)
 };
 
 // n·p_LINK ≤ D, linearised at x(k): n·(p + J (q − q_k)) ≤ D.
@@ -80,7 +80,7 @@ class TaskWall final : public StateConstraints {
     plant_.framePositionAndJacobianInto(x, frame_, &p_, &J_);
     if (G->rows() != 1 || G->cols() != 2 * n) G->resize(1, 2 * n);
     G->setZero();
-    G->leftCols(n) = normal_.transpose() * J_;
+    G->leftCols(n).noalias() = normal_.transpose() * J_;  // without noalias: a temporary row
     if (h->size() != 1) h->resize(1);
     (*h)[0] = offset_ - normal_.dot(p_) + G->leftCols(n).row(0).dot(x.head(n));
   }
