@@ -80,6 +80,8 @@ void BasisFactor::setup(int numRows, int maxColumnLength, int maxRowLength) {
   for (auto* v : {&lRow_, &tmpUPos_, &urPos_, &ucRow_}) reserveTouched(*v, luEntries);
   for (auto* v : {&lVal_, &tmpUVal_, &urVal_, &ucVal_}) reserveTouched(*v, luEntries);
   reserveTouched(tmpUStart_, m_ + 1);
+  colBuckets_.init(m_);  // sized here; factorize() re-initialises them
+  rowBuckets_.init(m_);
   rowMark_.assign(m_, -1);
   rowDone_.assign(m_, 0);
   colDone_.assign(m_, 0);

@@ -14,6 +14,7 @@
 
 #include "lp/factor/BasisFactor.h"
 #include "lp/factor/SparseVector.h"
+#include "tests/lp/AllocationCounter.h"
 
 namespace {
 
@@ -469,6 +470,40 @@ TEST(SparseVector, ClearPushCopyAndPack) {
   w.count = SparseVector::kUnknownPattern;
   w.clear();
   EXPECT_EQ(w.value, std::vector<double>(10, 0.0));
+}
+
+// Issue 20: a control LP's factor never allocates after setup(), whatever basis comes. A dense
+// basis fills every active column and row to m entries and L and U to m(m−1)/2 each, the most any
+// basis can; an LP of up to BasisFactor::kWorstCaseRows rows reserves exactly that (a reserve of
+// the structure's longest column and row plus slack let chain-long's factor reallocate inside
+// control samples). Factorised after a slack basis, as a run's first pivots would.
+TEST(BasisFactor, TheWorstFillOfAControlLpAllocatesNothingAfterSetup) {
+  for (const int m : {20, 200, BasisFactor::kWorstCaseRows}) {
+    std::mt19937 gen(20);
+    std::uniform_real_distribution<double> small(-0.5, 0.5);
+    Columns A;
+    A.m = m;
+    for (int j = 0; j < m; ++j) {
+      std::vector<std::pair<int, double>> entries;
+      for (int i = 0; i < m; ++i) entries.emplace_back(i, i == j ? 2.0 * m : small(gen));
+      A.add(entries);
+    }
+    BasisFactor f;
+    f.setup(m, m, m + 1);  // the structure's longest column and row (+ the logical)
+    std::vector<int> slack(m), dense(m);
+    for (int k = 0; k < m; ++k) {
+      slack[k] = m + k;
+      dense[k] = k;
+    }
+    lptest::gAllocations = 0;
+    lptest::gCountAllocations = true;
+    const int slackRank = f.factorize(A.view(), slack.data());
+    const int denseRank = f.factorize(A.view(), dense.data());
+    lptest::gCountAllocations = false;
+    EXPECT_EQ(slackRank, m);
+    EXPECT_EQ(denseRank, m);
+    EXPECT_EQ(lptest::gAllocations.load(), 0) << "m = " << m;
+  }
 }
 
 }  // namespace
