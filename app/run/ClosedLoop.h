@@ -34,7 +34,10 @@
 // ControlInput::disturbance), and after u(k) is fixed (held or not) the filter's prediction.
 // The record's x is always the true state; y, x̂, d̂ reach the extra columns (SampleContext).
 // Inside the loop nothing allocates and nothing is written (the record is preallocated), except
-// the progress bar's line on a terminal (ClosedLoopParts::progress, after the sample's step).
+// the progress bar's line on a terminal (ClosedLoopParts::progress, after the sample's step), the
+// log lines of the first 20 LP failures and soft fallbacks, and --on-infeasible soft's build of
+// its soft LP at the first sample that needs it; Simbody's own allocations in the plant's step
+// and model are counted in tests/app/TestScenarioAllocations.cpp.
 // --realtime (ClosedLoopParts::pacer): each sample waits for its release t0 + k·dt on the wall
 // clock before x(k) is read, and u(k) is reported ready after the controller
 // (app/run/RealtimePacer.h); the simulation itself is the same.
