@@ -114,7 +114,9 @@ void expectOnlySimbodyAllocates(const Case& c) {
   const auto d = c.options.find("disturbance");
   const long simbody = simbodyAllocations(c.plant, d == c.options.end() ? "" : d->second, c.wall, longer,
                                           c.n1 - 1, c.n2 - 1);
-  if (c.plant != PlantKind::kChain) EXPECT_GT(simbody, 0);  // so the count is of something
+  if (c.plant != PlantKind::kChain) {
+    EXPECT_GT(simbody, 0);  // so the count is of something
+  }
   EXPECT_EQ(loop, simbody) << what << ": allocations over samples " << c.n1 << ".." << c.n2 - 1
                            << ": loop " << loop << ", Simbody's own in the same calls " << simbody;
 }
