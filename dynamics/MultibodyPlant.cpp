@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "dynamics/detail/OperatorDynamics.h"
 #include "dynamics/detail/SampleAndHold.h"
 
 namespace dynamics {
@@ -227,7 +228,7 @@ void invertFixed(const ::Eigen::MatrixXd& M, const ::Eigen::VectorXd& h, ::Eigen
 
 }  // namespace
 
-struct MultibodyPlant::Impl {
+struct MultibodyPlant::Impl : detail::DerivativeSource {
   Impl(RobotDescription d, MultibodyPlantOptions o, const IntegratorSettings& s)
       : description(std::move(d)), options(std::move(o)), matter(system), forces(system) {
     const RobotDescription& D = description;
@@ -339,7 +340,48 @@ struct MultibodyPlant::Impl {
     A.makeCompressed();  // column n + j: row j, then rows n..2n−1 (writeDampingBlock)
 
     integ = std::make_unique<detail::SampleAndHoldIntegrator>(system, s, /*useInfinityNorm=*/false);
+    // The operator path's storage (ForwardDynamics::kOperator; the System has no constraint and
+    // no prescribed motion, which MersonStepper checks).
+    heldInput.setZero(static_cast<::Eigen::Index>(options.actuatedJoints.size()));
+    appliedMobility.resize(n);
+    appliedBodies.resize(matter.getNumBodies());
+    appliedBodies = SpatialVec(Vec3(0), Vec3(0));
+    noParticles.resize(0);
+    udot.resize(n);
+    A_GB.resize(matter.getNumBodies());
+    ydot.assign(static_cast<size_t>(2 * n), 0.0);
+    if (s.forwardDynamics == ForwardDynamics::kOperator) integ->setDerivativeSource(this);
   }
+
+  // ydot = [q̇; u̇] at s for held input `input` (r): Simbody's forward-dynamics operator on the
+  // forces the System's force elements would apply, summed in their order (inputs, disturbance,
+  // dampers: 0 + u + d − c·q̇ per joint, Force::MobilityLinearDamper's −c·u; gravity's cached body
+  // forces), after realizing the matter subsystem alone (detail/OperatorDynamics.h; gravity needs
+  // the System at Stage::Position). q̇ = u (Pin and Slider).
+  const Real* yDotWith(const State& s, const ::Eigen::VectorXd& input) {
+    detail::realizeMatterThroughDynamics(system, matter, s, /*systemToPosition=*/hasGravity);
+    appliedMobility = 0;
+    for (size_t k = 0; k < inputs.size(); ++k) {
+      mobods[static_cast<size_t>(options.actuatedJoints[k])].applyOneMobilityForce(
+          s, MobilizerUIndex(0), input[static_cast<::Eigen::Index>(k)], appliedMobility);
+    }
+    disturbanceForce->calcForce(s, appliedBodies, noParticles, appliedMobility);
+    const Vector& speeds = s.getU();
+    for (size_t k = 0; k < damped.size(); ++k) {
+      const MobilizedBody& m = mobods[static_cast<size_t>(damped[k])];
+      m.applyOneMobilityForce(s, MobilizerUIndex(0), -damping[k] * speeds[uIndex[static_cast<size_t>(damped[k])]],
+                              appliedMobility);
+    }
+    const Vector_<SpatialVec>& bodies = hasGravity ? gravity.getBodyForces(s) : appliedBodies;
+    matter.calcAccelerationIgnoringConstraints(s, appliedMobility, bodies, udot, A_GB);
+    const int nu = s.getNU();
+    for (int i = 0; i < nu; ++i) {
+      ydot[static_cast<size_t>(i)] = speeds[i];
+      ydot[static_cast<size_t>(nu + i)] = udot[i];
+    }
+    return ydot.data();
+  }
+  const Real* calcYDot(State& s) override { return yDotWith(s, heldInput); }
 
   int n() const { return description.numJoints(); }
 
@@ -368,6 +410,7 @@ struct MultibodyPlant::Impl {
     state.setTime(t0);
     writeState(x0, state);
     for (Force::MobilityDiscreteForce& f : inputs) f.setMobilityForce(state, 0.0);
+    heldInput.setZero();
     system.realize(state, Stage::Acceleration);
     integ->initialize(state);
     readState();
@@ -649,6 +692,14 @@ struct MultibodyPlant::Impl {
   mutable State fdScratch;
   mutable ::Eigen::VectorXd fdState, fdPoint, fdPlus, fdMinus, fdRhs, fdBase;
   mutable ::Eigen::MatrixXd Ataylor;
+  // ForwardDynamics::kOperator: the held input (also in the MobilityDiscreteForces, for
+  // System::realize), the applied forces and the operator's outputs, sized once.
+  ::Eigen::VectorXd heldInput;
+  Vector appliedMobility, udot;
+  Vector_<SpatialVec> appliedBodies, A_GB;  // appliedBodies stays zero (no element writes it)
+  Vector_<Vec3> noParticles;
+  std::vector<double> ydot;
+  std::unique_ptr<State> derivativeScratch;  // derivativeAt()'s, made on first use
   // Messages of the size/finiteness checks, built once.
   std::string inputWhat, resetWhat, queryWhat;
 };
@@ -711,6 +762,7 @@ void MultibodyPlant::step(const ::Eigen::VectorXd& u) {
   State& s = a.integ->updInputState();
   for (size_t k = 0; k < a.inputs.size(); ++k)
     a.inputs[k].setMobilityForce(s, u[static_cast<::Eigen::Index>(k)]);
+  a.heldInput = u;
   a.integ->advanceSample(*this, k_, tNext, disturbance_, a.disturbanceForce->terms());
   ++k_;
   a.lastInput = u;
@@ -794,6 +846,35 @@ void MultibodyPlant::framePositionAndJacobianInto(const ::Eigen::VectorXd& x, in
   const State& s = impl_->stateFor(x, impl_->queryWhat);
   *p = impl_->framePositionOf(s, frame);
   impl_->frameJacobianOf(s, frame, J);
+}
+
+::Eigen::VectorXd MultibodyPlant::derivativeAt(double t, const ::Eigen::VectorXd& x,
+                                               const ::Eigen::VectorXd& u, long k,
+                                               ForwardDynamics how) const {
+  Impl& a = *impl_;
+  requireFiniteVector(x, numStates(), a.queryWhat.c_str());
+  requireFiniteVector(u, numInputs(), a.inputWhat.c_str());
+  if (!a.derivativeScratch) a.derivativeScratch = std::make_unique<State>(a.state);
+  State& s = *a.derivativeScratch;
+  s.setTime(t);
+  a.writeState(x, s);
+  for (size_t i = 0; i < a.inputs.size(); ++i)
+    a.inputs[i].setMobilityForce(s, u[static_cast<::Eigen::Index>(i)]);
+  a.disturbanceForce->terms().write(s, disturbance_, k, t);
+  const Real* f = nullptr;
+  if (how == ForwardDynamics::kOperator) {
+    f = a.yDotWith(s, u);
+  } else {
+    a.system.realize(s, Stage::Acceleration);
+    f = s.getYDot().getContiguousScalarData();
+  }
+  const int nj = a.n(), nq = s.getNQ();
+  ::Eigen::VectorXd xdot(2 * nj);
+  for (int j = 0; j < nj; ++j) {
+    xdot[j] = f[a.qIndex[static_cast<size_t>(j)]];
+    xdot[nj + j] = f[nq + a.uIndex[static_cast<size_t>(j)]];
+  }
+  return xdot;
 }
 
 void MultibodyPlant::frameJacobianInto(const ::Eigen::VectorXd& x, int frame,

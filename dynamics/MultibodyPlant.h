@@ -149,6 +149,14 @@ class MultibodyPlant : public Plant {
   // The Jacobian alone, on the same state as framePositionAndJacobianInto.
   void frameJacobianInto(const Eigen::VectorXd& x, int frame, Eigen::MatrixXd* J) const;
 
+  // ẋ = [q̇; q̈] (2n, joint order) at time t (s), state x, input u held and the disturbance's
+  // terms for sample k at t, on a scratch Simbody state, computed `how`: the operator path the
+  // stepper uses by default (ForwardDynamics::kOperator) or System::realize(Stage::Acceleration).
+  // For tests (issue 20: the two agree to rounding); allocates. Throws std::invalid_argument on a
+  // wrong size or non-finite x or u.
+  Eigen::VectorXd derivativeAt(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+                               long k, ForwardDynamics how) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

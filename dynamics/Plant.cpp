@@ -51,6 +51,13 @@ IntegratorSettings Plant::checkedSettings(IntegratorSettings s) {
         << static_cast<int>(s.method);
     throw std::invalid_argument(msg.str());
   }
+  if (s.forwardDynamics != ForwardDynamics::kOperator &&
+      s.forwardDynamics != ForwardDynamics::kRealize) {
+    std::ostringstream msg;
+    msg << "forward dynamics must be kOperator or kRealize, got "
+        << static_cast<int>(s.forwardDynamics);
+    throw std::invalid_argument(msg.str());
+  }
   return s;
 }
 

@@ -46,6 +46,18 @@ enum class IntegratorMethod {
   kSimbodyRungeKuttaMerson,
 };
 
+// Where the project stepper's derivatives come from on the Simbody multibody plants
+// (MultibodyPlant, TwoLinkArm, PointMass; issue 20). Both give bitwise the same trajectories.
+enum class ForwardDynamics {
+  // Simbody's forward-dynamics operator (SimbodyMatterSubsystem::
+  // calcAccelerationIgnoringConstraints) on the plant's known forces, after realizing only the
+  // matter subsystem (dynamics/detail/OperatorDynamics.h): the arm's sample 375 k → about 230 k
+  // instructions. 7 heap allocations per evaluation inside the operator instead of 2. The default.
+  kOperator,
+  // System::realize(Stage::Acceleration) per evaluation: every subsystem, every stage.
+  kRealize,
+};
+
 // The tightest integrator accuracy accepted. Below it the stepper's error estimate |y1 − ys|/5 is
 // rounding noise of the stage sums (about ε·h·|ẏ|, ε = 2.2e-16), not truncation error: tighter
 // settings buy no accuracy and their cost grows without bound. Measured on the arm (zero torque,
@@ -75,6 +87,8 @@ struct IntegratorSettings {
   IntegratorMethod method = IntegratorMethod::kRungeKuttaMerson;
   // Work bound: attempted integrator steps per sample, >= 1 (see kDefaultMaxStepAttemptsPerSample).
   long maxStepAttemptsPerSample = kDefaultMaxStepAttemptsPerSample;
+  // For IntegratorMethod::kRungeKuttaMerson on the multibody plants; ignored otherwise.
+  ForwardDynamics forwardDynamics = ForwardDynamics::kOperator;
 };
 
 // The range every physical plant parameter must lie in (lengths in m, masses in kg, and the

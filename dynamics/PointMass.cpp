@@ -3,13 +3,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dynamics/detail/OperatorDynamics.h"
 #include "dynamics/detail/SampleAndHold.h"
 
 namespace dynamics {
 
 using namespace SimTK;
 
-struct PointMass::Impl {
+struct PointMass::Impl : detail::DerivativeSource {
   explicit Impl(double massKg, const IntegratorSettings& s)
       : mass(massKg),
         matter(system),
@@ -27,6 +28,25 @@ struct PointMass::Impl {
     A.insert(0, 1) = 1.0;
     A.makeCompressed();
     x.setZero(2);
+    appliedMobility.resize(1);
+    appliedBodies.resize(matter.getNumBodies());
+    appliedBodies = SpatialVec(Vec3(0), Vec3(0));
+    udot.resize(1);
+    A_GB.resize(matter.getNumBodies());
+    if (s.forwardDynamics == ForwardDynamics::kOperator) integ.setDerivativeSource(this);
+  }
+
+  // ForwardDynamics::kOperator (MultibodyPlant's path, detail/OperatorDynamics.h): the matter
+  // subsystem alone through Stage::Dynamics, then Simbody's operator on 0 + u + d.
+  const Real* calcYDot(State& s) override {
+    detail::realizeMatterThroughDynamics(system, matter, s, /*systemToPosition=*/false);
+    appliedMobility = 0;
+    slider.applyOneMobilityForce(s, MobilizerUIndex(0), heldInput, appliedMobility);
+    disturbanceForce->calcForce(s, appliedBodies, noParticles, appliedMobility);
+    matter.calcAccelerationIgnoringConstraints(s, appliedMobility, appliedBodies, udot, A_GB);
+    ydot[0] = s.getU()[0];
+    ydot[1] = udot[0];
+    return ydot;
   }
 
   void restart(double px, double vx, double t0) {
@@ -34,6 +54,7 @@ struct PointMass::Impl {
     slider.setQ(state, px);
     slider.setU(state, vx);
     force.setMobilityForce(state, 0.0);
+    heldInput = 0.0;
     system.realize(state, Stage::Acceleration);
     integ.initialize(state);
     readState();
@@ -56,6 +77,12 @@ struct PointMass::Impl {
   Force::Custom disturbance;  // InputDisturbance on the slider, added to `force`
   detail::SampleAndHoldIntegrator integ;
   State state;  // template state for reset()
+  // kOperator: the held force (also in `force`, for System::realize) and work storage.
+  double heldInput = 0.0;
+  Vector appliedMobility, udot;
+  Vector_<SpatialVec> appliedBodies, A_GB;
+  Vector_<Vec3> noParticles;
+  double ydot[2] = {0.0, 0.0};
   ::Eigen::SparseMatrix<double> A;
   ::Eigen::VectorXd x;
 };
@@ -84,6 +111,7 @@ void PointMass::step(const ::Eigen::VectorXd& u) {
   const double tNext = t0_ + static_cast<double>(k_ + 1) * settings_.sampleTime;
   detail::requireProgress(m.integ, tNext);
   m.force.setMobilityForce(m.integ.updInputState(), u[0]);
+  m.heldInput = u[0];
   m.integ.advanceSample(*this, k_, tNext, disturbance_, m.disturbanceForce->terms());
   ++k_;
   m.readState();

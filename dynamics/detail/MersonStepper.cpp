@@ -138,10 +138,10 @@ void MersonStepper::fail(const std::string& what) {
 }
 
 const Real* MersonStepper::derivatives() {
-  if (state_.getSystemStage() < Stage::Acceleration) {
-    system_.realize(state_, Stage::Acceleration);
-    ++stats_.realizations;
-  }
+  if (state_.getSystemStage() >= Stage::Acceleration) return state_.getYDot().getContiguousScalarData();
+  ++stats_.realizations;
+  if (source_) return source_->calcYDot(state_);
+  system_.realize(state_, Stage::Acceleration);
   return state_.getYDot().getContiguousScalarData();
 }
 

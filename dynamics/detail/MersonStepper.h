@@ -44,6 +44,19 @@
 
 namespace dynamics::detail {
 
+// What a plant may give the stepper instead of System::realize(Stage::Acceleration) (issue 20):
+// ydot at the state's time and y, computed by Simbody in fewer realizations (e.g.
+// MultibodyPlant: the matter subsystem alone realized through Stage::Dynamics, then
+// SimbodyMatterSubsystem::calcAccelerationIgnoringConstraints with the plant's known forces).
+// It must equal realize(Acceleration)'s ydot (the plants test this to rounding, and bitwise on
+// their trajectories) and leave the state valid for a later System::realize().
+class DerivativeSource {
+ public:
+  virtual ~DerivativeSource() = default;
+  // ydot = [qdot; udot; zdot] (contiguous, size ny), valid until the state changes.
+  virtual const SimTK::Real* calcYDot(SimTK::State& s) = 0;
+};
+
 class MersonStepper {
  public:
   // The System must outlive the stepper and have been realized to Stage::Topology.
@@ -81,6 +94,10 @@ class MersonStepper {
   // state, every state stepTo() returns is finite.
   void stepTo(double tNext);
 
+  // Evaluations that find the state below Stage::Acceleration call source->calcYDot() instead of
+  // realizing; nullptr (the default) realizes. The source must outlive its use here.
+  void setDerivativeSource(DerivativeSource* source) { source_ = source; }
+
   IntegratorStats stats() const { return stats_; }
   // Step size (s) the next step will try (before limiting to the target time).
   double predictedStepSize() const { return h_; }
@@ -98,6 +115,7 @@ class MersonStepper {
   double groupNorm(const double* weights, const double* err, int n) const;
 
   const SimTK::System& system_;
+  DerivativeSource* source_ = nullptr;
   double accuracy_;
   bool useInfinityNorm_;
   SimTK::State state_;

@@ -53,6 +53,12 @@ class SampleAndHoldIntegrator {
     }
   }
 
+  // The project stepper's derivatives come from `source` (MersonStepper::setDerivativeSource);
+  // Simbody's integrator always realizes. nullptr: realize.
+  void setDerivativeSource(DerivativeSource* source) {
+    if (merson_) merson_->setDerivativeSource(source);
+  }
+
   double getTime() const { return simbody_ ? simbody_->getTime() : merson_->time(); }
   const SimTK::State& getState() const {
     return simbody_ ? simbody_->getState() : merson_->getState();
