@@ -26,6 +26,7 @@
 
 namespace {
 
+using dynamics::ForwardDynamics;
 using dynamics::IntegratorChain;
 using dynamics::IntegratorMethod;
 using dynamics::IntegratorSettings;
@@ -173,12 +174,25 @@ TEST(MersonStepper, ChainSampleAllocatesNothing) {
   EXPECT_EQ(allocations() - a0, 0);
 }
 
-TEST(MersonStepper, MultibodySamplesAllocateOnlyInsideSimbodysForwardDynamics) {
-  // Simbody 3.7's forward dynamics (realize(Stage::Acceleration) of a SimbodyMatterSubsystem)
-  // allocates two temporaries per call; nothing else in a sample may allocate. (Simbody's own
+// Heap allocations per derivative evaluation, all inside Simbody 3.7 (measured): its forward
+// dynamics in realize(Stage::Acceleration) of a SimbodyMatterSubsystem allocates two temporaries
+// per call; SimbodyMatterSubsystem::calcAccelerationIgnoringConstraints (ForwardDynamics::
+// kOperator, the default) seven (a Vector and Array_s of its own besides those two).
+long perEvaluation(ForwardDynamics how) { return how == ForwardDynamics::kRealize ? 2 : 7; }
+
+IntegratorSettings with(ForwardDynamics how) {
+  IntegratorSettings s;
+  s.forwardDynamics = how;
+  return s;
+}
+
+class MultibodyAllocations : public ::testing::TestWithParam<ForwardDynamics> {};
+
+TEST_P(MultibodyAllocations, SamplesAllocateOnlyInsideSimbodysForwardDynamics) {
+  // Nothing but Simbody's forward dynamics may allocate in a sample. (Simbody's own
   // integrator: about 148 per arm sample.)
-  TwoLinkArm arm;
-  PointMass mass;
+  TwoLinkArm arm({}, with(GetParam()));
+  PointMass mass(1.0, with(GetParam()));
   LinearModel model;
   Eigen::VectorXd tau(2);
   tau << 0.3, -0.1;
@@ -188,7 +202,7 @@ TEST(MersonStepper, MultibodySamplesAllocateOnlyInsideSimbodysForwardDynamics) {
     arm.step(tau);
     mass.step(f);
   }
-  constexpr long kPerEvaluation = 2;
+  const long kPerEvaluation = perEvaluation(GetParam());
   const long r0 = arm.integratorStats().realizations;
   long a0 = allocations();
   for (int k = 0; k < 100; ++k) arm.step(tau);
@@ -230,10 +244,10 @@ TEST(MersonStepper, ChainSampleAllocatesNothingUnderEveryDisturbance) {
   }
 }
 
-TEST(MersonStepper, DisturbedMultibodySamplesAllocateOnlyInsideSimbodysForwardDynamics) {
+TEST_P(MultibodyAllocations, DisturbedSamplesAllocateOnlyInsideSimbodysForwardDynamics) {
   for (const char* spec : {"const:0.5", "step:0.0525:1", "sin:0.5:3", "random:0.5"}) {
-    TwoLinkArm arm;
-    PointMass mass;
+    TwoLinkArm arm({}, with(GetParam()));
+    PointMass mass(1.0, with(GetParam()));
     arm.setDisturbance(dynamics::parseInputDisturbance(spec, 2, 4));
     mass.setDisturbance(dynamics::parseInputDisturbance(spec, 1, 4));
     const Eigen::VectorXd tau = (Eigen::VectorXd(2) << 0.3, -0.1).finished(), f = scalar(1.0);
@@ -242,7 +256,7 @@ TEST(MersonStepper, DisturbedMultibodySamplesAllocateOnlyInsideSimbodysForwardDy
       arm.step(tau);
       mass.step(f);
     }
-    constexpr long kPerEvaluation = 2;
+    const long kPerEvaluation = perEvaluation(GetParam());
     const long r0 = arm.integratorStats().realizations, m0 = mass.integratorStats().realizations;
     long a0 = allocations();
     for (int k = 0; k < 100; ++k) {
@@ -275,9 +289,9 @@ TEST(MersonStepper, EndEffectorJacobianAllocatesOnlyInsideSimbody) {
   EXPECT_TRUE(sum.allFinite());
 }
 
-TEST(MersonStepper, RobotSamplesAndModelsAllocateOnlyInsideSimbody) {
+TEST_P(MultibodyAllocations, RobotSamplesAndModelsAllocateOnlyInsideSimbody) {
   // A UR5-like arm (n = 6: the Cholesky path of model()) with gravity, damping on every joint,
-  // two passive joints and a disturbance: a sample allocates only Simbody's 2 per forward-
+  // two passive joints and a disturbance: a sample allocates only Simbody's perEvaluation() per forward-
   // dynamics evaluation; model() only Simbody's own temporaries, measured (Simbody 3.7) as
   // 3n + 4 inside calcM() and 10 inside calcResidualForceIgnoringConstraints() (gravity's body
   // forces are cached by the realize); the tip's position and Jacobian only the 11 inside
@@ -287,7 +301,7 @@ TEST(MersonStepper, RobotSamplesAndModelsAllocateOnlyInsideSimbody) {
     for (auto& j : d.joints) j.damping = 0.05;
     dynamics::MultibodyPlantOptions o;
     o.actuatedJoints = {0, 1, 2, 3};
-    dynamics::MultibodyPlant robot(d, o);
+    dynamics::MultibodyPlant robot(d, o, with(GetParam()));
     const int n = robot.numJoints();
     ASSERT_EQ(n, 6);
     if (std::string(spec) != "none")
@@ -317,7 +331,7 @@ TEST(MersonStepper, RobotSamplesAndModelsAllocateOnlyInsideSimbody) {
       robot.step(u);
       stepAllocations += allocations() - a0;
     }
-    constexpr long kPerEvaluation = 2;
+    const long kPerEvaluation = perEvaluation(GetParam());
     EXPECT_LE(stepAllocations, kPerEvaluation * (robot.integratorStats().realizations - r0))
         << spec;
     EXPECT_LE(modelAllocations, 100 * ((3 * n + 4) + 10)) << spec;
@@ -325,6 +339,12 @@ TEST(MersonStepper, RobotSamplesAndModelsAllocateOnlyInsideSimbody) {
     EXPECT_TRUE(model.B.allFinite() && J.allFinite());
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(ForwardDynamics, MultibodyAllocations,
+                         ::testing::Values(ForwardDynamics::kOperator, ForwardDynamics::kRealize),
+                         [](const auto& info) {
+                           return info.param == ForwardDynamics::kOperator ? "Operator" : "Realize";
+                         });
 
 TEST(MersonStepper, FailedSampleLeavesThePlantUnchanged) {
   // Near the largest double the stage combinations overflow (3 f2 = inf, then inf − inf = NaN):
