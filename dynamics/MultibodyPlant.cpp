@@ -350,7 +350,9 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
     udot.resize(n);
     A_GB.resize(matter.getNumBodies());
     ydot.assign(static_cast<size_t>(2 * n), 0.0);
-    if (s.forwardDynamics == ForwardDynamics::kOperator) integ->setDerivativeSource(this);
+    operatorPath = s.forwardDynamics == ForwardDynamics::kOperator &&
+                   s.method == IntegratorMethod::kRungeKuttaMerson;
+    if (operatorPath) integ->setDerivativeSource(this);
   }
 
   // ydot = [q̇; u̇] at s for held input `input` (r): Simbody's forward-dynamics operator on the
@@ -382,6 +384,18 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
     return ydot.data();
   }
   const Real* calcYDot(State& s) override { return yDotWith(s, heldInput); }
+  void realizeVelocity(State& s) override { realizeFor(s, Stage::Velocity); }
+
+  // What the queries and a step's end state need realized: with the operator path, the matter
+  // subsystem alone (and the System to Position for gravity's cached forces): Simbody's matter
+  // queries check the matter's stage; with kRealize the whole System, as before.
+  void realizeFor(const State& s, Stage g) const {
+    if (operatorPath) {
+      detail::realizeMatter(system, matter, s, g, /*systemToPosition=*/hasGravity);
+    } else {
+      system.realize(s, g);
+    }
+  }
 
   int n() const { return description.numJoints(); }
 
@@ -421,7 +435,7 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
   const State& scratchAt(const ::Eigen::VectorXd& xs, const std::string& what) const {
     MultibodyPlant::requireFiniteVector(xs, 2 * n(), what.c_str());
     writeState(xs, scratch);
-    system.realize(scratch, Stage::Velocity);
+    realizeFor(scratch, Stage::Velocity);
     return scratch;
   }
 
@@ -442,7 +456,7 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
 
   // M(q) in joint order into this->M.
   void massMatrixOf(const State& s) const {
-    system.realize(s, Stage::Position);
+    realizeFor(s, Stage::Position);
     matter.calcM(s, Msb);
     const int nj = n();
     for (int j = 0; j < nj; ++j)
@@ -454,7 +468,7 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
   // this->h in joint order: with no applied force it is c = C(q, q̇) q̇; with gravity's body
   // forces it is c + G.
   void residualOf(const State& s, bool withGravity) const {
-    system.realize(s, Stage::Velocity);
+    realizeFor(s, Stage::Velocity);
     const Vector_<SpatialVec>& bodyForces =
         withGravity && hasGravity ? gravity.getBodyForces(s) : noBodyForces;
     matter.calcResidualForceIgnoringConstraints(s, noMobilityForces, bodyForces, zeroUdot,
@@ -468,7 +482,7 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
     const int nj = n();
     ::Eigen::VectorXd G = ::Eigen::VectorXd::Zero(nj);
     if (!hasGravity) return G;
-    system.realize(s, Stage::Position);
+    realizeFor(s, Stage::Position);
     matter.multiplyBySystemJacobianTranspose(s, gravity.getBodyForces(s), generalized);
     for (int j = 0; j < nj; ++j) G[j] = -generalized[uIndex[static_cast<size_t>(j)]];
     return G;
@@ -591,7 +605,7 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
     requireFrame(frame);
     const int b = bodyOf(frame);
     if (b < 0) return description.frames[static_cast<size_t>(frame)].X_BF.translation();
-    system.realize(s, Stage::Position);
+    realizeFor(s, Stage::Position);
     const Vec3 p = mobods[static_cast<size_t>(b)].findStationLocationInGround(s, station(frame));
     return ::Eigen::Vector3d(p[0], p[1], p[2]);
   }
@@ -611,7 +625,7 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
       J->setZero();
       return;
     }
-    system.realize(s, Stage::Position);
+    realizeFor(s, Stage::Position);
     const MobilizedBodyIndex body = mobods[static_cast<size_t>(b)].getMobilizedBodyIndex();
     const Vec3 p = station(frame);
     const ArrayViewConst_<MobilizedBodyIndex> bodies(&body, &body + 1);
@@ -639,20 +653,20 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
     requireFrame(frame);
     const int b = bodyOf(frame);
     if (b < 0) return ::Eigen::Vector3d::Zero();
-    system.realize(s, Stage::Velocity);
+    realizeFor(s, Stage::Velocity);
     const Vec3 v = mobods[static_cast<size_t>(b)].findStationVelocityInGround(s, station(frame));
     return ::Eigen::Vector3d(v[0], v[1], v[2]);
   }
 
   double kineticEnergyOf(const State& s) const {
-    system.realize(s, Stage::Velocity);
+    realizeFor(s, Stage::Velocity);
     return matter.calcKineticEnergy(s);
   }
 
   // Σ m_b g_height(p_com,b): zero where every mass centre is at the height of the ground origin.
   double potentialEnergyOf(const State& s) const {
     if (!hasGravity) return 0.0;
-    system.realize(s, Stage::Position);
+    realizeFor(s, Stage::Position);
     return gravity.getPotentialEnergy(s);
   }
 
@@ -694,6 +708,7 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
   mutable ::Eigen::MatrixXd Ataylor;
   // ForwardDynamics::kOperator: the held input (also in the MobilityDiscreteForces, for
   // System::realize), the applied forces and the operator's outputs, sized once.
+  bool operatorPath = false;
   ::Eigen::VectorXd heldInput;
   Vector appliedMobility, udot;
   Vector_<SpatialVec> appliedBodies, A_GB;  // appliedBodies stays zero (no element writes it)

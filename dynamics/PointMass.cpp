@@ -48,6 +48,9 @@ struct PointMass::Impl : detail::DerivativeSource {
     ydot[1] = udot[0];
     return ydot;
   }
+  void realizeVelocity(State& s) override {
+    detail::realizeMatter(system, matter, s, Stage::Velocity, /*systemToPosition=*/false);
+  }
 
   void restart(double px, double vx, double t0) {
     state.setTime(t0);

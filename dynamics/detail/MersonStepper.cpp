@@ -202,7 +202,11 @@ double MersonStepper::attempt(double t1) {
   // will see the next sample's input.
   y = setY(t1);
   solution(y0, h / 6, f0, fb, fa, y, ny);
-  system_.realize(state_, Stage::Velocity);
+  if (source_) {
+    source_->realizeVelocity(state_);
+  } else {
+    system_.realize(state_, Stage::Velocity);
+  }
 
   // Weighted error estimate |y1 − ys| / 5: q by the u weights (qdot = u), u and z by the
   // relative scaling frozen at the start of the step.

@@ -55,6 +55,9 @@ class DerivativeSource {
   virtual ~DerivativeSource() = default;
   // ydot = [qdot; udot; zdot] (contiguous, size ny), valid until the state changes.
   virtual const SimTK::Real* calcYDot(SimTK::State& s) = 0;
+  // Realizes what the plant needs of a step's end state (at least the kinematics through
+  // Stage::Velocity), in place of System::realize(s, Stage::Velocity).
+  virtual void realizeVelocity(SimTK::State& s) = 0;
 };
 
 class MersonStepper {
@@ -69,7 +72,8 @@ class MersonStepper {
   // step size and the statistics. Throws std::logic_error on an unsupported System.
   void initialize(const SimTK::State& s);
 
-  // The current state at time(), realized at least to Stage::Velocity after a step.
+  // The current state at time(), realized at least to Stage::Velocity after a step (with a
+  // DerivativeSource: as far as its realizeVelocity() goes).
   const SimTK::State& getState() const { return state_; }
   // Writable current state, for changing discrete inputs between steps (not y or t).
   SimTK::State& updState() { return state_; }

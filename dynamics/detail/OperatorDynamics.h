@@ -26,20 +26,33 @@
 
 namespace dynamics::detail {
 
+// realizeMatter(): the System to Instance (to Position when systemToPosition), then the matter
+// subsystem alone through `upTo` (Time..Dynamics). Enough for SimbodyMatterSubsystem's kinematic queries and
+// operators (calcM, the residual, station Jacobians, energies), which check the matter's stage.
+// realizeMatterThroughDynamics(): what the operator needs.
 // Preconditions: the matter subsystem has no constraints and no prescribed motion (the operator
-// ignores constraints); s is realized at least to Stage::Instance. Each Subsystem::Guts stage is
+// ignores constraints). Each Subsystem::Guts stage is
 // a no-op when the subsystem is already there, so a later System::realize() skips the matter's
 // stages and realizes only the other subsystems.
-inline void realizeMatterThroughDynamics(const SimTK::System& system,
-                                         const SimTK::SimbodyMatterSubsystem& matter,
-                                         const SimTK::State& s, bool systemToPosition) {
-  if (systemToPosition) system.realize(s, SimTK::Stage::Position);
+inline void realizeMatter(const SimTK::System& system, const SimTK::SimbodyMatterSubsystem& matter,
+                          const SimTK::State& s, SimTK::Stage upTo, bool systemToPosition) {
+  // Instance: a fresh copy of a template state may be at Model (a no-op otherwise).
+  system.realize(s, systemToPosition ? SimTK::Stage::Position : SimTK::Stage::Instance);
   const SimTK::SubsystemIndex m = matter.getMySubsystemIndex();
   const SimTK::Subsystem::Guts& guts = matter.getSubsystemGuts();
   if (s.getSubsystemStage(m) < SimTK::Stage::Time) guts.realizeSubsystemTime(s);
-  if (s.getSubsystemStage(m) < SimTK::Stage::Position) guts.realizeSubsystemPosition(s);
-  if (s.getSubsystemStage(m) < SimTK::Stage::Velocity) guts.realizeSubsystemVelocity(s);
-  if (s.getSubsystemStage(m) < SimTK::Stage::Dynamics) guts.realizeSubsystemDynamics(s);
+  if (upTo >= SimTK::Stage::Position && s.getSubsystemStage(m) < SimTK::Stage::Position)
+    guts.realizeSubsystemPosition(s);
+  if (upTo >= SimTK::Stage::Velocity && s.getSubsystemStage(m) < SimTK::Stage::Velocity)
+    guts.realizeSubsystemVelocity(s);
+  if (upTo >= SimTK::Stage::Dynamics && s.getSubsystemStage(m) < SimTK::Stage::Dynamics)
+    guts.realizeSubsystemDynamics(s);
+}
+
+inline void realizeMatterThroughDynamics(const SimTK::System& system,
+                                         const SimTK::SimbodyMatterSubsystem& matter,
+                                         const SimTK::State& s, bool systemToPosition) {
+  realizeMatter(system, matter, s, SimTK::Stage::Dynamics, systemToPosition);
 }
 
 }  // namespace dynamics::detail
