@@ -385,6 +385,10 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
   }
   const Real* calcYDot(State& s) override { return yDotWith(s, heldInput); }
   void realizeVelocity(State& s) override { realizeFor(s, Stage::Velocity); }
+  // Only a sinusoidal disturbance (non-zero amplitudes in its terms) reads the time.
+  bool dependsOnTime(const State& s) const override {
+    return detail::anyAmplitude(disturbanceForce->terms(), s);
+  }
 
   // What the queries and a step's end state need realized: with the operator path, the matter
   // subsystem alone (and the System to Position for gravity's cached forces): Simbody's matter

@@ -38,10 +38,16 @@
 // Cost in instructions (callgrind, Simbody 3.7, -O3; µs estimated at the arm's measured 30 µs
 // per 377 k-instruction sample on the idle project machine: wall times taken while 5 helpers
 // shared its 2 cores were 2–5× larger) and heap allocations, none of them in lpctl's code:
-//   step(): one Runge–Kutta–Merson step of 5 realizations per 1 ms sample while the motion is
-//     moderate at the default accuracy (a free-falling UR5 whose wrists whip round takes ~2.5):
-//     arm 377 k (≈ 30 µs), the 4-joint spatial test robot 515 k (≈ 41 µs), a UR5-like 6-joint
-//     arm 587 k (≈ 47 µs); 2 allocations per realization inside Simbody's forward dynamics.
+//   step(): one Runge–Kutta–Merson step of 5 derivative evaluations per 1 ms sample while the
+//     motion is moderate at the default accuracy (a free-falling UR5 whose wrists whip round
+//     takes ~2.5). With ForwardDynamics::kOperator (the default; issue 20: the matter subsystem
+//     alone realized, then Simbody's forward-dynamics operator on the known forces,
+//     detail/OperatorDynamics.h): arm 220 k (≈ 17.5 µs; `lpctl arm-circle`), models/ur5.urdf
+//     (`ur5-circle`, gravity) 441 k; 7 allocations per evaluation inside Simbody's
+//     calcAccelerationIgnoringConstraints. With kRealize (System::realize(Stage::Acceleration)
+//     per evaluation, as before issue 20): arm 377 k (≈ 30 µs), the 4-joint spatial test robot
+//     515 k (≈ 41 µs), a UR5-like 6-joint arm 587 k (≈ 47 µs), ur5.urdf 583 k; 2 allocations
+//     per realization inside Simbody's forward dynamics. Both give bitwise the same states.
 //   model(): arm 20 k (≈ 1.6 µs), 4 joints 33 k, UR5-like 56 k (≈ 4.5 µs, Cholesky included);
 //     3n + 4 allocations inside Simbody's calcM() and 10 inside its
 //     calcResidualForceIgnoringConstraints() (arm 20, UR5-like 32); gravity's body forces are

@@ -38,8 +38,9 @@ struct LinearModel {
 // and step-size control, driving the same Simbody System; they agree to rounding.
 enum class IntegratorMethod {
   // Project stepper (dynamics/detail/MersonStepper.h) with preallocated work vectors: no heap
-  // allocation per sample beyond the System's own realize() (none for the chain, 2 per
-  // derivative evaluation inside Simbody's multibody forward dynamics). The default.
+  // allocation per sample beyond the derivative evaluations' own (none for the chain; per
+  // evaluation inside Simbody's multibody forward dynamics, 7 with ForwardDynamics::kOperator,
+  // 2 with kRealize). The default.
   kRungeKuttaMerson,
   // SimTK::RungeKuttaMersonIntegrator, for reference: about 120–150 heap allocations per sample
   // inside Simbody's integrator (expression temporaries, error-norm views, state copies).
@@ -51,8 +52,9 @@ enum class IntegratorMethod {
 enum class ForwardDynamics {
   // Simbody's forward-dynamics operator (SimbodyMatterSubsystem::
   // calcAccelerationIgnoringConstraints) on the plant's known forces, after realizing only the
-  // matter subsystem (dynamics/detail/OperatorDynamics.h): the arm's sample 375 k → about 230 k
-  // instructions. 7 heap allocations per evaluation inside the operator instead of 2. The default.
+  // matter subsystem (dynamics/detail/OperatorDynamics.h): the arm's step 377 k → 220 k
+  // instructions per sample, the whole arm-circle loop 411 k → 256 k. 7 heap allocations per
+  // evaluation inside the operator instead of 2. The default.
   kOperator,
   // System::realize(Stage::Acceleration) per evaluation: every subsystem, every stage.
   kRealize,

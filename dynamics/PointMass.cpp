@@ -51,6 +51,10 @@ struct PointMass::Impl : detail::DerivativeSource {
   void realizeVelocity(State& s) override {
     detail::realizeMatter(system, matter, s, Stage::Velocity, /*systemToPosition=*/false);
   }
+  // Only a sinusoidal disturbance (non-zero amplitudes in its terms) reads the time.
+  bool dependsOnTime(const State& s) const override {
+    return detail::anyAmplitude(disturbanceForce->terms(), s);
+  }
 
   void restart(double px, double vx, double t0) {
     state.setTime(t0);

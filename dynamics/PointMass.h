@@ -5,10 +5,14 @@
 //   A = [0 1; 0 0], B = [0; 1/m], g = 0.
 // An input disturbance d (Plant::setDisturbance) is a second Simbody force on the slider: the
 // body feels u + d(t).
-// Cost: one Runge–Kutta–Merson step per sample (5 Simbody realizations), about 335 k instructions
-// (≈ 30 µs on the project machine), almost all Simbody realize() overhead; 10 heap allocations,
-// all inside Simbody's forward dynamics (its own integrator: 440 k instructions, 146 allocations);
-// a disturbance adds 2.4–3 k instructions and no allocation.
+// Cost: one Runge–Kutta–Merson step per sample (5 derivative evaluations). With
+// ForwardDynamics::kOperator (the default, MultibodyPlant's path: the matter subsystem alone
+// realized, then Simbody's forward-dynamics operator) 180 k instructions and 35 heap
+// allocations per sample, all inside Simbody's operator; with kRealize (5 System::realize(
+// Stage::Acceleration)) about 335 k (≈ 30 µs on the project machine), almost all Simbody
+// realize() overhead, and 10 allocations inside its forward dynamics (Simbody's own integrator:
+// 440 k instructions, 146 allocations); a disturbance adds 2.4–3 k instructions and no
+// allocation.
 #pragma once
 
 #include <memory>

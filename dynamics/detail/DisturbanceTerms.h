@@ -42,6 +42,17 @@ class DisturbanceTerms {
   mutable SimTK::DiscreteVariableIndex index_;
 };
 
+// True when the terms at s hold a non-zero sinusoid amplitude, i.e. when d depends on the time
+// within the stretch (InputDisturbance::combine passes a held value through unchanged otherwise).
+inline bool anyAmplitude(const DisturbanceTerms& terms, const SimTK::State& s) {
+  const SimTK::Vector& v = terms.get(s);
+  const int r = terms.numChannels();
+  if (v.size() == 0) return false;
+  for (int i = 0; i < r; ++i)
+    if (v[r + i] != 0.0) return true;
+  return false;
+}
+
 // Adds d_i to the first mobility of one mobilized body per channel (the mass's slider force, the
 // arm's joint torques), at the state's time, after the held inputs (Force::MobilityDiscreteForce)
 // have been summed: the disturbance is a Simbody force like the input, and only the sum u + d

@@ -8,9 +8,12 @@
 // none of them in our code (measured with a malloc hook recording backtraces); no other Simbody
 // integrator or setting goes below 82 (RK3 on the chain). This class is the same method with the
 // same error control, written with preallocated vectors, so a sample costs no allocation beyond
-// what the System's own realize(Stage::Acceleration) does (none for the chain's custom
-// System::Guts; 2 per evaluation for a SimbodyMatterSubsystem, inside Simbody's forward dynamics).
-// The plants stay Simbody systems: every derivative comes from System::realize().
+// what the derivative evaluation does (none for the chain's custom System::Guts; for a
+// SimbodyMatterSubsystem, inside Simbody's forward dynamics: 2 per System::realize(Stage::
+// Acceleration), 7 per calcAccelerationIgnoringConstraints through a DerivativeSource).
+// The plants stay Simbody systems: every derivative comes from Simbody, either
+// System::realize(Stage::Acceleration) or a plant's DerivativeSource (below) that calls
+// Simbody's forward-dynamics operator after fewer realizations.
 //
 // Method (Hairer–Nørsett–Wanner I, table 4.1; Simbody 3.7's RungeKuttaMersonIntegratorRep):
 //   f1 = f(t0 + h/3, y0 + h/3 f0)            f2 = f(t0 + h/3, y0 + h/6 (f0 + f1))
@@ -58,6 +61,11 @@ class DerivativeSource {
   // Realizes what the plant needs of a step's end state (at least the kinematics through
   // Stage::Velocity), in place of System::realize(s, Stage::Velocity).
   virtual void realizeVelocity(SimTK::State& s) = 0;
+  // False when ydot at s does not depend on the state's time (no time-varying force): the
+  // stepper then leaves the time at the step's start for the inner stages (whose times only
+  // matter through the derivatives) and sets it at the last stage, saving the Time-stage
+  // realizations that setTime() forces. Asked once per attempted step.
+  virtual bool dependsOnTime(const SimTK::State& s) const = 0;
 };
 
 class MersonStepper {

@@ -12,14 +12,33 @@
 // Position, Velocity and Dynamics, and the whole System to Position only when a force element
 // needs it there (Force::Gravity's cached body forces check the System's stage).
 //
-// Measured on a two-link arm evaluation (callgrind, Simbody 3.7, time fixed): realize(Stage::
-// Acceleration) 71.4 k instructions and 2 heap allocations; this with the operator 43.0 k and 7
-// (the operator's own temporaries: a Vector and Array_s per call); realize(Stage::Dynamics) +
-// the operator 62.0 k and 7; the System to Position, the global and matter subsystems by hand
-// and the matter's own Stage::Acceleration on forces written into the global force cache 61.1 k
-// and 2 (and its udot is readable only through State::updUDot()). The results are bitwise those
-// of realize(Stage::Acceleration) at the same forces (the operator is the one realize calls for
-// a tree without constraints).
+// Measured (callgrind, Simbody 3.7, -O2/-O3) on one two-link arm evaluation at a fixed time
+// (a standalone System like TwoLinkArm's, tried before choosing):
+//   System::realize(Stage::Acceleration)                                71.4 k instr., 2 allocs
+//   System::realize(Stage::Dynamics) + the operator on the System's forces  62.0 k,   7
+//   System to Velocity + the operator                                  throws: the operator
+//     reads the matter's Dynamics cache entry ("expected stage Dynamics, was Velocity")
+//   System to Position, the global and matter subsystems by hand to Dynamics, our forces
+//     written into the global force cache, the matter's own Stage::Acceleration  61.1 k, 2
+//     (and udot is then readable only through State::updUDot(): dropped)
+//   the matter alone through Dynamics + the operator (this file)           43.0 k,   7
+//   the same with the System to Position first (needed with gravity)       48.9 k,   7
+// The operator's 5 extra allocations are its own temporaries (a Vector and Array_s per call),
+// not avoidable through the public API. The results are bitwise those of realize(Stage::
+// Acceleration) at the same forces (the operator is what that realize calls for a tree without
+// constraints; tests/dynamics/TestOperatorDynamics.cpp: 400 random states of four robots, and
+// every scenario CSV, byte-identical).
+// In lpctl (per 1 ms sample, callgrind over `arm-circle --duration 2`): the step 375.7 k
+// instructions → 239.5 k with this; → 226.8 k with the step's end state and the plant's queries
+// also realized matter-only (MultibodyPlant::Impl::realizeFor); → 220.5 k with the inner stages
+// left at the step's start time when nothing depends on time (MersonStepper's
+// DerivativeSource::dependsOnTime). The whole closed loop 411.5 k → 256 k; ur5-circle's step
+// 582.8 k → 441.5 k, the point mass's 332.6 k → 180.1 k.
+// Not pursued: fewer force elements or the inputs as plain data in one Force::Custom on the
+// realize path (the whole GeneralForceSubsystem Dynamics stage is 5 k of the 67 k per
+// evaluation; this path does not realize the force subsystem at all); linking with -z now
+// (the 4 % of _dl_lookup_symbol_x in a whole-program profile is start-up relocation under
+// _dl_relocate_object, ~47 M instructions once, none inside the step).
 #pragma once
 
 #include <Simbody.h>
