@@ -370,9 +370,9 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
     disturbanceForce->calcForce(s, appliedBodies, noParticles, appliedMobility);
     const Vector& speeds = s.getU();
     for (size_t k = 0; k < damped.size(); ++k) {
-      const MobilizedBody& m = mobods[static_cast<size_t>(damped[k])];
-      m.applyOneMobilityForce(s, MobilizerUIndex(0), -damping[k] * speeds[uIndex[static_cast<size_t>(damped[k])]],
-                              appliedMobility);
+      const size_t j = static_cast<size_t>(damped[k]);
+      mobods[j].applyOneMobilityForce(s, MobilizerUIndex(0), -damping[k] * speeds[uIndex[j]],
+                                      appliedMobility);
     }
     const Vector_<SpatialVec>& bodies = hasGravity ? gravity.getBodyForces(s) : appliedBodies;
     matter.calcAccelerationIgnoringConstraints(s, appliedMobility, bodies, udot, A_GB);

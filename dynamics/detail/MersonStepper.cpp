@@ -138,7 +138,8 @@ void MersonStepper::fail(const std::string& what) {
 }
 
 const Real* MersonStepper::derivatives() {
-  if (state_.getSystemStage() >= Stage::Acceleration) return state_.getYDot().getContiguousScalarData();
+  if (state_.getSystemStage() >= Stage::Acceleration)
+    return state_.getYDot().getContiguousScalarData();
   ++stats_.realizations;
   if (source_) return source_->calcYDot(state_);
   system_.realize(state_, Stage::Acceleration);

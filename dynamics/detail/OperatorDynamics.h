@@ -46,13 +46,12 @@
 namespace dynamics::detail {
 
 // realizeMatter(): the System to Instance (to Position when systemToPosition), then the matter
-// subsystem alone through `upTo` (Time..Dynamics). Enough for SimbodyMatterSubsystem's kinematic queries and
-// operators (calcM, the residual, station Jacobians, energies), which check the matter's stage.
-// realizeMatterThroughDynamics(): what the operator needs.
+// subsystem alone through `upTo` (Time..Dynamics). Enough for SimbodyMatterSubsystem's
+// kinematic queries and operators (calcM, the residual, station Jacobians, energies), which
+// check the matter's stage. realizeMatterThroughDynamics(): what the operator needs.
 // Preconditions: the matter subsystem has no constraints and no prescribed motion (the operator
-// ignores constraints). Each Subsystem::Guts stage is
-// a no-op when the subsystem is already there, so a later System::realize() skips the matter's
-// stages and realizes only the other subsystems.
+// ignores constraints). Each Subsystem::Guts stage is a no-op when the subsystem is already
+// there, so a later System::realize() skips the matter's stages and realizes only the others.
 inline void realizeMatter(const SimTK::System& system, const SimTK::SimbodyMatterSubsystem& matter,
                           const SimTK::State& s, SimTK::Stage upTo, bool systemToPosition) {
   // Instance: a fresh copy of a template state may be at Model (a no-op otherwise).

@@ -291,8 +291,8 @@ TEST(MersonStepper, EndEffectorJacobianAllocatesOnlyInsideSimbody) {
 
 TEST_P(MultibodyAllocations, RobotSamplesAndModelsAllocateOnlyInsideSimbody) {
   // A UR5-like arm (n = 6: the Cholesky path of model()) with gravity, damping on every joint,
-  // two passive joints and a disturbance: a sample allocates only Simbody's perEvaluation() per forward-
-  // dynamics evaluation; model() only Simbody's own temporaries, measured (Simbody 3.7) as
+  // two passive joints and a disturbance: a sample allocates only Simbody's perEvaluation()
+  // per forward-dynamics evaluation; model() only Simbody's own temporaries, measured (Simbody 3.7) as
   // 3n + 4 inside calcM() and 10 inside calcResidualForceIgnoringConstraints() (gravity's body
   // forces are cached by the realize); the tip's position and Jacobian only the 11 inside
   // calcStationJacobian (n > 4; by columns, 2 per multiplyByStationJacobian).
