@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "dynamics/detail/OperatorDynamics.h"
 #include "dynamics/detail/SampleAndHold.h"
 
 namespace dynamics {
@@ -227,7 +228,7 @@ void invertFixed(const ::Eigen::MatrixXd& M, const ::Eigen::VectorXd& h, ::Eigen
 
 }  // namespace
 
-struct MultibodyPlant::Impl {
+struct MultibodyPlant::Impl : detail::DerivativeSource {
   Impl(RobotDescription d, MultibodyPlantOptions o, const IntegratorSettings& s)
       : description(std::move(d)), options(std::move(o)), matter(system), forces(system) {
     const RobotDescription& D = description;
@@ -339,6 +340,65 @@ struct MultibodyPlant::Impl {
     A.makeCompressed();  // column n + j: row j, then rows n..2n−1 (writeDampingBlock)
 
     integ = std::make_unique<detail::SampleAndHoldIntegrator>(system, s, /*useInfinityNorm=*/false);
+    // The operator path's storage (ForwardDynamics::kOperator; the System has no constraint and
+    // no prescribed motion, which MersonStepper checks).
+    heldInput.setZero(static_cast<::Eigen::Index>(options.actuatedJoints.size()));
+    appliedMobility.resize(n);
+    appliedBodies.resize(matter.getNumBodies());
+    appliedBodies = SpatialVec(Vec3(0), Vec3(0));
+    noParticles.resize(0);
+    udot.resize(n);
+    A_GB.resize(matter.getNumBodies());
+    ydot.assign(static_cast<size_t>(2 * n), 0.0);
+    operatorPath = s.forwardDynamics == ForwardDynamics::kOperator &&
+                   s.method == IntegratorMethod::kRungeKuttaMerson;
+    if (operatorPath) integ->setDerivativeSource(this);
+  }
+
+  // ydot = [q̇; u̇] at s for held input `input` (r): Simbody's forward-dynamics operator on the
+  // forces the System's force elements would apply, summed in their order (inputs, disturbance,
+  // dampers: 0 + u + d − c·q̇ per joint, Force::MobilityLinearDamper's −c·u; gravity's cached body
+  // forces), after realizing the matter subsystem alone (detail/OperatorDynamics.h; gravity needs
+  // the System at Stage::Position). q̇ = u (Pin and Slider).
+  const Real* yDotWith(const State& s, const ::Eigen::VectorXd& input) {
+    detail::realizeMatterThroughDynamics(system, matter, s, /*systemToPosition=*/hasGravity);
+    appliedMobility = 0;
+    for (size_t k = 0; k < inputs.size(); ++k) {
+      mobods[static_cast<size_t>(options.actuatedJoints[k])].applyOneMobilityForce(
+          s, MobilizerUIndex(0), input[static_cast<::Eigen::Index>(k)], appliedMobility);
+    }
+    disturbanceForce->calcForce(s, appliedBodies, noParticles, appliedMobility);
+    const Vector& speeds = s.getU();
+    for (size_t k = 0; k < damped.size(); ++k) {
+      const size_t j = static_cast<size_t>(damped[k]);
+      mobods[j].applyOneMobilityForce(s, MobilizerUIndex(0), -damping[k] * speeds[uIndex[j]],
+                                      appliedMobility);
+    }
+    const Vector_<SpatialVec>& bodies = hasGravity ? gravity.getBodyForces(s) : appliedBodies;
+    matter.calcAccelerationIgnoringConstraints(s, appliedMobility, bodies, udot, A_GB);
+    const int nu = s.getNU();
+    for (int i = 0; i < nu; ++i) {
+      ydot[static_cast<size_t>(i)] = speeds[i];
+      ydot[static_cast<size_t>(nu + i)] = udot[i];
+    }
+    return ydot.data();
+  }
+  const Real* calcYDot(State& s) override { return yDotWith(s, heldInput); }
+  void realizeVelocity(State& s) override { realizeFor(s, Stage::Velocity); }
+  // Only a sinusoidal disturbance (non-zero amplitudes in its terms) reads the time.
+  bool dependsOnTime(const State& s) const override {
+    return detail::anyAmplitude(disturbanceForce->terms(), s);
+  }
+
+  // What the queries and a step's end state need realized: with the operator path, the matter
+  // subsystem alone (and the System to Position for gravity's cached forces): Simbody's matter
+  // queries check the matter's stage; with kRealize the whole System, as before.
+  void realizeFor(const State& s, Stage g) const {
+    if (operatorPath) {
+      detail::realizeMatter(system, matter, s, g, /*systemToPosition=*/hasGravity);
+    } else {
+      system.realize(s, g);
+    }
   }
 
   int n() const { return description.numJoints(); }
@@ -368,6 +428,7 @@ struct MultibodyPlant::Impl {
     state.setTime(t0);
     writeState(x0, state);
     for (Force::MobilityDiscreteForce& f : inputs) f.setMobilityForce(state, 0.0);
+    heldInput.setZero();
     system.realize(state, Stage::Acceleration);
     integ->initialize(state);
     readState();
@@ -378,7 +439,7 @@ struct MultibodyPlant::Impl {
   const State& scratchAt(const ::Eigen::VectorXd& xs, const std::string& what) const {
     MultibodyPlant::requireFiniteVector(xs, 2 * n(), what.c_str());
     writeState(xs, scratch);
-    system.realize(scratch, Stage::Velocity);
+    realizeFor(scratch, Stage::Velocity);
     return scratch;
   }
 
@@ -399,7 +460,7 @@ struct MultibodyPlant::Impl {
 
   // M(q) in joint order into this->M.
   void massMatrixOf(const State& s) const {
-    system.realize(s, Stage::Position);
+    realizeFor(s, Stage::Position);
     matter.calcM(s, Msb);
     const int nj = n();
     for (int j = 0; j < nj; ++j)
@@ -411,7 +472,7 @@ struct MultibodyPlant::Impl {
   // this->h in joint order: with no applied force it is c = C(q, q̇) q̇; with gravity's body
   // forces it is c + G.
   void residualOf(const State& s, bool withGravity) const {
-    system.realize(s, Stage::Velocity);
+    realizeFor(s, Stage::Velocity);
     const Vector_<SpatialVec>& bodyForces =
         withGravity && hasGravity ? gravity.getBodyForces(s) : noBodyForces;
     matter.calcResidualForceIgnoringConstraints(s, noMobilityForces, bodyForces, zeroUdot,
@@ -425,7 +486,7 @@ struct MultibodyPlant::Impl {
     const int nj = n();
     ::Eigen::VectorXd G = ::Eigen::VectorXd::Zero(nj);
     if (!hasGravity) return G;
-    system.realize(s, Stage::Position);
+    realizeFor(s, Stage::Position);
     matter.multiplyBySystemJacobianTranspose(s, gravity.getBodyForces(s), generalized);
     for (int j = 0; j < nj; ++j) G[j] = -generalized[uIndex[static_cast<size_t>(j)]];
     return G;
@@ -548,7 +609,7 @@ struct MultibodyPlant::Impl {
     requireFrame(frame);
     const int b = bodyOf(frame);
     if (b < 0) return description.frames[static_cast<size_t>(frame)].X_BF.translation();
-    system.realize(s, Stage::Position);
+    realizeFor(s, Stage::Position);
     const Vec3 p = mobods[static_cast<size_t>(b)].findStationLocationInGround(s, station(frame));
     return ::Eigen::Vector3d(p[0], p[1], p[2]);
   }
@@ -568,7 +629,7 @@ struct MultibodyPlant::Impl {
       J->setZero();
       return;
     }
-    system.realize(s, Stage::Position);
+    realizeFor(s, Stage::Position);
     const MobilizedBodyIndex body = mobods[static_cast<size_t>(b)].getMobilizedBodyIndex();
     const Vec3 p = station(frame);
     const ArrayViewConst_<MobilizedBodyIndex> bodies(&body, &body + 1);
@@ -596,20 +657,20 @@ struct MultibodyPlant::Impl {
     requireFrame(frame);
     const int b = bodyOf(frame);
     if (b < 0) return ::Eigen::Vector3d::Zero();
-    system.realize(s, Stage::Velocity);
+    realizeFor(s, Stage::Velocity);
     const Vec3 v = mobods[static_cast<size_t>(b)].findStationVelocityInGround(s, station(frame));
     return ::Eigen::Vector3d(v[0], v[1], v[2]);
   }
 
   double kineticEnergyOf(const State& s) const {
-    system.realize(s, Stage::Velocity);
+    realizeFor(s, Stage::Velocity);
     return matter.calcKineticEnergy(s);
   }
 
   // Σ m_b g_height(p_com,b): zero where every mass centre is at the height of the ground origin.
   double potentialEnergyOf(const State& s) const {
     if (!hasGravity) return 0.0;
-    system.realize(s, Stage::Position);
+    realizeFor(s, Stage::Position);
     return gravity.getPotentialEnergy(s);
   }
 
@@ -649,6 +710,15 @@ struct MultibodyPlant::Impl {
   mutable State fdScratch;
   mutable ::Eigen::VectorXd fdState, fdPoint, fdPlus, fdMinus, fdRhs, fdBase;
   mutable ::Eigen::MatrixXd Ataylor;
+  // ForwardDynamics::kOperator: the held input (also in the MobilityDiscreteForces, for
+  // System::realize), the applied forces and the operator's outputs, sized once.
+  bool operatorPath = false;
+  ::Eigen::VectorXd heldInput;
+  Vector appliedMobility, udot;
+  Vector_<SpatialVec> appliedBodies, A_GB;  // appliedBodies stays zero (no element writes it)
+  Vector_<Vec3> noParticles;
+  std::vector<double> ydot;
+  std::unique_ptr<State> derivativeScratch;  // derivativeAt()'s, made on first use
   // Messages of the size/finiteness checks, built once.
   std::string inputWhat, resetWhat, queryWhat;
 };
@@ -711,6 +781,7 @@ void MultibodyPlant::step(const ::Eigen::VectorXd& u) {
   State& s = a.integ->updInputState();
   for (size_t k = 0; k < a.inputs.size(); ++k)
     a.inputs[k].setMobilityForce(s, u[static_cast<::Eigen::Index>(k)]);
+  a.heldInput = u;
   a.integ->advanceSample(*this, k_, tNext, disturbance_, a.disturbanceForce->terms());
   ++k_;
   a.lastInput = u;
@@ -794,6 +865,35 @@ void MultibodyPlant::framePositionAndJacobianInto(const ::Eigen::VectorXd& x, in
   const State& s = impl_->stateFor(x, impl_->queryWhat);
   *p = impl_->framePositionOf(s, frame);
   impl_->frameJacobianOf(s, frame, J);
+}
+
+::Eigen::VectorXd MultibodyPlant::derivativeAt(double t, const ::Eigen::VectorXd& x,
+                                               const ::Eigen::VectorXd& u, long k,
+                                               ForwardDynamics how) const {
+  Impl& a = *impl_;
+  requireFiniteVector(x, numStates(), a.queryWhat.c_str());
+  requireFiniteVector(u, numInputs(), a.inputWhat.c_str());
+  if (!a.derivativeScratch) a.derivativeScratch = std::make_unique<State>(a.state);
+  State& s = *a.derivativeScratch;
+  s.setTime(t);
+  a.writeState(x, s);
+  for (size_t i = 0; i < a.inputs.size(); ++i)
+    a.inputs[i].setMobilityForce(s, u[static_cast<::Eigen::Index>(i)]);
+  a.disturbanceForce->terms().write(s, disturbance_, k, t);
+  const Real* f = nullptr;
+  if (how == ForwardDynamics::kOperator) {
+    f = a.yDotWith(s, u);
+  } else {
+    a.system.realize(s, Stage::Acceleration);
+    f = s.getYDot().getContiguousScalarData();
+  }
+  const int nj = a.n(), nq = s.getNQ();
+  ::Eigen::VectorXd xdot(2 * nj);
+  for (int j = 0; j < nj; ++j) {
+    xdot[j] = f[a.qIndex[static_cast<size_t>(j)]];
+    xdot[nj + j] = f[nq + a.uIndex[static_cast<size_t>(j)]];
+  }
+  return xdot;
 }
 
 void MultibodyPlant::frameJacobianInto(const ::Eigen::VectorXd& x, int frame,

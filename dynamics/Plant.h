@@ -38,12 +38,26 @@ struct LinearModel {
 // and step-size control, driving the same Simbody System; they agree to rounding.
 enum class IntegratorMethod {
   // Project stepper (dynamics/detail/MersonStepper.h) with preallocated work vectors: no heap
-  // allocation per sample beyond the System's own realize() (none for the chain, 2 per
-  // derivative evaluation inside Simbody's multibody forward dynamics). The default.
+  // allocation per sample beyond the derivative evaluations' own (none for the chain; per
+  // evaluation inside Simbody's multibody forward dynamics, 7 with ForwardDynamics::kOperator,
+  // 2 with kRealize). The default.
   kRungeKuttaMerson,
   // SimTK::RungeKuttaMersonIntegrator, for reference: about 120–150 heap allocations per sample
   // inside Simbody's integrator (expression temporaries, error-norm views, state copies).
   kSimbodyRungeKuttaMerson,
+};
+
+// Where the project stepper's derivatives come from on the Simbody multibody plants
+// (MultibodyPlant, TwoLinkArm, PointMass; issue 20). Both give bitwise the same trajectories.
+enum class ForwardDynamics {
+  // Simbody's forward-dynamics operator (SimbodyMatterSubsystem::
+  // calcAccelerationIgnoringConstraints) on the plant's known forces, after realizing only the
+  // matter subsystem (dynamics/detail/OperatorDynamics.h): the arm's step 377 k → 220 k
+  // instructions per sample, the whole arm-circle loop 411 k → 256 k. 7 heap allocations per
+  // evaluation inside the operator instead of 2. The default.
+  kOperator,
+  // System::realize(Stage::Acceleration) per evaluation: every subsystem, every stage.
+  kRealize,
 };
 
 // The tightest integrator accuracy accepted. Below it the stepper's error estimate |y1 − ys|/5 is
@@ -75,6 +89,8 @@ struct IntegratorSettings {
   IntegratorMethod method = IntegratorMethod::kRungeKuttaMerson;
   // Work bound: attempted integrator steps per sample, >= 1 (see kDefaultMaxStepAttemptsPerSample).
   long maxStepAttemptsPerSample = kDefaultMaxStepAttemptsPerSample;
+  // For IntegratorMethod::kRungeKuttaMerson on the multibody plants; ignored otherwise.
+  ForwardDynamics forwardDynamics = ForwardDynamics::kOperator;
 };
 
 // The range every physical plant parameter must lie in (lengths in m, masses in kg, and the

@@ -8,9 +8,12 @@
 // none of them in our code (measured with a malloc hook recording backtraces); no other Simbody
 // integrator or setting goes below 82 (RK3 on the chain). This class is the same method with the
 // same error control, written with preallocated vectors, so a sample costs no allocation beyond
-// what the System's own realize(Stage::Acceleration) does (none for the chain's custom
-// System::Guts; 2 per evaluation for a SimbodyMatterSubsystem, inside Simbody's forward dynamics).
-// The plants stay Simbody systems: every derivative comes from System::realize().
+// what the derivative evaluation does (none for the chain's custom System::Guts; for a
+// SimbodyMatterSubsystem, inside Simbody's forward dynamics: 2 per System::realize(Stage::
+// Acceleration), 7 per calcAccelerationIgnoringConstraints through a DerivativeSource).
+// The plants stay Simbody systems: every derivative comes from Simbody, either
+// System::realize(Stage::Acceleration) or a plant's DerivativeSource (below) that calls
+// Simbody's forward-dynamics operator after fewer realizations.
 //
 // Method (Hairer–Nørsett–Wanner I, table 4.1; Simbody 3.7's RungeKuttaMersonIntegratorRep):
 //   f1 = f(t0 + h/3, y0 + h/3 f0)            f2 = f(t0 + h/3, y0 + h/6 (f0 + f1))
@@ -44,6 +47,27 @@
 
 namespace dynamics::detail {
 
+// What a plant may give the stepper instead of System::realize(Stage::Acceleration) (issue 20):
+// ydot at the state's time and y, computed by Simbody in fewer realizations (e.g.
+// MultibodyPlant: the matter subsystem alone realized through Stage::Dynamics, then
+// SimbodyMatterSubsystem::calcAccelerationIgnoringConstraints with the plant's known forces).
+// It must equal realize(Acceleration)'s ydot (the plants test this to rounding, and bitwise on
+// their trajectories) and leave the state valid for a later System::realize().
+class DerivativeSource {
+ public:
+  virtual ~DerivativeSource() = default;
+  // ydot = [qdot; udot; zdot] (contiguous, size ny), valid until the state changes.
+  virtual const SimTK::Real* calcYDot(SimTK::State& s) = 0;
+  // Realizes what the plant needs of a step's end state (at least the kinematics through
+  // Stage::Velocity), in place of System::realize(s, Stage::Velocity).
+  virtual void realizeVelocity(SimTK::State& s) = 0;
+  // False when ydot at s does not depend on the state's time (no time-varying force): the
+  // stepper then leaves the time at the step's start for the inner stages (whose times only
+  // matter through the derivatives) and sets it at the last stage, saving the Time-stage
+  // realizations that setTime() forces. Asked once per attempted step.
+  virtual bool dependsOnTime(const SimTK::State& s) const = 0;
+};
+
 class MersonStepper {
  public:
   // The System must outlive the stepper and have been realized to Stage::Topology.
@@ -56,7 +80,8 @@ class MersonStepper {
   // step size and the statistics. Throws std::logic_error on an unsupported System.
   void initialize(const SimTK::State& s);
 
-  // The current state at time(), realized at least to Stage::Velocity after a step.
+  // The current state at time(), realized at least to Stage::Velocity after a step (with a
+  // DerivativeSource: as far as its realizeVelocity() goes).
   const SimTK::State& getState() const { return state_; }
   // Writable current state, for changing discrete inputs between steps (not y or t).
   SimTK::State& updState() { return state_; }
@@ -81,6 +106,10 @@ class MersonStepper {
   // state, every state stepTo() returns is finite.
   void stepTo(double tNext);
 
+  // Evaluations that find the state below Stage::Acceleration call source->calcYDot() instead of
+  // realizing; nullptr (the default) realizes. The source must outlive its use here.
+  void setDerivativeSource(DerivativeSource* source) { source_ = source; }
+
   IntegratorStats stats() const { return stats_; }
   // Step size (s) the next step will try (before limiting to the target time).
   double predictedStepSize() const { return h_; }
@@ -98,6 +127,7 @@ class MersonStepper {
   double groupNorm(const double* weights, const double* err, int n) const;
 
   const SimTK::System& system_;
+  DerivativeSource* source_ = nullptr;
   double accuracy_;
   bool useInfinityNorm_;
   SimTK::State state_;

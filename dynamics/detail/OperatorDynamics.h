@@ -1,0 +1,76 @@
+// Internal (not installed): the realizations Simbody's forward-dynamics operator needs, and no
+// others (issue 20).
+//
+// System::realize(Stage::Acceleration) on a MultibodySystem realizes four subsystems (the
+// system's default one, the global force accumulator, the matter, the forces) through five
+// stages, and every SimbodyMatterSubsystem stage re-fetches all its cache entries through
+// dynamic_cast (SBStateDigest::fillThroughStage: a third of the arm's instructions). A plant
+// whose forces are known data (held inputs, the disturbance, dampers, gravity) needs only the
+// matter's kinematics: SimbodyMatterSubsystem::calcAccelerationIgnoringConstraints() checks
+// that the *matter* subsystem is at Stage::Dynamics (its Dynamics cache entry), not the System,
+// and takes the applied forces as arguments. So: the matter subsystem alone through Time,
+// Position, Velocity and Dynamics, and the whole System to Position only when a force element
+// needs it there (Force::Gravity's cached body forces check the System's stage).
+//
+// Measured (callgrind, Simbody 3.7, -O2/-O3) on one two-link arm evaluation at a fixed time
+// (a standalone System like TwoLinkArm's, tried before choosing):
+//   System::realize(Stage::Acceleration)                                71.4 k instr., 2 allocs
+//   System::realize(Stage::Dynamics) + the operator on the System's forces  62.0 k,   7
+//   System to Velocity + the operator                                  throws: the operator
+//     reads the matter's Dynamics cache entry ("expected stage Dynamics, was Velocity")
+//   System to Position, the global and matter subsystems by hand to Dynamics, our forces
+//     written into the global force cache, the matter's own Stage::Acceleration  61.1 k, 2
+//     (and udot is then readable only through State::updUDot(): dropped)
+//   the matter alone through Dynamics + the operator (this file)           43.0 k,   7
+//   the same with the System to Position first (needed with gravity)       48.9 k,   7
+// The operator's 5 extra allocations are its own temporaries (a Vector and Array_s per call),
+// not avoidable through the public API. The results are bitwise those of realize(Stage::
+// Acceleration) at the same forces (the operator is what that realize calls for a tree without
+// constraints; tests/dynamics/TestOperatorDynamics.cpp: 400 random states of four robots, and
+// every scenario CSV, byte-identical).
+// In lpctl (per 1 ms sample, callgrind over `arm-circle --duration 2`): the step 375.7 k
+// instructions → 239.5 k with this; → 226.8 k with the step's end state and the plant's queries
+// also realized matter-only (MultibodyPlant::Impl::realizeFor); → 220.5 k with the inner stages
+// left at the step's start time when nothing depends on time (MersonStepper's
+// DerivativeSource::dependsOnTime). The whole closed loop 411.5 k → 256 k; ur5-circle's step
+// 582.8 k → 441.5 k, the point mass's 332.6 k → 180.1 k.
+// Not pursued: fewer force elements or the inputs as plain data in one Force::Custom on the
+// realize path (the whole GeneralForceSubsystem Dynamics stage is 5 k of the 67 k per
+// evaluation; this path does not realize the force subsystem at all); linking with -z now
+// (the 4 % of _dl_lookup_symbol_x in a whole-program profile is start-up relocation under
+// _dl_relocate_object, ~47 M instructions once, none inside the step).
+#pragma once
+
+#include <Simbody.h>
+
+namespace dynamics::detail {
+
+// realizeMatter(): the System to Instance (to Position when systemToPosition), then the matter
+// subsystem alone through `upTo` (Time..Dynamics). Enough for SimbodyMatterSubsystem's
+// kinematic queries and operators (calcM, the residual, station Jacobians, energies), which
+// check the matter's stage. realizeMatterThroughDynamics(): what the operator needs.
+// Preconditions: the matter subsystem has no constraints and no prescribed motion (the operator
+// ignores constraints). Each Subsystem::Guts stage is a no-op when the subsystem is already
+// there, so a later System::realize() skips the matter's stages and realizes only the others.
+inline void realizeMatter(const SimTK::System& system, const SimTK::SimbodyMatterSubsystem& matter,
+                          const SimTK::State& s, SimTK::Stage upTo, bool systemToPosition) {
+  // Instance: a fresh copy of a template state may be at Model (a no-op otherwise).
+  system.realize(s, systemToPosition ? SimTK::Stage::Position : SimTK::Stage::Instance);
+  const SimTK::SubsystemIndex m = matter.getMySubsystemIndex();
+  const SimTK::Subsystem::Guts& guts = matter.getSubsystemGuts();
+  if (s.getSubsystemStage(m) < SimTK::Stage::Time) guts.realizeSubsystemTime(s);
+  if (upTo >= SimTK::Stage::Position && s.getSubsystemStage(m) < SimTK::Stage::Position)
+    guts.realizeSubsystemPosition(s);
+  if (upTo >= SimTK::Stage::Velocity && s.getSubsystemStage(m) < SimTK::Stage::Velocity)
+    guts.realizeSubsystemVelocity(s);
+  if (upTo >= SimTK::Stage::Dynamics && s.getSubsystemStage(m) < SimTK::Stage::Dynamics)
+    guts.realizeSubsystemDynamics(s);
+}
+
+inline void realizeMatterThroughDynamics(const SimTK::System& system,
+                                         const SimTK::SimbodyMatterSubsystem& matter,
+                                         const SimTK::State& s, bool systemToPosition) {
+  realizeMatter(system, matter, s, SimTK::Stage::Dynamics, systemToPosition);
+}
+
+}  // namespace dynamics::detail
