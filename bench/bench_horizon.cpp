@@ -16,7 +16,8 @@
 //
 // Env overrides:
 //   LPCTL_BENCH_HORIZON_CASES    comma list of scenario:H (default mass-offset:50,mass-offset:200,
-//                                arm-offset:50,arm-wall:50)
+//                                arm-offset:50,arm-wall:50,chain-long:20,ur5-circle:10: issue
+//                                20's cases, each at its scenario's own options)
 //   LPCTL_BENCH_HORIZON_SAMPLES  S (default 6283: 2π s at 1 ms)
 //   LPCTL_BENCH_HORIZON_REPLAYS  R (default 3)
 //   LPCTL_BENCH_HORIZON_SOLVERS  comma list (default simplex,glpk,clp as available)
@@ -165,7 +166,8 @@ void printTable() {
               << r.p99Us << std::setw(9) << r.maxUs << std::setw(15) << r.meanPivots
               << std::setw(18) << r.meanRefactors << std::setw(11) << r.medianUpdateUs
               << std::setw(13) << r.nonOptimal << "\n";
-  std::cout << "\nIn-house / min(GLPK, CLP) (issue 10 target: <= 0.1 for median and p99)\n";
+  std::cout << "\nIn-house / min(GLPK, CLP) (issue 20 targets: median <= 0.05, p99 <= 0.1; worst sample"
+               " <= the faster peer's median, i.e. max / peer median <= 1)\n";
   for (std::size_t i = 0; i < gResults.size(); ++i) {
     const CaseResult& r = gResults[i];
     if (r.solver != "simplex") continue;
@@ -178,7 +180,9 @@ void printTable() {
               << r.horizon << std::fixed << std::setprecision(3) << "  median " << q.median
               << " (" << std::setprecision(2) << r.medianUs << " vs " << r.medianUs / q.median << " us)"
               << std::setprecision(3) << "   p99 " << q.p99 << " ("
-              << std::setprecision(2) << r.p99Us << " vs " << r.p99Us / q.p99 << " us)\n";
+              << std::setprecision(2) << r.p99Us << " vs " << r.p99Us / q.p99 << " us)"
+              << "   max / peer median " << std::setprecision(1) << r.maxUs / (r.medianUs / q.median)
+              << " (" << std::setprecision(2) << r.maxUs << " us)\n";
   }
 }
 
@@ -221,7 +225,8 @@ int main(int argc, char** argv) {
   const int samples = bench::envInt("LPCTL_BENCH_HORIZON_SAMPLES", 6283);
   const int replays = bench::envInt("LPCTL_BENCH_HORIZON_REPLAYS", 3);
   const std::vector<std::string> cases = bench::envList(
-      "LPCTL_BENCH_HORIZON_CASES", {"mass-offset:50", "mass-offset:200", "arm-offset:50", "arm-wall:50"});
+      "LPCTL_BENCH_HORIZON_CASES", {"mass-offset:50", "mass-offset:200", "arm-offset:50", "arm-wall:50",
+                                    "chain-long:20", "ur5-circle:10"});
   const std::vector<std::string> solvers =
       bench::envList("LPCTL_BENCH_HORIZON_SOLVERS", lp::availableSolvers());
   for (const std::string& c : cases) {

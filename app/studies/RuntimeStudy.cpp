@@ -202,7 +202,9 @@ HorizonTrace recordStudyTrace(const RuntimeStudyOptions& o, long order, long hor
   if (o.umaxGiven || o.scenario == "chain") options["umax"] = numberText(o.umax);
   const ScenarioDescriptor& d = *findScenario(o.scenario);
   const std::vector<OptionSpec> specs = scenarioOptions(d);
-  if (std::any_of(specs.begin(), specs.end(), [](const OptionSpec& s) { return s.name == "order"; }))
+  // order <= 0: the scenario's own default (bench_horizon's chain-long case).
+  if (order > 0 &&
+      std::any_of(specs.begin(), specs.end(), [](const OptionSpec& s) { return s.name == "order"; }))
     options["order"] = std::to_string(order);
   // At H = 1 a given horizon option makes the horizon LP run: the one-step LP (Euler at dt) in
   // the horizon form, so that it can be recorded and replayed.

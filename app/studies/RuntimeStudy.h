@@ -107,7 +107,8 @@ ReplayCosts timeChainClosedLoops(int order, const std::string& solver, bool warm
                                  const std::string& formulation, double umax, double dt, int replays,
                                  double* maxTrackingErrorX1 = nullptr);
 
-// The study's recording of (scenario, order, horizon) for o.samples + 1 samples (see above);
+// The study's recording of (scenario, order, horizon) for o.samples + 1 samples (see above; an
+// order <= 0 keeps the scenario's default order);
 // `extra` options (e.g. prediction-dt) are given to the scenario on top. bench_horizon records
 // its LPs with it too. run (may be null): the recorded run's result. Throws as
 // app::recordHorizonTrace.
