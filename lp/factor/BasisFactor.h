@@ -88,8 +88,18 @@ class BasisFactor {
   // Factorises the basis. Returns the rank found. When rank < m, singularPositions() and
   // unpivotedRows() (equal lengths, m − rank) name the dependent positions and free rows.
   int factorize(const ColumnView& A, const int* basicVar);
+  // For tests: false makes factorize() run the Markowitz elimination from the first step instead
+  // of the triangular pass (the reference the pass reproduces bit for bit). Default true.
+  void setTriangularPass(bool on) { triangularPass_ = on; }
   const std::vector<int>& singularPositions() const { return singularPos_; }
   const std::vector<int>& unpivotedRows() const { return unpivotedRows_; }
+  // The pivot sequence of the last factorisation: step k pivoted on row pivotRows()[k] and basis
+  // position pivotPositions()[k].
+  const std::vector<int>& pivotRows() const { return pivotRow_; }
+  const std::vector<int>& pivotPositions() const { return pivotPos_; }
+  // Whether the last factorize() went beyond singleton steps (the triangular pass handed a
+  // kernel to the Markowitz elimination; always true without the pass).
+  bool lastFactorizeHadKernel() const { return hadKernel_; }
 
   void ftran(double* v);
   void btran(double* v);
@@ -242,6 +252,42 @@ class BasisFactor {
 
   void eliminate(int p, int q, int step);
   void dropColumn(int q);
+  // factorize in parts: the active submatrix loaded into colRows_/rowPositions_ and the buckets
+  // (the reference path), the Markowitz elimination from step `step` on, and the L/U arrays
+  // completed from the pivot sequence.
+  void loadActiveSubmatrix(const ColumnView& A, const int* basicVar);
+  int eliminateFrom(int step);
+  void finishFactor(int rank);
+
+  // ---- Triangular pass (BasisFactorize.cpp) ----
+  // factorize() first runs the elimination's singleton steps (empty columns, column singletons,
+  // row singletons; they need no fill) on flat arrays, with the bucket lists replaced by stacks
+  // of (item, insertion stamp): an item is in bucket c iff its count is c, and a bucket's list
+  // order is latest stamp first, so the top valid stack entry is the list's head. It makes the
+  // same choices in the same order as eliminateFrom() would, and writes the same L, U rows and
+  // diagonal. When the first Markowitz step is due, the state (entry orders, bucket orders by
+  // stamp) is handed to colRows_/rowPositions_/buckets and eliminateFrom() continues.
+  // Returns the steps taken; *kernel says whether a Markowitz step is due.
+  int triangularPass(const ColumnView& A, const int* basicVar, bool* kernel);
+  bool triangularSteps();  // the pass's loop; true when a Markowitz step is due
+  void triangularEliminate(int p, int q);  // a singleton step (no fill) on the flat arrays
+  void triangularDropColumn(int q);
+  void handOffToKernel();
+  // Sizes the flat arrays for bases of up to `entries` non-zeros (factorize grows them if a
+  // basis has more, which allocates).
+  void setupTriangularPass(std::size_t entries);
+  bool triangularPass_ = true;
+  bool hadKernel_ = true;
+  std::vector<int> tColStart_, tColLen_, tColRow_;  // active columns: entries from tColStart_
+  std::vector<double> tColVal_;
+  std::vector<int> tRowStart_, tRowLen_, tRowPos_;  // active rows: positions from tRowStart_
+  std::vector<int> tColCount_, tColStamp_, tRowCount_, tRowStamp_;  // bucket (−1: none), stamp
+  // Buckets as stacks of (item, stamp) pairs: columns of count 0 and 1, rows of count 1.
+  std::vector<int> tColStack0_, tColStack1_, tRowStack1_;
+  int tColTop0_ = 0, tColTop1_ = 0, tRowTop1_ = 0;  // pairs on each stack
+  std::vector<int> tOrder_;  // hand-off: item by stamp
+  int tColClock_ = 0, tRowClock_ = 0;
+  int tSteps_ = 0, tLEntries_ = 0, tUEntries_ = 0;  // written by the pass so far
 
   // ---- Forrest–Tomlin updates (ForrestTomlin.cpp) ----
   ForrestTomlinUpdates ft_;

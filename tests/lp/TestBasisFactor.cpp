@@ -563,3 +563,278 @@ TEST(BasisFactor, DenseAndSparseSolvesAgreeExactlyOnEitherSideOfTheSwitchPoint) 
     EXPECT_GE(changes, 10);
   }
 }
+
+// ---- The triangular pass against the reference elimination ----
+//
+// factorize() runs its singleton steps on flat arrays (BasisFactor.h, "Triangular pass") and hands
+// the rest to the Markowitz elimination; setTriangularPass(false) runs the elimination from the
+// first step. Both must choose the same pivots in the same order and produce the same bits.
+
+namespace {
+
+enum class BasisKind { kRandomSparse, kTriangular, kSmallKernel, kRowSingletons, kMpcLike, kSingular };
+
+// A value of either sign: mostly of order one, from a small set (ties in magnitude) or
+// continuous; with `weak`, sometimes small enough to fail the threshold test against order one.
+double randomEntry(std::mt19937& gen, bool weak) {
+  static constexpr double kSet[] = {1.0, 0.5, 2.0, 0.25};
+  std::uniform_int_distribution<int> pick(0, 9);
+  std::uniform_real_distribution<double> u(0.1, 3.0);
+  const int c = pick(gen);
+  double a = c < 4 ? kSet[c] : u(gen);
+  if (weak && c == 9) a = 0.01;
+  return std::bernoulli_distribution(0.5)(gen) ? -a : a;
+}
+
+// A basis of kind `kind` with m positions: the structural columns it uses are the columns of A
+// (m rows), basicVar mixes them with logicals (n + i) in random positions.
+struct RandomBasis {
+  Columns A;
+  std::vector<int> basic;
+};
+
+RandomBasis makeBasis(BasisKind kind, int m, std::mt19937& gen) {
+  RandomBasis r;
+  r.A.m = m;
+  std::uniform_int_distribution<int> row(0, m - 1);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  std::vector<int> rowPerm(m), colPerm(m);
+  for (int i = 0; i < m; ++i) rowPerm[i] = colPerm[i] = i;
+  std::shuffle(rowPerm.begin(), rowPerm.end(), gen);
+  auto addColumn = [&](std::vector<std::pair<int, double>> entries) {
+    std::sort(entries.begin(), entries.end());
+    entries.erase(std::unique(entries.begin(), entries.end(),
+                              [](const auto& a, const auto& b) { return a.first == b.first; }),
+                  entries.end());
+    r.A.add(entries);
+  };
+  const double logicalShare = u01(gen) * 0.6;
+  std::vector<bool> logical(m);
+  for (int k = 0; k < m; ++k) logical[k] = u01(gen) < logicalShare;
+  switch (kind) {
+    case BasisKind::kRandomSparse: {
+      const int perColumn = 1 + static_cast<int>(u01(gen) * 5);
+      for (int k = 0; k < m; ++k) {
+        std::vector<std::pair<int, double>> e{{rowPerm[k], randomEntry(gen, false) * 3.0}};
+        const int others = static_cast<int>(u01(gen) * perColumn);
+        for (int t = 0; t < others; ++t) e.emplace_back(row(gen), randomEntry(gen, true));
+        addColumn(e);
+      }
+      break;
+    }
+    case BasisKind::kTriangular:
+    case BasisKind::kSmallKernel: {
+      // Column k: its diagonal row rowPerm[k] and entries in rows of earlier columns (upper
+      // triangular after permutation); a small kernel couples a few columns both ways.
+      const int kernel = kind == BasisKind::kSmallKernel ? 2 + static_cast<int>(u01(gen) * 6) : 0;
+      const int k0 = kernel > 0 ? static_cast<int>(u01(gen) * std::max(1, m - kernel)) : 0;
+      const double density = u01(gen) * 3.0 / m;
+      for (int k = 0; k < m; ++k) {
+        std::vector<std::pair<int, double>> e{{rowPerm[k], randomEntry(gen, false)}};
+        for (int j = 0; j < k; ++j)
+          if (u01(gen) < density) e.emplace_back(rowPerm[j], randomEntry(gen, true));
+        if (k >= k0 && k < k0 + kernel)
+          for (int j = k0; j < std::min(m, k0 + kernel); ++j)
+            if (j != k && u01(gen) < 0.6) e.emplace_back(rowPerm[j], randomEntry(gen, true));
+        addColumn(e);
+      }
+      break;
+    }
+    case BasisKind::kRowSingletons: {
+      // Lower triangular after permutation (column k: its diagonal row and rows of later
+      // columns), the last columns a dense kernel on the last rows: no column singletons, so
+      // row singletons are taken (several at a time when sparse); a weak diagonal fails the
+      // threshold test and the next row singleton is tried.
+      const int kernel = std::min(m, 2 + static_cast<int>(u01(gen) * 3));
+      const double density = u01(gen) * 4.0 / m;
+      for (int k = 0; k < m; ++k) {
+        std::vector<std::pair<int, double>> e;
+        if (k < m - kernel) {
+          e.emplace_back(rowPerm[k], randomEntry(gen, false) * (u01(gen) < 0.3 ? 0.01 : 1.0));
+          for (int j = k + 1; j < m; ++j)
+            if (u01(gen) < density || j == k + 1) e.emplace_back(rowPerm[j], randomEntry(gen, false));
+        } else {
+          for (int j = m - kernel; j < m; ++j) e.emplace_back(rowPerm[j], randomEntry(gen, true));
+        }
+        addColumn(e);
+      }
+      for (int k = 0; k < m; ++k) logical[k] = logical[k] && u01(gen) < 0.2;
+      break;
+    }
+    case BasisKind::kMpcLike: {
+      // States x_1..x_H (nx each) and inputs u_0..u_{H−1} (nu each); rows: the dynamics
+      // x_{t+1} − A x_t − B u_t = 0 (nx per step) and a few box rows. Column of x_t: +1 on its
+      // dynamics row of step t−1, −A entries on the rows of step t, box rows; of u_t: −B on
+      // step t. The basis takes m random structurals and logicals.
+      const int nx = 1 + static_cast<int>(u01(gen) * 4), nu = 1 + static_cast<int>(u01(gen) * 2);
+      const int steps = std::max(1, m / (2 * nx));
+      const int dynRows = std::min(m, steps * nx);
+      std::vector<std::vector<double>> Ad(nx, std::vector<double>(nx)), Bd(nx, std::vector<double>(nu));
+      for (auto& a : Ad) for (double& x : a) x = u01(gen) < 0.5 ? 0.0 : randomEntry(gen, true);
+      for (auto& b : Bd) for (double& x : b) x = u01(gen) < 0.3 ? 0.0 : randomEntry(gen, true);
+      std::vector<std::vector<std::pair<int, double>>> cols;
+      for (int t = 1; t <= steps; ++t)
+        for (int s = 0; s < nx; ++s) {
+          std::vector<std::pair<int, double>> e;
+          const int own = (t - 1) * nx + s;
+          if (own < dynRows) e.emplace_back(own, 1.0);
+          for (int r2 = 0; r2 < nx && t < steps; ++r2)
+            if (Ad[r2][s] != 0.0 && t * nx + r2 < dynRows) e.emplace_back(t * nx + r2, -Ad[r2][s]);
+          if (dynRows < m && u01(gen) < 0.5) e.emplace_back(dynRows + row(gen) % (m - dynRows), 1.0);
+          cols.push_back(e);
+        }
+      for (int t = 0; t < steps; ++t)
+        for (int c = 0; c < nu; ++c) {
+          std::vector<std::pair<int, double>> e;
+          for (int r2 = 0; r2 < nx; ++r2)
+            if (Bd[r2][c] != 0.0 && t * nx + r2 < dynRows) e.emplace_back(t * nx + r2, -Bd[r2][c]);
+          if (dynRows < m && u01(gen) < 0.5) e.emplace_back(dynRows + row(gen) % (m - dynRows), 1.0);
+          cols.push_back(e);
+        }
+      std::shuffle(cols.begin(), cols.end(), gen);
+      for (int k = 0; k < m; ++k) addColumn(k < static_cast<int>(cols.size()) ? cols[k] : std::vector<std::pair<int, double>>{{row(gen), 1.0}});
+      break;
+    }
+    case BasisKind::kSingular: {
+      // Triangular-ish columns with defects: empty columns, repeated columns, a column or entry
+      // below the tolerance, explicit zeros, two singletons on one row.
+      for (int k = 0; k < m; ++k) {
+        std::vector<std::pair<int, double>> e{{rowPerm[k], randomEntry(gen, false)}};
+        if (u01(gen) < 0.3) e.emplace_back(row(gen), randomEntry(gen, true));
+        const double d = u01(gen);
+        if (d < 0.05) e.clear();
+        else if (d < 0.10 && k > 0) e = {{rowPerm[k - 1], 1.0}};
+        else if (d < 0.13) for (auto& x : e) x.second *= 1e-12;
+        else if (d < 0.16) e.emplace_back(row(gen), 0.0);
+        addColumn(e);
+      }
+      break;
+    }
+  }
+  std::shuffle(colPerm.begin(), colPerm.end(), gen);
+  r.basic.resize(m);
+  for (int k = 0; k < m; ++k) {
+    const int c = colPerm[k];
+    r.basic[k] = logical[k] ? r.A.n + rowPerm[c] : c;
+  }
+  if (kind == BasisKind::kSingular && m > 2) {  // the same structural twice, sometimes
+    const int a = row(gen), b = row(gen);
+    if (r.basic[a] < r.A.n && u01(gen) < 0.5) r.basic[b] = r.basic[a];
+  }
+  return r;
+}
+
+// Exactly equal arrays (bit for bit: NaN-free results, so == on each entry and the sign of zero).
+void expectBitwiseEqual(const std::vector<double>& a, const std::vector<double>& b, const char* what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_TRUE(a[i] == b[i] && std::signbit(a[i]) == std::signbit(b[i]))
+        << what << ": entry " << i << " differs, " << a[i] << " vs " << b[i];
+  }
+}
+
+// Every solve of both factors on the same right-hand sides gives the same bits and patterns.
+void expectSameSolves(BasisFactor& f, BasisFactor& g, int m, std::mt19937& gen) {
+  const std::vector<double> rhs = toStd(randomVector(m, gen));
+  std::vector<double> a = rhs, b = rhs;
+  f.ftran(a.data());
+  g.ftran(b.data());
+  expectBitwiseEqual(a, b, "ftran");
+  a = b = rhs;
+  f.btran(a.data());
+  g.btran(b.data());
+  expectBitwiseEqual(a, b, "btran");
+  std::uniform_int_distribution<int> pos(0, m - 1);
+  for (bool transposed : {false, true}) {
+    for (int entries : {-1, 1, 3}) {
+      SparseVector s, t;
+      s.setup(m);
+      t.setup(m);
+      if (entries < 0) {
+        s.value = t.value = rhs;
+        s.count = t.count = SparseVector::kUnknownPattern;
+      } else {
+        for (int e = 0; e < entries; ++e) {
+          const int i = pos(gen);
+          if (s.value[i] != 0.0) continue;
+          s.push(i, rhs[i]);
+          t.push(i, rhs[i]);
+        }
+      }
+      if (transposed) {
+        f.btranSparse(s);
+        g.btranSparse(t);
+      } else {
+        f.ftranSparse(s);
+        g.ftranSparse(t);
+      }
+      const char* what = transposed ? "btranSparse" : "ftranSparse";
+      expectBitwiseEqual(s.value, t.value, what);
+      ASSERT_EQ(s.count, t.count) << what;
+      for (int e = 0; e < s.count; ++e) ASSERT_EQ(s.index[e], t.index[e]) << what << " pattern";
+    }
+  }
+}
+
+}  // namespace
+
+TEST(BasisFactor, TriangularPassReproducesTheMarkowitzEliminationBitForBit) {
+  std::mt19937 gen(20261224);
+  const BasisKind kinds[] = {BasisKind::kRandomSparse, BasisKind::kTriangular,
+                             BasisKind::kSmallKernel, BasisKind::kRowSingletons,
+                             BasisKind::kMpcLike,      BasisKind::kSingular};
+  int bases = 0, rankDeficient = 0, withKernel = 0;
+  for (int trial = 0; trial < 3600; ++trial) {
+    const BasisKind kind = kinds[trial % 6];
+    const int m = 1 + static_cast<int>(std::uniform_int_distribution<int>(0, 3)(gen) == 0
+                                           ? std::uniform_int_distribution<int>(0, 300)(gen)
+                                           : std::uniform_int_distribution<int>(0, 40)(gen));
+    RandomBasis r = makeBasis(kind, m, gen);
+    SCOPED_TRACE("trial " + std::to_string(trial) + ", kind " +
+                 std::to_string(static_cast<int>(kind)) + ", m = " + std::to_string(m));
+    BasisFactor fast, reference;
+    fast.setup(m, 4, 8);  // small reserves: the factor grows what it needs
+    reference.setup(m, 4, 8);
+    reference.setTriangularPass(false);
+    // Factorise twice (the second time over the first factorisation's state).
+    for (int round = 0; round < 2; ++round) {
+      const int rank = fast.factorize(r.A.view(), r.basic.data());
+      ASSERT_EQ(rank, reference.factorize(r.A.view(), r.basic.data()));
+      ASSERT_EQ(fast.pivotRows(), reference.pivotRows());
+      ASSERT_EQ(fast.pivotPositions(), reference.pivotPositions());
+      ASSERT_EQ(fast.singularPositions(), reference.singularPositions());
+      ASSERT_EQ(fast.unpivotedRows(), reference.unpivotedRows());
+      ASSERT_EQ(fast.factorNonzeros(), reference.factorNonzeros());
+      if (rank < m) {
+        // Repair as the simplex does, then compare again.
+        for (std::size_t t = 0; t < fast.singularPositions().size(); ++t)
+          r.basic[fast.singularPositions()[t]] = r.A.n + fast.unpivotedRows()[t];
+        ++rankDeficient;
+        continue;
+      }
+      if (round == 0) withKernel += fast.lastFactorizeHadKernel() ? 1 : 0;
+      expectSameSolves(fast, reference, m, gen);
+      // An update on top (eta or Forrest–Tomlin): the same state afterwards.
+      SparseVector alpha;
+      alpha.setup(m);
+      const int entering = std::uniform_int_distribution<int>(0, r.A.n - 1)(gen);
+      for (int p = r.A.start[entering]; p < r.A.start[entering + 1]; ++p)
+        if (r.A.value[p] != 0.0) alpha.push(r.A.index[p], r.A.value[p]);
+      fast.ftranSparse(alpha);
+      int pivotPos = -1;
+      for (int e = 0; e < alpha.count; ++e)
+        if (std::fabs(alpha.value[alpha.index[e]]) > 0.1) pivotPos = alpha.index[e];
+      if (pivotPos >= 0) {
+        fast.update(r.A.view(), entering, alpha, pivotPos);
+        reference.update(r.A.view(), entering, alpha, pivotPos);
+        expectSameSolves(fast, reference, m, gen);
+      }
+      ++bases;
+    }
+  }
+  std::printf("[triangular pass] %d full-rank factorisations compared, %d rank-deficient, "
+              "%d with a Markowitz kernel\n", bases, rankDeficient, withKernel);
+  EXPECT_GT(bases, 3000);
+  EXPECT_GT(rankDeficient, 100);
+  EXPECT_GT(withKernel, 200);
+}
