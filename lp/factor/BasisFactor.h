@@ -88,18 +88,19 @@ class BasisFactor {
   // Factorises the basis. Returns the rank found. When rank < m, singularPositions() and
   // unpivotedRows() (equal lengths, m − rank) name the dependent positions and free rows.
   int factorize(const ColumnView& A, const int* basicVar);
-  // For tests: false makes factorize() run the Markowitz elimination from the first step instead
-  // of the triangular pass (the reference the pass reproduces bit for bit). Default true.
-  void setTriangularPass(bool on) { triangularPass_ = on; }
+  // For tests: false makes factorize() eliminate on the vectors of colRows_/rowPositions_ (the
+  // reference that the flat elimination reproduces bit for bit). Default true.
+  void setFlatElimination(bool on) { flatElimination_ = on; }
   const std::vector<int>& singularPositions() const { return singularPos_; }
   const std::vector<int>& unpivotedRows() const { return unpivotedRows_; }
   // The pivot sequence of the last factorisation: step k pivoted on row pivotRows()[k] and basis
   // position pivotPositions()[k].
   const std::vector<int>& pivotRows() const { return pivotRow_; }
   const std::vector<int>& pivotPositions() const { return pivotPos_; }
-  // Whether the last factorize() went beyond singleton steps (the triangular pass handed a
-  // kernel to the Markowitz elimination; always true without the pass).
-  bool lastFactorizeHadKernel() const { return hadKernel_; }
+  // Markowitz steps (pivots that are neither column nor row singletons) of the last factorize().
+  int markowitzSteps() const { return markowitzSteps_; }
+  // Factorisations since setup() whose fill outgrew the flat arrays (run again on the vectors).
+  int flatFallbacks() const { return flatFallbacks_; }
 
   void ftran(double* v);
   void btran(double* v);
@@ -259,35 +260,34 @@ class BasisFactor {
   int eliminateFrom(int step);
   void finishFactor(int rank);
 
-  // ---- Triangular pass (BasisFactorize.cpp) ----
-  // factorize() first runs the elimination's singleton steps (empty columns, column singletons,
-  // row singletons; they need no fill) on flat arrays, with the bucket lists replaced by stacks
-  // of (item, insertion stamp): an item is in bucket c iff its count is c, and a bucket's list
-  // order is latest stamp first, so the top valid stack entry is the list's head. It makes the
-  // same choices in the same order as eliminateFrom() would, and writes the same L, U rows and
-  // diagonal. When the first Markowitz step is due, the state (entry orders, bucket orders by
-  // stamp) is handed to colRows_/rowPositions_/buckets and eliminateFrom() continues.
-  // Returns the steps taken; *kernel says whether a Markowitz step is due.
-  int triangularPass(const ColumnView& A, const int* basicVar, bool* kernel);
-  bool triangularSteps();  // the pass's loop; true when a Markowitz step is due
-  void triangularEliminate(int p, int q);  // a singleton step (no fill) on the flat arrays
-  void triangularDropColumn(int q);
-  void handOffToKernel();
+  // ---- Flat elimination (BasisFactorize.cpp) ----
+  // eliminateFrom() on flat arrays: every column's and row's active entries in one block of
+  // tCol*/tRow* (in the order the vectors of colRows_/rowPositions_ would hold them: appended
+  // fill at the end, a removal moves the last entry into the gap), a block that fills up moved
+  // to the end of the array. The same bucket operations in the same order, so the same pivots,
+  // L, U and diagonal. Returns false, having changed nothing but the outputs factorize() clears,
+  // when the arrays have no room left for a step (factorize() then runs the reference path).
+  bool flatEliminate(const ColumnView& A, const int* basicVar, int* steps);
+  void flatEliminateStep(int p, int q);
+  void flatDropColumn(int q);
+  bool flatRoomFor(int p, int q) const;  // the worst-case fill of step (p, q) fits
+  int* flatColumnSlot(int j);            // room for one more entry of column j (may move it)
+  int* flatRowSlot(int i);
   // Sizes the flat arrays for bases of up to `entries` non-zeros (factorize grows them if a
   // basis has more, which allocates).
-  void setupTriangularPass(std::size_t entries);
-  bool triangularPass_ = true;
-  bool hadKernel_ = true;
-  std::vector<int> tColStart_, tColLen_, tColRow_;  // active columns: entries from tColStart_
+  void setupFlatElimination(std::size_t entries);
+  bool flatElimination_ = true;
+  int markowitzSteps_ = 0;
+  int flatFallbacks_ = 0;
+  std::vector<int> tColStart_, tColLen_, tColCap_, tColRow_;  // active columns
   std::vector<double> tColVal_;
-  std::vector<int> tRowStart_, tRowLen_, tRowPos_;  // active rows: positions from tRowStart_
-  std::vector<int> tColCount_, tColStamp_, tRowCount_, tRowStamp_;  // bucket (−1: none), stamp
-  // Buckets as stacks of (item, stamp) pairs: columns of count 0 and 1, rows of count 1.
-  std::vector<int> tColStack0_, tColStack1_, tRowStack1_;
-  int tColTop0_ = 0, tColTop1_ = 0, tRowTop1_ = 0;  // pairs on each stack
-  std::vector<int> tOrder_;  // hand-off: item by stamp
-  int tColClock_ = 0, tRowClock_ = 0;
-  int tSteps_ = 0, tLEntries_ = 0, tUEntries_ = 0;  // written by the pass so far
+  std::vector<int> tRowStart_, tRowLen_, tRowCap_, tRowPos_;  // active rows (positions)
+  int tColEnd_ = 0, tRowEnd_ = 0;  // first unused entry of tColRow_/tColVal_ and of tRowPos_
+  // The outputs (pivotRow_, pivotPos_, diag_, lStart_, lRow_, lVal_, tmpU*) while they are
+  // written, and how much of them is.
+  std::vector<int> tPivotRow_, tPivotPos_, tLStart_, tLRow_, tUStart_, tUPos_;
+  std::vector<double> tDiag_, tLVal_, tUVal_;
+  int tSteps_ = 0, tLEntries_ = 0, tUEntries_ = 0;
 
   // ---- Forrest–Tomlin updates (ForrestTomlin.cpp) ----
   ForrestTomlinUpdates ft_;

@@ -80,7 +80,8 @@ void BasisFactor::setup(int numRows, int maxColumnLength, int maxRowLength) {
   rowBatchTable_.assign(tableSize, -1);
   reserveTouched(rowBatchUsed_, updateEntries);
   ft_.reserve(m_, kMaxUpdates, updateEntries);
-  setupTriangularPass(static_cast<std::size_t>(m_) * std::min(std::max(maxColumnLength, 1), m_));
+  flatFallbacks_ = 0;
+  setupFlatElimination(static_cast<std::size_t>(m_) * std::min(std::max(maxColumnLength, 1), m_));
   rank_ = 0;
 }
 
@@ -207,15 +208,23 @@ int BasisFactor::factorize(const ColumnView& A, const int* basicVar) {
   unpivotedRows_.clear();
 
   int step = 0;
-  bool kernel = true;
-  if (triangularPass_) {
-    step = triangularPass(A, basicVar, &kernel);
-    if (kernel) handOffToKernel();
-  } else {
+  if (!flatElimination_ || !flatEliminate(A, basicVar, &step)) {
+    // The reference path, or the flat arrays had no room for a step: from the start again.
+    if (flatElimination_) ++flatFallbacks_;
+    pivotRow_.clear();
+    pivotPos_.clear();
+    diag_.clear();
+    lStart_.assign(1, 0);
+    lRow_.clear();
+    lVal_.clear();
+    tmpUStart_.assign(1, 0);
+    tmpUPos_.clear();
+    tmpUVal_.clear();
+    singularPos_.clear();
+    markowitzSteps_ = 0;
     loadActiveSubmatrix(A, basicVar);
+    step = eliminateFrom(0);
   }
-  hadKernel_ = kernel;
-  if (kernel) step = eliminateFrom(step);
   finishFactor(step);
   return rank_;
 }
@@ -324,6 +333,7 @@ int BasisFactor::eliminateFrom(int step) {
         if (!colDone_[k]) dropColumn(k);
       break;
     }
+    ++markowitzSteps_;
     eliminate(bestP, bestQ, step++);
   }
   return step;
@@ -376,7 +386,7 @@ void BasisFactor::finishFactor(int step) {
   luNonzeros_ = static_cast<int>(lRow_.size() + ucRow_.size());
 }
 
-// ---- Triangular pass ----
+// ---- Flat elimination ----
 
 namespace {
 // Removes the first occurrence of `item` from list[0..*len) by moving the last entry into its
@@ -391,28 +401,30 @@ inline void swapRemove(int* list, int* len, int item) {
     }
   }
 }
-inline void pushPair(int* stack, int* top, int item, int stamp) {
-  stack[2 * *top] = item;
-  stack[2 * *top + 1] = stamp;
-  ++*top;
-}
+// The block size a moved column or row gets.
+inline int grownCapacity(int len) { return 2 * len + 4; }
 }  // namespace
 
-void BasisFactor::setupTriangularPass(std::size_t entries) {
+void BasisFactor::setupFlatElimination(std::size_t entries) {
   const std::size_t m = static_cast<std::size_t>(m_);
-  for (auto* v : {&tColStart_, &tColLen_, &tRowStart_, &tRowLen_, &tColCount_, &tColStamp_,
-                  &tRowCount_, &tRowStamp_})
+  for (auto* v : {&tColStart_, &tColLen_, &tColCap_, &tRowStart_, &tRowLen_, &tRowCap_})
     v->assign(m, 0);
-  tOrder_.assign(2 * m + entries + 1, 0);  // stamps: m at the start, one per entry removed
-  tColRow_.assign(entries, 0);
-  tRowPos_.assign(entries, 0);
-  tColVal_.assign(entries, 0.0);
-  // Every count change of a column or row is one bucket insertion: m at the start, at most one
-  // per entry later.
-  for (auto* v : {&tColStack0_, &tColStack1_, &tRowStack1_}) v->assign(2 * (m + entries), 0);
+  // The entries, and as much again plus 4m for blocks moved by fill.
+  const std::size_t space = 2 * entries + 4 * m + 16;
+  tColRow_.assign(space, 0);
+  tColVal_.assign(space, 0.0);
+  tRowPos_.assign(space, 0);
+  for (auto* v : {&tPivotRow_, &tPivotPos_}) v->assign(m, 0);
+  tDiag_.assign(m, 0.0);
+  tLStart_.assign(m + 1, 0);
+  tUStart_.assign(m + 1, 0);
+  tLRow_.assign(entries + m, 0);
+  tLVal_.assign(entries + m, 0.0);
+  tUPos_.assign(entries + m, 0);
+  tUVal_.assign(entries + m, 0.0);
 }
 
-int BasisFactor::triangularPass(const ColumnView& A, const int* basicVar, bool* kernel) {
+bool BasisFactor::flatEliminate(const ColumnView& A, const int* basicVar, int* steps) {
   const int m = m_;
   std::size_t bound = 0;
   for (int k = 0; k < m; ++k) {
@@ -420,19 +432,18 @@ int BasisFactor::triangularPass(const ColumnView& A, const int* basicVar, bool* 
     if (var >= 0 && var < A.numCols) bound += A.colStart[var + 1] - A.colStart[var];
     else if (var >= A.numCols) ++bound;
   }
-  if (tColRow_.size() < bound) setupTriangularPass(bound);  // allocates (setup's guess too small)
+  if (tColRow_.size() < 2 * bound + 4 * static_cast<std::size_t>(m) + 16)
+    setupFlatElimination(bound);  // allocates (setup's estimate was too small)
 
   int* colStart = tColStart_.data();
   int* colLen = tColLen_.data();
+  int* colCap = tColCap_.data();
   int* colRow = tColRow_.data();
   double* colVal = tColVal_.data();
   int* rowStart = tRowStart_.data();
   int* rowLen = tRowLen_.data();
+  int* rowCap = tRowCap_.data();
   int* rowPos = tRowPos_.data();
-  int* colCount = tColCount_.data();
-  int* colStamp = tColStamp_.data();
-  int* rowCount = tRowCount_.data();
-  int* rowStamp = tRowStamp_.data();
   char* rowDone = rowDone_.data();
   char* colDone = colDone_.data();
 
@@ -442,6 +453,7 @@ int BasisFactor::triangularPass(const ColumnView& A, const int* basicVar, bool* 
   int nz = 0;
   for (int k = 0; k < m; ++k) {
     colStart[k] = nz;
+    colDone[k] = 0;
     const int var = basicVar[k];
     if (var >= 0 && var < A.numCols) {
       for (int p = A.colStart[var]; p < A.colStart[var + 1]; ++p) {
@@ -455,158 +467,206 @@ int BasisFactor::triangularPass(const ColumnView& A, const int* basicVar, bool* 
       colVal[nz++] = -1.0;
       ++rowLen[var - A.numCols];
     }
-    colLen[k] = nz - colStart[k];
+    colLen[k] = colCap[k] = nz - colStart[k];
   }
+  tColEnd_ = nz;
   for (int i = 0, s = 0; i < m; ++i) {
     rowStart[i] = s;
+    rowCap[i] = rowLen[i];
     s += rowLen[i];
     rowLen[i] = 0;
+    rowDone[i] = 0;
   }
+  tRowEnd_ = nz;
   for (int k = 0; k < m; ++k) {
     for (int t = colStart[k]; t < colStart[k] + colLen[k]; ++t) {
       const int i = colRow[t];
       rowPos[rowStart[i] + rowLen[i]++] = k;
     }
   }
-  // The buckets as loadActiveSubmatrix fills them: positions, then rows, in increasing order.
-  int* stack0 = tColStack0_.data();
-  int* stack1 = tColStack1_.data();
-  int* rowStack1 = tRowStack1_.data();
-  tColTop0_ = tColTop1_ = tRowTop1_ = 0;
-  tColClock_ = tRowClock_ = 0;
-  for (int k = 0; k < m; ++k) {
-    colDone[k] = 0;
-    const int c = colLen[k];
-    colCount[k] = c;
-    colStamp[k] = ++tColClock_;
-    if (c == 0) pushPair(stack0, &tColTop0_, k, tColClock_);
-    else if (c == 1) pushPair(stack1, &tColTop1_, k, tColClock_);
-  }
-  for (int i = 0; i < m; ++i) {
-    rowDone[i] = 0;
-    const int c = rowLen[i];
-    rowCount[i] = c;
-    rowStamp[i] = ++tRowClock_;
-    if (c == 1) pushPair(rowStack1, &tRowTop1_, i, tRowClock_);
-  }
+  colBuckets_.init(m);
+  rowBuckets_.init(m);
+  for (int k = 0; k < m; ++k) colBuckets_.insert(k, colLen[k]);
+  for (int i = 0; i < m; ++i) rowBuckets_.insert(i, rowLen[i]);
 
-  // Outputs sized for the pass (a singleton step adds at most the entries it removes) and cut
-  // to what was written when it ends.
-  pivotRow_.resize(m);
-  pivotPos_.resize(m);
-  diag_.resize(m);
-  lStart_.resize(m + 1);
-  tmpUStart_.resize(m + 1);
-  lRow_.resize(bound);
-  lVal_.resize(bound);
-  tmpUPos_.resize(bound);
-  tmpUVal_.resize(bound);
+  // Outputs into scratch arrays through raw pointers (set-up sized them; flatEliminateStep grows
+  // the L and U entries if fill makes more than they hold), copied out at the end.
   tSteps_ = tLEntries_ = tUEntries_ = 0;
-  *kernel = triangularSteps();
-  const int step = tSteps_;
-  pivotRow_.resize(step);
-  pivotPos_.resize(step);
-  diag_.resize(step);
-  lStart_.resize(step + 1);
-  tmpUStart_.resize(step + 1);
-  lRow_.resize(tLEntries_);
-  lVal_.resize(tLEntries_);
-  tmpUPos_.resize(tUEntries_);
-  tmpUVal_.resize(tUEntries_);
-  return step;
-}
+  markowitzSteps_ = 0;
 
-bool BasisFactor::triangularSteps() {
-  const int m = m_;
-  const int* colStart = tColStart_.data();
-  const int* colLen = tColLen_.data();
-  const int* colRow = tColRow_.data();
-  const double* colVal = tColVal_.data();
-  const int* rowStart = tRowStart_.data();
-  const int* rowPos = tRowPos_.data();
-  const int* colCount = tColCount_.data();
-  const int* colStamp = tColStamp_.data();
-  const int* rowCount = tRowCount_.data();
-  const int* rowStamp = tRowStamp_.data();
-  char* colDone = colDone_.data();
-  int* stack0 = tColStack0_.data();
-  const int* stack1 = tColStack1_.data();
-  const int* rowStack1 = tRowStack1_.data();
-  // Stale stack entries (the item has left the bucket or re-entered it since) are skipped.
-  auto live = [](const int* stack, int e, const int* count, const int* stamp, int c) {
-    const int item = stack[2 * e];
-    return count[item] == c && stamp[item] == stack[2 * e + 1];
-  };
+  // eliminateFrom(0) on the flat arrays.
+  const int* colHead = colBuckets_.head.data();
+  const int* rowHead = rowBuckets_.head.data();
+  const int* rowNext = rowBuckets_.next.data();
+  const int* colNext = colBuckets_.next.data();
+  bool room = true;
   while (tSteps_ + static_cast<int>(singularPos_.size()) < m) {
-    while (tColTop0_ > 0 && !live(stack0, tColTop0_ - 1, colCount, colStamp, 0)) --tColTop0_;
-    if (tColTop0_ > 0) {  // an empty column: dependent
-      const int q = stack0[2 * --tColTop0_];
-      tColCount_[q] = -1;
+    // Empty columns are dependent.
+    if (colHead[0] >= 0) {
+      const int q = colHead[0];
+      colBuckets_.remove(q);
       colDone[q] = 1;
       singularPos_.push_back(q);
       continue;
     }
-    while (tColTop1_ > 0 && !live(stack1, tColTop1_ - 1, colCount, colStamp, 1)) --tColTop1_;
-    if (tColTop1_ > 0) {  // a column singleton
-      const int q = stack1[2 * (tColTop1_ - 1)];
-      if (std::fabs(colVal[colStart[q]]) < kSingularTolerance) {
-        triangularDropColumn(q);
+    // Column singletons: no multipliers, no fill.
+    if (colHead[1] >= 0) {
+      const int q = colHead[1];
+      if (std::fabs(tColVal_[tColStart_[q]]) < kSingularTolerance) {
+        flatDropColumn(q);
       } else {
-        triangularEliminate(colRow[colStart[q]], q);
+        flatEliminateStep(tColRow_[tColStart_[q]], q);
       }
       continue;
     }
-    while (tRowTop1_ > 0 && !live(rowStack1, tRowTop1_ - 1, rowCount, rowStamp, 1)) --tRowTop1_;
+    // Row singletons: no fill; accept when stable.
     bool done = false;
     int tried = 0;
-    for (int e = tRowTop1_ - 1; e >= 0 && tried < 8; --e) {
-      if (!live(rowStack1, e, rowCount, rowStamp, 1)) continue;
-      const int p = rowStack1[2 * e];
-      const int q = rowPos[rowStart[p]];
+    for (int p = rowHead[1]; p >= 0 && tried < 8; p = rowNext[p], ++tried) {
+      const int q = tRowPos_[tRowStart_[p]];
+      const int qBegin = tColStart_[q], qEnd = qBegin + tColLen_[q];
+      const int* qRow = tColRow_.data();
+      const double* qVal = tColVal_.data();
       double colMax = 0.0, apq = 0.0;
-      for (int t = colStart[q]; t < colStart[q] + colLen[q]; ++t) {
-        colMax = std::max(colMax, std::fabs(colVal[t]));
-        if (colRow[t] == p) apq = colVal[t];
+      for (int t = qBegin; t < qEnd; ++t) {
+        colMax = std::max(colMax, std::fabs(qVal[t]));
+        if (qRow[t] == p) apq = qVal[t];
       }
       if (std::fabs(apq) >= kSingularTolerance && std::fabs(apq) >= kMarkowitzThreshold * colMax) {
-        triangularEliminate(p, q);
+        flatEliminateStep(p, q);
         done = true;
         break;
       }
-      ++tried;
     }
     if (done) continue;
-    return true;
+    // Markowitz search over the columns of smallest count.
+    const int* cStart = tColStart_.data();
+    const int* cLen = tColLen_.data();
+    const int* cRow = tColRow_.data();
+    const double* cVal = tColVal_.data();
+    const int* rLen = tRowLen_.data();
+    long long bestCost = std::numeric_limits<long long>::max();
+    int bestP = -1, bestQ = -1, examined = 0, dropQ = -1;
+    for (int c = 2; c <= m && dropQ < 0; ++c) {
+      for (int q = colHead[c]; q >= 0; q = colNext[q]) {
+        const int qBegin = cStart[q], qEnd = qBegin + cLen[q];
+        double colMax = 0.0;
+        for (int t = qBegin; t < qEnd; ++t) colMax = std::max(colMax, std::fabs(cVal[t]));
+        if (colMax < kSingularTolerance) {
+          dropQ = q;
+          break;
+        }
+        for (int t = qBegin; t < qEnd; ++t) {
+          if (std::fabs(cVal[t]) < kMarkowitzThreshold * colMax) continue;
+          const int i = cRow[t];
+          const long long cost = static_cast<long long>(rLen[i] - 1) * (c - 1);
+          if (cost < bestCost) {
+            bestCost = cost;
+            bestP = i;
+            bestQ = q;
+          }
+        }
+        if (++examined >= kSearchColumns) break;
+      }
+      if (examined >= kSearchColumns && bestQ >= 0) break;
+    }
+    if (dropQ >= 0) {
+      flatDropColumn(dropQ);
+      continue;
+    }
+    if (bestQ < 0) {
+      // Nothing acceptable is left (should not happen: empty columns are caught above).
+      for (int k = 0; k < m; ++k)
+        if (!colDone_[k]) flatDropColumn(k);
+      break;
+    }
+    if (!flatRoomFor(bestP, bestQ)) {
+      room = false;
+      break;
+    }
+    ++markowitzSteps_;
+    flatEliminateStep(bestP, bestQ);
   }
-  return false;
+  const int step = tSteps_;
+  pivotRow_.assign(tPivotRow_.begin(), tPivotRow_.begin() + step);
+  pivotPos_.assign(tPivotPos_.begin(), tPivotPos_.begin() + step);
+  diag_.assign(tDiag_.begin(), tDiag_.begin() + step);
+  lStart_.assign(tLStart_.begin(), tLStart_.begin() + step + 1);
+  tmpUStart_.assign(tUStart_.begin(), tUStart_.begin() + step + 1);
+  lRow_.assign(tLRow_.begin(), tLRow_.begin() + tLEntries_);
+  lVal_.assign(tLVal_.begin(), tLVal_.begin() + tLEntries_);
+  tmpUPos_.assign(tUPos_.begin(), tUPos_.begin() + tUEntries_);
+  tmpUVal_.assign(tUVal_.begin(), tUVal_.begin() + tUEntries_);
+  *steps = step;
+  return room;
 }
 
-// eliminate() for a column singleton (no multipliers) or a row singleton (no U row): no fill.
-void BasisFactor::triangularEliminate(int p, int q) {
-  const int* colStart = tColStart_.data();
+bool BasisFactor::flatRoomFor(int p, int q) const {
+  const int nL = tColLen_[q] - 1, nU = tRowLen_[p] - 1;
+  if (nL <= 0 || nU <= 0) return true;  // no fill
+  // A block that grows from L to at most L + n entries moves at most to blocks of
+  // grownCapacity(L), grownCapacity of that, ...: in all at most 2 · grownCapacity(L + n).
+  std::size_t colNeed = 0, rowNeed = 0;
+  const int* pRow = tRowPos_.data() + tRowStart_[p];
+  for (int u = 0; u < tRowLen_[p]; ++u) colNeed += 2 * grownCapacity(tColLen_[pRow[u]] + nL);
+  const int* qRow = tColRow_.data() + tColStart_[q];
+  for (int t = 0; t < tColLen_[q]; ++t) rowNeed += 2 * grownCapacity(tRowLen_[qRow[t]] + nU);
+  return tColEnd_ + colNeed <= tColRow_.size() && tRowEnd_ + rowNeed <= tRowPos_.size();
+}
+
+int* BasisFactor::flatColumnSlot(int j) {
+  if (tColLen_[j] == tColCap_[j]) {  // move the block to the end (flatRoomFor checked the room)
+    const int from = tColStart_[j], len = tColLen_[j], to = tColEnd_;
+    std::copy(tColRow_.begin() + from, tColRow_.begin() + from + len, tColRow_.begin() + to);
+    std::copy(tColVal_.begin() + from, tColVal_.begin() + from + len, tColVal_.begin() + to);
+    tColStart_[j] = to;
+    tColCap_[j] = grownCapacity(len);
+    tColEnd_ += tColCap_[j];
+  }
+  return &tColLen_[j];
+}
+
+int* BasisFactor::flatRowSlot(int i) {
+  if (tRowLen_[i] == tRowCap_[i]) {
+    const int from = tRowStart_[i], len = tRowLen_[i], to = tRowEnd_;
+    std::copy(tRowPos_.begin() + from, tRowPos_.begin() + from + len, tRowPos_.begin() + to);
+    tRowStart_[i] = to;
+    tRowCap_[i] = grownCapacity(len);
+    tRowEnd_ += tRowCap_[i];
+  }
+  return &tRowLen_[i];
+}
+
+// eliminate() on the flat arrays.
+void BasisFactor::flatEliminateStep(int p, int q) {
+  int* colStart = tColStart_.data();
   int* colLen = tColLen_.data();
+  int* rowLen = tRowLen_.data();
+  int* rowMark = rowMark_.data();
+
+  // Room in the outputs for this step's L and U entries (fill can make more than the basis had).
+  if (static_cast<std::size_t>(tLEntries_ + colLen[q]) > tLRow_.size()) {
+    tLRow_.resize(2 * tLRow_.size() + colLen[q]);
+    tLVal_.resize(tLRow_.size());
+  }
+  if (static_cast<std::size_t>(tUEntries_ + rowLen[p]) > tUPos_.size()) {
+    tUPos_.resize(2 * tUPos_.size() + rowLen[p]);
+    tUVal_.resize(tUPos_.size());
+  }
   int* colRow = tColRow_.data();
   double* colVal = tColVal_.data();
-  const int* rowStart = tRowStart_.data();
-  int* rowLen = tRowLen_.data();
-  int* rowPos = tRowPos_.data();
-  int* colCount = tColCount_.data();
-  int* colStamp = tColStamp_.data();
-  int* rowCount = tRowCount_.data();
-  int* rowStamp = tRowStamp_.data();
-
   const int qBegin = colStart[q], qEnd = qBegin + colLen[q];
   double pivot = 0.0;
   for (int t = qBegin; t < qEnd; ++t)
     if (colRow[t] == p) pivot = colVal[t];
   const int step = tSteps_++;
-  pivotRow_[step] = p;
-  pivotPos_[step] = q;
-  diag_[step] = pivot;
+  tPivotRow_[step] = p;
+  tPivotPos_[step] = q;
+  tDiag_[step] = pivot;
 
-  // The output arrays were sized for the pass (triangularPass): written through raw pointers.
-  int* lRow = lRow_.data();
-  double* lVal = lVal_.data();
+  // Multipliers of the other rows of the pivot column become the L eta of this step.
+  int* lRow = tLRow_.data();
+  double* lVal = tLVal_.data();
   const int lBegin = tLEntries_;
   int lEnd = lBegin;
   for (int t = qBegin; t < qEnd; ++t) {
@@ -614,21 +674,19 @@ void BasisFactor::triangularEliminate(int p, int q) {
     if (i == p) continue;
     lRow[lEnd] = i;
     lVal[lEnd++] = colVal[t] / pivot;
-    swapRemove(rowPos + rowStart[i], rowLen + i, q);
+    swapRemove(tRowPos_.data() + tRowStart_[i], rowLen + i, q);
   }
   tLEntries_ = lEnd;
-  lStart_[step + 1] = lEnd;
+  tLStart_[step + 1] = lEnd;
 
-  int* uPos = tmpUPos_.data();
-  double* uVal = tmpUVal_.data();
+  // The pivot row's other entries become the U row of this step; each such column is updated.
+  int* uPos = tUPos_.data();
+  double* uVal = tUVal_.data();
   int uEnd = tUEntries_;
-  const int* pRow = rowPos + rowStart[p];
   const int pLen = rowLen[p];
   for (int u = 0; u < pLen; ++u) {
-    const int j = pRow[u];
+    const int j = tRowPos_[tRowStart_[p] + u];  // row p's block does not move in this loop
     if (j == q) continue;
-    // Only for a column singleton: lEnd == lBegin, so the column loses its entry in row p and
-    // nothing else.
     int* jRow = colRow + colStart[j];
     double* jVal = colVal + colStart[j];
     const int jLen = colLen[j];
@@ -644,76 +702,58 @@ void BasisFactor::triangularEliminate(int p, int q) {
     }
     uPos[uEnd] = j;
     uVal[uEnd++] = apj;
-    colCount[j] = colLen[j];
-    colStamp[j] = ++tColClock_;
-    if (colLen[j] == 0) pushPair(tColStack0_.data(), &tColTop0_, j, tColClock_);
-    else if (colLen[j] == 1) pushPair(tColStack1_.data(), &tColTop1_, j, tColClock_);
+    if (lEnd > lBegin && apj != 0.0) {
+      const int original = colLen[j];
+      for (int t = 0; t < original; ++t) rowMark[jRow[t]] = t;
+      for (int t = lBegin; t < lEnd; ++t) {
+        const int i = lRow[t];
+        const double delta = lVal[t] * apj;
+        if (rowMark[i] >= 0) {
+          colVal[colStart[j] + rowMark[i]] -= delta;
+        } else {
+          int* len = flatColumnSlot(j);
+          colRow[colStart[j] + *len] = i;
+          colVal[colStart[j] + *len] = -delta;
+          ++*len;
+          int* rlen = flatRowSlot(i);
+          tRowPos_[tRowStart_[i] + *rlen] = j;
+          ++*rlen;
+        }
+      }
+      jRow = colRow + colStart[j];  // the block may have moved
+      for (int t = 0; t < original; ++t) rowMark[jRow[t]] = -1;
+    }
+    colBuckets_.remove(j);
+    colBuckets_.insert(j, colLen[j]);
   }
   tUEntries_ = uEnd;
-  tmpUStart_[step + 1] = uEnd;
+  tUStart_[step + 1] = uEnd;
 
   rowLen[p] = 0;
   rowDone_[p] = 1;
-  rowCount[p] = -1;
+  rowBuckets_.remove(p);
   colLen[q] = 0;
   colDone_[q] = 1;
-  colCount[q] = -1;
+  colBuckets_.remove(q);
   for (int t = lBegin; t < lEnd; ++t) {
     const int i = lRow[t];
-    rowCount[i] = rowLen[i];
-    rowStamp[i] = ++tRowClock_;
-    if (rowLen[i] == 1) pushPair(tRowStack1_.data(), &tRowTop1_, i, tRowClock_);
+    rowBuckets_.remove(i);
+    rowBuckets_.insert(i, rowLen[i]);
   }
 }
 
-void BasisFactor::triangularDropColumn(int q) {
+void BasisFactor::flatDropColumn(int q) {
   const int qBegin = tColStart_[q], qEnd = qBegin + tColLen_[q];
   for (int t = qBegin; t < qEnd; ++t) {
     const int i = tColRow_[t];
     swapRemove(tRowPos_.data() + tRowStart_[i], &tRowLen_[i], q);
-    tRowCount_[i] = tRowLen_[i];
-    tRowStamp_[i] = ++tRowClock_;
-    if (tRowLen_[i] == 1) pushPair(tRowStack1_.data(), &tRowTop1_, i, tRowClock_);
+    rowBuckets_.remove(i);
+    rowBuckets_.insert(i, tRowLen_[i]);
   }
   tColLen_[q] = 0;
   colDone_[q] = 1;
-  tColCount_[q] = -1;
+  colBuckets_.remove(q);
   singularPos_.push_back(q);
-}
-
-void BasisFactor::handOffToKernel() {
-  const int m = m_;
-  for (int k = 0; k < m; ++k) {
-    const int b = tColStart_[k], e = b + tColLen_[k];
-    if (e > b) {
-      colRows_[k].assign(tColRow_.begin() + b, tColRow_.begin() + e);
-      colVals_[k].assign(tColVal_.begin() + b, tColVal_.begin() + e);
-    } else {
-      colRows_[k].clear();
-      colVals_[k].clear();
-    }
-  }
-  for (int i = 0; i < m; ++i) {
-    const int b = tRowStart_[i], e = b + tRowLen_[i];
-    if (e > b) rowPositions_[i].assign(tRowPos_.begin() + b, tRowPos_.begin() + e);
-    else rowPositions_[i].clear();
-  }
-  // A bucket list is in the reverse order of insertion: re-inserting its items by stamp gives
-  // the same lists. Stamps are distinct and at most the clock: the items are listed by stamp
-  // in tOrder_ (−1: no item has that stamp any more).
-  auto rebuild = [this, m](Buckets& buckets, const std::vector<int>& count,
-                           const std::vector<int>& stamp, int clock) {
-    buckets.init(m);
-    if (static_cast<int>(tOrder_.size()) <= clock) tOrder_.resize(clock + 1);
-    int* order = tOrder_.data();
-    std::fill(order, order + clock + 1, -1);
-    for (int k = 0; k < m; ++k)
-      if (count[k] >= 0) order[stamp[k]] = k;
-    for (int t = 0; t <= clock; ++t)
-      if (order[t] >= 0) buckets.insert(order[t], count[order[t]]);
-  };
-  rebuild(colBuckets_, tColCount_, tColStamp_, tColClock_);
-  rebuild(rowBuckets_, tRowCount_, tRowStamp_, tRowClock_);
 }
 
 }  // namespace lp::detail

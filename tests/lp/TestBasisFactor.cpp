@@ -783,7 +783,7 @@ TEST(BasisFactor, TriangularPassReproducesTheMarkowitzEliminationBitForBit) {
   const BasisKind kinds[] = {BasisKind::kRandomSparse, BasisKind::kTriangular,
                              BasisKind::kSmallKernel, BasisKind::kRowSingletons,
                              BasisKind::kMpcLike,      BasisKind::kSingular};
-  int bases = 0, rankDeficient = 0, withKernel = 0;
+  int bases = 0, rankDeficient = 0, withKernel = 0, fallbacks = 0;
   for (int trial = 0; trial < 3600; ++trial) {
     const BasisKind kind = kinds[trial % 6];
     const int m = 1 + static_cast<int>(std::uniform_int_distribution<int>(0, 3)(gen) == 0
@@ -795,7 +795,7 @@ TEST(BasisFactor, TriangularPassReproducesTheMarkowitzEliminationBitForBit) {
     BasisFactor fast, reference;
     fast.setup(m, 4, 8);  // small reserves: the factor grows what it needs
     reference.setup(m, 4, 8);
-    reference.setTriangularPass(false);
+    reference.setFlatElimination(false);
     // Factorise twice (the second time over the first factorisation's state).
     for (int round = 0; round < 2; ++round) {
       const int rank = fast.factorize(r.A.view(), r.basic.data());
@@ -812,7 +812,8 @@ TEST(BasisFactor, TriangularPassReproducesTheMarkowitzEliminationBitForBit) {
         ++rankDeficient;
         continue;
       }
-      if (round == 0) withKernel += fast.lastFactorizeHadKernel() ? 1 : 0;
+      ASSERT_EQ(fast.markowitzSteps(), reference.markowitzSteps());
+      if (round == 0) withKernel += fast.markowitzSteps() > 0 ? 1 : 0;
       expectSameSolves(fast, reference, m, gen);
       // An update on top (eta or Forrest–Tomlin): the same state afterwards.
       SparseVector alpha;
@@ -831,9 +832,10 @@ TEST(BasisFactor, TriangularPassReproducesTheMarkowitzEliminationBitForBit) {
       }
       ++bases;
     }
+    fallbacks += fast.flatFallbacks();
   }
-  std::printf("[triangular pass] %d full-rank factorisations compared, %d rank-deficient, "
-              "%d with a Markowitz kernel\n", bases, rankDeficient, withKernel);
+  std::printf("[flat elimination] %d full-rank factorisations compared, %d rank-deficient, "
+              "%d with Markowitz steps, %d fell back\n", bases, rankDeficient, withKernel, fallbacks);
   EXPECT_GT(bases, 3000);
   EXPECT_GT(rankDeficient, 100);
   EXPECT_GT(withKernel, 200);
