@@ -269,6 +269,7 @@ class BasisFactor {
   // when the arrays have no room left for a step (factorize() then runs the reference path).
   bool flatEliminate(const ColumnView& A, const int* basicVar, int* steps);
   void flatEliminateStep(int p, int q);
+  void flatColumnSingletonStep(int p, int q);  // the same for a column singleton, shorter
   void flatDropColumn(int q);
   bool flatRoomFor(int p, int q) const;  // the worst-case fill of step (p, q) fits
   int* flatColumnSlot(int j);            // room for one more entry of column j (may move it)

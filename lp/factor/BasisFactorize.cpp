@@ -450,22 +450,29 @@ bool BasisFactor::flatEliminate(const ColumnView& A, const int* basicVar, int* s
   // The basis columns (explicit zeros dropped) and, by a counting sort, its rows: positions in
   // increasing order, as loadActiveSubmatrix pushes them.
   for (int i = 0; i < m; ++i) rowLen[i] = 0;
+  const int* aStart = A.colStart;  // locals: the stores below could alias A's members
+  const int* aRow = A.rowIndex;
+  const double* aVal = A.value;
+  const int n = A.numCols;
   int nz = 0;
   for (int k = 0; k < m; ++k) {
     colStart[k] = nz;
     colDone[k] = 0;
     const int var = basicVar[k];
-    if (var >= 0 && var < A.numCols) {
-      for (int p = A.colStart[var]; p < A.colStart[var + 1]; ++p) {
-        if (A.value[p] == 0.0) continue;
-        colRow[nz] = A.rowIndex[p];
-        colVal[nz++] = A.value[p];
-        ++rowLen[A.rowIndex[p]];
+    if (var >= 0 && var < n) {
+      const int end = aStart[var + 1];
+      for (int p = aStart[var]; p < end; ++p) {
+        const double a = aVal[p];
+        if (a == 0.0) continue;
+        const int i = aRow[p];
+        colRow[nz] = i;
+        colVal[nz++] = a;
+        ++rowLen[i];
       }
-    } else if (var >= A.numCols) {
-      colRow[nz] = var - A.numCols;
+    } else if (var >= n) {
+      colRow[nz] = var - n;
       colVal[nz++] = -1.0;
-      ++rowLen[var - A.numCols];
+      ++rowLen[var - n];
     }
     colLen[k] = colCap[k] = nz - colStart[k];
   }
@@ -479,7 +486,8 @@ bool BasisFactor::flatEliminate(const ColumnView& A, const int* basicVar, int* s
   }
   tRowEnd_ = nz;
   for (int k = 0; k < m; ++k) {
-    for (int t = colStart[k]; t < colStart[k] + colLen[k]; ++t) {
+    const int end = colStart[k] + colLen[k];
+    for (int t = colStart[k]; t < end; ++t) {
       const int i = colRow[t];
       rowPos[rowStart[i] + rowLen[i]++] = k;
     }
@@ -515,7 +523,7 @@ bool BasisFactor::flatEliminate(const ColumnView& A, const int* basicVar, int* s
       if (std::fabs(tColVal_[tColStart_[q]]) < kSingularTolerance) {
         flatDropColumn(q);
       } else {
-        flatEliminateStep(tColRow_[tColStart_[q]], q);
+        flatColumnSingletonStep(tColRow_[tColStart_[q]], q);
       }
       continue;
     }
@@ -740,6 +748,61 @@ void BasisFactor::flatEliminateStep(int p, int q) {
     rowBuckets_.remove(i);
     rowBuckets_.insert(i, rowLen[i]);
   }
+}
+
+// flatEliminateStep() for a column singleton: no multipliers, hence no fill and no L rows to
+// re-bucket; the same operations in the same order otherwise.
+void BasisFactor::flatColumnSingletonStep(int p, int q) {
+  int* colStart = tColStart_.data();
+  int* colLen = tColLen_.data();
+  int* colRow = tColRow_.data();
+  double* colVal = tColVal_.data();
+  int* rowLen = tRowLen_.data();
+  const int pLen = rowLen[p];
+  if (static_cast<std::size_t>(tUEntries_ + pLen) > tUPos_.size()) {
+    tUPos_.resize(2 * tUPos_.size() + pLen);
+    tUVal_.resize(tUPos_.size());
+  }
+  const int step = tSteps_++;
+  tPivotRow_[step] = p;
+  tPivotPos_[step] = q;
+  tDiag_[step] = colVal[colStart[q]];
+  tLStart_[step + 1] = tLEntries_;
+
+  int* uPos = tUPos_.data();
+  double* uVal = tUVal_.data();
+  int uEnd = tUEntries_;
+  const int* pRow = tRowPos_.data() + tRowStart_[p];
+  for (int u = 0; u < pLen; ++u) {
+    const int j = pRow[u];
+    if (j == q) continue;
+    int* jRow = colRow + colStart[j];
+    double* jVal = colVal + colStart[j];
+    const int jLen = colLen[j];
+    double apj = 0.0;
+    for (int t = 0; t < jLen; ++t) {
+      if (jRow[t] == p) {
+        apj = jVal[t];
+        jRow[t] = jRow[jLen - 1];
+        jVal[t] = jVal[jLen - 1];
+        colLen[j] = jLen - 1;
+        break;
+      }
+    }
+    uPos[uEnd] = j;
+    uVal[uEnd++] = apj;
+    colBuckets_.remove(j);
+    colBuckets_.insert(j, colLen[j]);
+  }
+  tUEntries_ = uEnd;
+  tUStart_[step + 1] = uEnd;
+
+  rowLen[p] = 0;
+  rowDone_[p] = 1;
+  rowBuckets_.remove(p);
+  colLen[q] = 0;
+  colDone_[q] = 1;
+  colBuckets_.remove(q);
 }
 
 void BasisFactor::flatDropColumn(int q) {
