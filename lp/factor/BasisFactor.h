@@ -9,7 +9,10 @@
 // (|pivot| ≥ kMarkowitzThreshold · max |entry in its column|). Singletons (slack columns, triangular
 // parts) cost nothing extra: they have Markowitz count 0 and are taken first. A column with no
 // acceptable pivot is reported as singular together with a row left unpivoted, so the caller can
-// replace that basic variable by the row's logical and refactorise (basis repair).
+// replace that basic variable by the row's logical and refactorise (basis repair). The active
+// submatrix lives in flat per-column and per-row blocks (BasisFactorize.cpp, flatEliminate);
+// the same elimination on vectors of vectors is kept as the reference (setFlatElimination) and
+// as the fallback when fill outgrows the blocks.
 //
 // Solves (all dense arrays of length m, in place, no heap allocation):
 //   ftran:  v (indexed by row) ← B⁻¹ v (indexed by basis position)
@@ -46,6 +49,22 @@
 //   for results that turn out dense (HiGHS switches on a historical density) also changes the
 //   order of the U sweep and of the result's pattern (a different summation order downstream),
 //   so it was not taken either; the reach costs 4 % (m = 100) to 6 % (m = 400) of the solves.
+// factorize (issue 20, same measurement): per call 85.8k -> 71.0k instructions (mass-offset
+// H = 50), 323k -> 255k (H = 200), 247k -> 194k (arm-offset H = 50), 321k -> 263k (arm-wall
+// H = 50); the same pivots, L, U and bits (TestBasisFactor compares both paths on 3600 random
+// bases; every scenario CSV byte-identical). Per factorisation at H = 50 there are ~64 column
+// singletons, ~18 row singletons and ~18 Markowitz steps: the bases are nearly but not quite
+// triangular, and the elimination's choices (LIFO bucket order, entry order after swap-removal)
+// must be reproduced step by step, so each pivot still costs 200-450 instructions.
+// - Kept: the active submatrix in flat blocks instead of vectors of vectors (fill appended,
+//   a full block moved to the end), outputs through raw pointers into scratch arrays copied out
+//   at the end, a shorter step for column singletons.
+// - Tried and removed: a singleton-only pass with stamped stacks in place of the bucket lists,
+//   handing its state (entry orders, bucket orders by stamp) to the vectors at the first
+//   Markowitz step: 88 of mass-offset H = 50's 142 factorisations reach one, and the hand-off
+//   (~9k instructions) plus the vector-based rest cost more than the pass saved (85.8k -> 92.4k,
+//   80.0k once its outputs were written through raw pointers). Sizing the outputs by resize()
+//   in each call: value-initialising them cost 20k instructions per call.
 #pragma once
 
 #include <vector>

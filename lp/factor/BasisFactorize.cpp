@@ -1,5 +1,7 @@
 // lp::detail::BasisFactor: set-up and the Markowitz factorisation (the solves and updates are in
-// BasisFactor.cpp).
+// BasisFactor.cpp): the reference elimination on colRows_/rowPositions_ (loadActiveSubmatrix,
+// eliminateFrom, eliminate, dropColumn) and the same elimination on flat arrays (flatEliminate
+// and its steps), which factorize() runs unless told otherwise.
 #include "lp/factor/BasisFactor.h"
 
 #include <algorithm>

@@ -2,7 +2,8 @@
 // ftran and btran, their sparse variants (with and without the right-hand side's pattern, the
 // result's pattern exact), a long sequence of product-form updates and sign records with
 // refactorisations where needsRefactor() asks for them, and singular and near-singular bases
-// reported with the positions and rows a repair needs.
+// reported with the positions and rows a repair needs; and the flat elimination against the
+// reference elimination on vectors, bit for bit, on random bases of six kinds.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -564,11 +565,11 @@ TEST(BasisFactor, DenseAndSparseSolvesAgreeExactlyOnEitherSideOfTheSwitchPoint) 
   }
 }
 
-// ---- The triangular pass against the reference elimination ----
+// ---- The flat elimination against the reference elimination ----
 //
-// factorize() runs its singleton steps on flat arrays (BasisFactor.h, "Triangular pass") and hands
-// the rest to the Markowitz elimination; setTriangularPass(false) runs the elimination from the
-// first step. Both must choose the same pivots in the same order and produce the same bits.
+// factorize() eliminates on flat arrays (BasisFactor.h); setFlatElimination(false) runs the same
+// elimination on vectors of vectors. Both must choose the same pivots in the same order and
+// produce the same bits, also when fill outgrows the flat arrays (the fallback).
 
 namespace {
 
@@ -778,7 +779,7 @@ void expectSameSolves(BasisFactor& f, BasisFactor& g, int m, std::mt19937& gen) 
 
 }  // namespace
 
-TEST(BasisFactor, TriangularPassReproducesTheMarkowitzEliminationBitForBit) {
+TEST(BasisFactor, FlatEliminationReproducesTheReferenceBitForBit) {
   std::mt19937 gen(20261224);
   const BasisKind kinds[] = {BasisKind::kRandomSparse, BasisKind::kTriangular,
                              BasisKind::kSmallKernel, BasisKind::kRowSingletons,
@@ -839,4 +840,5 @@ TEST(BasisFactor, TriangularPassReproducesTheMarkowitzEliminationBitForBit) {
   EXPECT_GT(bases, 3000);
   EXPECT_GT(rankDeficient, 100);
   EXPECT_GT(withKernel, 200);
+  EXPECT_GT(fallbacks, 10) << "the fallback to the vectors is exercised";
 }
