@@ -289,6 +289,7 @@ class BasisFactor {
   bool flatEliminate(const ColumnView& A, const int* basicVar, int* steps);
   void flatEliminateStep(int p, int q);
   void flatColumnSingletonStep(int p, int q);  // the same for a column singleton, shorter
+  void flatRowSingletonStep(int p, int q);     // and for a row singleton
   void flatDropColumn(int q);
   bool flatRoomFor(int p, int q) const;  // the worst-case fill of step (p, q) fits
   int* flatColumnSlot(int j);            // room for one more entry of column j (may move it)

@@ -543,7 +543,7 @@ bool BasisFactor::flatEliminate(const ColumnView& A, const int* basicVar, int* s
         if (qRow[t] == p) apq = qVal[t];
       }
       if (std::fabs(apq) >= kSingularTolerance && std::fabs(apq) >= kMarkowitzThreshold * colMax) {
-        flatEliminateStep(p, q);
+        flatRowSingletonStep(p, q);
         done = true;
         break;
       }
@@ -805,6 +805,55 @@ void BasisFactor::flatColumnSingletonStep(int p, int q) {
   colLen[q] = 0;
   colDone_[q] = 1;
   colBuckets_.remove(q);
+}
+
+// flatEliminateStep() for a row singleton: no U row, hence no fill and no columns to update;
+// the same operations in the same order otherwise.
+void BasisFactor::flatRowSingletonStep(int p, int q) {
+  const int qBegin = tColStart_[q], qLen = tColLen_[q], qEnd = qBegin + qLen;
+  if (static_cast<std::size_t>(tLEntries_ + qLen) > tLRow_.size()) {
+    tLRow_.resize(2 * tLRow_.size() + qLen);
+    tLVal_.resize(tLRow_.size());
+  }
+  const int* colRow = tColRow_.data();
+  const double* colVal = tColVal_.data();
+  double pivot = 0.0;
+  for (int t = qBegin; t < qEnd; ++t)
+    if (colRow[t] == p) pivot = colVal[t];
+  const int step = tSteps_++;
+  tPivotRow_[step] = p;
+  tPivotPos_[step] = q;
+  tDiag_[step] = pivot;
+
+  int* lRow = tLRow_.data();
+  double* lVal = tLVal_.data();
+  int* rowPos = tRowPos_.data();
+  const int* rowStart = tRowStart_.data();
+  int* rowLen = tRowLen_.data();
+  const int lBegin = tLEntries_;
+  int lEnd = lBegin;
+  for (int t = qBegin; t < qEnd; ++t) {
+    const int i = colRow[t];
+    if (i == p) continue;
+    lRow[lEnd] = i;
+    lVal[lEnd++] = colVal[t] / pivot;
+    swapRemove(rowPos + rowStart[i], rowLen + i, q);
+  }
+  tLEntries_ = lEnd;
+  tLStart_[step + 1] = lEnd;
+  tUStart_[step + 1] = tUEntries_;
+
+  rowLen[p] = 0;
+  rowDone_[p] = 1;
+  rowBuckets_.remove(p);
+  tColLen_[q] = 0;
+  colDone_[q] = 1;
+  colBuckets_.remove(q);
+  for (int t = lBegin; t < lEnd; ++t) {
+    const int i = lRow[t];
+    rowBuckets_.remove(i);
+    rowBuckets_.insert(i, rowLen[i]);
+  }
 }
 
 void BasisFactor::flatDropColumn(int q) {
