@@ -49,8 +49,8 @@
 //   for results that turn out dense (HiGHS switches on a historical density) also changes the
 //   order of the U sweep and of the result's pattern (a different summation order downstream),
 //   so it was not taken either; the reach costs 4 % (m = 100) to 6 % (m = 400) of the solves.
-// factorize (issue 20, same measurement): per call 85.8k -> 71.0k instructions (mass-offset
-// H = 50), 323k -> 255k (H = 200), 247k -> 194k (arm-offset H = 50), 321k -> 263k (arm-wall
+// factorize (issue 20, same measurement): per call 85.8k -> 69.6k instructions (mass-offset
+// H = 50), 323k -> 251k (H = 200), 247k -> 190k (arm-offset H = 50), 321k -> 250k (arm-wall
 // H = 50); the same pivots, L, U and bits (TestBasisFactor compares both paths on 3600 random
 // bases; every scenario CSV byte-identical). Per factorisation at H = 50 there are ~64 column
 // singletons, ~18 row singletons and ~18 Markowitz steps: the bases are nearly but not quite
@@ -58,7 +58,12 @@
 // must be reproduced step by step, so each pivot still costs 200-450 instructions.
 // - Kept: the active submatrix in flat blocks instead of vectors of vectors (fill appended,
 //   a full block moved to the end), outputs through raw pointers into scratch arrays copied out
-//   at the end, a shorter step for column singletons.
+//   at the end (78.9k at mass-offset H = 50), shorter steps for column singletons (71.0k) and
+//   row singletons (69.6k). What is left at H = 50: the steps ~31k (column singletons 15k,
+//   Markowitz steps 12k with the room check, row singletons 4k); flatEliminate's own loop
+//   ~27k (loading the flat arrays and the bucket lists, choosing each step, the Markowitz
+//   searches and the row-singleton threshold tests); finishFactor (U transposed, step maps)
+//   ~9k.
 // - Tried and removed: a singleton-only pass with stamped stacks in place of the bucket lists,
 //   handing its state (entry orders, bucket orders by stamp) to the vectors at the first
 //   Markowitz step: 88 of mass-offset H = 50's 142 factorisations reach one, and the hand-off
