@@ -9,7 +9,10 @@
 // (|pivot| ≥ kMarkowitzThreshold · max |entry in its column|). Singletons (slack columns, triangular
 // parts) cost nothing extra: they have Markowitz count 0 and are taken first. A column with no
 // acceptable pivot is reported as singular together with a row left unpivoted, so the caller can
-// replace that basic variable by the row's logical and refactorise (basis repair).
+// replace that basic variable by the row's logical and refactorise (basis repair). The active
+// submatrix lives in flat per-column and per-row blocks (BasisFactorize.cpp, flatEliminate);
+// the same elimination on vectors of vectors is kept as the reference (setFlatElimination) and
+// as the fallback when fill outgrows the blocks.
 //
 // Solves (all dense arrays of length m, in place, no heap allocation):
 //   ftran:  v (indexed by row) ← B⁻¹ v (indexed by basis position)
@@ -46,6 +49,27 @@
 //   for results that turn out dense (HiGHS switches on a historical density) also changes the
 //   order of the U sweep and of the result's pattern (a different summation order downstream),
 //   so it was not taken either; the reach costs 4 % (m = 100) to 6 % (m = 400) of the solves.
+// factorize (issue 20, same measurement): per call 85.8k -> 69.6k instructions (mass-offset
+// H = 50), 323k -> 251k (H = 200), 247k -> 190k (arm-offset H = 50), 321k -> 250k (arm-wall
+// H = 50); the same pivots, L, U and bits (TestBasisFactor compares both paths on 3600 random
+// bases; every scenario CSV byte-identical). Per factorisation at H = 50 there are ~64 column
+// singletons, ~18 row singletons and ~18 Markowitz steps: the bases are nearly but not quite
+// triangular, and the elimination's choices (LIFO bucket order, entry order after swap-removal)
+// must be reproduced step by step, so each pivot still costs 200-450 instructions.
+// - Kept: the active submatrix in flat blocks instead of vectors of vectors (fill appended,
+//   a full block moved to the end), outputs through raw pointers into scratch arrays copied out
+//   at the end (78.9k at mass-offset H = 50), shorter steps for column singletons (71.0k) and
+//   row singletons (69.6k). What is left at H = 50: the steps ~31k (column singletons 15k,
+//   Markowitz steps 12k with the room check, row singletons 4k); flatEliminate's own loop
+//   ~27k (loading the flat arrays and the bucket lists, choosing each step, the Markowitz
+//   searches and the row-singleton threshold tests); finishFactor (U transposed, step maps)
+//   ~9k.
+// - Tried and removed: a singleton-only pass with stamped stacks in place of the bucket lists,
+//   handing its state (entry orders, bucket orders by stamp) to the vectors at the first
+//   Markowitz step: 88 of mass-offset H = 50's 142 factorisations reach one, and the hand-off
+//   (~9k instructions) plus the vector-based rest cost more than the pass saved (85.8k -> 92.4k,
+//   80.0k once its outputs were written through raw pointers). Sizing the outputs by resize()
+//   in each call: value-initialising them cost 20k instructions per call.
 #pragma once
 
 #include <vector>
@@ -91,8 +115,19 @@ class BasisFactor {
   // Factorises the basis. Returns the rank found. When rank < m, singularPositions() and
   // unpivotedRows() (equal lengths, m − rank) name the dependent positions and free rows.
   int factorize(const ColumnView& A, const int* basicVar);
+  // For tests: false makes factorize() eliminate on the vectors of colRows_/rowPositions_ (the
+  // reference that the flat elimination reproduces bit for bit). Default true.
+  void setFlatElimination(bool on) { flatElimination_ = on; }
   const std::vector<int>& singularPositions() const { return singularPos_; }
   const std::vector<int>& unpivotedRows() const { return unpivotedRows_; }
+  // The pivot sequence of the last factorisation: step k pivoted on row pivotRows()[k] and basis
+  // position pivotPositions()[k].
+  const std::vector<int>& pivotRows() const { return pivotRow_; }
+  const std::vector<int>& pivotPositions() const { return pivotPos_; }
+  // Markowitz steps (pivots that are neither column nor row singletons) of the last factorize().
+  int markowitzSteps() const { return markowitzSteps_; }
+  // Factorisations since setup() whose fill outgrew the flat arrays (run again on the vectors).
+  int flatFallbacks() const { return flatFallbacks_; }
 
   void ftran(double* v);
   void btran(double* v);
@@ -245,6 +280,43 @@ class BasisFactor {
 
   void eliminate(int p, int q, int step);
   void dropColumn(int q);
+  // factorize in parts: the active submatrix loaded into colRows_/rowPositions_ and the buckets
+  // (the reference path), the Markowitz elimination from step `step` on, and the L/U arrays
+  // completed from the pivot sequence.
+  void loadActiveSubmatrix(const ColumnView& A, const int* basicVar);
+  int eliminateFrom(int step);
+  void finishFactor(int rank);
+
+  // ---- Flat elimination (BasisFactorize.cpp) ----
+  // eliminateFrom() on flat arrays: every column's and row's active entries in one block of
+  // tCol*/tRow* (in the order the vectors of colRows_/rowPositions_ would hold them: appended
+  // fill at the end, a removal moves the last entry into the gap), a block that fills up moved
+  // to the end of the array. The same bucket operations in the same order, so the same pivots,
+  // L, U and diagonal. Returns false, having changed nothing but the outputs factorize() clears,
+  // when the arrays have no room left for a step (factorize() then runs the reference path).
+  bool flatEliminate(const ColumnView& A, const int* basicVar, int* steps);
+  void flatEliminateStep(int p, int q);
+  void flatColumnSingletonStep(int p, int q);  // the same for a column singleton, shorter
+  void flatRowSingletonStep(int p, int q);     // and for a row singleton
+  void flatDropColumn(int q);
+  bool flatRoomFor(int p, int q) const;  // the worst-case fill of step (p, q) fits
+  int* flatColumnSlot(int j);            // room for one more entry of column j (may move it)
+  int* flatRowSlot(int i);
+  // Sizes the flat arrays for bases of up to `entries` non-zeros (factorize grows them if a
+  // basis has more, which allocates).
+  void setupFlatElimination(std::size_t entries);
+  bool flatElimination_ = true;
+  int markowitzSteps_ = 0;
+  int flatFallbacks_ = 0;
+  std::vector<int> tColStart_, tColLen_, tColCap_, tColRow_;  // active columns
+  std::vector<double> tColVal_;
+  std::vector<int> tRowStart_, tRowLen_, tRowCap_, tRowPos_;  // active rows (positions)
+  int tColEnd_ = 0, tRowEnd_ = 0;  // first unused entry of tColRow_/tColVal_ and of tRowPos_
+  // The outputs (pivotRow_, pivotPos_, diag_, lStart_, lRow_, lVal_, tmpU*) while they are
+  // written, and how much of them is.
+  std::vector<int> tPivotRow_, tPivotPos_, tLStart_, tLRow_, tUStart_, tUPos_;
+  std::vector<double> tDiag_, tLVal_, tUVal_;
+  int tSteps_ = 0, tLEntries_ = 0, tUEntries_ = 0;
 
   // ---- Forrest–Tomlin updates (ForrestTomlin.cpp) ----
   ForrestTomlinUpdates ft_;
