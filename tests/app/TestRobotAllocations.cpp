@@ -4,8 +4,9 @@
 // per-sample count (from the difference of two run lengths) equals that of a bare MultibodyPlant
 // doing the sample's Simbody work from the same start with the same inputs: one model, one
 // position-and-Jacobian query of the tip per wall linearisation (--wall), one step. Measured
-// (Simbody 3.7): MultibodyPlant::step 2 per forward-dynamics evaluation inside
-// SimbodyMatterSubsystem's realize(Stage::Acceleration) (about 10 per 1 ms sample); model() on
+// (Simbody 3.7): MultibodyPlant::step 7 per derivative evaluation inside
+// calcAccelerationIgnoringConstraints (about 35 per 1 ms sample; 2 per evaluation inside
+// realize(Stage::Acceleration) with dynamics::ForwardDynamics::kRealize); model() on
 // the UR5 32 (3n + 4 inside calcM, 10 inside calcResidualForceIgnoringConstraints), on the
 // cart-pole's Taylor model 140 (its 9 accelerations: 5 calcM, 9 residuals); the tip's Jacobian
 // 11 inside calcStationJacobian (UR5), 4 inside multiplyByStationJacobian (n <= 4). The CSV's

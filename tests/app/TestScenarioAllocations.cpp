@@ -8,11 +8,13 @@
 // own code (reference, measurement noise, disturbance, Kalman filter, one-step LP, horizon LP,
 // LQR, soft fallback, recording) adds nothing.
 //
-// Simbody's own, measured (Simbody 3.7, 1 ms samples): Plant::step (PointMass, TwoLinkArm) 2 per
-// forward-dynamics evaluation inside realize(Stage::Acceleration), 10 per sample (5-stage Merson
-// step); TwoLinkArm::model (and modelAt, at the Kalman estimate) 20, inside calcM and
-// calcResidualForceIgnoringConstraints (10 each); the arm's end-effector Jacobian for arm-wall's
-// wall 4, inside multiplyByStationJacobian (2 per column). The integrator chain is not Simbody
+// Simbody's own, measured (Simbody 3.7, 1 ms samples; printed by each case): Plant::step
+// (PointMass, TwoLinkArm) 7 per derivative evaluation inside calcAccelerationIgnoringConstraints
+// (dynamics/detail/OperatorDynamics.h; 2 inside realize(Stage::Acceleration) with
+// ForwardDynamics::kRealize), 35 per sample (5-stage Merson step); TwoLinkArm::model (and
+// modelAt, at the Kalman estimate) 20, inside calcM and calcResidualForceIgnoringConstraints (10
+// each); the arm's end-effector Jacobian for arm-wall's wall 4, inside multiplyByStationJacobian
+// (2 per column): mass 35, arm 55, arm-wall 59 per sample. The integrator chain is not Simbody
 // and allocates nothing. So arm-wall's controller allocates 4 per sample, all Simbody's (8 on a
 // sample where --on-infeasible soft also solves the soft LP, which linearises the wall again).
 //
@@ -21,6 +23,7 @@
 // earlier would scale the LP and set its tie-break from another sample's data, so change its
 // answers; the count here starts after that sample. Nor the loop's log lines of the first 20
 // LP failures or fallbacks (app/run/ClosedLoop.h), written to the caller's stream.
+#include <cstdio>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -117,6 +120,8 @@ void expectOnlySimbodyAllocates(const Case& c) {
   if (c.plant != PlantKind::kChain) {
     EXPECT_GT(simbody, 0);  // so the count is of something
   }
+  std::printf("  %s: %.1f allocations per sample, all Simbody's\n", what.c_str(),
+              static_cast<double>(simbody) / (c.n2 - c.n1));
   EXPECT_EQ(loop, simbody) << what << ": allocations over samples " << c.n1 << ".." << c.n2 - 1
                            << ": loop " << loop << ", Simbody's own in the same calls " << simbody;
 }
