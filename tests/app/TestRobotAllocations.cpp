@@ -17,7 +17,7 @@
 
 #include <gtest/gtest.h>
 
-#include "AppAllocations.h"
+#include "tests/app/LoopAllocations.h"
 #include "app/run/RunScenario.h"
 #include "dynamics/MultibodyPlant.h"
 #include "dynamics/robot/UrdfReader.h"
@@ -26,24 +26,8 @@ namespace {
 
 std::string modelPath(const std::string& file) { return std::string(LPCTL_SOURCE_DIR) + "/models/" + file; }
 
-struct LoopRun {
-  long allocations = 0;     // during PreparedScenario::run() (its preparation excluded)
-  Eigen::MatrixXd x, u;     // the record: states and inputs, one column per sample
-};
-
-LoopRun runLoop(const std::string& scenario, app::OptionMap options, int samples) {
-  options["duration"] = std::to_string(samples - 1) + "e-3";
-  const auto p = app::prepareScenario(scenario, options);
-  std::ostringstream log;
-  const long before = lpctl_test::appAllocations();
-  app::RunResult r = p->run(log);
-  LoopRun out;
-  out.allocations = lpctl_test::appAllocations() - before;
-  EXPECT_EQ(r.end, app::RunEnd::kCompleted) << log.str();
-  out.x = r.record->state();
-  out.u = r.record->input();
-  return out;
-}
+using lpctl_test::LoopRun;
+using lpctl_test::runLoop;
 
 // Simbody's allocations in samples [from, to) of the loop's own work replayed on a bare plant
 // from the same start with the same inputs (so the integrator takes the same steps): the model

@@ -30,7 +30,7 @@
 
 #include <gtest/gtest.h>
 
-#include "AppAllocations.h"
+#include "tests/app/LoopAllocations.h"
 #include "app/output/CsvColumns.h"
 #include "app/run/RunScenario.h"
 #include "dynamics/InputDisturbance.h"
@@ -39,27 +39,8 @@
 
 namespace {
 
-struct LoopRun {
-  long allocations = 0;   // during PreparedScenario::run() (its preparation excluded)
-  Eigen::MatrixXd x, u;   // the record: states and inputs, one column per sample
-  Eigen::VectorXd softFallback;  // lp_soft_fallback per sample (empty without --on-infeasible soft)
-};
-
-LoopRun runLoop(const std::string& scenario, app::OptionMap options, int samples) {
-  options["duration"] = std::to_string(samples - 1) + "e-3";
-  const auto p = app::prepareScenario(scenario, options);
-  std::ostringstream log;
-  const long before = lpctl_test::appAllocations();
-  app::RunResult r = p->run(log);
-  LoopRun out;
-  out.allocations = lpctl_test::appAllocations() - before;
-  EXPECT_EQ(r.end, app::RunEnd::kCompleted) << log.str();
-  out.x = r.record->state();
-  out.u = r.record->input();
-  const int soft = r.record->extraIndex(app::csv::kLpSoftFallback);
-  if (soft >= 0) out.softFallback = r.record->extras().row(soft).transpose();
-  return out;
-}
+using lpctl_test::LoopRun;
+using lpctl_test::runLoop;
 
 enum class PlantKind { kMass, kArm, kChain };
 
