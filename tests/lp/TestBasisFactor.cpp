@@ -140,6 +140,17 @@ std::vector<double> toStd(const Eigen::VectorXd& v) {
 }
 
 // Checks every solve of f against the dense basis B on a dense and a sparse right-hand side.
+// alpha = B⁻¹ a_q through the factor's sparse solve, as the simplex's ftranColumn does.
+SparseVector ftranColumn(BasisFactor& f, const Columns& A, int q, int m) {
+  SparseVector alpha;
+  alpha.setup(m);
+  const Eigen::VectorXd aq = A.column(q);
+  for (int i = 0; i < m; ++i)
+    if (aq[i] != 0.0) alpha.push(i, aq[i]);
+  f.ftranSparse(alpha);
+  return alpha;
+}
+
 void expectSolvesMatch(BasisFactor& f, const Eigen::MatrixXd& B, std::mt19937& gen, double tol) {
   const int m = static_cast<int>(B.rows());
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(B);
@@ -252,13 +263,7 @@ TEST(BasisFactor, LongUpdateSequenceStaysAccurateAndMatchesRefactorisation) {
     }
     const int q = var(gen);
     if (std::find(basic.begin(), basic.end(), q) != basic.end()) continue;
-    // alpha = B⁻¹ a_q through the factor (as the simplex's ftranColumn does).
-    SparseVector alpha;
-    alpha.setup(m);
-    const Eigen::VectorXd aq = A.column(q);
-    for (int i = 0; i < m; ++i)
-      if (aq[i] != 0.0) alpha.push(i, aq[i]);
-    f.ftranSparse(alpha);
+    const SparseVector alpha = ftranColumn(f, A, q, m);
     int r = -1;
     double best = 0.0;
     for (int t = 0; t < alpha.count; ++t) {
@@ -267,7 +272,7 @@ TEST(BasisFactor, LongUpdateSequenceStaysAccurateAndMatchesRefactorisation) {
     }
     if (best < 0.5) continue;  // keep the sequence well conditioned
     Eigen::MatrixXd next = B;
-    next.col(r) = aq;
+    next.col(r) = A.column(q);
     if (!wellConditioned(next, 1e-5)) continue;
     if (sparseForm(gen)) f.update(alpha, r);
     else f.update(alpha.value.data(), r);
@@ -543,12 +548,7 @@ TEST(BasisFactor, DenseAndSparseSolvesAgreeExactlyOnEitherSideOfTheSwitchPoint) 
       } else {  // a pivot on a well-sized |alpha_r|
         const int q = var(gen);
         if (std::find(basic.begin(), basic.end(), q) != basic.end()) continue;
-        SparseVector alpha;
-        alpha.setup(m);
-        const Eigen::VectorXd aq = A.column(q);
-        for (int i = 0; i < m; ++i)
-          if (aq[i] != 0.0) alpha.push(i, aq[i]);
-        f.ftranSparse(alpha);
+        const SparseVector alpha = ftranColumn(f, A, q, m);
         int r = -1;
         for (int t = 0; t < alpha.count; ++t)
           if (std::fabs(alpha.value[alpha.index[t]]) > 0.5) r = alpha.index[t];
