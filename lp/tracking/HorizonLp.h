@@ -62,6 +62,40 @@
 // optimal basis is the same at every step, so the held basis is already the shifted one, and a
 // set basis costs every solver a refactorisation (GLPK and CLP also leave their dual simplex).
 //
+// Pivot bursts at Δt_pred > dt (issue 20, 2026-12-24; bench/diag_horizon_basis prints the basis
+// changes of every sample, decoded by stage, state and input). On mass-offset H = 50 (Δt_pred =
+// 10 dt) 330 of 6,283 warm samples pivot (1,300 pivots, 79 refactorisations; the same counts as
+// bench_horizon). The targets sit at t + j·Δt_pred, so a feature of the plan fixed in absolute
+// time (the end of the saturated arc u = 10) moves one stage down every Δt_pred/dt samples: the
+// period follows Δt_pred (at 8 ms the bursts come every 8 samples). At that sample (x1 below: 1–5
+// pivots) the switching stage's input enters the basis one stage earlier. In the transient
+// (samples 405–602, while the 1 m offset is removed) every stage crossing also brings a pair of
+// bursts at x0 = x1 − 1 and x2 = x1 + 1 (14–33 pivots, 1–2 refactorisations; the maximum):
+// a segment of ~15–20 stages (j ≈ 11..25 at sample 500, j ≈ 1..20 at 600) switches from the
+// family "position exact, velocity error carried" (e⁺(j, x1) basic, e(j, x0) non-basic) to
+// "velocity exact, position error carried" and u(0) leaves its bound (9.9875 instead of 10); at
+// x2 u(0) returns to 10 and the segment switches back. These are different optima, not ties:
+// GLPK gives the same u(0) (to 1e-13) and J; with the tie-break costs removed the optimum keeps
+// u(0) = 9.9875, and fixing u(0) = 10 raises J by 5e-5 (of 9.56) at x0 and x1, by 0 at x2. One
+// pivot per switched stage, so the dual simplex's path is already the shortest one. arm-offset
+// H = 50 has the same segment switch between a joint's position and velocity errors (34 pivots
+// over j = 1..22 at sample 36; 22–26 at 82, 88, 128, 134) in its first 0.2 s; chain-long H = 20
+// bursts (8–20 pivots) only in its first 25 samples. Measured and not kept (pivot and
+// refactorisation counts, diag_horizon_basis; "proxy" = 5 µs per pivot + 10 µs per
+// refactorisation, mass-offset H = 50): anticipating the stage shift by replaying, one stage
+// earlier, the basis change made Δt_pred/dt samples before onto the held basis (stage-0 changes
+// in place; set only when it differs from the held basis in >= 4 basic positions and keeps m
+// basics) predicts most x1 and about half the x0/x2 samples exactly (0–1 pivots), but the rest
+// start neither primal nor dual feasible (flips, then 11–54 dual pivots): pivots 1,300 → 1,086,
+// refactorisations 79 → 116, proxy p99 25 → 15 µs but the worst sample 33 → 48–58 pivots (proxy
+// max 185 → 250–300); with a guard that keeps the candidate only when it starts primal feasible
+// (one more refactorisation each time it is refused): 1,076 pivots, worst 39 pivots (proxy max
+// 215). The cause: the tail's optimal bases alternate with the stage parity (position exact at
+// every stage, the velocity residual large at odd and small at even stages), which a one-stage
+// shift misaligns, and the primal-degenerate vertices have many optimal bases, so the held path
+// and the replayed change drift apart. Shifting the whole basis of Δt_pred/dt samples before
+// (rather than replaying its change) costs 16,526–51,019 pivots.
+//
 // G rows that change every sample (arm-wall's linearised wall) change coefficients of basic error
 // columns in rows whose logical is non-basic while the wall is active, and each such change
 // invalidates the LU (a refactorisation at the next solve: 35 % of arm-wall's samples, ~30 µs
