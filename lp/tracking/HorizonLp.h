@@ -76,8 +76,9 @@
 // "velocity exact, position error carried" and u(0) leaves its bound (9.9875 instead of 10); at
 // x2 u(0) returns to 10 and the segment switches back. These are different optima, not ties:
 // GLPK gives the same u(0) (to 1e-13) and J; with the tie-break costs removed the optimum keeps
-// u(0) = 9.9875, and fixing u(0) = 10 raises J by 5e-5 (of 9.56) at x0 and x1, by 0 at x2. One
-// pivot per switched stage, so the dual simplex's path is already the shortest one. arm-offset
+// u(0) = 9.9875, and fixing u(0) = 10 raises J by 1.5e-5–6.9e-5 (J = 1.5–9.6) at x0 and x1,
+// by 0 at x2. One pivot per switched stage: the dual simplex's path is already the shortest
+// one, and no tie-break or perturbation can remove a change of the optimum. arm-offset
 // H = 50 has the same segment switch between a joint's position and velocity errors (34 pivots
 // over j = 1..22 at sample 36; 22–26 at 82, 88, 128, 134) in its first 0.2 s; chain-long H = 20
 // bursts (8–20 pivots) only in its first 25 samples. Measured and not kept (pivot and
@@ -85,16 +86,25 @@
 // refactorisation, mass-offset H = 50): anticipating the stage shift by replaying, one stage
 // earlier, the basis change made Δt_pred/dt samples before onto the held basis (stage-0 changes
 // in place; set only when it differs from the held basis in >= 4 basic positions and keeps m
-// basics) predicts most x1 and about half the x0/x2 samples exactly (0–1 pivots), but the rest
-// start neither primal nor dual feasible (flips, then 11–54 dual pivots): pivots 1,300 → 1,086,
-// refactorisations 79 → 116, proxy p99 25 → 15 µs but the worst sample 33 → 48–58 pivots (proxy
-// max 185 → 250–300); with a guard that keeps the candidate only when it starts primal feasible
+// basics) takes the x1 samples to a refactorisation and 0–3 pivots and about half the x0/x2
+// samples to 0–1 pivots, but the other half start neither primal nor dual feasible (bound
+// flips, then 11–54 dual pivots): pivots 1,300 → 1,086, refactorisations 79 → 116, proxy p99
+// 25 → 15 µs but the worst sample 33 → 48–58 pivots (proxy max 185 → 250–300); with a guard that keeps the candidate only when it starts primal feasible
 // (one more refactorisation each time it is refused): 1,076 pivots, worst 39 pivots (proxy max
 // 215). The cause: the tail's optimal bases alternate with the stage parity (position exact at
 // every stage, the velocity residual large at odd and small at even stages), which a one-stage
 // shift misaligns, and the primal-degenerate vertices have many optimal bases, so the held path
 // and the replayed change drift apart. Shifting the whole basis of Δt_pred/dt samples before
-// (rather than replaying its change) costs 16,526–51,019 pivots.
+// (rather than replaying its change) costs 16,526–51,019 pivots. What bounds the p99 there: 330
+// pivoting samples are 5.3 % of 6,283, so the p99 (the 63rd slowest) is a 3–5-pivot sample (x1
+// samples before 400, the settling at 617–716) and would stay at 2–3 pivots without any burst;
+// p99 ≤ 0.1× the peers (5.8 µs) allows at most 62 samples with a pivot (one costs ~5 µs), and
+// the worst sample ≤ the peer's median (8.8 µs) about one pivot, unless pivots get far cheaper.
+// Untried: a prediction grid anchored in absolute time (stage boundaries at multiples of
+// Δt_pred, a first stage of variable length), under which a plan feature fixed in time keeps its
+// stage between crossings and the one-stage shift at a crossing maps each absolute stage onto
+// itself (parity kept); it changes the controller (every horizon CSV) and puts the phase in the
+// first stage's Δ (u(0)'s column).
 //
 // G rows that change every sample (arm-wall's linearised wall) change coefficients of basic error
 // columns in rows whose logical is non-basic while the wall is active, and each such change
