@@ -75,4 +75,57 @@ void PivotRow::price(const SparseVector& v, const ScaledLp& lp, const BasisState
   list.assign(out, out + count);
 }
 
+void PivotRow::priceMetColumns(const SparseVector& v, const ScaledLp& lp,
+                               const BasisState& basis) {
+  const int n = lp.n;
+  const double* rho = v.value.data();
+  double* val = value.data();
+  char* mk = mark.data();
+  int* out = listBuffer.data();
+  const int* basisPos = basis.basisPos.data();
+  const int* arStart = lp.arStart.data();
+  const int* arIndex = lp.arIndex.data();
+  const int* aStart = lp.aStart.data();
+  const int* aIndex = lp.aIndex.data();
+  const double* aValue = lp.aValue.data();
+  const int* rowIndex = v.index.data();
+  // The non-basic columns that meet v's rows, each once (mark set while gathering).
+  int met = 0;
+  for (int t = 0; t < v.count; ++t) {
+    const int i = rowIndex[t];
+    const int last = arStart[i + 1];
+    for (int q = arStart[i]; q < last; ++q) {
+      const int j = arIndex[q];
+      if (mk[j] || basisPos[j] >= 0) continue;
+      mk[j] = 1;
+      out[met++] = j;
+    }
+  }
+  // Each as price()'s column-wise loop computes it (from 0.0, over the column's entries in
+  // storage order); a column every one of whose rows has rho = 0 gives ±0 there and is not
+  // listed, as here.
+  int count = 0;
+  for (int t = 0; t < met; ++t) {
+    const int j = out[t];
+    double a = 0.0;
+    const int last = aStart[j + 1];
+    for (int p = aStart[j]; p < last; ++p) a += aValue[p] * rho[aIndex[p]];
+    if (a != 0.0) {
+      val[j] = a;
+      out[count++] = j;
+    } else {
+      mk[j] = 0;
+    }
+  }
+  const int* logicalPos = basisPos + n;
+  for (int t = 0; t < v.count; ++t) {
+    const int i = rowIndex[t];
+    if (rho[i] == 0.0 || logicalPos[i] >= 0 || mk[n + i]) continue;
+    val[n + i] = -rho[i];
+    mk[n + i] = 1;
+    out[count++] = n + i;
+  }
+  list.assign(out, out + count);
+}
+
 }  // namespace lp::detail

@@ -110,7 +110,20 @@ Status Simplex::Impl::run() {
   if (b.duals == DualKnowledge::kFeasible) {
     ran(SimplexPhase::kWarmDual);
     b.duals = DualKnowledge::kComputed;
-    twins.exchange();
+    int enteredInfeasible = 0;
+    const int exchanged = twins.exchange(&enteredInfeasible);
+    // The exchange changed x_B at the exchanged positions only (x_B' = D x_B), each of which was
+    // one of computePrimal's primal infeasibilities: when they were all of them and every
+    // entering twin is feasible, the dual simplex would rebuild its infeasibility list, find no
+    // leaving row and end at once with the same basis, x and d (its kOptimal return below).
+    // Skipped then, unless it would first stop at a limit or refactorise (issue 20: 52 k of the
+    // 252 k instructions of the chain's 492-twin sample).
+    PhaseResult limit;
+    if (exchanged > 0 && exchanged == primalInfeasible && enteredInfeasible == 0 &&
+        !s.costsModified && !s.factor.needsRefactor() && !s.limitReached(&limit)) {
+      b.coldStart = false;
+      return optimal();
+    }
     // x_B was computed from the factors just above, and the exchange keeps it exact.
     const PhaseResult result = dual.run(/*primalFresh=*/true);
     b.coldStart = false;

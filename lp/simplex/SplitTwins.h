@@ -39,10 +39,16 @@ class SplitTwins {
   // Before a dual simplex from a dual feasible basis: every basic split variable v that is below
   // its lower bound 0 while its twin t sits non-basic at 0 is exchanged for t in one step
   // (B ← B·D, x_t = −x_v), provided the duals stay feasible. Returns the number exchanged (0
-  // when the exchange would lose dual feasibility; then nothing changed).
-  int exchange();
+  // when the exchange would lose dual feasibility; then nothing changed). enteredInfeasible,
+  // when given, receives how many entering twins are primal infeasible (x_t outside its bounds
+  // by more than tolP, computePrimal's test; their leaving v were all infeasible before).
+  int exchange(int* enteredInfeasible = nullptr);
 
  private:
+  // s_.row = Δyᵀ[A' −I] over the non-basic columns (PivotRow::price or priceMetColumns, the
+  // cheaper one; the same values either way).
+  void priceDualChange();
+
   SimplexCore& s_;
   // twin_[j] = k when structural columns j and k are exact negatives of each other in the scaled
   // matrix (a'_k = −a'_j, same pattern), e.g. the e⁺/e⁻ split of an error |e|; −1 otherwise.
