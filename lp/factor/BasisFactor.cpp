@@ -336,6 +336,7 @@ void BasisFactor::update(const double* alpha, const int* index, int count, int p
     }
   }
   etaStart_.push_back(static_cast<int>(etaIndex_.size()));
+  closeSignBatch();
   etaPivotPos_.push_back(pivotPos);
   etaPivotValue_.push_back(alpha[pivotPos]);
   closeRowBatch();
@@ -391,6 +392,7 @@ void BasisFactor::addLogicalRowChange(int pos, int logicalPos, double delta) {
     ++etaStart_[openRowBatch_ + 1];
     return;
   }
+  closeSignBatch();
   etaPivotValue_.push_back(static_cast<double>(rowBatchPos_.size()));
   etaPivotPos_.push_back(kRowBatch);
   etaStart_.push_back(static_cast<int>(etaIndex_.size()));  // empty; the entry is added below
@@ -440,21 +442,63 @@ void BasisFactor::negateColumns(const int* positions, int count) {
     ft_.anyNegative = true;
     return;
   }
+  ++signBatches_;
+  closeRowBatch();
+  int* slotOf = signSlot_.data();
+  if (openSignBatch_ >= 0) {
+    // The last record is a sign record: D_last·D = one diagonal, so the positions are toggled
+    // in it (a position negated twice drops out: the swap with the batch's last entry keeps the
+    // batch contiguous; the order of a batch's entries does not matter, each is an exact
+    // negation). Counted as a batch of `count` entries all the same (signEntryOffset_).
+    ++mergedSignBatches_;
+    const long long before = static_cast<long long>(etaIndex_.size());
+    for (int t = 0; t < count; ++t) {
+      const int pos = positions[t];
+      const int slot = slotOf[pos];
+      if (slot >= 0) {
+        const int moved = etaIndex_.back();
+        etaIndex_[slot] = moved;
+        slotOf[moved] = slot;
+        slotOf[pos] = -1;
+        etaIndex_.pop_back();
+        etaValue_.pop_back();
+      } else {
+        slotOf[pos] = static_cast<int>(etaIndex_.size());
+        etaIndex_.push_back(pos);
+        etaValue_.push_back(-1.0);
+      }
+    }
+    etaStart_.back() = static_cast<int>(etaIndex_.size());
+    signEntryOffset_ += count - (static_cast<long long>(etaIndex_.size()) - before);
+    return;
+  }
+  const int first = static_cast<int>(etaIndex_.size());
+  etaIndex_.resize(first + count);
+  etaValue_.resize(first + count, -1.0);
+  int* idx = etaIndex_.data();
   for (int t = 0; t < count; ++t) {
-    etaIndex_.push_back(positions[t]);
-    etaValue_.push_back(-1.0);
+    idx[first + t] = positions[t];
+    slotOf[positions[t]] = first + t;
   }
   etaStart_.push_back(static_cast<int>(etaIndex_.size()));
   etaPivotPos_.push_back(kSignBatch);
   etaPivotValue_.push_back(-1.0);
-  ++signBatches_;
-  closeRowBatch();
+  openSignBatch_ = static_cast<int>(etaPivotPos_.size()) - 1;
+}
+
+void BasisFactor::closeSignBatch() {
+  if (openSignBatch_ < 0) return;
+  int* slotOf = signSlot_.data();
+  for (int t = etaStart_[openSignBatch_]; t < etaStart_[openSignBatch_ + 1]; ++t)
+    slotOf[etaIndex_[t]] = -1;
+  openSignBatch_ = -1;
 }
 
 bool BasisFactor::needsRefactor() const {
   return numUpdates() - signBatches_ - rowBatches_ >= kMaxUpdates ||
          signBatches_ + rowBatches_ >= kMaxUpdates ||
-         static_cast<long long>(etaIndex_.size() + ft_.entries()) > 3LL * (luNonzeros_ + m_) ||
+         static_cast<long long>(etaIndex_.size() + ft_.entries()) + signEntryOffset_ >
+             3LL * (luNonzeros_ + m_) ||
          ft_.unstable;
 }
 

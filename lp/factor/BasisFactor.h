@@ -174,7 +174,10 @@ class BasisFactor {
   // do not count towards kMaxUpdates; their entries count towards the density limit.
   void addLogicalRowChange(int pos, int logicalPos, double delta);
   // Eta records (pivot updates, sign and row records) and FT updates since the last factorisation.
-  int numUpdates() const { return static_cast<int>(etaPivotPos_.size()) + ft_.numUpdates; }
+  // A sign record merged into the one before it counts as a record of its own here.
+  int numUpdates() const {
+    return static_cast<int>(etaPivotPos_.size()) + mergedSignBatches_ + ft_.numUpdates;
+  }
   bool needsRefactor() const;
   // Nonzeros of L and U (without the diagonal), for statistics.
   int factorNonzeros() const { return static_cast<int>(lRow_.size() + ucRow_.size()); }
@@ -224,7 +227,18 @@ class BasisFactor {
   // v ← through L (column etas), no pattern; v ← through the eta file, no pattern.
   void applyLDense(double* v) const;
   void applyEtasDense(double* v);
-  int signBatches_ = 0;
+  int signBatches_ = 0;  // sign records since the factorisation, merged ones included
+  // Sign records merged into the record before them (negateColumns): the last record is then
+  // one sign batch holding the positions negated an odd number of times since it opened, so
+  // the solves apply at most m negations for any number of exchanges in a row (the chain:
+  // 1249 entries in 13 batches before its 492-twin sample). The refactorisation schedule still
+  // counts every record and every negated position as before (mergedSignBatches_ in
+  // numUpdates(), signEntryOffset_ in needsRefactor()), so it refactorises at the same solves.
+  int mergedSignBatches_ = 0;
+  long long signEntryOffset_ = 0;  // negated positions counted minus entries held
+  int openSignBatch_ = -1;         // index of the last record if it is a sign batch, else −1
+  std::vector<int> signSlot_;      // size m: entry of a position in the open sign batch, or −1
+  void closeSignBatch();           // no open sign batch any more (its slots cleared)
   int luNonzeros_ = 0;
 
   std::vector<int> rowStep_, posStep_;  // step that pivots on a row / on a basis position

@@ -40,6 +40,8 @@ void BasisFactor::setup(int numRows, int maxColumnLength, int maxRowLength) {
   dfsEdge_.assign(m_, 0);
   topo_.assign(m_, 0);
   mark_.assign(m_, 0);
+  signSlot_.assign(m_, -1);
+  openSignBatch_ = -1;
   colRows_.resize(m_);
   colVals_.resize(m_);
   rowPositions_.resize(m_);
@@ -209,12 +211,15 @@ int BasisFactor::factorize(const ColumnView& A, const int* basicVar) {
   tmpUStart_.assign(1, 0);
   tmpUPos_.clear();
   tmpUVal_.clear();
+  closeSignBatch();
   etaStart_.assign(1, 0);
   etaIndex_.clear();
   etaValue_.clear();
   etaPivotPos_.clear();
   etaPivotValue_.clear();
   signBatches_ = 0;
+  mergedSignBatches_ = 0;
+  signEntryOffset_ = 0;
   ft_.reset();
   rowBatchPos_.clear();
   rowBatches_ = 0;

@@ -54,7 +54,8 @@ void ForrestTomlinUpdates::reset() {
 
 bool BasisFactor::forrestTomlinPossible() const {
   if (rank_ != m_) return false;
-  if (static_cast<int>(etaPivotPos_.size()) != signBatches_) return false;  // only signs
+  // only signs (merged sign batches share one record)
+  if (static_cast<int>(etaPivotPos_.size()) != signBatches_ - mergedSignBatches_) return false;
   const int slots = ft_.active ? ft_.numSlots : rank_;
   return slots < static_cast<int>(ft_.slotRow.size());
 }
@@ -76,12 +77,15 @@ void BasisFactor::forrestTomlinStart() {
       f.slotSign[f.posSlot[etaIndex_[t]]] *= -1.0;
       f.anyNegative = true;
     }
+  closeSignBatch();
   etaStart_.assign(1, 0);
   etaIndex_.clear();
   etaValue_.clear();
   etaPivotPos_.clear();
   etaPivotValue_.clear();
   signBatches_ = 0;
+  mergedSignBatches_ = 0;
+  signEntryOffset_ = 0;
   f.active = true;
 }
 

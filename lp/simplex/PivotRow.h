@@ -26,13 +26,6 @@ struct PivotRow {
   // its rows), which also sets and lists basic j (every user skips them); denser v column-wise,
   // O(nnz(A')), listing only the non-basic j with a non-zero result.
   void price(const SparseVector& v, const ScaledLp& lp, const BasisState& basis);
-  // The column-wise result of price() for v of any density (the same sums in the same order, the
-  // same non-zero filter, so the same bits), computed only for the non-basic columns that meet
-  // v's rows, found through A' by rows: O(entries of v's rows + entries of those columns)
-  // instead of O(nnz(A') + n). The list is in another order (columns by first meeting, then
-  // logicals), so it is for users whose result does not depend on the list's order (the
-  // split-twin exchange); needs v's pattern (v.count ≥ 0).
-  void priceMetColumns(const SparseVector& v, const ScaledLp& lp, const BasisState& basis);
   void clear() {
     double* val = value.data();
     char* mk = mark.data();

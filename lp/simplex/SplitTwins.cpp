@@ -25,6 +25,9 @@ void SplitTwins::find() {
   twin_.assign(n, -1);
   positions_.assign(m, 0);
   rowMark_.assign(m, 0);
+  colMark_.assign(n, 0);
+  pendingVar_.assign(n + m, 0);
+  pendingD_.assign(n + m, 0.0);
   dualChange_.setup(m);
   hasTwins_ = false;
   // Hash of (pattern, |values|): twins hash alike; candidates are then compared exactly.
@@ -81,24 +84,67 @@ void SplitTwins::breakIfChanged(int j, int p) {
   twin_[k] = -1;
 }
 
-void SplitTwins::priceDualChange() {
-  // Δy is denser than price()'s row-wise limit when many twins are exchanged (492 of m = 1000
-  // rows at the chain's t = 3π/2), and the column-wise price then visits all of A' and n; the
-  // columns that meet Δy's rows give the same bits for much less when those rows are short.
-  const ScaledLp& lp = s_.lp;
-  const SparseVector& dy = dualChange_;
-  if (dy.count >= 0 && dy.count >= kDenseRowFraction * lp.m) {
-    long long metEntries = 0;
-    for (int t = 0; t < dy.count; ++t) {
-      const int i = dy.index[t];
-      metEntries += lp.arStart[i + 1] - lp.arStart[i];
-    }
-    if (2 * metEntries < static_cast<long long>(lp.aStart[lp.n]) + lp.n) {
-      s_.row.priceMetColumns(dy, lp, s_.basis);
-      return;
+int SplitTwins::priceAndTestColumnwise(int* pendingCount) {
+  const SimplexCore& s = s_;
+  const ScaledLp& lp = s.lp;
+  const BasisState& b = s.basis;
+  const int n = lp.n;
+  const double* rho = dualChange_.value.data();
+  const int* rows = dualChange_.index.data();
+  const int rowCount = dualChange_.count;
+  const int* arStart = lp.arStart.data();
+  const int* arIndex = lp.arIndex.data();
+  const int* aStart = lp.aStart.data();
+  const int* aIndex = lp.aIndex.data();
+  const double* aValue = lp.aValue.data();
+  const int* basisPos = b.basisPos.data();
+  const double* d = b.d.data();
+  char* colMark = colMark_.data();
+  char* rowMark = rowMark_.data();
+  int* pendingVar = pendingVar_.data();
+  double* pendingD = pendingD_.data();
+  // The non-basic structurals that meet Δy's rows, each once.
+  int met = 0;
+  for (int t = 0; t < rowCount; ++t) {
+    const int i = rows[t];
+    const int last = arStart[i + 1];
+    for (int q = arStart[i]; q < last; ++q) {
+      const int j = arIndex[q];
+      if (colMark[j] || basisPos[j] >= 0) continue;
+      colMark[j] = 1;
+      pendingVar[met++] = j;
     }
   }
-  s_.priceRow(dy);
+  int pending = 0, violations = 0;
+  auto test = [&](int j, double dj) {
+    pendingVar[pending] = j;
+    pendingD[pending++] = dj;
+    if (!s.dualInfeasibleWith(j, dj)) return;
+    ++violations;
+    if (j < n) {
+      for (int p = aStart[j]; p < aStart[j + 1]; ++p) rowMark[aIndex[p]] = 1;
+    } else {
+      rowMark[j - n] = 1;
+    }
+  };
+  // α_j as PivotRow::price's column-wise loop forms it (from 0.0 over the column in storage
+  // order); a column whose rows all have Δy = 0 gives ±0 there and is not priced, as here.
+  for (int t = 0; t < met; ++t) {
+    const int j = pendingVar[t];  // pending ≤ t: the entries written below trail the reads
+    colMark[j] = 0;
+    double a = 0.0;
+    const int last = aStart[j + 1];
+    for (int p = aStart[j]; p < last; ++p) a += aValue[p] * rho[aIndex[p]];
+    if (a != 0.0) test(j, d[j] - a);
+  }
+  // Row logicals (column −e_i): α = −Δy_i.
+  for (int t = 0; t < rowCount; ++t) {
+    const int i = rows[t];
+    if (rho[i] == 0.0 || basisPos[n + i] >= 0) continue;
+    test(n + i, d[n + i] - -rho[i]);
+  }
+  *pendingCount = pending;
+  return violations;
 }
 
 int SplitTwins::exchange(int* enteredInfeasible) {
@@ -142,6 +188,8 @@ int SplitTwins::exchange(int* enteredInfeasible) {
   // with such a j are dropped and the rest tried again (exact for block-diagonal couplings such
   // as the chain's input row; at most kTwinRetries times, then nothing is exchanged).
   PivotRow& row = s.row;
+  int pending = 0;          // d' of the column-wise test (pendingVar_, pendingD_)
+  bool columnwise = false;  // this attempt's Δy went through priceAndTestColumnwise
   for (int attempt = 0;; ++attempt) {
     if (count == 0) return 0;
     dualChange_.clear();
@@ -151,18 +199,22 @@ int SplitTwins::exchange(int* enteredInfeasible) {
       for (int e = 0; e < count; ++e) {
         const int k = positions[e];
         const int v = basicVar[k];
-        g[k] = -(workCost[v] + workCost[twin[v]]);
+        const int t = twin[v];
+        g[k] = -(workCost[v] + workCost[t]);
         gIndex[e] = k;
+        basisPos[t] = k;  // the entering twins count as basic from here on (d'_t = 0, untested)
       }
       dualChange_.count = count;
     }
     s.factor.btranSparse(dualChange_);
-    // The entering twins count as basic from here on (their d' is 0, not tested).
-    for (int e = 0; e < count; ++e) basisPos[twin[basicVar[positions[e]]]] = positions[e];
-    priceDualChange();
-    // d'_j is kept in the row's value (the same difference the update below stores).
     int violations = 0;
-    {
+    columnwise = dualChange_.count >= kDenseRowFraction * m;
+    if (columnwise) {
+      violations = priceAndTestColumnwise(&pending);
+    } else {
+      // Sparse Δy: priced row-wise by PivotRow (the same sums as the dual iterations' rows);
+      // d'_j is kept in the row's value (the same difference the update below stores).
+      s.priceRow(dualChange_);
       double* alpha = row.value.data();
       const int* list = row.list.data();
       const int listCount = static_cast<int>(row.list.size());
@@ -182,7 +234,7 @@ int SplitTwins::exchange(int* enteredInfeasible) {
     }
     if (violations == 0) break;
     for (int e = 0; e < count; ++e) basisPos[twin[basicVar[positions[e]]]] = -1;
-    row.clear();
+    row.clear();  // (nothing listed after the column-wise test)
     int kept = 0;
     for (int e = 0; e < count; ++e) {
       const int v = basicVar[positions[e]];
@@ -194,12 +246,14 @@ int SplitTwins::exchange(int* enteredInfeasible) {
     if (kept == count || attempt + 1 >= kTwinRetries) return 0;
     count = kept;
   }
-  {
+  if (columnwise) {
+    for (int t = 0; t < pending; ++t) d[pendingVar_[t]] = pendingD_[t];
+  } else {
     const double* dNew = row.value.data();
     for (const int j : row.list)
       if (basisPos[j] < 0) d[j] = dNew[j];
+    row.clear();
   }
-  row.clear();
   int infeasible = 0;
   for (int e = 0; e < count; ++e) {
     const int k = positions[e];

@@ -45,9 +45,13 @@ class SplitTwins {
   int exchange(int* enteredInfeasible = nullptr);
 
  private:
-  // s_.row = Δyᵀ[A' −I] over the non-basic columns (PivotRow::price or priceMetColumns, the
-  // cheaper one; the same values either way).
-  void priceDualChange();
+  // For Δy (dualChange_) at or above PivotRow's row-wise density: d'_j = d_j − Δyᵀ[A' −I]_j for
+  // the non-basic j that meet Δy's rows, with α_j summed as PivotRow::price's column-wise loop
+  // sums it (the same bits), each d' tested for dual feasibility as it is formed. The d' go to
+  // pendingVar_/pendingD_[0..*pendingCount); rows of violating j are marked in rowMark_.
+  // Returns the violations. O(entries of Δy's rows + of the columns met) where the row pricing
+  // was O(nnz(A') + n) and three more passes over its list.
+  int priceAndTestColumnwise(int* pendingCount);
 
   SimplexCore& s_;
   // twin_[j] = k when structural columns j and k are exact negatives of each other in the scaled
@@ -57,6 +61,9 @@ class SplitTwins {
   std::vector<int> positions_;  // size m: positions exchanged by the last exchange
   std::vector<char> rowMark_;   // size m: rows of columns an exchange would make dual infeasible
   SparseVector dualChange_;     // size m: Δy = B⁻ᵀg of an exchange
+  std::vector<char> colMark_;   // size n: structurals met by Δy's rows (clear between uses)
+  std::vector<int> pendingVar_;     // size N: the j with a d' from priceAndTestColumnwise
+  std::vector<double> pendingD_;    // size N: their d'
 };
 
 }  // namespace lp::detail
