@@ -445,7 +445,7 @@ void BasisFactor::negateColumns(const int* positions, int count) {
   ++signBatches_;
   closeRowBatch();
   int* slotOf = signSlot_.data();
-  if (openSignBatch_ >= 0) {
+  if (openSignBatch_ >= 0 && mergeSignRecords_) {
     // The last record is a sign record: D_last·D = one diagonal, so the positions are toggled
     // in it (a position negated twice drops out: the swap with the batch's last entry keeps the
     // batch contiguous; the order of a batch's entries does not matter, each is an exact

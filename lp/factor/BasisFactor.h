@@ -118,6 +118,9 @@ class BasisFactor {
   // For tests: false makes factorize() eliminate on the vectors of colRows_/rowPositions_ (the
   // reference that the flat elimination reproduces bit for bit). Default true.
   void setFlatElimination(bool on) { flatElimination_ = on; }
+  // For tests: false gives every negateColumns() call a sign record of its own (the reference
+  // that merging into the open sign batch reproduces bit for bit). Default true.
+  void setMergeSignRecords(bool on) { mergeSignRecords_ = on; }
   const std::vector<int>& singularPositions() const { return singularPos_; }
   const std::vector<int>& unpivotedRows() const { return unpivotedRows_; }
   // The pivot sequence of the last factorisation: step k pivoted on row pivotRows()[k] and basis
@@ -237,6 +240,7 @@ class BasisFactor {
   int mergedSignBatches_ = 0;
   long long signEntryOffset_ = 0;  // negated positions counted minus entries held
   int openSignBatch_ = -1;         // index of the last record if it is a sign batch, else −1
+  bool mergeSignRecords_ = true;
   std::vector<int> signSlot_;      // size m: entry of a position in the open sign batch, or −1
   void closeSignBatch();           // no open sign batch any more (its slots cleared)
   int luNonzeros_ = 0;

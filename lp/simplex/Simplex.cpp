@@ -55,6 +55,11 @@ Simplex::~Simplex() = default;
 
 const SimplexStats& Simplex::stats() const { return impl_->core.stats; }
 
+void Simplex::setTwinExchangeShortcuts(bool on) {
+  impl_->twins.setShortcuts(on);
+  impl_->core.factor.setMergeSignRecords(on);
+}
+
 void Simplex::setOptions(const SolverOptions& options) {
   if (options.iterationLimit < 0)
     throw std::invalid_argument("lp::Simplex::setOptions: iterationLimit must be >= 0");

@@ -122,6 +122,9 @@ struct SimplexStats {
   bool costPerturbed = false;  // small random cost perturbation used against degeneracy
   bool zeroPivotPath = false;  // solved by the held basis directly (no pivot, no refactorisation)
   bool dualPhase1 = false;     // the auxiliary-bounds dual phase 1 ran
+  // The warm solve's twin exchange removed every primal infeasibility, so no dual simplex ran
+  // (SimplexDriver.cpp; it would have ended at once with the same basis and values).
+  bool twinExchangeOptimal = false;
   // By RebuildReason (index static_cast<int>(reason)): rebuilds, and the LU factorisations they
   // did (more than one when a basis repair refactorises; 0 for kPossiblyOptimal). The
   // factorisations sum to refactorizations.
@@ -160,6 +163,10 @@ class Simplex final : public Solver {
   double primalValue(int col) const override;
 
   const SimplexStats& stats() const;
+  // For tests: false takes the split-twin exchange's reference paths (Δy priced by PivotRow,
+  // the dual simplex run after every exchange, one sign record per exchange in the factor),
+  // which the default paths reproduce bit for bit. Default true.
+  void setTwinExchangeShortcuts(bool on);
 
  private:
   struct Impl;

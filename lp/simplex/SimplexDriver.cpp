@@ -119,8 +119,10 @@ Status Simplex::Impl::run() {
     // Skipped then, unless it would first stop at a limit or refactorise (issue 20: 52 k of the
     // 252 k instructions of the chain's 492-twin sample).
     PhaseResult limit;
-    if (exchanged > 0 && exchanged == primalInfeasible && enteredInfeasible == 0 &&
+    if (twins.shortcuts() && exchanged > 0 && exchanged == primalInfeasible &&
+        enteredInfeasible == 0 &&
         !s.costsModified && !s.factor.needsRefactor() && !s.limitReached(&limit)) {
+      s.stats.twinExchangeOptimal = true;
       b.coldStart = false;
       return optimal();
     }

@@ -26,6 +26,7 @@ void SplitTwins::find() {
   positions_.assign(m, 0);
   rowMark_.assign(m, 0);
   colMark_.assign(n, 0);
+  metList_.assign(n, 0);
   pendingVar_.assign(n + m, 0);
   pendingD_.assign(n + m, 0.0);
   dualChange_.setup(m);
@@ -103,23 +104,21 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount) {
   char* rowMark = rowMark_.data();
   int* pendingVar = pendingVar_.data();
   double* pendingD = pendingD_.data();
-  // The non-basic structurals that meet Δy's rows, each once.
-  int met = 0;
-  for (int t = 0; t < rowCount; ++t) {
-    const int i = rows[t];
-    const int last = arStart[i + 1];
-    for (int q = arStart[i]; q < last; ++q) {
-      const int j = arIndex[q];
-      if (colMark[j] || basisPos[j] >= 0) continue;
-      colMark[j] = 1;
-      pendingVar[met++] = j;
-    }
-  }
+  const VarStatus* status = b.status.data();
+  const double* tolD = lp.tolD.data();
   int pending = 0, violations = 0;
   auto test = [&](int j, double dj) {
     pendingVar[pending] = j;
     pendingD[pending++] = dj;
-    if (!s.dualInfeasibleWith(j, dj)) return;
+    // SimplexCore::dualInfeasibleWith through the raw pointers (the mark stores are chars).
+    bool wrong = false;
+    switch (status[j]) {
+      case VarStatus::kAtLower: wrong = dj < -tolD[j]; break;
+      case VarStatus::kAtUpper: wrong = dj > tolD[j]; break;
+      case VarStatus::kAtZero: wrong = dj > tolD[j] || dj < -tolD[j]; break;
+      default: break;
+    }
+    if (!wrong) return;
     ++violations;
     if (j < n) {
       for (int p = aStart[j]; p < aStart[j + 1]; ++p) rowMark[aIndex[p]] = 1;
@@ -127,21 +126,32 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount) {
       rowMark[j - n] = 1;
     }
   };
+  // One pass over Δy's rows: the row logical (column −e_i, α = −Δy_i) is tested at once, and
+  // the non-basic structurals meeting the row are gathered (each once) for the pass below.
+  int* met = metList_.data();
+  int metCount = 0;
+  const int* logicalPos = basisPos + n;
+  for (int t = 0; t < rowCount; ++t) {
+    const int i = rows[t];
+    const double ri = rho[i];
+    const int last = arStart[i + 1];
+    for (int q = arStart[i]; q < last; ++q) {
+      const int j = arIndex[q];
+      if (colMark[j] || basisPos[j] >= 0) continue;
+      colMark[j] = 1;
+      met[metCount++] = j;
+    }
+    if (ri != 0.0 && logicalPos[i] < 0) test(n + i, d[n + i] - -ri);
+  }
   // α_j as PivotRow::price's column-wise loop forms it (from 0.0 over the column in storage
   // order); a column whose rows all have Δy = 0 gives ±0 there and is not priced, as here.
-  for (int t = 0; t < met; ++t) {
-    const int j = pendingVar[t];  // pending ≤ t: the entries written below trail the reads
+  for (int t = 0; t < metCount; ++t) {
+    const int j = met[t];
     colMark[j] = 0;
     double a = 0.0;
     const int last = aStart[j + 1];
     for (int p = aStart[j]; p < last; ++p) a += aValue[p] * rho[aIndex[p]];
     if (a != 0.0) test(j, d[j] - a);
-  }
-  // Row logicals (column −e_i): α = −Δy_i.
-  for (int t = 0; t < rowCount; ++t) {
-    const int i = rows[t];
-    if (rho[i] == 0.0 || basisPos[n + i] >= 0) continue;
-    test(n + i, d[n + i] - -rho[i]);
   }
   *pendingCount = pending;
   return violations;
@@ -208,7 +218,7 @@ int SplitTwins::exchange(int* enteredInfeasible) {
     }
     s.factor.btranSparse(dualChange_);
     int violations = 0;
-    columnwise = dualChange_.count >= kDenseRowFraction * m;
+    columnwise = shortcuts_ && dualChange_.count >= kDenseRowFraction * m;
     if (columnwise) {
       violations = priceAndTestColumnwise(&pending);
     } else {

@@ -43,6 +43,10 @@ class SplitTwins {
   // when given, receives how many entering twins are primal infeasible (x_t outside its bounds
   // by more than tolP, computePrimal's test; their leaving v were all infeasible before).
   int exchange(int* enteredInfeasible = nullptr);
+  // For tests (Simplex::setTwinExchangeShortcuts): false prices every Δy through PivotRow and
+  // has the driver run the dual simplex after every exchange (the reference paths). Default true.
+  void setShortcuts(bool on) { shortcuts_ = on; }
+  bool shortcuts() const { return shortcuts_; }
 
  private:
   // For Δy (dualChange_) at or above PivotRow's row-wise density: d'_j = d_j − Δyᵀ[A' −I]_j for
@@ -58,10 +62,12 @@ class SplitTwins {
   // matrix (a'_k = −a'_j, same pattern), e.g. the e⁺/e⁻ split of an error |e|; −1 otherwise.
   std::vector<int> twin_;
   bool hasTwins_ = false;
+  bool shortcuts_ = true;
   std::vector<int> positions_;  // size m: positions exchanged by the last exchange
   std::vector<char> rowMark_;   // size m: rows of columns an exchange would make dual infeasible
   SparseVector dualChange_;     // size m: Δy = B⁻ᵀg of an exchange
   std::vector<char> colMark_;   // size n: structurals met by Δy's rows (clear between uses)
+  std::vector<int> metList_;    // size n: those structurals
   std::vector<int> pendingVar_;     // size N: the j with a d' from priceAndTestColumnwise
   std::vector<double> pendingD_;    // size N: their d'
 };

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <string>
 #include <random>
 #include <vector>
 
@@ -120,6 +122,49 @@ TEST(SplitTwins, ChangedCoefficientEndsThePair) {
   EXPECT_NEAR(r.x[n], 0.5, 1e-12) << "row 0: e⁻_0 = 1/2 with its new coefficient";
 }
 
+// General LPs with split pairs mixed in: random sparse rows, `pairs` split columns (e⁺, e⁻) with
+// random entries and costs, 8 boxed columns, and a cheap split pair per row (so the LP is always
+// feasible and those pairs are often basic). Rows are equalities at 0 (the caller sets b).
+Model randomSplitModel(std::mt19937& gen, int rows, int pairs) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::bernoulli_distribution present(0.2);
+  const int boxed = 8;
+  Model m;
+  for (int i = 0; i < rows; ++i) m.addRow(0.0, 0.0);
+  auto randomColumn = [&](std::vector<int>& ri, std::vector<double>& rv) {
+    ri.clear();
+    rv.clear();
+    for (int i = 0; i < rows; ++i)
+      if (present(gen)) {
+        ri.push_back(i);
+        rv.push_back(u(gen));
+      }
+    if (ri.empty()) {
+      ri.push_back(static_cast<int>(gen() % rows));
+      rv.push_back(1.0);
+    }
+  };
+  std::vector<int> ri;
+  std::vector<double> rv, neg;
+  for (int p = 0; p < pairs; ++p) {
+    randomColumn(ri, rv);
+    const double w = 0.5 + std::fabs(u(gen));
+    neg.assign(rv.size(), 0.0);
+    for (std::size_t t = 0; t < rv.size(); ++t) neg[t] = -rv[t];
+    m.addColumn(w, 0.0, kInf, ri, rv);
+    m.addColumn(w * (0.5 + 0.5 * std::fabs(u(gen))), 0.0, kInf, ri, neg);
+  }
+  for (int q = 0; q < boxed; ++q) {
+    randomColumn(ri, rv);
+    m.addColumn(u(gen), -1.0, 1.0, ri, rv);
+  }
+  for (int i = 0; i < rows; ++i) {
+    m.addColumn(0.5, 0.0, kInf, {i}, {1.0});
+    m.addColumn(0.5, 0.0, kInf, {i}, {-1.0});
+  }
+  return m;
+}
+
 // General LPs with split pairs mixed in: random sparse rows, some split columns (e⁺, e⁻) with
 // random entries and costs, some boxed columns; the right-hand side walks so that split values
 // change sign. Every warm answer must satisfy KKT and match a cold solve, and the exchange must
@@ -127,45 +172,10 @@ TEST(SplitTwins, ChangedCoefficientEndsThePair) {
 TEST(SplitTwins, RandomSplitLpsStayOptimalUnderSignChanges) {
   std::mt19937 gen(2026);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::bernoulli_distribution present(0.2);
   long exchanges = 0, solves = 0;
   for (int instance = 0; instance < 20; ++instance) {
-    const int rows = 15 + instance % 10, pairs = 10 + instance % 7, boxed = 8;
-    Model m;
-    for (int i = 0; i < rows; ++i) m.addRow(0.0, 0.0);
-    auto randomColumn = [&](std::vector<int>& ri, std::vector<double>& rv) {
-      ri.clear();
-      rv.clear();
-      for (int i = 0; i < rows; ++i)
-        if (present(gen)) {
-          ri.push_back(i);
-          rv.push_back(u(gen));
-        }
-      if (ri.empty()) {
-        ri.push_back(static_cast<int>(gen() % rows));
-        rv.push_back(1.0);
-      }
-    };
-    std::vector<int> ri;
-    std::vector<double> rv, neg;
-    for (int p = 0; p < pairs; ++p) {
-      randomColumn(ri, rv);
-      const double w = 0.5 + std::fabs(u(gen));
-      neg.assign(rv.size(), 0.0);
-      for (std::size_t t = 0; t < rv.size(); ++t) neg[t] = -rv[t];
-      m.addColumn(w, 0.0, kInf, ri, rv);
-      m.addColumn(w * (0.5 + 0.5 * std::fabs(u(gen))), 0.0, kInf, ri, neg);
-    }
-    for (int q = 0; q < boxed; ++q) {
-      randomColumn(ri, rv);
-      m.addColumn(u(gen), -1.0, 1.0, ri, rv);
-    }
-    // Every row gets its own (cheap) split pair, so the LP is always feasible and those pairs are
-    // often basic.
-    for (int i = 0; i < rows; ++i) {
-      m.addColumn(0.5, 0.0, kInf, {i}, {1.0});
-      m.addColumn(0.5, 0.0, kInf, {i}, {-1.0});
-    }
+    const int rows = 15 + instance % 10;
+    Model m = randomSplitModel(gen, rows, 10 + instance % 7);
     std::vector<double> b(rows);
     for (double& v : b) v = u(gen);
     for (int i = 0; i < rows; ++i) m.rowLower[i] = m.rowUpper[i] = b[i];
@@ -251,6 +261,163 @@ TEST(SplitTwins, NegatedColumnsSolveLikeAFreshFactorisation) {
       EXPECT_NEAR(bt[i], bt2[i], 1e-12) << "btran entry " << i;
     }
   }
+}
+
+// Bit for bit: two solves returned the same status, pivots, basis and values.
+bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+void expectSameSolve(const Simplex& fast, const Result& a, const Simplex& reference,
+                     const Result& b, const std::string& where) {
+  EXPECT_EQ(a.status, b.status) << where;
+  EXPECT_EQ(a.iterations, b.iterations) << where;
+  EXPECT_EQ(fast.stats().twinExchanges, reference.stats().twinExchanges) << where;
+  EXPECT_EQ(fast.stats().refactorizations, reference.stats().refactorizations) << where;
+  EXPECT_EQ(std::memcmp(&a.objective, &b.objective, sizeof(double)), 0) << where;
+  EXPECT_TRUE(sameBits(a.x, b.x)) << where;
+  EXPECT_TRUE(sameBits(a.rowDual, b.rowDual)) << where;
+  EXPECT_TRUE(sameBits(a.reducedCost, b.reducedCost)) << where;
+  EXPECT_TRUE(sameBits(a.rowActivity, b.rowActivity)) << where;
+  EXPECT_TRUE(a.basis.colStatus == b.basis.colStatus) << where;
+  EXPECT_TRUE(a.basis.rowStatus == b.basis.rowStatus) << where;
+}
+
+// The exchange's shortcuts (issue 20: Δy priced and tested column-wise in one pass when dense,
+// no dual simplex after an exchange that left every basic feasible, sign records merged in the
+// factor) against the reference paths (Simplex::setTwinExchangeShortcuts(false)): the same
+// bits in every warm solve, on the chain-like error LP (hundreds of twins per exchange, the
+// input row coupling them) and on the random split LPs (multi-entry twins, boxed columns,
+// refused and retried exchanges). The shortcuts must actually have been taken.
+TEST(SplitTwins, ShortcutsReproduceTheReferencePathsBitForBit) {
+  std::mt19937 gen(4713);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int shortcutSolves = 0, denseExchanges = 0, solves = 0;
+  auto run = [&](Model m, std::vector<double> b, int samples, double flipFraction,
+                 const std::string& name) {
+    const int rows = static_cast<int>(b.size());
+    for (int i = 0; i < rows; ++i) m.rowLower[i] = m.rowUpper[i] = b[i];
+    Simplex fast, reference;
+    reference.setTwinExchangeShortcuts(false);
+    fast.load(m);
+    reference.load(m);
+    const Result first = fast.solve();
+    ASSERT_EQ(first.status, Status::kOptimal) << name;
+    expectSameSolve(fast, first, reference, reference.solve(), name + " cold");
+    std::bernoulli_distribution flip(flipFraction);
+    for (int k = 0; k < samples; ++k) {
+      // Flip the signs of a random subset (many twins at once), else a small walk.
+      for (double& v : b) v = k % 2 == 0 ? (flip(gen) ? -v : v) : v + 0.05 * u(gen);
+      for (int i = 0; i < rows; ++i) {
+        m.rowLower[i] = m.rowUpper[i] = b[i];
+        fast.setRowBounds(i, b[i], b[i]);
+        reference.setRowBounds(i, b[i], b[i]);
+      }
+      const Result a = fast.solve();
+      const Result r = reference.solve();
+      const std::string where = name + " sample " + std::to_string(k);
+      ASSERT_EQ(a.status, Status::kOptimal) << where;
+      expectSameSolve(fast, a, reference, r, where);
+      EXPECT_FALSE(reference.stats().twinExchangeOptimal) << where;
+      shortcutSolves += fast.stats().twinExchangeOptimal;
+      denseExchanges += fast.stats().twinExchanges >= rows / 10 + 1;
+      ++solves;
+    }
+  };
+  for (int n : {40, 200}) {
+    std::vector<double> b(n);
+    for (int i = 0; i < n; ++i) b[i] = (i % 2 ? 1.0 : -1.0) * (0.5 + 0.001 * i);
+    run(splitErrorModel(n, b), b, 40, 0.5, "error LP n = " + std::to_string(n));
+  }
+  for (int instance = 0; instance < 12; ++instance) {
+    const int rows = 15 + instance % 10;
+    Model m = randomSplitModel(gen, rows, 10 + instance % 7);
+    std::vector<double> b(rows);
+    for (double& v : b) v = u(gen);
+    run(m, b, 30, 0.7, "random LP " + std::to_string(instance));
+  }
+  EXPECT_GE(shortcutSolves, 20) << "of " << solves << " warm solves";
+  EXPECT_GE(denseExchanges, 40) << "of " << solves << " warm solves";
+}
+
+// Sign records merged into the open sign batch (BasisFactor::negateColumns) against one record
+// per call (setMergeSignRecords(false)): repeated and overlapping negations, interleaved with
+// product-form etas, give the same bits in every solve and the same update count and
+// refactorisation decision after every call.
+TEST(SplitTwins, MergedSignRecordsSolveLikeOneRecordPerExchange) {
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int m = 40;
+  std::vector<int> start{0}, index;
+  std::vector<double> value;
+  for (int j = 0; j < m; ++j) {  // sparse, diagonally dominant
+    for (int i = 0; i < m; ++i) {
+      const double a = i == j ? 4.0 + u(gen) : ((i * 7 + j * 3) % 6 == 0 ? u(gen) : 0.0);
+      if (a != 0.0) {
+        index.push_back(i);
+        value.push_back(a);
+      }
+    }
+    start.push_back(static_cast<int>(index.size()));
+  }
+  lp::detail::ColumnView view{m, m, start.data(), index.data(), value.data()};
+  std::vector<int> basic(m);
+  for (int k = 0; k < m; ++k) basic[k] = k;
+  lp::detail::BasisFactor merged, separate;
+  separate.setMergeSignRecords(false);
+  merged.setup(m, m, m);
+  separate.setup(m, m, m);
+  ASSERT_EQ(merged.factorize(view, basic.data()), m);
+  ASSERT_EQ(separate.factorize(view, basic.data()), m);
+  std::bernoulli_distribution pick(0.3);
+  int refactorAt = -1;
+  for (int call = 0; call < 120; ++call) {
+    if (call % 17 == 16) {  // a product-form eta: a dense column into a random position
+      std::vector<double> alpha(m);
+      for (double& a : alpha) a = 0.1 * u(gen);
+      const int r = static_cast<int>(gen() % m);
+      alpha[r] = 1.0 + std::fabs(u(gen));
+      merged.update(alpha.data(), r);
+      separate.update(alpha.data(), r);
+    } else {
+      std::vector<int> positions;
+      for (int k = 0; k < m; ++k)
+        if (pick(gen)) positions.push_back(k);
+      merged.negateColumns(positions.data(), static_cast<int>(positions.size()));
+      separate.negateColumns(positions.data(), static_cast<int>(positions.size()));
+    }
+    ASSERT_EQ(merged.numUpdates(), separate.numUpdates()) << "call " << call;
+    ASSERT_EQ(merged.needsRefactor(), separate.needsRefactor()) << "call " << call;
+    if (refactorAt < 0 && merged.needsRefactor()) refactorAt = call;
+    std::vector<double> v(m);
+    for (double& x : v) x = u(gen);
+    std::vector<int> pa(m), pb(m);
+    std::vector<double> a = v, b = v;
+    merged.ftran(a.data());
+    separate.ftran(b.data());
+    ASSERT_TRUE(sameBits(a, b)) << "ftran, call " << call;
+    a = v, b = v;
+    merged.btran(a.data());
+    separate.btran(b.data());
+    ASSERT_TRUE(sameBits(a, b)) << "btran, call " << call;
+    // Sparse right-hand sides with their pattern (the hypersparse paths).
+    std::fill(a.begin(), a.end(), 0.0);
+    const int i0 = static_cast<int>(gen() % m);
+    a[i0] = u(gen);
+    b = a;
+    pa[0] = pb[0] = i0;
+    ASSERT_EQ(merged.ftranSparse(a.data(), pa.data(), 1), separate.ftranSparse(b.data(), pb.data(), 1));
+    ASSERT_TRUE(sameBits(a, b)) << "ftranSparse, call " << call;
+    std::fill(a.begin(), a.end(), 0.0);
+    a[i0] = u(gen);
+    b = a;
+    pa[0] = pb[0] = i0;
+    ASSERT_EQ(merged.btranSparse(a.data(), pa.data(), 1), separate.btranSparse(b.data(), pb.data(), 1));
+    ASSERT_TRUE(sameBits(a, b)) << "btranSparse, call " << call;
+  }
+  // 100 records reach the update limit: both refactorise at the same call.
+  EXPECT_GE(refactorAt, 0);
 }
 
 }  // namespace
