@@ -166,7 +166,11 @@ class BasisFactor {
   // Basis columns at positions[0..count) were replaced by their negatives (B ← B·D with D
   // diagonal, −1 at those positions, e.g. a split variable exchanged for its twin): appended as
   // one sign record, so B⁻¹ ← D·B⁻¹ costs O(count) per later solve and adds no fill. Sign
-  // records do not count towards kMaxUpdates (they cannot lose accuracy).
+  // records do not count towards kMaxUpdates (they cannot lose accuracy). When the last record
+  // is a sign record, the positions are toggled in it instead (O(count), through signSlot_): a
+  // position negated twice drops out, so consecutive exchanges cost at most m negations per
+  // solve. Merging is exact (the same bits: negations commute with each other and are exact);
+  // the 3·(nnz(LU) + m) density limit and numUpdates() still count every call and position.
   void negateColumns(const int* positions, int count);
   // The basic column at position pos gained delta (scaled) in a row whose logical is basic at
   // position logicalPos (its column is −e_row, so B⁻¹ e_row = −e_logicalPos): by Sherman–Morrison

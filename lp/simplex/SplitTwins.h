@@ -15,7 +15,36 @@
 // One sparse btran and one sparse row pricing for all of S, a sign record in the factor (no LU
 // update, no fill), unchanged dual steepest-edge weights (ρ' = ±ρ). The exchange is taken only
 // when d' stays dual feasible, so the dual simplex that follows keeps its invariant; otherwise it
-// is skipped and the dual simplex pivots as before.
+// is skipped and the dual simplex pivots as before. When the exchange removed every primal
+// infeasibility, the driver does not start the dual simplex at all (it would rebuild its
+// infeasibility list over m, find no row and end with the same basis and values).
+//
+// Cost (issue 20; callgrind of bench/profile_sample, the chain n = 1000 compact, sample 4713 at
+// t = 3π/2: 0 pivots, 492 twins exchanged, Δy on 492 of the m = 1000 rows; the solver's
+// solveInPlace, in instructions). 252.3 k before, of which the exchange 160.3 k (its own loops
+// 85.8 k, the btran 33.2 k, the row pricing 32.9 k, the sign record 8.4 k) and the dual
+// simplex's O(m) infeasibility rebuild 26.0 k; a sample without exchange costs ~50 k. Same
+// operations in the same order for every value that reaches the solution (every scenario CSV
+// byte-identical, bench/profile_sample's hash of all 6284 chain solutions unchanged):
+// - Kept: no dual simplex after an exchange that left every basic feasible: −26.0 k.
+// - Kept: the loops on raw pointers (VarStatus and the marks are chars, whose stores made the
+//   loops reload every vector) and the candidate scan testing x_v < −tolP first (508 of the
+//   1000 basics are feasible): the exchange's own loops 88.2 k → 72.2 k.
+// - Kept: a dense Δy (≥ kDenseRowFraction·m, where PivotRow prices column-wise over all of A'
+//   and n) priced and tested in one pass over Δy's rows (priceAndTestColumnwise: the same sums
+//   as the column-wise price, for the columns met only) instead of PivotRow::price plus three
+//   passes over its list (test, update, clear): 32.9 k + 20 k of loops → 33.5 k in all.
+// - Kept: the factor merges a sign record into the one before it (BasisFactor.h): the chain
+//   held 1249 sign entries in 13 records at this sample, applied in every ftran and btran; the
+//   sample's sign work 20.4 k → 12.0 k, and a sample without exchange 53.8 k → 49.4 k.
+// - Tried and removed: PivotRow::priceMetColumns (gather the non-basic columns met by Δy's
+//   rows, then the column-wise sums), kept apart from the test loops: 32.3 k against price's
+//   32.9 k, plus 7 k to decide between them.
+// After: 185.3 k. What is left: the column-wise test 33.5 k (~68 a row: the row's two basic
+// twins skipped, its logical priced and tested), the candidate scan ~24 k (33 a candidate),
+// the final basis/x/d update ~20 k, the btran 22.9 k (a dense Uᵀ sweep over m for a diagonal
+// U; the hypersparse reach costs as much at this density), the sign records 12 k, the sign
+// merge 8.9 k, and the objective of a non-zero-pivot path summed over m (12 k).
 //
 // Owns the twin pairs (found at load, dropped for good when setCoefficient breaks a negation)
 // and the exchange's work arrays; works on the shared SimplexCore. Not part of the public API.
