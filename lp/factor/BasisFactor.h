@@ -118,6 +118,9 @@ class BasisFactor {
   // For tests: false makes factorize() eliminate on the vectors of colRows_/rowPositions_ (the
   // reference that the flat elimination reproduces bit for bit). Default true.
   void setFlatElimination(bool on) { flatElimination_ = on; }
+  // For tests: false gives every negateColumns() call a sign record of its own (the reference
+  // that merging into the open sign batch reproduces bit for bit). Default true.
+  void setMergeSignRecords(bool on) { mergeSignRecords_ = on; }
   const std::vector<int>& singularPositions() const { return singularPos_; }
   const std::vector<int>& unpivotedRows() const { return unpivotedRows_; }
   // The pivot sequence of the last factorisation: step k pivoted on row pivotRows()[k] and basis
@@ -163,7 +166,11 @@ class BasisFactor {
   // Basis columns at positions[0..count) were replaced by their negatives (B ← B·D with D
   // diagonal, −1 at those positions, e.g. a split variable exchanged for its twin): appended as
   // one sign record, so B⁻¹ ← D·B⁻¹ costs O(count) per later solve and adds no fill. Sign
-  // records do not count towards kMaxUpdates (they cannot lose accuracy).
+  // records do not count towards kMaxUpdates (they cannot lose accuracy). When the last record
+  // is a sign record, the positions are toggled in it instead (O(count), through signSlot_): a
+  // position negated twice drops out, so consecutive exchanges cost at most m negations per
+  // solve. Merging is exact (the same bits: negations commute with each other and are exact);
+  // the 3·(nnz(LU) + m) density limit and numUpdates() still count every call and position.
   void negateColumns(const int* positions, int count);
   // The basic column at position pos gained delta (scaled) in a row whose logical is basic at
   // position logicalPos (its column is −e_row, so B⁻¹ e_row = −e_logicalPos): by Sherman–Morrison
@@ -174,7 +181,10 @@ class BasisFactor {
   // do not count towards kMaxUpdates; their entries count towards the density limit.
   void addLogicalRowChange(int pos, int logicalPos, double delta);
   // Eta records (pivot updates, sign and row records) and FT updates since the last factorisation.
-  int numUpdates() const { return static_cast<int>(etaPivotPos_.size()) + ft_.numUpdates; }
+  // A sign record merged into the one before it counts as a record of its own here.
+  int numUpdates() const {
+    return static_cast<int>(etaPivotPos_.size()) + mergedSignBatches_ + ft_.numUpdates;
+  }
   bool needsRefactor() const;
   // Nonzeros of L and U (without the diagonal), for statistics.
   int factorNonzeros() const { return static_cast<int>(lRow_.size() + ucRow_.size()); }
@@ -224,7 +234,19 @@ class BasisFactor {
   // v ← through L (column etas), no pattern; v ← through the eta file, no pattern.
   void applyLDense(double* v) const;
   void applyEtasDense(double* v);
-  int signBatches_ = 0;
+  int signBatches_ = 0;  // sign records since the factorisation, merged ones included
+  // Sign records merged into the record before them (negateColumns): the last record is then
+  // one sign batch holding the positions negated an odd number of times since it opened, so
+  // the solves apply at most m negations for any number of exchanges in a row (the chain:
+  // 1249 entries in 13 batches before its 492-twin sample). The refactorisation schedule still
+  // counts every record and every negated position as before (mergedSignBatches_ in
+  // numUpdates(), signEntryOffset_ in needsRefactor()), so it refactorises at the same solves.
+  int mergedSignBatches_ = 0;
+  long long signEntryOffset_ = 0;  // negated positions counted minus entries held
+  int openSignBatch_ = -1;         // index of the last record if it is a sign batch, else −1
+  bool mergeSignRecords_ = true;
+  std::vector<int> signSlot_;      // size m: entry of a position in the open sign batch, or −1
+  void closeSignBatch();           // no open sign batch any more (its slots cleared)
   int luNonzeros_ = 0;
 
   std::vector<int> rowStep_, posStep_;  // step that pivots on a row / on a basis position

@@ -25,6 +25,10 @@ void SplitTwins::find() {
   twin_.assign(n, -1);
   positions_.assign(m, 0);
   rowMark_.assign(m, 0);
+  colMark_.assign(n, 0);
+  metList_.assign(n, 0);
+  pendingVar_.assign(n + m, 0);
+  pendingD_.assign(n + m, 0.0);
   dualChange_.setup(m);
   hasTwins_ = false;
   // Hash of (pattern, |values|): twins hash alike; candidates are then compared exactly.
@@ -81,82 +85,206 @@ void SplitTwins::breakIfChanged(int j, int p) {
   twin_[k] = -1;
 }
 
-int SplitTwins::exchange() {
+int SplitTwins::priceAndTestColumnwise(int* pendingCount) {
+  const SimplexCore& s = s_;
+  const ScaledLp& lp = s.lp;
+  const BasisState& b = s.basis;
+  const int n = lp.n;
+  const double* rho = dualChange_.value.data();
+  const int* rows = dualChange_.index.data();
+  const int rowCount = dualChange_.count;
+  const int* arStart = lp.arStart.data();
+  const int* arIndex = lp.arIndex.data();
+  const int* aStart = lp.aStart.data();
+  const int* aIndex = lp.aIndex.data();
+  const double* aValue = lp.aValue.data();
+  const int* basisPos = b.basisPos.data();
+  const double* d = b.d.data();
+  char* colMark = colMark_.data();
+  char* rowMark = rowMark_.data();
+  int* pendingVar = pendingVar_.data();
+  double* pendingD = pendingD_.data();
+  const VarStatus* status = b.status.data();
+  const double* tolD = lp.tolD.data();
+  int pending = 0, violations = 0;
+  auto test = [&](int j, double dj) {
+    pendingVar[pending] = j;
+    pendingD[pending++] = dj;
+    // SimplexCore::dualInfeasibleWith through the raw pointers (the mark stores are chars).
+    bool wrong = false;
+    switch (status[j]) {
+      case VarStatus::kAtLower: wrong = dj < -tolD[j]; break;
+      case VarStatus::kAtUpper: wrong = dj > tolD[j]; break;
+      case VarStatus::kAtZero: wrong = dj > tolD[j] || dj < -tolD[j]; break;
+      default: break;
+    }
+    if (!wrong) return;
+    ++violations;
+    if (j < n) {
+      for (int p = aStart[j]; p < aStart[j + 1]; ++p) rowMark[aIndex[p]] = 1;
+    } else {
+      rowMark[j - n] = 1;
+    }
+  };
+  // One pass over Δy's rows: the row logical (column −e_i, α = −Δy_i) is tested at once, and
+  // the non-basic structurals meeting the row are gathered (each once) for the pass below.
+  int* met = metList_.data();
+  int metCount = 0;
+  const int* logicalPos = basisPos + n;
+  for (int t = 0; t < rowCount; ++t) {
+    const int i = rows[t];
+    const double ri = rho[i];
+    const int last = arStart[i + 1];
+    for (int q = arStart[i]; q < last; ++q) {
+      const int j = arIndex[q];
+      if (colMark[j] || basisPos[j] >= 0) continue;
+      colMark[j] = 1;
+      met[metCount++] = j;
+    }
+    if (ri != 0.0 && logicalPos[i] < 0) test(n + i, d[n + i] - -ri);
+  }
+  // α_j as PivotRow::price's column-wise loop forms it (from 0.0 over the column in storage
+  // order); a column whose rows all have Δy = 0 gives ±0 there and is not priced, as here.
+  for (int t = 0; t < metCount; ++t) {
+    const int j = met[t];
+    colMark[j] = 0;
+    double a = 0.0;
+    const int last = aStart[j + 1];
+    for (int p = aStart[j]; p < last; ++p) a += aValue[p] * rho[aIndex[p]];
+    if (a != 0.0) test(j, d[j] - a);
+  }
+  *pendingCount = pending;
+  return violations;
+}
+
+int SplitTwins::exchange(int* enteredInfeasible) {
+  if (enteredInfeasible) *enteredInfeasible = 0;
   if (!hasTwins_) return 0;
   SimplexCore& s = s_;
   BasisState& b = s.basis;
   const ScaledLp& lp = s.lp;
-  const std::vector<double>& workCost = s.workCost;
+  const int m = lp.m, n = lp.n;
+  // Raw pointers throughout: VarStatus and rowMark_ are char-sized, and a char store may alias
+  // the vectors' data pointers, which the loops then reloaded after every status store.
+  const double* workCost = s.workCost.data();
+  const double* lower = lp.lower.data();
+  const double* upper = lp.upper.data();
+  const double* tolP = lp.tolP.data();
+  const int* aStart = lp.aStart.data();
+  const int* aIndex = lp.aIndex.data();
+  const int* twin = twin_.data();
+  int* basicVar = b.basicVar.data();
+  int* basisPos = b.basisPos.data();
+  VarStatus* status = b.status.data();
+  double* x = b.x.data();
+  double* d = b.d.data();
+  int* positions = positions_.data();
+  char* rowMark = rowMark_.data();
   // Candidates: basic v < 0 = its lower bound, twin t non-basic at its lower bound 0, and
-  // c_v + c_t ≥ 0 (else d'_v would be dual infeasible).
+  // c_v + c_t ≥ 0 (else d'_v would be dual infeasible). The primal test first: most basics
+  // are feasible (x and tolP have size N, so a logical v is read safely before v < n).
   int count = 0;
-  for (int k = 0; k < lp.m; ++k) {
-    const int v = b.basicVar[k];
-    if (v >= lp.n) continue;
-    const int t = twin_[v];
-    if (t < 0 || b.isBasic(t) || b.status[t] != VarStatus::kAtLower) continue;
-    if (lp.lower[v] != 0.0 || lp.lower[t] != 0.0 || b.x[t] != 0.0) continue;
-    if (!(b.x[v] < -lp.tolP[v])) continue;
+  for (int k = 0; k < m; ++k) {
+    const int v = basicVar[k];
+    if (!(x[v] < -tolP[v]) || v >= n) continue;
+    const int t = twin[v];
+    if (t < 0 || basisPos[t] >= 0 || status[t] != VarStatus::kAtLower) continue;
+    if (lower[v] != 0.0 || lower[t] != 0.0 || x[t] != 0.0) continue;
     if (workCost[v] + workCost[t] < 0.0) continue;
-    positions_[count++] = k;
+    positions[count++] = k;
   }
   // Δy = B⁻ᵀg, then α_j = Δyᵀ[A −I]_j in the pivot row (priced from Δy), d'_j = d_j − α_j.
   // When some d'_j would be dual infeasible, the candidates whose leaving column shares a row
   // with such a j are dropped and the rest tried again (exact for block-diagonal couplings such
   // as the chain's input row; at most kTwinRetries times, then nothing is exchanged).
+  PivotRow& row = s.row;
+  int pending = 0;          // d' of the column-wise test (pendingVar_, pendingD_)
+  bool columnwise = false;  // this attempt's Δy went through priceAndTestColumnwise
   for (int attempt = 0;; ++attempt) {
     if (count == 0) return 0;
     dualChange_.clear();
-    for (int e = 0; e < count; ++e) {
-      const int k = positions_[e];
-      const int v = b.basicVar[k];
-      dualChange_.push(k, -(workCost[v] + workCost[twin_[v]]));
+    {
+      double* g = dualChange_.value.data();
+      int* gIndex = dualChange_.index.data();
+      for (int e = 0; e < count; ++e) {
+        const int k = positions[e];
+        const int v = basicVar[k];
+        const int t = twin[v];
+        g[k] = -(workCost[v] + workCost[t]);
+        gIndex[e] = k;
+        basisPos[t] = k;  // the entering twins count as basic from here on (d'_t = 0, untested)
+      }
+      dualChange_.count = count;
     }
     s.factor.btranSparse(dualChange_);
-    // The entering twins count as basic from here on (their d' is 0, not tested).
-    for (int e = 0; e < count; ++e) b.basisPos[twin_[b.basicVar[positions_[e]]]] = positions_[e];
-    s.priceRow(dualChange_);
     int violations = 0;
-    for (int j : s.row.list) {
-      if (b.isBasic(j)) continue;
-      if (!s.dualInfeasibleWith(j, b.d[j] - s.row.value[j])) continue;
-      ++violations;
-      if (j < lp.n) {
-        for (int p = lp.aStart[j]; p < lp.aStart[j + 1]; ++p) rowMark_[lp.aIndex[p]] = 1;
-      } else {
-        rowMark_[j - lp.n] = 1;
+    columnwise = shortcuts_ && dualChange_.count >= kDenseRowFraction * m;
+    if (columnwise) {
+      violations = priceAndTestColumnwise(&pending);
+    } else {
+      // Sparse Δy: priced row-wise by PivotRow (the same sums as the dual iterations' rows);
+      // d'_j is kept in the row's value (the same difference the update below stores).
+      s.priceRow(dualChange_);
+      double* alpha = row.value.data();
+      const int* list = row.list.data();
+      const int listCount = static_cast<int>(row.list.size());
+      for (int t = 0; t < listCount; ++t) {
+        const int j = list[t];
+        if (basisPos[j] >= 0) continue;
+        const double dj = d[j] - alpha[j];
+        alpha[j] = dj;
+        if (!s.dualInfeasibleWith(j, dj)) continue;
+        ++violations;
+        if (j < n) {
+          for (int p = aStart[j]; p < aStart[j + 1]; ++p) rowMark[aIndex[p]] = 1;
+        } else {
+          rowMark[j - n] = 1;
+        }
       }
     }
     if (violations == 0) break;
-    for (int e = 0; e < count; ++e) b.basisPos[twin_[b.basicVar[positions_[e]]]] = -1;
-    s.row.clear();
+    for (int e = 0; e < count; ++e) basisPos[twin[basicVar[positions[e]]]] = -1;
+    row.clear();  // (nothing listed after the column-wise test)
     int kept = 0;
     for (int e = 0; e < count; ++e) {
-      const int v = b.basicVar[positions_[e]];
+      const int v = basicVar[positions[e]];
       bool touches = false;
-      for (int p = lp.aStart[v]; p < lp.aStart[v + 1] && !touches; ++p)
-        touches = rowMark_[lp.aIndex[p]];
-      if (!touches) positions_[kept++] = positions_[e];
+      for (int p = aStart[v]; p < aStart[v + 1] && !touches; ++p) touches = rowMark[aIndex[p]];
+      if (!touches) positions[kept++] = positions[e];
     }
     std::fill(rowMark_.begin(), rowMark_.end(), 0);
     if (kept == count || attempt + 1 >= kTwinRetries) return 0;
     count = kept;
   }
-  for (int j : s.row.list)
-    if (!b.isBasic(j)) b.d[j] -= s.row.value[j];
-  s.row.clear();
-  for (int e = 0; e < count; ++e) {
-    const int k = positions_[e];
-    const int v = b.basicVar[k];
-    const int t = twin_[v];
-    const double xv = b.x[v];
-    // v leaves at its lower bound 0 (fixed when its upper bound is 0 too); x_B' = D x_B.
-    b.replaceBasic(k, t, leavingStatus(lp.lower[v], lp.upper[v], true), 0.0);
-    b.x[t] = -xv;
-    b.d[t] = 0.0;
-    b.d[v] = workCost[v] + workCost[t];
+  if (columnwise) {
+    for (int t = 0; t < pending; ++t) d[pendingVar_[t]] = pendingD_[t];
+  } else {
+    const double* dNew = row.value.data();
+    for (const int j : row.list)
+      if (basisPos[j] < 0) d[j] = dNew[j];
+    row.clear();
   }
-  s.factor.negateColumns(positions_.data(), count);
+  int infeasible = 0;
+  for (int e = 0; e < count; ++e) {
+    const int k = positions[e];
+    const int v = basicVar[k];
+    const int t = twin[v];
+    const double xv = x[v];
+    // v leaves at its lower bound 0 (fixed when its upper bound is 0 too); x_B' = D x_B.
+    // BasisState::replaceBasic(k, t, ...) inline; basisPos[t] = k is already set.
+    basicVar[k] = t;
+    basisPos[v] = -1;
+    status[t] = VarStatus::kBasic;
+    status[v] = leavingStatus(lower[v], upper[v], true);
+    x[v] = 0.0;
+    x[t] = -xv;
+    d[t] = 0.0;
+    d[v] = workCost[v] + workCost[t];
+    // computePrimal's test on x_t = −x_v > tolP_v > 0 = lower_t: only the upper bound can fail.
+    infeasible += -xv > upper[t] + tolP[t];
+  }
+  if (enteredInfeasible) *enteredInfeasible = infeasible;
+  s.factor.negateColumns(positions, count);
   s.stats.twinExchanges += count;
   return count;
 }

@@ -15,7 +15,36 @@
 // One sparse btran and one sparse row pricing for all of S, a sign record in the factor (no LU
 // update, no fill), unchanged dual steepest-edge weights (ρ' = ±ρ). The exchange is taken only
 // when d' stays dual feasible, so the dual simplex that follows keeps its invariant; otherwise it
-// is skipped and the dual simplex pivots as before.
+// is skipped and the dual simplex pivots as before. When the exchange removed every primal
+// infeasibility, the driver does not start the dual simplex at all (it would rebuild its
+// infeasibility list over m, find no row and end with the same basis and values).
+//
+// Cost (issue 20; callgrind of bench/profile_sample, the chain n = 1000 compact, sample 4713 at
+// t = 3π/2: 0 pivots, 492 twins exchanged, Δy on 492 of the m = 1000 rows; the solver's
+// solveInPlace, in instructions). 252.3 k before, of which the exchange 160.3 k (its own loops
+// 85.8 k, the btran 33.2 k, the row pricing 32.9 k, the sign record 8.4 k) and the dual
+// simplex's O(m) infeasibility rebuild 26.0 k; a sample without exchange costs ~50 k. Same
+// operations in the same order for every value that reaches the solution (every scenario CSV
+// byte-identical, bench/profile_sample's hash of all 6284 chain solutions unchanged):
+// - Kept: no dual simplex after an exchange that left every basic feasible: −26.0 k.
+// - Kept: the loops on raw pointers (VarStatus and the marks are chars, whose stores made the
+//   loops reload every vector) and the candidate scan testing x_v < −tolP first (508 of the
+//   1000 basics are feasible): the exchange's own loops 88.2 k → 72.2 k.
+// - Kept: a dense Δy (≥ kDenseRowFraction·m, where PivotRow prices column-wise over all of A'
+//   and n) priced and tested in one pass over Δy's rows (priceAndTestColumnwise: the same sums
+//   as the column-wise price, for the columns met only) instead of PivotRow::price plus three
+//   passes over its list (test, update, clear): 32.9 k + 20 k of loops → 33.5 k in all.
+// - Kept: the factor merges a sign record into the one before it (BasisFactor.h): the chain
+//   held 1249 sign entries in 13 records at this sample, applied in every ftran and btran; the
+//   sample's sign work 20.4 k → 12.0 k, and a sample without exchange 53.8 k → 49.4 k.
+// - Tried and removed: PivotRow::priceMetColumns (gather the non-basic columns met by Δy's
+//   rows, then the column-wise sums), kept apart from the test loops: 32.3 k against price's
+//   32.9 k, plus 7 k to decide between them.
+// After: 185.3 k. What is left: the column-wise test 33.5 k (~68 a row: the row's two basic
+// twins skipped, its logical priced and tested), the candidate scan ~24 k (33 a candidate),
+// the final basis/x/d update ~20 k, the btran 22.9 k (a dense Uᵀ sweep over m for a diagonal
+// U; the hypersparse reach costs as much at this density), the sign records 12 k, the sign
+// merge 8.9 k, and the objective of a non-zero-pivot path summed over m (12 k).
 //
 // Owns the twin pairs (found at load, dropped for good when setCoefficient breaks a negation)
 // and the exchange's work arrays; works on the shared SimplexCore. Not part of the public API.
@@ -39,18 +68,37 @@ class SplitTwins {
   // Before a dual simplex from a dual feasible basis: every basic split variable v that is below
   // its lower bound 0 while its twin t sits non-basic at 0 is exchanged for t in one step
   // (B ← B·D, x_t = −x_v), provided the duals stay feasible. Returns the number exchanged (0
-  // when the exchange would lose dual feasibility; then nothing changed).
-  int exchange();
+  // when the exchange would lose dual feasibility; then nothing changed). enteredInfeasible,
+  // when given, receives how many entering twins are primal infeasible (x_t outside its bounds
+  // by more than tolP, computePrimal's test; their leaving v were all infeasible before).
+  int exchange(int* enteredInfeasible = nullptr);
+  // For tests (Simplex::setTwinExchangeShortcuts): false prices every Δy through PivotRow and
+  // has the driver run the dual simplex after every exchange (the reference paths). Default true.
+  void setShortcuts(bool on) { shortcuts_ = on; }
+  bool shortcuts() const { return shortcuts_; }
 
  private:
+  // For Δy (dualChange_) at or above PivotRow's row-wise density: d'_j = d_j − Δyᵀ[A' −I]_j for
+  // the non-basic j that meet Δy's rows, with α_j summed as PivotRow::price's column-wise loop
+  // sums it (the same bits), each d' tested for dual feasibility as it is formed. The d' go to
+  // pendingVar_/pendingD_[0..*pendingCount); rows of violating j are marked in rowMark_.
+  // Returns the violations. O(entries of Δy's rows + of the columns met) where the row pricing
+  // was O(nnz(A') + n) and three more passes over its list.
+  int priceAndTestColumnwise(int* pendingCount);
+
   SimplexCore& s_;
   // twin_[j] = k when structural columns j and k are exact negatives of each other in the scaled
   // matrix (a'_k = −a'_j, same pattern), e.g. the e⁺/e⁻ split of an error |e|; −1 otherwise.
   std::vector<int> twin_;
   bool hasTwins_ = false;
+  bool shortcuts_ = true;
   std::vector<int> positions_;  // size m: positions exchanged by the last exchange
   std::vector<char> rowMark_;   // size m: rows of columns an exchange would make dual infeasible
   SparseVector dualChange_;     // size m: Δy = B⁻ᵀg of an exchange
+  std::vector<char> colMark_;   // size n: structurals met by Δy's rows (clear between uses)
+  std::vector<int> metList_;    // size n: those structurals
+  std::vector<int> pendingVar_;     // size N: the j with a d' from priceAndTestColumnwise
+  std::vector<double> pendingD_;    // size N: their d'
 };
 
 }  // namespace lp::detail
