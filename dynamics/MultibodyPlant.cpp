@@ -350,8 +350,16 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
     udot.resize(n);
     A_GB.resize(matter.getNumBodies());
     ydot.assign(static_cast<size_t>(2 * n), 0.0);
-    operatorPath = s.forwardDynamics == ForwardDynamics::kOperator &&
+    operatorPath = (s.forwardDynamics == ForwardDynamics::kOperator ||
+                    s.forwardDynamics == ForwardDynamics::kOperatorRealizedStages) &&
                    s.method == IntegratorMethod::kRungeKuttaMerson;
+    {
+      State probe = state;
+      system.realize(probe, Stage::Instance);
+      kinematicsOnly = detail::kinematicsOnlySuffices(matter, probe);
+    }
+    if (operatorPath && s.forwardDynamics == ForwardDynamics::kOperator)
+      matterStages = stagesFor(ForwardDynamics::kOperator);
     if (operatorPath) integ->setDerivativeSource(this);
   }
 
@@ -360,8 +368,10 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
   // dampers: 0 + u + d − c·q̇ per joint, Force::MobilityLinearDamper's −c·u; gravity's cached body
   // forces), after realizing the matter subsystem alone (detail/OperatorDynamics.h; gravity needs
   // the System at Stage::Position). q̇ = u (Pin and Slider).
-  const Real* yDotWith(const State& s, const ::Eigen::VectorXd& input) {
-    detail::realizeMatterThroughDynamics(system, matter, s, /*systemToPosition=*/hasGravity);
+  const Real* yDotWith(const State& s, const ::Eigen::VectorXd& input,
+                       detail::MatterStages stages) {
+    detail::realizeMatterThroughDynamics(system, matter, s, /*systemToPosition=*/hasGravity,
+                                         stages);
     appliedMobility = 0;
     for (size_t k = 0; k < inputs.size(); ++k) {
       mobods[static_cast<size_t>(options.actuatedJoints[k])].applyOneMobilityForce(
@@ -383,7 +393,13 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
     }
     return ydot.data();
   }
-  const Real* calcYDot(State& s) override { return yDotWith(s, heldInput); }
+  const Real* calcYDot(State& s) override { return yDotWith(s, heldInput, matterStages); }
+  // The matter's stages for an operator path `how` (kOperator: kinematics only where that
+  // suffices).
+  detail::MatterStages stagesFor(ForwardDynamics how) const {
+    return how == ForwardDynamics::kOperator && kinematicsOnly ? detail::MatterStages::kKinematicsOnly
+                                                               : detail::MatterStages::kRealize;
+  }
   void realizeVelocity(State& s) override { realizeFor(s, Stage::Velocity); }
   // Only a sinusoidal disturbance (non-zero amplitudes in its terms) reads the time.
   bool dependsOnTime(const State& s) const override {
@@ -395,7 +411,7 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
   // queries check the matter's stage; with kRealize the whole System, as before.
   void realizeFor(const State& s, Stage g) const {
     if (operatorPath) {
-      detail::realizeMatter(system, matter, s, g, /*systemToPosition=*/hasGravity);
+      detail::realizeMatter(system, matter, s, g, /*systemToPosition=*/hasGravity, matterStages);
     } else {
       system.realize(s, g);
     }
@@ -713,6 +729,10 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
   // ForwardDynamics::kOperator: the held input (also in the MobilityDiscreteForces, for
   // System::realize), the applied forces and the operator's outputs, sized once.
   bool operatorPath = false;
+  // detail::kinematicsOnlySuffices() for this System, and the stages the operator path and the
+  // queries realize (kKinematicsOnly with ForwardDynamics::kOperator where it suffices).
+  bool kinematicsOnly = false;
+  detail::MatterStages matterStages = detail::MatterStages::kRealize;
   ::Eigen::VectorXd heldInput;
   Vector appliedMobility, udot;
   Vector_<SpatialVec> appliedBodies, A_GB;  // appliedBodies stays zero (no element writes it)
@@ -881,8 +901,8 @@ void MultibodyPlant::framePositionAndJacobianInto(const ::Eigen::VectorXd& x, in
     a.inputs[i].setMobilityForce(s, u[static_cast<::Eigen::Index>(i)]);
   a.disturbanceForce->terms().write(s, disturbance_, k, t);
   const Real* f = nullptr;
-  if (how == ForwardDynamics::kOperator) {
-    f = a.yDotWith(s, u);
+  if (how != ForwardDynamics::kRealize) {
+    f = a.yDotWith(s, u, a.stagesFor(how));
   } else {
     a.system.realize(s, Stage::Acceleration);
     f = s.getYDot().getContiguousScalarData();

@@ -52,9 +52,10 @@ IntegratorSettings Plant::checkedSettings(IntegratorSettings s) {
     throw std::invalid_argument(msg.str());
   }
   if (s.forwardDynamics != ForwardDynamics::kOperator &&
-      s.forwardDynamics != ForwardDynamics::kRealize) {
+      s.forwardDynamics != ForwardDynamics::kRealize &&
+      s.forwardDynamics != ForwardDynamics::kOperatorRealizedStages) {
     std::ostringstream msg;
-    msg << "forward dynamics must be kOperator or kRealize, got "
+    msg << "forward dynamics must be kOperator, kRealize or kOperatorRealizedStages, got "
         << static_cast<int>(s.forwardDynamics);
     throw std::invalid_argument(msg.str());
   }

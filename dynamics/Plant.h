@@ -54,10 +54,17 @@ enum class ForwardDynamics {
   // calcAccelerationIgnoringConstraints) on the plant's known forces, after realizing only the
   // matter subsystem (dynamics/detail/OperatorDynamics.h): the arm's step 377 k → 220 k
   // instructions per sample, the whole arm-circle loop 411 k → 256 k. 7 heap allocations per
-  // evaluation inside the operator instead of 2. The default.
+  // evaluation inside the operator instead of 2. The default. Where the tree has no
+  // constraint, Motion, lock or quaternion, the matter's stages are only its kinematics
+  // (detail::MatterStages::kKinematicsOnly: Simbody's stage bodies would compute nothing else
+  // there; the arm's step 220.5 k → see dynamics/detail/OperatorDynamics.h).
   kOperator,
   // System::realize(Stage::Acceleration) per evaluation: every subsystem, every stage.
   kRealize,
+  // kOperator after the matter subsystem's own Simbody stage realizations (Subsystem::Guts::
+  // realizeSubsystemTime..Dynamics) even where the kinematics would do: the reference the
+  // kinematics-only stages are tested bitwise against.
+  kOperatorRealizedStages,
 };
 
 // The tightest integrator accuracy accepted. Below it the stepper's error estimate |y1 − ys|/5 is

@@ -33,13 +33,17 @@ struct PointMass::Impl : detail::DerivativeSource {
     appliedBodies = SpatialVec(Vec3(0), Vec3(0));
     udot.resize(1);
     A_GB.resize(matter.getNumBodies());
-    if (s.forwardDynamics == ForwardDynamics::kOperator) integ.setDerivativeSource(this);
+    if (s.forwardDynamics != ForwardDynamics::kRealize) integ.setDerivativeSource(this);
+    State probe = state;
+    system.realize(probe, Stage::Instance);
+    if (s.forwardDynamics == ForwardDynamics::kOperator && detail::kinematicsOnlySuffices(matter, probe))
+      stages = detail::MatterStages::kKinematicsOnly;
   }
 
   // ForwardDynamics::kOperator (MultibodyPlant's path, detail/OperatorDynamics.h): the matter
   // subsystem alone through Stage::Dynamics, then Simbody's operator on 0 + u + d.
   const Real* calcYDot(State& s) override {
-    detail::realizeMatterThroughDynamics(system, matter, s, /*systemToPosition=*/false);
+    detail::realizeMatterThroughDynamics(system, matter, s, /*systemToPosition=*/false, stages);
     appliedMobility = 0;
     slider.applyOneMobilityForce(s, MobilizerUIndex(0), heldInput, appliedMobility);
     disturbanceForce->calcForce(s, appliedBodies, noParticles, appliedMobility);
@@ -49,7 +53,7 @@ struct PointMass::Impl : detail::DerivativeSource {
     return ydot;
   }
   void realizeVelocity(State& s) override {
-    detail::realizeMatter(system, matter, s, Stage::Velocity, /*systemToPosition=*/false);
+    detail::realizeMatter(system, matter, s, Stage::Velocity, /*systemToPosition=*/false, stages);
   }
   // Only a sinusoidal disturbance (non-zero amplitudes in its terms) reads the time.
   bool dependsOnTime(const State& s) const override {
@@ -86,6 +90,8 @@ struct PointMass::Impl : detail::DerivativeSource {
   State state;  // template state for reset()
   // kOperator: the held force (also in `force`, for System::realize) and work storage.
   double heldInput = 0.0;
+  // The matter's stages on the operator path (kinematics only with kOperator).
+  detail::MatterStages stages = detail::MatterStages::kRealize;
   Vector appliedMobility, udot;
   Vector_<SpatialVec> appliedBodies, A_GB;
   Vector_<Vec3> noParticles;

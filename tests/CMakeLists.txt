@@ -29,6 +29,10 @@ endfunction()
 
 lpctl_add_test_area(lp REFERENCE_SOLVERS lpctl_lp lpctl_lp_reference)
 lpctl_add_test_area(dynamics lpctl_dynamics SimTKsimbody)
+# Test files that include Simbody's headers: NDEBUG undefined, as lpctl_dynamics (Debian's
+# Simbody is built with asserts, and some inline classes change layout with NDEBUG).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/dynamics/TestMatterStages.cpp
+                            PROPERTIES COMPILE_OPTIONS -UNDEBUG)
 lpctl_add_test_area(trajectories lpctl_trajectories)
 lpctl_add_test_area(app REFERENCE_SOLVERS lpctl_app PkgConfig::RSVG)  # glib: GMarkup reads the SVGs
 

@@ -45,32 +45,83 @@
 
 namespace dynamics::detail {
 
+// How the matter subsystem's stages are realized (realizeMatter()).
+enum class MatterStages {
+  // Through Simbody's own Subsystem::Guts stage realizations (each fills an SBStateDigest:
+  // ~2.5 k instructions of dynamic_cast'ed cache look-ups apiece, whatever the stage computes).
+  kRealize,
+  // Only the kinematics Simbody computes for a tree without constraints, prescribed motion,
+  // locks or quaternions: SimbodyMatterSubsystem::realizePositionKinematics() and
+  // realizeVelocityKinematics() (public, the same node sweeps realizeSubsystemPosition/
+  // VelocityImpl call first), and State::advanceSubsystemToStage() for the rest. What the
+  // skipped stage bodies would do for such a tree is nothing (Simbody 3.7's
+  // SimbodyMatterSubsystemRep.cpp): Time: the nodes' and constraints' realizeTime (prescribed q);
+  // Position, after the kinematics: prescribed u into the PresUPool, constraint position errors
+  // and marking the ConstrainedPositionCache (an entry computed by Stage::Position, so valid
+  // once the stage is advanced); Velocity likewise (prescribed/constraint velocity errors, the
+  // ConstrainedVelocityCache); Dynamics: "Probably nothing to do here" (empty node
+  // realizeDynamics, prescribed udot, constraints). Only when kinematicsOnlySuffices().
+  kKinematicsOnly,
+};
+
+// True when MatterStages::kKinematicsOnly gives the matter everything its full stages would:
+// no constraint, no Motion, no locked mobilizer, and no constraint or quaternion equations in
+// the State (s at Stage::Instance or later).
+inline bool kinematicsOnlySuffices(const SimTK::SimbodyMatterSubsystem& matter,
+                                   const SimTK::State& s) {
+  if (matter.getNumConstraints() != 0) return false;
+  if (s.getNQErr() != 0 || s.getNUErr() != 0 || s.getNUDotErr() != 0) return false;
+  for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
+    const SimTK::MobilizedBody& mobod = matter.getMobilizedBody(b);
+    if (mobod.hasMotion() || mobod.isLocked(s)) return false;
+  }
+  return true;
+}
+
 // realizeMatter(): the System to Instance (to Position when systemToPosition), then the matter
 // subsystem alone through `upTo` (Time..Dynamics). Enough for SimbodyMatterSubsystem's
 // kinematic queries and operators (calcM, the residual, station Jacobians, energies), which
 // check the matter's stage. realizeMatterThroughDynamics(): what the operator needs.
 // Preconditions: the matter subsystem has no constraints and no prescribed motion (the operator
-// ignores constraints). Each Subsystem::Guts stage is a no-op when the subsystem is already
-// there, so a later System::realize() skips the matter's stages and realizes only the others.
+// ignores constraints); for kKinematicsOnly, kinematicsOnlySuffices(). Each stage is a no-op
+// when the subsystem is already there, so a later System::realize() skips the matter's stages
+// and realizes only the others.
 inline void realizeMatter(const SimTK::System& system, const SimTK::SimbodyMatterSubsystem& matter,
-                          const SimTK::State& s, SimTK::Stage upTo, bool systemToPosition) {
+                          const SimTK::State& s, SimTK::Stage upTo, bool systemToPosition,
+                          MatterStages how = MatterStages::kRealize) {
+  using SimTK::Stage;
   // Instance: a fresh copy of a template state may be at Model (a no-op otherwise).
-  system.realize(s, systemToPosition ? SimTK::Stage::Position : SimTK::Stage::Instance);
+  system.realize(s, systemToPosition ? Stage::Position : Stage::Instance);
   const SimTK::SubsystemIndex m = matter.getMySubsystemIndex();
+  if (how == MatterStages::kKinematicsOnly) {
+    if (s.getSubsystemStage(m) < Stage::Time) s.advanceSubsystemToStage(m, Stage::Time);
+    if (upTo >= Stage::Position && s.getSubsystemStage(m) < Stage::Position) {
+      matter.realizePositionKinematics(s);  // returns at once when q has not changed
+      s.advanceSubsystemToStage(m, Stage::Position);
+    }
+    if (upTo >= Stage::Velocity && s.getSubsystemStage(m) < Stage::Velocity) {
+      matter.realizeVelocityKinematics(s);
+      s.advanceSubsystemToStage(m, Stage::Velocity);
+    }
+    if (upTo >= Stage::Dynamics && s.getSubsystemStage(m) < Stage::Dynamics)
+      s.advanceSubsystemToStage(m, Stage::Dynamics);
+    return;
+  }
   const SimTK::Subsystem::Guts& guts = matter.getSubsystemGuts();
-  if (s.getSubsystemStage(m) < SimTK::Stage::Time) guts.realizeSubsystemTime(s);
-  if (upTo >= SimTK::Stage::Position && s.getSubsystemStage(m) < SimTK::Stage::Position)
+  if (s.getSubsystemStage(m) < Stage::Time) guts.realizeSubsystemTime(s);
+  if (upTo >= Stage::Position && s.getSubsystemStage(m) < Stage::Position)
     guts.realizeSubsystemPosition(s);
-  if (upTo >= SimTK::Stage::Velocity && s.getSubsystemStage(m) < SimTK::Stage::Velocity)
+  if (upTo >= Stage::Velocity && s.getSubsystemStage(m) < Stage::Velocity)
     guts.realizeSubsystemVelocity(s);
-  if (upTo >= SimTK::Stage::Dynamics && s.getSubsystemStage(m) < SimTK::Stage::Dynamics)
+  if (upTo >= Stage::Dynamics && s.getSubsystemStage(m) < Stage::Dynamics)
     guts.realizeSubsystemDynamics(s);
 }
 
 inline void realizeMatterThroughDynamics(const SimTK::System& system,
                                          const SimTK::SimbodyMatterSubsystem& matter,
-                                         const SimTK::State& s, bool systemToPosition) {
-  realizeMatter(system, matter, s, SimTK::Stage::Dynamics, systemToPosition);
+                                         const SimTK::State& s, bool systemToPosition,
+                                         MatterStages how = MatterStages::kRealize) {
+  realizeMatter(system, matter, s, SimTK::Stage::Dynamics, systemToPosition, how);
 }
 
 }  // namespace dynamics::detail

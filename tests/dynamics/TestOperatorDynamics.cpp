@@ -4,7 +4,9 @@
 // (a) ẋ at random times, states, inputs and disturbances of the two-link arm, the UR5
 // (models/ur5.urdf, gravity), the cart-pole (models/cartpole.urdf, one actuated joint) and a
 // spatial robot with damping on every joint and gravity off the axes; (b) whole trajectories,
-// integrator statistics and the models after them, for those plants and the point mass.
+// integrator statistics and the models after them, for those plants and the point mass; (c)
+// the kinematics-only matter stages (kOperator) against Simbody's own stage realizations
+// (kOperatorRealizedStages): derivatives, trajectories and every query bitwise equal.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -106,6 +108,99 @@ TEST_P(OperatorDynamics, DerivativeEqualsRealizeAccelerationToRounding) {
   RecordProperty("bitwise_equal", std::to_string(bitwise) + " of " + std::to_string(trials));
 }
 
+// kOperator realizes the matter's stages as kinematics only (detail::MatterStages::
+// kKinematicsOnly) on these trees; kOperatorRealizedStages through Simbody's own stage bodies.
+// Same Simbody arithmetic, so the derivatives must be bitwise equal on random states.
+TEST_P(OperatorDynamics, KinematicsOnlyStagesGiveBitwiseTheRealizedStagesDerivative) {
+  MultibodyPlant plant = GetParam().make({});
+  const int n = plant.numJoints(), r = plant.numInputs();
+  std::mt19937 rng(2020);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), speed(-3.0, 3.0), torque(-20, 20),
+      time(0.0, 2.0);
+  for (const char* spec : kDisturbances) {
+    plant.setDisturbance(dynamics::parseInputDisturbance(spec, r, 7));
+    for (int trial = 0; trial < 20; ++trial) {
+      Eigen::VectorXd x(2 * n), u(r);
+      for (int i = 0; i < n; ++i) x[i] = angle(rng);
+      for (int i = 0; i < n; ++i) x[n + i] = speed(rng);
+      for (int i = 0; i < r; ++i) u[i] = torque(rng);
+      const double t = time(rng);
+      const long k = static_cast<long>(t / 1e-3);
+      // Alternate the order so that neither path starts from the other's realizations.
+      const bool kinematicsFirst = trial % 2 == 0;
+      const ForwardDynamics a = kinematicsFirst ? ForwardDynamics::kOperator
+                                                : ForwardDynamics::kOperatorRealizedStages;
+      const ForwardDynamics b = kinematicsFirst ? ForwardDynamics::kOperatorRealizedStages
+                                                : ForwardDynamics::kOperator;
+      const Eigen::VectorXd first = plant.derivativeAt(t, x, u, k, a);
+      const Eigen::VectorXd second = plant.derivativeAt(t, x, u, k, b);
+      ASSERT_TRUE(first.allFinite());
+      ASSERT_EQ(first, second) << GetParam().name << " " << spec << " x = " << x.transpose();
+    }
+  }
+}
+
+// Every query the controllers use, on two plants stepped the same way, one per stage path.
+void expectQueriesBitwiseEqual(const MultibodyPlant& a, const MultibodyPlant& b,
+                               const Eigen::VectorXd& elsewhere) {
+  EXPECT_EQ(a.state(), b.state());
+  EXPECT_EQ(a.massMatrix(), b.massMatrix());
+  EXPECT_EQ(a.coriolis(), b.coriolis());
+  EXPECT_EQ(a.gravityForces(), b.gravityForces());
+  EXPECT_EQ(a.kineticEnergy(), b.kineticEnergy());
+  EXPECT_EQ(a.potentialEnergy(), b.potentialEnergy());
+  EXPECT_EQ(a.massMatrixAt(elsewhere), b.massMatrixAt(elsewhere));
+  EXPECT_EQ(a.coriolisAt(elsewhere), b.coriolisAt(elsewhere));
+  EXPECT_EQ(a.kineticEnergyAt(elsewhere), b.kineticEnergyAt(elsewhere));
+  for (int f = 0; f < static_cast<int>(a.description().frames.size()); ++f) {
+    EXPECT_EQ(a.framePosition(f), b.framePosition(f)) << f;
+    EXPECT_EQ(a.frameJacobian(f), b.frameJacobian(f)) << f;
+    EXPECT_EQ(a.frameVelocity(f), b.frameVelocity(f)) << f;
+    EXPECT_EQ(a.framePositionAt(elsewhere, f), b.framePositionAt(elsewhere, f)) << f;
+    EXPECT_EQ(a.frameJacobianAt(elsewhere, f), b.frameJacobianAt(elsewhere, f)) << f;
+    EXPECT_EQ(a.frameVelocityAt(elsewhere, f), b.frameVelocityAt(elsewhere, f)) << f;
+  }
+  LinearModel ma, mb;
+  a.model(&ma);
+  b.model(&mb);
+  EXPECT_EQ(Eigen::MatrixXd(ma.A), Eigen::MatrixXd(mb.A));
+  EXPECT_EQ(ma.B, mb.B);
+  EXPECT_EQ(ma.g, mb.g);
+  a.modelAt(elsewhere, &ma);
+  b.modelAt(elsewhere, &mb);
+  EXPECT_EQ(ma.B, mb.B);
+  EXPECT_EQ(ma.g, mb.g);
+}
+
+TEST_P(OperatorDynamics, KinematicsOnlyStagesGiveBitwiseTheRealizedStagesTrajectory) {
+  for (const char* spec : {"none", "sin:0.7:5", "step:0.0525:1"}) {
+    MultibodyPlant fast = GetParam().make(with(ForwardDynamics::kOperator));
+    MultibodyPlant ref = GetParam().make(with(ForwardDynamics::kOperatorRealizedStages));
+    const int n = fast.numJoints();
+    const auto d = dynamics::parseInputDisturbance(spec, fast.numInputs(), 3);
+    fast.setDisturbance(d);
+    ref.setDisturbance(d);
+    Eigen::VectorXd x0 = Eigen::VectorXd::Zero(2 * n), elsewhere(2 * n);
+    for (int i = 0; i < n; ++i) x0[i] = 0.3 - 0.2 * i, x0[n + i] = 0.5 - 0.3 * i;
+    for (int i = 0; i < n; ++i) elsewhere[i] = -0.7 + 0.4 * i, elsewhere[n + i] = 1.1 - 0.5 * i;
+    fast.reset(x0, 0.0);
+    ref.reset(x0, 0.0);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> input(-5.0, 5.0);
+    for (int k = 0; k < 200; ++k) {
+      Eigen::VectorXd u(fast.numInputs());
+      for (int i = 0; i < u.size(); ++i) u[i] = input(rng);
+      fast.step(u);
+      ref.step(u);
+      ASSERT_EQ(fast.state(), ref.state()) << GetParam().name << " " << spec << " sample " << k;
+      if (k % 50 == 0) expectQueriesBitwiseEqual(fast, ref, elsewhere);
+    }
+    EXPECT_EQ(fast.integratorStats().stepsAttempted, ref.integratorStats().stepsAttempted);
+    EXPECT_EQ(fast.integratorStats().realizations, ref.integratorStats().realizations);
+    expectQueriesBitwiseEqual(fast, ref, elsewhere);
+  }
+}
+
 // Steps both plants `samples` times with the same inputs; returns the largest state difference.
 double trajectoryDifference(Plant& a, Plant& b, int samples, std::mt19937& rng, double uMax) {
   std::uniform_real_distribution<double> input(-uMax, uMax);
@@ -167,6 +262,18 @@ TEST(OperatorDynamics, PointMassTrajectoryMatchesTheRealizePath) {
     slow.reset(x0, 0.0);
     std::mt19937 rng(9);
     EXPECT_LE(trajectoryDifference(fast, slow, 300, rng, 3.0), 1e-14) << spec;
+  }
+}
+
+TEST(OperatorDynamics, PointMassKinematicsOnlyStagesAreBitwiseTheRealizedStages) {
+  for (const char* spec : {"none", "sin:0.7:5", "random:0.3"}) {
+    dynamics::PointMass fast(2.0, with(ForwardDynamics::kOperator));
+    dynamics::PointMass ref(2.0, with(ForwardDynamics::kOperatorRealizedStages));
+    const auto d = dynamics::parseInputDisturbance(spec, 1, 3);
+    fast.setDisturbance(d);
+    ref.setDisturbance(d);
+    std::mt19937 rng(9);
+    EXPECT_EQ(trajectoryDifference(fast, ref, 300, rng, 3.0), 0.0) << spec;
   }
 }
 
