@@ -372,25 +372,27 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
                        detail::MatterStages stages) {
     detail::realizeMatterThroughDynamics(system, matter, s, /*systemToPosition=*/hasGravity,
                                          stages);
+    // Raw pointers into the contiguous Vectors: SimTK element access is an out-of-line call per
+    // element. applyOneMobilityForce(s, MobilizerUIndex(0), f, F) is F[that joint's u] += f
+    // (MobilizedBody::updOneFromUPartition), written so here: the same sums in the same order.
+    // Measured on the arm: 172.8 k -> see detail/OperatorDynamics.h.
     appliedMobility = 0;
-    for (size_t k = 0; k < inputs.size(); ++k) {
-      mobods[static_cast<size_t>(options.actuatedJoints[k])].applyOneMobilityForce(
-          s, MobilizerUIndex(0), input[static_cast<::Eigen::Index>(k)], appliedMobility);
-    }
+    Real* F = appliedMobility.updContiguousScalarData();
+    for (size_t k = 0; k < inputs.size(); ++k)
+      F[uIndex[static_cast<size_t>(options.actuatedJoints[k])]] +=
+          input[static_cast<::Eigen::Index>(k)];
     disturbanceForce->calcForce(s, appliedBodies, noParticles, appliedMobility);
-    const Vector& speeds = s.getU();
+    const Real* speeds = s.getU().getContiguousScalarData();
     for (size_t k = 0; k < damped.size(); ++k) {
-      const size_t j = static_cast<size_t>(damped[k]);
-      mobods[j].applyOneMobilityForce(s, MobilizerUIndex(0), -damping[k] * speeds[uIndex[j]],
-                                      appliedMobility);
+      const int ju = uIndex[static_cast<size_t>(damped[k])];
+      F[ju] += -damping[k] * speeds[ju];
     }
     const Vector_<SpatialVec>& bodies = hasGravity ? gravity.getBodyForces(s) : appliedBodies;
     matter.calcAccelerationIgnoringConstraints(s, appliedMobility, bodies, udot, A_GB);
     const int nu = s.getNU();
-    for (int i = 0; i < nu; ++i) {
-      ydot[static_cast<size_t>(i)] = speeds[i];
-      ydot[static_cast<size_t>(nu + i)] = udot[i];
-    }
+    const Real* a = udot.getContiguousScalarData();
+    std::copy(speeds, speeds + nu, ydot.begin());
+    std::copy(a, a + nu, ydot.begin() + nu);
     return ydot.data();
   }
   const Real* calcYDot(State& s) override { return yDotWith(s, heldInput, matterStages); }

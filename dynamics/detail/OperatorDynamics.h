@@ -90,15 +90,19 @@ inline void realizeMatter(const SimTK::System& system, const SimTK::SimbodyMatte
                           const SimTK::State& s, SimTK::Stage upTo, bool systemToPosition,
                           MatterStages how = MatterStages::kRealize) {
   using SimTK::Stage;
-  // Instance: a fresh copy of a template state may be at Model (a no-op otherwise).
-  system.realize(s, systemToPosition ? Stage::Position : Stage::Instance);
   const SimTK::SubsystemIndex m = matter.getMySubsystemIndex();
   if (how == MatterStages::kKinematicsOnly) {
+    // Instance: a fresh copy of a template state may be at Model (a no-op otherwise).
+    system.realize(s, Stage::Instance);
     if (s.getSubsystemStage(m) < Stage::Time) s.advanceSubsystemToStage(m, Stage::Time);
-    if (upTo >= Stage::Position && s.getSubsystemStage(m) < Stage::Position) {
+    if ((upTo >= Stage::Position || systemToPosition) &&
+        s.getSubsystemStage(m) < Stage::Position) {
       matter.realizePositionKinematics(s);  // returns at once when q has not changed
       s.advanceSubsystemToStage(m, Stage::Position);
     }
+    // The other subsystems to Position (gravity's body forces): System::realize skips the
+    // matter's stages, which are already there.
+    if (systemToPosition) system.realize(s, Stage::Position);
     if (upTo >= Stage::Velocity && s.getSubsystemStage(m) < Stage::Velocity) {
       matter.realizeVelocityKinematics(s);
       s.advanceSubsystemToStage(m, Stage::Velocity);
@@ -107,6 +111,7 @@ inline void realizeMatter(const SimTK::System& system, const SimTK::SimbodyMatte
       s.advanceSubsystemToStage(m, Stage::Dynamics);
     return;
   }
+  system.realize(s, systemToPosition ? Stage::Position : Stage::Instance);
   const SimTK::Subsystem::Guts& guts = matter.getSubsystemGuts();
   if (s.getSubsystemStage(m) < Stage::Time) guts.realizeSubsystemTime(s);
   if (upTo >= Stage::Position && s.getSubsystemStage(m) < Stage::Position)
