@@ -375,7 +375,7 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
     // Raw pointers into the contiguous Vectors: SimTK element access is an out-of-line call per
     // element. applyOneMobilityForce(s, MobilizerUIndex(0), f, F) is F[that joint's u] += f
     // (MobilizedBody::updOneFromUPartition), written so here: the same sums in the same order.
-    // Measured on the arm: 172.8 k -> see detail/OperatorDynamics.h.
+    // Measured on the arm: 172.8 k -> 171.1 k instructions per sample.
     appliedMobility = 0;
     Real* F = appliedMobility.updContiguousScalarData();
     for (size_t k = 0; k < inputs.size(); ++k)

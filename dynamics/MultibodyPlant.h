@@ -41,9 +41,10 @@
 //   step(): one Runge–Kutta–Merson step of 5 derivative evaluations per 1 ms sample while the
 //     motion is moderate at the default accuracy (a free-falling UR5 whose wrists whip round
 //     takes ~2.5). With ForwardDynamics::kOperator (the default; issue 20: the matter subsystem
-//     alone realized, then Simbody's forward-dynamics operator on the known forces,
-//     detail/OperatorDynamics.h): arm 220 k (≈ 17.5 µs; `lpctl arm-circle`), models/ur5.urdf
-//     (`ur5-circle`, gravity) 441 k; 7 allocations per evaluation inside Simbody's
+//     alone realized, as its kinematics only where that suffices, then Simbody's
+//     forward-dynamics operator on the known forces, detail/OperatorDynamics.h): arm 171 k
+//     (was 220 k ≈ 17.5 µs; `lpctl arm-circle`), models/ur5.urdf (`ur5-circle`, gravity) 387 k
+//     (was 441 k); 7 allocations per evaluation inside Simbody's
 //     calcAccelerationIgnoringConstraints. With kRealize (System::realize(Stage::Acceleration)
 //     per evaluation, as before issue 20): arm 377 k (≈ 30 µs), the 4-joint spatial test robot
 //     515 k (≈ 41 µs), a UR5-like 6-joint arm 587 k (≈ 47 µs), ur5.urdf 583 k; 2 allocations

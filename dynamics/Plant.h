@@ -48,7 +48,7 @@ enum class IntegratorMethod {
 };
 
 // Where the project stepper's derivatives come from on the Simbody multibody plants
-// (MultibodyPlant, TwoLinkArm, PointMass; issue 20). Both give bitwise the same trajectories.
+// (MultibodyPlant, TwoLinkArm, PointMass; issue 20). All give bitwise the same trajectories.
 enum class ForwardDynamics {
   // Simbody's forward-dynamics operator (SimbodyMatterSubsystem::
   // calcAccelerationIgnoringConstraints) on the plant's known forces, after realizing only the
@@ -57,7 +57,8 @@ enum class ForwardDynamics {
   // evaluation inside the operator instead of 2. The default. Where the tree has no
   // constraint, Motion, lock or quaternion, the matter's stages are only its kinematics
   // (detail::MatterStages::kKinematicsOnly: Simbody's stage bodies would compute nothing else
-  // there; the arm's step 220.5 k → see dynamics/detail/OperatorDynamics.h).
+  // there; the arm's step 222.0 k → 171.1 k instructions per sample, the UR5's 445.6 k →
+  // 386.7 k; dynamics/detail/OperatorDynamics.h).
   kOperator,
   // System::realize(Stage::Acceleration) per evaluation: every subsystem, every stage.
   kRealize,

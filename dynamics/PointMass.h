@@ -7,7 +7,8 @@
 // body feels u + d(t).
 // Cost: one Runge–Kutta–Merson step per sample (5 derivative evaluations). With
 // ForwardDynamics::kOperator (the default, MultibodyPlant's path: the matter subsystem alone
-// realized, then Simbody's forward-dynamics operator) 180 k instructions and 35 heap
+// realized as its kinematics only, then Simbody's forward-dynamics operator) 133 k instructions
+// (was 180 k with the matter's own stage realizations) and 35 heap
 // allocations per sample, all inside Simbody's operator; with kRealize (5 System::realize(
 // Stage::Acceleration)) about 335 k (≈ 30 µs on the project machine), almost all Simbody
 // realize() overhead, and 10 allocations inside its forward dynamics (Simbody's own integrator:

@@ -34,6 +34,31 @@
 // left at the step's start time when nothing depends on time (MersonStepper's
 // DerivativeSource::dependsOnTime). The whole closed loop 411.5 k → 256 k; ur5-circle's step
 // 582.8 k → 441.5 k, the point mass's 332.6 k → 180.1 k.
+// MatterStages::kKinematicsOnly (below; issue 20, second round). With the matter alone realized,
+// 38 % of the arm's step was still SBStateDigest::fillThroughStage (every matter stage and
+// every kinematics call fills a digest: 6 per evaluation, ~2.5-3 k instructions each, mostly
+// __dynamic_cast in the cache look-ups), and the stage bodies compute nothing on a tree without
+// constraints, Motions, locks or quaternions (realizeSubsystemDynamicsImpl: 3.4 k, of which
+// 3.0 k the digest and ~1 instruction per node). Position and Velocity through the public
+// realizePositionKinematics()/realizeVelocityKinematics() and the stages advanced with
+// State::advanceSubsystemToStage() leave 3 digests per evaluation (the two kinematics and the
+// operator's). Callgrind per 1 ms sample over `lpctl arm-circle --duration 0.5` (toggle on
+// MultibodyPlant::step): arm 222.0 k -> 172.8 k; the forces written straight into the applied
+// Vector instead of through applyOneMobilityForce (the same sums) -> 171.1 k. With gravity
+// (System to Position for Force::Gravity's cached body forces) the matter's kinematics first,
+// then System::realize(Position) for the other subsystems only: ur5-circle 445.6 k -> 386.7 k,
+// cartpole-balance 271.8 k -> 222.0 k (its Taylor model 342.0 k -> 303.9 k); the point mass
+// (`mass`) 181.5 k -> 133.3 k. The whole arm-circle loop (app::runClosedLoop per sample)
+// 258.5 k -> 207.5 k, arm-offset 651.8 k -> 596.4 k, arm-wall 847.3 k -> 796.3 k.
+// Per arm evaluation now: position kinematics 7.2 k, velocity kinematics 5.9 k, the operator
+// 19.0 k (calcTreeAccelerations 14.8 k with the articulated-body inertias 5.7 k; the handle's
+// own temporaries, 3 Vectors and 2 arrays, 4.2 k).
+// Tried and dropped: M column by column through multiplyByM on preallocated Vectors (bitwise
+// calcM's columns): the arm's model 20.1 k -> 19.5 k only, because multiplyByM's handle builds
+// 2 Vector temporaries per call (4 allocations per column against calcM's 3 n + 4: more for
+// n = 6). Not available through the public API: the operator's handle temporaries (its Rep's
+// calcTreeAccelerations takes caller arrays but is internal) and the residual's (10
+// allocations, 4.8 k of its 10.4 k per arm model).
 // Not pursued: fewer force elements or the inputs as plain data in one Force::Custom on the
 // realize path (the whole GeneralForceSubsystem Dynamics stage is 5 k of the 67 k per
 // evaluation; this path does not realize the force subsystem at all); linking with -z now
