@@ -34,6 +34,31 @@
 // left at the step's start time when nothing depends on time (MersonStepper's
 // DerivativeSource::dependsOnTime). The whole closed loop 411.5 k → 256 k; ur5-circle's step
 // 582.8 k → 441.5 k, the point mass's 332.6 k → 180.1 k.
+// MatterStages::kKinematicsOnly (below; issue 20, second round). With the matter alone realized,
+// 38 % of the arm's step was still SBStateDigest::fillThroughStage (every matter stage and
+// every kinematics call fills a digest: 6 per evaluation, ~2.5-3 k instructions each, mostly
+// __dynamic_cast in the cache look-ups), and the stage bodies compute nothing on a tree without
+// constraints, Motions, locks or quaternions (realizeSubsystemDynamicsImpl: 3.4 k, of which
+// 3.0 k the digest and ~1 instruction per node). Position and Velocity through the public
+// realizePositionKinematics()/realizeVelocityKinematics() and the stages advanced with
+// State::advanceSubsystemToStage() leave 3 digests per evaluation (the two kinematics and the
+// operator's). Callgrind per 1 ms sample over `lpctl arm-circle --duration 0.5` (toggle on
+// MultibodyPlant::step): arm 222.0 k -> 172.8 k; the forces written straight into the applied
+// Vector instead of through applyOneMobilityForce (the same sums) -> 171.1 k. With gravity
+// (System to Position for Force::Gravity's cached body forces) the matter's kinematics first,
+// then System::realize(Position) for the other subsystems only: ur5-circle 445.6 k -> 386.7 k,
+// cartpole-balance 271.8 k -> 222.0 k (its Taylor model 342.0 k -> 303.9 k); the point mass
+// (`mass`) 181.5 k -> 133.3 k. The whole arm-circle loop (app::runClosedLoop per sample)
+// 258.5 k -> 207.5 k, arm-offset 651.8 k -> 596.4 k, arm-wall 847.3 k -> 796.3 k.
+// Per arm evaluation now: position kinematics 7.2 k, velocity kinematics 5.9 k, the operator
+// 19.0 k (calcTreeAccelerations 14.8 k with the articulated-body inertias 5.7 k; the handle's
+// own temporaries, 3 Vectors and 2 arrays, 4.2 k).
+// Tried and dropped: M column by column through multiplyByM on preallocated Vectors (bitwise
+// calcM's columns): the arm's model 20.1 k -> 19.5 k only, because multiplyByM's handle builds
+// 2 Vector temporaries per call (4 allocations per column against calcM's 3 n + 4: more for
+// n = 6). Not available through the public API: the operator's handle temporaries (its Rep's
+// calcTreeAccelerations takes caller arrays but is internal) and the residual's (10
+// allocations, 4.8 k of its 10.4 k per arm model).
 // Not pursued: fewer force elements or the inputs as plain data in one Force::Custom on the
 // realize path (the whole GeneralForceSubsystem Dynamics stage is 5 k of the 67 k per
 // evaluation; this path does not realize the force subsystem at all); linking with -z now
@@ -45,32 +70,88 @@
 
 namespace dynamics::detail {
 
+// How the matter subsystem's stages are realized (realizeMatter()).
+enum class MatterStages {
+  // Through Simbody's own Subsystem::Guts stage realizations (each fills an SBStateDigest:
+  // ~2.5 k instructions of dynamic_cast'ed cache look-ups apiece, whatever the stage computes).
+  kRealize,
+  // Only the kinematics Simbody computes for a tree without constraints, prescribed motion,
+  // locks or quaternions: SimbodyMatterSubsystem::realizePositionKinematics() and
+  // realizeVelocityKinematics() (public, the same node sweeps realizeSubsystemPosition/
+  // VelocityImpl call first), and State::advanceSubsystemToStage() for the rest. What the
+  // skipped stage bodies would do for such a tree is nothing (Simbody 3.7's
+  // SimbodyMatterSubsystemRep.cpp): Time: the nodes' and constraints' realizeTime (prescribed q);
+  // Position, after the kinematics: prescribed u into the PresUPool, constraint position errors
+  // and marking the ConstrainedPositionCache (an entry computed by Stage::Position, so valid
+  // once the stage is advanced); Velocity likewise (prescribed/constraint velocity errors, the
+  // ConstrainedVelocityCache); Dynamics: "Probably nothing to do here" (empty node
+  // realizeDynamics, prescribed udot, constraints). Only when kinematicsOnlySuffices().
+  kKinematicsOnly,
+};
+
+// True when MatterStages::kKinematicsOnly gives the matter everything its full stages would:
+// no constraint, no Motion, no locked mobilizer, and no constraint or quaternion equations in
+// the State (s at Stage::Instance or later).
+inline bool kinematicsOnlySuffices(const SimTK::SimbodyMatterSubsystem& matter,
+                                   const SimTK::State& s) {
+  if (matter.getNumConstraints() != 0) return false;
+  if (s.getNQErr() != 0 || s.getNUErr() != 0 || s.getNUDotErr() != 0) return false;
+  for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
+    const SimTK::MobilizedBody& mobod = matter.getMobilizedBody(b);
+    if (mobod.hasMotion() || mobod.isLocked(s)) return false;
+  }
+  return true;
+}
+
 // realizeMatter(): the System to Instance (to Position when systemToPosition), then the matter
 // subsystem alone through `upTo` (Time..Dynamics). Enough for SimbodyMatterSubsystem's
 // kinematic queries and operators (calcM, the residual, station Jacobians, energies), which
 // check the matter's stage. realizeMatterThroughDynamics(): what the operator needs.
 // Preconditions: the matter subsystem has no constraints and no prescribed motion (the operator
-// ignores constraints). Each Subsystem::Guts stage is a no-op when the subsystem is already
-// there, so a later System::realize() skips the matter's stages and realizes only the others.
+// ignores constraints); for kKinematicsOnly, kinematicsOnlySuffices(). Each stage is a no-op
+// when the subsystem is already there, so a later System::realize() skips the matter's stages
+// and realizes only the others.
 inline void realizeMatter(const SimTK::System& system, const SimTK::SimbodyMatterSubsystem& matter,
-                          const SimTK::State& s, SimTK::Stage upTo, bool systemToPosition) {
-  // Instance: a fresh copy of a template state may be at Model (a no-op otherwise).
-  system.realize(s, systemToPosition ? SimTK::Stage::Position : SimTK::Stage::Instance);
+                          const SimTK::State& s, SimTK::Stage upTo, bool systemToPosition,
+                          MatterStages how = MatterStages::kRealize) {
+  using SimTK::Stage;
   const SimTK::SubsystemIndex m = matter.getMySubsystemIndex();
+  if (how == MatterStages::kKinematicsOnly) {
+    // Instance: a fresh copy of a template state may be at Model (a no-op otherwise).
+    system.realize(s, Stage::Instance);
+    if (s.getSubsystemStage(m) < Stage::Time) s.advanceSubsystemToStage(m, Stage::Time);
+    if ((upTo >= Stage::Position || systemToPosition) &&
+        s.getSubsystemStage(m) < Stage::Position) {
+      matter.realizePositionKinematics(s);  // returns at once when q has not changed
+      s.advanceSubsystemToStage(m, Stage::Position);
+    }
+    // The other subsystems to Position (gravity's body forces): System::realize skips the
+    // matter's stages, which are already there.
+    if (systemToPosition) system.realize(s, Stage::Position);
+    if (upTo >= Stage::Velocity && s.getSubsystemStage(m) < Stage::Velocity) {
+      matter.realizeVelocityKinematics(s);
+      s.advanceSubsystemToStage(m, Stage::Velocity);
+    }
+    if (upTo >= Stage::Dynamics && s.getSubsystemStage(m) < Stage::Dynamics)
+      s.advanceSubsystemToStage(m, Stage::Dynamics);
+    return;
+  }
+  system.realize(s, systemToPosition ? Stage::Position : Stage::Instance);
   const SimTK::Subsystem::Guts& guts = matter.getSubsystemGuts();
-  if (s.getSubsystemStage(m) < SimTK::Stage::Time) guts.realizeSubsystemTime(s);
-  if (upTo >= SimTK::Stage::Position && s.getSubsystemStage(m) < SimTK::Stage::Position)
+  if (s.getSubsystemStage(m) < Stage::Time) guts.realizeSubsystemTime(s);
+  if (upTo >= Stage::Position && s.getSubsystemStage(m) < Stage::Position)
     guts.realizeSubsystemPosition(s);
-  if (upTo >= SimTK::Stage::Velocity && s.getSubsystemStage(m) < SimTK::Stage::Velocity)
+  if (upTo >= Stage::Velocity && s.getSubsystemStage(m) < Stage::Velocity)
     guts.realizeSubsystemVelocity(s);
-  if (upTo >= SimTK::Stage::Dynamics && s.getSubsystemStage(m) < SimTK::Stage::Dynamics)
+  if (upTo >= Stage::Dynamics && s.getSubsystemStage(m) < Stage::Dynamics)
     guts.realizeSubsystemDynamics(s);
 }
 
 inline void realizeMatterThroughDynamics(const SimTK::System& system,
                                          const SimTK::SimbodyMatterSubsystem& matter,
-                                         const SimTK::State& s, bool systemToPosition) {
-  realizeMatter(system, matter, s, SimTK::Stage::Dynamics, systemToPosition);
+                                         const SimTK::State& s, bool systemToPosition,
+                                         MatterStages how = MatterStages::kRealize) {
+  realizeMatter(system, matter, s, SimTK::Stage::Dynamics, systemToPosition, how);
 }
 
 }  // namespace dynamics::detail
