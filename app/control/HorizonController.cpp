@@ -1,11 +1,13 @@
 #include "app/control/HorizonController.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include "app/control/SampleIterationLimit.h"
+#include "trajectories/ReferenceMemo.h"
 
 namespace app {
 
@@ -13,6 +15,10 @@ struct HorizonController::Impl {
   HorizonControllerSettings s;
   int n = 0, r = 0;
   const trajectories::Reference* reference = nullptr;
+  // The horizon's targets through a memo keyed by the exact time: most of a sample's H times
+  // were evaluated, bit for bit, at an earlier sample (trajectories/ReferenceMemo.h has the
+  // numbers). Made at the first control() call, sized for H and Δt_pred / dt.
+  std::unique_ptr<trajectories::ReferenceMemo> memo;
   StateConstraints* constraints = nullptr;
   std::unique_ptr<lp::Solver> pendingSolver;
   std::unique_ptr<lp::HorizonLp> lp;
@@ -22,7 +28,7 @@ struct HorizonController::Impl {
   lp::DiscreteModel unit;            // Φ and Γ (as delta, the discretisation of B = I)
   lp::Discretizer discretizer;       // re-discretises a changed A without allocating
   Eigen::MatrixXd delta, inputMap, G, targets;
-  Eigen::VectorXd c, h, xd;
+  Eigen::VectorXd c, h;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   lp::HorizonSolution last;
   HorizonTrace* trace = nullptr;
@@ -52,8 +58,8 @@ struct HorizonController::Impl {
     for (int j = 0; j < s.horizon; ++j) {
       // At Δt_pred = dt the times are (k + j − 1 + δ)·dt exactly as the closed loop's x_d(k+1).
       const double tj = dtPred == dt ? (k + j + delay) * dt : t + (j + delay) * dtPred;
-      reference->evaluate(tj, &xd);
-      targets.col(j) = xd;
+      const double* v = memo->value(tj);
+      std::copy(v, v + n, targets.col(j).data());
     }
   }
   void build(const ControlInput& in);
@@ -62,6 +68,16 @@ struct HorizonController::Impl {
 void HorizonController::Impl::build(const ControlInput& in) {
   const dynamics::LinearModel& m = *in.model;
   dtPred = s.predictionDt > 0.0 ? s.predictionDt : in.dt;
+  if (reference->size() != n) {
+    std::ostringstream os;
+    os << "HorizonController: the reference has " << reference->size() << " values, expected "
+       << n << " (the states)";
+    throw std::invalid_argument(os.str());
+  }
+  // Sample grids per prediction step (the memo's size only; clamped, the ratio may be anything).
+  const int stepsPerPrediction = static_cast<int>(std::clamp(std::round(dtPred / in.dt), 1.0, 1e6));
+  memo = std::make_unique<trajectories::ReferenceMemo>(
+      *reference, trajectories::ReferenceMemo::setsForHorizon(s.horizon, stepsPerPrediction, n));
   discretizeUnit(m);
   lp::HorizonLpSpec spec;
   spec.horizon = s.horizon;

@@ -8,7 +8,8 @@
 // model, is re-discretised every sample in held storage: lp::Discretizer) and Δ = Γ B, c = Γ g
 // per sample. The targets are the reference at the predicted
 // states' times, t(j) = x_d(t_k + (j − 1 + δ)·Δt_pred), j = 1..H (δ = 0 for --reference-at k,
-// 1 for k+1), and G x̂(j) ≤ h (StateConstraints, e.g. the arm's wall) is evaluated at x(k). The
+// 1 for k+1), read through a memo keyed by the exact time (trajectories::ReferenceMemo: most
+// of the H times were evaluated bit for bit at an earlier sample), and G x̂(j) ≤ h (StateConstraints, e.g. the arm's wall) is evaluated at x(k). The
 // LP's first input u(0) is applied; its tie-break is HorizonLp's (least |u(0)| among optima).
 //
 // Factored inputs (factoredInputs, the arm): B = [0; K⁻¹] with K = H(q) the mass matrix changing
