@@ -63,22 +63,43 @@ struct HorizonData {
   const Eigen::MatrixXd* K = nullptr;
 };
 
-// Calls f(row, value) for every entry of column col, in a fixed order (the storage order of the
-// built model). Rows within a column are distinct.
+// Where a column entry's value comes from: a fixed factor (±1), or factor · source[index] with
+// the index into Φ's, Δ's (Δ0's) or G's valuePtr(), or K's dense column-major storage (m + l·r).
+enum class EntrySource { kFixed, kPhi, kDelta, kG, kK };
+
+inline double sourceValue(const HorizonData& D, EntrySource source, int index) {
+  switch (source) {
+    case EntrySource::kPhi: return D.phi->valuePtr()[index];
+    case EntrySource::kDelta: return D.delta->valuePtr()[index];
+    case EntrySource::kG: return D.G->valuePtr()[index];
+    case EntrySource::kK: return D.K->data()[index];
+    case EntrySource::kFixed: break;
+  }
+  return 1.0;
+}
+
+// Calls f(row, factor, source, index) for every entry of column col, in a fixed order (the
+// storage order of the built model): the entry's value is factor (source kFixed, index −1) or
+// factor · sourceValue(D, source, index), factor = ±1. Rows within a column are distinct.
 template <class F>
-void forEachEntry(const HorizonLayout& L, const HorizonData& D, int col, F&& f) {
-  using It = Eigen::SparseMatrix<double>::InnerIterator;
+void forEachSourcedEntry(const HorizonLayout& L, const HorizonData& D, int col, F&& f) {
   if (col < L.u) {  // e⁺ / e⁻
     const bool plus = col < L.eMinus;
     const int k = col - (plus ? L.ePlus : L.eMinus);
     const int i = k / L.H, j = k % L.H;
     const double sign = plus ? 1.0 : -1.0;
-    f(L.dynRow(j, i), sign);
-    if (j + 1 < L.H)
-      for (It it(*D.phi, i); it; ++it) f(L.dynRow(j + 1, static_cast<int>(it.row())), -sign * it.value());
-    if (L.soft && L.boundIndex[i] >= 0) f(L.softRowOf(j, L.boundIndex[i]), sign);
-    if (L.mG > 0)
-      for (It it(*D.G, i); it; ++it) f(L.gRowOf(j, static_cast<int>(it.row())), sign * it.value());
+    f(L.dynRow(j, i), sign, EntrySource::kFixed, -1);
+    if (j + 1 < L.H) {
+      const int* rows = D.phi->innerIndexPtr();
+      for (int p = D.phi->outerIndexPtr()[i]; p < D.phi->outerIndexPtr()[i + 1]; ++p)
+        f(L.dynRow(j + 1, rows[p]), -sign, EntrySource::kPhi, p);
+    }
+    if (L.soft && L.boundIndex[i] >= 0) f(L.softRowOf(j, L.boundIndex[i]), sign, EntrySource::kFixed, -1);
+    if (L.mG > 0) {
+      const int* rows = D.G->innerIndexPtr();
+      for (int p = D.G->outerIndexPtr()[i]; p < D.G->outerIndexPtr()[i + 1]; ++p)
+        f(L.gRowOf(j, rows[p]), sign, EntrySource::kG, p);
+    }
     return;
   }
   if (col < L.dPlus) {  // u / u⁺ / u⁻
@@ -86,29 +107,39 @@ void forEachEntry(const HorizonLayout& L, const HorizonData& D, int col, F&& f) 
     const int k = col - (minus ? L.uMinus : L.u);
     const int j = k / L.r, l = k % L.r;
     const double sign = minus ? -1.0 : 1.0;
-    for (It it(*D.delta, l); it; ++it) f(L.dynRow(j, static_cast<int>(it.row())), -sign * it.value());
+    const int* rows = D.delta->innerIndexPtr();
+    for (int p = D.delta->outerIndexPtr()[l]; p < D.delta->outerIndexPtr()[l + 1]; ++p)
+      f(L.dynRow(j, rows[p]), -sign, EntrySource::kDelta, p);
     if (L.factored)
-      for (int m = 0; m < L.r; ++m) f(L.inputRowOf(j, m), sign * (*D.K)(m, l));
+      for (int m = 0; m < L.r; ++m) f(L.inputRowOf(j, m), sign, EntrySource::kK, m + l * L.r);
     if (L.rate) {
-      f(L.rateRowOf(j, l), sign);
-      if (j + 1 < L.H) f(L.rateRowOf(j + 1, l), -sign);
+      f(L.rateRowOf(j, l), sign, EntrySource::kFixed, -1);
+      if (j + 1 < L.H) f(L.rateRowOf(j + 1, l), -sign, EntrySource::kFixed, -1);
     }
     return;
   }
   if (col < L.vPlus) {  // d⁺ / d⁻
     const bool plus = col < L.dMinus;
     const int k = col - (plus ? L.dPlus : L.dMinus);
-    f(L.rateRowOf(k / L.r, k % L.r), plus ? -1.0 : 1.0);
+    f(L.rateRowOf(k / L.r, k % L.r), plus ? -1.0 : 1.0, EntrySource::kFixed, -1);
     return;
   }
   if (col < L.s) {  // v⁺ / v⁻
     const bool plus = col < L.vMinus;
     const int k = col - (plus ? L.vPlus : L.vMinus);
-    f(L.softRowOf(k / L.nb, k % L.nb), plus ? -1.0 : 1.0);
+    f(L.softRowOf(k / L.nb, k % L.nb), plus ? -1.0 : 1.0, EntrySource::kFixed, -1);
     return;
   }
   const int k = col - L.s;  // s(j, g)
-  f(L.gRowOf(k / L.mG, k % L.mG), -1.0);
+  f(L.gRowOf(k / L.mG, k % L.mG), -1.0, EntrySource::kFixed, -1);
+}
+
+// Calls f(row, value) for every entry of column col, in forEachSourcedEntry's order.
+template <class F>
+void forEachEntry(const HorizonLayout& L, const HorizonData& D, int col, F&& f) {
+  forEachSourcedEntry(L, D, col, [&](int row, double factor, EntrySource source, int index) {
+    f(row, source == EntrySource::kFixed ? factor : factor * sourceValue(D, source, index));
+  });
 }
 
 }  // namespace lp::detail

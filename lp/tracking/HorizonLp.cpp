@@ -150,6 +150,17 @@ struct HorizonLp::Impl {
   void columnBox(int col, double* lo, double* up) const;
   void build();
   void refreshCoefficients(int firstCol, int endCol);
+  // The LP entries made of each model source's values (Φ, Δ, G, K: EntrySource), each list in
+  // the built model's column order, so that a change of one source alone sends the changed
+  // entries in the order refreshCoefficients would (the solver's factor records row changes in
+  // call order) without regenerating the other entries of their columns.
+  struct DataEntry {
+    int p, row, col, index;  // model.A position, LP row and column, source index
+    double factor;           // ±1: value = factor · source[index]
+  };
+  std::vector<DataEntry> sourced[5];  // by EntrySource (kFixed's list stays empty)
+  void recordDataEntries();
+  void refreshSource(detail::EntrySource source);
   void applyModelChanges();
   void setRow(int i, double lo, double up) {
     if (model.rowLower[i] == lo && model.rowUpper[i] == up) return;
@@ -323,6 +334,7 @@ void HorizonLp::Impl::build() {
     model.addColumn(columnCost(col), lo, up, rows, values);
   }
   model.validate();
+  recordDataEntries();
   rowDirty.assign(L.numRows, 0);
   colDirty.assign(L.numCols, 0);
   work = Eigen::VectorXd::Zero(n);
@@ -332,6 +344,41 @@ void HorizonLp::Impl::build() {
   uLast.resize(r);
   firstInput = Eigen::VectorXd::Zero(r);
   for (int l = 0; l < r; ++l) uLast[l] = std::clamp(0.0, spec.uLower[l], spec.uUpper[l]);
+}
+
+void HorizonLp::Impl::recordDataEntries() {
+  const detail::HorizonData d = data();
+  for (std::vector<DataEntry>& list : sourced) list.clear();
+  for (int col = 0; col < L.numCols; ++col) {
+    int p = model.A.colStart[col];
+    detail::forEachSourcedEntry(L, d, col, [&](int row, double factor, detail::EntrySource source, int index) {
+      if (source != detail::EntrySource::kFixed)
+        sourced[static_cast<int>(source)].push_back(DataEntry{p, row, col, index, factor});
+      ++p;
+    });
+  }
+}
+
+// refreshCoefficients over one source's entries: the same values (factor · source[index], as the
+// generator forms them), compared and sent in the same order, when only that source changed in
+// the columns it feeds.
+void HorizonLp::Impl::refreshSource(detail::EntrySource source) {
+  const double* values = nullptr;
+  switch (source) {
+    case detail::EntrySource::kPhi: values = spec.phi.valuePtr(); break;
+    case detail::EntrySource::kDelta: values = inputMatrix().valuePtr(); break;
+    case detail::EntrySource::kG: values = spec.constraints.valuePtr(); break;
+    case detail::EntrySource::kK: values = spec.inputMap.data(); break;
+    case detail::EntrySource::kFixed: return;
+  }
+  double* stored = model.A.value.data();
+  for (const DataEntry& e : sourced[static_cast<int>(source)]) {
+    const double v = e.factor * values[e.index];
+    if (stored[e.p] != v) {
+      solver->setCoefficient(e.row, e.col, v);
+      stored[e.p] = v;
+    }
+  }
 }
 
 // Regenerates the entries of columns [firstCol, endCol) from the current data and sends the
@@ -350,10 +397,18 @@ void HorizonLp::Impl::refreshCoefficients(int firstCol, int endCol) {
   }
 }
 
+// The e columns hold Φ's and G's entries, the u columns Δ's (Δ0's) and K's: one changed source
+// of a range goes through its entry list (arm-wall's G every sample: 200 entries instead of the
+// 400 e columns' ~1,800), two through the range's regeneration (the same calls either way).
 void HorizonLp::Impl::applyModelChanges() {
   if (!(phiChanged || deltaChanged || gChanged || kChanged || resendAll)) return;
-  if (phiChanged || gChanged || resendAll) refreshCoefficients(L.ePlus, L.u);
-  if (deltaChanged || kChanged || resendAll) refreshCoefficients(L.u, L.dPlus);
+  using detail::EntrySource;
+  if (resendAll || (phiChanged && gChanged)) refreshCoefficients(L.ePlus, L.u);
+  else if (phiChanged) refreshSource(EntrySource::kPhi);
+  else if (gChanged) refreshSource(EntrySource::kG);
+  if (resendAll || (deltaChanged && kChanged)) refreshCoefficients(L.u, L.dPlus);
+  else if (deltaChanged) refreshSource(EntrySource::kDelta);
+  else if (kChanged) refreshSource(EntrySource::kK);
   phiChanged = deltaChanged = gChanged = kChanged = false;
 }
 

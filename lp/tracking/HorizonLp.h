@@ -75,7 +75,10 @@
 //
 // Per-sample cost: O(H·(n + nnz(Φ) + m_G·n)) updates of right-hand sides and bounds, only the
 // changed values sent to the solver (in runs through Solver::set{Row,Col}BoundsRange); model
-// changes O(H·nnz(Δ)) when Δ changes. No heap allocation in HorizonLp itself
+// changes O(H·nnz(Δ)) when Δ changes. A source that changes alone in its columns (G in the e
+// columns, K in the u columns: arm-wall's every sample) is updated through the list of the LP
+// entries made of it, O(H·nnz(source)), not by regenerating those columns (arm-wall's controller
+// 402 k → 339 k instructions per sample, callgrind, 2026-12-24). No heap allocation in HorizonLp itself
 // after the first solve. Not thread-safe.
 #pragma once
 

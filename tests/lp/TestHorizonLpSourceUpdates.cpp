@@ -1,0 +1,118 @@
+// lp::HorizonLp's in-place coefficient updates (issue 20): a sample that changes one model source
+// of a column range (Φ or G in the e columns, Δ or K in the u columns) sends only that source's
+// entries (HorizonLp::Impl::refreshSource), two sources the range's regeneration. Property, over
+// random sequences of changed subsets on the arm-like plant with a wall row, with Δ given and
+// with factored inputs: after every solve the held model is, bit for bit, the model a fresh
+// HorizonLp builds from the same data (spec() with its current values), and the warm in-house
+// simplex's optimum is the fresh model's (GLPK) within 1e-9.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <random>
+
+#include <Eigen/Dense>
+
+#include "lp/solver/Solver.h"
+#include "lp/tracking/HorizonLp.h"
+#include "tests/lp/HorizonPlants.h"
+
+namespace {
+
+using horizon_test::ArmLike;
+using horizon_test::sparse;
+
+bool sameValues(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+void runRandomSourceChanges(bool factored, unsigned seed) {
+  const int H = 8, samples = 300;
+  const double dtPred = 5e-3;
+  Eigen::VectorXd x = ArmLike::reference(0), c, u;
+  Eigen::MatrixXd phi, delta;
+  ArmLike::model(x, dtPred, &phi, &delta, &c);
+  phi(0, 1) = 1e-4;  // a stored Φ entry that the samples change (the arm's Φ is fixed)
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(1, 4);
+  G.leftCols(2) = ArmLike::endEffectorYGradient(x);
+  lp::HorizonLpSpec spec;
+  spec.horizon = H;
+  spec.phi = sparse(phi);
+  spec.weights = Eigen::Vector4d(10, 10, 1, 1);
+  spec.uLower = Eigen::Vector2d(-50, -50);
+  spec.uUpper = Eigen::Vector2d(50, 50);
+  spec.xLower = Eigen::Vector4d::Constant(-1e3);
+  spec.xUpper = Eigen::Vector4d::Constant(1e3);
+  spec.constraints = sparse(G);
+  if (factored) {
+    Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(4, 2);
+    basis.bottomRows(2) = Eigen::Matrix2d::Identity() * dtPred;
+    spec.inputBasis = sparse(basis);
+    spec.inputMap = ArmLike::massMatrix(x[1]);
+  } else {
+    spec.delta = sparse(delta);
+  }
+  lp::HorizonLp warm(spec, lp::makeSolver("simplex"));
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> subset(0, 3);  // bit 0: Φ, bit 1: the inputs' source
+  std::bernoulli_distribution changeG(0.5);
+  Eigen::MatrixXd targets(4, H);
+  Eigen::VectorXd h(1);
+  int counts[2][2][2] = {};
+  int wallActive = 0;
+  for (int k = 0; k < samples; ++k) {
+    const double t = k * horizon_test::kDt;
+    Eigen::MatrixXd p1, d1;
+    Eigen::VectorXd c1;
+    ArmLike::model(x, dtPred, &p1, &delta, &c);
+    const int which = subset(rng);
+    const bool g = changeG(rng);
+    ++counts[which & 1][(which >> 1) & 1][g];
+    if (which & 1) {
+      phi(0, 1) = 1e-4 * (1.0 + 0.5 * std::sin(0.37 * k));
+      warm.setPhi(phi);
+    }
+    if (which & 2) {
+      if (factored) warm.setInputMap(ArmLike::massMatrix(x[1]));
+      else warm.setDelta(delta);
+    }
+    if (g) {
+      G.leftCols(2) = ArmLike::endEffectorYGradient(x);
+      warm.setConstraintMatrix(G);
+    }
+    // The wall y ≤ 1.385 m: the reference rises from 1.373 to 1.412 m over the run, so it binds.
+    h[0] = 1.385 - ArmLike::endEffectorY(x) + (G.leftCols(2) * x.head(2))(0);
+    for (int j = 0; j < H; ++j) targets.col(j) = ArmLike::reference(t + (j + 1) * dtPred);
+    lp::HorizonSample sm;
+    sm.x = &x;
+    sm.targets = &targets;
+    sm.c = &c;
+    sm.h = &h;
+    const lp::HorizonSolution a = warm.solve(sm, &u);
+    ASSERT_EQ(a.status, lp::Status::kOptimal) << "sample " << k;
+    // The same data built afresh: every coefficient bitwise the held model's.
+    lp::HorizonLp fresh(warm.spec(), lp::makeSolver("glpk"));
+    Eigen::VectorXd uFresh;
+    const lp::HorizonSolution b = fresh.solve(sm, &uFresh);
+    ASSERT_EQ(b.status, lp::Status::kOptimal) << "sample " << k;
+    ASSERT_TRUE(sameValues(warm.model().A.value, fresh.model().A.value))
+        << (factored ? "factored" : "delta") << " sample " << k << " (Φ " << (which & 1)
+        << ", inputs " << ((which >> 1) & 1) << ", G " << g << ")";
+    ASSERT_NEAR(a.objective, b.objective, 1e-9 * std::max(1.0, std::abs(b.objective))) << "sample " << k;
+    Eigen::MatrixXd states, inputs;
+    warm.plan(&states, &inputs);
+    if ((G * states).maxCoeff() > h[0] - 1e-9) ++wallActive;
+    ArmLike::model(x, horizon_test::kDt, &p1, &d1, &c1);
+    x = p1 * x + d1 * u + c1;
+  }
+  EXPECT_GT(wallActive, samples / 4) << "the wall binds on a good part of the run";
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b)
+      for (int g = 0; g < 2; ++g) EXPECT_GT(counts[a][b][g], 0) << "every subset occurs";
+}
+
+TEST(HorizonLpSourceUpdates, HeldModelIsTheFreshModelWithDeltaGiven) { runRandomSourceChanges(false, 7); }
+TEST(HorizonLpSourceUpdates, HeldModelIsTheFreshModelWithFactoredInputs) { runRandomSourceChanges(true, 11); }
+
+}  // namespace
