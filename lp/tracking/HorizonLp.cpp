@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -78,12 +80,16 @@ void requireFinitePattern(const Eigen::SparseMatrix<double>& m, const char* what
 }
 
 // y = M x for a compressed column-major sparse M (no allocation).
-void multiply(const Eigen::SparseMatrix<double>& M, const double* x, double* y) {
+void multiply(const Eigen::SparseMatrix<double>& M, const double* __restrict x, double* __restrict y) {
   std::fill(y, y + M.rows(), 0.0);
-  for (int k = 0; k < M.outerSize(); ++k) {
+  const int* __restrict outer = M.outerIndexPtr();
+  const int* __restrict rows = M.innerIndexPtr();
+  const double* __restrict values = M.valuePtr();
+  const int cols = static_cast<int>(M.outerSize());
+  for (int k = 0; k < cols; ++k) {
     const double xk = x[k];
     if (xk == 0.0) continue;
-    for (It it(M, k); it; ++it) y[it.row()] += it.value() * xk;
+    for (int p = outer[k]; p < outer[k + 1]; ++p) y[rows[p]] += values[p] * xk;
   }
 }
 
@@ -119,7 +125,7 @@ struct HorizonLp::Impl {
   bool phiChanged = false, deltaChanged = false, gChanged = false, kChanged = false;
   bool resendAll = false;  // a solver setter threw: send every value at the next update
   std::vector<char> rowDirty, colDirty;
-  Eigen::VectorXd work, rhs, gWork;  // n, nH, m_G
+  Eigen::VectorXd work, gWork;       // n, m_G
   Eigen::MatrixXd targets;           // n × H of the last solve
   Eigen::VectorXd uLast;             // last returned input
   Eigen::VectorXd firstInput;        // r: the LP's u(0) (a(0) with factored inputs)
@@ -338,7 +344,6 @@ void HorizonLp::Impl::build() {
   rowDirty.assign(L.numRows, 0);
   colDirty.assign(L.numCols, 0);
   work = Eigen::VectorXd::Zero(n);
-  rhs = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n) * H);
   gWork = Eigen::VectorXd::Zero(mG);
   targets = Eigen::MatrixXd::Zero(n, H);
   uLast.resize(r);
@@ -412,46 +417,84 @@ void HorizonLp::Impl::applyModelChanges() {
   phiChanged = deltaChanged = gChanged = kChanged = false;
 }
 
+// The loops run on local (restrict) pointers: through setRow / setCol the compiler reloaded every
+// vector's data pointer after each dirty mark (a char store may alias anything). The values,
+// the comparisons with the held bounds and the marks are setRow's and setCol's.
 void HorizonLp::Impl::writeSample(const HorizonSample& sm) {
   const Eigen::VectorXd& x = *sm.x;
   const Eigen::MatrixXd& t = *sm.targets;
   const double* c = sm.c ? sm.c->data() : nullptr;
   targets = t;  // same size: no allocation
-  // Dynamics rows (the prediction's right-hand sides).
-  multiply(spec.phi, x.data(), work.data());  // Φ x(k)
+  const double* __restrict tp = t.data();  // t(i, j) = tp[j·n + i]
+  double* __restrict w = work.data();
+  double* __restrict rowLo = model.rowLower.data();
+  double* __restrict rowUp = model.rowUpper.data();
+  char* __restrict rowMark = rowDirty.data();
+  double* __restrict colLo = model.colLower.data();
+  double* __restrict colUp = model.colUpper.data();
+  char* __restrict colMark = colDirty.data();
+  auto markRow = [&](int i, double lo, double up) {  // setRow
+    if (rowLo[i] == lo && rowUp[i] == up) return;
+    rowLo[i] = lo;
+    rowUp[i] = up;
+    rowMark[i] = 1;
+  };
+  auto markCol = [&](int j, double lo, double up) {  // setCol
+    if (colLo[j] == lo && colUp[j] == up) return;
+    colLo[j] = lo;
+    colUp[j] = up;
+    colMark[j] = 1;
+  };
+  // Dynamics rows (the prediction's right-hand sides), row dyn(j, i) = dyn(j, 0) + i.
+  multiply(spec.phi, x.data(), w);  // Φ x(k)
   for (int j = 0; j < H; ++j) {
-    if (j > 0) multiply(spec.phi, t.col(j - 1).data(), work.data());  // Φ t(j−1)
-    for (int i = 0; i < n; ++i) rhs[j * n + i] = work[i] + (c ? c[i] : 0.0) - t(i, j);
+    if (j > 0) multiply(spec.phi, tp + static_cast<std::ptrdiff_t>(j - 1) * n, w);  // Φ t(j−1)
+    const double* __restrict tj = tp + static_cast<std::ptrdiff_t>(j) * n;
+    const int row0 = L.dynRow(j, 0);
+    for (int i = 0; i < n; ++i) {
+      const double v = w[i] + (c ? c[i] : 0.0) - tj[i];
+      markRow(row0 + i, v, v);
+    }
   }
-  for (int k = 0; k < n * H; ++k) setRow(L.dynRow(0, 0) + k, rhs[k], rhs[k]);
   if (L.rate)
     for (int l = 0; l < r; ++l) {
       const double up = sm.uPrev ? (*sm.uPrev)[l] : uLast[l];
-      setRow(L.rateRowOf(0, l), up, up);
+      markRow(L.rateRowOf(0, l), up, up);
     }
   // State bounds: hard ones as the error split's column bounds, soft ones as range rows.
   for (int b = 0; b < L.nb; ++b) {
     const int i = L.boundedState[b];
     const double th = spec.xLower[i], la = spec.xUpper[i];
+    const int plus0 = L.ePlusCol(0, i), minus0 = L.eMinusCol(0, i);  // step j: + j
     for (int j = 0; j < H; ++j) {
-      const double tij = t(i, j);
+      const double tij = tp[static_cast<std::ptrdiff_t>(j) * n + i];
       if (L.soft) {
-        setRow(L.softRowOf(j, b), th - tij, la - tij);
+        markRow(L.softRowOf(j, b), th - tij, la - tij);
       } else {
-        setCol(L.ePlusCol(j, i), std::max(0.0, th - tij), std::max(0.0, la - tij));
-        setCol(L.eMinusCol(j, i), std::max(0.0, tij - la), std::max(0.0, tij - th));
+        markCol(plus0 + j, std::max(0.0, th - tij), std::max(0.0, la - tij));
+        markCol(minus0 + j, std::max(0.0, tij - la), std::max(0.0, tij - th));
       }
     }
   }
   // G x̂ ≤ h: G e(j) ≤ h − G t(j).
-  for (int j = 0; j < H && mG > 0; ++j) {
-    gWork = *sm.h;  // same size: no allocation
-    for (int i = 0; i < n; ++i)
-      for (It it(spec.constraints, i); it; ++it) gWork[it.row()] -= it.value() * t(i, j);
-    for (int g = 0; g < mG; ++g) setRow(L.gRowOf(j, g), -kInf, gWork[g]);
+  if (mG > 0) {
+    const int* __restrict gOuter = spec.constraints.outerIndexPtr();
+    const int* __restrict gRows = spec.constraints.innerIndexPtr();
+    const double* __restrict gValues = spec.constraints.valuePtr();
+    const double* __restrict hp = sm.h->data();
+    double* __restrict gw = gWork.data();
+    for (int j = 0; j < H; ++j) {
+      std::copy(hp, hp + mG, gw);
+      const double* __restrict tj = tp + static_cast<std::ptrdiff_t>(j) * n;
+      for (int i = 0; i < n; ++i)
+        for (int p = gOuter[i]; p < gOuter[i + 1]; ++p) gw[gRows[p]] -= gValues[p] * tj[i];
+      for (int g = 0; g < mG; ++g) markRow(L.gRowOf(j, g), -kInf, gw[g]);
+    }
   }
 }
 
+// Runs of marked entries, found a word (8 marks) at a time: most words are all clear or all
+// marked. The runs, and so the solver calls, are the ones a mark-by-mark scan finds.
 void HorizonLp::Impl::sendDirty() {
   if (resendAll) {
     std::fill(rowDirty.begin(), rowDirty.end(), 1);
@@ -459,13 +502,26 @@ void HorizonLp::Impl::sendDirty() {
   }
   auto sendRuns = [](std::vector<char>& dirty, auto send) {
     const int size = static_cast<int>(dirty.size());
+    char* mark = dirty.data();
+    auto word = [mark](int a) {
+      std::uint64_t w;
+      std::memcpy(&w, mark + a, sizeof w);
+      return w;
+    };
+    constexpr std::uint64_t kAllMarked = 0x0101010101010101ull;
     for (int a = 0; a < size;) {
-      if (!dirty[a]) {
+      if (a + 8 <= size && word(a) == 0) {
+        a += 8;
+        continue;
+      }
+      if (!mark[a]) {
         ++a;
         continue;
       }
       int b = a;
-      while (b < size && dirty[b]) dirty[b++] = 0;
+      while (b + 8 <= size && word(b) == kAllMarked) b += 8;
+      while (b < size && mark[b]) ++b;
+      std::fill(mark + a, mark + b, 0);
       send(a, b - a);
       a = b;
     }
