@@ -93,6 +93,8 @@ ArmCircleReference::ArmCircleReference(CircleSpec spec, ArmGeometry geometry, El
   }
 
   extremeTimes_ = times;
+  baseOutside_ = c.norm() > spec.radius;
+  centerAngle_ = std::atan2(c[1], c[0]);
 
   // Choose the 2π offset so that θ1(0) is the principal inverse-kinematics angle
   // (continuousTheta1 reads theta1Offset_, still 0 here).
@@ -122,15 +124,32 @@ double ArmCircleReference::polarAngle(double t) const {
   return psi + std::atan2(c[1] * cs - c[0] * sn, s.radius + c[0] * cs + c[1] * sn);
 }
 
+// Each transcendental once (issue 20: it had cos ψ, sin ψ three times, atan2 five times): p, ṗ
+// from one cos ψ, sin ψ, as TaskCircle::position and velocity form them (bitwise), and the
+// whole number of turns of θ1 from the inverse kinematics' own two angles. That number is
+// round((θ1_cont − θ1_principal) / 2π) with θ1_cont = polar + theta1Offset_ − β (the continuous
+// angle: continuousTheta1), a value within rounding of an integer, so any θ1_cont accurate to
+// better than π/2 rounds to the same integer: here the continuous polar angle is arg p moved by
+// whole turns next to arg c (base outside the circle: polar − arg c ∈ (−π/2, π/2)) or next to ψ
+// (base inside: polar − ψ ∈ [−π/2, π/2], polarAngle), and β is the IK's offset (continuousTheta1
+// recomputes it from θ2, equal within rounding). q then is bitwise continuousTheta1's
+// (TestTaskCircle compares 10⁵ times of several circles and both branches with that formula).
 void ArmCircleReference::evaluate(double t, Eigen::VectorXd* xd) const {
   if (xd->size() != 4) xd->resize(4);
-  const Eigen::Vector2d p = circle_.position(t);
-  Eigen::Vector2d q = inverseKinematics(geometry_, p, branch_);
+  const CircleSpec& s = circle_.spec();
+  const double psi = circle_.angle(t), cs = std::cos(psi), sn = std::sin(psi);
+  const Eigen::Vector2d p(s.center[0] + s.radius * cs, s.center[1] + s.radius * sn);  // position(t)
+  const double speed = s.radius * circle_.angularRate();
+  const Eigen::Vector2d pdot(speed * -sn, speed * cs);  // velocity(t)
+  double polar, beta;
+  Eigen::Vector2d q = inverseKinematics(geometry_, p, branch_, &polar, &beta);
+  const double near = baseOutside_ ? centerAngle_ : psi;
+  const double continuousPolar = polar + kTwoPi * std::round((near - polar) / kTwoPi);
   // Principal θ1 plus the whole number of turns of the continuous angle (added as an exact
   // multiple of 2π so that q keeps the accuracy of the inverse kinematics).
-  q[0] += kTwoPi * std::round((continuousTheta1(t, q[1]) - q[0]) / kTwoPi);
+  q[0] += kTwoPi * std::round((continuousPolar + theta1Offset_ - beta - q[0]) / kTwoPi);
   // det J = l1 l2 sin θ2 is bounded away from zero by the reach check, so J⁻¹ is safe.
-  const Eigen::Vector2d qdot = jacobian(geometry_, q).inverse() * circle_.velocity(t);
+  const Eigen::Vector2d qdot = jacobian(geometry_, q).inverse() * pdot;
   *xd << q[0], q[1], qdot[0], qdot[1];
 }
 

@@ -80,6 +80,8 @@ class ArmCircleReference : public Reference {
   double continuousTheta1(double t, double theta2) const;
 
   TaskCircle circle_;
+  bool baseOutside_ = false;  // |centre| > radius: polarAngle's first case
+  double centerAngle_ = 0.0;  // arg centre, rad
   ArmGeometry geometry_;
   ElbowBranch branch_;
   double duration_;

@@ -43,6 +43,12 @@ Eigen::Matrix2d jacobian(const ArmGeometry& g, const Eigen::Vector2d& q) {
 
 Eigen::Vector2d inverseKinematics(const ArmGeometry& g, const Eigen::Vector2d& p,
                                   ElbowBranch branch) {
+  double polar, elbowOffset;
+  return inverseKinematics(g, p, branch, &polar, &elbowOffset);
+}
+
+Eigen::Vector2d inverseKinematics(const ArmGeometry& g, const Eigen::Vector2d& p, ElbowBranch branch,
+                                  double* polar, double* elbowOffset) {
   validate(g);
   const double d = p.norm();
   if (!p.allFinite() || !(d >= minReach(g) && d <= maxReach(g))) {
@@ -64,8 +70,9 @@ Eigen::Vector2d inverseKinematics(const ArmGeometry& g, const Eigen::Vector2d& p
   const double theta2 = std::atan2(s2, c2);
   // p = e^{iθ1} (l1 + l2 e^{iθ2}): θ1 is arg p minus the elbow's angular offset; wrapped to the
   // principal range so callers get the same θ1 whatever the branch's offset sign.
-  const double theta1 =
-      std::remainder(std::atan2(p[1], p[0]) - std::atan2(l2 * s2, l1 + l2 * c2), 2.0 * kPi);
+  *polar = std::atan2(p[1], p[0]);
+  *elbowOffset = std::atan2(l2 * s2, l1 + l2 * c2);
+  const double theta1 = std::remainder(*polar - *elbowOffset, 2.0 * kPi);
   return {theta1, theta2};
 }
 

@@ -53,6 +53,11 @@ Eigen::Matrix2d jacobian(const ArmGeometry& g, const Eigen::Vector2d& q);
 // within the singularity margin), or if p is not finite.
 Eigen::Vector2d inverseKinematics(const ArmGeometry& g, const Eigen::Vector2d& p,
                                   ElbowBranch branch = ElbowBranch::kPositive);
+// The same q (bitwise), and the two angles θ1 is made of: *polar = atan2(p_y, p_x) and
+// *elbowOffset = the elbow's angular offset atan2(l2 sin θ2, l1 + l2 cos θ2) from the law of
+// cosines' sin θ2 and cos θ2, θ1 = remainder(*polar − *elbowOffset, 2π) (rad).
+Eigen::Vector2d inverseKinematics(const ArmGeometry& g, const Eigen::Vector2d& p, ElbowBranch branch,
+                                  double* polar, double* elbowOffset);
 
 // "positive" -> kPositive, "negative" -> kNegative; anything else throws std::invalid_argument
 // naming the input and the accepted values.

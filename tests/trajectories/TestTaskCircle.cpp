@@ -1,6 +1,8 @@
 // Task circle and the arm's joint reference: geometry of the circle, q and q̇ against forward
 // kinematics and finite differences, continuity over full turns, rejection of bad circles.
 #include <cmath>
+#include <cstring>
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -193,3 +195,76 @@ TEST(ArmCircleReference, OnlyTheArcSweptOverTheDurationIsChecked) {
 }
 
 }  // namespace
+
+namespace {
+
+// ArmCircleReference::evaluate as it was before issue 20 (each transcendental recomputed where
+// it is needed: the polar angle and the elbow offset from their own formulas), from the public
+// pieces; theta1Offset as the constructor computes it.
+double oldPolarAngle(const TaskCircle& circle, double t) {
+  const CircleSpec& s = circle.spec();
+  const Eigen::Vector2d p = circle.position(t);
+  const Eigen::Vector2d& c = s.center;
+  if (c.norm() > s.radius) return std::atan2(c[1], c[0]) + std::atan2(c[0] * p[1] - c[1] * p[0], c.dot(p));
+  const double psi = circle.angle(t), cs = std::cos(psi), sn = std::sin(psi);
+  return psi + std::atan2(c[1] * cs - c[0] * sn, s.radius + c[0] * cs + c[1] * sn);
+}
+
+double oldContinuousTheta1(const ArmCircleReference& ref, double t, double theta2, double offset) {
+  const ArmGeometry& g = ref.geometry();
+  const double beta = std::atan2(g.l2 * std::sin(theta2), g.l1 + g.l2 * std::cos(theta2));
+  return oldPolarAngle(ref.circle(), t) + offset - beta;
+}
+
+Eigen::Vector4d oldEvaluate(const ArmCircleReference& ref, double t) {
+  const double twoPi = 6.283185307179586476925286766559;
+  const Eigen::Vector2d q0 = trajectories::inverseKinematics(ref.geometry(), ref.circle().position(0.0), ref.branch());
+  const double offset = -twoPi * std::round((oldContinuousTheta1(ref, 0.0, q0[1], 0.0) - q0[0]) / twoPi);
+  const Eigen::Vector2d p = ref.circle().position(t);
+  Eigen::Vector2d q = trajectories::inverseKinematics(ref.geometry(), p, ref.branch());
+  q[0] += twoPi * std::round((oldContinuousTheta1(ref, t, q[1], offset) - q[0]) / twoPi);
+  const Eigen::Vector2d qdot = trajectories::jacobian(ref.geometry(), q).inverse() * ref.circle().velocity(t);
+  return Eigen::Vector4d(q[0], q[1], qdot[0], qdot[1]);
+}
+
+}  // namespace
+
+// Property: evaluate is bit for bit the earlier formula (issue 20 computes each transcendental
+// once and the shoulder's turns from the inverse kinematics' own angles) on circles with the
+// base outside, inside and near the inner and outer reach, unequal links, both branches, over
+// several turns (θ1 winding) and at negative times.
+TEST(ArmCircleReference, EvaluateIsBitwiseTheEarlierFormula) {
+  struct Case {
+    CircleSpec spec;
+    ArmGeometry geometry;
+  };
+  const Case cases[] = {
+      {CircleSpec{}, ArmGeometry{}},
+      {circle(-1.0, 0.0, 0.5), ArmGeometry{}},
+      {circle(0.0, 0.0, 0.5), ArmGeometry{}},
+      {circle(0.3, 0.2, 1.2, 3.0, 2.0), ArmGeometry{}},
+      {circle(0.2, 1.1, 0.3, 4.0), ArmGeometry{1.2, 0.5}},
+      {circle(0.0, 1.0, 0.99, 2.0, 0.3), ArmGeometry{}},  // passes 0.01 m from the base
+      {circle(0.0, -0.9, 1.0999, 5.0), ArmGeometry{}},    // reaches within 1e-4 m of l1 + l2
+  };
+  std::mt19937_64 rng(2026);
+  int compared = 0;
+  for (const Case& c : cases)
+    for (ElbowBranch b : {ElbowBranch::kPositive, ElbowBranch::kNegative}) {
+      const double T = c.spec.period;
+      const ArmCircleReference ref(c.spec, c.geometry, b, 3 * T);
+      std::uniform_real_distribution<double> time(-0.5 * T, 3 * T);
+      Eigen::VectorXd x(4);
+      for (int k = 0; k < 8000; ++k) {
+        const double t = k < 2000 ? k * 1e-3 : time(rng);
+        ref.evaluate(t, &x);
+        const Eigen::Vector4d old = oldEvaluate(ref, t);
+        ASSERT_EQ(std::memcmp(x.data(), old.data(), sizeof(double) * 4), 0)
+            << "centre (" << c.spec.center[0] << ", " << c.spec.center[1] << "), radius "
+            << c.spec.radius << ", branch " << trajectories::toString(b) << ", t = " << t << ": "
+            << x.transpose() << " vs " << old.transpose();
+        ++compared;
+      }
+    }
+  EXPECT_EQ(compared, 7 * 2 * 8000);
+}
