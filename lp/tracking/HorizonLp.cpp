@@ -35,8 +35,17 @@ void requireSize(Eigen::Index actual, Eigen::Index expected, const char* what) {
   }
 }
 
+// True iff every entry is finite: x·0 is 0 for a finite x and NaN for ±∞ or NaN, so the sum is
+// 0 exactly when all are finite (one vectorisable pass; Eigen's allFinite was ~10 instructions
+// an entry on the 200 targets of the arm's horizon, per sample).
+bool allFinite(const double* __restrict v, Eigen::Index size) {
+  double sum = 0.0;
+  for (Eigen::Index k = 0; k < size; ++k) sum += v[k] * 0.0;
+  return sum == 0.0;
+}
+
 void requireFinite(const Eigen::Ref<const Eigen::MatrixXd>& v, const char* what) {
-  if (v.allFinite()) return;
+  if (v.outerStride() == v.rows() ? allFinite(v.data(), v.size()) : v.allFinite()) return;
   for (Eigen::Index j = 0; j < v.cols(); ++j)
     for (Eigen::Index i = 0; i < v.rows(); ++i)
       if (!std::isfinite(v(i, j))) {

@@ -8,6 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
 #include <cstring>
 #include <memory>
 #include <random>
@@ -114,5 +117,92 @@ void runRandomSourceChanges(bool factored, unsigned seed) {
 
 TEST(HorizonLpSourceUpdates, HeldModelIsTheFreshModelWithDeltaGiven) { runRandomSourceChanges(false, 7); }
 TEST(HorizonLpSourceUpdates, HeldModelIsTheFreshModelWithFactoredInputs) { runRandomSourceChanges(true, 11); }
+
+}  // namespace
+
+namespace {
+
+// The sample checks (HorizonLp::solve's requireFinite, one pass of Σ v·0 since issue 20): a NaN,
+// +∞ or −∞ anywhere in x, the targets, c, h or K throws std::invalid_argument naming the field
+// and the entry; the largest and smallest finite values pass.
+TEST(HorizonLpSourceUpdates, NonFiniteSampleDataIsRejectedNamingTheEntry) {
+  const int H = 5;
+  Eigen::VectorXd x = ArmLike::reference(0), c, u;
+  Eigen::MatrixXd phi, delta;
+  ArmLike::model(x, 5e-3, &phi, &delta, &c);
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(1, 4);
+  G.leftCols(2) = ArmLike::endEffectorYGradient(x);
+  lp::HorizonLpSpec spec;
+  spec.horizon = H;
+  spec.phi = sparse(phi);
+  spec.weights = Eigen::Vector4d(10, 10, 1, 1);
+  spec.uLower = Eigen::Vector2d(-50, -50);
+  spec.uUpper = Eigen::Vector2d(50, 50);
+  spec.xLower = Eigen::Vector4d::Constant(-1e3);
+  spec.xUpper = Eigen::Vector4d::Constant(1e3);
+  spec.constraints = sparse(G);
+  Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(4, 2);
+  basis.bottomRows(2) = Eigen::Matrix2d::Identity() * 5e-3;
+  spec.inputBasis = sparse(basis);
+  spec.inputMap = ArmLike::massMatrix(x[1]);
+  lp::HorizonLp lp(spec, lp::makeSolver("simplex"));
+  Eigen::MatrixXd targets(4, H);
+  for (int j = 0; j < H; ++j) targets.col(j) = ArmLike::reference((j + 1) * 5e-3);
+  Eigen::VectorXd h = Eigen::VectorXd::Constant(1, 10.0);
+  auto solveWith = [&](const Eigen::VectorXd& xs, const Eigen::MatrixXd& ts, const Eigen::VectorXd& cs,
+                       const Eigen::VectorXd& hs) {
+    lp::HorizonSample sm;
+    sm.x = &xs;
+    sm.targets = &ts;
+    sm.c = &cs;
+    sm.h = &hs;
+    return lp.solve(sm, &u);
+  };
+  auto message = [&](auto&& call) -> std::string {
+    try {
+      call();
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  ASSERT_EQ(solveWith(x, targets, c, h).status, lp::Status::kOptimal);
+  const double bad[] = {std::nan(""), std::numeric_limits<double>::infinity(),
+                        -std::numeric_limits<double>::infinity()};
+  for (double v : bad) {
+    for (int i = 0; i < 4; ++i) {
+      Eigen::VectorXd xb = x;
+      xb[i] = v;
+      EXPECT_NE(message([&] { solveWith(xb, targets, c, h); }).find("x entry (" + std::to_string(i)), std::string::npos);
+      Eigen::VectorXd cb = c;
+      cb[i] = v;
+      EXPECT_NE(message([&] { solveWith(x, targets, cb, h); }).find("c (affine term) entry (" + std::to_string(i)),
+                std::string::npos);
+    }
+    for (int j = 0; j < H; ++j) {
+      Eigen::MatrixXd tb = targets;
+      tb(j % 4, j) = v;
+      EXPECT_NE(message([&] { solveWith(x, tb, c, h); })
+                    .find("targets entry (" + std::to_string(j % 4) + ", " + std::to_string(j) + ")"),
+                std::string::npos);
+    }
+    Eigen::VectorXd hb = h;
+    hb[0] = v;
+    EXPECT_NE(message([&] { solveWith(x, targets, c, hb); }).find("h entry (0"), std::string::npos);
+    Eigen::MatrixXd K = ArmLike::massMatrix(x[1]);
+    K(1, 0) = v;
+    EXPECT_NE(message([&] { lp.setInputMap(K); }).find("inputMap (K) entry (1, 0)"), std::string::npos);
+  }
+  // Extreme finite values pass the finite check (v·0 = 0 for every finite v; the solver may
+  // then reject the bounds they make, in its own words).
+  Eigen::MatrixXd extreme = targets;
+  extreme(0, 0) = std::numeric_limits<double>::max();
+  extreme(1, 0) = -std::numeric_limits<double>::max();
+  extreme(2, 0) = std::numeric_limits<double>::denorm_min();
+  EXPECT_EQ(message([&] { solveWith(x, extreme, c, h); }).find("expected a finite value"), std::string::npos);
+  Eigen::MatrixXd tiny = targets;
+  tiny(2, 1) = std::numeric_limits<double>::denorm_min();
+  EXPECT_EQ(message([&] { solveWith(x, tiny, c, h); }), "");
+}
 
 }  // namespace
