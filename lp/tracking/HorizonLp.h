@@ -78,7 +78,12 @@
 // changes O(H·nnz(Δ)) when Δ changes. A source that changes alone in its columns (G in the e
 // columns, K in the u columns: arm-wall's every sample) is updated through the list of the LP
 // entries made of it, O(H·nnz(source)), not by regenerating those columns (arm-wall's controller
-// 402 k → 339 k instructions per sample, callgrind, 2026-12-24). No heap allocation in HorizonLp itself
+// 402 k → 339 k instructions per sample, callgrind, 2026-12-24). The sample's data are written
+// on local pointers (writeSample, sendDirty: 73 k → 59 k on arm-offset). What remains of
+// arm-offset's 172 k controller instructions per sample (2026-12-24): the solve 63 k, the
+// solver's setters 69 k (setCoefficient ~177 each for K's 200 entries: find, checks and the
+// factor's row record; setColBoundsRange ~67 a column for the 400 e± columns, whose bounds from
+// the ±100 rad state box move with the targets), HorizonLp's own update 25 k, the targets 7 k. No heap allocation in HorizonLp itself
 // after the first solve. Not thread-safe.
 #pragma once
 
