@@ -430,10 +430,11 @@ void HorizonLp::Impl::applyModelChanges() {
 // vector's data pointer after each dirty mark (a char store may alias anything). The values,
 // the comparisons with the held bounds and the marks are setRow's and setCol's.
 void HorizonLp::Impl::writeSample(const HorizonSample& sm) {
+  const int n = this->n, H = this->H, mG = this->mG;  // not reloaded after each mark
   const Eigen::VectorXd& x = *sm.x;
   const Eigen::MatrixXd& t = *sm.targets;
   const double* c = sm.c ? sm.c->data() : nullptr;
-  targets = t;  // same size: no allocation
+  std::copy(t.data(), t.data() + t.size(), targets.data());  // same size (n × H, checked)
   const double* __restrict tp = t.data();  // t(i, j) = tp[j·n + i]
   double* __restrict w = work.data();
   double* __restrict rowLo = model.rowLower.data();
@@ -471,18 +472,23 @@ void HorizonLp::Impl::writeSample(const HorizonSample& sm) {
       markRow(L.rateRowOf(0, l), up, up);
     }
   // State bounds: hard ones as the error split's column bounds, soft ones as range rows.
-  for (int b = 0; b < L.nb; ++b) {
+  const int nb = L.nb;
+  const bool soft = L.soft;
+  for (int b = 0; b < nb; ++b) {
     const int i = L.boundedState[b];
     const double th = spec.xLower[i], la = spec.xUpper[i];
     const int plus0 = L.ePlusCol(0, i), minus0 = L.eMinusCol(0, i);  // step j: + j
+    if (soft) {
+      for (int j = 0; j < H; ++j) {
+        const double tij = tp[static_cast<std::ptrdiff_t>(j) * n + i];
+        markRow(L.softRowOf(j, b), th - tij, la - tij);
+      }
+      continue;
+    }
     for (int j = 0; j < H; ++j) {
       const double tij = tp[static_cast<std::ptrdiff_t>(j) * n + i];
-      if (L.soft) {
-        markRow(L.softRowOf(j, b), th - tij, la - tij);
-      } else {
-        markCol(plus0 + j, std::max(0.0, th - tij), std::max(0.0, la - tij));
-        markCol(minus0 + j, std::max(0.0, tij - la), std::max(0.0, tij - th));
-      }
+      markCol(plus0 + j, std::max(0.0, th - tij), std::max(0.0, la - tij));
+      markCol(minus0 + j, std::max(0.0, tij - la), std::max(0.0, tij - th));
     }
   }
   // G x̂ ≤ h: G e(j) ≤ h − G t(j).
