@@ -27,6 +27,14 @@
 //                                trace itself is recorded with the defaults)
 //   LPCTL_BENCH_HORIZON_DUMP     factor f: print samples slower than f × median to stderr
 //   LPCTL_BENCH_OUT              results folder (default output): bench_horizon.{csv,json}
+//
+// Answer check (issue 20, untimed, app::checkAnswers): every solver's returned x of samples 1..S
+// (first replay) is checked for primal feasibility (scaled, app::kAnswerPrimalTolerance) and its
+// objective against the in-house simplex's on the same sample (app::kAnswerObjectiveTolerance
+// relative). Appended to the CSV/JSON of each row: answers_checked, answers_failing,
+// answers_primal_failing, answers_objective_failing, worst_primal_infeasibility,
+// worst_objective_gap (signed, relative; empty / null without the simplex), worst_answer_sample;
+// a WARNING line is printed for every solver with failing answers.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -57,6 +65,8 @@ struct CaseResult {
   int horizon = 0, samples = 0, replays = 0, numCols = 0, numRows = 0, nonOptimal = 0;
   double medianUs = 0, p99Us = 0, maxUs = 0, meanPivots = 0, meanRefactors = 0;
   double medianUpdateUs = 0, finalError = 0;
+  std::vector<double> objective, primalInfeasibility;  // the answers, for app::checkAnswers
+  app::AnswerCheck answers;                            // filled by checkAllAnswers()
 };
 
 std::vector<CaseResult> gResults;
@@ -139,6 +149,8 @@ void horizonBenchmark(benchmark::State& state, std::string solver, std::string s
   r.meanRefactors = refactors / r.samples;
   r.medianUpdateUs = app::quantile(c.rawUpdateUs, 0.5);
   r.finalError = rc.finalError;
+  r.objective = c.objective;
+  r.primalInfeasibility = c.primalInfeasibility;
   if (const char* dump = std::getenv("LPCTL_BENCH_HORIZON_DUMP")) {  // slow samples to stderr
     const double factor = std::atof(dump) > 0 ? std::atof(dump) : 5.0;
     for (int i = 0; i < r.samples; ++i)
@@ -153,6 +165,31 @@ void horizonBenchmark(benchmark::State& state, std::string solver, std::string s
   state.counters["non_optimal"] = r.nonOptimal;
   gResults.push_back(r);
   gSummaries.push_back({solver, true, m});
+}
+
+// Each row's answers against the in-house simplex's of the same case; warns on failures.
+void checkAllAnswers() {
+  for (CaseResult& r : gResults) {
+    app::ReplayCosts mine, inHouse;
+    mine.objective = r.objective;
+    mine.primalInfeasibility = r.primalInfeasibility;
+    bool haveInHouse = false;
+    for (const CaseResult& o : gResults)
+      if (o.solver == "simplex" && o.scenario == r.scenario && o.horizon == r.horizon && &o != &r) {
+        inHouse.objective = o.objective;
+        inHouse.primalInfeasibility = o.primalInfeasibility;
+        haveInHouse = true;
+      }
+    r.answers = app::checkAnswers(mine, haveInHouse ? &inHouse : nullptr);
+    if (r.answers.failing > 0)
+      std::printf("WARNING: %s H=%d %s: %d of %d answers fail the check (%d primal infeasible > %g, worst %.3g; "
+                  "%d objective off the in-house simplex's by > %g relative, worst %.3g; worst at sample %d): "
+                  "its times are those of wrong answers\n",
+                  r.scenario.c_str(), r.horizon, r.solver.c_str(), r.answers.failing, r.answers.checked,
+                  r.answers.primalFailing, app::kAnswerPrimalTolerance, r.answers.worstPrimal,
+                  r.answers.objectiveFailing, app::kAnswerObjectiveTolerance, r.answers.worstObjectiveGap,
+                  r.answers.worstSample);
+  }
 }
 
 void printTable() {
@@ -189,14 +226,20 @@ void printTable() {
 void writeOutputs() {
   std::ostringstream csv, json;
   csv << "scenario,horizon,solver,N,M,samples,replays,median_us,p99_us,max_us,mean_pivots,"
-         "mean_refactorizations,median_update_us,non_optimal,final_error\n";
+         "mean_refactorizations,median_update_us,non_optimal,final_error,answers_checked,answers_failing,"
+         "answers_primal_failing,answers_objective_failing,worst_primal_infeasibility,worst_objective_gap,"
+         "worst_answer_sample\n";
   json << "{\n  \"horizon\": [\n";
   for (std::size_t i = 0; i < gResults.size(); ++i) {
     const CaseResult& r = gResults[i];
+    const app::AnswerCheck& a = r.answers;
     csv << r.scenario << ',' << r.horizon << ',' << r.solver << ',' << r.numCols
         << ',' << r.numRows << ',' << r.samples << ',' << r.replays << ',' << r.medianUs << ','
         << r.p99Us << ',' << r.maxUs << ',' << r.meanPivots << ',' << r.meanRefactors << ','
-        << r.medianUpdateUs << ',' << r.nonOptimal << ',' << r.finalError << "\n";
+        << r.medianUpdateUs << ',' << r.nonOptimal << ',' << r.finalError << ',' << a.checked << ','
+        << a.failing << ',' << a.primalFailing << ',' << a.objectiveFailing << ',' << a.worstPrimal << ',';
+    if (!std::isnan(a.worstObjectiveGap)) csv << a.worstObjectiveGap;
+    csv << ',' << a.worstSample << "\n";
     json << "    {\"scenario\": \"" << r.scenario << "\", \"horizon\": " << r.horizon
          << ", \"solver\": \"" << r.solver << "\", \"N\": "
          << r.numCols << ", \"M\": " << r.numRows << ", \"samples\": " << r.samples
@@ -205,7 +248,13 @@ void writeOutputs() {
          << ", \"mean_pivots\": " << r.meanPivots
          << ", \"mean_refactorizations\": " << r.meanRefactors
          << ", \"median_update_us\": " << r.medianUpdateUs << ", \"non_optimal\": " << r.nonOptimal
-         << ", \"final_error\": " << r.finalError << "}" << (i + 1 < gResults.size() ? "," : "")
+         << ", \"final_error\": " << r.finalError << ", \"answers_checked\": " << a.checked
+         << ", \"answers_failing\": " << a.failing << ", \"answers_primal_failing\": " << a.primalFailing
+         << ", \"answers_objective_failing\": " << a.objectiveFailing
+         << ", \"worst_primal_infeasibility\": " << a.worstPrimal << ", \"worst_objective_gap\": ";
+    if (std::isnan(a.worstObjectiveGap)) json << "null";
+    else json << a.worstObjectiveGap;
+    json << ", \"worst_answer_sample\": " << a.worstSample << "}" << (i + 1 < gResults.size() ? "," : "")
          << "\n";
   }
   json << "  ]\n}\n";
@@ -244,6 +293,7 @@ int main(int argc, char** argv) {
   }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
+  checkAllAnswers();
   printTable();
   writeOutputs();
   return 0;

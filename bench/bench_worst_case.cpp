@@ -18,8 +18,17 @@
 // Environment: LPCTL_BENCH_WORST_SAMPLES (default 6283), LPCTL_BENCH_WORST_REPLAYS (default 3),
 // LPCTL_BENCH_OUT (folder, default "output"), LPCTL_BENCH_WORST_PLANTS (comma list of chain
 // orders and "arm", default 50,400,1000,arm), LPCTL_BENCH_WORST_SOLVERS (comma list, default simplex,glpk,clp when available).
+//
+// Answer check (issue 20, untimed, app::checkAnswers in app/studies/TraceReplay.h): every
+// solver's returned x of samples 1..S (first replay) is checked for primal feasibility (scaled,
+// app::kAnswerPrimalTolerance) and its objective against the in-house simplex's in the same case
+// (plant, n, form; app::kAnswerObjectiveTolerance relative). Appended to the CSV/JSON:
+// answers_checked, answers_failing, worst_primal_infeasibility, worst_objective_gap (signed,
+// relative; empty / null without the simplex), worst_answer_sample; a WARNING line per solver
+// with failing answers.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -54,6 +63,8 @@ struct CaseResult {
   int maxIterations = 0, nonOptimal = 0;
   double firstWarmUs = 0;
   int firstWarmIterations = 0;
+  std::vector<double> objective, primalInfeasibility;  // the answers, for app::checkAnswers
+  app::AnswerCheck answers;                            // filled by checkAllAnswers
 };
 
 using bench::LpTrace;
@@ -85,6 +96,8 @@ CaseResult runCase(const LpTrace& tr, const std::string& solver, lp::TrackingFor
   res.refactorsAtMax = c.refactorizations[worst];
   res.firstWarmUs = c.solveUs[0];
   res.firstWarmIterations = c.iterations[0];
+  res.objective = c.objective;
+  res.primalInfeasibility = c.primalInfeasibility;
   if (std::getenv("LPCTL_BENCH_WORST_DUMP")) {
     for (int i = 0; i < S; ++i)
       if (c.solveUs[i] > 5.0 * res.medianUs)
@@ -100,7 +113,8 @@ void writeOutputs(const std::vector<CaseResult>& results) {
   std::ostringstream csv, json;
   csv << "plant,solver,n,form,samples,replays,median_us,p99_us,max_us,max_over_median,raw_max_us,"
          "sample_at_max,iterations_at_max,twin_exchanges_at_max,refactorizations_at_max,"
-         "max_iterations,first_warm_us,first_warm_iterations,non_optimal\n";
+         "max_iterations,first_warm_us,first_warm_iterations,non_optimal,answers_checked,answers_failing,"
+         "worst_primal_infeasibility,worst_objective_gap,worst_answer_sample\n";
   json << "{\n  \"worst_case\": [\n";
   for (std::size_t i = 0; i < results.size(); ++i) {
     const CaseResult& r = results[i];
@@ -109,7 +123,10 @@ void writeOutputs(const std::vector<CaseResult>& results) {
         << r.medianUs << ',' << r.p99Us << ',' << r.maxUs << ',' << ratio << ',' << r.rawMaxUs
         << ',' << r.sampleAtMax << ',' << r.iterationsAtMax << ',' << r.twinsAtMax << ','
         << r.refactorsAtMax << ',' << r.maxIterations << ',' << r.firstWarmUs << ','
-        << r.firstWarmIterations << ',' << r.nonOptimal << "\n";
+        << r.firstWarmIterations << ',' << r.nonOptimal << ',' << r.answers.checked << ','
+        << r.answers.failing << ',' << r.answers.worstPrimal << ',';
+    if (!std::isnan(r.answers.worstObjectiveGap)) csv << r.answers.worstObjectiveGap;
+    csv << ',' << r.answers.worstSample << "\n";
     json << "    {\"plant\": \"" << r.plant << "\", \"solver\": \"" << r.solver << "\", \"n\": " << r.n << ", \"form\": \"" << r.form
          << "\", \"samples\": " << r.samples << ", \"replays\": " << r.replays
          << ", \"median_us\": " << r.medianUs << ", \"p99_us\": " << r.p99Us
@@ -120,7 +137,12 @@ void writeOutputs(const std::vector<CaseResult>& results) {
          << ", \"refactorizations_at_max\": " << r.refactorsAtMax
          << ", \"max_iterations\": " << r.maxIterations << ", \"first_warm_us\": " << r.firstWarmUs
          << ", \"first_warm_iterations\": " << r.firstWarmIterations
-         << ", \"non_optimal\": " << r.nonOptimal << "}" << (i + 1 < results.size() ? "," : "")
+         << ", \"non_optimal\": " << r.nonOptimal << ", \"answers_checked\": " << r.answers.checked
+         << ", \"answers_failing\": " << r.answers.failing
+         << ", \"worst_primal_infeasibility\": " << r.answers.worstPrimal << ", \"worst_objective_gap\": ";
+    if (std::isnan(r.answers.worstObjectiveGap)) json << "null";
+    else json << r.answers.worstObjectiveGap;
+    json << ", \"worst_answer_sample\": " << r.answers.worstSample << "}" << (i + 1 < results.size() ? "," : "")
          << "\n";
   }
   json << "  ]\n}\n";
@@ -131,6 +153,30 @@ void writeOutputs(const std::vector<CaseResult>& results) {
 }
 
 std::vector<CaseResult> gResults;
+// Each case's answers against the in-house simplex's of the same plant, n and form; warns on failures.
+void checkAllAnswers(std::vector<CaseResult>& results) {
+  for (CaseResult& r : results) {
+    app::ReplayCosts mine, inHouse;
+    mine.objective = r.objective;
+    mine.primalInfeasibility = r.primalInfeasibility;
+    bool haveInHouse = false;
+    for (const CaseResult& o : results)
+      if (o.solver == "simplex" && o.plant == r.plant && o.n == r.n && o.form == r.form && &o != &r) {
+        inHouse.objective = o.objective;
+        inHouse.primalInfeasibility = o.primalInfeasibility;
+        haveInHouse = true;
+      }
+    r.answers = app::checkAnswers(mine, haveInHouse ? &inHouse : nullptr);
+    if (r.answers.failing > 0)
+      std::printf("WARNING: %s n=%d %s %s: %d of %d answers fail the check (%d primal infeasible > %g, worst %.3g; "
+                  "%d objective off the in-house simplex's by > %g relative, worst %.3g; worst at sample %d): "
+                  "its times are those of wrong answers\n",
+                  r.plant.c_str(), r.n, r.form.c_str(), r.solver.c_str(), r.answers.failing, r.answers.checked,
+                  r.answers.primalFailing, app::kAnswerPrimalTolerance, r.answers.worstPrimal,
+                  r.answers.objectiveFailing, app::kAnswerObjectiveTolerance, r.answers.worstObjectiveGap,
+                  r.answers.worstSample);
+  }
+}
 
 // "arm" or a chain order; recorded once per process.
 const LpTrace& traceFor(const std::string& plant, int samples) {
@@ -209,6 +255,7 @@ int main(int argc, char** argv) {
       }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
+  checkAllAnswers(gResults);
   printTable(gResults, samples, replays);
   writeOutputs(gResults);
   return 0;

@@ -97,6 +97,8 @@ class ChainClosedLoop {
   int numCols() const { return controller_.trackingLp()->numCols(); }
   int numRows() const { return controller_.trackingLp()->numRows(); }
   const lp::Solver& solver() const { return controller_.trackingLp()->solver(); }
+  // The LP of the last sample (replayLoop's answer check).
+  const lp::Model& model() const { return controller_.trackingLp()->model(); }
   double maxTrackingErrorX1() const { return maxErrorX1_; }
 
   SampleCost sample() {
@@ -219,6 +221,7 @@ namespace {
 struct StudyRow {
   SolverSummary s;
   int numCols = 0, numRows = 0, nonOptimal = 0;
+  ReplayCosts costs;  // for the answer check against the in-house row of the same start
 };
 
 std::string ratioText(double r) {
@@ -243,7 +246,8 @@ int runRuntimeStudy(const RuntimeStudyOptions& options, ProgressBar* progress) {
 
   std::ostringstream csv;
   csv << "order,N,M,solver,warm,median_us,p99_us,max_us,mean_iterations,scenario,horizon,replays,"
-         "timed_samples,median_ratio,p99_ratio\n";
+         "timed_samples,median_ratio,p99_ratio,answers_checked,answers_failing,worst_primal_infeasibility,"
+         "worst_objective_gap\n";
   csv << std::setprecision(6);  // timings: 6 significant digits are far below their noise
   int failedConfigurations = 0;
   // The per-configuration lines go to the bar's stream (stderr on the command line, the caller's
@@ -270,10 +274,23 @@ int runRuntimeStudy(const RuntimeStudyOptions& options, ProgressBar* progress) {
     for (const StudyRow& r : rows) {
       const ReplaySummary& m = r.s.summary;
       const ReferenceRatios q = ratiosToFasterReference(m, r.s.warm, all);
+      const ReplayCosts* inHouse = nullptr;  // the in-house simplex's answers with the same start
+      for (const StudyRow& o : rows)
+        if (o.s.solver == "simplex" && o.s.warm == r.s.warm) inHouse = &o.costs;
+      const AnswerCheck a = checkAnswers(r.costs, inHouse);
       csv << order << ',' << r.numCols << ',' << r.numRows << ',' << r.s.solver << ',' << (r.s.warm ? 1 : 0)
           << ',' << m.medianUs << ',' << m.p99Us << ',' << m.maxUs << ',' << m.meanIterations << ','
           << options.scenario << ',' << horizon << ',' << m.replays << ',' << m.samples << ','
-          << ratioText(q.median) << ',' << ratioText(q.p99) << '\n';
+          << ratioText(q.median) << ',' << ratioText(q.p99) << ',' << a.checked << ',' << a.failing << ','
+          << a.worstPrimal << ',' << ratioText(a.worstObjectiveGap) << '\n';
+      if (a.failing > 0)
+        warn << "runtime-study: " << options.scenario << ", horizon " << horizon << ", order " << order
+             << ", solver " << r.s.solver << ", " << (r.s.warm ? "warm" : "cold") << ": " << a.failing << " of "
+             << a.checked << " answers fail the check (" << a.primalFailing << " primal infeasibility > "
+             << kAnswerPrimalTolerance << ", worst " << a.worstPrimal << "; " << a.objectiveFailing
+             << " objective off the in-house simplex's by > " << kAnswerObjectiveTolerance << " relative, worst "
+             << ratioText(a.worstObjectiveGap) << "; worst at sample " << a.worstSample
+             << "): its times are those of wrong answers\n";
       if (r.s.solver == "simplex" && !std::isnan(q.median))
         log << "runtime-study: " << options.scenario << " H " << horizon << " order " << order << " "
             << (r.s.warm ? "warm" : "cold") << ": simplex / faster of GLPK and CLP: median " << ratioText(q.median)
@@ -308,6 +325,8 @@ int runRuntimeStudy(const RuntimeStudyOptions& options, ProgressBar* progress) {
           row.numCols = c.numCols;
           row.numRows = c.numRows;
           row.nonOptimal = c.nonOptimal;
+          row.costs.objective = c.objective;
+          row.costs.primalInfeasibility = c.primalInfeasibility;
           measured(n, horizon, row);
           rows.push_back(row);
         }

@@ -3,7 +3,8 @@
 // (basis kept across samples) and cold (fresh problem every sample, as the report did).
 // Writes OUT_DIR/runtime_study.csv with columns
 //   order, N, M, solver, warm, median_us, p99_us, max_us, mean_iterations, scenario, horizon,
-//   replays, timed_samples, median_ratio, p99_ratio
+//   replays, timed_samples, median_ratio, p99_ratio, answers_checked, answers_failing,
+//   worst_primal_infeasibility, worst_objective_gap
 //
 // --scenario NAME (default chain) and --horizons LIST (default 1) (issue 10): for the chain at
 // horizon 1 each solver runs its own closed loop as before (the one-step LP; every solver applies
@@ -28,6 +29,14 @@
 // the row's median_us (p99_us) over the smallest median_us (p99_us) of GLPK and CLP with the same
 // start in the same (scenario, horizon, order) (app::ratiosToFasterReference; empty when neither
 // was run). glibc's allocator is set for a long-running process first (app::setAllocatorForTiming).
+// The answer check (issue 20; app/studies/TraceReplay.h, untimed, first replay, samples 1..S):
+// answers_checked = samples that ended optimal, answers_failing = those whose returned x is
+// primal infeasible beyond app::kAnswerPrimalTolerance (scaled, violation / (1 + |bound|)) or
+// whose objective differs from the in-house simplex's on the same sample and start by more than
+// app::kAnswerObjectiveTolerance relative; worst_primal_infeasibility = the largest scaled
+// violation; worst_objective_gap = the signed (J − J_simplex) / (1 + |J_simplex|) of the largest
+// magnitude (empty when the simplex was not run). A configuration with failing answers gets a
+// warning line on stderr (its times are of wrong answers); the exit status does not change.
 #pragma once
 
 #include <string>

@@ -4,6 +4,7 @@
 #include <malloc.h>
 #endif
 
+#include <cmath>
 #include <memory>
 #include <numeric>
 #include <stdexcept>
@@ -55,6 +56,71 @@ ReplaySummary summarizeReplay(const ReplayCosts& c) {
   s.meanIterations =
       std::accumulate(c.iterations.begin(), c.iterations.end(), 0.0) / static_cast<double>(c.iterations.size());
   return s;
+}
+
+AnswerFigures measureAnswer(const lp::Model& m, const lp::Solver& solver, std::vector<double>* xp,
+                            std::vector<double>* axp) {
+  std::vector<double>& x = *xp;
+  std::vector<double>& ax = *axp;
+  const int n = m.numCols(), rows = m.numRows();
+  x.resize(n);
+  ax.assign(rows, 0.0);
+  AnswerFigures a;
+  a.objective = m.objectiveOffset;
+  auto violation = [](double v, double lower, double upper) {
+    const double l = lp::solverBound(lower), u = lp::solverBound(upper);
+    if (v < l) return (l - v) / (1.0 + std::abs(l));
+    if (v > u) return (v - u) / (1.0 + std::abs(u));
+    return std::isnan(v) ? std::numeric_limits<double>::infinity() : 0.0;
+  };
+  for (int j = 0; j < n; ++j) {
+    x[j] = solver.primalValue(j);
+    a.objective += m.cost[j] * x[j];
+    a.primalInfeasibility = std::max(a.primalInfeasibility, violation(x[j], m.colLower[j], m.colUpper[j]));
+    for (int p = m.A.colStart[j]; p < m.A.colStart[j + 1]; ++p) ax[m.A.rowIndex[p]] += m.A.value[p] * x[j];
+  }
+  for (int i = 0; i < rows; ++i)
+    a.primalInfeasibility = std::max(a.primalInfeasibility, violation(ax[i], m.rowLower[i], m.rowUpper[i]));
+  if (std::isnan(a.objective)) a.primalInfeasibility = std::numeric_limits<double>::infinity();
+  return a;
+}
+
+AnswerCheck checkAnswers(const ReplayCosts& c, const ReplayCosts* reference) {
+  AnswerCheck out;
+  if (reference == &c) reference = nullptr;
+  if (reference != nullptr && reference->objective.size() != c.objective.size())
+    throw std::invalid_argument("checkAnswers: the reference covers " + std::to_string(reference->objective.size()) +
+                                " samples, the answers " + std::to_string(c.objective.size()));
+  double worstFailure = -1.0;  // in units of the tolerances, for worstSample
+  for (std::size_t i = 0; i < c.objective.size(); ++i) {
+    if (std::isnan(c.primalInfeasibility[i])) continue;  // no answer (the sample did not end optimal)
+    ++out.checked;
+    const double primal = c.primalInfeasibility[i];
+    out.worstPrimal = std::max(out.worstPrimal, primal);
+    double gap = 0.0;
+    bool compared = false;
+    if (reference != nullptr && !std::isnan(reference->objective[i]) &&
+        reference->primalInfeasibility[i] <= kAnswerPrimalTolerance) {
+      const double jRef = reference->objective[i];
+      gap = (c.objective[i] - jRef) / (1.0 + std::abs(jRef));
+      compared = true;
+      if (std::isnan(out.worstObjectiveGap) || !(std::abs(gap) <= std::abs(out.worstObjectiveGap)))
+        out.worstObjectiveGap = gap;
+    }
+    const bool primalFails = !(primal <= kAnswerPrimalTolerance);
+    const bool objectiveFails = compared && !(std::abs(gap) <= kAnswerObjectiveTolerance);
+    out.primalFailing += primalFails;
+    out.objectiveFailing += objectiveFails;
+    if (primalFails || objectiveFails) {
+      ++out.failing;
+      const double size = std::max(primal / kAnswerPrimalTolerance, std::abs(gap) / kAnswerObjectiveTolerance);
+      if (!(size <= worstFailure)) {
+        worstFailure = size;
+        out.worstSample = static_cast<int>(i) + 1;
+      }
+    }
+  }
+  return out;
 }
 
 bool isReferenceSolver(const std::string& solver) { return solver == "glpk" || solver == "clp"; }

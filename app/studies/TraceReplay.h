@@ -8,6 +8,18 @@
 // 1..S, and the in-house simplex is compared with the faster of GLPK and CLP per statistic.
 // Timer: the solver's solve call only (warm); cold adds the reload of the model (the report's
 // per-sample cost). The LP's in-place data update is timed apart (updateUs), never in solveUs.
+//
+// Answer check (issue 20: a peer's time counts only if its answer is right). After each timed
+// call of the first replay, untimed, an LP object that exposes model() (the LP it just solved)
+// has its returned x read through solver().primalValue and measured against that model
+// (app::measureAnswer: cᵀx + offset, and the primal infeasibility scaled as lp::checkKkt's,
+// violation / (1 + |bound|), rows from A x); app::checkAnswers then counts the samples whose
+// answer is infeasible or whose objective differs from the in-house simplex's. Why the objective
+// and not lp::checkKkt: the timed path is solveInPlace, which returns no duals, and a second
+// solve() to get them would change the solver's state (and its statistics) between samples. Why
+// the objective is needed besides feasibility: chain-long's LP has costs of 1e9 (terminal
+// weights), so violations at a solver's own tolerance (1e-7 of columns of cost 1e9) move J by
+// O(100): CLP's "optimal" answers there were feasible to 1e-9 and 0.4 below the optimum.
 #pragma once
 
 #include <algorithm>
@@ -15,8 +27,11 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
+#include "lp/model/Model.h"
 #include "lp/simplex/Simplex.h"
 #include "lp/solver/Solver.h"
 
@@ -34,7 +49,29 @@ struct ReplayCosts {
   double callSeconds = 0.0;          // sum of the timed whole calls over all replays
   long allocations = 0;              // counted over the timed calls of all replays
   int nonOptimal = 0;                // samples 0..S of the first replay that did not end optimal
+  // First replay, untimed (see "Answer check" above; empty when the LP object has no model()):
+  // per sample, the returned x's cᵀx + offset and its scaled primal infeasibility; NaN for a
+  // sample that did not end optimal (no answer).
+  std::vector<double> objective, primalInfeasibility;
 };
+
+// One returned answer measured against the LP it answers (model units).
+struct AnswerFigures {
+  double objective = 0.0;            // cᵀx + objectiveOffset of the returned x
+  double primalInfeasibility = 0.0;  // max over columns and rows of violation / (1 + |bound|)
+};
+// Reads x from solver.primalValue(j), j < model.numCols(), into *x and A x into *ax (scratch,
+// resized; allocation only when they grow), bounds as the solvers read them (lp::solverBound).
+// Cost O(nnz(A) + m + n) plus n virtual calls. Not for a timed region.
+AnswerFigures measureAnswer(const lp::Model& model, const lp::Solver& solver, std::vector<double>* x,
+                            std::vector<double>* ax);
+
+namespace detail {
+template <class T, class = void>
+struct HasModel : std::false_type {};
+template <class T>
+struct HasModel<T, std::void_t<decltype(std::declval<const T&>().model())>> : std::true_type {};
+}  // namespace detail
 
 // One sample's outcome as the replay loop records it.
 struct SampleCost {
@@ -62,6 +99,12 @@ ReplayCosts replayLoop(int S, int replays, MakeLp makeLp, Prepare prepare, Solve
   c.iterations.assign(S, 0);
   c.twinExchanges.assign(S, 0);
   c.refactorizations.assign(S, 0);
+  constexpr bool checked = detail::HasModel<std::decay_t<decltype(*makeLp())>>::value;
+  if (checked) {
+    c.objective.assign(S, std::numeric_limits<double>::quiet_NaN());
+    c.primalInfeasibility.assign(S, std::numeric_limits<double>::quiet_NaN());
+  }
+  std::vector<double> x, ax;  // measureAnswer's scratch
   for (int r = 0; r < replays; ++r) {
     auto lpm = makeLp();
     prepare(*lpm, 0);
@@ -92,6 +135,13 @@ ReplayCosts replayLoop(int S, int replays, MakeLp makeLp, Prepare prepare, Solve
         c.rawUpdateUs[i] = s.updateUs;
         c.rawCallUs[i] = call * 1e6;
         if (s.status != lp::Status::kOptimal) ++c.nonOptimal;
+        if constexpr (checked) {  // untimed, after the statistics above were read
+          if (s.status == lp::Status::kOptimal) {
+            const AnswerFigures a = measureAnswer(lpm->model(), lpm->solver(), &x, &ax);
+            c.objective[i] = a.objective;
+            c.primalInfeasibility[i] = a.primalInfeasibility;
+          }
+        }
       }
     }
   }
@@ -118,6 +168,32 @@ struct ReplaySummary {
 };
 // Throws std::invalid_argument when c has no timed sample.
 ReplaySummary summarizeReplay(const ReplayCosts& c);
+
+// The tolerances of app::checkAnswers. Primal: 1e-6 scaled, ten times the loosest feasibility
+// tolerance of the three solvers (GLPK's tol_bnd and CLP's primal tolerance, 1e-7; the in-house
+// simplex 1e-9), so an answer beyond it is outside every solver's own tolerance. Objective:
+// |J − J_ref| / (1 + |J_ref|) <= 1e-6, where J_ref is the in-house simplex's objective on the same
+// sample (the three solvers' optima agree to ~1e-9 on the well-scaled cases).
+inline constexpr double kAnswerPrimalTolerance = 1e-6;
+inline constexpr double kAnswerObjectiveTolerance = 1e-6;
+
+// Per solver: how many of its answers (samples 1..S of the first replay) fail the check.
+struct AnswerCheck {
+  int checked = 0;             // samples with an answer (ended optimal); 0 without model()
+  int failing = 0;             // of those: primal or objective check failed
+  int primalFailing = 0;       // primal infeasibility > kAnswerPrimalTolerance
+  int objectiveFailing = 0;    // objective gap beyond kAnswerObjectiveTolerance
+  double worstPrimal = 0.0;    // largest scaled primal infeasibility (0 when none checked)
+  // Signed (J − J_ref) / (1 + |J_ref|) of the largest magnitude (negative: below the in-house
+  // objective); NaN without a reference (or no sample both answered).
+  double worstObjectiveGap = std::numeric_limits<double>::quiet_NaN();
+  int worstSample = 0;         // sample k (1..S) of the worst failure (0: none failed)
+};
+// c's answers against the primal tolerance and, when reference (the in-house simplex's costs of
+// the same trace and start) is given and not c itself, against its objective on each sample that
+// both answered with reference's answer itself primal feasible. Throws std::invalid_argument when
+// reference covers another number of samples.
+AnswerCheck checkAnswers(const ReplayCosts& c, const ReplayCosts* reference);
 
 // The reference solvers of the ratios: GLPK and CLP ("glpk", "clp").
 bool isReferenceSolver(const std::string& solver);

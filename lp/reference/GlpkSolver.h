@@ -15,7 +15,11 @@
 //
 // Tolerances: SolverOptions' primal/dual tolerances go to tol_bnd/tol_dj (GLPK applies them relative
 // to the bound/cost magnitude on its scaled problem). The model is scaled once at load
-// (glp_scale_prob with GLP_SF_AUTO). Output is silenced (msg_lev = GLP_MSG_OFF) unless verbose.
+// (glp_scale_prob with GLP_SF_AUTO). After an optimum the answer is checked on the unscaled model
+// (O(nnz), inside the solve: part of GLPK's timed cost); beyond tol_bnd it is re-solved unscaled
+// from that basis and the problem stays unscaled until the next load (GlpkSolver.cpp,
+// unscaledCleanUp; Result::message says so). Output is
+// silenced (msg_lev = GLP_MSG_OFF) unless verbose.
 //
 // Basis mapping: GLP_BS <-> kBasic, GLP_NL <-> kAtLower, GLP_NU <-> kAtUpper, GLP_NF <-> kAtZero,
 // GLP_NS <-> kFixed. For rows, kAtLower means the row activity (A x)_i sits at rowLower_i (GLPK's

@@ -335,7 +335,7 @@ TEST(CliRuntimeStudy, WritesTheDocumentedCsv) {
   for (const auto& c : rows[0]) header += (header.empty() ? "" : ",") + c;
   EXPECT_EQ(header,
             "order,N,M,solver,warm,median_us,p99_us,max_us,mean_iterations,scenario,horizon,replays,timed_samples,"
-            "median_ratio,p99_ratio");
+            "median_ratio,p99_ratio,answers_checked,answers_failing,worst_primal_infeasibility,worst_objective_gap");
   EXPECT_EQ(rows.size(), 1u + 2 * 2 * 2);  // orders × solvers × {warm, cold}
   for (std::size_t k = 1; k < rows.size(); ++k) {
     EXPECT_EQ(rows[k][9], "chain");

@@ -21,6 +21,7 @@ std::vector<std::string> splitCsv(const std::string& line) {
   std::vector<std::string> out;
   std::stringstream ss(line);
   for (std::string f; std::getline(ss, f, ',');) out.push_back(f);
+  if (!line.empty() && line.back() == ',') out.push_back("");  // an empty last field (worst_objective_gap)
   return out;
 }
 
@@ -46,12 +47,12 @@ TEST(RuntimeStudy, WritesOneRowPerOrderSolverAndStart) {
   std::getline(f, line);
   EXPECT_EQ(line,
             "order,N,M,solver,warm,median_us,p99_us,max_us,mean_iterations,scenario,horizon,replays,timed_samples,"
-            "median_ratio,p99_ratio");
+            "median_ratio,p99_ratio,answers_checked,answers_failing,worst_primal_infeasibility,worst_objective_gap");
   int rows = 0, coldSlower = 0;
   double warmMedian = 0.0;
   while (std::getline(f, line)) {
     const auto c = splitCsv(line);
-    ASSERT_EQ(c.size(), 15u) << line;
+    ASSERT_EQ(c.size(), 19u) << line;
     EXPECT_EQ(c[11], "3") << line;   // default --replays
     EXPECT_EQ(c[12], "25") << line;  // samples 1..25
     EXPECT_EQ(c[9], "chain") << line;

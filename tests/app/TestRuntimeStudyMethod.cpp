@@ -21,6 +21,7 @@
 #include "app/run/Recorder.h"
 #include "app/studies/RuntimeStudy.h"
 #include "app/studies/TraceReplay.h"
+#include "lp/model/Model.h"
 #include "lp/solver/Solver.h"
 
 namespace {
@@ -69,6 +70,123 @@ TEST(TraceReplay, ReplayLoopTakesThePerSampleMinimumOfSamplesAfterTheFirst) {
   EXPECT_EQ(m.medianUs, 2.0);
   EXPECT_EQ(m.maxUs, 8.0);
   EXPECT_EQ(m.meanIterations, 2.0);
+}
+
+// A solver whose answer is whatever the test sets (primalValue returns x): the answer check must
+// judge the returned x against the LP, whatever the solver says.
+class FixedAnswer final : public lp::Solver {
+ public:
+  std::vector<double> x;
+  std::string name() const override { return "fixed"; }
+  void load(const lp::Model&) override {}
+  void setOptions(const lp::SolverOptions&) override {}
+  void setRowBounds(int, double, double) override {}
+  void setColBounds(int, double, double) override {}
+  void setCost(int, double) override {}
+  void setCoefficient(int, int, double) override {}
+  void setBasis(const lp::Basis&) override {}
+  lp::Result solve() override { return {}; }
+  lp::Status solveInPlace(double*, int*) override { return lp::Status::kOptimal; }
+  double primalValue(int col) const override { return x[col]; }
+};
+
+// min x0 + 2 x1  s.t.  x0 + x1 >= 1,  0 <= x <= 10: the optimum is x = (1, 0), J = 1 (+ offset 0.5).
+lp::Model smallLp() {
+  lp::Model m;
+  m.addRow(1.0, lp::kInf);
+  m.addColumn(1.0, 0.0, 10.0, {0}, {1.0});
+  m.addColumn(2.0, 0.0, 10.0, {0}, {1.0});
+  m.objectiveOffset = 0.5;
+  return m;
+}
+
+struct AnswerLp {
+  lp::Model m = smallLp();
+  FixedAnswer s;
+  int numCols() const { return 2; }
+  int numRows() const { return 1; }
+  const lp::Model& model() const { return m; }
+  const lp::Solver& solver() const { return s; }
+};
+
+TEST(AnswerCheck, FlagsWrongAnswersAndPassesRightOnes) {
+  // The in-house answer of the LP (the real simplex): feasible, J = 1.5.
+  lp::Model m = smallLp();
+  auto simplex = lp::makeSolver("simplex");
+  simplex->load(m);
+  double objective = 0.0;
+  int iterations = 0;
+  ASSERT_EQ(simplex->solveInPlace(&objective, &iterations), lp::Status::kOptimal);
+  std::vector<double> x, ax;
+  const app::AnswerFigures right = app::measureAnswer(m, *simplex, &x, &ax);
+  EXPECT_NEAR(right.objective, 1.5, 1e-12);
+  EXPECT_EQ(right.primalInfeasibility, 0.0);
+
+  // Samples 1..6 answered by FixedAnswer: right, right within the tolerances, infeasible (row),
+  // infeasible (column), feasible but not optimal, no answer (not optimal).
+  const std::vector<std::vector<double>> answers{
+      {1, 0}, {1, 0}, {1, 1e-9}, {0.4, 0.4}, {1, -1e-3}, {0, 1}, {1, 0}};
+  const app::ReplayCosts c = app::replayLoop(
+      6, 1, [] { return std::make_unique<AnswerLp>(); }, [](AnswerLp&, int) {},
+      [&](AnswerLp& lpm, int k) {
+        lpm.s.x = answers[k];
+        app::SampleCost sc;
+        sc.status = k == 6 ? lp::Status::kIterationLimit : lp::Status::kOptimal;
+        return sc;
+      });
+  ASSERT_EQ(c.objective.size(), 6u);
+  EXPECT_NEAR(c.objective[0], 1.5, 1e-15);
+  EXPECT_NEAR(c.primalInfeasibility[2], 0.2 / 2.0, 1e-15);  // (1 - 0.8) / (1 + |1|)
+  EXPECT_NEAR(c.primalInfeasibility[3], 1e-3 / 1.0, 1e-15);  // column below 0: 1e-3 / (1 + 0)
+  EXPECT_TRUE(std::isnan(c.objective[5]));                  // no answer to check
+
+  app::ReplayCosts reference;  // the in-house answer on every sample
+  reference.objective.assign(6, right.objective);
+  reference.primalInfeasibility.assign(6, right.primalInfeasibility);
+  const app::AnswerCheck a = app::checkAnswers(c, &reference);
+  EXPECT_EQ(a.checked, 5);
+  EXPECT_EQ(a.primalFailing, 2);    // samples 3 and 4
+  EXPECT_EQ(a.objectiveFailing, 3);  // samples 3 (J = 1.7), 4 (1.498: below, infeasible), 5 (2.5)
+  EXPECT_EQ(a.failing, 3);
+  EXPECT_NEAR(a.worstPrimal, 0.1, 1e-15);
+  EXPECT_NEAR(a.worstObjectiveGap, (2.5 - 1.5) / 2.5, 1e-15);
+  EXPECT_EQ(a.worstSample, 5);  // the largest in units of the tolerances: gap 0.4 / 1e-6
+
+  // The reference itself, and the right answers alone, pass.
+  const app::AnswerCheck self = app::checkAnswers(reference, &reference);
+  EXPECT_EQ(self.failing, 0);
+  EXPECT_TRUE(std::isnan(self.worstObjectiveGap));  // no other reference
+  app::ReplayCosts rightOnly;
+  rightOnly.objective.assign(c.objective.begin(), c.objective.begin() + 2);
+  rightOnly.primalInfeasibility.assign(c.primalInfeasibility.begin(), c.primalInfeasibility.begin() + 2);
+  reference.objective.resize(2);
+  reference.primalInfeasibility.resize(2);
+  const app::AnswerCheck ok = app::checkAnswers(rightOnly, &reference);
+  EXPECT_EQ(ok.checked, 2);
+  EXPECT_EQ(ok.failing, 0);
+  EXPECT_LE(std::abs(ok.worstObjectiveGap), 1e-9);
+  EXPECT_THROW(app::checkAnswers(c, &reference), std::invalid_argument);  // 6 samples against 2
+}
+
+// Issue 20: on chain-long H = 20 GLPK declared optima on its scaled problem that violated the
+// model by up to 266 (relative) at every sample; the adapter now re-solves those unscaled
+// (lp/reference/GlpkSolver.h). Its answers must be feasible on the model (their objective may
+// still sit below the optimum by the tolerance times the terminal costs of 1e9: not asserted).
+TEST(AnswerCheck, GlpkAnswersOnChainLongAreFeasible) {
+  app::RuntimeStudyOptions o;
+  o.scenario = "chain-long";
+  o.samples = 12;
+  o.dt = 1e-3;
+  o.umaxGiven = false;
+  const app::HorizonTrace trace = app::recordStudyTrace(o, 0, 20, {});
+  const app::ReplayCosts inHouse = app::replayHorizonTrace(trace, "simplex", true, 1);
+  const app::ReplayCosts glpk = app::replayHorizonTrace(trace, "glpk", true, 1);
+  const app::AnswerCheck self = app::checkAnswers(inHouse, nullptr);
+  EXPECT_EQ(self.checked, 12);
+  EXPECT_EQ(self.failing, 0);
+  const app::AnswerCheck a = app::checkAnswers(glpk, &inHouse);
+  EXPECT_EQ(a.checked, 12);
+  EXPECT_EQ(a.primalFailing, 0) << "worst " << a.worstPrimal << " at sample " << a.worstSample;
 }
 
 TEST(TraceReplay, RatiosAreToTheFasterReferencePerStatisticAndStart) {
@@ -141,7 +259,8 @@ TEST(RuntimeStudyMethod, StudyAndBenchReplayTheSameLpsOverTheSameSamples) {
   const std::vector<std::string> header = splitCsv(line);
   std::map<std::string, int> col;
   for (std::size_t i = 0; i < header.size(); ++i) col[header[i]] = static_cast<int>(i);
-  for (const char* name : {"replays", "timed_samples", "median_ratio", "p99_ratio"})
+  for (const char* name : {"replays", "timed_samples", "median_ratio", "p99_ratio", "answers_checked",
+                           "answers_failing", "worst_primal_infeasibility", "worst_objective_gap"})
     ASSERT_TRUE(col.count(name)) << name;
   std::vector<std::vector<std::string>> rows;
   while (std::getline(f, line)) rows.push_back(splitCsv(line));
@@ -151,6 +270,13 @@ TEST(RuntimeStudyMethod, StudyAndBenchReplayTheSameLpsOverTheSameSamples) {
     ASSERT_EQ(r.size(), header.size()) << line;
     EXPECT_EQ(r[col["replays"]], "2");
     EXPECT_EQ(r[col["timed_samples"]], "40");
+    // Every answer checked and right on this well-scaled LP (the simplex's gap column: empty for
+    // itself, as for a configuration without it).
+    EXPECT_EQ(r[col["answers_checked"]], "40") << r[col["solver"]];
+    EXPECT_EQ(r[col["answers_failing"]], "0") << r[col["solver"]];
+    EXPECT_LE(number(r, "worst_primal_infeasibility"), app::kAnswerPrimalTolerance);
+    if (r[col["solver"]] == "simplex") EXPECT_EQ(r[col["worst_objective_gap"]], "");
+    else EXPECT_LE(std::abs(number(r, "worst_objective_gap")), app::kAnswerObjectiveTolerance);
     if (r[col["warm"]] == "1") {  // the same LPs and samples: the same mean pivots as the bench's path
       EXPECT_NEAR(number(r, "mean_iterations"), bench[r[col["solver"]]].meanIterations, 1e-5) << r[col["solver"]];
     }
