@@ -251,7 +251,10 @@ void writeOutputs() {
          << ", \"final_error\": " << r.finalError << ", \"answers_checked\": " << a.checked
          << ", \"answers_failing\": " << a.failing << ", \"answers_primal_failing\": " << a.primalFailing
          << ", \"answers_objective_failing\": " << a.objectiveFailing
-         << ", \"worst_primal_infeasibility\": " << a.worstPrimal << ", \"worst_objective_gap\": ";
+         << ", \"worst_primal_infeasibility\": ";
+    if (std::isfinite(a.worstPrimal)) json << a.worstPrimal;
+    else json << "null";  // a NaN in the answer
+    json << ", \"worst_objective_gap\": ";
     if (std::isnan(a.worstObjectiveGap)) json << "null";
     else json << a.worstObjectiveGap;
     json << ", \"worst_answer_sample\": " << a.worstSample << "}" << (i + 1 < gResults.size() ? "," : "")

@@ -139,7 +139,10 @@ void writeOutputs(const std::vector<CaseResult>& results) {
          << ", \"first_warm_iterations\": " << r.firstWarmIterations
          << ", \"non_optimal\": " << r.nonOptimal << ", \"answers_checked\": " << r.answers.checked
          << ", \"answers_failing\": " << r.answers.failing
-         << ", \"worst_primal_infeasibility\": " << r.answers.worstPrimal << ", \"worst_objective_gap\": ";
+         << ", \"worst_primal_infeasibility\": ";
+    if (std::isfinite(r.answers.worstPrimal)) json << r.answers.worstPrimal;
+    else json << "null";  // a NaN in the answer
+    json << ", \"worst_objective_gap\": ";
     if (std::isnan(r.answers.worstObjectiveGap)) json << "null";
     else json << r.answers.worstObjectiveGap;
     json << ", \"worst_answer_sample\": " << r.answers.worstSample << "}" << (i + 1 < results.size() ? "," : "")
