@@ -35,6 +35,12 @@
 //
 // Signs: rowDual = dualRowSolution() (y), reducedCost = reducedCost() (d = c − Aᵀy), minimisation.
 // If lpctl was built without reference solvers, the constructor throws std::invalid_argument.
+// Issue 20, chain-long H = 20 (answers checked by app::checkAnswers; no setting changed): warm CLP
+// answers are feasible (worst 3.7e-7 relative) but J is below the in-house optimum beyond 1e-6 on
+// 634 of 6,283 samples (worst −1.34: violations at the tolerance of columns with costs of 1e9).
+// Tried through temporary hooks (failing of 1,000 samples): scaling 0: 1,000 (−0.071); scaling 1:
+// 1,000; tolerances 1e-11: 30 (−0.014); perturbation off (102): 82, as the default; primal
+// every solve: over 100 s. The other default cases of bench_horizon: no failing answer.
 #pragma once
 
 #include <memory>

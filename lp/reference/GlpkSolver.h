@@ -21,6 +21,22 @@
 // unscaledCleanUp; Result::message says so). Output is
 // silenced (msg_lev = GLP_MSG_OFF) unless verbose.
 //
+// Measured on chain-long H = 20 (issue 20; bench_horizon, answers checked by app::checkAnswers,
+// app/studies/TraceReplay.h; 1,000 samples, 1 replay, loaded machine, unless said): with scaling
+// (GLP_SF_AUTO, tol 1e-9) GLPK's "optimal" answers violated the model at every sample (6,283 of
+// 6,283; up to 266 relative); with the clean-up: 0 primal failures (worst 1.2e-8), but J still
+// below the in-house optimum beyond 1e-6 relative on 5,255 of 6,282 (worst −0.106: violations at
+// tol_bnd of columns whose costs are 1e9, the terminal weights), 1 sample not optimal, warm
+// median / p99 / max 25.2 / 64.5 / 4,782 µs → 23.6 / 219 / 275,683 µs (6,283 samples, 3 replays),
+// 0.41 → 4.36 pivots a sample; cold samples clean up every time (runtime-study, 300 samples:
+// p99 13.5 s, 40 not optimal). Other settings, tried through temporary hooks and not kept (counts
+// of failing samples of 1,000): unscaled from the load, tol 1e-9: 1,000 (objective only, −0.071),
+// p99 4 ms; unscaled, tol 1e-7 (GLPK's default): 1,000 (+2.4); unscaled 1e-10: 67; 1e-11: 321;
+// 1e-12: 59 and 1 not optimal, max 148 ms; scaled, tol 1e-7: 1,000 (primal, up to 2.7e4);
+// GLP_SF_GM only: 998 (primal 470); GLP_SF_EQ only: 1,000 (objective −0.071); primal simplex
+// every solve: over 100 s for 1,000 samples. No setting gives right answers on every sample; the
+// other five default cases of bench_horizon have no failing answer with any adapter.
+//
 // Basis mapping: GLP_BS <-> kBasic, GLP_NL <-> kAtLower, GLP_NU <-> kAtUpper, GLP_NF <-> kAtZero,
 // GLP_NS <-> kFixed. For rows, kAtLower means the row activity (A x)_i sits at rowLower_i (GLPK's
 // auxiliary variable r = A x). A status that does not fit the bounds (e.g. kAtUpper on a variable
