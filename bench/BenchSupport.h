@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "app/studies/TraceReplay.h"
 
 namespace bench {
 
@@ -55,6 +58,34 @@ inline void writeAtomically(const std::filesystem::path& path, const std::string
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) std::cerr << program << ": cannot rename " << tmp << "\n";
+}
+
+// Each result's answers (objective and primal infeasibility per sample) checked against the
+// in-house simplex's result of the same case (sameCase(a, b)); prints one warning naming the case
+// (label(r)) for every result with failing answers. Result: solver, objective,
+// primalInfeasibility, answers (app::AnswerCheck).
+template <class Result, class SameCase, class Label>
+void checkAnswersAgainstInHouse(std::vector<Result>& results, SameCase sameCase, Label label) {
+  for (Result& r : results) {
+    app::ReplayCosts mine, inHouse;
+    mine.objective = r.objective;
+    mine.primalInfeasibility = r.primalInfeasibility;
+    bool haveInHouse = false;
+    for (const Result& o : results)
+      if (o.solver == "simplex" && sameCase(o, r) && &o != &r) {
+        inHouse.objective = o.objective;
+        inHouse.primalInfeasibility = o.primalInfeasibility;
+        haveInHouse = true;
+      }
+    r.answers = app::checkAnswers(mine, haveInHouse ? &inHouse : nullptr);
+    if (r.answers.failing > 0)
+      std::printf("WARNING: %s: %d of %d answers fail the check (%d primal infeasible > %g, worst %.3g; "
+                  "%d objective off the in-house simplex's by > %g relative, worst %.3g; worst at sample %d): "
+                  "its times are those of wrong answers\n",
+                  label(r).c_str(), r.answers.failing, r.answers.checked, r.answers.primalFailing,
+                  app::kAnswerPrimalTolerance, r.answers.worstPrimal, r.answers.objectiveFailing,
+                  app::kAnswerObjectiveTolerance, r.answers.worstObjectiveGap, r.answers.worstSample);
+  }
 }
 
 }  // namespace bench

@@ -169,27 +169,14 @@ void horizonBenchmark(benchmark::State& state, std::string solver, std::string s
 
 // Each row's answers against the in-house simplex's of the same case; warns on failures.
 void checkAllAnswers() {
-  for (CaseResult& r : gResults) {
-    app::ReplayCosts mine, inHouse;
-    mine.objective = r.objective;
-    mine.primalInfeasibility = r.primalInfeasibility;
-    bool haveInHouse = false;
-    for (const CaseResult& o : gResults)
-      if (o.solver == "simplex" && o.scenario == r.scenario && o.horizon == r.horizon && &o != &r) {
-        inHouse.objective = o.objective;
-        inHouse.primalInfeasibility = o.primalInfeasibility;
-        haveInHouse = true;
-      }
-    r.answers = app::checkAnswers(mine, haveInHouse ? &inHouse : nullptr);
-    if (r.answers.failing > 0)
-      std::printf("WARNING: %s H=%d %s: %d of %d answers fail the check (%d primal infeasible > %g, worst %.3g; "
-                  "%d objective off the in-house simplex's by > %g relative, worst %.3g; worst at sample %d): "
-                  "its times are those of wrong answers\n",
-                  r.scenario.c_str(), r.horizon, r.solver.c_str(), r.answers.failing, r.answers.checked,
-                  r.answers.primalFailing, app::kAnswerPrimalTolerance, r.answers.worstPrimal,
-                  r.answers.objectiveFailing, app::kAnswerObjectiveTolerance, r.answers.worstObjectiveGap,
-                  r.answers.worstSample);
-  }
+  bench::checkAnswersAgainstInHouse(
+      gResults,
+      [](const CaseResult& a, const CaseResult& b) {
+        return a.scenario == b.scenario && a.horizon == b.horizon;
+      },
+      [](const CaseResult& r) {
+        return r.scenario + " H=" + std::to_string(r.horizon) + " " + r.solver;
+      });
 }
 
 void printTable() {

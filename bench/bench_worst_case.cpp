@@ -158,27 +158,14 @@ void writeOutputs(const std::vector<CaseResult>& results) {
 std::vector<CaseResult> gResults;
 // Each case's answers against the in-house simplex's of the same plant, n and form; warns on failures.
 void checkAllAnswers(std::vector<CaseResult>& results) {
-  for (CaseResult& r : results) {
-    app::ReplayCosts mine, inHouse;
-    mine.objective = r.objective;
-    mine.primalInfeasibility = r.primalInfeasibility;
-    bool haveInHouse = false;
-    for (const CaseResult& o : results)
-      if (o.solver == "simplex" && o.plant == r.plant && o.n == r.n && o.form == r.form && &o != &r) {
-        inHouse.objective = o.objective;
-        inHouse.primalInfeasibility = o.primalInfeasibility;
-        haveInHouse = true;
-      }
-    r.answers = app::checkAnswers(mine, haveInHouse ? &inHouse : nullptr);
-    if (r.answers.failing > 0)
-      std::printf("WARNING: %s n=%d %s %s: %d of %d answers fail the check (%d primal infeasible > %g, worst %.3g; "
-                  "%d objective off the in-house simplex's by > %g relative, worst %.3g; worst at sample %d): "
-                  "its times are those of wrong answers\n",
-                  r.plant.c_str(), r.n, r.form.c_str(), r.solver.c_str(), r.answers.failing, r.answers.checked,
-                  r.answers.primalFailing, app::kAnswerPrimalTolerance, r.answers.worstPrimal,
-                  r.answers.objectiveFailing, app::kAnswerObjectiveTolerance, r.answers.worstObjectiveGap,
-                  r.answers.worstSample);
-  }
+  bench::checkAnswersAgainstInHouse(
+      results,
+      [](const CaseResult& a, const CaseResult& b) {
+        return a.plant == b.plant && a.n == b.n && a.form == b.form;
+      },
+      [](const CaseResult& r) {
+        return r.plant + " n=" + std::to_string(r.n) + " " + r.form + " " + r.solver;
+      });
 }
 
 // "arm" or a chain order; recorded once per process.

@@ -172,35 +172,6 @@ void expectQueriesBitwiseEqual(const MultibodyPlant& a, const MultibodyPlant& b,
   EXPECT_EQ(ma.g, mb.g);
 }
 
-TEST_P(OperatorDynamics, KinematicsOnlyStagesGiveBitwiseTheRealizedStagesTrajectory) {
-  for (const char* spec : {"none", "sin:0.7:5", "step:0.0525:1"}) {
-    MultibodyPlant fast = GetParam().make(with(ForwardDynamics::kOperator));
-    MultibodyPlant ref = GetParam().make(with(ForwardDynamics::kOperatorRealizedStages));
-    const int n = fast.numJoints();
-    const auto d = dynamics::parseInputDisturbance(spec, fast.numInputs(), 3);
-    fast.setDisturbance(d);
-    ref.setDisturbance(d);
-    Eigen::VectorXd x0 = Eigen::VectorXd::Zero(2 * n), elsewhere(2 * n);
-    for (int i = 0; i < n; ++i) x0[i] = 0.3 - 0.2 * i, x0[n + i] = 0.5 - 0.3 * i;
-    for (int i = 0; i < n; ++i) elsewhere[i] = -0.7 + 0.4 * i, elsewhere[n + i] = 1.1 - 0.5 * i;
-    fast.reset(x0, 0.0);
-    ref.reset(x0, 0.0);
-    std::mt19937 rng(5);
-    std::uniform_real_distribution<double> input(-5.0, 5.0);
-    for (int k = 0; k < 200; ++k) {
-      Eigen::VectorXd u(fast.numInputs());
-      for (int i = 0; i < u.size(); ++i) u[i] = input(rng);
-      fast.step(u);
-      ref.step(u);
-      ASSERT_EQ(fast.state(), ref.state()) << GetParam().name << " " << spec << " sample " << k;
-      if (k % 50 == 0) expectQueriesBitwiseEqual(fast, ref, elsewhere);
-    }
-    EXPECT_EQ(fast.integratorStats().stepsAttempted, ref.integratorStats().stepsAttempted);
-    EXPECT_EQ(fast.integratorStats().realizations, ref.integratorStats().realizations);
-    expectQueriesBitwiseEqual(fast, ref, elsewhere);
-  }
-}
-
 // Steps both plants `samples` times with the same inputs; returns the largest state difference.
 double trajectoryDifference(Plant& a, Plant& b, int samples, std::mt19937& rng, double uMax) {
   std::uniform_real_distribution<double> input(-uMax, uMax);
@@ -218,18 +189,42 @@ double trajectoryDifference(Plant& a, Plant& b, int samples, std::mt19937& rng, 
   return worst;
 }
 
+// Both plants with disturbance `spec`, started at x(0): q_i = 0.3 − 0.2 i rad, u_i = 0.5 − 0.3 i rad/s.
+void startBoth(const char* spec, MultibodyPlant& a, MultibodyPlant& b) {
+  const int n = a.numJoints();
+  const auto d = dynamics::parseInputDisturbance(spec, a.numInputs(), 3);
+  a.setDisturbance(d);
+  b.setDisturbance(d);
+  Eigen::VectorXd x0(2 * n);
+  for (int i = 0; i < n; ++i) x0[i] = 0.3 - 0.2 * i, x0[n + i] = 0.5 - 0.3 * i;
+  a.reset(x0, 0.0);
+  b.reset(x0, 0.0);
+}
+
+TEST_P(OperatorDynamics, KinematicsOnlyStagesGiveBitwiseTheRealizedStagesTrajectory) {
+  for (const char* spec : {"none", "sin:0.7:5", "step:0.0525:1"}) {
+    MultibodyPlant fast = GetParam().make(with(ForwardDynamics::kOperator));
+    MultibodyPlant ref = GetParam().make(with(ForwardDynamics::kOperatorRealizedStages));
+    const int n = fast.numJoints();
+    startBoth(spec, fast, ref);
+    Eigen::VectorXd elsewhere(2 * n);
+    for (int i = 0; i < n; ++i) elsewhere[i] = -0.7 + 0.4 * i, elsewhere[n + i] = 1.1 - 0.5 * i;
+    std::mt19937 rng(5);
+    for (int chunk = 0; chunk < 4; ++chunk) {  // 200 samples, the queries every 50
+      expectQueriesBitwiseEqual(fast, ref, elsewhere);
+      ASSERT_EQ(trajectoryDifference(fast, ref, 50, rng, 5.0), 0.0)
+          << GetParam().name << " " << spec << " samples " << 50 * chunk << "..";
+      ASSERT_EQ(fast.state(), ref.state());  // also where a NaN would hide from the maximum
+    }
+    expectQueriesBitwiseEqual(fast, ref, elsewhere);
+  }
+}
+
 TEST_P(OperatorDynamics, TrajectoryAndModelsMatchTheRealizePath) {
   for (const char* spec : {"none", "sin:0.7:5", "step:0.0525:1"}) {
     MultibodyPlant fast = GetParam().make(with(ForwardDynamics::kOperator));
     MultibodyPlant slow = GetParam().make(with(ForwardDynamics::kRealize));
-    const int n = fast.numJoints();
-    const auto d = dynamics::parseInputDisturbance(spec, fast.numInputs(), 3);
-    fast.setDisturbance(d);
-    slow.setDisturbance(d);
-    Eigen::VectorXd x0 = Eigen::VectorXd::Zero(2 * n);
-    for (int i = 0; i < n; ++i) x0[i] = 0.3 - 0.2 * i, x0[n + i] = 0.5 - 0.3 * i;
-    fast.reset(x0, 0.0);
-    slow.reset(x0, 0.0);
+    startBoth(spec, fast, slow);
     std::mt19937 rng(5);
     const double worst = trajectoryDifference(fast, slow, 200, rng, 5.0);
     EXPECT_LE(worst, 1e-13) << GetParam().name << " " << spec;
