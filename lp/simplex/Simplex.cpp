@@ -138,9 +138,12 @@ void Simplex::setCost(int j, double c) {
   }
 }
 
-void Simplex::setCoefficient(int i, int j, double v) {
-  Impl& impl = *impl_;
-  detail::SimplexCore& s = impl.core;
+namespace {
+
+// setCoefficient's checks before the search: the entry's indices and the value (the messages
+// tests compare).
+void checkCoefficient(const Model& model, const detail::SimplexCore& s, int i, int j,
+                             double v) {
   const int m = s.lp.m, n = s.lp.n;
   if (i < 0 || i >= m || j < 0 || j >= n)
     throw std::invalid_argument("lp::Simplex::setCoefficient: entry (" + std::to_string(i) + ", " +
@@ -148,17 +151,30 @@ void Simplex::setCoefficient(int i, int j, double v) {
                                 std::to_string(m) + " x " + std::to_string(n) + " matrix");
   if (!std::isfinite(v))
     throw std::invalid_argument("lp::Simplex::setCoefficient: non-finite value for row " +
-                                impl.model.rowName(i) + ", column " + impl.model.colName(j));
-  const int p = impl.model.A.find(i, j);
+                                model.rowName(i) + ", column " + model.colName(j));
+}
+
+// The stored position of entry (i, j) (in range, checked): A.find, which throws when the entry is
+// not in the pattern.
+int findCoefficient(const Model& model, int i, int j) {
+  const int p = model.A.find(i, j);
   if (p < 0)
-    throw std::invalid_argument("lp::Simplex::setCoefficient: entry (" + impl.model.rowName(i) +
-                                ", " + impl.model.colName(j) +
+    throw std::invalid_argument("lp::Simplex::setCoefficient: entry (" + model.rowName(i) +
+                                ", " + model.colName(j) +
                                 ") is not in the loaded sparsity pattern (structure is fixed)");
-  impl.model.A.value[p] = v;
+  return p;
+}
+
+// Everything setCoefficient does once entry (i, j) is found at position p of A's storage (the
+// unscaled copy, ScaledLp's CSC and CSR values and the split twins share that index).
+inline void applyCoefficient(Model& model, detail::SimplexCore& s, detail::SplitTwins& twins,
+                             int i, int j, int p, double v) {
+  const int n = s.lp.n;
+  model.A.value[p] = v;
   const double scaled = v * s.lp.rowScale[i] * s.lp.colScale[j];
   const double delta = scaled - s.lp.aValue[p];
   s.lp.setEntry(p, scaled);
-  impl.twins.breakIfChanged(j, p);
+  twins.breakIfChanged(j, p);
   if (s.basis.isBasic(j) && s.factorValid && s.basis.isBasic(n + i) && s.workCost[n + i] == 0.0) {
     // Row i's logical is basic: the change is an exact row record in the factor (B'⁻¹ =
     // (I + δ e_q e_pᵀ) B⁻¹), and y = B⁻ᵀ c_B keeps its value (c_q = 0), so d does too.
@@ -171,6 +187,64 @@ void Simplex::setCoefficient(int i, int j, double v) {
     const double yi = s.basis.isBasic(n + i) ? 0.0 : s.basis.d[n + i] - s.workCost[n + i];
     s.basis.d[j] -= delta * yi;
     if (s.dualInfeasible(j)) s.basis.dualsMayBeInfeasible();
+  }
+}
+
+}  // namespace
+
+void Simplex::setCoefficient(int i, int j, double v) {
+  Impl& impl = *impl_;
+  checkCoefficient(impl.model, impl.core, i, j, v);
+  applyCoefficient(impl.model, impl.core, impl.twins, i, j, findCoefficient(impl.model, i, j), v);
+}
+
+// setCoefficient's sequence (applyCoefficient, spelled out on local data pointers, loaded once) without the virtual
+// call per entry and, when the position hint is right (O(1) check: the stored row index at p is
+// i and p lies in column j; row indices are unique within a column), without A.find's scan of
+// the column. The values written, their order, and the twin, factor and dual bookkeeping are
+// applyCoefficient's; the checks throw through the single setter's code (same messages).
+void Simplex::setCoefficients(int count, const int* rows, const int* cols, const int* positions,
+                              const double* values) {
+  detail::checkCoefficientsArguments("lp::Simplex::setCoefficients", count, rows, cols, values);
+  Impl& impl = *impl_;
+  detail::SimplexCore& s = impl.core;
+  const int m = s.lp.m, n = s.lp.n;
+  const int* colStart = impl.model.A.colStart.data();
+  const int* rowIndex = impl.model.A.rowIndex.data();
+  double* modelValue = impl.model.A.value.data();
+  const double* rowScale = s.lp.rowScale.data();
+  const double* colScale = s.lp.colScale.data();
+  double* aValue = s.lp.aValue.data();
+  double* arValue = s.lp.arValue.data();
+  const int* cscToCsr = s.lp.cscToCsr.data();
+  const int* basisPos = s.basis.basisPos.data();
+  const double* workCost = s.workCost.data();
+  double* d = s.basis.d.data();
+  for (int k = 0; k < count; ++k) {
+    const int i = rows[k], j = cols[k];
+    const double v = values[k];
+    if (i < 0 || i >= m || j < 0 || j >= n || !std::isfinite(v)) checkCoefficient(impl.model, s, i, j, v);
+    int p = positions ? positions[k] : -1;
+    if (!(p >= colStart[j] && p < colStart[j + 1] && rowIndex[p] == i))
+      p = findCoefficient(impl.model, i, j);
+    modelValue[p] = v;
+    const double scaled = v * rowScale[i] * colScale[j];
+    const double delta = scaled - aValue[p];
+    aValue[p] = scaled;  // ScaledLp::setEntry
+    arValue[cscToCsr[p]] = scaled;
+    impl.twins.breakIfChanged(j, p);
+    const int posJ = basisPos[j], posLogical = basisPos[n + i];
+    if (posJ >= 0 && s.factorValid && posLogical >= 0 && workCost[n + i] == 0.0) {
+      s.factor.addLogicalRowChange(posJ, posLogical, delta);
+    } else if (posJ >= 0) {
+      s.factorValid = false;
+      s.basis.duals = detail::DualKnowledge::kStale;
+    } else {
+      const double yi = posLogical >= 0 ? 0.0 : d[n + i] - workCost[n + i];
+      const double dj = d[j] - delta * yi;
+      d[j] = dj;
+      if (s.dualInfeasibleWith(j, dj)) s.basis.dualsMayBeInfeasible();
+    }
   }
 }
 

@@ -156,6 +156,10 @@ class Simplex final : public Solver {
   void setColBoundsRange(int first, int count, const double* lower, const double* upper) override;
   void setCost(int col, double cost) override;
   void setCoefficient(int row, int col, double value) override;
+  // Batched form (contract in lp/solver/Solver.h; Simplex.cpp): setCoefficient's work per entry
+  // in one loop, the column search skipped when the position hint checks out.
+  void setCoefficients(int count, const int* rows, const int* cols, const int* positions,
+                       const double* values) override;
   void setBasis(const Basis& basis) override;
   Result solve() override;
   Status solveInPlace(double* objective, int* iterations) override;

@@ -29,7 +29,23 @@ void checkBoundsRangeArguments(const char* where, int first, int count, const do
     throw std::invalid_argument(std::string(where) + ": lower and upper must point to " +
                                 std::to_string(count) + " entries each (got a null pointer)");
 }
+
+void checkCoefficientsArguments(const char* where, int count, const int* rows, const int* cols,
+                                const double* values) {
+  if (count < 0)
+    throw std::invalid_argument(std::string(where) + ": count " + std::to_string(count) +
+                                " is negative");
+  if (count > 0 && (rows == nullptr || cols == nullptr || values == nullptr))
+    throw std::invalid_argument(std::string(where) + ": rows, cols and values must point to " +
+                                std::to_string(count) + " entries each (got a null pointer)");
+}
 }  // namespace detail
+
+void Solver::setCoefficients(int count, const int* rows, const int* cols, const int* /*positions*/,
+                             const double* values) {
+  detail::checkCoefficientsArguments("lp::Solver::setCoefficients", count, rows, cols, values);
+  for (int k = 0; k < count; ++k) setCoefficient(rows[k], cols[k], values[k]);
+}
 
 void Solver::setRowBoundsRange(int first, int count, const double* lower, const double* upper) {
   detail::checkBoundsRangeArguments("lp::Solver::setRowBoundsRange", first, count, lower, upper);

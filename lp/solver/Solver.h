@@ -115,6 +115,17 @@ class Solver {
   // (compact) or 3n (standard) row bounds per control sample through this.
   virtual void setRowBoundsRange(int first, int count, const double* lower, const double* upper);
   virtual void setColBoundsRange(int first, int count, const double* lower, const double* upper);
+  // Batched coefficient changes: entry (rows[k], cols[k]) gets values[k] for k = 0 .. count − 1.
+  // positions (may be null) holds hints: positions[k] is the entry's index in the A storage
+  // (SparseMatrix::rowIndex / value) of the model last passed to load(). A solver may use a hint
+  // in place of searching the column but must check it; a wrong hint costs the search, never a
+  // wrong entry. Contract: exactly the effect, and the errors, of calling
+  // setCoefficient(rows[k], cols[k], values[k]) for k = 0, 1, … in order (the entries before a
+  // throwing one keep their new values). count = 0 does nothing; count < 0, or a null rows, cols
+  // or values with count > 0, throws std::invalid_argument. The default loops over
+  // setCoefficient. The tracking LP sends each sample's changed coefficients through this.
+  virtual void setCoefficients(int count, const int* rows, const int* cols, const int* positions,
+                               const double* values);
 
   // Warm start: replaces the held basis. An empty Basis means "cold start" (slack basis).
   virtual void setBasis(const Basis& basis) = 0;
@@ -158,6 +169,10 @@ namespace detail {
 // std::invalid_argument (prefixed by where) for count < 0 or a null array with count > 0.
 void checkBoundsRangeArguments(const char* where, int first, int count, const double* lower,
                                const double* upper);
+// Shared by the setCoefficients implementations: throws std::invalid_argument (prefixed by where)
+// for count < 0 or a null rows, cols or values with count > 0.
+void checkCoefficientsArguments(const char* where, int count, const int* rows, const int* cols,
+                                const double* values);
 }  // namespace detail
 
 }  // namespace lp

@@ -176,6 +176,27 @@ struct HorizonLp::Impl {
   std::vector<DataEntry> sourced[5];  // by EntrySource (kFixed's list stays empty)
   void recordDataEntries();
   void refreshSource(detail::EntrySource source);
+  // The changed coefficients of one refresh, sent by one Solver::setCoefficients call in the
+  // order found (the order the single setCoefficient calls had), with their model.A positions
+  // as hints (the solver's loaded copy of model has the same storage). Sized to nnz(A) by
+  // build(): no allocation per sample.
+  std::vector<int> coefRow, coefCol, coefPos;
+  std::vector<double> coefValue;
+  int coefCount = 0;
+  void queueCoefficient(int p, int row, int col, double v) {
+    coefRow[coefCount] = row;
+    coefCol[coefCount] = col;
+    coefPos[coefCount] = p;
+    coefValue[coefCount] = v;
+    ++coefCount;
+  }
+  void flushCoefficients() {
+    const int count = coefCount;
+    coefCount = 0;
+    if (count > 0)
+      solver->setCoefficients(count, coefRow.data(), coefCol.data(), coefPos.data(),
+                              coefValue.data());
+  }
   void applyModelChanges();
   void setRow(int i, double lo, double up) {
     if (model.rowLower[i] == lo && model.rowUpper[i] == up) return;
@@ -350,6 +371,12 @@ void HorizonLp::Impl::build() {
   }
   model.validate();
   recordDataEntries();
+  const std::size_t nnz = model.A.value.size();
+  coefRow.assign(nnz, 0);
+  coefCol.assign(nnz, 0);
+  coefPos.assign(nnz, 0);
+  coefValue.assign(nnz, 0.0);
+  coefCount = 0;
   rowDirty.assign(L.numRows, 0);
   colDirty.assign(L.numCols, 0);
   work = Eigen::VectorXd::Zero(n);
@@ -389,10 +416,11 @@ void HorizonLp::Impl::refreshSource(detail::EntrySource source) {
   for (const DataEntry& e : sourced[static_cast<int>(source)]) {
     const double v = e.factor * values[e.index];
     if (stored[e.p] != v) {
-      solver->setCoefficient(e.row, e.col, v);
+      queueCoefficient(e.p, e.row, e.col, v);
       stored[e.p] = v;
     }
   }
+  flushCoefficients();
 }
 
 // Regenerates the entries of columns [firstCol, endCol) from the current data and sends the
@@ -403,12 +431,13 @@ void HorizonLp::Impl::refreshCoefficients(int firstCol, int endCol) {
     int p = model.A.colStart[col];
     detail::forEachEntry(L, d, col, [&](int row, double v) {
       if (model.A.value[p] != v || resendAll) {
-        solver->setCoefficient(row, col, v);
+        queueCoefficient(p, row, col, v);
         model.A.value[p] = v;
       }
       ++p;
     });
   }
+  flushCoefficients();
 }
 
 // The e columns hold Φ's and G's entries, the u columns Δ's (Δ0's) and K's: one changed source

@@ -1,0 +1,288 @@
+// Solver::setCoefficients (the batched coefficient setter with position hints) against the single
+// setCoefficient calls it replaces in the tracking LP's per-sample update: the same solver state
+// (checked through complete, bit-for-bit solve results over sequences of random changes and
+// solves, on models with split twins so that twin breaking is exercised, and with right, wrong
+// and missing hints), the same error after applying the entries before a bad one, and the base
+// class default (a loop over setCoefficient in order).
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "lp/model/Model.h"
+#include "lp/simplex/Simplex.h"
+#include "lp/solver/Solver.h"
+#include "tests/lp/RandomLp.h"
+
+namespace {
+
+using lp::Model;
+using lp::Result;
+using lp::Status;
+
+// Forwards everything to an inner solver except setCoefficients (the base default runs) and
+// records the single setCoefficient calls.
+class ForwardingSolver final : public lp::Solver {
+ public:
+  explicit ForwardingSolver(std::unique_ptr<lp::Solver> inner) : inner_(std::move(inner)) {}
+  std::string name() const override { return "forwarding-" + inner_->name(); }
+  void load(const Model& model) override { inner_->load(model); }
+  void setOptions(const lp::SolverOptions& o) override { inner_->setOptions(o); }
+  void setRowBounds(int row, double lo, double up) override { inner_->setRowBounds(row, lo, up); }
+  void setColBounds(int col, double lo, double up) override { inner_->setColBounds(col, lo, up); }
+  void setCost(int col, double c) override { inner_->setCost(col, c); }
+  void setCoefficient(int row, int col, double v) override {
+    calls.push_back({row, col});
+    inner_->setCoefficient(row, col, v);
+  }
+  void setBasis(const lp::Basis& b) override { inner_->setBasis(b); }
+  Result solve() override { return inner_->solve(); }
+  Status solveInPlace(double* objective, int* iterations) override {
+    return inner_->solveInPlace(objective, iterations);
+  }
+  double primalValue(int col) const override { return inner_->primalValue(col); }
+
+  std::vector<std::pair<int, int>> calls;
+
+ private:
+  std::unique_ptr<lp::Solver> inner_;
+};
+
+void expectSameResult(const Result& a, const Result& b, const std::string& what) {
+  ASSERT_EQ(a.status, b.status) << what;
+  EXPECT_EQ(a.iterations, b.iterations) << what;
+  if (a.status == Status::kOptimal) {
+    EXPECT_EQ(a.objective, b.objective) << what;
+  }
+  EXPECT_EQ(a.x, b.x) << what;
+  EXPECT_EQ(a.rowActivity, b.rowActivity) << what;
+  EXPECT_EQ(a.rowDual, b.rowDual) << what;
+  EXPECT_EQ(a.reducedCost, b.reducedCost) << what;
+  EXPECT_EQ(a.basis.colStatus, b.basis.colStatus) << what;
+  EXPECT_EQ(a.basis.rowStatus, b.basis.rowStatus) << what;
+}
+
+// A random optimal LP with negated copies (split twins, as e⁺/e⁻) of its first few columns.
+Model modelWithTwins(int index) {
+  lp::testlp::RandomLpSpec spec = lp::testlp::specForIndex(index, 20261224);
+  spec.kind = lp::testlp::LpKind::kOptimal;
+  Model model = lp::testlp::makeRandomLp(spec, 9100 + index).model;
+  const int twins = std::min(3, model.numCols());
+  for (int j = 0; j < twins; ++j) {
+    std::vector<int> rows;
+    std::vector<double> values;
+    for (int p = model.A.colStart[j]; p < model.A.colStart[j + 1]; ++p) {
+      rows.push_back(model.A.rowIndex[p]);
+      values.push_back(-model.A.value[p]);
+    }
+    model.addColumn(std::fabs(model.cost[j]) + 1.0, 0.0, 10.0, rows, values);
+  }
+  return model;
+}
+
+struct Change {
+  int row, col, pos;
+  double value;
+};
+
+// Random changes in random order: most entries scaled a little (the per-sample kind), some left
+// unchanged, some set to the twin's negation of a changed value (a twin that stays a twin).
+std::vector<Change> randomChanges(std::mt19937_64& gen, const Model& model) {
+  std::vector<Change> out;
+  const int nnz = model.A.numNonzeros();
+  if (nnz == 0) return out;
+  const int count = static_cast<int>(gen() % (nnz + 1));
+  std::uniform_real_distribution<double> scale(0.9, 1.1);
+  for (int k = 0; k < count; ++k) {
+    const int p = static_cast<int>(gen() % nnz);
+    int col = 0;
+    while (model.A.colStart[col + 1] <= p) ++col;
+    double v = model.A.value[p];
+    if (gen() % 5 != 0) v *= scale(gen);
+    out.push_back({model.A.rowIndex[p], col, p, v});
+  }
+  return out;
+}
+
+void replay(int instances, int rounds) {
+  for (int index = 0; index < instances; ++index) {
+    Model model = modelWithTwins(index);
+    lp::Simplex single, batch;
+    lp::SolverOptions options;
+    options.iterationLimit = 5000;
+    single.setOptions(options);
+    batch.setOptions(options);
+    single.load(model);
+    batch.load(model);
+    expectSameResult(single.solve(), batch.solve(), "first solve " + std::to_string(index));
+    std::mt19937_64 gen(index);
+    for (int round = 0; round < rounds; ++round) {
+      std::vector<Change> changes = randomChanges(gen, model);
+      std::vector<int> rows, cols, pos;
+      std::vector<double> values;
+      const unsigned hints = gen() % 4;  // 0, 1: right hints; 2: some wrong; 3: none
+      for (const Change& c : changes) {
+        single.setCoefficient(c.row, c.col, c.value);
+        model.A.value[c.pos] = c.value;
+        rows.push_back(c.row);
+        cols.push_back(c.col);
+        int p = c.pos;
+        if (hints == 2 && gen() % 2) p = static_cast<int>(gen() % (model.A.numNonzeros() + 2)) - 1;
+        pos.push_back(p);
+        values.push_back(c.value);
+      }
+      batch.setCoefficients(static_cast<int>(changes.size()), rows.data(), cols.data(),
+                            hints == 3 ? nullptr : pos.data(), values.data());
+      // Bound moves too, so that the bases (and the factor-update paths) vary.
+      if (gen() % 2 && model.numRows() > 0) {
+        const int i = static_cast<int>(gen() % model.numRows());
+        const double lo = model.rowLower[i], up = model.rowUpper[i];
+        if (std::isfinite(lo) && std::isfinite(up)) {
+          const double s = 0.25 * (up - lo);
+          single.setRowBounds(i, lo + s, up);
+          batch.setRowBounds(i, lo + s, up);
+          model.rowLower[i] = lo + s;
+        }
+      }
+      const std::string what = "instance " + std::to_string(index) + " round " +
+                               std::to_string(round);
+      if (round % 3 == 2) {  // the controller's call: solveInPlace, values read one by one
+        double oa = 0.0, ob = 0.0;
+        int ia = 0, ib = 0;
+        ASSERT_EQ(single.solveInPlace(&oa, &ia), batch.solveInPlace(&ob, &ib)) << what;
+        EXPECT_EQ(oa, ob) << what;
+        EXPECT_EQ(ia, ib) << what;
+        for (int j = 0; j < model.numCols(); ++j)
+          EXPECT_EQ(single.primalValue(j), batch.primalValue(j)) << what;
+        EXPECT_EQ(single.stats().twinExchanges, batch.stats().twinExchanges) << what;
+        EXPECT_EQ(single.stats().refactorizations, batch.stats().refactorizations) << what;
+      } else {
+        expectSameResult(single.solve(), batch.solve(), what);
+      }
+      if (::testing::Test::HasFailure()) return;
+    }
+  }
+}
+
+TEST(BatchCoefficientUpdate, SimplexBatchLeavesTheSameStateAsTheSingleSetter) { replay(60, 30); }
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(BatchCoefficientUpdate, BadEntryThrowsTheSingleSettersErrorAfterApplyingTheEntriesBefore) {
+  const Model model = modelWithTwins(3);
+  ASSERT_GE(model.A.numNonzeros(), 2);
+  int col1 = 0;
+  while (model.A.colStart[col1 + 1] <= 1) ++col1;
+  const int rows0 = model.A.rowIndex[0], rows1 = model.A.rowIndex[1];
+  // A missing entry: the row that column 0 does not hold, if any; and out-of-range / NaN.
+  int missingRow = -1;
+  for (int i = 0; i < model.numRows() && missingRow < 0; ++i)
+    if (model.A.find(i, 0) < 0) missingRow = i;
+  struct Bad {
+    int row, col;
+    double value;
+  };
+  std::vector<Bad> bads = {{model.numRows(), 0, 1.0}, {0, -1, 1.0}, {rows0, 0, std::nan("")}};
+  if (missingRow >= 0) bads.push_back({missingRow, 0, 1.0});
+  for (const Bad& bad : bads) {
+    lp::Simplex single, batch;
+    single.load(model);
+    batch.load(model);
+    single.solve();
+    batch.solve();
+    const double v0 = model.A.value[0] * 1.05, v1 = model.A.value[1] * 0.95;
+    single.setCoefficient(rows0, 0, v0);
+    single.setCoefficient(rows1, col1, v1);
+    const std::string expected = errorOf([&] { single.setCoefficient(bad.row, bad.col, bad.value); });
+    ASSERT_NE(expected, "no error");
+    const int rows[] = {rows0, rows1, bad.row, rows0};
+    const int cols[] = {0, col1, bad.col, 0};
+    const int pos[] = {0, 1, 0, 0};
+    const double values[] = {v0, v1, bad.value, 2.0 * v0};
+    EXPECT_EQ(errorOf([&] { batch.setCoefficients(4, rows, cols, pos, values); }), expected);
+    expectSameResult(single.solve(), batch.solve(), expected);
+  }
+  lp::Simplex s;
+  s.load(model);
+  const int r = 0, c = 0;
+  const double v = 1.0;
+  EXPECT_NE(errorOf([&] { s.setCoefficients(-1, &r, &c, nullptr, &v); }), "no error");
+  EXPECT_NE(errorOf([&] { s.setCoefficients(1, nullptr, &c, nullptr, &v); }), "no error");
+  EXPECT_EQ(errorOf([&] { s.setCoefficients(0, nullptr, nullptr, nullptr, nullptr); }), "no error");
+}
+
+TEST(BatchCoefficientUpdate, DefaultImplementationCallsTheSingleSetterPerEntryInOrder) {
+  const Model model = modelWithTwins(5);
+  ForwardingSolver forwarding(std::make_unique<lp::Simplex>());
+  lp::Simplex direct;
+  forwarding.load(model);
+  direct.load(model);
+  std::mt19937_64 gen(42);
+  Model work = model;
+  for (int round = 0; round < 10; ++round) {
+    const std::vector<Change> changes = randomChanges(gen, work);
+    std::vector<int> rows, cols, pos;
+    std::vector<double> values;
+    for (const Change& c : changes) {
+      rows.push_back(c.row);
+      cols.push_back(c.col);
+      pos.push_back(c.pos);
+      values.push_back(c.value);
+      work.A.value[c.pos] = c.value;
+    }
+    forwarding.calls.clear();
+    forwarding.setCoefficients(static_cast<int>(changes.size()), rows.data(), cols.data(),
+                               pos.data(), values.data());
+    direct.setCoefficients(static_cast<int>(changes.size()), rows.data(), cols.data(), pos.data(),
+                           values.data());
+    ASSERT_EQ(forwarding.calls.size(), changes.size());
+    for (std::size_t k = 0; k < changes.size(); ++k) {
+      EXPECT_EQ(forwarding.calls[k].first, rows[k]);
+      EXPECT_EQ(forwarding.calls[k].second, cols[k]);
+    }
+    expectSameResult(forwarding.solve(), direct.solve(), "round " + std::to_string(round));
+  }
+}
+
+TEST(BatchCoefficientUpdate, ReferenceSolversTakeTheDefaultPath) {
+  const Model model = modelWithTwins(7);
+  for (const std::string& name : lp::availableSolvers()) {
+    auto single = lp::makeSolver(name);
+    auto batch = lp::makeSolver(name);
+    single->load(model);
+    batch->load(model);
+    std::mt19937_64 gen(7);
+    Model work = model;
+    for (int round = 0; round < 5; ++round) {
+      const std::vector<Change> changes = randomChanges(gen, work);
+      std::vector<int> rows, cols, pos;
+      std::vector<double> values;
+      for (const Change& c : changes) {
+        single->setCoefficient(c.row, c.col, c.value);
+        rows.push_back(c.row);
+        cols.push_back(c.col);
+        pos.push_back(c.pos);
+        values.push_back(c.value);
+        work.A.value[c.pos] = c.value;
+      }
+      batch->setCoefficients(static_cast<int>(changes.size()), rows.data(), cols.data(),
+                             pos.data(), values.data());
+      expectSameResult(single->solve(), batch->solve(), name + " round " + std::to_string(round));
+    }
+  }
+}
+
+}  // namespace
