@@ -43,23 +43,13 @@ int rangeEnd(const char* setter, const char* what, int first, int count, int siz
   return static_cast<int>(std::min<long long>(static_cast<long long>(first) + count, size));
 }
 
-// First entry k in [0, count) with a bad pair, or count. The common all-good case is one
-// branch-free (vectorisable) pass.
-int firstBadPair(const double* lo, const double* hi, int count) {
-  bool anyBad = false;
-  for (int k = 0; k < count; ++k) anyBad |= badSolverBoundPair(lo[k], hi[k]);
-  if (!anyBad) return count;
-  int k = 0;
-  while (!badSolverBoundPair(lo[k], hi[k])) ++k;
-  return k;
-}
-
 }  // namespace
 
-// Both setters: one pass without calls that validates, writes the scaled bounds and places the
-// non-basic variables whose status still fits (placeNonbasic's fast path), stopping at the
-// first bad pair; the unscaled model copy is written by one block copy; a second pass, only when
-// needed, sends the variables whose status no longer fits through placeNonbasic. This leaves
+// Both setters: one pass that validates, writes the scaled bounds and places the non-basic
+// variables whose status still fits (placeNonbasic's fast path), stopping at the first bad pair.
+// Rows: without calls, the unscaled model copy written by one block copy, and a second pass, only
+// when needed, sends the logicals whose status no longer fits through placeNonbasic. Columns: the
+// model copy and the slow placements inside the pass (see setColBoundsRange). This leaves
 // the state of the single setters' per-entry sequence: each entry's effect depends only on its
 // own data and on flags that are only ever cleared.
 
@@ -110,46 +100,48 @@ void Simplex::setRowBoundsRange(int first, int count, const double* lo, const do
   if (end - first < count) throwIndex("setRowBounds", "row", end, s.lp.m);
 }
 
+// One fused pass (was: a validation pass, a write pass and a placement pass, ~67 instructions a
+// column on arm-offset's ~400 error-split columns per sample). Entry j's placement reads only
+// j's own bounds and status and the flags (which placements only clear), so placing j before
+// j + 1's bounds are written leaves the state of the separate passes and of the single setters;
+// the noted non-zero values are still noted in column order.
 void Simplex::setColBoundsRange(int first, int count, const double* lo, const double* hi) {
   detail::checkBoundsRangeArguments("lp::Simplex::setColBoundsRange", first, count, lo, hi);
   if (count == 0) return;
   Impl& impl = *impl_;
   detail::SimplexCore& s = impl.core;
   const int end = rangeEnd("setColBounds", "column", first, count, s.lp.n);
-  const int good = first + firstBadPair(lo, hi, end - first);
-  {
-    double* __restrict modelLower = impl.model.colLower.data();
-    double* __restrict modelUpper = impl.model.colUpper.data();
-    double* __restrict lower = s.lp.lower.data();
-    double* __restrict upper = s.lp.upper.data();
-    const double* __restrict invColScale = s.lp.invColScale.data();
-    for (int j = first; j < good; ++j) {
-      const double l = lo[j - first], h = hi[j - first];
-      modelLower[j] = l;
-      modelUpper[j] = h;
-      lower[j] = solverBound(l) * invColScale[j];  // exact: powers of two
-      upper[j] = solverBound(h) * invColScale[j];
-    }
-  }
-  const double* lower = s.lp.lower.data();
-  const double* upper = s.lp.upper.data();
+  double* modelLower = impl.model.colLower.data();
+  double* modelUpper = impl.model.colUpper.data();
+  double* lower = s.lp.lower.data();
+  double* upper = s.lp.upper.data();
+  const double* invColScale = s.lp.invColScale.data();
   double* x = s.basis.x.data();
   const int* basisPos = s.basis.basisPos.data();
   const VarStatus* status = s.basis.status.data();
-  for (int j = first; j < good; ++j) {
+  const double* l = lo - first;
+  const double* h = hi - first;
+  int good = first;
+  for (; good < end; ++good) {
+    const int j = good;
+    const double lj = solverBound(l[j]), uj = solverBound(h[j]);
+    if (badBoundPair(lj, uj)) break;  // badSolverBoundPair(l[j], h[j])
+    modelLower[j] = l[j];
+    modelUpper[j] = h[j];
+    const double sl = lj * invColScale[j], su = uj * invColScale[j];  // exact: powers of two
+    lower[j] = sl;
+    upper[j] = su;
     if (basisPos[j] >= 0) continue;
-    // placeNonbasic's fast path; a structural column's new value is noted for computePrimal
-    // (in column order, as the single setters would note them).
+    // placeNonbasic's fast path; a structural column's new value is noted for computePrimal.
     const VarStatus st = status[j];
-    if (statusFitsBounds(st, lower[j], upper[j])) {
-      x[j] = nonbasicValue(st, lower[j], upper[j]);
+    if (statusFitsBounds(st, sl, su)) {
+      x[j] = nonbasicValue(st, sl, su);
       s.basis.noteNonbasicValue(j);
     } else {
       s.placeNonbasic(j);
     }
   }
-  if (good < end)
-    throwBoundPair("column", impl.model.colName(good), lo[good - first], hi[good - first]);
+  if (good < end) throwBoundPair("column", impl.model.colName(good), l[good], h[good]);
   if (end - first < count) throwIndex("setColBounds", "column", end, s.lp.n);
 }
 
