@@ -104,7 +104,8 @@ void Simplex::setRowBoundsRange(int first, int count, const double* lo, const do
 // column on arm-offset's ~400 error-split columns per sample). Entry j's placement reads only
 // j's own bounds and status and the flags (which placements only clear), so placing j before
 // j + 1's bounds are written leaves the state of the separate passes and of the single setters;
-// the noted non-zero values are still noted in column order.
+// the noted non-zero values are still noted in column order. Measured (callgrind, arm-offset
+// 0.5 s, ~199.6k columns): 67.0 -> 56.4 instructions a column.
 void Simplex::setColBoundsRange(int first, int count, const double* lo, const double* hi) {
   detail::checkBoundsRangeArguments("lp::Simplex::setColBoundsRange", first, count, lo, hi);
   if (count == 0) return;

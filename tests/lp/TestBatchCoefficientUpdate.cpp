@@ -15,9 +15,13 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
+
 #include "lp/model/Model.h"
 #include "lp/simplex/Simplex.h"
 #include "lp/solver/Solver.h"
+#include "lp/tracking/HorizonLp.h"
+#include "tests/lp/HorizonPlants.h"
 #include "tests/lp/RandomLp.h"
 
 namespace {
@@ -283,6 +287,71 @@ TEST(BatchCoefficientUpdate, ReferenceSolversTakeTheDefaultPath) {
       expectSameResult(single->solve(), batch->solve(), name + " round " + std::to_string(round));
     }
   }
+}
+
+// The tracking LP's use: the arm-like plant with factored inputs (K changes every sample, split
+// e⁺/e⁻ columns, wall row), one HorizonLp on the in-house simplex (the batched setter) and one
+// on the same simplex behind ForwardingSolver (the default: one setCoefficient per entry), over
+// a closed-loop run. Every sample's status, objective, iterations and u agree bit for bit.
+TEST(BatchCoefficientUpdate, HorizonLpThroughTheBatchedSetterMatchesTheSingleSetter) {
+  using horizon_test::ArmLike;
+  using horizon_test::sparse;
+  const int H = 8, samples = 300;
+  const double dtPred = 5e-3;
+  Eigen::VectorXd x = ArmLike::reference(0), c, ua, ub;
+  Eigen::MatrixXd phi, delta;
+  ArmLike::model(x, dtPred, &phi, &delta, &c);
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(1, 4);
+  G.leftCols(2) = ArmLike::endEffectorYGradient(x);
+  lp::HorizonLpSpec spec;
+  spec.horizon = H;
+  spec.phi = sparse(phi);
+  spec.weights = Eigen::Vector4d(10, 10, 1, 1);
+  spec.uLower = Eigen::Vector2d(-50, -50);
+  spec.uUpper = Eigen::Vector2d(50, 50);
+  spec.xLower = Eigen::Vector4d::Constant(-1e3);
+  spec.xUpper = Eigen::Vector4d::Constant(1e3);
+  spec.constraints = sparse(G);
+  Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(4, 2);
+  basis.bottomRows(2) = Eigen::Matrix2d::Identity() * dtPred;
+  spec.inputBasis = sparse(basis);
+  spec.inputMap = ArmLike::massMatrix(x[1]);
+  lp::HorizonLp batch(spec, std::make_unique<lp::Simplex>());
+  lp::HorizonLp single(spec, std::make_unique<ForwardingSolver>(std::make_unique<lp::Simplex>()));
+  Eigen::MatrixXd targets(4, H);
+  Eigen::VectorXd h(1);
+  int pivoting = 0;
+  for (int k = 0; k < samples; ++k) {
+    const double t = k * horizon_test::kDt;
+    Eigen::MatrixXd p1, d1;
+    Eigen::VectorXd c1;
+    ArmLike::model(x, dtPred, &p1, &delta, &c);
+    batch.setInputMap(ArmLike::massMatrix(x[1]));
+    single.setInputMap(ArmLike::massMatrix(x[1]));
+    if (k % 2 == 0) {
+      G.leftCols(2) = ArmLike::endEffectorYGradient(x);
+      batch.setConstraintMatrix(G);
+      single.setConstraintMatrix(G);
+    }
+    h[0] = 1.385 - ArmLike::endEffectorY(x) + (G.leftCols(2) * x.head(2))(0);
+    for (int j = 0; j < H; ++j) targets.col(j) = ArmLike::reference(t + (j + 1) * dtPred);
+    lp::HorizonSample sm;
+    sm.x = &x;
+    sm.targets = &targets;
+    sm.c = &c;
+    sm.h = &h;
+    const lp::HorizonSolution a = batch.solve(sm, &ua);
+    const lp::HorizonSolution b = single.solve(sm, &ub);
+    ASSERT_EQ(a.status, b.status) << "sample " << k;
+    ASSERT_EQ(a.objective, b.objective) << "sample " << k;
+    ASSERT_EQ(a.iterations, b.iterations) << "sample " << k;
+    ASSERT_EQ(ua[0], ub[0]) << "sample " << k;
+    ASSERT_EQ(ua[1], ub[1]) << "sample " << k;
+    if (a.iterations > 0) ++pivoting;
+    ArmLike::model(x, horizon_test::kDt, &p1, &d1, &c1);
+    x = p1 * x + d1 * ua + c1;
+  }
+  EXPECT_GT(pivoting, 0) << "some samples pivot (the factor and twin paths are exercised)";
 }
 
 }  // namespace
