@@ -231,8 +231,6 @@ struct GlpkSolver::Impl {
   bool costOrMatrixOrBasisChanged = true;
   std::vector<int> index;     // 1-based scratch for glp_set_mat_col
   std::vector<double> value;  // 1-based scratch
-  std::vector<double> activity;  // scratch of unscaledInfeasibility
-  bool scaled = false;           // glp_scale_prob's factors in use (load; unscaledCleanUp ends it)
 
   Impl() { configure(); }
   ~Impl() {
@@ -290,54 +288,9 @@ struct GlpkSolver::Impl {
     }
     Outcome out =
         outcome(P, rc, itBefore, note, parm.meth == GLP_PRIMAL ? "primal simplex" : "dual simplex");
-    if (scaled && out.status == Status::kOptimal && unscaledInfeasibility() > parm.tol_bnd) out = unscaledCleanUp(itBefore, note);
     lastOptimal = out.status == Status::kOptimal;
     costOrMatrixOrBasisChanged = false;
     return out;
-  }
-
-  // Largest violation of GLPK's answer on the unscaled model, relative as GLPK's tol_bnd is
-  // (violation / (1 + |bound|)), rows from A x of the returned x (not GLPK's own row values).
-  // O(nnz(A) + m + n), no allocation after the first call.
-  double unscaledInfeasibility() {
-    const int n = model.numCols(), m = model.numRows();
-    activity.assign(m, 0.0);
-    double worst = 0.0;
-    auto violation = [](double v, double lower, double upper) {
-      const double l = solverBound(lower), u = solverBound(upper);
-      if (v < l) return (l - v) / (1.0 + std::abs(l));
-      if (v > u) return (v - u) / (1.0 + std::abs(u));
-      return std::isnan(v) ? kInf : 0.0;
-    };
-    for (int j = 0; j < n; ++j) {
-      const double x = glp_get_col_prim(P, j + 1);
-      worst = std::max(worst, violation(x, model.colLower[j], model.colUpper[j]));
-      for (int p = model.A.colStart[j]; p < model.A.colStart[j + 1]; ++p)
-        activity[model.A.rowIndex[p]] += model.A.value[p] * x;
-    }
-    for (int i = 0; i < m; ++i) worst = std::max(worst, violation(activity[i], model.rowLower[i], model.rowUpper[i]));
-    return worst;
-  }
-
-  // GLPK declared an optimum on its scaled problem whose answer violates the unscaled model beyond
-  // tol_bnd (issue 20, chain-long H = 20: the scaled tolerance became violations of up to 266
-  // relative, at every sample). CLP's adapter cleans up on CLP's own "unscaled infeasibilities"
-  // status likewise. From the current basis, unscaled: glp_warm_up, dual simplex if the basis is
-  // dual feasible, else primal. The problem then stays unscaled until the next load(): restoring
-  // the scale factors was measured to make every later sample fail and clean up again (chain-long,
-  // 1000 samples: 2,296 pivots a sample, 33 samples beyond the iteration limit, p99 336 ms).
-  Outcome unscaledCleanUp(int itBefore, std::string note) {
-    note += "answer infeasible on the unscaled model: re-solved unscaled (kept until load); ";
-    glp_unscale_prob(P);
-    scaled = false;
-    int rc = glp_warm_up(P);
-    if (rc != 0) {
-      note += std::string("basis unusable unscaled (") + glpkReturnText(rc) + "): crash basis; ";
-      repairBasis();
-    }
-    parm.meth = glp_get_dual_stat(P) == GLP_FEAS ? GLP_DUALP : GLP_PRIMAL;
-    rc = glp_simplex(P, &parm);
-    return outcome(P, rc, itBefore, note, parm.meth == GLP_PRIMAL ? "primal simplex" : "dual simplex");
   }
 
   // glp_exact on the integral copy of the model (integralModel), from the basis GLPK's own
@@ -418,8 +371,7 @@ void GlpkSolver::load(const Model& model) {
   s.loaded = true;
   TerminalGuard guard(s.options.verbose);
   fillProblem(s.P, model, s.index, s.value, true);
-  s.scaled = model.numRows() > 0 && model.numCols() > 0;
-  if (s.scaled) glp_scale_prob(s.P, GLP_SF_AUTO);
+  if (model.numRows() > 0 && model.numCols() > 0) glp_scale_prob(s.P, GLP_SF_AUTO);
   glp_std_basis(s.P);
   s.lastOptimal = false;
   s.costOrMatrixOrBasisChanged = true;

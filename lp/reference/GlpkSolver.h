@@ -15,16 +15,17 @@
 //
 // Tolerances: SolverOptions' primal/dual tolerances go to tol_bnd/tol_dj (GLPK applies them relative
 // to the bound/cost magnitude on its scaled problem). The model is scaled once at load
-// (glp_scale_prob with GLP_SF_AUTO). After an optimum the answer is checked on the unscaled model
-// (O(nnz), inside the solve: part of GLPK's timed cost); beyond tol_bnd it is re-solved unscaled
-// from that basis and the problem stays unscaled until the next load (GlpkSolver.cpp,
-// unscaledCleanUp; Result::message says so). Output is
-// silenced (msg_lev = GLP_MSG_OFF) unless verbose.
+// (glp_scale_prob with GLP_SF_AUTO). Output is silenced (msg_lev = GLP_MSG_OFF) unless verbose.
 //
-// Measured on chain-long H = 20 (issue 20; bench_horizon, answers checked by app::checkAnswers,
-// app/studies/TraceReplay.h; 1,000 samples, 1 replay, loaded machine, unless said): with scaling
-// (GLP_SF_AUTO, tol 1e-9) GLPK's "optimal" answers violated the model at every sample (6,283 of
-// 6,283; up to 266 relative); with the clean-up: 0 primal failures (worst 1.2e-8), but J still
+// Known wrong answers, measured on chain-long H = 20 (issue 20; bench_horizon, answers checked by
+// app::checkAnswers, app/studies/TraceReplay.h; 1,000 samples, 1 replay, loaded machine, unless
+// said): with scaling (GLP_SF_AUTO, tol 1e-9) GLPK's "optimal" answers violate the model at every
+// sample (6,283 of 6,283; up to 266 relative). Measured and removed: checking every optimum on the
+// unscaled model (O(n + nnz) of glp_get_col_prim and A x inside the solve) and re-solving it
+// unscaled when it violates tol_bnd, the problem kept unscaled until the next load. It cost every
+// GLPK solve the check (the one-step chain n = 1000 compact median 53.95 → 65.11 µs; arm-offset's
+// and arm-wall's horizon medians +9 %, where GLPK is the faster reference, so the issue's ratios
+// would have improved by GLPK's slowdown) and the answers were still not right: 0 primal failures (worst 1.2e-8), but J still
 // below the in-house optimum beyond 1e-6 relative on 5,255 of 6,282 (worst −0.106: violations at
 // tol_bnd of columns whose costs are 1e9, the terminal weights), 1 sample not optimal, warm
 // median / p99 / max 25.2 / 64.5 / 4,782 µs → 23.6 / 219 / 275,683 µs (6,283 samples, 3 replays),
