@@ -12,6 +12,7 @@
 #include <Eigen/SparseCore>
 
 #include "lp/tracking/Discretization.h"
+#include "lp/tracking/HorizonLp.h"
 
 namespace horizon_test {
 
@@ -84,5 +85,34 @@ struct ArmLike {
     return x;
   }
 };
+
+// The arm-like plant's horizon LP as the in-place update tests build it: H steps of dtPred from Φ
+// = phi, weights [10, 10, 1, 1], |u_l| <= 50, |x_i| <= 1e3, one wall row *G = [∂y/∂q at x, 0, 0]
+// (y the end effector's height); factored: the inputs through K = M(q2) on the input basis
+// [0; dtPred·I] (HorizonLpSpec::inputBasis, inputMap), else Δ = delta.
+inline lp::HorizonLpSpec armLikeWallSpec(int H, double dtPred, const Eigen::VectorXd& x,
+                                         const Eigen::MatrixXd& phi, const Eigen::MatrixXd& delta,
+                                         bool factored, Eigen::MatrixXd* G) {
+  *G = Eigen::MatrixXd::Zero(1, 4);
+  G->leftCols(2) = ArmLike::endEffectorYGradient(x);
+  lp::HorizonLpSpec spec;
+  spec.horizon = H;
+  spec.phi = sparse(phi);
+  spec.weights = Eigen::Vector4d(10, 10, 1, 1);
+  spec.uLower = Eigen::Vector2d(-50, -50);
+  spec.uUpper = Eigen::Vector2d(50, 50);
+  spec.xLower = Eigen::Vector4d::Constant(-1e3);
+  spec.xUpper = Eigen::Vector4d::Constant(1e3);
+  spec.constraints = sparse(*G);
+  if (factored) {
+    Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(4, 2);
+    basis.bottomRows(2) = Eigen::Matrix2d::Identity() * dtPred;
+    spec.inputBasis = sparse(basis);
+    spec.inputMap = ArmLike::massMatrix(x[1]);
+  } else {
+    spec.delta = sparse(delta);
+  }
+  return spec;
+}
 
 }  // namespace horizon_test

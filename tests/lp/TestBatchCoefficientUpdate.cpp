@@ -301,21 +301,9 @@ TEST(BatchCoefficientUpdate, HorizonLpThroughTheBatchedSetterMatchesTheSingleSet
   Eigen::VectorXd x = ArmLike::reference(0), c, ua, ub;
   Eigen::MatrixXd phi, delta;
   ArmLike::model(x, dtPred, &phi, &delta, &c);
-  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(1, 4);
-  G.leftCols(2) = ArmLike::endEffectorYGradient(x);
-  lp::HorizonLpSpec spec;
-  spec.horizon = H;
-  spec.phi = sparse(phi);
-  spec.weights = Eigen::Vector4d(10, 10, 1, 1);
-  spec.uLower = Eigen::Vector2d(-50, -50);
-  spec.uUpper = Eigen::Vector2d(50, 50);
-  spec.xLower = Eigen::Vector4d::Constant(-1e3);
-  spec.xUpper = Eigen::Vector4d::Constant(1e3);
-  spec.constraints = sparse(G);
-  Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(4, 2);
-  basis.bottomRows(2) = Eigen::Matrix2d::Identity() * dtPred;
-  spec.inputBasis = sparse(basis);
-  spec.inputMap = ArmLike::massMatrix(x[1]);
+  Eigen::MatrixXd G;
+  const lp::HorizonLpSpec spec =
+      horizon_test::armLikeWallSpec(H, dtPred, x, phi, delta, /*factored=*/true, &G);
   lp::HorizonLp batch(spec, std::make_unique<lp::Simplex>());
   lp::HorizonLp single(spec, std::make_unique<ForwardingSolver>(std::make_unique<lp::Simplex>()));
   Eigen::MatrixXd targets(4, H);

@@ -37,25 +37,9 @@ void runRandomSourceChanges(bool factored, unsigned seed) {
   Eigen::MatrixXd phi, delta;
   ArmLike::model(x, dtPred, &phi, &delta, &c);
   phi(0, 1) = 1e-4;  // a stored Φ entry that the samples change (the arm's Φ is fixed)
-  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(1, 4);
-  G.leftCols(2) = ArmLike::endEffectorYGradient(x);
-  lp::HorizonLpSpec spec;
-  spec.horizon = H;
-  spec.phi = sparse(phi);
-  spec.weights = Eigen::Vector4d(10, 10, 1, 1);
-  spec.uLower = Eigen::Vector2d(-50, -50);
-  spec.uUpper = Eigen::Vector2d(50, 50);
-  spec.xLower = Eigen::Vector4d::Constant(-1e3);
-  spec.xUpper = Eigen::Vector4d::Constant(1e3);
-  spec.constraints = sparse(G);
-  if (factored) {
-    Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(4, 2);
-    basis.bottomRows(2) = Eigen::Matrix2d::Identity() * dtPred;
-    spec.inputBasis = sparse(basis);
-    spec.inputMap = ArmLike::massMatrix(x[1]);
-  } else {
-    spec.delta = sparse(delta);
-  }
+  Eigen::MatrixXd G;
+  const lp::HorizonLpSpec spec =
+      horizon_test::armLikeWallSpec(H, dtPred, x, phi, delta, factored, &G);
   lp::HorizonLp warm(spec, lp::makeSolver("simplex"));
   std::mt19937 rng(seed);
   std::uniform_int_distribution<int> subset(0, 3);  // bit 0: Φ, bit 1: the inputs' source
@@ -130,21 +114,9 @@ TEST(HorizonLpSourceUpdates, NonFiniteSampleDataIsRejectedNamingTheEntry) {
   Eigen::VectorXd x = ArmLike::reference(0), c, u;
   Eigen::MatrixXd phi, delta;
   ArmLike::model(x, 5e-3, &phi, &delta, &c);
-  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(1, 4);
-  G.leftCols(2) = ArmLike::endEffectorYGradient(x);
-  lp::HorizonLpSpec spec;
-  spec.horizon = H;
-  spec.phi = sparse(phi);
-  spec.weights = Eigen::Vector4d(10, 10, 1, 1);
-  spec.uLower = Eigen::Vector2d(-50, -50);
-  spec.uUpper = Eigen::Vector2d(50, 50);
-  spec.xLower = Eigen::Vector4d::Constant(-1e3);
-  spec.xUpper = Eigen::Vector4d::Constant(1e3);
-  spec.constraints = sparse(G);
-  Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(4, 2);
-  basis.bottomRows(2) = Eigen::Matrix2d::Identity() * 5e-3;
-  spec.inputBasis = sparse(basis);
-  spec.inputMap = ArmLike::massMatrix(x[1]);
+  Eigen::MatrixXd G;
+  const lp::HorizonLpSpec spec =
+      horizon_test::armLikeWallSpec(H, 5e-3, x, phi, delta, /*factored=*/true, &G);
   lp::HorizonLp lp(spec, lp::makeSolver("simplex"));
   Eigen::MatrixXd targets(4, H);
   for (int j = 0; j < H; ++j) targets.col(j) = ArmLike::reference((j + 1) * 5e-3);
