@@ -18,6 +18,7 @@
 #include "lp/solver/Solver.h"
 #include "lp/tracking/TrackingLp.h"
 #include "tests/lp/RandomLp.h"
+#include "tests/lp/ResultEquality.h"
 
 namespace {
 
@@ -25,6 +26,7 @@ using lp::kInf;
 using lp::Model;
 using lp::Result;
 using lp::Status;
+using lp_test::expectSameResult;
 
 // Forwards everything to an inner solver but does not override the batched setters, so that
 // they run the base class default (the loop over the single setters); counts the single calls.
@@ -56,21 +58,6 @@ class ForwardingSolver final : public lp::Solver {
  private:
   std::unique_ptr<lp::Solver> inner_;
 };
-
-// Bit-for-bit equality of two complete results (the solver state that matters to a caller).
-void expectSameResult(const Result& a, const Result& b, const std::string& what) {
-  ASSERT_EQ(a.status, b.status) << what;
-  EXPECT_EQ(a.iterations, b.iterations) << what;
-  if (a.status == Status::kOptimal) {
-    EXPECT_EQ(a.objective, b.objective) << what;
-  }
-  EXPECT_EQ(a.x, b.x) << what;
-  EXPECT_EQ(a.rowActivity, b.rowActivity) << what;
-  EXPECT_EQ(a.rowDual, b.rowDual) << what;
-  EXPECT_EQ(a.reducedCost, b.reducedCost) << what;
-  EXPECT_EQ(a.basis.colStatus, b.basis.colStatus) << what;
-  EXPECT_EQ(a.basis.rowStatus, b.basis.rowStatus) << what;
-}
 
 // A new bound pair of every kind the setters must handle: shifted box, equality, free, one-sided
 // each way, and the old pair unchanged (a status that fits vs one that must be normalised).

@@ -23,12 +23,14 @@
 #include "lp/tracking/HorizonLp.h"
 #include "tests/lp/HorizonPlants.h"
 #include "tests/lp/RandomLp.h"
+#include "tests/lp/ResultEquality.h"
 
 namespace {
 
 using lp::Model;
 using lp::Result;
 using lp::Status;
+using lp_test::expectSameResult;
 
 // Forwards everything to an inner solver except setCoefficients (the base default runs) and
 // records the single setCoefficient calls.
@@ -57,20 +59,6 @@ class ForwardingSolver final : public lp::Solver {
  private:
   std::unique_ptr<lp::Solver> inner_;
 };
-
-void expectSameResult(const Result& a, const Result& b, const std::string& what) {
-  ASSERT_EQ(a.status, b.status) << what;
-  EXPECT_EQ(a.iterations, b.iterations) << what;
-  if (a.status == Status::kOptimal) {
-    EXPECT_EQ(a.objective, b.objective) << what;
-  }
-  EXPECT_EQ(a.x, b.x) << what;
-  EXPECT_EQ(a.rowActivity, b.rowActivity) << what;
-  EXPECT_EQ(a.rowDual, b.rowDual) << what;
-  EXPECT_EQ(a.reducedCost, b.reducedCost) << what;
-  EXPECT_EQ(a.basis.colStatus, b.basis.colStatus) << what;
-  EXPECT_EQ(a.basis.rowStatus, b.basis.rowStatus) << what;
-}
 
 // A random optimal LP with negated copies (split twins, as e⁺/e⁻) of its first few columns.
 Model modelWithTwins(int index) {
