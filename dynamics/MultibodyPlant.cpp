@@ -357,6 +357,7 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
       State probe = state;
       system.realize(probe, Stage::Instance);
       kinematicsOnly = detail::kinematicsOnlySuffices(matter, probe);
+      if (hasGravity) gravityBodies = detail::GravityBodyForces(matter, gravity, probe);
     }
     if (operatorPath && s.forwardDynamics == ForwardDynamics::kOperator)
       matterStages = stagesFor(ForwardDynamics::kOperator);
@@ -370,8 +371,12 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
   // the System at Stage::Position). q̇ = u (Pin and Slider).
   const Real* yDotWith(const State& s, const ::Eigen::VectorXd& input,
                        detail::MatterStages stages) {
-    detail::realizeMatterThroughDynamics(system, matter, s, /*systemToPosition=*/hasGravity,
-                                         stages);
+    // With the kinematics-only stages, gravity's body forces come from the matter's kinematics
+    // (detail::GravityBodyForces: Simbody's arithmetic, bitwise) and the System stays at
+    // Instance; Simbody's own stages keep Force::Gravity's cache (the System to Position).
+    const bool gravityByHand = hasGravity && stages == detail::MatterStages::kKinematicsOnly;
+    detail::realizeMatterThroughDynamics(system, matter, s,
+                                         /*systemToPosition=*/hasGravity && !gravityByHand, stages);
     // Raw pointers into the contiguous Vectors: SimTK element access is an out-of-line call per
     // element. applyOneMobilityForce(s, MobilizerUIndex(0), f, F) is F[that joint's u] += f
     // (MobilizedBody::updOneFromUPartition), written so here: the same sums in the same order.
@@ -387,7 +392,9 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
       const int ju = uIndex[static_cast<size_t>(damped[k])];
       F[ju] += -damping[k] * speeds[ju];
     }
-    const Vector_<SpatialVec>& bodies = hasGravity ? gravity.getBodyForces(s) : appliedBodies;
+    const Vector_<SpatialVec>& bodies = !hasGravity ? appliedBodies
+                                        : gravityByHand ? gravityBodies.calc(s)
+                                                     : gravity.getBodyForces(s);
     matter.calcAccelerationIgnoringConstraints(s, appliedMobility, bodies, udot, A_GB);
     const int nu = s.getNU();
     const Real* a = udot.getContiguousScalarData();
@@ -411,12 +418,28 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
   // What the queries and a step's end state need realized: with the operator path, the matter
   // subsystem alone (and the System to Position for gravity's cached forces): Simbody's matter
   // queries check the matter's stage; with kRealize the whole System, as before.
+  // With the kinematics-only stages the queries take gravity's body forces from
+  // gravityBodies too (ownGravity()), so nothing but the potential energy needs the System at
+  // Position (measured per sample, callgrind: the UR5's step X k -> Y k, the cart-pole's Taylor
+  // model X k -> Y k).
   void realizeFor(const State& s, Stage g) const {
+    realizeFor(s, g, /*systemToPosition=*/hasGravity && !ownGravity());
+  }
+  void realizeFor(const State& s, Stage g, bool systemToPosition) const {
     if (operatorPath) {
-      detail::realizeMatter(system, matter, s, g, /*systemToPosition=*/hasGravity, matterStages);
+      detail::realizeMatter(system, matter, s, g, systemToPosition, matterStages);
     } else {
       system.realize(s, g);
     }
+  }
+
+  // Gravity's body forces from detail::GravityBodyForces (bitwise Force::Gravity's) rather than
+  // from Force::Gravity's cache, which needs the whole System at Stage::Position.
+  bool ownGravity() const {
+    return hasGravity && matterStages == detail::MatterStages::kKinematicsOnly;
+  }
+  const Vector_<SpatialVec>& gravityBodyForcesOf(const State& s) const {
+    return ownGravity() ? gravityBodies.calc(s) : gravity.getBodyForces(s);
   }
 
   int n() const { return description.numJoints(); }
@@ -492,7 +515,7 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
   void residualOf(const State& s, bool withGravity) const {
     realizeFor(s, Stage::Velocity);
     const Vector_<SpatialVec>& bodyForces =
-        withGravity && hasGravity ? gravity.getBodyForces(s) : noBodyForces;
+        withGravity && hasGravity ? gravityBodyForcesOf(s) : noBodyForces;
     matter.calcResidualForceIgnoringConstraints(s, noMobilityForces, bodyForces, zeroUdot,
                                                 residual);
     const int nj = n();
@@ -505,7 +528,7 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
     ::Eigen::VectorXd G = ::Eigen::VectorXd::Zero(nj);
     if (!hasGravity) return G;
     realizeFor(s, Stage::Position);
-    matter.multiplyBySystemJacobianTranspose(s, gravity.getBodyForces(s), generalized);
+    matter.multiplyBySystemJacobianTranspose(s, gravityBodyForcesOf(s), generalized);
     for (int j = 0; j < nj; ++j) G[j] = -generalized[uIndex[static_cast<size_t>(j)]];
     return G;
   }
@@ -688,7 +711,7 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
   // Σ m_b g_height(p_com,b): zero where every mass centre is at the height of the ground origin.
   double potentialEnergyOf(const State& s) const {
     if (!hasGravity) return 0.0;
-    realizeFor(s, Stage::Position);
+    realizeFor(s, Stage::Position, /*systemToPosition=*/true);  // Force::Gravity's own cache
     return gravity.getPotentialEnergy(s);
   }
 
@@ -702,6 +725,7 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
   detail::DisturbanceMobilityForces* disturbanceForce = nullptr;  // owned by `disturbance`
   Force::Custom disturbance;  // InputDisturbance on the actuated joints, added to the inputs
   Force::Gravity gravity;     // empty handle without gravity
+  mutable detail::GravityBodyForces gravityBodies;  // its body forces (ownGravity())
   bool hasGravity = false;
   std::vector<int> damped;        // joints with damping > 0
   std::vector<double> damping;    // their damping

@@ -68,6 +68,8 @@
 
 #include <Simbody.h>
 
+#include <vector>
+
 namespace dynamics::detail {
 
 // How the matter subsystem's stages are realized (realizeMatter()).
@@ -153,5 +155,66 @@ inline void realizeMatterThroughDynamics(const SimTK::System& system,
                                          MatterStages how = MatterStages::kRealize) {
   realizeMatter(system, matter, s, SimTK::Stage::Dynamics, systemToPosition, how);
 }
+
+// Force::Gravity's body forces from the matter's position kinematics alone (issue 20, third
+// round). Force::Gravity::getBodyForces() refuses a State whose *System* stage is below
+// Position, so a plant with gravity realized the whole System to Position for every derivative
+// (System::realize: the default, global and force subsystems' Time and Position stages) and
+// then filled Gravity's lazy force cache (~20 dynamic_cast'ed look-ups): per UR5 evaluation
+// ~4.9 k + ~4.6 k instructions. This is the same computation on the same data, in the same
+// operations as Simbody 3.7's Force::GravityImpl::ensureForceCacheValid() (Force_Gravity.cpp):
+// gravity = g·d (getGravityVector()), and per body not excluded, with m and the mass centre
+// p_CB from the body's mass properties and R_GB from its transform in Ground,
+//   F_GB = SpatialVec(p_CB_G % (m·gravity), m·gravity),  p_CB_G = R_GB·p_CB,
+// Ground and excluded bodies zero, all zero when g = 0. The SimTK expressions are the same
+// inline templates, so the results are bitwise Simbody's (tests/dynamics/TestMatterStages.cpp
+// on raw systems, TestOperatorDynamics.cpp on the robots, every scenario CSV).
+// Preconditions: the gravity parameters (vector, excluded bodies) and the bodies' mass
+// properties are those of the State given to the constructor (Instance stage data that the
+// plants never change); calc() needs the matter's position kinematics (Stage::Position of the
+// matter subsystem, or realizePositionKinematics()).
+class GravityBodyForces {
+ public:
+  GravityBodyForces() = default;
+  // s at Stage::Instance or later.
+  GravityBodyForces(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::Force::Gravity& g,
+                    const SimTK::State& s)
+      : matter_(&matter) {
+    using namespace SimTK;
+    gravity_ = g.getGravityVector(s);
+    const int nb = matter.getNumBodies();
+    forces_.resize(nb);
+    forces_ = SpatialVec(Vec3(0), Vec3(0));
+    const bool none = g.getMagnitude(s) == 0;
+    for (MobilizedBodyIndex b(1); b < nb; ++b) {
+      if (none || g.getBodyIsExcluded(s, b)) continue;  // stays zero, as Simbody precalculates
+      const MassProperties& mp = matter.getMobilizedBody(b).getBodyMassProperties(s);
+      bodies_.push_back({b, mp.getMass(), mp.getMassCenter()});
+    }
+  }
+  // F_GB for every body (Ground first), valid until the next calc().
+  const SimTK::Vector_<SimTK::SpatialVec>& calc(const SimTK::State& s) {
+    using namespace SimTK;
+    SpatialVec* F = &forces_[0];
+    for (const Body& body : bodies_) {
+      const Transform& X_GB = matter_->getMobilizedBody(body.index).getBodyTransform(s);
+      const Vec3 p_CB_G = X_GB.R() * body.p_CB;
+      const Vec3 F_CB_G = body.mass * gravity_;
+      F[body.index] = SpatialVec(p_CB_G % F_CB_G, F_CB_G);
+    }
+    return forces_;
+  }
+
+ private:
+  struct Body {
+    SimTK::MobilizedBodyIndex index;
+    SimTK::Real mass;
+    SimTK::Vec3 p_CB;  // mass centre in B
+  };
+  const SimTK::SimbodyMatterSubsystem* matter_ = nullptr;
+  SimTK::Vec3 gravity_{0};
+  std::vector<Body> bodies_;  // the bodies gravity acts on, in index order
+  SimTK::Vector_<SimTK::SpatialVec> forces_;
+};
 
 }  // namespace dynamics::detail

@@ -10,6 +10,7 @@
 
 #include <Simbody.h>
 
+#include <cmath>
 #include <random>
 
 #include "dynamics/detail/OperatorDynamics.h"
@@ -161,6 +162,60 @@ TEST(MatterStages, KinematicsOnlyDoesNotSufficeWhereTheStagesComputeMore) {
     State s = system.realizeTopology();
     system.realize(s, Stage::Instance);
     EXPECT_FALSE(kinematicsOnlySuffices(matter, s));
+  }
+}
+
+// detail::GravityBodyForces against Force::Gravity::getBodyForces (its cache, after the System's
+// Position stage) on a tilted four-body chain: gravity off the axes, a massless body, a body
+// excluded from gravity, a zero-gravity variant and a body added after the Gravity element.
+// Bitwise, on random states, and whether the System or only the matter's kinematics is realized.
+TEST(MatterStages, OwnGravityBodyForcesAreBitwiseForceGravitys) {
+  for (const bool zeroGravity : {false, true}) {
+    MultibodySystem system;
+    SimbodyMatterSubsystem matter(system);
+    GeneralForceSubsystem forces(system);
+    const Body::Rigid body(MassProperties(1.3, Vec3(0.2, 0.05, -0.1), Inertia(0.3, 0.2, 0.25)));
+    const Body::Rigid heavy(MassProperties(7.1, Vec3(-0.03, 0.4, 0.11), Inertia(2.5, 1.2, 2.2)));
+    MobilizedBody::Pin a(matter.updGround(), Transform(Rotation(0.3, XAxis), Vec3(0, 0, 0.1)),
+                         body, Transform(Vec3(-0.1, 0, 0)));
+    MobilizedBody::Slider b(a, Transform(Rotation(-0.4, YAxis), Vec3(0.5, 0, 0)), heavy,
+                            Transform());
+    MobilizedBody::Pin c(b, Transform(Rotation(0.7, ZAxis), Vec3(0.3, 0.1, 0)), Body::Massless(),
+                         Transform(Vec3(-0.2, 0.05, 0)));
+    Force::Gravity gravity(forces, matter,
+                           zeroGravity ? Vec3(0) : Vec3(1.5, -2.0, -9.0) / 3.0);
+    MobilizedBody::Pin d(c, Transform(Rotation(-1.1, XAxis), Vec3(0.1, 0.2, 0.3)), heavy,
+                         Transform(Vec3(0.05, 0, 0)));  // after the Gravity element
+    MobilizedBody::Pin e(d, Transform(Vec3(0.4, 0, 0)), body, Transform());
+    gravity.setDefaultBodyIsExcluded(e, true);
+    State s = system.realizeTopology();
+    system.realize(s, Stage::Instance);
+    dynamics::detail::GravityBodyForces own(matter, gravity, s);
+    std::mt19937 rng(13);
+    for (int trial = 0; trial < 50; ++trial) {
+      State x = s;
+      randomize(x, rng);
+      State y = x;
+      const bool systemToPosition = trial % 2 == 0;
+      realizeMatter(system, matter, x, Stage::Velocity, systemToPosition,
+                    MatterStages::kKinematicsOnly);
+      system.realize(y, Stage::Position);
+      const Vector_<SpatialVec>& mine = own.calc(x);
+      const Vector_<SpatialVec>& simbody = gravity.getBodyForces(y);
+      ASSERT_EQ(mine.size(), simbody.size());
+      for (int i = 0; i < mine.size(); ++i) {
+        for (int k = 0; k < 2; ++k) {
+          for (int j = 0; j < 3; ++j) {  // the same bits, signed zeros included
+            ASSERT_EQ(std::signbit(mine[i][k][j]), std::signbit(simbody[i][k][j])) << trial;
+          }
+        }
+        ASSERT_EQ(mine[i], simbody[i]) << "body " << i << " trial " << trial;
+      }
+      if (!zeroGravity) {
+        ASSERT_NE(mine[d.getMobilizedBodyIndex()][1], Vec3(0));
+      }
+      ASSERT_EQ(mine[e.getMobilizedBodyIndex()], SpatialVec(Vec3(0), Vec3(0)));
+    }
   }
 }
 
