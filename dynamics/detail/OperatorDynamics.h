@@ -178,8 +178,7 @@ class GravityBodyForces {
   GravityBodyForces() = default;
   // s at Stage::Instance or later.
   GravityBodyForces(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::Force::Gravity& g,
-                    const SimTK::State& s)
-      : matter_(&matter) {
+                    const SimTK::State& s) {
     using namespace SimTK;
     gravity_ = g.getGravityVector(s);
     const int nb = matter.getNumBodies();
@@ -188,8 +187,9 @@ class GravityBodyForces {
     const bool none = g.getMagnitude(s) == 0;
     for (MobilizedBodyIndex b(1); b < nb; ++b) {
       if (none || g.getBodyIsExcluded(s, b)) continue;  // stays zero, as Simbody precalculates
-      const MassProperties& mp = matter.getMobilizedBody(b).getBodyMassProperties(s);
-      bodies_.push_back({b, mp.getMass(), mp.getMassCenter()});
+      const MobilizedBody& mobod = matter.getMobilizedBody(b);
+      const MassProperties& mp = mobod.getBodyMassProperties(s);
+      bodies_.push_back({&mobod, b, mp.getMass(), mp.getMassCenter()});
     }
   }
   // F_GB for every body (Ground first), valid until the next calc().
@@ -197,7 +197,7 @@ class GravityBodyForces {
     using namespace SimTK;
     SpatialVec* F = &forces_[0];
     for (const Body& body : bodies_) {
-      const Transform& X_GB = matter_->getMobilizedBody(body.index).getBodyTransform(s);
+      const Transform& X_GB = body.mobod->getBodyTransform(s);
       const Vec3 p_CB_G = X_GB.R() * body.p_CB;
       const Vec3 F_CB_G = body.mass * gravity_;
       F[body.index] = SpatialVec(p_CB_G % F_CB_G, F_CB_G);
@@ -207,11 +207,13 @@ class GravityBodyForces {
 
  private:
   struct Body {
+    // The matter's own handle (fixed with the topology): SimbodyMatterSubsystem::
+    // getMobilizedBody() is an out-of-line look-up of ~120 instructions per call.
+    const SimTK::MobilizedBody* mobod;
     SimTK::MobilizedBodyIndex index;
     SimTK::Real mass;
     SimTK::Vec3 p_CB;  // mass centre in B
   };
-  const SimTK::SimbodyMatterSubsystem* matter_ = nullptr;
   SimTK::Vec3 gravity_{0};
   std::vector<Body> bodies_;  // the bodies gravity acts on, in index order
   SimTK::Vector_<SimTK::SpatialVec> forces_;
