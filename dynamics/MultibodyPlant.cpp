@@ -420,8 +420,9 @@ struct MultibodyPlant::Impl : detail::DerivativeSource {
   // queries check the matter's stage; with kRealize the whole System, as before.
   // With the kinematics-only stages the queries take gravity's body forces from
   // gravityBodies too (ownGravity()), so nothing but the potential energy needs the System at
-  // Position (measured per sample, callgrind: the UR5's step X k -> Y k, the cart-pole's Taylor
-  // model X k -> Y k).
+  // Position, and the step's end state stays at Instance for the other subsystems (callgrind
+  // per sample over `--duration 0.5`: ur5-circle's model 60.6 k -> 56.8 k instructions, the
+  // cart-pole's Taylor model 301.4 k -> 264.2 k; the steps in detail/OperatorDynamics.h).
   void realizeFor(const State& s, Stage g) const {
     realizeFor(s, g, /*systemToPosition=*/hasGravity && !ownGravity());
   }

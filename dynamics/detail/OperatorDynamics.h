@@ -53,6 +53,28 @@
 // Per arm evaluation now: position kinematics 7.2 k, velocity kinematics 5.9 k, the operator
 // 19.0 k (calcTreeAccelerations 14.8 k with the articulated-body inertias 5.7 k; the handle's
 // own temporaries, 3 Vectors and 2 arrays, 4.2 k).
+// GravityBodyForces (below; issue 20, third round). With gravity, the UR5's step (386.7 k per
+// sample) spent 24.4 k in System::realize(Position) for Force::Gravity's cache and 23.3 k in
+// the cache itself (getBodyForces/ensureForceCacheValid; ~4.8 k and ~4.7 k per evaluation).
+// The same body forces from the matter's kinematics, the System left at Instance on this path
+// (derivatives, the step's end state and the queries; only the potential energy realizes it):
+// callgrind per 1 ms sample over `lpctl SCENARIO --duration 0.5` (toggle on
+// MultibodyPlant::step): ur5-circle 386.7 k -> 345.7 k -> 341.9 k with the MobilizedBody
+// handles held (getMobilizedBody() is ~120 instructions a call, getBodyTransform() ~240: 6
+// bodies x 5 evaluations), cartpole-balance 222.0 k -> 181.2 k; the arm (arm-wall 171.2 k) and
+// the point mass (133.3 k) have no gravity and are unchanged. Whole loop per sample
+// (app::runClosedLoop): ur5-circle 628.7 k -> 580.0 k, cartpole-balance 882.2 k -> 804.6 k.
+// Where the arm's 171.2 k go now (per sample, 5 evaluations): the operator 94.9 k (its
+// handle's 3 Vector and 2 Array_ temporaries ~15 k: VectorBase(int) alone is ~680
+// instructions), position kinematics 35.8 k, velocity kinematics 29.7 k; of all these, the
+// ~16 SBStateDigest fills 42.3 k; everything else (the stepper, the forces, the State writes)
+// ~10 k. Looked at for the arm and not possible through the public API with bitwise results:
+// sharing q-only work (the articulated-body inertias) between Merson stages (no two stages
+// share q: stage 2's q differs from stage 1's by h²/18·u̇0); fewer digests (position and
+// velocity kinematics have no combined public call, and the operator needs the matter's
+// Dynamics stage); the operator's temporaries (the Rep's calcTreeAccelerations takes caller
+// storage but its class is not in the installed headers); multiplyByMInv() on (f − c) (a
+// different association from the articulated-body recursion: not bitwise).
 // Tried and dropped: M column by column through multiplyByM on preallocated Vectors (bitwise
 // calcM's columns): the arm's model 20.1 k -> 19.5 k only, because multiplyByM's handle builds
 // 2 Vector temporaries per call (4 allocations per column against calcM's 3 n + 4: more for
