@@ -131,6 +131,23 @@ class BasisFactor {
   int markowitzSteps() const { return markowitzSteps_; }
   // Factorisations since setup() whose fill outgrew the flat arrays (run again on the vectors).
   int flatFallbacks() const { return flatFallbacks_; }
+  // Numeric replay (BasisReplay.cpp): when factorize() is called again on the basis it factorised
+  // last (the same basicVar) and a replay program for that factor exists, it redoes only the
+  // arithmetic of the recorded elimination on the new values of A (the same operations in the
+  // same order, so the same bits as the full factorize), checking every value-dependent choice
+  // the full elimination made (explicit zeros, singleton and threshold tests, the Markowitz
+  // candidates' threshold sets, zero U entries that skip an update); the first difference falls
+  // back to the full factorize. The program is built from the factor held when factorize() is
+  // called on its basis again (a full factorize of full rank on the flat path, m <=
+  // kWorstCaseRows, whose log of the tests is complete), then replayed. For tests:
+  // false switches the replay off (every factorize is full). Default true.
+  void setReplay(bool on) {
+    replayEnabled_ = on;
+    replayValid_ = logForFactor_ = false;
+  }
+  int replays() const { return replays_; }                // factorize() calls done by replay
+  int replayFallbacks() const { return replayFallbacks_; }  // replays that failed a check
+  int replayBuilds() const { return replayBuilds_; }        // programs built
 
   void ftran(double* v);
   void btran(double* v);
@@ -339,6 +356,49 @@ class BasisFactor {
   std::vector<int> tPivotRow_, tPivotPos_, tLStart_, tLRow_, tUStart_, tUPos_;
   std::vector<double> tDiag_, tLVal_, tUVal_;
   int tSteps_ = 0, tLEntries_ = 0, tUEntries_ = 0;
+
+  // ---- Numeric replay (BasisReplay.cpp) ----
+  // Resets the update records (eta file, sign and row batches, FT) for a fresh factor.
+  void resetUpdates();
+  // Sizes the log and the program for bases of up to `entries` non-zeros (setup()).
+  void setupReplay(std::size_t entries);
+  // Builds the replay program of the factor just computed (flat path, rank m) for basis basicVar
+  // from the factor, the log of flatEliminate's tests and A's current pattern. False (and no
+  // program) if the log overflowed or the simulated structure disagrees with the factor.
+  bool buildReplay(const ColumnView& A, const int* basicVar);
+  // Recomputes diag_, invDiag_, lVal_, urVal_, ucVal_ from A's values by the program; false at
+  // the first check that differs from the recorded run (the factor is then partly overwritten).
+  bool replayNumerics(const ColumnView& A);
+  bool replayEnabled_ = true;
+  bool replayValid_ = false;  // the program belongs to the current factor
+  // The current factor is a full flat factorisation of full rank whose log is complete (a
+  // program can be built from it).
+  bool logForFactor_ = false;
+  int replays_ = 0, replayFallbacks_ = 0, replayBuilds_ = 0;
+  std::vector<int> lastBasis_;  // basicVar of the last factorize() (size m once factorised)
+  bool lastBasisSet_ = false;
+  // flatEliminate's log of the value-dependent tests, by the step before which they ran: events
+  // (step, p, q, outcome): a row-singleton try of (p, q) accepted or not (p >= 0), or a
+  // Markowitz candidate column q (p = -1) whose entries passing the threshold are
+  // logRows_[outcome..the next Markowitz event's). (A column singleton's tolerance test is
+  // checked on every pivot by the replay.)
+  std::vector<int> logStep_, logP_, logQ_, logOutcome_, logRows_;
+  int logCount_ = 0, logRowCount_ = 0;
+  bool logOk_ = false;
+  // The program. Load: per position k the A range [pBegin_[k], pEnd_[k]) (pBegin_ = -1: the
+  // logical, one slot of value -1); per A entry in those ranges its row, or ~row if it was an
+  // explicit zero (no slot). Slots are numbered in load order, then fill in creation order.
+  std::vector<int> pBegin_, pEnd_, pLoadRow_;
+  // Tests before step k: pTestStart_[k]..pTestStart_[k+1): kind (1: row singleton with apq slot
+  // pTestP_ and expected outcome; 2: Markowitz candidate: colMax not below the tolerance and
+  // each slot's threshold flag as recorded), its column's slots
+  // pTestSlots_[pTestSlotStart_[e]..[e+1]) (flags in pTestFlags_).
+  std::vector<int> pTestStart_, pTestKind_, pTestP_, pTestExpect_, pTestSlotStart_, pTestSlots_;
+  std::vector<char> pTestFlags_;
+  std::vector<int> pDiagSlot_, pLSlot_, pUSlot_, pUcIndex_, pUpdStart_, pUpd_, pUpdL_;
+  std::vector<double> replayVal_;
+  std::vector<int> slotMap_;  // m*m, column-major: slot of active entry (i, j), else -1
+  int numSlots_ = 0;
 
   // ---- Forrest–Tomlin updates (ForrestTomlin.cpp) ----
   ForrestTomlinUpdates ft_;

@@ -99,6 +99,7 @@ void BasisFactor::setup(int numRows, int maxColumnLength, int maxRowLength) {
   ft_.reserve(m_, kMaxUpdates, updateEntries);
   flatFallbacks_ = 0;
   setupFlatElimination(static_cast<std::size_t>(m_) * std::min(std::max(maxColumnLength, 1), m_));
+  setupReplay(static_cast<std::size_t>(m_) * std::min(std::max(maxColumnLength, 1), m_));
   rank_ = 0;
 }
 
@@ -201,16 +202,7 @@ void BasisFactor::eliminate(int p, int q, int step) {
   }
 }
 
-int BasisFactor::factorize(const ColumnView& A, const int* basicVar) {
-  pivotRow_.clear();
-  pivotPos_.clear();
-  diag_.clear();
-  lStart_.assign(1, 0);
-  lRow_.clear();
-  lVal_.clear();
-  tmpUStart_.assign(1, 0);
-  tmpUPos_.clear();
-  tmpUVal_.clear();
+void BasisFactor::resetUpdates() {
   closeSignBatch();
   etaStart_.assign(1, 0);
   etaIndex_.clear();
@@ -224,10 +216,42 @@ int BasisFactor::factorize(const ColumnView& A, const int* basicVar) {
   rowBatchPos_.clear();
   rowBatches_ = 0;
   closeRowBatch();
+}
+
+int BasisFactor::factorize(const ColumnView& A, const int* basicVar) {
+  const int m = m_;
+  const bool sameBasis =
+      lastBasisSet_ && std::equal(basicVar, basicVar + m, lastBasis_.begin());
+  if (sameBasis && !replayValid_ && logForFactor_) {
+    // The factor held is this basis's full factorisation, with its log: its program.
+    logForFactor_ = false;
+    replayValid_ = buildReplay(A, basicVar);
+    if (replayValid_) ++replayBuilds_;
+  }
+  if (sameBasis && replayValid_) {
+    resetUpdates();
+    if (replayNumerics(A)) {
+      ++replays_;
+      return rank_;
+    }
+    ++replayFallbacks_;
+  }
+  replayValid_ = false;
+  pivotRow_.clear();
+  pivotPos_.clear();
+  diag_.clear();
+  lStart_.assign(1, 0);
+  lRow_.clear();
+  lVal_.clear();
+  tmpUStart_.assign(1, 0);
+  tmpUPos_.clear();
+  tmpUVal_.clear();
+  resetUpdates();
   singularPos_.clear();
   unpivotedRows_.clear();
 
   int step = 0;
+  logOk_ = false;
   if (!flatElimination_ || !flatEliminate(A, basicVar, &step)) {
     // The reference path, or the flat arrays had no room for a step: from the start again.
     if (flatElimination_) ++flatFallbacks_;
@@ -244,8 +268,12 @@ int BasisFactor::factorize(const ColumnView& A, const int* basicVar) {
     markowitzSteps_ = 0;
     loadActiveSubmatrix(A, basicVar);
     step = eliminateFrom(0);
+    logOk_ = false;
   }
   finishFactor(step);
+  logForFactor_ = replayEnabled_ && logOk_ && rank_ == m && m <= kWorstCaseRows;
+  std::copy(basicVar, basicVar + m, lastBasis_.begin());
+  lastBasisSet_ = true;
   return rank_;
 }
 
@@ -521,6 +549,11 @@ bool BasisFactor::flatEliminate(const ColumnView& A, const int* basicVar, int* s
   // the L and U entries if fill makes more than they hold), copied out at the end.
   tSteps_ = tLEntries_ = tUEntries_ = 0;
   markowitzSteps_ = 0;
+  // The log of the value-dependent tests (for buildReplay); overflow just disables the replay.
+  logCount_ = logRowCount_ = 0;
+  logOk_ = true;
+  const int logCapacity = static_cast<int>(logStep_.size());
+  const int logRowCapacity = static_cast<int>(logRows_.size());
 
   // eliminateFrom(0) on the flat arrays.
   const int* colHead = colBuckets_.head.data();
@@ -560,7 +593,17 @@ bool BasisFactor::flatEliminate(const ColumnView& A, const int* basicVar, int* s
         colMax = std::max(colMax, std::fabs(qVal[t]));
         if (qRow[t] == p) apq = qVal[t];
       }
-      if (std::fabs(apq) >= kSingularTolerance && std::fabs(apq) >= kMarkowitzThreshold * colMax) {
+      const bool accept =
+          std::fabs(apq) >= kSingularTolerance && std::fabs(apq) >= kMarkowitzThreshold * colMax;
+      if (logCount_ < logCapacity) {
+        logStep_[logCount_] = tSteps_;
+        logP_[logCount_] = p;
+        logQ_[logCount_] = q;
+        logOutcome_[logCount_++] = accept ? 1 : 0;
+      } else {
+        logOk_ = false;
+      }
+      if (accept) {
         flatRowSingletonStep(p, q);
         done = true;
         break;
@@ -584,9 +627,18 @@ bool BasisFactor::flatEliminate(const ColumnView& A, const int* basicVar, int* s
           dropQ = q;
           break;
         }
+        if (logCount_ < logCapacity && logRowCount_ + (qEnd - qBegin) <= logRowCapacity) {
+          logStep_[logCount_] = tSteps_;
+          logP_[logCount_] = -1;
+          logQ_[logCount_] = q;
+          logOutcome_[logCount_++] = logRowCount_;
+        } else {
+          logOk_ = false;
+        }
         for (int t = qBegin; t < qEnd; ++t) {
           if (std::fabs(cVal[t]) < kMarkowitzThreshold * colMax) continue;
           const int i = cRow[t];
+          if (logOk_) logRows_[logRowCount_++] = i;
           const long long cost = static_cast<long long>(rLen[i] - 1) * (c - 1);
           if (cost < bestCost) {
             bestCost = cost;

@@ -877,3 +877,71 @@ TEST(BasisFactor, FlatEliminationReproducesTheReferenceBitForBit) {
   EXPECT_GT(withKernel, 200);
   EXPECT_GT(fallbacks, 10) << "the fallback to the vectors is exercised";
 }
+
+// ---- The numeric replay against the full factorize ----
+//
+// factorize() on the basis it factorised last replays the recorded elimination's arithmetic
+// (BasisFactor.h, setReplay). On random bases of the six kinds, each refactorised after many
+// random value changes of its structural entries (rescaled, sign flipped, set to an explicit zero
+// or to a value that can flip a threshold test, or left alone), the factor must be bit for bit
+// the full factorize's (setReplay(false)): rank, pivots, dependent positions, fill, every solve;
+// both the replay and its fallback to the full factorize must be exercised.
+TEST(BasisFactor, ReplayReproducesTheFullFactorizeBitForBit) {
+  std::mt19937 gen(20261225);
+  const BasisKind kinds[] = {BasisKind::kRandomSparse, BasisKind::kTriangular,
+                             BasisKind::kSmallKernel, BasisKind::kRowSingletons,
+                             BasisKind::kMpcLike,      BasisKind::kSingular};
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  int compared = 0, replays = 0, fallbacks = 0, builds = 0, withKernel = 0;
+  for (int trial = 0; trial < 1200; ++trial) {
+    const BasisKind kind = kinds[trial % 6];
+    const int m = 1 + static_cast<int>(std::uniform_int_distribution<int>(0, 3)(gen) == 0
+                                           ? std::uniform_int_distribution<int>(0, 200)(gen)
+                                           : std::uniform_int_distribution<int>(0, 40)(gen));
+    RandomBasis r = makeBasis(kind, m, gen);
+    SCOPED_TRACE("trial " + std::to_string(trial) + ", kind " +
+                 std::to_string(static_cast<int>(kind)) + ", m = " + std::to_string(m));
+    BasisFactor fast, full;
+    fast.setup(m, 4, 8);
+    full.setup(m, 4, 8);
+    full.setReplay(false);
+    // How strongly this trial perturbs: a few entries (the wall rows) or many, small or large.
+    const double share = u01(gen) < 0.5 ? 0.05 : 0.5;
+    const double spread = u01(gen) < 0.5 ? 0.01 : 1.0;
+    for (int round = 0; round < 12; ++round) {
+      if (round >= 2) {
+        for (double& a : r.A.value) {
+          if (u01(gen) >= share) continue;
+          const double d = u01(gen);
+          if (d < 0.03) a = 0.0;                                // an explicit zero
+          else if (d < 0.06) a = randomEntry(gen, true) * 0.01;  // may fail a threshold test
+          else if (d < 0.09 && a == 0.0) a = randomEntry(gen, false);
+          else a *= std::exp(spread * (2.0 * u01(gen) - 1.0)) * (u01(gen) < 0.1 ? -1.0 : 1.0);
+        }
+      }
+      const int rank = fast.factorize(r.A.view(), r.basic.data());
+      ASSERT_EQ(rank, full.factorize(r.A.view(), r.basic.data()));
+      ASSERT_EQ(fast.pivotRows(), full.pivotRows());
+      ASSERT_EQ(fast.pivotPositions(), full.pivotPositions());
+      ASSERT_EQ(fast.singularPositions(), full.singularPositions());
+      ASSERT_EQ(fast.unpivotedRows(), full.unpivotedRows());
+      ASSERT_EQ(fast.factorNonzeros(), full.factorNonzeros());
+      ASSERT_EQ(fast.markowitzSteps(), full.markowitzSteps());
+      if (rank < m) continue;  // the same basis again (no repair): the replay is not built
+      if (fast.markowitzSteps() > 0) ++withKernel;
+      expectSameSolves(fast, full, m, gen);
+      ++compared;
+    }
+    replays += fast.replays();
+    fallbacks += fast.replayFallbacks();
+    builds += fast.replayBuilds();
+    EXPECT_EQ(full.replays() + full.replayBuilds(), 0);
+  }
+  std::printf("[replay] %d full-rank factorisations compared (%d with Markowitz steps), %d "
+              "programs built, %d replays, %d fell back\n",
+              compared, withKernel, builds, replays, fallbacks);
+  EXPECT_GT(compared, 6000);
+  EXPECT_GT(replays, 3500);
+  EXPECT_GT(fallbacks, 500) << "the checks and the fallback are exercised";
+  EXPECT_GT(withKernel, 2000);
+}
