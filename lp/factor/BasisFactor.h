@@ -385,10 +385,11 @@ class BasisFactor {
   std::vector<int> logStep_, logP_, logQ_, logOutcome_, logRows_;
   int logCount_ = 0, logRowCount_ = 0;
   bool logOk_ = false;
-  // The program. Load: per position k the A range [pBegin_[k], pEnd_[k]) (pBegin_ = -1: the
-  // logical, one slot of value -1); per A entry in those ranges its row, or ~row if it was an
-  // explicit zero (no slot). Slots are numbered in load order, then fill in creation order.
-  std::vector<int> pBegin_, pEnd_, pLoadRow_;
+  // The program. Load: the structural basic columns in position order (variable, A range), per
+  // A entry in those ranges its row, or ~row if it was an explicit zero (no slot); their
+  // non-zeros are slots 0.., the logicals' (value -1, written once by buildReplay) follow, then
+  // the fill in creation order. pResetSlots_: logical slots that receive updates (reset to -1).
+  std::vector<int> pLoadVar_, pLoadBegin_, pLoadEnd_, pLoadRow_, pResetSlots_;
   // Tests before step k: pTestStart_[k]..pTestStart_[k+1): kind (1: row singleton with apq slot
   // pTestP_ and expected outcome; 2: Markowitz candidate: colMax not below the tolerance and
   // each slot's threshold flag as recorded), its column's slots

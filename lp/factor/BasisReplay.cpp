@@ -21,8 +21,6 @@
 // symmetric in a NaN, and the program's entry order is not the elimination's).
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <cstdio>
 
 #include "lp/factor/BasisFactor.h"
 
@@ -37,7 +35,6 @@ void reserveTouched(std::vector<T>& v, std::size_t capacity) {
 }  // namespace
 
 void BasisFactor::setupReplay(std::size_t entries) {
-  if (std::getenv("WALLFACTOR_NO_REPLAY")) replayEnabled_ = false;  // TEMP measurement
   const std::size_t m = static_cast<std::size_t>(m_);
   replayValid_ = false;
   lastBasisSet_ = false;
@@ -52,15 +49,14 @@ void BasisFactor::setupReplay(std::size_t entries) {
     return;
   }
   slotMap_.assign(m * m, -1);
-  reserveTouched(pBegin_, m);
-  reserveTouched(pEnd_, m);
+  for (auto* v : {&pLoadVar_, &pLoadBegin_, &pLoadEnd_, &pResetSlots_}) reserveTouched(*v, m);
   reserveTouched(pLoadRow_, entries + m);
-  reserveTouched(pTestStart_, m + 1);
+  pTestStart_.assign(m + 1, 0);
+  pDiagSlot_.assign(m, 0);
   for (auto* v : {&pTestKind_, &pTestP_, &pTestExpect_}) reserveTouched(*v, events + m);
   reserveTouched(pTestSlotStart_, events + m + 1);
   reserveTouched(pTestSlots_, 8 * entries + 8 * m);
   reserveTouched(pTestFlags_, 8 * entries + 8 * m);
-  reserveTouched(pDiagSlot_, m);
   for (auto* v : {&pLSlot_, &pUSlot_, &pUcIndex_, &pUpd_, &pUpdL_}) reserveTouched(*v, 2 * entries + m);
   reserveTouched(pUpdStart_, 2 * entries + m + 1);
   reserveTouched(replayVal_, 2 * entries + m);
@@ -77,33 +73,41 @@ bool BasisFactor::buildReplay(const ColumnView& A, const int* basicVar) {
   int slots = 0;
   bool ok = true;
 
-  // The load, as flatEliminate does it.
+  // The load, as flatEliminate does it: the structural entries get slots 0.. in position order
+  // (the replay loads them in that order), then each logical its slot.
   pLoadRow_.clear();
+  pLoadVar_.clear();
+  pLoadBegin_.clear();
+  pLoadEnd_.clear();
   for (int k = 0; k < m; ++k) {
     const int var = basicVar[k];
-    if (var >= 0 && var < A.numCols) {
-      pBegin_[k] = A.colStart[var];
-      pEnd_[k] = A.colStart[var + 1];
-      for (int p = A.colStart[var]; p < A.colStart[var + 1]; ++p) {
-        const int i = A.rowIndex[p];
-        if (A.value[p] == 0.0) {
-          pLoadRow_.push_back(~i);
-          continue;
-        }
-        pLoadRow_.push_back(i);
-        if (map[k * m + i] >= 0) ok = false;  // a repeated row: not what flatEliminate assumes
-        map[k * m + i] = slots++;
-        ++colCount[k];
-        ++rowCount[i];
+    if (var < 0 || var >= A.numCols) continue;
+    pLoadVar_.push_back(var);
+    pLoadBegin_.push_back(A.colStart[var]);
+    pLoadEnd_.push_back(A.colStart[var + 1]);
+    for (int p = A.colStart[var]; p < A.colStart[var + 1]; ++p) {
+      const int i = A.rowIndex[p];
+      if (A.value[p] == 0.0) {
+        pLoadRow_.push_back(~i);
+        continue;
       }
-    } else {
-      pBegin_[k] = pEnd_[k] = -1;
-      const int i = var - A.numCols;
+      pLoadRow_.push_back(i);
+      if (map[k * m + i] >= 0) ok = false;  // a repeated row: not what flatEliminate assumes
       map[k * m + i] = slots++;
       ++colCount[k];
       ++rowCount[i];
     }
   }
+  const int structuralSlots = slots;
+  for (int k = 0; k < m; ++k) {
+    const int var = basicVar[k];
+    if (var < A.numCols) continue;
+    const int i = var - A.numCols;
+    map[k * m + i] = slots++;
+    ++colCount[k];
+    ++rowCount[i];
+  }
+  const int logicalEnd = slots;
 
   // The active rows of each column (colRows_, free outside the reference path; any order:
   // colMax does not depend on it without NaNs) and a version per column, bumped whenever the
@@ -259,9 +263,15 @@ bool BasisFactor::buildReplay(const ColumnView& A, const int* basicVar) {
     std::fill(slotMap_.begin(), slotMap_.end(), -1);
     return false;
   }
-  if (std::getenv("WALLFACTOR_STATS")) std::fprintf(stderr, "build m=%d tests=%zu testslots=%zu L=%zu U=%zu upd=%zu slots=%d load=%zu log=%d\n", m, pTestKind_.size(), pTestSlots_.size(), lRow_.size(), urPos_.size(), pUpd_.size(), slots, pLoadRow_.size(), logCount_);
   numSlots_ = slots;
+  // The logicals' slots hold -1 from now on; those that receive updates are reset by each replay.
   replayVal_.resize(slots);
+  for (int t = structuralSlots; t < logicalEnd; ++t) replayVal_[t] = -1.0;
+  pResetSlots_.clear();
+  for (int target : pUpd_)
+    if (target >= structuralSlots && target < logicalEnd) pResetSlots_.push_back(target);
+  std::sort(pResetSlots_.begin(), pResetSlots_.end());
+  pResetSlots_.erase(std::unique(pResetSlots_.begin(), pResetSlots_.end()), pResetSlots_.end());
   return true;
 }
 
@@ -274,27 +284,25 @@ bool BasisFactor::replayNumerics(const ColumnView& A) {
     const int* aRow = A.rowIndex;
     const double* aVal = A.value;
     const int* loadRow = pLoadRow_.data();
-    int s = 0, e = 0;
-    for (int k = 0; k < m; ++k) {
-      const int var = lastBasis_[k];
-      const int begin = pBegin_[k];
-      if (begin < 0) {
-        val[s++] = -1.0;
-        continue;
-      }
-      if (aStart[var] != begin || aStart[var + 1] != pEnd_[k]) return false;
-      const int end = pEnd_[k];
-      for (int p = begin; p < end; ++p, ++e) {
+    const int* loadVar = pLoadVar_.data();
+    const int* loadBegin = pLoadBegin_.data();
+    const int* loadEnd = pLoadEnd_.data();
+    const int columns = static_cast<int>(pLoadVar_.size());
+    int s = 0;
+    for (int c = 0; c < columns; ++c) {
+      const int var = loadVar[c], begin = loadBegin[c], end = loadEnd[c];
+      if (aStart[var] != begin || aStart[var + 1] != end) return false;
+      const int* expect = loadRow - begin;
+      for (int p = begin; p < end; ++p) {
         const double a = aVal[p];
-        const int expect = loadRow[e];
-        if (a == 0.0) {
-          if (expect != ~aRow[p]) return false;
-        } else {
-          if (expect != aRow[p]) return false;
-          val[s++] = a;
-        }
+        const bool zero = a == 0.0;
+        if ((zero ? ~aRow[p] : aRow[p]) != expect[p]) return false;
+        val[s] = a;
+        s += zero ? 0 : 1;
       }
+      loadRow += end - begin;
     }
+    for (int t : pResetSlots_) val[t] = -1.0;
   }
   const int* testStart = pTestStart_.data();
   const int* testKind = pTestKind_.data();
