@@ -945,3 +945,53 @@ TEST(BasisFactor, ReplayReproducesTheFullFactorizeBitForBit) {
   EXPECT_GT(fallbacks, 500) << "the checks and the fallback are exercised";
   EXPECT_GT(withKernel, 2000);
 }
+
+// Sparse bases of small integers (a diagonal and two more entries per column, so that kernels
+// with fill arise and the flat elimination has room): exact cancellations make U entries exactly
+// zero (their columns then get no update, a structural choice of the elimination) and make them
+// non-zero again after a value change; the replay must notice both and give the full factorize's
+// bits.
+TEST(BasisFactor, ReplayFollowsExactCancellationsInU) {
+  std::mt19937 gen(1224);
+  std::uniform_int_distribution<int> pick(0, 3);
+  const double kValues[] = {-2.0, -1.0, 1.0, 2.0};
+  int compared = 0, replays = 0, fallbacks = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int m = 6 + trial % 12;
+    std::uniform_int_distribution<int> row(0, m - 1);
+    Columns A;
+    A.m = m;
+    for (int j = 0; j < m; ++j) {
+      std::vector<int> rows{j, row(gen), row(gen)};
+      std::sort(rows.begin(), rows.end());
+      rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+      std::vector<std::pair<int, double>> e;
+      for (int i : rows) e.emplace_back(i, kValues[pick(gen)]);
+      A.add(e);
+    }
+    std::vector<int> basic(m);
+    for (int k = 0; k < m; ++k) basic[k] = k;
+    BasisFactor fast, full;
+    fast.setup(m, 3, 8);
+    full.setup(m, 3, 8);
+    full.setReplay(false);
+    for (int round = 0; round < 20; ++round) {
+      if (round >= 2) A.value[std::uniform_int_distribution<int>(0, static_cast<int>(A.value.size()) - 1)(gen)] = kValues[pick(gen)];
+      const int rank = fast.factorize(A.view(), basic.data());
+      ASSERT_EQ(rank, full.factorize(A.view(), basic.data()));
+      ASSERT_EQ(fast.pivotRows(), full.pivotRows());
+      ASSERT_EQ(fast.pivotPositions(), full.pivotPositions());
+      ASSERT_EQ(fast.factorNonzeros(), full.factorNonzeros());
+      if (rank < m) continue;
+      expectSameSolves(fast, full, m, gen);
+      ++compared;
+    }
+    replays += fast.replays();
+    fallbacks += fast.replayFallbacks();
+  }
+  std::printf("[replay, cancellations] %d compared, %d replays, %d fell back\n", compared, replays,
+              fallbacks);
+  EXPECT_GT(compared, 2000);
+  EXPECT_GT(replays, 500);
+  EXPECT_GT(fallbacks, 100);
+}
