@@ -19,6 +19,32 @@
 // values it computes, in step order, and gives up at the first difference (factorize() then runs
 // the full elimination). A test whose column holds a NaN gives up too (std::max is not
 // symmetric in a NaN, and the program's entry order is not the elimination's).
+//
+// Limits: no program for a rank-deficient factor, a factor from the reference path (fill outgrew
+// the flat arrays) or m > kWorstCaseRows (the slot map is m × m ints: 490 KB at m = 350, set up
+// in setup()). The U-zero check (an exactly zero U entry skips its column's update) is needed in
+// principle but the property tests never reached a case that only it decides (removing it left
+// both replay tests green; removing the row-singleton or the Markowitz threshold check fails them).
+//
+// Measured (callgrind, `lpctl arm-wall --duration 1`, 1,000 samples, 641 factorisations; the
+// same binary with the replay switched off: 750.5 M instructions in all, factorize 164.3 M):
+// - First version, the program built after a second full factorize of the same basis, each
+//   test's column found by a scan over m rows: 1.0 M instructions per build (86 builds), 762.8 M
+//   in all: worse than no replay. Per-column active lists and each repeated test on an unchanged
+//   column emitted once (a rejected row singleton is retried at every step; the program had
+//   ~650 tests per factor, now ~130): 184 k per build, 688.9 M.
+// - Kept: the program built from the factor held when the basis is refactorised again (its log
+//   and its L/U pattern; the simulated structure is checked against it step by step, so a
+//   pattern change of A since then fails the build), instead of after a second full factorize:
+//   671.3 M (476 replays, 165 full, 86 builds); factorize 85.0 M.
+// - Neutral, kept for simplicity: a column singleton's tolerance test folded into a check of
+//   every pivot, and the load over the structural columns only (logical slots written once):
+//   61.5 k -> 60.0 k per replay. Per replay now (m = 350): ~850 loaded entries (~20 k
+//   instructions with the pattern check), ~130 tests over ~480 slots (~16 k), 350 steps with
+//   ~320 L and ~285 U entries and ~50 updates (~18 k).
+// - Not tried: a row-eta record of the changed wall rows instead (idea 3 of the task): one
+//   btranSparse costs ~13 k instructions at m = 350 (ftran 22 k), so a replay costs about four
+//   btrans, before the row etas' cost in every later solve.
 #include <algorithm>
 #include <cmath>
 
