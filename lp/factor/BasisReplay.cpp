@@ -323,8 +323,7 @@ bool BasisFactor::replayNumerics(const ColumnView& A) {
         const double a = aVal[p];
         const bool zero = a == 0.0;
         if ((zero ? ~aRow[p] : aRow[p]) != expect[p]) return false;
-        val[s] = a;
-        s += zero ? 0 : 1;
+        if (!zero) val[s++] = a;  // (an unconditional store would hit the logicals' first slot)
       }
       loadRow += end - begin;
     }

@@ -885,7 +885,9 @@ TEST(BasisFactor, FlatEliminationReproducesTheReferenceBitForBit) {
 // random value changes of its structural entries (rescaled, sign flipped, set to an explicit zero
 // or to a value that can flip a threshold test, or left alone), the factor must be bit for bit
 // the full factorize's (setReplay(false)): rank, pivots, dependent positions, fill, every solve;
-// both the replay and its fallback to the full factorize must be exercised.
+// both the replay and its fallback to the full factorize must be exercised, and a factor of full
+// rank from the flat path refactorised with unchanged values must replay (not fall back: an early
+// version's load overwrote a logical's slot after a trailing explicit zero, which fell back).
 TEST(BasisFactor, ReplayReproducesTheFullFactorizeBitForBit) {
   std::mt19937 gen(20261225);
   const BasisKind kinds[] = {BasisKind::kRandomSparse, BasisKind::kTriangular,
@@ -919,6 +921,7 @@ TEST(BasisFactor, ReplayReproducesTheFullFactorizeBitForBit) {
           else a *= std::exp(spread * (2.0 * u01(gen) - 1.0)) * (u01(gen) < 0.1 ? -1.0 : 1.0);
         }
       }
+      const int flatFallbacksBefore = fast.flatFallbacks();
       const int rank = fast.factorize(r.A.view(), r.basic.data());
       ASSERT_EQ(rank, full.factorize(r.A.view(), r.basic.data()));
       ASSERT_EQ(fast.pivotRows(), full.pivotRows());
@@ -931,6 +934,13 @@ TEST(BasisFactor, ReplayReproducesTheFullFactorizeBitForBit) {
       if (fast.markowitzSteps() > 0) ++withKernel;
       expectSameSolves(fast, full, m, gen);
       ++compared;
+      if (fast.flatFallbacks() == flatFallbacksBefore) {
+        // The same values again: a full-rank factor from the flat path always replays them.
+        const int replaysBefore = fast.replays();
+        ASSERT_EQ(fast.factorize(r.A.view(), r.basic.data()), m);
+        ASSERT_EQ(fast.replays(), replaysBefore + 1) << "an unchanged basis fell back";
+        expectSameSolves(fast, full, m, gen);
+      }
     }
     replays += fast.replays();
     fallbacks += fast.replayFallbacks();
@@ -977,6 +987,7 @@ TEST(BasisFactor, ReplayFollowsExactCancellationsInU) {
     full.setReplay(false);
     for (int round = 0; round < 20; ++round) {
       if (round >= 2) A.value[std::uniform_int_distribution<int>(0, static_cast<int>(A.value.size()) - 1)(gen)] = kValues[pick(gen)];
+      const int flatFallbacksBefore = fast.flatFallbacks();
       const int rank = fast.factorize(A.view(), basic.data());
       ASSERT_EQ(rank, full.factorize(A.view(), basic.data()));
       ASSERT_EQ(fast.pivotRows(), full.pivotRows());
@@ -985,6 +996,12 @@ TEST(BasisFactor, ReplayFollowsExactCancellationsInU) {
       if (rank < m) continue;
       expectSameSolves(fast, full, m, gen);
       ++compared;
+      if (fast.flatFallbacks() == flatFallbacksBefore) {  // unchanged values always replay
+        const int replaysBefore = fast.replays();
+        ASSERT_EQ(fast.factorize(A.view(), basic.data()), m);
+        ASSERT_EQ(fast.replays(), replaysBefore + 1);
+        expectSameSolves(fast, full, m, gen);
+      }
     }
     replays += fast.replays();
     fallbacks += fast.replayFallbacks();
