@@ -75,9 +75,9 @@
 // last (the wall rows change values of basic columns, the basis stays) redoes only the recorded
 // elimination's arithmetic and re-checks its value-dependent tests: the same bits as the full
 // factorize. Callgrind, `lpctl arm-wall` (defaults, 6,283 samples): 2,179 factorisations, of
-// which 1,783 replayed (none fell back), 206 programs built, 396 full; factorize 523.6 M -> 233.4 M
-// instructions (240 k per full factorize, 56 k per replay, 178 k per build); the controller
-// 308.2 k -> 262.0 k per sample, the whole run 3,374.6 M -> 3,085.0 M. arm-offset 2,460.0 M ->
+// which 1,783 replayed (none fell back), 206 programs built, 396 full; factorize 523.6 M -> 226.1 M
+// instructions (240 k per full factorize, 52 k per replay, 178 k per build); the controller
+// 308.2 k -> 260.9 k per sample, the whole run 3,374.6 M -> 3,077.7 M. arm-offset 2,460.0 M ->
 // 2,458.0 M, mass-offset 1,299.6 M -> 1,299.8 M (the log in flatEliminate and the basis compare).
 // Every scenario CSV byte-identical.
 #pragma once
