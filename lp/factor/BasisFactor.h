@@ -70,6 +70,16 @@
 //   (~9k instructions) plus the vector-based rest cost more than the pass saved (85.8k -> 92.4k,
 //   80.0k once its outputs were written through raw pointers). Sizing the outputs by resize()
 //   in each call: value-initialising them cost 20k instructions per call.
+//
+// Numeric replay (issue 20, arm-wall; BasisReplay.cpp): a refactorisation of the basis factorised
+// last (the wall rows change values of basic columns, the basis stays) redoes only the recorded
+// elimination's arithmetic and re-checks its value-dependent tests: the same bits as the full
+// factorize. Callgrind, `lpctl arm-wall` (defaults, 6,283 samples): 2,179 factorisations, of
+// which 1,783 replayed (none fell back), 206 programs built, 396 full; factorize 523.6 M -> 226.1 M
+// instructions (240 k per full factorize, 52 k per replay, 178 k per build); the controller
+// 308.2 k -> 260.9 k per sample, the whole run 3,374.6 M -> 3,077.7 M. arm-offset 2,460.0 M ->
+// 2,458.0 M, mass-offset 1,299.6 M -> 1,299.8 M (the log in flatEliminate and the basis compare).
+// Every scenario CSV byte-identical.
 #pragma once
 
 #include <vector>
@@ -131,6 +141,23 @@ class BasisFactor {
   int markowitzSteps() const { return markowitzSteps_; }
   // Factorisations since setup() whose fill outgrew the flat arrays (run again on the vectors).
   int flatFallbacks() const { return flatFallbacks_; }
+  // Numeric replay (BasisReplay.cpp): when factorize() is called again on the basis it factorised
+  // last (the same basicVar) and a replay program for that factor exists, it redoes only the
+  // arithmetic of the recorded elimination on the new values of A (the same operations in the
+  // same order, so the same bits as the full factorize), checking every value-dependent choice
+  // the full elimination made (explicit zeros, singleton and threshold tests, the Markowitz
+  // candidates' threshold sets, zero U entries that skip an update); the first difference falls
+  // back to the full factorize. The program is built from the factor held when factorize() is
+  // called on its basis again (a full factorize of full rank on the flat path, m <=
+  // kWorstCaseRows, whose log of the tests is complete), then replayed. For tests:
+  // false switches the replay off (every factorize is full). Default true.
+  void setReplay(bool on) {
+    replayEnabled_ = on;
+    replayValid_ = logForFactor_ = false;
+  }
+  int replays() const { return replays_; }                // factorize() calls done by replay
+  int replayFallbacks() const { return replayFallbacks_; }  // replays that failed a check
+  int replayBuilds() const { return replayBuilds_; }        // programs built
 
   void ftran(double* v);
   void btran(double* v);
@@ -339,6 +366,50 @@ class BasisFactor {
   std::vector<int> tPivotRow_, tPivotPos_, tLStart_, tLRow_, tUStart_, tUPos_;
   std::vector<double> tDiag_, tLVal_, tUVal_;
   int tSteps_ = 0, tLEntries_ = 0, tUEntries_ = 0;
+
+  // ---- Numeric replay (BasisReplay.cpp) ----
+  // Resets the update records (eta file, sign and row batches, FT) for a fresh factor.
+  void resetUpdates();
+  // Sizes the log and the program for bases of up to `entries` non-zeros (setup()).
+  void setupReplay(std::size_t entries);
+  // Builds the replay program of the factor just computed (flat path, rank m) for basis basicVar
+  // from the factor, the log of flatEliminate's tests and A's current pattern. False (and no
+  // program) if the log overflowed or the simulated structure disagrees with the factor.
+  bool buildReplay(const ColumnView& A, const int* basicVar);
+  // Recomputes diag_, invDiag_, lVal_, urVal_, ucVal_ from A's values by the program; false at
+  // the first check that differs from the recorded run (the factor is then partly overwritten).
+  bool replayNumerics(const ColumnView& A);
+  bool replayEnabled_ = true;
+  bool replayValid_ = false;  // the program belongs to the current factor
+  // The current factor is a full flat factorisation of full rank whose log is complete (a
+  // program can be built from it).
+  bool logForFactor_ = false;
+  int replays_ = 0, replayFallbacks_ = 0, replayBuilds_ = 0;
+  std::vector<int> lastBasis_;  // basicVar of the last factorize() (size m once factorised)
+  bool lastBasisSet_ = false;
+  // flatEliminate's log of the value-dependent tests, by the step before which they ran: events
+  // (step, p, q, outcome): a row-singleton try of (p, q) accepted or not (p >= 0), or a
+  // Markowitz candidate column q (p = -1) whose entries passing the threshold are
+  // logRows_[outcome..the next Markowitz event's). (A column singleton's tolerance test is
+  // checked on every pivot by the replay.)
+  std::vector<int> logStep_, logP_, logQ_, logOutcome_, logRows_;
+  int logCount_ = 0, logRowCount_ = 0;
+  bool logOk_ = false;
+  // The program. Load: the structural basic columns in position order (variable, A range), per
+  // A entry in those ranges its row, or ~row if it was an explicit zero (no slot); their
+  // non-zeros are slots 0.., the logicals' (value -1, written once by buildReplay) follow, then
+  // the fill in creation order. pResetSlots_: logical slots that receive updates (reset to -1).
+  std::vector<int> pLoadVar_, pLoadBegin_, pLoadEnd_, pLoadRow_, pResetSlots_;
+  // Tests before step k: pTestStart_[k]..pTestStart_[k+1): kind (1: row singleton with apq slot
+  // pTestP_ and expected outcome; 2: Markowitz candidate: colMax not below the tolerance and
+  // each slot's threshold flag as recorded), its column's slots
+  // pTestSlots_[pTestSlotStart_[e]..[e+1]) (flags in pTestFlags_).
+  std::vector<int> pTestStart_, pTestKind_, pTestP_, pTestExpect_, pTestSlotStart_, pTestSlots_;
+  std::vector<char> pTestFlags_;
+  std::vector<int> pDiagSlot_, pLSlot_, pUSlot_, pUcIndex_, pUpdStart_, pUpd_, pUpdL_;
+  std::vector<double> replayVal_;
+  std::vector<int> slotMap_;  // m*m, column-major: slot of active entry (i, j), else -1
+  int numSlots_ = 0;
 
   // ---- Forrest–Tomlin updates (ForrestTomlin.cpp) ----
   ForrestTomlinUpdates ft_;
