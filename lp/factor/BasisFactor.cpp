@@ -322,6 +322,27 @@ int BasisFactor::btranSparse(double* v, int* index, int inCount) {
   return count;
 }
 
+int BasisFactor::btranSignedPermutation(const int* positions, const double* g, int count,
+                                        double* y, int* index) const {
+  const int* posStep = posStep_.data();
+  const int* pivRow = pivotRow_.data();
+  const double* inv = invDiag_.data();
+  // σ_pos = −1 exactly where the open sign record lists pos (signSlot_); without a record, +1.
+  const int* slot = openSignBatch_ == 0 ? signSlot_.data() : nullptr;
+  int listed = 0;
+  for (int t = 0; t < count; ++t) {
+    const int pos = positions[t];
+    double x = g[t];
+    if (slot && slot[pos] >= 0) x = -x;
+    if (x == 0.0) continue;  // btranSparse neither lists nor writes it (it stays at index pos)
+    const int k = posStep[pos];
+    const int row = pivRow[k];
+    y[row] = x * inv[k];
+    index[listed++] = row;
+  }
+  return listed;
+}
+
 void BasisFactor::update(const double* alpha, int pivotPos) { update(alpha, nullptr, m_, pivotPos); }
 
 void BasisFactor::update(const double* alpha, const int* index, int count, int pivotPos) {

@@ -172,6 +172,26 @@ class BasisFactor {
   // solve. Merging is exact (the same bits: negations commute with each other and are exact);
   // the 3·(nnz(LU) + m) density limit and numUpdates() still count every call and position.
   void negateColumns(const int* positions, int count);
+  // Whether B⁻¹ is a signed, scaled permutation: full rank, L and U without off-diagonal
+  // entries, no Forrest–Tomlin update, and the eta file empty or one open sign record (the
+  // chain's compact tracking LP: every basic column is a unit column e⁺_i, e⁻_i or a singleton
+  // u, and exchanges add sign records only). Then B⁻ᵀe_pos = σ_pos e_r(pos) / δ_pos, with r(pos)
+  // the row pivoted at pos, δ its pivot and σ = −1 where the sign record holds pos. O(1).
+  bool isSignedPermutation() const {
+    return rank_ == m_ && lRow_.empty() && ucRow_.empty() && !ft_.active &&
+           (etaPivotPos_.empty() ||
+            (etaPivotPos_.size() == 1 && openSignBatch_ == 0 && etaPivotPos_[0] == kSignBatch));
+  }
+  // btranSparse of a vector g given by its entries g[t] at basis positions positions[t]
+  // (t < count, distinct), for a factor with isSignedPermutation(): y[r(pos)] = (σ g)·(1/δ) for
+  // every non-zero σ g, its row listed in index (in the order of `positions`; the result's
+  // pattern order is the only difference from btranSparse, whose dense sweep lists the rows in
+  // pivot-step order). The same operations on each entry as btranSparse's (the sign record's
+  // negation, then the multiplication by the stored reciprocal), so the same bits. y must be
+  // zero at the rows written. O(count), where btranSparse sweeps all m steps and the record.
+  // Returns the rows listed.
+  int btranSignedPermutation(const int* positions, const double* g, int count, double* y,
+                             int* index) const;
   // The basic column at position pos gained delta (scaled) in a row whose logical is basic at
   // position logicalPos (its column is −e_row, so B⁻¹ e_row = −e_logicalPos): by Sherman–Morrison
   // B'⁻¹ = (I + delta e_logicalPos e_posᵀ) B⁻¹ exactly, recorded in a row batch (ftran:

@@ -29,6 +29,7 @@ void SplitTwins::find() {
   metList_.assign(n, 0);
   pendingVar_.assign(n + m, 0);
   pendingD_.assign(n + m, 0.0);
+  gScratch_.assign(m, 0.0);
   dualChange_.setup(m);
   hasTwins_ = false;
   // Hash of (pattern, |values|): twins hash alike; candidates are then compared exactly.
@@ -73,6 +74,29 @@ void SplitTwins::find() {
     }
     g = end;
   }
+  rowOthersValid_ = false;
+}
+
+void SplitTwins::buildRowOthers() {
+  const ScaledLp& lp = s_.lp;
+  const int m = lp.m;
+  const int* aStart = lp.aStart.data();
+  const int* arStart = lp.arStart.data();
+  const int* arIndex = lp.arIndex.data();
+  auto singletonTwin = [&](int j) { return twin_[j] >= 0 && aStart[j + 1] - aStart[j] == 1; };
+  rowOtherStart_.assign(m + 1, 0);
+  rowOtherIndex_.clear();
+  rowOtherIndex_.reserve(lp.arIndex.size());
+  for (int i = 0; i < m; ++i) {
+    int singletons = 0;
+    for (int q = arStart[i]; q < arStart[i + 1]; ++q) singletons += singletonTwin(arIndex[q]);
+    // Exactly one singleton pair (its two columns): left out; none or several: the whole row.
+    const bool skip = singletons == 2;
+    for (int q = arStart[i]; q < arStart[i + 1]; ++q)
+      if (!(skip && singletonTwin(arIndex[q]))) rowOtherIndex_.push_back(arIndex[q]);
+    rowOtherStart_[i + 1] = static_cast<int>(rowOtherIndex_.size());
+  }
+  rowOthersValid_ = true;
 }
 
 void SplitTwins::breakIfChanged(int j, int p) {
@@ -83,9 +107,10 @@ void SplitTwins::breakIfChanged(int j, int p) {
   if (lp.aValue[q] == -lp.aValue[p]) return;
   twin_[j] = -1;
   twin_[k] = -1;
+  rowOthersValid_ = false;
 }
 
-int SplitTwins::priceAndTestColumnwise(int* pendingCount) {
+int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly) {
   const SimplexCore& s = s_;
   const ScaledLp& lp = s.lp;
   const BasisState& b = s.basis;
@@ -111,8 +136,10 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount) {
     pendingVar[pending] = j;
     pendingD[pending++] = dj;
     // SimplexCore::dualInfeasibleWith through the raw pointers (the mark stores are chars).
+    const VarStatus st = status[j];
+    if (st == VarStatus::kFixed) return;  // never dual infeasible (the chain's equality rows)
     bool wrong = false;
-    switch (status[j]) {
+    switch (st) {
       case VarStatus::kAtLower: wrong = dj < -tolD[j]; break;
       case VarStatus::kAtUpper: wrong = dj > tolD[j]; break;
       case VarStatus::kAtZero: wrong = dj > tolD[j] || dj < -tolD[j]; break;
@@ -131,13 +158,23 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount) {
   int* met = metList_.data();
   int metCount = 0;
   const int* logicalPos = basisPos + n;
+  // Rows of exchanged positions only (a signed-permutation factor): a row's one singleton twin
+  // pair is that position's v and t, both basic here, so its list without them
+  // (rowOtherIndex_) meets the same non-basic columns.
+  const int* rowStart = arStart;
+  const int* rowIndex = arIndex;
+  if (exchangedRowsOnly) {
+    if (!rowOthersValid_) buildRowOthers();
+    rowStart = rowOtherStart_.data();
+    rowIndex = rowOtherIndex_.data();
+  }
   for (int t = 0; t < rowCount; ++t) {
     const int i = rows[t];
     const double ri = rho[i];
-    const int last = arStart[i + 1];
-    for (int q = arStart[i]; q < last; ++q) {
-      const int j = arIndex[q];
-      if (colMark[j] || basisPos[j] >= 0) continue;
+    const int last = rowStart[i + 1];
+    for (int q = rowStart[i]; q < last; ++q) {
+      const int j = rowIndex[q];
+      if (basisPos[j] >= 0 || colMark[j]) continue;
       colMark[j] = 1;
       met[metCount++] = j;
     }
@@ -200,27 +237,47 @@ int SplitTwins::exchange(int* enteredInfeasible) {
   PivotRow& row = s.row;
   int pending = 0;          // d' of the column-wise test (pendingVar_, pendingD_)
   bool columnwise = false;  // this attempt's Δy went through priceAndTestColumnwise
+  bool signedPermutation = false;  // and came from btranSignedPermutation
   for (int attempt = 0;; ++attempt) {
     if (count == 0) return 0;
     dualChange_.clear();
-    {
+    // g in position order (gScratch_[e] for positions[e]); its non-zeros are Δy's pattern.
+    double* gList = gScratch_.data();
+    int nonzeroG = 0;
+    for (int e = 0; e < count; ++e) {
+      const int k = positions[e];
+      const int v = basicVar[k];
+      const int t = twin[v];
+      const double gk = -(workCost[v] + workCost[t]);
+      gList[e] = gk;
+      nonzeroG += gk != 0.0;
+      basisPos[t] = k;  // the entering twins count as basic from here on (d'_t = 0, untested)
+    }
+    // A signed-permutation factor (the chain) gives Δy entry by entry in O(|S|); its pattern
+    // order differs from btranSparse's, which only the order-free column-wise test may see.
+    // nonzeroG ≥ kDenseRowFraction·m ≥ kHyperDensity·m: btranSparse would have swept densely
+    // (no reach) and listed exactly the non-zero g's rows, so the test below takes the
+    // column-wise branch either way.
+    static_assert(kDenseRowFraction >= BasisFactor::kHyperDensity);
+    signedPermutation =
+        shortcuts_ && nonzeroG >= kDenseRowFraction * m && s.factor.isSignedPermutation();
+    if (signedPermutation) {
+      dualChange_.count = s.factor.btranSignedPermutation(
+          positions, gList, count, dualChange_.value.data(), dualChange_.index.data());
+    } else {
       double* g = dualChange_.value.data();
       int* gIndex = dualChange_.index.data();
       for (int e = 0; e < count; ++e) {
-        const int k = positions[e];
-        const int v = basicVar[k];
-        const int t = twin[v];
-        g[k] = -(workCost[v] + workCost[t]);
-        gIndex[e] = k;
-        basisPos[t] = k;  // the entering twins count as basic from here on (d'_t = 0, untested)
+        g[positions[e]] = gList[e];
+        gIndex[e] = positions[e];
       }
       dualChange_.count = count;
+      s.factor.btranSparse(dualChange_);
     }
-    s.factor.btranSparse(dualChange_);
     int violations = 0;
     columnwise = shortcuts_ && dualChange_.count >= kDenseRowFraction * m;
     if (columnwise) {
-      violations = priceAndTestColumnwise(&pending);
+      violations = priceAndTestColumnwise(&pending, signedPermutation);
     } else {
       // Sparse Δy: priced row-wise by PivotRow (the same sums as the dual iterations' rows);
       // d'_j is kept in the row's value (the same difference the update below stores).

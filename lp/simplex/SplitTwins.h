@@ -84,7 +84,12 @@ class SplitTwins {
   // pendingVar_/pendingD_[0..*pendingCount); rows of violating j are marked in rowMark_.
   // Returns the violations. O(entries of Δy's rows + of the columns met) where the row pricing
   // was O(nnz(A') + n) and three more passes over its list.
-  int priceAndTestColumnwise(int* pendingCount);
+  // exchangedRowsOnly: Δy's rows are exactly the rows of the exchanged positions, each pivoted
+  // on that position's v (a signed-permutation factor); the rows are then read without their
+  // one singleton twin pair (rowOtherIndex_), which is that v and its t, both basic.
+  int priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly);
+  // Builds rowOtherStart_/rowOtherIndex_ from the twins and A's row pattern. O(nnz(A)).
+  void buildRowOthers();
 
   SimplexCore& s_;
   // twin_[j] = k when structural columns j and k are exact negatives of each other in the scaled
@@ -99,6 +104,12 @@ class SplitTwins {
   std::vector<int> metList_;    // size n: those structurals
   std::vector<int> pendingVar_;     // size N: the j with a d' from priceAndTestColumnwise
   std::vector<double> pendingD_;    // size N: their d'
+  // A by rows without each row's singleton twin pair (the two columns of a pair e⁺_i, e⁻_i whose
+  // only entry is in row i) when the row holds exactly one such pair; other rows whole. Built
+  // on first use after find() or a broken pair (the pattern itself never changes).
+  std::vector<int> rowOtherStart_, rowOtherIndex_;
+  bool rowOthersValid_ = false;
+  std::vector<double> gScratch_;    // size m: g of an exchange, by candidate (positions_ order)
 };
 
 }  // namespace lp::detail
