@@ -69,14 +69,24 @@ void BasisFactor::ftran(double* v) {
     const int* ucStart = ucStart_.data();
     const int* ucRow = ucRow_.data();
     const double* ucVal = ucVal_.data();
-    for (int k = rank_ - 1; k >= 0; --k) {
-      double x = v[pivRow[k]];
-      if (x != 0.0) {
-        x *= inv[k];
-        const int last = ucStart[k + 1];
-        for (int t = ucStart[k]; t < last; ++t) v[ucRow[t]] -= ucVal[t] * x;
+    if (ucRow_.empty()) {
+      // U diagonal (the chain's bases): no step changes another's row, so the same products
+      // without the empty column loops (which were half of this sweep).
+      for (int k = 0; k < rank_; ++k) {
+        double x = v[pivRow[k]];
+        if (x != 0.0) x *= inv[k];
+        w[pivPos[k]] = x;
       }
-      w[pivPos[k]] = x;
+    } else {
+      for (int k = rank_ - 1; k >= 0; --k) {
+        double x = v[pivRow[k]];
+        if (x != 0.0) {
+          x *= inv[k];
+          const int last = ucStart[k + 1];
+          for (int t = ucStart[k]; t < last; ++t) v[ucRow[t]] -= ucVal[t] * x;
+        }
+        w[pivPos[k]] = x;
+      }
     }
     std::copy(w, w + m_, v);
   }
@@ -471,26 +481,35 @@ void BasisFactor::negateColumns(const int* positions, int count) {
     // in it (a position negated twice drops out: the swap with the batch's last entry keeps the
     // batch contiguous; the order of a batch's entries does not matter, each is an exact
     // negation). Counted as a batch of `count` entries all the same (signEntryOffset_).
+    // On a raw array with room for every position added, then cut to the entries held: the
+    // same entries in the same places as push_back/pop_back on the vectors, whose out-of-line
+    // emplace_back cost 23 instructions an added entry (the reserve of setup() covers the room,
+    // so this does not allocate). A sign record's values are all −1 (never read, kept aligned
+    // with etaIndex_), so etaValue_ only follows the size.
     ++mergedSignBatches_;
-    const long long before = static_cast<long long>(etaIndex_.size());
+    const int before = static_cast<int>(etaIndex_.size());
+    etaIndex_.resize(before + count);
+    int* idx = etaIndex_.data();
+    int size = before;
     for (int t = 0; t < count; ++t) {
       const int pos = positions[t];
       const int slot = slotOf[pos];
       if (slot >= 0) {
-        const int moved = etaIndex_.back();
-        etaIndex_[slot] = moved;
+        const int moved = idx[size - 1];
+        idx[slot] = moved;
         slotOf[moved] = slot;
         slotOf[pos] = -1;
-        etaIndex_.pop_back();
-        etaValue_.pop_back();
+        --size;
       } else {
-        slotOf[pos] = static_cast<int>(etaIndex_.size());
-        etaIndex_.push_back(pos);
-        etaValue_.push_back(-1.0);
+        slotOf[pos] = size;
+        idx[size] = pos;
+        ++size;
       }
     }
-    etaStart_.back() = static_cast<int>(etaIndex_.size());
-    signEntryOffset_ += count - (static_cast<long long>(etaIndex_.size()) - before);
+    etaIndex_.resize(size);
+    etaValue_.resize(size, -1.0);
+    etaStart_.back() = size;
+    signEntryOffset_ += count - static_cast<long long>(size - before);
     return;
   }
   const int first = static_cast<int>(etaIndex_.size());
