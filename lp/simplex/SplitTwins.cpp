@@ -220,15 +220,23 @@ int SplitTwins::exchange(int* enteredInfeasible) {
   // Candidates: basic v < 0 = its lower bound, twin t non-basic at its lower bound 0, and
   // c_v + c_t ≥ 0 (else d'_v would be dual infeasible). The primal test first: most basics
   // are feasible (x and tolP have size N, so a logical v is read safely before v < n).
+  // The first attempt's g_k = −(c_v + c_t) and the entering twins' basisPos are set here too
+  // (a retry sets them again for the candidates it keeps).
+  double* gList = gScratch_.data();  // g by candidate (positions_ order)
   int count = 0;
+  int nonzeroG = 0;
   for (int k = 0; k < m; ++k) {
     const int v = basicVar[k];
     if (!(x[v] < -tolP[v]) || v >= n) continue;
     const int t = twin[v];
     if (t < 0 || basisPos[t] >= 0 || status[t] != VarStatus::kAtLower) continue;
     if (lower[v] != 0.0 || lower[t] != 0.0 || x[t] != 0.0) continue;
-    if (workCost[v] + workCost[t] < 0.0) continue;
-    positions[count++] = k;
+    const double costSum = workCost[v] + workCost[t];
+    if (costSum < 0.0) continue;
+    positions[count] = k;
+    gList[count++] = -costSum;
+    nonzeroG += costSum != 0.0;
+    basisPos[t] = k;  // the entering twins count as basic from here on (d'_t = 0, untested)
   }
   // Δy = B⁻ᵀg, then α_j = Δyᵀ[A −I]_j in the pivot row (priced from Δy), d'_j = d_j − α_j.
   // When some d'_j would be dual infeasible, the candidates whose leaving column shares a row
@@ -241,17 +249,17 @@ int SplitTwins::exchange(int* enteredInfeasible) {
   for (int attempt = 0;; ++attempt) {
     if (count == 0) return 0;
     dualChange_.clear();
-    // g in position order (gScratch_[e] for positions[e]); its non-zeros are Δy's pattern.
-    double* gList = gScratch_.data();
-    int nonzeroG = 0;
-    for (int e = 0; e < count; ++e) {
-      const int k = positions[e];
-      const int v = basicVar[k];
-      const int t = twin[v];
-      const double gk = -(workCost[v] + workCost[t]);
-      gList[e] = gk;
-      nonzeroG += gk != 0.0;
-      basisPos[t] = k;  // the entering twins count as basic from here on (d'_t = 0, untested)
+    if (attempt > 0) {  // g and basisPos for the candidates kept
+      nonzeroG = 0;
+      for (int e = 0; e < count; ++e) {
+        const int k = positions[e];
+        const int v = basicVar[k];
+        const int t = twin[v];
+        const double gk = -(workCost[v] + workCost[t]);
+        gList[e] = gk;
+        nonzeroG += gk != 0.0;
+        basisPos[t] = k;
+      }
     }
     // A signed-permutation factor (the chain) gives Δy entry by entry in O(|S|); its pattern
     // order differs from btranSparse's, which only the order-free column-wise test may see.
@@ -332,11 +340,12 @@ int SplitTwins::exchange(int* enteredInfeasible) {
     basicVar[k] = t;
     basisPos[v] = -1;
     status[t] = VarStatus::kBasic;
-    status[v] = leavingStatus(lower[v], upper[v], true);
+    // lower_v = 0 (a candidate): leavingStatus(0, upper_v, true) without reading lower_v.
+    status[v] = upper[v] == 0.0 ? VarStatus::kFixed : VarStatus::kAtLower;
     x[v] = 0.0;
     x[t] = -xv;
     d[t] = 0.0;
-    d[v] = workCost[v] + workCost[t];
+    d[v] = -gList[e];  // c_v + c_t: g_k = −(c_v + c_t) and the negation are exact
     // computePrimal's test on x_t = −x_v > tolP_v > 0 = lower_t: only the upper bound can fail.
     infeasible += -xv > upper[t] + tolP[t];
   }
