@@ -69,6 +69,21 @@ void BasisFactor::ftran(double* v) {
     const int* ucStart = ucStart_.data();
     const int* ucRow = ucRow_.data();
     const double* ucVal = ucVal_.data();
+    if (ucRow_.empty() && signFolded_) {
+      // The one record is the sign batch, folded into signedInvDiag_ (header): it is not
+      // applied after the sweep.
+      const double* signedInv = signedInvDiag_.data();
+      const int* slot = signSlot_.data();
+      for (int k = 0; k < rank_; ++k) {
+        double x = v[pivRow[k]];
+        const int pos = pivPos[k];
+        if (x != 0.0) x *= signedInv[k];
+        else if (slot[pos] >= 0) x = -x;
+        w[pos] = x;
+      }
+      std::copy(w, w + m_, v);
+      return;
+    }
     if (ucRow_.empty()) {
       // U diagonal (the chain's bases): no step changes another's row, so the same products
       // without the empty column loops (which were half of this sweep).
@@ -336,10 +351,22 @@ int BasisFactor::btranSignedPermutation(const int* positions, const double* g, i
                                         double* y, int* index) const {
   const int* posStep = posStep_.data();
   const int* pivRow = pivotRow_.data();
+  int listed = 0;
+  if (signFolded_) {  // σ/δ held per step: (σ g)(1/δ) = g (σ/δ) exactly
+    const double* signedInv = signedInvDiag_.data();
+    for (int t = 0; t < count; ++t) {
+      const double x = g[t];
+      if (x == 0.0) continue;
+      const int k = posStep[positions[t]];
+      const int row = pivRow[k];
+      y[row] = x * signedInv[k];
+      index[listed++] = row;
+    }
+    return listed;
+  }
   const double* inv = invDiag_.data();
   // σ_pos = −1 exactly where the open sign record lists pos (signSlot_); without a record, +1.
   const int* slot = openSignBatch_ == 0 ? signSlot_.data() : nullptr;
-  int listed = 0;
   for (int t = 0; t < count; ++t) {
     const int pos = positions[t];
     double x = g[t];
@@ -491,8 +518,12 @@ void BasisFactor::negateColumns(const int* positions, int count) {
     etaIndex_.resize(before + count);
     int* idx = etaIndex_.data();
     int size = before;
+    double* signedInv = signedInvDiag_.data();
+    const int* posStep = posStep_.data();
+    const bool folded = signFolded_;
     for (int t = 0; t < count; ++t) {
       const int pos = positions[t];
+      if (folded) signedInv[posStep[pos]] = -signedInv[posStep[pos]];
       const int slot = slotOf[pos];
       if (slot >= 0) {
         const int moved = idx[size - 1];
@@ -524,9 +555,18 @@ void BasisFactor::negateColumns(const int* positions, int count) {
   etaPivotPos_.push_back(kSignBatch);
   etaPivotValue_.push_back(-1.0);
   openSignBatch_ = static_cast<int>(etaPivotPos_.size()) - 1;
+  // The first record of a factor with diagonal U: fold it (signFolded_, header). Without merging
+  // (tests) a second record can follow while this one stays open; then no fold.
+  signFolded_ = openSignBatch_ == 0 && ucRow_.empty() && !ft_.active && rank_ == m_;
+  if (signFolded_) {
+    signedInvDiag_.assign(invDiag_.begin(), invDiag_.end());
+    double* signedInv = signedInvDiag_.data();
+    for (int t = 0; t < count; ++t) signedInv[posStep_[positions[t]]] = -signedInv[posStep_[positions[t]]];
+  }
 }
 
 void BasisFactor::closeSignBatch() {
+  signFolded_ = false;
   if (openSignBatch_ < 0) return;
   int* slotOf = signSlot_.data();
   for (int t = etaStart_[openSignBatch_]; t < etaStart_[openSignBatch_ + 1]; ++t)

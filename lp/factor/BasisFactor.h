@@ -261,6 +261,15 @@ class BasisFactor {
   // 1249 entries in 13 batches before its 492-twin sample). The refactorisation schedule still
   // counts every record and every negated position as before (mergedSignBatches_ in
   // numUpdates(), signEntryOffset_ in needsRefactor()), so it refactorises at the same solves.
+  // While the factor's U is diagonal (no FT update) and its one record is the open sign batch
+  // (signFolded_): signedInvDiag_[k] = σ_pos/δ_k for the position pos of step k, σ = −1 where
+  // the record holds pos, kept in step with the record by negateColumns (O(count)). The dense
+  // ftran and btranSignedPermutation multiply by it instead of applying the record afterwards
+  // (x·(−1/δ) = −(x·1/δ) exactly; a zero x is negated from the record's slots as the record
+  // would negate it), so the same bits without a sweep of up to m record entries per solve.
+  // Built in O(m) when such a factor gets its first sign record; off when the batch closes.
+  std::vector<double> signedInvDiag_;
+  bool signFolded_ = false;
   int mergedSignBatches_ = 0;
   long long signEntryOffset_ = 0;  // negated positions counted minus entries held
   int openSignBatch_ = -1;         // index of the last record if it is a sign batch, else −1

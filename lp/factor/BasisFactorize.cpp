@@ -77,6 +77,7 @@ void BasisFactor::setup(int numRows, int maxColumnLength, int maxRowLength) {
   reserveTouched(pivotPos_, m_);
   reserveTouched(diag_, m_);
   reserveTouched(invDiag_, m_);
+  reserveTouched(signedInvDiag_, m_);
   reserveTouched(singularPos_, m_);
   reserveTouched(unpivotedRows_, m_);
   reserveTouched(lStart_, m_ + 1);
