@@ -557,7 +557,8 @@ void BasisFactor::negateColumns(const int* positions, int count) {
   openSignBatch_ = static_cast<int>(etaPivotPos_.size()) - 1;
   // The first record of a factor with diagonal U: fold it (signFolded_, header). Without merging
   // (tests) a second record can follow while this one stays open; then no fold.
-  signFolded_ = openSignBatch_ == 0 && ucRow_.empty() && !ft_.active && rank_ == m_;
+  signFolded_ =
+      foldSignRecords_ && openSignBatch_ == 0 && ucRow_.empty() && !ft_.active && rank_ == m_;
   if (signFolded_) {
     signedInvDiag_.assign(invDiag_.begin(), invDiag_.end());
     double* signedInv = signedInvDiag_.data();

@@ -121,6 +121,10 @@ class BasisFactor {
   // For tests: false gives every negateColumns() call a sign record of its own (the reference
   // that merging into the open sign batch reproduces bit for bit). Default true.
   void setMergeSignRecords(bool on) { mergeSignRecords_ = on; }
+  // For tests: false keeps every sign record unfolded (the dense ftran and
+  // btranSignedPermutation then apply it as the record: the reference the fold reproduces bit
+  // for bit; signFolded_ below). Default true.
+  void setFoldSignRecords(bool on) { foldSignRecords_ = on; }
   const std::vector<int>& singularPositions() const { return singularPos_; }
   const std::vector<int>& unpivotedRows() const { return unpivotedRows_; }
   // The pivot sequence of the last factorisation: step k pivoted on row pivotRows()[k] and basis
@@ -270,6 +274,7 @@ class BasisFactor {
   // Built in O(m) when such a factor gets its first sign record; off when the batch closes.
   std::vector<double> signedInvDiag_;
   bool signFolded_ = false;
+  bool foldSignRecords_ = true;
   int mergedSignBatches_ = 0;
   long long signEntryOffset_ = 0;  // negated positions counted minus entries held
   int openSignBatch_ = -1;         // index of the last record if it is a sign batch, else −1

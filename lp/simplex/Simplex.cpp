@@ -58,6 +58,7 @@ const SimplexStats& Simplex::stats() const { return impl_->core.stats; }
 void Simplex::setTwinExchangeShortcuts(bool on) {
   impl_->twins.setShortcuts(on);
   impl_->core.factor.setMergeSignRecords(on);
+  impl_->core.factor.setFoldSignRecords(on);
 }
 
 void Simplex::setOptions(const SolverOptions& options) {

@@ -168,7 +168,8 @@ class Simplex final : public Solver {
 
   const SimplexStats& stats() const;
   // For tests: false takes the split-twin exchange's reference paths (Δy priced by PivotRow,
-  // the dual simplex run after every exchange, one sign record per exchange in the factor),
+  // the dual simplex run after every exchange, one sign record per exchange in the factor and
+  // applied as a record in every solve, Δy by btranSparse on a signed-permutation factor),
   // which the default paths reproduce bit for bit. Default true.
   void setTwinExchangeShortcuts(bool on);
 

@@ -6,6 +6,7 @@
 // optimal (independent KKT check, agreement with cold solves).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -418,6 +419,96 @@ TEST(SplitTwins, MergedSignRecordsSolveLikeOneRecordPerExchange) {
   }
   // 100 records reach the update limit: both refactorise at the same call.
   EXPECT_GE(refactorAt, 0);
+}
+
+// The signed-permutation paths of the factor (issue 20; the chain's compact bases are permuted
+// diagonals): the open sign record folded into signed reciprocals for the dense ftran, and
+// btranSignedPermutation, against the record applied after the sweep (setFoldSignRecords(false))
+// and btranSparse. Repeated and overlapping negations, right-hand sides with exact zeros and
+// negative zeros (the fold must negate a zero as the record does), g with zeros; a product-form
+// eta then ends the fold and the signed-permutation form, and both factors still solve alike.
+TEST(SplitTwins, FoldedSignRecordsSolveLikeTheRecord) {
+  std::mt19937 gen(1571);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int m = 60;
+  std::vector<int> rowOf(m);
+  for (int j = 0; j < m; ++j) rowOf[j] = j;
+  std::shuffle(rowOf.begin(), rowOf.end(), gen);
+  std::vector<int> start{0}, index;
+  std::vector<double> value;
+  for (int j = 0; j < m; ++j) {  // one entry per column: ±(0.5 .. 1.5) in row rowOf[j]
+    index.push_back(rowOf[j]);
+    value.push_back((j % 3 == 0 ? -1.0 : 1.0) * (1.0 + 0.5 * u(gen)));
+    start.push_back(static_cast<int>(index.size()));
+  }
+  lp::detail::ColumnView view{m, m, start.data(), index.data(), value.data()};
+  std::vector<int> basic(m);
+  for (int k = 0; k < m; ++k) basic[k] = (k * 7) % m;  // positions hold a permutation of columns
+  lp::detail::BasisFactor folded, record;
+  record.setFoldSignRecords(false);
+  folded.setup(m, 1, 1);
+  record.setup(m, 1, 1);
+  ASSERT_EQ(folded.factorize(view, basic.data()), m);
+  ASSERT_EQ(record.factorize(view, basic.data()), m);
+  ASSERT_TRUE(folded.isSignedPermutation());
+  std::bernoulli_distribution pick(0.4), zero(0.15);
+  int signedPermutationCalls = 0;
+  for (int call = 0; call < 80; ++call) {
+    if (call == 60) {  // a product-form eta closes the sign batch
+      std::vector<double> alpha(m);
+      for (double& a : alpha) a = 0.1 * u(gen);
+      alpha[5] = 1.0 + std::fabs(u(gen));
+      folded.update(alpha.data(), 5);
+      record.update(alpha.data(), 5);
+      EXPECT_FALSE(folded.isSignedPermutation());
+    } else {
+      std::vector<int> positions;
+      for (int k = 0; k < m; ++k)
+        if (pick(gen)) positions.push_back(k);
+      folded.negateColumns(positions.data(), static_cast<int>(positions.size()));
+      record.negateColumns(positions.data(), static_cast<int>(positions.size()));
+    }
+    ASSERT_EQ(folded.numUpdates(), record.numUpdates()) << "call " << call;
+    ASSERT_EQ(folded.needsRefactor(), record.needsRefactor()) << "call " << call;
+    std::vector<double> v(m);
+    for (double& x : v) x = zero(gen) ? (pick(gen) ? -0.0 : 0.0) : u(gen);
+    std::vector<double> a = v, b = v;
+    folded.ftran(a.data());
+    record.ftran(b.data());
+    ASSERT_TRUE(sameBits(a, b)) << "ftran, call " << call;
+    if (!folded.isSignedPermutation()) continue;
+    ++signedPermutationCalls;
+    // g at random positions (some exactly 0): the entry-by-entry btran of both factors against
+    // btranSparse of the record factor, value for value at the rows listed (as a set: the
+    // pattern order is the documented difference).
+    std::vector<int> positions;
+    std::vector<double> g;
+    std::vector<double> dense(m, 0.0);
+    std::vector<int> pattern(m);
+    for (int k = 0; k < m; ++k) {
+      if (!pick(gen)) continue;
+      positions.push_back(k);
+      g.push_back(zero(gen) ? 0.0 : u(gen));
+      dense[k] = g.back();
+      pattern[positions.size() - 1] = k;
+    }
+    const int count = static_cast<int>(positions.size());
+    const int listedSparse = record.btranSparse(dense.data(), pattern.data(), count);
+    std::vector<int> rowsSparse(pattern.begin(), pattern.begin() + listedSparse);
+    std::sort(rowsSparse.begin(), rowsSparse.end());
+    for (lp::detail::BasisFactor* f : {&folded, &record}) {
+      std::vector<double> y(m, 0.0);
+      std::vector<int> rows(m);
+      const int listed = f->btranSignedPermutation(positions.data(), g.data(), count, y.data(),
+                                                   rows.data());
+      rows.resize(listed);
+      std::sort(rows.begin(), rows.end());
+      ASSERT_EQ(rows, rowsSparse) << "btran pattern, call " << call;
+      for (const int r : rows)
+        ASSERT_TRUE(sameBits({y[r]}, {dense[r]})) << "btran row " << r << ", call " << call;
+    }
+  }
+  EXPECT_GE(signedPermutationCalls, 50);
 }
 
 }  // namespace
