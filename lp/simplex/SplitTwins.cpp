@@ -74,7 +74,7 @@ void SplitTwins::find() {
     }
     g = end;
   }
-  rowOthersValid_ = false;
+  buildRowOthers();
 }
 
 void SplitTwins::buildRowOthers() {
@@ -84,7 +84,7 @@ void SplitTwins::buildRowOthers() {
   const int* arStart = lp.arStart.data();
   const int* arIndex = lp.arIndex.data();
   auto singletonTwin = [&](int j) { return twin_[j] >= 0 && aStart[j + 1] - aStart[j] == 1; };
-  rowOtherStart_.assign(m + 1, 0);
+  std::vector<int> start(m + 1, 0);
   rowOtherIndex_.clear();
   rowOtherIndex_.reserve(lp.arIndex.size());
   for (int i = 0; i < m; ++i) {
@@ -94,9 +94,14 @@ void SplitTwins::buildRowOthers() {
     const bool skip = singletons == 2;
     for (int q = arStart[i]; q < arStart[i + 1]; ++q)
       if (!(skip && singletonTwin(arIndex[q]))) rowOtherIndex_.push_back(arIndex[q]);
-    rowOtherStart_[i + 1] = static_cast<int>(rowOtherIndex_.size());
+    start[i + 1] = static_cast<int>(rowOtherIndex_.size());
   }
-  rowOthersValid_ = true;
+  rowOtherBegin_.assign(m, nullptr);
+  rowOtherEnd_.assign(m, nullptr);
+  for (int i = 0; i < m; ++i) {
+    rowOtherBegin_[i] = rowOtherIndex_.data() + start[i];
+    rowOtherEnd_[i] = rowOtherIndex_.data() + start[i + 1];
+  }
 }
 
 void SplitTwins::breakIfChanged(int j, int p) {
@@ -107,7 +112,12 @@ void SplitTwins::breakIfChanged(int j, int p) {
   if (lp.aValue[q] == -lp.aValue[p]) return;
   twin_[j] = -1;
   twin_[k] = -1;
-  rowOthersValid_ = false;
+  // A singleton pair left out of its row's list: that row is read whole from now on (O(1)).
+  if (lp.aStart[j + 1] - lp.aStart[j] == 1) {
+    const int r = lp.aIndex[lp.aStart[j]];
+    rowOtherBegin_[r] = lp.arIndex.data() + lp.arStart[r];
+    rowOtherEnd_[r] = lp.arIndex.data() + lp.arStart[r + 1];
+  }
 }
 
 int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly) {
@@ -161,24 +171,30 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
   // Rows of exchanged positions only (a signed-permutation factor): a row's one singleton twin
   // pair is that position's v and t, both basic here, so its list without them
   // (rowOtherIndex_) meets the same non-basic columns.
-  const int* rowStart = arStart;
-  const int* rowIndex = arIndex;
-  if (exchangedRowsOnly) {
-    if (!rowOthersValid_) buildRowOthers();
-    rowStart = rowOtherStart_.data();
-    rowIndex = rowOtherIndex_.data();
-  }
-  for (int t = 0; t < rowCount; ++t) {
-    const int i = rows[t];
-    const double ri = rho[i];
-    const int last = rowStart[i + 1];
-    for (int q = rowStart[i]; q < last; ++q) {
-      const int j = rowIndex[q];
+  auto gatherRow = [&](const int* first, const int* last) {
+    for (const int* q = first; q < last; ++q) {
+      const int j = *q;
       if (basisPos[j] >= 0 || colMark[j]) continue;
       colMark[j] = 1;
       met[metCount++] = j;
     }
-    if (ri != 0.0 && logicalPos[i] < 0) test(n + i, d[n + i] - -ri);
+  };
+  if (exchangedRowsOnly) {
+    const int* const* rowBegin = rowOtherBegin_.data();
+    const int* const* rowEnd = rowOtherEnd_.data();
+    for (int t = 0; t < rowCount; ++t) {
+      const int i = rows[t];
+      const double ri = rho[i];
+      gatherRow(rowBegin[i], rowEnd[i]);
+      if (ri != 0.0 && logicalPos[i] < 0) test(n + i, d[n + i] - -ri);
+    }
+  } else {
+    for (int t = 0; t < rowCount; ++t) {
+      const int i = rows[t];
+      const double ri = rho[i];
+      gatherRow(arIndex + arStart[i], arIndex + arStart[i + 1]);
+      if (ri != 0.0 && logicalPos[i] < 0) test(n + i, d[n + i] - -ri);
+    }
   }
   // α_j as PivotRow::price's column-wise loop forms it (from 0.0 over the column in storage
   // order); a column whose rows all have Δy = 0 gives ±0 there and is not priced, as here.

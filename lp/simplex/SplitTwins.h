@@ -88,7 +88,8 @@ class SplitTwins {
   // on that position's v (a signed-permutation factor); the rows are then read without their
   // one singleton twin pair (rowOtherIndex_), which is that v and its t, both basic.
   int priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly);
-  // Builds rowOtherStart_/rowOtherIndex_ from the twins and A's row pattern. O(nnz(A)).
+  // Builds rowOtherIndex_ and the row ranges from the twins and A's row pattern. O(nnz(A)),
+  // at load (find()), so that no exchange in a control loop builds or allocates it.
   void buildRowOthers();
 
   SimplexCore& s_;
@@ -105,10 +106,12 @@ class SplitTwins {
   std::vector<int> pendingVar_;     // size N: the j with a d' from priceAndTestColumnwise
   std::vector<double> pendingD_;    // size N: their d'
   // A by rows without each row's singleton twin pair (the two columns of a pair e⁺_i, e⁻_i whose
-  // only entry is in row i) when the row holds exactly one such pair; other rows whole. Built
-  // on first use after find() or a broken pair (the pattern itself never changes).
-  std::vector<int> rowOtherStart_, rowOtherIndex_;
-  bool rowOthersValid_ = false;
+  // only entry is in row i) when the row holds exactly one such pair; other rows whole. Row i
+  // is [rowOtherBegin_[i], rowOtherEnd_[i]): in rowOtherIndex_, or in lp.arIndex (whole) once
+  // breakIfChanged drops the row's pair. Built by find() at every load (the pattern, and so
+  // lp.arIndex, stays fixed until the next load).
+  std::vector<int> rowOtherIndex_;
+  std::vector<const int*> rowOtherBegin_, rowOtherEnd_;
   std::vector<double> gScratch_;    // size m: g of an exchange, by candidate (positions_ order)
 };
 
