@@ -70,6 +70,12 @@
 //   (~9k instructions) plus the vector-based rest cost more than the pass saved (85.8k -> 92.4k,
 //   80.0k once its outputs were written through raw pointers). Sizing the outputs by resize()
 //   in each call: value-initialising them cost 20k instructions per call.
+// Signed-permutation factors (issue 20, third round; lp/simplex/SplitTwins.h has the numbers):
+// the chain's compact bases factor with no off-diagonal entry in L or U, and its exchanges add
+// only sign records. For those, the dense ftran skips U's empty column loops and, while the one
+// record is the open sign batch, multiplies by signed reciprocals (signedInvDiag_) instead of
+// applying the record after the sweep; btranSignedPermutation solves entry by entry. The same
+// bits (TestSplitTwins: FoldedSignRecordsSolveLikeTheRecord against setFoldSignRecords(false)).
 #pragma once
 
 #include <vector>

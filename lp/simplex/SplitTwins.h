@@ -46,6 +46,37 @@
 // U; the hypersparse reach costs as much at this density), the sign records 12 k, the sign
 // merge 8.9 k, and the objective of a non-zero-pivot path summed over m (12 k).
 //
+// Third round (issue 20, 2026-12-24; same measure, same bits: profile_sample's hash
+// 994e067f6e81d147 and every scenario CSV unchanged). The chain's compact bases are signed
+// permutations (every basic column a unit column e⁺_i, e⁻_i, or u with one entry; L and U have no
+// off-diagonal entry; BasisFactor::isSignedPermutation()), so on such a factor:
+// - Kept: Δy entry by entry, B⁻ᵀe_k = σ_k e_r(k)/δ_k (BasisFactor::btranSignedPermutation, the
+//   operations of btranSparse on each entry), O(|S|) instead of a sweep over m: btran 28.9k →
+//   9.9k (7.4k with the fold below). Taken only when the column-wise test follows either way.
+// - Kept: the column-wise test reads each Δy row without its one singleton twin pair (that
+//   position's v and t, both basic; rowOtherIndex_, built at load): 33.5k → 16.8k.
+// - Kept: the first attempt's g and basisPos set in the candidate scan, d'_v = −g, the leaving
+//   status from lower_v = 0: −5.9k.
+// - Kept (BasisFactor.h): the open sign record of a diagonal-U factor folded into signed
+//   reciprocals, so the dense ftran (computePrimal) and the btran do not apply it afterwards;
+//   U's empty column loops skipped in the dense ftran; the merged record on a raw array (its
+//   emplace_back was out of line). ftran 21.9k → 11.8k (13.9k → 11.8k on a sample without
+//   exchange), negateColumns 8.9k → 11.1k here (the fold's negations) but 24.4k → 11.3k at
+//   sample 1571.
+// - Tried and removed: Δy formed inside the column-wise test (one pass over the candidates),
+//   the fixed logicals' d' left to the final loop: 141.9k → 151.7k (the final loop re-derived
+//   each row: +10k; the fused pass saved 1.5k). The objective's basic sum formed in the
+//   candidate scan (so objectiveValue's O(m) loop is skipped): 135.8k → 138.4k (16k in the scan
+//   against the loop's 12k). The merged record resized by every position for both arrays:
+//   +3.7k on removal-only exchanges (value-initialisation).
+// After: sample 4713 185.3k → 134.8k instructions (computePrimal 39.2k with the ftran 11.8k;
+// the exchange 83.4k: the candidate scan ~21k, the column-wise test 15.8k, the final update
+// ~15k, negateColumns 11.1k, the btran 7.4k, the d' copy 3k; objectiveValue 12.0k); a sample
+// without exchange 45.4k → 39.3k. Left for 0.1× (~95k): computePrimal's O(m) scatter and
+// feasibility pass (~21k) and objectiveValue's O(m) sum, which the exchange could only replace
+// by an order-preserving O(m) pass of its own, and the O(m) candidate scan (computePrimal
+// knows the infeasible positions, but listing them costs every sample).
+//
 // Owns the twin pairs (found at load, dropped for good when setCoefficient breaks a negation)
 // and the exchange's work arrays; works on the shared SimplexCore. Not part of the public API.
 #pragma once
