@@ -69,14 +69,39 @@ void BasisFactor::ftran(double* v) {
     const int* ucStart = ucStart_.data();
     const int* ucRow = ucRow_.data();
     const double* ucVal = ucVal_.data();
-    for (int k = rank_ - 1; k >= 0; --k) {
-      double x = v[pivRow[k]];
-      if (x != 0.0) {
-        x *= inv[k];
-        const int last = ucStart[k + 1];
-        for (int t = ucStart[k]; t < last; ++t) v[ucRow[t]] -= ucVal[t] * x;
+    if (ucRow_.empty() && signFolded_) {
+      // The one record is the sign batch, folded into signedInvDiag_ (header): it is not
+      // applied after the sweep.
+      const double* signedInv = signedInvDiag_.data();
+      const int* slot = signSlot_.data();
+      for (int k = 0; k < rank_; ++k) {
+        double x = v[pivRow[k]];
+        const int pos = pivPos[k];
+        if (x != 0.0) x *= signedInv[k];
+        else if (slot[pos] >= 0) x = -x;
+        w[pos] = x;
       }
-      w[pivPos[k]] = x;
+      std::copy(w, w + m_, v);
+      return;
+    }
+    if (ucRow_.empty()) {
+      // U diagonal (the chain's bases): no step changes another's row, so the same products
+      // without the empty column loops (which were half of this sweep).
+      for (int k = 0; k < rank_; ++k) {
+        double x = v[pivRow[k]];
+        if (x != 0.0) x *= inv[k];
+        w[pivPos[k]] = x;
+      }
+    } else {
+      for (int k = rank_ - 1; k >= 0; --k) {
+        double x = v[pivRow[k]];
+        if (x != 0.0) {
+          x *= inv[k];
+          const int last = ucStart[k + 1];
+          for (int t = ucStart[k]; t < last; ++t) v[ucRow[t]] -= ucVal[t] * x;
+        }
+        w[pivPos[k]] = x;
+      }
     }
     std::copy(w, w + m_, v);
   }
@@ -322,6 +347,39 @@ int BasisFactor::btranSparse(double* v, int* index, int inCount) {
   return count;
 }
 
+int BasisFactor::btranSignedPermutation(const int* positions, const double* g, int count,
+                                        double* y, int* index) const {
+  const int* posStep = posStep_.data();
+  const int* pivRow = pivotRow_.data();
+  int listed = 0;
+  if (signFolded_) {  // σ/δ held per step: (σ g)(1/δ) = g (σ/δ) exactly
+    const double* signedInv = signedInvDiag_.data();
+    for (int t = 0; t < count; ++t) {
+      const double x = g[t];
+      if (x == 0.0) continue;
+      const int k = posStep[positions[t]];
+      const int row = pivRow[k];
+      y[row] = x * signedInv[k];
+      index[listed++] = row;
+    }
+    return listed;
+  }
+  const double* inv = invDiag_.data();
+  // σ_pos = −1 exactly where the open sign record lists pos (signSlot_); without a record, +1.
+  const int* slot = openSignBatch_ == 0 ? signSlot_.data() : nullptr;
+  for (int t = 0; t < count; ++t) {
+    const int pos = positions[t];
+    double x = g[t];
+    if (slot && slot[pos] >= 0) x = -x;
+    if (x == 0.0) continue;  // btranSparse neither lists nor writes it (it stays at index pos)
+    const int k = posStep[pos];
+    const int row = pivRow[k];
+    y[row] = x * inv[k];
+    index[listed++] = row;
+  }
+  return listed;
+}
+
 void BasisFactor::update(const double* alpha, int pivotPos) { update(alpha, nullptr, m_, pivotPos); }
 
 void BasisFactor::update(const double* alpha, const int* index, int count, int pivotPos) {
@@ -450,26 +508,39 @@ void BasisFactor::negateColumns(const int* positions, int count) {
     // in it (a position negated twice drops out: the swap with the batch's last entry keeps the
     // batch contiguous; the order of a batch's entries does not matter, each is an exact
     // negation). Counted as a batch of `count` entries all the same (signEntryOffset_).
+    // On a raw array with room for every position added, then cut to the entries held: the
+    // same entries in the same places as push_back/pop_back on the vectors, whose out-of-line
+    // emplace_back cost 23 instructions an added entry (the reserve of setup() covers the room,
+    // so this does not allocate). A sign record's values are all −1 (never read, kept aligned
+    // with etaIndex_), so etaValue_ only follows the size.
     ++mergedSignBatches_;
-    const long long before = static_cast<long long>(etaIndex_.size());
+    const int before = static_cast<int>(etaIndex_.size());
+    etaIndex_.resize(before + count);
+    int* idx = etaIndex_.data();
+    int size = before;
+    double* signedInv = signedInvDiag_.data();
+    const int* posStep = posStep_.data();
+    const bool folded = signFolded_;
     for (int t = 0; t < count; ++t) {
       const int pos = positions[t];
+      if (folded) signedInv[posStep[pos]] = -signedInv[posStep[pos]];
       const int slot = slotOf[pos];
       if (slot >= 0) {
-        const int moved = etaIndex_.back();
-        etaIndex_[slot] = moved;
+        const int moved = idx[size - 1];
+        idx[slot] = moved;
         slotOf[moved] = slot;
         slotOf[pos] = -1;
-        etaIndex_.pop_back();
-        etaValue_.pop_back();
+        --size;
       } else {
-        slotOf[pos] = static_cast<int>(etaIndex_.size());
-        etaIndex_.push_back(pos);
-        etaValue_.push_back(-1.0);
+        slotOf[pos] = size;
+        idx[size] = pos;
+        ++size;
       }
     }
-    etaStart_.back() = static_cast<int>(etaIndex_.size());
-    signEntryOffset_ += count - (static_cast<long long>(etaIndex_.size()) - before);
+    etaIndex_.resize(size);
+    etaValue_.resize(size, -1.0);
+    etaStart_.back() = size;
+    signEntryOffset_ += count - static_cast<long long>(size - before);
     return;
   }
   const int first = static_cast<int>(etaIndex_.size());
@@ -484,9 +555,19 @@ void BasisFactor::negateColumns(const int* positions, int count) {
   etaPivotPos_.push_back(kSignBatch);
   etaPivotValue_.push_back(-1.0);
   openSignBatch_ = static_cast<int>(etaPivotPos_.size()) - 1;
+  // The first record of a factor with diagonal U: fold it (signFolded_, header). Without merging
+  // (tests) a second record can follow while this one stays open; then no fold.
+  signFolded_ =
+      foldSignRecords_ && openSignBatch_ == 0 && ucRow_.empty() && !ft_.active && rank_ == m_;
+  if (signFolded_) {
+    signedInvDiag_.assign(invDiag_.begin(), invDiag_.end());
+    double* signedInv = signedInvDiag_.data();
+    for (int t = 0; t < count; ++t) signedInv[posStep_[positions[t]]] = -signedInv[posStep_[positions[t]]];
+  }
 }
 
 void BasisFactor::closeSignBatch() {
+  signFolded_ = false;
   if (openSignBatch_ < 0) return;
   int* slotOf = signSlot_.data();
   for (int t = etaStart_[openSignBatch_]; t < etaStart_[openSignBatch_ + 1]; ++t)

@@ -80,6 +80,13 @@
 // 308.2 k -> 260.9 k per sample, the whole run 3,374.6 M -> 3,077.7 M. arm-offset 2,460.0 M ->
 // 2,458.0 M, mass-offset 1,299.6 M -> 1,299.8 M (the log in flatEliminate and the basis compare).
 // Every scenario CSV byte-identical.
+//
+// Signed-permutation factors (issue 20, third round; lp/simplex/SplitTwins.h has the numbers):
+// the chain's compact bases factor with no off-diagonal entry in L or U, and its exchanges add
+// only sign records. For those, the dense ftran skips U's empty column loops and, while the one
+// record is the open sign batch, multiplies by signed reciprocals (signedInvDiag_) instead of
+// applying the record after the sweep; btranSignedPermutation solves entry by entry. The same
+// bits (TestSplitTwins: FoldedSignRecordsSolveLikeTheRecord against setFoldSignRecords(false)).
 #pragma once
 
 #include <vector>
@@ -131,6 +138,10 @@ class BasisFactor {
   // For tests: false gives every negateColumns() call a sign record of its own (the reference
   // that merging into the open sign batch reproduces bit for bit). Default true.
   void setMergeSignRecords(bool on) { mergeSignRecords_ = on; }
+  // For tests: false keeps every sign record unfolded (the dense ftran and
+  // btranSignedPermutation then apply it as the record: the reference the fold reproduces bit
+  // for bit; signFolded_ below). Default true.
+  void setFoldSignRecords(bool on) { foldSignRecords_ = on; }
   const std::vector<int>& singularPositions() const { return singularPos_; }
   const std::vector<int>& unpivotedRows() const { return unpivotedRows_; }
   // The pivot sequence of the last factorisation: step k pivoted on row pivotRows()[k] and basis
@@ -199,6 +210,26 @@ class BasisFactor {
   // solve. Merging is exact (the same bits: negations commute with each other and are exact);
   // the 3·(nnz(LU) + m) density limit and numUpdates() still count every call and position.
   void negateColumns(const int* positions, int count);
+  // Whether B⁻¹ is a signed, scaled permutation: full rank, L and U without off-diagonal
+  // entries, no Forrest–Tomlin update, and the eta file empty or one open sign record (the
+  // chain's compact tracking LP: every basic column is a unit column e⁺_i, e⁻_i or a singleton
+  // u, and exchanges add sign records only). Then B⁻ᵀe_pos = σ_pos e_r(pos) / δ_pos, with r(pos)
+  // the row pivoted at pos, δ its pivot and σ = −1 where the sign record holds pos. O(1).
+  bool isSignedPermutation() const {
+    return rank_ == m_ && lRow_.empty() && ucRow_.empty() && !ft_.active &&
+           (etaPivotPos_.empty() ||
+            (etaPivotPos_.size() == 1 && openSignBatch_ == 0 && etaPivotPos_[0] == kSignBatch));
+  }
+  // btranSparse of a vector g given by its entries g[t] at basis positions positions[t]
+  // (t < count, distinct), for a factor with isSignedPermutation(): y[r(pos)] = (σ g)·(1/δ) for
+  // every non-zero σ g, its row listed in index (in the order of `positions`; the result's
+  // pattern order is the only difference from btranSparse, whose dense sweep lists the rows in
+  // pivot-step order). The same operations on each entry as btranSparse's (the sign record's
+  // negation, then the multiplication by the stored reciprocal), so the same bits. y must be
+  // zero at the rows written. O(count), where btranSparse sweeps all m steps and the record.
+  // Returns the rows listed.
+  int btranSignedPermutation(const int* positions, const double* g, int count, double* y,
+                             int* index) const;
   // The basic column at position pos gained delta (scaled) in a row whose logical is basic at
   // position logicalPos (its column is −e_row, so B⁻¹ e_row = −e_logicalPos): by Sherman–Morrison
   // B'⁻¹ = (I + delta e_logicalPos e_posᵀ) B⁻¹ exactly, recorded in a row batch (ftran:
@@ -268,6 +299,16 @@ class BasisFactor {
   // 1249 entries in 13 batches before its 492-twin sample). The refactorisation schedule still
   // counts every record and every negated position as before (mergedSignBatches_ in
   // numUpdates(), signEntryOffset_ in needsRefactor()), so it refactorises at the same solves.
+  // While the factor's U is diagonal (no FT update) and its one record is the open sign batch
+  // (signFolded_): signedInvDiag_[k] = σ_pos/δ_k for the position pos of step k, σ = −1 where
+  // the record holds pos, kept in step with the record by negateColumns (O(count)). The dense
+  // ftran and btranSignedPermutation multiply by it instead of applying the record afterwards
+  // (x·(−1/δ) = −(x·1/δ) exactly; a zero x is negated from the record's slots as the record
+  // would negate it), so the same bits without a sweep of up to m record entries per solve.
+  // Built in O(m) when such a factor gets its first sign record; off when the batch closes.
+  std::vector<double> signedInvDiag_;
+  bool signFolded_ = false;
+  bool foldSignRecords_ = true;
   int mergedSignBatches_ = 0;
   long long signEntryOffset_ = 0;  // negated positions counted minus entries held
   int openSignBatch_ = -1;         // index of the last record if it is a sign batch, else −1

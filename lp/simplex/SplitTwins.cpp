@@ -29,6 +29,7 @@ void SplitTwins::find() {
   metList_.assign(n, 0);
   pendingVar_.assign(n + m, 0);
   pendingD_.assign(n + m, 0.0);
+  gScratch_.assign(m, 0.0);
   dualChange_.setup(m);
   hasTwins_ = false;
   // Hash of (pattern, |values|): twins hash alike; candidates are then compared exactly.
@@ -73,6 +74,34 @@ void SplitTwins::find() {
     }
     g = end;
   }
+  buildRowOthers();
+}
+
+void SplitTwins::buildRowOthers() {
+  const ScaledLp& lp = s_.lp;
+  const int m = lp.m;
+  const int* aStart = lp.aStart.data();
+  const int* arStart = lp.arStart.data();
+  const int* arIndex = lp.arIndex.data();
+  auto singletonTwin = [&](int j) { return twin_[j] >= 0 && aStart[j + 1] - aStart[j] == 1; };
+  std::vector<int> start(m + 1, 0);
+  rowOtherIndex_.clear();
+  rowOtherIndex_.reserve(lp.arIndex.size());
+  for (int i = 0; i < m; ++i) {
+    int singletons = 0;
+    for (int q = arStart[i]; q < arStart[i + 1]; ++q) singletons += singletonTwin(arIndex[q]);
+    // Exactly one singleton pair (its two columns): left out; none or several: the whole row.
+    const bool skip = singletons == 2;
+    for (int q = arStart[i]; q < arStart[i + 1]; ++q)
+      if (!(skip && singletonTwin(arIndex[q]))) rowOtherIndex_.push_back(arIndex[q]);
+    start[i + 1] = static_cast<int>(rowOtherIndex_.size());
+  }
+  rowOtherBegin_.assign(m, nullptr);
+  rowOtherEnd_.assign(m, nullptr);
+  for (int i = 0; i < m; ++i) {
+    rowOtherBegin_[i] = rowOtherIndex_.data() + start[i];
+    rowOtherEnd_[i] = rowOtherIndex_.data() + start[i + 1];
+  }
 }
 
 void SplitTwins::breakIfChanged(int j, int p) {
@@ -83,9 +112,15 @@ void SplitTwins::breakIfChanged(int j, int p) {
   if (lp.aValue[q] == -lp.aValue[p]) return;
   twin_[j] = -1;
   twin_[k] = -1;
+  // A singleton pair left out of its row's list: that row is read whole from now on (O(1)).
+  if (lp.aStart[j + 1] - lp.aStart[j] == 1) {
+    const int r = lp.aIndex[lp.aStart[j]];
+    rowOtherBegin_[r] = lp.arIndex.data() + lp.arStart[r];
+    rowOtherEnd_[r] = lp.arIndex.data() + lp.arStart[r + 1];
+  }
 }
 
-int SplitTwins::priceAndTestColumnwise(int* pendingCount) {
+int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly) {
   const SimplexCore& s = s_;
   const ScaledLp& lp = s.lp;
   const BasisState& b = s.basis;
@@ -111,8 +146,10 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount) {
     pendingVar[pending] = j;
     pendingD[pending++] = dj;
     // SimplexCore::dualInfeasibleWith through the raw pointers (the mark stores are chars).
+    const VarStatus st = status[j];
+    if (st == VarStatus::kFixed) return;  // never dual infeasible (the chain's equality rows)
     bool wrong = false;
-    switch (status[j]) {
+    switch (st) {
       case VarStatus::kAtLower: wrong = dj < -tolD[j]; break;
       case VarStatus::kAtUpper: wrong = dj > tolD[j]; break;
       case VarStatus::kAtZero: wrong = dj > tolD[j] || dj < -tolD[j]; break;
@@ -131,17 +168,33 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount) {
   int* met = metList_.data();
   int metCount = 0;
   const int* logicalPos = basisPos + n;
-  for (int t = 0; t < rowCount; ++t) {
-    const int i = rows[t];
-    const double ri = rho[i];
-    const int last = arStart[i + 1];
-    for (int q = arStart[i]; q < last; ++q) {
-      const int j = arIndex[q];
-      if (colMark[j] || basisPos[j] >= 0) continue;
+  // Rows of exchanged positions only (a signed-permutation factor): a row's one singleton twin
+  // pair is that position's v and t, both basic here, so its list without them
+  // (rowOtherIndex_) meets the same non-basic columns.
+  auto gatherRow = [&](const int* first, const int* last) {
+    for (const int* q = first; q < last; ++q) {
+      const int j = *q;
+      if (basisPos[j] >= 0 || colMark[j]) continue;
       colMark[j] = 1;
       met[metCount++] = j;
     }
-    if (ri != 0.0 && logicalPos[i] < 0) test(n + i, d[n + i] - -ri);
+  };
+  if (exchangedRowsOnly) {
+    const int* const* rowBegin = rowOtherBegin_.data();
+    const int* const* rowEnd = rowOtherEnd_.data();
+    for (int t = 0; t < rowCount; ++t) {
+      const int i = rows[t];
+      const double ri = rho[i];
+      gatherRow(rowBegin[i], rowEnd[i]);
+      if (ri != 0.0 && logicalPos[i] < 0) test(n + i, d[n + i] - -ri);
+    }
+  } else {
+    for (int t = 0; t < rowCount; ++t) {
+      const int i = rows[t];
+      const double ri = rho[i];
+      gatherRow(arIndex + arStart[i], arIndex + arStart[i + 1]);
+      if (ri != 0.0 && logicalPos[i] < 0) test(n + i, d[n + i] - -ri);
+    }
   }
   // α_j as PivotRow::price's column-wise loop forms it (from 0.0 over the column in storage
   // order); a column whose rows all have Δy = 0 gives ±0 there and is not priced, as here.
@@ -183,15 +236,23 @@ int SplitTwins::exchange(int* enteredInfeasible) {
   // Candidates: basic v < 0 = its lower bound, twin t non-basic at its lower bound 0, and
   // c_v + c_t ≥ 0 (else d'_v would be dual infeasible). The primal test first: most basics
   // are feasible (x and tolP have size N, so a logical v is read safely before v < n).
+  // The first attempt's g_k = −(c_v + c_t) and the entering twins' basisPos are set here too
+  // (a retry sets them again for the candidates it keeps).
+  double* gList = gScratch_.data();  // g by candidate (positions_ order)
   int count = 0;
+  int nonzeroG = 0;
   for (int k = 0; k < m; ++k) {
     const int v = basicVar[k];
     if (!(x[v] < -tolP[v]) || v >= n) continue;
     const int t = twin[v];
     if (t < 0 || basisPos[t] >= 0 || status[t] != VarStatus::kAtLower) continue;
     if (lower[v] != 0.0 || lower[t] != 0.0 || x[t] != 0.0) continue;
-    if (workCost[v] + workCost[t] < 0.0) continue;
-    positions[count++] = k;
+    const double costSum = workCost[v] + workCost[t];
+    if (costSum < 0.0) continue;
+    positions[count] = k;
+    gList[count++] = -costSum;
+    nonzeroG += costSum != 0.0;
+    basisPos[t] = k;  // the entering twins count as basic from here on (d'_t = 0, untested)
   }
   // Δy = B⁻ᵀg, then α_j = Δyᵀ[A −I]_j in the pivot row (priced from Δy), d'_j = d_j − α_j.
   // When some d'_j would be dual infeasible, the candidates whose leaving column shares a row
@@ -200,27 +261,47 @@ int SplitTwins::exchange(int* enteredInfeasible) {
   PivotRow& row = s.row;
   int pending = 0;          // d' of the column-wise test (pendingVar_, pendingD_)
   bool columnwise = false;  // this attempt's Δy went through priceAndTestColumnwise
+  bool signedPermutation = false;  // and came from btranSignedPermutation
   for (int attempt = 0;; ++attempt) {
     if (count == 0) return 0;
     dualChange_.clear();
-    {
-      double* g = dualChange_.value.data();
-      int* gIndex = dualChange_.index.data();
+    if (attempt > 0) {  // g and basisPos for the candidates kept
+      nonzeroG = 0;
       for (int e = 0; e < count; ++e) {
         const int k = positions[e];
         const int v = basicVar[k];
         const int t = twin[v];
-        g[k] = -(workCost[v] + workCost[t]);
-        gIndex[e] = k;
-        basisPos[t] = k;  // the entering twins count as basic from here on (d'_t = 0, untested)
+        const double gk = -(workCost[v] + workCost[t]);
+        gList[e] = gk;
+        nonzeroG += gk != 0.0;
+        basisPos[t] = k;
+      }
+    }
+    // A signed-permutation factor (the chain) gives Δy entry by entry in O(|S|); its pattern
+    // order differs from btranSparse's, which only the order-free column-wise test may see.
+    // nonzeroG ≥ kDenseRowFraction·m ≥ kHyperDensity·m: btranSparse would have swept densely
+    // (no reach) and listed exactly the non-zero g's rows, so the test below takes the
+    // column-wise branch either way.
+    static_assert(kDenseRowFraction >= BasisFactor::kHyperDensity);
+    signedPermutation =
+        shortcuts_ && nonzeroG >= kDenseRowFraction * m && s.factor.isSignedPermutation();
+    if (signedPermutation) {
+      dualChange_.count = s.factor.btranSignedPermutation(
+          positions, gList, count, dualChange_.value.data(), dualChange_.index.data());
+    } else {
+      double* g = dualChange_.value.data();
+      int* gIndex = dualChange_.index.data();
+      for (int e = 0; e < count; ++e) {
+        g[positions[e]] = gList[e];
+        gIndex[e] = positions[e];
       }
       dualChange_.count = count;
+      s.factor.btranSparse(dualChange_);
     }
-    s.factor.btranSparse(dualChange_);
     int violations = 0;
     columnwise = shortcuts_ && dualChange_.count >= kDenseRowFraction * m;
     if (columnwise) {
-      violations = priceAndTestColumnwise(&pending);
+      violations = priceAndTestColumnwise(&pending, signedPermutation);
     } else {
       // Sparse Δy: priced row-wise by PivotRow (the same sums as the dual iterations' rows);
       // d'_j is kept in the row's value (the same difference the update below stores).
@@ -275,11 +356,12 @@ int SplitTwins::exchange(int* enteredInfeasible) {
     basicVar[k] = t;
     basisPos[v] = -1;
     status[t] = VarStatus::kBasic;
-    status[v] = leavingStatus(lower[v], upper[v], true);
+    // lower_v = 0 (a candidate): leavingStatus(0, upper_v, true) without reading lower_v.
+    status[v] = upper[v] == 0.0 ? VarStatus::kFixed : VarStatus::kAtLower;
     x[v] = 0.0;
     x[t] = -xv;
     d[t] = 0.0;
-    d[v] = workCost[v] + workCost[t];
+    d[v] = -gList[e];  // c_v + c_t: g_k = −(c_v + c_t) and the negation are exact
     // computePrimal's test on x_t = −x_v > tolP_v > 0 = lower_t: only the upper bound can fail.
     infeasible += -xv > upper[t] + tolP[t];
   }
