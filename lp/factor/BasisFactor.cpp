@@ -363,13 +363,19 @@ void BasisFactor::closeRowBatch() {
   openRowBatch_ = -1;
 }
 
-void BasisFactor::addLogicalRowChange(int pos, int logicalPos, double delta) {
+// addLogicalRowChange (BasisFactor.h) when its guess at the cursor misses: the hash lookup, or a
+// new entry, or a new batch. Measured (callgrind, 1 s closed loops, per call): the hash path
+// alone cost ~75 instructions on arm-offset (~200 calls a sample: K's entries in the input rows)
+// and ~94 on arm-wall, most of it the call, the hash and the slot probe; the cursor guess hits on
+// nearly every call of a sample that merges into the batch of the samples before.
+void BasisFactor::addLogicalRowChangeLookup(int pos, int logicalPos, double delta) {
   if (delta == 0.0) return;
   if (openRowBatch_ >= 0) {  // merge into the open batch: (pos, logicalPos) looked up by hash
     const bool indexed = 2 * rowBatchUsed_.size() < rowBatchTable_.size();
     int* slot = indexed ? rowBatchSlotOf(pos, logicalPos) : nullptr;
     if (slot && *slot >= 0) {
       etaValue_[*slot] += delta;
+      rowBatchCursor_ = *slot + 1;
       return;
     }
     if (!indexed) {  // more entries than the table indexes: a scan (never in the tracking LPs)
@@ -378,6 +384,7 @@ void BasisFactor::addLogicalRowChange(int pos, int logicalPos, double delta) {
       for (int t = first; t < last; ++t) {
         if (etaIndex_[t] == logicalPos && rowBatchPos_[aux + t] == pos) {
           etaValue_[t] += delta;
+          rowBatchCursor_ = t + 1;
           return;
         }
       }
@@ -390,6 +397,7 @@ void BasisFactor::addLogicalRowChange(int pos, int logicalPos, double delta) {
     etaValue_.push_back(delta);
     rowBatchPos_.push_back(pos);
     ++etaStart_[openRowBatch_ + 1];
+    rowBatchCursor_ = static_cast<int>(etaIndex_.size());
     return;
   }
   closeSignBatch();
@@ -397,8 +405,10 @@ void BasisFactor::addLogicalRowChange(int pos, int logicalPos, double delta) {
   etaPivotPos_.push_back(kRowBatch);
   etaStart_.push_back(static_cast<int>(etaIndex_.size()));  // empty; the entry is added below
   openRowBatch_ = static_cast<int>(etaPivotPos_.size()) - 1;
+  rowBatchCursor_ = static_cast<int>(etaIndex_.size());
+  rowBatchPosOffset_ = static_cast<int>(rowBatchPos_.size()) - static_cast<int>(etaIndex_.size());
   ++rowBatches_;
-  addLogicalRowChange(pos, logicalPos, delta);
+  addLogicalRowChangeLookup(pos, logicalPos, delta);
 }
 
 void BasisFactor::applyRowBatchFtran(int e, double* v, int* index, int* count) {

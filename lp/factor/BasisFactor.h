@@ -179,7 +179,22 @@ class BasisFactor {
   // or sign record in between share one batch and merge entries of the same (pos, logicalPos)
   // (the entries of a batch commute: no pos is a logicalPos). Row batches divide by nothing and
   // do not count towards kMaxUpdates; their entries count towards the density limit.
-  void addLogicalRowChange(int pos, int logicalPos, double delta);
+  // The lookup first tries the entry after the one the previous call found or appended (the
+  // horizon LP sends its changes in the same order every sample, so the open batch repeats that
+  // order): O(1) and inline, with the hash of addLogicalRowChangeLookup otherwise. Which entry
+  // takes delta does not depend on how it is found ((pos, logicalPos) is unique in the batch), so
+  // the records hold the same values either way. Measured (callgrind, arm-offset 1 s, ~200 calls
+  // a sample): see BasisFactor.cpp's addLogicalRowChangeLookup.
+  void addLogicalRowChange(int pos, int logicalPos, double delta) {
+    const int t = rowBatchCursor_;
+    if (delta != 0.0 && openRowBatch_ >= 0 && t < static_cast<int>(etaIndex_.size()) &&
+        etaIndex_[t] == logicalPos && rowBatchPos_[t + rowBatchPosOffset_] == pos) {
+      etaValue_[t] += delta;
+      rowBatchCursor_ = t + 1;
+      return;
+    }
+    addLogicalRowChangeLookup(pos, logicalPos, delta);
+  }
   // Eta records (pivot updates, sign and row records) and FT updates since the last factorisation.
   // A sign record merged into the one before it counts as a record of its own here.
   int numUpdates() const {
@@ -216,6 +231,12 @@ class BasisFactor {
   std::vector<int> rowBatchPos_;
   int rowBatches_ = 0;
   int openRowBatch_ = -1;  // index of the last record if it is a row batch still open, else −1
+  // While a batch is open: the entry index the next call is tried at (one past the entry the last
+  // call merged into or appended; any value is safe, it is checked), and the offset from an entry
+  // index t of the open batch to its pos in rowBatchPos_ (rowBatchPos_[t + offset]).
+  int rowBatchCursor_ = 0;
+  int rowBatchPosOffset_ = 0;
+  void addLogicalRowChangeLookup(int pos, int logicalPos, double delta);  // the general path
   // The open batch's entries by (pos, logicalPos): hash table of entry indices (−1: empty; size a
   // power of two, at least twice the reserved entries) and its used slots. A scan from a hint
   // took 18 % of arm-wall's replay (bench_horizon, perf): the calls do not come in batch order.

@@ -235,7 +235,7 @@ void Simplex::setCoefficients(int count, const int* rows, const int* cols, const
     const double delta = scaled - aValue[p];
     aValue[p] = scaled;  // ScaledLp::setEntry
     arValue[cscToCsr[p]] = scaled;
-    impl.twins.breakIfChanged(j, p);
+    if (impl.twins.paired(j)) impl.twins.breakIfChanged(j, p);
     const int posJ = basisPos[j], posLogical = basisPos[n + i];
     if (posJ >= 0 && s.factorValid && posLogical >= 0 && workCost[n + i] == 0.0) {
       s.factor.addLogicalRowChange(posJ, posLogical, delta);

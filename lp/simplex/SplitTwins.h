@@ -65,6 +65,9 @@ class SplitTwins {
   void find();
   // After entry p of column j changed: drops j's pair when the negation no longer holds.
   void breakIfChanged(int j, int p);
+  // Whether structural column j has a twin (breakIfChanged does nothing otherwise): lets the
+  // batched coefficient setter skip the call for the columns without one (O(1), inline).
+  bool paired(int j) const { return twin_[j] >= 0; }
   // Before a dual simplex from a dual feasible basis: every basic split variable v that is below
   // its lower bound 0 while its twin t sits non-basic at 0 is exchanged for t in one step
   // (B ← B·D, x_t = −x_v), provided the duals stay feasible. Returns the number exchanged (0

@@ -412,14 +412,27 @@ void HorizonLp::Impl::refreshSource(detail::EntrySource source) {
     case detail::EntrySource::kK: values = spec.inputMap.data(); break;
     case detail::EntrySource::kFixed: return;
   }
-  double* stored = model.A.value.data();
+  // queueCoefficient's stores on local pointers and a local count: through the members, an int
+  // store into the queue may alias coefCount, which was reloaded and stored back per entry.
+  // Measured (callgrind, 1 s closed loops): ~30 -> see the header, per entry.
+  double* __restrict stored = model.A.value.data();
+  int* __restrict qRow = coefRow.data();
+  int* __restrict qCol = coefCol.data();
+  int* __restrict qPos = coefPos.data();
+  double* __restrict qValue = coefValue.data();
+  int count = coefCount;
   for (const DataEntry& e : sourced[static_cast<int>(source)]) {
     const double v = e.factor * values[e.index];
     if (stored[e.p] != v) {
-      queueCoefficient(e.p, e.row, e.col, v);
+      qRow[count] = e.row;
+      qCol[count] = e.col;
+      qPos[count] = e.p;
+      qValue[count] = v;
+      ++count;
       stored[e.p] = v;
     }
   }
+  coefCount = count;
   flushCoefficients();
 }
 
