@@ -105,41 +105,55 @@ void Simplex::setRowBoundsRange(int first, int count, const double* lo, const do
 // j's own bounds and status and the flags (which placements only clear), so placing j before
 // j + 1's bounds are written leaves the state of the separate passes and of the single setters;
 // the noted non-zero values are still noted in column order. Measured (callgrind, arm-offset
-// 0.5 s, ~199.6k columns): 67.0 -> 56.4 instructions a column.
+// 0.5 s, ~199.6k columns): 67.0 -> 56.4 instructions a column; restrict pointers and the hoisted
+// list flag (issue 20, 2026-12-24, callgrind arm-offset 1 s, ~400 columns a sample): see below.
 void Simplex::setColBoundsRange(int first, int count, const double* lo, const double* hi) {
   detail::checkBoundsRangeArguments("lp::Simplex::setColBoundsRange", first, count, lo, hi);
   if (count == 0) return;
   Impl& impl = *impl_;
   detail::SimplexCore& s = impl.core;
   const int end = rangeEnd("setColBounds", "column", first, count, s.lp.n);
-  double* modelLower = impl.model.colLower.data();
-  double* modelUpper = impl.model.colUpper.data();
-  double* lower = s.lp.lower.data();
-  double* upper = s.lp.upper.data();
-  const double* invColScale = s.lp.invColScale.data();
-  double* x = s.basis.x.data();
-  const int* basisPos = s.basis.basisPos.data();
-  const VarStatus* status = s.basis.status.data();
-  const double* l = lo - first;
-  const double* h = hi - first;
+  // Local restrict pointers, and noteNonbasicValue's flag and list mark hoisted (only the slow
+  // placeNonbasic can change the flag: reloaded after it), so that no store reloads the arrays
+  // or the bound just read (a store into the model copy could alias h[j] before).
+  double* __restrict modelLower = impl.model.colLower.data();
+  double* __restrict modelUpper = impl.model.colUpper.data();
+  double* __restrict lower = s.lp.lower.data();
+  double* __restrict upper = s.lp.upper.data();
+  const double* __restrict invColScale = s.lp.invColScale.data();
+  double* __restrict x = s.basis.x.data();
+  const int* __restrict basisPos = s.basis.basisPos.data();
+  const VarStatus* __restrict status = s.basis.status.data();
+  char* __restrict listed = s.basis.inNonzeroNonbasic.data();
+  const int numCols = s.basis.numCols;
+  bool noteValues = s.basis.nonzeroNonbasicValid;
+  const double* __restrict l = lo - first;
+  const double* __restrict h = hi - first;
   int good = first;
   for (; good < end; ++good) {
     const int j = good;
-    const double lj = solverBound(l[j]), uj = solverBound(h[j]);
+    const double lj0 = l[j], hj0 = h[j];
+    const double lj = solverBound(lj0), uj = solverBound(hj0);
     if (badBoundPair(lj, uj)) break;  // badSolverBoundPair(l[j], h[j])
-    modelLower[j] = l[j];
-    modelUpper[j] = h[j];
+    modelLower[j] = lj0;
+    modelUpper[j] = hj0;
     const double sl = lj * invColScale[j], su = uj * invColScale[j];  // exact: powers of two
     lower[j] = sl;
     upper[j] = su;
     if (basisPos[j] >= 0) continue;
-    // placeNonbasic's fast path; a structural column's new value is noted for computePrimal.
+    // placeNonbasic's fast path; a structural column's new value is noted for computePrimal
+    // (BasisState::noteNonbasicValue, spelled out on the hoisted flag).
     const VarStatus st = status[j];
     if (statusFitsBounds(st, sl, su)) {
-      x[j] = nonbasicValue(st, sl, su);
-      s.basis.noteNonbasicValue(j);
+      const double xj = nonbasicValue(st, sl, su);
+      x[j] = xj;
+      if (j < numCols && noteValues && xj != 0.0 && !listed[j]) {
+        listed[j] = 1;
+        s.basis.nonzeroNonbasic.push_back(j);
+      }
     } else {
       s.placeNonbasic(j);
+      noteValues = s.basis.nonzeroNonbasicValid;
     }
   }
   if (good < end) throwBoundPair("column", impl.model.colName(good), l[good], h[good]);
