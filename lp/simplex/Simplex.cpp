@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "lp/simplex/SimplexImpl.h"
 
@@ -82,6 +83,7 @@ void Simplex::load(const Model& model) {
   impl.dual.setup(s.lp.m, s.lp.N);
   impl.primal.setup(s.lp.m, s.lp.N);
   impl.loaded = true;
+  for (Impl::CoefficientList& list : impl.coefficientLists) list.resolved = impl.resolveCoefficientList(list);
   setOptions(s.options);
   s.slackBasis();
   impl.lastStatus = Status::kNotSolved;
@@ -230,6 +232,99 @@ void Simplex::setCoefficients(int count, const int* rows, const int* cols, const
     int p = positions ? positions[k] : -1;
     if (!(p >= colStart[j] && p < colStart[j + 1] && rowIndex[p] == i))
       p = findCoefficient(impl.model, i, j);
+    modelValue[p] = v;
+    const double scaled = v * rowScale[i] * colScale[j];
+    const double delta = scaled - aValue[p];
+    aValue[p] = scaled;  // ScaledLp::setEntry
+    arValue[cscToCsr[p]] = scaled;
+    if (impl.twins.paired(j)) impl.twins.breakIfChanged(j, p);
+    const int posJ = basisPos[j], posLogical = basisPos[n + i];
+    if (posJ >= 0 && s.factorValid && posLogical >= 0 && workCost[n + i] == 0.0) {
+      s.factor.addLogicalRowChange(posJ, posLogical, delta);
+    } else if (posJ >= 0) {
+      s.factorValid = false;
+      s.basis.duals = detail::DualKnowledge::kStale;
+    } else {
+      const double yi = posLogical >= 0 ? 0.0 : d[n + i] - workCost[n + i];
+      const double dj = d[j] - delta * yi;
+      d[j] = dj;
+      if (s.dualInfeasibleWith(j, dj)) s.basis.dualsMayBeInfeasible();
+    }
+  }
+}
+
+bool Simplex::Impl::resolveCoefficientList(CoefficientList& list) const {
+  const int m = core.lp.m, n = core.lp.n;
+  const std::vector<int>& colStart = model.A.colStart;
+  const std::vector<int>& rowIndex = model.A.rowIndex;
+  const int count = static_cast<int>(list.rows.size());
+  list.positions.assign(list.rows.size(), -1);
+  for (int k = 0; k < count; ++k) {
+    const int i = list.rows[k], j = list.cols[k];
+    if (i < 0 || i >= m || j < 0 || j >= n) return false;
+    int p = list.hints[k];
+    if (!(p >= colStart[j] && p < colStart[j + 1] && rowIndex[p] == i)) p = model.A.find(i, j);
+    if (p < 0) return false;
+    list.positions[k] = p;
+  }
+  return true;
+}
+
+int Simplex::addCoefficientList(int count, const int* rows, const int* cols, const int* positions) {
+  if (count < 0 || (count > 0 && (rows == nullptr || cols == nullptr)))
+    throw std::invalid_argument("lp::Simplex::addCoefficientList: count " + std::to_string(count) +
+                                " must be >= 0 with rows and cols of count entries");
+  Impl& impl = *impl_;
+  Impl::CoefficientList list;
+  list.rows.assign(rows, rows + count);
+  list.cols.assign(cols, cols + count);
+  list.hints.assign(count, -1);
+  if (positions) list.hints.assign(positions, positions + count);
+  list.resolved = impl.resolveCoefficientList(list);
+  if (!list.resolved) {
+    for (int k = 0; k < count; ++k) {  // the first bad entry, with setCoefficient's message
+      checkCoefficient(impl.model, impl.core, rows[k], cols[k], 0.0);
+      findCoefficient(impl.model, rows[k], cols[k]);
+    }
+  }
+  impl.coefficientLists.push_back(std::move(list));
+  return static_cast<int>(impl.coefficientLists.size()) - 1;
+}
+
+// setCoefficients' loop (the same statements in the same order per entry) with the storage
+// index resolved at registration: no argument checks, hint check or search per entry (an entry
+// index is checked; the value's finiteness too). Measured: see HorizonLp.h.
+void Simplex::setCoefficientList(int id, int count, const int* entries, const double* values) {
+  Impl& impl = *impl_;
+  detail::checkCoefficientListArguments("lp::Simplex::setCoefficientList", id,
+                                        static_cast<int>(impl.coefficientLists.size()), count,
+                                        entries, values);
+  const Impl::CoefficientList& list = impl.coefficientLists[static_cast<std::size_t>(id)];
+  if (!list.resolved)
+    throw std::invalid_argument("lp::Simplex::setCoefficientList: list " + std::to_string(id) +
+                                " has entries outside the loaded model's sparsity pattern");
+  const unsigned size = static_cast<unsigned>(list.rows.size());
+  detail::SimplexCore& s = impl.core;
+  const int n = s.lp.n;
+  const int* rows = list.rows.data();
+  const int* cols = list.cols.data();
+  const int* positions = list.positions.data();
+  double* modelValue = impl.model.A.value.data();
+  const double* rowScale = s.lp.rowScale.data();
+  const double* colScale = s.lp.colScale.data();
+  double* aValue = s.lp.aValue.data();
+  double* arValue = s.lp.arValue.data();
+  const int* cscToCsr = s.lp.cscToCsr.data();
+  const int* basisPos = s.basis.basisPos.data();
+  const double* workCost = s.workCost.data();
+  double* d = s.basis.d.data();
+  for (int k = 0; k < count; ++k) {
+    const int e = entries[k];
+    if (static_cast<unsigned>(e) >= size)
+      detail::throwListEntry("lp::Simplex::setCoefficientList", id, e, static_cast<int>(size));
+    const int p = positions[e], i = rows[e], j = cols[e];
+    const double v = values[k];
+    if (!std::isfinite(v)) checkCoefficient(impl.model, s, i, j, v);
     modelValue[p] = v;
     const double scaled = v * rowScale[i] * colScale[j];
     const double delta = scaled - aValue[p];

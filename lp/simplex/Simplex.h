@@ -160,6 +160,11 @@ class Simplex final : public Solver {
   // in one loop, the column search skipped when the position hint checks out.
   void setCoefficients(int count, const int* rows, const int* cols, const int* positions,
                        const double* values) override;
+  // Coefficient lists (contract in lp/solver/Solver.h; Simplex.cpp): each entry's storage index
+  // resolved once (and again by load()); a sent entry does setCoefficients' work without its
+  // argument checks and hint check.
+  int addCoefficientList(int count, const int* rows, const int* cols, const int* positions) override;
+  void setCoefficientList(int id, int count, const int* entries, const double* values) override;
   void setBasis(const Basis& basis) override;
   Result solve() override;
   Status solveInPlace(double* objective, int* iterations) override;

@@ -50,6 +50,17 @@ struct Simplex::Impl {
   double lastSolveSeconds = 0.0;
   Status lastStatus = Status::kNotSolved;
 
+  // ---- Simplex.cpp: coefficient lists (Solver::addCoefficientList) ----
+  struct CoefficientList {
+    std::vector<int> rows, cols, hints;  // as registered (hints −1 when none were given)
+    std::vector<int> positions;          // each entry's index in model.A's storage
+    bool resolved = false;               // false: the loaded model lacks an entry
+  };
+  std::vector<CoefficientList> coefficientLists;
+  // positions from the hints or A.find; false (positions partial) when an entry is missing or
+  // out of range.
+  bool resolveCoefficientList(CoefficientList& list) const;
+
   // ---- SimplexDriver.cpp ----
   Status run();
   // Optimal exit: after a pivot burst, refactorise the (same) basis now, so that a later cheap

@@ -126,6 +126,22 @@ class Solver {
   // setCoefficient. The tracking LP sends each sample's changed coefficients through this.
   virtual void setCoefficients(int count, const int* rows, const int* cols, const int* positions,
                                const double* values);
+  // Coefficient lists, for a caller that sends changes of the same entries again and again
+  // (lp::HorizonLp: the LP entries made of one model source, each sample). addCoefficientList
+  // registers count entries (rows[t], cols[t]) of the loaded pattern (positions: hints as for
+  // setCoefficients, may be null) and returns the list's id (0, 1, …).
+  // setCoefficientList(id, count, entries, values): entry entries[k] of the list gets values[k]
+  // for k = 0 .. count − 1; contract: exactly the effect and the errors of setCoefficients(count,
+  // its rows, its cols, its hints, values) over those entries in that order. A list lives as
+  // long as the solver; load() re-resolves it against the new model (which must hold its
+  // entries, else std::invalid_argument at the next setCoefficientList). Throws
+  // std::invalid_argument for a bad count, a null array, an unknown id or an entry index outside
+  // the list, and as setCoefficients for an entry outside the pattern (lp::Simplex: already at
+  // addCoefficientList). The default keeps the list here and calls setCoefficients; lp::Simplex
+  // resolves each entry's storage index once, so a sent entry costs no argument checks, hint
+  // check or search.
+  virtual int addCoefficientList(int count, const int* rows, const int* cols, const int* positions);
+  virtual void setCoefficientList(int id, int count, const int* entries, const double* values);
 
   // Warm start: replaces the held basis. An empty Basis means "cold start" (slack basis).
   virtual void setBasis(const Basis& basis) = 0;
@@ -138,6 +154,13 @@ class Solver {
   // values are then read with primalValue(j) without copying vectors.
   virtual Status solveInPlace(double* objective, int* iterations) = 0;
   virtual double primalValue(int col) const = 0;
+
+ private:
+  struct CoefficientList {  // the default lists: entries, hints and the call's scratch
+    std::vector<int> rows, cols, positions;
+    std::vector<int> sentRows, sentCols, sentPositions;  // count entries: no allocation per call
+  };
+  std::vector<CoefficientList> defaultLists_;
 };
 
 // Solvers by name. "simplex" (the in-house lp::Simplex, the default) is always there: makeSolver
@@ -173,6 +196,12 @@ void checkBoundsRangeArguments(const char* where, int first, int count, const do
 // for count < 0 or a null rows, cols or values with count > 0.
 void checkCoefficientsArguments(const char* where, int count, const int* rows, const int* cols,
                                 const double* values);
+// Shared by the setCoefficientList implementations: throws std::invalid_argument (prefixed by
+// where) for an id outside 0..lists−1, count < 0, or a null entries or values with count > 0;
+// throwListEntry for entry index `entry` outside list id's 0..size−1.
+void checkCoefficientListArguments(const char* where, int id, int lists, int count,
+                                   const int* entries, const double* values);
+[[noreturn]] void throwListEntry(const char* where, int id, int entry, int size);
 }  // namespace detail
 
 }  // namespace lp

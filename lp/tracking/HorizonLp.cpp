@@ -175,6 +175,13 @@ struct HorizonLp::Impl {
   };
   std::vector<DataEntry> sourced[5];  // by EntrySource (kFixed's list stays empty)
   void recordDataEntries();
+  // Each non-empty source list registered with the solver (Solver::addCoefficientList, after
+  // the first load; −1: none) and one call's changed entries (list indices) and values (held,
+  // sized to the list: no allocation per sample).
+  int listId[5] = {-1, -1, -1, -1, -1};
+  std::vector<int> listEntries[5];
+  std::vector<double> listValues[5];
+  void registerCoefficientLists();
   void refreshSource(detail::EntrySource source);
   // The changed coefficients of one refresh, sent by one Solver::setCoefficients call in the
   // order found (the order the single setCoefficient calls had), with their model.A positions
@@ -412,16 +419,38 @@ void HorizonLp::Impl::refreshSource(detail::EntrySource source) {
     case detail::EntrySource::kK: values = spec.inputMap.data(); break;
     case detail::EntrySource::kFixed: return;
   }
+  const int s = static_cast<int>(source);
+  double* __restrict stored = model.A.value.data();
+  const DataEntry* __restrict entries = sourced[s].data();
+  const int size = static_cast<int>(sourced[s].size());
+  if (listId[s] >= 0) {
+    // The changed entries by their index in the solver's list (Solver::setCoefficientList: the
+    // same setCoefficients call, without the rows, columns and hints per entry).
+    int* __restrict sentEntry = listEntries[s].data();
+    double* __restrict sentValue = listValues[s].data();
+    int count = 0;
+    for (int t = 0; t < size; ++t) {
+      const DataEntry& e = entries[t];
+      const double v = e.factor * values[e.index];
+      if (stored[e.p] != v) {
+        sentEntry[count] = t;
+        sentValue[count] = v;
+        ++count;
+        stored[e.p] = v;
+      }
+    }
+    if (count > 0) solver->setCoefficientList(listId[s], count, sentEntry, sentValue);
+    return;
+  }
   // queueCoefficient's stores on local pointers and a local count: through the members, an int
   // store into the queue may alias coefCount, which was reloaded and stored back per entry.
-  // Measured (callgrind, 1 s closed loops): ~30 -> see the header, per entry.
-  double* __restrict stored = model.A.value.data();
   int* __restrict qRow = coefRow.data();
   int* __restrict qCol = coefCol.data();
   int* __restrict qPos = coefPos.data();
   double* __restrict qValue = coefValue.data();
   int count = coefCount;
-  for (const DataEntry& e : sourced[static_cast<int>(source)]) {
+  for (int t = 0; t < size; ++t) {
+    const DataEntry& e = entries[t];
     const double v = e.factor * values[e.index];
     if (stored[e.p] != v) {
       qRow[count] = e.row;
@@ -434,6 +463,23 @@ void HorizonLp::Impl::refreshSource(detail::EntrySource source) {
   }
   coefCount = count;
   flushCoefficients();
+}
+
+void HorizonLp::Impl::registerCoefficientLists() {
+  for (int s = 0; s < 5; ++s) {
+    const std::vector<DataEntry>& list = sourced[s];
+    if (list.empty()) continue;
+    std::vector<int> rows, cols, positions;
+    for (const DataEntry& e : list) {
+      rows.push_back(e.row);
+      cols.push_back(e.col);
+      positions.push_back(e.p);
+    }
+    listId[s] = solver->addCoefficientList(static_cast<int>(list.size()), rows.data(), cols.data(),
+                                           positions.data());
+    listEntries[s].assign(list.size(), 0);
+    listValues[s].assign(list.size(), 0.0);
+  }
 }
 
 // Regenerates the entries of columns [firstCol, endCol) from the current data and sends the
@@ -617,6 +663,7 @@ HorizonLp::HorizonLp(const HorizonLpSpec& spec, std::unique_ptr<Solver> solver)
   d.build();
   d.solver->setOptions(d.options);
   d.solver->load(d.model);
+  d.registerCoefficientLists();
 }
 
 HorizonLp::~HorizonLp() = default;

@@ -127,8 +127,25 @@
 // arm-offset's 172 k controller instructions per sample (2026-12-24): the solve 63 k, the
 // solver's setters 69 k (setCoefficient ~177 each for K's 200 entries: find, checks and the
 // factor's row record; setColBoundsRange ~67 a column for the 400 e± columns, whose bounds from
-// the ±100 rad state box move with the targets), HorizonLp's own update 25 k, the targets 7 k. No heap allocation in HorizonLp itself
-// after the first solve. Not thread-safe.
+// the ±100 rad state box move with the targets), HorizonLp's own update 25 k, the targets 7 k.
+// Issue 20, 2026-12-24 (callgrind, 1 s closed loops, HorizonController::control per sample,
+// arm-wall / arm-offset; every CSV byte-identical): 463.3 k / 206.2 k before;
+// BasisFactor::addLogicalRowChange tries the entry after the last one found before its hash
+// (inline; the K entries come in the same order every sample), refreshSource queues on local
+// pointers (the member count was reloaded per entry), the twin call skipped for unpaired
+// columns: 454.0 k / 196.8 k; setColBoundsRange on restrict pointers: 453.6 k / 196.4 k; each
+// source's entries registered once as a solver coefficient list (Solver::addCoefficientList:
+// the changed entries sent as list indices, the simplex resolving storage, rows and columns at
+// registration, no argument or hint checks per entry): 446.5 k / 193.0 k. Tried and dropped: the
+// list sending every value and the solver skipping the unchanged ones (444.2 k / 192.2 k, but
+// its default for other solvers had to send every entry, which for a wrapped lp::Simplex is
+// not the same: an unchanged value on a basic column still invalidates the factor); a local
+// factorValid and restrict pointers in Simplex::setCoefficients (455.2 k / 196.9 k: worse).
+// What is left of the update is per entry: ~20 instructions in refreshSource and ~70 in the
+// simplex's list setter per changed coefficient (386 a sample on arm-wall: G's 200 and K's
+// ~200), ~55 per error-column bound (400) and ~12 + 40 in writeSample per row / column pair.
+// No heap allocation in HorizonLp itself after the first solve (the lists are registered at
+// construction). Not thread-safe.
 #pragma once
 
 #include <csignal>

@@ -3,7 +3,8 @@
 // (checked through complete, bit-for-bit solve results over sequences of random changes and
 // solves, on models with split twins so that twin breaking is exercised, and with right, wrong
 // and missing hints), the same error after applying the entries before a bad one, and the base
-// class default (a loop over setCoefficient in order).
+// class default (a loop over setCoefficient in order). The same for Solver::setCoefficientList
+// (the changes as indices into a registered list of entries), across reloads too.
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -102,7 +103,24 @@ std::vector<Change> randomChanges(std::mt19937_64& gen, const Model& model) {
   return out;
 }
 
-void replay(int instances, int rounds) {
+// A list of every entry of model's pattern in storage order (entry t is position t), with the
+// right hints (wrong ones when `wrongHints`: the solver must resolve them).
+int registerAllEntries(lp::Solver& solver, const Model& model, bool wrongHints) {
+  std::vector<int> rows, cols, pos;
+  for (int j = 0; j < model.numCols(); ++j)
+    for (int p = model.A.colStart[j]; p < model.A.colStart[j + 1]; ++p) {
+      rows.push_back(model.A.rowIndex[p]);
+      cols.push_back(j);
+      pos.push_back(wrongHints ? (p * 7 + 3) % (model.A.numNonzeros() + 1) : p);
+    }
+  return solver.addCoefficientList(static_cast<int>(rows.size()), rows.data(), cols.data(),
+                                   pos.data());
+}
+
+// useList: the batch solver gets each round's changes through setCoefficientList (entry indices
+// = storage positions) instead of setCoefficients, and both solvers are reloaded now and then
+// (the list must be re-resolved by load()).
+void replay(int instances, int rounds, bool useList = false) {
   for (int index = 0; index < instances; ++index) {
     Model model = modelWithTwins(index);
     lp::Simplex single, batch;
@@ -112,6 +130,7 @@ void replay(int instances, int rounds) {
     batch.setOptions(options);
     single.load(model);
     batch.load(model);
+    const int list = useList ? registerAllEntries(batch, model, index % 2 == 1) : -1;
     expectSameResult(single.solve(), batch.solve(), "first solve " + std::to_string(index));
     std::mt19937_64 gen(index);
     for (int round = 0; round < rounds; ++round) {
@@ -129,8 +148,15 @@ void replay(int instances, int rounds) {
         pos.push_back(p);
         values.push_back(c.value);
       }
-      batch.setCoefficients(static_cast<int>(changes.size()), rows.data(), cols.data(),
-                            hints == 3 ? nullptr : pos.data(), values.data());
+      if (useList) {
+        std::vector<int> entries;
+        for (const Change& c : changes) entries.push_back(c.pos);
+        batch.setCoefficientList(list, static_cast<int>(changes.size()), entries.data(),
+                                 values.data());
+      } else {
+        batch.setCoefficients(static_cast<int>(changes.size()), rows.data(), cols.data(),
+                              hints == 3 ? nullptr : pos.data(), values.data());
+      }
       // Bound moves too, so that the bases (and the factor-update paths) vary.
       if (gen() % 2 && model.numRows() > 0) {
         const int i = static_cast<int>(gen() % model.numRows());
@@ -141,6 +167,10 @@ void replay(int instances, int rounds) {
           batch.setRowBounds(i, lo + s, up);
           model.rowLower[i] = lo + s;
         }
+      }
+      if (useList && round % 10 == 9) {  // a reload (the cold mode's call): same model in both
+        single.load(model);
+        batch.load(model);
       }
       const std::string what = "instance " + std::to_string(index) + " round " +
                                std::to_string(round);
@@ -163,6 +193,10 @@ void replay(int instances, int rounds) {
 }
 
 TEST(BatchCoefficientUpdate, SimplexBatchLeavesTheSameStateAsTheSingleSetter) { replay(60, 30); }
+
+TEST(BatchCoefficientUpdate, SimplexListLeavesTheSameStateAsTheSingleSetter) {
+  replay(60, 30, /*useList=*/true);
+}
 
 std::string errorOf(const std::function<void()>& f) {
   try {
@@ -214,6 +248,108 @@ TEST(BatchCoefficientUpdate, BadEntryThrowsTheSingleSettersErrorAfterApplyingThe
   EXPECT_NE(errorOf([&] { s.setCoefficients(-1, &r, &c, nullptr, &v); }), "no error");
   EXPECT_NE(errorOf([&] { s.setCoefficients(1, nullptr, &c, nullptr, &v); }), "no error");
   EXPECT_EQ(errorOf([&] { s.setCoefficients(0, nullptr, nullptr, nullptr, nullptr); }), "no error");
+}
+
+TEST(BatchCoefficientUpdate, ListErrorsAreTheSingleSettersAfterApplyingTheEntriesBefore) {
+  const Model model = modelWithTwins(3);
+  ASSERT_GE(model.A.numNonzeros(), 2);
+  int col1 = 0;
+  while (model.A.colStart[col1 + 1] <= 1) ++col1;
+  const int rows0 = model.A.rowIndex[0], rows1 = model.A.rowIndex[1];
+  const double v0 = model.A.value[0] * 1.05, v1 = model.A.value[1] * 0.95;
+  for (const bool viaDefault : {false, true}) {
+    const std::string label = viaDefault ? "default" : "simplex";
+    // A NaN value: the single setter's message, the entries before it set.
+    lp::Simplex single;
+    single.load(model);
+    single.solve();
+    single.setCoefficient(rows0, 0, v0);
+    single.setCoefficient(rows1, col1, v1);
+    const std::string expected = errorOf([&] { single.setCoefficient(rows0, 0, std::nan("")); });
+    std::unique_ptr<lp::Solver> listed =
+        viaDefault ? std::unique_ptr<lp::Solver>(std::make_unique<ForwardingSolver>(std::make_unique<lp::Simplex>()))
+                   : std::make_unique<lp::Simplex>();
+    listed->load(model);
+    listed->solve();
+    const int id = registerAllEntries(*listed, model, false);
+    const int entries[] = {0, 1, 0, 1};
+    const double values[] = {v0, v1, std::nan(""), 2.0 * v1};
+    EXPECT_EQ(errorOf([&] { listed->setCoefficientList(id, 4, entries, values); }), expected) << label;
+    expectSameResult(single.solve(), listed->solve(), label);
+    // Unknown ids, entry indices outside the list, negative counts and null arrays.
+    const int bad[] = {model.A.numNonzeros()};
+    const int negative[] = {-1};
+    EXPECT_NE(errorOf([&] { listed->setCoefficientList(id + 1, 1, entries, values); }), "no error") << label;
+    EXPECT_NE(errorOf([&] { listed->setCoefficientList(-1, 1, entries, values); }), "no error") << label;
+    EXPECT_NE(errorOf([&] { listed->setCoefficientList(id, 1, bad, values); }), "no error") << label;
+    EXPECT_NE(errorOf([&] { listed->setCoefficientList(id, 1, negative, values); }), "no error") << label;
+    EXPECT_NE(errorOf([&] { listed->setCoefficientList(id, -1, entries, values); }), "no error") << label;
+    EXPECT_NE(errorOf([&] { listed->setCoefficientList(id, 1, nullptr, values); }), "no error") << label;
+    EXPECT_EQ(errorOf([&] { listed->setCoefficientList(id, 0, nullptr, nullptr); }), "no error") << label;
+    EXPECT_NE(errorOf([&] { listed->addCoefficientList(-1, nullptr, nullptr, nullptr); }), "no error") << label;
+  }
+  // The in-house simplex refuses an entry outside the pattern when the list is registered, and a
+  // list whose entries a reloaded model lacks when it is used.
+  int missingRow = -1;
+  for (int i = 0; i < model.numRows() && missingRow < 0; ++i)
+    if (model.A.find(i, 0) < 0) missingRow = i;
+  if (missingRow >= 0) {
+    lp::Simplex s;
+    s.load(model);
+    const int col = 0;
+    EXPECT_NE(errorOf([&] { s.addCoefficientList(1, &missingRow, &col, nullptr); }), "no error");
+    const int id = registerAllEntries(s, model, false);
+    Model other = model;
+    std::vector<int> rows;
+    std::vector<double> values;
+    other.addColumn(1.0, 0.0, 1.0, rows, values);  // same rows, one more column
+    s.load(other);
+    const int entry = 0;
+    const double v = v0;
+    EXPECT_EQ(errorOf([&] { s.setCoefficientList(id, 1, &entry, &v); }), "no error");
+    Model fewer = modelWithTwins(4);  // another pattern: some listed entries are missing
+    s.load(fewer);
+    bool allThere = true;
+    for (int j = 0; j < model.numCols() && allThere; ++j)
+      for (int p = model.A.colStart[j]; p < model.A.colStart[j + 1]; ++p)
+        if (j >= fewer.numCols() || model.A.rowIndex[p] >= fewer.numRows() ||
+            fewer.A.find(model.A.rowIndex[p], j) < 0)
+          allThere = false;
+    if (!allThere) {
+      EXPECT_NE(errorOf([&] { s.setCoefficientList(id, 1, &entry, &v); }), "no error");
+    }
+  }
+}
+
+TEST(BatchCoefficientUpdate, DefaultListCallsTheSingleSetterPerSentEntryInOrder) {
+  const Model model = modelWithTwins(5);
+  ForwardingSolver forwarding(std::make_unique<lp::Simplex>());
+  lp::Simplex direct;
+  forwarding.load(model);
+  direct.load(model);
+  const int id = registerAllEntries(forwarding, model, true);
+  std::mt19937_64 gen(43);
+  Model work = model;
+  for (int round = 0; round < 10; ++round) {
+    const std::vector<Change> changes = randomChanges(gen, work);
+    std::vector<int> entries;
+    std::vector<double> values;
+    for (const Change& c : changes) {
+      entries.push_back(c.pos);
+      values.push_back(c.value);
+      direct.setCoefficient(c.row, c.col, c.value);
+      work.A.value[c.pos] = c.value;
+    }
+    forwarding.calls.clear();
+    forwarding.setCoefficientList(id, static_cast<int>(changes.size()), entries.data(),
+                                  values.data());
+    ASSERT_EQ(forwarding.calls.size(), changes.size());
+    for (std::size_t k = 0; k < changes.size(); ++k) {
+      EXPECT_EQ(forwarding.calls[k].first, changes[k].row);
+      EXPECT_EQ(forwarding.calls[k].second, changes[k].col);
+    }
+    expectSameResult(forwarding.solve(), direct.solve(), "round " + std::to_string(round));
+  }
 }
 
 TEST(BatchCoefficientUpdate, DefaultImplementationCallsTheSingleSetterPerEntryInOrder) {
