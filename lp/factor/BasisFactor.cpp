@@ -364,10 +364,13 @@ void BasisFactor::closeRowBatch() {
 }
 
 // addLogicalRowChange (BasisFactor.h) when its guess at the cursor misses: the hash lookup, or a
-// new entry, or a new batch. Measured (callgrind, 1 s closed loops, per call): the hash path
-// alone cost ~75 instructions on arm-offset (~200 calls a sample: K's entries in the input rows)
-// and ~94 on arm-wall, most of it the call, the hash and the slot probe; the cursor guess hits on
-// nearly every call of a sample that merges into the batch of the samples before.
+// new entry, or a new batch. Measured (callgrind, 1 s closed loops): through the hash alone a call
+// cost ~75 instructions on arm-offset (~200 calls a sample: K's entries in the input rows) and
+// ~94 on arm-wall, most of it the call, the hash and the slot probe. With the cursor, ~150 of
+// arm-offset's ~200 calls a sample hit inline; the misses are mostly the appends of a batch
+// opened after a pivot or refactorisation (~24 a sample) and the call after each of them.
+// addLogicalRowChange's instructions per sample: arm-offset 15.0 k -> 5.1 k (lookup) + the
+// inline check.
 void BasisFactor::addLogicalRowChangeLookup(int pos, int logicalPos, double delta) {
   if (delta == 0.0) return;
   if (openRowBatch_ >= 0) {  // merge into the open batch: (pos, logicalPos) looked up by hash
