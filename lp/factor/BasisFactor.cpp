@@ -421,13 +421,22 @@ void BasisFactor::closeRowBatch() {
   openRowBatch_ = -1;
 }
 
-void BasisFactor::addLogicalRowChange(int pos, int logicalPos, double delta) {
+// addLogicalRowChange (BasisFactor.h) when its guess at the cursor misses: the hash lookup, or a
+// new entry, or a new batch. Measured (callgrind, 1 s closed loops): through the hash alone a call
+// cost ~75 instructions on arm-offset (~200 calls a sample: K's entries in the input rows) and
+// ~94 on arm-wall, most of it the call, the hash and the slot probe. With the cursor, ~150 of
+// arm-offset's ~200 calls a sample hit inline; the misses are mostly the appends of a batch
+// opened after a pivot or refactorisation (~24 a sample) and the call after each of them.
+// addLogicalRowChange's instructions per sample: arm-offset 15.0 k -> 5.1 k (lookup) + the
+// inline check.
+void BasisFactor::addLogicalRowChangeLookup(int pos, int logicalPos, double delta) {
   if (delta == 0.0) return;
   if (openRowBatch_ >= 0) {  // merge into the open batch: (pos, logicalPos) looked up by hash
     const bool indexed = 2 * rowBatchUsed_.size() < rowBatchTable_.size();
     int* slot = indexed ? rowBatchSlotOf(pos, logicalPos) : nullptr;
     if (slot && *slot >= 0) {
       etaValue_[*slot] += delta;
+      rowBatchCursor_ = *slot + 1;
       return;
     }
     if (!indexed) {  // more entries than the table indexes: a scan (never in the tracking LPs)
@@ -436,6 +445,7 @@ void BasisFactor::addLogicalRowChange(int pos, int logicalPos, double delta) {
       for (int t = first; t < last; ++t) {
         if (etaIndex_[t] == logicalPos && rowBatchPos_[aux + t] == pos) {
           etaValue_[t] += delta;
+          rowBatchCursor_ = t + 1;
           return;
         }
       }
@@ -448,6 +458,7 @@ void BasisFactor::addLogicalRowChange(int pos, int logicalPos, double delta) {
     etaValue_.push_back(delta);
     rowBatchPos_.push_back(pos);
     ++etaStart_[openRowBatch_ + 1];
+    rowBatchCursor_ = static_cast<int>(etaIndex_.size());
     return;
   }
   closeSignBatch();
@@ -455,8 +466,10 @@ void BasisFactor::addLogicalRowChange(int pos, int logicalPos, double delta) {
   etaPivotPos_.push_back(kRowBatch);
   etaStart_.push_back(static_cast<int>(etaIndex_.size()));  // empty; the entry is added below
   openRowBatch_ = static_cast<int>(etaPivotPos_.size()) - 1;
+  rowBatchCursor_ = static_cast<int>(etaIndex_.size());
+  rowBatchPosOffset_ = static_cast<int>(rowBatchPos_.size()) - static_cast<int>(etaIndex_.size());
   ++rowBatches_;
-  addLogicalRowChange(pos, logicalPos, delta);
+  addLogicalRowChangeLookup(pos, logicalPos, delta);
 }
 
 void BasisFactor::applyRowBatchFtran(int e, double* v, int* index, int* count) {
