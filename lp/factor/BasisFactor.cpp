@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace lp::detail {
 
@@ -31,8 +32,23 @@ void BasisFactor::applyEtasDense(double* v) {
     if (x == 0.0) continue;
     x /= etaPiv[e];
     v[r] = x;
+    // Four entries a round, the products first (issue 20: the eta sweep is ~31 % of the horizon
+    // LP's zero-pivot sample at mass-offset H = 50, 29 entries an eta): before any store to v
+    // the compiler may load and multiply the four values together (v may alias etaVal as far as
+    // it knows). The same product and the same subtraction of each entry in the same order, so
+    // the same bits.
     const int last = etaStart[e + 1];
-    for (int t = etaStart[e]; t < last; ++t) v[etaIdx[t]] -= etaVal[t] * x;
+    int t = etaStart[e];
+    for (; t + 4 <= last; t += 4) {
+      const double p0 = etaVal[t] * x, p1 = etaVal[t + 1] * x;
+      const double p2 = etaVal[t + 2] * x, p3 = etaVal[t + 3] * x;
+      const int i0 = etaIdx[t], i1 = etaIdx[t + 1], i2 = etaIdx[t + 2], i3 = etaIdx[t + 3];
+      v[i0] -= p0;
+      v[i1] -= p1;
+      v[i2] -= p2;
+      v[i3] -= p3;
+    }
+    for (; t < last; ++t) v[etaIdx[t]] -= etaVal[t] * x;
   }
 }
 
@@ -93,15 +109,35 @@ void BasisFactor::ftran(double* v) {
         w[pivPos[k]] = x;
       }
     } else {
-      for (int k = rank_ - 1; k >= 0; --k) {
-        double x = v[pivRow[k]];
-        if (x != 0.0) {
-          x *= inv[k];
-          const int last = ucStart[k + 1];
-          for (int t = ucStart[k]; t < last; ++t) v[ucRow[t]] -= ucVal[t] * x;
+      // Long U columns (≥ 4 entries on average, O(1) to tell: chain-long H = 20's hold ~15, 88 %
+      // of this solve) take four entries a round as applyEtasDense does; short ones (mass-offset's
+      // 1.35) the plain loop, which the unrolled one costs 21 % more instructions there. Either
+      // way each entry's product and subtraction are the same, in the same order: the same bits.
+      auto solveU = [&](auto unrolled) {
+        for (int k = rank_ - 1; k >= 0; --k) {
+          double x = v[pivRow[k]];
+          if (x != 0.0) {
+            x *= inv[k];
+            const int last = ucStart[k + 1];
+            int t = ucStart[k];
+            if constexpr (decltype(unrolled)::value) {
+              for (; t + 4 <= last; t += 4) {
+                const double p0 = ucVal[t] * x, p1 = ucVal[t + 1] * x;
+                const double p2 = ucVal[t + 2] * x, p3 = ucVal[t + 3] * x;
+                const int i0 = ucRow[t], i1 = ucRow[t + 1], i2 = ucRow[t + 2], i3 = ucRow[t + 3];
+                v[i0] -= p0;
+                v[i1] -= p1;
+                v[i2] -= p2;
+                v[i3] -= p3;
+              }
+            }
+            for (; t < last; ++t) v[ucRow[t]] -= ucVal[t] * x;
+          }
+          w[pivPos[k]] = x;
         }
-        w[pivPos[k]] = x;
-      }
+      };
+      if (rank_ > 0 && ucStart[rank_] - ucStart[0] >= 4 * rank_) solveU(std::true_type{});
+      else solveU(std::false_type{});
     }
     std::copy(w, w + m_, v);
   }

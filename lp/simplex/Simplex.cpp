@@ -387,20 +387,22 @@ void Simplex::setBasis(const Basis& basis) {
   b.coldStart = false;
 }
 
+// No clock read here (issue 20): two steady_clock::now() calls cost ~26 ns of CPU each on this
+// VM (kvm-clock), ~7 % of the horizon LP's 0.77 µs median sample. The time limit's clock starts
+// in run() when the solve leaves the zero-pivot path (SimplexCore::startClock); solve() times
+// itself for Result::solveSeconds, as the GLPK and CLP adapters do.
 Status Simplex::solveInPlace(double* objective, int* iterations) {
   Impl& impl = *impl_;
-  detail::SimplexCore& s = impl.core;
-  s.startTime = std::chrono::steady_clock::now();
   impl.lastStatus = impl.run();
-  impl.lastSolveSeconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - s.startTime).count();
   if (objective) *objective = impl.lastStatus == Status::kOptimal ? impl.objectiveValue() : 0.0;
-  if (iterations) *iterations = s.iterations;
+  if (iterations) *iterations = impl.core.iterations;
   return impl.lastStatus;
 }
 
 Result Simplex::solve() {
+  const auto t0 = std::chrono::steady_clock::now();
   solveInPlace(nullptr, nullptr);
+  impl_->lastSolveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   Result r;
   impl_->fillResult(r);
   return r;

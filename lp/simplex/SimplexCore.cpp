@@ -219,7 +219,7 @@ bool SimplexCore::limitReached(PhaseResult* why) const {
     *why = PhaseResult::kInterrupted;
     return true;
   }
-  if (options.timeLimitSeconds >= 1e29) return false;
+  if (!clockStarted) return false;  // no finite limit (startClock started nothing)
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - startTime).count();
   if (elapsed <= options.timeLimitSeconds) return false;

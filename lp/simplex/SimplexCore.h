@@ -55,7 +55,10 @@ struct SimplexCore {
   SimplexStats stats;
   int iterations = 0;
   int accuracyRefactors = 0;  // accuracy refactorisations in this solve (bounded)
+  // The time limit's clock (options.timeLimitSeconds): started by startClock(), read by
+  // limitReached(); only when the limit is finite.
   std::chrono::steady_clock::time_point startTime;
+  bool clockStarted = false;  // reset by Simplex::Impl::run() at the start of every solve
   std::string message;
   double lastBasicObjective = 0.0;   // Σ c_B clip(x_B) from the last computePrimal
   bool basicObjectiveValid = false;  // true only on the zero-pivot path (x untouched since)
@@ -88,7 +91,19 @@ struct SimplexCore {
   static bool pivotsDisagree(double alphaRow, double alphaCol) {
     return std::fabs(alphaCol - alphaRow) > kAlphaMismatchTolerance * (1.0 + std::fabs(alphaCol));
   }
+  // Starts the solve's time-limit clock once (a no-op without a finite time limit or when it
+  // already runs). run() calls it before the first refactorisation or the first phase, so the
+  // zero-pivot path reads no clock; the time before it (one x_B and d computation, O(m + nnz))
+  // is not counted against the limit.
+  void startClock() {
+    if (clockStarted || options.timeLimitSeconds >= kNoTimeLimit) return;
+    startTime = std::chrono::steady_clock::now();
+    clockStarted = true;
+  }
+  static constexpr double kNoTimeLimit = 1e29;  // limits from here on are "none" (default 1e30)
   // The iteration or time limit is reached (checked once per iteration; the clock every 64).
+  // Needs startClock() first in this solve (a finite limit with the clock not started reads as
+  // not reached).
   bool limitReached(PhaseResult* why) const;
 
   // ---- feasibility ----

@@ -60,11 +60,13 @@ Status Simplex::Impl::run() {
   s.basicObjectiveValid = false;
   s.accuracyRefactors = 0;
   s.message.clear();
+  s.clockStarted = false;
   if (!loaded) {
     s.message = "no model loaded";
     return Status::kNotSolved;
   }
   if (!s.factorValid) {
+    s.startClock();
     ++s.stats.rebuilds[static_cast<int>(RebuildReason::kInvalidFactor)];
     if (!s.repairAndFactor(RebuildReason::kInvalidFactor)) {
       s.message = "basis could not be repaired to a non-singular one";
@@ -103,6 +105,7 @@ Status Simplex::Impl::run() {
     b.duals = DualKnowledge::kFeasible;
     return Status::kOptimal;
   }
+  s.startClock();  // every limitReached() call comes after this point
 
   // kWarmDual, the per-sample path: only bounds moved, the held basis is still dual feasible. The
   // dual simplex keeps dual feasibility and ends on a fresh primal feasibility check, so its

@@ -1,0 +1,114 @@
+// profile_horizon — the horizon LP's no-pivot warm solves under callgrind (issue 20's median
+// sample), plus a bitwise fingerprint of every sample's solution.
+//
+// Records bench_horizon's trace of one case (app::recordStudyTrace, the scenario's defaults,
+// dt = 1 ms), replays it once through a fresh lp::HorizonLp (in-house simplex, warm) to classify
+// the samples, and replays it again with CALLGRIND_START_INSTRUMENTATION / _STOP around the solve
+// call of every sample of the chosen class only. bench_horizon times Simplex::solveInPlace alone
+// (HorizonLp::solve's solveMicros), so
+//
+//   valgrind --tool=callgrind --instr-atstart=no
+//       --toggle-collect='lp::Simplex::solveInPlace*' build/bench/profile_horizon
+//
+// counts exactly the timed instructions of those samples; divide by the printed count. Classes
+// (LPCTL_PROFILE_CLASS): "zero" (default: 0 pivots, no refactorisation, the zero-pivot path:
+// the median sample), "warm0" (0 pivots, no refactorisation, through kWarmDual), "all".
+// The FNV-1a hash covers every sample's objective, pivot count and every column's primal value
+// (bit patterns): two builds with the same hash returned bitwise the same solutions.
+// Environment: LPCTL_PROFILE_CASE (scenario:H, default mass-offset:50), LPCTL_PROFILE_SAMPLES (S,
+// default 6283), LPCTL_PROFILE_CLASS.
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <valgrind/callgrind.h>
+
+#include "app/control/HorizonTrace.h"
+#include "app/studies/RuntimeStudy.h"
+#include "bench/BenchSupport.h"
+#include "lp/simplex/Simplex.h"
+#include "lp/tracking/HorizonLp.h"
+
+namespace {
+
+std::uint64_t fnv(std::uint64_t h, double v) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  for (int b = 0; b < 8; ++b) {
+    h ^= (bits >> (8 * b)) & 0xFF;
+    h *= 0x100000001B3ULL;
+  }
+  return h;
+}
+
+enum class SampleClass { kZero, kWarm0, kOther };
+
+}  // namespace
+
+int main() {
+  const char* caseEnv = std::getenv("LPCTL_PROFILE_CASE");
+  const std::string c = caseEnv ? caseEnv : "mass-offset:50";
+  const auto colon = c.find(':');
+  const std::string scenario = c.substr(0, colon);
+  const int horizon = colon == std::string::npos ? 50 : std::atoi(c.c_str() + colon + 1);
+  const int S = bench::envInt("LPCTL_PROFILE_SAMPLES", 6283);
+  const char* classEnv = std::getenv("LPCTL_PROFILE_CLASS");
+  const std::string wanted = classEnv ? classEnv : "zero";
+
+  app::RuntimeStudyOptions o;
+  o.scenario = scenario;
+  o.samples = S;
+  o.dt = 1e-3;
+  o.umaxGiven = false;
+  const app::HorizonTrace tr = app::recordStudyTrace(o, 0, horizon);
+
+  std::vector<SampleClass> cls(S + 1, SampleClass::kOther);
+  int profiled = 0, counts[3] = {0, 0, 0};
+  std::uint64_t hashes[2] = {0, 0};
+  for (int pass = 0; pass < 2; ++pass) {
+    lp::HorizonLp lpm(tr.spec, lp::makeSolver("simplex"));
+    lpm.setWarmStart(true);
+    Eigen::VectorXd u;
+    std::uint64_t hash = 0xCBF29CE484222325ULL;
+    for (int k = 0; k <= S; ++k) {
+      if (tr.phi[k].size() > 0) lpm.setPhi(tr.phi[k]);
+      if (tr.factored) lpm.setInputMap(tr.model[k]);
+      else lpm.setDelta(tr.model[k]);
+      if (tr.constrained) lpm.setConstraintMatrix(tr.G[k]);
+      lp::HorizonSample sample;
+      sample.x = &tr.x[k];
+      sample.targets = &tr.targets[k];
+      sample.c = &tr.c[k];
+      if (tr.constrained) sample.h = &tr.h[k];
+      const bool on = pass == 1 && k > 0 &&
+                      (wanted == "all" || (wanted == "zero" && cls[k] == SampleClass::kZero) ||
+                       (wanted == "warm0" && cls[k] == SampleClass::kWarm0));
+      if (on) CALLGRIND_START_INSTRUMENTATION;
+      const lp::HorizonSolution s = lpm.solve(sample, &u);
+      if (on) {
+        CALLGRIND_STOP_INSTRUMENTATION;
+        ++profiled;
+      }
+      const auto& simplex = dynamic_cast<const lp::Simplex&>(lpm.solver());
+      if (pass == 0 && k > 0) {
+        const lp::SimplexStats& st = simplex.stats();
+        if (s.iterations == 0 && st.refactorizations == 0)
+          cls[k] = st.zeroPivotPath ? SampleClass::kZero : SampleClass::kWarm0;
+        ++counts[static_cast<int>(cls[k])];
+      }
+      hash = fnv(hash, s.objective);
+      hash = fnv(hash, static_cast<double>(s.iterations));
+      for (int j = 0; j < lpm.numCols(); ++j) hash = fnv(hash, lpm.solver().primalValue(j));
+    }
+    hashes[pass] = hash;
+  }
+  std::printf("%s H=%d samples 1..%d: zero-pivot path %d, 0-pivot warm dual %d, other %d; "
+              "profiled (%s) %d; solution hash %016llx%s\n",
+              scenario.c_str(), horizon, S, counts[0], counts[1], counts[2], wanted.c_str(), profiled,
+              static_cast<unsigned long long>(hashes[0]), hashes[0] == hashes[1] ? "" : " (passes differ!)");
+  return 0;
+}
