@@ -217,6 +217,24 @@ TEST(BasisFactor, SolvesOfRandomSparseBasesMatchADenseLu) {
   }
 }
 
+// Bases with many entries per column: the fill gives U columns of >= 4 entries on average, so
+// the dense ftran takes its four-entries-a-round U loop (BasisFactor::ftran); the solves still
+// match a dense LU, and the dense and the sparse ftran agree.
+TEST(BasisFactor, DenseFtranWithLongUColumnsMatchesADenseLu) {
+  std::mt19937 gen(20261224);
+  for (const int m : {9, 40, 120}) {
+    const Columns A = randomColumns(m, 2 * m, m / 2 + 4, gen);
+    for (int trial = 0; trial < 3; ++trial) {
+      const std::vector<int> basic = randomBasis(A, m, gen);
+      BasisFactor f;
+      f.setup(m, m / 2 + 4, 2 * m + 1);
+      if (f.factorize(A.view(), basic.data()) != m) continue;  // a singular draw: next one
+      SCOPED_TRACE("m = " + std::to_string(m) + ", trial " + std::to_string(trial));
+      expectSolvesMatch(f, A.basis(basic), gen, 1e-8);
+    }
+  }
+}
+
 TEST(BasisFactor, SlackBasisIsMinusTheIdentity) {
   std::mt19937 gen(7);
   const Columns A = randomColumns(5, 5, 3, gen);

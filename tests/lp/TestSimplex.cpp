@@ -285,6 +285,34 @@ TEST(Simplex, IterationLimitHasItsOwnStatus) {
   expectKkt(m, full);
 }
 
+// The time limit's clock starts when a solve leaves the zero-pivot path (SimplexCore::startClock;
+// solveInPlace reads no clock on that path): an in-place solve that has to refactorise and pivot
+// still stops at a limit already over, a zero-pivot one ends optimal (it checks no limit), and
+// solve() measures its own time.
+TEST(Simplex, TimeLimitClockStartsWhenTheSolveLeavesTheZeroPivotPath) {
+  const Model m = assignmentLp(6, 5, 7);
+  Simplex s;
+  s.load(m);
+  const Result first = s.solve();
+  expectKkt(m, first);
+  EXPECT_GT(first.solveSeconds, 0.0);
+  lp::SolverOptions opt;
+  opt.timeLimitSeconds = 1e-12;
+  s.setOptions(opt);
+  double objective = 0.0;
+  int iterations = -1;
+  EXPECT_EQ(s.solveInPlace(&objective, &iterations), Status::kOptimal);  // the held optimum
+  EXPECT_EQ(iterations, 0);
+  EXPECT_TRUE(s.stats().zeroPivotPath);
+  EXPECT_EQ(objective, first.objective);
+  s.setBasis(lp::Basis{});  // slack basis: refactorise, then pivot
+  EXPECT_EQ(s.solveInPlace(&objective, &iterations), Status::kTimeLimit);
+  opt.timeLimitSeconds = 1e30;
+  s.setOptions(opt);
+  EXPECT_EQ(s.solveInPlace(&objective, &iterations), Status::kOptimal);
+  EXPECT_NEAR(objective, first.objective, 1e-9 * (1.0 + std::abs(first.objective)));
+}
+
 TEST(Simplex, TimeLimitHasItsOwnStatusAndOptionsAreChecked) {
   const Model m = assignmentLp(6, 5, 7);
   Simplex s;
