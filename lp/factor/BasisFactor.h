@@ -42,6 +42,12 @@
 //   arithmetic): more instructions, not fewer (ftranSparse 7729 → 8211, ftran 7338 → 7636; the
 //   L and U columns hold 1–2 entries). Dense-stored etas for the dense ftran: at 29 entries per
 //   eta of m = 100 a 2-wide sweep over m does not beat the sparse loop.
+// - Kept later (issue 20, the horizon LP's zero-pivot sample, callgrind of bench/profile_horizon,
+//   800 samples): in the dense ftran only, the eta sweep four entries a round (the etas hold 29
+//   entries at mass-offset H = 50: applyEtasDense 2.227 M → 1.904 M) and the U loop four a
+//   round when U's columns average ≥ 4 entries (chain-long H = 20: ~15; the ftran's own part
+//   21.2 M → 20.3 M); unrolled unconditionally the U loop cost mass-offset's short columns 21 %
+//   more (1.81 M → 2.20 M). Solutions hashed bitwise equal on every sample.
 // - Not adopted (changes rounding): a tighter density limit. Eta entries > 2·(nnz(LU) + m)
 //   instead of 3·: solveInPlace instructions −4.5 % (mass-offset H = 50), −3.4 % (H = 200),
 //   −4.1 % (arm-offset H = 50) with 1.4–1.5× the refactorisations; 1·: −1.7 %, +4.1 %, −1.9 %.

@@ -60,7 +60,9 @@
 //
 // Cost of the per-sample zero-pivot solve: O(m + nnz of the non-zero non-basic columns + nnz(LU))
 // — one dense ftran, one fused scatter/feasibility pass over the m basics, and the objective over
-// the basics. Pivots use hypersparse ftran/btran (depth-first reach) when the right-hand side is
+// the basics — and no clock read (~26 ns each here): SolverOptions::timeLimitSeconds counts from
+// the solve's first refactorisation or phase on (the x_B and d computed before are not counted),
+// and only solve() measures Result::solveSeconds. Pivots use hypersparse ftran/btran (depth-first reach) when the right-hand side is
 // sparse and O(#infeasible) row choice.
 #pragma once
 
