@@ -95,6 +95,7 @@
 // bits (TestSplitTwins: FoldedSignRecordsSolveLikeTheRecord against setFoldSignRecords(false)).
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "lp/factor/ForrestTomlin.h"
@@ -109,7 +110,13 @@ struct ColumnView {
   const int* colStart = nullptr;
   const int* rowIndex = nullptr;
   const double* value = nullptr;
+  // Pattern stamp: equal non-zero stamps promise the same colStart/rowIndex (values may differ;
+  // an explicit zero is a value). 0: unknown (every use checks the pattern). ScaledLp::load draws
+  // a fresh one (nextPatternStamp, BasisReplay.cpp); the replay then skips its per-entry row check.
+  std::uint64_t patternStamp = 0;
 };
+// A process-wide fresh non-zero pattern stamp (thread-safe).
+std::uint64_t nextPatternStamp();
 
 class BasisFactor {
  public:
@@ -468,6 +475,10 @@ class BasisFactor {
   // non-zeros are slots 0.., the logicals' (value -1, written once by buildReplay) follow, then
   // the fill in creation order. pResetSlots_: logical slots that receive updates (reset to -1).
   std::vector<int> pLoadVar_, pLoadBegin_, pLoadEnd_, pLoadRow_, pResetSlots_;
+  // The load when A's pattern stamp is the build's (pPatternStamp_, non-zero): the A position of
+  // each structural slot 0.. in slot order, and the positions that held explicit zeros.
+  std::vector<int> pLoadPos_, pLoadZeroPos_;
+  std::uint64_t pPatternStamp_ = 0;
   // Tests before step k: pTestStart_[k]..pTestStart_[k+1): kind (1: row singleton with apq slot
   // pTestP_ and expected outcome; 2: Markowitz candidate: colMax not below the tolerance and
   // each slot's threshold flag as recorded), its column's slots

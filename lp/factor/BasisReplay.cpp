@@ -42,10 +42,19 @@
 //   61.5 k -> 60.0 k per replay. Per replay now (m = 350): ~850 loaded entries (~20 k
 //   instructions with the pattern check), ~130 tests over ~480 slots (~16 k), 350 steps with
 //   ~320 L and ~285 U entries and ~50 updates (~18 k).
+// - Kept (issue 20, replaytrim): a pattern stamp (ColumnView::patternStamp, drawn by
+//   ScaledLp::load; A's pattern is fixed between loads, setCoefficient only finds entries). With
+//   the build's stamp the load is one gather in slot order (pLoadPos_) plus a zero check of every
+//   value (and of the recorded explicit zeros), no per-column bounds or row check. Callgrind
+//   `lpctl arm-wall --duration 2` (1,368 replays, 152 builds): replayNumerics 72.9 M -> 64.1 M
+//   (53.3 k -> 46.8 k per replay), buildReplay 27.4 M -> 28.2 M (the position list), the run
+//   1,169.4 M -> 1,161.7 M. A first cut kept the per-column loop and dropped only the row check
+//   (a column holds ~3.4 entries: ~240 columns per replay): 72.0 M, the loop overhead dominates.
 // - Not tried: a row-eta record of the changed wall rows instead (idea 3 of the task): one
 //   btranSparse costs ~13 k instructions at m = 350 (ftran 22 k), so a replay costs about four
 //   btrans, before the row etas' cost in every later solve.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "lp/factor/BasisFactor.h"
@@ -59,6 +68,11 @@ void reserveTouched(std::vector<T>& v, std::size_t capacity) {
   v.clear();
 }
 }  // namespace
+
+std::uint64_t nextPatternStamp() {
+  static std::atomic<std::uint64_t> counter{0};
+  return ++counter;
+}
 
 void BasisFactor::setupReplay(std::size_t entries) {
   const std::size_t m = static_cast<std::size_t>(m_);
@@ -76,6 +90,8 @@ void BasisFactor::setupReplay(std::size_t entries) {
   }
   slotMap_.assign(m * m, -1);
   for (auto* v : {&pLoadVar_, &pLoadBegin_, &pLoadEnd_, &pResetSlots_}) reserveTouched(*v, m);
+  reserveTouched(pLoadPos_, entries + m);
+  reserveTouched(pLoadZeroPos_, entries + m);
   reserveTouched(pLoadRow_, entries + m);
   pTestStart_.assign(m + 1, 0);
   pDiagSlot_.assign(m, 0);
@@ -105,6 +121,9 @@ bool BasisFactor::buildReplay(const ColumnView& A, const int* basicVar) {
   pLoadVar_.clear();
   pLoadBegin_.clear();
   pLoadEnd_.clear();
+  pLoadPos_.clear();
+  pLoadZeroPos_.clear();
+  pPatternStamp_ = A.patternStamp;
   for (int k = 0; k < m; ++k) {
     const int var = basicVar[k];
     if (var < 0 || var >= A.numCols) continue;
@@ -115,9 +134,11 @@ bool BasisFactor::buildReplay(const ColumnView& A, const int* basicVar) {
       const int i = A.rowIndex[p];
       if (A.value[p] == 0.0) {
         pLoadRow_.push_back(~i);
+        pLoadZeroPos_.push_back(p);
         continue;
       }
       pLoadRow_.push_back(i);
+      pLoadPos_.push_back(p);
       if (map[k * m + i] >= 0) ok = false;  // a repeated row: not what flatEliminate assumes
       map[k * m + i] = slots++;
       ++colCount[k];
@@ -313,19 +334,35 @@ bool BasisFactor::replayNumerics(const ColumnView& A) {
     const int* loadVar = pLoadVar_.data();
     const int* loadBegin = pLoadBegin_.data();
     const int* loadEnd = pLoadEnd_.data();
-    const int columns = static_cast<int>(pLoadVar_.size());
-    int s = 0;
-    for (int c = 0; c < columns; ++c) {
-      const int var = loadVar[c], begin = loadBegin[c], end = loadEnd[c];
-      if (aStart[var] != begin || aStart[var + 1] != end) return false;
-      const int* expect = loadRow - begin;
-      for (int p = begin; p < end; ++p) {
-        const double a = aVal[p];
-        const bool zero = a == 0.0;
-        if ((zero ? ~aRow[p] : aRow[p]) != expect[p]) return false;
-        if (!zero) val[s++] = a;  // (an unconditional store would hit the logicals' first slot)
+    // The same non-zero stamp as at the build: the same colStart/rowIndex, so only the values'
+    // zero pattern can differ: a gather in slot order (no per-column loop, no row check) that
+    // gives up if a recorded non-zero is now zero or a recorded zero is not (NaN included).
+    if (A.patternStamp != 0 && A.patternStamp == pPatternStamp_) {
+      const int* pos = pLoadPos_.data();
+      const int structural = static_cast<int>(pLoadPos_.size());
+      bool anyZero = false;
+      for (int t = 0; t < structural; ++t) {
+        const double a = aVal[pos[t]];
+        anyZero |= a == 0.0;
+        val[t] = a;
       }
-      loadRow += end - begin;
+      for (int p : pLoadZeroPos_) anyZero |= !(aVal[p] == 0.0);
+      if (anyZero) return false;
+    } else {
+      const int columns = static_cast<int>(pLoadVar_.size());
+      int s = 0;
+      for (int c = 0; c < columns; ++c) {
+        const int var = loadVar[c], begin = loadBegin[c], end = loadEnd[c];
+        if (aStart[var] != begin || aStart[var + 1] != end) return false;
+        const int* expect = loadRow - begin;
+        for (int p = begin; p < end; ++p) {
+          const double a = aVal[p];
+          const bool zero = a == 0.0;
+          if ((zero ? ~aRow[p] : aRow[p]) != expect[p]) return false;
+          if (!zero) val[s++] = a;  // (an unconditional store would hit the logicals' first slot)
+        }
+        loadRow += end - begin;
+      }
     }
     for (int t : pResetSlots_) val[t] = -1.0;
   }

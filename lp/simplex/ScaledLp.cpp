@@ -18,6 +18,7 @@ void ScaledLp::load(const Model& model) {
   const SparseMatrix& A = model.A;
   aStart = A.colStart;
   aIndex = A.rowIndex;
+  patternStamp = nextPatternStamp();
   aValue.resize(A.value.size());
   for (int j = 0; j < n; ++j)
     for (int p = A.colStart[j]; p < A.colStart[j + 1]; ++p)

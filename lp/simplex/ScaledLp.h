@@ -11,6 +11,7 @@
 // before they return. Not part of the public API.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "lp/factor/BasisFactor.h"
@@ -25,6 +26,7 @@ struct ScaledLp {
   std::vector<double> rowScale, colScale, invColScale;  // R, C and 1/C
   std::vector<int> aStart, aIndex;  // A' by columns (the model's pattern)
   std::vector<double> aValue;
+  std::uint64_t patternStamp = 0;  // fresh per load(): aStart/aIndex are fixed in between
   std::vector<int> arStart, arIndex;  // A' by rows
   std::vector<double> arValue;
   std::vector<int> cscToCsr;  // entry p by columns → the same entry by rows
@@ -46,7 +48,7 @@ struct ScaledLp {
     arValue[cscToCsr[p]] = scaled;
   }
   ColumnView columns() const {
-    return ColumnView{m, n, aStart.data(), aIndex.data(), aValue.data()};
+    return ColumnView{m, n, aStart.data(), aIndex.data(), aValue.data(), patternStamp};
   }
   // Appends column j of [A' −I] to v (zero on j's rows, known pattern).
   void loadColumn(int j, SparseVector& v) const {

@@ -28,8 +28,11 @@ struct Columns {
   int m = 0, n = 0;
   std::vector<int> start{0}, index;
   std::vector<double> value;
+  std::uint64_t stamp = 0;  // ColumnView::patternStamp (0: unknown); a test that sets it keeps the pattern
 
-  ColumnView view() const { return ColumnView{m, n, start.data(), index.data(), value.data()}; }
+  ColumnView view() const {
+    return ColumnView{m, n, start.data(), index.data(), value.data(), stamp};
+  }
   void add(const std::vector<std::pair<int, double>>& entries) {
     for (const auto& [i, a] : entries) {
       index.push_back(i);
@@ -844,6 +847,8 @@ TEST(BasisFactor, FlatEliminationReproducesTheReferenceBitForBit) {
                                            ? std::uniform_int_distribution<int>(0, 300)(gen)
                                            : std::uniform_int_distribution<int>(0, 40)(gen));
     RandomBasis r = makeBasis(kind, m, gen);
+    // Odd trials: a pattern stamp (the replay's gather load, only values change here).
+    if (trial % 2 == 1) r.A.stamp = lp::detail::nextPatternStamp();
     SCOPED_TRACE("trial " + std::to_string(trial) + ", kind " +
                  std::to_string(static_cast<int>(kind)) + ", m = " + std::to_string(m));
     BasisFactor fast, reference;
@@ -997,6 +1002,7 @@ TEST(BasisFactor, ReplayFollowsExactCancellationsInU) {
       for (int i : rows) e.emplace_back(i, kValues[pick(gen)]);
       A.add(e);
     }
+    if (trial % 2 == 1) A.stamp = lp::detail::nextPatternStamp();  // the gather load
     std::vector<int> basic(m);
     for (int k = 0; k < m; ++k) basic[k] = k;
     BasisFactor fast, full;
@@ -1029,4 +1035,57 @@ TEST(BasisFactor, ReplayFollowsExactCancellationsInU) {
   EXPECT_GT(compared, 2000);
   EXPECT_GT(replays, 500);
   EXPECT_GT(fallbacks, 100);
+}
+
+// The pattern stamp (ColumnView::patternStamp) lets the replay skip its row check; a pattern
+// change comes with a new stamp (ScaledLp::load), and the replay must then check and fall back:
+// a row index moved within a column (same column lengths, same values), refactorised under a
+// fresh stamp, gives the full factorize's factor.
+TEST(BasisFactor, ReplayCatchesAPatternChangeUnderANewStamp) {
+  std::mt19937 gen(2412);
+  const BasisKind kinds[] = {BasisKind::kRandomSparse, BasisKind::kTriangular,
+                             BasisKind::kSmallKernel, BasisKind::kRowSingletons,
+                             BasisKind::kMpcLike};
+  int caught = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    const int m = 4 + trial % 30;
+    RandomBasis r = makeBasis(kinds[trial % 5], m, gen);
+    r.A.stamp = lp::detail::nextPatternStamp();
+    BasisFactor fast, full;
+    fast.setup(m, 4, 8);
+    full.setup(m, 4, 8);
+    full.setReplay(false);
+    const int rank = fast.factorize(r.A.view(), r.basic.data());
+    ASSERT_EQ(rank, full.factorize(r.A.view(), r.basic.data()));
+    if (rank < m) continue;
+    ASSERT_EQ(fast.factorize(r.A.view(), r.basic.data()), m);  // builds the program and replays
+    if (fast.replays() != 1) continue;
+    // Move one entry of a basic structural column to a row the column does not hold.
+    bool moved = false;
+    for (int k = 0; k < m && !moved; ++k) {
+      const int var = r.basic[k];
+      if (var < 0 || var >= r.A.n) continue;
+      const int b = r.A.start[var], e = r.A.start[var + 1];
+      for (int i = 0; i < m && !moved; ++i) {
+        if (std::find(r.A.index.begin() + b, r.A.index.begin() + e, i) != r.A.index.begin() + e)
+          continue;
+        r.A.index[b] = i;
+        std::sort(r.A.index.begin() + b, r.A.index.begin() + e);  // (values stay: any order)
+        moved = true;
+      }
+    }
+    if (!moved) continue;
+    r.A.stamp = lp::detail::nextPatternStamp();
+    const int fallbacksBefore = fast.replayFallbacks();
+    const int rank2 = fast.factorize(r.A.view(), r.basic.data());
+    ASSERT_EQ(fast.replayFallbacks(), fallbacksBefore + 1) << "trial " << trial;
+    ASSERT_EQ(rank2, full.factorize(r.A.view(), r.basic.data()));
+    ASSERT_EQ(fast.pivotRows(), full.pivotRows());
+    ASSERT_EQ(fast.pivotPositions(), full.pivotPositions());
+    ASSERT_EQ(fast.factorNonzeros(), full.factorNonzeros());
+    if (rank2 == m) expectSameSolves(fast, full, m, gen);
+    ++caught;
+  }
+  std::printf("[replay, pattern stamp] %d pattern changes caught\n", caught);
+  EXPECT_GT(caught, 150);
 }
