@@ -48,8 +48,10 @@
 //   value (and of the recorded explicit zeros), no per-column bounds or row check. Callgrind
 //   `lpctl arm-wall --duration 2` (1,368 replays, 152 builds): replayNumerics 72.9 M -> 64.1 M
 //   (53.3 k -> 46.8 k per replay), buildReplay 27.4 M -> 28.2 M (the position list), the run
-//   1,169.4 M -> 1,161.7 M. A first cut kept the per-column loop and dropped only the row check
-//   (a column holds ~3.4 entries: ~240 columns per replay): 72.0 M, the loop overhead dominates.
+//   1,169.4 M -> 1,161.7 M; then 1 / pivot stored in the step loop instead of a second loop over
+//   m: 62.7 M (45.8 k per replay). A first cut kept the per-column loop and dropped only the
+//   row check (a column holds ~3.4 entries, ~240 columns per replay): 72.0 M, the loop's
+//   overhead dominates.
 // - Not tried: a row-eta record of the changed wall rows instead (idea 3 of the task): one
 //   btranSparse costs ~13 k instructions at m = 350 (ftran 22 k), so a replay costs about four
 //   btrans, before the row etas' cost in every later solve.
@@ -383,6 +385,9 @@ bool BasisFactor::replayNumerics(const ColumnView& A) {
   const int* upd = pUpd_.data();
   const int* updL = pUpdL_.data();
   double* diag = diag_.data();
+  // finishFactor's 1 / diag, written in the step loop (a failed replay's partial write is
+  // overwritten by the full factorize that follows).
+  double* invDiag = invDiag_.data();
   double* lVal = lVal_.data();
   double* urVal = urVal_.data();
   double* ucVal = ucVal_.data();
@@ -414,6 +419,7 @@ bool BasisFactor::replayNumerics(const ColumnView& A) {
     const double pivot = val[diagSlot[k]];
     if (std::fabs(pivot) < kSingularTolerance) return false;
     diag[k] = pivot;
+    invDiag[k] = 1.0 / pivot;
     for (int t = lStart[k]; t < lStart[k + 1]; ++t) lVal[t] = val[lSlot[t]] / pivot;
     const bool hasL = lStart[k + 1] > lStart[k];
     for (int u = uStart[k]; u < uStart[k + 1]; ++u) {
@@ -431,8 +437,6 @@ bool BasisFactor::replayNumerics(const ColumnView& A) {
       }
     }
   }
-  double* invDiag = invDiag_.data();
-  for (int k = 0; k < m; ++k) invDiag[k] = 1.0 / diag[k];
   return true;
 }
 

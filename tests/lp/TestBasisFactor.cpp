@@ -28,7 +28,8 @@ struct Columns {
   int m = 0, n = 0;
   std::vector<int> start{0}, index;
   std::vector<double> value;
-  std::uint64_t stamp = 0;  // ColumnView::patternStamp (0: unknown); a test that sets it keeps the pattern
+  // ColumnView::patternStamp (0: unknown); a test that sets it keeps the pattern.
+  std::uint64_t stamp = 0;
 
   ColumnView view() const {
     return ColumnView{m, n, start.data(), index.data(), value.data(), stamp};
