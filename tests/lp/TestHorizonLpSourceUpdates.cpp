@@ -178,3 +178,64 @@ TEST(HorizonLpSourceUpdates, NonFiniteSampleDataIsRejectedNamingTheEntry) {
 }
 
 }  // namespace
+
+namespace {
+
+// The memo of Φ t(j−1) (HorizonLp::Impl::phiTimes, issue 20): the dynamics rows' bounds after
+// every solve are, bit for bit, the ones a fresh HorizonLp computes (its memo empty) — over
+// targets that recur one stage on (memo hits), a target entry moved by one ulp or its sign bit
+// (0.0 → −0.0: a different key), and Φ changed between samples with the same targets (the memo
+// must be cleared, a stale Φ t differs in the rows).
+TEST(HorizonLpSourceUpdates, PhiTargetMemoGivesTheFreshRowBoundsBitForBit) {
+  const int H = 6;
+  const double dtPred = 5e-3;
+  Eigen::VectorXd x = ArmLike::reference(0), c, u;
+  Eigen::MatrixXd phi, delta;
+  ArmLike::model(x, dtPred, &phi, &delta, &c);
+  phi(0, 1) = 1e-4;  // a stored entry that the test changes
+  Eigen::MatrixXd G;
+  const lp::HorizonLpSpec spec = horizon_test::armLikeWallSpec(H, dtPred, x, phi, delta, false, &G);
+  lp::HorizonLp warm(spec, lp::makeSolver("simplex"));
+  Eigen::MatrixXd targets(4, H);
+  Eigen::VectorXd h(1);
+  h[0] = 1.385 - ArmLike::endEffectorY(x) + (G.leftCols(2) * x.head(2))(0);
+  int checked = 0;
+  auto check = [&](const char* what, int k) {
+    lp::HorizonSample sm;
+    sm.x = &x;
+    sm.targets = &targets;
+    sm.c = &c;
+    sm.h = &h;
+    ASSERT_EQ(warm.solve(sm, &u).status, lp::Status::kOptimal) << what << " " << k;
+    lp::HorizonLp fresh(warm.spec(), lp::makeSolver("simplex"));
+    Eigen::VectorXd uFresh;
+    ASSERT_EQ(fresh.solve(sm, &uFresh).status, lp::Status::kOptimal) << what << " " << k;
+    ASSERT_TRUE(sameValues(warm.model().rowLower, fresh.model().rowLower)) << what << " " << k;
+    ASSERT_TRUE(sameValues(warm.model().rowUpper, fresh.model().rowUpper)) << what << " " << k;
+    ++checked;
+  };
+  for (int k = 0; k < 40; ++k) {  // one stage every 5 samples: the columns recur
+    const double t = k * horizon_test::kDt;
+    for (int j = 0; j < H; ++j) targets.col(j) = ArmLike::reference(t + (j + 1) * dtPred);
+    check("recurring", k);
+    if (k % 7 == 3) {  // the same targets with one entry one ulp up: a new key
+      const int j = k % (H - 1), i = k % 4;
+      targets(i, j) = std::nextafter(targets(i, j), std::numeric_limits<double>::infinity());
+      check("one ulp", k);
+    }
+    if (k % 11 == 5) {  // Φ changes, the same targets: every cached product is stale
+      phi(0, 1) *= 1.5;
+      warm.setPhi(phi);
+      check("phi changed", k);
+    }
+  }
+  // A zero entry and its sign bit: 0.0 and −0.0 are different keys (the same product here, the
+  // check is that neither lookup breaks the rows).
+  targets.setZero();
+  check("zeros", 0);
+  targets(1, 0) = -0.0;
+  check("negative zero", 0);
+  EXPECT_GT(checked, 50);
+}
+
+}  // namespace
