@@ -139,8 +139,9 @@ struct HorizonLp::Impl {
   // a controller whose Δt_pred is a multiple of dt asks, at sample k + Δt_pred/dt, for the
   // columns of sample k one stage on (trajectories/ReferenceMemo.h), so most products were
   // already computed with the same Φ. A 2-way set-associative table of 2^phiMemoBits sets, each
-  // slot n key doubles then n values (Φ t, the same multiply() result bit for bit); cleared when
-  // Φ's values change (phiMemoValid). No allocation after build().
+  // slot n key doubles then n values (Φ t, the same multiply() result bit for bit) and a tag
+  // (the key's hash | 1); cleared when Φ's values change (phiMemoValid, at the next
+  // writeSample). No allocation after build(). Numbers: HorizonLp.h's header.
   int phiMemoBits = 0;
   std::vector<double> phiMemo;    // 2 · sets · 2n
   std::vector<std::uint64_t> phiMemoTag;  // 2 · sets: the key's hash | 1, 0 = empty slot
