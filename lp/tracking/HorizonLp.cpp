@@ -135,19 +135,6 @@ struct HorizonLp::Impl {
   bool resendAll = false;  // a solver setter threw: send every value at the next update
   std::vector<char> rowDirty, colDirty;
   Eigen::VectorXd work, gWork;       // n, m_G
-  // Memo of Φ t(j−1) (writeSample's dynamics rows) keyed by the exact bits of the target column:
-  // a controller whose Δt_pred is a multiple of dt asks, at sample k + Δt_pred/dt, for the
-  // columns of sample k one stage on (trajectories/ReferenceMemo.h), so most products were
-  // already computed with the same Φ. A 2-way set-associative table of 2^phiMemoBits sets, each
-  // slot n key doubles then n values (Φ t, the same multiply() result bit for bit) and a tag
-  // (the key's hash | 1); cleared when Φ's values change (phiMemoValid, at the next
-  // writeSample). No allocation after build(). Numbers: HorizonLp.h's header.
-  int phiMemoBits = 0;
-  std::vector<double> phiMemo;    // 2 · sets · 2n
-  std::vector<std::uint64_t> phiMemoTag;  // 2 · sets: the key's hash | 1, 0 = empty slot
-  std::vector<char> phiMemoOlder;  // per set: the slot to replace next
-  bool phiMemoValid = false;
-  const double* phiTimes(const double* t);
   Eigen::MatrixXd targets;           // n × H of the last solve
   Eigen::VectorXd uLast;             // last returned input
   Eigen::VectorXd firstInput;        // r: the LP's u(0) (a(0) with factored inputs)
@@ -401,17 +388,6 @@ void HorizonLp::Impl::build() {
   colDirty.assign(L.numCols, 0);
   work = Eigen::VectorXd::Zero(n);
   gWork = Eigen::VectorXd::Zero(mG);
-  {
-    // ~16 sets per stage (the live columns: H stages × Δt_pred/dt sample grids, 10 on the arm's
-    // runs), at most 2^17 doubles (1 MiB).
-    int bits = 0;
-    while ((1 << bits) < 16 * H && 4LL * n * (2LL << bits) <= (1LL << 17)) ++bits;
-    phiMemoBits = bits;
-    phiMemo.assign(static_cast<std::size_t>(4) * n << bits, 0.0);
-    phiMemoTag.assign(static_cast<std::size_t>(2) << bits, 0);
-    phiMemoOlder.assign(static_cast<std::size_t>(1) << bits, 0);
-    phiMemoValid = false;
-  }
   targets = Eigen::MatrixXd::Zero(n, H);
   uLast.resize(r);
   firstInput = Eigen::VectorXd::Zero(r);
@@ -538,45 +514,6 @@ void HorizonLp::Impl::applyModelChanges() {
   phiChanged = deltaChanged = gChanged = kChanged = false;
 }
 
-// Φ t through the memo (Impl::phiMemo): a pointer to n values, valid until the next call.
-const double* HorizonLp::Impl::phiTimes(const double* t) {
-  const int n = this->n;
-  // The hash reads the first and the last entry only (a target's first joint position and last
-  // velocity differ between the live times); the full key is compared on a tag match, so a
-  // column equal in those two entries is a conflict in the table, never a wrong product.
-  std::uint64_t first, last;
-  std::memcpy(&first, t, sizeof first);
-  std::memcpy(&last, t + (n - 1), sizeof last);
-  const std::uint64_t h = ((first * 0x9E3779B97F4A7C15ull) ^ last) * 0xC2B2AE3D27D4EB4Full;
-  const std::uint64_t tag = h | 1;  // 0 marks an empty slot
-  const std::size_t set = static_cast<std::size_t>(h >> (63 - phiMemoBits) >> 1);
-  std::uint64_t* __restrict tags = phiMemoTag.data() + 2 * set;
-  double* __restrict entries = phiMemo.data() + 4 * static_cast<std::size_t>(n) * set;
-  auto sameKey = [t, n](const double* key) {
-    for (int i = 0; i < n; ++i) {
-      std::uint64_t a, b;
-      std::memcpy(&a, key + i, sizeof a);
-      std::memcpy(&b, t + i, sizeof b);
-      if (a != b) return false;
-    }
-    return true;
-  };
-  for (int way = 0; way < 2; ++way) {
-    double* entry = entries + 2 * static_cast<std::size_t>(n) * way;
-    if (tags[way] == tag && sameKey(entry)) {
-      phiMemoOlder[set] = static_cast<char>(1 - way);
-      return entry + n;
-    }
-  }
-  const int way = phiMemoOlder[set];
-  double* entry = entries + 2 * static_cast<std::size_t>(n) * way;
-  std::copy(t, t + n, entry);
-  multiply(spec.phi, t, entry + n);
-  tags[way] = tag;
-  phiMemoOlder[set] = static_cast<char>(1 - way);
-  return entry + n;
-}
-
 // The loops run on local (restrict) pointers: through setRow / setCol the compiler reloaded every
 // vector's data pointer after each dirty mark (a char store may alias anything). The values,
 // the comparisons with the held bounds and the marks are setRow's and setCol's.
@@ -608,17 +545,12 @@ void HorizonLp::Impl::writeSample(const HorizonSample& sm) {
   };
   // Dynamics rows (the prediction's right-hand sides), row dyn(j, i) = dyn(j, 0) + i.
   multiply(spec.phi, x.data(), w);  // Φ x(k)
-  if (!phiMemoValid) {
-    std::fill(phiMemoTag.begin(), phiMemoTag.end(), 0);
-    phiMemoValid = true;
-  }
   for (int j = 0; j < H; ++j) {
-    // Φ t(j−1) from the memo (the product multiply() gives, bit for bit)
-    const double* __restrict pw = j > 0 ? phiTimes(tp + static_cast<std::ptrdiff_t>(j - 1) * n) : w;
+    if (j > 0) multiply(spec.phi, tp + static_cast<std::ptrdiff_t>(j - 1) * n, w);  // Φ t(j−1)
     const double* __restrict tj = tp + static_cast<std::ptrdiff_t>(j) * n;
     const int row0 = L.dynRow(j, 0);
     for (int i = 0; i < n; ++i) {
-      const double v = pw[i] + (c ? c[i] : 0.0) - tj[i];
+      const double v = w[i] + (c ? c[i] : 0.0) - tj[i];
       markRow(row0 + i, v, v);
     }
   }
@@ -831,7 +763,7 @@ bool storeDense(Eigen::SparseMatrix<double>* m, const Eigen::MatrixXd& dense, co
 }  // namespace
 
 void HorizonLp::setPhiValues(const double* v) {
-  if (storeValues(&impl_->spec.phi, v, "phi")) impl_->phiChanged = true, impl_->phiMemoValid = false;
+  impl_->phiChanged |= storeValues(&impl_->spec.phi, v, "phi");
 }
 void HorizonLp::setDeltaValues(const double* v) {
   impl_->deltaChanged |= storeValues(&impl_->spec.delta, v, "delta");
@@ -840,7 +772,7 @@ void HorizonLp::setConstraintValues(const double* v) {
   impl_->gChanged |= storeValues(&impl_->spec.constraints, v, "constraints (G)");
 }
 void HorizonLp::setPhi(const Eigen::MatrixXd& m) {
-  if (storeDense(&impl_->spec.phi, m, "phi")) impl_->phiChanged = true, impl_->phiMemoValid = false;
+  impl_->phiChanged |= storeDense(&impl_->spec.phi, m, "phi");
 }
 void HorizonLp::setDelta(const Eigen::MatrixXd& m) {
   impl_->deltaChanged |= storeDense(&impl_->spec.delta, m, "delta");

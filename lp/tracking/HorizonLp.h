@@ -144,17 +144,6 @@
 // What is left of the update is per entry: ~20 instructions in refreshSource and ~70 in the
 // simplex's list setter per changed coefficient (386 a sample on arm-wall: G's 200 and K's
 // ~200), ~55 per error-column bound (400) and ~12 + 40 in writeSample per row / column pair.
-// Φ t(j−1) of the dynamics rows comes from a memo keyed by the target column's exact bits
-// (Impl::phiTimes: 2-way set-associative, ~16 sets per stage, the set from a hash of the first
-// and last entry, the whole key compared, cleared when Φ's values change; the product is
-// multiply()'s, bit for bit): the targets recur one stage on (trajectories/ReferenceMemo.h), and
-// arm-wall's 2 s compute 6,754 of its 98,000 products (counted with the hash over all n
-// entries). Callgrind, runClosedLoop per sample, --duration 2, arm-wall / arm-offset (issue 20,
-// 2026-12-24; every CSV byte-identical):
-// 530.9 k / 356.1 k → 528.9 k / 354.1 k (arm-wall's writeSample 25.5 k → 23.3 k inclusive).
-// Measured on the way: the hash over all n entries with libc memcmp 530.0 k / 355.7 k, with an
-// inline compare and a tag per slot 529.7 k / 355.0 k. Not tried: the bounds sent as a list
-// (as the coefficient lists; sendDirty is 32 k of arm-wall's sample, setColBoundsRange 21 k).
 // No heap allocation in HorizonLp itself after the first solve (the lists are registered at
 // construction). Not thread-safe.
 #pragma once
