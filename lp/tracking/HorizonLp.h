@@ -144,6 +144,11 @@
 // What is left of the update is per entry: ~20 instructions in refreshSource and ~70 in the
 // simplex's list setter per changed coefficient (386 a sample on arm-wall: G's 200 and K's
 // ~200), ~55 per error-column bound (400) and ~12 + 40 in writeSample per row / column pair.
+// Tried and removed (2026-12-24): a 2-way memo of Φ·t(j−1) keyed by the target column's exact
+// bits (the targets recur: trajectories/ReferenceMemo): −0.39 % of arm-wall's loop instructions
+// (530.9 k → 528.9 k per sample, --duration 2; a product is only ~143 instructions and a hit
+// still hashes and compares n values) and no measurable wall-clock gain on the idle machine,
+// for a table of up to 1 MiB.
 // No heap allocation in HorizonLp itself after the first solve (the lists are registered at
 // construction). Not thread-safe.
 #pragma once
