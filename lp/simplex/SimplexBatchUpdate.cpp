@@ -107,7 +107,13 @@ void Simplex::setRowBoundsRange(int first, int count, const double* lo, const do
 // the noted non-zero values are still noted in column order. Measured (callgrind, arm-offset
 // 0.5 s, ~199.6k columns): 67.0 -> 56.4 instructions a column; restrict pointers and the hoisted
 // list flag (issue 20, 2026-12-24, callgrind arm-offset 1 s, ~400 columns a sample): 56.2 -> 55.2
-// instructions a column (22.5 k -> 22.1 k per sample). What is left is the per-column work itself.
+// instructions a column (22.5 k -> 22.1 k per sample). Issue 20, 2026-12-24 (callgrind, 2 s
+// closed loops, 400 columns a call, ~300 of them non-basic at their lower bound 0): solverBound
+// skipped for a finite pair (its branches laid the common case out of line), kAtLower tested
+// first and xj != 0 first among the note tests: 21.2 k -> 18.4 k per sample on arm-wall
+// (runClosedLoop 526.3 k -> 523.5 k), 22.1 k -> 19.0 k on arm-offset (356.1 k -> 353.0 k).
+// Tried and dropped: a check-only pass, a write pass and a placement pass (meant to vectorise)
+// 21.2 k -> 26.8 k; the same finite-pair skip in setRowBoundsRange (branch-free there) +1 %.
 void Simplex::setColBoundsRange(int first, int count, const double* lo, const double* hi) {
   detail::checkBoundsRangeArguments("lp::Simplex::setColBoundsRange", first, count, lo, hi);
   if (count == 0) return;
@@ -130,12 +136,21 @@ void Simplex::setColBoundsRange(int first, int count, const double* lo, const do
   bool noteValues = s.basis.nonzeroNonbasicValid;
   const double* __restrict l = lo - first;
   const double* __restrict h = hi - first;
-  int good = first;
-  for (; good < end; ++good) {
-    const int j = good;
+  int good = end;  // the first bad pair's column, end when none (set only on the break)
+  for (int j = first; j < end; ++j) {
     const double lj0 = l[j], hj0 = h[j];
-    const double lj = solverBound(lj0), uj = solverBound(hj0);
-    if (badBoundPair(lj, uj)) break;  // badSolverBoundPair(l[j], h[j])
+    // solverBound(v) is v for |v| < kInfiniteBound: the common finite pair skips it (a NaN fails
+    // the test and takes solverBound, which returns it).
+    double lj = lj0, uj = hj0;
+    const bool finite = std::fabs(lj0) < kInfiniteBound && std::fabs(hj0) < kInfiniteBound;
+    if (__builtin_expect(!finite, 0)) {
+      lj = solverBound(lj0);
+      uj = solverBound(hj0);
+    }
+    if (badBoundPair(lj, uj)) {  // badSolverBoundPair(l[j], h[j])
+      good = j;
+      break;
+    }
     modelLower[j] = lj0;
     modelUpper[j] = hj0;
     const double sl = lj * invColScale[j], su = uj * invColScale[j];  // exact: powers of two
@@ -144,11 +159,14 @@ void Simplex::setColBoundsRange(int first, int count, const double* lo, const do
     if (basisPos[j] >= 0) continue;
     // placeNonbasic's fast path; a structural column's new value is noted for computePrimal
     // (BasisState::noteNonbasicValue, spelled out on the hoisted flag).
+    // kAtLower tested first (the e± columns at 0: statusFitsBounds and nonbasicValue spelled
+    // out for it), and xj != 0 first among the note conditions (pure tests, same outcome).
     const VarStatus st = status[j];
-    if (statusFitsBounds(st, sl, su)) {
-      const double xj = nonbasicValue(st, sl, su);
+    const bool atLower = st == VarStatus::kAtLower;
+    if (atLower ? (sl != su && sl != -kInf) : statusFitsBounds(st, sl, su)) {
+      const double xj = atLower ? sl : nonbasicValue(st, sl, su);
       x[j] = xj;
-      if (j < numCols && noteValues && xj != 0.0 && !listed[j]) {
+      if (xj != 0.0 && noteValues && j < numCols && !listed[j]) {
         listed[j] = 1;
         s.basis.nonzeroNonbasic.push_back(j);
       }
