@@ -2,8 +2,10 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -14,6 +16,18 @@
 #include "app/studies/TraceReplay.h"
 
 namespace bench {
+
+// FNV-1a step over the 8 bytes of v (its exact bits): the profile drivers' hash of every
+// sample's solution, equal exactly when every value is bitwise the same.
+inline std::uint64_t hashBits(std::uint64_t h, double v) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  for (int b = 0; b < 8; ++b) {
+    h ^= (bits >> (8 * b)) & 0xFF;
+    h *= 0x100000001B3ULL;
+  }
+  return h;
+}
 
 // Positive integer from the environment variable `name`, or fallback when it is unset.
 inline int envInt(const char* name, int fallback) {

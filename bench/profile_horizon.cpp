@@ -20,7 +20,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,16 +33,6 @@
 #include "lp/tracking/HorizonLp.h"
 
 namespace {
-
-std::uint64_t fnv(std::uint64_t h, double v) {
-  std::uint64_t bits;
-  std::memcpy(&bits, &v, sizeof bits);
-  for (int b = 0; b < 8; ++b) {
-    h ^= (bits >> (8 * b)) & 0xFF;
-    h *= 0x100000001B3ULL;
-  }
-  return h;
-}
 
 enum class SampleClass { kZero, kWarm0, kOther };
 
@@ -100,9 +89,9 @@ int main() {
           cls[k] = st.zeroPivotPath ? SampleClass::kZero : SampleClass::kWarm0;
         ++counts[static_cast<int>(cls[k])];
       }
-      hash = fnv(hash, s.objective);
-      hash = fnv(hash, static_cast<double>(s.iterations));
-      for (int j = 0; j < lpm.numCols(); ++j) hash = fnv(hash, lpm.solver().primalValue(j));
+      hash = bench::hashBits(hash, s.objective);
+      hash = bench::hashBits(hash, static_cast<double>(s.iterations));
+      for (int j = 0; j < lpm.numCols(); ++j) hash = bench::hashBits(hash, lpm.solver().primalValue(j));
     }
     hashes[pass] = hash;
   }

@@ -15,27 +15,12 @@
 // the twin-exchange sample at t = 3π/2 s), LPCTL_PROFILE_SAMPLES (S, default 6283).
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 
 #include <valgrind/callgrind.h>
 
 #include "bench/BenchSupport.h"
 #include "bench/LpTraces.h"
 #include "lp/simplex/Simplex.h"
-
-namespace {
-
-std::uint64_t fnv(std::uint64_t h, double v) {
-  std::uint64_t bits;
-  std::memcpy(&bits, &v, sizeof bits);
-  for (int b = 0; b < 8; ++b) {
-    h ^= (bits >> (8 * b)) & 0xFF;
-    h *= 0x100000001B3ULL;
-  }
-  return h;
-}
-
-}  // namespace
 
 int main() {
   const int n = bench::envInt("LPCTL_PROFILE_N", 1000);
@@ -60,9 +45,9 @@ int main() {
                   simplex.stats().refactorizations);
     }
     if (s.status != lp::Status::kOptimal) ++nonOptimal;
-    hash = fnv(hash, s.objective);
-    hash = fnv(hash, static_cast<double>(s.iterations));
-    for (int j = 0; j < lpm.numCols(); ++j) hash = fnv(hash, lpm.solver().primalValue(j));
+    hash = bench::hashBits(hash, s.objective);
+    hash = bench::hashBits(hash, static_cast<double>(s.iterations));
+    for (int j = 0; j < lpm.numCols(); ++j) hash = bench::hashBits(hash, lpm.solver().primalValue(j));
   }
   std::printf("samples 0..%d: %d not optimal, solution hash %016llx\n", S, nonOptimal,
               static_cast<unsigned long long>(hash));

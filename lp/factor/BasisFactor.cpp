@@ -3,6 +3,8 @@
 // set-up and the Markowitz factorisation are in BasisFactorize.cpp.
 #include "lp/factor/BasisFactor.h"
 
+#include "lp/factor/FactorLoops.h"
+
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
@@ -37,18 +39,7 @@ void BasisFactor::applyEtasDense(double* v) {
     // the compiler may load and multiply the four values together (v may alias etaVal as far as
     // it knows). The same product and the same subtraction of each entry in the same order, so
     // the same bits.
-    const int last = etaStart[e + 1];
-    int t = etaStart[e];
-    for (; t + 4 <= last; t += 4) {
-      const double p0 = etaVal[t] * x, p1 = etaVal[t + 1] * x;
-      const double p2 = etaVal[t + 2] * x, p3 = etaVal[t + 3] * x;
-      const int i0 = etaIdx[t], i1 = etaIdx[t + 1], i2 = etaIdx[t + 2], i3 = etaIdx[t + 3];
-      v[i0] -= p0;
-      v[i1] -= p1;
-      v[i2] -= p2;
-      v[i3] -= p3;
-    }
-    for (; t < last; ++t) v[etaIdx[t]] -= etaVal[t] * x;
+    subtractScaledFourARound(v, etaIdx, etaVal, etaStart[e], etaStart[e + 1], x);
   }
 }
 
@@ -118,20 +109,12 @@ void BasisFactor::ftran(double* v) {
           double x = v[pivRow[k]];
           if (x != 0.0) {
             x *= inv[k];
-            const int last = ucStart[k + 1];
-            int t = ucStart[k];
             if constexpr (decltype(unrolled)::value) {
-              for (; t + 4 <= last; t += 4) {
-                const double p0 = ucVal[t] * x, p1 = ucVal[t + 1] * x;
-                const double p2 = ucVal[t + 2] * x, p3 = ucVal[t + 3] * x;
-                const int i0 = ucRow[t], i1 = ucRow[t + 1], i2 = ucRow[t + 2], i3 = ucRow[t + 3];
-                v[i0] -= p0;
-                v[i1] -= p1;
-                v[i2] -= p2;
-                v[i3] -= p3;
-              }
+              subtractScaledFourARound(v, ucRow, ucVal, ucStart[k], ucStart[k + 1], x);
+            } else {
+              for (int t = ucStart[k], last = ucStart[k + 1]; t < last; ++t)
+                v[ucRow[t]] -= ucVal[t] * x;
             }
-            for (; t < last; ++t) v[ucRow[t]] -= ucVal[t] * x;
           }
           w[pivPos[k]] = x;
         }

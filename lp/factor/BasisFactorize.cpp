@@ -3,23 +3,13 @@
 // eliminateFrom, eliminate, dropColumn) and the same elimination on flat arrays (flatEliminate
 // and its steps), which factorize() runs unless told otherwise.
 #include "lp/factor/BasisFactor.h"
+#include "lp/factor/FactorLoops.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace lp::detail {
-
-namespace {
-// reserve() that also writes the reserved storage once: the pages are then mapped at set-up
-// rather than on first use, where a page fault (several µs on a virtual machine) would land in
-// whichever control sample first grows the vector that far.
-template <class T>
-void reserveTouched(std::vector<T>& v, std::size_t capacity) {
-  v.assign(std::max(capacity, v.size()), T{});
-  v.clear();
-}
-}  // namespace
 
 void BasisFactor::Buckets::init(int items) {
   head.assign(items + 2, -1);
@@ -238,24 +228,7 @@ int BasisFactor::factorize(const ColumnView& A, const int* basicVar) {
     ++replayFallbacks_;
   }
   replayValid_ = false;
-  pivotRow_.clear();
-  pivotPos_.clear();
-  diag_.clear();
-  lStart_.assign(1, 0);
-  lRow_.clear();
-  lVal_.clear();
-  tmpUStart_.assign(1, 0);
-  tmpUPos_.clear();
-  tmpUVal_.clear();
-  resetUpdates();
-  singularPos_.clear();
-  unpivotedRows_.clear();
-
-  int step = 0;
-  logOk_ = false;
-  if (!flatElimination_ || !flatEliminate(A, basicVar, &step)) {
-    // The reference path, or the flat arrays had no room for a step: from the start again.
-    if (flatElimination_) ++flatFallbacks_;
+  auto clearFactor = [this] {  // the factor's own arrays (the update records are resetUpdates')
     pivotRow_.clear();
     pivotPos_.clear();
     diag_.clear();
@@ -266,6 +239,17 @@ int BasisFactor::factorize(const ColumnView& A, const int* basicVar) {
     tmpUPos_.clear();
     tmpUVal_.clear();
     singularPos_.clear();
+  };
+  clearFactor();
+  resetUpdates();
+  unpivotedRows_.clear();
+
+  int step = 0;
+  logOk_ = false;
+  if (!flatElimination_ || !flatEliminate(A, basicVar, &step)) {
+    // The reference path, or the flat arrays had no room for a step: from the start again.
+    if (flatElimination_) ++flatFallbacks_;
+    clearFactor();
     markowitzSteps_ = 0;
     loadActiveSubmatrix(A, basicVar);
     step = eliminateFrom(0);

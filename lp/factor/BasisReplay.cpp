@@ -60,16 +60,9 @@
 #include <cmath>
 
 #include "lp/factor/BasisFactor.h"
+#include "lp/factor/FactorLoops.h"
 
 namespace lp::detail {
-
-namespace {
-template <class T>
-void reserveTouched(std::vector<T>& v, std::size_t capacity) {
-  v.assign(std::max(capacity, v.size()), T{});
-  v.clear();
-}
-}  // namespace
 
 std::uint64_t nextPatternStamp() {
   static std::atomic<std::uint64_t> counter{0};

@@ -193,6 +193,63 @@ inline void applyCoefficient(Model& model, detail::SimplexCore& s, detail::Split
   }
 }
 
+// applyCoefficient on storage pointers loaded once per call, for the batched setters
+// (setCoefficients, setCoefficientList): the same statements in the same order per entry, the
+// dual feasibility test on the new d_j without reloading it.
+class CoefficientWriter {
+ public:
+  CoefficientWriter(Model& model, detail::SimplexCore& s, detail::SplitTwins& twins)
+      : s_(s),
+        twins_(twins),
+        n_(s.lp.n),
+        modelValue_(model.A.value.data()),
+        rowScale_(s.lp.rowScale.data()),
+        colScale_(s.lp.colScale.data()),
+        aValue_(s.lp.aValue.data()),
+        arValue_(s.lp.arValue.data()),
+        cscToCsr_(s.lp.cscToCsr.data()),
+        basisPos_(s.basis.basisPos.data()),
+        workCost_(s.workCost.data()),
+        d_(s.basis.d.data()) {}
+
+  // Entry (i, j) at position p of A's storage takes the (finite) value v.
+  void operator()(int i, int j, int p, double v) const {
+    const int n = n_;
+    modelValue_[p] = v;
+    const double scaled = v * rowScale_[i] * colScale_[j];
+    const double delta = scaled - aValue_[p];
+    aValue_[p] = scaled;  // ScaledLp::setEntry
+    arValue_[cscToCsr_[p]] = scaled;
+    if (twins_.paired(j)) twins_.breakIfChanged(j, p);
+    const int posJ = basisPos_[j], posLogical = basisPos_[n + i];
+    if (posJ >= 0 && s_.factorValid && posLogical >= 0 && workCost_[n + i] == 0.0) {
+      s_.factor.addLogicalRowChange(posJ, posLogical, delta);
+    } else if (posJ >= 0) {
+      s_.factorValid = false;
+      s_.basis.duals = detail::DualKnowledge::kStale;
+    } else {
+      const double yi = posLogical >= 0 ? 0.0 : d_[n + i] - workCost_[n + i];
+      const double dj = d_[j] - delta * yi;
+      d_[j] = dj;
+      if (s_.dualInfeasibleWith(j, dj)) s_.basis.dualsMayBeInfeasible();
+    }
+  }
+
+ private:
+  detail::SimplexCore& s_;
+  detail::SplitTwins& twins_;
+  const int n_;
+  double* const modelValue_;
+  const double* const rowScale_;
+  const double* const colScale_;
+  double* const aValue_;
+  double* const arValue_;
+  const int* const cscToCsr_;
+  const int* const basisPos_;
+  const double* const workCost_;
+  double* const d_;
+};
+
 }  // namespace
 
 void Simplex::setCoefficient(int i, int j, double v) {
@@ -217,15 +274,7 @@ void Simplex::setCoefficients(int count, const int* rows, const int* cols, const
   const int m = s.lp.m, n = s.lp.n;
   const int* colStart = impl.model.A.colStart.data();
   const int* rowIndex = impl.model.A.rowIndex.data();
-  double* modelValue = impl.model.A.value.data();
-  const double* rowScale = s.lp.rowScale.data();
-  const double* colScale = s.lp.colScale.data();
-  double* aValue = s.lp.aValue.data();
-  double* arValue = s.lp.arValue.data();
-  const int* cscToCsr = s.lp.cscToCsr.data();
-  const int* basisPos = s.basis.basisPos.data();
-  const double* workCost = s.workCost.data();
-  double* d = s.basis.d.data();
+  const CoefficientWriter write(impl.model, s, impl.twins);
   for (int k = 0; k < count; ++k) {
     const int i = rows[k], j = cols[k];
     const double v = values[k];
@@ -233,24 +282,7 @@ void Simplex::setCoefficients(int count, const int* rows, const int* cols, const
     int p = positions ? positions[k] : -1;
     if (!(p >= colStart[j] && p < colStart[j + 1] && rowIndex[p] == i))
       p = findCoefficient(impl.model, i, j);
-    modelValue[p] = v;
-    const double scaled = v * rowScale[i] * colScale[j];
-    const double delta = scaled - aValue[p];
-    aValue[p] = scaled;  // ScaledLp::setEntry
-    arValue[cscToCsr[p]] = scaled;
-    if (impl.twins.paired(j)) impl.twins.breakIfChanged(j, p);
-    const int posJ = basisPos[j], posLogical = basisPos[n + i];
-    if (posJ >= 0 && s.factorValid && posLogical >= 0 && workCost[n + i] == 0.0) {
-      s.factor.addLogicalRowChange(posJ, posLogical, delta);
-    } else if (posJ >= 0) {
-      s.factorValid = false;
-      s.basis.duals = detail::DualKnowledge::kStale;
-    } else {
-      const double yi = posLogical >= 0 ? 0.0 : d[n + i] - workCost[n + i];
-      const double dj = d[j] - delta * yi;
-      d[j] = dj;
-      if (s.dualInfeasibleWith(j, dj)) s.basis.dualsMayBeInfeasible();
-    }
+    write(i, j, p, v);
   }
 }
 
@@ -306,19 +338,10 @@ void Simplex::setCoefficientList(int id, int count, const int* entries, const do
                                 " has entries outside the loaded model's sparsity pattern");
   const unsigned size = static_cast<unsigned>(list.rows.size());
   detail::SimplexCore& s = impl.core;
-  const int n = s.lp.n;
   const int* rows = list.rows.data();
   const int* cols = list.cols.data();
   const int* positions = list.positions.data();
-  double* modelValue = impl.model.A.value.data();
-  const double* rowScale = s.lp.rowScale.data();
-  const double* colScale = s.lp.colScale.data();
-  double* aValue = s.lp.aValue.data();
-  double* arValue = s.lp.arValue.data();
-  const int* cscToCsr = s.lp.cscToCsr.data();
-  const int* basisPos = s.basis.basisPos.data();
-  const double* workCost = s.workCost.data();
-  double* d = s.basis.d.data();
+  const CoefficientWriter write(impl.model, s, impl.twins);
   for (int k = 0; k < count; ++k) {
     const int e = entries[k];
     if (static_cast<unsigned>(e) >= size)
@@ -326,24 +349,7 @@ void Simplex::setCoefficientList(int id, int count, const int* entries, const do
     const int p = positions[e], i = rows[e], j = cols[e];
     const double v = values[k];
     if (!std::isfinite(v)) checkCoefficient(impl.model, s, i, j, v);
-    modelValue[p] = v;
-    const double scaled = v * rowScale[i] * colScale[j];
-    const double delta = scaled - aValue[p];
-    aValue[p] = scaled;  // ScaledLp::setEntry
-    arValue[cscToCsr[p]] = scaled;
-    if (impl.twins.paired(j)) impl.twins.breakIfChanged(j, p);
-    const int posJ = basisPos[j], posLogical = basisPos[n + i];
-    if (posJ >= 0 && s.factorValid && posLogical >= 0 && workCost[n + i] == 0.0) {
-      s.factor.addLogicalRowChange(posJ, posLogical, delta);
-    } else if (posJ >= 0) {
-      s.factorValid = false;
-      s.basis.duals = detail::DualKnowledge::kStale;
-    } else {
-      const double yi = posLogical >= 0 ? 0.0 : d[n + i] - workCost[n + i];
-      const double dj = d[j] - delta * yi;
-      d[j] = dj;
-      if (s.dualInfeasibleWith(j, dj)) s.basis.dualsMayBeInfeasible();
-    }
+    write(i, j, p, v);
   }
 }
 
