@@ -144,15 +144,8 @@ int main() {
   std::vector<double> proxy, us;
   const int P = std::getenv("DIAG_P") ? std::atoi(std::getenv("DIAG_P")) : 10;
   for (int k = 0; k < static_cast<int>(tr.x.size()); ++k) {
-    if (tr.phi[k].size() > 0) lpm.setPhi(tr.phi[k]);
-    if (tr.factored) lpm.setInputMap(tr.model[k]);
-    else lpm.setDelta(tr.model[k]);
-    if (tr.constrained) lpm.setConstraintMatrix(tr.G[k]);
-    lp::HorizonSample s;
-    s.x = &tr.x[k];
-    s.targets = &tr.targets[k];
-    s.c = &tr.c[k];
-    if (tr.constrained) s.h = &tr.h[k];
+    app::applyTraceModel(tr, k, &lpm);
+    const lp::HorizonSample s = app::traceSample(tr, k);
     int anticipated = 0;
     if (T > 0 && P > 0 && k >= P + 2) {
       const lp::Basis& a = hist[k - P - 1];
@@ -184,18 +177,10 @@ int main() {
       if (basics == L.numRows && dist >= T && dist <= maxDist && conf <= maxConf) {
         bool use = true;
         if (probe) {  // would the candidate start primal feasible (or optimal)? (costs 1 refactor)
-          if (tr.phi[k].size() > 0) probe->setPhi(tr.phi[k]);
-          if (tr.factored) probe->setInputMap(tr.model[k]);
-          else probe->setDelta(tr.model[k]);
-          if (tr.constrained) probe->setConstraintMatrix(tr.G[k]);
+          app::applyTraceModel(tr, k, probe.get());
           probe->solver().setBasis(cand);
-          lp::HorizonSample ps;
-          ps.x = &tr.x[k];
-          ps.targets = &tr.targets[k];
-          ps.c = &tr.c[k];
-          if (tr.constrained) ps.h = &tr.h[k];
           Eigen::VectorXd pu;
-          probe->solve(ps, &pu);
+          probe->solve(app::traceSample(tr, k), &pu);
           const auto& pst = dynamic_cast<lp::Simplex&>(probe->solver()).stats();
           use = pst.runsOf(lp::SimplexPhase::kZeroPivot) > 0 || pst.runsOf(lp::SimplexPhase::kPrimal) > 0;
           if (!use) ++nFallback;
@@ -241,10 +226,7 @@ int main() {
     }
     double refObj = 0;
     if (ref) {
-      if (tr.phi[k].size() > 0) ref->setPhi(tr.phi[k]);
-      if (tr.factored) ref->setInputMap(tr.model[k]);
-      else ref->setDelta(tr.model[k]);
-      if (tr.constrained) ref->setConstraintMatrix(tr.G[k]);
+      app::applyTraceModel(tr, k, ref.get());
       refObj = ref->solve(s, &uref).objective;
     }
     const lp::Result res = simplex.solve();  // zero pivots: the held basis

@@ -64,15 +64,8 @@ int main() {
     Eigen::VectorXd u;
     std::uint64_t hash = 0xCBF29CE484222325ULL;
     for (int k = 0; k <= S; ++k) {
-      if (tr.phi[k].size() > 0) lpm.setPhi(tr.phi[k]);
-      if (tr.factored) lpm.setInputMap(tr.model[k]);
-      else lpm.setDelta(tr.model[k]);
-      if (tr.constrained) lpm.setConstraintMatrix(tr.G[k]);
-      lp::HorizonSample sample;
-      sample.x = &tr.x[k];
-      sample.targets = &tr.targets[k];
-      sample.c = &tr.c[k];
-      if (tr.constrained) sample.h = &tr.h[k];
+      app::applyTraceModel(tr, k, &lpm);
+      const lp::HorizonSample sample = app::traceSample(tr, k);
       const bool on = pass == 1 && k > 0 &&
                       (wanted == "all" || (wanted == "zero" && cls[k] == SampleClass::kZero) ||
                        (wanted == "warm0" && cls[k] == SampleClass::kWarm0));

@@ -27,19 +27,9 @@ ReplayCosts replayHorizonTrace(const HorizonTrace& tr, const std::string& solver
         lpm->setWarmStart(warm);
         return lpm;
       },
+      [&](lp::HorizonLp& lpm, int k) { applyTraceModel(tr, k, &lpm); },
       [&](lp::HorizonLp& lpm, int k) {
-        if (tr.phi[k].size() > 0) lpm.setPhi(tr.phi[k]);
-        if (tr.factored) lpm.setInputMap(tr.model[k]);
-        else lpm.setDelta(tr.model[k]);
-        if (tr.constrained) lpm.setConstraintMatrix(tr.G[k]);
-      },
-      [&](lp::HorizonLp& lpm, int k) {
-        lp::HorizonSample sample;
-        sample.x = &tr.x[k];
-        sample.targets = &tr.targets[k];
-        sample.c = &tr.c[k];
-        if (tr.constrained) sample.h = &tr.h[k];
-        const lp::HorizonSolution s = lpm.solve(sample, &u);
+        const lp::HorizonSolution s = lpm.solve(traceSample(tr, k), &u);
         return SampleCost{s.solveMicros + s.loadMicros, s.updateMicros, s.iterations, s.status};
       },
       allocationCount);
