@@ -174,22 +174,62 @@ bool SimplexCore::primalResidualSmall() {
   return true;
 }
 
-void SimplexCore::computeDual() {
+void SimplexCore::computeDual() { computeDualImpl<false>(nullptr); }
+
+DualInfeasibilities SimplexCore::computeDualCounting() {
+  DualInfeasibilities counts;
+  computeDualImpl<true>(&counts);
+  return counts;
+}
+
+// The counts are countDualInfeasibilities' tests (dualInfeasibleWith on the non-basics, boxed()
+// for the unboxed count) on the values just stored in d, so they are what the two scans after
+// this pass would return (issue 20, arm-wall: each scan ~12.9 k instructions at N = 851).
+template <bool kCount>
+void SimplexCore::computeDualImpl(DualInfeasibilities* counts) {
   const int m = lp.m, n = lp.n;
-  std::vector<double>& d = basis.d;
-  for (int k = 0; k < m; ++k) y[k] = workCost[basis.basicVar[k]];
-  factor.btran(y.data());
+  // Local pointers: the stores into d would otherwise reload the vectors' data (and the loop's
+  // bounds) through this.
+  double* __restrict d = basis.d.data();
+  double* __restrict yv = y.data();
+  const double* __restrict c = workCost.data();
+  const int* __restrict basicVar = basis.basicVar.data();
+  const int* __restrict basisPos = basis.basisPos.data();
+  const int* __restrict aStart = lp.aStart.data();
+  const int* __restrict aIndex = lp.aIndex.data();
+  const double* __restrict aValue = lp.aValue.data();
+  for (int k = 0; k < m; ++k) yv[k] = c[basicVar[k]];
+  factor.btran(yv);
+  int all = 0, unboxed = 0;
+  auto note = [&](int j, double dj) {
+    if (!kCount || !dualInfeasibleWith(j, dj)) return;
+    ++all;
+    if (!lp.boxed(j)) ++unboxed;
+  };
   for (int j = 0; j < n; ++j) {
-    if (basis.isBasic(j)) {
+    if (basisPos[j] >= 0) {
       d[j] = 0.0;
       continue;
     }
-    double dj = workCost[j];
-    for (int p = lp.aStart[j]; p < lp.aStart[j + 1]; ++p) dj -= lp.aValue[p] * y[lp.aIndex[p]];
+    double dj = c[j];
+    for (int p = aStart[j]; p < aStart[j + 1]; ++p) dj -= aValue[p] * yv[aIndex[p]];
     d[j] = dj;
+    note(j, dj);
   }
-  for (int i = 0; i < m; ++i) d[n + i] = basis.isBasic(n + i) ? 0.0 : workCost[n + i] + y[i];
+  for (int i = 0; i < m; ++i) {
+    if (basisPos[n + i] >= 0) {
+      d[n + i] = 0.0;
+      continue;
+    }
+    const double di = c[n + i] + yv[i];
+    d[n + i] = di;
+    note(n + i, di);
+  }
   basis.duals = DualKnowledge::kComputed;
+  if (kCount) {
+    counts->all = all;
+    counts->unboxed = unboxed;
+  }
 }
 
 // ----------------------------------------------------------------------------------------------

@@ -31,6 +31,12 @@ namespace lp::detail {
 enum class PhaseResult { kOptimal, kInfeasible, kUnbounded, kLostFeasibility, kIterationLimit,
                          kTimeLimit, kInterrupted, kNumericalFailure, kUncertifiedInfeasible };
 
+// Dual infeasible non-basics of the held d: countDualInfeasibilities(false) and (true).
+struct DualInfeasibilities {
+  int all = 0;
+  int unboxed = 0;
+};
+
 struct SimplexCore {
   SolverOptions options;
   ScaledLp lp;
@@ -81,6 +87,9 @@ struct SimplexCore {
   // with the eta file is accurate before an optimum is declared.
   bool primalResidualSmall();
   void computeDual();  // y = B⁻ᵀc_B, d = workCost − [A' −I]ᵀy (0 for basics)
+  // computeDual, counting in the same pass what countDualInfeasibilities(false) and (true) would
+  // return right after it (the same d bits; the scans cost as much as the pass).
+  DualInfeasibilities computeDualCounting();
 
   // ---- one pivot's linear algebra ----
   // rowEp = ρ_r = B⁻ᵀe_r; returns ‖ρ_r‖², the row's exact DSE weight.
@@ -119,6 +128,12 @@ struct SimplexCore {
   }
   bool dualInfeasible(int j) const { return dualInfeasibleWith(j, basis.d[j]); }
   int countDualInfeasibilities(bool ignoreBoxed) const;
+
+ private:
+  template <bool kCount>
+  void computeDualImpl(DualInfeasibilities* counts);
+
+ public:
   int flipBoxedToDualFeasible();  // returns the flips; x updated, x_B needs recomputing
 
   // ---- costs ----

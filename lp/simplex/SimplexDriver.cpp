@@ -92,12 +92,22 @@ Status Simplex::Impl::run() {
   DriverState state;
   state.cleanBasisPending = b.coldStart && s.options.prepareWarmStart;
   const int primalInfeasible = s.computePrimal();
-  if (b.duals == DualKnowledge::kStale) s.computeDual();
+  // Stale duals (after a refactorisation: arm-wall's wall rows) are recomputed with their
+  // infeasibility counts in the same pass; they stand for the scans below until d or a status
+  // changes (the zero-pivot test and the loop's first round; kWarmDual needs kFeasible, which
+  // computeDual does not set, so nothing runs in between).
+  bool freshCounts = false;
+  detail::DualInfeasibilities fresh;
+  if (b.duals == DualKnowledge::kStale) {
+    fresh = s.computeDualCounting();
+    freshCounts = true;
+  }
 
   // kZeroPivot: the held basis is already optimal. Dual feasibility is known without a scan when
   // nothing that can break it changed since the last optimal solve.
   if (primalInfeasible == 0 &&
-      (b.duals == DualKnowledge::kFeasible || s.countDualInfeasibilities(false) == 0)) {
+      (b.duals == DualKnowledge::kFeasible ||
+       (freshCounts ? fresh.all : s.countDualInfeasibilities(false)) == 0)) {
     ran(SimplexPhase::kZeroPivot);
     s.stats.zeroPivotPath = s.stats.refactorizations == 0;
     s.basicObjectiveValid = true;  // x unchanged since computePrimal summed the basics
@@ -113,6 +123,7 @@ Status Simplex::Impl::run() {
   if (b.duals == DualKnowledge::kFeasible) {
     ran(SimplexPhase::kWarmDual);
     b.duals = DualKnowledge::kComputed;
+    freshCounts = false;  // (not reached with fresh counts: kFeasible is never set with them)
     int enteredInfeasible = 0;
     const int exchanged = twins.exchange(&enteredInfeasible);
     // The exchange changed x_B at the exchanged positions only (x_B' = D x_B), each of which was
@@ -143,8 +154,13 @@ Status Simplex::Impl::run() {
   for (int round = 0; round < detail::kMaxPhaseRounds; ++round) {
     Feasibility f;
     f.primal = s.countPrimalInfeasibilities();
-    f.dualUnboxed = s.countDualInfeasibilities(true);
-    f.dual = s.countDualInfeasibilities(false);
+    if (round == 0 && freshCounts) {  // d and the statuses as computeDualCounting saw them
+      f.dualUnboxed = fresh.unboxed;
+      f.dual = fresh.all;
+    } else {
+      f.dualUnboxed = s.countDualInfeasibilities(true);
+      f.dual = s.countDualInfeasibilities(false);
+    }
     SimplexPhase phase;
     if (!nextPhase(f, state, s.costsModified, &phase)) return optimal();
     if (phase != SimplexPhase::kRemoveShifts) ran(phase);
