@@ -52,6 +52,13 @@
 //   m: 62.7 M (45.8 k per replay). A first cut kept the per-column loop and dropped only the
 //   row check (a column holds ~3.4 entries, ~240 columns per replay): 72.0 M, the loop's
 //   overhead dominates.
+// - Counted (issue 20, wallloop; `lpctl arm-wall`, 6,283 samples, the basis of every factorize()
+//   keyed by its basicVar): 2,179 factorisations of 395 distinct bases, 1,783 replays, 206
+//   builds, 396 full. Every program is replayed at once (it is built at its basis's second
+//   factorisation, before that replay), so no build is wasted; 99 bases are factorised exactly
+//   twice (build ~183 k + replay ~45 k against ~240 k for a second full factorize), 71 three
+//   times, 190 once (no build). Of the 396 full factorisations only 1 is of a basis seen before
+//   (12 factorisations earlier): a cache of programs for several bases would replay nothing more.
 // - Not tried: a row-eta record of the changed wall rows instead (idea 3 of the task): one
 //   btranSparse costs ~13 k instructions at m = 350 (ftran 22 k), so a replay costs about four
 //   btrans, before the row etas' cost in every later solve.

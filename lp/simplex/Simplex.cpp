@@ -195,7 +195,14 @@ inline void applyCoefficient(Model& model, detail::SimplexCore& s, detail::Split
 
 // applyCoefficient on storage pointers loaded once per call, for the batched setters
 // (setCoefficients, setCoefficientList): the same statements in the same order per entry, the
-// dual feasibility test on the new d_j without reloading it.
+// dual feasibility test on the new d_j without reloading it. Issue 20 (callgrind, arm-wall
+// 6,283 samples, 2.41 M list entries, ~75 instructions each in setCoefficientList): tried and
+// removed, a run object holding addLogicalRowChange's fast-path state (the open row batch's
+// arrays and cursor) in locals for the whole call: its fast path shrank from ~30 to ~12
+// instructions, but the extra live values spilled the loop's pointers to the stack:
+// setCoefficientList 206.8 M -> 225.8 M. Of addLogicalRowChange's 1.67 M calls there, 1.43 M
+// hit the cursor and 244 k took the hash (136 k merges: 45 k one entry past the cursor, 49 k
+// behind it, 41 k further ahead; 108 k appends after a new factor or record), ~100 each.
 class CoefficientWriter {
  public:
   CoefficientWriter(Model& model, detail::SimplexCore& s, detail::SplitTwins& twins)

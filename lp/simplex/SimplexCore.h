@@ -88,7 +88,13 @@ struct SimplexCore {
   bool primalResidualSmall();
   void computeDual();  // y = B⁻ᵀc_B, d = workCost − [A' −I]ᵀy (0 for basics)
   // computeDual, counting in the same pass what countDualInfeasibilities(false) and (true) would
-  // return right after it (the same d bits; the scans cost as much as the pass).
+  // return right after it (the same d bits). run() uses it for stale duals (after a
+  // refactorisation) in place of computeDual and the zero-pivot test's and the first round's
+  // scans. Issue 20, arm-wall (callgrind, HorizonController::control, 6,283 samples): 2,113
+  // calls, 3,141 scans of ~12.9 k instructions each gone, the pass 34.4 k -> 37.3 k a call
+  // (with local pointers; 42.0 k without): 1,476.6 M -> 1,450.8 M for the run. Tried and
+  // dropped: the test without dualInfeasibleWith's switch (a status table and two compares,
+  // branch-free): 3 k a call more than the switch, whose branches predict well.
   DualInfeasibilities computeDualCounting();
 
   // ---- one pivot's linear algebra ----

@@ -149,6 +149,14 @@
 // (530.9 k → 528.9 k per sample, --duration 2; a product is only ~143 instructions and a hit
 // still hashes and compares n values) and no measurable wall-clock gain on the idle machine,
 // for a table of up to 1 MiB.
+// Issue 20, fourth round (callgrind, HorizonController::control, arm-wall 6,283 samples, 235.0 k
+// instructions a sample before): what is left per sample is spread over the LP's data update
+// (setCoefficientList 32.9 k, setColBoundsRange 18.8 k, writeSample 25.5 k with Φ·t 7.0 k,
+// setRowBoundsRange 9.6 k) and the solve (computePrimal 37.7 k, the dual simplex 33.7 k,
+// factorize 34.1 k: full 15.2 k, replays 12.7 k, builds 6.0 k; computeDual and its dual
+// infeasibility scans 18.7 k). The scans now come out of the dual pass itself
+// (SimplexCore::computeDualCounting): 235.0 k -> 230.9 k. BasisReplay.cpp has the counts of the
+// factorisations, Simplex.cpp's CoefficientWriter those of the row records and a tried run object.
 // No heap allocation in HorizonLp itself after the first solve (the lists are registered at
 // construction). Not thread-safe.
 #pragma once
