@@ -135,6 +135,9 @@ struct HorizonLp::Impl {
   bool resendAll = false;  // a solver setter threw: send every value at the next update
   std::vector<char> rowDirty, colDirty;
   Eigen::VectorXd work, gWork;       // n, m_G
+  // State (column of G) of each stored entry of G, in storage order (the pattern is fixed at
+  // construction): writeSample's h − G t(j) as one pass over the entries.
+  std::vector<int> gColOf;
   Eigen::MatrixXd targets;           // n × H of the last solve
   Eigen::VectorXd uLast;             // last returned input
   Eigen::VectorXd firstInput;        // r: the LP's u(0) (a(0) with factored inputs)
@@ -580,17 +583,26 @@ void HorizonLp::Impl::writeSample(const HorizonSample& sm) {
     }
   }
   // G x̂ ≤ h: G e(j) ≤ h − G t(j).
+  // The entries in storage order (state i = gColOf[p], i.e. the loop over i and G's column i),
+  // so each h_g receives the same subtractions in the same order; one wall row (arm-wall) is
+  // accumulated in a register (gw[0] then holds the same value at every step).
   if (mG > 0) {
-    const int* __restrict gOuter = spec.constraints.outerIndexPtr();
     const int* __restrict gRows = spec.constraints.innerIndexPtr();
     const double* __restrict gValues = spec.constraints.valuePtr();
+    const int* __restrict gCol = gColOf.data();
+    const int nnzG = static_cast<int>(gColOf.size());
     const double* __restrict hp = sm.h->data();
     double* __restrict gw = gWork.data();
     for (int j = 0; j < H; ++j) {
-      std::copy(hp, hp + mG, gw);
       const double* __restrict tj = tp + static_cast<std::ptrdiff_t>(j) * n;
-      for (int i = 0; i < n; ++i)
-        for (int p = gOuter[i]; p < gOuter[i + 1]; ++p) gw[gRows[p]] -= gValues[p] * tj[i];
+      if (mG == 1) {
+        double g0 = hp[0];
+        for (int p = 0; p < nnzG; ++p) g0 -= gValues[p] * tj[gCol[p]];
+        markRow(L.gRowOf(j, 0), -kInf, g0);
+        continue;
+      }
+      std::copy(hp, hp + mG, gw);
+      for (int p = 0; p < nnzG; ++p) gw[gRows[p]] -= gValues[p] * tj[gCol[p]];
       for (int g = 0; g < mG; ++g) markRow(L.gRowOf(j, g), -kInf, gw[g]);
     }
   }
@@ -654,6 +666,9 @@ HorizonLp::HorizonLp(const HorizonLpSpec& spec, std::unique_ptr<Solver> solver)
   d.r = static_cast<int>(d.inputMatrix().cols());
   if (d.spec.constraints.rows() == 0) d.spec.constraints.resize(0, d.n);
   d.spec.constraints.makeCompressed();
+  for (int i = 0; i < d.spec.constraints.outerSize(); ++i)
+    for (int p = d.spec.constraints.outerIndexPtr()[i]; p < d.spec.constraints.outerIndexPtr()[i + 1]; ++p)
+      d.gColOf.push_back(i);
   d.H = spec.horizon;
   d.mG = static_cast<int>(d.spec.constraints.rows());
   d.wTerminal = spec.terminalWeights.size() ? spec.terminalWeights : Eigen::VectorXd::Zero(d.n);

@@ -155,7 +155,10 @@
 // setRowBoundsRange 9.6 k) and the solve (computePrimal 37.7 k, the dual simplex 33.7 k,
 // factorize 34.1 k: full 15.2 k, replays 12.7 k, builds 6.0 k; computeDual and its dual
 // infeasibility scans 18.7 k). The scans now come out of the dual pass itself
-// (SimplexCore::computeDualCounting): 235.0 k -> 230.9 k. BasisReplay.cpp has the counts of the
+// (SimplexCore::computeDualCounting): 235.0 k -> 230.9 k. writeSample's h − G t(j) runs as one
+// pass over G's stored entries in storage order (a register for one row), not a loop over the
+// states and each column's entries: writeSample 25.5 k -> 22.0 k, 230.9 k -> 227.5 k (the same
+// subtractions in the same order: TestHorizonLpConstraintRows). BasisReplay.cpp has the counts of the
 // factorisations, Simplex.cpp's CoefficientWriter those of the row records and a tried run object.
 // No heap allocation in HorizonLp itself after the first solve (the lists are registered at
 // construction). Not thread-safe.
