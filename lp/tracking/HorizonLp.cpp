@@ -102,6 +102,20 @@ void multiply(const Eigen::SparseMatrix<double>& M, const double* __restrict x, 
   }
 }
 
+// multiply as one pass over M's stored entries, colOf[p] the column of entry p (the same
+// products, skipped for a zero x_k as there, added in the same order).
+void multiplyFlat(const Eigen::SparseMatrix<double>& M, const int* __restrict colOf,
+                  const double* __restrict x, double* __restrict y) {
+  std::fill(y, y + M.rows(), 0.0);
+  const int* __restrict rows = M.innerIndexPtr();
+  const double* __restrict values = M.valuePtr();
+  const int nnz = static_cast<int>(M.nonZeros());
+  for (int p = 0; p < nnz; ++p) {
+    const double xk = x[colOf[p]];
+    if (xk != 0.0) y[rows[p]] += values[p] * xk;
+  }
+}
+
 // *out = K with its rounding-noise entries (|K_lm| <= kInputMapNoise · max|K|, header) as exact
 // zeros; true when *out changed. No allocation when *out already has K's size.
 bool copyInputMap(const Eigen::MatrixXd& K, Eigen::MatrixXd* out) {
@@ -138,6 +152,7 @@ struct HorizonLp::Impl {
   // State (column of G) of each stored entry of G, in storage order (the pattern is fixed at
   // construction): writeSample's h − G t(j) as one pass over the entries.
   std::vector<int> gColOf;
+  std::vector<int> phiColOf;  // the same for Φ (writeSample's products Φ x(k), Φ t(j−1))
   Eigen::MatrixXd targets;           // n × H of the last solve
   Eigen::VectorXd uLast;             // last returned input
   Eigen::VectorXd firstInput;        // r: the LP's u(0) (a(0) with factored inputs)
@@ -547,9 +562,10 @@ void HorizonLp::Impl::writeSample(const HorizonSample& sm) {
     colMark[j] = 1;
   };
   // Dynamics rows (the prediction's right-hand sides), row dyn(j, i) = dyn(j, 0) + i.
-  multiply(spec.phi, x.data(), w);  // Φ x(k)
+  const int* phiCol = phiColOf.data();
+  multiplyFlat(spec.phi, phiCol, x.data(), w);  // Φ x(k)
   for (int j = 0; j < H; ++j) {
-    if (j > 0) multiply(spec.phi, tp + static_cast<std::ptrdiff_t>(j - 1) * n, w);  // Φ t(j−1)
+    if (j > 0) multiplyFlat(spec.phi, phiCol, tp + static_cast<std::ptrdiff_t>(j - 1) * n, w);  // Φ t(j−1)
     const double* __restrict tj = tp + static_cast<std::ptrdiff_t>(j) * n;
     const int row0 = L.dynRow(j, 0);
     for (int i = 0; i < n; ++i) {
@@ -658,6 +674,9 @@ HorizonLp::HorizonLp(const HorizonLpSpec& spec, std::unique_ptr<Solver> solver)
   d.validate(spec);
   d.spec = spec;
   d.spec.phi.makeCompressed();
+  for (int i = 0; i < d.spec.phi.outerSize(); ++i)
+    for (int p = d.spec.phi.outerIndexPtr()[i]; p < d.spec.phi.outerIndexPtr()[i + 1]; ++p)
+      d.phiColOf.push_back(i);
   d.spec.delta.makeCompressed();
   d.spec.inputBasis.makeCompressed();
   d.factored = spec.inputBasis.size() != 0;

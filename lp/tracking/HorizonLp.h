@@ -157,8 +157,10 @@
 // infeasibility scans 18.7 k). The scans now come out of the dual pass itself
 // (SimplexCore::computeDualCounting): 235.0 k -> 230.9 k. writeSample's h − G t(j) runs as one
 // pass over G's stored entries in storage order (a register for one row), not a loop over the
-// states and each column's entries: writeSample 25.5 k -> 22.0 k, 230.9 k -> 227.5 k (the same
-// subtractions in the same order: TestHorizonLpConstraintRows). BasisReplay.cpp has the counts of the
+// states and each column's entries: writeSample 25.5 k -> 22.0 k, 230.9 k -> 227.5 k; Φ x(k) and
+// Φ t(j−1) the same way (multiplyFlat, a zero x_k still skipping its products): 22.0 k -> 20.7 k,
+// 227.5 k -> 226.1 k (the same operations in the same order: TestHorizonLpConstraintRows, which
+// fails for the reverse order). BasisReplay.cpp has the counts of the
 // factorisations, Simplex.cpp's CoefficientWriter those of the row records and a tried run object.
 // No heap allocation in HorizonLp itself after the first solve (the lists are registered at
 // construction). Not thread-safe.

@@ -1,9 +1,11 @@
-// lp::HorizonLp's G rows (issue 20): writeSample forms h − G t(j) as one pass over G's stored
-// entries (one wall row accumulated in a register). Property: after every solve the G rows'
-// upper bounds are, bit for bit, h_g minus each G_gi t_i(j) in G's storage order (column i
-// outer, its entries inner: the loop the pass replaced), for one and for three rows, with stored
-// zeros, −0.0 targets and magnitudes that cancel (1e16 − 1e16: another order of the
-// subtractions gives another result), on random data over many samples.
+// lp::HorizonLp's G and dynamics rows (issue 20): writeSample forms h − G t(j) and Φ x(k),
+// Φ t(j−1) as one pass over the stored entries (one wall row accumulated in a register).
+// Property: after every solve the G rows' upper bounds are, bit for bit, h_g minus each
+// G_gi t_i(j) in G's storage order (column i outer, its entries inner: the loops the passes
+// replaced), and the dynamics rows' right-hand sides (Φ v)_i + c_i − t_i(j) with Φ v summed in
+// storage order from 0.0, a zero v_k skipping its column; for one and for three G rows, with
+// stored zeros, −0.0 targets and states and magnitudes that cancel (1e16 − 1e16: another order
+// of the subtractions gives another result), on random data over many samples.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,6 +26,17 @@ namespace {
 using horizon_test::ArmLike;
 
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// Φ v in storage order, a zero v_k skipping column k (HorizonLp's multiply).
+std::vector<double> product(const Eigen::SparseMatrix<double>& M, const double* v) {
+  std::vector<double> y(static_cast<std::size_t>(M.rows()), 0.0);
+  for (int k = 0; k < M.outerSize(); ++k) {
+    if (v[k] == 0.0) continue;
+    for (int p = M.outerIndexPtr()[k]; p < M.outerIndexPtr()[k + 1]; ++p)
+      y[M.innerIndexPtr()[p]] += M.valuePtr()[p] * v[k];
+  }
+  return y;
+}
 
 // h − G t(j) with the subtractions in G's storage order, per row g.
 std::vector<double> reference(const Eigen::SparseMatrix<double>& G, const Eigen::VectorXd& h,
@@ -52,6 +65,8 @@ void runConstraintRows(int mG, unsigned seed) {
   G.makeCompressed();
   lp::HorizonLpSpec spec;
   spec.horizon = H;
+  phi(0, 1) = 1e-4;  // stored entries in every column: Φ's values below are drawn
+  phi(2, 3) = 1e-4;
   spec.phi = horizon_test::sparse(phi);
   spec.delta = horizon_test::sparse(delta);
   spec.weights = Eigen::Vector4d(10, 10, 1, 1);
@@ -81,6 +96,20 @@ void runConstraintRows(int mG, unsigned seed) {
             values[static_cast<std::size_t>(p)] = seen++ == 0 ? 1e16 : seen == 2 ? 1.0 : -1e16;
     }
     lpH.setConstraintValues(values.data());
+    // Φ: ordinary values, an exact zero, and 1e16 / −1e16 beside 1 in one row.
+    Eigen::SparseMatrix<double> phiNow = lpH.spec().phi;
+    for (int p = 0; p < phiNow.nonZeros(); ++p) phiNow.valuePtr()[p] = unit(rng);
+    if (k % 3 == 2) phiNow.valuePtr()[0] = 0.0;
+    if (cancel) {
+      Eigen::SparseMatrix<double> full = phiNow;
+      full.coeffRef(0, 0) = 1e16;
+      full.coeffRef(0, 1) = 1.0;
+      full.coeffRef(0, 3) = -1e16;
+      if (full.nonZeros() == phiNow.nonZeros()) phiNow = full;  // only on the pattern
+    }
+    lpH.setPhiValues(phiNow.valuePtr());
+    for (int i = 0; i < n; ++i) x[i] = (k + i) % 5 == 0 ? ((k % 2) ? -0.0 : 0.0) : unit(rng);
+    if (cancel) x.setOnes();
     for (int j = 0; j < H; ++j)
       for (int i = 0; i < n; ++i) {
         targets(i, j) = 1e-2 * unit(rng);
@@ -119,11 +148,25 @@ void runConstraintRows(int mG, unsigned seed) {
       }
       for (int g = 0; g < mG; ++g) orderSensitive += !sameBits(reversed[g], want[g]);
     }
+    // The dynamics rows: the equality rows, in the order (j, i).
+    std::vector<int> dynRows;
+    for (int i = 0; i < static_cast<int>(model.rowLower.size()); ++i)
+      if (model.rowLower[i] == model.rowUpper[i]) dynRows.push_back(i);
+    ASSERT_EQ(static_cast<int>(dynRows.size()), H * n);
+    for (int j = 0; j < H; ++j) {
+      const std::vector<double> w = product(phiNow, j == 0 ? x.data() : targets.col(j - 1).data());
+      for (int i = 0; i < n; ++i) {
+        const double want = w[i] + c[i] - targets(i, j);
+        const double got = model.rowUpper[static_cast<std::size_t>(dynRows[j * n + i])];
+        ASSERT_TRUE(sameBits(got, want))
+            << "sample " << k << " step " << j << " state " << i << ": " << got << " vs " << want;
+      }
+    }
   }
   EXPECT_GT(orderSensitive, 0);  // the data can tell the order apart
 }
 
-TEST(HorizonLpConstraintRows, OneRowIsHMinusGtInStorageOrder) { runConstraintRows(1, 21); }
-TEST(HorizonLpConstraintRows, ThreeRowsAreHMinusGtInStorageOrder) { runConstraintRows(3, 22); }
+TEST(HorizonLpConstraintRows, OneGRowAndTheDynamicsRowsAreStorageOrderSums) { runConstraintRows(1, 21); }
+TEST(HorizonLpConstraintRows, ThreeGRowsAndTheDynamicsRowsAreStorageOrderSums) { runConstraintRows(3, 22); }
 
 }  // namespace
