@@ -31,6 +31,12 @@ namespace lp::detail {
 enum class PhaseResult { kOptimal, kInfeasible, kUnbounded, kLostFeasibility, kIterationLimit,
                          kTimeLimit, kInterrupted, kNumericalFailure, kUncertifiedInfeasible };
 
+// Dual infeasible non-basics of the held d: countDualInfeasibilities(false) and (true).
+struct DualInfeasibilities {
+  int all = 0;
+  int unboxed = 0;
+};
+
 struct SimplexCore {
   SolverOptions options;
   ScaledLp lp;
@@ -81,6 +87,15 @@ struct SimplexCore {
   // with the eta file is accurate before an optimum is declared.
   bool primalResidualSmall();
   void computeDual();  // y = B⁻ᵀc_B, d = workCost − [A' −I]ᵀy (0 for basics)
+  // computeDual, counting in the same pass what countDualInfeasibilities(false) and (true) would
+  // return right after it (the same d bits). run() uses it for stale duals (after a
+  // refactorisation) in place of computeDual and the zero-pivot test's and the first round's
+  // scans. Issue 20, arm-wall (callgrind, HorizonController::control, 6,283 samples): 2,113
+  // calls, 3,141 scans of ~12.9 k instructions each gone, the pass 34.4 k -> 37.3 k a call
+  // (with local pointers; 42.0 k without): 1,476.6 M -> 1,450.8 M for the run. Tried and
+  // dropped: the test without dualInfeasibleWith's switch (a status table and two compares,
+  // branch-free): 3 k a call more than the switch, whose branches predict well.
+  DualInfeasibilities computeDualCounting();
 
   // ---- one pivot's linear algebra ----
   // rowEp = ρ_r = B⁻ᵀe_r; returns ‖ρ_r‖², the row's exact DSE weight.
@@ -119,6 +134,12 @@ struct SimplexCore {
   }
   bool dualInfeasible(int j) const { return dualInfeasibleWith(j, basis.d[j]); }
   int countDualInfeasibilities(bool ignoreBoxed) const;
+
+ private:
+  template <bool kCount>
+  void computeDualImpl(DualInfeasibilities* counts);
+
+ public:
   int flipBoxedToDualFeasible();  // returns the flips; x updated, x_B needs recomputing
 
   // ---- costs ----

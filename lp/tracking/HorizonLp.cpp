@@ -102,6 +102,20 @@ void multiply(const Eigen::SparseMatrix<double>& M, const double* __restrict x, 
   }
 }
 
+// multiply as one pass over M's stored entries, colOf[p] the column of entry p (the same
+// products, skipped for a zero x_k as there, added in the same order).
+void multiplyFlat(const Eigen::SparseMatrix<double>& M, const int* __restrict colOf,
+                  const double* __restrict x, double* __restrict y) {
+  std::fill(y, y + M.rows(), 0.0);
+  const int* __restrict rows = M.innerIndexPtr();
+  const double* __restrict values = M.valuePtr();
+  const int nnz = static_cast<int>(M.nonZeros());
+  for (int p = 0; p < nnz; ++p) {
+    const double xk = x[colOf[p]];
+    if (xk != 0.0) y[rows[p]] += values[p] * xk;
+  }
+}
+
 // *out = K with its rounding-noise entries (|K_lm| <= kInputMapNoise · max|K|, header) as exact
 // zeros; true when *out changed. No allocation when *out already has K's size.
 bool copyInputMap(const Eigen::MatrixXd& K, Eigen::MatrixXd* out) {
@@ -135,6 +149,10 @@ struct HorizonLp::Impl {
   bool resendAll = false;  // a solver setter threw: send every value at the next update
   std::vector<char> rowDirty, colDirty;
   Eigen::VectorXd work, gWork;       // n, m_G
+  // State (column of G) of each stored entry of G, in storage order (the pattern is fixed at
+  // construction): writeSample's h − G t(j) as one pass over the entries.
+  std::vector<int> gColOf;
+  std::vector<int> phiColOf;  // the same for Φ (writeSample's products Φ x(k), Φ t(j−1))
   Eigen::MatrixXd targets;           // n × H of the last solve
   Eigen::VectorXd uLast;             // last returned input
   Eigen::VectorXd firstInput;        // r: the LP's u(0) (a(0) with factored inputs)
@@ -544,9 +562,10 @@ void HorizonLp::Impl::writeSample(const HorizonSample& sm) {
     colMark[j] = 1;
   };
   // Dynamics rows (the prediction's right-hand sides), row dyn(j, i) = dyn(j, 0) + i.
-  multiply(spec.phi, x.data(), w);  // Φ x(k)
+  const int* phiCol = phiColOf.data();
+  multiplyFlat(spec.phi, phiCol, x.data(), w);  // Φ x(k)
   for (int j = 0; j < H; ++j) {
-    if (j > 0) multiply(spec.phi, tp + static_cast<std::ptrdiff_t>(j - 1) * n, w);  // Φ t(j−1)
+    if (j > 0) multiplyFlat(spec.phi, phiCol, tp + static_cast<std::ptrdiff_t>(j - 1) * n, w);  // Φ t(j−1)
     const double* __restrict tj = tp + static_cast<std::ptrdiff_t>(j) * n;
     const int row0 = L.dynRow(j, 0);
     for (int i = 0; i < n; ++i) {
@@ -580,17 +599,26 @@ void HorizonLp::Impl::writeSample(const HorizonSample& sm) {
     }
   }
   // G x̂ ≤ h: G e(j) ≤ h − G t(j).
+  // The entries in storage order (state i = gColOf[p], i.e. the loop over i and G's column i),
+  // so each h_g receives the same subtractions in the same order; one wall row (arm-wall) is
+  // accumulated in a register (gw[0] then holds the same value at every step).
   if (mG > 0) {
-    const int* __restrict gOuter = spec.constraints.outerIndexPtr();
     const int* __restrict gRows = spec.constraints.innerIndexPtr();
     const double* __restrict gValues = spec.constraints.valuePtr();
+    const int* __restrict gCol = gColOf.data();
+    const int nnzG = static_cast<int>(gColOf.size());
     const double* __restrict hp = sm.h->data();
     double* __restrict gw = gWork.data();
     for (int j = 0; j < H; ++j) {
-      std::copy(hp, hp + mG, gw);
       const double* __restrict tj = tp + static_cast<std::ptrdiff_t>(j) * n;
-      for (int i = 0; i < n; ++i)
-        for (int p = gOuter[i]; p < gOuter[i + 1]; ++p) gw[gRows[p]] -= gValues[p] * tj[i];
+      if (mG == 1) {
+        double g0 = hp[0];
+        for (int p = 0; p < nnzG; ++p) g0 -= gValues[p] * tj[gCol[p]];
+        markRow(L.gRowOf(j, 0), -kInf, g0);
+        continue;
+      }
+      std::copy(hp, hp + mG, gw);
+      for (int p = 0; p < nnzG; ++p) gw[gRows[p]] -= gValues[p] * tj[gCol[p]];
       for (int g = 0; g < mG; ++g) markRow(L.gRowOf(j, g), -kInf, gw[g]);
     }
   }
@@ -646,6 +674,9 @@ HorizonLp::HorizonLp(const HorizonLpSpec& spec, std::unique_ptr<Solver> solver)
   d.validate(spec);
   d.spec = spec;
   d.spec.phi.makeCompressed();
+  for (int i = 0; i < d.spec.phi.outerSize(); ++i)
+    for (int p = d.spec.phi.outerIndexPtr()[i]; p < d.spec.phi.outerIndexPtr()[i + 1]; ++p)
+      d.phiColOf.push_back(i);
   d.spec.delta.makeCompressed();
   d.spec.inputBasis.makeCompressed();
   d.factored = spec.inputBasis.size() != 0;
@@ -654,6 +685,9 @@ HorizonLp::HorizonLp(const HorizonLpSpec& spec, std::unique_ptr<Solver> solver)
   d.r = static_cast<int>(d.inputMatrix().cols());
   if (d.spec.constraints.rows() == 0) d.spec.constraints.resize(0, d.n);
   d.spec.constraints.makeCompressed();
+  for (int i = 0; i < d.spec.constraints.outerSize(); ++i)
+    for (int p = d.spec.constraints.outerIndexPtr()[i]; p < d.spec.constraints.outerIndexPtr()[i + 1]; ++p)
+      d.gColOf.push_back(i);
   d.H = spec.horizon;
   d.mG = static_cast<int>(d.spec.constraints.rows());
   d.wTerminal = spec.terminalWeights.size() ? spec.terminalWeights : Eigen::VectorXd::Zero(d.n);
