@@ -77,15 +77,15 @@ void BasisFactor::ftran(double* v) {
     const int* ucRow = ucRow_.data();
     const double* ucVal = ucVal_.data();
     if (ucRow_.empty() && signFolded_) {
-      // The one record is the sign batch, folded into signedInvDiag_ (header): it is not
+      // The one record is the sign batch, folded into posScale_ (header): it is not
       // applied after the sweep.
-      const double* signedInv = signedInvDiag_.data();
-      const int* slot = signSlot_.data();
+      const double* signedInv = posScale_.data();
+      const char* negated = posNegated_.data();
       for (int k = 0; k < rank_; ++k) {
         double x = v[pivRow[k]];
         const int pos = pivPos[k];
-        if (x != 0.0) x *= signedInv[k];
-        else if (slot[pos] >= 0) x = -x;
+        if (x != 0.0) x *= signedInv[pos];
+        else if (negated[pos]) x = -x;
         w[pos] = x;
       }
       std::copy(w, w + m_, v);
@@ -168,6 +168,7 @@ int BasisFactor::reach(const int* starts, int numStarts, const int* startStep, b
 }
 
 int BasisFactor::ftranSparse(double* v, int* index, int inCount) {
+  if (signStale_) materializeSignRecord();
   const bool hyper = inCount >= 0 && inCount < kHyperDensity * m_;
   char* mark = mark_.data();
   int patternCount = 0;
@@ -271,6 +272,7 @@ int BasisFactor::ftranSparse(double* v, int* index, int inCount) {
 }
 
 int BasisFactor::btranSparse(double* v, int* index, int inCount) {
+  if (signStale_) materializeSignRecord();
   const bool hyper = inCount >= 0 && inCount < kHyperDensity * m_;
   char* mark = mark_.data();
   int patternCount = inCount;
@@ -371,14 +373,15 @@ int BasisFactor::btranSignedPermutation(const int* positions, const double* g, i
   const int* posStep = posStep_.data();
   const int* pivRow = pivotRow_.data();
   int listed = 0;
-  if (signFolded_) {  // σ/δ held per step: (σ g)(1/δ) = g (σ/δ) exactly
-    const double* signedInv = signedInvDiag_.data();
+  if (signFolded_) {  // σ/δ held per position: (σ g)(1/δ) = g (σ/δ) exactly
+    const double* signedInv = posScale_.data();
+    const int* posRow = posRow_.data();
     for (int t = 0; t < count; ++t) {
       const double x = g[t];
       if (x == 0.0) continue;
-      const int k = posStep[positions[t]];
-      const int row = pivRow[k];
-      y[row] = x * signedInv[k];
+      const int pos = positions[t];
+      const int row = posRow[pos];
+      y[row] = x * signedInv[pos];
       index[listed++] = row;
     }
     return listed;
@@ -402,6 +405,7 @@ int BasisFactor::btranSignedPermutation(const int* positions, const double* g, i
 void BasisFactor::update(const double* alpha, int pivotPos) { update(alpha, nullptr, m_, pivotPos); }
 
 void BasisFactor::update(const double* alpha, const int* index, int count, int pivotPos) {
+  if (signStale_) materializeSignRecord();  // before the eta's entries follow the record's
   // index == nullptr: the dense form, positions 0..m−1 in order.
   for (int t = 0; t < count; ++t) {
     const int i = index ? index[t] : t;
@@ -450,6 +454,7 @@ void BasisFactor::closeRowBatch() {
 // inline check.
 void BasisFactor::addLogicalRowChangeLookup(int pos, int logicalPos, double delta) {
   if (delta == 0.0) return;
+  if (signStale_) materializeSignRecord();  // before a row batch's entries follow the record's
   if (openRowBatch_ >= 0) {  // merge into the open batch: (pos, logicalPos) looked up by hash
     const bool indexed = 2 * rowBatchUsed_.size() < rowBatchTable_.size();
     int* slot = indexed ? rowBatchSlotOf(pos, logicalPos) : nullptr;
@@ -546,16 +551,31 @@ void BasisFactor::negateColumns(const int* positions, int count) {
     // so this does not allocate). A sign record's values are all −1 (never read, kept aligned
     // with etaIndex_), so etaValue_ only follows the size.
     ++mergedSignBatches_;
+    if (signFolded_) {
+      // Folded: σ lives in posScale_ and posNegated_, and the record's entries are rebuilt from
+      // posNegated_ only when something reads them (materializeSignRecord): per position one
+      // negation and one toggle instead of the slot bookkeeping (issue 20, fourth round:
+      // SplitTwins.h). The same counts as the merge below.
+      double* signedInv = posScale_.data();
+      char* negated = posNegated_.data();
+      int held = signHeld_;
+      for (int t = 0; t < count; ++t) {
+        const int pos = positions[t];
+        signedInv[pos] = -signedInv[pos];
+        held += negated[pos] ? -1 : 1;
+        negated[pos] ^= 1;
+      }
+      signEntryOffset_ += count - static_cast<long long>(held - signHeld_);
+      signHeld_ = held;
+      signStale_ = true;
+      return;
+    }
     const int before = static_cast<int>(etaIndex_.size());
     etaIndex_.resize(before + count);
     int* idx = etaIndex_.data();
     int size = before;
-    double* signedInv = signedInvDiag_.data();
-    const int* posStep = posStep_.data();
-    const bool folded = signFolded_;
     for (int t = 0; t < count; ++t) {
       const int pos = positions[t];
-      if (folded) signedInv[posStep[pos]] = -signedInv[posStep[pos]];
       const int slot = slotOf[pos];
       if (slot >= 0) {
         const int moved = idx[size - 1];
@@ -592,13 +612,55 @@ void BasisFactor::negateColumns(const int* positions, int count) {
   signFolded_ =
       foldSignRecords_ && openSignBatch_ == 0 && ucRow_.empty() && !ft_.active && rank_ == m_;
   if (signFolded_) {
-    signedInvDiag_.assign(invDiag_.begin(), invDiag_.end());
-    double* signedInv = signedInvDiag_.data();
-    for (int t = 0; t < count; ++t) signedInv[posStep_[positions[t]]] = -signedInv[posStep_[positions[t]]];
+    if (!positionArrays_) buildPositionArrays();  // σ = +1 so far: this is the first record
+    double* signedInv = posScale_.data();
+    std::fill(posNegated_.begin(), posNegated_.end(), 0);
+    char* negated = posNegated_.data();
+    for (int t = 0; t < count; ++t) {
+      signedInv[positions[t]] = -signedInv[positions[t]];
+      negated[positions[t]] = 1;
+    }
+    signHeld_ = count;
+    signStale_ = false;
   }
 }
 
+void BasisFactor::materializeSignRecord() {
+  // The folded record is the only one (record 0, entries [0, etaStart_[1]) as last listed, with
+  // their slots): relisted from posNegated_ in position order. The order of a record's entries
+  // does not matter (each negates its own position exactly).
+  int* slotOf = signSlot_.data();
+  for (int t = etaStart_[0]; t < etaStart_[1]; ++t) slotOf[etaIndex_[t]] = -1;
+  etaIndex_.resize(signHeld_);
+  etaValue_.resize(signHeld_, -1.0);
+  int* idx = etaIndex_.data();
+  const char* negated = posNegated_.data();
+  int size = 0;
+  for (int pos = 0; pos < m_; ++pos)
+    if (negated[pos]) {
+      slotOf[pos] = size;
+      idx[size++] = pos;
+    }
+  etaStart_[1] = size;
+  signStale_ = false;
+}
+
+void BasisFactor::buildPositionArrays() {
+  const int* posStep = posStep_.data();
+  const int* pivRow = pivotRow_.data();
+  const double* inv = invDiag_.data();
+  int* posRow = posRow_.data();
+  double* posScale = posScale_.data();
+  for (int pos = 0; pos < m_; ++pos) {
+    const int k = posStep[pos];
+    posRow[pos] = pivRow[k];
+    posScale[pos] = inv[k];
+  }
+  positionArrays_ = true;
+}
+
 void BasisFactor::closeSignBatch() {
+  if (signStale_) materializeSignRecord();
   signFolded_ = false;
   if (openSignBatch_ < 0) return;
   int* slotOf = signSlot_.data();
@@ -610,7 +672,8 @@ void BasisFactor::closeSignBatch() {
 bool BasisFactor::needsRefactor() const {
   return numUpdates() - signBatches_ - rowBatches_ >= kMaxUpdates ||
          signBatches_ + rowBatches_ >= kMaxUpdates ||
-         static_cast<long long>(etaIndex_.size() + ft_.entries()) + signEntryOffset_ >
+         static_cast<long long>((signStale_ ? signHeld_ : etaIndex_.size()) + ft_.entries()) +
+                 signEntryOffset_ >
              3LL * (luNonzeros_ + m_) ||
          ft_.unstable;
 }

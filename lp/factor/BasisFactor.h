@@ -90,7 +90,7 @@
 // Signed-permutation factors (issue 20, third round; lp/simplex/SplitTwins.h has the numbers):
 // the chain's compact bases factor with no off-diagonal entry in L or U, and its exchanges add
 // only sign records. For those, the dense ftran skips U's empty column loops and, while the one
-// record is the open sign batch, multiplies by signed reciprocals (signedInvDiag_) instead of
+// record is the open sign batch, multiplies by signed reciprocals (posScale_) instead of
 // applying the record after the sweep; btranSignedPermutation solves entry by entry. The same
 // bits (TestSplitTwins: FoldedSignRecordsSolveLikeTheRecord against setFoldSignRecords(false)).
 #pragma once
@@ -334,14 +334,31 @@ class BasisFactor {
   // counts every record and every negated position as before (mergedSignBatches_ in
   // numUpdates(), signEntryOffset_ in needsRefactor()), so it refactorises at the same solves.
   // While the factor's U is diagonal (no FT update) and its one record is the open sign batch
-  // (signFolded_): signedInvDiag_[k] = σ_pos/δ_k for the position pos of step k, σ = −1 where
-  // the record holds pos, kept in step with the record by negateColumns (O(count)). The dense
+  // (signFolded_): posScale_[pos] = σ_pos/δ_k for the step k pivoted at pos, σ = −1 where the
+  // record holds pos, kept in step with the record by negateColumns (O(count)). The dense
   // ftran and btranSignedPermutation multiply by it instead of applying the record afterwards
   // (x·(−1/δ) = −(x·1/δ) exactly; a zero x is negated from the record's slots as the record
   // would negate it), so the same bits without a sweep of up to m record entries per solve.
-  // Built in O(m) when such a factor gets its first sign record; off when the batch closes.
-  std::vector<double> signedInvDiag_;
+  // Off when the batch closes.
   bool signFolded_ = false;
+  // By basis position, for a factor with L and U diagonal (positionArrays_, built in O(m) by
+  // buildPositionArrays at the first signed-permutation use after a factorisation, dropped by
+  // resetUpdates): posRow_[pos] = pivotRow_[posStep_[pos]], posScale_[pos] = σ_pos/δ (1/δ
+  // without a record). By position so that a pass over the positions and negateColumns need no
+  // posStep_ look-up.
+  std::vector<int> posRow_;
+  std::vector<double> posScale_;
+  bool positionArrays_ = false;
+  void buildPositionArrays();  // from posStep_, pivotRow_, invDiag_ (σ = +1: no record yet)
+  // While folded, σ_pos = −1 is posNegated_[pos] (signHeld_ of them), and merges update only it
+  // and posScale_ (O(count), no slot bookkeeping): the record's entries and slots are stale
+  // (signStale_) until materializeSignRecord relists them (O(m)) for a reader of the eta file
+  // (the sparse solves, an update, a row change, FT's start, the batch's close). needsRefactor
+  // counts signHeld_ for the stale entries, so the schedule is unchanged.
+  std::vector<char> posNegated_;
+  int signHeld_ = 0;
+  bool signStale_ = false;
+  void materializeSignRecord();
   bool foldSignRecords_ = true;
   int mergedSignBatches_ = 0;
   long long signEntryOffset_ = 0;  // negated positions counted minus entries held

@@ -67,7 +67,11 @@ void BasisFactor::setup(int numRows, int maxColumnLength, int maxRowLength) {
   reserveTouched(pivotPos_, m_);
   reserveTouched(diag_, m_);
   reserveTouched(invDiag_, m_);
-  reserveTouched(signedInvDiag_, m_);
+  posNegated_.assign(m_, 0);
+  signStale_ = false;
+  posRow_.assign(m_, 0);
+  posScale_.assign(m_, 0.0);
+  positionArrays_ = false;
   reserveTouched(singularPos_, m_);
   reserveTouched(unpivotedRows_, m_);
   reserveTouched(lStart_, m_ + 1);
@@ -194,7 +198,9 @@ void BasisFactor::eliminate(int p, int q, int step) {
 }
 
 void BasisFactor::resetUpdates() {
+  signStale_ = false;  // the record is dropped, not relisted (its slots are those last listed)
   closeSignBatch();
+  positionArrays_ = false;  // a new factor (its steps and pivots)
   etaStart_.assign(1, 0);
   etaIndex_.clear();
   etaValue_.clear();

@@ -61,6 +61,7 @@ bool BasisFactor::forrestTomlinPossible() const {
 }
 
 void BasisFactor::forrestTomlinStart() {
+  if (signStale_) materializeSignRecord();  // the sign records are read below
   ForrestTomlinUpdates& f = ft_;
   f.numSlots = rank_;
   for (int k = 0; k < rank_; ++k) {

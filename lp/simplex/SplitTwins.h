@@ -77,6 +77,26 @@
 // by an order-preserving O(m) pass of its own, and the O(m) candidate scan (computePrimal
 // knows the infeasible positions, but listing them costs every sample).
 //
+// Fourth round (issue 20, 2026-12-24; same measure, same bits):
+// - Kept (BasisFactor.h): the folded record's signed reciprocals and the pivot rows by basis
+//   position (posScale_, posRow_, built once per factorisation), so negateColumns and
+//   btranSignedPermutation index them without posStep_: 4713 134.8k → 133.8k, 1571 135.5k →
+//   134.5k (negateColumns 11.1k → 10.6k, the btran 7.4k → 6.9k), no exchange 39.3k unchanged.
+// - Kept (BasisFactor.h): while folded, a merge negates posScale_ and toggles posNegated_ only;
+//   the record's entries and slots are relisted from posNegated_ (O(m)) when a sparse solve, an
+//   update, a row change or FT reads them. negateColumns 10.6k → 7.4k at 4713 (7.0k at 1571):
+//   4713 → 130.7k, 1571 → 130.7k.
+// - Tried and removed: computePrimal fused, for a signed-permutation factor, with the candidate
+//   scan and objectiveValue's sum (one pass over the positions: rhs_r(pos)·σ/δ, the scatter,
+//   computePrimal's test and two sums, the candidate test, and from the first candidate on the
+//   one-sum objective as after the exchange, which then skipped objectiveValue's loop; the same
+//   bits, hash unchanged). Best of four variants: 4713 134.8k → 128.7k, but a sample without
+//   exchange 39.3k → 41.3k. The fused pass costs ~41 instructions a position where
+//   computePrimal's three loops cost 38 (rhs 4.8, ftran 11.8, scatter 21.5: each tight and
+//   vectorisable), and a candidate listed inside it 62 (register spills; 71 out of line) against
+//   the scan's ~25. So fusing the O(m) loops does not save instructions here; the worst sample
+//   needs fewer operations per exchanged row, not fewer loops.
+//
 // Owns the twin pairs (found at load, dropped for good when setCoefficient breaks a negation)
 // and the exchange's work arrays; works on the shared SimplexCore. Not part of the public API.
 #pragma once

@@ -476,6 +476,16 @@ TEST(SplitTwins, FoldedSignRecordsSolveLikeTheRecord) {
     folded.ftran(a.data());
     record.ftran(b.data());
     ASSERT_TRUE(sameBits(a, b)) << "ftran, call " << call;
+    if (call % 5 == 4) {  // the sparse solves read the record: the folded factor relists it
+      std::vector<int> pa(m), pb(m);
+      a = v, b = v;
+      ASSERT_EQ(folded.ftranSparse(a.data(), pa.data()), record.ftranSparse(b.data(), pb.data()));
+      ASSERT_TRUE(sameBits(a, b)) << "ftranSparse, call " << call;
+      a = v, b = v;
+      folded.btran(a.data());
+      record.btran(b.data());
+      ASSERT_TRUE(sameBits(a, b)) << "btran, call " << call;
+    }
     if (!folded.isSignedPermutation()) continue;
     ++signedPermutationCalls;
     // g at random positions (some exactly 0): the entry-by-entry btran of both factors against
@@ -509,6 +519,70 @@ TEST(SplitTwins, FoldedSignRecordsSolveLikeTheRecord) {
     }
   }
   EXPECT_GE(signedPermutationCalls, 50);
+}
+
+// The folded record's per-position arrays (BasisFactor: posRow_, posScale_, built at the first
+// fold after a factorisation) must follow every refactorisation: bases that permute the same
+// single-entry columns differently, refactorised in turn (the same basis again takes the
+// numeric replay), each followed by overlapping negations; the dense ftran and
+// btranSignedPermutation of the folded factor against the unfolded record, bit for bit. Fails
+// if a refactorisation kept the arrays of the factor before it.
+TEST(SplitTwins, FoldedPositionArraysFollowEachRefactorisation) {
+  std::mt19937 gen(4713);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int m = 40, columns = 2 * m;
+  std::vector<int> start{0}, index;
+  std::vector<double> value;
+  for (int j = 0; j < columns; ++j) {  // columns j and j + m share row j % m, different values
+    index.push_back(j % m);
+    value.push_back((j % 3 == 0 ? -1.0 : 1.0) * (1.0 + 0.5 * u(gen)));
+    start.push_back(static_cast<int>(index.size()));
+  }
+  lp::detail::ColumnView view{m, columns, start.data(), index.data(), value.data()};
+  lp::detail::BasisFactor folded, record;
+  record.setFoldSignRecords(false);
+  folded.setup(m, 1, 1);
+  record.setup(m, 1, 1);
+  std::bernoulli_distribution pick(0.4), second(0.5);
+  std::vector<int> basic(m);
+  for (int round = 0; round < 12; ++round) {
+    if (round % 3 != 2) {  // a new basis (every third round the same one again: a replay)
+      std::vector<int> rows(m);
+      for (int i = 0; i < m; ++i) rows[i] = i;
+      std::shuffle(rows.begin(), rows.end(), gen);
+      for (int k = 0; k < m; ++k) basic[k] = rows[k] + (second(gen) ? m : 0);
+    }
+    ASSERT_EQ(folded.factorize(view, basic.data()), m);
+    ASSERT_EQ(record.factorize(view, basic.data()), m);
+    for (int call = 0; call < 4; ++call) {
+      std::vector<int> positions;
+      for (int k = 0; k < m; ++k)
+        if (pick(gen)) positions.push_back(k);
+      folded.negateColumns(positions.data(), static_cast<int>(positions.size()));
+      record.negateColumns(positions.data(), static_cast<int>(positions.size()));
+      ASSERT_TRUE(folded.isSignedPermutation());
+      std::vector<double> v(m);
+      for (double& x : v) x = u(gen);
+      std::vector<double> a = v, b = v;
+      folded.ftran(a.data());
+      record.ftran(b.data());
+      ASSERT_TRUE(sameBits(a, b)) << "ftran, round " << round << ", call " << call;
+      std::vector<double> g(positions.size());
+      for (double& x : g) x = u(gen);
+      std::vector<double> ya(m, 0.0), yb(m, 0.0);
+      std::vector<int> ra(m), rb(m);
+      const int count = static_cast<int>(positions.size());
+      const int la = folded.btranSignedPermutation(positions.data(), g.data(), count, ya.data(),
+                                                   ra.data());
+      const int lb = record.btranSignedPermutation(positions.data(), g.data(), count, yb.data(),
+                                                   rb.data());
+      ASSERT_EQ(la, lb);
+      ra.resize(la);
+      rb.resize(lb);
+      ASSERT_EQ(ra, rb) << "btran rows, round " << round << ", call " << call;
+      ASSERT_TRUE(sameBits(ya, yb)) << "btran, round " << round << ", call " << call;
+    }
+  }
 }
 
 }  // namespace
