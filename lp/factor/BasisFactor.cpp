@@ -79,11 +79,13 @@ void BasisFactor::ftran(double* v) {
     if (ucRow_.empty() && signFolded_) {
       // The one record is the sign batch, folded into posScale_ (header): it is not
       // applied after the sweep.
+      // By position (rank_ = m_): one gather, v[posRow_[pos]], where the step order read v,
+      // wrote w and read the scale through pivot maps; each entry's operations are the same.
       const double* signedInv = posScale_.data();
       const char* negated = posNegated_.data();
-      for (int k = 0; k < rank_; ++k) {
-        double x = v[pivRow[k]];
-        const int pos = pivPos[k];
+      const int* posRow = posRow_.data();
+      for (int pos = 0; pos < m_; ++pos) {
+        double x = v[posRow[pos]];
         if (x != 0.0) x *= signedInv[pos];
         else if (negated[pos]) x = -x;
         w[pos] = x;

@@ -86,6 +86,11 @@
 //   the record's entries and slots are relisted from posNegated_ (O(m)) when a sparse solve, an
 //   update, a row change or FT reads them. negateColumns 10.6k → 7.4k at 4713 (7.0k at 1571):
 //   4713 → 130.7k, 1571 → 130.7k.
+// - Kept (BasisFactor.cpp): the folded dense ftran by position (v[posRow_[pos]] · posScale_[pos]
+//   into w[pos]): one gather where the step order went through pivotRow_ and pivotPos_ and, by
+//   position, read the scale through pivotPos_ (which had made the median 3 % slower on the
+//   clock at equal instructions). ftran 11.8k → 10.8k: 4713 → 129.7k, no exchange 39.3k →
+//   38.3k.
 // - Tried and removed: computePrimal fused, for a signed-permutation factor, with the candidate
 //   scan and objectiveValue's sum (one pass over the positions: rhs_r(pos)·σ/δ, the scatter,
 //   computePrimal's test and two sums, the candidate test, and from the first candidate on the
