@@ -180,13 +180,15 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
     }
   };
   if (exchangedRowsOnly) {
+    // Row i is pivoted at an exchanged position, on its v: the logical of row i, whose column
+    // −e_i could only pivot on row i, is non-basic (no logicalPos test).
     const int* const* rowBegin = rowOtherBegin_.data();
     const int* const* rowEnd = rowOtherEnd_.data();
     for (int t = 0; t < rowCount; ++t) {
       const int i = rows[t];
       const double ri = rho[i];
       gatherRow(rowBegin[i], rowEnd[i]);
-      if (ri != 0.0 && logicalPos[i] < 0) test(n + i, d[n + i] - -ri);
+      if (ri != 0.0) test(n + i, d[n + i] - -ri);
     }
   } else {
     for (int t = 0; t < rowCount; ++t) {

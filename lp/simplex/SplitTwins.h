@@ -91,6 +91,9 @@
 //   position, read the scale through pivotPos_ (which had made the median 3 % slower on the
 //   clock at equal instructions). ftran 11.8k → 10.8k: 4713 → 129.7k, no exchange 39.3k →
 //   38.3k.
+// - Kept: the column-wise test of a signed-permutation Δy skips the row logical's basis test
+//   (row i is pivoted on the exchanged v, so its logical is non-basic): 15.8k → 13.8k, 4713 →
+//   127.7k.
 // - Tried and removed: computePrimal fused, for a signed-permutation factor, with the candidate
 //   scan and objectiveValue's sum (one pass over the positions: rhs_r(pos)·σ/δ, the scatter,
 //   computePrimal's test and two sums, the candidate test, and from the first candidate on the
