@@ -9,6 +9,10 @@
 #include <cmath>
 #include <type_traits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace lp::detail {
 
 // The solves read the factor through local raw pointers: the pattern marks are chars, and a
@@ -18,6 +22,7 @@ namespace lp::detail {
 
 void BasisFactor::applyEtasDense(double* v) {
   const int numEta = static_cast<int>(etaPivotPos_.size());
+  if (rowBlocks_ && rowBatches_ > 0 && !rowBlocksCurrent()) updateRowBlocks();
   const int* etaPos = etaPivotPos_.data();
   const int* etaStart = etaStart_.data();
   const int* etaIdx = etaIndex_.data();
@@ -27,6 +32,7 @@ void BasisFactor::applyEtasDense(double* v) {
     const int r = etaPos[e];
     if (r < 0) {
       if (r == kSignBatch) applySignRecord(e, v);
+      else if (rowBlocks_) applyRowBatchDense(e, v);
       else applyRowBatchFtran(e, v, nullptr, nullptr);
       continue;
     }
@@ -503,6 +509,111 @@ void BasisFactor::applyRowBatchFtran(int e, double* v, int* index, int* count) {
       index[(*count)++] = q;
     }
     v[q] += etaValue_[t] * x;
+  }
+}
+
+bool BasisFactor::rowBlocksCurrent() const {
+  const int numEta = static_cast<int>(etaPivotPos_.size());
+  if (blocksBuiltRecords_ == numEta) return true;
+  // Only the last record can still grow, and only while it is the open row batch.
+  return blocksBuiltRecords_ == numEta - 1 && openRowBatch_ == numEta - 1 &&
+         blocksBuiltEnd_ == etaStart_[numEta];
+}
+
+void BasisFactor::clearRowBlocks() { blocksBuiltRecords_ = blocksBuiltEnd_ = 0; }
+
+void BasisFactor::updateRowBlocks() {
+  const int numEta = static_cast<int>(etaPivotPos_.size());
+  if (blocksBuiltRecords_ > numEta) clearRowBlocks();  // cannot happen (every reset clears); be safe
+  if (rowBlockLen_.size() < etaIndex_.size()) rowBlockLen_.resize(etaIndex_.size());
+  if (static_cast<int>(rowBatchBlocks_.size()) < numEta) rowBatchBlocks_.resize(numEta);
+  const int* q = etaIndex_.data();
+  const int* posOf = rowBatchPos_.data();
+  int* len = rowBlockLen_.data();
+  for (int e = blocksBuiltRecords_; e < numEta; ++e) {
+    if (etaPivotPos_[e] != kRowBatch) continue;
+    // The whole batch, backwards: entry t continues entry t + 1's block when t + 1 has its pos
+    // and the next logical position (O(1) an entry; a batch is rebuilt only when it grew).
+    const int first = etaStart_[e], last = etaStart_[e + 1];
+    const int aux = static_cast<int>(etaPivotValue_[e]) - first;  // pos of t: posOf[aux + t]
+    // A prefix of kRowBlockProbe entries decides first: short blocks there (arm-wall's batches
+    // open with the wall rows' single entries) take the entry loop without building the rest
+    // (the build cost ~15 instructions an entry, on ~1/3 of arm-wall's zero-pivot samples). Which
+    // loop runs does not change a bit of the result, only its cost.
+    const int probeEnd = std::min(last, first + kRowBlockProbe);
+    int probeBlocks = 0;
+    for (int t = first; t < probeEnd; ++t)
+      probeBlocks += t == first || !(posOf[aux + t] == posOf[aux + t - 1] && q[t] == q[t - 1] + 1);
+    if (kMinRowBlockLength * probeBlocks > probeEnd - first) {
+      rowBatchBlocks_[e] = last - first;  // as if every entry were a block of its own
+      continue;
+    }
+    int blocks = 0;
+    for (int t = last - 1; t >= first; --t) {
+      const bool continues =
+          t + 1 < last && posOf[aux + t + 1] == posOf[aux + t] && q[t + 1] == q[t] + 1;
+      len[t] = continues ? len[t + 1] + 1 : 1;
+      blocks += !continues;
+    }
+    rowBatchBlocks_[e] = blocks;
+  }
+  const bool lastOpen = numEta > 0 && openRowBatch_ == numEta - 1;
+  blocksBuiltRecords_ = lastOpen ? numEta - 1 : numEta;
+  blocksBuiltEnd_ = lastOpen ? etaStart_[numEta] : 0;
+}
+
+void BasisFactor::applyRowBatchDense(int e, double* v) const {
+  const int first = etaStart_[e], last = etaStart_[e + 1];
+  if (last - first < kMinRowBlockLength * rowBatchBlocks_[e]) {
+    // Short blocks (arm-wall's wall rows): entry by entry, as applyRowBatchFtran, on local
+    // pointers.
+    const int aux = static_cast<int>(etaPivotValue_[e]) - first;
+    const int* posOf = rowBatchPos_.data();
+    const int* q = etaIndex_.data();
+    const double* d = etaValue_.data();
+    // Two entries a round: both x are read first (no pos of a batch is a logicalPos, so no
+    // update of the batch changes them); the updates stay in entry order.
+    int t = first;
+    for (; t + 2 <= last; t += 2) {
+      const double x0 = v[posOf[aux + t]], x1 = v[posOf[aux + t + 1]];
+      if (x0 != 0.0) v[q[t]] += d[t] * x0;
+      if (x1 != 0.0) v[q[t + 1]] += d[t + 1] * x1;
+    }
+    if (t < last) {
+      const double x = v[posOf[aux + t]];
+      if (x != 0.0) v[q[t]] += d[t] * x;
+    }
+    return;
+  }
+  applyRowBatchBlocks(e, v);
+}
+
+void BasisFactor::applyRowBatchBlocks(int e, double* v) const {
+  const int first = etaStart_[e], last = etaStart_[e + 1];
+  const int aux = static_cast<int>(etaPivotValue_[e]) - first;
+  const int* posOf = rowBatchPos_.data();
+  const int* q = etaIndex_.data();
+  const double* d = etaValue_.data();
+  const int* len = rowBlockLen_.data();
+  int t = first;
+  while (t < last) {
+    const int end = t + len[t];
+    const double x = v[posOf[aux + t]];
+    if (x != 0.0) {
+      // Within a block the rows q[t] + k are distinct (a batch holds each (pos, logicalPos)
+      // once) and none is a pos of the batch, so loading them all first is the same arithmetic.
+      double* vq = v + q[t];  // vq[k] = v[q[t + k]]
+      const double* dt = d + t;
+      const int count = end - t;
+      int k = 0;
+#if defined(__SSE2__)
+      const __m128d x2 = _mm_set1_pd(x);
+      for (; k + 2 <= count; k += 2)
+        _mm_storeu_pd(vq + k, _mm_add_pd(_mm_loadu_pd(vq + k), _mm_mul_pd(_mm_loadu_pd(dt + k), x2)));
+#endif
+      for (; k < count; ++k) vq[k] += dt[k] * x;
+    }
+    t = end;
   }
 }
 

@@ -93,6 +93,23 @@
 // record is the open sign batch, multiplies by signed reciprocals (signedInvDiag_) instead of
 // applying the record after the sweep; btranSignedPermutation solves entry by entry. The same
 // bits (TestSplitTwins: FoldedSignRecordsSolveLikeTheRecord against setFoldSignRecords(false)).
+//
+// Row batches in the dense ftran (issue 20, the horizon LP's zero-pivot sample; callgrind of
+// bench/profile_horizon, class "zero", per sample): the row batches were 30 % of arm-wall's
+// 34.3 k instructions (~1,060 entries a sample in ~4 batches, 15 instructions an entry, x never
+// zero) and 54 % of ur5-circle's 31.7 k (~1,140 entries in ~3.4 batches). ur5's batches are
+// blocks (one basic u column against the six consecutive logical positions of a stage's rows),
+// arm-wall's mostly pairs and singles. Kept: blocks (applyRowBatchBlocks, v[pos] once a block,
+// two entries a round in SSE2 lanes) for batches whose blocks average >= kMinRowBlockLength,
+// else the entry loop on local pointers two entries a round; a 24-entry probe decides before a
+// batch is blocked. First 800 samples: ur5 row batches 17.1 k -> 10.8 k (+0.8 k building
+// blocks), arm-wall 16.0 k -> 12.4 k. Same products and sums in the same order: the same bits
+// (TestBasisFactor RowBlocksReproduceTheEntryLoopBitForBit; profile_horizon's hashes).
+// - Tried and removed: runs of equal pos without the consecutive-row blocks (v[pos] once a run,
+//   the scalar loop inside): ur5 29.4 k -> 28.8 k per sample only, arm-wall 40.2 k -> 48.5 k
+//   (runs of 1-2); blocking every batch without the probe: arm-wall's build 1.25 k a sample for
+//   batches that then take the entry loop; re-blocking a grown open batch from its old end
+//   instead of whole: 1.25 k -> 2.27 k (the batches blocked are new ones, not grown ones).
 #pragma once
 
 #include <cstdint>
@@ -155,6 +172,9 @@ class BasisFactor {
   // btranSignedPermutation then apply it as the record: the reference the fold reproduces bit
   // for bit; signFolded_ below). Default true.
   void setFoldSignRecords(bool on) { foldSignRecords_ = on; }
+  // For tests: false makes the dense ftran apply row batches entry by entry (applyRowBatchFtran,
+  // the reference that the block loop reproduces bit for bit). Default true.
+  void setRowBlocks(bool on) { rowBlocks_ = on; }
   const std::vector<int>& singularPositions() const { return singularPos_; }
   const std::vector<int>& unpivotedRows() const { return unpivotedRows_; }
   // The pivot sequence of the last factorisation: step k pivoted on row pivotRows()[k] and basis
@@ -319,6 +339,31 @@ class BasisFactor {
   void closeRowBatch();  // no open batch any more; its table slots emptied
   // ftran / btran of row batch e (see addLogicalRowChange); a sparse ftran extends the pattern.
   void applyRowBatchFtran(int e, double* v, int* index, int* count);
+  // The dense ftran's row batches by blocks (issue 20, the horizon LP's zero-pivot sample: the
+  // row batches were 30 % of arm-wall's and 54 % of ur5-circle's instructions). A block is a run
+  // of a batch's entries with the same pos and consecutive logical positions q, q + 1, … (ur5's
+  // input-map changes: one basic u column against the six rows of a stage; arm-wall's: pairs);
+  // rowBlockLen_[t] (parallel to etaIndex_, at row batch entries) is the number of entries of t's
+  // block from t on. Per block v[pos] is loaded and tested once (it is the same for every entry:
+  // no pos is a logicalPos in a batch) and the entries are added two at a time (SSE2: each lane
+  // the scalar loop's product and sum), so each v[q] gets the same product added in the same
+  // order as applyRowBatchFtran: the same bits. Built incrementally at the dense ftran
+  // (updateRowBlocks): records [0, blocksBuiltRecords_) are done; when the last record is the
+  // open row batch, its entries before blocksBuiltEnd_ are (appends only extend a batch; merges
+  // change values, not blocks). Cleared with the eta file (clearRowBlocks).
+  // Batches whose blocks average fewer than kMinRowBlockLength entries take the entry loop (on
+  // local pointers) instead; rowBatchBlocks_[e] is batch e's block count.
+  void applyRowBatchDense(int e, double* v) const;
+  void applyRowBatchBlocks(int e, double* v) const;
+  static constexpr int kMinRowBlockLength = 3;
+  static constexpr int kRowBlockProbe = 24;  // entries of a batch's prefix updateRowBlocks tests
+  std::vector<int> rowBatchBlocks_;
+  bool rowBlocksCurrent() const;
+  void updateRowBlocks();
+  void clearRowBlocks();
+  std::vector<int> rowBlockLen_;
+  int blocksBuiltRecords_ = 0, blocksBuiltEnd_ = 0;
+  bool rowBlocks_ = true;
   void applyRowBatchBtran(int e, double* v, int* index, int* count);
   // v ← D v for sign record e. The same in ftran and btran (D is its own inverse and transpose),
   // and a sparse result keeps its pattern.

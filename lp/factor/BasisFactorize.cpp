@@ -83,6 +83,8 @@ void BasisFactor::setup(int numRows, int maxColumnLength, int maxRowLength) {
   reserveTouched(etaIndex_, updateEntries);
   reserveTouched(etaValue_, updateEntries);
   reserveTouched(rowBatchPos_, updateEntries);
+  rowBlockLen_.assign(updateEntries, 0);  // rowBlockLen_ follows etaIndex_'s size
+  rowBatchBlocks_.assign(2 * kMaxUpdates + 2, 0);  // one per record, as etaPivotPos_
   std::size_t tableSize = 1;
   while (tableSize < 2 * updateEntries) tableSize *= 2;
   rowBatchTable_.assign(tableSize, -1);
@@ -205,6 +207,7 @@ void BasisFactor::resetUpdates() {
   signEntryOffset_ = 0;
   ft_.reset();
   rowBatchPos_.clear();
+  clearRowBlocks();
   rowBatches_ = 0;
   closeRowBatch();
 }

@@ -83,6 +83,7 @@ void BasisFactor::forrestTomlinStart() {
   etaValue_.clear();
   etaPivotPos_.clear();
   etaPivotValue_.clear();
+  clearRowBlocks();
   signBatches_ = 0;
   mergedSignBatches_ = 0;
   signEntryOffset_ = 0;

@@ -62,6 +62,11 @@ void Simplex::setTwinExchangeShortcuts(bool on) {
   impl_->core.factor.setFoldSignRecords(on);
 }
 
+void Simplex::setZeroPivotShortcuts(bool on) {
+  impl_->core.packedScatter = on;
+  impl_->core.factor.setRowBlocks(on);
+}
+
 void Simplex::setOptions(const SolverOptions& options) {
   if (options.iterationLimit < 0)
     throw std::invalid_argument("lp::Simplex::setOptions: iterationLimit must be >= 0");

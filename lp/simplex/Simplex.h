@@ -179,6 +179,10 @@ class Simplex final : public Solver {
   // applied as a record in every solve, Δy by btranSparse on a signed-permutation factor),
   // which the default paths reproduce bit for bit. Default true.
   void setTwinExchangeShortcuts(bool on);
+  // For tests: false takes the reference paths of x_B's solve (the dense ftran's row batches
+  // entry by entry, computePrimal's final pass scalar), which the default paths reproduce bit
+  // for bit (BasisFactor::setRowBlocks, SimplexCore::packedScatter). Default true.
+  void setZeroPivotShortcuts(bool on);
 
  private:
   struct Impl;

@@ -5,6 +5,10 @@
 #include <algorithm>
 #include <cmath>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace lp::detail {
 
 void SimplexCore::setup(const Model& model) {
@@ -138,6 +142,37 @@ int SimplexCore::computePrimal() {
   double obj0 = 0.0, obj1 = 0.0;  // two sums: half the add-latency chain
   const double* c = lp.cost.data();
   int k = 0;
+#if defined(__SSE2__)
+  if (packedScatter) {
+    // Two basics a round in the two lanes of SSE2 registers (issue 20, the horizon LP's
+    // zero-pivot sample: this pass was 23 instructions a basic, ~8 k of arm-wall's 34 k;
+    // computePrimal 9.70 k -> 7.77 k on arm-wall (m = 350), 5.00 k -> 4.00 k on ur5-circle,
+    // first 800 samples of bench/profile_horizon, solution hashes unchanged): lane 0
+    // is the loop below's basic k and obj0, lane 1 basic k + 1 and obj1. Each lane computes the
+    // scalar loop's values: the same subtraction and addition of the tolerance, the same strict
+    // comparisons (false for NaN), std::max(x, l) = (l > x ? l : x) = _mm_max_pd(l, x) and
+    // std::min(y, u) = (u < y ? u : y) = _mm_min_pd(u, y) (both return x, resp. y, on ties), the
+    // same product and sum: the same x, count and bits of the objective.
+    __m128d obj = _mm_setzero_pd();
+    for (; k + 2 <= m; k += 2) {
+      const int v0 = basicVar[k], v1 = basicVar[k + 1];
+      const __m128d xv = _mm_loadu_pd(rhs + k);
+      _mm_storel_pd(x + v0, xv);
+      _mm_storeh_pd(x + v1, xv);
+      const __m128d lo = _mm_loadh_pd(_mm_load_sd(lower + v0), lower + v1);
+      const __m128d up = _mm_loadh_pd(_mm_load_sd(upper + v0), upper + v1);
+      const __m128d tol = _mm_loadh_pd(_mm_load_sd(tolP + v0), tolP + v1);
+      const __m128d cv = _mm_loadh_pd(_mm_load_sd(c + v0), c + v1);
+      const __m128d out = _mm_or_pd(_mm_cmplt_pd(xv, _mm_sub_pd(lo, tol)),
+                                    _mm_cmplt_pd(_mm_add_pd(up, tol), xv));
+      const int mask = _mm_movemask_pd(out);
+      infeasible += (mask & 1) + (mask >> 1);
+      obj = _mm_add_pd(obj, _mm_mul_pd(cv, _mm_min_pd(up, _mm_max_pd(lo, xv))));
+    }
+    obj0 = _mm_cvtsd_f64(obj);
+    obj1 = _mm_cvtsd_f64(_mm_unpackhi_pd(obj, obj));
+  }
+#endif
   for (; k + 2 <= m; k += 2) {
     const int v0 = basicVar[k], v1 = basicVar[k + 1];
     const double x0 = rhs[k], x1 = rhs[k + 1];

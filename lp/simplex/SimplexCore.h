@@ -77,6 +77,9 @@ struct SimplexCore {
   // x_B from the non-basic values; returns the number of primal infeasible basics. Also sums the
   // basics' clipped objective (lastBasicObjective).
   int computePrimal();
+  // For tests: false makes computePrimal's final pass scalar (the reference its SSE2 pass
+  // reproduces bit for bit). Default true.
+  bool packedScatter = true;
   // Row residuals |A'x' − s'| ≤ kResidualFactor·tolP of the row (O(nnz)): checks that x_B computed
   // with the eta file is accurate before an optimum is declared.
   bool primalResidualSmall();

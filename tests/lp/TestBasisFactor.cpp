@@ -1090,3 +1090,89 @@ TEST(BasisFactor, ReplayCatchesAPatternChangeUnderANewStamp) {
   std::printf("[replay, pattern stamp] %d pattern changes caught\n", caught);
   EXPECT_GT(caught, 150);
 }
+
+// The dense ftran's row batches by blocks (BasisFactor.h, applyRowBatchBlocks: a run of entries
+// with one pos and consecutive logical positions, v[pos] loaded once, two entries a round)
+// against the entry-by-entry loop (setRowBlocks(false)): two factors given the same calls give
+// the same bits in every dense ftran. The batches hold long blocks (one structural position
+// against up to 7 consecutive logical positions, as ur5-circle's input-map changes) and short
+// ones (pairs and singles, as arm-wall's), grow by appends between solves (the open batch is
+// extended and must be re-blocked), merge repeats, and are closed by pivots and sign records;
+// refactorisations clear them. Right-hand sides hold exact zeros (+0 and −0) at some positions,
+// so whole blocks are skipped as the entry loop skips each entry.
+TEST(BasisFactor, RowBlocksReproduceTheEntryLoopBitForBit) {
+  std::mt19937 gen(2026);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const int m : {30, 90}) {
+    const Columns A = randomColumns(m, 2 * m, 4, gen);
+    // Logicals at consecutive positions (the horizon LPs' stages): the upper half of B.
+    std::vector<int> basic = randomBasis(A, m / 2, gen);
+    std::stable_partition(basic.begin(), basic.end(), [&](int v) { return v < A.n; });
+    BasisFactor f, g;
+    f.setup(m, 4, 2 * m);
+    g.setup(m, 4, 2 * m);
+    g.setRowBlocks(false);
+    ASSERT_EQ(f.factorize(A.view(), basic.data()), m);
+    ASSERT_EQ(g.factorize(A.view(), basic.data()), m);
+    std::uniform_int_distribution<int> var(0, A.n + m - 1);
+    int solves = 0, longBlocks = 0;
+    for (int round = 0; round < 60; ++round) {
+      std::vector<int> structural, logical;
+      for (int k = 0; k < m; ++k) (basic[k] < A.n ? structural : logical).push_back(k);
+      ASSERT_FALSE(structural.empty());
+      ASSERT_GE(logical.size(), 8u);
+      // A few "samples" of changes into the open batch: blocks of 1..7 consecutive logical
+      // positions; later samples repeat earlier entries (merges) and append new ones.
+      const bool longRound = round % 3 != 2;
+      for (int sample = 0; sample < 3; ++sample) {
+        for (int b = 0; b < 6; ++b) {
+          const int p = structural[(round * 5 + b * (sample == 2 ? 3 : 1)) % structural.size()];
+          const int length = longRound ? 3 + (b + round) % 5 : 1 + b % 2;
+          const int start = static_cast<int>(gen() % (logical.size() - length + 1));
+          for (int k = 0; k < length; ++k) {
+            if (logical[start + k] != logical[start] + k) break;  // positions must be consecutive
+            const double delta = (k == 2 && b == 1) ? 0.0 : 1e-3 * u(gen);  // 0: no entry
+            f.addLogicalRowChange(p, logical[start + k], delta);
+            g.addLogicalRowChange(p, logical[start + k], delta);
+          }
+          longBlocks += longRound;
+        }
+        // A dense ftran after every sample (the zero-pivot solve), with exact zeros.
+        std::vector<double> rhs(m);
+        for (int i = 0; i < m; ++i) {
+          const int kind = static_cast<int>(gen() % 8);
+          rhs[i] = kind == 0 ? 0.0 : kind == 1 ? -0.0 : u(gen);
+        }
+        std::vector<double> a = rhs, r = rhs;
+        f.ftran(a.data());
+        g.ftran(r.data());
+        expectBitwiseEqual(a, r, ("m = " + std::to_string(m) + ", round " + std::to_string(round) +
+                                  ", sample " + std::to_string(sample)).c_str());
+        ++solves;
+        if (HasFailure()) return;
+      }
+      // Close the batch: a sign record, a pivot or a refactorisation.
+      if (round % 4 == 1) {
+        const int k = static_cast<int>(gen() % m);
+        f.negateColumns(&k, 1);
+        g.negateColumns(&k, 1);
+      } else if (round % 4 == 3 || f.needsRefactor() || g.needsRefactor()) {
+        ASSERT_EQ(f.factorize(A.view(), basic.data()), m);
+        ASSERT_EQ(g.factorize(A.view(), basic.data()), m);
+      } else {
+        const int q = var(gen);
+        if (std::find(basic.begin(), basic.end(), q) != basic.end()) continue;
+        const SparseVector alpha = ftranColumn(f, A, q, m);
+        int r = -1;
+        for (int t = 0; t < alpha.count; ++t)
+          if (std::fabs(alpha.value[alpha.index[t]]) > 0.5) r = alpha.index[t];
+        if (r < 0) continue;
+        f.update(alpha, r);
+        g.update(alpha, r);
+        basic[r] = q;
+      }
+    }
+    EXPECT_GE(solves, 150);
+    EXPECT_GT(longBlocks, 100);
+  }
+}
