@@ -26,6 +26,8 @@
 //   LPCTL_BENCH_HORIZON_FT       1: the in-house simplex replays with Forrest–Tomlin updates (the
 //                                trace itself is recorded with the defaults)
 //   LPCTL_BENCH_HORIZON_DUMP     factor f: print samples slower than f × median to stderr
+//   LPCTL_BENCH_HORIZON_REFACTOR "P" or "P:F": the in-house simplex replays with
+//                                SolverOptions::refactorAfterPivots = P, refactorAfterPivotsFill = F
 //   LPCTL_BENCH_OUT              results folder (default output): bench_horizon.{csv,json}
 //
 // Answer check (issue 20, untimed, app::checkAnswers): every solver's returned x of samples 1..S
@@ -40,6 +42,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -98,6 +101,10 @@ const RecordedCase& traceFor(const std::string& scenario, int horizon, int sampl
   c.trace = app::recordStudyTrace(o, 0, horizon, extra, &run);
   if (const char* v = std::getenv("LPCTL_BENCH_HORIZON_FT"))
     c.trace.spec.solverOptions.forrestTomlinUpdates = std::atoi(v) != 0;
+  if (const char* v = std::getenv("LPCTL_BENCH_HORIZON_REFACTOR")) {
+    c.trace.spec.solverOptions.refactorAfterPivots = std::atoi(v);
+    if (const char* f = std::strchr(v, ':')) c.trace.spec.solverOptions.refactorAfterPivotsFill = std::atof(f + 1);
+  }
   const app::Recorder& rec = *run.record;
   const int positions = rec.numStates() / 2;
   const double tEnd = rec.time().back();

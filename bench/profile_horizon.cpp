@@ -16,10 +16,17 @@
 // The FNV-1a hash covers every sample's objective, pivot count and every column's primal value
 // (bit patterns): two builds with the same hash returned bitwise the same solutions.
 // Environment: LPCTL_PROFILE_CASE (scenario:H, default mass-offset:50), LPCTL_PROFILE_SAMPLES (S,
-// default 6283), LPCTL_PROFILE_CLASS.
+// default 6283), LPCTL_PROFILE_CLASS, LPCTL_PROFILE_REFACTOR ("P" or "P:F": the replays with
+// SolverOptions::refactorAfterPivots = P and refactorAfterPivotsFill = F; the trace itself is
+// recorded with the defaults).
+// It also prints the update file the zero-pivot samples start from (Simplex::factorSize after
+// the sample before; pass 1): its pivot etas and entries (mean, median, p90, max), and the run's
+// pivots and refactorisations.
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -53,7 +60,14 @@ int main() {
   o.samples = S;
   o.dt = 1e-3;
   o.umaxGiven = false;
-  const app::HorizonTrace tr = app::recordStudyTrace(o, 0, horizon);
+  app::HorizonTrace tr = app::recordStudyTrace(o, 0, horizon);
+  if (const char* v = std::getenv("LPCTL_PROFILE_REFACTOR")) {
+    tr.spec.solverOptions.refactorAfterPivots = std::atoi(v);
+    if (const char* f = std::strchr(v, ':')) tr.spec.solverOptions.refactorAfterPivotsFill = std::atof(f + 1);
+  }
+  std::vector<double> etas, entries;  // at the start of each zero-pivot sample (pass 1)
+  long long pivots = 0, refactors = 0;
+  lp::FactorSize before;
 
   std::vector<SampleClass> cls(S + 1, SampleClass::kOther);
   int profiled = 0, counts[3] = {0, 0, 0};
@@ -83,6 +97,15 @@ int main() {
         ++profiled;
       }
       const auto& simplex = dynamic_cast<const lp::Simplex&>(lpm.solver());
+      if (pass == 1 && k > 0) {
+        pivots += s.iterations;
+        refactors += simplex.stats().refactorizations;
+        if (cls[k] == SampleClass::kZero) {
+          etas.push_back(before.pivotEtas);
+          entries.push_back(before.entries);
+        }
+      }
+      if (pass == 1) before = simplex.factorSize();
       if (pass == 0 && k > 0) {
         const lp::SimplexStats& st = simplex.stats();
         if (s.iterations == 0 && st.refactorizations == 0)
@@ -99,5 +122,18 @@ int main() {
               "profiled (%s) %d; solution hash %016llx%s\n",
               scenario.c_str(), horizon, S, counts[0], counts[1], counts[2], wanted.c_str(), profiled,
               static_cast<unsigned long long>(hashes[0]), hashes[0] == hashes[1] ? "" : " (passes differ!)");
+  auto stat = [](std::vector<double> v, const char* what) {
+    if (v.empty()) return;
+    double sum = 0;
+    for (double x : v) sum += x;
+    std::sort(v.begin(), v.end());
+    std::printf("  %s: mean %.1f, median %.0f, p90 %.0f, max %.0f\n", what, sum / v.size(),
+                v[v.size() / 2], v[v.size() * 9 / 10], v.back());
+  };
+  std::printf("update file at the zero-pivot samples' start (m = %d, nnz(L+U) = %d at the end):\n",
+              before.rows, before.factorNonzeros);
+  stat(etas, "pivot etas");
+  stat(entries, "entries (all records)");
+  std::printf("  run (samples 1..%d): %lld pivots, %lld refactorisations\n", S, pivots, refactors);
   return 0;
 }

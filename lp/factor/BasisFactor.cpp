@@ -607,11 +607,22 @@ void BasisFactor::closeSignBatch() {
   openSignBatch_ = -1;
 }
 
+BasisFactor::UpdateFileSize BasisFactor::updateFileSize() const {
+  UpdateFileSize size;
+  size.records = static_cast<int>(etaPivotPos_.size());
+  size.entries = static_cast<int>(etaIndex_.size());
+  for (int e = 0; e < size.records; ++e) {
+    if (etaPivotPos_[e] < 0) continue;
+    ++size.pivotEtas;
+    size.pivotEtaEntries += etaStart_[e + 1] - etaStart_[e];
+  }
+  return size;
+}
+
 bool BasisFactor::needsRefactor() const {
   return numUpdates() - signBatches_ - rowBatches_ >= kMaxUpdates ||
          signBatches_ + rowBatches_ >= kMaxUpdates ||
-         static_cast<long long>(etaIndex_.size() + ft_.entries()) + signEntryOffset_ >
-             3LL * (luNonzeros_ + m_) ||
+         updateEntries() > 3LL * densityUnit() ||
          ft_.unstable;
 }
 

@@ -272,8 +272,21 @@ class BasisFactor {
     return static_cast<int>(etaPivotPos_.size()) + mergedSignBatches_ + ft_.numUpdates;
   }
   bool needsRefactor() const;
+  // Entries of the update file (eta, sign and row records, FT's row etas and column slots), as
+  // needsRefactor()'s density limit counts them, and that limit's unit nnz(L + U) + m. O(1).
+  long long updateEntries() const {
+    return static_cast<long long>(etaIndex_.size() + ft_.entries()) + signEntryOffset_;
+  }
+  int densityUnit() const { return luNonzeros_ + m_; }
   // Nonzeros of L and U (without the diagonal), for statistics.
   int factorNonzeros() const { return static_cast<int>(lRow_.size() + ucRow_.size()); }
+  // The update file since the last factorisation, for statistics (benches, diagnostics):
+  // product-form pivot etas and their entries, every record (pivot etas, sign and row records)
+  // and every record's entries. O(records).
+  struct UpdateFileSize {
+    int pivotEtas = 0, pivotEtaEntries = 0, records = 0, entries = 0;
+  };
+  UpdateFileSize updateFileSize() const;
 
  private:
   int m_ = 0;

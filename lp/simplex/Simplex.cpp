@@ -56,6 +56,19 @@ Simplex::~Simplex() = default;
 
 const SimplexStats& Simplex::stats() const { return impl_->core.stats; }
 
+FactorSize Simplex::factorSize() const {
+  const detail::BasisFactor& f = impl_->core.factor;
+  const detail::BasisFactor::UpdateFileSize u = f.updateFileSize();
+  FactorSize size;
+  size.rows = impl_->core.lp.m;
+  size.factorNonzeros = f.factorNonzeros();
+  size.pivotEtas = u.pivotEtas;
+  size.pivotEtaEntries = u.pivotEtaEntries;
+  size.records = u.records;
+  size.entries = u.entries;
+  return size;
+}
+
 void Simplex::setTwinExchangeShortcuts(bool on) {
   impl_->twins.setShortcuts(on);
   impl_->core.factor.setMergeSignRecords(on);
@@ -67,6 +80,9 @@ void Simplex::setOptions(const SolverOptions& options) {
     throw std::invalid_argument("lp::Simplex::setOptions: iterationLimit must be >= 0");
   if (!(options.primalFeasibilityTolerance > 0.0) || !(options.dualFeasibilityTolerance > 0.0))
     throw std::invalid_argument("lp::Simplex::setOptions: tolerances must be positive");
+  if (options.refactorAfterPivots < 0 || !(options.refactorAfterPivotsFill >= 0.0))
+    throw std::invalid_argument(
+        "lp::Simplex::setOptions: refactorAfterPivots and refactorAfterPivotsFill must be >= 0");
   detail::SimplexCore& s = impl_->core;
   s.options = options;
   s.basis.dualsMayBeInfeasible();

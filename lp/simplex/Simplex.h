@@ -139,6 +139,14 @@ struct SimplexStats {
   int runsOf(SimplexPhase p) const { return phaseRuns[static_cast<int>(p)]; }
 };
 
+// The held LU of the basis and its update file (Simplex::factorSize; for benches and
+// diagnostics): rows m, nonzeros of L and U off the diagonal, the product-form pivot etas since
+// the last factorisation and their entries, and every record of the update file (pivot etas,
+// sign and row records) with every record's entries.
+struct FactorSize {
+  int rows = 0, factorNonzeros = 0, pivotEtas = 0, pivotEtaEntries = 0, records = 0, entries = 0;
+};
+
 class Simplex final : public Solver {
  public:
   Simplex();
@@ -174,6 +182,8 @@ class Simplex final : public Solver {
   double primalValue(int col) const override;
 
   const SimplexStats& stats() const;
+  // The factor held now (after the last solve, i.e. what the next solve starts from). O(records).
+  FactorSize factorSize() const;
   // For tests: false takes the split-twin exchange's reference paths (Δy priced by PivotRow,
   // the dual simplex run after every exchange, one sign record per exchange in the factor and
   // applied as a record in every solve, Δy by btranSparse on a signed-permutation factor),

@@ -202,8 +202,15 @@ Status Simplex::Impl::run() {
 
 Status Simplex::Impl::finishOptimal() {
   detail::SimplexCore& s = core;
-  if (s.iterations >= detail::kBurstPivots &&
-      2 * s.factor.numUpdates() > detail::BasisFactor::kMaxUpdates) {
+  // SolverOptions::refactorAfterPivots (off by default): the same refactorisation after any
+  // solve with that many pivots whose update file is above its fill.
+  const bool afterPivots =
+      s.options.refactorAfterPivots > 0 && s.iterations >= s.options.refactorAfterPivots &&
+      s.factor.numUpdates() > 0 &&
+      static_cast<double>(s.factor.updateEntries()) >
+          s.options.refactorAfterPivotsFill * s.factor.densityUnit();
+  if (afterPivots || (s.iterations >= detail::kBurstPivots &&
+                      2 * s.factor.numUpdates() > detail::BasisFactor::kMaxUpdates)) {
     ++s.stats.rebuilds[static_cast<int>(RebuildReason::kPivotBurst)];
     ++s.stats.refactorizations;
     ++s.stats.refactorizationsBy[static_cast<int>(RebuildReason::kPivotBurst)];

@@ -72,6 +72,15 @@ struct SolverOptions {
   // ForrestTomlin.h) instead of product-form etas. Off by default: it changes x at rounding level
   // (and so the bytes of every CSV of the closed loops) while its speed is being measured.
   bool forrestTomlinUpdates = false;
+  // In-house simplex only (issue 20, the horizon LP's median sample): an optimal solve with at
+  // least refactorAfterPivots pivots refactorises its final basis at its end when the update file
+  // holds more than refactorAfterPivotsFill · (nnz(L + U) + m) entries, so that the zero-pivot
+  // solves after it sweep a short eta file. x and d of that solve are kept as computed. 0: off
+  // (the default; only the kBurstPivots rule of lp/simplex/SimplexConstants.h). On, it changes x
+  // at rounding level (and so the bytes of the closed loops' CSVs) and costs each pivoting
+  // solve a factorisation of a new basis; lp/simplex/SimplexDriver.cpp has the measurements.
+  int refactorAfterPivots = 0;
+  double refactorAfterPivotsFill = 0.0;  // >= 0; 0: whenever the update file is not empty
 };
 
 struct Result {

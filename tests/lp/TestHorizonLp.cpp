@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include "lp/simplex/Simplex.h"
 #include "lp/solver/Solver.h"
 #include "lp/tracking/TrackingLp.h"
 #include "lp/tracking/HorizonLp.h"
@@ -217,18 +218,23 @@ struct LoopResult {
 };
 
 // A HorizonLp on the named solver; "simplex/ft" is the in-house simplex with Forrest–Tomlin
-// updates (SolverOptions::forrestTomlinUpdates), the new factor path that must agree with GLPK.
+// updates (SolverOptions::forrestTomlinUpdates), "simplex/refactor" the one that refactorises
+// after every pivoting solve (SolverOptions::refactorAfterPivots = 1): the new factor paths that
+// must agree with GLPK.
 std::unique_ptr<lp::HorizonLp> makeHorizonLp(const lp::HorizonLpSpec& spec, const std::string& name) {
-  if (name != "simplex/ft") return std::make_unique<lp::HorizonLp>(spec, lp::makeSolver(name));
-  lp::HorizonLpSpec ft = spec;
-  ft.solverOptions.forrestTomlinUpdates = true;
-  return std::make_unique<lp::HorizonLp>(ft, lp::makeSolver("simplex"));
+  if (name != "simplex/ft" && name != "simplex/refactor")
+    return std::make_unique<lp::HorizonLp>(spec, lp::makeSolver(name));
+  lp::HorizonLpSpec variant = spec;
+  if (name == "simplex/ft") variant.solverOptions.forrestTomlinUpdates = true;
+  else variant.solverOptions.refactorAfterPivots = 1;
+  return std::make_unique<lp::HorizonLp>(variant, lp::makeSolver("simplex"));
 }
 
-// The available solvers and the in-house simplex with Forrest–Tomlin updates.
+// The available solvers and the in-house simplex's other update paths.
 std::vector<std::string> solversAndUpdatePaths() {
   std::vector<std::string> names = lp::availableSolvers();
   names.push_back("simplex/ft");
+  names.push_back("simplex/refactor");
   return names;
 }
 
@@ -273,13 +279,75 @@ TEST(HorizonLp, EverySolverAppliesTheSameInput) {
       ASSERT_NEAR(loops[s].u[k][0], loops[0].u[k][0], 1e-6) << solvers[s] << " sample " << k;
       ASSERT_NEAR(loops[s].objective[k], loops[0].objective[k], 1e-7 * (1 + loops[0].objective[k]));
     }
-  // The Forrest–Tomlin path against GLPK directly, sample by sample.
+  // The Forrest–Tomlin and refactorising paths against GLPK directly, sample by sample.
   const auto glpk = std::find(solvers.begin(), solvers.end(), "glpk");
   if (glpk != solvers.end()) {
-    const std::size_t g = glpk - solvers.begin(), f = solvers.size() - 1;
-    for (int k = 0; k < samples; ++k)
-      ASSERT_NEAR(loops[f].u[k][0], loops[g].u[k][0], 1e-6) << "simplex/ft vs glpk, sample " << k;
+    const std::size_t g = glpk - solvers.begin();
+    for (const char* path : {"simplex/ft", "simplex/refactor"}) {
+      const std::size_t f = std::find(solvers.begin(), solvers.end(), path) - solvers.begin();
+      for (int k = 0; k < samples; ++k)
+        ASSERT_NEAR(loops[f].u[k][0], loops[g].u[k][0], 1e-6) << path << " vs glpk, sample " << k;
+    }
   }
+}
+
+// SolverOptions::refactorAfterPivots: every optimal solve with at least that many pivots ends
+// on a fresh factor (no pivot eta left for the zero-pivot samples after it) when its update file
+// is above the fill, and only then; the default leaves the etas in place.
+TEST(HorizonLp, RefactorAfterPivotsLeavesNoEtas) {
+  struct Variant {
+    int pivots;
+    double fill;
+  };
+  for (const Variant v : {Variant{0, 0.0}, Variant{1, 0.0}, Variant{3, 0.0}, Variant{1, 1.0}}) {
+    lp::HorizonLpSpec spec = massOffsetSpec(50);
+    spec.solverOptions.refactorAfterPivots = v.pivots;
+    spec.solverOptions.refactorAfterPivotsFill = v.fill;
+    lp::HorizonLp hz(spec, lp::makeSolver("simplex"));
+    const lp::DiscreteModel plant = chainModel(2, kDt, Discretization::kZeroOrderHold);
+    Eigen::VectorXd x = sineStack(2, 0) + Eigen::Vector2d(1, 0), u;
+    Eigen::MatrixXd targets(2, 50);
+    lp::HorizonSample sm;
+    sm.x = &x;
+    sm.targets = &targets;
+    int pivoting = 0, refactored = 0, etasLeft = 0;
+    for (int k = 0; k < 800; ++k) {
+      fillTargets([](double t) { return sineStack(2, t); }, k * kDt, 5e-3, &targets);
+      const lp::HorizonSolution r = hz.solve(sm, &u);
+      ASSERT_EQ(r.status, Status::kOptimal);
+      x = plant.phi * x + plant.delta * u;
+      if (k == 0 || r.iterations == 0) continue;
+      const auto& simplex = dynamic_cast<const lp::Simplex&>(hz.solver());
+      const lp::FactorSize f = simplex.factorSize();
+      ++pivoting;
+      if (f.pivotEtas == 0) ++refactored;
+      else ++etasLeft;
+      const bool due = v.pivots > 0 && r.iterations >= v.pivots;
+      if (due && v.fill == 0.0) {
+        EXPECT_EQ(f.pivotEtas, 0) << "sample " << k;
+      }
+      if (due) {
+        EXPECT_LE(f.entries, v.fill * (f.factorNonzeros + f.rows)) << "sample " << k;
+      }
+    }
+    EXPECT_GT(pivoting, 20);
+    if (v.pivots == 0) {
+      EXPECT_GT(etasLeft, pivoting / 2);  // the default keeps them
+    }
+    if (v.pivots == 1 && v.fill == 0.0) {
+      EXPECT_EQ(refactored, pivoting);
+    }
+    if (v.pivots == 3) {
+      EXPECT_GT(etasLeft, 0);  // the 1- and 2-pivot samples keep theirs
+    }
+  }
+  lp::Simplex s;
+  lp::SolverOptions bad;
+  bad.refactorAfterPivots = -1;
+  EXPECT_THROW(s.setOptions(bad), std::invalid_argument);
+  bad.refactorAfterPivots = 1;
+  bad.refactorAfterPivotsFill = -0.5;
+  EXPECT_THROW(s.setOptions(bad), std::invalid_argument);
 }
 
 // The arm-like plant's horizon LPs at x (arm-circle's weights, torque box and loose joint bounds;
@@ -639,9 +707,11 @@ TEST(HorizonLp, RejectsBadSpecsAndSamplesNamingTheField) {
 // ---- no heap allocation per sample ----
 
 TEST(HorizonLp, WarmSamplesDoNotAllocate) {
-  for (const bool forrestTomlin : {false, true}) {  // both factor update methods
+  for (const int path : {0, 1, 2}) {  // product form, Forrest–Tomlin, refactor after pivots
+    const bool forrestTomlin = path == 1;
     lp::HorizonLpSpec spec = massOffsetSpec(50);
     spec.solverOptions.forrestTomlinUpdates = forrestTomlin;
+    spec.solverOptions.refactorAfterPivots = path == 2 ? 1 : 0;
     lp::HorizonLp hz(spec, lp::makeSolver("simplex"));
     const lp::DiscreteModel plant = chainModel(2, kDt, Discretization::kZeroOrderHold);
     Eigen::VectorXd x = sineStack(2, 0) + Eigen::Vector2d(1, 0), u;
@@ -665,7 +735,8 @@ TEST(HorizonLp, WarmSamplesDoNotAllocate) {
       x = plant.phi * x + plant.delta * u;
     }
     std::printf("[no-alloc] horizon (%s): 1300 warm samples, %ld pivots, %ld allocations\n",
-                forrestTomlin ? "Forrest-Tomlin" : "product form", pivots, allocations);
+                forrestTomlin ? "Forrest-Tomlin" : path == 2 ? "refactor after pivots" : "product form",
+                pivots, allocations);
     EXPECT_GT(pivots, 0);
     EXPECT_EQ(allocations, 0);
   }
