@@ -55,6 +55,19 @@
 //   for results that turn out dense (HiGHS switches on a historical density) also changes the
 //   order of the U sweep and of the result's pattern (a different summation order downstream),
 //   so it was not taken either; the reach costs 4 % (m = 100) to 6 % (m = 400) of the solves.
+// - The zero-pivot sample's eta file (issue 20, fourth round; updateFileSize(), callgrind of
+//   bench/profile_horizon over 6,283 samples): mass-offset H = 50 starts its zero-pivot
+//   samples with 4.0 pivot etas of 57 entries on average (57 % of m = 100), H = 200 with 3.8 of
+//   290 (72 % of m = 400); the dense ftran's sweep is 2,044 of 8,581 instructions (H = 50) and
+//   9,010 of 34,507 (H = 200) at ~8.2 instructions an entry. Not tried: dense-stored etas with a
+//   mask (a zero entry must leave a −0 in v as it is, so v − (mask & a·x)): on SSE2 about 4–5
+//   instructions per position of m, so a gain only above ~60 % density (H = 200: ~−25 % of the
+//   sweep, ~−7 % of the sample). SolverOptions::refactorAfterPivots empties the file instead
+//   (SimplexDriver.cpp has its numbers; it changes rounding). chain-long H = 20 (m = 200) is
+//   different: nnz(L + U) = 3,066 (its 10-state Φ blocks are dense), and of 55,046 instructions
+//   U takes 27,850, L 9,189, the etas 11,764, computePrimal 5,540: its median needs a cheaper
+//   sweep of L and U themselves (2-4 entries a vector instruction on the contiguous rows of a
+//   stage's block), not only a shorter eta file.
 // factorize (issue 20, same measurement): per call 85.8k -> 69.6k instructions (mass-offset
 // H = 50), 323k -> 251k (H = 200), 247k -> 190k (arm-offset H = 50), 321k -> 250k (arm-wall
 // H = 50); the same pivots, L, U and bits (TestBasisFactor compares both paths on 3600 random

@@ -200,10 +200,30 @@ Status Simplex::Impl::run() {
   return Status::kNumericalFailure;
 }
 
+// SolverOptions::refactorAfterPivots (issue 20, the horizon LP's median; off by default because
+// it changes x at rounding level). The median sample has no pivot and sweeps the eta file the
+// pivots of earlier samples left (profile_horizon, 6,283 samples, at the zero-pivot samples'
+// start: mass-offset H = 50 (m = 100): 4.0 etas / 231 entries mean, median 2 / 180; H = 200
+// (m = 400): 3.8 / 1,103, median 3 / 1,089; chain-long H = 20 (m = 200): 11.3 / 1,445, median
+// 3 / 588; arm-offset 4.0 / 1,247; arm-wall 3.0 / 910). Callgrind per zero-pivot sample, default
+// -> refactorAfterPivots = 1 (fill 0): mass-offset H = 50 8,581 -> 6,900, H = 200 34,507 ->
+// 26,599 (fill 0.5: 6,935, 27,139); mean over all samples at H = 50 20,783 -> 21,218 (346
+// factorisations instead of 79). bench_horizon (in-house only, min of 3 replays, load 13-14,
+// two runs each), median / p99 us, default -> P = 1 fill 1.0 (-> fill 0):
+//   mass-offset H = 50   0.70 / 27.1 -> 0.62 / 24.0-25.0 (0.61 / 28.1)
+//   mass-offset H = 200  2.98 / 110  -> 2.65 / 92.4     (2.50 / 93.8)
+//   chain-long H = 20    2.62 / 70.0 -> 2.55 / 64.5     (2.40 / 264: its dense LU refactorised
+//                                                         153 times instead of 7)
+//   arm-offset H = 50    2.35 / 34.2 -> 2.05 / 29.2; arm-wall 3.01 / 60.6 -> 2.30 / 61.3;
+//   ur5-circle H = 10    1.75 / 24.6 -> 1.37 / 20.7     (fill 0.25: 1.67 / 27.2, 1.83 / 77.1,
+//                                                         1.09 / 19.6)
+// With P = 2 the 1-pivot samples (the stage crossings) keep their etas: mass-offset H = 50's
+// median stays 0.71. The closed loops' CSVs change by up to ~5e-11 in u and some samples'
+// pivot counts (the lead's README has the list).
 Status Simplex::Impl::finishOptimal() {
   detail::SimplexCore& s = core;
-  // SolverOptions::refactorAfterPivots (off by default): the same refactorisation after any
-  // solve with that many pivots whose update file is above its fill.
+  // SolverOptions::refactorAfterPivots (above): the same refactorisation after any solve with
+  // that many pivots whose update file is above its fill.
   const bool afterPivots =
       s.options.refactorAfterPivots > 0 && s.iterations >= s.options.refactorAfterPivots &&
       s.factor.numUpdates() > 0 &&
