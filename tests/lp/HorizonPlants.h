@@ -115,4 +115,21 @@ inline lp::HorizonLpSpec armLikeWallSpec(int H, double dtPred, const Eigen::Vect
   return spec;
 }
 
+// One sample of armLikeWallSpec's LP at x and time t (s): *h = the wall y <= 1.385 m linearised
+// at x through G's row (the reference rises from 1.373 to 1.412 m over the tests' runs, so it
+// binds), targets->col(j) = the reference at t + (j + 1)·dtPred for its H columns. The sample
+// points into x, c, *targets and *h.
+inline lp::HorizonSample armLikeWallSample(const Eigen::VectorXd& x, const Eigen::MatrixXd& G,
+                                           double t, double dtPred, const Eigen::VectorXd& c,
+                                           Eigen::MatrixXd* targets, Eigen::VectorXd* h) {
+  (*h)[0] = 1.385 - ArmLike::endEffectorY(x) + (G.leftCols(2) * x.head(2))(0);
+  for (int j = 0; j < targets->cols(); ++j) targets->col(j) = ArmLike::reference(t + (j + 1) * dtPred);
+  lp::HorizonSample sample;
+  sample.x = &x;
+  sample.targets = targets;
+  sample.c = &c;
+  sample.h = h;
+  return sample;
+}
+
 }  // namespace horizon_test

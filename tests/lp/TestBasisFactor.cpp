@@ -155,6 +155,15 @@ SparseVector ftranColumn(BasisFactor& f, const Columns& A, int q, int m) {
   return alpha;
 }
 
+// The last position of alpha with |alpha_r| > 0.5, or −1: a pivot the random-update tests can
+// take without making the basis ill-conditioned.
+int wellSizedPivotRow(const SparseVector& alpha) {
+  int r = -1;
+  for (int t = 0; t < alpha.count; ++t)
+    if (std::fabs(alpha.value[alpha.index[t]]) > 0.5) r = alpha.index[t];
+  return r;
+}
+
 void expectSolvesMatch(BasisFactor& f, const Eigen::MatrixXd& B, std::mt19937& gen, double tol) {
   const int m = static_cast<int>(B.rows());
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(B);
@@ -571,9 +580,7 @@ TEST(BasisFactor, DenseAndSparseSolvesAgreeExactlyOnEitherSideOfTheSwitchPoint) 
         const int q = var(gen);
         if (std::find(basic.begin(), basic.end(), q) != basic.end()) continue;
         const SparseVector alpha = ftranColumn(f, A, q, m);
-        int r = -1;
-        for (int t = 0; t < alpha.count; ++t)
-          if (std::fabs(alpha.value[alpha.index[t]]) > 0.5) r = alpha.index[t];
+        const int r = wellSizedPivotRow(alpha);
         if (r < 0) continue;
         f.update(alpha, r);
         basic[r] = q;
@@ -1163,9 +1170,7 @@ TEST(BasisFactor, RowBlocksReproduceTheEntryLoopBitForBit) {
         const int q = var(gen);
         if (std::find(basic.begin(), basic.end(), q) != basic.end()) continue;
         const SparseVector alpha = ftranColumn(f, A, q, m);
-        int r = -1;
-        for (int t = 0; t < alpha.count; ++t)
-          if (std::fabs(alpha.value[alpha.index[t]]) > 0.5) r = alpha.index[t];
+        const int r = wellSizedPivotRow(alpha);
         if (r < 0) continue;
         f.update(alpha, r);
         g.update(alpha, r);

@@ -445,13 +445,7 @@ TEST(BatchCoefficientUpdate, HorizonLpThroughTheBatchedSetterMatchesTheSingleSet
       batch.setConstraintMatrix(G);
       single.setConstraintMatrix(G);
     }
-    h[0] = 1.385 - ArmLike::endEffectorY(x) + (G.leftCols(2) * x.head(2))(0);
-    for (int j = 0; j < H; ++j) targets.col(j) = ArmLike::reference(t + (j + 1) * dtPred);
-    lp::HorizonSample sm;
-    sm.x = &x;
-    sm.targets = &targets;
-    sm.c = &c;
-    sm.h = &h;
+    const lp::HorizonSample sm = horizon_test::armLikeWallSample(x, G, t, dtPred, c, &targets, &h);
     const lp::HorizonSolution a = batch.solve(sm, &ua);
     const lp::HorizonSolution b = single.solve(sm, &ub);
     ASSERT_EQ(a.status, b.status) << "sample " << k;

@@ -68,14 +68,7 @@ void runRandomSourceChanges(bool factored, unsigned seed) {
       G.leftCols(2) = ArmLike::endEffectorYGradient(x);
       warm.setConstraintMatrix(G);
     }
-    // The wall y ≤ 1.385 m: the reference rises from 1.373 to 1.412 m over the run, so it binds.
-    h[0] = 1.385 - ArmLike::endEffectorY(x) + (G.leftCols(2) * x.head(2))(0);
-    for (int j = 0; j < H; ++j) targets.col(j) = ArmLike::reference(t + (j + 1) * dtPred);
-    lp::HorizonSample sm;
-    sm.x = &x;
-    sm.targets = &targets;
-    sm.c = &c;
-    sm.h = &h;
+    const lp::HorizonSample sm = horizon_test::armLikeWallSample(x, G, t, dtPred, c, &targets, &h);
     const lp::HorizonSolution a = warm.solve(sm, &u);
     ASSERT_EQ(a.status, lp::Status::kOptimal) << "sample " << k;
     // The same data built afresh: every coefficient bitwise the held model's.
