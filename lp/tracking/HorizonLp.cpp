@@ -118,6 +118,16 @@ void multiplyFlat(const Eigen::SparseMatrix<double>& M, const int* __restrict co
 
 // *out = K with its rounding-noise entries (|K_lm| <= kInputMapNoise · max|K|, header) as exact
 // zeros; true when *out changed. No allocation when *out already has K's size.
+// The column of each stored entry of a compressed M, in storage order (for multiplyFlat and
+// writeSample's G pass).
+std::vector<int> storageColumns(const Eigen::SparseMatrix<double>& M) {
+  std::vector<int> colOf;
+  colOf.reserve(static_cast<std::size_t>(M.nonZeros()));
+  for (int i = 0; i < M.outerSize(); ++i)
+    for (int p = M.outerIndexPtr()[i]; p < M.outerIndexPtr()[i + 1]; ++p) colOf.push_back(i);
+  return colOf;
+}
+
 bool copyInputMap(const Eigen::MatrixXd& K, Eigen::MatrixXd* out) {
   const double noise = kInputMapNoise * (K.size() > 0 ? K.cwiseAbs().maxCoeff() : 0.0);
   if (out->rows() != K.rows() || out->cols() != K.cols()) out->resize(K.rows(), K.cols());
@@ -674,9 +684,7 @@ HorizonLp::HorizonLp(const HorizonLpSpec& spec, std::unique_ptr<Solver> solver)
   d.validate(spec);
   d.spec = spec;
   d.spec.phi.makeCompressed();
-  for (int i = 0; i < d.spec.phi.outerSize(); ++i)
-    for (int p = d.spec.phi.outerIndexPtr()[i]; p < d.spec.phi.outerIndexPtr()[i + 1]; ++p)
-      d.phiColOf.push_back(i);
+  d.phiColOf = storageColumns(d.spec.phi);
   d.spec.delta.makeCompressed();
   d.spec.inputBasis.makeCompressed();
   d.factored = spec.inputBasis.size() != 0;
@@ -685,9 +693,7 @@ HorizonLp::HorizonLp(const HorizonLpSpec& spec, std::unique_ptr<Solver> solver)
   d.r = static_cast<int>(d.inputMatrix().cols());
   if (d.spec.constraints.rows() == 0) d.spec.constraints.resize(0, d.n);
   d.spec.constraints.makeCompressed();
-  for (int i = 0; i < d.spec.constraints.outerSize(); ++i)
-    for (int p = d.spec.constraints.outerIndexPtr()[i]; p < d.spec.constraints.outerIndexPtr()[i + 1]; ++p)
-      d.gColOf.push_back(i);
+  d.gColOf = storageColumns(d.spec.constraints);
   d.H = spec.horizon;
   d.mG = static_cast<int>(d.spec.constraints.rows());
   d.wTerminal = spec.terminalWeights.size() ? spec.terminalWeights : Eigen::VectorXd::Zero(d.n);
