@@ -785,7 +785,7 @@ void BasisFactor::closeSignBatch() {
 BasisFactor::UpdateFileSize BasisFactor::updateFileSize() const {
   UpdateFileSize size;
   size.records = static_cast<int>(etaPivotPos_.size());
-  size.entries = static_cast<int>(etaIndex_.size());
+  size.entries = static_cast<int>(listedEntries());  // a stale folded record as relisted
   for (int e = 0; e < size.records; ++e) {
     if (etaPivotPos_[e] < 0) continue;
     ++size.pivotEtas;

@@ -310,8 +310,7 @@ class BasisFactor {
   // While a folded sign record is stale (signStale_), its signHeld_ entries stand for the eta
   // file's, as they would be relisted.
   long long updateEntries() const {
-    return static_cast<long long>((signStale_ ? signHeld_ : etaIndex_.size()) + ft_.entries()) +
-           signEntryOffset_;
+    return static_cast<long long>(listedEntries() + ft_.entries()) + signEntryOffset_;
   }
   int densityUnit() const { return luNonzeros_ + m_; }
   // Nonzeros of L and U (without the diagonal), for statistics.
@@ -433,6 +432,11 @@ class BasisFactor {
   int signHeld_ = 0;
   bool signStale_ = false;
   void materializeSignRecord();
+  // The eta file's entries as materializeSignRecord would list them (etaIndex_'s size when the
+  // record is not stale).
+  std::size_t listedEntries() const {
+    return signStale_ ? static_cast<std::size_t>(signHeld_) : etaIndex_.size();
+  }
   bool foldSignRecords_ = true;
   int mergedSignBatches_ = 0;
   long long signEntryOffset_ = 0;  // negated positions counted minus entries held
