@@ -29,6 +29,15 @@ inline std::uint64_t hashBits(std::uint64_t h, double v) {
   return h;
 }
 
+// SolverOptions::refactorAfterPivots = P (and refactorAfterPivotsFill = F) from the environment
+// variable `name`, "P" or "P:F"; the options are unchanged when it is unset.
+inline void refactorAfterPivotsFromEnv(const char* name, lp::SolverOptions* options) {
+  const char* v = std::getenv(name);
+  if (!v) return;
+  options->refactorAfterPivots = std::atoi(v);
+  if (const char* f = std::strchr(v, ':')) options->refactorAfterPivotsFill = std::atof(f + 1);
+}
+
 // Positive integer from the environment variable `name`, or fallback when it is unset.
 inline int envInt(const char* name, int fallback) {
   const char* v = std::getenv(name);

@@ -42,7 +42,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -101,10 +100,7 @@ const RecordedCase& traceFor(const std::string& scenario, int horizon, int sampl
   c.trace = app::recordStudyTrace(o, 0, horizon, extra, &run);
   if (const char* v = std::getenv("LPCTL_BENCH_HORIZON_FT"))
     c.trace.spec.solverOptions.forrestTomlinUpdates = std::atoi(v) != 0;
-  if (const char* v = std::getenv("LPCTL_BENCH_HORIZON_REFACTOR")) {
-    c.trace.spec.solverOptions.refactorAfterPivots = std::atoi(v);
-    if (const char* f = std::strchr(v, ':')) c.trace.spec.solverOptions.refactorAfterPivotsFill = std::atof(f + 1);
-  }
+  bench::refactorAfterPivotsFromEnv("LPCTL_BENCH_HORIZON_REFACTOR", &c.trace.spec.solverOptions);
   const app::Recorder& rec = *run.record;
   const int positions = rec.numStates() / 2;
   const double tEnd = rec.time().back();

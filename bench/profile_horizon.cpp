@@ -26,7 +26,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -61,10 +60,7 @@ int main() {
   o.dt = 1e-3;
   o.umaxGiven = false;
   app::HorizonTrace tr = app::recordStudyTrace(o, 0, horizon);
-  if (const char* v = std::getenv("LPCTL_PROFILE_REFACTOR")) {
-    tr.spec.solverOptions.refactorAfterPivots = std::atoi(v);
-    if (const char* f = std::strchr(v, ':')) tr.spec.solverOptions.refactorAfterPivotsFill = std::atof(f + 1);
-  }
+  bench::refactorAfterPivotsFromEnv("LPCTL_PROFILE_REFACTOR", &tr.spec.solverOptions);
   std::vector<double> etas, entries;  // at the start of each zero-pivot sample (pass 1)
   long long pivots = 0, refactors = 0;
   lp::FactorSize before;
