@@ -22,7 +22,6 @@
 // It also prints the update file the zero-pivot samples start from (Simplex::factorSize after
 // the sample before; pass 1): its pivot etas and entries (mean, median, p90, max), and the run's
 // pivots and refactorisations.
-#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -111,13 +110,12 @@ int main() {
               "profiled (%s) %d; solution hash %016llx%s\n",
               scenario.c_str(), horizon, S, counts[0], counts[1], counts[2], wanted.c_str(), profiled,
               static_cast<unsigned long long>(hashes[0]), hashes[0] == hashes[1] ? "" : " (passes differ!)");
-  auto stat = [](std::vector<double> v, const char* what) {
+  auto stat = [](const std::vector<double>& v, const char* what) {  // quantiles as bench_horizon's
     if (v.empty()) return;
     double sum = 0;
     for (double x : v) sum += x;
-    std::sort(v.begin(), v.end());
     std::printf("  %s: mean %.1f, median %.0f, p90 %.0f, max %.0f\n", what, sum / v.size(),
-                v[v.size() / 2], v[v.size() * 9 / 10], v.back());
+                app::quantile(v, 0.5), app::quantile(v, 0.9), app::quantile(v, 1.0));
   };
   std::printf("update file at the zero-pivot samples' start (m = %d, nnz(L+U) = %d at the end):\n",
               before.rows, before.factorNonzeros);
