@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -268,6 +269,26 @@ std::vector<LoopResult> massOffsetLoops(const lp::HorizonLpSpec& spec,
   return out;
 }
 
+// The same closed loop on one LP object, H = hz's horizon, Δt_pred = 5 ms: per sample k the
+// targets, before(k), hz.solve, after(k, r), then the plant's step; it stops at a fatal failure.
+void massOffsetClosedLoop(lp::HorizonLp* hz, int samples, const std::function<void(int)>& before,
+                          const std::function<void(int, const lp::HorizonSolution&)>& after) {
+  const lp::DiscreteModel plant = chainModel(2, kDt, Discretization::kZeroOrderHold);
+  Eigen::VectorXd x = sineStack(2, 0) + Eigen::Vector2d(1, 0), u;
+  Eigen::MatrixXd targets(2, hz->spec().horizon);
+  lp::HorizonSample sm;
+  sm.x = &x;
+  sm.targets = &targets;
+  for (int k = 0; k < samples; ++k) {
+    fillTargets([](double t) { return sineStack(2, t); }, k * kDt, 5e-3, &targets);
+    before(k);
+    const lp::HorizonSolution r = hz->solve(sm, &u);
+    after(k, r);
+    if (::testing::Test::HasFatalFailure()) return;
+    x = plant.phi * x + plant.delta * u;
+  }
+}
+
 TEST(HorizonLp, EverySolverAppliesTheSameInput) {
   const int samples = 1200;  // the correction of the 1 m offset and the start of exact tracking
   const std::vector<std::string> solvers = solversAndUpdatePaths();
@@ -304,19 +325,10 @@ TEST(HorizonLp, RefactorAfterPivotsLeavesNoEtas) {
     spec.solverOptions.refactorAfterPivots = v.pivots;
     spec.solverOptions.refactorAfterPivotsFill = v.fill;
     lp::HorizonLp hz(spec, lp::makeSolver("simplex"));
-    const lp::DiscreteModel plant = chainModel(2, kDt, Discretization::kZeroOrderHold);
-    Eigen::VectorXd x = sineStack(2, 0) + Eigen::Vector2d(1, 0), u;
-    Eigen::MatrixXd targets(2, 50);
-    lp::HorizonSample sm;
-    sm.x = &x;
-    sm.targets = &targets;
     int pivoting = 0, refactored = 0, etasLeft = 0;
-    for (int k = 0; k < 800; ++k) {
-      fillTargets([](double t) { return sineStack(2, t); }, k * kDt, 5e-3, &targets);
-      const lp::HorizonSolution r = hz.solve(sm, &u);
+    massOffsetClosedLoop(&hz, 800, [](int) {}, [&](int k, const lp::HorizonSolution& r) {
       ASSERT_EQ(r.status, Status::kOptimal);
-      x = plant.phi * x + plant.delta * u;
-      if (k == 0 || r.iterations == 0) continue;
+      if (k == 0 || r.iterations == 0) return;
       const auto& simplex = dynamic_cast<const lp::Simplex&>(hz.solver());
       const lp::FactorSize f = simplex.factorSize();
       ++pivoting;
@@ -329,7 +341,8 @@ TEST(HorizonLp, RefactorAfterPivotsLeavesNoEtas) {
       if (due) {
         EXPECT_LE(f.entries, v.fill * (f.factorNonzeros + f.rows)) << "sample " << k;
       }
-    }
+    });
+    ASSERT_FALSE(HasFatalFailure());
     EXPECT_GT(pivoting, 20);
     if (v.pivots == 0) {
       EXPECT_GT(etasLeft, pivoting / 2);  // the default keeps them
@@ -713,27 +726,23 @@ TEST(HorizonLp, WarmSamplesDoNotAllocate) {
     spec.solverOptions.forrestTomlinUpdates = forrestTomlin;
     spec.solverOptions.refactorAfterPivots = path == 2 ? 1 : 0;
     lp::HorizonLp hz(spec, lp::makeSolver("simplex"));
-    const lp::DiscreteModel plant = chainModel(2, kDt, Discretization::kZeroOrderHold);
-    Eigen::VectorXd x = sineStack(2, 0) + Eigen::Vector2d(1, 0), u;
-    Eigen::MatrixXd targets(2, 50);
-    lp::HorizonSample sm;
-    sm.x = &x;
-    sm.targets = &targets;
     long allocations = 0, pivots = 0;
-    for (int k = 0; k < 1500; ++k) {
-      fillTargets([](double t) { return sineStack(2, t); }, k * kDt, 5e-3, &targets);
-      const bool counting = k >= 200;  // after the first pivoting samples have sized the work
-      lptest::gAllocations = 0;
-      lptest::gCountAllocations = counting;
-      const lp::HorizonSolution r = hz.solve(sm, &u);
-      lptest::gCountAllocations = false;
-      ASSERT_EQ(r.status, Status::kOptimal);
-      if (counting) {
-        allocations += lptest::gAllocations.load();
-        pivots += r.iterations;
-      }
-      x = plant.phi * x + plant.delta * u;
-    }
+    auto counting = [](int k) { return k >= 200; };  // after the first pivoting samples sized the work
+    massOffsetClosedLoop(
+        &hz, 1500,
+        [&](int k) {
+          lptest::gAllocations = 0;
+          lptest::gCountAllocations = counting(k);
+        },
+        [&](int k, const lp::HorizonSolution& r) {
+          lptest::gCountAllocations = false;
+          ASSERT_EQ(r.status, Status::kOptimal);
+          if (counting(k)) {
+            allocations += lptest::gAllocations.load();
+            pivots += r.iterations;
+          }
+        });
+    ASSERT_FALSE(HasFatalFailure());
     std::printf("[no-alloc] horizon (%s): 1300 warm samples, %ld pivots, %ld allocations\n",
                 forrestTomlin ? "Forrest-Tomlin" : path == 2 ? "refactor after pivots" : "product form",
                 pivots, allocations);
