@@ -63,18 +63,12 @@ void runConstraintRows(int mG, unsigned seed) {
   Eigen::SparseMatrix<double> G(mG, n);
   G.setFromTriplets(entries.begin(), entries.end());
   G.makeCompressed();
-  lp::HorizonLpSpec spec;
-  spec.horizon = H;
   phi(0, 1) = 1e-4;  // stored entries in every column: Φ's values below are drawn
   phi(2, 3) = 1e-4;
-  spec.phi = horizon_test::sparse(phi);
-  spec.delta = horizon_test::sparse(delta);
-  spec.weights = Eigen::Vector4d(10, 10, 1, 1);
-  spec.uLower = Eigen::Vector2d(-50, -50);
-  spec.uUpper = Eigen::Vector2d(50, 50);
-  spec.xLower = Eigen::Vector4d::Constant(-1e3);
-  spec.xUpper = Eigen::Vector4d::Constant(1e3);
-  spec.constraints = G;
+  Eigen::MatrixXd wallRow;
+  lp::HorizonLpSpec spec =
+      horizon_test::armLikeWallSpec(H, dtPred, x, phi, delta, /*factored=*/false, &wallRow);
+  spec.constraints = G;  // this test's G rows in place of the one wall row
   lp::HorizonLp lpH(spec, lp::makeSolver("simplex"));
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   Eigen::MatrixXd targets(n, H);
