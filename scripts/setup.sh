@@ -18,6 +18,7 @@ packages=(
   coinor-libclp-dev              # reference LP solver (tests, benchmarks, lpctl lp --solver clp)
   libgtest-dev                   # tests
   libbenchmark-dev               # benchmarks
+  valgrind                       #   valgrind/callgrind.h: bench/profile_sample, profile_horizon
   slurmctld                      # the slurm_sweep test: a real single-node Slurm cluster
   slurmd                         #   (tests/slurm/slurm-sweep.sh starts and stops its daemons)
   slurm-client                   #   sbatch, squeue, scontrol, sinfo
