@@ -12,7 +12,9 @@
 //
 // counts exactly the timed instructions of those samples; divide by the printed count. Classes
 // (LPCTL_PROFILE_CLASS): "zero" (default: 0 pivots, no refactorisation, the zero-pivot path:
-// the median sample), "warm0" (0 pivots, no refactorisation, through kWarmDual), "all".
+// the median sample), "warm0" (0 pivots, no refactorisation, through kWarmDual), "pivot1" (exactly
+// 1 pivot, no refactorisation: the stage crossings, the horizon's commonest pivoting sample),
+// "all". The printed class counts put pivot1 samples under "other".
 // The FNV-1a hash covers every sample's objective, pivot count and every column's primal value
 // (bit patterns): two builds with the same hash returned bitwise the same solutions.
 // Environment: LPCTL_PROFILE_CASE (scenario:H, default mass-offset:50), LPCTL_PROFILE_SAMPLES (S,
@@ -22,6 +24,7 @@
 // It also prints the update file the zero-pivot samples start from (Simplex::factorSize after
 // the sample before; pass 1): its pivot etas and entries (mean, median, p90, max), and the run's
 // pivots and refactorisations.
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -39,7 +42,7 @@
 
 namespace {
 
-enum class SampleClass { kZero, kWarm0, kOther };
+enum class SampleClass { kZero, kWarm0, kOther, kPivot1 };
 
 }  // namespace
 
@@ -77,7 +80,8 @@ int main() {
       const lp::HorizonSample sample = app::traceSample(tr, k);
       const bool on = pass == 1 && k > 0 &&
                       (wanted == "all" || (wanted == "zero" && cls[k] == SampleClass::kZero) ||
-                       (wanted == "warm0" && cls[k] == SampleClass::kWarm0));
+                       (wanted == "warm0" && cls[k] == SampleClass::kWarm0) ||
+                       (wanted == "pivot1" && cls[k] == SampleClass::kPivot1));
       if (on) CALLGRIND_START_INSTRUMENTATION;
       const lp::HorizonSolution s = lpm.solve(sample, &u);
       if (on) {
@@ -98,7 +102,8 @@ int main() {
         const lp::SimplexStats& st = simplex.stats();
         if (s.iterations == 0 && st.refactorizations == 0)
           cls[k] = st.zeroPivotPath ? SampleClass::kZero : SampleClass::kWarm0;
-        ++counts[static_cast<int>(cls[k])];
+        ++counts[std::min(static_cast<int>(cls[k]), 2)];
+        if (s.iterations == 1 && st.refactorizations == 0) cls[k] = SampleClass::kPivot1;
       }
       hash = bench::hashBits(hash, s.objective);
       hash = bench::hashBits(hash, static_cast<double>(s.iterations));
