@@ -738,6 +738,17 @@ void BasisFactor::negateColumns(const int* positions, int count) {
   }
 }
 
+void BasisFactor::commitFoldedNegation(int count, int held) {
+  // negateColumns' path to its folded merge around the caller's loop: the same counts.
+  if (count <= 0) return;
+  ++signBatches_;
+  closeRowBatch();
+  ++mergedSignBatches_;
+  signEntryOffset_ += count - static_cast<long long>(held - signHeld_);
+  signHeld_ = held;
+  signStale_ = true;
+}
+
 void BasisFactor::materializeSignRecord() {
   // The folded record is the only one (record 0, entries [0, etaStart_[1]) as last listed, with
   // their slots): relisted from posNegated_ in position order. The order of a record's entries

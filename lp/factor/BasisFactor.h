@@ -256,6 +256,31 @@ class BasisFactor {
   // solve. Merging is exact (the same bits: negations commute with each other and are exact);
   // the 3·(nnz(LU) + m) density limit and numUpdates() still count every call and position.
   void negateColumns(const int* positions, int count);
+  // negateColumns split for a caller that negates the positions inside a loop of its own
+  // (SplitTwins::exchange: Δy, the basis update and the negation in one pass over the exchanged
+  // positions, issue 20's fifth round). Valid while foldedNegationMerges(): the factor is a
+  // signed permutation whose one record is the folded open sign batch, so negateColumns would
+  // take its folded merge. The caller reads B⁻ᵀe_pos's row and σ/δ from foldedSigns() before it
+  // negates (btranSignedPermutation's folded branch: y[posRow[pos]] = g · signedInv[pos]), then
+  // per position does negateColumns' two operations: signedInv[pos] = −signedInv[pos] and
+  // negated[pos] ^= 1 (held changes by −1 where negated[pos] was set, +1 otherwise); both are
+  // undone exactly by doing them again (a refused exchange). commitFoldedNegation(count, held)
+  // then does the rest of negateColumns (the counts the refactorisation schedule reads, the
+  // stale record), so the factor ends in the state negateColumns(positions, count) leaves.
+  bool foldedNegationMerges() const {
+    return signFolded_ && mergeSignRecords_ && openSignBatch_ >= 0 && !ft_.active &&
+           !etaPivotPos_.empty();
+  }
+  struct FoldedSigns {
+    const int* posRow;  // size m: the row pivoted at each basis position
+    double* signedInv;  // size m: σ_pos/δ
+    char* negated;      // size m: σ_pos = −1
+    int held;           // positions with σ = −1 (signHeld_)
+  };
+  FoldedSigns foldedSigns() {
+    return {posRow_.data(), posScale_.data(), posNegated_.data(), signHeld_};
+  }
+  void commitFoldedNegation(int count, int held);
   // Whether B⁻¹ is a signed, scaled permutation: full rank, L and U without off-diagonal
   // entries, no Forrest–Tomlin update, and the eta file empty or one open sign record (the
   // chain's compact tracking LP: every basic column is a unit column e⁺_i, e⁻_i or a singleton

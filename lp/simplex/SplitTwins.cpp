@@ -30,6 +30,8 @@ void SplitTwins::find() {
   pendingVar_.assign(n + m, 0);
   pendingD_.assign(n + m, 0.0);
   gScratch_.assign(m, 0.0);
+  undoD_.assign(m, 0.0);
+  checkList_.assign(m, 0);
   dualChange_.setup(m);
   hasTwins_ = false;
   // Hash of (pattern, |values|): twins hash alike; candidates are then compared exactly.
@@ -96,11 +98,16 @@ void SplitTwins::buildRowOthers() {
       if (!(skip && singletonTwin(arIndex[q]))) rowOtherIndex_.push_back(arIndex[q]);
     start[i + 1] = static_cast<int>(rowOtherIndex_.size());
   }
-  rowOtherBegin_.assign(m, nullptr);
-  rowOtherEnd_.assign(m, nullptr);
+  rowOther_.assign(m, RowRange{});
+  rowHasOthers_.assign(m, 0);
+  rowsWithOthers_.clear();
+  rowsWithOthers_.reserve(m);
   for (int i = 0; i < m; ++i) {
-    rowOtherBegin_[i] = rowOtherIndex_.data() + start[i];
-    rowOtherEnd_[i] = rowOtherIndex_.data() + start[i + 1];
+    rowOther_[i] = {rowOtherIndex_.data() + start[i], rowOtherIndex_.data() + start[i + 1]};
+    if (start[i + 1] > start[i]) {
+      rowHasOthers_[i] = 1;
+      rowsWithOthers_.push_back(i);
+    }
   }
 }
 
@@ -115,8 +122,11 @@ void SplitTwins::breakIfChanged(int j, int p) {
   // A singleton pair left out of its row's list: that row is read whole from now on (O(1)).
   if (lp.aStart[j + 1] - lp.aStart[j] == 1) {
     const int r = lp.aIndex[lp.aStart[j]];
-    rowOtherBegin_[r] = lp.arIndex.data() + lp.arStart[r];
-    rowOtherEnd_[r] = lp.arIndex.data() + lp.arStart[r + 1];
+    rowOther_[r] = {lp.arIndex.data() + lp.arStart[r], lp.arIndex.data() + lp.arStart[r + 1]};
+    if (!rowHasOthers_[r]) {  // (the pair itself is in the whole row now)
+      rowHasOthers_[r] = 1;
+      rowsWithOthers_.push_back(r);  // (reserved m at load: no allocation)
+    }
   }
 }
 
@@ -182,12 +192,11 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
   if (exchangedRowsOnly) {
     // Row i is pivoted at an exchanged position, on its v: the logical of row i, whose column
     // −e_i could only pivot on row i, is non-basic (no logicalPos test).
-    const int* const* rowBegin = rowOtherBegin_.data();
-    const int* const* rowEnd = rowOtherEnd_.data();
+    const RowRange* rowOther = rowOther_.data();
     for (int t = 0; t < rowCount; ++t) {
       const int i = rows[t];
       const double ri = rho[i];
-      gatherRow(rowBegin[i], rowEnd[i]);
+      gatherRow(rowOther[i].first, rowOther[i].last);
       if (ri != 0.0) test(n + i, d[n + i] - -ri);
     }
   } else {
@@ -209,6 +218,134 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
     if (a != 0.0) test(j, d[j] - a);
   }
   *pendingCount = pending;
+  return violations;
+}
+
+int SplitTwins::exchangeFoldedRows(int count) {
+  SimplexCore& s = s_;
+  BasisState& b = s.basis;
+  const ScaledLp& lp = s.lp;
+  const int n = lp.n;
+  const BasisFactor::FoldedSigns f = s.factor.foldedSigns();
+  const int* posRow = f.posRow;
+  double* signedInv = f.signedInv;
+  char* negated = f.negated;
+  int held = f.held;
+  const int* positions = positions_.data();
+  const double* gList = gScratch_.data();
+  const double* tolD = lp.tolD.data();
+  const int* aStart = lp.aStart.data();
+  const int* aIndex = lp.aIndex.data();
+  const double* aValue = lp.aValue.data();
+  const int* basisPos = b.basisPos.data();
+  const VarStatus* status = b.status.data();
+  double* d = b.d.data();
+  char* colMark = colMark_.data();
+  char* rowMark = rowMark_.data();
+  int* met = metList_.data();
+  int metCount = 0;
+  double* y = dualChange_.value.data();
+  int* rows = dualChange_.index.data();
+  int listed = 0;
+  double* undoD = undoD_.data();
+  const RowRange* rowOther = rowOther_.data();
+  int violations = 0;
+  // priceAndTestColumnwise's test (SimplexCore::dualInfeasibleWith).
+  auto wrong = [&](int j, double dj) {
+    switch (status[j]) {
+      case VarStatus::kAtLower: return dj < -tolD[j];
+      case VarStatus::kAtUpper: return dj > tolD[j];
+      case VarStatus::kAtZero: return dj > tolD[j] || dj < -tolD[j];
+      default: return false;  // kFixed (the chain's equality rows) and kBasic: never
+    }
+  };
+  // Per candidate: Δy's entry (btranSignedPermutation's folded branch, σ/δ read before the
+  // negation), its row's logical (non-basic: row i is pivoted on the exchanged v) given
+  // d' = d − (−ri) at once with the old d logged, and negateColumns' folded merge for the
+  // position. The logicals that are not fixed (the chain's are: equality rows) are tested after
+  // the loop, from checkList, so that the loop stays small (its registers).
+  int* checkList = checkList_.data();
+  int checks = 0;
+  double* dRow = d + n;                  // d of row i's logical
+  const VarStatus* statusRow = status + n;  // its status
+  for (int e = 0; e < count; ++e) {
+    const int k = positions[e];
+    const double g = gList[e];
+    const double sk = signedInv[k];
+    signedInv[k] = -sk;
+    const char wasNegated = negated[k];
+    negated[k] = wasNegated ^ 1;
+    held += wasNegated ? -1 : 1;
+    if (g == 0.0) continue;
+    const int i = posRow[k];
+    const double ri = g * sk;
+    y[i] = ri;
+    rows[listed] = i;
+    const double dl = dRow[i];
+    undoD[listed++] = dl;
+    if (ri == 0.0) continue;
+    dRow[i] = dl - -ri;
+    if (statusRow[i] != VarStatus::kFixed) checkList[checks++] = i;
+  }
+  for (int c = 0; c < checks; ++c) {
+    const int i = checkList[c];
+    if (!wrong(n + i, dRow[i])) continue;
+    ++violations;
+    rowMark[i] = 1;
+  }
+  // priceAndTestColumnwise(exchangedRowsOnly)'s gather: the non-basic structurals of each row
+  // with Δy_i ≠ 0 other than its singleton pair (v, t), once each. A row listed with Δy_i = 0
+  // (an underflow) adds nothing: a column met only there sums to 0.0 and is not priced, as in
+  // priceAndTestColumnwise; the order of the gathered columns does not matter (each j's d' is
+  // its own sum, the row marks a set). Over the rows whose list is not empty (rowsWithOthers_)
+  // when they are fewer than Δy's (the chain: the input's row only), else over Δy's rows.
+  auto gather = [&](int i) {
+    const RowRange r = rowOther[i];
+    for (const int* q = r.first; q < r.last; ++q) {
+      const int j = *q;
+      if (basisPos[j] >= 0 || colMark[j]) continue;
+      colMark[j] = 1;
+      met[metCount++] = j;
+    }
+  };
+  const int withOthers = static_cast<int>(rowsWithOthers_.size());
+  if (withOthers < listed) {
+    for (int u = 0; u < withOthers; ++u) {
+      const int i = rowsWithOthers_[u];
+      if (y[i] != 0.0) gather(i);
+    }
+  } else {
+    for (int u = 0; u < listed; ++u) gather(rows[u]);
+  }
+  dualChange_.count = listed;
+  // The structurals met, priced and tested as priceAndTestColumnwise does.
+  int pending = 0;
+  for (int u = 0; u < metCount; ++u) {
+    const int j = met[u];
+    colMark[j] = 0;
+    double a = 0.0;
+    const int last = aStart[j + 1];
+    for (int p = aStart[j]; p < last; ++p) a += aValue[p] * y[aIndex[p]];
+    if (a == 0.0) continue;
+    const double dj = d[j] - a;
+    pendingVar_[pending] = j;
+    pendingD_[pending++] = dj;
+    if (!wrong(j, dj)) continue;
+    ++violations;
+    for (int p = aStart[j]; p < aStart[j + 1]; ++p) rowMark[aIndex[p]] = 1;
+  }
+  if (violations == 0) {
+    for (int u = 0; u < pending; ++u) d[pendingVar_[u]] = pendingD_[u];
+    s.factor.commitFoldedNegation(count, held);
+    return 0;
+  }
+  // Refused: the logicals' d and the negations undone exactly (a negation twice is the identity).
+  for (int u = 0; u < listed; ++u) d[n + rows[u]] = undoD[u];
+  for (int e = 0; e < count; ++e) {
+    const int k = positions[e];
+    signedInv[k] = -signedInv[k];
+    negated[k] ^= 1;
+  }
   return violations;
 }
 
@@ -264,6 +401,7 @@ int SplitTwins::exchange(int* enteredInfeasible) {
   int pending = 0;          // d' of the column-wise test (pendingVar_, pendingD_)
   bool columnwise = false;  // this attempt's Δy went through priceAndTestColumnwise
   bool signedPermutation = false;  // and came from btranSignedPermutation
+  bool folded = false;             // or from exchangeFoldedRows, which did the test's work
   for (int attempt = 0;; ++attempt) {
     if (count == 0) return 0;
     dualChange_.clear();
@@ -287,41 +425,49 @@ int SplitTwins::exchange(int* enteredInfeasible) {
     static_assert(kDenseRowFraction >= BasisFactor::kHyperDensity);
     signedPermutation =
         shortcuts_ && nonzeroG >= kDenseRowFraction * m && s.factor.isSignedPermutation();
-    if (signedPermutation) {
-      dualChange_.count = s.factor.btranSignedPermutation(
-          positions, gList, count, dualChange_.value.data(), dualChange_.index.data());
-    } else {
-      double* g = dualChange_.value.data();
-      int* gIndex = dualChange_.index.data();
-      for (int e = 0; e < count; ++e) {
-        g[positions[e]] = gList[e];
-        gIndex[e] = positions[e];
-      }
-      dualChange_.count = count;
-      s.factor.btranSparse(dualChange_);
-    }
+    // A folded signed-permutation factor: Δy, the rows' logicals, the basis update and the
+    // negation in one pass over the candidates (exchangeFoldedRows); on a violation it has
+    // undone them, and the refusal below proceeds as after the column-wise test.
+    folded = signedPermutation && s.factor.foldedNegationMerges();
     int violations = 0;
-    columnwise = shortcuts_ && dualChange_.count >= kDenseRowFraction * m;
-    if (columnwise) {
-      violations = priceAndTestColumnwise(&pending, signedPermutation);
+    if (folded) {
+      violations = exchangeFoldedRows(count);
     } else {
-      // Sparse Δy: priced row-wise by PivotRow (the same sums as the dual iterations' rows);
-      // d'_j is kept in the row's value (the same difference the update below stores).
-      s.priceRow(dualChange_);
-      double* alpha = row.value.data();
-      const int* list = row.list.data();
-      const int listCount = static_cast<int>(row.list.size());
-      for (int t = 0; t < listCount; ++t) {
-        const int j = list[t];
-        if (basisPos[j] >= 0) continue;
-        const double dj = d[j] - alpha[j];
-        alpha[j] = dj;
-        if (!s.dualInfeasibleWith(j, dj)) continue;
-        ++violations;
-        if (j < n) {
-          for (int p = aStart[j]; p < aStart[j + 1]; ++p) rowMark[aIndex[p]] = 1;
-        } else {
-          rowMark[j - n] = 1;
+      if (signedPermutation) {
+        dualChange_.count = s.factor.btranSignedPermutation(
+            positions, gList, count, dualChange_.value.data(), dualChange_.index.data());
+      } else {
+        double* g = dualChange_.value.data();
+        int* gIndex = dualChange_.index.data();
+        for (int e = 0; e < count; ++e) {
+          g[positions[e]] = gList[e];
+          gIndex[e] = positions[e];
+        }
+        dualChange_.count = count;
+        s.factor.btranSparse(dualChange_);
+      }
+      columnwise = shortcuts_ && dualChange_.count >= kDenseRowFraction * m;
+      if (columnwise) {
+        violations = priceAndTestColumnwise(&pending, signedPermutation);
+      } else {
+        // Sparse Δy: priced row-wise by PivotRow (the same sums as the dual iterations' rows);
+        // d'_j is kept in the row's value (the same difference the update below stores).
+        s.priceRow(dualChange_);
+        double* alpha = row.value.data();
+        const int* list = row.list.data();
+        const int listCount = static_cast<int>(row.list.size());
+        for (int t = 0; t < listCount; ++t) {
+          const int j = list[t];
+          if (basisPos[j] >= 0) continue;
+          const double dj = d[j] - alpha[j];
+          alpha[j] = dj;
+          if (!s.dualInfeasibleWith(j, dj)) continue;
+          ++violations;
+          if (j < n) {
+            for (int p = aStart[j]; p < aStart[j + 1]; ++p) rowMark[aIndex[p]] = 1;
+          } else {
+            rowMark[j - n] = 1;
+          }
         }
       }
     }
@@ -339,7 +485,9 @@ int SplitTwins::exchange(int* enteredInfeasible) {
     if (kept == count || attempt + 1 >= kTwinRetries) return 0;
     count = kept;
   }
-  if (columnwise) {
+  if (folded) {
+    // (exchangeFoldedRows stored the d' and negated the positions)
+  } else if (columnwise) {
     for (int t = 0; t < pending; ++t) d[pendingVar_[t]] = pendingD_[t];
   } else {
     const double* dNew = row.value.data();
@@ -368,7 +516,7 @@ int SplitTwins::exchange(int* enteredInfeasible) {
     infeasible += -xv > upper[t] + tolP[t];
   }
   if (enteredInfeasible) *enteredInfeasible = infeasible;
-  s.factor.negateColumns(positions, count);
+  if (!folded) s.factor.negateColumns(positions, count);
   s.stats.twinExchanges += count;
   return count;
 }

@@ -150,6 +150,19 @@ class SplitTwins {
   // on that position's v (a signed-permutation factor); the rows are then read without their
   // one singleton twin pair (rowOtherIndex_), which is that v and its t, both basic.
   int priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly);
+  // The test of the candidates positions_[0..count) with g in gScratch_ on a signed-permutation
+  // factor whose folded sign record negateColumns would merge into
+  // (BasisFactor::foldedNegationMerges), with the negation done in the same pass: per candidate
+  // Δy's entry (btranSignedPermutation's folded branch, into dualChange_), its row's non-basic
+  // structurals gathered and its logical's d' stored and tested (priceAndTestColumnwise
+  // (exchangedRowsOnly)'s sums and tests; the old d logged), and the position negated
+  // (negateColumns' folded merge); then the gathered structurals priced and tested. Without a
+  // violation their d' are stored and commitFoldedNegation ends the negation: the same bits and
+  // factor state as btranSignedPermutation, priceAndTestColumnwise, the d' copy and
+  // negateColumns. With one, the logicals' d and the negations are undone (the violating rows
+  // stay marked in rowMark_: the state priceAndTestColumnwise leaves at a refusal). Returns the
+  // violations. O(|S| + entries of the gathered columns).
+  int exchangeFoldedRows(int count);
   // Builds rowOtherIndex_ and the row ranges from the twins and A's row pattern. O(nnz(A)),
   // at load (find()), so that no exchange in a control loop builds or allocates it.
   void buildRowOthers();
@@ -169,12 +182,22 @@ class SplitTwins {
   std::vector<double> pendingD_;    // size N: their d'
   // A by rows without each row's singleton twin pair (the two columns of a pair e⁺_i, e⁻_i whose
   // only entry is in row i) when the row holds exactly one such pair; other rows whole. Row i
-  // is [rowOtherBegin_[i], rowOtherEnd_[i]): in rowOtherIndex_, or in lp.arIndex (whole) once
+  // is rowOther_[i]: in rowOtherIndex_, or in lp.arIndex (whole) once
   // breakIfChanged drops the row's pair. Built by find() at every load (the pattern, and so
   // lp.arIndex, stays fixed until the next load).
   std::vector<int> rowOtherIndex_;
-  std::vector<const int*> rowOtherBegin_, rowOtherEnd_;
+  struct RowRange {
+    const int* first = nullptr;
+    const int* last = nullptr;
+  };
+  std::vector<RowRange> rowOther_;
+  // The rows whose range above is not empty (in the order found; breakIfChanged appends), and a
+  // flag by row: exchangeFoldedRows gathers only these when they are fewer than Δy's rows.
+  std::vector<int> rowsWithOthers_;
+  std::vector<char> rowHasOthers_;
   std::vector<double> gScratch_;    // size m: g of an exchange, by candidate (positions_ order)
+  std::vector<double> undoD_;  // size m: exchangeFoldedRows' old d of each Δy row's logical
+  std::vector<int> checkList_;  // size m: exchangeFoldedRows' logicals to test (not fixed)
 };
 
 }  // namespace lp::detail
