@@ -116,6 +116,10 @@ struct SimplexStats {
                                  // (SolverOptions::prepareWarmStart); counted in dualIterations
   int twinExchanges = 0;       // basic split variables exchanged for their negated twin without
                                // a pivot (see lp/simplex/SplitTwins.cpp); not counted as iterations
+  // Exchange attempts tested in one pass on a folded signed-permutation factor
+  // (SplitTwins::exchangeFoldedRows), and those of them refused (their changes undone).
+  int twinFoldedAttempts = 0;
+  int twinFoldedRefusals = 0;
   int refactorizations = 0;    // LU factorisations done in this solve (basis repairs included)
   int accuracyRefactorizations = 0;  // rebuilds for RebuildReason::kAccuracy
   int updateLimitRefactorizations = 0;  // rebuilds for RebuildReason::kUpdateLimit

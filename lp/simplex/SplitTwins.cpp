@@ -349,35 +349,23 @@ int SplitTwins::exchangeFoldedRows(int count) {
   return violations;
 }
 
-int SplitTwins::exchange(int* enteredInfeasible) {
-  if (enteredInfeasible) *enteredInfeasible = 0;
-  if (!hasTwins_) return 0;
+// Out of line (and updateBasis below): inside exchange() the loops shared its registers with
+// everything live across the attempts and spilled (issue 20, fifth round: SplitTwins.h).
+[[gnu::noinline]] int SplitTwins::findCandidates(int* nonzeroGOut) {
   SimplexCore& s = s_;
   BasisState& b = s.basis;
   const ScaledLp& lp = s.lp;
   const int m = lp.m, n = lp.n;
-  // Raw pointers throughout: VarStatus and rowMark_ are char-sized, and a char store may alias
-  // the vectors' data pointers, which the loops then reloaded after every status store.
   const double* workCost = s.workCost.data();
   const double* lower = lp.lower.data();
-  const double* upper = lp.upper.data();
   const double* tolP = lp.tolP.data();
-  const int* aStart = lp.aStart.data();
-  const int* aIndex = lp.aIndex.data();
   const int* twin = twin_.data();
-  int* basicVar = b.basicVar.data();
+  const int* basicVar = b.basicVar.data();
   int* basisPos = b.basisPos.data();
-  VarStatus* status = b.status.data();
-  double* x = b.x.data();
-  double* d = b.d.data();
+  const VarStatus* status = b.status.data();
+  const double* x = b.x.data();
   int* positions = positions_.data();
-  char* rowMark = rowMark_.data();
-  // Candidates: basic v < 0 = its lower bound, twin t non-basic at its lower bound 0, and
-  // c_v + c_t ≥ 0 (else d'_v would be dual infeasible). The primal test first: most basics
-  // are feasible (x and tolP have size N, so a logical v is read safely before v < n).
-  // The first attempt's g_k = −(c_v + c_t) and the entering twins' basisPos are set here too
-  // (a retry sets them again for the candidates it keeps).
-  double* gList = gScratch_.data();  // g by candidate (positions_ order)
+  double* gList = gScratch_.data();
   int count = 0;
   int nonzeroG = 0;
   for (int k = 0; k < m; ++k) {
@@ -393,6 +381,72 @@ int SplitTwins::exchange(int* enteredInfeasible) {
     nonzeroG += costSum != 0.0;
     basisPos[t] = k;  // the entering twins count as basic from here on (d'_t = 0, untested)
   }
+  *nonzeroGOut = nonzeroG;
+  return count;
+}
+
+[[gnu::noinline]] int SplitTwins::updateBasis(int count) {
+  BasisState& b = s_.basis;
+  const ScaledLp& lp = s_.lp;
+  const double* upper = lp.upper.data();
+  const double* tolP = lp.tolP.data();
+  const int* twin = twin_.data();
+  int* basicVar = b.basicVar.data();
+  int* basisPos = b.basisPos.data();
+  VarStatus* status = b.status.data();
+  double* x = b.x.data();
+  double* d = b.d.data();
+  const int* positions = positions_.data();
+  const double* gList = gScratch_.data();
+  int infeasible = 0;
+  for (int e = 0; e < count; ++e) {
+    const int k = positions[e];
+    const int v = basicVar[k];
+    const int t = twin[v];
+    const double xv = x[v];
+    // v leaves at its lower bound 0 (fixed when its upper bound is 0 too); x_B' = D x_B.
+    // BasisState::replaceBasic(k, t, ...) inline; basisPos[t] = k is already set.
+    basicVar[k] = t;
+    basisPos[v] = -1;
+    status[t] = VarStatus::kBasic;
+    // lower_v = 0 (a candidate): leavingStatus(0, upper_v, true) without reading lower_v.
+    status[v] = upper[v] == 0.0 ? VarStatus::kFixed : VarStatus::kAtLower;
+    x[v] = 0.0;
+    x[t] = -xv;
+    d[t] = 0.0;
+    d[v] = -gList[e];  // c_v + c_t: g_k = −(c_v + c_t) and the negation are exact
+    // computePrimal's test on x_t = −x_v > tolP_v > 0 = lower_t: only the upper bound can fail.
+    infeasible += -xv > upper[t] + tolP[t];
+  }
+  return infeasible;
+}
+
+int SplitTwins::exchange(int* enteredInfeasible) {
+  if (enteredInfeasible) *enteredInfeasible = 0;
+  if (!hasTwins_) return 0;
+  SimplexCore& s = s_;
+  BasisState& b = s.basis;
+  const ScaledLp& lp = s.lp;
+  const int m = lp.m, n = lp.n;
+  // Raw pointers throughout: VarStatus and rowMark_ are char-sized, and a char store may alias
+  // the vectors' data pointers, which the loops then reloaded after every status store.
+  const double* workCost = s.workCost.data();
+  const int* aStart = lp.aStart.data();
+  const int* aIndex = lp.aIndex.data();
+  const int* twin = twin_.data();
+  int* basicVar = b.basicVar.data();
+  int* basisPos = b.basisPos.data();
+  double* d = b.d.data();
+  int* positions = positions_.data();
+  char* rowMark = rowMark_.data();
+  // Candidates (findCandidates): basic v < 0 = its lower bound, twin t non-basic at its lower bound 0, and
+  // c_v + c_t ≥ 0 (else d'_v would be dual infeasible). The primal test first: most basics
+  // are feasible (x and tolP have size N, so a logical v is read safely before v < n).
+  // The first attempt's g_k = −(c_v + c_t) and the entering twins' basisPos are set here too
+  // (a retry sets them again for the candidates it keeps).
+  double* gList = gScratch_.data();  // g by candidate (positions_ order)
+  int nonzeroG = 0;
+  int count = findCandidates(&nonzeroG);
   // Δy = B⁻ᵀg, then α_j = Δyᵀ[A −I]_j in the pivot row (priced from Δy), d'_j = d_j − α_j.
   // When some d'_j would be dual infeasible, the candidates whose leaving column shares a row
   // with such a j are dropped and the rest tried again (exact for block-diagonal couplings such
@@ -432,6 +486,8 @@ int SplitTwins::exchange(int* enteredInfeasible) {
     int violations = 0;
     if (folded) {
       violations = exchangeFoldedRows(count);
+      ++s.stats.twinFoldedAttempts;
+      s.stats.twinFoldedRefusals += violations > 0;
     } else {
       if (signedPermutation) {
         dualChange_.count = s.factor.btranSignedPermutation(
@@ -495,26 +551,7 @@ int SplitTwins::exchange(int* enteredInfeasible) {
       if (basisPos[j] < 0) d[j] = dNew[j];
     row.clear();
   }
-  int infeasible = 0;
-  for (int e = 0; e < count; ++e) {
-    const int k = positions[e];
-    const int v = basicVar[k];
-    const int t = twin[v];
-    const double xv = x[v];
-    // v leaves at its lower bound 0 (fixed when its upper bound is 0 too); x_B' = D x_B.
-    // BasisState::replaceBasic(k, t, ...) inline; basisPos[t] = k is already set.
-    basicVar[k] = t;
-    basisPos[v] = -1;
-    status[t] = VarStatus::kBasic;
-    // lower_v = 0 (a candidate): leavingStatus(0, upper_v, true) without reading lower_v.
-    status[v] = upper[v] == 0.0 ? VarStatus::kFixed : VarStatus::kAtLower;
-    x[v] = 0.0;
-    x[t] = -xv;
-    d[t] = 0.0;
-    d[v] = -gList[e];  // c_v + c_t: g_k = −(c_v + c_t) and the negation are exact
-    // computePrimal's test on x_t = −x_v > tolP_v > 0 = lower_t: only the upper bound can fail.
-    infeasible += -xv > upper[t] + tolP[t];
-  }
+  const int infeasible = updateBasis(count);
   if (enteredInfeasible) *enteredInfeasible = infeasible;
   if (!folded) s.factor.negateColumns(positions, count);
   s.stats.twinExchanges += count;

@@ -163,6 +163,13 @@ class SplitTwins {
   // stay marked in rowMark_: the state priceAndTestColumnwise leaves at a refusal). Returns the
   // violations. O(|S| + entries of the gathered columns).
   int exchangeFoldedRows(int count);
+  // exchange()'s candidate scan over the m basics (the conditions there): positions_, gScratch_
+  // and the entering twins' basisPos set; returns the candidates, *nonzeroG those with g ≠ 0.
+  int findCandidates(int* nonzeroG);
+  // exchange()'s basis, x and d update for the accepted candidates positions_[0..count) (v
+  // leaves at 0, t enters with x_t = −x_v, d_t = 0, d_v = −g); returns the entering twins
+  // above their upper bound by more than tolP.
+  int updateBasis(int count);
   // Builds rowOtherIndex_ and the row ranges from the twins and A's row pattern. O(nnz(A)),
   // at load (find()), so that no exchange in a control loop builds or allocates it.
   void buildRowOthers();

@@ -285,16 +285,47 @@ void expectSameSolve(const Simplex& fast, const Result& a, const Simplex& refere
   EXPECT_TRUE(a.basis.rowStatus == b.basis.rowStatus) << where;
 }
 
+// The chain's compact shape with q inputs: e⁺_i − e⁻_i + Σ_p Γ_ip u_p = b_i, each input u_p
+// ∈ [−1, 1] on a block of rows with a cost that holds it at a bound (non-basic: every basic
+// column is then a unit column and the factor a signed permutation). Sign flips of b exchange
+// many twins per solve; where a block's flips push d_up across zero the exchange is refused and
+// retried without that block (SplitTwins::exchangeFoldedRows' undo).
+// touched: rows of a block the input enters (all when ≥ the block's size; a few rows give
+// exchangeFoldedRows' gather over the rows with other entries, a whole block its gather over
+// Δy's rows).
+Model blockInputModel(std::mt19937& gen, int n, int q, int touched) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Model m;
+  for (int i = 0; i < n; ++i) m.addRow(0.0, 0.0);
+  for (int i = 0; i < n; ++i) {
+    const double w = 1.0 + 0.5 * std::fabs(u(gen));
+    m.addColumn(w, 0.0, kInf, {i}, {1.0});   // e⁺
+    m.addColumn(w, 0.0, kInf, {i}, {-1.0});  // e⁻
+  }
+  for (int p = 0; p < q; ++p) {
+    std::vector<int> ri;
+    std::vector<double> rv;
+    for (int i = p * n / q; i < std::min((p + 1) * n / q, p * n / q + touched); ++i) {
+      ri.push_back(i);
+      rv.push_back(0.05 * u(gen));
+    }
+    const double c = (p % 2 ? 1.0 : -1.0) * (0.02 + 0.1 * std::fabs(u(gen)));
+    m.addColumn(c, -1.0, 1.0, ri, rv);
+  }
+  return m;
+}
+
 // The exchange's shortcuts (issue 20: Δy priced and tested column-wise in one pass when dense,
 // no dual simplex after an exchange that left every basic feasible, sign records merged in the
 // factor) against the reference paths (Simplex::setTwinExchangeShortcuts(false)): the same
 // bits in every warm solve, on the chain-like error LP (hundreds of twins per exchange, the
-// input row coupling them) and on the random split LPs (multi-entry twins, boxed columns,
+// input row coupling them), on the block-input LPs (the one-pass test on a folded factor,
+// accepted and refused-and-undone) and on the random split LPs (multi-entry twins, boxed columns,
 // refused and retried exchanges). The shortcuts must actually have been taken.
 TEST(SplitTwins, ShortcutsReproduceTheReferencePathsBitForBit) {
   std::mt19937 gen(4713);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  int shortcutSolves = 0, denseExchanges = 0, solves = 0;
+  int shortcutSolves = 0, denseExchanges = 0, solves = 0, foldedAttempts = 0, foldedRefusals = 0;
   auto run = [&](Model m, std::vector<double> b, int samples, double flipFraction,
                  const std::string& name) {
     const int rows = static_cast<int>(b.size());
@@ -321,6 +352,9 @@ TEST(SplitTwins, ShortcutsReproduceTheReferencePathsBitForBit) {
       ASSERT_EQ(a.status, Status::kOptimal) << where;
       expectSameSolve(fast, a, reference, r, where);
       EXPECT_FALSE(reference.stats().twinExchangeOptimal) << where;
+      EXPECT_EQ(reference.stats().twinFoldedAttempts, 0) << where;
+      foldedAttempts += fast.stats().twinFoldedAttempts;
+      foldedRefusals += fast.stats().twinFoldedRefusals;
       shortcutSolves += fast.stats().twinExchangeOptimal;
       denseExchanges += fast.stats().twinExchanges >= rows / 10 + 1;
       ++solves;
@@ -331,6 +365,13 @@ TEST(SplitTwins, ShortcutsReproduceTheReferencePathsBitForBit) {
     for (int i = 0; i < n; ++i) b[i] = (i % 2 ? 1.0 : -1.0) * (0.5 + 0.001 * i);
     run(splitErrorModel(n, b), b, 40, 0.5, "error LP n = " + std::to_string(n));
   }
+  for (int instance = 0; instance < 6; ++instance) {
+    const int n = 60 + 20 * instance;
+    std::vector<double> b(n);
+    for (double& v : b) v = u(gen);
+    run(blockInputModel(gen, n, 2 + instance, instance % 2 ? 3 : n), b, 40, 0.5,
+        "block-input LP " + std::to_string(instance));
+  }
   for (int instance = 0; instance < 12; ++instance) {
     const int rows = 15 + instance % 10;
     Model m = randomSplitModel(gen, rows, 10 + instance % 7);
@@ -340,6 +381,10 @@ TEST(SplitTwins, ShortcutsReproduceTheReferencePathsBitForBit) {
   }
   EXPECT_GE(shortcutSolves, 20) << "of " << solves << " warm solves";
   EXPECT_GE(denseExchanges, 40) << "of " << solves << " warm solves";
+  // The one-pass test on folded factors (the block-input LPs), accepted and refused (undone).
+  EXPECT_GE(foldedAttempts, 20) << "of " << solves << " warm solves";
+  EXPECT_GE(foldedRefusals, 5) << "of " << foldedAttempts << " folded attempts";
+  EXPECT_GE(foldedAttempts - foldedRefusals, 10) << "of " << foldedAttempts << " folded attempts";
 }
 
 // Sign records merged into the open sign batch (BasisFactor::negateColumns) against one record
