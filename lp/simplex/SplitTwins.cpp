@@ -10,6 +10,12 @@
 namespace lp::detail {
 
 namespace {
+std::uint64_t zeroTestBits(double a) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &a, sizeof bits);
+  return bits;
+}
+
 std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
   h ^= v + 0x9E3779B97F4A7C15ULL + (h << 6) + (h >> 2);
   return h;
@@ -266,6 +272,7 @@ int SplitTwins::exchangeFoldedRows(int count) {
   // the loop, from checkList, so that the loop stays small (its registers).
   int* checkList = checkList_.data();
   int checks = 0;
+  int unnegated = 0;  // positions whose σ goes back to +1 (held: +1 for the others, −1 for these)
   double* dRow = d + n;                  // d of row i's logical
   const VarStatus* statusRow = status + n;  // its status
   for (int e = 0; e < count; ++e) {
@@ -275,7 +282,7 @@ int SplitTwins::exchangeFoldedRows(int count) {
     signedInv[k] = -sk;
     const char wasNegated = negated[k];
     negated[k] = wasNegated ^ 1;
-    held += wasNegated ? -1 : 1;
+    unnegated += wasNegated;
     if (g == 0.0) continue;
     const int i = posRow[k];
     const double ri = g * sk;
@@ -287,6 +294,7 @@ int SplitTwins::exchangeFoldedRows(int count) {
     dRow[i] = dl - -ri;
     if (statusRow[i] != VarStatus::kFixed) checkList[checks++] = i;
   }
+  held += count - 2 * unnegated;
   for (int c = 0; c < checks; ++c) {
     const int i = checkList[c];
     if (!wrong(n + i, dRow[i])) continue;
@@ -373,12 +381,15 @@ int SplitTwins::exchangeFoldedRows(int count) {
     if (!(x[v] < -tolP[v]) || v >= n) continue;
     const int t = twin[v];
     if (t < 0 || basisPos[t] >= 0 || status[t] != VarStatus::kAtLower) continue;
-    if (lower[v] != 0.0 || lower[t] != 0.0 || x[t] != 0.0) continue;
+    // lower_v ≠ 0 || lower_t ≠ 0 || x_t ≠ 0 on the bit patterns: a ≠ 0.0 exactly when a is not
+    // ±0 (NaN included), i.e. when its bits without the sign are not all zero (one test).
+    if (((zeroTestBits(lower[v]) | zeroTestBits(lower[t]) | zeroTestBits(x[t])) << 1) != 0)
+      continue;
     const double costSum = workCost[v] + workCost[t];
     if (costSum < 0.0) continue;
     positions[count] = k;
     gList[count++] = -costSum;
-    nonzeroG += costSum != 0.0;
+    nonzeroG += (zeroTestBits(costSum) << 1) != 0;  // costSum ≠ 0.0
     basisPos[t] = k;  // the entering twins count as basic from here on (d'_t = 0, untested)
   }
   *nonzeroGOut = nonzeroG;
