@@ -105,6 +105,33 @@
 //   the scan's ~25. So fusing the O(m) loops does not save instructions here; the worst sample
 //   needs fewer operations per exchanged row, not fewer loops.
 //
+// Fifth round (issue 20, 2026-12-24; same measure but counted over lp::Simplex::solveInPlace
+// alone, where the figures above count the sample's whole instrumented solve, ~5.5k more: 4713
+// 122.2k, 1571 122.3k, sample 3000 without exchange 32.8k before; same bits, hash unchanged):
+// - Kept: exchangeFoldedRows (a folded signed-permutation factor whose record negateColumns
+//   merges into: BasisFactor::foldedNegationMerges): per candidate Δy's entry, its row's
+//   logical's d' stored at once (the old d logged for a refusal) and the position negated
+//   (BasisFactor::foldedSigns / commitFoldedNegation), in place of btranSignedPermutation,
+//   priceAndTestColumnwise's row pass, the pending d' copy and negateColumns (31.1k → 21.8k);
+//   the not fixed logicals tested after the loop (checkList_); the structurals gathered only from
+//   the rows whose list is not empty (rowsWithOthers_, the chain: one row) when they are fewer
+//   than Δy's rows (the loop over 492 rows with empty lists cost 5.4k). A refusal undoes the
+//   logicals' d and the negations (exact) and proceeds as before. 4713 122.2k → 112.9k.
+// - Kept: the candidate scan and the final basis update out of line (findCandidates,
+//   updateBasis): inside exchange() they shared its registers with the attempt loop's and
+//   spilled: 112.9k → 111.9k. The scan's three zero tests (lower_v, lower_t, x_t) and its
+//   g ≠ 0 count on the bit patterns (a ≠ 0.0 ⇔ bits << 1 ≠ 0), the folded pass's held count
+//   from the positions unnegated: scan 29.2k → 25.8k, folded pass 21.8k → 20.3k: 107.0k.
+//   1571 122.3k → 107.5k; sample 3000 32.8k unchanged.
+// - Tried and removed: the basis, x and d update inside the same pass (with x_t, d_t, d_v
+//   logged for an undo): 129.1k (the one loop held ~30 values and spilled: 109 instructions a
+//   candidate against 59 + 32 for the two loops); the gather inside the per-candidate loop
+//   (59 a candidate; out of it 46 + 11 for a gather over Δy's rows, then 44 with the gather
+//   over rowsWithOthers_).
+// Left (4713, 107.0k): computePrimal 32.7k (its ftran 10.0k; shared with every sample), the
+// scan 25.8k (8 a basic, ~36 a candidate), the folded pass 20.3k (~41 a candidate), the update
+// 15.8k (32 a candidate), objectiveValue 12.0k (an O(m) sum in position order).
+//
 // Owns the twin pairs (found at load, dropped for good when setCoefficient breaks a negation)
 // and the exchange's work arrays; works on the shared SimplexCore. Not part of the public API.
 #pragma once

@@ -566,6 +566,88 @@ TEST(SplitTwins, FoldedSignRecordsSolveLikeTheRecord) {
   EXPECT_GE(signedPermutationCalls, 50);
 }
 
+// BasisFactor::foldedSigns / commitFoldedNegation (the negation SplitTwins::exchangeFoldedRows
+// does inside its own loop) against negateColumns: the same counts, refactorisation decision
+// and solves after every call, including calls undone before the commit (a refused exchange
+// negates the positions twice and commits nothing).
+TEST(SplitTwins, SplitFoldedNegationMatchesNegateColumns) {
+  std::mt19937 gen(4714);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int m = 50;
+  std::vector<int> rowOf(m);
+  for (int j = 0; j < m; ++j) rowOf[j] = j;
+  std::shuffle(rowOf.begin(), rowOf.end(), gen);
+  std::vector<int> start{0}, index;
+  std::vector<double> value;
+  for (int j = 0; j < m; ++j) {
+    index.push_back(rowOf[j]);
+    value.push_back((j % 2 ? -1.0 : 1.0) * (1.0 + 0.5 * u(gen)));
+    start.push_back(static_cast<int>(index.size()));
+  }
+  lp::detail::ColumnView view{m, m, start.data(), index.data(), value.data()};
+  std::vector<int> basic(m);
+  for (int k = 0; k < m; ++k) basic[k] = (k * 11) % m;
+  lp::detail::BasisFactor split, whole;
+  split.setup(m, 1, 1);
+  whole.setup(m, 1, 1);
+  ASSERT_EQ(split.factorize(view, basic.data()), m);
+  ASSERT_EQ(whole.factorize(view, basic.data()), m);
+  std::bernoulli_distribution pick(0.4), undo(0.25);
+  int splitCalls = 0, undone = 0;
+  for (int call = 0; call < 60; ++call) {
+    std::vector<int> positions;
+    for (int k = 0; k < m; ++k)
+      if (pick(gen)) positions.push_back(k);
+    const int count = static_cast<int>(positions.size());
+    if (split.foldedNegationMerges()) {
+      ++splitCalls;
+      lp::detail::BasisFactor::FoldedSigns f = split.foldedSigns();
+      int held = f.held;
+      for (const int k : positions) {  // exchangeFoldedRows' operations
+        f.signedInv[k] = -f.signedInv[k];
+        held += f.negated[k] ? -1 : 1;
+        f.negated[k] ^= 1;
+      }
+      if (undo(gen)) {  // refused: negated back, nothing committed, nothing for `whole`
+        for (const int k : positions) {
+          f.signedInv[k] = -f.signedInv[k];
+          f.negated[k] ^= 1;
+        }
+        ++undone;
+      } else {
+        split.commitFoldedNegation(count, held);
+        whole.negateColumns(positions.data(), count);
+      }
+    } else {  // the first record (it folds), or after the record closed
+      split.negateColumns(positions.data(), count);
+      whole.negateColumns(positions.data(), count);
+    }
+    if (call == 40) {  // a product-form eta closes the batch: negateColumns from here on
+      std::vector<double> alpha(m);
+      for (double& a : alpha) a = 0.1 * u(gen);
+      alpha[3] = 1.0 + std::fabs(u(gen));
+      split.update(alpha.data(), 3);
+      whole.update(alpha.data(), 3);
+      EXPECT_FALSE(split.foldedNegationMerges());
+    }
+    ASSERT_EQ(split.numUpdates(), whole.numUpdates()) << "call " << call;
+    ASSERT_EQ(split.updateEntries(), whole.updateEntries()) << "call " << call;
+    ASSERT_EQ(split.needsRefactor(), whole.needsRefactor()) << "call " << call;
+    std::vector<double> v(m);
+    for (double& x : v) x = u(gen);
+    std::vector<double> a = v, b = v;
+    split.ftran(a.data());
+    whole.ftran(b.data());
+    ASSERT_TRUE(sameBits(a, b)) << "ftran, call " << call;
+    a = v, b = v;
+    split.btran(a.data());
+    whole.btran(b.data());
+    ASSERT_TRUE(sameBits(a, b)) << "btran, call " << call;
+  }
+  EXPECT_GE(splitCalls, 20);
+  EXPECT_GE(undone, 3);
+}
+
 // The folded record's per-position arrays (BasisFactor: posRow_, posScale_, built at the first
 // fold after a factorisation) must follow every refactorisation: bases that permute the same
 // single-entry columns differently, refactorised in turn (the same basis again takes the
