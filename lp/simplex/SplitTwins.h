@@ -122,7 +122,9 @@
 //   spilled: 112.9k → 111.9k. The scan's three zero tests (lower_v, lower_t, x_t) and its
 //   g ≠ 0 count on the bit patterns (a ≠ 0.0 ⇔ bits << 1 ≠ 0), the folded pass's held count
 //   from the positions unnegated: scan 29.2k → 25.8k, folded pass 21.8k → 20.3k: 107.0k.
-//   1571 122.3k → 107.5k; sample 3000 32.8k unchanged.
+//   1571 122.3k → 107.5k; sample 3000 32.8k unchanged; all 6,284 samples 390.24M → 390.16M;
+//   bench/profile_horizon mass-offset H = 50 unchanged (126.76M over all samples, the one-pivot
+//   class 86.2k a sample, its failing exchange 15.15k).
 // - Tried and removed: the basis, x and d update inside the same pass (with x_t, d_t, d_v
 //   logged for an undo): 129.1k (the one loop held ~30 values and spilled: 109 instructions a
 //   candidate against 59 + 32 for the two loops); the gather inside the per-candidate loop
