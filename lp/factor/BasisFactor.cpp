@@ -137,6 +137,17 @@ void BasisFactor::ftran(double* v) {
 
 void BasisFactor::btran(double* v) { btranSparse(v, scratchIndex_.data()); }
 
+void BasisFactor::ftranValues(SparseVector& v) {
+  // ftranSparse's switch to its hypersparse path, and full rank (the dense U sweep writes every
+  // position of its work array only then).
+  if (rank_ == m_ && !(v.count >= 0 && v.count < kHyperDensity * m_)) {
+    ftran(v.value.data());
+    v.count = SparseVector::kUnknownPattern;
+    return;
+  }
+  ftranSparse(v);
+}
+
 int BasisFactor::reach(const int* starts, int numStarts, const int* startStep, bool forFtran) {
   const int* edgeStart = forFtran ? ucStart_.data() : urStart_.data();
   const int* edgeTarget = forFtran ? ucRow_.data() : urPos_.data();
@@ -146,30 +157,42 @@ int BasisFactor::reach(const int* starts, int numStarts, const int* startStep, b
   int* edge = dfsEdge_.data();
   int* topo = topo_.data();
   int numTopo = 0;
+  // The step on top of the stack lives in registers (k, its next edge e, its last edge) and is
+  // spilled only when a child is pushed; a finished step restores its parent from the stack.
+  // The same edges in the same order as a stack-only loop, so the same postorder (the solves'
+  // sweep order, hence their bits, depend on it): issue 20, the dual pivots' reach was ~1.9 k
+  // instructions per ftranColumn at mass-offset H = 50 (BasisFactor.h has the measurement).
   for (int s = 0; s < numStarts; ++s) {
     const int root = startStep[starts[s]];
     if (root < 0 || stepMark[root]) continue;
-    int sp = 0;
-    stack[sp] = root;
-    edge[sp] = edgeStart[root];
     stepMark[root] = 1;
-    ++sp;
-    while (sp > 0) {
-      const int k = stack[sp - 1];
-      const int e = edge[sp - 1];
-      if (e < edgeStart[k + 1]) {
-        edge[sp - 1] = e + 1;
-        const int j = targetStep[edgeTarget[e]];
+    int sp = 0;
+    int k = root, e = edgeStart[root], last = edgeStart[root + 1];
+    for (;;) {
+      int child = -1;
+      while (e < last) {
+        const int j = targetStep[edgeTarget[e++]];
         if (j >= 0 && !stepMark[j]) {
-          stepMark[j] = 1;
-          stack[sp] = j;
-          edge[sp] = edgeStart[j];
-          ++sp;
+          child = j;
+          break;
         }
-      } else {
-        topo[numTopo++] = k;
-        --sp;
       }
+      if (child >= 0) {
+        stack[sp] = k;
+        edge[sp] = e;
+        ++sp;
+        stepMark[child] = 1;
+        k = child;
+        e = edgeStart[child];
+        last = edgeStart[child + 1];
+        continue;
+      }
+      topo[numTopo++] = k;
+      if (sp == 0) break;
+      --sp;
+      k = stack[sp];
+      e = edge[sp];
+      last = edgeStart[k + 1];
     }
   }
   return numTopo;
@@ -257,8 +280,15 @@ int BasisFactor::ftranSparse(double* v, int* index, int inCount) {
   for (int e = 0; e < numEta; ++e) {
     const int r = etaPos[e];
     if (r < 0) {
-      if (r == kSignBatch) applySignRecord(e, v);
-      else applyRowBatchFtran(e, v, index, &count);
+      if (r == kSignBatch) {
+        applySignRecord(e, v);
+      } else {
+        // Through a copy: count's address taken here kept it in memory for the whole solve
+        // (a load and a store per listed entry; issue 20).
+        int listed = count;
+        applyRowBatchFtran(e, v, index, &listed);
+        count = listed;
+      }
       continue;
     }
     double x = v[r];
@@ -295,13 +325,16 @@ int BasisFactor::btranSparse(double* v, int* index, int inCount) {
     for (int e = static_cast<int>(etaPivotPos_.size()) - 1; e >= 0; --e) {
       const int r = etaPos[e];
       if (r < 0) {
-        if (r == kSignBatch) applySignRecord(e, v);
-        else applyRowBatchBtran(e, v, hyper ? index : nullptr, &patternCount);
+        if (r == kSignBatch) {
+          applySignRecord(e, v);
+        } else {
+          int listed = patternCount;  // a copy, as in ftranSparse (address taken)
+          applyRowBatchBtran(e, v, hyper ? index : nullptr, &listed);
+          patternCount = listed;
+        }
         continue;
       }
-      double s = v[r];
-      const int last = etaStart[e + 1];
-      for (int t = etaStart[e]; t < last; ++t) s -= etaVal[t] * v[etaIdx[t]];
+      double s = subtractDotFourARound(v[r], v, etaIdx, etaVal, etaStart[e], etaStart[e + 1]);
       s /= etaPiv[e];
       v[r] = s;
       if (hyper && s != 0.0 && !mark[r]) {
@@ -354,7 +387,11 @@ int BasisFactor::btranSparse(double* v, int* index, int inCount) {
     w[pr] = 0.0;
     mark[pr] = 1;
   }
-  if (ft_.active) applyRowEtasTranspose(v, index, &count);
+  if (ft_.active) {
+    int listed = count;  // a copy (address taken)
+    applyRowEtasTranspose(v, index, &listed);
+    count = listed;
+  }
   {
     const int* lStart = lStart_.data();
     const int* lRow = lRow_.data();

@@ -231,6 +231,20 @@ class BasisFactor {
   // The same on a SparseVector: its pattern is the input pattern (count = kUnknownPattern: not
   // known, the dense solve), and afterwards it holds the result with the result's pattern.
   void ftranSparse(SparseVector& v) { v.count = ftranSparse(v.value.data(), v.index.data(), v.count); }
+  // The values of ftranSparse(v) without its pattern (afterwards v.count = kUnknownPattern,
+  // v.index unspecified): for a consumer that reads the result by position only (the dual
+  // simplex's DSE vector τ = B⁻¹ρ_r). When ftranSparse would not take the hypersparse path (the
+  // pattern unknown or at least kHyperDensity·m entries) and the factor has full rank, this is
+  // the dense ftran: the same L loop, U in the same descending step order with the same
+  // products, the same etas, sign records and row batches (applyRowBatchDense reproduces
+  // applyRowBatchFtran), without the pattern's marks and lists, the copy back by list, and with
+  // the eta sweep four entries a round. The values are bitwise ftranSparse's except that a zero
+  // may carry the other sign (ftranSparse leaves a row's leftover ±0 at an unlisted position, the
+  // dense U sweep the position's own ±0); a signed zero changes no sum or product a non-zero
+  // enters (TestBasisFactor: FtranValuesMatchFtranSparseBitForBit). Otherwise ftranSparse(v).
+  // Issue 20, callgrind of bench/profile_horizon (class pivot1, mass-offset H = 50): the τ solve
+  // 8.7 k -> 5.9 k instructions a pivot.
+  void ftranValues(SparseVector& v);
   void btranSparse(SparseVector& v) { v.count = btranSparse(v.value.data(), v.index.data(), v.count); }
 
   // Basis change at position pivotPos to variable enteringVar of [A  −I] (its column a_q read from

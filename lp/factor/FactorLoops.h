@@ -37,4 +37,23 @@ inline void subtractScaledFourARound(double* v, const int* idx, const double* va
   for (; t < end; ++t) v[idx[t]] -= val[t] * x;
 }
 
+// s − Σ val[t]·v[idx[t]] for t in [begin, end), subtracted one entry after the other in t order
+// (the btran's eta rows), four entries a round with the four products first: the plain loop's
+// products and subtractions in the same order, so the same bits, with a quarter of the loop
+// overhead (issue 20: the dual pivots' btran eta rows, ~7 instructions an entry).
+inline double subtractDotFourARound(double s, const double* v, const int* idx, const double* val,
+                                    int begin, int end) {
+  int t = begin;
+  for (; t + 4 <= end; t += 4) {
+    const double p0 = val[t] * v[idx[t]], p1 = val[t + 1] * v[idx[t + 1]];
+    const double p2 = val[t + 2] * v[idx[t + 2]], p3 = val[t + 3] * v[idx[t + 3]];
+    s -= p0;
+    s -= p1;
+    s -= p2;
+    s -= p3;
+  }
+  for (; t < end; ++t) s -= val[t] * v[idx[t]];
+  return s;
+}
+
 }  // namespace lp::detail

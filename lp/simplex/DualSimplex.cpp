@@ -21,9 +21,10 @@ double DualSimplex::applyPivot(int r, int q, bool toLower, double target, double
   SimplexCore& s = s_;
   BasisState& b = s.basis;
   const int p = b.basicVar[r];
-  // Dual steepest-edge needs τ = B⁻¹ρ_r with the old basis.
+  // Dual steepest-edge needs τ = B⁻¹ρ_r with the old basis; updateWeights reads it by position
+  // only, so its pattern is not built (ftranValues: the same values, issue 20).
   colDse_.copyFrom(s.rowEp);
-  s.factor.ftranSparse(colDse_);
+  s.factor.ftranValues(colDse_);
 
   // Dual step (Harris may leave d_q slightly wrong-signed: shift its cost to make it zero).
   double thetaD = b.d[q] / alphaRow;

@@ -14,6 +14,7 @@
 #include <Eigen/Dense>
 
 #include "lp/factor/BasisFactor.h"
+#include "lp/factor/FactorLoops.h"
 #include "lp/factor/SparseVector.h"
 #include "tests/lp/AllocationCounter.h"
 
@@ -1179,5 +1180,125 @@ TEST(BasisFactor, RowBlocksReproduceTheEntryLoopBitForBit) {
     }
     EXPECT_GE(solves, 150);
     EXPECT_GT(longBlocks, 100);
+  }
+}
+
+// ftranValues (the DSE vector's solve, issue 20) against ftranSparse on the same factor: the same
+// values bit for bit (a zero may differ in sign only, BasisFactor.h), over product-form and
+// Forrest–Tomlin updates, sign records and row batches, on right-hand sides either side of the
+// hypersparse switch, with exact zeros among the entries.
+TEST(BasisFactor, FtranValuesMatchFtranSparseBitForBit) {
+  std::mt19937 gen(20261225);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int denseSolves = 0, ftUpdates = 0, zerosCompared = 0;
+  for (const int m : {12, 50, 130}) {
+    const Columns A = randomColumns(m, 3 * m, 4, gen);
+    std::vector<int> basic = randomBasis(A, m / 2, gen);
+    BasisFactor f;
+    f.setup(m, 4, 3 * m);
+    ASSERT_EQ(f.factorize(A.view(), basic.data()), m);
+    std::uniform_int_distribution<int> var(0, A.n + m - 1);
+    const int switchCount = static_cast<int>(std::ceil(BasisFactor::kHyperDensity * m));
+    for (int step = 0; step < 300; ++step) {
+      if (f.needsRefactor()) {
+        ASSERT_EQ(f.factorize(A.view(), basic.data()), m);
+      }
+      if (step % 7 == 3) {
+        const int k = static_cast<int>(gen() % m);
+        f.negateColumns(&k, 1);
+      } else if (step % 13 == 5) {
+        std::vector<int> structural, logical;
+        for (int k = 0; k < m; ++k) (basic[k] < A.n ? structural : logical).push_back(k);
+        if (!structural.empty() && !logical.empty())
+          f.addLogicalRowChange(structural[gen() % structural.size()],
+                                logical[gen() % logical.size()], 0.01 * u(gen));
+      } else {
+        const int q = var(gen);
+        if (std::find(basic.begin(), basic.end(), q) != basic.end()) continue;
+        const SparseVector alpha = ftranColumn(f, A, q, m);
+        const int r = wellSizedPivotRow(alpha);
+        if (r < 0) continue;
+        const int before = f.forrestTomlinUpdates();
+        if (step % 5 != 0) f.update(A.view(), q, alpha, r);  // FT where possible
+        else f.update(alpha, r);
+        ftUpdates += f.forrestTomlinUpdates() - before;
+        basic[r] = q;
+      }
+      SCOPED_TRACE("m = " + std::to_string(m) + ", step " + std::to_string(step));
+      for (const int count : {switchCount - 1, switchCount, m / 2, m, -1}) {
+        if (count <= 0 && count != -1) continue;
+        std::vector<int> rows(m);
+        for (int i = 0; i < m; ++i) rows[i] = i;
+        std::shuffle(rows.begin(), rows.end(), gen);
+        const int listed = count < 0 ? m : count;
+        SparseVector a, b;
+        a.setup(m);
+        b.setup(m);
+        for (int t = 0; t < listed; ++t) {
+          const int kind = static_cast<int>(gen() % 10);
+          const double x = kind == 0 ? 0.0 : kind == 1 ? -0.0 : u(gen);  // listed exact zeros
+          a.push(rows[t], x);
+          b.push(rows[t], x);
+        }
+        if (count < 0) a.count = b.count = SparseVector::kUnknownPattern;
+        // Alternate which solve runs first (ftranSparse relists a folded sign record).
+        if (step % 2 == 0) {
+          f.ftranValues(b);
+          f.ftranSparse(a);
+        } else {
+          f.ftranSparse(a);
+          f.ftranValues(b);
+        }
+        const bool dense = count < 0 || count >= switchCount;
+        if (dense) {
+          EXPECT_EQ(b.count, SparseVector::kUnknownPattern);
+          ++denseSolves;
+        }
+        for (int i = 0; i < m; ++i) {
+          ASSERT_EQ(a.value[i], b.value[i]) << "count " << count << ", entry " << i;
+          if (a.value[i] == 0.0) {
+            ++zerosCompared;
+            if (!dense) {
+              ASSERT_EQ(std::signbit(a.value[i]), std::signbit(b.value[i]));
+            }
+          } else {
+            ASSERT_EQ(std::signbit(a.value[i]), std::signbit(b.value[i]));
+          }
+        }
+        if (!dense) {  // the same solve: the same pattern
+          ASSERT_EQ(a.count, b.count);
+          for (int t = 0; t < a.count; ++t) ASSERT_EQ(a.index[t], b.index[t]);
+        }
+      }
+      if (HasFailure()) return;
+    }
+  }
+  EXPECT_GT(denseSolves, 1000);
+  EXPECT_GT(ftUpdates, 40);
+  EXPECT_GT(zerosCompared, 0);
+}
+
+// FactorLoops.h's four-a-round dot product against the plain loop, bit for bit, on every length
+// remainder, with index repeats and values spanning magnitudes (rounding visible).
+TEST(FactorLoops, SubtractDotFourARoundMatchesThePlainLoopBitForBit) {
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_int_distribution<int> expo(-30, 30);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const int n = 40;
+    std::vector<double> v(n), val(n);
+    std::vector<int> idx(n);
+    for (int i = 0; i < n; ++i) {
+      v[i] = std::ldexp(u(gen), expo(gen));
+      val[i] = std::ldexp(u(gen), expo(gen));
+      idx[i] = static_cast<int>(gen() % n);
+    }
+    const int begin = static_cast<int>(gen() % 8), end = begin + static_cast<int>(gen() % 30);
+    const double s0 = std::ldexp(u(gen), expo(gen));
+    double plain = s0;
+    for (int t = begin; t < end; ++t) plain -= val[t] * v[idx[t]];
+    const double fast =
+        lp::detail::subtractDotFourARound(s0, v.data(), idx.data(), val.data(), begin, end);
+    ASSERT_TRUE(plain == fast && std::signbit(plain) == std::signbit(fast)) << trial;
   }
 }
