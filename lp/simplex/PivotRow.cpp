@@ -1,5 +1,7 @@
 #include "lp/simplex/PivotRow.h"
 
+#include <cstdint>
+
 #include "lp/simplex/SimplexConstants.h"
 
 namespace lp::detail {
@@ -10,6 +12,21 @@ void PivotRow::setup(int N) {
   list.clear();
   listBuffer.assign(N, 0);
   mark.assign(N, 0);
+  touched_.assign(static_cast<std::size_t>(N) / 64 + 1, 0);
+}
+
+bool PivotRow::columnsAscending(const ScaledLp& lp) {
+  if (lp.patternStamp != 0 && lp.patternStamp == ascendingStamp_) return ascending_;
+  bool ascending = true;
+  for (int j = 0; j < lp.n && ascending; ++j)
+    for (int p = lp.aStart[j] + 1; p < lp.aStart[j + 1]; ++p)
+      if (lp.aIndex[p] <= lp.aIndex[p - 1]) {
+        ascending = false;
+        break;
+      }
+  ascendingStamp_ = lp.patternStamp;
+  ascending_ = ascending;
+  return ascending;
 }
 
 void PivotRow::price(const SparseVector& v, const ScaledLp& lp, const BasisState& basis) {
@@ -48,6 +65,49 @@ void PivotRow::price(const SparseVector& v, const ScaledLp& lp, const BasisState
       }
       val[li] = -ri;
     }
+  } else if (orderedRows_ && v.count >= 0 && v.count < kOrderedRowFraction * m &&
+             columnsAscending(lp)) {
+    // The column-wise result row by row (header): rows ascending, non-basic columns only.
+    const int* arStart = lp.arStart.data();
+    const int* arIndex = lp.arIndex.data();
+    const double* arValue = lp.arValue.data();
+    const int* basisPos = basis.basisPos.data();
+    const int* logicalPos = basisPos + n;
+    std::uint64_t* bits = touched_.data();
+    int* logicalOut = out + n;  // the logicals' part of the list (out has room for N = n + m)
+    int logicals = 0;
+    for (int i = 0; i < m; ++i) {
+      const double ri = rho[i];
+      if (ri == 0.0) continue;
+      const int last = arStart[i + 1];
+      for (int q = arStart[i]; q < last; ++q) {
+        const int j = arIndex[q];
+        if (basisPos[j] >= 0) continue;
+        bits[j >> 6] |= std::uint64_t{1} << (j & 63);
+        val[j] += ri * arValue[q];
+      }
+      if (logicalPos[i] < 0) {
+        val[n + i] = -ri;
+        mk[n + i] = 1;
+        logicalOut[logicals++] = n + i;
+      }
+    }
+    const int words = (n + 63) / 64;
+    for (int w = 0; w < words; ++w) {
+      std::uint64_t b = bits[w];
+      if (b == 0) continue;
+      bits[w] = 0;
+      do {
+        const int j = w * 64 + __builtin_ctzll(b);
+        b &= b - 1;
+        if (val[j] != 0.0) {  // else it is +0, as the column-wise path leaves it
+          mk[j] = 1;
+          out[count++] = j;
+        }
+      } while (b != 0);
+    }
+    for (int t = 0; t < logicals; ++t) out[count + t] = logicalOut[t];  // count <= n: no overlap
+    count += logicals;                                                   // (forward copy)
   } else {
     const int* aStart = lp.aStart.data();
     const int* aIndex = lp.aIndex.data();
