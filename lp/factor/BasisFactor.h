@@ -123,6 +123,25 @@
 //   (runs of 1-2); blocking every batch without the probe: arm-wall's build 1.25 k a sample for
 //   batches that then take the entry loop; re-blocking a grown open batch from its old end
 //   instead of whole: 1.25 k -> 2.27 k (the batches blocked are new ones, not grown ones).
+//
+// The dual pivots' solves (issue 20, the horizon LP's p99: its worst samples are pivoting ones;
+// callgrind of bench/profile_horizon, class pivot1 = the 193 one-pivot samples of mass-offset
+// H = 50, per pivot). The MPC basis inverse is dense, so the "sparse" vectors are ~70 % dense.
+// - Kept: ftranValues for the DSE vector τ = B⁻¹ρ_r (read by position only): the dense ftran
+//   when ftranSparse would not go hypersparse, 8.72 k -> 5.90 k. reach() with the top step in
+//   registers (the same postorder), 4.03 k -> 3.89 k over the pivot's two reaches. The btran's
+//   eta rows four products a round (subtractDotFourARound, the same subtraction order) and the
+//   sparse solves' counts out of memory (their address went to the row-batch calls): btranSparse
+//   11.68 k -> 10.56 k per sample (btranUnitRow 6.31 k -> 5.75 k). update(): the eta entries
+//   through pointers instead of push_back, 1.81 k -> 1.56 k. All bitwise (TestBasisFactor
+//   FtranValuesMatchFtranSparseBitForBit, SubtractDotFourARoundMatchesThePlainLoopBitForBit; every
+//   profile_horizon hash unchanged).
+// - Not done: skipping the reach for dense results (see above: the U sweep's and the pattern's
+//   order change; the pattern order reaches the eta file and so the btran's sums). Marks
+//   kept out of the sparse eta sweep by a separate pattern pass: the mark test is 3 of its ~13
+//   instructions an entry, a second pass costs as much. A fused two-right-hand-side sweep of
+//   ftranColumn (hypersparse, marks) and τ (dense): estimated ~1 k a pivot (shared index/value
+//   loads of L and the etas only), not attempted in the time.
 #pragma once
 
 #include <cstdint>

@@ -21,19 +21,34 @@ int DualRatioTest::chooseColumn(const PivotRow& row, const BasisState& basis, co
   // Passing a group of breakpoints is worth it only while the leaving variable stays infeasible
   // beyond its tolerance afterwards; otherwise (also when the remainder is rounding noise, as on a
   // feasible set that is a single vertex) one of the group enters.
+  // Through local pointers: the candidate stores may alias the vectors' data pointers as far as
+  // the compiler knows, which it reloaded for every entry (issue 20: chooseColumn 2.97 k ->
+  // 2.67 k instructions a pivot, bench/profile_horizon pivot1, mass-offset H = 50). The same
+  // operations.
   int nc = 0;
-  for (int j : row.list) {
-    if (basis.isBasic(j)) continue;
-    const double a = row.value[j];
-    const double absA = std::fabs(a);
-    if (absA < kPivotTolerance) continue;
-    double dfeas;
-    if (!enteringSlack(basis.status[j], basis.d[j], sign * a, &dfeas)) continue;
-    candidate_[nc] = j;
-    absAlpha_[nc] = absA;
-    ratio_[nc] = std::max(dfeas, 0.0) / absA;
-    harris_[nc] = (dfeas + kHarrisFraction * lp.tolD[j]) / absA;
-    ++nc;
+  {
+    const int* basisPos = basis.basisPos.data();
+    const double* value = row.value.data();
+    const VarStatus* status = basis.status.data();
+    const double* d = basis.d.data();
+    const double* tolD = lp.tolD.data();
+    int* candidate = candidate_.data();
+    double* absAlpha = absAlpha_.data();
+    double* ratio = ratio_.data();
+    double* harris = harris_.data();
+    for (const int j : row.list) {
+      if (basisPos[j] >= 0) continue;
+      const double a = value[j];
+      const double absA = std::fabs(a);
+      if (absA < kPivotTolerance) continue;
+      double dfeas;
+      if (!enteringSlack(status[j], d[j], sign * a, &dfeas)) continue;
+      candidate[nc] = j;
+      absAlpha[nc] = absA;
+      ratio[nc] = std::max(dfeas, 0.0) / absA;
+      harris[nc] = (dfeas + kHarrisFraction * tolD[j]) / absA;
+      ++nc;
+    }
   }
   numFlips_ = 0;
   while (nc > 0) {

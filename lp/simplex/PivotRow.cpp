@@ -29,6 +29,11 @@ bool PivotRow::columnsAscending(const ScaledLp& lp) {
   return ascending;
 }
 
+// The ordered row-wise pass (PivotRow.h), issue 20, callgrind of bench/profile_horizon class
+// pivot1 (mass-offset H = 50, the 193 one-pivot samples; ρ_r is priced once a pivot): price
+// 6.81 k -> 5.73 k instructions a pivot with kOrderedRowFraction = 0.5 (0.35: 6.01 k, 0.7:
+// 5.74 k; every row that way: 6.43 k: on a dense ρ the row pass's per-entry basis test and
+// bitmap cost more than the column sums). ~34 of m = 100 rows non-zero, ~200 row entries.
 void PivotRow::price(const SparseVector& v, const ScaledLp& lp, const BasisState& basis) {
   // Raw pointers and a local list cursor: mark is a char array, and a char store may alias any
   // object, so the loops through the vectors reloaded their data pointers after every mark
