@@ -452,39 +452,26 @@ void BasisFactor::update(const double* alpha, int pivotPos) { update(alpha, null
 void BasisFactor::update(const double* alpha, const int* index, int count, int pivotPos) {
   if (signStale_) materializeSignRecord();  // before the eta's entries follow the record's
   // index == nullptr: the dense form, positions 0..m−1 in order.
-  const std::size_t old = etaIndex_.size();
-  if (old + count <= etaIndex_.capacity() && old + count <= etaValue_.capacity()) {
-    // Room for every entry (setup reserves 16 m): written through pointers and cut to the
-    // entries kept, where two push_backs an entry cost ~25 instructions (issue 20: 1.8 k a
-    // dual pivot at mass-offset H = 50). The same entries in the same order.
-    etaIndex_.resize(old + count);
-    etaValue_.resize(old + count);
-    int* outIndex = etaIndex_.data() + old;
-    double* outValue = etaValue_.data() + old;
-    int kept = 0;
-    for (int t = 0; t < count; ++t) {
-      const int i = index ? index[t] : t;
-      if (i == pivotPos) continue;
-      const double a = alpha[i];
-      if (std::fabs(a) > 1e-14) {
-        outIndex[kept] = i;
-        outValue[kept] = a;
-        ++kept;
-      }
-    }
-    etaIndex_.resize(old + kept);
-    etaValue_.resize(old + kept);
-  } else {
-    for (int t = 0; t < count; ++t) {
-      const int i = index ? index[t] : t;
-      if (i == pivotPos) continue;
-      const double a = alpha[i];
-      if (std::fabs(a) > 1e-14) {
-        etaIndex_.push_back(i);
-        etaValue_.push_back(a);
-      }
+  // The kept entries are gathered in scratch arrays (the dense ftran's and the solves' index
+  // scratch, free here) and appended with one range insert each (memcpy), where two push_backs
+  // an entry cost ~25 instructions (issue 20: 1.8 k a dual pivot at mass-offset H = 50) and a
+  // resize of etaValue_ value-initialised it element by element (2.5 k at H = 200). The same
+  // entries in the same order.
+  int* keptIndex = scratchIndex_.data();
+  double* keptValue = denseWork_.data();
+  int kept = 0;
+  for (int t = 0; t < count; ++t) {
+    const int i = index ? index[t] : t;
+    if (i == pivotPos) continue;
+    const double a = alpha[i];
+    if (std::fabs(a) > 1e-14) {
+      keptIndex[kept] = i;
+      keptValue[kept] = a;
+      ++kept;
     }
   }
+  etaIndex_.insert(etaIndex_.end(), keptIndex, keptIndex + kept);
+  etaValue_.insert(etaValue_.end(), keptValue, keptValue + kept);
   etaStart_.push_back(static_cast<int>(etaIndex_.size()));
   closeSignBatch();
   etaPivotPos_.push_back(pivotPos);

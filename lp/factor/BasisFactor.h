@@ -133,7 +133,9 @@
 //   eta rows four products a round (subtractDotFourARound, the same subtraction order) and the
 //   sparse solves' counts out of memory (their address went to the row-batch calls): btranSparse
 //   11.68 k -> 10.56 k per sample (btranUnitRow 6.31 k -> 5.75 k). update(): the eta entries
-//   through pointers instead of push_back, 1.81 k -> 1.56 k. All bitwise (TestBasisFactor
+//   gathered in scratch and appended by range inserts instead of push_back, 1.81 k -> 1.33 k
+//   (H = 200: 8.06 k -> 5.55 k; a resize() first cost 8.44 k there: it value-initialised the
+//   doubles one by one). All bitwise (TestBasisFactor
 //   FtranValuesMatchFtranSparseBitForBit, SubtractDotFourARoundMatchesThePlainLoopBitForBit; every
 //   profile_horizon hash unchanged).
 // - Not done: skipping the reach for dense results (see above: the U sweep's and the pattern's
