@@ -12,13 +12,21 @@ void DualPricing::setup(int m) {
 
 void DualPricing::updateWeights(const SparseVector& colAq, const SparseVector& colDse, int r,
                                 double alphaR, double rhoNorm2) {
-  for (int t = 0; t < colAq.count; ++t) {
-    const int k = colAq.index[t];
+  // Through local pointers (a weight store may alias the vectors' data pointers as far as the
+  // compiler knows; issue 20: 1.46 k -> 1.33 k instructions a pivot, bench/profile_horizon
+  // pivot1, mass-offset H = 50). The same operations.
+  const int* index = colAq.index.data();
+  const double* alpha = colAq.value.data();
+  const double* tau = colDse.value.data();
+  double* weight = weight_.data();
+  const int count = colAq.count;
+  for (int t = 0; t < count; ++t) {
+    const int k = index[t];
     if (k == r) continue;
-    const double a = colAq.value[k];
+    const double a = alpha[k];
     const double ratio = a / alphaR;
-    const double w = weight_[k] + ratio * (ratio * rhoNorm2 - 2.0 * colDse.value[k]);
-    weight_[k] = std::max(w, kDseWeightFloor);
+    const double w = weight[k] + ratio * (ratio * rhoNorm2 - 2.0 * tau[k]);
+    weight[k] = std::max(w, kDseWeightFloor);
   }
   weight_[r] = std::max(rhoNorm2 / (alphaR * alphaR), kDseWeightFloor);
 }
