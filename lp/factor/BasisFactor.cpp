@@ -148,10 +148,52 @@ void BasisFactor::ftranValues(SparseVector& v) {
   ftranSparse(v);
 }
 
+// The reach before issue 20's register version (reach() below): every step through the stack
+// arrays. Kept as the reference the tests compare reach() with (setReachReference).
+int BasisFactor::reachReference(const int* starts, int numStarts, const int* startStep,
+                                bool forFtran) {
+  const int* edgeStart = forFtran ? ucStart_.data() : urStart_.data();
+  const int* edgeTarget = forFtran ? ucRow_.data() : urPos_.data();
+  const int* targetStep = forFtran ? rowStep_.data() : posStep_.data();
+  char* stepMark = stepMark_.data();
+  int* stack = dfsStack_.data();
+  int* edge = dfsEdge_.data();
+  int* topo = topo_.data();
+  int numTopo = 0;
+  for (int s = 0; s < numStarts; ++s) {
+    const int root = startStep[starts[s]];
+    if (root < 0 || stepMark[root]) continue;
+    int sp = 0;
+    stack[sp] = root;
+    edge[sp] = edgeStart[root];
+    stepMark[root] = 1;
+    ++sp;
+    while (sp > 0) {
+      const int k = stack[sp - 1];
+      const int e = edge[sp - 1];
+      if (e < edgeStart[k + 1]) {
+        edge[sp - 1] = e + 1;
+        const int j = targetStep[edgeTarget[e]];
+        if (j >= 0 && !stepMark[j]) {
+          stepMark[j] = 1;
+          stack[sp] = j;
+          edge[sp] = edgeStart[j];
+          ++sp;
+        }
+      } else {
+        topo[numTopo++] = k;
+        --sp;
+      }
+    }
+  }
+  return numTopo;
+}
+
 int BasisFactor::reach(const int* starts, int numStarts, const int* startStep, bool forFtran) {
   const int* edgeStart = forFtran ? ucStart_.data() : urStart_.data();
   const int* edgeTarget = forFtran ? ucRow_.data() : urPos_.data();
   const int* targetStep = forFtran ? rowStep_.data() : posStep_.data();
+  if (reachReference_) return reachReference(starts, numStarts, startStep, forFtran);
   char* stepMark = stepMark_.data();
   int* stack = dfsStack_.data();
   int* edge = dfsEdge_.data();

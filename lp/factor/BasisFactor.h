@@ -206,6 +206,10 @@ class BasisFactor {
   // btranSignedPermutation then apply it as the record: the reference the fold reproduces bit
   // for bit; signFolded_ below). Default true.
   void setFoldSignRecords(bool on) { foldSignRecords_ = on; }
+  // For tests: true makes the hypersparse solves' reach run the stack-only loop it replaced
+  // (reachReference: the reference its postorder, hence every sparse solve's bits and pattern
+  // order, reproduce). Default false.
+  void setReachReference(bool on) { reachReference_ = on; }
   // For tests: false makes the dense ftran apply row batches entry by entry (applyRowBatchFtran,
   // the reference that the block loop reproduces bit for bit). Default true.
   void setRowBlocks(bool on) { rowBlocks_ = on; }
@@ -487,6 +491,8 @@ class BasisFactor {
   // Reverse postorder of the steps reachable from `starts` in the graph step k → step of entry t
   // (ucRow_ for ftran, urPos_ for btran); returns the count written to topo_ (postorder).
   int reach(const int* starts, int numStarts, const int* startStep, bool forFtran);
+  int reachReference(const int* starts, int numStarts, const int* startStep, bool forFtran);
+  bool reachReference_ = false;
   std::vector<double> work_;     // all zero between calls
   std::vector<double> denseWork_;  // scratch of the dense ftran (overwritten entirely)
   std::vector<int> scratchIndex_;

@@ -1302,3 +1302,53 @@ TEST(FactorLoops, SubtractDotFourARoundMatchesThePlainLoopBitForBit) {
     ASSERT_TRUE(plain == fast && std::signbit(plain) == std::signbit(fast)) << trial;
   }
 }
+
+// reach() (the hypersparse solves' depth-first search, issue 20's register version) against the
+// stack-only loop it replaced: the same postorder, so every sparse solve gives the same bits and
+// the same pattern in the same order, over pivots (product form and Forrest–Tomlin), sign
+// records and refactorisations.
+TEST(BasisFactor, ReachReproducesTheReferenceSearchBitForBit) {
+  std::mt19937 gen(424242);
+  int compared = 0;
+  for (const int m : {40, 120, 250}) {
+    const Columns A = randomColumns(m, 3 * m, 5, gen);
+    std::vector<int> basic = randomBasis(A, (3 * m) / 4, gen);
+    BasisFactor f, g;
+    f.setup(m, 5, 3 * m);
+    g.setup(m, 5, 3 * m);
+    g.setReachReference(true);
+    ASSERT_EQ(f.factorize(A.view(), basic.data()), m);
+    ASSERT_EQ(g.factorize(A.view(), basic.data()), m);
+    std::uniform_int_distribution<int> var(0, A.n + m - 1);
+    for (int step = 0; step < 120; ++step) {
+      if (f.needsRefactor()) {
+        ASSERT_EQ(f.factorize(A.view(), basic.data()), m);
+        ASSERT_EQ(g.factorize(A.view(), basic.data()), m);
+      }
+      if (step % 9 == 4) {
+        const int k = static_cast<int>(gen() % m);
+        f.negateColumns(&k, 1);
+        g.negateColumns(&k, 1);
+      } else {
+        const int q = var(gen);
+        if (std::find(basic.begin(), basic.end(), q) != basic.end()) continue;
+        const SparseVector alpha = ftranColumn(f, A, q, m);
+        const int r = wellSizedPivotRow(alpha);
+        if (r < 0) continue;
+        if (step % 3 == 0) {
+          f.update(A.view(), q, alpha, r);
+          g.update(A.view(), q, alpha, r);
+        } else {
+          f.update(alpha, r);
+          g.update(alpha, r);
+        }
+        basic[r] = q;
+      }
+      SCOPED_TRACE("m = " + std::to_string(m) + ", step " + std::to_string(step));
+      expectSameSolves(f, g, m, gen);
+      ++compared;
+      if (HasFailure()) return;
+    }
+  }
+  EXPECT_GT(compared, 200);
+}
