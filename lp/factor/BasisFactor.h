@@ -139,9 +139,12 @@
 //   FtranValuesMatchFtranSparseBitForBit, SubtractDotFourARoundMatchesThePlainLoopBitForBit; every
 //   profile_horizon hash unchanged).
 // - Not done: skipping the reach for dense results (see above: the U sweep's and the pattern's
-//   order change; the pattern order reaches the eta file and so the btran's sums). Marks
-//   kept out of the sparse eta sweep by a separate pattern pass: the mark test is 3 of its ~13
-//   instructions an entry, a second pass costs as much. A fused two-right-hand-side sweep of
+//   order change; the pattern order reaches the eta file and so the btran's sums).
+// - Tried and removed: the sparse ftran's eta sweep as the four-a-round subtraction followed by
+//   a pass listing the eta's new positions (the same bits and pattern order; the marks skipped
+//   once all m are listed): ftranColumn 7.28 k -> 7.87 k (H = 50), 32.3 k -> 34.4 k (H = 200,
+//   3,000 samples); the second pass over the entries costs more than the one loop's mark test
+//   (3 of its ~13 instructions an entry). Not tried: a fused two-right-hand-side sweep of
 //   ftranColumn (hypersparse, marks) and τ (dense): estimated ~1 k a pivot (shared index/value
 //   loads of L and the etas only), not attempted in the time.
 #pragma once
