@@ -137,7 +137,21 @@ void BasisFactor::ftran(double* v) {
 
 void BasisFactor::btran(double* v) { btranSparse(v, scratchIndex_.data()); }
 
-int BasisFactor::reach(const int* starts, int numStarts, const int* startStep, bool forFtran) {
+void BasisFactor::ftranValues(SparseVector& v) {
+  // ftranSparse's switch to its hypersparse path, and full rank (the dense U sweep writes every
+  // position of its work array only then).
+  if (rank_ == m_ && !(v.count >= 0 && v.count < kHyperDensity * m_)) {
+    ftran(v.value.data());
+    v.count = SparseVector::kUnknownPattern;
+    return;
+  }
+  ftranSparse(v);
+}
+
+// The reach before issue 20's register version (reach() below): every step through the stack
+// arrays. Kept as the reference the tests compare reach() with (setReachReference).
+int BasisFactor::reachReference(const int* starts, int numStarts, const int* startStep,
+                                bool forFtran) {
   const int* edgeStart = forFtran ? ucStart_.data() : urStart_.data();
   const int* edgeTarget = forFtran ? ucRow_.data() : urPos_.data();
   const int* targetStep = forFtran ? rowStep_.data() : posStep_.data();
@@ -170,6 +184,57 @@ int BasisFactor::reach(const int* starts, int numStarts, const int* startStep, b
         topo[numTopo++] = k;
         --sp;
       }
+    }
+  }
+  return numTopo;
+}
+
+int BasisFactor::reach(const int* starts, int numStarts, const int* startStep, bool forFtran) {
+  const int* edgeStart = forFtran ? ucStart_.data() : urStart_.data();
+  const int* edgeTarget = forFtran ? ucRow_.data() : urPos_.data();
+  const int* targetStep = forFtran ? rowStep_.data() : posStep_.data();
+  if (reachReference_) return reachReference(starts, numStarts, startStep, forFtran);
+  char* stepMark = stepMark_.data();
+  int* stack = dfsStack_.data();
+  int* edge = dfsEdge_.data();
+  int* topo = topo_.data();
+  int numTopo = 0;
+  // The step on top of the stack lives in registers (k, its next edge e, its last edge) and is
+  // spilled only when a child is pushed; a finished step restores its parent from the stack.
+  // The same edges in the same order as a stack-only loop, so the same postorder (the solves'
+  // sweep order, hence their bits, depend on it): issue 20, the dual pivots' reach was ~1.9 k
+  // instructions per ftranColumn at mass-offset H = 50 (BasisFactor.h has the measurement).
+  for (int s = 0; s < numStarts; ++s) {
+    const int root = startStep[starts[s]];
+    if (root < 0 || stepMark[root]) continue;
+    stepMark[root] = 1;
+    int sp = 0;
+    int k = root, e = edgeStart[root], last = edgeStart[root + 1];
+    for (;;) {
+      int child = -1;
+      while (e < last) {
+        const int j = targetStep[edgeTarget[e++]];
+        if (j >= 0 && !stepMark[j]) {
+          child = j;
+          break;
+        }
+      }
+      if (child >= 0) {
+        stack[sp] = k;
+        edge[sp] = e;
+        ++sp;
+        stepMark[child] = 1;
+        k = child;
+        e = edgeStart[child];
+        last = edgeStart[child + 1];
+        continue;
+      }
+      topo[numTopo++] = k;
+      if (sp == 0) break;
+      --sp;
+      k = stack[sp];
+      e = edge[sp];
+      last = edgeStart[k + 1];
     }
   }
   return numTopo;
@@ -257,8 +322,15 @@ int BasisFactor::ftranSparse(double* v, int* index, int inCount) {
   for (int e = 0; e < numEta; ++e) {
     const int r = etaPos[e];
     if (r < 0) {
-      if (r == kSignBatch) applySignRecord(e, v);
-      else applyRowBatchFtran(e, v, index, &count);
+      if (r == kSignBatch) {
+        applySignRecord(e, v);
+      } else {
+        // Through a copy: count's address taken here kept it in memory for the whole solve
+        // (a load and a store per listed entry; issue 20).
+        int listed = count;
+        applyRowBatchFtran(e, v, index, &listed);
+        count = listed;
+      }
       continue;
     }
     double x = v[r];
@@ -295,13 +367,16 @@ int BasisFactor::btranSparse(double* v, int* index, int inCount) {
     for (int e = static_cast<int>(etaPivotPos_.size()) - 1; e >= 0; --e) {
       const int r = etaPos[e];
       if (r < 0) {
-        if (r == kSignBatch) applySignRecord(e, v);
-        else applyRowBatchBtran(e, v, hyper ? index : nullptr, &patternCount);
+        if (r == kSignBatch) {
+          applySignRecord(e, v);
+        } else {
+          int listed = patternCount;  // a copy, as in ftranSparse (address taken)
+          applyRowBatchBtran(e, v, hyper ? index : nullptr, &listed);
+          patternCount = listed;
+        }
         continue;
       }
-      double s = v[r];
-      const int last = etaStart[e + 1];
-      for (int t = etaStart[e]; t < last; ++t) s -= etaVal[t] * v[etaIdx[t]];
+      double s = subtractDotFourARound(v[r], v, etaIdx, etaVal, etaStart[e], etaStart[e + 1]);
       s /= etaPiv[e];
       v[r] = s;
       if (hyper && s != 0.0 && !mark[r]) {
@@ -354,7 +429,11 @@ int BasisFactor::btranSparse(double* v, int* index, int inCount) {
     w[pr] = 0.0;
     mark[pr] = 1;
   }
-  if (ft_.active) applyRowEtasTranspose(v, index, &count);
+  if (ft_.active) {
+    int listed = count;  // a copy (address taken)
+    applyRowEtasTranspose(v, index, &listed);
+    count = listed;
+  }
   {
     const int* lStart = lStart_.data();
     const int* lRow = lRow_.data();
@@ -415,15 +494,26 @@ void BasisFactor::update(const double* alpha, int pivotPos) { update(alpha, null
 void BasisFactor::update(const double* alpha, const int* index, int count, int pivotPos) {
   if (signStale_) materializeSignRecord();  // before the eta's entries follow the record's
   // index == nullptr: the dense form, positions 0..m−1 in order.
+  // The kept entries are gathered in scratch arrays (the dense ftran's and the solves' index
+  // scratch, free here) and appended with one range insert each (memcpy), where two push_backs
+  // an entry cost ~25 instructions (issue 20: 1.8 k a dual pivot at mass-offset H = 50) and a
+  // resize of etaValue_ value-initialised it element by element (2.5 k at H = 200). The same
+  // entries in the same order.
+  int* keptIndex = scratchIndex_.data();
+  double* keptValue = denseWork_.data();
+  int kept = 0;
   for (int t = 0; t < count; ++t) {
     const int i = index ? index[t] : t;
     if (i == pivotPos) continue;
     const double a = alpha[i];
     if (std::fabs(a) > 1e-14) {
-      etaIndex_.push_back(i);
-      etaValue_.push_back(a);
+      keptIndex[kept] = i;
+      keptValue[kept] = a;
+      ++kept;
     }
   }
+  etaIndex_.insert(etaIndex_.end(), keptIndex, keptIndex + kept);
+  etaValue_.insert(etaValue_.end(), keptValue, keptValue + kept);
   etaStart_.push_back(static_cast<int>(etaIndex_.size()));
   closeSignBatch();
   etaPivotPos_.push_back(pivotPos);

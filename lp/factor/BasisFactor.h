@@ -123,6 +123,30 @@
 //   (runs of 1-2); blocking every batch without the probe: arm-wall's build 1.25 k a sample for
 //   batches that then take the entry loop; re-blocking a grown open batch from its old end
 //   instead of whole: 1.25 k -> 2.27 k (the batches blocked are new ones, not grown ones).
+//
+// The dual pivots' solves (issue 20, the horizon LP's p99: its worst samples are pivoting ones;
+// callgrind of bench/profile_horizon, class pivot1 = the 193 one-pivot samples of mass-offset
+// H = 50, per pivot). The MPC basis inverse is dense, so the "sparse" vectors are ~70 % dense.
+// - Kept: ftranValues for the DSE vector τ = B⁻¹ρ_r (read by position only): the dense ftran
+//   when ftranSparse would not go hypersparse, 8.72 k -> 5.90 k. reach() with the top step in
+//   registers (the same postorder), 4.03 k -> 3.89 k over the pivot's two reaches. The btran's
+//   eta rows four products a round (subtractDotFourARound, the same subtraction order) and the
+//   sparse solves' counts out of memory (their address went to the row-batch calls): btranSparse
+//   11.68 k -> 10.56 k per sample (btranUnitRow 6.31 k -> 5.75 k). update(): the eta entries
+//   gathered in scratch and appended by range inserts instead of push_back, 1.81 k -> 1.33 k
+//   (H = 200: 8.06 k -> 5.55 k; a resize() first cost 8.44 k there: it value-initialised the
+//   doubles one by one). All bitwise (TestBasisFactor
+//   FtranValuesMatchFtranSparseBitForBit, SubtractDotFourARoundMatchesThePlainLoopBitForBit; every
+//   profile_horizon hash unchanged).
+// - Not done: skipping the reach for dense results (see above: the U sweep's and the pattern's
+//   order change; the pattern order reaches the eta file and so the btran's sums).
+// - Tried and removed: the sparse ftran's eta sweep as the four-a-round subtraction followed by
+//   a pass listing the eta's new positions (the same bits and pattern order; the marks skipped
+//   once all m are listed): ftranColumn 7.28 k -> 7.87 k (H = 50), 32.3 k -> 34.4 k (H = 200,
+//   3,000 samples); the second pass over the entries costs more than the one loop's mark test
+//   (3 of its ~13 instructions an entry). Not tried: a fused two-right-hand-side sweep of
+//   ftranColumn (hypersparse, marks) and τ (dense): estimated ~1 k a pivot (shared index/value
+//   loads of L and the etas only), not attempted in the time.
 #pragma once
 
 #include <cstdint>
@@ -185,6 +209,10 @@ class BasisFactor {
   // btranSignedPermutation then apply it as the record: the reference the fold reproduces bit
   // for bit; signFolded_ below). Default true.
   void setFoldSignRecords(bool on) { foldSignRecords_ = on; }
+  // For tests: true makes the hypersparse solves' reach run the stack-only loop it replaced
+  // (reachReference: the reference its postorder, hence every sparse solve's bits and pattern
+  // order, reproduce). Default false.
+  void setReachReference(bool on) { reachReference_ = on; }
   // For tests: false makes the dense ftran apply row batches entry by entry (applyRowBatchFtran,
   // the reference that the block loop reproduces bit for bit). Default true.
   void setRowBlocks(bool on) { rowBlocks_ = on; }
@@ -231,6 +259,20 @@ class BasisFactor {
   // The same on a SparseVector: its pattern is the input pattern (count = kUnknownPattern: not
   // known, the dense solve), and afterwards it holds the result with the result's pattern.
   void ftranSparse(SparseVector& v) { v.count = ftranSparse(v.value.data(), v.index.data(), v.count); }
+  // The values of ftranSparse(v) without its pattern (afterwards v.count = kUnknownPattern,
+  // v.index unspecified): for a consumer that reads the result by position only (the dual
+  // simplex's DSE vector τ = B⁻¹ρ_r). When ftranSparse would not take the hypersparse path (the
+  // pattern unknown or at least kHyperDensity·m entries) and the factor has full rank, this is
+  // the dense ftran: the same L loop, U in the same descending step order with the same
+  // products, the same etas, sign records and row batches (applyRowBatchDense reproduces
+  // applyRowBatchFtran), without the pattern's marks and lists, the copy back by list, and with
+  // the eta sweep four entries a round. The values are bitwise ftranSparse's except that a zero
+  // may carry the other sign (ftranSparse leaves a row's leftover ±0 at an unlisted position, the
+  // dense U sweep the position's own ±0); a signed zero changes no sum or product a non-zero
+  // enters (TestBasisFactor: FtranValuesMatchFtranSparseBitForBit). Otherwise ftranSparse(v).
+  // Issue 20, callgrind of bench/profile_horizon (class pivot1, mass-offset H = 50): the τ solve
+  // 8.7 k -> 5.9 k instructions a pivot.
+  void ftranValues(SparseVector& v);
   void btranSparse(SparseVector& v) { v.count = btranSparse(v.value.data(), v.index.data(), v.count); }
 
   // Basis change at position pivotPos to variable enteringVar of [A  −I] (its column a_q read from
@@ -477,6 +519,8 @@ class BasisFactor {
   // Reverse postorder of the steps reachable from `starts` in the graph step k → step of entry t
   // (ucRow_ for ftran, urPos_ for btran); returns the count written to topo_ (postorder).
   int reach(const int* starts, int numStarts, const int* startStep, bool forFtran);
+  int reachReference(const int* starts, int numStarts, const int* startStep, bool forFtran);
+  bool reachReference_ = false;
   std::vector<double> work_;     // all zero between calls
   std::vector<double> denseWork_;  // scratch of the dense ftran (overwritten entirely)
   std::vector<int> scratchIndex_;
