@@ -1181,3 +1181,63 @@ TEST(BasisFactor, RowBlocksReproduceTheEntryLoopBitForBit) {
     EXPECT_GT(longBlocks, 100);
   }
 }
+
+// The dense ftran's pair kernel (FactorLoops.h, subtractScaledPairs) on long U columns and on
+// pivot etas against the sparse solve's plain loops: ftranSparse without a pattern (the dense
+// sweep: L, U by descending step, the eta file in order, entry by entry) does each entry's
+// product and subtraction in the same order as ftran, so the two agree bit for bit wherever
+// the result is non-zero (ftranSparse lists only non-zero steps: a −0 it does not move back is
+// +0). The bases are dense enough that U's columns average >= 4 entries (the pair path; the
+// test checks it runs), with a growing eta file of pivot updates.
+TEST(BasisFactor, DenseFtranPairKernelMatchesTheSparseSweepBitForBit) {
+  std::mt19937 gen(4711);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int longFactors = 0, solves = 0, etaSolves = 0;
+  for (const int m : {24, 41, 60}) {
+    for (int trial = 0; trial < 6; ++trial) {
+      const Columns A = randomColumns(m, 3 * m, m / 2, gen);
+      std::vector<int> basic = randomBasis(A, m - m / 8, gen);
+      BasisFactor f;
+      f.setup(m, m, 3 * m);
+      ASSERT_EQ(f.factorize(A.view(), basic.data()), m);
+      longFactors += f.factorNonzeros() >= 5 * m;
+      std::uniform_int_distribution<int> var(0, A.n + m - 1);
+      for (int step = 0; step < 30; ++step) {
+        std::vector<double> rhs(m);
+        for (int i = 0; i < m; ++i) {
+          const int kind = static_cast<int>(gen() % 10);
+          rhs[i] = kind == 0 ? 0.0 : kind == 1 ? -0.0 : u(gen);
+        }
+        std::vector<double> dense = rhs;
+        f.ftran(dense.data());
+        SparseVector s;
+        s.setup(m);
+        s.value = rhs;
+        s.count = SparseVector::kUnknownPattern;
+        f.ftranSparse(s);
+        for (int i = 0; i < m; ++i) {
+          if (dense[i] == 0.0 && s.value[i] == 0.0) continue;
+          ASSERT_TRUE(dense[i] == s.value[i])
+              << "m " << m << " trial " << trial << " step " << step << " entry " << i << ": "
+              << dense[i] << " vs " << s.value[i];
+        }
+        ++solves;
+        etaSolves += f.numUpdates() > 0;
+        if (f.needsRefactor()) {
+          ASSERT_EQ(f.factorize(A.view(), basic.data()), m);
+          continue;
+        }
+        const int q = var(gen);
+        if (std::find(basic.begin(), basic.end(), q) != basic.end()) continue;
+        const SparseVector alpha = ftranColumn(f, A, q, m);
+        const int r = wellSizedPivotRow(alpha);
+        if (r < 0) continue;
+        f.update(alpha, r);
+        basic[r] = q;
+      }
+    }
+  }
+  EXPECT_GE(longFactors, 6);
+  EXPECT_GE(solves, 500);
+  EXPECT_GE(etaSolves, 300);
+}
