@@ -45,7 +45,7 @@ void BasisFactor::applyEtasDense(double* v) {
     // the compiler may load and multiply the four values together (v may alias etaVal as far as
     // it knows). The same product and the same subtraction of each entry in the same order, so
     // the same bits.
-    subtractScaledPairs(v, etaIdx, etaVal, etaStart[e], etaStart[e + 1], x);
+    subtractScaledPairs<4>(v, etaIdx, etaVal, etaStart[e], etaStart[e + 1], x);
   }
 }
 
@@ -118,7 +118,7 @@ void BasisFactor::ftran(double* v) {
           if (x != 0.0) {
             x *= inv[k];
             if constexpr (decltype(unrolled)::value) {
-              subtractScaledPairs(v, ucRow, ucVal, ucStart[k], ucStart[k + 1], x);
+              subtractScaledPairs<2>(v, ucRow, ucVal, ucStart[k], ucStart[k + 1], x);
             } else {
               for (int t = ucStart[k], last = ucStart[k + 1]; t < last; ++t)
                 v[ucRow[t]] -= ucVal[t] * x;

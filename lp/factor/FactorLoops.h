@@ -42,40 +42,50 @@ inline void subtractScaledFourARound(double* v, const int* idx, const double* va
 }
 
 // The same as subtractScaledFourARound for *distinct* idx[begin..end) (a column of L or U, a
-// pivot eta: each row or position once), two entries a round in the lanes of one SSE2 register:
+// pivot eta: each row or position once), two entries in the lanes of one SSE2 register:
 // v[idx[t]] and v[idx[t + 1]] are gathered into a register (movsd + movhpd), the pair of values
 // val[t..t+1] is multiplied by x in one mulpd and subtracted in one subpd, and the lanes are
 // stored back. Each lane is the scalar loop's val[t]·x and v − (val[t]·x) (IEEE per lane under
-// the same MXCSR, NaN, ±inf and ±0 included), so the same bits; entries of a round are loaded
-// before either is stored, which is why the indices must be distinct. Issue 20, the horizon
-// LP's zero-pivot sample (chain-long's U columns of ~15 entries, mass-offset's etas of 57-290):
-// ~4.5 instructions an entry against ~8.3 for the four-a-round loop (BasisFactor.h has the
-// measurements). Without SSE2 it is subtractScaledFourARound.
+// the same MXCSR, NaN, ±inf and ±0 included), so the same bits; the entries of a round are
+// loaded before any is stored, which is why the indices must be distinct. kPairs pairs a round
+// (2 or 4), then single pairs, then the odd entry. Issue 20, the horizon LP's zero-pivot sample
+// (BasisFactor.h has the measurements): U's columns of ~15 entries at chain-long take 2 pairs a
+// round (4 cost them 3 % more), the pivot etas of 57-290 entries at mass-offset 4 pairs (-7 %
+// against 2). Without SSE2 it is subtractScaledFourARound.
+template <int kPairs>
 inline void subtractScaledPairs(double* v, const int* idx, const double* val, int begin, int end,
                                 double x) {
+  static_assert(kPairs == 2 || kPairs == 4, "2 or 4 pairs a round");
 #if defined(__SSE2__)
   const __m128d x2 = _mm_set1_pd(x);
-  int t = begin;
-  for (; t + 4 <= end; t += 4) {
-    const int i0 = idx[t], i1 = idx[t + 1], i2 = idx[t + 2], i3 = idx[t + 3];
-    const __m128d p01 = _mm_mul_pd(_mm_loadu_pd(val + t), x2);
-    const __m128d p23 = _mm_mul_pd(_mm_loadu_pd(val + t + 2), x2);
-    const __m128d v01 = _mm_loadh_pd(_mm_load_sd(v + i0), v + i1);
-    const __m128d v23 = _mm_loadh_pd(_mm_load_sd(v + i2), v + i3);
-    const __m128d r01 = _mm_sub_pd(v01, p01);
-    const __m128d r23 = _mm_sub_pd(v23, p23);
-    _mm_storel_pd(v + i0, r01);
-    _mm_storeh_pd(v + i1, r01);
-    _mm_storel_pd(v + i2, r23);
-    _mm_storeh_pd(v + i3, r23);
-  }
-  if (t + 2 <= end) {
+  auto pair = [&](int t) {  // entries t and t + 1
     const int i0 = idx[t], i1 = idx[t + 1];
-    const __m128d r01 =
+    const __m128d r =
         _mm_sub_pd(_mm_loadh_pd(_mm_load_sd(v + i0), v + i1), _mm_mul_pd(_mm_loadu_pd(val + t), x2));
-    _mm_storel_pd(v + i0, r01);
-    _mm_storeh_pd(v + i1, r01);
-    t += 2;
+    _mm_storel_pd(v + i0, r);
+    _mm_storeh_pd(v + i1, r);
+  };
+  int t = begin;
+  for (; t + 2 * kPairs <= end; t += 2 * kPairs) {
+    int i[2 * kPairs];
+    __m128d r[kPairs];
+    for (int k = 0; k < 2 * kPairs; ++k) i[k] = idx[t + k];
+    for (int k = 0; k < kPairs; ++k) {
+      const __m128d p = _mm_mul_pd(_mm_loadu_pd(val + t + 2 * k), x2);
+      r[k] = _mm_sub_pd(_mm_loadh_pd(_mm_load_sd(v + i[2 * k]), v + i[2 * k + 1]), p);
+    }
+    for (int k = 0; k < kPairs; ++k) {
+      _mm_storel_pd(v + i[2 * k], r[k]);
+      _mm_storeh_pd(v + i[2 * k + 1], r[k]);
+    }
+  }
+  if constexpr (kPairs == 4) {
+    for (; t + 2 <= end; t += 2) pair(t);
+  } else {
+    if (t + 2 <= end) {
+      pair(t);
+      t += 2;
+    }
   }
   if (t < end) v[idx[t]] -= val[t] * x;
 #else

@@ -1,5 +1,5 @@
-// lp/factor/FactorLoops.h: subtractScaledPairs (two entries a round in SSE2 lanes, gathered and
-// scattered) against the plain loop v[idx[t]] -= val[t]·x, bit for bit, on random distinct
+// lp/factor/FactorLoops.h: subtractScaledPairs<2> and <4> (two entries a register in SSE2 lanes,
+// gathered and scattered; 2 or 4 pairs a round) against the plain loop v[idx[t]] -= val[t]·x, bit for bit, on random distinct
 // index sets of every length 0..41 (odd and even, so the pair and the single tail both run),
 // ranges starting at odd and even offsets (unaligned pairs of val), and values and multipliers
 // that include ±0, ±inf, NaN and subnormals, where the lanes must do exactly what the scalar
@@ -84,11 +84,13 @@ TEST(FactorLoops, PairsAndFourARoundReproduceThePlainLoopBitForBit) {
         specialsSeen += !(std::fabs(d) > 0.0 && std::fabs(d) < 1e300) || d == 0.0;
       }
       const double x = round % 2 == 0 ? randomValue(gen, 1000000) : xs[gen() % 8];
-      std::vector<double> want = v, pairs = v, four = v;
+      std::vector<double> want = v, pairs = v, pairs4 = v, four = v;
       plainLoop(want.data(), idx.data(), val.data(), begin, begin + len, x);
-      subtractScaledPairs(pairs.data(), idx.data(), val.data(), begin, begin + len, x);
+      subtractScaledPairs<2>(pairs.data(), idx.data(), val.data(), begin, begin + len, x);
+      subtractScaledPairs<4>(pairs4.data(), idx.data(), val.data(), begin, begin + len, x);
       subtractScaledFourARound(four.data(), idx.data(), val.data(), begin, begin + len, x);
       expectSameBits(want, pairs, len, begin, x);
+      expectSameBits(want, pairs4, len, begin, x);
       expectSameBits(want, four, len, begin, x);
       if (HasFailure()) return;
       ++cases;
@@ -104,10 +106,14 @@ TEST(FactorLoops, PairsKeepTheSignOfZeroDifferences) {
   const int idx[] = {0, 1, 2, 3, 4};
   const double val[] = {0.0, -0.0, 0.0, -0.0, 0.0};
   for (const double x : {1.0, -1.0}) {
-    std::vector<double> want(5, -0.0), got(5, -0.0);
+    std::vector<double> want(5, -0.0), got(5, -0.0), got4(5, -0.0);
     plainLoop(want.data(), idx, val, 0, 5, x);
-    subtractScaledPairs(got.data(), idx, val, 0, 5, x);
-    for (int i = 0; i < 5; ++i) EXPECT_EQ(bitsOf(want[i]), bitsOf(got[i])) << i;
+    subtractScaledPairs<2>(got.data(), idx, val, 0, 5, x);
+    subtractScaledPairs<4>(got4.data(), idx, val, 0, 5, x);
+    for (int i = 0; i < 5; ++i) {
+      EXPECT_EQ(bitsOf(want[i]), bitsOf(got[i])) << i;
+      EXPECT_EQ(bitsOf(want[i]), bitsOf(got4[i])) << i;
+    }
     EXPECT_TRUE(std::signbit(got[0]) == (x > 0));  // −0 − (+0·x)
   }
 }
