@@ -40,11 +40,10 @@ void BasisFactor::applyEtasDense(double* v) {
     if (x == 0.0) continue;
     x /= etaPiv[e];
     v[r] = x;
-    // Four entries a round, the products first (issue 20: the eta sweep is ~31 % of the horizon
-    // LP's zero-pivot sample at mass-offset H = 50, 29 entries an eta): before any store to v
-    // the compiler may load and multiply the four values together (v may alias etaVal as far as
-    // it knows). The same product and the same subtraction of each entry in the same order, so
-    // the same bits.
+    // Four SSE2 pairs a round (subtractScaledPairs<4>; issue 20: the eta sweep is ~25-30 % of
+    // the horizon LP's zero-pivot sample at mass-offset, 57-290 entries an eta; an eta's
+    // positions are distinct). The same product and the same subtraction of each entry in the
+    // same order, so the same bits.
     subtractScaledPairs<4>(v, etaIdx, etaVal, etaStart[e], etaStart[e + 1], x);
   }
 }
@@ -54,6 +53,18 @@ void BasisFactor::applyLDense(double* v) const {
   const int* lStart = lStart_.data();
   const int* lRow = lRow_.data();
   const double* lVal = lVal_.data();
+  // L's columns averaging >= 3 entries (chain-long H = 20: 701 entries in 197 columns) take
+  // subtractScaledPairs<2> (a column's rows are distinct; the same product and subtraction of
+  // each entry in the same order: the same bits): 9,400 -> 8,858 instructions a zero-pivot
+  // sample there. Short ones (mass-offset's) keep the plain loop.
+  if (lRow_.size() >= 3 * lSteps_.size()) {
+    for (const int k : lSteps_) {
+      const double x = v[pivRow[k]];
+      if (x == 0.0) continue;
+      subtractScaledPairs<2>(v, lRow, lVal, lStart[k], lStart[k + 1], x);
+    }
+    return;
+  }
   for (const int k : lSteps_) {
     const double x = v[pivRow[k]];
     if (x == 0.0) continue;
@@ -109,9 +120,10 @@ void BasisFactor::ftran(double* v) {
       }
     } else {
       // Long U columns (≥ 4 entries on average, O(1) to tell: chain-long H = 20's hold ~15, 88 %
-      // of this solve) take four entries a round as applyEtasDense does; short ones (mass-offset's
-      // 1.35) the plain loop, which the unrolled one costs 21 % more instructions there. Either
-      // way each entry's product and subtraction are the same, in the same order: the same bits.
+      // of this solve) take two SSE2 pairs a round (subtractScaledPairs<2>: a column's rows are
+      // distinct); short ones (mass-offset's 1.35) the plain loop, which the unrolled one costs
+      // 21 % more instructions there. Either way each entry's product and subtraction are the
+      // same, in the same order: the same bits.
       auto solveU = [&](auto unrolled) {
         for (int k = rank_ - 1; k >= 0; --k) {
           double x = v[pivRow[k]];

@@ -123,6 +123,33 @@
 //   (runs of 1-2); blocking every batch without the probe: arm-wall's build 1.25 k a sample for
 //   batches that then take the entry loop; re-blocking a grown open batch from its old end
 //   instead of whole: 1.25 k -> 2.27 k (the batches blocked are new ones, not grown ones).
+//
+// SSE2 pairs in the dense ftran (issue 20, fifth round: the zero-pivot sample's L, U and eta
+// sweeps; callgrind of bench/profile_horizon class "zero", toggle lp::Simplex::solveInPlace*,
+// first 1,500 samples, instructions a sample): lp/factor/FactorLoops.h subtractScaledPairs
+// gathers two entries' v into one register (movsd + movhpd), multiplies the two values in one
+// mulpd and subtracts in one subpd; each lane is the scalar entry's arithmetic, so the same bits
+// (TestFactorLoops with ±0, ±inf, NaN and subnormals; TestBasisFactor's
+// DenseFtranPairKernelMatchesTheSparseSweepBitForBit; every profile_horizon and profile_sample
+// hash and scenario CSV unchanged). Kept: pivot etas 4 pairs a round, U's long columns 2, L's
+// columns when they average >= 3. chain-long H = 20: 60,591 -> 48,269 (U 29,271 -> 22,197, etas
+// 16,677 -> 11,971, L 9,400 -> 8,858); mass-offset H = 200: 35,477 -> 32,035 (etas 11,650 ->
+// 8,194); H = 50: 10,061 -> 9,350 (etas 2,954 -> 2,228).
+// - Why not the 3x chain-long needs: its "dense blocks" are not contiguous in any order the
+//   sweep could use. Of U's ~2,460 entries (median factor) the rows of a column form runs of
+//   consecutive rows for 8 % in storage order and 46 % sorted (greedy pairs of adjacent rows:
+//   1,963 for 2,462 entries); in pivot-step order 27 %; consecutive steps with the same row set
+//   (supernodes) hold 6 %. So a vector load of v needs a gather, and the pair costs ~5.5
+//   instructions an entry against ~8.3; the ~200 columns' own overhead (~20 each) remains.
+// - Tried and removed: pairs for L unconditionally (old kernel: L 9,400 -> 9,612) and pairs only
+//   for columns of >= 4 entries in L and U (a per-column test: chain-long U 24,238 -> 24,943,
+//   L -> 10,615); one pair a round for the etas (mass-offset H = 200 etas 8,816 -> 9,473) and
+//   four for U (chain-long U 24,238 -> 25,037); U's sweep over the non-empty columns only with
+//   one pass over all steps for w afterwards (exact: a step's row is final once the sweep
+//   reaches it; mass-offset H = 50 ftran 2,619 -> 3,034, H = 200 11,665 -> 12,147).
+// - Not tried: dense-stored pivot etas with a mask (v − (mask & a·x); at H = 200, 72 % dense,
+//   ~3.75 instructions a position against ~6 an entry now: ~−1.5 k a sample, ~−4.5 %), at the
+//   cost of an O(m) store per pivot.
 #pragma once
 
 #include <cstdint>
