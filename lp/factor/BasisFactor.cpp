@@ -53,18 +53,6 @@ void BasisFactor::applyLDense(double* v) const {
   const int* lStart = lStart_.data();
   const int* lRow = lRow_.data();
   const double* lVal = lVal_.data();
-  // L's columns averaging >= 3 entries (chain-long H = 20: 701 entries in 197 columns) take
-  // subtractScaledPairs<2> (a column's rows are distinct; the same product and subtraction of
-  // each entry in the same order: the same bits): 9,400 -> 8,858 instructions a zero-pivot
-  // sample there. Short ones (mass-offset's) keep the plain loop.
-  if (lRow_.size() >= 3 * lSteps_.size()) {
-    for (const int k : lSteps_) {
-      const double x = v[pivRow[k]];
-      if (x == 0.0) continue;
-      subtractScaledPairs<2>(v, lRow, lVal, lStart[k], lStart[k + 1], x);
-    }
-    return;
-  }
   for (const int k : lSteps_) {
     const double x = v[pivRow[k]];
     if (x == 0.0) continue;
@@ -120,17 +108,17 @@ void BasisFactor::ftran(double* v) {
       }
     } else {
       // Long U columns (≥ 4 entries on average, O(1) to tell: chain-long H = 20's hold ~15, 88 %
-      // of this solve) take two SSE2 pairs a round (subtractScaledPairs<2>: a column's rows are
-      // distinct); short ones (mass-offset's 1.35) the plain loop, which the unrolled one costs
-      // 21 % more instructions there. Either way each entry's product and subtraction are the
-      // same, in the same order: the same bits.
+      // of this solve) take four entries a round; short ones (mass-offset's 1.35) the plain
+      // loop, which the unrolled one costs 21 % more instructions there. Either way each entry's
+      // product and subtraction are the same, in the same order: the same bits. (SSE2 pairs
+      // here, subtractScaledPairs<2>, cut instructions but not time: BasisFactor.h.)
       auto solveU = [&](auto unrolled) {
         for (int k = rank_ - 1; k >= 0; --k) {
           double x = v[pivRow[k]];
           if (x != 0.0) {
             x *= inv[k];
             if constexpr (decltype(unrolled)::value) {
-              subtractScaledPairs<2>(v, ucRow, ucVal, ucStart[k], ucStart[k + 1], x);
+              subtractScaledFourARound(v, ucRow, ucVal, ucStart[k], ucStart[k + 1], x);
             } else {
               for (int t = ucStart[k], last = ucStart[k + 1]; t < last; ++t)
                 v[ucRow[t]] -= ucVal[t] * x;

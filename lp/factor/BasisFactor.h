@@ -131,22 +131,28 @@
 // mulpd and subtracts in one subpd; each lane is the scalar entry's arithmetic, so the same bits
 // (TestFactorLoops with ±0, ±inf, NaN and subnormals; TestBasisFactor's
 // DenseFtranPairKernelMatchesTheSparseSweepBitForBit; every profile_horizon and profile_sample
-// hash and scenario CSV unchanged). Kept: pivot etas 4 pairs a round, U's long columns 2, L's
-// columns when they average >= 3. chain-long H = 20: 60,591 -> 48,269 (U 29,271 -> 22,197, etas
-// 16,677 -> 11,971, L 9,400 -> 8,858); mass-offset H = 200: 35,477 -> 32,035 (etas 11,650 ->
-// 8,194); H = 50: 10,061 -> 9,350 (etas 2,954 -> 2,228).
-// - Why not the 3x chain-long needs: its "dense blocks" are not contiguous in any order the
-//   sweep could use. Of U's ~2,460 entries (median factor) the rows of a column form runs of
-//   consecutive rows for 8 % in storage order and 46 % sorted (greedy pairs of adjacent rows:
-//   1,963 for 2,462 entries); in pivot-step order 27 %; consecutive steps with the same row set
-//   (supernodes) hold 6 %. So a vector load of v needs a gather, and the pair costs ~5.5
-//   instructions an entry against ~8.3; the ~200 columns' own overhead (~20 each) remains.
-// - Tried and removed: pairs for L unconditionally (old kernel: L 9,400 -> 9,612) and pairs only
-//   for columns of >= 4 entries in L and U (a per-column test: chain-long U 24,238 -> 24,943,
-//   L -> 10,615); one pair a round for the etas (mass-offset H = 200 etas 8,816 -> 9,473) and
-//   four for U (chain-long U 24,238 -> 25,037); U's sweep over the non-empty columns only with
-//   one pass over all steps for w afterwards (exact: a step's row is final once the sweep
-//   reaches it; mass-offset H = 50 ftran 2,619 -> 3,034, H = 200 11,665 -> 12,147).
+// hash and scenario CSV unchanged). Kept: the pivot etas, 4 pairs a round: mass-offset H = 200
+// etas 11,650 -> 8,194 (sample 35,477 -> 32,018), H = 50 2,954 -> 2,228 (10,061 -> 9,333),
+// chain-long H = 20 16,677 -> 11,971; bench_horizon (load 11-13, in-house only, 5 replays,
+// alternated with main's binary): mass-offset H = 200 median 2.91-2.96 -> 2.87-2.90 µs.
+// - Measured and removed: the same kernel on U's long columns (2 pairs a round) and on L's
+//   columns when they average >= 3 entries: chain-long U 29,271 -> 22,197, L 9,400 -> 8,858
+//   instructions (sample 60,591 -> 48,269), but its bench_horizon median rose 2.58-2.63 ->
+//   2.68-2.71 µs in three alternated runs (etas alone: 2.56-2.60): the gathered pair is about
+//   as many µops as two scalar entries (movhpd load and store are two each), only fewer
+//   instructions, and the short columns pay the set-up.
+// - chain-long's "dense blocks" are not contiguous in any order the sweep could use, so a
+//   vector load of v needs that gather. Of U's ~2,460 entries (median factor) the rows of a
+//   column form runs of consecutive rows for 8 % in storage order and 46 % sorted (greedy pairs
+//   of adjacent rows: 1,963 for 2,462 entries); in pivot-step order 27 %; consecutive steps with
+//   the same row set (supernodes) hold 6 %. Its 3x cheaper L/U sweep needs another ordering of
+//   the factor (stage blocks kept together), not a vectorised loop over this one.
+// - Tried and removed (instructions): pairs for L unconditionally (L 9,400 -> 9,612), pairs
+//   only for columns of >= 4 entries (a per-column test: U 24,238 -> 24,943, L -> 10,615), one
+//   pair a round for the etas (mass-offset H = 200 etas 8,816 -> 9,473); U's sweep over the
+//   non-empty columns only with one pass over all steps for w afterwards (exact: a step's row
+//   is final once the sweep reaches it; mass-offset H = 50 ftran 2,619 -> 3,034, H = 200
+//   11,665 -> 12,147).
 // - Not tried: dense-stored pivot etas with a mask (v − (mask & a·x); at H = 200, 72 % dense,
 //   ~3.75 instructions a position against ~6 an entry now: ~−1.5 k a sample, ~−4.5 %), at the
 //   cost of an O(m) store per pivot.

@@ -49,9 +49,10 @@ inline void subtractScaledFourARound(double* v, const int* idx, const double* va
 // the same MXCSR, NaN, ±inf and ±0 included), so the same bits; the entries of a round are
 // loaded before any is stored, which is why the indices must be distinct. kPairs pairs a round
 // (2 or 4), then single pairs, then the odd entry. Issue 20, the horizon LP's zero-pivot sample
-// (BasisFactor.h has the measurements): U's columns of ~15 entries at chain-long take 2 pairs a
-// round (4 cost them 3 % more), the pivot etas of 57-290 entries at mass-offset 4 pairs (-7 %
-// against 2). Without SSE2 it is subtractScaledFourARound.
+// (BasisFactor.h has the measurements): the dense ftran's pivot etas (57-290 entries at
+// mass-offset) take 4 pairs a round (-7 % instructions against 2). On L's and U's columns
+// (chain-long) it cut instructions but not wall-clock time, so they keep the scalar loops.
+// Without SSE2 it is subtractScaledFourARound.
 template <int kPairs>
 inline void subtractScaledPairs(double* v, const int* idx, const double* val, int begin, int end,
                                 double x) {
