@@ -1353,13 +1353,13 @@ TEST(BasisFactor, ReachReproducesTheReferenceSearchBitForBit) {
   EXPECT_GT(compared, 200);
 }
 
-// The dense ftran's pair kernel (FactorLoops.h, subtractScaledPairs<4>) on the pivot etas, and
-// its four-a-round loop on long U columns, against the sparse solve's plain loops: ftranSparse
-// without a pattern (the dense sweep: L, U by descending step, the eta file in order, entry by
-// entry) does each entry's product and subtraction in the same order as ftran, so the two
-// agree bit for bit wherever the result is non-zero (ftranSparse lists only non-zero steps: a −0 it does not move back is
-// +0). The bases are dense enough that U's columns average >= 4 entries (the unrolled path),
-// with a growing eta file of dense pivot etas.
+// The dense ftran's pair kernel (FactorLoops.h, subtractScaledPairs<4>) on the pivot etas, and its
+// four-a-round loop on long U columns, against the sparse solve's plain loops: ftranSparse without
+// a pattern (the dense sweep: L, U by descending step, the eta file in order, entry by entry) does
+// each entry's product and subtraction in the same order as ftran, so the two agree bit for bit
+// wherever the result is non-zero (ftranSparse lists only non-zero steps: a −0 it does not move
+// back is +0). The bases are dense enough that U's columns average >= 4 entries (the unrolled
+// path), with a growing eta file of dense pivot etas.
 TEST(BasisFactor, DenseFtranPairKernelMatchesTheSparseSweepBitForBit) {
   std::mt19937 gen(4711);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
