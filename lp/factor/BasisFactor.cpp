@@ -20,7 +20,7 @@ namespace lp::detail {
 // pointer after each mark store (issue 20; the same operations in the same order, so the same
 // bits).
 
-void BasisFactor::applyEtasDense(double* v) {
+void BasisFactor::applyEtasDense(double* v, int firstRecord) {
   const int numEta = static_cast<int>(etaPivotPos_.size());
   if (rowBlocks_ && rowBatches_ > 0 && !rowBlocksCurrent()) updateRowBlocks();
   const int* etaPos = etaPivotPos_.data();
@@ -28,7 +28,7 @@ void BasisFactor::applyEtasDense(double* v) {
   const int* etaIdx = etaIndex_.data();
   const double* etaVal = etaValue_.data();
   const double* etaPiv = etaPivotValue_.data();
-  for (int e = 0; e < numEta; ++e) {
+  for (int e = firstRecord; e < numEta; ++e) {
     const int r = etaPos[e];
     if (r < 0) {
       if (r == kSignBatch) applySignRecord(e, v);

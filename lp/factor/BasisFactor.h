@@ -313,6 +313,15 @@ class BasisFactor {
     return static_cast<long long>(listedEntries() + ft_.entries()) + signEntryOffset_;
   }
   int densityUnit() const { return luNonzeros_ + m_; }
+  // Records in the update file (pivot etas, sign and row records; FT's updates not included).
+  int numRecords() const { return static_cast<int>(etaPivotPos_.size()); }
+  // Whether ftran(v) is: L, U, then every record in file order (no Forrest–Tomlin U, no folded
+  // sign record). While it holds and nothing but appended records changes the factor, ftran of
+  // the same v equals ftranRecordsFrom(k, w) on w = the earlier ftran's result with k records,
+  // bit for bit (the same operations in the same order). O(1).
+  bool ftranSweepsRecords() const { return !ft_.active && !(ucRow_.empty() && signFolded_); }
+  // ftran's record sweep from record `first` on (v already through L, U and records < first).
+  void ftranRecordsFrom(int first, double* v) { applyEtasDense(v, first); }
   // Nonzeros of L and U (without the diagonal), for statistics.
   int factorNonzeros() const { return static_cast<int>(lRow_.size() + ucRow_.size()); }
   // The update file since the last factorisation, for statistics (benches, diagnostics):
@@ -398,7 +407,7 @@ class BasisFactor {
   void applySignRecord(int e, double* v) const;
   // v ← through L (column etas), no pattern; v ← through the eta file, no pattern.
   void applyLDense(double* v) const;
-  void applyEtasDense(double* v);
+  void applyEtasDense(double* v, int firstRecord = 0);
   int signBatches_ = 0;  // sign records since the factorisation, merged ones included
   // Sign records merged into the record before them (negateColumns): the last record is then
   // one sign batch holding the positions negated an odd number of times since it opened, so

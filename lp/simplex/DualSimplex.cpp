@@ -177,7 +177,7 @@ PhaseResult DualSimplex::run(bool primalFresh) {
       if (!fresh && s.factor.numUpdates() > 0) {
         fresh = true;
         ++s.stats.rebuilds[static_cast<int>(RebuildReason::kPossiblyOptimal)];
-        if (s.computePrimal() > 0) {
+        if (s.computePrimalFromMark() > 0) {  // computePrimal, bitwise (SimplexCore.h)
           pricing.recomputeInfeasibilities(b, lp);
           continue;
         }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -23,6 +24,9 @@ void SimplexCore::setup(const Model& model) {
   y.assign(m, 0.0);
   primalRhs.assign(m, 0.0);
   residual.assign(m, 0.0);
+  markRhs_.assign(m, 0.0);
+  markSolved_.assign(m, 0.0);
+  primalMark_.valid = false;
   int maxCol = 0, maxRow = 0;
   std::vector<int> rowCount(m, 0);
   for (int j = 0; j < n; ++j) {
@@ -106,17 +110,12 @@ bool SimplexCore::rebuild(RebuildReason why) {
   return true;
 }
 
-int SimplexCore::computePrimal() {
+inline void SimplexCore::buildPrimalRhs(double* rhs) {
   // B x_B = −N x_N with [A −I]: structurals contribute −a_j x_j, logicals +e_i s_i. The row
   // logicals' values go in first (one pass over m, basic ones are skipped by value 0 below).
   const int m = lp.m, n = lp.n;
-  double* rhs = primalRhs.data();
   const int* bp = basis.basisPos.data();
-  double* x = basis.x.data();
-  const double* lower = lp.lower.data();
-  const double* upper = lp.upper.data();
-  const double* tolP = lp.tolP.data();
-  const int* basicVar = basis.basicVar.data();
+  const double* x = basis.x.data();
   // Branch-free (the basic/non-basic pattern of the logicals is irregular): x of a basic logical
   // is finite, so multiplying it by 0 is exact.
   for (int i = 0; i < m; ++i) rhs[i] = static_cast<double>(bp[n + i] < 0) * x[n + i];
@@ -136,7 +135,56 @@ int SimplexCore::computePrimal() {
     if (xj == 0.0 || bp[j] >= 0) continue;
     for (int p = lp.aStart[j]; p < lp.aStart[j + 1]; ++p) rhs[lp.aIndex[p]] -= lp.aValue[p] * xj;
   }
+}
+
+int SimplexCore::computePrimal() {
+  double* rhs = primalRhs.data();
+  buildPrimalRhs(rhs);
   factor.ftran(rhs);
+  return scatterPrimal(rhs);
+}
+
+void SimplexCore::markPrimal() {
+  primalMark_.valid = primalMarkShortcut && factor.ftranSweepsRecords();
+  if (!primalMark_.valid) return;
+  primalMark_.records = factor.numRecords();
+  primalMark_.otherUpdates = factor.numUpdates() - factor.numRecords();
+  primalMark_.refactorizations = stats.refactorizations;
+  primalMark_.twinExchanges = stats.twinExchanges;
+  // x_N is computePrimal's (the caller's contract), so this is its right-hand side bit for bit
+  // (the same loops over the same list); primalRhs still holds its solve.
+  buildPrimalRhs(markRhs_.data());
+  std::copy(primalRhs.begin(), primalRhs.end(), markSolved_.begin());
+}
+
+int SimplexCore::computePrimalFromMark() {
+  const PrimalMark& mark = primalMark_;
+  if (!mark.valid || stats.refactorizations != mark.refactorizations ||
+      stats.twinExchanges != mark.twinExchanges || !factor.ftranSweepsRecords() ||
+      factor.numRecords() < mark.records ||
+      factor.numUpdates() - factor.numRecords() != mark.otherUpdates)
+    return computePrimal();
+  double* rhs = primalRhs.data();
+  const int m = lp.m;
+  buildPrimalRhs(rhs);
+  if (std::memcmp(rhs, markRhs_.data(), sizeof(double) * static_cast<std::size_t>(m)) != 0) {
+    factor.ftran(rhs);
+    return scatterPrimal(rhs);
+  }
+  // The same right-hand side through the same L, U and first records: the mark's solve, then
+  // the records appended since (the dual pivots' etas).
+  std::copy(markSolved_.begin(), markSolved_.end(), primalRhs.begin());
+  factor.ftranRecordsFrom(mark.records, rhs);
+  return scatterPrimal(rhs);
+}
+
+inline int SimplexCore::scatterPrimal(const double* rhs) {
+  const int m = lp.m;
+  double* x = basis.x.data();
+  const double* lower = lp.lower.data();
+  const double* upper = lp.upper.data();
+  const double* tolP = lp.tolP.data();
+  const int* basicVar = basis.basicVar.data();
   // Scatter, count primal infeasibilities and sum the basics' (clipped) objective in one pass.
   int infeasible = 0;
   double obj0 = 0.0, obj1 = 0.0;  // two sums: half the add-latency chain

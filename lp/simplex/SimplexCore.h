@@ -69,6 +69,24 @@ struct SimplexCore {
   double lastBasicObjective = 0.0;   // Σ c_B clip(x_B) from the last computePrimal
   bool basicObjectiveValid = false;  // true only on the zero-pivot path (x untouched since)
 
+ private:
+  struct PrimalMark {
+    bool valid = false;
+    int records = 0;            // factor.numRecords() at the mark
+    int otherUpdates = 0;       // factor.numUpdates() − numRecords(): merged signs, FT
+    int refactorizations = 0;   // stats.refactorizations at the mark
+    long long twinExchanges = 0;  // stats.twinExchanges at the mark (sign records)
+  };
+  PrimalMark primalMark_;
+  std::vector<double> markRhs_;     // size m: computePrimal's right-hand side at the mark
+  std::vector<double> markSolved_;  // size m: its ftran at the mark
+  // computePrimal's parts: the right-hand side −N x_N into rhs, and the final pass (scatter,
+  // infeasibility count, clipped objective) from the solved rhs.
+  void buildPrimalRhs(double* rhs);
+  int scatterPrimal(const double* rhs);
+
+ public:
+
   // Sizes every part for lp (loaded) and model's column and row lengths (for the LU's storage).
   void setup(const Model& model);
   void placeNonbasic(int j) { basis.placeNonbasic(j, lp.lower[j], lp.upper[j], workCost[j]); }
@@ -86,6 +104,20 @@ struct SimplexCore {
   // For tests: false makes computePrimal's final pass scalar (the reference its SSE2 pass
   // reproduces bit for bit). Default true.
   bool packedScatter = true;
+  // The primal mark (issue 20, the horizon LP's pivoting samples): markPrimal(), right after a
+  // computePrimal with x_N unchanged since, keeps that solve's right-hand side and its result
+  // (L, U and the records so far applied). computePrimalFromMark() is computePrimal(), but when
+  // its right-hand side is bitwise the mark's and the factor changed only by appended records
+  // (no refactorisation, no sign record, no Forrest–Tomlin U; BasisFactor::ftranSweepsRecords),
+  // it sweeps only the records appended since: the same operations on the same values as
+  // factor.ftran, so the same x_B bits. The dual simplex's fresh x_B at its optimum uses it; on
+  // mass-offset H = 50 76 % of those solves see the mark's right-hand side (the entering and
+  // leaving variables at 0). O(m) to mark (the right-hand side rebuilt, the result copied).
+  void markPrimal();
+  void dropPrimalMark() { primalMark_.valid = false; }
+  int computePrimalFromMark();
+  // For tests: false makes computePrimalFromMark() always computePrimal() (the reference).
+  bool primalMarkShortcut = true;
   // Row residuals |A'x' − s'| ≤ kResidualFactor·tolP of the row (O(nnz)): checks that x_B computed
   // with the eta file is accurate before an optimum is declared.
   bool primalResidualSmall();

@@ -61,6 +61,7 @@ Status Simplex::Impl::run() {
   s.accuracyRefactors = 0;
   s.message.clear();
   s.clockStarted = false;
+  s.dropPrimalMark();
   if (!loaded) {
     s.message = "no model loaded";
     return Status::kNotSolved;
@@ -140,7 +141,11 @@ Status Simplex::Impl::run() {
       b.coldStart = false;
       return optimal();
     }
-    // x_B was computed from the factors just above, and the exchange keeps it exact.
+    // x_B was computed from the factors just above, and the exchange keeps it exact. Without an
+    // exchange nothing changed since computePrimal: its solve is the dual simplex's mark for the
+    // fresh x_B at its optimum (SimplexCore::markPrimal; after an exchange the mark would not
+    // hold, and the one-step chain's exchanges would pay O(m) for it).
+    if (exchanged == 0) s.markPrimal();
     const PhaseResult result = dual.run(/*primalFresh=*/true);
     b.coldStart = false;
     if (result == PhaseResult::kOptimal && !s.costsModified) return optimal();
