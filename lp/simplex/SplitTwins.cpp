@@ -120,7 +120,8 @@ void SplitTwins::breakIfChanged(int j, int p) {
   }
 }
 
-int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly) {
+int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly, int count,
+                                       bool lastAttempt) {
   const SimplexCore& s = s_;
   const ScaledLp& lp = s.lp;
   const BasisState& b = s.basis;
@@ -142,6 +143,23 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
   const VarStatus* status = b.status.data();
   const double* tolD = lp.tolD.data();
   int pending = 0, violations = 0;
+  // Whether the exchange already fails whatever the rest of the test finds (header): one
+  // candidate, the last attempt, or every candidate's v meeting a marked row (marks only grow,
+  // so candidates before `alive` stay dropped).
+  const int* candidates = positions_.data();
+  const int* basicVar = b.basicVar.data();
+  int alive = 0;
+  bool decided = false;
+  auto failsAnyway = [&]() {
+    if (count == 1 || lastAttempt) return true;
+    for (; alive < count; ++alive) {
+      const int v = basicVar[candidates[alive]];
+      bool touches = false;
+      for (int p = aStart[v]; p < aStart[v + 1] && !touches; ++p) touches = rowMark[aIndex[p]];
+      if (!touches) return false;
+    }
+    return true;
+  };
   auto test = [&](int j, double dj) {
     pendingVar[pending] = j;
     pendingD[pending++] = dj;
@@ -162,6 +180,7 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
     } else {
       rowMark[j - n] = 1;
     }
+    decided = failsAnyway();
   };
   // One pass over Δy's rows: the row logical (column −e_i, α = −Δy_i) is tested at once, and
   // the non-basic structurals meeting the row are gathered (each once) for the pass below.
@@ -189,6 +208,7 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
       const double ri = rho[i];
       gatherRow(rowBegin[i], rowEnd[i]);
       if (ri != 0.0) test(n + i, d[n + i] - -ri);
+      if (decided) break;
     }
   } else {
     for (int t = 0; t < rowCount; ++t) {
@@ -196,7 +216,13 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
       const double ri = rho[i];
       gatherRow(arIndex + arStart[i], arIndex + arStart[i + 1]);
       if (ri != 0.0 && logicalPos[i] < 0) test(n + i, d[n + i] - -ri);
+      if (decided) break;
     }
+  }
+  if (decided) {  // the met columns' marks cleared, nothing priced
+    for (int t = 0; t < metCount; ++t) colMark[met[t]] = 0;
+    *pendingCount = pending;
+    return violations;
   }
   // α_j as PivotRow::price's column-wise loop forms it (from 0.0 over the column in storage
   // order); a column whose rows all have Δy = 0 gives ±0 there and is not priced, as here.
@@ -207,6 +233,10 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
     const int last = aStart[j + 1];
     for (int p = aStart[j]; p < last; ++p) a += aValue[p] * rho[aIndex[p]];
     if (a != 0.0) test(j, d[j] - a);
+    if (decided) {
+      for (int u = t + 1; u < metCount; ++u) colMark[met[u]] = 0;
+      break;
+    }
   }
   *pendingCount = pending;
   return violations;
@@ -303,7 +333,8 @@ int SplitTwins::exchange(int* enteredInfeasible) {
     int violations = 0;
     columnwise = shortcuts_ && dualChange_.count >= kDenseRowFraction * m;
     if (columnwise) {
-      violations = priceAndTestColumnwise(&pending, signedPermutation);
+      violations = priceAndTestColumnwise(&pending, signedPermutation, count,
+                                          attempt + 1 >= kTwinRetries);
     } else {
       // Sparse Δy: priced row-wise by PivotRow (the same sums as the dual iterations' rows);
       // d'_j is kept in the row's value (the same difference the update below stores).

@@ -149,7 +149,13 @@ class SplitTwins {
   // exchangedRowsOnly: Δy's rows are exactly the rows of the exchanged positions, each pivoted
   // on that position's v (a signed-permutation factor); the rows are then read without their
   // one singleton twin pair (rowOtherIndex_), which is that v and its t, both basic.
-  int priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly);
+  // Stops at the violation that decides the exchange fails whatever follows (count = the
+  // candidates in positions_: one candidate, lastAttempt, or every candidate's v meeting a marked
+  // row, i.e. exchange() returns 0 from the marks so far): then *pendingCount and the count
+  // returned are partial (≥ 1), which exchange() does not read beyond "> 0" (issue 20: the
+  // horizon LP's exchanges all fail, mostly with one or two candidates and 6+ violations).
+  int priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly, int count,
+                             bool lastAttempt);
   // Builds rowOtherIndex_ and the row ranges from the twins and A's row pattern. O(nnz(A)),
   // at load (find()), so that no exchange in a control loop builds or allocates it.
   void buildRowOthers();
