@@ -238,6 +238,7 @@ PhaseResult DualSimplex::run(bool primalFresh) {
     }
 
     // Bound flips chosen by the ratio test move x_B by B⁻¹(−N Δx_N).
+    s.notePivotAfterMark(target == 0.0, ratioTest_.numFlips() > 0);
     if (ratioTest_.numFlips() > 0) applyBoundFlips();
 
     const double thetaD = applyPivot(r, q, toLower, target, sign, alphaRow, alphaCol, rhoNorm2);

@@ -151,6 +151,7 @@ void SimplexCore::markPrimal() {
   primalMark_.otherUpdates = factor.numUpdates() - factor.numRecords();
   primalMark_.refactorizations = stats.refactorizations;
   primalMark_.twinExchanges = stats.twinExchanges;
+  primalMark_.listClean = basis.nonzeroNonbasicValid;  // (computePrimal left it valid)
   // x_N is computePrimal's (the caller's contract), so this is its right-hand side bit for bit
   // (the same loops over the same list); primalRhs still holds its solve.
   buildPrimalRhs(markRhs_.data());
@@ -166,6 +167,32 @@ int SimplexCore::computePrimalFromMark() {
     return computePrimal();
   double* rhs = primalRhs.data();
   const int m = lp.m;
+  if (!basis.nonzeroNonbasicValid && mark.listClean) {
+    // Only entering variables left N and leaving ones joined it at 0 since the mark: the
+    // non-basics with x ≠ 0 are the mark's list's (a superset then) that are still non-basic
+    // and non-zero. The rebuild lists them by increasing j; when the filtered list is in that
+    // order it is the rebuild's list, flags included (else the rebuild runs, from these flags).
+    std::vector<int>& nonzero = basis.nonzeroNonbasic;
+    const int* bp = basis.basisPos.data();
+    const double* x = basis.x.data();
+    char* flag = basis.inNonzeroNonbasic.data();
+    const int count = static_cast<int>(nonzero.size());
+    int* list = nonzero.data();
+    int kept = 0, last = -1;
+    bool increasing = true;
+    for (int t = 0; t < count; ++t) {
+      const int j = list[t];
+      if (bp[j] < 0 && x[j] != 0.0) {
+        increasing &= j > last;
+        last = j;
+        list[kept++] = j;
+      } else {
+        flag[j] = 0;
+      }
+    }
+    nonzero.resize(kept);
+    basis.nonzeroNonbasicValid = increasing;
+  }
   buildPrimalRhs(rhs);
   if (std::memcmp(rhs, markRhs_.data(), sizeof(double) * static_cast<std::size_t>(m)) != 0) {
     factor.ftran(rhs);

@@ -76,6 +76,7 @@ struct SimplexCore {
     int otherUpdates = 0;       // factor.numUpdates() − numRecords(): merged signs, FT
     int refactorizations = 0;   // stats.refactorizations at the mark
     long long twinExchanges = 0;  // stats.twinExchanges at the mark (sign records)
+    bool listClean = false;  // notePivotAfterMark
   };
   PrimalMark primalMark_;
   std::vector<double> markRhs_;     // size m: computePrimal's right-hand side at the mark
@@ -116,6 +117,14 @@ struct SimplexCore {
   void markPrimal();
   void dropPrimalMark() { primalMark_.valid = false; }
   int computePrimalFromMark();
+  // The dual simplex, before a pivot after the mark: whether x_N changes beyond the entering
+  // variable leaving N (a leaving variable at a non-zero bound, or bound flips). While it does
+  // not, the nonzero list that the pivots invalidated is the mark's without its entries now
+  // basic or zero, which computePrimalFromMark filters in place of the O(n) rebuild when the
+  // result is in increasing order (the rebuild's: the same list, so the same right-hand side).
+  void notePivotAfterMark(bool zeroLeavingValue, bool boundFlips) {
+    if (!zeroLeavingValue || boundFlips) primalMark_.listClean = false;
+  }
   // For tests: false makes computePrimalFromMark() always computePrimal() (the reference).
   bool primalMarkShortcut = true;
   // Row residuals |A'x' − s'| ≤ kResidualFactor·tolP of the row (O(nnz)): checks that x_B computed

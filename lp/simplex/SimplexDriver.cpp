@@ -147,6 +147,7 @@ Status Simplex::Impl::run() {
     // hold, and the one-step chain's exchanges would pay O(m) for it).
     if (exchanged == 0) s.markPrimal();
     const PhaseResult result = dual.run(/*primalFresh=*/true);
+    s.dropPrimalMark();  // (notePivotAfterMark follows this dual simplex only)
     b.coldStart = false;
     if (result == PhaseResult::kOptimal && !s.costsModified) return optimal();
     if (result != PhaseResult::kOptimal && result != PhaseResult::kLostFeasibility &&
