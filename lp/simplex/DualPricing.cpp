@@ -24,10 +24,32 @@ void DualPricing::updateWeights(const SparseVector& colAq, const SparseVector& c
 }
 
 void DualPricing::recomputeInfeasibilities(const BasisState& basis, const ScaledLp& lp) {
-  for (int k : list_) inList_[k] = 0;
+  // updateInfeasibility for every position on raw pointers (as updateInfeasibilities): the list
+  // is empty and every flag 0 after the clear, so it lists the infeasible positions in order.
+  // Issue 20 (callgrind, mass-offset H = 50, the one-pivot samples, m = 100): 2.65 k -> 2.15 k a
+  // call.
+  char* inList = inList_.data();
+  for (int k : list_) inList[k] = 0;
   list_.clear();
   const int m = static_cast<int>(weight_.size());
-  for (int k = 0; k < m; ++k) updateInfeasibility(k, basis, lp);
+  const int* basicVar = basis.basicVar.data();
+  const double* x = basis.x.data();
+  const double* lower = lp.lower.data();
+  const double* upper = lp.upper.data();
+  const double* tolP = lp.tolP.data();
+  double* infeasSq = infeasSq_.data();
+  for (int k = 0; k < m; ++k) {
+    const int v = basicVar[k];
+    const double xv = x[v];
+    double inf = 0.0;
+    if (xv < lower[v] - tolP[v]) inf = lower[v] - xv;
+    else if (xv > upper[v] + tolP[v]) inf = xv - upper[v];
+    infeasSq[k] = inf * inf;
+    if (inf > 0.0) {
+      inList[k] = 1;
+      list_.push_back(k);
+    }
+  }
 }
 
 int DualPricing::chooseRow() {
