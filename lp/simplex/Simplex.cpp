@@ -80,6 +80,11 @@ void Simplex::setZeroPivotShortcuts(bool on) {
   impl_->core.factor.setRowBlocks(on);
 }
 
+void Simplex::setPivotSampleShortcuts(bool on) {
+  impl_->core.primalMarkShortcut = on;
+  impl_->twins.setFailFast(on);
+}
+
 void Simplex::setOptions(const SolverOptions& options) {
   if (options.iterationLimit < 0)
     throw std::invalid_argument("lp::Simplex::setOptions: iterationLimit must be >= 0");

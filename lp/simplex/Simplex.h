@@ -127,6 +127,11 @@ struct SimplexStats {
   // The warm solve's twin exchange removed every primal infeasibility, so no dual simplex ran
   // (SimplexDriver.cpp; it would have ended at once with the same basis and values).
   bool twinExchangeOptimal = false;
+  // Pivoting warm solves (SimplexCore.h, SplitTwins.h; issue 20): fresh x_B solves that swept
+  // only the records appended since the primal mark, and twin exchanges whose dual-feasibility
+  // test stopped at the violation that decided their failure.
+  int primalMarkSolves = 0;
+  int twinTestsCut = 0;
   // By RebuildReason (index static_cast<int>(reason)): rebuilds, and the LU factorisations they
   // did (more than one when a basis repair refactorises; 0 for kPossiblyOptimal). The
   // factorisations sum to refactorizations.
@@ -193,6 +198,11 @@ class Simplex final : public Solver {
   // entry by entry, computePrimal's final pass scalar), which the default paths reproduce bit
   // for bit (BasisFactor::setRowBlocks, SimplexCore::packedScatter). Default true.
   void setZeroPivotShortcuts(bool on);
+  // For tests: false takes the reference paths of a pivoting warm solve's fixed work (the fresh
+  // x_B at the dual optimum through the whole ftran and the nonzero list's O(n) rebuild, a
+  // failing twin exchange's test to its end), which the default paths reproduce bit for bit
+  // (SimplexCore::computePrimalFromMark, SplitTwins::priceAndTestColumnwise). Default true.
+  void setPivotSampleShortcuts(bool on);
 
  private:
   struct Impl;

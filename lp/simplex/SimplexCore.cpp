@@ -202,6 +202,7 @@ int SimplexCore::computePrimalFromMark() {
   // the records appended since (the dual pivots' etas).
   std::copy(markSolved_.begin(), markSolved_.end(), primalRhs.begin());
   factor.ftranRecordsFrom(mark.records, rhs);
+  ++stats.primalMarkSolves;
   return scatterPrimal(rhs);
 }
 

@@ -151,6 +151,7 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
   int alive = 0;
   bool decided = false;
   auto failsAnyway = [&]() {
+    if (!failFast_) return false;
     if (count == 1 || lastAttempt) return true;
     for (; alive < count; ++alive) {
       const int v = basicVar[candidates[alive]];
@@ -221,6 +222,7 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
   }
   if (decided) {  // the met columns' marks cleared, nothing priced
     for (int t = 0; t < metCount; ++t) colMark[met[t]] = 0;
+    ++s_.stats.twinTestsCut;
     *pendingCount = pending;
     return violations;
   }
@@ -235,6 +237,7 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
     if (a != 0.0) test(j, d[j] - a);
     if (decided) {
       for (int u = t + 1; u < metCount; ++u) colMark[met[u]] = 0;
+      ++s_.stats.twinTestsCut;
       break;
     }
   }
