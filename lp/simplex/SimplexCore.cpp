@@ -271,17 +271,24 @@ inline int SimplexCore::scatterPrimal(const double* rhs) {
 }
 
 bool SimplexCore::primalResidualSmall() {
+  // Local pointers: the stores into res made the loop reload A's arrays every column (issue 20,
+  // mass-offset H = 50's one-pivot samples: 6.14 k -> 5.58 k a call; the same sums in the same
+  // order). Tried and dropped: two entries of a column a round, 6.42 k (the columns hold 1-2).
   const int m = lp.m, n = lp.n;
-  const std::vector<double>& x = basis.x;
-  double* res = residual.data();
+  const double* __restrict x = basis.x.data();
+  double* __restrict res = residual.data();
+  const int* __restrict aStart = lp.aStart.data();
+  const int* __restrict aIndex = lp.aIndex.data();
+  const double* __restrict aValue = lp.aValue.data();
+  const double* __restrict tolP = lp.tolP.data();
   for (int i = 0; i < m; ++i) res[i] = -x[n + i];
   for (int j = 0; j < n; ++j) {
     const double xj = x[j];
     if (xj == 0.0) continue;
-    for (int p = lp.aStart[j]; p < lp.aStart[j + 1]; ++p) res[lp.aIndex[p]] += lp.aValue[p] * xj;
+    for (int p = aStart[j], last = aStart[j + 1]; p < last; ++p) res[aIndex[p]] += aValue[p] * xj;
   }
   for (int i = 0; i < m; ++i)
-    if (std::fabs(res[i]) > kResidualFactor * lp.tolP[n + i]) return false;
+    if (std::fabs(res[i]) > kResidualFactor * tolP[n + i]) return false;
   return true;
 }
 
