@@ -199,6 +199,38 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
       met[metCount++] = j;
     }
   };
+  if (failFast_ && (count <= 2 || lastAttempt)) {
+    // Likely to fail early (the horizon LP's exchanges: one or two candidates, all failing):
+    // each structural priced and tested as its first row meets it, so the deciding violation
+    // stops the gather too. The same d' and marks as the two passes below (each column's sum
+    // over its whole column from the complete Δy, each logical once), only tested in another
+    // order, which neither the marks, the count's sign nor the pending d' (distinct j) see.
+    const int* const* rowBegin = rowOtherBegin_.data();
+    const int* const* rowEnd = rowOtherEnd_.data();
+    for (int t = 0; t < rowCount && !decided; ++t) {
+      const int i = rows[t];
+      const double ri = rho[i];
+      const int* first = exchangedRowsOnly ? rowBegin[i] : arIndex + arStart[i];
+      const int* lastInRow = exchangedRowsOnly ? rowEnd[i] : arIndex + arStart[i + 1];
+      for (const int* q = first; q < lastInRow; ++q) {
+        const int j = *q;
+        if (basisPos[j] >= 0 || colMark[j]) continue;
+        colMark[j] = 1;
+        met[metCount++] = j;
+        double a = 0.0;
+        const int last = aStart[j + 1];
+        for (int p = aStart[j]; p < last; ++p) a += aValue[p] * rho[aIndex[p]];
+        if (a != 0.0) test(j, d[j] - a);
+        if (decided) break;
+      }
+      if (decided) break;
+      if (ri != 0.0 && (exchangedRowsOnly || logicalPos[i] < 0)) test(n + i, d[n + i] - -ri);
+    }
+    for (int t = 0; t < metCount; ++t) colMark[met[t]] = 0;
+    if (decided) ++s_.stats.twinTestsCut;
+    *pendingCount = pending;
+    return violations;
+  }
   if (exchangedRowsOnly) {
     // Row i is pivoted at an exchanged position, on its v: the logical of row i, whose column
     // −e_i could only pivot on row i, is non-basic (no logicalPos test).
