@@ -23,7 +23,8 @@ void DualPricing::updateWeights(const SparseVector& colAq, const SparseVector& c
   weight_[r] = std::max(rhoNorm2 / (alphaR * alphaR), kDseWeightFloor);
 }
 
-void DualPricing::recomputeInfeasibilities(const BasisState& basis, const ScaledLp& lp) {
+void DualPricing::recomputeInfeasibilities(const BasisState& basis, const ScaledLp& lp,
+                                           int knownInfeasible) {
   // updateInfeasibility for every position on raw pointers (as updateInfeasibilities): the list
   // is empty and every flag 0 after the clear, so it lists the infeasible positions in order.
   // Issue 20 (callgrind, mass-offset H = 50, the one-pivot samples, m = 100): 2.65 k -> 2.15 k a
@@ -32,6 +33,9 @@ void DualPricing::recomputeInfeasibilities(const BasisState& basis, const Scaled
   for (int k : list_) inList[k] = 0;
   list_.clear();
   const int m = static_cast<int>(weight_.size());
+  // (a count of m or more, or none: the whole scan)
+  const int stopAt = knownInfeasible >= 0 && knownInfeasible < m ? knownInfeasible : m + 1;
+  int found = 0;
   const int* basicVar = basis.basicVar.data();
   const double* x = basis.x.data();
   const double* lower = lp.lower.data();
@@ -48,6 +52,7 @@ void DualPricing::recomputeInfeasibilities(const BasisState& basis, const Scaled
     if (inf > 0.0) {
       inList[k] = 1;
       list_.push_back(k);
+      if (++found == stopAt) return;
     }
   }
 }

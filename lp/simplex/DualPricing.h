@@ -34,8 +34,13 @@ class DualPricing {
                      double rhoNorm2);
 
   // ---- primal infeasibilities of the basics ----
-  // Rebuilds the infeasibility of every position and the list.
-  void recomputeInfeasibilities(const BasisState& basis, const ScaledLp& lp);
+  // Rebuilds the infeasibility of every position and the list. knownInfeasible ≥ 0: the number
+  // of infeasible positions is known (computePrimal's count on the same x_B, the same test):
+  // the scan stops at the last of them. The positions after it keep their old infeasSq_, which
+  // nothing reads while they are not listed (chooseRow reads listed positions only; every other
+  // use writes first).
+  void recomputeInfeasibilities(const BasisState& basis, const ScaledLp& lp,
+                                int knownInfeasible = -1);
   // Position k after x of its basic variable changed.
   void updateInfeasibility(int k, const BasisState& basis, const ScaledLp& lp) {
     const int v = basis.basicVar[k];

@@ -145,7 +145,7 @@ int DualSimplex::driveOutFixedBasics() {
   return count;
 }
 
-PhaseResult DualSimplex::run(bool primalFresh) {
+PhaseResult DualSimplex::run(bool primalFresh, int knownInfeasible) {
   SimplexCore& s = s_;
   BasisState& b = s.basis;
   const ScaledLp& lp = s.lp;
@@ -162,7 +162,7 @@ PhaseResult DualSimplex::run(bool primalFresh) {
     fresh = true;
     return true;
   };
-  pricing.recomputeInfeasibilities(b, lp);
+  pricing.recomputeInfeasibilities(b, lp, knownInfeasible);
 
   for (;;) {
     PhaseResult limit;

@@ -26,8 +26,11 @@ class DualSimplex {
 
   // Phase 2 from a dual feasible basis until primal feasible (kOptimal), infeasible with a
   // certificate, or a limit. primalFresh: x_B was just computed from the current factors (no
-  // update since), so the first "possibly optimal" test need not recompute it.
-  PhaseResult run(bool primalFresh = false);
+  // update since), so the first "possibly optimal" test need not recompute it. knownInfeasible
+  // (≥ 0): the number of primal infeasible basics that computePrimal counted on the x_B held
+  // now (the same test as DualPricing's), so the infeasibility list is complete once it holds
+  // that many (DualPricing::recomputeInfeasibilities).
+  PhaseResult run(bool primalFresh = false, int knownInfeasible = -1);
   // Phase 1 (as in HiGHS): phase 2 on auxiliary bounds
   //   free → [−1000, 1000],  lower only → [0, 1],  upper only → [−1, 0],  boxed/fixed → [0, 0]
   // (x = 0 is feasible for it, so it always has an optimum). Its optimal basis has d_j of the

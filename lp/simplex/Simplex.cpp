@@ -81,7 +81,7 @@ void Simplex::setZeroPivotShortcuts(bool on) {
 }
 
 void Simplex::setPivotSampleShortcuts(bool on) {
-  impl_->core.primalMarkShortcut = on;
+  impl_->core.pivotSampleShortcuts = on;
   impl_->twins.setFailFast(on);
 }
 

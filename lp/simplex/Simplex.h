@@ -200,8 +200,10 @@ class Simplex final : public Solver {
   void setZeroPivotShortcuts(bool on);
   // For tests: false takes the reference paths of a pivoting warm solve's fixed work (the fresh
   // x_B at the dual optimum through the whole ftran and the nonzero list's O(n) rebuild, a
-  // failing twin exchange's test to its end), which the default paths reproduce bit for bit
-  // (SimplexCore::computePrimalFromMark, SplitTwins::priceAndTestColumnwise). Default true.
+  // failing twin exchange's test to its end, the dual simplex's first infeasibility scan over
+  // all of x_B), which the default paths reproduce bit for bit (SimplexCore::
+  // computePrimalFromMark, SplitTwins::priceAndTestColumnwise, DualPricing::
+  // recomputeInfeasibilities). Default true.
   void setPivotSampleShortcuts(bool on);
 
  private:

@@ -145,7 +145,7 @@ int SimplexCore::computePrimal() {
 }
 
 void SimplexCore::markPrimal() {
-  primalMark_.valid = primalMarkShortcut && factor.ftranSweepsRecords();
+  primalMark_.valid = pivotSampleShortcuts && factor.ftranSweepsRecords();
   if (!primalMark_.valid) return;
   primalMark_.records = factor.numRecords();
   primalMark_.otherUpdates = factor.numUpdates() - factor.numRecords();

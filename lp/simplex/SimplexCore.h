@@ -125,8 +125,9 @@ struct SimplexCore {
   void notePivotAfterMark(bool zeroLeavingValue, bool boundFlips) {
     if (!zeroLeavingValue || boundFlips) primalMark_.listClean = false;
   }
-  // For tests: false makes computePrimalFromMark() always computePrimal() (the reference).
-  bool primalMarkShortcut = true;
+  // For tests (Simplex::setPivotSampleShortcuts): false makes computePrimalFromMark() always
+  // computePrimal() and the warm dual simplex's first infeasibility scan whole (the references).
+  bool pivotSampleShortcuts = true;
   // Row residuals |A'x' − s'| ≤ kResidualFactor·tolP of the row (O(nnz)): checks that x_B computed
   // with the eta file is accurate before an optimum is declared.
   bool primalResidualSmall();

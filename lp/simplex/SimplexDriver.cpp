@@ -146,7 +146,10 @@ Status Simplex::Impl::run() {
     // fresh x_B at its optimum (SimplexCore::markPrimal; after an exchange the mark would not
     // hold, and the one-step chain's exchanges would pay O(m) for it).
     if (exchanged == 0) s.markPrimal();
-    const PhaseResult result = dual.run(/*primalFresh=*/true);
+    // Without an exchange, computePrimal's count holds for x_B (DualSimplex::run's
+    // knownInfeasible); after one, the dual simplex scans all of it.
+    const PhaseResult result =
+        dual.run(/*primalFresh=*/true, exchanged == 0 && s.pivotSampleShortcuts ? primalInfeasible : -1);
     s.dropPrimalMark();  // (notePivotAfterMark follows this dual simplex only)
     b.coldStart = false;
     if (result == PhaseResult::kOptimal && !s.costsModified) return optimal();
