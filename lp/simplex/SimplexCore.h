@@ -111,9 +111,15 @@ struct SimplexCore {
   // its right-hand side is bitwise the mark's and the factor changed only by appended records
   // (no refactorisation, no sign record, no Forrest–Tomlin U; BasisFactor::ftranSweepsRecords),
   // it sweeps only the records appended since: the same operations on the same values as
-  // factor.ftran, so the same x_B bits. The dual simplex's fresh x_B at its optimum uses it; on
-  // mass-offset H = 50 76 % of those solves see the mark's right-hand side (the entering and
-  // leaving variables at 0). O(m) to mark (the right-hand side rebuilt, the result copied).
+  // factor.ftran, so the same x_B bits. The dual simplex's fresh x_B at its optimum uses it
+  // (kWarmDual after a failed or no twin exchange): on mass-offset H = 50's one-pivot samples
+  // 185 of 193 see the mark's right-hand side (the entering and leaving variables at 0), and
+  // that solve with the nonzero list's filter (notePivotAfterMark) costs 3.5 k instructions
+  // where computePrimal cost 11.95 k (its ftran 6.6 k, the list's O(n) rebuild ~2.7 k); the
+  // mark 0.75 k (profile_horizon LPCTL_PROFILE_CLASS=pivot1). O(m) to mark (the right-hand
+  // side rebuilt, the result copied). Not tried: scattering only the new etas' positions (the
+  // held x_B elsewhere equals the mark's bit for bit only where no pivot column touched it,
+  // and the pivots' column patterns are gone by then).
   void markPrimal();
   void dropPrimalMark() { primalMark_.valid = false; }
   int computePrimalFromMark();

@@ -105,6 +105,22 @@
 //   the scan's ~25. So fusing the O(m) loops does not save instructions here; the worst sample
 //   needs fewer operations per exchanged row, not fewer loops.
 //
+// Fifth round (issue 20, 2026-12-24, the horizon LP's pivoting samples; same bits: every
+// profile_horizon and profile_sample hash and scenario CSV unchanged). There every exchange fails
+// (mass-offset H = 50, both replay passes: 915 attempts, none taken; 774 with one or two
+// candidates; mostly 6+ violations, none at a row logical), and the dual simplex pivots after it.
+// With one candidate at position k the exchange is the dual pivot on row k with its twin t
+// entering (t's ratio is d_t = −g_k), so it fails iff another column's ratio is smaller: no
+// cheaper exact test than Δy itself was found (Δy = g_k ρ_k bit for bit only for a power-of-two
+// g_k; not tried).
+// - Kept: the column-wise test stops at the violation that decides the failure (one candidate,
+//   the last attempt, or every candidate's v meeting a marked row: exchange() returns 0 from the
+//   marks so far), and with one or two candidates (or on the last attempt) prices each column as
+//   its first row meets it, so that violation stops the gather too (the deciding violation came
+//   at the 24th of 82 met columns on average, after the full gather over 55 rows): the test
+//   8.35 k -> 3.26 k a call, the exchange 15.1 k -> 10.3 k per one-pivot sample (profile_horizon
+//   LPCTL_PROFILE_CLASS=pivot1). Switched off by Simplex::setPivotSampleShortcuts(false).
+//
 // Owns the twin pairs (found at load, dropped for good when setCoefficient breaks a negation)
 // and the exchange's work arrays; works on the shared SimplexCore. Not part of the public API.
 #pragma once
