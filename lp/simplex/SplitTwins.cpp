@@ -10,6 +10,12 @@
 namespace lp::detail {
 
 namespace {
+std::uint64_t zeroTestBits(double a) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &a, sizeof bits);
+  return bits;
+}
+
 std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
   h ^= v + 0x9E3779B97F4A7C15ULL + (h << 6) + (h >> 2);
   return h;
@@ -30,6 +36,8 @@ void SplitTwins::find() {
   pendingVar_.assign(n + m, 0);
   pendingD_.assign(n + m, 0.0);
   gScratch_.assign(m, 0.0);
+  undoD_.assign(m, 0.0);
+  checkList_.assign(m, 0);
   dualChange_.setup(m);
   hasTwins_ = false;
   // Hash of (pattern, |values|): twins hash alike; candidates are then compared exactly.
@@ -96,11 +104,16 @@ void SplitTwins::buildRowOthers() {
       if (!(skip && singletonTwin(arIndex[q]))) rowOtherIndex_.push_back(arIndex[q]);
     start[i + 1] = static_cast<int>(rowOtherIndex_.size());
   }
-  rowOtherBegin_.assign(m, nullptr);
-  rowOtherEnd_.assign(m, nullptr);
+  rowOther_.assign(m, RowRange{});
+  rowHasOthers_.assign(m, 0);
+  rowsWithOthers_.clear();
+  rowsWithOthers_.reserve(m);
   for (int i = 0; i < m; ++i) {
-    rowOtherBegin_[i] = rowOtherIndex_.data() + start[i];
-    rowOtherEnd_[i] = rowOtherIndex_.data() + start[i + 1];
+    rowOther_[i] = {rowOtherIndex_.data() + start[i], rowOtherIndex_.data() + start[i + 1]};
+    if (start[i + 1] > start[i]) {
+      rowHasOthers_[i] = 1;
+      rowsWithOthers_.push_back(i);
+    }
   }
 }
 
@@ -115,8 +128,11 @@ void SplitTwins::breakIfChanged(int j, int p) {
   // A singleton pair left out of its row's list: that row is read whole from now on (O(1)).
   if (lp.aStart[j + 1] - lp.aStart[j] == 1) {
     const int r = lp.aIndex[lp.aStart[j]];
-    rowOtherBegin_[r] = lp.arIndex.data() + lp.arStart[r];
-    rowOtherEnd_[r] = lp.arIndex.data() + lp.arStart[r + 1];
+    rowOther_[r] = {lp.arIndex.data() + lp.arStart[r], lp.arIndex.data() + lp.arStart[r + 1]};
+    if (!rowHasOthers_[r]) {  // (the pair itself is in the whole row now)
+      rowHasOthers_[r] = 1;
+      rowsWithOthers_.push_back(r);  // (reserved m at load: no allocation)
+    }
   }
 }
 
@@ -234,12 +250,11 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
   if (exchangedRowsOnly) {
     // Row i is pivoted at an exchanged position, on its v: the logical of row i, whose column
     // −e_i could only pivot on row i, is non-basic (no logicalPos test).
-    const int* const* rowBegin = rowOtherBegin_.data();
-    const int* const* rowEnd = rowOtherEnd_.data();
+    const RowRange* rowOther = rowOther_.data();
     for (int t = 0; t < rowCount; ++t) {
       const int i = rows[t];
       const double ri = rho[i];
-      gatherRow(rowBegin[i], rowEnd[i]);
+      gatherRow(rowOther[i].first, rowOther[i].last);
       if (ri != 0.0) test(n + i, d[n + i] - -ri);
       if (decided) break;
     }
@@ -277,6 +292,211 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
   return violations;
 }
 
+int SplitTwins::exchangeFoldedRows(int count) {
+  SimplexCore& s = s_;
+  BasisState& b = s.basis;
+  const ScaledLp& lp = s.lp;
+  const int n = lp.n;
+  const BasisFactor::FoldedSigns f = s.factor.foldedSigns();
+  const int* posRow = f.posRow;
+  double* signedInv = f.signedInv;
+  char* negated = f.negated;
+  int held = f.held;
+  const int* positions = positions_.data();
+  const double* gList = gScratch_.data();
+  const double* tolD = lp.tolD.data();
+  const int* aStart = lp.aStart.data();
+  const int* aIndex = lp.aIndex.data();
+  const double* aValue = lp.aValue.data();
+  const int* basisPos = b.basisPos.data();
+  const VarStatus* status = b.status.data();
+  double* d = b.d.data();
+  char* colMark = colMark_.data();
+  char* rowMark = rowMark_.data();
+  int* met = metList_.data();
+  int metCount = 0;
+  double* y = dualChange_.value.data();
+  int* rows = dualChange_.index.data();
+  int listed = 0;
+  double* undoD = undoD_.data();
+  const RowRange* rowOther = rowOther_.data();
+  int violations = 0;
+  // priceAndTestColumnwise's test (SimplexCore::dualInfeasibleWith).
+  auto wrong = [&](int j, double dj) {
+    switch (status[j]) {
+      case VarStatus::kAtLower: return dj < -tolD[j];
+      case VarStatus::kAtUpper: return dj > tolD[j];
+      case VarStatus::kAtZero: return dj > tolD[j] || dj < -tolD[j];
+      default: return false;  // kFixed (the chain's equality rows) and kBasic: never
+    }
+  };
+  // Per candidate: Δy's entry (btranSignedPermutation's folded branch, σ/δ read before the
+  // negation), its row's logical (non-basic: row i is pivoted on the exchanged v) given
+  // d' = d − (−ri) at once with the old d logged, and negateColumns' folded merge for the
+  // position. The logicals that are not fixed (the chain's are: equality rows) are tested after
+  // the loop, from checkList, so that the loop stays small (its registers).
+  int* checkList = checkList_.data();
+  int checks = 0;
+  int unnegated = 0;  // positions whose σ goes back to +1 (held: +1 for the others, −1 for these)
+  double* dRow = d + n;                  // d of row i's logical
+  const VarStatus* statusRow = status + n;  // its status
+  for (int e = 0; e < count; ++e) {
+    const int k = positions[e];
+    const double g = gList[e];
+    const double sk = signedInv[k];
+    signedInv[k] = -sk;
+    const char wasNegated = negated[k];
+    negated[k] = wasNegated ^ 1;
+    unnegated += wasNegated;
+    if (g == 0.0) continue;
+    const int i = posRow[k];
+    const double ri = g * sk;
+    y[i] = ri;
+    rows[listed] = i;
+    const double dl = dRow[i];
+    undoD[listed++] = dl;
+    if (ri == 0.0) continue;
+    dRow[i] = dl - -ri;
+    if (statusRow[i] != VarStatus::kFixed) checkList[checks++] = i;
+  }
+  held += count - 2 * unnegated;
+  for (int c = 0; c < checks; ++c) {
+    const int i = checkList[c];
+    if (!wrong(n + i, dRow[i])) continue;
+    ++violations;
+    rowMark[i] = 1;
+  }
+  // priceAndTestColumnwise(exchangedRowsOnly)'s gather: the non-basic structurals of each row
+  // with Δy_i ≠ 0 other than its singleton pair (v, t), once each. A row listed with Δy_i = 0
+  // (an underflow) adds nothing: a column met only there sums to 0.0 and is not priced, as in
+  // priceAndTestColumnwise; the order of the gathered columns does not matter (each j's d' is
+  // its own sum, the row marks a set). Over the rows whose list is not empty (rowsWithOthers_)
+  // when they are fewer than Δy's (the chain: the input's row only), else over Δy's rows.
+  auto gather = [&](int i) {
+    const RowRange r = rowOther[i];
+    for (const int* q = r.first; q < r.last; ++q) {
+      const int j = *q;
+      if (basisPos[j] >= 0 || colMark[j]) continue;
+      colMark[j] = 1;
+      met[metCount++] = j;
+    }
+  };
+  const int withOthers = static_cast<int>(rowsWithOthers_.size());
+  if (withOthers < listed) {
+    for (int u = 0; u < withOthers; ++u) {
+      const int i = rowsWithOthers_[u];
+      if (y[i] != 0.0) gather(i);
+    }
+  } else {
+    for (int u = 0; u < listed; ++u) gather(rows[u]);
+  }
+  dualChange_.count = listed;
+  // The structurals met, priced and tested as priceAndTestColumnwise does.
+  int pending = 0;
+  for (int u = 0; u < metCount; ++u) {
+    const int j = met[u];
+    colMark[j] = 0;
+    double a = 0.0;
+    const int last = aStart[j + 1];
+    for (int p = aStart[j]; p < last; ++p) a += aValue[p] * y[aIndex[p]];
+    if (a == 0.0) continue;
+    const double dj = d[j] - a;
+    pendingVar_[pending] = j;
+    pendingD_[pending++] = dj;
+    if (!wrong(j, dj)) continue;
+    ++violations;
+    for (int p = aStart[j]; p < aStart[j + 1]; ++p) rowMark[aIndex[p]] = 1;
+  }
+  if (violations == 0) {
+    for (int u = 0; u < pending; ++u) d[pendingVar_[u]] = pendingD_[u];
+    s.factor.commitFoldedNegation(count, held);
+    return 0;
+  }
+  // Refused: the logicals' d and the negations undone exactly (a negation twice is the identity).
+  for (int u = 0; u < listed; ++u) d[n + rows[u]] = undoD[u];
+  for (int e = 0; e < count; ++e) {
+    const int k = positions[e];
+    signedInv[k] = -signedInv[k];
+    negated[k] ^= 1;
+  }
+  return violations;
+}
+
+// Out of line (and updateBasis below): inside exchange() the loops shared its registers with
+// everything live across the attempts and spilled (issue 20, fifth round: SplitTwins.h).
+[[gnu::noinline]] int SplitTwins::findCandidates(int* nonzeroGOut) {
+  SimplexCore& s = s_;
+  BasisState& b = s.basis;
+  const ScaledLp& lp = s.lp;
+  const int m = lp.m, n = lp.n;
+  const double* workCost = s.workCost.data();
+  const double* lower = lp.lower.data();
+  const double* tolP = lp.tolP.data();
+  const int* twin = twin_.data();
+  const int* basicVar = b.basicVar.data();
+  int* basisPos = b.basisPos.data();
+  const VarStatus* status = b.status.data();
+  const double* x = b.x.data();
+  int* positions = positions_.data();
+  double* gList = gScratch_.data();
+  int count = 0;
+  int nonzeroG = 0;
+  for (int k = 0; k < m; ++k) {
+    const int v = basicVar[k];
+    if (!(x[v] < -tolP[v]) || v >= n) continue;
+    const int t = twin[v];
+    if (t < 0 || basisPos[t] >= 0 || status[t] != VarStatus::kAtLower) continue;
+    // lower_v ≠ 0 || lower_t ≠ 0 || x_t ≠ 0 on the bit patterns: a ≠ 0.0 exactly when a is not
+    // ±0 (NaN included), i.e. when its bits without the sign are not all zero (one test).
+    if (((zeroTestBits(lower[v]) | zeroTestBits(lower[t]) | zeroTestBits(x[t])) << 1) != 0)
+      continue;
+    const double costSum = workCost[v] + workCost[t];
+    if (costSum < 0.0) continue;
+    positions[count] = k;
+    gList[count++] = -costSum;
+    nonzeroG += (zeroTestBits(costSum) << 1) != 0;  // costSum ≠ 0.0
+    basisPos[t] = k;  // the entering twins count as basic from here on (d'_t = 0, untested)
+  }
+  *nonzeroGOut = nonzeroG;
+  return count;
+}
+
+[[gnu::noinline]] int SplitTwins::updateBasis(int count) {
+  BasisState& b = s_.basis;
+  const ScaledLp& lp = s_.lp;
+  const double* upper = lp.upper.data();
+  const double* tolP = lp.tolP.data();
+  const int* twin = twin_.data();
+  int* basicVar = b.basicVar.data();
+  int* basisPos = b.basisPos.data();
+  VarStatus* status = b.status.data();
+  double* x = b.x.data();
+  double* d = b.d.data();
+  const int* positions = positions_.data();
+  const double* gList = gScratch_.data();
+  int infeasible = 0;
+  for (int e = 0; e < count; ++e) {
+    const int k = positions[e];
+    const int v = basicVar[k];
+    const int t = twin[v];
+    const double xv = x[v];
+    // v leaves at its lower bound 0 (fixed when its upper bound is 0 too); x_B' = D x_B.
+    // BasisState::replaceBasic(k, t, ...) inline; basisPos[t] = k is already set.
+    basicVar[k] = t;
+    basisPos[v] = -1;
+    status[t] = VarStatus::kBasic;
+    // lower_v = 0 (a candidate): leavingStatus(0, upper_v, true) without reading lower_v.
+    status[v] = upper[v] == 0.0 ? VarStatus::kFixed : VarStatus::kAtLower;
+    x[v] = 0.0;
+    x[t] = -xv;
+    d[t] = 0.0;
+    d[v] = -gList[e];  // c_v + c_t: g_k = −(c_v + c_t) and the negation are exact
+    // computePrimal's test on x_t = −x_v > tolP_v > 0 = lower_t: only the upper bound can fail.
+    infeasible += -xv > upper[t] + tolP[t];
+  }
+  return infeasible;
+}
+
 int SplitTwins::exchange(int* enteredInfeasible) {
   if (enteredInfeasible) *enteredInfeasible = 0;
   if (!hasTwins_) return 0;
@@ -287,40 +507,22 @@ int SplitTwins::exchange(int* enteredInfeasible) {
   // Raw pointers throughout: VarStatus and rowMark_ are char-sized, and a char store may alias
   // the vectors' data pointers, which the loops then reloaded after every status store.
   const double* workCost = s.workCost.data();
-  const double* lower = lp.lower.data();
-  const double* upper = lp.upper.data();
-  const double* tolP = lp.tolP.data();
   const int* aStart = lp.aStart.data();
   const int* aIndex = lp.aIndex.data();
   const int* twin = twin_.data();
   int* basicVar = b.basicVar.data();
   int* basisPos = b.basisPos.data();
-  VarStatus* status = b.status.data();
-  double* x = b.x.data();
   double* d = b.d.data();
   int* positions = positions_.data();
   char* rowMark = rowMark_.data();
-  // Candidates: basic v < 0 = its lower bound, twin t non-basic at its lower bound 0, and
+  // Candidates (findCandidates): basic v < 0 = its lower bound, twin t non-basic at its lower bound 0, and
   // c_v + c_t ≥ 0 (else d'_v would be dual infeasible). The primal test first: most basics
   // are feasible (x and tolP have size N, so a logical v is read safely before v < n).
   // The first attempt's g_k = −(c_v + c_t) and the entering twins' basisPos are set here too
   // (a retry sets them again for the candidates it keeps).
   double* gList = gScratch_.data();  // g by candidate (positions_ order)
-  int count = 0;
   int nonzeroG = 0;
-  for (int k = 0; k < m; ++k) {
-    const int v = basicVar[k];
-    if (!(x[v] < -tolP[v]) || v >= n) continue;
-    const int t = twin[v];
-    if (t < 0 || basisPos[t] >= 0 || status[t] != VarStatus::kAtLower) continue;
-    if (lower[v] != 0.0 || lower[t] != 0.0 || x[t] != 0.0) continue;
-    const double costSum = workCost[v] + workCost[t];
-    if (costSum < 0.0) continue;
-    positions[count] = k;
-    gList[count++] = -costSum;
-    nonzeroG += costSum != 0.0;
-    basisPos[t] = k;  // the entering twins count as basic from here on (d'_t = 0, untested)
-  }
+  int count = findCandidates(&nonzeroG);
   // Δy = B⁻ᵀg, then α_j = Δyᵀ[A −I]_j in the pivot row (priced from Δy), d'_j = d_j − α_j.
   // When some d'_j would be dual infeasible, the candidates whose leaving column shares a row
   // with such a j are dropped and the rest tried again (exact for block-diagonal couplings such
@@ -329,6 +531,7 @@ int SplitTwins::exchange(int* enteredInfeasible) {
   int pending = 0;          // d' of the column-wise test (pendingVar_, pendingD_)
   bool columnwise = false;  // this attempt's Δy went through priceAndTestColumnwise
   bool signedPermutation = false;  // and came from btranSignedPermutation
+  bool folded = false;             // or from exchangeFoldedRows, which did the test's work
   for (int attempt = 0;; ++attempt) {
     if (count == 0) return 0;
     dualChange_.clear();
@@ -352,42 +555,52 @@ int SplitTwins::exchange(int* enteredInfeasible) {
     static_assert(kDenseRowFraction >= BasisFactor::kHyperDensity);
     signedPermutation =
         shortcuts_ && nonzeroG >= kDenseRowFraction * m && s.factor.isSignedPermutation();
-    if (signedPermutation) {
-      dualChange_.count = s.factor.btranSignedPermutation(
-          positions, gList, count, dualChange_.value.data(), dualChange_.index.data());
-    } else {
-      double* g = dualChange_.value.data();
-      int* gIndex = dualChange_.index.data();
-      for (int e = 0; e < count; ++e) {
-        g[positions[e]] = gList[e];
-        gIndex[e] = positions[e];
-      }
-      dualChange_.count = count;
-      s.factor.btranSparse(dualChange_);
-    }
+    // A folded signed-permutation factor: Δy, the rows' logicals, the basis update and the
+    // negation in one pass over the candidates (exchangeFoldedRows); on a violation it has
+    // undone them, and the refusal below proceeds as after the column-wise test.
+    folded = signedPermutation && s.factor.foldedNegationMerges();
     int violations = 0;
-    columnwise = shortcuts_ && dualChange_.count >= kDenseRowFraction * m;
-    if (columnwise) {
-      violations = priceAndTestColumnwise(&pending, signedPermutation, count,
-                                          attempt + 1 >= kTwinRetries);
+    if (folded) {
+      violations = exchangeFoldedRows(count);
+      ++s.stats.twinFoldedAttempts;
+      s.stats.twinFoldedRefusals += violations > 0;
     } else {
-      // Sparse Δy: priced row-wise by PivotRow (the same sums as the dual iterations' rows);
-      // d'_j is kept in the row's value (the same difference the update below stores).
-      s.priceRow(dualChange_);
-      double* alpha = row.value.data();
-      const int* list = row.list.data();
-      const int listCount = static_cast<int>(row.list.size());
-      for (int t = 0; t < listCount; ++t) {
-        const int j = list[t];
-        if (basisPos[j] >= 0) continue;
-        const double dj = d[j] - alpha[j];
-        alpha[j] = dj;
-        if (!s.dualInfeasibleWith(j, dj)) continue;
-        ++violations;
-        if (j < n) {
-          for (int p = aStart[j]; p < aStart[j + 1]; ++p) rowMark[aIndex[p]] = 1;
-        } else {
-          rowMark[j - n] = 1;
+      if (signedPermutation) {
+        dualChange_.count = s.factor.btranSignedPermutation(
+            positions, gList, count, dualChange_.value.data(), dualChange_.index.data());
+      } else {
+        double* g = dualChange_.value.data();
+        int* gIndex = dualChange_.index.data();
+        for (int e = 0; e < count; ++e) {
+          g[positions[e]] = gList[e];
+          gIndex[e] = positions[e];
+        }
+        dualChange_.count = count;
+        s.factor.btranSparse(dualChange_);
+      }
+      columnwise = shortcuts_ && dualChange_.count >= kDenseRowFraction * m;
+      if (columnwise) {
+        violations = priceAndTestColumnwise(&pending, signedPermutation, count,
+                                            attempt + 1 >= kTwinRetries);
+      } else {
+        // Sparse Δy: priced row-wise by PivotRow (the same sums as the dual iterations' rows);
+        // d'_j is kept in the row's value (the same difference the update below stores).
+        s.priceRow(dualChange_);
+        double* alpha = row.value.data();
+        const int* list = row.list.data();
+        const int listCount = static_cast<int>(row.list.size());
+        for (int t = 0; t < listCount; ++t) {
+          const int j = list[t];
+          if (basisPos[j] >= 0) continue;
+          const double dj = d[j] - alpha[j];
+          alpha[j] = dj;
+          if (!s.dualInfeasibleWith(j, dj)) continue;
+          ++violations;
+          if (j < n) {
+            for (int p = aStart[j]; p < aStart[j + 1]; ++p) rowMark[aIndex[p]] = 1;
+          } else {
+            rowMark[j - n] = 1;
+          }
         }
       }
     }
@@ -405,7 +618,9 @@ int SplitTwins::exchange(int* enteredInfeasible) {
     if (kept == count || attempt + 1 >= kTwinRetries) return 0;
     count = kept;
   }
-  if (columnwise) {
+  if (folded) {
+    // (exchangeFoldedRows stored the d' and negated the positions)
+  } else if (columnwise) {
     for (int t = 0; t < pending; ++t) d[pendingVar_[t]] = pendingD_[t];
   } else {
     const double* dNew = row.value.data();
@@ -413,28 +628,9 @@ int SplitTwins::exchange(int* enteredInfeasible) {
       if (basisPos[j] < 0) d[j] = dNew[j];
     row.clear();
   }
-  int infeasible = 0;
-  for (int e = 0; e < count; ++e) {
-    const int k = positions[e];
-    const int v = basicVar[k];
-    const int t = twin[v];
-    const double xv = x[v];
-    // v leaves at its lower bound 0 (fixed when its upper bound is 0 too); x_B' = D x_B.
-    // BasisState::replaceBasic(k, t, ...) inline; basisPos[t] = k is already set.
-    basicVar[k] = t;
-    basisPos[v] = -1;
-    status[t] = VarStatus::kBasic;
-    // lower_v = 0 (a candidate): leavingStatus(0, upper_v, true) without reading lower_v.
-    status[v] = upper[v] == 0.0 ? VarStatus::kFixed : VarStatus::kAtLower;
-    x[v] = 0.0;
-    x[t] = -xv;
-    d[t] = 0.0;
-    d[v] = -gList[e];  // c_v + c_t: g_k = −(c_v + c_t) and the negation are exact
-    // computePrimal's test on x_t = −x_v > tolP_v > 0 = lower_t: only the upper bound can fail.
-    infeasible += -xv > upper[t] + tolP[t];
-  }
+  const int infeasible = updateBasis(count);
   if (enteredInfeasible) *enteredInfeasible = infeasible;
-  s.factor.negateColumns(positions, count);
+  if (!folded) s.factor.negateColumns(positions, count);
   s.stats.twinExchanges += count;
   return count;
 }

@@ -105,7 +105,37 @@
 //   the scan's ~25. So fusing the O(m) loops does not save instructions here; the worst sample
 //   needs fewer operations per exchanged row, not fewer loops.
 //
-// Fifth round (issue 20, 2026-12-24, the horizon LP's pivoting samples; same bits: every
+// Fifth round (issue 20, 2026-12-24; same measure but counted over lp::Simplex::solveInPlace
+// alone, where the figures above count the sample's whole instrumented solve, ~5.5k more: 4713
+// 122.2k, 1571 122.3k, sample 3000 without exchange 32.8k before; same bits, hash unchanged):
+// - Kept: exchangeFoldedRows (a folded signed-permutation factor whose record negateColumns
+//   merges into: BasisFactor::foldedNegationMerges): per candidate Δy's entry, its row's
+//   logical's d' stored at once (the old d logged for a refusal) and the position negated
+//   (BasisFactor::foldedSigns / commitFoldedNegation), in place of btranSignedPermutation,
+//   priceAndTestColumnwise's row pass, the pending d' copy and negateColumns (31.1k → 21.8k);
+//   the not fixed logicals tested after the loop (checkList_); the structurals gathered only from
+//   the rows whose list is not empty (rowsWithOthers_, the chain: one row) when they are fewer
+//   than Δy's rows (the loop over 492 rows with empty lists cost 5.4k). A refusal undoes the
+//   logicals' d and the negations (exact) and proceeds as before. 4713 122.2k → 112.9k.
+// - Kept: the candidate scan and the final basis update out of line (findCandidates,
+//   updateBasis): inside exchange() they shared its registers with the attempt loop's and
+//   spilled: 112.9k → 111.9k. The scan's three zero tests (lower_v, lower_t, x_t) and its
+//   g ≠ 0 count on the bit patterns (a ≠ 0.0 ⇔ bits << 1 ≠ 0), the folded pass's held count
+//   from the positions unnegated: scan 29.2k → 25.8k, folded pass 21.8k → 20.3k: 107.0k.
+//   1571 122.3k → 107.5k; sample 3000 32.8k unchanged; all 6,284 samples 390.24M → 390.16M;
+//   bench/profile_horizon mass-offset H = 50 unchanged (126.76M over all samples, the one-pivot
+//   class 86.2k a sample, its failing exchange 15.15k).
+// - Tried and removed: the basis, x and d update inside the same pass (with x_t, d_t, d_v
+//   logged for an undo): 129.1k (the one loop held ~30 values and spilled: 109 instructions a
+//   candidate against 59 + 32 for the two loops); the gather inside the per-candidate loop
+//   (59 a candidate; out of it 46 + 11 for a gather over Δy's rows, then 44 with the gather
+//   over rowsWithOthers_).
+// Left (4713, 107.0k): computePrimal 32.7k (its ftran 10.0k; shared with every sample), the
+// scan 25.8k (8 a basic, ~36 a candidate), the folded pass 20.3k (~41 a candidate), the update
+// 15.8k (32 a candidate), objectiveValue 12.0k (an O(m) sum in position order).
+//
+// Fifth round, the horizon side (helper pivfixed; issue 20, 2026-12-24, the horizon LP's
+// pivoting samples, counted over solveInPlace; same bits: every
 // profile_horizon and profile_sample hash and scenario CSV unchanged). There every exchange fails
 // (mass-offset H = 50, both replay passes: 915 attempts, none taken; 774 with one or two
 // candidates; mostly 6+ violations, none at a row logical), and the dual simplex pivots after it.
@@ -175,6 +205,26 @@ class SplitTwins {
   // horizon LP's exchanges all fail, mostly with one or two candidates and 6+ violations).
   int priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly, int count,
                              bool lastAttempt);
+  // The test of the candidates positions_[0..count) with g in gScratch_ on a signed-permutation
+  // factor whose folded sign record negateColumns would merge into
+  // (BasisFactor::foldedNegationMerges), with the negation done in the same pass: per candidate
+  // Δy's entry (btranSignedPermutation's folded branch, into dualChange_), its row's non-basic
+  // structurals gathered and its logical's d' stored and tested (priceAndTestColumnwise
+  // (exchangedRowsOnly)'s sums and tests; the old d logged), and the position negated
+  // (negateColumns' folded merge); then the gathered structurals priced and tested. Without a
+  // violation their d' are stored and commitFoldedNegation ends the negation: the same bits and
+  // factor state as btranSignedPermutation, priceAndTestColumnwise, the d' copy and
+  // negateColumns. With one, the logicals' d and the negations are undone (the violating rows
+  // stay marked in rowMark_: the state priceAndTestColumnwise leaves at a refusal). Returns the
+  // violations. O(|S| + entries of the gathered columns).
+  int exchangeFoldedRows(int count);
+  // exchange()'s candidate scan over the m basics (the conditions there): positions_, gScratch_
+  // and the entering twins' basisPos set; returns the candidates, *nonzeroG those with g ≠ 0.
+  int findCandidates(int* nonzeroG);
+  // exchange()'s basis, x and d update for the accepted candidates positions_[0..count) (v
+  // leaves at 0, t enters with x_t = −x_v, d_t = 0, d_v = −g); returns the entering twins
+  // above their upper bound by more than tolP.
+  int updateBasis(int count);
   // Builds rowOtherIndex_ and the row ranges from the twins and A's row pattern. O(nnz(A)),
   // at load (find()), so that no exchange in a control loop builds or allocates it.
   void buildRowOthers();
@@ -195,12 +245,22 @@ class SplitTwins {
   std::vector<double> pendingD_;    // size N: their d'
   // A by rows without each row's singleton twin pair (the two columns of a pair e⁺_i, e⁻_i whose
   // only entry is in row i) when the row holds exactly one such pair; other rows whole. Row i
-  // is [rowOtherBegin_[i], rowOtherEnd_[i]): in rowOtherIndex_, or in lp.arIndex (whole) once
+  // is rowOther_[i]: in rowOtherIndex_, or in lp.arIndex (whole) once
   // breakIfChanged drops the row's pair. Built by find() at every load (the pattern, and so
   // lp.arIndex, stays fixed until the next load).
   std::vector<int> rowOtherIndex_;
-  std::vector<const int*> rowOtherBegin_, rowOtherEnd_;
+  struct RowRange {
+    const int* first = nullptr;
+    const int* last = nullptr;
+  };
+  std::vector<RowRange> rowOther_;
+  // The rows whose range above is not empty (in the order found; breakIfChanged appends), and a
+  // flag by row: exchangeFoldedRows gathers only these when they are fewer than Δy's rows.
+  std::vector<int> rowsWithOthers_;
+  std::vector<char> rowHasOthers_;
   std::vector<double> gScratch_;    // size m: g of an exchange, by candidate (positions_ order)
+  std::vector<double> undoD_;  // size m: exchangeFoldedRows' old d of each Δy row's logical
+  std::vector<int> checkList_;  // size m: exchangeFoldedRows' logicals to test (not fixed)
 };
 
 }  // namespace lp::detail

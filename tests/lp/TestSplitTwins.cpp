@@ -285,16 +285,47 @@ void expectSameSolve(const Simplex& fast, const Result& a, const Simplex& refere
   EXPECT_TRUE(a.basis.rowStatus == b.basis.rowStatus) << where;
 }
 
+// The chain's compact shape with q inputs: e⁺_i − e⁻_i + Σ_p Γ_ip u_p = b_i, each input u_p
+// ∈ [−1, 1] on a block of rows with a cost that holds it at a bound (non-basic: every basic
+// column is then a unit column and the factor a signed permutation). Sign flips of b exchange
+// many twins per solve; where a block's flips push d_up across zero the exchange is refused and
+// retried without that block (SplitTwins::exchangeFoldedRows' undo).
+// touched: rows of a block the input enters (all when ≥ the block's size; a few rows give
+// exchangeFoldedRows' gather over the rows with other entries, a whole block its gather over
+// Δy's rows).
+Model blockInputModel(std::mt19937& gen, int n, int q, int touched) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Model m;
+  for (int i = 0; i < n; ++i) m.addRow(0.0, 0.0);
+  for (int i = 0; i < n; ++i) {
+    const double w = 1.0 + 0.5 * std::fabs(u(gen));
+    m.addColumn(w, 0.0, kInf, {i}, {1.0});   // e⁺
+    m.addColumn(w, 0.0, kInf, {i}, {-1.0});  // e⁻
+  }
+  for (int p = 0; p < q; ++p) {
+    std::vector<int> ri;
+    std::vector<double> rv;
+    for (int i = p * n / q; i < std::min((p + 1) * n / q, p * n / q + touched); ++i) {
+      ri.push_back(i);
+      rv.push_back(0.05 * u(gen));
+    }
+    const double c = (p % 2 ? 1.0 : -1.0) * (0.02 + 0.1 * std::fabs(u(gen)));
+    m.addColumn(c, -1.0, 1.0, ri, rv);
+  }
+  return m;
+}
+
 // The exchange's shortcuts (issue 20: Δy priced and tested column-wise in one pass when dense,
 // no dual simplex after an exchange that left every basic feasible, sign records merged in the
 // factor) against the reference paths (Simplex::setTwinExchangeShortcuts(false)): the same
 // bits in every warm solve, on the chain-like error LP (hundreds of twins per exchange, the
-// input row coupling them) and on the random split LPs (multi-entry twins, boxed columns,
+// input row coupling them), on the block-input LPs (the one-pass test on a folded factor,
+// accepted and refused-and-undone) and on the random split LPs (multi-entry twins, boxed columns,
 // refused and retried exchanges). The shortcuts must actually have been taken.
 TEST(SplitTwins, ShortcutsReproduceTheReferencePathsBitForBit) {
   std::mt19937 gen(4713);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  int shortcutSolves = 0, denseExchanges = 0, solves = 0;
+  int shortcutSolves = 0, denseExchanges = 0, solves = 0, foldedAttempts = 0, foldedRefusals = 0;
   auto run = [&](Model m, std::vector<double> b, int samples, double flipFraction,
                  const std::string& name) {
     const int rows = static_cast<int>(b.size());
@@ -321,6 +352,9 @@ TEST(SplitTwins, ShortcutsReproduceTheReferencePathsBitForBit) {
       ASSERT_EQ(a.status, Status::kOptimal) << where;
       expectSameSolve(fast, a, reference, r, where);
       EXPECT_FALSE(reference.stats().twinExchangeOptimal) << where;
+      EXPECT_EQ(reference.stats().twinFoldedAttempts, 0) << where;
+      foldedAttempts += fast.stats().twinFoldedAttempts;
+      foldedRefusals += fast.stats().twinFoldedRefusals;
       shortcutSolves += fast.stats().twinExchangeOptimal;
       denseExchanges += fast.stats().twinExchanges >= rows / 10 + 1;
       ++solves;
@@ -331,6 +365,13 @@ TEST(SplitTwins, ShortcutsReproduceTheReferencePathsBitForBit) {
     for (int i = 0; i < n; ++i) b[i] = (i % 2 ? 1.0 : -1.0) * (0.5 + 0.001 * i);
     run(splitErrorModel(n, b), b, 40, 0.5, "error LP n = " + std::to_string(n));
   }
+  for (int instance = 0; instance < 6; ++instance) {
+    const int n = 60 + 20 * instance;
+    std::vector<double> b(n);
+    for (double& v : b) v = u(gen);
+    run(blockInputModel(gen, n, 2 + instance, instance % 2 ? 3 : n), b, 40, 0.5,
+        "block-input LP " + std::to_string(instance));
+  }
   for (int instance = 0; instance < 12; ++instance) {
     const int rows = 15 + instance % 10;
     Model m = randomSplitModel(gen, rows, 10 + instance % 7);
@@ -340,6 +381,10 @@ TEST(SplitTwins, ShortcutsReproduceTheReferencePathsBitForBit) {
   }
   EXPECT_GE(shortcutSolves, 20) << "of " << solves << " warm solves";
   EXPECT_GE(denseExchanges, 40) << "of " << solves << " warm solves";
+  // The one-pass test on folded factors (the block-input LPs), accepted and refused (undone).
+  EXPECT_GE(foldedAttempts, 20) << "of " << solves << " warm solves";
+  EXPECT_GE(foldedRefusals, 5) << "of " << foldedAttempts << " folded attempts";
+  EXPECT_GE(foldedAttempts - foldedRefusals, 10) << "of " << foldedAttempts << " folded attempts";
 }
 
 // Sign records merged into the open sign batch (BasisFactor::negateColumns) against one record
@@ -519,6 +564,88 @@ TEST(SplitTwins, FoldedSignRecordsSolveLikeTheRecord) {
     }
   }
   EXPECT_GE(signedPermutationCalls, 50);
+}
+
+// BasisFactor::foldedSigns / commitFoldedNegation (the negation SplitTwins::exchangeFoldedRows
+// does inside its own loop) against negateColumns: the same counts, refactorisation decision
+// and solves after every call, including calls undone before the commit (a refused exchange
+// negates the positions twice and commits nothing).
+TEST(SplitTwins, SplitFoldedNegationMatchesNegateColumns) {
+  std::mt19937 gen(4714);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int m = 50;
+  std::vector<int> rowOf(m);
+  for (int j = 0; j < m; ++j) rowOf[j] = j;
+  std::shuffle(rowOf.begin(), rowOf.end(), gen);
+  std::vector<int> start{0}, index;
+  std::vector<double> value;
+  for (int j = 0; j < m; ++j) {
+    index.push_back(rowOf[j]);
+    value.push_back((j % 2 ? -1.0 : 1.0) * (1.0 + 0.5 * u(gen)));
+    start.push_back(static_cast<int>(index.size()));
+  }
+  lp::detail::ColumnView view{m, m, start.data(), index.data(), value.data()};
+  std::vector<int> basic(m);
+  for (int k = 0; k < m; ++k) basic[k] = (k * 11) % m;
+  lp::detail::BasisFactor split, whole;
+  split.setup(m, 1, 1);
+  whole.setup(m, 1, 1);
+  ASSERT_EQ(split.factorize(view, basic.data()), m);
+  ASSERT_EQ(whole.factorize(view, basic.data()), m);
+  std::bernoulli_distribution pick(0.4), undo(0.25);
+  int splitCalls = 0, undone = 0;
+  for (int call = 0; call < 60; ++call) {
+    std::vector<int> positions;
+    for (int k = 0; k < m; ++k)
+      if (pick(gen)) positions.push_back(k);
+    const int count = static_cast<int>(positions.size());
+    if (split.foldedNegationMerges()) {
+      ++splitCalls;
+      lp::detail::BasisFactor::FoldedSigns f = split.foldedSigns();
+      int held = f.held;
+      for (const int k : positions) {  // exchangeFoldedRows' operations
+        f.signedInv[k] = -f.signedInv[k];
+        held += f.negated[k] ? -1 : 1;
+        f.negated[k] ^= 1;
+      }
+      if (undo(gen)) {  // refused: negated back, nothing committed, nothing for `whole`
+        for (const int k : positions) {
+          f.signedInv[k] = -f.signedInv[k];
+          f.negated[k] ^= 1;
+        }
+        ++undone;
+      } else {
+        split.commitFoldedNegation(count, held);
+        whole.negateColumns(positions.data(), count);
+      }
+    } else {  // the first record (it folds), or after the record closed
+      split.negateColumns(positions.data(), count);
+      whole.negateColumns(positions.data(), count);
+    }
+    if (call == 40) {  // a product-form eta closes the batch: negateColumns from here on
+      std::vector<double> alpha(m);
+      for (double& a : alpha) a = 0.1 * u(gen);
+      alpha[3] = 1.0 + std::fabs(u(gen));
+      split.update(alpha.data(), 3);
+      whole.update(alpha.data(), 3);
+      EXPECT_FALSE(split.foldedNegationMerges());
+    }
+    ASSERT_EQ(split.numUpdates(), whole.numUpdates()) << "call " << call;
+    ASSERT_EQ(split.updateEntries(), whole.updateEntries()) << "call " << call;
+    ASSERT_EQ(split.needsRefactor(), whole.needsRefactor()) << "call " << call;
+    std::vector<double> v(m);
+    for (double& x : v) x = u(gen);
+    std::vector<double> a = v, b = v;
+    split.ftran(a.data());
+    whole.ftran(b.data());
+    ASSERT_TRUE(sameBits(a, b)) << "ftran, call " << call;
+    a = v, b = v;
+    split.btran(a.data());
+    whole.btran(b.data());
+    ASSERT_TRUE(sameBits(a, b)) << "btran, call " << call;
+  }
+  EXPECT_GE(splitCalls, 20);
+  EXPECT_GE(undone, 3);
 }
 
 // The folded record's per-position arrays (BasisFactor: posRow_, posScale_, built at the first
