@@ -221,13 +221,12 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
     // stops the gather too. The same d' and marks as the two passes below (each column's sum
     // over its whole column from the complete Δy, each logical once), only tested in another
     // order, which neither the marks, the count's sign nor the pending d' (distinct j) see.
-    const int* const* rowBegin = rowOtherBegin_.data();
-    const int* const* rowEnd = rowOtherEnd_.data();
+    const RowRange* rowOther = rowOther_.data();
     for (int t = 0; t < rowCount && !decided; ++t) {
       const int i = rows[t];
       const double ri = rho[i];
-      const int* first = exchangedRowsOnly ? rowBegin[i] : arIndex + arStart[i];
-      const int* lastInRow = exchangedRowsOnly ? rowEnd[i] : arIndex + arStart[i + 1];
+      const int* first = exchangedRowsOnly ? rowOther[i].first : arIndex + arStart[i];
+      const int* lastInRow = exchangedRowsOnly ? rowOther[i].last : arIndex + arStart[i + 1];
       for (const int* q = first; q < lastInRow; ++q) {
         const int j = *q;
         if (basisPos[j] >= 0 || colMark[j]) continue;
