@@ -31,11 +31,38 @@ void DualPricing::updateWeights(const SparseVector& colAq, const SparseVector& c
   weight_[r] = std::max(rhoNorm2 / (alphaR * alphaR), kDseWeightFloor);
 }
 
-void DualPricing::recomputeInfeasibilities(const BasisState& basis, const ScaledLp& lp) {
-  for (int k : list_) inList_[k] = 0;
+void DualPricing::recomputeInfeasibilities(const BasisState& basis, const ScaledLp& lp,
+                                           int knownInfeasible) {
+  // updateInfeasibility for every position on raw pointers (as updateInfeasibilities): the list
+  // is empty and every flag 0 after the clear, so it lists the infeasible positions in order.
+  // Issue 20 (callgrind, mass-offset H = 50, the one-pivot samples, m = 100): 2.65 k -> 2.15 k a
+  // call.
+  char* inList = inList_.data();
+  for (int k : list_) inList[k] = 0;
   list_.clear();
   const int m = static_cast<int>(weight_.size());
-  for (int k = 0; k < m; ++k) updateInfeasibility(k, basis, lp);
+  // (a count of m or more, or none: the whole scan)
+  const int stopAt = knownInfeasible >= 0 && knownInfeasible < m ? knownInfeasible : m + 1;
+  int found = 0;
+  const int* basicVar = basis.basicVar.data();
+  const double* x = basis.x.data();
+  const double* lower = lp.lower.data();
+  const double* upper = lp.upper.data();
+  const double* tolP = lp.tolP.data();
+  double* infeasSq = infeasSq_.data();
+  for (int k = 0; k < m; ++k) {
+    const int v = basicVar[k];
+    const double xv = x[v];
+    double inf = 0.0;
+    if (xv < lower[v] - tolP[v]) inf = lower[v] - xv;
+    else if (xv > upper[v] + tolP[v]) inf = xv - upper[v];
+    infeasSq[k] = inf * inf;
+    if (inf > 0.0) {
+      inList[k] = 1;
+      list_.push_back(k);
+      if (++found == stopAt) return;
+    }
+  }
 }
 
 int DualPricing::chooseRow() {

@@ -146,7 +146,7 @@ int DualSimplex::driveOutFixedBasics() {
   return count;
 }
 
-PhaseResult DualSimplex::run(bool primalFresh) {
+PhaseResult DualSimplex::run(bool primalFresh, int knownInfeasible) {
   SimplexCore& s = s_;
   BasisState& b = s.basis;
   const ScaledLp& lp = s.lp;
@@ -163,7 +163,7 @@ PhaseResult DualSimplex::run(bool primalFresh) {
     fresh = true;
     return true;
   };
-  pricing.recomputeInfeasibilities(b, lp);
+  pricing.recomputeInfeasibilities(b, lp, knownInfeasible);
 
   for (;;) {
     PhaseResult limit;
@@ -178,7 +178,7 @@ PhaseResult DualSimplex::run(bool primalFresh) {
       if (!fresh && s.factor.numUpdates() > 0) {
         fresh = true;
         ++s.stats.rebuilds[static_cast<int>(RebuildReason::kPossiblyOptimal)];
-        if (s.computePrimal() > 0) {
+        if (s.computePrimalFromMark() > 0) {  // computePrimal, bitwise (SimplexCore.h)
           pricing.recomputeInfeasibilities(b, lp);
           continue;
         }
@@ -239,6 +239,7 @@ PhaseResult DualSimplex::run(bool primalFresh) {
     }
 
     // Bound flips chosen by the ratio test move x_B by B⁻¹(−N Δx_N).
+    s.notePivotAfterMark(target == 0.0, ratioTest_.numFlips() > 0);
     if (ratioTest_.numFlips() > 0) applyBoundFlips();
 
     const double thetaD = applyPivot(r, q, toLower, target, sign, alphaRow, alphaCol, rhoNorm2);

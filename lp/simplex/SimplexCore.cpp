@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -23,6 +24,9 @@ void SimplexCore::setup(const Model& model) {
   y.assign(m, 0.0);
   primalRhs.assign(m, 0.0);
   residual.assign(m, 0.0);
+  markRhs_.assign(m, 0.0);
+  markSolved_.assign(m, 0.0);
+  primalMark_.valid = false;
   int maxCol = 0, maxRow = 0;
   std::vector<int> rowCount(m, 0);
   for (int j = 0; j < n; ++j) {
@@ -106,17 +110,12 @@ bool SimplexCore::rebuild(RebuildReason why) {
   return true;
 }
 
-int SimplexCore::computePrimal() {
+inline void SimplexCore::buildPrimalRhs(double* rhs) {
   // B x_B = −N x_N with [A −I]: structurals contribute −a_j x_j, logicals +e_i s_i. The row
   // logicals' values go in first (one pass over m, basic ones are skipped by value 0 below).
   const int m = lp.m, n = lp.n;
-  double* rhs = primalRhs.data();
   const int* bp = basis.basisPos.data();
-  double* x = basis.x.data();
-  const double* lower = lp.lower.data();
-  const double* upper = lp.upper.data();
-  const double* tolP = lp.tolP.data();
-  const int* basicVar = basis.basicVar.data();
+  const double* x = basis.x.data();
   // Branch-free (the basic/non-basic pattern of the logicals is irregular): x of a basic logical
   // is finite, so multiplying it by 0 is exact.
   for (int i = 0; i < m; ++i) rhs[i] = static_cast<double>(bp[n + i] < 0) * x[n + i];
@@ -136,7 +135,84 @@ int SimplexCore::computePrimal() {
     if (xj == 0.0 || bp[j] >= 0) continue;
     for (int p = lp.aStart[j]; p < lp.aStart[j + 1]; ++p) rhs[lp.aIndex[p]] -= lp.aValue[p] * xj;
   }
+}
+
+int SimplexCore::computePrimal() {
+  double* rhs = primalRhs.data();
+  buildPrimalRhs(rhs);
   factor.ftran(rhs);
+  return scatterPrimal(rhs);
+}
+
+void SimplexCore::markPrimal() {
+  primalMark_.valid = pivotSampleShortcuts && factor.ftranSweepsRecords();
+  if (!primalMark_.valid) return;
+  primalMark_.records = factor.numRecords();
+  primalMark_.otherUpdates = factor.numUpdates() - factor.numRecords();
+  primalMark_.refactorizations = stats.refactorizations;
+  primalMark_.twinExchanges = stats.twinExchanges;
+  primalMark_.listClean = basis.nonzeroNonbasicValid;  // (computePrimal left it valid)
+  // x_N is computePrimal's (the caller's contract), so this is its right-hand side bit for bit
+  // (the same loops over the same list); primalRhs still holds its solve.
+  buildPrimalRhs(markRhs_.data());
+  std::copy(primalRhs.begin(), primalRhs.end(), markSolved_.begin());
+}
+
+int SimplexCore::computePrimalFromMark() {
+  const PrimalMark& mark = primalMark_;
+  if (!mark.valid || stats.refactorizations != mark.refactorizations ||
+      stats.twinExchanges != mark.twinExchanges || !factor.ftranSweepsRecords() ||
+      factor.numRecords() < mark.records ||
+      factor.numUpdates() - factor.numRecords() != mark.otherUpdates)
+    return computePrimal();
+  double* rhs = primalRhs.data();
+  const int m = lp.m;
+  if (!basis.nonzeroNonbasicValid && mark.listClean) {
+    // Only entering variables left N and leaving ones joined it at 0 since the mark: the
+    // non-basics with x ≠ 0 are the mark's list's (a superset then) that are still non-basic
+    // and non-zero. The rebuild lists them by increasing j; when the filtered list is in that
+    // order it is the rebuild's list, flags included (else the rebuild runs, from these flags).
+    std::vector<int>& nonzero = basis.nonzeroNonbasic;
+    const int* bp = basis.basisPos.data();
+    const double* x = basis.x.data();
+    char* flag = basis.inNonzeroNonbasic.data();
+    const int count = static_cast<int>(nonzero.size());
+    int* list = nonzero.data();
+    int kept = 0, last = -1;
+    bool increasing = true;
+    for (int t = 0; t < count; ++t) {
+      const int j = list[t];
+      if (bp[j] < 0 && x[j] != 0.0) {
+        increasing &= j > last;
+        last = j;
+        list[kept++] = j;
+      } else {
+        flag[j] = 0;
+      }
+    }
+    nonzero.resize(kept);
+    basis.nonzeroNonbasicValid = increasing;
+  }
+  buildPrimalRhs(rhs);
+  if (std::memcmp(rhs, markRhs_.data(), sizeof(double) * static_cast<std::size_t>(m)) != 0) {
+    factor.ftran(rhs);
+    return scatterPrimal(rhs);
+  }
+  // The same right-hand side through the same L, U and first records: the mark's solve, then
+  // the records appended since (the dual pivots' etas).
+  std::copy(markSolved_.begin(), markSolved_.end(), primalRhs.begin());
+  factor.ftranRecordsFrom(mark.records, rhs);
+  ++stats.primalMarkSolves;
+  return scatterPrimal(rhs);
+}
+
+inline int SimplexCore::scatterPrimal(const double* rhs) {
+  const int m = lp.m;
+  double* x = basis.x.data();
+  const double* lower = lp.lower.data();
+  const double* upper = lp.upper.data();
+  const double* tolP = lp.tolP.data();
+  const int* basicVar = basis.basicVar.data();
   // Scatter, count primal infeasibilities and sum the basics' (clipped) objective in one pass.
   int infeasible = 0;
   double obj0 = 0.0, obj1 = 0.0;  // two sums: half the add-latency chain
@@ -195,17 +271,24 @@ int SimplexCore::computePrimal() {
 }
 
 bool SimplexCore::primalResidualSmall() {
+  // Local pointers: the stores into res made the loop reload A's arrays every column (issue 20,
+  // mass-offset H = 50's one-pivot samples: 6.14 k -> 5.58 k a call; the same sums in the same
+  // order). Tried and dropped: two entries of a column a round, 6.42 k (the columns hold 1-2).
   const int m = lp.m, n = lp.n;
-  const std::vector<double>& x = basis.x;
-  double* res = residual.data();
+  const double* __restrict x = basis.x.data();
+  double* __restrict res = residual.data();
+  const int* __restrict aStart = lp.aStart.data();
+  const int* __restrict aIndex = lp.aIndex.data();
+  const double* __restrict aValue = lp.aValue.data();
+  const double* __restrict tolP = lp.tolP.data();
   for (int i = 0; i < m; ++i) res[i] = -x[n + i];
   for (int j = 0; j < n; ++j) {
     const double xj = x[j];
     if (xj == 0.0) continue;
-    for (int p = lp.aStart[j]; p < lp.aStart[j + 1]; ++p) res[lp.aIndex[p]] += lp.aValue[p] * xj;
+    for (int p = aStart[j], last = aStart[j + 1]; p < last; ++p) res[aIndex[p]] += aValue[p] * xj;
   }
   for (int i = 0; i < m; ++i)
-    if (std::fabs(res[i]) > kResidualFactor * lp.tolP[n + i]) return false;
+    if (std::fabs(res[i]) > kResidualFactor * tolP[n + i]) return false;
   return true;
 }
 

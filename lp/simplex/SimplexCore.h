@@ -69,6 +69,25 @@ struct SimplexCore {
   double lastBasicObjective = 0.0;   // Σ c_B clip(x_B) from the last computePrimal
   bool basicObjectiveValid = false;  // true only on the zero-pivot path (x untouched since)
 
+ private:
+  struct PrimalMark {
+    bool valid = false;
+    int records = 0;            // factor.numRecords() at the mark
+    int otherUpdates = 0;       // factor.numUpdates() − numRecords(): merged signs, FT
+    int refactorizations = 0;   // stats.refactorizations at the mark
+    long long twinExchanges = 0;  // stats.twinExchanges at the mark (sign records)
+    bool listClean = false;  // notePivotAfterMark
+  };
+  PrimalMark primalMark_;
+  std::vector<double> markRhs_;     // size m: computePrimal's right-hand side at the mark
+  std::vector<double> markSolved_;  // size m: its ftran at the mark
+  // computePrimal's parts: the right-hand side −N x_N into rhs, and the final pass (scatter,
+  // infeasibility count, clipped objective) from the solved rhs.
+  void buildPrimalRhs(double* rhs);
+  int scatterPrimal(const double* rhs);
+
+ public:
+
   // Sizes every part for lp (loaded) and model's column and row lengths (for the LU's storage).
   void setup(const Model& model);
   void placeNonbasic(int j) { basis.placeNonbasic(j, lp.lower[j], lp.upper[j], workCost[j]); }
@@ -86,6 +105,35 @@ struct SimplexCore {
   // For tests: false makes computePrimal's final pass scalar (the reference its SSE2 pass
   // reproduces bit for bit). Default true.
   bool packedScatter = true;
+  // The primal mark (issue 20, the horizon LP's pivoting samples): markPrimal(), right after a
+  // computePrimal with x_N unchanged since, keeps that solve's right-hand side and its result
+  // (L, U and the records so far applied). computePrimalFromMark() is computePrimal(), but when
+  // its right-hand side is bitwise the mark's and the factor changed only by appended records
+  // (no refactorisation, no sign record, no Forrest–Tomlin U; BasisFactor::ftranSweepsRecords),
+  // it sweeps only the records appended since: the same operations on the same values as
+  // factor.ftran, so the same x_B bits. The dual simplex's fresh x_B at its optimum uses it
+  // (kWarmDual after a failed or no twin exchange): on mass-offset H = 50's one-pivot samples
+  // 185 of 193 see the mark's right-hand side (the entering and leaving variables at 0), and
+  // that solve with the nonzero list's filter (notePivotAfterMark) costs 3.5 k instructions
+  // where computePrimal cost 11.95 k (its ftran 6.6 k, the list's O(n) rebuild ~2.7 k); the
+  // mark 0.75 k (profile_horizon LPCTL_PROFILE_CLASS=pivot1). O(m) to mark (the right-hand
+  // side rebuilt, the result copied). Not tried: scattering only the new etas' positions (the
+  // held x_B elsewhere equals the mark's bit for bit only where no pivot column touched it,
+  // and the pivots' column patterns are gone by then).
+  void markPrimal();
+  void dropPrimalMark() { primalMark_.valid = false; }
+  int computePrimalFromMark();
+  // The dual simplex, before a pivot after the mark: whether x_N changes beyond the entering
+  // variable leaving N (a leaving variable at a non-zero bound, or bound flips). While it does
+  // not, the nonzero list that the pivots invalidated is the mark's without its entries now
+  // basic or zero, which computePrimalFromMark filters in place of the O(n) rebuild when the
+  // result is in increasing order (the rebuild's: the same list, so the same right-hand side).
+  void notePivotAfterMark(bool zeroLeavingValue, bool boundFlips) {
+    if (!zeroLeavingValue || boundFlips) primalMark_.listClean = false;
+  }
+  // For tests (Simplex::setPivotSampleShortcuts): false makes computePrimalFromMark() always
+  // computePrimal() and the warm dual simplex's first infeasibility scan whole (the references).
+  bool pivotSampleShortcuts = true;
   // Row residuals |A'x' − s'| ≤ kResidualFactor·tolP of the row (O(nnz)): checks that x_B computed
   // with the eta file is accurate before an optimum is declared.
   bool primalResidualSmall();

@@ -61,6 +61,7 @@ Status Simplex::Impl::run() {
   s.accuracyRefactors = 0;
   s.message.clear();
   s.clockStarted = false;
+  s.dropPrimalMark();
   if (!loaded) {
     s.message = "no model loaded";
     return Status::kNotSolved;
@@ -140,8 +141,16 @@ Status Simplex::Impl::run() {
       b.coldStart = false;
       return optimal();
     }
-    // x_B was computed from the factors just above, and the exchange keeps it exact.
-    const PhaseResult result = dual.run(/*primalFresh=*/true);
+    // x_B was computed from the factors just above, and the exchange keeps it exact. Without an
+    // exchange nothing changed since computePrimal: its solve is the dual simplex's mark for the
+    // fresh x_B at its optimum (SimplexCore::markPrimal; after an exchange the mark would not
+    // hold, and the one-step chain's exchanges would pay O(m) for it).
+    if (exchanged == 0) s.markPrimal();
+    // Without an exchange, computePrimal's count holds for x_B (DualSimplex::run's
+    // knownInfeasible); after one, the dual simplex scans all of it.
+    const PhaseResult result =
+        dual.run(/*primalFresh=*/true, exchanged == 0 && s.pivotSampleShortcuts ? primalInfeasible : -1);
+    s.dropPrimalMark();  // (notePivotAfterMark follows this dual simplex only)
     b.coldStart = false;
     if (result == PhaseResult::kOptimal && !s.costsModified) return optimal();
     if (result != PhaseResult::kOptimal && result != PhaseResult::kLostFeasibility &&

@@ -136,7 +136,8 @@ void SplitTwins::breakIfChanged(int j, int p) {
   }
 }
 
-int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly) {
+int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly, int count,
+                                       bool lastAttempt) {
   const SimplexCore& s = s_;
   const ScaledLp& lp = s.lp;
   const BasisState& b = s.basis;
@@ -158,6 +159,24 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
   const VarStatus* status = b.status.data();
   const double* tolD = lp.tolD.data();
   int pending = 0, violations = 0;
+  // Whether the exchange already fails whatever the rest of the test finds (header): one
+  // candidate, the last attempt, or every candidate's v meeting a marked row (marks only grow,
+  // so candidates before `alive` stay dropped).
+  const int* candidates = positions_.data();
+  const int* basicVar = b.basicVar.data();
+  int alive = 0;
+  bool decided = false;
+  auto failsAnyway = [&]() {
+    if (!failFast_) return false;
+    if (count == 1 || lastAttempt) return true;
+    for (; alive < count; ++alive) {
+      const int v = basicVar[candidates[alive]];
+      bool touches = false;
+      for (int p = aStart[v]; p < aStart[v + 1] && !touches; ++p) touches = rowMark[aIndex[p]];
+      if (!touches) return false;
+    }
+    return true;
+  };
   auto test = [&](int j, double dj) {
     pendingVar[pending] = j;
     pendingD[pending++] = dj;
@@ -178,6 +197,7 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
     } else {
       rowMark[j - n] = 1;
     }
+    decided = failsAnyway();
   };
   // One pass over Δy's rows: the row logical (column −e_i, α = −Δy_i) is tested at once, and
   // the non-basic structurals meeting the row are gathered (each once) for the pass below.
@@ -195,6 +215,37 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
       met[metCount++] = j;
     }
   };
+  if (failFast_ && (count <= 2 || lastAttempt)) {
+    // Likely to fail early (the horizon LP's exchanges: one or two candidates, all failing):
+    // each structural priced and tested as its first row meets it, so the deciding violation
+    // stops the gather too. The same d' and marks as the two passes below (each column's sum
+    // over its whole column from the complete Δy, each logical once), only tested in another
+    // order, which neither the marks, the count's sign nor the pending d' (distinct j) see.
+    const RowRange* rowOther = rowOther_.data();
+    for (int t = 0; t < rowCount && !decided; ++t) {
+      const int i = rows[t];
+      const double ri = rho[i];
+      const int* first = exchangedRowsOnly ? rowOther[i].first : arIndex + arStart[i];
+      const int* lastInRow = exchangedRowsOnly ? rowOther[i].last : arIndex + arStart[i + 1];
+      for (const int* q = first; q < lastInRow; ++q) {
+        const int j = *q;
+        if (basisPos[j] >= 0 || colMark[j]) continue;
+        colMark[j] = 1;
+        met[metCount++] = j;
+        double a = 0.0;
+        const int last = aStart[j + 1];
+        for (int p = aStart[j]; p < last; ++p) a += aValue[p] * rho[aIndex[p]];
+        if (a != 0.0) test(j, d[j] - a);
+        if (decided) break;
+      }
+      if (decided) break;
+      if (ri != 0.0 && (exchangedRowsOnly || logicalPos[i] < 0)) test(n + i, d[n + i] - -ri);
+    }
+    for (int t = 0; t < metCount; ++t) colMark[met[t]] = 0;
+    if (decided) ++s_.stats.twinTestsCut;
+    *pendingCount = pending;
+    return violations;
+  }
   if (exchangedRowsOnly) {
     // Row i is pivoted at an exchanged position, on its v: the logical of row i, whose column
     // −e_i could only pivot on row i, is non-basic (no logicalPos test).
@@ -204,6 +255,7 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
       const double ri = rho[i];
       gatherRow(rowOther[i].first, rowOther[i].last);
       if (ri != 0.0) test(n + i, d[n + i] - -ri);
+      if (decided) break;
     }
   } else {
     for (int t = 0; t < rowCount; ++t) {
@@ -211,7 +263,14 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
       const double ri = rho[i];
       gatherRow(arIndex + arStart[i], arIndex + arStart[i + 1]);
       if (ri != 0.0 && logicalPos[i] < 0) test(n + i, d[n + i] - -ri);
+      if (decided) break;
     }
+  }
+  if (decided) {  // the met columns' marks cleared, nothing priced
+    for (int t = 0; t < metCount; ++t) colMark[met[t]] = 0;
+    ++s_.stats.twinTestsCut;
+    *pendingCount = pending;
+    return violations;
   }
   // α_j as PivotRow::price's column-wise loop forms it (from 0.0 over the column in storage
   // order); a column whose rows all have Δy = 0 gives ±0 there and is not priced, as here.
@@ -222,6 +281,11 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
     const int last = aStart[j + 1];
     for (int p = aStart[j]; p < last; ++p) a += aValue[p] * rho[aIndex[p]];
     if (a != 0.0) test(j, d[j] - a);
+    if (decided) {
+      for (int u = t + 1; u < metCount; ++u) colMark[met[u]] = 0;
+      ++s_.stats.twinTestsCut;
+      break;
+    }
   }
   *pendingCount = pending;
   return violations;
@@ -515,7 +579,8 @@ int SplitTwins::exchange(int* enteredInfeasible) {
       }
       columnwise = shortcuts_ && dualChange_.count >= kDenseRowFraction * m;
       if (columnwise) {
-        violations = priceAndTestColumnwise(&pending, signedPermutation);
+        violations = priceAndTestColumnwise(&pending, signedPermutation, count,
+                                            attempt + 1 >= kTwinRetries);
       } else {
         // Sparse Δy: priced row-wise by PivotRow (the same sums as the dual iterations' rows);
         // d'_j is kept in the row's value (the same difference the update below stores).

@@ -134,6 +134,23 @@
 // scan 25.8k (8 a basic, ~36 a candidate), the folded pass 20.3k (~41 a candidate), the update
 // 15.8k (32 a candidate), objectiveValue 12.0k (an O(m) sum in position order).
 //
+// Fifth round, the horizon side (helper pivfixed; issue 20, 2026-12-24, the horizon LP's
+// pivoting samples, counted over solveInPlace; same bits: every
+// profile_horizon and profile_sample hash and scenario CSV unchanged). There every exchange fails
+// (mass-offset H = 50, both replay passes: 915 attempts, none taken; 774 with one or two
+// candidates; mostly 6+ violations, none at a row logical), and the dual simplex pivots after it.
+// With one candidate at position k the exchange is the dual pivot on row k with its twin t
+// entering (t's ratio is d_t = −g_k), so it fails iff another column's ratio is smaller: no
+// cheaper exact test than Δy itself was found (Δy = g_k ρ_k bit for bit only for a power-of-two
+// g_k; not tried).
+// - Kept: the column-wise test stops at the violation that decides the failure (one candidate,
+//   the last attempt, or every candidate's v meeting a marked row: exchange() returns 0 from the
+//   marks so far), and with one or two candidates (or on the last attempt) prices each column as
+//   its first row meets it, so that violation stops the gather too (the deciding violation came
+//   at the 24th of 82 met columns on average, after the full gather over 55 rows): the test
+//   8.35 k -> 3.26 k a call, the exchange 15.1 k -> 10.3 k per one-pivot sample (profile_horizon
+//   LPCTL_PROFILE_CLASS=pivot1). Switched off by Simplex::setPivotSampleShortcuts(false).
+//
 // Owns the twin pairs (found at load, dropped for good when setCoefficient breaks a negation)
 // and the exchange's work arrays; works on the shared SimplexCore. Not part of the public API.
 #pragma once
@@ -167,6 +184,9 @@ class SplitTwins {
   // has the driver run the dual simplex after every exchange (the reference paths). Default true.
   void setShortcuts(bool on) { shortcuts_ = on; }
   bool shortcuts() const { return shortcuts_; }
+  // For tests (Simplex::setPivotSampleShortcuts): false runs the column-wise test of a failing
+  // exchange to its end. Default true.
+  void setFailFast(bool on) { failFast_ = on; }
 
  private:
   // For Δy (dualChange_) at or above PivotRow's row-wise density: d'_j = d_j − Δyᵀ[A' −I]_j for
@@ -178,7 +198,13 @@ class SplitTwins {
   // exchangedRowsOnly: Δy's rows are exactly the rows of the exchanged positions, each pivoted
   // on that position's v (a signed-permutation factor); the rows are then read without their
   // one singleton twin pair (rowOtherIndex_), which is that v and its t, both basic.
-  int priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly);
+  // Stops at the violation that decides the exchange fails whatever follows (count = the
+  // candidates in positions_: one candidate, lastAttempt, or every candidate's v meeting a marked
+  // row, i.e. exchange() returns 0 from the marks so far): then *pendingCount and the count
+  // returned are partial (≥ 1), which exchange() does not read beyond "> 0" (issue 20: the
+  // horizon LP's exchanges all fail, mostly with one or two candidates and 6+ violations).
+  int priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly, int count,
+                             bool lastAttempt);
   // The test of the candidates positions_[0..count) with g in gScratch_ on a signed-permutation
   // factor whose folded sign record negateColumns would merge into
   // (BasisFactor::foldedNegationMerges), with the negation done in the same pass: per candidate
@@ -209,6 +235,7 @@ class SplitTwins {
   std::vector<int> twin_;
   bool hasTwins_ = false;
   bool shortcuts_ = true;
+  bool failFast_ = true;
   std::vector<int> positions_;  // size m: positions exchanged by the last exchange
   std::vector<char> rowMark_;   // size m: rows of columns an exchange would make dual infeasible
   SparseVector dualChange_;     // size m: Δy = B⁻ᵀg of an exchange
