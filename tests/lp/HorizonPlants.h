@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cmath>
+#include <initializer_list>
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
@@ -130,6 +131,26 @@ inline lp::HorizonSample armLikeWallSample(const Eigen::VectorXd& x, const Eigen
   sample.c = &c;
   sample.h = h;
   return sample;
+}
+
+// One closed-loop sample of armLikeWallSpec's LP on every one of lps, in this order: the model
+// at x (*delta and *c take ArmLike::model's Δ and c over dtPred), then K = M(q2) (factored) or
+// Δ sent to each LP, the wall row *G re-linearised at x and sent to each, and the sample
+// (armLikeWallSample's, at time t, s).
+inline lp::HorizonSample updateArmLikeWall(std::initializer_list<lp::HorizonLp*> lps,
+                                           const Eigen::VectorXd& x, double t, double dtPred,
+                                           bool factored, Eigen::MatrixXd* delta,
+                                           Eigen::VectorXd* c, Eigen::MatrixXd* G,
+                                           Eigen::MatrixXd* targets, Eigen::VectorXd* h) {
+  Eigen::MatrixXd phi;
+  ArmLike::model(x, dtPred, &phi, delta, c);
+  for (lp::HorizonLp* lpm : lps) {
+    if (factored) lpm->setInputMap(ArmLike::massMatrix(x[1]));
+    else lpm->setDelta(*delta);
+  }
+  G->leftCols(2) = ArmLike::endEffectorYGradient(x);
+  for (lp::HorizonLp* lpm : lps) lpm->setConstraintMatrix(*G);
+  return armLikeWallSample(x, *G, t, dtPred, *c, targets, h);
 }
 
 }  // namespace horizon_test

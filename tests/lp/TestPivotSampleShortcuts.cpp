@@ -134,15 +134,8 @@ TEST(PivotSampleShortcuts, ArmWithAWallReproducesTheReferencePathsBitForBit) {
       const double t = k * horizon_test::kDt;
       Eigen::MatrixXd p1, d1;
       Eigen::VectorXd c1;
-      ArmLike::model(x, dtPred, &p1, &delta, &c);
-      for (lp::HorizonLp* lpm : {&fast, &reference}) {
-        if (factored) lpm->setInputMap(ArmLike::massMatrix(x[1]));
-        else lpm->setDelta(delta);
-      }
-      G.leftCols(2) = ArmLike::endEffectorYGradient(x);
-      fast.setConstraintMatrix(G);
-      reference.setConstraintMatrix(G);
-      const lp::HorizonSample sm = horizon_test::armLikeWallSample(x, G, t, dtPred, c, &targets, &h);
+      const lp::HorizonSample sm = horizon_test::updateArmLikeWall(
+          {&fast, &reference}, x, t, dtPred, factored, &delta, &c, &G, &targets, &h);
       compareSample(fast, reference, sm,
                     std::string(factored ? "factored" : "delta") + " sample " + std::to_string(k),
                     &u, &counts);

@@ -47,15 +47,8 @@ void replayAgainstTheReferencePaths(bool factored) {
     const double t = k * horizon_test::kDt;
     Eigen::MatrixXd p1, d1;
     Eigen::VectorXd c1;
-    ArmLike::model(x, dtPred, &p1, &delta, &c);
-    for (lp::HorizonLp* lpm : {&fast, &reference}) {
-      if (factored) lpm->setInputMap(ArmLike::massMatrix(x[1]));
-      else lpm->setDelta(delta);
-    }
-    G.leftCols(2) = ArmLike::endEffectorYGradient(x);
-    fast.setConstraintMatrix(G);
-    reference.setConstraintMatrix(G);
-    const lp::HorizonSample sm = horizon_test::armLikeWallSample(x, G, t, dtPred, c, &targets, &h);
+    const lp::HorizonSample sm = horizon_test::updateArmLikeWall(
+        {&fast, &reference}, x, t, dtPred, factored, &delta, &c, &G, &targets, &h);
     const lp::HorizonSolution a = fast.solve(sm, &u);
     const lp::HorizonSolution r = reference.solve(sm, &uRef);
     ASSERT_EQ(a.status, lp::Status::kOptimal) << where;
