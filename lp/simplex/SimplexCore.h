@@ -37,6 +37,18 @@ struct DualInfeasibilities {
   int unboxed = 0;
 };
 
+// Whether a non-basic variable with status st and reduced cost dj is dual infeasible at
+// tolerance tol (kFixed and kBasic never are). One definition for SimplexCore::
+// dualInfeasibleWith and the loops that test on raw pointers (SplitTwins).
+inline bool dualInfeasibleAt(VarStatus st, double dj, double tol) {
+  switch (st) {
+    case VarStatus::kAtLower: return dj < -tol;
+    case VarStatus::kAtUpper: return dj > tol;
+    case VarStatus::kAtZero: return dj > tol || dj < -tol;
+    default: return false;
+  }
+}
+
 struct SimplexCore {
   SolverOptions options;
   ScaledLp lp;
@@ -176,12 +188,7 @@ struct SimplexCore {
   int countPrimalInfeasibilities() const;
   // Whether non-basic j with reduced cost dj (not necessarily d_j) has the wrong sign beyond tolD.
   bool dualInfeasibleWith(int j, double dj) const {
-    switch (basis.status[j]) {
-      case VarStatus::kAtLower: return dj < -lp.tolD[j];
-      case VarStatus::kAtUpper: return dj > lp.tolD[j];
-      case VarStatus::kAtZero: return dj > lp.tolD[j] || dj < -lp.tolD[j];
-      default: return false;
-    }
+    return dualInfeasibleAt(basis.status[j], dj, lp.tolD[j]);
   }
   bool dualInfeasible(int j) const { return dualInfeasibleWith(j, basis.d[j]); }
   int countDualInfeasibilities(bool ignoreBoxed) const;

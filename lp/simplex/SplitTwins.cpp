@@ -16,6 +16,16 @@ std::uint64_t zeroTestBits(double a) {
   return bits;
 }
 
+// α_j = column j of A' against y, from 0.0 over the column in storage order (PivotRow::price's
+// column-wise sum, so the same bits).
+inline double columnDot(const int* aStart, const int* aIndex, const double* aValue, int j,
+                        const double* y) {
+  double a = 0.0;
+  const int last = aStart[j + 1];
+  for (int p = aStart[j]; p < last; ++p) a += aValue[p] * y[aIndex[p]];
+  return a;
+}
+
 std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
   h ^= v + 0x9E3779B97F4A7C15ULL + (h << 6) + (h >> 2);
   return h;
@@ -181,16 +191,7 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
     pendingVar[pending] = j;
     pendingD[pending++] = dj;
     // SimplexCore::dualInfeasibleWith through the raw pointers (the mark stores are chars).
-    const VarStatus st = status[j];
-    if (st == VarStatus::kFixed) return;  // never dual infeasible (the chain's equality rows)
-    bool wrong = false;
-    switch (st) {
-      case VarStatus::kAtLower: wrong = dj < -tolD[j]; break;
-      case VarStatus::kAtUpper: wrong = dj > tolD[j]; break;
-      case VarStatus::kAtZero: wrong = dj > tolD[j] || dj < -tolD[j]; break;
-      default: break;
-    }
-    if (!wrong) return;
+    if (!dualInfeasibleAt(status[j], dj, tolD[j])) return;
     ++violations;
     if (j < n) {
       for (int p = aStart[j]; p < aStart[j + 1]; ++p) rowMark[aIndex[p]] = 1;
@@ -232,9 +233,7 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
         if (basisPos[j] >= 0 || colMark[j]) continue;
         colMark[j] = 1;
         met[metCount++] = j;
-        double a = 0.0;
-        const int last = aStart[j + 1];
-        for (int p = aStart[j]; p < last; ++p) a += aValue[p] * rho[aIndex[p]];
+        const double a = columnDot(aStart, aIndex, aValue, j, rho);
         if (a != 0.0) test(j, d[j] - a);
         if (decided) break;
       }
@@ -277,9 +276,7 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
   for (int t = 0; t < metCount; ++t) {
     const int j = met[t];
     colMark[j] = 0;
-    double a = 0.0;
-    const int last = aStart[j + 1];
-    for (int p = aStart[j]; p < last; ++p) a += aValue[p] * rho[aIndex[p]];
+    const double a = columnDot(aStart, aIndex, aValue, j, rho);
     if (a != 0.0) test(j, d[j] - a);
     if (decided) {
       for (int u = t + 1; u < metCount; ++u) colMark[met[u]] = 0;
@@ -320,15 +317,8 @@ int SplitTwins::exchangeFoldedRows(int count) {
   double* undoD = undoD_.data();
   const RowRange* rowOther = rowOther_.data();
   int violations = 0;
-  // priceAndTestColumnwise's test (SimplexCore::dualInfeasibleWith).
-  auto wrong = [&](int j, double dj) {
-    switch (status[j]) {
-      case VarStatus::kAtLower: return dj < -tolD[j];
-      case VarStatus::kAtUpper: return dj > tolD[j];
-      case VarStatus::kAtZero: return dj > tolD[j] || dj < -tolD[j];
-      default: return false;  // kFixed (the chain's equality rows) and kBasic: never
-    }
-  };
+  // priceAndTestColumnwise's test (SimplexCore::dualInfeasibleWith) on the raw pointers.
+  auto wrong = [&](int j, double dj) { return dualInfeasibleAt(status[j], dj, tolD[j]); };
   // Per candidate: Δy's entry (btranSignedPermutation's folded branch, σ/δ read before the
   // negation), its row's logical (non-basic: row i is pivoted on the exchanged v) given
   // d' = d − (−ri) at once with the old d logged, and negateColumns' folded merge for the
@@ -395,9 +385,7 @@ int SplitTwins::exchangeFoldedRows(int count) {
   for (int u = 0; u < metCount; ++u) {
     const int j = met[u];
     colMark[j] = 0;
-    double a = 0.0;
-    const int last = aStart[j + 1];
-    for (int p = aStart[j]; p < last; ++p) a += aValue[p] * y[aIndex[p]];
+    const double a = columnDot(aStart, aIndex, aValue, j, y);
     if (a == 0.0) continue;
     const double dj = d[j] - a;
     pendingVar_[pending] = j;
