@@ -81,8 +81,7 @@ void Simplex::setZeroPivotShortcuts(bool on) {
 }
 
 void Simplex::setPivotSampleShortcuts(bool on) {
-  impl_->core.pivotSampleShortcuts = on;
-  impl_->twins.setFailFast(on);
+  impl_->core.pivotSampleShortcuts = on;  // (SplitTwins reads it there too)
 }
 
 void Simplex::setOptions(const SolverOptions& options) {

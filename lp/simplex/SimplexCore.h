@@ -144,7 +144,8 @@ struct SimplexCore {
     if (!zeroLeavingValue || boundFlips) primalMark_.listClean = false;
   }
   // For tests (Simplex::setPivotSampleShortcuts): false makes computePrimalFromMark() always
-  // computePrimal() and the warm dual simplex's first infeasibility scan whole (the references).
+  // computePrimal(), the warm dual simplex's first infeasibility scan whole and a failing twin
+  // exchange's column-wise test run to its end (SplitTwins; the references).
   bool pivotSampleShortcuts = true;
   // Row residuals |A'x' − s'| ≤ kResidualFactor·tolP of the row (O(nnz)): checks that x_B computed
   // with the eta file is accurate before an optimum is declared.

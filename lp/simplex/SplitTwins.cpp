@@ -174,10 +174,13 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
   // so candidates before `alive` stay dropped).
   const int* candidates = positions_.data();
   const int* basicVar = b.basicVar.data();
+  // SimplexCore::pivotSampleShortcuts (Simplex::setPivotSampleShortcuts): false runs the test of
+  // a failing exchange to its end, the reference.
+  const bool failFast = s.pivotSampleShortcuts;
   int alive = 0;
   bool decided = false;
   auto failsAnyway = [&]() {
-    if (!failFast_) return false;
+    if (!failFast) return false;
     if (count == 1 || lastAttempt) return true;
     for (; alive < count; ++alive) {
       const int v = basicVar[candidates[alive]];
@@ -216,7 +219,7 @@ int SplitTwins::priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly
       met[metCount++] = j;
     }
   };
-  if (failFast_ && (count <= 2 || lastAttempt)) {
+  if (failFast && (count <= 2 || lastAttempt)) {
     // Likely to fail early (the horizon LP's exchanges: one or two candidates, all failing):
     // each structural priced and tested as its first row meets it, so the deciding violation
     // stops the gather too. The same d' and marks as the two passes below (each column's sum

@@ -184,9 +184,6 @@ class SplitTwins {
   // has the driver run the dual simplex after every exchange (the reference paths). Default true.
   void setShortcuts(bool on) { shortcuts_ = on; }
   bool shortcuts() const { return shortcuts_; }
-  // For tests (Simplex::setPivotSampleShortcuts): false runs the column-wise test of a failing
-  // exchange to its end. Default true.
-  void setFailFast(bool on) { failFast_ = on; }
 
  private:
   // For Δy (dualChange_) at or above PivotRow's row-wise density: d'_j = d_j − Δyᵀ[A' −I]_j for
@@ -235,7 +232,6 @@ class SplitTwins {
   std::vector<int> twin_;
   bool hasTwins_ = false;
   bool shortcuts_ = true;
-  bool failFast_ = true;
   std::vector<int> positions_;  // size m: positions exchanged by the last exchange
   std::vector<char> rowMark_;   // size m: rows of columns an exchange would make dual infeasible
   SparseVector dualChange_;     // size m: Δy = B⁻ᵀg of an exchange
