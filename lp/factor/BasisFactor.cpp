@@ -768,9 +768,7 @@ void BasisFactor::negateColumns(const int* positions, int count) {
         held += negated[pos] ? -1 : 1;
         negated[pos] ^= 1;
       }
-      signEntryOffset_ += count - static_cast<long long>(held - signHeld_);
-      signHeld_ = held;
-      signStale_ = true;
+      finishFoldedMerge(count, held);
       return;
     }
     const int before = static_cast<int>(etaIndex_.size());
@@ -834,6 +832,12 @@ void BasisFactor::commitFoldedNegation(int count, int held) {
   ++signBatches_;
   closeRowBatch();
   ++mergedSignBatches_;
+  finishFoldedMerge(count, held);
+}
+
+void BasisFactor::finishFoldedMerge(int count, int held) {
+  // A batch of `count` entries of which `held` are held now (signEntryOffset_: the entries the
+  // merges dropped); the record's entries are relisted when read (materializeSignRecord).
   signEntryOffset_ += count - static_cast<long long>(held - signHeld_);
   signHeld_ = held;
   signStale_ = true;

@@ -541,6 +541,9 @@ class BasisFactor {
   int signHeld_ = 0;
   bool signStale_ = false;
   void materializeSignRecord();
+  // The end of a merge into the folded sign record (negateColumns, commitFoldedNegation): the
+  // entry counts and the stale mark.
+  void finishFoldedMerge(int count, int held);
   // The eta file's entries as materializeSignRecord would list them (etaIndex_'s size when the
   // record is not stale).
   std::size_t listedEntries() const {
