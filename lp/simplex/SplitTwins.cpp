@@ -505,11 +505,11 @@ int SplitTwins::exchange(int* enteredInfeasible) {
   double* d = b.d.data();
   int* positions = positions_.data();
   char* rowMark = rowMark_.data();
-  // Candidates (findCandidates): basic v < 0 = its lower bound, twin t non-basic at its lower bound 0, and
-  // c_v + c_t ≥ 0 (else d'_v would be dual infeasible). The primal test first: most basics
-  // are feasible (x and tolP have size N, so a logical v is read safely before v < n).
-  // The first attempt's g_k = −(c_v + c_t) and the entering twins' basisPos are set here too
-  // (a retry sets them again for the candidates it keeps).
+  // Candidates (findCandidates): basic v < 0 = its lower bound, twin t non-basic at its lower
+  // bound 0, and c_v + c_t ≥ 0 (else d'_v would be dual infeasible). The primal test first:
+  // most basics are feasible (x and tolP have size N, so a logical v is read safely before
+  // v < n). The first attempt's g_k = −(c_v + c_t) and the entering twins' basisPos are set
+  // there too (a retry sets them again for the candidates it keeps).
   double* gList = gScratch_.data();  // g by candidate (positions_ order)
   int nonzeroG = 0;
   int count = findCandidates(&nonzeroG);
@@ -545,9 +545,10 @@ int SplitTwins::exchange(int* enteredInfeasible) {
     static_assert(kDenseRowFraction >= BasisFactor::kHyperDensity);
     signedPermutation =
         shortcuts_ && nonzeroG >= kDenseRowFraction * m && s.factor.isSignedPermutation();
-    // A folded signed-permutation factor: Δy, the rows' logicals, the basis update and the
-    // negation in one pass over the candidates (exchangeFoldedRows); on a violation it has
-    // undone them, and the refusal below proceeds as after the column-wise test.
+    // A folded signed-permutation factor: Δy, the rows' logicals' d' and the negation in one
+    // pass over the candidates, then the structurals' test (exchangeFoldedRows; the basis update
+    // stays updateBasis's); on a violation it has undone them, and the refusal below proceeds as
+    // after the column-wise test.
     folded = signedPermutation && s.factor.foldedNegationMerges();
     int violations = 0;
     if (folded) {
