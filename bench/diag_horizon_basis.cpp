@@ -21,6 +21,14 @@
 //                      limit it; DIAG_FULL=1 shifts the whole basis of k − P instead; DIAG_ORACLE=1
 //                      keeps it only when a probe solve says it starts primal feasible)
 //   DIAG_U_OUT=file    the returned u(0) per sample
+//   DIAG_DISTANCE=1    per pivoting sample: its pivots against the basis distance (the number of
+//                      basis positions whose variable differs between the start basis and the
+//                      optimal basis it ends on, |B_end \ B_start|: a lower bound on the pivots of
+//                      any simplex path from that start), its bound flips and non-basic status
+//                      changes, the primal/dual split, and the variables that entered and left
+//                      again (or left and came back); a DISTANCE summary over all pivoting samples,
+//                      the p99 set (the 1 % with most pivots, ties by refactorisations) and the
+//                      bursts (>= 8 pivots). Needs the pivot log (lp::Simplex::setPivotLog).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -143,6 +151,12 @@ int main() {
   long totPiv = 0, totRef = 0, nAnt = 0, nPiv = 0; int maxPiv = 0;
   std::vector<double> proxy, us;
   const int P = std::getenv("DIAG_P") ? std::atoi(std::getenv("DIAG_P")) : 10;
+  const bool distance = std::getenv("DIAG_DISTANCE") != nullptr;
+  struct DistRow { int k, piv, dist, refac, flips, primal; };
+  std::vector<DistRow> distRows;
+  std::vector<int> pivotLog;
+  if (distance) simplex.setPivotLog(&pivotLog);
+  std::map<std::string, int> transient;  // variable name -> pivots spent entering and leaving again
   for (int k = 0; k < static_cast<int>(tr.x.size()); ++k) {
     app::applyTraceModel(tr, k, &lpm);
     const lp::HorizonSample s = app::traceSample(tr, k);
@@ -229,7 +243,52 @@ int main() {
       app::applyTraceModel(tr, k, ref.get());
       refObj = ref->solve(s, &uref).objective;
     }
+    std::vector<int> logged;
+    logged.swap(pivotLog);  // this sample's (leaving, entering) pairs, N-index
     const lp::Result res = simplex.solve();  // zero pivots: the held basis
+    pivotLog.clear();
+    if (distance && k > 0 && sol.iterations > 0) {
+      auto basic = [&](const lp::Basis& B, int v) {
+        return (v < L.numCols ? B.colStatus[v] : B.rowStatus[v - L.numCols]) == lp::VarStatus::kBasic;
+      };
+      auto name = [&](int v) { return v < L.numCols ? colName(L, v) : "[" + rowName(L, v - L.numCols) + "]"; };
+      const int N = L.numCols + L.numRows;
+      int dist = 0, flips = 0;
+      for (int v = 0; v < N; ++v) {
+        if (basic(res.basis, v) && !basic(prev, v)) ++dist;
+        if (!basic(res.basis, v) && !basic(prev, v) &&
+            (v < L.numCols ? prev.colStatus[v] != res.basis.colStatus[v]
+                           : prev.rowStatus[v - L.numCols] != res.basis.rowStatus[v - L.numCols]))
+          ++flips;
+      }
+      distRows.push_back({k, sol.iterations, dist, stats.refactorizations, flips, stats.primalIterations});
+      // Variables whose basis membership changed more often than the net change: each such
+      // entering (or leaving) and undoing costs two pivots the distance does not count.
+      std::map<int, int> moves;
+      for (std::size_t t = 0; t < logged.size(); t += 2) {
+        ++moves[logged[t]];
+        ++moves[logged[t + 1]];
+      }
+      std::string extra;
+      for (const auto& [v, c] : moves) {
+        const int net = basic(res.basis, v) != basic(prev, v) ? 1 : 0;
+        if (c > net) {
+          transient[name(v)] += c - net;
+          extra += " " + name(v) + "x" + std::to_string(c);
+        }
+      }
+      if (k >= from && k <= to)
+        std::printf("dist k=%d piv=%d (dual %d primal %d, logged %zu) dist=%d excess=%d refac=%d ratio-test flips=%d "
+                    "nonbasic status changes=%d; repeated:%s\n",
+                    k, sol.iterations, stats.dualIterations, stats.primalIterations, logged.size() / 2, dist,
+                    sol.iterations - dist, stats.refactorizations, stats.boundFlips, flips, extra.c_str());
+      if (k >= from && k <= to && sol.iterations > dist) {
+        std::printf("   path:");
+        for (std::size_t t = 0; t < logged.size(); t += 2)
+          std::printf(" (-%s +%s)", name(logged[t]).c_str(), name(logged[t + 1]).c_str());
+        std::printf("\n");
+      }
+    }
     if (std::getenv("DIAG_COLDCHECK") && k <= std::atoi(std::getenv("DIAG_COLDCHECK"))) {
       for (const char* name : {"glpk", "clp", "simplex"}) {
         auto sv = lp::makeSolver(name);
@@ -335,6 +394,38 @@ int main() {
                     sol.iterations, changes, unmapped, conflicts, basics, L.numRows, dist, distHeld);
     }
     prev = res.basis;
+  }
+  if (distance && !distRows.empty()) {
+    auto report = [](const char* what, const std::vector<DistRow>& rows) {
+      long piv = 0, dist = 0, flips = 0, primal = 0, exact = 0, refac = 0;
+      std::map<int, int> excessHist;
+      for (const DistRow& r : rows) {
+        piv += r.piv; dist += r.dist; flips += r.flips; primal += r.primal; refac += r.refac;
+        exact += r.piv == r.dist;
+        ++excessHist[r.piv - r.dist];
+      }
+      std::printf("DISTANCE %s: %zu samples, pivots %ld, distance %ld (excess %ld), samples with pivots == distance %ld, "
+                  "primal pivots %ld, refactorisations %ld, non-basic status changes %ld; excess histogram:",
+                  what, rows.size(), piv, dist, piv - dist, exact, primal, refac, flips);
+      for (const auto& [e, c] : excessHist) std::printf(" %d:%d", e, c);
+      std::printf("\n");
+    };
+    report("all pivoting", distRows);
+    std::vector<DistRow> sorted = distRows;
+    std::sort(sorted.begin(), sorted.end(), [](const DistRow& a, const DistRow& b) {
+      return a.piv != b.piv ? a.piv > b.piv : a.refac > b.refac;
+    });
+    const std::size_t n99 = static_cast<std::size_t>(std::ceil(0.01 * proxy.size()));
+    std::vector<DistRow> top(sorted.begin(), sorted.begin() + std::min(n99, sorted.size()));
+    report("p99 set (the 1 % of samples with most pivots)", top);
+    std::printf("   p99 sample (rank %zu): k=%d piv=%d dist=%d\n", n99, top.back().k, top.back().piv, top.back().dist);
+    std::vector<DistRow> bursts, small;
+    for (const DistRow& r : distRows) (r.piv >= 8 ? bursts : small).push_back(r);
+    if (!bursts.empty()) report("bursts (>= 8 pivots)", bursts);
+    if (!small.empty()) report("1-7 pivots", small);
+    std::printf("DISTANCE repeated variables (pivots beyond their net change):");
+    for (const auto& [v, c] : transient) std::printf(" %s:%d", v.c_str(), c);
+    std::printf("\n");
   }
   std::sort(proxy.begin(), proxy.end());
   const size_t n99 = static_cast<size_t>(std::ceil(0.99 * proxy.size())) - 1;

@@ -53,6 +53,7 @@ double DualSimplex::applyPivot(int r, int q, bool toLower, double target, double
 
   s.dualPricing.updateWeights(col, colDse_, r, alphaCol, rhoNorm2);
 
+  if (s.pivotLog) s.pivotLog->insert(s.pivotLog->end(), {p, q});
   b.replaceBasic(r, q, leavingStatus(s.lp.lower[p], s.lp.upper[p], toLower), target);
   b.d[p] = -thetaD;
   s.dualPricing.updateInfeasibilities(col.index.data(), col.count, b, s.lp);

@@ -267,6 +267,7 @@ PhaseResult PrimalSimplex::iterate() {
     b.moveBasics(col, dir * step);
     x[q] += dir * step;
 
+    if (s.pivotLog) s.pivotLog->insert(s.pivotLog->end(), {p, q});
     b.replaceBasic(r, q, leavingStatus(lp.lower[p], lp.upper[p], leaveTarget == lp.lower[p]),
                    leaveTarget);
     if (phase1) d[p] = 0.0;

@@ -69,6 +69,8 @@ FactorSize Simplex::factorSize() const {
   return size;
 }
 
+void Simplex::setPivotLog(std::vector<int>* log) { impl_->core.pivotLog = log; }
+
 void Simplex::setTwinExchangeShortcuts(bool on) {
   impl_->twins.setShortcuts(on);
   impl_->core.factor.setMergeSignRecords(on);

@@ -209,6 +209,10 @@ class Simplex final : public Solver {
   // computePrimalFromMark, SplitTwins::priceAndTestColumnwise, DualPricing::
   // recomputeInfeasibilities). Default true.
   void setPivotSampleShortcuts(bool on);
+  // Diagnostics (bench/diag_horizon_basis): while set, every basis change of a pivot appends
+  // its (leaving, entering) variables (0..n-1 columns, n..n+m-1 row logicals) to *log; null
+  // stops it. Twin exchanges are not pivots and are not logged. Default null.
+  void setPivotLog(std::vector<int>* log);
 
  private:
   struct Impl;

@@ -72,6 +72,9 @@ struct SimplexCore {
   // ---- the current solve ----
   SimplexStats stats;
   int iterations = 0;
+  // Diagnostics only (Simplex::setPivotLog; bench/diag_horizon_basis): when set, every basis
+  // change appends (leaving, entering) N-indices. Null by default.
+  std::vector<int>* pivotLog = nullptr;
   int accuracyRefactors = 0;  // accuracy refactorisations in this solve (bounded)
   // The time limit's clock (options.timeLimitSeconds): started by startClock(), read by
   // limitReached(); only when the limit is finite.
