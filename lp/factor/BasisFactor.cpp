@@ -240,6 +240,29 @@ int BasisFactor::reach(const int* starts, int numStarts, const int* startStep, b
   return numTopo;
 }
 
+int BasisFactor::btranReach(const int* starts, int numStarts, const int** topo) {
+  if (reachCache_ && reachCacheEpoch_ == reachEpoch_ && numStarts == reachCacheStartCount_) {
+    const int* cached = reachCacheStarts_.data();
+    int t = 0;
+    while (t < numStarts && starts[t] == cached[t]) ++t;
+    if (t == numStarts) {
+      ++reachCacheHits_;
+      *topo = reachCacheTopo_.data();
+      return reachCacheTopoCount_;
+    }
+  }
+  const int numTopo = reach(starts, numStarts, posStep_.data(), false);
+  *topo = topo_.data();
+  if (reachCache_) {
+    std::copy(starts, starts + numStarts, reachCacheStarts_.begin());
+    std::copy(topo_.begin(), topo_.begin() + numTopo, reachCacheTopo_.begin());
+    reachCacheStartCount_ = numStarts;
+    reachCacheTopoCount_ = numTopo;
+    reachCacheEpoch_ = reachEpoch_;
+  }
+  return numTopo;
+}
+
 int BasisFactor::ftranSparse(double* v, int* index, int inCount) {
   if (signStale_) materializeSignRecord();
   const bool hyper = inCount >= 0 && inCount < kHyperDensity * m_;
@@ -412,8 +435,8 @@ int BasisFactor::btranSparse(double* v, int* index, int inCount) {
       index[count++] = pr;
     };
     if (hyper && patternCount < kHyperDensity * m_) {
-      const int numTopo = reach(index, patternCount, posStep_.data(), false);
-      const int* topo = topo_.data();
+      const int* topo = nullptr;
+      const int numTopo = btranReach(index, patternCount, &topo);
       char* stepMark = stepMark_.data();
       for (int t = numTopo - 1; t >= 0; --t) {
         stepMark[topo[t]] = 0;

@@ -246,6 +246,11 @@ class BasisFactor {
   // (reachReference: the reference its postorder, hence every sparse solve's bits and pattern
   // order, reproduce). Default false.
   void setReachReference(bool on) { reachReference_ = on; }
+  // For tests: false makes every hypersparse btran run its reach (the reference that the cached
+  // postorder of btranReach reproduces). Default true.
+  void setReachCache(bool on) { reachCache_ = on; }
+  // For tests: the hypersparse btrans whose reach came from the cache (since setup()).
+  long long reachCacheHits() const { return reachCacheHits_; }
   // For tests: false makes the dense ftran apply row batches entry by entry (applyRowBatchFtran,
   // the reference that the block loop reproduces bit for bit). Default true.
   void setRowBlocks(bool on) { rowBlocks_ = on; }
@@ -566,6 +571,20 @@ class BasisFactor {
   int reach(const int* starts, int numStarts, const int* startStep, bool forFtran);
   int reachReference(const int* starts, int numStarts, const int* startStep, bool forFtran);
   bool reachReference_ = false;
+  // The btran's last reach (issue 20, the horizon LP's pivoting samples: a failing twin exchange's
+  // Δy = B⁻ᵀ(g e_k) and the dual simplex's ρ_k = B⁻ᵀe_k start the Uᵀ sweep from the same
+  // positions on the same U): its start list and postorder, valid while reachEpoch_ equals
+  // reachCacheEpoch_. reach() reads only U's pattern (urStart_, urPos_, posStep_), which only
+  // setup() and finishFactor() rebuild (they, and replayNumerics, bump reachEpoch_); the eta file
+  // does not enter it. A hit replays the same postorder, so the same sweep and bits.
+  // setReachCache(false) is the reference (reach every time).
+  // Returns the count; *topo points at the postorder (topo_ or the cache's copy).
+  int btranReach(const int* starts, int numStarts, const int** topo);
+  std::uint64_t reachEpoch_ = 1, reachCacheEpoch_ = 0;
+  std::vector<int> reachCacheStarts_, reachCacheTopo_;
+  int reachCacheStartCount_ = 0, reachCacheTopoCount_ = 0;
+  bool reachCache_ = true;
+  long long reachCacheHits_ = 0;
   std::vector<double> work_;     // all zero between calls
   std::vector<double> denseWork_;  // scratch of the dense ftran (overwritten entirely)
   std::vector<int> scratchIndex_;

@@ -25,6 +25,10 @@ void BasisFactor::setup(int numRows, int maxColumnLength, int maxRowLength) {
   denseWork_.assign(m_, 0.0);
   rowStep_.assign(m_, -1);
   posStep_.assign(m_, -1);
+  ++reachEpoch_;  // btranReach's cache (U's pattern is rebuilt)
+  reachCacheStarts_.assign(m_, 0);
+  reachCacheTopo_.assign(m_, 0);
+  reachCacheHits_ = 0;
   stepMark_.assign(m_, 0);
   dfsStack_.assign(m_, 0);
   dfsEdge_.assign(m_, 0);
@@ -384,6 +388,7 @@ int BasisFactor::eliminateFrom(int step) {
 void BasisFactor::finishFactor(int step) {
   const int m = m_;
   rank_ = step;
+  ++reachEpoch_;  // btranReach's cache: U's pattern and posStep_ are rebuilt below
   for (int i = 0; i < m; ++i)
     if (!rowDone_[i]) unpivotedRows_.push_back(i);
 

@@ -326,6 +326,7 @@ bool BasisFactor::buildReplay(const ColumnView& A, const int* basicVar) {
 
 bool BasisFactor::replayNumerics(const ColumnView& A) {
   const int m = m_;
+  ++reachEpoch_;  // (the pattern stays; invalidated anyway, as after any factorisation)
   double* val = replayVal_.data();
   // The load: the pattern (rows and explicit zeros) must be the recorded one.
   {

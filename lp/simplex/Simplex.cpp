@@ -84,7 +84,11 @@ void Simplex::setZeroPivotShortcuts(bool on) {
 
 void Simplex::setPivotSampleShortcuts(bool on) {
   impl_->core.pivotSampleShortcuts = on;  // (SplitTwins reads it there too)
+  impl_->core.residualZeroRuns = on;
+  impl_->core.factor.setReachCache(on);
 }
+
+long long Simplex::btranReachCacheHits() const { return impl_->core.factor.reachCacheHits(); }
 
 void Simplex::setOptions(const SolverOptions& options) {
   if (options.iterationLimit < 0)

@@ -207,8 +207,14 @@ class Simplex final : public Solver {
   // failing twin exchange's test to its end, the dual simplex's first infeasibility scan over
   // all of x_B), which the default paths reproduce bit for bit (SimplexCore::
   // computePrimalFromMark, SplitTwins::priceAndTestColumnwise, DualPricing::
-  // recomputeInfeasibilities). Default true.
+  // recomputeInfeasibilities), the residual test's column-by-column zero test
+  // (SimplexCore::primalResidualSmall) and a hypersparse btran's reach every time (no cached
+  // postorder: BasisFactor::btranReach), which the default paths reproduce bit for bit.
+  // Default true.
   void setPivotSampleShortcuts(bool on);
+  // For tests: the hypersparse btrans whose Uᵀ reach came from BasisFactor's cache since the
+  // model was loaded.
+  long long btranReachCacheHits() const;
   // Diagnostics (bench/diag_horizon_basis): while set, every basis change of a pivot appends
   // its (leaving, entering) variables (0..n-1 columns, n..n+m-1 row logicals) to *log; null
   // stops it. Twin exchanges are not pivots and are not logged. Default null.

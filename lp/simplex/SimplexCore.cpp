@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #if defined(__SSE2__)
@@ -282,11 +283,30 @@ bool SimplexCore::primalResidualSmall() {
   const double* __restrict aValue = lp.aValue.data();
   const double* __restrict tolP = lp.tolP.data();
   for (int i = 0; i < m; ++i) res[i] = -x[n + i];
-  for (int j = 0; j < n; ++j) {
+  auto addColumn = [&](int j) {
     const double xj = x[j];
-    if (xj == 0.0) continue;
+    if (xj == 0.0) return;
     for (int p = aStart[j], last = aStart[j + 1]; p < last; ++p) res[aIndex[p]] += aValue[p] * xj;
+  };
+  // Four columns at zero (±0: the sign bit shifted out) are skipped with one test: the horizon
+  // LP's non-basic e± columns sit at 0 in runs (issue 20). The same columns added in the same
+  // order, so the same res bits.
+  int j = 0;
+  if (residualZeroRuns) {
+    for (; j + 4 <= n; j += 4) {
+      std::uint64_t b0, b1, b2, b3;
+      std::memcpy(&b0, x + j, 8);
+      std::memcpy(&b1, x + j + 1, 8);
+      std::memcpy(&b2, x + j + 2, 8);
+      std::memcpy(&b3, x + j + 3, 8);
+      if (((b0 | b1 | b2 | b3) << 1) == 0) continue;
+      addColumn(j);
+      addColumn(j + 1);
+      addColumn(j + 2);
+      addColumn(j + 3);
+    }
   }
+  for (; j < n; ++j) addColumn(j);
   for (int i = 0; i < m; ++i)
     if (std::fabs(res[i]) > kResidualFactor * tolP[n + i]) return false;
   return true;

@@ -153,6 +153,9 @@ struct SimplexCore {
   // Row residuals |A'x' − s'| ≤ kResidualFactor·tolP of the row (O(nnz)): checks that x_B computed
   // with the eta file is accurate before an optimum is declared.
   bool primalResidualSmall();
+  // For tests: false makes primalResidualSmall test every column's x_j for zero one by one (the
+  // reference its four-column zero test reproduces). Default true.
+  bool residualZeroRuns = true;
   void computeDual();  // y = B⁻ᵀc_B, d = workCost − [A' −I]ᵀy (0 for basics)
   // computeDual, counting in the same pass what countDualInfeasibilities(false) and (true) would
   // return right after it (the same d bits). run() uses it for stale duals (after a
