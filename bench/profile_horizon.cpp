@@ -70,6 +70,7 @@ int main() {
   std::vector<SampleClass> cls(S + 1, SampleClass::kOther);
   int profiled = 0, counts[3] = {0, 0, 0};
   std::uint64_t hashes[2] = {0, 0};
+  long long reachHits = 0;  // pass 1: hypersparse btrans with a cached Uᵀ reach
   for (int pass = 0; pass < 2; ++pass) {
     lp::HorizonLp lpm(tr.spec, lp::makeSolver("simplex"));
     lpm.setWarmStart(true);
@@ -110,6 +111,7 @@ int main() {
       for (int j = 0; j < lpm.numCols(); ++j) hash = bench::hashBits(hash, lpm.solver().primalValue(j));
     }
     hashes[pass] = hash;
+    if (pass == 1) reachHits = dynamic_cast<const lp::Simplex&>(lpm.solver()).btranReachCacheHits();
   }
   std::printf("%s H=%d samples 1..%d: zero-pivot path %d, 0-pivot warm dual %d, other %d; "
               "profiled (%s) %d; solution hash %016llx%s\n",
@@ -126,6 +128,7 @@ int main() {
               before.rows, before.factorNonzeros);
   stat(etas, "pivot etas");
   stat(entries, "entries (all records)");
-  std::printf("  run (samples 1..%d): %lld pivots, %lld refactorisations\n", S, pivots, refactors);
+  std::printf("  run (samples 1..%d): %lld pivots, %lld refactorisations, %lld btran reaches cached\n", S,
+              pivots, refactors, reachHits);
   return 0;
 }

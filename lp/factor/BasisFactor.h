@@ -577,7 +577,10 @@ class BasisFactor {
   // reachCacheEpoch_. reach() reads only U's pattern (urStart_, urPos_, posStep_), which only
   // setup() and finishFactor() rebuild (they, and replayNumerics, bump reachEpoch_); the eta file
   // does not enter it. A hit replays the same postorder, so the same sweep and bits.
-  // setReachCache(false) is the reference (reach every time).
+  // setReachCache(false) is the reference (reach every time). Measured (callgrind, bench/
+  // profile_horizon pivot1, mass-offset H = 50, 193 samples): btran's reach 386 k -> 270 k with
+  // the cache's copies, the sample 64.27 k -> 63.8 k; hits over the 6,283 samples: 134 at
+  // mass-offset H = 50, 361 at H = 200, 299 arm-offset, 116 arm-wall, 276 ur5-circle.
   // Returns the count; *topo points at the postorder (topo_ or the cache's copy).
   int btranReach(const int* starts, int numStarts, const int** topo);
   std::uint64_t reachEpoch_ = 1, reachCacheEpoch_ = 0;

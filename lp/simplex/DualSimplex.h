@@ -9,6 +9,28 @@
 // d_j ← d_j − θ_d α_j for non-basic j and gives the leaving variable d_p = −θ_d. When x_p is below
 // its lower bound it leaves at the lower bound and needs d_p ≥ 0; above its upper bound it needs
 // d_p ≤ 0. With sign s = +1 (to lower) or −1 (to upper) and t = |θ_d|: d_j(t) = d_j + s t α_j.
+//
+// Pivots against the basis distance (issue 20, helper pivot4, 2026-12-24; bench/
+// diag_horizon_basis DIAG_DISTANCE=1, which logs every pivot through Simplex::setPivotLog). The
+// distance of a sample is |B_end \ B_start|, the basis positions whose variable differs between
+// the held basis and the optimum it ends on: a lower bound on the pivots of any simplex path
+// (no twin exchange and no primal pivot happen on these samples; bound flips: none).
+//   mass-offset H = 50: 330 pivoting samples, 1,300 pivots for a distance of 1,021 (247 samples
+//     at the distance); the 63 samples with most pivots (the p99 set) 929 pivots for 681; the
+//     43 bursts (>= 8 pivots) 835 for 628; the p99 sample (rank 63) 4 pivots for 2.
+//   mass-offset H = 200: 2,003 for 1,661 (p99 set 967 for 703); arm-wall H = 50: 1,690 for
+//     1,380 (p99 set 594 for 404); chain-long H = 20: 330 for 326 (twin exchanges count in the
+//     distance there, so some samples lie below it).
+// Where the excess is: (1) a stage-crossing sample (3-5 pivots, distance 2; sample 561):
+// (-e-(5,x1) +e-(41,x0)), (-e+(5,x0) +u(4)), (-e+(22,x0) +e+(5,x0)), (-e+(40,x1) +e+(22,x0)):
+// the last two pivots repair basics that the steps before drove infeasible, and e+(5,x0) and
+// e+(22,x0) leave and re-enter: 2 of the 4 pivots. (2) In
+// the transient bursts (samples 405-602) a carrier pair e+(40, x1) / e-(41, x0) enters and leaves
+// once per switched stage: at sample 405, 32 pivots for a distance of 10, of which 20 are the
+// carrier's (3 pivots a stage: (-e+(j,x0) +e+(j,x1)), (-e+(j+2,x0) +carrier), (-carrier
+// +e+(j+1,x0))). A dual pricing that saw the carrier's re-entry coming (or a primal step at the
+// end of the burst) would take those bursts to ~1 pivot a stage: 1,300 -> ~1,020 pivots, the p99
+// set 929 -> ~680. That changes the path, hence the CSVs; not tried.
 #pragma once
 
 #include <vector>

@@ -290,7 +290,9 @@ bool SimplexCore::primalResidualSmall() {
   };
   // Four columns at zero (±0: the sign bit shifted out) are skipped with one test: the horizon
   // LP's non-basic e± columns sit at 0 in runs (issue 20). The same columns added in the same
-  // order, so the same res bits.
+  // order, so the same res bits. pivot1 at mass-offset H = 50: 5.58 k -> 4.95 k a call (helper
+  // pivot4). Not tried: the row-wise sum (the same order per row, but over all ~750 entries
+  // where the column pass reads only the ~100 non-zero columns' ~250).
   int j = 0;
   if (residualZeroRuns) {
     for (; j + 4 <= n; j += 4) {

@@ -1412,3 +1412,74 @@ TEST(BasisFactor, DenseFtranPairKernelMatchesTheSparseSweepBitForBit) {
   EXPECT_GE(solves, 500);
   EXPECT_GE(etaSolves, 300);
 }
+
+// btranReach's cached Uᵀ postorder (issue 20, the horizon LP's failing twin exchange: Δy =
+// B⁻ᵀ(g e_k), then the dual simplex's ρ_k = B⁻ᵀe_k) against a reach every time
+// (setReachCache(false)): the same bits and pattern order over pivots (product form and
+// Forrest–Tomlin), sign records, refactorisations of a new basis and of the same one (replays),
+// with the same start list repeated so that the cache is hit, and other start lists between.
+TEST(BasisFactor, BtranReachCacheReproducesTheReferenceBitForBit) {
+  std::mt19937 gen(20261224);
+  long long compared = 0;
+  for (const int m : {40, 120, 250}) {
+    const Columns A = randomColumns(m, 3 * m, 5, gen);
+    std::vector<int> basic = randomBasis(A, (3 * m) / 4, gen);
+    BasisFactor f, g;
+    f.setup(m, 5, 3 * m);
+    g.setup(m, 5, 3 * m);
+    g.setReachCache(false);
+    ASSERT_EQ(f.factorize(A.view(), basic.data()), m);
+    ASSERT_EQ(g.factorize(A.view(), basic.data()), m);
+    std::uniform_int_distribution<int> var(0, A.n + m - 1);
+    std::uniform_int_distribution<int> pos(0, m - 1);
+    std::uniform_real_distribution<double> scale(-3.0, 3.0);
+    for (int step = 0; step < 150; ++step) {
+      if (f.needsRefactor() || step % 25 == 24) {  // step % 25: the same basis again (a replay)
+        ASSERT_EQ(f.factorize(A.view(), basic.data()), m);
+        ASSERT_EQ(g.factorize(A.view(), basic.data()), m);
+      }
+      if (step % 9 == 4) {
+        const int k = pos(gen);
+        f.negateColumns(&k, 1);
+        g.negateColumns(&k, 1);
+      } else if (step % 2 == 0) {
+        const int q = var(gen);
+        if (std::find(basic.begin(), basic.end(), q) != basic.end()) continue;
+        const SparseVector alpha = ftranColumn(f, A, q, m);
+        const int r = wellSizedPivotRow(alpha);
+        if (r < 0) continue;
+        if (step % 3 == 0) {
+          f.update(A.view(), q, alpha, r);
+          g.update(A.view(), q, alpha, r);
+        } else {
+          f.update(alpha, r);
+          g.update(alpha, r);
+        }
+        basic[r] = q;
+      }
+      SCOPED_TRACE("m = " + std::to_string(m) + ", step " + std::to_string(step));
+      // g e_k, then e_k (the exchange and the dual pivot), then e_k again and another start.
+      const int k = pos(gen);
+      int other = pos(gen);
+      for (const double gk : {scale(gen), 1.0, 1.0, 0.0}) {
+        SparseVector s, t;
+        s.setup(m);
+        t.setup(m);
+        const int i = gk == 0.0 ? other : k;
+        const double x = gk == 0.0 ? 1.0 : gk;
+        s.push(i, x);
+        t.push(i, x);
+        f.btranSparse(s);
+        g.btranSparse(t);
+        expectBitwiseEqual(s.value, t.value, "btranSparse");
+        ASSERT_EQ(s.count, t.count);
+        for (int e = 0; e < s.count; ++e) ASSERT_EQ(s.index[e], t.index[e]) << "pattern";
+        ++compared;
+      }
+      if (HasFailure()) return;
+    }
+    EXPECT_GT(f.reachCacheHits(), 50) << "m = " << m;
+    EXPECT_EQ(g.reachCacheHits(), 0) << "m = " << m;
+  }
+  EXPECT_GT(compared, 1000);
+}
