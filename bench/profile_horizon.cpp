@@ -71,6 +71,7 @@ int main() {
   int profiled = 0, counts[3] = {0, 0, 0};
   std::uint64_t hashes[2] = {0, 0};
   long long reachHits = 0;  // pass 1: hypersparse btrans with a cached Uᵀ reach
+  long long unitRowSolves = 0, unitRowsReused = 0;  // pass 1: SimplexStats' counts
   for (int pass = 0; pass < 2; ++pass) {
     lp::HorizonLp lpm(tr.spec, lp::makeSolver("simplex"));
     lpm.setWarmStart(true);
@@ -93,6 +94,8 @@ int main() {
       if (pass == 1 && k > 0) {
         pivots += s.iterations;
         refactors += simplex.stats().refactorizations;
+        unitRowSolves += simplex.stats().twinUnitRowSolves;
+        unitRowsReused += simplex.stats().unitRowsReused;
         if (cls[k] == SampleClass::kZero) {
           etas.push_back(before.pivotEtas);
           entries.push_back(before.entries);
@@ -128,7 +131,8 @@ int main() {
               before.rows, before.factorNonzeros);
   stat(etas, "pivot etas");
   stat(entries, "entries (all records)");
-  std::printf("  run (samples 1..%d): %lld pivots, %lld refactorisations, %lld btran reaches cached\n", S,
-              pivots, refactors, reachHits);
+  std::printf("  run (samples 1..%d): %lld pivots, %lld refactorisations, %lld btran reaches cached, "
+              "%lld exchange tests from g rho_k, %lld rho_k reused by the dual\n",
+              S, pivots, refactors, reachHits, unitRowSolves, unitRowsReused);
   return 0;
 }

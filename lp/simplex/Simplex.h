@@ -136,6 +136,10 @@ struct SimplexStats {
   // test stopped at the violation that decided their failure.
   int primalMarkSolves = 0;
   int twinTestsCut = 0;
+  // One-candidate exchanges whose Δy and ρ_k came from one solve (SplitTwins::solveOneCandidate), and
+  // the dual simplex's first rows that read that ρ_k instead of solving it again.
+  int twinUnitRowSolves = 0;
+  int unitRowsReused = 0;
   // By RebuildReason (index static_cast<int>(reason)): rebuilds, and the LU factorisations they
   // did (more than one when a basis repair refactorises; 0 for kPossiblyOptimal). The
   // factorisations sum to refactorizations.

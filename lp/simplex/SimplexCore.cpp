@@ -377,6 +377,16 @@ void SimplexCore::computeDualImpl(DualInfeasibilities* counts) {
 // ----------------------------------------------------------------------------------------------
 
 double SimplexCore::btranUnitRow(int r) {
+  if (rowEpStashRow_ >= 0) {
+    const bool held = r == rowEpStashRow_ && factor.numUpdates() == rowEpStashUpdates_ &&
+                      stats.refactorizations == rowEpStashRefactors_ &&
+                      iterations == rowEpStashIterations_;
+    rowEpStashRow_ = -1;
+    if (held) {
+      ++stats.unitRowsReused;
+      return rowEp.squaredNorm();
+    }
+  }
   rowEp.clear();
   rowEp.push(r, 1.0);
   factor.btranSparse(rowEp);

@@ -156,6 +156,12 @@ struct SimplexCore {
   // For tests: false makes primalResidualSmall test every column's x_j for zero one by one (the
   // reference its four-column zero test reproduces). Default true.
   bool residualZeroRuns = true;
+
+ private:
+  int rowEpStashRow_ = -1;  // stashRowEp
+  int rowEpStashUpdates_ = 0, rowEpStashRefactors_ = 0, rowEpStashIterations_ = 0;
+
+ public:
   void computeDual();  // y = B⁻ᵀc_B, d = workCost − [A' −I]ᵀy (0 for basics)
   // computeDual, counting in the same pass what countDualInfeasibilities(false) and (true) would
   // return right after it (the same d bits). run() uses it for stale duals (after a
@@ -170,6 +176,18 @@ struct SimplexCore {
   // ---- one pivot's linear algebra ----
   // rowEp = ρ_r = B⁻ᵀe_r; returns ‖ρ_r‖², the row's exact DSE weight.
   double btranUnitRow(int r);
+  // rowEp holds ρ_r = B⁻ᵀe_r as btranUnitRow(r) would solve it now (SplitTwins::
+  // solveOneCandidate); btranUnitRow(r) then returns its norm without the solve while the
+  // factor has neither been updated nor refactorised since (numUpdates, stats.refactorizations)
+  // and no iteration happened. One use; dropRowEpStash forgets it (Simplex::Impl::run's start,
+  // a basis change by a twin exchange).
+  void stashRowEp(int r) {
+    rowEpStashRow_ = r;
+    rowEpStashUpdates_ = factor.numUpdates();
+    rowEpStashRefactors_ = stats.refactorizations;
+    rowEpStashIterations_ = iterations;
+  }
+  void dropRowEpStash() { rowEpStashRow_ = -1; }
   void ftranColumn(int q);  // colAq = B⁻¹a_q
   void priceRow(const SparseVector& v) { row.price(v, lp, basis); }  // row = vᵀ[A' −I]
   // Row- and column-wise values of the pivot disagree beyond kAlphaMismatchTolerance.

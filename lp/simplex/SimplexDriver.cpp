@@ -62,6 +62,7 @@ Status Simplex::Impl::run() {
   s.message.clear();
   s.clockStarted = false;
   s.dropPrimalMark();
+  s.dropRowEpStash();
   if (!loaded) {
     s.message = "no model loaded";
     return Status::kNotSolved;

@@ -3,6 +3,7 @@
 #include "lp/simplex/SplitTwins.h"
 
 #include <algorithm>
+#include <cfenv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -487,6 +488,77 @@ int SplitTwins::exchangeFoldedRows(int count) {
   return infeasible;
 }
 
+void SplitTwins::solveOneCandidate() {
+  SimplexCore& s = s_;
+  const double gk = gScratch_[0];
+  const int k = positions_[0];
+  double* dv = dualChange_.value.data();
+  int* di = dualChange_.index.data();
+  SparseVector& rho = s.rowEp;
+  // g_k = ±2^e, −8 <= e <= 8 (header). The solve done is the one of the smaller values (g_k e_k
+  // for |g_k| <= 1, e_k for |g_k| > 1), under the FE flags; the other vector is its copy scaled
+  // by the power of two, exact when that solve neither rounded into the subnormal range nor
+  // overflowed (flags) and the scaled copy did not overflow (flags).
+  std::uint64_t bits;
+  std::memcpy(&bits, &gk, sizeof bits);
+  const int exponent = static_cast<int>((bits >> 52) & 0x7FF) - 1023;
+  const bool scalable = (bits & 0x000FFFFFFFFFFFFFULL) == 0 && exponent >= -8 && exponent <= 8;
+  if (!scalable) {
+    dv[k] = gk;
+    di[0] = k;
+    dualChange_.count = 1;
+    s.factor.btranSparse(dualChange_);
+    return;
+  }
+  std::feclearexcept(FE_UNDERFLOW | FE_OVERFLOW);
+  if (exponent <= 0) {
+    dv[k] = gk;
+    di[0] = k;
+    dualChange_.count = 1;
+    s.factor.btranSparse(dualChange_);  // the reference solve itself
+    if (std::fetestexcept(FE_UNDERFLOW | FE_OVERFLOW)) return;
+    const double up = 1.0 / gk;  // ±2^−e, exact
+    rho.clear();
+    double* rv = rho.value.data();
+    int* ri = rho.index.data();
+    const int n = dualChange_.count;
+    for (int t = 0; t < n; ++t) {
+      const int i = di[t];
+      rv[i] = up * dv[i];
+      ri[t] = i;
+    }
+    rho.count = n;
+    if (std::fetestexcept(FE_OVERFLOW)) {
+      rho.clear();
+      return;
+    }
+  } else {
+    rho.clear();
+    rho.push(k, 1.0);
+    s.factor.btranSparse(rho);  // exactly btranUnitRow(k)'s solve
+    const double* rv = rho.value.data();
+    const int* ri = rho.index.data();
+    const int n = rho.count;
+    for (int t = 0; t < n; ++t) {
+      const int i = ri[t];
+      dv[i] = gk * rv[i];
+      di[t] = i;
+    }
+    dualChange_.count = n;
+    if (std::fetestexcept(FE_UNDERFLOW | FE_OVERFLOW)) {  // the reference solve of g_k e_k
+      dualChange_.clear();
+      dv[k] = gk;
+      di[0] = k;
+      dualChange_.count = 1;
+      s.factor.btranSparse(dualChange_);
+      s.stashRowEp(k);  // ρ_k itself is btranUnitRow(k)'s whatever the flags
+      return;
+    }
+  }
+  s.stashRowEp(k);
+  ++s.stats.twinUnitRowSolves;
+}
+
 int SplitTwins::exchange(int* enteredInfeasible) {
   if (enteredInfeasible) *enteredInfeasible = 0;
   if (!hasTwins_) return 0;
@@ -559,6 +631,8 @@ int SplitTwins::exchange(int* enteredInfeasible) {
       if (signedPermutation) {
         dualChange_.count = s.factor.btranSignedPermutation(
             positions, gList, count, dualChange_.value.data(), dualChange_.index.data());
+      } else if (shortcuts_ && s.pivotSampleShortcuts && count == 1) {
+        solveOneCandidate();
       } else {
         double* g = dualChange_.value.data();
         int* gIndex = dualChange_.index.data();
@@ -619,6 +693,7 @@ int SplitTwins::exchange(int* enteredInfeasible) {
       if (basisPos[j] < 0) d[j] = dNew[j];
     row.clear();
   }
+  s.dropRowEpStash();  // the basis changes: rowEp's ρ_k is not the new basis's
   const int infeasible = updateBasis(count);
   if (enteredInfeasible) *enteredInfeasible = infeasible;
   if (!folded) s.factor.negateColumns(positions, count);

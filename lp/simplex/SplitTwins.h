@@ -202,6 +202,18 @@ class SplitTwins {
   // horizon LP's exchanges all fail, mostly with one or two candidates and 6+ violations).
   int priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly, int count,
                              bool lastAttempt);
+  // Δy = B⁻ᵀ(g_k e_k) of one candidate k into dualChange_ (the reference: btranSparse of g_k
+  // e_k). When g_k = ±2^e with −8 <= e <= 8 (the horizon's errors of weight 1: g = −2 w colScale
+  // with power-of-two column scales, Scaling.h), Δy and ρ_k = B⁻ᵀe_k are each other's copies
+  // scaled by 2^±e: the smaller of the two is solved and the other formed from it, and ρ_k is
+  // left in SimplexCore::rowEp with stashRowEp(k), so that the dual simplex's first row (k when
+  // the exchange fails, as on every horizon LP) is not solved again. Same bits as the two solves:
+  // a power-of-two scaling commutes with every rounding of a solve unless a result falls into
+  // the subnormal range or overflows. The solved side is checked by the FE flags (underflow,
+  // overflow, and overflow of the scaled copy; then it falls back to the two solves); what the
+  // flags cannot see is an intermediate of the larger side above DBL_MAX (one of the solved
+  // side above DBL_MAX / 2^8 ≈ 7e305), far outside any scaled LP's values.
+  void solveOneCandidate();
   // The test of the candidates positions_[0..count) with g in gScratch_ on a signed-permutation
   // factor whose folded sign record negateColumns would merge into
   // (BasisFactor::foldedNegationMerges), with the negation done in the same pass: per candidate

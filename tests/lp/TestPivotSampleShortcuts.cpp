@@ -4,8 +4,9 @@
 // (false)): warm-started HorizonLps replayed through both simplexes, the mass-offset closed loop
 // (stage crossings with 1–5 pivots, bursts during the transient, every twin exchange failing)
 // and the arm-like plant with a wall row (refactorisations and row batches between pivots).
-// Also the residual test's four-column zero test and the btran's cached Uᵀ reach (issue 20,
-// helper pivot4). Every sample's objective, pivot count and column values are bitwise the same, each pivoting
+// Also the residual test's four-column zero test, the btran's cached Uᵀ reach and a
+// one-candidate exchange's Δy = g_k ρ_k for g_k = ±2^e with ρ_k then reused by the dual simplex
+// (issue 20, helper pivot4). Every sample's objective, pivot count and column values are bitwise the same, each pivoting
 // sample's optimum is a fresh GLPK solve's within 1e-9, and the shortcuts were taken.
 #include <gtest/gtest.h>
 
@@ -31,6 +32,7 @@ bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 struct Counts {
   int pivoting = 0, markSolves = 0, testsCut = 0, referenceShortcuts = 0;
   long long reachHits = 0;  // cumulative (lp::Simplex::btranReachCacheHits), last sample's
+  int unitRowSolves = 0, unitRowsReused = 0;
 };
 
 // One sample through both LPs: the same bits, and on a pivoting sample GLPK's optimum.
@@ -51,6 +53,9 @@ void compareSample(lp::HorizonLp& fast, lp::HorizonLp& reference, const lp::Hori
   counts->markSolves += f.primalMarkSolves;
   counts->testsCut += f.twinTestsCut;
   counts->referenceShortcuts += ref.primalMarkSolves + ref.twinTestsCut;
+  counts->unitRowSolves += f.twinUnitRowSolves;
+  counts->unitRowsReused += f.unitRowsReused;
+  counts->referenceShortcuts += ref.twinUnitRowSolves + ref.unitRowsReused;
   counts->reachHits = dynamic_cast<const lp::Simplex&>(fast.solver()).btranReachCacheHits();
   counts->referenceShortcuts +=
       static_cast<int>(dynamic_cast<const lp::Simplex&>(reference.solver()).btranReachCacheHits());
@@ -106,6 +111,8 @@ void massOffsetReplay(int H, double dtPred, int samples) {
   EXPECT_GT(counts.markSolves, 0) << "fresh x_B from the primal mark";
   EXPECT_GT(counts.testsCut, 0) << "failing exchanges' tests cut";
   EXPECT_GT(counts.reachHits, 0) << "btran reaches from the cache";
+  EXPECT_GT(counts.unitRowSolves, 0) << "exchange tests on g_k rho_k";
+  EXPECT_GT(counts.unitRowsReused, 0) << "rho_k reused by the dual simplex";
   EXPECT_EQ(counts.referenceShortcuts, 0) << "the reference took no shortcut";
 }
 
