@@ -580,7 +580,8 @@ class BasisFactor {
   // setReachCache(false) is the reference (reach every time). Measured (callgrind, bench/
   // profile_horizon pivot1, mass-offset H = 50, 193 samples): btran's reach 386 k -> 270 k with
   // the cache's copies, the sample 64.27 k -> 63.8 k; hits over the 6,283 samples: 134 at
-  // mass-offset H = 50, 361 at H = 200, 299 arm-offset, 116 arm-wall, 276 ur5-circle.
+  // mass-offset H = 50, 361 at H = 200, 299 arm-offset, 116 arm-wall, 276 ur5-circle (fewer
+  // since SplitTwins::solveOneCandidate skips the second solve: 75, 155, 154, 0, 195).
   // Returns the count; *topo points at the postorder (topo_ or the cache's copy).
   int btranReach(const int* starts, int numStarts, const int** topo);
   std::uint64_t reachEpoch_ = 1, reachCacheEpoch_ = 0;

@@ -150,6 +150,16 @@
 //   at the 24th of 82 met columns on average, after the full gather over 55 rows): the test
 //   8.35 k -> 3.26 k a call, the exchange 15.1 k -> 10.3 k per one-pivot sample (profile_horizon
 //   LPCTL_PROFILE_CLASS=pivot1). Switched off by Simplex::setPivotSampleShortcuts(false).
+// Sixth round (helper pivot4, same measure, same bits):
+// - Kept: solveOneCandidate. A one-candidate exchange's Δy = B⁻ᵀ(g_k e_k) and the dual
+//   simplex's first row ρ_k = B⁻ᵀe_k (the same k when the exchange fails) are one solve when
+//   g_k is a power of two (|e| <= 8): the weight-1 errors' g = −2 w colScale. Over the 6,283
+//   samples: 59 at mass-offset H = 50 (its weight-10 position errors do not scale), 206 at
+//   H = 200, 116 at arm-wall, 145 at arm-offset, 81 at ur5-circle, 25 at chain-long; pivot1
+//   (with the reach cache and the residual's zero runs) 64.27 k -> 62.13 k at mass-offset
+//   H = 50. An exact test of the failure itself is still missing: for g_k not a power of two
+//   the exchange's Δy is not g_k ρ_k bit for bit, and no structural reason makes every horizon
+//   exchange fail (it fails because some d_j − g_k α_kj crosses zero, a value question).
 //
 // Owns the twin pairs (found at load, dropped for good when setCoefficient breaks a negation)
 // and the exchange's work arrays; works on the shared SimplexCore. Not part of the public API.
