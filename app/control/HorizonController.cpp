@@ -144,6 +144,9 @@ void HorizonController::Impl::build(const ControlInput& in) {
   lp->setIterationLimit(sampleIterationLimit(lp->numRows(), lp->numCols()));
   lp->setTimeLimit(s.base.lpTimeLimitSeconds);
   lp->setInterrupt(interrupt);
+  // The targets recur one column down every Δt_pred / dt samples (fillTargets' times): the LP
+  // keeps that many samples' products Φ t(j) (bitwise the same rows; lp::HorizonLp::setTargetPeriod).
+  if (stepsPerPrediction <= lp::kMaxTargetPeriod) lp->setTargetPeriod(stepsPerPrediction);
   targets.resize(n, s.horizon);
 }
 

@@ -116,6 +116,13 @@ void multiplyFlat(const Eigen::SparseMatrix<double>& M, const int* __restrict co
   }
 }
 
+// The bit pattern of v (kept products compare targets bitwise: 0.0 and −0.0 differ).
+inline std::uint64_t bitsOf(double v) {
+  std::uint64_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+
 // *out = K with its rounding-noise entries (|K_lm| <= kInputMapNoise · max|K|, header) as exact
 // zeros; true when *out changed. No allocation when *out already has K's size.
 // The column of each stored entry of a compressed M, in storage order (for multiplyFlat and
@@ -164,6 +171,20 @@ struct HorizonLp::Impl {
   std::vector<int> gColOf;
   std::vector<int> phiColOf;  // the same for Φ (writeSample's products Φ x(k), Φ t(j−1))
   Eigen::MatrixXd targets;           // n × H of the last solve
+  // The products Φ t(j) by the absolute stage a = (sample count) + j · period (setTargetPeriod;
+  // period 0: none kept): with Δt_pred = period · dt, target column j of sample k and column
+  // j − 1 of sample k + period are the same time, so they share the entry a mod (H · period)
+  // (the live entries, j = 0..H − 2, are distinct modulo H · period). An entry is taken when its
+  // target is bitwise this column's and its Φ is this sample's (phiEpoch): multiplyFlat is a
+  // function of Φ's stored values and the column alone, so it is bitwise the product.
+  int period = 0;
+  long long samplesWritten = 0;
+  long long phiEpoch = 0;            // counts Φ's value changes
+  std::vector<double> keptProduct;   // H · period entries of n: Φ t
+  std::vector<double> keptTarget;    // the t each entry was formed from
+  std::vector<long long> keptEpoch;  // phiEpoch of each entry's product, −1 = none
+  long long productsFormed = 0, productsReused = 0;  // the counts (tests)
+  void notePhiChange() { ++phiEpoch; }
   Eigen::VectorXd uLast;             // last returned input
   Eigen::VectorXd firstInput;        // r: the LP's u(0) (a(0) with factored inputs)
   // Input l of the plant from the LP's input values v (r): v_l, or (K v)_l with factored inputs.
@@ -574,14 +595,47 @@ void HorizonLp::Impl::writeSample(const HorizonSample& sm) {
   // Dynamics rows (the prediction's right-hand sides), row dyn(j, i) = dyn(j, 0) + i.
   const int* phiCol = phiColOf.data();
   multiplyFlat(spec.phi, phiCol, x.data(), w);  // Φ x(k)
+  // Kept products (period > 0): entry of stage j − 1, a = samplesWritten + (j − 1) · period.
+  const int keptSize = H * period;
+  int entry = period > 0 ? static_cast<int>(samplesWritten % keptSize) : 0;
+  if (period > 0) ++samplesWritten;
+  double* __restrict keptP = keptProduct.data();
+  double* __restrict keptT = keptTarget.data();
+  long long* __restrict keptE = keptEpoch.data();
+  const long long epoch = phiEpoch;
+  long long formed = 0;
   for (int j = 0; j < H; ++j) {
-    if (j > 0) multiplyFlat(spec.phi, phiCol, tp + static_cast<std::ptrdiff_t>(j - 1) * n, w);  // Φ t(j−1)
+    const double* __restrict wj = w;
+    if (j > 0) {
+      const double* __restrict tPrev = tp + static_cast<std::ptrdiff_t>(j - 1) * n;
+      if (period > 0) {
+        double* __restrict pe = keptP + static_cast<std::ptrdiff_t>(entry) * n;
+        double* __restrict te = keptT + static_cast<std::ptrdiff_t>(entry) * n;
+        bool same = keptE[entry] == epoch;
+        for (int i = 0; same && i < n; ++i) same = bitsOf(te[i]) == bitsOf(tPrev[i]);
+        if (!same) {
+          multiplyFlat(spec.phi, phiCol, tPrev, pe);  // Φ t(j−1), kept
+          for (int i = 0; i < n; ++i) te[i] = tPrev[i];
+          keptE[entry] = epoch;
+          ++formed;
+        }
+        wj = pe;
+        entry += period;
+        if (entry >= keptSize) entry -= keptSize;
+      } else {
+        multiplyFlat(spec.phi, phiCol, tPrev, w);  // Φ t(j−1)
+      }
+    }
     const double* __restrict tj = tp + static_cast<std::ptrdiff_t>(j) * n;
     const int row0 = L.dynRow(j, 0);
     for (int i = 0; i < n; ++i) {
-      const double v = w[i] + (c ? c[i] : 0.0) - tj[i];
+      const double v = wj[i] + (c ? c[i] : 0.0) - tj[i];
       markRow(row0 + i, v, v);
     }
+  }
+  if (period > 0) {
+    productsFormed += formed;
+    productsReused += (H - 1) - formed;
   }
   if (L.rate)
     for (int l = 0; l < r; ++l) {
@@ -708,6 +762,7 @@ HorizonLp::HorizonLp(const HorizonLpSpec& spec, std::unique_ptr<Solver> solver)
 
 HorizonLp::~HorizonLp() = default;
 
+
 int HorizonLp::horizon() const { return impl_->H; }
 int HorizonLp::numStates() const { return impl_->n; }
 int HorizonLp::numInputs() const { return impl_->r; }
@@ -803,7 +858,10 @@ bool storeDense(Eigen::SparseMatrix<double>* m, const Eigen::MatrixXd& dense, co
 }  // namespace
 
 void HorizonLp::setPhiValues(const double* v) {
-  impl_->phiChanged |= storeValues(&impl_->spec.phi, v, "phi");
+  if (storeValues(&impl_->spec.phi, v, "phi")) {
+    impl_->phiChanged = true;
+    impl_->notePhiChange();
+  }
 }
 void HorizonLp::setDeltaValues(const double* v) {
   impl_->deltaChanged |= storeValues(&impl_->spec.delta, v, "delta");
@@ -812,7 +870,10 @@ void HorizonLp::setConstraintValues(const double* v) {
   impl_->gChanged |= storeValues(&impl_->spec.constraints, v, "constraints (G)");
 }
 void HorizonLp::setPhi(const Eigen::MatrixXd& m) {
-  impl_->phiChanged |= storeDense(&impl_->spec.phi, m, "phi");
+  if (storeDense(&impl_->spec.phi, m, "phi")) {
+    impl_->phiChanged = true;
+    impl_->notePhiChange();
+  }
 }
 void HorizonLp::setDelta(const Eigen::MatrixXd& m) {
   impl_->deltaChanged |= storeDense(&impl_->spec.delta, m, "delta");
@@ -821,6 +882,22 @@ void HorizonLp::setConstraintMatrix(const Eigen::MatrixXd& m) {
   impl_->gChanged |= storeDense(&impl_->spec.constraints, m, "constraints (G)");
 }
 bool HorizonLp::factoredInputs() const { return impl_->factored; }
+
+void HorizonLp::setTargetPeriod(int samples) {
+  if (samples < 0 || samples > kMaxTargetPeriod)
+    throw std::invalid_argument("HorizonLp::setTargetPeriod: samples must be in 0.." +
+                                std::to_string(kMaxTargetPeriod) + ", got " + std::to_string(samples));
+  Impl& d = *impl_;
+  d.period = samples;
+  d.samplesWritten = 0;
+  const std::size_t block = static_cast<std::size_t>(d.n) * static_cast<std::size_t>(d.H);
+  d.keptProduct.assign(block * static_cast<std::size_t>(samples), 0.0);
+  d.keptTarget.assign(block * static_cast<std::size_t>(samples), 0.0);
+  d.keptEpoch.assign(static_cast<std::size_t>(d.H) * static_cast<std::size_t>(samples), -1);
+}
+int HorizonLp::targetPeriod() const { return impl_->period; }
+long long HorizonLp::targetProductsFormed() const { return impl_->productsFormed; }
+long long HorizonLp::targetProductsReused() const { return impl_->productsReused; }
 void HorizonLp::setInputMap(const Eigen::MatrixXd& K) {
   Impl& d = *impl_;
   if (!d.factored) fail("setInputMap needs factored inputs (inputBasis given at construction)");

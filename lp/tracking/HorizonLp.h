@@ -182,6 +182,8 @@ namespace lp {
 inline constexpr double kHorizonTieBreak = 1e-6;
 // Largest horizon accepted (the issue's --horizon range).
 inline constexpr int kMaxHorizon = 200;
+// Largest HorizonLp::setTargetPeriod (samples per prediction step whose products are kept).
+inline constexpr int kMaxTargetPeriod = 64;
 // Factored inputs: an entry of K with |K_lm| <= kInputMapNoise · max|K| enters the LP (and the
 // returned u = K a) as exactly 0 (HorizonLpSpec::inputMap, setInputMap). Any K computed in double
 // precision (the controller's K = (M⁻¹)⁻¹) carries errors of at least this size in every entry,
@@ -291,6 +293,19 @@ class HorizonLp {
   // kInputMapNoise). Cost O(r²), and O(H·r²) LP coefficients when it changed.
   void setInputMap(const Eigen::MatrixXd& K);
   bool factoredInputs() const;
+
+  // The targets' stage spacing in samples (Δt_pred / dt: a target column recurs, bitwise, one
+  // column down that many samples later), 0..kMaxTargetPeriod; 0 (the default) keeps nothing.
+  // With p > 0 the products Φ t(j) of the last p samples are kept (2·p·n·H doubles, allocated
+  // here): a column whose target is bitwise the one a kept product (same Φ values) was formed
+  // from, one column on p samples ago or the same column one sample ago, takes that product.
+  // Bitwise the same right-hand sides for any p (only the count of products formed differs);
+  // the controllers pass their Δt_pred / dt. Resets the kept products.
+  void setTargetPeriod(int samples);
+  int targetPeriod() const;
+  // Products Φ t(j) formed and taken from the kept ones (setTargetPeriod), over all samples.
+  long long targetProductsFormed() const;
+  long long targetProductsReused() const;
 
   // One sample: writes the data, solves, and sets u (resized to r if needed; allocation only on
   // the first call) to the planned u(0) clipped into [α, β]. On an LP that does not end optimal,
