@@ -10,6 +10,10 @@
 #include <string>
 #include <utility>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "lp/tracking/HorizonLayout.h"
 #include "lp/tracking/TrackingLp.h"  // kMaxObjectiveWeight
 
@@ -38,10 +42,19 @@ void requireSize(Eigen::Index actual, Eigen::Index expected, const char* what) {
 // True iff every entry is finite: x·0 is 0 for a finite x and NaN for ±∞ or NaN, so the sum is
 // 0 exactly when all are finite (one vectorisable pass; Eigen's allFinite was ~10 instructions
 // an entry on the 200 targets of the arm's horizon, per sample).
+// Four partial sums (the predicate does not depend on the order: a NaN stays NaN, ±0 sums to
+// ±0), so that the loop is not one chain of dependent additions.
 bool allFinite(const double* __restrict v, Eigen::Index size) {
-  double sum = 0.0;
-  for (Eigen::Index k = 0; k < size; ++k) sum += v[k] * 0.0;
-  return sum == 0.0;
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  Eigen::Index k = 0;
+  for (; k + 4 <= size; k += 4) {
+    s0 += v[k] * 0.0;
+    s1 += v[k + 1] * 0.0;
+    s2 += v[k + 2] * 0.0;
+    s3 += v[k + 3] * 0.0;
+  }
+  for (; k < size; ++k) s0 += v[k] * 0.0;
+  return (s0 + s1) + (s2 + s3) == 0.0;
 }
 
 void requireFinite(const Eigen::Ref<const Eigen::MatrixXd>& v, const char* what) {
@@ -123,6 +136,39 @@ inline std::uint64_t bitsOf(double v) {
   return b;
 }
 
+#if defined(__SSE2__)
+// setCol on two adjacent columns c, c + 1 at once (lane 0, lane 1): each lane keeps its held
+// pair when both bounds compare equal (so a held −0.0 stays, as setCol leaves it), else takes
+// the new pair and marks its column. _mm_cmpeq_pd is ==.
+inline void markColPair(int c, __m128d lo, __m128d up, double* __restrict colLo,
+                        double* __restrict colUp, char* __restrict colMark) {
+  const __m128d heldLo = _mm_loadu_pd(colLo + c), heldUp = _mm_loadu_pd(colUp + c);
+  const __m128d same = _mm_and_pd(_mm_cmpeq_pd(heldLo, lo), _mm_cmpeq_pd(heldUp, up));
+  const int sameMask = _mm_movemask_pd(same);
+  if (sameMask == 3) return;
+  _mm_storeu_pd(colLo + c, _mm_or_pd(_mm_and_pd(same, heldLo), _mm_andnot_pd(same, lo)));
+  _mm_storeu_pd(colUp + c, _mm_or_pd(_mm_and_pd(same, heldUp), _mm_andnot_pd(same, up)));
+  if (!(sameMask & 1)) colMark[c] = 1;
+  if (!(sameMask & 2)) colMark[c + 1] = 1;
+}
+
+// writeSample's hard-bound error boxes for steps j, j + 1 of one state (t: its target at step j,
+// t[stride] at j + 1): e⁺ ∈ [max(0, θ − t), max(0, λ − t)], e⁻ ∈ [max(0, t − λ), max(0, t − θ)]
+// into columns plus, plus + 1 and minus, minus + 1. _mm_max_pd(v, 0) is std::max(0.0, v) bit
+// for bit: maxpd returns its second operand, +0.0, when v is ±0 or NaN, and v when v > 0; the
+// differences are the scalar ones (one rounding each).
+inline void errorBoxPair(const double* t, int stride, double th, double la, int plus, int minus,
+                         double* __restrict colLo, double* __restrict colUp,
+                         char* __restrict colMark) {
+  const __m128d tt = _mm_set_pd(t[stride], t[0]);  // lane 0: step j
+  const __m128d zero = _mm_setzero_pd(), vth = _mm_set1_pd(th), vla = _mm_set1_pd(la);
+  markColPair(plus, _mm_max_pd(_mm_sub_pd(vth, tt), zero), _mm_max_pd(_mm_sub_pd(vla, tt), zero),
+              colLo, colUp, colMark);
+  markColPair(minus, _mm_max_pd(_mm_sub_pd(tt, vla), zero), _mm_max_pd(_mm_sub_pd(tt, vth), zero),
+              colLo, colUp, colMark);
+}
+#endif
+
 // *out = K with its rounding-noise entries (|K_lm| <= kInputMapNoise · max|K|, header) as exact
 // zeros; true when *out changed. No allocation when *out already has K's size.
 // The column of each stored entry of a compressed M, in storage order (for multiplyFlat and
@@ -166,6 +212,7 @@ struct HorizonLp::Impl {
   bool resendAll = false;  // a solver setter threw: send every value at the next update
   std::vector<char> rowDirty, colDirty;
   Eigen::VectorXd work, gWork;       // n, m_G
+  Eigen::VectorXd zeros;             // n zeros: the affine term when the sample has none
   // State (column of G) of each stored entry of G, in storage order (the pattern is fixed at
   // construction): writeSample's h − G t(j) as one pass over the entries.
   std::vector<int> gColOf;
@@ -436,6 +483,7 @@ void HorizonLp::Impl::build() {
   rowDirty.assign(L.numRows, 0);
   colDirty.assign(L.numCols, 0);
   work = Eigen::VectorXd::Zero(n);
+  zeros = Eigen::VectorXd::Zero(n);
   gWork = Eigen::VectorXd::Zero(mG);
   targets = Eigen::MatrixXd::Zero(n, H);
   uLast.resize(r);
@@ -570,7 +618,7 @@ void HorizonLp::Impl::writeSample(const HorizonSample& sm) {
   const int n = this->n, H = this->H, mG = this->mG;  // not reloaded after each mark
   const Eigen::VectorXd& x = *sm.x;
   const Eigen::MatrixXd& t = *sm.targets;
-  const double* c = sm.c ? sm.c->data() : nullptr;
+  const double* __restrict c = sm.c ? sm.c->data() : zeros.data();  // c_i + 0.0 as before
   std::copy(t.data(), t.data() + t.size(), targets.data());  // same size (n × H, checked)
   const double* __restrict tp = t.data();  // t(i, j) = tp[j·n + i]
   double* __restrict w = work.data();
@@ -611,9 +659,10 @@ void HorizonLp::Impl::writeSample(const HorizonSample& sm) {
       if (period > 0) {
         double* __restrict pe = keptP + static_cast<std::ptrdiff_t>(entry) * n;
         double* __restrict te = keptT + static_cast<std::ptrdiff_t>(entry) * n;
-        bool same = keptE[entry] == epoch;
-        for (int i = 0; same && i < n; ++i) same = bitsOf(te[i]) == bitsOf(tPrev[i]);
-        if (!same) {
+        // Every bit of the epoch and the n targets compared, without a branch per value.
+        std::uint64_t diff = static_cast<std::uint64_t>(keptE[entry] ^ epoch);
+        for (int i = 0; i < n; ++i) diff |= bitsOf(te[i]) ^ bitsOf(tPrev[i]);
+        if (diff != 0) {
           multiplyFlat(spec.phi, phiCol, tPrev, pe);  // Φ t(j−1), kept
           for (int i = 0; i < n; ++i) te[i] = tPrev[i];
           keptE[entry] = epoch;
@@ -629,7 +678,7 @@ void HorizonLp::Impl::writeSample(const HorizonSample& sm) {
     const double* __restrict tj = tp + static_cast<std::ptrdiff_t>(j) * n;
     const int row0 = L.dynRow(j, 0);
     for (int i = 0; i < n; ++i) {
-      const double v = wj[i] + (c ? c[i] : 0.0) - tj[i];
+      const double v = wj[i] + c[i] - tj[i];
       markRow(row0 + i, v, v);
     }
   }
@@ -656,7 +705,14 @@ void HorizonLp::Impl::writeSample(const HorizonSample& sm) {
       }
       continue;
     }
-    for (int j = 0; j < H; ++j) {
+    int j = 0;
+#if defined(__SSE2__)
+    // Steps j, j + 1 in the two lanes (their columns are adjacent): errorBoxPair.
+    for (; j + 2 <= H; j += 2)
+      errorBoxPair(tp + static_cast<std::ptrdiff_t>(j) * n + i, n, th, la, plus0 + j, minus0 + j,
+                   colLo, colUp, colMark);
+#endif
+    for (; j < H; ++j) {
       const double tij = tp[static_cast<std::ptrdiff_t>(j) * n + i];
       markCol(plus0 + j, std::max(0.0, th - tij), std::max(0.0, la - tij));
       markCol(minus0 + j, std::max(0.0, tij - la), std::max(0.0, tij - th));
