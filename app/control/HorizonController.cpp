@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -52,15 +54,57 @@ struct HorizonController::Impl {
     // per sample, issue 20).
     inputMap.noalias() = lu.solve(Eigen::MatrixXd::Identity(r, r));
   }
+  // The targets of the last `period` samples (period = Δt_pred / dt, 0: none kept), slot
+  // (sample count mod period), with their times' bit patterns: column j of this sample is
+  // column j + 1 of the slot's sample when its time is bitwise that one (the receding horizon
+  // one stage on), copied instead of looked up in the memo (the memo's value for that time:
+  // Reference::evaluate depends on t alone). In place in ascending j (column j + 1 is read
+  // before it is written). `current` is the matrix the last fillTargets filled.
+  int period = 0;
+  long long targetSamples = 0;
+  std::vector<Eigen::MatrixXd> targetRing;
+  std::vector<std::uint64_t> targetTimes;  // period · H
+  std::vector<char> targetFilled;          // period
+  const Eigen::MatrixXd* current = nullptr;
+  static std::uint64_t bitsOf(double v) {
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    return b;
+  }
   void fillTargets(double t, double dt) {
     const double delay = s.base.referenceAtNextSample ? 1.0 : 0.0;
     const double k = std::round(t / dt);
-    for (int j = 0; j < s.horizon; ++j) {
+    const int H = s.horizon;
+    Eigen::MatrixXd* out = &targets;
+    std::uint64_t* times = nullptr;
+    bool filled = false;
+    if (period > 0) {
+      const int slot = static_cast<int>(targetSamples % period);
+      ++targetSamples;
+      out = &targetRing[static_cast<std::size_t>(slot)];
+      times = targetTimes.data() + static_cast<std::ptrdiff_t>(slot) * H;
+      filled = targetFilled[static_cast<std::size_t>(slot)] != 0;
+      targetFilled[static_cast<std::size_t>(slot)] = 1;
+    }
+    double* __restrict col = out->data();
+    for (int j = 0; j < H; ++j) {
       // At Δt_pred = dt the times are (k + j − 1 + δ)·dt exactly as the closed loop's x_d(k+1).
       const double tj = dtPred == dt ? (k + j + delay) * dt : t + (j + delay) * dtPred;
+      double* __restrict cj = col + static_cast<std::ptrdiff_t>(j) * n;
+      if (times != nullptr) {
+        const std::uint64_t bits = bitsOf(tj);
+        const bool shifted = filled && j + 1 < H && times[j + 1] == bits;
+        times[j] = bits;  // times[j + 1] was read above
+        if (shifted) {
+          const double* __restrict next = cj + n;
+          for (int i = 0; i < n; ++i) cj[i] = next[i];
+          continue;
+        }
+      }
       const double* v = memo->value(tj);
-      std::copy(v, v + n, targets.col(j).data());
+      for (int i = 0; i < n; ++i) cj[i] = v[i];
     }
+    current = out;
   }
   void build(const ControlInput& in);
 };
@@ -146,7 +190,14 @@ void HorizonController::Impl::build(const ControlInput& in) {
   lp->setInterrupt(interrupt);
   // The targets recur one column down every Δt_pred / dt samples (fillTargets' times): the LP
   // keeps that many samples' products Φ t(j) (bitwise the same rows; lp::HorizonLp::setTargetPeriod).
-  if (stepsPerPrediction <= lp::kMaxTargetPeriod) lp->setTargetPeriod(stepsPerPrediction);
+  if (stepsPerPrediction <= lp::kMaxTargetPeriod) {
+    lp->setTargetPeriod(stepsPerPrediction);
+    period = stepsPerPrediction;  // fillTargets' ring, the same period
+    targetRing.assign(static_cast<std::size_t>(period), Eigen::MatrixXd::Zero(n, s.horizon));
+    targetTimes.assign(static_cast<std::size_t>(period) * static_cast<std::size_t>(s.horizon), 0);
+    targetFilled.assign(static_cast<std::size_t>(period), 0);
+    targetSamples = 0;
+  }
   targets.resize(n, s.horizon);
 }
 
@@ -222,7 +273,7 @@ ControlStats HorizonController::control(const ControlInput& in, Eigen::VectorXd*
   d.fillTargets(in.t, in.dt);
   lp::HorizonSample sample;
   sample.x = in.x;
-  sample.targets = &d.targets;
+  sample.targets = d.current;
   sample.c = &d.c;
   if (d.constraints) sample.h = &d.h;
   if (d.trace) {
@@ -231,7 +282,7 @@ ControlStats HorizonController::control(const ControlInput& in, Eigen::VectorXd*
     tr.model.push_back(factored ? d.inputMap : d.delta);
     tr.G.push_back(d.constraints ? d.G : Eigen::MatrixXd());
     tr.h.push_back(d.constraints ? d.h : Eigen::VectorXd());
-    tr.targets.push_back(d.targets);
+    tr.targets.push_back(*d.current);
     tr.x.push_back(*in.x);
     tr.c.push_back(d.c);
   }

@@ -3,7 +3,11 @@
 // sample's n × H targets must still be, bit for bit, the reference evaluated at the documented
 // times t(j) = t_k + (j + δ)·Δt_pred (Δt_pred = dt: (k + j + δ)·dt), on the arm-offset set-up at
 // Δt_pred = 10 ms, 5 ms and dt, while the reference itself is evaluated far less than H times a
-// sample.
+// sample. The controller also keeps the last Δt_pred / dt samples' targets and copies column
+// j + 1 of the sample that many before when its time is bitwise this column's (fillTargets'
+// ring, issue 20, fifth round): the same check covers it, and a Δt_pred that is not a multiple
+// of dt (the ring's column rarely matches: the memo answers) and one above the ring's bound
+// (lp::kMaxTargetPeriod samples: no ring, the memo alone).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -31,7 +35,8 @@ class CountingReference final : public trajectories::Reference {
   const trajectories::Reference& inner_;
 };
 
-void checkTargets(double predictionDt, bool atNextSample) {
+// repeats: also check that the memo answered most times (the documented grids only).
+void checkTargets(double predictionDt, bool atNextSample, bool repeats = true) {
   const trajectories::ArmCircleReference arm(trajectories::CircleSpec{}, trajectories::ArmGeometry{},
                                              trajectories::ElbowBranch::kPositive, 2.0);
   const CountingReference ref(arm);
@@ -88,11 +93,20 @@ void checkTargets(double predictionDt, bool atNextSample) {
   std::printf("[targets] Δt_pred %g s: %lld reference evaluations over %d samples of H = %d\n",
               dtPred, ref.calls, samples, s.horizon);
   // At least 90 % of the H·samples times were repeats (measured: ~2 new times a sample).
-  EXPECT_LT(ref.calls, s.horizon * samples / 10);
+  if (repeats) {
+    EXPECT_LT(ref.calls, s.horizon * samples / 10);
+  }
 }
 
 TEST(HorizonTargets, MemoisedTargetsAreTheReferencesAtTenMillisecondSteps) { checkTargets(1e-2, true); }
 TEST(HorizonTargets, MemoisedTargetsAreTheReferencesAtFiveMillisecondSteps) { checkTargets(5e-3, true); }
 TEST(HorizonTargets, MemoisedTargetsAreTheReferencesAtTheSampleTime) { checkTargets(0.0, false); }
+TEST(HorizonTargets, KeptTargetsAreTheReferencesAtTheSampleTimeOneSampleOn) { checkTargets(0.0, true); }
+TEST(HorizonTargets, TargetsAreTheReferencesAtStepsThatAreNotMultiplesOfTheSampleTime) {
+  checkTargets(2.5e-3, true, /*repeats=*/false);
+}
+TEST(HorizonTargets, TargetsAreTheReferencesAtStepsAboveTheKeptRange) {
+  checkTargets((lp::kMaxTargetPeriod + 6) * 1e-3, false, /*repeats=*/false);
+}
 
 }  // namespace
