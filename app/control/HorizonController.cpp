@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/control/SampleIterationLimit.h"
+#include "app/control/SmallInverse.h"
 #include "trajectories/ReferenceMemo.h"
 
 namespace app {
@@ -49,6 +50,14 @@ struct HorizonController::Impl {
     if (B.topRows(n - r).cwiseAbs().maxCoeff() != 0.0)
       throw std::invalid_argument(
           "HorizonController: factored inputs need B = [0; K^-1] (zero rows above the last r)");
+    if (r == 2) {
+      // The arm: Eigen's operations for this size without its dynamic-size LU and triangular
+      // solves (bitwise the same K: app/control/SmallInverse.h, tests/app/TestSmallInverse.cpp).
+      if (inputMap.rows() != 2 || inputMap.cols() != 2) inputMap.resize(2, 2);  // first call only
+      const double block[4] = {B(n - 2, 0), B(n - 1, 0), B(n - 2, 1), B(n - 1, 1)};
+      inverse2x2AsPartialPivLu(block, inputMap.data());
+      return;
+    }
     lu.compute(B.bottomRows(r));
     // Solved into the held matrix: lu.inverse() evaluates through a temporary (a heap allocation
     // per sample, issue 20).
