@@ -9,13 +9,19 @@
 // per sample. The targets are the reference at the predicted
 // states' times, t(j) = x_d(t_k + (j − 1 + δ)·Δt_pred), j = 1..H (δ = 0 for --reference-at k,
 // 1 for k+1), read through a memo keyed by the exact time (trajectories::ReferenceMemo: most
-// of the H times were evaluated bit for bit at an earlier sample), and G x̂(j) ≤ h (StateConstraints, e.g. the arm's wall) is evaluated at x(k). The
+// of the H times were evaluated bit for bit at an earlier sample; before it, the last
+// Δt_pred / dt samples' targets are kept and column j taken from column j + 1 of the sample that
+// many before when its time is bitwise this one: issue 20, fifth round, arm-wall's memo 5.7 k ->
+// 3.6 k instructions a sample with its misses' evaluations), and G x̂(j) ≤ h (StateConstraints, e.g. the arm's wall) is evaluated at x(k). The
 // LP's first input u(0) is applied; its tie-break is HorizonLp's (least |u(0)| among optima).
 //
 // Factored inputs (factoredInputs, the arm): B = [0; K⁻¹] with K = H(q) the mass matrix changing
 // every sample; the LP then carries a = K⁻¹ u with the fixed input basis Γ [0; I] and the torque
 // box as rows α ≤ K a ≤ β, so only rows whose logical is basic change (lp::HorizonLpSpec). Needs
 // inputWeight = rateWeight = 0 (else Δ = Γ B is used directly).
+// K for r = 2 (the arm) comes from app::inverse2x2AsPartialPivLu, Eigen's PartialPivLU and
+// solve(I) operations for that size without its dynamic-size LU (bitwise: TestSmallInverse;
+// 2.0 k -> ~0.1 k instructions a sample); r > 2 (the UR5) takes Eigen's held LU.
 //
 // With horizon = 1, euler, Δt_pred = dt and no constraints the LP is the report's one-step LP
 // (lp::TrackingLp's compact form with the same tie-break): the tests check that both controllers

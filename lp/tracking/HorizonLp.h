@@ -162,6 +162,19 @@
 // 227.5 k -> 226.1 k (the same operations in the same order: TestHorizonLpConstraintRows, which
 // fails for the reverse order). BasisReplay.cpp has the counts of the
 // factorisations, Simplex.cpp's CoefficientWriter those of the row records and a tried run object.
+// Issue 20, fifth round (callgrind, `lpctl arm-wall --duration 1`, toggle
+// HorizonController::control with lp::Simplex::solveInPlace excluded, 1,001 samples with the
+// first sample's build; every CSV byte-identical): 112.43 M -> 106.04 M. Per sample, of ~107 k
+// outside the solve, 60 k are the simplex's setters (setCoefficientList 31.7 k with the
+// factor's row records, setColBoundsRange 18.5 k, setRowBoundsRange 9.7 k), 20.7 k writeSample,
+// 6.9 k refreshSource, 6.2 k the wall's Simbody Jacobian, 5.7 k the reference memo, 2.0 k K's
+// LU. Here: the products Φ t(j) kept by absolute stage (setTargetPeriod; 49 -> 5.9 formed a
+// sample on arm-wall): 112.43 M -> 110.81 M; the error boxes two steps at once in SSE2 lanes,
+// the kept products' target test without a branch per value, c through a zero vector, allFinite
+// on four partial sums: -> 108.85 M (writeSample 17.3 k). Tried and removed: the products kept
+// per sample slot and matched against the slot's next column, with the targets copied into
+// the slot (a memcmp and two copies per column: 112.43 M -> 112.37 M, no gain); setCol without
+// its branch (selects and an or-ed mark): writeSample 18.0 k -> 21.6 k (not vectorised).
 // No heap allocation in HorizonLp itself after the first solve (the lists are registered at
 // construction). Not thread-safe.
 #pragma once
