@@ -10,6 +10,10 @@
 #include <string>
 #include <utility>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "lp/tracking/HorizonLayout.h"
 #include "lp/tracking/TrackingLp.h"  // kMaxObjectiveWeight
 
@@ -38,10 +42,19 @@ void requireSize(Eigen::Index actual, Eigen::Index expected, const char* what) {
 // True iff every entry is finite: x·0 is 0 for a finite x and NaN for ±∞ or NaN, so the sum is
 // 0 exactly when all are finite (one vectorisable pass; Eigen's allFinite was ~10 instructions
 // an entry on the 200 targets of the arm's horizon, per sample).
+// Four partial sums (the predicate does not depend on the order: a NaN stays NaN, ±0 sums to
+// ±0), so that the loop is not one chain of dependent additions.
 bool allFinite(const double* __restrict v, Eigen::Index size) {
-  double sum = 0.0;
-  for (Eigen::Index k = 0; k < size; ++k) sum += v[k] * 0.0;
-  return sum == 0.0;
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  Eigen::Index k = 0;
+  for (; k + 4 <= size; k += 4) {
+    s0 += v[k] * 0.0;
+    s1 += v[k + 1] * 0.0;
+    s2 += v[k + 2] * 0.0;
+    s3 += v[k + 3] * 0.0;
+  }
+  for (; k < size; ++k) s0 += v[k] * 0.0;
+  return (s0 + s1) + (s2 + s3) == 0.0;
 }
 
 void requireFinite(const Eigen::Ref<const Eigen::MatrixXd>& v, const char* what) {
@@ -116,6 +129,46 @@ void multiplyFlat(const Eigen::SparseMatrix<double>& M, const int* __restrict co
   }
 }
 
+// The bit pattern of v (kept products compare targets bitwise: 0.0 and −0.0 differ).
+inline std::uint64_t bitsOf(double v) {
+  std::uint64_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+
+#if defined(__SSE2__)
+// setCol on two adjacent columns c, c + 1 at once (lane 0, lane 1): each lane keeps its held
+// pair when both bounds compare equal (so a held −0.0 stays, as setCol leaves it), else takes
+// the new pair and marks its column. _mm_cmpeq_pd is ==.
+inline void markColPair(int c, __m128d lo, __m128d up, double* __restrict colLo,
+                        double* __restrict colUp, char* __restrict colMark) {
+  const __m128d heldLo = _mm_loadu_pd(colLo + c), heldUp = _mm_loadu_pd(colUp + c);
+  const __m128d same = _mm_and_pd(_mm_cmpeq_pd(heldLo, lo), _mm_cmpeq_pd(heldUp, up));
+  const int sameMask = _mm_movemask_pd(same);
+  if (sameMask == 3) return;
+  _mm_storeu_pd(colLo + c, _mm_or_pd(_mm_and_pd(same, heldLo), _mm_andnot_pd(same, lo)));
+  _mm_storeu_pd(colUp + c, _mm_or_pd(_mm_and_pd(same, heldUp), _mm_andnot_pd(same, up)));
+  if (!(sameMask & 1)) colMark[c] = 1;
+  if (!(sameMask & 2)) colMark[c + 1] = 1;
+}
+
+// writeSample's hard-bound error boxes for steps j, j + 1 of one state (t: its target at step j,
+// t[stride] at j + 1): e⁺ ∈ [max(0, θ − t), max(0, λ − t)], e⁻ ∈ [max(0, t − λ), max(0, t − θ)]
+// into columns plus, plus + 1 and minus, minus + 1. _mm_max_pd(v, 0) is std::max(0.0, v) bit
+// for bit: maxpd returns its second operand, +0.0, when v is ±0 or NaN, and v when v > 0; the
+// differences are the scalar ones (one rounding each).
+inline void errorBoxPair(const double* t, int stride, double th, double la, int plus, int minus,
+                         double* __restrict colLo, double* __restrict colUp,
+                         char* __restrict colMark) {
+  const __m128d tt = _mm_set_pd(t[stride], t[0]);  // lane 0: step j
+  const __m128d zero = _mm_setzero_pd(), vth = _mm_set1_pd(th), vla = _mm_set1_pd(la);
+  markColPair(plus, _mm_max_pd(_mm_sub_pd(vth, tt), zero), _mm_max_pd(_mm_sub_pd(vla, tt), zero),
+              colLo, colUp, colMark);
+  markColPair(minus, _mm_max_pd(_mm_sub_pd(tt, vla), zero), _mm_max_pd(_mm_sub_pd(tt, vth), zero),
+              colLo, colUp, colMark);
+}
+#endif
+
 // *out = K with its rounding-noise entries (|K_lm| <= kInputMapNoise · max|K|, header) as exact
 // zeros; true when *out changed. No allocation when *out already has K's size.
 // The column of each stored entry of a compressed M, in storage order (for multiplyFlat and
@@ -159,11 +212,26 @@ struct HorizonLp::Impl {
   bool resendAll = false;  // a solver setter threw: send every value at the next update
   std::vector<char> rowDirty, colDirty;
   Eigen::VectorXd work, gWork;       // n, m_G
+  Eigen::VectorXd zeros;             // n zeros: the affine term when the sample has none
   // State (column of G) of each stored entry of G, in storage order (the pattern is fixed at
   // construction): writeSample's h − G t(j) as one pass over the entries.
   std::vector<int> gColOf;
   std::vector<int> phiColOf;  // the same for Φ (writeSample's products Φ x(k), Φ t(j−1))
   Eigen::MatrixXd targets;           // n × H of the last solve
+  // The products Φ t(j) by the absolute stage a = (sample count) + j · period (setTargetPeriod;
+  // period 0: none kept): with Δt_pred = period · dt, target column j of sample k and column
+  // j − 1 of sample k + period are the same time, so they share the entry a mod (H · period)
+  // (the live entries, j = 0..H − 2, are distinct modulo H · period). An entry is taken when its
+  // target is bitwise this column's and its Φ is this sample's (phiEpoch): multiplyFlat is a
+  // function of Φ's stored values and the column alone, so it is bitwise the product.
+  int period = 0;
+  long long samplesWritten = 0;
+  long long phiEpoch = 0;            // counts Φ's value changes
+  std::vector<double> keptProduct;   // H · period entries of n: Φ t
+  std::vector<double> keptTarget;    // the t each entry was formed from
+  std::vector<long long> keptEpoch;  // phiEpoch of each entry's product, −1 = none
+  long long productsFormed = 0, productsReused = 0;  // the counts (tests)
+  void notePhiChange() { ++phiEpoch; }
   Eigen::VectorXd uLast;             // last returned input
   Eigen::VectorXd firstInput;        // r: the LP's u(0) (a(0) with factored inputs)
   // Input l of the plant from the LP's input values v (r): v_l, or (K v)_l with factored inputs.
@@ -415,6 +483,7 @@ void HorizonLp::Impl::build() {
   rowDirty.assign(L.numRows, 0);
   colDirty.assign(L.numCols, 0);
   work = Eigen::VectorXd::Zero(n);
+  zeros = Eigen::VectorXd::Zero(n);
   gWork = Eigen::VectorXd::Zero(mG);
   targets = Eigen::MatrixXd::Zero(n, H);
   uLast.resize(r);
@@ -549,7 +618,7 @@ void HorizonLp::Impl::writeSample(const HorizonSample& sm) {
   const int n = this->n, H = this->H, mG = this->mG;  // not reloaded after each mark
   const Eigen::VectorXd& x = *sm.x;
   const Eigen::MatrixXd& t = *sm.targets;
-  const double* c = sm.c ? sm.c->data() : nullptr;
+  const double* __restrict c = sm.c ? sm.c->data() : zeros.data();  // c_i + 0.0 as before
   std::copy(t.data(), t.data() + t.size(), targets.data());  // same size (n × H, checked)
   const double* __restrict tp = t.data();  // t(i, j) = tp[j·n + i]
   double* __restrict w = work.data();
@@ -574,14 +643,48 @@ void HorizonLp::Impl::writeSample(const HorizonSample& sm) {
   // Dynamics rows (the prediction's right-hand sides), row dyn(j, i) = dyn(j, 0) + i.
   const int* phiCol = phiColOf.data();
   multiplyFlat(spec.phi, phiCol, x.data(), w);  // Φ x(k)
+  // Kept products (period > 0): entry of stage j − 1, a = samplesWritten + (j − 1) · period.
+  const int keptSize = H * period;
+  int entry = period > 0 ? static_cast<int>(samplesWritten % keptSize) : 0;
+  if (period > 0) ++samplesWritten;
+  double* __restrict keptP = keptProduct.data();
+  double* __restrict keptT = keptTarget.data();
+  long long* __restrict keptE = keptEpoch.data();
+  const long long epoch = phiEpoch;
+  long long formed = 0;
   for (int j = 0; j < H; ++j) {
-    if (j > 0) multiplyFlat(spec.phi, phiCol, tp + static_cast<std::ptrdiff_t>(j - 1) * n, w);  // Φ t(j−1)
+    const double* __restrict wj = w;
+    if (j > 0) {
+      const double* __restrict tPrev = tp + static_cast<std::ptrdiff_t>(j - 1) * n;
+      if (period > 0) {
+        double* __restrict pe = keptP + static_cast<std::ptrdiff_t>(entry) * n;
+        double* __restrict te = keptT + static_cast<std::ptrdiff_t>(entry) * n;
+        // Every bit of the epoch and the n targets compared, without a branch per value.
+        std::uint64_t diff = static_cast<std::uint64_t>(keptE[entry] ^ epoch);
+        for (int i = 0; i < n; ++i) diff |= bitsOf(te[i]) ^ bitsOf(tPrev[i]);
+        if (diff != 0) {
+          multiplyFlat(spec.phi, phiCol, tPrev, pe);  // Φ t(j−1), kept
+          for (int i = 0; i < n; ++i) te[i] = tPrev[i];
+          keptE[entry] = epoch;
+          ++formed;
+        }
+        wj = pe;
+        entry += period;
+        if (entry >= keptSize) entry -= keptSize;
+      } else {
+        multiplyFlat(spec.phi, phiCol, tPrev, w);  // Φ t(j−1)
+      }
+    }
     const double* __restrict tj = tp + static_cast<std::ptrdiff_t>(j) * n;
     const int row0 = L.dynRow(j, 0);
     for (int i = 0; i < n; ++i) {
-      const double v = w[i] + (c ? c[i] : 0.0) - tj[i];
+      const double v = wj[i] + c[i] - tj[i];
       markRow(row0 + i, v, v);
     }
+  }
+  if (period > 0) {
+    productsFormed += formed;
+    productsReused += (H - 1) - formed;
   }
   if (L.rate)
     for (int l = 0; l < r; ++l) {
@@ -602,7 +705,14 @@ void HorizonLp::Impl::writeSample(const HorizonSample& sm) {
       }
       continue;
     }
-    for (int j = 0; j < H; ++j) {
+    int j = 0;
+#if defined(__SSE2__)
+    // Steps j, j + 1 in the two lanes (their columns are adjacent): errorBoxPair.
+    for (; j + 2 <= H; j += 2)
+      errorBoxPair(tp + static_cast<std::ptrdiff_t>(j) * n + i, n, th, la, plus0 + j, minus0 + j,
+                   colLo, colUp, colMark);
+#endif
+    for (; j < H; ++j) {
       const double tij = tp[static_cast<std::ptrdiff_t>(j) * n + i];
       markCol(plus0 + j, std::max(0.0, th - tij), std::max(0.0, la - tij));
       markCol(minus0 + j, std::max(0.0, tij - la), std::max(0.0, tij - th));
@@ -708,6 +818,7 @@ HorizonLp::HorizonLp(const HorizonLpSpec& spec, std::unique_ptr<Solver> solver)
 
 HorizonLp::~HorizonLp() = default;
 
+
 int HorizonLp::horizon() const { return impl_->H; }
 int HorizonLp::numStates() const { return impl_->n; }
 int HorizonLp::numInputs() const { return impl_->r; }
@@ -803,7 +914,10 @@ bool storeDense(Eigen::SparseMatrix<double>* m, const Eigen::MatrixXd& dense, co
 }  // namespace
 
 void HorizonLp::setPhiValues(const double* v) {
-  impl_->phiChanged |= storeValues(&impl_->spec.phi, v, "phi");
+  if (storeValues(&impl_->spec.phi, v, "phi")) {
+    impl_->phiChanged = true;
+    impl_->notePhiChange();
+  }
 }
 void HorizonLp::setDeltaValues(const double* v) {
   impl_->deltaChanged |= storeValues(&impl_->spec.delta, v, "delta");
@@ -812,7 +926,10 @@ void HorizonLp::setConstraintValues(const double* v) {
   impl_->gChanged |= storeValues(&impl_->spec.constraints, v, "constraints (G)");
 }
 void HorizonLp::setPhi(const Eigen::MatrixXd& m) {
-  impl_->phiChanged |= storeDense(&impl_->spec.phi, m, "phi");
+  if (storeDense(&impl_->spec.phi, m, "phi")) {
+    impl_->phiChanged = true;
+    impl_->notePhiChange();
+  }
 }
 void HorizonLp::setDelta(const Eigen::MatrixXd& m) {
   impl_->deltaChanged |= storeDense(&impl_->spec.delta, m, "delta");
@@ -821,6 +938,22 @@ void HorizonLp::setConstraintMatrix(const Eigen::MatrixXd& m) {
   impl_->gChanged |= storeDense(&impl_->spec.constraints, m, "constraints (G)");
 }
 bool HorizonLp::factoredInputs() const { return impl_->factored; }
+
+void HorizonLp::setTargetPeriod(int samples) {
+  if (samples < 0 || samples > kMaxTargetPeriod)
+    throw std::invalid_argument("HorizonLp::setTargetPeriod: samples must be in 0.." +
+                                std::to_string(kMaxTargetPeriod) + ", got " + std::to_string(samples));
+  Impl& d = *impl_;
+  d.period = samples;
+  d.samplesWritten = 0;
+  const std::size_t block = static_cast<std::size_t>(d.n) * static_cast<std::size_t>(d.H);
+  d.keptProduct.assign(block * static_cast<std::size_t>(samples), 0.0);
+  d.keptTarget.assign(block * static_cast<std::size_t>(samples), 0.0);
+  d.keptEpoch.assign(static_cast<std::size_t>(d.H) * static_cast<std::size_t>(samples), -1);
+}
+int HorizonLp::targetPeriod() const { return impl_->period; }
+long long HorizonLp::targetProductsFormed() const { return impl_->productsFormed; }
+long long HorizonLp::targetProductsReused() const { return impl_->productsReused; }
 void HorizonLp::setInputMap(const Eigen::MatrixXd& K) {
   Impl& d = *impl_;
   if (!d.factored) fail("setInputMap needs factored inputs (inputBasis given at construction)");
