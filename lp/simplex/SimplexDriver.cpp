@@ -291,6 +291,24 @@ double Simplex::Impl::userValue(int j) const {
   return std::clamp(v, model.colLower[j], model.colUpper[j]);
 }
 
+// Σ c_v clamp(x_v) over the basic structurals in position order (objectiveValue's reference;
+// Simplex::setPivotSampleShortcuts(false) takes it always).
+double Simplex::Impl::basicObjectiveReference() const {
+  const detail::ScaledLp& lp = core.lp;
+  const detail::BasisState& b = core.basis;
+  const int m = lp.m, n = lp.n;
+  const double* c = lp.cost.data();
+  const double* xs = b.x.data();
+  const double* lower = lp.lower.data();
+  const double* upper = lp.upper.data();
+  double obj = 0.0;
+  for (int k = 0; k < m; ++k) {
+    const int v = b.basicVar[k];
+    if (v < n) obj += c[v] * std::clamp(xs[v], lower[v], upper[v]);
+  }
+  return obj;
+}
+
 double Simplex::Impl::objectiveValue() const {
   // Σ c_j x_j with the returned (clipped) x: in the scaled space c'_j x'_j = c_j x_j exactly
   // (power-of-two scales), non-basics sit exactly on their bounds, so only basics need the clip.
@@ -307,11 +325,32 @@ double Simplex::Impl::objectiveValue() const {
     // can be non-zero: O(m + their count), not O(n).
     if (core.basicObjectiveValid) {
       obj = core.lastBasicObjective;
-    } else {
-      for (int k = 0; k < m; ++k) {
-        const int v = b.basicVar[k];
-        if (v < n) obj += c[v] * std::clamp(xs[v], lower[v], upper[v]);
+    } else if (core.pivotSampleShortcuts) {
+      // The reference loop without its v < n branch, four positions a round (issue 20, the
+      // one-step chain's exchange samples: 12 instructions a basic → ~7.8; sample 4713's
+      // objectiveValue 12.0k → 8.8k instructions). The same sum: c_v = +0 for a
+      // logical (ScaledLp::cost), so a logical's term is ±0 for a finite x_v, and adding ±0
+      // leaves the sum as it is: it starts at +0.0 and is never −0 (round to nearest: s + t = −0
+      // only for s = t = −0), and s + ±0 = s for every other s. A non-finite logical x_v makes
+      // the sum NaN (0·±inf, NaN), and a NaN sum, whatever made it, is formed again by the
+      // reference loop (basicObjectiveReference), so the bits are the reference's in all cases.
+      const int* basicVar = b.basicVar.data();
+      int k = 0;
+      for (; k + 4 <= m; k += 4) {
+        const int v0 = basicVar[k], v1 = basicVar[k + 1];
+        const int v2 = basicVar[k + 2], v3 = basicVar[k + 3];
+        obj += c[v0] * std::clamp(xs[v0], lower[v0], upper[v0]);
+        obj += c[v1] * std::clamp(xs[v1], lower[v1], upper[v1]);
+        obj += c[v2] * std::clamp(xs[v2], lower[v2], upper[v2]);
+        obj += c[v3] * std::clamp(xs[v3], lower[v3], upper[v3]);
       }
+      for (; k < m; ++k) {
+        const int v = basicVar[k];
+        obj += c[v] * std::clamp(xs[v], lower[v], upper[v]);
+      }
+      if (std::isnan(obj)) obj = basicObjectiveReference();
+    } else {
+      obj = basicObjectiveReference();
     }
     for (int j : b.nonzeroNonbasic)
       if (!b.isBasic(j)) obj += c[j] * xs[j];

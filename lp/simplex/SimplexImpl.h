@@ -70,6 +70,7 @@ struct Simplex::Impl {
   void fillResult(Result& r) const;
   double userValue(int j) const;    // unscaled, clipped column value
   double objectiveValue() const;
+  double basicObjectiveReference() const;  // objectiveValue's basic sum, the reference loop
 };
 
 }  // namespace lp

@@ -38,7 +38,7 @@ void SplitTwins::find() {
   const std::vector<int>& aStart = lp.aStart;
   const std::vector<int>& aIndex = lp.aIndex;
   const std::vector<double>& aValue = lp.aValue;
-  twin_.assign(n, -1);
+  twin_.assign(n + m, -1);  // (the logicals' −1: findCandidates tests no v < n)
   positions_.assign(m, 0);
   rowMark_.assign(m, 0);
   colMark_.assign(n, 0);
@@ -418,7 +418,7 @@ int SplitTwins::exchangeFoldedRows(int count) {
   SimplexCore& s = s_;
   BasisState& b = s.basis;
   const ScaledLp& lp = s.lp;
-  const int m = lp.m, n = lp.n;
+  const int m = lp.m;
   const double* workCost = s.workCost.data();
   const double* lower = lp.lower.data();
   const double* tolP = lp.tolP.data();
@@ -433,8 +433,8 @@ int SplitTwins::exchangeFoldedRows(int count) {
   int nonzeroG = 0;
   for (int k = 0; k < m; ++k) {
     const int v = basicVar[k];
-    if (!(x[v] < -tolP[v]) || v >= n) continue;
-    const int t = twin[v];
+    if (!(x[v] < -tolP[v])) continue;
+    const int t = twin[v];  // −1 for a logical v (twin_ has size N)
     if (t < 0 || basisPos[t] >= 0 || status[t] != VarStatus::kAtLower) continue;
     // lower_v ≠ 0 || lower_t ≠ 0 || x_t ≠ 0 on the bit patterns: a ≠ 0.0 exactly when a is not
     // ±0 (NaN included), i.e. when its bits without the sign are not all zero (one test).

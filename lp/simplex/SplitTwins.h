@@ -229,6 +229,7 @@ class SplitTwins {
   SimplexCore& s_;
   // twin_[j] = k when structural columns j and k are exact negatives of each other in the scaled
   // matrix (a'_k = −a'_j, same pattern), e.g. the e⁺/e⁻ split of an error |e|; −1 otherwise.
+  // Size N: the logicals' −1 spare findCandidates a v < n test.
   std::vector<int> twin_;
   bool hasTwins_ = false;
   bool shortcuts_ = true;
