@@ -430,7 +430,7 @@ int SplitTwins::exchangeFoldedRows(int count) {
   int* positions = positions_.data();
   double* gList = gScratch_.data();
   int count = 0;
-  int nonzeroG = 0;
+  int zeroG = 0;
   for (int k = 0; k < m; ++k) {
     const int v = basicVar[k];
     if (!(x[v] < -tolP[v])) continue;
@@ -444,10 +444,10 @@ int SplitTwins::exchangeFoldedRows(int count) {
     if (costSum < 0.0) continue;
     positions[count] = k;
     gList[count++] = -costSum;
-    nonzeroG += (zeroTestBits(costSum) << 1) != 0;  // costSum ≠ 0.0
+    if (costSum == 0.0) ++zeroG;  // (rare: the count of g ≠ 0 is count − zeroG)
     basisPos[t] = k;  // the entering twins count as basic from here on (d'_t = 0, untested)
   }
-  *nonzeroGOut = nonzeroG;
+  *nonzeroGOut = count - zeroG;
   return count;
 }
 
