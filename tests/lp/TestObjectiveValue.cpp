@@ -1,0 +1,173 @@
+// The objective's basic sum after a pivoting or exchanging solve (lp/simplex/SimplexDriver.cpp,
+// Simplex::Impl::objectiveValue): the branch-free loop over every basic (a logical's term is ±0
+// and leaves the sum unchanged) against the reference loop over the basic structurals
+// (lp::Simplex::setPivotSampleShortcuts(false)). Warm solves of random LPs with range rows (many
+// basic logicals, some with large values), zero and negative costs, and split-error LPs whose
+// samples end on a twin exchange: the objective is bitwise the same in every solve, within
+// rounding of Σ c_j x_j from the returned x, and a zero-cost LP reports +0.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "lp/model/Model.h"
+#include "lp/simplex/Simplex.h"
+
+namespace {
+
+using lp::kInf;
+using lp::Model;
+using lp::Result;
+using lp::Simplex;
+using lp::Status;
+
+bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+double modelObjective(const Model& m, const std::vector<double>& x) {
+  double obj = m.objectiveOffset;
+  for (int j = 0; j < static_cast<int>(x.size()); ++j) obj += m.cost[j] * x[j];
+  return obj;
+}
+
+// rows range rows over random sparse columns, boxed or one-sided; costs of both signs, a fifth
+// of them zero.
+Model randomRangeModel(std::mt19937& gen, int rows, int cols) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::bernoulli_distribution present(0.25), zeroCost(0.2), boxed(0.6);
+  Model m;
+  for (int i = 0; i < rows; ++i) m.addRow(-1.0 - std::fabs(u(gen)), 1.0 + std::fabs(u(gen)));
+  std::vector<int> ri;
+  std::vector<double> rv;
+  for (int j = 0; j < cols; ++j) {
+    ri.clear();
+    rv.clear();
+    for (int i = 0; i < rows; ++i)
+      if (present(gen)) {
+        ri.push_back(i);
+        rv.push_back(u(gen));
+      }
+    if (ri.empty()) {
+      ri.push_back(static_cast<int>(gen() % rows));
+      rv.push_back(1.0);
+    }
+    const double c = zeroCost(gen) ? 0.0 : 3.0 * u(gen);
+    if (boxed(gen)) m.addColumn(c, -1.0 - std::fabs(u(gen)), 1.0 + std::fabs(u(gen)), ri, rv);
+    else m.addColumn(std::fabs(c), 0.0, kInf, ri, rv);
+  }
+  return m;
+}
+
+// e⁺_i − e⁻_i − Δ_i u = b_i with w_i (e⁺_i + e⁻_i): the twins' exchange ends the samples whose
+// b changes sign.
+Model splitErrorModel(int n, const std::vector<double>& b) {
+  Model m;
+  for (int i = 0; i < n; ++i) m.addRow(b[i], b[i]);
+  for (int i = 0; i < n; ++i) m.addColumn(1.0 + 0.1 * i, 0.0, kInf, {i}, {1.0});
+  for (int i = 0; i < n; ++i) m.addColumn(1.0 + 0.1 * i, 0.0, kInf, {i}, {-1.0});
+  m.addColumn(0.0, -1.0, 1.0, {n - 1}, {-1e-3});
+  return m;
+}
+
+struct Counts {
+  int solves = 0, pivoting = 0, exchanging = 0;
+};
+
+// Both simplexes on the same warm sequence; setBounds(k, fast, reference, model) moves sample k's
+// bounds in both and in the model copy.
+template <class SetBounds>
+void compareRuns(Model m, int samples, SetBounds setBounds, const std::string& name,
+                 Counts* counts) {
+  Simplex fast, reference;
+  reference.setPivotSampleShortcuts(false);
+  fast.load(m);
+  reference.load(m);
+  for (int k = 0; k <= samples; ++k) {
+    if (k > 0) setBounds(k, fast, reference, m);
+    const Result a = fast.solve();
+    const Result r = reference.solve();
+    const std::string where = name + " sample " + std::to_string(k);
+    ASSERT_EQ(a.status, r.status) << where;
+    if (a.status != Status::kOptimal) continue;
+    ASSERT_TRUE(sameBits(a.objective, r.objective))
+        << where << ": " << a.objective << " vs " << r.objective;
+    ASSERT_EQ(a.iterations, r.iterations) << where;
+    const double check = modelObjective(m, a.x);
+    EXPECT_NEAR(a.objective, check, 1e-9 * (1.0 + std::fabs(check))) << where;
+    ++counts->solves;
+    counts->pivoting += a.iterations > 0;
+    counts->exchanging += fast.stats().twinExchanges > 0;
+  }
+}
+
+TEST(ObjectiveValue, BranchFreeBasicSumMatchesTheReferenceLoopBitForBit) {
+  std::mt19937 gen(20);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Counts counts;
+  // m = 13..37 (every remainder of the four-way loop), random walks of the row ranges.
+  for (int instance = 0; instance < 16; ++instance) {
+    const int rows = 13 + instance + (instance % 3) * 3;
+    const Model m = randomRangeModel(gen, rows, rows + 5 + instance % 7);
+    compareRuns(
+        m, 40,
+        [&](int, Simplex& fast, Simplex& reference, Model& model) {
+          for (int i = 0; i < rows; ++i) {
+            if (gen() % 3 != 0) continue;
+            const double lo = model.rowLower[i] + 0.4 * u(gen);
+            const double hi = std::max(lo, model.rowUpper[i] + 0.4 * u(gen));
+            model.rowLower[i] = lo;
+            model.rowUpper[i] = hi;
+            fast.setRowBounds(i, lo, hi);
+            reference.setRowBounds(i, lo, hi);
+          }
+        },
+        "range LP " + std::to_string(instance), &counts);
+  }
+  // Split-error LPs: sign flips end the sample on the twin exchange (objectiveValue's loop
+  // then runs over m positions of e± basics); odd and even m.
+  for (int n : {41, 122}) {
+    std::vector<double> b(n);
+    for (int i = 0; i < n; ++i) b[i] = (i % 2 ? 1.0 : -1.0) * (0.5 + 0.001 * i);
+    std::bernoulli_distribution flip(0.5);
+    compareRuns(
+        splitErrorModel(n, b), 40,
+        [&](int k, Simplex& fast, Simplex& reference, Model& model) {
+          for (int i = 0; i < n; ++i) {
+            b[i] = k % 2 == 0 ? (flip(gen) ? -b[i] : b[i]) : b[i] + 0.05 * u(gen);
+            model.rowLower[i] = model.rowUpper[i] = b[i];
+            fast.setRowBounds(i, b[i], b[i]);
+            reference.setRowBounds(i, b[i], b[i]);
+          }
+        },
+        "split LP n = " + std::to_string(n), &counts);
+  }
+  EXPECT_GE(counts.pivoting, 200) << "of " << counts.solves << " solves";
+  EXPECT_GE(counts.exchanging, 30) << "of " << counts.solves << " solves";
+}
+
+TEST(ObjectiveValue, ZeroCostsGivePositiveZeroOnBothPaths) {
+  // Every term ±0 (negative x_B included): the sum is +0.0 in both loops.
+  Model m;
+  for (int i = 0; i < 7; ++i) m.addRow(-1.0 - i, -0.5 - i);
+  for (int j = 0; j < 9; ++j) m.addColumn(0.0, -100.0, 100.0, {j % 7, (j + 3) % 7}, {1.0, -0.5});
+  Simplex fast, reference;
+  reference.setPivotSampleShortcuts(false);
+  fast.load(m);
+  reference.load(m);
+  for (int k = 0; k < 6; ++k) {
+    if (k > 0)
+      for (int i = 0; i < 7; ++i) {
+        fast.setRowBounds(i, -2.0 * k - i, -k - 0.5 * i);
+        reference.setRowBounds(i, -2.0 * k - i, -k - 0.5 * i);
+      }
+    const Result a = fast.solve();
+    const Result r = reference.solve();
+    ASSERT_EQ(a.status, Status::kOptimal) << "sample " << k;
+    EXPECT_TRUE(sameBits(a.objective, 0.0)) << "sample " << k << ": " << a.objective;
+    EXPECT_TRUE(sameBits(r.objective, 0.0)) << "sample " << k << ": " << r.objective;
+  }
+}
+
+}  // namespace
