@@ -23,6 +23,7 @@ void SimplexCore::setup(const Model& model) {
   colAq.setup(m);
   y.assign(m, 0.0);
   primalRhs.assign(m, 0.0);
+  infeasiblePos.assign(m, 0);
   residual.assign(m, 0.0);
   markRhs_.assign(m, 0.0);
   markSolved_.assign(m, 0.0);
@@ -213,7 +214,9 @@ inline int SimplexCore::scatterPrimal(const double* rhs) {
   const double* upper = lp.upper.data();
   const double* tolP = lp.tolP.data();
   const int* basicVar = basis.basicVar.data();
-  // Scatter, count primal infeasibilities and sum the basics' (clipped) objective in one pass.
+  int* list = infeasiblePos.data();
+  // Scatter, list (and count) the primal infeasible positions and sum the basics' (clipped)
+  // objective in one pass.
   int infeasible = 0;
   double obj0 = 0.0, obj1 = 0.0;  // two sums: half the add-latency chain
   const double* c = lp.cost.data();
@@ -242,7 +245,10 @@ inline int SimplexCore::scatterPrimal(const double* rhs) {
       const __m128d out = _mm_or_pd(_mm_cmplt_pd(xv, _mm_sub_pd(lo, tol)),
                                     _mm_cmplt_pd(_mm_add_pd(up, tol), xv));
       const int mask = _mm_movemask_pd(out);
-      infeasible += (mask & 1) + (mask >> 1);
+      if (mask != 0) {
+        if (mask & 1) list[infeasible++] = k;
+        if (mask & 2) list[infeasible++] = k + 1;
+      }
       obj = _mm_add_pd(obj, _mm_mul_pd(cv, _mm_min_pd(up, _mm_max_pd(lo, xv))));
     }
     obj0 = _mm_cvtsd_f64(obj);
@@ -254,8 +260,8 @@ inline int SimplexCore::scatterPrimal(const double* rhs) {
     const double x0 = rhs[k], x1 = rhs[k + 1];
     x[v0] = x0;
     x[v1] = x1;
-    infeasible += (x0 < lower[v0] - tolP[v0]) | (x0 > upper[v0] + tolP[v0]);
-    infeasible += (x1 < lower[v1] - tolP[v1]) | (x1 > upper[v1] + tolP[v1]);
+    if ((x0 < lower[v0] - tolP[v0]) | (x0 > upper[v0] + tolP[v0])) list[infeasible++] = k;
+    if ((x1 < lower[v1] - tolP[v1]) | (x1 > upper[v1] + tolP[v1])) list[infeasible++] = k + 1;
     obj0 += c[v0] * std::min(std::max(x0, lower[v0]), upper[v0]);
     obj1 += c[v1] * std::min(std::max(x1, lower[v1]), upper[v1]);
   }
@@ -263,7 +269,7 @@ inline int SimplexCore::scatterPrimal(const double* rhs) {
     const int v = basicVar[k];
     const double xv = rhs[k];
     x[v] = xv;
-    infeasible += (xv < lower[v] - tolP[v]) | (xv > upper[v] + tolP[v]);
+    if ((xv < lower[v] - tolP[v]) | (xv > upper[v] + tolP[v])) list[infeasible++] = k;
     obj0 += c[v] * std::min(std::max(xv, lower[v]), upper[v]);
   }
   lastBasicObjective = obj0 + obj1;

@@ -66,6 +66,10 @@ struct SimplexCore {
   SparseVector colAq;         // size m: B⁻¹a_q (ftranColumn)
   std::vector<double> y;          // size m: row duals (computeDual)
   std::vector<double> primalRhs;  // size m: computePrimal's right-hand side, then x_B
+  // size m: the positions computePrimal found primal infeasible (its count of them, in position
+  // order); the list holds for x_B until x changes (SplitTwins::exchange reads it on the warm
+  // dual's first call only, right after computePrimal).
+  std::vector<int> infeasiblePos;
   std::vector<double> residual;   // size m: row residuals (primalResidualSmall)
   Random random;
 

@@ -126,7 +126,8 @@ Status Simplex::Impl::run() {
     b.duals = DualKnowledge::kComputed;
     freshCounts = false;  // (not reached with fresh counts: kFeasible is never set with them)
     int enteredInfeasible = 0;
-    const int exchanged = twins.exchange(&enteredInfeasible);
+    // x_B is computePrimal's: its list of infeasible positions holds.
+    const int exchanged = twins.exchange(&enteredInfeasible, primalInfeasible);
     // The exchange changed x_B at the exchanged positions only (x_B' = D x_B), each of which was
     // one of computePrimal's primal infeasibilities: when they were all of them and every
     // entering twin is feasible, the dual simplex would rebuild its infeasibility list, find no

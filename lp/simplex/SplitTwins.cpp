@@ -414,7 +414,9 @@ int SplitTwins::exchangeFoldedRows(int count) {
 
 // Out of line (and updateBasis below): inside exchange() the loops shared its registers with
 // everything live across the attempts and spilled (issue 20, fifth round: SplitTwins.h).
-[[gnu::noinline]] int SplitTwins::findCandidates(int* nonzeroGOut) {
+template <bool kListed>
+[[gnu::noinline]] int SplitTwins::findCandidates(const int* listed, int listedCount,
+                                                 int* nonzeroGOut) {
   SimplexCore& s = s_;
   BasisState& b = s.basis;
   const ScaledLp& lp = s.lp;
@@ -431,7 +433,9 @@ int SplitTwins::exchangeFoldedRows(int count) {
   double* gList = gScratch_.data();
   int count = 0;
   int zeroG = 0;
-  for (int k = 0; k < m; ++k) {
+  const int scanned = kListed ? listedCount : m;
+  for (int q = 0; q < scanned; ++q) {
+    const int k = kListed ? listed[q] : q;
     const int v = basicVar[k];
     if (!(x[v] < -tolP[v])) continue;
     const int t = twin[v];  // −1 for a logical v (twin_ has size N)
@@ -487,7 +491,7 @@ int SplitTwins::exchangeFoldedRows(int count) {
   return infeasible;
 }
 
-int SplitTwins::exchange(int* enteredInfeasible) {
+int SplitTwins::exchange(int* enteredInfeasible, int listedInfeasible) {
   if (enteredInfeasible) *enteredInfeasible = 0;
   if (!hasTwins_) return 0;
   SimplexCore& s = s_;
@@ -512,7 +516,9 @@ int SplitTwins::exchange(int* enteredInfeasible) {
   // there too (a retry sets them again for the candidates it keeps).
   double* gList = gScratch_.data();  // g by candidate (positions_ order)
   int nonzeroG = 0;
-  int count = findCandidates(&nonzeroG);
+  int count = shortcuts_ && listedInfeasible >= 0
+                  ? findCandidates<true>(s.infeasiblePos.data(), listedInfeasible, &nonzeroG)
+                  : findCandidates<false>(nullptr, 0, &nonzeroG);
   // Δy = B⁻ᵀg, then α_j = Δyᵀ[A −I]_j in the pivot row (priced from Δy), d'_j = d_j − α_j.
   // When some d'_j would be dual infeasible, the candidates whose leaving column shares a row
   // with such a j are dropped and the rest tried again (exact for block-diagonal couplings such

@@ -179,7 +179,10 @@ class SplitTwins {
   // when the exchange would lose dual feasibility; then nothing changed). enteredInfeasible,
   // when given, receives how many entering twins are primal infeasible (x_t outside its bounds
   // by more than tolP, computePrimal's test; their leaving v were all infeasible before).
-  int exchange(int* enteredInfeasible = nullptr);
+  // listedInfeasible ≥ 0: x_B is computePrimal's and SimplexCore::infeasiblePos lists its
+  // infeasible positions (that many), which hold every candidate (x_v < lower_v − tolP_v):
+  // the scan visits those only.
+  int exchange(int* enteredInfeasible = nullptr, int listedInfeasible = -1);
   // For tests (Simplex::setTwinExchangeShortcuts): false prices every Δy through PivotRow and
   // has the driver run the dual simplex after every exchange (the reference paths). Default true.
   void setShortcuts(bool on) { shortcuts_ = on; }
@@ -217,7 +220,8 @@ class SplitTwins {
   int exchangeFoldedRows(int count);
   // exchange()'s candidate scan over the m basics (the conditions there): positions_, gScratch_
   // and the entering twins' basisPos set; returns the candidates, *nonzeroG those with g ≠ 0.
-  int findCandidates(int* nonzeroG);
+  template <bool kListed>
+  int findCandidates(const int* listed, int listedCount, int* nonzeroG);
   // exchange()'s basis, x and d update for the accepted candidates positions_[0..count) (v
   // leaves at 0, t enters with x_t = −x_v, d_t = 0, d_v = −g); returns the entering twins
   // above their upper bound by more than tolP.
