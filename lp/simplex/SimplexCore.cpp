@@ -216,7 +216,8 @@ inline int SimplexCore::scatterPrimal(const double* rhs) {
   const int* basicVar = basis.basicVar.data();
   int* list = infeasiblePos.data();
   // Scatter, list (and count) the primal infeasible positions and sum the basics' (clipped)
-  // objective in one pass.
+  // objective in one pass. The list (issue 20): the warm dual's twin exchange scans only these
+  // positions (SplitTwins.h, sixth round); with none, a pair costs one test of the mask.
   int infeasible = 0;
   double obj0 = 0.0, obj1 = 0.0;  // two sums: half the add-latency chain
   const double* c = lp.cost.data();

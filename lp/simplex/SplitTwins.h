@@ -134,6 +134,29 @@
 // scan 25.8k (8 a basic, ~36 a candidate), the folded pass 20.3k (~41 a candidate), the update
 // 15.8k (32 a candidate), objectiveValue 12.0k (an O(m) sum in position order).
 //
+// Sixth round (issue 20, 2026-12-24, helper onestep4; counted over solveInPlace, same bits:
+// profile_sample's hash 994e067f6e81d147, the five profile_horizon hashes and every scenario CSV
+// unchanged). Before: 4713 107,028, 1571 107,459, sample 1 (the first warm one) 100,075, sample
+// 3000 (no exchange) 32,805.
+// - Kept (SimplexDriver.cpp): objectiveValue's basic sum without its v < n branch, four
+//   positions a round (a logical's term is ±0 and leaves the sum): 12.0k → 7.8k; 4713 → 102,789.
+// - Kept: twin_ of size N (−1 for the logicals), so the scan has no v < n test: → 101,799; the
+//   rare zero g counted instead of the non-zero ones: → 101,311.
+// - Kept (SimplexCore.cpp): computePrimal's final pass lists the infeasible positions
+//   (SimplexCore::infeasiblePos; a pair without one costs one test, as the count did in two
+//   adds), and the warm dual's exchange, right after it, scans those only (findCandidates<true>;
+//   every candidate is infeasible: x_v < −tolP_v = lower_v − tolP_v): the scan 24.3k → 21.2k, the
+//   final pass +2.0k at 4713 (100,183), sample 1 96.6k → 90.1k, sample 3000 32.8k → 31.3k.
+// - Tried and removed: findCandidates writing through output cursors (+4); exchangeFoldedRows'
+//   loop split into a positions' loop and a rows' loop (to stop its 4-5 spills: 101.3k →
+//   101.8k); the not-fixed logicals counted in the loop instead of listed (−3); the scatter's
+//   list written branch-free under the mask test (+1.5k at 4713); one findCandidates choosing
+//   between the list and all positions at run time (+2k against the two instantiations).
+// Left (4713, 100.2k): per candidate ~43 (scan) + ~41 (folded pass) + ~31 (update), each loop
+// near its loads and stores; computePrimal 33.8k; objectiveValue 7.8k, an O(m) gather in
+// position order that only a caller not asking for the objective avoids (TrackingLp passes
+// &objective on every sample, which the controllers do not read).
+//
 // Fifth round, the horizon side (helper pivfixed; issue 20, 2026-12-24, the horizon LP's
 // pivoting samples, counted over solveInPlace; same bits: every
 // profile_horizon and profile_sample hash and scenario CSV unchanged). There every exchange fails
@@ -218,8 +241,10 @@ class SplitTwins {
   // stay marked in rowMark_: the state priceAndTestColumnwise leaves at a refusal). Returns the
   // violations. O(|S| + entries of the gathered columns).
   int exchangeFoldedRows(int count);
-  // exchange()'s candidate scan over the m basics (the conditions there): positions_, gScratch_
-  // and the entering twins' basisPos set; returns the candidates, *nonzeroG those with g ≠ 0.
+  // exchange()'s candidate scan over the m basics (the conditions there), or with kListed over
+  // the positions listed[0..listedCount) only (computePrimal's infeasible positions, in position
+  // order: the same candidates in the same order): positions_, gScratch_ and the entering twins'
+  // basisPos set; returns the candidates, *nonzeroG those with g ≠ 0.
   template <bool kListed>
   int findCandidates(const int* listed, int listedCount, int* nonzeroG);
   // exchange()'s basis, x and d update for the accepted candidates positions_[0..count) (v
