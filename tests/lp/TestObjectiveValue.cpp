@@ -4,7 +4,8 @@
 // (lp::Simplex::setPivotSampleShortcuts(false)). Warm solves of random LPs with range rows (many
 // basic logicals, some with large values), zero and negative costs, and split-error LPs whose
 // samples end on a twin exchange: the objective is bitwise the same in every solve, within
-// rounding of Σ c_j x_j from the returned x, and a zero-cost LP reports +0.
+// rounding of Σ c_j x_j from the returned x, and a zero-cost LP reports +0. Also the exchange's
+// candidate scan over computePrimal's list of infeasible positions against the full scan.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -168,6 +169,75 @@ TEST(ObjectiveValue, ZeroCostsGivePositiveZeroOnBothPaths) {
     EXPECT_TRUE(sameBits(a.objective, 0.0)) << "sample " << k << ": " << a.objective;
     EXPECT_TRUE(sameBits(r.objective, 0.0)) << "sample " << k << ": " << r.objective;
   }
+}
+
+// e± per row and q inputs on blocks of rows (the chain's compact shape): sign flips exchange many
+// twins per solve; a block whose flips push d_u across zero refuses and retries.
+Model blockInputModel(std::mt19937& gen, int n, int q) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Model m;
+  for (int i = 0; i < n; ++i) m.addRow(0.0, 0.0);
+  for (int i = 0; i < n; ++i) {
+    const double w = 1.0 + 0.5 * std::fabs(u(gen));
+    m.addColumn(w, 0.0, kInf, {i}, {1.0});
+    m.addColumn(w, 0.0, kInf, {i}, {-1.0});
+  }
+  for (int p = 0; p < q; ++p) {
+    std::vector<int> ri;
+    std::vector<double> rv;
+    for (int i = p * n / q; i < (p + 1) * n / q; ++i) {
+      ri.push_back(i);
+      rv.push_back(0.05 * u(gen));
+    }
+    m.addColumn((p % 2 ? 1.0 : -1.0) * (0.02 + 0.1 * std::fabs(u(gen))), -1.0, 1.0, ri, rv);
+  }
+  return m;
+}
+
+// The warm dual's exchange scans computePrimal's list of infeasible positions (SplitTwins::
+// findCandidates<true>, the list from the packed and from the scalar final pass) against the
+// full scan (setTwinExchangeShortcuts(false)): the same exchanges and bits in every solve.
+TEST(SplitTwinsListedScan, MatchesTheFullScan) {
+  std::mt19937 gen(1571);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int exchanges = 0, refusals = 0;
+  for (int instance = 0; instance < 8; ++instance) {
+    const int n = 31 + 17 * instance;
+    Model m = blockInputModel(gen, n, 1 + instance % 4);
+    std::vector<double> b(n);
+    for (double& v : b) v = u(gen);
+    for (int i = 0; i < n; ++i) m.rowLower[i] = m.rowUpper[i] = b[i];
+    Simplex listed, scalarList, full;
+    scalarList.setZeroPivotShortcuts(false);
+    full.setTwinExchangeShortcuts(false);
+    for (Simplex* s : {&listed, &scalarList, &full}) s->load(m);
+    std::bernoulli_distribution flip(0.5);
+    for (int k = 0; k < 30; ++k) {
+      if (k > 0)
+        for (int i = 0; i < n; ++i) {
+          b[i] = k % 2 == 0 ? (flip(gen) ? -b[i] : b[i]) : b[i] + 0.05 * u(gen);
+          for (Simplex* s : {&listed, &scalarList, &full}) s->setRowBounds(i, b[i], b[i]);
+        }
+      const Result a = listed.solve();
+      const Result c = scalarList.solve();
+      const Result r = full.solve();
+      const std::string where = "instance " + std::to_string(instance) + " sample " + std::to_string(k);
+      ASSERT_EQ(a.status, Status::kOptimal) << where;
+      for (const Result* o : {&c, &r}) {
+        ASSERT_EQ(o->status, a.status) << where;
+        ASSERT_EQ(o->iterations, a.iterations) << where;
+        ASSERT_TRUE(sameBits(o->objective, a.objective)) << where;
+        for (int j = 0; j < static_cast<int>(a.x.size()); ++j)
+          ASSERT_TRUE(sameBits(o->x[j], a.x[j])) << where << ", column " << j;
+      }
+      ASSERT_EQ(listed.stats().twinExchanges, full.stats().twinExchanges) << where;
+      ASSERT_EQ(scalarList.stats().twinExchanges, full.stats().twinExchanges) << where;
+      exchanges += listed.stats().twinExchanges > 0;
+      refusals += listed.stats().twinFoldedRefusals;
+    }
+  }
+  EXPECT_GE(exchanges, 60);
+  EXPECT_GE(refusals, 5);
 }
 
 }  // namespace
