@@ -439,7 +439,12 @@ template <bool kListed>
     const int v = basicVar[k];
     if (!(x[v] < -tolP[v])) continue;
     const int t = twin[v];  // −1 for a logical v (twin_ has size N)
-    if (t < 0 || basisPos[t] >= 0 || status[t] != VarStatus::kAtLower) continue;
+    // A basic t has status kBasic (BasisState: every basisPos[j] ≥ 0 is set with kBasic, every
+    // non-basic status only where basisPos[j] < 0), and the scan meets each t once (t's twin is
+    // v, basic at one position), so the listed scan, right after computePrimal, leaves
+    // basisPos[t] untested (−2.5k at 4713: the test's address register had spilled three
+    // pointers); the full scan, the reference, keeps the test.
+    if (t < 0 || (!kListed && basisPos[t] >= 0) || status[t] != VarStatus::kAtLower) continue;
     // lower_v ≠ 0 || lower_t ≠ 0 || x_t ≠ 0 on the bit patterns: a ≠ 0.0 exactly when a is not
     // ±0 (NaN included), i.e. when its bits without the sign are not all zero (one test).
     if (((zeroTestBits(lower[v]) | zeroTestBits(lower[t]) | zeroTestBits(x[t])) << 1) != 0)
