@@ -147,12 +147,17 @@
 //   adds), and the warm dual's exchange, right after it, scans those only (findCandidates<true>;
 //   every candidate is infeasible: x_v < −tolP_v = lower_v − tolP_v): the scan 24.3k → 21.2k, the
 //   final pass +2.0k at 4713 (100,183), sample 1 96.6k → 90.1k, sample 3000 32.8k → 31.3k.
+// - Kept: the listed scan without the basisPos[t] test (status[t] = kAtLower implies t
+//   non-basic, findCandidates' comment): the loop's spills went with it, 4713 → 97,721, 1571
+//   → 98,193, sample 1 → 88,845.
 // - Tried and removed: findCandidates writing through output cursors (+4); exchangeFoldedRows'
 //   loop split into a positions' loop and a rows' loop (to stop its 4-5 spills: 101.3k →
 //   101.8k); the not-fixed logicals counted in the loop instead of listed (−3); the scatter's
 //   list written branch-free under the mask test (+1.5k at 4713); one findCandidates choosing
-//   between the list and all positions at run time (+2k against the two instantiations).
-// Left (4713, 100.2k): per candidate ~43 (scan) + ~41 (folded pass) + ~31 (update), each loop
+//   between the list and all positions at run time (+2k against the two instantiations); the
+//   listed scan without the x_t = 0 test (x_t = lower_t for t at its lower bound, BasisState):
+//   −0.5k, kept for robustness.
+// Left (4713, 97.7k): per candidate ~38 (scan) + ~41 (folded pass) + ~31 (update), each loop
 // near its loads and stores; computePrimal 33.8k; objectiveValue 7.8k, an O(m) gather in
 // position order that only a caller not asking for the objective avoids (TrackingLp passes
 // &objective on every sample, which the controllers do not read).
