@@ -39,7 +39,7 @@ void SplitTwins::find() {
   const std::vector<int>& aStart = lp.aStart;
   const std::vector<int>& aIndex = lp.aIndex;
   const std::vector<double>& aValue = lp.aValue;
-  twin_.assign(n, -1);
+  twin_.assign(n + m, -1);  // (the logicals' −1: findCandidates tests no v < n)
   positions_.assign(m, 0);
   rowMark_.assign(m, 0);
   colMark_.assign(n, 0);
@@ -415,11 +415,13 @@ int SplitTwins::exchangeFoldedRows(int count) {
 
 // Out of line (and updateBasis below): inside exchange() the loops shared its registers with
 // everything live across the attempts and spilled (issue 20, fifth round: SplitTwins.h).
-[[gnu::noinline]] int SplitTwins::findCandidates(int* nonzeroGOut) {
+template <bool kListed>
+[[gnu::noinline]] int SplitTwins::findCandidates(const int* listed, int listedCount,
+                                                 int* nonzeroGOut) {
   SimplexCore& s = s_;
   BasisState& b = s.basis;
   const ScaledLp& lp = s.lp;
-  const int m = lp.m, n = lp.n;
+  const int m = lp.m;
   const double* workCost = s.workCost.data();
   const double* lower = lp.lower.data();
   const double* tolP = lp.tolP.data();
@@ -431,12 +433,19 @@ int SplitTwins::exchangeFoldedRows(int count) {
   int* positions = positions_.data();
   double* gList = gScratch_.data();
   int count = 0;
-  int nonzeroG = 0;
-  for (int k = 0; k < m; ++k) {
+  int zeroG = 0;
+  const int scanned = kListed ? listedCount : m;
+  for (int q = 0; q < scanned; ++q) {
+    const int k = kListed ? listed[q] : q;
     const int v = basicVar[k];
-    if (!(x[v] < -tolP[v]) || v >= n) continue;
-    const int t = twin[v];
-    if (t < 0 || basisPos[t] >= 0 || status[t] != VarStatus::kAtLower) continue;
+    if (!(x[v] < -tolP[v])) continue;
+    const int t = twin[v];  // −1 for a logical v (twin_ has size N)
+    // A basic t has status kBasic (BasisState: every basisPos[j] ≥ 0 is set with kBasic, every
+    // non-basic status only where basisPos[j] < 0), and the scan meets each t once (t's twin is
+    // v, basic at one position), so the listed scan, right after computePrimal, leaves
+    // basisPos[t] untested (−2.5k at 4713: the test's address register had spilled three
+    // pointers); the full scan, the reference, keeps the test.
+    if (t < 0 || (!kListed && basisPos[t] >= 0) || status[t] != VarStatus::kAtLower) continue;
     // lower_v ≠ 0 || lower_t ≠ 0 || x_t ≠ 0 on the bit patterns: a ≠ 0.0 exactly when a is not
     // ±0 (NaN included), i.e. when its bits without the sign are not all zero (one test).
     if (((zeroTestBits(lower[v]) | zeroTestBits(lower[t]) | zeroTestBits(x[t])) << 1) != 0)
@@ -445,10 +454,10 @@ int SplitTwins::exchangeFoldedRows(int count) {
     if (costSum < 0.0) continue;
     positions[count] = k;
     gList[count++] = -costSum;
-    nonzeroG += (zeroTestBits(costSum) << 1) != 0;  // costSum ≠ 0.0
+    if (costSum == 0.0) ++zeroG;  // (rare: the count of g ≠ 0 is count − zeroG)
     basisPos[t] = k;  // the entering twins count as basic from here on (d'_t = 0, untested)
   }
-  *nonzeroGOut = nonzeroG;
+  *nonzeroGOut = count - zeroG;
   return count;
 }
 
@@ -559,7 +568,7 @@ void SplitTwins::solveOneCandidate() {
   ++s.stats.twinUnitRowSolves;
 }
 
-int SplitTwins::exchange(int* enteredInfeasible) {
+int SplitTwins::exchange(int* enteredInfeasible, int listedInfeasible) {
   if (enteredInfeasible) *enteredInfeasible = 0;
   if (!hasTwins_) return 0;
   SimplexCore& s = s_;
@@ -584,7 +593,9 @@ int SplitTwins::exchange(int* enteredInfeasible) {
   // there too (a retry sets them again for the candidates it keeps).
   double* gList = gScratch_.data();  // g by candidate (positions_ order)
   int nonzeroG = 0;
-  int count = findCandidates(&nonzeroG);
+  int count = shortcuts_ && listedInfeasible >= 0
+                  ? findCandidates<true>(s.infeasiblePos.data(), listedInfeasible, &nonzeroG)
+                  : findCandidates<false>(nullptr, 0, &nonzeroG);
   // Δy = B⁻ᵀg, then α_j = Δyᵀ[A −I]_j in the pivot row (priced from Δy), d'_j = d_j − α_j.
   // When some d'_j would be dual infeasible, the candidates whose leaving column shares a row
   // with such a j are dropped and the rest tried again (exact for block-diagonal couplings such
