@@ -70,6 +70,8 @@ int main() {
   std::vector<SampleClass> cls(S + 1, SampleClass::kOther);
   int profiled = 0, counts[3] = {0, 0, 0};
   std::uint64_t hashes[2] = {0, 0};
+  long long reachHits = 0;  // pass 1: hypersparse btrans with a cached Uᵀ reach
+  long long unitRowSolves = 0, unitRowsReused = 0;  // pass 1: SimplexStats' counts
   for (int pass = 0; pass < 2; ++pass) {
     lp::HorizonLp lpm(tr.spec, lp::makeSolver("simplex"));
     lpm.setWarmStart(true);
@@ -92,6 +94,8 @@ int main() {
       if (pass == 1 && k > 0) {
         pivots += s.iterations;
         refactors += simplex.stats().refactorizations;
+        unitRowSolves += simplex.stats().twinUnitRowSolves;
+        unitRowsReused += simplex.stats().unitRowsReused;
         if (cls[k] == SampleClass::kZero) {
           etas.push_back(before.pivotEtas);
           entries.push_back(before.entries);
@@ -110,6 +114,7 @@ int main() {
       for (int j = 0; j < lpm.numCols(); ++j) hash = bench::hashBits(hash, lpm.solver().primalValue(j));
     }
     hashes[pass] = hash;
+    if (pass == 1) reachHits = dynamic_cast<const lp::Simplex&>(lpm.solver()).btranReachCacheHits();
   }
   std::printf("%s H=%d samples 1..%d: zero-pivot path %d, 0-pivot warm dual %d, other %d; "
               "profiled (%s) %d; solution hash %016llx%s\n",
@@ -126,6 +131,8 @@ int main() {
               before.rows, before.factorNonzeros);
   stat(etas, "pivot etas");
   stat(entries, "entries (all records)");
-  std::printf("  run (samples 1..%d): %lld pivots, %lld refactorisations\n", S, pivots, refactors);
+  std::printf("  run (samples 1..%d): %lld pivots, %lld refactorisations, %lld btran reaches cached, "
+              "%lld exchange tests from g rho_k, %lld rho_k reused by the dual\n",
+              S, pivots, refactors, reachHits, unitRowSolves, unitRowsReused);
   return 0;
 }

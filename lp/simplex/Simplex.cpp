@@ -69,6 +69,8 @@ FactorSize Simplex::factorSize() const {
   return size;
 }
 
+void Simplex::setPivotLog(std::vector<int>* log) { impl_->core.pivotLog = log; }
+
 void Simplex::setTwinExchangeShortcuts(bool on) {
   impl_->twins.setShortcuts(on);
   impl_->core.factor.setMergeSignRecords(on);
@@ -82,7 +84,11 @@ void Simplex::setZeroPivotShortcuts(bool on) {
 
 void Simplex::setPivotSampleShortcuts(bool on) {
   impl_->core.pivotSampleShortcuts = on;  // (SplitTwins reads it there too)
+  impl_->core.residualZeroRuns = on;
+  impl_->core.factor.setReachCache(on);
 }
+
+long long Simplex::btranReachCacheHits() const { return impl_->core.factor.reachCacheHits(); }
 
 void Simplex::setOptions(const SolverOptions& options) {
   if (options.iterationLimit < 0)

@@ -76,6 +76,9 @@ struct SimplexCore {
   // ---- the current solve ----
   SimplexStats stats;
   int iterations = 0;
+  // Diagnostics only (Simplex::setPivotLog; bench/diag_horizon_basis): when set, every basis
+  // change appends (leaving, entering) N-indices. Null by default.
+  std::vector<int>* pivotLog = nullptr;
   int accuracyRefactors = 0;  // accuracy refactorisations in this solve (bounded)
   // The time limit's clock (options.timeLimitSeconds): started by startClock(), read by
   // limitReached(); only when the limit is finite.
@@ -154,6 +157,15 @@ struct SimplexCore {
   // Row residuals |A'x' − s'| ≤ kResidualFactor·tolP of the row (O(nnz)): checks that x_B computed
   // with the eta file is accurate before an optimum is declared.
   bool primalResidualSmall();
+  // For tests: false makes primalResidualSmall test every column's x_j for zero one by one (the
+  // reference its four-column zero test reproduces). Default true.
+  bool residualZeroRuns = true;
+
+ private:
+  int rowEpStashRow_ = -1;  // stashRowEp
+  int rowEpStashUpdates_ = 0, rowEpStashRefactors_ = 0, rowEpStashIterations_ = 0;
+
+ public:
   void computeDual();  // y = B⁻ᵀc_B, d = workCost − [A' −I]ᵀy (0 for basics)
   // computeDual, counting in the same pass what countDualInfeasibilities(false) and (true) would
   // return right after it (the same d bits). run() uses it for stale duals (after a
@@ -168,6 +180,18 @@ struct SimplexCore {
   // ---- one pivot's linear algebra ----
   // rowEp = ρ_r = B⁻ᵀe_r; returns ‖ρ_r‖², the row's exact DSE weight.
   double btranUnitRow(int r);
+  // rowEp holds ρ_r = B⁻ᵀe_r as btranUnitRow(r) would solve it now (SplitTwins::
+  // solveOneCandidate); btranUnitRow(r) then returns its norm without the solve while the
+  // factor has neither been updated nor refactorised since (numUpdates, stats.refactorizations)
+  // and no iteration happened. One use; dropRowEpStash forgets it (Simplex::Impl::run's start,
+  // a basis change by a twin exchange).
+  void stashRowEp(int r) {
+    rowEpStashRow_ = r;
+    rowEpStashUpdates_ = factor.numUpdates();
+    rowEpStashRefactors_ = stats.refactorizations;
+    rowEpStashIterations_ = iterations;
+  }
+  void dropRowEpStash() { rowEpStashRow_ = -1; }
   void ftranColumn(int q);  // colAq = B⁻¹a_q
   void priceRow(const SparseVector& v) { row.price(v, lp, basis); }  // row = vᵀ[A' −I]
   // Row- and column-wise values of the pivot disagree beyond kAlphaMismatchTolerance.

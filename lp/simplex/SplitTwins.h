@@ -178,6 +178,16 @@
 //   at the 24th of 82 met columns on average, after the full gather over 55 rows): the test
 //   8.35 k -> 3.26 k a call, the exchange 15.1 k -> 10.3 k per one-pivot sample (profile_horizon
 //   LPCTL_PROFILE_CLASS=pivot1). Switched off by Simplex::setPivotSampleShortcuts(false).
+// Sixth round (helper pivot4, same measure, same bits):
+// - Kept: solveOneCandidate. A one-candidate exchange's Δy = B⁻ᵀ(g_k e_k) and the dual
+//   simplex's first row ρ_k = B⁻ᵀe_k (the same k when the exchange fails) are one solve when
+//   g_k is a power of two (|e| <= 8): the weight-1 errors' g = −2 w colScale. Over the 6,283
+//   samples: 59 at mass-offset H = 50 (its weight-10 position errors do not scale), 206 at
+//   H = 200, 116 at arm-wall, 145 at arm-offset, 81 at ur5-circle, 25 at chain-long; pivot1
+//   (with the reach cache and the residual's zero runs) 64.27 k -> 62.13 k at mass-offset
+//   H = 50. An exact test of the failure itself is still missing: for g_k not a power of two
+//   the exchange's Δy is not g_k ρ_k bit for bit, and no structural reason makes every horizon
+//   exchange fail (it fails because some d_j − g_k α_kj crosses zero, a value question).
 //
 // Owns the twin pairs (found at load, dropped for good when setCoefficient breaks a negation)
 // and the exchange's work arrays; works on the shared SimplexCore. Not part of the public API.
@@ -233,6 +243,18 @@ class SplitTwins {
   // horizon LP's exchanges all fail, mostly with one or two candidates and 6+ violations).
   int priceAndTestColumnwise(int* pendingCount, bool exchangedRowsOnly, int count,
                              bool lastAttempt);
+  // Δy = B⁻ᵀ(g_k e_k) of one candidate k into dualChange_ (the reference: btranSparse of g_k
+  // e_k). When g_k = ±2^e with −8 <= e <= 8 (the horizon's errors of weight 1: g = −2 w colScale
+  // with power-of-two column scales, Scaling.h), Δy and ρ_k = B⁻ᵀe_k are each other's copies
+  // scaled by 2^±e: the smaller of the two is solved and the other formed from it, and ρ_k is
+  // left in SimplexCore::rowEp with stashRowEp(k), so that the dual simplex's first row (k when
+  // the exchange fails, as on every horizon LP) is not solved again. Same bits as the two solves:
+  // a power-of-two scaling commutes with every rounding of a solve unless a result falls into
+  // the subnormal range or overflows. The solved side is checked by the FE flags (underflow,
+  // overflow, and overflow of the scaled copy; then it falls back to the two solves); what the
+  // flags cannot see is an intermediate of the larger side above DBL_MAX (one of the solved
+  // side above DBL_MAX / 2^8 ≈ 7e305), far outside any scaled LP's values.
+  void solveOneCandidate();
   // The test of the candidates positions_[0..count) with g in gScratch_ on a signed-permutation
   // factor whose folded sign record negateColumns would merge into
   // (BasisFactor::foldedNegationMerges), with the negation done in the same pass: per candidate
