@@ -179,7 +179,25 @@
 //   11,665 -> 12,147).
 // - Not tried: dense-stored pivot etas with a mask (v − (mask & a·x); at H = 200, 72 % dense,
 //   ~3.75 instructions a position against ~6 an entry now: ~−1.5 k a sample, ~−4.5 %), at the
-//   cost of an O(m) store per pivot.
+//   cost of an O(m) store per pivot. (Sixth round: the pair kernel now takes ~5 instructions an
+//   entry, 40 per round of 8, so the mask's ~3.5 a position breaks even only at ~70 % density:
+//   H = 200's 72 % would gain nothing measurable.)
+//
+// The dense ftran's U sweep (issue 20, sixth round; callgrind of bench/profile_horizon class
+// "zero", toggle lp::Simplex::solveInPlace*, instructions a sample). At mass-offset H = 50 the
+// column loop costs ~15 instructions a step (pivotRow_, v, the zero test, invDiag_, ucStart_ twice,
+// pivotPos_, the w store, the loop) plus 10 an entry (91 of 100 columns non-empty, 1.37 entries
+// each; x is never zero there): ftran's own part 2,980 of the sample's 7,525. That is close to
+// what a loop over any per-step data needs, so the rest of the sample's -38 % cannot come from
+// reorganising this loop. Tried and removed (the same bits, profile_horizon's hash unchanged):
+// - A flat per-factor program in the sweep's order, the step's four ints {pivot row, pivot
+//   position, first row, further count} and its doubles {1/δ, first value, further values} in
+//   two streams walked forward (an empty column as a dummy entry v[pivot row] −= 0·x on the row
+//   just read): ftran 2,980 -> 3,154 (all 5,953 samples); the same with one 32-byte record a step
+//   and the further entries in separate streams: 2,716 -> 2,869 (first 2,000 samples). The
+//   records' loads and the pointer advances cost what ucStart_'s two loads did, and the empty
+//   columns' dummy entries (9-50 % of the steps in mass-offset's factors) ~9 instructions each.
+// - The w store moved before the column's loop (no shared tail after it): 2,716 -> 2,745.
 #pragma once
 
 #include <cstdint>

@@ -233,6 +233,12 @@ inline int SimplexCore::scatterPrimal(const double* rhs) {
     // comparisons (false for NaN), std::max(x, l) = (l > x ? l : x) = _mm_max_pd(l, x) and
     // std::min(y, u) = (u < y ? u : y) = _mm_min_pd(u, y) (both return x, resp. y, on ties), the
     // same product and sum: the same x, count and bits of the objective.
+    // Measured before the list (issue 20, sixth round, median4): the count as two 64-bit lanes
+    // (psubq of the compare mask, one instruction a pair for movmskpd and five scalar ones) cut
+    // computePrimal 2,372 -> 2,126 instructions a zero-pivot sample at mass-offset H = 50 (H = 200
+    // 9,023 -> 8,027, arm-wall 7,726 -> 6,855), hashes unchanged; the list needs the mask by
+    // position, and its one test a pair (movmskpd, test, branch) keeps most of that saving.
+    // Two pairs a round left this pass out of line (+16 a sample).
     __m128d obj = _mm_setzero_pd();
     for (; k + 2 <= m; k += 2) {
       const int v0 = basicVar[k], v1 = basicVar[k + 1];
