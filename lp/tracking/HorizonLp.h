@@ -77,8 +77,11 @@
 // x2 u(0) returns to 10 and the segment switches back. These are different optima, not ties:
 // GLPK gives the same u(0) (to 1e-13) and J; with the tie-break costs removed the optimum keeps
 // u(0) = 9.9875, and fixing u(0) = 10 raises J by 1.5e-5–6.9e-5 (J = 1.5–9.6) at x0 and x1,
-// by 0 at x2. One pivot per switched stage: the dual simplex's path is already the shortest
-// one, and no tie-break or perturbation can remove a change of the optimum. arm-offset
+// by 0 at x2. No tie-break or perturbation can remove a change of the optimum. The path to it
+// is not the shortest, though (corrected in issue 20's sixth round, DIAG_DISTANCE of
+// diag_horizon_basis, lp/simplex/DualSimplex.h): 1,300 pivots for a basis distance of 1,021,
+// the bursts ~3 pivots per switched stage (a carrier pair enters and leaves at each), and a
+// stage-crossing sample 4 pivots for a distance of 2. arm-offset
 // H = 50 has the same segment switch between a joint's position and velocity errors (34 pivots
 // over j = 1..22 at sample 36; 22–26 at 82, 88, 128, 134) in its first 0.2 s; chain-long H = 20
 // bursts (8–20 pivots) only in its first 25 samples. Measured and not kept (pivot and
