@@ -8,6 +8,11 @@
 // sample's time is taken as its minimum over the R replays: that removes what the operating system
 // adds (preemption, interrupts) and keeps what the solver does (pivots, refactorisations).
 //
+// Every LP object is built from the controller's own spec (LpTraces.h), so the in-house one
+// solves as app::LpController does: without J* (TrackingLpSpec::reportObjective off; the answer
+// check below forms J from x itself). On the chain's exchange samples J* is ~7.8 k instructions
+// of ~98 k (issue 20; LPCTL_PROFILE_OBJECTIVE of bench/profile_sample measures both).
+//
 // Reported per case: median, p99 and max per-sample solve time (µs, the solver's own solve call),
 // max / median, the sample at the max with its pivots, split-twin exchanges and refactorisations,
 // and the worst time of the first replay alone (which includes the OS noise). Written to

@@ -12,9 +12,13 @@
 // column's primal value (bit patterns): two builds with the same hash returned bitwise the same
 // solutions on every sample.
 // Environment: LPCTL_PROFILE_N (chain order, default 1000), LPCTL_PROFILE_SAMPLE (K, default 4713,
-// the twin-exchange sample at t = 3π/2 s), LPCTL_PROFILE_SAMPLES (S, default 6283).
+// the twin-exchange sample at t = 3π/2 s), LPCTL_PROFILE_SAMPLES (S, default 6283),
+// LPCTL_PROFILE_OBJECTIVE (1 by default: the LP reports J*, which the hash covers; 0 solves as
+// app::LpController and bench_worst_case do, without J*, and hashes NaN for it).
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 
 #include <valgrind/callgrind.h>
 
@@ -29,6 +33,8 @@ int main() {
   const bench::LpTrace tr = bench::recordChainTrace(n, S);
   lp::TrackingLpSpec spec = tr.spec;
   spec.formulation = lp::TrackingFormulation::kCompact;
+  const char* objective = std::getenv("LPCTL_PROFILE_OBJECTIVE");  // envInt clamps to >= 1
+  spec.reportObjective = !(objective != nullptr && std::string(objective) == "0");
   lp::TrackingLp lpm(spec, lp::makeSolver("simplex"));
   lpm.setWarmStart(true);
   Eigen::VectorXd u(spec.delta.cols());

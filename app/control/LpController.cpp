@@ -58,6 +58,7 @@ void LpController::Impl::buildLp(const Eigen::MatrixXd& B, double dt) {
   spec.uUpper = settings.uUpper;
   spec.xLower = settings.xLower;
   spec.xUpper = settings.xUpper;
+  spec.reportObjective = false;  // the loop reads u only (TrackingLpSpec::reportObjective)
   std::unique_ptr<lp::Solver> solver =
       pendingSolver ? std::move(pendingSolver) : lp::makeSolver(settings.solver);
   lp = std::make_unique<lp::TrackingLp>(spec, std::move(solver));

@@ -160,7 +160,8 @@ class Solver {
   virtual Result solve() = 0;
 
   // Cheaper variant for the control loop: solves and returns status, objective and iterations;
-  // values are then read with primalValue(j) without copying vectors.
+  // values are then read with primalValue(j) without copying vectors. Either pointer may be
+  // null: that output is neither written nor (the in-house simplex) computed.
   virtual Status solveInPlace(double* objective, int* iterations) = 0;
   virtual double primalValue(int col) const = 0;
 

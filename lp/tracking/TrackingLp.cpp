@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -119,6 +120,7 @@ struct TrackingLp::Impl {
   Model model;
   std::unique_ptr<Solver> solver;
   bool warm = true;
+  bool reportObjective = true;  // spec.reportObjective
   SolverOptions options;  // the solver's: spec.solverOptions with prepareWarmStart = warm
 
   // For each stored entry k of Δ (storage order): index into model.A.value of its LP coefficient
@@ -493,6 +495,7 @@ TrackingLp::TrackingLp(const TrackingLpSpec& spec, std::unique_ptr<Solver> solve
   d.lambda = asSolverBounds(spec.xUpper);
   d.shift = d.alpha.unaryExpr([](double a) { return std::isfinite(a) ? a : 0.0; });
   d.solver = std::move(solver);
+  d.reportObjective = spec.reportObjective;
   d.options = spec.solverOptions;
   d.options.prepareWarmStart = d.warm;
   d.build();
@@ -543,6 +546,7 @@ TrackingLpSpec TrackingLp::spec() const {
   s.xLower = d.theta;
   s.xUpper = d.lambda;
   s.solverOptions = d.options;
+  s.reportObjective = d.reportObjective;
   return s;
 }
 Solver& TrackingLp::solver() { return *impl_->solver; }
@@ -596,10 +600,10 @@ TrackingSolution TrackingLp::solve(const Eigen::VectorXd& p, const Eigen::Vector
     d.solver->setBasis(Basis{});
     out.loadMicros = micros(t0, std::chrono::steady_clock::now());
   }
-  double objective = 0.0;
+  double objective = std::numeric_limits<double>::quiet_NaN();
   int iterations = 0;
   const auto t0 = std::chrono::steady_clock::now();
-  out.status = d.solver->solveInPlace(&objective, &iterations);
+  out.status = d.solver->solveInPlace(d.reportObjective ? &objective : nullptr, &iterations);
   const auto t1 = std::chrono::steady_clock::now();
   out.solveMicros = micros(t0, t1);
   out.iterations = iterations;

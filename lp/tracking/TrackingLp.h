@@ -135,6 +135,11 @@ struct TrackingLpSpec {
   // Passed to the solver at construction (TrackingLp then owns the solver's options), with
   // prepareWarmStart set by the warm/cold mode (on while warm: see setWarmStart).
   SolverOptions solverOptions;
+  // Whether solve() asks the solver for J* (TrackingSolution::objective). The closed loop needs
+  // only u, and on the chain's samples with twin exchanges J* is an O(m) sum over the basics
+  // (~7.8 k of ~98 k instructions at n = 1000, issue 20), so app::LpController turns it off;
+  // TrackingSolution::objective is then NaN. Library users and the Python module keep it on.
+  bool reportObjective = true;
 };
 
 // Outcome of one sample's solve.
@@ -144,7 +149,9 @@ struct TrackingSolution {
   double solveMicros = 0.0;  // µs, steady clock around the solver's solve call only
   double loadMicros = 0.0;   // µs, model load before the solve (cold mode only, else 0)
   double updateMicros = 0.0; // µs, writing the sample's data (bounds, right-hand sides) in place
-  double objective = 0.0;    // J* = Σ w_i |x̂_i − x_t,i| as reported by the solver
+  // J* = Σ w_i |x̂_i − x_t,i| as reported by the solver (0 after a solve that did not end
+  // optimal); NaN when spec.reportObjective is off.
+  double objective = 0.0;
   // max over j of how far the solver's u_j lay outside [α_j, β_j] (within its tolerance); the
   // returned u is clipped into the box.
   double inputBoundViolation = 0.0;

@@ -2,6 +2,7 @@
 // the standard and compact forms must agree sample by sample, infeasibility must be reported, and
 // the documented tie-break (u of least |u| among the optimal inputs) must hold for every solver.
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <random>
 #include <stdexcept>
@@ -10,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "lp/simplex/Simplex.h"
 #include "lp/solver/Solver.h"
 #include "lp/tracking/TrackingLp.h"
 #include "tests/lp/UnitMassLp.h"
@@ -165,6 +167,62 @@ TEST(TrackingLp, StandardAndCompactAgreeOverAClosedLoop) {
         EXPECT_GT(saturated, 200) << name;  // the bound is really active
       } else {
         EXPECT_EQ(saturated, 0) << name;
+      }
+    }
+}
+
+// spec.reportObjective = false (app::LpController's setting) leaves J* out and nothing else:
+// the same pivots, inputs and primal values bit for bit over samples whose errors change sign
+// (the in-house simplex's twin exchanges, where J* is an O(m) sum), and NaN for J*.
+TEST(TrackingLp, AnUnreportedObjectiveChangesNothingElse) {
+  // A chain-like LP of order 8 (u drives the last state only) whose free responses swing
+  // through zero at different phases: the errors of the undriven states change sign from
+  // sample to sample, which the warm simplex answers with twin exchanges.
+  constexpr int n = 8;
+  auto spec = [&](TrackingFormulation f, bool report) {
+    lp::TrackingLpSpec s;
+    s.formulation = f;
+    s.delta.resize(n, 1);
+    s.delta.insert(n - 1, 0) = kDt;
+    s.delta.makeCompressed();
+    s.weights = Eigen::VectorXd::LinSpaced(n, 1.0, 2.0);
+    s.uLower = Eigen::VectorXd::Constant(1, -2.0);
+    s.uUpper = Eigen::VectorXd::Constant(1, 3.0);
+    s.xLower = Eigen::VectorXd::Constant(n, -10.0);
+    s.xUpper = Eigen::VectorXd::Constant(n, 10.0);
+    s.reportObjective = report;
+    return s;
+  };
+  auto sameBits = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  for (const auto& name : solvers())
+    for (auto f : kForms) {
+      lp::TrackingLp reported(spec(f, true), lp::makeSolver(name));
+      lp::TrackingLp unreported(spec(f, false), lp::makeSolver(name));
+      EXPECT_TRUE(reported.spec().reportObjective);
+      EXPECT_FALSE(unreported.spec().reportObjective);
+      const auto* simplex = dynamic_cast<const lp::Simplex*>(&unreported.solver());
+      Eigen::VectorXd p(n), xt(n), ua, ub;
+      int exchanges = 0;
+      for (int k = 0; k < 2000; ++k) {
+        for (int i = 0; i < n; ++i) {
+          p[i] = std::sin(0.013 * k + 0.7 * i);
+          xt[i] = 0.3 * std::cos(0.005 * k + 1.1 * i);
+        }
+        const lp::TrackingSolution a = reported.solve(p, xt, &ua);
+        const lp::TrackingSolution b = unreported.solve(p, xt, &ub);
+        ASSERT_EQ(a.status, lp::Status::kOptimal) << name << " k=" << k;
+        ASSERT_EQ(b.status, a.status) << name << " k=" << k;
+        ASSERT_EQ(b.iterations, a.iterations) << name << " k=" << k;
+        if (simplex) exchanges += simplex->stats().twinExchanges;
+        ASSERT_TRUE(std::isfinite(a.objective)) << name << " k=" << k;
+        ASSERT_TRUE(std::isnan(b.objective)) << name << " k=" << k;
+        ASSERT_TRUE(sameBits(ua[0], ub[0])) << name << " " << lp::toString(f) << " k=" << k;
+        for (int j = 0; j < reported.numCols(); ++j)
+          ASSERT_TRUE(sameBits(reported.solver().primalValue(j), unreported.solver().primalValue(j)))
+              << name << " k=" << k << " column " << j;
+      }
+      if (simplex && f == TrackingFormulation::kCompact) {
+        EXPECT_GT(exchanges, 20) << "the loop must exercise the twin exchanges";  // 59 measured
       }
     }
 }
