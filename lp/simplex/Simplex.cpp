@@ -332,6 +332,12 @@ bool Simplex::Impl::resolveCoefficientList(CoefficientList& list) const {
     if (p < 0) return false;
     list.positions[k] = p;
   }
+  list.resolvedEntries.resize(list.rows.size());
+  for (int k = 0; k < count; ++k) {
+    const int p = list.positions[k];
+    list.resolvedEntries[k] = CoefficientList::Resolved{p, core.lp.cscToCsr[p], list.rows[k],
+                                                        list.cols[k]};
+  }
   return true;
 }
 
@@ -356,9 +362,11 @@ int Simplex::addCoefficientList(int count, const int* rows, const int* cols, con
   return static_cast<int>(impl.coefficientLists.size()) - 1;
 }
 
-// setCoefficients' loop (the same statements in the same order per entry) with the storage
-// index resolved at registration: no argument checks, hint check or search per entry (an entry
-// index is checked; the value's finiteness too). Measured: see HorizonLp.h.
+// setCoefficients' loop (the same statements in the same order per entry, CoefficientWriter's)
+// with the storage index resolved at registration: no argument checks, hint check or search per
+// entry (an entry index is checked; the value's finiteness too). The loop reads one resolved
+// record per entry (p, its row-wise index, row, column) on local restrict pointers. Issue 20, sixth round
+// (callgrind, `lpctl arm-wall --duration 1`, 386 entries a sample): see HorizonLp.h.
 void Simplex::setCoefficientList(int id, int count, const int* entries, const double* values) {
   Impl& impl = *impl_;
   detail::checkCoefficientListArguments("lp::Simplex::setCoefficientList", id,
@@ -370,18 +378,46 @@ void Simplex::setCoefficientList(int id, int count, const int* entries, const do
                                 " has entries outside the loaded model's sparsity pattern");
   const unsigned size = static_cast<unsigned>(list.rows.size());
   detail::SimplexCore& s = impl.core;
-  const int* rows = list.rows.data();
-  const int* cols = list.cols.data();
-  const int* positions = list.positions.data();
-  const CoefficientWriter write(impl.model, s, impl.twins);
+  detail::SplitTwins& twins = impl.twins;
+  detail::BasisFactor& factor = s.factor;
+  const Impl::CoefficientList::Resolved* __restrict record = list.resolvedEntries.data();
+  double* __restrict modelValue = impl.model.A.value.data();
+  const double* __restrict rowScale = s.lp.rowScale.data();
+  const double* __restrict colScale = s.lp.colScale.data();
+  double* aValue = s.lp.aValue.data();  // not restrict: breakIfChanged reads it
+  double* __restrict arValue = s.lp.arValue.data();
+  const int* __restrict basisPos = s.basis.basisPos.data();
+  const double* __restrict workCost = s.workCost.data();
+  double* __restrict d = s.basis.d.data();
+  const VarStatus* __restrict status = s.basis.status.data();
+  const double* __restrict tolD = s.lp.tolD.data();
+  const int n = s.lp.n;
   for (int k = 0; k < count; ++k) {
     const int e = entries[k];
+    const double v = values[k];
     if (static_cast<unsigned>(e) >= size)
       detail::throwListEntry("lp::Simplex::setCoefficientList", id, e, static_cast<int>(size));
-    const int p = positions[e], i = rows[e], j = cols[e];
-    const double v = values[k];
+    const Impl::CoefficientList::Resolved r = record[e];
+    const int p = r.p, i = r.row, j = r.col, logical = n + i;
     if (!std::isfinite(v)) checkCoefficient(impl.model, s, i, j, v);
-    write(i, j, p, v);
+    modelValue[p] = v;
+    const double scaled = v * rowScale[i] * colScale[j];
+    const double delta = scaled - aValue[p];
+    aValue[p] = scaled;  // ScaledLp::setEntry
+    arValue[r.csr] = scaled;
+    if (twins.paired(j)) twins.breakIfChanged(j, p);
+    const int posJ = basisPos[j], posLogical = basisPos[logical];
+    if (posJ >= 0 && s.factorValid && posLogical >= 0 && workCost[logical] == 0.0) {
+      factor.addLogicalRowChange(posJ, posLogical, delta);
+    } else if (posJ >= 0) {
+      s.factorValid = false;
+      s.basis.duals = detail::DualKnowledge::kStale;
+    } else {
+      const double yi = posLogical >= 0 ? 0.0 : d[logical] - workCost[logical];
+      const double dj = d[j] - delta * yi;
+      d[j] = dj;
+      if (detail::dualInfeasibleAt(status[j], dj, tolD[j])) s.basis.dualsMayBeInfeasible();
+    }
   }
 }
 

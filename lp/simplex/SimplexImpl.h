@@ -54,6 +54,14 @@ struct Simplex::Impl {
   struct CoefficientList {
     std::vector<int> rows, cols, hints;  // as registered (hints −1 when none were given)
     std::vector<int> positions;          // each entry's index in model.A's storage
+    // Each entry resolved against the loaded model (filled with positions when resolved): the
+    // storage index p, its index in ScaledLp's row-wise copy, the row and the column.
+    // setCoefficientList reads one record per entry instead of three lists
+    // and cscToCsr (fewer live pointers in its loop).
+    struct Resolved {
+      int p, csr, row, col;
+    };
+    std::vector<Resolved> resolvedEntries;
     bool resolved = false;               // false: the loaded model lacks an entry
   };
   std::vector<CoefficientList> coefficientLists;
