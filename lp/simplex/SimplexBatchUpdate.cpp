@@ -16,6 +16,8 @@
 // the single setters' (tests compare them).
 #include <algorithm>
 #include <cmath>
+
+#include <emmintrin.h>
 #include <stdexcept>
 #include <string>
 
@@ -74,6 +76,43 @@ void Simplex::setRowBoundsRange(int first, int count, const double* lo, const do
   // does nothing for a logical). Stops at the first bad pair.
   int good = first;
   bool slowPlacement = false;
+  // Two rows at a time in SSE2 lanes while both pairs are good: solverBound (|v| >= 1e20, false
+  // for NaN, selects copysign(inf, v)), the pair test, the products and stores, each lane the
+  // scalar loop's; then the two placements in row order. A pair with a bad bound pair leaves
+  // the rest to the scalar loop below, which stops at the first bad pair.
+  {
+    const __m128d signMask = _mm_set1_pd(-0.0);
+    const __m128d infBound = _mm_set1_pd(kInfiniteBound);
+    const __m128d inf = _mm_set1_pd(kInf);
+    const __m128d zero = _mm_setzero_pd();
+    auto bound = [&](__m128d v) {  // solverBound in both lanes
+      const __m128d big = _mm_cmpge_pd(_mm_andnot_pd(signMask, v), infBound);
+      return _mm_or_pd(_mm_and_pd(big, _mm_or_pd(_mm_and_pd(v, signMask), inf)),
+                       _mm_andnot_pd(big, v));
+    };
+    for (; good + 2 <= end; good += 2) {
+      const int i = good;
+      const __m128d lv = bound(_mm_loadu_pd(l + i)), hv = bound(_mm_loadu_pd(h + i));
+      if (_mm_movemask_pd(_mm_cmple_pd(_mm_sub_pd(lv, hv), zero)) != 3) break;
+      const __m128d scale = _mm_loadu_pd(rowScale + i);
+      const __m128d slv = _mm_mul_pd(lv, scale), suv = _mm_mul_pd(hv, scale);
+      _mm_storeu_pd(lower + i, slv);
+      _mm_storeu_pd(upper + i, suv);
+      if (basisPos[i] < 0) {
+        const VarStatus st = status[i];
+        const double sl = _mm_cvtsd_f64(slv), su = _mm_cvtsd_f64(suv);
+        if (statusFitsBounds(st, sl, su)) x[i] = nonbasicValue(st, sl, su);
+        else slowPlacement = true;
+      }
+      if (basisPos[i + 1] < 0) {
+        const VarStatus st = status[i + 1];
+        const double sl = _mm_cvtsd_f64(_mm_unpackhi_pd(slv, slv));
+        const double su = _mm_cvtsd_f64(_mm_unpackhi_pd(suv, suv));
+        if (statusFitsBounds(st, sl, su)) x[i + 1] = nonbasicValue(st, sl, su);
+        else slowPlacement = true;
+      }
+    }
+  }
   for (; good < end; ++good) {
     const int i = good;
     const double li = solverBound(l[i]), ui = solverBound(h[i]);
@@ -137,30 +176,12 @@ void Simplex::setColBoundsRange(int first, int count, const double* lo, const do
   const double* __restrict l = lo - first;
   const double* __restrict h = hi - first;
   int good = end;  // the first bad pair's column, end when none (set only on the break)
-  for (int j = first; j < end; ++j) {
-    const double lj0 = l[j], hj0 = h[j];
-    // solverBound(v) is v for |v| < kInfiniteBound: the common finite pair skips it (a NaN fails
-    // the test and takes solverBound, which returns it).
-    double lj = lj0, uj = hj0;
-    const bool finite = std::fabs(lj0) < kInfiniteBound && std::fabs(hj0) < kInfiniteBound;
-    if (__builtin_expect(!finite, 0)) {
-      lj = solverBound(lj0);
-      uj = solverBound(hj0);
-    }
-    if (badBoundPair(lj, uj)) {  // badSolverBoundPair(l[j], h[j])
-      good = j;
-      break;
-    }
-    modelLower[j] = lj0;
-    modelUpper[j] = hj0;
-    const double sl = lj * invColScale[j], su = uj * invColScale[j];  // exact: powers of two
-    lower[j] = sl;
-    upper[j] = su;
-    if (basisPos[j] >= 0) continue;
-    // placeNonbasic's fast path; a structural column's new value is noted for computePrimal
-    // (BasisState::noteNonbasicValue, spelled out on the hoisted flag).
-    // kAtLower tested first (the e± columns at 0: statusFitsBounds and nonbasicValue spelled
-    // out for it), and xj != 0 first among the note conditions (pure tests, same outcome).
+  // placeNonbasic's fast path for non-basic column j on its new scaled bounds; a structural
+  // column's new value is noted for computePrimal (BasisState::noteNonbasicValue, spelled out on
+  // the hoisted flag). kAtLower tested first (the e± columns at 0: statusFitsBounds and
+  // nonbasicValue spelled out for it), and xj != 0 first among the note conditions (pure tests,
+  // same outcome).
+  auto place = [&](int j, double sl, double su) {
     const VarStatus st = status[j];
     const bool atLower = st == VarStatus::kAtLower;
     if (atLower ? (sl != su && sl != -kInf) : statusFitsBounds(st, sl, su)) {
@@ -174,7 +195,62 @@ void Simplex::setColBoundsRange(int first, int count, const double* lo, const do
       s.placeNonbasic(j);
       noteValues = s.basis.nonzeroNonbasicValid;
     }
+  };
+  // One column the scalar way; false (good = j) at a bad pair.
+  auto column = [&](int j) {
+    const double lj0 = l[j], hj0 = h[j];
+    // solverBound(v) is v for |v| < kInfiniteBound: the common finite pair skips it (a NaN fails
+    // the test and takes solverBound, which returns it).
+    double lj = lj0, uj = hj0;
+    const bool finite = std::fabs(lj0) < kInfiniteBound && std::fabs(hj0) < kInfiniteBound;
+    if (__builtin_expect(!finite, 0)) {
+      lj = solverBound(lj0);
+      uj = solverBound(hj0);
+    }
+    if (badBoundPair(lj, uj)) {  // badSolverBoundPair(l[j], h[j])
+      good = j;
+      return false;
+    }
+    modelLower[j] = lj0;
+    modelUpper[j] = hj0;
+    const double sl = lj * invColScale[j], su = uj * invColScale[j];  // exact: powers of two
+    lower[j] = sl;
+    upper[j] = su;
+    if (basisPos[j] < 0) place(j, sl, su);
+    return true;
+  };
+  // Two columns at a time in SSE2 lanes while both pairs are finite and good (the common case:
+  // each lane is the scalar path's values, products and stores), then the two placements in
+  // column order; any other pair goes through the scalar path, one column at a time (which
+  // stops at a bad pair, as the one-column loop does).
+  const __m128d absMask = _mm_castsi128_pd(_mm_set1_epi64x(0x7FFFFFFFFFFFFFFFll));
+  const __m128d infBound = _mm_set1_pd(kInfiniteBound);
+  const __m128d zero = _mm_setzero_pd();
+  int j = first;
+  for (; j + 2 <= end; j += 2) {
+    const __m128d lv = _mm_loadu_pd(l + j), hv = _mm_loadu_pd(h + j);
+    // fabs(l) < 1e20 and fabs(h) < 1e20 (false for NaN) and l - h <= 0, in both lanes.
+    const __m128d ok = _mm_and_pd(
+        _mm_and_pd(_mm_cmplt_pd(_mm_and_pd(lv, absMask), infBound),
+                   _mm_cmplt_pd(_mm_and_pd(hv, absMask), infBound)),
+        _mm_cmple_pd(_mm_sub_pd(lv, hv), zero));
+    if (__builtin_expect(_mm_movemask_pd(ok) != 3, 0)) {
+      if (column(j) && column(j + 1)) continue;
+      break;
+    }
+    _mm_storeu_pd(modelLower + j, lv);
+    _mm_storeu_pd(modelUpper + j, hv);
+    const __m128d scale = _mm_loadu_pd(invColScale + j);
+    const __m128d slv = _mm_mul_pd(lv, scale), suv = _mm_mul_pd(hv, scale);
+    _mm_storeu_pd(lower + j, slv);
+    _mm_storeu_pd(upper + j, suv);
+    if (basisPos[j] < 0) place(j, _mm_cvtsd_f64(slv), _mm_cvtsd_f64(suv));
+    if (basisPos[j + 1] < 0)
+      place(j + 1, _mm_cvtsd_f64(_mm_unpackhi_pd(slv, slv)), _mm_cvtsd_f64(_mm_unpackhi_pd(suv, suv)));
   }
+  if (good == end)
+    for (; j < end; ++j)
+      if (!column(j)) break;
   if (good < end) throwBoundPair("column", impl.model.colName(good), l[good], h[good]);
   if (end - first < count) throwIndex("setColBounds", "column", end, s.lp.n);
 }

@@ -269,6 +269,75 @@ TEST(BatchBoundUpdate, BadEntryThrowsTheSingleSettersErrorAfterApplyingTheEntrie
     }
 }
 
+// The simplex's range setters take two entries at a time in SSE2 lanes and the rest one by one
+// (lp/simplex/SimplexBatchUpdate.cpp): a bad pair in either lane of a pair, at an even or odd
+// offset from `first`, after a pair with an infinite bound (which the column setter sends
+// through its one-column path) or in the last, unpaired entry stops where the single setters'
+// loop stops, with its message and the entries before it applied.
+Model wideModel() {
+  Model m;
+  for (int i = 0; i < 9; ++i) m.addRow(-1.0 - i, 2.0 + i, "row" + std::to_string(i));
+  for (int j = 0; j < 8; ++j)
+    m.addColumn(1.0 + j, -3.0, 3.0, {j, j + 1}, {1.0, -0.5 - j}, "col" + std::to_string(j));
+  return m;
+}
+
+TEST(BatchBoundUpdate, SimplexPairedEntriesStopAtTheBadPairLikeTheSingleSetters) {
+  const double nan = std::nan("");
+  const std::vector<std::pair<double, double>> badPairs = {
+      {nan, 1.0}, {2.0, 1.0}, {kInf, kInf}, {1e20, 5.0}, {-1e300, -1e25}};
+  const Model model = wideModel();
+  for (const int first : {0, 1})
+    for (int bad = -1; bad < 7; ++bad)  // -1: none
+      for (const auto& [badLo, badUp] : badPairs) {
+        lp::Simplex single, batch;
+        single.load(model);
+        batch.load(model);
+        single.solve();
+        batch.solve();
+        const std::string what = "first " + std::to_string(first) + " bad " + std::to_string(bad);
+        // Seven entries from `first`: moved boxes, one free and one one-sided pair, the bad one.
+        std::vector<double> lo, up;
+        for (int k = 0; k < 7; ++k) {
+          lo.push_back(-0.5 - 0.125 * k);
+          up.push_back(0.25 + 0.0625 * k);
+        }
+        lo[2] = -kInf;
+        up[3] = kInf;
+        up[2] = kInf;
+        if (bad >= 0) {
+          lo[bad] = badLo;
+          up[bad] = badUp;
+        }
+        const int stop = bad >= 0 ? bad : 7;
+        for (int k = 0; k < stop; ++k) single.setRowBounds(first + k, lo[k], up[k]);
+        if (bad >= 0) {
+          const std::string expected =
+              invalidArgumentMessage([&] { single.setRowBounds(first + bad, lo[bad], up[bad]); });
+          EXPECT_EQ(invalidArgumentMessage(
+                        [&] { batch.setRowBoundsRange(first, 7, lo.data(), up.data()); }),
+                    expected)
+              << what;
+        } else {
+          EXPECT_NO_THROW(batch.setRowBoundsRange(first, 7, lo.data(), up.data())) << what;
+        }
+        expectSameResult(single.solve(), batch.solve(), what + " rows");
+        for (int k = 0; k < stop; ++k) single.setColBounds(first + k, lo[k], up[k]);
+        if (bad >= 0) {
+          const std::string expected =
+              invalidArgumentMessage([&] { single.setColBounds(first + bad, lo[bad], up[bad]); });
+          EXPECT_EQ(invalidArgumentMessage(
+                        [&] { batch.setColBoundsRange(first, 7, lo.data(), up.data()); }),
+                    expected)
+              << what;
+        } else {
+          EXPECT_NO_THROW(batch.setColBoundsRange(first, 7, lo.data(), up.data())) << what;
+        }
+        expectSameResult(single.solve(), batch.solve(), what + " columns");
+        if (::testing::Test::HasFailure()) return;
+      }
+}
+
 // Valid pairs at the edges of the test (infinite, huge, read as infinite from 1e20 on, signed
 // zeros, subnormal) are accepted by both paths with the same effect.
 TEST(BatchBoundUpdate, EdgeValidPairsAreAcceptedLikeTheSingleSetter) {
