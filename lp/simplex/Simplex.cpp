@@ -335,8 +335,9 @@ bool Simplex::Impl::resolveCoefficientList(CoefficientList& list) const {
   list.resolvedEntries.resize(list.rows.size());
   for (int k = 0; k < count; ++k) {
     const int p = list.positions[k];
-    list.resolvedEntries[k] = CoefficientList::Resolved{p, core.lp.cscToCsr[p], list.rows[k],
-                                                        list.cols[k]};
+    const int i = list.rows[k], j = list.cols[k];
+    list.resolvedEntries[k] = CoefficientList::Resolved{p, core.lp.cscToCsr[p], n + i, j,
+                                                        core.lp.rowScale[i], core.lp.colScale[j]};
   }
   return true;
 }
@@ -365,8 +366,20 @@ int Simplex::addCoefficientList(int count, const int* rows, const int* cols, con
 // setCoefficients' loop (the same statements in the same order per entry, CoefficientWriter's)
 // with the storage index resolved at registration: no argument checks, hint check or search per
 // entry (an entry index is checked; the value's finiteness too). The loop reads one resolved
-// record per entry (p, its row-wise index, row, column) on local restrict pointers. Issue 20, sixth round
-// (callgrind, `lpctl arm-wall --duration 1`, 386 entries a sample): see HorizonLp.h.
+// record per entry (Impl::CoefficientList::Resolved: p, its row-wise index, the row's logical,
+// the column and the two scales, all fixed between loads) on local restrict pointers, where it
+// read rows, cols and positions (three spilled pointers), cscToCsr and both scale vectors.
+// Issue 20, sixth round (callgrind, `lpctl <scenario> --duration 1`, setCoefficientList with
+// the factor's row records, 1,000 samples): arm-wall (386 entries a sample) 31.75 M -> 30.77 M
+// (record of p, csr, row, col) -> 29.90 M (the scales in it) -> 29.51 M (the logical for the
+// row: n not live); ur5-circle (370 a sample) 36.71 M -> 34.56 M; arm-offset 20.94 M -> 20.52 M
+// (with the first step). Tried and removed: factorValid and the two dual-knowledge updates
+// held in locals and stored after the loop (and before a throw): 30.77 M -> 33.14 M (the flags
+// spilled). Measured and left: arm-wall's addLogicalRowChange misses its cursor on 44 of ~46
+// calls a sample (32 appends of new (pos, logical) pairs to the open batch, 11 merges by hash),
+// ~110 instructions each (4.8 k a sample); ur5-circle's 297 of 336 hit it inline. Skipping the
+// d_j update while the duals are stale (computeDual overwrites d before any read) would touch
+// only 6.9 k of arm-wall's 130.8 k d-path entries (0 on ur5-circle): not done.
 void Simplex::setCoefficientList(int id, int count, const int* entries, const double* values) {
   Impl& impl = *impl_;
   detail::checkCoefficientListArguments("lp::Simplex::setCoefficientList", id,
@@ -382,8 +395,6 @@ void Simplex::setCoefficientList(int id, int count, const int* entries, const do
   detail::BasisFactor& factor = s.factor;
   const Impl::CoefficientList::Resolved* __restrict record = list.resolvedEntries.data();
   double* __restrict modelValue = impl.model.A.value.data();
-  const double* __restrict rowScale = s.lp.rowScale.data();
-  const double* __restrict colScale = s.lp.colScale.data();
   double* aValue = s.lp.aValue.data();  // not restrict: breakIfChanged reads it
   double* __restrict arValue = s.lp.arValue.data();
   const int* __restrict basisPos = s.basis.basisPos.data();
@@ -391,17 +402,16 @@ void Simplex::setCoefficientList(int id, int count, const int* entries, const do
   double* __restrict d = s.basis.d.data();
   const VarStatus* __restrict status = s.basis.status.data();
   const double* __restrict tolD = s.lp.tolD.data();
-  const int n = s.lp.n;
   for (int k = 0; k < count; ++k) {
     const int e = entries[k];
     const double v = values[k];
     if (static_cast<unsigned>(e) >= size)
       detail::throwListEntry("lp::Simplex::setCoefficientList", id, e, static_cast<int>(size));
     const Impl::CoefficientList::Resolved r = record[e];
-    const int p = r.p, i = r.row, j = r.col, logical = n + i;
-    if (!std::isfinite(v)) checkCoefficient(impl.model, s, i, j, v);
+    const int p = r.p, j = r.col, logical = r.logical;
+    if (!std::isfinite(v)) checkCoefficient(impl.model, s, list.rows[e], j, v);
     modelValue[p] = v;
-    const double scaled = v * rowScale[i] * colScale[j];
+    const double scaled = v * r.rowScale * r.colScale;  // v * rowScale[i] * colScale[j]
     const double delta = scaled - aValue[p];
     aValue[p] = scaled;  // ScaledLp::setEntry
     arValue[r.csr] = scaled;

@@ -153,6 +153,14 @@ void Simplex::setRowBoundsRange(int first, int count, const double* lo, const do
 // (runClosedLoop 526.3 k -> 523.5 k), 22.1 k -> 19.0 k on arm-offset (356.1 k -> 353.0 k).
 // Tried and dropped: a check-only pass, a write pass and a placement pass (meant to vectorise)
 // 21.2 k -> 26.8 k; the same finite-pair skip in setRowBoundsRange (branch-free there) +1 %.
+// Issue 20, sixth round (callgrind, `lpctl <scenario> --duration 1`, 1,000 samples): two columns
+// a time in SSE2 lanes (the finite-and-good test, the model copy, the products and the scaled
+// bounds; then each placement in column order, as the one-column path does it): arm-wall (400
+// columns a call) 18.56 M -> 13.72 M (46 -> 34 instructions a column), arm-offset 19.01 M ->
+// 14.22 M, ur5-circle 9.84 M -> 7.50 M. The same in setRowBoundsRange's first pass (solverBound
+// in the lanes; 250 rows a sample on arm-wall): 9.70 M -> 9.20 M, arm-offset 7.71 M -> 7.43 M,
+// ur5-circle 4.71 M -> 4.55 M. TestBatchBoundUpdate's paired-entries test puts the bad pair in
+// either lane at either parity.
 void Simplex::setColBoundsRange(int first, int count, const double* lo, const double* hi) {
   detail::checkBoundsRangeArguments("lp::Simplex::setColBoundsRange", first, count, lo, hi);
   if (count == 0) return;

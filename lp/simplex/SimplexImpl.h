@@ -55,11 +55,13 @@ struct Simplex::Impl {
     std::vector<int> rows, cols, hints;  // as registered (hints −1 when none were given)
     std::vector<int> positions;          // each entry's index in model.A's storage
     // Each entry resolved against the loaded model (filled with positions when resolved): the
-    // storage index p, its index in ScaledLp's row-wise copy, the row and the column.
+    // storage index p, its index in ScaledLp's row-wise copy, the row's logical, the column and
+    // the row's and column's scales.
     // setCoefficientList reads one record per entry instead of three lists
     // and cscToCsr (fewer live pointers in its loop).
     struct Resolved {
-      int p, csr, row, col;
+      int p, csr, logical, col;  // logical: n + the row (the row's own index is not needed)
+      double rowScale, colScale;  // ScaledLp's, which only load() (then the resolve) sets
     };
     std::vector<Resolved> resolvedEntries;
     bool resolved = false;               // false: the loaded model lacks an entry
