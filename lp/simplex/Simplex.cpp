@@ -375,7 +375,9 @@ int Simplex::addCoefficientList(int count, const int* rows, const int* cols, con
 // row: n not live); ur5-circle (370 a sample) 36.71 M -> 34.56 M; arm-offset 20.94 M -> 20.52 M
 // (with the first step). Tried and removed: factorValid and the two dual-knowledge updates
 // held in locals and stored after the loop (and before a throw): 30.77 M -> 33.14 M (the flags
-// spilled). Measured and left: arm-wall's addLogicalRowChange misses its cursor on 44 of ~46
+// spilled); the column's twin flag at the resolve in the record (a 40-byte record; the call's
+// test skipped for columns never paired): arm-wall 29.51 M -> 29.57 M, ur5-circle 34.56 M ->
+// 34.09 M. Measured and left: arm-wall's addLogicalRowChange misses its cursor on 44 of ~46
 // calls a sample (32 appends of new (pos, logical) pairs to the open batch, 11 merges by hash),
 // ~110 instructions each (4.8 k a sample); ur5-circle's 297 of 336 hit it inline. Skipping the
 // d_j update while the duals are stale (computeDual overwrites d before any read) would touch
