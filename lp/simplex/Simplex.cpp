@@ -338,6 +338,13 @@ bool Simplex::Impl::resolveCoefficientList(CoefficientList& list) const {
     if (p < 0) return false;
     list.positions[k] = p;
   }
+  list.resolvedEntries.resize(list.rows.size());
+  for (int k = 0; k < count; ++k) {
+    const int p = list.positions[k];
+    const int i = list.rows[k], j = list.cols[k];
+    list.resolvedEntries[k] = CoefficientList::Resolved{p, core.lp.cscToCsr[p], n + i, j,
+                                                        core.lp.rowScale[i], core.lp.colScale[j]};
+  }
   return true;
 }
 
@@ -362,9 +369,25 @@ int Simplex::addCoefficientList(int count, const int* rows, const int* cols, con
   return static_cast<int>(impl.coefficientLists.size()) - 1;
 }
 
-// setCoefficients' loop (the same statements in the same order per entry) with the storage
-// index resolved at registration: no argument checks, hint check or search per entry (an entry
-// index is checked; the value's finiteness too). Measured: see HorizonLp.h.
+// setCoefficients' loop (the same statements in the same order per entry, CoefficientWriter's)
+// with the storage index resolved at registration: no argument checks, hint check or search per
+// entry (an entry index is checked; the value's finiteness too). The loop reads one resolved
+// record per entry (Impl::CoefficientList::Resolved: p, its row-wise index, the row's logical,
+// the column and the two scales, all fixed between loads) on local restrict pointers, where it
+// read rows, cols and positions (three spilled pointers), cscToCsr and both scale vectors.
+// Issue 20, sixth round (callgrind, `lpctl <scenario> --duration 1`, setCoefficientList with
+// the factor's row records, 1,000 samples): arm-wall (386 entries a sample) 31.75 M -> 30.77 M
+// (record of p, csr, row, col) -> 29.90 M (the scales in it) -> 29.51 M (the logical for the
+// row: n not live); ur5-circle (370 a sample) 36.71 M -> 34.56 M; arm-offset 20.94 M -> 20.52 M
+// (with the first step). Tried and removed: factorValid and the two dual-knowledge updates
+// held in locals and stored after the loop (and before a throw): 30.77 M -> 33.14 M (the flags
+// spilled); the column's twin flag at the resolve in the record (a 40-byte record; the call's
+// test skipped for columns never paired): arm-wall 29.51 M -> 29.57 M, ur5-circle 34.56 M ->
+// 34.09 M. Measured and left: arm-wall's addLogicalRowChange misses its cursor on 44 of ~46
+// calls a sample (32 appends of new (pos, logical) pairs to the open batch, 11 merges by hash),
+// ~110 instructions each (4.8 k a sample); ur5-circle's 297 of 336 hit it inline. Skipping the
+// d_j update while the duals are stale (computeDual overwrites d before any read) would touch
+// only 6.9 k of arm-wall's 130.8 k d-path entries (0 on ur5-circle): not done.
 void Simplex::setCoefficientList(int id, int count, const int* entries, const double* values) {
   Impl& impl = *impl_;
   detail::checkCoefficientListArguments("lp::Simplex::setCoefficientList", id,
@@ -376,18 +399,43 @@ void Simplex::setCoefficientList(int id, int count, const int* entries, const do
                                 " has entries outside the loaded model's sparsity pattern");
   const unsigned size = static_cast<unsigned>(list.rows.size());
   detail::SimplexCore& s = impl.core;
-  const int* rows = list.rows.data();
-  const int* cols = list.cols.data();
-  const int* positions = list.positions.data();
-  const CoefficientWriter write(impl.model, s, impl.twins);
+  detail::SplitTwins& twins = impl.twins;
+  detail::BasisFactor& factor = s.factor;
+  const Impl::CoefficientList::Resolved* __restrict record = list.resolvedEntries.data();
+  double* __restrict modelValue = impl.model.A.value.data();
+  double* aValue = s.lp.aValue.data();  // not restrict: breakIfChanged reads it
+  double* __restrict arValue = s.lp.arValue.data();
+  const int* __restrict basisPos = s.basis.basisPos.data();
+  const double* __restrict workCost = s.workCost.data();
+  double* __restrict d = s.basis.d.data();
+  const VarStatus* __restrict status = s.basis.status.data();
+  const double* __restrict tolD = s.lp.tolD.data();
   for (int k = 0; k < count; ++k) {
     const int e = entries[k];
+    const double v = values[k];
     if (static_cast<unsigned>(e) >= size)
       detail::throwListEntry("lp::Simplex::setCoefficientList", id, e, static_cast<int>(size));
-    const int p = positions[e], i = rows[e], j = cols[e];
-    const double v = values[k];
-    if (!std::isfinite(v)) checkCoefficient(impl.model, s, i, j, v);
-    write(i, j, p, v);
+    const Impl::CoefficientList::Resolved r = record[e];
+    const int p = r.p, j = r.col, logical = r.logical;
+    if (!std::isfinite(v)) checkCoefficient(impl.model, s, list.rows[e], j, v);
+    modelValue[p] = v;
+    const double scaled = v * r.rowScale * r.colScale;  // v * rowScale[i] * colScale[j]
+    const double delta = scaled - aValue[p];
+    aValue[p] = scaled;  // ScaledLp::setEntry
+    arValue[r.csr] = scaled;
+    if (twins.paired(j)) twins.breakIfChanged(j, p);
+    const int posJ = basisPos[j], posLogical = basisPos[logical];
+    if (posJ >= 0 && s.factorValid && posLogical >= 0 && workCost[logical] == 0.0) {
+      factor.addLogicalRowChange(posJ, posLogical, delta);
+    } else if (posJ >= 0) {
+      s.factorValid = false;
+      s.basis.duals = detail::DualKnowledge::kStale;
+    } else {
+      const double yi = posLogical >= 0 ? 0.0 : d[logical] - workCost[logical];
+      const double dj = d[j] - delta * yi;
+      d[j] = dj;
+      if (detail::dualInfeasibleAt(status[j], dj, tolD[j])) s.basis.dualsMayBeInfeasible();
+    }
   }
 }
 
