@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "lp/simplex/SimplexCore.h"
+#include "tests/lp/RandomBasis.h"
 #include "tests/lp/RandomLp.h"
 
 namespace {
@@ -34,25 +35,11 @@ TEST(PrimalScatter, PackedPassReproducesTheScalarPassBitForBit) {
         lp::testlp::makeRandomLp(spec, 3000u + static_cast<std::uint64_t>(index));
     const lp::Model& model = instance.model;
     SimplexCore s;
-    s.lp.load(model);
-    s.setup(model);
-    s.lp.setTolerances(s.options);
-    s.slackBasis();
-    const int m = s.lp.m, n = s.lp.n, N = s.lp.N;
+    lp::testlp::loadOnSlackBasis(s, model);
+    const int m = s.lp.m, N = s.lp.N;
     if (m == 0) continue;
     std::mt19937_64 rng(static_cast<std::uint64_t>(index) * 104729u + 7u);
-    for (int swap = 0; swap < m; ++swap) {
-      const int j = static_cast<int>(rng() % static_cast<std::uint64_t>(n));
-      const int k = static_cast<int>(rng() % static_cast<std::uint64_t>(m));
-      if (s.basis.isBasic(j)) continue;
-      const int old = s.basis.basicVar[k];
-      s.basis.basisPos[old] = -1;
-      s.basis.status[old] = VarStatus::kAtLower;
-      s.placeNonbasic(old);
-      s.basis.basicVar[k] = j;
-      s.basis.basisPos[j] = k;
-      s.basis.status[j] = VarStatus::kBasic;
-    }
+    lp::testlp::swapInRandomStructurals(s, rng);
     ASSERT_TRUE(s.repairAndFactor(lp::RebuildReason::kInvalidFactor)) << instance.description;
     for (int round = 0; round < 6; ++round) {
       bool special = false;
