@@ -146,6 +146,14 @@ Outline readOutline(const std::string& xml, const std::string& source) {
     fail(source, "file", "contains a NUL byte at offset " + std::to_string(xml.find('\0')) + "; expected XML text");
   if (const size_t bad = firstInvalidUtf8(xml); bad != std::string::npos)
     fail(source, "file", "is not valid UTF-8 at offset " + std::to_string(bad) + "; expected XML text (UTF-8)");
+  // urdfdom 3.0 hands some of its error messages, which quote the file's text, to
+  // console_bridge as printf formats: a '%' in the file then makes vsnprintf read arguments that
+  // were never passed (found by fuzz_urdf: a crash inside urdf::parseURDF). No text with '%'
+  // reaches it.
+  if (const size_t percent = xml.find('%'); percent != std::string::npos)
+    fail(source, "line " + std::to_string(1 + std::count(xml.begin(), xml.begin() + static_cast<long>(percent), '\n')),
+         "contains '%', which urdfdom would read as a printf format in its error messages; expected a "
+         "URDF without '%' (names and file names spelled out, not percent-encoded)");
   checkNesting(xml, source);
 
   TiXmlDocument doc;

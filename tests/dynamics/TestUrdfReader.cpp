@@ -388,6 +388,9 @@ std::vector<BadCase> badCases() {
       {"NoRobot", "<model name=\"x\"/>", {"no <robot> element"}},
       {"NulByte", std::string("<robot name=\"x\">\0</robot>", 25), {"NUL byte"}},
       {"DeepNesting", nested(300), {"line 1", "nested deeper than 256"}},
+      // urdfdom would pass it to printf as a format (fuzz_urdf's crash; UrdfReader.cpp).
+      {"PercentSign", robot(joint("revolute", R"(<limit lower="% s" upper="1" effort="1" velocity="1"/>)"), goodLink()),
+       {"line 4", "contains '%'"}},
       {"NestingThatOverflowsTinyXmlsStack", nested(100000), {"nested deeper than 256"}},
       {"UnknownJointType", robot(joint("helical", kLimit), goodLink()), {"joint 'j1' (line 4)", "unknown type 'helical'"}},
       {"NoJointType", robot(R"(<joint name="j1"><parent link="base"/><child link="l1"/></joint>)", goodLink()),
