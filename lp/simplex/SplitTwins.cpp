@@ -497,6 +497,17 @@ template <bool kListed>
   return infeasible;
 }
 
+void SplitTwins::solveDualChange(int count) {
+  double* g = dualChange_.value.data();
+  int* gIndex = dualChange_.index.data();
+  for (int e = 0; e < count; ++e) {
+    g[positions_[e]] = gScratch_[e];
+    gIndex[e] = positions_[e];
+  }
+  dualChange_.count = count;
+  s_.factor.btranSparse(dualChange_);
+}
+
 void SplitTwins::solveOneCandidate() {
   SimplexCore& s = s_;
   const double gk = gScratch_[0];
@@ -513,18 +524,12 @@ void SplitTwins::solveOneCandidate() {
   const int exponent = static_cast<int>((bits >> 52) & 0x7FF) - 1023;
   const bool scalable = (bits & 0x000FFFFFFFFFFFFFULL) == 0 && exponent >= -8 && exponent <= 8;
   if (!scalable) {
-    dv[k] = gk;
-    di[0] = k;
-    dualChange_.count = 1;
-    s.factor.btranSparse(dualChange_);
+    solveDualChange(1);
     return;
   }
   std::feclearexcept(FE_UNDERFLOW | FE_OVERFLOW);
   if (exponent <= 0) {
-    dv[k] = gk;
-    di[0] = k;
-    dualChange_.count = 1;
-    s.factor.btranSparse(dualChange_);  // the reference solve itself
+    solveDualChange(1);  // the reference solve itself
     if (std::fetestexcept(FE_UNDERFLOW | FE_OVERFLOW)) return;
     const double up = 1.0 / gk;  // ±2^−e, exact
     rho.clear();
@@ -556,10 +561,7 @@ void SplitTwins::solveOneCandidate() {
     dualChange_.count = n;
     if (std::fetestexcept(FE_UNDERFLOW | FE_OVERFLOW)) {  // the reference solve of g_k e_k
       dualChange_.clear();
-      dv[k] = gk;
-      di[0] = k;
-      dualChange_.count = 1;
-      s.factor.btranSparse(dualChange_);
+      solveDualChange(1);
       s.stashRowEp(k);  // ρ_k itself is btranUnitRow(k)'s whatever the flags
       return;
     }
@@ -645,14 +647,7 @@ int SplitTwins::exchange(int* enteredInfeasible, int listedInfeasible) {
       } else if (shortcuts_ && s.pivotSampleShortcuts && count == 1) {
         solveOneCandidate();
       } else {
-        double* g = dualChange_.value.data();
-        int* gIndex = dualChange_.index.data();
-        for (int e = 0; e < count; ++e) {
-          g[positions[e]] = gList[e];
-          gIndex[e] = positions[e];
-        }
-        dualChange_.count = count;
-        s.factor.btranSparse(dualChange_);
+        solveDualChange(count);
       }
       columnwise = shortcuts_ && dualChange_.count >= kDenseRowFraction * m;
       if (columnwise) {

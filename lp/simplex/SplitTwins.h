@@ -255,6 +255,9 @@ class SplitTwins {
   // flags cannot see is an intermediate of the larger side above DBL_MAX (one of the solved
   // side above DBL_MAX / 2^8 ≈ 7e305), far outside any scaled LP's values.
   void solveOneCandidate();
+  // Δy = B⁻ᵀg into dualChange_ (which is clear on entry) for g of the candidates
+  // positions_[0..count) held in gScratch_: the reference solve, btranSparse.
+  void solveDualChange(int count);
   // The test of the candidates positions_[0..count) with g in gScratch_ on a signed-permutation
   // factor whose folded sign record negateColumns would merge into
   // (BasisFactor::foldedNegationMerges), with the negation done in the same pass: per candidate
