@@ -83,8 +83,7 @@ void Simplex::setZeroPivotShortcuts(bool on) {
 }
 
 void Simplex::setPivotSampleShortcuts(bool on) {
-  impl_->core.pivotSampleShortcuts = on;  // (SplitTwins reads it there too)
-  impl_->core.residualZeroRuns = on;
+  impl_->core.pivotSampleShortcuts = on;  // (SplitTwins and primalResidualSmall read it there)
   impl_->core.factor.setReachCache(on);
 }
 

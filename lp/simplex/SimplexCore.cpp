@@ -307,7 +307,7 @@ bool SimplexCore::primalResidualSmall() {
   // pivot4). Not tried: the row-wise sum (the same order per row, but over all ~750 entries
   // where the column pass reads only the ~100 non-zero columns' ~250).
   int j = 0;
-  if (residualZeroRuns) {
+  if (pivotSampleShortcuts) {
     for (; j + 4 <= n; j += 4) {
       std::uint64_t b0, b1, b2, b3;
       std::memcpy(&b0, x + j, 8);

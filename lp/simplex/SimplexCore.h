@@ -151,15 +151,15 @@ struct SimplexCore {
     if (!zeroLeavingValue || boundFlips) primalMark_.listClean = false;
   }
   // For tests (Simplex::setPivotSampleShortcuts): false makes computePrimalFromMark() always
-  // computePrimal(), the warm dual simplex's first infeasibility scan whole and a failing twin
-  // exchange's column-wise test run to its end (SplitTwins; the references).
+  // computePrimal(), the warm dual simplex's first infeasibility scan whole, a failing twin
+  // exchange's column-wise test run to its end and a one-candidate exchange's two solves both
+  // done (SplitTwins), and primalResidualSmall test each column for zero (the references).
   bool pivotSampleShortcuts = true;
   // Row residuals |A'x' − s'| ≤ kResidualFactor·tolP of the row (O(nnz)): checks that x_B computed
   // with the eta file is accurate before an optimum is declared.
+  // (pivotSampleShortcuts false: every column's x_j tested for zero one by one, the reference
+  // that its four-column zero test reproduces.)
   bool primalResidualSmall();
-  // For tests: false makes primalResidualSmall test every column's x_j for zero one by one (the
-  // reference its four-column zero test reproduces). Default true.
-  bool residualZeroRuns = true;
 
  private:
   int rowEpStashRow_ = -1;  // stashRowEp
