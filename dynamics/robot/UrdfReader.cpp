@@ -139,6 +139,20 @@ size_t firstInvalidUtf8(const std::string& text) {
   return std::string::npos;
 }
 
+// The first '%' that is not inside an XML comment <!-- ... --> (an unclosed comment runs to the
+// end), or npos.
+size_t firstPercentOutsideComments(const std::string& xml) {
+  size_t from = 0;
+  while (true) {
+    const size_t percent = xml.find('%', from);
+    const size_t comment = xml.find("<!--", from);
+    if (percent == std::string::npos || percent < comment) return percent;
+    const size_t end = xml.find("-->", comment + 4);
+    if (end == std::string::npos) return std::string::npos;
+    from = end + 3;
+  }
+}
+
 Outline readOutline(const std::string& xml, const std::string& source) {
   if (xml.find_first_not_of(" \t\r\n") == std::string::npos)
     fail(source, "file", "empty; expected a URDF <robot> document");
@@ -148,9 +162,9 @@ Outline readOutline(const std::string& xml, const std::string& source) {
     fail(source, "file", "is not valid UTF-8 at offset " + std::to_string(bad) + "; expected XML text (UTF-8)");
   // urdfdom 3.0 hands some of its error messages, which quote the file's text, to
   // console_bridge as printf formats: a '%' in the file then makes vsnprintf read arguments that
-  // were never passed (found by fuzz_urdf: a crash inside urdf::parseURDF). No text with '%'
-  // reaches it.
-  if (const size_t percent = xml.find('%'); percent != std::string::npos)
+  // were never passed (found by fuzz_urdf: a crash inside urdf::parseURDF). No '%' outside
+  // comments (which urdfdom never quotes) reaches it.
+  if (const size_t percent = firstPercentOutsideComments(xml); percent != std::string::npos)
     fail(source, "line " + std::to_string(1 + std::count(xml.begin(), xml.begin() + static_cast<long>(percent), '\n')),
          "contains '%', which urdfdom would read as a printf format in its error messages; expected a "
          "URDF without '%' (names and file names spelled out, not percent-encoded)");

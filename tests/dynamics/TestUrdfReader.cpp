@@ -391,6 +391,8 @@ std::vector<BadCase> badCases() {
       // urdfdom would pass it to printf as a format (fuzz_urdf's crash; UrdfReader.cpp).
       {"PercentSign", robot(joint("revolute", R"(<limit lower="% s" upper="1" effort="1" velocity="1"/>)"), goodLink()),
        {"line 4", "contains '%'"}},
+      {"PercentSignAfterAComment", robot(joint("revolute", kLimit), goodLink(), "<!-- 5 % -->\n<link name=\"a%s\"/>"),
+       {"line 7", "contains '%'"}},
       {"NestingThatOverflowsTinyXmlsStack", nested(100000), {"nested deeper than 256"}},
       {"UnknownJointType", robot(joint("helical", kLimit), goodLink()), {"joint 'j1' (line 4)", "unknown type 'helical'"}},
       {"NoJointType", robot(R"(<joint name="j1"><parent link="base"/><child link="l1"/></joint>)", goodLink()),
@@ -489,6 +491,15 @@ TEST(UrdfReader, UrdfdomPrintsNothing) {
 }
 
 }  // namespace
+
+// The '%' refusal (urdfdom's printf formats, UrdfReaderRefuses.PercentSign) leaves comments alone:
+// urdfdom never quotes them, and real files write "5 %" or "100%" there.
+TEST(UrdfReaderPercent, APercentSignInsideACommentIsRead) {
+  const std::string xml = robot(joint("revolute", kLimit), goodLink(), "<!-- masses within 5 % (100% measured) -->");
+  const dynamics::RobotDescription d = dynamics::readUrdfText(xml, "ok.urdf");
+  EXPECT_EQ(d.bodies.size(), 1u);
+  EXPECT_THROW(dynamics::readUrdfText("<!-- 5 % --><robot name=\"r%\"/>", "bad.urdf"), std::invalid_argument);
+}
 
 // fuzz_urdf found TinyXML reading past the text on a truncated UTF-8 sequence at its end: text
 // that is not UTF-8 is refused before TinyXML or urdfdom see it.
