@@ -139,18 +139,28 @@ size_t firstInvalidUtf8(const std::string& text) {
   return std::string::npos;
 }
 
-// The first '%' that is not inside an XML comment <!-- ... --> (an unclosed comment runs to the
-// end), or npos.
-size_t firstPercentOutsideComments(const std::string& xml) {
-  size_t from = 0;
-  while (true) {
-    const size_t percent = xml.find('%', from);
-    const size_t comment = xml.find("<!--", from);
-    if (percent == std::string::npos || percent < comment) return percent;
-    const size_t end = xml.find("-->", comment + 4);
-    if (end == std::string::npos) return std::string::npos;
-    from = end + 3;
+// The line of the first element name, attribute or text of the parsed document that contains
+// '%' (comments, the declaration and unknown nodes are skipped: urdfdom never quotes them), or 0.
+int firstPercentLine(const TiXmlDocument& doc) {
+  auto hasPercent = [](const char* text) { return text != nullptr && std::strchr(text, '%') != nullptr; };
+  const TiXmlNode* node = doc.FirstChild();
+  while (node) {
+    if (const TiXmlElement* e = node->ToElement()) {
+      if (hasPercent(e->Value())) return e->Row();
+      for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next())
+        if (hasPercent(a->Name()) || hasPercent(a->Value())) return e->Row();
+    } else if (const TiXmlText* t = node->ToText()) {
+      if (hasPercent(t->Value())) return t->Row();
+    }
+    // Depth first: the first child, else the next sibling of the nearest ancestor that has one.
+    if (node->ToElement() && node->FirstChild()) {
+      node = node->FirstChild();
+      continue;
+    }
+    while (node && !node->NextSibling()) node = node->Parent();
+    if (node) node = node->NextSibling();
   }
+  return 0;
 }
 
 Outline readOutline(const std::string& xml, const std::string& source) {
@@ -160,14 +170,6 @@ Outline readOutline(const std::string& xml, const std::string& source) {
     fail(source, "file", "contains a NUL byte at offset " + std::to_string(xml.find('\0')) + "; expected XML text");
   if (const size_t bad = firstInvalidUtf8(xml); bad != std::string::npos)
     fail(source, "file", "is not valid UTF-8 at offset " + std::to_string(bad) + "; expected XML text (UTF-8)");
-  // urdfdom 3.0 hands some of its error messages, which quote the file's text, to
-  // console_bridge as printf formats: a '%' in the file then makes vsnprintf read arguments that
-  // were never passed (found by fuzz_urdf: a crash inside urdf::parseURDF). No '%' outside
-  // comments (which urdfdom never quotes) reaches it.
-  if (const size_t percent = firstPercentOutsideComments(xml); percent != std::string::npos)
-    fail(source, "line " + std::to_string(1 + std::count(xml.begin(), xml.begin() + static_cast<long>(percent), '\n')),
-         "contains '%', which urdfdom would read as a printf format in its error messages; expected a "
-         "URDF without '%' (names and file names spelled out, not percent-encoded)");
   checkNesting(xml, source);
 
   TiXmlDocument doc;
@@ -175,6 +177,14 @@ Outline readOutline(const std::string& xml, const std::string& source) {
   if (doc.Error())
     fail(source, doc.ErrorRow() > 0 ? "line " + std::to_string(doc.ErrorRow()) : std::string("file"),
          std::string("not well-formed XML (") + doc.ErrorDesc() + "); expected a URDF <robot> document");
+  // urdfdom 3.0 hands some of its error messages, which quote the file's names and values, to
+  // console_bridge as printf formats: a '%' there makes vsnprintf read arguments that were never
+  // passed (found by fuzz_urdf: a crash inside urdf::parseURDF). No element, attribute or text
+  // with '%' reaches it (comments may hold one: urdfdom never quotes them).
+  if (const int line = firstPercentLine(doc); line > 0)
+    fail(source, "line " + std::to_string(line),
+         "contains '%', which urdfdom would read as a printf format in its error messages; expected a "
+         "URDF without '%' in its names and values (spelled out, not percent-encoded)");
   const TiXmlElement* robot = doc.FirstChildElement("robot");
   if (!robot) fail(source, "file", "no <robot> element; expected a URDF document");
 
