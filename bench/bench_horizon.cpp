@@ -44,6 +44,7 @@
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
@@ -69,6 +70,7 @@ struct CaseResult {
   double medianUpdateUs = 0, finalError = 0;
   std::vector<double> objective, primalInfeasibility;  // the answers, for app::checkAnswers
   app::AnswerCheck answers;                            // filled by checkAllAnswers()
+  app::PivotCost pivots;                               // app::summarizePivotCost
 };
 
 std::vector<CaseResult> gResults;
@@ -154,6 +156,7 @@ void horizonBenchmark(benchmark::State& state, std::string solver, std::string s
   r.finalError = rc.finalError;
   r.objective = c.objective;
   r.primalInfeasibility = c.primalInfeasibility;
+  r.pivots = app::summarizePivotCost(c);
   if (const char* dump = std::getenv("LPCTL_BENCH_HORIZON_DUMP")) {  // slow samples to stderr
     const double factor = std::atof(dump) > 0 ? std::atof(dump) : 5.0;
     for (int i = 0; i < r.samples; ++i)
@@ -211,6 +214,34 @@ void printTable() {
               << "   max / peer median " << std::setprecision(1) << r.maxUs / (r.medianUs / q.median)
               << " (" << std::setprecision(2) << r.maxUs << " us)\n";
   }
+  // What the p99 and worst-sample targets ask of a pivot (app::PivotCost): when more than 1 % of
+  // the samples pivot, at least one pivoting sample is at or above the p99 rank, so p99 <= 0.1x
+  // asks all but S/100 of the pivoting samples to fit 0.1 x the faster peer's median; the worst
+  // sample (its pivots) must fit the peer's whole median.
+  std::cout << "\nPivot budget (issue 20): p99 <= 0.1x allows S/100 samples above the budget 0.1 x the faster"
+               " peer's median; the samples that pivot, the cheapest of them in-house, the us a pivot adds"
+               " (median over pivoting samples without refactorisation), and the worst target's us a pivot\n"
+            << "scenario      H  pivoting  allowed  budget us  cheapest pivoting us  us/pivot simplex  glpk   clp"
+               "  p99 pivots  slowest pivots  peer median / slowest pivots us\n";
+  for (std::size_t i = 0; i < gResults.size(); ++i) {
+    const CaseResult& r = gResults[i];
+    if (r.solver != "simplex") continue;
+    double peerMedian = std::numeric_limits<double>::infinity();
+    double perPivot[2] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+    for (const CaseResult& o : gResults) {
+      if (o.scenario != r.scenario || o.horizon != r.horizon) continue;
+      if (app::isReferenceSolver(o.solver)) peerMedian = std::min(peerMedian, o.medianUs);
+      if (o.solver == "glpk") perPivot[0] = o.pivots.usPerPivot;
+      if (o.solver == "clp") perPivot[1] = o.pivots.usPerPivot;
+    }
+    std::cout << std::left << std::setw(12) << r.scenario << std::right << std::setw(4) << r.horizon
+              << std::setw(10) << r.pivots.pivotingSamples << std::setw(9) << r.samples / 100 << std::fixed
+              << std::setprecision(2) << std::setw(11) << 0.1 * peerMedian << std::setw(22)
+              << r.pivots.fastestPivotingUs << std::setw(18) << r.pivots.usPerPivot << std::setw(6)
+              << perPivot[0] << std::setw(6) << perPivot[1] << std::setw(12) << r.pivots.pivotsAtP99
+              << std::setw(16) << r.pivots.pivotsAtMax << std::setw(33)
+              << peerMedian / std::max(1, r.pivots.pivotsAtMax) << "\n";
+  }
 }
 
 void writeOutputs() {
@@ -218,7 +249,7 @@ void writeOutputs() {
   csv << "scenario,horizon,solver,N,M,samples,replays,median_us,p99_us,max_us,mean_pivots,"
          "mean_refactorizations,median_update_us,non_optimal,final_error,answers_checked,answers_failing,"
          "answers_primal_failing,answers_objective_failing,worst_primal_infeasibility,worst_objective_gap,"
-         "worst_answer_sample\n";
+         "worst_answer_sample,pivoting_samples,us_per_pivot,pivots_at_p99,pivots_at_max\n";
   json << "{\n  \"horizon\": [\n";
   for (std::size_t i = 0; i < gResults.size(); ++i) {
     const CaseResult& r = gResults[i];
@@ -229,7 +260,9 @@ void writeOutputs() {
         << r.medianUpdateUs << ',' << r.nonOptimal << ',' << r.finalError << ',' << a.checked << ','
         << a.failing << ',' << a.primalFailing << ',' << a.objectiveFailing << ',' << a.worstPrimal << ',';
     if (!std::isnan(a.worstObjectiveGap)) csv << a.worstObjectiveGap;
-    csv << ',' << a.worstSample << "\n";
+    csv << ',' << a.worstSample << ',' << r.pivots.pivotingSamples << ',';
+    if (std::isfinite(r.pivots.usPerPivot)) csv << r.pivots.usPerPivot;
+    csv << ',' << r.pivots.pivotsAtP99 << ',' << r.pivots.pivotsAtMax << "\n";
     json << "    {\"scenario\": \"" << r.scenario << "\", \"horizon\": " << r.horizon
          << ", \"solver\": \"" << r.solver << "\", \"N\": "
          << r.numCols << ", \"M\": " << r.numRows << ", \"samples\": " << r.samples
@@ -247,7 +280,11 @@ void writeOutputs() {
     json << ", \"worst_objective_gap\": ";
     if (std::isnan(a.worstObjectiveGap)) json << "null";
     else json << a.worstObjectiveGap;
-    json << ", \"worst_answer_sample\": " << a.worstSample << "}" << (i + 1 < gResults.size() ? "," : "")
+    json << ", \"worst_answer_sample\": " << a.worstSample
+         << ", \"pivoting_samples\": " << r.pivots.pivotingSamples << ", \"us_per_pivot\": ";
+    if (std::isfinite(r.pivots.usPerPivot)) json << r.pivots.usPerPivot;
+    else json << "null";
+    json << ", \"pivots_at_p99\": " << r.pivots.pivotsAtP99 << ", \"pivots_at_max\": " << r.pivots.pivotsAtMax << "}" << (i + 1 < gResults.size() ? "," : "")
          << "\n";
   }
   json << "  ]\n}\n";

@@ -48,6 +48,37 @@ ReplaySummary summarizeReplay(const ReplayCosts& c) {
   return s;
 }
 
+PivotCost summarizePivotCost(const ReplayCosts& c) {
+  const std::size_t S = c.solveUs.size();
+  if (S == 0) throw std::invalid_argument("summarizePivotCost: no timed sample");
+  if (c.iterations.size() != S || c.refactorizations.size() != S)
+    throw std::invalid_argument("summarizePivotCost: per-sample vectors of different sizes");
+  PivotCost p;
+  const double median = quantile(c.solveUs, 0.5);
+  std::vector<double> perPivot;
+  for (std::size_t k = 0; k < S; ++k) {
+    if (c.iterations[k] <= 0) continue;
+    ++p.pivotingSamples;
+    if (!(c.solveUs[k] >= p.fastestPivotingUs)) p.fastestPivotingUs = c.solveUs[k];  // NaN start
+    if (c.refactorizations[k] == 0) perPivot.push_back((c.solveUs[k] - median) / c.iterations[k]);
+  }
+  p.pivotingFraction = static_cast<double>(p.pivotingSamples) / static_cast<double>(S);
+  if (!perPivot.empty()) p.usPerPivot = quantile(perPivot, 0.5);
+  // The samples at the p99 rank and at the maximum, by the nearest rank of app::quantile: the
+  // (stable) order of the times, so that equal times keep the earlier sample.
+  std::vector<std::size_t> order(S);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return c.solveUs[a] < c.solveUs[b]; });
+  const auto rank = [&](double q) {
+    const double r = std::ceil(q * static_cast<double>(S));
+    return order[static_cast<std::size_t>(std::max(1.0, r)) - 1];
+  };
+  p.pivotsAtP99 = c.iterations[rank(0.99)];
+  p.pivotsAtMax = c.iterations[order.back()];
+  return p;
+}
+
 AnswerFigures measureAnswer(const lp::Model& m, const lp::Solver& solver, std::vector<double>* xp,
                             std::vector<double>* axp) {
   std::vector<double>& x = *xp;

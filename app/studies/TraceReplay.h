@@ -169,6 +169,23 @@ struct ReplaySummary {
 // Throws std::invalid_argument when c has no timed sample.
 ReplaySummary summarizeReplay(const ReplayCosts& c);
 
+// What a pivot costs a solver on a replayed trace (issue 20's p99 and worst-sample targets): a
+// sample whose held basis is no longer optimal needs at least one basis change whatever the
+// solver, so the p99 of a trace on which more than 1 % of the samples pivot is a pivoting sample,
+// and the target holds only if such a sample fits the budget. Over samples 1..S of c:
+struct PivotCost {
+  int pivotingSamples = 0;          // samples with at least one pivot (c.iterations > 0)
+  double pivotingFraction = 0.0;    // pivotingSamples / S
+  int pivotsAtP99 = 0, pivotsAtMax = 0;  // pivots of the sample at the p99 rank and of the slowest
+  // The time one pivot adds to a sample: the median, over the pivoting samples without a
+  // refactorisation, of (t_k − median t) / pivots_k (µs; NaN when there is no such sample).
+  double usPerPivot = std::numeric_limits<double>::quiet_NaN();
+  // The cheapest pivoting sample (µs; NaN when none pivots).
+  double fastestPivotingUs = std::numeric_limits<double>::quiet_NaN();
+};
+// Throws std::invalid_argument when c has no timed sample or its per-sample vectors differ in size.
+PivotCost summarizePivotCost(const ReplayCosts& c);
+
 // The tolerances of app::checkAnswers. Primal: 1e-6 scaled, ten times the loosest feasibility
 // tolerance of the three solvers (GLPK's tol_bnd and CLP's primal tolerance, 1e-7; the in-house
 // simplex 1e-9), so an answer beyond it is outside every solver's own tolerance. Objective:

@@ -214,6 +214,38 @@ TEST(TraceReplay, RatiosAreToTheFasterReferencePerStatisticAndStart) {
   EXPECT_FALSE(app::isReferenceSolver("simplex"));
 }
 
+// The pivot budget of bench_horizon: which samples pivot, what a pivot adds over the median (only
+// samples without a refactorisation), and the pivots of the p99-rank and slowest samples.
+TEST(TraceReplay, PivotCostCountsPivotingSamplesAndTheTimeAPivotAdds) {
+  app::ReplayCosts c;
+  // 200 samples: 196 without a pivot at 1 µs; 2 pivots at 5 µs (+2 µs a pivot), 3 pivots at 10 µs
+  // (+3 µs a pivot), 1 pivot at 4 µs (+3), and one of 40 µs with 4 pivots and a refactorisation
+  // (left out of the per-pivot median).
+  c.solveUs.assign(200, 1.0);
+  c.iterations.assign(200, 0);
+  c.refactorizations.assign(200, 0);
+  c.solveUs[10] = 5.0, c.iterations[10] = 2;
+  c.solveUs[20] = 10.0, c.iterations[20] = 3;
+  c.solveUs[30] = 4.0, c.iterations[30] = 1;
+  c.solveUs[40] = 40.0, c.iterations[40] = 4, c.refactorizations[40] = 1;
+  const app::PivotCost p = app::summarizePivotCost(c);
+  EXPECT_EQ(p.pivotingSamples, 4);
+  EXPECT_DOUBLE_EQ(p.pivotingFraction, 0.02);
+  EXPECT_DOUBLE_EQ(p.usPerPivot, 3.0);         // median of {2, 3, 3}
+  EXPECT_DOUBLE_EQ(p.fastestPivotingUs, 4.0);  // sample 30
+  EXPECT_EQ(p.pivotsAtP99, 2);                 // rank 198 of 200: the 5 µs sample
+  EXPECT_EQ(p.pivotsAtMax, 4);
+  // No pivot anywhere: NaN per pivot, nothing pivoting.
+  c.iterations.assign(200, 0);
+  const app::PivotCost none = app::summarizePivotCost(c);
+  EXPECT_EQ(none.pivotingSamples, 0);
+  EXPECT_TRUE(std::isnan(none.usPerPivot));
+  EXPECT_TRUE(std::isnan(none.fastestPivotingUs));
+  c.iterations.pop_back();
+  EXPECT_THROW(app::summarizePivotCost(c), std::invalid_argument);
+  EXPECT_THROW(app::summarizePivotCost(app::ReplayCosts{}), std::invalid_argument);
+}
+
 std::vector<std::string> splitCsv(const std::string& line) {
   std::vector<std::string> out;
   std::stringstream ss(line);
