@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -134,6 +135,14 @@ TimeSeriesTable parseTimeSeriesCsv(std::istream& in, const std::string& sourceNa
 
 TimeSeriesTable readTimeSeriesCsv(const std::string& path,
                                   const std::vector<std::vector<std::string>>& acceptedHeaders) {
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  // An ifstream opens a folder and reads nothing ("empty file"); a device never ends (/dev/zero
+  // was read for ever, the memory growing). A pipe is read to its end.
+  if (std::filesystem::is_directory(st) || std::filesystem::is_character_file(st) ||
+      std::filesystem::is_block_file(st) || std::filesystem::is_socket(st))
+    throw std::invalid_argument(path + ": is " + (std::filesystem::is_directory(st) ? "a folder" : "a device") +
+                                ", expected a CSV file with the header " + expectedHeaders(acceptedHeaders));
   std::ifstream in(path);
   if (!in) {
     throw std::invalid_argument(path + ": cannot open the file (" + std::strerror(errno) +

@@ -38,7 +38,8 @@ TimeSeriesTable parseTimeSeriesCsv(std::istream& in, const std::string& sourceNa
                                    const std::vector<std::vector<std::string>>& acceptedHeaders);
 
 // Opens path and parses it as above; a file that cannot be opened is reported as
-// "PATH: cannot open the file (…)".
+// "PATH: cannot open the file (…)", a folder or a device (which never ends: /dev/zero) as
+// "PATH: is a folder/device, …". A pipe is read to its end.
 TimeSeriesTable readTimeSeriesCsv(const std::string& path,
                                   const std::vector<std::vector<std::string>>& acceptedHeaders);
 

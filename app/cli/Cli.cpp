@@ -171,8 +171,12 @@ OptionMap givenOptions(const Command& c, const po::variables_map& vm) {
 
 void readConfigFile(const std::string& path, const OptionTables& t, po::variables_map* vm) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(st))
     throw std::invalid_argument("--config '" + path + "': is a folder, expected an INI file");
+  // A device never ends (/dev/zero: boost read it for ever, the memory growing); a pipe does.
+  if (std::filesystem::is_character_file(st) || std::filesystem::is_block_file(st) || std::filesystem::is_socket(st))
+    throw std::invalid_argument("--config '" + path + "': is a device, expected an INI file");
   std::ifstream f(path);
   if (!f)
     throw std::invalid_argument("--config '" + path + "': cannot read the file (" +

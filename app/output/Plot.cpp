@@ -242,8 +242,12 @@ std::vector<SvgPanel> runPanels(const TrajectoryColumns& c, const RunInfo& info)
 
 TrajectoryColumns readTrajectoryCsv(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))  // an ifstream opens a folder and reads nothing
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(st))  // an ifstream opens a folder and reads nothing
     throw std::invalid_argument("plot: '" + path + "' is a folder (expected a lpctl CSV file)");
+  // A device never ends (/dev/zero was read for ever, the memory growing); a pipe does.
+  if (std::filesystem::is_character_file(st) || std::filesystem::is_block_file(st) || std::filesystem::is_socket(st))
+    throw std::invalid_argument("plot: '" + path + "' is a device (expected a lpctl CSV file)");
   std::ifstream f(path);
   if (!f)
     throw std::invalid_argument("plot: cannot read '" + path + "' (" + std::strerror(errno) + ")");

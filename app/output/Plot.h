@@ -48,7 +48,7 @@ struct RunInfo {
 RunInfo runInfoBeside(const std::string& csvPath);
 
 // Reads the CSV at `path`. Throws std::invalid_argument naming the file and line when it cannot
-// be read, lacks the columns t, x1, xd1, u1, or has a malformed number, a short row, a row with
+// be read (also a folder, or a device, which never ends: /dev/zero; a pipe is read), lacks the columns t, x1, xd1, u1, or has a malformed number, a short row, a row with
 // more cells than the header, or a non-finite number (nan, inf) in a column other than u1..ur
 // (lpctl writes t, x, x_d, the end effector, wall_y and lp_time_us finite; u may be non-finite
 // in a diverging run's last row).

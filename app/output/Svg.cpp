@@ -50,8 +50,19 @@ struct Range {
   bool valid() const { return lo <= hi; }
 };
 
-// Widens a degenerate range so that ticks and scales are defined.
+// The largest axis end drawn. Spans, padding and pixel offsets are differences of two ends
+// (hi − lo, 0.05·span, v − lo): with ends beyond ±1e300 they overflowed to inf and the SVG got
+// "-nan" coordinates (`lpctl plot` of a CSV with x1 = 1e308 and xd1 = -1e308, both finite and
+// accepted). Values beyond it are drawn on the panel's edge.
+constexpr double kMaxAxisEnd = 1e300;
+
+// Clamps a range's ends to ±kMaxAxisEnd, then widens a degenerate range so that ticks and scales
+// are defined.
 void widen(Range* r) {
+  if (r->valid()) {
+    r->lo = std::min(std::max(r->lo, -kMaxAxisEnd), kMaxAxisEnd);
+    r->hi = std::min(std::max(r->hi, -kMaxAxisEnd), kMaxAxisEnd);
+  }
   if (!r->valid()) {
     r->lo = 0.0;
     r->hi = 1.0;
@@ -272,8 +283,10 @@ void writePanel(std::ostream& o, const SvgPanel& p, double top, double width) {
     ry.hi += pad;
   }
   const double xScale = w / (rx.hi - rx.lo), yScale = h / (ry.hi - ry.lo);
-  auto X = [&](double v) { return left + (v - rx.lo) * xScale; };
-  auto Y = [&](double v) { return plotBottom - (v - ry.lo) * yScale; };
+  // The ranges hold every finite value but those beyond ±kMaxAxisEnd (widen), which end on the
+  // panel's edge instead of crossing the figure.
+  auto X = [&](double v) { return left + (std::min(std::max(v, rx.lo), rx.hi) - rx.lo) * xScale; };
+  auto Y = [&](double v) { return plotBottom - (std::min(std::max(v, ry.lo), ry.hi) - ry.lo) * yScale; };
   char buf[160];
 
   o << "<g>\n";

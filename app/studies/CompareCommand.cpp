@@ -6,6 +6,8 @@
 // comparison of all of them (files first, then the runs) goes to DIR/compare.{csv,md,svg,png}.
 // A --run run that ends non-zero is compared too (its exit code and samples are in the table) and
 // makes compare's own exit code 4 (one failed) or 3 (LP failures only), with one line on stderr.
+// Every input has its own file: a --run whose DIR/NAME.csv is another --run's, a RUN.csv being
+// compared, or DIR/compare.csv (the table), and a --run with its own --out, are bad input.
 #include <filesystem>
 #include <ostream>
 #include <sstream>
@@ -54,6 +56,10 @@ RunSpec parseRunText(const std::string& text, std::size_t index, const std::stri
     throw std::invalid_argument(where + ": " + e.what());
   }
   if (r.options.count("plot")) r.options.erase("plot");  // the command's switch, not the scenario's
+  // Every --run writes into compare's DIR; an --out of its own would be silently overridden.
+  if (r.options.count("out"))
+    throw std::invalid_argument(where + ": --out is compare's own (every --run writes into compare's --out DIR " + dir +
+                                "); drop it from the run");
   r.options["out"] = dir;
   if (!r.options.count("name")) r.options["name"] = "run" + std::to_string(index + 1) + "-" + r.scenario;
   try {
@@ -62,6 +68,37 @@ RunSpec parseRunText(const std::string& text, std::size_t index, const std::stri
     throw std::invalid_argument(where + ": " + e.what());
   }
   return r;
+}
+
+// The same file, whether or not it exists yet ("out/./a.csv" is "out/a.csv").
+bool sameFile(const std::filesystem::path& a, const std::filesystem::path& b) {
+  std::error_code ea, eb;
+  const auto ca = std::filesystem::weakly_canonical(a, ea), cb = std::filesystem::weakly_canonical(b, eb);
+  return !ea && !eb ? ca == cb : a.lexically_normal() == b.lexically_normal();
+}
+
+// Refuses two inputs that would share a file. Before: a --run with the --name of another --run
+// (or of a RUN.csv in DIR) wrote over that file before anything was read, so the table showed the
+// last run's figures in both rows (and the user's RUN.csv was gone); --name compare had its CSV
+// replaced by the table.
+void checkDistinctFiles(const std::vector<std::string>& files, const std::vector<RunSpec>& runs,
+                        const std::string& dir) {
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const std::string& name = runs[i].options.at("name");
+    const std::string where = "--run '" + runs[i].text + "'";
+    if (name == "compare")
+      throw std::invalid_argument(where + ": --name compare is taken by compare's own files (DIR/compare.csv, "
+                                  "compare.md, compare.svg, compare.png); expected another name");
+    const std::filesystem::path csv = std::filesystem::path(dir) / (name + ".csv");
+    for (const std::string& f : files)
+      if (sameFile(csv, f))
+        throw std::invalid_argument(where + ": would write " + csv.string() + ", the RUN.csv '" + f +
+                                    "' being compared; expected another --name");
+    for (std::size_t j = 0; j < i; ++j)
+      if (runs[j].options.at("name") == name)
+        throw std::invalid_argument(where + ": --name " + name + " is also the name of --run '" + runs[j].text +
+                                    "' (both would write " + csv.string() + "); expected a --name per run");
+  }
 }
 
 }  // namespace
@@ -115,6 +152,7 @@ int runComparison(const OptionMap& given, std::ostream& out, std::ostream& err, 
   if (files.size() + runTexts.size() < 2)
     throw std::invalid_argument("expected at least two runs (RUN.csv files and --run 'SCENARIO OPTIONS'), got " +
                                 std::to_string(files.size() + runTexts.size()));
+  checkDistinctFiles(files, runs, dir);
   prepareOutputFolder(dir);
 
   int code = kExitOk;

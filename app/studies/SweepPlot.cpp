@@ -98,6 +98,10 @@ std::vector<SvgPanel> linePanels(const SweepGrid& grid, const SweepTable& t) {
     s.color = kColors[color % 6];
     s.x = x;
     s.y = columnValues(t, column);
+    // A column that no point filled (every point failed: the table has no such column) is a
+    // series without values, drawn as none, not a series of another length (which the SVG writer
+    // refuses: a sweep whose points all failed ended with exit 4 instead of its own 3).
+    if (s.y.empty()) s.y.assign(x.size(), std::numeric_limits<double>::quiet_NaN());
     s.dashed = dashed;
     return s;
   };

@@ -529,7 +529,11 @@ RobotDescription readUrdfText(const std::string& xml, const std::string& sourceN
 
 RobotDescription readUrdfFile(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) fail(path, "file", "is a directory; expected a URDF file");
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(st)) fail(path, "file", "is a directory; expected a URDF file");
+  // A device never ends (/dev/zero was read for ever, the memory growing); a pipe does.
+  if (std::filesystem::is_character_file(st) || std::filesystem::is_block_file(st) || std::filesystem::is_socket(st))
+    fail(path, "file", "is a device; expected a URDF file");
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, "file", std::string("cannot be opened (") + std::strerror(errno) + "); expected a readable URDF file");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -51,7 +51,8 @@
 
 namespace dynamics {
 
-// The robot of the URDF file at `path` (description.source = path).
+// The robot of the URDF file at `path` (description.source = path). A folder or a device (which
+// never ends: /dev/zero) is refused as the file's other faults are; a pipe is read to its end.
 RobotDescription readUrdfFile(const std::string& path);
 
 // The robot of the URDF document `xml`; `sourceName` names it in messages and becomes
