@@ -276,8 +276,11 @@ class Run:
         return len(self.t)
 
     def __repr__(self):
-        return "<lpctl.Run %s: %d samples, %d states, %d inputs, exit code %d>" % (
-            self.scenario, len(self.t), self.x.shape[1], self.u.shape[1], self.exit_code)
+        # A read_run without the JSON beside its CSV has no scenario and exit code (None): "%d"
+        # of None raised TypeError, so print(lpctl.read_run("x.csv")) failed.
+        return "<lpctl.Run %s: %d samples, %d states, %d inputs, exit code %s>" % (
+            self.scenario or "(no JSON)", len(self.t), self.x.shape[1], self.u.shape[1],
+            "unknown" if self.exit_code is None else self.exit_code)
 
     def write(self, out=None, name=None):
         """Writes OUT/NAME.csv and OUT/NAME.json as `lpctl SCENARIO --out OUT --name NAME` would have
@@ -328,6 +331,18 @@ def read_run(path):
         header = f.readline().rstrip("\r\n").split(",")
     if not header or header[0] != "t":
         raise ValueError("%s: line 1: expected lpctl's CSV header starting with t" % path)
+    # x1..xn, xd1..xdn and u1..ur as lpctl writes them (Run builds its matrices from them: a
+    # missing one was a bare KeyError 'x1' that named neither the file nor the column's role).
+    n = sum(1 for c in header if c[:1] == "x" and c[1:].isdigit())
+    r = sum(1 for c in header if c[:1] == "u" and c[1:].isdigit())
+    for name in ["x%d" % (i + 1) for i in range(n)] + ["xd%d" % (i + 1) for i in range(n)] + \
+            ["u%d" % (i + 1) for i in range(r)]:
+        if name not in header:
+            raise ValueError("%s: line 1: no column %s (expected lpctl's header t, x1..xn, xd1..xdn, u1..ur)"
+                             % (path, name))
+    if n == 0 or r == 0:
+        raise ValueError("%s: line 1: no column %s (expected lpctl's header t, x1..xn, xd1..xdn, u1..ur)"
+                         % (path, "x1" if n == 0 else "u1"))
     text_columns = [i for i, c in enumerate(header) if c == "lp_status"]
     numeric = [i for i in range(len(header)) if i not in text_columns]
     try:

@@ -224,3 +224,18 @@ def test_a_read_run_writes_the_same_files_under_a_new_name(run_cli, tmp_path):
     with pytest.raises(ValueError, match="line 1"):
         (tmp_path / "bad.csv").write_text("a,b\n1,2\n")
         lpctl.read_run(tmp_path / "bad.csv")
+
+
+def test_a_read_run_without_its_json_prints_and_names_missing_columns(tmp_path):
+    # Session 14's checker: repr() of a CSV read without the JSON beside it raised TypeError
+    # ("%d format: a real number is required, not NoneType"), and a CSV without x1 or xd1 raised
+    # a bare KeyError naming neither the file nor what was expected.
+    (tmp_path / "alone.csv").write_text("t,x1,xd1,u1\n0,1,1,0\n0.001,1,1,0\n")
+    r = lpctl.read_run(tmp_path / "alone.csv")
+    assert r.exit_code is None and r.summary == {}
+    assert repr(r) == "<lpctl.Run (no JSON): 2 samples, 1 states, 1 inputs, exit code unknown>"
+    for header, missing in [("t,x3,xd3,u1", "x1"), ("t,x1,u1", "xd1"), ("t,x1,xd1", "u1"), ("t,u1", "x1")]:
+        path = tmp_path / "bad.csv"
+        path.write_text(header + "\n" + ",".join(["0"] * len(header.split(","))) + "\n")
+        with pytest.raises(ValueError, match=r"bad\.csv: line 1: no column %s " % missing):
+            lpctl.read_run(path)
