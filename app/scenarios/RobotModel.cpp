@@ -105,6 +105,11 @@ std::string optionalText(const OptionValues& v, const std::string& name) {
   return v.has(name) ? v.text(name) : std::string();
 }
 
+void refuseEmptyText(const OptionValues& v, const std::string& name, const std::string& what) {
+  if (v.given(name) && v.text(name).empty())
+    throw std::invalid_argument("--" + name + ": empty value (expected " + what + ")");
+}
+
 OptionSpec robotOption(const char* name, OptionKind kind, const char* defaultText, const char* unit,
                        const char* valueName, const char* help) {
   OptionSpec o{name, kind, defaultText, unit, help};
@@ -133,6 +138,7 @@ std::vector<OptionSpec> robotModelOptions(const std::string& urdfDefault) {
 }
 
 RobotModel robotModelOf(const OptionValues& v) {
+  refuseEmptyText(v, "tip-link", "a link of the URDF");
   RobotModel m;
   const std::string given = optionalText(v, "urdf");
   if (given.empty())

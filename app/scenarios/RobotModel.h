@@ -53,6 +53,11 @@ RobotModel robotModelOf(const OptionValues& values);
 // The text of an option that may have no value (an empty default): "" then.
 std::string optionalText(const OptionValues& values, const std::string& name);
 
+// Throws std::invalid_argument "--NAME: empty value (expected WHAT)" when NAME was given as ''.
+// An empty --tip-link, --wall, --joint-reference or --input-file was taken as not given (the
+// default tip, no wall, no reference file, zero input), while every other option refuses it.
+void refuseEmptyText(const OptionValues& values, const std::string& name, const std::string& what);
+
 // One option of a robot scenario (an empty valueName keeps the default VALUE).
 OptionSpec robotOption(const char* name, OptionKind kind, const char* defaultText, const char* unit,
                        const char* valueName, const char* help);

@@ -237,6 +237,9 @@ ScenarioDescriptor robotScenario() {
   d.shape = [](const OptionValues& v) { return robotShapeOf(robotModelOf(v), v); };
   d.build = [](const OptionValues& v, const dynamics::IntegratorSettings& integrator, double duration) {
     RobotModel model = robotModelOf(v);
+    refuseEmptyText(v, "wall", "LINK:NX,NY,NZ,D");
+    refuseEmptyText(v, "joint-reference", "a CSV file t,q1..qn");
+    refuseEmptyText(v, "input-file", "a CSV file t,u1..ur");
     const std::string& controller = v.text("controller");
     if (controller != "lp" && controller != "open-loop")
       throw std::invalid_argument("--controller '" + controller + "': expected lp or open-loop");
