@@ -60,10 +60,25 @@ void checkRuntimeStudyOptions(const RuntimeStudyOptions& o) {
   if (o.replays < 1 || o.replays > kMaxStudyReplays)
     throw std::invalid_argument("--replays must be an integer in 1.." + std::to_string(kMaxStudyReplays) +
                                 ", got " + std::to_string(o.replays));
+  // The scenarios the study can run: an LP controller, and every option the run needs has a
+  // default (runtime-study passes none of the scenario's own options: `robot` without --urdf
+  // failed naming --urdf, an option runtime-study does not take).
+  const auto needsAFile = [](const ScenarioDescriptor& s) {
+    for (const OptionSpec& spec : s.options)
+      if (spec.name == "urdf" && spec.defaultText.empty() && !s.defaults.count("urdf")) return true;
+    return false;
+  };
+  std::string studied;
+  for (const ScenarioDescriptor& s : scenarios())
+    if (s.controller->solvesLp() && !needsAFile(s)) studied += (studied.empty() ? "" : ", ") + s.name;
   const ScenarioDescriptor* d = findScenario(o.scenario);
+  if (d != nullptr && d->controller->solvesLp() && needsAFile(*d))
+    throw std::invalid_argument("--scenario '" + o.scenario + "': needs --urdf FILE, which runtime-study does not "
+                                "take; expected one of " + studied + " (ur5-circle and cartpole-balance are robots "
+                                "with their own URDF)");
   if (d == nullptr || !d->controller->solvesLp())
     throw std::invalid_argument("--scenario '" + o.scenario + "': expected a scenario with an LP controller (" +
-                                scenarioNames() + " except mass-lqr)");
+                                studied + ")");
   if (o.horizons.empty()) throw std::invalid_argument("--horizons: at least one horizon is required");
   for (long h : o.horizons)
     if (h < 1 || h > lp::kMaxHorizon)

@@ -163,7 +163,9 @@ const std::map<std::string, std::map<std::string, std::vector<BadValue>>>& perOp
         {"umax", {{"0", "zero"}, {"-1", "negative"}}},
         {"samples", {{"0", "below 1"}, {"1000001", "above the maximum"}}},
         {"replays", {{"0", "below 1"}, {"101", "above the maximum"}}},
-        {"orders", {{"0,50", "order 0"}, {"1001", "above 1000"}}}}},
+        {"orders", {{"0,50", "order 0"}, {"1001", "above 1000"}}},
+        {"scenario", {{"mass-lqr", "no LP controller"},
+                      {"robot", "needs --urdf, which runtime-study does not take (was named as if it did)"}}}}},
   };
   return table;
 }

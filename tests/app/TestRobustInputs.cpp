@@ -155,3 +155,17 @@ TEST(RobustInputs, PlotOfHugeFiniteValuesHasNoNaNCoordinates) {
     EXPECT_TRUE(contains(svg, "<polyline")) << name;
   }
 }
+
+// ---- runtime-study --scenario robot ----
+
+TEST(RobustInputs, RuntimeStudyOfTheRobotScenarioSaysItNeedsAUrdfItCannotTake) {
+  // Before: "lpctl runtime-study: --urdf FILE is required (...)", an option runtime-study refuses
+  // as unrecognised, and the list of accepted scenarios named robot.
+  const fs::path dir = freshTempPath("robust-study-robot");
+  const auto r = runLpctl({"runtime-study", "--scenario", "robot", "--samples", "2", "--out", dir.string()});
+  EXPECT_EQ(r.code, app::kExitBadInput) << r.err;
+  EXPECT_TRUE(contains(r.err, "--scenario 'robot': needs --urdf FILE, which runtime-study does not take")) << r.err;
+  EXPECT_FALSE(contains(r.err, ", robot,")) << r.err;
+  EXPECT_TRUE(contains(r.err, "ur5-circle")) << r.err;
+  EXPECT_FALSE(fs::exists(dir));
+}
