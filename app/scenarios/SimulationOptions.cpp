@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "app/output/OutputFiles.h"
@@ -130,6 +131,18 @@ void requireOutputName(const std::string& name) {
   if (name.find('/') != std::string::npos || name == "." || name == "..")
     throw std::invalid_argument("--name '" + name +
                                 "' must be a plain file name (no '/'), used as NAME.csv and NAME.json");
+  // A newline in NAME split the file's path into two where lpctl reads lists of paths (compare's
+  // RUN.csv arguments and --run texts are joined by '\n'); other control bytes garble the messages
+  // and terminals that show the name.
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const auto c = static_cast<unsigned char>(name[i]);
+    if (c < 0x20 || c == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02x", c);
+      throw std::invalid_argument("--name contains the control character " + std::string(hex) + " at byte " +
+                                  std::to_string(i) + ": expected a plain file name (printable characters)");
+    }
+  }
   if (name.size() > kMaxOutputNameBytes)
     throw std::invalid_argument("--name is " + std::to_string(name.size()) + " bytes long: expected at most " +
                                 std::to_string(kMaxOutputNameBytes) + " (its temporary NAME.json.XXXXXXXX.tmp must fit the " +

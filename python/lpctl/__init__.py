@@ -72,7 +72,12 @@ def scenarios():
 
 def options(name):
     """The options of scenario `name` as `lpctl NAME --help` lists them (Option tuples: name, keyword,
-    kind, default, unit, help, section). Raises ValueError for an unknown scenario."""
+    kind, default, unit, help, section). Raises ValueError for an unknown scenario, TypeError when
+    `name` is not a str."""
+    if not isinstance(name, str):
+        # pybind11's own message named the private _scenario_options() and its signature.
+        raise TypeError("lpctl: the scenario must be a str (e.g. 'mass'; lpctl.scenarios() lists them), got %r"
+                        % (name,))
     return [Option(name=o["name"], keyword=o["name"].replace("-", "_"), kind=o["kind"], default=o["default"],
                    unit=o["unit"], help=o["help"], section=o["section"])
             for o in _lpctl._scenario_options(name)]

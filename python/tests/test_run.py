@@ -239,3 +239,12 @@ def test_a_read_run_without_its_json_prints_and_names_missing_columns(tmp_path):
         path.write_text(header + "\n" + ",".join(["0"] * len(header.split(","))) + "\n")
         with pytest.raises(ValueError, match=r"bad\.csv: line 1: no column %s " % missing):
             lpctl.read_run(path)
+
+
+def test_a_scenario_that_is_not_a_str_is_a_type_error_naming_the_scenario():
+    # Session 14's checker: lpctl.run(None) raised pybind11's "_scenario_options(): incompatible
+    # function arguments" (a private function and its signature).
+    for bad in (None, 3, ["mass"]):
+        for call in (lambda: lpctl.run(bad), lambda: lpctl.options(bad), lambda: lpctl.record_horizon_trace(bad)):
+            with pytest.raises(TypeError, match=r"the scenario must be a str \(e\.g\. 'mass'"):
+                call()
