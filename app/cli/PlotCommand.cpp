@@ -1,9 +1,12 @@
 // `lpctl plot FILE.csv [--out FILE.svg] [--png]`: the SVG (and PNG) of a run's CSV (app/output/Plot.h).
 #include <ostream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "app/cli/Command.h"
 #include "app/cli/ExitCodes.h"
+#include "app/output/OutputFiles.h"
 #include "app/output/Plot.h"
 
 namespace app {
@@ -24,8 +27,14 @@ int runPlot(const OptionMap& given, std::ostream& out, std::ostream&) {
   const std::string& csv = v.text("file");
   std::string svg = v.has("out") ? v.text("out") : std::string();
   if (svg.empty()) svg = figurePathOf(csv, ".svg");
+  // Before: `lpctl plot run.csv --out run.csv` (or a CSV named run.svg, whose default SVG is
+  // itself) replaced the run's CSV with its figure.
+  const std::string png = figurePathOf(svg, ".png");
+  for (const std::string& figure : v.flag("png") ? std::vector<std::string>{svg, png} : std::vector<std::string>{svg})
+    if (isSameFile(figure, csv))
+      throw std::invalid_argument("--out '" + svg + "': would write " + figure + " over the CSV being plotted; "
+                                  "expected another FILE.svg");
   if (v.flag("png")) {
-    const std::string png = figurePathOf(svg, ".png");
     plotRun(csv, svg, png);
     out << "wrote " << svg << " and " << png << "\n";
     return kExitOk;

@@ -93,6 +93,12 @@ std::string jsonPathOf(const std::string& dir, const std::string& name) {
   return (fs::path(dir) / (name + ".json")).string();
 }
 
+bool isSameFile(const std::string& a, const std::string& b) {
+  std::error_code ea, eb;
+  const fs::path ca = fs::weakly_canonical(a, ea), cb = fs::weakly_canonical(b, eb);
+  return !ea && !eb ? ca == cb : fs::path(a).lexically_normal() == fs::path(b).lexically_normal();
+}
+
 void prepareOutputFolder(const std::string& dir) {
   std::error_code ec;
   if (!fs::exists(dir, ec)) {

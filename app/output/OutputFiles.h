@@ -43,6 +43,11 @@ inline constexpr std::size_t kMaxOutputNameBytes = kMaxFileNameBytes - 5 - kTemp
 std::string csvPathOf(const std::string& dir, const std::string& name);
 std::string jsonPathOf(const std::string& dir, const std::string& name);
 
+// Whether paths a and b name the same file, whether or not it exists yet ("out/./a.csv" is
+// "out/a.csv"; symbolic links resolved): an output that would be written over an input the same
+// command reads (plot's --out over its CSV, compare's files over a RUN.csv) is refused with it.
+bool isSameFile(const std::string& a, const std::string& b);
+
 // Creates the output folder if needed and checks that a file can be created in it (a temporary
 // made as above and removed again). Throws std::invalid_argument naming --out and the reason
 // otherwise. Creates no file that outlives the call.

@@ -70,19 +70,17 @@ RunSpec parseRunText(const std::string& text, std::size_t index, const std::stri
   return r;
 }
 
-// The same file, whether or not it exists yet ("out/./a.csv" is "out/a.csv").
-bool sameFile(const std::filesystem::path& a, const std::filesystem::path& b) {
-  std::error_code ea, eb;
-  const auto ca = std::filesystem::weakly_canonical(a, ea), cb = std::filesystem::weakly_canonical(b, eb);
-  return !ea && !eb ? ca == cb : a.lexically_normal() == b.lexically_normal();
-}
-
 // Refuses two inputs that would share a file. Before: a --run with the --name of another --run
 // (or of a RUN.csv in DIR) wrote over that file before anything was read, so the table showed the
 // last run's figures in both rows (and the user's RUN.csv was gone); --name compare had its CSV
-// replaced by the table.
+// replaced by the table, and so had a RUN.csv that was DIR/compare.csv.
 void checkDistinctFiles(const std::vector<std::string>& files, const std::vector<RunSpec>& runs,
                         const std::string& dir) {
+  for (const std::string& f : files)
+    for (const char* own : {"compare.csv", "compare.md", "compare.svg", "compare.png"})
+      if (isSameFile((std::filesystem::path(dir) / own).string(), f))
+        throw std::invalid_argument("'" + f + "': is compare's own " + own + " in --out " + dir +
+                                    ", which the comparison replaces; expected another --out or a copy of the file");
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const std::string& name = runs[i].options.at("name");
     const std::string where = "--run '" + runs[i].text + "'";
@@ -91,7 +89,7 @@ void checkDistinctFiles(const std::vector<std::string>& files, const std::vector
                                   "compare.md, compare.svg, compare.png); expected another name");
     const std::filesystem::path csv = std::filesystem::path(dir) / (name + ".csv");
     for (const std::string& f : files)
-      if (sameFile(csv, f))
+      if (isSameFile(csv.string(), f))
         throw std::invalid_argument(where + ": would write " + csv.string() + ", the RUN.csv '" + f +
                                     "' being compared; expected another --name");
     for (std::size_t j = 0; j < i; ++j)

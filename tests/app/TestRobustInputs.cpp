@@ -169,3 +169,33 @@ TEST(RobustInputs, RuntimeStudyOfTheRobotScenarioSaysItNeedsAUrdfItCannotTake) {
   EXPECT_TRUE(contains(r.err, "ur5-circle")) << r.err;
   EXPECT_FALSE(fs::exists(dir));
 }
+
+// ---- an output written over the input it is made from ----
+
+TEST(RobustInputs, PlotAndCompareNeverWriteOverTheCsvTheyRead) {
+  // Before: `lpctl plot run.csv --out run.csv` replaced the CSV with its SVG (exit 0), as did
+  // plotting a CSV named run.svg without --out (its default SVG is itself); compare of a RUN.csv
+  // that was DIR/compare.csv replaced it with the table.
+  const fs::path dir = freshTempPath("robust-self");
+  fs::create_directories(dir);
+  const std::string csv = "t,x1,xd1,u1\n0,1,1,2\n0.001,1,1,3\n";
+  writeFile(dir / "run.csv", csv);
+  writeFile(dir / "run.svg", csv);
+  writeFile(dir / "compare.csv", csv);
+  const std::vector<std::vector<std::string>> refused{
+      {"plot", (dir / "run.csv").string(), "--out", (dir / "run.csv").string()},
+      {"plot", (dir / "run.csv").string(), "--out", (dir / "." / "run.csv").string(), "--png"},
+      {"plot", (dir / "run.svg").string()},
+      {"compare", (dir / "compare.csv").string(), (dir / "run.csv").string(), "--out", dir.string()}};
+  for (const auto& args : refused) {
+    const auto r = runLpctl(args);
+    EXPECT_EQ(r.code, app::kExitBadInput) << args.front() << " " << args[1] << ": " << r.err;
+    EXPECT_TRUE(contains(r.err, "over the CSV being plotted") || contains(r.err, "is compare's own compare.csv"))
+        << r.err;
+    EXPECT_EQ(r.out, "");
+  }
+  for (const char* name : {"run.csv", "run.svg", "compare.csv"}) EXPECT_EQ(readFile(dir / name), csv) << name;
+  EXPECT_EQ(countEntries(dir), 3);
+  // Another --out still plots.
+  EXPECT_EQ(runLpctl({"plot", (dir / "run.svg").string(), "--out", (dir / "figure.svg").string()}).code, 0);
+}
