@@ -81,26 +81,36 @@ void BasisFactor::ftran(double* v) {
     const int* ucStart = ucStart_.data();
     const int* ucRow = ucRow_.data();
     const double* ucVal = ucVal_.data();
-    if (ucRow_.empty() && signFolded_) {
-      // The one record is the sign batch, folded into posScale_ (header): it is not
-      // applied after the sweep.
-      // By position (rank_ = m_): one gather, v[posRow_[pos]], where the step order read v,
-      // wrote w and read the scale through pivot maps; each entry's operations are the same.
+    if (ucRow_.empty() && positionArrays_) {
+      // U diagonal with the per-position arrays (built at the factorisation, header): by
+      // position (rank_ = m_), one gather v[posRow_[pos]] where the step order read v, wrote w
+      // and read the reciprocal through pivot maps; each entry's operations are the same.
       const double* signedInv = posScale_.data();
-      const char* negated = posNegated_.data();
       const int* posRow = posRow_.data();
+      if (signFolded_) {
+        // The one record is the sign batch, folded into posScale_ (header): it is not
+        // applied after the sweep.
+        const char* negated = posNegated_.data();
+        for (int pos = 0; pos < m_; ++pos) {
+          double x = v[posRow[pos]];
+          if (x != 0.0) x *= signedInv[pos];
+          else if (negated[pos]) x = -x;
+          w[pos] = x;
+        }
+        std::copy(w, w + m_, v);
+        return;
+      }
+      // No folded record: σ = +1 everywhere, posScale_[pos] = 1/δ of pos's step (the step
+      // order's x *= inv[k]); the records, if any, follow as below.
       for (int pos = 0; pos < m_; ++pos) {
         double x = v[posRow[pos]];
         if (x != 0.0) x *= signedInv[pos];
-        else if (negated[pos]) x = -x;
         w[pos] = x;
       }
-      std::copy(w, w + m_, v);
-      return;
-    }
-    if (ucRow_.empty()) {
+    } else if (ucRow_.empty()) {
       // U diagonal (the chain's bases): no step changes another's row, so the same products
-      // without the empty column loops (which were half of this sweep).
+      // without the empty column loops (which were half of this sweep). Without the position
+      // arrays only (setFoldSignRecords(false), the reference).
       for (int k = 0; k < rank_; ++k) {
         double x = v[pivRow[k]];
         if (x != 0.0) x *= inv[k];
@@ -836,9 +846,10 @@ void BasisFactor::negateColumns(const int* positions, int count) {
   signFolded_ =
       foldSignRecords_ && openSignBatch_ == 0 && ucRow_.empty() && !ft_.active && rank_ == m_;
   if (signFolded_) {
-    if (!positionArrays_) buildPositionArrays();  // σ = +1 so far: this is the first record
+    // σ = +1 so far (this is the first record): the arrays of the factorisation, posNegated_
+    // all zero (built so, and a refused exchange undoes its negations).
+    if (!positionArrays_) buildPositionArrays();
     double* signedInv = posScale_.data();
-    std::fill(posNegated_.begin(), posNegated_.end(), 0);
     char* negated = posNegated_.data();
     for (int t = 0; t < count; ++t) {
       signedInv[positions[t]] = -signedInv[positions[t]];
@@ -854,7 +865,19 @@ void BasisFactor::commitFoldedNegation(int count, int held) {
   if (count <= 0) return;
   ++signBatches_;
   closeRowBatch();
-  ++mergedSignBatches_;
+  if (openSignBatch_ < 0) {
+    // The first record since the factorisation (the eta file is empty: foldedNegationApplies):
+    // negateColumns' new record, opened folded, with σ held in posScale_/posNegated_ (which
+    // were all +1 before the caller's loop) and its entries listed when read, as after a merge.
+    // The same counts as that record: one record, no merged batch, `held` entries.
+    etaStart_.push_back(static_cast<int>(etaIndex_.size()));  // (empty: relisted when read)
+    etaPivotPos_.push_back(kSignBatch);
+    etaPivotValue_.push_back(-1.0);
+    openSignBatch_ = 0;
+    signFolded_ = true;
+  } else {
+    ++mergedSignBatches_;
+  }
   finishFoldedMerge(count, held);
 }
 
@@ -886,7 +909,14 @@ void BasisFactor::materializeSignRecord() {
   signStale_ = false;
 }
 
+void BasisFactor::preparePositionArrays() {
+  // O(m) at a factorisation, where the first exchange after it paid it before (issue 20: 8.0 k
+  // of the chain's 81.0 k instruction sample 1); U diagonal only (the arrays serve no other).
+  if (foldSignRecords_ && rank_ == m_ && ucRow_.empty()) buildPositionArrays();
+}
+
 void BasisFactor::buildPositionArrays() {
+  std::fill(posNegated_.begin(), posNegated_.end(), 0);  // σ = +1 (no record yet)
   const int* posStep = posStep_.data();
   const int* pivRow = pivotRow_.data();
   const double* inv = invDiag_.data();
@@ -902,6 +932,9 @@ void BasisFactor::buildPositionArrays() {
 
 void BasisFactor::closeSignBatch() {
   if (signStale_) materializeSignRecord();
+  // A folded record leaves σ/δ in posScale_: no longer the plain 1/δ the dense ftran's
+  // position loop reads without a fold (rebuilt at the next factorisation).
+  if (signFolded_) positionArrays_ = false;
   signFolded_ = false;
   if (openSignBatch_ < 0) return;
   int* slotOf = signSlot_.data();

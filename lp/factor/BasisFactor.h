@@ -356,18 +356,27 @@ class BasisFactor {
   void negateColumns(const int* positions, int count);
   // negateColumns split for a caller that negates the positions inside a loop of its own
   // (SplitTwins::exchange: Δy, the basis update and the negation in one pass over the exchanged
-  // positions, issue 20's fifth round). Valid while foldedNegationMerges(): the factor is a
+  // positions, issue 20's fifth round). Valid while foldedNegationApplies(): the factor is a
   // signed permutation whose one record is the folded open sign batch, so negateColumns would
-  // take its folded merge. The caller reads B⁻ᵀe_pos's row and σ/δ from foldedSigns() before it
+  // take its folded merge, or whose eta file is still empty (U diagonal, the position arrays
+  // built at the factorisation, folding on), so negateColumns would open that record and fold
+  // it. The caller reads B⁻ᵀe_pos's row and σ/δ from foldedSigns() before it
   // negates (btranSignedPermutation's folded branch: y[posRow[pos]] = g · signedInv[pos]), then
   // per position does negateColumns' two operations: signedInv[pos] = −signedInv[pos] and
   // negated[pos] ^= 1 (held changes by −1 where negated[pos] was set, +1 otherwise); both are
   // undone exactly by doing them again (a refused exchange). commitFoldedNegation(count, held)
   // then does the rest of negateColumns (the counts the refactorisation schedule reads, the
-  // stale record), so the factor ends in the state negateColumns(positions, count) leaves.
-  bool foldedNegationMerges() const {
-    return signFolded_ && mergeSignRecords_ && openSignBatch_ >= 0 && !ft_.active &&
-           !etaPivotPos_.empty();
+  // stale record, and with an empty eta file the record itself), so the factor ends in the
+  // state negateColumns(positions, count) leaves (its record's entries listed in position
+  // order when read, where negateColumns lists them in the given order: a record's order does
+  // not matter, each entry negates its own position exactly).
+  // Issue 20, seventh round (helper onestep5): the first exchange after a factorisation (the
+  // chain's sample 1, 250 twins) took btranSignedPermutation, priceAndTestColumnwise and
+  // negateColumns' new record with its O(m) array build; see SplitTwins.h for the numbers.
+  bool foldedNegationApplies() const {
+    if (ft_.active) return false;
+    if (etaPivotPos_.empty()) return positionArrays_;  // (built only with folding on, U diagonal)
+    return signFolded_ && mergeSignRecords_ && openSignBatch_ >= 0;
   }
   struct FoldedSigns {
     const int* posRow;  // size m: the row pivoted at each basis position
@@ -546,15 +555,19 @@ class BasisFactor {
   // would negate it), so the same bits without a sweep of up to m record entries per solve.
   // Off when the batch closes.
   bool signFolded_ = false;
-  // By basis position, for a factor with L and U diagonal (positionArrays_, built in O(m) by
-  // buildPositionArrays at the first signed-permutation use after a factorisation, dropped by
-  // resetUpdates): posRow_[pos] = pivotRow_[posStep_[pos]], posScale_[pos] = σ_pos/δ (1/δ
-  // without a record). By position so that a pass over the positions and negateColumns need no
-  // posStep_ look-up.
+  // By basis position, for a factor of full rank with U diagonal (positionArrays_, built in
+  // O(m) by buildPositionArrays at the end of every such factorisation when folding is on
+  // (preparePositionArrays), dropped by resetUpdates and when a folded record closes):
+  // posRow_[pos] = pivotRow_[posStep_[pos]], posScale_[pos] = σ_pos/δ (1/δ without a folded
+  // record, posNegated_ then all zero). By position so that a pass over the positions and
+  // negateColumns need no posStep_ look-up; the dense ftran's U sweep runs by position on them
+  // with or without a record. Built at the factorisation (issue 20, seventh round) rather than
+  // at the first exchange after it, which paid the O(m) pass inside a control sample.
   std::vector<int> posRow_;
   std::vector<double> posScale_;
   bool positionArrays_ = false;
   void buildPositionArrays();  // from posStep_, pivotRow_, invDiag_ (σ = +1: no record yet)
+  void preparePositionArrays();  // buildPositionArrays for a factor it serves (end of factorize)
   // While folded, σ_pos = −1 is posNegated_[pos] (signHeld_ of them), and merges update only it
   // and posScale_ (O(count), no slot bookkeeping): the record's entries and slots are stale
   // (signStale_) until materializeSignRecord relists them (O(m)) for a reader of the eta file

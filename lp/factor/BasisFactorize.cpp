@@ -215,6 +215,7 @@ void BasisFactor::resetUpdates() {
   signBatches_ = 0;
   mergedSignBatches_ = 0;
   signEntryOffset_ = 0;
+  signHeld_ = 0;
   ft_.reset();
   rowBatchPos_.clear();
   clearRowBlocks();
@@ -236,6 +237,7 @@ int BasisFactor::factorize(const ColumnView& A, const int* basicVar) {
     resetUpdates();
     if (replayNumerics(A)) {
       ++replays_;
+      preparePositionArrays();
       return rank_;
     }
     ++replayFallbacks_;
@@ -272,6 +274,7 @@ int BasisFactor::factorize(const ColumnView& A, const int* basicVar) {
   logForFactor_ = replayEnabled_ && logOk_ && rank_ == m && m <= kWorstCaseRows;
   std::copy(basicVar, basicVar + m, lastBasis_.begin());
   lastBasisSet_ = true;
+  preparePositionArrays();
   return rank_;
 }
 

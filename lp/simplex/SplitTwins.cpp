@@ -634,7 +634,7 @@ int SplitTwins::exchange(int* enteredInfeasible, int listedInfeasible) {
     // pass over the candidates, then the structurals' test (exchangeFoldedRows; the basis update
     // stays updateBasis's); on a violation it has undone them, and the refusal below proceeds as
     // after the column-wise test.
-    folded = signedPermutation && s.factor.foldedNegationMerges();
+    folded = signedPermutation && s.factor.foldedNegationApplies();
     int violations = 0;
     if (folded) {
       violations = exchangeFoldedRows(count);

@@ -109,7 +109,7 @@
 // alone, where the figures above count the sample's whole instrumented solve, ~5.5k more: 4713
 // 122.2k, 1571 122.3k, sample 3000 without exchange 32.8k before; same bits, hash unchanged):
 // - Kept: exchangeFoldedRows (a folded signed-permutation factor whose record negateColumns
-//   merges into: BasisFactor::foldedNegationMerges): per candidate Δy's entry, its row's
+//   merges into: BasisFactor::foldedNegationApplies): per candidate Δy's entry, its row's
 //   logical's d' stored at once (the old d logged for a refusal) and the position negated
 //   (BasisFactor::foldedSigns / commitFoldedNegation), in place of btranSignedPermutation,
 //   priceAndTestColumnwise's row pass, the pending d' copy and negateColumns (31.1k → 21.8k);
@@ -162,6 +162,18 @@
 // position order that only a caller not asking for the objective avoids (TrackingLp passes
 // &objective on every sample, which the controllers do not read).
 //
+// Seventh round (issue 20, 2026-12-24, helper onestep5; counted over solveInPlace with
+// LPCTL_PROFILE_OBJECTIVE=0, as the controller solves; same bits: profile_sample's hash
+// 994e067f6e81d147, the six profile_horizon hashes and every scenario CSV unchanged). Before:
+// sample 1 81,040 (250 twins), 1571 90,395 (496), 4713 89,923 (492), 3000 31,281 (none).
+// Sample 1 is the only exchange of the period that follows a factorisation (the cold solve's
+// last), and it took the unfolded path: btranSignedPermutation 3.8k, priceAndTestColumnwise
+// 9.3k, negateColumns' new record 4.1k with buildPositionArrays' O(m) pass 8.0k, and the
+// dense ftran in step order (12.9k, against 10.0k by position).
+// - Kept (BasisFactor.h): the position arrays built at every factorisation with U diagonal,
+//   the dense ftran by position on them before any record too, and exchangeFoldedRows on an
+//   empty eta file (commitFoldedNegation opens the folded record, foldedNegationApplies):
+//   sample 1 81,040 -> 62,707; the others unchanged.
 // Fifth round, the horizon side (helper pivfixed; issue 20, 2026-12-24, the horizon LP's
 // pivoting samples, counted over solveInPlace; same bits: every
 // profile_horizon and profile_sample hash and scenario CSV unchanged). There every exchange fails
@@ -259,8 +271,9 @@ class SplitTwins {
   // positions_[0..count) held in gScratch_: the reference solve, btranSparse.
   void solveDualChange(int count);
   // The test of the candidates positions_[0..count) with g in gScratch_ on a signed-permutation
-  // factor whose folded sign record negateColumns would merge into
-  // (BasisFactor::foldedNegationMerges), with the negation done in the same pass: per candidate
+  // factor whose folded sign record negateColumns would merge into, or open (an empty eta file:
+  // the first exchange after a factorisation; BasisFactor::foldedNegationApplies), with the
+  // negation done in the same pass: per candidate
   // Δy's entry (btranSignedPermutation's folded branch, into dualChange_), its row's non-basic
   // structurals gathered and its logical's d' stored and tested (priceAndTestColumnwise
   // (exchangedRowsOnly)'s sums and tests; the old d logged), and the position negated

@@ -569,7 +569,10 @@ TEST(SplitTwins, FoldedSignRecordsSolveLikeTheRecord) {
 // BasisFactor::foldedSigns / commitFoldedNegation (the negation SplitTwins::exchangeFoldedRows
 // does inside its own loop) against negateColumns: the same counts, refactorisation decision
 // and solves after every call, including calls undone before the commit (a refused exchange
-// negates the positions twice and commits nothing).
+// negates the positions twice and commits nothing). Refactorised every 12 calls: the first
+// call after each factorisation opens the folded record through commitFoldedNegation (the
+// eta file is empty) where negateColumns appends it as a new record; some of those openings
+// are undone first (the record stays unopened, the next call opens it).
 TEST(SplitTwins, SplitFoldedNegationMatchesNegateColumns) {
   std::mt19937 gen(4714);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -593,14 +596,23 @@ TEST(SplitTwins, SplitFoldedNegationMatchesNegateColumns) {
   ASSERT_EQ(split.factorize(view, basic.data()), m);
   ASSERT_EQ(whole.factorize(view, basic.data()), m);
   std::bernoulli_distribution pick(0.4), undo(0.25);
-  int splitCalls = 0, undone = 0;
+  int splitCalls = 0, undone = 0, openings = 0, openingsUndone = 0;
   for (int call = 0; call < 60; ++call) {
+    if (call > 0 && call < 40 && call % 12 == 0) {  // the same basis: the numeric replay
+      ASSERT_EQ(split.factorize(view, basic.data()), m);
+      ASSERT_EQ(whole.factorize(view, basic.data()), m);
+    }
     std::vector<int> positions;
     for (int k = 0; k < m; ++k)
       if (pick(gen)) positions.push_back(k);
     const int count = static_cast<int>(positions.size());
-    if (split.foldedNegationMerges()) {
+    const bool opening = split.numRecords() == 0;
+    if (opening) {
+      ASSERT_TRUE(split.foldedNegationApplies()) << "call " << call;
+    }
+    if (split.foldedNegationApplies()) {
       ++splitCalls;
+      openings += opening;
       lp::detail::BasisFactor::FoldedSigns f = split.foldedSigns();
       int held = f.held;
       for (const int k : positions) {  // exchangeFoldedRows' operations
@@ -614,6 +626,7 @@ TEST(SplitTwins, SplitFoldedNegationMatchesNegateColumns) {
           f.negated[k] ^= 1;
         }
         ++undone;
+        openingsUndone += opening;
       } else {
         split.commitFoldedNegation(count, held);
         whole.negateColumns(positions.data(), count);
@@ -628,7 +641,7 @@ TEST(SplitTwins, SplitFoldedNegationMatchesNegateColumns) {
       alpha[3] = 1.0 + std::fabs(u(gen));
       split.update(alpha.data(), 3);
       whole.update(alpha.data(), 3);
-      EXPECT_FALSE(split.foldedNegationMerges());
+      EXPECT_FALSE(split.foldedNegationApplies());
     }
     ASSERT_EQ(split.numUpdates(), whole.numUpdates()) << "call " << call;
     ASSERT_EQ(split.updateEntries(), whole.updateEntries()) << "call " << call;
@@ -646,14 +659,17 @@ TEST(SplitTwins, SplitFoldedNegationMatchesNegateColumns) {
   }
   EXPECT_GE(splitCalls, 20);
   EXPECT_GE(undone, 3);
+  EXPECT_GE(openings - openingsUndone, 4);  // the factorisation and its three replays
+  EXPECT_GE(openingsUndone, 1);
 }
 
-// The folded record's per-position arrays (BasisFactor: posRow_, posScale_, built at the first
-// fold after a factorisation) must follow every refactorisation: bases that permute the same
+// The folded record's per-position arrays (BasisFactor: posRow_, posScale_, built at every
+// factorisation with U diagonal) must follow every refactorisation: bases that permute the same
 // single-entry columns differently, refactorised in turn (the same basis again takes the
-// numeric replay), each followed by overlapping negations; the dense ftran and
-// btranSignedPermutation of the folded factor against the unfolded record, bit for bit. Fails
-// if a refactorisation kept the arrays of the factor before it.
+// numeric replay), each followed by overlapping negations; the dense ftran (also before the
+// first record, by position on the plain reciprocals) and btranSignedPermutation of the folded
+// factor against the unfolded record, bit for bit. Fails if a refactorisation kept the arrays
+// of the factor before it.
 TEST(SplitTwins, FoldedPositionArraysFollowEachRefactorisation) {
   std::mt19937 gen(4713);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -681,6 +697,14 @@ TEST(SplitTwins, FoldedPositionArraysFollowEachRefactorisation) {
     }
     ASSERT_EQ(folded.factorize(view, basic.data()), m);
     ASSERT_EQ(record.factorize(view, basic.data()), m);
+    {  // no record yet: the folded factor's dense ftran by position against the step order
+      std::vector<double> v(m);
+      for (int i = 0; i < m; ++i) v[i] = i % 7 == 0 ? (i % 2 ? -0.0 : 0.0) : u(gen);
+      std::vector<double> a = v, b = v;
+      folded.ftran(a.data());
+      record.ftran(b.data());
+      ASSERT_TRUE(sameBits(a, b)) << "ftran before the first record, round " << round;
+    }
     for (int call = 0; call < 4; ++call) {
       std::vector<int> positions;
       for (int k = 0; k < m; ++k)
