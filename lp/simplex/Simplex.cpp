@@ -484,6 +484,8 @@ void Simplex::setBasis(const Basis& basis) {
 // itself for Result::solveSeconds, as the GLPK and CLP adapters do.
 Status Simplex::solveInPlace(double* objective, int* iterations) {
   Impl& impl = *impl_;
+  // No J* asked for: computePrimal leaves out the basics' objective sum (SimplexCore.h).
+  impl.core.sumBasicObjective = objective != nullptr;
   impl.lastStatus = impl.run();
   if (objective) *objective = impl.lastStatus == Status::kOptimal ? impl.objectiveValue() : 0.0;
   if (iterations) *iterations = impl.core.iterations;
@@ -492,7 +494,8 @@ Status Simplex::solveInPlace(double* objective, int* iterations) {
 
 Result Simplex::solve() {
   const auto t0 = std::chrono::steady_clock::now();
-  solveInPlace(nullptr, nullptr);
+  impl_->core.sumBasicObjective = true;  // fillResult reports J*
+  impl_->lastStatus = impl_->run();
   impl_->lastSolveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   Result r;
   impl_->fillResult(r);

@@ -209,6 +209,12 @@ int SimplexCore::computePrimalFromMark() {
 }
 
 inline int SimplexCore::scatterPrimal(const double* rhs) {
+  basicObjectiveSummed = sumBasicObjective;
+  return sumBasicObjective ? scatterPrimalSumming<true>(rhs) : scatterPrimalSumming<false>(rhs);
+}
+
+template <bool kObjective>
+inline int SimplexCore::scatterPrimalSumming(const double* rhs) {
   const int m = lp.m;
   double* x = basis.x.data();
   const double* lower = lp.lower.data();
@@ -249,7 +255,6 @@ inline int SimplexCore::scatterPrimal(const double* rhs) {
       const __m128d lo = _mm_loadh_pd(_mm_load_sd(lower + v0), lower + v1);
       const __m128d up = _mm_loadh_pd(_mm_load_sd(upper + v0), upper + v1);
       const __m128d tol = _mm_loadh_pd(_mm_load_sd(tolP + v0), tolP + v1);
-      const __m128d cv = _mm_loadh_pd(_mm_load_sd(c + v0), c + v1);
       const __m128d out = _mm_or_pd(_mm_cmplt_pd(xv, _mm_sub_pd(lo, tol)),
                                     _mm_cmplt_pd(_mm_add_pd(up, tol), xv));
       const int mask = _mm_movemask_pd(out);
@@ -257,7 +262,10 @@ inline int SimplexCore::scatterPrimal(const double* rhs) {
         if (mask & 1) list[infeasible++] = k;
         if (mask & 2) list[infeasible++] = k + 1;
       }
-      obj = _mm_add_pd(obj, _mm_mul_pd(cv, _mm_min_pd(up, _mm_max_pd(lo, xv))));
+      if constexpr (kObjective) {
+        const __m128d cv = _mm_loadh_pd(_mm_load_sd(c + v0), c + v1);
+        obj = _mm_add_pd(obj, _mm_mul_pd(cv, _mm_min_pd(up, _mm_max_pd(lo, xv))));
+      }
     }
     obj0 = _mm_cvtsd_f64(obj);
     obj1 = _mm_cvtsd_f64(_mm_unpackhi_pd(obj, obj));
@@ -270,17 +278,19 @@ inline int SimplexCore::scatterPrimal(const double* rhs) {
     x[v1] = x1;
     if ((x0 < lower[v0] - tolP[v0]) | (x0 > upper[v0] + tolP[v0])) list[infeasible++] = k;
     if ((x1 < lower[v1] - tolP[v1]) | (x1 > upper[v1] + tolP[v1])) list[infeasible++] = k + 1;
-    obj0 += c[v0] * std::min(std::max(x0, lower[v0]), upper[v0]);
-    obj1 += c[v1] * std::min(std::max(x1, lower[v1]), upper[v1]);
+    if constexpr (kObjective) {
+      obj0 += c[v0] * std::min(std::max(x0, lower[v0]), upper[v0]);
+      obj1 += c[v1] * std::min(std::max(x1, lower[v1]), upper[v1]);
+    }
   }
   for (; k < m; ++k) {
     const int v = basicVar[k];
     const double xv = rhs[k];
     x[v] = xv;
     if ((xv < lower[v] - tolP[v]) | (xv > upper[v] + tolP[v])) list[infeasible++] = k;
-    obj0 += c[v] * std::min(std::max(xv, lower[v]), upper[v]);
+    if constexpr (kObjective) obj0 += c[v] * std::min(std::max(xv, lower[v]), upper[v]);
   }
-  lastBasicObjective = obj0 + obj1;
+  if constexpr (kObjective) lastBasicObjective = obj0 + obj1;
   return infeasible;
 }
 

@@ -87,6 +87,12 @@ struct SimplexCore {
   std::string message;
   double lastBasicObjective = 0.0;   // Σ c_B clip(x_B) from the last computePrimal
   bool basicObjectiveValid = false;  // true only on the zero-pivot path (x untouched since)
+  // Whether computePrimal sums lastBasicObjective: Simplex::solveInPlace sets it for its solve
+  // from whether the caller asks for J* (app::LpController does not: issue 20, seventh round,
+  // 3.0 k of the one-step chain's 31.3 k instructions a sample, n = 1000). basicObjectiveSummed:
+  // the last computePrimal did (the zero-pivot path's basicObjectiveValid needs it).
+  bool sumBasicObjective = true;
+  bool basicObjectiveSummed = false;
 
  private:
   struct PrimalMark {
@@ -104,6 +110,8 @@ struct SimplexCore {
   // infeasibility count, clipped objective) from the solved rhs.
   void buildPrimalRhs(double* rhs);
   int scatterPrimal(const double* rhs);
+  template <bool kObjective>
+  int scatterPrimalSumming(const double* rhs);  // scatterPrimal with or without the sum
 
  public:
 
@@ -119,7 +127,7 @@ struct SimplexCore {
   // Refactorise + recompute x_B and d.
   bool rebuild(RebuildReason why);
   // x_B from the non-basic values; returns the number of primal infeasible basics. Also sums the
-  // basics' clipped objective (lastBasicObjective).
+  // basics' clipped objective (lastBasicObjective) when sumBasicObjective is set.
   int computePrimal();
   // For tests: false makes computePrimal's final pass scalar (the reference its SSE2 pass
   // reproduces bit for bit). Default true.

@@ -112,7 +112,7 @@ Status Simplex::Impl::run() {
        (freshCounts ? fresh.all : s.countDualInfeasibilities(false)) == 0)) {
     ran(SimplexPhase::kZeroPivot);
     s.stats.zeroPivotPath = s.stats.refactorizations == 0;
-    s.basicObjectiveValid = true;  // x unchanged since computePrimal summed the basics
+    s.basicObjectiveValid = s.basicObjectiveSummed;  // x unchanged since computePrimal
     b.coldStart = false;
     b.duals = DualKnowledge::kFeasible;
     return Status::kOptimal;

@@ -171,6 +171,74 @@ TEST(ObjectiveValue, ZeroCostsGivePositiveZeroOnBothPaths) {
   }
 }
 
+// solveInPlace without an objective pointer skips computePrimal's sum of the basics' objective
+// (SimplexCore::sumBasicObjective): against a simplex that reports J* on every solve (solve()),
+// the same status, pivots and primal values bit for bit on every sample, and the same J* bits
+// on the samples whose solveInPlace asks for it, among them zero-pivot samples right after a
+// solve that did not ask (the samples whose J* is computePrimal's sum).
+TEST(ObjectiveValue, SolvesWithoutTheObjectiveChangeNothingElse) {
+  std::mt19937 gen(21);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int zeroPivotAsked = 0, skipped = 0;
+  auto run = [&](const Model& model, auto moveBounds, const std::string& name) {
+    Simplex asking, mixed;
+    asking.load(model);
+    mixed.load(model);
+    const int cols = static_cast<int>(model.cost.size());
+    for (int k = 0; k <= 60; ++k) {
+      if (k > 0) moveBounds(k, asking, mixed);
+      const bool ask = k % 3 == 2;  // (k % 3 == 1 did not ask)
+      double b = 0.0;
+      int ib = 0;
+      const Result r = asking.solve();
+      const Status sb = mixed.solveInPlace(ask ? &b : nullptr, &ib);
+      const std::string where = name + " sample " + std::to_string(k);
+      ASSERT_EQ(r.status, sb) << where;
+      ASSERT_EQ(r.iterations, ib) << where;
+      for (int j = 0; j < cols; ++j)
+        ASSERT_TRUE(sameBits(r.x[j], mixed.primalValue(j))) << where << " x" << j;
+      if (ask) {
+        ASSERT_TRUE(sameBits(r.objective, b)) << where << ": " << r.objective << " vs " << b;
+        zeroPivotAsked += mixed.stats().zeroPivotPath;
+      } else {
+        ++skipped;
+      }
+    }
+  };
+  for (int instance = 0; instance < 6; ++instance) {
+    const int rows = 15 + 4 * instance;
+    const Model m = randomRangeModel(gen, rows, rows + 6);
+    run(
+        m,
+        [&](int k, Simplex& s1, Simplex& s2) {
+          if (k % 4 == 3) return;  // unchanged bounds: a zero-pivot sample
+          for (int i = 0; i < rows; ++i) {
+            if (gen() % 4 != 0) continue;
+            const double lo = m.rowLower[i] + 0.3 * u(gen);
+            const double hi = std::max(lo, m.rowUpper[i] + 0.3 * u(gen));
+            s1.setRowBounds(i, lo, hi);
+            s2.setRowBounds(i, lo, hi);
+          }
+        },
+        "range LP " + std::to_string(instance));
+  }
+  const int n = 60;
+  std::vector<double> b(n);
+  for (int i = 0; i < n; ++i) b[i] = (i % 2 ? 1.0 : -1.0) * (0.5 + 0.001 * i);
+  run(
+      splitErrorModel(n, b),
+      [&](int k, Simplex& s1, Simplex& s2) {
+        for (int i = 0; i < n; ++i) {
+          b[i] = k % 5 == 0 ? -b[i] : b[i] + 1e-4 * u(gen);
+          s1.setRowBounds(i, b[i], b[i]);
+          s2.setRowBounds(i, b[i], b[i]);
+        }
+      },
+      "split LP");
+  EXPECT_GE(zeroPivotAsked, 10);
+  EXPECT_GE(skipped, 100);
+}
+
 // e± per row and q inputs on blocks of rows (the chain's compact shape): sign flips exchange many
 // twins per solve; a block whose flips push d_u across zero refuses and retries.
 Model blockInputModel(std::mt19937& gen, int n, int q) {
