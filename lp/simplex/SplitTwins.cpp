@@ -413,6 +413,37 @@ int SplitTwins::exchangeFoldedRows(int count) {
   return violations;
 }
 
+void SplitTwins::prefetchExchange(const int* listed, int listedCount) {
+  SimplexCore& s = s_;
+  const BasisState& b = s.basis;
+  const int* basicVar = b.basicVar.data();
+  const int* twin = twin_.data();
+  const double* workCost = s.workCost.data();
+  const VarStatus* status = b.status.data();
+  const int* basisPos = b.basisPos.data();
+  const double* d = b.d.data();
+  // The rows' lines (exchangeFoldedRows: Δy_i, d of row i's logical, the position's σ) only
+  // where that pass can run: a folded signed-permutation factor, whose posRow is current.
+  const bool rows = s.factor.isSignedPermutation() && s.factor.foldedNegationApplies();
+  const BasisFactor::FoldedSigns f = s.factor.foldedSigns();
+  const double* dRow = d + s.lp.n;
+  const double* y = dualChange_.value.data();
+  for (int q = 0; q < listedCount; ++q) {
+    const int k = listed[q];
+    const int v = basicVar[k];
+    __builtin_prefetch(twin + v);
+    __builtin_prefetch(workCost + v);
+    __builtin_prefetch(status + v, 1);
+    __builtin_prefetch(basisPos + v, 1);
+    __builtin_prefetch(d + v, 1);
+    if (!rows) continue;
+    const int i = f.posRow[k];
+    __builtin_prefetch(dRow + i, 1);
+    __builtin_prefetch(y + i, 1);
+    __builtin_prefetch(f.negated + k, 1);
+  }
+}
+
 // Out of line (and updateBasis below): inside exchange() the loops shared its registers with
 // everything live across the attempts and spilled (issue 20, fifth round: SplitTwins.h).
 template <bool kListed>
@@ -595,6 +626,8 @@ int SplitTwins::exchange(int* enteredInfeasible, int listedInfeasible) {
   // there too (a retry sets them again for the candidates it keeps).
   double* gList = gScratch_.data();  // g by candidate (positions_ order)
   int nonzeroG = 0;
+  if (shortcuts_ && listedInfeasible >= kDenseRowFraction * m)
+    prefetchExchange(s.infeasiblePos.data(), listedInfeasible);
   int count = shortcuts_ && listedInfeasible >= 0
                   ? findCandidates<true>(s.infeasiblePos.data(), listedInfeasible, &nonzeroG)
                   : findCandidates<false>(nullptr, 0, &nonzeroG);

@@ -174,6 +174,20 @@
 //   the dense ftran by position on them before any record too, and exchangeFoldedRows on an
 //   empty eta file (commitFoldedNegation opens the folded record, foldedNegationApplies):
 //   sample 1 81,040 -> 62,707; the others unchanged.
+// - Kept (SimplexCore.h): no objective sum in computePrimal when solveInPlace is not asked for
+//   J* (the controller's solve): every sample −4.5k (3000 31,283 -> 26,793; sample 1 58,216,
+//   1571 85,909, 4713 85,437).
+// - Kept: prefetchExchange before the listed scan. The exchange's per-variable arrays (twin_,
+//   workCost, status, basisPos, d) and its row arrays (Δy, the logicals' d, σ) are touched only
+//   by exchanges, and 1,571 samples of other work (the recorded trace alone streams 16 kB a
+//   sample through L2) separate the chain's exchange samples: callgrind's cache model with
+//   L2 = 1 MB as the last level counts 1,236 L2 misses in 4713's solve (400 in the scan alone)
+//   against 403 in sample 1's, which follows the cold solve. Per-phase TSC ticks (2.6 GHz, min
+//   of 30 replays, load ~4): the scan 4.8-9.2 k cold against 3.3 k with every array touched
+//   first, exchangeFoldedRows 3.9-5.9 k against 3.3 k. With the prefetch (+8.5 k instructions
+//   at 4713, +4.3 k at sample 1): 1571 85,909 -> 94,421, 4713 85,437 -> 93,881, sample 1
+//   58,216 -> 62,533; time, per-sample minimum over 6 alternated runs of 15 replays at load 5:
+//   1571 11.76 -> 9.54 us, 3142 12.14 -> 9.47, 4713 12.42 -> 9.88, sample 1 4.33 -> 4.56.
 // Fifth round, the horizon side (helper pivfixed; issue 20, 2026-12-24, the horizon LP's
 // pivoting samples, counted over solveInPlace; same bits: every
 // profile_horizon and profile_sample hash and scenario CSV unchanged). There every exchange fails
@@ -284,6 +298,17 @@ class SplitTwins {
   // stay marked in rowMark_: the state priceAndTestColumnwise leaves at a refusal). Returns the
   // violations. O(|S| + entries of the gathered columns).
   int exchangeFoldedRows(int count);
+  // Software prefetch of the lines the candidate scan, exchangeFoldedRows and updateBasis will
+  // touch for the listed positions (computePrimal's infeasible ones, which hold every
+  // candidate): by basic v, its twin_, workCost, status, basisPos and d entries, and on a folded
+  // signed-permutation factor by row i = posRow(k), Δy_i, d of i's logical and σ_k. (The twin
+  // t's entries are not asked for: t's lines are other basics' v lines when the twins' two
+  // column ranges both hold basics, as the chain's e⁺ and e⁻ do.) Changes no value. Why: these
+  // arrays are read only by exchanges, so between the chain's exchange samples (1,571 samples
+  // apart) they leave L2, and the scan's loads of them wait behind branches and each other (t =
+  // twin[v], then status[t]); the prefetches have no dependency and keep many misses in flight.
+  // O(listedCount). Issue 20, seventh round: numbers in the header.
+  void prefetchExchange(const int* listed, int listedCount);
   // exchange()'s candidate scan over the m basics (the conditions there), or with kListed over
   // the positions listed[0..listedCount) only (computePrimal's infeasible positions, in position
   // order: the same candidates in the same order): positions_, gScratch_ and the entering twins'
