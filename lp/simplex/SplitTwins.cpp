@@ -661,13 +661,24 @@ int SplitTwins::exchange(int* enteredInfeasible, int listedInfeasible) {
     // (no reach) and listed exactly the non-zero g's rows, so the test below takes the
     // column-wise branch either way.
     static_assert(kDenseRowFraction >= BasisFactor::kHyperDensity);
-    signedPermutation =
-        shortcuts_ && nonzeroG >= kDenseRowFraction * m && s.factor.isSignedPermutation();
+    const bool signedFactor = shortcuts_ && s.factor.isSignedPermutation();
+    signedPermutation = signedFactor && nonzeroG >= kDenseRowFraction * m;
+    // One candidate k on a folded factor with Δy_r(k) = g_k σ_k/δ_k ≠ 0 (the chain's single
+    // crossings): Δy is one entry (solveOneCandidate's btranSparse gives the same bits), and
+    // PivotRow::price's row-wise α_j = +0.0 + Δy_r a_rj over that one row is the column-wise
+    // sum of exchangeFoldedRows bit for bit (every other term is a_pj · 0, and an α that is 0 is
+    // +0, whose d − α = d is the d exchangeFoldedRows leaves unpriced); the same columns (row
+    // r's non-basic ones: its singleton pair is v and t, both basic) and its logical's d'. So the
+    // one pass replaces the btran, the row pricing and negateColumns (with its relisting of the
+    // folded record, O(m)). Issue 20, seventh round: SplitTwins.h.
+    const bool single =
+        signedFactor && count == 1 && s.factor.foldedNegationApplies() &&
+        gList[0] * s.factor.foldedSigns().signedInv[positions[0]] != 0.0;
     // A folded signed-permutation factor: Δy, the rows' logicals' d' and the negation in one
     // pass over the candidates, then the structurals' test (exchangeFoldedRows; the basis update
     // stays updateBasis's); on a violation it has undone them, and the refusal below proceeds as
     // after the column-wise test.
-    folded = signedPermutation && s.factor.foldedNegationApplies();
+    folded = (signedPermutation || single) && s.factor.foldedNegationApplies();
     int violations = 0;
     if (folded) {
       violations = exchangeFoldedRows(count);

@@ -188,6 +188,15 @@
 //   at 4713, +4.3 k at sample 1): 1571 85,909 -> 94,421, 4713 85,437 -> 93,881, sample 1
 //   58,216 -> 62,533; time, per-sample minimum over 6 alternated runs of 15 replays at load 5:
 //   1571 11.76 -> 9.54 us, 3142 12.14 -> 9.47, 4713 12.42 -> 9.88, sample 1 4.33 -> 4.56.
+//   Tried and removed: a sweep over the whole arrays in place of the per-position prefetches
+//   (5.4k instructions instead of 8.4k, but 9.9-11.0 us against 8.7-9.5 us in alternated runs).
+// - Kept: the one-candidate exchange on a folded factor through exchangeFoldedRows (exchange()
+//   says why the bits are the row-wise path's). With those samples' pivots at zero, the chain's
+//   single crossings (1415, 2450, 4241, 5979, ... : one twin each) became as slow as the mass
+//   exchanges once those were prefetched (bench_worst_case at load 2.3: 1415 8.9-10.5 us, 5979
+//   11.5 us): solveOneCandidate's btranSparse relisted the stale folded record (O(m), 7.0k) and
+//   PivotRow's pricing and negateColumns touched arrays no other sample does. 1415 38,361 ->
+//   28,777 instructions (35,858 on main), 5979 37,880 -> 27,533 (42,361).
 // Fifth round, the horizon side (helper pivfixed; issue 20, 2026-12-24, the horizon LP's
 // pivoting samples, counted over solveInPlace; same bits: every
 // profile_horizon and profile_sample hash and scenario CSV unchanged). There every exchange fails

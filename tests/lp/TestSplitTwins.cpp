@@ -326,6 +326,7 @@ TEST(SplitTwins, ShortcutsReproduceTheReferencePathsBitForBit) {
   std::mt19937 gen(4713);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int shortcutSolves = 0, denseExchanges = 0, solves = 0, foldedAttempts = 0, foldedRefusals = 0;
+  int singleFolded = 0;  // one-candidate exchanges through exchangeFoldedRows
   auto run = [&](Model m, std::vector<double> b, int samples, double flipFraction,
                  const std::string& name) {
     const int rows = static_cast<int>(b.size());
@@ -354,6 +355,7 @@ TEST(SplitTwins, ShortcutsReproduceTheReferencePathsBitForBit) {
       EXPECT_FALSE(reference.stats().twinExchangeOptimal) << where;
       EXPECT_EQ(reference.stats().twinFoldedAttempts, 0) << where;
       foldedAttempts += fast.stats().twinFoldedAttempts;
+      singleFolded += fast.stats().twinExchanges == 1 && fast.stats().twinFoldedAttempts == 1;
       foldedRefusals += fast.stats().twinFoldedRefusals;
       shortcutSolves += fast.stats().twinExchangeOptimal;
       denseExchanges += fast.stats().twinExchanges >= rows / 10 + 1;
@@ -385,6 +387,9 @@ TEST(SplitTwins, ShortcutsReproduceTheReferencePathsBitForBit) {
   EXPECT_GE(foldedAttempts, 20) << "of " << solves << " warm solves";
   EXPECT_GE(foldedRefusals, 5) << "of " << foldedAttempts << " folded attempts";
   EXPECT_GE(foldedAttempts - foldedRefusals, 10) << "of " << foldedAttempts << " folded attempts";
+  // The one-candidate exchange on a folded factor (in place of solveOneCandidate, the row-wise
+  // pricing and negateColumns).
+  EXPECT_GE(singleFolded, 5) << "of " << solves << " warm solves";
 }
 
 // Sign records merged into the open sign batch (BasisFactor::negateColumns) against one record
