@@ -189,7 +189,14 @@
 //   58,216 -> 62,533; time, per-sample minimum over 6 alternated runs of 15 replays at load 5:
 //   1571 11.76 -> 9.54 us, 3142 12.14 -> 9.47, 4713 12.42 -> 9.88, sample 1 4.33 -> 4.56.
 //   Tried and removed: a sweep over the whole arrays in place of the per-position prefetches
-//   (5.4k instructions instead of 8.4k, but 9.9-11.0 us against 8.7-9.5 us in alternated runs).
+//   (5.4k instructions instead of 8.4k, but 9.9-11.0 us against 8.7-9.5 us in alternated runs);
+//   the same prefetches issued by computePrimal's final pass as it lists each infeasible
+//   position (so that the fills overlap the pass): 7.15-7.30 us against 6.85-6.93 (prefetcht2),
+//   6.92-6.97 against 6.21-6.65 (prefetcht0), load 0.8; the listing branch, taken for half the
+//   positions on an exchange sample, grew. Measured with the pass alone (TSC, min of 40, load
+//   1.4): prefetchExchange takes 2.2-2.7k ticks at 4713 (~1,200 lines in flight: L3-to-L2 fill
+//   bandwidth), the scan after it 3.5-4.0k, exchangeFoldedRows 2.5-3.0k, updateBasis 3.0k,
+//   computePrimal 4.6k.
 // - Kept: the one-candidate exchange on a folded factor through exchangeFoldedRows (exchange()
 //   says why the bits are the row-wise path's). With those samples' pivots at zero, the chain's
 //   single crossings (1415, 2450, 4241, 5979, ... : one twin each) became as slow as the mass
