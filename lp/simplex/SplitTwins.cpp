@@ -413,6 +413,37 @@ int SplitTwins::exchangeFoldedRows(int count) {
   return violations;
 }
 
+void SplitTwins::prefetchExchange(const int* listed, int listedCount) {
+  SimplexCore& s = s_;
+  const BasisState& b = s.basis;
+  const int* basicVar = b.basicVar.data();
+  const int* twin = twin_.data();
+  const double* workCost = s.workCost.data();
+  const VarStatus* status = b.status.data();
+  const int* basisPos = b.basisPos.data();
+  const double* d = b.d.data();
+  // The rows' lines (exchangeFoldedRows: Δy_i, d of row i's logical, the position's σ) only
+  // where that pass can run: a folded signed-permutation factor, whose posRow is current.
+  const bool rows = s.factor.isSignedPermutation() && s.factor.foldedNegationApplies();
+  const BasisFactor::FoldedSigns f = s.factor.foldedSigns();
+  const double* dRow = d + s.lp.n;
+  const double* y = dualChange_.value.data();
+  for (int q = 0; q < listedCount; ++q) {
+    const int k = listed[q];
+    const int v = basicVar[k];
+    __builtin_prefetch(twin + v);
+    __builtin_prefetch(workCost + v);
+    __builtin_prefetch(status + v, 1);
+    __builtin_prefetch(basisPos + v, 1);
+    __builtin_prefetch(d + v, 1);
+    if (!rows) continue;
+    const int i = f.posRow[k];
+    __builtin_prefetch(dRow + i, 1);
+    __builtin_prefetch(y + i, 1);
+    __builtin_prefetch(f.negated + k, 1);
+  }
+}
+
 // Out of line (and updateBasis below): inside exchange() the loops shared its registers with
 // everything live across the attempts and spilled (issue 20, fifth round: SplitTwins.h).
 template <bool kListed>
@@ -595,6 +626,8 @@ int SplitTwins::exchange(int* enteredInfeasible, int listedInfeasible) {
   // there too (a retry sets them again for the candidates it keeps).
   double* gList = gScratch_.data();  // g by candidate (positions_ order)
   int nonzeroG = 0;
+  if (shortcuts_ && listedInfeasible >= kDenseRowFraction * m)
+    prefetchExchange(s.infeasiblePos.data(), listedInfeasible);
   int count = shortcuts_ && listedInfeasible >= 0
                   ? findCandidates<true>(s.infeasiblePos.data(), listedInfeasible, &nonzeroG)
                   : findCandidates<false>(nullptr, 0, &nonzeroG);
@@ -628,13 +661,24 @@ int SplitTwins::exchange(int* enteredInfeasible, int listedInfeasible) {
     // (no reach) and listed exactly the non-zero g's rows, so the test below takes the
     // column-wise branch either way.
     static_assert(kDenseRowFraction >= BasisFactor::kHyperDensity);
-    signedPermutation =
-        shortcuts_ && nonzeroG >= kDenseRowFraction * m && s.factor.isSignedPermutation();
+    const bool signedFactor = shortcuts_ && s.factor.isSignedPermutation();
+    signedPermutation = signedFactor && nonzeroG >= kDenseRowFraction * m;
+    // One candidate k on a folded factor with Δy_r(k) = g_k σ_k/δ_k ≠ 0 (the chain's single
+    // crossings): Δy is one entry (solveOneCandidate's btranSparse gives the same bits), and
+    // PivotRow::price's row-wise α_j = +0.0 + Δy_r a_rj over that one row is the column-wise
+    // sum of exchangeFoldedRows bit for bit (every other term is a_pj · 0, and an α that is 0 is
+    // +0, whose d − α = d is the d exchangeFoldedRows leaves unpriced); the same columns (row
+    // r's non-basic ones: its singleton pair is v and t, both basic) and its logical's d'. So the
+    // one pass replaces the btran, the row pricing and negateColumns (with its relisting of the
+    // folded record, O(m)). Issue 20, seventh round: SplitTwins.h.
+    const bool single =
+        signedFactor && count == 1 && s.factor.foldedNegationApplies() &&
+        gList[0] * s.factor.foldedSigns().signedInv[positions[0]] != 0.0;
     // A folded signed-permutation factor: Δy, the rows' logicals' d' and the negation in one
     // pass over the candidates, then the structurals' test (exchangeFoldedRows; the basis update
     // stays updateBasis's); on a violation it has undone them, and the refusal below proceeds as
     // after the column-wise test.
-    folded = signedPermutation && s.factor.foldedNegationMerges();
+    folded = (signedPermutation || single) && s.factor.foldedNegationApplies();
     int violations = 0;
     if (folded) {
       violations = exchangeFoldedRows(count);

@@ -109,7 +109,7 @@
 // alone, where the figures above count the sample's whole instrumented solve, ~5.5k more: 4713
 // 122.2k, 1571 122.3k, sample 3000 without exchange 32.8k before; same bits, hash unchanged):
 // - Kept: exchangeFoldedRows (a folded signed-permutation factor whose record negateColumns
-//   merges into: BasisFactor::foldedNegationMerges): per candidate Δy's entry, its row's
+//   merges into: BasisFactor::foldedNegationApplies): per candidate Δy's entry, its row's
 //   logical's d' stored at once (the old d logged for a refusal) and the position negated
 //   (BasisFactor::foldedSigns / commitFoldedNegation), in place of btranSignedPermutation,
 //   priceAndTestColumnwise's row pass, the pending d' copy and negateColumns (31.1k → 21.8k);
@@ -162,6 +162,48 @@
 // position order that only a caller not asking for the objective avoids (TrackingLp passes
 // &objective on every sample, which the controllers do not read).
 //
+// Seventh round (issue 20, 2026-12-24, helper onestep5; counted over solveInPlace with
+// LPCTL_PROFILE_OBJECTIVE=0, as the controller solves; same bits: profile_sample's hash
+// 994e067f6e81d147, the six profile_horizon hashes and every scenario CSV unchanged). Before:
+// sample 1 81,040 (250 twins), 1571 90,395 (496), 4713 89,923 (492), 3000 31,281 (none).
+// Sample 1 is the only exchange of the period that follows a factorisation (the cold solve's
+// last), and it took the unfolded path: btranSignedPermutation 3.8k, priceAndTestColumnwise
+// 9.3k, negateColumns' new record 4.1k with buildPositionArrays' O(m) pass 8.0k, and the
+// dense ftran in step order (12.9k, against 10.0k by position).
+// - Kept (BasisFactor.h): the position arrays built at every factorisation with U diagonal,
+//   the dense ftran by position on them before any record too, and exchangeFoldedRows on an
+//   empty eta file (commitFoldedNegation opens the folded record, foldedNegationApplies):
+//   sample 1 81,040 -> 62,707; the others unchanged.
+// - Kept (SimplexCore.h): no objective sum in computePrimal when solveInPlace is not asked for
+//   J* (the controller's solve): every sample −4.5k (3000 31,283 -> 26,793; sample 1 58,216,
+//   1571 85,909, 4713 85,437).
+// - Kept: prefetchExchange before the listed scan. The exchange's per-variable arrays (twin_,
+//   workCost, status, basisPos, d) and its row arrays (Δy, the logicals' d, σ) are touched only
+//   by exchanges, and 1,571 samples of other work (the recorded trace alone streams 16 kB a
+//   sample through L2) separate the chain's exchange samples: callgrind's cache model with
+//   L2 = 1 MB as the last level counts 1,236 L2 misses in 4713's solve (400 in the scan alone)
+//   against 403 in sample 1's, which follows the cold solve. Per-phase TSC ticks (2.6 GHz, min
+//   of 30 replays, load ~4): the scan 4.8-9.2 k cold against 3.3 k with every array touched
+//   first, exchangeFoldedRows 3.9-5.9 k against 3.3 k. With the prefetch (+8.5 k instructions
+//   at 4713, +4.3 k at sample 1): 1571 85,909 -> 94,421, 4713 85,437 -> 93,881, sample 1
+//   58,216 -> 62,533; time, per-sample minimum over 6 alternated runs of 15 replays at load 5:
+//   1571 11.76 -> 9.54 us, 3142 12.14 -> 9.47, 4713 12.42 -> 9.88, sample 1 4.33 -> 4.56.
+//   Tried and removed: a sweep over the whole arrays in place of the per-position prefetches
+//   (5.4k instructions instead of 8.4k, but 9.9-11.0 us against 8.7-9.5 us in alternated runs);
+//   the same prefetches issued by computePrimal's final pass as it lists each infeasible
+//   position (so that the fills overlap the pass): 7.15-7.30 us against 6.85-6.93 (prefetcht2),
+//   6.92-6.97 against 6.21-6.65 (prefetcht0), load 0.8; the listing branch, taken for half the
+//   positions on an exchange sample, grew. Measured with the pass alone (TSC, min of 40, load
+//   1.4): prefetchExchange takes 2.2-2.7k ticks at 4713 (~1,200 lines in flight: L3-to-L2 fill
+//   bandwidth), the scan after it 3.5-4.0k, exchangeFoldedRows 2.5-3.0k, updateBasis 3.0k,
+//   computePrimal 4.6k.
+// - Kept: the one-candidate exchange on a folded factor through exchangeFoldedRows (exchange()
+//   says why the bits are the row-wise path's). With those samples' pivots at zero, the chain's
+//   single crossings (1415, 2450, 4241, 5979, ... : one twin each) became as slow as the mass
+//   exchanges once those were prefetched (bench_worst_case at load 2.3: 1415 8.9-10.5 us, 5979
+//   11.5 us): solveOneCandidate's btranSparse relisted the stale folded record (O(m), 7.0k) and
+//   PivotRow's pricing and negateColumns touched arrays no other sample does. 1415 38,361 ->
+//   28,777 instructions (35,858 on main), 5979 37,880 -> 27,533 (42,361).
 // Fifth round, the horizon side (helper pivfixed; issue 20, 2026-12-24, the horizon LP's
 // pivoting samples, counted over solveInPlace; same bits: every
 // profile_horizon and profile_sample hash and scenario CSV unchanged). There every exchange fails
@@ -259,8 +301,9 @@ class SplitTwins {
   // positions_[0..count) held in gScratch_: the reference solve, btranSparse.
   void solveDualChange(int count);
   // The test of the candidates positions_[0..count) with g in gScratch_ on a signed-permutation
-  // factor whose folded sign record negateColumns would merge into
-  // (BasisFactor::foldedNegationMerges), with the negation done in the same pass: per candidate
+  // factor whose folded sign record negateColumns would merge into, or open (an empty eta file:
+  // the first exchange after a factorisation; BasisFactor::foldedNegationApplies), with the
+  // negation done in the same pass: per candidate
   // Δy's entry (btranSignedPermutation's folded branch, into dualChange_), its row's non-basic
   // structurals gathered and its logical's d' stored and tested (priceAndTestColumnwise
   // (exchangedRowsOnly)'s sums and tests; the old d logged), and the position negated
@@ -271,6 +314,17 @@ class SplitTwins {
   // stay marked in rowMark_: the state priceAndTestColumnwise leaves at a refusal). Returns the
   // violations. O(|S| + entries of the gathered columns).
   int exchangeFoldedRows(int count);
+  // Software prefetch of the lines the candidate scan, exchangeFoldedRows and updateBasis will
+  // touch for the listed positions (computePrimal's infeasible ones, which hold every
+  // candidate): by basic v, its twin_, workCost, status, basisPos and d entries, and on a folded
+  // signed-permutation factor by row i = posRow(k), Δy_i, d of i's logical and σ_k. (The twin
+  // t's entries are not asked for: t's lines are other basics' v lines when the twins' two
+  // column ranges both hold basics, as the chain's e⁺ and e⁻ do.) Changes no value. Why: these
+  // arrays are read only by exchanges, so between the chain's exchange samples (1,571 samples
+  // apart) they leave L2, and the scan's loads of them wait behind branches and each other (t =
+  // twin[v], then status[t]); the prefetches have no dependency and keep many misses in flight.
+  // O(listedCount). Issue 20, seventh round: numbers in the header.
+  void prefetchExchange(const int* listed, int listedCount);
   // exchange()'s candidate scan over the m basics (the conditions there), or with kListed over
   // the positions listed[0..listedCount) only (computePrimal's infeasible positions, in position
   // order: the same candidates in the same order): positions_, gScratch_ and the entering twins'
