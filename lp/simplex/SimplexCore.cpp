@@ -209,7 +209,6 @@ int SimplexCore::computePrimalFromMark() {
 }
 
 inline int SimplexCore::scatterPrimal(const double* rhs) {
-  basicObjectiveSummed = sumBasicObjective;
   return sumBasicObjective ? scatterPrimalSumming<true>(rhs) : scatterPrimalSumming<false>(rhs);
 }
 

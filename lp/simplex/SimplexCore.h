@@ -89,10 +89,10 @@ struct SimplexCore {
   bool basicObjectiveValid = false;  // true only on the zero-pivot path (x untouched since)
   // Whether computePrimal sums lastBasicObjective: Simplex::solveInPlace sets it for its solve
   // from whether the caller asks for J* (app::LpController does not: issue 20, seventh round,
-  // 3.0 k of the one-step chain's 31.3 k instructions a sample, n = 1000). basicObjectiveSummed:
-  // the last computePrimal did (the zero-pivot path's basicObjectiveValid needs it).
+  // 3.0 k of the one-step chain's 31.3 k instructions a sample, n = 1000). Constant through a
+  // solve, and every computePrimal path ends in scatterPrimal, so within a solve it also says
+  // whether lastBasicObjective holds this x_B's sum (the zero-pivot path's basicObjectiveValid).
   bool sumBasicObjective = true;
-  bool basicObjectiveSummed = false;
 
  private:
   struct PrimalMark {

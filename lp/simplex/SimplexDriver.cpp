@@ -112,7 +112,7 @@ Status Simplex::Impl::run() {
        (freshCounts ? fresh.all : s.countDualInfeasibilities(false)) == 0)) {
     ran(SimplexPhase::kZeroPivot);
     s.stats.zeroPivotPath = s.stats.refactorizations == 0;
-    s.basicObjectiveValid = s.basicObjectiveSummed;  // x unchanged since computePrimal
+    s.basicObjectiveValid = s.sumBasicObjective;  // x unchanged since computePrimal summed (or not)
     b.coldStart = false;
     b.duals = DualKnowledge::kFeasible;
     return Status::kOptimal;
